@@ -1,0 +1,250 @@
+//! Coefficients of the linear pitch-yaw equation (76).
+//!
+//! The report's equation of motion in the non-rolling frame is
+//!
+//! ```text
+//! xi'' + N1 xi' + N2 xi = N3 e^{ipt}                          (76)
+//! N1 = -i p Ix/I - M_qa/I                                     (73)
+//! N2 = -M_alpha/I - i p M_pb/I                                (74)
+//! N3 = i M_delta delta e^{i phi_delta} / I                    (75)
+//! ```
+//!
+//! with the dimensional derivatives (SPEC section 3; q' dynamic pressure, S
+//! reference area, d reference length, V speed)
+//!
+//! ```text
+//! M_alpha = Cm_alpha q' S d                 static moment per rad
+//! M_qa    = (Cm_q + Cm_alphadot) q' S d^2/(2V)   pitch damping per rad/s
+//! M_pb    = Cm_pbeta q' S d^2/(2V)          Magnus per (rad/s * rad)
+//! M_delta = Cm_delta q' S d                 trim moment per rad of delta
+//! ```
+//!
+//! Rotational symmetry (66) gives the yaw derivatives from the pitch ones, so
+//! only these four appear. A [`Coefficients`] value is always valid: it is
+//! built by [`Coefficients::new`] or [`Coefficients::from_aero`], which check
+//! every input.
+
+use crate::error::{Result, finite, positive};
+use num_complex::Complex64;
+use serde::{Deserialize, Serialize};
+
+/// Dimensional derivatives, inertia, spin and trim: everything (76) needs.
+///
+/// Any consistent unit system works; the report uses ft, slug, s, lbf.
+#[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
+pub struct DimensionalDerivatives {
+    /// M_alpha, static moment per rad of angle of attack (negative: statically stable).
+    pub m_alpha: f64,
+    /// M_qa = M_q + M_alphadot, pitch damping moment per rad/s.
+    pub m_qa: f64,
+    /// M_pb = M_pbeta, Magnus moment per (rad/s of spin times rad of angle).
+    pub m_pb: f64,
+    /// M_delta, body-fixed asymmetry moment per rad of delta.
+    pub m_delta: f64,
+    /// Ix, roll moment of inertia.
+    pub ix: f64,
+    /// I = Iyy = Izz, transverse moment of inertia.
+    pub i: f64,
+    /// p, roll rate (rad/s), constant.
+    pub p_rad_s: f64,
+    /// delta, the body-fixed asymmetry angle (rad).
+    pub delta_rad: f64,
+    /// phi_delta, the roll orientation of the asymmetry moment from the body y axis (rad).
+    pub phi_delta_rad: f64,
+}
+
+/// Vehicle mass properties and reference geometry used by the theory.
+#[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
+pub struct Vehicle {
+    /// Ix, roll moment of inertia.
+    pub ix: f64,
+    /// I = Iyy = Izz, transverse moment of inertia.
+    pub i: f64,
+    /// S, aerodynamic reference area.
+    pub reference_area: f64,
+    /// d, aerodynamic reference length (diameter).
+    pub reference_length: f64,
+}
+
+/// Non-dimensional aerodynamic moment coefficients.
+#[derive(Debug, Clone, Copy, PartialEq, Default, Serialize, Deserialize)]
+pub struct AeroCoefficients {
+    /// Cm_alpha, per rad.
+    pub cm_alpha: f64,
+    /// Cm_q + Cm_alphadot, per unit (q d / 2V).
+    pub cm_q_plus_alphadot: f64,
+    /// Cm_pbeta, Magnus, per rad per unit (p d / 2V).
+    pub cm_pbeta: f64,
+    /// Cm_delta, per rad of delta.
+    pub cm_delta: f64,
+}
+
+/// The flight condition, held constant by the theory.
+#[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
+pub struct FlightCondition {
+    /// q', dynamic pressure.
+    pub dynamic_pressure: f64,
+    /// V, air speed.
+    pub speed: f64,
+    /// p, roll rate (rad/s).
+    pub spin_rad_s: f64,
+}
+
+/// The body-fixed aerodynamic asymmetry (trim).
+#[derive(Debug, Clone, Copy, PartialEq, Default, Serialize, Deserialize)]
+pub struct Trim {
+    /// delta, asymmetry angle (rad).
+    pub delta_rad: f64,
+    /// phi_delta, roll orientation of the asymmetry moment (rad); 0 in the report.
+    pub phi_delta_rad: f64,
+}
+
+/// Validated coefficients of (76).
+#[derive(Debug, Clone, Copy, PartialEq, Serialize)]
+pub struct Coefficients {
+    d: DimensionalDerivatives,
+}
+
+impl Coefficients {
+    /// Builds the coefficients from dimensional derivatives, checking that
+    /// every quantity is finite and that both moments of inertia are > 0.
+    pub fn new(d: DimensionalDerivatives) -> Result<Self> {
+        positive("Ix", d.ix)?;
+        positive("I", d.i)?;
+        finite("M_alpha", d.m_alpha)?;
+        finite("M_qa", d.m_qa)?;
+        finite("M_pb", d.m_pb)?;
+        finite("M_delta", d.m_delta)?;
+        finite("p", d.p_rad_s)?;
+        finite("delta", d.delta_rad)?;
+        finite("phi_delta", d.phi_delta_rad)?;
+        Ok(Self { d })
+    }
+
+    /// Builds the dimensional derivatives from aerodynamic coefficients with
+    /// the SPEC section 3 definitions, then validates them as [`Self::new`].
+    /// q', S, d and V must be > 0.
+    pub fn from_aero(
+        vehicle: &Vehicle,
+        aero: &AeroCoefficients,
+        flight: &FlightCondition,
+        trim: &Trim,
+    ) -> Result<Self> {
+        let q = positive("dynamic pressure q'", flight.dynamic_pressure)?;
+        let v = positive("speed V", flight.speed)?;
+        let s = positive("reference area S", vehicle.reference_area)?;
+        let d = positive("reference length d", vehicle.reference_length)?;
+        finite("Cm_alpha", aero.cm_alpha)?;
+        finite("Cm_q + Cm_alphadot", aero.cm_q_plus_alphadot)?;
+        finite("Cm_pbeta", aero.cm_pbeta)?;
+        finite("Cm_delta", aero.cm_delta)?;
+        let qsd = q * s * d;
+        let rate = qsd * d / (2.0 * v);
+        Self::new(DimensionalDerivatives {
+            m_alpha: aero.cm_alpha * qsd,
+            m_qa: aero.cm_q_plus_alphadot * rate,
+            m_pb: aero.cm_pbeta * rate,
+            m_delta: aero.cm_delta * qsd,
+            ix: vehicle.ix,
+            i: vehicle.i,
+            p_rad_s: flight.spin_rad_s,
+            delta_rad: trim.delta_rad,
+            phi_delta_rad: trim.phi_delta_rad,
+        })
+    }
+
+    /// The validated dimensional derivatives.
+    pub fn derivatives(&self) -> &DimensionalDerivatives {
+        &self.d
+    }
+
+    /// p, roll rate (rad/s).
+    pub fn p(&self) -> f64 {
+        self.d.p_rad_s
+    }
+
+    /// p Ix / (2I), half the gyroscopic frequency (rad/s): the mean of
+    /// Vaughn's two frequencies (130).
+    pub fn half_gyro_frequency(&self) -> f64 {
+        self.d.p_rad_s * self.d.ix / (2.0 * self.d.i)
+    }
+
+    /// N1 = -i p Ix/I - M_qa/I, (73).
+    pub fn n1(&self) -> Complex64 {
+        Complex64::new(
+            -self.d.m_qa / self.d.i,
+            -self.d.p_rad_s * self.d.ix / self.d.i,
+        )
+    }
+
+    /// N2 = -M_alpha/I - i p M_pb/I, (74).
+    pub fn n2(&self) -> Complex64 {
+        Complex64::new(
+            -self.d.m_alpha / self.d.i,
+            -self.d.p_rad_s * self.d.m_pb / self.d.i,
+        )
+    }
+
+    /// N3 = i M_delta delta e^{i phi_delta} / I, (75).
+    pub fn n3(&self) -> Complex64 {
+        Complex64::i() * Complex64::from_polar(self.trim_moment_per_inertia(), self.d.phi_delta_rad)
+    }
+
+    /// M_delta delta / I (1/s^2), the size of the trim forcing.
+    pub fn trim_moment_per_inertia(&self) -> f64 {
+        self.d.m_delta * self.d.delta_rad / self.d.i
+    }
+
+    /// R^2 = (p Ix/2I)^2 - M_alpha/I, the square of Vaughn's radical (102)-(103).
+    pub fn r_squared(&self) -> f64 {
+        let a = self.half_gyro_frequency();
+        a * a - self.d.m_alpha / self.d.i
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    fn table1() -> Coefficients {
+        Coefficients::from_aero(
+            &Vehicle {
+                ix: 3.37,
+                i: 101.0,
+                reference_area: 0.442,
+                reference_length: 0.75,
+            },
+            &AeroCoefficients {
+                cm_alpha: -30.0,
+                cm_q_plus_alphadot: -1400.0,
+                cm_pbeta: 0.0,
+                cm_delta: 30.0,
+            },
+            &FlightCondition {
+                dynamic_pressure: 400.35,
+                speed: 5000.0,
+                spin_rad_s: 37.7,
+            },
+            &Trim {
+                delta_rad: 2f64.to_radians(),
+                phi_delta_rad: 0.0,
+            },
+        )
+        .expect("Table I data are valid")
+    }
+
+    #[test]
+    fn n_coefficients_follow_eq73_to_75() {
+        let c = table1();
+        let d = c.derivatives();
+        assert_eq!(
+            c.n1(),
+            Complex64::new(-d.m_qa / d.i, -d.p_rad_s * d.ix / d.i)
+        );
+        assert_eq!(c.n2().re, -d.m_alpha / d.i);
+        assert_eq!(c.n2().im, 0.0);
+        let n3 = c.n3();
+        assert!(n3.re.abs() < 1e-18);
+        assert!((n3.im - d.m_delta * d.delta_rad / d.i).abs() < 1e-15);
+    }
+}

@@ -1,0 +1,67 @@
+//! # tricyclic: the closed-form tricyclic theory
+//!
+//! The angular motion of a rolling, rotationally symmetric missile with a
+//! small body-fixed asymmetry, in the closed form of H. R. Vaughn, *A
+//! Detailed Development of the Tricyclic Theory*, Sandia Laboratories
+//! SC-M-67-2933 (1968), after J. D. Nicolaides (BRL Report 858, 1953).
+//! Equation numbers such as (76) are the report's.
+//!
+//! The complex yaw xi = beta + i alpha obeys the linear equation (76)
+//!
+//! ```text
+//! xi'' + N1 xi' + N2 xi = N3 e^{ipt}
+//! ```
+//!
+//! and is a sum of three rotating arms (84): the nutation arm K1 e^{m1 t},
+//! the precession arm K2 e^{m2 t} and the trim arm K3 e^{ipt}.
+//!
+//! | module | computes | report equations |
+//! |---|---|---|
+//! | [`coefficients`] | N1, N2, N3 from derivatives or aerodynamic coefficients | (66), (73)-(75) |
+//! | [`initial`] | xi0, xi0' | - |
+//! | [`roots`] | m1, m2: exact and Vaughn's | (78), (92)-(97), (129), (130) |
+//! | [`arms`] | K1, K2, K3: exact and simplified | (83), (88), (89), (131)-(140) |
+//! | [`solution`] | xi(t), (alpha, beta)(t), arm vectors, grid evaluation | (84), (121), (122) |
+//! | [`stability`] | S, tau, mode damping, resonance, neglected-term sizes | (102), (103) |
+//! | [`motion`] | planar / elliptical / circular / epicyclic / tricyclic | Characteristic Motion |
+//! | [`grid`] | uniform time grids t0 + k dt | - |
+//!
+//! ```
+//! use tricyclic::{Coefficients, DimensionalDerivatives, InitialConditions, Method, Solution};
+//!
+//! // The report's Table I vehicle, tricyclic case, as dimensional derivatives.
+//! let c = Coefficients::new(DimensionalDerivatives {
+//!     m_alpha: -3981.5, m_qa: -13.935, m_pb: 0.0, m_delta: 3981.5,
+//!     ix: 3.37, i: 101.0, p_rad_s: 37.7,
+//!     delta_rad: 2f64.to_radians(), phi_delta_rad: 0.0,
+//! })?;
+//! let ic = InitialConditions::from_degrees(10.0, 0.0, 0.0, 0.0);
+//! let sol = Solution::new(&c, &ic, Method::VaughnSimplified)?;
+//! assert!((sol.arms().k1.im.to_degrees() - 4.705).abs() < 5e-4);
+//! assert!((sol.angles(0.0).alpha_rad.to_degrees() - 10.0).abs() < 1e-12);
+//! # Ok::<(), tricyclic::TricyclicError>(())
+//! ```
+
+pub mod arms;
+pub mod coefficients;
+pub mod error;
+pub mod grid;
+pub mod initial;
+pub mod method;
+pub mod motion;
+pub mod roots;
+pub mod solution;
+pub mod stability;
+
+pub use arms::Arms;
+pub use coefficients::{
+    AeroCoefficients, Coefficients, DimensionalDerivatives, FlightCondition, Trim, Vehicle,
+};
+pub use error::{Result, TricyclicError};
+pub use grid::TimeGrid;
+pub use initial::InitialConditions;
+pub use method::{Method, UnknownMethod};
+pub use motion::{Classification, Shape, Trend};
+pub use roots::Roots;
+pub use solution::{Angles, GridEvaluator, Solution};
+pub use stability::{ModeStability, Resonance, Stability, Validity};

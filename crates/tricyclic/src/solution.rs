@@ -1,0 +1,260 @@
+//! The closed-form solution xi(t) (84) and its real form (121), (122).
+//!
+//! ```text
+//! xi(t) = K1 e^{m1 t} + K2 e^{m2 t} + K3 e^{ipt}                 (84)
+//! alpha = Im xi,  beta = Re xi                                    (121), (122)
+//! ```
+//!
+//! On a uniform grid each arm advances by a constant complex factor
+//! e^{m dt} per step, so [`GridEvaluator`] multiplies instead of calling
+//! three complex exponentials per point; it re-anchors every
+//! [`ANCHOR_INTERVAL`] points by direct evaluation so that rounding cannot
+//! build up (the error stays below 1e-13 of the arm sizes; see the tests).
+
+use crate::arms::Arms;
+use crate::coefficients::Coefficients;
+use crate::error::{Result, TricyclicError};
+use crate::grid::TimeGrid;
+use crate::initial::InitialConditions;
+use crate::method::Method;
+use crate::roots::Roots;
+use num_complex::Complex64;
+use serde::Serialize;
+
+/// Points between direct re-evaluations of the arms in [`GridEvaluator`].
+pub const ANCHOR_INTERVAL: usize = 64;
+
+/// Pitch and yaw angles (rad): alpha = Im xi, beta = Re xi.
+#[derive(Debug, Clone, Copy, PartialEq, Serialize)]
+pub struct Angles {
+    /// Angle of attack alpha (rad).
+    pub alpha_rad: f64,
+    /// Angle of sideslip beta (rad).
+    pub beta_rad: f64,
+}
+
+impl Angles {
+    /// Splits xi = beta + i alpha.
+    #[inline]
+    pub fn from_xi(xi: Complex64) -> Self {
+        Self {
+            alpha_rad: xi.im,
+            beta_rad: xi.re,
+        }
+    }
+}
+
+/// A closed-form solution: the method, its roots and its arms.
+#[derive(Debug, Clone, Copy, PartialEq, Serialize)]
+pub struct Solution {
+    method: Method,
+    p_rad_s: f64,
+    roots: Roots,
+    arms: Arms,
+}
+
+impl Solution {
+    /// Solves (76) for the given coefficients and initial conditions by
+    /// `method` (see [`Method`] for what each form does).
+    pub fn new(c: &Coefficients, ic: &InitialConditions, method: Method) -> Result<Self> {
+        ic.validate()?;
+        let p = c.p();
+        let (roots, arms) = match method {
+            Method::Exact => {
+                let roots = Roots::exact(c);
+                (roots, Arms::solve(&roots, c.n3(), p, ic)?)
+            }
+            Method::VaughnFull => {
+                let roots = Roots::vaughn(c)?;
+                (roots, Arms::solve(&roots, c.n3(), p, ic)?)
+            }
+            Method::VaughnSimplified | Method::Epicyclic => {
+                let roots = Roots::vaughn(c)?;
+                let undamped = Roots {
+                    m1: Complex64::new(0.0, roots.m1.im),
+                    m2: Complex64::new(0.0, roots.m2.im),
+                };
+                let n3 = if method == Method::Epicyclic {
+                    Complex64::new(0.0, 0.0)
+                } else {
+                    c.n3()
+                };
+                (roots, Arms::solve(&undamped, n3, p, ic)?)
+            }
+        };
+        Ok(Self {
+            method,
+            p_rad_s: p,
+            roots,
+            arms,
+        })
+    }
+
+    /// The method that produced this solution.
+    pub fn method(&self) -> Method {
+        self.method
+    }
+
+    /// The roots m1, m2 used in the time evolution.
+    pub fn roots(&self) -> &Roots {
+        &self.roots
+    }
+
+    /// The arms K1, K2, K3 (rad).
+    pub fn arms(&self) -> &Arms {
+        &self.arms
+    }
+
+    /// Roll rate p (rad/s).
+    pub fn p(&self) -> f64 {
+        self.p_rad_s
+    }
+
+    /// The exponents [m1, m2, ip] of the three arms.
+    #[inline]
+    pub fn exponents(&self) -> [Complex64; 3] {
+        [
+            self.roots.m1,
+            self.roots.m2,
+            Complex64::new(0.0, self.p_rad_s),
+        ]
+    }
+
+    /// Each arm's vector at time t, [K1 e^{m1 t}, K2 e^{m2 t}, K3 e^{ipt}]
+    /// (rad): the report's arm diagram (Figure 9) draws them head to tail.
+    #[inline]
+    pub fn arm_vectors(&self, t_s: f64) -> [Complex64; 3] {
+        let k = self.arms.as_array();
+        let m = self.exponents();
+        [
+            k[0] * (m[0] * t_s).exp(),
+            k[1] * (m[1] * t_s).exp(),
+            k[2] * (m[2] * t_s).exp(),
+        ]
+    }
+
+    /// xi(t) = beta + i alpha (rad), (84).
+    #[inline]
+    pub fn xi(&self, t_s: f64) -> Complex64 {
+        let [a, b, c] = self.arm_vectors(t_s);
+        a + b + c
+    }
+
+    /// The n-th time derivative of xi (rad/s^n): sum of K_j m_j^n e^{m_j t}.
+    pub fn xi_derivative(&self, t_s: f64, n: i32) -> Complex64 {
+        let v = self.arm_vectors(t_s);
+        let m = self.exponents();
+        (0..3).map(|j| v[j] * m[j].powi(n)).sum()
+    }
+
+    /// (alpha, beta)(t), (121), (122).
+    #[inline]
+    pub fn angles(&self, t_s: f64) -> Angles {
+        Angles::from_xi(self.xi(t_s))
+    }
+
+    /// An iterator over xi on `grid`, without allocation.
+    pub fn on_grid(&self, grid: &TimeGrid) -> GridEvaluator {
+        GridEvaluator::new(self, *grid)
+    }
+
+    /// Fills `out` with xi on `grid`; `out` must have `grid.len()` points.
+    pub fn xi_on_grid(&self, grid: &TimeGrid, out: &mut [Complex64]) -> Result<()> {
+        check_len(grid, out.len())?;
+        for (slot, xi) in out.iter_mut().zip(self.on_grid(grid)) {
+            *slot = xi;
+        }
+        Ok(())
+    }
+
+    /// Fills `alpha` and `beta` (rad) on `grid`; both must have `grid.len()` points.
+    pub fn angles_on_grid(
+        &self,
+        grid: &TimeGrid,
+        alpha: &mut [f64],
+        beta: &mut [f64],
+    ) -> Result<()> {
+        check_len(grid, alpha.len())?;
+        check_len(grid, beta.len())?;
+        for ((a, b), xi) in alpha
+            .iter_mut()
+            .zip(beta.iter_mut())
+            .zip(self.on_grid(grid))
+        {
+            *a = xi.im;
+            *b = xi.re;
+        }
+        Ok(())
+    }
+}
+
+fn check_len(grid: &TimeGrid, got: usize) -> Result<()> {
+    if got == grid.len() {
+        Ok(())
+    } else {
+        Err(TricyclicError::BufferLength {
+            expected: grid.len(),
+            got,
+        })
+    }
+}
+
+/// Evaluates xi on a uniform grid by complex recurrence.
+///
+/// Between anchors the arm vectors obey z_j(t + dt) = z_j(t) e^{m_j dt}, so a
+/// point costs three complex multiplications. Every [`ANCHOR_INTERVAL`]
+/// points the vectors are recomputed from K_j e^{m_j t_k} directly.
+#[derive(Debug, Clone)]
+pub struct GridEvaluator {
+    arms: [Complex64; 3],
+    exponents: [Complex64; 3],
+    step: [Complex64; 3],
+    z: [Complex64; 3],
+    grid: TimeGrid,
+    k: usize,
+}
+
+impl GridEvaluator {
+    fn new(sol: &Solution, grid: TimeGrid) -> Self {
+        let exponents = sol.exponents();
+        let dt = grid.dt_s();
+        Self {
+            arms: sol.arms.as_array(),
+            exponents,
+            step: exponents.map(|m| (m * dt).exp()),
+            z: [Complex64::new(0.0, 0.0); 3],
+            grid,
+            k: 0,
+        }
+    }
+}
+
+impl Iterator for GridEvaluator {
+    type Item = Complex64;
+
+    #[inline]
+    fn next(&mut self) -> Option<Complex64> {
+        if self.k >= self.grid.len() {
+            return None;
+        }
+        if self.k.is_multiple_of(ANCHOR_INTERVAL) {
+            let t = self.grid.time(self.k);
+            for j in 0..3 {
+                self.z[j] = self.arms[j] * (self.exponents[j] * t).exp();
+            }
+        } else {
+            for j in 0..3 {
+                self.z[j] *= self.step[j];
+            }
+        }
+        self.k += 1;
+        Some(self.z[0] + self.z[1] + self.z[2])
+    }
+
+    fn size_hint(&self) -> (usize, Option<usize>) {
+        let n = self.grid.len() - self.k;
+        (n, Some(n))
+    }
+}
+
+impl ExactSizeIterator for GridEvaluator {}
