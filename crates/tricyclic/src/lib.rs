@@ -63,5 +63,5 @@ pub use initial::InitialConditions;
 pub use method::{Method, UnknownMethod};
 pub use motion::{Classification, Shape, Trend};
 pub use roots::Roots;
-pub use solution::{Angles, GridEvaluator, Solution};
+pub use solution::{Angles, Solution};
 pub use stability::{ModeStability, Resonance, Stability, Validity};

@@ -10,9 +10,10 @@
 //!
 //! The quadratic formula is evaluated in its cancellation-free form: the
 //! root of larger magnitude, -N1/2 + s with the sign of the square root s
-//! chosen to add to -N1/2, is taken from the formula, and the other from the
-//! product of the roots, m1 m2 = N2. This keeps the slow precession root of a
-//! spin-stabilised shell (w2 << w1) accurate to full precision.
+//! chosen to add to -N1/2, is taken from the formula, and the other, when the
+//! formula would cancel (it is less than half the size of the first), from
+//! the product of the roots, m1 m2 = N2. This keeps the slow precession root
+//! of a spin-stabilised shell (w2 << w1) accurate to full precision.
 //!
 //! # Vaughn's approximations (92)-(97), (129), (130)
 //!
@@ -65,9 +66,13 @@ impl Roots {
             -s
         };
         let big = -half_n1 + s;
-        let small = if big == Complex64::new(0.0, 0.0) {
-            // Both roots are zero (N1 = N2 = 0); the product rule would divide by zero.
-            big
+        let direct = -half_n1 - s;
+        // Without cancellation (|direct| comparable to |big|, e.g. the
+        // complex-conjugate roots of a non-rolling body, which then stay
+        // exact conjugates) the formula is used as it is; otherwise the
+        // product rule. Both roots zero (N1 = N2 = 0) also takes the formula.
+        let small = if direct.norm() >= 0.5 * big.norm() {
+            direct
         } else {
             n2 / big
         };

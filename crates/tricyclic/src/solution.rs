@@ -6,7 +6,7 @@
 //! ```
 //!
 //! On a uniform grid each arm advances by a constant complex factor
-//! e^{m dt} per step, so [`GridEvaluator`] multiplies instead of calling
+//! e^{m dt} per step, so [`Solution::for_each_on_grid`] multiplies instead of calling
 //! three complex exponentials per point; it re-anchors every
 //! [`ANCHOR_INTERVAL`] points by direct evaluation so that rounding cannot
 //! build up (the error stays below 1e-13 of the arm sizes; see the tests).
@@ -153,17 +153,10 @@ impl Solution {
         Angles::from_xi(self.xi(t_s))
     }
 
-    /// An iterator over xi on `grid`, without allocation.
-    pub fn on_grid(&self, grid: &TimeGrid) -> GridEvaluator {
-        GridEvaluator::new(self, *grid)
-    }
-
     /// Fills `out` with xi on `grid`; `out` must have `grid.len()` points.
     pub fn xi_on_grid(&self, grid: &TimeGrid, out: &mut [Complex64]) -> Result<()> {
         check_len(grid, out.len())?;
-        for (slot, xi) in out.iter_mut().zip(self.on_grid(grid)) {
-            *slot = xi;
-        }
+        self.for_each_on_grid(grid, |k, xi| out[k] = xi);
         Ok(())
     }
 
@@ -176,15 +169,38 @@ impl Solution {
     ) -> Result<()> {
         check_len(grid, alpha.len())?;
         check_len(grid, beta.len())?;
-        for ((a, b), xi) in alpha
-            .iter_mut()
-            .zip(beta.iter_mut())
-            .zip(self.on_grid(grid))
-        {
-            *a = xi.im;
-            *b = xi.re;
-        }
+        self.for_each_on_grid(grid, |k, xi| {
+            alpha[k] = xi.im;
+            beta[k] = xi.re;
+        });
         Ok(())
+    }
+
+    /// Calls `f(k, xi(t_k))` for every point of `grid` in order, without
+    /// allocation.
+    ///
+    /// Between anchors the arm vectors obey z_j(t + dt) = z_j(t) e^{m_j dt},
+    /// so a point costs three complex multiplications. Every
+    /// [`ANCHOR_INTERVAL`] points the vectors are recomputed from
+    /// K_j e^{m_j t_k} directly, so rounding cannot build up.
+    pub fn for_each_on_grid(&self, grid: &TimeGrid, mut f: impl FnMut(usize, Complex64)) {
+        let arms = self.arms.as_array();
+        let exponents = self.exponents();
+        let step = exponents.map(|m| (m * grid.dt_s()).exp());
+        let n = grid.len();
+        let mut start = 0;
+        while start < n {
+            let t = grid.time(start);
+            let mut z = [0, 1, 2].map(|j| arms[j] * (exponents[j] * t).exp());
+            let end = (start + ANCHOR_INTERVAL).min(n);
+            for k in start..end {
+                f(k, z[0] + z[1] + z[2]);
+                for j in 0..3 {
+                    z[j] *= step[j];
+                }
+            }
+            start = end;
+        }
     }
 }
 
@@ -198,63 +214,3 @@ fn check_len(grid: &TimeGrid, got: usize) -> Result<()> {
         })
     }
 }
-
-/// Evaluates xi on a uniform grid by complex recurrence.
-///
-/// Between anchors the arm vectors obey z_j(t + dt) = z_j(t) e^{m_j dt}, so a
-/// point costs three complex multiplications. Every [`ANCHOR_INTERVAL`]
-/// points the vectors are recomputed from K_j e^{m_j t_k} directly.
-#[derive(Debug, Clone)]
-pub struct GridEvaluator {
-    arms: [Complex64; 3],
-    exponents: [Complex64; 3],
-    step: [Complex64; 3],
-    z: [Complex64; 3],
-    grid: TimeGrid,
-    k: usize,
-}
-
-impl GridEvaluator {
-    fn new(sol: &Solution, grid: TimeGrid) -> Self {
-        let exponents = sol.exponents();
-        let dt = grid.dt_s();
-        Self {
-            arms: sol.arms.as_array(),
-            exponents,
-            step: exponents.map(|m| (m * dt).exp()),
-            z: [Complex64::new(0.0, 0.0); 3],
-            grid,
-            k: 0,
-        }
-    }
-}
-
-impl Iterator for GridEvaluator {
-    type Item = Complex64;
-
-    #[inline]
-    fn next(&mut self) -> Option<Complex64> {
-        if self.k >= self.grid.len() {
-            return None;
-        }
-        if self.k.is_multiple_of(ANCHOR_INTERVAL) {
-            let t = self.grid.time(self.k);
-            for j in 0..3 {
-                self.z[j] = self.arms[j] * (self.exponents[j] * t).exp();
-            }
-        } else {
-            for j in 0..3 {
-                self.z[j] *= self.step[j];
-            }
-        }
-        self.k += 1;
-        Some(self.z[0] + self.z[1] + self.z[2])
-    }
-
-    fn size_hint(&self) -> (usize, Option<usize>) {
-        let n = self.grid.len() - self.k;
-        (n, Some(n))
-    }
-}
-
-impl ExactSizeIterator for GridEvaluator {}
