@@ -1,1 +1,164 @@
-fn main() {}
+//! `tricyclic-compare`: the closed-form tricyclic theory of a rolling
+//! missile's angular motion (Vaughn 1968), on case files.
+
+use anyhow::{Context, Result, bail};
+use clap::{Args, Parser, Subcommand};
+use compare::case::Case;
+use compare::output::{write_atomic, write_dir_atomic};
+use compare::theory::{TheoryReport, write_history_csv};
+use std::io::Write;
+use std::path::PathBuf;
+use std::process::ExitCode;
+use tricyclic::Method;
+
+/// The tricyclic theory of a rolling missile's angular motion, on case files.
+///
+/// The theory (H. R. Vaughn, "A Detailed Development of the Tricyclic Theory",
+/// Sandia Laboratories SC-M-67-2933, 1968) writes the complex angle of attack
+/// xi = beta + i alpha of a rolling, slightly asymmetric missile as three
+/// rotating arms: nutation K1, precession K2 and trim K3.
+#[derive(Debug, Parser)]
+#[command(name = "tricyclic-compare", version, about, long_about)]
+struct Cli {
+    #[command(subcommand)]
+    command: Command,
+}
+
+#[derive(Debug, Subcommand)]
+enum Command {
+    /// Solve case files in closed form: roots, arms, stability, motion class.
+    #[command(after_help = THEORY_EXAMPLES)]
+    Theory(TheoryArgs),
+}
+
+const THEORY_EXAMPLES: &str = "\
+Methods (report equation numbers):
+  exact              exact roots and arms: (78), (83), (88), (89)
+  vaughn-full        Vaughn's roots (129), (130) in the exact arms: (123)-(128)
+  vaughn-simplified  Vaughn's roots, damping dropped in the arms: (131)-(136)
+  epicyclic          as vaughn-simplified without the trim arm: (137)-(140)
+
+Examples:
+  tricyclic-compare theory cases/vaughn1968_tricyclic.toml
+  tricyclic-compare theory cases/vaughn1968_tricyclic.toml --method vaughn-simplified --json
+  tricyclic-compare theory cases/vaughn1968_epicyclic.toml --t-end 3 --dt 0.01 --csv epi.csv
+  tricyclic-compare theory cases/*.toml --out results
+
+The case-file format is described in README.md.";
+
+#[derive(Debug, Args)]
+struct TheoryArgs {
+    /// Case files (TOML).
+    #[arg(required = true, value_name = "CASE.toml")]
+    cases: Vec<PathBuf>,
+
+    /// Form of the solution: exact, vaughn-full, vaughn-simplified or epicyclic.
+    #[arg(long, short, default_value = "exact", value_parser = parse_method, value_name = "M")]
+    method: Method,
+
+    /// End of the time grid in seconds [default: the case's run.t_end_s].
+    #[arg(long, value_name = "S")]
+    t_end: Option<f64>,
+
+    /// Spacing of the time grid in seconds [default: the case's run.dt_s].
+    #[arg(long, value_name = "S")]
+    dt: Option<f64>,
+
+    /// Write the time history (t_s,alpha_deg,beta_deg,total_angle_deg) to FILE; one case only.
+    #[arg(long, value_name = "FILE")]
+    csv: Option<PathBuf>,
+
+    /// Print one JSON object per case (one per line) instead of the table.
+    #[arg(long)]
+    json: bool,
+
+    /// Also write DIR/<case name>/theory.json and theory.csv for each case.
+    #[arg(long, value_name = "DIR")]
+    out: Option<PathBuf>,
+}
+
+fn parse_method(s: &str) -> Result<Method, String> {
+    s.parse::<Method>().map_err(|e| e.to_string())
+}
+
+fn main() -> ExitCode {
+    let cli = Cli::parse();
+    let result = match cli.command {
+        Command::Theory(args) => theory(&args),
+    };
+    match result {
+        Ok(code) => code,
+        Err(e) if is_broken_pipe(&e) => ExitCode::SUCCESS,
+        Err(e) => {
+            eprintln!("tricyclic-compare: error: {e:#}");
+            ExitCode::FAILURE
+        }
+    }
+}
+
+fn is_broken_pipe(e: &anyhow::Error) -> bool {
+    e.chain()
+        .filter_map(|c| c.downcast_ref::<std::io::Error>())
+        .any(|io| io.kind() == std::io::ErrorKind::BrokenPipe)
+}
+
+/// Solves every case; a case that fails is reported and the others go on.
+fn theory(args: &TheoryArgs) -> Result<ExitCode> {
+    if args.csv.is_some() && args.cases.len() > 1 {
+        bail!("--csv writes one history: give one case file, or use --out DIR for several");
+    }
+    let stdout = std::io::stdout();
+    let mut failures = 0;
+    for (n, path) in args.cases.iter().enumerate() {
+        match theory_one(args, path) {
+            Ok(output) => {
+                let mut out = stdout.lock();
+                if n > 0 && !args.json {
+                    writeln!(out)?;
+                }
+                out.write_all(output.as_bytes())?;
+            }
+            Err(e) if is_broken_pipe(&e) => return Err(e),
+            Err(e) => {
+                eprintln!("tricyclic-compare: error: {e:#}");
+                failures += 1;
+            }
+        }
+    }
+    Ok(if failures == 0 {
+        ExitCode::SUCCESS
+    } else {
+        ExitCode::FAILURE
+    })
+}
+
+/// Solves one case, writes its files, and returns what to print.
+fn theory_one(args: &TheoryArgs, path: &std::path::Path) -> Result<String> {
+    let case = Case::load(path)?;
+    let grid = case.grid_with(path, args.t_end, args.dt)?;
+    let (coefficients, solution) = case.solve(path, args.method)?;
+    let report = TheoryReport::new(&case, &coefficients, &solution, &grid);
+    let json = serde_json::to_string(&report)?;
+
+    if let Some(csv) = &args.csv {
+        write_atomic(csv, |w| Ok(write_history_csv(&solution, &grid, w)?))
+            .with_context(|| format!("{}: cannot write the history", csv.display()))?;
+    }
+    if let Some(dir) = &args.out {
+        let case_dir = dir.join(&case.name);
+        write_dir_atomic(&case_dir, |tmp| {
+            let mut pretty = serde_json::to_string_pretty(&report)?;
+            pretty.push('\n');
+            std::fs::write(tmp.join("theory.json"), pretty)?;
+            let file = std::fs::File::create(tmp.join("theory.csv"))?;
+            write_history_csv(&solution, &grid, std::io::BufWriter::new(file))?;
+            Ok(())
+        })
+        .with_context(|| format!("{}: cannot write the results", case_dir.display()))?;
+    }
+    Ok(if args.json {
+        json + "\n"
+    } else {
+        report.table()
+    })
+}

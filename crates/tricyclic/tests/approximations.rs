@@ -15,8 +15,10 @@
 //! Damping M_qa in [-40, 5] (positive: dynamically unstable), Magnus M_pb in
 //! [-5, 5], trim M_delta delta up to ~400 (a quarter of the cases untrimmed),
 //! phi_delta in [-pi, pi], initial angles up to 0.3 rad and rates up to 2 rad/s.
-//! Cases near roll resonance (the spin within 5 % of a modal frequency, with
-//! trim) or near a double root are skipped.
+//! Cases near roll resonance (with trim, the spin within 5 % of a modal
+//! frequency; in the convergence tests, within 5 % of the largest modal
+//! frequency) or near a double root (|m1 - m2| < 5 % of |m1| + |m2|) are
+//! skipped.
 //!
 //! The identities (arms sum to xi0, xi'(0) = xi0', Vieta, (130), (129)) hold to
 //! rounding. The convergence tests measure observed orders of the neglected
@@ -32,7 +34,7 @@ use std::f64::consts::PI;
 
 use num_complex::Complex64;
 use proptest::prelude::*;
-use proptest::test_runner::{Config, TestCaseError, TestRunner};
+use proptest::test_runner::{Config, RngSeed, TestCaseError, TestRunner};
 use tricyclic::{
     Arms, Classification, Coefficients, DimensionalDerivatives, InitialConditions, Method, Roots,
     Solution, Trend, TricyclicError,
@@ -255,10 +257,17 @@ fn check_order(
     Ok(orders)
 }
 
+/// A fixed seed keeps CI reproducible; set PROPTEST_RNG_SEED to explore others.
 fn config() -> Config {
+    let default = Config::default();
+    let rng_seed = match default.rng_seed {
+        RngSeed::Random => RngSeed::Fixed(1968),
+        seed => seed,
+    };
     Config {
         failure_persistence: None,
-        ..Config::default()
+        rng_seed,
+        ..default
     }
 }
 
@@ -442,10 +451,13 @@ proptest! {
     }
 
     /// The exact solution satisfies (76) at every time, also when a mode grows
-    /// (M_qa > 0, Magnus, or R^2 < 0): each arm's residual is
+    /// (M_qa > 0, Magnus, or R^2 < 0): the residual is below 1e-10 of
+    /// |xi''| + |N1 xi'| + |N2 xi| + |N3 e^{ipt}|. Each arm's residual is
     /// K e^{mt} (m^2 + N1 m + N2), zero for the roots and matched to N3 for
-    /// the trim arm, so the residual is compared with the sum over the arms of
-    /// the magnitudes of the terms (the arms may cancel in xi itself).
+    /// the trim arm, so rounding is bounded by the arm-wise sum of the term
+    /// magnitudes (which stays meaningful even where the arms cancel in xi);
+    /// the residual is also checked to 1e-12 of that (observed: ~2e-16, and
+    /// ~3e-15 of the plain sum).
     #[test]
     fn exact_solution_satisfies_eq76_for_unstable_coefficients(
         case in case_strategy(ALL_FAMILIES),
@@ -468,9 +480,14 @@ proptest! {
                 .map(|(v, m)| v.norm() * (m.norm_sqr() + n1.norm() * m.norm() + n2.norm()))
                 .sum::<f64>()
                 + forcing.norm();
+            let terms = x2.norm() + (n1 * x1).norm() + (n2 * x0).norm() + forcing.norm();
             prop_assert!(
-                residual <= 1e-10 * scale,
-                "t = {t}: residual {residual:e}, scale {scale:e}"
+                residual <= 1e-10 * terms,
+                "t = {t}: residual {residual:e}, sum of |terms| {terms:e}"
+            );
+            prop_assert!(
+                residual <= 1e-12 * scale,
+                "t = {t}: residual {residual:e}, arm-wise scale {scale:e}"
             );
         }
     }
@@ -519,6 +536,48 @@ fn arm_distance(c: &Coefficients, v: &Roots, trim: bool) -> f64 {
     d
 }
 
+/// Skip a convergence case when the first-order sensitivity of the arms to the
+/// root error nearly cancels (ratio below this; see [`leading_coefficient_ratio`]).
+const DEGENERATE_LEAD: f64 = 0.1;
+
+/// The error of approximate arms is, to leading order, the change of the arms
+/// (83), (88), (89) when the roots move by a small (v1, v2): J v, with J the
+/// sensitivity of the arms to the roots. In general |J v| is of the size of
+/// sum|K| max|v| / distance (the divisors of (83), (88), (89)); for special
+/// initial conditions it cancels (for example without trim
+/// dK1 = -(K1 v1 + K2 v2)/(m1 - m2), which vanishes when K1 v1 = -K2 v2), the
+/// next order then dominates at any finite step and an observed order says
+/// nothing. This returns |J v| over that natural size, J v by central
+/// differences of `Arms::solve`.
+fn leading_coefficient_ratio(
+    roots: &Roots,
+    n3: Complex64,
+    p: f64,
+    ic: &InitialConditions,
+    v: [Complex64; 2],
+    distance: f64,
+) -> f64 {
+    let v_max = v[0].norm().max(v[1].norm());
+    let h = 1e-4 * distance / v_max;
+    let arms = |s: f64| {
+        let moved = Roots {
+            m1: roots.m1 + s * h * v[0],
+            m2: roots.m2 + s * h * v[1],
+        };
+        Arms::solve(&moved, n3, p, ic).expect("regular case")
+    };
+    let (plus, minus) = (arms(1.0), arms(-1.0));
+    let lead: f64 = plus
+        .as_array()
+        .iter()
+        .zip(minus.as_array())
+        .map(|(a, b)| (a - b).norm())
+        .sum::<f64>()
+        / (2.0 * h);
+    let size: f64 = arms(0.0).as_array().iter().map(|k| k.norm()).sum();
+    lead / (size * v_max / distance)
+}
+
 /// Convergence of vaughn-full to exact as M_qa -> 0 with M_pb = 0: order 2.
 ///
 /// Derivation (module docs of `roots`). With a = p Ix/2I, b = M_qa/2I,
@@ -547,8 +606,10 @@ fn arm_distance(c: &Coefficients, v: &Roots, trim: bool) -> f64 {
 /// relative correction of size b / min(|w1 - w2|, |p - w1|, |p - w2|).
 ///
 /// The largest step puts |b| at TARGET times the smaller of R and that
-/// distance. The measured leading root error is also checked against the
-/// prediction above to 2 %.
+/// distance. The measured root error is also checked against the prediction
+/// above to 2 % at every step. The arm order is not checked (and the case is
+/// reported as skipped) when the arms' first-order sensitivity to this root
+/// error nearly cancels ([`leading_coefficient_ratio`]).
 #[test]
 fn vaughn_full_converges_at_order_2_as_m_qa_vanishes() {
     run_convergence(
@@ -565,6 +626,7 @@ fn vaughn_full_converges_at_order_2_as_m_qa_vanishes() {
                 / base.d.m_qa.abs();
             let mut root_errors = [0.0; 3];
             let mut arm_errors = [0.0; 3];
+            let mut lead_ratio = 0.0;
             for (k, eps) in [eps0, eps0 / 2.0, eps0 / 4.0].into_iter().enumerate() {
                 let case_k = base.with(|d| d.m_qa *= eps);
                 let c = case_k.coefficients();
@@ -588,11 +650,25 @@ fn vaughn_full_converges_at_order_2_as_m_qa_vanishes() {
                     "root error / predicted i b^2 (tau^2 - 1)/(2R)",
                     &[d1.norm() / predicted.norm()],
                 );
+                if k == 0 {
+                    lead_ratio = leading_coefficient_ratio(
+                        exact.roots(),
+                        c.n3(),
+                        c.p(),
+                        &case_k.ic,
+                        [-predicted, predicted],
+                        arm_distance(&c0, &v0, base.has_trim()),
+                    );
+                }
             }
             let orders = check_order("roots", root_errors, ORDER_2)?;
             observed.record("order of vaughn-full roots", &orders);
-            let orders = check_order("arms", arm_errors, ORDER_2)?;
-            observed.record("order of vaughn-full arms", &orders);
+            if lead_ratio >= DEGENERATE_LEAD {
+                let orders = check_order("arms", arm_errors, ORDER_2)?;
+                observed.record("order of vaughn-full arms", &orders);
+            } else {
+                observed.record("skipped arms, leading coefficient ratio", &[lead_ratio]);
+            }
             Ok(())
         },
     );
@@ -627,11 +703,33 @@ fn damping_ladder(case: &Case) -> Option<[Case; 3]> {
         .then_some(ladder)
 }
 
+/// [`leading_coefficient_ratio`] for the simplified arms: they are the arms
+/// at the undamped roots i w, the exact ones are (to first order) those at
+/// i w + lambda, so the roots move by (lambda1, lambda2).
+fn damping_lead_ratio(case: &Case, c: &Coefficients, n3: Complex64) -> f64 {
+    let v = Roots::vaughn(c).expect("R^2 > 0 in these families");
+    let undamped = Roots {
+        m1: Complex64::new(0.0, v.m1.im),
+        m2: Complex64::new(0.0, v.m2.im),
+    };
+    leading_coefficient_ratio(
+        &undamped,
+        n3,
+        c.p(),
+        &case.ic,
+        [Complex64::from(v.m1.re), Complex64::from(v.m2.re)],
+        arm_distance(c, &v, n3 != Complex64::new(0.0, 0.0)),
+    )
+}
+
 /// As lambda/w -> 0 (M_qa and M_pb scaled together by eps) the simplified
 /// arms (131)-(136), which put m = i w into (83), (88), (89), differ from the
-/// exact arms by the dropped lambda = O(eps): order 1. For delta = 0 the
-/// trim-free part (88), (89) gives the first-order error exactly as
-/// dK1 = -dK2 = -(K1 lambda1 + K2 lambda2)/(m1 - m2).
+/// exact arms by the dropped lambda = O(eps): order 1. For delta = 0, (88)
+/// and (89) give K1_exact - K1_simplified = -(K2_exact - K2_simplified)
+/// = -(K1 lambda1 + K2 lambda2)/(m1 - m2) + O(eps^2). The largest step puts
+/// max(|b|, |F|/2R) at TARGET times the smaller of R and the arm distance;
+/// cases whose leading coefficient nearly cancels are skipped
+/// ([`leading_coefficient_ratio`]).
 #[test]
 fn simplified_arms_converge_at_order_1_as_damping_vanishes() {
     run_convergence(
@@ -646,6 +744,11 @@ fn simplified_arms_converge_at_order_1_as_damping_vanishes() {
                 let exact = case_k.solve(&c, Method::Exact);
                 let simplified = case_k.solve(&c, Method::VaughnSimplified);
                 errors[k] = arm_error(simplified.arms(), exact.arms());
+                if k == 0 {
+                    let ratio = damping_lead_ratio(case_k, &c, c.n3());
+                    observed.record("leading coefficient ratio (below 0.1 skipped)", &[ratio]);
+                    prop_assume!(ratio >= DEGENERATE_LEAD);
+                }
             }
             let orders = check_order("simplified arms", errors, ORDER_1)?;
             observed.record("order of vaughn-simplified arms", &orders);
@@ -712,6 +815,11 @@ fn epicyclic_arms_converge_at_order_1_without_trim() {
                 let epicyclic = case_k.solve(&c, Method::Epicyclic);
                 prop_assert_eq!(exact.arms().k3, Complex64::new(0.0, 0.0));
                 errors[k] = arm_error(epicyclic.arms(), exact.arms());
+                if k == 0 {
+                    let ratio = damping_lead_ratio(case_k, &c, Complex64::new(0.0, 0.0));
+                    observed.record("leading coefficient ratio (below 0.1 skipped)", &[ratio]);
+                    prop_assume!(ratio >= DEGENERATE_LEAD);
+                }
             }
             let orders = check_order("epicyclic arms", errors, ORDER_1)?;
             observed.record("order of epicyclic arms (delta = 0)", &orders);

@@ -1,0 +1,287 @@
+//! The `theory` report: the closed-form solution of one case by one method,
+//! as a readable table, a JSON object, and a time history.
+//!
+//! # JSON (`theory --json`)
+//!
+//! One object per case with the keys
+//!
+//! | key | meaning |
+//! |---|---|
+//! | `case`, `description`, `method`, `equations` | what was solved, and by which report equations |
+//! | `lambda1_per_s`, `lambda2_per_s` | damping rates of the nutation and precession arms (1/s) |
+//! | `omega1_rad_s`, `omega2_rad_s`, `p_rad_s` | their frequencies and the roll rate (rad/s) |
+//! | `s_g`, `tau`, `r_squared_per_s2` | gyroscopic stability factor (102), tau (103), R^2 (null when undefined) |
+//! | `classification` | `{shape, trend}`: shape `rest`, `planar`, `elliptical`, `circular`, `epicyclic`, `tricyclic` or `aperiodic`; trend `decaying`, `steady` or `growing` |
+//! | `arms` | `{K1, K2, K3}`, each `{a_deg, b_deg, magnitude_deg, phase_deg}`: K = B + i A, phase = atan2(A, B) |
+//! | `stability` | static, gyroscopic and dynamic stability, and each mode's damping |
+//! | `resonance` | `p_over_omega1` and `trim_amplification` |
+//! | `validity` | `lambda_over_omega`, `damping_in_radical`, `binomial`: sizes of the neglected terms |
+//! | `derivatives` | M_alpha, M_qa, M_pb, M_delta in the case's units |
+//! | `grid` | `t0_s`, `t_end_s`, `dt_s`, `points` |
+//!
+//! # CSV (`theory --csv FILE`)
+//!
+//! `t_s,alpha_deg,beta_deg,total_angle_deg`: one row per grid point
+//! t_k = k dt, with total_angle_deg = |xi|.
+
+use crate::case::Case;
+use num_complex::Complex64;
+use serde::Serialize;
+use std::fmt::Write as _;
+use std::io::Write;
+use tricyclic::{Classification, Coefficients, Method, Solution, Stability, TimeGrid};
+
+/// One arm in degrees.
+#[derive(Debug, Clone, Copy, PartialEq, Serialize)]
+pub struct ArmReport {
+    /// A, the alpha component (deg).
+    pub a_deg: f64,
+    /// B, the beta component (deg).
+    pub b_deg: f64,
+    /// |K| (deg).
+    pub magnitude_deg: f64,
+    /// atan2(A, B) (deg).
+    pub phase_deg: f64,
+}
+
+impl ArmReport {
+    fn new(k: Complex64) -> Self {
+        Self {
+            a_deg: k.im.to_degrees(),
+            b_deg: k.re.to_degrees(),
+            magnitude_deg: k.norm().to_degrees(),
+            phase_deg: k.im.atan2(k.re).to_degrees(),
+        }
+    }
+}
+
+/// The three arms, keyed as the report names them.
+#[derive(Debug, Clone, Copy, PartialEq, Serialize)]
+#[allow(non_snake_case)]
+pub struct ArmsReport {
+    /// Nutation arm.
+    pub K1: ArmReport,
+    /// Precession arm.
+    pub K2: ArmReport,
+    /// Trim arm.
+    pub K3: ArmReport,
+}
+
+/// Dimensional derivatives in the case's units.
+#[derive(Debug, Clone, Copy, PartialEq, Serialize)]
+pub struct DerivativesReport {
+    /// M_alpha.
+    pub m_alpha: f64,
+    /// M_q + M_alphadot.
+    pub m_qa: f64,
+    /// M_pbeta.
+    pub m_pb: f64,
+    /// M_delta.
+    pub m_delta: f64,
+}
+
+/// The grid the history is given on.
+#[derive(Debug, Clone, Copy, PartialEq, Serialize)]
+pub struct GridReport {
+    /// First time (s).
+    pub t0_s: f64,
+    /// Last time (s).
+    pub t_end_s: f64,
+    /// Spacing (s).
+    pub dt_s: f64,
+    /// Number of points.
+    pub points: usize,
+}
+
+/// Everything `theory` reports for one case and method.
+#[derive(Debug, Clone, PartialEq, Serialize)]
+pub struct TheoryReport {
+    /// Case name.
+    pub case: String,
+    /// Case description.
+    pub description: String,
+    /// Method name.
+    pub method: Method,
+    /// The report equations the method implements.
+    pub equations: &'static str,
+    /// lambda1 (1/s).
+    pub lambda1_per_s: f64,
+    /// lambda2 (1/s).
+    pub lambda2_per_s: f64,
+    /// w1 (rad/s).
+    pub omega1_rad_s: f64,
+    /// w2 (rad/s).
+    pub omega2_rad_s: f64,
+    /// p (rad/s).
+    pub p_rad_s: f64,
+    /// S (102).
+    pub s_g: Option<f64>,
+    /// tau (103).
+    pub tau: Option<f64>,
+    /// R^2 (1/s^2).
+    pub r_squared_per_s2: f64,
+    /// Shape and trend.
+    pub classification: Classification,
+    /// The arms.
+    pub arms: ArmsReport,
+    /// Stability indicators (from the exact roots).
+    pub stability: Stability,
+    /// Dimensional derivatives.
+    pub derivatives: DerivativesReport,
+    /// Output grid.
+    pub grid: GridReport,
+}
+
+impl TheoryReport {
+    /// Builds the report of an already-solved case.
+    pub fn new(
+        case: &Case,
+        coefficients: &Coefficients,
+        solution: &Solution,
+        grid: &TimeGrid,
+    ) -> Self {
+        let roots = solution.roots();
+        let arms = solution.arms();
+        let stability = Stability::new(coefficients);
+        let d = coefficients.derivatives();
+        Self {
+            case: case.name.clone(),
+            description: case.description.clone(),
+            method: solution.method(),
+            equations: solution.method().equations(),
+            lambda1_per_s: roots.m1.re,
+            lambda2_per_s: roots.m2.re,
+            omega1_rad_s: roots.m1.im,
+            omega2_rad_s: roots.m2.im,
+            p_rad_s: solution.p(),
+            s_g: stability.s_g,
+            tau: stability.tau,
+            r_squared_per_s2: stability.r_squared,
+            classification: Classification::of(solution),
+            arms: ArmsReport {
+                K1: ArmReport::new(arms.k1),
+                K2: ArmReport::new(arms.k2),
+                K3: ArmReport::new(arms.k3),
+            },
+            stability,
+            derivatives: DerivativesReport {
+                m_alpha: d.m_alpha,
+                m_qa: d.m_qa,
+                m_pb: d.m_pb,
+                m_delta: d.m_delta,
+            },
+            grid: GridReport {
+                t0_s: grid.t0_s(),
+                t_end_s: grid.t_end_s(),
+                dt_s: grid.dt_s(),
+                points: grid.len(),
+            },
+        }
+    }
+
+    /// The readable table that `theory` prints by default.
+    pub fn table(&self) -> String {
+        let mut s = String::new();
+        let yes = |b: bool| if b { "yes" } else { "no" };
+        let opt = |x: Option<f64>, prec: usize| {
+            x.map_or("undefined".to_owned(), |v| format!("{v:.prec$}"))
+        };
+        let st = &self.stability;
+        let d = &self.derivatives;
+        // Writing to a String cannot fail.
+        let _ = writeln!(s, "case        {}", self.case);
+        if !self.description.is_empty() {
+            let _ = writeln!(s, "            {}", self.description);
+        }
+        let _ = writeln!(s, "method      {}  {}", self.method, self.equations);
+        let _ = writeln!(
+            s,
+            "derivatives M_alpha = {:.6}  M_qa = {:.6}  M_pb = {:.6}  M_delta = {:.6}",
+            d.m_alpha, d.m_qa, d.m_pb, d.m_delta
+        );
+        let _ = writeln!(s);
+        let _ = writeln!(s, "mode              lambda (1/s)      w (rad/s)   damped");
+        let _ = writeln!(
+            s,
+            "  nutation   m1  {:>12.6}  {:>13.6}   {}",
+            self.lambda1_per_s,
+            self.omega1_rad_s,
+            yes(self.lambda1_per_s < 0.0)
+        );
+        let _ = writeln!(
+            s,
+            "  precession m2  {:>12.6}  {:>13.6}   {}",
+            self.lambda2_per_s,
+            self.omega2_rad_s,
+            yes(self.lambda2_per_s < 0.0)
+        );
+        let _ = writeln!(s, "  trim       ip  {:>12.6}  {:>13.6}", 0.0, self.p_rad_s);
+        let _ = writeln!(s);
+        let _ = writeln!(
+            s,
+            "arm         A (deg)      B (deg)    |K| (deg)  phase (deg)"
+        );
+        for (name, arm) in [
+            ("K1", &self.arms.K1),
+            ("K2", &self.arms.K2),
+            ("K3", &self.arms.K3),
+        ] {
+            let _ = writeln!(
+                s,
+                "  {name}  {:>11.6}  {:>11.6}  {:>11.6}  {:>11.4}",
+                arm.a_deg, arm.b_deg, arm.magnitude_deg, arm.phase_deg
+            );
+        }
+        let _ = writeln!(s);
+        let _ = writeln!(
+            s,
+            "stability   S_g = {}  tau = {}  R^2 = {:.6} 1/s^2",
+            opt(self.s_g, 6),
+            opt(self.tau, 6),
+            self.r_squared_per_s2
+        );
+        let _ = writeln!(
+            s,
+            "            statically stable: {}  gyroscopically stable: {}  dynamically stable: {}",
+            yes(st.statically_stable),
+            yes(st.gyroscopically_stable),
+            yes(st.dynamically_stable)
+        );
+        let _ = writeln!(
+            s,
+            "resonance   p/w1 = {:.4}  trim amplification |K3|/(static trim) = {:.4}",
+            st.resonance.p_over_omega1, st.resonance.trim_amplification
+        );
+        let v = &st.validity;
+        let _ = writeln!(
+            s,
+            "validity    lambda/w = {:.3e} (simplified arms)  [M_qa/2I]^2/R^2 = {:.3e} (92)  F^2/E^2 = {:.3e} (97)",
+            v.lambda_over_omega, v.damping_in_radical, v.binomial
+        );
+        let _ = writeln!(s, "motion      {}", self.classification);
+        s
+    }
+}
+
+/// Writes the time history as CSV: `t_s,alpha_deg,beta_deg,total_angle_deg`.
+pub fn write_history_csv(
+    solution: &Solution,
+    grid: &TimeGrid,
+    out: impl Write,
+) -> std::io::Result<()> {
+    let mut w = csv::Writer::from_writer(out);
+    w.write_record(["t_s", "alpha_deg", "beta_deg", "total_angle_deg"])?;
+    let mut result = Ok(());
+    solution.for_each_on_grid(grid, |k, xi| {
+        if result.is_ok() {
+            result = w.serialize((
+                grid.time(k),
+                xi.im.to_degrees(),
+                xi.re.to_degrees(),
+                xi.norm().to_degrees(),
+            ));
+        }
+    });
+    result?;
+    w.flush()
+}

@@ -1,0 +1,296 @@
+//! Case files: the bundled ones load and reproduce the report's inputs; bad
+//! ones fail with one message naming the file, the field and the rule.
+
+use compare::case::{Case, CaseError, Units};
+use std::path::{Path, PathBuf};
+
+fn cases_dir() -> PathBuf {
+    Path::new(env!("CARGO_MANIFEST_DIR")).join("../../cases")
+}
+
+fn tricyclic_text() -> String {
+    std::fs::read_to_string(cases_dir().join("vaughn1968_tricyclic.toml")).unwrap()
+}
+
+fn parse_err(text: &str) -> String {
+    Case::parse(text, Path::new("cases/x.toml"))
+        .unwrap_err()
+        .to_string()
+}
+
+/// Replaces the whole line that starts with `key =` by `key = value`.
+fn with(text: &str, key: &str, value: &str) -> String {
+    let mut found = false;
+    let out = text
+        .lines()
+        .map(|l| {
+            if l.split('=').next().map(str::trim) == Some(key) && !found {
+                found = true;
+                format!("{key} = {value}")
+            } else {
+                l.to_owned()
+            }
+        })
+        .collect::<Vec<_>>()
+        .join("\n");
+    assert!(found, "no key {key}");
+    out
+}
+
+#[test]
+fn bundled_cases_hold_the_report_table1_inputs() {
+    let tri = Case::load(cases_dir().join("vaughn1968_tricyclic.toml")).unwrap();
+    let epi = Case::load(cases_dir().join("vaughn1968_epicyclic.toml")).unwrap();
+    for c in [&tri, &epi] {
+        assert_eq!(c.units, Units::FtSlugS);
+        assert_eq!((c.vehicle.ix, c.vehicle.i), (3.37, 101.0));
+        assert_eq!(
+            (c.vehicle.reference_area, c.vehicle.reference_length),
+            (0.442, 0.75)
+        );
+        assert_eq!(
+            (c.aero.cm_alpha, c.aero.cm_q_plus_alphadot),
+            (-30.0, -1400.0)
+        );
+        assert_eq!((c.aero.cm_pbeta, c.aero.cm_delta), (0.0, 30.0));
+        assert_eq!(
+            (c.flight.dynamic_pressure, c.flight.speed),
+            (400.35, 5000.0)
+        );
+        assert_eq!(c.flight.spin_rad_s, 37.7);
+        assert_eq!(c.flight.flight_path_deg, 1.0);
+        assert!(c.flight.gravity);
+        assert_eq!(c.initial.alpha_deg, 10.0);
+        assert_eq!((c.run.t_end_s, c.run.dt_s), (1.1, 0.05));
+    }
+    assert_eq!(tri.aero.delta_deg, 2.0);
+    assert_eq!(epi.aero.delta_deg, 0.0);
+    assert_ne!(tri.name, epi.name);
+    let grid = tri.grid_with(Path::new("x"), None, None).unwrap();
+    assert_eq!(grid.len(), 23);
+}
+
+#[test]
+fn optional_fields_take_documented_defaults() {
+    let text = r#"
+name = "minimal"
+units = "m-kg-s"
+[vehicle]
+ix = 0.02
+i = 0.2
+reference_area = 0.01
+reference_length = 0.1
+[aero]
+cm_alpha = 3.0
+[flight]
+dynamic_pressure = 5e5
+speed = 800.0
+[run]
+t_end_s = 1.0
+dt_s = 0.01
+"#;
+    let c = Case::parse(text, Path::new("minimal.toml")).unwrap();
+    assert_eq!(c.aero.cm_q_plus_alphadot, 0.0);
+    assert_eq!(c.aero.delta_deg, 0.0);
+    assert_eq!(c.flight.spin_rad_s, 0.0);
+    assert!(c.flight.gravity);
+    assert_eq!(c.initial.alpha_deg, 0.0);
+    assert_eq!(c.description, "");
+    assert!((c.units.gravity() - 9.80665).abs() < 1e-12);
+    assert!((Units::FtSlugS.gravity() - 32.174).abs() < 1e-3);
+}
+
+#[test]
+fn missing_file_names_the_file() {
+    let e = Case::load("cases/does_not_exist.toml").unwrap_err();
+    assert!(matches!(e, CaseError::Read { .. }));
+    assert_eq!(
+        e.to_string(),
+        "cases/does_not_exist.toml: cannot read the case file"
+    );
+}
+
+#[test]
+fn unknown_key_names_the_key_and_its_table() {
+    let text = tricyclic_text().replace("reference_area =", "reference_aera =");
+    let e = parse_err(&text);
+    assert!(e.starts_with("cases/x.toml: line "), "{e}");
+    assert!(e.contains("in [vehicle]"), "{e}");
+    assert!(e.contains("unknown field `reference_aera`"), "{e}");
+    assert!(e.contains("`reference_area`"), "{e}");
+    let text = tricyclic_text().replace("[run]", "[runn]");
+    let e = parse_err(&text);
+    assert!(e.contains("unknown field `runn`"), "{e}");
+}
+
+#[test]
+fn malformed_toml_is_located() {
+    let text = tricyclic_text().replace("ix = 3.37", "ix = 3.37.1");
+    let e = parse_err(&text);
+    assert!(e.starts_with("cases/x.toml: line 9, column"), "{e}");
+}
+
+#[test]
+fn missing_required_key_is_named() {
+    let text = tricyclic_text().replace("speed = 5000.0", "");
+    let e = parse_err(&text);
+    assert!(e.contains("missing field `speed`"), "{e}");
+}
+
+#[test]
+fn wrong_type_and_unknown_units_are_named() {
+    let e = parse_err(&with(&tricyclic_text(), "ix", "\"heavy\""));
+    assert!(e.contains("invalid type"), "{e}");
+    let e = parse_err(&with(
+        &tricyclic_text(),
+        "units",
+        "\"furlong-stone-fortnight\"",
+    ));
+    assert!(
+        e.contains("unknown variant `furlong-stone-fortnight`"),
+        "{e}"
+    );
+    assert!(e.contains("`ft-slug-s`") && e.contains("`m-kg-s`"), "{e}");
+}
+
+#[test]
+fn invalid_values_name_file_field_and_rule() {
+    let cases = [
+        (
+            "ix",
+            "-3.37",
+            "cases/x.toml: vehicle.ix must be > 0, got -3.37",
+        ),
+        ("i", "0.0", "cases/x.toml: vehicle.i must be > 0, got 0"),
+        (
+            "ix",
+            "250.0",
+            "cases/x.toml: vehicle.ix must be <= 2 * vehicle.i = 202 (triangle inequality of the inertia tensor), got 250",
+        ),
+        (
+            "reference_area",
+            "-0.442",
+            "cases/x.toml: vehicle.reference_area must be > 0, got -0.442",
+        ),
+        (
+            "reference_length",
+            "nan",
+            "cases/x.toml: vehicle.reference_length must be > 0, got NaN",
+        ),
+        (
+            "cm_alpha",
+            "inf",
+            "cases/x.toml: aero.cm_alpha must be finite, got inf",
+        ),
+        (
+            "cm_q_plus_alphadot",
+            "nan",
+            "cases/x.toml: aero.cm_q_plus_alphadot must be finite, got NaN",
+        ),
+        (
+            "delta_deg",
+            "95.0",
+            "cases/x.toml: aero.delta_deg must be strictly between -90 and 90, got 95",
+        ),
+        (
+            "dynamic_pressure",
+            "0.0",
+            "cases/x.toml: flight.dynamic_pressure must be > 0, got 0",
+        ),
+        (
+            "speed",
+            "-5000.0",
+            "cases/x.toml: flight.speed must be > 0, got -5000",
+        ),
+        (
+            "spin_rad_s",
+            "nan",
+            "cases/x.toml: flight.spin_rad_s must be finite, got NaN",
+        ),
+        (
+            "flight_path_deg",
+            "90.0",
+            "cases/x.toml: flight.flight_path_deg must be strictly between -90 and 90, got 90",
+        ),
+        (
+            "alpha_deg",
+            "120.0",
+            "cases/x.toml: initial.alpha_deg must be strictly between -90 and 90, got 120",
+        ),
+        (
+            "beta_dot_deg_s",
+            "nan",
+            "cases/x.toml: initial.beta_dot_deg_s must be finite, got NaN",
+        ),
+        (
+            "t_end_s",
+            "0.0",
+            "cases/x.toml: run.t_end_s must be > 0, got 0",
+        ),
+        (
+            "dt_s",
+            "-0.05",
+            "cases/x.toml: run.dt_s must be > 0, got -0.05",
+        ),
+        (
+            "dt_s",
+            "2.0",
+            "cases/x.toml: run.dt_s must be <= run.t_end_s = 1.1, got 2",
+        ),
+        (
+            "dt_s",
+            "1e-9",
+            "cases/x.toml: run.dt_s must be at least run.t_end_s/10000000 = 0.00000011, got 0.000000001",
+        ),
+        (
+            "name",
+            "\"../evil\"",
+            "cases/x.toml: name must be non-empty, of letters, digits, '.', '_' and '-', not starting with '.', got \"../evil\"",
+        ),
+    ];
+    for (key, value, message) in cases {
+        assert_eq!(
+            parse_err(&with(&tricyclic_text(), key, value)),
+            message,
+            "{key} = {value}"
+        );
+    }
+}
+
+#[test]
+fn grid_overrides_are_named_as_options() {
+    let c = Case::parse(&tricyclic_text(), Path::new("cases/x.toml")).unwrap();
+    let e = c
+        .grid_with(Path::new("cases/x.toml"), Some(-1.0), None)
+        .unwrap_err();
+    assert_eq!(e.to_string(), "cases/x.toml: --t-end must be > 0, got -1");
+    let e = c
+        .grid_with(Path::new("cases/x.toml"), Some(3.0), Some(0.0))
+        .unwrap_err();
+    assert_eq!(e.to_string(), "cases/x.toml: --dt must be > 0, got 0");
+    let g = c
+        .grid_with(Path::new("cases/x.toml"), Some(3.0), Some(0.01))
+        .unwrap();
+    assert_eq!(g.len(), 301);
+}
+
+#[test]
+fn a_case_without_solution_names_the_reason() {
+    // Statically unstable and too slowly spun for Vaughn's approximations.
+    let text = with(&tricyclic_text(), "cm_alpha", "30.0");
+    let c = Case::parse(&text, Path::new("cases/x.toml")).unwrap();
+    let e = c
+        .solve(Path::new("cases/x.toml"), tricyclic::Method::VaughnFull)
+        .unwrap_err();
+    let chain = format!("{}: {}", e, std::error::Error::source(&e).unwrap());
+    assert!(
+        chain.starts_with(
+            "cases/x.toml: the tricyclic theory has no solution for this case: Vaughn's"
+        ),
+        "{chain}"
+    );
+    assert!(
+        c.solve(Path::new("cases/x.toml"), tricyclic::Method::Exact)
+            .is_ok()
+    );
+}
