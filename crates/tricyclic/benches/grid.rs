@@ -3,28 +3,15 @@
 
 use criterion::{Criterion, Throughput, criterion_group, criterion_main};
 use std::hint::black_box;
-use tricyclic::{
-    Coefficients, DimensionalDerivatives, InitialConditions, Method, Solution, TimeGrid,
-};
-
-fn table1_coefficients() -> Coefficients {
-    Coefficients::new(DimensionalDerivatives {
-        m_alpha: -3_981.480_75,
-        m_qa: -13.935_182_625,
-        m_pb: 0.0,
-        m_delta: 3_981.480_75,
-        ix: 3.37,
-        i: 101.0,
-        p_rad_s: 37.7,
-        delta_rad: 2f64.to_radians(),
-        phi_delta_rad: 0.0,
-    })
-    .expect("Table I data are valid")
-}
+use tricyclic::{Method, Solution, TimeGrid, reference};
 
 fn table1() -> Solution {
-    let ic = InitialConditions::from_degrees(10.0, 0.0, 0.0, 0.0);
-    Solution::new(&table1_coefficients(), &ic, Method::Exact).expect("Table I has a solution")
+    Solution::new(
+        &reference::table1(2.0),
+        &reference::table1_initial(),
+        Method::Exact,
+    )
+    .expect("Table I has a solution")
 }
 
 fn grid_evaluation(c: &mut Criterion) {
@@ -55,8 +42,8 @@ fn grid_evaluation(c: &mut Criterion) {
 }
 
 fn solve(c: &mut Criterion) {
-    let coeffs = table1_coefficients();
-    let ic = InitialConditions::from_degrees(10.0, 0.0, 0.0, 0.0);
+    let coeffs = reference::table1(2.0);
+    let ic = reference::table1_initial();
     c.bench_function("solve_exact_table1", |b| {
         b.iter(|| Solution::new(black_box(&coeffs), black_box(&ic), Method::Exact))
     });

@@ -206,36 +206,9 @@ impl Coefficients {
 mod tests {
     use super::*;
 
-    fn table1() -> Coefficients {
-        Coefficients::from_aero(
-            &Vehicle {
-                ix: 3.37,
-                i: 101.0,
-                reference_area: 0.442,
-                reference_length: 0.75,
-            },
-            &AeroCoefficients {
-                cm_alpha: -30.0,
-                cm_q_plus_alphadot: -1400.0,
-                cm_pbeta: 0.0,
-                cm_delta: 30.0,
-            },
-            &FlightCondition {
-                dynamic_pressure: 400.35,
-                speed: 5000.0,
-                spin_rad_s: 37.7,
-            },
-            &Trim {
-                delta_rad: 2f64.to_radians(),
-                phi_delta_rad: 0.0,
-            },
-        )
-        .expect("Table I data are valid")
-    }
-
     #[test]
     fn n_coefficients_follow_eq73_to_75() {
-        let c = table1();
+        let c = crate::reference::table1(2.0);
         let d = c.derivatives();
         assert_eq!(
             c.n1(),

@@ -25,6 +25,7 @@
 //! | [`stability`] | S, tau, mode damping, resonance, neglected-term sizes | (102), (103) |
 //! | [`motion`] | planar / elliptical / circular / epicyclic / tricyclic | Characteristic Motion |
 //! | [`grid`] | uniform time grids t0 + k dt | - |
+//! | [`reference`] | the report's Table I example | Table I |
 //!
 //! ```
 //! use tricyclic::{Coefficients, DimensionalDerivatives, InitialConditions, Method, Solution};
@@ -49,6 +50,7 @@ pub mod grid;
 pub mod initial;
 pub mod method;
 pub mod motion;
+pub mod reference;
 pub mod roots;
 pub mod solution;
 pub mod stability;

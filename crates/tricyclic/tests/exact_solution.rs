@@ -6,28 +6,19 @@ use num_complex::Complex64;
 use tricyclic::{
     AeroCoefficients, Classification, Coefficients, DimensionalDerivatives, FlightCondition,
     InitialConditions, Method, Shape, Solution, TimeGrid, Trend, TricyclicError, Trim, Vehicle,
+    reference,
 };
 
 fn table1_derivatives() -> DimensionalDerivatives {
-    DimensionalDerivatives {
-        m_alpha: -3_981.480_75,
-        m_qa: -13.935_182_625,
-        m_pb: 0.0,
-        m_delta: 3_981.480_75,
-        ix: 3.37,
-        i: 101.0,
-        p_rad_s: 37.7,
-        delta_rad: 2f64.to_radians(),
-        phi_delta_rad: 0.0,
-    }
+    *reference::table1(2.0).derivatives()
 }
 
 fn table1() -> Coefficients {
-    Coefficients::new(table1_derivatives()).unwrap()
+    reference::table1(2.0)
 }
 
 fn ic10() -> InitialConditions {
-    InitialConditions::from_degrees(10.0, 0.0, 0.0, 0.0)
+    reference::table1_initial()
 }
 
 /// Relative residual of (76) at time t.

@@ -24,39 +24,16 @@
 
 use num_complex::Complex64;
 use tricyclic::{
-    AeroCoefficients, Classification, Coefficients, FlightCondition, InitialConditions, Method,
-    Roots, Shape, Solution, Stability, Trend, Trim, Vehicle,
+    Classification, Coefficients, InitialConditions, Method, Roots, Shape, Solution, Stability,
+    Trend, reference,
 };
 
 fn table1(delta_deg: f64) -> Coefficients {
-    Coefficients::from_aero(
-        &Vehicle {
-            ix: 3.37,
-            i: 101.0,
-            reference_area: 0.442,
-            reference_length: 0.75,
-        },
-        &AeroCoefficients {
-            cm_alpha: -30.0,
-            cm_q_plus_alphadot: -1400.0,
-            cm_pbeta: 0.0,
-            cm_delta: 30.0,
-        },
-        &FlightCondition {
-            dynamic_pressure: 400.35,
-            speed: 5000.0,
-            spin_rad_s: 37.7,
-        },
-        &Trim {
-            delta_rad: delta_deg.to_radians(),
-            phi_delta_rad: 0.0,
-        },
-    )
-    .expect("Table I data are valid")
+    reference::table1(delta_deg)
 }
 
 fn ic() -> InitialConditions {
-    InitialConditions::from_degrees(10.0, 0.0, 0.0, 0.0)
+    reference::table1_initial()
 }
 
 /// `value` rounds to `printed` at `decimals` decimal places.
@@ -80,6 +57,29 @@ fn assert_truncates_to(what: &str, value: f64, printed: f64, decimals: i32) {
 
 fn deg(z: Complex64) -> Complex64 {
     z * 180.0 / std::f64::consts::PI
+}
+
+#[test]
+fn vaughn1968_table1_inputs() {
+    let (v, a, f) = (
+        reference::TABLE1_VEHICLE,
+        reference::TABLE1_AERO,
+        reference::TABLE1_FLIGHT,
+    );
+    assert_eq!(
+        (v.ix, v.i, v.reference_area, v.reference_length),
+        (3.37, 101.0, 0.442, 0.75)
+    );
+    assert_eq!(
+        (a.cm_alpha, a.cm_q_plus_alphadot, a.cm_pbeta, a.cm_delta),
+        (-30.0, -1400.0, 0.0, 30.0)
+    );
+    assert_eq!(
+        (f.dynamic_pressure, f.speed, f.spin_rad_s),
+        (400.35, 5000.0, 37.7)
+    );
+    assert_eq!(table1(2.0).derivatives().delta_rad, 2f64.to_radians());
+    assert_eq!(ic(), InitialConditions::from_degrees(10.0, 0.0, 0.0, 0.0));
 }
 
 #[test]
