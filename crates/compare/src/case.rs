@@ -38,6 +38,10 @@
 //! the field and the rule it breaks.
 
 use serde::{Deserialize, Serialize};
+use sixdof::{
+    Aerodynamics, AngleLaw, DynamicPressure, Environment, InertiaTensor, IntegratorConfig,
+    OutputGrid, Reference, Simulation,
+};
 use std::fmt;
 use std::path::{Path, PathBuf};
 use thiserror::Error;
@@ -46,40 +50,7 @@ use tricyclic::{
     TricyclicError, Trim, Vehicle,
 };
 
-/// Standard gravity in SI units (m/s^2).
-pub const G_SI: f64 = 9.806_65;
-/// Standard gravity in US customary units (ft/s^2): 9.80665 / 0.3048.
-pub const G_FT: f64 = G_SI / 0.3048;
-
-/// The unit system of a case.
-#[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize, Deserialize)]
-pub enum Units {
-    /// feet, slugs, seconds (lbf, psf): the report's.
-    #[serde(rename = "ft-slug-s")]
-    FtSlugS,
-    /// metres, kilograms, seconds (N, Pa).
-    #[serde(rename = "m-kg-s")]
-    MKgS,
-}
-
-impl Units {
-    /// Standard gravity in these units.
-    pub fn gravity(self) -> f64 {
-        match self {
-            Units::FtSlugS => G_FT,
-            Units::MKgS => G_SI,
-        }
-    }
-}
-
-impl fmt::Display for Units {
-    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
-        f.write_str(match self {
-            Units::FtSlugS => "ft-slug-s",
-            Units::MKgS => "m-kg-s",
-        })
-    }
-}
+pub use sixdof::Units;
 
 /// `[vehicle]`: mass properties and reference geometry.
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
@@ -93,6 +64,24 @@ pub struct VehicleSection {
     pub reference_area: f64,
     /// Reference length d.
     pub reference_length: f64,
+    /// Mass, for the 6-DOF; needed only when aerodynamic forces are on.
+    #[serde(default)]
+    pub mass: Option<f64>,
+    /// Iyy for the 6-DOF [default: i].
+    #[serde(default)]
+    pub iyy: Option<f64>,
+    /// Izz for the 6-DOF [default: i].
+    #[serde(default)]
+    pub izz: Option<f64>,
+    /// Product of inertia Ixy = sum(m x y), for the 6-DOF.
+    #[serde(default)]
+    pub ixy: f64,
+    /// Product of inertia Ixz = sum(m x z), for the 6-DOF.
+    #[serde(default)]
+    pub ixz: f64,
+    /// Product of inertia Iyz = sum(m y z), for the 6-DOF.
+    #[serde(default)]
+    pub iyz: f64,
 }
 
 /// `[aero]`: moment coefficients and the body-fixed asymmetry.
@@ -116,6 +105,24 @@ pub struct AeroSection {
     /// phi_delta, the asymmetry's roll orientation (deg).
     #[serde(default)]
     pub phi_delta_deg: f64,
+    /// Cm_alpha3, per rad^3: Cm_alpha(alpha_t) = cm_alpha + cm_alpha3 alpha_t^2 (6-DOF).
+    #[serde(default)]
+    pub cm_alpha3: f64,
+    /// Cl_p, roll damping per unit (p d / 2V) (6-DOF).
+    #[serde(default)]
+    pub cl_p: f64,
+    /// Cl_delta, roll moment per rad of fin cant (6-DOF).
+    #[serde(default)]
+    pub cl_delta: f64,
+    /// Fin cant delta_f (deg) (6-DOF).
+    #[serde(default)]
+    pub fin_cant_deg: f64,
+    /// Cn_alpha, normal force per rad (6-DOF; off by default).
+    #[serde(default)]
+    pub cn_alpha: f64,
+    /// C_axial, axial force coefficient (6-DOF; off by default).
+    #[serde(default)]
+    pub c_axial: f64,
 }
 
 fn default_true() -> bool {
@@ -126,8 +133,11 @@ fn default_true() -> bool {
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
 #[serde(deny_unknown_fields)]
 pub struct FlightSection {
-    /// Dynamic pressure q'.
-    pub dynamic_pressure: f64,
+    /// Dynamic pressure q'; required unless `sixdof.dynamic_pressure =
+    /// "atmosphere"`, which computes it from the atmosphere and must not be
+    /// given it.
+    #[serde(default)]
+    pub dynamic_pressure: Option<f64>,
     /// Speed V.
     pub speed: f64,
     /// Roll rate p (rad/s).
@@ -139,6 +149,74 @@ pub struct FlightSection {
     /// Gravity on or off, for the 6-DOF.
     #[serde(default = "default_true")]
     pub gravity: bool,
+    /// Launch altitude above sea level, in the case's length unit (atmosphere mode).
+    #[serde(default)]
+    pub altitude: f64,
+}
+
+/// Where the 6-DOF takes the dynamic pressure from.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Default, Serialize, Deserialize)]
+#[serde(rename_all = "kebab-case")]
+pub enum DynamicPressureMode {
+    /// `flight.dynamic_pressure` and `flight.speed` throughout (the report's run).
+    #[default]
+    Constant,
+    /// ISA 1976 density at the current altitude and the current speed.
+    Atmosphere,
+}
+
+fn default_rtol() -> f64 {
+    IntegratorConfig::default().rtol
+}
+fn default_atol() -> f64 {
+    IntegratorConfig::default().atol
+}
+fn default_max_steps() -> u32 {
+    IntegratorConfig::default().max_steps
+}
+fn default_rk4_steps() -> u32 {
+    IntegratorConfig::default().rk4_steps_per_output
+}
+
+/// `[sixdof]`: the 6-DOF model and integrator; every key is optional.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct SixdofSection {
+    /// `dop853` (default), `dopri5` or `rk4`.
+    #[serde(default)]
+    pub method: sixdof::Method,
+    /// Relative tolerance [1e-10].
+    #[serde(default = "default_rtol")]
+    pub rtol: f64,
+    /// Absolute tolerance on the scaled state [1e-12].
+    #[serde(default = "default_atol")]
+    pub atol: f64,
+    /// Most steps [100000].
+    #[serde(default = "default_max_steps")]
+    pub max_steps: u32,
+    /// Rk4 steps per output interval [16].
+    #[serde(default = "default_rk4_steps")]
+    pub rk4_steps_per_output: u32,
+    /// `linear-total-angle` (default) or `sine`.
+    #[serde(default)]
+    pub angle_law: AngleLaw,
+    /// `constant` (default) or `atmosphere`.
+    #[serde(default)]
+    pub dynamic_pressure: DynamicPressureMode,
+}
+
+impl Default for SixdofSection {
+    fn default() -> Self {
+        Self {
+            method: sixdof::Method::default(),
+            rtol: default_rtol(),
+            atol: default_atol(),
+            max_steps: default_max_steps(),
+            rk4_steps_per_output: default_rk4_steps(),
+            angle_law: AngleLaw::default(),
+            dynamic_pressure: DynamicPressureMode::default(),
+        }
+    }
 }
 
 /// `[initial]`: aeroballistic angles and rates at t = 0.
@@ -191,6 +269,9 @@ pub struct Case {
     pub initial: InitialSection,
     /// `[run]`.
     pub run: RunSection,
+    /// `[sixdof]`.
+    #[serde(default)]
+    pub sixdof: SixdofSection,
 }
 
 /// Most points a run grid may have.
@@ -227,6 +308,17 @@ pub enum CaseError {
         rule: String,
         /// The offending value.
         value: String,
+    },
+    /// The 6-DOF model rejected the case or its run failed.
+    #[error("{}: {context}", path.display())]
+    Sixdof {
+        /// The case file.
+        path: PathBuf,
+        /// What was being done.
+        context: &'static str,
+        /// Why.
+        #[source]
+        source: sixdof::SixdofError,
     },
     /// The values are each valid but the theory has no solution for them.
     #[error("{}: the tricyclic theory has no solution for this case", path.display())]
@@ -291,6 +383,23 @@ impl Case {
         }
         v.positive("vehicle.reference_area", ve.reference_area)?;
         v.positive("vehicle.reference_length", ve.reference_length)?;
+        if let Some(mass) = ve.mass {
+            v.positive("vehicle.mass", mass)?;
+        }
+        if let Some(iyy) = ve.iyy {
+            v.positive("vehicle.iyy", iyy)?;
+        }
+        if let Some(izz) = ve.izz {
+            v.positive("vehicle.izz", izz)?;
+        }
+        v.finite("vehicle.ixy", ve.ixy)?;
+        v.finite("vehicle.ixz", ve.ixz)?;
+        v.finite("vehicle.iyz", ve.iyz)?;
+        self.inertia().validate().map_err(|source| CaseError::Sixdof {
+            path: path.to_owned(),
+            context: "vehicle: the 6-DOF inertia tensor (ix, iyy, izz, ixy, ixz, iyz) is not physical",
+            source,
+        })?;
         let a = &self.aero;
         v.finite("aero.cm_alpha", a.cm_alpha)?;
         v.finite("aero.cm_q_plus_alphadot", a.cm_q_plus_alphadot)?;
@@ -298,11 +407,63 @@ impl Case {
         v.finite("aero.cm_delta", a.cm_delta)?;
         v.within("aero.delta_deg", a.delta_deg, -90.0, 90.0)?;
         v.finite("aero.phi_delta_deg", a.phi_delta_deg)?;
+        v.finite("aero.cm_alpha3", a.cm_alpha3)?;
+        v.finite("aero.cl_p", a.cl_p)?;
+        v.finite("aero.cl_delta", a.cl_delta)?;
+        v.within("aero.fin_cant_deg", a.fin_cant_deg, -90.0, 90.0)?;
+        v.finite("aero.cn_alpha", a.cn_alpha)?;
+        v.finite("aero.c_axial", a.c_axial)?;
+        if (a.cn_alpha != 0.0 || a.c_axial != 0.0) && ve.mass.is_none() {
+            return Err(v.invalid(
+                "vehicle.mass",
+                "given (> 0) when aero.cn_alpha or aero.c_axial is non-zero",
+                "nothing",
+            ));
+        }
         let f = &self.flight;
-        v.positive("flight.dynamic_pressure", f.dynamic_pressure)?;
         v.positive("flight.speed", f.speed)?;
         v.finite("flight.spin_rad_s", f.spin_rad_s)?;
         v.within("flight.flight_path_deg", f.flight_path_deg, -90.0, 90.0)?;
+        v.finite("flight.altitude", f.altitude)?;
+        match (self.sixdof.dynamic_pressure, f.dynamic_pressure) {
+            (DynamicPressureMode::Constant, Some(q)) => v.positive("flight.dynamic_pressure", q)?,
+            (DynamicPressureMode::Constant, None) => {
+                return Err(v.invalid(
+                    "flight.dynamic_pressure",
+                    "given (> 0) when sixdof.dynamic_pressure = \"constant\" (the default)",
+                    "nothing",
+                ));
+            }
+            (DynamicPressureMode::Atmosphere, Some(q)) => {
+                return Err(v.invalid(
+                    "flight.dynamic_pressure",
+                    "omitted when sixdof.dynamic_pressure = \"atmosphere\" (it is rho(flight.altitude) V^2/2)",
+                    q,
+                ));
+            }
+            (DynamicPressureMode::Atmosphere, None) => {
+                let h_m = f.altitude * self.units.metres_per_length();
+                if !(sixdof::atmosphere::H_MIN_M..=sixdof::atmosphere::H_MAX_M).contains(&h_m) {
+                    return Err(v.invalid(
+                        "flight.altitude",
+                        "within the ISA 1976 model's -1000 m to 20000 m",
+                        f.altitude,
+                    ));
+                }
+            }
+        }
+        self.integrator_config().validate().map_err(|e| match e {
+            sixdof::SixdofError::InvalidInput {
+                quantity,
+                rule,
+                value,
+            } => v.invalid(&format!("sixdof.{quantity}"), rule, value),
+            other => CaseError::Sixdof {
+                path: path.to_owned(),
+                context: "[sixdof]",
+                source: other,
+            },
+        })?;
         let ic = &self.initial;
         v.within("initial.alpha_deg", ic.alpha_deg, -90.0, 90.0)?;
         v.within("initial.beta_deg", ic.beta_deg, -90.0, 90.0)?;
@@ -310,6 +471,116 @@ impl Case {
         v.finite("initial.beta_dot_deg_s", ic.beta_dot_deg_s)?;
         self.grid_with(path, None, None)?;
         Ok(())
+    }
+
+    /// The dynamic pressure q' at launch: `flight.dynamic_pressure`, or in
+    /// atmosphere mode rho(flight.altitude) V^2 / 2 from ISA 1976.
+    pub fn dynamic_pressure(&self) -> f64 {
+        match (self.sixdof.dynamic_pressure, self.flight.dynamic_pressure) {
+            (DynamicPressureMode::Constant, Some(q)) => q,
+            _ => {
+                // Validated: the altitude is inside the model.
+                let rho = sixdof::atmosphere::density(self.units, self.flight.altitude)
+                    .unwrap_or(f64::NAN);
+                0.5 * rho * self.flight.speed * self.flight.speed
+            }
+        }
+    }
+
+    /// The 6-DOF inertia tensor: ix, iyy (default i), izz (default i) and the products.
+    pub fn inertia(&self) -> InertiaTensor {
+        let ve = &self.vehicle;
+        InertiaTensor {
+            ixx: ve.ix,
+            iyy: ve.iyy.unwrap_or(ve.i),
+            izz: ve.izz.unwrap_or(ve.i),
+            ixy: ve.ixy,
+            ixz: ve.ixz,
+            iyz: ve.iyz,
+        }
+    }
+
+    /// The `[sixdof]` integrator settings.
+    pub fn integrator_config(&self) -> IntegratorConfig {
+        let s = &self.sixdof;
+        IntegratorConfig {
+            method: s.method,
+            rtol: s.rtol,
+            atol: s.atol,
+            max_steps: s.max_steps,
+            rk4_steps_per_output: s.rk4_steps_per_output,
+        }
+    }
+
+    /// The 6-DOF simulation of this case (SPEC section 6). Without forces the
+    /// mass does not enter; a missing `vehicle.mass` is then taken as 1.
+    pub fn simulation(&self) -> Simulation {
+        let (a, f, i) = (&self.aero, &self.flight, &self.initial);
+        let dynamic_pressure = match self.sixdof.dynamic_pressure {
+            DynamicPressureMode::Constant => DynamicPressure::Constant {
+                dynamic_pressure: self.dynamic_pressure(),
+                speed: f.speed,
+            },
+            DynamicPressureMode::Atmosphere => DynamicPressure::Atmosphere {
+                launch_altitude: f.altitude,
+            },
+        };
+        Simulation {
+            vehicle: sixdof::Vehicle {
+                mass: self.vehicle.mass.unwrap_or(1.0),
+                inertia: self.inertia(),
+                reference: Reference {
+                    area: self.vehicle.reference_area,
+                    length: self.vehicle.reference_length,
+                },
+            },
+            aero: Aerodynamics {
+                cm_alpha: a.cm_alpha,
+                cm_alpha3: a.cm_alpha3,
+                cm_q_plus_alphadot: a.cm_q_plus_alphadot,
+                cm_pbeta: a.cm_pbeta,
+                cm_delta: a.cm_delta,
+                delta_rad: a.delta_deg.to_radians(),
+                phi_delta_rad: a.phi_delta_deg.to_radians(),
+                cl_p: a.cl_p,
+                cl_delta: a.cl_delta,
+                fin_cant_rad: a.fin_cant_deg.to_radians(),
+                cn_alpha: a.cn_alpha,
+                c_axial: a.c_axial,
+                angle_law: self.sixdof.angle_law,
+            },
+            environment: Environment {
+                units: self.units,
+                gravity: f.gravity,
+                dynamic_pressure,
+            },
+            initial: sixdof::InitialConditions {
+                speed: f.speed,
+                flight_path_rad: f.flight_path_deg.to_radians(),
+                alpha_rad: i.alpha_deg.to_radians(),
+                beta_rad: i.beta_deg.to_radians(),
+                alpha_dot_rad_s: i.alpha_dot_deg_s.to_radians(),
+                beta_dot_rad_s: i.beta_dot_deg_s.to_radians(),
+                spin_rad_s: f.spin_rad_s,
+            },
+            integrator: self.integrator_config(),
+        }
+    }
+
+    /// Runs the 6-DOF on `grid`, with errors that name the file.
+    pub fn run_sixdof(&self, path: &Path, grid: &TimeGrid) -> Result<sixdof::Run, CaseError> {
+        let output = OutputGrid {
+            t0_s: grid.t0_s(),
+            dt_s: grid.dt_s(),
+            len: grid.len(),
+        };
+        self.simulation()
+            .run(&output)
+            .map_err(|source| CaseError::Sixdof {
+                path: path.to_owned(),
+                context: "the 6-DOF could not complete the run",
+                source,
+            })
     }
 
     /// The theory's coefficients (SPEC section 3).
@@ -328,7 +599,7 @@ impl Case {
                 cm_delta: self.aero.cm_delta,
             },
             &FlightCondition {
-                dynamic_pressure: self.flight.dynamic_pressure,
+                dynamic_pressure: self.dynamic_pressure(),
                 speed: self.flight.speed,
                 spin_rad_s: self.flight.spin_rad_s,
             },

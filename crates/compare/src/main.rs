@@ -5,9 +5,10 @@ use anyhow::{Context, Result, bail};
 use clap::{Args, Parser, Subcommand};
 use compare::case::Case;
 use compare::output::{write_atomic, write_dir_atomic};
+use compare::simulation::{self, SixdofReport};
 use compare::theory::{TheoryReport, write_history_csv};
 use std::io::Write;
-use std::path::PathBuf;
+use std::path::{Path, PathBuf};
 use std::process::ExitCode;
 use tricyclic::Method;
 
@@ -29,6 +30,45 @@ enum Command {
     /// Solve case files in closed form: roots, arms, stability, motion class.
     #[command(after_help = THEORY_EXAMPLES)]
     Theory(TheoryArgs),
+    /// Run case files through the nonlinear rigid-body 6-DOF.
+    #[command(after_help = SIXDOF_EXAMPLES)]
+    Sixdof(SixdofArgs),
+}
+
+const SIXDOF_EXAMPLES: &str = "\
+The 6-DOF integrates the full Euler equations with the complete inertia tensor,
+nonlinear aerodynamics, gravity and constant or atmospheric dynamic pressure,
+as set by the case's [vehicle], [aero], [flight] and [sixdof] tables. Output
+angles are in the non-rolling (aeroballistic) frame.
+
+Examples:
+  tricyclic-compare sixdof cases/vaughn1968_tricyclic.toml
+  tricyclic-compare sixdof cases/vaughn1968_tricyclic.toml --t-end 3 --csv tri.csv
+  tricyclic-compare sixdof cases/*.toml --json
+
+The case-file format is described in README.md.";
+
+#[derive(Debug, Args)]
+struct SixdofArgs {
+    /// Case files (TOML).
+    #[arg(required = true, value_name = "CASE.toml")]
+    cases: Vec<PathBuf>,
+
+    /// End of the time grid in seconds [default: the case's run.t_end_s].
+    #[arg(long, value_name = "S")]
+    t_end: Option<f64>,
+
+    /// Spacing of the output grid in seconds [default: the case's run.dt_s].
+    #[arg(long, value_name = "S")]
+    dt: Option<f64>,
+
+    /// Write the time history (t_s,alpha_deg,beta_deg,total_angle_deg,p_rad_s,...) to FILE; one case only.
+    #[arg(long, value_name = "FILE")]
+    csv: Option<PathBuf>,
+
+    /// Print one JSON object per case (one per line): final state and step statistics.
+    #[arg(long)]
+    json: bool,
 }
 
 const THEORY_EXAMPLES: &str = "\
@@ -84,7 +124,12 @@ fn parse_method(s: &str) -> Result<Method, String> {
 fn main() -> ExitCode {
     let cli = Cli::parse();
     let result = match cli.command {
-        Command::Theory(args) => theory(&args),
+        Command::Theory(args) => each_case(&args.cases, args.csv.is_some(), args.json, |p| {
+            theory_one(&args, p)
+        }),
+        Command::Sixdof(args) => each_case(&args.cases, args.csv.is_some(), args.json, |p| {
+            sixdof_one(&args, p)
+        }),
     };
     match result {
         Ok(code) => code,
@@ -102,18 +147,24 @@ fn is_broken_pipe(e: &anyhow::Error) -> bool {
         .any(|io| io.kind() == std::io::ErrorKind::BrokenPipe)
 }
 
-/// Solves every case; a case that fails is reported and the others go on.
-fn theory(args: &TheoryArgs) -> Result<ExitCode> {
-    if args.csv.is_some() && args.cases.len() > 1 {
+/// Runs `one` on every case and prints what it returns; a case that fails
+/// is reported on stderr and the others go on (exit code 1 at the end).
+fn each_case(
+    cases: &[PathBuf],
+    single_csv: bool,
+    json: bool,
+    one: impl Fn(&Path) -> Result<String>,
+) -> Result<ExitCode> {
+    if single_csv && cases.len() > 1 {
         bail!("--csv writes one history: give one case file, or use --out DIR for several");
     }
     let stdout = std::io::stdout();
     let mut failures = 0;
-    for (n, path) in args.cases.iter().enumerate() {
-        match theory_one(args, path) {
+    for (n, path) in cases.iter().enumerate() {
+        match one(path) {
             Ok(output) => {
                 let mut out = stdout.lock();
-                if n > 0 && !args.json {
+                if n > 0 && !json {
                     writeln!(out)?;
                 }
                 out.write_all(output.as_bytes())?;
@@ -132,8 +183,25 @@ fn theory(args: &TheoryArgs) -> Result<ExitCode> {
     })
 }
 
+/// Runs one case through the 6-DOF, writes its history, and returns what to print.
+fn sixdof_one(args: &SixdofArgs, path: &Path) -> Result<String> {
+    let case = Case::load(path)?;
+    let grid = case.grid_with(path, args.t_end, args.dt)?;
+    let run = case.run_sixdof(path, &grid)?;
+    let report = SixdofReport::new(&case, &run, &grid);
+    if let Some(csv) = &args.csv {
+        write_atomic(csv, |w| Ok(simulation::write_history_csv(&run, w)?))
+            .with_context(|| format!("{}: cannot write the history", csv.display()))?;
+    }
+    Ok(if args.json {
+        serde_json::to_string(&report)? + "\n"
+    } else {
+        report.table()
+    })
+}
+
 /// Solves one case, writes its files, and returns what to print.
-fn theory_one(args: &TheoryArgs, path: &std::path::Path) -> Result<String> {
+fn theory_one(args: &TheoryArgs, path: &Path) -> Result<String> {
     let case = Case::load(path)?;
     let grid = case.grid_with(path, args.t_end, args.dt)?;
     let (coefficients, solution) = case.solve(path, args.method)?;

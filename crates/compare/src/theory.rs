@@ -93,6 +93,18 @@ pub struct GridReport {
     pub points: usize,
 }
 
+impl GridReport {
+    /// The report of a grid.
+    pub fn of(grid: &TimeGrid) -> Self {
+        Self {
+            t0_s: grid.t0_s(),
+            t_end_s: grid.t_end_s(),
+            dt_s: grid.dt_s(),
+            points: grid.len(),
+        }
+    }
+}
+
 /// Everything `theory` reports for one case and method.
 #[derive(Debug, Clone, PartialEq, Serialize)]
 pub struct TheoryReport {
@@ -170,12 +182,7 @@ impl TheoryReport {
                 m_pb: d.m_pb,
                 m_delta: d.m_delta,
             },
-            grid: GridReport {
-                t0_s: grid.t0_s(),
-                t_end_s: grid.t_end_s(),
-                dt_s: grid.dt_s(),
-                points: grid.len(),
-            },
+            grid: GridReport::of(grid),
         }
     }
 

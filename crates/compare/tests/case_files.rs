@@ -55,7 +55,7 @@ fn bundled_cases_hold_the_report_table1_inputs() {
         assert_eq!((c.aero.cm_pbeta, c.aero.cm_delta), (0.0, 30.0));
         assert_eq!(
             (c.flight.dynamic_pressure, c.flight.speed),
-            (400.35, 5000.0)
+            (Some(400.35), 5000.0)
         );
         assert_eq!(c.flight.spin_rad_s, 37.7);
         assert_eq!(c.flight.flight_path_deg, 1.0);
@@ -292,5 +292,126 @@ fn a_case_without_solution_names_the_reason() {
     assert!(
         c.solve(Path::new("cases/x.toml"), tricyclic::Method::Exact)
             .is_ok()
+    );
+}
+
+/// Appends a `[sixdof]` table (or other text) to the tricyclic case.
+fn with_table(extra: &str) -> String {
+    format!("{}\n{extra}\n", tricyclic_text())
+}
+
+#[test]
+fn sixdof_table_defaults_reproduce_the_report_run() {
+    let c = Case::parse(&tricyclic_text(), Path::new("cases/x.toml")).unwrap();
+    let sim = c.simulation();
+    assert_eq!(sim.integrator.method, sixdof::Method::Dop853);
+    assert_eq!(sim.aero.angle_law, sixdof::AngleLaw::LinearTotalAngle);
+    assert!(matches!(
+        sim.environment.dynamic_pressure,
+        sixdof::DynamicPressure::Constant { dynamic_pressure, speed } if dynamic_pressure == 400.35 && speed == 5000.0
+    ));
+    assert!(sim.environment.gravity);
+    assert_eq!(sim.initial.flight_path_rad, 1f64.to_radians());
+    assert_eq!(
+        (sim.aero.cn_alpha, sim.aero.c_axial, sim.aero.cm_alpha3),
+        (0.0, 0.0, 0.0)
+    );
+    assert_eq!(
+        sim.vehicle.inertia,
+        sixdof::InertiaTensor::axisymmetric(3.37, 101.0)
+    );
+}
+
+#[test]
+fn sixdof_fields_are_read() {
+    let text = with_table(
+        "[sixdof]\nmethod = \"rk4\"\nrk4_steps_per_output = 32\nangle_law = \"sine\"\nrtol = 1e-9",
+    );
+    let c = Case::parse(&text, Path::new("cases/x.toml")).unwrap();
+    let sim = c.simulation();
+    assert_eq!(sim.integrator.method, sixdof::Method::Rk4);
+    assert_eq!(sim.integrator.rk4_steps_per_output, 32);
+    assert_eq!(sim.integrator.rtol, 1e-9);
+    assert_eq!(sim.aero.angle_law, sixdof::AngleLaw::Sine);
+}
+
+#[test]
+fn sixdof_errors_name_file_field_and_rule() {
+    let cases = [
+        (
+            "[sixdof]\nrtol = 0.0",
+            "cases/x.toml: sixdof.rtol must be between 1e-14 and 0.1, got 0",
+        ),
+        (
+            "[sixdof]\natol = -1.0",
+            "cases/x.toml: sixdof.atol must be > 0 and <= 1, got -1",
+        ),
+        (
+            "[sixdof]\nmax_steps = 0",
+            "cases/x.toml: sixdof.max_steps must be >= 1, got 0",
+        ),
+    ];
+    for (extra, message) in cases {
+        assert_eq!(parse_err(&with_table(extra)), message, "{extra}");
+    }
+    let e = parse_err(&with_table("[sixdof]\nangle_law = \"cosine\""));
+    assert!(
+        e.contains("unknown variant `cosine`") && e.contains("`linear-total-angle`"),
+        "{e}"
+    );
+    let e = parse_err(&with_table("[sixdof]\nrtoll = 1e-9"));
+    assert!(
+        e.contains("in [sixdof]") && e.contains("unknown field `rtoll`"),
+        "{e}"
+    );
+    // Forces need a mass.
+    let e = parse_err(&with(&tricyclic_text(), "cm_pbeta", "0.0\ncn_alpha = 10.0"));
+    assert_eq!(
+        e,
+        "cases/x.toml: vehicle.mass must be given (> 0) when aero.cn_alpha or aero.c_axial is non-zero, got nothing"
+    );
+    // The atmosphere computes q' itself.
+    let e = parse_err(&with_table("[sixdof]\ndynamic_pressure = \"atmosphere\""));
+    assert!(
+        e.starts_with(
+            "cases/x.toml: flight.dynamic_pressure must be omitted when sixdof.dynamic_pressure"
+        ),
+        "{e}"
+    );
+    let text = with_table("[sixdof]\ndynamic_pressure = \"atmosphere\"")
+        .replace("dynamic_pressure = 400.35", "altitude = 80000.0");
+    assert_eq!(
+        parse_err(&text),
+        "cases/x.toml: flight.altitude must be within the ISA 1976 model's -1000 m to 20000 m, got 80000"
+    );
+    let text = tricyclic_text().replace("dynamic_pressure = 400.35", "");
+    assert!(parse_err(&text).contains("flight.dynamic_pressure must be given (> 0)"));
+}
+
+#[test]
+fn atmosphere_mode_gives_the_theory_the_launch_dynamic_pressure() {
+    let text = with_table("[sixdof]\ndynamic_pressure = \"atmosphere\"")
+        .replace("dynamic_pressure = 400.35", "altitude = 0.0");
+    let c = Case::parse(&text, Path::new("cases/x.toml")).unwrap();
+    // Sea level, 0.0023769 slug/ft^3, at 5000 ft/s.
+    assert!((c.dynamic_pressure() / (0.5 * 0.002_376_9 * 5000.0 * 5000.0) - 1.0).abs() < 1e-4);
+}
+
+#[test]
+fn unphysical_inertia_tensor_is_named() {
+    let e = Case::parse(
+        &with(&tricyclic_text(), "i", "101.0\nixz = 60.0"),
+        Path::new("cases/x.toml"),
+    )
+    .unwrap_err();
+    let chain = format!("{}: {}", e, std::error::Error::source(&e).unwrap());
+    assert!(
+        chain.starts_with("cases/x.toml: vehicle: the 6-DOF inertia tensor"),
+        "{chain}"
+    );
+    assert!(chain.contains("must be positive definite"), "{chain}");
+    assert_eq!(
+        parse_err(&with(&tricyclic_text(), "i", "101.0\niyy = -5.0")),
+        "cases/x.toml: vehicle.iyy must be > 0, got -5"
     );
 }

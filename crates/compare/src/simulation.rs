@@ -1,0 +1,238 @@
+//! The `sixdof` report: one case run by the nonlinear 6-DOF, as a readable
+//! table, a JSON object, and a time history.
+//!
+//! # JSON (`sixdof --json`)
+//!
+//! | key | meaning |
+//! |---|---|
+//! | `case`, `description` | the case |
+//! | `method`, `rtol`, `atol` | the integrator |
+//! | `rhs_evals`, `accepted_steps`, `rejected_steps` | step statistics |
+//! | `final` | the last grid point: `t_s`, `alpha_deg`, `beta_deg`, `total_angle_deg`, `p_rad_s`, `q_rad_s`, `r_rad_s`, `speed`, `dynamic_pressure`, `x`, `y`, `z`, `phi_deg` |
+//! | `max_total_angle_deg`, `t_at_max_total_angle_s` | the largest total angle on the grid and when |
+//! | `grid` | `t0_s`, `t_end_s`, `dt_s`, `points` |
+//!
+//! # CSV (`sixdof --csv FILE`)
+//!
+//! `t_s,alpha_deg,beta_deg,total_angle_deg,p_rad_s,q_rad_s,r_rad_s,speed,dynamic_pressure,x,y,z,xi_beta_deg,xi_alpha_deg,phi_deg`:
+//! alpha and beta in the non-rolling frame (alpha = atan2(w_nr, u),
+//! beta = asin(v_nr / V)), body rates, air speed, dynamic pressure, inertial
+//! position (Z down), the complex yaw in total-angle form xi_6 (its beta and
+//! alpha parts) and the non-rolling roll angle. Units are the case's.
+
+use crate::case::Case;
+use crate::theory::GridReport;
+use serde::Serialize;
+use sixdof::{Run, Sample};
+use std::fmt::Write as _;
+use std::io::Write;
+use tricyclic::TimeGrid;
+
+/// The state at one grid point, in degrees and the case's units.
+#[derive(Debug, Clone, Copy, PartialEq, Serialize)]
+pub struct PointReport {
+    /// t (s).
+    pub t_s: f64,
+    /// alpha, non-rolling frame (deg).
+    pub alpha_deg: f64,
+    /// beta, non-rolling frame (deg).
+    pub beta_deg: f64,
+    /// Total angle of attack (deg).
+    pub total_angle_deg: f64,
+    /// p (rad/s).
+    pub p_rad_s: f64,
+    /// q (rad/s).
+    pub q_rad_s: f64,
+    /// r (rad/s).
+    pub r_rad_s: f64,
+    /// Air speed.
+    pub speed: f64,
+    /// Dynamic pressure.
+    pub dynamic_pressure: f64,
+    /// X, downrange.
+    pub x: f64,
+    /// Y, right.
+    pub y: f64,
+    /// Z, down.
+    pub z: f64,
+    /// Non-rolling roll angle (deg).
+    pub phi_deg: f64,
+}
+
+impl From<&Sample> for PointReport {
+    fn from(s: &Sample) -> Self {
+        Self {
+            t_s: s.t_s,
+            alpha_deg: s.alpha_rad.to_degrees(),
+            beta_deg: s.beta_rad.to_degrees(),
+            total_angle_deg: s.total_angle_rad.to_degrees(),
+            p_rad_s: s.rates_rad_s[0],
+            q_rad_s: s.rates_rad_s[1],
+            r_rad_s: s.rates_rad_s[2],
+            speed: s.speed,
+            dynamic_pressure: s.dynamic_pressure,
+            x: s.position[0],
+            y: s.position[1],
+            z: s.position[2],
+            phi_deg: s.phi_rad.to_degrees(),
+        }
+    }
+}
+
+/// Everything `sixdof` reports for one case.
+#[derive(Debug, Clone, PartialEq, Serialize)]
+pub struct SixdofReport {
+    /// Case name.
+    pub case: String,
+    /// Case description.
+    pub description: String,
+    /// Integration method.
+    pub method: sixdof::Method,
+    /// Relative tolerance.
+    pub rtol: f64,
+    /// Absolute tolerance (scaled state).
+    pub atol: f64,
+    /// Right-hand-side evaluations.
+    pub rhs_evals: u64,
+    /// Accepted steps.
+    pub accepted_steps: u64,
+    /// Rejected steps.
+    pub rejected_steps: u64,
+    /// The last grid point.
+    #[serde(rename = "final")]
+    pub final_point: PointReport,
+    /// Largest total angle on the grid (deg).
+    pub max_total_angle_deg: f64,
+    /// When it occurs (s).
+    pub t_at_max_total_angle_s: f64,
+    /// Output grid.
+    pub grid: GridReport,
+}
+
+impl SixdofReport {
+    /// Builds the report of a finished run.
+    pub fn new(case: &Case, run: &Run, grid: &TimeGrid) -> Self {
+        let config = case.integrator_config();
+        // A run has one sample per grid point, and a grid at least one point.
+        let last = run.samples.last().expect("a run has at least one sample");
+        let peak = run
+            .samples
+            .iter()
+            .max_by(|a, b| a.total_angle_rad.total_cmp(&b.total_angle_rad))
+            .expect("a run has at least one sample");
+        Self {
+            case: case.name.clone(),
+            description: case.description.clone(),
+            method: config.method,
+            rtol: config.rtol,
+            atol: config.atol,
+            rhs_evals: run.stats.rhs_evals,
+            accepted_steps: run.stats.accepted_steps,
+            rejected_steps: run.stats.rejected_steps,
+            final_point: PointReport::from(last),
+            max_total_angle_deg: peak.total_angle_rad.to_degrees(),
+            t_at_max_total_angle_s: peak.t_s,
+            grid: GridReport::of(grid),
+        }
+    }
+
+    /// The readable table that `sixdof` prints by default.
+    pub fn table(&self) -> String {
+        let mut s = String::new();
+        let f = &self.final_point;
+        // Writing to a String cannot fail.
+        let _ = writeln!(s, "case        {}", self.case);
+        if !self.description.is_empty() {
+            let _ = writeln!(s, "            {}", self.description);
+        }
+        let _ = writeln!(
+            s,
+            "integrator  {}  rtol = {:e}  atol = {:e}",
+            self.method, self.rtol, self.atol
+        );
+        let _ = writeln!(
+            s,
+            "steps       {} accepted, {} rejected, {} right-hand-side evaluations",
+            self.accepted_steps, self.rejected_steps, self.rhs_evals
+        );
+        let _ = writeln!(
+            s,
+            "grid        {} points, t = {} .. {} s, dt = {} s",
+            self.grid.points, self.grid.t0_s, self.grid.t_end_s, self.grid.dt_s
+        );
+        let _ = writeln!(
+            s,
+            "peak        total angle {:.6} deg at t = {} s",
+            self.max_total_angle_deg, self.t_at_max_total_angle_s
+        );
+        let _ = writeln!(s);
+        let _ = writeln!(s, "final state at t = {} s", f.t_s);
+        let _ = writeln!(
+            s,
+            "  alpha = {:.6} deg  beta = {:.6} deg  total angle = {:.6} deg  phi = {:.3} deg",
+            f.alpha_deg, f.beta_deg, f.total_angle_deg, f.phi_deg
+        );
+        let _ = writeln!(
+            s,
+            "  p = {:.6}  q = {:.6}  r = {:.6} rad/s",
+            f.p_rad_s, f.q_rad_s, f.r_rad_s
+        );
+        let _ = writeln!(
+            s,
+            "  speed = {:.6}  dynamic pressure = {:.6}",
+            f.speed, f.dynamic_pressure
+        );
+        let _ = writeln!(
+            s,
+            "  position X = {:.6}  Y = {:.6}  Z = {:.6}",
+            f.x, f.y, f.z
+        );
+        s
+    }
+}
+
+/// The CSV header of the 6-DOF history.
+pub const HISTORY_COLUMNS: [&str; 15] = [
+    "t_s",
+    "alpha_deg",
+    "beta_deg",
+    "total_angle_deg",
+    "p_rad_s",
+    "q_rad_s",
+    "r_rad_s",
+    "speed",
+    "dynamic_pressure",
+    "x",
+    "y",
+    "z",
+    "xi_beta_deg",
+    "xi_alpha_deg",
+    "phi_deg",
+];
+
+/// Writes the 6-DOF time history as CSV (columns [`HISTORY_COLUMNS`]).
+pub fn write_history_csv(run: &Run, out: impl Write) -> std::io::Result<()> {
+    let mut w = csv::Writer::from_writer(out);
+    w.write_record(HISTORY_COLUMNS)?;
+    for s in &run.samples {
+        let p = PointReport::from(s);
+        w.serialize((
+            p.t_s,
+            p.alpha_deg,
+            p.beta_deg,
+            p.total_angle_deg,
+            p.p_rad_s,
+            p.q_rad_s,
+            p.r_rad_s,
+            p.speed,
+            p.dynamic_pressure,
+            p.x,
+            p.y,
+            p.z,
+            s.xi.re.to_degrees(),
+            s.xi.im.to_degrees(),
+            p.phi_deg,
+        ))?;
+    }
+    w.flush()
+}

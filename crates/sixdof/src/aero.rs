@@ -1,0 +1,199 @@
+//! Aerodynamic moments and forces in body axes (SPEC section 6).
+//!
+//! With the air velocity (u, v, w) in body axes, speed V_s = |(u, v, w)|, the
+//! total angle alpha_t = atan2(sqrt(v^2 + w^2), u), the dynamic pressure q'
+//! and the reference speed V (both from [`crate::rigid_body::DynamicPressure`]):
+//!
+//! ```text
+//! static     (M_y, M_z) = Cm_alpha(alpha_t) q'S d f(alpha_t) (w, -v)/V_s
+//! damping    (M_y, M_z) = (Cm_q + Cm_alphadot) q'S d^2/(2V) (q, r)
+//! Magnus     (M_y, M_z) = Cm_pbeta q'S d^2/(2V) p f(alpha_t) (v, w)/V_s
+//! asymmetry  (M_y, M_z) = Cm_delta delta q'S d (cos phi_delta, sin phi_delta)
+//! roll       L = (Cl_p p d/(2V) + Cl_delta delta_f) q'S d
+//! normal     F = -Cn_alpha q'S f(alpha_t) (0, v, w)/V_s
+//! axial      F = -C_axial q'S (1, 0, 0)
+//! Cm_alpha(alpha_t) = Cm_alpha + Cm_alpha3 alpha_t^2
+//! ```
+//!
+//! In the small-angle limit (w, -v)/V_s = (alpha, -beta) and these are the
+//! theory's moments -i M_alpha xi + M_qa mu + M_pb p xi + M_delta delta
+//! e^{i phi_delta} (SPEC section 3), term for term.
+//!
+//! The angle law f sets how the static moment grows with the angle:
+//! `linear-total-angle`, f = alpha_t / sin(alpha_t), makes it linear in
+//! alpha_t (closest to the theory); `sine`, f = 1, makes it proportional to
+//! sin(alpha_t), the usual vector form.
+
+use nalgebra::Vector3;
+use serde::{Deserialize, Serialize};
+
+/// How the static (and Magnus, and normal-force) terms grow with alpha_t.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Default, Serialize, Deserialize)]
+#[serde(rename_all = "kebab-case")]
+pub enum AngleLaw {
+    /// f = alpha_t / sin(alpha_t): linear in the total angle.
+    #[default]
+    LinearTotalAngle,
+    /// f = 1: proportional to sin(alpha_t).
+    Sine,
+}
+
+impl AngleLaw {
+    /// f(alpha_t), given alpha_t and sin(alpha_t).
+    #[inline]
+    pub fn factor(self, alpha_t: f64, sin_alpha_t: f64) -> f64 {
+        match self {
+            AngleLaw::Sine => 1.0,
+            // alpha/sin(alpha) = 1 + alpha^2/6 + 7 alpha^4/360 + ...; the series
+            // is exact to rounding below 1e-4 rad, where the ratio loses digits.
+            AngleLaw::LinearTotalAngle if alpha_t < 1e-4 => 1.0 + alpha_t * alpha_t / 6.0,
+            AngleLaw::LinearTotalAngle => alpha_t / sin_alpha_t,
+        }
+    }
+}
+
+/// Aerodynamic coefficients and the body-fixed asymmetries; all default to 0
+/// (and the angle law to `linear-total-angle`).
+#[derive(Debug, Clone, Copy, PartialEq, Default, Serialize, Deserialize)]
+pub struct Aerodynamics {
+    /// Cm_alpha, per rad.
+    pub cm_alpha: f64,
+    /// Cm_alpha3, per rad^3: Cm_alpha(alpha_t) = Cm_alpha + Cm_alpha3 alpha_t^2.
+    pub cm_alpha3: f64,
+    /// Cm_q + Cm_alphadot, per unit (q d / 2V).
+    pub cm_q_plus_alphadot: f64,
+    /// Cm_pbeta, per rad per unit (p d / 2V).
+    pub cm_pbeta: f64,
+    /// Cm_delta, per rad of delta.
+    pub cm_delta: f64,
+    /// delta (rad).
+    pub delta_rad: f64,
+    /// phi_delta (rad).
+    pub phi_delta_rad: f64,
+    /// Cl_p, roll damping per unit (p d / 2V).
+    pub cl_p: f64,
+    /// Cl_delta, roll moment per rad of fin cant.
+    pub cl_delta: f64,
+    /// delta_f, fin cant (rad).
+    pub fin_cant_rad: f64,
+    /// Cn_alpha, normal force per rad.
+    pub cn_alpha: f64,
+    /// C_axial, axial force (drag) coefficient.
+    pub c_axial: f64,
+    /// The angle law f.
+    pub angle_law: AngleLaw,
+}
+
+/// Reference area and length.
+#[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
+pub struct Reference {
+    /// S.
+    pub area: f64,
+    /// d.
+    pub length: f64,
+}
+
+/// Force and moment in body axes.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct Loads {
+    /// Force (body axes).
+    pub force: Vector3<f64>,
+    /// Moment about the centre of mass (body axes).
+    pub moment: Vector3<f64>,
+}
+
+impl Aerodynamics {
+    /// True when any aerodynamic force is modelled (then the mass matters).
+    pub fn has_forces(&self) -> bool {
+        self.cn_alpha != 0.0 || self.c_axial != 0.0
+    }
+
+    /// Forces and moments for air velocity `v_b` and body rates `w` (body
+    /// axes), dynamic pressure `qbar` and reference speed `v_ref`.
+    /// `v_b` must be non-zero.
+    #[inline]
+    pub fn loads(
+        &self,
+        v_b: &Vector3<f64>,
+        w: &Vector3<f64>,
+        qbar: f64,
+        v_ref: f64,
+        reference: &Reference,
+    ) -> Loads {
+        let (s, d) = (reference.area, reference.length);
+        let speed = v_b.norm();
+        // sqrt, not hypot: the components are far from overflow, and hypot is slow.
+        let transverse = (v_b[1] * v_b[1] + v_b[2] * v_b[2]).sqrt();
+        // atan is about twice as fast as atan2 and exact here: u > 0 below 90 deg.
+        let alpha_t = if v_b[0] > 0.0 {
+            (transverse / v_b[0]).atan()
+        } else {
+            transverse.atan2(v_b[0])
+        };
+        let f = self.angle_law.factor(alpha_t, transverse / speed);
+        let (vn, wn) = (v_b[1] / speed, v_b[2] / speed);
+        let qs = qbar * s;
+        let qsd = qs * d;
+        let rate = qsd * d / (2.0 * v_ref);
+        let cm_alpha = self.cm_alpha + self.cm_alpha3 * alpha_t * alpha_t;
+        let static_ = cm_alpha * qsd * f;
+        let magnus = self.cm_pbeta * rate * w[0] * f;
+        let trim = self.cm_delta * self.delta_rad * qsd;
+        let (sin_phi, cos_phi) = if self.phi_delta_rad == 0.0 {
+            (0.0, 1.0)
+        } else {
+            self.phi_delta_rad.sin_cos()
+        };
+        let moment = Vector3::new(
+            (self.cl_p * w[0] * d / (2.0 * v_ref) + self.cl_delta * self.fin_cant_rad) * qsd,
+            static_ * wn + self.cm_q_plus_alphadot * rate * w[1] + magnus * vn + trim * cos_phi,
+            -static_ * vn + self.cm_q_plus_alphadot * rate * w[2] + magnus * wn + trim * sin_phi,
+        );
+        let normal = -self.cn_alpha * qs * f;
+        let force = Vector3::new(-self.c_axial * qs, normal * vn, normal * wn);
+        Loads { force, moment }
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn linear_law_is_linear_in_the_total_angle() {
+        let aero = Aerodynamics {
+            cm_alpha: -30.0,
+            ..Default::default()
+        };
+        let r = Reference {
+            area: 0.442,
+            length: 0.75,
+        };
+        for deg in [1e-6, 0.1, 10.0, 30.0, 60.0] {
+            let a = f64::to_radians(deg);
+            let v_b = Vector3::new(a.cos(), 0.0, a.sin()) * 5000.0;
+            let m = aero
+                .loads(&v_b, &Vector3::zeros(), 400.35, 5000.0, &r)
+                .moment;
+            let want = -30.0 * 400.35 * 0.442 * 0.75 * a;
+            assert!((m[1] / want - 1.0).abs() < 1e-14, "{deg} deg");
+            let sine = Aerodynamics {
+                angle_law: AngleLaw::Sine,
+                ..aero
+            };
+            let m = sine
+                .loads(&v_b, &Vector3::zeros(), 400.35, 5000.0, &r)
+                .moment;
+            assert!((m[1] / (want * a.sin() / a) - 1.0).abs() < 1e-14);
+        }
+    }
+
+    #[test]
+    fn series_and_ratio_agree_at_the_switch() {
+        let a: f64 = 1e-4;
+        let law = AngleLaw::LinearTotalAngle;
+        let series = law.factor(a * (1.0 - 1e-15), a.sin());
+        assert_eq!(series, 1.0 + (a * (1.0 - 1e-15)).powi(2) / 6.0);
+        assert!((series - law.factor(a, a.sin())).abs() < 1e-15);
+    }
+}

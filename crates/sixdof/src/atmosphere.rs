@@ -1,0 +1,78 @@
+//! The ISA 1976 standard atmosphere: the troposphere to 11 km and the
+//! isothermal lower stratosphere to 20 km (SPEC section 6).
+//!
+//! ```text
+//! h <= 11 km:  T = 288.15 K - 0.0065 K/m h,  p = 101325 Pa (T/288.15)^5.25588
+//! h <= 20 km:  T = 216.65 K,                 p = 22632.1 Pa e^{-(h - 11000)/6341.62}
+//! rho = p / (287.053 T)
+//! ```
+//!
+//! These are the formulas in geopotential altitude; the 6-DOF feeds them the
+//! geometric altitude, as SPEC section 6 does, which differs from the
+//! geopotential one by h^2/R_earth (63 m, 0.6 % in density, at 20 km).
+
+use crate::integrator::Failure;
+use crate::units::Units;
+
+/// Lowest altitude accepted (m).
+pub const H_MIN_M: f64 = -1000.0;
+/// Highest altitude accepted (m).
+pub const H_MAX_M: f64 = 20_000.0;
+
+/// Air density (kg/m^3) at geometric altitude `h_m` (m).
+#[inline]
+pub fn density_si(h_m: f64) -> Result<f64, Failure> {
+    if !(H_MIN_M..=H_MAX_M).contains(&h_m) {
+        return Err(Failure::AtmosphereRange { altitude_m: h_m });
+    }
+    let (t, p) = if h_m <= 11_000.0 {
+        let t = 288.15 - 0.0065 * h_m;
+        (t, 101_325.0 * (t / 288.15).powf(5.255_88))
+    } else {
+        (216.65, 22_632.1 * (-(h_m - 11_000.0) / 6_341.62).exp())
+    };
+    Ok(p / (287.053 * t))
+}
+
+/// Air density in the case's units at altitude `h` in its length unit.
+#[inline]
+pub fn density(units: Units, h: f64) -> Result<f64, Failure> {
+    Ok(density_si(h * units.metres_per_length())? * units.density_per_si())
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    /// Values of the U.S. Standard Atmosphere 1976 tables by geopotential
+    /// altitude, the altitude the SPEC formulas take.
+    #[test]
+    fn isa1976_table_densities() {
+        for (h, rho) in [
+            (0.0, 1.2250),
+            (5_000.0, 0.736_43),
+            (11_000.0, 0.363_92),
+            (15_000.0, 0.193_67),
+            (20_000.0, 0.088_035),
+        ] {
+            let got = density_si(h).unwrap();
+            assert!((got / rho - 1.0).abs() < 5e-4, "h = {h}: {got} vs {rho}");
+        }
+        // Continuous at the tropopause, to the 6 digits of the constants.
+        let below = density_si(11_000.0).unwrap();
+        let above = density_si(11_000.0 + 1e-6).unwrap();
+        assert!((below / above - 1.0).abs() < 1e-5);
+    }
+
+    #[test]
+    fn outside_the_model_is_a_failure() {
+        assert_eq!(
+            density_si(20_001.0),
+            Err(Failure::AtmosphereRange {
+                altitude_m: 20_001.0
+            })
+        );
+        assert!(density(Units::FtSlugS, 70_000.0).is_err());
+        assert!((density(Units::FtSlugS, 0.0).unwrap() - 0.002_376_9).abs() < 1e-7);
+    }
+}

@@ -1,0 +1,124 @@
+//! Frames and attitude (SPEC section 2 and 6).
+//!
+//! - Inertial axes: X downrange (horizontal), Y right, Z down.
+//! - Body axes: x along the symmetry axis to the nose, y right, z down.
+//! - The attitude is the unit quaternion e = (e0, e1, e2, e3) taking body
+//!   components to inertial ones, v_i = R(e) v_b, with kinematics
+//!   e' = 1/2 e (x) (0, w) (w the body angular velocity).
+//! - The non-rolling (aeroballistic) frame shares the body x axis and does not
+//!   roll; the body is it turned by phi about x, phi' = p. Transverse body
+//!   components y + i z become (y + i z) e^{i phi} in it.
+
+use nalgebra::{Matrix3, Quaternion, UnitQuaternion, Vector3, Vector4};
+use num_complex::Complex64;
+
+/// The initial attitude: the velocity `flight_path_rad` above the horizontal,
+/// the body pitched up from it by `alpha_rad` and then yawed by `-beta_rad`
+/// (SPEC section 6), so that the air velocity in body axes is
+/// V (cos alpha cos beta, cos alpha sin beta, sin alpha): u = V cos alpha,
+/// w = V sin alpha when beta = 0, and v > 0 for beta > 0.
+pub fn initial_attitude(
+    flight_path_rad: f64,
+    alpha_rad: f64,
+    beta_rad: f64,
+) -> UnitQuaternion<f64> {
+    let pitch = UnitQuaternion::from_axis_angle(&Vector3::y_axis(), flight_path_rad + alpha_rad);
+    let yaw = UnitQuaternion::from_axis_angle(&Vector3::z_axis(), -beta_rad);
+    pitch * yaw
+}
+
+/// e' = 1/2 e (x) (0, w) for e = (e0, e1, e2, e3) scalar first.
+#[inline]
+pub fn quaternion_rate(e: &Vector4<f64>, w: &Vector3<f64>) -> Vector4<f64> {
+    let (e0, e1, e2, e3) = (e[0], e[1], e[2], e[3]);
+    let (p, q, r) = (w[0], w[1], w[2]);
+    0.5 * Vector4::new(
+        -e1 * p - e2 * q - e3 * r,
+        e0 * p + e2 * r - e3 * q,
+        e0 * q + e3 * p - e1 * r,
+        e0 * r + e1 * q - e2 * p,
+    )
+}
+
+/// R(e), body to inertial, for the quaternion e/|e| (e need not be unit):
+/// the usual quadratic form divided by |e|^2, without a square root.
+#[inline]
+pub fn rotation_matrix(e: &Vector4<f64>) -> Matrix3<f64> {
+    let (e0, e1, e2, e3) = (e[0], e[1], e[2], e[3]);
+    let s = 1.0 / e.norm_squared();
+    let (s2, e00, e11, e22, e33) = (2.0 * s, e0 * e0, e1 * e1, e2 * e2, e3 * e3);
+    Matrix3::new(
+        (e00 + e11 - e22 - e33) * s,
+        (e1 * e2 - e0 * e3) * s2,
+        (e1 * e3 + e0 * e2) * s2,
+        (e1 * e2 + e0 * e3) * s2,
+        (e00 - e11 + e22 - e33) * s,
+        (e2 * e3 - e0 * e1) * s2,
+        (e1 * e3 - e0 * e2) * s2,
+        (e2 * e3 + e0 * e1) * s2,
+        (e00 - e11 - e22 + e33) * s,
+    )
+}
+
+/// The unit quaternion of scalar-first components (normalised).
+#[inline]
+pub fn unit_quaternion(e: &Vector4<f64>) -> UnitQuaternion<f64> {
+    UnitQuaternion::from_quaternion(Quaternion::new(e[0], e[1], e[2], e[3]))
+}
+
+/// Scalar-first components of a unit quaternion.
+#[inline]
+pub fn components(q: &UnitQuaternion<f64>) -> Vector4<f64> {
+    Vector4::new(q.w, q.i, q.j, q.k)
+}
+
+/// Transverse components y + i z of a body vector, in the non-rolling frame.
+#[inline]
+pub fn to_non_rolling(y_body: f64, z_body: f64, phi_rad: f64) -> Complex64 {
+    Complex64::new(y_body, z_body) * Complex64::from_polar(1.0, phi_rad)
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn initial_attitude_gives_the_spec_velocity_components() {
+        let (gamma, alpha, beta) = (1f64.to_radians(), 10f64.to_radians(), 4f64.to_radians());
+        let q = initial_attitude(gamma, alpha, beta);
+        let v_i = Vector3::new(gamma.cos(), 0.0, -gamma.sin()) * 5000.0;
+        let v_b = q.inverse_transform_vector(&v_i);
+        let want = Vector3::new(
+            alpha.cos() * beta.cos(),
+            alpha.cos() * beta.sin(),
+            alpha.sin(),
+        ) * 5000.0;
+        assert!((v_b - want).norm() < 1e-9, "{v_b} vs {want}");
+    }
+
+    #[test]
+    fn quaternion_rate_matches_nalgebra_composition() {
+        let q = initial_attitude(0.3, 0.2, -0.1);
+        let w = Vector3::new(37.7, 1.2, -0.7);
+        let h = 1e-6;
+        let ahead = q * UnitQuaternion::from_scaled_axis(w * h);
+        let behind = q * UnitQuaternion::from_scaled_axis(-w * h);
+        let numeric = (components(&ahead) - components(&behind)) / (2.0 * h);
+        assert!((numeric - quaternion_rate(&components(&q), &w)).norm() < 1e-7);
+    }
+
+    #[test]
+    fn rotation_matrix_matches_nalgebra_for_unnormalised_quaternions() {
+        let q = initial_attitude(0.3, 0.2, -0.1)
+            * UnitQuaternion::from_scaled_axis(Vector3::new(1.1, -0.4, 0.25));
+        let want = q.to_rotation_matrix().into_inner();
+        let got = rotation_matrix(&(components(&q) * 1.7));
+        assert!((got - want).norm() < 1e-15);
+    }
+
+    #[test]
+    fn non_rolling_frame_turns_by_phi() {
+        let c = to_non_rolling(1.0, 0.0, std::f64::consts::FRAC_PI_2);
+        assert!((c - Complex64::new(0.0, 1.0)).norm() < 1e-15);
+    }
+}

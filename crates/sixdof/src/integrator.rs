@@ -1,0 +1,519 @@
+//! The project's integrator: ode_solvers behind one small interface that
+//! handles its limits in one place.
+//!
+//! | ode_solvers limit | how it is handled here |
+//! |---|---|
+//! | the right-hand side `System::system` cannot fail | [`Dynamics::derivative`] returns a `Result`; a failure is recorded with its time, and the derivative handed to the solver is NaN, so the adaptive methods reject the step and retry with a third of the step. A failure that persists ends in a step-size underflow, reported with the recorded reason; one that a smaller step avoids (a trial stage that overshot) is forgotten when the next step is accepted |
+//! | no events | [`Dynamics::check_state`] runs after every accepted step (through `solout`) and stops the run with its reason (e.g. tumbling) |
+//! | one scalar rtol and atol for all components | the solver integrates the scaled state y_i / s_i with [`Dynamics::scales`] s_i, so the error of component i is held to about atol s_i + rtol \|y_i\| |
+//! | the dense output of Dop853 and Dopri5 is inaccurate (in ode_solvers 0.6.2 it stays near 1e-6 relative whatever the tolerance, while the step end points follow it: see the test `adaptive_methods_follow_their_tolerance_on_the_grid`), and its grid is built by repeated addition of dx | the adaptive methods integrate each output interval [t_k, t_k+1] as its own solve with step-end output, ending exactly on the grid point; t_k = t0 + k dt is computed by multiplication, and each interval starts with the mean step of the one before |
+//! | Rk4 stores every step, at x advanced by repeated addition | Rk4 integrates in units of its own step, h = dt / steps_per_output, so every step lands on an integer and every `steps_per_output`-th is a grid point |
+//!
+//! The state is a fixed-size `SVector<f64, N>`, so no step allocates for
+//! the state; the right-hand side is the caller's and must not allocate.
+
+use nalgebra::SVector;
+use ode_solvers::dop_shared::{IntegrationError, OutputType, Stats, System};
+use ode_solvers::{Dop853, Dopri5, Rk4};
+use serde::{Deserialize, Serialize};
+use std::cell::Cell;
+use std::fmt;
+
+/// Why the equations of motion could not be evaluated or continued.
+#[derive(Debug, Clone, Copy, PartialEq, Serialize, thiserror::Error)]
+pub enum Failure {
+    /// A state component is NaN or infinite.
+    #[error("the state is not finite (component {component})")]
+    NonFinite {
+        /// Index of the first non-finite component.
+        component: usize,
+    },
+    /// The total angle of attack passed 90 degrees.
+    #[error("the body tumbled: total angle of attack {total_angle_deg:.3} deg > 90 deg")]
+    Tumbling {
+        /// The total angle when detected (deg).
+        total_angle_deg: f64,
+    },
+    /// The air speed is zero.
+    #[error("the air speed is zero")]
+    ZeroSpeed,
+    /// The altitude left the range of the atmosphere model.
+    #[error("altitude {altitude_m:.1} m is outside the ISA 1976 model's -1000 m to 20000 m")]
+    AtmosphereRange {
+        /// Altitude (m).
+        altitude_m: f64,
+    },
+}
+
+/// A system of ordinary differential equations y' = f(t, y) that can fail.
+pub trait Dynamics<const N: usize> {
+    /// The derivative f(t, y). Must not allocate.
+    fn derivative(&self, t: f64, y: &SVector<f64, N>) -> Result<SVector<f64, N>, Failure>;
+
+    /// Checks an accepted state; an error stops the run. It should reject
+    /// every state at which [`Self::derivative`] fails, so that a failure at
+    /// the end of an accepted step is reported with its reason. Defaults to
+    /// a finiteness check.
+    fn check_state(&self, _t: f64, y: &SVector<f64, N>) -> Result<(), Failure> {
+        match y.iter().position(|v| !v.is_finite()) {
+            Some(component) => Err(Failure::NonFinite { component }),
+            None => Ok(()),
+        }
+    }
+
+    /// Characteristic size of each component, for the error control (see the
+    /// module docs). Defaults to 1.
+    fn scales(&self, _y0: &SVector<f64, N>) -> SVector<f64, N> {
+        SVector::repeat(1.0)
+    }
+}
+
+/// Integration method.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Default, Serialize, Deserialize)]
+#[serde(rename_all = "lowercase")]
+pub enum Method {
+    /// Dormand-Prince 8(5,3), adaptive, dense output of order 7.
+    #[default]
+    Dop853,
+    /// Dormand-Prince 5(4), adaptive, dense output of order 4.
+    Dopri5,
+    /// Classical fourth-order Runge-Kutta with a fixed step.
+    Rk4,
+}
+
+impl fmt::Display for Method {
+    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        f.write_str(match self {
+            Method::Dop853 => "dop853",
+            Method::Dopri5 => "dopri5",
+            Method::Rk4 => "rk4",
+        })
+    }
+}
+
+/// Integrator settings.
+#[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
+pub struct IntegratorConfig {
+    /// Method.
+    pub method: Method,
+    /// Relative tolerance (adaptive methods).
+    pub rtol: f64,
+    /// Absolute tolerance on the scaled state (adaptive methods).
+    pub atol: f64,
+    /// Most steps before giving up (adaptive methods).
+    pub max_steps: u32,
+    /// Rk4 steps per output interval dt.
+    pub rk4_steps_per_output: u32,
+}
+
+impl Default for IntegratorConfig {
+    fn default() -> Self {
+        Self {
+            method: Method::Dop853,
+            rtol: 1e-10,
+            atol: 1e-12,
+            max_steps: 100_000,
+            rk4_steps_per_output: 16,
+        }
+    }
+}
+
+/// The smallest relative tolerance accepted: a few hundred rounding errors,
+/// below which the step-size control of DOP853 only chases rounding noise.
+pub const RTOL_MIN: f64 = 1e-14;
+
+impl IntegratorConfig {
+    /// Checks the settings: rtol in [1e-14, 0.1], atol in (0, 1],
+    /// max_steps >= 1, rk4_steps_per_output >= 1.
+    pub fn validate(&self) -> Result<(), crate::error::SixdofError> {
+        use crate::error::invalid;
+        if !(self.rtol.is_finite() && (RTOL_MIN..=0.1).contains(&self.rtol)) {
+            return Err(invalid("rtol", "between 1e-14 and 0.1", self.rtol));
+        }
+        if !(self.atol.is_finite() && self.atol > 0.0 && self.atol <= 1.0) {
+            return Err(invalid("atol", "> 0 and <= 1", self.atol));
+        }
+        if self.max_steps == 0 {
+            return Err(invalid("max_steps", ">= 1", 0.0));
+        }
+        if self.rk4_steps_per_output == 0 {
+            return Err(invalid("rk4_steps_per_output", ">= 1", 0.0));
+        }
+        Ok(())
+    }
+}
+
+/// A uniform output grid t_k = t0 + k dt, k = 0 .. len-1.
+#[derive(Debug, Clone, Copy, PartialEq, Serialize)]
+pub struct OutputGrid {
+    /// First time (s).
+    pub t0_s: f64,
+    /// Spacing (s), > 0.
+    pub dt_s: f64,
+    /// Number of points, >= 1.
+    pub len: usize,
+}
+
+impl OutputGrid {
+    /// t_k = t0 + k dt.
+    pub fn time(&self, k: usize) -> f64 {
+        self.t0_s + k as f64 * self.dt_s
+    }
+}
+
+/// Right-hand-side evaluations and steps taken.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Default, Serialize)]
+pub struct StepStats {
+    /// Right-hand-side evaluations.
+    pub rhs_evals: u64,
+    /// Accepted steps.
+    pub accepted_steps: u64,
+    /// Rejected steps.
+    pub rejected_steps: u64,
+}
+
+impl From<Stats> for StepStats {
+    fn from(s: Stats) -> Self {
+        Self {
+            rhs_evals: s.num_eval.into(),
+            accepted_steps: s.accepted_steps.into(),
+            rejected_steps: s.rejected_steps.into(),
+        }
+    }
+}
+
+/// The states on the output grid.
+#[derive(Debug, Clone, PartialEq)]
+pub struct Trajectory<const N: usize> {
+    /// The grid.
+    pub grid: OutputGrid,
+    /// One state per grid point.
+    pub states: Vec<SVector<f64, N>>,
+    /// Step statistics.
+    pub stats: StepStats,
+}
+
+/// Why an integration ended early.
+#[derive(Debug, Clone, PartialEq, thiserror::Error)]
+pub enum IntegrationFailure {
+    /// The equations of motion failed or a state check stopped the run.
+    #[error("at t = {t_s:.6} s: {failure}")]
+    Dynamics {
+        /// Time of the failure (s).
+        t_s: f64,
+        /// Why.
+        failure: Failure,
+        /// Step statistics up to then.
+        stats: StepStats,
+    },
+    /// The step size became too small for the time (the solution is
+    /// singular or the tolerance unreachable).
+    #[error("at t = {t_s:.6} s: step size underflow")]
+    StepSizeUnderflow {
+        /// Time (s).
+        t_s: f64,
+    },
+    /// More steps were needed than allowed.
+    #[error("at t = {t_s:.6} s: more than {max_steps} steps needed (raise sixdof.max_steps)")]
+    MaxSteps {
+        /// Time (s).
+        t_s: f64,
+        /// The limit.
+        max_steps: u32,
+    },
+    /// DOP853's stiffness test fired.
+    #[error("at t = {t_s:.6} s: the problem appears stiff")]
+    Stiff {
+        /// Time (s).
+        t_s: f64,
+    },
+}
+
+/// The ode_solvers system: the scaled state z = y / s in time units of
+/// `time_unit` seconds from `t0`.
+struct Scaled<'a, D, const N: usize> {
+    dynamics: &'a D,
+    t0: f64,
+    time_unit: f64,
+    scale: SVector<f64, N>,
+    /// time_unit / scale, the factor from dy/dt to dz/dtau.
+    rate_factor: SVector<f64, N>,
+    /// The last failure of the right-hand side or of a state check.
+    failure: &'a Cell<Option<(f64, Failure)>>,
+    /// Set when a state check failed: the run stops.
+    stopped: &'a Cell<bool>,
+}
+
+// Manual impls: every field is Copy whatever D is.
+impl<D, const N: usize> Clone for Scaled<'_, D, N> {
+    fn clone(&self) -> Self {
+        *self
+    }
+}
+impl<D, const N: usize> Copy for Scaled<'_, D, N> {}
+
+impl<D: Dynamics<N>, const N: usize> Scaled<'_, D, N> {
+    fn time(&self, tau: f64) -> f64 {
+        self.t0 + tau * self.time_unit
+    }
+
+    fn unscale(&self, z: &SVector<f64, N>) -> SVector<f64, N> {
+        z.component_mul(&self.scale)
+    }
+}
+
+impl<D: Dynamics<N>, const N: usize> System<f64, SVector<f64, N>> for Scaled<'_, D, N> {
+    fn system(&self, tau: f64, z: &SVector<f64, N>, dz: &mut SVector<f64, N>) {
+        let t = self.time(tau);
+        match self.dynamics.derivative(t, &self.unscale(z)) {
+            Ok(dy) => *dz = dy.component_mul(&self.rate_factor),
+            Err(failure) => {
+                // Keep the first failure since the last accepted step: later
+                // ones follow from the NaN handed back here.
+                if self.failure.get().is_none() {
+                    self.failure.set(Some((t, failure)));
+                }
+                // NaN makes the error estimate NaN, which ode_solvers'
+                // controller rejects, retrying with a third of the step.
+                dz.fill(f64::NAN);
+            }
+        }
+    }
+
+    fn solout(&mut self, tau: f64, z: &SVector<f64, N>, _dz: &SVector<f64, N>) -> bool {
+        let t = self.time(tau);
+        match self.dynamics.check_state(t, &self.unscale(z)) {
+            Ok(()) => {
+                // The step was accepted: a failure recorded in one of its
+                // rejected trials was avoided by the smaller step.
+                self.failure.set(None);
+                false
+            }
+            Err(failure) => {
+                self.failure.set(Some((t, failure)));
+                self.stopped.set(true);
+                true
+            }
+        }
+    }
+}
+
+/// Integrates `dynamics` from `y0` at `grid.t0_s` over `grid`.
+///
+/// Returns the state at every grid point, or the reason and time of the
+/// failure that ended the run.
+pub fn integrate<D: Dynamics<N>, const N: usize>(
+    config: &IntegratorConfig,
+    dynamics: &D,
+    y0: &SVector<f64, N>,
+    grid: &OutputGrid,
+) -> Result<Trajectory<N>, IntegrationFailure> {
+    if let Err(failure) = dynamics.check_state(grid.t0_s, y0) {
+        return Err(IntegrationFailure::Dynamics {
+            t_s: grid.t0_s,
+            failure,
+            stats: StepStats::default(),
+        });
+    }
+    let scale = dynamics.scales(y0);
+    let failure = Cell::new(None);
+    let stopped = Cell::new(false);
+    let system = |t0: f64, time_unit: f64| Scaled {
+        dynamics,
+        t0,
+        time_unit,
+        scale,
+        rate_factor: scale.map(|s| time_unit / s),
+        failure: &failure,
+        stopped: &stopped,
+    };
+    let z0 = y0.component_div(&scale);
+    let solved = match config.method {
+        Method::Dop853 | Method::Dopri5 => adaptive(config, system(0.0, 1.0), z0, grid),
+        Method::Rk4 => {
+            let n = config.rk4_steps_per_output.max(1);
+            fixed_step(system(grid.t0_s, grid.dt_s / f64::from(n)), n, z0, grid)
+        }
+    };
+    let recorded = failure.get();
+    let stats = solved.stats;
+    if let Err(e) = solved.error {
+        // A failure recorded by the right-hand side explains an underflow.
+        return Err(match recorded {
+            Some((t_s, failure)) => IntegrationFailure::Dynamics {
+                t_s,
+                failure,
+                stats,
+            },
+            None => e,
+        });
+    }
+    if let (true, Some((t_s, failure))) = (stopped.get(), recorded) {
+        return Err(IntegrationFailure::Dynamics {
+            t_s,
+            failure,
+            stats,
+        });
+    }
+    let states: Vec<SVector<f64, N>> = solved.zs.iter().map(|z| z.component_mul(&scale)).collect();
+    if let Some((k, component)) = states
+        .iter()
+        .enumerate()
+        .find_map(|(k, y)| y.iter().position(|v| !v.is_finite()).map(|c| (k, c)))
+    {
+        return Err(IntegrationFailure::Dynamics {
+            t_s: grid.time(k),
+            failure: recorded.map_or(Failure::NonFinite { component }, |(_, f)| f),
+            stats,
+        });
+    }
+    debug_assert_eq!(states.len(), grid.len);
+    Ok(Trajectory {
+        grid: *grid,
+        states,
+        stats,
+    })
+}
+
+/// The scaled states reached, the statistics, and how the solver ended.
+struct Solved<const N: usize> {
+    zs: Vec<SVector<f64, N>>,
+    stats: StepStats,
+    error: Result<(), IntegrationFailure>,
+}
+
+fn add(stats: &mut StepStats, s: Stats) {
+    stats.rhs_evals += u64::from(s.num_eval);
+    stats.accepted_steps += u64::from(s.accepted_steps);
+    stats.rejected_steps += u64::from(s.rejected_steps);
+}
+
+fn solver_failure(e: IntegrationError, max_steps: u32) -> IntegrationFailure {
+    match e {
+        IntegrationError::StepSizeUnderflow { x } => {
+            IntegrationFailure::StepSizeUnderflow { t_s: x }
+        }
+        IntegrationError::MaxNumStepReached { x, .. } => {
+            IntegrationFailure::MaxSteps { t_s: x, max_steps }
+        }
+        IntegrationError::StiffnessDetected { x } => IntegrationFailure::Stiff { t_s: x },
+    }
+}
+
+/// Dop853 or Dopri5, one solve per output interval, in seconds.
+fn adaptive<D: Dynamics<N>, const N: usize>(
+    config: &IntegratorConfig,
+    system: Scaled<'_, D, N>,
+    z0: SVector<f64, N>,
+    grid: &OutputGrid,
+) -> Solved<N> {
+    let mut zs = Vec::with_capacity(grid.len);
+    zs.push(z0);
+    let mut stats = StepStats::default();
+    let mut z = z0;
+    // 0 lets the solver choose the first step.
+    let mut h = 0.0;
+    for k in 1..grid.len {
+        let (a, b) = (grid.time(k - 1), grid.time(k));
+        let used = u32::try_from(stats.accepted_steps + stats.rejected_steps).unwrap_or(u32::MAX);
+        let budget = config.max_steps.saturating_sub(used);
+        if budget == 0 {
+            let error = Err(IntegrationFailure::MaxSteps {
+                t_s: a,
+                max_steps: config.max_steps,
+            });
+            return Solved { zs, stats, error };
+        }
+        let (result, end) = match config.method {
+            Method::Dopri5 => {
+                let mut s = Dopri5::from_param(
+                    system,
+                    a,
+                    b,
+                    b - a,
+                    z,
+                    config.rtol,
+                    config.atol,
+                    0.9,
+                    0.04,
+                    0.2,
+                    10.0,
+                    b - a,
+                    h,
+                    budget,
+                    1000,
+                    OutputType::Sparse,
+                );
+                let r = s.integrate();
+                (r, s.y_out().last().copied())
+            }
+            _ => {
+                let mut s = Dop853::from_param(
+                    system,
+                    a,
+                    b,
+                    b - a,
+                    z,
+                    config.rtol,
+                    config.atol,
+                    0.9,
+                    0.0,
+                    0.333,
+                    6.0,
+                    b - a,
+                    h,
+                    budget,
+                    1000,
+                    OutputType::Sparse,
+                );
+                let r = s.integrate();
+                (r, s.y_out().last().copied())
+            }
+        };
+        match result {
+            Ok(s) => {
+                add(&mut stats, s);
+                h = (b - a) / f64::from(s.accepted_steps.max(1));
+            }
+            Err(e) => {
+                let error = Err(solver_failure(e, config.max_steps));
+                return Solved { zs, stats, error };
+            }
+        }
+        if system.stopped.get() {
+            break;
+        }
+        // The solver's output ends at b: its last step is cut to land there.
+        z = end.unwrap_or(z);
+        zs.push(z);
+    }
+    Solved {
+        zs,
+        stats,
+        error: Ok(()),
+    }
+}
+
+/// Rk4 over the whole grid in units of its step h = dt / n, so that its
+/// times 0, 1, 2, ... are exact and every n-th step is a grid point.
+fn fixed_step<D: Dynamics<N>, const N: usize>(
+    system: Scaled<'_, D, N>,
+    n: u32,
+    z0: SVector<f64, N>,
+    grid: &OutputGrid,
+) -> Solved<N> {
+    let steps = (grid.len - 1) as u64 * u64::from(n);
+    // Exact: far below 2^53 steps.
+    let mut solver = Rk4::new(system, 0.0, z0, steps as f64, 1.0);
+    let mut stats = StepStats::default();
+    // Rk4::integrate never fails: it has no step control.
+    if let Ok(s) = solver.integrate() {
+        add(&mut stats, s);
+    }
+    let zs = solver.y_out().iter().step_by(n as usize).copied().collect();
+    Solved {
+        zs,
+        stats,
+        error: Ok(()),
+    }
+}

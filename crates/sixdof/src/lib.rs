@@ -1,0 +1,41 @@
+//! # sixdof: a rigid-body six-degree-of-freedom simulation
+//!
+//! The nonlinear reference against which the tricyclic theory is checked: a
+//! rigid body over a flat, non-rotating earth with the full Euler equations
+//! and the complete inertia tensor (products of inertia model mass
+//! asymmetry), nonlinear aerodynamic moments and optional forces, constant or
+//! atmospheric dynamic pressure, and gravity. It makes none of the theory's
+//! assumptions (small angles, constant coefficients and spin, straight flight
+//! path, no products of inertia). Equation numbers such as (39) are those of
+//! Vaughn (1968); SPEC section 6 defines the model.
+//!
+//! | module | computes |
+//! |---|---|
+//! | [`rigid_body`] | the state and the equations of motion, (37)-(39) |
+//! | [`inertia`] | the inertia tensor (38), its checks, the equivalent trim of a principal-axis tilt |
+//! | [`aero`] | aerodynamic moments and forces, the angle laws |
+//! | [`atmosphere`] | ISA 1976 density to 20 km |
+//! | [`frames`] | attitude quaternion, initial attitude, the non-rolling frame |
+//! | [`integrator`] | ode_solvers (Dop853, Dopri5, Rk4) behind a fallible interface |
+//! | [`simulation`] | a run: initial state, output samples |
+//! | [`units`] | unit systems, g |
+
+pub mod aero;
+pub mod atmosphere;
+pub mod error;
+pub mod frames;
+pub mod inertia;
+pub mod integrator;
+pub mod rigid_body;
+pub mod simulation;
+pub mod units;
+
+pub use aero::{Aerodynamics, AngleLaw, Reference};
+pub use error::{Result, SixdofError};
+pub use inertia::InertiaTensor;
+pub use integrator::{
+    Dynamics, Failure, IntegrationFailure, IntegratorConfig, Method, OutputGrid, StepStats,
+};
+pub use rigid_body::{DynamicPressure, Environment, RigidBody, State, Vehicle};
+pub use simulation::{InitialConditions, Run, Sample, Simulation};
+pub use units::Units;

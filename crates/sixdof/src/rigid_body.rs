@@ -1,0 +1,321 @@
+//! The equations of motion of a rigid body over a flat, non-rotating earth
+//! (SPEC section 6; the report's (37)-(39)).
+//!
+//! State (14 components, [`State`]):
+//!
+//! | index | quantity | frame |
+//! |---|---|---|
+//! | 0..3 | position X, Y, Z (Z down) | inertial |
+//! | 3..6 | velocity | inertial |
+//! | 6..10 | attitude quaternion e (scalar first), body to inertial | - |
+//! | 10..13 | angular velocity (p, q, r) | body |
+//! | 13 | non-rolling roll angle phi, phi' = p | - |
+//!
+//! Equations:
+//!
+//! ```text
+//! X'   = V
+//! m V' = R(e) F_aero + m g (0, 0, 1)           (gravity optional)
+//! e'   = 1/2 e (x) (0, w) + k (1 - |e|^2) e
+//! J w' = M_aero - w x (J w)                     (39), full tensor J (38)
+//! phi' = p
+//! ```
+//!
+//! The last term of e' pulls |e| back to 1 at the rate 2k, with
+//! k = |w| + 1 1/s, without changing the attitude that e represents (R is
+//! built from e/|e|); the exact solution has |e| = 1 and is unchanged by it.
+
+use crate::aero::{Aerodynamics, Reference};
+use crate::atmosphere;
+use crate::error::{Result, finite, positive};
+use crate::frames::{quaternion_rate, rotation_matrix};
+use crate::inertia::InertiaTensor;
+use crate::integrator::{Dynamics, Failure};
+use crate::units::Units;
+use nalgebra::{Matrix3, SVector, Vector3, Vector4};
+use serde::{Deserialize, Serialize};
+
+/// The 6-DOF state vector (see the module docs for the layout).
+pub type State = SVector<f64, 14>;
+
+/// Index of the first position component.
+pub const POSITION: usize = 0;
+/// Index of the first velocity component.
+pub const VELOCITY: usize = 3;
+/// Index of the quaternion's scalar component.
+pub const ATTITUDE: usize = 6;
+/// Index of the roll rate p.
+pub const RATES: usize = 10;
+/// Index of the non-rolling roll angle phi.
+pub const ROLL_ANGLE: usize = 13;
+
+/// Mass properties and reference geometry.
+#[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
+pub struct Vehicle {
+    /// Mass (> 0). Enters only through aerodynamic forces.
+    pub mass: f64,
+    /// Inertia tensor in body axes.
+    pub inertia: InertiaTensor,
+    /// Reference area S and length d.
+    pub reference: Reference,
+}
+
+impl Vehicle {
+    /// Checks the mass, the inertia tensor and the reference geometry.
+    pub fn validate(&self) -> Result<()> {
+        positive("mass", self.mass)?;
+        self.inertia.validate()?;
+        positive("reference area", self.reference.area)?;
+        positive("reference length", self.reference.length)?;
+        Ok(())
+    }
+}
+
+/// Where the dynamic pressure comes from.
+#[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
+pub enum DynamicPressure {
+    /// Fixed q' and V in every coefficient (the report's run); the state's
+    /// velocity gives only the direction of the air velocity.
+    Constant {
+        /// q'.
+        dynamic_pressure: f64,
+        /// V.
+        speed: f64,
+    },
+    /// q' = rho(h) V^2 / 2 from the ISA 1976 atmosphere at the current
+    /// altitude h = launch_altitude - Z, and V the current speed.
+    Atmosphere {
+        /// Altitude at Z = 0, in the case's length unit.
+        launch_altitude: f64,
+    },
+}
+
+/// Gravity, units and the dynamic-pressure model.
+#[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
+pub struct Environment {
+    /// Unit system (sets g and the atmosphere's units).
+    pub units: Units,
+    /// Gravity on or off.
+    pub gravity: bool,
+    /// Dynamic pressure model.
+    pub dynamic_pressure: DynamicPressure,
+}
+
+impl Environment {
+    /// Checks the constants of the dynamic-pressure model.
+    pub fn validate(&self) -> Result<()> {
+        match self.dynamic_pressure {
+            DynamicPressure::Constant {
+                dynamic_pressure,
+                speed,
+            } => {
+                positive("dynamic pressure", dynamic_pressure)?;
+                positive("speed", speed)?;
+            }
+            DynamicPressure::Atmosphere { launch_altitude } => {
+                finite("launch altitude", launch_altitude)?;
+                atmosphere::density(self.units, launch_altitude).map_err(|_| {
+                    crate::error::invalid(
+                        "launch altitude",
+                        "within -1000 m to 20000 m",
+                        launch_altitude,
+                    )
+                })?;
+            }
+        }
+        Ok(())
+    }
+
+    /// (q', V) for air velocity of magnitude `speed` at altitude `altitude`.
+    #[inline]
+    pub fn dynamic_pressure(
+        &self,
+        speed: f64,
+        altitude: f64,
+    ) -> std::result::Result<(f64, f64), Failure> {
+        match self.dynamic_pressure {
+            DynamicPressure::Constant {
+                dynamic_pressure,
+                speed,
+            } => Ok((dynamic_pressure, speed)),
+            DynamicPressure::Atmosphere { .. } => {
+                let rho = atmosphere::density(self.units, altitude)?;
+                Ok((0.5 * rho * speed * speed, speed))
+            }
+        }
+    }
+
+    /// Altitude above the model's datum for inertial Z (down).
+    #[inline]
+    pub fn altitude(&self, z: f64) -> f64 {
+        match self.dynamic_pressure {
+            DynamicPressure::Atmosphere { launch_altitude } => launch_altitude - z,
+            DynamicPressure::Constant { .. } => -z,
+        }
+    }
+}
+
+/// A rigid body in its environment: the [`Dynamics`] the integrator solves.
+#[derive(Debug, Clone)]
+pub struct RigidBody {
+    vehicle: Vehicle,
+    aero: Aerodynamics,
+    environment: Environment,
+    j: Matrix3<f64>,
+    j_inv: Matrix3<f64>,
+    gravity: Vector3<f64>,
+}
+
+impl RigidBody {
+    /// Validates the parts and precomputes J, J^-1 and g.
+    pub fn new(vehicle: Vehicle, aero: Aerodynamics, environment: Environment) -> Result<Self> {
+        vehicle.validate()?;
+        validate_aero(&aero)?;
+        environment.validate()?;
+        let j = vehicle.inertia.matrix();
+        // Positive definite (validated), hence invertible.
+        let j_inv = j
+            .try_inverse()
+            .expect("a positive definite tensor is invertible");
+        let g = if environment.gravity {
+            environment.units.gravity()
+        } else {
+            0.0
+        };
+        Ok(Self {
+            vehicle,
+            aero,
+            environment,
+            j,
+            j_inv,
+            gravity: Vector3::new(0.0, 0.0, g),
+        })
+    }
+
+    /// The vehicle.
+    pub fn vehicle(&self) -> &Vehicle {
+        &self.vehicle
+    }
+
+    /// The aerodynamics.
+    pub fn aero(&self) -> &Aerodynamics {
+        &self.aero
+    }
+
+    /// The environment.
+    pub fn environment(&self) -> &Environment {
+        &self.environment
+    }
+
+    /// Air velocity in body axes (no wind: the inertial velocity).
+    #[inline]
+    pub fn air_velocity_body(y: &State) -> Vector3<f64> {
+        rotation_matrix(&attitude(y)).tr_mul(&velocity(y))
+    }
+}
+
+fn validate_aero(a: &Aerodynamics) -> Result<()> {
+    for (name, v) in [
+        ("cm_alpha", a.cm_alpha),
+        ("cm_alpha3", a.cm_alpha3),
+        ("cm_q_plus_alphadot", a.cm_q_plus_alphadot),
+        ("cm_pbeta", a.cm_pbeta),
+        ("cm_delta", a.cm_delta),
+        ("delta", a.delta_rad),
+        ("phi_delta", a.phi_delta_rad),
+        ("cl_p", a.cl_p),
+        ("cl_delta", a.cl_delta),
+        ("fin_cant", a.fin_cant_rad),
+        ("cn_alpha", a.cn_alpha),
+        ("c_axial", a.c_axial),
+    ] {
+        finite(name, v)?;
+    }
+    Ok(())
+}
+
+#[inline]
+fn velocity(y: &State) -> Vector3<f64> {
+    y.fixed_rows::<3>(VELOCITY).into_owned()
+}
+
+#[inline]
+fn attitude(y: &State) -> Vector4<f64> {
+    y.fixed_rows::<4>(ATTITUDE).into_owned()
+}
+
+#[inline]
+fn rates(y: &State) -> Vector3<f64> {
+    y.fixed_rows::<3>(RATES).into_owned()
+}
+
+impl Dynamics<14> for RigidBody {
+    fn derivative(&self, _t: f64, y: &State) -> std::result::Result<State, Failure> {
+        if !y.iter().all(|v| v.is_finite()) {
+            // Only on failure: find which component.
+            let component = y.iter().position(|v| !v.is_finite()).unwrap_or(0);
+            return Err(Failure::NonFinite { component });
+        }
+        let v_i = velocity(y);
+        let e_raw = attitude(y);
+        let w = rates(y);
+        let r = rotation_matrix(&e_raw);
+        let v_b = r.tr_mul(&v_i);
+        let speed = v_b.norm();
+        if speed == 0.0 {
+            return Err(Failure::ZeroSpeed);
+        }
+        let altitude = self.environment.altitude(y[POSITION + 2]);
+        let (qbar, v_ref) = self.environment.dynamic_pressure(speed, altitude)?;
+        let loads = self
+            .aero
+            .loads(&v_b, &w, qbar, v_ref, &self.vehicle.reference);
+
+        let accel = r * loads.force / self.vehicle.mass + self.gravity;
+        let w_dot = self.j_inv * (loads.moment - w.cross(&(self.j * w)));
+        let k = w.norm() + 1.0;
+        let e_dot = quaternion_rate(&e_raw, &w) + k * (1.0 - e_raw.norm_squared()) * e_raw;
+
+        let mut dy = State::zeros();
+        dy.fixed_rows_mut::<3>(POSITION).copy_from(&v_i);
+        dy.fixed_rows_mut::<3>(VELOCITY).copy_from(&accel);
+        dy.fixed_rows_mut::<4>(ATTITUDE).copy_from(&e_dot);
+        dy.fixed_rows_mut::<3>(RATES).copy_from(&w_dot);
+        dy[ROLL_ANGLE] = w[0];
+        Ok(dy)
+    }
+
+    fn check_state(&self, _t: f64, y: &State) -> std::result::Result<(), Failure> {
+        if let Some(component) = y.iter().position(|v| !v.is_finite()) {
+            return Err(Failure::NonFinite { component });
+        }
+        let v_b = Self::air_velocity_body(y);
+        let speed = v_b.norm();
+        if speed == 0.0 {
+            return Err(Failure::ZeroSpeed);
+        }
+        // The state must be one the equations of motion can be evaluated at.
+        self.environment
+            .dynamic_pressure(speed, self.environment.altitude(y[POSITION + 2]))?;
+        let total_angle = v_b[1].hypot(v_b[2]).atan2(v_b[0]);
+        if total_angle > std::f64::consts::FRAC_PI_2 {
+            return Err(Failure::Tumbling {
+                total_angle_deg: total_angle.to_degrees(),
+            });
+        }
+        Ok(())
+    }
+
+    /// Position in units of (initial speed x 1 s), velocity in units of the
+    /// initial speed, the quaternion in units of 1, rates in units of
+    /// max(|w0|, 1 rad/s), phi in radians.
+    fn scales(&self, y0: &State) -> State {
+        let speed = velocity(y0).norm().max(f64::MIN_POSITIVE);
+        let rate = rates(y0).norm().max(1.0);
+        let mut s = State::repeat(1.0);
+        s.fixed_rows_mut::<3>(POSITION).fill(speed);
+        s.fixed_rows_mut::<3>(VELOCITY).fill(speed);
+        s.fixed_rows_mut::<3>(RATES).fill(rate);
+        s
+    }
+}

@@ -1,0 +1,191 @@
+//! A 6-DOF run: the initial state from the aeroballistic initial conditions,
+//! integration on the output grid, and the output in the non-rolling frame.
+//!
+//! # Initial state (SPEC section 6)
+//!
+//! The velocity points `flight_path` above the horizontal; the body is pitched
+//! up from it by alpha0 and then yawed by -beta0; phi = 0; the body rates are
+//! p0 = spin, q0 = alpha0', r0 = -beta0' (from mu = -i xi', the slow turn of
+//! the flight path by gravity not added).
+//!
+//! # Output (SPEC sections 2 and 6)
+//!
+//! With the air velocity (u, v, w) in body axes and its transverse part
+//! turned into the non-rolling frame, v_nr + i w_nr = (v + i w) e^{i phi}:
+//!
+//! - alpha = atan2(w_nr, u), beta = asin(v_nr / V): the aerodynamic angles in
+//!   the non-rolling frame;
+//! - the total angle alpha_t = atan2(sqrt(v^2 + w^2), u);
+//! - the complex yaw in total-angle form xi_6 = alpha_t e^{i arg(v_nr + i w_nr)},
+//!   which is what the theory's xi = beta + i alpha is compared with.
+
+use crate::aero::Aerodynamics;
+use crate::error::{Result, finite};
+use crate::frames::{components, initial_attitude, to_non_rolling};
+use crate::integrator::{IntegratorConfig, OutputGrid, StepStats, integrate};
+use crate::rigid_body::{
+    ATTITUDE, Environment, POSITION, RATES, ROLL_ANGLE, RigidBody, State, VELOCITY, Vehicle,
+};
+use nalgebra::Vector3;
+use num_complex::Complex64;
+use serde::{Deserialize, Serialize};
+
+/// The aeroballistic initial conditions and the launch.
+#[derive(Debug, Clone, Copy, PartialEq, Default, Serialize, Deserialize)]
+pub struct InitialConditions {
+    /// Air speed V0.
+    pub speed: f64,
+    /// Flight-path angle above the horizontal (rad).
+    pub flight_path_rad: f64,
+    /// alpha0 (rad).
+    pub alpha_rad: f64,
+    /// beta0 (rad).
+    pub beta_rad: f64,
+    /// alpha0' (rad/s).
+    pub alpha_dot_rad_s: f64,
+    /// beta0' (rad/s).
+    pub beta_dot_rad_s: f64,
+    /// p0 (rad/s).
+    pub spin_rad_s: f64,
+}
+
+impl InitialConditions {
+    /// Checks the values: V0 > 0, finite angles with |angle| < 90 deg.
+    pub fn validate(&self) -> Result<()> {
+        crate::error::positive("initial speed", self.speed)?;
+        for (name, angle) in [
+            ("flight path angle", self.flight_path_rad),
+            ("alpha0", self.alpha_rad),
+            ("beta0", self.beta_rad),
+        ] {
+            if !(angle.is_finite() && angle.abs() < std::f64::consts::FRAC_PI_2) {
+                return Err(crate::error::invalid(
+                    name,
+                    "finite and within +-90 deg",
+                    angle,
+                ));
+            }
+        }
+        finite("alpha0'", self.alpha_dot_rad_s)?;
+        finite("beta0'", self.beta_dot_rad_s)?;
+        finite("spin", self.spin_rad_s)?;
+        Ok(())
+    }
+
+    /// The 6-DOF state at t = 0 (position at the origin).
+    pub fn state(&self) -> State {
+        let gamma = self.flight_path_rad;
+        let attitude = initial_attitude(gamma, self.alpha_rad, self.beta_rad);
+        let velocity = Vector3::new(gamma.cos(), 0.0, -gamma.sin()) * self.speed;
+        let rates = Vector3::new(self.spin_rad_s, self.alpha_dot_rad_s, -self.beta_dot_rad_s);
+        let mut y = State::zeros();
+        y.fixed_rows_mut::<3>(VELOCITY).copy_from(&velocity);
+        y.fixed_rows_mut::<4>(ATTITUDE)
+            .copy_from(&components(&attitude));
+        y.fixed_rows_mut::<3>(RATES).copy_from(&rates);
+        y[ROLL_ANGLE] = 0.0;
+        y
+    }
+}
+
+/// Everything a run needs.
+#[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
+pub struct Simulation {
+    /// Mass properties and geometry.
+    pub vehicle: Vehicle,
+    /// Aerodynamics.
+    pub aero: Aerodynamics,
+    /// Gravity, units, dynamic pressure.
+    pub environment: Environment,
+    /// Initial conditions.
+    pub initial: InitialConditions,
+    /// Integrator settings.
+    pub integrator: IntegratorConfig,
+}
+
+/// One output point.
+#[derive(Debug, Clone, Copy, PartialEq, Serialize)]
+pub struct Sample {
+    /// t (s).
+    pub t_s: f64,
+    /// alpha in the non-rolling frame (rad).
+    pub alpha_rad: f64,
+    /// beta in the non-rolling frame (rad).
+    pub beta_rad: f64,
+    /// Total angle of attack (rad).
+    pub total_angle_rad: f64,
+    /// xi_6 = alpha_t e^{i arg(v_nr + i w_nr)} (rad).
+    pub xi: Complex64,
+    /// Body rates (p, q, r) (rad/s).
+    pub rates_rad_s: [f64; 3],
+    /// Air speed.
+    pub speed: f64,
+    /// Dynamic pressure in use.
+    pub dynamic_pressure: f64,
+    /// Position (X, Y, Z), inertial, Z down.
+    pub position: [f64; 3],
+    /// Non-rolling roll angle phi (rad).
+    pub phi_rad: f64,
+}
+
+/// A finished run.
+#[derive(Debug, Clone, PartialEq)]
+pub struct Run {
+    /// One sample per grid point.
+    pub samples: Vec<Sample>,
+    /// The final state.
+    pub final_state: State,
+    /// Step statistics.
+    pub stats: StepStats,
+}
+
+impl Simulation {
+    /// Validates everything, integrates over `grid`, and returns the samples.
+    pub fn run(&self, grid: &OutputGrid) -> Result<Run> {
+        self.integrator.validate()?;
+        self.initial.validate()?;
+        let body = RigidBody::new(self.vehicle, self.aero, self.environment)?;
+        let y0 = self.initial.state();
+        let trajectory = integrate(&self.integrator, &body, &y0, grid)?;
+        let samples = trajectory
+            .states
+            .iter()
+            .enumerate()
+            .map(|(k, y)| sample(&body, grid.time(k), y))
+            .collect();
+        Ok(Run {
+            samples,
+            // The trajectory has grid.len >= 1 states.
+            final_state: *trajectory
+                .states
+                .last()
+                .expect("a trajectory has at least one state"),
+            stats: trajectory.stats,
+        })
+    }
+}
+
+/// The output quantities of a state.
+pub fn sample(body: &RigidBody, t_s: f64, y: &State) -> Sample {
+    let v_b = RigidBody::air_velocity_body(y);
+    let speed = v_b.norm();
+    let phi = y[ROLL_ANGLE];
+    let c_nr = to_non_rolling(v_b[1], v_b[2], phi);
+    let total_angle = c_nr.norm().atan2(v_b[0]);
+    let env = body.environment();
+    let dynamic_pressure = env
+        .dynamic_pressure(speed, env.altitude(y[POSITION + 2]))
+        .map_or(f64::NAN, |(q, _)| q);
+    Sample {
+        t_s,
+        alpha_rad: c_nr.im.atan2(v_b[0]),
+        beta_rad: (c_nr.re / speed).asin(),
+        total_angle_rad: total_angle,
+        xi: Complex64::from_polar(total_angle, c_nr.arg()),
+        rates_rad_s: [y[RATES], y[RATES + 1], y[RATES + 2]],
+        speed,
+        dynamic_pressure,
+        position: [y[POSITION], y[POSITION + 1], y[POSITION + 2]],
+        phi_rad: phi,
+    }
+}

@@ -1,0 +1,135 @@
+//! Bad input gives a named error; a run that cannot go on says when and why.
+
+mod common;
+
+use sixdof::{DynamicPressure, Failure, IntegrationFailure, SixdofError, Units};
+
+fn err(sim: &sixdof::Simulation) -> SixdofError {
+    sim.run(&common::grid(1.0, 0.05)).unwrap_err()
+}
+
+#[test]
+fn non_positive_definite_inertia_is_named() {
+    let mut sim = common::table1(2.0, 10.0, true);
+    sim.vehicle.inertia.ixz = 30.0;
+    let e = err(&sim);
+    assert!(matches!(e, SixdofError::NotPositiveDefinite(_)), "{e}");
+    assert!(e.to_string().contains("must be positive definite"), "{e}");
+}
+
+#[test]
+fn triangle_inequality_is_checked() {
+    let mut sim = common::table1(2.0, 10.0, true);
+    sim.vehicle.inertia.ixx = 250.0;
+    assert!(matches!(err(&sim), SixdofError::TriangleInequality(_)));
+}
+
+#[test]
+fn negative_mass_is_named() {
+    let mut sim = common::table1(2.0, 10.0, true);
+    sim.vehicle.mass = -1.0;
+    assert_eq!(err(&sim).to_string(), "mass must be finite and > 0, got -1");
+}
+
+#[test]
+fn nan_fields_are_named() {
+    let mut sim = common::table1(2.0, 10.0, true);
+    sim.aero.cm_alpha = f64::NAN;
+    assert_eq!(err(&sim).to_string(), "cm_alpha must be finite, got NaN");
+    let mut sim = common::table1(2.0, 10.0, true);
+    sim.initial.alpha_rad = f64::NAN;
+    assert_eq!(
+        err(&sim).to_string(),
+        "alpha0 must be finite and within +-90 deg, got NaN"
+    );
+    let mut sim = common::table1(2.0, 10.0, true);
+    sim.environment.dynamic_pressure = DynamicPressure::Constant {
+        dynamic_pressure: f64::NAN,
+        speed: 5000.0,
+    };
+    assert_eq!(
+        err(&sim).to_string(),
+        "dynamic pressure must be finite and > 0, got NaN"
+    );
+    let mut sim = common::table1(2.0, 10.0, true);
+    sim.vehicle.inertia.iyz = f64::INFINITY;
+    assert_eq!(err(&sim).to_string(), "Iyz must be finite, got inf");
+}
+
+#[test]
+fn tolerances_out_of_range_are_named() {
+    type Setter = fn(&mut sixdof::IntegratorConfig);
+    let cases: [(Setter, &str); 4] = [
+        (
+            |c| c.rtol = 0.0,
+            "rtol must be between 1e-14 and 0.1, got 0",
+        ),
+        (
+            |c| c.rtol = 0.5,
+            "rtol must be between 1e-14 and 0.1, got 0.5",
+        ),
+        (
+            |c| c.atol = -1e-12,
+            "atol must be > 0 and <= 1, got -0.000000000001",
+        ),
+        (|c| c.max_steps = 0, "max_steps must be >= 1, got 0"),
+    ];
+    for (set, message) in cases {
+        let mut sim = common::table1(2.0, 10.0, true);
+        set(&mut sim.integrator);
+        assert_eq!(err(&sim).to_string(), message);
+    }
+}
+
+#[test]
+fn tumbling_ends_the_run_with_its_time() {
+    // Statically unstable and not spinning: the angle diverges past 90 deg.
+    let mut sim = common::table1(0.0, 10.0, false);
+    sim.aero.cm_alpha = 30.0;
+    sim.initial.spin_rad_s = 0.0;
+    let e = sim.run(&common::grid(3.0, 0.01)).unwrap_err();
+    let SixdofError::Run(IntegrationFailure::Dynamics { t_s, failure, .. }) = e.clone() else {
+        panic!("expected a dynamics failure, got {e}");
+    };
+    assert!(matches!(failure, Failure::Tumbling { total_angle_deg } if total_angle_deg > 90.0));
+    assert!(t_s > 0.1 && t_s < 3.0, "t = {t_s}");
+    let msg = e.to_string();
+    assert!(msg.starts_with("the 6-DOF run failed at t = "), "{msg}");
+    assert!(
+        msg.contains("the body tumbled: total angle of attack"),
+        "{msg}"
+    );
+}
+
+#[test]
+fn leaving_the_atmosphere_model_is_reported_with_its_time() {
+    let mut sim = common::table1(0.0, 1.0, true);
+    sim.environment.units = Units::MKgS;
+    sim.environment.dynamic_pressure = DynamicPressure::Atmosphere {
+        launch_altitude: 19_990.0,
+    };
+    sim.initial.speed = 300.0;
+    sim.initial.flight_path_rad = 80f64.to_radians();
+    let e = sim.run(&common::grid(1.0, 0.01)).unwrap_err();
+    let SixdofError::Run(IntegrationFailure::Dynamics { t_s, failure, .. }) = e.clone() else {
+        panic!("expected a dynamics failure, got {e}");
+    };
+    assert!(matches!(failure, Failure::AtmosphereRange { .. }), "{e}");
+    // 10 m at 300 sin(80 deg) = 295 m/s: 0.034 s.
+    assert!(
+        (t_s - 10.0 / (300.0 * 80f64.to_radians().sin())).abs() < 2e-3,
+        "t = {t_s}"
+    );
+}
+
+#[test]
+fn too_few_steps_is_named() {
+    let mut sim = common::table1(2.0, 10.0, true);
+    sim.integrator.max_steps = 5;
+    let e = err(&sim);
+    assert!(
+        matches!(e, SixdofError::Run(IntegrationFailure::MaxSteps { .. })),
+        "{e}"
+    );
+    assert!(e.to_string().contains("more than 5 steps needed"), "{e}");
+}

@@ -1,0 +1,70 @@
+//! The report's Table I vehicle as a 6-DOF simulation, shared by the tests.
+
+#![allow(dead_code)]
+
+use sixdof::{
+    Aerodynamics, DynamicPressure, Environment, InertiaTensor, InitialConditions, IntegratorConfig,
+    OutputGrid, Reference, Simulation, Units, Vehicle,
+};
+
+pub const Q: f64 = 400.35;
+pub const V: f64 = 5000.0;
+pub const P: f64 = 37.7;
+
+/// Table I: tricyclic case when `delta_deg` = 2, epicyclic when 0.
+pub fn table1(delta_deg: f64, alpha0_deg: f64, gravity: bool) -> Simulation {
+    Simulation {
+        vehicle: Vehicle {
+            mass: 1.0,
+            inertia: InertiaTensor::axisymmetric(3.37, 101.0),
+            reference: Reference {
+                area: 0.442,
+                length: 0.75,
+            },
+        },
+        aero: Aerodynamics {
+            cm_alpha: -30.0,
+            cm_q_plus_alphadot: -1400.0,
+            cm_delta: 30.0,
+            delta_rad: delta_deg.to_radians(),
+            ..Default::default()
+        },
+        environment: Environment {
+            units: Units::FtSlugS,
+            gravity,
+            dynamic_pressure: DynamicPressure::Constant {
+                dynamic_pressure: Q,
+                speed: V,
+            },
+        },
+        initial: InitialConditions {
+            speed: V,
+            flight_path_rad: 1f64.to_radians(),
+            alpha_rad: alpha0_deg.to_radians(),
+            spin_rad_s: P,
+            ..Default::default()
+        },
+        integrator: IntegratorConfig::default(),
+    }
+}
+
+/// A body with no aerodynamics and no gravity.
+pub fn torque_free(inertia: InertiaTensor, rates: [f64; 3], rtol: f64) -> Simulation {
+    let mut sim = table1(0.0, 0.0, false);
+    sim.vehicle.inertia = inertia;
+    sim.aero = Aerodynamics::default();
+    sim.initial.spin_rad_s = rates[0];
+    sim.initial.alpha_dot_rad_s = rates[1];
+    sim.initial.beta_dot_rad_s = -rates[2];
+    sim.integrator.rtol = rtol;
+    sim.integrator.atol = rtol * 1e-2;
+    sim
+}
+
+pub fn grid(t_end_s: f64, dt_s: f64) -> OutputGrid {
+    OutputGrid {
+        t0_s: 0.0,
+        dt_s,
+        len: (t_end_s / dt_s).round() as usize + 1,
+    }
+}
