@@ -188,7 +188,7 @@ pub struct SixdofSection {
     /// Relative tolerance [1e-10].
     #[serde(default = "default_rtol")]
     pub rtol: f64,
-    /// Absolute tolerance on the scaled state [1e-12].
+    /// Absolute tolerance on the scaled state [1e-10].
     #[serde(default = "default_atol")]
     pub atol: f64,
     /// Most steps [100000].

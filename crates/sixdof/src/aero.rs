@@ -130,11 +130,13 @@ impl Aerodynamics {
         } else {
             transverse.atan2(v_b[0])
         };
-        let f = self.angle_law.factor(alpha_t, transverse / speed);
-        let (vn, wn) = (v_b[1] / speed, v_b[2] / speed);
+        let inv_speed = 1.0 / speed;
+        let f = self.angle_law.factor(alpha_t, transverse * inv_speed);
+        let (vn, wn) = (v_b[1] * inv_speed, v_b[2] * inv_speed);
         let qs = qbar * s;
         let qsd = qs * d;
-        let rate = qsd * d / (2.0 * v_ref);
+        let d_over_2v = 0.5 * d / v_ref;
+        let rate = qsd * d_over_2v;
         let cm_alpha = self.cm_alpha + self.cm_alpha3 * alpha_t * alpha_t;
         let static_ = cm_alpha * qsd * f;
         let magnus = self.cm_pbeta * rate * w[0] * f;
@@ -145,7 +147,7 @@ impl Aerodynamics {
             self.phi_delta_rad.sin_cos()
         };
         let moment = Vector3::new(
-            (self.cl_p * w[0] * d / (2.0 * v_ref) + self.cl_delta * self.fin_cant_rad) * qsd,
+            (self.cl_p * w[0] * d_over_2v + self.cl_delta * self.fin_cant_rad) * qsd,
             static_ * wn + self.cm_q_plus_alphadot * rate * w[1] + magnus * vn + trim * cos_phi,
             -static_ * vn + self.cm_q_plus_alphadot * rate * w[2] + magnus * wn + trim * sin_phi,
         );

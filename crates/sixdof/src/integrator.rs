@@ -7,6 +7,7 @@
 //! | no events | [`Dynamics::check_state`] runs after every accepted step (through `solout`) and stops the run with its reason (e.g. tumbling) |
 //! | one scalar rtol and atol for all components | the solver integrates the scaled state y_i / s_i with [`Dynamics::scales`] s_i, so the error of component i is held to about atol s_i + rtol \|y_i\| |
 //! | the dense output of Dop853 and Dopri5 is inaccurate (in ode_solvers 0.6.2 it stays near 1e-6 relative whatever the tolerance, while the step end points follow it: see the test `adaptive_methods_follow_their_tolerance_on_the_grid`), and its grid is built by repeated addition of dx | the adaptive methods integrate each output interval [t_k, t_k+1] as its own solve with step-end output, ending exactly on the grid point; t_k = t0 + k dt is computed by multiplication, and each interval starts with the mean step of the one before |
+//! | Dop853's nodes c12 and c13 are 0 instead of 1 in ode_solvers 0.6.2, so a right-hand side that depends on t explicitly is evaluated at the wrong time in stage 12 | the rigid body's equations are autonomous (flat earth, steady atmosphere): their derivative ignores t, which the solver passes only to stages; a non-autonomous [`Dynamics`] should use Dopri5 or Rk4 |
 //! | Rk4 stores every step, at x advanced by repeated addition | Rk4 integrates in units of its own step, h = dt / steps_per_output, so every step lands on an integer and every `steps_per_output`-th is a grid point |
 //!
 //! The state is a fixed-size `SVector<f64, N>`, so no step allocates for
@@ -46,6 +47,9 @@ pub enum Failure {
 }
 
 /// A system of ordinary differential equations y' = f(t, y) that can fail.
+///
+/// With [`Method::Dop853`] f must not depend on t explicitly (see the module
+/// docs: a node of ode_solvers 0.6.2's tableau is wrong).
 pub trait Dynamics<const N: usize> {
     /// The derivative f(t, y). Must not allocate.
     fn derivative(&self, t: f64, y: &SVector<f64, N>) -> Result<SVector<f64, N>, Failure>;
@@ -111,7 +115,7 @@ impl Default for IntegratorConfig {
         Self {
             method: Method::Dop853,
             rtol: 1e-10,
-            atol: 1e-12,
+            atol: 1e-10,
             max_steps: 100_000,
             rk4_steps_per_output: 16,
         }
@@ -282,6 +286,16 @@ impl<D: Dynamics<N>, const N: usize> System<f64, SVector<f64, N>> for Scaled<'_,
 
     fn solout(&mut self, tau: f64, z: &SVector<f64, N>, _dz: &SVector<f64, N>) -> bool {
         let t = self.time(tau);
+        if let Some(component) = z.iter().position(|v| !v.is_finite()) {
+            // A fixed-step method carried a failed evaluation into the state:
+            // stop, keeping the failure that caused it.
+            if self.failure.get().is_none() {
+                self.failure
+                    .set(Some((t, Failure::NonFinite { component })));
+            }
+            self.stopped.set(true);
+            return true;
+        }
         match self.dynamics.check_state(t, &self.unscale(z)) {
             Ok(()) => {
                 // The step was accepted: a failure recorded in one of its

@@ -22,7 +22,7 @@
 //! ```
 //!
 //! The last term of e' pulls |e| back to 1 at the rate 2k, with
-//! k = |w| + 1 1/s, without changing the attitude that e represents (R is
+//! k = [`NORM_GAIN`], without changing the attitude that e represents (R is
 //! built from e/|e|); the exact solution has |e| = 1 and is unchanged by it.
 
 use crate::aero::{Aerodynamics, Reference};
@@ -34,6 +34,11 @@ use crate::integrator::{Dynamics, Failure};
 use crate::units::Units;
 use nalgebra::{Matrix3, SVector, Vector3, Vector4};
 use serde::{Deserialize, Serialize};
+
+/// k in the quaternion-norm correction k (1 - |e|^2) e (1/s): fast enough
+/// to hold |e| to the local truncation error, slow against any step the
+/// error control takes (2k h << 1).
+pub const NORM_GAIN: f64 = 10.0;
 
 /// The 6-DOF state vector (see the module docs for the layout).
 pub type State = SVector<f64, 14>;
@@ -164,6 +169,7 @@ pub struct RigidBody {
     j: Matrix3<f64>,
     j_inv: Matrix3<f64>,
     gravity: Vector3<f64>,
+    inverse_mass: f64,
 }
 
 impl RigidBody {
@@ -189,6 +195,7 @@ impl RigidBody {
             j,
             j_inv,
             gravity: Vector3::new(0.0, 0.0, g),
+            inverse_mass: 1.0 / vehicle.mass,
         })
     }
 
@@ -271,10 +278,9 @@ impl Dynamics<14> for RigidBody {
             .aero
             .loads(&v_b, &w, qbar, v_ref, &self.vehicle.reference);
 
-        let accel = r * loads.force / self.vehicle.mass + self.gravity;
+        let accel = r * loads.force * self.inverse_mass + self.gravity;
         let w_dot = self.j_inv * (loads.moment - w.cross(&(self.j * w)));
-        let k = w.norm() + 1.0;
-        let e_dot = quaternion_rate(&e_raw, &w) + k * (1.0 - e_raw.norm_squared()) * e_raw;
+        let e_dot = quaternion_rate(&e_raw, &w) + NORM_GAIN * (1.0 - e_raw.norm_squared()) * e_raw;
 
         let mut dy = State::zeros();
         dy.fixed_rows_mut::<3>(POSITION).copy_from(&v_i);

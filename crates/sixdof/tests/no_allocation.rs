@@ -1,0 +1,86 @@
+//! The right-hand side must not allocate: counted with a global allocator.
+
+use sixdof::{
+    Aerodynamics, AngleLaw, DynamicPressure, Dynamics, Environment, InertiaTensor,
+    InitialConditions, Reference, RigidBody, Units, Vehicle,
+};
+use std::alloc::{GlobalAlloc, Layout, System};
+use std::sync::atomic::{AtomicUsize, Ordering};
+
+struct Counting;
+
+static ALLOCATIONS: AtomicUsize = AtomicUsize::new(0);
+
+// SAFETY: forwards to the system allocator unchanged, only counting calls.
+unsafe impl GlobalAlloc for Counting {
+    unsafe fn alloc(&self, layout: Layout) -> *mut u8 {
+        ALLOCATIONS.fetch_add(1, Ordering::SeqCst);
+        // SAFETY: the caller upholds `GlobalAlloc::alloc`'s contract.
+        unsafe { System.alloc(layout) }
+    }
+
+    unsafe fn dealloc(&self, ptr: *mut u8, layout: Layout) {
+        // SAFETY: `ptr` came from `alloc` above with this layout.
+        unsafe { System.dealloc(ptr, layout) }
+    }
+}
+
+#[global_allocator]
+static GLOBAL: Counting = Counting;
+
+#[test]
+fn rigid_body_derivative_does_not_allocate() {
+    let vehicle = Vehicle {
+        mass: 50.0,
+        inertia: InertiaTensor {
+            ixy: 0.05,
+            ixz: -0.08,
+            ..InertiaTensor::axisymmetric(3.37, 101.0)
+        },
+        reference: Reference {
+            area: 0.442,
+            length: 0.75,
+        },
+    };
+    let aero = Aerodynamics {
+        cm_alpha: -30.0,
+        cm_alpha3: -50.0,
+        cm_q_plus_alphadot: -1400.0,
+        cm_pbeta: 2.0,
+        cm_delta: 30.0,
+        delta_rad: 0.03,
+        phi_delta_rad: 0.4,
+        cl_p: -0.1,
+        cl_delta: 0.2,
+        fin_cant_rad: 0.01,
+        cn_alpha: 10.0,
+        c_axial: 0.3,
+        angle_law: AngleLaw::LinearTotalAngle,
+    };
+    let environment = Environment {
+        units: Units::FtSlugS,
+        gravity: true,
+        dynamic_pressure: DynamicPressure::Atmosphere {
+            launch_altitude: 1000.0,
+        },
+    };
+    let body = RigidBody::new(vehicle, aero, environment).unwrap();
+    let y = InitialConditions {
+        speed: 3000.0,
+        flight_path_rad: 0.2,
+        alpha_rad: 0.1,
+        beta_rad: -0.05,
+        spin_rad_s: 30.0,
+        ..Default::default()
+    }
+    .state();
+    let before = ALLOCATIONS.load(Ordering::SeqCst);
+    let mut sum = 0.0;
+    for k in 0..1000 {
+        sum += body.derivative(k as f64 * 1e-3, &y).unwrap()[10];
+        body.check_state(0.0, &y).unwrap();
+    }
+    let after = ALLOCATIONS.load(Ordering::SeqCst);
+    assert!(sum.is_finite());
+    assert_eq!(after - before, 0, "the right-hand side allocated");
+}
