@@ -50,25 +50,8 @@ The case-file format is described in README.md.";
 
 #[derive(Debug, Args)]
 struct SixdofArgs {
-    /// Case files (TOML).
-    #[arg(required = true, value_name = "CASE.toml")]
-    cases: Vec<PathBuf>,
-
-    /// End of the time grid in seconds [default: the case's run.t_end_s].
-    #[arg(long, value_name = "S")]
-    t_end: Option<f64>,
-
-    /// Spacing of the output grid in seconds [default: the case's run.dt_s].
-    #[arg(long, value_name = "S")]
-    dt: Option<f64>,
-
-    /// Write the time history (t_s,alpha_deg,beta_deg,total_angle_deg,p_rad_s,...) to FILE; one case only.
-    #[arg(long, value_name = "FILE")]
-    csv: Option<PathBuf>,
-
-    /// Print one JSON object per case (one per line): final state and step statistics.
-    #[arg(long)]
-    json: bool,
+    #[command(flatten)]
+    common: CaseArgs,
 }
 
 const THEORY_EXAMPLES: &str = "\
@@ -86,15 +69,12 @@ Examples:
 
 The case-file format is described in README.md.";
 
+/// What every per-case command takes: the cases, the grid, the output form.
 #[derive(Debug, Args)]
-struct TheoryArgs {
+struct CaseArgs {
     /// Case files (TOML).
     #[arg(required = true, value_name = "CASE.toml")]
     cases: Vec<PathBuf>,
-
-    /// Form of the solution: exact, vaughn-full, vaughn-simplified or epicyclic.
-    #[arg(long, short, default_value = "exact", value_parser = parse_method, value_name = "M")]
-    method: Method,
 
     /// End of the time grid in seconds [default: the case's run.t_end_s].
     #[arg(long, value_name = "S")]
@@ -104,13 +84,23 @@ struct TheoryArgs {
     #[arg(long, value_name = "S")]
     dt: Option<f64>,
 
-    /// Write the time history (t_s,alpha_deg,beta_deg,total_angle_deg) to FILE; one case only.
+    /// Write the time history to FILE (columns in README.md); one case only.
     #[arg(long, value_name = "FILE")]
     csv: Option<PathBuf>,
 
     /// Print one JSON object per case (one per line) instead of the table.
     #[arg(long)]
     json: bool,
+}
+
+#[derive(Debug, Args)]
+struct TheoryArgs {
+    #[command(flatten)]
+    common: CaseArgs,
+
+    /// Form of the solution: exact, vaughn-full, vaughn-simplified or epicyclic.
+    #[arg(long, short, default_value = "exact", value_parser = parse_method, value_name = "M")]
+    method: Method,
 
     /// Also write DIR/<case name>/theory.json and theory.csv for each case.
     #[arg(long, value_name = "DIR")]
@@ -124,12 +114,8 @@ fn parse_method(s: &str) -> Result<Method, String> {
 fn main() -> ExitCode {
     let cli = Cli::parse();
     let result = match cli.command {
-        Command::Theory(args) => each_case(&args.cases, args.csv.is_some(), args.json, |p| {
-            theory_one(&args, p)
-        }),
-        Command::Sixdof(args) => each_case(&args.cases, args.csv.is_some(), args.json, |p| {
-            sixdof_one(&args, p)
-        }),
+        Command::Theory(args) => each_case(&args.common, |p| theory_one(&args, p)),
+        Command::Sixdof(args) => each_case(&args.common, |p| sixdof_one(&args.common, p)),
     };
     match result {
         Ok(code) => code,
@@ -149,14 +135,14 @@ fn is_broken_pipe(e: &anyhow::Error) -> bool {
 
 /// Runs `one` on every case and prints what it returns; a case that fails
 /// is reported on stderr and the others go on (exit code 1 at the end).
-fn each_case(
-    cases: &[PathBuf],
-    single_csv: bool,
-    json: bool,
-    one: impl Fn(&Path) -> Result<String>,
-) -> Result<ExitCode> {
-    if single_csv && cases.len() > 1 {
-        bail!("--csv writes one history: give one case file, or use --out DIR for several");
+fn each_case(args: &CaseArgs, one: impl Fn(&Path) -> Result<String>) -> Result<ExitCode> {
+    let CaseArgs {
+        cases, csv, json, ..
+    } = args;
+    if csv.is_some() && cases.len() > 1 {
+        bail!(
+            "--csv writes one history: give one case file (theory --out DIR writes one per case)"
+        );
     }
     let stdout = std::io::stdout();
     let mut failures = 0;
@@ -164,7 +150,7 @@ fn each_case(
         match one(path) {
             Ok(output) => {
                 let mut out = stdout.lock();
-                if n > 0 && !json {
+                if n > 0 && !*json {
                     writeln!(out)?;
                 }
                 out.write_all(output.as_bytes())?;
@@ -184,7 +170,7 @@ fn each_case(
 }
 
 /// Runs one case through the 6-DOF, writes its history, and returns what to print.
-fn sixdof_one(args: &SixdofArgs, path: &Path) -> Result<String> {
+fn sixdof_one(args: &CaseArgs, path: &Path) -> Result<String> {
     let case = Case::load(path)?;
     let grid = case.grid_with(path, args.t_end, args.dt)?;
     let run = case.run_sixdof(path, &grid)?;
@@ -202,13 +188,14 @@ fn sixdof_one(args: &SixdofArgs, path: &Path) -> Result<String> {
 
 /// Solves one case, writes its files, and returns what to print.
 fn theory_one(args: &TheoryArgs, path: &Path) -> Result<String> {
+    let common = &args.common;
     let case = Case::load(path)?;
-    let grid = case.grid_with(path, args.t_end, args.dt)?;
+    let grid = case.grid_with(path, common.t_end, common.dt)?;
     let (coefficients, solution) = case.solve(path, args.method)?;
     let report = TheoryReport::new(&case, &coefficients, &solution, &grid);
     let json = serde_json::to_string(&report)?;
 
-    if let Some(csv) = &args.csv {
+    if let Some(csv) = &common.csv {
         write_atomic(csv, |w| Ok(write_history_csv(&solution, &grid, w)?))
             .with_context(|| format!("{}: cannot write the history", csv.display()))?;
     }
@@ -224,7 +211,7 @@ fn theory_one(args: &TheoryArgs, path: &Path) -> Result<String> {
         })
         .with_context(|| format!("{}: cannot write the results", case_dir.display()))?;
     }
-    Ok(if args.json {
+    Ok(if common.json {
         json + "\n"
     } else {
         report.table()

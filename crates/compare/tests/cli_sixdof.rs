@@ -1,28 +1,9 @@
 //! `tricyclic-compare sixdof` end to end: JSON keys and step statistics, the
 //! CSV history on the run grid, and a failing run's message.
 
-use std::path::{Path, PathBuf};
-use std::process::{Command, Output};
+mod common;
 
-fn case(name: &str) -> PathBuf {
-    Path::new(env!("CARGO_MANIFEST_DIR"))
-        .join("../../cases")
-        .join(name)
-}
-
-fn run(args: &[&str]) -> Output {
-    Command::new(env!("CARGO_BIN_EXE_tricyclic-compare"))
-        .args(args)
-        .output()
-        .expect("the binary runs")
-}
-
-fn scratch(name: &str) -> PathBuf {
-    let dir = std::env::temp_dir().join(format!("cli-sixdof-{}-{name}", std::process::id()));
-    let _ = std::fs::remove_dir_all(&dir);
-    std::fs::create_dir_all(&dir).unwrap();
-    dir
-}
+use common::{case, run, scratch};
 
 #[test]
 fn sixdof_json_has_the_final_state_and_step_statistics() {
@@ -60,7 +41,7 @@ fn sixdof_json_has_the_final_state_and_step_statistics() {
 
 #[test]
 fn sixdof_csv_columns_and_grid() {
-    let dir = scratch("csv");
+    let dir = scratch("sixdof-csv");
     let csv = dir.join("s.csv");
     let out = run(&[
         "sixdof",
@@ -98,7 +79,7 @@ fn sixdof_csv_columns_and_grid() {
 
 #[test]
 fn tumbling_run_fails_with_time_and_reason() {
-    let dir = scratch("tumble");
+    let dir = scratch("sixdof-tumble");
     let bad = dir.join("unstable.toml");
     let text = std::fs::read_to_string(case("vaughn1968_epicyclic.toml")).unwrap();
     let text = text

@@ -1,29 +1,10 @@
 //! `tricyclic-compare theory` end to end: JSON keys and the report's numbers,
 //! the CSV history, output directories, and errors with non-zero exits.
 
-use std::path::{Path, PathBuf};
-use std::process::{Command, Output};
+mod common;
 
-fn bin() -> Command {
-    Command::new(env!("CARGO_BIN_EXE_tricyclic-compare"))
-}
-
-fn case(name: &str) -> PathBuf {
-    Path::new(env!("CARGO_MANIFEST_DIR"))
-        .join("../../cases")
-        .join(name)
-}
-
-fn run(args: &[&str]) -> Output {
-    bin().args(args).output().expect("the binary runs")
-}
-
-fn scratch(name: &str) -> PathBuf {
-    let dir = std::env::temp_dir().join(format!("cli-theory-{}-{name}", std::process::id()));
-    let _ = std::fs::remove_dir_all(&dir);
-    std::fs::create_dir_all(&dir).unwrap();
-    dir
-}
+use common::{bin, case, run, scratch};
+use std::path::Path;
 
 fn json(args: &[&str]) -> serde_json::Value {
     let out = run(args);
@@ -107,7 +88,7 @@ fn theory_table_names_every_section() {
 
 #[test]
 fn theory_csv_is_on_the_run_grid() {
-    let dir = scratch("csv");
+    let dir = scratch("theory-csv");
     let csv = dir.join("h.csv");
     let out = run(&[
         "theory",
@@ -141,7 +122,7 @@ fn theory_csv_is_on_the_run_grid() {
 
 #[test]
 fn theory_out_writes_each_case_deterministically() {
-    let dir = scratch("out");
+    let dir = scratch("theory-out");
     let args = |d: &Path| {
         vec![
             "theory".to_owned(),
@@ -184,7 +165,7 @@ fn missing_case_file_fails_with_its_name() {
 
 #[test]
 fn bad_case_fails_but_the_others_still_run() {
-    let dir = scratch("bad");
+    let dir = scratch("theory-bad");
     let bad = dir.join("bad.toml");
     let text = std::fs::read_to_string(case("vaughn1968_tricyclic.toml")).unwrap();
     std::fs::write(&bad, text.replace("ix = 3.37 ", "ix = -3.37")).unwrap();

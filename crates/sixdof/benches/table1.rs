@@ -2,53 +2,16 @@
 //! cost of one right-hand-side evaluation.
 
 use criterion::{Criterion, criterion_group, criterion_main};
-use sixdof::{
-    Aerodynamics, DynamicPressure, Dynamics, Environment, InertiaTensor, InitialConditions,
-    IntegratorConfig, OutputGrid, Reference, RigidBody, Simulation, Units, Vehicle,
-};
+use sixdof::{Dynamics, OutputGrid, RigidBody};
 use std::hint::black_box;
 
-fn table1() -> Simulation {
-    Simulation {
-        vehicle: Vehicle {
-            mass: 1.0,
-            inertia: InertiaTensor::axisymmetric(3.37, 101.0),
-            reference: Reference {
-                area: 0.442,
-                length: 0.75,
-            },
-        },
-        aero: Aerodynamics {
-            cm_alpha: -30.0,
-            cm_q_plus_alphadot: -1400.0,
-            cm_delta: 30.0,
-            delta_rad: 2f64.to_radians(),
-            ..Default::default()
-        },
-        environment: Environment {
-            units: Units::FtSlugS,
-            gravity: true,
-            dynamic_pressure: DynamicPressure::Constant {
-                dynamic_pressure: 400.35,
-                speed: 5000.0,
-            },
-        },
-        initial: InitialConditions {
-            speed: 5000.0,
-            flight_path_rad: 1f64.to_radians(),
-            alpha_rad: 10f64.to_radians(),
-            spin_rad_s: 37.7,
-            ..Default::default()
-        },
-        integrator: IntegratorConfig {
-            rtol: 1e-10,
-            ..Default::default()
-        },
-    }
-}
+#[path = "../tests/common/mod.rs"]
+mod common;
 
 fn run(c: &mut Criterion) {
-    let sim = table1();
+    // Table I tricyclic case as the report ran it, at the default rtol = 1e-10.
+    let sim = common::table1(2.0, 10.0, true);
+    assert_eq!(sim.integrator.rtol, 1e-10);
     let grid = OutputGrid {
         t0_s: 0.0,
         dt_s: 0.05,
