@@ -272,6 +272,9 @@ pub struct Case {
     /// `[sixdof]`.
     #[serde(default)]
     pub sixdof: SixdofSection,
+    /// `[check]`: regression limits for `tricyclic-compare check`.
+    #[serde(default)]
+    pub check: Option<crate::check::CheckSection>,
 }
 
 /// Most points a run grid may have.

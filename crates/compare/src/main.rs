@@ -3,8 +3,11 @@
 
 use anyhow::{Context, Result, bail};
 use clap::{Args, Parser, Subcommand};
+use compare::batch;
 use compare::case::Case;
+use compare::comparison::{Comparison, Summary};
 use compare::output::{write_atomic, write_dir_atomic};
+use compare::patterns;
 use compare::simulation::{self, SixdofReport};
 use compare::theory::{TheoryReport, write_history_csv};
 use std::io::Write;
@@ -33,6 +36,101 @@ enum Command {
     /// Run case files through the nonlinear rigid-body 6-DOF.
     #[command(after_help = SIXDOF_EXAMPLES)]
     Sixdof(SixdofArgs),
+    /// Compare theory and 6-DOF on case files: errors, figures, batch report.
+    #[command(after_help = RUN_EXAMPLES)]
+    Run(RunArgs),
+    /// Compare every case in a directory (default cases/) into results/: the main job.
+    RunAll(RunAllArgs),
+    /// Check each case's error against the limits in its [check] table.
+    Check(CheckArgs),
+    /// Draw the report's characteristic-motion families (its Figures 10 and 11).
+    Patterns(PatternsArgs),
+    /// Draw the arm diagram of a case at one time (the report's Figure 9).
+    Arms(ArmsArgs),
+}
+
+const RUN_EXAMPLES: &str = "\
+For each case, writes DIR/<case name>/:
+  history.csv     theory and 6-DOF angles and the error of every method on the grid
+  summary.json    the theory report, 6-DOF step statistics, error metrics per method
+  alpha_beta.svg  alpha against beta: theory markers, 6-DOF line (Figures 5 and 6)
+  error.svg       |xi_theory - xi_6dof| against time, one line per method
+and DIR/summary.csv, one row per case. The error is measured as in the report:
+rel_max = max |xi_theory - xi_6dof| / max |xi_6dof| over the grid.
+
+Examples:
+  tricyclic-compare run cases/vaughn1968_tricyclic.toml --out /tmp/tri
+  tricyclic-compare run cases/*.toml --method vaughn-simplified --t-end 3";
+
+#[derive(Debug, Args)]
+struct RunArgs {
+    /// Case files (TOML).
+    #[arg(required = true, value_name = "CASE.toml")]
+    cases: Vec<PathBuf>,
+
+    /// Output directory.
+    #[arg(long, default_value = "results", value_name = "DIR")]
+    out: PathBuf,
+
+    /// The theory method whose error is `error` in summary.json.
+    #[arg(long, short, default_value = "exact", value_parser = parse_method, value_name = "M")]
+    method: Method,
+
+    /// End of the time grid in seconds [default: the case's run.t_end_s].
+    #[arg(long, value_name = "S")]
+    t_end: Option<f64>,
+
+    /// Spacing of the time grid in seconds [default: the case's run.dt_s].
+    #[arg(long, value_name = "S")]
+    dt: Option<f64>,
+}
+
+#[derive(Debug, Args)]
+struct RunAllArgs {
+    /// Directory of case files; every *.toml in it is run, in name order.
+    #[arg(long, default_value = "cases", value_name = "DIR")]
+    cases: PathBuf,
+
+    /// Output directory.
+    #[arg(long, default_value = "results", value_name = "DIR")]
+    out: PathBuf,
+}
+
+#[derive(Debug, Args)]
+struct CheckArgs {
+    /// Case files (TOML), each with a [check] table.
+    #[arg(required = true, value_name = "CASE.toml")]
+    cases: Vec<PathBuf>,
+
+    /// The method the [check] table's top-level limits apply to.
+    #[arg(long, short, default_value = "exact", value_parser = parse_method, value_name = "M")]
+    method: Method,
+}
+
+#[derive(Debug, Args)]
+struct PatternsArgs {
+    /// Output directory for figure10_zero_roll.svg and figure11_rolling.svg.
+    #[arg(long, default_value = "results/patterns", value_name = "DIR")]
+    out: PathBuf,
+}
+
+#[derive(Debug, Args)]
+struct ArmsArgs {
+    /// Case file (TOML).
+    #[arg(value_name = "CASE.toml")]
+    case: PathBuf,
+
+    /// The time of the diagram (s).
+    #[arg(long, value_name = "T")]
+    at: f64,
+
+    /// Form of the solution.
+    #[arg(long, short, default_value = "exact", value_parser = parse_method, value_name = "M")]
+    method: Method,
+
+    /// Output file [default: arms_<case name>_t<T>.svg].
+    #[arg(long, value_name = "FILE")]
+    out: Option<PathBuf>,
 }
 
 const SIXDOF_EXAMPLES: &str = "\
@@ -116,6 +214,11 @@ fn main() -> ExitCode {
     let result = match cli.command {
         Command::Theory(args) => each_case(&args.common, |p| theory_one(&args, p)),
         Command::Sixdof(args) => each_case(&args.common, |p| sixdof_one(&args.common, p)),
+        Command::Run(args) => run(&args.cases, &args.out, args.method, args.t_end, args.dt),
+        Command::RunAll(args) => run_all(&args),
+        Command::Check(args) => check(&args),
+        Command::Patterns(args) => patterns::draw(&args.out).map(|()| ExitCode::SUCCESS),
+        Command::Arms(args) => arms(&args),
     };
     match result {
         Ok(code) => code,
@@ -216,4 +319,130 @@ fn theory_one(args: &TheoryArgs, path: &Path) -> Result<String> {
     } else {
         report.table()
     })
+}
+
+/// Compares each case, writes its directory, then `summary.csv` of those that
+/// succeeded; a failing case is reported and the others go on.
+fn run(
+    cases: &[PathBuf],
+    out: &Path,
+    method: Method,
+    t_end: Option<f64>,
+    dt: Option<f64>,
+) -> Result<ExitCode> {
+    let mut summaries = Vec::new();
+    let mut failures = 0;
+    let stdout = std::io::stdout();
+    for path in cases {
+        let one = || -> Result<Summary> {
+            let case = Case::load(path)?;
+            let cmp = Comparison::run(&case, path, method, t_end, dt)?;
+            let dir = out.join(&case.name);
+            write_dir_atomic(&dir, |tmp| cmp.write_files(tmp, path))
+                .with_context(|| format!("{}: cannot write the results", dir.display()))?;
+            Ok(cmp.summary())
+        };
+        match one() {
+            Ok(summary) => {
+                let mut o = stdout.lock();
+                writeln!(o, "{}", summary.table())?;
+                summaries.push(summary);
+            }
+            Err(e) => {
+                eprintln!("tricyclic-compare: error: {e:#}");
+                failures += 1;
+            }
+        }
+    }
+    std::fs::create_dir_all(out).with_context(|| format!("{}: cannot create", out.display()))?;
+    let csv = out.join("summary.csv");
+    write_atomic(&csv, |w| Ok(batch::write_summary_csv(&summaries, w)?))
+        .with_context(|| format!("{}: cannot write", csv.display()))?;
+    Ok(if failures == 0 {
+        ExitCode::SUCCESS
+    } else {
+        ExitCode::FAILURE
+    })
+}
+
+/// Every `*.toml` in a directory, in name order.
+fn case_files(dir: &Path) -> Result<Vec<PathBuf>> {
+    let mut files: Vec<PathBuf> = std::fs::read_dir(dir)
+        .with_context(|| format!("{}: cannot read the case directory", dir.display()))?
+        .filter_map(|e| e.ok().map(|e| e.path()))
+        .filter(|p| p.extension().is_some_and(|x| x == "toml"))
+        .collect();
+    files.sort();
+    if files.is_empty() {
+        bail!("{}: no *.toml case files", dir.display());
+    }
+    Ok(files)
+}
+
+fn run_all(args: &RunAllArgs) -> Result<ExitCode> {
+    run(
+        &case_files(&args.cases)?,
+        &args.out,
+        Method::Exact,
+        None,
+        None,
+    )
+}
+
+/// Compares each case and checks it against its [check] table.
+fn check(args: &CheckArgs) -> Result<ExitCode> {
+    let mut failed = 0;
+    for path in &args.cases {
+        let one = || -> Result<bool> {
+            let case = Case::load(path)?;
+            let Some(limits) = case.check.clone() else {
+                bail!("{}: no [check] table to check against", path.display());
+            };
+            let summary = Comparison::run(&case, path, args.method, None, None)?.summary();
+            let mut pass = true;
+            for v in limits.verdicts(&summary) {
+                println!("{}", v.line);
+                pass &= v.pass;
+            }
+            Ok(pass)
+        };
+        match one() {
+            Ok(true) => {}
+            Ok(false) => failed += 1,
+            Err(e) => {
+                println!("FAIL {}: {e:#}", path.display());
+                failed += 1;
+            }
+        }
+    }
+    if failed == 0 {
+        println!("all {} cases pass", args.cases.len());
+        Ok(ExitCode::SUCCESS)
+    } else {
+        println!("{failed} of {} cases fail", args.cases.len());
+        Ok(ExitCode::FAILURE)
+    }
+}
+
+/// The arm diagram of one case at one time.
+fn arms(args: &ArmsArgs) -> Result<ExitCode> {
+    let case = Case::load(&args.case)?;
+    let (_, solution) = case.solve(&args.case, args.method)?;
+    if !(args.at.is_finite() && args.at >= 0.0) {
+        bail!("--at must be a finite time >= 0, got {}", args.at);
+    }
+    let n = 400;
+    let path: Vec<num_complex::Complex64> = (0..=n)
+        .map(|k| solution.xi(args.at * k as f64 / n as f64))
+        .collect();
+    let file = args
+        .out
+        .clone()
+        .unwrap_or_else(|| PathBuf::from(format!("arms_{}_t{}.svg", case.name, args.at)));
+    let title = format!("{}: arms at t = {} s ({})", case.name, args.at, args.method);
+    let svg = compare::plots::arms(&title, &solution, args.at, &path)?;
+    write_atomic(&file, |w| Ok(w.write_all(svg.as_bytes())?))
+        .with_context(|| format!("{}: cannot write the arm diagram", file.display()))?;
+    println!("{}", file.display());
+    Ok(ExitCode::SUCCESS)
 }

@@ -1,0 +1,103 @@
+//! The batch report `summary.csv`: one row per case with every error metric
+//! of every method, the theory's validity indicators and the 6-DOF's step
+//! statistics. The file a batch user opens first.
+//!
+//! Columns: `case`, `method`, `shape`, `trend`, `s_g`, `tau`,
+//! `lambda_over_omega`, `damping_in_radical`, `binomial`, `p_over_omega1`,
+//! `trim_amplification`, `rhs_evals`, `accepted_steps`, `rejected_steps`, then
+//! for each method M (with `-` written `_`) `M_rel_max`, `M_max_abs_deg`,
+//! `M_rms_deg`, `M_t_at_max_s`, `M_alpha_max_abs_deg`, `M_beta_max_abs_deg`
+//! (empty where the method does not apply).
+
+use crate::comparison::{MethodError, Summary};
+use std::io::Write;
+use tricyclic::Method;
+
+/// The header of `summary.csv`.
+pub fn header() -> Vec<String> {
+    let mut h: Vec<String> = [
+        "case",
+        "method",
+        "shape",
+        "trend",
+        "s_g",
+        "tau",
+        "lambda_over_omega",
+        "damping_in_radical",
+        "binomial",
+        "p_over_omega1",
+        "trim_amplification",
+        "rhs_evals",
+        "accepted_steps",
+        "rejected_steps",
+    ]
+    .map(String::from)
+    .to_vec();
+    for m in Method::ALL {
+        let m = m.name().replace('-', "_");
+        for metric in [
+            "rel_max",
+            "max_abs_deg",
+            "rms_deg",
+            "t_at_max_s",
+            "alpha_max_abs_deg",
+            "beta_max_abs_deg",
+        ] {
+            h.push(format!("{m}_{metric}"));
+        }
+    }
+    h
+}
+
+fn opt(x: Option<f64>) -> String {
+    x.map_or(String::new(), |v| v.to_string())
+}
+
+/// One row of `summary.csv`.
+pub fn row(s: &Summary) -> Vec<String> {
+    let st = &s.theory.stability;
+    let v = &st.validity;
+    let mut r = vec![
+        s.case.clone(),
+        s.method.to_string(),
+        s.theory.classification.shape.to_string(),
+        s.theory.classification.trend.to_string(),
+        opt(s.theory.s_g),
+        opt(s.theory.tau),
+        v.lambda_over_omega.to_string(),
+        v.damping_in_radical.to_string(),
+        v.binomial.to_string(),
+        st.resonance.p_over_omega1.to_string(),
+        st.resonance.trim_amplification.to_string(),
+        s.sixdof.rhs_evals.to_string(),
+        s.sixdof.accepted_steps.to_string(),
+        s.sixdof.rejected_steps.to_string(),
+    ];
+    for m in Method::ALL {
+        match s.error_by_method.get(&m) {
+            Some(MethodError::Metrics(e)) => r.extend(
+                [
+                    e.rel_max,
+                    e.max_abs_deg,
+                    e.rms_deg,
+                    e.t_at_max_s,
+                    e.alpha_max_abs_deg,
+                    e.beta_max_abs_deg,
+                ]
+                .map(|x| x.to_string()),
+            ),
+            _ => r.extend(std::iter::repeat_n(String::new(), 6)),
+        }
+    }
+    r
+}
+
+/// Writes `summary.csv` for `summaries`, in the order given.
+pub fn write_summary_csv(summaries: &[Summary], out: impl Write) -> std::io::Result<()> {
+    let mut w = csv::Writer::from_writer(out);
+    w.write_record(header())?;
+    for s in summaries {
+        w.write_record(row(s))?;
+    }
+    w.flush()
+}

@@ -1,0 +1,313 @@
+//! Theory against 6-DOF on one case: both on the case's time grid, the error
+//! of every theory method (SPEC section 7), and the files `run` writes.
+//!
+//! # Files, in `DIR/<case name>/`
+//!
+//! - `history.csv`: `t_s,alpha_theory_deg,beta_theory_deg,alpha_6dof_deg,beta_6dof_deg,total_angle_6dof_deg,err_deg`,
+//!   then `xi_beta_6dof_deg,xi_alpha_6dof_deg` and `err_<method>_deg` for every
+//!   method. The theory columns are the chosen method's; the 6-DOF angles are
+//!   alpha = atan2(w_nr, u), beta = asin(v_nr/V) in the non-rolling frame;
+//!   `err_deg` = |xi_theory - xi_6| with xi_6 in total-angle form.
+//! - `summary.json`: `case`, `description`, `method`, `theory` (as
+//!   `theory --json`), `sixdof` (`rhs_evals`, `accepted_steps`,
+//!   `rejected_steps`), `error` (the chosen method's [`ErrorMetrics`]) and
+//!   `error_by_method` (the metrics of every method, or `{"error": why}` for a
+//!   method that does not apply, e.g. Vaughn's forms for a gyroscopically
+//!   unstable body).
+//! - `alpha_beta.svg`: the report's Figures 5 and 6, alpha against beta.
+//! - `error.svg`: err_deg against time, one line per method.
+
+use crate::case::{Case, CaseError};
+use crate::metrics::ErrorMetrics;
+use crate::plots;
+use crate::theory::TheoryReport;
+use num_complex::Complex64;
+use serde::Serialize;
+use std::collections::BTreeMap;
+use std::io::Write;
+use std::path::Path;
+use tricyclic::{Coefficients, Method, Solution, TimeGrid};
+
+/// The 6-DOF's step statistics.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize)]
+pub struct SixdofStats {
+    /// Right-hand-side evaluations.
+    pub rhs_evals: u64,
+    /// Accepted steps.
+    pub accepted_steps: u64,
+    /// Rejected steps.
+    pub rejected_steps: u64,
+}
+
+/// One method's error, or why the method does not apply.
+#[derive(Debug, Clone, PartialEq, Serialize)]
+#[serde(untagged)]
+pub enum MethodError {
+    /// The metrics.
+    Metrics(ErrorMetrics),
+    /// The method has no solution for this case.
+    NotApplicable {
+        /// Why.
+        error: String,
+    },
+}
+
+impl MethodError {
+    /// The metrics, if the method applies.
+    pub fn metrics(&self) -> Option<&ErrorMetrics> {
+        match self {
+            MethodError::Metrics(m) => Some(m),
+            MethodError::NotApplicable { .. } => None,
+        }
+    }
+}
+
+/// `summary.json`.
+#[derive(Debug, Clone, PartialEq, Serialize)]
+pub struct Summary {
+    /// Case name.
+    pub case: String,
+    /// Case description.
+    pub description: String,
+    /// The chosen method.
+    pub method: Method,
+    /// The chosen method's theory report.
+    pub theory: TheoryReport,
+    /// 6-DOF step statistics.
+    pub sixdof: SixdofStats,
+    /// The chosen method's error.
+    pub error: ErrorMetrics,
+    /// Every method's error, keyed by method name.
+    pub error_by_method: BTreeMap<Method, MethodError>,
+}
+
+/// A finished comparison of one case.
+#[derive(Debug, Clone)]
+pub struct Comparison {
+    /// The case.
+    pub case: Case,
+    /// The grid both models were evaluated on.
+    pub grid: TimeGrid,
+    /// The theory's coefficients.
+    pub coefficients: Coefficients,
+    /// The chosen method.
+    pub method: Method,
+    /// Every method's solution, or why it has none.
+    pub solutions: BTreeMap<Method, Result<Solution, String>>,
+    /// The 6-DOF samples on the grid.
+    pub sixdof: sixdof::Run,
+}
+
+/// Points of the finer grid used for the figures' 6-DOF lines, per grid step.
+const PLOT_REFINEMENT: usize = 10;
+/// Most points in a figure's line.
+const PLOT_MAX_POINTS: usize = 20_000;
+
+impl Comparison {
+    /// Runs the theory (every method) and the 6-DOF on the case's grid, or on
+    /// one with `t_end_s` and `dt_s` overridden. Fails when the chosen method
+    /// or the 6-DOF fails.
+    pub fn run(
+        case: &Case,
+        path: &Path,
+        method: Method,
+        t_end_s: Option<f64>,
+        dt_s: Option<f64>,
+    ) -> Result<Self, CaseError> {
+        let grid = case.grid_with(path, t_end_s, dt_s)?;
+        let (coefficients, _) = case.solve(path, method)?;
+        let solutions = Method::ALL
+            .into_iter()
+            .map(|m| {
+                let s = Solution::new(&coefficients, &case.initial_conditions(), m)
+                    .map_err(|e| e.to_string());
+                (m, s)
+            })
+            .collect();
+        let sixdof = case.run_sixdof(path, &grid)?;
+        Ok(Self {
+            case: case.clone(),
+            grid,
+            coefficients,
+            method,
+            solutions,
+            sixdof,
+        })
+    }
+
+    /// The chosen method's solution (it exists: [`Self::run`] checked it).
+    pub fn solution(&self) -> &Solution {
+        match self.solutions.get(&self.method) {
+            Some(Ok(s)) => s,
+            _ => unreachable!("Comparison::run fails when the chosen method has no solution"),
+        }
+    }
+
+    /// xi_6 on the grid (rad).
+    pub fn sixdof_xi(&self) -> Vec<Complex64> {
+        self.sixdof.samples.iter().map(|s| s.xi).collect()
+    }
+
+    /// A method's xi on the grid (rad).
+    pub fn theory_xi(&self, solution: &Solution) -> Vec<Complex64> {
+        let mut xi = vec![Complex64::new(0.0, 0.0); self.grid.len()];
+        solution.for_each_on_grid(&self.grid, |k, z| xi[k] = z);
+        xi
+    }
+
+    /// Every method's error.
+    pub fn error_by_method(&self) -> BTreeMap<Method, MethodError> {
+        let times: Vec<f64> = self.grid.times().collect();
+        let six = self.sixdof_xi();
+        self.solutions
+            .iter()
+            .map(|(&m, s)| {
+                let e = match s {
+                    Ok(sol) => {
+                        MethodError::Metrics(ErrorMetrics::new(&times, &self.theory_xi(sol), &six))
+                    }
+                    Err(why) => MethodError::NotApplicable { error: why.clone() },
+                };
+                (m, e)
+            })
+            .collect()
+    }
+
+    /// The contents of `summary.json`.
+    pub fn summary(&self) -> Summary {
+        let error_by_method = self.error_by_method();
+        let error = *error_by_method[&self.method]
+            .metrics()
+            .expect("the chosen method has a solution");
+        let stats = self.sixdof.stats;
+        Summary {
+            case: self.case.name.clone(),
+            description: self.case.description.clone(),
+            method: self.method,
+            theory: TheoryReport::new(&self.case, &self.coefficients, self.solution(), &self.grid),
+            sixdof: SixdofStats {
+                rhs_evals: stats.rhs_evals,
+                accepted_steps: stats.accepted_steps,
+                rejected_steps: stats.rejected_steps,
+            },
+            error,
+            error_by_method,
+        }
+    }
+
+    /// Writes `history.csv` (columns in the module docs).
+    pub fn write_history_csv(&self, out: impl Write) -> std::io::Result<()> {
+        let mut w = csv::Writer::from_writer(out);
+        let mut header: Vec<String> = [
+            "t_s",
+            "alpha_theory_deg",
+            "beta_theory_deg",
+            "alpha_6dof_deg",
+            "beta_6dof_deg",
+            "total_angle_6dof_deg",
+            "err_deg",
+            "xi_beta_6dof_deg",
+            "xi_alpha_6dof_deg",
+        ]
+        .map(String::from)
+        .to_vec();
+        header.extend(Method::ALL.map(|m| format!("err_{}_deg", m.name().replace('-', "_"))));
+        w.write_record(&header)?;
+        let chosen = self.theory_xi(self.solution());
+        let others: Vec<Option<Vec<Complex64>>> = Method::ALL
+            .iter()
+            .map(|m| self.solutions[m].as_ref().ok().map(|s| self.theory_xi(s)))
+            .collect();
+        for (k, s) in self.sixdof.samples.iter().enumerate() {
+            let th = chosen[k];
+            let mut row: Vec<f64> = vec![
+                self.grid.time(k),
+                th.im.to_degrees(),
+                th.re.to_degrees(),
+                s.alpha_rad.to_degrees(),
+                s.beta_rad.to_degrees(),
+                s.total_angle_rad.to_degrees(),
+                (th - s.xi).norm().to_degrees(),
+                s.xi.re.to_degrees(),
+                s.xi.im.to_degrees(),
+            ];
+            row.extend(others.iter().map(|xi| {
+                xi.as_ref()
+                    .map_or(f64::NAN, |xi| (xi[k] - s.xi).norm().to_degrees())
+            }));
+            w.serialize(row)?;
+        }
+        w.flush()
+    }
+
+    /// Writes the four files into `dir` (which exists and is empty).
+    pub fn write_files(&self, dir: &Path, path: &Path) -> anyhow::Result<()> {
+        let mut json = serde_json::to_string_pretty(&self.summary())?;
+        json.push('\n');
+        std::fs::write(dir.join("summary.json"), json)?;
+        let file = std::fs::File::create(dir.join("history.csv"))?;
+        self.write_history_csv(std::io::BufWriter::new(file))?;
+        let fine = self.fine_run(path)?;
+        std::fs::write(dir.join("alpha_beta.svg"), plots::alpha_beta(self, &fine)?)?;
+        std::fs::write(dir.join("error.svg"), plots::error(self, &fine)?)?;
+        Ok(())
+    }
+
+    /// The 6-DOF on a grid [`PLOT_REFINEMENT`] times finer, for smooth lines.
+    pub fn fine_run(&self, path: &Path) -> Result<(TimeGrid, sixdof::Run), CaseError> {
+        let n = ((self.grid.len() - 1) * PLOT_REFINEMENT).clamp(1, PLOT_MAX_POINTS - 1);
+        let fine = TimeGrid::with_len(
+            self.grid.t0_s(),
+            (self.grid.t_end_s() - self.grid.t0_s()) / n as f64,
+            n + 1,
+        )
+        .map_err(|source| CaseError::Theory {
+            path: path.to_owned(),
+            source,
+        })?;
+        let run = self.case.run_sixdof(path, &fine)?;
+        Ok((fine, run))
+    }
+}
+
+impl Summary {
+    /// The short table `run` prints for a case.
+    pub fn table(&self) -> String {
+        use std::fmt::Write as _;
+        let mut s = String::new();
+        // Writing to a String cannot fail.
+        let _ = writeln!(
+            s,
+            "{}  ({}; 6-DOF {} steps, {} right-hand sides)",
+            self.case,
+            self.theory.classification,
+            self.sixdof.accepted_steps,
+            self.sixdof.rhs_evals
+        );
+        let _ = writeln!(
+            s,
+            "  {:<18} {:>10} {:>13} {:>11} {:>11}",
+            "method", "rel_max", "max_abs_deg", "rms_deg", "t_at_max_s"
+        );
+        for (m, e) in &self.error_by_method {
+            let mark = if *m == self.method { "*" } else { " " };
+            match e {
+                MethodError::Metrics(e) => {
+                    let _ = writeln!(
+                        s,
+                        "{mark} {:<18} {:>9.4}% {:>13.6} {:>11.6} {:>11.4}",
+                        m.name(),
+                        100.0 * e.rel_max,
+                        e.max_abs_deg,
+                        e.rms_deg,
+                        e.t_at_max_s
+                    );
+                }
+                MethodError::NotApplicable { error } => {
+                    let _ = writeln!(s, "{mark} {:<18} not applicable: {error}", m.name());
+                }
+            }
+        }
+        s
+    }
+}

@@ -1,0 +1,96 @@
+//! How far the theory is from the 6-DOF: the comparison metrics of SPEC
+//! section 7.
+//!
+//! On one time grid, d(t_k) = |xi_theory(t_k) - xi_6(t_k)| with xi_6 the
+//! 6-DOF's complex yaw in total-angle form. Then
+//!
+//! | metric | definition |
+//! |---|---|
+//! | `max_abs_deg` | max_k d |
+//! | `rel_max` | max_k d / max_k \|xi_6\| (the report's "approximately 1.5%") |
+//! | `rms_deg` | sqrt(mean_k d^2) |
+//! | `t_at_max_s` | the first t_k where d is largest |
+//! | `alpha_max_abs_deg` | max_k \|Im xi_theory - Im xi_6\| |
+//! | `beta_max_abs_deg` | max_k \|Re xi_theory - Re xi_6\| |
+
+use num_complex::Complex64;
+use serde::{Deserialize, Serialize};
+
+/// The error of one theory method against the 6-DOF.
+#[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
+pub struct ErrorMetrics {
+    /// Largest |xi_theory - xi_6| (deg).
+    pub max_abs_deg: f64,
+    /// max |xi_theory - xi_6| / max |xi_6|.
+    pub rel_max: f64,
+    /// Root mean square of |xi_theory - xi_6| (deg).
+    pub rms_deg: f64,
+    /// Time of the largest difference (s).
+    pub t_at_max_s: f64,
+    /// Largest alpha difference (deg).
+    pub alpha_max_abs_deg: f64,
+    /// Largest beta difference (deg).
+    pub beta_max_abs_deg: f64,
+}
+
+impl ErrorMetrics {
+    /// The metrics of `theory` against `sixdof` (both rad) at `times`.
+    /// The three slices have the same, non-zero length.
+    pub fn new(times: &[f64], theory: &[Complex64], sixdof: &[Complex64]) -> Self {
+        debug_assert!(
+            times.len() == theory.len() && theory.len() == sixdof.len() && !times.is_empty()
+        );
+        let mut max_d = 0.0_f64;
+        let mut t_at_max = times.first().copied().unwrap_or(0.0);
+        let mut max_xi = 0.0_f64;
+        let mut sum_sq = 0.0;
+        let (mut max_alpha, mut max_beta) = (0.0_f64, 0.0_f64);
+        for ((&t, th), six) in times.iter().zip(theory).zip(sixdof) {
+            let diff = th - six;
+            let d = diff.norm();
+            if d > max_d {
+                max_d = d;
+                t_at_max = t;
+            }
+            max_xi = max_xi.max(six.norm());
+            sum_sq += d * d;
+            max_alpha = max_alpha.max(diff.im.abs());
+            max_beta = max_beta.max(diff.re.abs());
+        }
+        Self {
+            max_abs_deg: max_d.to_degrees(),
+            rel_max: if max_xi > 0.0 {
+                max_d / max_xi
+            } else {
+                f64::INFINITY
+            },
+            rms_deg: (sum_sq / times.len() as f64).sqrt().to_degrees(),
+            t_at_max_s: t_at_max,
+            alpha_max_abs_deg: max_alpha.to_degrees(),
+            beta_max_abs_deg: max_beta.to_degrees(),
+        }
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn metrics_of_a_known_difference() {
+        let times = [0.0, 1.0, 2.0];
+        let six = [
+            Complex64::new(0.0, 0.1),
+            Complex64::new(0.0, 0.2),
+            Complex64::new(0.0, 0.1),
+        ];
+        let th = [six[0], six[1] + Complex64::new(0.003, 0.004), six[2]];
+        let m = ErrorMetrics::new(&times, &th, &six);
+        assert!((m.max_abs_deg - 0.005f64.to_degrees()).abs() < 1e-12);
+        assert!((m.rel_max - 0.025).abs() < 1e-12);
+        assert!((m.rms_deg - (0.005f64 / 3f64.sqrt()).to_degrees()).abs() < 1e-12);
+        assert_eq!(m.t_at_max_s, 1.0);
+        assert!((m.alpha_max_abs_deg - 0.004f64.to_degrees()).abs() < 1e-12);
+        assert!((m.beta_max_abs_deg - 0.003f64.to_degrees()).abs() < 1e-12);
+    }
+}
