@@ -472,6 +472,18 @@ impl Case {
         v.within("initial.beta_deg", ic.beta_deg, -90.0, 90.0)?;
         v.finite("initial.alpha_dot_deg_s", ic.alpha_dot_deg_s)?;
         v.finite("initial.beta_dot_deg_s", ic.beta_dot_deg_s)?;
+        if let Some(check) = &self.check {
+            v.positive("check.max_rel", check.max_rel)?;
+            if let Some(limit) = check.max_abs_deg {
+                v.positive("check.max_abs_deg", limit)?;
+            }
+            for (method, limits) in &check.methods {
+                v.positive(&format!("check.methods.{method}.max_rel"), limits.max_rel)?;
+                if let Some(limit) = limits.max_abs_deg {
+                    v.positive(&format!("check.methods.{method}.max_abs_deg"), limit)?;
+                }
+            }
+        }
         self.grid_with(path, None, None)?;
         Ok(())
     }
@@ -586,8 +598,24 @@ impl Case {
             })
     }
 
-    /// The theory's coefficients (SPEC section 3).
+    /// The theory's coefficients (SPEC section 3). Products of inertia enter
+    /// as their equivalent body-fixed trim moment p^2 (-Ixz + i Ixy), added to
+    /// the aerodynamic one (derived in `sixdof::inertia`), so the linear theory
+    /// sees the same mass asymmetry as the 6-DOF.
     pub fn coefficients(&self) -> Result<Coefficients, TricyclicError> {
+        let c = self.aerodynamic_coefficients()?;
+        let tilt = self
+            .inertia()
+            .equivalent_trim_moment(self.flight.spin_rad_s);
+        if tilt == num_complex::Complex64::new(0.0, 0.0) {
+            Ok(c)
+        } else {
+            c.with_body_fixed_moment(tilt)
+        }
+    }
+
+    /// The coefficients from the aerodynamic data alone.
+    fn aerodynamic_coefficients(&self) -> Result<Coefficients, TricyclicError> {
         Coefficients::from_aero(
             &Vehicle {
                 ix: self.vehicle.ix,

@@ -94,6 +94,10 @@ struct RunAllArgs {
     /// Output directory.
     #[arg(long, default_value = "results", value_name = "DIR")]
     out: PathBuf,
+
+    /// Also replace the results table between the markers in this README.
+    #[arg(long, value_name = "FILE")]
+    readme: Option<PathBuf>,
 }
 
 #[derive(Debug, Args)]
@@ -214,7 +218,9 @@ fn main() -> ExitCode {
     let result = match cli.command {
         Command::Theory(args) => each_case(&args.common, |p| theory_one(&args, p)),
         Command::Sixdof(args) => each_case(&args.common, |p| sixdof_one(&args.common, p)),
-        Command::Run(args) => run(&args.cases, &args.out, args.method, args.t_end, args.dt),
+        Command::Run(args) => {
+            run(&args.cases, &args.out, args.method, args.t_end, args.dt).map(|(code, _)| code)
+        }
         Command::RunAll(args) => run_all(&args),
         Command::Check(args) => check(&args),
         Command::Patterns(args) => patterns::draw(&args.out).map(|()| ExitCode::SUCCESS),
@@ -321,6 +327,9 @@ fn theory_one(args: &TheoryArgs, path: &Path) -> Result<String> {
     })
 }
 
+/// A compared case: its summary and its `[check]` rel_max limit, if any.
+type Compared = (Summary, Option<f64>);
+
 /// Compares each case, writes its directory, then `summary.csv` of those that
 /// succeeded; a failing case is reported and the others go on.
 fn run(
@@ -329,24 +338,26 @@ fn run(
     method: Method,
     t_end: Option<f64>,
     dt: Option<f64>,
-) -> Result<ExitCode> {
+) -> Result<(ExitCode, Vec<Compared>)> {
     let mut summaries = Vec::new();
+    let mut limits = Vec::new();
     let mut failures = 0;
     let stdout = std::io::stdout();
     for path in cases {
-        let one = || -> Result<Summary> {
+        let one = || -> Result<(Summary, Option<f64>)> {
             let case = Case::load(path)?;
             let cmp = Comparison::run(&case, path, method, t_end, dt)?;
             let dir = out.join(&case.name);
             write_dir_atomic(&dir, |tmp| cmp.write_files(tmp, path))
                 .with_context(|| format!("{}: cannot write the results", dir.display()))?;
-            Ok(cmp.summary())
+            Ok((cmp.summary(), case.check.map(|c| c.max_rel)))
         };
         match one() {
-            Ok(summary) => {
+            Ok((summary, limit)) => {
                 let mut o = stdout.lock();
                 writeln!(o, "{}", summary.table())?;
                 summaries.push(summary);
+                limits.push(limit);
             }
             Err(e) => {
                 eprintln!("tricyclic-compare: error: {e:#}");
@@ -358,11 +369,12 @@ fn run(
     let csv = out.join("summary.csv");
     write_atomic(&csv, |w| Ok(batch::write_summary_csv(&summaries, w)?))
         .with_context(|| format!("{}: cannot write", csv.display()))?;
-    Ok(if failures == 0 {
+    let code = if failures == 0 {
         ExitCode::SUCCESS
     } else {
         ExitCode::FAILURE
-    })
+    };
+    Ok((code, summaries.into_iter().zip(limits).collect()))
 }
 
 /// Every `*.toml` in a directory, in name order.
@@ -379,14 +391,36 @@ fn case_files(dir: &Path) -> Result<Vec<PathBuf>> {
     Ok(files)
 }
 
+/// The main job: every case into `out`, the batch table `summary.md`, the
+/// characteristic-motion figures, and optionally the README's table.
 fn run_all(args: &RunAllArgs) -> Result<ExitCode> {
-    run(
+    let (code, done) = run(
         &case_files(&args.cases)?,
         &args.out,
         Method::Exact,
         None,
         None,
-    )
+    )?;
+    let (summaries, limits): (Vec<Summary>, Vec<Option<f64>>) = done.into_iter().unzip();
+    let table = batch::markdown_table(&summaries, &limits);
+    let md = args.out.join("summary.md");
+    write_atomic(&md, |w| Ok(w.write_all(table.as_bytes())?))
+        .with_context(|| format!("{}: cannot write", md.display()))?;
+    patterns::draw(&args.out.join("patterns"))?;
+    if let Some(readme) = &args.readme {
+        let text = std::fs::read_to_string(readme)
+            .with_context(|| format!("{}: cannot read", readme.display()))?;
+        let Some(updated) = batch::replace_readme_table(&text, &table) else {
+            bail!(
+                "{}: no results-table markers ({})",
+                readme.display(),
+                batch::README_START
+            );
+        };
+        write_atomic(readme, |w| Ok(w.write_all(updated.as_bytes())?))
+            .with_context(|| format!("{}: cannot write", readme.display()))?;
+    }
+    Ok(code)
 }
 
 /// Compares each case and checks it against its [check] table.

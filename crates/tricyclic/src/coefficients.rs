@@ -153,6 +153,34 @@ impl Coefficients {
         })
     }
 
+    /// Adds a body-fixed transverse moment `extra` = M_y + i M_z (for example
+    /// the equivalent trim of a principal-axis tilt, p^2 (-Ixz + i Ixy)) to
+    /// the trim forcing, so that M_delta delta e^{i phi_delta} becomes
+    /// M_delta delta e^{i phi_delta} + extra. The result keeps that form: M_delta
+    /// is unchanged when non-zero (delta and phi_delta absorb the sum),
+    /// otherwise it becomes 1 per rad and delta the sum's size.
+    pub fn with_body_fixed_moment(&self, extra: Complex64) -> Result<Self> {
+        finite("extra moment (real part)", extra.re)?;
+        finite("extra moment (imaginary part)", extra.im)?;
+        let d = self.d;
+        let total = Complex64::from_polar(d.m_delta * d.delta_rad, d.phi_delta_rad) + extra;
+        let mut out = d;
+        if d.m_delta != 0.0 {
+            out.delta_rad = total.norm() / d.m_delta.abs();
+            out.phi_delta_rad = total.arg()
+                - if d.m_delta < 0.0 {
+                    std::f64::consts::PI
+                } else {
+                    0.0
+                };
+        } else {
+            out.m_delta = 1.0;
+            out.delta_rad = total.norm();
+            out.phi_delta_rad = total.arg();
+        }
+        Self::new(out)
+    }
+
     /// The validated dimensional derivatives.
     pub fn derivatives(&self) -> &DimensionalDerivatives {
         &self.d
@@ -205,6 +233,29 @@ impl Coefficients {
 #[cfg(test)]
 mod tests {
     use super::*;
+
+    #[test]
+    fn a_body_fixed_moment_adds_to_the_trim_forcing() {
+        let c = crate::reference::table1(2.0);
+        let extra = Complex64::new(-30.0, 45.0);
+        let i = c.derivatives().i;
+        let with = c.with_body_fixed_moment(extra).unwrap();
+        assert!((with.n3() - (c.n3() + Complex64::i() * extra / i)).norm() < 1e-15);
+        assert_eq!(with.derivatives().m_delta, c.derivatives().m_delta);
+        let none = crate::reference::table1(0.0);
+        let mut d = *none.derivatives();
+        d.m_delta = 0.0;
+        let with = Coefficients::new(d)
+            .unwrap()
+            .with_body_fixed_moment(extra)
+            .unwrap();
+        assert!((with.n3() - Complex64::i() * extra / i).norm() < 1e-15);
+        let mut d = *c.derivatives();
+        d.m_delta = -d.m_delta;
+        let neg = Coefficients::new(d).unwrap();
+        let with = neg.with_body_fixed_moment(extra).unwrap();
+        assert!((with.n3() - (neg.n3() + Complex64::i() * extra / i)).norm() < 1e-14);
+    }
 
     #[test]
     fn n_coefficients_follow_eq73_to_75() {
