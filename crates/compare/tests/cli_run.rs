@@ -154,3 +154,60 @@ fn check_passes_and_fails_on_the_limits() {
     assert!(text.contains("1 of 1 cases fail"), "{text}");
     std::fs::remove_dir_all(dir).unwrap();
 }
+
+#[test]
+fn patterns_draw_the_report_families_with_their_classes() {
+    let dir = scratch("patterns");
+    let out = run(&["patterns", "--out", dir.to_str().unwrap()]);
+    assert!(
+        out.status.success(),
+        "{}",
+        String::from_utf8_lossy(&out.stderr)
+    );
+    let fig10 = std::fs::read_to_string(dir.join("figure10_zero_roll.svg")).unwrap();
+    for class in ["planar", "elliptical", "circular"] {
+        assert!(
+            fig10.contains(&format!(": {class}")),
+            "Figure 10 lacks a {class} panel"
+        );
+    }
+    let fig11 = std::fs::read_to_string(dir.join("figure11_rolling.svg")).unwrap();
+    assert!(
+        fig11.contains("|K1 w1| = |K2 w2|"),
+        "Figure 11 lacks the cusp panel"
+    );
+    std::fs::remove_dir_all(dir).unwrap();
+}
+
+#[test]
+fn arms_draws_the_three_arms_head_to_tail() {
+    let dir = scratch("arms");
+    let file = dir.join("arms.svg");
+    let out = run(&[
+        "arms",
+        case("vaughn1968_tricyclic.toml").to_str().unwrap(),
+        "--at",
+        "0.5",
+        "--out",
+        file.to_str().unwrap(),
+    ]);
+    assert!(
+        out.status.success(),
+        "{}",
+        String::from_utf8_lossy(&out.stderr)
+    );
+    let svg = std::fs::read_to_string(&file).unwrap();
+    for label in ["K1 (nutation)", "K2 (precession)", "K3 (trim)", "t = 0.5 s"] {
+        assert!(svg.contains(label), "arm diagram lacks {label}");
+    }
+    let out = run(&[
+        "arms",
+        case("vaughn1968_tricyclic.toml").to_str().unwrap(),
+        "--at=-1",
+    ]);
+    assert_eq!(out.status.code(), Some(1));
+    assert!(
+        String::from_utf8_lossy(&out.stderr).contains("--at must be a finite time >= 0, got -1")
+    );
+    std::fs::remove_dir_all(dir).unwrap();
+}
