@@ -9,6 +9,7 @@ use compare::comparison::{Comparison, Summary};
 use compare::output::{write_atomic, write_dir_atomic};
 use compare::patterns;
 use compare::simulation::{self, SixdofReport};
+use compare::sweep;
 use compare::theory::{TheoryReport, write_history_csv};
 use std::io::Write;
 use std::path::{Path, PathBuf};
@@ -47,6 +48,62 @@ enum Command {
     Patterns(PatternsArgs),
     /// Draw the arm diagram of a case at one time (the report's Figure 9).
     Arms(ArmsArgs),
+    /// Run a parameter sweep: where the theory holds (parallel, resumable, shardable).
+    #[command(after_help = SWEEP_HELP)]
+    Sweep(SweepArgs),
+    /// Combine the output directories of a sharded sweep into one points.csv.
+    Merge(MergeArgs),
+}
+
+const SWEEP_HELP: &str = "\
+A sweep file names a base case and axes, each setting one case field by its
+dotted path (initial.alpha_deg, aero.cm_alpha3, flight.spin_rad_s,
+sixdof.angle_law, ...) over values = [...], linspace = [start, stop, num],
+logspace = [start, stop, num], random = [low, high] or latin = [low, high]
+(with [sampling] num and seed). The points are the product of the axes.
+
+Writes DIR/points.csv (one row per point, in point order), DIR/sweep.json and,
+for a whole sweep, the figures. Rows are journaled as points finish: after a
+crash or kill, rerun with --resume to run only the missing points.
+
+Examples:
+  tricyclic-compare sweep sweeps/small_angle.toml
+  tricyclic-compare sweep sweeps/envelope.toml --threads 2 --out /tmp/env
+  tricyclic-compare sweep big.toml --shard 3/16 --out shards/3
+  tricyclic-compare merge shards/* --out big";
+
+#[derive(Debug, Args)]
+struct SweepArgs {
+    /// The sweep file (TOML).
+    #[arg(value_name = "SWEEP.toml")]
+    sweep: PathBuf,
+
+    /// Output directory [default: results/sweeps/<sweep name>].
+    #[arg(long, value_name = "DIR")]
+    out: Option<PathBuf>,
+
+    /// Worker threads [default: one per core].
+    #[arg(long, value_name = "N")]
+    threads: Option<usize>,
+
+    /// Run only the points whose index is K modulo N (0 <= K < N).
+    #[arg(long, value_name = "K/N")]
+    shard: Option<sweep::Shard>,
+
+    /// Finish an interrupted sweep: run only the points not yet journaled.
+    #[arg(long)]
+    resume: bool,
+}
+
+#[derive(Debug, Args)]
+struct MergeArgs {
+    /// Shard output directories.
+    #[arg(required = true, value_name = "DIR")]
+    dirs: Vec<PathBuf>,
+
+    /// Output directory of the merged sweep.
+    #[arg(long, value_name = "DIR")]
+    out: PathBuf,
 }
 
 const RUN_EXAMPLES: &str = "\
@@ -225,6 +282,8 @@ fn main() -> ExitCode {
         Command::Check(args) => check(&args),
         Command::Patterns(args) => patterns::draw(&args.out).map(|()| ExitCode::SUCCESS),
         Command::Arms(args) => arms(&args),
+        Command::Sweep(args) => run_sweep(&args),
+        Command::Merge(args) => merge(&args),
     };
     match result {
         Ok(code) => code,
@@ -478,5 +537,41 @@ fn arms(args: &ArmsArgs) -> Result<ExitCode> {
     write_atomic(&file, |w| Ok(w.write_all(svg.as_bytes())?))
         .with_context(|| format!("{}: cannot write the arm diagram", file.display()))?;
     println!("{}", file.display());
+    Ok(ExitCode::SUCCESS)
+}
+
+fn run_sweep(args: &SweepArgs) -> Result<ExitCode> {
+    use std::io::IsTerminal;
+    let sweep = sweep::Sweep::load(&args.sweep)?;
+    if args.threads == Some(0) {
+        bail!("--threads must be >= 1, got 0");
+    }
+    let shard = args.shard.unwrap_or(sweep::Shard { k: 0, n: 1 });
+    let out = args
+        .out
+        .clone()
+        .unwrap_or_else(|| PathBuf::from("results/sweeps").join(&sweep.file.name));
+    let options = sweep::RunOptions {
+        out: out.clone(),
+        threads: args.threads,
+        shard,
+        resume: args.resume,
+        progress: std::io::stderr().is_terminal(),
+    };
+    let failed = sweep::run(&sweep, &options)?;
+    if shard.n == 1 {
+        compare::sweep_plots::draw(&out, &sweep.file.method)?;
+    }
+    eprintln!(
+        "{}: {} points, {failed} failed",
+        out.join("points.csv").display(),
+        sweep.points.len().div_ceil(shard.n)
+    );
+    Ok(ExitCode::SUCCESS)
+}
+
+fn merge(args: &MergeArgs) -> Result<ExitCode> {
+    sweep::merge(&args.dirs, &args.out)?;
+    eprintln!("{}", args.out.join("points.csv").display());
     Ok(ExitCode::SUCCESS)
 }

@@ -1,0 +1,365 @@
+//! Figures of a finished sweep, from its `points.csv`.
+//!
+//! - One numeric axis (and any number of text axes, such as the angle law):
+//!   `rel_max.svg`, `max_abs_deg.svg` and `rms_deg.svg` against the axis, one
+//!   line per method, or, with a text axis, one line per text value for the
+//!   sweep's method; the rel_max figure marks the report's 1.5 % on a
+//!   logarithmic scale.
+//! - Two numeric axes: `rel_max_map.svg`, a heat map of the method's rel_max
+//!   (log colour scale) with the 1.5 % contour drawn between the cells on
+//!   either side of it.
+//!
+//! Failed points are left out (gaps in a line, grey cells in a map).
+
+use anyhow::{Context, Result, anyhow};
+use plotters::prelude::*;
+use std::collections::BTreeMap;
+use std::path::Path;
+use tricyclic::Method;
+
+/// The report's "approximately 1.5%".
+pub const REPORT_AGREEMENT: f64 = 0.015;
+
+const COLORS: [RGBColor; 6] = [
+    RGBColor(31, 119, 180),
+    RGBColor(214, 39, 40),
+    RGBColor(44, 160, 44),
+    RGBColor(148, 103, 189),
+    RGBColor(255, 127, 14),
+    RGBColor(23, 190, 207),
+];
+
+fn plot_err<E: std::fmt::Debug>(e: E) -> anyhow::Error {
+    anyhow!("drawing failed: {e:?}")
+}
+
+/// `points.csv` as columns of text.
+struct Table {
+    header: Vec<String>,
+    rows: Vec<Vec<String>>,
+}
+
+impl Table {
+    fn read(file: &Path) -> Result<Self> {
+        let mut r = csv::Reader::from_path(file)
+            .with_context(|| format!("{}: cannot read", file.display()))?;
+        let header = r.headers()?.iter().map(str::to_owned).collect();
+        let rows = r
+            .records()
+            .map(|rec| rec.map(|r| r.iter().map(str::to_owned).collect()))
+            .collect::<Result<_, _>>()?;
+        Ok(Self { header, rows })
+    }
+
+    fn col(&self, name: &str) -> Option<usize> {
+        self.header.iter().position(|h| h == name)
+    }
+
+    fn num(&self, row: &[String], col: usize) -> Option<f64> {
+        row[col].parse::<f64>().ok().filter(|x| x.is_finite())
+    }
+}
+
+fn write_svg(file: &Path, svg: &str) -> Result<()> {
+    crate::output::write_atomic(file, |w| Ok(w.write_all(svg.as_bytes())?))
+}
+
+/// Draws the figures of the sweep in `dir` for `method`; writes nothing when
+/// the axes are neither of the two forms above.
+pub fn draw(dir: &Path, method: &Method) -> Result<()> {
+    let table = Table::read(&dir.join("points.csv"))?;
+    let first_metric = table
+        .col(&format!(
+            "{}_rel_max",
+            Method::Exact.name().replace('-', "_")
+        ))
+        .ok_or_else(|| anyhow!("{}: not a sweep's points.csv", dir.display()))?;
+    let axes: Vec<usize> = (1..first_metric).collect();
+    let numeric: Vec<usize> = axes
+        .iter()
+        .copied()
+        .filter(|&c| table.rows.iter().all(|r| r[c].parse::<f64>().is_ok()))
+        .collect();
+    let text: Vec<usize> = axes
+        .iter()
+        .copied()
+        .filter(|c| !numeric.contains(c))
+        .collect();
+    let m = method.name().replace('-', "_");
+    match numeric.as_slice() {
+        [x] => {
+            for (metric, mark) in [
+                ("rel_max", true),
+                ("max_abs_deg", false),
+                ("rms_deg", false),
+            ] {
+                let series = one_axis_series(&table, *x, &text, &m, metric)?;
+                let svg = line_plot(&table.header[*x], metric, &series, mark)?;
+                write_svg(&dir.join(format!("{metric}.svg")), &svg)?;
+            }
+        }
+        [x, y] if text.is_empty() => {
+            let col = table
+                .col(&format!("{m}_rel_max"))
+                .ok_or_else(|| anyhow!("no {m}_rel_max column"))?;
+            let svg = heat_map(&table, *x, *y, col, method)?;
+            write_svg(&dir.join("rel_max_map.svg"), &svg)?;
+        }
+        _ => {}
+    }
+    Ok(())
+}
+
+type Series = Vec<(String, Vec<(f64, Option<f64>)>)>;
+
+/// Lines of `metric` against column `x`: per method, or per text-axis value.
+fn one_axis_series(
+    table: &Table,
+    x: usize,
+    text: &[usize],
+    method: &str,
+    metric: &str,
+) -> Result<Series> {
+    let mut series: Series = Vec::new();
+    if text.is_empty() {
+        for m in Method::ALL {
+            let name = m.name().replace('-', "_");
+            let col = table
+                .col(&format!("{name}_{metric}"))
+                .ok_or_else(|| anyhow!("no {name}_{metric}"))?;
+            let pts = table
+                .rows
+                .iter()
+                .map(|r| (table.num(r, x).unwrap_or(f64::NAN), table.num(r, col)))
+                .collect();
+            series.push((m.name().to_owned(), pts));
+        }
+    } else {
+        let col = table
+            .col(&format!("{method}_{metric}"))
+            .ok_or_else(|| anyhow!("no {method}_{metric}"))?;
+        let mut groups: BTreeMap<String, Vec<(f64, Option<f64>)>> = BTreeMap::new();
+        for r in &table.rows {
+            let key = text
+                .iter()
+                .map(|&c| r[c].clone())
+                .collect::<Vec<_>>()
+                .join(", ");
+            groups
+                .entry(key)
+                .or_default()
+                .push((table.num(r, x).unwrap_or(f64::NAN), table.num(r, col)));
+        }
+        series.extend(groups.into_iter().map(|(k, mut v)| {
+            v.sort_by(|a, b| a.0.total_cmp(&b.0));
+            (format!("{} ({k})", method.replace('_', "-")), v)
+        }));
+    }
+    Ok(series)
+}
+
+fn line_plot(x_name: &str, metric: &str, series: &Series, mark_report: bool) -> Result<String> {
+    let xs = series
+        .iter()
+        .flat_map(|(_, p)| p.iter().map(|q| q.0))
+        .filter(|x| x.is_finite());
+    let (x0, x1) = xs.fold((f64::INFINITY, f64::NEG_INFINITY), |(a, b), x| {
+        (a.min(x), b.max(x))
+    });
+    let ys: Vec<f64> = series
+        .iter()
+        .flat_map(|(_, p)| p.iter().filter_map(|q| q.1))
+        .filter(|y| *y > 0.0)
+        .collect();
+    let (mut y0, mut y1) = ys
+        .iter()
+        .fold((f64::INFINITY, f64::NEG_INFINITY), |(a, b), &y| {
+            (a.min(y), b.max(y))
+        });
+    if mark_report {
+        y0 = y0.min(REPORT_AGREEMENT);
+        y1 = y1.max(REPORT_AGREEMENT);
+    }
+    if x0.partial_cmp(&x1) != Some(std::cmp::Ordering::Less)
+        || y0.is_nan()
+        || y1.is_nan()
+        || y0 > y1
+        || y0 <= 0.0
+    {
+        return Err(anyhow!("no finite, positive values of {metric} to plot"));
+    }
+    let (y0, y1) = (y0 / 1.5, y1 * 1.5);
+    let mut svg = String::new();
+    {
+        let root = SVGBackend::with_string(&mut svg, (900, 560)).into_drawing_area();
+        root.fill(&WHITE).map_err(plot_err)?;
+        let mut chart = ChartBuilder::on(&root)
+            .caption(format!("{metric} against {x_name}"), ("sans-serif", 22))
+            .margin(16)
+            .x_label_area_size(44)
+            .y_label_area_size(80)
+            .build_cartesian_2d(x0..x1, (y0..y1).log_scale())
+            .map_err(plot_err)?;
+        chart
+            .configure_mesh()
+            .x_desc(x_name)
+            .y_desc(metric)
+            .draw()
+            .map_err(plot_err)?;
+        for (i, (name, pts)) in series.iter().enumerate() {
+            let color = COLORS[i % COLORS.len()];
+            // Split at failed points, so that a gap shows them.
+            for run in pts.split(|p| p.1.is_none_or(|y| y <= 0.0)) {
+                let line: Vec<(f64, f64)> = run
+                    .iter()
+                    .map(|&(x, y)| (x, y.unwrap_or(f64::NAN)))
+                    .collect();
+                chart
+                    .draw_series(LineSeries::new(line, color.stroke_width(2)))
+                    .map_err(plot_err)?;
+            }
+            chart
+                .draw_series(pts.iter().filter_map(|&(x, y)| {
+                    y.filter(|y| *y > 0.0)
+                        .map(|y| Circle::new((x, y), 3, color.filled()))
+                }))
+                .map_err(plot_err)?
+                .label(name.as_str())
+                .legend(move |(x, y)| {
+                    PathElement::new(vec![(x, y), (x + 20, y)], color.stroke_width(2))
+                });
+        }
+        if mark_report {
+            chart
+                .draw_series(LineSeries::new(
+                    vec![(x0, REPORT_AGREEMENT), (x1, REPORT_AGREEMENT)],
+                    BLACK.stroke_width(1),
+                ))
+                .map_err(plot_err)?
+                .label("1.5 % (Vaughn 1968)")
+                .legend(|(x, y)| PathElement::new(vec![(x, y), (x + 20, y)], BLACK));
+        }
+        chart
+            .configure_series_labels()
+            .background_style(WHITE.mix(0.85))
+            .border_style(BLACK)
+            .position(SeriesLabelPosition::LowerRight)
+            .draw()
+            .map_err(plot_err)?;
+        root.present().map_err(plot_err)?;
+    }
+    Ok(svg)
+}
+
+/// The distinct values of a numeric column, ascending.
+fn levels(table: &Table, col: usize) -> Vec<f64> {
+    let mut v: Vec<f64> = table
+        .rows
+        .iter()
+        .filter_map(|r| table.num(r, col))
+        .collect();
+    v.sort_by(f64::total_cmp);
+    v.dedup();
+    v
+}
+
+fn heat_map(table: &Table, xc: usize, yc: usize, zc: usize, method: &Method) -> Result<String> {
+    let (xs, ys) = (levels(table, xc), levels(table, yc));
+    let index = |v: &[f64], x: f64| v.iter().position(|&u| u == x);
+    let mut z = vec![vec![None; ys.len()]; xs.len()];
+    for r in &table.rows {
+        if let (Some(x), Some(y)) = (table.num(r, xc), table.num(r, yc))
+            && let (Some(i), Some(j)) = (index(&xs, x), index(&ys, y))
+        {
+            z[i][j] = table.num(r, zc).filter(|v| *v > 0.0);
+        }
+    }
+    let logs: Vec<f64> = z.iter().flatten().flatten().map(|v| v.log10()).collect();
+    let (lo, hi) = logs
+        .iter()
+        .fold((f64::INFINITY, f64::NEG_INFINITY), |(a, b), &v| {
+            (a.min(v), b.max(v))
+        });
+    let span = (hi - lo).max(1e-9);
+    let colour = |v: f64| {
+        let t = ((v.log10() - lo) / span).clamp(0.0, 1.0);
+        // Blue (small error) to red (large).
+        RGBColor(
+            (40.0 + 215.0 * t) as u8,
+            (90.0 + 60.0 * (1.0 - (2.0 * t - 1.0).abs())) as u8,
+            (255.0 * (1.0 - t)) as u8,
+        )
+    };
+    let mut svg = String::new();
+    {
+        let root = SVGBackend::with_string(&mut svg, (820, 720)).into_drawing_area();
+        root.fill(&WHITE).map_err(plot_err)?;
+        let (nx, ny) = (xs.len() as f64, ys.len() as f64);
+        let mut chart = ChartBuilder::on(&root)
+            .caption(
+                format!(
+                    "{} rel_max: 1.5 % contour in black; colour log10 from {:.2} to {:.2}",
+                    method, lo, hi
+                ),
+                ("sans-serif", 18),
+            )
+            .margin(16)
+            .x_label_area_size(44)
+            .y_label_area_size(70)
+            .build_cartesian_2d(0.0..nx, 0.0..ny)
+            .map_err(plot_err)?;
+        let fmt = |v: &[f64], t: &f64| {
+            v.get(t.floor() as usize)
+                .map_or(String::new(), |x| format!("{x:.3}"))
+        };
+        chart
+            .configure_mesh()
+            .disable_mesh()
+            .x_desc(table.header[xc].as_str())
+            .y_desc(table.header[yc].as_str())
+            .x_label_formatter(&|t| fmt(&xs, t))
+            .y_label_formatter(&|t| fmt(&ys, t))
+            .draw()
+            .map_err(plot_err)?;
+        let cells = (0..xs.len()).flat_map(|i| (0..ys.len()).map(move |j| (i, j)));
+        chart
+            .draw_series(cells.map(|(i, j)| {
+                let fill = z[i][j].map_or(RGBColor(200, 200, 200), colour);
+                Rectangle::new(
+                    [(i as f64, j as f64), (i as f64 + 1.0, j as f64 + 1.0)],
+                    fill.filled(),
+                )
+            }))
+            .map_err(plot_err)?;
+        // The contour: cell edges between a value below and one at or above 1.5 %.
+        let above = |i: usize, j: usize| z[i][j].map(|v| v >= REPORT_AGREEMENT);
+        let mut edges = Vec::new();
+        for i in 0..xs.len() {
+            for j in 0..ys.len() {
+                if i + 1 < xs.len()
+                    && let (Some(a), Some(b)) = (above(i, j), above(i + 1, j))
+                    && a != b
+                {
+                    let x = (i + 1) as f64;
+                    edges.push(vec![(x, j as f64), (x, j as f64 + 1.0)]);
+                }
+                if j + 1 < ys.len()
+                    && let (Some(a), Some(b)) = (above(i, j), above(i, j + 1))
+                    && a != b
+                {
+                    let y = (j + 1) as f64;
+                    edges.push(vec![(i as f64, y), (i as f64 + 1.0, y)]);
+                }
+            }
+        }
+        chart
+            .draw_series(
+                edges
+                    .into_iter()
+                    .map(|e| PathElement::new(e, BLACK.stroke_width(3))),
+            )
+            .map_err(plot_err)?;
+        root.present().map_err(plot_err)?;
+    }
+    Ok(svg)
+}
