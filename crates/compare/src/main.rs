@@ -565,7 +565,9 @@ fn run_sweep(args: &SweepArgs) -> Result<ExitCode> {
     eprintln!(
         "{}: {} points, {failed} failed",
         out.join("points.csv").display(),
-        sweep.points.len().div_ceil(shard.n)
+        (0..sweep.points.len())
+            .filter(|k| k % shard.n == shard.k)
+            .count()
     );
     Ok(ExitCode::SUCCESS)
 }

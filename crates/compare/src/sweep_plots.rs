@@ -9,6 +9,11 @@
 //!   (log colour scale) with the 1.5 % contour drawn between the cells on
 //!   either side of it.
 //!
+//! - Whenever the coefficients change along the runs:
+//!   `rel_max_vs_coefficient_change.svg`, the method's rel_max against the
+//!   relative change of the coefficients per nutation period (log-log), for
+//!   the points where it exceeds 1e-9 (rounding in a constant flight).
+//!
 //! Failed points are left out (gaps in a line, grey cells in a map).
 
 use anyhow::{Context, Result, anyhow};
@@ -107,7 +112,98 @@ pub fn draw(dir: &Path, method: &Method) -> Result<()> {
         }
         _ => {}
     }
+    if let Some(c) = table.col("coefficient_change_per_period") {
+        let col = table
+            .col(&format!("{m}_rel_max"))
+            .ok_or_else(|| anyhow!("no {m}_rel_max column"))?;
+        let pts: Vec<(f64, Option<f64>)> = table
+            .rows
+            .iter()
+            .filter_map(|r| {
+                table
+                    .num(r, c)
+                    .filter(|x| *x > 1e-9)
+                    .map(|x| (x, table.num(r, col)))
+            })
+            .collect();
+        if pts.len() >= 2 {
+            let mut sorted = pts;
+            sorted.sort_by(|a, b| a.0.total_cmp(&b.0));
+            let svg = scatter_log(
+                "relative coefficient change per nutation period",
+                &format!("{} rel_max", method.name()),
+                &sorted,
+            )?;
+            write_svg(&dir.join("rel_max_vs_coefficient_change.svg"), &svg)?;
+        }
+    }
     Ok(())
+}
+
+/// Points on log-log axes, with the 1.5 % line.
+fn scatter_log(x_name: &str, y_name: &str, pts: &[(f64, Option<f64>)]) -> Result<String> {
+    let xs: Vec<f64> = pts.iter().map(|p| p.0).collect();
+    let ys: Vec<f64> = pts
+        .iter()
+        .filter_map(|p| p.1)
+        .filter(|y| *y > 0.0)
+        .collect();
+    let (x0, x1) = xs
+        .iter()
+        .fold((f64::INFINITY, f64::NEG_INFINITY), |(a, b), &x| {
+            (a.min(x), b.max(x))
+        });
+    let (y0, y1) = ys
+        .iter()
+        .fold((REPORT_AGREEMENT, REPORT_AGREEMENT), |(a, b), &y| {
+            (a.min(y), b.max(y))
+        });
+    let mut svg = String::new();
+    {
+        let root = SVGBackend::with_string(&mut svg, (900, 560)).into_drawing_area();
+        root.fill(&WHITE).map_err(plot_err)?;
+        let mut chart = ChartBuilder::on(&root)
+            .caption(format!("{y_name} against {x_name}"), ("sans-serif", 20))
+            .margin(16)
+            .x_label_area_size(44)
+            .y_label_area_size(80)
+            .build_cartesian_2d(
+                (x0 / 1.5..x1 * 1.5).log_scale(),
+                (y0 / 1.5..y1 * 1.5).log_scale(),
+            )
+            .map_err(plot_err)?;
+        chart
+            .configure_mesh()
+            .x_desc(x_name)
+            .y_desc(y_name)
+            .x_label_formatter(&short)
+            .y_label_formatter(&short)
+            .draw()
+            .map_err(plot_err)?;
+        chart
+            .draw_series(pts.iter().filter_map(|&(x, y)| {
+                y.filter(|y| *y > 0.0)
+                    .map(|y| Circle::new((x, y), 4, COLORS[0].filled()))
+            }))
+            .map_err(plot_err)?;
+        chart
+            .draw_series(LineSeries::new(
+                vec![(x0 / 1.5, REPORT_AGREEMENT), (x1 * 1.5, REPORT_AGREEMENT)],
+                BLACK.stroke_width(1),
+            ))
+            .map_err(plot_err)?
+            .label("1.5 % (Vaughn 1968)")
+            .legend(|(x, y)| PathElement::new(vec![(x, y), (x + 20, y)], BLACK));
+        chart
+            .configure_series_labels()
+            .background_style(WHITE.mix(0.85))
+            .border_style(BLACK)
+            .position(SeriesLabelPosition::UpperLeft)
+            .draw()
+            .map_err(plot_err)?;
+        root.present().map_err(plot_err)?;
+    }
+    Ok(svg)
 }
 
 type Series = Vec<(String, Vec<(f64, Option<f64>)>)>;
@@ -158,6 +254,20 @@ fn one_axis_series(
     Ok(series)
 }
 
+/// A tick label of at most four significant digits.
+fn short(v: &f64) -> String {
+    if *v == 0.0 {
+        return "0".to_owned();
+    }
+    let digits = (3 - v.abs().log10().floor() as i32).max(0) as usize;
+    let text = format!("{v:.digits$}");
+    if text.contains('.') {
+        text.trim_end_matches('0').trim_end_matches('.').to_owned()
+    } else {
+        text
+    }
+}
+
 fn line_plot(x_name: &str, metric: &str, series: &Series, mark_report: bool) -> Result<String> {
     let xs = series
         .iter()
@@ -204,6 +314,7 @@ fn line_plot(x_name: &str, metric: &str, series: &Series, mark_report: bool) -> 
             .configure_mesh()
             .x_desc(x_name)
             .y_desc(metric)
+            .y_label_formatter(&short)
             .draw()
             .map_err(plot_err)?;
         for (i, (name, pts)) in series.iter().enumerate() {

@@ -11,7 +11,10 @@ use std::path::{Path, PathBuf};
 fn sweep_file(dir: &Path, name: &str, axes: &str) -> PathBuf {
     let base = case("vaughn1968_epicyclic_nogravity.toml");
     let file = dir.join(format!("{name}.toml"));
-    let text = format!("name = \"{name}\"\nbase = {:?}\n{axes}\n", base.display().to_string());
+    let text = format!(
+        "name = \"{name}\"\nbase = {:?}\n{axes}\n",
+        base.display().to_string()
+    );
     std::fs::write(&file, text).unwrap();
     file
 }
@@ -20,7 +23,12 @@ const GRID: &str = "[[axes]]\npath = \"initial.alpha_deg\"\nlinspace = [1.0, 20.
                     [[axes]]\npath = \"aero.cm_alpha3\"\nvalues = [0.0, -50.0, -100.0]\n";
 
 fn sweep(file: &Path, out: &Path, extra: &[&str]) -> std::process::Output {
-    let mut args = vec!["sweep", file.to_str().unwrap(), "--out", out.to_str().unwrap()];
+    let mut args = vec![
+        "sweep",
+        file.to_str().unwrap(),
+        "--out",
+        out.to_str().unwrap(),
+    ];
     args.extend_from_slice(extra);
     run(&args)
 }
@@ -67,14 +75,23 @@ fn a_killed_sweep_resumes_to_the_same_points() {
 
     let cut = dir.join("cut");
     let mut child = bin()
-        .args(["sweep", file.to_str().unwrap(), "--out", cut.to_str().unwrap(), "--threads", "1"])
+        .args([
+            "sweep",
+            file.to_str().unwrap(),
+            "--out",
+            cut.to_str().unwrap(),
+            "--threads",
+            "1",
+        ])
         .spawn()
         .unwrap();
     let journal = cut.join("points.journal.csv");
     let start = std::time::Instant::now();
     // Kill once a few rows are journaled (or give up waiting after 20 s).
     while std::fs::read_to_string(&journal).map_or(0, |t| t.lines().count()) < 5 {
-        if start.elapsed() > std::time::Duration::from_secs(20) || child.try_wait().unwrap().is_some() {
+        if start.elapsed() > std::time::Duration::from_secs(20)
+            || child.try_wait().unwrap().is_some()
+        {
             break;
         }
         std::thread::sleep(std::time::Duration::from_millis(2));
@@ -84,8 +101,14 @@ fn a_killed_sweep_resumes_to_the_same_points() {
     child.wait().unwrap();
     assert!(killed, "the sweep finished before it could be killed");
     let journaled = std::fs::read_to_string(&journal).unwrap().lines().count();
-    assert!((5..60).contains(&journaled), "{journaled} rows journaled at the kill");
-    assert!(!cut.join("points.csv").exists(), "points.csv exists before the sweep finished");
+    assert!(
+        (5..60).contains(&journaled),
+        "{journaled} rows journaled at the kill"
+    );
+    assert!(
+        !cut.join("points.csv").exists(),
+        "points.csv exists before the sweep finished"
+    );
     // Without --resume the interrupted sweep is protected.
     let o = sweep(&file, &cut, &[]);
     assert!(!o.status.success());
@@ -117,7 +140,13 @@ fn shards_merge_to_the_unsharded_points() {
     assert!(o.status.success(), "{}", String::from_utf8_lossy(&o.stderr));
     assert_eq!(points(&dir.join("whole")), points(&merged));
     // A missing shard is an error.
-    let o = run(&["merge", &shards[0], &shards[1], "--out", dir.join("partial").to_str().unwrap()]);
+    let o = run(&[
+        "merge",
+        &shards[0],
+        &shards[1],
+        "--out",
+        dir.join("partial").to_str().unwrap(),
+    ]);
     assert!(!o.status.success());
     assert!(String::from_utf8_lossy(&o.stderr).contains("of the sweep's 24 points"));
     std::fs::remove_dir_all(dir).unwrap();
@@ -145,11 +174,26 @@ fn a_failing_point_is_recorded_and_the_sweep_goes_on() {
 fn bad_sweep_files_are_refused_before_any_run() {
     let dir = scratch("sweep-bad");
     let cases = [
-        ("[[axes]]\npath = \"initial.alpha_degg\"\nvalues = [1.0]\n", "unknown field `alpha_degg`"),
-        ("[[axes]]\npath = \"initial.alpha_deg\"\nvalues = [\"ten\"]\n", "invalid type"),
-        ("[[axes]]\npath = \"initial.alpha_deg\"\nvalues = [1.0]\nlinspace = [1.0, 2.0, 3]\n", "exactly one of"),
-        ("[[axes]]\npath = \"initial.alpha_deg\"\nlatin = [1.0, 2.0]\n", "need a [sampling] table"),
-        ("[[axes]]\npath = \"initial.alpha_deg\"\nlogspace = [0.0, 2.0, 3]\n", "must be > 0"),
+        (
+            "[[axes]]\npath = \"initial.alpha_degg\"\nvalues = [1.0]\n",
+            "unknown field `alpha_degg`",
+        ),
+        (
+            "[[axes]]\npath = \"initial.alpha_deg\"\nvalues = [\"ten\"]\n",
+            "invalid type",
+        ),
+        (
+            "[[axes]]\npath = \"initial.alpha_deg\"\nvalues = [1.0]\nlinspace = [1.0, 2.0, 3]\n",
+            "exactly one of",
+        ),
+        (
+            "[[axes]]\npath = \"initial.alpha_deg\"\nlatin = [1.0, 2.0]\n",
+            "need a [sampling] table",
+        ),
+        (
+            "[[axes]]\npath = \"initial.alpha_deg\"\nlogspace = [0.0, 2.0, 3]\n",
+            "must be > 0",
+        ),
     ];
     for (i, (axes, message)) in cases.iter().enumerate() {
         let file = sweep_file(&dir, &format!("bad{i}"), axes);
@@ -172,7 +216,11 @@ fn latin_hypercube_puts_one_sample_in_each_stratum() {
     let file = sweep_file(&dir, "latin", axes);
     assert!(sweep(&file, &dir.join("a"), &[]).status.success());
     assert!(sweep(&file, &dir.join("b"), &[]).status.success());
-    assert_eq!(points(&dir.join("a")), points(&dir.join("b")), "a seed gives the same samples");
+    assert_eq!(
+        points(&dir.join("a")),
+        points(&dir.join("b")),
+        "a seed gives the same samples"
+    );
     let text = String::from_utf8(points(&dir.join("a"))).unwrap();
     let mut strata: Vec<usize> = text
         .lines()
