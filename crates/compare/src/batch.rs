@@ -35,14 +35,7 @@ pub fn header() -> Vec<String> {
     .to_vec();
     for m in Method::ALL {
         let m = m.name().replace('-', "_");
-        for metric in [
-            "rel_max",
-            "max_abs_deg",
-            "rms_deg",
-            "t_at_max_s",
-            "alpha_max_abs_deg",
-            "beta_max_abs_deg",
-        ] {
+        for metric in METRICS {
             h.push(format!("{m}_{metric}"));
         }
     }
@@ -55,24 +48,36 @@ fn opt(x: Option<f64>) -> String {
 
 /// One row of `summary.csv`.
 pub fn row(s: &Summary) -> Vec<String> {
-    let st = &s.theory.stability;
-    let v = &st.validity;
     let mut r = vec![
         s.case.clone(),
         s.method.to_string(),
         s.theory.classification.shape.to_string(),
         s.theory.classification.trend.to_string(),
-        opt(s.theory.s_g),
-        opt(s.theory.tau),
-        v.lambda_over_omega.to_string(),
-        v.damping_in_radical.to_string(),
-        v.binomial.to_string(),
-        st.resonance.p_over_omega1.to_string(),
-        st.resonance.trim_amplification.to_string(),
+    ];
+    r.extend(validity_fields(s));
+    r.extend([
         s.sixdof.rhs_evals.to_string(),
         s.sixdof.accepted_steps.to_string(),
         s.sixdof.rejected_steps.to_string(),
-    ];
+    ]);
+    r.extend(method_fields(s));
+    r
+}
+
+/// The names of the per-method metrics, in column order.
+pub const METRICS: [&str; 6] = [
+    "rel_max",
+    "max_abs_deg",
+    "rms_deg",
+    "t_at_max_s",
+    "alpha_max_abs_deg",
+    "beta_max_abs_deg",
+];
+
+/// The [`METRICS`] of every method, in [`Method::ALL`] order; empty fields
+/// where a method does not apply.
+pub fn method_fields(s: &Summary) -> Vec<String> {
+    let mut r = Vec::new();
     for m in Method::ALL {
         match s.error_by_method.get(&m) {
             Some(MethodError::Metrics(e)) => r.extend(
@@ -86,10 +91,26 @@ pub fn row(s: &Summary) -> Vec<String> {
                 ]
                 .map(|x| x.to_string()),
             ),
-            _ => r.extend(std::iter::repeat_n(String::new(), 6)),
+            _ => r.extend(std::iter::repeat_n(String::new(), METRICS.len())),
         }
     }
     r
+}
+
+/// The validity indicators: `s_g`, `tau`, `lambda_over_omega`,
+/// `damping_in_radical`, `binomial`, `p_over_omega1`, `trim_amplification`.
+pub fn validity_fields(s: &Summary) -> [String; 7] {
+    let st = &s.theory.stability;
+    let v = &st.validity;
+    [
+        opt(s.theory.s_g),
+        opt(s.theory.tau),
+        v.lambda_over_omega.to_string(),
+        v.damping_in_radical.to_string(),
+        v.binomial.to_string(),
+        st.resonance.p_over_omega1.to_string(),
+        st.resonance.trim_amplification.to_string(),
+    ]
 }
 
 /// Writes `summary.csv` for `summaries`, in the order given.

@@ -9,7 +9,8 @@ use num_complex::Complex64;
 use plotters::prelude::*;
 use tricyclic::{Method, Solution, TimeGrid};
 
-const COLORS: [RGBColor; 6] = [
+/// The line colours of every figure.
+pub(crate) const COLORS: [RGBColor; 6] = [
     RGBColor(31, 119, 180),
     RGBColor(214, 39, 40),
     RGBColor(44, 160, 44),
@@ -19,7 +20,7 @@ const COLORS: [RGBColor; 6] = [
 ];
 
 /// Plotters' errors carry the backend type; this flattens them.
-fn plot_err<E: std::fmt::Debug>(e: E) -> anyhow::Error {
+pub(crate) fn plot_err<E: std::fmt::Debug>(e: E) -> anyhow::Error {
     anyhow!("drawing failed: {e:?}")
 }
 

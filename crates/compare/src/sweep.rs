@@ -55,8 +55,9 @@
 //! the `points.csv` of the whole sweep. `DIR/sweep.json` records the sweep's
 //! name, point count, shard and columns.
 
+use crate::batch;
 use crate::case::Case;
-use crate::comparison::{Comparison, MethodError};
+use crate::comparison::Comparison;
 use crate::output::write_atomic;
 use anyhow::{Context, Result, anyhow, bail};
 use num_complex::Complex64;
@@ -443,15 +444,6 @@ pub struct SweepInfo {
     pub columns: Vec<String>,
 }
 
-/// Method-metric columns, in order.
-const METRICS: [&str; 6] = [
-    "rel_max",
-    "max_abs_deg",
-    "rms_deg",
-    "t_at_max_s",
-    "alpha_max_abs_deg",
-    "beta_max_abs_deg",
-];
 /// Columns after the metrics.
 const TAIL: [&str; 15] = [
     "s_g",
@@ -478,7 +470,7 @@ impl Sweep {
         c.extend(self.paths.iter().cloned());
         for m in Method::ALL {
             let m = m.name().replace('-', "_");
-            c.extend(METRICS.iter().map(|x| format!("{m}_{x}")));
+            c.extend(batch::METRICS.iter().map(|x| format!("{m}_{x}")));
         }
         c.extend(TAIL.iter().map(|s| s.to_string()));
         c
@@ -488,7 +480,7 @@ impl Sweep {
     pub fn row(&self, k: usize) -> String {
         let mut fields: Vec<String> = vec![k.to_string()];
         fields.extend(self.points[k].iter().map(value_text));
-        let width = Method::ALL.len() * METRICS.len() + TAIL.len() - 2;
+        let width = Method::ALL.len() * batch::METRICS.len() + TAIL.len() - 2;
         match self.evaluate(k) {
             Ok(values) => {
                 fields.extend(values);
@@ -510,33 +502,9 @@ impl Sweep {
         let path = PathBuf::from(format!("point {k}"));
         let cmp = Comparison::run(&case, &path, self.file.method, None, None)?;
         let summary = cmp.summary();
-        let mut out = Vec::new();
-        for m in Method::ALL {
-            match summary.error_by_method.get(&m) {
-                Some(MethodError::Metrics(e)) => out.extend(
-                    [
-                        e.rel_max,
-                        e.max_abs_deg,
-                        e.rms_deg,
-                        e.t_at_max_s,
-                        e.alpha_max_abs_deg,
-                        e.beta_max_abs_deg,
-                    ]
-                    .map(|x| x.to_string()),
-                ),
-                _ => out.extend(std::iter::repeat_n(String::new(), METRICS.len())),
-            }
-        }
-        let st = &summary.theory.stability;
-        let opt = |x: Option<f64>| x.map_or(String::new(), |v| v.to_string());
+        let mut out = batch::method_fields(&summary);
+        out.extend(batch::validity_fields(&summary));
         out.extend([
-            opt(st.s_g),
-            opt(st.tau),
-            st.validity.lambda_over_omega.to_string(),
-            st.validity.damping_in_radical.to_string(),
-            st.validity.binomial.to_string(),
-            st.resonance.p_over_omega1.to_string(),
-            st.resonance.trim_amplification.to_string(),
             cmp.solution().arms().k3.norm().to_degrees().to_string(),
             fitted_trim_arm(&cmp).map_or(String::new(), |k3| k3.norm().to_degrees().to_string()),
             coefficient_change_per_period(&cmp).to_string(),

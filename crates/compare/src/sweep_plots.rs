@@ -16,6 +16,7 @@
 //!
 //! Failed points are left out (gaps in a line, grey cells in a map).
 
+use crate::plots::{COLORS, plot_err};
 use anyhow::{Context, Result, anyhow};
 use plotters::prelude::*;
 use std::collections::BTreeMap;
@@ -24,19 +25,6 @@ use tricyclic::Method;
 
 /// The report's "approximately 1.5%".
 pub const REPORT_AGREEMENT: f64 = 0.015;
-
-const COLORS: [RGBColor; 6] = [
-    RGBColor(31, 119, 180),
-    RGBColor(214, 39, 40),
-    RGBColor(44, 160, 44),
-    RGBColor(148, 103, 189),
-    RGBColor(255, 127, 14),
-    RGBColor(23, 190, 207),
-];
-
-fn plot_err<E: std::fmt::Debug>(e: E) -> anyhow::Error {
-    anyhow!("drawing failed: {e:?}")
-}
 
 /// `points.csv` as columns of text.
 struct Table {
