@@ -224,7 +224,7 @@ Examples:
   tricyclic-compare theory cases/vaughn1968_tricyclic.toml
   tricyclic-compare theory cases/vaughn1968_tricyclic.toml --method vaughn-simplified --json
   tricyclic-compare theory cases/vaughn1968_epicyclic.toml --t-end 3 --dt 0.01 --csv epi.csv
-  tricyclic-compare theory cases/*.toml --out results
+  tricyclic-compare theory cases/*.toml --out /tmp/theory
 
 The case-file format is described in README.md.";
 
