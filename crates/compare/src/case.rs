@@ -185,16 +185,16 @@ pub struct SixdofSection {
     /// `dop853` (default), `dopri5` or `rk4`.
     #[serde(default)]
     pub method: sixdof::Method,
-    /// Relative tolerance [1e-10].
+    /// Relative tolerance (default 1e-10).
     #[serde(default = "default_rtol")]
     pub rtol: f64,
-    /// Absolute tolerance on the scaled state [1e-10].
+    /// Absolute tolerance on the scaled state (default 1e-10).
     #[serde(default = "default_atol")]
     pub atol: f64,
-    /// Most steps [100000].
+    /// Most steps (default 100000).
     #[serde(default = "default_max_steps")]
     pub max_steps: u32,
-    /// Rk4 steps per output interval [16].
+    /// Rk4 steps per output interval (default 16).
     #[serde(default = "default_rk4_steps")]
     pub rk4_steps_per_output: u32,
     /// `linear-total-angle` (default) or `sine`.

@@ -253,7 +253,7 @@ impl Comparison {
         Ok(())
     }
 
-    /// The 6-DOF on a grid [`PLOT_REFINEMENT`] times finer, for smooth lines.
+    /// The 6-DOF on a grid ten times finer (at most 20,000 points), for smooth lines.
     pub fn fine_run(&self, path: &Path) -> Result<(TimeGrid, sixdof::Run), CaseError> {
         let n = ((self.grid.len() - 1) * PLOT_REFINEMENT).clamp(1, PLOT_MAX_POINTS - 1);
         let fine = TimeGrid::with_len(

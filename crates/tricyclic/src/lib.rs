@@ -25,7 +25,7 @@
 //! | [`stability`] | S, tau, mode damping, resonance, neglected-term sizes | (102), (103) |
 //! | [`motion`] | planar / elliptical / circular / epicyclic / tricyclic | Characteristic Motion |
 //! | [`grid`] | uniform time grids t0 + k dt | - |
-//! | [`reference`] | the report's Table I example | Table I |
+//! | [`reference`](mod@reference) | the report's Table I example | Table I |
 //!
 //! ```
 //! use tricyclic::{Coefficients, DimensionalDerivatives, InitialConditions, Method, Solution};

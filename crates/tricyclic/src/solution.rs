@@ -21,7 +21,7 @@ use crate::roots::Roots;
 use num_complex::Complex64;
 use serde::Serialize;
 
-/// Points between direct re-evaluations of the arms in [`GridEvaluator`].
+/// Points between direct re-evaluations of the arms in [`Solution::for_each_on_grid`].
 pub const ANCHOR_INTERVAL: usize = 64;
 
 /// Pitch and yaw angles (rad): alpha = Im xi, beta = Re xi.
