@@ -400,18 +400,27 @@ fn run(
 ) -> Result<(ExitCode, Vec<Compared>)> {
     let mut summaries = Vec::new();
     let mut limits = Vec::new();
+    let mut seen = std::collections::BTreeMap::new();
     let mut failures = 0;
     let stdout = std::io::stdout();
     for path in cases {
-        let one = || -> Result<(Summary, Option<f64>)> {
+        let one = |seen: &mut std::collections::BTreeMap<String, PathBuf>| -> Result<(Summary, Option<f64>)> {
             let case = Case::load(path)?;
+            if let Some(first) = seen.insert(case.name.clone(), path.clone()) {
+                bail!(
+                    "{}: name {:?} is also the name of {}; each case writes DIR/<name>/",
+                    path.display(),
+                    case.name,
+                    first.display()
+                );
+            }
             let cmp = Comparison::run(&case, path, method, t_end, dt)?;
             let dir = out.join(&case.name);
             write_dir_atomic(&dir, |tmp| cmp.write_files(tmp, path))
                 .with_context(|| format!("{}: cannot write the results", dir.display()))?;
             Ok((cmp.summary(), case.check.map(|c| c.max_rel)))
         };
-        match one() {
+        match one(&mut seen) {
             Ok((summary, limit)) => {
                 let mut o = stdout.lock();
                 writeln!(o, "{}", summary.table())?;
