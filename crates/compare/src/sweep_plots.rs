@@ -16,7 +16,7 @@
 //!
 //! Failed points are left out (gaps in a line, grey cells in a map).
 
-use crate::plots::{COLORS, plot_err};
+use crate::plots::{COLORS, legend, plot_err};
 use anyhow::{Context, Result, anyhow};
 use plotters::prelude::*;
 use std::collections::BTreeMap;
@@ -182,13 +182,7 @@ fn scatter_log(x_name: &str, y_name: &str, pts: &[(f64, Option<f64>)]) -> Result
             .map_err(plot_err)?
             .label("1.5 % (Vaughn 1968)")
             .legend(|(x, y)| PathElement::new(vec![(x, y), (x + 20, y)], BLACK));
-        chart
-            .configure_series_labels()
-            .background_style(WHITE.mix(0.85))
-            .border_style(BLACK)
-            .position(SeriesLabelPosition::UpperLeft)
-            .draw()
-            .map_err(plot_err)?;
+        legend(&mut chart, SeriesLabelPosition::UpperLeft)?;
         root.present().map_err(plot_err)?;
     }
     Ok(svg)
@@ -338,13 +332,7 @@ fn line_plot(x_name: &str, metric: &str, series: &Series, mark_report: bool) -> 
                 .label("1.5 % (Vaughn 1968)")
                 .legend(|(x, y)| PathElement::new(vec![(x, y), (x + 20, y)], BLACK));
         }
-        chart
-            .configure_series_labels()
-            .background_style(WHITE.mix(0.85))
-            .border_style(BLACK)
-            .position(SeriesLabelPosition::LowerRight)
-            .draw()
-            .map_err(plot_err)?;
+        legend(&mut chart, SeriesLabelPosition::LowerRight)?;
         root.present().map_err(plot_err)?;
     }
     Ok(svg)
