@@ -49,7 +49,8 @@
 //! Rows are appended and flushed to `DIR/points.journal.csv` as points
 //! finish; `points.csv` is written from it, sorted, when the sweep is
 //! complete, and the journal removed. After a crash or kill, `--resume` runs
-//! only the points missing from the journal; the final `points.csv` is
+//! only the points missing from the journal (and from an earlier complete
+//! `points.csv` of the same sweep); the final `points.csv` is
 //! byte-identical to an uninterrupted run's. `--shard K/N` runs the points
 //! whose index is K modulo N, and [`merge`] combines shard directories into
 //! the `points.csv` of the whole sweep. `DIR/sweep.json` records the sweep's
@@ -591,10 +592,17 @@ fn read_journal(file: &Path, width: usize) -> Result<BTreeMap<usize, String>> {
             .open(file)?
             .set_len(end as u64)?;
     }
+    rows.extend(parse_rows(&bytes[..end], width));
+    Ok(rows)
+}
+
+/// CSV rows of `width` fields by their index (the first field).
+fn parse_rows(bytes: &[u8], width: usize) -> BTreeMap<usize, String> {
+    let mut rows = BTreeMap::new();
     let mut reader = csv::ReaderBuilder::new()
         .has_headers(false)
         .flexible(true)
-        .from_reader(&bytes[..end]);
+        .from_reader(bytes);
     for record in reader.records().flatten() {
         if record.len() != width {
             continue;
@@ -604,7 +612,14 @@ fn read_journal(file: &Path, width: usize) -> Result<BTreeMap<usize, String>> {
             rows.insert(k, csv_line(&fields));
         }
     }
-    Ok(rows)
+    rows
+}
+
+/// The rows of a complete CSV file by index (its header is skipped: `index`
+/// is not a number).
+fn read_rows(file: &Path, width: usize) -> Result<BTreeMap<usize, String>> {
+    let bytes = std::fs::read(file).with_context(|| format!("{}: cannot read", file.display()))?;
+    Ok(parse_rows(&bytes, width))
 }
 
 /// Whether a row's `status` (the second-to-last field) is `failed`.
@@ -673,11 +688,20 @@ pub fn run(sweep: &Sweep, options: &RunOptions) -> Result<usize> {
     info_json.push('\n');
     write_atomic(&info_path, |w| Ok(w.write_all(info_json.as_bytes())?))?;
 
-    let done = if options.resume {
+    // On --resume, the points of an earlier complete points.csv of the same
+    // sweep (already checked against sweep.json) count as done too.
+    let finished = if options.resume && points_path.exists() {
+        read_rows(&points_path, columns.len())?
+    } else {
+        BTreeMap::new()
+    };
+    let mut done = if options.resume {
         read_journal(&journal_path, columns.len())?
     } else {
         BTreeMap::new()
     };
+    let journaled = done.len();
+    done.extend(finished.clone());
     let pending: Vec<usize> = mine
         .iter()
         .copied()
@@ -687,7 +711,7 @@ pub fn run(sweep: &Sweep, options: &RunOptions) -> Result<usize> {
         .create(true)
         .append(true)
         .open(&journal_path)?;
-    if done.is_empty() {
+    if journaled == 0 {
         // Nothing usable in it: start the journal afresh.
         journal.set_len(0)?;
     }
@@ -726,7 +750,8 @@ pub fn run(sweep: &Sweep, options: &RunOptions) -> Result<usize> {
         None => work()?,
     }
     bar.finish_and_clear();
-    let rows = read_journal(&journal_path, columns.len())?;
+    let mut rows = read_journal(&journal_path, columns.len())?;
+    rows.extend(finished);
     if rows.len() != mine.len() || !mine.iter().all(|k| rows.contains_key(k)) {
         bail!(
             "{}: the journal lacks points after the run",

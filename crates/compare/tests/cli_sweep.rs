@@ -117,6 +117,10 @@ fn a_killed_sweep_resumes_to_the_same_points() {
     assert!(o.status.success(), "{}", String::from_utf8_lossy(&o.stderr));
     assert_eq!(points(&whole), points(&cut), "the resumed sweep differs");
     assert!(!journal.exists());
+    // Resuming a finished sweep keeps its points.
+    let o = sweep(&file, &cut, &["--resume"]);
+    assert!(o.status.success(), "{}", String::from_utf8_lossy(&o.stderr));
+    assert_eq!(points(&whole), points(&cut));
     std::fs::remove_dir_all(dir).unwrap();
 }
 
