@@ -13,32 +13,36 @@ use crate::comparison::{MethodError, Summary};
 use std::io::Write;
 use tricyclic::Method;
 
+/// The names of [`validity_fields`], in order.
+pub const VALIDITY_COLUMNS: [&str; 7] = [
+    "s_g",
+    "tau",
+    "lambda_over_omega",
+    "damping_in_radical",
+    "binomial",
+    "p_over_omega1",
+    "trim_amplification",
+];
+
+/// The names of [`method_fields`]: `M_metric` for each method M (`-` as `_`).
+pub fn method_columns() -> Vec<String> {
+    Method::ALL
+        .iter()
+        .flat_map(|m| {
+            let m = m.name().replace('-', "_");
+            METRICS.iter().map(move |x| format!("{m}_{x}"))
+        })
+        .collect()
+}
+
 /// The header of `summary.csv`.
 pub fn header() -> Vec<String> {
-    let mut h: Vec<String> = [
-        "case",
-        "method",
-        "shape",
-        "trend",
-        "s_g",
-        "tau",
-        "lambda_over_omega",
-        "damping_in_radical",
-        "binomial",
-        "p_over_omega1",
-        "trim_amplification",
-        "rhs_evals",
-        "accepted_steps",
-        "rejected_steps",
-    ]
-    .map(String::from)
-    .to_vec();
-    for m in Method::ALL {
-        let m = m.name().replace('-', "_");
-        for metric in METRICS {
-            h.push(format!("{m}_{metric}"));
-        }
-    }
+    let mut h: Vec<String> = ["case", "method", "shape", "trend"]
+        .map(String::from)
+        .to_vec();
+    h.extend(VALIDITY_COLUMNS.map(String::from));
+    h.extend(["rhs_evals", "accepted_steps", "rejected_steps"].map(String::from));
+    h.extend(method_columns());
     h
 }
 

@@ -445,15 +445,8 @@ pub struct SweepInfo {
     pub columns: Vec<String>,
 }
 
-/// Columns after the metrics.
-const TAIL: [&str; 15] = [
-    "s_g",
-    "tau",
-    "lambda_over_omega",
-    "damping_in_radical",
-    "binomial",
-    "p_over_omega1",
-    "trim_amplification",
+/// Columns after the validity indicators.
+const TAIL: [&str; 8] = [
     "trim_arm_theory_deg",
     "trim_arm_6dof_deg",
     "coefficient_change_per_period",
@@ -469,11 +462,9 @@ impl Sweep {
     pub fn columns(&self) -> Vec<String> {
         let mut c = vec!["index".to_owned()];
         c.extend(self.paths.iter().cloned());
-        for m in Method::ALL {
-            let m = m.name().replace('-', "_");
-            c.extend(batch::METRICS.iter().map(|x| format!("{m}_{x}")));
-        }
-        c.extend(TAIL.iter().map(|s| s.to_string()));
+        c.extend(batch::method_columns());
+        c.extend(batch::VALIDITY_COLUMNS.map(String::from));
+        c.extend(TAIL.map(String::from));
         c
     }
 
@@ -481,7 +472,8 @@ impl Sweep {
     pub fn row(&self, k: usize) -> String {
         let mut fields: Vec<String> = vec![k.to_string()];
         fields.extend(self.points[k].iter().map(value_text));
-        let width = Method::ALL.len() * batch::METRICS.len() + TAIL.len() - 2;
+        // Every field but status and message.
+        let width = batch::method_columns().len() + batch::VALIDITY_COLUMNS.len() + TAIL.len() - 2;
         match self.evaluate(k) {
             Ok(values) => {
                 fields.extend(values);

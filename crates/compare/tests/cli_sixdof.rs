@@ -3,7 +3,7 @@
 
 mod common;
 
-use common::{case, run, scratch};
+use common::{case, history, run, scratch};
 
 #[test]
 fn sixdof_json_has_the_final_state_and_step_statistics() {
@@ -41,32 +41,10 @@ fn sixdof_json_has_the_final_state_and_step_statistics() {
 
 #[test]
 fn sixdof_csv_columns_and_grid() {
-    let dir = scratch("sixdof-csv");
-    let csv = dir.join("s.csv");
-    let out = run(&[
-        "sixdof",
-        case("vaughn1968_epicyclic.toml").to_str().unwrap(),
-        "--csv",
-        csv.to_str().unwrap(),
-        "--t-end",
-        "0.5",
-        "--dt",
-        "0.01",
-    ]);
-    assert!(
-        out.status.success(),
-        "{}",
-        String::from_utf8_lossy(&out.stderr)
-    );
-    let text = std::fs::read_to_string(&csv).unwrap();
-    let mut lines = text.lines();
-    let header = lines.next().unwrap();
+    let (header, rows) = history("sixdof", "vaughn1968_epicyclic.toml", "0.5", "0.01");
     assert!(header.starts_with(
         "t_s,alpha_deg,beta_deg,total_angle_deg,p_rad_s,q_rad_s,r_rad_s,speed,dynamic_pressure,x,y,z"
     ));
-    let rows: Vec<Vec<f64>> = lines
-        .map(|l| l.split(',').map(|x| x.parse().unwrap()).collect())
-        .collect();
     assert_eq!(rows.len(), 51);
     for (k, row) in rows.iter().enumerate() {
         assert_eq!(row[0], k as f64 * 0.01);
@@ -74,7 +52,6 @@ fn sixdof_csv_columns_and_grid() {
     assert!((rows[0][1] - 10.0).abs() < 1e-12 && rows[0][2].abs() < 1e-12);
     // SPEC section 2: from alpha = 10 deg, beta = 0, beta first grows positive.
     assert!(rows[1][2] > 0.0, "beta(0.01) = {}", rows[1][2]);
-    std::fs::remove_dir_all(dir).unwrap();
 }
 
 #[test]

@@ -3,7 +3,7 @@
 
 mod common;
 
-use common::{bin, case, run, scratch};
+use common::{bin, case, history, run, scratch};
 use std::path::Path;
 
 fn json(args: &[&str]) -> serde_json::Value {
@@ -88,36 +88,14 @@ fn theory_table_names_every_section() {
 
 #[test]
 fn theory_csv_is_on_the_run_grid() {
-    let dir = scratch("theory-csv");
-    let csv = dir.join("h.csv");
-    let out = run(&[
-        "theory",
-        case("vaughn1968_tricyclic.toml").to_str().unwrap(),
-        "--csv",
-        csv.to_str().unwrap(),
-        "--t-end",
-        "3",
-        "--dt",
-        "0.01",
-    ]);
-    assert!(
-        out.status.success(),
-        "{}",
-        String::from_utf8_lossy(&out.stderr)
-    );
-    let text = std::fs::read_to_string(&csv).unwrap();
-    let mut lines = text.lines();
-    assert_eq!(lines.next(), Some("t_s,alpha_deg,beta_deg,total_angle_deg"));
-    let rows: Vec<Vec<f64>> = lines
-        .map(|l| l.split(',').map(|x| x.parse().unwrap()).collect())
-        .collect();
+    let (header, rows) = history("theory", "vaughn1968_tricyclic.toml", "3", "0.01");
+    assert_eq!(header, "t_s,alpha_deg,beta_deg,total_angle_deg");
     assert_eq!(rows.len(), 301);
     for (k, row) in rows.iter().enumerate() {
         assert_eq!(row[0], k as f64 * 0.01, "t_{k} = k dt");
         assert!((row[3] - row[1].hypot(row[2])).abs() < 1e-12);
     }
     assert!((rows[0][1] - 10.0).abs() < 1e-12 && rows[0][2].abs() < 1e-12);
-    std::fs::remove_dir_all(dir).unwrap();
 }
 
 #[test]

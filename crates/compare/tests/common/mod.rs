@@ -29,3 +29,33 @@ pub fn scratch(name: &str) -> PathBuf {
     std::fs::create_dir_all(&dir).unwrap();
     dir
 }
+
+/// Runs `command CASE --csv FILE --t-end T --dt DT` and returns the CSV's
+/// header line and its rows as numbers.
+pub fn history(command: &str, case_file: &str, t_end: &str, dt: &str) -> (String, Vec<Vec<f64>>) {
+    let dir = scratch(&format!("{command}-history"));
+    let csv = dir.join("history.csv");
+    let out = run(&[
+        command,
+        case(case_file).to_str().unwrap(),
+        "--csv",
+        csv.to_str().unwrap(),
+        "--t-end",
+        t_end,
+        "--dt",
+        dt,
+    ]);
+    assert!(
+        out.status.success(),
+        "{}",
+        String::from_utf8_lossy(&out.stderr)
+    );
+    let text = std::fs::read_to_string(&csv).unwrap();
+    std::fs::remove_dir_all(dir).unwrap();
+    let mut lines = text.lines();
+    let header = lines.next().unwrap().to_owned();
+    let rows = lines
+        .map(|l| l.split(',').map(|x| x.parse().unwrap()).collect())
+        .collect();
+    (header, rows)
+}
