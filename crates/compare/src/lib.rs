@@ -1,31 +1,28 @@
 //! # compare: the tricyclic theory against a 6-DOF, on the same case files
 //!
-//! The library behind the `tricyclic-compare` command.
+//! The library behind the `tricyclic-compare` command, in layers that
+//! depend only downwards:
 //!
-//! | module | does |
+//! | layer | does |
 //! |---|---|
-//! | [`case`] | reads and validates TOML case files |
-//! | [`theory`] | the closed-form solution of a case as a table, JSON and CSV |
-//! | [`simulation`] | the 6-DOF run of a case as a table, JSON and CSV |
-//! | [`metrics`] | the error of the theory against the 6-DOF (SPEC section 7) |
-//! | [`comparison`] | theory and 6-DOF on one case, and the files `run` writes |
-//! | [`batch`] | the batch report `summary.csv` |
-//! | [`check`] | regression limits from a case's `[check]` table |
-//! | [`sweep`] | parameter sweeps: parallel, resumable, shardable |
-//! | [`sweep_plots`] | figures of a finished sweep |
-//! | [`plots`] | SVG figures |
-//! | [`patterns`] | the report's characteristic-motion families (Figures 10, 11) |
-//! | [`output`] | writes files atomically (temporary name, then rename) |
+//! | [`commands`] | the commands, as functions (`main` only parses and dispatches) |
+//! | [`sweep`], [`sweep_plots`] | parameter sweeps: parallel, resumable, shardable; their figures |
+//! | [`plot`] | SVG figures in one shared frame |
+//! | [`report`] | theory and 6-DOF reports, the comparison, metrics, summary.csv, checks |
+//! | [`case`] | case files: schema, validation, and the bridge to the two models |
+//! | [`output`] | writes files atomically (unique temporary name, then rename) |
 
-pub mod batch;
 pub mod case;
-pub mod check;
-pub mod comparison;
-pub mod metrics;
+pub mod commands;
 pub mod output;
-pub mod patterns;
-pub mod plots;
-pub mod simulation;
+pub mod plot;
+pub mod report;
 pub mod sweep;
 pub mod sweep_plots;
-pub mod theory;
+
+/// The figures' shared helpers, where the sweep's figures read them.
+pub use plot as plots;
+/// The per-method metric and validity columns, where the sweep reads them.
+pub use report::columns as batch;
+/// The comparison of one case, where the sweep reads it.
+pub use report::comparison;

@@ -1,7 +1,8 @@
 //! Case files: the bundled ones load and reproduce the report's inputs; bad
 //! ones fail with one message naming the file, the field and the rule.
 
-use compare::case::{Case, CaseError, Units};
+use compare::case::{Case, CaseError, Units, bridge};
+use compare::report::theory::solve;
 use std::path::{Path, PathBuf};
 
 fn cases_dir() -> PathBuf {
@@ -279,9 +280,7 @@ fn a_case_without_solution_names_the_reason() {
     // Statically unstable and too slowly spun for Vaughn's approximations.
     let text = with(&tricyclic_text(), "cm_alpha", "30.0");
     let c = Case::parse(&text, Path::new("cases/x.toml")).unwrap();
-    let e = c
-        .solve(Path::new("cases/x.toml"), tricyclic::Method::VaughnFull)
-        .unwrap_err();
+    let e = solve(&c, Path::new("cases/x.toml"), tricyclic::Method::VaughnFull).unwrap_err();
     let chain = format!("{}: {}", e, std::error::Error::source(&e).unwrap());
     assert!(
         chain.starts_with(
@@ -289,10 +288,7 @@ fn a_case_without_solution_names_the_reason() {
         ),
         "{chain}"
     );
-    assert!(
-        c.solve(Path::new("cases/x.toml"), tricyclic::Method::Exact)
-            .is_ok()
-    );
+    assert!(solve(&c, Path::new("cases/x.toml"), tricyclic::Method::Exact).is_ok());
 }
 
 /// Appends a `[sixdof]` table (or other text) to the tricyclic case.
@@ -303,7 +299,7 @@ fn with_table(extra: &str) -> String {
 #[test]
 fn sixdof_table_defaults_reproduce_the_report_run() {
     let c = Case::parse(&tricyclic_text(), Path::new("cases/x.toml")).unwrap();
-    let sim = c.simulation();
+    let sim = bridge::simulation(&c);
     assert_eq!(sim.integrator.method, sixdof::Method::Dop853);
     assert_eq!(sim.aero.angle_law, sixdof::AngleLaw::LinearTotalAngle);
     assert!(matches!(
@@ -328,7 +324,7 @@ fn sixdof_fields_are_read() {
         "[sixdof]\nmethod = \"rk4\"\nrk4_steps_per_output = 32\nangle_law = \"sine\"\nrtol = 1e-9",
     );
     let c = Case::parse(&text, Path::new("cases/x.toml")).unwrap();
-    let sim = c.simulation();
+    let sim = bridge::simulation(&c);
     assert_eq!(sim.integrator.method, sixdof::Method::Rk4);
     assert_eq!(sim.integrator.rk4_steps_per_output, 32);
     assert_eq!(sim.integrator.rtol, 1e-9);
@@ -394,7 +390,10 @@ fn atmosphere_mode_gives_the_theory_the_launch_dynamic_pressure() {
         .replace("dynamic_pressure = 400.35", "altitude = 0.0");
     let c = Case::parse(&text, Path::new("cases/x.toml")).unwrap();
     // Sea level, 0.0023769 slug/ft^3, at 5000 ft/s.
-    assert!((c.dynamic_pressure() / (0.5 * 0.002_376_9 * 5000.0 * 5000.0) - 1.0).abs() < 1e-4);
+    assert!(
+        (bridge::launch_dynamic_pressure(&c) / (0.5 * 0.002_376_9 * 5000.0 * 5000.0) - 1.0).abs()
+            < 1e-4
+    );
 }
 
 #[test]

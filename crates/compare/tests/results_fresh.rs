@@ -91,7 +91,7 @@ fn committed_results_match_a_fresh_run_all() {
 
     let table = std::fs::read_to_string(dir.join("summary.md")).unwrap();
     let readme = std::fs::read_to_string(root().join("README.md")).unwrap();
-    let regenerated = compare::batch::replace_readme_table(&readme, &table)
+    let regenerated = compare::report::summary::replace_readme_table(&readme, &table)
         .expect("README has the table markers");
     assert!(
         regenerated == readme,

@@ -11,8 +11,8 @@
 //! Each panel is titled with the motion class that [`tricyclic::Classification`]
 //! gives it, so the figure also checks the classifier.
 
+use super::diagrams;
 use crate::output::write_atomic;
-use crate::plots;
 use anyhow::{Context, Result};
 use num_complex::Complex64;
 use std::path::Path;
@@ -88,11 +88,11 @@ pub fn draw(dir: &Path) -> Result<()> {
     let figures = [
         (
             "figure10_zero_roll.svg",
-            plots::families("Zero roll, w1 = -w2 (Vaughn 1968, Figure 10)", &figure10()?)?,
+            diagrams::families("Zero roll, w1 = -w2 (Vaughn 1968, Figure 10)", &figure10()?)?,
         ),
         (
             "figure11_rolling.svg",
-            plots::families(
+            diagrams::families(
                 "Rolling, w1 = -1.182 w2 (Vaughn 1968, Figure 11)",
                 &figure11()?,
             )?,

@@ -1,5 +1,6 @@
 //! Theory against 6-DOF on one case: both on the case's time grid, the error
-//! of every theory method (SPEC section 7), and the files `run` writes.
+//! of every theory method (docs/model.md, "Comparison metrics"), and the
+//! files `run` writes.
 //!
 //! # Files, in `DIR/<case name>/`
 //!
@@ -17,27 +18,19 @@
 //! - `alpha_beta.svg`: the report's Figures 5 and 6, alpha against beta.
 //! - `error.svg`: err_deg against time, one line per method.
 
-use crate::case::{Case, CaseError};
-use crate::metrics::ErrorMetrics;
-use crate::plots;
-use crate::theory::TheoryReport;
+use super::columns::{defined, text};
+use super::metrics::ErrorMetrics;
+use super::sixdof::run_sixdof;
+use super::theory::{TheoryReport, solve};
+use crate::case::{Case, CaseError, bridge};
+use crate::plot;
 use num_complex::Complex64;
 use serde::Serialize;
+use sixdof::StepStats;
 use std::collections::BTreeMap;
 use std::io::Write;
 use std::path::Path;
-use tricyclic::{Coefficients, Method, Solution, TimeGrid};
-
-/// The 6-DOF's step statistics.
-#[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize)]
-pub struct SixdofStats {
-    /// Right-hand-side evaluations.
-    pub rhs_evals: u64,
-    /// Accepted steps.
-    pub accepted_steps: u64,
-    /// Rejected steps.
-    pub rejected_steps: u64,
-}
+use tricyclic::{Coefficients, Method, Solution, TimeGrid, TricyclicError};
 
 /// One method's error, or why the method does not apply.
 #[derive(Debug, Clone, PartialEq, Serialize)]
@@ -74,7 +67,7 @@ pub struct Summary {
     /// The chosen method's theory report.
     pub theory: TheoryReport,
     /// 6-DOF step statistics.
-    pub sixdof: SixdofStats,
+    pub sixdof: StepStats,
     /// The chosen method's error.
     pub error: ErrorMetrics,
     /// Every method's error, keyed by method name.
@@ -93,7 +86,7 @@ pub struct Comparison {
     /// The chosen method.
     pub method: Method,
     /// Every method's solution, or why it has none.
-    pub solutions: BTreeMap<Method, Result<Solution, String>>,
+    pub solutions: BTreeMap<Method, Result<Solution, TricyclicError>>,
     /// The 6-DOF samples on the grid.
     pub sixdof: sixdof::Run,
 }
@@ -115,16 +108,13 @@ impl Comparison {
         dt_s: Option<f64>,
     ) -> Result<Self, CaseError> {
         let grid = case.grid_with(path, t_end_s, dt_s)?;
-        let (coefficients, _) = case.solve(path, method)?;
+        let (coefficients, _) = solve(case, path, method)?;
+        let yaw = bridge::initial_yaw(case);
         let solutions = Method::ALL
             .into_iter()
-            .map(|m| {
-                let s = Solution::new(&coefficients, &case.initial_conditions(), m)
-                    .map_err(|e| e.to_string());
-                (m, s)
-            })
+            .map(|m| (m, Solution::new(&coefficients, &yaw, m)))
             .collect();
-        let sixdof = case.run_sixdof(path, &grid)?;
+        let sixdof = run_sixdof(case, path, &grid)?;
         Ok(Self {
             case: case.clone(),
             grid,
@@ -166,7 +156,9 @@ impl Comparison {
                     Ok(sol) => {
                         MethodError::Metrics(ErrorMetrics::new(&times, &self.theory_xi(sol), &six))
                     }
-                    Err(why) => MethodError::NotApplicable { error: why.clone() },
+                    Err(why) => MethodError::NotApplicable {
+                        error: why.to_string(),
+                    },
                 };
                 (m, e)
             })
@@ -176,20 +168,16 @@ impl Comparison {
     /// The contents of `summary.json`.
     pub fn summary(&self) -> Summary {
         let error_by_method = self.error_by_method();
+        // The chosen method has a solution: Self::run fails otherwise.
         let error = *error_by_method[&self.method]
             .metrics()
             .expect("the chosen method has a solution");
-        let stats = self.sixdof.stats;
         Summary {
             case: self.case.name.clone(),
             description: self.case.description.clone(),
             method: self.method,
             theory: TheoryReport::new(&self.case, &self.coefficients, self.solution(), &self.grid),
-            sixdof: SixdofStats {
-                rhs_evals: stats.rhs_evals,
-                accepted_steps: stats.accepted_steps,
-                rejected_steps: stats.rejected_steps,
-            },
+            sixdof: self.sixdof.stats,
             error,
             error_by_method,
         }
@@ -235,6 +223,7 @@ impl Comparison {
                 xi.as_ref()
                     .map_or(f64::NAN, |xi| (xi[k] - s.xi).norm().to_degrees())
             }));
+            let row: Vec<Option<f64>> = row.into_iter().map(defined).collect();
             w.serialize(row)?;
         }
         w.flush()
@@ -248,8 +237,11 @@ impl Comparison {
         let file = std::fs::File::create(dir.join("history.csv"))?;
         self.write_history_csv(std::io::BufWriter::new(file))?;
         let fine = self.fine_run(path)?;
-        std::fs::write(dir.join("alpha_beta.svg"), plots::alpha_beta(self, &fine)?)?;
-        std::fs::write(dir.join("error.svg"), plots::error(self, &fine)?)?;
+        std::fs::write(
+            dir.join("alpha_beta.svg"),
+            plot::comparison::alpha_beta(self, &fine)?,
+        )?;
+        std::fs::write(dir.join("error.svg"), plot::comparison::error(self, &fine)?)?;
         Ok(())
     }
 
@@ -265,7 +257,7 @@ impl Comparison {
             path: path.to_owned(),
             source,
         })?;
-        let run = self.case.run_sixdof(path, &fine)?;
+        let run = run_sixdof(&self.case, path, &fine)?;
         Ok((fine, run))
     }
 }
@@ -295,9 +287,9 @@ impl Summary {
                 MethodError::Metrics(e) => {
                     let _ = writeln!(
                         s,
-                        "{mark} {:<18} {:>9.4}% {:>13.6} {:>11.6} {:>11.4}",
+                        "{mark} {:<18} {:>10} {:>13.6} {:>11.6} {:>11.4}",
                         m.name(),
-                        100.0 * e.rel_max,
+                        text(e.rel_max, |v| format!("{:.4}%", 100.0 * v)),
                         e.max_abs_deg,
                         e.rms_deg,
                         e.t_at_max_s

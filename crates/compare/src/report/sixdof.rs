@@ -20,12 +20,14 @@
 //! position (Z down), the complex yaw in total-angle form xi_6 (its beta and
 //! alpha parts) and the non-rolling roll angle. Units are the case's.
 
-use crate::case::Case;
-use crate::theory::GridReport;
+use super::columns::defined;
+use super::theory::GridReport;
+use crate::case::{Case, CaseError, bridge};
 use serde::Serialize;
 use sixdof::{Run, Sample};
 use std::fmt::Write as _;
 use std::io::Write;
+use std::path::Path;
 use tricyclic::TimeGrid;
 
 /// The state at one grid point, in degrees and the case's units.
@@ -112,7 +114,7 @@ pub struct SixdofReport {
 impl SixdofReport {
     /// Builds the report of a finished run.
     pub fn new(case: &Case, run: &Run, grid: &TimeGrid) -> Self {
-        let config = case.integrator_config();
+        let config = bridge::integrator(case);
         // A run has one sample per grid point, and a grid at least one point.
         let last = run.samples.last().expect("a run has at least one sample");
         let peak = run
@@ -216,7 +218,7 @@ pub fn write_history_csv(run: &Run, out: impl Write) -> std::io::Result<()> {
     w.write_record(HISTORY_COLUMNS)?;
     for s in &run.samples {
         let p = PointReport::from(s);
-        w.serialize((
+        let row = [
             p.t_s,
             p.alpha_deg,
             p.beta_deg,
@@ -232,7 +234,25 @@ pub fn write_history_csv(run: &Run, out: impl Write) -> std::io::Result<()> {
             s.xi.re.to_degrees(),
             s.xi.im.to_degrees(),
             p.phi_deg,
-        ))?;
+        ]
+        .map(defined);
+        w.serialize(row)?;
     }
     w.flush()
+}
+
+/// Runs the 6-DOF of `case` on `grid`, with errors that name the file.
+pub fn run_sixdof(case: &Case, path: &Path, grid: &TimeGrid) -> Result<Run, CaseError> {
+    let output = sixdof::OutputGrid {
+        t0_s: grid.t0_s(),
+        dt_s: grid.dt_s(),
+        len: grid.len(),
+    };
+    bridge::simulation(case)
+        .run(&output)
+        .map_err(|source| CaseError::Sixdof {
+            path: path.to_owned(),
+            context: "the 6-DOF run",
+            source,
+        })
 }

@@ -24,11 +24,13 @@
 //! `t_s,alpha_deg,beta_deg,total_angle_deg`: one row per grid point
 //! t_k = k dt, with total_angle_deg = |xi|.
 
-use crate::case::Case;
+use super::columns::{defined, text};
+use crate::case::{Case, CaseError, bridge};
 use num_complex::Complex64;
 use serde::Serialize;
 use std::fmt::Write as _;
 use std::io::Write;
+use std::path::Path;
 use tricyclic::{Classification, Coefficients, Method, Solution, Stability, TimeGrid};
 
 /// One arm in degrees.
@@ -190,9 +192,7 @@ impl TheoryReport {
     pub fn table(&self) -> String {
         let mut s = String::new();
         let yes = |b: bool| if b { "yes" } else { "no" };
-        let opt = |x: Option<f64>, prec: usize| {
-            x.map_or("undefined".to_owned(), |v| format!("{v:.prec$}"))
-        };
+        let opt = |x: Option<f64>, prec: usize| text(x, |v| format!("{v:.prec$}"));
         let st = &self.stability;
         let d = &self.derivatives;
         // Writing to a String cannot fail.
@@ -256,14 +256,18 @@ impl TheoryReport {
         );
         let _ = writeln!(
             s,
-            "resonance   p/w1 = {:.4}  trim amplification |K3|/(static trim) = {:.4}",
-            st.resonance.p_over_omega1, st.resonance.trim_amplification
+            "resonance   p/w1 = {}  trim amplification |K3|/(static trim) = {}",
+            opt(Some(st.resonance.p_over_omega1), 4),
+            opt(Some(st.resonance.trim_amplification), 4)
         );
         let v = &st.validity;
+        let sci = |x: f64| text(Some(x), |v| format!("{v:.3e}"));
         let _ = writeln!(
             s,
-            "validity    lambda/w = {:.3e} (simplified arms)  [M_qa/2I]^2/R^2 = {:.3e} (92)  F^2/E^2 = {:.3e} (97)",
-            v.lambda_over_omega, v.damping_in_radical, v.binomial
+            "validity    lambda/w = {} (simplified arms)  [M_qa/2I]^2/R^2 = {} (92)  F^2/E^2 = {} (97)",
+            sci(v.lambda_over_omega),
+            sci(v.damping_in_radical),
+            sci(v.binomial)
         );
         let _ = writeln!(s, "motion      {}", self.classification);
         s
@@ -281,14 +285,34 @@ pub fn write_history_csv(
     let mut result = Ok(());
     solution.for_each_on_grid(grid, |k, xi| {
         if result.is_ok() {
-            result = w.serialize((
-                grid.time(k),
-                xi.im.to_degrees(),
-                xi.re.to_degrees(),
-                xi.norm().to_degrees(),
-            ));
+            result = w.serialize(
+                [
+                    grid.time(k),
+                    xi.im.to_degrees(),
+                    xi.re.to_degrees(),
+                    xi.norm().to_degrees(),
+                ]
+                .map(defined),
+            );
         }
     });
     result?;
     w.flush()
+}
+
+/// The coefficients and the closed-form solution of `case` by `method`,
+/// with errors that name the file.
+pub fn solve(
+    case: &Case,
+    path: &Path,
+    method: Method,
+) -> Result<(Coefficients, Solution), CaseError> {
+    let theory = |source| CaseError::Theory {
+        path: path.to_owned(),
+        source,
+    };
+    let coefficients = bridge::coefficients(case).map_err(theory)?;
+    let solution =
+        Solution::new(&coefficients, &bridge::initial_yaw(case), method).map_err(theory)?;
+    Ok((coefficients, solution))
 }

@@ -1,5 +1,5 @@
-//! How far the theory is from the 6-DOF: the comparison metrics of SPEC
-//! section 7.
+//! How far the theory is from the 6-DOF: the comparison metrics
+//! (docs/model.md, "Comparison metrics").
 //!
 //! On one time grid, d(t_k) = |xi_theory(t_k) - xi_6(t_k)| with xi_6 the
 //! 6-DOF's complex yaw in total-angle form. Then
@@ -7,7 +7,7 @@
 //! | metric | definition |
 //! |---|---|
 //! | `max_abs_deg` | max_k d |
-//! | `rel_max` | max_k d / max_k \|xi_6\| (the report's "approximately 1.5%") |
+//! | `rel_max` | max_k d / max_k \|xi_6\| (the report's "approximately 1.5%"); undefined (`None`) when xi_6 stays 0 |
 //! | `rms_deg` | sqrt(mean_k d^2) |
 //! | `t_at_max_s` | the first t_k where d is largest |
 //! | `alpha_max_abs_deg` | max_k \|Im xi_theory - Im xi_6\| |
@@ -21,8 +21,9 @@ use serde::{Deserialize, Serialize};
 pub struct ErrorMetrics {
     /// Largest |xi_theory - xi_6| (deg).
     pub max_abs_deg: f64,
-    /// max |xi_theory - xi_6| / max |xi_6|.
-    pub rel_max: f64,
+    /// max |xi_theory - xi_6| / max |xi_6|; `None` when xi_6 is 0 throughout
+    /// (a body at rest), where only the absolute error means something.
+    pub rel_max: Option<f64>,
     /// Root mean square of |xi_theory - xi_6| (deg).
     pub rms_deg: f64,
     /// Time of the largest difference (s).
@@ -59,11 +60,7 @@ impl ErrorMetrics {
         }
         Self {
             max_abs_deg: max_d.to_degrees(),
-            rel_max: if max_xi > 0.0 {
-                max_d / max_xi
-            } else {
-                f64::INFINITY
-            },
+            rel_max: (max_xi > 0.0).then(|| max_d / max_xi),
             rms_deg: (sum_sq / times.len() as f64).sqrt().to_degrees(),
             t_at_max_s: t_at_max,
             alpha_max_abs_deg: max_alpha.to_degrees(),
@@ -87,10 +84,18 @@ mod tests {
         let th = [six[0], six[1] + Complex64::new(0.003, 0.004), six[2]];
         let m = ErrorMetrics::new(&times, &th, &six);
         assert!((m.max_abs_deg - 0.005f64.to_degrees()).abs() < 1e-12);
-        assert!((m.rel_max - 0.025).abs() < 1e-12);
+        assert!((m.rel_max.unwrap() - 0.025).abs() < 1e-12);
         assert!((m.rms_deg - (0.005f64 / 3f64.sqrt()).to_degrees()).abs() < 1e-12);
         assert_eq!(m.t_at_max_s, 1.0);
         assert!((m.alpha_max_abs_deg - 0.004f64.to_degrees()).abs() < 1e-12);
         assert!((m.beta_max_abs_deg - 0.003f64.to_degrees()).abs() < 1e-12);
+    }
+
+    #[test]
+    fn rel_max_of_a_body_at_rest_is_undefined() {
+        let zero = [Complex64::new(0.0, 0.0); 3];
+        let m = ErrorMetrics::new(&[0.0, 1.0, 2.0], &zero, &zero);
+        assert_eq!(m.rel_max, None);
+        assert_eq!(m.max_abs_deg, 0.0);
     }
 }

@@ -1,0 +1,60 @@
+//! Why a case could not be loaded or used. Every message starts with the
+//! file.
+
+use std::path::PathBuf;
+use thiserror::Error;
+use tricyclic::TricyclicError;
+
+/// Why a case could not be loaded or used. Every message starts with the file.
+#[derive(Debug, Error)]
+pub enum CaseError {
+    /// The file could not be read.
+    #[error("{}: cannot read the case file", path.display())]
+    Read {
+        /// The case file.
+        path: PathBuf,
+        /// The I/O error.
+        #[source]
+        source: std::io::Error,
+    },
+    /// The TOML is malformed or does not fit the schema.
+    #[error("{}: {message}", path.display())]
+    Parse {
+        /// The case file.
+        path: PathBuf,
+        /// Where and what.
+        message: String,
+    },
+    /// A value breaks a rule.
+    #[error("{}: {field} must be {rule}, got {value}", path.display())]
+    Invalid {
+        /// The case file.
+        path: PathBuf,
+        /// Dotted field path, e.g. `vehicle.ix`.
+        field: String,
+        /// The rule, phrased to follow "must be".
+        rule: String,
+        /// The offending value.
+        value: String,
+    },
+    /// The 6-DOF model rejected the case or its run failed.
+    #[error("{}: {context}", path.display())]
+    Sixdof {
+        /// The case file.
+        path: PathBuf,
+        /// What was being done.
+        context: &'static str,
+        /// Why.
+        #[source]
+        source: sixdof::SixdofError,
+    },
+    /// The values are each valid but the theory has no solution for them.
+    #[error("{}: the tricyclic theory has no solution for this case", path.display())]
+    Theory {
+        /// The case file.
+        path: PathBuf,
+        /// Why.
+        #[source]
+        source: TricyclicError,
+    },
+}

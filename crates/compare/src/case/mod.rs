@@ -1,0 +1,127 @@
+//! Case files: one vehicle, flight condition, initial state and run window,
+//! in TOML.
+//!
+//! ```toml
+//! name = "vaughn1968-tricyclic"          # letters, digits, '.', '_', '-'
+//! description = "Vaughn 1968, Table I, tricyclic case"
+//! units = "ft-slug-s"                    # or "m-kg-s"; sets g and atmosphere units
+//! [vehicle]
+//! ix = 3.37                              # roll moment of inertia (> 0)
+//! i = 101.0                              # transverse moment of inertia Iyy = Izz (> 0, >= ix/2)
+//! reference_area = 0.442                 # S (> 0)
+//! reference_length = 0.75                # d (> 0)
+//! [aero]
+//! cm_alpha = -30.0                       # per rad
+//! cm_q_plus_alphadot = -1400.0           # per unit (q d / 2V); default 0
+//! cm_pbeta = 0.0                         # Magnus, per rad per unit (p d / 2V); default 0
+//! cm_delta = 30.0                        # per rad of delta; default 0
+//! delta_deg = 2.0                        # body-fixed asymmetry; default 0
+//! phi_delta_deg = 0.0                    # its roll orientation; default 0
+//! [flight]
+//! dynamic_pressure = 400.35              # q' (> 0)
+//! speed = 5000.0                         # V (> 0)
+//! spin_rad_s = 37.7                      # p; default 0
+//! flight_path_deg = 1.0                  # launch angle above horizontal (6-DOF); default 0
+//! gravity = true                         # (6-DOF); default true
+//! [initial]                              # all default 0
+//! alpha_deg = 10.0
+//! beta_deg = 0.0
+//! alpha_dot_deg_s = 0.0
+//! beta_dot_deg_s = 0.0
+//! [run]
+//! t_end_s = 1.1                          # (> 0)
+//! dt_s = 0.05                            # output grid spacing (> 0, <= t_end_s)
+//! ```
+//!
+//! Every table rejects unknown keys, so a misspelt key is an error that names
+//! it. [`Case::load`] reads, parses and validates; each error names the file,
+//! the field and the rule it breaks.
+
+//!
+//! | module | holds |
+//! |---|---|
+//! | [`schema`] | the tables of a case file, their defaults, `[check]` |
+//! | [`validate`] | the rules of each field; errors that name file and field |
+//! | [`bridge`] | the case as the 6-DOF's simulation and as the theory's coefficients |
+//! | [`error`] | [`CaseError`] |
+
+pub mod bridge;
+pub mod error;
+pub mod schema;
+mod toml_error;
+pub mod validate;
+
+pub use error::CaseError;
+pub use schema::{
+    AeroSection, Case, CheckSection, DynamicPressureMode, FlightSection, InitialSection, Limits,
+    RunSection, SixdofSection, VehicleSection,
+};
+pub use sixdof::Units;
+
+use std::path::Path;
+use tricyclic::TimeGrid;
+use validate::Validator;
+
+/// Most points a run grid may have.
+pub const MAX_GRID_POINTS: usize = 10_000_000;
+
+impl Case {
+    /// Reads, parses and validates a case file.
+    pub fn load(path: impl AsRef<Path>) -> Result<Self, CaseError> {
+        let path = path.as_ref();
+        let text = std::fs::read_to_string(path).map_err(|source| CaseError::Read {
+            path: path.to_owned(),
+            source,
+        })?;
+        Self::parse(&text, path)
+    }
+
+    /// Parses and validates case text; `path` is used in error messages.
+    pub fn parse(text: &str, path: &Path) -> Result<Self, CaseError> {
+        let case: Case = toml::from_str(text).map_err(|e| CaseError::Parse {
+            path: path.to_owned(),
+            message: toml_error::describe(text, &e),
+        })?;
+        case.validate(path)?;
+        Ok(case)
+    }
+
+    /// The run grid 0, dt, 2 dt, ... t_end, with optional overrides of
+    /// t_end and dt (named `--t-end`, `--dt` in errors).
+    pub fn grid_with(
+        &self,
+        path: &Path,
+        t_end_s: Option<f64>,
+        dt_s: Option<f64>,
+    ) -> Result<TimeGrid, CaseError> {
+        let v = Validator::new(path);
+        let (t_end_name, t_end) = match t_end_s {
+            Some(t) => ("--t-end", t),
+            None => ("run.t_end_s", self.run.t_end_s),
+        };
+        let (dt_name, dt) = match dt_s {
+            Some(d) => ("--dt", d),
+            None => ("run.dt_s", self.run.dt_s),
+        };
+        v.positive(t_end_name, t_end)?;
+        v.positive(dt_name, dt)?;
+        if dt > t_end {
+            return Err(v.invalid(dt_name, &format!("<= {t_end_name} = {t_end}"), dt));
+        }
+        if t_end / dt >= MAX_GRID_POINTS as f64 {
+            return Err(v.invalid(
+                dt_name,
+                &format!(
+                    "at least {t_end_name}/{MAX_GRID_POINTS} = {}",
+                    t_end / MAX_GRID_POINTS as f64
+                ),
+                dt,
+            ));
+        }
+        // Both are finite, positive and dt <= t_end, so the grid exists.
+        TimeGrid::new(0.0, t_end, dt).map_err(|source| CaseError::Theory {
+            path: path.to_owned(),
+            source,
+        })
+    }
+}

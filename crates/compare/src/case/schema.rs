@@ -1,0 +1,330 @@
+//! The case-file schema: one struct per TOML table, each rejecting unknown
+//! keys, with the documented defaults. Nothing here depends on the models'
+//! results or on the report layer: a case is input only.
+//!
+//! The enumerated fields (`units`, `sixdof.method`, `sixdof.angle_law`,
+//! `sixdof.dynamic_pressure`) are read through [`choice`], so that a value
+//! of the wrong type is reported with the allowed values rather than serde's
+//! bare "wanted string or table".
+
+use serde::de::{self, Deserializer, Visitor};
+use serde::{Deserialize, Serialize};
+use sixdof::{AngleLaw, IntegratorConfig, Units};
+use std::collections::BTreeMap;
+use std::fmt;
+use tricyclic::Method;
+
+/// An enumerated case field: its allowed spellings in files.
+pub trait Choice: Sized {
+    /// Every allowed spelling, in the order the messages list them.
+    const NAMES: &'static [&'static str];
+}
+
+impl Choice for Units {
+    const NAMES: &'static [&'static str] = &["ft-slug-s", "m-kg-s"];
+}
+impl Choice for sixdof::Method {
+    const NAMES: &'static [&'static str] = &["dop853", "dopri5", "rk4"];
+}
+impl Choice for AngleLaw {
+    const NAMES: &'static [&'static str] = &["linear-total-angle", "sine"];
+}
+impl Choice for DynamicPressureMode {
+    const NAMES: &'static [&'static str] = &["constant", "atmosphere"];
+}
+
+/// Reads an enumerated field: a string, parsed by the type's own
+/// `Deserialize`; anything else is "invalid type: ..., expected one of ...".
+pub fn choice<'de, D, T>(d: D) -> Result<T, D::Error>
+where
+    D: Deserializer<'de>,
+    T: Choice + Deserialize<'de>,
+{
+    struct V<T>(std::marker::PhantomData<T>);
+    impl<'de, T: Choice + Deserialize<'de>> Visitor<'de> for V<T> {
+        type Value = T;
+        fn expecting(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+            let names: Vec<String> = T::NAMES.iter().map(|n| format!("`{n}`")).collect();
+            write!(f, "one of {}", names.join(", "))
+        }
+        fn visit_str<E: de::Error>(self, s: &str) -> Result<T, E> {
+            T::deserialize(de::value::StrDeserializer::<E>::new(s))
+        }
+    }
+    d.deserialize_any(V(std::marker::PhantomData))
+}
+
+/// `[vehicle]`: mass properties and reference geometry.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct VehicleSection {
+    /// Roll moment of inertia Ix.
+    pub ix: f64,
+    /// Transverse moment of inertia I = Iyy = Izz.
+    pub i: f64,
+    /// Reference area S.
+    pub reference_area: f64,
+    /// Reference length d.
+    pub reference_length: f64,
+    /// Mass, for the 6-DOF; needed only when aerodynamic forces are on.
+    #[serde(default)]
+    pub mass: Option<f64>,
+    /// Iyy for the 6-DOF [default: i].
+    #[serde(default)]
+    pub iyy: Option<f64>,
+    /// Izz for the 6-DOF [default: i].
+    #[serde(default)]
+    pub izz: Option<f64>,
+    /// Product of inertia Ixy = sum(m x y), for the 6-DOF.
+    #[serde(default)]
+    pub ixy: f64,
+    /// Product of inertia Ixz = sum(m x z), for the 6-DOF.
+    #[serde(default)]
+    pub ixz: f64,
+    /// Product of inertia Iyz = sum(m y z), for the 6-DOF.
+    #[serde(default)]
+    pub iyz: f64,
+}
+
+/// `[aero]`: moment coefficients and the body-fixed asymmetry.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct AeroSection {
+    /// Cm_alpha, per rad.
+    pub cm_alpha: f64,
+    /// Cm_q + Cm_alphadot, per unit (q d / 2V).
+    #[serde(default)]
+    pub cm_q_plus_alphadot: f64,
+    /// Cm_pbeta, per rad per unit (p d / 2V).
+    #[serde(default)]
+    pub cm_pbeta: f64,
+    /// Cm_delta, per rad of delta.
+    #[serde(default)]
+    pub cm_delta: f64,
+    /// delta, the asymmetry angle (deg).
+    #[serde(default)]
+    pub delta_deg: f64,
+    /// phi_delta, the asymmetry's roll orientation (deg).
+    #[serde(default)]
+    pub phi_delta_deg: f64,
+    /// Cm_alpha3, per rad^3: Cm_alpha(alpha_t) = cm_alpha + cm_alpha3 alpha_t^2 (6-DOF).
+    #[serde(default)]
+    pub cm_alpha3: f64,
+    /// Cl_p, roll damping per unit (p d / 2V) (6-DOF).
+    #[serde(default)]
+    pub cl_p: f64,
+    /// Cl_delta, roll moment per rad of fin cant (6-DOF).
+    #[serde(default)]
+    pub cl_delta: f64,
+    /// Fin cant delta_f (deg) (6-DOF).
+    #[serde(default)]
+    pub fin_cant_deg: f64,
+    /// Cn_alpha, normal force per rad (6-DOF; off by default).
+    #[serde(default)]
+    pub cn_alpha: f64,
+    /// C_axial, axial force coefficient (6-DOF; off by default).
+    #[serde(default)]
+    pub c_axial: f64,
+}
+
+fn default_true() -> bool {
+    true
+}
+
+/// `[flight]`: the flight condition.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct FlightSection {
+    /// Dynamic pressure q'; required unless `sixdof.dynamic_pressure =
+    /// "atmosphere"`, which computes it from the atmosphere and must not be
+    /// given it.
+    #[serde(default)]
+    pub dynamic_pressure: Option<f64>,
+    /// Speed V.
+    pub speed: f64,
+    /// Roll rate p (rad/s).
+    #[serde(default)]
+    pub spin_rad_s: f64,
+    /// Launch angle above the horizontal (deg), for the 6-DOF.
+    #[serde(default)]
+    pub flight_path_deg: f64,
+    /// Gravity on or off, for the 6-DOF.
+    #[serde(default = "default_true")]
+    pub gravity: bool,
+    /// Launch altitude above sea level, in the case's length unit (atmosphere mode).
+    #[serde(default)]
+    pub altitude: f64,
+}
+
+/// Where the 6-DOF takes the dynamic pressure from.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Default, Serialize, Deserialize)]
+#[serde(rename_all = "kebab-case")]
+pub enum DynamicPressureMode {
+    /// `flight.dynamic_pressure` and `flight.speed` throughout (the report's run).
+    #[default]
+    Constant,
+    /// ISA 1976 density at the current altitude and the current speed.
+    Atmosphere,
+}
+
+fn default_rtol() -> f64 {
+    IntegratorConfig::default().rtol
+}
+fn default_atol() -> f64 {
+    IntegratorConfig::default().atol
+}
+fn default_max_steps() -> u32 {
+    IntegratorConfig::default().max_steps
+}
+fn default_rk4_steps() -> u32 {
+    IntegratorConfig::default().rk4_steps_per_output
+}
+
+/// `[sixdof]`: the 6-DOF model and integrator; every key is optional.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct SixdofSection {
+    /// `dop853` (default), `dopri5` or `rk4`.
+    #[serde(default, deserialize_with = "choice")]
+    pub method: sixdof::Method,
+    /// Relative tolerance (default 1e-10).
+    #[serde(default = "default_rtol")]
+    pub rtol: f64,
+    /// Absolute tolerance on the scaled state (default 1e-10).
+    #[serde(default = "default_atol")]
+    pub atol: f64,
+    /// Most steps (default 100000).
+    #[serde(default = "default_max_steps")]
+    pub max_steps: u32,
+    /// Rk4 steps per output interval (default 16).
+    #[serde(default = "default_rk4_steps")]
+    pub rk4_steps_per_output: u32,
+    /// `linear-total-angle` (default) or `sine`.
+    #[serde(default, deserialize_with = "choice")]
+    pub angle_law: AngleLaw,
+    /// `constant` (default) or `atmosphere`.
+    #[serde(default, deserialize_with = "choice")]
+    pub dynamic_pressure: DynamicPressureMode,
+}
+
+impl Default for SixdofSection {
+    fn default() -> Self {
+        Self {
+            method: sixdof::Method::default(),
+            rtol: default_rtol(),
+            atol: default_atol(),
+            max_steps: default_max_steps(),
+            rk4_steps_per_output: default_rk4_steps(),
+            angle_law: AngleLaw::default(),
+            dynamic_pressure: DynamicPressureMode::default(),
+        }
+    }
+}
+
+/// `[initial]`: aeroballistic angles and rates at t = 0.
+#[derive(Debug, Clone, PartialEq, Default, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct InitialSection {
+    /// alpha0 (deg).
+    #[serde(default)]
+    pub alpha_deg: f64,
+    /// beta0 (deg).
+    #[serde(default)]
+    pub beta_deg: f64,
+    /// alpha0' (deg/s).
+    #[serde(default)]
+    pub alpha_dot_deg_s: f64,
+    /// beta0' (deg/s).
+    #[serde(default)]
+    pub beta_dot_deg_s: f64,
+}
+
+/// `[run]`: the output window and grid.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct RunSection {
+    /// End of the run (s); the grid starts at 0.
+    pub t_end_s: f64,
+    /// Output grid spacing (s).
+    pub dt_s: f64,
+}
+
+/// A whole case file.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct Case {
+    /// Short name, used for output directories.
+    pub name: String,
+    /// Where the data come from.
+    #[serde(default)]
+    pub description: String,
+    /// Unit system.
+    #[serde(deserialize_with = "choice")]
+    pub units: Units,
+    /// `[vehicle]`.
+    pub vehicle: VehicleSection,
+    /// `[aero]`.
+    pub aero: AeroSection,
+    /// `[flight]`.
+    pub flight: FlightSection,
+    /// `[initial]`.
+    #[serde(default)]
+    pub initial: InitialSection,
+    /// `[run]`.
+    pub run: RunSection,
+    /// `[sixdof]`.
+    #[serde(default)]
+    pub sixdof: SixdofSection,
+    /// `[check]`: regression limits for `tricyclic-compare check`.
+    #[serde(default)]
+    pub check: Option<CheckSection>,
+}
+
+/// Limits on one method's error.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct Limits {
+    /// Largest allowed rel_max.
+    pub max_rel: f64,
+    /// Largest allowed max_abs_deg.
+    #[serde(default)]
+    pub max_abs_deg: Option<f64>,
+}
+
+/// `[check]`: regression limits for `tricyclic-compare check`, for the run's
+/// method (default exact) and, optionally, per method.
+///
+/// ```toml
+/// [check]
+/// max_rel = 0.015          # rel_max limit for the run's method
+/// max_abs_deg = 0.2        # optional limit on max_abs_deg
+/// [check.methods.vaughn-simplified]
+/// max_rel = 0.02           # optional limits per method
+/// ```
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct CheckSection {
+    /// Largest allowed rel_max of the run's method.
+    pub max_rel: f64,
+    /// Largest allowed max_abs_deg of the run's method.
+    #[serde(default)]
+    pub max_abs_deg: Option<f64>,
+    /// Limits per method.
+    #[serde(default)]
+    pub methods: BTreeMap<Method, Limits>,
+}
+
+impl CheckSection {
+    /// The limits in the order they are checked: the run's method first.
+    pub fn all_limits(&self, method: Method) -> Vec<(Method, Limits)> {
+        let mut out = vec![(
+            method,
+            Limits {
+                max_rel: self.max_rel,
+                max_abs_deg: self.max_abs_deg,
+            },
+        )];
+        out.extend(self.methods.iter().map(|(m, l)| (*m, l.clone())));
+        out
+    }
+}

@@ -1,0 +1,258 @@
+//! The command line: every subcommand's arguments, with the help text that
+//! `--help` prints.
+
+use crate::sweep;
+use clap::{Args, Parser, Subcommand};
+use std::path::PathBuf;
+use tricyclic::Method;
+
+/// The tricyclic theory of a rolling missile's angular motion, on case files.
+///
+/// The theory (H. R. Vaughn, "A Detailed Development of the Tricyclic Theory",
+/// Sandia Laboratories SC-M-67-2933, 1968) writes the complex angle of attack
+/// xi = beta + i alpha of a rolling, slightly asymmetric missile as three
+/// rotating arms: nutation K1, precession K2 and trim K3.
+#[derive(Debug, Parser)]
+#[command(name = "tricyclic-compare", version, about, long_about)]
+pub struct Cli {
+    #[command(subcommand)]
+    /// The command.
+    pub command: Command,
+}
+
+#[derive(Debug, Subcommand)]
+pub enum Command {
+    /// Solve case files in closed form: roots, arms, stability, motion class.
+    #[command(after_help = THEORY_EXAMPLES)]
+    Theory(TheoryArgs),
+    /// Run case files through the nonlinear rigid-body 6-DOF.
+    #[command(after_help = SIXDOF_EXAMPLES)]
+    Sixdof(SixdofArgs),
+    /// Compare theory and 6-DOF on case files: errors, figures, batch report.
+    #[command(after_help = RUN_EXAMPLES)]
+    Run(RunArgs),
+    /// Compare every case in a directory (default cases/) into results/: the main job.
+    RunAll(RunAllArgs),
+    /// Check each case's error against the limits in its [check] table.
+    Check(CheckArgs),
+    /// Draw the report's characteristic-motion families (its Figures 10 and 11).
+    Patterns(PatternsArgs),
+    /// Draw the arm diagram of a case at one time (the report's Figure 9).
+    Arms(ArmsArgs),
+    /// Run a parameter sweep: where the theory holds (parallel, resumable, shardable).
+    #[command(after_help = SWEEP_HELP)]
+    Sweep(SweepArgs),
+    /// Combine the output directories of a sharded sweep into one points.csv.
+    Merge(MergeArgs),
+}
+
+const SWEEP_HELP: &str = "\
+A sweep file names a base case and axes, each setting one case field by its
+dotted path (initial.alpha_deg, aero.cm_alpha3, flight.spin_rad_s,
+sixdof.angle_law, ...) over values = [...], linspace = [start, stop, num],
+logspace = [start, stop, num], random = [low, high] or latin = [low, high]
+(with [sampling] num and seed). The points are the product of the axes.
+
+Writes DIR/points.csv (one row per point, in point order), DIR/sweep.json and,
+for a whole sweep, the figures. Rows are journaled as points finish: after a
+crash or kill, rerun with --resume to run only the missing points.
+
+Examples:
+  tricyclic-compare sweep sweeps/small_angle.toml
+  tricyclic-compare sweep sweeps/envelope.toml --threads 2 --out /tmp/env
+  tricyclic-compare sweep big.toml --shard 3/16 --out shards/3
+  tricyclic-compare merge shards/* --out big";
+
+#[derive(Debug, Args)]
+pub struct SweepArgs {
+    /// The sweep file (TOML).
+    #[arg(value_name = "SWEEP.toml")]
+    pub sweep: PathBuf,
+
+    /// Output directory [default: results/sweeps/<sweep name>].
+    #[arg(long, value_name = "DIR")]
+    pub out: Option<PathBuf>,
+
+    /// Worker threads [default: one per core].
+    #[arg(long, value_name = "N")]
+    pub threads: Option<usize>,
+
+    /// Run only the points whose index is K modulo N (0 <= K < N).
+    #[arg(long, value_name = "K/N")]
+    pub shard: Option<sweep::Shard>,
+
+    /// Finish an interrupted sweep: run only the points not yet journaled.
+    #[arg(long)]
+    pub resume: bool,
+}
+
+#[derive(Debug, Args)]
+pub struct MergeArgs {
+    /// Shard output directories.
+    #[arg(required = true, value_name = "DIR")]
+    pub dirs: Vec<PathBuf>,
+
+    /// Output directory of the merged sweep.
+    #[arg(long, value_name = "DIR")]
+    pub out: PathBuf,
+}
+
+const RUN_EXAMPLES: &str = "\
+For each case, writes DIR/<case name>/:
+  history.csv     theory and 6-DOF angles and the error of every method on the grid
+  summary.json    the theory report, 6-DOF step statistics, error metrics per method
+  alpha_beta.svg  alpha against beta: theory markers, 6-DOF line (Figures 5 and 6)
+  error.svg       |xi_theory - xi_6dof| against time, one line per method
+and DIR/summary.csv, one row per case. The error is measured as in the report:
+rel_max = max |xi_theory - xi_6dof| / max |xi_6dof| over the grid.
+
+Examples:
+  tricyclic-compare run cases/vaughn1968_tricyclic.toml --out /tmp/tri
+  tricyclic-compare run cases/*.toml --method vaughn-simplified --t-end 3";
+
+#[derive(Debug, Args)]
+pub struct RunArgs {
+    /// Case files (TOML).
+    #[arg(required = true, value_name = "CASE.toml")]
+    pub cases: Vec<PathBuf>,
+
+    /// Output directory.
+    #[arg(long, default_value = "results", value_name = "DIR")]
+    pub out: PathBuf,
+
+    /// The theory method whose error is `error` in summary.json.
+    #[arg(long, short, default_value = "exact", value_name = "M")]
+    pub method: Method,
+
+    /// End of the time grid in seconds [default: the case's run.t_end_s].
+    #[arg(long, value_name = "S")]
+    pub t_end: Option<f64>,
+
+    /// Spacing of the time grid in seconds [default: the case's run.dt_s].
+    #[arg(long, value_name = "S")]
+    pub dt: Option<f64>,
+}
+
+#[derive(Debug, Args)]
+pub struct RunAllArgs {
+    /// Directory of case files; every *.toml in it is run, in name order.
+    #[arg(long, default_value = "cases", value_name = "DIR")]
+    pub cases: PathBuf,
+
+    /// Output directory.
+    #[arg(long, default_value = "results", value_name = "DIR")]
+    pub out: PathBuf,
+
+    /// Also replace the results table between the markers in this README.
+    #[arg(long, value_name = "FILE")]
+    pub readme: Option<PathBuf>,
+}
+
+#[derive(Debug, Args)]
+pub struct CheckArgs {
+    /// Case files (TOML), each with a [check] table.
+    #[arg(required = true, value_name = "CASE.toml")]
+    pub cases: Vec<PathBuf>,
+
+    /// The method the [check] table's top-level limits apply to.
+    #[arg(long, short, default_value = "exact", value_name = "M")]
+    pub method: Method,
+}
+
+#[derive(Debug, Args)]
+pub struct PatternsArgs {
+    /// Output directory for figure10_zero_roll.svg and figure11_rolling.svg.
+    #[arg(long, default_value = "results/patterns", value_name = "DIR")]
+    pub out: PathBuf,
+}
+
+#[derive(Debug, Args)]
+pub struct ArmsArgs {
+    /// Case file (TOML).
+    #[arg(value_name = "CASE.toml")]
+    pub case: PathBuf,
+
+    /// The time of the diagram (s).
+    #[arg(long, value_name = "T")]
+    pub at: f64,
+
+    /// Form of the solution.
+    #[arg(long, short, default_value = "exact", value_name = "M")]
+    pub method: Method,
+
+    /// Output file [default: arms_<case name>_t<T>.svg].
+    #[arg(long, value_name = "FILE")]
+    pub out: Option<PathBuf>,
+}
+
+const SIXDOF_EXAMPLES: &str = "\
+The 6-DOF integrates the full Euler equations with the complete inertia tensor,
+nonlinear aerodynamics, gravity and constant or atmospheric dynamic pressure,
+as set by the case's [vehicle], [aero], [flight] and [sixdof] tables. Output
+angles are in the non-rolling (aeroballistic) frame.
+
+Examples:
+  tricyclic-compare sixdof cases/vaughn1968_tricyclic.toml
+  tricyclic-compare sixdof cases/vaughn1968_tricyclic.toml --t-end 3 --csv tri.csv
+  tricyclic-compare sixdof cases/*.toml --json
+
+The case-file format is described in README.md.";
+
+#[derive(Debug, Args)]
+pub struct SixdofArgs {
+    #[command(flatten)]
+    pub common: CaseArgs,
+}
+
+const THEORY_EXAMPLES: &str = "\
+Methods (report equation numbers):
+  exact              exact roots and arms: (78), (83), (88), (89)
+  vaughn-full        Vaughn's roots (129), (130) in the exact arms: (123)-(128)
+  vaughn-simplified  Vaughn's roots, damping dropped in the arms: (131)-(136)
+  epicyclic          as vaughn-simplified without the trim arm: (137)-(140)
+
+Examples:
+  tricyclic-compare theory cases/vaughn1968_tricyclic.toml
+  tricyclic-compare theory cases/vaughn1968_tricyclic.toml --method vaughn-simplified --json
+  tricyclic-compare theory cases/vaughn1968_epicyclic.toml --t-end 3 --dt 0.01 --csv epi.csv
+  tricyclic-compare theory cases/*.toml --out /tmp/theory
+
+The case-file format is described in README.md.";
+
+/// What every per-case command takes: the cases, the grid, the output form.
+#[derive(Debug, Args)]
+pub struct CaseArgs {
+    /// Case files (TOML).
+    #[arg(required = true, value_name = "CASE.toml")]
+    pub cases: Vec<PathBuf>,
+
+    /// End of the time grid in seconds [default: the case's run.t_end_s].
+    #[arg(long, value_name = "S")]
+    pub t_end: Option<f64>,
+
+    /// Spacing of the time grid in seconds [default: the case's run.dt_s].
+    #[arg(long, value_name = "S")]
+    pub dt: Option<f64>,
+
+    /// Write the time history to FILE (columns in README.md); one case only.
+    #[arg(long, value_name = "FILE")]
+    pub csv: Option<PathBuf>,
+
+    /// Print one JSON object per case (one per line) instead of the table.
+    #[arg(long)]
+    pub json: bool,
+}
+
+#[derive(Debug, Args)]
+pub struct TheoryArgs {
+    #[command(flatten)]
+    pub common: CaseArgs,
+
+    /// Form of the solution: exact, vaughn-full, vaughn-simplified or epicyclic.
+    #[arg(long, short, default_value = "exact", value_name = "M")]
+    pub method: Method,
+
+    /// Also write DIR/<case name>/theory.json and theory.csv for each case.
+    #[arg(long, value_name = "DIR")]
+    pub out: Option<PathBuf>,
+}

@@ -1,0 +1,326 @@
+//! The per-case commands: `theory`, `sixdof`, `run`, `run-all`, `check`
+//! and `arms`.
+
+use super::args::{ArmsArgs, CaseArgs, CheckArgs, RunAllArgs, SixdofArgs, TheoryArgs};
+use super::{guarded, is_broken_pipe};
+use crate::case::Case;
+use crate::output::{write_atomic, write_dir_atomic, write_text};
+use crate::plot;
+use crate::report::comparison::{Comparison, Summary};
+use crate::report::sixdof::{self as sixdof_report, SixdofReport, run_sixdof};
+use crate::report::theory::{TheoryReport, solve, write_history_csv};
+use crate::report::{check as verdict, summary};
+use anyhow::{Context, Result, bail};
+use std::collections::BTreeMap;
+use std::io::Write;
+use std::path::{Path, PathBuf};
+use std::process::ExitCode;
+use tricyclic::Method;
+
+fn exit_code(failures: usize) -> ExitCode {
+    if failures == 0 {
+        ExitCode::SUCCESS
+    } else {
+        ExitCode::FAILURE
+    }
+}
+
+/// Runs `one` on every case and prints what it returns; a case that fails
+/// is reported on stderr and the others go on (exit code 1 at the end).
+fn each_case(args: &CaseArgs, one: impl Fn(&Path) -> Result<String>) -> Result<ExitCode> {
+    let CaseArgs {
+        cases, csv, json, ..
+    } = args;
+    if csv.is_some() && cases.len() > 1 {
+        bail!(
+            "--csv writes one history: give one case file (theory --out DIR writes one per case)"
+        );
+    }
+    let stdout = std::io::stdout();
+    let mut failures = 0;
+    for (n, path) in cases.iter().enumerate() {
+        match guarded(&path.display().to_string(), || one(path)) {
+            Ok(output) => {
+                let mut out = stdout.lock();
+                if n > 0 && !*json {
+                    writeln!(out)?;
+                }
+                out.write_all(output.as_bytes())?;
+            }
+            Err(e) if is_broken_pipe(&e) => return Err(e),
+            Err(e) => {
+                eprintln!("tricyclic-compare: error: {e:#}");
+                failures += 1;
+            }
+        }
+    }
+    Ok(exit_code(failures))
+}
+
+/// `theory`: solves each case, writes its files, prints its report.
+pub fn theory(args: &TheoryArgs) -> Result<ExitCode> {
+    each_case(&args.common, |path| {
+        let common = &args.common;
+        let case = Case::load(path)?;
+        let grid = case.grid_with(path, common.t_end, common.dt)?;
+        let (coefficients, solution) = solve(&case, path, args.method)?;
+        let report = TheoryReport::new(&case, &coefficients, &solution, &grid);
+        if let Some(csv) = &common.csv {
+            write_atomic(csv, |w| Ok(write_history_csv(&solution, &grid, w)?))
+                .with_context(|| format!("{}: cannot write the history", csv.display()))?;
+        }
+        if let Some(dir) = &args.out {
+            let case_dir = dir.join(&case.name);
+            write_dir_atomic(&case_dir, |tmp| {
+                let mut pretty = serde_json::to_string_pretty(&report)?;
+                pretty.push('\n');
+                std::fs::write(tmp.join("theory.json"), pretty)?;
+                let file = std::fs::File::create(tmp.join("theory.csv"))?;
+                write_history_csv(&solution, &grid, std::io::BufWriter::new(file))?;
+                Ok(())
+            })
+            .with_context(|| format!("{}: cannot write the results", case_dir.display()))?;
+        }
+        Ok(if common.json {
+            serde_json::to_string(&report)? + "\n"
+        } else {
+            report.table()
+        })
+    })
+}
+
+/// `sixdof`: runs each case through the 6-DOF, writes its history, prints
+/// its report.
+pub fn sixdof(args: &SixdofArgs) -> Result<ExitCode> {
+    let common = &args.common;
+    each_case(common, |path| {
+        let case = Case::load(path)?;
+        let grid = case.grid_with(path, common.t_end, common.dt)?;
+        let run = run_sixdof(&case, path, &grid)?;
+        let report = SixdofReport::new(&case, &run, &grid);
+        if let Some(csv) = &common.csv {
+            write_atomic(csv, |w| Ok(sixdof_report::write_history_csv(&run, w)?))
+                .with_context(|| format!("{}: cannot write the history", csv.display()))?;
+        }
+        Ok(if common.json {
+            serde_json::to_string(&report)? + "\n"
+        } else {
+            report.table()
+        })
+    })
+}
+
+/// A compared case: its summary and its `[check]` rel_max limit, if any.
+pub type Compared = (Summary, Option<f64>);
+
+/// What `run` did: its exit code, and each compared case, in the order
+/// given.
+#[derive(Debug)]
+pub struct RunOutcome {
+    /// 0 when every case was compared, 1 otherwise.
+    pub code: ExitCode,
+    /// The compared cases.
+    pub compared: Vec<Compared>,
+}
+
+/// Compares one case and writes its directory.
+fn run_one(
+    path: &Path,
+    out: &Path,
+    method: Method,
+    t_end: Option<f64>,
+    dt: Option<f64>,
+    seen: &mut BTreeMap<String, PathBuf>,
+) -> Result<Compared> {
+    let case = Case::load(path)?;
+    if let Some(first) = seen.insert(case.name.clone(), path.to_owned()) {
+        bail!(
+            "{}: name {:?} is also the name of {}; each case writes DIR/<name>/",
+            path.display(),
+            case.name,
+            first.display()
+        );
+    }
+    let cmp = Comparison::run(&case, path, method, t_end, dt)?;
+    let dir = out.join(&case.name);
+    write_dir_atomic(&dir, |tmp| cmp.write_files(tmp, path))
+        .with_context(|| format!("{}: cannot write the results", dir.display()))?;
+    Ok((cmp.summary(), case.check.map(|c| c.max_rel)))
+}
+
+/// `run`: compares each case, writes its directory, then `summary.csv`:
+/// the rows of the cases compared now replace theirs in an existing file,
+/// whose other rows are kept ([`summary::merged_rows`]). A failing case is
+/// reported and the others go on.
+pub fn run(
+    cases: &[PathBuf],
+    out: &Path,
+    method: Method,
+    t_end: Option<f64>,
+    dt: Option<f64>,
+) -> Result<RunOutcome> {
+    let compared = compare_all(cases, out, method, t_end, dt)?;
+    let summaries: Vec<Summary> = compared.1.iter().map(|(s, _)| s.clone()).collect();
+    let csv = out.join("summary.csv");
+    let existing = std::fs::read_to_string(&csv).ok();
+    write_atomic(&csv, |w| {
+        Ok(summary::write_merged_summary_csv(
+            existing.as_deref(),
+            out,
+            &summaries,
+            w,
+        )?)
+    })
+    .with_context(|| format!("{}: cannot write", csv.display()))?;
+    Ok(RunOutcome {
+        code: exit_code(compared.0),
+        compared: compared.1,
+    })
+}
+
+/// Compares every case into `out`: the number of failures and the
+/// compared cases.
+fn compare_all(
+    cases: &[PathBuf],
+    out: &Path,
+    method: Method,
+    t_end: Option<f64>,
+    dt: Option<f64>,
+) -> Result<(usize, Vec<Compared>)> {
+    std::fs::create_dir_all(out).with_context(|| format!("{}: cannot create", out.display()))?;
+    let mut compared = Vec::new();
+    let mut seen = BTreeMap::new();
+    let mut failures = 0;
+    let stdout = std::io::stdout();
+    for path in cases {
+        let one = guarded(&path.display().to_string(), || {
+            run_one(path, out, method, t_end, dt, &mut seen)
+        });
+        match one {
+            Ok((summary, limit)) => {
+                writeln!(stdout.lock(), "{}", summary.table())?;
+                compared.push((summary, limit));
+            }
+            Err(e) => {
+                eprintln!("tricyclic-compare: error: {e:#}");
+                failures += 1;
+            }
+        }
+    }
+    Ok((failures, compared))
+}
+
+/// Every `*.toml` in a directory, in name order.
+fn case_files(dir: &Path) -> Result<Vec<PathBuf>> {
+    let mut files: Vec<PathBuf> = std::fs::read_dir(dir)
+        .with_context(|| format!("{}: cannot read the case directory", dir.display()))?
+        .filter_map(|e| e.ok().map(|e| e.path()))
+        .filter(|p| p.extension().is_some_and(|x| x == "toml"))
+        .collect();
+    files.sort();
+    if files.is_empty() {
+        bail!("{}: no *.toml case files", dir.display());
+    }
+    Ok(files)
+}
+
+/// `run-all`, the main job: every case into `out`, `summary.csv` of exactly
+/// these cases (a case that failed keeps its earlier row), the batch table
+/// `summary.md`, the characteristic-motion figures, and optionally the
+/// README's table.
+pub fn run_all(args: &RunAllArgs) -> Result<ExitCode> {
+    let out = &args.out;
+    let (failures, done) = compare_all(&case_files(&args.cases)?, out, Method::Exact, None, None)?;
+    let summaries: Vec<Summary> = done.iter().map(|(s, _)| s.clone()).collect();
+    let limits: Vec<Option<f64>> = done.iter().map(|(_, l)| *l).collect();
+    let csv = out.join("summary.csv");
+    // With every case compared, the file holds exactly these cases, in name
+    // order (rows of cases no longer in the directory are stale); a case
+    // that failed keeps its earlier row.
+    let rows: Vec<Vec<String>> = if failures == 0 {
+        summaries.iter().map(summary::row).collect()
+    } else {
+        let existing = std::fs::read_to_string(&csv).ok();
+        summary::merged_rows(existing.as_deref(), out, &summaries)
+    };
+    write_atomic(&csv, |w| Ok(summary::write_rows(rows.into_iter(), w)?))
+        .with_context(|| format!("{}: cannot write", csv.display()))?;
+    let table = summary::markdown_table(&summaries, &limits);
+    write_text(&out.join("summary.md"), &table)?;
+    plot::patterns::draw(&out.join("patterns"))?;
+    if let Some(readme) = &args.readme {
+        let text = std::fs::read_to_string(readme)
+            .with_context(|| format!("{}: cannot read", readme.display()))?;
+        let Some(updated) = summary::replace_readme_table(&text, &table) else {
+            bail!(
+                "{}: no results-table markers ({})",
+                readme.display(),
+                summary::README_START
+            );
+        };
+        write_text(readme, &updated)?;
+    }
+    Ok(exit_code(failures))
+}
+
+/// `check`: compares each case and checks it against its `[check]` table.
+pub fn check(args: &CheckArgs) -> Result<ExitCode> {
+    let mut failed = 0;
+    for path in &args.cases {
+        let one = guarded(&path.display().to_string(), || {
+            let case = Case::load(path)?;
+            let Some(limits) = case.check.clone() else {
+                bail!("{}: no [check] table to check against", path.display());
+            };
+            let summary = Comparison::run(&case, path, args.method, None, None)?.summary();
+            let mut pass = true;
+            for v in verdict::verdicts(&limits, &summary) {
+                println!("{}", v.line);
+                pass &= v.pass;
+            }
+            Ok(pass)
+        });
+        match one {
+            Ok(true) => {}
+            Ok(false) => failed += 1,
+            Err(e) => {
+                println!("FAIL {}: {e:#}", path.display());
+                failed += 1;
+            }
+        }
+    }
+    if failed == 0 {
+        println!("all {} cases pass", args.cases.len());
+    } else {
+        println!("{failed} of {} cases fail", args.cases.len());
+    }
+    Ok(exit_code(failed))
+}
+
+/// `arms`: the arm diagram of one case at one time.
+pub fn arms(args: &ArmsArgs) -> Result<ExitCode> {
+    let case = Case::load(&args.case)?;
+    let (_, solution) = solve(&case, &args.case, args.method)?;
+    if !(args.at.is_finite() && args.at >= 0.0) {
+        bail!("--at must be a finite time >= 0, got {}", args.at);
+    }
+    let n = 400;
+    let path: Vec<num_complex::Complex64> = (0..=n)
+        .map(|k| solution.xi(args.at * k as f64 / n as f64))
+        .collect();
+    let file = args
+        .out
+        .clone()
+        .unwrap_or_else(|| PathBuf::from(format!("arms_{}_t{}.svg", case.name, args.at)));
+    let title = format!("{}: arms at t = {} s ({})", case.name, args.at, args.method);
+    let svg = plot::diagrams::arms(&title, &solution, args.at, &path).with_context(|| {
+        format!(
+            "{}: the arm diagram at t = {} s",
+            args.case.display(),
+            args.at
+        )
+    })?;
+    write_text(&file, &svg)?;
+    println!("{}", file.display());
+    Ok(ExitCode::SUCCESS)
+}

@@ -1,0 +1,183 @@
+//! SVG figures. Each function returns the SVG text, for the caller to write
+//! atomically.
+//!
+//! | module | figures |
+//! |---|---|
+//! | [`comparison`] | the report's alpha-beta comparison (Figures 5 and 6) and the error history |
+//! | [`diagrams`] | the characteristic-motion families (Figures 10 and 11) and the arm diagram (Figure 9) |
+//! | [`patterns`] | the data of Figures 10 and 11, and the `patterns` command's files |
+//!
+//! Every single-panel figure is drawn in one [`Frame`]: title, margins,
+//! labelled axes, white background. Its axis ranges pass [`checked_range`]
+//! first, so a motion that has grown without bound, or a range too narrow
+//! for its magnitude, is an error ("nothing meaningful to draw") instead of
+//! a hang in the plotting library's tick computation.
+
+pub mod comparison;
+pub mod diagrams;
+pub mod patterns;
+
+use anyhow::{Result, anyhow, bail};
+use num_complex::Complex64;
+use plotters::coord::types::RangedCoordf64;
+use plotters::prelude::*;
+use std::ops::Range;
+
+/// The line colours of every figure.
+pub(crate) const COLORS: [RGBColor; 6] = [
+    RGBColor(31, 119, 180),
+    RGBColor(214, 39, 40),
+    RGBColor(44, 160, 44),
+    RGBColor(148, 103, 189),
+    RGBColor(255, 127, 14),
+    RGBColor(23, 190, 207),
+];
+
+/// Plotters' errors carry the backend type; this flattens them.
+pub(crate) fn plot_err<E: std::fmt::Debug>(e: E) -> anyhow::Error {
+    anyhow!("drawing failed: {e:?}")
+}
+
+/// Draws the series labels of `chart` in a framed box at `position`.
+pub(crate) fn legend<'a, 's: 'a, CT: plotters::coord::CoordTranslate>(
+    chart: &mut ChartContext<'a, SVGBackend<'s>, CT>,
+    position: SeriesLabelPosition,
+) -> Result<()> {
+    chart
+        .configure_series_labels()
+        .background_style(WHITE.mix(0.85))
+        .border_style(BLACK)
+        .position(position)
+        .draw()
+        .map_err(plot_err)
+}
+
+/// The largest coordinate a figure draws (in its units, degrees or seconds):
+/// beyond it a motion has grown without bound and a figure shows nothing.
+pub const MAX_COORDINATE: f64 = 1e12;
+
+/// `lo..hi` if it can be drawn: finite, within [`MAX_COORDINATE`], and wide
+/// enough against its magnitude for distinct tick marks (a narrower range is
+/// widened about its centre to a relative 1e-9).
+pub fn checked_range(lo: f64, hi: f64) -> Result<Range<f64>> {
+    if !(lo.is_finite() && hi.is_finite()) {
+        bail!("nothing meaningful to draw: an axis range is not finite ({lo} to {hi})");
+    }
+    let size = lo.abs().max(hi.abs());
+    if size > MAX_COORDINATE {
+        bail!(
+            "nothing meaningful to draw: the values reach {size:e}, beyond {MAX_COORDINATE:e} (the motion grows without bound)"
+        );
+    }
+    let min_half = 1e-9 * size;
+    if hi - lo < 2.0 * min_half || hi <= lo {
+        let c = 0.5 * (lo + hi);
+        let half = min_half.max(1e-12);
+        return Ok(c - half..c + half);
+    }
+    Ok(lo..hi)
+}
+
+/// A chart with two linear f64 axes, as every single-panel figure uses.
+pub(crate) type Chart<'a, 's> =
+    ChartContext<'a, SVGBackend<'s>, Cartesian2d<RangedCoordf64, RangedCoordf64>>;
+
+/// The frame of a single-panel figure: canvas, title and axis labels.
+pub(crate) struct Frame<'t> {
+    /// Canvas size in pixels.
+    pub size: (u32, u32),
+    /// Title.
+    pub title: &'t str,
+    /// Title font size (px).
+    pub title_px: u32,
+    /// Horizontal axis label.
+    pub x_desc: &'t str,
+    /// Vertical axis label.
+    pub y_desc: &'t str,
+    /// Width of the vertical axis's label area (px).
+    pub y_area: u32,
+    /// Where the series labels go.
+    pub legend: SeriesLabelPosition,
+}
+
+impl Frame<'_> {
+    /// Draws the frame over `x` by `y` (both through [`checked_range`]),
+    /// then `body` in it, then the legend; returns the SVG.
+    pub(crate) fn draw(
+        self,
+        x: Range<f64>,
+        y: Range<f64>,
+        body: impl FnOnce(&mut Chart<'_, '_>) -> Result<()>,
+    ) -> Result<String> {
+        let (x, y) = (
+            checked_range(x.start, x.end)?,
+            checked_range(y.start, y.end)?,
+        );
+        let mut svg = String::new();
+        {
+            let root = SVGBackend::with_string(&mut svg, self.size).into_drawing_area();
+            root.fill(&WHITE).map_err(plot_err)?;
+            let mut chart = ChartBuilder::on(&root)
+                .caption(self.title, ("sans-serif", self.title_px))
+                .margin(16)
+                .x_label_area_size(44)
+                .y_label_area_size(self.y_area)
+                .build_cartesian_2d(x, y)
+                .map_err(plot_err)?;
+            chart
+                .configure_mesh()
+                .x_desc(self.x_desc)
+                .y_desc(self.y_desc)
+                .draw()
+                .map_err(plot_err)?;
+            body(&mut chart)?;
+            legend(&mut chart, self.legend)?;
+            root.present().map_err(plot_err)?;
+        }
+        Ok(svg)
+    }
+}
+
+/// A square window (deg) that holds every finite point, for equal scales.
+pub(crate) fn square_window(points: impl Iterator<Item = (f64, f64)>) -> (Range<f64>, Range<f64>) {
+    let (mut x0, mut x1, mut y0, mut y1) = (
+        f64::INFINITY,
+        f64::NEG_INFINITY,
+        f64::INFINITY,
+        f64::NEG_INFINITY,
+    );
+    for (x, y) in points {
+        if x.is_finite() && y.is_finite() {
+            x0 = x0.min(x);
+            x1 = x1.max(x);
+            y0 = y0.min(y);
+            y1 = y1.max(y);
+        }
+    }
+    if !x0.is_finite() {
+        return (-1.0..1.0, -1.0..1.0);
+    }
+    let half = (0.5 * (x1 - x0).max(y1 - y0) * 1.08).max(1e-6);
+    let (cx, cy) = (0.5 * (x0 + x1), 0.5 * (y0 + y1));
+    (cx - half..cx + half, cy - half..cy + half)
+}
+
+/// A complex angle (rad) as (beta, alpha) in degrees.
+pub(crate) fn deg(z: Complex64) -> (f64, f64) {
+    (z.re.to_degrees(), z.im.to_degrees())
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn ranges_that_cannot_be_drawn_are_errors() {
+        assert!(checked_range(0.0, f64::INFINITY).is_err());
+        assert!(checked_range(f64::NAN, 1.0).is_err());
+        assert!(checked_range(-1e300, 1e300).is_err());
+        let r = checked_range(1e10, 1e10).unwrap();
+        assert!(r.end - r.start >= 1.0 && r.start < 1e10 && r.end > 1e10);
+        assert_eq!(checked_range(-1.0, 2.0).unwrap(), -1.0..2.0);
+    }
+}

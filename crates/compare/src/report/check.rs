@@ -1,0 +1,67 @@
+//! Regression checks: a compared case's error against the limits of its
+//! `[check]` table ([`CheckSection`], part of the case schema).
+//!
+//! Each limit gives one verdict line, `PASS case method metric value <= limit`
+//! or `FAIL ... >`. A check judges what is defined: where rel_max is
+//! undefined (the 6-DOF stayed at xi = 0 throughout, so there is nothing to
+//! be relative to), the method's max_abs_deg is held to the table's
+//! `max_abs_deg` limit, or to 0 deg without one (the 6-DOF did not move, so
+//! neither may the theory).
+
+use super::comparison::{MethodError, Summary};
+use crate::case::CheckSection;
+
+/// One line of a check's outcome.
+#[derive(Debug, Clone, PartialEq)]
+pub struct Verdict {
+    /// Whether the limit holds.
+    pub pass: bool,
+    /// `PASS case method metric value <= limit` or `FAIL ...`.
+    pub line: String,
+}
+
+/// Checks a comparison's summary against the limits of `check`.
+pub fn verdicts(check: &CheckSection, summary: &Summary) -> Vec<Verdict> {
+    let mut out = Vec::new();
+    for (method, limits) in check.all_limits(summary.method) {
+        let name = &summary.case;
+        match summary.error_by_method.get(&method) {
+            Some(MethodError::Metrics(m)) => {
+                let mut one = |metric: &str, value: f64, limit: f64, note: &str| {
+                    let pass = value <= limit;
+                    let word = if pass { "PASS" } else { "FAIL" };
+                    let op = if pass { "<=" } else { ">" };
+                    out.push(Verdict {
+                        pass,
+                        line: format!(
+                            "{word} {name} {method} {metric} {value:.6e} {op} {limit:e}{note}"
+                        ),
+                    });
+                };
+                match m.rel_max {
+                    Some(rel) => {
+                        one("rel_max", rel, limits.max_rel, "");
+                        if let Some(limit) = limits.max_abs_deg {
+                            one("max_abs_deg", m.max_abs_deg, limit, "");
+                        }
+                    }
+                    None => one(
+                        "max_abs_deg",
+                        m.max_abs_deg,
+                        limits.max_abs_deg.unwrap_or(0.0),
+                        " (rel_max undefined: the 6-DOF stayed at xi = 0)",
+                    ),
+                }
+            }
+            Some(MethodError::NotApplicable { error }) => out.push(Verdict {
+                pass: false,
+                line: format!("FAIL {name} {method} has no solution: {error}"),
+            }),
+            None => out.push(Verdict {
+                pass: false,
+                line: format!("FAIL {name} {method} was not run"),
+            }),
+        }
+    }
+    out
+}

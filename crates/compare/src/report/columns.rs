@@ -1,0 +1,280 @@
+//! The columns that `summary.csv` (one row per case) and a sweep's
+//! `points.csv` (one row per point) share, as one typed list, and the one
+//! way every output writes a number that may be undefined.
+//!
+//! # Undefined quantities
+//!
+//! A quantity that does not exist for a case (S_g when M_alpha = 0, rel_max
+//! when the 6-DOF never leaves xi = 0, a method that has no solution, a
+//! ratio whose denominator is 0) is written the same way everywhere: an
+//! empty cell in CSV ([`cell`], [`defined`]), `null` in JSON (an `Option` or a non-finite
+//! `f64`, which serde_json writes as `null`), and `n/a` in tables
+//! ([`text`]). No output ever holds `NaN` or `inf`.
+
+use super::comparison::{MethodError, Summary};
+use super::metrics::ErrorMetrics;
+use sixdof::StepStats;
+use tricyclic::Method;
+
+/// A number if it is finite: what a history CSV serializes (an undefined
+/// number, `None`, is an empty field).
+pub fn defined(x: f64) -> Option<f64> {
+    x.is_finite().then_some(x)
+}
+
+/// A number as a CSV cell: its shortest round-trip decimal form, or empty
+/// when it is not finite.
+pub fn cell(x: f64) -> String {
+    if x.is_finite() {
+        x.to_string()
+    } else {
+        String::new()
+    }
+}
+
+/// An optional number as a CSV cell (empty for `None` or non-finite).
+pub fn opt_cell(x: Option<f64>) -> String {
+    x.map_or(String::new(), cell)
+}
+
+/// A number in a table, formatted by `f`, or `n/a` when undefined.
+pub fn text(x: Option<f64>, f: impl Fn(f64) -> String) -> String {
+    x.filter(|v| v.is_finite())
+        .map_or_else(|| "n/a".to_owned(), f)
+}
+
+/// One error metric of a method ([`ErrorMetrics`]), in column order.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum Metric {
+    /// `rel_max`.
+    RelMax,
+    /// `max_abs_deg`.
+    MaxAbsDeg,
+    /// `rms_deg`.
+    RmsDeg,
+    /// `t_at_max_s`.
+    TAtMaxS,
+    /// `alpha_max_abs_deg`.
+    AlphaMaxAbsDeg,
+    /// `beta_max_abs_deg`.
+    BetaMaxAbsDeg,
+}
+
+impl Metric {
+    /// Every metric, in column order.
+    pub const ALL: [Metric; 6] = [
+        Metric::RelMax,
+        Metric::MaxAbsDeg,
+        Metric::RmsDeg,
+        Metric::TAtMaxS,
+        Metric::AlphaMaxAbsDeg,
+        Metric::BetaMaxAbsDeg,
+    ];
+
+    /// The column suffix.
+    pub fn name(self) -> &'static str {
+        match self {
+            Metric::RelMax => "rel_max",
+            Metric::MaxAbsDeg => "max_abs_deg",
+            Metric::RmsDeg => "rms_deg",
+            Metric::TAtMaxS => "t_at_max_s",
+            Metric::AlphaMaxAbsDeg => "alpha_max_abs_deg",
+            Metric::BetaMaxAbsDeg => "beta_max_abs_deg",
+        }
+    }
+
+    /// Its value in `e` (`None` where undefined).
+    pub fn value(self, e: &ErrorMetrics) -> Option<f64> {
+        match self {
+            Metric::RelMax => e.rel_max,
+            Metric::MaxAbsDeg => Some(e.max_abs_deg),
+            Metric::RmsDeg => Some(e.rms_deg),
+            Metric::TAtMaxS => Some(e.t_at_max_s),
+            Metric::AlphaMaxAbsDeg => Some(e.alpha_max_abs_deg),
+            Metric::BetaMaxAbsDeg => Some(e.beta_max_abs_deg),
+        }
+    }
+}
+
+/// The column of metric `x` of method `m`: `M_x`, with `-` in M written `_`.
+pub fn method_column(m: Method, x: Metric) -> String {
+    format!("{}_{}", m.name().replace('-', "_"), x.name())
+}
+
+/// The names of [`METRICS`] (kept for the sweep's column list).
+pub const METRICS: [&str; 6] = [
+    "rel_max",
+    "max_abs_deg",
+    "rms_deg",
+    "t_at_max_s",
+    "alpha_max_abs_deg",
+    "beta_max_abs_deg",
+];
+
+/// One validity indicator of the theory (docs/model.md, "Stability and
+/// validity"), in column order.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum Indicator {
+    /// `s_g`: the gyroscopic stability factor S (102).
+    SG,
+    /// `tau` (103).
+    Tau,
+    /// `lambda_over_omega`: what the simplified arms drop.
+    LambdaOverOmega,
+    /// `damping_in_radical`: [M_qa/2I]^2/R^2, what Vaughn drops under the radical (92).
+    DampingInRadical,
+    /// `binomial`: F^2/E^2, the first term dropped from the binomial expansion (97).
+    Binomial,
+    /// `p_over_omega1`: the distance from roll resonance.
+    POverOmega1,
+    /// `trim_amplification`: |K3| over the static trim.
+    TrimAmplification,
+}
+
+impl Indicator {
+    /// Every indicator, in column order.
+    pub const ALL: [Indicator; 7] = [
+        Indicator::SG,
+        Indicator::Tau,
+        Indicator::LambdaOverOmega,
+        Indicator::DampingInRadical,
+        Indicator::Binomial,
+        Indicator::POverOmega1,
+        Indicator::TrimAmplification,
+    ];
+
+    /// The column name.
+    pub fn name(self) -> &'static str {
+        match self {
+            Indicator::SG => "s_g",
+            Indicator::Tau => "tau",
+            Indicator::LambdaOverOmega => "lambda_over_omega",
+            Indicator::DampingInRadical => "damping_in_radical",
+            Indicator::Binomial => "binomial",
+            Indicator::POverOmega1 => "p_over_omega1",
+            Indicator::TrimAmplification => "trim_amplification",
+        }
+    }
+
+    /// Its value for a compared case (`None` where undefined).
+    pub fn value(self, s: &Summary) -> Option<f64> {
+        let st = &s.theory.stability;
+        let v = &st.validity;
+        let x = match self {
+            Indicator::SG => return s.theory.s_g,
+            Indicator::Tau => return s.theory.tau,
+            Indicator::LambdaOverOmega => v.lambda_over_omega,
+            Indicator::DampingInRadical => v.damping_in_radical,
+            Indicator::Binomial => v.binomial,
+            Indicator::POverOmega1 => st.resonance.p_over_omega1,
+            Indicator::TrimAmplification => st.resonance.trim_amplification,
+        };
+        Some(x)
+    }
+}
+
+/// The 6-DOF's step statistics, in column order.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum StepColumn {
+    /// `rhs_evals`.
+    RhsEvals,
+    /// `accepted_steps`.
+    AcceptedSteps,
+    /// `rejected_steps`.
+    RejectedSteps,
+}
+
+impl StepColumn {
+    /// Every statistic, in column order.
+    pub const ALL: [StepColumn; 3] = [
+        StepColumn::RhsEvals,
+        StepColumn::AcceptedSteps,
+        StepColumn::RejectedSteps,
+    ];
+
+    /// The column name.
+    pub fn name(self) -> &'static str {
+        match self {
+            StepColumn::RhsEvals => "rhs_evals",
+            StepColumn::AcceptedSteps => "accepted_steps",
+            StepColumn::RejectedSteps => "rejected_steps",
+        }
+    }
+
+    /// Its value.
+    pub fn value(self, s: &StepStats) -> u64 {
+        match self {
+            StepColumn::RhsEvals => s.rhs_evals,
+            StepColumn::AcceptedSteps => s.accepted_steps,
+            StepColumn::RejectedSteps => s.rejected_steps,
+        }
+    }
+}
+
+/// The names of the validity indicators, in column order.
+pub const VALIDITY_COLUMNS: [&str; 7] = [
+    "s_g",
+    "tau",
+    "lambda_over_omega",
+    "damping_in_radical",
+    "binomial",
+    "p_over_omega1",
+    "trim_amplification",
+];
+
+/// The per-method metric columns: `M_metric` for each method M, in
+/// [`Method::ALL`] order and [`Metric::ALL`] order within a method.
+pub fn method_columns() -> Vec<String> {
+    Method::ALL
+        .iter()
+        .flat_map(|&m| Metric::ALL.iter().map(move |&x| method_column(m, x)))
+        .collect()
+}
+
+/// The [`method_columns`] of a compared case: empty where a method does not
+/// apply or a metric is undefined.
+pub fn method_fields(s: &Summary) -> Vec<String> {
+    let mut r = Vec::with_capacity(Method::ALL.len() * Metric::ALL.len());
+    for m in Method::ALL {
+        match s.error_by_method.get(&m) {
+            Some(MethodError::Metrics(e)) => {
+                r.extend(Metric::ALL.iter().map(|x| opt_cell(x.value(e))));
+            }
+            _ => r.extend(std::iter::repeat_n(String::new(), Metric::ALL.len())),
+        }
+    }
+    r
+}
+
+/// The validity indicators of a compared case, in [`Indicator::ALL`] order.
+pub fn validity_fields(s: &Summary) -> [String; 7] {
+    Indicator::ALL.map(|i| opt_cell(i.value(s)))
+}
+
+/// The step statistics of a compared case, in [`StepColumn::ALL`] order.
+pub fn step_fields(s: &StepStats) -> [String; 3] {
+    StepColumn::ALL.map(|c| c.value(s).to_string())
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn the_name_lists_follow_the_enums() {
+        assert_eq!(VALIDITY_COLUMNS, Indicator::ALL.map(Indicator::name));
+        assert_eq!(METRICS, Metric::ALL.map(Metric::name));
+        assert_eq!(method_columns()[0], "exact_rel_max");
+        assert_eq!(method_columns().len(), 24);
+    }
+
+    #[test]
+    fn undefined_numbers_are_empty_cells_and_n_a() {
+        for x in [f64::NAN, f64::INFINITY, f64::NEG_INFINITY] {
+            assert_eq!(cell(x), "");
+            assert_eq!(text(Some(x), |v| v.to_string()), "n/a");
+        }
+        assert_eq!(opt_cell(None), "");
+        assert_eq!(cell(0.25), "0.25");
+    }
+}

@@ -1,0 +1,154 @@
+//! The batch report `summary.csv`: one row per case with every error metric
+//! of every method, the theory's validity indicators and the 6-DOF's step
+//! statistics. The file a batch user opens first.
+//!
+//! Columns: `case`, `method`, `shape`, `trend`, `s_g`, `tau`,
+//! `lambda_over_omega`, `damping_in_radical`, `binomial`, `p_over_omega1`,
+//! `trim_amplification`, `rhs_evals`, `accepted_steps`, `rejected_steps`, then
+//! for each method M (with `-` written `_`) `M_rel_max`, `M_max_abs_deg`,
+//! `M_rms_deg`, `M_t_at_max_s`, `M_alpha_max_abs_deg`, `M_beta_max_abs_deg`
+//! (empty where the method does not apply or the metric is undefined; see
+//! [`columns`](super::columns) for the one way every output writes an
+//! undefined number).
+
+use super::columns::{self, Indicator, StepColumn, method_columns};
+use super::comparison::{MethodError, Summary};
+use std::collections::BTreeMap;
+use std::io::Write;
+use std::path::Path;
+use tricyclic::Method;
+
+/// The header of `summary.csv`.
+pub fn header() -> Vec<String> {
+    let mut h: Vec<String> = ["case", "method", "shape", "trend"]
+        .map(String::from)
+        .to_vec();
+    h.extend(Indicator::ALL.map(|i| i.name().to_owned()));
+    h.extend(StepColumn::ALL.map(|c| c.name().to_owned()));
+    h.extend(method_columns());
+    h
+}
+
+/// One row of `summary.csv`.
+pub fn row(s: &Summary) -> Vec<String> {
+    let mut r = vec![
+        s.case.clone(),
+        s.method.to_string(),
+        s.theory.classification.shape.to_string(),
+        s.theory.classification.trend.to_string(),
+    ];
+    r.extend(columns::validity_fields(s));
+    r.extend(columns::step_fields(&s.sixdof));
+    r.extend(columns::method_fields(s));
+    r
+}
+
+/// Writes `summary.csv` for `summaries`, in the order given.
+pub fn write_summary_csv(summaries: &[Summary], out: impl Write) -> std::io::Result<()> {
+    write_rows(summaries.iter().map(row), out)
+}
+
+/// Writes `summary.csv` with `rows` under its header.
+pub fn write_rows(rows: impl Iterator<Item = Vec<String>>, out: impl Write) -> std::io::Result<()> {
+    let mut w = csv::Writer::from_writer(out);
+    w.write_record(header())?;
+    for r in rows {
+        w.write_record(r)?;
+    }
+    w.flush()
+}
+
+/// The rows of `summary.csv` after a `run` into `dir`: the existing file's
+/// rows, with those of the cases just compared replaced in place and new
+/// cases appended in the order given. A row is kept only while its case
+/// folder `dir/<case>/summary.json` exists (a deleted folder's row would be
+/// stale), and an existing file of another header (an older format) is
+/// replaced. A case that failed in this run keeps its earlier row, which
+/// still describes its untouched folder.
+pub fn merged_rows(existing: Option<&str>, dir: &Path, summaries: &[Summary]) -> Vec<Vec<String>> {
+    let mut fresh: BTreeMap<&str, Vec<String>> = summaries
+        .iter()
+        .map(|s| (s.case.as_str(), row(s)))
+        .collect();
+    let mut out = Vec::new();
+    if let Some(text) = existing {
+        let mut reader = csv::Reader::from_reader(text.as_bytes());
+        let same_header = reader
+            .headers()
+            .is_ok_and(|h| h.iter().eq(header().iter().map(String::as_str)));
+        if same_header {
+            for record in reader.records().flatten() {
+                let case = record.get(0).unwrap_or_default().to_owned();
+                if let Some(r) = fresh.remove(case.as_str()) {
+                    out.push(r);
+                } else if !case.is_empty() && dir.join(&case).join("summary.json").is_file() {
+                    out.push(record.iter().map(str::to_owned).collect());
+                }
+            }
+        }
+    }
+    for s in summaries {
+        if let Some(r) = fresh.remove(s.case.as_str()) {
+            out.push(r);
+        }
+    }
+    out
+}
+
+/// Writes the rows [`merged_rows`] gives.
+pub fn write_merged_summary_csv(
+    existing: Option<&str>,
+    dir: &Path,
+    summaries: &[Summary],
+    out: impl Write,
+) -> std::io::Result<()> {
+    write_rows(merged_rows(existing, dir, summaries).into_iter(), out)
+}
+
+/// A rel_max in a table: percent with 3 decimals, or `n/a`.
+fn percent(x: Option<f64>) -> String {
+    columns::text(x, |v| format!("{:.3}%", 100.0 * v))
+}
+
+/// The Markdown table of `results/summary.md` (and of README.md): one row
+/// per case, the rel_max of every method in percent, the exact method's
+/// `[check]` limit, and the 6-DOF's steps.
+pub fn markdown_table(summaries: &[Summary], limits: &[Option<f64>]) -> String {
+    let mut s = String::from(
+        "| case | motion | exact | vaughn-full | vaughn-simplified | epicyclic | check (exact) | 6-DOF steps |\n\
+         |---|---|---|---|---|---|---|---|\n",
+    );
+    for (sum, limit) in summaries.iter().zip(limits) {
+        let cell = |m: Method| match sum.error_by_method.get(&m) {
+            Some(MethodError::Metrics(e)) => percent(e.rel_max),
+            _ => "n/a".to_owned(),
+        };
+        let limit = limit.map_or("-".to_owned(), |l| format!("{}%", 100.0 * l));
+        s.push_str(&format!(
+            "| {} | {} | {} | {} | {} | {} | {} | {} |\n",
+            sum.case,
+            sum.theory.classification,
+            cell(Method::Exact),
+            cell(Method::VaughnFull),
+            cell(Method::VaughnSimplified),
+            cell(Method::Epicyclic),
+            limit,
+            sum.sixdof.accepted_steps
+        ));
+    }
+    s
+}
+
+/// The markers between which README.md holds the generated table.
+pub const README_START: &str =
+    "<!-- results table: generated by `tricyclic-compare run-all --readme README.md` -->";
+/// End marker.
+pub const README_END: &str = "<!-- end of results table -->";
+
+/// `readme` with the text between the markers replaced by `table`, or
+/// `None` when the markers are missing.
+pub fn replace_readme_table(readme: &str, table: &str) -> Option<String> {
+    let start = readme.find(README_START)? + README_START.len();
+    let end = start + readme[start..].find(README_END)?;
+    Some(format!("{}\n{}{}", &readme[..start], table, &readme[end..]))
+}
