@@ -1,7 +1,7 @@
 //! The one bridge between a case and the two models: what the 6-DOF
 //! simulates and what the closed-form theory solves, both read from the same
-//! case fields here and nowhere else (docs/model.md, "The two models of one
-//! case").
+//! case fields here and nowhere else (docs/model.md §3 for the theory,
+//! §9-§14 for the 6-DOF, §15 for products of inertia).
 //!
 //! | case field | 6-DOF ([`simulation`]) | theory ([`coefficients`], [`initial_yaw`]) |
 //! |---|---|---|
@@ -75,7 +75,7 @@ pub fn integrator(case: &Case) -> IntegratorConfig {
     }
 }
 
-/// The 6-DOF simulation of a case (docs/model.md, "The 6-DOF"). Without
+/// The 6-DOF simulation of a case (docs/model.md §9-§14). Without
 /// forces the mass does not enter; a missing `vehicle.mass` is then taken
 /// as 1.
 pub fn simulation(case: &Case) -> Simulation {
@@ -131,8 +131,7 @@ pub fn simulation(case: &Case) -> Simulation {
     }
 }
 
-/// The theory's coefficients N1, N2, N3 of (76) (docs/model.md, "The
-/// equation of motion"). Products of inertia enter as their equivalent
+/// The theory's coefficients N1, N2, N3 of (76) (docs/model.md §3). Products of inertia enter as their equivalent
 /// body-fixed trim moment p^2 (-Ixz + i Ixy), added to the aerodynamic one
 /// (derived in `sixdof::inertia`), so that the linear theory sees the same
 /// mass asymmetry as the 6-DOF.

@@ -111,8 +111,7 @@ pub const METRICS: [&str; 6] = [
     "beta_max_abs_deg",
 ];
 
-/// One validity indicator of the theory (docs/model.md, "Stability and
-/// validity"), in column order.
+/// One validity indicator of the theory (docs/model.md §6), in column order.
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
 pub enum Indicator {
     /// `s_g`: the gyroscopic stability factor S (102).

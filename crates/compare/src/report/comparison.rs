@@ -1,5 +1,5 @@
 //! Theory against 6-DOF on one case: both on the case's time grid, the error
-//! of every theory method (docs/model.md, "Comparison metrics"), and the
+//! of every theory method (docs/model.md §16), and the
 //! files `run` writes.
 //!
 //! # Files, in `DIR/<case name>/`

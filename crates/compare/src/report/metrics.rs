@@ -1,5 +1,5 @@
 //! How far the theory is from the 6-DOF: the comparison metrics
-//! (docs/model.md, "Comparison metrics").
+//! (docs/model.md §16).
 //!
 //! On one time grid, d(t_k) = |xi_theory(t_k) - xi_6(t_k)| with xi_6 the
 //! 6-DOF's complex yaw in total-angle form. Then

@@ -3,7 +3,9 @@
 //!
 //! # JSON (`theory --json`)
 //!
-//! One object per case with the keys
+//! One object per case with the keys below (README.md lists them too, and
+//! the test `readme_formats` holds the two to what is written); an
+//! undefined number is `null`.
 //!
 //! | key | meaning |
 //! |---|---|
@@ -13,10 +15,8 @@
 //! | `s_g`, `tau`, `r_squared_per_s2` | gyroscopic stability factor (102), tau (103), R^2 (null when undefined) |
 //! | `classification` | `{shape, trend}`: shape `rest`, `planar`, `elliptical`, `circular`, `epicyclic`, `tricyclic` or `aperiodic`; trend `decaying`, `steady` or `growing` |
 //! | `arms` | `{K1, K2, K3}`, each `{a_deg, b_deg, magnitude_deg, phase_deg}`: K = B + i A, phase = atan2(A, B) |
-//! | `stability` | static, gyroscopic and dynamic stability, and each mode's damping |
-//! | `resonance` | `p_over_omega1` and `trim_amplification` |
-//! | `validity` | `lambda_over_omega`, `damping_in_radical`, `binomial`: sizes of the neglected terms |
-//! | `derivatives` | M_alpha, M_qa, M_pb, M_delta in the case's units |
+//! | `stability` | from the exact roots: `s_g`, `tau`, `r_squared`; static, gyroscopic and dynamic stability; each mode's damping (`modes`); `resonance` (`p_over_omega1`, `trim_amplification`); `validity` (`lambda_over_omega`, `damping_in_radical`, `binomial`: sizes of the neglected terms) |
+//! | `derivatives` | `m_alpha`, `m_qa`, `m_pb`, `m_delta` in the case's units |
 //! | `grid` | `t0_s`, `t_end_s`, `dt_s`, `points` |
 //!
 //! # CSV (`theory --csv FILE`)
