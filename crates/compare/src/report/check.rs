@@ -3,12 +3,13 @@
 //!
 //! Each limit gives one verdict line, `PASS case method metric value <= limit`
 //! or `FAIL ... >`. A check judges what is defined: where rel_max is
-//! undefined (the 6-DOF stayed at xi = 0 throughout, so there is nothing to
-//! be relative to), the method's max_abs_deg is held to the table's
-//! `max_abs_deg` limit, or to 0 deg without one (the 6-DOF did not move, so
-//! neither may the theory).
+//! undefined (the 6-DOF stayed at xi = 0 throughout, to rounding, so there
+//! is nothing to be relative to), the method's max_abs_deg is held to the
+//! table's `max_abs_deg` limit, or without one to the same rounding level,
+//! [`XI_ROUNDING_RAD`] (the 6-DOF did not move, so neither may the theory).
 
 use super::comparison::{MethodError, Summary};
+use super::metrics::XI_ROUNDING_RAD;
 use crate::case::CheckSection;
 
 /// One line of a check's outcome.
@@ -48,7 +49,7 @@ pub fn verdicts(check: &CheckSection, summary: &Summary) -> Vec<Verdict> {
                     None => one(
                         "max_abs_deg",
                         m.max_abs_deg,
-                        limits.max_abs_deg.unwrap_or(0.0),
+                        limits.max_abs_deg.unwrap_or(XI_ROUNDING_RAD.to_degrees()),
                         " (rel_max undefined: the 6-DOF stayed at xi = 0)",
                     ),
                 }

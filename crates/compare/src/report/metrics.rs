@@ -7,7 +7,7 @@
 //! | metric | definition |
 //! |---|---|
 //! | `max_abs_deg` | max_k d |
-//! | `rel_max` | max_k d / max_k \|xi_6\| (the report's "approximately 1.5%"); undefined (`None`) when xi_6 stays 0 |
+//! | `rel_max` | max_k d / max_k \|xi_6\| (the report's "approximately 1.5%"); undefined (`None`) when xi_6 stays within rounding (1e-12 rad) of 0 |
 //! | `rms_deg` | sqrt(mean_k d^2) |
 //! | `t_at_max_s` | the first t_k where d is largest |
 //! | `alpha_max_abs_deg` | max_k \|Im xi_theory - Im xi_6\| |
@@ -16,13 +16,20 @@
 use num_complex::Complex64;
 use serde::{Deserialize, Serialize};
 
+/// The largest |xi_6| (rad) that is still rounding rather than motion: a
+/// 6-DOF released at rest carries attitude rounding of order 1e-16 rad.
+/// When max |xi_6| stays at or below it, rel_max is undefined (a ratio of
+/// two rounding errors), and only the absolute error means something.
+pub const XI_ROUNDING_RAD: f64 = 1e-12;
+
 /// The error of one theory method against the 6-DOF.
 #[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
 pub struct ErrorMetrics {
     /// Largest |xi_theory - xi_6| (deg).
     pub max_abs_deg: f64,
-    /// max |xi_theory - xi_6| / max |xi_6|; `None` when xi_6 is 0 throughout
-    /// (a body at rest), where only the absolute error means something.
+    /// max |xi_theory - xi_6| / max |xi_6|; `None` when xi_6 stays within
+    /// [`XI_ROUNDING_RAD`] of 0 throughout (a body at rest), where only the
+    /// absolute error means something.
     pub rel_max: Option<f64>,
     /// Root mean square of |xi_theory - xi_6| (deg).
     pub rms_deg: f64,
@@ -60,7 +67,7 @@ impl ErrorMetrics {
         }
         Self {
             max_abs_deg: max_d.to_degrees(),
-            rel_max: (max_xi > 0.0).then(|| max_d / max_xi),
+            rel_max: (max_xi > XI_ROUNDING_RAD).then(|| max_d / max_xi),
             rms_deg: (sum_sq / times.len() as f64).sqrt().to_degrees(),
             t_at_max_s: t_at_max,
             alpha_max_abs_deg: max_alpha.to_degrees(),
@@ -97,5 +104,11 @@ mod tests {
         let m = ErrorMetrics::new(&[0.0, 1.0, 2.0], &zero, &zero);
         assert_eq!(m.rel_max, None);
         assert_eq!(m.max_abs_deg, 0.0);
+        // Rounding of the initial attitude is not motion either.
+        let noise = [Complex64::new(6e-17, 0.0); 3];
+        assert_eq!(
+            ErrorMetrics::new(&[0.0, 1.0, 2.0], &zero, &noise).rel_max,
+            None
+        );
     }
 }
