@@ -328,3 +328,51 @@ impl CheckSection {
         out
     }
 }
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    /// Every spelling a message lists is one the type itself reads, and the
+    /// type reads no other (its own "unknown variant" error lists the same).
+    fn names_match<T: Choice + for<'de> Deserialize<'de> + std::fmt::Debug>() {
+        use serde::de::value::{Error, StrDeserializer};
+        for name in T::NAMES {
+            assert!(
+                T::deserialize(StrDeserializer::<Error>::new(name)).is_ok(),
+                "{name}"
+            );
+        }
+        let e = T::deserialize(StrDeserializer::<Error>::new("no-such-choice")).unwrap_err();
+        let e = e.to_string();
+        for name in T::NAMES {
+            assert!(e.contains(&format!("`{name}`")), "{e}");
+        }
+        // The unknown one and the listed ones, nothing else.
+        assert_eq!(e.matches('`').count(), 2 * (T::NAMES.len() + 1), "{e}");
+    }
+
+    #[test]
+    fn choice_names_are_the_types_own_spellings() {
+        names_match::<Units>();
+        names_match::<sixdof::Method>();
+        names_match::<AngleLaw>();
+        names_match::<DynamicPressureMode>();
+    }
+
+    #[test]
+    fn a_choice_of_the_wrong_type_lists_the_allowed_values() {
+        #[derive(Debug, Deserialize)]
+        struct T {
+            #[serde(deserialize_with = "choice")]
+            #[allow(dead_code)]
+            method: sixdof::Method,
+        }
+        let e = toml::from_str::<T>("method = 3").unwrap_err();
+        assert!(
+            e.message()
+                .contains("expected one of `dop853`, `dopri5`, `rk4`"),
+            "{e}"
+        );
+    }
+}
