@@ -414,3 +414,45 @@ fn unphysical_inertia_tensor_is_named() {
         "cases/x.toml: vehicle.iyy must be > 0, got -5"
     );
 }
+
+#[test]
+fn missing_key_is_blamed_on_its_own_table() {
+    // [run] follows [initial]: the parser reports the missing key at the
+    // start of [run], which must not be read as the end of [initial].
+    let text = tricyclic_text().replace("dt_s = 0.05", "");
+    let e = parse_err(&text);
+    assert!(e.contains("in [run]: missing field `dt_s`"), "{e}");
+    assert!(!e.contains("[initial]"), "{e}");
+}
+
+#[test]
+fn enum_of_wrong_type_names_the_field_and_the_allowed_values() {
+    for (extra, field, allowed) in [
+        (
+            "[sixdof]\nmethod = 3",
+            "sixdof.method",
+            "`dop853`, `dopri5`, `rk4`",
+        ),
+        (
+            "[sixdof]\nangle_law = true",
+            "sixdof.angle_law",
+            "`linear-total-angle`, `sine`",
+        ),
+        (
+            "[sixdof]\ndynamic_pressure = [1]",
+            "sixdof.dynamic_pressure",
+            "`constant`, `atmosphere`",
+        ),
+    ] {
+        let e = parse_err(&with_table(extra));
+        assert!(e.contains(&format!("{field}: invalid type")), "{e}");
+        assert!(e.contains(allowed), "{e}");
+        assert!(!e.contains("wanted string or table"), "{e}");
+    }
+    let text = with(&tricyclic_text(), "units", "3");
+    let e = parse_err(&text);
+    assert!(
+        e.contains("units: invalid type") && e.contains("`ft-slug-s`, `m-kg-s`"),
+        "{e}"
+    );
+}
