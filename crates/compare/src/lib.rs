@@ -11,8 +11,7 @@
 //! | [`comparison`] | theory and 6-DOF on one case, and the files `run` writes |
 //! | [`batch`] | the batch report `summary.csv` |
 //! | [`check`] | regression limits from a case's `[check]` table |
-//! | [`sweep`] | parameter sweeps: parallel, resumable, shardable |
-//! | [`sweep_plots`] | figures of a finished sweep |
+//! | [`sweep`] | parameter sweeps: parallel, resumable, shardable, and their figures |
 //! | [`plots`] | SVG figures |
 //! | [`patterns`] | the report's characteristic-motion families (Figures 10, 11) |
 //! | [`output`] | writes files atomically (temporary name, then rename) |
@@ -27,5 +26,4 @@ pub mod patterns;
 pub mod plots;
 pub mod simulation;
 pub mod sweep;
-pub mod sweep_plots;
 pub mod theory;

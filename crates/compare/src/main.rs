@@ -82,7 +82,7 @@ struct SweepArgs {
     #[arg(long, value_name = "DIR")]
     out: Option<PathBuf>,
 
-    /// Worker threads [default: one per core].
+    /// Worker threads, 1 to 256 [default: one per core].
     #[arg(long, value_name = "N")]
     threads: Option<usize>,
 
@@ -552,32 +552,14 @@ fn arms(args: &ArmsArgs) -> Result<ExitCode> {
 fn run_sweep(args: &SweepArgs) -> Result<ExitCode> {
     use std::io::IsTerminal;
     let sweep = sweep::Sweep::load(&args.sweep)?;
-    if args.threads == Some(0) {
-        bail!("--threads must be >= 1, got 0");
-    }
-    let shard = args.shard.unwrap_or(sweep::Shard { k: 0, n: 1 });
-    let out = args
-        .out
-        .clone()
-        .unwrap_or_else(|| PathBuf::from("results/sweeps").join(&sweep.file.name));
     let options = sweep::RunOptions {
-        out: out.clone(),
+        out: args.out.clone().unwrap_or_else(|| sweep.default_out()),
         threads: args.threads,
-        shard,
+        shard: args.shard.unwrap_or_default(),
         resume: args.resume,
         progress: std::io::stderr().is_terminal(),
     };
-    let failed = sweep::run(&sweep, &options)?;
-    if shard.n == 1 {
-        compare::sweep_plots::draw(&out, &sweep.file.method)?;
-    }
-    eprintln!(
-        "{}: {} points, {failed} failed",
-        out.join("points.csv").display(),
-        (0..sweep.points.len())
-            .filter(|k| k % shard.n == shard.k)
-            .count()
-    );
+    eprintln!("{}", sweep::run(&sweep, &options)?);
     Ok(ExitCode::SUCCESS)
 }
 

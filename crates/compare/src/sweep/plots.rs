@@ -54,20 +54,29 @@ impl Table {
 }
 
 fn write_svg(file: &Path, svg: &str) -> Result<()> {
-    crate::output::write_atomic(file, |w| Ok(w.write_all(svg.as_bytes())?))
+    super::journal::write_atomic(file, |w| Ok(w.write_all(svg.as_bytes())?))
 }
 
 /// Draws the figures of the sweep in `dir` for `method`; writes nothing when
-/// the axes are neither of the two forms above.
+/// the axes are neither of the two forms above. The axes are the columns
+/// named by `dir/sweep.json`'s `axes`.
 pub fn draw(dir: &Path, method: &Method) -> Result<()> {
-    let table = Table::read(&dir.join("points.csv"))?;
-    let first_metric = table
-        .col(&format!(
-            "{}_rel_max",
-            Method::Exact.name().replace('-', "_")
-        ))
-        .ok_or_else(|| anyhow!("{}: not a sweep's points.csv", dir.display()))?;
-    let axes: Vec<usize> = (1..first_metric).collect();
+    let info = super::journal::read_info(dir)?;
+    let file = dir.join("points.csv");
+    let table = Table::read(&file)?;
+    let axes: Vec<usize> = info
+        .axes
+        .iter()
+        .map(|a| {
+            table.col(a).ok_or_else(|| {
+                anyhow!(
+                    "{}: no column `{a}`, an axis of {}",
+                    file.display(),
+                    dir.join("sweep.json").display()
+                )
+            })
+        })
+        .collect::<Result<_>>()?;
     let numeric: Vec<usize> = axes
         .iter()
         .copied()
@@ -236,18 +245,39 @@ fn one_axis_series(
     Ok(series)
 }
 
-/// A tick label of at most four significant digits.
-fn short(v: &f64) -> String {
-    if *v == 0.0 {
-        return "0".to_owned();
+/// A tick label of at most four significant digits, without trailing zeros:
+/// `200`, `0.015`, `1.235e5`, `2.5e-5`.
+pub fn short(v: &f64) -> String {
+    if *v == 0.0 || !v.is_finite() {
+        return if *v == 0.0 {
+            "0".to_owned()
+        } else {
+            v.to_string()
+        };
     }
-    let digits = (3 - v.abs().log10().floor() as i32).max(0) as usize;
-    let text = format!("{v:.digits$}");
-    if text.contains('.') {
-        text.trim_end_matches('0').trim_end_matches('.').to_owned()
+    let trim = |t: &str| -> String {
+        if t.contains('.') {
+            t.trim_end_matches('0').trim_end_matches('.').to_owned()
+        } else {
+            t.to_owned()
+        }
+    };
+    // Rounded to four significant digits first, so that the exponent is the
+    // rounded value's (9999.9 is 1.000e4).
+    let sci = format!("{v:.3e}");
+    let (mantissa, exp) = sci.split_once('e').expect("{:e} has an exponent");
+    let exp: i32 = exp.parse().expect("an integer exponent");
+    if (-4..4).contains(&exp) {
+        let rounded: f64 = sci.parse().expect("a number");
+        trim(&format!("{rounded:.*}", (3 - exp).max(0) as usize))
     } else {
-        text
+        format!("{}e{exp}", trim(mantissa))
     }
+}
+
+/// A rel_max as a percentage of at most four significant digits: `1.5%`.
+fn percent(v: &f64) -> String {
+    format!("{}%", short(&(v * 100.0)))
 }
 
 fn line_plot(x_name: &str, metric: &str, series: &Series, mark_report: bool) -> Result<String> {
@@ -350,6 +380,19 @@ fn levels(table: &Table, col: usize) -> Vec<f64> {
     v
 }
 
+/// Blue (small error) to red (large), for `t` in [0, 1].
+fn ramp(t: f64) -> RGBColor {
+    let t = t.clamp(0.0, 1.0);
+    RGBColor(
+        (40.0 + 215.0 * t) as u8,
+        (90.0 + 60.0 * (1.0 - (2.0 * t - 1.0).abs())) as u8,
+        (255.0 * (1.0 - t)) as u8,
+    )
+}
+
+/// The heat map of column `zc` over the levels of columns `xc` and `yc`,
+/// one cell per point (labelled at the cell centres), with the 1.5 % contour
+/// and a colour bar in rel_max values.
 fn heat_map(table: &Table, xc: usize, yc: usize, zc: usize, method: &Method) -> Result<String> {
     let (xs, ys) = (levels(table, xc), levels(table, yc));
     let index = |v: &[f64], x: f64| v.iter().position(|&u| u == x);
@@ -362,80 +405,81 @@ fn heat_map(table: &Table, xc: usize, yc: usize, zc: usize, method: &Method) -> 
         }
     }
     let logs: Vec<f64> = z.iter().flatten().flatten().map(|v| v.log10()).collect();
-    let (lo, hi) = logs
+    let (mut lo, mut hi) = logs
         .iter()
         .fold((f64::INFINITY, f64::NEG_INFINITY), |(a, b), &v| {
             (a.min(v), b.max(v))
         });
+    if logs.is_empty() {
+        (lo, hi) = (REPORT_AGREEMENT.log10(), REPORT_AGREEMENT.log10());
+    }
     let span = (hi - lo).max(1e-9);
-    let colour = |v: f64| {
-        let t = ((v.log10() - lo) / span).clamp(0.0, 1.0);
-        // Blue (small error) to red (large).
-        RGBColor(
-            (40.0 + 215.0 * t) as u8,
-            (90.0 + 60.0 * (1.0 - (2.0 * t - 1.0).abs())) as u8,
-            (255.0 * (1.0 - t)) as u8,
-        )
-    };
+    let colour = |v: f64| ramp((v.log10() - lo) / span);
     let mut svg = String::new();
     {
-        let root = SVGBackend::with_string(&mut svg, (820, 720)).into_drawing_area();
+        let root = SVGBackend::with_string(&mut svg, (920, 720)).into_drawing_area();
         root.fill(&WHITE).map_err(plot_err)?;
-        let (nx, ny) = (xs.len() as f64, ys.len() as f64);
-        let mut chart = ChartBuilder::on(&root)
+        let (main, bar) = root.split_horizontally(800);
+        let (nx, ny) = (xs.len(), ys.len());
+        let mut chart = ChartBuilder::on(&main)
             .caption(
-                format!(
-                    "{} rel_max: 1.5 % contour in black; colour log10 from {:.2} to {:.2}",
-                    method, lo, hi
-                ),
+                format!("{method} rel_max, with the 1.5 % contour in black"),
                 ("sans-serif", 18),
             )
             .margin(16)
             .x_label_area_size(44)
             .y_label_area_size(70)
-            .build_cartesian_2d(0.0..nx, 0.0..ny)
+            .build_cartesian_2d(-0.5..nx as f64 - 0.5, -0.5..ny as f64 - 0.5)
             .map_err(plot_err)?;
+        // Cell i spans i - 0.5 to i + 0.5: a label only at a centre.
         let fmt = |v: &[f64], t: &f64| {
-            v.get(t.floor() as usize)
-                .map_or(String::new(), |x| format!("{x:.3}"))
+            let i = t.round();
+            if (t - i).abs() > 1e-6 || i < 0.0 {
+                return String::new();
+            }
+            v.get(i as usize).map_or(String::new(), short)
         };
         chart
             .configure_mesh()
             .disable_mesh()
+            .x_labels(nx.clamp(2, 10))
+            .y_labels(ny.clamp(2, 16))
+            .label_style(("sans-serif", 14))
+            .axis_desc_style(("sans-serif", 15))
             .x_desc(table.header[xc].as_str())
             .y_desc(table.header[yc].as_str())
             .x_label_formatter(&|t| fmt(&xs, t))
             .y_label_formatter(&|t| fmt(&ys, t))
             .draw()
             .map_err(plot_err)?;
-        let cells = (0..xs.len()).flat_map(|i| (0..ys.len()).map(move |j| (i, j)));
+        let cell = |i: usize, j: usize| {
+            let (x, y) = (i as f64, j as f64);
+            [(x - 0.5, y - 0.5), (x + 0.5, y + 0.5)]
+        };
+        let cells = (0..nx).flat_map(|i| (0..ny).map(move |j| (i, j)));
         chart
             .draw_series(cells.map(|(i, j)| {
                 let fill = z[i][j].map_or(RGBColor(200, 200, 200), colour);
-                Rectangle::new(
-                    [(i as f64, j as f64), (i as f64 + 1.0, j as f64 + 1.0)],
-                    fill.filled(),
-                )
+                Rectangle::new(cell(i, j), fill.filled())
             }))
             .map_err(plot_err)?;
         // The contour: cell edges between a value below and one at or above 1.5 %.
         let above = |i: usize, j: usize| z[i][j].map(|v| v >= REPORT_AGREEMENT);
         let mut edges = Vec::new();
-        for i in 0..xs.len() {
-            for j in 0..ys.len() {
-                if i + 1 < xs.len()
+        for i in 0..nx {
+            for j in 0..ny {
+                let [(x0, y0), (x1, y1)] = cell(i, j);
+                if i + 1 < nx
                     && let (Some(a), Some(b)) = (above(i, j), above(i + 1, j))
                     && a != b
                 {
-                    let x = (i + 1) as f64;
-                    edges.push(vec![(x, j as f64), (x, j as f64 + 1.0)]);
+                    edges.push(vec![(x1, y0), (x1, y1)]);
                 }
-                if j + 1 < ys.len()
+                if j + 1 < ny
                     && let (Some(a), Some(b)) = (above(i, j), above(i, j + 1))
                     && a != b
                 {
-                    let y = (j + 1) as f64;
-                    edges.push(vec![(i as f64, y), (i as f64 + 1.0, y)]);
+                    edges.push(vec![(x0, y1), (x1, y1)]);
                 }
             }
         }
@@ -446,7 +490,88 @@ fn heat_map(table: &Table, xc: usize, yc: usize, zc: usize, method: &Method) -> 
                     .map(|e| PathElement::new(e, BLACK.stroke_width(3))),
             )
             .map_err(plot_err)?;
+        colour_bar(&bar, lo, hi, &colour)?;
         root.present().map_err(plot_err)?;
     }
     Ok(svg)
+}
+
+/// A vertical colour bar from 10^lo to 10^hi on a logarithmic scale,
+/// labelled in rel_max values (percent), with the 1.5 % mark.
+fn colour_bar(
+    area: &DrawingArea<SVGBackend, plotters::coord::Shift>,
+    lo: f64,
+    hi: f64,
+    colour: &dyn Fn(f64) -> RGBColor,
+) -> Result<()> {
+    // A bar of at least a factor 1.5 either side of a single value.
+    let (lo, hi) = if hi - lo < 0.2 {
+        (lo - 0.18, hi + 0.18)
+    } else {
+        (lo, hi)
+    };
+    let (v0, v1) = (10f64.powf(lo), 10f64.powf(hi));
+    let mut chart = ChartBuilder::on(area)
+        .margin_top(50)
+        .margin_bottom(60)
+        .margin_right(8)
+        .right_y_label_area_size(70)
+        .build_cartesian_2d(0.0..1.0, (v0..v1).log_scale())
+        .map_err(plot_err)?;
+    chart
+        .configure_mesh()
+        .disable_mesh()
+        .disable_x_axis()
+        .label_style(("sans-serif", 14))
+        .axis_desc_style(("sans-serif", 15))
+        .y_desc("rel_max")
+        .y_label_formatter(&percent)
+        .draw()
+        .map_err(plot_err)?;
+    const STEPS: usize = 200;
+    let at = |k: usize| 10f64.powf(lo + (hi - lo) * k as f64 / STEPS as f64);
+    chart
+        .draw_series((0..STEPS).map(|k| {
+            let mid = (at(k) * at(k + 1)).sqrt();
+            Rectangle::new([(0.0, at(k)), (1.0, at(k + 1))], colour(mid).filled())
+        }))
+        .map_err(plot_err)?;
+    if (v0..=v1).contains(&REPORT_AGREEMENT) {
+        chart
+            .draw_series(LineSeries::new(
+                vec![(0.0, REPORT_AGREEMENT), (1.0, REPORT_AGREEMENT)],
+                BLACK.stroke_width(3),
+            ))
+            .map_err(plot_err)?;
+    }
+    chart
+        .draw_series(std::iter::once(Rectangle::new(
+            [(0.0, v0), (1.0, v1)],
+            BLACK.stroke_width(1),
+        )))
+        .map_err(plot_err)?;
+    Ok(())
+}
+
+#[cfg(test)]
+mod tests {
+    use super::short;
+
+    #[test]
+    fn short_labels_have_at_most_four_significant_digits() {
+        let cases = [
+            (200.0, "200"),
+            (-175.0, "-175"),
+            (0.015, "0.015"),
+            (2.0, "2"),
+            (12346.0, "1.235e4"),
+            (9999.9, "1e4"),
+            (0.123456, "0.1235"),
+            (2.5e-5, "2.5e-5"),
+            (0.0, "0"),
+        ];
+        for (v, text) in cases {
+            assert_eq!(short(&v), text, "{v}");
+        }
+    }
 }

@@ -1,0 +1,341 @@
+//! The files of a sweep directory: `sweep.json`, the journal
+//! `points.journal.csv`, `points.csv`, and [`merge`] of shard directories.
+//! Every error names the file.
+
+use super::Shard;
+use anyhow::{Context, Result, bail};
+use serde::{Deserialize, Serialize};
+use std::collections::BTreeMap;
+use std::fs;
+use std::io::{BufWriter, Write};
+use std::path::{Path, PathBuf};
+use std::sync::atomic::{AtomicU64, Ordering};
+
+/// `DIR/sweep.json`.
+#[derive(Debug, Clone, PartialEq, Eq, Serialize, Deserialize)]
+pub struct SweepInfo {
+    /// Sweep name.
+    pub name: String,
+    /// The sweep's fingerprint ([`super::fingerprint`]), 16 hex digits.
+    pub fingerprint: String,
+    /// Points in the whole sweep.
+    pub points: usize,
+    /// The shard this directory holds (`0/1` for a whole sweep).
+    pub shard: String,
+    /// The axis paths, in column order (columns 1 to the number of axes).
+    pub axes: Vec<String>,
+    /// The CSV header.
+    pub columns: Vec<String>,
+}
+
+/// Writes `path` through a temporary file beside it, named uniquely to this
+/// process and call (`.NAME.PID.SEQ.tmp`), then renamed into place; on error
+/// the temporary file is removed. Two sweeps writing into one directory at
+/// once never share a temporary file.
+pub(crate) fn write_atomic(
+    path: &Path,
+    write: impl FnOnce(&mut dyn Write) -> Result<()>,
+) -> Result<()> {
+    static SEQ: AtomicU64 = AtomicU64::new(0);
+    let name = path
+        .file_name()
+        .map(|n| n.to_string_lossy().into_owned())
+        .unwrap_or_default();
+    let tmp = path.with_file_name(format!(
+        ".{name}.{}.{}.tmp",
+        std::process::id(),
+        SEQ.fetch_add(1, Ordering::Relaxed)
+    ));
+    let result = (|| {
+        let file =
+            fs::File::create(&tmp).with_context(|| format!("{}: cannot create", tmp.display()))?;
+        let mut out = BufWriter::new(file);
+        write(&mut out).with_context(|| format!("{}: cannot write", tmp.display()))?;
+        out.flush()
+            .with_context(|| format!("{}: cannot write", tmp.display()))?;
+        fs::rename(&tmp, path)
+            .with_context(|| format!("{}: cannot rename to {}", tmp.display(), path.display()))
+    })();
+    if result.is_err() {
+        let _ = fs::remove_file(&tmp);
+    }
+    result
+}
+
+/// Removes `file` if it is there.
+pub(crate) fn remove_if_exists(file: &Path) -> Result<()> {
+    match fs::remove_file(file) {
+        Err(e) if e.kind() != std::io::ErrorKind::NotFound => {
+            Err(e).with_context(|| format!("{}: cannot remove", file.display()))
+        }
+        _ => Ok(()),
+    }
+}
+
+/// Reads `dir/sweep.json`.
+pub fn read_info(dir: &Path) -> Result<SweepInfo> {
+    let file = dir.join("sweep.json");
+    let text =
+        fs::read_to_string(&file).with_context(|| format!("{}: cannot read", file.display()))?;
+    serde_json::from_str(&text)
+        .with_context(|| format!("{}: not the sweep.json of a sweep", file.display()))
+}
+
+/// Writes `dir/sweep.json`.
+pub(crate) fn write_info(dir: &Path, info: &SweepInfo) -> Result<()> {
+    let mut json = serde_json::to_string_pretty(info)?;
+    json.push('\n');
+    write_atomic(&dir.join("sweep.json"), |w| {
+        Ok(w.write_all(json.as_bytes())?)
+    })
+}
+
+/// One CSV line (with its newline) of `fields`.
+pub(crate) fn csv_line(fields: &[String]) -> String {
+    let mut w = csv::Writer::from_writer(Vec::new());
+    // Writing to memory cannot fail.
+    w.write_record(fields)
+        .expect("writing a CSV record to memory");
+    String::from_utf8(w.into_inner().expect("flushing to memory"))
+        .expect("CSV of UTF-8 fields is UTF-8")
+}
+
+/// The journal's first line: two fields, where a row has dozens.
+fn journal_header(fingerprint: &str) -> String {
+    format!("fingerprint,{fingerprint}\n")
+}
+
+/// Opens the journal for appending; `fresh` empties it and writes its first
+/// line.
+pub(crate) fn open_journal(file: &Path, fresh: bool, fingerprint: &str) -> Result<fs::File> {
+    let mut journal = fs::OpenOptions::new()
+        .create(true)
+        .append(true)
+        .open(file)
+        .with_context(|| format!("{}: cannot open", file.display()))?;
+    if fresh {
+        journal
+            .set_len(0)
+            .and_then(|()| journal.write_all(journal_header(fingerprint).as_bytes()))
+            .and_then(|()| journal.flush())
+            .with_context(|| format!("{}: cannot write", file.display()))?;
+    }
+    Ok(journal)
+}
+
+/// The journal's complete rows by index, refusing a journal of another
+/// fingerprint. A last line without its newline (a kill mid-write) is cut
+/// off the file, and any row of the wrong width ignored, so that appending
+/// can go on.
+pub(crate) fn read_journal(
+    file: &Path,
+    width: usize,
+    fingerprint: &str,
+) -> Result<BTreeMap<usize, String>> {
+    let bytes = match fs::read(file) {
+        Ok(b) => b,
+        Err(e) if e.kind() == std::io::ErrorKind::NotFound => return Ok(BTreeMap::new()),
+        Err(e) => return Err(e).with_context(|| format!("{}: cannot read", file.display())),
+    };
+    let header = journal_header(fingerprint);
+    let end = bytes.iter().rposition(|&b| b == b'\n').map_or(0, |i| i + 1);
+    let ours = if end == 0 {
+        header.as_bytes().starts_with(&bytes)
+    } else {
+        bytes.starts_with(header.as_bytes())
+    };
+    if !ours {
+        let first = String::from_utf8_lossy(&bytes[..bytes.len().min(80)]);
+        bail!(
+            "{}: not the journal of this sweep (fingerprint {fingerprint}): it begins `{}`; \
+             remove it, or the directory, to start afresh",
+            file.display(),
+            first.lines().next().unwrap_or("")
+        );
+    }
+    if end < bytes.len() {
+        fs::OpenOptions::new()
+            .write(true)
+            .open(file)
+            .and_then(|f| f.set_len(end as u64))
+            .with_context(|| format!("{}: cannot cut off a partial last line", file.display()))?;
+    }
+    let body = if end == 0 {
+        &[][..]
+    } else {
+        &bytes[header.len()..end]
+    };
+    Ok(parse_rows(body, width))
+}
+
+/// CSV rows of `width` fields by their index (the first field).
+fn parse_rows(bytes: &[u8], width: usize) -> BTreeMap<usize, String> {
+    let mut rows = BTreeMap::new();
+    let mut reader = csv::ReaderBuilder::new()
+        .has_headers(false)
+        .flexible(true)
+        .from_reader(bytes);
+    for record in reader.records().flatten() {
+        if record.len() != width {
+            continue;
+        }
+        if let Ok(k) = record[0].parse::<usize>() {
+            let fields: Vec<String> = record.iter().map(str::to_owned).collect();
+            rows.insert(k, csv_line(&fields));
+        }
+    }
+    rows
+}
+
+/// The rows of a complete CSV file by index (its header is skipped: `index`
+/// is not a number).
+pub(crate) fn read_rows(file: &Path, width: usize) -> Result<BTreeMap<usize, String>> {
+    let bytes = fs::read(file).with_context(|| format!("{}: cannot read", file.display()))?;
+    Ok(parse_rows(&bytes, width))
+}
+
+/// Whether a row's `status` (the second-to-last field) is `failed`.
+pub(crate) fn is_failed(row: &str) -> bool {
+    let mut reader = csv::ReaderBuilder::new()
+        .has_headers(false)
+        .from_reader(row.as_bytes());
+    reader
+        .records()
+        .flatten()
+        .next()
+        .is_some_and(|r| r.len() >= 2 && &r[r.len() - 2] == "failed")
+}
+
+/// Writes `points.csv`: the header, then `rows` as they come.
+pub(crate) fn write_points<'a>(
+    file: &Path,
+    columns: &[String],
+    rows: impl Iterator<Item = &'a String>,
+) -> Result<()> {
+    let header = csv_line(columns);
+    write_atomic(file, |w| {
+        w.write_all(header.as_bytes())?;
+        for r in rows {
+            w.write_all(r.as_bytes())?;
+        }
+        Ok(())
+    })
+}
+
+/// The rows of one shard directory's `points.csv`, checked against its
+/// `sweep.json`, into `rows` (refusing a point twice).
+fn merge_shard(
+    dirs: &[PathBuf],
+    which: usize,
+    info: &SweepInfo,
+    rows: &mut BTreeMap<usize, (String, usize)>,
+) -> Result<()> {
+    let dir = &dirs[which];
+    let shard: Shard = info
+        .shard
+        .parse()
+        .map_err(|e| anyhow::anyhow!("{}: {e}", dir.join("sweep.json").display()))?;
+    let file = dir.join("points.csv");
+    let mut reader = csv::Reader::from_path(&file)
+        .with_context(|| format!("{}: cannot read", file.display()))?;
+    let header = reader
+        .headers()
+        .with_context(|| format!("{}: cannot read the header", file.display()))?;
+    if !header.iter().eq(info.columns.iter()) {
+        bail!(
+            "{}: the header is not the columns of {}",
+            file.display(),
+            dir.join("sweep.json").display()
+        );
+    }
+    for (i, record) in reader.records().enumerate() {
+        let record = record.with_context(|| format!("{}: row {}", file.display(), i + 1))?;
+        if record.len() != info.columns.len() {
+            bail!(
+                "{}: row {} has {} fields, not {}",
+                file.display(),
+                i + 1,
+                record.len(),
+                info.columns.len()
+            );
+        }
+        let k: usize = record[0]
+            .parse()
+            .with_context(|| format!("{}: bad index `{}`", file.display(), &record[0]))?;
+        if k >= info.points || !shard.holds(k) {
+            bail!(
+                "{}: point {k} is not one of shard {shard} of {} points",
+                file.display(),
+                info.points
+            );
+        }
+        let fields: Vec<String> = record.iter().map(str::to_owned).collect();
+        if let Some((_, other)) = rows.insert(k, (csv_line(&fields), which)) {
+            bail!(
+                "{}: point {k} is also in {}",
+                file.display(),
+                dirs[other].join("points.csv").display()
+            );
+        }
+    }
+    Ok(())
+}
+
+/// Combines shard directories into `out/points.csv` (and `sweep.json`), the
+/// file the unsharded run writes: every point exactly once, in order. The
+/// shards must be of one sweep: one name, fingerprint, point count, axes and
+/// columns.
+pub fn merge(dirs: &[PathBuf], out: &Path) -> Result<()> {
+    let mut first: Option<(SweepInfo, &Path)> = None;
+    let mut rows = BTreeMap::new();
+    for (which, dir) in dirs.iter().enumerate() {
+        let info = read_info(dir)?;
+        if let Some((f, f_dir)) = &first {
+            let key = |i: &SweepInfo| {
+                (
+                    i.name.clone(),
+                    i.fingerprint.clone(),
+                    i.points,
+                    i.axes.clone(),
+                    i.columns.clone(),
+                )
+            };
+            if key(f) != key(&info) {
+                bail!(
+                    "{}: a shard of another sweep: `{}` (fingerprint {}, {} points), \
+                     where {} holds `{}` (fingerprint {}, {} points)",
+                    dir.join("sweep.json").display(),
+                    info.name,
+                    info.fingerprint,
+                    info.points,
+                    f_dir.join("sweep.json").display(),
+                    f.name,
+                    f.fingerprint,
+                    f.points
+                );
+            }
+        }
+        merge_shard(dirs, which, &info, &mut rows)?;
+        if first.is_none() {
+            first = Some((info, dir));
+        }
+    }
+    let Some((mut info, _)) = first else {
+        bail!("merge needs at least one directory");
+    };
+    if rows.len() != info.points {
+        bail!(
+            "the shards hold {} of the sweep's {} points",
+            rows.len(),
+            info.points
+        );
+    }
+    fs::create_dir_all(out).with_context(|| format!("{}: cannot create", out.display()))?;
+    write_points(
+        &out.join("points.csv"),
+        &info.columns,
+        rows.values().map(|r| &r.0),
+    )?;
+    info.shard = Shard::default().to_string();
+    write_info(out, &info)
+}

@@ -1,0 +1,207 @@
+//! Parameter sweeps: where the theory holds.
+//!
+//! A sweep file names a base case and axes; each axis sets one case field by
+//! its dotted path over a list, a linear or logarithmic range, or random or
+//! Latin-hypercube samples:
+//!
+//! ```toml
+//! name = "small-angle"              # letters, digits, '.', '_', '-'
+//! description = "..."
+//! base = "../cases/vaughn1968_tricyclic_nogravity.toml"   # relative to this file
+//! method = "exact"                  # the method of the plots [default exact]
+//!
+//! [[axes]]
+//! path = "initial.alpha_deg"
+//! linspace = [1.0, 40.0, 40]        # start, stop, number of values
+//! [[axes]]
+//! path = "sixdof.angle_law"
+//! values = ["linear-total-angle", "sine"]
+//! # logspace = [1e-3, 1.0, 7]       geometric, start and stop > 0
+//! # random = [-100.0, 0.0]          uniform samples
+//! # latin = [0.5, 1.5]              Latin-hypercube samples
+//!
+//! [sampling]                        # needed by random and latin axes
+//! num = 64
+//! seed = 1
+//! ```
+//!
+//! Each axis table has a `path` and exactly one of `values`, `linspace`,
+//! `logspace`, `random` and `latin` ([`Axis`]). The points are the product of
+//! the list and range axes, in file order with the last axis varying fastest,
+//! times the `sampling.num` samples of the random and Latin-hypercube axes
+//! (drawn jointly, one sample index per point, varying fastest of all). They
+//! are generated from their index when run ([`points`]), never all held.
+//!
+//! Refused before any point runs: a name that is not one plain file name
+//! (it names `results/sweeps/<name>`), no axes, an axis path given twice or
+//! inside another's, a wrong path or a value of the wrong type (every value
+//! of a `values` axis is checked against the case schema), a range with a
+//! non-finite bound, `num` = 0, a logspace bound <= 0, random or latin with
+//! low >= high, and sweeps beyond the caps:
+//!
+//! - [`MAX_POINTS`] = 10,000,000 points in a sweep, and so values on an axis;
+//! - [`MAX_SAMPLES`] = 1,000,000 for `sampling.num`, and [`MAX_SAMPLE_VALUES`]
+//!   = 10,000,000 samples over all sampled axes (they are held, 8 bytes each);
+//! - [`MAX_THREADS`] = 256 for `--threads`.
+//!
+//! A value that breaks a case rule, or a run that fails (tumbling, step-size
+//! underflow), is a failed point, recorded with its reason while the sweep
+//! goes on.
+//!
+//! # Output (`DIR/points.csv`)
+//!
+//! One row per point, in point order whatever the thread count: `index`, each
+//! axis value (column named by its path), then for every method M (`-` as
+//! `_`) `M_rel_max`, `M_max_abs_deg`, `M_rms_deg`, `M_t_at_max_s`,
+//! `M_alpha_max_abs_deg`, `M_beta_max_abs_deg`; the validity indicators
+//! `s_g`, `tau`, `lambda_over_omega`, `damping_in_radical`, `binomial`,
+//! `p_over_omega1`, `trim_amplification`; the trim arm of the theory and as
+//! fitted to the 6-DOF, `trim_arm_theory_deg`, `trim_arm_6dof_deg`; the
+//! coefficients' change along the run, `coefficient_change_per_period`; the
+//! 6-DOF's `rhs_evals`, `accepted_steps`, `rejected_steps`; `status` (`ok` or
+//! `failed`) and `message`.
+//!
+//! `DIR/sweep.json` ([`SweepInfo`]) records the sweep's name, its
+//! [fingerprint](fingerprint), point count, shard, axis paths and columns.
+//! Rows are appended and flushed to `DIR/points.journal.csv` as points
+//! finish, after a first line `fingerprint,<16 hex digits>`; `points.csv` is
+//! written from it, sorted, when the sweep is complete, and the journal
+//! removed. After a crash or kill, `--resume` runs only the points missing
+//! from the journal (and from an earlier complete `points.csv` of the same
+//! sweep); the final `points.csv` is byte-identical to an uninterrupted
+//! run's. `--resume` adopts a journal or `points.csv` only beside a readable
+//! `sweep.json` of the same fingerprint and shard, and a journal only of that
+//! fingerprint. `--shard K/N` runs the points whose index is K modulo N, and
+//! [`merge`] combines shard directories of one fingerprint into the
+//! `points.csv` of the whole sweep. Every file is written under a temporary
+//! name unique to the process, then renamed. The figures are drawn by
+//! [`plots`].
+
+pub mod fingerprint;
+mod journal;
+pub mod plots;
+pub mod points;
+mod runner;
+pub mod spec;
+
+pub use journal::{SweepInfo, merge};
+pub use points::Points;
+pub use runner::{Outcome, RunOptions, Shard, run};
+pub use spec::{Axis, AxisSpec, Sampling, SweepFile};
+
+use crate::case::Case;
+use anyhow::{Context, Result, anyhow};
+use std::path::{Path, PathBuf};
+
+/// The most points of a sweep (and so values of one axis): the harness's
+/// bound on one sweep, well above what a day on a cluster runs.
+pub const MAX_POINTS: usize = 10_000_000;
+/// The most random or Latin-hypercube samples (`sampling.num`).
+pub const MAX_SAMPLES: usize = 1_000_000;
+/// The most sample values over all sampled axes (`sampling.num` times their
+/// number), which are held in memory.
+pub const MAX_SAMPLE_VALUES: usize = 10_000_000;
+/// The most worker threads (`--threads`).
+pub const MAX_THREADS: usize = 256;
+
+/// A sweep ready to run: the base case as TOML and its points by index.
+#[derive(Debug, Clone)]
+pub struct Sweep {
+    /// The sweep file's contents.
+    pub file: SweepFile,
+    /// Where it was read from.
+    pub path: PathBuf,
+    /// The base case as a TOML table.
+    pub base: toml::Value,
+    /// The points.
+    pub points: Points,
+    /// The [fingerprint] of the base case and axes, 16 hex digits.
+    pub fingerprint: String,
+}
+
+impl Sweep {
+    /// Reads a sweep file and its base case. Checks the file, the caps, and
+    /// every axis path and value type against the case schema.
+    pub fn load(path: &Path) -> Result<Self> {
+        let at = || path.display().to_string();
+        let text = std::fs::read_to_string(path)
+            .with_context(|| format!("{}: cannot read the sweep file", at()))?;
+        let file: SweepFile =
+            toml::from_str(&text).map_err(|e| anyhow!("{}: {}", at(), e.message().trim()))?;
+        file.check().map_err(|e| anyhow!("{}: {e}", at()))?;
+        let points = Points::new(&file).with_context(at)?;
+        let base_path = path.parent().unwrap_or(Path::new(".")).join(&file.base);
+        // The base must itself be a valid case.
+        Case::load(&base_path).with_context(|| format!("{}: the base case", at()))?;
+        let base_text = std::fs::read_to_string(&base_path)
+            .with_context(|| format!("{}: cannot read the base case", base_path.display()))?;
+        let base: toml::Value =
+            toml::from_str(&base_text).map_err(|e| anyhow!("{}: {e}", base_path.display()))?;
+        for (i, a) in file.axes.iter().enumerate() {
+            let where_ = format!("{}: axes[{i}] ({})", at(), a.path);
+            let probes = match &a.axis {
+                Axis::Values(v) => v.clone(),
+                Axis::Linspace { start, .. } | Axis::Logspace { start, .. } => {
+                    vec![toml::Value::Float(*start)]
+                }
+                Axis::Random { low, .. } | Axis::Latin { low, .. } => {
+                    vec![toml::Value::Float(*low)]
+                }
+            };
+            for v in probes {
+                let mut probe = base.clone();
+                points::set_path(&mut probe, &a.path, v.clone()).with_context(|| where_.clone())?;
+                schema_check(probe).with_context(|| format!("{where_} = {v}"))?;
+            }
+        }
+        let fingerprint = fingerprint::fingerprint(&file, &base);
+        Ok(Self {
+            file,
+            path: path.to_owned(),
+            base,
+            points,
+            fingerprint,
+        })
+    }
+
+    /// Number of points.
+    pub fn len(&self) -> usize {
+        self.points.len()
+    }
+
+    /// Whether the sweep has no points (never, once loaded).
+    pub fn is_empty(&self) -> bool {
+        self.points.is_empty()
+    }
+
+    /// Axis paths, in column order.
+    pub fn paths(&self) -> &[String] {
+        self.points.paths()
+    }
+
+    /// The default output directory, `results/sweeps/<name>`.
+    pub fn default_out(&self) -> PathBuf {
+        PathBuf::from("results/sweeps").join(&self.file.name)
+    }
+
+    /// The case of point `k`, or why it is not a valid case.
+    pub fn case(&self, k: usize) -> Result<Case> {
+        let mut v = self.base.clone();
+        for (path, value) in self.paths().iter().zip(self.points.values(k)) {
+            points::set_path(&mut v, path, value)?;
+        }
+        let case: Case = v
+            .try_into()
+            .map_err(|e: toml::de::Error| anyhow!("{}", e.message().trim()))?;
+        case.validate(Path::new(&format!("point {k}")))?;
+        Ok(case)
+    }
+}
+
+/// Checks a modified base against the case schema (unknown keys, types).
+fn schema_check(v: toml::Value) -> Result<()> {
+    let _: Case = v
+        .try_into()
+        .map_err(|e: toml::de::Error| anyhow!("{}", e.message().trim()))?;
+    Ok(())
+}

@@ -1,0 +1,398 @@
+//! Running a sweep or one shard of it: the points in parallel, each row
+//! journaled as it finishes, then `points.csv` in point order.
+
+use super::journal::{self, SweepInfo, csv_line};
+use super::{MAX_THREADS, Sweep};
+use crate::batch;
+use crate::comparison::Comparison;
+use anyhow::{Context, Result, anyhow, bail};
+use num_complex::Complex64;
+use rayon::prelude::*;
+use std::io::Write;
+use std::path::{Path, PathBuf};
+use std::sync::Mutex;
+
+/// `--shard K/N`.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub struct Shard {
+    /// This shard, 0-based.
+    pub k: usize,
+    /// Number of shards.
+    pub n: usize,
+}
+
+impl Default for Shard {
+    /// The whole sweep, `0/1`.
+    fn default() -> Self {
+        Self { k: 0, n: 1 }
+    }
+}
+
+impl Shard {
+    /// How many of `len` points are this shard's.
+    pub fn count(&self, len: usize) -> usize {
+        if self.k < len {
+            (len - self.k - 1) / self.n + 1
+        } else {
+            0
+        }
+    }
+
+    /// This shard's point indices below `len`, in order.
+    pub fn indices(&self, len: usize) -> impl Iterator<Item = usize> + use<> {
+        (self.k..len).step_by(self.n)
+    }
+
+    /// Whether point `k` is this shard's.
+    pub fn holds(&self, k: usize) -> bool {
+        k % self.n == self.k
+    }
+}
+
+impl std::str::FromStr for Shard {
+    type Err = String;
+
+    fn from_str(s: &str) -> std::result::Result<Self, String> {
+        let bad = || format!("a shard is K/N with 0 <= K < N, got `{s}`");
+        let (k, n) = s.split_once('/').ok_or_else(bad)?;
+        let (k, n): (usize, usize) = (
+            k.trim().parse().map_err(|_| bad())?,
+            n.trim().parse().map_err(|_| bad())?,
+        );
+        if n == 0 || k >= n {
+            return Err(bad());
+        }
+        Ok(Self { k, n })
+    }
+}
+
+impl std::fmt::Display for Shard {
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        write!(f, "{}/{}", self.k, self.n)
+    }
+}
+
+/// How a sweep runs.
+#[derive(Debug, Clone)]
+pub struct RunOptions {
+    /// Output directory.
+    pub out: PathBuf,
+    /// Worker threads, 1 to [`MAX_THREADS`] (None: rayon's default, one per
+    /// core).
+    pub threads: Option<usize>,
+    /// Only this shard's points.
+    pub shard: Shard,
+    /// Continue from the journal.
+    pub resume: bool,
+    /// Show a progress bar (when stderr is a terminal).
+    pub progress: bool,
+}
+
+/// What [`run`] did.
+#[derive(Debug, Clone, PartialEq, Eq)]
+pub struct Outcome {
+    /// The `points.csv` written.
+    pub points_csv: PathBuf,
+    /// The points in it (this shard's).
+    pub points: usize,
+    /// How many of them failed.
+    pub failed: usize,
+}
+
+impl std::fmt::Display for Outcome {
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        write!(
+            f,
+            "{}: {} points, {} failed",
+            self.points_csv.display(),
+            self.points,
+            self.failed
+        )
+    }
+}
+
+/// Columns after the validity indicators.
+const TAIL: [&str; 8] = [
+    "trim_arm_theory_deg",
+    "trim_arm_6dof_deg",
+    "coefficient_change_per_period",
+    "rhs_evals",
+    "accepted_steps",
+    "rejected_steps",
+    "status",
+    "message",
+];
+
+impl Sweep {
+    /// The header of `points.csv`.
+    pub fn columns(&self) -> Vec<String> {
+        let mut c = vec!["index".to_owned()];
+        c.extend(self.paths().iter().cloned());
+        c.extend(batch::method_columns());
+        c.extend(batch::VALIDITY_COLUMNS.map(String::from));
+        c.extend(TAIL.map(String::from));
+        c
+    }
+
+    /// The `sweep.json` of `shard` of this sweep.
+    pub fn info(&self, shard: Shard) -> SweepInfo {
+        SweepInfo {
+            name: self.file.name.clone(),
+            fingerprint: self.fingerprint.clone(),
+            points: self.len(),
+            shard: shard.to_string(),
+            axes: self.paths().to_vec(),
+            columns: self.columns(),
+        }
+    }
+
+    /// Point `k`'s CSV row (one line, with its newline).
+    pub fn row(&self, k: usize) -> String {
+        let mut fields: Vec<String> = vec![k.to_string()];
+        fields.extend(self.points.values(k).iter().map(value_text));
+        // Every field but status and message.
+        let width = batch::method_columns().len() + batch::VALIDITY_COLUMNS.len() + TAIL.len() - 2;
+        match self.evaluate(k) {
+            Ok(values) => {
+                fields.extend(values);
+                fields.push("ok".to_owned());
+                fields.push(String::new());
+            }
+            Err(e) => {
+                fields.extend(std::iter::repeat_n(String::new(), width));
+                fields.push("failed".to_owned());
+                fields.push(format!("{e:#}"));
+            }
+        }
+        csv_line(&fields)
+    }
+
+    /// The metric, indicator and statistics fields of point `k`.
+    fn evaluate(&self, k: usize) -> Result<Vec<String>> {
+        let case = self.case(k)?;
+        let path = PathBuf::from(format!("point {k}"));
+        let cmp = Comparison::run(&case, &path, self.file.method, None, None)?;
+        let summary = cmp.summary();
+        let mut out = batch::method_fields(&summary);
+        out.extend(batch::validity_fields(&summary));
+        out.extend([
+            cmp.solution().arms().k3.norm().to_degrees().to_string(),
+            fitted_trim_arm(&cmp).map_or(String::new(), |k3| k3.norm().to_degrees().to_string()),
+            coefficient_change_per_period(&cmp).to_string(),
+            summary.sixdof.rhs_evals.to_string(),
+            summary.sixdof.accepted_steps.to_string(),
+            summary.sixdof.rejected_steps.to_string(),
+        ]);
+        Ok(out)
+    }
+}
+
+/// The trim arm of the 6-DOF: K1, K2, K3 fitted by least squares to xi_6 on
+/// the grid with the theory's exponents m1, m2 and ip fixed.
+fn fitted_trim_arm(cmp: &Comparison) -> Option<Complex64> {
+    use nalgebra::{Matrix3, Vector3};
+    let exps = cmp.solution().exponents();
+    let mut ata = Matrix3::<Complex64>::zeros();
+    let mut atb = Vector3::<Complex64>::zeros();
+    for (k, s) in cmp.sixdof.samples.iter().enumerate() {
+        let t = cmp.grid.time(k);
+        let row: [Complex64; 3] = exps.map(|m| (m * t).exp());
+        for i in 0..3 {
+            for j in 0..3 {
+                ata[(i, j)] += row[i].conj() * row[j];
+            }
+            atb[i] += row[i].conj() * s.xi;
+        }
+    }
+    ata.lu().solve(&atb).map(|x| x[2])
+}
+
+/// How much the coefficients change along the 6-DOF run, per nutation
+/// period: the larger of the relative changes of q' (which scales M_alpha)
+/// and of p, divided by the run's length in periods 2 pi / |w1|.
+fn coefficient_change_per_period(cmp: &Comparison) -> f64 {
+    let (first, last) = (
+        &cmp.sixdof.samples[0],
+        &cmp.sixdof.samples[cmp.sixdof.samples.len() - 1],
+    );
+    let dq = (last.dynamic_pressure / first.dynamic_pressure - 1.0).abs();
+    let dp = if first.rates_rad_s[0] != 0.0 {
+        (last.rates_rad_s[0] / first.rates_rad_s[0] - 1.0).abs()
+    } else {
+        0.0
+    };
+    let w1 = cmp.solution().roots().m1.im.abs();
+    let periods = (last.t_s - first.t_s) * w1 / (2.0 * std::f64::consts::PI);
+    if periods > 0.0 {
+        dq.max(dp) / periods
+    } else {
+        0.0
+    }
+}
+
+fn value_text(v: &toml::Value) -> String {
+    match v {
+        toml::Value::String(s) => s.clone(),
+        toml::Value::Float(x) => x.to_string(),
+        other => other.to_string(),
+    }
+}
+
+/// `--threads N` within 1 to [`MAX_THREADS`].
+pub fn check_threads(threads: Option<usize>) -> Result<()> {
+    match threads {
+        Some(n) if !(1..=MAX_THREADS).contains(&n) => {
+            bail!("--threads must be between 1 and {MAX_THREADS}, got {n}")
+        }
+        _ => Ok(()),
+    }
+}
+
+/// Before `--resume` adopts anything in `out`: the directory's `sweep.json`
+/// must be this one (same fingerprint, shard and columns), or, when there is
+/// none, there must be nothing to adopt.
+fn check_resume(out: &Path, info: &SweepInfo) -> Result<()> {
+    let info_path = out.join("sweep.json");
+    let adoptable: Vec<PathBuf> = ["points.journal.csv", "points.csv"]
+        .iter()
+        .map(|f| out.join(f))
+        .filter(|f| f.exists())
+        .collect();
+    if !info_path.exists() {
+        if let Some(f) = adoptable.first() {
+            bail!(
+                "{}: missing, so --resume will not adopt {} (it may be another sweep's); \
+                 remove it, or the directory, to start afresh",
+                info_path.display(),
+                f.display()
+            );
+        }
+        return Ok(());
+    }
+    let old = journal::read_info(out).context("--resume needs the sweep.json of this sweep")?;
+    if old != *info {
+        bail!(
+            "{}: --resume of another sweep or shard: it records `{}` (fingerprint {}, {} points, \
+             shard {}), this is `{}` (fingerprint {}, {} points, shard {}); \
+             remove the directory to start afresh",
+            info_path.display(),
+            old.name,
+            old.fingerprint,
+            old.points,
+            old.shard,
+            info.name,
+            info.fingerprint,
+            info.points,
+            info.shard
+        );
+    }
+    Ok(())
+}
+
+/// Runs a sweep (or its shard) into `options.out`, then, for a whole sweep,
+/// draws its figures ([`super::plots::draw`]).
+pub fn run(sweep: &Sweep, options: &RunOptions) -> Result<Outcome> {
+    check_threads(options.threads)?;
+    let out = &options.out;
+    let shard = options.shard;
+    let info = sweep.info(shard);
+    let width = info.columns.len();
+    let journal_path = out.join("points.journal.csv");
+    let points_path = out.join("points.csv");
+    if options.resume {
+        check_resume(out, &info)?;
+    } else if journal_path.exists() {
+        bail!(
+            "{}: a sweep was interrupted here; give --resume to finish it, or remove the directory",
+            journal_path.display()
+        );
+    }
+    std::fs::create_dir_all(out).with_context(|| format!("{}: cannot create", out.display()))?;
+    if !options.resume {
+        // An earlier points.csv must not outlive the sweep.json it belonged to.
+        journal::remove_if_exists(&points_path)?;
+    }
+    journal::write_info(out, &info)?;
+
+    // On --resume, the points of an earlier complete points.csv of this
+    // sweep (checked against sweep.json) count as done too.
+    let finished = if options.resume && points_path.exists() {
+        journal::read_rows(&points_path, width)?
+    } else {
+        Default::default()
+    };
+    let journaled = if options.resume {
+        journal::read_journal(&journal_path, width, &sweep.fingerprint)?
+    } else {
+        Default::default()
+    };
+    let done = |k: &usize| journaled.contains_key(k) || finished.contains_key(k);
+    let mine = shard.count(sweep.len());
+    let pending = mine - shard.indices(sweep.len()).filter(done).count();
+    let journal = journal::open_journal(&journal_path, journaled.is_empty(), &sweep.fingerprint)?;
+    let journal = Mutex::new(journal);
+    let bar = indicatif::ProgressBar::with_draw_target(
+        Some(pending as u64),
+        if options.progress {
+            indicatif::ProgressDrawTarget::stderr()
+        } else {
+            indicatif::ProgressDrawTarget::hidden()
+        },
+    );
+    bar.set_style(
+        indicatif::ProgressStyle::with_template(
+            "{bar:40} {pos}/{len} points, {per_sec}, ETA {eta}",
+        )
+        .unwrap_or_else(|_| indicatif::ProgressStyle::default_bar()),
+    );
+    let work = || -> Result<()> {
+        (0..mine)
+            .into_par_iter()
+            .map(|i| shard.k + i * shard.n)
+            .filter(|k| !done(k))
+            .try_for_each(|k| -> Result<()> {
+                let line = sweep.row(k);
+                let mut j = journal
+                    .lock()
+                    .map_err(|_| anyhow!("a worker panicked while writing the journal"))?;
+                j.write_all(line.as_bytes())
+                    .and_then(|()| j.flush())
+                    .with_context(|| format!("{}: cannot write", journal_path.display()))?;
+                bar.inc(1);
+                Ok(())
+            })
+    };
+    match options.threads {
+        Some(n) => rayon::ThreadPoolBuilder::new()
+            .num_threads(n)
+            .build()
+            .context("cannot start the worker threads")?
+            .install(work)?,
+        None => work()?,
+    }
+    bar.finish_and_clear();
+    drop(journal);
+    drop(journaled);
+    let mut rows = journal::read_journal(&journal_path, width, &sweep.fingerprint)?;
+    rows.extend(finished);
+    rows.retain(|&k, _| k < sweep.len() && shard.holds(k));
+    if rows.len() != mine {
+        bail!(
+            "{}: the journal lacks {} of the shard's {mine} points after the run",
+            journal_path.display(),
+            mine - rows.len()
+        );
+    }
+    let failed = rows.values().filter(|r| journal::is_failed(r)).count();
+    journal::write_points(&points_path, &info.columns, rows.values())?;
+    std::fs::remove_file(&journal_path)
+        .with_context(|| format!("{}: cannot remove", journal_path.display()))?;
+    if shard.n == 1 {
+        super::plots::draw(out, &sweep.file.method)?;
+    }
+    Ok(Outcome {
+        points_csv: points_path,
+        points: mine,
+        failed,
+    })
+}

@@ -1,0 +1,286 @@
+//! The sweep file's schema: [`SweepFile`], its [`AxisSpec`]s (a path and one
+//! [`Axis`]) and [`Sampling`], with the checks that need no base case.
+
+use super::{MAX_POINTS, MAX_SAMPLE_VALUES, MAX_SAMPLES};
+use serde::{Deserialize, Serialize};
+use std::path::PathBuf;
+use tricyclic::Method;
+
+/// How one axis sets its field: exactly one of the sweep file's `values`,
+/// `linspace`, `logspace`, `random` or `latin` keys.
+#[derive(Debug, Clone, PartialEq)]
+pub enum Axis {
+    /// `values = [...]`: explicit values (numbers, strings or booleans).
+    Values(Vec<toml::Value>),
+    /// `linspace = [start, stop, num]`: evenly spaced, both ends included.
+    Linspace {
+        /// First value.
+        start: f64,
+        /// Last value.
+        stop: f64,
+        /// Number of values, 1 to [`MAX_POINTS`].
+        num: usize,
+    },
+    /// `logspace = [start, stop, num]`: geometrically spaced, start and stop > 0.
+    Logspace {
+        /// First value.
+        start: f64,
+        /// Last value.
+        stop: f64,
+        /// Number of values, 1 to [`MAX_POINTS`].
+        num: usize,
+    },
+    /// `random = [low, high]`: uniform samples (needs `[sampling]`).
+    Random {
+        /// Lower bound.
+        low: f64,
+        /// Upper bound.
+        high: f64,
+    },
+    /// `latin = [low, high]`: Latin-hypercube samples (needs `[sampling]`).
+    Latin {
+        /// Lower bound.
+        low: f64,
+        /// Upper bound.
+        high: f64,
+    },
+}
+
+impl Axis {
+    /// The key of this kind in the sweep file.
+    pub fn kind(&self) -> &'static str {
+        match self {
+            Axis::Values(_) => "values",
+            Axis::Linspace { .. } => "linspace",
+            Axis::Logspace { .. } => "logspace",
+            Axis::Random { .. } => "random",
+            Axis::Latin { .. } => "latin",
+        }
+    }
+
+    /// Whether the axis is drawn per sample (random or Latin hypercube).
+    pub fn is_sampled(&self) -> bool {
+        matches!(self, Axis::Random { .. } | Axis::Latin { .. })
+    }
+}
+
+/// One axis of a sweep file: the case field it sets and how.
+#[derive(Debug, Clone, PartialEq, Deserialize, Serialize)]
+#[serde(try_from = "RawAxis", into = "RawAxis")]
+pub struct AxisSpec {
+    /// Dotted path of the case field, e.g. `initial.alpha_deg`.
+    pub path: String,
+    /// Its values.
+    pub axis: Axis,
+}
+
+/// An axis table as written: a path and one of five optional keys.
+#[derive(Debug, Clone, Default, Deserialize, Serialize)]
+#[serde(deny_unknown_fields)]
+struct RawAxis {
+    path: String,
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    values: Option<Vec<toml::Value>>,
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    linspace: Option<(f64, f64, u64)>,
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    logspace: Option<(f64, f64, u64)>,
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    random: Option<(f64, f64)>,
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    latin: Option<(f64, f64)>,
+}
+
+/// A range's `num`, 1 to [`MAX_POINTS`].
+fn count(path: &str, kind: &str, num: u64) -> Result<usize, String> {
+    if num == 0 || num > MAX_POINTS as u64 {
+        return Err(format!(
+            "axis `{path}`: {kind} num must be between 1 and {MAX_POINTS}, got {num}"
+        ));
+    }
+    Ok(num as usize)
+}
+
+fn finite(path: &str, kind: &str, a: f64, b: f64) -> Result<(), String> {
+    if !(a.is_finite() && b.is_finite()) {
+        return Err(format!(
+            "axis `{path}`: {kind} bounds must be finite, got {a} and {b}"
+        ));
+    }
+    Ok(())
+}
+
+impl TryFrom<RawAxis> for AxisSpec {
+    type Error = String;
+
+    fn try_from(raw: RawAxis) -> Result<Self, String> {
+        let path = raw.path;
+        let given = [
+            raw.values.is_some(),
+            raw.linspace.is_some(),
+            raw.logspace.is_some(),
+            raw.random.is_some(),
+            raw.latin.is_some(),
+        ];
+        if given.iter().filter(|g| **g).count() != 1 {
+            return Err(format!(
+                "axis `{path}`: give exactly one of values, linspace, logspace, random, latin"
+            ));
+        }
+        let axis = if let Some(v) = raw.values {
+            if v.is_empty() {
+                return Err(format!("axis `{path}`: values is empty"));
+            }
+            Axis::Values(v)
+        } else if let Some((start, stop, num)) = raw.linspace {
+            finite(&path, "linspace", start, stop)?;
+            let num = count(&path, "linspace", num)?;
+            Axis::Linspace { start, stop, num }
+        } else if let Some((start, stop, num)) = raw.logspace {
+            finite(&path, "logspace", start, stop)?;
+            if !(start > 0.0 && stop > 0.0) {
+                return Err(format!(
+                    "axis `{path}`: logspace start and stop must be > 0, got {start} and {stop}"
+                ));
+            }
+            let num = count(&path, "logspace", num)?;
+            Axis::Logspace { start, stop, num }
+        } else {
+            let (kind, (low, high)) = match (raw.random, raw.latin) {
+                (Some(r), _) => ("random", r),
+                (_, Some(l)) => ("latin", l),
+                _ => unreachable!("exactly one kind is given"),
+            };
+            finite(&path, kind, low, high)?;
+            if low >= high {
+                return Err(format!(
+                    "axis `{path}`: {kind} needs low < high, got [{low}, {high}]"
+                ));
+            }
+            if kind == "random" {
+                Axis::Random { low, high }
+            } else {
+                Axis::Latin { low, high }
+            }
+        };
+        Ok(Self { path, axis })
+    }
+}
+
+impl From<AxisSpec> for RawAxis {
+    fn from(spec: AxisSpec) -> Self {
+        let mut raw = RawAxis {
+            path: spec.path,
+            ..RawAxis::default()
+        };
+        match spec.axis {
+            Axis::Values(v) => raw.values = Some(v),
+            Axis::Linspace { start, stop, num } => raw.linspace = Some((start, stop, num as u64)),
+            Axis::Logspace { start, stop, num } => raw.logspace = Some((start, stop, num as u64)),
+            Axis::Random { low, high } => raw.random = Some((low, high)),
+            Axis::Latin { low, high } => raw.latin = Some((low, high)),
+        }
+        raw
+    }
+}
+
+/// `[sampling]`: how many random or Latin-hypercube samples, from which seed.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Deserialize, Serialize)]
+#[serde(deny_unknown_fields)]
+pub struct Sampling {
+    /// Number of samples, 1 to [`MAX_SAMPLES`].
+    pub num: u64,
+    /// Seed of the generator.
+    pub seed: u64,
+}
+
+/// A sweep file.
+#[derive(Debug, Clone, PartialEq, Deserialize, Serialize)]
+#[serde(deny_unknown_fields)]
+pub struct SweepFile {
+    /// Short name: the default output directory `results/sweeps/<name>`, so
+    /// a [safe name](is_safe_name).
+    pub name: String,
+    /// What the sweep maps.
+    #[serde(default)]
+    pub description: String,
+    /// The base case, relative to the sweep file.
+    pub base: PathBuf,
+    /// The method whose error the plots show.
+    #[serde(default = "default_method")]
+    pub method: Method,
+    /// The axes.
+    pub axes: Vec<AxisSpec>,
+    /// Sampling of random and Latin-hypercube axes.
+    #[serde(default)]
+    pub sampling: Option<Sampling>,
+}
+
+fn default_method() -> Method {
+    Method::Exact
+}
+
+/// A name that is one plain path component: 1 to 255 letters, digits, `.`,
+/// `_` and `-`, not starting with `.`.
+pub fn is_safe_name(name: &str) -> bool {
+    !name.is_empty()
+        && name.len() <= 255
+        && !name.starts_with('.')
+        && name
+            .chars()
+            .all(|c| c.is_ascii_alphanumeric() || matches!(c, '.' | '_' | '-'))
+}
+
+impl SweepFile {
+    /// The checks of the file alone: a safe name, at least one axis, no path
+    /// twice (or inside another axis's path), a `[sampling]` table when
+    /// needed and within [`MAX_SAMPLES`] (and [`MAX_SAMPLE_VALUES`] over all
+    /// sampled axes).
+    pub fn check(&self) -> Result<(), String> {
+        if !is_safe_name(&self.name) {
+            return Err(format!(
+                "name `{}` must be 1 to 255 letters, digits, '.', '_' or '-', not starting with '.'",
+                self.name
+            ));
+        }
+        if self.axes.is_empty() {
+            return Err("axes must have at least one axis".to_owned());
+        }
+        for (i, a) in self.axes.iter().enumerate() {
+            for b in &self.axes[..i] {
+                let nested = |p: &str, q: &str| p.starts_with(&format!("{q}."));
+                if a.path == b.path {
+                    return Err(format!("axis `{}` is given twice", a.path));
+                }
+                if nested(&a.path, &b.path) || nested(&b.path, &a.path) {
+                    return Err(format!(
+                        "axes `{}` and `{}`: one is inside the other",
+                        b.path, a.path
+                    ));
+                }
+            }
+        }
+        if self.axes.iter().any(|a| a.axis.is_sampled()) {
+            let Some(s) = self.sampling else {
+                return Err(
+                    "random and latin axes need a [sampling] table with num and seed".to_owned(),
+                );
+            };
+            if s.num == 0 || s.num > MAX_SAMPLES as u64 {
+                return Err(format!(
+                    "sampling.num must be between 1 and {MAX_SAMPLES}, got {}",
+                    s.num
+                ));
+            }
+            let sampled = self.axes.iter().filter(|a| a.axis.is_sampled()).count() as u64;
+            if s.num.saturating_mul(sampled) > MAX_SAMPLE_VALUES as u64 {
+                return Err(format!(
+                    "sampling.num ({}) times the {sampled} random and latin axes exceeds \
+                     {MAX_SAMPLE_VALUES} sampled values",
+                    s.num
+                ));
+            }
+        }
+        Ok(())
+    }
+}
