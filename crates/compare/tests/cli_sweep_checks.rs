@@ -362,3 +362,43 @@ fn absurd_thread_counts_are_refused() {
     assert!(o.status.success(), "{}", stderr(&o));
     std::fs::remove_dir_all(dir).unwrap();
 }
+
+#[test]
+fn the_heat_map_has_a_colour_bar_in_rel_max_and_short_labels() {
+    let dir = scratch("checks-map");
+    let base = case("vaughn1968_epicyclic_nogravity.toml");
+    let axes = "[[axes]]\npath = \"aero.cm_alpha3\"\nvalues = [-200.0, 0.0, 200.0]\n\
+                [[axes]]\npath = \"initial.alpha_deg\"\nlinspace = [2.0, 10.0, 3]\n";
+    let file = sweep_over(&dir, "map", "map", &base, axes);
+    let out = dir.join("out");
+    let o = sweep(&file, &out, &[]);
+    assert!(o.status.success(), "{}", stderr(&o));
+    let svg = std::fs::read_to_string(out.join("rel_max_map.svg")).unwrap();
+    let labels: Vec<&str> = svg
+        .split("</text>")
+        .filter_map(|t| t.rsplit('>').next())
+        .map(str::trim)
+        .filter(|t| !t.is_empty())
+        .collect();
+    // Cell labels are the axis values, the axis descriptions their paths.
+    for l in [
+        "-200",
+        "0",
+        "200",
+        "2",
+        "6",
+        "10",
+        "aero.cm_alpha3",
+        "initial.alpha_deg",
+    ] {
+        assert!(labels.contains(&l), "no label `{l}` in {labels:?}");
+    }
+    assert!(labels.iter().all(|l| !l.contains(".000")), "{labels:?}");
+    // The colour bar's labels are rel_max values in percent.
+    assert!(labels.contains(&"rel_max"), "{labels:?}");
+    assert!(
+        labels.iter().filter(|l| l.ends_with('%')).count() >= 2,
+        "{labels:?}"
+    );
+    std::fs::remove_dir_all(dir).unwrap();
+}

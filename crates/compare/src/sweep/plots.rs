@@ -19,6 +19,7 @@
 use crate::plots::{COLORS, legend, plot_err};
 use anyhow::{Context, Result, anyhow};
 use plotters::prelude::*;
+use plotters::style::text_anchor::{HPos, Pos, VPos};
 use std::collections::BTreeMap;
 use std::path::Path;
 use tricyclic::Method;
@@ -514,19 +515,9 @@ fn colour_bar(
     let mut chart = ChartBuilder::on(area)
         .margin_top(50)
         .margin_bottom(60)
-        .margin_right(8)
-        .right_y_label_area_size(70)
+        .margin_left(8)
+        .margin_right(72)
         .build_cartesian_2d(0.0..1.0, (v0..v1).log_scale())
-        .map_err(plot_err)?;
-    chart
-        .configure_mesh()
-        .disable_mesh()
-        .disable_x_axis()
-        .label_style(("sans-serif", 14))
-        .axis_desc_style(("sans-serif", 15))
-        .y_desc("rel_max")
-        .y_label_formatter(&percent)
-        .draw()
         .map_err(plot_err)?;
     const STEPS: usize = 200;
     let at = |k: usize| 10f64.powf(lo + (hi - lo) * k as f64 / STEPS as f64);
@@ -550,7 +541,48 @@ fn colour_bar(
             BLACK.stroke_width(1),
         )))
         .map_err(plot_err)?;
+    // Ticks and labels right of the bar, all left-aligned.
+    let base = area.get_base_pixel();
+    let style = ("sans-serif", 14)
+        .into_font()
+        .color(&BLACK)
+        .pos(Pos::new(HPos::Left, VPos::Center));
+    for v in bar_ticks(lo, hi) {
+        let (x, y) = chart.backend_coord(&(1.0, v));
+        let (x, y) = (x - base.0, y - base.1);
+        area.draw(&PathElement::new(vec![(x, y), (x + 5, y)], BLACK))
+            .map_err(plot_err)?;
+        area.draw(&Text::new(percent(&v), (x + 8, y), style.clone()))
+            .map_err(plot_err)?;
+    }
+    let (x, y) = chart.backend_coord(&(0.0, v1));
+    area.draw(&Text::new(
+        "rel_max",
+        (x - base.0, y - base.1 - 22),
+        ("sans-serif", 15).into_font().color(&BLACK),
+    ))
+    .map_err(plot_err)?;
     Ok(())
+}
+
+/// The colour bar's ticks from 10^lo to 10^hi: the decades, and 2 and 5
+/// times each when fewer than three decades show.
+fn bar_ticks(lo: f64, hi: f64) -> Vec<f64> {
+    let decades: Vec<i32> = ((lo.floor() as i32)..=(hi.ceil() as i32)).collect();
+    let within = |v: &f64| (lo - 1e-9..=hi + 1e-9).contains(&v.log10());
+    let pure: Vec<f64> = decades
+        .iter()
+        .map(|&e| 10f64.powi(e))
+        .filter(within)
+        .collect();
+    if pure.len() >= 3 {
+        return pure;
+    }
+    decades
+        .iter()
+        .flat_map(|&e| [1.0, 2.0, 5.0].map(|m| m * 10f64.powi(e)))
+        .filter(within)
+        .collect()
 }
 
 #[cfg(test)]
