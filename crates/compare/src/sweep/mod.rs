@@ -78,6 +78,7 @@
 //! [`plots`].
 
 pub mod fingerprint;
+mod heat_map;
 mod journal;
 pub mod plots;
 pub mod points;

@@ -315,21 +315,31 @@ pub fn run(sweep: &Sweep, options: &RunOptions) -> Result<Outcome> {
     journal::write_info(out, &info)?;
 
     // On --resume, the points of an earlier complete points.csv of this
-    // sweep (checked against sweep.json) count as done too.
-    let finished = if options.resume && points_path.exists() {
-        journal::read_rows(&points_path, width)?
-    } else {
-        Default::default()
+    // sweep (checked against sweep.json) count as done too. Only which of
+    // the shard's points are done is held while the points run, one flag
+    // each; the rows are read again at the end.
+    let mine = shard.count(sweep.len());
+    let mut done = vec![false; mine];
+    let mut mark = |rows: std::collections::BTreeMap<usize, String>| {
+        for k in rows.into_keys() {
+            if k < sweep.len() && shard.holds(k) {
+                done[(k - shard.k) / shard.n] = true;
+            }
+        }
     };
+    let adopt_points = options.resume && points_path.exists();
+    if adopt_points {
+        mark(journal::read_rows(&points_path, width)?);
+    }
     let journaled = if options.resume {
         journal::read_journal(&journal_path, width, &sweep.fingerprint)?
     } else {
         Default::default()
     };
-    let done = |k: &usize| journaled.contains_key(k) || finished.contains_key(k);
-    let mine = shard.count(sweep.len());
-    let pending = mine - shard.indices(sweep.len()).filter(done).count();
-    let journal = journal::open_journal(&journal_path, journaled.is_empty(), &sweep.fingerprint)?;
+    let fresh = journaled.is_empty();
+    mark(journaled);
+    let pending = done.iter().filter(|d| !**d).count();
+    let journal = journal::open_journal(&journal_path, fresh, &sweep.fingerprint)?;
     let journal = Mutex::new(journal);
     let bar = indicatif::ProgressBar::with_draw_target(
         Some(pending as u64),
@@ -348,8 +358,8 @@ pub fn run(sweep: &Sweep, options: &RunOptions) -> Result<Outcome> {
     let work = || -> Result<()> {
         (0..mine)
             .into_par_iter()
+            .filter(|&i| !done[i])
             .map(|i| shard.k + i * shard.n)
-            .filter(|k| !done(k))
             .try_for_each(|k| -> Result<()> {
                 let line = sweep.row(k);
                 let mut j = journal
@@ -372,9 +382,11 @@ pub fn run(sweep: &Sweep, options: &RunOptions) -> Result<Outcome> {
     }
     bar.finish_and_clear();
     drop(journal);
-    drop(journaled);
+    drop(done);
     let mut rows = journal::read_journal(&journal_path, width, &sweep.fingerprint)?;
-    rows.extend(finished);
+    if adopt_points {
+        rows.extend(journal::read_rows(&points_path, width)?);
+    }
     rows.retain(|&k, _| k < sweep.len() && shard.holds(k));
     if rows.len() != mine {
         bail!(
