@@ -6,23 +6,17 @@
 //! | layer | does |
 //! |---|---|
 //! | [`commands`] | the commands, as functions (`main` only parses and dispatches) |
-//! | [`sweep`], [`sweep_plots`] | parameter sweeps: parallel, resumable, shardable; their figures |
+//! | [`sweep`] | parameter sweeps: parallel, resumable, shardable, fingerprinted; their figures |
 //! | [`plot`] | SVG figures in one shared frame |
 //! | [`report`] | theory and 6-DOF reports, the comparison, metrics, summary.csv, checks |
 //! | [`case`] | case files: schema, validation, and the bridge to the two models |
+//! | [`guard`] | a panic in one case or point is an error of that unit, not the batch's end |
 //! | [`output`] | writes files atomically (unique temporary name, then rename) |
 
 pub mod case;
 pub mod commands;
+pub mod guard;
 pub mod output;
 pub mod plot;
 pub mod report;
 pub mod sweep;
-pub mod sweep_plots;
-
-/// The figures' shared helpers, where the sweep's figures read them.
-pub use plot as plots;
-/// The per-method metric and validity columns, where the sweep reads them.
-pub use report::columns as batch;
-/// The comparison of one case, where the sweep reads it.
-pub use report::comparison;

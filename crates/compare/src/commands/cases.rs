@@ -2,8 +2,9 @@
 //! and `arms`.
 
 use super::args::{ArmsArgs, CaseArgs, CheckArgs, RunAllArgs, SixdofArgs, TheoryArgs};
-use super::{guarded, is_broken_pipe};
+use super::is_broken_pipe;
 use crate::case::Case;
+use crate::guard::guarded;
 use crate::output::{write_atomic, write_dir_atomic, write_text};
 use crate::plot;
 use crate::report::comparison::{Comparison, Summary};

@@ -10,13 +10,13 @@
 pub mod args;
 mod cases;
 
+pub use crate::guard::guarded;
 pub use args::{Cli, Command};
 pub use cases::{arms, check, run, run_all, sixdof, theory};
 
 use crate::{plot, sweep};
-use anyhow::{Result, bail};
+use anyhow::Result;
 use args::{MergeArgs, SweepArgs};
-use std::path::PathBuf;
 use std::process::ExitCode;
 
 /// Runs one parsed command.
@@ -42,55 +42,17 @@ pub fn is_broken_pipe(e: &anyhow::Error) -> bool {
         .any(|io| io.kind() == std::io::ErrorKind::BrokenPipe)
 }
 
-/// `f()`, with a panic turned into an error that says it is a bug.
-pub(crate) fn guarded<T>(what: &str, f: impl FnOnce() -> Result<T>) -> Result<T> {
-    match std::panic::catch_unwind(std::panic::AssertUnwindSafe(f)) {
-        Ok(r) => r,
-        Err(payload) => {
-            let why = payload
-                .downcast_ref::<&str>()
-                .map(|s| (*s).to_owned())
-                .or_else(|| payload.downcast_ref::<String>().cloned())
-                .unwrap_or_else(|| "unknown cause".to_owned());
-            bail!("{what}: internal error (a bug, please report it): {why}")
-        }
-    }
-}
-
-/// The most worker threads `sweep --threads` accepts.
-pub const MAX_THREADS: usize = 256;
-
 fn run_sweep(args: &SweepArgs) -> Result<ExitCode> {
     use std::io::IsTerminal;
     let sweep = sweep::Sweep::load(&args.sweep)?;
-    if let Some(n) = args.threads
-        && !(1..=MAX_THREADS).contains(&n)
-    {
-        bail!("--threads must be between 1 and {MAX_THREADS}, got {n}");
-    }
-    let shard = args.shard.unwrap_or(sweep::Shard { k: 0, n: 1 });
-    let out = args
-        .out
-        .clone()
-        .unwrap_or_else(|| PathBuf::from("results/sweeps").join(&sweep.file.name));
     let options = sweep::RunOptions {
-        out: out.clone(),
+        out: args.out.clone().unwrap_or_else(|| sweep.default_out()),
         threads: args.threads,
-        shard,
+        shard: args.shard.unwrap_or_default(),
         resume: args.resume,
         progress: std::io::stderr().is_terminal(),
     };
-    let failed = sweep::run(&sweep, &options)?;
-    if shard.n == 1 {
-        crate::sweep_plots::draw(&out, &sweep.file.method)?;
-    }
-    eprintln!(
-        "{}: {} points, {failed} failed",
-        out.join("points.csv").display(),
-        (0..sweep.points.len())
-            .filter(|k| k % shard.n == shard.k)
-            .count()
-    );
+    eprintln!("{}", sweep::run(&sweep, &options)?);
     Ok(ExitCode::SUCCESS)
 }
 

@@ -16,7 +16,7 @@
 //!
 //! Failed points are left out (gaps in a line, grey cells in a map).
 
-use crate::plots::{COLORS, legend, plot_err};
+use crate::plot::{COLORS, legend, plot_err};
 use anyhow::{Context, Result, anyhow};
 use plotters::prelude::*;
 use std::collections::BTreeMap;
@@ -27,9 +27,9 @@ use tricyclic::Method;
 pub const REPORT_AGREEMENT: f64 = 0.015;
 
 /// `points.csv` as columns of text.
-struct Table {
-    header: Vec<String>,
-    rows: Vec<Vec<String>>,
+pub(super) struct Table {
+    pub(super) header: Vec<String>,
+    pub(super) rows: Vec<Vec<String>>,
 }
 
 impl Table {
@@ -48,26 +48,35 @@ impl Table {
         self.header.iter().position(|h| h == name)
     }
 
-    fn num(&self, row: &[String], col: usize) -> Option<f64> {
+    pub(super) fn num(&self, row: &[String], col: usize) -> Option<f64> {
         row[col].parse::<f64>().ok().filter(|x| x.is_finite())
     }
 }
 
 fn write_svg(file: &Path, svg: &str) -> Result<()> {
-    crate::output::write_atomic(file, |w| Ok(w.write_all(svg.as_bytes())?))
+    super::journal::write_atomic(file, |w| Ok(w.write_all(svg.as_bytes())?))
 }
 
 /// Draws the figures of the sweep in `dir` for `method`; writes nothing when
-/// the axes are neither of the two forms above.
+/// the axes are neither of the two forms above. The axes are the columns
+/// named by `dir/sweep.json`'s `axes`.
 pub fn draw(dir: &Path, method: &Method) -> Result<()> {
-    let table = Table::read(&dir.join("points.csv"))?;
-    let first_metric = table
-        .col(&format!(
-            "{}_rel_max",
-            Method::Exact.name().replace('-', "_")
-        ))
-        .ok_or_else(|| anyhow!("{}: not a sweep's points.csv", dir.display()))?;
-    let axes: Vec<usize> = (1..first_metric).collect();
+    let info = super::journal::read_info(dir)?;
+    let file = dir.join("points.csv");
+    let table = Table::read(&file)?;
+    let axes: Vec<usize> = info
+        .axes
+        .iter()
+        .map(|a| {
+            table.col(a).ok_or_else(|| {
+                anyhow!(
+                    "{}: no column `{a}`, an axis of {}",
+                    file.display(),
+                    dir.join("sweep.json").display()
+                )
+            })
+        })
+        .collect::<Result<_>>()?;
     let numeric: Vec<usize> = axes
         .iter()
         .copied()
@@ -95,7 +104,7 @@ pub fn draw(dir: &Path, method: &Method) -> Result<()> {
             let col = table
                 .col(&format!("{m}_rel_max"))
                 .ok_or_else(|| anyhow!("no {m}_rel_max column"))?;
-            let svg = heat_map(&table, *x, *y, col, method)?;
+            let svg = super::heat_map::heat_map(&table, *x, *y, col, method)?;
             write_svg(&dir.join("rel_max_map.svg"), &svg)?;
         }
         _ => {}
@@ -236,18 +245,39 @@ fn one_axis_series(
     Ok(series)
 }
 
-/// A tick label of at most four significant digits.
-fn short(v: &f64) -> String {
-    if *v == 0.0 {
-        return "0".to_owned();
+/// A tick label of at most four significant digits, without trailing zeros:
+/// `200`, `0.015`, `1.235e5`, `2.5e-5`.
+pub fn short(v: &f64) -> String {
+    if *v == 0.0 || !v.is_finite() {
+        return if *v == 0.0 {
+            "0".to_owned()
+        } else {
+            v.to_string()
+        };
     }
-    let digits = (3 - v.abs().log10().floor() as i32).max(0) as usize;
-    let text = format!("{v:.digits$}");
-    if text.contains('.') {
-        text.trim_end_matches('0').trim_end_matches('.').to_owned()
+    let trim = |t: &str| -> String {
+        if t.contains('.') {
+            t.trim_end_matches('0').trim_end_matches('.').to_owned()
+        } else {
+            t.to_owned()
+        }
+    };
+    // Rounded to four significant digits first, so that the exponent is the
+    // rounded value's (9999.9 is 1.000e4).
+    let sci = format!("{v:.3e}");
+    let (mantissa, exp) = sci.split_once('e').expect("{:e} has an exponent");
+    let exp: i32 = exp.parse().expect("an integer exponent");
+    if (-4..4).contains(&exp) {
+        let rounded: f64 = sci.parse().expect("a number");
+        trim(&format!("{rounded:.*}", (3 - exp).max(0) as usize))
     } else {
-        text
+        format!("{}e{exp}", trim(mantissa))
     }
+}
+
+/// A rel_max as a percentage of at most four significant digits: `1.5%`.
+pub(super) fn percent(v: &f64) -> String {
+    format!("{}%", short(&(v * 100.0)))
 }
 
 fn line_plot(x_name: &str, metric: &str, series: &Series, mark_report: bool) -> Result<String> {
@@ -339,7 +369,7 @@ fn line_plot(x_name: &str, metric: &str, series: &Series, mark_report: bool) -> 
 }
 
 /// The distinct values of a numeric column, ascending.
-fn levels(table: &Table, col: usize) -> Vec<f64> {
+pub(super) fn levels(table: &Table, col: usize) -> Vec<f64> {
     let mut v: Vec<f64> = table
         .rows
         .iter()
@@ -350,103 +380,25 @@ fn levels(table: &Table, col: usize) -> Vec<f64> {
     v
 }
 
-fn heat_map(table: &Table, xc: usize, yc: usize, zc: usize, method: &Method) -> Result<String> {
-    let (xs, ys) = (levels(table, xc), levels(table, yc));
-    let index = |v: &[f64], x: f64| v.iter().position(|&u| u == x);
-    let mut z = vec![vec![None; ys.len()]; xs.len()];
-    for r in &table.rows {
-        if let (Some(x), Some(y)) = (table.num(r, xc), table.num(r, yc))
-            && let (Some(i), Some(j)) = (index(&xs, x), index(&ys, y))
-        {
-            z[i][j] = table.num(r, zc).filter(|v| *v > 0.0);
+#[cfg(test)]
+mod tests {
+    use super::short;
+
+    #[test]
+    fn short_labels_have_at_most_four_significant_digits() {
+        let cases = [
+            (200.0, "200"),
+            (-175.0, "-175"),
+            (0.015, "0.015"),
+            (2.0, "2"),
+            (12346.0, "1.235e4"),
+            (9999.9, "1e4"),
+            (0.123456, "0.1235"),
+            (2.5e-5, "2.5e-5"),
+            (0.0, "0"),
+        ];
+        for (v, text) in cases {
+            assert_eq!(short(&v), text, "{v}");
         }
     }
-    let logs: Vec<f64> = z.iter().flatten().flatten().map(|v| v.log10()).collect();
-    let (lo, hi) = logs
-        .iter()
-        .fold((f64::INFINITY, f64::NEG_INFINITY), |(a, b), &v| {
-            (a.min(v), b.max(v))
-        });
-    let span = (hi - lo).max(1e-9);
-    let colour = |v: f64| {
-        let t = ((v.log10() - lo) / span).clamp(0.0, 1.0);
-        // Blue (small error) to red (large).
-        RGBColor(
-            (40.0 + 215.0 * t) as u8,
-            (90.0 + 60.0 * (1.0 - (2.0 * t - 1.0).abs())) as u8,
-            (255.0 * (1.0 - t)) as u8,
-        )
-    };
-    let mut svg = String::new();
-    {
-        let root = SVGBackend::with_string(&mut svg, (820, 720)).into_drawing_area();
-        root.fill(&WHITE).map_err(plot_err)?;
-        let (nx, ny) = (xs.len() as f64, ys.len() as f64);
-        let mut chart = ChartBuilder::on(&root)
-            .caption(
-                format!(
-                    "{} rel_max: 1.5 % contour in black; colour log10 from {:.2} to {:.2}",
-                    method, lo, hi
-                ),
-                ("sans-serif", 18),
-            )
-            .margin(16)
-            .x_label_area_size(44)
-            .y_label_area_size(70)
-            .build_cartesian_2d(0.0..nx, 0.0..ny)
-            .map_err(plot_err)?;
-        let fmt = |v: &[f64], t: &f64| {
-            v.get(t.floor() as usize)
-                .map_or(String::new(), |x| format!("{x:.3}"))
-        };
-        chart
-            .configure_mesh()
-            .disable_mesh()
-            .x_desc(table.header[xc].as_str())
-            .y_desc(table.header[yc].as_str())
-            .x_label_formatter(&|t| fmt(&xs, t))
-            .y_label_formatter(&|t| fmt(&ys, t))
-            .draw()
-            .map_err(plot_err)?;
-        let cells = (0..xs.len()).flat_map(|i| (0..ys.len()).map(move |j| (i, j)));
-        chart
-            .draw_series(cells.map(|(i, j)| {
-                let fill = z[i][j].map_or(RGBColor(200, 200, 200), colour);
-                Rectangle::new(
-                    [(i as f64, j as f64), (i as f64 + 1.0, j as f64 + 1.0)],
-                    fill.filled(),
-                )
-            }))
-            .map_err(plot_err)?;
-        // The contour: cell edges between a value below and one at or above 1.5 %.
-        let above = |i: usize, j: usize| z[i][j].map(|v| v >= REPORT_AGREEMENT);
-        let mut edges = Vec::new();
-        for i in 0..xs.len() {
-            for j in 0..ys.len() {
-                if i + 1 < xs.len()
-                    && let (Some(a), Some(b)) = (above(i, j), above(i + 1, j))
-                    && a != b
-                {
-                    let x = (i + 1) as f64;
-                    edges.push(vec![(x, j as f64), (x, j as f64 + 1.0)]);
-                }
-                if j + 1 < ys.len()
-                    && let (Some(a), Some(b)) = (above(i, j), above(i, j + 1))
-                    && a != b
-                {
-                    let y = (j + 1) as f64;
-                    edges.push(vec![(i as f64, y), (i as f64 + 1.0, y)]);
-                }
-            }
-        }
-        chart
-            .draw_series(
-                edges
-                    .into_iter()
-                    .map(|e| PathElement::new(e, BLACK.stroke_width(3))),
-            )
-            .map_err(plot_err)?;
-        root.present().map_err(plot_err)?;
-    }
-    Ok(svg)
 }
