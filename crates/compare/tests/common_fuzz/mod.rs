@@ -1,0 +1,409 @@
+//! Helpers of the black-box robustness tests (`fuzz.rs`, `reliability.rs`):
+//! run the binary with a wall-clock timeout and an address-space limit, and
+//! scan what it writes for numbers that mean nothing (NaN, inf, runs of
+//! hundreds of digits).
+//!
+//! Everything here goes through the command line only, so these tests keep
+//! working while the libraries behind it are rewritten.
+
+#![allow(dead_code)]
+
+use std::ffi::OsString;
+use std::io::Read;
+use std::path::{Path, PathBuf};
+use std::process::{Command, ExitStatus, Stdio};
+use std::time::{Duration, Instant};
+
+/// The binary under test.
+pub fn bin_path() -> &'static str {
+    env!("CARGO_BIN_EXE_tricyclic-compare")
+}
+
+/// The repository root (cases/ and sweeps/ are under it).
+pub fn repo() -> PathBuf {
+    Path::new(env!("CARGO_MANIFEST_DIR")).join("../..")
+}
+
+/// A bundled case file.
+pub fn case(name: &str) -> PathBuf {
+    repo().join("cases").join(name)
+}
+
+/// An empty scratch directory unique to this process and `name`.
+pub fn scratch(name: &str) -> PathBuf {
+    let dir = std::env::temp_dir().join(format!("compare-fuzz-{}-{name}", std::process::id()));
+    let _ = std::fs::remove_dir_all(&dir);
+    std::fs::create_dir_all(&dir).unwrap();
+    dir
+}
+
+/// `prlimit`, when the machine has it.
+pub fn prlimit() -> Option<&'static str> {
+    ["/usr/bin/prlimit", "/bin/prlimit"]
+        .into_iter()
+        .find(|p| Path::new(p).exists())
+}
+
+/// What one run of the binary did.
+#[derive(Debug)]
+pub struct Outcome {
+    /// The exit status; `None` when the run was killed for its timeout.
+    pub status: Option<ExitStatus>,
+    /// The run outlived its timeout and was killed.
+    pub timed_out: bool,
+    /// Wall-clock time.
+    pub elapsed: Duration,
+    /// Standard output (at most the first 4 MB).
+    pub stdout: Vec<u8>,
+    /// Standard error (at most the first 4 MB).
+    pub stderr: Vec<u8>,
+}
+
+impl Outcome {
+    /// The exit code, if the process exited (not killed by a signal).
+    pub fn code(&self) -> Option<i32> {
+        self.status.and_then(|s| s.code())
+    }
+
+    /// The signal that killed the process, if one did (and not our timeout).
+    pub fn signal(&self) -> Option<i32> {
+        use std::os::unix::process::ExitStatusExt;
+        self.status.and_then(|s| s.signal())
+    }
+
+    pub fn stdout_text(&self) -> String {
+        String::from_utf8_lossy(&self.stdout).into_owned()
+    }
+
+    pub fn stderr_text(&self) -> String {
+        String::from_utf8_lossy(&self.stderr).into_owned()
+    }
+
+    /// The first `lines` lines of stderr, each cut at 300 characters.
+    pub fn stderr_head(&self, lines: usize) -> String {
+        head(&self.stderr_text(), lines)
+    }
+
+    /// How the run ended, in words.
+    pub fn describe(&self) -> String {
+        if self.timed_out {
+            format!(
+                "killed after the {:.0} s timeout",
+                self.elapsed.as_secs_f64()
+            )
+        } else if let Some(sig) = self.signal() {
+            format!("killed by signal {sig}")
+        } else {
+            format!("exit code {:?}", self.code())
+        }
+    }
+}
+
+/// The first `lines` lines of `text`, each cut at 300 characters.
+pub fn head(text: &str, lines: usize) -> String {
+    text.lines()
+        .take(lines)
+        .map(|l| {
+            if l.chars().count() > 300 {
+                format!("{}...", l.chars().take(300).collect::<String>())
+            } else {
+                l.to_owned()
+            }
+        })
+        .collect::<Vec<_>>()
+        .join("\n")
+}
+
+/// Runs the binary with `args`, killing it after `timeout`, and under
+/// `prlimit --as=MEM` when `mem` is given and prlimit exists. The child gets
+/// RUST_BACKTRACE=0 so that a panic prints its one message.
+pub fn run_limited<S: AsRef<std::ffi::OsStr>>(
+    args: &[S],
+    timeout: Duration,
+    mem: Option<u64>,
+) -> Outcome {
+    run_limited_in(args, timeout, mem, None)
+}
+
+/// As [`run_limited`], in the working directory `cwd` when given.
+pub fn run_limited_in<S: AsRef<std::ffi::OsStr>>(
+    args: &[S],
+    timeout: Duration,
+    mem: Option<u64>,
+    cwd: Option<&Path>,
+) -> Outcome {
+    let mut argv: Vec<OsString> = Vec::new();
+    let program: OsString = match (mem, prlimit()) {
+        (Some(bytes), Some(pl)) => {
+            argv.push(format!("--as={bytes}").into());
+            argv.push("--".into());
+            argv.push(bin_path().into());
+            pl.into()
+        }
+        _ => bin_path().into(),
+    };
+    argv.extend(args.iter().map(|a| a.as_ref().to_owned()));
+    let mut cmd = Command::new(program);
+    cmd.args(&argv)
+        .env("RUST_BACKTRACE", "0")
+        .stdin(Stdio::null())
+        .stdout(Stdio::piped())
+        .stderr(Stdio::piped());
+    if let Some(dir) = cwd {
+        cmd.current_dir(dir);
+    }
+    let start = Instant::now();
+    let mut child = cmd.spawn().expect("the binary starts");
+    let reader = |mut r: Box<dyn Read + Send>| {
+        std::thread::spawn(move || {
+            let mut kept = Vec::new();
+            let mut buf = [0u8; 65536];
+            loop {
+                match r.read(&mut buf) {
+                    Ok(0) | Err(_) => break,
+                    Ok(n) => {
+                        let room = (4usize << 20).saturating_sub(kept.len());
+                        kept.extend_from_slice(&buf[..n.min(room)]);
+                    }
+                }
+            }
+            kept
+        })
+    };
+    let out = reader(Box::new(child.stdout.take().unwrap()));
+    let err = reader(Box::new(child.stderr.take().unwrap()));
+    let mut timed_out = false;
+    let status = loop {
+        match child.try_wait().expect("wait for the binary") {
+            Some(status) => break Some(status),
+            None if start.elapsed() >= timeout => {
+                let _ = child.kill();
+                let _ = child.wait();
+                timed_out = true;
+                break None;
+            }
+            None => std::thread::sleep(Duration::from_millis(10)),
+        }
+    };
+    let elapsed = start.elapsed();
+    Outcome {
+        status,
+        timed_out,
+        elapsed,
+        stdout: out.join().unwrap_or_default(),
+        stderr: err.join().unwrap_or_default(),
+    }
+}
+
+/// Problems of a run that must never happen, whatever the input: a timeout,
+/// death by a signal (panic abort, failed allocation, OOM kill), a panic
+/// (exit code 101 or "panicked" on stderr), an exit code other than 0 or 1,
+/// or a failure with nothing on stderr.
+pub fn process_problems(o: &Outcome) -> Vec<String> {
+    let mut p = Vec::new();
+    let err = o.stderr_text();
+    if o.timed_out {
+        p.push(format!("hang: {}", o.describe()));
+        return p;
+    }
+    if let Some(sig) = o.signal() {
+        p.push(format!("killed by signal {sig} (abort or out of memory)"));
+    }
+    match o.code() {
+        Some(101) => p.push("panic: exit code 101".to_owned()),
+        Some(0) | Some(1) | None => {}
+        Some(c) => p.push(format!("exit code {c}, want 0 or 1")),
+    }
+    if err.contains("panicked") && o.code() != Some(101) {
+        p.push("panic: stderr says panicked".to_owned());
+    }
+    if err.contains("memory allocation of") {
+        p.push("failed allocation".to_owned());
+    }
+    p
+}
+
+/// CSV cells and JSON values that are not finite numbers: `NaN`, `inf`,
+/// `-inf`, `Infinity` and their spellings.
+pub fn is_non_finite_token(s: &str) -> bool {
+    let t = s.trim().trim_start_matches(['+', '-']).to_ascii_lowercase();
+    matches!(t.as_str(), "nan" | "inf" | "infinity")
+}
+
+/// The cells of one CSV line (double-quoted cells may hold commas).
+pub fn csv_cells(line: &str) -> Vec<String> {
+    let mut cells = Vec::new();
+    let mut cur = String::new();
+    let mut quoted = false;
+    let mut chars = line.chars().peekable();
+    while let Some(c) = chars.next() {
+        match c {
+            '"' if quoted && chars.peek() == Some(&'"') => {
+                cur.push('"');
+                chars.next();
+            }
+            '"' => quoted = !quoted,
+            ',' if !quoted => cells.push(std::mem::take(&mut cur)),
+            _ => cur.push(c),
+        }
+    }
+    cells.push(cur);
+    cells
+}
+
+/// Every non-finite cell of a CSV text, as "line L, column NAME: VALUE".
+pub fn non_finite_csv(text: &str) -> Vec<String> {
+    let mut lines = text.lines();
+    let header: Vec<String> = lines.next().map(csv_cells).unwrap_or_default();
+    let mut found = Vec::new();
+    for (n, line) in lines.enumerate() {
+        for (j, cell) in csv_cells(line).iter().enumerate() {
+            if is_non_finite_token(cell) {
+                let col = header.get(j).cloned().unwrap_or_else(|| j.to_string());
+                found.push(format!("line {}, column {col}: {cell}", n + 2));
+            }
+        }
+    }
+    found
+}
+
+/// Problems of a JSON text: not valid JSON (NaN and Infinity are not JSON),
+/// or a string value spelling a non-finite number.
+pub fn json_problems(text: &str) -> Vec<String> {
+    match serde_json::from_str::<serde_json::Value>(text) {
+        Ok(v) => {
+            let mut found = Vec::new();
+            walk_json(&v, "", &mut found);
+            found
+        }
+        Err(e) => vec![format!("not valid JSON ({e}): {}", head(text, 1))],
+    }
+}
+
+fn walk_json(v: &serde_json::Value, at: &str, found: &mut Vec<String>) {
+    match v {
+        serde_json::Value::String(s) if is_non_finite_token(s) => {
+            found.push(format!("{at}: \"{s}\""))
+        }
+        serde_json::Value::Array(a) => {
+            for (i, x) in a.iter().enumerate() {
+                walk_json(x, &format!("{at}[{i}]"), found);
+            }
+        }
+        serde_json::Value::Object(o) => {
+            for (k, x) in o {
+                walk_json(x, &format!("{at}.{k}"), found);
+            }
+        }
+        _ => {}
+    }
+}
+
+/// Problems of `--json` output: one JSON object per non-empty line.
+pub fn json_lines_problems(text: &str) -> Vec<String> {
+    text.lines()
+        .filter(|l| !l.trim().is_empty())
+        .flat_map(json_problems)
+        .collect()
+}
+
+/// The first run of more than 40 digits in `text`, with its surroundings:
+/// an extreme value printed without an exponent.
+pub fn long_digit_run(text: &str) -> Option<String> {
+    let b = text.as_bytes();
+    let mut start = 0;
+    let mut run = 0;
+    for (i, c) in b.iter().enumerate() {
+        if c.is_ascii_digit() {
+            if run == 0 {
+                start = i;
+            }
+            run += 1;
+        } else {
+            if run > 40 {
+                break;
+            }
+            run = 0;
+        }
+    }
+    if run > 40 {
+        let from = start.saturating_sub(40);
+        let excerpt: String =
+            String::from_utf8_lossy(&b[from..(start + 60).min(b.len())]).into_owned();
+        Some(format!("a run of {run} digits: ...{excerpt}..."))
+    } else {
+        None
+    }
+}
+
+/// Every file under `dir`, recursively (none if it does not exist).
+pub fn files_under(dir: &Path) -> Vec<PathBuf> {
+    let mut out = Vec::new();
+    let mut stack = vec![dir.to_path_buf()];
+    while let Some(d) = stack.pop() {
+        let Ok(entries) = std::fs::read_dir(&d) else {
+            continue;
+        };
+        for e in entries.flatten() {
+            let p = e.path();
+            if p.is_dir() {
+                stack.push(p);
+            } else {
+                out.push(p);
+            }
+        }
+    }
+    out.sort();
+    out
+}
+
+/// Problems of the files a run wrote under `dir`: non-finite numbers in CSV
+/// and JSON files, runs of more than 40 digits in CSV, JSON and SVG files.
+pub fn output_problems(dir: &Path) -> Vec<String> {
+    let mut found = Vec::new();
+    for file in files_under(dir) {
+        let name = file
+            .strip_prefix(dir)
+            .unwrap_or(&file)
+            .display()
+            .to_string();
+        let ext = file.extension().and_then(|e| e.to_str()).unwrap_or("");
+        if !matches!(ext, "csv" | "json" | "svg") {
+            continue;
+        }
+        let Ok(bytes) = std::fs::read(&file) else {
+            continue;
+        };
+        let text = String::from_utf8_lossy(&bytes);
+        let mut here = match ext {
+            "csv" => non_finite_csv(&text)
+                .into_iter()
+                .take(3)
+                .map(|s| format!("non-finite number: {s}"))
+                .collect(),
+            "json" => json_problems(&text)
+                .into_iter()
+                .take(3)
+                .map(|s| format!("non-finite number or bad JSON: {s}"))
+                .collect(),
+            _ => Vec::new(),
+        };
+        if let Some(run) = long_digit_run(&text) {
+            here.push(run);
+        }
+        found.extend(here.into_iter().map(|s| format!("{name}: {s}")));
+    }
+    found
+}
+
+/// Finite-number checks of the text a run printed (stdout and stderr).
+pub fn printed_problems(o: &Outcome) -> Vec<String> {
+    let mut found = Vec::new();
+    if let Some(run) = long_digit_run(&o.stdout_text()) {
+        found.push(format!("stdout: {run}"));
+    }
+    if let Some(run) = long_digit_run(&o.stderr_text()) {
+        found.push(format!("stderr: {run}"));
+    }
+    found
+}

@@ -1,0 +1,1198 @@
+//! A seeded mutation fuzzer of the command line, over the bundled case files
+//! (`cases/*.toml`) and sweep files (`sweeps/*.toml`).
+//!
+//! Each mutant is a bundled file with one to three mutations of its text:
+//! a numeric field set to an extreme value (0, -0, 1e-300, 1e308, 5e-324,
+//! huge integers, nan, inf) or to just past one of its rules (ix just above
+//! 2 i, delta_deg 89.999, alpha_deg 89.9, dt_s just above t_end_s, ...), a
+//! value of another type, a key deleted, an unknown key, a table twice, the
+//! file truncated, random bytes or unicode inserted, an enum string swapped
+//! for a wrong one, a grid of 1e-9 s steps or a 1e9 s window, the 6-DOF's
+//! tolerances and step limits at their extremes, Rk4 with millions of steps
+//! per output; for sweeps also extreme range counts, `[sampling] num =
+//! 18446744073709551615`, duplicate axes, bad paths and bases, and names
+//! such as `../../x`.
+//!
+//! Every mutant runs through `theory CASE --json`, `sixdof CASE --json`,
+//! `run CASE --out DIR` and `check CASE` (a sweep through `sweep SWEEP --out
+//! DIR --threads 2`), each under a wall-clock timeout and `prlimit
+//! --as=3000000000` (when prlimit exists). Whatever the input, every run must:
+//!
+//! - finish before the timeout and not be killed by a signal;
+//! - not panic (exit code 101, or "panicked" on stderr);
+//! - exit with 0 or 1, and on 1 say why on stderr, naming the file (or
+//!   its output directory); for `check`, a FAIL verdict on stdout is a
+//!   reason too;
+//! - write no non-finite number: no `NaN`, `inf`, `-inf` or `Infinity` in a
+//!   CSV cell (an empty cell instead) or in JSON (`null` instead), in the
+//!   files under the output directory and in `--json` output;
+//! - print no run of more than 40 digits (extreme values in exponent form);
+//! - write nothing outside its output directory.
+//!
+//! The mutants are fixed by their seeds (`FUZZ_SEED`, default 0x7121C1C,
+//! and the mutant's index); `FUZZ_CASES` sets how many (default 120, about
+//! 60-90 s with the debug binary on 2 cores when nothing hangs; each hang
+//! costs up to `FUZZ_TIMEOUT_S`, default 20). Two mutants run at a time. All
+//! failing mutants are reported together, and each is written to
+//! `target/fuzz-failures/` for reproduction.
+
+mod common_fuzz;
+
+use common_fuzz::{
+    Outcome, head, json_lines_problems, output_problems, printed_problems, process_problems, repo,
+    run_limited_in,
+};
+use std::collections::BTreeMap;
+use std::path::{Path, PathBuf};
+use std::sync::Mutex;
+use std::sync::atomic::{AtomicUsize, Ordering};
+use std::time::{Duration, Instant};
+
+// ---------------------------------------------------------------------------
+// The generator.
+
+/// SplitMix64 (Steele, Lea and Flood 2014): a fixed sequence for a seed.
+struct Rng(u64);
+
+impl Rng {
+    fn next_u64(&mut self) -> u64 {
+        self.0 = self.0.wrapping_add(0x9E37_79B9_7F4A_7C15);
+        let mut z = self.0;
+        z = (z ^ (z >> 30)).wrapping_mul(0xBF58_476D_1CE4_E5B9);
+        z = (z ^ (z >> 27)).wrapping_mul(0x94D0_49BB_1331_11EB);
+        z ^ (z >> 31)
+    }
+
+    /// Uniform in 0..n (n > 0).
+    fn below(&mut self, n: usize) -> usize {
+        (self.next_u64() % n as u64) as usize
+    }
+
+    fn pick<'a, T>(&mut self, items: &'a [T]) -> &'a T {
+        &items[self.below(items.len())]
+    }
+
+    fn chance(&mut self, percent: usize) -> bool {
+        self.below(100) < percent
+    }
+}
+
+// ---------------------------------------------------------------------------
+// A TOML file as lines, edited by table and key.
+
+#[derive(Clone)]
+struct Doc {
+    lines: Vec<String>,
+}
+
+/// The table a header line opens (`[a.b]` or `[[a]]`), if it is one.
+fn header_of(line: &str) -> Option<String> {
+    let t = line.split('#').next().unwrap_or("").trim();
+    if t.starts_with("[[") && t.ends_with("]]") {
+        Some(t[2..t.len() - 2].trim().to_owned())
+    } else if t.starts_with('[') && t.ends_with(']') {
+        Some(t[1..t.len() - 1].trim().to_owned())
+    } else {
+        None
+    }
+}
+
+/// The key of a `key = value` line, if it is one.
+fn key_of(line: &str) -> Option<String> {
+    let t = line.trim();
+    if t.starts_with('#') || t.starts_with('[') {
+        return None;
+    }
+    let (k, _) = t.split_once('=')?;
+    let k = k.trim();
+    (!k.is_empty()
+        && k.chars()
+            .all(|c| c.is_ascii_alphanumeric() || c == '_' || c == '-'))
+    .then(|| k.to_owned())
+}
+
+impl Doc {
+    fn parse(text: &str) -> Self {
+        Doc {
+            lines: text.lines().map(str::to_owned).collect(),
+        }
+    }
+
+    fn text(&self) -> String {
+        let mut s = self.lines.join("\n");
+        s.push('\n');
+        s
+    }
+
+    /// (table, key, line index) of every key line; "" is the top level.
+    fn keys(&self) -> Vec<(String, String, usize)> {
+        let mut table = String::new();
+        let mut out = Vec::new();
+        for (i, l) in self.lines.iter().enumerate() {
+            if let Some(h) = header_of(l) {
+                table = h;
+            } else if let Some(k) = key_of(l) {
+                out.push((table.clone(), k, i));
+            }
+        }
+        out
+    }
+
+    /// Line indices of the headers of `table`.
+    fn headers(&self, table: &str) -> Vec<usize> {
+        self.lines
+            .iter()
+            .enumerate()
+            .filter(|(_, l)| header_of(l).as_deref() == Some(table))
+            .map(|(i, _)| i)
+            .collect()
+    }
+
+    /// The value text of `table.key` (without its comment), if present.
+    fn get(&self, table: &str, key: &str) -> Option<String> {
+        self.keys()
+            .into_iter()
+            .find(|(t, k, _)| t == table && k == key)
+            .map(|(_, _, i)| {
+                let v = self.lines[i].split_once('=').unwrap().1;
+                v.split('#').next().unwrap_or("").trim().to_owned()
+            })
+    }
+
+    fn get_f64(&self, table: &str, key: &str) -> Option<f64> {
+        self.get(table, key)?.parse().ok()
+    }
+
+    /// Sets `table.key = value`, adding the key (and the table) if absent.
+    fn set(&mut self, table: &str, key: &str, value: &str) {
+        let line = format!("{key} = {value}");
+        if let Some((_, _, i)) = self
+            .keys()
+            .into_iter()
+            .find(|(t, k, _)| t == table && k == key)
+        {
+            self.lines[i] = line;
+        } else if table.is_empty() {
+            self.lines.insert(0, line);
+        } else if let Some(&h) = self.headers(table).first() {
+            self.lines.insert(h + 1, line);
+        } else {
+            self.lines.push(format!("[{table}]"));
+            self.lines.push(line);
+        }
+    }
+
+    fn delete_line(&mut self, i: usize) {
+        self.lines.remove(i);
+    }
+
+    /// The lines of the table opened at header line `h`, header included.
+    fn block(&self, h: usize) -> Vec<String> {
+        let mut end = h + 1;
+        while end < self.lines.len() && header_of(&self.lines[end]).is_none() {
+            end += 1;
+        }
+        self.lines[h..end].to_vec()
+    }
+
+    /// Indices of every header line.
+    fn all_headers(&self) -> Vec<usize> {
+        (0..self.lines.len())
+            .filter(|&i| header_of(&self.lines[i]).is_some())
+            .collect()
+    }
+}
+
+// ---------------------------------------------------------------------------
+// What can be mutated.
+
+#[derive(Clone, Copy, PartialEq)]
+enum Kind {
+    Num,
+    Int,
+    Bool,
+    Str,
+}
+
+/// Every field of a case file (README.md), with its kind.
+const CASE_FIELDS: &[(&str, &str, Kind)] = &[
+    ("", "name", Kind::Str),
+    ("", "description", Kind::Str),
+    ("", "units", Kind::Str),
+    ("vehicle", "ix", Kind::Num),
+    ("vehicle", "i", Kind::Num),
+    ("vehicle", "reference_area", Kind::Num),
+    ("vehicle", "reference_length", Kind::Num),
+    ("vehicle", "mass", Kind::Num),
+    ("vehicle", "iyy", Kind::Num),
+    ("vehicle", "izz", Kind::Num),
+    ("vehicle", "ixy", Kind::Num),
+    ("vehicle", "ixz", Kind::Num),
+    ("vehicle", "iyz", Kind::Num),
+    ("aero", "cm_alpha", Kind::Num),
+    ("aero", "cm_q_plus_alphadot", Kind::Num),
+    ("aero", "cm_pbeta", Kind::Num),
+    ("aero", "cm_delta", Kind::Num),
+    ("aero", "delta_deg", Kind::Num),
+    ("aero", "phi_delta_deg", Kind::Num),
+    ("aero", "cm_alpha3", Kind::Num),
+    ("aero", "cl_p", Kind::Num),
+    ("aero", "cl_delta", Kind::Num),
+    ("aero", "fin_cant_deg", Kind::Num),
+    ("aero", "cn_alpha", Kind::Num),
+    ("aero", "c_axial", Kind::Num),
+    ("flight", "dynamic_pressure", Kind::Num),
+    ("flight", "speed", Kind::Num),
+    ("flight", "spin_rad_s", Kind::Num),
+    ("flight", "flight_path_deg", Kind::Num),
+    ("flight", "gravity", Kind::Bool),
+    ("flight", "altitude", Kind::Num),
+    ("initial", "alpha_deg", Kind::Num),
+    ("initial", "beta_deg", Kind::Num),
+    ("initial", "alpha_dot_deg_s", Kind::Num),
+    ("initial", "beta_dot_deg_s", Kind::Num),
+    ("run", "t_end_s", Kind::Num),
+    ("run", "dt_s", Kind::Num),
+    ("sixdof", "method", Kind::Str),
+    ("sixdof", "rtol", Kind::Num),
+    ("sixdof", "atol", Kind::Num),
+    ("sixdof", "max_steps", Kind::Int),
+    ("sixdof", "rk4_steps_per_output", Kind::Int),
+    ("sixdof", "angle_law", Kind::Str),
+    ("sixdof", "dynamic_pressure", Kind::Str),
+    ("check", "max_rel", Kind::Num),
+    ("check", "max_abs_deg", Kind::Num),
+];
+
+const EXTREME_NUMBERS: &[&str] = &[
+    "0.0",
+    "-0.0",
+    "0",
+    "1e-300",
+    "-1e-300",
+    "1e300",
+    "-1e300",
+    "1e308",
+    "-1e308",
+    "1.7976931348623157e308",
+    "5e-324",
+    "-5e-324",
+    "2.2250738585072014e-308",
+    "9223372036854775807",
+    "-9223372036854775808",
+    "18446744073709551615",
+    "nan",
+    "inf",
+    "-inf",
+    "-1.0",
+    "1e-9",
+    "1e9",
+    "1e12",
+];
+
+const EXTREME_INTS: &[&str] = &[
+    "0",
+    "1",
+    "-1",
+    "2",
+    "1000000",
+    "4294967296",
+    "9223372036854775807",
+    "18446744073709551615",
+    "-9223372036854775808",
+    "1.5",
+    "1e300",
+];
+
+const WRONG_TYPES: &[&str] = &[
+    "\"x\"",
+    "\"\"",
+    "\"1.0\"",
+    "true",
+    "false",
+    "[1.0, 2.0]",
+    "[]",
+    "{ a = 1 }",
+    "{}",
+    "1979-05-27T07:32:00Z",
+    "07:32:00",
+];
+
+const ENUM_SWAPS: &[(&str, &str, &[&str])] = &[
+    (
+        "sixdof",
+        "method",
+        &[
+            "\"rk5\"",
+            "\"DOP853\"",
+            "\"\"",
+            "\"rk4\"",
+            "\"dopri5\"",
+            "\"dop853 \"",
+            "\"euler\"",
+        ],
+    ),
+    (
+        "sixdof",
+        "angle_law",
+        &["\"cosine\"", "\"Sine\"", "\"sine\"", "\"linear\"", "\"\""],
+    ),
+    (
+        "sixdof",
+        "dynamic_pressure",
+        &[
+            "\"vacuum\"",
+            "\"atmosphere\"",
+            "\"constant\"",
+            "\"Constant\"",
+        ],
+    ),
+    (
+        "",
+        "units",
+        &[
+            "\"furlong\"",
+            "\"m-kg-s\"",
+            "\"ft-slug-s\"",
+            "\"SI\"",
+            "\"\"",
+        ],
+    ),
+];
+
+const NAMES: &[&str] = &[
+    "\"../../x\"",
+    "\"\"",
+    "\"a/b\"",
+    "\".hidden\"",
+    "\".\"",
+    "\"..\"",
+    "\"caf\u{e9}\"",
+    "\"summary.csv\"",
+    "\"x\\u0000y\"",
+];
+
+const INSERTS: &[&str] = &[
+    "\u{feff}",
+    "\u{e9}",
+    "\u{202e}",
+    "\u{1f680}",
+    "\0",
+    "\"",
+    "[",
+    "]",
+    "=",
+    "\n[vehicle]\n",
+    "\n=\n",
+    "'''",
+    "\\",
+];
+
+/// The numeric value just above `x` (for x > 0: the next float).
+fn just_above(x: f64) -> f64 {
+    if x > 0.0 {
+        f64::from_bits(x.to_bits() + 1)
+    } else {
+        x + 1e-12
+    }
+}
+
+/// A TOML float literal for `x` (exponent form keeps it short).
+fn lit(x: f64) -> String {
+    format!("{x:e}")
+}
+
+/// Values just past (or at) one of the case rules, given the file's values.
+fn rule_edges(doc: &Doc) -> Vec<(&'static str, &'static str, String)> {
+    let i = doc.get_f64("vehicle", "i").unwrap_or(101.0);
+    let t_end = doc.get_f64("run", "t_end_s").unwrap_or(1.1);
+    vec![
+        ("vehicle", "ix", lit(just_above(2.0 * i))),
+        ("vehicle", "ix", lit(2.0 * i)),
+        ("vehicle", "ix", lit(2.0 * i * 1.000001)),
+        ("vehicle", "ixz", lit(i * 0.999999)),
+        ("vehicle", "ixy", lit(i)),
+        ("vehicle", "iyy", lit(i * 1e-12)),
+        ("vehicle", "ix", "1e-110".into()),
+        ("aero", "delta_deg", "89.999".into()),
+        ("aero", "delta_deg", "90.0".into()),
+        ("aero", "delta_deg", "-89.999".into()),
+        ("initial", "alpha_deg", "89.9".into()),
+        ("initial", "alpha_deg", "90.0".into()),
+        ("initial", "alpha_deg", lit(just_above(90.0))),
+        ("initial", "beta_deg", "89.9".into()),
+        ("initial", "beta_deg", "-90.0".into()),
+        ("initial", "alpha_dot_deg_s", "1e9".into()),
+        ("run", "dt_s", lit(just_above(t_end))),
+        ("run", "dt_s", lit(t_end)),
+        ("run", "dt_s", "1e-9".into()),
+        ("run", "dt_s", "5e-324".into()),
+        ("run", "t_end_s", "1e9".into()),
+        ("run", "t_end_s", "1e300".into()),
+        ("sixdof", "rtol", "1e-14".into()),
+        ("sixdof", "rtol", "9.999999e-15".into()),
+        ("sixdof", "rtol", "0.1".into()),
+        ("sixdof", "rtol", "0.10000001".into()),
+        ("sixdof", "atol", "1.0".into()),
+        ("sixdof", "atol", "1.0000001".into()),
+        ("sixdof", "atol", "5e-324".into()),
+        ("sixdof", "max_steps", "0".into()),
+        ("sixdof", "max_steps", "1".into()),
+        ("sixdof", "max_steps", "9223372036854775807".into()),
+        ("sixdof", "rk4_steps_per_output", "0".into()),
+        ("sixdof", "rk4_steps_per_output", "1".into()),
+        (
+            "sixdof",
+            "rk4_steps_per_output",
+            "9223372036854775807".into(),
+        ),
+        ("flight", "speed", "1e-300".into()),
+        ("flight", "dynamic_pressure", "1e12".into()),
+        ("flight", "spin_rad_s", "1e9".into()),
+        ("aero", "cm_alpha", "-1e9".into()),
+        ("aero", "cm_alpha", "1e9".into()),
+        ("aero", "cm_pbeta", "1e308".into()),
+        ("flight", "altitude", "1e9".into()),
+        ("flight", "altitude", "-1e6".into()),
+        ("check", "max_rel", "0.0".into()),
+        ("check", "max_abs_deg", "-1.0".into()),
+    ]
+}
+
+/// Mutations that any TOML text can take: returns the description.
+fn mutate_text(rng: &mut Rng, doc: &mut Doc, bytes: &mut Option<Vec<u8>>) -> Option<String> {
+    match rng.below(6) {
+        0 => {
+            let keys = doc.keys();
+            if keys.is_empty() {
+                return None;
+            }
+            let (t, k, i) = rng.pick(&keys).clone();
+            doc.delete_line(i);
+            Some(format!("delete {}", dotted(&t, &k)))
+        }
+        1 => {
+            let tables: Vec<String> = std::iter::once(String::new())
+                .chain(
+                    doc.all_headers()
+                        .iter()
+                        .filter_map(|&h| header_of(&doc.lines[h])),
+                )
+                .collect();
+            let t = rng.pick(&tables).clone();
+            let v = *rng.pick(&["1.0", "\"x\"", "true"]);
+            doc.set(&t, "bogus_key", v);
+            Some(format!("add unknown {} = {v}", dotted(&t, "bogus_key")))
+        }
+        2 => {
+            let hs = doc.all_headers();
+            if hs.is_empty() {
+                return None;
+            }
+            let h = *rng.pick(&hs);
+            let block = doc.block(h);
+            let name = doc.lines[h].clone();
+            doc.lines.extend(block);
+            Some(format!("duplicate table {}", name.trim()))
+        }
+        3 => {
+            let hs = doc.all_headers();
+            if hs.is_empty() {
+                return None;
+            }
+            let h = *rng.pick(&hs);
+            let name = doc.lines[h].clone();
+            doc.delete_line(h);
+            Some(format!("delete header {}", name.trim()))
+        }
+        4 => {
+            let mut b = bytes.take().unwrap_or_else(|| doc.text().into_bytes());
+            let at = rng.below(b.len().max(1));
+            b.truncate(at);
+            *bytes = Some(b);
+            Some(format!("truncate at byte {at}"))
+        }
+        _ => {
+            let mut b = bytes.take().unwrap_or_else(|| doc.text().into_bytes());
+            let at = rng.below(b.len() + 1);
+            let (ins, what): (Vec<u8>, String) = if rng.chance(50) {
+                let n = 1 + rng.below(8);
+                let v: Vec<u8> = (0..n).map(|_| rng.below(256) as u8).collect();
+                let d = format!("random bytes {v:02x?}");
+                (v, d)
+            } else {
+                let s = *rng.pick(INSERTS);
+                (s.as_bytes().to_vec(), format!("{s:?}"))
+            };
+            b.splice(at..at, ins);
+            *bytes = Some(b);
+            Some(format!("insert {what} at byte {at}"))
+        }
+    }
+}
+
+fn dotted(table: &str, key: &str) -> String {
+    if table.is_empty() {
+        key.to_owned()
+    } else {
+        format!("{table}.{key}")
+    }
+}
+
+/// One mutation of a case file.
+fn mutate_case(rng: &mut Rng, doc: &mut Doc, bytes: &mut Option<Vec<u8>>) -> Option<String> {
+    if bytes.is_some() {
+        // The text is already bytes (truncated or with bytes inserted):
+        // only more of the same.
+        return mutate_text(rng, doc, bytes);
+    }
+    let set = |doc: &mut Doc, t: &str, k: &str, v: &str| {
+        doc.set(t, k, v);
+        Some(format!("{} = {v}", dotted(t, k)))
+    };
+    match rng.below(10) {
+        0 | 1 => {
+            let numeric: Vec<_> = CASE_FIELDS
+                .iter()
+                .filter(|f| matches!(f.2, Kind::Num | Kind::Int))
+                .collect();
+            let (t, k, kind) = **rng.pick(&numeric);
+            let v = if kind == Kind::Int {
+                *rng.pick(EXTREME_INTS)
+            } else {
+                *rng.pick(EXTREME_NUMBERS)
+            };
+            set(doc, t, k, v)
+        }
+        2 | 3 => {
+            let edges = rule_edges(doc);
+            let (t, k, v) = rng.pick(&edges).clone();
+            set(doc, t, k, &v)
+        }
+        4 => {
+            let (t, k, _) = *rng.pick(CASE_FIELDS);
+            let v = *rng.pick(WRONG_TYPES);
+            set(doc, t, k, v)
+        }
+        5 => {
+            let (t, k, vs) = *rng.pick(ENUM_SWAPS);
+            let v = *rng.pick(vs);
+            set(doc, t, k, v)
+        }
+        6 => {
+            let steps = *rng.pick(&["100000", "1000000", "100000000", "4294967295"]);
+            doc.set("sixdof", "method", "\"rk4\"");
+            doc.set("sixdof", "rk4_steps_per_output", steps);
+            Some(format!(
+                "sixdof.method = \"rk4\", sixdof.rk4_steps_per_output = {steps}"
+            ))
+        }
+        7 => {
+            let v = *rng.pick(NAMES);
+            set(doc, "", "name", v)
+        }
+        _ => mutate_text(rng, doc, bytes),
+    }
+}
+
+/// The bundled sweep at `path` as a Doc whose base is absolute and whose
+/// axes are cut to at most 3 values each (so that a mutant stays quick).
+fn prepared_sweep(path: &Path) -> Doc {
+    let mut doc = Doc::parse(&std::fs::read_to_string(path).unwrap());
+    let dir = path.parent().unwrap();
+    for line in doc.lines.iter_mut() {
+        let Some(k) = key_of(line) else { continue };
+        let v = line
+            .split_once('=')
+            .unwrap()
+            .1
+            .split('#')
+            .next()
+            .unwrap()
+            .trim()
+            .to_owned();
+        match k.as_str() {
+            "base" => {
+                let rel = v.trim_matches('"');
+                let abs = dir.join(rel).canonicalize().unwrap();
+                *line = format!("base = {:?}", abs.display().to_string());
+            }
+            "linspace" | "logspace" => {
+                let inner: Vec<&str> = v
+                    .trim_matches(['[', ']'])
+                    .split(',')
+                    .map(str::trim)
+                    .collect();
+                let n: usize = inner[2].parse().unwrap();
+                *line = format!("{k} = [{}, {}, {}]", inner[0], inner[1], n.min(3));
+            }
+            "values" => {
+                let inner: Vec<&str> = v
+                    .trim_matches(['[', ']'])
+                    .split(',')
+                    .map(str::trim)
+                    .collect();
+                *line = format!("values = [{}]", inner[..inner.len().min(2)].join(", "));
+            }
+            _ => {}
+        }
+    }
+    doc
+}
+
+const SWEEP_PATHS: &[&str] = &[
+    "initial.nope",
+    "nope",
+    "",
+    "initial",
+    "initial.alpha_deg.x",
+    "name",
+    "run",
+    "vehicle",
+    "check.max_rel",
+    "sixdof.method",
+    "units",
+    "..",
+    "aero.",
+    ".aero",
+    "initial..alpha_deg",
+];
+
+const SWEEP_COUNTS: &[&str] = &[
+    "0",
+    "1",
+    "2",
+    "1000000000000000000",
+    "18446744073709551615",
+    "18446744073709551616",
+    "-1",
+    "2.5",
+    "1e18",
+];
+
+/// One mutation of a sweep file.
+fn mutate_sweep(rng: &mut Rng, doc: &mut Doc, bytes: &mut Option<Vec<u8>>) -> Option<String> {
+    if bytes.is_some() {
+        return mutate_text(rng, doc, bytes);
+    }
+    let axes = doc.headers("axes");
+    let axis = *rng.pick(&axes);
+    // The key lines of that axis.
+    let axis_key = |doc: &Doc, key: &str| {
+        let mut i = axis + 1;
+        while i < doc.lines.len() && header_of(&doc.lines[i]).is_none() {
+            if key_of(&doc.lines[i]).as_deref() == Some(key) {
+                return Some(i);
+            }
+            i += 1;
+        }
+        None
+    };
+    let set_axis = |doc: &mut Doc, key: &str, v: &str| {
+        match axis_key(doc, key) {
+            Some(i) => doc.lines[i] = format!("{key} = {v}"),
+            None => doc.lines.insert(axis + 1, format!("{key} = {v}")),
+        }
+        format!(
+            "axes[{}].{key} = {v}",
+            axes.iter().position(|&a| a == axis).unwrap()
+        )
+    };
+    let range_kind = |doc: &Doc| {
+        ["linspace", "logspace"]
+            .into_iter()
+            .find(|k| axis_key(doc, k).is_some())
+    };
+    match rng.below(14) {
+        0 | 1 => {
+            let n = *rng.pick(SWEEP_COUNTS);
+            let kind = range_kind(doc).unwrap_or("linspace");
+            if let Some(i) = axis_key(doc, "values") {
+                doc.delete_line(i);
+            }
+            let (a, b) = if kind == "logspace" {
+                ("1.0", "2.0")
+            } else {
+                ("1.0", "2.0")
+            };
+            Some(set_axis(doc, kind, &format!("[{a}, {b}, {n}]")))
+        }
+        2 => {
+            let num = *rng.pick(&[
+                "0",
+                "1",
+                "3",
+                "1000000000000000000",
+                "18446744073709551615",
+                "-1",
+            ]);
+            let kind = *rng.pick(&["random", "latin"]);
+            let seed = rng.below(1000);
+            doc.lines.push("[[axes]]".into());
+            doc.lines.push("path = \"initial.beta_deg\"".into());
+            doc.lines.push(format!("{kind} = [0.0, 1.0]"));
+            doc.lines.push("[sampling]".into());
+            doc.lines.push(format!("num = {num}"));
+            doc.lines.push(format!("seed = {seed}"));
+            Some(format!(
+                "add axis initial.beta_deg {kind} = [0.0, 1.0] with [sampling] num = {num}, seed = {seed}"
+            ))
+        }
+        3 => {
+            let kind = *rng.pick(&["random", "latin"]);
+            let bounds = *rng.pick(&[
+                "[1.0, 0.0]",
+                "[nan, 1.0]",
+                "[-1e308, 1e308]",
+                "[1e308, 1e308]",
+                "[-inf, inf]",
+                "[0.0]",
+            ]);
+            let path = *rng.pick(&["initial.alpha_deg", "aero.cm_alpha", "run.dt_s"]);
+            doc.lines.push("[[axes]]".into());
+            doc.lines.push(format!("path = \"{path}\""));
+            doc.lines.push(format!("{kind} = {bounds}"));
+            doc.lines.push("[sampling]".into());
+            doc.lines.push("num = 2".into());
+            doc.lines.push("seed = 7".into());
+            Some(format!(
+                "add axis {path} {kind} = {bounds}, [sampling] num = 2"
+            ))
+        }
+        4 => {
+            let block = doc.block(axis);
+            doc.lines.extend(block);
+            Some("duplicate an axis".into())
+        }
+        5 => {
+            let p = *rng.pick(SWEEP_PATHS);
+            Some(set_axis(doc, "path", &format!("{p:?}")))
+        }
+        6 => {
+            let sweep_dir = repo().join("sweeps").canonicalize().unwrap();
+            let b = rng
+                .pick(&[
+                    "\"/nonexistent/x.toml\"".to_owned(),
+                    format!("{:?}", sweep_dir.display().to_string()),
+                    format!(
+                        "{:?}",
+                        sweep_dir.join("small_angle.toml").display().to_string()
+                    ),
+                    "\"\"".to_owned(),
+                    "\"../../../../../../../../etc/hostname\"".to_owned(),
+                    "1.0".to_owned(),
+                ])
+                .clone();
+            doc.set("", "base", &b);
+            Some(format!("base = {b}"))
+        }
+        7 => {
+            let n = *rng.pick(NAMES);
+            doc.set("", "name", n);
+            Some(format!("name = {n}"))
+        }
+        8 => {
+            if let Some(k) = range_kind(doc) {
+                if let Some(i) = axis_key(doc, k) {
+                    doc.delete_line(i);
+                }
+            }
+            let v = *rng.pick(&[
+                "[]",
+                "[\"x\"]",
+                "[1e308, -1e308, 5e-324]",
+                "[nan, inf]",
+                "[true]",
+                "[[1.0]]",
+                "[1.0, \"x\"]",
+                "[{ a = 1 }]",
+            ]);
+            Some(set_axis(doc, "values", v))
+        }
+        9 => {
+            // Two kinds on one axis.
+            let extra = if axis_key(doc, "values").is_some() {
+                ("linspace", "[1.0, 2.0, 2]")
+            } else {
+                ("values", "[1.0]")
+            };
+            Some(set_axis(doc, extra.0, extra.1))
+        }
+        10 => {
+            let m = *rng.pick(&["\"bogus\"", "\"vaughn-full\"", "\"epicyclic\"", "1"]);
+            doc.set("", "method", m);
+            Some(format!("method = {m}"))
+        }
+        11 => {
+            let kind = *rng.pick(&["logspace", "linspace"]);
+            let v = *rng.pick(&[
+                "[0.0, 1.0, 3]",
+                "[-1.0, 1.0, 3]",
+                "[1e-300, 1e300, 3]",
+                "[1e300, 1e308, 3]",
+                "[-1e308, 1e308, 3]",
+                "[nan, 1.0, 2]",
+                "[1.0, inf, 2]",
+            ]);
+            for k in ["linspace", "logspace", "values"] {
+                if let Some(i) = axis_key(doc, k) {
+                    doc.delete_line(i);
+                }
+            }
+            Some(set_axis(doc, kind, v))
+        }
+        12 => {
+            // A case field over an extreme value, through the sweep.
+            let numeric: Vec<_> = CASE_FIELDS
+                .iter()
+                .filter(|f| f.2 == Kind::Num && !f.0.is_empty())
+                .collect();
+            let (t, k, _) = **rng.pick(&numeric);
+            let v = *rng.pick(&["1e308", "-1e308", "5e-324", "0.0", "1e-9", "1e9", "-1.0"]);
+            for key in ["linspace", "logspace", "values"] {
+                if let Some(i) = axis_key(doc, key) {
+                    doc.delete_line(i);
+                }
+            }
+            set_axis(doc, "path", &format!("\"{t}.{k}\""));
+            Some(set_axis(doc, "values", &format!("[{v}]")))
+        }
+        _ => mutate_text(rng, doc, bytes),
+    }
+}
+
+// ---------------------------------------------------------------------------
+// Running a mutant.
+
+struct Mutant {
+    index: usize,
+    seed: u64,
+    source: PathBuf,
+    is_sweep: bool,
+    description: Vec<String>,
+    bytes: Vec<u8>,
+}
+
+fn make_mutant(index: usize, base_seed: u64, cases: &[PathBuf], sweeps: &[PathBuf]) -> Mutant {
+    let seed = base_seed.wrapping_add((index as u64).wrapping_mul(0x2545_F491_4F6C_DD1D));
+    let mut rng = Rng(seed);
+    let is_sweep = rng.chance(25);
+    let source = if is_sweep {
+        rng.pick(sweeps).clone()
+    } else {
+        rng.pick(cases).clone()
+    };
+    let mut doc = if is_sweep {
+        prepared_sweep(&source)
+    } else {
+        Doc::parse(&std::fs::read_to_string(&source).unwrap())
+    };
+    let count = match rng.below(10) {
+        0..=5 => 1,
+        6..=8 => 2,
+        _ => 3,
+    };
+    let mut description = Vec::new();
+    let mut bytes = None;
+    let mut tries = 0;
+    while description.len() < count && tries < 20 {
+        tries += 1;
+        let d = if is_sweep {
+            mutate_sweep(&mut rng, &mut doc, &mut bytes)
+        } else {
+            mutate_case(&mut rng, &mut doc, &mut bytes)
+        };
+        description.extend(d);
+    }
+    Mutant {
+        index,
+        seed,
+        source,
+        is_sweep,
+        description,
+        bytes: bytes.unwrap_or_else(|| doc.text().into_bytes()),
+    }
+}
+
+struct Failure {
+    index: usize,
+    seed: u64,
+    source: String,
+    description: String,
+    command: String,
+    status: String,
+    problems: Vec<String>,
+    stderr_head: String,
+    saved: PathBuf,
+    elapsed: Duration,
+}
+
+/// Runs one mutant through its commands; returns its failures.
+fn run_mutant(m: &Mutant, root: &Path, timeout: Duration) -> Vec<Failure> {
+    let dir = root.join(format!("m{:05}", m.index));
+    let _ = std::fs::remove_dir_all(&dir);
+    std::fs::create_dir_all(&dir).unwrap();
+    let file = dir.join(if m.is_sweep {
+        "sweep.toml"
+    } else {
+        "case.toml"
+    });
+    std::fs::write(&file, &m.bytes).unwrap();
+    // Deep, so that a name such as ../../x stays inside `dir`.
+    let out = dir.join("a/b/c/out");
+    let f = file.to_str().unwrap().to_owned();
+    let o = out.to_str().unwrap().to_owned();
+    let commands: Vec<Vec<String>> = if m.is_sweep {
+        vec![vec![
+            "sweep".into(),
+            f.clone(),
+            "--out".into(),
+            o.clone(),
+            "--threads".into(),
+            "2".into(),
+        ]]
+    } else {
+        vec![
+            vec!["theory".into(), f.clone(), "--json".into()],
+            vec!["sixdof".into(), f.clone(), "--json".into()],
+            vec!["run".into(), f.clone(), "--out".into(), o.clone()],
+            vec!["check".into(), f.clone()],
+        ]
+    };
+    let mut failures = Vec::new();
+    for args in commands {
+        let outcome: Outcome = run_limited_in(&args, timeout, Some(3_000_000_000), Some(&dir));
+        let mut problems = process_problems(&outcome);
+        problems.extend(printed_problems(&outcome));
+        let err = outcome.stderr_text();
+        if outcome.code() == Some(1) {
+            let verdict = args[0] == "check" && outcome.stdout_text().contains("cases fail");
+            if err.trim().is_empty() && !verdict {
+                problems.push("exit code 1 with nothing on stderr".into());
+            } else if !err.trim().is_empty()
+                && !err.contains(&f)
+                && !err.contains(dir.to_str().unwrap())
+            {
+                problems.push(format!("the error does not name the file {f}"));
+            }
+        }
+        if args.iter().any(|a| a == "--json") && !outcome.timed_out {
+            problems.extend(
+                json_lines_problems(&outcome.stdout_text())
+                    .into_iter()
+                    .take(3)
+                    .map(|p| format!("stdout: {p}")),
+            );
+        }
+        if args[0] == "run" || args[0] == "sweep" {
+            problems.extend(output_problems(&out));
+        }
+        // Nothing may appear outside the output directory.
+        let stray: Vec<String> = common_fuzz::files_under(&dir)
+            .into_iter()
+            .filter(|p| p != &file && !p.starts_with(&out))
+            .map(|p| p.strip_prefix(&dir).unwrap().display().to_string())
+            .collect();
+        if !stray.is_empty() {
+            problems.push(format!("wrote outside --out: {stray:?}"));
+        }
+        let hung = outcome.timed_out;
+        if !problems.is_empty() {
+            failures.push(Failure {
+                index: m.index,
+                seed: m.seed,
+                source: m.source.file_name().unwrap().to_string_lossy().into_owned(),
+                description: m.description.join("; "),
+                command: format!("tricyclic-compare {}", args.join(" ")),
+                status: outcome.describe(),
+                problems,
+                stderr_head: outcome.stderr_head(3),
+                saved: PathBuf::new(),
+                elapsed: outcome.elapsed,
+            });
+        }
+        if hung {
+            // The rest would hang as well (they run the same models).
+            break;
+        }
+    }
+    let _ = std::fs::remove_dir_all(&dir);
+    failures
+}
+
+/// The failure class: the command and the kind of its first problem (with
+/// the panic location, or the file and column of a non-finite number).
+fn class_of(f: &Failure) -> String {
+    let cmd = f.command.split_whitespace().nth(1).unwrap_or("").to_owned();
+    let first = f.problems[0].as_str();
+    let kind = if first.starts_with("hang") {
+        "hang (timeout)".to_owned()
+    } else if first.starts_with("panic") {
+        let at = f
+            .stderr_head
+            .split("panicked at ")
+            .nth(1)
+            .map(|s| s.split(':').take(2).collect::<Vec<_>>().join(":"))
+            .unwrap_or_default();
+        format!("panic at {at}")
+    } else if first.contains("signal") || first.contains("allocation") {
+        "killed by a signal (abort, failed allocation)".to_owned()
+    } else if first.contains("digits") {
+        format!(
+            "a number of more than 40 digits in {}",
+            first.split(':').next().unwrap_or("")
+        )
+    } else if first.contains("non-finite") || first.contains("not valid JSON") {
+        // "FILE: non-finite number: line L, column C: V"
+        let file = first.split(':').next().unwrap_or("");
+        let col = first
+            .split("column ")
+            .nth(1)
+            .and_then(|s| s.split(':').next())
+            .unwrap_or("");
+        format!("non-finite number in {file} {col}")
+    } else if first.contains("does not name") {
+        "the error does not name the file".to_owned()
+    } else if first.contains("nothing on stderr") {
+        "exit 1 with nothing on stderr".to_owned()
+    } else if first.contains("wrote outside") {
+        "wrote outside --out".to_owned()
+    } else {
+        first.chars().take(60).collect()
+    };
+    format!("{cmd}: {kind}")
+}
+
+#[test]
+fn mutated_case_and_sweep_files_never_crash_hang_or_print_non_finite_numbers() {
+    let n: usize = std::env::var("FUZZ_CASES")
+        .ok()
+        .and_then(|s| s.parse().ok())
+        .unwrap_or(600);
+    let base_seed: u64 = std::env::var("FUZZ_SEED")
+        .ok()
+        .and_then(|s| {
+            s.strip_prefix("0x")
+                .map(|h| u64::from_str_radix(h, 16).ok())
+                .unwrap_or_else(|| s.parse().ok())
+        })
+        .unwrap_or(0x7121C1C);
+    let timeout = Duration::from_secs_f64(
+        std::env::var("FUZZ_TIMEOUT_S")
+            .ok()
+            .and_then(|s| s.parse().ok())
+            .unwrap_or(20.0),
+    );
+    // FUZZ_ONLY=3,17 runs only those mutants (to reproduce a report).
+    let only: Option<Vec<usize>> = std::env::var("FUZZ_ONLY")
+        .ok()
+        .map(|s| s.split(',').filter_map(|x| x.trim().parse().ok()).collect());
+    let list = |dir: &str| {
+        let mut v: Vec<PathBuf> = std::fs::read_dir(repo().join(dir))
+            .unwrap()
+            .map(|e| e.unwrap().path())
+            .filter(|p| p.extension().is_some_and(|e| e == "toml"))
+            .collect();
+        v.sort();
+        v
+    };
+    let cases = list("cases");
+    let sweeps = list("sweeps");
+    assert!(!cases.is_empty() && !sweeps.is_empty());
+
+    let root = std::env::temp_dir().join(format!("compare-fuzz-{}-fuzz", std::process::id()));
+    let _ = std::fs::remove_dir_all(&root);
+    std::fs::create_dir_all(&root).unwrap();
+    let saved_dir = PathBuf::from(env!("CARGO_TARGET_TMPDIR"))
+        .parent()
+        .unwrap()
+        .join("fuzz-failures");
+    let _ = std::fs::remove_dir_all(&saved_dir);
+
+    let start = Instant::now();
+    let next = AtomicUsize::new(0);
+    let failures: Mutex<Vec<Failure>> = Mutex::new(Vec::new());
+    let hangs = AtomicUsize::new(0);
+    std::thread::scope(|s| {
+        for _ in 0..2 {
+            s.spawn(|| {
+                loop {
+                    let k = next.fetch_add(1, Ordering::SeqCst);
+                    if k >= n {
+                        break;
+                    }
+                    if only.as_ref().is_some_and(|o| !o.contains(&k)) {
+                        continue;
+                    }
+                    let m = make_mutant(k, base_seed, &cases, &sweeps);
+                    let mut fs = run_mutant(&m, &root, timeout);
+                    if fs.is_empty() {
+                        continue;
+                    }
+                    if fs.iter().any(|f| f.status.contains("timeout")) {
+                        hangs.fetch_add(1, Ordering::SeqCst);
+                    }
+                    std::fs::create_dir_all(&saved_dir).unwrap();
+                    let ext = if m.is_sweep { "sweep.toml" } else { "toml" };
+                    let saved = saved_dir.join(format!("{:05}-{:016x}.{ext}", m.index, m.seed));
+                    std::fs::write(&saved, &m.bytes).unwrap();
+                    for f in fs.iter_mut() {
+                        f.saved = saved.clone();
+                    }
+                    failures.lock().unwrap().extend(fs);
+                }
+            });
+        }
+    });
+    let _ = std::fs::remove_dir_all(&root);
+    let elapsed = start.elapsed();
+    let mut failures = failures.into_inner().unwrap();
+    failures.sort_by_key(|f| f.index);
+    eprintln!(
+        "fuzz: {n} mutants (seed {base_seed:#x}) in {:.1} s, {} failing runs, {} mutants hung",
+        elapsed.as_secs_f64(),
+        failures.len(),
+        hangs.load(Ordering::SeqCst)
+    );
+    if failures.is_empty() {
+        return;
+    }
+    // The classes first, with one reproducer each, then every failure.
+    let mut classes: BTreeMap<String, (usize, usize)> = BTreeMap::new();
+    for (i, f) in failures.iter().enumerate() {
+        classes.entry(class_of(f)).or_insert((0, i)).0 += 1;
+    }
+    let mut msg = format!(
+        "{} failing runs of {n} mutants (seed {base_seed:#x}, FUZZ_CASES={n}); the mutants are in {}\n\n\
+         failure classes (count, first reproducer):\n",
+        failures.len(),
+        saved_dir.display()
+    );
+    for (class, (count, i)) in &classes {
+        let f = &failures[*i];
+        msg += &format!(
+            "  {count:4} x {class}\n         e.g. mutant {} ({}: {}): {}\n",
+            f.index,
+            f.source,
+            f.description,
+            head(&f.stderr_head, 1)
+        );
+    }
+    msg += "\nevery failing run:\n";
+    for f in &failures {
+        msg += &format!(
+            "- mutant {} seed {:#018x} from {}: {}\n  command: {}\n  status: {} after {:.1} s\n  problems: {}\n  saved: {}\n  stderr: {}\n",
+            f.index,
+            f.seed,
+            f.source,
+            f.description,
+            f.command,
+            f.status,
+            f.elapsed.as_secs_f64(),
+            f.problems.join(" | "),
+            f.saved.display(),
+            f.stderr_head.replace('\n', "\n          "),
+        );
+    }
+    panic!("{msg}");
+}
