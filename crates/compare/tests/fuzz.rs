@@ -30,11 +30,14 @@
 //! - write nothing outside its output directory.
 //!
 //! The mutants are fixed by their seeds (`FUZZ_SEED`, default 0x7121C1C,
-//! and the mutant's index); `FUZZ_CASES` sets how many (default 120, about
-//! 60-90 s with the debug binary on 2 cores when nothing hangs; each hang
-//! costs up to `FUZZ_TIMEOUT_S`, default 20). Two mutants run at a time. All
-//! failing mutants are reported together, and each is written to
-//! `target/fuzz-failures/` for reproduction.
+//! and the mutant's index); `FUZZ_CASES` sets how many (default 600: about
+//! 40 s of runs with the debug binary on 2 cores when nothing hangs; each
+//! hang adds up to `FUZZ_TIMEOUT_S`, default 20, so today's 28 hanging
+//! mutants make it 5 min 20 s). `FUZZ_ONLY=6,62` runs only those mutants.
+//! Two mutants run at a time. All failing mutants are reported together,
+//! with their failure classes, and each is written to
+//! `target/fuzz-failures/` for reproduction (run it by hand, or with
+//! `FUZZ_ONLY`).
 
 mod common_fuzz;
 
@@ -710,11 +713,7 @@ fn mutate_sweep(rng: &mut Rng, doc: &mut Doc, bytes: &mut Option<Vec<u8>>) -> Op
             if let Some(i) = axis_key(doc, "values") {
                 doc.delete_line(i);
             }
-            let (a, b) = if kind == "logspace" {
-                ("1.0", "2.0")
-            } else {
-                ("1.0", "2.0")
-            };
+            let (a, b) = ("1.0", "2.0");
             Some(set_axis(doc, kind, &format!("[{a}, {b}, {n}]")))
         }
         2 => {
@@ -792,10 +791,8 @@ fn mutate_sweep(rng: &mut Rng, doc: &mut Doc, bytes: &mut Option<Vec<u8>>) -> Op
             Some(format!("name = {n}"))
         }
         8 => {
-            if let Some(k) = range_kind(doc) {
-                if let Some(i) = axis_key(doc, k) {
-                    doc.delete_line(i);
-                }
+            if let Some(i) = range_kind(doc).and_then(|k| axis_key(doc, k)) {
+                doc.delete_line(i);
             }
             let v = *rng.pick(&[
                 "[]",

@@ -461,7 +461,7 @@ const CASE_FILES: [&str; 4] = ["history.csv", "summary.json", "alpha_beta.svg", 
 fn concurrent_runs_into_one_out_dir_leave_complete_case_folders() {
     let dir = scratch("concurrent");
     let file = case("vaughn1968_tricyclic.toml");
-    for round in 0..10 {
+    for round in 0..40 {
         let out = dir.join(format!("out{round}"));
         let spawn = || {
             std::process::Command::new(common_fuzz::bin_path())
