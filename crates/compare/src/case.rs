@@ -40,7 +40,7 @@
 use serde::{Deserialize, Serialize};
 use sixdof::{
     Aerodynamics, AngleLaw, DynamicPressure, Environment, InertiaTensor, IntegratorConfig,
-    OutputGrid, Reference, Simulation,
+    Reference, Simulation,
 };
 use std::fmt;
 use std::path::{Path, PathBuf};
@@ -584,13 +584,8 @@ impl Case {
 
     /// Runs the 6-DOF on `grid`, with errors that name the file.
     pub fn run_sixdof(&self, path: &Path, grid: &TimeGrid) -> Result<sixdof::Run, CaseError> {
-        let output = OutputGrid {
-            t0_s: grid.t0_s(),
-            dt_s: grid.dt_s(),
-            len: grid.len(),
-        };
         self.simulation()
-            .run(&output)
+            .run(grid)
             .map_err(|source| CaseError::Sixdof {
                 path: path.to_owned(),
                 context: "the 6-DOF could not complete the run",
@@ -704,7 +699,7 @@ impl Case {
         // Both are finite, positive and dt <= t_end, so the grid exists.
         TimeGrid::new(0.0, t_end, dt).map_err(|source| CaseError::Theory {
             path: path.to_owned(),
-            source,
+            source: source.into(),
         })
     }
 }

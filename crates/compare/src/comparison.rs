@@ -263,7 +263,7 @@ impl Comparison {
         )
         .map_err(|source| CaseError::Theory {
             path: path.to_owned(),
-            source,
+            source: source.into(),
         })?;
         let run = self.case.run_sixdof(path, &fine)?;
         Ok((fine, run))

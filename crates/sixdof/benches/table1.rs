@@ -2,7 +2,7 @@
 //! cost of one right-hand-side evaluation.
 
 use criterion::{Criterion, criterion_group, criterion_main};
-use sixdof::{Dynamics, OutputGrid, RigidBody};
+use sixdof::{Dynamics, RigidBody, TimeGrid};
 use std::hint::black_box;
 
 #[path = "../tests/common/mod.rs"]
@@ -12,11 +12,7 @@ fn run(c: &mut Criterion) {
     // Table I tricyclic case as the report ran it, at the default rtol = 1e-10.
     let sim = common::table1(2.0, 10.0, true);
     assert_eq!(sim.integrator.rtol, 1e-10);
-    let grid = OutputGrid {
-        t0_s: 0.0,
-        dt_s: 0.05,
-        len: 61,
-    };
+    let grid = TimeGrid::with_len(0.0, 0.05, 61).expect("a valid grid");
     let stats = sim.run(&grid).expect("Table I runs").stats;
     eprintln!("table1 0-3 s, rtol 1e-10: {stats:?}");
     c.bench_function("table1_tricyclic_0_to_3s_rtol_1e-10", |b| {

@@ -1,13 +1,14 @@
 //! Errors of the 6-DOF: bad configuration, or a run that could not finish.
 
 use crate::integrator::IntegrationFailure;
+use flight::Num;
 use thiserror::Error;
 
 /// Why a 6-DOF simulation could not be set up or run.
 #[derive(Debug, Clone, PartialEq, Error)]
 pub enum SixdofError {
     /// An input quantity broke a rule.
-    #[error("{quantity} must be {rule}, got {value}")]
+    #[error("{quantity} must be {rule}, got {}", Num(*.value))]
     InvalidInput {
         /// The quantity (`mass`, `rtol`, `Ixx`, ...).
         quantity: &'static str,

@@ -13,6 +13,8 @@
 //! The state is a fixed-size `SVector<f64, N>`, so no step allocates for
 //! the state; the right-hand side is the caller's and must not allocate.
 
+use flight::atmosphere::AtmosphereError;
+use flight::{Num, TimeGrid};
 use nalgebra::SVector;
 use ode_solvers::dop_shared::{IntegrationError, OutputType, Stats, System};
 use ode_solvers::{Dop853, Dopri5, Rk4};
@@ -39,11 +41,22 @@ pub enum Failure {
     #[error("the air speed is zero")]
     ZeroSpeed,
     /// The altitude left the range of the atmosphere model.
-    #[error("altitude {altitude_m:.1} m is outside the ISA 1976 model's -1000 m to 20000 m")]
+    #[error(
+        "altitude {:.1} m is outside the ISA 1976 model's -1000 m to 20000 m",
+        Num(*.altitude_m)
+    )]
     AtmosphereRange {
         /// Altitude (m).
         altitude_m: f64,
     },
+}
+
+impl From<AtmosphereError> for Failure {
+    fn from(e: AtmosphereError) -> Self {
+        match e {
+            AtmosphereError::OutOfRange { altitude_m } => Failure::AtmosphereRange { altitude_m },
+        }
+    }
 }
 
 /// A system of ordinary differential equations y' = f(t, y) that can fail.
@@ -147,24 +160,6 @@ impl IntegratorConfig {
     }
 }
 
-/// A uniform output grid t_k = t0 + k dt, k = 0 .. len-1.
-#[derive(Debug, Clone, Copy, PartialEq, Serialize)]
-pub struct OutputGrid {
-    /// First time (s).
-    pub t0_s: f64,
-    /// Spacing (s), > 0.
-    pub dt_s: f64,
-    /// Number of points, >= 1.
-    pub len: usize,
-}
-
-impl OutputGrid {
-    /// t_k = t0 + k dt.
-    pub fn time(&self, k: usize) -> f64 {
-        self.t0_s + k as f64 * self.dt_s
-    }
-}
-
 /// Right-hand-side evaluations and steps taken.
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Default, Serialize)]
 pub struct StepStats {
@@ -190,7 +185,7 @@ impl From<Stats> for StepStats {
 #[derive(Debug, Clone, PartialEq)]
 pub struct Trajectory<const N: usize> {
     /// The grid.
-    pub grid: OutputGrid,
+    pub grid: TimeGrid,
     /// One state per grid point.
     pub states: Vec<SVector<f64, N>>,
     /// Step statistics.
@@ -201,7 +196,7 @@ pub struct Trajectory<const N: usize> {
 #[derive(Debug, Clone, PartialEq, thiserror::Error)]
 pub enum IntegrationFailure {
     /// The equations of motion failed or a state check stopped the run.
-    #[error("at t = {t_s:.6} s: {failure}")]
+    #[error("at t = {:.6} s: {failure}", Num(*.t_s))]
     Dynamics {
         /// Time of the failure (s).
         t_s: f64,
@@ -212,13 +207,13 @@ pub enum IntegrationFailure {
     },
     /// The step size became too small for the time (the solution is
     /// singular or the tolerance unreachable).
-    #[error("at t = {t_s:.6} s: step size underflow")]
+    #[error("at t = {:.6} s: step size underflow", Num(*.t_s))]
     StepSizeUnderflow {
         /// Time (s).
         t_s: f64,
     },
     /// More steps were needed than allowed.
-    #[error("at t = {t_s:.6} s: more than {max_steps} steps needed (raise sixdof.max_steps)")]
+    #[error("at t = {:.6} s: more than {max_steps} steps needed (raise sixdof.max_steps)", Num(*.t_s))]
     MaxSteps {
         /// Time (s).
         t_s: f64,
@@ -226,7 +221,7 @@ pub enum IntegrationFailure {
         max_steps: u32,
     },
     /// DOP853's stiffness test fired.
-    #[error("at t = {t_s:.6} s: the problem appears stiff")]
+    #[error("at t = {:.6} s: the problem appears stiff", Num(*.t_s))]
     Stiff {
         /// Time (s).
         t_s: f64,
@@ -312,7 +307,7 @@ impl<D: Dynamics<N>, const N: usize> System<f64, SVector<f64, N>> for Scaled<'_,
     }
 }
 
-/// Integrates `dynamics` from `y0` at `grid.t0_s` over `grid`.
+/// Integrates `dynamics` from `y0` at `grid.t0_s()` over `grid`.
 ///
 /// Returns the state at every grid point, or the reason and time of the
 /// failure that ended the run.
@@ -320,11 +315,11 @@ pub fn integrate<D: Dynamics<N>, const N: usize>(
     config: &IntegratorConfig,
     dynamics: &D,
     y0: &SVector<f64, N>,
-    grid: &OutputGrid,
+    grid: &TimeGrid,
 ) -> Result<Trajectory<N>, IntegrationFailure> {
-    if let Err(failure) = dynamics.check_state(grid.t0_s, y0) {
+    if let Err(failure) = dynamics.check_state(grid.t0_s(), y0) {
         return Err(IntegrationFailure::Dynamics {
-            t_s: grid.t0_s,
+            t_s: grid.t0_s(),
             failure,
             stats: StepStats::default(),
         });
@@ -346,7 +341,7 @@ pub fn integrate<D: Dynamics<N>, const N: usize>(
         Method::Dop853 | Method::Dopri5 => adaptive(config, system(0.0, 1.0), z0, grid),
         Method::Rk4 => {
             let n = config.rk4_steps_per_output.max(1);
-            fixed_step(system(grid.t0_s, grid.dt_s / f64::from(n)), n, z0, grid)
+            fixed_step(system(grid.t0_s(), grid.dt_s() / f64::from(n)), n, z0, grid)
         }
     };
     let recorded = failure.get();
@@ -381,7 +376,7 @@ pub fn integrate<D: Dynamics<N>, const N: usize>(
             stats,
         });
     }
-    debug_assert_eq!(states.len(), grid.len);
+    debug_assert_eq!(states.len(), grid.len());
     Ok(Trajectory {
         grid: *grid,
         states,
@@ -419,15 +414,15 @@ fn adaptive<D: Dynamics<N>, const N: usize>(
     config: &IntegratorConfig,
     system: Scaled<'_, D, N>,
     z0: SVector<f64, N>,
-    grid: &OutputGrid,
+    grid: &TimeGrid,
 ) -> Solved<N> {
-    let mut zs = Vec::with_capacity(grid.len);
+    let mut zs = Vec::with_capacity(grid.len());
     zs.push(z0);
     let mut stats = StepStats::default();
     let mut z = z0;
     // 0 lets the solver choose the first step.
     let mut h = 0.0;
-    for k in 1..grid.len {
+    for k in 1..grid.len() {
         let (a, b) = (grid.time(k - 1), grid.time(k));
         let used = u32::try_from(stats.accepted_steps + stats.rejected_steps).unwrap_or(u32::MAX);
         let budget = config.max_steps.saturating_sub(used);
@@ -514,9 +509,9 @@ fn fixed_step<D: Dynamics<N>, const N: usize>(
     system: Scaled<'_, D, N>,
     n: u32,
     z0: SVector<f64, N>,
-    grid: &OutputGrid,
+    grid: &TimeGrid,
 ) -> Solved<N> {
-    let steps = (grid.len - 1) as u64 * u64::from(n);
+    let steps = (grid.len() - 1) as u64 * u64::from(n);
     // Exact: far below 2^53 steps.
     let mut solver = Rk4::new(system, 0.0, z0, steps as f64, 1.0);
     let mut stats = StepStats::default();

@@ -14,28 +14,25 @@
 //! | [`rigid_body`] | the state and the equations of motion, (37)-(39) |
 //! | [`inertia`] | the inertia tensor (38), its checks, the equivalent trim of a principal-axis tilt |
 //! | [`aero`] | aerodynamic moments and forces, the angle laws |
-//! | [`atmosphere`] | ISA 1976 density to 20 km |
+//! | [`atmosphere`] | ISA 1976 density to 20 km (from the `flight` crate) |
 //! | [`frames`] | attitude quaternion, initial attitude, the non-rolling frame |
 //! | [`integrator`] | ode_solvers (Dop853, Dopri5, Rk4) behind a fallible interface |
 //! | [`simulation`] | a run: initial state, output samples |
-//! | [`units`] | unit systems, g |
+//! | [`units`] | unit systems, g (from the `flight` crate) |
 
 pub mod aero;
-pub mod atmosphere;
 pub mod error;
 pub mod frames;
 pub mod inertia;
 pub mod integrator;
 pub mod rigid_body;
 pub mod simulation;
-pub mod units;
 
 pub use aero::{Aerodynamics, AngleLaw, Reference};
 pub use error::{Result, SixdofError};
+pub use flight::Units;
+pub use flight::{GridError, TimeGrid, atmosphere, units};
 pub use inertia::InertiaTensor;
-pub use integrator::{
-    Dynamics, Failure, IntegrationFailure, IntegratorConfig, Method, OutputGrid, StepStats,
-};
+pub use integrator::{Dynamics, Failure, IntegrationFailure, IntegratorConfig, Method, StepStats};
 pub use rigid_body::{DynamicPressure, Environment, RigidBody, State, Vehicle};
 pub use simulation::{InitialConditions, Run, Sample, Simulation};
-pub use units::Units;

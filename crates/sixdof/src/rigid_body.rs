@@ -26,12 +26,12 @@
 //! built from e/|e|); the exact solution has |e| = 1 and is unchanged by it.
 
 use crate::aero::{Aerodynamics, Reference};
-use crate::atmosphere;
 use crate::error::{Result, finite, positive};
 use crate::frames::{quaternion_rate, rotation_matrix};
 use crate::inertia::InertiaTensor;
 use crate::integrator::{Dynamics, Failure};
-use crate::units::Units;
+use flight::Units;
+use flight::atmosphere;
 use nalgebra::{Matrix3, SVector, Vector3, Vector4};
 use serde::{Deserialize, Serialize};
 

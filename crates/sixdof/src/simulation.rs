@@ -22,10 +22,11 @@
 use crate::aero::Aerodynamics;
 use crate::error::{Result, finite};
 use crate::frames::{components, initial_attitude, to_non_rolling};
-use crate::integrator::{IntegratorConfig, OutputGrid, StepStats, integrate};
+use crate::integrator::{IntegratorConfig, StepStats, integrate};
 use crate::rigid_body::{
     ATTITUDE, Environment, POSITION, RATES, ROLL_ANGLE, RigidBody, State, VELOCITY, Vehicle,
 };
+use flight::TimeGrid;
 use nalgebra::Vector3;
 use num_complex::Complex64;
 use serde::{Deserialize, Serialize};
@@ -141,7 +142,7 @@ pub struct Run {
 
 impl Simulation {
     /// Validates everything, integrates over `grid`, and returns the samples.
-    pub fn run(&self, grid: &OutputGrid) -> Result<Run> {
+    pub fn run(&self, grid: &TimeGrid) -> Result<Run> {
         self.integrator.validate()?;
         self.initial.validate()?;
         let body = RigidBody::new(self.vehicle, self.aero, self.environment)?;
@@ -155,7 +156,7 @@ impl Simulation {
             .collect();
         Ok(Run {
             samples,
-            // The trajectory has grid.len >= 1 states.
+            // The trajectory has grid.len() >= 1 states.
             final_state: *trajectory
                 .states
                 .last()

@@ -68,10 +68,7 @@ fn tolerances_out_of_range_are_named() {
             |c| c.rtol = 0.5,
             "rtol must be between 1e-14 and 0.1, got 0.5",
         ),
-        (
-            |c| c.atol = -1e-12,
-            "atol must be > 0 and <= 1, got -0.000000000001",
-        ),
+        (|c| c.atol = -1e-12, "atol must be > 0 and <= 1, got -1e-12"),
         (|c| c.max_steps = 0, "max_steps must be >= 1, got 0"),
     ];
     for (set, message) in cases {

@@ -3,8 +3,9 @@
 //! time and reason.
 
 use nalgebra::SVector;
+use sixdof::TimeGrid;
 use sixdof::integrator::{
-    Dynamics, Failure, IntegrationFailure, IntegratorConfig, Method, OutputGrid, integrate,
+    Dynamics, Failure, IntegrationFailure, IntegratorConfig, Method, integrate,
 };
 
 type Y2 = SVector<f64, 2>;
@@ -60,19 +61,18 @@ impl Dynamics<2> for StopsAtZero {
     }
 }
 
-const GRID: OutputGrid = OutputGrid {
-    t0_s: 0.0,
-    dt_s: 0.1,
-    len: 101,
-};
+/// 0 to 10 s by 0.1 s.
+fn grid() -> TimeGrid {
+    TimeGrid::with_len(0.0, 0.1, 101).expect("a valid grid")
+}
 
 fn max_error(config: &IntegratorConfig) -> f64 {
-    let traj = integrate(config, &Oscillator, &Y2::new(1.0, 0.0), &GRID).unwrap();
-    assert_eq!(traj.states.len(), GRID.len);
+    let traj = integrate(config, &Oscillator, &Y2::new(1.0, 0.0), &grid()).unwrap();
+    assert_eq!(traj.states.len(), grid().len());
     traj.states
         .iter()
         .enumerate()
-        .map(|(k, y)| (y[0] - (5.0 * GRID.time(k)).cos()).abs())
+        .map(|(k, y)| (y[0] - (5.0 * grid().time(k)).cos()).abs())
         .fold(0.0, f64::max)
 }
 
@@ -126,7 +126,7 @@ fn a_persistent_right_hand_side_failure_is_reported_with_its_time() {
             &config,
             &FailsBelow { floor: 0.5 },
             &Y2::new(1.0, 0.0),
-            &GRID,
+            &grid(),
         )
         .unwrap_err();
         let IntegrationFailure::Dynamics { t_s, failure, .. } = e else {
@@ -147,7 +147,7 @@ fn a_state_check_stops_the_run_with_its_reason() {
         &IntegratorConfig::default(),
         &StopsAtZero,
         &Y2::new(1.0, 0.0),
-        &GRID,
+        &grid(),
     )
     .unwrap_err();
     let IntegrationFailure::Dynamics {
@@ -167,7 +167,7 @@ fn a_state_check_stops_the_run_with_its_reason() {
     // y = cos 5t crosses zero at pi/10; the check sees the first accepted
     // step past it, within one output interval.
     let t_cross = std::f64::consts::PI / 10.0;
-    assert!(t_s > t_cross && t_s <= t_cross + GRID.dt_s, "t = {t_s}");
+    assert!(t_s > t_cross && t_s <= t_cross + grid().dt_s(), "t = {t_s}");
     assert!(stats.accepted_steps > 0);
     let msg = IntegrationFailure::Dynamics {
         t_s,
@@ -180,11 +180,7 @@ fn a_state_check_stops_the_run_with_its_reason() {
 
 #[test]
 fn a_single_point_grid_returns_the_initial_state() {
-    let grid = OutputGrid {
-        t0_s: 2.0,
-        dt_s: 0.1,
-        len: 1,
-    };
+    let grid = TimeGrid::with_len(2.0, 0.1, 1).unwrap();
     let traj = integrate(
         &IntegratorConfig::default(),
         &Oscillator,

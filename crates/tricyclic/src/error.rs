@@ -4,6 +4,7 @@
 //! (for example the case-file loader) can pass it on unchanged. The theory
 //! never returns NaN or panics on bad input: it returns one of these.
 
+use flight::{GridError, Num};
 use num_complex::Complex64;
 use thiserror::Error;
 
@@ -11,7 +12,7 @@ use thiserror::Error;
 #[derive(Debug, Clone, PartialEq, Error)]
 pub enum TricyclicError {
     /// An input quantity broke a rule (non-finite, non-positive, ...).
-    #[error("{quantity} must be {rule}, got {value}")]
+    #[error("{quantity} must be {rule}, got {}", Num(*.value))]
     InvalidInput {
         /// The quantity, in the report's notation (`Ix`, `M_alpha`, ...).
         quantity: &'static str,
@@ -40,8 +41,9 @@ pub enum TricyclicError {
     /// The body-fixed trim forcing at the roll rate coincides with a natural
     /// mode, so the trim arm K3 of (83) (or A3 of (131)) is unbounded.
     #[error(
-        "roll resonance: the spin i*p = i*{p_rad_s} rad/s coincides with the {mode} root \
-         {root} 1/s, so the trim arm K3 (83) is unbounded (|ip - m| = {distance:e} 1/s)"
+        "roll resonance: the spin i*p = i*{} rad/s coincides with the {mode} root \
+         {root} 1/s, so the trim arm K3 (83) is unbounded (|ip - m| = {distance:e} 1/s)",
+        Num(*.p_rad_s)
     )]
     RollResonance {
         /// Roll rate.
@@ -58,7 +60,8 @@ pub enum TricyclicError {
     /// gyroscopically stable body.
     #[error(
         "Vaughn's approximations (129), (130) need R^2 = (p Ix/2I)^2 - M_alpha/I > 0 \
-         (gyroscopic stability), got R^2 = {r_squared} 1/s^2; use the exact method"
+         (gyroscopic stability), got R^2 = {} 1/s^2; use the exact method",
+        Num(*.r_squared)
     )]
     ImaginaryRadical {
         /// (p Ix / 2I)^2 - M_alpha / I.
@@ -66,15 +69,8 @@ pub enum TricyclicError {
     },
 
     /// A time grid that cannot be built.
-    #[error("time grid: {quantity} must be {rule}, got {value}")]
-    InvalidGrid {
-        /// `t0_s`, `t_end_s` or `dt_s`.
-        quantity: &'static str,
-        /// The rule broken.
-        rule: &'static str,
-        /// The offending value.
-        value: f64,
-    },
+    #[error(transparent)]
+    Grid(#[from] GridError),
 
     /// An output buffer of the wrong length was passed to a grid evaluation.
     #[error("output buffer has {got} points but the grid has {expected}")]

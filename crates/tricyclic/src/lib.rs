@@ -24,7 +24,7 @@
 //! | [`solution`] | xi(t), (alpha, beta)(t), arm vectors, grid evaluation | (84), (121), (122) |
 //! | [`stability`] | S, tau, mode damping, resonance, neglected-term sizes | (102), (103) |
 //! | [`motion`] | planar / elliptical / circular / epicyclic / tricyclic | Characteristic Motion |
-//! | [`grid`] | uniform time grids t0 + k dt | - |
+//! | [`grid`] | uniform time grids t0 + k dt (from the `flight` crate) | - |
 //! | [`reference`](mod@reference) | the report's Table I example | Table I |
 //!
 //! ```
@@ -46,7 +46,6 @@
 pub mod arms;
 pub mod coefficients;
 pub mod error;
-pub mod grid;
 pub mod initial;
 pub mod method;
 pub mod motion;
@@ -60,7 +59,7 @@ pub use coefficients::{
     AeroCoefficients, Coefficients, DimensionalDerivatives, FlightCondition, Trim, Vehicle,
 };
 pub use error::{Result, TricyclicError};
-pub use grid::TimeGrid;
+pub use flight::{GridError, GridQuantity, TimeGrid, grid};
 pub use initial::InitialConditions;
 pub use method::{Method, UnknownMethod};
 pub use motion::{Classification, Shape, Trend};

@@ -14,10 +14,10 @@
 use crate::arms::Arms;
 use crate::coefficients::Coefficients;
 use crate::error::{Result, TricyclicError};
-use crate::grid::TimeGrid;
 use crate::initial::InitialConditions;
 use crate::method::Method;
 use crate::roots::Roots;
+use flight::TimeGrid;
 use num_complex::Complex64;
 use serde::Serialize;
 

@@ -4,7 +4,7 @@
 
 use sixdof::{
     Aerodynamics, DynamicPressure, Environment, InertiaTensor, InitialConditions, IntegratorConfig,
-    OutputGrid, Reference, Simulation, Units, Vehicle,
+    Reference, Simulation, TimeGrid, Units, Vehicle,
 };
 
 pub const Q: f64 = 400.35;
@@ -61,10 +61,6 @@ pub fn torque_free(inertia: InertiaTensor, rates: [f64; 3], rtol: f64) -> Simula
     sim
 }
 
-pub fn grid(t_end_s: f64, dt_s: f64) -> OutputGrid {
-    OutputGrid {
-        t0_s: 0.0,
-        dt_s,
-        len: (t_end_s / dt_s).round() as usize + 1,
-    }
+pub fn grid(t_end_s: f64, dt_s: f64) -> TimeGrid {
+    TimeGrid::with_len(0.0, dt_s, (t_end_s / dt_s).round() as usize + 1).expect("a valid test grid")
 }

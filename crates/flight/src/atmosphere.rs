@@ -1,5 +1,5 @@
 //! The ISA 1976 standard atmosphere: the troposphere to 11 km and the
-//! isothermal lower stratosphere to 20 km (SPEC section 6).
+//! isothermal lower stratosphere to 20 km.
 //!
 //! ```text
 //! h <= 11 km:  T = 288.15 K - 0.0065 K/m h,  p = 101325 Pa (T/288.15)^5.25588
@@ -8,23 +8,46 @@
 //! ```
 //!
 //! These are the formulas in geopotential altitude; the 6-DOF feeds them the
-//! geometric altitude, as SPEC section 6 does, which differs from the
+//! geometric altitude, as the model's documentation does, which differs from the
 //! geopotential one by h^2/R_earth (63 m, 0.6 % in density, at 20 km).
 
-use crate::integrator::Failure;
+use crate::fmt::Num;
 use crate::units::Units;
+use serde::Serialize;
 
 /// Lowest altitude accepted (m).
 pub const H_MIN_M: f64 = -1000.0;
 /// Highest altitude accepted (m).
 pub const H_MAX_M: f64 = 20_000.0;
 
+/// Why the atmosphere has no density for an altitude.
+#[derive(Debug, Clone, Copy, PartialEq, Serialize, thiserror::Error)]
+pub enum AtmosphereError {
+    /// The altitude is outside [`H_MIN_M`]..=[`H_MAX_M`] (or NaN).
+    #[error(
+        "altitude {:.1} m is outside the ISA 1976 model's -1000 m to 20000 m",
+        Num(*.altitude_m)
+    )]
+    OutOfRange {
+        /// Geometric altitude (m).
+        altitude_m: f64,
+    },
+}
+
+/// Checks that the geometric altitude `h_m` (m) is inside the model.
+#[inline]
+pub fn check_altitude_si(h_m: f64) -> Result<f64, AtmosphereError> {
+    if (H_MIN_M..=H_MAX_M).contains(&h_m) {
+        Ok(h_m)
+    } else {
+        Err(AtmosphereError::OutOfRange { altitude_m: h_m })
+    }
+}
+
 /// Air density (kg/m^3) at geometric altitude `h_m` (m).
 #[inline]
-pub fn density_si(h_m: f64) -> Result<f64, Failure> {
-    if !(H_MIN_M..=H_MAX_M).contains(&h_m) {
-        return Err(Failure::AtmosphereRange { altitude_m: h_m });
-    }
+pub fn density_si(h_m: f64) -> Result<f64, AtmosphereError> {
+    check_altitude_si(h_m)?;
     let (t, p) = if h_m <= 11_000.0 {
         let t = 288.15 - 0.0065 * h_m;
         (t, 101_325.0 * (t / 288.15).powf(5.255_88))
@@ -36,7 +59,7 @@ pub fn density_si(h_m: f64) -> Result<f64, Failure> {
 
 /// Air density in the case's units at altitude `h` in its length unit.
 #[inline]
-pub fn density(units: Units, h: f64) -> Result<f64, Failure> {
+pub fn density(units: Units, h: f64) -> Result<f64, AtmosphereError> {
     Ok(density_si(h * units.metres_per_length())? * units.density_per_si())
 }
 
@@ -45,7 +68,7 @@ mod tests {
     use super::*;
 
     /// Values of the U.S. Standard Atmosphere 1976 tables by geopotential
-    /// altitude, the altitude the SPEC formulas take.
+    /// altitude, the altitude the formulas take.
     #[test]
     fn isa1976_table_densities() {
         for (h, rho) in [
@@ -68,11 +91,15 @@ mod tests {
     fn outside_the_model_is_a_failure() {
         assert_eq!(
             density_si(20_001.0),
-            Err(Failure::AtmosphereRange {
+            Err(AtmosphereError::OutOfRange {
                 altitude_m: 20_001.0
             })
         );
         assert!(density(Units::FtSlugS, 70_000.0).is_err());
+        assert_eq!(
+            density(Units::MKgS, 1e308).unwrap_err().to_string(),
+            "altitude 1.0e308 m is outside the ISA 1976 model's -1000 m to 20000 m"
+        );
         assert!((density(Units::FtSlugS, 0.0).unwrap() - 0.002_376_9).abs() < 1e-7);
     }
 }
