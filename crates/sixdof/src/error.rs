@@ -2,7 +2,136 @@
 
 use crate::integrator::IntegrationFailure;
 use flight::Num;
+use serde::Serialize;
+use std::fmt;
 use thiserror::Error;
+
+/// An input quantity of the 6-DOF.
+///
+/// `Display` gives the name used in messages; a caller maps a quantity to
+/// its own field names with an exhaustive `match`.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Hash, PartialOrd, Ord, Serialize)]
+pub enum Quantity {
+    /// Body mass.
+    Mass,
+    /// Roll moment of inertia Ixx.
+    Ixx,
+    /// Moment of inertia Iyy.
+    Iyy,
+    /// Moment of inertia Izz.
+    Izz,
+    /// Product of inertia Ixy.
+    Ixy,
+    /// Product of inertia Ixz.
+    Ixz,
+    /// Product of inertia Iyz.
+    Iyz,
+    /// Reference area S.
+    ReferenceArea,
+    /// Reference length d.
+    ReferenceLength,
+    /// The constant dynamic pressure q'.
+    DynamicPressure,
+    /// The constant reference speed V.
+    Speed,
+    /// Altitude at Z = 0 (atmosphere mode).
+    LaunchAltitude,
+    /// Cm_alpha.
+    CmAlpha,
+    /// Cm_alpha3.
+    CmAlpha3,
+    /// Cm_q + Cm_alphadot.
+    CmQPlusAlphadot,
+    /// Cm_pbeta (Magnus).
+    CmPbeta,
+    /// Cm_delta.
+    CmDelta,
+    /// The asymmetry angle delta.
+    Delta,
+    /// The asymmetry orientation phi_delta.
+    PhiDelta,
+    /// Cl_p, roll damping.
+    ClP,
+    /// Cl_delta, roll moment per fin cant.
+    ClDelta,
+    /// Fin cant delta_f.
+    FinCant,
+    /// Cn_alpha, normal force.
+    CnAlpha,
+    /// C_axial, axial force.
+    CAxial,
+    /// Initial air speed V0.
+    InitialSpeed,
+    /// Initial flight-path angle.
+    FlightPathAngle,
+    /// alpha0.
+    Alpha0,
+    /// beta0.
+    Beta0,
+    /// alpha0'.
+    Alpha0Dot,
+    /// beta0'.
+    Beta0Dot,
+    /// Initial spin p0.
+    Spin,
+    /// Relative tolerance.
+    Rtol,
+    /// Absolute tolerance.
+    Atol,
+    /// Step limit.
+    MaxSteps,
+    /// Rk4 steps per output interval.
+    Rk4StepsPerOutput,
+}
+
+impl Quantity {
+    /// The name used in messages.
+    pub fn name(self) -> &'static str {
+        match self {
+            Quantity::Mass => "mass",
+            Quantity::Ixx => "Ixx",
+            Quantity::Iyy => "Iyy",
+            Quantity::Izz => "Izz",
+            Quantity::Ixy => "Ixy",
+            Quantity::Ixz => "Ixz",
+            Quantity::Iyz => "Iyz",
+            Quantity::ReferenceArea => "reference area",
+            Quantity::ReferenceLength => "reference length",
+            Quantity::DynamicPressure => "dynamic pressure",
+            Quantity::Speed => "speed",
+            Quantity::LaunchAltitude => "launch altitude",
+            Quantity::CmAlpha => "cm_alpha",
+            Quantity::CmAlpha3 => "cm_alpha3",
+            Quantity::CmQPlusAlphadot => "cm_q_plus_alphadot",
+            Quantity::CmPbeta => "cm_pbeta",
+            Quantity::CmDelta => "cm_delta",
+            Quantity::Delta => "delta",
+            Quantity::PhiDelta => "phi_delta",
+            Quantity::ClP => "cl_p",
+            Quantity::ClDelta => "cl_delta",
+            Quantity::FinCant => "fin_cant",
+            Quantity::CnAlpha => "cn_alpha",
+            Quantity::CAxial => "c_axial",
+            Quantity::InitialSpeed => "initial speed",
+            Quantity::FlightPathAngle => "flight path angle",
+            Quantity::Alpha0 => "alpha0",
+            Quantity::Beta0 => "beta0",
+            Quantity::Alpha0Dot => "alpha0'",
+            Quantity::Beta0Dot => "beta0'",
+            Quantity::Spin => "spin",
+            Quantity::Rtol => "rtol",
+            Quantity::Atol => "atol",
+            Quantity::MaxSteps => "max_steps",
+            Quantity::Rk4StepsPerOutput => "rk4_steps_per_output",
+        }
+    }
+}
+
+impl fmt::Display for Quantity {
+    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        f.write_str(self.name())
+    }
+}
 
 /// Why a 6-DOF simulation could not be set up or run.
 #[derive(Debug, Clone, PartialEq, Error)]
@@ -10,8 +139,8 @@ pub enum SixdofError {
     /// An input quantity broke a rule.
     #[error("{quantity} must be {rule}, got {}", Num(*.value))]
     InvalidInput {
-        /// The quantity (`mass`, `rtol`, `Ixx`, ...).
-        quantity: &'static str,
+        /// The quantity.
+        quantity: Quantity,
         /// The rule, phrased to follow "must be".
         rule: &'static str,
         /// The offending value.
@@ -30,6 +159,14 @@ pub enum SixdofError {
          (each must be <= the sum of the other two)"
     )]
     TriangleInequality([f64; 3]),
+    /// In atmosphere mode the launch altitude is outside the ISA 1976 model.
+    #[error("launch altitude must be within -1000 m to 20000 m, got {}", Num(*.launch_altitude))]
+    LaunchAltitude {
+        /// The launch altitude, in the case's length unit.
+        launch_altitude: f64,
+        /// The same in metres.
+        altitude_m: f64,
+    },
     /// The run ended early.
     #[error("the 6-DOF run failed {0}")]
     Run(#[from] IntegrationFailure),
@@ -39,7 +176,7 @@ pub enum SixdofError {
 pub type Result<T> = std::result::Result<T, SixdofError>;
 
 /// An [`SixdofError::InvalidInput`].
-pub(crate) fn invalid(quantity: &'static str, rule: &'static str, value: f64) -> SixdofError {
+pub(crate) fn invalid(quantity: Quantity, rule: &'static str, value: f64) -> SixdofError {
     SixdofError::InvalidInput {
         quantity,
         rule,
@@ -48,7 +185,7 @@ pub(crate) fn invalid(quantity: &'static str, rule: &'static str, value: f64) ->
 }
 
 /// Checks that `value` is finite.
-pub(crate) fn finite(quantity: &'static str, value: f64) -> Result<f64> {
+pub(crate) fn finite(quantity: Quantity, value: f64) -> Result<f64> {
     if value.is_finite() {
         Ok(value)
     } else {
@@ -57,7 +194,7 @@ pub(crate) fn finite(quantity: &'static str, value: f64) -> Result<f64> {
 }
 
 /// Checks that `value` is finite and > 0.
-pub(crate) fn positive(quantity: &'static str, value: f64) -> Result<f64> {
+pub(crate) fn positive(quantity: Quantity, value: f64) -> Result<f64> {
     if value.is_finite() && value > 0.0 {
         Ok(value)
     } else {

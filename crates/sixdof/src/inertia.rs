@@ -43,7 +43,7 @@
 //! the test `products_of_inertia_equal_an_equivalent_trim` checks the theory
 //! with it against the 6-DOF.
 
-use crate::error::{Result, SixdofError, finite, positive};
+use crate::error::{Quantity, Result, SixdofError, finite, positive};
 use nalgebra::{Matrix3, SymmetricEigen};
 use num_complex::Complex64;
 use serde::{Deserialize, Serialize};
@@ -106,12 +106,12 @@ impl InertiaTensor {
     /// Checks finiteness, positive moments, positive definiteness and the
     /// triangle inequalities.
     pub fn validate(&self) -> Result<()> {
-        positive("Ixx", self.ixx)?;
-        positive("Iyy", self.iyy)?;
-        positive("Izz", self.izz)?;
-        finite("Ixy", self.ixy)?;
-        finite("Ixz", self.ixz)?;
-        finite("Iyz", self.iyz)?;
+        positive(Quantity::Ixx, self.ixx)?;
+        positive(Quantity::Iyy, self.iyy)?;
+        positive(Quantity::Izz, self.izz)?;
+        finite(Quantity::Ixy, self.ixy)?;
+        finite(Quantity::Ixz, self.ixz)?;
+        finite(Quantity::Iyz, self.iyz)?;
         let m = self.principal_moments();
         if m[0] <= 0.0 {
             return Err(SixdofError::NotPositiveDefinite(m));

@@ -143,18 +143,18 @@ impl IntegratorConfig {
     /// Checks the settings: rtol in [1e-14, 0.1], atol in (0, 1],
     /// max_steps >= 1, rk4_steps_per_output >= 1.
     pub fn validate(&self) -> Result<(), crate::error::SixdofError> {
-        use crate::error::invalid;
+        use crate::error::{Quantity, invalid};
         if !(self.rtol.is_finite() && (RTOL_MIN..=0.1).contains(&self.rtol)) {
-            return Err(invalid("rtol", "between 1e-14 and 0.1", self.rtol));
+            return Err(invalid(Quantity::Rtol, "between 1e-14 and 0.1", self.rtol));
         }
         if !(self.atol.is_finite() && self.atol > 0.0 && self.atol <= 1.0) {
-            return Err(invalid("atol", "> 0 and <= 1", self.atol));
+            return Err(invalid(Quantity::Atol, "> 0 and <= 1", self.atol));
         }
         if self.max_steps == 0 {
-            return Err(invalid("max_steps", ">= 1", 0.0));
+            return Err(invalid(Quantity::MaxSteps, ">= 1", 0.0));
         }
         if self.rk4_steps_per_output == 0 {
-            return Err(invalid("rk4_steps_per_output", ">= 1", 0.0));
+            return Err(invalid(Quantity::Rk4StepsPerOutput, ">= 1", 0.0));
         }
         Ok(())
     }

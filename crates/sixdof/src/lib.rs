@@ -29,7 +29,7 @@ pub mod rigid_body;
 pub mod simulation;
 
 pub use aero::{Aerodynamics, AngleLaw, Reference};
-pub use error::{Result, SixdofError};
+pub use error::{Quantity, Result, SixdofError};
 pub use flight::Units;
 pub use flight::{GridError, TimeGrid, atmosphere, units};
 pub use inertia::InertiaTensor;

@@ -26,12 +26,12 @@
 //! built from e/|e|); the exact solution has |e| = 1 and is unchanged by it.
 
 use crate::aero::{Aerodynamics, Reference};
-use crate::error::{Result, finite, positive};
+use crate::error::{Quantity, Result, SixdofError, finite, positive};
 use crate::frames::{quaternion_rate, rotation_matrix};
 use crate::inertia::InertiaTensor;
 use crate::integrator::{Dynamics, Failure};
 use flight::Units;
-use flight::atmosphere;
+use flight::atmosphere::{self, AtmosphereError};
 use nalgebra::{Matrix3, SVector, Vector3, Vector4};
 use serde::{Deserialize, Serialize};
 
@@ -68,10 +68,10 @@ pub struct Vehicle {
 impl Vehicle {
     /// Checks the mass, the inertia tensor and the reference geometry.
     pub fn validate(&self) -> Result<()> {
-        positive("mass", self.mass)?;
+        positive(Quantity::Mass, self.mass)?;
         self.inertia.validate()?;
-        positive("reference area", self.reference.area)?;
-        positive("reference length", self.reference.length)?;
+        positive(Quantity::ReferenceArea, self.reference.area)?;
+        positive(Quantity::ReferenceLength, self.reference.length)?;
         Ok(())
     }
 }
@@ -114,18 +114,20 @@ impl Environment {
                 dynamic_pressure,
                 speed,
             } => {
-                positive("dynamic pressure", dynamic_pressure)?;
-                positive("speed", speed)?;
+                positive(Quantity::DynamicPressure, dynamic_pressure)?;
+                positive(Quantity::Speed, speed)?;
             }
             DynamicPressure::Atmosphere { launch_altitude } => {
-                finite("launch altitude", launch_altitude)?;
-                atmosphere::density(self.units, launch_altitude).map_err(|_| {
-                    crate::error::invalid(
-                        "launch altitude",
-                        "within -1000 m to 20000 m",
+                finite(Quantity::LaunchAltitude, launch_altitude)?;
+                let metres = launch_altitude * self.units.metres_per_length();
+                if let Err(AtmosphereError::OutOfRange { altitude_m }) =
+                    atmosphere::check_altitude_si(metres)
+                {
+                    return Err(SixdofError::LaunchAltitude {
                         launch_altitude,
-                    )
-                })?;
+                        altitude_m,
+                    });
+                }
             }
         }
         Ok(())
@@ -223,18 +225,18 @@ impl RigidBody {
 
 fn validate_aero(a: &Aerodynamics) -> Result<()> {
     for (name, v) in [
-        ("cm_alpha", a.cm_alpha),
-        ("cm_alpha3", a.cm_alpha3),
-        ("cm_q_plus_alphadot", a.cm_q_plus_alphadot),
-        ("cm_pbeta", a.cm_pbeta),
-        ("cm_delta", a.cm_delta),
-        ("delta", a.delta_rad),
-        ("phi_delta", a.phi_delta_rad),
-        ("cl_p", a.cl_p),
-        ("cl_delta", a.cl_delta),
-        ("fin_cant", a.fin_cant_rad),
-        ("cn_alpha", a.cn_alpha),
-        ("c_axial", a.c_axial),
+        (Quantity::CmAlpha, a.cm_alpha),
+        (Quantity::CmAlpha3, a.cm_alpha3),
+        (Quantity::CmQPlusAlphadot, a.cm_q_plus_alphadot),
+        (Quantity::CmPbeta, a.cm_pbeta),
+        (Quantity::CmDelta, a.cm_delta),
+        (Quantity::Delta, a.delta_rad),
+        (Quantity::PhiDelta, a.phi_delta_rad),
+        (Quantity::ClP, a.cl_p),
+        (Quantity::ClDelta, a.cl_delta),
+        (Quantity::FinCant, a.fin_cant_rad),
+        (Quantity::CnAlpha, a.cn_alpha),
+        (Quantity::CAxial, a.c_axial),
     ] {
         finite(name, v)?;
     }

@@ -20,7 +20,7 @@
 //!   which is what the theory's xi = beta + i alpha is compared with.
 
 use crate::aero::Aerodynamics;
-use crate::error::{Result, finite};
+use crate::error::{Quantity, Result, finite};
 use crate::frames::{components, initial_attitude, to_non_rolling};
 use crate::integrator::{IntegratorConfig, StepStats, integrate};
 use crate::rigid_body::{
@@ -53,11 +53,11 @@ pub struct InitialConditions {
 impl InitialConditions {
     /// Checks the values: V0 > 0, finite angles with |angle| < 90 deg.
     pub fn validate(&self) -> Result<()> {
-        crate::error::positive("initial speed", self.speed)?;
+        crate::error::positive(Quantity::InitialSpeed, self.speed)?;
         for (name, angle) in [
-            ("flight path angle", self.flight_path_rad),
-            ("alpha0", self.alpha_rad),
-            ("beta0", self.beta_rad),
+            (Quantity::FlightPathAngle, self.flight_path_rad),
+            (Quantity::Alpha0, self.alpha_rad),
+            (Quantity::Beta0, self.beta_rad),
         ] {
             if !(angle.is_finite() && angle.abs() < std::f64::consts::FRAC_PI_2) {
                 return Err(crate::error::invalid(
@@ -67,9 +67,9 @@ impl InitialConditions {
                 ));
             }
         }
-        finite("alpha0'", self.alpha_dot_rad_s)?;
-        finite("beta0'", self.beta_dot_rad_s)?;
-        finite("spin", self.spin_rad_s)?;
+        finite(Quantity::Alpha0Dot, self.alpha_dot_rad_s)?;
+        finite(Quantity::Beta0Dot, self.beta_dot_rad_s)?;
+        finite(Quantity::Spin, self.spin_rad_s)?;
         Ok(())
     }
 

@@ -130,3 +130,84 @@ fn too_few_steps_is_named() {
     );
     assert!(e.to_string().contains("more than 5 steps needed"), "{e}");
 }
+
+#[test]
+fn invalid_input_names_a_typed_quantity_that_prints_as_before() {
+    use sixdof::Quantity;
+    let mut sim = common::table1(2.0, 10.0, true);
+    sim.integrator.atol = 2.0;
+    let e = err(&sim);
+    assert!(
+        matches!(
+            e,
+            SixdofError::InvalidInput {
+                quantity: Quantity::Atol,
+                ..
+            }
+        ),
+        "{e:?}"
+    );
+    let names = [
+        (Quantity::Mass, "mass"),
+        (Quantity::Ixx, "Ixx"),
+        (Quantity::Iyy, "Iyy"),
+        (Quantity::Izz, "Izz"),
+        (Quantity::Ixy, "Ixy"),
+        (Quantity::Ixz, "Ixz"),
+        (Quantity::Iyz, "Iyz"),
+        (Quantity::ReferenceArea, "reference area"),
+        (Quantity::ReferenceLength, "reference length"),
+        (Quantity::DynamicPressure, "dynamic pressure"),
+        (Quantity::Speed, "speed"),
+        (Quantity::LaunchAltitude, "launch altitude"),
+        (Quantity::CmAlpha, "cm_alpha"),
+        (Quantity::CmAlpha3, "cm_alpha3"),
+        (Quantity::CmQPlusAlphadot, "cm_q_plus_alphadot"),
+        (Quantity::CmPbeta, "cm_pbeta"),
+        (Quantity::CmDelta, "cm_delta"),
+        (Quantity::Delta, "delta"),
+        (Quantity::PhiDelta, "phi_delta"),
+        (Quantity::ClP, "cl_p"),
+        (Quantity::ClDelta, "cl_delta"),
+        (Quantity::FinCant, "fin_cant"),
+        (Quantity::CnAlpha, "cn_alpha"),
+        (Quantity::CAxial, "c_axial"),
+        (Quantity::InitialSpeed, "initial speed"),
+        (Quantity::FlightPathAngle, "flight path angle"),
+        (Quantity::Alpha0, "alpha0"),
+        (Quantity::Beta0, "beta0"),
+        (Quantity::Alpha0Dot, "alpha0'"),
+        (Quantity::Beta0Dot, "beta0'"),
+        (Quantity::Spin, "spin"),
+        (Quantity::Rtol, "rtol"),
+        (Quantity::Atol, "atol"),
+        (Quantity::MaxSteps, "max_steps"),
+        (Quantity::Rk4StepsPerOutput, "rk4_steps_per_output"),
+    ];
+    for (q, text) in names {
+        assert_eq!(q.to_string(), text);
+    }
+}
+
+#[test]
+fn launch_altitude_outside_the_atmosphere_is_a_typed_error() {
+    let mut sim = common::table1(0.0, 1.0, true);
+    sim.environment.units = Units::FtSlugS;
+    sim.environment.dynamic_pressure = DynamicPressure::Atmosphere {
+        launch_altitude: 70_000.0,
+    };
+    let e = err(&sim);
+    let SixdofError::LaunchAltitude {
+        launch_altitude,
+        altitude_m,
+    } = e
+    else {
+        panic!("expected a launch-altitude error, got {e:?}");
+    };
+    assert_eq!(launch_altitude, 70_000.0);
+    assert!((altitude_m - 70_000.0 * 0.3048).abs() < 1e-9);
+    assert_eq!(
+        e.to_string(),
+        "launch altitude must be within -1000 m to 20000 m, got 70000"
+    );
+}

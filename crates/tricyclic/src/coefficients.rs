@@ -24,7 +24,7 @@
 //! built by [`Coefficients::new`] or [`Coefficients::from_aero`], which check
 //! every input.
 
-use crate::error::{Result, finite, positive};
+use crate::error::{Quantity, Result, finite, positive};
 use num_complex::Complex64;
 use serde::{Deserialize, Serialize};
 
@@ -109,15 +109,15 @@ impl Coefficients {
     /// Builds the coefficients from dimensional derivatives, checking that
     /// every quantity is finite and that both moments of inertia are > 0.
     pub fn new(d: DimensionalDerivatives) -> Result<Self> {
-        positive("Ix", d.ix)?;
-        positive("I", d.i)?;
-        finite("M_alpha", d.m_alpha)?;
-        finite("M_qa", d.m_qa)?;
-        finite("M_pb", d.m_pb)?;
-        finite("M_delta", d.m_delta)?;
-        finite("p", d.p_rad_s)?;
-        finite("delta", d.delta_rad)?;
-        finite("phi_delta", d.phi_delta_rad)?;
+        positive(Quantity::Ix, d.ix)?;
+        positive(Quantity::I, d.i)?;
+        finite(Quantity::MAlpha, d.m_alpha)?;
+        finite(Quantity::MQa, d.m_qa)?;
+        finite(Quantity::MPb, d.m_pb)?;
+        finite(Quantity::MDelta, d.m_delta)?;
+        finite(Quantity::P, d.p_rad_s)?;
+        finite(Quantity::Delta, d.delta_rad)?;
+        finite(Quantity::PhiDelta, d.phi_delta_rad)?;
         Ok(Self { d })
     }
 
@@ -130,14 +130,14 @@ impl Coefficients {
         flight: &FlightCondition,
         trim: &Trim,
     ) -> Result<Self> {
-        let q = positive("dynamic pressure q'", flight.dynamic_pressure)?;
-        let v = positive("speed V", flight.speed)?;
-        let s = positive("reference area S", vehicle.reference_area)?;
-        let d = positive("reference length d", vehicle.reference_length)?;
-        finite("Cm_alpha", aero.cm_alpha)?;
-        finite("Cm_q + Cm_alphadot", aero.cm_q_plus_alphadot)?;
-        finite("Cm_pbeta", aero.cm_pbeta)?;
-        finite("Cm_delta", aero.cm_delta)?;
+        let q = positive(Quantity::DynamicPressure, flight.dynamic_pressure)?;
+        let v = positive(Quantity::Speed, flight.speed)?;
+        let s = positive(Quantity::ReferenceArea, vehicle.reference_area)?;
+        let d = positive(Quantity::ReferenceLength, vehicle.reference_length)?;
+        finite(Quantity::CmAlpha, aero.cm_alpha)?;
+        finite(Quantity::CmQPlusAlphadot, aero.cm_q_plus_alphadot)?;
+        finite(Quantity::CmPbeta, aero.cm_pbeta)?;
+        finite(Quantity::CmDelta, aero.cm_delta)?;
         let qsd = q * s * d;
         let rate = qsd * d / (2.0 * v);
         Self::new(DimensionalDerivatives {
@@ -160,8 +160,8 @@ impl Coefficients {
     /// is unchanged when non-zero (delta and phi_delta absorb the sum),
     /// otherwise it becomes 1 per rad and delta the sum's size.
     pub fn with_body_fixed_moment(&self, extra: Complex64) -> Result<Self> {
-        finite("extra moment (real part)", extra.re)?;
-        finite("extra moment (imaginary part)", extra.im)?;
+        finite(Quantity::ExtraMomentRe, extra.re)?;
+        finite(Quantity::ExtraMomentIm, extra.im)?;
         let d = self.d;
         let total = Complex64::from_polar(d.m_delta * d.delta_rad, d.phi_delta_rad) + extra;
         let mut out = d;

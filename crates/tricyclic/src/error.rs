@@ -6,7 +6,100 @@
 
 use flight::{GridError, Num};
 use num_complex::Complex64;
+use serde::Serialize;
+use std::fmt;
 use thiserror::Error;
+
+/// An input quantity of the theory, in the report's notation.
+///
+/// `Display` gives the name used in messages; a caller maps a quantity to
+/// its own field names with an exhaustive `match`.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Hash, PartialOrd, Ord, Serialize)]
+pub enum Quantity {
+    /// Roll moment of inertia Ix.
+    Ix,
+    /// Transverse moment of inertia I.
+    I,
+    /// Static moment derivative M_alpha.
+    MAlpha,
+    /// Damping derivative M_qa.
+    MQa,
+    /// Magnus derivative M_pb.
+    MPb,
+    /// Trim moment derivative M_delta.
+    MDelta,
+    /// Roll rate p.
+    P,
+    /// Asymmetry angle delta.
+    Delta,
+    /// Asymmetry orientation phi_delta.
+    PhiDelta,
+    /// Dynamic pressure q'.
+    DynamicPressure,
+    /// Speed V.
+    Speed,
+    /// Reference area S.
+    ReferenceArea,
+    /// Reference length d.
+    ReferenceLength,
+    /// Cm_alpha.
+    CmAlpha,
+    /// Cm_q + Cm_alphadot.
+    CmQPlusAlphadot,
+    /// Cm_pbeta.
+    CmPbeta,
+    /// Cm_delta.
+    CmDelta,
+    /// Real part of an added body-fixed moment.
+    ExtraMomentRe,
+    /// Imaginary part of an added body-fixed moment.
+    ExtraMomentIm,
+    /// alpha0.
+    Alpha0,
+    /// beta0.
+    Beta0,
+    /// alpha0'.
+    Alpha0Dot,
+    /// beta0'.
+    Beta0Dot,
+}
+
+impl Quantity {
+    /// The name used in messages.
+    pub fn name(self) -> &'static str {
+        match self {
+            Quantity::Ix => "Ix",
+            Quantity::I => "I",
+            Quantity::MAlpha => "M_alpha",
+            Quantity::MQa => "M_qa",
+            Quantity::MPb => "M_pb",
+            Quantity::MDelta => "M_delta",
+            Quantity::P => "p",
+            Quantity::Delta => "delta",
+            Quantity::PhiDelta => "phi_delta",
+            Quantity::DynamicPressure => "dynamic pressure q'",
+            Quantity::Speed => "speed V",
+            Quantity::ReferenceArea => "reference area S",
+            Quantity::ReferenceLength => "reference length d",
+            Quantity::CmAlpha => "Cm_alpha",
+            Quantity::CmQPlusAlphadot => "Cm_q + Cm_alphadot",
+            Quantity::CmPbeta => "Cm_pbeta",
+            Quantity::CmDelta => "Cm_delta",
+            Quantity::ExtraMomentRe => "extra moment (real part)",
+            Quantity::ExtraMomentIm => "extra moment (imaginary part)",
+            Quantity::Alpha0 => "alpha0",
+            Quantity::Beta0 => "beta0",
+            Quantity::Alpha0Dot => "alpha0'",
+            Quantity::Beta0Dot => "beta0'",
+        }
+    }
+}
+
+impl fmt::Display for Quantity {
+    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        f.write_str(self.name())
+    }
+}
 
 /// Why the tricyclic solution could not be formed.
 #[derive(Debug, Clone, PartialEq, Error)]
@@ -14,8 +107,8 @@ pub enum TricyclicError {
     /// An input quantity broke a rule (non-finite, non-positive, ...).
     #[error("{quantity} must be {rule}, got {}", Num(*.value))]
     InvalidInput {
-        /// The quantity, in the report's notation (`Ix`, `M_alpha`, ...).
-        quantity: &'static str,
+        /// The quantity.
+        quantity: Quantity,
         /// The rule broken, phrased to follow "must be".
         rule: &'static str,
         /// The offending value.
@@ -86,7 +179,7 @@ pub enum TricyclicError {
 pub type Result<T> = std::result::Result<T, TricyclicError>;
 
 /// Checks that `value` is finite.
-pub(crate) fn finite(quantity: &'static str, value: f64) -> Result<f64> {
+pub(crate) fn finite(quantity: Quantity, value: f64) -> Result<f64> {
     if value.is_finite() {
         Ok(value)
     } else {
@@ -99,7 +192,7 @@ pub(crate) fn finite(quantity: &'static str, value: f64) -> Result<f64> {
 }
 
 /// Checks that `value` is finite and strictly positive.
-pub(crate) fn positive(quantity: &'static str, value: f64) -> Result<f64> {
+pub(crate) fn positive(quantity: Quantity, value: f64) -> Result<f64> {
     if value.is_finite() && value > 0.0 {
         Ok(value)
     } else {

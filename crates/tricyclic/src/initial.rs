@@ -4,7 +4,7 @@
 //! xi0 = beta0 + i alpha0 and xi0' = beta0' + i alpha0'. These two numbers fix
 //! the free arms K1, K2 through (88), (89).
 
-use crate::error::{Result, finite};
+use crate::error::{Quantity, Result, finite};
 use num_complex::Complex64;
 use serde::{Deserialize, Serialize};
 
@@ -39,10 +39,10 @@ impl InitialConditions {
 
     /// Checks that every value is finite.
     pub fn validate(&self) -> Result<()> {
-        finite("alpha0", self.alpha_rad)?;
-        finite("beta0", self.beta_rad)?;
-        finite("alpha0'", self.alpha_dot_rad_s)?;
-        finite("beta0'", self.beta_dot_rad_s)?;
+        finite(Quantity::Alpha0, self.alpha_rad)?;
+        finite(Quantity::Beta0, self.beta_rad)?;
+        finite(Quantity::Alpha0Dot, self.alpha_dot_rad_s)?;
+        finite(Quantity::Beta0Dot, self.beta_dot_rad_s)?;
         Ok(())
     }
 

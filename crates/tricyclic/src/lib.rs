@@ -58,7 +58,7 @@ pub use arms::Arms;
 pub use coefficients::{
     AeroCoefficients, Coefficients, DimensionalDerivatives, FlightCondition, Trim, Vehicle,
 };
-pub use error::{Result, TricyclicError};
+pub use error::{Quantity, Result, TricyclicError};
 pub use flight::{GridError, GridQuantity, TimeGrid, grid};
 pub use initial::InitialConditions;
 pub use method::{Method, UnknownMethod};

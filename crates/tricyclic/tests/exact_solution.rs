@@ -486,3 +486,58 @@ fn vaughn1968_eq131_136_real_form() {
     assert!(close(epi.k2.im, (b0d + w1 * a0) / (w1 - w2)));
     assert!(close(epi.k1.re, b1) && close(epi.k2.re, b2));
 }
+
+#[test]
+fn invalid_input_names_a_typed_quantity_that_prints_as_before() {
+    use tricyclic::Quantity;
+    let mut d = table1_derivatives();
+    d.m_pb = f64::NAN;
+    let e = Coefficients::new(d).unwrap_err();
+    assert!(
+        matches!(
+            e,
+            TricyclicError::InvalidInput {
+                quantity: Quantity::MPb,
+                ..
+            }
+        ),
+        "{e:?}"
+    );
+    for (q, text) in [
+        (Quantity::Ix, "Ix"),
+        (Quantity::I, "I"),
+        (Quantity::MAlpha, "M_alpha"),
+        (Quantity::MQa, "M_qa"),
+        (Quantity::MPb, "M_pb"),
+        (Quantity::MDelta, "M_delta"),
+        (Quantity::P, "p"),
+        (Quantity::Delta, "delta"),
+        (Quantity::PhiDelta, "phi_delta"),
+        (Quantity::DynamicPressure, "dynamic pressure q'"),
+        (Quantity::Speed, "speed V"),
+        (Quantity::ReferenceArea, "reference area S"),
+        (Quantity::ReferenceLength, "reference length d"),
+        (Quantity::CmAlpha, "Cm_alpha"),
+        (Quantity::CmQPlusAlphadot, "Cm_q + Cm_alphadot"),
+        (Quantity::CmPbeta, "Cm_pbeta"),
+        (Quantity::CmDelta, "Cm_delta"),
+        (Quantity::ExtraMomentRe, "extra moment (real part)"),
+        (Quantity::ExtraMomentIm, "extra moment (imaginary part)"),
+        (Quantity::Alpha0, "alpha0"),
+        (Quantity::Beta0, "beta0"),
+        (Quantity::Alpha0Dot, "alpha0'"),
+        (Quantity::Beta0Dot, "beta0'"),
+    ] {
+        assert_eq!(q.to_string(), text);
+    }
+}
+
+#[test]
+fn extreme_values_print_in_exponent_form() {
+    let mut d = table1_derivatives();
+    d.ix = -1e308;
+    assert_eq!(
+        Coefficients::new(d).unwrap_err().to_string(),
+        "Ix must be finite and > 0, got -1e308"
+    );
+}
