@@ -542,7 +542,7 @@ impl Case {
         };
         Simulation {
             vehicle: sixdof::Vehicle {
-                mass: self.vehicle.mass.unwrap_or(1.0),
+                mass: self.vehicle.mass,
                 inertia: self.inertia(),
                 reference: Reference {
                     area: self.vehicle.reference_area,

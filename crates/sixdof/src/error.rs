@@ -167,6 +167,24 @@ pub enum SixdofError {
         /// The same in metres.
         altitude_m: f64,
     },
+    /// The inertia tensor is positive definite but too close to singular to
+    /// be used: its smallest principal moment is below a relative 1e-12 of
+    /// the largest (where rounding decides its sign), or its inverse
+    /// underflows or overflows.
+    #[error(
+        "the inertia tensor is too close to singular, principal moments {0:?}: the smallest \
+         must be at least 1e-12 of the largest and the inverse tensor must be finite"
+    )]
+    NearSingularInertia([f64; 3]),
+    /// Aerodynamic forces are modelled (cn_alpha or c_axial non-zero) but
+    /// the body has no mass.
+    #[error("aerodynamic forces (cn_alpha = {}, c_axial = {}) need a mass", Num(*.cn_alpha), Num(*.c_axial))]
+    ForcesNeedMass {
+        /// Cn_alpha.
+        cn_alpha: f64,
+        /// C_axial.
+        c_axial: f64,
+    },
     /// The run ended early.
     #[error("the 6-DOF run failed {0}")]
     Run(#[from] IntegrationFailure),

@@ -69,6 +69,13 @@ pub struct InertiaTensor {
 /// rod or disc sits exactly on it).
 const TRIANGLE_REL: f64 = 1e-12;
 
+/// Smallest principal moment accepted, relative to the largest. The
+/// eigenvalues carry an absolute rounding error of a few 1e-16 of the
+/// largest, so below this their sign, and the tensor's definiteness, is
+/// decided by rounding. A thin rod (Ixx = 6 (r/L)^2 I) passes down to a
+/// radius of 4e-7 of its length.
+pub const MIN_MOMENT_REL: f64 = 1e-12;
+
 impl InertiaTensor {
     /// A rotationally symmetric body: Ixx = ix, Iyy = Izz = i, no products.
     pub fn axisymmetric(ix: f64, i: f64) -> Self {
@@ -103,9 +110,16 @@ impl InertiaTensor {
         m
     }
 
-    /// Checks finiteness, positive moments, positive definiteness and the
-    /// triangle inequalities.
+    /// Checks finiteness, positive moments, positive definiteness, the
+    /// triangle inequalities, and that the tensor is far enough from
+    /// singular to invert: smallest principal moment >= [`MIN_MOMENT_REL`]
+    /// times the largest, and a finite inverse.
     pub fn validate(&self) -> Result<()> {
+        self.inverse().map(|_| ())
+    }
+
+    /// J^-1, after the checks of [`Self::validate`].
+    pub fn inverse(&self) -> Result<Matrix3<f64>> {
         positive(Quantity::Ixx, self.ixx)?;
         positive(Quantity::Iyy, self.iyy)?;
         positive(Quantity::Izz, self.izz)?;
@@ -119,7 +133,15 @@ impl InertiaTensor {
         if m[2] > (m[0] + m[1]) * (1.0 + TRIANGLE_REL) {
             return Err(SixdofError::TriangleInequality(m));
         }
-        Ok(())
+        if m[0] < MIN_MOMENT_REL * m[2] {
+            return Err(SixdofError::NearSingularInertia(m));
+        }
+        // The determinant of a tiny tensor underflows to 0 (no inverse), that
+        // of a huge one overflows (a non-finite inverse).
+        match self.matrix().try_inverse() {
+            Some(inverse) if inverse.iter().all(|v| v.is_finite()) => Ok(inverse),
+            _ => Err(SixdofError::NearSingularInertia(m)),
+        }
     }
 
     /// The body-fixed transverse moment M_y + i M_z that the products Ixy,
@@ -160,6 +182,34 @@ mod tests {
             .validate()
             .unwrap_err();
         assert!(matches!(e, SixdofError::TriangleInequality(_)), "{e}");
+    }
+
+    #[test]
+    fn thin_rod_on_the_triangle_inequality_is_valid() {
+        // Ixx / I = 1e-9: a rod of radius 1.3e-5 of its length.
+        let rod = InertiaTensor::axisymmetric(1e-9, 1.0);
+        assert!(rod.validate().is_ok());
+        let m = rod.principal_moments();
+        // C = A + B to within Ixx: on the triangle inequality.
+        assert!((m[0] + m[1] - m[2]).abs() <= 2e-9, "{m:?}");
+    }
+
+    #[test]
+    fn near_singular_inertia_is_refused() {
+        for t in [
+            InertiaTensor::axisymmetric(1e-110, 1e-110),
+            InertiaTensor::axisymmetric(1e-300, 1e-300),
+            InertiaTensor::axisymmetric(1e300, 1e300),
+            InertiaTensor::axisymmetric(1e-13, 1.0),
+        ] {
+            let e = t.validate().unwrap_err();
+            assert!(
+                matches!(e, SixdofError::NearSingularInertia(_)),
+                "{t:?}: {e}"
+            );
+        }
+        // Uniformly small but invertible is a valid (tiny) body.
+        assert!(InertiaTensor::axisymmetric(1e-90, 1e-90).validate().is_ok());
     }
 
     #[test]

@@ -57,8 +57,9 @@ pub const ROLL_ANGLE: usize = 13;
 /// Mass properties and reference geometry.
 #[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
 pub struct Vehicle {
-    /// Mass (> 0). Enters only through aerodynamic forces.
-    pub mass: f64,
+    /// Mass (> 0). Enters only through aerodynamic forces, and is needed
+    /// only when there are any ([`Aerodynamics::has_forces`]).
+    pub mass: Option<f64>,
     /// Inertia tensor in body axes.
     pub inertia: InertiaTensor,
     /// Reference area S and length d.
@@ -66,9 +67,12 @@ pub struct Vehicle {
 }
 
 impl Vehicle {
-    /// Checks the mass, the inertia tensor and the reference geometry.
+    /// Checks the mass (when given), the inertia tensor and the reference
+    /// geometry.
     pub fn validate(&self) -> Result<()> {
-        positive(Quantity::Mass, self.mass)?;
+        if let Some(mass) = self.mass {
+            positive(Quantity::Mass, mass)?;
+        }
         self.inertia.validate()?;
         positive(Quantity::ReferenceArea, self.reference.area)?;
         positive(Quantity::ReferenceLength, self.reference.length)?;
@@ -175,16 +179,33 @@ pub struct RigidBody {
 }
 
 impl RigidBody {
-    /// Validates the parts and precomputes J, J^-1 and g.
+    /// Validates the parts and precomputes J, J^-1 and g. Refuses forces
+    /// without a mass ([`SixdofError::ForcesNeedMass`]) and inputs whose
+    /// derived constants are not finite (see [`check_derived`]).
     pub fn new(vehicle: Vehicle, aero: Aerodynamics, environment: Environment) -> Result<Self> {
         vehicle.validate()?;
         validate_aero(&aero)?;
         environment.validate()?;
         let j = vehicle.inertia.matrix();
-        // Positive definite (validated), hence invertible.
-        let j_inv = j
-            .try_inverse()
-            .expect("a positive definite tensor is invertible");
+        let j_inv = vehicle.inertia.inverse()?;
+        let inverse_mass = match (aero.has_forces(), vehicle.mass) {
+            (false, _) => 0.0,
+            (true, Some(mass)) => 1.0 / mass,
+            (true, None) => {
+                return Err(SixdofError::ForcesNeedMass {
+                    cn_alpha: aero.cn_alpha,
+                    c_axial: aero.c_axial,
+                });
+            }
+        };
+        if !inverse_mass.is_finite() {
+            return Err(crate::error::invalid(
+                Quantity::Mass,
+                "large enough that 1/mass is finite",
+                vehicle.mass.unwrap_or(0.0),
+            ));
+        }
+        check_derived(&vehicle, &aero, &environment, &j_inv, inverse_mass)?;
         let g = if environment.gravity {
             environment.units.gravity()
         } else {
@@ -197,7 +218,7 @@ impl RigidBody {
             j,
             j_inv,
             gravity: Vector3::new(0.0, 0.0, g),
-            inverse_mass: 1.0 / vehicle.mass,
+            inverse_mass,
         })
     }
 
@@ -239,6 +260,117 @@ fn validate_aero(a: &Aerodynamics) -> Result<()> {
         (Quantity::CAxial, a.c_axial),
     ] {
         finite(name, v)?;
+    }
+    Ok(())
+}
+
+/// Largest size accepted for a constant factor of the equations of motion
+/// (see [`check_derived`]): far below sqrt(f64::MAX) = 1.3e154, so that
+/// the factor times a rate, and the squares the error control forms, stay
+/// finite. Real bodies are many orders of magnitude below it.
+pub const DERIVED_MAX: f64 = 1e150;
+
+/// Checks the constant factors of the loads, so that a body whose
+/// equations of motion overflow is refused before it runs.
+///
+/// Each coefficient times its dimensional factor (q'S d, q'S d^2/(2V) or
+/// q'S; with constant dynamic pressure its q' and V, in atmosphere mode
+/// per unit q' and V, which then vary with the state), and for the moments
+/// times the largest element of J^-1 and for the forces times 1/mass, must
+/// be at most [`DERIVED_MAX`] in size. The error names the coefficient (or
+/// the geometry, when the factor itself is too large).
+pub fn check_derived(
+    vehicle: &Vehicle,
+    aero: &Aerodynamics,
+    environment: &Environment,
+    j_inv: &Matrix3<f64>,
+    inverse_mass: f64,
+) -> Result<()> {
+    let (qbar, v_ref) = match environment.dynamic_pressure {
+        DynamicPressure::Constant {
+            dynamic_pressure,
+            speed,
+        } => (dynamic_pressure, speed),
+        DynamicPressure::Atmosphere { .. } => (1.0, 1.0),
+    };
+    let (s, d) = (vehicle.reference.area, vehicle.reference.length);
+    let too_large = |quantity, rule, value| Err(crate::error::invalid(quantity, rule, value));
+    let within = |x: f64| x.abs() <= DERIVED_MAX;
+    let qs = qbar * s;
+    if !within(qs) {
+        return if qbar >= s {
+            too_large(
+                Quantity::DynamicPressure,
+                "small enough that q'S is at most 1e150",
+                qbar,
+            )
+        } else {
+            too_large(
+                Quantity::ReferenceArea,
+                "small enough that q'S is at most 1e150",
+                s,
+            )
+        };
+    }
+    let qsd = qs * d;
+    let d_over_2v = 0.5 * d / v_ref;
+    if !within(d_over_2v) {
+        return too_large(
+            Quantity::Speed,
+            "large enough that d/(2V) is at most 1e150",
+            v_ref,
+        );
+    }
+    let rate = qsd * d_over_2v;
+    if !(within(qsd) && within(rate)) {
+        return too_large(
+            Quantity::ReferenceLength,
+            "small enough that q'S d and q'S d^2/(2V) are at most 1e150",
+            d,
+        );
+    }
+    let j_max = j_inv.amax();
+    let moments = [
+        (Quantity::CmAlpha, aero.cm_alpha, aero.cm_alpha * qsd),
+        (Quantity::CmAlpha3, aero.cm_alpha3, aero.cm_alpha3 * qsd),
+        (
+            Quantity::CmQPlusAlphadot,
+            aero.cm_q_plus_alphadot,
+            aero.cm_q_plus_alphadot * rate,
+        ),
+        (Quantity::CmPbeta, aero.cm_pbeta, aero.cm_pbeta * rate),
+        (
+            Quantity::CmDelta,
+            aero.cm_delta,
+            aero.cm_delta * aero.delta_rad * qsd,
+        ),
+        (Quantity::ClP, aero.cl_p, aero.cl_p * d_over_2v * qsd),
+        (
+            Quantity::ClDelta,
+            aero.cl_delta,
+            aero.cl_delta * aero.fin_cant_rad * qsd,
+        ),
+    ];
+    for (quantity, value, moment) in moments {
+        if !within(moment * j_max) {
+            return too_large(
+                quantity,
+                "small enough that its moment over the inertia is at most 1e150",
+                value,
+            );
+        }
+    }
+    for (quantity, value) in [
+        (Quantity::CnAlpha, aero.cn_alpha),
+        (Quantity::CAxial, aero.c_axial),
+    ] {
+        if !within(value * qs * inverse_mass) {
+            return too_large(
+                quantity,
+                "small enough that its force over the mass is at most 1e150",
+                value,
+            );
+        }
     }
     Ok(())
 }

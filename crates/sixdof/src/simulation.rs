@@ -141,11 +141,25 @@ pub struct Run {
 }
 
 impl Simulation {
-    /// Validates everything, integrates over `grid`, and returns the samples.
-    pub fn run(&self, grid: &TimeGrid) -> Result<Run> {
+    /// Checks every part and every rule between them (forces need a mass,
+    /// the launch altitude must be inside the atmosphere, the derived
+    /// constants must be finite): what [`Self::run`] checks before it
+    /// integrates.
+    pub fn validate(&self) -> Result<()> {
+        self.body().map(|_| ())
+    }
+
+    /// The validated rigid body.
+    fn body(&self) -> Result<RigidBody> {
         self.integrator.validate()?;
         self.initial.validate()?;
-        let body = RigidBody::new(self.vehicle, self.aero, self.environment)?;
+        RigidBody::new(self.vehicle, self.aero, self.environment)
+    }
+
+    /// Validates everything ([`Self::validate`]), integrates over `grid`,
+    /// and returns the samples.
+    pub fn run(&self, grid: &TimeGrid) -> Result<Run> {
+        let body = self.body()?;
         let y0 = self.initial.state();
         let trajectory = integrate(&self.integrator, &body, &y0, grid)?;
         let samples = trajectory

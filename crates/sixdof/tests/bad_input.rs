@@ -27,7 +27,7 @@ fn triangle_inequality_is_checked() {
 #[test]
 fn negative_mass_is_named() {
     let mut sim = common::table1(2.0, 10.0, true);
-    sim.vehicle.mass = -1.0;
+    sim.vehicle.mass = Some(-1.0);
     assert_eq!(err(&sim).to_string(), "mass must be finite and > 0, got -1");
 }
 
@@ -209,5 +209,74 @@ fn launch_altitude_outside_the_atmosphere_is_a_typed_error() {
     assert_eq!(
         e.to_string(),
         "launch altitude must be within -1000 m to 20000 m, got 70000"
+    );
+}
+
+#[test]
+fn forces_without_mass_are_refused() {
+    let mut sim = common::table1(2.0, 10.0, true);
+    sim.vehicle.mass = None;
+    sim.aero.cn_alpha = 10.0;
+    let e = err(&sim);
+    assert_eq!(
+        e,
+        SixdofError::ForcesNeedMass {
+            cn_alpha: 10.0,
+            c_axial: 0.0
+        }
+    );
+    assert_eq!(sim.validate(), Err(e.clone()));
+    assert_eq!(
+        e.to_string(),
+        "aerodynamic forces (cn_alpha = 10, c_axial = 0) need a mass"
+    );
+    sim.aero.cn_alpha = 0.0;
+    sim.aero.c_axial = 0.3;
+    assert!(matches!(err(&sim), SixdofError::ForcesNeedMass { .. }));
+}
+
+#[test]
+fn without_forces_a_missing_mass_changes_nothing() {
+    let with = common::table1(2.0, 10.0, true);
+    let mut without = with;
+    without.vehicle.mass = None;
+    assert_eq!(without.validate(), Ok(()));
+    let grid = common::grid(0.5, 0.05);
+    assert_eq!(with.run(&grid).unwrap(), without.run(&grid).unwrap());
+}
+
+#[test]
+fn overflowing_magnus_coefficient_is_refused() {
+    let mut sim = common::table1(2.0, 10.0, true);
+    sim.aero.cm_pbeta = 1e308;
+    let e = err(&sim);
+    assert!(
+        matches!(
+            e,
+            SixdofError::InvalidInput {
+                quantity: sixdof::Quantity::CmPbeta,
+                value: 1e308,
+                ..
+            }
+        ),
+        "{e:?}"
+    );
+    assert_eq!(
+        e.to_string(),
+        "cm_pbeta must be small enough that its moment over the inertia is at most 1e150, \
+         got 1e308"
+    );
+}
+
+#[test]
+fn near_singular_inertia_is_an_error_not_a_panic() {
+    let mut sim = common::table1(2.0, 10.0, true);
+    sim.vehicle.inertia = sixdof::InertiaTensor::axisymmetric(1e-110, 1e-110);
+    let e = err(&sim);
+    assert!(matches!(e, SixdofError::NearSingularInertia(_)), "{e}");
+    assert!(
+        e.to_string()
+            .starts_with("the inertia tensor is too close to singular"),
+        "{e}"
     );
 }

@@ -40,7 +40,7 @@ static GLOBAL: Counting = Counting;
 #[test]
 fn rigid_body_derivative_does_not_allocate() {
     let vehicle = Vehicle {
-        mass: 50.0,
+        mass: Some(50.0),
         inertia: InertiaTensor {
             ixy: 0.05,
             ixz: -0.08,

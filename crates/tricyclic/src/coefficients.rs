@@ -24,7 +24,7 @@
 //! built by [`Coefficients::new`] or [`Coefficients::from_aero`], which check
 //! every input.
 
-use crate::error::{Quantity, Result, finite, positive};
+use crate::error::{Quantity, Result, TricyclicError, finite, positive};
 use num_complex::Complex64;
 use serde::{Deserialize, Serialize};
 
@@ -99,6 +99,18 @@ pub struct Trim {
     pub phi_delta_rad: f64,
 }
 
+/// Largest size accepted for a derived quantity (M_alpha, M_pb, p Ix/I,
+/// M_alpha/I, ...): the formulas square them (N1^2/4 in the roots (78),
+/// R^2, (F/E)^2 in the validity measures), so each must stay below
+/// sqrt(f64::MAX) = 1.3e154, with margin. Real bodies are many orders of
+/// magnitude below it.
+pub const DERIVED_MAX: f64 = 1e150;
+
+/// |x| <= [`DERIVED_MAX`] (false for NaN).
+fn within_derived_max(x: f64) -> bool {
+    x.abs() <= DERIVED_MAX
+}
+
 /// Validated coefficients of (76).
 #[derive(Debug, Clone, Copy, PartialEq, Serialize)]
 pub struct Coefficients {
@@ -107,7 +119,11 @@ pub struct Coefficients {
 
 impl Coefficients {
     /// Builds the coefficients from dimensional derivatives, checking that
-    /// every quantity is finite and that both moments of inertia are > 0.
+    /// every quantity is finite, that both moments of inertia are > 0, and
+    /// that the terms of N1, N2, N3 (p Ix/I, M_qa/I, M_alpha/I, p M_pb/I,
+    /// M_delta delta/I) are at most [`DERIVED_MAX`] in size, so that they,
+    /// their squares, Vaughn's R^2 and the roots of (77) are finite; an
+    /// error names the input behind the term.
     pub fn new(d: DimensionalDerivatives) -> Result<Self> {
         positive(Quantity::Ix, d.ix)?;
         positive(Quantity::I, d.i)?;
@@ -118,12 +134,84 @@ impl Coefficients {
         finite(Quantity::P, d.p_rad_s)?;
         finite(Quantity::Delta, d.delta_rad)?;
         finite(Quantity::PhiDelta, d.phi_delta_rad)?;
-        Ok(Self { d })
+        let c = Self { d };
+        c.check_derived()?;
+        Ok(c)
+    }
+
+    /// The derived quantities are at most [`DERIVED_MAX`] in size and the
+    /// roots finite (see [`Self::new`]).
+    fn check_derived(&self) -> Result<()> {
+        let d = &self.d;
+        let too_large = |quantity, rule, value| {
+            Err(TricyclicError::InvalidInput {
+                quantity,
+                rule,
+                value,
+            })
+        };
+        let terms = [
+            (
+                Quantity::I,
+                "large enough that Ix/I is at most 1e150",
+                d.ix / d.i,
+                d.i,
+            ),
+            (
+                Quantity::P,
+                "small enough that p Ix/I is at most 1e150",
+                d.p_rad_s * d.ix / d.i,
+                d.p_rad_s,
+            ),
+            (
+                Quantity::MQa,
+                "small enough that M_qa/I is at most 1e150",
+                d.m_qa / d.i,
+                d.m_qa,
+            ),
+            (
+                Quantity::MAlpha,
+                "small enough that M_alpha/I is at most 1e150",
+                d.m_alpha / d.i,
+                d.m_alpha,
+            ),
+            (
+                Quantity::MPb,
+                "small enough that p M_pb/I and M_pb/Ix are at most 1e150",
+                (d.p_rad_s * d.m_pb / d.i).abs().max((d.m_pb / d.ix).abs()),
+                d.m_pb,
+            ),
+            (
+                Quantity::MDelta,
+                "small enough that M_delta delta/I is at most 1e150",
+                self.trim_moment_per_inertia(),
+                d.m_delta,
+            ),
+        ];
+        for (quantity, rule, derived, value) in terms {
+            if !within_derived_max(derived) {
+                return too_large(quantity, rule, value);
+            }
+        }
+        // With every term below 1e150 the radicand N1^2/4 - N2 and the
+        // roots are finite; checked all the same, for the error to come
+        // from here rather than from a later NaN.
+        let roots = crate::roots::Roots::exact(self);
+        let finite_c = |z: Complex64| z.re.is_finite() && z.im.is_finite();
+        if !(finite_c(roots.m1) && finite_c(roots.m2)) {
+            return too_large(
+                Quantity::P,
+                "such that the roots of (77) are finite",
+                d.p_rad_s,
+            );
+        }
+        Ok(())
     }
 
     /// Builds the dimensional derivatives from aerodynamic coefficients with
-    /// the SPEC section 3 definitions, then validates them as [`Self::new`].
-    /// q', S, d and V must be > 0.
+    /// the definitions in the module docs, then validates them as [`Self::new`].
+    /// q', S, d and V must be > 0, and q'Sd, q'Sd^2/(2V) and the four
+    /// derivatives at most [`DERIVED_MAX`]; an error names the coefficient.
     pub fn from_aero(
         vehicle: &Vehicle,
         aero: &AeroCoefficients,
@@ -138,9 +226,31 @@ impl Coefficients {
         finite(Quantity::CmQPlusAlphadot, aero.cm_q_plus_alphadot)?;
         finite(Quantity::CmPbeta, aero.cm_pbeta)?;
         finite(Quantity::CmDelta, aero.cm_delta)?;
+        let too_large = |quantity, rule, value| {
+            Err(TricyclicError::InvalidInput {
+                quantity,
+                rule,
+                value,
+            })
+        };
         let qsd = q * s * d;
         let rate = qsd * d / (2.0 * v);
-        Self::new(DimensionalDerivatives {
+        if !(within_derived_max(qsd) && within_derived_max(rate)) {
+            let (quantity, value) = [
+                (Quantity::DynamicPressure, q),
+                (Quantity::ReferenceArea, s),
+                (Quantity::ReferenceLength, d),
+            ]
+            .into_iter()
+            .max_by(|a, b| a.1.total_cmp(&b.1))
+            .unwrap_or((Quantity::DynamicPressure, q));
+            return too_large(
+                quantity,
+                "small enough that q'S d and q'S d^2/(2V) are at most 1e150",
+                value,
+            );
+        }
+        let derivatives = DimensionalDerivatives {
             m_alpha: aero.cm_alpha * qsd,
             m_qa: aero.cm_q_plus_alphadot * rate,
             m_pb: aero.cm_pbeta * rate,
@@ -150,6 +260,63 @@ impl Coefficients {
             p_rad_s: flight.spin_rad_s,
             delta_rad: trim.delta_rad,
             phi_delta_rad: trim.phi_delta_rad,
+        };
+        let checks = [
+            (
+                Quantity::CmAlpha,
+                "small enough that M_alpha = Cm_alpha q'Sd is at most 1e150",
+                derivatives.m_alpha,
+                aero.cm_alpha,
+            ),
+            (
+                Quantity::CmQPlusAlphadot,
+                "small enough that M_qa = (Cm_q + Cm_alphadot) q'Sd^2/(2V) is at most 1e150",
+                derivatives.m_qa,
+                aero.cm_q_plus_alphadot,
+            ),
+            (
+                Quantity::CmPbeta,
+                "small enough that M_pb = Cm_pbeta q'Sd^2/(2V) is at most 1e150",
+                derivatives.m_pb,
+                aero.cm_pbeta,
+            ),
+            (
+                Quantity::CmDelta,
+                "small enough that M_delta = Cm_delta q'Sd is at most 1e150",
+                derivatives.m_delta,
+                aero.cm_delta,
+            ),
+        ];
+        for (quantity, rule, derived, value) in checks {
+            if !within_derived_max(derived) {
+                return too_large(quantity, rule, value);
+            }
+        }
+        // A derived quantity of (76) that overflows names the coefficient
+        // behind the derivative.
+        Self::new(derivatives).map_err(|e| match e {
+            TricyclicError::InvalidInput {
+                quantity,
+                rule,
+                value: _,
+            } if matches!(
+                quantity,
+                Quantity::MAlpha | Quantity::MQa | Quantity::MPb | Quantity::MDelta
+            ) =>
+            {
+                let (quantity, value) = match quantity {
+                    Quantity::MAlpha => (Quantity::CmAlpha, aero.cm_alpha),
+                    Quantity::MQa => (Quantity::CmQPlusAlphadot, aero.cm_q_plus_alphadot),
+                    Quantity::MPb => (Quantity::CmPbeta, aero.cm_pbeta),
+                    _ => (Quantity::CmDelta, aero.cm_delta),
+                };
+                TricyclicError::InvalidInput {
+                    quantity,
+                    rule,
+                    value,
+                }
+            }
+            other => other,
         })
     }
 

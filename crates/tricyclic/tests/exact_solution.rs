@@ -541,3 +541,83 @@ fn extreme_values_print_in_exponent_form() {
         "Ix must be finite and > 0, got -1e308"
     );
 }
+
+#[test]
+fn overflowing_magnus_coefficient_is_refused() {
+    use tricyclic::Quantity;
+    let vehicle = Vehicle {
+        ix: 3.37,
+        i: 101.0,
+        reference_area: 0.442,
+        reference_length: 0.75,
+    };
+    let aero = AeroCoefficients {
+        cm_alpha: -30.0,
+        cm_q_plus_alphadot: -1400.0,
+        cm_pbeta: 1e308,
+        cm_delta: 30.0,
+    };
+    let flight = FlightCondition {
+        dynamic_pressure: 400.35,
+        speed: 5000.0,
+        spin_rad_s: 37.7,
+    };
+    let e = Coefficients::from_aero(&vehicle, &aero, &flight, &Trim::default()).unwrap_err();
+    assert!(
+        matches!(
+            e,
+            TricyclicError::InvalidInput {
+                quantity: Quantity::CmPbeta,
+                value: 1e308,
+                ..
+            }
+        ),
+        "{e:?}"
+    );
+    assert!(
+        e.to_string().starts_with("Cm_pbeta must be small enough"),
+        "{e}"
+    );
+    assert!(e.to_string().ends_with("got 1e308"), "{e}");
+    // M_pb = 1e198: finite, but its square is not.
+    let aero = AeroCoefficients {
+        cm_pbeta: 1e200,
+        ..aero
+    };
+    let e = Coefficients::from_aero(&vehicle, &aero, &flight, &Trim::default()).unwrap_err();
+    assert!(
+        matches!(
+            e,
+            TricyclicError::InvalidInput {
+                quantity: Quantity::CmPbeta,
+                ..
+            }
+        ),
+        "{e:?}"
+    );
+}
+
+#[test]
+fn derivatives_with_non_finite_derived_quantities_are_refused() {
+    use tricyclic::Quantity;
+    type Setter = fn(&mut DimensionalDerivatives);
+    let cases: [(Quantity, Setter); 6] = [
+        (Quantity::I, |d| d.i = 1e-310),
+        (Quantity::P, |d| d.p_rad_s = 1e308),
+        (Quantity::MAlpha, |d| d.m_alpha = -1e300),
+        (Quantity::MPb, |d| d.m_pb = 1e307),
+        (Quantity::MDelta, |d| d.m_delta = 1e308),
+        // N1 is finite, but N1^2/4 overflows.
+        (Quantity::MQa, |d| d.m_qa = -1e200),
+    ];
+    for (want, set) in cases {
+        let mut d = table1_derivatives();
+        set(&mut d);
+        match Coefficients::new(d) {
+            Err(TricyclicError::InvalidInput { quantity, .. }) => {
+                assert_eq!(quantity, want, "{d:?}")
+            }
+            other => panic!("{want}: expected an invalid input, got {other:?}"),
+        }
+    }
+}

@@ -15,7 +15,7 @@ pub const P: f64 = 37.7;
 pub fn table1(delta_deg: f64, alpha0_deg: f64, gravity: bool) -> Simulation {
     Simulation {
         vehicle: Vehicle {
-            mass: 1.0,
+            mass: Some(1.0),
             inertia: InertiaTensor::axisymmetric(3.37, 101.0),
             reference: Reference {
                 area: 0.442,
