@@ -8,7 +8,7 @@
 //! | one scalar rtol and atol for all components | the solver integrates the scaled state y_i / s_i with [`Dynamics::scales`] s_i, so the error of component i is held to about atol s_i + rtol \|y_i\| |
 //! | the dense output of Dop853 and Dopri5 is inaccurate (in ode_solvers 0.6.2 it stays near 1e-6 relative whatever the tolerance, while the step end points follow it: see the test `adaptive_methods_follow_their_tolerance_on_the_grid`), and its grid is built by repeated addition of dx | the adaptive methods integrate each output interval [t_k, t_k+1] as its own solve with step-end output, ending exactly on the grid point; t_k = t0 + k dt is computed by multiplication, and each interval starts with the mean step of the one before |
 //! | Dop853's nodes c12 and c13 are 0 instead of 1 in ode_solvers 0.6.2, so a right-hand side that depends on t explicitly is evaluated at the wrong time in stage 12 | the rigid body's equations are autonomous (flat earth, steady atmosphere): their derivative ignores t, which the solver passes only to stages; a non-autonomous [`Dynamics`] should use Dopri5 or Rk4 |
-//! | Rk4 stores every step, at x advanced by repeated addition | Rk4 integrates in units of its own step, h = dt / steps_per_output, so every step lands on an integer and every `steps_per_output`-th is a grid point |
+//! | Rk4 stores every step, at x advanced by repeated addition, and has no step limit | the classical RK4 step is done here, one output interval at a time in units of its own step h = dt / steps_per_output from t_k = t0 + k dt, keeping only the current state; its (len - 1) steps_per_output steps count against `max_steps` |
 //!
 //! The state is a fixed-size `SVector<f64, N>`, so no step allocates for
 //! the state; the right-hand side is the caller's and must not allocate.
@@ -17,7 +17,7 @@ use flight::atmosphere::AtmosphereError;
 use flight::{Num, TimeGrid};
 use nalgebra::SVector;
 use ode_solvers::dop_shared::{IntegrationError, OutputType, Stats, System};
-use ode_solvers::{Dop853, Dopri5, Rk4};
+use ode_solvers::{Dop853, Dopri5};
 use serde::{Deserialize, Serialize};
 use std::cell::Cell;
 use std::fmt;
@@ -117,9 +117,9 @@ pub struct IntegratorConfig {
     pub rtol: f64,
     /// Absolute tolerance on the scaled state (adaptive methods).
     pub atol: f64,
-    /// Most steps before giving up (adaptive methods).
+    /// Most steps before giving up (Rk4: checked before the first step).
     pub max_steps: u32,
-    /// Rk4 steps per output interval dt.
+    /// Rk4 steps per output interval dt, 1 to [`RK4_STEPS_PER_OUTPUT_MAX`].
     pub rk4_steps_per_output: u32,
 }
 
@@ -139,9 +139,12 @@ impl Default for IntegratorConfig {
 /// below which the step-size control of DOP853 only chases rounding noise.
 pub const RTOL_MIN: f64 = 1e-14;
 
+/// The most Rk4 steps per output interval accepted.
+pub const RK4_STEPS_PER_OUTPUT_MAX: u32 = 1_000_000;
+
 impl IntegratorConfig {
     /// Checks the settings: rtol in [1e-14, 0.1], atol in (0, 1],
-    /// max_steps >= 1, rk4_steps_per_output >= 1.
+    /// max_steps >= 1, rk4_steps_per_output in 1 ..= 1e6.
     pub fn validate(&self) -> Result<(), crate::error::SixdofError> {
         use crate::error::{Quantity, invalid};
         if !(self.rtol.is_finite() && (RTOL_MIN..=0.1).contains(&self.rtol)) {
@@ -153,8 +156,12 @@ impl IntegratorConfig {
         if self.max_steps == 0 {
             return Err(invalid(Quantity::MaxSteps, ">= 1", 0.0));
         }
-        if self.rk4_steps_per_output == 0 {
-            return Err(invalid(Quantity::Rk4StepsPerOutput, ">= 1", 0.0));
+        if !(1..=RK4_STEPS_PER_OUTPUT_MAX).contains(&self.rk4_steps_per_output) {
+            return Err(invalid(
+                Quantity::Rk4StepsPerOutput,
+                "between 1 and 1000000",
+                f64::from(self.rk4_steps_per_output),
+            ));
         }
         Ok(())
     }
@@ -341,7 +348,12 @@ pub fn integrate<D: Dynamics<N>, const N: usize>(
         Method::Dop853 | Method::Dopri5 => adaptive(config, system(0.0, 1.0), z0, grid),
         Method::Rk4 => {
             let n = config.rk4_steps_per_output.max(1);
-            fixed_step(system(grid.t0_s(), grid.dt_s() / f64::from(n)), n, z0, grid)
+            fixed_step(
+                config,
+                system(grid.t0_s(), grid.dt_s() / f64::from(n)),
+                z0,
+                grid,
+            )
         }
     };
     let recorded = failure.get();
@@ -503,23 +515,58 @@ fn adaptive<D: Dynamics<N>, const N: usize>(
     }
 }
 
-/// Rk4 over the whole grid in units of its step h = dt / n, so that its
-/// times 0, 1, 2, ... are exact and every n-th step is a grid point.
+/// Classical RK4, one output interval at a time, in units of its step
+/// h = dt / n from the interval's start t_k (so the stage times within an
+/// interval are exact, and each interval starts at t_k = t0 + k dt by
+/// multiplication). Only the current state is kept; the
+/// (len - 1) n steps are checked against `max_steps` before the first.
 fn fixed_step<D: Dynamics<N>, const N: usize>(
+    config: &IntegratorConfig,
     system: Scaled<'_, D, N>,
-    n: u32,
     z0: SVector<f64, N>,
     grid: &TimeGrid,
 ) -> Solved<N> {
-    let steps = (grid.len() - 1) as u64 * u64::from(n);
-    // Exact: far below 2^53 steps.
-    let mut solver = Rk4::new(system, 0.0, z0, steps as f64, 1.0);
+    let n = config.rk4_steps_per_output.max(1);
+    let mut zs = Vec::with_capacity(grid.len());
+    zs.push(z0);
     let mut stats = StepStats::default();
-    // Rk4::integrate never fails: it has no step control.
-    if let Ok(s) = solver.integrate() {
-        add(&mut stats, s);
+    let steps = (grid.len() as u64 - 1) * u64::from(n);
+    if steps > u64::from(config.max_steps) {
+        let error = Err(IntegrationFailure::MaxSteps {
+            t_s: grid.t0_s(),
+            max_steps: config.max_steps,
+        });
+        return Solved { zs, stats, error };
     }
-    let zs = solver.y_out().iter().step_by(n as usize).copied().collect();
+    let mut z = z0;
+    let (mut k1, mut k2, mut k3, mut k4) = (
+        SVector::zeros(),
+        SVector::zeros(),
+        SVector::zeros(),
+        SVector::zeros(),
+    );
+    for k in 1..grid.len() {
+        let mut interval = system;
+        interval.t0 = grid.time(k - 1);
+        for i in 0..n {
+            let tau = f64::from(i);
+            interval.system(tau, &z, &mut k1);
+            interval.system(tau + 0.5, &(z + k1 * 0.5), &mut k2);
+            interval.system(tau + 0.5, &(z + k2 * 0.5), &mut k3);
+            interval.system(tau + 1.0, &(z + k3), &mut k4);
+            z += (k1 + k2 * 2.0 + k3 * 2.0 + k4) * (1.0 / 6.0);
+            stats.rhs_evals += 4;
+            stats.accepted_steps += 1;
+            if interval.solout(tau + 1.0, &z, &k1) {
+                return Solved {
+                    zs,
+                    stats,
+                    error: Ok(()),
+                };
+            }
+        }
+        zs.push(z);
+    }
     Solved {
         zs,
         stats,
