@@ -69,7 +69,7 @@ fn tumbling_run_fails_with_time_and_reason() {
     let err = String::from_utf8(out.stderr).unwrap();
     assert!(
         err.contains(
-            "unstable.toml: the 6-DOF could not complete the run: the 6-DOF run failed at t = "
+            "unstable.toml: the 6-DOF could not complete the run: stopped at t = "
         ),
         "{err}"
     );

@@ -185,8 +185,9 @@ pub enum SixdofError {
         /// C_axial.
         c_axial: f64,
     },
-    /// The run ended early.
-    #[error("the 6-DOF run failed {0}")]
+    /// The run ended early. The message is the failure alone ("stopped at
+    /// t = ... s: why"): the caller says which run it was.
+    #[error("stopped {0}")]
     Run(#[from] IntegrationFailure),
 }
 

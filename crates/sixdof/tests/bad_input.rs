@@ -91,7 +91,8 @@ fn tumbling_ends_the_run_with_its_time() {
     assert!(matches!(failure, Failure::Tumbling { total_angle_deg } if total_angle_deg > 90.0));
     assert!(t_s > 0.1 && t_s < 3.0, "t = {t_s}");
     let msg = e.to_string();
-    assert!(msg.starts_with("the 6-DOF run failed at t = "), "{msg}");
+    assert!(msg.starts_with("stopped at t = "), "{msg}");
+    assert!(!msg.contains("6-DOF"), "{msg}");
     assert!(
         msg.contains("the body tumbled: total angle of attack"),
         "{msg}"
