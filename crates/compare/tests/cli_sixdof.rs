@@ -68,9 +68,7 @@ fn tumbling_run_fails_with_time_and_reason() {
     assert_eq!(out.status.code(), Some(1));
     let err = String::from_utf8(out.stderr).unwrap();
     assert!(
-        err.contains(
-            "unstable.toml: the 6-DOF could not complete the run: stopped at t = "
-        ),
+        err.contains("unstable.toml: the 6-DOF could not complete the run: stopped at t = "),
         "{err}"
     );
     assert!(err.contains("the body tumbled"), "{err}");

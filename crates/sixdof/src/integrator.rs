@@ -61,7 +61,7 @@ impl From<AtmosphereError> for Failure {
 
 /// A system of ordinary differential equations y' = f(t, y) that can fail.
 ///
-/// With [`Method::Dop853`] f must not depend on t explicitly (see the module
+/// With [`IntegrationMethod::Dop853`] f must not depend on t explicitly (see the module
 /// docs: a node of ode_solvers 0.6.2's tableau is wrong).
 pub trait Dynamics<const N: usize> {
     /// The derivative f(t, y). Must not allocate.
@@ -88,7 +88,7 @@ pub trait Dynamics<const N: usize> {
 /// Integration method.
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Default, Serialize, Deserialize)]
 #[serde(rename_all = "lowercase")]
-pub enum Method {
+pub enum IntegrationMethod {
     /// Dormand-Prince 8(5,3), adaptive, dense output of order 7.
     #[default]
     Dop853,
@@ -98,12 +98,12 @@ pub enum Method {
     Rk4,
 }
 
-impl fmt::Display for Method {
+impl fmt::Display for IntegrationMethod {
     fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
         f.write_str(match self {
-            Method::Dop853 => "dop853",
-            Method::Dopri5 => "dopri5",
-            Method::Rk4 => "rk4",
+            IntegrationMethod::Dop853 => "dop853",
+            IntegrationMethod::Dopri5 => "dopri5",
+            IntegrationMethod::Rk4 => "rk4",
         })
     }
 }
@@ -111,8 +111,8 @@ impl fmt::Display for Method {
 /// Integrator settings.
 #[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
 pub struct IntegratorConfig {
-    /// Method.
-    pub method: Method,
+    /// IntegrationMethod.
+    pub method: IntegrationMethod,
     /// Relative tolerance (adaptive methods).
     pub rtol: f64,
     /// Absolute tolerance on the scaled state (adaptive methods).
@@ -126,7 +126,7 @@ pub struct IntegratorConfig {
 impl Default for IntegratorConfig {
     fn default() -> Self {
         Self {
-            method: Method::Dop853,
+            method: IntegrationMethod::Dop853,
             rtol: 1e-10,
             atol: 1e-10,
             max_steps: 100_000,
@@ -345,8 +345,10 @@ pub fn integrate<D: Dynamics<N>, const N: usize>(
     };
     let z0 = y0.component_div(&scale);
     let solved = match config.method {
-        Method::Dop853 | Method::Dopri5 => adaptive(config, system(0.0, 1.0), z0, grid),
-        Method::Rk4 => {
+        IntegrationMethod::Dop853 | IntegrationMethod::Dopri5 => {
+            adaptive(config, system(0.0, 1.0), z0, grid)
+        }
+        IntegrationMethod::Rk4 => {
             let n = config.rk4_steps_per_output.max(1);
             fixed_step(
                 config,
@@ -446,7 +448,7 @@ fn adaptive<D: Dynamics<N>, const N: usize>(
             return Solved { zs, stats, error };
         }
         let (result, end) = match config.method {
-            Method::Dopri5 => {
+            IntegrationMethod::Dopri5 => {
                 let mut s = Dopri5::from_param(
                     system,
                     a,

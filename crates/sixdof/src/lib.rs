@@ -33,6 +33,17 @@ pub use error::{Quantity, Result, SixdofError};
 pub use flight::Units;
 pub use flight::{GridError, TimeGrid, atmosphere, units};
 pub use inertia::InertiaTensor;
-pub use integrator::{Dynamics, Failure, IntegrationFailure, IntegratorConfig, Method, StepStats};
-pub use rigid_body::{DynamicPressure, Environment, RigidBody, State, Vehicle};
-pub use simulation::{InitialConditions, Run, Sample, Simulation};
+pub use integrator::{
+    Dynamics, Failure, IntegrationFailure, IntegrationMethod, IntegratorConfig, StepStats,
+};
+pub use rigid_body::{Body, DynamicPressure, Environment, RigidBody, State};
+pub use simulation::{Launch, Run, Sample, Simulation};
+
+// The names before the renames that keep the crates' names apart; for
+// callers not yet switched over. To be removed.
+#[doc(hidden)]
+pub use integrator::IntegrationMethod as Method;
+#[doc(hidden)]
+pub use rigid_body::Body as Vehicle;
+#[doc(hidden)]
+pub use simulation::Launch as InitialConditions;

@@ -56,7 +56,7 @@ pub const ROLL_ANGLE: usize = 13;
 
 /// Mass properties and reference geometry.
 #[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
-pub struct Vehicle {
+pub struct Body {
     /// Mass (> 0). Enters only through aerodynamic forces, and is needed
     /// only when there are any ([`Aerodynamics::has_forces`]).
     pub mass: Option<f64>,
@@ -66,7 +66,7 @@ pub struct Vehicle {
     pub reference: Reference,
 }
 
-impl Vehicle {
+impl Body {
     /// Checks the mass (when given), the inertia tensor and the reference
     /// geometry.
     pub fn validate(&self) -> Result<()> {
@@ -169,7 +169,7 @@ impl Environment {
 /// A rigid body in its environment: the [`Dynamics`] the integrator solves.
 #[derive(Debug, Clone)]
 pub struct RigidBody {
-    vehicle: Vehicle,
+    vehicle: Body,
     aero: Aerodynamics,
     environment: Environment,
     j: Matrix3<f64>,
@@ -182,7 +182,7 @@ impl RigidBody {
     /// Validates the parts and precomputes J, J^-1 and g. Refuses forces
     /// without a mass ([`SixdofError::ForcesNeedMass`]) and inputs whose
     /// derived constants are not finite (see [`check_derived`]).
-    pub fn new(vehicle: Vehicle, aero: Aerodynamics, environment: Environment) -> Result<Self> {
+    pub fn new(vehicle: Body, aero: Aerodynamics, environment: Environment) -> Result<Self> {
         vehicle.validate()?;
         validate_aero(&aero)?;
         environment.validate()?;
@@ -223,7 +223,7 @@ impl RigidBody {
     }
 
     /// The vehicle.
-    pub fn vehicle(&self) -> &Vehicle {
+    pub fn vehicle(&self) -> &Body {
         &self.vehicle
     }
 
@@ -280,7 +280,7 @@ pub const DERIVED_MAX: f64 = 1e150;
 /// be at most [`DERIVED_MAX`] in size. The error names the coefficient (or
 /// the geometry, when the factor itself is too large).
 pub fn check_derived(
-    vehicle: &Vehicle,
+    vehicle: &Body,
     aero: &Aerodynamics,
     environment: &Environment,
     j_inv: &Matrix3<f64>,

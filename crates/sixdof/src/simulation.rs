@@ -24,7 +24,7 @@ use crate::error::{Quantity, Result, finite};
 use crate::frames::{components, initial_attitude, to_non_rolling};
 use crate::integrator::{IntegratorConfig, StepStats, integrate};
 use crate::rigid_body::{
-    ATTITUDE, Environment, POSITION, RATES, ROLL_ANGLE, RigidBody, State, VELOCITY, Vehicle,
+    ATTITUDE, Body, Environment, POSITION, RATES, ROLL_ANGLE, RigidBody, State, VELOCITY,
 };
 use flight::TimeGrid;
 use nalgebra::Vector3;
@@ -33,7 +33,7 @@ use serde::{Deserialize, Serialize};
 
 /// The aeroballistic initial conditions and the launch.
 #[derive(Debug, Clone, Copy, PartialEq, Default, Serialize, Deserialize)]
-pub struct InitialConditions {
+pub struct Launch {
     /// Air speed V0.
     pub speed: f64,
     /// Flight-path angle above the horizontal (rad).
@@ -50,7 +50,7 @@ pub struct InitialConditions {
     pub spin_rad_s: f64,
 }
 
-impl InitialConditions {
+impl Launch {
     /// Checks the values: V0 > 0, finite angles with |angle| < 90 deg.
     pub fn validate(&self) -> Result<()> {
         crate::error::positive(Quantity::InitialSpeed, self.speed)?;
@@ -93,13 +93,13 @@ impl InitialConditions {
 #[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
 pub struct Simulation {
     /// Mass properties and geometry.
-    pub vehicle: Vehicle,
+    pub vehicle: Body,
     /// Aerodynamics.
     pub aero: Aerodynamics,
     /// Gravity, units, dynamic pressure.
     pub environment: Environment,
     /// Initial conditions.
-    pub initial: InitialConditions,
+    pub initial: Launch,
     /// Integrator settings.
     pub integrator: IntegratorConfig,
 }

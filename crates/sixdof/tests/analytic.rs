@@ -8,7 +8,7 @@ use nalgebra::{Matrix3, Vector3};
 use sixdof::frames::unit_quaternion;
 use sixdof::integrator::{Trajectory, integrate};
 use sixdof::rigid_body::{ATTITUDE, POSITION, RATES};
-use sixdof::{InertiaTensor, IntegratorConfig, Method, RigidBody, Simulation, State};
+use sixdof::{InertiaTensor, IntegrationMethod, IntegratorConfig, RigidBody, Simulation, State};
 
 fn trajectory(sim: &Simulation, t_end: f64, dt: f64) -> (RigidBody, Trajectory<14>) {
     let body = RigidBody::new(sim.vehicle, sim.aero, sim.environment).unwrap();
@@ -144,7 +144,7 @@ fn rk4_converges_at_fourth_order() {
         .iter()
         .map(|&n| {
             let rk4 = table1_with(IntegratorConfig {
-                method: Method::Rk4,
+                method: IntegrationMethod::Rk4,
                 rk4_steps_per_output: n,
                 ..Default::default()
             });
@@ -197,7 +197,7 @@ fn dop853_error_follows_its_tolerance() {
 fn dopri5_agrees_with_dop853() {
     let reference = table1_with(IntegratorConfig::default());
     let dopri5 = table1_with(IntegratorConfig {
-        method: Method::Dopri5,
+        method: IntegrationMethod::Dopri5,
         rtol: 1e-10,
         atol: 1e-12,
         ..Default::default()

@@ -75,9 +75,9 @@ fn extreme_inputs_give_a_result_or_an_error_never_a_panic() {
     for (name, set) in fields() {
         for x in [1e-300, -1e-300, 1e300, -1e300, f64::MAX, f64::MIN_POSITIVE] {
             for method in [
-                sixdof::Method::Dop853,
-                sixdof::Method::Dopri5,
-                sixdof::Method::Rk4,
+                sixdof::IntegrationMethod::Dop853,
+                sixdof::IntegrationMethod::Dopri5,
+                sixdof::IntegrationMethod::Rk4,
             ] {
                 let mut sim = common::table1(2.0, 10.0, true);
                 sim.aero.cn_alpha = 5.0;

@@ -5,7 +5,7 @@
 use nalgebra::SVector;
 use sixdof::TimeGrid;
 use sixdof::integrator::{
-    Dynamics, Failure, IntegrationFailure, IntegratorConfig, Method, integrate,
+    Dynamics, Failure, IntegrationFailure, IntegrationMethod, IntegratorConfig, integrate,
 };
 
 type Y2 = SVector<f64, 2>;
@@ -80,7 +80,7 @@ fn max_error(config: &IntegratorConfig) -> f64 {
 /// tolerance; the wrapper's per-interval solves follow the tolerance.
 #[test]
 fn adaptive_methods_follow_their_tolerance_on_the_grid() {
-    for method in [Method::Dop853, Method::Dopri5] {
+    for method in [IntegrationMethod::Dop853, IntegrationMethod::Dopri5] {
         for rtol in [1e-6, 1e-9, 1e-12] {
             let err = max_error(&IntegratorConfig {
                 method,
@@ -102,7 +102,7 @@ fn rk4_on_its_own_grid_converges_at_fourth_order() {
         .iter()
         .map(|&n| {
             max_error(&IntegratorConfig {
-                method: Method::Rk4,
+                method: IntegrationMethod::Rk4,
                 rk4_steps_per_output: n,
                 ..Default::default()
             })
@@ -117,7 +117,11 @@ fn rk4_on_its_own_grid_converges_at_fourth_order() {
 #[test]
 fn a_persistent_right_hand_side_failure_is_reported_with_its_time() {
     // cos 5t falls below 0.5 at t = acos(0.5)/5 = 0.2094 s.
-    for method in [Method::Dop853, Method::Dopri5, Method::Rk4] {
+    for method in [
+        IntegrationMethod::Dop853,
+        IntegrationMethod::Dopri5,
+        IntegrationMethod::Rk4,
+    ] {
         let config = IntegratorConfig {
             method,
             ..Default::default()

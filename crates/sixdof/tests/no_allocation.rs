@@ -1,8 +1,8 @@
 //! The right-hand side must not allocate: counted with a global allocator.
 
 use sixdof::{
-    Aerodynamics, AngleLaw, DynamicPressure, Dynamics, Environment, InertiaTensor,
-    InitialConditions, Reference, RigidBody, Units, Vehicle,
+    Aerodynamics, AngleLaw, Body, DynamicPressure, Dynamics, Environment, InertiaTensor, Launch,
+    Reference, RigidBody, Units,
 };
 use std::alloc::{GlobalAlloc, Layout, System};
 use std::cell::Cell;
@@ -39,7 +39,7 @@ static GLOBAL: Counting = Counting;
 
 #[test]
 fn rigid_body_derivative_does_not_allocate() {
-    let vehicle = Vehicle {
+    let vehicle = Body {
         mass: Some(50.0),
         inertia: InertiaTensor {
             ixy: 0.05,
@@ -74,7 +74,7 @@ fn rigid_body_derivative_does_not_allocate() {
         },
     };
     let body = RigidBody::new(vehicle, aero, environment).unwrap();
-    let y = InitialConditions {
+    let y = Launch {
         speed: 3000.0,
         flight_path_rad: 0.2,
         alpha_rad: 0.1,

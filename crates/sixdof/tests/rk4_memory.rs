@@ -4,7 +4,7 @@
 
 use nalgebra::SVector;
 use sixdof::integrator::{
-    Dynamics, Failure, IntegrationFailure, IntegratorConfig, Method, integrate,
+    Dynamics, Failure, IntegrationFailure, IntegrationMethod, IntegratorConfig, integrate,
 };
 use sixdof::{SixdofError, TimeGrid};
 use std::alloc::{GlobalAlloc, Layout, System};
@@ -50,7 +50,7 @@ impl Dynamics<2> for Oscillator {
 
 fn rk4(steps_per_output: u32, max_steps: u32) -> IntegratorConfig {
     IntegratorConfig {
-        method: Method::Rk4,
+        method: IntegrationMethod::Rk4,
         rk4_steps_per_output: steps_per_output,
         max_steps,
         ..Default::default()

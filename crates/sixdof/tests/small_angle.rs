@@ -5,7 +5,7 @@ mod common;
 
 use num_complex::Complex64;
 use sixdof::Simulation;
-use tricyclic::{Coefficients, DimensionalDerivatives, InitialConditions, Method, Solution};
+use tricyclic::{Coefficients, DimensionalDerivatives, InitialYaw, Method, Solution};
 
 /// rel_max = max |xi_theory - xi_6| / max |xi_6| over the run.
 fn rel_max(sim: &Simulation, theory: &Solution, t_end: f64) -> f64 {
@@ -40,7 +40,7 @@ fn theory_of(sim: &Simulation, extra_trim: Complex64) -> Solution {
     })
     .unwrap();
     let i = &sim.initial;
-    let ic = InitialConditions {
+    let ic = InitialYaw {
         alpha_rad: i.alpha_rad,
         beta_rad: i.beta_rad,
         alpha_dot_rad_s: i.alpha_dot_rad_s,

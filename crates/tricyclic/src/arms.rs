@@ -34,7 +34,7 @@
 //! A3 = B3 = 0.
 
 use crate::error::{Result, TricyclicError};
-use crate::initial::InitialConditions;
+use crate::initial::InitialYaw;
 use crate::roots::Roots;
 use num_complex::Complex64;
 use serde::Serialize;
@@ -66,12 +66,7 @@ impl Arms {
     ///
     /// Errors when the roots coincide or when the forcing (N3 != 0) is exactly
     /// at resonance with a root.
-    pub fn solve(
-        roots: &Roots,
-        n3: Complex64,
-        p_rad_s: f64,
-        ic: &InitialConditions,
-    ) -> Result<Self> {
+    pub fn solve(roots: &Roots, n3: Complex64, p_rad_s: f64, ic: &InitialYaw) -> Result<Self> {
         roots.check_distinct()?;
         let k3 = trim_arm(roots, n3, p_rad_s)?;
         let (k1, k2) = free_arms(roots, k3, p_rad_s, ic);
@@ -104,7 +99,7 @@ pub fn free_arms(
     roots: &Roots,
     k3: Complex64,
     p_rad_s: f64,
-    ic: &InitialConditions,
+    ic: &InitialYaw,
 ) -> (Complex64, Complex64) {
     let ip = Complex64::new(0.0, p_rad_s);
     let (m1, m2) = (roots.m1, roots.m2);

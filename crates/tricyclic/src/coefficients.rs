@@ -53,9 +53,9 @@ pub struct DimensionalDerivatives {
     pub phi_delta_rad: f64,
 }
 
-/// Vehicle mass properties and reference geometry used by the theory.
+/// SymmetricBody mass properties and reference geometry used by the theory.
 #[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
-pub struct Vehicle {
+pub struct SymmetricBody {
     /// Ix, roll moment of inertia.
     pub ix: f64,
     /// I = Iyy = Izz, transverse moment of inertia.
@@ -213,7 +213,7 @@ impl Coefficients {
     /// q', S, d and V must be > 0, and q'Sd, q'Sd^2/(2V) and the four
     /// derivatives at most [`DERIVED_MAX`]; an error names the coefficient.
     pub fn from_aero(
-        vehicle: &Vehicle,
+        vehicle: &SymmetricBody,
         aero: &AeroCoefficients,
         flight: &FlightCondition,
         trim: &Trim,

@@ -10,7 +10,7 @@ use serde::{Deserialize, Serialize};
 
 /// Aeroballistic angles and their rates at t = 0, in radians and rad/s.
 #[derive(Debug, Clone, Copy, PartialEq, Default, Serialize, Deserialize)]
-pub struct InitialConditions {
+pub struct InitialYaw {
     /// alpha0 (rad).
     pub alpha_rad: f64,
     /// beta0 (rad).
@@ -21,7 +21,7 @@ pub struct InitialConditions {
     pub beta_dot_rad_s: f64,
 }
 
-impl InitialConditions {
+impl InitialYaw {
     /// Builds the initial conditions from degrees and degrees per second.
     pub fn from_degrees(
         alpha_deg: f64,

@@ -28,7 +28,7 @@
 //! | [`reference`](mod@reference) | the report's Table I example | Table I |
 //!
 //! ```
-//! use tricyclic::{Coefficients, DimensionalDerivatives, InitialConditions, Method, Solution};
+//! use tricyclic::{Coefficients, DimensionalDerivatives, InitialYaw, Method, Solution};
 //!
 //! // The report's Table I vehicle, tricyclic case, as dimensional derivatives.
 //! let c = Coefficients::new(DimensionalDerivatives {
@@ -36,7 +36,7 @@
 //!     ix: 3.37, i: 101.0, p_rad_s: 37.7,
 //!     delta_rad: 2f64.to_radians(), phi_delta_rad: 0.0,
 //! })?;
-//! let ic = InitialConditions::from_degrees(10.0, 0.0, 0.0, 0.0);
+//! let ic = InitialYaw::from_degrees(10.0, 0.0, 0.0, 0.0);
 //! let sol = Solution::new(&c, &ic, Method::VaughnSimplified)?;
 //! assert!((sol.arms().k1.im.to_degrees() - 4.705).abs() < 5e-4);
 //! assert!((sol.angles(0.0).alpha_rad.to_degrees() - 10.0).abs() < 1e-12);
@@ -56,13 +56,20 @@ pub mod stability;
 
 pub use arms::Arms;
 pub use coefficients::{
-    AeroCoefficients, Coefficients, DimensionalDerivatives, FlightCondition, Trim, Vehicle,
+    AeroCoefficients, Coefficients, DimensionalDerivatives, FlightCondition, SymmetricBody, Trim,
 };
 pub use error::{Quantity, Result, TricyclicError};
 pub use flight::{GridError, GridQuantity, TimeGrid, grid};
-pub use initial::InitialConditions;
+pub use initial::InitialYaw;
 pub use method::{Method, UnknownMethod};
 pub use motion::{Classification, Shape, Trend};
 pub use roots::Roots;
 pub use solution::{Angles, Solution};
 pub use stability::{ModeStability, Resonance, Stability, Validity};
+
+// The names before the renames that keep the crates' names apart; for
+// callers not yet switched over. To be removed.
+#[doc(hidden)]
+pub use coefficients::SymmetricBody as Vehicle;
+#[doc(hidden)]
+pub use initial::InitialYaw as InitialConditions;

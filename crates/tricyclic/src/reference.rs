@@ -11,11 +11,11 @@
 //! | V, p | 5000 ft/s, 37.7 rad/s |
 //! | Cm_alpha, Cm_q + Cm_alphadot, Cm_delta, Cm_pbeta | -30 /rad, -1400, +30 /rad, 0 |
 
-use crate::coefficients::{AeroCoefficients, Coefficients, FlightCondition, Trim, Vehicle};
-use crate::initial::InitialConditions;
+use crate::coefficients::{AeroCoefficients, Coefficients, FlightCondition, SymmetricBody, Trim};
+use crate::initial::InitialYaw;
 
 /// Table I vehicle.
-pub const TABLE1_VEHICLE: Vehicle = Vehicle {
+pub const TABLE1_VEHICLE: SymmetricBody = SymmetricBody {
     ix: 3.37,
     i: 101.0,
     reference_area: 0.442,
@@ -50,6 +50,6 @@ pub fn table1(delta_deg: f64) -> Coefficients {
 }
 
 /// Table I initial conditions: alpha0 = 10 deg, beta0 = 0, rates zero.
-pub fn table1_initial() -> InitialConditions {
-    InitialConditions::from_degrees(10.0, 0.0, 0.0, 0.0)
+pub fn table1_initial() -> InitialYaw {
+    InitialYaw::from_degrees(10.0, 0.0, 0.0, 0.0)
 }

@@ -14,7 +14,7 @@
 use crate::arms::Arms;
 use crate::coefficients::Coefficients;
 use crate::error::{Result, TricyclicError};
-use crate::initial::InitialConditions;
+use crate::initial::InitialYaw;
 use crate::method::Method;
 use crate::roots::Roots;
 use flight::TimeGrid;
@@ -56,7 +56,7 @@ pub struct Solution {
 impl Solution {
     /// Solves (76) for the given coefficients and initial conditions by
     /// `method` (see [`Method`] for what each form does).
-    pub fn new(c: &Coefficients, ic: &InitialConditions, method: Method) -> Result<Self> {
+    pub fn new(c: &Coefficients, ic: &InitialYaw, method: Method) -> Result<Self> {
         ic.validate()?;
         let p = c.p();
         let (roots, arms) = match method {

@@ -36,7 +36,7 @@ use num_complex::Complex64;
 use proptest::prelude::*;
 use proptest::test_runner::{Config, RngSeed, TestCaseError, TestRunner};
 use tricyclic::{
-    Arms, Classification, Coefficients, DimensionalDerivatives, InitialConditions, Method, Roots,
+    Arms, Classification, Coefficients, DimensionalDerivatives, InitialYaw, Method, Roots,
     Solution, Trend, TricyclicError,
 };
 
@@ -72,7 +72,7 @@ const ALL_FAMILIES: &[Family] = &[
 struct Case {
     family: Family,
     d: DimensionalDerivatives,
-    ic: InitialConditions,
+    ic: InitialYaw,
 }
 
 impl Case {
@@ -152,7 +152,7 @@ fn case_strategy(families: &'static [Family]) -> impl Strategy<Value = Case> {
                         delta_rad,
                         phi_delta_rad,
                     },
-                    ic: InitialConditions {
+                    ic: InitialYaw {
                         alpha_rad,
                         beta_rad,
                         alpha_dot_rad_s,
@@ -553,7 +553,7 @@ fn leading_coefficient_ratio(
     roots: &Roots,
     n3: Complex64,
     p: f64,
-    ic: &InitialConditions,
+    ic: &InitialYaw,
     v: [Complex64; 2],
     distance: f64,
 ) -> f64 {

@@ -5,7 +5,7 @@
 use num_complex::Complex64;
 use tricyclic::{
     AeroCoefficients, Classification, Coefficients, DimensionalDerivatives, FlightCondition,
-    InitialConditions, Method, Shape, Solution, TimeGrid, Trend, TricyclicError, Trim, Vehicle,
+    InitialYaw, Method, Shape, Solution, SymmetricBody, TimeGrid, Trend, TricyclicError, Trim,
     reference,
 };
 
@@ -17,7 +17,7 @@ fn table1() -> Coefficients {
     reference::table1(2.0)
 }
 
-fn ic10() -> InitialConditions {
+fn ic10() -> InitialYaw {
     reference::table1_initial()
 }
 
@@ -42,7 +42,7 @@ fn exact_solution_satisfies_eq76() {
     d.m_qa = 3.0;
     cases.push((
         Coefficients::new(d).unwrap(),
-        InitialConditions::from_degrees(3.0, -4.0, 20.0, -15.0),
+        InitialYaw::from_degrees(3.0, -4.0, 20.0, -15.0),
     ));
     for (c, ic) in cases {
         let sol = Solution::new(&c, &ic, Method::Exact).unwrap();
@@ -56,7 +56,7 @@ fn exact_solution_satisfies_eq76() {
 
 #[test]
 fn exact_solution_reproduces_initial_conditions() {
-    let ic = InitialConditions::from_degrees(3.0, -4.0, 20.0, -15.0);
+    let ic = InitialYaw::from_degrees(3.0, -4.0, 20.0, -15.0);
     let sol = Solution::new(&table1(), &ic, Method::Exact).unwrap();
     let xi0 = sol.xi_derivative(0.0, 0);
     let xi0_dot = sol.xi_derivative(0.0, 1);
@@ -151,7 +151,7 @@ fn zero_roll_frequencies_are_opposite() {
 #[test]
 fn zero_roll_in_plane_start_gives_planar_motion() {
     let c = zero_roll();
-    let ic = InitialConditions::from_degrees(10.0, 0.0, 30.0, 0.0);
+    let ic = InitialYaw::from_degrees(10.0, 0.0, 30.0, 0.0);
     for method in [Method::Exact, Method::VaughnFull] {
         let sol = Solution::new(&c, &ic, method).unwrap();
         let class = Classification::of(&sol);
@@ -175,7 +175,7 @@ fn zero_roll_families_of_figure10() {
     let c = Coefficients::new(d).unwrap();
     let w = (-d.m_alpha / d.i).sqrt();
     let shape = |beta_dot_deg_s: f64| {
-        let ic = InitialConditions::from_degrees(10.0, 0.0, 0.0, beta_dot_deg_s);
+        let ic = InitialYaw::from_degrees(10.0, 0.0, 0.0, beta_dot_deg_s);
         Classification::of(&Solution::new(&c, &ic, Method::Exact).unwrap())
     };
     assert_eq!(shape(0.0).shape, Shape::Planar);
@@ -189,15 +189,15 @@ fn rest_and_pure_trim_are_classified() {
     let mut d = table1_derivatives();
     d.delta_rad = 0.0;
     let c = Coefficients::new(d).unwrap();
-    let sol = Solution::new(&c, &InitialConditions::default(), Method::Exact).unwrap();
+    let sol = Solution::new(&c, &InitialYaw::default(), Method::Exact).unwrap();
     assert_eq!(Classification::of(&sol).shape, Shape::Rest);
     // Start exactly on the trim arm: xi0 = K3, xi0' = ip K3; only K3 remains.
     let c = table1();
-    let k3 = *Solution::new(&c, &InitialConditions::default(), Method::Exact)
+    let k3 = *Solution::new(&c, &InitialYaw::default(), Method::Exact)
         .unwrap()
         .arms();
     let k3 = k3.k3;
-    let ic = InitialConditions {
+    let ic = InitialYaw {
         alpha_rad: k3.im,
         beta_rad: k3.re,
         alpha_dot_rad_s: (Complex64::new(0.0, c.p()) * k3).im,
@@ -216,7 +216,7 @@ fn statically_unstable_non_rolling_body_is_aperiodic_and_grows() {
     let c = Coefficients::new(d).unwrap();
     let sol = Solution::new(
         &c,
-        &InitialConditions::from_degrees(1.0, 0.5, 0.0, 0.0),
+        &InitialYaw::from_degrees(1.0, 0.5, 0.0, 0.0),
         Method::Exact,
     )
     .unwrap();
@@ -273,7 +273,7 @@ fn nan_coefficients_are_errors_naming_them() {
 
 #[test]
 fn bad_aero_inputs_are_errors_naming_them() {
-    let vehicle = Vehicle {
+    let vehicle = SymmetricBody {
         ix: 3.37,
         i: 101.0,
         reference_area: 0.442,
@@ -291,7 +291,7 @@ fn bad_aero_inputs_are_errors_naming_them() {
         spin_rad_s: 37.7,
     };
     let trim = Trim::default();
-    let e = |v: Vehicle, a: AeroCoefficients, f: FlightCondition| {
+    let e = |v: SymmetricBody, a: AeroCoefficients, f: FlightCondition| {
         Coefficients::from_aero(&v, &a, &f, &trim)
             .unwrap_err()
             .to_string()
@@ -320,7 +320,7 @@ fn bad_aero_inputs_are_errors_naming_them() {
     );
     assert_eq!(
         e(
-            Vehicle {
+            SymmetricBody {
                 reference_area: 0.0,
                 ..vehicle
             },
@@ -331,7 +331,7 @@ fn bad_aero_inputs_are_errors_naming_them() {
     );
     assert_eq!(
         e(
-            Vehicle {
+            SymmetricBody {
                 ix: -3.37,
                 ..vehicle
             },
@@ -355,7 +355,7 @@ fn bad_aero_inputs_are_errors_naming_them() {
 
 #[test]
 fn nan_initial_conditions_are_errors() {
-    let ic = InitialConditions {
+    let ic = InitialYaw {
         alpha_rad: f64::NAN,
         ..ic10()
     };
@@ -449,7 +449,7 @@ fn vaughn1968_eq131_136_real_form() {
     let c = Coefficients::new(d).unwrap();
     let v = tricyclic::Roots::vaughn(&c).unwrap();
     let (w1, w2, p) = (v.m1.im, v.m2.im, d.p_rad_s);
-    let ic = InitialConditions::from_degrees(4.0, -2.5, 12.0, -7.0);
+    let ic = InitialYaw::from_degrees(4.0, -2.5, 12.0, -7.0);
     let (a0, b0, a0d, b0d) = (
         ic.alpha_rad,
         ic.beta_rad,
@@ -545,7 +545,7 @@ fn extreme_values_print_in_exponent_form() {
 #[test]
 fn overflowing_magnus_coefficient_is_refused() {
     use tricyclic::Quantity;
-    let vehicle = Vehicle {
+    let vehicle = SymmetricBody {
         ix: 3.37,
         i: 101.0,
         reference_area: 0.442,

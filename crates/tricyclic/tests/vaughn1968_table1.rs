@@ -24,15 +24,15 @@
 
 use num_complex::Complex64;
 use tricyclic::{
-    Classification, Coefficients, InitialConditions, Method, Roots, Shape, Solution, Stability,
-    Trend, reference,
+    Classification, Coefficients, InitialYaw, Method, Roots, Shape, Solution, Stability, Trend,
+    reference,
 };
 
 fn table1(delta_deg: f64) -> Coefficients {
     reference::table1(delta_deg)
 }
 
-fn ic() -> InitialConditions {
+fn ic() -> InitialYaw {
     reference::table1_initial()
 }
 
@@ -79,7 +79,7 @@ fn vaughn1968_table1_inputs() {
         (400.35, 5000.0, 37.7)
     );
     assert_eq!(table1(2.0).derivatives().delta_rad, 2f64.to_radians());
-    assert_eq!(ic(), InitialConditions::from_degrees(10.0, 0.0, 0.0, 0.0));
+    assert_eq!(ic(), InitialYaw::from_degrees(10.0, 0.0, 0.0, 0.0));
 }
 
 #[test]

@@ -3,8 +3,8 @@
 #![allow(dead_code)]
 
 use sixdof::{
-    Aerodynamics, DynamicPressure, Environment, InertiaTensor, InitialConditions, IntegratorConfig,
-    Reference, Simulation, TimeGrid, Units, Vehicle,
+    Aerodynamics, Body, DynamicPressure, Environment, InertiaTensor, IntegratorConfig, Launch,
+    Reference, Simulation, TimeGrid, Units,
 };
 
 pub const Q: f64 = 400.35;
@@ -14,7 +14,7 @@ pub const P: f64 = 37.7;
 /// Table I: tricyclic case when `delta_deg` = 2, epicyclic when 0.
 pub fn table1(delta_deg: f64, alpha0_deg: f64, gravity: bool) -> Simulation {
     Simulation {
-        vehicle: Vehicle {
+        vehicle: Body {
             mass: Some(1.0),
             inertia: InertiaTensor::axisymmetric(3.37, 101.0),
             reference: Reference {
@@ -37,7 +37,7 @@ pub fn table1(delta_deg: f64, alpha0_deg: f64, gravity: bool) -> Simulation {
                 speed: V,
             },
         },
-        initial: InitialConditions {
+        initial: Launch {
             speed: V,
             flight_path_rad: 1f64.to_radians(),
             alpha_rad: alpha0_deg.to_radians(),
