@@ -39,6 +39,21 @@ impl fmt::Display for Num {
     }
 }
 
+/// A complex number `re + i im` for a message, each part as [`Num`], in
+/// num-complex's form (`1+2i`, `-1-2i`).
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct NumC(pub f64, pub f64);
+
+impl fmt::Display for NumC {
+    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        let (re, im) = (self.0, self.1);
+        let re_sign = if re < 0.0 { "-" } else { "" };
+        let im_sign = if im < 0.0 { "-" } else { "+" };
+        let abs = |x: f64| if x < 0.0 { -x } else { x };
+        write!(f, "{re_sign}{}{im_sign}{}i", Num(abs(re)), Num(abs(im)))
+    }
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;
@@ -80,6 +95,14 @@ mod tests {
         assert_eq!(format!("{:.6}", Num(1e-9)), "0.000000");
         assert_eq!(format!("{:.1}", Num(1e308)), "1.0e308");
         assert_eq!(format!("{:.3}", Num(f64::NAN)), "NaN");
+    }
+
+    #[test]
+    fn complex_numbers_print_as_num_complex_does() {
+        assert_eq!(NumC(1.5, -2.0).to_string(), "1.5-2i");
+        assert_eq!(NumC(-1.5, 2.0).to_string(), "-1.5+2i");
+        assert_eq!(NumC(-0.0, 0.0).to_string(), "-0+0i");
+        assert_eq!(NumC(1e150, -1e-150).to_string(), "1e150-1e-150i");
     }
 
     #[test]

@@ -13,6 +13,6 @@ pub mod grid;
 pub mod units;
 
 pub use atmosphere::AtmosphereError;
-pub use fmt::Num;
+pub use fmt::{Num, NumC};
 pub use grid::{GridError, GridQuantity, MAX_POINTS, TimeGrid};
 pub use units::Units;

@@ -4,7 +4,7 @@
 //! (for example the case-file loader) can pass it on unchanged. The theory
 //! never returns NaN or panics on bad input: it returns one of these.
 
-use flight::{GridError, Num};
+use flight::{GridError, Num, NumC};
 use num_complex::Complex64;
 use serde::Serialize;
 use std::fmt;
@@ -119,8 +119,10 @@ pub enum TricyclicError {
     /// arms (88), (89), which divide by m1 - m2, do not exist (the solution
     /// then has a secular t e^{mt} term that the tricyclic form lacks).
     #[error(
-        "double root of the characteristic equation (77): m1 = {m1} and m2 = {m2} 1/s \
-         (|m1 - m2| = {separation:e} 1/s); the arms (88), (89) divide by m1 - m2"
+        "double root of the characteristic equation (77): m1 = {} and m2 = {} 1/s \
+         (|m1 - m2| = {separation:e} 1/s); the arms (88), (89) divide by m1 - m2",
+        NumC(.m1.re, .m1.im),
+        NumC(.m2.re, .m2.im)
     )]
     DoubleRoot {
         /// Nutation root.
@@ -135,8 +137,9 @@ pub enum TricyclicError {
     /// mode, so the trim arm K3 of (83) (or A3 of (131)) is unbounded.
     #[error(
         "roll resonance: the spin i*p = i*{} rad/s coincides with the {mode} root \
-         {root} 1/s, so the trim arm K3 (83) is unbounded (|ip - m| = {distance:e} 1/s)",
-        Num(*.p_rad_s)
+         {} 1/s, so the trim arm K3 (83) is unbounded (|ip - m| = {distance:e} 1/s)",
+        Num(*.p_rad_s),
+        NumC(.root.re, .root.im)
     )]
     RollResonance {
         /// Roll rate.
