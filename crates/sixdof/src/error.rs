@@ -186,9 +186,17 @@ pub enum SixdofError {
         c_axial: f64,
     },
     /// The run ended early. The message is the failure alone ("stopped at
-    /// t = ... s: why"): the caller says which run it was.
+    /// t = ... s: why"): the caller says which run it was. The failure is
+    /// not also given as the error's `source()`, so that a printed error
+    /// chain says it once.
     #[error("stopped {0}")]
-    Run(#[from] IntegrationFailure),
+    Run(IntegrationFailure),
+}
+
+impl From<IntegrationFailure> for SixdofError {
+    fn from(failure: IntegrationFailure) -> Self {
+        SixdofError::Run(failure)
+    }
 }
 
 /// Shorthand for results of this crate.

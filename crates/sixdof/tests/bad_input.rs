@@ -93,6 +93,8 @@ fn tumbling_ends_the_run_with_its_time() {
     let msg = e.to_string();
     assert!(msg.starts_with("stopped at t = "), "{msg}");
     assert!(!msg.contains("6-DOF"), "{msg}");
+    // Said once: the failure is not also the error's source.
+    assert!(std::error::Error::source(&e).is_none());
     assert!(
         msg.contains("the body tumbled: total angle of attack"),
         "{msg}"
