@@ -107,7 +107,7 @@ fn missing_file_names_the_file() {
     assert!(matches!(e, CaseError::Read { .. }));
     assert_eq!(
         e.to_string(),
-        "cases/does_not_exist.toml: cannot read the case file"
+        "cases/does_not_exist.toml: cannot read the case file: No such file or directory (os error 2)"
     );
 }
 
@@ -160,23 +160,27 @@ fn invalid_values_name_file_field_and_rule() {
         (
             "ix",
             "-3.37",
-            "cases/x.toml: vehicle.ix must be > 0, got -3.37",
+            "cases/x.toml: vehicle.ix must be finite and > 0, got -3.37",
         ),
-        ("i", "0.0", "cases/x.toml: vehicle.i must be > 0, got 0"),
+        (
+            "i",
+            "0.0",
+            "cases/x.toml: vehicle.i must be finite and > 0, got 0",
+        ),
         (
             "ix",
             "250.0",
-            "cases/x.toml: vehicle.ix must be <= 2 * vehicle.i = 202 (triangle inequality of the inertia tensor), got 250",
+            "cases/x.toml: vehicle.ix must be <= the sum of the other two moments of inertia, 202 (the triangle inequality of the inertia tensor), got 250",
         ),
         (
             "reference_area",
             "-0.442",
-            "cases/x.toml: vehicle.reference_area must be > 0, got -0.442",
+            "cases/x.toml: vehicle.reference_area must be finite and > 0, got -0.442",
         ),
         (
             "reference_length",
             "nan",
-            "cases/x.toml: vehicle.reference_length must be > 0, got NaN",
+            "cases/x.toml: vehicle.reference_length must be finite and > 0, got NaN",
         ),
         (
             "cm_alpha",
@@ -191,17 +195,17 @@ fn invalid_values_name_file_field_and_rule() {
         (
             "delta_deg",
             "95.0",
-            "cases/x.toml: aero.delta_deg must be strictly between -90 and 90, got 95",
+            "cases/x.toml: aero.delta_deg must be finite and within +-90 deg, got 95",
         ),
         (
             "dynamic_pressure",
             "0.0",
-            "cases/x.toml: flight.dynamic_pressure must be > 0, got 0",
+            "cases/x.toml: flight.dynamic_pressure must be finite and > 0, got 0",
         ),
         (
             "speed",
             "-5000.0",
-            "cases/x.toml: flight.speed must be > 0, got -5000",
+            "cases/x.toml: flight.speed must be finite and > 0, got -5000",
         ),
         (
             "spin_rad_s",
@@ -211,12 +215,12 @@ fn invalid_values_name_file_field_and_rule() {
         (
             "flight_path_deg",
             "90.0",
-            "cases/x.toml: flight.flight_path_deg must be strictly between -90 and 90, got 90",
+            "cases/x.toml: flight.flight_path_deg must be finite and within +-90 deg, got 90",
         ),
         (
             "alpha_deg",
             "120.0",
-            "cases/x.toml: initial.alpha_deg must be strictly between -90 and 90, got 120",
+            "cases/x.toml: initial.alpha_deg must be finite and within +-90 deg, got 120",
         ),
         (
             "beta_dot_deg_s",
@@ -241,7 +245,7 @@ fn invalid_values_name_file_field_and_rule() {
         (
             "dt_s",
             "1e-9",
-            "cases/x.toml: run.dt_s must be at least run.t_end_s/10000000 = 0.00000011, got 0.000000001",
+            "cases/x.toml: run.dt_s must be at least run.t_end_s/10000000 = 1.1e-7 (at most 10000000 grid points), got 1e-9",
         ),
         (
             "name",
@@ -281,7 +285,10 @@ fn a_case_without_solution_names_the_reason() {
     let text = with(&tricyclic_text(), "cm_alpha", "30.0");
     let c = Case::parse(&text, Path::new("cases/x.toml")).unwrap();
     let e = solve(&c, Path::new("cases/x.toml"), tricyclic::Method::VaughnFull).unwrap_err();
-    let chain = format!("{}: {}", e, std::error::Error::source(&e).unwrap());
+    // The reason is in the message itself, stated once, with no separate
+    // source to repeat it.
+    assert!(std::error::Error::source(&e).is_none());
+    let chain = e.to_string();
     assert!(
         chain.starts_with(
             "cases/x.toml: the tricyclic theory has no solution for this case: Vaughn's"
@@ -300,7 +307,7 @@ fn with_table(extra: &str) -> String {
 fn sixdof_table_defaults_reproduce_the_report_run() {
     let c = Case::parse(&tricyclic_text(), Path::new("cases/x.toml")).unwrap();
     let sim = bridge::simulation(&c);
-    assert_eq!(sim.integrator.method, sixdof::Method::Dop853);
+    assert_eq!(sim.integrator.method, sixdof::IntegrationMethod::Dop853);
     assert_eq!(sim.aero.angle_law, sixdof::AngleLaw::LinearTotalAngle);
     assert!(matches!(
         sim.environment.dynamic_pressure,
@@ -325,7 +332,7 @@ fn sixdof_fields_are_read() {
     );
     let c = Case::parse(&text, Path::new("cases/x.toml")).unwrap();
     let sim = bridge::simulation(&c);
-    assert_eq!(sim.integrator.method, sixdof::Method::Rk4);
+    assert_eq!(sim.integrator.method, sixdof::IntegrationMethod::Rk4);
     assert_eq!(sim.integrator.rk4_steps_per_output, 32);
     assert_eq!(sim.integrator.rtol, 1e-9);
     assert_eq!(sim.aero.angle_law, sixdof::AngleLaw::Sine);
@@ -403,7 +410,10 @@ fn unphysical_inertia_tensor_is_named() {
         Path::new("cases/x.toml"),
     )
     .unwrap_err();
-    let chain = format!("{}: {}", e, std::error::Error::source(&e).unwrap());
+    // The reason is in the message itself, stated once, with no separate
+    // source to repeat it.
+    assert!(std::error::Error::source(&e).is_none());
+    let chain = e.to_string();
     assert!(
         chain.starts_with("cases/x.toml: vehicle: the 6-DOF inertia tensor"),
         "{chain}"
@@ -411,7 +421,7 @@ fn unphysical_inertia_tensor_is_named() {
     assert!(chain.contains("must be positive definite"), "{chain}");
     assert_eq!(
         parse_err(&with(&tricyclic_text(), "i", "101.0\niyy = -5.0")),
-        "cases/x.toml: vehicle.iyy must be > 0, got -5"
+        "cases/x.toml: vehicle.iyy must be finite and > 0, got -5"
     );
 }
 

@@ -297,17 +297,17 @@ fn non_finite_or_empty_ranges_are_refused() {
             (
                 "ok",
                 "[[axes]]\npath = \"initial.alpha_deg\"\nlinspace = [1.0, inf, 3]\n",
-                "axis `initial.alpha_deg`: linspace bounds must be finite",
+                "axis `initial.alpha_deg`: linspace bounds and the span between them must be finite",
             ),
             (
                 "ok",
                 "[[axes]]\npath = \"initial.alpha_deg\"\nlinspace = [nan, 2.0, 3]\n",
-                "linspace bounds must be finite",
+                "linspace bounds and the span between them must be finite",
             ),
             (
                 "ok",
                 "[[axes]]\npath = \"initial.alpha_deg\"\nlogspace = [1.0, inf, 3]\n",
-                "logspace bounds must be finite",
+                "logspace bounds and the span between them must be finite",
             ),
             (
                 "ok",
@@ -318,13 +318,24 @@ fn non_finite_or_empty_ranges_are_refused() {
                 "ok",
                 "[[axes]]\npath = \"initial.alpha_deg\"\nlatin = [-inf, 2.0]\n\
                  [sampling]\nnum = 4\nseed = 1\n",
-                "latin bounds must be finite",
+                "latin bounds and the span between them must be finite",
             ),
             (
                 "ok",
                 "[[axes]]\npath = \"initial.alpha_deg\"\nrandom = [1.0, 2.0]\n\
                  [sampling]\nnum = 0\nseed = 1\n",
                 "sampling.num must be between 1 and 1000000, got 0",
+            ),
+            (
+                "ok",
+                "[[axes]]\npath = \"aero.cm_alpha\"\nrandom = [-1e308, 1e308]\n\
+                 [sampling]\nnum = 2\nseed = 1\n",
+                "random bounds and the span between them must be finite, got -1e308 and 1e308",
+            ),
+            (
+                "ok",
+                "[[axes]]\npath = \"initial.alpha_deg\"\nvalues = [1.0, nan]\n",
+                "every value must be finite, got NaN",
             ),
         ],
     );

@@ -28,11 +28,7 @@ fn table1(delta_deg: f64, cm_pbeta: f64) -> Case {
 fn rel_max(case: &Case, with_tilt: bool) -> f64 {
     let grid = TimeGrid::new(0.0, 3.0, 0.01).unwrap();
     let run = bridge::simulation(case)
-        .run(&sixdof::OutputGrid {
-            t0_s: grid.t0_s(),
-            dt_s: grid.dt_s(),
-            len: grid.len(),
-        })
+        .run(&grid)
         .expect("the run completes");
     let coefficients = if with_tilt {
         bridge::coefficients(case).unwrap()

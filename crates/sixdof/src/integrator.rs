@@ -8,14 +8,16 @@
 //! | one scalar rtol and atol for all components | the solver integrates the scaled state y_i / s_i with [`Dynamics::scales`] s_i, so the error of component i is held to about atol s_i + rtol \|y_i\| |
 //! | the dense output of Dop853 and Dopri5 is inaccurate (in ode_solvers 0.6.2 it stays near 1e-6 relative whatever the tolerance, while the step end points follow it: see the test `adaptive_methods_follow_their_tolerance_on_the_grid`), and its grid is built by repeated addition of dx | the adaptive methods integrate each output interval [t_k, t_k+1] as its own solve with step-end output, ending exactly on the grid point; t_k = t0 + k dt is computed by multiplication, and each interval starts with the mean step of the one before |
 //! | Dop853's nodes c12 and c13 are 0 instead of 1 in ode_solvers 0.6.2, so a right-hand side that depends on t explicitly is evaluated at the wrong time in stage 12 | the rigid body's equations are autonomous (flat earth, steady atmosphere): their derivative ignores t, which the solver passes only to stages; a non-autonomous [`Dynamics`] should use Dopri5 or Rk4 |
-//! | Rk4 stores every step, at x advanced by repeated addition | Rk4 integrates in units of its own step, h = dt / steps_per_output, so every step lands on an integer and every `steps_per_output`-th is a grid point |
+//! | Rk4 stores every step, at x advanced by repeated addition, and has no step limit | the classical RK4 step is done here, one output interval at a time in units of its own step h = dt / steps_per_output from t_k = t0 + k dt, keeping only the current state; its (len - 1) steps_per_output steps count against `max_steps` |
 //!
 //! The state is a fixed-size `SVector<f64, N>`, so no step allocates for
 //! the state; the right-hand side is the caller's and must not allocate.
 
+use flight::atmosphere::AtmosphereError;
+use flight::{Num, TimeGrid};
 use nalgebra::SVector;
 use ode_solvers::dop_shared::{IntegrationError, OutputType, Stats, System};
-use ode_solvers::{Dop853, Dopri5, Rk4};
+use ode_solvers::{Dop853, Dopri5};
 use serde::{Deserialize, Serialize};
 use std::cell::Cell;
 use std::fmt;
@@ -39,16 +41,27 @@ pub enum Failure {
     #[error("the air speed is zero")]
     ZeroSpeed,
     /// The altitude left the range of the atmosphere model.
-    #[error("altitude {altitude_m:.1} m is outside the ISA 1976 model's -1000 m to 20000 m")]
+    #[error(
+        "altitude {:.1} m is outside the ISA 1976 model's -1000 m to 20000 m",
+        Num(*.altitude_m)
+    )]
     AtmosphereRange {
         /// Altitude (m).
         altitude_m: f64,
     },
 }
 
+impl From<AtmosphereError> for Failure {
+    fn from(e: AtmosphereError) -> Self {
+        match e {
+            AtmosphereError::OutOfRange { altitude_m } => Failure::AtmosphereRange { altitude_m },
+        }
+    }
+}
+
 /// A system of ordinary differential equations y' = f(t, y) that can fail.
 ///
-/// With [`Method::Dop853`] f must not depend on t explicitly (see the module
+/// With [`IntegrationMethod::Dop853`] f must not depend on t explicitly (see the module
 /// docs: a node of ode_solvers 0.6.2's tableau is wrong).
 pub trait Dynamics<const N: usize> {
     /// The derivative f(t, y). Must not allocate.
@@ -75,7 +88,7 @@ pub trait Dynamics<const N: usize> {
 /// Integration method.
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Default, Serialize, Deserialize)]
 #[serde(rename_all = "lowercase")]
-pub enum Method {
+pub enum IntegrationMethod {
     /// Dormand-Prince 8(5,3), adaptive, dense output of order 7.
     #[default]
     Dop853,
@@ -85,12 +98,12 @@ pub enum Method {
     Rk4,
 }
 
-impl fmt::Display for Method {
+impl fmt::Display for IntegrationMethod {
     fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
         f.write_str(match self {
-            Method::Dop853 => "dop853",
-            Method::Dopri5 => "dopri5",
-            Method::Rk4 => "rk4",
+            IntegrationMethod::Dop853 => "dop853",
+            IntegrationMethod::Dopri5 => "dopri5",
+            IntegrationMethod::Rk4 => "rk4",
         })
     }
 }
@@ -98,22 +111,22 @@ impl fmt::Display for Method {
 /// Integrator settings.
 #[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
 pub struct IntegratorConfig {
-    /// Method.
-    pub method: Method,
+    /// IntegrationMethod.
+    pub method: IntegrationMethod,
     /// Relative tolerance (adaptive methods).
     pub rtol: f64,
     /// Absolute tolerance on the scaled state (adaptive methods).
     pub atol: f64,
-    /// Most steps before giving up (adaptive methods).
+    /// Most steps before giving up (Rk4: checked before the first step).
     pub max_steps: u32,
-    /// Rk4 steps per output interval dt.
+    /// Rk4 steps per output interval dt, 1 to [`RK4_STEPS_PER_OUTPUT_MAX`].
     pub rk4_steps_per_output: u32,
 }
 
 impl Default for IntegratorConfig {
     fn default() -> Self {
         Self {
-            method: Method::Dop853,
+            method: IntegrationMethod::Dop853,
             rtol: 1e-10,
             atol: 1e-10,
             max_steps: 100_000,
@@ -126,42 +139,31 @@ impl Default for IntegratorConfig {
 /// below which the step-size control of DOP853 only chases rounding noise.
 pub const RTOL_MIN: f64 = 1e-14;
 
+/// The most Rk4 steps per output interval accepted.
+pub const RK4_STEPS_PER_OUTPUT_MAX: u32 = 1_000_000;
+
 impl IntegratorConfig {
     /// Checks the settings: rtol in [1e-14, 0.1], atol in (0, 1],
-    /// max_steps >= 1, rk4_steps_per_output >= 1.
+    /// max_steps >= 1, rk4_steps_per_output in 1 ..= 1e6.
     pub fn validate(&self) -> Result<(), crate::error::SixdofError> {
-        use crate::error::invalid;
+        use crate::error::{Quantity, invalid};
         if !(self.rtol.is_finite() && (RTOL_MIN..=0.1).contains(&self.rtol)) {
-            return Err(invalid("rtol", "between 1e-14 and 0.1", self.rtol));
+            return Err(invalid(Quantity::Rtol, "between 1e-14 and 0.1", self.rtol));
         }
         if !(self.atol.is_finite() && self.atol > 0.0 && self.atol <= 1.0) {
-            return Err(invalid("atol", "> 0 and <= 1", self.atol));
+            return Err(invalid(Quantity::Atol, "> 0 and <= 1", self.atol));
         }
         if self.max_steps == 0 {
-            return Err(invalid("max_steps", ">= 1", 0.0));
+            return Err(invalid(Quantity::MaxSteps, ">= 1", 0.0));
         }
-        if self.rk4_steps_per_output == 0 {
-            return Err(invalid("rk4_steps_per_output", ">= 1", 0.0));
+        if !(1..=RK4_STEPS_PER_OUTPUT_MAX).contains(&self.rk4_steps_per_output) {
+            return Err(invalid(
+                Quantity::Rk4StepsPerOutput,
+                "between 1 and 1000000",
+                f64::from(self.rk4_steps_per_output),
+            ));
         }
         Ok(())
-    }
-}
-
-/// A uniform output grid t_k = t0 + k dt, k = 0 .. len-1.
-#[derive(Debug, Clone, Copy, PartialEq, Serialize)]
-pub struct OutputGrid {
-    /// First time (s).
-    pub t0_s: f64,
-    /// Spacing (s), > 0.
-    pub dt_s: f64,
-    /// Number of points, >= 1.
-    pub len: usize,
-}
-
-impl OutputGrid {
-    /// t_k = t0 + k dt.
-    pub fn time(&self, k: usize) -> f64 {
-        self.t0_s + k as f64 * self.dt_s
     }
 }
 
@@ -190,7 +192,7 @@ impl From<Stats> for StepStats {
 #[derive(Debug, Clone, PartialEq)]
 pub struct Trajectory<const N: usize> {
     /// The grid.
-    pub grid: OutputGrid,
+    pub grid: TimeGrid,
     /// One state per grid point.
     pub states: Vec<SVector<f64, N>>,
     /// Step statistics.
@@ -201,7 +203,7 @@ pub struct Trajectory<const N: usize> {
 #[derive(Debug, Clone, PartialEq, thiserror::Error)]
 pub enum IntegrationFailure {
     /// The equations of motion failed or a state check stopped the run.
-    #[error("at t = {t_s:.6} s: {failure}")]
+    #[error("at t = {:.6} s: {failure}", Num(*.t_s))]
     Dynamics {
         /// Time of the failure (s).
         t_s: f64,
@@ -212,21 +214,33 @@ pub enum IntegrationFailure {
     },
     /// The step size became too small for the time (the solution is
     /// singular or the tolerance unreachable).
-    #[error("at t = {t_s:.6} s: step size underflow")]
+    #[error("at t = {:.6} s: step size underflow", Num(*.t_s))]
     StepSizeUnderflow {
         /// Time (s).
         t_s: f64,
     },
     /// More steps were needed than allowed.
-    #[error("at t = {t_s:.6} s: more than {max_steps} steps needed (raise sixdof.max_steps)")]
+    #[error("at t = {:.6} s: more than {max_steps} steps needed (raise sixdof.max_steps)", Num(*.t_s))]
     MaxSteps {
         /// Time (s).
         t_s: f64,
         /// The limit.
         max_steps: u32,
     },
+    /// Rk4's fixed steps over the whole grid are more than allowed (checked
+    /// before the first step).
+    #[error(
+        "rk4 needs (grid points - 1) x rk4_steps_per_output = {needed} steps, more than \
+         max_steps = {max_steps} (lower rk4_steps_per_output or raise max_steps)"
+    )]
+    Rk4Steps {
+        /// (len - 1) times the steps per output interval.
+        needed: u64,
+        /// The limit.
+        max_steps: u32,
+    },
     /// DOP853's stiffness test fired.
-    #[error("at t = {t_s:.6} s: the problem appears stiff")]
+    #[error("at t = {:.6} s: the problem appears stiff", Num(*.t_s))]
     Stiff {
         /// Time (s).
         t_s: f64,
@@ -312,7 +326,7 @@ impl<D: Dynamics<N>, const N: usize> System<f64, SVector<f64, N>> for Scaled<'_,
     }
 }
 
-/// Integrates `dynamics` from `y0` at `grid.t0_s` over `grid`.
+/// Integrates `dynamics` from `y0` at `grid.t0_s()` over `grid`.
 ///
 /// Returns the state at every grid point, or the reason and time of the
 /// failure that ended the run.
@@ -320,11 +334,11 @@ pub fn integrate<D: Dynamics<N>, const N: usize>(
     config: &IntegratorConfig,
     dynamics: &D,
     y0: &SVector<f64, N>,
-    grid: &OutputGrid,
+    grid: &TimeGrid,
 ) -> Result<Trajectory<N>, IntegrationFailure> {
-    if let Err(failure) = dynamics.check_state(grid.t0_s, y0) {
+    if let Err(failure) = dynamics.check_state(grid.t0_s(), y0) {
         return Err(IntegrationFailure::Dynamics {
-            t_s: grid.t0_s,
+            t_s: grid.t0_s(),
             failure,
             stats: StepStats::default(),
         });
@@ -343,10 +357,17 @@ pub fn integrate<D: Dynamics<N>, const N: usize>(
     };
     let z0 = y0.component_div(&scale);
     let solved = match config.method {
-        Method::Dop853 | Method::Dopri5 => adaptive(config, system(0.0, 1.0), z0, grid),
-        Method::Rk4 => {
+        IntegrationMethod::Dop853 | IntegrationMethod::Dopri5 => {
+            adaptive(config, system(0.0, 1.0), z0, grid)
+        }
+        IntegrationMethod::Rk4 => {
             let n = config.rk4_steps_per_output.max(1);
-            fixed_step(system(grid.t0_s, grid.dt_s / f64::from(n)), n, z0, grid)
+            fixed_step(
+                config,
+                system(grid.t0_s(), grid.dt_s() / f64::from(n)),
+                z0,
+                grid,
+            )
         }
     };
     let recorded = failure.get();
@@ -381,7 +402,7 @@ pub fn integrate<D: Dynamics<N>, const N: usize>(
             stats,
         });
     }
-    debug_assert_eq!(states.len(), grid.len);
+    debug_assert_eq!(states.len(), grid.len());
     Ok(Trajectory {
         grid: *grid,
         states,
@@ -419,15 +440,15 @@ fn adaptive<D: Dynamics<N>, const N: usize>(
     config: &IntegratorConfig,
     system: Scaled<'_, D, N>,
     z0: SVector<f64, N>,
-    grid: &OutputGrid,
+    grid: &TimeGrid,
 ) -> Solved<N> {
-    let mut zs = Vec::with_capacity(grid.len);
+    let mut zs = Vec::with_capacity(grid.len());
     zs.push(z0);
     let mut stats = StepStats::default();
     let mut z = z0;
     // 0 lets the solver choose the first step.
     let mut h = 0.0;
-    for k in 1..grid.len {
+    for k in 1..grid.len() {
         let (a, b) = (grid.time(k - 1), grid.time(k));
         let used = u32::try_from(stats.accepted_steps + stats.rejected_steps).unwrap_or(u32::MAX);
         let budget = config.max_steps.saturating_sub(used);
@@ -439,7 +460,7 @@ fn adaptive<D: Dynamics<N>, const N: usize>(
             return Solved { zs, stats, error };
         }
         let (result, end) = match config.method {
-            Method::Dopri5 => {
+            IntegrationMethod::Dopri5 => {
                 let mut s = Dopri5::from_param(
                     system,
                     a,
@@ -508,23 +529,58 @@ fn adaptive<D: Dynamics<N>, const N: usize>(
     }
 }
 
-/// Rk4 over the whole grid in units of its step h = dt / n, so that its
-/// times 0, 1, 2, ... are exact and every n-th step is a grid point.
+/// Classical RK4, one output interval at a time, in units of its step
+/// h = dt / n from the interval's start t_k (so the stage times within an
+/// interval are exact, and each interval starts at t_k = t0 + k dt by
+/// multiplication). Only the current state is kept; the
+/// (len - 1) n steps are checked against `max_steps` before the first.
 fn fixed_step<D: Dynamics<N>, const N: usize>(
+    config: &IntegratorConfig,
     system: Scaled<'_, D, N>,
-    n: u32,
     z0: SVector<f64, N>,
-    grid: &OutputGrid,
+    grid: &TimeGrid,
 ) -> Solved<N> {
-    let steps = (grid.len - 1) as u64 * u64::from(n);
-    // Exact: far below 2^53 steps.
-    let mut solver = Rk4::new(system, 0.0, z0, steps as f64, 1.0);
+    let n = config.rk4_steps_per_output.max(1);
+    let mut zs = Vec::with_capacity(grid.len());
+    zs.push(z0);
     let mut stats = StepStats::default();
-    // Rk4::integrate never fails: it has no step control.
-    if let Ok(s) = solver.integrate() {
-        add(&mut stats, s);
+    let steps = (grid.len() as u64 - 1) * u64::from(n);
+    if steps > u64::from(config.max_steps) {
+        let error = Err(IntegrationFailure::Rk4Steps {
+            needed: steps,
+            max_steps: config.max_steps,
+        });
+        return Solved { zs, stats, error };
     }
-    let zs = solver.y_out().iter().step_by(n as usize).copied().collect();
+    let mut z = z0;
+    let (mut k1, mut k2, mut k3, mut k4) = (
+        SVector::zeros(),
+        SVector::zeros(),
+        SVector::zeros(),
+        SVector::zeros(),
+    );
+    for k in 1..grid.len() {
+        let mut interval = system;
+        interval.t0 = grid.time(k - 1);
+        for i in 0..n {
+            let tau = f64::from(i);
+            interval.system(tau, &z, &mut k1);
+            interval.system(tau + 0.5, &(z + k1 * 0.5), &mut k2);
+            interval.system(tau + 0.5, &(z + k2 * 0.5), &mut k3);
+            interval.system(tau + 1.0, &(z + k3), &mut k4);
+            z += (k1 + k2 * 2.0 + k3 * 2.0 + k4) * (1.0 / 6.0);
+            stats.rhs_evals += 4;
+            stats.accepted_steps += 1;
+            if interval.solout(tau + 1.0, &z, &k1) {
+                return Solved {
+                    zs,
+                    stats,
+                    error: Ok(()),
+                };
+            }
+        }
+        zs.push(z);
+    }
     Solved {
         zs,
         stats,

@@ -26,12 +26,12 @@
 //! built from e/|e|); the exact solution has |e| = 1 and is unchanged by it.
 
 use crate::aero::{Aerodynamics, Reference};
-use crate::atmosphere;
-use crate::error::{Result, finite, positive};
+use crate::error::{Quantity, Result, SixdofError, finite, positive};
 use crate::frames::{quaternion_rate, rotation_matrix};
 use crate::inertia::InertiaTensor;
 use crate::integrator::{Dynamics, Failure};
-use crate::units::Units;
+use flight::Units;
+use flight::atmosphere::{self, AtmosphereError};
 use nalgebra::{Matrix3, SVector, Vector3, Vector4};
 use serde::{Deserialize, Serialize};
 
@@ -56,22 +56,26 @@ pub const ROLL_ANGLE: usize = 13;
 
 /// Mass properties and reference geometry.
 #[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
-pub struct Vehicle {
-    /// Mass (> 0). Enters only through aerodynamic forces.
-    pub mass: f64,
+pub struct Body {
+    /// Mass (> 0). Enters only through aerodynamic forces, and is needed
+    /// only when there are any ([`Aerodynamics::has_forces`]).
+    pub mass: Option<f64>,
     /// Inertia tensor in body axes.
     pub inertia: InertiaTensor,
     /// Reference area S and length d.
     pub reference: Reference,
 }
 
-impl Vehicle {
-    /// Checks the mass, the inertia tensor and the reference geometry.
+impl Body {
+    /// Checks the mass (when given), the inertia tensor and the reference
+    /// geometry.
     pub fn validate(&self) -> Result<()> {
-        positive("mass", self.mass)?;
+        if let Some(mass) = self.mass {
+            positive(Quantity::Mass, mass)?;
+        }
         self.inertia.validate()?;
-        positive("reference area", self.reference.area)?;
-        positive("reference length", self.reference.length)?;
+        positive(Quantity::ReferenceArea, self.reference.area)?;
+        positive(Quantity::ReferenceLength, self.reference.length)?;
         Ok(())
     }
 }
@@ -114,18 +118,20 @@ impl Environment {
                 dynamic_pressure,
                 speed,
             } => {
-                positive("dynamic pressure", dynamic_pressure)?;
-                positive("speed", speed)?;
+                positive(Quantity::DynamicPressure, dynamic_pressure)?;
+                positive(Quantity::Speed, speed)?;
             }
             DynamicPressure::Atmosphere { launch_altitude } => {
-                finite("launch altitude", launch_altitude)?;
-                atmosphere::density(self.units, launch_altitude).map_err(|_| {
-                    crate::error::invalid(
-                        "launch altitude",
-                        "within -1000 m to 20000 m",
+                finite(Quantity::LaunchAltitude, launch_altitude)?;
+                let metres = launch_altitude * self.units.metres_per_length();
+                if let Err(AtmosphereError::OutOfRange { altitude_m }) =
+                    atmosphere::check_altitude_si(metres)
+                {
+                    return Err(SixdofError::LaunchAltitude {
                         launch_altitude,
-                    )
-                })?;
+                        altitude_m,
+                    });
+                }
             }
         }
         Ok(())
@@ -163,7 +169,7 @@ impl Environment {
 /// A rigid body in its environment: the [`Dynamics`] the integrator solves.
 #[derive(Debug, Clone)]
 pub struct RigidBody {
-    vehicle: Vehicle,
+    vehicle: Body,
     aero: Aerodynamics,
     environment: Environment,
     j: Matrix3<f64>,
@@ -173,16 +179,33 @@ pub struct RigidBody {
 }
 
 impl RigidBody {
-    /// Validates the parts and precomputes J, J^-1 and g.
-    pub fn new(vehicle: Vehicle, aero: Aerodynamics, environment: Environment) -> Result<Self> {
+    /// Validates the parts and precomputes J, J^-1 and g. Refuses forces
+    /// without a mass ([`SixdofError::ForcesNeedMass`]) and inputs whose
+    /// derived constants are not finite (see [`check_derived`]).
+    pub fn new(vehicle: Body, aero: Aerodynamics, environment: Environment) -> Result<Self> {
         vehicle.validate()?;
         validate_aero(&aero)?;
         environment.validate()?;
         let j = vehicle.inertia.matrix();
-        // Positive definite (validated), hence invertible.
-        let j_inv = j
-            .try_inverse()
-            .expect("a positive definite tensor is invertible");
+        let j_inv = vehicle.inertia.inverse()?;
+        let inverse_mass = match (aero.has_forces(), vehicle.mass) {
+            (false, _) => 0.0,
+            (true, Some(mass)) => 1.0 / mass,
+            (true, None) => {
+                return Err(SixdofError::ForcesNeedMass {
+                    cn_alpha: aero.cn_alpha,
+                    c_axial: aero.c_axial,
+                });
+            }
+        };
+        if !inverse_mass.is_finite() {
+            return Err(crate::error::invalid(
+                Quantity::Mass,
+                "large enough that 1/mass is finite",
+                vehicle.mass.unwrap_or(0.0),
+            ));
+        }
+        check_derived(&vehicle, &aero, &environment, &j_inv, inverse_mass)?;
         let g = if environment.gravity {
             environment.units.gravity()
         } else {
@@ -195,12 +218,12 @@ impl RigidBody {
             j,
             j_inv,
             gravity: Vector3::new(0.0, 0.0, g),
-            inverse_mass: 1.0 / vehicle.mass,
+            inverse_mass,
         })
     }
 
     /// The vehicle.
-    pub fn vehicle(&self) -> &Vehicle {
+    pub fn vehicle(&self) -> &Body {
         &self.vehicle
     }
 
@@ -223,20 +246,145 @@ impl RigidBody {
 
 fn validate_aero(a: &Aerodynamics) -> Result<()> {
     for (name, v) in [
-        ("cm_alpha", a.cm_alpha),
-        ("cm_alpha3", a.cm_alpha3),
-        ("cm_q_plus_alphadot", a.cm_q_plus_alphadot),
-        ("cm_pbeta", a.cm_pbeta),
-        ("cm_delta", a.cm_delta),
-        ("delta", a.delta_rad),
-        ("phi_delta", a.phi_delta_rad),
-        ("cl_p", a.cl_p),
-        ("cl_delta", a.cl_delta),
-        ("fin_cant", a.fin_cant_rad),
-        ("cn_alpha", a.cn_alpha),
-        ("c_axial", a.c_axial),
+        (Quantity::CmAlpha, a.cm_alpha),
+        (Quantity::CmAlpha3, a.cm_alpha3),
+        (Quantity::CmQPlusAlphadot, a.cm_q_plus_alphadot),
+        (Quantity::CmPbeta, a.cm_pbeta),
+        (Quantity::CmDelta, a.cm_delta),
+        (Quantity::Delta, a.delta_rad),
+        (Quantity::PhiDelta, a.phi_delta_rad),
+        (Quantity::ClP, a.cl_p),
+        (Quantity::ClDelta, a.cl_delta),
+        (Quantity::FinCant, a.fin_cant_rad),
+        (Quantity::CnAlpha, a.cn_alpha),
+        (Quantity::CAxial, a.c_axial),
     ] {
         finite(name, v)?;
+    }
+    // A body-fixed asymmetry or a fin cant of 90 deg or more is not a small
+    // deflection of a body that flies nose first.
+    for (name, angle) in [
+        (Quantity::Delta, a.delta_rad),
+        (Quantity::FinCant, a.fin_cant_rad),
+    ] {
+        if angle.abs() >= std::f64::consts::FRAC_PI_2 {
+            return Err(crate::error::invalid(
+                name,
+                "finite and within +-90 deg",
+                angle,
+            ));
+        }
+    }
+    Ok(())
+}
+
+/// Largest size accepted for a constant factor of the equations of motion
+/// (see [`check_derived`]): far below sqrt(f64::MAX) = 1.3e154, so that
+/// the factor times a rate, and the squares the error control forms, stay
+/// finite. Real bodies are many orders of magnitude below it.
+pub const DERIVED_MAX: f64 = 1e150;
+
+/// Checks the constant factors of the loads, so that a body whose
+/// equations of motion overflow is refused before it runs.
+///
+/// Each coefficient times its dimensional factor (q'S d, q'S d^2/(2V) or
+/// q'S; with constant dynamic pressure its q' and V, in atmosphere mode
+/// per unit q' and V, which then vary with the state), and for the moments
+/// times the largest element of J^-1 and for the forces times 1/mass, must
+/// be at most [`DERIVED_MAX`] in size. The error names the coefficient (or
+/// the geometry, when the factor itself is too large).
+pub fn check_derived(
+    vehicle: &Body,
+    aero: &Aerodynamics,
+    environment: &Environment,
+    j_inv: &Matrix3<f64>,
+    inverse_mass: f64,
+) -> Result<()> {
+    let (qbar, v_ref) = match environment.dynamic_pressure {
+        DynamicPressure::Constant {
+            dynamic_pressure,
+            speed,
+        } => (dynamic_pressure, speed),
+        DynamicPressure::Atmosphere { .. } => (1.0, 1.0),
+    };
+    let (s, d) = (vehicle.reference.area, vehicle.reference.length);
+    let too_large = |quantity, rule, value| Err(crate::error::invalid(quantity, rule, value));
+    let within = |x: f64| x.abs() <= DERIVED_MAX;
+    let qs = qbar * s;
+    if !within(qs) {
+        return if qbar >= s {
+            too_large(
+                Quantity::DynamicPressure,
+                "small enough that q'S is at most 1e150",
+                qbar,
+            )
+        } else {
+            too_large(
+                Quantity::ReferenceArea,
+                "small enough that q'S is at most 1e150",
+                s,
+            )
+        };
+    }
+    let qsd = qs * d;
+    let d_over_2v = 0.5 * d / v_ref;
+    if !within(d_over_2v) {
+        return too_large(
+            Quantity::Speed,
+            "large enough that d/(2V) is at most 1e150",
+            v_ref,
+        );
+    }
+    let rate = qsd * d_over_2v;
+    if !(within(qsd) && within(rate)) {
+        return too_large(
+            Quantity::ReferenceLength,
+            "small enough that q'S d and q'S d^2/(2V) are at most 1e150",
+            d,
+        );
+    }
+    let j_max = j_inv.amax();
+    let moments = [
+        (Quantity::CmAlpha, aero.cm_alpha, aero.cm_alpha * qsd),
+        (Quantity::CmAlpha3, aero.cm_alpha3, aero.cm_alpha3 * qsd),
+        (
+            Quantity::CmQPlusAlphadot,
+            aero.cm_q_plus_alphadot,
+            aero.cm_q_plus_alphadot * rate,
+        ),
+        (Quantity::CmPbeta, aero.cm_pbeta, aero.cm_pbeta * rate),
+        (
+            Quantity::CmDelta,
+            aero.cm_delta,
+            aero.cm_delta * aero.delta_rad * qsd,
+        ),
+        (Quantity::ClP, aero.cl_p, aero.cl_p * d_over_2v * qsd),
+        (
+            Quantity::ClDelta,
+            aero.cl_delta,
+            aero.cl_delta * aero.fin_cant_rad * qsd,
+        ),
+    ];
+    for (quantity, value, moment) in moments {
+        if !within(moment * j_max) {
+            return too_large(
+                quantity,
+                "small enough that its moment over the inertia is at most 1e150",
+                value,
+            );
+        }
+    }
+    for (quantity, value) in [
+        (Quantity::CnAlpha, aero.cn_alpha),
+        (Quantity::CAxial, aero.c_axial),
+    ] {
+        if !within(value * qs * inverse_mass) {
+            return too_large(
+                quantity,
+                "small enough that its force over the mass is at most 1e150",
+                value,
+            );
+        }
     }
     Ok(())
 }

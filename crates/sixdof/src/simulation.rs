@@ -20,19 +20,20 @@
 //!   which is what the theory's xi = beta + i alpha is compared with.
 
 use crate::aero::Aerodynamics;
-use crate::error::{Result, finite};
+use crate::error::{Quantity, Result, finite};
 use crate::frames::{components, initial_attitude, to_non_rolling};
-use crate::integrator::{IntegratorConfig, OutputGrid, StepStats, integrate};
+use crate::integrator::{IntegratorConfig, StepStats, integrate};
 use crate::rigid_body::{
-    ATTITUDE, Environment, POSITION, RATES, ROLL_ANGLE, RigidBody, State, VELOCITY, Vehicle,
+    ATTITUDE, Body, Environment, POSITION, RATES, ROLL_ANGLE, RigidBody, State, VELOCITY,
 };
+use flight::TimeGrid;
 use nalgebra::Vector3;
 use num_complex::Complex64;
 use serde::{Deserialize, Serialize};
 
 /// The aeroballistic initial conditions and the launch.
 #[derive(Debug, Clone, Copy, PartialEq, Default, Serialize, Deserialize)]
-pub struct InitialConditions {
+pub struct Launch {
     /// Air speed V0.
     pub speed: f64,
     /// Flight-path angle above the horizontal (rad).
@@ -49,14 +50,14 @@ pub struct InitialConditions {
     pub spin_rad_s: f64,
 }
 
-impl InitialConditions {
+impl Launch {
     /// Checks the values: V0 > 0, finite angles with |angle| < 90 deg.
     pub fn validate(&self) -> Result<()> {
-        crate::error::positive("initial speed", self.speed)?;
+        crate::error::positive(Quantity::InitialSpeed, self.speed)?;
         for (name, angle) in [
-            ("flight path angle", self.flight_path_rad),
-            ("alpha0", self.alpha_rad),
-            ("beta0", self.beta_rad),
+            (Quantity::FlightPathAngle, self.flight_path_rad),
+            (Quantity::Alpha0, self.alpha_rad),
+            (Quantity::Beta0, self.beta_rad),
         ] {
             if !(angle.is_finite() && angle.abs() < std::f64::consts::FRAC_PI_2) {
                 return Err(crate::error::invalid(
@@ -66,9 +67,9 @@ impl InitialConditions {
                 ));
             }
         }
-        finite("alpha0'", self.alpha_dot_rad_s)?;
-        finite("beta0'", self.beta_dot_rad_s)?;
-        finite("spin", self.spin_rad_s)?;
+        finite(Quantity::Alpha0Dot, self.alpha_dot_rad_s)?;
+        finite(Quantity::Beta0Dot, self.beta_dot_rad_s)?;
+        finite(Quantity::Spin, self.spin_rad_s)?;
         Ok(())
     }
 
@@ -92,13 +93,13 @@ impl InitialConditions {
 #[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
 pub struct Simulation {
     /// Mass properties and geometry.
-    pub vehicle: Vehicle,
+    pub vehicle: Body,
     /// Aerodynamics.
     pub aero: Aerodynamics,
     /// Gravity, units, dynamic pressure.
     pub environment: Environment,
     /// Initial conditions.
-    pub initial: InitialConditions,
+    pub initial: Launch,
     /// Integrator settings.
     pub integrator: IntegratorConfig,
 }
@@ -140,11 +141,25 @@ pub struct Run {
 }
 
 impl Simulation {
-    /// Validates everything, integrates over `grid`, and returns the samples.
-    pub fn run(&self, grid: &OutputGrid) -> Result<Run> {
+    /// Checks every part and every rule between them (forces need a mass,
+    /// the launch altitude must be inside the atmosphere, the derived
+    /// constants must be finite): what [`Self::run`] checks before it
+    /// integrates.
+    pub fn validate(&self) -> Result<()> {
+        self.body().map(|_| ())
+    }
+
+    /// The validated rigid body.
+    fn body(&self) -> Result<RigidBody> {
         self.integrator.validate()?;
         self.initial.validate()?;
-        let body = RigidBody::new(self.vehicle, self.aero, self.environment)?;
+        RigidBody::new(self.vehicle, self.aero, self.environment)
+    }
+
+    /// Validates everything ([`Self::validate`]), integrates over `grid`,
+    /// and returns the samples.
+    pub fn run(&self, grid: &TimeGrid) -> Result<Run> {
+        let body = self.body()?;
         let y0 = self.initial.state();
         let trajectory = integrate(&self.integrator, &body, &y0, grid)?;
         let samples = trajectory
@@ -155,7 +170,7 @@ impl Simulation {
             .collect();
         Ok(Run {
             samples,
-            // The trajectory has grid.len >= 1 states.
+            // The trajectory has grid.len() >= 1 states.
             final_state: *trajectory
                 .states
                 .last()

@@ -27,7 +27,7 @@ fn triangle_inequality_is_checked() {
 #[test]
 fn negative_mass_is_named() {
     let mut sim = common::table1(2.0, 10.0, true);
-    sim.vehicle.mass = -1.0;
+    sim.vehicle.mass = Some(-1.0);
     assert_eq!(err(&sim).to_string(), "mass must be finite and > 0, got -1");
 }
 
@@ -68,10 +68,7 @@ fn tolerances_out_of_range_are_named() {
             |c| c.rtol = 0.5,
             "rtol must be between 1e-14 and 0.1, got 0.5",
         ),
-        (
-            |c| c.atol = -1e-12,
-            "atol must be > 0 and <= 1, got -0.000000000001",
-        ),
+        (|c| c.atol = -1e-12, "atol must be > 0 and <= 1, got -1e-12"),
         (|c| c.max_steps = 0, "max_steps must be >= 1, got 0"),
     ];
     for (set, message) in cases {
@@ -94,7 +91,10 @@ fn tumbling_ends_the_run_with_its_time() {
     assert!(matches!(failure, Failure::Tumbling { total_angle_deg } if total_angle_deg > 90.0));
     assert!(t_s > 0.1 && t_s < 3.0, "t = {t_s}");
     let msg = e.to_string();
-    assert!(msg.starts_with("the 6-DOF run failed at t = "), "{msg}");
+    assert!(msg.starts_with("stopped at t = "), "{msg}");
+    assert!(!msg.contains("6-DOF"), "{msg}");
+    // Said once: the failure is not also the error's source.
+    assert!(std::error::Error::source(&e).is_none());
     assert!(
         msg.contains("the body tumbled: total angle of attack"),
         "{msg}"
@@ -132,4 +132,154 @@ fn too_few_steps_is_named() {
         "{e}"
     );
     assert!(e.to_string().contains("more than 5 steps needed"), "{e}");
+}
+
+#[test]
+fn invalid_input_names_a_typed_quantity_that_prints_as_before() {
+    use sixdof::Quantity;
+    let mut sim = common::table1(2.0, 10.0, true);
+    sim.integrator.atol = 2.0;
+    let e = err(&sim);
+    assert!(
+        matches!(
+            e,
+            SixdofError::InvalidInput {
+                quantity: Quantity::Atol,
+                ..
+            }
+        ),
+        "{e:?}"
+    );
+    let names = [
+        (Quantity::Mass, "mass"),
+        (Quantity::Ixx, "Ixx"),
+        (Quantity::Iyy, "Iyy"),
+        (Quantity::Izz, "Izz"),
+        (Quantity::Ixy, "Ixy"),
+        (Quantity::Ixz, "Ixz"),
+        (Quantity::Iyz, "Iyz"),
+        (Quantity::ReferenceArea, "reference area"),
+        (Quantity::ReferenceLength, "reference length"),
+        (Quantity::DynamicPressure, "dynamic pressure"),
+        (Quantity::Speed, "speed"),
+        (Quantity::LaunchAltitude, "launch altitude"),
+        (Quantity::CmAlpha, "cm_alpha"),
+        (Quantity::CmAlpha3, "cm_alpha3"),
+        (Quantity::CmQPlusAlphadot, "cm_q_plus_alphadot"),
+        (Quantity::CmPbeta, "cm_pbeta"),
+        (Quantity::CmDelta, "cm_delta"),
+        (Quantity::Delta, "delta"),
+        (Quantity::PhiDelta, "phi_delta"),
+        (Quantity::ClP, "cl_p"),
+        (Quantity::ClDelta, "cl_delta"),
+        (Quantity::FinCant, "fin_cant"),
+        (Quantity::CnAlpha, "cn_alpha"),
+        (Quantity::CAxial, "c_axial"),
+        (Quantity::InitialSpeed, "initial speed"),
+        (Quantity::FlightPathAngle, "flight path angle"),
+        (Quantity::Alpha0, "alpha0"),
+        (Quantity::Beta0, "beta0"),
+        (Quantity::Alpha0Dot, "alpha0'"),
+        (Quantity::Beta0Dot, "beta0'"),
+        (Quantity::Spin, "spin"),
+        (Quantity::Rtol, "rtol"),
+        (Quantity::Atol, "atol"),
+        (Quantity::MaxSteps, "max_steps"),
+        (Quantity::Rk4StepsPerOutput, "rk4_steps_per_output"),
+    ];
+    for (q, text) in names {
+        assert_eq!(q.to_string(), text);
+    }
+}
+
+#[test]
+fn launch_altitude_outside_the_atmosphere_is_a_typed_error() {
+    let mut sim = common::table1(0.0, 1.0, true);
+    sim.environment.units = Units::FtSlugS;
+    sim.environment.dynamic_pressure = DynamicPressure::Atmosphere {
+        launch_altitude: 70_000.0,
+    };
+    let e = err(&sim);
+    let SixdofError::LaunchAltitude {
+        launch_altitude,
+        altitude_m,
+    } = e
+    else {
+        panic!("expected a launch-altitude error, got {e:?}");
+    };
+    assert_eq!(launch_altitude, 70_000.0);
+    assert!((altitude_m - 70_000.0 * 0.3048).abs() < 1e-9);
+    assert_eq!(
+        e.to_string(),
+        "launch altitude must be within -1000 m to 20000 m, got 70000"
+    );
+}
+
+#[test]
+fn forces_without_mass_are_refused() {
+    let mut sim = common::table1(2.0, 10.0, true);
+    sim.vehicle.mass = None;
+    sim.aero.cn_alpha = 10.0;
+    let e = err(&sim);
+    assert_eq!(
+        e,
+        SixdofError::ForcesNeedMass {
+            cn_alpha: 10.0,
+            c_axial: 0.0
+        }
+    );
+    assert_eq!(sim.validate(), Err(e.clone()));
+    assert_eq!(
+        e.to_string(),
+        "aerodynamic forces (cn_alpha = 10, c_axial = 0) need a mass"
+    );
+    sim.aero.cn_alpha = 0.0;
+    sim.aero.c_axial = 0.3;
+    assert!(matches!(err(&sim), SixdofError::ForcesNeedMass { .. }));
+}
+
+#[test]
+fn without_forces_a_missing_mass_changes_nothing() {
+    let with = common::table1(2.0, 10.0, true);
+    let mut without = with;
+    without.vehicle.mass = None;
+    assert_eq!(without.validate(), Ok(()));
+    let grid = common::grid(0.5, 0.05);
+    assert_eq!(with.run(&grid).unwrap(), without.run(&grid).unwrap());
+}
+
+#[test]
+fn overflowing_magnus_coefficient_is_refused() {
+    let mut sim = common::table1(2.0, 10.0, true);
+    sim.aero.cm_pbeta = 1e308;
+    let e = err(&sim);
+    assert!(
+        matches!(
+            e,
+            SixdofError::InvalidInput {
+                quantity: sixdof::Quantity::CmPbeta,
+                value: 1e308,
+                ..
+            }
+        ),
+        "{e:?}"
+    );
+    assert_eq!(
+        e.to_string(),
+        "cm_pbeta must be small enough that its moment over the inertia is at most 1e150, \
+         got 1e308"
+    );
+}
+
+#[test]
+fn near_singular_inertia_is_an_error_not_a_panic() {
+    let mut sim = common::table1(2.0, 10.0, true);
+    sim.vehicle.inertia = sixdof::InertiaTensor::axisymmetric(1e-110, 1e-110);
+    let e = err(&sim);
+    assert!(matches!(e, SixdofError::NearSingularInertia(_)), "{e}");
+    assert!(
+        e.to_string()
+            .starts_with("the inertia tensor is too close to singular"),
+        "{e}"
+    );
 }

@@ -4,17 +4,111 @@
 //! (for example the case-file loader) can pass it on unchanged. The theory
 //! never returns NaN or panics on bad input: it returns one of these.
 
+use flight::{GridError, Num, NumC};
 use num_complex::Complex64;
+use serde::Serialize;
+use std::fmt;
 use thiserror::Error;
+
+/// An input quantity of the theory, in the report's notation.
+///
+/// `Display` gives the name used in messages; a caller maps a quantity to
+/// its own field names with an exhaustive `match`.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Hash, PartialOrd, Ord, Serialize)]
+pub enum Quantity {
+    /// Roll moment of inertia Ix.
+    Ix,
+    /// Transverse moment of inertia I.
+    I,
+    /// Static moment derivative M_alpha.
+    MAlpha,
+    /// Damping derivative M_qa.
+    MQa,
+    /// Magnus derivative M_pb.
+    MPb,
+    /// Trim moment derivative M_delta.
+    MDelta,
+    /// Roll rate p.
+    P,
+    /// Asymmetry angle delta.
+    Delta,
+    /// Asymmetry orientation phi_delta.
+    PhiDelta,
+    /// Dynamic pressure q'.
+    DynamicPressure,
+    /// Speed V.
+    Speed,
+    /// Reference area S.
+    ReferenceArea,
+    /// Reference length d.
+    ReferenceLength,
+    /// Cm_alpha.
+    CmAlpha,
+    /// Cm_q + Cm_alphadot.
+    CmQPlusAlphadot,
+    /// Cm_pbeta.
+    CmPbeta,
+    /// Cm_delta.
+    CmDelta,
+    /// Real part of an added body-fixed moment.
+    ExtraMomentRe,
+    /// Imaginary part of an added body-fixed moment.
+    ExtraMomentIm,
+    /// alpha0.
+    Alpha0,
+    /// beta0.
+    Beta0,
+    /// alpha0'.
+    Alpha0Dot,
+    /// beta0'.
+    Beta0Dot,
+}
+
+impl Quantity {
+    /// The name used in messages.
+    pub fn name(self) -> &'static str {
+        match self {
+            Quantity::Ix => "Ix",
+            Quantity::I => "I",
+            Quantity::MAlpha => "M_alpha",
+            Quantity::MQa => "M_qa",
+            Quantity::MPb => "M_pb",
+            Quantity::MDelta => "M_delta",
+            Quantity::P => "p",
+            Quantity::Delta => "delta",
+            Quantity::PhiDelta => "phi_delta",
+            Quantity::DynamicPressure => "dynamic pressure q'",
+            Quantity::Speed => "speed V",
+            Quantity::ReferenceArea => "reference area S",
+            Quantity::ReferenceLength => "reference length d",
+            Quantity::CmAlpha => "Cm_alpha",
+            Quantity::CmQPlusAlphadot => "Cm_q + Cm_alphadot",
+            Quantity::CmPbeta => "Cm_pbeta",
+            Quantity::CmDelta => "Cm_delta",
+            Quantity::ExtraMomentRe => "extra moment (real part)",
+            Quantity::ExtraMomentIm => "extra moment (imaginary part)",
+            Quantity::Alpha0 => "alpha0",
+            Quantity::Beta0 => "beta0",
+            Quantity::Alpha0Dot => "alpha0'",
+            Quantity::Beta0Dot => "beta0'",
+        }
+    }
+}
+
+impl fmt::Display for Quantity {
+    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        f.write_str(self.name())
+    }
+}
 
 /// Why the tricyclic solution could not be formed.
 #[derive(Debug, Clone, PartialEq, Error)]
 pub enum TricyclicError {
     /// An input quantity broke a rule (non-finite, non-positive, ...).
-    #[error("{quantity} must be {rule}, got {value}")]
+    #[error("{quantity} must be {rule}, got {}", Num(*.value))]
     InvalidInput {
-        /// The quantity, in the report's notation (`Ix`, `M_alpha`, ...).
-        quantity: &'static str,
+        /// The quantity.
+        quantity: Quantity,
         /// The rule broken, phrased to follow "must be".
         rule: &'static str,
         /// The offending value.
@@ -25,8 +119,10 @@ pub enum TricyclicError {
     /// arms (88), (89), which divide by m1 - m2, do not exist (the solution
     /// then has a secular t e^{mt} term that the tricyclic form lacks).
     #[error(
-        "double root of the characteristic equation (77): m1 = {m1} and m2 = {m2} 1/s \
-         (|m1 - m2| = {separation:e} 1/s); the arms (88), (89) divide by m1 - m2"
+        "double root of the characteristic equation (77): m1 = {} and m2 = {} 1/s \
+         (|m1 - m2| = {separation:e} 1/s); the arms (88), (89) divide by m1 - m2",
+        NumC(.m1.re, .m1.im),
+        NumC(.m2.re, .m2.im)
     )]
     DoubleRoot {
         /// Nutation root.
@@ -40,8 +136,10 @@ pub enum TricyclicError {
     /// The body-fixed trim forcing at the roll rate coincides with a natural
     /// mode, so the trim arm K3 of (83) (or A3 of (131)) is unbounded.
     #[error(
-        "roll resonance: the spin i*p = i*{p_rad_s} rad/s coincides with the {mode} root \
-         {root} 1/s, so the trim arm K3 (83) is unbounded (|ip - m| = {distance:e} 1/s)"
+        "roll resonance: the spin i*p = i*{} rad/s coincides with the {mode} root \
+         {} 1/s, so the trim arm K3 (83) is unbounded (|ip - m| = {distance:e} 1/s)",
+        Num(*.p_rad_s),
+        NumC(.root.re, .root.im)
     )]
     RollResonance {
         /// Roll rate.
@@ -58,7 +156,8 @@ pub enum TricyclicError {
     /// gyroscopically stable body.
     #[error(
         "Vaughn's approximations (129), (130) need R^2 = (p Ix/2I)^2 - M_alpha/I > 0 \
-         (gyroscopic stability), got R^2 = {r_squared} 1/s^2; use the exact method"
+         (gyroscopic stability), got R^2 = {} 1/s^2; use the exact method",
+        Num(*.r_squared)
     )]
     ImaginaryRadical {
         /// (p Ix / 2I)^2 - M_alpha / I.
@@ -66,15 +165,8 @@ pub enum TricyclicError {
     },
 
     /// A time grid that cannot be built.
-    #[error("time grid: {quantity} must be {rule}, got {value}")]
-    InvalidGrid {
-        /// `t0_s`, `t_end_s` or `dt_s`.
-        quantity: &'static str,
-        /// The rule broken.
-        rule: &'static str,
-        /// The offending value.
-        value: f64,
-    },
+    #[error(transparent)]
+    Grid(#[from] GridError),
 
     /// An output buffer of the wrong length was passed to a grid evaluation.
     #[error("output buffer has {got} points but the grid has {expected}")]
@@ -90,7 +182,7 @@ pub enum TricyclicError {
 pub type Result<T> = std::result::Result<T, TricyclicError>;
 
 /// Checks that `value` is finite.
-pub(crate) fn finite(quantity: &'static str, value: f64) -> Result<f64> {
+pub(crate) fn finite(quantity: Quantity, value: f64) -> Result<f64> {
     if value.is_finite() {
         Ok(value)
     } else {
@@ -103,7 +195,7 @@ pub(crate) fn finite(quantity: &'static str, value: f64) -> Result<f64> {
 }
 
 /// Checks that `value` is finite and strictly positive.
-pub(crate) fn positive(quantity: &'static str, value: f64) -> Result<f64> {
+pub(crate) fn positive(quantity: Quantity, value: f64) -> Result<f64> {
     if value.is_finite() && value > 0.0 {
         Ok(value)
     } else {

@@ -20,8 +20,8 @@ use sixdof::{
     Simulation,
 };
 use tricyclic::{
-    AeroCoefficients, Coefficients, FlightCondition, InitialConditions, TricyclicError, Trim,
-    Vehicle,
+    AeroCoefficients, Coefficients, FlightCondition, InitialYaw, SymmetricBody, TricyclicError,
+    Trim,
 };
 
 /// The dynamic pressure q' at launch: `flight.dynamic_pressure`, or in
@@ -76,8 +76,7 @@ pub fn integrator(case: &Case) -> IntegratorConfig {
 }
 
 /// The 6-DOF simulation of a case (docs/model.md §9-§14). Without
-/// forces the mass does not enter; a missing `vehicle.mass` is then taken
-/// as 1.
+/// forces the mass does not enter, and `vehicle.mass` may be left out.
 pub fn simulation(case: &Case) -> Simulation {
     let (a, f, i) = (&case.aero, &case.flight, &case.initial);
     let dynamic_pressure = match case.sixdof.dynamic_pressure {
@@ -90,8 +89,8 @@ pub fn simulation(case: &Case) -> Simulation {
         },
     };
     Simulation {
-        vehicle: sixdof::Vehicle {
-            mass: case.vehicle.mass.unwrap_or(1.0),
+        vehicle: sixdof::Body {
+            mass: case.vehicle.mass,
             inertia: inertia(case),
             reference: Reference {
                 area: case.vehicle.reference_area,
@@ -118,7 +117,7 @@ pub fn simulation(case: &Case) -> Simulation {
             gravity: f.gravity,
             dynamic_pressure,
         },
-        initial: sixdof::InitialConditions {
+        initial: sixdof::Launch {
             speed: f.speed,
             flight_path_rad: f.flight_path_deg.to_radians(),
             alpha_rad: i.alpha_deg.to_radians(),
@@ -137,7 +136,7 @@ pub fn simulation(case: &Case) -> Simulation {
 /// mass asymmetry as the 6-DOF.
 pub fn coefficients(case: &Case) -> Result<Coefficients, TricyclicError> {
     let c = Coefficients::from_aero(
-        &Vehicle {
+        &SymmetricBody {
             ix: case.vehicle.ix,
             i: transverse_inertia(case),
             reference_area: case.vehicle.reference_area,
@@ -169,7 +168,7 @@ pub fn coefficients(case: &Case) -> Result<Coefficients, TricyclicError> {
 
 /// The theory's initial conditions xi0 = beta0 + i alpha0 and xi0', in
 /// radians.
-pub fn initial_yaw(case: &Case) -> InitialConditions {
+pub fn initial_yaw(case: &Case) -> InitialYaw {
     let i = &case.initial;
-    InitialConditions::from_degrees(i.alpha_deg, i.beta_deg, i.alpha_dot_deg_s, i.beta_dot_deg_s)
+    InitialYaw::from_degrees(i.alpha_deg, i.beta_deg, i.alpha_dot_deg_s, i.beta_dot_deg_s)
 }

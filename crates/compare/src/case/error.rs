@@ -9,13 +9,12 @@ use tricyclic::TricyclicError;
 #[derive(Debug, Error)]
 pub enum CaseError {
     /// The file could not be read.
-    #[error("{}: cannot read the case file", path.display())]
+    #[error("{}: cannot read the case file: {reason}", path.display())]
     Read {
         /// The case file.
         path: PathBuf,
         /// The I/O error.
-        #[source]
-        source: std::io::Error,
+        reason: std::io::Error,
     },
     /// The TOML is malformed or does not fit the schema.
     #[error("{}: {message}", path.display())]
@@ -37,24 +36,33 @@ pub enum CaseError {
         /// The offending value.
         value: String,
     },
-    /// The 6-DOF model rejected the case or its run failed.
-    #[error("{}: {context}", path.display())]
+    /// The 6-DOF model rejected the case or its run failed. The message
+    /// says why: the library's error is part of it, not a separate
+    /// `source()` (hence the field name `reason`), so that a printed error
+    /// chain states it once.
+    #[error("{}: {context}: {reason}", path.display())]
     Sixdof {
         /// The case file.
         path: PathBuf,
         /// What was being done.
         context: &'static str,
         /// Why.
-        #[source]
-        source: sixdof::SixdofError,
+        reason: sixdof::SixdofError,
     },
     /// The values are each valid but the theory has no solution for them.
-    #[error("{}: the tricyclic theory has no solution for this case", path.display())]
+    #[error("{}: the tricyclic theory has no solution for this case: {reason}", path.display())]
     Theory {
         /// The case file.
         path: PathBuf,
         /// Why.
-        #[source]
-        source: TricyclicError,
+        reason: TricyclicError,
+    },
+    /// The time grid cannot be built.
+    #[error("{}: {reason}", path.display())]
+    Grid {
+        /// The case file.
+        path: PathBuf,
+        /// Why.
+        reason: tricyclic::GridError,
     },
 }

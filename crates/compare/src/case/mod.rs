@@ -58,12 +58,13 @@ pub use schema::{
 };
 pub use sixdof::Units;
 
+use flight::{GridQuantity, Num};
 use std::path::Path;
 use tricyclic::TimeGrid;
 use validate::Validator;
 
-/// Most points a run grid may have.
-pub const MAX_GRID_POINTS: usize = 10_000_000;
+/// Most points a run grid may have: the time grid's own limit.
+pub const MAX_GRID_POINTS: usize = flight::MAX_POINTS;
 
 impl Case {
     /// Reads, parses and validates a case file.
@@ -71,7 +72,7 @@ impl Case {
         let path = path.as_ref();
         let text = std::fs::read_to_string(path).map_err(|source| CaseError::Read {
             path: path.to_owned(),
-            source,
+            reason: source,
         })?;
         Self::parse(&text, path)
     }
@@ -106,22 +107,23 @@ impl Case {
         v.positive(t_end_name, t_end)?;
         v.positive(dt_name, dt)?;
         if dt > t_end {
-            return Err(v.invalid(dt_name, &format!("<= {t_end_name} = {t_end}"), dt));
+            return Err(v.invalid(dt_name, &format!("<= {t_end_name} = {}", Num(t_end)), dt));
         }
-        if t_end / dt >= MAX_GRID_POINTS as f64 {
-            return Err(v.invalid(
+        // The grid's own rules (finite, at most flight::MAX_POINTS points)
+        // are flight's; here they are named by the field that breaks them.
+        TimeGrid::new(0.0, t_end, dt).map_err(|e| match e.quantity {
+            GridQuantity::Len | GridQuantity::Dt => v.invalid(
                 dt_name,
                 &format!(
-                    "at least {t_end_name}/{MAX_GRID_POINTS} = {}",
-                    t_end / MAX_GRID_POINTS as f64
+                    "at least {t_end_name}/{MAX_GRID_POINTS} = {} (at most {MAX_GRID_POINTS} grid points)",
+                    Num(t_end / MAX_GRID_POINTS as f64)
                 ),
                 dt,
-            ));
-        }
-        // Both are finite, positive and dt <= t_end, so the grid exists.
-        TimeGrid::new(0.0, t_end, dt).map_err(|source| CaseError::Theory {
-            path: path.to_owned(),
-            source,
+            ),
+            GridQuantity::TEnd | GridQuantity::T0 => CaseError::Grid {
+                path: path.to_owned(),
+                reason: e,
+            },
         })
     }
 }

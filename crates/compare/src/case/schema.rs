@@ -23,7 +23,7 @@ pub trait Choice: Sized {
 impl Choice for Units {
     const NAMES: &'static [&'static str] = &["ft-slug-s", "m-kg-s"];
 }
-impl Choice for sixdof::Method {
+impl Choice for sixdof::IntegrationMethod {
     const NAMES: &'static [&'static str] = &["dop853", "dopri5", "rk4"];
 }
 impl Choice for AngleLaw {
@@ -186,7 +186,7 @@ fn default_rk4_steps() -> u32 {
 pub struct SixdofSection {
     /// `dop853` (default), `dopri5` or `rk4`.
     #[serde(default, deserialize_with = "choice")]
-    pub method: sixdof::Method,
+    pub method: sixdof::IntegrationMethod,
     /// Relative tolerance (default 1e-10).
     #[serde(default = "default_rtol")]
     pub rtol: f64,
@@ -210,7 +210,7 @@ pub struct SixdofSection {
 impl Default for SixdofSection {
     fn default() -> Self {
         Self {
-            method: sixdof::Method::default(),
+            method: sixdof::IntegrationMethod::default(),
             rtol: default_rtol(),
             atol: default_atol(),
             max_steps: default_max_steps(),
@@ -355,7 +355,7 @@ mod tests {
     #[test]
     fn choice_names_are_the_types_own_spellings() {
         names_match::<Units>();
-        names_match::<sixdof::Method>();
+        names_match::<sixdof::IntegrationMethod>();
         names_match::<AngleLaw>();
         names_match::<DynamicPressureMode>();
     }
@@ -366,7 +366,7 @@ mod tests {
         struct T {
             #[serde(deserialize_with = "choice")]
             #[allow(dead_code)]
-            method: sixdof::Method,
+            method: sixdof::IntegrationMethod,
         }
         let e = toml::from_str::<T>("method = 3").unwrap_err();
         assert!(

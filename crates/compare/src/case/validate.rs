@@ -1,9 +1,19 @@
-//! The rules of every case field. Each error names the file, the dotted
-//! field and the rule broken, e.g.
-//! `cases/x.toml: vehicle.ix must be > 0, got -3.37`.
+//! The rules of a case. Each error names the file, the dotted field and the
+//! rule broken, e.g. `cases/x.toml: vehicle.ix must be finite and > 0, got
+//! -3.37`.
+//!
+//! One rule, one place: the physical rules belong to the library that owns
+//! the struct (the inertia tensor's positivity and triangle inequality, the
+//! launch angles, the atmosphere's range and "aerodynamic forces need a
+//! mass" to `sixdof`; the theory's own limits to `tricyclic`; the time grid
+//! to `flight`). This module checks only what is the case file's own (its
+//! name, the choice between a given q' and the atmosphere, the `[check]`
+//! limits), builds both models through the [`bridge`], and maps each
+//! library's typed error to the case field it came from, by an exhaustive
+//! `match` on the library's `Quantity`, never by reading error text.
 
 use super::{Case, CaseError, DynamicPressureMode, bridge};
-use std::fmt;
+use flight::Num;
 use std::path::Path;
 
 impl Case {
@@ -17,73 +27,15 @@ impl Case {
                 .all(|c| c.is_ascii_alphanumeric() || matches!(c, '.' | '_' | '-'))
             || self.name.starts_with('.')
         {
-            return Err(v.invalid(
+            return Err(v.invalid_text(
                 "name",
                 "non-empty, of letters, digits, '.', '_' and '-', not starting with '.'",
                 format!("{:?}", self.name),
             ));
         }
-        let ve = &self.vehicle;
-        v.positive("vehicle.ix", ve.ix)?;
-        v.positive("vehicle.i", ve.i)?;
-        if ve.ix > 2.0 * ve.i {
-            return Err(v.invalid(
-                "vehicle.ix",
-                &format!(
-                    "<= 2 * vehicle.i = {} (triangle inequality of the inertia tensor)",
-                    2.0 * ve.i
-                ),
-                ve.ix,
-            ));
-        }
-        v.positive("vehicle.reference_area", ve.reference_area)?;
-        v.positive("vehicle.reference_length", ve.reference_length)?;
-        if let Some(mass) = ve.mass {
-            v.positive("vehicle.mass", mass)?;
-        }
-        if let Some(iyy) = ve.iyy {
-            v.positive("vehicle.iyy", iyy)?;
-        }
-        if let Some(izz) = ve.izz {
-            v.positive("vehicle.izz", izz)?;
-        }
-        v.finite("vehicle.ixy", ve.ixy)?;
-        v.finite("vehicle.ixz", ve.ixz)?;
-        v.finite("vehicle.iyz", ve.iyz)?;
-        bridge::inertia(self).validate().map_err(|source| CaseError::Sixdof {
-            path: path.to_owned(),
-            context: "vehicle: the 6-DOF inertia tensor (ix, iyy, izz, ixy, ixz, iyz) is not physical",
-            source,
-        })?;
-        let a = &self.aero;
-        v.finite("aero.cm_alpha", a.cm_alpha)?;
-        v.finite("aero.cm_q_plus_alphadot", a.cm_q_plus_alphadot)?;
-        v.finite("aero.cm_pbeta", a.cm_pbeta)?;
-        v.finite("aero.cm_delta", a.cm_delta)?;
-        v.within("aero.delta_deg", a.delta_deg, -90.0, 90.0)?;
-        v.finite("aero.phi_delta_deg", a.phi_delta_deg)?;
-        v.finite("aero.cm_alpha3", a.cm_alpha3)?;
-        v.finite("aero.cl_p", a.cl_p)?;
-        v.finite("aero.cl_delta", a.cl_delta)?;
-        v.within("aero.fin_cant_deg", a.fin_cant_deg, -90.0, 90.0)?;
-        v.finite("aero.cn_alpha", a.cn_alpha)?;
-        v.finite("aero.c_axial", a.c_axial)?;
-        if (a.cn_alpha != 0.0 || a.c_axial != 0.0) && ve.mass.is_none() {
-            return Err(v.invalid(
-                "vehicle.mass",
-                "given (> 0) when aero.cn_alpha or aero.c_axial is non-zero",
-                "nothing",
-            ));
-        }
-        let f = &self.flight;
-        v.positive("flight.speed", f.speed)?;
-        v.finite("flight.spin_rad_s", f.spin_rad_s)?;
-        v.within("flight.flight_path_deg", f.flight_path_deg, -90.0, 90.0)?;
-        v.finite("flight.altitude", f.altitude)?;
-        match (self.sixdof.dynamic_pressure, f.dynamic_pressure) {
-            (DynamicPressureMode::Constant, Some(q)) => v.positive("flight.dynamic_pressure", q)?,
+        match (self.sixdof.dynamic_pressure, self.flight.dynamic_pressure) {
             (DynamicPressureMode::Constant, None) => {
-                return Err(v.invalid(
+                return Err(v.invalid_text(
                     "flight.dynamic_pressure",
                     "given (> 0) when sixdof.dynamic_pressure = \"constant\" (the default)",
                     "nothing",
@@ -96,34 +48,18 @@ impl Case {
                     q,
                 ));
             }
-            (DynamicPressureMode::Atmosphere, None) => {
-                let h_m = f.altitude * self.units.metres_per_length();
-                if !(sixdof::atmosphere::H_MIN_M..=sixdof::atmosphere::H_MAX_M).contains(&h_m) {
-                    return Err(v.invalid(
-                        "flight.altitude",
-                        "within the ISA 1976 model's -1000 m to 20000 m",
-                        f.altitude,
-                    ));
-                }
-            }
+            _ => {}
         }
-        bridge::integrator(self).validate().map_err(|e| match e {
-            sixdof::SixdofError::InvalidInput {
-                quantity,
-                rule,
-                value,
-            } => v.invalid(&format!("sixdof.{quantity}"), rule, value),
-            other => CaseError::Sixdof {
-                path: path.to_owned(),
-                context: "[sixdof]",
-                source: other,
-            },
-        })?;
-        let ic = &self.initial;
-        v.within("initial.alpha_deg", ic.alpha_deg, -90.0, 90.0)?;
-        v.within("initial.beta_deg", ic.beta_deg, -90.0, 90.0)?;
-        v.finite("initial.alpha_dot_deg_s", ic.alpha_dot_deg_s)?;
-        v.finite("initial.beta_dot_deg_s", ic.beta_dot_deg_s)?;
+        if !self.flight.altitude.is_finite() {
+            return Err(v.invalid("flight.altitude", "finite", self.flight.altitude));
+        }
+        bridge::simulation(self)
+            .validate()
+            .map_err(|e| self.sixdof_error(path, e))?;
+        bridge::coefficients(self).map_err(|e| self.theory_error(path, e))?;
+        bridge::initial_yaw(self)
+            .validate()
+            .map_err(|e| self.theory_error(path, e))?;
         if let Some(check) = &self.check {
             v.positive("check.max_rel", check.max_rel)?;
             if let Some(limit) = check.max_abs_deg {
@@ -139,8 +75,173 @@ impl Case {
         self.grid_with(path, None, None)?;
         Ok(())
     }
+
+    /// The case field (and its value as written) of a 6-DOF quantity.
+    fn sixdof_field(&self, q: sixdof::Quantity) -> (&'static str, f64) {
+        use sixdof::Quantity as Q;
+        let (ve, a, f, i, s) = (
+            &self.vehicle,
+            &self.aero,
+            &self.flight,
+            &self.initial,
+            &self.sixdof,
+        );
+        match q {
+            Q::Mass => ("vehicle.mass", ve.mass.unwrap_or(f64::NAN)),
+            Q::Ixx => ("vehicle.ix", ve.ix),
+            Q::Iyy => ve.iyy.map_or(("vehicle.i", ve.i), |x| ("vehicle.iyy", x)),
+            Q::Izz => ve.izz.map_or(("vehicle.i", ve.i), |x| ("vehicle.izz", x)),
+            Q::Ixy => ("vehicle.ixy", ve.ixy),
+            Q::Ixz => ("vehicle.ixz", ve.ixz),
+            Q::Iyz => ("vehicle.iyz", ve.iyz),
+            Q::ReferenceArea => ("vehicle.reference_area", ve.reference_area),
+            Q::ReferenceLength => ("vehicle.reference_length", ve.reference_length),
+            Q::DynamicPressure => (
+                "flight.dynamic_pressure",
+                f.dynamic_pressure.unwrap_or(f64::NAN),
+            ),
+            Q::Speed | Q::InitialSpeed => ("flight.speed", f.speed),
+            Q::LaunchAltitude => ("flight.altitude", f.altitude),
+            Q::CmAlpha => ("aero.cm_alpha", a.cm_alpha),
+            Q::CmAlpha3 => ("aero.cm_alpha3", a.cm_alpha3),
+            Q::CmQPlusAlphadot => ("aero.cm_q_plus_alphadot", a.cm_q_plus_alphadot),
+            Q::CmPbeta => ("aero.cm_pbeta", a.cm_pbeta),
+            Q::CmDelta => ("aero.cm_delta", a.cm_delta),
+            Q::Delta => ("aero.delta_deg", a.delta_deg),
+            Q::PhiDelta => ("aero.phi_delta_deg", a.phi_delta_deg),
+            Q::ClP => ("aero.cl_p", a.cl_p),
+            Q::ClDelta => ("aero.cl_delta", a.cl_delta),
+            Q::FinCant => ("aero.fin_cant_deg", a.fin_cant_deg),
+            Q::CnAlpha => ("aero.cn_alpha", a.cn_alpha),
+            Q::CAxial => ("aero.c_axial", a.c_axial),
+            Q::FlightPathAngle => ("flight.flight_path_deg", f.flight_path_deg),
+            Q::Alpha0 => ("initial.alpha_deg", i.alpha_deg),
+            Q::Beta0 => ("initial.beta_deg", i.beta_deg),
+            Q::Alpha0Dot => ("initial.alpha_dot_deg_s", i.alpha_dot_deg_s),
+            Q::Beta0Dot => ("initial.beta_dot_deg_s", i.beta_dot_deg_s),
+            Q::Spin => ("flight.spin_rad_s", f.spin_rad_s),
+            Q::Rtol => ("sixdof.rtol", s.rtol),
+            Q::Atol => ("sixdof.atol", s.atol),
+            Q::MaxSteps => ("sixdof.max_steps", f64::from(s.max_steps)),
+            Q::Rk4StepsPerOutput => (
+                "sixdof.rk4_steps_per_output",
+                f64::from(s.rk4_steps_per_output),
+            ),
+        }
+    }
+
+    /// The case field (and its value as written) of a theory quantity. The
+    /// dimensional derivatives are named by the coefficient they come from.
+    fn theory_field(&self, q: tricyclic::Quantity) -> (&'static str, f64) {
+        use tricyclic::Quantity as Q;
+        let (ve, a, f, i) = (&self.vehicle, &self.aero, &self.flight, &self.initial);
+        match q {
+            Q::Ix => ("vehicle.ix", ve.ix),
+            Q::I => ("vehicle.i", bridge::transverse_inertia(self)),
+            Q::MAlpha | Q::CmAlpha => ("aero.cm_alpha", a.cm_alpha),
+            Q::MQa | Q::CmQPlusAlphadot => ("aero.cm_q_plus_alphadot", a.cm_q_plus_alphadot),
+            Q::MPb | Q::CmPbeta => ("aero.cm_pbeta", a.cm_pbeta),
+            Q::MDelta | Q::CmDelta => ("aero.cm_delta", a.cm_delta),
+            Q::P => ("flight.spin_rad_s", f.spin_rad_s),
+            Q::Delta => ("aero.delta_deg", a.delta_deg),
+            Q::PhiDelta => ("aero.phi_delta_deg", a.phi_delta_deg),
+            Q::DynamicPressure => (
+                "flight.dynamic_pressure",
+                bridge::launch_dynamic_pressure(self),
+            ),
+            Q::Speed => ("flight.speed", f.speed),
+            Q::ReferenceArea => ("vehicle.reference_area", ve.reference_area),
+            Q::ReferenceLength => ("vehicle.reference_length", ve.reference_length),
+            // The equivalent trim p^2 (-Ixz + i Ixy) of the products of inertia.
+            Q::ExtraMomentRe => ("vehicle.ixz", ve.ixz),
+            Q::ExtraMomentIm => ("vehicle.ixy", ve.ixy),
+            Q::Alpha0 => ("initial.alpha_deg", i.alpha_deg),
+            Q::Beta0 => ("initial.beta_deg", i.beta_deg),
+            Q::Alpha0Dot => ("initial.alpha_dot_deg_s", i.alpha_dot_deg_s),
+            Q::Beta0Dot => ("initial.beta_dot_deg_s", i.beta_dot_deg_s),
+        }
+    }
+
+    /// A 6-DOF validation error as a case error naming the field.
+    pub(crate) fn sixdof_error(&self, path: &Path, e: sixdof::SixdofError) -> CaseError {
+        use sixdof::{Quantity as Q, SixdofError as E};
+        let v = Validator::new(path);
+        match e {
+            E::InvalidInput { quantity, rule, .. } => {
+                let (field, value) = self.sixdof_field(quantity);
+                v.invalid(field, rule, value)
+            }
+            E::ForcesNeedMass { .. } => v.invalid_text(
+                "vehicle.mass",
+                "given (> 0) when aero.cn_alpha or aero.c_axial is non-zero",
+                "nothing",
+            ),
+            E::LaunchAltitude {
+                launch_altitude, ..
+            } => v.invalid(
+                "flight.altitude",
+                "within the ISA 1976 model's -1000 m to 20000 m",
+                launch_altitude,
+            ),
+            E::TriangleInequality(_)
+                if self.vehicle.ixy == 0.0
+                    && self.vehicle.ixz == 0.0
+                    && self.vehicle.iyz == 0.0 =>
+            {
+                // Without products the principal moments are ix, iyy, izz:
+                // name the one that exceeds the sum of the other two.
+                let j = bridge::inertia(self);
+                let named = [
+                    (Q::Ixx, j.ixx, j.iyy + j.izz),
+                    (Q::Iyy, j.iyy, j.ixx + j.izz),
+                    (Q::Izz, j.izz, j.ixx + j.iyy),
+                ];
+                let (q, _, others) = named
+                    .into_iter()
+                    .max_by(|a, b| (a.1 - a.2).total_cmp(&(b.1 - b.2)))
+                    .unwrap_or(named[0]);
+                let (field, value) = self.sixdof_field(q);
+                v.invalid(
+                    field,
+                    &format!(
+                        "<= the sum of the other two moments of inertia, {} (the triangle inequality of the inertia tensor)",
+                        Num(others)
+                    ),
+                    value,
+                )
+            }
+            E::NotPositiveDefinite(_) | E::TriangleInequality(_) | E::NearSingularInertia(_) => {
+                CaseError::Sixdof {
+                    path: path.to_owned(),
+                    context: "vehicle: the 6-DOF inertia tensor (ix, iyy, izz, ixy, ixz, iyz) is not physical",
+                    reason: e,
+                }
+            }
+            E::Run(_) => CaseError::Sixdof {
+                path: path.to_owned(),
+                context: "the 6-DOF run",
+                reason: e,
+            },
+        }
+    }
+
+    /// A theory error as a case error: an input rule names its field; any
+    /// other (double root, resonance) says the theory has no solution.
+    pub(crate) fn theory_error(&self, path: &Path, e: tricyclic::TricyclicError) -> CaseError {
+        match e {
+            tricyclic::TricyclicError::InvalidInput { quantity, rule, .. } => {
+                let (field, value) = self.theory_field(quantity);
+                Validator::new(path).invalid(field, rule, value)
+            }
+            other => CaseError::Theory {
+                path: path.to_owned(),
+                reason: other,
+            },
+        }
+    }
 }
 
+/// Builds [`CaseError::Invalid`] for one file.
 pub(crate) struct Validator<'a> {
     path: &'a Path,
 }
@@ -150,7 +251,19 @@ impl<'a> Validator<'a> {
         Self { path }
     }
 
-    pub(crate) fn invalid(&self, field: &str, rule: &str, value: impl fmt::Display) -> CaseError {
+    /// `field must be rule, got value`, the value in its shortest form (in
+    /// exponent form when extreme, never hundreds of digits).
+    pub(crate) fn invalid(&self, field: &str, rule: &str, value: f64) -> CaseError {
+        self.invalid_text(field, rule, Num(value))
+    }
+
+    /// `field must be rule, got value` for a value that is not a number.
+    pub(crate) fn invalid_text(
+        &self,
+        field: &str,
+        rule: &str,
+        value: impl std::fmt::Display,
+    ) -> CaseError {
         CaseError::Invalid {
             path: self.path.to_owned(),
             field: field.to_owned(),
@@ -159,33 +272,11 @@ impl<'a> Validator<'a> {
         }
     }
 
-    pub(crate) fn finite(&self, field: &str, value: f64) -> Result<(), CaseError> {
-        if value.is_finite() {
-            Ok(())
-        } else {
-            Err(self.invalid(field, "finite", value))
-        }
-    }
-
     pub(crate) fn positive(&self, field: &str, value: f64) -> Result<(), CaseError> {
         if value.is_finite() && value > 0.0 {
             Ok(())
         } else {
             Err(self.invalid(field, "> 0", value))
-        }
-    }
-
-    pub(crate) fn within(
-        &self,
-        field: &str,
-        value: f64,
-        lo: f64,
-        hi: f64,
-    ) -> Result<(), CaseError> {
-        if value.is_finite() && value > lo && value < hi {
-            Ok(())
-        } else {
-            Err(self.invalid(field, &format!("strictly between {lo} and {hi}"), value))
         }
     }
 }

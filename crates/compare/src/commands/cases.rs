@@ -285,7 +285,10 @@ pub fn check(args: &CheckArgs) -> Result<ExitCode> {
             Ok(true) => {}
             Ok(false) => failed += 1,
             Err(e) => {
-                println!("FAIL {}: {e:#}", path.display());
+                // The verdict on stdout; the reason, as every command gives
+                // it, on stderr.
+                println!("FAIL {}: not compared: {}", path.display(), first_line(&e));
+                eprintln!("tricyclic-compare: error: {e:#}");
                 failed += 1;
             }
         }
@@ -296,6 +299,16 @@ pub fn check(args: &CheckArgs) -> Result<ExitCode> {
         println!("{failed} of {} cases fail", args.cases.len());
     }
     Ok(exit_code(failed))
+}
+
+/// The error's message without the file it names first (which the verdict
+/// line gives already).
+fn first_line(e: &anyhow::Error) -> String {
+    let text = format!("{e:#}");
+    let line = text.lines().next().unwrap_or_default();
+    line.split_once(": ")
+        .map_or(line, |(_, rest)| rest)
+        .to_owned()
 }
 
 /// `arms`: the arm diagram of one case at one time.

@@ -66,7 +66,7 @@ pub fn checked_range(lo: f64, hi: f64) -> Result<Range<f64>> {
     let size = lo.abs().max(hi.abs());
     if size > MAX_COORDINATE {
         bail!(
-            "nothing meaningful to draw: the values reach {size:e}, beyond {MAX_COORDINATE:e} (the motion grows without bound)"
+            "nothing meaningful to draw: the values reach {size:e}, beyond {MAX_COORDINATE:e}, more than a figure can show"
         );
     }
     let min_half = 1e-9 * size;
@@ -74,6 +74,27 @@ pub fn checked_range(lo: f64, hi: f64) -> Result<Range<f64>> {
         let c = 0.5 * (lo + hi);
         let half = min_half.max(1e-12);
         return Ok(c - half..c + half);
+    }
+    Ok(lo..hi)
+}
+
+/// `lo..hi` for a logarithmic axis, if it can be drawn: finite, positive,
+/// within 1e-300 to 1e300, and at least a factor 1.01 wide (a narrower
+/// range is widened about its geometric centre).
+pub fn checked_log_range(lo: f64, hi: f64) -> Result<Range<f64>> {
+    if !(lo.is_finite() && hi.is_finite() && lo > 0.0 && hi > 0.0) {
+        bail!(
+            "nothing meaningful to draw: a logarithmic axis needs finite values > 0, got {lo:e} to {hi:e}"
+        );
+    }
+    if lo < 1e-300 || hi > 1e300 {
+        bail!(
+            "nothing meaningful to draw: a logarithmic axis from {lo:e} to {hi:e} is beyond 1e-300 to 1e300"
+        );
+    }
+    if hi / lo < 1.01 {
+        let c = (lo * hi).sqrt();
+        return Ok(c / 1.005..c * 1.005);
     }
     Ok(lo..hi)
 }
@@ -179,5 +200,11 @@ mod tests {
         let r = checked_range(1e10, 1e10).unwrap();
         assert!(r.end - r.start >= 1.0 && r.start < 1e10 && r.end > 1e10);
         assert_eq!(checked_range(-1.0, 2.0).unwrap(), -1.0..2.0);
+        assert!(checked_log_range(0.0, 1.0).is_err());
+        assert!(checked_log_range(1e-310, 1.0).is_err());
+        assert!(checked_log_range(1.0, f64::INFINITY).is_err());
+        let r = checked_log_range(2.0, 2.0).unwrap();
+        assert!(r.start < 2.0 && r.end > 2.0);
+        assert_eq!(checked_log_range(1e-3, 10.0).unwrap(), 1e-3..10.0);
     }
 }

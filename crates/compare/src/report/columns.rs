@@ -22,13 +22,17 @@ pub fn defined(x: f64) -> Option<f64> {
     x.is_finite().then_some(x)
 }
 
-/// A number as a CSV cell: its shortest round-trip decimal form, or empty
-/// when it is not finite.
+/// A number as a CSV cell: its shortest round-trip decimal form, in
+/// exponent form only when it would otherwise take more than about 40
+/// digits (|x| < 1e-20 or >= 1e21), or empty when it is not finite.
 pub fn cell(x: f64) -> String {
-    if x.is_finite() {
-        x.to_string()
-    } else {
+    let a = x.abs();
+    if !x.is_finite() {
         String::new()
+    } else if a != 0.0 && !(1e-20..1e21).contains(&a) {
+        format!("{x:e}")
+    } else {
+        x.to_string()
     }
 }
 
@@ -275,5 +279,11 @@ mod tests {
         }
         assert_eq!(opt_cell(None), "");
         assert_eq!(cell(0.25), "0.25");
+        assert_eq!(cell(1e308), "1e308");
+        assert_eq!(cell(5e-324), "5e-324");
+        assert_eq!(
+            cell(3.1878858520681483e-17),
+            "0.000000000000000031878858520681483"
+        );
     }
 }

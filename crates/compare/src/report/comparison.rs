@@ -255,7 +255,7 @@ impl Comparison {
         )
         .map_err(|source| CaseError::Theory {
             path: path.to_owned(),
-            source,
+            reason: source.into(),
         })?;
         let run = run_sixdof(&self.case, path, &fine)?;
         Ok((fine, run))

@@ -89,7 +89,7 @@ pub struct SixdofReport {
     /// Case description.
     pub description: String,
     /// Integration method.
-    pub method: sixdof::Method,
+    pub method: sixdof::IntegrationMethod,
     /// Relative tolerance.
     pub rtol: f64,
     /// Absolute tolerance (scaled state).
@@ -243,16 +243,11 @@ pub fn write_history_csv(run: &Run, out: impl Write) -> std::io::Result<()> {
 
 /// Runs the 6-DOF of `case` on `grid`, with errors that name the file.
 pub fn run_sixdof(case: &Case, path: &Path, grid: &TimeGrid) -> Result<Run, CaseError> {
-    let output = sixdof::OutputGrid {
-        t0_s: grid.t0_s(),
-        dt_s: grid.dt_s(),
-        len: grid.len(),
-    };
     bridge::simulation(case)
-        .run(&output)
+        .run(grid)
         .map_err(|source| CaseError::Sixdof {
             path: path.to_owned(),
             context: "the 6-DOF run",
-            source,
+            reason: source,
         })
 }

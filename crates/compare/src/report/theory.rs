@@ -26,6 +26,7 @@
 
 use super::columns::{defined, text};
 use crate::case::{Case, CaseError, bridge};
+use flight::Num;
 use num_complex::Complex64;
 use serde::Serialize;
 use std::fmt::Write as _;
@@ -204,7 +205,10 @@ impl TheoryReport {
         let _ = writeln!(
             s,
             "derivatives M_alpha = {:.6}  M_qa = {:.6}  M_pb = {:.6}  M_delta = {:.6}",
-            d.m_alpha, d.m_qa, d.m_pb, d.m_delta
+            Num(d.m_alpha),
+            Num(d.m_qa),
+            Num(d.m_pb),
+            Num(d.m_delta)
         );
         let _ = writeln!(s);
         let _ = writeln!(s, "mode              lambda (1/s)      w (rad/s)   damped");
@@ -245,7 +249,7 @@ impl TheoryReport {
             "stability   S_g = {}  tau = {}  R^2 = {:.6} 1/s^2",
             opt(self.s_g, 6),
             opt(self.tau, 6),
-            self.r_squared_per_s2
+            Num(self.r_squared_per_s2)
         );
         let _ = writeln!(
             s,
@@ -309,7 +313,7 @@ pub fn solve(
 ) -> Result<(Coefficients, Solution), CaseError> {
     let theory = |source| CaseError::Theory {
         path: path.to_owned(),
-        source,
+        reason: source,
     };
     let coefficients = bridge::coefficients(case).map_err(theory)?;
     let solution =

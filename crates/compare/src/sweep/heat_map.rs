@@ -3,7 +3,7 @@
 //! either side of it, and a colour bar in rel_max values.
 
 use super::plots::{REPORT_AGREEMENT, Table, levels, percent, short};
-use crate::plot::plot_err;
+use crate::plot::{checked_log_range, plot_err};
 use anyhow::Result;
 use plotters::prelude::*;
 use plotters::style::text_anchor::{HPos, Pos, VPos};
@@ -151,7 +151,7 @@ fn colour_bar(
         .margin_bottom(60)
         .margin_left(8)
         .margin_right(72)
-        .build_cartesian_2d(0.0..1.0, (v0..v1).log_scale())
+        .build_cartesian_2d(0.0..1.0, checked_log_range(v0, v1)?.log_scale())
         .map_err(plot_err)?;
     const STEPS: usize = 200;
     let at = |k: usize| 10f64.powf(lo + (hi - lo) * k as f64 / STEPS as f64);

@@ -16,7 +16,7 @@
 //!
 //! Failed points are left out (gaps in a line, grey cells in a map).
 
-use crate::plot::{COLORS, legend, plot_err};
+use crate::plot::{COLORS, checked_log_range, checked_range, legend, plot_err};
 use anyhow::{Context, Result, anyhow};
 use plotters::prelude::*;
 use std::collections::BTreeMap;
@@ -53,8 +53,25 @@ impl Table {
     }
 }
 
-fn write_svg(file: &Path, svg: &str) -> Result<()> {
-    super::journal::write_atomic(file, |w| Ok(w.write_all(svg.as_bytes())?))
+/// Writes the figure `make` draws to `file`. A figure that cannot be drawn
+/// (every point failed, values beyond what an axis can show) is a note on
+/// stderr, not a failure of the sweep, whose points.csv is complete; an
+/// earlier figure of that name is removed, so that none is left stale.
+fn figure(file: &Path, make: impl FnOnce() -> Result<String>) -> Result<()> {
+    match make() {
+        Ok(svg) => crate::output::write_text(file, &svg),
+        Err(e) => {
+            eprintln!(
+                "tricyclic-compare: note: {}: not drawn: {e:#}",
+                file.display()
+            );
+            match std::fs::remove_file(file) {
+                Err(e) if e.kind() != std::io::ErrorKind::NotFound => Err(e)
+                    .with_context(|| format!("{}: cannot remove the stale figure", file.display())),
+                _ => Ok(()),
+            }
+        }
+    }
 }
 
 /// Draws the figures of the sweep in `dir` for `method`; writes nothing when
@@ -96,16 +113,18 @@ pub fn draw(dir: &Path, method: &Method) -> Result<()> {
                 ("rms_deg", false),
             ] {
                 let series = one_axis_series(&table, *x, &text, &m, metric)?;
-                let svg = line_plot(&table.header[*x], metric, &series, mark)?;
-                write_svg(&dir.join(format!("{metric}.svg")), &svg)?;
+                figure(&dir.join(format!("{metric}.svg")), || {
+                    line_plot(&table.header[*x], metric, &series, mark)
+                })?;
             }
         }
         [x, y] if text.is_empty() => {
             let col = table
                 .col(&format!("{m}_rel_max"))
                 .ok_or_else(|| anyhow!("no {m}_rel_max column"))?;
-            let svg = super::heat_map::heat_map(&table, *x, *y, col, method)?;
-            write_svg(&dir.join("rel_max_map.svg"), &svg)?;
+            figure(&dir.join("rel_max_map.svg"), || {
+                super::heat_map::heat_map(&table, *x, *y, col, method)
+            })?;
         }
         _ => {}
     }
@@ -126,12 +145,13 @@ pub fn draw(dir: &Path, method: &Method) -> Result<()> {
         if pts.len() >= 2 {
             let mut sorted = pts;
             sorted.sort_by(|a, b| a.0.total_cmp(&b.0));
-            let svg = scatter_log(
-                "relative coefficient change per nutation period",
-                &format!("{} rel_max", method.name()),
-                &sorted,
-            )?;
-            write_svg(&dir.join("rel_max_vs_coefficient_change.svg"), &svg)?;
+            figure(&dir.join("rel_max_vs_coefficient_change.svg"), || {
+                scatter_log(
+                    "relative coefficient change per nutation period",
+                    &format!("{} rel_max", method.name()),
+                    &sorted,
+                )
+            })?;
         }
     }
     Ok(())
@@ -165,8 +185,8 @@ fn scatter_log(x_name: &str, y_name: &str, pts: &[(f64, Option<f64>)]) -> Result
             .x_label_area_size(44)
             .y_label_area_size(80)
             .build_cartesian_2d(
-                (x0 / 1.5..x1 * 1.5).log_scale(),
-                (y0 / 1.5..y1 * 1.5).log_scale(),
+                checked_log_range(x0 / 1.5, x1 * 1.5)?.log_scale(),
+                checked_log_range(y0 / 1.5, y1 * 1.5)?.log_scale(),
             )
             .map_err(plot_err)?;
         chart
@@ -320,7 +340,10 @@ fn line_plot(x_name: &str, metric: &str, series: &Series, mark_report: bool) -> 
             .margin(16)
             .x_label_area_size(44)
             .y_label_area_size(80)
-            .build_cartesian_2d(x0..x1, (y0..y1).log_scale())
+            .build_cartesian_2d(
+                checked_range(x0, x1)?,
+                checked_log_range(y0, y1)?.log_scale(),
+            )
             .map_err(plot_err)?;
         chart
             .configure_mesh()

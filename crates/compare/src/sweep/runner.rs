@@ -232,7 +232,7 @@ fn coefficient_change_per_period(cmp: &Comparison) -> f64 {
 fn value_text(v: &toml::Value) -> String {
     match v {
         toml::Value::String(s) => s.clone(),
-        toml::Value::Float(x) => x.to_string(),
+        toml::Value::Float(x) => crate::report::columns::cell(*x),
         other => other.to_string(),
     }
 }

@@ -2,6 +2,7 @@
 //! [`Axis`]) and [`Sampling`], with the checks that need no base case.
 
 use super::{MAX_POINTS, MAX_SAMPLE_VALUES, MAX_SAMPLES};
+use flight::Num;
 use serde::{Deserialize, Serialize};
 use std::path::PathBuf;
 use tricyclic::Method;
@@ -101,10 +102,14 @@ fn count(path: &str, kind: &str, num: u64) -> Result<usize, String> {
     Ok(num as usize)
 }
 
+/// A range's bounds: finite, and so is the span between them (a range from
+/// -1e308 to 1e308 has an infinite span, and its values would not be finite).
 fn finite(path: &str, kind: &str, a: f64, b: f64) -> Result<(), String> {
-    if !(a.is_finite() && b.is_finite()) {
+    if !(a.is_finite() && b.is_finite() && (b - a).is_finite()) {
         return Err(format!(
-            "axis `{path}`: {kind} bounds must be finite, got {a} and {b}"
+            "axis `{path}`: {kind} bounds and the span between them must be finite, got {} and {}",
+            Num(a),
+            Num(b)
         ));
     }
     Ok(())
@@ -131,6 +136,15 @@ impl TryFrom<RawAxis> for AxisSpec {
             if v.is_empty() {
                 return Err(format!("axis `{path}`: values is empty"));
             }
+            if let Some(x) = v
+                .iter()
+                .find_map(|x| x.as_float().filter(|x| !x.is_finite()))
+            {
+                return Err(format!(
+                    "axis `{path}`: every value must be finite, got {}",
+                    Num(x)
+                ));
+            }
             Axis::Values(v)
         } else if let Some((start, stop, num)) = raw.linspace {
             finite(&path, "linspace", start, stop)?;
@@ -140,7 +154,9 @@ impl TryFrom<RawAxis> for AxisSpec {
             finite(&path, "logspace", start, stop)?;
             if !(start > 0.0 && stop > 0.0) {
                 return Err(format!(
-                    "axis `{path}`: logspace start and stop must be > 0, got {start} and {stop}"
+                    "axis `{path}`: logspace start and stop must be > 0, got {} and {}",
+                    Num(start),
+                    Num(stop)
                 ));
             }
             let num = count(&path, "logspace", num)?;
@@ -154,7 +170,9 @@ impl TryFrom<RawAxis> for AxisSpec {
             finite(&path, kind, low, high)?;
             if low >= high {
                 return Err(format!(
-                    "axis `{path}`: {kind} needs low < high, got [{low}, {high}]"
+                    "axis `{path}`: {kind} needs low < high, got [{}, {}]",
+                    Num(low),
+                    Num(high)
                 ));
             }
             if kind == "random" {

@@ -3,8 +3,8 @@
 #![allow(dead_code)]
 
 use sixdof::{
-    Aerodynamics, DynamicPressure, Environment, InertiaTensor, InitialConditions, IntegratorConfig,
-    OutputGrid, Reference, Simulation, Units, Vehicle,
+    Aerodynamics, Body, DynamicPressure, Environment, InertiaTensor, IntegratorConfig, Launch,
+    Reference, Simulation, TimeGrid, Units,
 };
 
 pub const Q: f64 = 400.35;
@@ -14,8 +14,8 @@ pub const P: f64 = 37.7;
 /// Table I: tricyclic case when `delta_deg` = 2, epicyclic when 0.
 pub fn table1(delta_deg: f64, alpha0_deg: f64, gravity: bool) -> Simulation {
     Simulation {
-        vehicle: Vehicle {
-            mass: 1.0,
+        vehicle: Body {
+            mass: Some(1.0),
             inertia: InertiaTensor::axisymmetric(3.37, 101.0),
             reference: Reference {
                 area: 0.442,
@@ -37,7 +37,7 @@ pub fn table1(delta_deg: f64, alpha0_deg: f64, gravity: bool) -> Simulation {
                 speed: V,
             },
         },
-        initial: InitialConditions {
+        initial: Launch {
             speed: V,
             flight_path_rad: 1f64.to_radians(),
             alpha_rad: alpha0_deg.to_radians(),
@@ -61,10 +61,6 @@ pub fn torque_free(inertia: InertiaTensor, rates: [f64; 3], rtol: f64) -> Simula
     sim
 }
 
-pub fn grid(t_end_s: f64, dt_s: f64) -> OutputGrid {
-    OutputGrid {
-        t0_s: 0.0,
-        dt_s,
-        len: (t_end_s / dt_s).round() as usize + 1,
-    }
+pub fn grid(t_end_s: f64, dt_s: f64) -> TimeGrid {
+    TimeGrid::with_len(0.0, dt_s, (t_end_s / dt_s).round() as usize + 1).expect("a valid test grid")
 }
