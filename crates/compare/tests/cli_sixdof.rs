@@ -50,7 +50,7 @@ fn sixdof_csv_columns_and_grid() {
         assert_eq!(row[0], k as f64 * 0.01);
     }
     assert!((rows[0][1] - 10.0).abs() < 1e-12 && rows[0][2].abs() < 1e-12);
-    // SPEC section 2: from alpha = 10 deg, beta = 0, beta first grows positive.
+    // docs/model.md §2: from alpha = 10 deg, beta = 0, beta first grows positive.
     assert!(rows[1][2] > 0.0, "beta(0.01) = {}", rows[1][2]);
 }
 

@@ -1,4 +1,4 @@
-//! Aerodynamic moments and forces in body axes (SPEC section 6).
+//! Aerodynamic moments and forces in body axes (docs/model.md §11).
 //!
 //! With the air velocity (u, v, w) in body axes, speed V_s = |(u, v, w)|, the
 //! total angle alpha_t = atan2(sqrt(v^2 + w^2), u), the dynamic pressure q'
@@ -17,7 +17,7 @@
 //!
 //! In the small-angle limit (w, -v)/V_s = (alpha, -beta) and these are the
 //! theory's moments -i M_alpha xi + M_qa mu + M_pb p xi + M_delta delta
-//! e^{i phi_delta} (SPEC section 3), term for term.
+//! e^{i phi_delta} (docs/model.md §3), term for term.
 //!
 //! The angle law f sets how the static moment grows with the angle:
 //! `linear-total-angle`, f = alpha_t / sin(alpha_t), makes it linear in

@@ -1,4 +1,4 @@
-//! Frames and attitude (SPEC section 2 and 6).
+//! Frames and attitude (docs/model.md §2, §9, §10).
 //!
 //! - Inertial axes: X downrange (horizontal), Y right, Z down.
 //! - Body axes: x along the symmetry axis to the nose, y right, z down.
@@ -14,7 +14,7 @@ use num_complex::Complex64;
 
 /// The initial attitude: the velocity `flight_path_rad` above the horizontal,
 /// the body pitched up from it by `alpha_rad` and then yawed by `-beta_rad`
-/// (SPEC section 6), so that the air velocity in body axes is
+/// (docs/model.md §13), so that the air velocity in body axes is
 /// V (cos alpha cos beta, cos alpha sin beta, sin alpha): u = V cos alpha,
 /// w = V sin alpha when beta = 0, and v > 0 for beta > 0.
 pub fn initial_attitude(
@@ -83,7 +83,7 @@ mod tests {
     use super::*;
 
     #[test]
-    fn initial_attitude_gives_the_spec_velocity_components() {
+    fn initial_attitude_gives_the_model_md_section_13_velocity_components() {
         let (gamma, alpha, beta) = (1f64.to_radians(), 10f64.to_radians(), 4f64.to_radians());
         let q = initial_attitude(gamma, alpha, beta);
         let v_i = Vector3::new(gamma.cos(), 0.0, -gamma.sin()) * 5000.0;

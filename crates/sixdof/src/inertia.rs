@@ -2,7 +2,7 @@
 //! matrix (38), and the trim moment a principal-axis tilt is equivalent to.
 //!
 //! Products of inertia are Ixy = sum(m x y), Ixz = sum(m x z),
-//! Iyz = sum(m y z) and enter the tensor with minus signs (SPEC section 6):
+//! Iyz = sum(m y z) and enter the tensor with minus signs (docs/model.md §10):
 //!
 //! ```text
 //!     [  Ixx  -Ixy  -Ixz ]
@@ -36,7 +36,7 @@
 //! ```
 //!
 //! which is exactly the form of the aerodynamic trim M_delta delta
-//! e^{i phi_delta} of SPEC section 3. So a body with products of inertia
+//! e^{i phi_delta} of docs/model.md §3 (the derivation is §15). So a body with products of inertia
 //! behaves, in the linear theory, like a symmetric body with
 //! M_delta delta = p^2 sqrt(Ixy^2 + Ixz^2) and phi_delta = atan2(Ixy, -Ixz).
 //! [`InertiaTensor::equivalent_trim_moment`] returns this complex moment, and

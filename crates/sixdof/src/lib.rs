@@ -7,7 +7,7 @@
 //! atmospheric dynamic pressure, and gravity. It makes none of the theory's
 //! assumptions (small angles, constant coefficients and spin, straight flight
 //! path, no products of inertia). Equation numbers such as (39) are those of
-//! Vaughn (1968); SPEC section 6 defines the model.
+//! Vaughn (1968); docs/model.md §9-§15 defines the model.
 //!
 //! | module | computes |
 //! |---|---|
@@ -38,12 +38,3 @@ pub use integrator::{
 };
 pub use rigid_body::{Body, DynamicPressure, Environment, RigidBody, State};
 pub use simulation::{Launch, Run, Sample, Simulation};
-
-// The names before the renames that keep the crates' names apart; for
-// callers not yet switched over. To be removed.
-#[doc(hidden)]
-pub use integrator::IntegrationMethod as Method;
-#[doc(hidden)]
-pub use rigid_body::Body as Vehicle;
-#[doc(hidden)]
-pub use simulation::Launch as InitialConditions;

@@ -1,5 +1,5 @@
 //! The equations of motion of a rigid body over a flat, non-rotating earth
-//! (SPEC section 6; the report's (37)-(39)).
+//! (docs/model.md §9, §10; the report's (37)-(39)).
 //!
 //! State (14 components, [`State`]):
 //!

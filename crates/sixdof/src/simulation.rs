@@ -1,14 +1,14 @@
 //! A 6-DOF run: the initial state from the aeroballistic initial conditions,
 //! integration on the output grid, and the output in the non-rolling frame.
 //!
-//! # Initial state (SPEC section 6)
+//! # Initial state (docs/model.md §13)
 //!
 //! The velocity points `flight_path` above the horizontal; the body is pitched
 //! up from it by alpha0 and then yawed by -beta0; phi = 0; the body rates are
 //! p0 = spin, q0 = alpha0', r0 = -beta0' (from mu = -i xi', the slow turn of
 //! the flight path by gravity not added).
 //!
-//! # Output (SPEC sections 2 and 6)
+//! # Output (docs/model.md §2, §14)
 //!
 //! With the air velocity (u, v, w) in body axes and its transverse part
 //! turned into the non-rolling frame, v_nr + i w_nr = (v + i w) e^{i phi}:

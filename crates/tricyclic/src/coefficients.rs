@@ -9,7 +9,7 @@
 //! N3 = i M_delta delta e^{i phi_delta} / I                    (75)
 //! ```
 //!
-//! with the dimensional derivatives (SPEC section 3; q' dynamic pressure, S
+//! with the dimensional derivatives (docs/model.md §3; q' dynamic pressure, S
 //! reference area, d reference length, V speed)
 //!
 //! ```text

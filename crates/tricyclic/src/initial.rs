@@ -1,6 +1,6 @@
 //! Initial conditions of the motion.
 //!
-//! The complex yaw is xi = beta + i alpha (SPEC section 2), so
+//! The complex yaw is xi = beta + i alpha (docs/model.md §2), so
 //! xi0 = beta0 + i alpha0 and xi0' = beta0' + i alpha0'. These two numbers fix
 //! the free arms K1, K2 through (88), (89).
 

@@ -66,10 +66,3 @@ pub use motion::{Classification, Shape, Trend};
 pub use roots::Roots;
 pub use solution::{Angles, Solution};
 pub use stability::{ModeStability, Resonance, Stability, Validity};
-
-// The names before the renames that keep the crates' names apart; for
-// callers not yet switched over. To be removed.
-#[doc(hidden)]
-pub use coefficients::SymmetricBody as Vehicle;
-#[doc(hidden)]
-pub use initial::InitialYaw as InitialConditions;

@@ -1,7 +1,7 @@
 //! The report's worked example, Table I: a supersonic fin-stabilised rocket
 //! (US customary units), run as a tricyclic case (delta = 2 deg) and an
 //! epicyclic case (delta = 0), both from alpha0 = 10 deg, beta0 = 0, with
-//! zero initial rates (SPEC section 5).
+//! zero initial rates (docs/model.md §8).
 //!
 //! | quantity | value |
 //! |---|---|

@@ -1,4 +1,4 @@
-//! The report's Table I example and every number it prints (SPEC section 5).
+//! The report's Table I example and every number it prints (docs/model.md §8).
 //!
 //! How the report prints its numbers, found by reproducing them:
 //!
@@ -207,7 +207,7 @@ fn vaughn1968_table1_motion_classes() {
 
 #[test]
 fn vaughn1968_table1_epicyclic_beta_first_grows_positive() {
-    // SPEC section 2: from alpha = 10 deg, beta = 0, beta first grows positive.
+    // docs/model.md §2: from alpha = 10 deg, beta = 0, beta first grows positive.
     // With xi0 = i alpha0, xi0' = 0 and M_pb = 0, (76) gives
     //   xi''(0)  = -N2 xi0 + N3 = i c,  c = (M_alpha alpha0 + M_delta delta)/I,
     //   xi'''(0) = -N1 xi''(0) + i p N3,

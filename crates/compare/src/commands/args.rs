@@ -1,6 +1,10 @@
 //! The command line: every subcommand's arguments, with the help text that
 //! `--help` prints.
 
+// The doc comments are also `--help` text, where `[check]` is a TOML table
+// and `<case name>` a placeholder, not a link or an HTML tag.
+#![allow(rustdoc::broken_intra_doc_links, rustdoc::invalid_html_tags)]
+
 use crate::sweep;
 use clap::{Args, Parser, Subcommand};
 use std::path::PathBuf;

@@ -7,7 +7,7 @@
 //! | [`diagrams`] | the characteristic-motion families (Figures 10 and 11) and the arm diagram (Figure 9) |
 //! | [`patterns`] | the data of Figures 10 and 11, and the `patterns` command's files |
 //!
-//! Every single-panel figure is drawn in one [`Frame`]: title, margins,
+//! Every single-panel figure is drawn in one `Frame`: title, margins,
 //! labelled axes, white background. Its axis ranges pass [`checked_range`]
 //! first, so a motion that has grown without bound, or a range too narrow
 //! for its magnitude, is an error ("nothing meaningful to draw") instead of

@@ -17,7 +17,7 @@ use anyhow::{Context, Result};
 use num_complex::Complex64;
 use std::path::Path;
 use tricyclic::{
-    Classification, Coefficients, DimensionalDerivatives, InitialConditions, Method, Solution,
+    Classification, Coefficients, DimensionalDerivatives, InitialYaw, Method, Solution,
 };
 
 fn undamped(m_alpha: f64, ix: f64, p: f64) -> Result<Coefficients> {
@@ -47,7 +47,7 @@ pub fn figure10() -> Result<Vec<(String, Vec<Complex64>)>> {
     let mut panels = Vec::new();
     for fraction in [0.0, 0.5, 1.0] {
         let beta_dot = fraction * w * 10.0;
-        let ic = InitialConditions::from_degrees(10.0, 0.0, 0.0, beta_dot);
+        let ic = InitialYaw::from_degrees(10.0, 0.0, 0.0, beta_dot);
         let sol = Solution::new(&c, &ic, Method::Exact)?;
         let class = Classification::of(&sol);
         panels.push((
@@ -68,7 +68,7 @@ pub fn figure11() -> Result<Vec<(String, Vec<Complex64>)>> {
         // K1 = i A1, K2 = i A2: xi0 = i (A1 + A2), xi0' = -(w1 A1 + w2 A2).
         let a1 = 10.0 / (1.0 + ratio);
         let a2 = 10.0 - a1;
-        let ic = InitialConditions::from_degrees(a1 + a2, 0.0, 0.0, -(w1 * a1 + w2 * a2));
+        let ic = InitialYaw::from_degrees(a1 + a2, 0.0, 0.0, -(w1 * a1 + w2 * a2));
         let sol = Solution::new(&c, &ic, Method::Exact)?;
         let class = Classification::of(&sol);
         panels.push((

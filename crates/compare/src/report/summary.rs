@@ -8,7 +8,7 @@
 //! for each method M (with `-` written `_`) `M_rel_max`, `M_max_abs_deg`,
 //! `M_rms_deg`, `M_t_at_max_s`, `M_alpha_max_abs_deg`, `M_beta_max_abs_deg`
 //! (empty where the method does not apply or the metric is undefined; see
-//! [`columns`](super::columns) for the one way every output writes an
+//! [`super::columns`] for the one way every output writes an
 //! undefined number).
 
 use super::columns::{self, Indicator, StepColumn, method_columns};

@@ -62,7 +62,7 @@
 //! `failed`) and `message`.
 //!
 //! `DIR/sweep.json` ([`SweepInfo`]) records the sweep's name, its
-//! [fingerprint](fingerprint), point count, shard, axis paths and columns.
+//! [`fingerprint`], point count, shard, axis paths and columns.
 //! Rows are appended and flushed to `DIR/points.journal.csv` as points
 //! finish, after a first line `fingerprint,<16 hex digits>`; `points.csv` is
 //! written from it, sorted, when the sweep is complete, and the journal
