@@ -124,6 +124,23 @@ pub struct RunOutcome {
     pub compared: Vec<Compared>,
 }
 
+/// Writes the four files of a compared case into `dir` (which exists and
+/// is empty): summary.json, history.csv, alpha_beta.svg, error.svg.
+fn write_case_files(cmp: &Comparison, dir: &Path, path: &Path) -> Result<()> {
+    let mut json = serde_json::to_string_pretty(&cmp.summary())?;
+    json.push('\n');
+    std::fs::write(dir.join("summary.json"), json)?;
+    let file = std::fs::File::create(dir.join("history.csv"))?;
+    cmp.write_history_csv(std::io::BufWriter::new(file))?;
+    let fine = cmp.fine_run(path)?;
+    std::fs::write(
+        dir.join("alpha_beta.svg"),
+        plot::comparison::alpha_beta(cmp, &fine)?,
+    )?;
+    std::fs::write(dir.join("error.svg"), plot::comparison::error(cmp, &fine)?)?;
+    Ok(())
+}
+
 /// Compares one case and writes its directory.
 fn run_one(
     path: &Path,
@@ -144,7 +161,7 @@ fn run_one(
     }
     let cmp = Comparison::run(&case, path, method, t_end, dt)?;
     let dir = out.join(&case.name);
-    write_dir_atomic(&dir, |tmp| cmp.write_files(tmp, path))
+    write_dir_atomic(&dir, |tmp| write_case_files(&cmp, tmp, path))
         .with_context(|| format!("{}: cannot write the results", dir.display()))?;
     Ok((cmp.summary(), case.check.map(|c| c.max_rel)))
 }

@@ -17,13 +17,15 @@
 //!   unstable body).
 //! - `alpha_beta.svg`: the report's Figures 5 and 6, alpha against beta.
 //! - `error.svg`: err_deg against time, one line per method.
+//!
+//! (The figures are drawn by `plot::comparison`, which reads a
+//! [`Comparison`]; `commands` writes the four files.)
 
 use super::columns::{defined, text};
 use super::metrics::ErrorMetrics;
 use super::sixdof::run_sixdof;
 use super::theory::{TheoryReport, solve};
 use crate::case::{Case, CaseError, bridge};
-use crate::plot;
 use num_complex::Complex64;
 use serde::Serialize;
 use sixdof::StepStats;
@@ -227,22 +229,6 @@ impl Comparison {
             w.serialize(row)?;
         }
         w.flush()
-    }
-
-    /// Writes the four files into `dir` (which exists and is empty).
-    pub fn write_files(&self, dir: &Path, path: &Path) -> anyhow::Result<()> {
-        let mut json = serde_json::to_string_pretty(&self.summary())?;
-        json.push('\n');
-        std::fs::write(dir.join("summary.json"), json)?;
-        let file = std::fs::File::create(dir.join("history.csv"))?;
-        self.write_history_csv(std::io::BufWriter::new(file))?;
-        let fine = self.fine_run(path)?;
-        std::fs::write(
-            dir.join("alpha_beta.svg"),
-            plot::comparison::alpha_beta(self, &fine)?,
-        )?;
-        std::fs::write(dir.join("error.svg"), plot::comparison::error(self, &fine)?)?;
-        Ok(())
     }
 
     /// The 6-DOF on a grid ten times finer (at most 20,000 points), for smooth lines.

@@ -49,11 +49,16 @@ impl Shard {
     }
 }
 
-impl std::str::FromStr for Shard {
-    type Err = String;
+/// A `--shard` that is not K/N with 0 <= K < N.
+#[derive(Debug, Clone, PartialEq, Eq, thiserror::Error)]
+#[error("a shard is K/N with 0 <= K < N, got `{0}`")]
+pub struct ShardError(pub String);
 
-    fn from_str(s: &str) -> std::result::Result<Self, String> {
-        let bad = || format!("a shard is K/N with 0 <= K < N, got `{s}`");
+impl std::str::FromStr for Shard {
+    type Err = ShardError;
+
+    fn from_str(s: &str) -> std::result::Result<Self, ShardError> {
+        let bad = || ShardError(s.to_owned());
         let (k, n) = s.split_once('/').ok_or_else(bad)?;
         let (k, n): (usize, usize) = (
             k.trim().parse().map_err(|_| bad())?,

@@ -92,33 +92,158 @@ struct RawAxis {
     latin: Option<(f64, f64)>,
 }
 
+/// Why a sweep file's axes or sampling are refused.
+#[derive(Debug, Clone, PartialEq, thiserror::Error)]
+pub enum SpecError {
+    /// A range's `num` outside 1 to [`MAX_POINTS`].
+    #[error("axis `{path}`: {kind} num must be between 1 and {MAX_POINTS}, got {num}")]
+    Count {
+        /// The axis path.
+        path: String,
+        /// `linspace` or `logspace`.
+        kind: &'static str,
+        /// The count given.
+        num: u64,
+    },
+    /// A range bound, or the span between the bounds, is not finite.
+    #[error(
+        "axis `{path}`: {kind} bounds and the span between them must be finite, got {} and {}",
+        Num(*.low),
+        Num(*.high)
+    )]
+    NotFinite {
+        /// The axis path.
+        path: String,
+        /// The kind of range.
+        kind: &'static str,
+        /// The first bound.
+        low: f64,
+        /// The second bound.
+        high: f64,
+    },
+    /// Not exactly one of the five kinds.
+    #[error("axis `{path}`: give exactly one of values, linspace, logspace, random, latin")]
+    OneKind {
+        /// The axis path.
+        path: String,
+    },
+    /// `values = []`.
+    #[error("axis `{path}`: values is empty")]
+    EmptyValues {
+        /// The axis path.
+        path: String,
+    },
+    /// A value that is not finite.
+    #[error("axis `{path}`: every value must be finite, got {}", Num(*.value))]
+    ValueNotFinite {
+        /// The axis path.
+        path: String,
+        /// The value.
+        value: f64,
+    },
+    /// A logspace bound <= 0.
+    #[error(
+        "axis `{path}`: logspace start and stop must be > 0, got {} and {}",
+        Num(*.start),
+        Num(*.stop)
+    )]
+    LogspaceNotPositive {
+        /// The axis path.
+        path: String,
+        /// Start.
+        start: f64,
+        /// Stop.
+        stop: f64,
+    },
+    /// A sampled range with low >= high.
+    #[error("axis `{path}`: {kind} needs low < high, got [{}, {}]", Num(*.low), Num(*.high))]
+    NotIncreasing {
+        /// The axis path.
+        path: String,
+        /// `random` or `latin`.
+        kind: &'static str,
+        /// Low.
+        low: f64,
+        /// High.
+        high: f64,
+    },
+    /// A name that is not one plain path component.
+    #[error(
+        "name `{name}` must be 1 to 255 letters, digits, '.', '_' or '-', not starting with '.'"
+    )]
+    UnsafeName {
+        /// The name.
+        name: String,
+    },
+    /// `axes = []`.
+    #[error("axes must have at least one axis")]
+    NoAxes,
+    /// One path on two axes.
+    #[error("axis `{path}` is given twice")]
+    Twice {
+        /// The path.
+        path: String,
+    },
+    /// One axis's path inside another's.
+    #[error("axes `{first}` and `{second}`: one is inside the other")]
+    Nested {
+        /// The earlier axis.
+        first: String,
+        /// The later axis.
+        second: String,
+    },
+    /// Sampled axes without `[sampling]`.
+    #[error("random and latin axes need a [sampling] table with num and seed")]
+    NoSampling,
+    /// `sampling.num` outside 1 to [`MAX_SAMPLES`].
+    #[error("sampling.num must be between 1 and {MAX_SAMPLES}, got {num}")]
+    SamplingNum {
+        /// The count given.
+        num: u64,
+    },
+    /// More sampled values than [`MAX_SAMPLE_VALUES`].
+    #[error(
+        "sampling.num ({num}) times the {sampled} random and latin axes exceeds \
+         {MAX_SAMPLE_VALUES} sampled values"
+    )]
+    TooManySamples {
+        /// `sampling.num`.
+        num: u64,
+        /// The number of sampled axes.
+        sampled: u64,
+    },
+}
+
 /// A range's `num`, 1 to [`MAX_POINTS`].
-fn count(path: &str, kind: &str, num: u64) -> Result<usize, String> {
+fn count(path: &str, kind: &'static str, num: u64) -> Result<usize, SpecError> {
     if num == 0 || num > MAX_POINTS as u64 {
-        return Err(format!(
-            "axis `{path}`: {kind} num must be between 1 and {MAX_POINTS}, got {num}"
-        ));
+        return Err(SpecError::Count {
+            path: path.to_owned(),
+            kind,
+            num,
+        });
     }
     Ok(num as usize)
 }
 
 /// A range's bounds: finite, and so is the span between them (a range from
 /// -1e308 to 1e308 has an infinite span, and its values would not be finite).
-fn finite(path: &str, kind: &str, a: f64, b: f64) -> Result<(), String> {
+fn finite(path: &str, kind: &'static str, a: f64, b: f64) -> Result<(), SpecError> {
     if !(a.is_finite() && b.is_finite() && (b - a).is_finite()) {
-        return Err(format!(
-            "axis `{path}`: {kind} bounds and the span between them must be finite, got {} and {}",
-            Num(a),
-            Num(b)
-        ));
+        return Err(SpecError::NotFinite {
+            path: path.to_owned(),
+            kind,
+            low: a,
+            high: b,
+        });
     }
     Ok(())
 }
 
 impl TryFrom<RawAxis> for AxisSpec {
-    type Error = String;
+    type Error = SpecError;
 
-    fn try_from(raw: RawAxis) -> Result<Self, String> {
+    fn try_from(raw: RawAxis) -> Result<Self, SpecError> {
         let path = raw.path;
         let given = [
             raw.values.is_some(),
@@ -128,22 +253,17 @@ impl TryFrom<RawAxis> for AxisSpec {
             raw.latin.is_some(),
         ];
         if given.iter().filter(|g| **g).count() != 1 {
-            return Err(format!(
-                "axis `{path}`: give exactly one of values, linspace, logspace, random, latin"
-            ));
+            return Err(SpecError::OneKind { path });
         }
         let axis = if let Some(v) = raw.values {
             if v.is_empty() {
-                return Err(format!("axis `{path}`: values is empty"));
+                return Err(SpecError::EmptyValues { path });
             }
             if let Some(x) = v
                 .iter()
                 .find_map(|x| x.as_float().filter(|x| !x.is_finite()))
             {
-                return Err(format!(
-                    "axis `{path}`: every value must be finite, got {}",
-                    Num(x)
-                ));
+                return Err(SpecError::ValueNotFinite { path, value: x });
             }
             Axis::Values(v)
         } else if let Some((start, stop, num)) = raw.linspace {
@@ -153,11 +273,7 @@ impl TryFrom<RawAxis> for AxisSpec {
         } else if let Some((start, stop, num)) = raw.logspace {
             finite(&path, "logspace", start, stop)?;
             if !(start > 0.0 && stop > 0.0) {
-                return Err(format!(
-                    "axis `{path}`: logspace start and stop must be > 0, got {} and {}",
-                    Num(start),
-                    Num(stop)
-                ));
+                return Err(SpecError::LogspaceNotPositive { path, start, stop });
             }
             let num = count(&path, "logspace", num)?;
             Axis::Logspace { start, stop, num }
@@ -169,11 +285,12 @@ impl TryFrom<RawAxis> for AxisSpec {
             };
             finite(&path, kind, low, high)?;
             if low >= high {
-                return Err(format!(
-                    "axis `{path}`: {kind} needs low < high, got [{}, {}]",
-                    Num(low),
-                    Num(high)
-                ));
+                return Err(SpecError::NotIncreasing {
+                    path,
+                    kind,
+                    low,
+                    high,
+                });
             }
             if kind == "random" {
                 Axis::Random { low, high }
@@ -254,49 +371,44 @@ impl SweepFile {
     /// twice (or inside another axis's path), a `[sampling]` table when
     /// needed and within [`MAX_SAMPLES`] (and [`MAX_SAMPLE_VALUES`] over all
     /// sampled axes).
-    pub fn check(&self) -> Result<(), String> {
+    pub fn check(&self) -> Result<(), SpecError> {
         if !is_safe_name(&self.name) {
-            return Err(format!(
-                "name `{}` must be 1 to 255 letters, digits, '.', '_' or '-', not starting with '.'",
-                self.name
-            ));
+            return Err(SpecError::UnsafeName {
+                name: self.name.clone(),
+            });
         }
         if self.axes.is_empty() {
-            return Err("axes must have at least one axis".to_owned());
+            return Err(SpecError::NoAxes);
         }
         for (i, a) in self.axes.iter().enumerate() {
             for b in &self.axes[..i] {
                 let nested = |p: &str, q: &str| p.starts_with(&format!("{q}."));
                 if a.path == b.path {
-                    return Err(format!("axis `{}` is given twice", a.path));
+                    return Err(SpecError::Twice {
+                        path: a.path.clone(),
+                    });
                 }
                 if nested(&a.path, &b.path) || nested(&b.path, &a.path) {
-                    return Err(format!(
-                        "axes `{}` and `{}`: one is inside the other",
-                        b.path, a.path
-                    ));
+                    return Err(SpecError::Nested {
+                        first: b.path.clone(),
+                        second: a.path.clone(),
+                    });
                 }
             }
         }
         if self.axes.iter().any(|a| a.axis.is_sampled()) {
             let Some(s) = self.sampling else {
-                return Err(
-                    "random and latin axes need a [sampling] table with num and seed".to_owned(),
-                );
+                return Err(SpecError::NoSampling);
             };
             if s.num == 0 || s.num > MAX_SAMPLES as u64 {
-                return Err(format!(
-                    "sampling.num must be between 1 and {MAX_SAMPLES}, got {}",
-                    s.num
-                ));
+                return Err(SpecError::SamplingNum { num: s.num });
             }
             let sampled = self.axes.iter().filter(|a| a.axis.is_sampled()).count() as u64;
             if s.num.saturating_mul(sampled) > MAX_SAMPLE_VALUES as u64 {
-                return Err(format!(
-                    "sampling.num ({}) times the {sampled} random and latin axes exceeds \
-                     {MAX_SAMPLE_VALUES} sampled values",
-                    s.num
-                ));
+                return Err(SpecError::TooManySamples {
+                    num: s.num,
+                    sampled,
+                });
             }
         }
         Ok(())
