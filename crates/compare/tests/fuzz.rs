@@ -30,14 +30,19 @@
 //! - write nothing outside its output directory.
 //!
 //! The mutants are fixed by their seeds (`FUZZ_SEED`, default 0x7121C1C,
-//! and the mutant's index); `FUZZ_CASES` sets how many (default 600: about
-//! 40 s of runs with the debug binary on 2 cores when nothing hangs; each
-//! hang adds up to `FUZZ_TIMEOUT_S`, default 20, so today's 28 hanging
-//! mutants make it 5 min 20 s). `FUZZ_ONLY=6,62` runs only those mutants.
+//! and the mutant's index); `FUZZ_CASES` sets how many (default 1500: about
+//! 30 s with the test binary on 2 cores; a hang adds up to `FUZZ_TIMEOUT_S`,
+//! default 20, so the run stays bounded whatever it finds; 3000 mutants of
+//! each of the seeds 0x3039 and 0x3e7 ran clean too). `FUZZ_ONLY=6,62`
+//! runs only those mutants.
 //! Two mutants run at a time. All failing mutants are reported together,
 //! with their failure classes, and each is written to
 //! `target/fuzz-failures/` for reproduction (run it by hand, or with
 //! `FUZZ_ONLY`).
+//!
+//! (Over 500 lines, on purpose: the mutations, the runner and the output
+//! checks of one fuzzer are kept together, so that a failure report and the
+//! mutation that caused it read side by side.)
 
 mod common_fuzz;
 
@@ -569,6 +574,9 @@ fn mutate_case(rng: &mut Rng, doc: &mut Doc, bytes: &mut Option<Vec<u8>>) -> Opt
         }
         2 | 3 => {
             let edges = rule_edges(doc);
+            if edges.is_empty() {
+                return None;
+            }
             let (t, k, v) = rng.pick(&edges).clone();
             set(doc, t, k, &v)
         }
@@ -679,6 +687,10 @@ fn mutate_sweep(rng: &mut Rng, doc: &mut Doc, bytes: &mut Option<Vec<u8>>) -> Op
         return mutate_text(rng, doc, bytes);
     }
     let axes = doc.headers("axes");
+    if axes.is_empty() {
+        // An earlier mutation removed every axis: mutate the text instead.
+        return mutate_text(rng, doc, bytes);
+    }
     let axis = *rng.pick(&axes);
     // The key lines of that axis.
     let axis_key = |doc: &Doc, key: &str| {
@@ -1065,7 +1077,7 @@ fn mutated_case_and_sweep_files_never_crash_hang_or_print_non_finite_numbers() {
     let n: usize = std::env::var("FUZZ_CASES")
         .ok()
         .and_then(|s| s.parse().ok())
-        .unwrap_or(600);
+        .unwrap_or(1500);
     let base_seed: u64 = std::env::var("FUZZ_SEED")
         .ok()
         .and_then(|s| {

@@ -1,6 +1,10 @@
 //! The command line on inputs that once made it panic, run out of memory,
 //! hang, print numbers that mean nothing, lose files or blame the wrong
 //! field: one test per class, through the binary only.
+//!
+//! (Over 500 lines, on purpose: one test per failure class of the issue that
+//! asked for them (panics, memory, hangs, undefined numbers, paths,
+//! messages), each small, read as one list.)
 
 mod common_fuzz;
 

@@ -12,6 +12,10 @@
 //!
 //! The state is a fixed-size `SVector<f64, N>`, so no step allocates for
 //! the state; the right-hand side is the caller's and must not allocate.
+//!
+//! (Over 500 lines, on purpose: every limit of ode_solvers is handled here
+//! and nowhere else, as the table above says; split, the workarounds would be
+//! spread over files.)
 
 use flight::atmosphere::AtmosphereError;
 use flight::{Num, TimeGrid};

@@ -27,6 +27,10 @@
 //!
 //! Failure persistence is off, so a failing case leaves no regression file;
 //! the failing input is printed in the panic message.
+//!
+//! (Over 500 lines, on purpose: the property tests of the four forms share
+//! their generators and the convergence-order helper, and are read as one
+//! table of orders.)
 
 use std::cell::RefCell;
 use std::collections::BTreeMap;

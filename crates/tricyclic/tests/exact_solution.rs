@@ -1,6 +1,10 @@
 //! The exact solution against the equation it solves (76), its initial
 //! conditions, the grid recurrence against direct evaluation, the zero-roll
 //! limit, and the errors for bad input.
+//!
+//! (Over 500 lines, on purpose: the exact solution's checks (the equation
+//! (76), initial conditions, grid, zero roll, bad input) share the report's
+//! vehicle and their helpers.)
 
 use num_complex::Complex64;
 use tricyclic::{

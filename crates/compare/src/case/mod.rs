@@ -49,6 +49,8 @@ pub mod bridge;
 pub mod error;
 pub mod schema;
 mod toml_error;
+
+pub(crate) use toml_error::shorten_numbers;
 pub mod validate;
 
 pub use error::CaseError;

@@ -9,7 +9,7 @@
 /// missing key, which the parser reports at the start of its table, is
 /// blamed on that table and not on the one before it.
 pub(super) fn describe(text: &str, e: &toml::de::Error) -> String {
-    let message = e.message().trim().replace('\n', " ");
+    let message = shorten_numbers(&e.message().trim().replace('\n', " "));
     let Some(span) = e.span() else {
         return message;
     };
@@ -52,4 +52,55 @@ fn floor_char_boundary(s: &str, i: usize) -> usize {
         i -= 1;
     }
     i
+}
+
+/// `text` with every number written in more than 20 digits (as serde and
+/// toml print an extreme float, 1e300 as 301 digits) in its short form
+/// instead ([`flight::Num`]: exponent form far from 1).
+pub(crate) fn shorten_numbers(text: &str) -> String {
+    let bytes = text.as_bytes();
+    let mut out = String::with_capacity(text.len());
+    let mut i = 0;
+    while i < bytes.len() {
+        if !bytes[i].is_ascii_digit() {
+            // Copy one whole character.
+            let ch = text[i..].chars().next().unwrap_or(' ');
+            out.push(ch);
+            i += ch.len_utf8();
+            continue;
+        }
+        let start = i;
+        while i < bytes.len() && (bytes[i].is_ascii_digit() || bytes[i] == b'.') {
+            i += 1;
+        }
+        let number = &text[start..i];
+        let digits = number.bytes().filter(u8::is_ascii_digit).count();
+        match number.parse::<f64>() {
+            Ok(x) if digits > 20 => out.push_str(&flight::Num(x).to_string()),
+            _ => out.push_str(number),
+        }
+    }
+    out
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn extreme_numbers_in_messages_are_shortened() {
+        let long = format!(
+            "invalid type: floating point `1{}`, expected u32",
+            "0".repeat(300)
+        );
+        assert_eq!(
+            shorten_numbers(&long),
+            "invalid type: floating point `1e300`, expected u32"
+        );
+        let small = format!("got 0.{}5 here", "0".repeat(323));
+        assert_eq!(shorten_numbers(&small), "got 5e-324 here");
+        // Ordinary numbers, and text around them, are left as they are.
+        let plain = "line 42, column 13: got 1.5 and 12345678901234567890 (ünïcode)";
+        assert_eq!(shorten_numbers(plain), plain);
+    }
 }

@@ -90,7 +90,7 @@ pub use points::Points;
 pub use runner::{Outcome, RunOptions, Shard, run};
 pub use spec::{Axis, AxisSpec, Sampling, SweepFile};
 
-use crate::case::Case;
+use crate::case::{Case, shorten_numbers};
 use anyhow::{Context, Result, anyhow};
 use std::path::{Path, PathBuf};
 
@@ -127,8 +127,8 @@ impl Sweep {
         let at = || path.display().to_string();
         let text = std::fs::read_to_string(path)
             .with_context(|| format!("{}: cannot read the sweep file", at()))?;
-        let file: SweepFile =
-            toml::from_str(&text).map_err(|e| anyhow!("{}: {}", at(), e.message().trim()))?;
+        let file: SweepFile = toml::from_str(&text)
+            .map_err(|e| anyhow!("{}: {}", at(), shorten_numbers(e.message().trim())))?;
         file.check().map_err(|e| anyhow!("{}: {e}", at()))?;
         let points = Points::new(&file).with_context(at)?;
         let base_path = path.parent().unwrap_or(Path::new(".")).join(&file.base);
@@ -152,7 +152,7 @@ impl Sweep {
             for v in probes {
                 let mut probe = base.clone();
                 points::set_path(&mut probe, &a.path, v.clone()).with_context(|| where_.clone())?;
-                schema_check(probe).with_context(|| format!("{where_} = {v}"))?;
+                schema_check(probe).with_context(|| shorten_numbers(&format!("{where_} = {v}")))?;
             }
         }
         let fingerprint = fingerprint::fingerprint(&file, &base);
@@ -193,7 +193,7 @@ impl Sweep {
         }
         let case: Case = v
             .try_into()
-            .map_err(|e: toml::de::Error| anyhow!("{}", e.message().trim()))?;
+            .map_err(|e: toml::de::Error| anyhow!("{}", shorten_numbers(e.message().trim())))?;
         case.validate(Path::new(&format!("point {k}")))?;
         Ok(case)
     }
@@ -203,6 +203,6 @@ impl Sweep {
 fn schema_check(v: toml::Value) -> Result<()> {
     let _: Case = v
         .try_into()
-        .map_err(|e: toml::de::Error| anyhow!("{}", e.message().trim()))?;
+        .map_err(|e: toml::de::Error| anyhow!("{}", shorten_numbers(e.message().trim())))?;
     Ok(())
 }
