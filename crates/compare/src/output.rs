@@ -182,6 +182,13 @@ fn replace_dir(tmp: &Path, dir: &Path) -> Result<()> {
 mod tests {
     use super::*;
 
+    fn names(dir: &Path) -> Vec<String> {
+        fs::read_dir(dir)
+            .unwrap()
+            .map(|e| e.unwrap().file_name().to_string_lossy().into_owned())
+            .collect()
+    }
+
     fn scratch(name: &str) -> PathBuf {
         let root =
             std::env::temp_dir().join(format!("compare-output-{name}-{}", std::process::id()));
@@ -233,11 +240,7 @@ mod tests {
             fs::read_to_string(dir.join("sub/more.txt")).unwrap(),
             "also mine"
         );
-        let names: Vec<String> = fs::read_dir(&root)
-            .unwrap()
-            .map(|e| e.unwrap().file_name().to_string_lossy().into_owned())
-            .collect();
-        assert_eq!(names, ["case"], "no temporary is left");
+        assert_eq!(names(&root), ["case"], "no temporary is left");
         fs::remove_dir_all(&root).unwrap();
     }
 
@@ -262,11 +265,7 @@ mod tests {
         });
         let a = fs::read_to_string(dir.join("a")).unwrap();
         assert_eq!(a, fs::read_to_string(dir.join("b")).unwrap());
-        let names: Vec<String> = fs::read_dir(&root)
-            .unwrap()
-            .map(|e| e.unwrap().file_name().to_string_lossy().into_owned())
-            .collect();
-        assert_eq!(names, ["case"], "no temporary is left");
+        assert_eq!(names(&root), ["case"], "no temporary is left");
         fs::remove_dir_all(&root).unwrap();
     }
 }

@@ -4,7 +4,7 @@
 
 mod common;
 
-use common::{bin, case, run, scratch};
+use common::{bin, case, run, scratch, sweep};
 use std::path::{Path, PathBuf};
 
 /// Writes a sweep file over the epicyclic Table I case with `axes`.
@@ -21,17 +21,6 @@ fn sweep_file(dir: &Path, name: &str, axes: &str) -> PathBuf {
 
 const GRID: &str = "[[axes]]\npath = \"initial.alpha_deg\"\nlinspace = [1.0, 20.0, 8]\n\
                     [[axes]]\npath = \"aero.cm_alpha3\"\nvalues = [0.0, -50.0, -100.0]\n";
-
-fn sweep(file: &Path, out: &Path, extra: &[&str]) -> std::process::Output {
-    let mut args = vec![
-        "sweep",
-        file.to_str().unwrap(),
-        "--out",
-        out.to_str().unwrap(),
-    ];
-    args.extend_from_slice(extra);
-    run(&args)
-}
 
 fn points(dir: &Path) -> Vec<u8> {
     std::fs::read(dir.join("points.csv")).unwrap()

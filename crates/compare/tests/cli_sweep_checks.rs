@@ -5,7 +5,7 @@
 
 mod common;
 
-use common::{bin, case, run, scratch};
+use common::{bin, case, run, scratch, sweep};
 use std::path::{Path, PathBuf};
 use std::process::Output;
 
@@ -25,17 +25,6 @@ fn base_copy(dir: &Path) -> PathBuf {
     let file = dir.join("base.toml");
     std::fs::copy(case("vaughn1968_epicyclic_nogravity.toml"), &file).unwrap();
     file
-}
-
-fn sweep(file: &Path, out: &Path, extra: &[&str]) -> Output {
-    let mut args = vec![
-        "sweep",
-        file.to_str().unwrap(),
-        "--out",
-        out.to_str().unwrap(),
-    ];
-    args.extend_from_slice(extra);
-    run(&args)
 }
 
 fn stderr(o: &Output) -> String {

@@ -59,16 +59,12 @@ use std::time::{Duration, Instant};
 // ---------------------------------------------------------------------------
 // The generator.
 
-/// SplitMix64 (Steele, Lea and Flood 2014): a fixed sequence for a seed.
-struct Rng(u64);
+/// The sweeps' own generator (SplitMix64), with the draws a mutation needs.
+struct Rng(compare::sweep::points::SplitMix64);
 
 impl Rng {
     fn next_u64(&mut self) -> u64 {
-        self.0 = self.0.wrapping_add(0x9E37_79B9_7F4A_7C15);
-        let mut z = self.0;
-        z = (z ^ (z >> 30)).wrapping_mul(0xBF58_476D_1CE4_E5B9);
-        z = (z ^ (z >> 27)).wrapping_mul(0x94D0_49BB_1331_11EB);
-        z ^ (z >> 31)
+        self.0.next_u64()
     }
 
     /// Uniform in 0..n (n > 0).
@@ -884,7 +880,7 @@ struct Mutant {
 
 fn make_mutant(index: usize, base_seed: u64, cases: &[PathBuf], sweeps: &[PathBuf]) -> Mutant {
     let seed = base_seed.wrapping_add((index as u64).wrapping_mul(0x2545_F491_4F6C_DD1D));
-    let mut rng = Rng(seed);
+    let mut rng = Rng(compare::sweep::points::SplitMix64(seed));
     let is_sweep = rng.chance(25);
     let source = if is_sweep {
         rng.pick(sweeps).clone()

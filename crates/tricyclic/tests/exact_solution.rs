@@ -549,22 +549,11 @@ fn extreme_values_print_in_exponent_form() {
 #[test]
 fn overflowing_magnus_coefficient_is_refused() {
     use tricyclic::Quantity;
-    let vehicle = SymmetricBody {
-        ix: 3.37,
-        i: 101.0,
-        reference_area: 0.442,
-        reference_length: 0.75,
-    };
+    use tricyclic::reference::{TABLE1_AERO, TABLE1_FLIGHT, TABLE1_VEHICLE};
+    let (vehicle, flight) = (TABLE1_VEHICLE, TABLE1_FLIGHT);
     let aero = AeroCoefficients {
-        cm_alpha: -30.0,
-        cm_q_plus_alphadot: -1400.0,
         cm_pbeta: 1e308,
-        cm_delta: 30.0,
-    };
-    let flight = FlightCondition {
-        dynamic_pressure: 400.35,
-        speed: 5000.0,
-        spin_rad_s: 37.7,
+        ..TABLE1_AERO
     };
     let e = Coefficients::from_aero(&vehicle, &aero, &flight, &Trim::default()).unwrap_err();
     assert!(

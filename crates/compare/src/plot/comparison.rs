@@ -14,15 +14,7 @@ pub fn alpha_beta(cmp: &Comparison, fine: &(TimeGrid, sixdof::Run)) -> Result<St
     let line: Vec<(f64, f64)> = fine.1.samples.iter().map(|s| deg(s.xi)).collect();
     let (xr, yr) = square_window(theory.iter().chain(&line).copied());
     let title = format!("{}: alpha against beta", cmp.case.name);
-    let frame = Frame {
-        size: (720, 720),
-        title: &title,
-        title_px: 22,
-        x_desc: "beta (deg)",
-        y_desc: "alpha (deg)",
-        y_area: 56,
-        legend: SeriesLabelPosition::UpperRight,
-    };
+    let frame = Frame::alpha_beta(&title, 22);
     frame.draw(xr, yr, |chart| {
         chart
             .draw_series(LineSeries::new(line, COLORS[0].stroke_width(2)))

@@ -60,15 +60,7 @@ pub fn arms(title: &str, solution: &Solution, t_s: f64, path: &[Complex64]) -> R
     ];
     let pts: Vec<(f64, f64)> = path.iter().copied().map(deg).collect();
     let (xr, yr) = square_window(pts.iter().copied().chain(tips.iter().copied().map(deg)));
-    let frame = Frame {
-        size: (720, 720),
-        title,
-        title_px: 20,
-        x_desc: "beta (deg)",
-        y_desc: "alpha (deg)",
-        y_area: 56,
-        legend: SeriesLabelPosition::UpperRight,
-    };
+    let frame = Frame::alpha_beta(title, 20);
     frame.draw(xr, yr, |chart| {
         chart
             .draw_series(LineSeries::new(

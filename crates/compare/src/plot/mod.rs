@@ -121,7 +121,21 @@ pub(crate) struct Frame<'t> {
     pub legend: SeriesLabelPosition,
 }
 
-impl Frame<'_> {
+impl<'t> Frame<'t> {
+    /// The square frame of an alpha-beta diagram (alpha up, beta across,
+    /// equal scales), with the legend in the upper right.
+    pub(crate) fn alpha_beta(title: &'t str, title_px: u32) -> Self {
+        Self {
+            size: (720, 720),
+            title,
+            title_px,
+            x_desc: "beta (deg)",
+            y_desc: "alpha (deg)",
+            y_area: 56,
+            legend: SeriesLabelPosition::UpperRight,
+        }
+    }
+
     /// Draws the frame over `x` by `y` (both through [`checked_range`]),
     /// then `body` in it, then the legend; returns the SVG.
     pub(crate) fn draw(

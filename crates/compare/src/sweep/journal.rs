@@ -3,13 +3,13 @@
 //! Every error names the file.
 
 use super::Shard;
+use crate::output::write_atomic;
 use anyhow::{Context, Result, bail};
 use serde::{Deserialize, Serialize};
 use std::collections::BTreeMap;
 use std::fs;
-use std::io::{BufWriter, Write};
+use std::io::Write;
 use std::path::{Path, PathBuf};
-use std::sync::atomic::{AtomicU64, Ordering};
 
 /// `DIR/sweep.json`.
 #[derive(Debug, Clone, PartialEq, Eq, Serialize, Deserialize)]
@@ -26,40 +26,6 @@ pub struct SweepInfo {
     pub axes: Vec<String>,
     /// The CSV header.
     pub columns: Vec<String>,
-}
-
-/// Writes `path` through a temporary file beside it, named uniquely to this
-/// process and call (`.NAME.PID.SEQ.tmp`), then renamed into place; on error
-/// the temporary file is removed. Two sweeps writing into one directory at
-/// once never share a temporary file.
-pub(crate) fn write_atomic(
-    path: &Path,
-    write: impl FnOnce(&mut dyn Write) -> Result<()>,
-) -> Result<()> {
-    static SEQ: AtomicU64 = AtomicU64::new(0);
-    let name = path
-        .file_name()
-        .map(|n| n.to_string_lossy().into_owned())
-        .unwrap_or_default();
-    let tmp = path.with_file_name(format!(
-        ".{name}.{}.{}.tmp",
-        std::process::id(),
-        SEQ.fetch_add(1, Ordering::Relaxed)
-    ));
-    let result = (|| {
-        let file =
-            fs::File::create(&tmp).with_context(|| format!("{}: cannot create", tmp.display()))?;
-        let mut out = BufWriter::new(file);
-        write(&mut out).with_context(|| format!("{}: cannot write", tmp.display()))?;
-        out.flush()
-            .with_context(|| format!("{}: cannot write", tmp.display()))?;
-        fs::rename(&tmp, path)
-            .with_context(|| format!("{}: cannot rename to {}", tmp.display(), path.display()))
-    })();
-    if result.is_err() {
-        let _ = fs::remove_file(&tmp);
-    }
-    result
 }
 
 /// Removes `file` if it is there.

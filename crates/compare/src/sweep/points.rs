@@ -10,11 +10,14 @@ use anyhow::{Result, anyhow, bail};
 
 /// SplitMix64: a tiny generator with a fixed, documented sequence, so that a
 /// seed gives the same samples on every machine and in every version (the
-/// `rand` crate does not promise that across releases).
-struct SplitMix64(u64);
+/// `rand` crate does not promise that across releases). The fuzz test
+/// draws its mutations from it too.
+#[derive(Debug, Clone)]
+pub struct SplitMix64(pub u64);
 
 impl SplitMix64 {
-    fn next_u64(&mut self) -> u64 {
+    /// The next 64 random bits.
+    pub fn next_u64(&mut self) -> u64 {
         self.0 = self.0.wrapping_add(0x9E37_79B9_7F4A_7C15);
         let mut z = self.0;
         z = (z ^ (z >> 30)).wrapping_mul(0xBF58_476D_1CE4_E5B9);
@@ -23,7 +26,7 @@ impl SplitMix64 {
     }
 
     /// Uniform in [0, 1).
-    fn next_f64(&mut self) -> f64 {
+    pub fn next_f64(&mut self) -> f64 {
         (self.next_u64() >> 11) as f64 / (1u64 << 53) as f64
     }
 }

@@ -59,3 +59,15 @@ pub fn history(command: &str, case_file: &str, t_end: &str, dt: &str) -> (String
         .collect();
     (header, rows)
 }
+
+/// Runs `sweep FILE --out OUT EXTRA...`.
+pub fn sweep(file: &Path, out: &Path, extra: &[&str]) -> Output {
+    let mut args = vec![
+        "sweep",
+        file.to_str().unwrap(),
+        "--out",
+        out.to_str().unwrap(),
+    ];
+    args.extend_from_slice(extra);
+    run(&args)
+}
