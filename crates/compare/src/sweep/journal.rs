@@ -3,12 +3,13 @@
 //! Every error names the file.
 
 use super::Shard;
+use super::rows::locate;
+pub(crate) use super::rows::{RowAt, write_rows};
 use crate::output::write_atomic;
 use anyhow::{Context, Result, bail};
 use serde::{Deserialize, Serialize};
-use std::collections::BTreeMap;
 use std::fs;
-use std::io::Write;
+use std::io::{Read, Seek, SeekFrom, Write};
 use std::path::{Path, PathBuf};
 
 /// `DIR/sweep.json`.
@@ -89,29 +90,31 @@ pub(crate) fn open_journal(file: &Path, fresh: bool, fingerprint: &str) -> Resul
     Ok(journal)
 }
 
-/// The journal's complete rows by index, refusing a journal of another
-/// fingerprint. A last line without its newline (a kill mid-write) is cut
-/// off the file, and any row of the wrong width ignored, so that appending
-/// can go on.
-pub(crate) fn read_journal(
-    file: &Path,
-    width: usize,
-    fingerprint: &str,
-) -> Result<BTreeMap<usize, String>> {
-    let bytes = match fs::read(file) {
-        Ok(b) => b,
-        Err(e) if e.kind() == std::io::ErrorKind::NotFound => return Ok(BTreeMap::new()),
-        Err(e) => return Err(e).with_context(|| format!("{}: cannot read", file.display())),
+/// The journal's complete rows ([`RowAt`], source 0), refusing a journal
+/// of another fingerprint. A last line without its newline (a kill
+/// mid-write) is cut off the file, and any row of the wrong width ignored,
+/// so that appending can go on. The file is read in a stream, never held.
+pub(crate) fn read_journal(file: &Path, width: usize, fingerprint: &str) -> Result<Vec<RowAt>> {
+    let cannot = || format!("{}: cannot read", file.display());
+    let mut f = match fs::File::open(file) {
+        Ok(f) => f,
+        Err(e) if e.kind() == std::io::ErrorKind::NotFound => return Ok(Vec::new()),
+        Err(e) => return Err(e).with_context(cannot),
     };
     let header = journal_header(fingerprint);
-    let end = bytes.iter().rposition(|&b| b == b'\n').map_or(0, |i| i + 1);
+    let mut head = Vec::with_capacity(header.len());
+    (&mut f)
+        .take(header.len() as u64)
+        .read_to_end(&mut head)
+        .with_context(cannot)?;
+    let end = end_of_last_line(&mut f).with_context(cannot)?;
     let ours = if end == 0 {
-        header.as_bytes().starts_with(&bytes)
+        header.as_bytes().starts_with(&head)
     } else {
-        bytes.starts_with(header.as_bytes())
+        head == header.as_bytes()
     };
     if !ours {
-        let first = String::from_utf8_lossy(&bytes[..bytes.len().min(80)]);
+        let first = String::from_utf8_lossy(&head);
         bail!(
             "{}: not the journal of this sweep (fingerprint {fingerprint}): it begins `{}`; \
              remove it, or the directory, to start afresh",
@@ -119,45 +122,41 @@ pub(crate) fn read_journal(
             first.lines().next().unwrap_or("")
         );
     }
-    if end < bytes.len() {
+    let len = f.metadata().with_context(cannot)?.len();
+    if end < len {
         fs::OpenOptions::new()
             .write(true)
             .open(file)
-            .and_then(|f| f.set_len(end as u64))
+            .and_then(|f| f.set_len(end))
             .with_context(|| format!("{}: cannot cut off a partial last line", file.display()))?;
     }
-    let body = if end == 0 {
-        &[][..]
-    } else {
-        &bytes[header.len()..end]
-    };
-    Ok(parse_rows(body, width))
+    if end == 0 {
+        return Ok(Vec::new());
+    }
+    locate(file, header.len() as u64, width, 0)
 }
 
-/// CSV rows of `width` fields by their index (the first field).
-fn parse_rows(bytes: &[u8], width: usize) -> BTreeMap<usize, String> {
-    let mut rows = BTreeMap::new();
-    let mut reader = csv::ReaderBuilder::new()
-        .has_headers(false)
-        .flexible(true)
-        .from_reader(bytes);
-    for record in reader.records().flatten() {
-        if record.len() != width {
-            continue;
-        }
-        if let Ok(k) = record[0].parse::<usize>() {
-            let fields: Vec<String> = record.iter().map(str::to_owned).collect();
-            rows.insert(k, csv_line(&fields));
+/// The byte just past the file's last newline (0 when it has none), read
+/// backwards from the end in blocks.
+fn end_of_last_line(f: &mut fs::File) -> std::io::Result<u64> {
+    let mut pos = f.seek(SeekFrom::End(0))?;
+    let mut block = vec![0u8; 64 * 1024];
+    while pos > 0 {
+        let n = (pos as usize).min(block.len());
+        pos -= n as u64;
+        f.seek(SeekFrom::Start(pos))?;
+        f.read_exact(&mut block[..n])?;
+        if let Some(i) = block[..n].iter().rposition(|&b| b == b'\n') {
+            return Ok(pos + i as u64 + 1);
         }
     }
-    rows
+    Ok(0)
 }
 
-/// The rows of a complete CSV file by index (its header is skipped: `index`
-/// is not a number).
-pub(crate) fn read_rows(file: &Path, width: usize) -> Result<BTreeMap<usize, String>> {
-    let bytes = fs::read(file).with_context(|| format!("{}: cannot read", file.display()))?;
-    Ok(parse_rows(&bytes, width))
+/// The rows of a complete `points.csv` ([`RowAt`] of `source`); its header
+/// is passed over (`index` is not a number).
+pub(crate) fn read_rows(file: &Path, width: usize, source: usize) -> Result<Vec<RowAt>> {
+    locate(file, 0, width, source)
 }
 
 /// Whether a row's `status` (the second-to-last field) is `failed`.
@@ -172,29 +171,13 @@ pub(crate) fn is_failed(row: &str) -> bool {
         .is_some_and(|r| r.len() >= 2 && &r[r.len() - 2] == "failed")
 }
 
-/// Writes `points.csv`: the header, then `rows` as they come.
-pub(crate) fn write_points<'a>(
-    file: &Path,
-    columns: &[String],
-    rows: impl Iterator<Item = &'a String>,
-) -> Result<()> {
-    let header = csv_line(columns);
-    write_atomic(file, |w| {
-        w.write_all(header.as_bytes())?;
-        for r in rows {
-            w.write_all(r.as_bytes())?;
-        }
-        Ok(())
-    })
-}
-
 /// The rows of one shard directory's `points.csv`, checked against its
-/// `sweep.json`, into `rows` (refusing a point twice).
+/// `sweep.json`, located into `rows`.
 fn merge_shard(
     dirs: &[PathBuf],
     which: usize,
     info: &SweepInfo,
-    rows: &mut BTreeMap<usize, (String, usize)>,
+    rows: &mut Vec<RowAt>,
 ) -> Result<()> {
     let dir = &dirs[which];
     let shard: Shard = info
@@ -214,13 +197,22 @@ fn merge_shard(
             dir.join("sweep.json").display()
         );
     }
-    for (i, record) in reader.records().enumerate() {
-        let record = record.with_context(|| format!("{}: row {}", file.display(), i + 1))?;
+    let mut record = csv::StringRecord::new();
+    let mut i = 0;
+    loop {
+        let start = reader.position().byte();
+        let more = reader
+            .read_record(&mut record)
+            .with_context(|| format!("{}: row {}", file.display(), i + 1))?;
+        if !more {
+            break;
+        }
+        i += 1;
         if record.len() != info.columns.len() {
             bail!(
                 "{}: row {} has {} fields, not {}",
                 file.display(),
-                i + 1,
+                i,
                 record.len(),
                 info.columns.len()
             );
@@ -235,14 +227,8 @@ fn merge_shard(
                 info.points
             );
         }
-        let fields: Vec<String> = record.iter().map(str::to_owned).collect();
-        if let Some((_, other)) = rows.insert(k, (csv_line(&fields), which)) {
-            bail!(
-                "{}: point {k} is also in {}",
-                file.display(),
-                dirs[other].join("points.csv").display()
-            );
-        }
+        let len = (reader.position().byte() - start) as usize;
+        rows.push(RowAt::new(k, which, start, len));
     }
     Ok(())
 }
@@ -253,7 +239,7 @@ fn merge_shard(
 /// columns.
 pub fn merge(dirs: &[PathBuf], out: &Path) -> Result<()> {
     let mut first: Option<(SweepInfo, &Path)> = None;
-    let mut rows = BTreeMap::new();
+    let mut rows = Vec::new();
     for (which, dir) in dirs.iter().enumerate() {
         let info = read_info(dir)?;
         if let Some((f, f_dir)) = &first {
@@ -289,6 +275,15 @@ pub fn merge(dirs: &[PathBuf], out: &Path) -> Result<()> {
     let Some((mut info, _)) = first else {
         bail!("merge needs at least one directory");
     };
+    rows.sort_by_key(|r| (r.k, r.source));
+    if let Some(w) = rows.windows(2).find(|w| w[0].k == w[1].k) {
+        bail!(
+            "{}: point {} is also in {}",
+            dirs[w[1].source].join("points.csv").display(),
+            w[0].k,
+            dirs[w[0].source].join("points.csv").display()
+        );
+    }
     if rows.len() != info.points {
         bail!(
             "the shards hold {} of the sweep's {} points",
@@ -297,11 +292,9 @@ pub fn merge(dirs: &[PathBuf], out: &Path) -> Result<()> {
         );
     }
     fs::create_dir_all(out).with_context(|| format!("{}: cannot create", out.display()))?;
-    write_points(
-        &out.join("points.csv"),
-        &info.columns,
-        rows.values().map(|r| &r.0),
-    )?;
+    let files: Vec<PathBuf> = dirs.iter().map(|d| d.join("points.csv")).collect();
+    let sources: Vec<&Path> = files.iter().map(PathBuf::as_path).collect();
+    write_rows(&out.join("points.csv"), &info.columns, &sources, &rows)?;
     info.shard = Shard::default().to_string();
     write_info(out, &info)
 }

@@ -82,6 +82,7 @@ mod heat_map;
 mod journal;
 pub mod plots;
 pub mod points;
+mod rows;
 mod runner;
 pub mod spec;
 

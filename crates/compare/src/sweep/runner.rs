@@ -324,8 +324,8 @@ pub fn run(sweep: &Sweep, options: &RunOptions) -> Result<Outcome> {
     // each; the rows are read again at the end.
     let mine = shard.count(sweep.len());
     let mut done = vec![false; mine];
-    let mut mark = |rows: std::collections::BTreeMap<usize, String>| {
-        for k in rows.into_keys() {
+    let mut mark = |rows: Vec<journal::RowAt>| {
+        for k in rows.into_iter().map(|r| r.k) {
             if k < sweep.len() && shard.holds(k) {
                 done[(k - shard.k) / shard.n] = true;
             }
@@ -333,7 +333,7 @@ pub fn run(sweep: &Sweep, options: &RunOptions) -> Result<Outcome> {
     };
     let adopt_points = options.resume && points_path.exists();
     if adopt_points {
-        mark(journal::read_rows(&points_path, width)?);
+        mark(journal::read_rows(&points_path, width, 1)?);
     }
     let journaled = if options.resume {
         journal::read_journal(&journal_path, width, &sweep.fingerprint)?
@@ -387,11 +387,15 @@ pub fn run(sweep: &Sweep, options: &RunOptions) -> Result<Outcome> {
     bar.finish_and_clear();
     drop(journal);
     drop(done);
+    // The rows by where they lie, not held: the journal's (source 0), and
+    // an adopted points.csv's (source 1), which wins for a point in both.
     let mut rows = journal::read_journal(&journal_path, width, &sweep.fingerprint)?;
     if adopt_points {
-        rows.extend(journal::read_rows(&points_path, width)?);
+        rows.extend(journal::read_rows(&points_path, width, 1)?);
     }
-    rows.retain(|&k, _| k < sweep.len() && shard.holds(k));
+    rows.retain(|r| r.k < sweep.len() && shard.holds(r.k));
+    rows.sort_by_key(|r| (r.k, std::cmp::Reverse(r.source)));
+    rows.dedup_by_key(|r| r.k);
     if rows.len() != mine {
         bail!(
             "{}: the journal lacks {} of the shard's {mine} points after the run",
@@ -399,8 +403,14 @@ pub fn run(sweep: &Sweep, options: &RunOptions) -> Result<Outcome> {
             mine - rows.len()
         );
     }
-    let failed = rows.values().filter(|r| journal::is_failed(r)).count();
-    journal::write_points(&points_path, &info.columns, rows.values())?;
+    // Written beside points.csv and renamed over it: the adopted file is
+    // read until the new one is complete.
+    let failed = journal::write_rows(
+        &points_path,
+        &info.columns,
+        &[&journal_path, &points_path],
+        &rows,
+    )?;
     std::fs::remove_file(&journal_path)
         .with_context(|| format!("{}: cannot remove", journal_path.display()))?;
     if shard.n == 1 {
