@@ -256,6 +256,42 @@ fn arms_on_a_very_stiff_case_at_a_late_time_finishes_within_30_s() {
     std::fs::remove_dir_all(dir).unwrap();
 }
 
+/// A statically unstable, non-rolling body grows as e^{6.3 t}: at 100 to
+/// 118 s its path reaches 1e270 to 3e307 deg, a range no axis can show
+/// (the diagram used to be drawn anyway, with tick labels of 300 digits;
+/// a range of that size and a width too small for its magnitude are what
+/// can make the plotting library's tick computation loop). The diagram is
+/// refused, naming the file, at once.
+#[test]
+fn arms_of_a_motion_grown_beyond_any_axis_is_refused_at_once() {
+    let dir = scratch("arms-unbounded");
+    let file = variant(
+        &dir,
+        "unstable.toml",
+        "vaughn1968_epicyclic_nogravity.toml",
+        &[
+            ("cm_alpha = -30.0 ", "cm_alpha = 30.0 "),
+            ("spin_rad_s = 37.7", "spin_rad_s = 0.0"),
+        ],
+    );
+    for at in ["100", "118"] {
+        let svg = dir.join(format!("arms-{at}.svg"));
+        let o = run_limited(
+            &["arms", s(&file), "--at", at, "--out", s(&svg)],
+            Duration::from_secs(30),
+            Some(3_000_000_000),
+        );
+        assert_clean_error(&o, &file, &format!("arms --at {at}"));
+        assert!(
+            o.stderr_text().contains("nothing meaningful to draw"),
+            "{}",
+            o.stderr_head(5)
+        );
+        assert!(!svg.exists());
+    }
+    std::fs::remove_dir_all(dir).unwrap();
+}
+
 #[test]
 fn sweep_refuses_100000_threads_with_a_message() {
     let dir = scratch("sweep-threads");
