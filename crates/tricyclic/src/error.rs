@@ -62,6 +62,10 @@ pub enum Quantity {
     Alpha0Dot,
     /// beta0'.
     Beta0Dot,
+    /// G = g cos(gamma)/V, gravity's turn of the flight path.
+    Gravity,
+    /// L = (Cn_alpha - C_axial) q'S/(m V), the forces' turn of the flight path.
+    Lift,
 }
 
 impl Quantity {
@@ -91,6 +95,8 @@ impl Quantity {
             Quantity::Beta0 => "beta0",
             Quantity::Alpha0Dot => "alpha0'",
             Quantity::Beta0Dot => "beta0'",
+            Quantity::Gravity => "G = g cos(gamma)/V",
+            Quantity::Lift => "L = (Cn_alpha - C_axial) q'S/(m V)",
         }
     }
 }

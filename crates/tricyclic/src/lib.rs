@@ -24,6 +24,7 @@
 //! | [`solution`] | xi(t), (alpha, beta)(t), arm vectors, grid evaluation | (84), (121), (122) |
 //! | [`stability`] | S, tau, mode damping, resonance, neglected-term sizes | (102), (103) |
 //! | [`motion`] | planar / elliptical / circular / epicyclic / tricyclic | Characteristic Motion |
+//! | [`extended`] | the path turned by gravity and the forces: the yaw of repose K0, modified (76) | beyond the report |
 //! | [`grid`] | uniform time grids t0 + k dt (from the `flight` crate) | - |
 //! | [`reference`](mod@reference) | the report's Table I example | Table I |
 //!
@@ -46,6 +47,7 @@
 pub mod arms;
 pub mod coefficients;
 pub mod error;
+pub mod extended;
 pub mod initial;
 pub mod method;
 pub mod motion;
@@ -59,6 +61,7 @@ pub use coefficients::{
     AeroCoefficients, Coefficients, DimensionalDerivatives, FlightCondition, SymmetricBody, Trim,
 };
 pub use error::{Quantity, Result, TricyclicError};
+pub use extended::{PathTurn, TurningSolution};
 pub use flight::{GridError, GridQuantity, TimeGrid, grid};
 pub use initial::InitialYaw;
 pub use method::{Method, UnknownMethod};

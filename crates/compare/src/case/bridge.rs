@@ -10,6 +10,7 @@
 //! | `aero.*` | the nonlinear moments and forces | the linear derivatives (73)-(75) |
 //! | `flight.dynamic_pressure`, `speed` | q' and V (or ISA 1976 along the flight) | q' at launch, V |
 //! | `initial.*` | the initial attitude and body rates | xi0, xi0' |
+//! | `flight.gravity`, `flight_path_deg`, `aero.cn_alpha`, `c_axial`, `vehicle.mass` | gravity, the forces | the extended theory's path turn G, L ([`path_turn`]) |
 //!
 //! The two models stay independent crates; only this module knows both.
 
@@ -20,8 +21,8 @@ use sixdof::{
     Simulation,
 };
 use tricyclic::{
-    AeroCoefficients, Coefficients, FlightCondition, InitialYaw, SymmetricBody, TricyclicError,
-    Trim,
+    AeroCoefficients, Coefficients, FlightCondition, InitialYaw, PathTurn, SymmetricBody,
+    TricyclicError, Trim,
 };
 
 /// The dynamic pressure q' at launch: `flight.dynamic_pressure`, or in
@@ -163,6 +164,34 @@ pub fn coefficients(case: &Case) -> Result<Coefficients, TricyclicError> {
         Ok(c)
     } else {
         c.with_body_fixed_moment(tilt)
+    }
+}
+
+/// How fast the flight path turns at launch, for the extended theory
+/// (docs/model.md §17): G = g cos(gamma)/V with gravity on, and
+/// L = (Cn_alpha - C_axial) q'S/(m V) with the forces on (a mass given).
+pub fn path_turn(case: &Case) -> PathTurn {
+    let f = &case.flight;
+    let gravity = if f.gravity {
+        PathTurn::gravity(
+            case.units.gravity(),
+            f.flight_path_deg.to_radians(),
+            f.speed,
+        )
+    } else {
+        PathTurn::default()
+    };
+    let lift_per_s = match case.vehicle.mass {
+        Some(m) => {
+            let a = &case.aero;
+            (a.cn_alpha - a.c_axial) * launch_dynamic_pressure(case) * case.vehicle.reference_area
+                / (m * f.speed)
+        }
+        None => 0.0,
+    };
+    PathTurn {
+        lift_per_s,
+        ..gravity
     }
 }
 

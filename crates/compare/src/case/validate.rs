@@ -159,6 +159,8 @@ impl Case {
             Q::Beta0 => ("initial.beta_deg", i.beta_deg),
             Q::Alpha0Dot => ("initial.alpha_dot_deg_s", i.alpha_dot_deg_s),
             Q::Beta0Dot => ("initial.beta_dot_deg_s", i.beta_dot_deg_s),
+            Q::Gravity => ("flight.gravity", bridge::path_turn(self).gravity_rad_s),
+            Q::Lift => ("aero.cn_alpha", a.cn_alpha),
         }
     }
 

@@ -1,0 +1,112 @@
+//! The extended linear theory (a flight path turned by gravity and the
+//! aerodynamic forces, constant coefficients; docs/model.md §17) against
+//! the 6-DOF, both built from one case by the bridge.
+
+use compare::case::{Case, bridge};
+use std::path::Path;
+use tricyclic::{Method, Solution, TimeGrid, TurningSolution};
+
+fn bundled(name: &str) -> Case {
+    let file = Path::new(env!("CARGO_MANIFEST_DIR"))
+        .join("../../cases")
+        .join(name);
+    Case::load(&file).expect("the bundled case loads")
+}
+
+/// rel_max of the report's theory and of the extended theory (exact
+/// method) against the 6-DOF on the case's grid.
+fn rel_max(case: &Case) -> (f64, f64) {
+    let grid = TimeGrid::new(0.0, case.run.t_end_s, case.run.dt_s).unwrap();
+    let run = bridge::simulation(case)
+        .run(&grid)
+        .expect("the run completes");
+    let c = bridge::coefficients(case).unwrap();
+    let ic = bridge::initial_yaw(case);
+    let plain = Solution::new(&c, &ic, Method::Exact).unwrap();
+    let turning = TurningSolution::new(&c, &ic, bridge::path_turn(case), Method::Exact).unwrap();
+    let (mut e_plain, mut e_turning, mut max_xi) = (0.0_f64, 0.0_f64, 0.0_f64);
+    for s in &run.samples {
+        e_plain = e_plain.max((plain.xi(s.t_s) - s.xi).norm());
+        e_turning = e_turning.max((turning.xi(s.t_s) - s.xi).norm());
+        max_xi = max_xi.max(s.xi.norm());
+    }
+    (e_plain / max_xi, e_turning / max_xi)
+}
+
+/// The report's Table I run, launched 1 deg above the horizontal with
+/// gravity on: most of the report's "approximately 1.5%" (0.62% here) is
+/// the gravity turn, which the extended theory carries.
+#[test]
+fn gravity_turn_explains_most_of_the_table1_discrepancy() {
+    for (name, plain_about, bound) in [
+        // Measured: 0.0251 % and 0.0801 % (an independent implementation of
+        // the same terms gave about 0.025 % and 0.08 %).
+        ("vaughn1968_tricyclic.toml", 0.0062, 0.0003),
+        ("vaughn1968_epicyclic.toml", 0.0065, 0.0009),
+    ] {
+        let case = bundled(name);
+        let (plain, extended) = rel_max(&case);
+        eprintln!("{name}: vaughn1968 {plain:.5}, extended {extended:.6}");
+        assert!((plain - plain_about).abs() < 0.0005, "{name}: {plain}");
+        assert!(extended < bound, "{name}: extended rel_max {extended}");
+        assert!(extended < plain / 5.0, "{name}: {extended} vs {plain}");
+    }
+}
+
+/// The spin-stabilised shell: gravity's yaw of repose is most of its 4.7 %.
+#[test]
+fn yaw_of_repose_of_the_spin_stabilised_shell() {
+    let case = bundled("spin_stabilised_shell.toml");
+    let (plain, extended) = rel_max(&case);
+    eprintln!("shell: vaughn1968 {plain:.5}, extended {extended:.5}");
+    // Measured 4.75 % -> 0.869 % (independently: 0.87 %); what remains is
+    // nonlinear, quadratic in the initial angle.
+    assert!(plain > 0.04, "{plain}");
+    assert!(extended < 0.0095, "{extended}");
+    // Its repose arm is sideways (beta) for a spinning body: K0 = i N1 G / N2
+    // with N1 ~ -i p Ix / I real-dominated.
+    let c = bridge::coefficients(&case).unwrap();
+    let k0 = bridge::path_turn(&case).repose(&c);
+    assert!(k0.re.abs() > k0.im.abs(), "K0 = {k0}");
+}
+
+/// The Table I vehicle with a mass and a normal force, gravity off: the
+/// forces turn the path towards the body axis, which the modified
+/// coefficients N1 + L, N2 + N1 L carry.
+#[test]
+fn normal_force_turns_the_path_as_the_modified_coefficients_say() {
+    let mut case = bundled("vaughn1968_tricyclic_nogravity.toml");
+    case.vehicle.mass = Some(10.0);
+    case.aero.cn_alpha = 10.0;
+    case.validate(Path::new("normal-force")).unwrap();
+    let turn = bridge::path_turn(&case);
+    assert!((turn.lift_per_s - 10.0 * 400.35 * 0.442 / (10.0 * 5000.0)).abs() < 1e-15);
+    let (plain, extended) = rel_max(&case);
+    eprintln!("normal force: vaughn1968 {plain:.5}, extended {extended:.6}");
+    // Measured 1.71 % -> 0.0323 % (independently: 1.71 % and 0.034 %).
+    assert!(plain > 0.015, "{plain}");
+    assert!(extended < 0.0004, "{extended}");
+}
+
+/// In the small-angle limit, with gravity and a normal force, the extended
+/// theory and the 6-DOF agree to 1e-3 of the angle.
+#[test]
+fn small_angle_limit_with_gravity_and_forces() {
+    let mut case = bundled("vaughn1968_tricyclic.toml");
+    case.initial.alpha_deg = 0.1;
+    case.vehicle.mass = Some(10.0);
+    case.aero.cn_alpha = 10.0;
+    case.run.t_end_s = 3.0;
+    case.validate(Path::new("small-angle")).unwrap();
+    let (plain, extended) = rel_max(&case);
+    eprintln!("0.1 deg with gravity and forces: vaughn1968 {plain:.4}, extended {extended:.2e}");
+    // Measured 5.9e-5 (the report's theory: 16 %, the repose arm being as
+    // large as the motion at this angle).
+    assert!(extended < 1e-3, "{extended}");
+    assert!(plain > 10.0 * extended, "{plain}");
+    // At 37.7 rad/s the gyroscopic term dominates N1, so even this
+    // fin-stabilised rocket's yaw of repose is mostly sideways, to the
+    // right (beta > 0) for a positive spin.
+    let k0 = bridge::path_turn(&case).repose(&bridge::coefficients(&case).unwrap());
+    assert!(k0.re > 5.0 * k0.im.abs(), "K0 = {k0}");
+}

@@ -1,0 +1,232 @@
+//! The linear theory with the flight path turning: gravity and the
+//! aerodynamic forces, the terms the report's (76) leaves out
+//! (docs/model.md §17).
+//!
+//! On a straight path xi' = i mu. When the velocity itself turns, at the
+//! rate gravity and the forces give it, the angle between body and velocity
+//! changes by that turn too:
+//!
+//! ```text
+//! xi' = i mu - L xi + i G,    G = g cos(gamma) / V,    L = (Cn_alpha - C_axial) q'S / (m V)
+//! ```
+//!
+//! (gravity turns the velocity down, so alpha grows; the normal force turns
+//! it towards the body axis, the axial force's transverse part away from
+//! it). With mu = -i (xi' + L xi - i G), constant G and L, the moment
+//! equation I mu' - i Ix p mu = M~ of (76) becomes
+//!
+//! ```text
+//! xi'' + (N1 + L) xi' + (N2 + N1 L) xi = N3 e^{ipt} + i N1 G
+//! ```
+//!
+//! which is (76) with modified coefficients, N1 + L and N2 + N1 L, plus a
+//! constant forcing. In the report's derivatives that is
+//!
+//! ```text
+//! M_qa -> M_qa - I L,    M_alpha -> M_alpha + M_qa L,    M_pb -> M_pb + Ix L
+//! ```
+//!
+//! (N1 = -i p Ix/I - M_qa/I and N2 = -M_alpha/I - i p M_pb/I of (73),
+//! (74)), so every form of the solution, exact or Vaughn's, carries over;
+//! and the constant forcing adds a fourth, constant arm, the yaw of repose
+//!
+//! ```text
+//! K0 = i N1 G / (N2 + N1 L).
+//! ```
+//!
+//! The initial rate follows from the same kinematics: a body released with
+//! body rates mu0 = -i (beta_dot0 + i alpha_dot0) (the 6-DOF's q0 =
+//! alpha_dot0, r0 = -beta_dot0) on a path that already turns has
+//!
+//! ```text
+//! xi'(0) = (beta_dot0 + i alpha_dot0) + i G - L xi0.
+//! ```
+//!
+//! [`TurningSolution`] is xi(t) = K0 + the solution of the modified (76)
+//! from xi0 - K0 and xi'(0).
+
+use crate::coefficients::{Coefficients, DimensionalDerivatives};
+use crate::error::{Quantity, Result, finite};
+use crate::initial::InitialYaw;
+use crate::method::Method;
+use crate::solution::Solution;
+use num_complex::Complex64;
+use serde::{Deserialize, Serialize};
+
+/// How fast the flight path turns, as the linear theory sees it.
+#[derive(Debug, Clone, Copy, PartialEq, Default, Serialize, Deserialize)]
+pub struct PathTurn {
+    /// G = g cos(gamma) / V (rad/s): gravity's turn of the velocity.
+    pub gravity_rad_s: f64,
+    /// L = (Cn_alpha - C_axial) q'S / (m V) (1/s): the forces' turn of the
+    /// velocity towards the body axis, per rad of angle of attack.
+    pub lift_per_s: f64,
+}
+
+impl PathTurn {
+    /// G = g cos(gamma) / V for gravity g, flight-path angle gamma (rad) and
+    /// speed V.
+    pub fn gravity(g: f64, gamma_rad: f64, speed: f64) -> Self {
+        Self {
+            gravity_rad_s: g * gamma_rad.cos() / speed,
+            lift_per_s: 0.0,
+        }
+    }
+
+    /// Whether the path turns at all (G = L = 0 is the report's theory).
+    pub fn is_straight(&self) -> bool {
+        self.gravity_rad_s == 0.0 && self.lift_per_s == 0.0
+    }
+
+    /// The coefficients of the modified (76): N1 + L and N2 + N1 L, as
+    /// modified derivatives (module docs).
+    pub fn coefficients(&self, c: &Coefficients) -> Result<Coefficients> {
+        finite(Quantity::Lift, self.lift_per_s)?;
+        let l = self.lift_per_s;
+        if l == 0.0 {
+            return Ok(*c);
+        }
+        let d = c.derivatives();
+        Coefficients::new(DimensionalDerivatives {
+            m_alpha: d.m_alpha + d.m_qa * l,
+            m_qa: d.m_qa - d.i * l,
+            m_pb: d.m_pb + d.ix * l,
+            ..*d
+        })
+    }
+
+    /// xi'(0) = (beta_dot0 + i alpha_dot0) + i G - L xi0: the rate the body
+    /// rates give on a path that turns.
+    pub fn initial_rate(&self, ic: &InitialYaw) -> Complex64 {
+        ic.xi0_dot() + Complex64::new(0.0, self.gravity_rad_s) - self.lift_per_s * ic.xi0()
+    }
+
+    /// The yaw of repose K0 = i N1 G / (N2 + N1 L), with N1 and N2 of the
+    /// unmodified (76).
+    pub fn repose(&self, c: &Coefficients) -> Complex64 {
+        if self.gravity_rad_s == 0.0 {
+            return Complex64::new(0.0, 0.0);
+        }
+        let n1 = c.n1();
+        Complex64::new(0.0, self.gravity_rad_s) * n1 / (c.n2() + n1 * self.lift_per_s)
+    }
+}
+
+/// The closed-form solution on a turning path: the yaw of repose K0 plus
+/// the tricyclic solution of the modified (76).
+#[derive(Debug, Clone)]
+pub struct TurningSolution {
+    solution: Solution,
+    k0: Complex64,
+}
+
+impl TurningSolution {
+    /// Solves the modified (76) by `method` from the initial yaw `ic` (the
+    /// angles and their rates as the body rates give them on a straight
+    /// path; [`PathTurn::initial_rate`] adds the turn).
+    pub fn new(c: &Coefficients, ic: &InitialYaw, turn: PathTurn, method: Method) -> Result<Self> {
+        finite(Quantity::Gravity, turn.gravity_rad_s)?;
+        ic.validate()?;
+        let modified = turn.coefficients(c)?;
+        let k0 = turn.repose(c);
+        if !(k0.re.is_finite() && k0.im.is_finite()) {
+            // N2 + N1 L = 0: no static stiffness to hold a yaw of repose.
+            return Err(crate::error::TricyclicError::InvalidInput {
+                quantity: Quantity::Gravity,
+                rule: "0 when the body has no static stiffness (N2 + N1 L = 0)",
+                value: turn.gravity_rad_s,
+            });
+        }
+        let y0 = ic.xi0() - k0;
+        let y0_dot = turn.initial_rate(ic);
+        let shifted = InitialYaw {
+            alpha_rad: y0.im,
+            beta_rad: y0.re,
+            alpha_dot_rad_s: y0_dot.im,
+            beta_dot_rad_s: y0_dot.re,
+        };
+        let solution = Solution::new(&modified, &shifted, method)?;
+        Ok(Self { solution, k0 })
+    }
+
+    /// xi(t) = K0 + K1 e^{m1 t} + K2 e^{m2 t} + K3 e^{ipt} (rad).
+    pub fn xi(&self, t_s: f64) -> Complex64 {
+        self.k0 + self.solution.xi(t_s)
+    }
+
+    /// The yaw of repose K0 (rad).
+    pub fn k0(&self) -> Complex64 {
+        self.k0
+    }
+
+    /// The tricyclic part: the solution of the modified (76).
+    pub fn tricyclic(&self) -> &Solution {
+        &self.solution
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::reference::{table1, table1_initial};
+
+    /// With the path straight, the turning solution is the report's.
+    #[test]
+    fn a_straight_path_is_the_reports_theory() {
+        let c = table1(2.0);
+        let ic = table1_initial();
+        let plain = Solution::new(&c, &ic, Method::Exact).unwrap();
+        let turning = TurningSolution::new(&c, &ic, PathTurn::default(), Method::Exact).unwrap();
+        for k in 0..50 {
+            let t = 0.06 * k as f64;
+            assert_eq!(turning.xi(t), plain.xi(t));
+        }
+    }
+
+    /// The solution satisfies the modified (76) with its constant forcing,
+    /// and the initial conditions (module docs), to rounding.
+    #[test]
+    fn turning_solution_solves_its_equation_and_initial_conditions() {
+        let c = table1(2.0);
+        let ic = table1_initial();
+        let turn = PathTurn {
+            gravity_rad_s: 32.174 * 1f64.to_radians().cos() / 5000.0,
+            lift_per_s: 0.35,
+        };
+        let s = TurningSolution::new(&c, &ic, turn, Method::Exact).unwrap();
+        let (n1, n2) = (c.n1() + turn.lift_per_s, c.n2() + c.n1() * turn.lift_per_s);
+        let forcing = Complex64::new(0.0, turn.gravity_rad_s) * c.n1();
+        let sol = s.tricyclic();
+        for k in 0..40 {
+            let t = 0.075 * k as f64;
+            let (x, x1, x2) = (s.xi(t), sol.xi_derivative(t, 1), sol.xi_derivative(t, 2));
+            let phase = Complex64::from_polar(1.0, c.p() * t);
+            let residual = x2 + n1 * x1 + n2 * x - c.n3() * phase - forcing;
+            assert!(residual.norm() < 1e-9, "t = {t}: residual {residual}");
+        }
+        assert!((s.xi(0.0) - ic.xi0()).norm() < 1e-15);
+        assert!((sol.xi_derivative(0.0, 1) - turn.initial_rate(&ic)).norm() < 1e-12);
+    }
+
+    /// The yaw of repose: without spin, K0 = i (-M_qa/I) G / (-M_alpha/I)
+    /// holds the nose above the path (alpha > 0, as gravity pulls the path
+    /// down); with a fast spin the gyroscopic -i p Ix/I dominates N1 and K0
+    /// turns sideways, to the right for p > 0: K0 ~ p Ix G / (I N2).
+    #[test]
+    fn yaw_of_repose_is_up_without_spin_and_sideways_with_it() {
+        let turn = PathTurn::gravity(32.174, 0.0, 5000.0);
+        let mut d = *table1(0.0).derivatives();
+        d.p_rad_s = 0.0;
+        let still = Coefficients::new(d).unwrap();
+        let k0 = turn.repose(&still);
+        let expected = turn.gravity_rad_s * d.m_qa / d.m_alpha;
+        assert!(
+            k0.re.abs() < 1e-18 && (k0.im - expected).abs() < 1e-15,
+            "{k0}"
+        );
+        assert!(k0.im > 0.0);
+        let spinning = table1(0.0);
+        let k0 = turn.repose(&spinning);
+        assert!(k0.re > 5.0 * k0.im.abs(), "{k0}");
+    }
+}
