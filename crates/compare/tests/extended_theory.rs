@@ -110,3 +110,49 @@ fn small_angle_limit_with_gravity_and_forces() {
     let k0 = bridge::path_turn(&case).repose(&bridge::coefficients(&case).unwrap());
     assert!(k0.re > 5.0 * k0.im.abs(), "K0 = {k0}");
 }
+
+/// The constant-coefficient sweep's worst point (the Table I vehicle in the
+/// ISA atmosphere, drag C_axial = 0.5, a 45 deg climb, roll damping
+/// Cl_p = -10): the report's theory with the launch coefficients misses by
+/// 53 %; the piecewise theory (docs/model.md §18), 4 segments per output
+/// with midpoint coefficients, follows the 6-DOF.
+#[test]
+fn piecewise_theory_follows_coefficients_that_change_along_the_flight() {
+    let file = Path::new(env!("CARGO_MANIFEST_DIR")).join("../../sweeps/bases/varying_flight.toml");
+    let mut case = Case::load(&file).unwrap();
+    case.aero.c_axial = 0.5;
+    case.flight.flight_path_deg = 45.0;
+    case.aero.cl_p = -10.0;
+    case.validate(&file).unwrap();
+    let grid = TimeGrid::new(0.0, case.run.t_end_s, case.run.dt_s).unwrap();
+    let run = bridge::simulation(&case).run(&grid).unwrap();
+    let (plain, _) = rel_max(&case);
+    let piecewise = tricyclic::piecewise::solve(
+        &bridge::point_mass(&case),
+        bridge::launch(&case),
+        |s| bridge::conditions_at(&case, s),
+        &bridge::initial_yaw(&case),
+        Method::Exact,
+        &grid,
+        4,
+    )
+    .unwrap();
+    let (mut e, mut m) = (0.0_f64, 0.0_f64);
+    for (x, s) in piecewise.xi.iter().zip(&run.samples) {
+        e = e.max((x - s.xi).norm());
+        m = m.max(s.xi.norm());
+    }
+    let rel = e / m;
+    eprintln!("varying flight: vaughn1968 {plain:.4}, piecewise extended {rel:.2e}");
+    // The flight the theory followed is the 6-DOF's: speed and roll rate.
+    let (last, six) = (
+        piecewise.flight.last().unwrap(),
+        run.samples.last().unwrap(),
+    );
+    eprintln!(
+        "speed {} vs {}, p {} vs {}",
+        last.speed, six.speed, last.p_rad_s, six.rates_rad_s[0]
+    );
+    assert!(plain > 0.4, "{plain}");
+    assert!(rel < 5e-4, "{rel}");
+}

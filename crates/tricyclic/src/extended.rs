@@ -125,8 +125,20 @@ impl TurningSolution {
     /// angles and their rates as the body rates give them on a straight
     /// path; [`PathTurn::initial_rate`] adds the turn).
     pub fn new(c: &Coefficients, ic: &InitialYaw, turn: PathTurn, method: Method) -> Result<Self> {
-        finite(Quantity::Gravity, turn.gravity_rad_s)?;
         ic.validate()?;
+        Self::from_state(c, ic.xi0(), turn.initial_rate(ic), turn, method)
+    }
+
+    /// Solves the modified (76) by `method` from xi(0) = `xi0` and the
+    /// actual rate xi'(0) = `xi0_dot` (the piecewise theory's segment start).
+    pub fn from_state(
+        c: &Coefficients,
+        xi0: Complex64,
+        xi0_dot: Complex64,
+        turn: PathTurn,
+        method: Method,
+    ) -> Result<Self> {
+        finite(Quantity::Gravity, turn.gravity_rad_s)?;
         let modified = turn.coefficients(c)?;
         let k0 = turn.repose(c);
         if !(k0.re.is_finite() && k0.im.is_finite()) {
@@ -137,16 +149,20 @@ impl TurningSolution {
                 value: turn.gravity_rad_s,
             });
         }
-        let y0 = ic.xi0() - k0;
-        let y0_dot = turn.initial_rate(ic);
+        let y0 = xi0 - k0;
         let shifted = InitialYaw {
             alpha_rad: y0.im,
             beta_rad: y0.re,
-            alpha_dot_rad_s: y0_dot.im,
-            beta_dot_rad_s: y0_dot.re,
+            alpha_dot_rad_s: xi0_dot.im,
+            beta_dot_rad_s: xi0_dot.re,
         };
         let solution = Solution::new(&modified, &shifted, method)?;
         Ok(Self { solution, k0 })
+    }
+
+    /// xi'(t) (rad/s).
+    pub fn rate(&self, t_s: f64) -> Complex64 {
+        self.solution.xi_derivative(t_s, 1)
     }
 
     /// xi(t) = K0 + K1 e^{m1 t} + K2 e^{m2 t} + K3 e^{ipt} (rad).

@@ -25,6 +25,8 @@
 //! | [`stability`] | S, tau, mode damping, resonance, neglected-term sizes | (102), (103) |
 //! | [`motion`] | planar / elliptical / circular / epicyclic / tricyclic | Characteristic Motion |
 //! | [`extended`] | the path turned by gravity and the forces: the yaw of repose K0, modified (76) | beyond the report |
+//! | [`trajectory`] | the point-mass flight the coefficients follow: drag, gravity, ISA, roll damping | beyond the report |
+//! | [`piecewise`] | the report's remedy for varying coefficients: short segments of constant ones | beyond the report |
 //! | [`grid`] | uniform time grids t0 + k dt (from the `flight` crate) | - |
 //! | [`reference`](mod@reference) | the report's Table I example | Table I |
 //!
@@ -51,10 +53,12 @@ pub mod extended;
 pub mod initial;
 pub mod method;
 pub mod motion;
+pub mod piecewise;
 pub mod reference;
 pub mod roots;
 pub mod solution;
 pub mod stability;
+pub mod trajectory;
 
 pub use arms::Arms;
 pub use coefficients::{

@@ -20,6 +20,7 @@ use sixdof::{
     Aerodynamics, DynamicPressure, Environment, InertiaTensor, IntegratorConfig, Reference,
     Simulation,
 };
+use tricyclic::trajectory::{Air, FlightState, PointMass};
 use tricyclic::{
     AeroCoefficients, Coefficients, FlightCondition, InitialYaw, PathTurn, SymmetricBody,
     TricyclicError, Trim,
@@ -193,6 +194,70 @@ pub fn path_turn(case: &Case) -> PathTurn {
         lift_per_s,
         ..gravity
     }
+}
+
+/// The point-mass flight the piecewise theory takes its coefficients from
+/// (docs/model.md §18): drag, gravity, the case's dynamic pressure, roll
+/// damping and fin cant.
+pub fn point_mass(case: &Case) -> PointMass {
+    let (ve, a, f) = (&case.vehicle, &case.aero, &case.flight);
+    let air = match case.sixdof.dynamic_pressure {
+        DynamicPressureMode::Constant => Air::Constant {
+            dynamic_pressure: launch_dynamic_pressure(case),
+            speed: f.speed,
+        },
+        DynamicPressureMode::Atmosphere => Air::Atmosphere {
+            units: case.units,
+            launch_altitude: f.altitude,
+        },
+    };
+    PointMass {
+        mass: ve.mass,
+        reference_area: ve.reference_area,
+        reference_length: ve.reference_length,
+        ix: ve.ix,
+        c_axial: a.c_axial,
+        cl_p: a.cl_p,
+        cl_delta: a.cl_delta,
+        fin_cant_rad: a.fin_cant_deg.to_radians(),
+        g: if f.gravity { case.units.gravity() } else { 0.0 },
+        air,
+    }
+}
+
+/// The launch state of [`point_mass`].
+pub fn launch(case: &Case) -> FlightState {
+    let f = &case.flight;
+    point_mass(case).launch(f.speed, f.flight_path_deg.to_radians(), f.spin_rad_s)
+}
+
+/// The theory's coefficients and path turn at a state of the flight: the
+/// case's with q', V and p of that state (and G, L from its speed and
+/// flight-path angle), the products of inertia's trim at its p.
+pub fn conditions_at(
+    case: &Case,
+    s: &FlightState,
+) -> Result<(Coefficients, PathTurn), TricyclicError> {
+    let pm = point_mass(case);
+    let (q, v_c) = pm.air(s)?;
+    let mut at = case.clone();
+    at.flight.speed = v_c;
+    at.flight.spin_rad_s = s.p_rad_s;
+    at.flight.dynamic_pressure = Some(q);
+    at.sixdof.dynamic_pressure = DynamicPressureMode::Constant;
+    let c = coefficients(&at)?;
+    let lift_per_s = match case.vehicle.mass {
+        Some(m) => {
+            (case.aero.cn_alpha - case.aero.c_axial) * q * case.vehicle.reference_area
+                / (m * s.speed)
+        }
+        None => 0.0,
+    };
+    let turn = PathTurn {
+        gravity_rad_s: pm.g * s.gamma_rad.cos() / s.speed,
+        lift_per_s,
+    };
+    Ok((c, turn))
 }
 
 /// The theory's initial conditions xi0 = beta0 + i alpha0 and xi0', in

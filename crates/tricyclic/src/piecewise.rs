@@ -1,0 +1,278 @@
+//! The report's remedy for coefficients that change along the flight: split
+//! the flight into short intervals of constant coefficients
+//! (docs/model.md §18).
+//!
+//! Each output interval is cut into `segments` equal segments. On a
+//! segment [a, b] the point-mass flight ([`crate::trajectory`]) gives the
+//! state at its midpoint, whose coefficients and path turn (from the
+//! caller's `conditions`) are held over the segment; the closed form
+//! ([`TurningSolution`], any [`Method`]) runs from xi(a), xi'(a), so xi and
+//! xi' are continuous across segments. The trim arm turns with the body:
+//! its phase on the segment is the flight's roll angle, phi(a + tau) ~
+//! phi_mid + p_mid (tau - h/2). The first segment starts from the initial
+//! yaw with the path turn at t = 0 ([`PathTurn::initial_rate`]).
+//!
+//! Midpoint coefficients make the scheme second order in the segment
+//! length; with constant coefficients any number of segments gives the
+//! single closed form.
+
+use crate::coefficients::{Coefficients, DimensionalDerivatives};
+use crate::error::Result;
+use crate::extended::{PathTurn, TurningSolution};
+use crate::initial::InitialYaw;
+use crate::method::Method;
+use crate::trajectory::{FlightState, PointMass};
+use flight::TimeGrid;
+use num_complex::Complex64;
+
+/// The piecewise solution on a grid.
+#[derive(Debug, Clone, PartialEq)]
+pub struct PiecewiseRun {
+    /// xi at each grid point (rad).
+    pub xi: Vec<Complex64>,
+    /// The flight at each grid point.
+    pub flight: Vec<FlightState>,
+}
+
+/// The coefficients with the trim's roll phase moved by `offset_rad`.
+fn with_trim_phase(c: &Coefficients, offset_rad: f64) -> Result<Coefficients> {
+    if offset_rad == 0.0 {
+        return Ok(*c);
+    }
+    let d = c.derivatives();
+    Coefficients::new(DimensionalDerivatives {
+        phi_delta_rad: d.phi_delta_rad + offset_rad,
+        ..*d
+    })
+}
+
+/// Solves the motion on `grid` (which starts at or after the launch time)
+/// piecewise, `segments` per output interval (>= 1), from the initial yaw
+/// `ic`, with `conditions` giving the coefficients and the path turn at a
+/// flight state.
+pub fn solve(
+    flight: &PointMass,
+    launch: FlightState,
+    conditions: impl Fn(&FlightState) -> Result<(Coefficients, PathTurn)>,
+    ic: &InitialYaw,
+    method: Method,
+    grid: &TimeGrid,
+    segments: usize,
+) -> Result<PiecewiseRun> {
+    ic.validate()?;
+    let segments = segments.max(1);
+    let (_, turn0) = conditions(&launch)?;
+    let mut state = launch;
+    let mut xi = ic.xi0();
+    let mut rate = turn0.initial_rate(ic);
+    let mut out = PiecewiseRun {
+        xi: Vec::with_capacity(grid.len()),
+        flight: Vec::with_capacity(grid.len()),
+    };
+    // Advance over [t_from, t_to] in `segments` segments.
+    let advance = |state: &mut FlightState,
+                   xi: &mut Complex64,
+                   rate: &mut Complex64,
+                   t_to: f64|
+     -> Result<()> {
+        let t_from = state.t_s;
+        for j in 0..segments {
+            let b = t_from + (t_to - t_from) * (j + 1) as f64 / segments as f64;
+            let h = b - state.t_s;
+            let mid = flight.step(state, 0.5 * h)?;
+            let end = flight.step(&mid, 0.5 * h)?;
+            let (c, turn) = conditions(&mid)?;
+            let c = with_trim_phase(&c, mid.phi_rad - mid.p_rad_s * 0.5 * h)?;
+            let s = TurningSolution::from_state(&c, *xi, *rate, turn, method)?;
+            *xi = s.xi(h);
+            *rate = s.rate(h);
+            *state = FlightState { t_s: b, ..end };
+        }
+        Ok(())
+    };
+    for k in 0..grid.len() {
+        let t = grid.time(k);
+        if t > state.t_s {
+            advance(&mut state, &mut xi, &mut rate, t)?;
+        }
+        out.xi.push(xi);
+        out.flight.push(state);
+    }
+    Ok(out)
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::coefficients::{AeroCoefficients, FlightCondition, Trim};
+    use crate::reference::{TABLE1_AERO, TABLE1_VEHICLE, table1_initial};
+    use crate::trajectory::Air;
+    use flight::Units;
+
+    /// The Table I vehicle (10 slug, Cn_alpha = 10) in `air`, with drag
+    /// `c_axial`, roll damping `cl_p` and gravity `g`.
+    fn vehicle(air: Air, c_axial: f64, cl_p: f64, g: f64) -> PointMass {
+        PointMass {
+            mass: Some(10.0),
+            reference_area: TABLE1_VEHICLE.reference_area,
+            reference_length: TABLE1_VEHICLE.reference_length,
+            ix: TABLE1_VEHICLE.ix,
+            c_axial,
+            cl_p,
+            cl_delta: 0.0,
+            fin_cant_rad: 0.0,
+            g,
+            air,
+        }
+    }
+
+    fn conditions(
+        f: &PointMass,
+        aero: AeroCoefficients,
+        cn_alpha: f64,
+    ) -> impl Fn(&FlightState) -> Result<(Coefficients, PathTurn)> + '_ {
+        move |s: &FlightState| {
+            let (q, v_c) = f.air(s)?;
+            let c = Coefficients::from_aero(
+                &TABLE1_VEHICLE,
+                &aero,
+                &FlightCondition {
+                    dynamic_pressure: q,
+                    speed: v_c,
+                    spin_rad_s: s.p_rad_s,
+                },
+                &Trim {
+                    delta_rad: 2f64.to_radians(),
+                    phi_delta_rad: 0.0,
+                },
+            )?;
+            let mass = f.mass.unwrap_or(1.0);
+            let turn = PathTurn {
+                gravity_rad_s: f.g * s.gamma_rad.cos() / s.speed,
+                lift_per_s: (cn_alpha - f.c_axial) * q * f.reference_area / (mass * s.speed),
+            };
+            Ok((c, turn))
+        }
+    }
+
+    /// Constant coefficients (constant air, no gravity, drag or roll
+    /// damping): one segment and many give the single closed form.
+    #[test]
+    fn constant_coefficients_give_the_closed_form_whatever_the_segments() {
+        let air = Air::Constant {
+            dynamic_pressure: 400.35,
+            speed: 5000.0,
+        };
+        let f = vehicle(air, 0.0, 0.0, 0.0);
+        let launch = f.launch(5000.0, 0.0, 37.7);
+        let cond = conditions(&f, TABLE1_AERO, 10.0);
+        let ic = table1_initial();
+        let grid = TimeGrid::new(0.0, 3.0, 0.05).unwrap();
+        let (c, turn) = cond(&launch).unwrap();
+        let closed = TurningSolution::new(&c, &ic, turn, Method::Exact).unwrap();
+        for segments in [1, 4, 16] {
+            let run = solve(&f, launch, &cond, &ic, Method::Exact, &grid, segments).unwrap();
+            for (k, xi) in run.xi.iter().enumerate() {
+                let exact = closed.xi(grid.time(k));
+                assert!(
+                    (xi - exact).norm() < 1e-12 * exact.norm().max(1e-3),
+                    "{segments} segments, t = {}: {xi} vs {exact}",
+                    grid.time(k)
+                );
+            }
+        }
+    }
+
+    /// Varying coefficients (a climb through the atmosphere with drag and
+    /// roll damping): the error against a fine solution falls by 4 when the
+    /// segments halve, the order of the midpoint rule.
+    #[test]
+    fn varying_coefficients_converge_at_second_order() {
+        let air = Air::Atmosphere {
+            units: Units::FtSlugS,
+            launch_altitude: 0.0,
+        };
+        let f = vehicle(air, 0.5, -20.0, 32.174);
+        let launch = f.launch(3000.0, 45f64.to_radians(), 37.7);
+        let cond = conditions(&f, TABLE1_AERO, 10.0);
+        let ic = table1_initial();
+        let grid = TimeGrid::new(0.0, 2.0, 0.1).unwrap();
+        let fine = solve(&f, launch, &cond, &ic, Method::Exact, &grid, 256).unwrap();
+        let error = |segments| {
+            let run = solve(&f, launch, &cond, &ic, Method::Exact, &grid, segments).unwrap();
+            run.xi
+                .iter()
+                .zip(&fine.xi)
+                .map(|(a, b)| (a - b).norm())
+                .fold(0.0_f64, f64::max)
+        };
+        let errors: Vec<f64> = [2, 4, 8, 16].map(error).to_vec();
+        for w in errors.windows(2) {
+            let order = (w[0] / w[1]).log2();
+            assert!(
+                (1.8..2.3).contains(&order),
+                "errors {errors:?}: order {order}"
+            );
+        }
+        // The flight itself: the climb slows the body and thins the air.
+        let last = fine.flight.last().unwrap();
+        assert!(last.speed < 3000.0 && last.altitude > 1000.0, "{last:?}");
+    }
+
+    /// Every method runs piecewise. Vaughn's roots in the exact arms stay
+    /// within 1e-2 of the motion of the exact form (measured 7e-5 rad of a
+    /// 10 deg motion); the simplified and epicyclic arms, which drop the
+    /// damping from the initial-value relations, make that error again at
+    /// every restart, so it grows with the number of segments (measured
+    /// 0.074 rad over 88 segments, against 0.003 rad for one closed form):
+    /// piecewise runs should use the exact or vaughn-full form.
+    #[test]
+    fn every_method_runs_piecewise() {
+        let air = Air::Constant {
+            dynamic_pressure: 400.35,
+            speed: 5000.0,
+        };
+        let f = vehicle(air, 0.2, -10.0, 32.174);
+        let launch = f.launch(5000.0, 1f64.to_radians(), 37.7);
+        let cond = conditions(&f, TABLE1_AERO, 10.0);
+        let grid = TimeGrid::new(0.0, 1.1, 0.05).unwrap();
+        let exact = solve(
+            &f,
+            launch,
+            &cond,
+            &table1_initial(),
+            Method::Exact,
+            &grid,
+            4,
+        )
+        .unwrap();
+        let distance = |m: Method, segments: usize| {
+            let run = solve(&f, launch, &cond, &table1_initial(), m, &grid, segments).unwrap();
+            let reference = solve(
+                &f,
+                launch,
+                &cond,
+                &table1_initial(),
+                Method::Exact,
+                &grid,
+                segments,
+            )
+            .unwrap();
+            run.xi
+                .iter()
+                .zip(&reference.xi)
+                .map(|(a, b)| (a - b).norm())
+                .fold(0.0_f64, f64::max)
+        };
+        let motion = 10f64.to_radians();
+        assert!(exact.xi.iter().all(|x| x.norm().is_finite()));
+        assert!(distance(Method::VaughnFull, 4) < 1e-2 * motion);
+        for m in [Method::VaughnSimplified, Method::Epicyclic] {
+            let (few, many) = (distance(m, 1), distance(m, 8));
+            assert!(
+                few.is_finite() && many > 2.0 * few,
+                "{m}: {few} with 1, {many} with 8"
+            );
+        }
+    }
+}

@@ -1,0 +1,231 @@
+//! The flight the coefficients follow: a point-mass trajectory with drag,
+//! gravity, the ISA 1976 atmosphere, roll damping and fin cant
+//! (docs/model.md §18). The piecewise theory ([`crate::piecewise`]) takes
+//! its coefficients from this flight at each segment's midpoint.
+//!
+//! ```text
+//! V'     = -C_axial q'S/m - g sin(gamma)
+//! gamma' = -g cos(gamma)/V
+//! h'     = V sin(gamma)
+//! p'     = (Cl_p p d/(2 V_c) + Cl_delta delta_f) q'S d / Ix
+//! phi'   = p
+//! ```
+//!
+//! with q' and V_c the dynamic pressure and speed of the coefficients: the
+//! given constants, or rho(h) V^2/2 and V in the atmosphere. Integrated by
+//! the classical fourth-order Runge-Kutta method in steps the caller
+//! chooses (the piecewise theory takes two per segment).
+
+use crate::error::{Quantity, Result, TricyclicError};
+use flight::Units;
+use serde::{Deserialize, Serialize};
+
+/// Where the dynamic pressure and the coefficients' speed come from.
+#[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
+pub enum Air {
+    /// Fixed q' and V in every coefficient (the report's run); the flight's
+    /// own speed still changes, and turns the path (G, L).
+    Constant {
+        /// q'.
+        dynamic_pressure: f64,
+        /// V of the coefficients.
+        speed: f64,
+    },
+    /// q' = rho(h) V^2 / 2 from ISA 1976 at the current altitude, V the
+    /// current speed.
+    Atmosphere {
+        /// The case's unit system (lengths, densities).
+        units: Units,
+        /// Altitude at t = 0, in the units' length.
+        launch_altitude: f64,
+    },
+}
+
+/// What the point-mass flight needs of the vehicle and its surroundings.
+#[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
+pub struct PointMass {
+    /// Mass; `None` without forces (then drag is 0 and the mass unused).
+    pub mass: Option<f64>,
+    /// Reference area S.
+    pub reference_area: f64,
+    /// Reference length d.
+    pub reference_length: f64,
+    /// Roll moment of inertia Ix.
+    pub ix: f64,
+    /// C_axial, the axial force coefficient.
+    pub c_axial: f64,
+    /// Cl_p, roll damping per unit (p d / 2V).
+    pub cl_p: f64,
+    /// Cl_delta, roll moment per rad of fin cant.
+    pub cl_delta: f64,
+    /// Fin cant delta_f (rad).
+    pub fin_cant_rad: f64,
+    /// Gravity g (0 with gravity off).
+    pub g: f64,
+    /// The dynamic pressure.
+    pub air: Air,
+}
+
+/// The flight at one time.
+#[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
+pub struct FlightState {
+    /// t (s).
+    pub t_s: f64,
+    /// Speed V.
+    pub speed: f64,
+    /// Flight-path angle above the horizontal (rad).
+    pub gamma_rad: f64,
+    /// Altitude above the launch point's datum (the units' length; in
+    /// atmosphere mode the launch altitude plus the climb).
+    pub altitude: f64,
+    /// Roll rate p (rad/s).
+    pub p_rad_s: f64,
+    /// Roll angle phi (rad), 0 at t = 0.
+    pub phi_rad: f64,
+}
+
+impl PointMass {
+    /// q' and the coefficients' speed V_c at `s`.
+    pub fn air(&self, s: &FlightState) -> Result<(f64, f64)> {
+        match self.air {
+            Air::Constant {
+                dynamic_pressure,
+                speed,
+            } => Ok((dynamic_pressure, speed)),
+            Air::Atmosphere { units, .. } => {
+                let rho = flight::atmosphere::density(units, s.altitude).map_err(|_| {
+                    TricyclicError::InvalidInput {
+                        quantity: Quantity::DynamicPressure,
+                        rule: "taken at an altitude inside the ISA 1976 model (-1000 m to 20000 m)",
+                        value: s.altitude,
+                    }
+                })?;
+                Ok((0.5 * rho * s.speed * s.speed, s.speed))
+            }
+        }
+    }
+
+    /// The state at t = 0 for a launch at `speed`, `gamma_rad`, spin `p`.
+    pub fn launch(&self, speed: f64, gamma_rad: f64, p_rad_s: f64) -> FlightState {
+        let altitude = match self.air {
+            Air::Atmosphere {
+                launch_altitude, ..
+            } => launch_altitude,
+            Air::Constant { .. } => 0.0,
+        };
+        FlightState {
+            t_s: 0.0,
+            speed,
+            gamma_rad,
+            altitude,
+            p_rad_s,
+            phi_rad: 0.0,
+        }
+    }
+
+    /// d/dt of (V, gamma, h, p, phi) at `s`.
+    fn rates(&self, s: &FlightState) -> Result<[f64; 5]> {
+        let (q, v_c) = self.air(s)?;
+        let (sa, d) = (self.reference_area, self.reference_length);
+        let drag = match self.mass {
+            Some(m) => self.c_axial * q * sa / m,
+            None => 0.0,
+        };
+        let (sin_g, cos_g) = s.gamma_rad.sin_cos();
+        let roll = (self.cl_p * s.p_rad_s * d / (2.0 * v_c) + self.cl_delta * self.fin_cant_rad)
+            * q
+            * sa
+            * d
+            / self.ix;
+        Ok([
+            -drag - self.g * sin_g,
+            -self.g * cos_g / s.speed,
+            s.speed * sin_g,
+            roll,
+            s.p_rad_s,
+        ])
+    }
+
+    /// The state `h` seconds after `s`, by one classical Runge-Kutta step.
+    pub fn step(&self, s: &FlightState, h: f64) -> Result<FlightState> {
+        let add = |s: &FlightState, k: &[f64; 5], f: f64| FlightState {
+            t_s: s.t_s + f,
+            speed: s.speed + f * k[0],
+            gamma_rad: s.gamma_rad + f * k[1],
+            altitude: s.altitude + f * k[2],
+            p_rad_s: s.p_rad_s + f * k[3],
+            phi_rad: s.phi_rad + f * k[4],
+        };
+        let k1 = self.rates(s)?;
+        let k2 = self.rates(&add(s, &k1, 0.5 * h))?;
+        let k3 = self.rates(&add(s, &k2, 0.5 * h))?;
+        let k4 = self.rates(&add(s, &k3, h))?;
+        let k: [f64; 5] =
+            std::array::from_fn(|i| (k1[i] + 2.0 * k2[i] + 2.0 * k3[i] + k4[i]) / 6.0);
+        let next = FlightState {
+            t_s: s.t_s + h,
+            ..add(s, &k, h)
+        };
+        if !(next.speed.is_finite() && next.speed > 0.0) {
+            return Err(TricyclicError::InvalidInput {
+                quantity: Quantity::Speed,
+                rule: "positive along the flight (the drag stopped the body)",
+                value: next.speed,
+            });
+        }
+        Ok(next)
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    fn ballistic(g: f64) -> PointMass {
+        PointMass {
+            mass: None,
+            reference_area: 0.442,
+            reference_length: 0.75,
+            ix: 3.37,
+            c_axial: 0.0,
+            cl_p: 0.0,
+            cl_delta: 0.0,
+            fin_cant_rad: 0.0,
+            g,
+            air: Air::Constant {
+                dynamic_pressure: 400.35,
+                speed: 5000.0,
+            },
+        }
+    }
+
+    /// Without drag the point mass flies the gravity parabola: speed and
+    /// height follow from energy, and the horizontal speed is constant.
+    #[test]
+    fn drag_free_flight_is_the_gravity_parabola() {
+        let f = ballistic(32.174);
+        let mut s = f.launch(5000.0, 10f64.to_radians(), 0.0);
+        let vx0 = s.speed * s.gamma_rad.cos();
+        for _ in 0..300 {
+            s = f.step(&s, 0.01).unwrap();
+        }
+        let vx = s.speed * s.gamma_rad.cos();
+        assert!((vx / vx0 - 1.0).abs() < 1e-12, "{vx} vs {vx0}");
+        let energy = 0.5 * s.speed * s.speed + 32.174 * s.altitude;
+        assert!((energy / (0.5 * 5000.0 * 5000.0) - 1.0).abs() < 1e-12);
+        assert!((s.t_s - 3.0).abs() < 1e-12);
+    }
+
+    /// Roll damping alone: p decays as e^{Cl_p q'S d^2 t/(2 V Ix)}.
+    #[test]
+    fn roll_damping_decays_the_spin_exponentially() {
+        let mut f = ballistic(0.0);
+        f.cl_p = -5.0;
+        let mut s = f.launch(5000.0, 0.0, 37.7);
+        for _ in 0..100 {
+            s = f.step(&s, 0.01).unwrap();
+        }
+        let rate: f64 = -5.0 * 400.35 * 0.442 * 0.75 * 0.75 / (2.0 * 5000.0 * 3.37);
+        assert!((s.p_rad_s / (37.7 * rate.exp()) - 1.0).abs() < 1e-10);
+    }
+}
