@@ -132,42 +132,6 @@ pub fn simulation(case: &Case) -> Simulation {
     }
 }
 
-/// The theory's coefficients N1, N2, N3 of (76) (docs/model.md §3). Products of inertia enter as their equivalent
-/// body-fixed trim moment p^2 (-Ixz + i Ixy), added to the aerodynamic one
-/// (derived in `sixdof::inertia`), so that the linear theory sees the same
-/// mass asymmetry as the 6-DOF.
-pub fn coefficients(case: &Case) -> Result<Coefficients, TricyclicError> {
-    let c = Coefficients::from_aero(
-        &SymmetricBody {
-            ix: case.vehicle.ix,
-            i: transverse_inertia(case),
-            reference_area: case.vehicle.reference_area,
-            reference_length: case.vehicle.reference_length,
-        },
-        &AeroCoefficients {
-            cm_alpha: case.aero.cm_alpha,
-            cm_q_plus_alphadot: case.aero.cm_q_plus_alphadot,
-            cm_pbeta: case.aero.cm_pbeta,
-            cm_delta: case.aero.cm_delta,
-        },
-        &FlightCondition {
-            dynamic_pressure: launch_dynamic_pressure(case),
-            speed: case.flight.speed,
-            spin_rad_s: case.flight.spin_rad_s,
-        },
-        &Trim {
-            delta_rad: case.aero.delta_deg.to_radians(),
-            phi_delta_rad: case.aero.phi_delta_deg.to_radians(),
-        },
-    )?;
-    let tilt = inertia(case).equivalent_trim_moment(case.flight.spin_rad_s);
-    if tilt == Complex64::new(0.0, 0.0) {
-        Ok(c)
-    } else {
-        c.with_body_fixed_moment(tilt)
-    }
-}
-
 /// How fast the flight path turns at launch, for the extended theory
 /// (docs/model.md §17): G = g cos(gamma)/V with gravity on, and
 /// L = (Cn_alpha - C_axial) q'S/(m V) with the forces on (a mass given).
@@ -240,12 +204,7 @@ pub fn conditions_at(
 ) -> Result<(Coefficients, PathTurn), TricyclicError> {
     let pm = point_mass(case);
     let (q, v_c) = pm.air(s)?;
-    let mut at = case.clone();
-    at.flight.speed = v_c;
-    at.flight.spin_rad_s = s.p_rad_s;
-    at.flight.dynamic_pressure = Some(q);
-    at.sixdof.dynamic_pressure = DynamicPressureMode::Constant;
-    let c = coefficients(&at)?;
+    let c = coefficients_at(case, q, v_c, s.p_rad_s)?;
     let lift_per_s = match case.vehicle.mass {
         Some(m) => {
             (case.aero.cn_alpha - case.aero.c_axial) * q * case.vehicle.reference_area
@@ -258,6 +217,54 @@ pub fn conditions_at(
         lift_per_s,
     };
     Ok((c, turn))
+}
+
+/// The theory's coefficients N1, N2, N3 of (76) (docs/model.md §3). Products of inertia enter
+/// as their equivalent body-fixed trim moment p^2 (-Ixz + i Ixy), added to
+/// the aerodynamic one (derived in docs/model.md §15), so that the linear
+/// theory sees the same mass asymmetry as the 6-DOF.
+pub fn coefficients(case: &Case) -> Result<Coefficients, TricyclicError> {
+    let f = &case.flight;
+    coefficients_at(case, launch_dynamic_pressure(case), f.speed, f.spin_rad_s)
+}
+
+/// [`coefficients`] at dynamic pressure `q`, speed `speed` and spin `p`
+/// (the piecewise theory's segment midpoints).
+fn coefficients_at(
+    case: &Case,
+    q: f64,
+    speed: f64,
+    p: f64,
+) -> Result<Coefficients, TricyclicError> {
+    let c = Coefficients::from_aero(
+        &SymmetricBody {
+            ix: case.vehicle.ix,
+            i: transverse_inertia(case),
+            reference_area: case.vehicle.reference_area,
+            reference_length: case.vehicle.reference_length,
+        },
+        &AeroCoefficients {
+            cm_alpha: case.aero.cm_alpha,
+            cm_q_plus_alphadot: case.aero.cm_q_plus_alphadot,
+            cm_pbeta: case.aero.cm_pbeta,
+            cm_delta: case.aero.cm_delta,
+        },
+        &FlightCondition {
+            dynamic_pressure: q,
+            speed,
+            spin_rad_s: p,
+        },
+        &Trim {
+            delta_rad: case.aero.delta_deg.to_radians(),
+            phi_delta_rad: case.aero.phi_delta_deg.to_radians(),
+        },
+    )?;
+    let tilt = inertia(case).equivalent_trim_moment(p);
+    if tilt == Complex64::new(0.0, 0.0) {
+        Ok(c)
+    } else {
+        c.with_body_fixed_moment(tilt)
+    }
 }
 
 /// The theory's initial conditions xi0 = beta0 + i alpha0 and xi0', in

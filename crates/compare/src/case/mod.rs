@@ -56,7 +56,7 @@ pub mod validate;
 pub use error::CaseError;
 pub use schema::{
     AeroSection, Case, CheckSection, DynamicPressureMode, FlightSection, InitialSection, Limits,
-    RunSection, SixdofSection, VehicleSection,
+    RunSection, SixdofSection, TheorySection, VehicleSection,
 };
 pub use sixdof::Units;
 

@@ -249,6 +249,28 @@ pub struct RunSection {
     pub dt_s: f64,
 }
 
+fn default_segments() -> u32 {
+    4
+}
+
+/// `[theory]`: how the extended theory runs; every key is optional.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct TheorySection {
+    /// Segments of constant coefficients per output interval in the
+    /// piecewise theory (docs/model.md §18) [default 4; 1 to 1000].
+    #[serde(default = "default_segments")]
+    pub segments_per_output: u32,
+}
+
+impl Default for TheorySection {
+    fn default() -> Self {
+        Self {
+            segments_per_output: default_segments(),
+        }
+    }
+}
+
 /// A whole case file.
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
 #[serde(deny_unknown_fields)]
@@ -275,6 +297,9 @@ pub struct Case {
     /// `[sixdof]`.
     #[serde(default)]
     pub sixdof: SixdofSection,
+    /// `[theory]`.
+    #[serde(default)]
+    pub theory: TheorySection,
     /// `[check]`: regression limits for `tricyclic-compare check`.
     #[serde(default)]
     pub check: Option<CheckSection>,
@@ -309,6 +334,9 @@ pub struct CheckSection {
     /// Largest allowed max_abs_deg of the run's method.
     #[serde(default)]
     pub max_abs_deg: Option<f64>,
+    /// Largest allowed rel_max of the extended theory (exact method).
+    #[serde(default)]
+    pub max_rel_extended: Option<f64>,
     /// Limits per method.
     #[serde(default)]
     pub methods: BTreeMap<Method, Limits>,

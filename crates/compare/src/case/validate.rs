@@ -60,8 +60,19 @@ impl Case {
         bridge::initial_yaw(self)
             .validate()
             .map_err(|e| self.theory_error(path, e))?;
+        let segments = self.theory.segments_per_output;
+        if !(1..=1000).contains(&segments) {
+            return Err(v.invalid(
+                "theory.segments_per_output",
+                "between 1 and 1000",
+                f64::from(segments),
+            ));
+        }
         if let Some(check) = &self.check {
             v.positive("check.max_rel", check.max_rel)?;
+            if let Some(limit) = check.max_rel_extended {
+                v.positive("check.max_rel_extended", limit)?;
+            }
             if let Some(limit) = check.max_abs_deg {
                 v.positive("check.max_abs_deg", limit)?;
             }

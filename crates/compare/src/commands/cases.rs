@@ -124,10 +124,16 @@ pub struct RunOutcome {
     pub compared: Vec<Compared>,
 }
 
-/// Writes the four files of a compared case into `dir` (which exists and
-/// is empty): summary.json, history.csv, alpha_beta.svg, error.svg.
+/// Writes the files of a compared case into `dir` (which exists and is
+/// empty): summary.json, history.csv, alpha_beta.svg, error.svg and
+/// error_budget.svg.
 fn write_case_files(cmp: &Comparison, dir: &Path, path: &Path) -> Result<()> {
-    let mut json = serde_json::to_string_pretty(&cmp.summary())?;
+    let summary = cmp.summary();
+    std::fs::write(
+        dir.join("error_budget.svg"),
+        plot::comparison::error_budget(&summary)?,
+    )?;
+    let mut json = serde_json::to_string_pretty(&summary)?;
     json.push('\n');
     std::fs::write(dir.join("summary.json"), json)?;
     let file = std::fs::File::create(dir.join("history.csv"))?;

@@ -85,3 +85,79 @@ pub fn error(cmp: &Comparison, fine: &(TimeGrid, sixdof::Run)) -> Result<String>
         Ok(())
     })
 }
+
+/// The error budget (docs/model.md §17, §18): the cumulative rel_max of the
+/// report's theory and of each term added to it, as bars on a logarithmic
+/// scale, with the report's 1.5 % marked. Steps without a defined rel_max
+/// are left out.
+pub fn error_budget(summary: &crate::report::comparison::Summary) -> Result<String> {
+    use super::checked_log_range;
+    const REPORT: f64 = 0.015;
+    let bars: Vec<(usize, &str, f64)> = summary
+        .error_budget
+        .iter()
+        .enumerate()
+        .filter_map(|(i, b)| {
+            b.rel_max
+                .filter(|v| *v > 0.0)
+                .map(|v| (i, b.step.name(), v))
+        })
+        .collect();
+    let names: Vec<&str> = summary.error_budget.iter().map(|b| b.step.name()).collect();
+    let (lo, hi) = bars
+        .iter()
+        .fold((REPORT, REPORT), |(a, b), &(_, _, v)| (a.min(v), b.max(v)));
+    let y = checked_log_range(lo / 3.0, hi * 3.0)?;
+    let mut svg = String::new();
+    {
+        let root = SVGBackend::with_string(&mut svg, (720, 480)).into_drawing_area();
+        root.fill(&WHITE).map_err(plot_err)?;
+        let mut chart = ChartBuilder::on(&root)
+            .caption(
+                format!("{}: error budget (exact method)", summary.case),
+                ("sans-serif", 20),
+            )
+            .margin(16)
+            .x_label_area_size(44)
+            .y_label_area_size(72)
+            .build_cartesian_2d(-0.5..names.len() as f64 - 0.5, y.clone().log_scale())
+            .map_err(plot_err)?;
+        chart
+            .configure_mesh()
+            .disable_x_mesh()
+            .x_labels(names.len())
+            .x_label_formatter(&|x| {
+                let k = x.round();
+                if (x - k).abs() < 1e-6 && k >= 0.0 {
+                    match (k as usize, names.get(k as usize)) {
+                        (0, Some(n)) => (*n).to_owned(),
+                        (_, Some(n)) => format!("+{n}"),
+                        _ => String::new(),
+                    }
+                } else {
+                    String::new()
+                }
+            })
+            .y_desc("rel_max, cumulative")
+            .y_label_formatter(&|v| super::percent(v))
+            .draw()
+            .map_err(plot_err)?;
+        chart
+            .draw_series(bars.iter().map(|&(i, _, v)| {
+                let x = i as f64;
+                Rectangle::new([(x - 0.3, y.start), (x + 0.3, v)], COLORS[0].filled())
+            }))
+            .map_err(plot_err)?;
+        chart
+            .draw_series(LineSeries::new(
+                vec![(-0.5, REPORT), (names.len() as f64 - 0.5, REPORT)],
+                BLACK.stroke_width(1),
+            ))
+            .map_err(plot_err)?
+            .label("1.5 % (Vaughn 1968)")
+            .legend(|(x, y)| PathElement::new(vec![(x, y), (x + 20, y)], BLACK));
+        super::legend(&mut chart, SeriesLabelPosition::UpperRight)?;
+        root.present().map_err(plot_err)?;
+    }
+    Ok(svg)
+}

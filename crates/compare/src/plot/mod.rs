@@ -197,6 +197,41 @@ pub(crate) fn square_window(points: impl Iterator<Item = (f64, f64)>) -> (Range<
     (cx - half..cx + half, cy - half..cy + half)
 }
 
+/// A tick label of at most four significant digits, without trailing zeros:
+/// `200`, `0.015`, `1.235e5`, `2.5e-5`.
+pub fn short(v: &f64) -> String {
+    if *v == 0.0 || !v.is_finite() {
+        return if *v == 0.0 {
+            "0".to_owned()
+        } else {
+            v.to_string()
+        };
+    }
+    let trim = |t: &str| -> String {
+        if t.contains('.') {
+            t.trim_end_matches('0').trim_end_matches('.').to_owned()
+        } else {
+            t.to_owned()
+        }
+    };
+    // Rounded to four significant digits first, so that the exponent is the
+    // rounded value's (9999.9 is 1.000e4).
+    let sci = format!("{v:.3e}");
+    let (mantissa, exp) = sci.split_once('e').expect("{:e} has an exponent");
+    let exp: i32 = exp.parse().expect("an integer exponent");
+    if (-4..4).contains(&exp) {
+        let rounded: f64 = sci.parse().expect("a number");
+        trim(&format!("{rounded:.*}", (3 - exp).max(0) as usize))
+    } else {
+        format!("{}e{exp}", trim(mantissa))
+    }
+}
+
+/// A rel_max as a percentage of at most four significant digits: `1.5%`.
+pub fn percent(v: &f64) -> String {
+    format!("{}%", short(&(v * 100.0)))
+}
+
 /// A complex angle (rad) as (beta, alpha) in degrees.
 pub(crate) fn deg(z: Complex64) -> (f64, f64) {
     (z.re.to_degrees(), z.im.to_degrees())

@@ -7,6 +7,8 @@
 //! is nothing to be relative to), the method's max_abs_deg is held to the
 //! table's `max_abs_deg` limit, or without one to the same rounding level,
 //! [`XI_ROUNDING_RAD`] (the 6-DOF did not move, so neither may the theory).
+//! `max_rel_extended` limits the extended theory's rel_max (exact method)
+//! the same way.
 
 use super::comparison::{MethodError, Summary};
 use super::metrics::XI_ROUNDING_RAD;
@@ -24,6 +26,33 @@ pub struct Verdict {
 /// Checks a comparison's summary against the limits of `check`.
 pub fn verdicts(check: &CheckSection, summary: &Summary) -> Vec<Verdict> {
     let mut out = Vec::new();
+    if let Some(limit) = check.max_rel_extended {
+        let name = &summary.case;
+        out.push(match &summary.error_extended {
+            MethodError::Metrics(m) => match m.rel_max {
+                Some(rel) => {
+                    let pass = rel <= limit;
+                    let (word, op) = if pass { ("PASS", "<=") } else { ("FAIL", ">") };
+                    Verdict {
+                        pass,
+                        line: format!("{word} {name} extended rel_max {rel:.6e} {op} {limit:e}"),
+                    }
+                }
+                None => Verdict {
+                    pass: m.max_abs_deg <= XI_ROUNDING_RAD.to_degrees(),
+                    line: format!(
+                        "{} {name} extended max_abs_deg {:.6e} (rel_max undefined: the 6-DOF stayed at xi = 0)",
+                        if m.max_abs_deg <= XI_ROUNDING_RAD.to_degrees() { "PASS" } else { "FAIL" },
+                        m.max_abs_deg
+                    ),
+                },
+            },
+            MethodError::NotApplicable { error } => Verdict {
+                pass: false,
+                line: format!("FAIL {name} extended has no solution: {error}"),
+            },
+        });
+    }
     for (method, limits) in check.all_limits(summary.method) {
         let name = &summary.case;
         match summary.error_by_method.get(&method) {

@@ -249,6 +249,31 @@ pub fn method_fields(s: &Summary) -> Vec<String> {
     r
 }
 
+/// The extended theory's columns: `extended_<metric>` for every metric,
+/// then `budget_<step>_rel_max` for every step of the error budget.
+pub fn extended_columns() -> Vec<String> {
+    let mut c: Vec<String> = Metric::ALL
+        .iter()
+        .map(|x| format!("extended_{}", x.name()))
+        .collect();
+    c.extend(
+        super::extended::Step::ALL
+            .iter()
+            .map(|s| format!("budget_{}_rel_max", s.name())),
+    );
+    c
+}
+
+/// The [`extended_columns`] of a compared case (empty where undefined).
+pub fn extended_fields(s: &Summary) -> Vec<String> {
+    let mut r: Vec<String> = match &s.error_extended {
+        MethodError::Metrics(e) => Metric::ALL.iter().map(|x| opt_cell(x.value(e))).collect(),
+        MethodError::NotApplicable { .. } => vec![String::new(); Metric::ALL.len()],
+    };
+    r.extend(s.error_budget.iter().map(|b| opt_cell(b.rel_max)));
+    r
+}
+
 /// The validity indicators of a compared case, in [`Indicator::ALL`] order.
 pub fn validity_fields(s: &Summary) -> [String; 7] {
     Indicator::ALL.map(|i| opt_cell(i.value(s)))

@@ -5,8 +5,9 @@
 //! # Files, in `DIR/<case name>/`
 //!
 //! - `history.csv`: `t_s,alpha_theory_deg,beta_theory_deg,alpha_6dof_deg,beta_6dof_deg,total_angle_6dof_deg,err_deg`,
-//!   then `xi_beta_6dof_deg,xi_alpha_6dof_deg` and `err_<method>_deg` for every
-//!   method. The theory columns are the chosen method's; the 6-DOF angles are
+//!   then `xi_beta_6dof_deg,xi_alpha_6dof_deg`, `err_<method>_deg` for every
+//!   method, and `alpha_extended_deg,beta_extended_deg,err_extended_deg` (the
+//!   extended theory). The theory columns are the chosen method's; the 6-DOF angles are
 //!   alpha = atan2(w_nr, u), beta = asin(v_nr/V) in the non-rolling frame;
 //!   `err_deg` = |xi_theory - xi_6| with xi_6 in total-angle form.
 //! - `summary.json`: `case`, `description`, `method`, `theory` (as
@@ -14,7 +15,9 @@
 //!   `rejected_steps`), `error` (the chosen method's [`ErrorMetrics`]) and
 //!   `error_by_method` (the metrics of every method, or `{"error": why}` for a
 //!   method that does not apply, e.g. Vaughn's forms for a gyroscopically
-//!   unstable body).
+//!   unstable body), `error_extended` (the extended theory's metrics, exact
+//!   method) and `error_budget` (`[{step, rel_max, max_abs_deg, rms_deg}]`
+//!   for the steps `vaughn1968`, `gravity`, `forces`, `varying`, cumulative).
 //! - `alpha_beta.svg`: the report's Figures 5 and 6, alpha against beta.
 //! - `error.svg`: err_deg against time, one line per method.
 //!
@@ -22,6 +25,7 @@
 //! [`Comparison`]; `commands` writes the four files.)
 
 use super::columns::{defined, text};
+use super::extended::{self, BudgetEntry, Step, StepResult};
 use super::metrics::ErrorMetrics;
 use super::sixdof::run_sixdof;
 use super::theory::{TheoryReport, solve};
@@ -74,6 +78,10 @@ pub struct Summary {
     pub error: ErrorMetrics,
     /// Every method's error, keyed by method name.
     pub error_by_method: BTreeMap<Method, MethodError>,
+    /// The extended theory's error (exact method; docs/model.md §17, §18).
+    pub error_extended: MethodError,
+    /// The error budget: each term the report left out, added in turn.
+    pub error_budget: Vec<BudgetEntry>,
 }
 
 /// A finished comparison of one case.
@@ -91,6 +99,8 @@ pub struct Comparison {
     pub solutions: BTreeMap<Method, Result<Solution, TricyclicError>>,
     /// The 6-DOF samples on the grid.
     pub sixdof: sixdof::Run,
+    /// The extended theory, step by step ([`extended::budget`]).
+    pub budget: Vec<(Step, StepResult)>,
 }
 
 /// Points of the finer grid used for the figures' 6-DOF lines, per grid step.
@@ -117,6 +127,7 @@ impl Comparison {
             .map(|m| (m, Solution::new(&coefficients, &yaw, m)))
             .collect();
         let sixdof = run_sixdof(case, path, &grid)?;
+        let budget = extended::budget(case, &grid);
         Ok(Self {
             case: case.clone(),
             grid,
@@ -124,6 +135,7 @@ impl Comparison {
             method,
             solutions,
             sixdof,
+            budget,
         })
     }
 
@@ -182,7 +194,29 @@ impl Comparison {
             sixdof: self.sixdof.stats,
             error,
             error_by_method,
+            error_extended: match self.extended() {
+                Ok(xi) => {
+                    let times: Vec<f64> = self.grid.times().collect();
+                    MethodError::Metrics(ErrorMetrics::new(&times, xi, &self.sixdof_xi()))
+                }
+                Err(e) => MethodError::NotApplicable {
+                    error: e.to_string(),
+                },
+            },
+            error_budget: {
+                let times: Vec<f64> = self.grid.times().collect();
+                extended::entries(&self.budget, &times, &self.sixdof_xi())
+                    .into_iter()
+                    .map(|(entry, _)| entry)
+                    .collect()
+            },
         }
+    }
+
+    /// The extended theory's xi on the grid: the budget's last step.
+    pub fn extended(&self) -> &StepResult {
+        // The budget has every step (extended::budget).
+        &self.budget[self.budget.len() - 1].1
     }
 
     /// Writes `history.csv` (columns in the module docs).
@@ -202,7 +236,16 @@ impl Comparison {
         .map(String::from)
         .to_vec();
         header.extend(Method::ALL.map(|m| format!("err_{}_deg", m.name().replace('-', "_"))));
+        header.extend(
+            [
+                "alpha_extended_deg",
+                "beta_extended_deg",
+                "err_extended_deg",
+            ]
+            .map(String::from),
+        );
         w.write_record(&header)?;
+        let extended = self.extended().as_ref().ok();
         let chosen = self.theory_xi(self.solution());
         let others: Vec<Option<Vec<Complex64>>> = Method::ALL
             .iter()
@@ -225,6 +268,12 @@ impl Comparison {
                 xi.as_ref()
                     .map_or(f64::NAN, |xi| (xi[k] - s.xi).norm().to_degrees())
             }));
+            let ext = extended.map_or(Complex64::new(f64::NAN, f64::NAN), |xi| xi[k]);
+            row.extend([
+                ext.im.to_degrees(),
+                ext.re.to_degrees(),
+                (ext - s.xi).norm().to_degrees(),
+            ]);
             let row: Vec<Option<f64>> = row.into_iter().map(defined).collect();
             w.serialize(row)?;
         }
@@ -286,6 +335,18 @@ impl Summary {
                 }
             }
         }
+        let budget: Vec<String> = self
+            .error_budget
+            .iter()
+            .map(|b| {
+                format!(
+                    "{} {}",
+                    b.step.name(),
+                    text(b.rel_max, |v| format!("{:.4}%", 100.0 * v))
+                )
+            })
+            .collect();
+        let _ = writeln!(s, "  error budget (exact, rel_max): {}", budget.join(", "));
         s
     }
 }

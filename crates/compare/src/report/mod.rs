@@ -8,6 +8,7 @@
 //! | [`sixdof`] | the 6-DOF run of a case as a table, JSON and CSV |
 //! | [`metrics`] | the error of the theory against the 6-DOF |
 //! | [`comparison`] | theory and 6-DOF on one case, and the files `run` writes |
+//! | [`extended`] | the extended theory and its error budget: gravity, forces, varying coefficients |
 //! | [`columns`] | the typed column list of summary.csv and points.csv; undefined numbers |
 //! | [`summary`] | the batch report `summary.csv`, `summary.md` and the README table |
 //! | [`check`] | verdicts against a case's `[check]` limits |
@@ -15,6 +16,7 @@
 pub mod check;
 pub mod columns;
 pub mod comparison;
+pub mod extended;
 pub mod metrics;
 pub mod sixdof;
 pub mod summary;

@@ -26,6 +26,7 @@ pub fn header() -> Vec<String> {
     h.extend(Indicator::ALL.map(|i| i.name().to_owned()));
     h.extend(StepColumn::ALL.map(|c| c.name().to_owned()));
     h.extend(method_columns());
+    h.extend(columns::extended_columns());
     h
 }
 
@@ -40,6 +41,7 @@ pub fn row(s: &Summary) -> Vec<String> {
     r.extend(columns::validity_fields(s));
     r.extend(columns::step_fields(&s.sixdof));
     r.extend(columns::method_fields(s));
+    r.extend(columns::extended_fields(s));
     r
 }
 
@@ -115,8 +117,8 @@ fn percent(x: Option<f64>) -> String {
 /// `[check]` limit, and the 6-DOF's steps.
 pub fn markdown_table(summaries: &[Summary], limits: &[Option<f64>]) -> String {
     let mut s = String::from(
-        "| case | motion | exact | vaughn-full | vaughn-simplified | epicyclic | check (exact) | 6-DOF steps |\n\
-         |---|---|---|---|---|---|---|---|\n",
+        "| case | motion | exact | vaughn-full | vaughn-simplified | epicyclic | extended | check (exact) | 6-DOF steps |\n\
+         |---|---|---|---|---|---|---|---|---|\n",
     );
     for (sum, limit) in summaries.iter().zip(limits) {
         let cell = |m: Method| match sum.error_by_method.get(&m) {
@@ -124,14 +126,19 @@ pub fn markdown_table(summaries: &[Summary], limits: &[Option<f64>]) -> String {
             _ => "n/a".to_owned(),
         };
         let limit = limit.map_or("-".to_owned(), |l| format!("{}%", 100.0 * l));
+        let extended = match &sum.error_extended {
+            MethodError::Metrics(e) => percent(e.rel_max),
+            _ => "n/a".to_owned(),
+        };
         s.push_str(&format!(
-            "| {} | {} | {} | {} | {} | {} | {} | {} |\n",
+            "| {} | {} | {} | {} | {} | {} | {} | {} | {} |\n",
             sum.case,
             sum.theory.classification,
             cell(Method::Exact),
             cell(Method::VaughnFull),
             cell(Method::VaughnSimplified),
             cell(Method::Epicyclic),
+            extended,
             limit,
             sum.sixdof.accepted_steps
         ));

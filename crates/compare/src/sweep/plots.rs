@@ -16,7 +16,7 @@
 //!
 //! Failed points are left out (gaps in a line, grey cells in a map).
 
-use crate::plot::{COLORS, checked_log_range, checked_range, legend, plot_err};
+use crate::plot::{COLORS, checked_log_range, checked_range, legend, plot_err, short};
 use anyhow::{Context, Result, anyhow};
 use plotters::prelude::*;
 use std::collections::BTreeMap;
@@ -265,41 +265,6 @@ fn one_axis_series(
     Ok(series)
 }
 
-/// A tick label of at most four significant digits, without trailing zeros:
-/// `200`, `0.015`, `1.235e5`, `2.5e-5`.
-pub fn short(v: &f64) -> String {
-    if *v == 0.0 || !v.is_finite() {
-        return if *v == 0.0 {
-            "0".to_owned()
-        } else {
-            v.to_string()
-        };
-    }
-    let trim = |t: &str| -> String {
-        if t.contains('.') {
-            t.trim_end_matches('0').trim_end_matches('.').to_owned()
-        } else {
-            t.to_owned()
-        }
-    };
-    // Rounded to four significant digits first, so that the exponent is the
-    // rounded value's (9999.9 is 1.000e4).
-    let sci = format!("{v:.3e}");
-    let (mantissa, exp) = sci.split_once('e').expect("{:e} has an exponent");
-    let exp: i32 = exp.parse().expect("an integer exponent");
-    if (-4..4).contains(&exp) {
-        let rounded: f64 = sci.parse().expect("a number");
-        trim(&format!("{rounded:.*}", (3 - exp).max(0) as usize))
-    } else {
-        format!("{}e{exp}", trim(mantissa))
-    }
-}
-
-/// A rel_max as a percentage of at most four significant digits: `1.5%`.
-pub(super) fn percent(v: &f64) -> String {
-    format!("{}%", short(&(v * 100.0)))
-}
-
 fn line_plot(x_name: &str, metric: &str, series: &Series, mark_report: bool) -> Result<String> {
     let xs = series
         .iter()
@@ -405,7 +370,7 @@ pub(super) fn levels(table: &Table, col: usize) -> Vec<f64> {
 
 #[cfg(test)]
 mod tests {
-    use super::short;
+    use crate::plot::short;
 
     #[test]
     fn short_labels_have_at_most_four_significant_digits() {

@@ -134,6 +134,7 @@ impl Sweep {
         let mut c = vec!["index".to_owned()];
         c.extend(self.paths().iter().cloned());
         c.extend(columns::method_columns());
+        c.extend(columns::extended_columns());
         c.extend(columns::VALIDITY_COLUMNS.map(String::from));
         c.extend(TAIL.map(String::from));
         c
@@ -156,8 +157,11 @@ impl Sweep {
         let mut fields: Vec<String> = vec![k.to_string()];
         fields.extend(self.points.values(k).iter().map(value_text));
         // Every field but status and message.
-        let width =
-            columns::method_columns().len() + columns::VALIDITY_COLUMNS.len() + TAIL.len() - 2;
+        let width = columns::method_columns().len()
+            + columns::extended_columns().len()
+            + columns::VALIDITY_COLUMNS.len()
+            + TAIL.len()
+            - 2;
         match crate::guard::guarded(&format!("point {k}"), || self.evaluate(k)) {
             Ok(values) => {
                 fields.extend(values);
@@ -180,6 +184,7 @@ impl Sweep {
         let cmp = Comparison::run(&case, &path, self.file.method, None, None)?;
         let summary = cmp.summary();
         let mut out = columns::method_fields(&summary);
+        out.extend(columns::extended_fields(&summary));
         out.extend(columns::validity_fields(&summary));
         out.extend([
             columns::cell(cmp.solution().arms().k3.norm().to_degrees()),

@@ -1,0 +1,176 @@
+//! The extended linear theory of a case and its error budget: the terms the
+//! report left out, added one at a time (docs/model.md §17, §18).
+//!
+//! | step | the theory with | applies when |
+//! |---|---|---|
+//! | `vaughn1968` | the report's (76), constant launch coefficients, straight path | always |
+//! | `gravity` | + the gravity turn G and the yaw of repose K0 | gravity is on |
+//! | `forces` | + the forces' turn L (N1 + L, N2 + N1 L) | a mass is given and Cn_alpha or C_axial is non-zero |
+//! | `varying` | + coefficients that follow the flight, piecewise | gravity, drag, the atmosphere, roll damping or fin cant change them |
+//!
+//! Each step is cumulative and uses the exact method; a step whose term does
+//! not apply repeats the previous step. The last step is the extended
+//! theory: what is left after it is what the linear theory cannot do
+//! (nonlinearity, and the 6-DOF's own error, far smaller).
+
+use super::metrics::ErrorMetrics;
+use crate::case::{Case, DynamicPressureMode, bridge};
+use num_complex::Complex64;
+use serde::Serialize;
+use tricyclic::{Method, PathTurn, Solution, TimeGrid, TricyclicError, TurningSolution};
+
+/// One step of the error budget.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize)]
+#[serde(rename_all = "lowercase")]
+pub enum Step {
+    /// The report's theory.
+    Vaughn1968,
+    /// + gravity.
+    Gravity,
+    /// + aerodynamic forces.
+    Forces,
+    /// + coefficients along the flight.
+    Varying,
+}
+
+impl Step {
+    /// Every step, in the order they are added.
+    pub const ALL: [Step; 4] = [Step::Vaughn1968, Step::Gravity, Step::Forces, Step::Varying];
+
+    /// The name in files.
+    pub fn name(self) -> &'static str {
+        match self {
+            Step::Vaughn1968 => "vaughn1968",
+            Step::Gravity => "gravity",
+            Step::Forces => "forces",
+            Step::Varying => "varying",
+        }
+    }
+
+    /// Whether the step's term applies to `case`.
+    pub fn applies(self, case: &Case) -> bool {
+        let (a, f) = (&case.aero, &case.flight);
+        let forces = case.vehicle.mass.is_some() && (a.cn_alpha != 0.0 || a.c_axial != 0.0);
+        match self {
+            Step::Vaughn1968 => true,
+            Step::Gravity => f.gravity,
+            Step::Forces => forces,
+            Step::Varying => {
+                f.gravity
+                    || (case.vehicle.mass.is_some() && a.c_axial != 0.0)
+                    || case.sixdof.dynamic_pressure == DynamicPressureMode::Atmosphere
+                    || a.cl_p != 0.0
+                    || (a.cl_delta != 0.0 && a.fin_cant_deg != 0.0)
+            }
+        }
+    }
+}
+
+/// One step's xi on the grid, or why the theory could not run.
+pub type StepResult = Result<Vec<Complex64>, TricyclicError>;
+
+/// xi on `grid` of every step (cumulative; [`Step::ALL`] order).
+pub fn budget(case: &Case, grid: &TimeGrid) -> Vec<(Step, StepResult)> {
+    let mut previous = step_xi(case, grid, Step::Vaughn1968);
+    let mut out = vec![(Step::Vaughn1968, previous.clone())];
+    for step in &Step::ALL[1..] {
+        if step.applies(case) {
+            previous = step_xi(case, grid, *step);
+        }
+        out.push((*step, previous.clone()));
+    }
+    out
+}
+
+fn step_xi(case: &Case, grid: &TimeGrid, step: Step) -> StepResult {
+    let on_grid = |f: &dyn Fn(f64) -> Complex64| grid.times().map(f).collect::<Vec<_>>();
+    let c = bridge::coefficients(case)?;
+    let ic = bridge::initial_yaw(case);
+    let full = bridge::path_turn(case);
+    match step {
+        Step::Vaughn1968 => {
+            let s = Solution::new(&c, &ic, Method::Exact)?;
+            Ok(on_grid(&|t| s.xi(t)))
+        }
+        Step::Gravity | Step::Forces => {
+            let turn = PathTurn {
+                gravity_rad_s: if Step::Gravity.applies(case) {
+                    full.gravity_rad_s
+                } else {
+                    0.0
+                },
+                lift_per_s: if step == Step::Forces {
+                    full.lift_per_s
+                } else {
+                    0.0
+                },
+            };
+            let s = TurningSolution::new(&c, &ic, turn, Method::Exact)?;
+            Ok(on_grid(&|t| s.xi(t)))
+        }
+        Step::Varying => {
+            let run = tricyclic::piecewise::solve(
+                &bridge::point_mass(case),
+                bridge::launch(case),
+                |s| bridge::conditions_at(case, s),
+                &ic,
+                Method::Exact,
+                grid,
+                case.theory.segments_per_output as usize,
+            )?;
+            Ok(run.xi)
+        }
+    }
+}
+
+/// One step's error against the 6-DOF, as `summary.json` writes it.
+#[derive(Debug, Clone, PartialEq, Serialize)]
+pub struct BudgetEntry {
+    /// The step.
+    pub step: Step,
+    /// rel_max (null where undefined or the step has no solution).
+    pub rel_max: Option<f64>,
+    /// max_abs_deg.
+    pub max_abs_deg: Option<f64>,
+    /// rms_deg.
+    pub rms_deg: Option<f64>,
+    /// Why the step has no solution, if it has none.
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub error: Option<String>,
+}
+
+/// The metrics of every step against `sixdof` at `times`.
+pub fn entries(
+    budget: &[(Step, StepResult)],
+    times: &[f64],
+    sixdof: &[Complex64],
+) -> Vec<(BudgetEntry, Option<ErrorMetrics>)> {
+    budget
+        .iter()
+        .map(|(step, r)| match r {
+            Ok(xi) => {
+                let m = ErrorMetrics::new(times, xi, sixdof);
+                (
+                    BudgetEntry {
+                        step: *step,
+                        rel_max: m.rel_max,
+                        max_abs_deg: Some(m.max_abs_deg),
+                        rms_deg: Some(m.rms_deg),
+                        error: None,
+                    },
+                    Some(m),
+                )
+            }
+            Err(e) => (
+                BudgetEntry {
+                    step: *step,
+                    rel_max: None,
+                    max_abs_deg: None,
+                    rms_deg: None,
+                    error: Some(e.to_string()),
+                },
+                None,
+            ),
+        })
+        .collect()
+}
