@@ -63,11 +63,12 @@ fn yaw_of_repose_of_the_spin_stabilised_shell() {
     // nonlinear, quadratic in the initial angle.
     assert!(plain > 0.04, "{plain}");
     assert!(extended < 0.0095, "{extended}");
-    // Its repose arm is sideways (beta) for a spinning body: K0 = i N1 G / N2
-    // with N1 ~ -i p Ix / I real-dominated.
+    // Its repose arm is sideways for a spinning body, K0 ~ p Ix G/(I N2):
+    // with N2 < 0 (statically unstable) and p > 0, beta < 0, the nose to the
+    // right of the path, the classical yaw of repose of a right-hand spin.
     let c = bridge::coefficients(&case).unwrap();
     let k0 = bridge::path_turn(&case).repose(&c);
-    assert!(k0.re.abs() > k0.im.abs(), "K0 = {k0}");
+    assert!(k0.re < 0.0 && k0.re.abs() > 10.0 * k0.im.abs(), "K0 = {k0}");
 }
 
 /// The Table I vehicle with a mass and a normal force, gravity off: the
@@ -105,8 +106,8 @@ fn small_angle_limit_with_gravity_and_forces() {
     assert!(extended < 1e-3, "{extended}");
     assert!(plain > 10.0 * extended, "{plain}");
     // At 37.7 rad/s the gyroscopic term dominates N1, so even this
-    // fin-stabilised rocket's yaw of repose is mostly sideways, to the
-    // right (beta > 0) for a positive spin.
+    // fin-stabilised rocket's yaw of repose is mostly sideways: beta > 0
+    // (beta = v/V: the nose to the left of the path) for N2 > 0, p > 0.
     let k0 = bridge::path_turn(&case).repose(&bridge::coefficients(&case).unwrap());
     assert!(k0.re > 5.0 * k0.im.abs(), "K0 = {k0}");
 }

@@ -227,7 +227,8 @@ mod tests {
     /// The yaw of repose: without spin, K0 = i (-M_qa/I) G / (-M_alpha/I)
     /// holds the nose above the path (alpha > 0, as gravity pulls the path
     /// down); with a fast spin the gyroscopic -i p Ix/I dominates N1 and K0
-    /// turns sideways, to the right for p > 0: K0 ~ p Ix G / (I N2).
+    /// turns sideways: K0 ~ p Ix G / (I N2), beta > 0 (the nose to the left,
+    /// beta being v/V) for this statically stable body with p > 0.
     #[test]
     fn yaw_of_repose_is_up_without_spin_and_sideways_with_it() {
         let turn = PathTurn::gravity(32.174, 0.0, 5000.0);

@@ -11,6 +11,13 @@
 //! - R = sqrt((p Ix/2I)^2 - M_alpha/I) and tau = (p Ix/2I)/R (103).
 //! - A mode is dynamically stable when its damping rate lambda (the real part
 //!   of its exact root) is negative.
+//! - McCoy's dynamic stability factor S_d = 2T/H (*Modern Exterior
+//!   Ballistics*, 1999) in the report's terms: (76) is his
+//!   xi'' + (H - iP) xi' - (M + iPT) xi = 0 with H = -M_qa/I, P = p Ix/I,
+//!   T = M_pb/Ix and M = M_alpha/I, so his S_g = P^2/(4M) is the report's S
+//!   (102); both modes are damped when 1/S_g < S_d (2 - S_d) (for H > 0).
+//!   With the forces' path turn (docs/model.md §17) the modified derivatives
+//!   give H + L and T + L.
 //!
 //! # Roll resonance
 //!
@@ -79,6 +86,13 @@ pub struct Stability {
     pub r_squared: f64,
     /// tau (103); `None` when R^2 <= 0.
     pub tau: Option<f64>,
+    /// McCoy's dynamic stability factor S_d = 2 T / H, with H = -M_qa/I
+    /// and T = M_pb/Ix the damping and Magnus terms of (73), (74) in his
+    /// form; `None` when H = 0.
+    pub s_d: Option<f64>,
+    /// McCoy's criterion for both modes damped, 1/S_g < S_d (2 - S_d);
+    /// `None` when S_g or S_d is undefined.
+    pub s_d_criterion: Option<bool>,
     /// M_alpha < 0.
     pub statically_stable: bool,
     /// R^2 > 0: both modes oscillate (S < 0 or S > 1).
@@ -102,6 +116,15 @@ impl Stability {
         let s_g = (d.m_alpha != 0.0).then(|| a * a / m_alpha_per_i);
         let r_squared = c.r_squared();
         let tau = (r_squared > 0.0).then(|| a / r_squared.sqrt());
+        // McCoy's xi'' + (H - iP) xi' - (M + iPT) xi = 0 is (76) with
+        // H - iP = N1 and M + iPT = -N2: H = -M_qa/I, P = p Ix/I, T = M_pb/Ix.
+        let h = -d.m_qa / d.i;
+        let t = d.m_pb / d.ix;
+        let s_d = (h != 0.0).then(|| 2.0 * t / h);
+        let s_d_criterion = match (s_g, s_d) {
+            (Some(sg), Some(sd)) if sg != 0.0 => Some(1.0 / sg < sd * (2.0 - sd)),
+            _ => None,
+        };
 
         let roots = Roots::exact(c);
         let modes = [roots.m1, roots.m2].map(|m| ModeStability {
@@ -133,6 +156,8 @@ impl Stability {
             s_g,
             r_squared,
             tau,
+            s_d,
+            s_d_criterion,
             statically_stable: d.m_alpha < 0.0,
             gyroscopically_stable: r_squared > 0.0,
             modes,
@@ -140,5 +165,60 @@ impl Stability {
             resonance,
             validity,
         }
+    }
+}
+
+#[cfg(test)]
+mod mccoy_tests {
+    use super::*;
+    use crate::coefficients::DimensionalDerivatives;
+
+    /// McCoy's criterion 1/S_g < S_d (2 - S_d) says, for H > 0, exactly when
+    /// both exact roots are damped: checked over a grid of spin-stabilised
+    /// (M_alpha > 0) and fin-stabilised (M_alpha < 0) bodies with Magnus
+    /// moments of both signs.
+    #[test]
+    fn mccoy_criterion_matches_the_exact_roots() {
+        let mut checked = 0;
+        for &m_alpha in &[-4000.0, -50.0, 5.0, 40.0, 300.0] {
+            for &p in &[0.5, 10.0, 37.7, 200.0, 1500.0] {
+                for &m_pb in &[-2.0, -0.05, 0.0, 0.05, 2.0] {
+                    let d = DimensionalDerivatives {
+                        m_alpha,
+                        m_qa: -13.9,
+                        m_pb,
+                        m_delta: 0.0,
+                        ix: 3.37,
+                        i: 101.0,
+                        p_rad_s: p,
+                        delta_rad: 0.0,
+                        phi_delta_rad: 0.0,
+                    };
+                    let Ok(c) = Coefficients::new(d) else {
+                        continue;
+                    };
+                    let s = Stability::new(&c);
+                    let (Some(criterion), true) = (s.s_d_criterion, s.gyroscopically_stable) else {
+                        continue;
+                    };
+                    // Near the boundary the roots' signs are rounding.
+                    let margin = s
+                        .modes
+                        .iter()
+                        .map(|m| m.lambda_per_s.abs())
+                        .fold(f64::MAX, f64::min);
+                    if margin < 1e-9 {
+                        continue;
+                    }
+                    assert_eq!(
+                        criterion, s.dynamically_stable,
+                        "M_alpha {m_alpha}, p {p}, M_pb {m_pb}: S_g {:?}, S_d {:?}, modes {:?}",
+                        s.s_g, s.s_d, s.modes
+                    );
+                    checked += 1;
+                }
+            }
+        }
+        assert!(checked > 60, "{checked}");
     }
 }

@@ -256,6 +256,11 @@ pub struct TheoryArgs {
     #[arg(long, short, default_value = "exact", value_name = "M")]
     pub method: Method,
 
+    /// The theory: vaughn1968 (the report's) or extended (with gravity, the
+    /// forces and the coefficients along the flight; docs/model.md §17, §18).
+    #[arg(long, default_value = "vaughn1968", value_name = "MODEL")]
+    pub model: crate::report::extended::Model,
+
     /// Also write DIR/<case name>/theory.json and theory.csv for each case.
     #[arg(long, value_name = "DIR")]
     pub out: Option<PathBuf>,

@@ -8,8 +8,9 @@ use crate::guard::guarded;
 use crate::output::{write_atomic, write_dir_atomic, write_text};
 use crate::plot;
 use crate::report::comparison::{Comparison, Summary};
+use crate::report::extended::{self, Model};
 use crate::report::sixdof::{self as sixdof_report, SixdofReport, run_sixdof};
-use crate::report::theory::{TheoryReport, solve, write_history_csv};
+use crate::report::theory::{TheoryReport, solve, write_xi_csv};
 use crate::report::{check as verdict, summary};
 use anyhow::{Context, Result, bail};
 use std::collections::BTreeMap;
@@ -64,10 +65,25 @@ pub fn theory(args: &TheoryArgs) -> Result<ExitCode> {
         let common = &args.common;
         let case = Case::load(path)?;
         let grid = case.grid_with(path, common.t_end, common.dt)?;
-        let (coefficients, solution) = solve(&case, path, args.method)?;
-        let report = TheoryReport::new(&case, &coefficients, &solution, &grid);
+        let (report, xi) = match args.model {
+            Model::Vaughn1968 => {
+                let (coefficients, solution) = solve(&case, path, args.method)?;
+                let mut xi = Vec::with_capacity(grid.len());
+                solution.for_each_on_grid(&grid, |_, z| xi.push(z));
+                (
+                    TheoryReport::new(&case, &coefficients, &solution, &grid),
+                    xi,
+                )
+            }
+            Model::Extended => {
+                let report = TheoryReport::extended(&case, path, args.method, &grid)?;
+                let xi = extended::solve(&case, &grid, args.method)
+                    .map_err(|e| case.theory_error(path, e))?;
+                (report, xi)
+            }
+        };
         if let Some(csv) = &common.csv {
-            write_atomic(csv, |w| Ok(write_history_csv(&solution, &grid, w)?))
+            write_atomic(csv, |w| Ok(write_xi_csv(&grid, &xi, w)?))
                 .with_context(|| format!("{}: cannot write the history", csv.display()))?;
         }
         if let Some(dir) = &args.out {
@@ -77,7 +93,7 @@ pub fn theory(args: &TheoryArgs) -> Result<ExitCode> {
                 pretty.push('\n');
                 std::fs::write(tmp.join("theory.json"), pretty)?;
                 let file = std::fs::File::create(tmp.join("theory.csv"))?;
-                write_history_csv(&solution, &grid, std::io::BufWriter::new(file))?;
+                write_xi_csv(&grid, &xi, std::io::BufWriter::new(file))?;
                 Ok(())
             })
             .with_context(|| format!("{}: cannot write the results", case_dir.display()))?;

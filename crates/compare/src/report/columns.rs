@@ -122,6 +122,8 @@ pub enum Indicator {
     SG,
     /// `tau` (103).
     Tau,
+    /// `s_d`: McCoy's dynamic stability factor (docs/model.md §6).
+    SD,
     /// `lambda_over_omega`: what the simplified arms drop.
     LambdaOverOmega,
     /// `damping_in_radical`: [M_qa/2I]^2/R^2, what Vaughn drops under the radical (92).
@@ -136,9 +138,10 @@ pub enum Indicator {
 
 impl Indicator {
     /// Every indicator, in column order.
-    pub const ALL: [Indicator; 7] = [
+    pub const ALL: [Indicator; 8] = [
         Indicator::SG,
         Indicator::Tau,
+        Indicator::SD,
         Indicator::LambdaOverOmega,
         Indicator::DampingInRadical,
         Indicator::Binomial,
@@ -151,6 +154,7 @@ impl Indicator {
         match self {
             Indicator::SG => "s_g",
             Indicator::Tau => "tau",
+            Indicator::SD => "s_d",
             Indicator::LambdaOverOmega => "lambda_over_omega",
             Indicator::DampingInRadical => "damping_in_radical",
             Indicator::Binomial => "binomial",
@@ -166,6 +170,7 @@ impl Indicator {
         let x = match self {
             Indicator::SG => return s.theory.s_g,
             Indicator::Tau => return s.theory.tau,
+            Indicator::SD => return st.s_d,
             Indicator::LambdaOverOmega => v.lambda_over_omega,
             Indicator::DampingInRadical => v.damping_in_radical,
             Indicator::Binomial => v.binomial,
@@ -215,9 +220,10 @@ impl StepColumn {
 }
 
 /// The names of the validity indicators, in column order.
-pub const VALIDITY_COLUMNS: [&str; 7] = [
+pub const VALIDITY_COLUMNS: [&str; 8] = [
     "s_g",
     "tau",
+    "s_d",
     "lambda_over_omega",
     "damping_in_radical",
     "binomial",
@@ -275,7 +281,7 @@ pub fn extended_fields(s: &Summary) -> Vec<String> {
 }
 
 /// The validity indicators of a compared case, in [`Indicator::ALL`] order.
-pub fn validity_fields(s: &Summary) -> [String; 7] {
+pub fn validity_fields(s: &Summary) -> [String; 8] {
     Indicator::ALL.map(|i| opt_cell(i.value(s)))
 }
 

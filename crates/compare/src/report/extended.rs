@@ -19,6 +19,52 @@ use num_complex::Complex64;
 use serde::Serialize;
 use tricyclic::{Method, PathTurn, Solution, TimeGrid, TricyclicError, TurningSolution};
 
+/// Which linear theory: the report's, or the one with every term that
+/// applies to the case.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Default, Serialize)]
+#[serde(rename_all = "lowercase")]
+pub enum Model {
+    /// The report's theory: (76) with constant launch coefficients on a
+    /// straight path.
+    #[default]
+    Vaughn1968,
+    /// With gravity, the forces and the coefficients along the flight.
+    Extended,
+}
+
+impl Model {
+    /// The name on the command line and in files.
+    pub fn name(self) -> &'static str {
+        match self {
+            Model::Vaughn1968 => "vaughn1968",
+            Model::Extended => "extended",
+        }
+    }
+}
+
+/// A model name that is neither `vaughn1968` nor `extended`.
+#[derive(Debug, Clone, PartialEq, Eq, thiserror::Error)]
+#[error("unknown model `{0}`: expected `vaughn1968` or `extended`")]
+pub struct UnknownModel(pub String);
+
+impl std::str::FromStr for Model {
+    type Err = UnknownModel;
+
+    fn from_str(s: &str) -> Result<Self, UnknownModel> {
+        match s {
+            "vaughn1968" => Ok(Model::Vaughn1968),
+            "extended" => Ok(Model::Extended),
+            _ => Err(UnknownModel(s.to_owned())),
+        }
+    }
+}
+
+impl std::fmt::Display for Model {
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        f.write_str(self.name())
+    }
+}
+
 /// One step of the error budget.
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize)]
 #[serde(rename_all = "lowercase")]
@@ -83,13 +129,17 @@ pub fn budget(case: &Case, grid: &TimeGrid) -> Vec<(Step, StepResult)> {
 }
 
 fn step_xi(case: &Case, grid: &TimeGrid, step: Step) -> StepResult {
+    step_xi_by(case, grid, step, Method::Exact)
+}
+
+fn step_xi_by(case: &Case, grid: &TimeGrid, step: Step, method: Method) -> StepResult {
     let on_grid = |f: &dyn Fn(f64) -> Complex64| grid.times().map(f).collect::<Vec<_>>();
     let c = bridge::coefficients(case)?;
     let ic = bridge::initial_yaw(case);
     let full = bridge::path_turn(case);
     match step {
         Step::Vaughn1968 => {
-            let s = Solution::new(&c, &ic, Method::Exact)?;
+            let s = Solution::new(&c, &ic, method)?;
             Ok(on_grid(&|t| s.xi(t)))
         }
         Step::Gravity | Step::Forces => {
@@ -105,7 +155,7 @@ fn step_xi(case: &Case, grid: &TimeGrid, step: Step) -> StepResult {
                     0.0
                 },
             };
-            let s = TurningSolution::new(&c, &ic, turn, Method::Exact)?;
+            let s = TurningSolution::new(&c, &ic, turn, method)?;
             Ok(on_grid(&|t| s.xi(t)))
         }
         Step::Varying => {
@@ -114,13 +164,25 @@ fn step_xi(case: &Case, grid: &TimeGrid, step: Step) -> StepResult {
                 bridge::launch(case),
                 |s| bridge::conditions_at(case, s),
                 &ic,
-                Method::Exact,
+                method,
                 grid,
                 case.theory.segments_per_output as usize,
             )?;
             Ok(run.xi)
         }
     }
+}
+
+/// The extended theory of a case on `grid` by `method`: the budget's last
+/// step that applies (piecewise when the coefficients vary).
+pub fn solve(case: &Case, grid: &TimeGrid, method: Method) -> StepResult {
+    let last = Step::ALL
+        .iter()
+        .rev()
+        .copied()
+        .find(|s| s.applies(case))
+        .unwrap_or(Step::Vaughn1968);
+    step_xi_by(case, grid, last, method)
 }
 
 /// One step's error against the 6-DOF, as `summary.json` writes it.

@@ -25,6 +25,7 @@
 //! t_k = k dt, with total_angle_deg = |xi|.
 
 use super::columns::{defined, text};
+use super::extended::{Model, Step};
 use crate::case::{Case, CaseError, bridge};
 use flight::Num;
 use num_complex::Complex64;
@@ -32,6 +33,7 @@ use serde::Serialize;
 use std::fmt::Write as _;
 use std::io::Write;
 use std::path::Path;
+use tricyclic::TurningSolution;
 use tricyclic::{Classification, Coefficients, Method, Solution, Stability, TimeGrid};
 
 /// One arm in degrees.
@@ -68,6 +70,8 @@ pub struct ArmsReport {
     pub K2: ArmReport,
     /// Trim arm.
     pub K3: ArmReport,
+    /// Yaw of repose (the extended model's constant arm; 0 in the report's).
+    pub K0: ArmReport,
 }
 
 /// Dimensional derivatives in the case's units.
@@ -119,6 +123,11 @@ pub struct TheoryReport {
     pub method: Method,
     /// The report equations the method implements.
     pub equations: &'static str,
+    /// `vaughn1968` (the report's theory) or `extended`.
+    pub model: Model,
+    /// The extensions that applied (`gravity`, `forces`, `varying`; none
+    /// in the report's model).
+    pub terms: Vec<Step>,
     /// lambda1 (1/s).
     pub lambda1_per_s: f64,
     /// lambda2 (1/s).
@@ -164,6 +173,8 @@ impl TheoryReport {
             description: case.description.clone(),
             method: solution.method(),
             equations: solution.method().equations(),
+            model: Model::Vaughn1968,
+            terms: Vec::new(),
             lambda1_per_s: roots.m1.re,
             lambda2_per_s: roots.m2.re,
             omega1_rad_s: roots.m1.im,
@@ -177,6 +188,7 @@ impl TheoryReport {
                 K1: ArmReport::new(arms.k1),
                 K2: ArmReport::new(arms.k2),
                 K3: ArmReport::new(arms.k3),
+                K0: ArmReport::new(Complex64::new(0.0, 0.0)),
             },
             stability,
             derivatives: DerivativesReport {
@@ -187,6 +199,32 @@ impl TheoryReport {
             },
             grid: GridReport::of(grid),
         }
+    }
+
+    /// The report of the extended model (docs/model.md §17, §18) at launch:
+    /// the roots and arms of the modified (76) with the path turn at t = 0,
+    /// the yaw of repose K0, and the terms that apply to the case.
+    pub fn extended(
+        case: &Case,
+        path: &Path,
+        method: Method,
+        grid: &TimeGrid,
+    ) -> Result<Self, CaseError> {
+        let theory = |e| case.theory_error(path, e);
+        let c = bridge::coefficients(case).map_err(theory)?;
+        let turn = bridge::path_turn(case);
+        let s =
+            TurningSolution::new(&c, &bridge::initial_yaw(case), turn, method).map_err(theory)?;
+        let modified = turn.coefficients(&c).map_err(theory)?;
+        let mut report = Self::new(case, &modified, s.tricyclic(), grid);
+        report.model = Model::Extended;
+        report.terms = Step::ALL[1..]
+            .iter()
+            .copied()
+            .filter(|step| step.applies(case))
+            .collect();
+        report.arms.K0 = ArmReport::new(s.k0());
+        Ok(report)
     }
 
     /// The readable table that `theory` prints by default.
@@ -202,6 +240,17 @@ impl TheoryReport {
             let _ = writeln!(s, "            {}", self.description);
         }
         let _ = writeln!(s, "method      {}  {}", self.method, self.equations);
+        let terms: Vec<&str> = self.terms.iter().map(|t| t.name()).collect();
+        let _ = writeln!(
+            s,
+            "model       {}{}",
+            self.model.name(),
+            if terms.is_empty() {
+                String::new()
+            } else {
+                format!("  (+{})", terms.join(", +"))
+            }
+        );
         let _ = writeln!(
             s,
             "derivatives M_alpha = {:.6}  M_qa = {:.6}  M_pb = {:.6}  M_delta = {:.6}",
@@ -236,6 +285,7 @@ impl TheoryReport {
             ("K1", &self.arms.K1),
             ("K2", &self.arms.K2),
             ("K3", &self.arms.K3),
+            ("K0", &self.arms.K0),
         ] {
             let _ = writeln!(
                 s,
@@ -278,29 +328,21 @@ impl TheoryReport {
     }
 }
 
-/// Writes the time history as CSV: `t_s,alpha_deg,beta_deg,total_angle_deg`.
-pub fn write_history_csv(
-    solution: &Solution,
-    grid: &TimeGrid,
-    out: impl Write,
-) -> std::io::Result<()> {
+/// Writes a time history xi on `grid` as CSV: `t_s,alpha_deg,beta_deg,total_angle_deg`.
+pub fn write_xi_csv(grid: &TimeGrid, xi: &[Complex64], out: impl Write) -> std::io::Result<()> {
     let mut w = csv::Writer::from_writer(out);
     w.write_record(["t_s", "alpha_deg", "beta_deg", "total_angle_deg"])?;
-    let mut result = Ok(());
-    solution.for_each_on_grid(grid, |k, xi| {
-        if result.is_ok() {
-            result = w.serialize(
-                [
-                    grid.time(k),
-                    xi.im.to_degrees(),
-                    xi.re.to_degrees(),
-                    xi.norm().to_degrees(),
-                ]
-                .map(defined),
-            );
-        }
-    });
-    result?;
+    for (k, z) in xi.iter().enumerate() {
+        w.serialize(
+            [
+                grid.time(k),
+                z.im.to_degrees(),
+                z.re.to_degrees(),
+                z.norm().to_degrees(),
+            ]
+            .map(defined),
+        )?;
+    }
     w.flush()
 }
 
