@@ -5,6 +5,7 @@
 //! h <= 11 km:  T = 288.15 K - 0.0065 K/m h,  p = 101325 Pa (T/288.15)^5.25588
 //! h <= 20 km:  T = 216.65 K,                 p = 22632.1 Pa e^{-(h - 11000)/6341.62}
 //! rho = p / (287.053 T)
+//! a   = sqrt(1.4 287.053 T)                      (speed of sound)
 //! ```
 //!
 //! These are the formulas in geopotential altitude; the 6-DOF feeds them the
@@ -42,6 +43,36 @@ pub fn check_altitude_si(h_m: f64) -> Result<f64, AtmosphereError> {
     } else {
         Err(AtmosphereError::OutOfRange { altitude_m: h_m })
     }
+}
+
+/// Ratio of specific heats of air.
+pub const GAMMA_AIR: f64 = 1.4;
+/// Specific gas constant of air (J/(kg K)).
+pub const R_AIR: f64 = 287.053;
+
+/// Temperature (K) at geometric altitude `h_m` (m).
+#[inline]
+pub fn temperature_si(h_m: f64) -> Result<f64, AtmosphereError> {
+    check_altitude_si(h_m)?;
+    Ok(if h_m <= 11_000.0 {
+        288.15 - 0.0065 * h_m
+    } else {
+        216.65
+    })
+}
+
+/// Speed of sound (m/s) at geometric altitude `h_m` (m): sqrt(1.4 R T(h)).
+#[inline]
+pub fn speed_of_sound_si(h_m: f64) -> Result<f64, AtmosphereError> {
+    Ok((GAMMA_AIR * R_AIR * temperature_si(h_m)?).sqrt())
+}
+
+/// Speed of sound in the case's units (length unit per second) at altitude
+/// `h` in its length unit.
+#[inline]
+pub fn speed_of_sound(units: Units, h: f64) -> Result<f64, AtmosphereError> {
+    let m = units.metres_per_length();
+    Ok(speed_of_sound_si(h * m)? / m)
 }
 
 /// Air density (kg/m^3) at geometric altitude `h_m` (m).
@@ -85,6 +116,19 @@ mod tests {
         let below = density_si(11_000.0).unwrap();
         let above = density_si(11_000.0 + 1e-6).unwrap();
         assert!((below / above - 1.0).abs() < 1e-5);
+    }
+
+    #[test]
+    fn isa1976_speed_of_sound_at_sea_level_and_in_the_stratosphere() {
+        assert!((speed_of_sound_si(0.0).unwrap() - 340.29).abs() < 0.01);
+        for h in [11_000.0, 15_000.0, 20_000.0] {
+            let a = speed_of_sound_si(h).unwrap();
+            assert!((a - 295.07).abs() < 0.01, "h = {h}: {a}");
+        }
+        let ft = speed_of_sound(Units::FtSlugS, 0.0).unwrap();
+        assert!((ft * 0.3048 - 340.29).abs() < 0.01, "{ft}");
+        assert!(speed_of_sound_si(20_001.0).is_err());
+        assert!(speed_of_sound(Units::MKgS, f64::NAN).is_err());
     }
 
     #[test]

@@ -3,16 +3,19 @@
 //! | module | provides |
 //! |---|---|
 //! | [`units`] | unit systems, g |
-//! | [`atmosphere`] | ISA 1976 density from -1 km to 20 km |
+//! | [`atmosphere`] | ISA 1976 density and speed of sound from -1 km to 20 km |
+//! | [`mach`] | coefficients tabulated against the Mach number |
 //! | [`grid`] | the validated uniform time grid t0 + k dt |
 //! | [`fmt`](mod@fmt) | numbers in error messages |
 
 pub mod atmosphere;
 pub mod fmt;
 pub mod grid;
+pub mod mach;
 pub mod units;
 
 pub use atmosphere::AtmosphereError;
 pub use fmt::{Num, NumC};
 pub use grid::{GridError, GridQuantity, MAX_POINTS, TimeGrid};
+pub use mach::{Coefficient, MachColumn, MachTable, MachTableError};
 pub use units::Units;
