@@ -311,7 +311,7 @@ fn sixdof_table_defaults_reproduce_the_report_run() {
     assert_eq!(sim.aero.angle_law, sixdof::AngleLaw::LinearTotalAngle);
     assert!(matches!(
         sim.environment.dynamic_pressure,
-        sixdof::DynamicPressure::Constant { dynamic_pressure, speed } if dynamic_pressure == 400.35 && speed == 5000.0
+        sixdof::DynamicPressure::Constant { dynamic_pressure, speed, .. } if dynamic_pressure == 400.35 && speed == 5000.0
     ));
     assert!(sim.environment.gravity);
     assert_eq!(sim.initial.flight_path_rad, 1f64.to_radians());

@@ -15,6 +15,11 @@
 //! Cm_alpha(alpha_t) = Cm_alpha + Cm_alpha3 alpha_t^2
 //! ```
 //!
+//! With a [`MachTable`] ([`Aerodynamics::mach_table`]), each coefficient that
+//! has a column takes its value at the current Mach number in place of the
+//! scalar (which must then be 0); docs/model.md §11.1 says which Mach number
+//! each dynamic-pressure mode uses.
+//!
 //! In the small-angle limit (w, -v)/V_s = (alpha, -beta) and these are the
 //! theory's moments -i M_alpha xi + M_qa mu + M_pb p xi + M_delta delta
 //! e^{i phi_delta} (docs/model.md §3), term for term.
@@ -24,6 +29,7 @@
 //! alpha_t (closest to the theory); `sine`, f = 1, makes it proportional to
 //! sin(alpha_t), the usual vector form.
 
+use flight::mach::{Coefficient, MachTable};
 use nalgebra::Vector3;
 use serde::{Deserialize, Serialize};
 
@@ -53,8 +59,8 @@ impl AngleLaw {
 }
 
 /// Aerodynamic coefficients and the body-fixed asymmetries; all default to 0
-/// (and the angle law to `linear-total-angle`).
-#[derive(Debug, Clone, Copy, PartialEq, Default, Serialize, Deserialize)]
+/// (and the angle law to `linear-total-angle`, the Mach table to none).
+#[derive(Debug, Clone, PartialEq, Default, Serialize, Deserialize)]
 pub struct Aerodynamics {
     /// Cm_alpha, per rad.
     pub cm_alpha: f64,
@@ -82,6 +88,33 @@ pub struct Aerodynamics {
     pub c_axial: f64,
     /// The angle law f.
     pub angle_law: AngleLaw,
+    /// Coefficients against the Mach number: a coefficient with a column
+    /// takes the column's value at the current Mach number, and its scalar
+    /// above must be 0 (docs/model.md §11.1).
+    #[serde(default)]
+    pub mach_table: Option<MachTable>,
+}
+
+/// The Mach-dependent coefficients at one Mach number: the table's value
+/// for a tabled coefficient, the scalar otherwise.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct CoefficientValues {
+    /// Cm_alpha.
+    pub cm_alpha: f64,
+    /// Cm_q + Cm_alphadot.
+    pub cm_q_plus_alphadot: f64,
+    /// Cm_pbeta.
+    pub cm_pbeta: f64,
+    /// Cm_delta.
+    pub cm_delta: f64,
+    /// Cn_alpha.
+    pub cn_alpha: f64,
+    /// C_axial.
+    pub c_axial: f64,
+    /// Cl_p.
+    pub cl_p: f64,
+    /// Cl_delta.
+    pub cl_delta: f64,
 }
 
 /// Reference area and length.
@@ -103,13 +136,64 @@ pub struct Loads {
 }
 
 impl Aerodynamics {
-    /// True when any aerodynamic force is modelled (then the mass matters).
+    /// True when any aerodynamic force is modelled (then the mass matters):
+    /// a non-zero cn_alpha or c_axial, or a Mach-table column for either.
     pub fn has_forces(&self) -> bool {
-        self.cn_alpha != 0.0 || self.c_axial != 0.0
+        self.cn_alpha != 0.0
+            || self.c_axial != 0.0
+            || self.has_column(Coefficient::CnAlpha)
+            || self.has_column(Coefficient::CAxial)
+    }
+
+    /// True when the Mach table has the coefficient's column.
+    pub fn has_column(&self, coef: Coefficient) -> bool {
+        self.mach_table.as_ref().is_some_and(|t| t.has(coef))
+    }
+
+    /// The scalar of a coefficient.
+    pub fn scalar(&self, coef: Coefficient) -> f64 {
+        match coef {
+            Coefficient::CmAlpha => self.cm_alpha,
+            Coefficient::CmQPlusAlphadot => self.cm_q_plus_alphadot,
+            Coefficient::CmPbeta => self.cm_pbeta,
+            Coefficient::CmDelta => self.cm_delta,
+            Coefficient::CnAlpha => self.cn_alpha,
+            Coefficient::CAxial => self.c_axial,
+            Coefficient::ClP => self.cl_p,
+            Coefficient::ClDelta => self.cl_delta,
+        }
+    }
+
+    /// A coefficient at Mach number `mach`: the table's value when it has a
+    /// column, the scalar otherwise.
+    #[inline]
+    pub fn coefficient(&self, coef: Coefficient, mach: f64) -> f64 {
+        self.mach_table
+            .as_ref()
+            .and_then(|t| t.value(coef, mach))
+            .unwrap_or_else(|| self.scalar(coef))
+    }
+
+    /// Every Mach-dependent coefficient at Mach number `mach` (the scalars,
+    /// whatever `mach`, without a table). Does not allocate.
+    #[inline]
+    pub fn at_mach(&self, mach: f64) -> CoefficientValues {
+        let c = |coef| self.coefficient(coef, mach);
+        CoefficientValues {
+            cm_alpha: c(Coefficient::CmAlpha),
+            cm_q_plus_alphadot: c(Coefficient::CmQPlusAlphadot),
+            cm_pbeta: c(Coefficient::CmPbeta),
+            cm_delta: c(Coefficient::CmDelta),
+            cn_alpha: c(Coefficient::CnAlpha),
+            c_axial: c(Coefficient::CAxial),
+            cl_p: c(Coefficient::ClP),
+            cl_delta: c(Coefficient::ClDelta),
+        }
     }
 
     /// Forces and moments for air velocity `v_b` and body rates `w` (body
-    /// axes), dynamic pressure `qbar` and reference speed `v_ref`.
+    /// axes), dynamic pressure `qbar`, reference speed `v_ref` and Mach
+    /// number `mach` (used only by a Mach table's columns).
     /// `v_b` must be non-zero.
     #[inline]
     pub fn loads(
@@ -118,8 +202,10 @@ impl Aerodynamics {
         w: &Vector3<f64>,
         qbar: f64,
         v_ref: f64,
+        mach: f64,
         reference: &Reference,
     ) -> Loads {
+        let k = self.at_mach(mach);
         let (s, d) = (reference.area, reference.length);
         let speed = v_b.norm();
         // sqrt, not hypot: the components are far from overflow, and hypot is slow.
@@ -137,22 +223,22 @@ impl Aerodynamics {
         let qsd = qs * d;
         let d_over_2v = 0.5 * d / v_ref;
         let rate = qsd * d_over_2v;
-        let cm_alpha = self.cm_alpha + self.cm_alpha3 * alpha_t * alpha_t;
+        let cm_alpha = k.cm_alpha + self.cm_alpha3 * alpha_t * alpha_t;
         let static_ = cm_alpha * qsd * f;
-        let magnus = self.cm_pbeta * rate * w[0] * f;
-        let trim = self.cm_delta * self.delta_rad * qsd;
+        let magnus = k.cm_pbeta * rate * w[0] * f;
+        let trim = k.cm_delta * self.delta_rad * qsd;
         let (sin_phi, cos_phi) = if self.phi_delta_rad == 0.0 {
             (0.0, 1.0)
         } else {
             self.phi_delta_rad.sin_cos()
         };
         let moment = Vector3::new(
-            (self.cl_p * w[0] * d_over_2v + self.cl_delta * self.fin_cant_rad) * qsd,
-            static_ * wn + self.cm_q_plus_alphadot * rate * w[1] + magnus * vn + trim * cos_phi,
-            -static_ * vn + self.cm_q_plus_alphadot * rate * w[2] + magnus * wn + trim * sin_phi,
+            (k.cl_p * w[0] * d_over_2v + k.cl_delta * self.fin_cant_rad) * qsd,
+            static_ * wn + k.cm_q_plus_alphadot * rate * w[1] + magnus * vn + trim * cos_phi,
+            -static_ * vn + k.cm_q_plus_alphadot * rate * w[2] + magnus * wn + trim * sin_phi,
         );
-        let normal = -self.cn_alpha * qs * f;
-        let force = Vector3::new(-self.c_axial * qs, normal * vn, normal * wn);
+        let normal = -k.cn_alpha * qs * f;
+        let force = Vector3::new(-k.c_axial * qs, normal * vn, normal * wn);
         Loads { force, moment }
     }
 }
@@ -175,16 +261,16 @@ mod tests {
             let a = f64::to_radians(deg);
             let v_b = Vector3::new(a.cos(), 0.0, a.sin()) * 5000.0;
             let m = aero
-                .loads(&v_b, &Vector3::zeros(), 400.35, 5000.0, &r)
+                .loads(&v_b, &Vector3::zeros(), 400.35, 5000.0, 4.0, &r)
                 .moment;
             let want = -30.0 * 400.35 * 0.442 * 0.75 * a;
             assert!((m[1] / want - 1.0).abs() < 1e-14, "{deg} deg");
             let sine = Aerodynamics {
                 angle_law: AngleLaw::Sine,
-                ..aero
+                ..aero.clone()
             };
             let m = sine
-                .loads(&v_b, &Vector3::zeros(), 400.35, 5000.0, &r)
+                .loads(&v_b, &Vector3::zeros(), 400.35, 5000.0, 4.0, &r)
                 .moment;
             assert!((m[1] / (want * a.sin() / a) - 1.0).abs() < 1e-14);
         }

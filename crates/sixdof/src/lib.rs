@@ -13,7 +13,7 @@
 //! |---|---|
 //! | [`rigid_body`] | the state and the equations of motion, (37)-(39) |
 //! | [`inertia`] | the inertia tensor (38), its checks, the equivalent trim of a principal-axis tilt |
-//! | [`aero`] | aerodynamic moments and forces, the angle laws |
+//! | [`aero`] | aerodynamic moments and forces, the angle laws, Mach tables |
 //! | [`atmosphere`] | ISA 1976 density to 20 km (from the `flight` crate) |
 //! | [`frames`] | attitude quaternion, initial attitude, the non-rolling frame |
 //! | [`integrator`] | ode_solvers (Dop853, Dopri5, Rk4) behind a fallible interface |
@@ -28,10 +28,11 @@ pub mod integrator;
 pub mod rigid_body;
 pub mod simulation;
 
-pub use aero::{Aerodynamics, AngleLaw, Reference};
+pub use aero::{Aerodynamics, AngleLaw, CoefficientValues, Reference};
 pub use error::{Quantity, Result, SixdofError};
 pub use flight::Units;
-pub use flight::{GridError, TimeGrid, atmosphere, units};
+pub use flight::mach::{Coefficient, MachTable, MachTableError};
+pub use flight::{GridError, TimeGrid, atmosphere, mach, units};
 pub use inertia::InertiaTensor;
 pub use integrator::{
     Dynamics, Failure, IntegrationFailure, IntegrationMethod, IntegratorConfig, StepStats,

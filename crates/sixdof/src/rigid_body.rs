@@ -32,6 +32,7 @@ use crate::inertia::InertiaTensor;
 use crate::integrator::{Dynamics, Failure};
 use flight::Units;
 use flight::atmosphere::{self, AtmosphereError};
+use flight::mach::Coefficient;
 use nalgebra::{Matrix3, SVector, Vector3, Vector4};
 use serde::{Deserialize, Serialize};
 
@@ -84,15 +85,22 @@ impl Body {
 #[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
 pub enum DynamicPressure {
     /// Fixed q' and V in every coefficient (the report's run); the state's
-    /// velocity gives only the direction of the air velocity.
+    /// velocity gives only the direction of the air velocity. A Mach table
+    /// is read at the fixed Mach number V / a(launch_altitude), so that its
+    /// coefficients are constant too (docs/model.md §11.1).
     Constant {
         /// q'.
         dynamic_pressure: f64,
         /// V.
         speed: f64,
+        /// Altitude whose ISA 1976 speed of sound sets the Mach number, in
+        /// the case's length unit; used (and checked) only with a Mach table.
+        #[serde(default)]
+        launch_altitude: f64,
     },
     /// q' = rho(h) V^2 / 2 from the ISA 1976 atmosphere at the current
-    /// altitude h = launch_altitude - Z, and V the current speed.
+    /// altitude h = launch_altitude - Z, and V the current speed; a Mach
+    /// table is read at M = V / a(h).
     Atmosphere {
         /// Altitude at Z = 0, in the case's length unit.
         launch_altitude: f64,
@@ -117,6 +125,7 @@ impl Environment {
             DynamicPressure::Constant {
                 dynamic_pressure,
                 speed,
+                ..
             } => {
                 positive(Quantity::DynamicPressure, dynamic_pressure)?;
                 positive(Quantity::Speed, speed)?;
@@ -148,10 +157,28 @@ impl Environment {
             DynamicPressure::Constant {
                 dynamic_pressure,
                 speed,
+                ..
             } => Ok((dynamic_pressure, speed)),
             DynamicPressure::Atmosphere { .. } => {
                 let rho = atmosphere::density(self.units, altitude)?;
                 Ok((0.5 * rho * speed * speed, speed))
+            }
+        }
+    }
+
+    /// The Mach number the coefficients are read at for air speed `speed`
+    /// at altitude `altitude`: V / a(h) in atmosphere mode, the constant
+    /// V / a(launch altitude) with constant dynamic pressure.
+    #[inline]
+    pub fn mach(&self, speed: f64, altitude: f64) -> std::result::Result<f64, Failure> {
+        match self.dynamic_pressure {
+            DynamicPressure::Constant {
+                speed,
+                launch_altitude,
+                ..
+            } => Ok(speed / atmosphere::speed_of_sound(self.units, launch_altitude)?),
+            DynamicPressure::Atmosphere { .. } => {
+                Ok(speed / atmosphere::speed_of_sound(self.units, altitude)?)
             }
         }
     }
@@ -176,6 +203,8 @@ pub struct RigidBody {
     j_inv: Matrix3<f64>,
     gravity: Vector3<f64>,
     inverse_mass: f64,
+    /// The fixed Mach number of a constant-q' run with a Mach table.
+    constant_mach: Option<f64>,
 }
 
 impl RigidBody {
@@ -206,6 +235,23 @@ impl RigidBody {
             ));
         }
         check_derived(&vehicle, &aero, &environment, &j_inv, inverse_mass)?;
+        let constant_mach = match environment.dynamic_pressure {
+            DynamicPressure::Constant {
+                speed,
+                launch_altitude,
+                ..
+            } if aero.mach_table.is_some() => {
+                finite(Quantity::LaunchAltitude, launch_altitude)?;
+                let a = atmosphere::speed_of_sound(environment.units, launch_altitude).map_err(
+                    |AtmosphereError::OutOfRange { altitude_m }| SixdofError::LaunchAltitude {
+                        launch_altitude,
+                        altitude_m,
+                    },
+                )?;
+                Some(speed / a)
+            }
+            _ => None,
+        };
         let g = if environment.gravity {
             environment.units.gravity()
         } else {
@@ -219,6 +265,7 @@ impl RigidBody {
             j_inv,
             gravity: Vector3::new(0.0, 0.0, g),
             inverse_mass,
+            constant_mach,
         })
     }
 
@@ -235,6 +282,17 @@ impl RigidBody {
     /// The environment.
     pub fn environment(&self) -> &Environment {
         &self.environment
+    }
+
+    /// The Mach number the coefficients are read at (NaN without a Mach
+    /// table, where none is needed; see [`Environment::mach`]).
+    #[inline]
+    pub fn mach(&self, speed: f64, altitude: f64) -> std::result::Result<f64, Failure> {
+        match (&self.aero.mach_table, self.constant_mach) {
+            (None, _) => Ok(f64::NAN),
+            (Some(_), Some(m)) => Ok(m),
+            (Some(_), None) => self.environment.mach(speed, altitude),
+        }
     }
 
     /// Air velocity in body axes (no wind: the inertial velocity).
@@ -261,6 +319,17 @@ fn validate_aero(a: &Aerodynamics) -> Result<()> {
     ] {
         finite(name, v)?;
     }
+    // A tabled coefficient takes the table's value: its scalar must be 0.
+    for coef in Coefficient::ALL {
+        let v = a.scalar(coef);
+        if a.has_column(coef) && v != 0.0 {
+            return Err(crate::error::invalid(
+                quantity(coef),
+                "0 when the Mach table has its column",
+                v,
+            ));
+        }
+    }
     // A body-fixed asymmetry or a fin cant of 90 deg or more is not a small
     // deflection of a body that flies nose first.
     for (name, angle) in [
@@ -278,6 +347,20 @@ fn validate_aero(a: &Aerodynamics) -> Result<()> {
     Ok(())
 }
 
+/// The 6-DOF quantity of a tabled coefficient.
+pub fn quantity(coef: Coefficient) -> Quantity {
+    match coef {
+        Coefficient::CmAlpha => Quantity::CmAlpha,
+        Coefficient::CmQPlusAlphadot => Quantity::CmQPlusAlphadot,
+        Coefficient::CmPbeta => Quantity::CmPbeta,
+        Coefficient::CmDelta => Quantity::CmDelta,
+        Coefficient::CnAlpha => Quantity::CnAlpha,
+        Coefficient::CAxial => Quantity::CAxial,
+        Coefficient::ClP => Quantity::ClP,
+        Coefficient::ClDelta => Quantity::ClDelta,
+    }
+}
+
 /// Largest size accepted for a constant factor of the equations of motion
 /// (see [`check_derived`]): far below sqrt(f64::MAX) = 1.3e154, so that
 /// the factor times a rate, and the squares the error control forms, stay
@@ -291,8 +374,9 @@ pub const DERIVED_MAX: f64 = 1e150;
 /// q'S; with constant dynamic pressure its q' and V, in atmosphere mode
 /// per unit q' and V, which then vary with the state), and for the moments
 /// times the largest element of J^-1 and for the forces times 1/mass, must
-/// be at most [`DERIVED_MAX`] in size. The error names the coefficient (or
-/// the geometry, when the factor itself is too large).
+/// be at most [`DERIVED_MAX`] in size. A tabled coefficient is checked at
+/// its column's largest size. The error names the coefficient (or the
+/// geometry, when the factor itself is too large).
 pub fn check_derived(
     vehicle: &Body,
     aero: &Aerodynamics,
@@ -304,8 +388,28 @@ pub fn check_derived(
         DynamicPressure::Constant {
             dynamic_pressure,
             speed,
+            ..
         } => (dynamic_pressure, speed),
         DynamicPressure::Atmosphere { .. } => (1.0, 1.0),
+    };
+    // Each coefficient at its largest size: the scalar, or the column's.
+    let largest = |coef| {
+        aero.mach_table
+            .as_ref()
+            .and_then(|t| t.max_abs(coef))
+            .unwrap_or_else(|| aero.scalar(coef))
+    };
+    let aero = &Aerodynamics {
+        cm_alpha: largest(Coefficient::CmAlpha),
+        cm_q_plus_alphadot: largest(Coefficient::CmQPlusAlphadot),
+        cm_pbeta: largest(Coefficient::CmPbeta),
+        cm_delta: largest(Coefficient::CmDelta),
+        cn_alpha: largest(Coefficient::CnAlpha),
+        c_axial: largest(Coefficient::CAxial),
+        cl_p: largest(Coefficient::ClP),
+        cl_delta: largest(Coefficient::ClDelta),
+        mach_table: None,
+        ..*aero
     };
     let (s, d) = (vehicle.reference.area, vehicle.reference.length);
     let too_large = |quantity, rule, value| Err(crate::error::invalid(quantity, rule, value));
@@ -422,9 +526,10 @@ impl Dynamics<14> for RigidBody {
         }
         let altitude = self.environment.altitude(y[POSITION + 2]);
         let (qbar, v_ref) = self.environment.dynamic_pressure(speed, altitude)?;
+        let mach = self.mach(speed, altitude)?;
         let loads = self
             .aero
-            .loads(&v_b, &w, qbar, v_ref, &self.vehicle.reference);
+            .loads(&v_b, &w, qbar, v_ref, mach, &self.vehicle.reference);
 
         let accel = r * loads.force * self.inverse_mass + self.gravity;
         let w_dot = self.j_inv * (loads.moment - w.cross(&(self.j * w)));
@@ -449,8 +554,9 @@ impl Dynamics<14> for RigidBody {
             return Err(Failure::ZeroSpeed);
         }
         // The state must be one the equations of motion can be evaluated at.
-        self.environment
-            .dynamic_pressure(speed, self.environment.altitude(y[POSITION + 2]))?;
+        let altitude = self.environment.altitude(y[POSITION + 2]);
+        self.environment.dynamic_pressure(speed, altitude)?;
+        self.mach(speed, altitude)?;
         let total_angle = v_b[1].hypot(v_b[2]).atan2(v_b[0]);
         if total_angle > std::f64::consts::FRAC_PI_2 {
             return Err(Failure::Tumbling {

@@ -90,7 +90,7 @@ impl Launch {
 }
 
 /// Everything a run needs.
-#[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
 pub struct Simulation {
     /// Mass properties and geometry.
     pub vehicle: Body,
@@ -153,7 +153,7 @@ impl Simulation {
     fn body(&self) -> Result<RigidBody> {
         self.integrator.validate()?;
         self.initial.validate()?;
-        RigidBody::new(self.vehicle, self.aero, self.environment)
+        RigidBody::new(self.vehicle, self.aero.clone(), self.environment)
     }
 
     /// Validates everything ([`Self::validate`]), integrates over `grid`,

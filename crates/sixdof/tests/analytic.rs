@@ -11,7 +11,7 @@ use sixdof::rigid_body::{ATTITUDE, POSITION, RATES};
 use sixdof::{InertiaTensor, IntegrationMethod, IntegratorConfig, RigidBody, Simulation, State};
 
 fn trajectory(sim: &Simulation, t_end: f64, dt: f64) -> (RigidBody, Trajectory<14>) {
-    let body = RigidBody::new(sim.vehicle, sim.aero, sim.environment).unwrap();
+    let body = RigidBody::new(sim.vehicle, sim.aero.clone(), sim.environment).unwrap();
     let y0 = sim.initial.state();
     let traj = integrate(&sim.integrator, &body, &y0, &common::grid(t_end, dt)).unwrap();
     (body, traj)

@@ -46,6 +46,7 @@ fn nan_fields_are_named() {
     sim.environment.dynamic_pressure = DynamicPressure::Constant {
         dynamic_pressure: f64::NAN,
         speed: 5000.0,
+        launch_altitude: 0.0,
     };
     assert_eq!(
         err(&sim).to_string(),
@@ -241,7 +242,7 @@ fn forces_without_mass_are_refused() {
 #[test]
 fn without_forces_a_missing_mass_changes_nothing() {
     let with = common::table1(2.0, 10.0, true);
-    let mut without = with;
+    let mut without = with.clone();
     without.vehicle.mass = None;
     assert_eq!(without.validate(), Ok(()));
     let grid = common::grid(0.5, 0.05);

@@ -37,12 +37,14 @@ fn fields() -> Vec<(&'static str, Setter)> {
             s.environment.dynamic_pressure = DynamicPressure::Constant {
                 dynamic_pressure: x,
                 speed: common::V,
+                launch_altitude: 0.0,
             }
         }),
         ("speed", |s, x| {
             s.environment.dynamic_pressure = DynamicPressure::Constant {
                 dynamic_pressure: common::Q,
                 speed: x,
+                launch_altitude: 0.0,
             }
         }),
         ("launch altitude", |s, x| {

@@ -1,8 +1,8 @@
 //! The right-hand side must not allocate: counted with a global allocator.
 
 use sixdof::{
-    Aerodynamics, AngleLaw, Body, DynamicPressure, Dynamics, Environment, InertiaTensor, Launch,
-    Reference, RigidBody, Units,
+    Aerodynamics, AngleLaw, Body, Coefficient, DynamicPressure, Dynamics, Environment,
+    InertiaTensor, Launch, MachTable, Reference, RigidBody, Units,
 };
 use std::alloc::{GlobalAlloc, Layout, System};
 use std::cell::Cell;
@@ -37,6 +37,86 @@ unsafe impl GlobalAlloc for Counting {
 #[global_allocator]
 static GLOBAL: Counting = Counting;
 
+fn count_allocations(body: &RigidBody, y: &sixdof::State) -> usize {
+    let before = ALLOCATIONS.load(Ordering::SeqCst);
+    COUNTING.with(|c| c.set(true));
+    let mut sum = 0.0;
+    for k in 0..1000 {
+        sum += body.derivative(k as f64 * 1e-3, y).unwrap()[10];
+        body.check_state(0.0, y).unwrap();
+    }
+    COUNTING.with(|c| c.set(false));
+    let after = ALLOCATIONS.load(Ordering::SeqCst);
+    assert!(sum.is_finite());
+    after - before
+}
+
+/// Every coefficient tabled, in both dynamic-pressure modes.
+#[test]
+fn rigid_body_derivative_with_a_mach_table_does_not_allocate() {
+    let mach = vec![0.5, 1.5, 2.5, 3.5, 4.5];
+    let column = |c: f64| vec![c, 1.1 * c, 1.3 * c, 0.9 * c, 0.8 * c];
+    let table = MachTable::new(
+        mach,
+        vec![
+            (Coefficient::CmAlpha, column(-30.0)),
+            (Coefficient::CmQPlusAlphadot, column(-1400.0)),
+            (Coefficient::CmPbeta, column(2.0)),
+            (Coefficient::CmDelta, column(30.0)),
+            (Coefficient::CnAlpha, column(10.0)),
+            (Coefficient::CAxial, column(0.3)),
+            (Coefficient::ClP, column(-0.1)),
+            (Coefficient::ClDelta, column(0.2)),
+        ],
+    )
+    .unwrap();
+    let vehicle = Body {
+        mass: Some(50.0),
+        inertia: InertiaTensor::axisymmetric(3.37, 101.0),
+        reference: Reference {
+            area: 0.442,
+            length: 0.75,
+        },
+    };
+    let aero = Aerodynamics {
+        cm_alpha3: -50.0,
+        delta_rad: 0.03,
+        fin_cant_rad: 0.01,
+        mach_table: Some(table),
+        ..Default::default()
+    };
+    let y = Launch {
+        speed: 3000.0,
+        flight_path_rad: 0.2,
+        alpha_rad: 0.1,
+        spin_rad_s: 30.0,
+        ..Default::default()
+    }
+    .state();
+    for dynamic_pressure in [
+        DynamicPressure::Atmosphere {
+            launch_altitude: 1000.0,
+        },
+        DynamicPressure::Constant {
+            dynamic_pressure: 400.35,
+            speed: 3000.0,
+            launch_altitude: 1000.0,
+        },
+    ] {
+        let environment = Environment {
+            units: Units::FtSlugS,
+            gravity: true,
+            dynamic_pressure,
+        };
+        let body = RigidBody::new(vehicle, aero.clone(), environment).unwrap();
+        assert_eq!(
+            count_allocations(&body, &y),
+            0,
+            "the right-hand side allocated ({dynamic_pressure:?})"
+        );
+    }
+}
+
 #[test]
 fn rigid_body_derivative_does_not_allocate() {
     let vehicle = Body {
@@ -65,6 +145,7 @@ fn rigid_body_derivative_does_not_allocate() {
         cn_alpha: 10.0,
         c_axial: 0.3,
         angle_law: AngleLaw::LinearTotalAngle,
+        mach_table: None,
     };
     let environment = Environment {
         units: Units::FtSlugS,
@@ -83,15 +164,9 @@ fn rigid_body_derivative_does_not_allocate() {
         ..Default::default()
     }
     .state();
-    let before = ALLOCATIONS.load(Ordering::SeqCst);
-    COUNTING.with(|c| c.set(true));
-    let mut sum = 0.0;
-    for k in 0..1000 {
-        sum += body.derivative(k as f64 * 1e-3, &y).unwrap()[10];
-        body.check_state(0.0, &y).unwrap();
-    }
-    COUNTING.with(|c| c.set(false));
-    let after = ALLOCATIONS.load(Ordering::SeqCst);
-    assert!(sum.is_finite());
-    assert_eq!(after - before, 0, "the right-hand side allocated");
+    assert_eq!(
+        count_allocations(&body, &y),
+        0,
+        "the right-hand side allocated"
+    );
 }

@@ -84,6 +84,7 @@ pub fn simulation(case: &Case) -> Simulation {
         DynamicPressureMode::Constant => DynamicPressure::Constant {
             dynamic_pressure: launch_dynamic_pressure(case),
             speed: f.speed,
+            launch_altitude: f.altitude,
         },
         DynamicPressureMode::Atmosphere => DynamicPressure::Atmosphere {
             launch_altitude: f.altitude,
@@ -112,6 +113,7 @@ pub fn simulation(case: &Case) -> Simulation {
             cn_alpha: a.cn_alpha,
             c_axial: a.c_axial,
             angle_law: case.sixdof.angle_law,
+            mach_table: None,
         },
         environment: Environment {
             units: case.units,

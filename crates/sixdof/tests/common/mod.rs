@@ -35,6 +35,7 @@ pub fn table1(delta_deg: f64, alpha0_deg: f64, gravity: bool) -> Simulation {
             dynamic_pressure: DynamicPressure::Constant {
                 dynamic_pressure: Q,
                 speed: V,
+                launch_altitude: 0.0,
             },
         },
         initial: Launch {
