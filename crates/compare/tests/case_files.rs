@@ -51,7 +51,7 @@ fn bundled_cases_hold_the_report_table1_inputs() {
         );
         assert_eq!(
             (c.aero.cm_alpha, c.aero.cm_q_plus_alphadot),
-            (-30.0, -1400.0)
+            (Some(-30.0), -1400.0)
         );
         assert_eq!((c.aero.cm_pbeta, c.aero.cm_delta), (0.0, 30.0));
         assert_eq!(
@@ -465,4 +465,135 @@ fn enum_of_wrong_type_names_the_field_and_the_allowed_values() {
         e.contains("units: invalid type") && e.contains("`ft-slug-s`, `m-kg-s`"),
         "{e}"
     );
+}
+
+/// The tricyclic case with an `[aero.mach_table]` of Mach numbers 3, 4.5, 6
+/// (the launch Mach number is 5000 / 1116.45 = 4.48) and the given columns,
+/// `cm_alpha` removed from `[aero]` when the table has that column.
+fn with_mach_table(columns: &str) -> String {
+    let mut text = tricyclic_text();
+    if columns.contains("cm_alpha =") {
+        text = text.replace("cm_alpha = -30.0              # per rad\n", "");
+    }
+    format!("{text}\n[aero.mach_table]\nmach = [3.0, 4.5, 6.0]\n{columns}\n")
+}
+
+#[test]
+fn a_good_mach_table_loads_and_both_models_start_from_its_launch_values() {
+    let text = with_mach_table("cm_alpha = [-26.0, -30.0, -34.0]\ncl_p = [-0.1, -0.2, -0.3]");
+    let c = Case::parse(&text, Path::new("cases/x.toml")).unwrap();
+    assert_eq!(c.aero.cm_alpha, None);
+    let m = bridge::launch_mach(&c);
+    let a = sixdof::atmosphere::speed_of_sound(Units::FtSlugS, 0.0).unwrap();
+    assert!(
+        (m - 5000.0 / a).abs() < 1e-12 && (m - 4.478).abs() < 1e-3,
+        "{m}"
+    );
+    // Linear between 3 and 4.5: -26 + (-4)(m - 3)/1.5.
+    let want = -26.0 - 4.0 * (m - 3.0) / 1.5;
+    let got = bridge::launch_coefficient(&c, sixdof::Coefficient::CmAlpha);
+    assert!((got - want).abs() < 1e-12, "{got} vs {want}");
+    let sim = bridge::simulation(&c);
+    let table = sim.aero.mach_table.as_ref().unwrap();
+    assert_eq!(table.mach(), &[3.0, 4.5, 6.0]);
+    assert_eq!(sim.aero.cm_alpha, 0.0);
+    // The theory sees the table's launch value, as a scalar case would.
+    let scalar_text = with(&tricyclic_text(), "cm_alpha", &format!("{want:?}"));
+    let scalar = Case::parse(&scalar_text, Path::new("cases/y.toml")).unwrap();
+    let (t, s) = (
+        bridge::coefficients(&c).unwrap(),
+        bridge::coefficients(&scalar).unwrap(),
+    );
+    assert!(
+        (t.n2() - s.n2()).norm() <= 1e-12 * s.n2().norm(),
+        "{t:?} vs {s:?}"
+    );
+    // In constant q' the 6-DOF reads the table at the launch Mach number
+    // throughout: the same run as the scalar case with cl_p at its value.
+    let grid = c.grid_with(Path::new("x"), Some(0.3), None).unwrap();
+    let mut scalar_sim = bridge::simulation(&scalar);
+    scalar_sim.aero.cl_p = bridge::launch_coefficient(&c, sixdof::Coefficient::ClP);
+    let (a, b) = (sim.run(&grid).unwrap(), scalar_sim.run(&grid).unwrap());
+    for (x, y) in a.samples.iter().zip(&b.samples) {
+        assert!((x.xi - y.xi).norm() <= 1e-12, "t = {}", x.t_s);
+        assert!((x.rates_rad_s[0] - y.rates_rad_s[0]).abs() <= 1e-9);
+    }
+}
+
+#[test]
+fn bad_mach_tables_give_one_error_naming_file_field_and_rule() {
+    let cases: [(String, &str); 9] = [
+        (
+            with_mach_table("cm_alpha = [-26.0, -30.0, -34.0]")
+                .replace("[3.0, 4.5, 6.0]", "[3.0, 4.5, 4.5]"),
+            "cases/x.toml: aero.mach_table.mach[2] must be greater than the Mach number before it \
+             (strictly increasing), got 4.5",
+        ),
+        (
+            with_mach_table("cm_alpha = [-26.0, -30.0, -34.0]")
+                .replace("[3.0, 4.5, 6.0]", "[-1.0, 4.5, 6.0]"),
+            "cases/x.toml: aero.mach_table.mach[0] must be finite and >= 0, got -1",
+        ),
+        (
+            with_mach_table("cl_p = [-0.1, -0.2]"),
+            "cases/x.toml: aero.mach_table.cl_p must be as long as aero.mach_table.mach \
+             (3 values), got 2 values",
+        ),
+        (
+            with_mach_table("cl_p = [-0.1, nan, -0.2]"),
+            "cases/x.toml: aero.mach_table.cl_p[1] must be finite, got NaN",
+        ),
+        (
+            with_mach_table("cl_p = [-0.1]").replace("[3.0, 4.5, 6.0]", "[3.0]"),
+            "cases/x.toml: aero.mach_table.mach must be at least 2 Mach numbers long, got 1 value",
+        ),
+        (
+            format!(
+                "{}\n[aero.mach_table]\nmach = [3.0, 4.5, 6.0]\ncm_alpha = [-26.0, -30.0, -34.0]\n",
+                tricyclic_text()
+            ),
+            "cases/x.toml: aero.cm_alpha and aero.mach_table.cm_alpha: give one, got \
+             aero.cm_alpha = -30 and a column",
+        ),
+        (
+            with_mach_table("cm_delta = [30.0, 30.0, 30.0]"),
+            "cases/x.toml: aero.cm_delta and aero.mach_table.cm_delta: give one, got \
+             aero.cm_delta = 30 and a column",
+        ),
+        (
+            with_mach_table("c_axial = [0.3, 0.3, 0.3]"),
+            "cases/x.toml: vehicle.mass must be given (> 0) when aero.mach_table.c_axial is \
+             given, got nothing",
+        ),
+        (
+            tricyclic_text().replace("cm_alpha = -30.0              # per rad\n", ""),
+            "cases/x.toml: aero.cm_alpha must be given (per rad), unless aero.mach_table has \
+             a cm_alpha column, got nothing",
+        ),
+    ];
+    for (text, want) in cases {
+        assert_eq!(parse_err(&text), want);
+    }
+    // A scalar at its default alongside a column is no conflict.
+    let text = with_mach_table("cm_pbeta = [0.1, 0.2, 0.3]");
+    assert!(text.contains("cm_pbeta = 0.0"));
+    Case::parse(&text, Path::new("cases/x.toml")).unwrap();
+}
+
+#[test]
+fn a_mach_table_refuses_unknown_columns_and_needs_a_launch_altitude_in_the_atmosphere() {
+    let e = parse_err(&with_mach_table("cm_alfa = [-26.0, -30.0, -34.0]"));
+    assert!(e.contains("unknown field `cm_alfa`"), "{e}");
+    assert!(e.contains("`cl_delta`"), "{e}");
+    // Constant q': the table's Mach number is V / a(flight.altitude).
+    let text = with_mach_table("cl_p = [-0.1, -0.2, -0.3]")
+        .replace("gravity = true", "gravity = true\naltitude = 1e6");
+    assert_eq!(
+        parse_err(&text),
+        "cases/x.toml: flight.altitude must be within the ISA 1976 model's -1000 m to 20000 m, \
+         got 1000000"
+    );
+    // Without a table the altitude is not used in constant q', as before.
+    let text = tricyclic_text().replace("gravity = true", "gravity = true\naltitude = 1e6");
+    Case::parse(&text, Path::new("cases/x.toml")).unwrap();
 }

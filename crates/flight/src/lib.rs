@@ -17,5 +17,5 @@ pub mod units;
 pub use atmosphere::AtmosphereError;
 pub use fmt::{Num, NumC};
 pub use grid::{GridError, GridQuantity, MAX_POINTS, TimeGrid};
-pub use mach::{Coefficient, MachColumn, MachTable, MachTableError};
+pub use mach::{Coefficient, MachColumn, MachRule, MachTable, MachTableError};
 pub use units::Units;

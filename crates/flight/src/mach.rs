@@ -108,24 +108,48 @@ pub struct MachTableError {
     pub column: MachColumn,
     /// The element, when the rule is about one element.
     pub index: Option<usize>,
-    /// The rule broken, phrased to follow "must be".
-    pub rule: &'static str,
+    /// The rule broken.
+    pub rule: MachRule,
     /// The offending value.
     pub value: f64,
 }
 
-/// Rule: the table has at least two Mach numbers.
-pub const RULE_MIN_POINTS: &str = "at least 2 Mach numbers long";
-/// Rule: every Mach number is finite and >= 0.
-pub const RULE_MACH_RANGE: &str = "finite and >= 0";
-/// Rule: the Mach numbers increase strictly.
-pub const RULE_INCREASING: &str = "greater than the Mach number before it (strictly increasing)";
-/// Rule: a column has one value per Mach number.
-pub const RULE_LENGTH: &str = "as long as mach";
-/// Rule: every value of a column is finite.
-pub const RULE_FINITE: &str = "finite";
-/// Rule: a coefficient has one column at most.
-pub const RULE_ONCE: &str = "given once";
+/// A rule of a [`MachTable`].
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Hash, Serialize)]
+pub enum MachRule {
+    /// The table has at least two Mach numbers.
+    MinPoints,
+    /// Every Mach number is finite and >= 0.
+    MachRange,
+    /// The Mach numbers increase strictly.
+    Increasing,
+    /// A column has one value per Mach number.
+    Length,
+    /// Every value of a column is finite.
+    Finite,
+    /// A coefficient has one column at most.
+    Once,
+}
+
+impl MachRule {
+    /// The rule, phrased to follow "must be".
+    pub fn phrase(self) -> &'static str {
+        match self {
+            MachRule::MinPoints => "at least 2 Mach numbers long",
+            MachRule::MachRange => "finite and >= 0",
+            MachRule::Increasing => "greater than the Mach number before it (strictly increasing)",
+            MachRule::Length => "as long as mach",
+            MachRule::Finite => "finite",
+            MachRule::Once => "given once",
+        }
+    }
+}
+
+impl fmt::Display for MachRule {
+    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        f.write_str(self.phrase())
+    }
+}
 
 /// Coefficients against the Mach number: always valid (at least two finite,
 /// non-negative, strictly increasing Mach numbers; each column as long, of
@@ -171,7 +195,7 @@ impl From<MachTable> for MachTableData {
 fn bad<T>(
     column: MachColumn,
     index: Option<usize>,
-    rule: &'static str,
+    rule: MachRule,
     value: f64,
 ) -> Result<T, MachTableError> {
     Err(MachTableError {
@@ -190,14 +214,19 @@ impl MachTable {
     ) -> Result<Self, MachTableError> {
         for (k, &m) in mach.iter().enumerate() {
             if !(m.is_finite() && m >= 0.0) {
-                return bad(MachColumn::Mach, Some(k), RULE_MACH_RANGE, m);
+                return bad(MachColumn::Mach, Some(k), MachRule::MachRange, m);
             }
             if k > 0 && m <= mach[k - 1] {
-                return bad(MachColumn::Mach, Some(k), RULE_INCREASING, m);
+                return bad(MachColumn::Mach, Some(k), MachRule::Increasing, m);
             }
         }
         if mach.len() < 2 {
-            return bad(MachColumn::Mach, None, RULE_MIN_POINTS, mach.len() as f64);
+            return bad(
+                MachColumn::Mach,
+                None,
+                MachRule::MinPoints,
+                mach.len() as f64,
+            );
         }
         let mut table = MachTable {
             mach,
@@ -206,13 +235,13 @@ impl MachTable {
         for (c, values) in columns {
             let column = MachColumn::Coefficient(c);
             if table.columns[c.index()].is_some() {
-                return bad(column, None, RULE_ONCE, values.len() as f64);
+                return bad(column, None, MachRule::Once, values.len() as f64);
             }
             if values.len() != table.mach.len() {
-                return bad(column, None, RULE_LENGTH, values.len() as f64);
+                return bad(column, None, MachRule::Length, values.len() as f64);
             }
             if let Some(k) = values.iter().position(|v| !v.is_finite()) {
-                return bad(column, Some(k), RULE_FINITE, values[k]);
+                return bad(column, Some(k), MachRule::Finite, values[k]);
             }
             table.columns[c.index()] = Some(values);
         }
@@ -321,7 +350,7 @@ mod tests {
         let e = MachTable::new(vec![0.5, 1.0, 1.0], vec![]).unwrap_err();
         assert_eq!(
             (e.column, e.index, e.rule, e.value),
-            (MachColumn::Mach, Some(2), RULE_INCREASING, 1.0)
+            (MachColumn::Mach, Some(2), MachRule::Increasing, 1.0)
         );
         assert_eq!(
             e.to_string(),
@@ -329,18 +358,18 @@ mod tests {
              (strictly increasing), got 1"
         );
         let e = MachTable::new(vec![-0.5, 1.0], vec![]).unwrap_err();
-        assert_eq!((e.index, e.rule), (Some(0), RULE_MACH_RANGE));
+        assert_eq!((e.index, e.rule), (Some(0), MachRule::MachRange));
         let e = MachTable::new(vec![f64::NAN, 1.0], vec![]).unwrap_err();
-        assert_eq!((e.index, e.rule), (Some(0), RULE_MACH_RANGE));
+        assert_eq!((e.index, e.rule), (Some(0), MachRule::MachRange));
         let e = MachTable::new(vec![1.0], vec![]).unwrap_err();
-        assert_eq!((e.index, e.rule, e.value), (None, RULE_MIN_POINTS, 1.0));
+        assert_eq!((e.index, e.rule, e.value), (None, MachRule::MinPoints, 1.0));
         let e = MachTable::new(vec![1.0, 2.0], vec![(Coefficient::CAxial, vec![0.3])]).unwrap_err();
         assert_eq!(
             (e.column, e.index, e.rule, e.value),
             (
                 MachColumn::Coefficient(Coefficient::CAxial),
                 None,
-                RULE_LENGTH,
+                MachRule::Length,
                 1.0
             )
         );
@@ -353,7 +382,7 @@ mod tests {
             vec![(Coefficient::ClDelta, vec![0.3, f64::INFINITY])],
         )
         .unwrap_err();
-        assert_eq!((e.index, e.rule), (Some(1), RULE_FINITE));
+        assert_eq!((e.index, e.rule), (Some(1), MachRule::Finite));
         let e = MachTable::new(
             vec![1.0, 2.0],
             vec![
@@ -362,7 +391,7 @@ mod tests {
             ],
         )
         .unwrap_err();
-        assert_eq!(e.rule, RULE_ONCE);
+        assert_eq!(e.rule, MachRule::Once);
     }
 
     #[test]

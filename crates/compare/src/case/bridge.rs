@@ -8,6 +8,7 @@
 //! | `vehicle.ix`, `i`, `iyy`, `izz` | the inertia tensor (38) with Iyy, Izz defaulting to `i` | Ix and I = (Iyy + Izz)/2 of the same tensor |
 //! | `vehicle.ixy`, `ixz`, `iyz` | products of inertia in (38) | the equivalent body-fixed trim p^2 (-Ixz + i Ixy) |
 //! | `aero.*` | the nonlinear moments and forces | the linear derivatives (73)-(75) |
+//! | `aero.mach_table` | coefficients at the current Mach number ([`mach_table`]) | their values at the launch Mach number ([`launch_mach`], [`launch_coefficient`]) |
 //! | `flight.dynamic_pressure`, `speed` | q' and V (or ISA 1976 along the flight) | q' at launch, V |
 //! | `initial.*` | the initial attitude and body rates | xi0, xi0' |
 //! | `flight.gravity`, `flight_path_deg`, `aero.cn_alpha`, `c_axial`, `vehicle.mass` | gravity, the forces | the extended theory's path turn G, L ([`path_turn`]) |
@@ -17,8 +18,8 @@
 use super::{Case, DynamicPressureMode};
 use num_complex::Complex64;
 use sixdof::{
-    Aerodynamics, DynamicPressure, Environment, InertiaTensor, IntegratorConfig, Reference,
-    Simulation,
+    Aerodynamics, Coefficient, DynamicPressure, Environment, InertiaTensor, IntegratorConfig,
+    MachTable, MachTableError, Reference, Simulation,
 };
 use tricyclic::{
     AeroCoefficients, Coefficients, FlightCondition, InitialYaw, PathTurn, SymmetricBody,
@@ -36,6 +37,38 @@ pub fn launch_dynamic_pressure(case: &Case) -> f64 {
                 sixdof::atmosphere::density(case.units, case.flight.altitude).unwrap_or(f64::NAN);
             0.5 * rho * case.flight.speed * case.flight.speed
         }
+    }
+}
+
+/// The Mach number at launch: flight.speed over the ISA 1976 speed of sound
+/// at flight.altitude, in either dynamic-pressure mode (NaN when the
+/// altitude is outside the model, which validation refuses first when the
+/// case has a Mach table). The 6-DOF reads a Mach table at this Mach number
+/// throughout a constant-q' run (docs/model.md §11.1).
+pub fn launch_mach(case: &Case) -> f64 {
+    sixdof::atmosphere::speed_of_sound(case.units, case.flight.altitude)
+        .map_or(f64::NAN, |a| case.flight.speed / a)
+}
+
+/// The case's `[aero.mach_table]` as the 6-DOF's [`MachTable`] (none
+/// without one).
+pub fn mach_table(case: &Case) -> Result<Option<MachTable>, MachTableError> {
+    let Some(t) = &case.aero.mach_table else {
+        return Ok(None);
+    };
+    let columns = Coefficient::ALL
+        .iter()
+        .filter_map(|&c| t.column(c).map(|v| (c, v.to_vec())))
+        .collect();
+    MachTable::new(t.mach.clone(), columns).map(Some)
+}
+
+/// A coefficient at launch, for the theory: its Mach-table column at
+/// [`launch_mach`] when it has one, else the `[aero]` scalar.
+pub fn launch_coefficient(case: &Case, coef: Coefficient) -> f64 {
+    match mach_table(case) {
+        Ok(Some(t)) if t.has(coef) => t.value(coef, launch_mach(case)).unwrap_or(f64::NAN),
+        _ => case.aero.scalar(coef),
     }
 }
 
@@ -77,7 +110,9 @@ pub fn integrator(case: &Case) -> IntegratorConfig {
 }
 
 /// The 6-DOF simulation of a case (docs/model.md §9-§14). Without
-/// forces the mass does not enter, and `vehicle.mass` may be left out.
+/// forces the mass does not enter, and `vehicle.mass` may be left out. A
+/// Mach table that breaks a rule is left out (validation refuses it first,
+/// through [`mach_table`]).
 pub fn simulation(case: &Case) -> Simulation {
     let (a, f, i) = (&case.aero, &case.flight, &case.initial);
     let dynamic_pressure = match case.sixdof.dynamic_pressure {
@@ -100,7 +135,7 @@ pub fn simulation(case: &Case) -> Simulation {
             },
         },
         aero: Aerodynamics {
-            cm_alpha: a.cm_alpha,
+            cm_alpha: a.cm_alpha.unwrap_or(0.0),
             cm_alpha3: a.cm_alpha3,
             cm_q_plus_alphadot: a.cm_q_plus_alphadot,
             cm_pbeta: a.cm_pbeta,
@@ -113,7 +148,7 @@ pub fn simulation(case: &Case) -> Simulation {
             cn_alpha: a.cn_alpha,
             c_axial: a.c_axial,
             angle_law: case.sixdof.angle_law,
-            mach_table: None,
+            mach_table: mach_table(case).ok().flatten(),
         },
         environment: Environment {
             units: case.units,
@@ -136,7 +171,8 @@ pub fn simulation(case: &Case) -> Simulation {
 /// The theory's coefficients N1, N2, N3 of (76) (docs/model.md §3). Products of inertia enter as their equivalent
 /// body-fixed trim moment p^2 (-Ixz + i Ixy), added to the aerodynamic one
 /// (derived in `sixdof::inertia`), so that the linear theory sees the same
-/// mass asymmetry as the 6-DOF.
+/// mass asymmetry as the 6-DOF. A tabled coefficient enters at its value at
+/// the launch Mach number ([`launch_coefficient`]).
 pub fn coefficients(case: &Case) -> Result<Coefficients, TricyclicError> {
     let c = Coefficients::from_aero(
         &SymmetricBody {
@@ -146,10 +182,10 @@ pub fn coefficients(case: &Case) -> Result<Coefficients, TricyclicError> {
             reference_length: case.vehicle.reference_length,
         },
         &AeroCoefficients {
-            cm_alpha: case.aero.cm_alpha,
-            cm_q_plus_alphadot: case.aero.cm_q_plus_alphadot,
-            cm_pbeta: case.aero.cm_pbeta,
-            cm_delta: case.aero.cm_delta,
+            cm_alpha: launch_coefficient(case, Coefficient::CmAlpha),
+            cm_q_plus_alphadot: launch_coefficient(case, Coefficient::CmQPlusAlphadot),
+            cm_pbeta: launch_coefficient(case, Coefficient::CmPbeta),
+            cm_delta: launch_coefficient(case, Coefficient::CmDelta),
         },
         &FlightCondition {
             dynamic_pressure: launch_dynamic_pressure(case),
@@ -171,7 +207,8 @@ pub fn coefficients(case: &Case) -> Result<Coefficients, TricyclicError> {
 
 /// How fast the flight path turns at launch, for the extended theory
 /// (docs/model.md §17): G = g cos(gamma)/V with gravity on, and
-/// L = (Cn_alpha - C_axial) q'S/(m V) with the forces on (a mass given).
+/// L = (Cn_alpha - C_axial) q'S/(m V) with the forces on (a mass given),
+/// tabled coefficients at the launch Mach number.
 pub fn path_turn(case: &Case) -> PathTurn {
     let f = &case.flight;
     let gravity = if f.gravity {
@@ -185,8 +222,9 @@ pub fn path_turn(case: &Case) -> PathTurn {
     };
     let lift_per_s = match case.vehicle.mass {
         Some(m) => {
-            let a = &case.aero;
-            (a.cn_alpha - a.c_axial) * launch_dynamic_pressure(case) * case.vehicle.reference_area
+            let cn_alpha = launch_coefficient(case, Coefficient::CnAlpha);
+            let c_axial = launch_coefficient(case, Coefficient::CAxial);
+            (cn_alpha - c_axial) * launch_dynamic_pressure(case) * case.vehicle.reference_area
                 / (m * f.speed)
         }
         None => 0.0,

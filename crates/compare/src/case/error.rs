@@ -36,6 +36,19 @@ pub enum CaseError {
         /// The offending value.
         value: String,
     },
+    /// Two fields give the same thing (a coefficient as a scalar and as a
+    /// Mach-table column).
+    #[error("{}: {first} and {second}: give one, got {first} = {value} and a column", path.display())]
+    Conflict {
+        /// The case file.
+        path: PathBuf,
+        /// The first field, e.g. `aero.cm_alpha`.
+        first: String,
+        /// The second field, e.g. `aero.mach_table.cm_alpha`.
+        second: String,
+        /// The first field's value.
+        value: String,
+    },
     /// The 6-DOF model rejected the case or its run failed. The message
     /// says why: the library's error is part of it, not a separate
     /// `source()` (hence the field name `reason`), so that a printed error

@@ -17,6 +17,9 @@
 //! cm_delta = 30.0                        # per rad of delta; default 0
 //! delta_deg = 2.0                        # body-fixed asymmetry; default 0
 //! phi_delta_deg = 0.0                    # its roll orientation; default 0
+//! [aero.mach_table]                      # optional, 6-DOF: coefficients against Mach
+//! mach = [3.0, 4.5, 6.0]                 # strictly increasing, >= 0, at least 2
+//! cm_q_plus_alphadot = [-1300.0, -1400.0, -1500.0]  # then not also in [aero]
 //! [flight]
 //! dynamic_pressure = 400.35              # q' (> 0)
 //! speed = 5000.0                         # V (> 0)
@@ -56,7 +59,7 @@ pub mod validate;
 pub use error::CaseError;
 pub use schema::{
     AeroSection, Case, CheckSection, DynamicPressureMode, FlightSection, InitialSection, Limits,
-    RunSection, SixdofSection, VehicleSection,
+    MachTableSection, RunSection, SixdofSection, VehicleSection,
 };
 pub use sixdof::Units;
 

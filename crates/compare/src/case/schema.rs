@@ -9,7 +9,7 @@
 
 use serde::de::{self, Deserializer, Visitor};
 use serde::{Deserialize, Serialize};
-use sixdof::{AngleLaw, IntegratorConfig, Units};
+use sixdof::{AngleLaw, Coefficient, IntegratorConfig, Units};
 use std::collections::BTreeMap;
 use std::fmt;
 use tricyclic::Method;
@@ -90,8 +90,10 @@ pub struct VehicleSection {
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
 #[serde(deny_unknown_fields)]
 pub struct AeroSection {
-    /// Cm_alpha, per rad.
-    pub cm_alpha: f64,
+    /// Cm_alpha, per rad: required, unless `[aero.mach_table]` has a
+    /// `cm_alpha` column, which then replaces it (and it must be omitted).
+    #[serde(default)]
+    pub cm_alpha: Option<f64>,
     /// Cm_q + Cm_alphadot, per unit (q d / 2V).
     #[serde(default)]
     pub cm_q_plus_alphadot: f64,
@@ -125,6 +127,87 @@ pub struct AeroSection {
     /// C_axial, axial force coefficient (6-DOF; off by default).
     #[serde(default)]
     pub c_axial: f64,
+    /// `[aero.mach_table]`: coefficients against the Mach number (6-DOF;
+    /// the theory takes their values at the launch Mach number).
+    #[serde(default)]
+    pub mach_table: Option<MachTableSection>,
+}
+
+impl AeroSection {
+    /// The scalar of a coefficient a Mach table may tabulate, as written
+    /// (0 for an omitted `cm_alpha`).
+    pub fn scalar(&self, coef: Coefficient) -> f64 {
+        match coef {
+            Coefficient::CmAlpha => self.cm_alpha.unwrap_or(0.0),
+            Coefficient::CmQPlusAlphadot => self.cm_q_plus_alphadot,
+            Coefficient::CmPbeta => self.cm_pbeta,
+            Coefficient::CmDelta => self.cm_delta,
+            Coefficient::CnAlpha => self.cn_alpha,
+            Coefficient::CAxial => self.c_axial,
+            Coefficient::ClP => self.cl_p,
+            Coefficient::ClDelta => self.cl_delta,
+        }
+    }
+
+    /// The Mach-table column of a coefficient, if there is one.
+    pub fn column(&self, coef: Coefficient) -> Option<&[f64]> {
+        self.mach_table.as_ref().and_then(|t| t.column(coef))
+    }
+}
+
+/// `[aero.mach_table]`: Mach numbers and, for any of the coefficients, one
+/// value per Mach number (docs/model.md §11.1).
+///
+/// ```toml
+/// [aero.mach_table]
+/// mach = [0.5, 1.0, 2.0]          # strictly increasing, >= 0, at least 2
+/// cm_alpha = [-28.0, -34.0, -30.0] # one value per Mach number
+/// ```
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct MachTableSection {
+    /// The Mach numbers.
+    pub mach: Vec<f64>,
+    /// Cm_alpha column.
+    #[serde(default)]
+    pub cm_alpha: Option<Vec<f64>>,
+    /// Cm_q + Cm_alphadot column.
+    #[serde(default)]
+    pub cm_q_plus_alphadot: Option<Vec<f64>>,
+    /// Cm_pbeta column.
+    #[serde(default)]
+    pub cm_pbeta: Option<Vec<f64>>,
+    /// Cm_delta column.
+    #[serde(default)]
+    pub cm_delta: Option<Vec<f64>>,
+    /// Cn_alpha column.
+    #[serde(default)]
+    pub cn_alpha: Option<Vec<f64>>,
+    /// C_axial column.
+    #[serde(default)]
+    pub c_axial: Option<Vec<f64>>,
+    /// Cl_p column.
+    #[serde(default)]
+    pub cl_p: Option<Vec<f64>>,
+    /// Cl_delta column.
+    #[serde(default)]
+    pub cl_delta: Option<Vec<f64>>,
+}
+
+impl MachTableSection {
+    /// The column of a coefficient, if given.
+    pub fn column(&self, coef: Coefficient) -> Option<&[f64]> {
+        match coef {
+            Coefficient::CmAlpha => self.cm_alpha.as_deref(),
+            Coefficient::CmQPlusAlphadot => self.cm_q_plus_alphadot.as_deref(),
+            Coefficient::CmPbeta => self.cm_pbeta.as_deref(),
+            Coefficient::CmDelta => self.cm_delta.as_deref(),
+            Coefficient::CnAlpha => self.cn_alpha.as_deref(),
+            Coefficient::CAxial => self.c_axial.as_deref(),
+            Coefficient::ClP => self.cl_p.as_deref(),
+            Coefficient::ClDelta => self.cl_delta.as_deref(),
+        }
+    }
 }
 
 fn default_true() -> bool {
@@ -151,7 +234,9 @@ pub struct FlightSection {
     /// Gravity on or off, for the 6-DOF.
     #[serde(default = "default_true")]
     pub gravity: bool,
-    /// Launch altitude above sea level, in the case's length unit (atmosphere mode).
+    /// Launch altitude above sea level, in the case's length unit: sets the
+    /// atmosphere in atmosphere mode, and the speed of sound of the Mach
+    /// number at which a Mach table is read.
     #[serde(default)]
     pub altitude: f64,
 }

@@ -14,7 +14,45 @@
 
 use super::{Case, CaseError, DynamicPressureMode, bridge};
 use flight::Num;
+use flight::mach::{Coefficient, MachColumn, MachRule, MachTableError};
 use std::path::Path;
+
+/// A number of values for a message: `1 value`, `2 values`.
+fn count(n: f64) -> String {
+    if n == 1.0 {
+        "1 value".to_owned()
+    } else {
+        format!("{} values", Num(n))
+    }
+}
+
+/// The `[aero]` field of a coefficient a Mach table may tabulate.
+fn scalar_field(coef: Coefficient) -> &'static str {
+    match coef {
+        Coefficient::CmAlpha => "aero.cm_alpha",
+        Coefficient::CmQPlusAlphadot => "aero.cm_q_plus_alphadot",
+        Coefficient::CmPbeta => "aero.cm_pbeta",
+        Coefficient::CmDelta => "aero.cm_delta",
+        Coefficient::CnAlpha => "aero.cn_alpha",
+        Coefficient::CAxial => "aero.c_axial",
+        Coefficient::ClP => "aero.cl_p",
+        Coefficient::ClDelta => "aero.cl_delta",
+    }
+}
+
+/// The `[aero.mach_table]` field of a coefficient's column.
+fn column_field(coef: Coefficient) -> &'static str {
+    match coef {
+        Coefficient::CmAlpha => "aero.mach_table.cm_alpha",
+        Coefficient::CmQPlusAlphadot => "aero.mach_table.cm_q_plus_alphadot",
+        Coefficient::CmPbeta => "aero.mach_table.cm_pbeta",
+        Coefficient::CmDelta => "aero.mach_table.cm_delta",
+        Coefficient::CnAlpha => "aero.mach_table.cn_alpha",
+        Coefficient::CAxial => "aero.mach_table.c_axial",
+        Coefficient::ClP => "aero.mach_table.cl_p",
+        Coefficient::ClDelta => "aero.mach_table.cl_delta",
+    }
+}
 
 impl Case {
     /// Checks every field against its rule.
@@ -53,6 +91,7 @@ impl Case {
         if !self.flight.altitude.is_finite() {
             return Err(v.invalid("flight.altitude", "finite", self.flight.altitude));
         }
+        self.validate_mach_table(path)?;
         bridge::simulation(self)
             .validate()
             .map_err(|e| self.sixdof_error(path, e))?;
@@ -74,6 +113,86 @@ impl Case {
         }
         self.grid_with(path, None, None)?;
         Ok(())
+    }
+
+    /// The rules between `[aero]` and `[aero.mach_table]` (docs/model.md
+    /// §11.1): a coefficient is a scalar or a column, not both; `cm_alpha`
+    /// is required unless tabled; the table's own rules (flight's), named
+    /// by the field and element that breaks them.
+    fn validate_mach_table(&self, path: &Path) -> Result<(), CaseError> {
+        let v = Validator::new(path);
+        let a = &self.aero;
+        for coef in Coefficient::ALL {
+            let given = match coef {
+                Coefficient::CmAlpha => a.cm_alpha,
+                _ => Some(a.scalar(coef)).filter(|&x| x != 0.0),
+            };
+            if let (Some(value), Some(_)) = (given, a.column(coef)) {
+                return Err(CaseError::Conflict {
+                    path: path.to_owned(),
+                    first: scalar_field(coef).to_owned(),
+                    second: column_field(coef).to_owned(),
+                    value: Num(value).to_string(),
+                });
+            }
+        }
+        if a.cm_alpha.is_none() && a.column(Coefficient::CmAlpha).is_none() {
+            return Err(v.invalid_text(
+                "aero.cm_alpha",
+                "given (per rad), unless aero.mach_table has a cm_alpha column",
+                "nothing",
+            ));
+        }
+        let Some(t) = &a.mach_table else {
+            return Ok(());
+        };
+        bridge::mach_table(self)
+            .map(|_| ())
+            .map_err(|e: MachTableError| {
+                let field = match e.column {
+                    MachColumn::Mach => "aero.mach_table.mach",
+                    MachColumn::Coefficient(c) => column_field(c),
+                };
+                let field = match e.index {
+                    Some(k) => format!("{field}[{k}]"),
+                    None => field.to_owned(),
+                };
+                match e.rule {
+                    MachRule::Length => v.invalid_text(
+                        &field,
+                        &format!("as long as aero.mach_table.mach ({} values)", t.mach.len()),
+                        count(e.value),
+                    ),
+                    MachRule::MinPoints => v.invalid_text(&field, e.rule.phrase(), count(e.value)),
+                    MachRule::MachRange
+                    | MachRule::Increasing
+                    | MachRule::Finite
+                    | MachRule::Once => v.invalid(&field, e.rule.phrase(), e.value),
+                }
+            })
+    }
+
+    /// The field of a coefficient a Mach table may tabulate, with its
+    /// value: the column (its largest size) when tabled, else the scalar.
+    fn coefficient_field(&self, coef: Coefficient) -> (&'static str, f64) {
+        match self.aero.column(coef) {
+            Some(c) => (
+                column_field(coef),
+                c.iter().fold(0.0_f64, |m, x| m.max(x.abs())),
+            ),
+            None => (scalar_field(coef), self.aero.scalar(coef)),
+        }
+    }
+
+    /// The field of a coefficient the theory reads, with the value it
+    /// reads: the column's at the launch Mach number when tabled.
+    fn launch_coefficient_field(&self, coef: Coefficient) -> (&'static str, f64) {
+        let field = if self.aero.column(coef).is_some() {
+            column_field(coef)
+        } else {
+            scalar_field(coef)
+        };
+        (field, bridge::launch_coefficient(self, coef))
     }
 
     /// The case field (and its value as written) of a 6-DOF quantity.
@@ -102,18 +221,18 @@ impl Case {
             ),
             Q::Speed | Q::InitialSpeed => ("flight.speed", f.speed),
             Q::LaunchAltitude => ("flight.altitude", f.altitude),
-            Q::CmAlpha => ("aero.cm_alpha", a.cm_alpha),
+            Q::CmAlpha => self.coefficient_field(Coefficient::CmAlpha),
             Q::CmAlpha3 => ("aero.cm_alpha3", a.cm_alpha3),
-            Q::CmQPlusAlphadot => ("aero.cm_q_plus_alphadot", a.cm_q_plus_alphadot),
-            Q::CmPbeta => ("aero.cm_pbeta", a.cm_pbeta),
-            Q::CmDelta => ("aero.cm_delta", a.cm_delta),
+            Q::CmQPlusAlphadot => self.coefficient_field(Coefficient::CmQPlusAlphadot),
+            Q::CmPbeta => self.coefficient_field(Coefficient::CmPbeta),
+            Q::CmDelta => self.coefficient_field(Coefficient::CmDelta),
             Q::Delta => ("aero.delta_deg", a.delta_deg),
             Q::PhiDelta => ("aero.phi_delta_deg", a.phi_delta_deg),
-            Q::ClP => ("aero.cl_p", a.cl_p),
-            Q::ClDelta => ("aero.cl_delta", a.cl_delta),
+            Q::ClP => self.coefficient_field(Coefficient::ClP),
+            Q::ClDelta => self.coefficient_field(Coefficient::ClDelta),
             Q::FinCant => ("aero.fin_cant_deg", a.fin_cant_deg),
-            Q::CnAlpha => ("aero.cn_alpha", a.cn_alpha),
-            Q::CAxial => ("aero.c_axial", a.c_axial),
+            Q::CnAlpha => self.coefficient_field(Coefficient::CnAlpha),
+            Q::CAxial => self.coefficient_field(Coefficient::CAxial),
             Q::FlightPathAngle => ("flight.flight_path_deg", f.flight_path_deg),
             Q::Alpha0 => ("initial.alpha_deg", i.alpha_deg),
             Q::Beta0 => ("initial.beta_deg", i.beta_deg),
@@ -138,10 +257,12 @@ impl Case {
         match q {
             Q::Ix => ("vehicle.ix", ve.ix),
             Q::I => ("vehicle.i", bridge::transverse_inertia(self)),
-            Q::MAlpha | Q::CmAlpha => ("aero.cm_alpha", a.cm_alpha),
-            Q::MQa | Q::CmQPlusAlphadot => ("aero.cm_q_plus_alphadot", a.cm_q_plus_alphadot),
-            Q::MPb | Q::CmPbeta => ("aero.cm_pbeta", a.cm_pbeta),
-            Q::MDelta | Q::CmDelta => ("aero.cm_delta", a.cm_delta),
+            Q::MAlpha | Q::CmAlpha => self.launch_coefficient_field(Coefficient::CmAlpha),
+            Q::MQa | Q::CmQPlusAlphadot => {
+                self.launch_coefficient_field(Coefficient::CmQPlusAlphadot)
+            }
+            Q::MPb | Q::CmPbeta => self.launch_coefficient_field(Coefficient::CmPbeta),
+            Q::MDelta | Q::CmDelta => self.launch_coefficient_field(Coefficient::CmDelta),
             Q::P => ("flight.spin_rad_s", f.spin_rad_s),
             Q::Delta => ("aero.delta_deg", a.delta_deg),
             Q::PhiDelta => ("aero.phi_delta_deg", a.phi_delta_deg),
@@ -160,7 +281,7 @@ impl Case {
             Q::Alpha0Dot => ("initial.alpha_dot_deg_s", i.alpha_dot_deg_s),
             Q::Beta0Dot => ("initial.beta_dot_deg_s", i.beta_dot_deg_s),
             Q::Gravity => ("flight.gravity", bridge::path_turn(self).gravity_rad_s),
-            Q::Lift => ("aero.cn_alpha", a.cn_alpha),
+            Q::Lift => self.launch_coefficient_field(Coefficient::CnAlpha),
         }
     }
 
@@ -173,11 +294,23 @@ impl Case {
                 let (field, value) = self.sixdof_field(quantity);
                 v.invalid(field, rule, value)
             }
-            E::ForcesNeedMass { .. } => v.invalid_text(
-                "vehicle.mass",
-                "given (> 0) when aero.cn_alpha or aero.c_axial is non-zero",
-                "nothing",
-            ),
+            E::ForcesNeedMass { .. } => {
+                let tabled = [Coefficient::CnAlpha, Coefficient::CAxial]
+                    .into_iter()
+                    .find(|&c| self.aero.column(c).is_some());
+                match tabled {
+                    Some(c) => v.invalid_text(
+                        "vehicle.mass",
+                        &format!("given (> 0) when {} is given", column_field(c)),
+                        "nothing",
+                    ),
+                    None => v.invalid_text(
+                        "vehicle.mass",
+                        "given (> 0) when aero.cn_alpha or aero.c_axial is non-zero",
+                        "nothing",
+                    ),
+                }
+            }
             E::LaunchAltitude {
                 launch_altitude, ..
             } => v.invalid(
