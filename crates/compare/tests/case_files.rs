@@ -597,3 +597,95 @@ fn a_mach_table_refuses_unknown_columns_and_needs_a_launch_altitude_in_the_atmos
     let text = tricyclic_text().replace("gravity = true", "gravity = true\naltitude = 1e6");
     Case::parse(&text, Path::new("cases/x.toml")).unwrap();
 }
+
+#[test]
+fn an_extreme_mach_table_is_refused_by_the_size_of_its_moment() {
+    let text =
+        with_mach_table("cm_alpha = [-1.7976931348623157e308, 1.7976931348623157e308, -1.0]");
+    assert_eq!(
+        parse_err(&text),
+        "cases/x.toml: aero.mach_table.cm_alpha must be small enough that its moment over the \
+         inertia is at most 1e150, got 1.7976931348623157e308"
+    );
+    let text = with_mach_table("cm_alpha = [-30.0, -30.0, -30.0]")
+        .replace("[3.0, 4.5, 6.0]", "[0.0, 1e-300, 1.7976931348623157e308]");
+    Case::parse(&text, Path::new("cases/x.toml")).unwrap();
+}
+
+/// Every element of a Mach table set in turn to an extreme value, in both
+/// dynamic-pressure modes: the case loads or gives one error naming a
+/// field of `[aero]`, `[aero.mach_table]` or the vehicle, never a panic;
+/// a case that loads runs both models (to an error or a result).
+#[test]
+fn extreme_mach_table_elements_give_an_error_or_a_run_never_a_panic() {
+    const EXTREMES: [&str; 12] = [
+        "0.0",
+        "-0.0",
+        "5e-324",
+        "1e-300",
+        "-1e300",
+        "1e300",
+        "1.7976931348623157e308",
+        "nan",
+        "inf",
+        "-inf",
+        "-1.0",
+        "4.4781",
+    ];
+    let mach = ["3.0", "4.5", "6.0"];
+    let column = ["-26.0", "-30.0", "-34.0"];
+    let atmosphere = |t: String| {
+        t.replace("dynamic_pressure = 400.35     # psf\n", "")
+            .replace(
+                "[check]",
+                "[sixdof]\ndynamic_pressure = \"atmosphere\"\n\n[check]",
+            )
+            .replace("gravity = true", "gravity = true\naltitude = 30000.0")
+    };
+    let grid = tricyclic::TimeGrid::new(0.0, 0.02, 0.01).unwrap();
+    let mut loaded = 0;
+    for which in 0..2 {
+        for k in 0..3 {
+            for x in EXTREMES {
+                let (mut m, mut c) = (mach, column);
+                if which == 0 {
+                    m[k] = x;
+                } else {
+                    c[k] = x;
+                }
+                let base =
+                    tricyclic_text().replace("cm_alpha = -30.0              # per rad\n", "");
+                let table = format!(
+                    "\n[aero.mach_table]\nmach = [{}]\ncm_alpha = [{}]\ncn_alpha = [{}]\n",
+                    m.join(", "),
+                    c.join(", "),
+                    c.join(", ")
+                );
+                let text = format!("{base}{table}").replace(
+                    "reference_length = 0.75       # ft",
+                    "reference_length = 0.75\nmass = 2.0",
+                );
+                for text in [text.clone(), atmosphere(text)] {
+                    match Case::parse(&text, Path::new("cases/x.toml")) {
+                        Ok(case) => {
+                            loaded += 1;
+                            let _ = bridge::simulation(&case).run(&grid);
+                            let _ = bridge::coefficients(&case);
+                        }
+                        Err(e) => {
+                            let e = e.to_string();
+                            assert!(e.starts_with("cases/x.toml: "), "{e}");
+                            assert!(
+                                e.contains("aero.")
+                                    || e.contains("vehicle")
+                                    || e.contains("theory"),
+                                "{e}"
+                            );
+                        }
+                    }
+                }
+            }
+        }
+    }
+    assert!(loaded > 10, "{loaded}");
+}

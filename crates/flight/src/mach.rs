@@ -286,7 +286,14 @@ impl MachTable {
         if mach == m0 {
             return Some(c0);
         }
-        Some(c0 + (c1 - c0) * ((mach - m0) / (m1 - m0)))
+        let t = (mach - m0) / (m1 - m0);
+        let step = c1 - c0;
+        Some(if step.is_finite() {
+            c0 + step * t
+        } else {
+            // Values of opposite sign near f64::MAX: weigh them instead.
+            c0 * (1.0 - t) + c1 * t
+        })
     }
 
     /// The largest |value| of a coefficient's column (`None` without one).
@@ -335,6 +342,20 @@ mod tests {
         assert_eq!(t.value(Coefficient::CmAlpha, 3.0), Some(-5.0));
         assert_eq!(t.value(Coefficient::CmAlpha, f64::INFINITY), Some(-5.0));
         assert!(t.value(Coefficient::CmAlpha, f64::NAN).unwrap().is_nan());
+    }
+
+    #[test]
+    fn interpolation_between_extreme_values_stays_finite() {
+        let t = MachTable::new(
+            vec![0.0, f64::MAX],
+            vec![(Coefficient::CmAlpha, vec![-f64::MAX, f64::MAX])],
+        )
+        .unwrap();
+        for m in [1.0, 1e300, f64::MAX / 2.0, f64::MAX * 0.999] {
+            let c = t.value(Coefficient::CmAlpha, m).unwrap();
+            assert!(c.is_finite(), "M = {m}: {c}");
+        }
+        assert_eq!(t.value(Coefficient::CmAlpha, f64::MAX / 2.0), Some(0.0));
     }
 
     #[test]
