@@ -6,11 +6,13 @@
 //! the struct (the inertia tensor's positivity and triangle inequality, the
 //! launch angles, the atmosphere's range and "aerodynamic forces need a
 //! mass" to `sixdof`; the theory's own limits to `tricyclic`; the time grid
-//! to `flight`). This module checks only what is the case file's own (its
-//! name, the choice between a given q' and the atmosphere, the `[check]`
-//! limits), builds both models through the [`bridge`], and maps each
-//! library's typed error to the case field it came from, by an exhaustive
-//! `match` on the library's `Quantity`, never by reading error text.
+//! to `flight`, and the Mach table's own rules). This module checks only
+//! what is the case file's own (its name, the choice between a given q' and
+//! the atmosphere, a coefficient given as a scalar or as a Mach-table
+//! column but not both, the `[check]` limits), builds both models through
+//! the [`bridge`], and maps each library's typed error to the case field it
+//! came from, by an exhaustive `match` on the library's `Quantity` (and on
+//! flight's `MachColumn` and `MachRule`), never by reading error text.
 
 use super::{Case, CaseError, DynamicPressureMode, bridge};
 use flight::Num;
