@@ -128,10 +128,11 @@ fn piecewise_theory_follows_coefficients_that_change_along_the_flight() {
     let grid = TimeGrid::new(0.0, case.run.t_end_s, case.run.dt_s).unwrap();
     let run = bridge::simulation(&case).run(&grid).unwrap();
     let (plain, _) = rel_max(&case);
+    let conditions = bridge::conditions(&case);
     let piecewise = tricyclic::piecewise::solve(
         &bridge::point_mass(&case),
         bridge::launch(&case),
-        |s| bridge::conditions_at(&case, s),
+        |s| conditions.at(s),
         &bridge::initial_yaw(&case),
         Method::Exact,
         &grid,

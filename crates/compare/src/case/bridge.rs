@@ -8,6 +8,7 @@
 //! | `vehicle.ix`, `i`, `iyy`, `izz` | the inertia tensor (38) with Iyy, Izz defaulting to `i` | Ix and I = (Iyy + Izz)/2 of the same tensor |
 //! | `vehicle.ixy`, `ixz`, `iyz` | products of inertia in (38) | the equivalent body-fixed trim p^2 (-Ixz + i Ixy) |
 //! | `aero.*` | the nonlinear moments and forces | the linear derivatives (73)-(75) |
+//! | `aero.mach_table` | coefficients at the current Mach number ([`mach_table`]) | their values at the launch Mach number ([`launch_mach`], [`launch_coefficient`]) |
 //! | `flight.dynamic_pressure`, `speed` | q' and V (or ISA 1976 along the flight) | q' at launch, V |
 //! | `initial.*` | the initial attitude and body rates | xi0, xi0' |
 //! | `flight.gravity`, `flight_path_deg`, `aero.cn_alpha`, `c_axial`, `vehicle.mass` | gravity, the forces | the extended theory's path turn G, L ([`path_turn`]) |
@@ -17,8 +18,8 @@
 use super::{Case, DynamicPressureMode};
 use num_complex::Complex64;
 use sixdof::{
-    Aerodynamics, DynamicPressure, Environment, InertiaTensor, IntegratorConfig, Reference,
-    Simulation,
+    Aerodynamics, Coefficient, DynamicPressure, Environment, InertiaTensor, IntegratorConfig,
+    MachTable, MachTableError, Reference, Simulation,
 };
 use tricyclic::trajectory::{Air, FlightState, PointMass};
 use tricyclic::{
@@ -37,6 +38,38 @@ pub fn launch_dynamic_pressure(case: &Case) -> f64 {
                 sixdof::atmosphere::density(case.units, case.flight.altitude).unwrap_or(f64::NAN);
             0.5 * rho * case.flight.speed * case.flight.speed
         }
+    }
+}
+
+/// The Mach number at launch: flight.speed over the ISA 1976 speed of sound
+/// at flight.altitude, in either dynamic-pressure mode (NaN when the
+/// altitude is outside the model, which validation refuses first when the
+/// case has a Mach table). The 6-DOF reads a Mach table at this Mach number
+/// throughout a constant-q' run (docs/model.md §11.1).
+pub fn launch_mach(case: &Case) -> f64 {
+    sixdof::atmosphere::speed_of_sound(case.units, case.flight.altitude)
+        .map_or(f64::NAN, |a| case.flight.speed / a)
+}
+
+/// The case's `[aero.mach_table]` as the 6-DOF's [`MachTable`] (none
+/// without one).
+pub fn mach_table(case: &Case) -> Result<Option<MachTable>, MachTableError> {
+    let Some(t) = &case.aero.mach_table else {
+        return Ok(None);
+    };
+    let columns = Coefficient::ALL
+        .iter()
+        .filter_map(|&c| t.column(c).map(|v| (c, v.to_vec())))
+        .collect();
+    MachTable::new(t.mach.clone(), columns).map(Some)
+}
+
+/// A coefficient at launch, for the theory: its Mach-table column at
+/// [`launch_mach`] when it has one, else the `[aero]` scalar.
+pub fn launch_coefficient(case: &Case, coef: Coefficient) -> f64 {
+    match mach_table(case) {
+        Ok(Some(t)) if t.has(coef) => t.value(coef, launch_mach(case)).unwrap_or(f64::NAN),
+        _ => case.aero.scalar(coef),
     }
 }
 
@@ -78,13 +111,16 @@ pub fn integrator(case: &Case) -> IntegratorConfig {
 }
 
 /// The 6-DOF simulation of a case (docs/model.md §9-§14). Without
-/// forces the mass does not enter, and `vehicle.mass` may be left out.
+/// forces the mass does not enter, and `vehicle.mass` may be left out. A
+/// Mach table that breaks a rule is left out (validation refuses it first,
+/// through [`mach_table`]).
 pub fn simulation(case: &Case) -> Simulation {
     let (a, f, i) = (&case.aero, &case.flight, &case.initial);
     let dynamic_pressure = match case.sixdof.dynamic_pressure {
         DynamicPressureMode::Constant => DynamicPressure::Constant {
             dynamic_pressure: launch_dynamic_pressure(case),
             speed: f.speed,
+            launch_altitude: f.altitude,
         },
         DynamicPressureMode::Atmosphere => DynamicPressure::Atmosphere {
             launch_altitude: f.altitude,
@@ -100,7 +136,7 @@ pub fn simulation(case: &Case) -> Simulation {
             },
         },
         aero: Aerodynamics {
-            cm_alpha: a.cm_alpha,
+            cm_alpha: a.cm_alpha.unwrap_or(0.0),
             cm_alpha3: a.cm_alpha3,
             cm_q_plus_alphadot: a.cm_q_plus_alphadot,
             cm_pbeta: a.cm_pbeta,
@@ -113,6 +149,7 @@ pub fn simulation(case: &Case) -> Simulation {
             cn_alpha: a.cn_alpha,
             c_axial: a.c_axial,
             angle_law: case.sixdof.angle_law,
+            mach_table: mach_table(case).ok().flatten(),
         },
         environment: Environment {
             units: case.units,
@@ -134,7 +171,8 @@ pub fn simulation(case: &Case) -> Simulation {
 
 /// How fast the flight path turns at launch, for the extended theory
 /// (docs/model.md §17): G = g cos(gamma)/V with gravity on, and
-/// L = (Cn_alpha - C_axial) q'S/(m V) with the forces on (a mass given).
+/// L = (Cn_alpha - C_axial) q'S/(m V) with the forces on (a mass given),
+/// tabled coefficients at the launch Mach number.
 pub fn path_turn(case: &Case) -> PathTurn {
     let f = &case.flight;
     let gravity = if f.gravity {
@@ -148,8 +186,9 @@ pub fn path_turn(case: &Case) -> PathTurn {
     };
     let lift_per_s = match case.vehicle.mass {
         Some(m) => {
-            let a = &case.aero;
-            (a.cn_alpha - a.c_axial) * launch_dynamic_pressure(case) * case.vehicle.reference_area
+            let cn_alpha = launch_coefficient(case, Coefficient::CnAlpha);
+            let c_axial = launch_coefficient(case, Coefficient::CAxial);
+            (cn_alpha - c_axial) * launch_dynamic_pressure(case) * case.vehicle.reference_area
                 / (m * f.speed)
         }
         None => 0.0,
@@ -180,9 +219,12 @@ pub fn point_mass(case: &Case) -> PointMass {
         reference_area: ve.reference_area,
         reference_length: ve.reference_length,
         ix: ve.ix,
-        c_axial: a.c_axial,
-        cl_p: a.cl_p,
-        cl_delta: a.cl_delta,
+        // A tabled drag or roll coefficient flies the point mass at its
+        // launch-Mach value (the coefficients of the motion follow the Mach
+        // number along the flight; the flight's own drag does not yet).
+        c_axial: launch_coefficient(case, Coefficient::CAxial),
+        cl_p: launch_coefficient(case, Coefficient::ClP),
+        cl_delta: launch_coefficient(case, Coefficient::ClDelta),
         fin_cant_rad: a.fin_cant_deg.to_radians(),
         g: if f.gravity { case.units.gravity() } else { 0.0 },
         air,
@@ -195,28 +237,66 @@ pub fn launch(case: &Case) -> FlightState {
     point_mass(case).launch(f.speed, f.flight_path_deg.to_radians(), f.spin_rad_s)
 }
 
-/// The theory's coefficients and path turn at a state of the flight: the
-/// case's with q', V and p of that state (and G, L from its speed and
-/// flight-path angle), the products of inertia's trim at its p.
-pub fn conditions_at(
-    case: &Case,
-    s: &FlightState,
-) -> Result<(Coefficients, PathTurn), TricyclicError> {
-    let pm = point_mass(case);
-    let (q, v_c) = pm.air(s)?;
-    let c = coefficients_at(case, q, v_c, s.p_rad_s)?;
-    let lift_per_s = match case.vehicle.mass {
-        Some(m) => {
-            (case.aero.cn_alpha - case.aero.c_axial) * q * case.vehicle.reference_area
-                / (m * s.speed)
-        }
-        None => 0.0,
-    };
-    let turn = PathTurn {
-        gravity_rad_s: pm.g * s.gamma_rad.cos() / s.speed,
-        lift_per_s,
-    };
-    Ok((c, turn))
+/// The theory's coefficients and path turn along the flight, for the
+/// piecewise theory: the case's, with q', V, p and the Mach number of a
+/// flight state ([`Conditions::at`]). The Mach table is built once.
+pub struct Conditions<'a> {
+    case: &'a Case,
+    table: Option<MachTable>,
+    flight: PointMass,
+}
+
+/// [`Conditions`] of a case.
+pub fn conditions(case: &Case) -> Conditions<'_> {
+    Conditions {
+        case,
+        table: mach_table(case).ok().flatten(),
+        flight: point_mass(case),
+    }
+}
+
+impl Conditions<'_> {
+    /// The coefficients and path turn at flight state `s`: q', V and p of
+    /// `s`, tabled coefficients at its Mach number (V/a(h) in the
+    /// atmosphere, the launch Mach number with constant q', as the 6-DOF
+    /// takes them), G and L from its speed and flight-path angle, the
+    /// products of inertia's trim at its p.
+    pub fn at(&self, s: &FlightState) -> Result<(Coefficients, PathTurn), TricyclicError> {
+        let case = self.case;
+        let (q, v_c) = self.flight.air(s)?;
+        let mach = match case.sixdof.dynamic_pressure {
+            DynamicPressureMode::Atmosphere => {
+                sixdof::atmosphere::speed_of_sound(case.units, s.altitude)
+                    .map_or(f64::NAN, |a| s.speed / a)
+            }
+            DynamicPressureMode::Constant => launch_mach(case),
+        };
+        let coef = |c| coefficient(case, self.table.as_ref(), c, mach);
+        let c = coefficients_at(case, &coef, q, v_c, s.p_rad_s)?;
+        let lift_per_s = match case.vehicle.mass {
+            Some(m) => {
+                (coef(Coefficient::CnAlpha) - coef(Coefficient::CAxial))
+                    * q
+                    * case.vehicle.reference_area
+                    / (m * s.speed)
+            }
+            None => 0.0,
+        };
+        let turn = PathTurn {
+            gravity_rad_s: self.flight.g * s.gamma_rad.cos() / s.speed,
+            lift_per_s,
+        };
+        Ok((c, turn))
+    }
+}
+
+/// A coefficient at Mach number `mach`: its column of `table` when it has
+/// one, else the `[aero]` scalar.
+fn coefficient(case: &Case, table: Option<&MachTable>, coef: Coefficient, mach: f64) -> f64 {
+    match table {
+        Some(t) if t.has(coef) => t.value(coef, mach).unwrap_or(f64::NAN),
+        _ => case.aero.scalar(coef),
+    }
 }
 
 /// The theory's coefficients N1, N2, N3 of (76) (docs/model.md §3). Products of inertia enter
@@ -225,13 +305,22 @@ pub fn conditions_at(
 /// theory sees the same mass asymmetry as the 6-DOF.
 pub fn coefficients(case: &Case) -> Result<Coefficients, TricyclicError> {
     let f = &case.flight;
-    coefficients_at(case, launch_dynamic_pressure(case), f.speed, f.spin_rad_s)
+    let coef = |c| launch_coefficient(case, c);
+    coefficients_at(
+        case,
+        &coef,
+        launch_dynamic_pressure(case),
+        f.speed,
+        f.spin_rad_s,
+    )
 }
 
-/// [`coefficients`] at dynamic pressure `q`, speed `speed` and spin `p`
-/// (the piecewise theory's segment midpoints).
+/// [`coefficients`] with the aerodynamic coefficients of `coef`, at dynamic
+/// pressure `q`, speed `speed` and spin `p` (the piecewise theory's segment
+/// midpoints).
 fn coefficients_at(
     case: &Case,
+    coef: &dyn Fn(Coefficient) -> f64,
     q: f64,
     speed: f64,
     p: f64,
@@ -244,10 +333,10 @@ fn coefficients_at(
             reference_length: case.vehicle.reference_length,
         },
         &AeroCoefficients {
-            cm_alpha: case.aero.cm_alpha,
-            cm_q_plus_alphadot: case.aero.cm_q_plus_alphadot,
-            cm_pbeta: case.aero.cm_pbeta,
-            cm_delta: case.aero.cm_delta,
+            cm_alpha: coef(Coefficient::CmAlpha),
+            cm_q_plus_alphadot: coef(Coefficient::CmQPlusAlphadot),
+            cm_pbeta: coef(Coefficient::CmPbeta),
+            cm_delta: coef(Coefficient::CmDelta),
         },
         &FlightCondition {
             dynamic_pressure: q,

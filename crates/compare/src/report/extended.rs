@@ -95,18 +95,21 @@ impl Step {
 
     /// Whether the step's term applies to `case`.
     pub fn applies(self, case: &Case) -> bool {
+        use flight::mach::Coefficient;
         let (a, f) = (&case.aero, &case.flight);
-        let forces = case.vehicle.mass.is_some() && (a.cn_alpha != 0.0 || a.c_axial != 0.0);
+        let coef = |c| bridge::launch_coefficient(case, c);
+        let forces = case.vehicle.mass.is_some()
+            && (coef(Coefficient::CnAlpha) != 0.0 || coef(Coefficient::CAxial) != 0.0);
         match self {
             Step::Vaughn1968 => true,
             Step::Gravity => f.gravity,
             Step::Forces => forces,
             Step::Varying => {
                 f.gravity
-                    || (case.vehicle.mass.is_some() && a.c_axial != 0.0)
+                    || (case.vehicle.mass.is_some() && coef(Coefficient::CAxial) != 0.0)
                     || case.sixdof.dynamic_pressure == DynamicPressureMode::Atmosphere
-                    || a.cl_p != 0.0
-                    || (a.cl_delta != 0.0 && a.fin_cant_deg != 0.0)
+                    || coef(Coefficient::ClP) != 0.0
+                    || (coef(Coefficient::ClDelta) != 0.0 && a.fin_cant_deg != 0.0)
             }
         }
     }
@@ -159,10 +162,11 @@ fn step_xi_by(case: &Case, grid: &TimeGrid, step: Step, method: Method) -> StepR
             Ok(on_grid(&|t| s.xi(t)))
         }
         Step::Varying => {
+            let conditions = bridge::conditions(case);
             let run = tricyclic::piecewise::solve(
                 &bridge::point_mass(case),
                 bridge::launch(case),
-                |s| bridge::conditions_at(case, s),
+                |s| conditions.at(s),
                 &ic,
                 method,
                 grid,
