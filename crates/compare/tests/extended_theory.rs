@@ -158,3 +158,51 @@ fn piecewise_theory_follows_coefficients_that_change_along_the_flight() {
     assert!(plain > 0.4, "{plain}");
     assert!(rel < 5e-4, "{rel}");
 }
+
+/// The extended theory (the budget's last step) against the 6-DOF.
+fn extended_rel_max(case: &Case) -> f64 {
+    let grid = TimeGrid::new(0.0, case.run.t_end_s, case.run.dt_s).unwrap();
+    let run = bridge::simulation(case).run(&grid).unwrap();
+    let xi = compare::report::extended::solve(case, &grid, Method::Exact).unwrap();
+    let (mut e, mut m) = (0.0_f64, 0.0_f64);
+    for (x, s) in xi.iter().zip(&run.samples) {
+        e = e.max((x - s.xi).norm());
+        m = m.max(s.xi.norm());
+    }
+    e / m
+}
+
+/// What the extended theory leaves of the spin-stabilised shell is
+/// nonlinear: it falls with the square of the initial angle (0.87 % at
+/// 3 deg, about 0.009 % at 0.3 deg).
+#[test]
+fn shell_remainder_is_quadratic_in_the_initial_angle() {
+    let mut case = bundled("spin_stabilised_shell.toml");
+    let at_3 = extended_rel_max(&case);
+    case.initial.alpha_deg = 0.3;
+    let at_03 = extended_rel_max(&case);
+    eprintln!("shell: extended {at_3:.3e} at 3 deg, {at_03:.3e} at 0.3 deg");
+    assert!(at_03 < 1.5e-4, "{at_03}");
+    let order = (at_3 / at_03).log10();
+    assert!((1.7..2.3).contains(&order), "order {order}");
+}
+
+/// In the small-angle limit, with gravity, a normal force, drag, roll
+/// damping and the atmosphere (so the coefficients vary), the piecewise
+/// extended theory and the 6-DOF agree to 1e-3 of the angle.
+#[test]
+fn small_angle_limit_with_varying_coefficients() {
+    let file = Path::new(env!("CARGO_MANIFEST_DIR")).join("../../sweeps/bases/varying_flight.toml");
+    let mut case = Case::load(&file).unwrap();
+    case.initial.alpha_deg = 0.1;
+    case.aero.c_axial = 0.3;
+    case.aero.cn_alpha = 10.0;
+    case.aero.cl_p = -2.0;
+    case.flight.gravity = true;
+    case.validate(&file).unwrap();
+    let rel = extended_rel_max(&case);
+    eprintln!("0.1 deg, varying: extended {rel:.2e}");
+    // Measured 6.6e-5; without the rates G' and L' of the path turn in each
+    // segment (docs/model.md §17) it was 1.6e-3, growing with the climb.
+    assert!(rel < 1e-3, "{rel}");
+}

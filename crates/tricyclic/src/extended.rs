@@ -12,18 +12,21 @@
 //!
 //! (gravity turns the velocity down, so alpha grows; the normal force turns
 //! it towards the body axis, the axial force's transverse part away from
-//! it). With mu = -i (xi' + L xi - i G), constant G and L, the moment
-//! equation I mu' - i Ix p mu = M~ of (76) becomes
+//! it). With mu = -i (xi' + L xi - i G), the moment equation
+//! I mu' - i Ix p mu = M~ of (76) becomes
 //!
 //! ```text
-//! xi'' + (N1 + L) xi' + (N2 + N1 L) xi = N3 e^{ipt} + i N1 G
+//! xi'' + (N1 + L) xi' + (N2 + N1 L + L') xi = N3 e^{ipt} + i (N1 G + G')
 //! ```
+//!
+//! (G' and L' are the rates at which G and L change: 0 on a turn of
+//! constant rate, the piecewise theory's segment values otherwise).
 //!
 //! which is (76) with modified coefficients, N1 + L and N2 + N1 L, plus a
 //! constant forcing. In the report's derivatives that is
 //!
 //! ```text
-//! M_qa -> M_qa - I L,    M_alpha -> M_alpha + M_qa L,    M_pb -> M_pb + Ix L
+//! M_qa -> M_qa - I L,    M_alpha -> M_alpha + M_qa L - I L',    M_pb -> M_pb + Ix L
 //! ```
 //!
 //! (N1 = -i p Ix/I - M_qa/I and N2 = -M_alpha/I - i p M_pb/I of (73),
@@ -31,7 +34,7 @@
 //! and the constant forcing adds a fourth, constant arm, the yaw of repose
 //!
 //! ```text
-//! K0 = i N1 G / (N2 + N1 L).
+//! K0 = i (N1 G + G') / (N2 + N1 L + L').
 //! ```
 //!
 //! The initial rate follows from the same kinematics: a body released with
@@ -61,6 +64,11 @@ pub struct PathTurn {
     /// L = (Cn_alpha - C_axial) q'S / (m V) (1/s): the forces' turn of the
     /// velocity towards the body axis, per rad of angle of attack.
     pub lift_per_s: f64,
+    /// G' (rad/s^2): how fast G changes (the piecewise theory's segments;
+    /// 0 for a constant turn).
+    pub gravity_rate: f64,
+    /// L' (1/s^2): how fast L changes.
+    pub lift_rate: f64,
 }
 
 impl PathTurn {
@@ -69,26 +77,30 @@ impl PathTurn {
     pub fn gravity(g: f64, gamma_rad: f64, speed: f64) -> Self {
         Self {
             gravity_rad_s: g * gamma_rad.cos() / speed,
-            lift_per_s: 0.0,
+            ..Self::default()
         }
     }
 
     /// Whether the path turns at all (G = L = 0 is the report's theory).
     pub fn is_straight(&self) -> bool {
-        self.gravity_rad_s == 0.0 && self.lift_per_s == 0.0
+        self.gravity_rad_s == 0.0
+            && self.lift_per_s == 0.0
+            && self.gravity_rate == 0.0
+            && self.lift_rate == 0.0
     }
 
-    /// The coefficients of the modified (76): N1 + L and N2 + N1 L, as
+    /// The coefficients of the modified (76): N1 + L and N2 + N1 L + L', as
     /// modified derivatives (module docs).
     pub fn coefficients(&self, c: &Coefficients) -> Result<Coefficients> {
         finite(Quantity::Lift, self.lift_per_s)?;
-        let l = self.lift_per_s;
-        if l == 0.0 {
+        finite(Quantity::Lift, self.lift_rate)?;
+        let (l, l_dot) = (self.lift_per_s, self.lift_rate);
+        if l == 0.0 && l_dot == 0.0 {
             return Ok(*c);
         }
         let d = c.derivatives();
         Coefficients::new(DimensionalDerivatives {
-            m_alpha: d.m_alpha + d.m_qa * l,
+            m_alpha: d.m_alpha + d.m_qa * l - d.i * l_dot,
             m_qa: d.m_qa - d.i * l,
             m_pb: d.m_pb + d.ix * l,
             ..*d
@@ -101,14 +113,15 @@ impl PathTurn {
         ic.xi0_dot() + Complex64::new(0.0, self.gravity_rad_s) - self.lift_per_s * ic.xi0()
     }
 
-    /// The yaw of repose K0 = i N1 G / (N2 + N1 L), with N1 and N2 of the
-    /// unmodified (76).
+    /// The yaw of repose K0 = i (N1 G + G') / (N2 + N1 L + L'), with N1 and
+    /// N2 of the unmodified (76).
     pub fn repose(&self, c: &Coefficients) -> Complex64 {
-        if self.gravity_rad_s == 0.0 {
+        if self.gravity_rad_s == 0.0 && self.gravity_rate == 0.0 {
             return Complex64::new(0.0, 0.0);
         }
         let n1 = c.n1();
-        Complex64::new(0.0, self.gravity_rad_s) * n1 / (c.n2() + n1 * self.lift_per_s)
+        Complex64::new(0.0, 1.0) * (n1 * self.gravity_rad_s + self.gravity_rate)
+            / (c.n2() + n1 * self.lift_per_s + self.lift_rate)
     }
 }
 
@@ -139,6 +152,7 @@ impl TurningSolution {
         method: Method,
     ) -> Result<Self> {
         finite(Quantity::Gravity, turn.gravity_rad_s)?;
+        finite(Quantity::Gravity, turn.gravity_rate)?;
         let modified = turn.coefficients(c)?;
         let k0 = turn.repose(c);
         if !(k0.re.is_finite() && k0.im.is_finite()) {
@@ -208,10 +222,15 @@ mod tests {
         let turn = PathTurn {
             gravity_rad_s: 32.174 * 1f64.to_radians().cos() / 5000.0,
             lift_per_s: 0.35,
+            gravity_rate: 1e-4,
+            lift_rate: 0.02,
         };
         let s = TurningSolution::new(&c, &ic, turn, Method::Exact).unwrap();
-        let (n1, n2) = (c.n1() + turn.lift_per_s, c.n2() + c.n1() * turn.lift_per_s);
-        let forcing = Complex64::new(0.0, turn.gravity_rad_s) * c.n1();
+        let (n1, n2) = (
+            c.n1() + turn.lift_per_s,
+            c.n2() + c.n1() * turn.lift_per_s + turn.lift_rate,
+        );
+        let forcing = Complex64::new(0.0, 1.0) * (c.n1() * turn.gravity_rad_s + turn.gravity_rate);
         let sol = s.tricyclic();
         for k in 0..40 {
             let t = 0.075 * k as f64;

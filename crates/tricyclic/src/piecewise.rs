@@ -82,6 +82,14 @@ pub fn solve(
             let mid = flight.step(state, 0.5 * h)?;
             let end = flight.step(&mid, 0.5 * h)?;
             let (c, turn) = conditions(&mid)?;
+            // G' and L' across the segment, from its two ends (central).
+            let (_, at_a) = conditions(state)?;
+            let (_, at_b) = conditions(&end)?;
+            let turn = PathTurn {
+                gravity_rate: (at_b.gravity_rad_s - at_a.gravity_rad_s) / h,
+                lift_rate: (at_b.lift_per_s - at_a.lift_per_s) / h,
+                ..turn
+            };
             let c = with_trim_phase(&c, mid.phi_rad - mid.p_rad_s * 0.5 * h)?;
             let s = TurningSolution::from_state(&c, *xi, *rate, turn, method)?;
             *xi = s.xi(h);
@@ -150,6 +158,7 @@ mod tests {
             let turn = PathTurn {
                 gravity_rad_s: f.g * s.gamma_rad.cos() / s.speed,
                 lift_per_s: (cn_alpha - f.c_axial) * q * f.reference_area / (mass * s.speed),
+                ..PathTurn::default()
             };
             Ok((c, turn))
         }

@@ -285,6 +285,7 @@ impl Conditions<'_> {
         let turn = PathTurn {
             gravity_rad_s: self.flight.g * s.gamma_rad.cos() / s.speed,
             lift_per_s,
+            ..PathTurn::default()
         };
         Ok((c, turn))
     }

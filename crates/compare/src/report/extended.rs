@@ -157,6 +157,7 @@ fn step_xi_by(case: &Case, grid: &TimeGrid, step: Step, method: Method) -> StepR
                 } else {
                     0.0
                 },
+                ..PathTurn::default()
             };
             let s = TurningSolution::new(&c, &ic, turn, method)?;
             Ok(on_grid(&|t| s.xi(t)))
