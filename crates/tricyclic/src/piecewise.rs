@@ -62,6 +62,9 @@ pub fn solve(
     ic.validate()?;
     let segments = segments.max(1);
     let (_, turn0) = conditions(&launch)?;
+    // The path turn at the current state: a segment's end is the next one's
+    // start, so each state's conditions are taken once.
+    let mut turn_at_state = turn0;
     let mut state = launch;
     let mut xi = ic.xi0();
     let mut rate = turn0.initial_rate(ic);
@@ -71,6 +74,7 @@ pub fn solve(
     };
     // Advance over [t_from, t_to] in `segments` segments.
     let advance = |state: &mut FlightState,
+                   turn_a: &mut PathTurn,
                    xi: &mut Complex64,
                    rate: &mut Complex64,
                    t_to: f64|
@@ -83,13 +87,13 @@ pub fn solve(
             let end = flight.step(&mid, 0.5 * h)?;
             let (c, turn) = conditions(&mid)?;
             // G' and L' across the segment, from its two ends (central).
-            let (_, at_a) = conditions(state)?;
             let (_, at_b) = conditions(&end)?;
             let turn = PathTurn {
-                gravity_rate: (at_b.gravity_rad_s - at_a.gravity_rad_s) / h,
-                lift_rate: (at_b.lift_per_s - at_a.lift_per_s) / h,
+                gravity_rate: (at_b.gravity_rad_s - turn_a.gravity_rad_s) / h,
+                lift_rate: (at_b.lift_per_s - turn_a.lift_per_s) / h,
                 ..turn
             };
+            *turn_a = at_b;
             let c = with_trim_phase(&c, mid.phi_rad - mid.p_rad_s * 0.5 * h)?;
             let s = TurningSolution::from_state(&c, *xi, *rate, turn, method)?;
             *xi = s.xi(h);
@@ -101,7 +105,7 @@ pub fn solve(
     for k in 0..grid.len() {
         let t = grid.time(k);
         if t > state.t_s {
-            advance(&mut state, &mut xi, &mut rate, t)?;
+            advance(&mut state, &mut turn_at_state, &mut xi, &mut rate, t)?;
         }
         out.xi.push(xi);
         out.flight.push(state);

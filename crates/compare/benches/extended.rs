@@ -1,0 +1,33 @@
+//! The cost of the extended theory against the 6-DOF it is compared with:
+//! the report's Table I tricyclic case from 0 to 3 s (61 grid points),
+//! and one whole comparison (both models, every method and the budget).
+
+use compare::case::{Case, bridge};
+use compare::report::comparison::Comparison;
+use compare::report::extended;
+use criterion::{Criterion, criterion_group, criterion_main};
+use std::hint::black_box;
+use std::path::Path;
+use tricyclic::{Method, TimeGrid};
+
+fn bench(c: &mut Criterion) {
+    let file =
+        Path::new(env!("CARGO_MANIFEST_DIR")).join("../../cases/vaughn1968_tricyclic_3s.toml");
+    let case = Case::load(&file).expect("the bundled case loads");
+    let grid = TimeGrid::new(0.0, 3.0, 0.05).expect("a valid grid");
+    c.bench_function("extended_theory_table1_0_to_3s_piecewise_4", |b| {
+        b.iter(|| extended::solve(black_box(&case), &grid, Method::Exact).expect("solves"))
+    });
+    let sim = bridge::simulation(&case);
+    c.bench_function("sixdof_table1_0_to_3s", |b| {
+        b.iter(|| sim.run(black_box(&grid)).expect("runs"))
+    });
+    c.bench_function("comparison_table1_0_to_3s_both_models", |b| {
+        b.iter(|| {
+            Comparison::run(black_box(&case), &file, Method::Exact, None, None).expect("runs")
+        })
+    });
+}
+
+criterion_group!(benches, bench);
+criterion_main!(benches);
