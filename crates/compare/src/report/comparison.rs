@@ -82,6 +82,11 @@ pub struct Summary {
     pub error_extended: MethodError,
     /// The error budget: each term the report left out, added in turn.
     pub error_budget: Vec<BudgetEntry>,
+    /// The Mach numbers the 6-DOF flew, `[lowest, highest]`, for a case with
+    /// a Mach table (null without one).
+    pub mach_range_flown: Option<[f64; 2]>,
+    /// What the reader should know, e.g. that the flight left the Mach table.
+    pub warnings: Vec<String>,
 }
 
 /// A finished comparison of one case.
@@ -210,7 +215,48 @@ impl Comparison {
                     .map(|(entry, _)| entry)
                     .collect()
             },
+            mach_range_flown: self.mach_range_flown(),
+            warnings: self.warnings(),
         }
+    }
+
+    /// The Mach numbers the 6-DOF flew (with a Mach table): V/a(h) at each
+    /// grid point in the atmosphere, the fixed launch Mach number with
+    /// constant q'.
+    pub fn mach_range_flown(&self) -> Option<[f64; 2]> {
+        let case = &self.case;
+        case.aero.mach_table.as_ref()?;
+        let machs = self
+            .sixdof
+            .samples
+            .iter()
+            .map(|s| match case.sixdof.dynamic_pressure {
+                crate::case::DynamicPressureMode::Atmosphere => {
+                    let h = case.flight.altitude - s.position[2];
+                    sixdof::atmosphere::speed_of_sound(case.units, h)
+                        .map_or(f64::NAN, |a| s.speed / a)
+                }
+                crate::case::DynamicPressureMode::Constant => bridge::launch_mach(case),
+            });
+        let (lo, hi) = machs.fold((f64::INFINITY, f64::NEG_INFINITY), |(a, b), m| {
+            (a.min(m), b.max(m))
+        });
+        (lo.is_finite() && hi.is_finite()).then_some([lo, hi])
+    }
+
+    /// Warnings about the comparison: a flight that leaves its Mach table
+    /// (its coefficients are then held at the table's end values).
+    pub fn warnings(&self) -> Vec<String> {
+        let mut out = Vec::new();
+        if let (Some([lo, hi]), Some(t)) = (self.mach_range_flown(), &self.case.aero.mach_table)
+            && let (Some(first), Some(last)) = (t.mach.first(), t.mach.last())
+            && (lo < *first || hi > *last)
+        {
+            out.push(format!(
+                "the flight's Mach number, {lo:.3} to {hi:.3}, leaves the Mach table's {first} to {last}: beyond its ends the coefficients are held at the end values"
+            ));
+        }
+        out
     }
 
     /// The extended theory's xi on the grid: the budget's last step.
@@ -347,6 +393,9 @@ impl Summary {
             })
             .collect();
         let _ = writeln!(s, "  error budget (exact, rel_max): {}", budget.join(", "));
+        for w in &self.warnings {
+            let _ = writeln!(s, "  warning: {w}");
+        }
         s
     }
 }
