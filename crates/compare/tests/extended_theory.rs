@@ -133,6 +133,7 @@ fn piecewise_theory_follows_coefficients_that_change_along_the_flight() {
         &bridge::point_mass(&case),
         bridge::launch(&case),
         |s| conditions.at(s),
+        |s| conditions.turn(s),
         &bridge::initial_yaw(&case),
         Method::Exact,
         &grid,

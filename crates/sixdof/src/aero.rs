@@ -178,6 +178,19 @@ impl Aerodynamics {
     /// whatever `mach`, without a table). Does not allocate.
     #[inline]
     pub fn at_mach(&self, mach: f64) -> CoefficientValues {
+        if self.mach_table.is_none() {
+            // The common case, without a lookup per coefficient.
+            return CoefficientValues {
+                cm_alpha: self.cm_alpha,
+                cm_q_plus_alphadot: self.cm_q_plus_alphadot,
+                cm_pbeta: self.cm_pbeta,
+                cm_delta: self.cm_delta,
+                cn_alpha: self.cn_alpha,
+                c_axial: self.c_axial,
+                cl_p: self.cl_p,
+                cl_delta: self.cl_delta,
+            };
+        }
         let c = |coef| self.coefficient(coef, mach);
         CoefficientValues {
             cm_alpha: c(Coefficient::CmAlpha),

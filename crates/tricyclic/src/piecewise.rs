@@ -49,11 +49,14 @@ fn with_trim_phase(c: &Coefficients, offset_rad: f64) -> Result<Coefficients> {
 /// Solves the motion on `grid` (which starts at or after the launch time)
 /// piecewise, `segments` per output interval (>= 1), from the initial yaw
 /// `ic`, with `conditions` giving the coefficients and the path turn at a
-/// flight state.
+/// flight state, and `turn` the path turn alone (taken at the segment ends
+/// for its rates G', L'; it must agree with `conditions`).
+#[allow(clippy::too_many_arguments)]
 pub fn solve(
     flight: &PointMass,
     launch: FlightState,
     conditions: impl Fn(&FlightState) -> Result<(Coefficients, PathTurn)>,
+    turn: impl Fn(&FlightState) -> Result<PathTurn>,
     ic: &InitialYaw,
     method: Method,
     grid: &TimeGrid,
@@ -61,7 +64,7 @@ pub fn solve(
 ) -> Result<PiecewiseRun> {
     ic.validate()?;
     let segments = segments.max(1);
-    let (_, turn0) = conditions(&launch)?;
+    let turn0 = turn(&launch)?;
     // The path turn at the current state: a segment's end is the next one's
     // start, so each state's conditions are taken once.
     let mut turn_at_state = turn0;
@@ -85,13 +88,13 @@ pub fn solve(
             let h = b - state.t_s;
             let mid = flight.step(state, 0.5 * h)?;
             let end = flight.step(&mid, 0.5 * h)?;
-            let (c, turn) = conditions(&mid)?;
+            let (c, at_mid) = conditions(&mid)?;
             // G' and L' across the segment, from its two ends (central).
-            let (_, at_b) = conditions(&end)?;
+            let at_b = turn(&end)?;
             let turn = PathTurn {
                 gravity_rate: (at_b.gravity_rad_s - turn_a.gravity_rad_s) / h,
                 lift_rate: (at_b.lift_per_s - turn_a.lift_per_s) / h,
-                ..turn
+                ..at_mid
             };
             *turn_a = at_b;
             let c = with_trim_phase(&c, mid.phi_rad - mid.p_rad_s * 0.5 * h)?;
@@ -135,6 +138,18 @@ mod tests {
             fin_cant_rad: 0.0,
             g,
             air,
+        }
+    }
+
+    fn turn_of(f: &PointMass, cn_alpha: f64) -> impl Fn(&FlightState) -> Result<PathTurn> + '_ {
+        move |s: &FlightState| {
+            let (q, _) = f.air(s)?;
+            let mass = f.mass.unwrap_or(1.0);
+            Ok(PathTurn {
+                gravity_rad_s: f.g * s.gamma_rad.cos() / s.speed,
+                lift_per_s: (cn_alpha - f.c_axial) * q * f.reference_area / (mass * s.speed),
+                ..PathTurn::default()
+            })
         }
     }
 
@@ -184,7 +199,17 @@ mod tests {
         let (c, turn) = cond(&launch).unwrap();
         let closed = TurningSolution::new(&c, &ic, turn, Method::Exact).unwrap();
         for segments in [1, 4, 16] {
-            let run = solve(&f, launch, &cond, &ic, Method::Exact, &grid, segments).unwrap();
+            let run = solve(
+                &f,
+                launch,
+                &cond,
+                turn_of(&f, 10.0),
+                &ic,
+                Method::Exact,
+                &grid,
+                segments,
+            )
+            .unwrap();
             for (k, xi) in run.xi.iter().enumerate() {
                 let exact = closed.xi(grid.time(k));
                 assert!(
@@ -210,9 +235,29 @@ mod tests {
         let cond = conditions(&f, TABLE1_AERO, 10.0);
         let ic = table1_initial();
         let grid = TimeGrid::new(0.0, 2.0, 0.1).unwrap();
-        let fine = solve(&f, launch, &cond, &ic, Method::Exact, &grid, 256).unwrap();
+        let fine = solve(
+            &f,
+            launch,
+            &cond,
+            turn_of(&f, 10.0),
+            &ic,
+            Method::Exact,
+            &grid,
+            256,
+        )
+        .unwrap();
         let error = |segments| {
-            let run = solve(&f, launch, &cond, &ic, Method::Exact, &grid, segments).unwrap();
+            let run = solve(
+                &f,
+                launch,
+                &cond,
+                turn_of(&f, 10.0),
+                &ic,
+                Method::Exact,
+                &grid,
+                segments,
+            )
+            .unwrap();
             run.xi
                 .iter()
                 .zip(&fine.xi)
@@ -253,6 +298,7 @@ mod tests {
             &f,
             launch,
             &cond,
+            turn_of(&f, 10.0),
             &table1_initial(),
             Method::Exact,
             &grid,
@@ -260,11 +306,22 @@ mod tests {
         )
         .unwrap();
         let distance = |m: Method, segments: usize| {
-            let run = solve(&f, launch, &cond, &table1_initial(), m, &grid, segments).unwrap();
+            let run = solve(
+                &f,
+                launch,
+                &cond,
+                turn_of(&f, 10.0),
+                &table1_initial(),
+                m,
+                &grid,
+                segments,
+            )
+            .unwrap();
             let reference = solve(
                 &f,
                 launch,
                 &cond,
+                turn_of(&f, 10.0),
                 &table1_initial(),
                 Method::Exact,
                 &grid,

@@ -262,17 +262,38 @@ impl Conditions<'_> {
     /// takes them), G and L from its speed and flight-path angle, the
     /// products of inertia's trim at its p.
     pub fn at(&self, s: &FlightState) -> Result<(Coefficients, PathTurn), TricyclicError> {
-        let case = self.case;
         let (q, v_c) = self.flight.air(s)?;
-        let mach = match case.sixdof.dynamic_pressure {
+        let mach = self.mach(s);
+        let coef = |c| coefficient(self.case, self.table.as_ref(), c, mach);
+        let c = coefficients_at(self.case, &coef, q, v_c, s.p_rad_s)?;
+        Ok((c, self.turn_with(s, q, &coef)))
+    }
+
+    /// The path turn alone at flight state `s` (as [`Self::at`] gives it).
+    pub fn turn(&self, s: &FlightState) -> Result<PathTurn, TricyclicError> {
+        let (q, _) = self.flight.air(s)?;
+        let mach = self.mach(s);
+        let coef = |c| coefficient(self.case, self.table.as_ref(), c, mach);
+        Ok(self.turn_with(s, q, &coef))
+    }
+
+    /// The Mach number the coefficients take at `s`.
+    fn mach(&self, s: &FlightState) -> f64 {
+        let case = self.case;
+        if self.table.is_none() {
+            return f64::NAN;
+        }
+        match case.sixdof.dynamic_pressure {
             DynamicPressureMode::Atmosphere => {
                 sixdof::atmosphere::speed_of_sound(case.units, s.altitude)
                     .map_or(f64::NAN, |a| s.speed / a)
             }
             DynamicPressureMode::Constant => launch_mach(case),
-        };
-        let coef = |c| coefficient(case, self.table.as_ref(), c, mach);
-        let c = coefficients_at(case, &coef, q, v_c, s.p_rad_s)?;
+        }
+    }
+
+    fn turn_with(&self, s: &FlightState, q: f64, coef: &dyn Fn(Coefficient) -> f64) -> PathTurn {
+        let case = self.case;
         let lift_per_s = match case.vehicle.mass {
             Some(m) => {
                 (coef(Coefficient::CnAlpha) - coef(Coefficient::CAxial))
@@ -282,12 +303,11 @@ impl Conditions<'_> {
             }
             None => 0.0,
         };
-        let turn = PathTurn {
+        PathTurn {
             gravity_rad_s: self.flight.g * s.gamma_rad.cos() / s.speed,
             lift_per_s,
             ..PathTurn::default()
-        };
-        Ok((c, turn))
+        }
     }
 }
 

@@ -168,6 +168,7 @@ fn step_xi_by(case: &Case, grid: &TimeGrid, step: Step, method: Method) -> StepR
                 &bridge::point_mass(case),
                 bridge::launch(case),
                 |s| conditions.at(s),
+                |s| conditions.turn(s),
                 &ic,
                 method,
                 grid,

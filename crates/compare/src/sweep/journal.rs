@@ -159,18 +159,6 @@ pub(crate) fn read_rows(file: &Path, width: usize, source: usize) -> Result<Vec<
     locate(file, 0, width, source)
 }
 
-/// Whether a row's `status` (the second-to-last field) is `failed`.
-pub(crate) fn is_failed(row: &str) -> bool {
-    let mut reader = csv::ReaderBuilder::new()
-        .has_headers(false)
-        .from_reader(row.as_bytes());
-    reader
-        .records()
-        .flatten()
-        .next()
-        .is_some_and(|r| r.len() >= 2 && &r[r.len() - 2] == "failed")
-}
-
 /// The rows of one shard directory's `points.csv`, checked against its
 /// `sweep.json`, located into `rows`.
 fn merge_shard(
@@ -228,7 +216,8 @@ fn merge_shard(
             );
         }
         let len = (reader.position().byte() - start) as usize;
-        rows.push(RowAt::new(k, which, start, len));
+        let failed = &record[record.len() - 2] == "failed";
+        rows.push(RowAt::new(k, which, start, len, failed));
     }
     Ok(())
 }

@@ -3,7 +3,7 @@
 //! (its index, which file, where) while it sorts them into `points.csv`,
 //! and copies each row from its file as it writes.
 
-use super::journal::{csv_line, is_failed};
+use super::journal::csv_line;
 use crate::output::write_atomic;
 use anyhow::{Context, Result, bail};
 use std::fs;
@@ -20,16 +20,19 @@ pub(crate) struct RowAt {
     pub source: usize,
     start: u64,
     len: usize,
+    /// Whether the row's `status` (its second-to-last field) is `failed`.
+    pub failed: bool,
 }
 
 impl RowAt {
     /// Point `k`'s row in source `source`, at `start`, `len` bytes long.
-    pub(crate) fn new(k: usize, source: usize, start: u64, len: usize) -> Self {
+    pub(crate) fn new(k: usize, source: usize, start: u64, len: usize, failed: bool) -> Self {
         Self {
             k,
             source,
             start,
             len,
+            failed,
         }
     }
 }
@@ -65,6 +68,7 @@ pub(crate) fn locate(file: &Path, from: u64, width: usize, source: usize) -> Res
                 source,
                 start: from + start,
                 len: (end - start) as usize,
+                failed: record.len() >= 2 && &record[record.len() - 2] == "failed",
             });
         }
     }
@@ -72,8 +76,9 @@ pub(crate) fn locate(file: &Path, from: u64, width: usize, source: usize) -> Res
 }
 
 /// Writes `out` (atomically): the header `columns`, then the rows in the
-/// order given, each copied from its source file and written as the sweep
-/// writes a row. Returns how many of them are failed points.
+/// order given, each copied byte for byte from its source file (every row
+/// was written by the sweep's own CSV writer). Returns how many of them are
+/// failed points.
 pub(crate) fn write_rows(
     out: &Path,
     columns: &[String],
@@ -100,22 +105,17 @@ pub(crate) fn write_rows(
             f.seek(SeekFrom::Start(r.start))
                 .and_then(|_| f.read_exact(&mut buf))
                 .with_context(|| format!("{}: cannot read a row", sources[r.source].display()))?;
-            let mut reader = csv::ReaderBuilder::new()
-                .has_headers(false)
-                .from_reader(buf.as_slice());
-            let Some(Ok(record)) = reader.records().next() else {
+            if !buf.ends_with(b"\n") {
                 bail!(
                     "{}: the row of point {} changed while the sweep ran",
                     sources[r.source].display(),
                     r.k
                 );
-            };
-            let fields: Vec<String> = record.iter().map(str::to_owned).collect();
-            let line = csv_line(&fields);
-            if is_failed(&line) {
+            }
+            if r.failed {
                 failed += 1;
             }
-            w.write_all(line.as_bytes())?;
+            w.write_all(&buf)?;
         }
         Ok(())
     })?;
