@@ -113,12 +113,14 @@ fn percent(x: Option<f64>) -> String {
 }
 
 /// The Markdown table of `results/summary.md` (and of README.md): one row
-/// per case, the rel_max of every method in percent, the exact method's
-/// `[check]` limit, and the 6-DOF's steps.
+/// per case, the rel_max of every method in percent, the error budget's
+/// steps after the report's theory (the exact method with gravity, then the
+/// forces, then varying coefficients: the extended theory), the exact
+/// method's `[check]` limit, and the 6-DOF's steps.
 pub fn markdown_table(summaries: &[Summary], limits: &[Option<f64>]) -> String {
     let mut s = String::from(
-        "| case | motion | exact | vaughn-full | vaughn-simplified | epicyclic | extended | check (exact) | 6-DOF steps |\n\
-         |---|---|---|---|---|---|---|---|---|\n",
+        "| case | motion | exact | vaughn-full | vaughn-simplified | epicyclic | +gravity | +forces | +varying = extended | check (exact) | 6-DOF steps |\n\
+         |---|---|---|---|---|---|---|---|---|---|---|\n",
     );
     for (sum, limit) in summaries.iter().zip(limits) {
         let cell = |m: Method| match sum.error_by_method.get(&m) {
@@ -126,10 +128,12 @@ pub fn markdown_table(summaries: &[Summary], limits: &[Option<f64>]) -> String {
             _ => "n/a".to_owned(),
         };
         let limit = limit.map_or("-".to_owned(), |l| format!("{}%", 100.0 * l));
-        let extended = match &sum.error_extended {
-            MethodError::Metrics(e) => percent(e.rel_max),
-            _ => "n/a".to_owned(),
-        };
+        // The budget after the report's theory: gravity, forces, varying.
+        let budget: Vec<String> = sum.error_budget[1..]
+            .iter()
+            .map(|b| percent(b.rel_max))
+            .collect();
+        let extended = budget.join(" | ");
         s.push_str(&format!(
             "| {} | {} | {} | {} | {} | {} | {} | {} | {} |\n",
             sum.case,
