@@ -142,6 +142,8 @@ pub struct TheoryReport {
     pub s_g: Option<f64>,
     /// tau (103).
     pub tau: Option<f64>,
+    /// McCoy's dynamic stability factor S_d (docs/model.md §6).
+    pub s_d: Option<f64>,
     /// R^2 (1/s^2).
     pub r_squared_per_s2: f64,
     /// Shape and trend.
@@ -182,6 +184,7 @@ impl TheoryReport {
             p_rad_s: solution.p(),
             s_g: stability.s_g,
             tau: stability.tau,
+            s_d: stability.s_d,
             r_squared_per_s2: stability.r_squared,
             classification: Classification::of(solution),
             arms: ArmsReport {
