@@ -183,6 +183,29 @@ mod tests {
         }
     }
 
+    /// The piecewise solution of the Table I vehicle in flight `f`.
+    fn piecewise(
+        f: &PointMass,
+        launch: FlightState,
+        ic: &InitialYaw,
+        method: Method,
+        grid: &TimeGrid,
+        segments: usize,
+    ) -> PiecewiseRun {
+        let cond = conditions(f, TABLE1_AERO, 10.0);
+        solve(
+            f,
+            launch,
+            &cond,
+            turn_of(f, 10.0),
+            ic,
+            method,
+            grid,
+            segments,
+        )
+        .unwrap()
+    }
+
     /// Constant coefficients (constant air, no gravity, drag or roll
     /// damping): one segment and many give the single closed form.
     #[test]
@@ -199,17 +222,7 @@ mod tests {
         let (c, turn) = cond(&launch).unwrap();
         let closed = TurningSolution::new(&c, &ic, turn, Method::Exact).unwrap();
         for segments in [1, 4, 16] {
-            let run = solve(
-                &f,
-                launch,
-                &cond,
-                turn_of(&f, 10.0),
-                &ic,
-                Method::Exact,
-                &grid,
-                segments,
-            )
-            .unwrap();
+            let run = piecewise(&f, launch, &ic, Method::Exact, &grid, segments);
             for (k, xi) in run.xi.iter().enumerate() {
                 let exact = closed.xi(grid.time(k));
                 assert!(
@@ -232,32 +245,11 @@ mod tests {
         };
         let f = vehicle(air, 0.5, -20.0, 32.174);
         let launch = f.launch(3000.0, 45f64.to_radians(), 37.7);
-        let cond = conditions(&f, TABLE1_AERO, 10.0);
         let ic = table1_initial();
         let grid = TimeGrid::new(0.0, 2.0, 0.1).unwrap();
-        let fine = solve(
-            &f,
-            launch,
-            &cond,
-            turn_of(&f, 10.0),
-            &ic,
-            Method::Exact,
-            &grid,
-            256,
-        )
-        .unwrap();
+        let fine = piecewise(&f, launch, &ic, Method::Exact, &grid, 256);
         let error = |segments| {
-            let run = solve(
-                &f,
-                launch,
-                &cond,
-                turn_of(&f, 10.0),
-                &ic,
-                Method::Exact,
-                &grid,
-                segments,
-            )
-            .unwrap();
+            let run = piecewise(&f, launch, &ic, Method::Exact, &grid, segments);
             run.xi
                 .iter()
                 .zip(&fine.xi)
@@ -292,42 +284,18 @@ mod tests {
         };
         let f = vehicle(air, 0.2, -10.0, 32.174);
         let launch = f.launch(5000.0, 1f64.to_radians(), 37.7);
-        let cond = conditions(&f, TABLE1_AERO, 10.0);
         let grid = TimeGrid::new(0.0, 1.1, 0.05).unwrap();
-        let exact = solve(
-            &f,
-            launch,
-            &cond,
-            turn_of(&f, 10.0),
-            &table1_initial(),
-            Method::Exact,
-            &grid,
-            4,
-        )
-        .unwrap();
+        let exact = piecewise(&f, launch, &table1_initial(), Method::Exact, &grid, 4);
         let distance = |m: Method, segments: usize| {
-            let run = solve(
+            let run = piecewise(&f, launch, &table1_initial(), m, &grid, segments);
+            let reference = piecewise(
                 &f,
                 launch,
-                &cond,
-                turn_of(&f, 10.0),
-                &table1_initial(),
-                m,
-                &grid,
-                segments,
-            )
-            .unwrap();
-            let reference = solve(
-                &f,
-                launch,
-                &cond,
-                turn_of(&f, 10.0),
                 &table1_initial(),
                 Method::Exact,
                 &grid,
                 segments,
-            )
-            .unwrap();
+            );
             run.xi
                 .iter()
                 .zip(&reference.xi)
