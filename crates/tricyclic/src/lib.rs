@@ -27,6 +27,7 @@
 //! | [`extended`] | the path turned by gravity and the forces: the yaw of repose K0, modified (76) | beyond the report |
 //! | [`trajectory`] | the point-mass flight the coefficients follow: drag, gravity, ISA, roll damping | beyond the report |
 //! | [`piecewise`] | the report's remedy for varying coefficients: short segments of constant ones | beyond the report |
+//! | [`fit`] | the modes and arms that best explain a measured angle history (variable projection) | beyond the report |
 //! | [`grid`] | uniform time grids t0 + k dt (from the `flight` crate) | - |
 //! | [`reference`](mod@reference) | the report's Table I example | Table I |
 //!
@@ -50,6 +51,7 @@ pub mod arms;
 pub mod coefficients;
 pub mod error;
 pub mod extended;
+pub mod fit;
 pub mod initial;
 pub mod method;
 pub mod motion;
