@@ -74,19 +74,16 @@ fn basis(t: f64, m1: Complex64, m2: Complex64, p: f64, terms: FitTerms) -> [Comp
     ]
 }
 
-/// The linear least-squares arms for fixed roots, and the residual.
-fn project(
+/// The linear least-squares arms K1, K2, K3, K0 of `xi` at `times` for
+/// fixed roots `m1`, `m2` and spin `p` (0 where `terms` leaves an arm
+/// out), or `None` when they are not determined.
+pub fn arms(
     times: &[f64],
     xi: &[Complex64],
-    theta: &Vector4<f64>,
+    (m1, m2): (Complex64, Complex64),
     p: f64,
     terms: FitTerms,
-    residual: &mut Vec<f64>,
 ) -> Option<[Complex64; 4]> {
-    let (m1, m2) = (
-        Complex64::new(theta[0], theta[1]),
-        Complex64::new(theta[2], theta[3]),
-    );
     let mut ata = Matrix4::<Complex64>::zeros();
     let mut atb = Vector4::<Complex64>::zeros();
     for (&t, &y) in times.iter().zip(xi) {
@@ -105,7 +102,23 @@ fn project(
         }
     }
     let c = ata.lu().solve(&atb)?;
-    let arms = [c[0], c[1], c[2], c[3]];
+    Some([c[0], c[1], c[2], c[3]])
+}
+
+/// The linear least-squares arms for fixed roots, and the residual.
+fn project(
+    times: &[f64],
+    xi: &[Complex64],
+    theta: &Vector4<f64>,
+    p: f64,
+    terms: FitTerms,
+    residual: &mut Vec<f64>,
+) -> Option<[Complex64; 4]> {
+    let (m1, m2) = (
+        Complex64::new(theta[0], theta[1]),
+        Complex64::new(theta[2], theta[3]),
+    );
+    let arms = arms(times, xi, (m1, m2), p, terms)?;
     residual.clear();
     for (&t, &y) in times.iter().zip(xi) {
         let row = basis(t, m1, m2, p, terms);

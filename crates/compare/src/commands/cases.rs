@@ -143,13 +143,12 @@ pub struct RunOutcome {
 /// Writes the files of a compared case into `dir` (which exists and is
 /// empty): summary.json, history.csv, alpha_beta.svg, error.svg and
 /// error_budget.svg.
-fn write_case_files(cmp: &Comparison, dir: &Path, path: &Path) -> Result<()> {
-    let summary = cmp.summary();
+fn write_case_files(cmp: &Comparison, summary: &Summary, dir: &Path, path: &Path) -> Result<()> {
     std::fs::write(
         dir.join("error_budget.svg"),
-        plot::comparison::error_budget(&summary)?,
+        plot::comparison::error_budget(summary)?,
     )?;
-    let mut json = serde_json::to_string_pretty(&summary)?;
+    let mut json = serde_json::to_string_pretty(summary)?;
     json.push('\n');
     std::fs::write(dir.join("summary.json"), json)?;
     let file = std::fs::File::create(dir.join("history.csv"))?;
@@ -183,9 +182,10 @@ fn run_one(
     }
     let cmp = Comparison::run(&case, path, method, t_end, dt)?;
     let dir = out.join(&case.name);
-    write_dir_atomic(&dir, |tmp| write_case_files(&cmp, tmp, path))
+    let summary = cmp.summary();
+    write_dir_atomic(&dir, |tmp| write_case_files(&cmp, &summary, tmp, path))
         .with_context(|| format!("{}: cannot write the results", dir.display()))?;
-    Ok((cmp.summary(), case.check.map(|c| c.max_rel)))
+    Ok((summary, case.check.map(|c| c.max_rel)))
 }
 
 /// `run`: compares each case, writes its directory, then `summary.csv`:

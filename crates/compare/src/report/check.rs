@@ -12,7 +12,7 @@
 
 use super::comparison::{MethodError, Summary};
 use super::metrics::XI_ROUNDING_RAD;
-use crate::case::CheckSection;
+use crate::case::{CheckSection, Limits};
 
 /// One line of a check's outcome.
 #[derive(Debug, Clone, PartialEq)]
@@ -26,72 +26,71 @@ pub struct Verdict {
 /// Checks a comparison's summary against the limits of `check`.
 pub fn verdicts(check: &CheckSection, summary: &Summary) -> Vec<Verdict> {
     let mut out = Vec::new();
-    if let Some(limit) = check.max_rel_extended {
-        let name = &summary.case;
-        out.push(match &summary.error_extended {
-            MethodError::Metrics(m) => match m.rel_max {
-                Some(rel) => {
-                    let pass = rel <= limit;
-                    let (word, op) = if pass { ("PASS", "<=") } else { ("FAIL", ">") };
-                    Verdict {
-                        pass,
-                        line: format!("{word} {name} extended rel_max {rel:.6e} {op} {limit:e}"),
-                    }
-                }
-                None => Verdict {
-                    pass: m.max_abs_deg <= XI_ROUNDING_RAD.to_degrees(),
-                    line: format!(
-                        "{} {name} extended max_abs_deg {:.6e} (rel_max undefined: the 6-DOF stayed at xi = 0)",
-                        if m.max_abs_deg <= XI_ROUNDING_RAD.to_degrees() { "PASS" } else { "FAIL" },
-                        m.max_abs_deg
-                    ),
-                },
-            },
-            MethodError::NotApplicable { error } => Verdict {
-                pass: false,
-                line: format!("FAIL {name} extended has no solution: {error}"),
-            },
-        });
+    if let Some(max_rel) = check.max_rel_extended {
+        let limits = Limits {
+            max_rel,
+            max_abs_deg: None,
+        };
+        judge(
+            &summary.case,
+            "extended",
+            Some(&summary.error_extended),
+            &limits,
+            &mut out,
+        );
     }
     for (method, limits) in check.all_limits(summary.method) {
-        let name = &summary.case;
-        match summary.error_by_method.get(&method) {
-            Some(MethodError::Metrics(m)) => {
-                let mut one = |metric: &str, value: f64, limit: f64, note: &str| {
-                    let pass = value <= limit;
-                    let word = if pass { "PASS" } else { "FAIL" };
-                    let op = if pass { "<=" } else { ">" };
-                    out.push(Verdict {
-                        pass,
-                        line: format!(
-                            "{word} {name} {method} {metric} {value:.6e} {op} {limit:e}{note}"
-                        ),
-                    });
-                };
-                match m.rel_max {
-                    Some(rel) => {
-                        one("rel_max", rel, limits.max_rel, "");
-                        if let Some(limit) = limits.max_abs_deg {
-                            one("max_abs_deg", m.max_abs_deg, limit, "");
-                        }
-                    }
-                    None => one(
-                        "max_abs_deg",
-                        m.max_abs_deg,
-                        limits.max_abs_deg.unwrap_or(XI_ROUNDING_RAD.to_degrees()),
-                        " (rel_max undefined: the 6-DOF stayed at xi = 0)",
-                    ),
-                }
-            }
-            Some(MethodError::NotApplicable { error }) => out.push(Verdict {
-                pass: false,
-                line: format!("FAIL {name} {method} has no solution: {error}"),
-            }),
-            None => out.push(Verdict {
-                pass: false,
-                line: format!("FAIL {name} {method} was not run"),
-            }),
-        }
+        let label = method.to_string();
+        let result = summary.error_by_method.get(&method);
+        judge(&summary.case, &label, result, &limits, &mut out);
     }
     out
+}
+
+/// The verdicts of one method's (or the extended theory's) error `result`
+/// against `limits`.
+fn judge(
+    name: &str,
+    label: &str,
+    result: Option<&MethodError>,
+    limits: &Limits,
+    out: &mut Vec<Verdict>,
+) {
+    match result {
+        Some(MethodError::Metrics(m)) => {
+            let mut one = |metric: &str, value: f64, limit: f64, note: &str| {
+                let pass = value <= limit;
+                let word = if pass { "PASS" } else { "FAIL" };
+                let op = if pass { "<=" } else { ">" };
+                out.push(Verdict {
+                    pass,
+                    line: format!(
+                        "{word} {name} {label} {metric} {value:.6e} {op} {limit:e}{note}"
+                    ),
+                });
+            };
+            match m.rel_max {
+                Some(rel) => {
+                    one("rel_max", rel, limits.max_rel, "");
+                    if let Some(limit) = limits.max_abs_deg {
+                        one("max_abs_deg", m.max_abs_deg, limit, "");
+                    }
+                }
+                None => one(
+                    "max_abs_deg",
+                    m.max_abs_deg,
+                    limits.max_abs_deg.unwrap_or(XI_ROUNDING_RAD.to_degrees()),
+                    " (rel_max undefined: the 6-DOF stayed at xi = 0)",
+                ),
+            }
+        }
+        Some(MethodError::NotApplicable { error }) => out.push(Verdict {
+            pass: false,
+            line: format!("FAIL {name} {label} has no solution: {error}"),
+        }),
+        None => out.push(Verdict {
+            pass: false,
+            line: format!("FAIL {name} {label} was not run"),
+        }),
+    }
 }

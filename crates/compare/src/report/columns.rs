@@ -105,16 +105,6 @@ pub fn method_column(m: Method, x: Metric) -> String {
     format!("{}_{}", m.name().replace('-', "_"), x.name())
 }
 
-/// The names of [`METRICS`] (kept for the sweep's column list).
-pub const METRICS: [&str; 6] = [
-    "rel_max",
-    "max_abs_deg",
-    "rms_deg",
-    "t_at_max_s",
-    "alpha_max_abs_deg",
-    "beta_max_abs_deg",
-];
-
 /// One validity indicator of the theory (docs/model.md §6), in column order.
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
 pub enum Indicator {
@@ -219,18 +209,6 @@ impl StepColumn {
     }
 }
 
-/// The names of the validity indicators, in column order.
-pub const VALIDITY_COLUMNS: [&str; 8] = [
-    "s_g",
-    "tau",
-    "s_d",
-    "lambda_over_omega",
-    "damping_in_radical",
-    "binomial",
-    "p_over_omega1",
-    "trim_amplification",
-];
-
 /// The per-method metric columns: `M_metric` for each method M, in
 /// [`Method::ALL`] order and [`Metric::ALL`] order within a method.
 pub fn method_columns() -> Vec<String> {
@@ -296,8 +274,31 @@ mod tests {
 
     #[test]
     fn the_name_lists_follow_the_enums() {
-        assert_eq!(VALIDITY_COLUMNS, Indicator::ALL.map(Indicator::name));
-        assert_eq!(METRICS, Metric::ALL.map(Metric::name));
+        // The names are part of the file formats.
+        assert_eq!(
+            Indicator::ALL.map(Indicator::name),
+            [
+                "s_g",
+                "tau",
+                "s_d",
+                "lambda_over_omega",
+                "damping_in_radical",
+                "binomial",
+                "p_over_omega1",
+                "trim_amplification",
+            ]
+        );
+        assert_eq!(
+            Metric::ALL.map(Metric::name),
+            [
+                "rel_max",
+                "max_abs_deg",
+                "rms_deg",
+                "t_at_max_s",
+                "alpha_max_abs_deg",
+                "beta_max_abs_deg",
+            ]
+        );
         assert_eq!(method_columns()[0], "exact_rel_max");
         assert_eq!(method_columns().len(), 24);
     }

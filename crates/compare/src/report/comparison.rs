@@ -191,6 +191,17 @@ impl Comparison {
         let error = *error_by_method[&self.method]
             .metrics()
             .expect("the chosen method has a solution");
+        let times: Vec<f64> = self.grid.times().collect();
+        let entries = extended::entries(&self.budget, &times, &self.sixdof_xi());
+        // The extended theory is the budget's last step.
+        let error_extended = match entries.last() {
+            Some((_, Some(m))) => MethodError::Metrics(*m),
+            Some((entry, None)) => MethodError::NotApplicable {
+                error: entry.error.clone().unwrap_or_default(),
+            },
+            None => unreachable!("the budget has every step"),
+        };
+        let mach_range_flown = self.mach_range_flown();
         Summary {
             case: self.case.name.clone(),
             description: self.case.description.clone(),
@@ -199,24 +210,10 @@ impl Comparison {
             sixdof: self.sixdof.stats,
             error,
             error_by_method,
-            error_extended: match self.extended() {
-                Ok(xi) => {
-                    let times: Vec<f64> = self.grid.times().collect();
-                    MethodError::Metrics(ErrorMetrics::new(&times, xi, &self.sixdof_xi()))
-                }
-                Err(e) => MethodError::NotApplicable {
-                    error: e.to_string(),
-                },
-            },
-            error_budget: {
-                let times: Vec<f64> = self.grid.times().collect();
-                extended::entries(&self.budget, &times, &self.sixdof_xi())
-                    .into_iter()
-                    .map(|(entry, _)| entry)
-                    .collect()
-            },
-            mach_range_flown: self.mach_range_flown(),
-            warnings: self.warnings(),
+            error_extended,
+            error_budget: entries.into_iter().map(|(entry, _)| entry).collect(),
+            mach_range_flown,
+            warnings: self.warnings(mach_range_flown),
         }
     }
 
@@ -244,11 +241,11 @@ impl Comparison {
         (lo.is_finite() && hi.is_finite()).then_some([lo, hi])
     }
 
-    /// Warnings about the comparison: a flight that leaves its Mach table
-    /// (its coefficients are then held at the table's end values).
-    pub fn warnings(&self) -> Vec<String> {
+    /// Warnings about the comparison: a flight (its Mach numbers `range`)
+    /// that leaves its Mach table, whose end values then hold.
+    pub fn warnings(&self, range: Option<[f64; 2]>) -> Vec<String> {
         let mut out = Vec::new();
-        if let (Some([lo, hi]), Some(t)) = (self.mach_range_flown(), &self.case.aero.mach_table)
+        if let (Some([lo, hi]), Some(t)) = (range, &self.case.aero.mach_table)
             && let (Some(first), Some(last)) = (t.mach.first(), t.mach.last())
             && (lo < *first || hi > *last)
         {

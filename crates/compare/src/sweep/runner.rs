@@ -135,7 +135,7 @@ impl Sweep {
         c.extend(self.paths().iter().cloned());
         c.extend(columns::method_columns());
         c.extend(columns::extended_columns());
-        c.extend(columns::VALIDITY_COLUMNS.map(String::from));
+        c.extend(columns::Indicator::ALL.map(|i| i.name().to_owned()));
         c.extend(TAIL.map(String::from));
         c
     }
@@ -159,7 +159,7 @@ impl Sweep {
         // Every field but status and message.
         let width = columns::method_columns().len()
             + columns::extended_columns().len()
-            + columns::VALIDITY_COLUMNS.len()
+            + columns::Indicator::ALL.len()
             + TAIL.len()
             - 2;
         match crate::guard::guarded(&format!("point {k}"), || self.evaluate(k)) {
@@ -199,21 +199,20 @@ impl Sweep {
 /// The trim arm of the 6-DOF: K1, K2, K3 fitted by least squares to xi_6 on
 /// the grid with the theory's exponents m1, m2 and ip fixed.
 fn fitted_trim_arm(cmp: &Comparison) -> Option<Complex64> {
-    use nalgebra::{Matrix3, Vector3};
-    let exps = cmp.solution().exponents();
-    let mut ata = Matrix3::<Complex64>::zeros();
-    let mut atb = Vector3::<Complex64>::zeros();
-    for (k, s) in cmp.sixdof.samples.iter().enumerate() {
-        let t = cmp.grid.time(k);
-        let row: [Complex64; 3] = exps.map(|m| (m * t).exp());
-        for i in 0..3 {
-            for j in 0..3 {
-                ata[(i, j)] += row[i].conj() * row[j];
-            }
-            atb[i] += row[i].conj() * s.xi;
-        }
-    }
-    ata.lu().solve(&atb).map(|x| x[2])
+    let roots = cmp.solution().roots();
+    let times: Vec<f64> = cmp.grid.times().collect();
+    let terms = tricyclic::fit::FitTerms {
+        trim: true,
+        repose: false,
+    };
+    let arms = tricyclic::fit::arms(
+        &times,
+        &cmp.sixdof_xi(),
+        (roots.m1, roots.m2),
+        cmp.solution().p(),
+        terms,
+    )?;
+    Some(arms[2])
 }
 
 /// How much the coefficients change along the 6-DOF run, per nutation
