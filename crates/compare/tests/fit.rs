@@ -3,7 +3,7 @@
 
 use compare::case::{Case, bridge};
 use std::path::Path;
-use tricyclic::fit::{FitTerms, fit};
+use tricyclic::fit::{FitOptions, FitTerms, Observation, fit};
 use tricyclic::{Method, Solution, TimeGrid};
 
 /// The Table I vehicle at 0.5 deg, gravity off, 0-3 s: M_alpha = -I Re(m1 m2)
@@ -17,24 +17,23 @@ fn fitting_the_6dof_history_recovers_cm_alpha_and_the_damping() {
     case.initial.alpha_deg = 0.5;
     let grid = TimeGrid::new(0.0, 3.0, 0.01).unwrap();
     let run = bridge::simulation(&case).run(&grid).unwrap();
-    let times: Vec<f64> = run.samples.iter().map(|s| s.t_s).collect();
-    let xi: Vec<_> = run.samples.iter().map(|s| s.xi).collect();
+    let obs: Vec<Observation> = run
+        .samples
+        .iter()
+        .map(|s| Observation::complete(s.t_s, s.xi))
+        .collect();
     let c = bridge::coefficients(&case).unwrap();
     let start = *Solution::new(&c, &bridge::initial_yaw(&case), Method::VaughnSimplified)
         .unwrap()
         .roots();
-    let terms = FitTerms {
-        trim: true,
-        repose: false,
+    let options = FitOptions {
+        terms: FitTerms {
+            trim: true,
+            repose: false,
+        },
+        fit_spin: false,
     };
-    let f = fit(
-        &times,
-        &xi,
-        case.flight.spin_rad_s,
-        (start.m1, start.m2),
-        terms,
-    )
-    .unwrap();
+    let f = fit(&obs, case.flight.spin_rad_s, (start.m1, start.m2), options).unwrap();
     let i = bridge::transverse_inertia(&case);
     let q = bridge::launch_dynamic_pressure(&case);
     let (s, d, v) = (

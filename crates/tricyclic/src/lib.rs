@@ -28,6 +28,7 @@
 //! | [`trajectory`] | the point-mass flight the coefficients follow: drag, gravity, ISA, roll damping | beyond the report |
 //! | [`piecewise`] | the report's remedy for varying coefficients: short segments of constant ones | beyond the report |
 //! | [`fit`] | the modes and arms that best explain a measured angle history (variable projection) | beyond the report |
+//! | [`identify`] | the coefficients a fitted motion implies, with propagated standard errors | (73)-(75) read backwards |
 //! | [`grid`] | uniform time grids t0 + k dt (from the `flight` crate) | - |
 //! | [`reference`](mod@reference) | the report's Table I example | Table I |
 //!
@@ -52,6 +53,7 @@ pub mod coefficients;
 pub mod error;
 pub mod extended;
 pub mod fit;
+pub mod identify;
 pub mod initial;
 pub mod method;
 pub mod motion;
