@@ -46,10 +46,12 @@
 //! | [`schema`] | the tables of a case file, their defaults, `[check]` |
 //! | [`validate`] | the rules of each field; errors that name file and field |
 //! | [`bridge`] | the case as the 6-DOF's simulation and as the theory's coefficients |
+//! | [`history`] | angle histories from CSV (fit, reference) |
 //! | [`error`] | [`CaseError`] |
 
 pub mod bridge;
 pub mod error;
+pub mod history;
 pub mod schema;
 mod toml_error;
 

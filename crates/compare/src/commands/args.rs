@@ -39,6 +39,9 @@ pub enum Command {
     RunAll(RunAllArgs),
     /// Check each case's error against the limits in its [check] table.
     Check(CheckArgs),
+    /// Fit the tricyclic motion to an angle history and recover the coefficients.
+    #[command(after_help = FIT_HELP)]
+    Fit(FitArgs),
     /// Draw the report's characteristic-motion families (its Figures 10 and 11).
     Patterns(PatternsArgs),
     /// Draw the arm diagram of a case at one time (the report's Figure 9).
@@ -161,6 +164,88 @@ pub struct CheckArgs {
     /// The method the [check] table's top-level limits apply to.
     #[arg(long, short, default_value = "exact", value_name = "M")]
     pub method: Method,
+}
+
+const FIT_HELP: &str = "\
+Fits xi(t) = K1 e^{m1 t} + K2 e^{m2 t} + K3 e^{ipt} + K0 (xi = beta + i alpha)
+to the history by nonlinear least squares (variable projection: the arms are
+solved in closed form, the four root parameters iterated by
+Levenberg-Marquardt), starting from the case's own roots, or from the data's
+frequencies when those fit badly. Then reads the report's (73)-(75)
+backwards: m1 + m2 and m1 m2 give Cm_alpha, Cm_q + Cm_alphadot and
+Cm_pbeta; Im(m1 + m2) is checked against the case's p Ix/I; K3 gives
+Cm_delta delta and phi_delta; K0 the path's turn rate G. Every value comes
+with its standard error; the case's own values are shown beside it.
+
+The history is a CSV with a header (lines starting with # are comments):
+time in s and alpha, beta in deg in the non-rolling frame. Times need not
+be uniform; an empty alpha or beta cell means that angle is missing there.
+Without --history the case's own 6-DOF history on its grid is fitted.
+
+Writes with --out DIR: fit.json (as --json), fit.csv (data, fit and
+residual on the data's times) and fit.svg (alpha against beta: data as
+markers, fit as a line; and the residual against time).
+
+Examples:
+  tricyclic-compare fit cases/vaughn1968_tricyclic_3s.toml
+  tricyclic-compare fit cases/vaughn1968_tricyclic_3s.toml --history range.csv --json
+  tricyclic-compare fit case.toml --history h.csv --t-column time --alpha-column a --beta-column b
+  tricyclic-compare fit case.toml --history h.csv --t-start 0.2 --fit-spin --no-repose --out fit/";
+
+#[derive(Debug, Args)]
+pub struct FitArgs {
+    /// Case file (TOML): the body, flight condition and starting roots.
+    #[arg(value_name = "CASE.toml")]
+    pub case: PathBuf,
+
+    /// The angle history (CSV) [default: the case's 6-DOF history].
+    #[arg(long, value_name = "FILE.csv")]
+    pub history: Option<PathBuf>,
+
+    /// The history's time column (s).
+    #[arg(long, default_value = "t_s", value_name = "NAME")]
+    pub t_column: String,
+
+    /// The history's alpha column (deg).
+    #[arg(long, default_value = "alpha_deg", value_name = "NAME")]
+    pub alpha_column: String,
+
+    /// The history's beta column (deg).
+    #[arg(long, default_value = "beta_deg", value_name = "NAME")]
+    pub beta_column: String,
+
+    /// Fit only from this time (s).
+    #[arg(long, value_name = "S")]
+    pub t_start: Option<f64>,
+
+    /// Fit only up to this time (s).
+    #[arg(long, value_name = "S")]
+    pub t_end: Option<f64>,
+
+    /// Fit the spin p too, instead of holding the case's.
+    #[arg(long)]
+    pub fit_spin: bool,
+
+    /// Leave out the trim arm K3 e^{ipt}.
+    #[arg(long)]
+    pub no_trim: bool,
+
+    /// Leave out the constant arm K0 (the yaw of repose).
+    #[arg(long)]
+    pub no_repose: bool,
+
+    /// The model to invert: vaughn1968, or extended (with the case's forces
+    /// turning the path, L; docs/model.md §17).
+    #[arg(long, default_value = "vaughn1968", value_name = "MODEL")]
+    pub model: crate::report::extended::Model,
+
+    /// Print the report as one JSON object instead of the table.
+    #[arg(long)]
+    pub json: bool,
+
+    /// Also write DIR/fit.json, DIR/fit.csv and DIR/fit.svg.
+    #[arg(long, value_name = "DIR")]
+    pub out: Option<PathBuf>,
 }
 
 #[derive(Debug, Args)]

@@ -9,10 +9,12 @@
 
 pub mod args;
 mod cases;
+mod fit;
 
 pub use crate::guard::guarded;
 pub use args::{Cli, Command};
 pub use cases::{arms, check, run, run_all, sixdof, theory};
+pub use fit::fit;
 
 use crate::{plot, sweep};
 use anyhow::Result;
@@ -27,6 +29,7 @@ pub fn execute(command: Command) -> Result<ExitCode> {
         Command::Run(a) => run(&a.cases, &a.out, a.method, a.t_end, a.dt).map(|r| r.code),
         Command::RunAll(a) => run_all(&a),
         Command::Check(a) => check(&a),
+        Command::Fit(a) => fit(&a),
         Command::Patterns(a) => plot::patterns::draw(&a.out).map(|()| ExitCode::SUCCESS),
         Command::Arms(a) => arms(&a),
         Command::Sweep(a) => run_sweep(&a),

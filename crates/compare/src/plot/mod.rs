@@ -4,6 +4,7 @@
 //! | module | figures |
 //! |---|---|
 //! | [`comparison`] | the report's alpha-beta comparison (Figures 5 and 6) and the error history |
+//! | [`fit`] | a fitted motion against its data, and the residual |
 //! | [`diagrams`] | the characteristic-motion families (Figures 10 and 11) and the arm diagram (Figure 9) |
 //! | [`patterns`] | the data of Figures 10 and 11, and the `patterns` command's files |
 //!
@@ -15,6 +16,7 @@
 
 pub mod comparison;
 pub mod diagrams;
+pub mod fit;
 pub mod patterns;
 
 use anyhow::{Result, anyhow, bail};

@@ -258,6 +258,78 @@ pub fn extended_fields(s: &Summary) -> Vec<String> {
     r
 }
 
+/// A coefficient of the fit of the 6-DOF's history (docs/model.md §19), in
+/// column order: each value, then its relative difference from the case's.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum FitColumn {
+    /// `fit_cm_alpha`.
+    CmAlpha,
+    /// `fit_cm_alpha_rel`: fitted / case - 1.
+    CmAlphaRel,
+    /// `fit_cm_q_plus_alphadot`.
+    CmQPlusAlphadot,
+    /// `fit_cm_q_plus_alphadot_rel`.
+    CmQPlusAlphadotRel,
+    /// `fit_cm_pbeta`.
+    CmPbeta,
+    /// `fit_cm_pbeta_rel` (empty when the case's is 0).
+    CmPbetaRel,
+    /// `fit_residual_rms_deg`.
+    ResidualRmsDeg,
+}
+
+impl FitColumn {
+    /// Every column, in order.
+    pub const ALL: [FitColumn; 7] = [
+        FitColumn::CmAlpha,
+        FitColumn::CmAlphaRel,
+        FitColumn::CmQPlusAlphadot,
+        FitColumn::CmQPlusAlphadotRel,
+        FitColumn::CmPbeta,
+        FitColumn::CmPbetaRel,
+        FitColumn::ResidualRmsDeg,
+    ];
+
+    /// The column name.
+    pub fn name(self) -> &'static str {
+        match self {
+            FitColumn::CmAlpha => "fit_cm_alpha",
+            FitColumn::CmAlphaRel => "fit_cm_alpha_rel",
+            FitColumn::CmQPlusAlphadot => "fit_cm_q_plus_alphadot",
+            FitColumn::CmQPlusAlphadotRel => "fit_cm_q_plus_alphadot_rel",
+            FitColumn::CmPbeta => "fit_cm_pbeta",
+            FitColumn::CmPbetaRel => "fit_cm_pbeta_rel",
+            FitColumn::ResidualRmsDeg => "fit_residual_rms_deg",
+        }
+    }
+
+    /// Its value in a fit report (`None` where undefined).
+    pub fn value(self, f: &super::fit::FitReport) -> Option<f64> {
+        let c = &f.coefficients;
+        match self {
+            FitColumn::CmAlpha => Some(c.cm_alpha.value),
+            FitColumn::CmAlphaRel => c.cm_alpha.relative_difference(),
+            FitColumn::CmQPlusAlphadot => Some(c.cm_q_plus_alphadot.value),
+            FitColumn::CmQPlusAlphadotRel => c.cm_q_plus_alphadot.relative_difference(),
+            FitColumn::CmPbeta => c.cm_pbeta.map(|v| v.value),
+            FitColumn::CmPbetaRel => c.cm_pbeta.and_then(|v| v.relative_difference()),
+            FitColumn::ResidualRmsDeg => Some(f.residual_rms_deg),
+        }
+    }
+}
+
+/// The [`FitColumn`]s of a compared case (empty where the fit failed or a
+/// value is undefined).
+pub fn fit_fields(s: &Summary) -> Vec<String> {
+    match &s.fit {
+        super::comparison::FitOutcome::Fitted(f) => FitColumn::ALL
+            .iter()
+            .map(|c| opt_cell(c.value(f)))
+            .collect(),
+        super::comparison::FitOutcome::Failed { .. } => vec![String::new(); FitColumn::ALL.len()],
+    }
+}
+
 /// The validity indicators of a compared case, in [`Indicator::ALL`] order.
 pub fn validity_fields(s: &Summary) -> [String; 8] {
     Indicator::ALL.map(|i| opt_cell(i.value(s)))

@@ -25,7 +25,8 @@
 //! [`Comparison`]; `commands` writes the four files.)
 
 use super::columns::{defined, text};
-use super::extended::{self, BudgetEntry, Step, StepResult};
+use super::extended::{self, BudgetEntry, Model, Step, StepResult};
+use super::fit::{self, FitReport};
 use super::metrics::ErrorMetrics;
 use super::sixdof::run_sixdof;
 use super::theory::{TheoryReport, solve};
@@ -61,6 +62,19 @@ impl MethodError {
     }
 }
 
+/// The fit of the 6-DOF's own history, or why it failed.
+#[derive(Debug, Clone, PartialEq, Serialize)]
+#[serde(untagged)]
+pub enum FitOutcome {
+    /// The fit.
+    Fitted(Box<FitReport>),
+    /// Why there is none.
+    Failed {
+        /// Why.
+        error: String,
+    },
+}
+
 /// `summary.json`.
 #[derive(Debug, Clone, PartialEq, Serialize)]
 pub struct Summary {
@@ -87,6 +101,10 @@ pub struct Summary {
     pub mach_range_flown: Option<[f64; 2]>,
     /// What the reader should know, e.g. that the flight left the Mach table.
     pub warnings: Vec<String>,
+    /// The tricyclic motion fitted to the 6-DOF's history, and the
+    /// effective coefficients it implies beside the case's (extended model;
+    /// docs/model.md §19).
+    pub fit: FitOutcome,
 }
 
 /// A finished comparison of one case.
@@ -214,6 +232,20 @@ impl Comparison {
             error_budget: entries.into_iter().map(|(entry, _)| entry).collect(),
             mach_range_flown,
             warnings: self.warnings(mach_range_flown),
+            fit: self.fit(),
+        }
+    }
+
+    /// The fit of the 6-DOF's history ([`fit::harness_options`]).
+    pub fn fit(&self) -> FitOutcome {
+        let obs = fit::sixdof_observations(&self.sixdof);
+        let has_trim = self.solution().arms().k3.norm() > 0.0;
+        let options = fit::harness_options(&self.case, has_trim);
+        match fit::fit_case(&self.case, "6-DOF", &obs, Model::Extended, options) {
+            Ok(report) => FitOutcome::Fitted(Box::new(report)),
+            Err(e) => FitOutcome::Failed {
+                error: e.to_string(),
+            },
         }
     }
 

@@ -9,6 +9,7 @@
 //! | [`metrics`] | the error of the theory against the 6-DOF |
 //! | [`comparison`] | theory and 6-DOF on one case, and the files `run` writes |
 //! | [`extended`] | the extended theory and its error budget: gravity, forces, varying coefficients |
+//! | [`fit`] | the motion fitted to an angle history and the coefficients it implies |
 //! | [`columns`] | the typed column list of summary.csv and points.csv; undefined numbers |
 //! | [`summary`] | the batch report `summary.csv`, `summary.md` and the README table |
 //! | [`check`] | verdicts against a case's `[check]` limits |
@@ -17,6 +18,7 @@ pub mod check;
 pub mod columns;
 pub mod comparison;
 pub mod extended;
+pub mod fit;
 pub mod metrics;
 pub mod sixdof;
 pub mod summary;

@@ -27,6 +27,7 @@ pub fn header() -> Vec<String> {
     h.extend(StepColumn::ALL.map(|c| c.name().to_owned()));
     h.extend(method_columns());
     h.extend(columns::extended_columns());
+    h.extend(columns::FitColumn::ALL.map(|c| c.name().to_owned()));
     h
 }
 
@@ -42,6 +43,7 @@ pub fn row(s: &Summary) -> Vec<String> {
     r.extend(columns::step_fields(&s.sixdof));
     r.extend(columns::method_fields(s));
     r.extend(columns::extended_fields(s));
+    r.extend(columns::fit_fields(s));
     r
 }
 

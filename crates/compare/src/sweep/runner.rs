@@ -135,6 +135,7 @@ impl Sweep {
         c.extend(self.paths().iter().cloned());
         c.extend(columns::method_columns());
         c.extend(columns::extended_columns());
+        c.extend(columns::FitColumn::ALL.map(|f| f.name().to_owned()));
         c.extend(columns::Indicator::ALL.map(|i| i.name().to_owned()));
         c.extend(TAIL.map(String::from));
         c
@@ -159,6 +160,7 @@ impl Sweep {
         // Every field but status and message.
         let width = columns::method_columns().len()
             + columns::extended_columns().len()
+            + columns::FitColumn::ALL.len()
             + columns::Indicator::ALL.len()
             + TAIL.len()
             - 2;
@@ -185,6 +187,7 @@ impl Sweep {
         let summary = cmp.summary();
         let mut out = columns::method_fields(&summary);
         out.extend(columns::extended_fields(&summary));
+        out.extend(columns::fit_fields(&summary));
         out.extend(columns::validity_fields(&summary));
         out.extend([
             columns::cell(cmp.solution().arms().k3.norm().to_degrees()),

@@ -1,0 +1,379 @@
+//! Angle histories from CSV: what `fit --history` fits and what
+//! `run --reference` and `check --reference` compare the theory with.
+//!
+//! # Format
+//!
+//! A header row, then one row per time; lines starting with `#` are
+//! comments (for provenance). Three columns are read, by name (the others
+//! are ignored): the time in seconds (default `t_s`), alpha and beta in
+//! degrees in the non-rolling frame (defaults `alpha_deg`, `beta_deg`; the
+//! report's convention, xi = beta + i alpha). Times must increase but need
+//! not be uniform (range stations are not); an empty alpha or beta cell
+//! means that angle was not measured at that time, and the row counts with
+//! the angle it has (a row with neither is skipped). Any other cell that is
+//! not a finite number is an error naming the file, the line and the
+//! column.
+
+use std::path::{Path, PathBuf};
+use thiserror::Error;
+use tricyclic::fit::Observation;
+
+/// The names of the three columns read.
+#[derive(Debug, Clone, PartialEq, Eq)]
+pub struct Columns {
+    /// Time (s).
+    pub t: String,
+    /// alpha (deg).
+    pub alpha: String,
+    /// beta (deg).
+    pub beta: String,
+}
+
+impl Default for Columns {
+    fn default() -> Self {
+        Self {
+            t: "t_s".to_owned(),
+            alpha: "alpha_deg".to_owned(),
+            beta: "beta_deg".to_owned(),
+        }
+    }
+}
+
+/// The part of a history to read: times in `[t_start, t_end]`.
+#[derive(Debug, Clone, Copy, PartialEq, Default)]
+pub struct Window {
+    /// First time kept (s) [default: the first].
+    pub t_start_s: Option<f64>,
+    /// Last time kept (s) [default: the last].
+    pub t_end_s: Option<f64>,
+}
+
+/// Why a history cannot be read. Every message starts with the file and,
+/// for a cell, its line and column.
+#[derive(Debug, Error)]
+pub enum HistoryError {
+    /// The file could not be read.
+    #[error("{}: cannot read the history: {reason}", path.display())]
+    Read {
+        /// The file.
+        path: PathBuf,
+        /// Why.
+        reason: std::io::Error,
+    },
+    /// The CSV is malformed (e.g. a row of another length).
+    #[error("{}:{line}: not a CSV row of the header's {width} fields: {reason}", path.display())]
+    Malformed {
+        /// The file.
+        path: PathBuf,
+        /// The line (from 1).
+        line: u64,
+        /// Fields in the header.
+        width: usize,
+        /// The CSV reader's reason.
+        reason: String,
+    },
+    /// A column is missing from the header.
+    #[error("{}:{line}: no column {column:?} in the header (it has {available}); name another with {option}", path.display())]
+    MissingColumn {
+        /// The file.
+        path: PathBuf,
+        /// The header's line.
+        line: u64,
+        /// The column sought.
+        column: String,
+        /// The header's columns.
+        available: String,
+        /// The option that names it.
+        option: &'static str,
+    },
+    /// A cell is not a finite number.
+    #[error("{}:{line}: column {column}: {rule}, got {text:?}", path.display())]
+    Cell {
+        /// The file.
+        path: PathBuf,
+        /// The line.
+        line: u64,
+        /// The column.
+        column: String,
+        /// What the cell must be.
+        rule: &'static str,
+        /// The cell.
+        text: String,
+    },
+    /// Times that do not increase.
+    #[error("{}:{line}: column {column}: times must increase, got {t} after {previous}", path.display())]
+    NotIncreasing {
+        /// The file.
+        path: PathBuf,
+        /// The line.
+        line: u64,
+        /// The time column.
+        column: String,
+        /// This row's time.
+        t: f64,
+        /// The previous row's.
+        previous: f64,
+    },
+    /// A window that holds nothing.
+    #[error("{}: {reason}", path.display())]
+    Window {
+        /// The file.
+        path: PathBuf,
+        /// Why.
+        reason: String,
+    },
+}
+
+/// An angle history read from CSV.
+#[derive(Debug, Clone, PartialEq)]
+pub struct History {
+    /// The file.
+    pub path: PathBuf,
+    /// The columns read.
+    pub columns: Columns,
+    /// The points (angles in rad), in time order.
+    pub observations: Vec<Observation>,
+    /// Each point's line in the file.
+    pub lines: Vec<u64>,
+}
+
+impl History {
+    /// Reads the history in `path`.
+    pub fn read(path: &Path, columns: &Columns, window: Window) -> Result<Self, HistoryError> {
+        let text = std::fs::read(path).map_err(|reason| HistoryError::Read {
+            path: path.to_owned(),
+            reason,
+        })?;
+        Self::parse(&text, path, columns, window)
+    }
+
+    /// Parses history text; `path` names it in errors.
+    pub fn parse(
+        text: &[u8],
+        path: &Path,
+        columns: &Columns,
+        window: Window,
+    ) -> Result<Self, HistoryError> {
+        let mut reader = csv::ReaderBuilder::new()
+            .comment(Some(b'#'))
+            .trim(csv::Trim::All)
+            .from_reader(text);
+        let malformed = |e: csv::Error, width: usize| HistoryError::Malformed {
+            path: path.to_owned(),
+            line: e.position().map_or(0, csv::Position::line),
+            width,
+            reason: match e.kind() {
+                csv::ErrorKind::UnequalLengths { len, .. } => format!("it has {len}"),
+                _ => e.to_string(),
+            },
+        };
+        let header = reader.headers().map_err(|e| malformed(e, 0))?.clone();
+        let header_line = header.position().map_or(1, csv::Position::line);
+        let find = |name: &str, option: &'static str| {
+            header
+                .iter()
+                .position(|h| h == name)
+                .ok_or_else(|| HistoryError::MissingColumn {
+                    path: path.to_owned(),
+                    line: header_line,
+                    column: name.to_owned(),
+                    available: header.iter().collect::<Vec<_>>().join(", "),
+                    option,
+                })
+        };
+        let it = find(&columns.t, "--t-column")?;
+        let ia = find(&columns.alpha, "--alpha-column")?;
+        let ib = find(&columns.beta, "--beta-column")?;
+        if let (Some(a), Some(b)) = (window.t_start_s, window.t_end_s)
+            && a > b
+        {
+            return Err(HistoryError::Window {
+                path: path.to_owned(),
+                reason: format!("--t-start {a} is after --t-end {b}"),
+            });
+        }
+        let mut observations = Vec::new();
+        let mut lines = Vec::new();
+        let mut previous: Option<f64> = None;
+        let mut record = csv::StringRecord::new();
+        loop {
+            match reader.read_record(&mut record) {
+                Ok(true) => {}
+                Ok(false) => break,
+                Err(e) => return Err(malformed(e, header.len())),
+            }
+            let line = record.position().map_or(0, csv::Position::line);
+            let cell =
+                |i: usize, name: &str, required: bool| -> Result<Option<f64>, HistoryError> {
+                    let text = record.get(i).unwrap_or("");
+                    let bad = |rule| HistoryError::Cell {
+                        path: path.to_owned(),
+                        line,
+                        column: name.to_owned(),
+                        rule,
+                        text: text.to_owned(),
+                    };
+                    if text.is_empty() {
+                        return if required {
+                            Err(bad("a time is required on every row"))
+                        } else {
+                            Ok(None)
+                        };
+                    }
+                    let v: f64 = text.parse().map_err(|_| bad("a number"))?;
+                    if !v.is_finite() {
+                        return Err(bad("finite"));
+                    }
+                    if !required && v.abs() > 1e6 {
+                        return Err(bad("an angle of at most 1e6 deg in size"));
+                    }
+                    Ok(Some(v))
+                };
+            // The time is required; it is Some after the check.
+            let t = cell(it, &columns.t, true)?.unwrap_or_default();
+            let alpha = cell(ia, &columns.alpha, false)?;
+            let beta = cell(ib, &columns.beta, false)?;
+            if let Some(prev) = previous
+                && t <= prev
+            {
+                return Err(HistoryError::NotIncreasing {
+                    path: path.to_owned(),
+                    line,
+                    column: columns.t.clone(),
+                    t,
+                    previous: prev,
+                });
+            }
+            previous = Some(t);
+            let inside =
+                window.t_start_s.is_none_or(|a| t >= a) && window.t_end_s.is_none_or(|b| t <= b);
+            if !inside || (alpha.is_none() && beta.is_none()) {
+                continue;
+            }
+            observations.push(Observation {
+                t_s: t,
+                beta_rad: beta.map(f64::to_radians),
+                alpha_rad: alpha.map(f64::to_radians),
+            });
+            lines.push(line);
+        }
+        if observations.is_empty() {
+            return Err(HistoryError::Window {
+                path: path.to_owned(),
+                reason: format!(
+                    "no row with an angle in columns {} or {}{}",
+                    columns.alpha,
+                    columns.beta,
+                    if window == Window::default() {
+                        String::new()
+                    } else {
+                        " between --t-start and --t-end".to_owned()
+                    }
+                ),
+            });
+        }
+        Ok(Self {
+            path: path.to_owned(),
+            columns: columns.clone(),
+            observations,
+            lines,
+        })
+    }
+
+    /// The first and last times (s).
+    pub fn span(&self) -> (f64, f64) {
+        // A history has at least one point (parse checks it).
+        let first = self.observations.first().map_or(0.0, |o| o.t_s);
+        let last = self.observations.last().map_or(0.0, |o| o.t_s);
+        (first, last)
+    }
+
+    /// The measured angles (two per complete point).
+    pub fn angles(&self) -> usize {
+        self.observations.iter().map(Observation::angles).sum()
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    fn parse(text: &str) -> Result<History, HistoryError> {
+        History::parse(
+            text.as_bytes(),
+            Path::new("h.csv"),
+            &Columns::default(),
+            Window::default(),
+        )
+    }
+
+    #[test]
+    fn irregular_times_gaps_comments_and_empty_cells_are_read() {
+        let h = parse(
+            "# provenance\nt_s,alpha_deg,beta_deg,other\n0,1.5,0.5,x\n0.013,, 0.25,y\n0.5,2,,z\n0.6,,,\n",
+        )
+        .unwrap();
+        assert_eq!(h.observations.len(), 3);
+        assert_eq!(h.lines, vec![3, 4, 5]);
+        assert_eq!(h.observations[1].alpha_rad, None);
+        assert_eq!(h.observations[2].beta_rad, None);
+        assert!((h.observations[0].alpha_rad.unwrap() - 1.5f64.to_radians()).abs() < 1e-15);
+        assert_eq!(h.angles(), 4);
+    }
+
+    #[test]
+    fn every_bad_cell_names_the_file_line_and_column() {
+        let cases = [
+            (
+                "t_s,alpha_deg,beta_deg\n0,1,1\n0.1,nan,1\n",
+                "h.csv:3: column alpha_deg: finite",
+            ),
+            (
+                "t_s,alpha_deg,beta_deg\n0,1,1\n0.1,abc,1\n",
+                "h.csv:3: column alpha_deg: a number",
+            ),
+            (
+                "t_s,alpha_deg,beta_deg\n0,1,1\n,1,1\n",
+                "h.csv:3: column t_s: a time is required",
+            ),
+            (
+                "t_s,alpha_deg,beta_deg\n0,1,1\n0,1,1\n",
+                "h.csv:3: column t_s: times must increase",
+            ),
+            ("t_s,alpha_deg\n0,1\n", "h.csv:1: no column \"beta_deg\""),
+            (
+                "t_s,alpha_deg,beta_deg\n0,1,1\n0.1,1\n",
+                "h.csv:3: not a CSV row",
+            ),
+            (
+                "t_s,alpha_deg,beta_deg\n0,inf,1\n",
+                "h.csv:2: column alpha_deg: finite",
+            ),
+        ];
+        for (text, want) in cases {
+            let e = parse(text).unwrap_err().to_string();
+            assert!(e.starts_with(want), "{text:?}: {e}");
+        }
+    }
+
+    #[test]
+    fn a_window_keeps_its_times_and_an_empty_one_is_an_error() {
+        let text = b"t_s,alpha_deg,beta_deg\n0,1,1\n1,1,1\n2,1,1\n";
+        let cols = Columns::default();
+        let w = Window {
+            t_start_s: Some(0.5),
+            t_end_s: Some(2.0),
+        };
+        let h = History::parse(text, Path::new("h.csv"), &cols, w).unwrap();
+        assert_eq!(h.span(), (1.0, 2.0));
+        let w = Window {
+            t_start_s: Some(5.0),
+            t_end_s: None,
+        };
+        let e = History::parse(text, Path::new("h.csv"), &cols, w).unwrap_err();
+        assert!(
+            e.to_string().contains("between --t-start and --t-end"),
+            "{e}"
+        );
+    }
+}

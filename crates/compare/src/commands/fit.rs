@@ -1,0 +1,134 @@
+//! `fit`: the tricyclic motion fitted to an angle history, and the
+//! coefficients it implies (docs/model.md §19; formats in
+//! [`crate::report::fit`]).
+
+use super::args::FitArgs;
+use crate::case::Case;
+use crate::case::history::{Columns, History, Window};
+use crate::output::{write_atomic, write_text};
+use crate::plot;
+use crate::report::fit::{FitReport, fit_case, sixdof_observations};
+use crate::report::sixdof::run_sixdof;
+use anyhow::{Context, Result, bail};
+use std::path::Path;
+use std::process::ExitCode;
+use tricyclic::fit::{FitError, FitOptions, FitTerms, Observation};
+
+/// The history to fit: its name in messages, its points, and each point's
+/// line in the file (none for the 6-DOF's).
+struct Data {
+    name: String,
+    obs: Vec<Observation>,
+    lines: Option<Vec<u64>>,
+    columns: Columns,
+}
+
+fn window(args: &FitArgs) -> Result<Window> {
+    for (name, v) in [("--t-start", args.t_start), ("--t-end", args.t_end)] {
+        if let Some(v) = v
+            && !v.is_finite()
+        {
+            bail!("{name} must be a finite time in s, got {v}");
+        }
+    }
+    Ok(Window {
+        t_start_s: args.t_start,
+        t_end_s: args.t_end,
+    })
+}
+
+fn data(args: &FitArgs, case: &Case) -> Result<Data> {
+    let columns = Columns {
+        t: args.t_column.clone(),
+        alpha: args.alpha_column.clone(),
+        beta: args.beta_column.clone(),
+    };
+    let w = window(args)?;
+    match &args.history {
+        Some(path) => {
+            let h = History::read(path, &columns, w)?;
+            Ok(Data {
+                name: path.display().to_string(),
+                obs: h.observations,
+                lines: Some(h.lines),
+                columns,
+            })
+        }
+        None => {
+            let grid = case.grid_with(&args.case, None, None)?;
+            let run = run_sixdof(case, &args.case, &grid)?;
+            let obs: Vec<Observation> = sixdof_observations(&run)
+                .into_iter()
+                .filter(|o| {
+                    w.t_start_s.is_none_or(|a| o.t_s >= a) && w.t_end_s.is_none_or(|b| o.t_s <= b)
+                })
+                .collect();
+            if obs.is_empty() {
+                bail!(
+                    "{}: no point of the 6-DOF's grid between --t-start and --t-end",
+                    args.case.display()
+                );
+            }
+            Ok(Data {
+                name: "6-DOF".to_owned(),
+                obs,
+                lines: None,
+                columns,
+            })
+        }
+    }
+}
+
+/// `fit`: fits, prints the table or JSON, writes `--out`.
+pub fn fit(args: &FitArgs) -> Result<ExitCode> {
+    let case = Case::load(&args.case)?;
+    if args.fit_spin && args.no_trim {
+        bail!("--fit-spin needs the trim arm (p enters only K3 e^{{ipt}}): drop --no-trim");
+    }
+    let data = data(args, &case)?;
+    let options = FitOptions {
+        terms: FitTerms {
+            trim: !args.no_trim,
+            repose: !args.no_repose,
+        },
+        fit_spin: args.fit_spin,
+    };
+    let report = fit_case(&case, &data.name, &data.obs, args.model, options).map_err(|e| {
+        match (&e.reason, &data.lines) {
+            (FitError::TooFew { angles, unknowns }, Some(lines)) => anyhow::anyhow!(
+                "{}:{}: columns {}, {}: the history has {angles} angles (lines {} to {}), too few for the fit's {unknowns} unknowns: give more points than half that, or leave arms out (--no-trim, --no-repose)",
+                data.name,
+                lines.last().copied().unwrap_or(0),
+                data.columns.alpha,
+                data.columns.beta,
+                lines.first().copied().unwrap_or(0),
+                lines.last().copied().unwrap_or(0),
+            ),
+            _ => anyhow::Error::new(e).context(format!("{}: cannot fit", args.case.display())),
+        }
+    })?;
+    if let Some(dir) = &args.out {
+        write_files(&report, &data.obs, dir)?;
+    }
+    if args.json {
+        println!("{}", serde_json::to_string(&report)?);
+    } else {
+        print!("{}", report.table());
+    }
+    Ok(ExitCode::SUCCESS)
+}
+
+/// fit.json, fit.csv and fit.svg in `dir`.
+fn write_files(report: &FitReport, obs: &[Observation], dir: &Path) -> Result<()> {
+    std::fs::create_dir_all(dir).with_context(|| format!("{}: cannot create", dir.display()))?;
+    let mut json = serde_json::to_string_pretty(report)?;
+    json.push('\n');
+    write_text(&dir.join("fit.json"), &json)?;
+    let csv = dir.join("fit.csv");
+    write_atomic(&csv, |w| Ok(report.write_csv(obs, w)?))
+        .with_context(|| format!("{}: cannot write", csv.display()))?;
+    let svg = plot::fit::fit(report, obs)
+        .with_context(|| format!("{}: cannot draw the fit", dir.join("fit.svg").display()))?;
+    write_text(&dir.join("fit.svg"), &svg)?;
+    Ok(())
+}

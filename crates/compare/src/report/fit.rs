@@ -1,0 +1,579 @@
+//! The tricyclic motion fitted to an angle history, and the coefficients it
+//! implies beside the case's (docs/model.md §19): what `fit` prints and
+//! writes, and the `fit` of every compared case in summary.json.
+//!
+//! # JSON (`fit --json`, `fit.json`, the `fit` key of summary.json)
+//!
+//! | key | meaning |
+//! |---|---|
+//! | `case`, `history`, `model` | the case, the history fitted (a file, or `6-DOF`), the model inverted (`vaughn1968` or `extended`) |
+//! | `points`, `angles` | points fitted and the angles they hold (two per complete point) |
+//! | `t_start_s`, `t_end_s`, `epoch_s` | the span fitted; the arms are those at the epoch, its first time |
+//! | `spin` | `value_rad_s`, `se`, `fitted` (`--fit-spin`) |
+//! | `modes` | `nutation`, `precession`: each `lambda_per_s`, `omega_rad_s` and their `_se` |
+//! | `arms` | `K1`, `K2`, `K3`, `K0` (null when left out): each `a_deg` (alpha part), `b_deg` (beta part), `magnitude_deg`, `phase_deg` and their `_se` |
+//! | `coefficients` | `cm_alpha`, `cm_q_plus_alphadot`, `cm_pbeta`, `cm_delta_times_delta`, `phi_delta_deg`, `path_turn_rad_s`: each `{value, se, case}` (null where the fit does not determine it) |
+//! | `gyroscopic_check` | `fitted` = Im (m1 + m2), its `se`, and the `case`'s p Ix / I (rad/s) |
+//! | `residual_rms_deg`, `noise_deg` | the fit's residual and the data's noise level (docs/model.md §19) |
+//! | `condition_number` | of the column-scaled Jacobian (null: singular) |
+//! | `iterations`, `start` | Levenberg-Marquardt iterations; `case` or `data` (the frequency estimate) |
+//! | `warnings` | short history, correlated parameters, a failed gyroscopic check |
+//!
+//! A standard error that is undefined is null.
+//!
+//! # CSV (`fit.csv`)
+//!
+//! `t_s,alpha_deg,beta_deg,alpha_fit_deg,beta_fit_deg,alpha_residual_deg,beta_residual_deg`
+//! on the history's own times: data, fit, data - fit (empty where the data
+//! has no angle).
+
+use super::columns::{cell, opt_cell, text};
+use super::extended::Model;
+use crate::case::{Case, bridge};
+use num_complex::Complex64;
+use serde::Serialize;
+use std::collections::BTreeMap;
+use std::fmt::Write as _;
+use std::io::Write;
+use tricyclic::fit::{Fit, FitError, FitOptions, Observation, Parameter, Start, fit_from};
+use tricyclic::identify::{Estimate, Scales, identify};
+use tricyclic::{FlightCondition, Roots, SymmetricBody};
+
+/// Above this size a correlation of two fitted parameters is warned of.
+pub const CORRELATION_WARNING: f64 = 0.99;
+
+/// One mode's fitted root.
+#[derive(Debug, Clone, Copy, PartialEq, Serialize)]
+pub struct ModeReport {
+    /// lambda (1/s).
+    pub lambda_per_s: f64,
+    /// Its standard error.
+    pub lambda_per_s_se: Option<f64>,
+    /// omega (rad/s).
+    pub omega_rad_s: f64,
+    /// Its standard error.
+    pub omega_rad_s_se: Option<f64>,
+}
+
+/// The two modes.
+#[derive(Debug, Clone, Copy, PartialEq, Serialize)]
+pub struct Modes {
+    /// m1, the faster.
+    pub nutation: ModeReport,
+    /// m2.
+    pub precession: ModeReport,
+}
+
+/// One fitted arm K = B + i A (deg).
+#[derive(Debug, Clone, Copy, PartialEq, Serialize)]
+pub struct FittedArm {
+    /// A = Im K.
+    pub a_deg: f64,
+    /// Its standard error.
+    pub a_deg_se: Option<f64>,
+    /// B = Re K.
+    pub b_deg: f64,
+    /// Its standard error.
+    pub b_deg_se: Option<f64>,
+    /// |K|.
+    pub magnitude_deg: f64,
+    /// Its standard error.
+    pub magnitude_deg_se: Option<f64>,
+    /// atan2(A, B).
+    pub phase_deg: f64,
+    /// Its standard error.
+    pub phase_deg_se: Option<f64>,
+}
+
+/// A fitted coefficient beside the case's.
+#[derive(Debug, Clone, Copy, PartialEq, Serialize)]
+pub struct Coefficient {
+    /// The fitted value.
+    pub value: f64,
+    /// Its standard error.
+    pub se: Option<f64>,
+    /// The case's value (at launch).
+    pub case: Option<f64>,
+}
+
+impl Coefficient {
+    fn new(e: Estimate, case: Option<f64>) -> Self {
+        Self {
+            value: e.value,
+            se: e.se.filter(|v| v.is_finite()),
+            case: case.filter(|v| v.is_finite()),
+        }
+    }
+
+    /// value / case - 1 (`None` when the case's value is 0 or missing).
+    pub fn relative_difference(&self) -> Option<f64> {
+        let c = self.case?;
+        (c != 0.0)
+            .then(|| self.value / c - 1.0)
+            .filter(|v| v.is_finite())
+    }
+}
+
+/// The coefficients of the fit.
+#[derive(Debug, Clone, Copy, PartialEq, Serialize)]
+pub struct Coefficients {
+    /// Cm_alpha.
+    pub cm_alpha: Coefficient,
+    /// Cm_q + Cm_alphadot.
+    pub cm_q_plus_alphadot: Coefficient,
+    /// Cm_pbeta (null with p = 0).
+    pub cm_pbeta: Option<Coefficient>,
+    /// |Cm_delta delta| (null without the trim arm).
+    pub cm_delta_times_delta: Option<Coefficient>,
+    /// phi_delta (deg).
+    pub phi_delta_deg: Option<Coefficient>,
+    /// G (rad/s), the turn of the path (null without the repose arm).
+    pub path_turn_rad_s: Option<Coefficient>,
+}
+
+/// Im (m1 + m2) beside the case's p Ix / I.
+#[derive(Debug, Clone, Copy, PartialEq, Serialize)]
+pub struct GyroscopicCheck {
+    /// Im (m1 + m2) (rad/s).
+    pub fitted: f64,
+    /// Its standard error.
+    pub se: Option<f64>,
+    /// p Ix / I of the case (rad/s).
+    pub case: f64,
+}
+
+/// The spin of the fit.
+#[derive(Debug, Clone, Copy, PartialEq, Serialize)]
+pub struct Spin {
+    /// p (rad/s).
+    pub value_rad_s: f64,
+    /// Its standard error (0 when held).
+    pub se: Option<f64>,
+    /// Whether it was fitted.
+    pub fitted: bool,
+}
+
+/// Everything `fit` reports (module docs).
+#[derive(Debug, Clone, PartialEq, Serialize)]
+pub struct FitReport {
+    /// Case name.
+    pub case: String,
+    /// The history fitted.
+    pub history: String,
+    /// The model inverted.
+    pub model: Model,
+    /// Points fitted.
+    pub points: usize,
+    /// Angles fitted.
+    pub angles: usize,
+    /// First time (s).
+    pub t_start_s: f64,
+    /// Last time (s).
+    pub t_end_s: f64,
+    /// The arms' epoch (s).
+    pub epoch_s: f64,
+    /// The spin.
+    pub spin: Spin,
+    /// The modes.
+    pub modes: Modes,
+    /// The arms, keyed `K1`, `K2`, `K3`, `K0`.
+    pub arms: BTreeMap<&'static str, Option<FittedArm>>,
+    /// The coefficients.
+    pub coefficients: Coefficients,
+    /// Im (m1 + m2) against p Ix / I.
+    pub gyroscopic_check: GyroscopicCheck,
+    /// RMS of |xi_data - xi_fit| (deg).
+    pub residual_rms_deg: f64,
+    /// The data's noise per angle (deg).
+    pub noise_deg: Option<f64>,
+    /// Condition number of the column-scaled Jacobian.
+    pub condition_number: Option<f64>,
+    /// Iterations.
+    pub iterations: usize,
+    /// `case` or `data`.
+    pub start: &'static str,
+    /// What the reader should know.
+    pub warnings: Vec<String>,
+    /// The fit itself, for the CSV and the figure.
+    #[serde(skip)]
+    pub fit: Fit,
+}
+
+/// Why a history could not be fitted.
+#[derive(Debug, Clone, PartialEq, thiserror::Error)]
+#[error("{history}: {reason}")]
+pub struct FitFailure {
+    /// The history (a file, or `6-DOF`).
+    pub history: String,
+    /// Why.
+    pub reason: FitError,
+}
+
+/// The case's roots as the fit's start: those of the model's (76) at launch
+/// (`None` when the theory has none).
+fn start(case: &Case, model: Model) -> Option<(Complex64, Complex64)> {
+    let c = bridge::coefficients(case).ok()?;
+    let c = match model {
+        Model::Vaughn1968 => c,
+        Model::Extended => bridge::path_turn(case).coefficients(&c).ok()?,
+    };
+    let r = Roots::exact(&c);
+    let ok = |z: Complex64| z.re.is_finite() && z.im.is_finite();
+    (ok(r.m1) && ok(r.m2)).then_some((r.m1, r.m2))
+}
+
+/// Fits `obs` (named `history` in messages) with the case's spin and
+/// inverts the `model` at the case's launch condition.
+pub fn fit_case(
+    case: &Case,
+    history: &str,
+    obs: &[Observation],
+    model: Model,
+    options: FitOptions,
+) -> Result<FitReport, FitFailure> {
+    let failure = |reason| FitFailure {
+        history: history.to_owned(),
+        reason,
+    };
+    let p = case.flight.spin_rad_s;
+    let fit = fit_from(obs, p, start(case, model), options).map_err(failure)?;
+    let i = bridge::transverse_inertia(case);
+    let body = SymmetricBody {
+        ix: case.vehicle.ix,
+        i,
+        reference_area: case.vehicle.reference_area,
+        reference_length: case.vehicle.reference_length,
+    };
+    let q = bridge::launch_dynamic_pressure(case);
+    let speed = case.flight.speed;
+    let turn = bridge::path_turn(case);
+    let lift = match model {
+        Model::Vaughn1968 => 0.0,
+        Model::Extended => turn.lift_per_s,
+    };
+    let scales = Scales {
+        body,
+        flight: FlightCondition {
+            dynamic_pressure: q,
+            speed,
+            spin_rad_s: p,
+        },
+        lift_per_s: lift,
+    };
+    let id = identify(&fit, &scales);
+    // The case's values at launch, as the theory reads them.
+    let c = bridge::coefficients(case).ok();
+    let (qsd, rate) = {
+        let (s, d) = (body.reference_area, body.reference_length);
+        (q * s * d, q * s * d * d / (2.0 * speed))
+    };
+    let d = c.as_ref().map(|c| *c.derivatives());
+    let trim_moment = c.as_ref().map(|c| Complex64::new(0.0, -i) * c.n3() / qsd);
+    let deg = |e: Estimate| Estimate {
+        value: e.value.to_degrees(),
+        se: e.se.map(f64::to_degrees),
+    };
+    let coefficients = Coefficients {
+        cm_alpha: Coefficient::new(id.cm_alpha, d.map(|d| d.m_alpha / qsd)),
+        cm_q_plus_alphadot: Coefficient::new(id.cm_q_plus_alphadot, d.map(|d| d.m_qa / rate)),
+        cm_pbeta: id
+            .cm_pbeta
+            .map(|e| Coefficient::new(e, d.map(|d| d.m_pb / rate))),
+        cm_delta_times_delta: id
+            .cm_delta_times_delta
+            .map(|e| Coefficient::new(e, trim_moment.map(Complex64::norm))),
+        phi_delta_deg: id.phi_delta_rad.map(|e| {
+            Coefficient::new(
+                deg(e),
+                trim_moment
+                    .filter(|m| m.norm() > 0.0)
+                    .map(|m| m.arg().to_degrees()),
+            )
+        }),
+        path_turn_rad_s: id
+            .path_turn_rad_s
+            .map(|e| Coefficient::new(e, Some(turn.gravity_rad_s))),
+    };
+    let gyroscopic_check = GyroscopicCheck {
+        fitted: id.gyroscopic.value,
+        se: id.gyroscopic.se,
+        case: p * case.vehicle.ix / i,
+    };
+    let mode = |lambda: Parameter, omega: Parameter, m: Complex64| ModeReport {
+        lambda_per_s: m.re,
+        lambda_per_s_se: fit.se(lambda),
+        omega_rad_s: m.im,
+        omega_rad_s_se: fit.se(omega),
+    };
+    let modes = Modes {
+        nutation: mode(Parameter::Lambda1, Parameter::Omega1, fit.m1),
+        precession: mode(Parameter::Lambda2, Parameter::Omega2, fit.m2),
+    };
+    let arm = |n: usize| -> Option<FittedArm> {
+        let (re, im) = (5 + 2 * n, 6 + 2 * n);
+        if !fit.free[re] {
+            return None;
+        }
+        let k = fit.arms[n];
+        let se = |f: &dyn Fn(Complex64) -> f64| {
+            fit.propagate(|x| f(Complex64::new(x[re], x[im])))
+                .map(f64::to_degrees)
+        };
+        Some(FittedArm {
+            a_deg: k.im.to_degrees(),
+            a_deg_se: se(&|z| z.im),
+            b_deg: k.re.to_degrees(),
+            b_deg_se: se(&|z| z.re),
+            magnitude_deg: k.norm().to_degrees(),
+            magnitude_deg_se: se(&|z| z.norm()),
+            phase_deg: k.im.atan2(k.re).to_degrees(),
+            phase_deg_se: se(&|z| z.im.atan2(z.re)),
+        })
+    };
+    let arms = BTreeMap::from([
+        ("K1", arm(0)),
+        ("K2", arm(1)),
+        ("K3", arm(2)),
+        ("K0", arm(3)),
+    ]);
+    let (t_start, t_end) = (
+        obs.first().map_or(0.0, |o| o.t_s),
+        obs.last().map_or(0.0, |o| o.t_s),
+    );
+    let warnings = warnings(&fit, t_end - t_start, &gyroscopic_check);
+    Ok(FitReport {
+        case: case.name.clone(),
+        history: history.to_owned(),
+        model,
+        points: fit.points,
+        angles: fit.angles,
+        t_start_s: t_start,
+        t_end_s: t_end,
+        epoch_s: fit.epoch_s,
+        spin: Spin {
+            value_rad_s: fit.p_rad_s,
+            se: fit.se(Parameter::Spin),
+            fitted: fit.free[Parameter::Spin.index()],
+        },
+        modes,
+        arms,
+        coefficients,
+        gyroscopic_check,
+        residual_rms_deg: fit.residual_rms.to_degrees(),
+        noise_deg: tricyclic::fit::noise_level(obs).map(f64::to_degrees),
+        condition_number: fit.condition_number,
+        iterations: fit.iterations,
+        start: match fit.start {
+            Start::Given => "case",
+            Start::Data => "data",
+        },
+        warnings,
+        fit,
+    })
+}
+
+/// The warnings of a fit over `span` seconds.
+fn warnings(fit: &Fit, span: f64, gyro: &GyroscopicCheck) -> Vec<String> {
+    let mut out = Vec::new();
+    let slow = fit.m1.im.abs().min(fit.m2.im.abs());
+    if slow > 0.0 {
+        let period = 2.0 * std::f64::consts::PI / slow;
+        if span < period {
+            out.push(format!(
+                "the history ({span:.4} s) is shorter than one period of the slower mode ({period:.4} s): its frequency and damping are poorly determined"
+            ));
+        }
+    }
+    if fit.covariance.is_none() {
+        out.push("the fit's Jacobian is singular: the standard errors are undefined".to_owned());
+    }
+    for (a, b, r) in fit.correlated(CORRELATION_WARNING) {
+        out.push(format!(
+            "{} and {} are correlated by {r:.4}: the history does not tell them apart well",
+            a.name(),
+            b.name()
+        ));
+    }
+    if let Some(se) = gyro.se
+        && (gyro.fitted - gyro.case).abs() > (3.0 * se).max(0.01 * gyro.case.abs())
+    {
+        out.push(format!(
+            "Im(m1 + m2) = {:.6} rad/s is not the case's p Ix/I = {:.6} rad/s: the spin or the inertias of the case are not those of the history",
+            gyro.fitted, gyro.case
+        ));
+    }
+    if fit.start == Start::Data {
+        out.push(
+            "the case's roots did not fit the history; the fit started from the data's own frequencies"
+                .to_owned(),
+        );
+    }
+    out
+}
+
+impl FitReport {
+    /// The table `fit` prints.
+    pub fn table(&self) -> String {
+        let mut s = String::new();
+        let pm = |se: Option<f64>, f: &dyn Fn(f64) -> String| text(se, f);
+        // Writing to a String cannot fail.
+        let _ = writeln!(
+            s,
+            "{}: fit of {} ({} model), {} points, {} angles, t = {} to {} s",
+            self.case,
+            self.history,
+            self.model.name(),
+            self.points,
+            self.angles,
+            self.t_start_s,
+            self.t_end_s
+        );
+        let _ = writeln!(
+            s,
+            "  residual rms {:.6} deg (data noise at most {}), condition number {}, {} iterations from the {}'s roots",
+            self.residual_rms_deg,
+            text(self.noise_deg, |v| format!("{v:.6} deg")),
+            text(self.condition_number, |v| format!("{v:.4e}")),
+            self.iterations,
+            self.start
+        );
+        let _ = writeln!(
+            s,
+            "  {:<11} {:>13} {:>11} {:>13} {:>11}",
+            "mode", "lambda (1/s)", "+-", "omega (rad/s)", "+-"
+        );
+        for (name, m) in [
+            ("nutation", &self.modes.nutation),
+            ("precession", &self.modes.precession),
+        ] {
+            let _ = writeln!(
+                s,
+                "  {:<11} {:>13.6} {:>11} {:>13.6} {:>11}",
+                name,
+                m.lambda_per_s,
+                pm(m.lambda_per_s_se, &|v| format!("{v:.2e}")),
+                m.omega_rad_s,
+                pm(m.omega_rad_s_se, &|v| format!("{v:.2e}"))
+            );
+        }
+        let _ = writeln!(
+            s,
+            "  {:<4} {:>11} {:>11} {:>11} {:>11} (deg, at t = {} s)",
+            "arm", "a", "b", "magnitude", "phase", self.epoch_s
+        );
+        for name in ["K1", "K2", "K3", "K0"] {
+            match self.arms.get(name).copied().flatten() {
+                Some(k) => {
+                    let _ = writeln!(
+                        s,
+                        "  {:<4} {:>11.6} {:>11.6} {:>11.6} {:>11.4}  +- {}",
+                        name,
+                        k.a_deg,
+                        k.b_deg,
+                        k.magnitude_deg,
+                        k.phase_deg,
+                        pm(k.magnitude_deg_se, &|v| format!("{v:.2e}"))
+                    );
+                }
+                None => {
+                    let _ = writeln!(s, "  {name:<4} (not fitted)");
+                }
+            }
+        }
+        let _ = writeln!(
+            s,
+            "  {:<22} {:>14} {:>11} {:>14} {:>10}",
+            "coefficient", "fitted", "+-", "case", "rel diff"
+        );
+        let c = &self.coefficients;
+        for (name, v) in [
+            ("Cm_alpha", Some(c.cm_alpha)),
+            ("Cm_q + Cm_alphadot", Some(c.cm_q_plus_alphadot)),
+            ("Cm_pbeta", c.cm_pbeta),
+            ("Cm_delta delta", c.cm_delta_times_delta),
+            ("phi_delta (deg)", c.phi_delta_deg),
+            ("path turn G (rad/s)", c.path_turn_rad_s),
+        ] {
+            match v {
+                Some(v) => {
+                    let _ = writeln!(
+                        s,
+                        "  {:<22} {:>14.6} {:>11} {:>14} {:>10}",
+                        name,
+                        v.value,
+                        pm(v.se, &|x| format!("{x:.2e}")),
+                        text(v.case, |x| format!("{x:.6}")),
+                        text(v.relative_difference(), |x| format!("{:.4}%", 100.0 * x))
+                    );
+                }
+                None => {
+                    let _ = writeln!(s, "  {name:<22} (not determined)");
+                }
+            }
+        }
+        let g = &self.gyroscopic_check;
+        let _ = writeln!(
+            s,
+            "  gyroscopic check: Im(m1 + m2) = {:.6} +- {} rad/s, case p Ix/I = {:.6} rad/s",
+            g.fitted,
+            text(g.se, |v| format!("{v:.2e}")),
+            g.case
+        );
+        for w in &self.warnings {
+            let _ = writeln!(s, "  warning: {w}");
+        }
+        s
+    }
+
+    /// Writes `fit.csv` for the history `obs` (module docs).
+    pub fn write_csv(&self, obs: &[Observation], out: impl Write) -> std::io::Result<()> {
+        let mut w = csv::Writer::from_writer(out);
+        w.write_record([
+            "t_s",
+            "alpha_deg",
+            "beta_deg",
+            "alpha_fit_deg",
+            "beta_fit_deg",
+            "alpha_residual_deg",
+            "beta_residual_deg",
+        ])?;
+        for o in obs {
+            let z = self.fit.xi(o.t_s);
+            let (a, b) = (z.im.to_degrees(), z.re.to_degrees());
+            let alpha = o.alpha_rad.map(f64::to_degrees);
+            let beta = o.beta_rad.map(f64::to_degrees);
+            w.write_record([
+                cell(o.t_s),
+                opt_cell(alpha),
+                opt_cell(beta),
+                cell(a),
+                cell(b),
+                opt_cell(alpha.map(|v| v - a)),
+                opt_cell(beta.map(|v| v - b)),
+            ])?;
+        }
+        w.flush()
+    }
+}
+
+/// The observations of a 6-DOF run: both angles of xi_6 at each sample.
+pub fn sixdof_observations(run: &sixdof::Run) -> Vec<Observation> {
+    run.samples
+        .iter()
+        .map(|s| Observation::complete(s.t_s, s.xi))
+        .collect()
+}
+
+/// The options the harness fits a compared case's 6-DOF history with: the
+/// trim arm when the case has a trim and a spin (with p = 0 it would be
+/// the constant arm), the repose arm when gravity turns the path; the spin
+/// held.
+pub fn harness_options(case: &Case, has_trim: bool) -> FitOptions {
+    FitOptions {
+        terms: tricyclic::fit::FitTerms {
+            trim: has_trim && case.flight.spin_rad_s != 0.0,
+            repose: bridge::path_turn(case).gravity_rad_s != 0.0,
+        },
+        fit_spin: false,
+    }
+}
