@@ -61,7 +61,7 @@ pub mod validate;
 pub use error::CaseError;
 pub use schema::{
     AeroSection, Case, CheckSection, DynamicPressureMode, FlightSection, InitialSection, Limits,
-    MachTableSection, RunSection, SixdofSection, TheorySection, VehicleSection,
+    MachTableSection, ReferenceLimits, RunSection, SixdofSection, TheorySection, VehicleSection,
 };
 pub use sixdof::Units;
 

@@ -410,6 +410,9 @@ pub struct Limits {
 /// max_abs_deg = 0.2        # optional limit on max_abs_deg
 /// [check.methods.vaughn-simplified]
 /// max_rel = 0.02           # optional limits per method
+/// [check.reference]        # optional: limits for check --reference FILE
+/// method = "epicyclic"     # the method they apply to [default: --method]
+/// max_abs_deg = 0.07       # and/or max_rel
 /// ```
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
 #[serde(deny_unknown_fields)]
@@ -425,6 +428,25 @@ pub struct CheckSection {
     /// Limits per method.
     #[serde(default)]
     pub methods: BTreeMap<Method, Limits>,
+    /// Limits against a reference history (`check --reference`).
+    #[serde(default)]
+    pub reference: Option<ReferenceLimits>,
+}
+
+/// `[check.reference]`: the limits `check --reference FILE` holds the
+/// theory to against that history (at least one of the two).
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct ReferenceLimits {
+    /// The method they apply to [default: the command's --method].
+    #[serde(default)]
+    pub method: Option<Method>,
+    /// Largest allowed max_abs_deg.
+    #[serde(default)]
+    pub max_abs_deg: Option<f64>,
+    /// Largest allowed rel_max.
+    #[serde(default)]
+    pub max_rel: Option<f64>,
 }
 
 impl CheckSection {

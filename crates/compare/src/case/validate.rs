@@ -123,6 +123,20 @@ impl Case {
                     v.positive(&format!("check.methods.{method}.max_abs_deg"), limit)?;
                 }
             }
+            if let Some(r) = &check.reference {
+                if let Some(limit) = r.max_abs_deg {
+                    v.positive("check.reference.max_abs_deg", limit)?;
+                }
+                if let Some(limit) = r.max_rel {
+                    v.positive("check.reference.max_rel", limit)?;
+                }
+                if r.max_abs_deg.is_none() && r.max_rel.is_none() {
+                    return Err(CaseError::Parse {
+                        path: path.to_owned(),
+                        message: "check.reference: give max_abs_deg, max_rel or both".to_owned(),
+                    });
+                }
+            }
         }
         self.grid_with(path, None, None)?;
         Ok(())

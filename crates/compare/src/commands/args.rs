@@ -113,9 +113,15 @@ For each case, writes DIR/<case name>/:
 and DIR/summary.csv, one row per case. The error is measured as in the report:
 rel_max = max |xi_theory - xi_6dof| / max |xi_6dof| over the grid.
 
+With --reference FILE.csv the theory is compared with that history instead
+of the 6-DOF, on the history's own times, with the same metrics (summary.json,
+history.csv and alpha_beta.svg; no summary.csv).
+
 Examples:
   tricyclic-compare run cases/vaughn1968_tricyclic.toml --out /tmp/tri
-  tricyclic-compare run cases/*.toml --method vaughn-simplified --t-end 3";
+  tricyclic-compare run cases/*.toml --method vaughn-simplified --t-end 3
+  tricyclic-compare run cases/vaughn1968_epicyclic.toml --method epicyclic \\
+      --reference cases/reference/vaughn1968_appendix_a_theory.csv --out /tmp/appendix-a";
 
 #[derive(Debug, Args)]
 pub struct RunArgs {
@@ -138,6 +144,9 @@ pub struct RunArgs {
     /// Spacing of the time grid in seconds [default: the case's run.dt_s].
     #[arg(long, value_name = "S")]
     pub dt: Option<f64>,
+
+    #[command(flatten)]
+    pub reference: ReferenceArgs,
 }
 
 #[derive(Debug, Args)]
@@ -164,6 +173,11 @@ pub struct CheckArgs {
     /// The method the [check] table's top-level limits apply to.
     #[arg(long, short, default_value = "exact", value_name = "M")]
     pub method: Method,
+
+    /// With --reference, the [check.reference] limits are checked against
+    /// that history instead.
+    #[command(flatten)]
+    pub reference: ReferenceArgs,
 }
 
 const FIT_HELP: &str = "\
@@ -192,16 +206,9 @@ Examples:
   tricyclic-compare fit case.toml --history h.csv --t-column time --alpha-column a --beta-column b
   tricyclic-compare fit case.toml --history h.csv --t-start 0.2 --fit-spin --no-repose --out fit/";
 
+/// The columns of an angle history CSV.
 #[derive(Debug, Args)]
-pub struct FitArgs {
-    /// Case file (TOML): the body, flight condition and starting roots.
-    #[arg(value_name = "CASE.toml")]
-    pub case: PathBuf,
-
-    /// The angle history (CSV) [default: the case's 6-DOF history].
-    #[arg(long, value_name = "FILE.csv")]
-    pub history: Option<PathBuf>,
-
+pub struct ColumnArgs {
     /// The history's time column (s).
     #[arg(long, default_value = "t_s", value_name = "NAME")]
     pub t_column: String,
@@ -213,6 +220,44 @@ pub struct FitArgs {
     /// The history's beta column (deg).
     #[arg(long, default_value = "beta_deg", value_name = "NAME")]
     pub beta_column: String,
+}
+
+impl ColumnArgs {
+    /// As the history reader takes them.
+    pub fn columns(&self) -> crate::case::history::Columns {
+        crate::case::history::Columns {
+            t: self.t_column.clone(),
+            alpha: self.alpha_column.clone(),
+            beta: self.beta_column.clone(),
+        }
+    }
+}
+
+/// An external history to compare the theory with instead of the 6-DOF.
+#[derive(Debug, Args)]
+pub struct ReferenceArgs {
+    /// Compare the theory with this angle history (CSV: t_s, alpha_deg,
+    /// beta_deg, as for `fit`) instead of the 6-DOF, on its own times; one
+    /// case only.
+    #[arg(long, value_name = "FILE.csv")]
+    pub reference: Option<PathBuf>,
+
+    #[command(flatten)]
+    pub columns: ColumnArgs,
+}
+
+#[derive(Debug, Args)]
+pub struct FitArgs {
+    /// Case file (TOML): the body, flight condition and starting roots.
+    #[arg(value_name = "CASE.toml")]
+    pub case: PathBuf,
+
+    /// The angle history (CSV) [default: the case's 6-DOF history].
+    #[arg(long, value_name = "FILE.csv")]
+    pub history: Option<PathBuf>,
+
+    #[command(flatten)]
+    pub columns: ColumnArgs,
 
     /// Fit only from this time (s).
     #[arg(long, value_name = "S")]

@@ -1,14 +1,18 @@
 //! The per-case commands: `theory`, `sixdof`, `run`, `run-all`, `check`
 //! and `arms`.
 
-use super::args::{ArmsArgs, CaseArgs, CheckArgs, RunAllArgs, SixdofArgs, TheoryArgs};
+use super::args::{
+    ArmsArgs, CaseArgs, CheckArgs, ColumnArgs, RunAllArgs, RunArgs, SixdofArgs, TheoryArgs,
+};
 use super::is_broken_pipe;
 use crate::case::Case;
+use crate::case::history::{History, Window};
 use crate::guard::guarded;
 use crate::output::{write_atomic, write_dir_atomic, write_text};
 use crate::plot;
 use crate::report::comparison::{Comparison, Summary};
 use crate::report::extended::{self, Model};
+use crate::report::reference::ReferenceComparison;
 use crate::report::sixdof::{self as sixdof_report, SixdofReport, run_sixdof};
 use crate::report::theory::{TheoryReport, solve, write_xi_csv};
 use crate::report::{check as verdict, summary};
@@ -303,8 +307,106 @@ pub fn run_all(args: &RunAllArgs) -> Result<ExitCode> {
     Ok(exit_code(failures))
 }
 
-/// `check`: compares each case and checks it against its `[check]` table.
+/// The one case of `cases` compared with the history `file`.
+fn reference_comparison(
+    cases: &[PathBuf],
+    file: &Path,
+    columns: &ColumnArgs,
+    method: impl Fn(&Case) -> Method,
+) -> Result<(PathBuf, ReferenceComparison)> {
+    let [path] = cases else {
+        bail!(
+            "--reference compares one case with one history: give one case file, got {}",
+            cases.len()
+        );
+    };
+    let case = Case::load(path)?;
+    let history = History::read(file, &columns.columns(), Window::default())?;
+    let rc = ReferenceComparison::run(&case, path, history, method(&case))?;
+    Ok((path.clone(), rc))
+}
+
+/// `run --reference FILE`: the theory against that history, into
+/// `DIR/<case name>/` (formats in [`crate::report::reference`]).
+pub fn run_reference(args: &RunArgs, file: &Path) -> Result<ExitCode> {
+    if args.t_end.is_some() || args.dt.is_some() {
+        bail!(
+            "--t-end and --dt set the 6-DOF's grid: with --reference the history's own times are used"
+        );
+    }
+    let (path, rc) =
+        reference_comparison(&args.cases, file, &args.reference.columns, |_| args.method)?;
+    let grid = rc.case.grid_with(&path, None, None)?;
+    let summary = rc.summary(&grid);
+    let dir = args.out.join(&rc.case.name);
+    write_dir_atomic(&dir, |tmp| {
+        let mut json = serde_json::to_string_pretty(&summary)?;
+        json.push('\n');
+        std::fs::write(tmp.join("summary.json"), json)?;
+        let csv = std::fs::File::create(tmp.join("history.csv"))?;
+        rc.write_history_csv(std::io::BufWriter::new(csv))?;
+        std::fs::write(
+            tmp.join("alpha_beta.svg"),
+            plot::comparison::reference_alpha_beta(&rc)?,
+        )?;
+        Ok(())
+    })
+    .with_context(|| format!("{}: cannot write the results", dir.display()))?;
+    print!("{}", summary.table());
+    Ok(ExitCode::SUCCESS)
+}
+
+/// `check --reference FILE`: the case's `[check.reference]` limits against
+/// that history.
+fn check_reference(args: &CheckArgs, file: &Path) -> Result<ExitCode> {
+    let one = guarded(&file.display().to_string(), || {
+        let (path, rc) =
+            reference_comparison(&args.cases, file, &args.reference.columns, |case| {
+                case.check
+                    .as_ref()
+                    .and_then(|c| c.reference.as_ref())
+                    .and_then(|r| r.method)
+                    .unwrap_or(args.method)
+            })?;
+        let Some(limits) = rc.case.check.as_ref().and_then(|c| c.reference.clone()) else {
+            bail!(
+                "{}: no [check.reference] table to check against",
+                path.display()
+            );
+        };
+        let grid = rc.case.grid_with(&path, None, None)?;
+        let summary = rc.summary(&grid);
+        let mut pass = true;
+        for v in verdict::reference_verdicts(&limits, &summary) {
+            println!("{}", v.line);
+            pass &= v.pass;
+        }
+        Ok(pass)
+    });
+    match one {
+        Ok(true) => {
+            println!("all 1 cases pass");
+            Ok(ExitCode::SUCCESS)
+        }
+        Ok(false) => {
+            println!("1 of 1 cases fail");
+            Ok(ExitCode::FAILURE)
+        }
+        Err(e) => {
+            println!("FAIL {}: not compared: {}", file.display(), first_line(&e));
+            eprintln!("tricyclic-compare: error: {e:#}");
+            Ok(ExitCode::FAILURE)
+        }
+    }
+}
+
+/// `check`: compares each case and checks it against its `[check]` table
+/// (or, with `--reference`, its `[check.reference]` table against that
+/// history).
 pub fn check(args: &CheckArgs) -> Result<ExitCode> {
+    if let Some(file) = &args.reference.reference {
+        return check_reference(args, file);
+    }
     let mut failed = 0;
     for path in &args.cases {
         let one = guarded(&path.display().to_string(), || {

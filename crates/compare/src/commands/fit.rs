@@ -5,6 +5,7 @@
 use super::args::FitArgs;
 use crate::case::Case;
 use crate::case::history::{Columns, History, Window};
+
 use crate::output::{write_atomic, write_text};
 use crate::plot;
 use crate::report::fit::{FitReport, fit_case, sixdof_observations};
@@ -38,11 +39,7 @@ fn window(args: &FitArgs) -> Result<Window> {
 }
 
 fn data(args: &FitArgs, case: &Case) -> Result<Data> {
-    let columns = Columns {
-        t: args.t_column.clone(),
-        alpha: args.alpha_column.clone(),
-        beta: args.beta_column.clone(),
-    };
+    let columns = args.columns.columns();
     let w = window(args)?;
     match &args.history {
         Some(path) => {

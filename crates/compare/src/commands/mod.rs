@@ -13,7 +13,7 @@ mod fit;
 
 pub use crate::guard::guarded;
 pub use args::{Cli, Command};
-pub use cases::{arms, check, run, run_all, sixdof, theory};
+pub use cases::{arms, check, run, run_all, run_reference, sixdof, theory};
 pub use fit::fit;
 
 use crate::{plot, sweep};
@@ -26,7 +26,10 @@ pub fn execute(command: Command) -> Result<ExitCode> {
     match command {
         Command::Theory(a) => theory(&a),
         Command::Sixdof(a) => sixdof(&a),
-        Command::Run(a) => run(&a.cases, &a.out, a.method, a.t_end, a.dt).map(|r| r.code),
+        Command::Run(a) => match &a.reference.reference {
+            Some(file) => run_reference(&a, file),
+            None => run(&a.cases, &a.out, a.method, a.t_end, a.dt).map(|r| r.code),
+        },
         Command::RunAll(a) => run_all(&a),
         Command::Check(a) => check(&a),
         Command::Fit(a) => fit(&a),

@@ -3,6 +3,7 @@
 
 use super::{COLORS, Frame, deg, plot_err, square_window};
 use crate::report::comparison::Comparison;
+use crate::report::reference::ReferenceComparison;
 use anyhow::Result;
 use plotters::prelude::*;
 use tricyclic::{Method, TimeGrid};
@@ -160,4 +161,34 @@ pub fn error_budget(summary: &crate::report::comparison::Summary) -> Result<Stri
         root.present().map_err(plot_err)?;
     }
     Ok(svg)
+}
+
+/// alpha against beta for a reference comparison: the theory as a line from
+/// t = 0 to the history's last time, the reference as markers.
+pub fn reference_alpha_beta(rc: &ReferenceComparison) -> Result<String> {
+    let t_last = rc.times.last().copied().unwrap_or(0.0);
+    let n = 2000;
+    let sol = rc.solution();
+    let line: Vec<(f64, f64)> = (0..=n)
+        .map(|k| deg(sol.xi(t_last * k as f64 / n as f64)))
+        .collect();
+    let marks: Vec<(f64, f64)> = rc.reference_xi.iter().map(|&z| deg(z)).collect();
+    let (xr, yr) = square_window(line.iter().chain(&marks).copied());
+    let title = format!("{}: theory against the reference", rc.case.name);
+    let frame = Frame::alpha_beta(&title, 22);
+    frame.draw(xr, yr, |chart| {
+        chart
+            .draw_series(LineSeries::new(line, COLORS[0].stroke_width(2)))
+            .map_err(plot_err)?
+            .label(format!("theory ({})", rc.method))
+            .legend(|(x, y)| {
+                PathElement::new(vec![(x, y), (x + 20, y)], COLORS[0].stroke_width(2))
+            });
+        chart
+            .draw_series(marks.iter().map(|&p| Circle::new(p, 4, COLORS[1].filled())))
+            .map_err(plot_err)?
+            .label("reference")
+            .legend(|(x, y)| Circle::new((x + 10, y), 4, COLORS[1].filled()));
+        Ok(())
+    })
 }

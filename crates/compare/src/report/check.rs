@@ -12,7 +12,8 @@
 
 use super::comparison::{MethodError, Summary};
 use super::metrics::XI_ROUNDING_RAD;
-use crate::case::{CheckSection, Limits};
+use super::reference::ReferenceSummary;
+use crate::case::{CheckSection, Limits, ReferenceLimits};
 
 /// One line of a check's outcome.
 #[derive(Debug, Clone, PartialEq)]
@@ -93,4 +94,36 @@ fn judge(
             line: format!("FAIL {name} {label} was not run"),
         }),
     }
+}
+
+/// Checks a reference comparison against `[check.reference]`: each given
+/// limit on the method's error against the history (a rel_max that is
+/// undefined fails its limit).
+pub fn reference_verdicts(limits: &ReferenceLimits, summary: &ReferenceSummary) -> Vec<Verdict> {
+    let name = &summary.case;
+    let label = format!("{} against {}", summary.method, summary.reference);
+    let Some(MethodError::Metrics(m)) = summary.error_by_method.get(&summary.method) else {
+        return vec![Verdict {
+            pass: false,
+            line: format!("FAIL {name} {label}: the method has no solution"),
+        }];
+    };
+    let mut out = Vec::new();
+    let mut one = |metric: &str, value: Option<f64>, limit: f64| {
+        let pass = value.is_some_and(|v| v <= limit);
+        let word = if pass { "PASS" } else { "FAIL" };
+        let op = if pass { "<=" } else { ">" };
+        let shown = value.map_or_else(|| "undefined".to_owned(), |v| format!("{v:.6e}"));
+        out.push(Verdict {
+            pass,
+            line: format!("{word} {name} {label} {metric} {shown} {op} {limit:e}"),
+        });
+    };
+    if let Some(limit) = limits.max_abs_deg {
+        one("max_abs_deg", Some(m.max_abs_deg), limit);
+    }
+    if let Some(limit) = limits.max_rel {
+        one("rel_max", m.rel_max, limit);
+    }
+    out
 }
