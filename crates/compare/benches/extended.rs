@@ -1,6 +1,7 @@
 //! The cost of the extended theory against the 6-DOF it is compared with:
 //! the report's Table I tricyclic case from 0 to 3 s (61 grid points),
-//! and one whole comparison (both models, every method and the budget).
+//! one whole comparison (both models, every method and the budget), and the
+//! fit of the 6-DOF's history that every comparison's summary makes.
 
 use compare::case::{Case, bridge};
 use compare::report::comparison::Comparison;
@@ -26,6 +27,13 @@ fn bench(c: &mut Criterion) {
         b.iter(|| {
             Comparison::run(black_box(&case), &file, Method::Exact, None, None).expect("runs")
         })
+    });
+    let cmp = Comparison::run(&case, &file, Method::Exact, None, None).expect("runs");
+    c.bench_function("fit_of_the_6dof_history_table1_0_to_3s", |b| {
+        b.iter(|| black_box(&cmp).fit())
+    });
+    c.bench_function("summary_table1_0_to_3s_with_the_fit", |b| {
+        b.iter(|| black_box(&cmp).summary())
     });
 }
 

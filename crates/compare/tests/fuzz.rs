@@ -960,6 +960,7 @@ fn run_mutant(m: &Mutant, root: &Path, timeout: Duration) -> Vec<Failure> {
         vec![
             vec!["theory".into(), f.clone(), "--json".into()],
             vec!["sixdof".into(), f.clone(), "--json".into()],
+            vec!["fit".into(), f.clone(), "--json".into()],
             vec!["run".into(), f.clone(), "--out".into(), o.clone()],
             vec!["check".into(), f.clone()],
         ]

@@ -171,7 +171,13 @@ fn expand(text: &str, list: &str, axes: &[String]) -> Vec<String> {
 
 /// The comma-separated column list in the README table row of `file`.
 fn row_columns<'a>(text: &'a str, file: &str) -> &'a str {
-    let prefix = format!("| `{file}` |");
+    labelled_row_columns(text, file, "")
+}
+
+/// The columns of the table row of `file` whose first cell is `file`
+/// followed by `label` (e.g. ` (with `--reference`)`).
+fn labelled_row_columns<'a>(text: &'a str, file: &str, label: &str) -> &'a str {
+    let prefix = format!("| `{file}`{label} |");
     let row = text
         .lines()
         .find(|l| l.starts_with(&prefix))
@@ -268,7 +274,9 @@ fn check_keys(text: &str, marker: &str, object: &Value) -> Vec<(String, String)>
         let inner: Vec<&Value> = keys.iter().filter_map(|k| map.get(k)).collect();
         if inner.iter().any(|v| holds_objects(v)) {
             let listed = names(row[1]);
-            if listed.is_empty() && row[1].contains("as `theory --json`") {
+            if listed.is_empty()
+                && (row[1].contains("as `theory --json`") || row[1].contains("as `fit --json`"))
+            {
                 continue; // checked by the caller
             }
             let mut found = BTreeSet::new();
@@ -347,6 +355,60 @@ fn run_files_match_the_readme() {
         structure_of(&theory),
         "summary.json's theory against theory --json"
     );
+    let fit_row = contents.iter().find(|(k, _)| k == "fit").unwrap();
+    assert!(fit_row.1.contains("as `fit --json`"));
+    let fit_out = dir.join("fit-out");
+    let fit = json_line(&ok(&run(&[
+        "fit",
+        case(CASE).to_str().unwrap(),
+        "--json",
+        "--out",
+        fit_out.to_str().unwrap(),
+    ])));
+    check_keys(&text, "Keys of `fit --json`:", &fit);
+    let top = |v: &Value| -> BTreeSet<String> { v.as_object().unwrap().keys().cloned().collect() };
+    assert_eq!(
+        top(&summary["fit"]),
+        top(&fit),
+        "summary.json's fit against fit --json"
+    );
+    let want = expand(&text, row_columns(&text, "fit.csv"), &[]);
+    assert_eq!(want, header(&fit_out.join("fit.csv")), "fit.csv");
+    std::fs::remove_dir_all(dir).unwrap();
+}
+
+#[test]
+fn reference_files_match_the_readme() {
+    let text = readme();
+    let dir = scratch("readme-reference");
+    let file = case("vaughn1968_epicyclic.toml");
+    let reference = Path::new(env!("CARGO_MANIFEST_DIR"))
+        .join("../../cases/reference/vaughn1968_appendix_a_theory.csv");
+    ok(&run(&[
+        "run",
+        file.to_str().unwrap(),
+        "--reference",
+        reference.to_str().unwrap(),
+        "--out",
+        dir.to_str().unwrap(),
+    ]));
+    let case_dir = dir.join("vaughn1968-epicyclic");
+    let label = " (with `--reference`)";
+    let want = expand(
+        &text,
+        labelled_row_columns(&text, "history.csv", label),
+        &[],
+    );
+    assert_eq!(
+        want,
+        header(&case_dir.join("history.csv")),
+        "history.csv with --reference"
+    );
+    let summary: Value =
+        serde_json::from_str(&std::fs::read_to_string(case_dir.join("summary.json")).unwrap())
+            .unwrap();
+    check_keys(&text, "Keys of the reference `summary.json`:", &summary);
+    assert!(!dir.join("summary.csv").exists());
     std::fs::remove_dir_all(dir).unwrap();
 }
 

@@ -1060,7 +1060,7 @@ fn prony(
 }
 
 #[cfg(test)]
-mod tests {
+pub(crate) mod tests {
     use super::*;
     use crate::method::Method;
     use crate::reference::{table1, table1_initial};

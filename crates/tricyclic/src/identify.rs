@@ -252,4 +252,69 @@ mod tests {
             "p Ix/I",
         );
     }
+
+    /// The noise test: Gaussian noise of 0.01 deg on each angle of
+    /// 200 points of a 3 s Table I history, 200 seeds: the true Cm_alpha
+    /// and Cm_q + Cm_alphadot lie within one propagated standard error in
+    /// 60-76 % of the fits and within two in 92-98 %.
+    #[test]
+    fn propagated_standard_errors_of_cm_alpha_and_damping_cover_the_truth() {
+        use crate::fit::tests::Gauss;
+        use crate::reference::{
+            TABLE1_AERO, TABLE1_FLIGHT, TABLE1_VEHICLE, table1, table1_initial,
+        };
+        use crate::solution::Solution;
+        let c = table1(2.0);
+        let s = Solution::new(&c, &table1_initial(), Method::Exact).unwrap();
+        let r = *s.roots();
+        let times: Vec<f64> = (0..200).map(|k| 3.0 * k as f64 / 199.0).collect();
+        let sigma = 0.01f64.to_radians();
+        let scales = Scales {
+            body: TABLE1_VEHICLE,
+            flight: TABLE1_FLIGHT,
+            lift_per_s: 0.0,
+        };
+        let options = FitOptions {
+            terms: FitTerms {
+                trim: true,
+                repose: false,
+            },
+            fit_spin: false,
+        };
+        let mut noise = Gauss::new(2026);
+        let truth = [TABLE1_AERO.cm_alpha, TABLE1_AERO.cm_q_plus_alphadot];
+        let (mut within1, mut within2) = ([0usize; 2], [0usize; 2]);
+        let fits = 200;
+        for _ in 0..fits {
+            let obs: Vec<Observation> = times
+                .iter()
+                .map(|&t| {
+                    let z = s.xi(t) + Complex64::new(noise.next(), noise.next()) * sigma;
+                    Observation::complete(t, z)
+                })
+                .collect();
+            let f = fit(&obs, TABLE1_FLIGHT.spin_rad_s, (r.m1, r.m2), options).unwrap();
+            let id = identify(&f, &scales);
+            for (n, e) in [id.cm_alpha, id.cm_q_plus_alphadot].iter().enumerate() {
+                let z = ((e.value - truth[n]) / e.se.unwrap()).abs();
+                within1[n] += usize::from(z <= 1.0);
+                within2[n] += usize::from(z <= 2.0);
+            }
+        }
+        for n in 0..2 {
+            let (p1, p2) = (
+                within1[n] as f64 / fits as f64,
+                within2[n] as f64 / fits as f64,
+            );
+            eprintln!("coefficient {n}: {p1} within 1 SE, {p2} within 2 SE");
+            assert!(
+                (0.60..=0.76).contains(&p1),
+                "coefficient {n}: {p1} within 1 SE"
+            );
+            assert!(
+                (0.92..=0.98).contains(&p2),
+                "coefficient {n}: {p2} within 2 SE"
+            );
+        }
+    }
 }

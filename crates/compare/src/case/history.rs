@@ -13,6 +13,12 @@
 //! the angle it has (a row with neither is skipped). Any other cell that is
 //! not a finite number is an error naming the file, the line and the
 //! column.
+//!
+//! A `sixdof --csv` file holds two forms of the angles: `alpha_deg`,
+//! `beta_deg` (atan2(w, u), asin(v / V)) and the total-angle form
+//! `xi_alpha_deg`, `xi_beta_deg` that the theory describes and the built-in
+//! comparison uses (docs/model.md §14). They differ at large angles, so
+//! reading a file that has both with other columns gives a note.
 
 use std::path::{Path, PathBuf};
 use thiserror::Error;
@@ -135,7 +141,14 @@ pub struct History {
     pub observations: Vec<Observation>,
     /// Each point's line in the file.
     pub lines: Vec<u64>,
+    /// Notes on the columns read (see [`TOTAL_ANGLE_COLUMNS`]).
+    pub notes: Vec<String>,
 }
+
+/// The columns of the total-angle form xi_6 of a `sixdof --csv` file, which
+/// the built-in comparison uses (docs/model.md §14). Its `alpha_deg`,
+/// `beta_deg` (atan2(w, u), asin(v / V)) differ from them at large angles.
+pub const TOTAL_ANGLE_COLUMNS: [&str; 2] = ["xi_alpha_deg", "xi_beta_deg"];
 
 impl History {
     /// Reads the history in `path`.
@@ -181,6 +194,19 @@ impl History {
                     option,
                 })
         };
+        let mut notes = Vec::new();
+        let has = |name: &str| header.iter().any(|h| h == name);
+        if has(TOTAL_ANGLE_COLUMNS[0])
+            && has(TOTAL_ANGLE_COLUMNS[1])
+            && (columns.alpha != TOTAL_ANGLE_COLUMNS[0] || columns.beta != TOTAL_ANGLE_COLUMNS[1])
+        {
+            notes.push(format!(
+                "{}: the file also has xi_alpha_deg and xi_beta_deg, the total-angle form of a 6-DOF history that the theory and the built-in comparison use (docs/model.md §14); {} and {} differ from it at large angles: to use it, give --alpha-column xi_alpha_deg --beta-column xi_beta_deg",
+                path.display(),
+                columns.alpha,
+                columns.beta
+            ));
+        }
         let it = find(&columns.t, "--t-column")?;
         let ia = find(&columns.alpha, "--alpha-column")?;
         let ib = find(&columns.beta, "--beta-column")?;
@@ -277,6 +303,7 @@ impl History {
             columns: columns.clone(),
             observations,
             lines,
+            notes,
         })
     }
 

@@ -393,7 +393,17 @@ fn check_reference(args: &CheckArgs, file: &Path) -> Result<ExitCode> {
             Ok(ExitCode::FAILURE)
         }
         Err(e) => {
-            println!("FAIL {}: not compared: {}", file.display(), first_line(&e));
+            // The case against the file, and the whole first line of why.
+            let case = args
+                .cases
+                .first()
+                .map_or_else(String::new, |c| format!("{} ", c.display()));
+            let why = format!("{e:#}");
+            println!(
+                "FAIL {case}against {}: not compared: {}",
+                file.display(),
+                why.lines().next().unwrap_or_default()
+            );
             eprintln!("tricyclic-compare: error: {e:#}");
             Ok(ExitCode::FAILURE)
         }

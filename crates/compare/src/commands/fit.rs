@@ -22,6 +22,7 @@ struct Data {
     obs: Vec<Observation>,
     lines: Option<Vec<u64>>,
     columns: Columns,
+    notes: Vec<String>,
 }
 
 fn window(args: &FitArgs) -> Result<Window> {
@@ -31,6 +32,11 @@ fn window(args: &FitArgs) -> Result<Window> {
         {
             bail!("{name} must be a finite time in s, got {v}");
         }
+    }
+    if let (Some(a), Some(b)) = (args.t_start, args.t_end)
+        && a > b
+    {
+        bail!("--t-start {a} is after --t-end {b}");
     }
     Ok(Window {
         t_start_s: args.t_start,
@@ -49,6 +55,7 @@ fn data(args: &FitArgs, case: &Case) -> Result<Data> {
                 obs: h.observations,
                 lines: Some(h.lines),
                 columns,
+                notes: h.notes,
             })
         }
         None => {
@@ -71,6 +78,7 @@ fn data(args: &FitArgs, case: &Case) -> Result<Data> {
                 obs,
                 lines: None,
                 columns,
+                notes: Vec::new(),
             })
         }
     }
@@ -82,6 +90,7 @@ pub fn fit(args: &FitArgs) -> Result<ExitCode> {
     if args.fit_spin && args.no_trim {
         bail!("--fit-spin needs the trim arm (p enters only K3 e^{{ipt}}): drop --no-trim");
     }
+    window(args)?;
     let data = data(args, &case)?;
     let options = FitOptions {
         terms: FitTerms {
@@ -104,6 +113,8 @@ pub fn fit(args: &FitArgs) -> Result<ExitCode> {
             _ => anyhow::Error::new(e).context(format!("{}: cannot fit", args.case.display())),
         }
     })?;
+    let mut report = report;
+    report.warnings.extend(data.notes);
     if let Some(dir) = &args.out {
         write_files(&report, &data.obs, dir)?;
     }

@@ -230,7 +230,7 @@ impl ReferenceComparison {
             },
         };
         let skipped = self.history.observations.len() - self.times.len();
-        let mut warnings = Vec::new();
+        let mut warnings = self.history.notes.clone();
         if skipped > 0 {
             warnings.push(format!(
                 "{skipped} points of the reference have one angle only and are left out of the error"

@@ -14,6 +14,12 @@
 //!   relative change of the coefficients per nutation period (log-log), for
 //!   the points where it exceeds 1e-9 (rounding in a constant flight).
 //!
+//! - One numeric axis, with the fit of every point's 6-DOF history
+//!   (docs/model.md §19): `fit_coefficients.svg`, the effective Cm_alpha
+//!   and Cm_q + Cm_alphadot relative to the case's (percent) against the
+//!   axis, one line per coefficient and text value: how far the 6-DOF's
+//!   motion is from the linear coefficients it was given.
+//!
 //! Failed points are left out (gaps in a line, grey cells in a map).
 
 use crate::plot::{COLORS, checked_log_range, checked_range, legend, plot_err, short};
@@ -115,6 +121,12 @@ pub fn draw(dir: &Path, method: &Method) -> Result<()> {
                 let series = one_axis_series(&table, *x, &text, &m, metric)?;
                 figure(&dir.join(format!("{metric}.svg")), || {
                     line_plot(&table.header[*x], metric, &series, mark)
+                })?;
+            }
+            let fitted = fit_series(&table, *x, &text);
+            if fitted.iter().any(|(_, p)| p.iter().any(|q| q.1.is_some())) {
+                figure(&dir.join("fit_coefficients.svg"), || {
+                    fit_plot(&table.header[*x], &fitted)
                 })?;
             }
         }
@@ -351,6 +363,111 @@ fn line_plot(x_name: &str, metric: &str, series: &Series, mark_report: bool) -> 
                 .legend(|(x, y)| PathElement::new(vec![(x, y), (x + 20, y)], BLACK));
         }
         legend(&mut chart, SeriesLabelPosition::LowerRight)?;
+        root.present().map_err(plot_err)?;
+    }
+    Ok(svg)
+}
+
+/// The fitted coefficients' relative differences (percent) against column
+/// `x`: one line per coefficient and text-axis value.
+fn fit_series(table: &Table, x: usize, text: &[usize]) -> Series {
+    let mut series: Series = Vec::new();
+    for (column, label) in [
+        ("fit_cm_alpha_rel", "Cm_alpha"),
+        ("fit_cm_q_plus_alphadot_rel", "Cm_q + Cm_alphadot"),
+    ] {
+        let Some(col) = table.col(column) else {
+            continue;
+        };
+        let mut groups: BTreeMap<String, Vec<(f64, Option<f64>)>> = BTreeMap::new();
+        for r in &table.rows {
+            let key = text
+                .iter()
+                .map(|&c| r[c].clone())
+                .collect::<Vec<_>>()
+                .join(", ");
+            groups.entry(key).or_default().push((
+                table.num(r, x).unwrap_or(f64::NAN),
+                table.num(r, col).map(|v| 100.0 * v),
+            ));
+        }
+        series.extend(groups.into_iter().map(|(k, mut v)| {
+            v.sort_by(|a, b| a.0.total_cmp(&b.0));
+            let name = if k.is_empty() {
+                label.to_owned()
+            } else {
+                format!("{label} ({k})")
+            };
+            (name, v)
+        }));
+    }
+    series
+}
+
+/// The effective coefficients' relative differences against the axis, on a
+/// linear scale (they change sign).
+fn fit_plot(x_name: &str, series: &Series) -> Result<String> {
+    let pts = || series.iter().flat_map(|(_, p)| p.iter());
+    let (x0, x1) = pts()
+        .map(|q| q.0)
+        .filter(|x| x.is_finite())
+        .fold((f64::INFINITY, f64::NEG_INFINITY), |(a, b), x| {
+            (a.min(x), b.max(x))
+        });
+    let (y0, y1) = pts()
+        .filter_map(|q| q.1)
+        .fold((0.0_f64, 0.0_f64), |(a, b), y| (a.min(y), b.max(y)));
+    let pad = 0.06 * (y1 - y0).max(1e-9);
+    let mut svg = String::new();
+    {
+        let root = SVGBackend::with_string(&mut svg, (900, 560)).into_drawing_area();
+        root.fill(&WHITE).map_err(plot_err)?;
+        let mut chart = ChartBuilder::on(&root)
+            .caption(
+                format!("fitted coefficients of the 6-DOF against {x_name}"),
+                ("sans-serif", 22),
+            )
+            .margin(16)
+            .x_label_area_size(44)
+            .y_label_area_size(80)
+            .build_cartesian_2d(checked_range(x0, x1)?, checked_range(y0 - pad, y1 + pad)?)
+            .map_err(plot_err)?;
+        chart
+            .configure_mesh()
+            .x_desc(x_name)
+            .y_desc("fitted / case - 1 (%)")
+            .y_label_formatter(&short)
+            .draw()
+            .map_err(plot_err)?;
+        chart
+            .draw_series(LineSeries::new(
+                vec![(x0, 0.0), (x1, 0.0)],
+                BLACK.stroke_width(1),
+            ))
+            .map_err(plot_err)?;
+        for (i, (name, pts)) in series.iter().enumerate() {
+            let color = COLORS[i % COLORS.len()];
+            for run in pts.split(|p| p.1.is_none()) {
+                let line: Vec<(f64, f64)> = run
+                    .iter()
+                    .map(|&(x, y)| (x, y.unwrap_or(f64::NAN)))
+                    .collect();
+                chart
+                    .draw_series(LineSeries::new(line, color.stroke_width(2)))
+                    .map_err(plot_err)?;
+            }
+            chart
+                .draw_series(
+                    pts.iter()
+                        .filter_map(|&(x, y)| y.map(|y| Circle::new((x, y), 3, color.filled()))),
+                )
+                .map_err(plot_err)?
+                .label(name.as_str())
+                .legend(move |(x, y)| {
+                    PathElement::new(vec![(x, y), (x + 20, y)], color.stroke_width(2))
+                });
+        }
+        legend(&mut chart, SeriesLabelPosition::LowerLeft)?;
         root.present().map_err(plot_err)?;
     }
     Ok(svg)
