@@ -1,14 +1,20 @@
 //! Fitting the tricyclic motion to the 6-DOF's own history recovers the
-//! coefficients the case put in (tricyclic::fit; docs/model.md §19).
+//! coefficients the case put in (tricyclic::fit, tricyclic::identify;
+//! docs/model.md §19), through the harness's own path
+//! (`compare::report::fit::fit_case`).
 
 use compare::case::{Case, bridge};
+use compare::report::extended::Model;
+use compare::report::fit::{fit_case, sixdof_observations};
 use std::path::Path;
-use tricyclic::fit::{FitOptions, FitTerms, Observation, fit};
-use tricyclic::{Method, Solution, TimeGrid};
+use tricyclic::TimeGrid;
+use tricyclic::fit::{FitOptions, FitTerms};
 
-/// The Table I vehicle at 0.5 deg, gravity off, 0-3 s: M_alpha = -I Re(m1 m2)
-/// and M_qa = I Re(m1 + m2) of the fitted roots give Cm_alpha and
-/// Cm_q + Cm_alphadot to 1e-3.
+/// The Table I vehicle at 0.5 deg, gravity off, 0-3 s: the fitted roots
+/// give Cm_alpha and Cm_q + Cm_alphadot to 1e-3 (measured: 4.4e-6 and
+/// 1.3e-5), Im(m1 + m2) = p Ix/I to 1e-4, and a Magnus coefficient below
+/// 0.01 in size (the case's is 0; measured -0.006, what the 6-DOF's
+/// kinematics leave at 0.5 deg).
 #[test]
 fn fitting_the_6dof_history_recovers_cm_alpha_and_the_damping() {
     let file = Path::new(env!("CARGO_MANIFEST_DIR"))
@@ -17,15 +23,7 @@ fn fitting_the_6dof_history_recovers_cm_alpha_and_the_damping() {
     case.initial.alpha_deg = 0.5;
     let grid = TimeGrid::new(0.0, 3.0, 0.01).unwrap();
     let run = bridge::simulation(&case).run(&grid).unwrap();
-    let obs: Vec<Observation> = run
-        .samples
-        .iter()
-        .map(|s| Observation::complete(s.t_s, s.xi))
-        .collect();
-    let c = bridge::coefficients(&case).unwrap();
-    let start = *Solution::new(&c, &bridge::initial_yaw(&case), Method::VaughnSimplified)
-        .unwrap()
-        .roots();
+    let obs = sixdof_observations(&run);
     let options = FitOptions {
         terms: FitTerms {
             trim: true,
@@ -33,20 +31,26 @@ fn fitting_the_6dof_history_recovers_cm_alpha_and_the_damping() {
         },
         fit_spin: false,
     };
-    let f = fit(&obs, case.flight.spin_rad_s, (start.m1, start.m2), options).unwrap();
-    let i = bridge::transverse_inertia(&case);
-    let q = bridge::launch_dynamic_pressure(&case);
-    let (s, d, v) = (
-        case.vehicle.reference_area,
-        case.vehicle.reference_length,
-        case.flight.speed,
-    );
-    let cm_alpha = -i * (f.m1 * f.m2).re / (q * s * d);
-    let cm_qa = i * (f.m1 + f.m2).re / (q * s * d * d / (2.0 * v));
+    let f = fit_case(&case, "6-DOF", &obs, Model::Vaughn1968, options).unwrap();
+    let c = &f.coefficients;
     eprintln!(
-        "fit: Cm_alpha {cm_alpha}, Cm_q + Cm_alphadot {cm_qa}, {} iterations, rms {:e} rad",
-        f.iterations, f.residual_rms
+        "fit: Cm_alpha {} +- {:?}, Cm_q + Cm_alphadot {} +- {:?}, {} iterations, rms {:e} deg",
+        c.cm_alpha.value,
+        c.cm_alpha.se,
+        c.cm_q_plus_alphadot.value,
+        c.cm_q_plus_alphadot.se,
+        f.iterations,
+        f.residual_rms_deg
     );
-    assert!((cm_alpha / -30.0 - 1.0).abs() < 1e-3, "{cm_alpha}");
-    assert!((cm_qa / -1400.0 - 1.0).abs() < 1e-3, "{cm_qa}");
+    assert_eq!(c.cm_alpha.case, Some(-30.0));
+    assert!(c.cm_alpha.relative_difference().unwrap().abs() < 1e-3, "{c:?}");
+    assert!(
+        c.cm_q_plus_alphadot.relative_difference().unwrap().abs() < 1e-3,
+        "{c:?}"
+    );
+    let g = &f.gyroscopic_check;
+    assert!((g.fitted / g.case - 1.0).abs() < 1e-4, "{g:?}");
+    let pb = c.cm_pbeta.unwrap();
+    assert!(pb.value.abs() < 0.01, "{pb:?}");
+    assert!(f.warnings.is_empty(), "{:?}", f.warnings);
 }
