@@ -33,21 +33,17 @@ fn fitting_the_6dof_history_recovers_cm_alpha_and_the_damping() {
     };
     let f = fit_case(&case, "6-DOF", &obs, Model::Vaughn1968, options).unwrap();
     let c = &f.coefficients;
+    let (cm_alpha, cm_qa) = (c.cm_alpha.unwrap(), c.cm_q_plus_alphadot.unwrap());
     eprintln!(
         "fit: Cm_alpha {} +- {:?}, Cm_q + Cm_alphadot {} +- {:?}, {} iterations, rms {:e} deg",
-        c.cm_alpha.value,
-        c.cm_alpha.se,
-        c.cm_q_plus_alphadot.value,
-        c.cm_q_plus_alphadot.se,
-        f.iterations,
-        f.residual_rms_deg
+        cm_alpha.value, cm_alpha.se, cm_qa.value, cm_qa.se, f.iterations, f.residual_rms_deg
     );
-    assert_eq!(c.cm_alpha.case, Some(-30.0));
-    assert!(c.cm_alpha.relative_difference().unwrap().abs() < 1e-3, "{c:?}");
+    assert_eq!(cm_alpha.case, Some(-30.0));
     assert!(
-        c.cm_q_plus_alphadot.relative_difference().unwrap().abs() < 1e-3,
+        cm_alpha.relative_difference().unwrap().abs() < 1e-3,
         "{c:?}"
     );
+    assert!(cm_qa.relative_difference().unwrap().abs() < 1e-3, "{c:?}");
     let g = &f.gyroscopic_check;
     assert!((g.fitted / g.case - 1.0).abs() < 1e-4, "{g:?}");
     let pb = c.cm_pbeta.unwrap();

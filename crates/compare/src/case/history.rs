@@ -20,8 +20,23 @@
 //! comparison uses (docs/model.md §14). They differ at large angles, so
 //! reading a file that has both with other columns gives a note.
 
+use flight::Num;
 use std::path::{Path, PathBuf};
 use thiserror::Error;
+
+/// Most characters of a cell quoted in an error.
+const QUOTED_CHARS: usize = 40;
+
+/// A cell as an error quotes it: whole up to [`QUOTED_CHARS`] characters,
+/// cut with an ellipsis beyond.
+fn quoted(text: &str) -> String {
+    if text.chars().count() <= QUOTED_CHARS {
+        text.to_owned()
+    } else {
+        let head: String = text.chars().take(QUOTED_CHARS).collect();
+        format!("{head}... ({} characters)", text.chars().count())
+    }
+}
 use tricyclic::fit::Observation;
 
 /// The names of the three columns read.
@@ -107,7 +122,7 @@ pub enum HistoryError {
         text: String,
     },
     /// Times that do not increase.
-    #[error("{}:{line}: column {column}: times must increase, got {t} after {previous}", path.display())]
+    #[error("{}:{line}: column {column}: times must increase, got {} after {}", path.display(), Num(*t), Num(*previous))]
     NotIncreasing {
         /// The file.
         path: PathBuf,
@@ -237,7 +252,7 @@ impl History {
                         line,
                         column: name.to_owned(),
                         rule,
-                        text: text.to_owned(),
+                        text: quoted(text),
                     };
                     if text.is_empty() {
                         return if required {

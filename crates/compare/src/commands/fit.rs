@@ -135,8 +135,26 @@ fn write_files(report: &FitReport, obs: &[Observation], dir: &Path) -> Result<()
     let csv = dir.join("fit.csv");
     write_atomic(&csv, |w| Ok(report.write_csv(obs, w)?))
         .with_context(|| format!("{}: cannot write", csv.display()))?;
-    let svg = plot::fit::fit(report, obs)
-        .with_context(|| format!("{}: cannot draw the fit", dir.join("fit.svg").display()))?;
-    write_text(&dir.join("fit.svg"), &svg)?;
+    // A fit that cannot be drawn (times or angles beyond what a figure
+    // shows) is a note, not a failure: fit.json and fit.csv are complete;
+    // an earlier fit.svg is removed, so that none is left stale.
+    let svg_file = dir.join("fit.svg");
+    match plot::fit::fit(report, obs) {
+        Ok(svg) => write_text(&svg_file, &svg)?,
+        Err(e) => {
+            eprintln!(
+                "tricyclic-compare: note: {}: not drawn: {e:#}",
+                svg_file.display()
+            );
+            match std::fs::remove_file(&svg_file) {
+                Err(e) if e.kind() != std::io::ErrorKind::NotFound => {
+                    return Err(e).with_context(|| {
+                        format!("{}: cannot remove the stale figure", svg_file.display())
+                    });
+                }
+                _ => {}
+            }
+        }
+    }
     Ok(())
 }

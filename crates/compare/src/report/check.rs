@@ -102,11 +102,20 @@ fn judge(
 pub fn reference_verdicts(limits: &ReferenceLimits, summary: &ReferenceSummary) -> Vec<Verdict> {
     let name = &summary.case;
     let label = format!("{} against {}", summary.method, summary.reference);
-    let Some(MethodError::Metrics(m)) = summary.error_by_method.get(&summary.method) else {
-        return vec![Verdict {
-            pass: false,
-            line: format!("FAIL {name} {label}: the method has no solution"),
-        }];
+    let m = match summary.error_by_method.get(&summary.method) {
+        Some(MethodError::Metrics(m)) => m,
+        Some(MethodError::NotApplicable { error }) => {
+            return vec![Verdict {
+                pass: false,
+                line: format!("FAIL {name} {label}: no error to check: {error}"),
+            }];
+        }
+        None => {
+            return vec![Verdict {
+                pass: false,
+                line: format!("FAIL {name} {label}: the method was not run"),
+            }];
+        }
     };
     let mut out = Vec::new();
     let mut one = |metric: &str, value: Option<f64>, limit: f64| {

@@ -307,10 +307,12 @@ impl FitColumn {
     pub fn value(self, f: &super::fit::FitReport) -> Option<f64> {
         let c = &f.coefficients;
         match self {
-            FitColumn::CmAlpha => Some(c.cm_alpha.value),
-            FitColumn::CmAlphaRel => c.cm_alpha.relative_difference(),
-            FitColumn::CmQPlusAlphadot => Some(c.cm_q_plus_alphadot.value),
-            FitColumn::CmQPlusAlphadotRel => c.cm_q_plus_alphadot.relative_difference(),
+            FitColumn::CmAlpha => c.cm_alpha.map(|v| v.value),
+            FitColumn::CmAlphaRel => c.cm_alpha.and_then(|v| v.relative_difference()),
+            FitColumn::CmQPlusAlphadot => c.cm_q_plus_alphadot.map(|v| v.value),
+            FitColumn::CmQPlusAlphadotRel => {
+                c.cm_q_plus_alphadot.and_then(|v| v.relative_difference())
+            }
             FitColumn::CmPbeta => c.cm_pbeta.map(|v| v.value),
             FitColumn::CmPbetaRel => c.cm_pbeta.and_then(|v| v.relative_difference()),
             FitColumn::ResidualRmsDeg => Some(f.residual_rms_deg),

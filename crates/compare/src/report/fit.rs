@@ -30,6 +30,7 @@
 use super::columns::{cell, opt_cell, text};
 use super::extended::Model;
 use crate::case::{Case, bridge};
+use flight::Num;
 use num_complex::Complex64;
 use serde::Serialize;
 use std::collections::BTreeMap;
@@ -97,12 +98,14 @@ pub struct Coefficient {
 }
 
 impl Coefficient {
-    fn new(e: Estimate, case: Option<f64>) -> Self {
-        Self {
+    /// The coefficient, or `None` when its value is not finite (a
+    /// degenerate fit).
+    fn new(e: Estimate, case: Option<f64>) -> Option<Self> {
+        e.value.is_finite().then(|| Self {
             value: e.value,
             se: e.se.filter(|v| v.is_finite()),
             case: case.filter(|v| v.is_finite()),
-        }
+        })
     }
 
     /// value / case - 1 (`None` when the case's value is 0 or missing).
@@ -114,13 +117,14 @@ impl Coefficient {
     }
 }
 
-/// The coefficients of the fit.
+/// The coefficients of the fit (each null where the fit does not
+/// determine it, or where it is degenerate).
 #[derive(Debug, Clone, Copy, PartialEq, Serialize)]
 pub struct Coefficients {
     /// Cm_alpha.
-    pub cm_alpha: Coefficient,
+    pub cm_alpha: Option<Coefficient>,
     /// Cm_q + Cm_alphadot.
-    pub cm_q_plus_alphadot: Coefficient,
+    pub cm_q_plus_alphadot: Option<Coefficient>,
     /// Cm_pbeta (null with p = 0).
     pub cm_pbeta: Option<Coefficient>,
     /// |Cm_delta delta| (null without the trim arm).
@@ -278,11 +282,11 @@ pub fn fit_case(
         cm_q_plus_alphadot: Coefficient::new(id.cm_q_plus_alphadot, d.map(|d| d.m_qa / rate)),
         cm_pbeta: id
             .cm_pbeta
-            .map(|e| Coefficient::new(e, d.map(|d| d.m_pb / rate))),
+            .and_then(|e| Coefficient::new(e, d.map(|d| d.m_pb / rate))),
         cm_delta_times_delta: id
             .cm_delta_times_delta
-            .map(|e| Coefficient::new(e, trim_moment.map(Complex64::norm))),
-        phi_delta_deg: id.phi_delta_rad.map(|e| {
+            .and_then(|e| Coefficient::new(e, trim_moment.map(Complex64::norm))),
+        phi_delta_deg: id.phi_delta_rad.and_then(|e| {
             Coefficient::new(
                 deg(e),
                 trim_moment
@@ -292,7 +296,7 @@ pub fn fit_case(
         }),
         path_turn_rad_s: id
             .path_turn_rad_s
-            .map(|e| Coefficient::new(e, Some(turn.gravity_rad_s))),
+            .and_then(|e| Coefficient::new(e, Some(turn.gravity_rad_s))),
     };
     let gyroscopic_check = GyroscopicCheck {
         fitted: id.gyroscopic.value,
@@ -425,8 +429,8 @@ impl FitReport {
             self.model.name(),
             self.points,
             self.angles,
-            self.t_start_s,
-            self.t_end_s
+            Num(self.t_start_s),
+            Num(self.t_end_s)
         );
         let _ = writeln!(
             s,
@@ -459,7 +463,12 @@ impl FitReport {
         let _ = writeln!(
             s,
             "  {:<4} {:>11} {:>11} {:>11} {:>11} (deg, at t = {} s)",
-            "arm", "a", "b", "magnitude", "phase", self.epoch_s
+            "arm",
+            "a",
+            "b",
+            "magnitude",
+            "phase",
+            Num(self.epoch_s)
         );
         for name in ["K1", "K2", "K3", "K0"] {
             match self.arms.get(name).copied().flatten() {
@@ -487,8 +496,8 @@ impl FitReport {
         );
         let c = &self.coefficients;
         for (name, v) in [
-            ("Cm_alpha", Some(c.cm_alpha)),
-            ("Cm_q + Cm_alphadot", Some(c.cm_q_plus_alphadot)),
+            ("Cm_alpha", c.cm_alpha),
+            ("Cm_q + Cm_alphadot", c.cm_q_plus_alphadot),
             ("Cm_pbeta", c.cm_pbeta),
             ("Cm_delta delta", c.cm_delta_times_delta),
             ("phi_delta (deg)", c.phi_delta_deg),

@@ -77,8 +77,9 @@ pub struct ReferenceSummary {
     pub skipped: usize,
     /// The chosen method's theory report.
     pub theory: TheoryReport,
-    /// The chosen method's error.
-    pub error: ErrorMetrics,
+    /// The chosen method's error (null where it is not defined: the theory
+    /// overflows at the history's times).
+    pub error: Option<ErrorMetrics>,
     /// Every method's error.
     pub error_by_method: BTreeMap<Method, MethodError>,
     /// The extended theory's error.
@@ -87,6 +88,24 @@ pub struct ReferenceSummary {
     pub fit: FitOutcome,
     /// What the reader should know.
     pub warnings: Vec<String>,
+}
+
+/// The metrics of `theory` against `reference`, or why there are none: a
+/// theory that is not finite at some time (it grows without bound before
+/// the history ends, or the history reaches back before t = 0).
+fn metrics(times: &[f64], theory: &[Complex64], reference: &[Complex64]) -> MethodError {
+    let bad = theory
+        .iter()
+        .position(|z| !(z.re.is_finite() && z.im.is_finite()));
+    match bad {
+        Some(k) => MethodError::NotApplicable {
+            error: format!(
+                "the theory is not finite at t = {} s of the reference",
+                flight::Num(times[k])
+            ),
+        },
+        None => MethodError::Metrics(ErrorMetrics::new(times, theory, reference)),
+    }
 }
 
 /// The uniform grid from 0 that holds every time in `times`, and each
@@ -194,11 +213,7 @@ impl ReferenceComparison {
             .iter()
             .map(|(&m, s)| {
                 let e = match s {
-                    Ok(sol) => MethodError::Metrics(ErrorMetrics::new(
-                        &self.times,
-                        &self.theory_xi(sol),
-                        &self.reference_xi,
-                    )),
+                    Ok(sol) => metrics(&self.times, &self.theory_xi(sol), &self.reference_xi),
                     Err(why) => MethodError::NotApplicable {
                         error: why.to_string(),
                     },
@@ -206,12 +221,9 @@ impl ReferenceComparison {
                 (m, e)
             })
             .collect();
-        // The chosen method has a solution: run fails otherwise.
-        let error = *error_by_method[&self.method]
-            .metrics()
-            .expect("the chosen method has a solution");
+        let error = error_by_method[&self.method].metrics().copied();
         let error_extended = match &self.extended {
-            Ok(xi) => MethodError::Metrics(ErrorMetrics::new(&self.times, xi, &self.reference_xi)),
+            Ok(xi) => metrics(&self.times, xi, &self.reference_xi),
             Err(e) => MethodError::NotApplicable { error: e.clone() },
         };
         let name = self.history.path.display().to_string();
@@ -342,12 +354,12 @@ impl ReferenceSummary {
                 MethodError::Metrics(e) => {
                     let _ = writeln!(
                         s,
-                        "{mark} {:<18} {:>10} {:>13.6} {:>11.6} {:>11.4}",
+                        "{mark} {:<18} {:>10} {:>13} {:>11} {:>11}",
                         name,
                         text(e.rel_max, |v| format!("{:.4}%", 100.0 * v)),
-                        e.max_abs_deg,
-                        e.rms_deg,
-                        e.t_at_max_s
+                        text(Some(e.max_abs_deg), |v| format!("{:.6}", flight::Num(v))),
+                        text(Some(e.rms_deg), |v| format!("{:.6}", flight::Num(v))),
+                        text(Some(e.t_at_max_s), |v| format!("{:.4}", flight::Num(v)))
                     );
                 }
                 MethodError::NotApplicable { error } => {
