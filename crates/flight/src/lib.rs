@@ -5,15 +5,18 @@
 //! | [`units`] | unit systems, g |
 //! | [`atmosphere`] | ISA 1976 density and speed of sound from -1 km to 20 km |
 //! | [`mach`] | coefficients tabulated against the Mach number |
+//! | [`alpha`] | the static moment coefficient tabulated against the total angle (PCHIP) |
 //! | [`grid`] | the validated uniform time grid t0 + k dt |
 //! | [`fmt`](mod@fmt) | numbers in error messages |
 
+pub mod alpha;
 pub mod atmosphere;
 pub mod fmt;
 pub mod grid;
 pub mod mach;
 pub mod units;
 
+pub use alpha::{AlphaColumn, AlphaRule, AlphaTable, AlphaTableError};
 pub use atmosphere::AtmosphereError;
 pub use fmt::{Num, NumC};
 pub use grid::{GridError, GridQuantity, MAX_POINTS, TimeGrid};

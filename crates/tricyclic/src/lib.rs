@@ -27,6 +27,7 @@
 //! | [`extended`] | the path turned by gravity and the forces: the yaw of repose K0, modified (76) | beyond the report |
 //! | [`trajectory`] | the point-mass flight the coefficients follow: drag, gravity, ISA, roll damping | beyond the report |
 //! | [`piecewise`] | the report's remedy for varying coefficients: short segments of constant ones | beyond the report |
+//! | [`quasilinear`] | beyond the small-angle limit: the static moment each mode feels at the motion's amplitude (Murphy) | beyond the report |
 //! | [`fit`] | the modes and arms that best explain a measured angle history (variable projection) | beyond the report |
 //! | [`identify`] | the coefficients a fitted motion implies, with propagated standard errors | (73)-(75) read backwards |
 //! | [`grid`] | uniform time grids t0 + k dt (from the `flight` crate) | - |
@@ -58,6 +59,7 @@ pub mod initial;
 pub mod method;
 pub mod motion;
 pub mod piecewise;
+pub mod quasilinear;
 pub mod reference;
 pub mod roots;
 pub mod solution;

@@ -1,0 +1,414 @@
+//! The static moment coefficient tabulated against the total angle of
+//! attack, Cm(alpha_t), as aerodynamic databases give it (docs/model.md
+//! §11.2).
+//!
+//! An [`AlphaTable`] holds angles from 0, strictly increasing, up to at most
+//! 90 deg, and Cm at each, with Cm(0) = 0 (a symmetric body has no moment at
+//! zero angle). Between the angles it interpolates by the monotone
+//! piecewise cubic Hermite interpolant of Fritsch and Carlson (PCHIP, as
+//! in SciPy's `PchipInterpolator`): the slopes at the nodes are the
+//! weighted harmonic means of the neighbouring secant slopes (0 where they
+//! differ in sign), so the curve is continuous with a continuous slope, and
+//! monotone wherever the data are, without the overshoot of a cubic spline.
+//! The end slopes use the three-point formula, clipped the same way.
+//! Beyond the last angle Cm keeps its last value.
+//!
+//! Both models read it: the 6-DOF's static moment is Cm(alpha_t) q'S d,
+//! and the theory's slope is Cm(delta)/delta (its linear forms take the
+//! slope at 0, [`AlphaTable::slope_at_zero`]).
+
+use crate::fmt::Num;
+use serde::{Deserialize, Serialize};
+use std::fmt;
+
+/// A rule an alpha table breaks.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum AlphaRule {
+    /// At least two angles.
+    MinPoints,
+    /// The first angle is 0.
+    StartsAtZero,
+    /// The angles increase strictly.
+    Increasing,
+    /// No angle above 90 deg.
+    AtMost90,
+    /// Every value is finite.
+    Finite,
+    /// As many Cm values as angles.
+    Length,
+    /// Cm(0) = 0.
+    ZeroAtZero,
+}
+
+impl AlphaRule {
+    /// The rule, phrased to follow "must be".
+    pub fn phrase(self) -> &'static str {
+        match self {
+            AlphaRule::MinPoints => "at least 2 angles long",
+            AlphaRule::StartsAtZero => "0 at its first entry (the table starts at alpha_t = 0)",
+            AlphaRule::Increasing => "greater than the angle before it (strictly increasing)",
+            AlphaRule::AtMost90 => "at most 90 deg",
+            AlphaRule::Finite => "finite",
+            AlphaRule::Length => "as long as alpha_deg",
+            AlphaRule::ZeroAtZero => "0 at alpha_t = 0 (a symmetric body has no moment there)",
+        }
+    }
+}
+
+impl fmt::Display for AlphaRule {
+    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        f.write_str(self.phrase())
+    }
+}
+
+/// Which list of the table.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum AlphaColumn {
+    /// `alpha_deg`.
+    AlphaDeg,
+    /// `cm`.
+    Cm,
+}
+
+impl AlphaColumn {
+    /// The name in case files.
+    pub fn name(self) -> &'static str {
+        match self {
+            AlphaColumn::AlphaDeg => "alpha_deg",
+            AlphaColumn::Cm => "cm",
+        }
+    }
+}
+
+/// Why a table is refused: the list, the entry (from 0; `None` for the list
+/// as a whole), the rule and the offending value.
+#[derive(Debug, Clone, PartialEq, thiserror::Error)]
+#[error("{}{} must be {rule}, got {}", column.name(), index.map_or(String::new(), |i| format!("[{i}]")), Num(*value))]
+pub struct AlphaTableError {
+    /// The list.
+    pub column: AlphaColumn,
+    /// The entry.
+    pub index: Option<usize>,
+    /// The rule.
+    pub rule: AlphaRule,
+    /// The value (the length for a length rule).
+    pub value: f64,
+}
+
+/// Cm against the total angle: always valid (module docs).
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+#[serde(try_from = "AlphaTableData", into = "AlphaTableData")]
+pub struct AlphaTable {
+    /// The angles (rad).
+    alpha: Vec<f64>,
+    /// Cm at each.
+    cm: Vec<f64>,
+    /// dCm/dalpha at each (per rad).
+    slope: Vec<f64>,
+    /// The angles as given (deg), for serialization.
+    alpha_deg: Vec<f64>,
+}
+
+/// The serialized form of an [`AlphaTable`].
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+pub struct AlphaTableData {
+    /// The angles (deg).
+    pub alpha_deg: Vec<f64>,
+    /// Cm at each.
+    pub cm: Vec<f64>,
+}
+
+impl TryFrom<AlphaTableData> for AlphaTable {
+    type Error = AlphaTableError;
+    fn try_from(d: AlphaTableData) -> Result<Self, Self::Error> {
+        AlphaTable::new(d.alpha_deg, d.cm)
+    }
+}
+
+impl From<AlphaTable> for AlphaTableData {
+    fn from(t: AlphaTable) -> Self {
+        AlphaTableData {
+            alpha_deg: t.alpha_deg,
+            cm: t.cm,
+        }
+    }
+}
+
+fn refuse<T>(
+    column: AlphaColumn,
+    index: Option<usize>,
+    rule: AlphaRule,
+    value: f64,
+) -> Result<T, AlphaTableError> {
+    Err(AlphaTableError {
+        column,
+        index,
+        rule,
+        value,
+    })
+}
+
+/// The PCHIP slope at an interior node from the secants on either side
+/// (widths h0, h1, slopes s0, s1): 0 where they differ in sign, their
+/// weighted harmonic mean otherwise.
+fn interior_slope(h0: f64, s0: f64, h1: f64, s1: f64) -> f64 {
+    if s0 * s1 <= 0.0 {
+        return 0.0;
+    }
+    let (w1, w2) = (2.0 * h1 + h0, h1 + 2.0 * h0);
+    (w1 + w2) / (w1 / s0 + w2 / s1)
+}
+
+/// The PCHIP end slope from the first two secants (widths h0, h1, slopes s0,
+/// s1): the three-point estimate, set to 0 when its sign is not s0's and
+/// limited to 3 s0 when the secants change sign.
+fn end_slope(h0: f64, s0: f64, h1: f64, s1: f64) -> f64 {
+    let d = ((2.0 * h0 + h1) * s0 - h0 * s1) / (h0 + h1);
+    if d * s0 <= 0.0 {
+        0.0
+    } else if s0 * s1 <= 0.0 && d.abs() > 3.0 * s0.abs() {
+        3.0 * s0
+    } else {
+        d
+    }
+}
+
+impl AlphaTable {
+    /// Checks and builds a table from angles (deg) and Cm values.
+    pub fn new(alpha_deg: Vec<f64>, cm: Vec<f64>) -> Result<Self, AlphaTableError> {
+        use AlphaColumn::{AlphaDeg, Cm};
+        for (k, &a) in alpha_deg.iter().enumerate() {
+            if !a.is_finite() {
+                return refuse(AlphaDeg, Some(k), AlphaRule::Finite, a);
+            }
+            if k == 0 && a != 0.0 {
+                return refuse(AlphaDeg, Some(0), AlphaRule::StartsAtZero, a);
+            }
+            if k > 0 && a <= alpha_deg[k - 1] {
+                return refuse(AlphaDeg, Some(k), AlphaRule::Increasing, a);
+            }
+            if a > 90.0 {
+                return refuse(AlphaDeg, Some(k), AlphaRule::AtMost90, a);
+            }
+        }
+        if alpha_deg.len() < 2 {
+            return refuse(AlphaDeg, None, AlphaRule::MinPoints, alpha_deg.len() as f64);
+        }
+        if cm.len() != alpha_deg.len() {
+            return refuse(Cm, None, AlphaRule::Length, cm.len() as f64);
+        }
+        for (k, &c) in cm.iter().enumerate() {
+            if !c.is_finite() {
+                return refuse(Cm, Some(k), AlphaRule::Finite, c);
+            }
+        }
+        if cm[0] != 0.0 {
+            return refuse(Cm, Some(0), AlphaRule::ZeroAtZero, cm[0]);
+        }
+        let alpha: Vec<f64> = alpha_deg.iter().map(|a| a.to_radians()).collect();
+        let n = alpha.len();
+        let h: Vec<f64> = alpha.windows(2).map(|w| w[1] - w[0]).collect();
+        let s: Vec<f64> = (0..n - 1).map(|k| (cm[k + 1] - cm[k]) / h[k]).collect();
+        let slope = if n == 2 {
+            vec![s[0], s[0]]
+        } else {
+            let mut d = vec![0.0; n];
+            d[0] = end_slope(h[0], s[0], h[1], s[1]);
+            d[n - 1] = end_slope(h[n - 2], s[n - 2], h[n - 3], s[n - 3]);
+            for k in 1..n - 1 {
+                d[k] = interior_slope(h[k - 1], s[k - 1], h[k], s[k]);
+            }
+            d
+        };
+        Ok(Self {
+            alpha,
+            cm,
+            slope,
+            alpha_deg,
+        })
+    }
+
+    /// The angles (deg).
+    pub fn alpha_deg(&self) -> &[f64] {
+        &self.alpha_deg
+    }
+
+    /// The Cm values.
+    pub fn cm_values(&self) -> &[f64] {
+        &self.cm
+    }
+
+    /// The last angle (rad).
+    pub fn alpha_max_rad(&self) -> f64 {
+        self.alpha[self.alpha.len() - 1]
+    }
+
+    /// dCm/dalpha at 0 (per rad): the slope the linear theories use.
+    pub fn slope_at_zero(&self) -> f64 {
+        self.slope[0]
+    }
+
+    /// Cm at total angle `alpha_rad` (>= 0; the last value beyond the
+    /// table). Does not allocate.
+    #[inline]
+    pub fn cm(&self, alpha_rad: f64) -> f64 {
+        let n = self.alpha.len();
+        if alpha_rad >= self.alpha[n - 1] {
+            return self.cm[n - 1];
+        }
+        if alpha_rad <= 0.0 {
+            return 0.0;
+        }
+        // The interval [alpha_k, alpha_{k+1}] holding alpha_rad.
+        let k = self.alpha.partition_point(|&a| a <= alpha_rad) - 1;
+        let h = self.alpha[k + 1] - self.alpha[k];
+        let t = (alpha_rad - self.alpha[k]) / h;
+        let (y0, y1) = (self.cm[k], self.cm[k + 1]);
+        let (d0, d1) = (self.slope[k] * h, self.slope[k + 1] * h);
+        let t2 = t * t;
+        let t3 = t2 * t;
+        (2.0 * t3 - 3.0 * t2 + 1.0) * y0
+            + (t3 - 2.0 * t2 + t) * d0
+            + (-2.0 * t3 + 3.0 * t2) * y1
+            + (t3 - t2) * d1
+    }
+
+    /// Cm(alpha) / alpha (per rad), the slope of the secant from 0: the
+    /// static moment's effective slope at that angle; its limit, the slope at
+    /// 0, at alpha = 0.
+    #[inline]
+    pub fn cm_over_alpha(&self, alpha_rad: f64) -> f64 {
+        // Within the first interval Cm(alpha)/alpha is the Hermite cubic
+        // divided by alpha, which with Cm(0) = 0 is a quadratic in t: exact,
+        // and free of the 0/0 at alpha = 0. With y0 = 0,
+        // Cm = h t [d0 + (3 y1 - 2 d0 - d1) t + (d0 + d1 - 2 y1) t^2] / h
+        // (d0, d1 the slopes times h).
+        let h = self.alpha[1];
+        if alpha_rad < h {
+            let t = alpha_rad.max(0.0) / h;
+            let (y1, d0, d1) = (self.cm[1], self.slope[0] * h, self.slope[1] * h);
+            return (d0 + (3.0 * y1 - 2.0 * d0 - d1) * t + (d0 + d1 - 2.0 * y1) * t * t) / h;
+        }
+        self.cm(alpha_rad) / alpha_rad
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    /// Samples of Cm = -30 alpha + 40 alpha^3 (per rad) every 2 deg to 30.
+    fn cubic_table() -> AlphaTable {
+        let alpha: Vec<f64> = (0..=15).map(|k| 2.0 * k as f64).collect();
+        let cm = alpha
+            .iter()
+            .map(|a: &f64| {
+                let r = a.to_radians();
+                -30.0 * r + 40.0 * r * r * r
+            })
+            .collect();
+        AlphaTable::new(alpha, cm).unwrap()
+    }
+
+    /// The interpolant passes through the data, keeps the slope continuous,
+    /// and follows a smooth monotone law between the nodes to 2e-3 of it
+    /// (Cm there is about -4; the error grows towards the law's minimum at
+    /// 28.6 deg, where PCHIP flattens, as it does at every extremum of the
+    /// data, so the check stops at 24 deg).
+    #[test]
+    fn pchip_interpolates_a_smooth_law_with_a_continuous_slope() {
+        let t = cubic_table();
+        for (a, c) in t.alpha_deg().iter().zip(t.cm_values()) {
+            assert!((t.cm(a.to_radians()) - c).abs() < 1e-14);
+        }
+        let law = |r: f64| -30.0 * r + 40.0 * r * r * r;
+        let mut worst = 0.0_f64;
+        for k in 0..=2400 {
+            let r = (24.0 * k as f64 / 2400.0).to_radians();
+            worst = worst.max((t.cm(r) - law(r)).abs());
+        }
+        assert!(worst < 2e-3, "{worst}");
+        // The slope is continuous at an interior node.
+        let node = 10f64.to_radians();
+        let h = 1e-7;
+        let left = (t.cm(node) - t.cm(node - h)) / h;
+        let right = (t.cm(node + h) - t.cm(node)) / h;
+        assert!((left - right).abs() < 1e-4, "{left} {right}");
+        // The slope at 0 is close to the law's -30, and Cm/alpha tends to it.
+        assert!(
+            (t.slope_at_zero() + 30.0).abs() < 0.2,
+            "{}",
+            t.slope_at_zero()
+        );
+        assert!((t.cm_over_alpha(0.0) - t.slope_at_zero()).abs() < 1e-12);
+        let r = 1e-9;
+        assert!((t.cm_over_alpha(r) - t.cm(r) / r).abs() < 1e-6);
+    }
+
+    /// Monotone data give a monotone curve (no overshoot between nodes).
+    #[test]
+    fn monotone_data_give_a_monotone_curve() {
+        let t = AlphaTable::new(
+            vec![0.0, 5.0, 10.0, 30.0, 60.0],
+            vec![0.0, -1.0, -1.1, -1.1, -3.0],
+        )
+        .unwrap();
+        let mut last = 0.0;
+        for k in 0..=6000 {
+            let c = t.cm((60.0 * k as f64 / 6000.0).to_radians());
+            assert!(c <= last + 1e-15, "{c} after {last}");
+            last = c;
+        }
+        assert_eq!(t.cm(80f64.to_radians()), -3.0);
+    }
+
+    /// Every bad table is one error naming the list, the entry and the rule.
+    #[test]
+    fn bad_tables_name_the_list_the_entry_and_the_rule() {
+        let cases: [(Vec<f64>, Vec<f64>, &str); 7] = [
+            (
+                vec![1.0, 2.0],
+                vec![0.0, 1.0],
+                "alpha_deg[0] must be 0 at its first entry",
+            ),
+            (
+                vec![0.0, 5.0, 5.0],
+                vec![0.0, 1.0, 2.0],
+                "alpha_deg[2] must be greater",
+            ),
+            (
+                vec![0.0, 10.0, 5.0],
+                vec![0.0, 1.0, 2.0],
+                "alpha_deg[2] must be greater",
+            ),
+            (
+                vec![0.0, 95.0],
+                vec![0.0, 1.0],
+                "alpha_deg[1] must be at most 90 deg",
+            ),
+            (
+                vec![0.0, 5.0],
+                vec![0.0],
+                "cm must be as long as alpha_deg, got 1",
+            ),
+            (
+                vec![0.0, 5.0],
+                vec![0.1, 1.0],
+                "cm[0] must be 0 at alpha_t = 0",
+            ),
+            (
+                vec![0.0, f64::NAN],
+                vec![0.0, 1.0],
+                "alpha_deg[1] must be finite",
+            ),
+        ];
+        for (a, c, want) in cases {
+            let e = AlphaTable::new(a, c).unwrap_err().to_string();
+            assert!(e.starts_with(want), "{e}");
+        }
+        let e = AlphaTable::new(vec![0.0, 5.0], vec![0.0, f64::NAN]).unwrap_err();
+        assert_eq!(e.to_string(), "cm[1] must be finite, got NaN");
+        let e = AlphaTable::new(vec![0.0], vec![0.0]).unwrap_err();
+        assert!(e.to_string().starts_with("alpha_deg must be at least 2"));
+    }
+}

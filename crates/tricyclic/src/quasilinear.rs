@@ -1,0 +1,243 @@
+//! Beyond the small-angle limit: the quasi-linear static moment, after
+//! C. H. Murphy (BRL, 1957), that lets each arm of the motion feel the
+//! static moment at the amplitude of the motion (docs/model.md §21).
+//!
+//! With the static moment M = M_alpha(delta) delta along the total angle
+//! delta, an epicyclic motion xi = K1 e^{i phi1} + K2 e^{i phi2} has
+//! delta = |K_j + K_k e^{i psi}| with psi = phi_k - phi_j the relative phase.
+//! The moment's component at mode j's phase, per unit K_j, averaged over
+//! psi, is the slope that mode feels:
+//!
+//! ```text
+//! M_j = (1/2 pi) \int_0^{2 pi} M_alpha(|K_j + K_k e^{i psi}|) (1 + (K_k/K_j) cos psi) d psi
+//! ```
+//!
+//! (the moment M_alpha(delta) (K_j + K_k e^{i psi}) e^{i phi_j}, projected on
+//! e^{i phi_j}, is M_alpha(delta) (K_j + K_k cos psi)). For a cubic,
+//! M_alpha(delta) = M_alpha (1 + k delta^2) with delta^2 = K_j^2 + K_k^2 +
+//! 2 K_j K_k cos psi, the average of (1 + k delta^2)(1 + (K_k/K_j) cos psi)
+//! is 1 + k (K_j^2 + K_k^2) + k 2 K_j K_k (K_k/K_j) / 2, so
+//!
+//! ```text
+//! M_j = M_alpha (1 + k (K_j^2 + 2 K_k^2)),
+//! ```
+//!
+//! used in closed form. Otherwise (the sine law, whose moment is
+//! Cm_alpha(delta) sin(delta), and tables of Cm(delta)) the trapezoid rule
+//! on the period, which converges faster than any power for a smooth
+//! periodic integrand: the nodes are doubled from 8 until two estimates
+//! agree to 1e-14 of the slope (1e-11 for a table, whose interpolant has a
+//! continuous slope only), at most 4096. Below K_j = 1e-3 K_k the weight
+//! K_k/K_j would cost digits, and the average is taken in its form
+//! integrated by parts, <M_alpha(delta)> + K_k^2 <M_alpha'(delta) sin^2 psi /
+//! delta>, which tends to M_alpha(K_k) + K_k M_alpha'(K_k)/2 as K_j -> 0.
+//!
+//! The slope here is the static moment coefficient's, Cm(delta)/delta; the
+//! caller scales it by q'S d.
+
+use flight::AlphaTable;
+
+/// How the static moment's slope Cm(delta)/delta varies with the total
+/// angle delta. The default is linear: the slope is Cm_alpha at every angle.
+#[derive(Debug, Clone, PartialEq, Default)]
+pub struct StaticMoment {
+    /// Cm_alpha3 (per rad^3): the slope is Cm_alpha + Cm_alpha3 delta^2.
+    pub cm_alpha3: f64,
+    /// The sine law: the moment is that slope times sin(delta) rather than
+    /// delta, so the slope is multiplied by sin(delta)/delta.
+    pub sine: bool,
+    /// A table of Cm(delta), in place of both: the slope is Cm(delta)/delta.
+    pub table: Option<AlphaTable>,
+}
+
+/// Smallest and largest numbers of quadrature nodes.
+const NODES: (usize, usize) = (8, 4096);
+
+/// sin(x)/x, exact to rounding near 0.
+fn sinc(x: f64) -> f64 {
+    if x.abs() < 1e-4 {
+        1.0 - x * x / 6.0
+    } else {
+        x.sin() / x
+    }
+}
+
+impl StaticMoment {
+    /// Whether the slope is the same at every angle (the linear theory is
+    /// then the whole story).
+    pub fn is_linear(&self) -> bool {
+        self.table.is_none() && self.cm_alpha3 == 0.0 && !self.sine
+    }
+
+    /// Cm(delta)/delta (per rad) at total angle `delta` (rad), with
+    /// `cm_alpha0` the slope at 0 (ignored with a table, which has its own).
+    pub fn slope(&self, cm_alpha0: f64, delta: f64) -> f64 {
+        if let Some(t) = &self.table {
+            return t.cm_over_alpha(delta.abs());
+        }
+        let s = cm_alpha0 + self.cm_alpha3 * delta * delta;
+        if self.sine { s * sinc(delta) } else { s }
+    }
+
+    /// The slopes the nutation and precession modes feel (module docs), for
+    /// arm sizes `k1` and `k2` (rad).
+    pub fn effective(&self, cm_alpha0: f64, k1: f64, k2: f64) -> [f64; 2] {
+        if self.is_linear() {
+            return [cm_alpha0, cm_alpha0];
+        }
+        if self.table.is_none() && !self.sine {
+            let c3 = self.cm_alpha3;
+            return [
+                cm_alpha0 + c3 * (k1 * k1 + 2.0 * k2 * k2),
+                cm_alpha0 + c3 * (k2 * k2 + 2.0 * k1 * k1),
+            ];
+        }
+        let tol = if self.table.is_some() { 1e-11 } else { 1e-14 };
+        let h = |d: f64| self.slope(cm_alpha0, d);
+        [mode_average(&h, k1, k2, tol), mode_average(&h, k2, k1, tol)]
+    }
+}
+
+/// (1/2 pi) \int h(|kj + kk e^{i psi}|) (1 + (kk/kj) cos psi) d psi for arm
+/// sizes kj, kk >= 0, by the trapezoid rule with the nodes doubled until two
+/// estimates agree to `tol` of the result's size (module docs).
+pub fn mode_average(h: &dyn Fn(f64) -> f64, kj: f64, kk: f64, tol: f64) -> f64 {
+    let (kj, kk) = (kj.abs(), kk.abs());
+    if kk == 0.0 || !(kj.is_finite() && kk.is_finite()) {
+        return h(kj);
+    }
+    // Integrated by parts, (kk/kj) \int h(delta) cos psi = kk^2 \int
+    // h'(delta) sin^2 psi / delta, free of 1/kj: below kj = 1e-3 kk, where
+    // the direct form would lose digits to the weight kk/kj, this form is
+    // used, with h' by central differences.
+    let f: Box<dyn Fn(f64) -> f64> = if kj < 1e-3 * kk {
+        Box::new(move |psi: f64| {
+            let (s, c) = psi.sin_cos();
+            let delta = (kj * kj + kk * kk + 2.0 * kj * kk * c).max(0.0).sqrt();
+            let e = 1e-5 * delta.max(1e-300);
+            let dh = (h(delta + e) - h(delta - e)) / (2.0 * e);
+            h(delta) + kk * kk * dh * s * s / delta
+        })
+    } else {
+        let ratio = kk / kj;
+        Box::new(move |psi: f64| {
+            let c = psi.cos();
+            let delta = (kj * kj + kk * kk + 2.0 * kj * kk * c).max(0.0).sqrt();
+            h(delta) * (1.0 + ratio * c)
+        })
+    };
+    // The integrand is even in psi: the trapezoid rule on [0, 2 pi) with n
+    // nodes is the mean over psi = 2 pi m / n, m = 0..n, of which the nodes
+    // in (pi, 2 pi) mirror those in (0, pi).
+    let mut n = NODES.0;
+    let mut sum = {
+        let step = std::f64::consts::TAU / n as f64;
+        (0..n).map(|m| f(step * m as f64)).sum::<f64>()
+    };
+    let mut estimate = sum / n as f64;
+    while n < NODES.1 {
+        // Doubling adds the midpoints.
+        let step = std::f64::consts::TAU / (2 * n) as f64;
+        sum += (0..n).map(|m| f(step * (2 * m + 1) as f64)).sum::<f64>();
+        n *= 2;
+        let next = sum / n as f64;
+        let converged = (next - estimate).abs() <= tol * next.abs().max(1e-300);
+        estimate = next;
+        if converged {
+            break;
+        }
+    }
+    estimate
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    /// The quadrature against the cubic's closed form, for arms of every
+    /// relative size: 1e-12 (to 1e-9 for an arm 1e-7 of the other, in the
+    /// form integrated by parts).
+    #[test]
+    fn quadrature_matches_the_cubic_closed_form() {
+        let m = StaticMoment {
+            cm_alpha3: 150.0,
+            ..StaticMoment::default()
+        };
+        for (k1, k2) in [
+            (0.1, 0.05),
+            (0.05, 0.1),
+            (0.2, 0.2),
+            (0.3, 1e-3),
+            (3e-4, 0.2),
+            (0.17, 0.0),
+        ] {
+            let closed = m.effective(-30.0, k1, k2);
+            let h = |d: f64| m.slope(-30.0, d);
+            for (j, (kj, kk)) in [(k1, k2), (k2, k1)].into_iter().enumerate() {
+                let q = mode_average(&h, kj, kk, 1e-15);
+                let tol = if kj < 1e-3 * kk { 1e-9 } else { 1e-12 };
+                assert!(
+                    (q - closed[j]).abs() <= tol * closed[j].abs(),
+                    "K = ({kj}, {kk}): {q} vs {}",
+                    closed[j]
+                );
+            }
+        }
+        let tiny = m.effective(-30.0, 2e-8, 0.2);
+        let h = |d: f64| m.slope(-30.0, d);
+        let q = mode_average(&h, 2e-8, 0.2, 1e-15);
+        assert!(
+            (q - tiny[0]).abs() <= 1e-9 * tiny[0].abs(),
+            "{q} vs {}",
+            tiny[0]
+        );
+    }
+
+    /// The sine law's average against a brute-force midpoint sum of 200,000
+    /// points, and its small-amplitude limit Cm_alpha (1 - (K_j^2 + 2 K_k^2)/6),
+    /// the cubic closed form with k = -1/6.
+    #[test]
+    fn sine_law_average_is_its_integral_and_tends_to_the_cubic_form() {
+        let m = StaticMoment {
+            sine: true,
+            ..StaticMoment::default()
+        };
+        let (kj, kk) = (0.3, 0.2);
+        let h = |d: f64| m.slope(-30.0, d);
+        let n = 200_000;
+        let brute: f64 = (0..n)
+            .map(|i| {
+                let psi = std::f64::consts::TAU * (i as f64 + 0.5) / n as f64;
+                let d = (kj * kj + kk * kk + 2.0 * kj * kk * psi.cos()).sqrt();
+                h(d) * (1.0 + kk / kj * psi.cos())
+            })
+            .sum::<f64>()
+            / n as f64;
+        let q = m.effective(-30.0, kj, kk)[0];
+        assert!((q - brute).abs() < 1e-10 * brute.abs(), "{q} vs {brute}");
+        let (a, b) = (0.01, 0.005);
+        let small = m.effective(-30.0, a, b);
+        let cubic = -30.0 * (1.0 - (a * a + 2.0 * b * b) / 6.0);
+        assert!(
+            (small[0] - cubic).abs() < 1e-7 * 30.0,
+            "{} vs {cubic}",
+            small[0]
+        );
+    }
+
+    /// A linear moment is the same for both modes at every amplitude; a mode
+    /// of size 0 feels the limit h(K_k) + K_k h'(K_k)/2.
+    #[test]
+    fn linear_moment_and_the_limit_of_a_vanishing_arm() {
+        let linear = StaticMoment::default();
+        assert_eq!(linear.effective(-30.0, 0.3, 0.1), [-30.0, -30.0]);
+        let m = StaticMoment {
+            cm_alpha3: 100.0,
+            ..StaticMoment::default()
+        };
+        // h = -30 + 100 d^2: h(kk) + kk h'(kk)/2 = -30 + 200 kk^2 = the closed form at kj = 0.
+        let h = |d: f64| m.slope(-30.0, d);
+        let limit = mode_average(&h, 0.0, 0.1, 1e-15);
+        assert!((limit - (-30.0 + 2.0)).abs() < 1e-8, "{limit}");
+    }
+}
