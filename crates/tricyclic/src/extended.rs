@@ -174,6 +174,47 @@ impl TurningSolution {
         Ok(Self { solution, k0 })
     }
 
+    /// The quasi-linear solution from xi(0) = `xi0`, xi'(0) = `xi0_dot`
+    /// (docs/model.md §21): the nutation root of the modified (76) of
+    /// `nutation`, the precession root of that of `precession` (each mode
+    /// with its own static slope), and the trim arm and the yaw of repose of
+    /// `mean` (the mean of the two slopes); exact roots.
+    pub fn quasi_linear(
+        nutation: &Coefficients,
+        precession: &Coefficients,
+        mean: &Coefficients,
+        xi0: Complex64,
+        xi0_dot: Complex64,
+        turn: PathTurn,
+    ) -> Result<Self> {
+        finite(Quantity::Gravity, turn.gravity_rad_s)?;
+        finite(Quantity::Gravity, turn.gravity_rate)?;
+        let modified = turn.coefficients(mean)?;
+        let k0 = turn.repose(mean);
+        if !(k0.re.is_finite() && k0.im.is_finite()) {
+            return Err(crate::error::TricyclicError::InvalidInput {
+                quantity: Quantity::Gravity,
+                rule: "0 when the body has no static stiffness (N2 + N1 L = 0)",
+                value: turn.gravity_rad_s,
+            });
+        }
+        let roots = crate::roots::Roots {
+            m1: crate::roots::Roots::exact(&turn.coefficients(nutation)?).m1,
+            m2: crate::roots::Roots::exact(&turn.coefficients(precession)?).m2,
+        };
+        let p = mean.p();
+        let k3 = crate::arms::trim_arm(&crate::roots::Roots::exact(&modified), modified.n3(), p)?;
+        let y0 = xi0 - k0;
+        let shifted = InitialYaw {
+            alpha_rad: y0.im,
+            beta_rad: y0.re,
+            alpha_dot_rad_s: xi0_dot.im,
+            beta_dot_rad_s: xi0_dot.re,
+        };
+        let solution = Solution::from_roots(roots, k3, p, &shifted)?;
+        Ok(Self { solution, k0 })
+    }
+
     /// xi'(t) (rad/s).
     pub fn rate(&self, t_s: f64) -> Complex64 {
         self.solution.xi_derivative(t_s, 1)

@@ -21,6 +21,8 @@ use crate::error::Result;
 use crate::extended::{PathTurn, TurningSolution};
 use crate::initial::InitialYaw;
 use crate::method::Method;
+use crate::quasilinear::StaticMoment;
+use crate::roots::Roots;
 use crate::trajectory::{FlightState, PointMass};
 use flight::TimeGrid;
 use num_complex::Complex64;
@@ -32,6 +34,67 @@ pub struct PiecewiseRun {
     pub xi: Vec<Complex64>,
     /// The flight at each grid point.
     pub flight: Vec<FlightState>,
+    /// The roots of the first and of the last segment: the effective modes
+    /// at the start and at the end of the run (`None` on a one-point grid).
+    pub modes: Option<(Roots, Roots)>,
+}
+
+/// The quasi-linear static moment in the piecewise scheme (docs/model.md
+/// §21): each segment's modes take the slopes [`StaticMoment::effective`]
+/// gives at the arm sizes of the segment's start (at t = 0, the fixed point
+/// of slopes and arms), and its arms are solved from (xi, xi') with those
+/// roots ([`TurningSolution::quasi_linear`]).
+pub struct Nonlinear<'a> {
+    /// How the static slope varies with the total angle.
+    pub moment: &'a StaticMoment,
+    /// q'S d and the linear slope Cm_alpha at a flight state (the scale
+    /// from a slope to M_alpha, and the slope `conditions` used).
+    pub scale: &'a dyn Fn(&FlightState) -> Result<(f64, f64)>,
+}
+
+/// Most iterations of the fixed point at t = 0.
+const FIXED_POINT_ITERATIONS: usize = 100;
+
+/// `c` with the static slope `cm` in place of `cm0` (scale `qsd`).
+fn with_slope(c: &Coefficients, qsd: f64, cm0: f64, cm: f64) -> Result<Coefficients> {
+    if cm == cm0 {
+        return Ok(*c);
+    }
+    let d = c.derivatives();
+    Coefficients::new(DimensionalDerivatives {
+        m_alpha: d.m_alpha + (cm - cm0) * qsd,
+        ..*d
+    })
+}
+
+/// One quasi-linear segment from (xi, rate) with the arm sizes `sizes`
+/// (|K1|, |K2|, rad).
+#[allow(clippy::too_many_arguments)]
+fn quasi_linear_segment(
+    c: &Coefficients,
+    qsd: f64,
+    cm0: f64,
+    moment: &StaticMoment,
+    xi: Complex64,
+    rate: Complex64,
+    turn: PathTurn,
+    sizes: (f64, f64),
+) -> Result<TurningSolution> {
+    let [s1, s2] = moment.effective(cm0, sizes.0, sizes.1);
+    TurningSolution::quasi_linear(
+        &with_slope(c, qsd, cm0, s1)?,
+        &with_slope(c, qsd, cm0, s2)?,
+        &with_slope(c, qsd, cm0, 0.5 * (s1 + s2))?,
+        xi,
+        rate,
+        turn,
+    )
+}
+
+/// The arm sizes (|K1|, |K2|) of a segment's solution at time `t` into it.
+fn sizes_at(s: &TurningSolution, t: f64) -> (f64, f64) {
+    let v = s.tricyclic().arm_vectors(t);
+    (v[0].norm(), v[1].norm())
 }
 
 /// The coefficients with the trim's roll phase moved by `offset_rad`.
@@ -62,6 +125,25 @@ pub fn solve(
     grid: &TimeGrid,
     segments: usize,
 ) -> Result<PiecewiseRun> {
+    solve_with(
+        flight, launch, conditions, turn, ic, method, grid, segments, None,
+    )
+}
+
+/// [`solve`] with the quasi-linear static moment `nonlinear` (each segment
+/// then takes the exact roots of its modes, whatever `method`).
+#[allow(clippy::too_many_arguments)]
+pub fn solve_with(
+    flight: &PointMass,
+    launch: FlightState,
+    conditions: impl Fn(&FlightState) -> Result<(Coefficients, PathTurn)>,
+    turn: impl Fn(&FlightState) -> Result<PathTurn>,
+    ic: &InitialYaw,
+    method: Method,
+    grid: &TimeGrid,
+    segments: usize,
+    nonlinear: Option<&Nonlinear<'_>>,
+) -> Result<PiecewiseRun> {
     ic.validate()?;
     let segments = segments.max(1);
     let turn0 = turn(&launch)?;
@@ -74,13 +156,17 @@ pub fn solve(
     let mut out = PiecewiseRun {
         xi: Vec::with_capacity(grid.len()),
         flight: Vec::with_capacity(grid.len()),
+        modes: None,
     };
+    // The arm sizes at the start of the next segment (quasi-linear only).
+    let mut sizes: Option<(f64, f64)> = None;
+    let mut modes: Option<(Roots, Roots)> = None;
     // Advance over [t_from, t_to] in `segments` segments.
-    let advance = |state: &mut FlightState,
-                   turn_a: &mut PathTurn,
-                   xi: &mut Complex64,
-                   rate: &mut Complex64,
-                   t_to: f64|
+    let mut advance = |state: &mut FlightState,
+                       turn_a: &mut PathTurn,
+                       xi: &mut Complex64,
+                       rate: &mut Complex64,
+                       t_to: f64|
      -> Result<()> {
         let t_from = state.t_s;
         for j in 0..segments {
@@ -98,7 +184,39 @@ pub fn solve(
             };
             *turn_a = at_b;
             let c = with_trim_phase(&c, mid.phi_rad - mid.p_rad_s * 0.5 * h)?;
-            let s = TurningSolution::from_state(&c, *xi, *rate, turn, method)?;
+            let s = match nonlinear {
+                None => TurningSolution::from_state(&c, *xi, *rate, turn, method)?,
+                Some(nl) => {
+                    let (qsd, cm0) = (nl.scale)(&mid)?;
+                    let segment =
+                        |sz| quasi_linear_segment(&c, qsd, cm0, nl.moment, *xi, *rate, turn, sz);
+                    match sizes {
+                        Some(sz) => segment(sz)?,
+                        None => {
+                            // t = 0: the fixed point of slopes and arm sizes,
+                            // from the linear solution's arms.
+                            let linear = TurningSolution::from_state(&c, *xi, *rate, turn, method)?;
+                            let mut sz = sizes_at(&linear, 0.0);
+                            let mut s = segment(sz)?;
+                            for _ in 0..FIXED_POINT_ITERATIONS {
+                                let next = sizes_at(&s, 0.0);
+                                let change = (next.0 - sz.0).abs() + (next.1 - sz.1).abs();
+                                sz = next;
+                                s = segment(sz)?;
+                                if change <= 1e-14 * (sz.0 + sz.1) {
+                                    break;
+                                }
+                            }
+                            s
+                        }
+                    }
+                }
+            };
+            if nonlinear.is_some() {
+                sizes = Some(sizes_at(&s, h));
+            }
+            let roots = *s.tricyclic().roots();
+            modes = Some(modes.map_or((roots, roots), |(first, _)| (first, roots)));
             *xi = s.xi(h);
             *rate = s.rate(h);
             *state = FlightState { t_s: b, ..end };
@@ -113,6 +231,7 @@ pub fn solve(
         out.xi.push(xi);
         out.flight.push(state);
     }
+    out.modes = modes;
     Ok(out)
 }
 

@@ -90,6 +90,22 @@ impl Solution {
         })
     }
 
+    /// The solution with given roots and trim arm, from the initial yaw `ic`
+    /// (the free arms by (88), (89)): the quasi-linear theory's segments,
+    /// whose modes have roots of different quadratics
+    /// (crate::quasilinear). Reported as the exact method.
+    pub fn from_roots(roots: Roots, k3: Complex64, p_rad_s: f64, ic: &InitialYaw) -> Result<Self> {
+        ic.validate()?;
+        roots.check_distinct()?;
+        let (k1, k2) = crate::arms::free_arms(&roots, k3, p_rad_s, ic);
+        Ok(Self {
+            method: Method::Exact,
+            p_rad_s,
+            roots,
+            arms: Arms { k1, k2, k3 },
+        })
+    }
+
     /// The method that produced this solution.
     pub fn method(&self) -> Method {
         self.method

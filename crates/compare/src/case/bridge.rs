@@ -269,6 +269,16 @@ impl Conditions<'_> {
         Ok((c, self.turn_with(s, q, &coef)))
     }
 
+    /// q'S d and the linear static slope Cm_alpha at flight state `s` (as
+    /// [`Self::at`] takes them): the quasi-linear theory's scale.
+    pub fn static_scale(&self, s: &FlightState) -> Result<(f64, f64), TricyclicError> {
+        let (q, _) = self.flight.air(s)?;
+        let mach = self.mach(s);
+        let v = &self.case.vehicle;
+        let cm_alpha = coefficient(self.case, self.table.as_ref(), Coefficient::CmAlpha, mach);
+        Ok((q * v.reference_area * v.reference_length, cm_alpha))
+    }
+
     /// The path turn alone at flight state `s` (as [`Self::at`] gives it).
     pub fn turn(&self, s: &FlightState) -> Result<PathTurn, TricyclicError> {
         let (q, _) = self.flight.air(s)?;
@@ -374,6 +384,17 @@ fn coefficients_at(
         Ok(c)
     } else {
         c.with_body_fixed_moment(tilt)
+    }
+}
+
+/// How the case's static slope varies with the total angle, as the
+/// quasi-linear theory reads it (docs/model.md §21): the 6-DOF's cubic
+/// term and angle law.
+pub fn static_moment(case: &Case) -> tricyclic::quasilinear::StaticMoment {
+    tricyclic::quasilinear::StaticMoment {
+        cm_alpha3: case.aero.cm_alpha3,
+        sine: case.sixdof.angle_law == sixdof::AngleLaw::Sine,
+        table: None,
     }
 }
 

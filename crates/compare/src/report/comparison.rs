@@ -17,7 +17,7 @@
 //!   method that does not apply, e.g. Vaughn's forms for a gyroscopically
 //!   unstable body), `error_extended` (the extended theory's metrics, exact
 //!   method) and `error_budget` (`[{step, rel_max, max_abs_deg, rms_deg}]`
-//!   for the steps `vaughn1968`, `gravity`, `forces`, `varying`, cumulative).
+//!   for the steps `vaughn1968`, `gravity`, `forces`, `varying`, `nonlinear`, cumulative).
 //! - `alpha_beta.svg`: the report's Figures 5 and 6, alpha against beta.
 //! - `error.svg`: err_deg against time, one line per method.
 //!

@@ -7,6 +7,7 @@
 //! | `gravity` | + the gravity turn G and the yaw of repose K0 | gravity is on |
 //! | `forces` | + the forces' turn L (N1 + L, N2 + N1 L) | a mass is given and Cn_alpha or C_axial is non-zero |
 //! | `varying` | + coefficients that follow the flight, piecewise | gravity, drag, the atmosphere, roll damping or fin cant change them |
+//! | `nonlinear` | + the quasi-linear static moment: each mode's slope at the motion's amplitude (docs/model.md §21) | a cubic static term, the sine law or an alpha table |
 //!
 //! Each step is cumulative and uses the exact method; a step whose term does
 //! not apply repeats the previous step. The last step is the extended
@@ -77,11 +78,19 @@ pub enum Step {
     Forces,
     /// + coefficients along the flight.
     Varying,
+    /// + the quasi-linear static moment.
+    Nonlinear,
 }
 
 impl Step {
     /// Every step, in the order they are added.
-    pub const ALL: [Step; 4] = [Step::Vaughn1968, Step::Gravity, Step::Forces, Step::Varying];
+    pub const ALL: [Step; 5] = [
+        Step::Vaughn1968,
+        Step::Gravity,
+        Step::Forces,
+        Step::Varying,
+        Step::Nonlinear,
+    ];
 
     /// The name in files.
     pub fn name(self) -> &'static str {
@@ -90,6 +99,7 @@ impl Step {
             Step::Gravity => "gravity",
             Step::Forces => "forces",
             Step::Varying => "varying",
+            Step::Nonlinear => "nonlinear",
         }
     }
 
@@ -111,6 +121,7 @@ impl Step {
                     || coef(Coefficient::ClP) != 0.0
                     || (coef(Coefficient::ClDelta) != 0.0 && a.fin_cant_deg != 0.0)
             }
+            Step::Nonlinear => !bridge::static_moment(case).is_linear(),
         }
     }
 }
@@ -162,21 +173,37 @@ fn step_xi_by(case: &Case, grid: &TimeGrid, step: Step, method: Method) -> StepR
             let s = TurningSolution::new(&c, &ic, turn, method)?;
             Ok(on_grid(&|t| s.xi(t)))
         }
-        Step::Varying => {
-            let conditions = bridge::conditions(case);
-            let run = tricyclic::piecewise::solve(
-                &bridge::point_mass(case),
-                bridge::launch(case),
-                |s| conditions.at(s),
-                |s| conditions.turn(s),
-                &ic,
-                method,
-                grid,
-                case.theory.segments_per_output as usize,
-            )?;
-            Ok(run.xi)
-        }
+        Step::Varying | Step::Nonlinear => Ok(piecewise(case, grid, method, step)?.xi),
     }
+}
+
+/// The piecewise theory of a case on `grid`: with coefficients along the
+/// flight (`varying`), and with the quasi-linear static moment too
+/// (`nonlinear`).
+pub fn piecewise(
+    case: &Case,
+    grid: &TimeGrid,
+    method: Method,
+    step: Step,
+) -> Result<tricyclic::piecewise::PiecewiseRun, TricyclicError> {
+    let conditions = bridge::conditions(case);
+    let moment = bridge::static_moment(case);
+    let scale = |s: &tricyclic::trajectory::FlightState| conditions.static_scale(s);
+    let nonlinear = tricyclic::piecewise::Nonlinear {
+        moment: &moment,
+        scale: &scale,
+    };
+    tricyclic::piecewise::solve_with(
+        &bridge::point_mass(case),
+        bridge::launch(case),
+        |s| conditions.at(s),
+        |s| conditions.turn(s),
+        &bridge::initial_yaw(case),
+        method,
+        grid,
+        case.theory.segments_per_output as usize,
+        (step == Step::Nonlinear).then_some(&nonlinear),
+    )
 }
 
 /// The extended theory of a case on `grid` by `method`: the budget's last

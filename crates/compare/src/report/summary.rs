@@ -117,12 +117,13 @@ fn percent(x: Option<f64>) -> String {
 /// The Markdown table of `results/summary.md` (and of README.md): one row
 /// per case, the rel_max of every method in percent, the error budget's
 /// steps after the report's theory (the exact method with gravity, then the
-/// forces, then varying coefficients: the extended theory), the exact
+/// forces, then varying coefficients, then the quasi-linear static moment:
+/// the extended theory), the exact
 /// method's `[check]` limit, and the 6-DOF's steps.
 pub fn markdown_table(summaries: &[Summary], limits: &[Option<f64>]) -> String {
     let mut s = String::from(
-        "| case | motion | exact | vaughn-full | vaughn-simplified | epicyclic | +gravity | +forces | +varying = extended | check (exact) | 6-DOF steps |\n\
-         |---|---|---|---|---|---|---|---|---|---|---|\n",
+        "| case | motion | exact | vaughn-full | vaughn-simplified | epicyclic | +gravity | +forces | +varying | +nonlinear = extended | check (exact) | 6-DOF steps |\n\
+         |---|---|---|---|---|---|---|---|---|---|---|---|\n",
     );
     for (sum, limit) in summaries.iter().zip(limits) {
         let cell = |m: Method| match sum.error_by_method.get(&m) {
@@ -130,7 +131,8 @@ pub fn markdown_table(summaries: &[Summary], limits: &[Option<f64>]) -> String {
             _ => "n/a".to_owned(),
         };
         let limit = limit.map_or("-".to_owned(), |l| format!("{}%", 100.0 * l));
-        // The budget after the report's theory: gravity, forces, varying.
+        // The budget after the report's theory: gravity, forces, varying,
+        // nonlinear.
         let budget: Vec<String> = sum.error_budget[1..]
             .iter()
             .map(|b| percent(b.rel_max))
