@@ -15,6 +15,12 @@
 //! Cm_alpha(alpha_t) = Cm_alpha + Cm_alpha3 alpha_t^2
 //! ```
 //!
+//! With an [`AlphaTable`] ([`Aerodynamics::alpha_table`], docs/model.md
+//! §11.2) the static moment is the table's Cm(alpha_t) q'S d along
+//! (w, -v)/sqrt(v^2 + w^2), in place of the Cm_alpha, Cm_alpha3 and angle-law
+//! terms (which the table replaces: Cm_alpha and Cm_alpha3 must then be 0);
+//! the angle law still sets the Magnus and normal-force terms.
+//!
 //! With a [`MachTable`] ([`Aerodynamics::mach_table`]), each coefficient that
 //! has a column takes its value at the current Mach number in place of the
 //! scalar (which must then be 0); docs/model.md §11.1 says which Mach number
@@ -29,6 +35,7 @@
 //! alpha_t (closest to the theory); `sine`, f = 1, makes it proportional to
 //! sin(alpha_t), the usual vector form.
 
+use flight::AlphaTable;
 use flight::mach::{Coefficient, MachTable};
 use nalgebra::Vector3;
 use serde::{Deserialize, Serialize};
@@ -93,6 +100,10 @@ pub struct Aerodynamics {
     /// above must be 0 (docs/model.md §11.1).
     #[serde(default)]
     pub mach_table: Option<MachTable>,
+    /// The static moment coefficient against the total angle, in place of
+    /// cm_alpha and cm_alpha3 (module docs).
+    #[serde(default)]
+    pub alpha_table: Option<AlphaTable>,
 }
 
 /// The Mach-dependent coefficients at one Mach number: the table's value
@@ -236,8 +247,17 @@ impl Aerodynamics {
         let qsd = qs * d;
         let d_over_2v = 0.5 * d / v_ref;
         let rate = qsd * d_over_2v;
-        let cm_alpha = k.cm_alpha + self.cm_alpha3 * alpha_t * alpha_t;
-        let static_ = cm_alpha * qsd * f;
+        let static_ = match &self.alpha_table {
+            // Cm(alpha_t) q'S d along (w, -v)/|(v, w)|: the factor of the
+            // unit vector (w, -v)/V_s is Cm(alpha_t)/sin(alpha_t), that is
+            // Cm/alpha_t times alpha_t/sin(alpha_t), finite at 0.
+            Some(t) => {
+                t.cm_over_alpha(alpha_t)
+                    * AngleLaw::LinearTotalAngle.factor(alpha_t, transverse * inv_speed)
+                    * qsd
+            }
+            None => (k.cm_alpha + self.cm_alpha3 * alpha_t * alpha_t) * qsd * f,
+        };
         let magnus = k.cm_pbeta * rate * w[0] * f;
         let trim = k.cm_delta * self.delta_rad * qsd;
         let (sin_phi, cos_phi) = if self.phi_delta_rad == 0.0 {

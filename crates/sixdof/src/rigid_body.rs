@@ -399,8 +399,15 @@ pub fn check_derived(
             .and_then(|t| t.max_abs(coef))
             .unwrap_or_else(|| aero.scalar(coef))
     };
+    // An alpha table's largest slope Cm/alpha_t stands for Cm_alpha.
+    let table_slope = aero.alpha_table.as_ref().map_or(0.0, |t| {
+        t.alpha_deg()
+            .iter()
+            .map(|a| t.cm_over_alpha(a.to_radians()).abs())
+            .fold(t.slope_at_zero().abs(), f64::max)
+    });
     let aero = &Aerodynamics {
-        cm_alpha: largest(Coefficient::CmAlpha),
+        cm_alpha: largest(Coefficient::CmAlpha).abs().max(table_slope),
         cm_q_plus_alphadot: largest(Coefficient::CmQPlusAlphadot),
         cm_pbeta: largest(Coefficient::CmPbeta),
         cm_delta: largest(Coefficient::CmDelta),
@@ -409,7 +416,8 @@ pub fn check_derived(
         cl_p: largest(Coefficient::ClP),
         cl_delta: largest(Coefficient::ClDelta),
         mach_table: None,
-        ..*aero
+        alpha_table: None,
+        ..aero.clone()
     };
     let (s, d) = (vehicle.reference.area, vehicle.reference.length);
     let too_large = |quantity, rule, value| Err(crate::error::invalid(quantity, rule, value));

@@ -146,6 +146,7 @@ fn rigid_body_derivative_does_not_allocate() {
         c_axial: 0.3,
         angle_law: AngleLaw::LinearTotalAngle,
         mach_table: None,
+        alpha_table: None,
     };
     let environment = Environment {
         units: Units::FtSlugS,
@@ -168,5 +169,23 @@ fn rigid_body_derivative_does_not_allocate() {
         count_allocations(&body, &y),
         0,
         "the right-hand side allocated"
+    );
+    // With the static moment from an alpha table too.
+    let table = flight::AlphaTable::new(
+        vec![0.0, 5.0, 10.0, 20.0, 40.0],
+        vec![0.0, -2.6, -5.3, -11.0, -20.0],
+    )
+    .unwrap();
+    let aero = Aerodynamics {
+        cm_alpha: 0.0,
+        cm_alpha3: 0.0,
+        alpha_table: Some(table),
+        ..body.aero().clone()
+    };
+    let body = RigidBody::new(vehicle, aero, environment).unwrap();
+    assert_eq!(
+        count_allocations(&body, &y),
+        0,
+        "the right-hand side allocated with an alpha table"
     );
 }

@@ -150,6 +150,7 @@ pub fn simulation(case: &Case) -> Simulation {
             c_axial: a.c_axial,
             angle_law: case.sixdof.angle_law,
             mach_table: mach_table(case).ok().flatten(),
+            alpha_table: a.alpha_table(),
         },
         environment: Environment {
             units: case.units,
@@ -389,12 +390,19 @@ fn coefficients_at(
 
 /// How the case's static slope varies with the total angle, as the
 /// quasi-linear theory reads it (docs/model.md §21): the 6-DOF's cubic
-/// term and angle law.
+/// term and angle law, or its alpha table (which replaces both).
 pub fn static_moment(case: &Case) -> tricyclic::quasilinear::StaticMoment {
-    tricyclic::quasilinear::StaticMoment {
-        cm_alpha3: case.aero.cm_alpha3,
-        sine: case.sixdof.angle_law == sixdof::AngleLaw::Sine,
-        table: None,
+    match case.aero.alpha_table() {
+        Some(table) => tricyclic::quasilinear::StaticMoment {
+            cm_alpha3: 0.0,
+            sine: false,
+            table: Some(table),
+        },
+        None => tricyclic::quasilinear::StaticMoment {
+            cm_alpha3: case.aero.cm_alpha3,
+            sine: case.sixdof.angle_law == sixdof::AngleLaw::Sine,
+            table: None,
+        },
     }
 }
 

@@ -131,13 +131,46 @@ pub struct AeroSection {
     /// the theory takes their values at the launch Mach number).
     #[serde(default)]
     pub mach_table: Option<MachTableSection>,
+    /// `[aero.alpha_table]`: the static moment coefficient against the total
+    /// angle, in place of cm_alpha and cm_alpha3 (docs/model.md §11.2).
+    #[serde(default)]
+    pub alpha_table: Option<AlphaTableSection>,
+}
+
+/// `[aero.alpha_table]`: Cm against the total angle of attack, as
+/// aerodynamic databases give it (docs/model.md §11.2). The 6-DOF's static
+/// moment is Cm(alpha_t) q'S d (monotone cubic interpolation, the last value
+/// beyond the last angle); the linear theories take its slope at 0, the
+/// quasi-linear theory averages Cm(delta)/delta over the motion.
+///
+/// ```toml
+/// [aero.alpha_table]
+/// alpha_deg = [0.0, 5.0, 10.0, 20.0]   # from 0, strictly increasing, at most 90
+/// cm = [0.0, -2.6, -5.1, -9.3]         # Cm(0) = 0
+/// ```
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct AlphaTableSection {
+    /// The total angles (deg).
+    pub alpha_deg: Vec<f64>,
+    /// Cm at each.
+    pub cm: Vec<f64>,
 }
 
 impl AeroSection {
+    /// The alpha table, if given and valid.
+    pub fn alpha_table(&self) -> Option<flight::AlphaTable> {
+        let t = self.alpha_table.as_ref()?;
+        flight::AlphaTable::new(t.alpha_deg.clone(), t.cm.clone()).ok()
+    }
+
     /// The scalar of a coefficient a Mach table may tabulate, as written
-    /// (0 for an omitted `cm_alpha`).
+    /// (0 for an omitted `cm_alpha`; with an alpha table, its slope at 0).
     pub fn scalar(&self, coef: Coefficient) -> f64 {
         match coef {
+            Coefficient::CmAlpha if self.alpha_table.is_some() => {
+                self.alpha_table().map_or(0.0, |t| t.slope_at_zero())
+            }
             Coefficient::CmAlpha => self.cm_alpha.unwrap_or(0.0),
             Coefficient::CmQPlusAlphadot => self.cm_q_plus_alphadot,
             Coefficient::CmPbeta => self.cm_pbeta,

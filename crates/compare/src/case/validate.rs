@@ -15,8 +15,8 @@
 //! flight's `MachColumn` and `MachRule`), never by reading error text.
 
 use super::{Case, CaseError, DynamicPressureMode, bridge};
-use flight::Num;
 use flight::mach::{Coefficient, MachColumn, MachRule, MachTableError};
+use flight::{AlphaRule, Num};
 use std::path::Path;
 
 /// A number of values for a message: `1 value`, `2 values`.
@@ -163,10 +163,52 @@ impl Case {
                 });
             }
         }
-        if a.cm_alpha.is_none() && a.column(Coefficient::CmAlpha).is_none() {
+        if let Some(t) = &a.alpha_table {
+            let conflict = |first: &str, value: f64| CaseError::Conflict {
+                path: path.to_owned(),
+                first: first.to_owned(),
+                second: "aero.alpha_table".to_owned(),
+                value: Num(value).to_string(),
+            };
+            if let Some(c) = a.cm_alpha {
+                return Err(conflict("aero.cm_alpha", c));
+            }
+            if a.cm_alpha3 != 0.0 {
+                return Err(conflict("aero.cm_alpha3", a.cm_alpha3));
+            }
+            if a.column(Coefficient::CmAlpha).is_some() {
+                return Err(CaseError::Parse {
+                    path: path.to_owned(),
+                    message: "aero.mach_table.cm_alpha and aero.alpha_table: give one (the alpha table gives the static moment)".to_owned(),
+                });
+            }
+            flight::AlphaTable::new(t.alpha_deg.clone(), t.cm.clone()).map_err(|e| {
+                let field = format!(
+                    "aero.alpha_table.{}{}",
+                    e.column.name(),
+                    e.index.map_or(String::new(), |k| format!("[{k}]"))
+                );
+                match e.rule {
+                    AlphaRule::Length => v.invalid_text(
+                        &field,
+                        &format!(
+                            "as long as aero.alpha_table.alpha_deg ({} values)",
+                            t.alpha_deg.len()
+                        ),
+                        count(e.value),
+                    ),
+                    AlphaRule::MinPoints => v.invalid_text(&field, e.rule.phrase(), count(e.value)),
+                    AlphaRule::StartsAtZero
+                    | AlphaRule::Increasing
+                    | AlphaRule::AtMost90
+                    | AlphaRule::Finite
+                    | AlphaRule::ZeroAtZero => v.invalid(&field, e.rule.phrase(), e.value),
+                }
+            })?;
+        } else if a.cm_alpha.is_none() && a.column(Coefficient::CmAlpha).is_none() {
             return Err(v.invalid_text(
                 "aero.cm_alpha",
-                "given (per rad), unless aero.mach_table has a cm_alpha column",
+                "given (per rad), unless aero.mach_table has a cm_alpha column or aero.alpha_table gives Cm",
                 "nothing",
             ));
         }

@@ -156,6 +156,44 @@ pub struct TheoryReport {
     pub derivatives: DerivativesReport,
     /// Output grid.
     pub grid: GridReport,
+    /// The extended model's modes at the start and the end of the run, as
+    /// its segments take them (with the quasi-linear static moment, each
+    /// mode at the motion's amplitude; docs/model.md §21); null for the
+    /// report's model.
+    pub effective_modes: Option<EffectiveModes>,
+}
+
+/// One pair of modes: lambda (1/s) and w (rad/s) of each.
+#[derive(Debug, Clone, Copy, PartialEq, Serialize)]
+pub struct ModePair {
+    /// lambda1.
+    pub lambda1_per_s: f64,
+    /// w1.
+    pub omega1_rad_s: f64,
+    /// lambda2.
+    pub lambda2_per_s: f64,
+    /// w2.
+    pub omega2_rad_s: f64,
+}
+
+impl ModePair {
+    fn of(r: &tricyclic::Roots) -> Self {
+        Self {
+            lambda1_per_s: r.m1.re,
+            omega1_rad_s: r.m1.im,
+            lambda2_per_s: r.m2.re,
+            omega2_rad_s: r.m2.im,
+        }
+    }
+}
+
+/// The effective modes at t = 0 and at the end of the run.
+#[derive(Debug, Clone, Copy, PartialEq, Serialize)]
+pub struct EffectiveModes {
+    /// At t = 0.
+    pub start: ModePair,
+    /// At the end.
+    pub end: ModePair,
 }
 
 impl TheoryReport {
@@ -201,6 +239,7 @@ impl TheoryReport {
                 m_delta: d.m_delta,
             },
             grid: GridReport::of(grid),
+            effective_modes: None,
         }
     }
 
@@ -227,6 +266,22 @@ impl TheoryReport {
             .filter(|step| step.applies(case))
             .collect();
         report.arms.K0 = ArmReport::new(s.k0());
+        let piecewise = [Step::Nonlinear, Step::Varying]
+            .into_iter()
+            .find(|step| step.applies(case));
+        report.effective_modes = match piecewise {
+            Some(step) => super::extended::piecewise(case, grid, method, step)
+                .map_err(theory)?
+                .modes
+                .map(|(start, end)| EffectiveModes {
+                    start: ModePair::of(&start),
+                    end: ModePair::of(&end),
+                }),
+            None => {
+                let m = ModePair::of(s.tricyclic().roots());
+                Some(EffectiveModes { start: m, end: m })
+            }
+        };
         Ok(report)
     }
 
@@ -279,6 +334,15 @@ impl TheoryReport {
             yes(self.lambda2_per_s < 0.0)
         );
         let _ = writeln!(s, "  trim       ip  {:>12.6}  {:>13.6}", 0.0, self.p_rad_s);
+        if let Some(e) = &self.effective_modes {
+            for (when, m) in [("at t = 0", &e.start), ("at the end", &e.end)] {
+                let _ = writeln!(
+                    s,
+                    "  effective {when:<10}  m1 = {:.6} {:+.6}i   m2 = {:.6} {:+.6}i",
+                    m.lambda1_per_s, m.omega1_rad_s, m.lambda2_per_s, m.omega2_rad_s
+                );
+            }
+        }
         let _ = writeln!(s);
         let _ = writeln!(
             s,
