@@ -8,7 +8,6 @@ use crate::plot::{percent, short};
 use anyhow::Result;
 use plotters::prelude::*;
 use plotters::style::text_anchor::{HPos, Pos, VPos};
-use tricyclic::Method;
 
 /// Blue (small error) to red (large), for `t` in [0, 1].
 fn ramp(t: f64) -> RGBColor {
@@ -28,7 +27,7 @@ pub(super) fn heat_map(
     xc: usize,
     yc: usize,
     zc: usize,
-    method: &Method,
+    label: &str,
 ) -> Result<String> {
     let (xs, ys) = (levels(table, xc), levels(table, yc));
     let index = |v: &[f64], x: f64| v.iter().position(|&u| u == x);
@@ -59,7 +58,7 @@ pub(super) fn heat_map(
         let (nx, ny) = (xs.len(), ys.len());
         let mut chart = ChartBuilder::on(&main)
             .caption(
-                format!("{method} rel_max, with the 1.5 % contour in black"),
+                format!("{label} rel_max, with the 1.5 % contour in black"),
                 ("sans-serif", 18),
             )
             .margin(16)

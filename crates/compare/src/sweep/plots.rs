@@ -14,6 +14,12 @@
 //!   relative change of the coefficients per nutation period (log-log), for
 //!   the points where it exceeds 1e-9 (rounding in a constant flight).
 //!
+//! - Where the static moment is nonlinear somewhere in the sweep (the
+//!   quasi-linear step changes the extended theory, docs/model.md §21): for
+//!   one numeric axis `rel_max_quasi_linear.svg`, the linear extended
+//!   theory's and the quasi-linear theory's rel_max against the axis, per
+//!   text value; for two, `rel_max_map_quasi_linear.svg`, the heat map of the
+//!   quasi-linear theory's.
 //! - One numeric axis, with the fit of every point's 6-DOF history
 //!   (docs/model.md §19): `fit_coefficients.svg`, the effective Cm_alpha
 //!   and Cm_q + Cm_alphadot relative to the case's (percent) against the
@@ -123,6 +129,12 @@ pub fn draw(dir: &Path, method: &Method) -> Result<()> {
                     line_plot(&table.header[*x], metric, &series, mark)
                 })?;
             }
+            if let Some(nl) = quasi_linear_column(&table) {
+                let series = quasi_linear_series(&table, *x, &text, nl);
+                figure(&dir.join("rel_max_quasi_linear.svg"), || {
+                    line_plot(&table.header[*x], "rel_max", &series, true)
+                })?;
+            }
             let fitted = fit_series(&table, *x, &text);
             if fitted.iter().any(|(_, p)| p.iter().any(|q| q.1.is_some())) {
                 figure(&dir.join("fit_coefficients.svg"), || {
@@ -135,8 +147,19 @@ pub fn draw(dir: &Path, method: &Method) -> Result<()> {
                 .col(&format!("{m}_rel_max"))
                 .ok_or_else(|| anyhow!("no {m}_rel_max column"))?;
             figure(&dir.join("rel_max_map.svg"), || {
-                super::heat_map::heat_map(&table, *x, *y, col, method)
+                super::heat_map::heat_map(&table, *x, *y, col, &method.to_string())
             })?;
+            if let Some(col) = quasi_linear_column(&table) {
+                figure(&dir.join("rel_max_map_quasi_linear.svg"), || {
+                    super::heat_map::heat_map(
+                        &table,
+                        *x,
+                        *y,
+                        col,
+                        "extended theory with the quasi-linear static moment:",
+                    )
+                })?;
+            }
         }
         _ => {}
     }
@@ -366,6 +389,48 @@ fn line_plot(x_name: &str, metric: &str, series: &Series, mark_report: bool) -> 
         root.present().map_err(plot_err)?;
     }
     Ok(svg)
+}
+
+/// The quasi-linear theory's rel_max column, when the sweep has one whose
+/// values differ from the linear extended theory's somewhere (a sweep of
+/// linear static moments has nothing to show).
+fn quasi_linear_column(table: &Table) -> Option<usize> {
+    let nl = table.col("budget_nonlinear_rel_max")?;
+    let lin = table.col("budget_varying_rel_max")?;
+    table.rows.iter().any(|r| r[nl] != r[lin]).then_some(nl)
+}
+
+/// The linear extended theory's and the quasi-linear theory's rel_max
+/// against column `x`: one line of each per text-axis value.
+fn quasi_linear_series(table: &Table, x: usize, text: &[usize], nl: usize) -> Series {
+    let Some(lin) = table.col("budget_varying_rel_max") else {
+        return Vec::new();
+    };
+    let mut series: Series = Vec::new();
+    for (col, label) in [(lin, "linear extended"), (nl, "quasi-linear")] {
+        let mut groups: BTreeMap<String, Vec<(f64, Option<f64>)>> = BTreeMap::new();
+        for r in &table.rows {
+            let key = text
+                .iter()
+                .map(|&c| r[c].clone())
+                .collect::<Vec<_>>()
+                .join(", ");
+            groups
+                .entry(key)
+                .or_default()
+                .push((table.num(r, x).unwrap_or(f64::NAN), table.num(r, col)));
+        }
+        series.extend(groups.into_iter().map(|(k, mut v)| {
+            v.sort_by(|a, b| a.0.total_cmp(&b.0));
+            let name = if k.is_empty() {
+                label.to_owned()
+            } else {
+                format!("{label} ({k})")
+            };
+            (name, v)
+        }));
+    }
+    series
 }
 
 /// The fitted coefficients' relative differences (percent) against column
