@@ -177,20 +177,49 @@ impl TurningSolution {
     /// The quasi-linear solution from xi(0) = `xi0`, xi'(0) = `xi0_dot`
     /// (docs/model.md §21): the nutation root of the modified (76) of
     /// `nutation`, the precession root of that of `precession` (each mode
-    /// with its own static slope), and the trim arm and the yaw of repose of
-    /// `mean` (the mean of the two slopes); exact roots.
+    /// with its own static slope; the two differ in M_alpha only), and the
+    /// trim arm and the yaw of repose of the mean slope: with the mean
+    /// N2m of the two modified N2 (N2 is linear in M_alpha),
+    /// K3 = N3 / ((ip)^2 + ip (N1 + L) + N2m) and K0 = i (N1 G + G') / N2m.
+    /// Exact roots.
     pub fn quasi_linear(
         nutation: &Coefficients,
         precession: &Coefficients,
-        mean: &Coefficients,
         xi0: Complex64,
         xi0_dot: Complex64,
         turn: PathTurn,
     ) -> Result<Self> {
         finite(Quantity::Gravity, turn.gravity_rad_s)?;
         finite(Quantity::Gravity, turn.gravity_rate)?;
-        let modified = turn.coefficients(mean)?;
-        let k0 = turn.repose(mean);
+        let (a, b) = (turn.coefficients(nutation)?, turn.coefficients(precession)?);
+        let roots = crate::roots::Roots {
+            m1: crate::roots::Roots::exact(&a).m1,
+            m2: crate::roots::Roots::exact(&b).m2,
+        };
+        let n2_mean = 0.5 * (a.n2() + b.n2());
+        let p = nutation.p();
+        let ip = Complex64::new(0.0, p);
+        let n3 = a.n3();
+        let k3 = if n3 == Complex64::new(0.0, 0.0) {
+            n3
+        } else {
+            let den = ip * ip + ip * a.n1() + n2_mean;
+            if den.norm() <= crate::arms::RESONANCE_REL * (p * p).max(n2_mean.norm()) {
+                return Err(crate::error::TricyclicError::RollResonance {
+                    p_rad_s: p,
+                    mode: "the mean of the quasi-linear modes",
+                    root: roots.m1,
+                    distance: den.norm(),
+                });
+            }
+            n3 / den
+        };
+        let k0 = if turn.gravity_rad_s == 0.0 && turn.gravity_rate == 0.0 {
+            Complex64::new(0.0, 0.0)
+        } else {
+            Complex64::new(0.0, 1.0) * (nutation.n1() * turn.gravity_rad_s + turn.gravity_rate)
+                / n2_mean
+        };
         if !(k0.re.is_finite() && k0.im.is_finite()) {
             return Err(crate::error::TricyclicError::InvalidInput {
                 quantity: Quantity::Gravity,
@@ -198,12 +227,6 @@ impl TurningSolution {
                 value: turn.gravity_rad_s,
             });
         }
-        let roots = crate::roots::Roots {
-            m1: crate::roots::Roots::exact(&turn.coefficients(nutation)?).m1,
-            m2: crate::roots::Roots::exact(&turn.coefficients(precession)?).m2,
-        };
-        let p = mean.p();
-        let k3 = crate::arms::trim_arm(&crate::roots::Roots::exact(&modified), modified.n3(), p)?;
         let y0 = xi0 - k0;
         let shifted = InitialYaw {
             alpha_rad: y0.im,

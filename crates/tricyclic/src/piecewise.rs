@@ -84,7 +84,6 @@ fn quasi_linear_segment(
     TurningSolution::quasi_linear(
         &with_slope(c, qsd, cm0, s1)?,
         &with_slope(c, qsd, cm0, s2)?,
-        &with_slope(c, qsd, cm0, 0.5 * (s1 + s2))?,
         xi,
         rate,
         turn,

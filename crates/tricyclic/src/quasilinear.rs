@@ -26,8 +26,10 @@
 //! Cm_alpha(delta) sin(delta), and tables of Cm(delta)) the trapezoid rule
 //! on the period, which converges faster than any power for a smooth
 //! periodic integrand: the nodes are doubled from 8 until two estimates
-//! agree to 1e-14 of the slope (1e-11 for a table, whose interpolant has a
-//! continuous slope only), at most 4096. Below K_j = 1e-3 K_k the weight
+//! agree to 1e-13 of the slope (1e-11 for a table, whose interpolant has a
+//! continuous slope only), at most 4096. Both modes share the nodes (delta
+//! is the same for both) and only the half period is evaluated (the
+//! integrands are even in psi). Below K_j = 1e-3 K_k the weight
 //! K_k/K_j would cost digits, and the average is taken in its form
 //! integrated by parts, <M_alpha(delta)> + K_k^2 <M_alpha'(delta) sin^2 psi /
 //! delta>, which tends to M_alpha(K_k) + K_k M_alpha'(K_k)/2 as K_j -> 0.
@@ -92,8 +94,12 @@ impl StaticMoment {
                 cm_alpha0 + c3 * (k2 * k2 + 2.0 * k1 * k1),
             ];
         }
-        let tol = if self.table.is_some() { 1e-11 } else { 1e-14 };
+        let tol = if self.table.is_some() { 1e-11 } else { 1e-13 };
         let h = |d: f64| self.slope(cm_alpha0, d);
+        let (small, large) = (k1.abs().min(k2.abs()), k1.abs().max(k2.abs()));
+        if small >= 1e-3 * large {
+            return mode_averages(&h, k1, k2, tol);
+        }
         [mode_average(&h, k1, k2, tol), mode_average(&h, k2, k1, tol)]
     }
 }
@@ -142,6 +148,50 @@ pub fn mode_average(h: &dyn Fn(f64) -> f64, kj: f64, kk: f64, tol: f64) -> f64 {
         n *= 2;
         let next = sum / n as f64;
         let converged = (next - estimate).abs() <= tol * next.abs().max(1e-300);
+        estimate = next;
+        if converged {
+            break;
+        }
+    }
+    estimate
+}
+
+/// Both modes' averages at once ([`mode_average`] for (k1, k2) and for
+/// (k2, k1)): delta = |k1 + k2 e^{i psi}| is the same for both, so each node
+/// costs one h(delta); and the integrands are even in psi, so the nodes of
+/// (pi, 2 pi) mirror those of (0, pi) and only [0, pi] is evaluated. Both
+/// arms must be non-zero, within a factor 1e3 of each other.
+fn mode_averages(h: &dyn Fn(f64) -> f64, k1: f64, k2: f64, tol: f64) -> [f64; 2] {
+    let (k1, k2) = (k1.abs(), k2.abs());
+    let (r12, r21) = (k2 / k1, k1 / k2);
+    // Each node's two integrands, with its weight in the full-period sum.
+    let f = |psi: f64, weight: f64, sums: &mut [f64; 2]| {
+        let c = psi.cos();
+        let delta = (k1 * k1 + k2 * k2 + 2.0 * k1 * k2 * c).max(0.0).sqrt();
+        let hd = h(delta) * weight;
+        sums[0] += hd * (1.0 + r12 * c);
+        sums[1] += hd * (1.0 + r21 * c);
+    };
+    let tau = std::f64::consts::TAU;
+    let mut n = NODES.0;
+    // The full-period sum over psi = 2 pi m / n: psi = 0 and pi once, the
+    // others of (0, pi) twice.
+    let mut sums = [0.0; 2];
+    f(0.0, 1.0, &mut sums);
+    f(std::f64::consts::PI, 1.0, &mut sums);
+    for m in 1..n / 2 {
+        f(tau * m as f64 / n as f64, 2.0, &mut sums);
+    }
+    let mut estimate = sums.map(|v| v / n as f64);
+    while n < NODES.1 {
+        // Doubling adds the midpoints, each of (0, pi) twice.
+        for m in 0..n / 2 {
+            f(tau * (2 * m + 1) as f64 / (2 * n) as f64, 2.0, &mut sums);
+        }
+        n *= 2;
+        let next = sums.map(|v| v / n as f64);
+        let converged =
+            (0..2).all(|j| (next[j] - estimate[j]).abs() <= tol * next[j].abs().max(1e-300));
         estimate = next;
         if converged {
             break;
@@ -223,6 +273,31 @@ mod tests {
             "{} vs {cubic}",
             small[0]
         );
+    }
+
+    /// Both modes on shared half-period nodes give what each mode's own
+    /// quadrature gives, to 1e-12.
+    #[test]
+    fn joint_quadrature_of_both_modes_is_each_modes_own() {
+        let m = StaticMoment {
+            cm_alpha3: -80.0,
+            sine: true,
+            ..StaticMoment::default()
+        };
+        let h = |d: f64| m.slope(-30.0, d);
+        for (k1, k2) in [(0.3, 0.2), (0.05, 0.4), (0.1, 0.1)] {
+            let joint = mode_averages(&h, k1, k2, 1e-14);
+            let own = [
+                mode_average(&h, k1, k2, 1e-14),
+                mode_average(&h, k2, k1, 1e-14),
+            ];
+            for j in 0..2 {
+                assert!(
+                    (joint[j] - own[j]).abs() <= 1e-12 * own[j].abs(),
+                    "{joint:?} {own:?}"
+                );
+            }
+        }
     }
 
     /// A linear moment is the same for both modes at every amplitude; a mode
