@@ -17,6 +17,9 @@
 //! cm_delta = 30.0                        # per rad of delta; default 0
 //! delta_deg = 2.0                        # body-fixed asymmetry; default 0
 //! phi_delta_deg = 0.0                    # its roll orientation; default 0
+//! [aero.alpha_table]                     # optional: Cm against alpha_t, in place of cm_alpha
+//! alpha_deg = [0.0, 10.0, 20.0]          # from 0, strictly increasing, at most 90
+//! cm = [0.0, -5.8, -14.7]                # Cm(0) = 0
 //! [aero.mach_table]                      # optional, 6-DOF: coefficients against Mach
 //! mach = [3.0, 4.5, 6.0]                 # strictly increasing, >= 0, at least 2
 //! cm_q_plus_alphadot = [-1300.0, -1400.0, -1500.0]  # then not also in [aero]
