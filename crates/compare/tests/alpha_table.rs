@@ -142,3 +142,23 @@ fn the_table_case_flies_as_the_cubic_case_it_samples() {
     let slope = table.aero.alpha_table().unwrap().slope_at_zero();
     assert!((slope / -30.0 - 1.0).abs() < 3e-3, "{slope}");
 }
+
+/// A flight whose total angle goes beyond the table's last angle is warned
+/// of; the bundled one, to 20 deg at 10 deg of motion, is not.
+#[test]
+fn leaving_the_alpha_table_is_a_warning() {
+    use compare::report::comparison::Comparison;
+    let path = cases_dir().join("alpha_table_cubic.toml");
+    let case = Case::load(&path).unwrap();
+    let quiet = Comparison::run(&case, &path, tricyclic::Method::Exact, None, None).unwrap();
+    assert!(quiet.summary().warnings.is_empty());
+    let text = with_table("[0.0, 4.0, 8.0]", "[0.0, -2.1, -4.4]");
+    let short = Case::parse(&text, &path).unwrap();
+    let cmp = Comparison::run(&short, &path, tricyclic::Method::Exact, None, None).unwrap();
+    let w = cmp.summary().warnings;
+    assert!(
+        w.iter()
+            .any(|w| w.contains("beyond the alpha table's last angle 8 deg")),
+        "{w:?}"
+    );
+}

@@ -274,7 +274,8 @@ impl Comparison {
     }
 
     /// Warnings about the comparison: a flight (its Mach numbers `range`)
-    /// that leaves its Mach table, whose end values then hold.
+    /// that leaves its Mach table, whose end values then hold, or whose total
+    /// angle goes beyond its alpha table's last angle.
     pub fn warnings(&self, range: Option<[f64; 2]>) -> Vec<String> {
         let mut out = Vec::new();
         if let (Some([lo, hi]), Some(t)) = (range, &self.case.aero.mach_table)
@@ -284,6 +285,21 @@ impl Comparison {
             out.push(format!(
                 "the flight's Mach number, {lo:.3} to {hi:.3}, leaves the Mach table's {first} to {last}: beyond its ends the coefficients are held at the end values"
             ));
+        }
+        if let Some(t) = self.case.aero.alpha_table() {
+            let top = self
+                .sixdof
+                .samples
+                .iter()
+                .map(|s| s.total_angle_rad)
+                .fold(0.0_f64, f64::max);
+            if top > t.alpha_max_rad() {
+                out.push(format!(
+                    "the flight's total angle reaches {:.3} deg, beyond the alpha table's last angle {} deg: Cm is held at its last value there",
+                    top.to_degrees(),
+                    flight::Num(t.alpha_max_rad().to_degrees())
+                ));
+            }
         }
         out
     }
