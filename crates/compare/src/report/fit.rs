@@ -402,7 +402,7 @@ fn warnings(fit: &Fit, span: f64, gyro: &GyroscopicCheck) -> Vec<String> {
         && (gyro.fitted - gyro.case).abs() > (3.0 * se).max(0.01 * gyro.case.abs())
     {
         out.push(format!(
-            "Im(m1 + m2) = {:.6} rad/s is not the case's p Ix/I = {:.6} rad/s: the spin or the inertias of the case are not those of the history",
+            "Im(m1 + m2) = {:.6} rad/s is not the case's p Ix/I = {:.6} rad/s: the spin or the inertias of the case are not those of the history, or the motion is not linear (at large amplitude the two modes feel different static moments)",
             gyro.fitted, gyro.case
         ));
     }
