@@ -18,6 +18,13 @@ fn run(c: &mut Criterion) {
     c.bench_function("table1_tricyclic_0_to_3s_rtol_1e-10", |b| {
         b.iter(|| sim.run(black_box(&grid)).expect("Table I runs"))
     });
+    let mut nr = sim.clone();
+    nr.integrator.frame = sixdof::Frame::NonRolling;
+    let nr_stats = nr.run(&grid).expect("Table I runs").stats;
+    eprintln!("table1 0-3 s, rtol 1e-10, non-rolling frame: {nr_stats:?}");
+    c.bench_function("table1_tricyclic_0_to_3s_rtol_1e-10_non_rolling", |b| {
+        b.iter(|| nr.run(black_box(&grid)).expect("Table I runs"))
+    });
     let body = RigidBody::new(sim.vehicle, sim.aero, sim.environment).expect("valid");
     let y = sim.initial.state();
     c.bench_function("rigid_body_derivative", |b| {

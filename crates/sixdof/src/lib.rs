@@ -37,5 +37,5 @@ pub use inertia::InertiaTensor;
 pub use integrator::{
     Dynamics, Failure, IntegrationFailure, IntegrationMethod, IntegratorConfig, StepStats,
 };
-pub use rigid_body::{Body, DynamicPressure, Environment, RigidBody, State};
+pub use rigid_body::{Body, DynamicPressure, Environment, Frame, RigidBody, State};
 pub use simulation::{Launch, Run, Sample, Simulation};

@@ -587,3 +587,93 @@ impl Dynamics<14> for RigidBody {
         s
     }
 }
+
+/// The frame the equations of motion are integrated in (docs/model.md
+/// §10.1). Both give the same motion; the non-rolling form's state does not
+/// turn at the spin p, so the step-size control takes fewer steps.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Default, Serialize, Deserialize)]
+#[serde(rename_all = "kebab-case")]
+pub enum Frame {
+    /// Body axes: the Euler equations (39) as written, the reference form.
+    #[default]
+    Body,
+    /// The attitude and the transverse rates in the non-rolling frame.
+    NonRolling,
+}
+
+/// The state in the non-rolling frame (docs/model.md §10.1): the same
+/// layout, with the quaternion of the non-rolling frame N (N to inertial)
+/// and the angular velocity in N components; phi turns N into the body.
+pub fn to_non_rolling_state(y_b: &State) -> State {
+    let phi = y_b[ROLL_ANGLE];
+    let (s, c) = (-0.5 * phi).sin_cos();
+    let e = attitude(y_b);
+    let (sf, cf) = phi.sin_cos();
+    let w = rates(y_b);
+    let mut y = *y_b;
+    // e_N = e_b (x) q_x(-phi).
+    y[ATTITUDE] = e[0] * c - e[1] * s;
+    y[ATTITUDE + 1] = e[0] * s + e[1] * c;
+    y[ATTITUDE + 2] = e[2] * c + e[3] * s;
+    y[ATTITUDE + 3] = e[3] * c - e[2] * s;
+    // w_N = R_x(phi) w_b.
+    y[RATES + 1] = cf * w[1] - sf * w[2];
+    y[RATES + 2] = sf * w[1] + cf * w[2];
+    y
+}
+
+/// The body state of a non-rolling one ([`to_non_rolling_state`] inverted).
+pub fn to_body_state(y_n: &State) -> State {
+    let phi = y_n[ROLL_ANGLE];
+    let (s, c) = (0.5 * phi).sin_cos();
+    let e = attitude(y_n);
+    let (sf, cf) = phi.sin_cos();
+    let w = rates(y_n);
+    let mut y = *y_n;
+    // e_b = e_N (x) q_x(phi).
+    y[ATTITUDE] = e[0] * c - e[1] * s;
+    y[ATTITUDE + 1] = e[0] * s + e[1] * c;
+    y[ATTITUDE + 2] = e[2] * c + e[3] * s;
+    y[ATTITUDE + 3] = e[3] * c - e[2] * s;
+    // w_b = R_x(-phi) w_N.
+    y[RATES + 1] = cf * w[1] + sf * w[2];
+    y[RATES + 2] = -sf * w[1] + cf * w[2];
+    y
+}
+
+/// The equations of motion with the attitude and the transverse rates in
+/// the non-rolling frame N, which does not turn at the spin p: the body
+/// equations evaluated at the body state, their rates turned into N,
+/// w_N' = R_x(phi) w_b' + p x (x) w_N, and e_N' = 1/2 e_N (x) (0, 0, q_N, r_N).
+#[derive(Debug, Clone, Copy)]
+pub struct NonRolling<'a> {
+    /// The body.
+    pub body: &'a RigidBody,
+}
+
+impl Dynamics<14> for NonRolling<'_> {
+    fn derivative(&self, t: f64, y: &State) -> std::result::Result<State, Failure> {
+        let y_b = to_body_state(y);
+        let d_b = self.body.derivative(t, &y_b)?;
+        let phi = y[ROLL_ANGLE];
+        let (sf, cf) = phi.sin_cos();
+        let w = rates(y);
+        let e = attitude(y);
+        let mut dy = d_b;
+        let (qb, rb) = (d_b[RATES + 1], d_b[RATES + 2]);
+        dy[RATES + 1] = cf * qb - sf * rb - w[0] * w[2];
+        dy[RATES + 2] = sf * qb + cf * rb + w[0] * w[1];
+        let frame = Vector3::new(0.0, w[1], w[2]);
+        let e_dot = quaternion_rate(&e, &frame) + NORM_GAIN * (1.0 - e.norm_squared()) * e;
+        dy.fixed_rows_mut::<4>(ATTITUDE).copy_from(&e_dot);
+        Ok(dy)
+    }
+
+    fn check_state(&self, t: f64, y: &State) -> std::result::Result<(), Failure> {
+        self.body.check_state(t, &to_body_state(y))
+    }
+
+    fn scales(&self, y0: &State) -> State {
+        self.body.scales(y0)
+    }
+}

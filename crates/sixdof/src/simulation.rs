@@ -24,7 +24,8 @@ use crate::error::{Quantity, Result, finite};
 use crate::frames::{components, initial_attitude, to_non_rolling};
 use crate::integrator::{IntegratorConfig, StepStats, integrate};
 use crate::rigid_body::{
-    ATTITUDE, Body, Environment, POSITION, RATES, ROLL_ANGLE, RigidBody, State, VELOCITY,
+    ATTITUDE, Body, Environment, Frame, NonRolling, POSITION, RATES, ROLL_ANGLE, RigidBody, State,
+    VELOCITY, to_body_state, to_non_rolling_state,
 };
 use flight::TimeGrid;
 use nalgebra::Vector3;
@@ -161,7 +162,17 @@ impl Simulation {
     pub fn run(&self, grid: &TimeGrid) -> Result<Run> {
         let body = self.body()?;
         let y0 = self.initial.state();
-        let trajectory = integrate(&self.integrator, &body, &y0, grid)?;
+        let trajectory = match self.integrator.frame {
+            Frame::Body => integrate(&self.integrator, &body, &y0, grid)?,
+            Frame::NonRolling => {
+                let nr = NonRolling { body: &body };
+                let mut t = integrate(&self.integrator, &nr, &to_non_rolling_state(&y0), grid)?;
+                for y in &mut t.states {
+                    *y = to_body_state(y);
+                }
+                t
+            }
+        };
         let samples = trajectory
             .states
             .iter()

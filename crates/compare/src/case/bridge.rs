@@ -107,6 +107,7 @@ pub fn integrator(case: &Case) -> IntegratorConfig {
         atol: s.atol,
         max_steps: s.max_steps,
         rk4_steps_per_output: s.rk4_steps_per_output,
+        frame: s.frame,
     }
 }
 

@@ -29,6 +29,9 @@ impl Choice for sixdof::IntegrationMethod {
 impl Choice for AngleLaw {
     const NAMES: &'static [&'static str] = &["linear-total-angle", "sine"];
 }
+impl Choice for sixdof::Frame {
+    const NAMES: &'static [&'static str] = &["body", "non-rolling"];
+}
 impl Choice for DynamicPressureMode {
     const NAMES: &'static [&'static str] = &["constant", "atmosphere"];
 }
@@ -323,6 +326,10 @@ pub struct SixdofSection {
     /// `constant` (default) or `atmosphere`.
     #[serde(default, deserialize_with = "choice")]
     pub dynamic_pressure: DynamicPressureMode,
+    /// The frame of the equations of motion: `body` (default, the reference
+    /// form) or `non-rolling` (docs/model.md §10.1).
+    #[serde(default, deserialize_with = "choice")]
+    pub frame: sixdof::Frame,
 }
 
 impl Default for SixdofSection {
@@ -335,6 +342,7 @@ impl Default for SixdofSection {
             rk4_steps_per_output: default_rk4_steps(),
             angle_law: AngleLaw::default(),
             dynamic_pressure: DynamicPressureMode::default(),
+            frame: sixdof::Frame::default(),
         }
     }
 }
@@ -525,6 +533,7 @@ mod tests {
         names_match::<Units>();
         names_match::<sixdof::IntegrationMethod>();
         names_match::<AngleLaw>();
+        names_match::<sixdof::Frame>();
         names_match::<DynamicPressureMode>();
     }
 

@@ -1,0 +1,82 @@
+//! The 6-DOF in the non-rolling frame (`sixdof.frame = "non-rolling"`,
+//! docs/model.md §10.1) against the body-axis reference form, on every
+//! bundled case (products of inertia, trims, Mach and alpha tables, the
+//! atmosphere included).
+
+use compare::case::{Case, bridge};
+use sixdof::Frame;
+use std::path::Path;
+
+fn cases() -> Vec<(std::path::PathBuf, Case)> {
+    let dir = Path::new(env!("CARGO_MANIFEST_DIR")).join("../../cases");
+    let mut files: Vec<_> = std::fs::read_dir(&dir)
+        .unwrap()
+        .filter_map(|e| e.ok().map(|e| e.path()))
+        .filter(|p| p.extension().is_some_and(|x| x == "toml"))
+        .collect();
+    files.sort();
+    files
+        .into_iter()
+        .map(|f| {
+            let c = Case::load(&f).unwrap();
+            (f, c)
+        })
+        .collect()
+}
+
+/// At rtol = atol = 1e-13 both forms converge to the same motion: their
+/// xi_6 agree to 1e-9 of the angle on every bundled case, or, where the
+/// body form's own integration error at that tolerance is larger (the
+/// alpha-table case, whose interpolant has a continuous slope only, so that
+/// the eighth-order steps lose order at its nodes: 3.7e-9 rad between 1e-12
+/// and 1e-13), to twice that error. At the default 1e-10 the non-rolling
+/// form never takes more steps.
+#[test]
+fn non_rolling_frame_matches_the_body_form_on_every_bundled_case() {
+    for (file, case) in cases() {
+        let grid = case.grid_with(&file, None, None).unwrap();
+        let run = |frame: Frame, tol: Option<f64>| {
+            let mut sim = bridge::simulation(&case);
+            sim.integrator.frame = frame;
+            if let Some(t) = tol {
+                sim.integrator.rtol = t;
+                sim.integrator.atol = t;
+            }
+            sim.run(&grid).unwrap()
+        };
+        let distance = |a: &sixdof::Run, b: &sixdof::Run| {
+            a.samples
+                .iter()
+                .zip(&b.samples)
+                .map(|(x, y)| (x.xi - y.xi).norm())
+                .fold(0.0, f64::max)
+        };
+        let (a, b) = (
+            run(Frame::Body, Some(1e-13)),
+            run(Frame::NonRolling, Some(1e-13)),
+        );
+        let own = distance(&run(Frame::Body, Some(1e-12)), &a);
+        let scale = a.samples.iter().map(|s| s.xi.norm()).fold(0.0, f64::max);
+        let worst = distance(&a, &b);
+        let (da, db) = (run(Frame::Body, None), run(Frame::NonRolling, None));
+        eprintln!(
+            "{:<34} |dxi|/|xi| {:.2e} (body's own {:.2e}); steps {} -> {}, rhs {} -> {}",
+            case.name,
+            worst / scale,
+            own / scale,
+            da.stats.accepted_steps,
+            db.stats.accepted_steps,
+            da.stats.rhs_evals,
+            db.stats.rhs_evals
+        );
+        let bound = (1e-9 * scale).max(2.0 * own);
+        assert!(worst <= bound, "{}: {worst:e} of {scale:e}", case.name);
+        assert!(
+            db.stats.accepted_steps <= da.stats.accepted_steps,
+            "{}: {:?} vs {:?}",
+            case.name,
+            db.stats,
+            da.stats
+        );
+    }
+}
