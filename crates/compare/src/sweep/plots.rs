@@ -254,6 +254,36 @@ fn scatter_log(x_name: &str, y_name: &str, pts: &[(f64, Option<f64>)]) -> Result
 
 type Series = Vec<(String, Vec<(f64, Option<f64>)>)>;
 
+/// Column `col` (times `scale`) against column `x`, one line per value of
+/// the text axes, each sorted by x and named `label (value)` (`label` alone
+/// without text axes).
+fn grouped(table: &Table, x: usize, text: &[usize], col: usize, scale: f64, label: &str) -> Series {
+    let mut groups: BTreeMap<String, Vec<(f64, Option<f64>)>> = BTreeMap::new();
+    for r in &table.rows {
+        let key = text
+            .iter()
+            .map(|&c| r[c].clone())
+            .collect::<Vec<_>>()
+            .join(", ");
+        groups.entry(key).or_default().push((
+            table.num(r, x).unwrap_or(f64::NAN),
+            table.num(r, col).map(|v| scale * v),
+        ));
+    }
+    groups
+        .into_iter()
+        .map(|(k, mut v)| {
+            v.sort_by(|a, b| a.0.total_cmp(&b.0));
+            let name = if k.is_empty() {
+                label.to_owned()
+            } else {
+                format!("{label} ({k})")
+            };
+            (name, v)
+        })
+        .collect()
+}
+
 /// Lines of `metric` against column `x`: per method, or per text-axis value.
 fn one_axis_series(
     table: &Table,
@@ -280,22 +310,7 @@ fn one_axis_series(
         let col = table
             .col(&format!("{method}_{metric}"))
             .ok_or_else(|| anyhow!("no {method}_{metric}"))?;
-        let mut groups: BTreeMap<String, Vec<(f64, Option<f64>)>> = BTreeMap::new();
-        for r in &table.rows {
-            let key = text
-                .iter()
-                .map(|&c| r[c].clone())
-                .collect::<Vec<_>>()
-                .join(", ");
-            groups
-                .entry(key)
-                .or_default()
-                .push((table.num(r, x).unwrap_or(f64::NAN), table.num(r, col)));
-        }
-        series.extend(groups.into_iter().map(|(k, mut v)| {
-            v.sort_by(|a, b| a.0.total_cmp(&b.0));
-            (format!("{} ({k})", method.replace('_', "-")), v)
-        }));
+        series = grouped(table, x, text, col, 1.0, &method.replace('_', "-"));
     }
     Ok(series)
 }
@@ -406,67 +421,23 @@ fn quasi_linear_series(table: &Table, x: usize, text: &[usize], nl: usize) -> Se
     let Some(lin) = table.col("budget_varying_rel_max") else {
         return Vec::new();
     };
-    let mut series: Series = Vec::new();
-    for (col, label) in [(lin, "linear extended"), (nl, "quasi-linear")] {
-        let mut groups: BTreeMap<String, Vec<(f64, Option<f64>)>> = BTreeMap::new();
-        for r in &table.rows {
-            let key = text
-                .iter()
-                .map(|&c| r[c].clone())
-                .collect::<Vec<_>>()
-                .join(", ");
-            groups
-                .entry(key)
-                .or_default()
-                .push((table.num(r, x).unwrap_or(f64::NAN), table.num(r, col)));
-        }
-        series.extend(groups.into_iter().map(|(k, mut v)| {
-            v.sort_by(|a, b| a.0.total_cmp(&b.0));
-            let name = if k.is_empty() {
-                label.to_owned()
-            } else {
-                format!("{label} ({k})")
-            };
-            (name, v)
-        }));
-    }
-    series
+    [(lin, "linear extended"), (nl, "quasi-linear")]
+        .into_iter()
+        .flat_map(|(col, label)| grouped(table, x, text, col, 1.0, label))
+        .collect()
 }
 
 /// The fitted coefficients' relative differences (percent) against column
 /// `x`: one line per coefficient and text-axis value.
 fn fit_series(table: &Table, x: usize, text: &[usize]) -> Series {
-    let mut series: Series = Vec::new();
-    for (column, label) in [
+    [
         ("fit_cm_alpha_rel", "Cm_alpha"),
         ("fit_cm_q_plus_alphadot_rel", "Cm_q + Cm_alphadot"),
-    ] {
-        let Some(col) = table.col(column) else {
-            continue;
-        };
-        let mut groups: BTreeMap<String, Vec<(f64, Option<f64>)>> = BTreeMap::new();
-        for r in &table.rows {
-            let key = text
-                .iter()
-                .map(|&c| r[c].clone())
-                .collect::<Vec<_>>()
-                .join(", ");
-            groups.entry(key).or_default().push((
-                table.num(r, x).unwrap_or(f64::NAN),
-                table.num(r, col).map(|v| 100.0 * v),
-            ));
-        }
-        series.extend(groups.into_iter().map(|(k, mut v)| {
-            v.sort_by(|a, b| a.0.total_cmp(&b.0));
-            let name = if k.is_empty() {
-                label.to_owned()
-            } else {
-                format!("{label} ({k})")
-            };
-            (name, v)
-        }));
-    }
-    series
+    ]
+    .into_iter()
+    .filter_map(|(column, label)| Some(grouped(table, x, text, table.col(column)?, 100.0, label)))
+    .flatten()
+    .collect()
 }
 
 /// The effective coefficients' relative differences against the axis, on a
