@@ -624,10 +624,14 @@ pub fn to_non_rolling_state(y_b: &State) -> State {
 
 /// The body state of a non-rolling one ([`to_non_rolling_state`] inverted).
 pub fn to_body_state(y_n: &State) -> State {
-    let phi = y_n[ROLL_ANGLE];
-    let (s, c) = (0.5 * phi).sin_cos();
+    body_state(y_n, y_n[ROLL_ANGLE].sin_cos())
+}
+
+/// [`to_body_state`] with (sin phi, cos phi) given.
+#[inline]
+fn body_state(y_n: &State, (sf, cf): (f64, f64)) -> State {
+    let (s, c) = (0.5 * y_n[ROLL_ANGLE]).sin_cos();
     let e = attitude(y_n);
-    let (sf, cf) = phi.sin_cos();
     let w = rates(y_n);
     let mut y = *y_n;
     // e_b = e_N (x) q_x(phi).
@@ -653,10 +657,8 @@ pub struct NonRolling<'a> {
 
 impl Dynamics<14> for NonRolling<'_> {
     fn derivative(&self, t: f64, y: &State) -> std::result::Result<State, Failure> {
-        let y_b = to_body_state(y);
-        let d_b = self.body.derivative(t, &y_b)?;
-        let phi = y[ROLL_ANGLE];
-        let (sf, cf) = phi.sin_cos();
+        let (sf, cf) = y[ROLL_ANGLE].sin_cos();
+        let d_b = self.body.derivative(t, &body_state(y, (sf, cf)))?;
         let w = rates(y);
         let e = attitude(y);
         let mut dy = d_b;

@@ -125,6 +125,31 @@ impl PathTurn {
     }
 }
 
+/// The start of the tricyclic part about the yaw of repose `k0`:
+/// xi(0) - K0 and xi'(0); an error when K0 is not finite (N2 + N1 L = 0: no
+/// static stiffness to hold a yaw of repose).
+fn shifted_start(
+    xi0: Complex64,
+    xi0_dot: Complex64,
+    k0: Complex64,
+    turn: PathTurn,
+) -> Result<InitialYaw> {
+    if !(k0.re.is_finite() && k0.im.is_finite()) {
+        return Err(crate::error::TricyclicError::InvalidInput {
+            quantity: Quantity::Gravity,
+            rule: "0 when the body has no static stiffness (N2 + N1 L = 0)",
+            value: turn.gravity_rad_s,
+        });
+    }
+    let y0 = xi0 - k0;
+    Ok(InitialYaw {
+        alpha_rad: y0.im,
+        beta_rad: y0.re,
+        alpha_dot_rad_s: xi0_dot.im,
+        beta_dot_rad_s: xi0_dot.re,
+    })
+}
+
 /// The closed-form solution on a turning path: the yaw of repose K0 plus
 /// the tricyclic solution of the modified (76).
 #[derive(Debug, Clone)]
@@ -155,22 +180,7 @@ impl TurningSolution {
         finite(Quantity::Gravity, turn.gravity_rate)?;
         let modified = turn.coefficients(c)?;
         let k0 = turn.repose(c);
-        if !(k0.re.is_finite() && k0.im.is_finite()) {
-            // N2 + N1 L = 0: no static stiffness to hold a yaw of repose.
-            return Err(crate::error::TricyclicError::InvalidInput {
-                quantity: Quantity::Gravity,
-                rule: "0 when the body has no static stiffness (N2 + N1 L = 0)",
-                value: turn.gravity_rad_s,
-            });
-        }
-        let y0 = xi0 - k0;
-        let shifted = InitialYaw {
-            alpha_rad: y0.im,
-            beta_rad: y0.re,
-            alpha_dot_rad_s: xi0_dot.im,
-            beta_dot_rad_s: xi0_dot.re,
-        };
-        let solution = Solution::new(&modified, &shifted, method)?;
+        let solution = Solution::new(&modified, &shifted_start(xi0, xi0_dot, k0, turn)?, method)?;
         Ok(Self { solution, k0 })
     }
 
@@ -220,21 +230,7 @@ impl TurningSolution {
             Complex64::new(0.0, 1.0) * (nutation.n1() * turn.gravity_rad_s + turn.gravity_rate)
                 / n2_mean
         };
-        if !(k0.re.is_finite() && k0.im.is_finite()) {
-            return Err(crate::error::TricyclicError::InvalidInput {
-                quantity: Quantity::Gravity,
-                rule: "0 when the body has no static stiffness (N2 + N1 L = 0)",
-                value: turn.gravity_rad_s,
-            });
-        }
-        let y0 = xi0 - k0;
-        let shifted = InitialYaw {
-            alpha_rad: y0.im,
-            beta_rad: y0.re,
-            alpha_dot_rad_s: xi0_dot.im,
-            beta_dot_rad_s: xi0_dot.re,
-        };
-        let solution = Solution::from_roots(roots, k3, p, &shifted)?;
+        let solution = Solution::from_roots(roots, k3, p, &shifted_start(xi0, xi0_dot, k0, turn)?)?;
         Ok(Self { solution, k0 })
     }
 

@@ -242,10 +242,13 @@ pub fn entries(
 ) -> Vec<(BudgetEntry, Option<ErrorMetrics>)> {
     budget
         .iter()
-        .map(|(step, r)| match r {
-            Ok(xi) => {
-                let m = ErrorMetrics::new(times, xi, sixdof);
-                (
+        .map(|(step, r)| {
+            match r
+                .as_ref()
+                .map_err(|e| e.to_string())
+                .and_then(|xi| ErrorMetrics::checked(times, xi, sixdof))
+            {
+                Ok(m) => (
                     BudgetEntry {
                         step: *step,
                         rel_max: m.rel_max,
@@ -254,18 +257,18 @@ pub fn entries(
                         error: None,
                     },
                     Some(m),
-                )
+                ),
+                Err(e) => (
+                    BudgetEntry {
+                        step: *step,
+                        rel_max: None,
+                        max_abs_deg: None,
+                        rms_deg: None,
+                        error: Some(e),
+                    },
+                    None,
+                ),
             }
-            Err(e) => (
-                BudgetEntry {
-                    step: *step,
-                    rel_max: None,
-                    max_abs_deg: None,
-                    rms_deg: None,
-                    error: Some(e.to_string()),
-                },
-                None,
-            ),
         })
         .collect()
 }

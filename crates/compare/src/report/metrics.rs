@@ -42,6 +42,26 @@ pub struct ErrorMetrics {
 }
 
 impl ErrorMetrics {
+    /// [`Self::new`], or why the metrics are undefined: a theory that is not
+    /// finite at some time (it grows without bound within the window, or is
+    /// taken before t = 0), where a maximum or a mean would mean nothing.
+    pub fn checked(
+        times: &[f64],
+        theory: &[Complex64],
+        sixdof: &[Complex64],
+    ) -> Result<Self, String> {
+        match theory
+            .iter()
+            .position(|z| !(z.re.is_finite() && z.im.is_finite()))
+        {
+            Some(k) => Err(format!(
+                "the theory is not finite at t = {} s",
+                flight::Num(times[k])
+            )),
+            None => Ok(Self::new(times, theory, sixdof)),
+        }
+    }
+
     /// The metrics of `theory` against `sixdof` (both rad) at `times`.
     /// The three slices have the same, non-zero length.
     pub fn new(times: &[f64], theory: &[Complex64], sixdof: &[Complex64]) -> Self {

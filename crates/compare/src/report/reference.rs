@@ -90,21 +90,12 @@ pub struct ReferenceSummary {
     pub warnings: Vec<String>,
 }
 
-/// The metrics of `theory` against `reference`, or why there are none: a
-/// theory that is not finite at some time (it grows without bound before
-/// the history ends, or the history reaches back before t = 0).
+/// The metrics of `theory` against `reference`, or why there are none
+/// ([`ErrorMetrics::checked`]).
 fn metrics(times: &[f64], theory: &[Complex64], reference: &[Complex64]) -> MethodError {
-    let bad = theory
-        .iter()
-        .position(|z| !(z.re.is_finite() && z.im.is_finite()));
-    match bad {
-        Some(k) => MethodError::NotApplicable {
-            error: format!(
-                "the theory is not finite at t = {} s of the reference",
-                flight::Num(times[k])
-            ),
-        },
-        None => MethodError::Metrics(ErrorMetrics::new(times, theory, reference)),
+    match ErrorMetrics::checked(times, theory, reference) {
+        Ok(m) => MethodError::Metrics(m),
+        Err(error) => MethodError::NotApplicable { error },
     }
 }
 
