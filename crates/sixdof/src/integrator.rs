@@ -23,7 +23,10 @@ use nalgebra::SVector;
 use ode_solvers::dop_shared::{IntegrationError, OutputType, Stats, System};
 use ode_solvers::{Dop853, Dopri5};
 use serde::{Deserialize, Serialize};
-use std::cell::Cell;
+use std::cell::{Cell, RefCell};
+
+mod dense;
+use dense::{GridOutput, Stop};
 use std::fmt;
 
 /// Why the equations of motion could not be evaluated or continued.
@@ -247,6 +250,19 @@ pub enum IntegrationFailure {
         /// The limit.
         max_steps: u32,
     },
+    /// The solver did not evaluate DOP853's stages in the order the grid
+    /// output was written for (a changed ode_solvers version), so the grid
+    /// cannot be filled from its steps.
+    #[error(
+        "at t = {:.6} s: ode_solvers did not evaluate DOP853's stages in the order the \
+         grid output expects (a changed ode_solvers version?); sixdof.method = \"dopri5\" \
+         does not depend on it",
+        Num(*.t_s)
+    )]
+    SolverStages {
+        /// Time of the last accepted step (s).
+        t_s: f64,
+    },
     /// DOP853's stiffness test fired.
     #[error("at t = {:.6} s: the problem appears stiff", Num(*.t_s))]
     Stiff {
@@ -268,6 +284,12 @@ struct Scaled<'a, D, const N: usize> {
     failure: &'a Cell<Option<(f64, Failure)>>,
     /// Set when a state check failed: the run stops.
     stopped: &'a Cell<bool>,
+    /// The grid output of a single-solve Dop853 run (see [`dense`]), fed
+    /// by every evaluation and every accepted step; `None` for the other
+    /// methods.
+    output: Option<&'a RefCell<GridOutput<N>>>,
+    /// Set when the stages did not come in the order [`dense`] expects.
+    stage_order: &'a Cell<bool>,
 }
 
 // Manual impls: every field is Copy whatever D is.
@@ -286,27 +308,35 @@ impl<D: Dynamics<N>, const N: usize> Scaled<'_, D, N> {
     fn unscale(&self, z: &SVector<f64, N>) -> SVector<f64, N> {
         z.component_mul(&self.scale)
     }
+
+    /// dz/dtau at (tau, z).
+    fn rate(&self, tau: f64, z: &SVector<f64, N>) -> Result<SVector<f64, N>, Failure> {
+        let dy = self.dynamics.derivative(self.time(tau), &self.unscale(z))?;
+        Ok(dy.component_mul(&self.rate_factor))
+    }
 }
 
 impl<D: Dynamics<N>, const N: usize> System<f64, SVector<f64, N>> for Scaled<'_, D, N> {
     fn system(&self, tau: f64, z: &SVector<f64, N>, dz: &mut SVector<f64, N>) {
-        let t = self.time(tau);
-        match self.dynamics.derivative(t, &self.unscale(z)) {
-            Ok(dy) => *dz = dy.component_mul(&self.rate_factor),
+        match self.rate(tau, z) {
+            Ok(rate) => *dz = rate,
             Err(failure) => {
                 // Keep the first failure since the last accepted step: later
                 // ones follow from the NaN handed back here.
                 if self.failure.get().is_none() {
-                    self.failure.set(Some((t, failure)));
+                    self.failure.set(Some((self.time(tau), failure)));
                 }
                 // NaN makes the error estimate NaN, which ode_solvers'
                 // controller rejects, retrying with a third of the step.
                 dz.fill(f64::NAN);
             }
         }
+        if let Some(output) = self.output {
+            output.borrow_mut().log.push(tau, dz);
+        }
     }
 
-    fn solout(&mut self, tau: f64, z: &SVector<f64, N>, _dz: &SVector<f64, N>) -> bool {
+    fn solout(&mut self, tau: f64, z: &SVector<f64, N>, dz: &SVector<f64, N>) -> bool {
         let t = self.time(tau);
         if let Some(component) = z.iter().position(|v| !v.is_finite()) {
             // A fixed-step method carried a failed evaluation into the state:
@@ -323,7 +353,22 @@ impl<D: Dynamics<N>, const N: usize> System<f64, SVector<f64, N>> for Scaled<'_,
                 // The step was accepted: a failure recorded in one of its
                 // rejected trials was avoided by the smaller step.
                 self.failure.set(None);
-                false
+                let Some(output) = self.output else {
+                    return false;
+                };
+                let mut output = output.borrow_mut();
+                match output.accept((tau, z, dz), |tau, z| self.rate(tau, z)) {
+                    Ok(()) => output.steps_in_solve >= dense::STEPS_PER_SOLVE,
+                    Err(Stop::StageOrder) => {
+                        self.stage_order.set(true);
+                        true
+                    }
+                    Err(Stop::Rate(tau, failure)) => {
+                        self.failure.set(Some((self.time(tau), failure)));
+                        self.stopped.set(true);
+                        true
+                    }
+                }
             }
             Err(failure) => {
                 self.failure.set(Some((t, failure)));
@@ -354,7 +399,10 @@ pub fn integrate<D: Dynamics<N>, const N: usize>(
     let scale = dynamics.scales(y0);
     let failure = Cell::new(None);
     let stopped = Cell::new(false);
-    let system = |t0: f64, time_unit: f64| Scaled {
+    let stage_order = Cell::new(false);
+    let z0 = y0.component_div(&scale);
+    let output = RefCell::new(GridOutput::new(grid, z0, SVector::zeros()));
+    let system = |t0: f64, time_unit: f64, output| Scaled {
         dynamics,
         t0,
         time_unit,
@@ -362,17 +410,19 @@ pub fn integrate<D: Dynamics<N>, const N: usize>(
         rate_factor: scale.map(|s| time_unit / s),
         failure: &failure,
         stopped: &stopped,
+        output,
+        stage_order: &stage_order,
     };
-    let z0 = y0.component_div(&scale);
     let solved = match config.method {
-        IntegrationMethod::Dop853 | IntegrationMethod::Dopri5 => {
-            adaptive(config, system(0.0, 1.0), z0, grid)
+        IntegrationMethod::Dop853 => {
+            single_solve(config, system(0.0, 1.0, Some(&output)), z0, grid, &output)
         }
+        IntegrationMethod::Dopri5 => per_interval(config, system(0.0, 1.0, None), z0, grid),
         IntegrationMethod::Rk4 => {
             let n = config.rk4_steps_per_output.max(1);
             fixed_step(
                 config,
-                system(grid.t0_s(), grid.dt_s() / f64::from(n)),
+                system(grid.t0_s(), grid.dt_s() / f64::from(n), None),
                 z0,
                 grid,
             )
@@ -443,8 +493,114 @@ fn solver_failure(e: IntegrationError, max_steps: u32) -> IntegrationFailure {
     }
 }
 
-/// Dop853 or Dopri5, one solve per output interval, in seconds.
-fn adaptive<D: Dynamics<N>, const N: usize>(
+/// Dop853 as one solve over the whole grid (in pieces of at most
+/// [`dense::STEPS_PER_SOLVE`] steps), the grid points filled from DOP853's
+/// continuous extension after each accepted step (see [`dense`]), in
+/// seconds.
+fn single_solve<D: Dynamics<N>, const N: usize>(
+    config: &IntegratorConfig,
+    system: Scaled<'_, D, N>,
+    z0: SVector<f64, N>,
+    grid: &TimeGrid,
+    output: &RefCell<GridOutput<N>>,
+) -> Solved<N> {
+    let mut stats = StepStats::default();
+    let t0 = grid.t0_s();
+    let t_end = grid.time(grid.len() - 1);
+    if grid.len() == 1 {
+        return Solved {
+            zs: vec![z0],
+            stats,
+            error: Ok(()),
+        };
+    }
+    let rate0 = match system.rate(t0, &z0) {
+        Ok(rate) => rate,
+        Err(failure) => {
+            let error = Err(IntegrationFailure::Dynamics {
+                t_s: t0,
+                failure,
+                stats,
+            });
+            return Solved {
+                zs: vec![z0],
+                stats,
+                error,
+            };
+        }
+    };
+    stats.rhs_evals += 1;
+    *output.borrow_mut() = GridOutput::new(grid, z0, rate0);
+    // 0 lets the solver choose the first step.
+    let mut h = 0.0;
+    let error = loop {
+        let (t, z) = output.borrow().last();
+        let used = u32::try_from(stats.accepted_steps + stats.rejected_steps).unwrap_or(u32::MAX);
+        let budget = config.max_steps.saturating_sub(used);
+        if budget == 0 {
+            break Err(IntegrationFailure::MaxSteps {
+                t_s: t,
+                max_steps: config.max_steps,
+            });
+        }
+        let mut solver = Dop853::from_param(
+            system,
+            t,
+            t_end,
+            t_end - t,
+            z,
+            config.rtol,
+            config.atol,
+            0.9,
+            0.0,
+            0.333,
+            6.0,
+            t_end - t,
+            h,
+            budget,
+            1000,
+            OutputType::Sparse,
+        );
+        match solver.integrate() {
+            Ok(s) => add(&mut stats, s),
+            Err(e) => break Err(solver_failure(e, config.max_steps)),
+        }
+        if system.stopped.get() {
+            break Ok(());
+        }
+        let (t_last, _) = output.borrow().last();
+        if system.stage_order.get() {
+            break Err(IntegrationFailure::SolverStages { t_s: t_last });
+        }
+        let mut out = output.borrow_mut();
+        if out.complete() {
+            break Ok(());
+        }
+        if out.steps_in_solve < dense::STEPS_PER_SOLVE {
+            // The solver ended at t_end without the output reaching it: the
+            // end was more than rounding away from the grid's last point.
+            break Err(IntegrationFailure::SolverStages { t_s: t_last });
+        }
+        // The piece's step limit: go on from its end with its last step.
+        out.steps_in_solve = 0;
+        h = out.last_h;
+    };
+    let mut out = output.borrow_mut();
+    stats.rhs_evals += out.extra_evals;
+    let zs = std::mem::take(&mut out.zs);
+    let error = error.map_err(|e| match e {
+        IntegrationFailure::Dynamics { t_s, failure, .. } => IntegrationFailure::Dynamics {
+            t_s,
+            failure,
+            stats,
+        },
+        other => other,
+    });
+    Solved { zs, stats, error }
+}
+
+/// Dopri5, one solve per output interval, in seconds.
+fn per_interval<D: Dynamics<N>, const N: usize>(
     config: &IntegratorConfig,
     system: Scaled<'_, D, N>,
     z0: SVector<f64, N>,
@@ -467,52 +623,26 @@ fn adaptive<D: Dynamics<N>, const N: usize>(
             });
             return Solved { zs, stats, error };
         }
-        let (result, end) = match config.method {
-            IntegrationMethod::Dopri5 => {
-                let mut s = Dopri5::from_param(
-                    system,
-                    a,
-                    b,
-                    b - a,
-                    z,
-                    config.rtol,
-                    config.atol,
-                    0.9,
-                    0.04,
-                    0.2,
-                    10.0,
-                    b - a,
-                    h,
-                    budget,
-                    1000,
-                    OutputType::Sparse,
-                );
-                let r = s.integrate();
-                (r, s.y_out().last().copied())
-            }
-            _ => {
-                let mut s = Dop853::from_param(
-                    system,
-                    a,
-                    b,
-                    b - a,
-                    z,
-                    config.rtol,
-                    config.atol,
-                    0.9,
-                    0.0,
-                    0.333,
-                    6.0,
-                    b - a,
-                    h,
-                    budget,
-                    1000,
-                    OutputType::Sparse,
-                );
-                let r = s.integrate();
-                (r, s.y_out().last().copied())
-            }
-        };
+        let mut solver = Dopri5::from_param(
+            system,
+            a,
+            b,
+            b - a,
+            z,
+            config.rtol,
+            config.atol,
+            0.9,
+            0.04,
+            0.2,
+            10.0,
+            b - a,
+            h,
+            budget,
+            1000,
+            OutputType::Sparse,
+        );
+        let result = solver.integrate();
+        let end = solver.y_out().last().copied();
         match result {
             Ok(s) => {
                 add(&mut stats, s);

@@ -516,31 +516,55 @@ fn rates(y: &State) -> Vector3<f64> {
     y.fixed_rows::<3>(RATES).into_owned()
 }
 
+impl RigidBody {
+    /// The body-axis part of the equations of motion, shared by both frames:
+    /// for the air velocity `v_b` and the rates `w` in body axes at inertial
+    /// Z = `z`, the aerodynamic force F (body axes) and w' from (39),
+    /// J w' = M_aero - w x (J w).
+    #[inline]
+    fn body_axes(
+        &self,
+        z: f64,
+        v_b: &Vector3<f64>,
+        w: &Vector3<f64>,
+    ) -> std::result::Result<(Vector3<f64>, Vector3<f64>), Failure> {
+        let speed = v_b.norm();
+        if speed == 0.0 {
+            return Err(Failure::ZeroSpeed);
+        }
+        let altitude = self.environment.altitude(z);
+        let (qbar, v_ref) = self.environment.dynamic_pressure(speed, altitude)?;
+        let mach = self.mach(speed, altitude)?;
+        let loads = self
+            .aero
+            .loads(v_b, w, qbar, v_ref, mach, &self.vehicle.reference);
+        let w_dot = self.j_inv * (loads.moment - w.cross(&(self.j * w)));
+        Ok((loads.force, w_dot))
+    }
+}
+
+/// The first non-finite component of a state, as the failure.
+#[inline]
+fn finite_state(y: &State) -> std::result::Result<(), Failure> {
+    if y.iter().all(|v| v.is_finite()) {
+        Ok(())
+    } else {
+        // Only on failure: find which component.
+        let component = y.iter().position(|v| !v.is_finite()).unwrap_or(0);
+        Err(Failure::NonFinite { component })
+    }
+}
+
 impl Dynamics<14> for RigidBody {
     fn derivative(&self, _t: f64, y: &State) -> std::result::Result<State, Failure> {
-        if !y.iter().all(|v| v.is_finite()) {
-            // Only on failure: find which component.
-            let component = y.iter().position(|v| !v.is_finite()).unwrap_or(0);
-            return Err(Failure::NonFinite { component });
-        }
+        finite_state(y)?;
         let v_i = velocity(y);
         let e_raw = attitude(y);
         let w = rates(y);
         let r = rotation_matrix(&e_raw);
         let v_b = r.tr_mul(&v_i);
-        let speed = v_b.norm();
-        if speed == 0.0 {
-            return Err(Failure::ZeroSpeed);
-        }
-        let altitude = self.environment.altitude(y[POSITION + 2]);
-        let (qbar, v_ref) = self.environment.dynamic_pressure(speed, altitude)?;
-        let mach = self.mach(speed, altitude)?;
-        let loads = self
-            .aero
-            .loads(&v_b, &w, qbar, v_ref, mach, &self.vehicle.reference);
-
-        let accel = r * loads.force * self.inverse_mass + self.gravity;
-        let w_dot = self.j_inv * (loads.moment - w.cross(&(self.j * w)));
+        let (force, w_dot) = self.body_axes(y[POSITION + 2], &v_b, &w)?;
+        let accel = r * force * self.inverse_mass + self.gravity;
         let e_dot = quaternion_rate(&e_raw, &w) + NORM_GAIN * (1.0 - e_raw.norm_squared()) * e_raw;
 
         let mut dy = State::zeros();
@@ -656,23 +680,42 @@ pub struct NonRolling<'a> {
 }
 
 impl Dynamics<14> for NonRolling<'_> {
-    fn derivative(&self, t: f64, y: &State) -> std::result::Result<State, Failure> {
+    /// R_b = R_N R_x(phi): the body-axis air velocity and rates are those of
+    /// N turned by -phi about x, the body-axis force and w' turn back by phi.
+    fn derivative(&self, _t: f64, y: &State) -> std::result::Result<State, Failure> {
+        finite_state(y)?;
+        let body = self.body;
         let (sf, cf) = y[ROLL_ANGLE].sin_cos();
-        let d_b = self.body.derivative(t, &body_state(y, (sf, cf)))?;
-        let w = rates(y);
+        // R_x(-phi) u and R_x(phi) u.
+        let to_body = |u: Vector3<f64>| Vector3::new(u[0], cf * u[1] + sf * u[2], cf * u[2] - sf * u[1]);
+        let to_frame = |u: Vector3<f64>| Vector3::new(u[0], cf * u[1] - sf * u[2], sf * u[1] + cf * u[2]);
+        let v_i = velocity(y);
         let e = attitude(y);
-        let mut dy = d_b;
-        let (qb, rb) = (d_b[RATES + 1], d_b[RATES + 2]);
-        dy[RATES + 1] = cf * qb - sf * rb - w[0] * w[2];
-        dy[RATES + 2] = sf * qb + cf * rb + w[0] * w[1];
+        let w = rates(y);
+        let r_n = rotation_matrix(&e);
+        let v_b = to_body(r_n.tr_mul(&v_i));
+        let (force, w_dot_b) = body.body_axes(y[POSITION + 2], &v_b, &to_body(w))?;
+        let accel = r_n * to_frame(force) * body.inverse_mass + body.gravity;
+        // w_N' = R_x(phi) w_b' + p x (x) w_N.
+        let w_dot = to_frame(w_dot_b) + Vector3::new(0.0, -w[0] * w[2], w[0] * w[1]);
+        // N turns at (0, q_N, r_N).
         let frame = Vector3::new(0.0, w[1], w[2]);
         let e_dot = quaternion_rate(&e, &frame) + NORM_GAIN * (1.0 - e.norm_squared()) * e;
+
+        let mut dy = State::zeros();
+        dy.fixed_rows_mut::<3>(POSITION).copy_from(&v_i);
+        dy.fixed_rows_mut::<3>(VELOCITY).copy_from(&accel);
         dy.fixed_rows_mut::<4>(ATTITUDE).copy_from(&e_dot);
+        dy.fixed_rows_mut::<3>(RATES).copy_from(&w_dot);
+        dy[ROLL_ANGLE] = w[0];
         Ok(dy)
     }
 
+    /// The body's checks read only the speed, the total angle (both the same
+    /// in N, which differs from the body axes by a roll about x) and the
+    /// altitude: the non-rolling state passes to them as it is.
     fn check_state(&self, t: f64, y: &State) -> std::result::Result<(), Failure> {
-        self.body.check_state(t, &to_body_state(y))
+        self.body.check_state(t, y)
     }
 
     fn scales(&self, y0: &State) -> State {
