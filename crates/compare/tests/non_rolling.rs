@@ -30,7 +30,8 @@ fn cases() -> Vec<(std::path::PathBuf, Case)> {
 /// alpha-table case, whose interpolant has a continuous slope only, so that
 /// the eighth-order steps lose order at its nodes: 3.7e-9 rad between 1e-12
 /// and 1e-13), to twice that error. At the default 1e-10 the non-rolling
-/// form never takes more steps.
+/// form never takes more steps, and is within 2e-7 of the angle of the
+/// converged motion.
 #[test]
 fn non_rolling_frame_matches_the_body_form_on_every_bundled_case() {
     for (file, case) in cases() {
@@ -59,16 +60,24 @@ fn non_rolling_frame_matches_the_body_form_on_every_bundled_case() {
         let scale = a.samples.iter().map(|s| s.xi.norm()).fold(0.0, f64::max);
         let worst = distance(&a, &b);
         let (da, db) = (run(Frame::Body, None), run(Frame::NonRolling, None));
+        let (ea, eb) = (distance(&da, &a), distance(&db, &a));
         eprintln!(
-            "{:<34} |dxi|/|xi| {:.2e} (body's own {:.2e}); steps {} -> {}, rhs {} -> {}",
+            "{:<34} |dxi|/|xi| {:.2e} (body's own {:.2e}); at 1e-10 body {:.2e}, non-rolling {:.2e}; steps {} -> {}, rhs {} -> {}",
             case.name,
             worst / scale,
             own / scale,
+            ea / scale,
+            eb / scale,
             da.stats.accepted_steps,
             db.stats.accepted_steps,
             da.stats.rhs_evals,
             db.stats.rhs_evals
         );
+        // The default form (non-rolling) at the default tolerance is within
+        // 2e-7 of the angle of the converged motion (measured at most
+        // 1.5e-7, on the alpha-table case; the body form's is up to 8.8e-7,
+        // on the spin-stabilised shell).
+        assert!(eb <= 2e-7 * scale, "{}: {eb:e} of {scale:e}", case.name);
         let bound = (1e-9 * scale).max(2.0 * own);
         assert!(worst <= bound, "{}: {worst:e} of {scale:e}", case.name);
         assert!(

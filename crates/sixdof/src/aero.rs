@@ -137,6 +137,37 @@ pub struct Reference {
     pub length: f64,
 }
 
+/// The products of the dynamic pressure q' and the reference speed V with
+/// the reference geometry that the loads use.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct Pressure {
+    /// q'S.
+    pub qs: f64,
+    /// q'S d.
+    pub qsd: f64,
+    /// d/(2V).
+    pub d_over_2v: f64,
+    /// q'S d^2/(2V), the damping moments' scale.
+    pub rate: f64,
+}
+
+impl Pressure {
+    /// The products for q' = `qbar` and V = `v_ref`.
+    #[inline]
+    pub fn new(qbar: f64, v_ref: f64, reference: &Reference) -> Self {
+        let (s, d) = (reference.area, reference.length);
+        let qs = qbar * s;
+        let qsd = qs * d;
+        let d_over_2v = 0.5 * d / v_ref;
+        Self {
+            qs,
+            qsd,
+            d_over_2v,
+            rate: qsd * d_over_2v,
+        }
+    }
+}
+
 /// Force and moment in body axes.
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub struct Loads {
@@ -229,8 +260,20 @@ impl Aerodynamics {
         mach: f64,
         reference: &Reference,
     ) -> Loads {
+        self.loads_at(v_b, w, &Pressure::new(qbar, v_ref, reference), mach)
+    }
+
+    /// [`Self::loads`] with the dynamic pressure's products given (the
+    /// 6-DOF takes them once per run when q' and V are constant).
+    #[inline(always)]
+    pub fn loads_at(
+        &self,
+        v_b: &Vector3<f64>,
+        w: &Vector3<f64>,
+        pressure: &Pressure,
+        mach: f64,
+    ) -> Loads {
         let k = self.at_mach(mach);
-        let (s, d) = (reference.area, reference.length);
         let speed = v_b.norm();
         // sqrt, not hypot: the components are far from overflow, and hypot is slow.
         let transverse = (v_b[1] * v_b[1] + v_b[2] * v_b[2]).sqrt();
@@ -243,10 +286,12 @@ impl Aerodynamics {
         let inv_speed = 1.0 / speed;
         let f = self.angle_law.factor(alpha_t, transverse * inv_speed);
         let (vn, wn) = (v_b[1] * inv_speed, v_b[2] * inv_speed);
-        let qs = qbar * s;
-        let qsd = qs * d;
-        let d_over_2v = 0.5 * d / v_ref;
-        let rate = qsd * d_over_2v;
+        let Pressure {
+            qs,
+            qsd,
+            d_over_2v,
+            rate,
+        } = *pressure;
         let static_ = match &self.alpha_table {
             // Cm(alpha_t) q'S d along (w, -v)/|(v, w)|: the factor of the
             // unit vector (w, -v)/V_s is Cm(alpha_t)/sin(alpha_t), that is

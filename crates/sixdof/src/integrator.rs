@@ -128,7 +128,7 @@ pub struct IntegratorConfig {
     pub max_steps: u32,
     /// Rk4 steps per output interval dt, 1 to [`RK4_STEPS_PER_OUTPUT_MAX`].
     pub rk4_steps_per_output: u32,
-    /// The frame of the equations of motion (the body's by default).
+    /// The frame of the equations of motion (the non-rolling one by default).
     #[serde(default)]
     pub frame: crate::rigid_body::Frame,
 }
@@ -141,7 +141,7 @@ impl Default for IntegratorConfig {
             atol: 1e-10,
             max_steps: 100_000,
             rk4_steps_per_output: 16,
-            frame: crate::rigid_body::Frame::Body,
+            frame: crate::rigid_body::Frame::NonRolling,
         }
     }
 }

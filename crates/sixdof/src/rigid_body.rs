@@ -25,7 +25,7 @@
 //! k = [`NORM_GAIN`], without changing the attitude that e represents (R is
 //! built from e/|e|); the exact solution has |e| = 1 and is unchanged by it.
 
-use crate::aero::{Aerodynamics, Reference};
+use crate::aero::{Aerodynamics, Pressure, Reference};
 use crate::error::{Quantity, Result, SixdofError, finite, positive};
 use crate::frames::{quaternion_rate, rotation_matrix};
 use crate::inertia::InertiaTensor;
@@ -205,6 +205,8 @@ pub struct RigidBody {
     inverse_mass: f64,
     /// The fixed Mach number of a constant-q' run with a Mach table.
     constant_mach: Option<f64>,
+    /// The loads' pressure products of a constant-q' run (taken once).
+    constant_pressure: Option<Pressure>,
 }
 
 impl RigidBody {
@@ -258,14 +260,22 @@ impl RigidBody {
             0.0
         };
         Ok(Self {
-            vehicle,
-            aero,
-            environment,
             j,
             j_inv,
             gravity: Vector3::new(0.0, 0.0, g),
             inverse_mass,
             constant_mach,
+            constant_pressure: match environment.dynamic_pressure {
+                DynamicPressure::Constant {
+                    dynamic_pressure,
+                    speed,
+                    ..
+                } => Some(Pressure::new(dynamic_pressure, speed, &vehicle.reference)),
+                DynamicPressure::Atmosphere { .. } => None,
+            },
+            vehicle,
+            aero,
+            environment,
         })
     }
 
@@ -521,7 +531,7 @@ impl RigidBody {
     /// for the air velocity `v_b` and the rates `w` in body axes at inertial
     /// Z = `z`, the aerodynamic force F (body axes) and w' from (39),
     /// J w' = M_aero - w x (J w).
-    #[inline]
+    #[inline(always)]
     fn body_axes(
         &self,
         z: f64,
@@ -533,11 +543,15 @@ impl RigidBody {
             return Err(Failure::ZeroSpeed);
         }
         let altitude = self.environment.altitude(z);
-        let (qbar, v_ref) = self.environment.dynamic_pressure(speed, altitude)?;
+        let pressure = match self.constant_pressure {
+            Some(p) => p,
+            None => {
+                let (qbar, v_ref) = self.environment.dynamic_pressure(speed, altitude)?;
+                Pressure::new(qbar, v_ref, &self.vehicle.reference)
+            }
+        };
         let mach = self.mach(speed, altitude)?;
-        let loads = self
-            .aero
-            .loads(v_b, w, qbar, v_ref, mach, &self.vehicle.reference);
+        let loads = self.aero.loads_at(v_b, w, &pressure, mach);
         let w_dot = self.j_inv * (loads.moment - w.cross(&(self.j * w)));
         Ok((loads.force, w_dot))
     }
@@ -557,7 +571,10 @@ fn finite_state(y: &State) -> std::result::Result<(), Failure> {
 
 impl Dynamics<14> for RigidBody {
     fn derivative(&self, _t: f64, y: &State) -> std::result::Result<State, Failure> {
-        finite_state(y)?;
+        if !y.iter().all(|v| v.is_finite()) {
+            let component = y.iter().position(|v| !v.is_finite()).unwrap_or(0);
+            return Err(Failure::NonFinite { component });
+        }
         let v_i = velocity(y);
         let e_raw = attitude(y);
         let w = rates(y);
@@ -614,14 +631,15 @@ impl Dynamics<14> for RigidBody {
 
 /// The frame the equations of motion are integrated in (docs/model.md
 /// §10.1). Both give the same motion; the non-rolling form's state does not
-/// turn at the spin p, so the step-size control takes fewer steps.
+/// turn at the spin p, so the step-size control takes fewer steps, and it is
+/// the default (faster on every bundled case).
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Default, Serialize, Deserialize)]
 #[serde(rename_all = "kebab-case")]
 pub enum Frame {
     /// Body axes: the Euler equations (39) as written, the reference form.
-    #[default]
     Body,
     /// The attitude and the transverse rates in the non-rolling frame.
+    #[default]
     NonRolling,
 }
 

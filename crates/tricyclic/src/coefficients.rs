@@ -139,6 +139,21 @@ impl Coefficients {
         Ok(c)
     }
 
+    /// The same coefficients with the trim's roll orientation phi_delta
+    /// turned to `phi_delta_rad`. No derived quantity [`Self::new`] checks
+    /// depends on phi_delta (the trim enters them by |M_delta delta|), so
+    /// only the new angle is checked; the result is the one [`Self::new`]
+    /// would build.
+    pub fn with_trim_phase(&self, phi_delta_rad: f64) -> Result<Self> {
+        finite(Quantity::PhiDelta, phi_delta_rad)?;
+        Ok(Self {
+            d: DimensionalDerivatives {
+                phi_delta_rad,
+                ..self.d
+            },
+        })
+    }
+
     /// The derived quantities are at most [`DERIVED_MAX`] in size and the
     /// roots finite (see [`Self::new`]).
     fn check_derived(&self) -> Result<()> {

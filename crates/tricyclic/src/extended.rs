@@ -52,6 +52,7 @@ use crate::coefficients::{Coefficients, DimensionalDerivatives};
 use crate::error::{Quantity, Result, finite};
 use crate::initial::InitialYaw;
 use crate::method::Method;
+use crate::roots::RootsMemo;
 use crate::solution::Solution;
 use num_complex::Complex64;
 use serde::{Deserialize, Serialize};
@@ -176,11 +177,25 @@ impl TurningSolution {
         turn: PathTurn,
         method: Method,
     ) -> Result<Self> {
+        Self::from_state_with(c, xi0, xi0_dot, turn, method, &mut RootsMemo::default())
+    }
+
+    /// [`Self::from_state`], the exact roots taken from `memo` (see
+    /// [`RootsMemo`]).
+    pub fn from_state_with(
+        c: &Coefficients,
+        xi0: Complex64,
+        xi0_dot: Complex64,
+        turn: PathTurn,
+        method: Method,
+        memo: &mut RootsMemo,
+    ) -> Result<Self> {
         finite(Quantity::Gravity, turn.gravity_rad_s)?;
         finite(Quantity::Gravity, turn.gravity_rate)?;
         let modified = turn.coefficients(c)?;
         let k0 = turn.repose(c);
-        let solution = Solution::new(&modified, &shifted_start(xi0, xi0_dot, k0, turn)?, method)?;
+        let start = shifted_start(xi0, xi0_dot, k0, turn)?;
+        let solution = Solution::new_with(&modified, &start, method, memo)?;
         Ok(Self { solution, k0 })
     }
 
@@ -242,6 +257,13 @@ impl TurningSolution {
     /// xi(t) = K0 + K1 e^{m1 t} + K2 e^{m2 t} + K3 e^{ipt} (rad).
     pub fn xi(&self, t_s: f64) -> Complex64 {
         self.k0 + self.solution.xi(t_s)
+    }
+
+    /// xi(t) and xi'(t) together ([`Self::xi`], [`Self::rate`]), from one
+    /// evaluation of the arm vectors.
+    pub fn xi_and_rate(&self, t_s: f64) -> (Complex64, Complex64) {
+        let (xi, rate) = self.solution.xi_and_rate(t_s);
+        (self.k0 + xi, rate)
     }
 
     /// The yaw of repose K0 (rad).

@@ -22,7 +22,7 @@ use crate::extended::{PathTurn, TurningSolution};
 use crate::initial::InitialYaw;
 use crate::method::Method;
 use crate::quasilinear::StaticMoment;
-use crate::roots::Roots;
+use crate::roots::{Roots, RootsMemo};
 use crate::trajectory::{FlightState, PointMass};
 use flight::TimeGrid;
 use num_complex::Complex64;
@@ -101,11 +101,7 @@ fn with_trim_phase(c: &Coefficients, offset_rad: f64) -> Result<Coefficients> {
     if offset_rad == 0.0 {
         return Ok(*c);
     }
-    let d = c.derivatives();
-    Coefficients::new(DimensionalDerivatives {
-        phi_delta_rad: d.phi_delta_rad + offset_rad,
-        ..*d
-    })
+    c.with_trim_phase(c.derivatives().phi_delta_rad + offset_rad)
 }
 
 /// Solves the motion on `grid` (which starts at or after the launch time)
@@ -160,6 +156,9 @@ pub fn solve_with(
     // The arm sizes at the start of the next segment (quasi-linear only).
     let mut sizes: Option<(f64, f64)> = None;
     let mut modes: Option<(Roots, Roots)> = None;
+    // At constant coefficients the segments share N1 and N2: their roots
+    // are solved once.
+    let mut memo = RootsMemo::default();
     // Advance over [t_from, t_to] in `segments` segments.
     let mut advance = |state: &mut FlightState,
                        turn_a: &mut PathTurn,
@@ -184,7 +183,7 @@ pub fn solve_with(
             *turn_a = at_b;
             let c = with_trim_phase(&c, mid.phi_rad - mid.p_rad_s * 0.5 * h)?;
             let s = match nonlinear {
-                None => TurningSolution::from_state(&c, *xi, *rate, turn, method)?,
+                None => TurningSolution::from_state_with(&c, *xi, *rate, turn, method, &mut memo)?,
                 Some(nl) => {
                     let (qsd, cm0) = (nl.scale)(&mid)?;
                     let segment =
@@ -216,8 +215,7 @@ pub fn solve_with(
             }
             let roots = *s.tricyclic().roots();
             modes = Some(modes.map_or((roots, roots), |(first, _)| (first, roots)));
-            *xi = s.xi(h);
-            *rate = s.rate(h);
+            (*xi, *rate) = s.xi_and_rate(h);
             *state = FlightState { t_s: b, ..end };
         }
         Ok(())

@@ -53,6 +53,32 @@ pub struct Roots {
     pub m2: Complex64,
 }
 
+/// The last exact roots and the N1, N2 they solve: a run of solutions whose
+/// N1 and N2 repeat (the piecewise theory at constant coefficients, where
+/// only the trim's phase and the path turn change from segment to segment)
+/// solves (78) once. [`Roots::exact`] depends on N1 and N2 alone, so the
+/// memo returns exactly the roots it would compute.
+#[derive(Debug, Clone, Copy, Default)]
+pub struct RootsMemo {
+    last: Option<(Complex64, Complex64, Roots)>,
+}
+
+impl RootsMemo {
+    /// [`Roots::exact`] of `c`, reused when N1 and N2 are those of the last
+    /// call.
+    pub fn exact(&mut self, c: &Coefficients) -> Roots {
+        let (n1, n2) = (c.n1(), c.n2());
+        if let Some((a, b, roots)) = self.last {
+            if a == n1 && b == n2 {
+                return roots;
+            }
+        }
+        let roots = Roots::exact(c);
+        self.last = Some((n1, n2, roots));
+        roots
+    }
+}
+
 impl Roots {
     /// The exact roots (78), ordered as described in the module docs.
     pub fn exact(c: &Coefficients) -> Self {

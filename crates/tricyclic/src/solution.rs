@@ -16,7 +16,7 @@ use crate::coefficients::Coefficients;
 use crate::error::{Result, TricyclicError};
 use crate::initial::InitialYaw;
 use crate::method::Method;
-use crate::roots::Roots;
+use crate::roots::{Roots, RootsMemo};
 use flight::TimeGrid;
 use num_complex::Complex64;
 use serde::Serialize;
@@ -57,11 +57,22 @@ impl Solution {
     /// Solves (76) for the given coefficients and initial conditions by
     /// `method` (see [`Method`] for what each form does).
     pub fn new(c: &Coefficients, ic: &InitialYaw, method: Method) -> Result<Self> {
+        Self::new_with(c, ic, method, &mut RootsMemo::default())
+    }
+
+    /// [`Self::new`], the exact roots taken from `memo` (the same roots, solved
+    /// once for a run of coefficients with the same N1 and N2).
+    pub fn new_with(
+        c: &Coefficients,
+        ic: &InitialYaw,
+        method: Method,
+        memo: &mut RootsMemo,
+    ) -> Result<Self> {
         ic.validate()?;
         let p = c.p();
         let (roots, arms) = match method {
             Method::Exact => {
-                let roots = Roots::exact(c);
+                let roots = memo.exact(c);
                 (roots, Arms::solve(&roots, c.n3(), p, ic)?)
             }
             Method::VaughnFull => {
@@ -161,6 +172,14 @@ impl Solution {
         let v = self.arm_vectors(t_s);
         let m = self.exponents();
         (0..3).map(|j| v[j] * m[j].powi(n)).sum()
+    }
+
+    /// xi(t) and xi'(t) together, from one evaluation of the arm vectors
+    /// (each as [`Self::xi`] and [`Self::xi_derivative`] give it).
+    pub fn xi_and_rate(&self, t_s: f64) -> (Complex64, Complex64) {
+        let v = self.arm_vectors(t_s);
+        let m = self.exponents();
+        (v[0] + v[1] + v[2], (0..3).map(|j| v[j] * m[j]).sum())
     }
 
     /// (alpha, beta)(t), (121), (122).

@@ -15,6 +15,7 @@
 //!
 //! The two models stay independent crates; only this module knows both.
 
+use std::cell::Cell;
 use super::{Case, DynamicPressureMode};
 use num_complex::Complex64;
 use sixdof::{
@@ -246,6 +247,10 @@ pub struct Conditions<'a> {
     case: &'a Case,
     table: Option<MachTable>,
     flight: PointMass,
+    /// The last coefficients built and the (q', V, p, Mach) they were
+    /// built at, bit for bit: at constant coefficients the segments of the
+    /// piecewise theory ask for the same ones again.
+    last: Cell<Option<([u64; 4], Coefficients)>>,
 }
 
 /// [`Conditions`] of a case.
@@ -254,6 +259,7 @@ pub fn conditions(case: &Case) -> Conditions<'_> {
         case,
         table: mach_table(case).ok().flatten(),
         flight: point_mass(case),
+        last: Cell::new(None),
     }
 }
 
@@ -267,7 +273,16 @@ impl Conditions<'_> {
         let (q, v_c) = self.flight.air(s)?;
         let mach = self.mach(s);
         let coef = |c| coefficient(self.case, self.table.as_ref(), c, mach);
-        let c = coefficients_at(self.case, &coef, q, v_c, s.p_rad_s)?;
+        // coefficients_at depends on the case and these four alone.
+        let key = [q, v_c, s.p_rad_s, mach].map(f64::to_bits);
+        let c = match self.last.get() {
+            Some((k, c)) if k == key => c,
+            _ => {
+                let c = coefficients_at(self.case, &coef, q, v_c, s.p_rad_s)?;
+                self.last.set(Some((key, c)));
+                c
+            }
+        };
         Ok((c, self.turn_with(s, q, &coef)))
     }
 

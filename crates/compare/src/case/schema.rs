@@ -326,8 +326,8 @@ pub struct SixdofSection {
     /// `constant` (default) or `atmosphere`.
     #[serde(default, deserialize_with = "choice")]
     pub dynamic_pressure: DynamicPressureMode,
-    /// The frame of the equations of motion: `body` (default, the reference
-    /// form) or `non-rolling` (docs/model.md §10.1).
+    /// The frame of the equations of motion: `non-rolling` (default, fewer
+    /// steps) or `body` (the reference form); docs/model.md §10.1.
     #[serde(default, deserialize_with = "choice")]
     pub frame: sixdof::Frame,
 }
