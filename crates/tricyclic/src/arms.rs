@@ -91,7 +91,14 @@ pub fn trim_arm(roots: &Roots, n3: Complex64, p_rad_s: f64) -> Result<Complex64>
             });
         }
     }
-    Ok(n3 / ((ip - roots.m1) * (ip - roots.m2)))
+    Ok(trim_arm_of_checked_roots(roots, n3, p_rad_s))
+}
+
+/// K3 = N3 / ((ip - m1)(ip - m2)), (83), for roots that [`trim_arm`] has
+/// found clear of roll resonance at this p.
+pub fn trim_arm_of_checked_roots(roots: &Roots, n3: Complex64, p_rad_s: f64) -> Complex64 {
+    let ip = Complex64::new(0.0, p_rad_s);
+    n3 / ((ip - roots.m1) * (ip - roots.m2))
 }
 
 /// K1 and K2 from (88), (89) for a given K3. The roots must be distinct.

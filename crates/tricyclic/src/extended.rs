@@ -260,9 +260,9 @@ impl TurningSolution {
     }
 
     /// xi(t) and xi'(t) together ([`Self::xi`], [`Self::rate`]), from one
-    /// evaluation of the arm vectors.
-    pub fn xi_and_rate(&self, t_s: f64) -> (Complex64, Complex64) {
-        let (xi, rate) = self.solution.xi_and_rate(t_s);
+    /// evaluation of the arm vectors, the exponentials taken from `memo`.
+    pub fn xi_and_rate(&self, t_s: f64, memo: &mut RootsMemo) -> (Complex64, Complex64) {
+        let (xi, rate) = self.solution.xi_and_rate(t_s, memo);
         (self.k0 + xi, rate)
     }
 

@@ -215,7 +215,7 @@ pub fn solve_with(
             }
             let roots = *s.tricyclic().roots();
             modes = Some(modes.map_or((roots, roots), |(first, _)| (first, roots)));
-            (*xi, *rate) = s.xi_and_rate(h);
+            (*xi, *rate) = s.xi_and_rate(h, &mut memo);
             *state = FlightState { t_s: b, ..end };
         }
         Ok(())

@@ -73,7 +73,7 @@ impl Solution {
         let (roots, arms) = match method {
             Method::Exact => {
                 let roots = memo.exact(c);
-                (roots, Arms::solve(&roots, c.n3(), p, ic)?)
+                (roots, memo.arms(&roots, c.n3(), p, ic)?)
             }
             Method::VaughnFull => {
                 let roots = Roots::vaughn(c)?;
@@ -175,10 +175,13 @@ impl Solution {
     }
 
     /// xi(t) and xi'(t) together, from one evaluation of the arm vectors
-    /// (each as [`Self::xi`] and [`Self::xi_derivative`] give it).
-    pub fn xi_and_rate(&self, t_s: f64) -> (Complex64, Complex64) {
-        let v = self.arm_vectors(t_s);
+    /// (each as [`Self::xi`] and [`Self::xi_derivative`] give it), the
+    /// exponentials e^{m t} taken from `memo`.
+    pub fn xi_and_rate(&self, t_s: f64, memo: &mut RootsMemo) -> (Complex64, Complex64) {
+        let k = self.arms.as_array();
         let m = self.exponents();
+        let e = memo.exponentials(&m, t_s);
+        let v = [k[0] * e[0], k[1] * e[1], k[2] * e[2]];
         (v[0] + v[1] + v[2], (0..3).map(|j| v[j] * m[j]).sum())
     }
 

@@ -217,8 +217,35 @@ impl<const N: usize> StageLog<N> {
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub(super) struct StageOrder;
 
+/// Checks that the log holds the stages of the step [t0, t1]: the times of
+/// its first eleven entries are the stage times t0 + c_i h of stages 2..12
+/// (stage 12 may be logged at t0: ode_solvers 0.6.2 has c12 = 0, which an
+/// autonomous system does not feel), and its last entry is k13 = `rate1`
+/// at t1.
+fn check_log<const N: usize>(
+    log: &StageLog<N>,
+    t0: f64,
+    (t1, rate1): (f64, &SVector<f64, N>),
+) -> Result<(), StageOrder> {
+    let h = t1 - t0;
+    let close = |t: f64, expected: f64| (t - expected).abs() <= 1e-12 * (t0.abs() + h.abs());
+    for i in 0..11 {
+        let (t, _) = log.get(i);
+        let stage = i + 1;
+        if !(close(t, t0 + C[stage] * h) || (stage == 11 && close(t, t0))) {
+            return Err(StageOrder);
+        }
+    }
+    let (t, rate) = log.get(11);
+    if t != t1 || rate != rate1 {
+        return Err(StageOrder);
+    }
+    Ok(())
+}
+
 /// One accepted step, [t0, t0 + h], with everything its continuous extension
-/// needs but the three extra stages.
+/// needs: filled in place (the run keeps one), so that no step copies its
+/// stages unless it holds a grid point.
 pub(super) struct Step<const N: usize> {
     pub(super) t0: f64,
     pub(super) h: f64,
@@ -229,49 +256,42 @@ pub(super) struct Step<const N: usize> {
 }
 
 impl<const N: usize> Step<N> {
-    /// The step from (t0, y0, k1 = f(y0)) to (t1, y1), its stages 2..12 and
-    /// k13 taken from the log. Checks that the log's times are the stage
-    /// times t0 + c_i h (stage 12 may be logged at t0: ode_solvers 0.6.2
-    /// has c12 = 0, which an autonomous system does not feel) and that its
-    /// last entry is k13 = `rate1` at t1.
-    pub(super) fn from_log(
+    fn empty() -> Self {
+        Self {
+            t0: 0.0,
+            h: 0.0,
+            y0: SVector::zeros(),
+            y1: SVector::zeros(),
+            k: [SVector::zeros(); 16],
+        }
+    }
+
+    /// The step from (t0, y0, k1 = f(y0)) to (t1, y1, k13 = f(y1)), its
+    /// stages 2..12 from the log (checked by [`check_log`]).
+    fn fill(
+        &mut self,
         log: &StageLog<N>,
         (t0, y0, rate0): (f64, &SVector<f64, N>, &SVector<f64, N>),
         (t1, y1, rate1): (f64, &SVector<f64, N>, &SVector<f64, N>),
-    ) -> Result<Self, StageOrder> {
-        let h = t1 - t0;
-        let close = |t: f64, expected: f64| (t - expected).abs() <= 1e-12 * (t0.abs() + h.abs());
-        let mut k = [SVector::zeros(); 16];
-        k[0] = *rate0;
+    ) {
+        self.t0 = t0;
+        self.h = t1 - t0;
+        self.y0 = *y0;
+        self.y1 = *y1;
+        self.k[0] = *rate0;
         for i in 0..11 {
-            let (t, rate) = log.get(i);
-            let stage = i + 1;
-            let expected = t0 + C[stage] * h;
-            let ok = close(t, expected) || (stage == 11 && close(t, t0));
-            if !ok {
-                return Err(StageOrder);
-            }
-            k[stage] = *rate;
+            self.k[i + 1] = *log.get(i).1;
         }
-        let (t, rate) = log.get(11);
-        if t != t1 || rate != rate1 {
-            return Err(StageOrder);
-        }
-        k[12] = *rate1;
-        Ok(Self {
-            t0,
-            h,
-            y0: *y0,
-            y1: *y1,
-            k,
-        })
+        self.k[12] = *rate1;
     }
 
-    /// The three extra stages k14..k16, evaluated by `rate`.
+    /// The three extra stages k14..k16, evaluated by `rate`, and the
+    /// continuous extension, written into `out`.
     pub(super) fn extend<E>(
         &mut self,
         mut rate: impl FnMut(f64, &SVector<f64, N>) -> Result<SVector<f64, N>, E>,
-    ) -> Result<Interpolant<N>, E> {
+        out: &mut Interpolant<N>,
+    ) -> Result<(), E> {
         for (row, a) in A_EXTRA.iter().enumerate() {
             let stage = 13 + row;
             let mut sum = SVector::<f64, N>::zeros();
@@ -284,7 +304,7 @@ impl<const N: usize> Step<N> {
         }
         let dy = self.y1 - self.y0;
         let h = self.h;
-        let mut f = [SVector::zeros(); 7];
+        let f = &mut out.f;
         f[0] = dy;
         f[1] = self.k[0] * h - dy;
         f[2] = dy * 2.0 - (self.k[0] + self.k[12]) * h;
@@ -297,12 +317,10 @@ impl<const N: usize> Step<N> {
             }
             *fi = sum * h;
         }
-        Ok(Interpolant {
-            t0: self.t0,
-            h,
-            y0: self.y0,
-            f,
-        })
+        out.t0 = self.t0;
+        out.h = h;
+        out.y0 = self.y0;
+        Ok(())
     }
 }
 
@@ -315,6 +333,15 @@ pub(super) struct Interpolant<const N: usize> {
 }
 
 impl<const N: usize> Interpolant<N> {
+    fn empty() -> Self {
+        Self {
+            t0: 0.0,
+            h: 0.0,
+            y0: SVector::zeros(),
+            f: [SVector::zeros(); 7],
+        }
+    }
+
     /// y(t), t in the step.
     pub(super) fn at(&self, t: f64) -> SVector<f64, N> {
         let theta = (t - self.t0) / self.h;
@@ -360,6 +387,10 @@ pub(super) struct GridOutput<const N: usize> {
     pub(super) steps_in_solve: u32,
     /// The last accepted step's size.
     pub(super) last_h: f64,
+    /// The step being interpolated and its continuous extension (kept, so
+    /// that no step moves them).
+    step: Step<N>,
+    interpolant: Interpolant<N>,
 }
 
 impl<const N: usize> GridOutput<N> {
@@ -375,6 +406,8 @@ impl<const N: usize> GridOutput<N> {
             extra_evals: 0,
             steps_in_solve: 0,
             last_h: 0.0,
+            step: Step::empty(),
+            interpolant: Interpolant::empty(),
         }
     }
 
@@ -397,34 +430,37 @@ impl<const N: usize> GridOutput<N> {
         (t1, y1, rate1): (f64, &SVector<f64, N>, &SVector<f64, N>),
         mut rate: impl FnMut(f64, &SVector<f64, N>) -> Result<SVector<f64, N>, E>,
     ) -> Result<(), Stop<E>> {
-        let (t0, y0, rate0) = self.last;
-        let mut step = Step::from_log(&self.log, (t0, &y0, &rate0), (t1, y1, rate1))
-            .map_err(|StageOrder| Stop::StageOrder)?;
-        let at_end = 4.0 * f64::EPSILON * t1.abs().max(step.h.abs());
-        let mut interpolant = None;
+        let t0 = self.last.0;
+        check_log(&self.log, t0, (t1, rate1)).map_err(|StageOrder| Stop::StageOrder)?;
+        let h = t1 - t0;
+        let at_end = 4.0 * f64::EPSILON * t1.abs().max(h.abs());
+        let mut extended = false;
         while self.zs.len() < self.grid.len() {
             let t = self.grid.time(self.zs.len());
             if (t - t1).abs() <= at_end {
                 self.zs.push(*y1);
             } else if t < t1 {
-                if interpolant.is_none() {
+                if !extended {
+                    let (_, y0, rate0) = &self.last;
+                    self.step.fill(&self.log, (t0, y0, rate0), (t1, y1, rate1));
                     let mut last_t = t0;
                     let counted = |t: f64, y: &SVector<f64, N>| {
                         last_t = t;
                         rate(t, y)
                     };
                     self.extra_evals += 3;
-                    interpolant = Some(step.extend(counted).map_err(|e| Stop::Rate(last_t, e))?);
+                    self.step
+                        .extend(counted, &mut self.interpolant)
+                        .map_err(|e| Stop::Rate(last_t, e))?;
+                    extended = true;
                 }
-                // Set just above.
-                let p = interpolant.as_ref().expect("the interpolant was built");
-                self.zs.push(p.at(t));
+                self.zs.push(self.interpolant.at(t));
             } else {
                 break;
             }
         }
         self.last = (t1, *y1, *rate1);
-        self.last_h = step.h;
+        self.last_h = h;
         self.steps_in_solve += 1;
         Ok(())
     }
@@ -455,7 +491,8 @@ mod tests {
                 y1: SVector::<f64, 1>::new(y(t0 + h)),
                 k,
             };
-            let interp = step.extend(|t, _y| Ok::<_, ()>(g(t))).unwrap();
+            let mut interp = Interpolant::empty();
+            step.extend(|t, _y| Ok::<_, ()>(g(t)), &mut interp).unwrap();
             for i in 0..=10 {
                 let t = t0 + h * f64::from(i) / 10.0;
                 let err = (interp.at(t)[0] - y(t)).abs();
@@ -481,7 +518,8 @@ mod tests {
             y1: SVector::<f64, 1>::new(1.0 / 8.0),
             k,
         };
-        let interp = step.extend(|t, _y| Ok::<_, ()>(g(t))).unwrap();
+        let mut interp = Interpolant::empty();
+        step.extend(|t, _y| Ok::<_, ()>(g(t)), &mut interp).unwrap();
         let err = (interp.at(0.5)[0] - 0.5f64.powi(8) / 8.0).abs();
         assert!(err > 1e-8, "error {err:e}");
     }
