@@ -9,7 +9,8 @@ use std::hint::black_box;
 mod common;
 
 fn run(c: &mut Criterion) {
-    // Table I tricyclic case as the report ran it, at the default rtol = 1e-10.
+    // Table I tricyclic case as the report ran it, at the default rtol = 1e-10
+    // (in the default, non-rolling frame).
     let sim = common::table1(2.0, 10.0, true);
     assert_eq!(sim.integrator.rtol, 1e-10);
     let grid = TimeGrid::with_len(0.0, 0.05, 61).expect("a valid grid");
@@ -18,17 +19,22 @@ fn run(c: &mut Criterion) {
     c.bench_function("table1_tricyclic_0_to_3s_rtol_1e-10", |b| {
         b.iter(|| sim.run(black_box(&grid)).expect("Table I runs"))
     });
-    let mut nr = sim.clone();
-    nr.integrator.frame = sixdof::Frame::NonRolling;
-    let nr_stats = nr.run(&grid).expect("Table I runs").stats;
-    eprintln!("table1 0-3 s, rtol 1e-10, non-rolling frame: {nr_stats:?}");
-    c.bench_function("table1_tricyclic_0_to_3s_rtol_1e-10_non_rolling", |b| {
-        b.iter(|| nr.run(black_box(&grid)).expect("Table I runs"))
+    let mut body_form = sim.clone();
+    body_form.integrator.frame = sixdof::Frame::Body;
+    let body_stats = body_form.run(&grid).expect("Table I runs").stats;
+    eprintln!("table1 0-3 s, rtol 1e-10, body frame: {body_stats:?}");
+    c.bench_function("table1_tricyclic_0_to_3s_rtol_1e-10_body_frame", |b| {
+        b.iter(|| body_form.run(black_box(&grid)).expect("Table I runs"))
     });
     let body = RigidBody::new(sim.vehicle, sim.aero, sim.environment).expect("valid");
     let y = sim.initial.state();
     c.bench_function("rigid_body_derivative", |b| {
         b.iter(|| body.derivative(0.0, black_box(&y)))
+    });
+    let non_rolling = sixdof::rigid_body::NonRolling { body: &body };
+    let y_n = sixdof::rigid_body::to_non_rolling_state(&y);
+    c.bench_function("non_rolling_derivative", |b| {
+        b.iter(|| non_rolling.derivative(0.0, black_box(&y_n)))
     });
 }
 

@@ -643,6 +643,15 @@ pub enum Frame {
     NonRolling,
 }
 
+impl std::fmt::Display for Frame {
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        f.write_str(match self {
+            Frame::Body => "body",
+            Frame::NonRolling => "non-rolling",
+        })
+    }
+}
+
 /// The state in the non-rolling frame (docs/model.md §10.1): the same
 /// layout, with the quaternion of the non-rolling frame N (N to inertial)
 /// and the angular velocity in N components; phi turns N into the body.
@@ -705,8 +714,10 @@ impl Dynamics<14> for NonRolling<'_> {
         let body = self.body;
         let (sf, cf) = y[ROLL_ANGLE].sin_cos();
         // R_x(-phi) u and R_x(phi) u.
-        let to_body = |u: Vector3<f64>| Vector3::new(u[0], cf * u[1] + sf * u[2], cf * u[2] - sf * u[1]);
-        let to_frame = |u: Vector3<f64>| Vector3::new(u[0], cf * u[1] - sf * u[2], sf * u[1] + cf * u[2]);
+        let to_body =
+            |u: Vector3<f64>| Vector3::new(u[0], cf * u[1] + sf * u[2], cf * u[2] - sf * u[1]);
+        let to_frame =
+            |u: Vector3<f64>| Vector3::new(u[0], cf * u[1] - sf * u[2], sf * u[1] + cf * u[2]);
         let v_i = velocity(y);
         let e = attitude(y);
         let w = rates(y);

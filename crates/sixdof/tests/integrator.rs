@@ -194,3 +194,30 @@ fn a_single_point_grid_returns_the_initial_state() {
     .unwrap();
     assert_eq!(traj.states, vec![Y2::new(1.0, 0.0)]);
 }
+
+/// A run longer than one ode_solvers solve (8192 steps) goes on from the
+/// piece's end with its step size: the grid keeps following the tolerance
+/// across the joins, and the step count is that of one continuous solve.
+#[test]
+fn a_run_of_many_solver_pieces_stays_on_the_exact_solution() {
+    let grid = TimeGrid::with_len(0.0, 0.5, 4001).expect("a valid grid");
+    let config = IntegratorConfig {
+        rtol: 1e-12,
+        atol: 1e-12,
+        ..Default::default()
+    };
+    let traj = integrate(&config, &Oscillator, &Y2::new(1.0, 0.0), &grid).unwrap();
+    assert!(
+        traj.stats.accepted_steps > 2 * 8192,
+        "{} steps: not enough for three pieces",
+        traj.stats.accepted_steps
+    );
+    let err = traj
+        .states
+        .iter()
+        .enumerate()
+        .map(|(k, y)| (y[0] - (5.0 * grid.time(k)).cos()).abs())
+        .fold(0.0, f64::max);
+    // 320 periods: the global error grows about linearly from 1e-12 per period.
+    assert!(err < 1e-8, "error {err:e}");
+}

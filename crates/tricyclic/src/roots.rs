@@ -83,10 +83,11 @@ impl RootsMemo {
     /// call.
     pub fn exact(&mut self, c: &Coefficients) -> Roots {
         let (n1, n2) = (c.n1(), c.n2());
-        if let Some((a, b, roots)) = self.roots {
-            if a == n1 && b == n2 {
-                return roots;
-            }
+        if let Some((a, b, roots)) = self.roots
+            && a == n1
+            && b == n2
+        {
+            return roots;
         }
         let roots = Roots::exact(c);
         self.roots = Some((n1, n2, roots));

@@ -14,7 +14,9 @@
 //! with q' and V_c the dynamic pressure and speed of the coefficients: the
 //! given constants, or rho(h) V^2/2 and V in the atmosphere. Integrated by
 //! the classical fourth-order Runge-Kutta method in steps the caller
-//! chooses (the piecewise theory takes two per segment).
+//! chooses (the piecewise theory takes two per segment); without drag and
+//! without a roll moment the flight is the gravity arc, taken in closed form
+//! instead (V cos(gamma) constant, V sin(gamma) falling at g).
 
 use crate::error::{Quantity, Result, TricyclicError};
 use flight::Units;
@@ -146,8 +148,27 @@ impl PointMass {
         ])
     }
 
-    /// The state `h` seconds after `s`, by one classical Runge-Kutta step.
+    /// True without drag and without a roll moment: the flight is then the
+    /// gravity arc, whose horizontal speed V cos(gamma) is constant and
+    /// whose climb rate V sin(gamma) falls at g, with p constant.
+    fn is_ballistic(&self) -> bool {
+        (self.mass.is_none() || self.c_axial == 0.0)
+            && self.cl_p == 0.0
+            && self.cl_delta * self.fin_cant_rad == 0.0
+    }
+
+    /// The state `h` seconds after `s`: in closed form on the gravity arc
+    /// ([`Self::is_ballistic`]), else by one classical Runge-Kutta step.
     pub fn step(&self, s: &FlightState, h: f64) -> Result<FlightState> {
+        if self.is_ballistic() {
+            self.ballistic_step(s, h)
+        } else {
+            self.runge_kutta_step(s, h)
+        }
+    }
+
+    /// One classical Runge-Kutta step of the equations in the module docs.
+    fn runge_kutta_step(&self, s: &FlightState, h: f64) -> Result<FlightState> {
         let add = |s: &FlightState, k: &[f64; 5], f: f64| FlightState {
             t_s: s.t_s + f,
             speed: s.speed + f * k[0],
@@ -166,15 +187,49 @@ impl PointMass {
             t_s: s.t_s + h,
             ..add(s, &k, h)
         };
-        if !(next.speed.is_finite() && next.speed > 0.0) {
-            return Err(TricyclicError::InvalidInput {
-                quantity: Quantity::Speed,
-                rule: "positive along the flight (the drag stopped the body)",
-                value: next.speed,
-            });
-        }
-        Ok(next)
+        check_speed(next)
     }
+
+    /// The gravity arc from `s` for `h` seconds: with u = V cos(gamma) and
+    /// w = V sin(gamma) at `s`, w(h) = w - g h, V = |(u, w(h))|,
+    /// gamma = atan2(w(h), u), altitude + w h - g h^2/2, phi + p h. The
+    /// dynamic pressure is checked at the end, as the Runge-Kutta stages
+    /// check it along the step.
+    fn ballistic_step(&self, s: &FlightState, h: f64) -> Result<FlightState> {
+        let (sin_g, cos_g) = s.gamma_rad.sin_cos();
+        let (u, w) = (s.speed * cos_g, s.speed * sin_g);
+        let w1 = w - self.g * h;
+        let next = FlightState {
+            t_s: s.t_s + h,
+            speed: (u * u + w1 * w1).sqrt(),
+            gamma_rad: w1.atan2(u),
+            altitude: s.altitude + (w - 0.5 * self.g * h) * h,
+            p_rad_s: s.p_rad_s,
+            phi_rad: s.phi_rad + s.p_rad_s * h,
+        };
+        let finite = [next.speed, next.gamma_rad, next.altitude, next.phi_rad]
+            .iter()
+            .all(|v| v.is_finite());
+        if !finite {
+            // A step beyond the range of floating point (a time of 1e300 s):
+            // the Runge-Kutta step reports it as it always has.
+            return self.runge_kutta_step(s, h);
+        }
+        self.air(&next)?;
+        check_speed(next)
+    }
+}
+
+/// The state, if its speed is positive and finite.
+fn check_speed(next: FlightState) -> Result<FlightState> {
+    if !(next.speed.is_finite() && next.speed > 0.0) {
+        return Err(TricyclicError::InvalidInput {
+            quantity: Quantity::Speed,
+            rule: "positive along the flight (the drag stopped the body)",
+            value: next.speed,
+        });
+    }
+    Ok(next)
 }
 
 #[cfg(test)]
@@ -214,6 +269,28 @@ mod tests {
         let energy = 0.5 * s.speed * s.speed + 32.174 * s.altitude;
         assert!((energy / (0.5 * 5000.0 * 5000.0) - 1.0).abs() < 1e-12);
         assert!((s.t_s - 3.0).abs() < 1e-12);
+    }
+
+    /// The closed form of the gravity arc and a Runge-Kutta integration of
+    /// the same equations agree to rounding along 3 s of flight, climbing
+    /// and diving.
+    #[test]
+    fn gravity_arc_closed_form_matches_runge_kutta() {
+        let f = ballistic(32.174);
+        assert!(f.is_ballistic());
+        for gamma_deg in [-30.0, 1.0, 45.0] {
+            let launch = f.launch(5000.0, f64::to_radians(gamma_deg), 37.7);
+            let (mut a, mut b) = (launch, launch);
+            for _ in 0..480 {
+                a = f.ballistic_step(&a, 0.00625).unwrap();
+                b = f.runge_kutta_step(&b, 0.00625).unwrap();
+            }
+            assert!((a.speed / b.speed - 1.0).abs() < 1e-13);
+            assert!((a.gamma_rad - b.gamma_rad).abs() < 1e-13);
+            assert!((a.altitude - b.altitude).abs() < 1e-9 * a.altitude.abs().max(1.0));
+            assert!((a.phi_rad - b.phi_rad).abs() < 1e-12 * a.phi_rad);
+            assert_eq!(a.p_rad_s, 37.7);
+        }
     }
 
     /// Roll damping alone: p decays as e^{Cl_p q'S d^2 t/(2 V Ix)}.

@@ -15,13 +15,13 @@
 //!
 //! The two models stay independent crates; only this module knows both.
 
-use std::cell::Cell;
 use super::{Case, DynamicPressureMode};
 use num_complex::Complex64;
 use sixdof::{
     Aerodynamics, Coefficient, DynamicPressure, Environment, InertiaTensor, IntegratorConfig,
     MachTable, MachTableError, Reference, Simulation,
 };
+use std::cell::Cell;
 use tricyclic::trajectory::{Air, FlightState, PointMass};
 use tricyclic::{
     AeroCoefficients, Coefficients, FlightCondition, InitialYaw, PathTurn, SymmetricBody,

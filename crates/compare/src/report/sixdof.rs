@@ -90,6 +90,8 @@ pub struct SixdofReport {
     pub description: String,
     /// Integration method.
     pub method: sixdof::IntegrationMethod,
+    /// The frame of the equations of motion (`non-rolling` or `body`).
+    pub frame: sixdof::Frame,
     /// Relative tolerance.
     pub rtol: f64,
     /// Absolute tolerance (scaled state).
@@ -126,6 +128,7 @@ impl SixdofReport {
             case: case.name.clone(),
             description: case.description.clone(),
             method: config.method,
+            frame: config.frame,
             rtol: config.rtol,
             atol: config.atol,
             rhs_evals: run.stats.rhs_evals,
@@ -149,8 +152,8 @@ impl SixdofReport {
         }
         let _ = writeln!(
             s,
-            "integrator  {}  rtol = {:e}  atol = {:e}",
-            self.method, self.rtol, self.atol
+            "integrator  {}  rtol = {:e}  atol = {:e}  frame {}",
+            self.method, self.rtol, self.atol, self.frame
         );
         let _ = writeln!(
             s,

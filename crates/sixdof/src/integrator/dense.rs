@@ -26,6 +26,10 @@
 //! a solver that evaluated in another order would be reported, never
 //! interpolated silently.
 
+// The coefficients are written with the digits they are published with;
+// the compiler rounds each to the nearest f64.
+#![allow(clippy::excessive_precision)]
+
 use flight::TimeGrid;
 use nalgebra::SVector;
 
