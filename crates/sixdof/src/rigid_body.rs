@@ -606,11 +606,15 @@ impl Dynamics<14> for RigidBody {
         let altitude = self.environment.altitude(y[POSITION + 2]);
         self.environment.dynamic_pressure(speed, altitude)?;
         self.mach(speed, altitude)?;
-        let total_angle = v_b[1].hypot(v_b[2]).atan2(v_b[0]);
-        if total_angle > std::f64::consts::FRAC_PI_2 {
-            return Err(Failure::Tumbling {
-                total_angle_deg: total_angle.to_degrees(),
-            });
+        // The total angle atan2(|(v, w)|, u) is below 90 deg whenever u > 0,
+        // so it is taken only when u <= 0.
+        if v_b[0] <= 0.0 {
+            let total_angle = v_b[1].hypot(v_b[2]).atan2(v_b[0]);
+            if total_angle > std::f64::consts::FRAC_PI_2 {
+                return Err(Failure::Tumbling {
+                    total_angle_deg: total_angle.to_degrees(),
+                });
+            }
         }
         Ok(())
     }

@@ -343,6 +343,9 @@ impl Fit {
     }
 }
 
+/// How often [`Problem::fill_basis`] takes the exponentials afresh.
+const BASIS_ANCHOR: usize = 16;
+
 /// The basis functions at tau = t - t_epoch: e^{m1 tau}, e^{m2 tau},
 /// e^{i p tau}, 1.
 fn basis(tau: f64, m1: Complex64, m2: Complex64, p: f64) -> [Complex64; 4] {
@@ -447,20 +450,56 @@ impl<'a> Problem<'a> {
         self.options.fit_spin && self.options.terms.trim
     }
 
-    /// The basis at one observation, with the unused arms' functions 0.
-    fn basis(&self, o: &Observation, theta: &Theta) -> (f64, [Complex64; 4]) {
-        let tau = o.t_s - self.epoch;
+    /// The basis at every observation, with the unused arms' functions 0,
+    /// into `out`.
+    ///
+    /// Between observations a constant time step apart (the usual grid) the
+    /// exponentials advance by multiplication, e^{m tau_k} = e^{m tau_k-1}
+    /// e^{m dtau}, and are taken afresh every [`BASIS_ANCHOR`] points and
+    /// wherever the step changes: the products' rounding then stays below
+    /// 16 roundings (2e-15 of each function), far inside any fit's
+    /// uncertainty, for a third of the exponentials' cost.
+    fn fill_basis(&self, theta: &Theta, out: &mut Vec<[Complex64; 4]>) {
         let m1 = Complex64::new(theta[0], theta[1]);
         let m2 = Complex64::new(theta[2], theta[3]);
-        let mut b = basis(tau, m1, m2, theta[4]);
+        let p = theta[4];
         let zero = Complex64::new(0.0, 0.0);
-        if !self.options.terms.trim {
-            b[2] = zero;
+        out.clear();
+        let mut last: Option<(f64, [Complex64; 4])> = None;
+        // The step's factors, for the step they were taken for.
+        let mut step: Option<(f64, [Complex64; 4])> = None;
+        for (k, o) in self.obs.iter().enumerate() {
+            let tau = o.t_s - self.epoch;
+            let b = match last {
+                Some((prev, b)) if k % BASIS_ANCHOR != 0 => {
+                    let dtau = tau - prev;
+                    let factors = match step {
+                        Some((d, f)) if d.to_bits() == dtau.to_bits() => f,
+                        _ => {
+                            let f = basis(dtau, m1, m2, p);
+                            step = Some((dtau, f));
+                            f
+                        }
+                    };
+                    [
+                        b[0] * factors[0],
+                        b[1] * factors[1],
+                        b[2] * factors[2],
+                        b[3],
+                    ]
+                }
+                _ => basis(tau, m1, m2, p),
+            };
+            last = Some((tau, b));
+            let mut used = b;
+            if !self.options.terms.trim {
+                used[2] = zero;
+            }
+            if !self.options.terms.repose {
+                used[3] = zero;
+            }
+            out.push(used);
         }
-        if !self.options.terms.repose {
-            b[3] = zero;
-        }
-        (tau, b)
     }
 
     fn arms_of(&self, c: &Linear) -> [Complex64; 4] {
@@ -485,10 +524,8 @@ impl<'a> Problem<'a> {
         let mut hy = [zero; 4];
         let mut gram = SMatrix::<f64, 8, 8>::zeros();
         let mut bty = Linear::zeros();
-        basis.clear();
-        for o in self.obs {
-            let (_, b) = self.basis(o, theta);
-            basis.push(b);
+        self.fill_basis(theta, basis);
+        for (o, &b) in self.obs.iter().zip(basis.iter()) {
             match (o.beta_rad, o.alpha_rad) {
                 (Some(beta), Some(alpha)) => {
                     let y = Complex64::new(beta, alpha);

@@ -147,14 +147,21 @@ fn step_xi(case: &Case, grid: &TimeGrid, step: Step) -> StepResult {
 }
 
 fn step_xi_by(case: &Case, grid: &TimeGrid, step: Step, method: Method) -> StepResult {
-    let on_grid = |f: &dyn Fn(f64) -> Complex64| grid.times().map(f).collect::<Vec<_>>();
+    // The closed forms on the grid by Solution::for_each_on_grid (the
+    // exponentials advanced by multiplication, as the comparison's own
+    // theory history is), plus the yaw of repose of a turning path.
+    let on_grid = |s: &Solution, k0: Option<Complex64>| {
+        let mut xi = vec![Complex64::new(0.0, 0.0); grid.len()];
+        s.for_each_on_grid(grid, |k, z| xi[k] = k0.map_or(z, |k0| k0 + z));
+        xi
+    };
     let c = bridge::coefficients(case)?;
     let ic = bridge::initial_yaw(case);
     let full = bridge::path_turn(case);
     match step {
         Step::Vaughn1968 => {
             let s = Solution::new(&c, &ic, method)?;
-            Ok(on_grid(&|t| s.xi(t)))
+            Ok(on_grid(&s, None))
         }
         Step::Gravity | Step::Forces => {
             let turn = PathTurn {
@@ -171,7 +178,7 @@ fn step_xi_by(case: &Case, grid: &TimeGrid, step: Step, method: Method) -> StepR
                 ..PathTurn::default()
             };
             let s = TurningSolution::new(&c, &ic, turn, method)?;
-            Ok(on_grid(&|t| s.xi(t)))
+            Ok(on_grid(s.tricyclic(), Some(s.k0())))
         }
         Step::Varying | Step::Nonlinear => Ok(piecewise(case, grid, method, step)?.xi),
     }

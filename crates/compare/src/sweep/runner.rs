@@ -157,13 +157,7 @@ impl Sweep {
     pub fn row(&self, k: usize) -> String {
         let mut fields: Vec<String> = vec![k.to_string()];
         fields.extend(self.points.values(k).iter().map(value_text));
-        // Every field but status and message.
-        let width = columns::method_columns().len()
-            + columns::extended_columns().len()
-            + columns::FitColumn::ALL.len()
-            + columns::Indicator::ALL.len()
-            + TAIL.len()
-            - 2;
+        let width = result_width();
         match crate::guard::guarded(&format!("point {k}"), || self.evaluate(k)) {
             Ok(values) => {
                 fields.extend(values);
@@ -197,6 +191,20 @@ impl Sweep {
         out.extend(columns::step_fields(&summary.sixdof));
         Ok(out)
     }
+}
+
+/// How many fields a point's result has, every one but status and message
+/// (the same for every row: counted once).
+fn result_width() -> usize {
+    static WIDTH: std::sync::OnceLock<usize> = std::sync::OnceLock::new();
+    *WIDTH.get_or_init(|| {
+        columns::method_columns().len()
+            + columns::extended_columns().len()
+            + columns::FitColumn::ALL.len()
+            + columns::Indicator::ALL.len()
+            + TAIL.len()
+            - 2
+    })
 }
 
 /// The trim arm of the 6-DOF: K1, K2, K3 fitted by least squares to xi_6 on
