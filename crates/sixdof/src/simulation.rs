@@ -162,56 +162,99 @@ impl Simulation {
     pub fn run(&self, grid: &TimeGrid) -> Result<Run> {
         let body = self.body()?;
         let y0 = self.initial.state();
-        let trajectory = match self.integrator.frame {
-            Frame::Body => integrate(&self.integrator, &body, &y0, grid)?,
-            Frame::NonRolling => {
-                let nr = NonRolling { body: &body };
-                let mut t = integrate(&self.integrator, &nr, &to_non_rolling_state(&y0), grid)?;
-                for y in &mut t.states {
-                    *y = to_body_state(y);
+        // The states, how to sample one, and how to make one a body state.
+        type Sampler = fn(&RigidBody, f64, &State) -> Sample;
+        let (trajectory, sample_of, to_body): (_, Sampler, fn(&State) -> State) =
+            match self.integrator.frame {
+                Frame::Body => (
+                    integrate(&self.integrator, &body, &y0, grid)?,
+                    sample,
+                    |y| *y,
+                ),
+                Frame::NonRolling => {
+                    let nr = NonRolling { body: &body };
+                    let y0_n = to_non_rolling_state(&y0);
+                    let t = integrate(&self.integrator, &nr, &y0_n, grid)?;
+                    (t, sample_non_rolling, to_body_state)
                 }
-                t
-            }
-        };
+            };
         let samples = trajectory
             .states
             .iter()
             .enumerate()
-            .map(|(k, y)| sample(&body, grid.time(k), y))
+            .map(|(k, y)| sample_of(&body, grid.time(k), y))
             .collect();
         Ok(Run {
             samples,
             // The trajectory has grid.len() >= 1 states.
-            final_state: *trajectory
-                .states
-                .last()
-                .expect("a trajectory has at least one state"),
+            final_state: to_body(
+                trajectory
+                    .states
+                    .last()
+                    .expect("a trajectory has at least one state"),
+            ),
             stats: trajectory.stats,
         })
     }
 }
 
-/// The output quantities of a state.
+/// The output quantities of a (body-frame) state.
 pub fn sample(body: &RigidBody, t_s: f64, y: &State) -> Sample {
     let v_b = RigidBody::air_velocity_body(y);
-    let speed = v_b.norm();
-    let phi = y[ROLL_ANGLE];
-    let c_nr = to_non_rolling(v_b[1], v_b[2], phi);
-    let total_angle = c_nr.norm().atan2(v_b[0]);
+    let c_nr = to_non_rolling(v_b[1], v_b[2], y[ROLL_ANGLE]);
+    let rates = [y[RATES], y[RATES + 1], y[RATES + 2]];
+    sample_with(body, t_s, y, (v_b[0], c_nr), rates)
+}
+
+/// The output quantities of a non-rolling state (docs/model.md §10.1): its
+/// quaternion gives the air velocity in the non-rolling frame directly, and
+/// the body rates are its rates turned back by phi.
+pub fn sample_non_rolling(body: &RigidBody, t_s: f64, y_n: &State) -> Sample {
+    // The same formula on e_N gives the non-rolling frame's components.
+    let v_n = RigidBody::air_velocity_body(y_n);
+    let (sf, cf) = y_n[ROLL_ANGLE].sin_cos();
+    let (q, r) = (y_n[RATES + 1], y_n[RATES + 2]);
+    let rates = [y_n[RATES], cf * q + sf * r, cf * r - sf * q];
+    sample_with(
+        body,
+        t_s,
+        y_n,
+        (v_n[0], Complex64::new(v_n[1], v_n[2])),
+        rates,
+    )
+}
+
+/// The output quantities from the axial air velocity u and the transverse
+/// one in the non-rolling frame, v_nr + i w_nr.
+fn sample_with(
+    body: &RigidBody,
+    t_s: f64,
+    y: &State,
+    (u, c_nr): (f64, Complex64),
+    rates_rad_s: [f64; 3],
+) -> Sample {
+    let speed = (u * u + c_nr.norm_sqr()).sqrt();
+    let transverse = c_nr.norm();
+    let total_angle = transverse.atan2(u);
     let env = body.environment();
     let dynamic_pressure = env
         .dynamic_pressure(speed, env.altitude(y[POSITION + 2]))
         .map_or(f64::NAN, |(q, _)| q);
     Sample {
         t_s,
-        alpha_rad: c_nr.im.atan2(v_b[0]),
+        alpha_rad: c_nr.im.atan2(u),
         beta_rad: (c_nr.re / speed).asin(),
         total_angle_rad: total_angle,
-        xi: Complex64::from_polar(total_angle, c_nr.arg()),
-        rates_rad_s: [y[RATES], y[RATES + 1], y[RATES + 2]],
+        // alpha_t along the transverse velocity's direction.
+        xi: if transverse > 0.0 {
+            c_nr * (total_angle / transverse)
+        } else {
+            Complex64::new(total_angle, 0.0)
+        },
+        rates_rad_s,
         speed,
         dynamic_pressure,
         position: [y[POSITION], y[POSITION + 1], y[POSITION + 2]],
-        phi_rad: phi,
+        phi_rad: y[ROLL_ANGLE],
     }
 }
