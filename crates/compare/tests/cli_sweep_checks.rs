@@ -5,9 +5,8 @@
 
 mod common;
 
-use common::{bin, case, run, scratch, sweep};
+use common::{bin, case, refused, run, scratch, stderr, sweep};
 use std::path::{Path, PathBuf};
-use std::process::Output;
 
 /// Writes `dir/NAME.toml` over `base` with `body` (axes and more).
 fn sweep_over(dir: &Path, file: &str, name: &str, base: &Path, body: &str) -> PathBuf {
@@ -25,20 +24,6 @@ fn base_copy(dir: &Path) -> PathBuf {
     let file = dir.join("base.toml");
     std::fs::copy(case("vaughn1968_epicyclic_nogravity.toml"), &file).unwrap();
     file
-}
-
-fn stderr(o: &Output) -> String {
-    String::from_utf8_lossy(&o.stderr).into_owned()
-}
-
-/// Asserts that the command failed with exit status 1 (an error, not an
-/// abort or a panic) and a message containing every one of `needles`.
-fn refused(o: &Output, needles: &[&str]) {
-    let err = stderr(o);
-    assert_eq!(o.status.code(), Some(1), "not a clean error: {err}");
-    for n in needles {
-        assert!(err.contains(n), "`{n}` not in: {err}");
-    }
 }
 
 const SMALL: &str = "[[axes]]\npath = \"initial.alpha_deg\"\nvalues = [2.0, 4.0]\n\

@@ -5,7 +5,7 @@
 
 mod common;
 
-use common::{case, run, scratch};
+use common::{case, refused, run, scratch, stderr};
 use serde_json::Value;
 use std::path::{Path, PathBuf};
 use std::process::Output;
@@ -19,10 +19,6 @@ fn s(p: &Path) -> &str {
     p.to_str().unwrap()
 }
 
-fn stderr(o: &Output) -> String {
-    String::from_utf8_lossy(&o.stderr).into_owned()
-}
-
 /// Asserts success and parses stdout as the one JSON object of `--json`.
 fn json(o: &Output) -> Value {
     assert!(o.status.success(), "failed: {}", stderr(o));
@@ -32,21 +28,6 @@ fn json(o: &Output) -> Value {
             String::from_utf8_lossy(&o.stdout)
         )
     })
-}
-
-/// Asserts a clean error (exit code 1, nothing on stdout) whose message
-/// contains every one of `needles`, and returns the message.
-fn refused(o: &Output, needles: &[&str]) -> String {
-    let err = stderr(o);
-    assert_eq!(o.status.code(), Some(1), "not a clean error: {err}");
-    assert!(
-        err.starts_with("tricyclic-compare: error: "),
-        "not an error message: {err}"
-    );
-    for n in needles {
-        assert!(err.contains(n), "`{n}` not in: {err}");
-    }
-    err
 }
 
 /// A CSV as its header and rows of cells (text kept as written).

@@ -54,8 +54,8 @@
 mod common_fuzz;
 
 use common_fuzz::{
-    Outcome, case, files_under, head, is_non_finite_token, json_lines_problems, output_problems,
-    process_problems, run_limited_in, scratch,
+    Outcome, Rng, case, files_under, head, is_non_finite_token, json_lines_problems,
+    output_problems, process_problems, run_limited_in, scratch,
 };
 use std::collections::BTreeMap;
 use std::path::{Path, PathBuf};
@@ -86,32 +86,7 @@ const BETA: &str = "beta_deg";
 // ---------------------------------------------------------------------------
 // The generator.
 
-/// The sweeps' own generator (SplitMix64), with the draws a mutation needs.
-struct Rng(compare::sweep::points::SplitMix64);
-
-impl Rng {
-    fn next_u64(&mut self) -> u64 {
-        self.0.next_u64()
-    }
-
-    /// Uniform in 0..n (n > 0).
-    fn below(&mut self, n: usize) -> usize {
-        (self.next_u64() % n as u64) as usize
-    }
-
-    /// Uniform in lo..=hi.
-    fn between(&mut self, lo: usize, hi: usize) -> usize {
-        lo + self.below(hi - lo + 1)
-    }
-
-    fn pick<'a, T>(&mut self, items: &'a [T]) -> &'a T {
-        &items[self.below(items.len())]
-    }
-
-    fn chance(&mut self, percent: usize) -> bool {
-        self.below(100) < percent
-    }
-}
+// `Rng`, the sweeps' own generator, is common_fuzz's.
 
 // ---------------------------------------------------------------------------
 // A history CSV as cells, edited by column and row.

@@ -47,8 +47,8 @@
 mod common_fuzz;
 
 use common_fuzz::{
-    Outcome, head, json_lines_problems, output_problems, printed_problems, process_problems, repo,
-    run_limited_in,
+    Outcome, Rng, head, json_lines_problems, output_problems, printed_problems, process_problems,
+    repo, run_limited_in,
 };
 use std::collections::BTreeMap;
 use std::path::{Path, PathBuf};
@@ -59,27 +59,7 @@ use std::time::{Duration, Instant};
 // ---------------------------------------------------------------------------
 // The generator.
 
-/// The sweeps' own generator (SplitMix64), with the draws a mutation needs.
-struct Rng(compare::sweep::points::SplitMix64);
-
-impl Rng {
-    fn next_u64(&mut self) -> u64 {
-        self.0.next_u64()
-    }
-
-    /// Uniform in 0..n (n > 0).
-    fn below(&mut self, n: usize) -> usize {
-        (self.next_u64() % n as u64) as usize
-    }
-
-    fn pick<'a, T>(&mut self, items: &'a [T]) -> &'a T {
-        &items[self.below(items.len())]
-    }
-
-    fn chance(&mut self, percent: usize) -> bool {
-        self.below(100) < percent
-    }
-}
+// `Rng`, the sweeps' own generator, is common_fuzz's.
 
 // ---------------------------------------------------------------------------
 // A TOML file as lines, edited by table and key.

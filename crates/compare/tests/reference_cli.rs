@@ -6,7 +6,7 @@
 
 mod common;
 
-use common::{case, run, scratch};
+use common::{case, refused, run, scratch, stderr, stdout};
 use serde_json::Value;
 use std::path::{Path, PathBuf};
 use std::process::Output;
@@ -22,29 +22,6 @@ fn s(p: &Path) -> &str {
 /// The report's Appendix A theory table (22 rows).
 fn appendix_a() -> PathBuf {
     case("reference/vaughn1968_appendix_a_theory.csv")
-}
-
-fn stdout(o: &Output) -> String {
-    String::from_utf8_lossy(&o.stdout).into_owned()
-}
-
-fn stderr(o: &Output) -> String {
-    String::from_utf8_lossy(&o.stderr).into_owned()
-}
-
-/// Asserts exit code 1 and an error message containing every one of
-/// `needles`.
-fn refused(o: &Output, needles: &[&str]) -> String {
-    let err = stderr(o);
-    assert_eq!(o.status.code(), Some(1), "not a clean error: {err}");
-    assert!(
-        err.contains("tricyclic-compare: error: "),
-        "not an error message: {err}"
-    );
-    for n in needles {
-        assert!(err.contains(n), "`{n}` not in: {err}");
-    }
-    err
 }
 
 fn read_json(path: &Path) -> Value {

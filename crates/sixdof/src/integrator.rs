@@ -401,7 +401,6 @@ pub fn integrate<D: Dynamics<N>, const N: usize>(
     let stopped = Cell::new(false);
     let stage_order = Cell::new(false);
     let z0 = y0.component_div(&scale);
-    let output = RefCell::new(GridOutput::new(grid, z0, SVector::zeros()));
     let system = |t0: f64, time_unit: f64, output| Scaled {
         dynamics,
         t0,
@@ -415,6 +414,7 @@ pub fn integrate<D: Dynamics<N>, const N: usize>(
     };
     let solved = match config.method {
         IntegrationMethod::Dop853 => {
+            let output = RefCell::new(GridOutput::new(grid, z0));
             single_solve(config, system(0.0, 1.0, Some(&output)), z0, grid, &output)
         }
         IntegrationMethod::Dopri5 => per_interval(config, system(0.0, 1.0, None), z0, grid),
@@ -530,7 +530,7 @@ fn single_solve<D: Dynamics<N>, const N: usize>(
         }
     };
     stats.rhs_evals += 1;
-    *output.borrow_mut() = GridOutput::new(grid, z0, rate0);
+    output.borrow_mut().start(rate0);
     // 0 lets the solver choose the first step.
     let mut h = 0.0;
     let error = loop {

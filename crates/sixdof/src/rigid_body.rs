@@ -557,6 +557,28 @@ impl RigidBody {
     }
 }
 
+/// The state's rate from its parts: X' = V, V' = `accel`, the quaternion
+/// rate of a frame with attitude `e` turning at `frame_rate` (with the norm
+/// correction), the rates' `w_dot`, and phi' = p.
+#[inline]
+fn state_rate(
+    v_i: &Vector3<f64>,
+    accel: &Vector3<f64>,
+    e: &Vector4<f64>,
+    frame_rate: &Vector3<f64>,
+    w_dot: &Vector3<f64>,
+    p: f64,
+) -> State {
+    let e_dot = quaternion_rate(e, frame_rate) + NORM_GAIN * (1.0 - e.norm_squared()) * e;
+    let mut dy = State::zeros();
+    dy.fixed_rows_mut::<3>(POSITION).copy_from(v_i);
+    dy.fixed_rows_mut::<3>(VELOCITY).copy_from(accel);
+    dy.fixed_rows_mut::<4>(ATTITUDE).copy_from(&e_dot);
+    dy.fixed_rows_mut::<3>(RATES).copy_from(w_dot);
+    dy[ROLL_ANGLE] = p;
+    dy
+}
+
 /// The first non-finite component of a state, as the failure.
 #[inline]
 fn finite_state(y: &State) -> std::result::Result<(), Failure> {
@@ -571,10 +593,7 @@ fn finite_state(y: &State) -> std::result::Result<(), Failure> {
 
 impl Dynamics<14> for RigidBody {
     fn derivative(&self, _t: f64, y: &State) -> std::result::Result<State, Failure> {
-        if !y.iter().all(|v| v.is_finite()) {
-            let component = y.iter().position(|v| !v.is_finite()).unwrap_or(0);
-            return Err(Failure::NonFinite { component });
-        }
+        finite_state(y)?;
         let v_i = velocity(y);
         let e_raw = attitude(y);
         let w = rates(y);
@@ -582,21 +601,11 @@ impl Dynamics<14> for RigidBody {
         let v_b = r.tr_mul(&v_i);
         let (force, w_dot) = self.body_axes(y[POSITION + 2], &v_b, &w)?;
         let accel = r * force * self.inverse_mass + self.gravity;
-        let e_dot = quaternion_rate(&e_raw, &w) + NORM_GAIN * (1.0 - e_raw.norm_squared()) * e_raw;
-
-        let mut dy = State::zeros();
-        dy.fixed_rows_mut::<3>(POSITION).copy_from(&v_i);
-        dy.fixed_rows_mut::<3>(VELOCITY).copy_from(&accel);
-        dy.fixed_rows_mut::<4>(ATTITUDE).copy_from(&e_dot);
-        dy.fixed_rows_mut::<3>(RATES).copy_from(&w_dot);
-        dy[ROLL_ANGLE] = w[0];
-        Ok(dy)
+        Ok(state_rate(&v_i, &accel, &e_raw, &w, &w_dot, w[0]))
     }
 
     fn check_state(&self, _t: f64, y: &State) -> std::result::Result<(), Failure> {
-        if let Some(component) = y.iter().position(|v| !v.is_finite()) {
-            return Err(Failure::NonFinite { component });
-        }
+        finite_state(y)?;
         let v_b = Self::air_velocity_body(y);
         let speed = v_b.norm();
         if speed == 0.0 {
@@ -733,15 +742,7 @@ impl Dynamics<14> for NonRolling<'_> {
         let w_dot = to_frame(w_dot_b) + Vector3::new(0.0, -w[0] * w[2], w[0] * w[1]);
         // N turns at (0, q_N, r_N).
         let frame = Vector3::new(0.0, w[1], w[2]);
-        let e_dot = quaternion_rate(&e, &frame) + NORM_GAIN * (1.0 - e.norm_squared()) * e;
-
-        let mut dy = State::zeros();
-        dy.fixed_rows_mut::<3>(POSITION).copy_from(&v_i);
-        dy.fixed_rows_mut::<3>(VELOCITY).copy_from(&accel);
-        dy.fixed_rows_mut::<4>(ATTITUDE).copy_from(&e_dot);
-        dy.fixed_rows_mut::<3>(RATES).copy_from(&w_dot);
-        dy[ROLL_ANGLE] = w[0];
-        Ok(dy)
+        Ok(state_rate(&v_i, &accel, &e, &frame, &w_dot, w[0]))
     }
 
     /// The body's checks read only the speed, the total angle (both the same

@@ -1,4 +1,5 @@
-//! Helpers of the black-box robustness tests (`fuzz.rs`, `reliability.rs`):
+//! Helpers of the black-box robustness tests (`fuzz.rs`, `fit_fuzz.rs`,
+//! `reliability.rs`) and their generator:
 //! run the binary with a wall-clock timeout and an address-space limit, and
 //! scan what it writes for numbers that mean nothing (NaN, inf, runs of
 //! hundreds of digits).
@@ -13,6 +14,33 @@ use std::io::Read;
 use std::path::{Path, PathBuf};
 use std::process::{Command, ExitStatus, Stdio};
 use std::time::{Duration, Instant};
+
+/// The sweeps' own generator (SplitMix64), with the draws a mutation needs.
+pub struct Rng(pub compare::sweep::points::SplitMix64);
+
+impl Rng {
+    pub fn next_u64(&mut self) -> u64 {
+        self.0.next_u64()
+    }
+
+    /// Uniform in 0..n (n > 0).
+    pub fn below(&mut self, n: usize) -> usize {
+        (self.next_u64() % n as u64) as usize
+    }
+
+    /// Uniform in lo..=hi.
+    pub fn between(&mut self, lo: usize, hi: usize) -> usize {
+        lo + self.below(hi - lo + 1)
+    }
+
+    pub fn pick<'a, T>(&mut self, items: &'a [T]) -> &'a T {
+        &items[self.below(items.len())]
+    }
+
+    pub fn chance(&mut self, percent: usize) -> bool {
+        self.below(100) < percent
+    }
+}
 
 /// The binary under test.
 pub fn bin_path() -> &'static str {

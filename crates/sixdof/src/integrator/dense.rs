@@ -398,13 +398,14 @@ pub(super) struct GridOutput<const N: usize> {
 }
 
 impl<const N: usize> GridOutput<N> {
-    /// Starts at the grid's first point with y0 and f(y0).
-    pub(super) fn new(grid: &TimeGrid, y0: SVector<f64, N>, rate0: SVector<f64, N>) -> Self {
+    /// Starts at the grid's first point with y0 (f(y0) is given by
+    /// [`Self::start`]).
+    pub(super) fn new(grid: &TimeGrid, y0: SVector<f64, N>) -> Self {
         let mut zs = Vec::with_capacity(grid.len());
         zs.push(y0);
         Self {
             log: StageLog::new(),
-            last: (grid.t0_s(), y0, rate0),
+            last: (grid.t0_s(), y0, SVector::zeros()),
             grid: *grid,
             zs,
             extra_evals: 0,
@@ -413,6 +414,11 @@ impl<const N: usize> GridOutput<N> {
             step: Step::empty(),
             interpolant: Interpolant::empty(),
         }
+    }
+
+    /// f(y0), the first step's k1.
+    pub(super) fn start(&mut self, rate0: SVector<f64, N>) {
+        self.last.2 = rate0;
     }
 
     /// The last accepted time and state.
