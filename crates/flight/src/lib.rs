@@ -3,19 +3,24 @@
 //! | module | provides |
 //! |---|---|
 //! | [`units`] | unit systems, g |
+//! | [`check`] | the rules of a number both models apply (finite, > 0, the bound on derived quantities) |
+//! | [`air`] | where q', V and the Mach number of a flight state come from |
 //! | [`atmosphere`] | ISA 1976 density and speed of sound from -1 km to 20 km |
 //! | [`mach`] | coefficients tabulated against the Mach number |
 //! | [`alpha`] | the static moment coefficient tabulated against the total angle (PCHIP) |
 //! | [`grid`] | the validated uniform time grid t0 + k dt |
 //! | [`fmt`](mod@fmt) | numbers in error messages |
 
+pub mod air;
 pub mod alpha;
 pub mod atmosphere;
+pub mod check;
 pub mod fmt;
 pub mod grid;
 pub mod mach;
 pub mod units;
 
+pub use air::DynamicPressure;
 pub use alpha::{AlphaColumn, AlphaRule, AlphaTable, AlphaTableError};
 pub use atmosphere::AtmosphereError;
 pub use fmt::{Num, NumC};

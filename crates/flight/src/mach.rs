@@ -303,6 +303,14 @@ impl MachTable {
     }
 }
 
+/// A coefficient at Mach number `mach`: its column of `table` when the
+/// table has one, else `scalar` (the rule both models read a coefficient
+/// by, docs/model.md §11.1). Does not allocate.
+#[inline]
+pub fn tabled_or(table: Option<&MachTable>, coef: Coefficient, mach: f64, scalar: f64) -> f64 {
+    table.and_then(|t| t.value(coef, mach)).unwrap_or(scalar)
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;

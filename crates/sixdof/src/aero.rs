@@ -210,10 +210,7 @@ impl Aerodynamics {
     /// column, the scalar otherwise.
     #[inline]
     pub fn coefficient(&self, coef: Coefficient, mach: f64) -> f64 {
-        self.mach_table
-            .as_ref()
-            .and_then(|t| t.value(coef, mach))
-            .unwrap_or_else(|| self.scalar(coef))
+        flight::mach::tabled_or(self.mach_table.as_ref(), coef, mach, self.scalar(coef))
     }
 
     /// Every Mach-dependent coefficient at Mach number `mach` (the scalars,

@@ -211,20 +211,13 @@ pub(crate) fn invalid(quantity: Quantity, rule: &'static str, value: f64) -> Six
     }
 }
 
-/// Checks that `value` is finite.
+/// Checks that `value` is finite (the rule is `flight`'s, shared with the
+/// theory).
 pub(crate) fn finite(quantity: Quantity, value: f64) -> Result<f64> {
-    if value.is_finite() {
-        Ok(value)
-    } else {
-        Err(invalid(quantity, "finite", value))
-    }
+    flight::check::finite(value).map_err(|b| invalid(quantity, b.rule, b.value))
 }
 
 /// Checks that `value` is finite and > 0.
 pub(crate) fn positive(quantity: Quantity, value: f64) -> Result<f64> {
-    if value.is_finite() && value > 0.0 {
-        Ok(value)
-    } else {
-        Err(invalid(quantity, "finite and > 0", value))
-    }
+    flight::check::positive(value).map_err(|b| invalid(quantity, b.rule, b.value))
 }

@@ -81,31 +81,7 @@ impl Body {
     }
 }
 
-/// Where the dynamic pressure comes from.
-#[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
-pub enum DynamicPressure {
-    /// Fixed q' and V in every coefficient (the report's run); the state's
-    /// velocity gives only the direction of the air velocity. A Mach table
-    /// is read at the fixed Mach number V / a(launch_altitude), so that its
-    /// coefficients are constant too (docs/model.md §11.1).
-    Constant {
-        /// q'.
-        dynamic_pressure: f64,
-        /// V.
-        speed: f64,
-        /// Altitude whose ISA 1976 speed of sound sets the Mach number, in
-        /// the case's length unit; used (and checked) only with a Mach table.
-        #[serde(default)]
-        launch_altitude: f64,
-    },
-    /// q' = rho(h) V^2 / 2 from the ISA 1976 atmosphere at the current
-    /// altitude h = launch_altitude - Z, and V the current speed; a Mach
-    /// table is read at M = V / a(h).
-    Atmosphere {
-        /// Altitude at Z = 0, in the case's length unit.
-        launch_altitude: f64,
-    },
-}
+pub use flight::DynamicPressure;
 
 /// Gravity, units and the dynamic-pressure model.
 #[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
@@ -153,43 +129,22 @@ impl Environment {
         speed: f64,
         altitude: f64,
     ) -> std::result::Result<(f64, f64), Failure> {
-        match self.dynamic_pressure {
-            DynamicPressure::Constant {
-                dynamic_pressure,
-                speed,
-                ..
-            } => Ok((dynamic_pressure, speed)),
-            DynamicPressure::Atmosphere { .. } => {
-                let rho = atmosphere::density(self.units, altitude)?;
-                Ok((0.5 * rho * speed * speed, speed))
-            }
-        }
+        Ok(self.dynamic_pressure.at(self.units, speed, altitude)?)
     }
 
     /// The Mach number the coefficients are read at for air speed `speed`
-    /// at altitude `altitude`: V / a(h) in atmosphere mode, the constant
-    /// V / a(launch altitude) with constant dynamic pressure.
+    /// at altitude `altitude` (the rule is `flight::air`'s): V / a(h) in
+    /// atmosphere mode, the constant V / a(launch altitude) with constant
+    /// dynamic pressure.
     #[inline]
     pub fn mach(&self, speed: f64, altitude: f64) -> std::result::Result<f64, Failure> {
-        match self.dynamic_pressure {
-            DynamicPressure::Constant {
-                speed,
-                launch_altitude,
-                ..
-            } => Ok(speed / atmosphere::speed_of_sound(self.units, launch_altitude)?),
-            DynamicPressure::Atmosphere { .. } => {
-                Ok(speed / atmosphere::speed_of_sound(self.units, altitude)?)
-            }
-        }
+        Ok(self.dynamic_pressure.mach(self.units, speed, altitude)?)
     }
 
     /// Altitude above the model's datum for inertial Z (down).
     #[inline]
     pub fn altitude(&self, z: f64) -> f64 {
-        match self.dynamic_pressure {
-            DynamicPressure::Atmosphere { launch_altitude } => launch_altitude - z,
-            DynamicPressure::Constant { .. } => -z,
-        }
+        self.dynamic_pressure.datum() - z
     }
 }
 
@@ -239,18 +194,19 @@ impl RigidBody {
         check_derived(&vehicle, &aero, &environment, &j_inv, inverse_mass)?;
         let constant_mach = match environment.dynamic_pressure {
             DynamicPressure::Constant {
-                speed,
-                launch_altitude,
-                ..
+                launch_altitude, ..
             } if aero.mach_table.is_some() => {
                 finite(Quantity::LaunchAltitude, launch_altitude)?;
-                let a = atmosphere::speed_of_sound(environment.units, launch_altitude).map_err(
-                    |AtmosphereError::OutOfRange { altitude_m }| SixdofError::LaunchAltitude {
-                        launch_altitude,
-                        altitude_m,
-                    },
-                )?;
-                Some(speed / a)
+                let mach = environment
+                    .dynamic_pressure
+                    .mach(environment.units, 0.0, launch_altitude)
+                    .map_err(|AtmosphereError::OutOfRange { altitude_m }| {
+                        SixdofError::LaunchAltitude {
+                            launch_altitude,
+                            altitude_m,
+                        }
+                    })?;
+                Some(mach)
             }
             _ => None,
         };
@@ -371,11 +327,7 @@ pub fn quantity(coef: Coefficient) -> Quantity {
     }
 }
 
-/// Largest size accepted for a constant factor of the equations of motion
-/// (see [`check_derived`]): far below sqrt(f64::MAX) = 1.3e154, so that
-/// the factor times a rate, and the squares the error control forms, stay
-/// finite. Real bodies are many orders of magnitude below it.
-pub const DERIVED_MAX: f64 = 1e150;
+pub use flight::check::DERIVED_MAX;
 
 /// Checks the constant factors of the loads, so that a body whose
 /// equations of motion overflow is refused before it runs.
@@ -431,7 +383,7 @@ pub fn check_derived(
     };
     let (s, d) = (vehicle.reference.area, vehicle.reference.length);
     let too_large = |quantity, rule, value| Err(crate::error::invalid(quantity, rule, value));
-    let within = |x: f64| x.abs() <= DERIVED_MAX;
+    let within = flight::check::within_derived_max;
     let qs = qbar * s;
     if !within(qs) {
         return if qbar >= s {

@@ -99,17 +99,8 @@ pub struct Trim {
     pub phi_delta_rad: f64,
 }
 
-/// Largest size accepted for a derived quantity (M_alpha, M_pb, p Ix/I,
-/// M_alpha/I, ...): the formulas square them (N1^2/4 in the roots (78),
-/// R^2, (F/E)^2 in the validity measures), so each must stay below
-/// sqrt(f64::MAX) = 1.3e154, with margin. Real bodies are many orders of
-/// magnitude below it.
-pub const DERIVED_MAX: f64 = 1e150;
-
-/// |x| <= [`DERIVED_MAX`] (false for NaN).
-fn within_derived_max(x: f64) -> bool {
-    x.abs() <= DERIVED_MAX
-}
+pub use flight::check::DERIVED_MAX;
+use flight::check::within_derived_max;
 
 /// Validated coefficients of (76).
 #[derive(Debug, Clone, Copy, PartialEq, Serialize)]

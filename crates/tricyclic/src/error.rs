@@ -187,28 +187,22 @@ pub enum TricyclicError {
 /// Shorthand for results of this crate.
 pub type Result<T> = std::result::Result<T, TricyclicError>;
 
-/// Checks that `value` is finite.
+/// Checks that `value` is finite (the rule is `flight`'s, shared with the
+/// 6-DOF).
 pub(crate) fn finite(quantity: Quantity, value: f64) -> Result<f64> {
-    if value.is_finite() {
-        Ok(value)
-    } else {
-        Err(TricyclicError::InvalidInput {
-            quantity,
-            rule: "finite",
-            value,
-        })
-    }
+    flight::check::finite(value).map_err(|b| invalid(quantity, b.rule, b.value))
 }
 
 /// Checks that `value` is finite and strictly positive.
 pub(crate) fn positive(quantity: Quantity, value: f64) -> Result<f64> {
-    if value.is_finite() && value > 0.0 {
-        Ok(value)
-    } else {
-        Err(TricyclicError::InvalidInput {
-            quantity,
-            rule: "finite and > 0",
-            value,
-        })
+    flight::check::positive(value).map_err(|b| invalid(quantity, b.rule, b.value))
+}
+
+/// An [`TricyclicError::InvalidInput`].
+pub(crate) fn invalid(quantity: Quantity, rule: &'static str, value: f64) -> TricyclicError {
+    TricyclicError::InvalidInput {
+        quantity,
+        rule,
+        value,
     }
 }

@@ -237,12 +237,12 @@ mod tests {
     use super::*;
     use crate::coefficients::{AeroCoefficients, FlightCondition, Trim};
     use crate::reference::{TABLE1_AERO, TABLE1_VEHICLE, table1_initial};
-    use crate::trajectory::Air;
+    use crate::trajectory::DynamicPressure;
     use flight::Units;
 
     /// The Table I vehicle (10 slug, Cn_alpha = 10) in `air`, with drag
     /// `c_axial`, roll damping `cl_p` and gravity `g`.
-    fn vehicle(air: Air, c_axial: f64, cl_p: f64, g: f64) -> PointMass {
+    fn vehicle(air: DynamicPressure, c_axial: f64, cl_p: f64, g: f64) -> PointMass {
         PointMass {
             mass: Some(10.0),
             reference_area: TABLE1_VEHICLE.reference_area,
@@ -253,6 +253,7 @@ mod tests {
             cl_delta: 0.0,
             fin_cant_rad: 0.0,
             g,
+            units: Units::FtSlugS,
             air,
         }
     }
@@ -326,9 +327,10 @@ mod tests {
     /// damping): one segment and many give the single closed form.
     #[test]
     fn constant_coefficients_give_the_closed_form_whatever_the_segments() {
-        let air = Air::Constant {
+        let air = DynamicPressure::Constant {
             dynamic_pressure: 400.35,
             speed: 5000.0,
+            launch_altitude: 0.0,
         };
         let f = vehicle(air, 0.0, 0.0, 0.0);
         let launch = f.launch(5000.0, 0.0, 37.7);
@@ -355,8 +357,7 @@ mod tests {
     /// segments halve, the order of the midpoint rule.
     #[test]
     fn varying_coefficients_converge_at_second_order() {
-        let air = Air::Atmosphere {
-            units: Units::FtSlugS,
+        let air = DynamicPressure::Atmosphere {
             launch_altitude: 0.0,
         };
         let f = vehicle(air, 0.5, -20.0, 32.174);
@@ -394,9 +395,10 @@ mod tests {
     /// piecewise runs should use the exact or vaughn-full form.
     #[test]
     fn every_method_runs_piecewise() {
-        let air = Air::Constant {
+        let air = DynamicPressure::Constant {
             dynamic_pressure: 400.35,
             speed: 5000.0,
+            launch_altitude: 0.0,
         };
         let f = vehicle(air, 0.2, -10.0, 32.174);
         let launch = f.launch(5000.0, 1f64.to_radians(), 37.7);

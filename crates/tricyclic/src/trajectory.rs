@@ -22,26 +22,7 @@ use crate::error::{Quantity, Result, TricyclicError};
 use flight::Units;
 use serde::{Deserialize, Serialize};
 
-/// Where the dynamic pressure and the coefficients' speed come from.
-#[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
-pub enum Air {
-    /// Fixed q' and V in every coefficient (the report's run); the flight's
-    /// own speed still changes, and turns the path (G, L).
-    Constant {
-        /// q'.
-        dynamic_pressure: f64,
-        /// V of the coefficients.
-        speed: f64,
-    },
-    /// q' = rho(h) V^2 / 2 from ISA 1976 at the current altitude, V the
-    /// current speed.
-    Atmosphere {
-        /// The case's unit system (lengths, densities).
-        units: Units,
-        /// Altitude at t = 0, in the units' length.
-        launch_altitude: f64,
-    },
-}
+pub use flight::DynamicPressure;
 
 /// What the point-mass flight needs of the vehicle and its surroundings.
 #[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
@@ -64,8 +45,10 @@ pub struct PointMass {
     pub fin_cant_rad: f64,
     /// Gravity g (0 with gravity off).
     pub g: f64,
-    /// The dynamic pressure.
-    pub air: Air,
+    /// The case's unit system (lengths, densities).
+    pub units: Units,
+    /// Where q' and the coefficients' speed come from.
+    pub air: DynamicPressure,
 }
 
 /// The flight at one time.
@@ -89,37 +72,22 @@ pub struct FlightState {
 impl PointMass {
     /// q' and the coefficients' speed V_c at `s`.
     pub fn air(&self, s: &FlightState) -> Result<(f64, f64)> {
-        match self.air {
-            Air::Constant {
-                dynamic_pressure,
-                speed,
-            } => Ok((dynamic_pressure, speed)),
-            Air::Atmosphere { units, .. } => {
-                let rho = flight::atmosphere::density(units, s.altitude).map_err(|_| {
-                    TricyclicError::InvalidInput {
-                        quantity: Quantity::DynamicPressure,
-                        rule: "taken at an altitude inside the ISA 1976 model (-1000 m to 20000 m)",
-                        value: s.altitude,
-                    }
-                })?;
-                Ok((0.5 * rho * s.speed * s.speed, s.speed))
-            }
-        }
+        self.air
+            .at(self.units, s.speed, s.altitude)
+            .map_err(|_| TricyclicError::InvalidInput {
+                quantity: Quantity::DynamicPressure,
+                rule: "taken at an altitude inside the ISA 1976 model (-1000 m to 20000 m)",
+                value: s.altitude,
+            })
     }
 
     /// The state at t = 0 for a launch at `speed`, `gamma_rad`, spin `p`.
     pub fn launch(&self, speed: f64, gamma_rad: f64, p_rad_s: f64) -> FlightState {
-        let altitude = match self.air {
-            Air::Atmosphere {
-                launch_altitude, ..
-            } => launch_altitude,
-            Air::Constant { .. } => 0.0,
-        };
         FlightState {
             t_s: 0.0,
             speed,
             gamma_rad,
-            altitude,
+            altitude: self.air.datum(),
             p_rad_s,
             phi_rad: 0.0,
         }
@@ -247,9 +215,11 @@ mod tests {
             cl_delta: 0.0,
             fin_cant_rad: 0.0,
             g,
-            air: Air::Constant {
+            units: Units::FtSlugS,
+            air: DynamicPressure::Constant {
                 dynamic_pressure: 400.35,
                 speed: 5000.0,
+                launch_altitude: 0.0,
             },
         }
     }

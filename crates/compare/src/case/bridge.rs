@@ -22,7 +22,7 @@ use sixdof::{
     MachTable, MachTableError, Reference, Simulation,
 };
 use std::cell::Cell;
-use tricyclic::trajectory::{Air, FlightState, PointMass};
+use tricyclic::trajectory::{FlightState, PointMass};
 use tricyclic::{
     AeroCoefficients, Coefficients, FlightCondition, InitialYaw, PathTurn, SymmetricBody,
     TricyclicError, Trim,
@@ -39,6 +39,21 @@ pub fn launch_dynamic_pressure(case: &Case) -> f64 {
                 sixdof::atmosphere::density(case.units, case.flight.altitude).unwrap_or(f64::NAN);
             0.5 * rho * case.flight.speed * case.flight.speed
         }
+    }
+}
+
+/// Where both models take q', V and the Mach number from.
+pub fn dynamic_pressure(case: &Case) -> DynamicPressure {
+    let f = &case.flight;
+    match case.sixdof.dynamic_pressure {
+        DynamicPressureMode::Constant => DynamicPressure::Constant {
+            dynamic_pressure: launch_dynamic_pressure(case),
+            speed: f.speed,
+            launch_altitude: f.altitude,
+        },
+        DynamicPressureMode::Atmosphere => DynamicPressure::Atmosphere {
+            launch_altitude: f.altitude,
+        },
     }
 }
 
@@ -118,16 +133,7 @@ pub fn integrator(case: &Case) -> IntegratorConfig {
 /// through [`mach_table`]).
 pub fn simulation(case: &Case) -> Simulation {
     let (a, f, i) = (&case.aero, &case.flight, &case.initial);
-    let dynamic_pressure = match case.sixdof.dynamic_pressure {
-        DynamicPressureMode::Constant => DynamicPressure::Constant {
-            dynamic_pressure: launch_dynamic_pressure(case),
-            speed: f.speed,
-            launch_altitude: f.altitude,
-        },
-        DynamicPressureMode::Atmosphere => DynamicPressure::Atmosphere {
-            launch_altitude: f.altitude,
-        },
-    };
+    let dynamic_pressure = dynamic_pressure(case);
     Simulation {
         vehicle: sixdof::Body {
             mass: case.vehicle.mass,
@@ -207,16 +213,7 @@ pub fn path_turn(case: &Case) -> PathTurn {
 /// damping and fin cant.
 pub fn point_mass(case: &Case) -> PointMass {
     let (ve, a, f) = (&case.vehicle, &case.aero, &case.flight);
-    let air = match case.sixdof.dynamic_pressure {
-        DynamicPressureMode::Constant => Air::Constant {
-            dynamic_pressure: launch_dynamic_pressure(case),
-            speed: f.speed,
-        },
-        DynamicPressureMode::Atmosphere => Air::Atmosphere {
-            units: case.units,
-            launch_altitude: f.altitude,
-        },
-    };
+    let air = dynamic_pressure(case);
     PointMass {
         mass: ve.mass,
         reference_area: ve.reference_area,
@@ -230,6 +227,7 @@ pub fn point_mass(case: &Case) -> PointMass {
         cl_delta: launch_coefficient(case, Coefficient::ClDelta),
         fin_cant_rad: a.fin_cant_deg.to_radians(),
         g: if f.gravity { case.units.gravity() } else { 0.0 },
+        units: case.units,
         air,
     }
 }
