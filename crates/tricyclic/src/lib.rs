@@ -27,6 +27,8 @@
 //! | [`extended`] | the path turned by gravity and the forces: the yaw of repose K0, modified (76) | beyond the report |
 //! | [`trajectory`] | the point-mass flight the coefficients follow: drag, gravity, ISA, roll damping | beyond the report |
 //! | [`piecewise`] | the report's remedy for varying coefficients: short segments of constant ones | beyond the report |
+//! | [`conditions`] | a vehicle, its aerodynamics (scalars or Mach tables), the air and the launch: the coefficients and path turn at launch and at any state of the flight; products of inertia as their equivalent trim | (73)-(75), beyond the report |
+//! | [`budget`] | the extended theory step by step: gravity, forces, varying coefficients, the quasi-linear static moment | beyond the report |
 //! | [`quasilinear`] | beyond the small-angle limit: the static moment each mode feels at the motion's amplitude (Murphy) | beyond the report |
 //! | [`fit`] | the modes and arms that best explain a measured angle history (variable projection) | beyond the report |
 //! | [`identify`] | the coefficients a fitted motion implies, with propagated standard errors | (73)-(75) read backwards |
@@ -50,7 +52,9 @@
 //! ```
 
 pub mod arms;
+pub mod budget;
 pub mod coefficients;
+pub mod conditions;
 pub mod error;
 pub mod extended;
 pub mod fit;

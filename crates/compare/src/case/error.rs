@@ -1,34 +1,31 @@
-//! Why a case could not be loaded or used. Every message starts with the
-//! file.
+//! Why a case could not be loaded or used: [`CaseError`] says which field
+//! broke which rule (or which model refused the case, or why a run failed);
+//! [`FileError`] adds the file it came from, once, where the file is read.
 
-use std::path::PathBuf;
+use std::path::{Path, PathBuf};
 use thiserror::Error;
 use tricyclic::TricyclicError;
 
-/// Why a case could not be loaded or used. Every message starts with the file.
+/// Why a case could not be loaded or used. The message names the field and
+/// the rule (`vehicle.ix must be > 0, got -3.37`); the file is added by
+/// whoever read it ([`FileError`], or an error's context in a command).
 #[derive(Debug, Error)]
 pub enum CaseError {
     /// The file could not be read.
-    #[error("{}: cannot read the case file: {reason}", path.display())]
+    #[error("cannot read the case file: {reason}")]
     Read {
-        /// The case file.
-        path: PathBuf,
         /// The I/O error.
         reason: std::io::Error,
     },
     /// The TOML is malformed or does not fit the schema.
-    #[error("{}: {message}", path.display())]
+    #[error("{message}")]
     Parse {
-        /// The case file.
-        path: PathBuf,
         /// Where and what.
         message: String,
     },
     /// A value breaks a rule.
-    #[error("{}: {field} must be {rule}, got {value}", path.display())]
+    #[error("{field} must be {rule}, got {value}")]
     Invalid {
-        /// The case file.
-        path: PathBuf,
         /// Dotted field path, e.g. `vehicle.ix`.
         field: String,
         /// The rule, phrased to follow "must be".
@@ -38,10 +35,8 @@ pub enum CaseError {
     },
     /// Two fields give the same thing (a coefficient as a scalar and as a
     /// Mach-table column).
-    #[error("{}: {first} and {second}: give one, got {first} = {value} and a column", path.display())]
+    #[error("{first} and {second}: give one, got {first} = {value} and a column")]
     Conflict {
-        /// The case file.
-        path: PathBuf,
         /// The first field, e.g. `aero.cm_alpha`.
         first: String,
         /// The second field, e.g. `aero.mach_table.cm_alpha`.
@@ -53,29 +48,45 @@ pub enum CaseError {
     /// says why: the library's error is part of it, not a separate
     /// `source()` (hence the field name `reason`), so that a printed error
     /// chain states it once.
-    #[error("{}: {context}: {reason}", path.display())]
+    #[error("{context}: {reason}")]
     Sixdof {
-        /// The case file.
-        path: PathBuf,
         /// What was being done.
         context: &'static str,
         /// Why.
         reason: sixdof::SixdofError,
     },
     /// The values are each valid but the theory has no solution for them.
-    #[error("{}: the tricyclic theory has no solution for this case: {reason}", path.display())]
+    #[error("the tricyclic theory has no solution for this case: {reason}")]
     Theory {
-        /// The case file.
-        path: PathBuf,
         /// Why.
         reason: TricyclicError,
     },
     /// The time grid cannot be built.
-    #[error("{}: {reason}", path.display())]
+    #[error("{reason}")]
     Grid {
-        /// The case file.
-        path: PathBuf,
         /// Why.
         reason: tricyclic::GridError,
     },
+}
+
+impl CaseError {
+    /// This error in the file `path`.
+    pub fn in_file(self, path: impl AsRef<Path>) -> FileError {
+        FileError {
+            path: path.as_ref().to_owned(),
+            error: self,
+        }
+    }
+}
+
+/// A [`CaseError`] in a case file: `cases/x.toml: vehicle.ix must be > 0,
+/// got -3.37`.
+#[derive(Debug, Error)]
+#[error("{}: {error}", path.display())]
+pub struct FileError {
+    /// The case file.
+    pub path: PathBuf,
+    /// What is wrong with it. (The message holds it: it is not also the
+    /// `source()`, so that a printed error chain says it once.)
+    pub error: CaseError,
 }

@@ -21,6 +21,7 @@
 //! reading a file that has both with other columns gives a note.
 
 use flight::Num;
+use num_complex::Complex64;
 use std::path::{Path, PathBuf};
 use thiserror::Error;
 
@@ -320,6 +321,27 @@ impl History {
             lines,
             notes,
         })
+    }
+
+    /// The times and xi = beta + i alpha (rad) of the points that have both
+    /// angles, which an error |xi_theory - xi| needs; an error naming the
+    /// file when there is none.
+    pub fn complete_points(&self) -> Result<(Vec<f64>, Vec<Complex64>), HistoryError> {
+        let (times, xi): (Vec<f64>, Vec<Complex64>) = self
+            .observations
+            .iter()
+            .filter_map(|o| Some((o.t_s, Complex64::new(o.beta_rad?, o.alpha_rad?))))
+            .unzip();
+        if times.is_empty() {
+            return Err(HistoryError::Window {
+                path: self.path.clone(),
+                reason: format!(
+                    "no row has both {} and {}: the error needs both angles",
+                    self.columns.alpha, self.columns.beta
+                ),
+            });
+        }
+        Ok((times, xi))
     }
 
     /// The first and last times (s).

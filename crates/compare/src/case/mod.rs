@@ -40,17 +40,19 @@
 //! ```
 //!
 //! Every table rejects unknown keys, so a misspelt key is an error that names
-//! it. [`Case::load`] reads, parses and validates; each error names the file,
-//! the field and the rule it breaks.
-
+//! it. [`ValidCase::load`] reads, parses and validates a file and builds
+//! both models from it, once: the 6-DOF's simulation and the theory's
+//! conditions, which every command and every sweep point then uses. Each
+//! error names the field and the rule it breaks, and the file it is in
+//! ([`FileError`]).
 //!
 //! | module | holds |
 //! |---|---|
 //! | [`schema`] | the tables of a case file, their defaults, `[check]` |
-//! | [`validate`] | the rules of each field; errors that name file and field |
-//! | [`bridge`] | the case as the 6-DOF's simulation and as the theory's coefficients |
+//! | [`validate`] | the rules of each field; the libraries' errors mapped to the fields they came from |
+//! | [`bridge`] | the case fields each model's input types read |
 //! | [`history`] | angle histories from CSV (fit, reference) |
-//! | [`error`] | [`CaseError`] |
+//! | [`error`] | [`CaseError`], [`FileError`] |
 
 pub mod bridge;
 pub mod error;
@@ -61,7 +63,7 @@ mod toml_error;
 pub(crate) use toml_error::shorten_numbers;
 pub mod validate;
 
-pub use error::CaseError;
+pub use error::{CaseError, FileError};
 pub use schema::{
     AeroSection, Case, CheckSection, DynamicPressureMode, FlightSection, InitialSection, Limits,
     MachTableSection, ReferenceLimits, RunSection, SixdofSection, TheorySection, VehicleSection,
@@ -71,41 +73,144 @@ pub use sixdof::Units;
 use flight::{GridQuantity, Num};
 use std::path::Path;
 use tricyclic::TimeGrid;
+use tricyclic::conditions::Conditions;
 use validate::Validator;
 
 /// Most points a run grid may have: the time grid's own limit.
 pub const MAX_GRID_POINTS: usize = flight::MAX_POINTS;
 
-impl Case {
+/// What validation builds: both models and the case's grid.
+pub(crate) struct Built {
+    simulation: sixdof::Simulation,
+    theory: Conditions,
+    grid: TimeGrid,
+}
+
+/// A case that passed every rule, with both models built from it once: the
+/// 6-DOF's simulation, the theory's conditions (its coefficients at launch
+/// solved) and the case's time grid.
+#[derive(Debug, Clone)]
+pub struct ValidCase {
+    case: Case,
+    simulation: sixdof::Simulation,
+    theory: Conditions,
+    grid: TimeGrid,
+}
+
+impl ValidCase {
     /// Reads, parses and validates a case file.
-    pub fn load(path: impl AsRef<Path>) -> Result<Self, CaseError> {
+    pub fn load(path: impl AsRef<Path>) -> Result<Self, FileError> {
         let path = path.as_ref();
-        let text = std::fs::read_to_string(path).map_err(|source| CaseError::Read {
-            path: path.to_owned(),
-            reason: source,
-        })?;
+        let text = std::fs::read_to_string(path)
+            .map_err(|reason| CaseError::Read { reason }.in_file(path))?;
         Self::parse(&text, path)
     }
 
-    /// Parses and validates case text; `path` is used in error messages.
-    pub fn parse(text: &str, path: &Path) -> Result<Self, CaseError> {
-        let case: Case = toml::from_str(text).map_err(|e| CaseError::Parse {
-            path: path.to_owned(),
-            message: toml_error::describe(text, &e),
-        })?;
-        case.validate(path)?;
-        Ok(case)
+    /// Parses and validates the text of the case file `path`.
+    pub fn parse(text: &str, path: impl AsRef<Path>) -> Result<Self, FileError> {
+        Self::from_toml(text).map_err(|e| e.in_file(path))
     }
 
+    /// Parses and validates case text.
+    pub fn from_toml(text: &str) -> Result<Self, CaseError> {
+        let case: Case = toml::from_str(text).map_err(|e| CaseError::Parse {
+            message: toml_error::describe(text, &e),
+        })?;
+        Self::new(case)
+    }
+
+    /// Validates a case and builds its models.
+    pub fn new(case: Case) -> Result<Self, CaseError> {
+        let Built {
+            simulation,
+            theory,
+            grid,
+        } = case.build()?;
+        Ok(Self {
+            case,
+            simulation,
+            theory,
+            grid,
+        })
+    }
+
+    /// The case as written (with its defaults).
+    pub fn case(&self) -> &Case {
+        &self.case
+    }
+
+    /// The case, to change and validate again.
+    pub fn into_case(self) -> Case {
+        self.case
+    }
+
+    /// The case's name.
+    pub fn name(&self) -> &str {
+        &self.case.name
+    }
+
+    /// The 6-DOF's simulation (validated).
+    pub fn simulation(&self) -> &sixdof::Simulation {
+        &self.simulation
+    }
+
+    /// The theory's conditions.
+    pub fn theory(&self) -> &Conditions {
+        &self.theory
+    }
+
+    /// The case's grid 0, dt, 2 dt, ... t_end.
+    pub fn grid(&self) -> &TimeGrid {
+        &self.grid
+    }
+
+    /// Segments of constant coefficients per output interval of the
+    /// piecewise theory (`[theory] segments_per_output`).
+    pub fn segments(&self) -> usize {
+        self.case.theory.segments_per_output as usize
+    }
+
+    /// The run grid with optional overrides of t_end and dt (named
+    /// `--t-end`, `--dt` in errors); the case's own without them.
+    pub fn grid_with(&self, t_end_s: Option<f64>, dt_s: Option<f64>) -> Result<TimeGrid, CaseError> {
+        match (t_end_s, dt_s) {
+            (None, None) => Ok(self.grid),
+            _ => self.case.grid_with(t_end_s, dt_s),
+        }
+    }
+
+    /// The closed-form solution by `method`, or why the theory has none for
+    /// the case by that method.
+    pub fn solve(
+        &self,
+        method: tricyclic::Method,
+    ) -> Result<tricyclic::Solution, tricyclic::TricyclicError> {
+        let t = &self.theory;
+        tricyclic::Solution::new(t.coefficients(), t.initial_yaw(), method)
+    }
+
+    /// A theory error as a case error: an input rule names its field; any
+    /// other (double root, resonance) says the theory has no solution.
+    pub fn theory_error(&self, e: tricyclic::TricyclicError) -> CaseError {
+        self.case.theory_error(e)
+    }
+
+    /// A 6-DOF error as a case error naming the field, or the run that
+    /// failed.
+    pub fn sixdof_error(&self, e: sixdof::SixdofError) -> CaseError {
+        self.case.sixdof_error(e)
+    }
+}
+
+impl Case {
     /// The run grid 0, dt, 2 dt, ... t_end, with optional overrides of
     /// t_end and dt (named `--t-end`, `--dt` in errors).
-    pub fn grid_with(
+    pub(crate) fn grid_with(
         &self,
-        path: &Path,
         t_end_s: Option<f64>,
         dt_s: Option<f64>,
     ) -> Result<TimeGrid, CaseError> {
-        let v = Validator::new(path);
+        let v = Validator;
         let (t_end_name, t_end) = match t_end_s {
             Some(t) => ("--t-end", t),
             None => ("run.t_end_s", self.run.t_end_s),
@@ -130,10 +235,7 @@ impl Case {
                 ),
                 dt,
             ),
-            GridQuantity::TEnd | GridQuantity::T0 => CaseError::Grid {
-                path: path.to_owned(),
-                reason: e,
-            },
+            GridQuantity::TEnd | GridQuantity::T0 => CaseError::Grid { reason: e },
         })
     }
 }

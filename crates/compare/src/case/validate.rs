@@ -15,9 +15,9 @@
 //! flight's `MachColumn` and `MachRule`), never by reading error text.
 
 use super::{Case, CaseError, DynamicPressureMode, bridge};
+use tricyclic::conditions::Flight;
 use flight::mach::{Coefficient, MachColumn, MachRule, MachTableError};
 use flight::{AlphaRule, Num};
-use std::path::Path;
 
 /// A number of values for a message: `1 value`, `2 values`.
 fn count(n: f64) -> String {
@@ -57,9 +57,13 @@ fn column_field(coef: Coefficient) -> &'static str {
 }
 
 impl Case {
-    /// Checks every field against its rule.
-    pub fn validate(&self, path: &Path) -> Result<(), CaseError> {
-        let v = Validator::new(path);
+    /// Checks every field against its rule and builds both models: the
+    /// 6-DOF's simulation (validated) and the theory's conditions, in the
+    /// order the rules are checked (the case file's own rules first, then
+    /// the 6-DOF's, then the theory's, then `[theory]`, `[check]` and the
+    /// grid).
+    pub(crate) fn build(&self) -> Result<super::Built, CaseError> {
+        let v = Validator;
         if self.name.is_empty()
             || !self
                 .name
@@ -93,14 +97,11 @@ impl Case {
         if !self.flight.altitude.is_finite() {
             return Err(v.invalid("flight.altitude", "finite", self.flight.altitude));
         }
-        self.validate_mach_table(path)?;
-        bridge::simulation(self)
-            .validate()
-            .map_err(|e| self.sixdof_error(path, e))?;
-        bridge::coefficients(self).map_err(|e| self.theory_error(path, e))?;
-        bridge::initial_yaw(self)
-            .validate()
-            .map_err(|e| self.theory_error(path, e))?;
+        self.validate_mach_table()?;
+        let simulation = bridge::simulation(self);
+        simulation.validate().map_err(|e| self.sixdof_error(e))?;
+        let theory = tricyclic::conditions::Conditions::new(bridge::flight(self))
+            .map_err(|e| self.theory_error(e))?;
         let segments = self.theory.segments_per_output;
         if !(1..=1000).contains(&segments) {
             return Err(v.invalid(
@@ -132,22 +133,25 @@ impl Case {
                 }
                 if r.max_abs_deg.is_none() && r.max_rel.is_none() {
                     return Err(CaseError::Parse {
-                        path: path.to_owned(),
                         message: "check.reference: give max_abs_deg, max_rel or both".to_owned(),
                     });
                 }
             }
         }
-        self.grid_with(path, None, None)?;
-        Ok(())
+        let grid = self.grid_with(None, None)?;
+        Ok(super::Built {
+            simulation,
+            theory,
+            grid,
+        })
     }
 
     /// The rules between `[aero]` and `[aero.mach_table]` (docs/model.md
     /// §11.1): a coefficient is a scalar or a column, not both; `cm_alpha`
     /// is required unless tabled; the table's own rules (flight's), named
     /// by the field and element that breaks them.
-    fn validate_mach_table(&self, path: &Path) -> Result<(), CaseError> {
-        let v = Validator::new(path);
+    fn validate_mach_table(&self) -> Result<(), CaseError> {
+        let v = Validator;
         let a = &self.aero;
         for coef in Coefficient::ALL {
             let given = match coef {
@@ -156,7 +160,6 @@ impl Case {
             };
             if let (Some(value), Some(_)) = (given, a.column(coef)) {
                 return Err(CaseError::Conflict {
-                    path: path.to_owned(),
                     first: scalar_field(coef).to_owned(),
                     second: column_field(coef).to_owned(),
                     value: Num(value).to_string(),
@@ -165,7 +168,6 @@ impl Case {
         }
         if let Some(t) = &a.alpha_table {
             let conflict = |first: &str, value: f64| CaseError::Conflict {
-                path: path.to_owned(),
                 first: first.to_owned(),
                 second: "aero.alpha_table".to_owned(),
                 value: Num(value).to_string(),
@@ -178,7 +180,6 @@ impl Case {
             }
             if a.column(Coefficient::CmAlpha).is_some() {
                 return Err(CaseError::Parse {
-                    path: path.to_owned(),
                     message: "aero.mach_table.cm_alpha and aero.alpha_table: give one (the alpha table gives the static moment)".to_owned(),
                 });
             }
@@ -255,13 +256,13 @@ impl Case {
 
     /// The field of a coefficient the theory reads, with the value it
     /// reads: the column's at the launch Mach number when tabled.
-    fn launch_coefficient_field(&self, coef: Coefficient) -> (&'static str, f64) {
+    fn launch_coefficient_field(&self, flight: &Flight, coef: Coefficient) -> (&'static str, f64) {
         let field = if self.aero.column(coef).is_some() {
             column_field(coef)
         } else {
             scalar_field(coef)
         };
-        (field, bridge::launch_coefficient(self, coef))
+        (field, flight.coefficient(coef))
     }
 
     /// The case field (and its value as written) of a 6-DOF quantity.
@@ -323,22 +324,21 @@ impl Case {
     fn theory_field(&self, q: tricyclic::Quantity) -> (&'static str, f64) {
         use tricyclic::Quantity as Q;
         let (ve, a, f, i) = (&self.vehicle, &self.aero, &self.flight, &self.initial);
+        let flight = bridge::flight(self);
+        let launch = |coef| self.launch_coefficient_field(&flight, coef);
         match q {
             Q::Ix => ("vehicle.ix", ve.ix),
-            Q::I => ("vehicle.i", bridge::transverse_inertia(self)),
-            Q::MAlpha | Q::CmAlpha => self.launch_coefficient_field(Coefficient::CmAlpha),
+            Q::I => ("vehicle.i", flight.airframe.transverse()),
+            Q::MAlpha | Q::CmAlpha => launch(Coefficient::CmAlpha),
             Q::MQa | Q::CmQPlusAlphadot => {
-                self.launch_coefficient_field(Coefficient::CmQPlusAlphadot)
+                launch(Coefficient::CmQPlusAlphadot)
             }
-            Q::MPb | Q::CmPbeta => self.launch_coefficient_field(Coefficient::CmPbeta),
-            Q::MDelta | Q::CmDelta => self.launch_coefficient_field(Coefficient::CmDelta),
+            Q::MPb | Q::CmPbeta => launch(Coefficient::CmPbeta),
+            Q::MDelta | Q::CmDelta => launch(Coefficient::CmDelta),
             Q::P => ("flight.spin_rad_s", f.spin_rad_s),
             Q::Delta => ("aero.delta_deg", a.delta_deg),
             Q::PhiDelta => ("aero.phi_delta_deg", a.phi_delta_deg),
-            Q::DynamicPressure => (
-                "flight.dynamic_pressure",
-                bridge::launch_dynamic_pressure(self),
-            ),
+            Q::DynamicPressure => ("flight.dynamic_pressure", flight.launch_dynamic_pressure()),
             Q::Speed => ("flight.speed", f.speed),
             Q::ReferenceArea => ("vehicle.reference_area", ve.reference_area),
             Q::ReferenceLength => ("vehicle.reference_length", ve.reference_length),
@@ -349,15 +349,15 @@ impl Case {
             Q::Beta0 => ("initial.beta_deg", i.beta_deg),
             Q::Alpha0Dot => ("initial.alpha_dot_deg_s", i.alpha_dot_deg_s),
             Q::Beta0Dot => ("initial.beta_dot_deg_s", i.beta_dot_deg_s),
-            Q::Gravity => ("flight.gravity", bridge::path_turn(self).gravity_rad_s),
-            Q::Lift => self.launch_coefficient_field(Coefficient::CnAlpha),
+            Q::Gravity => ("flight.gravity", flight.path_turn().gravity_rad_s),
+            Q::Lift => launch(Coefficient::CnAlpha),
         }
     }
 
     /// A 6-DOF validation error as a case error naming the field.
-    pub(crate) fn sixdof_error(&self, path: &Path, e: sixdof::SixdofError) -> CaseError {
+    pub(crate) fn sixdof_error(&self, e: sixdof::SixdofError) -> CaseError {
         use sixdof::{Quantity as Q, SixdofError as E};
-        let v = Validator::new(path);
+        let v = Validator;
         match e {
             E::InvalidInput { quantity, rule, .. } => {
                 let (field, value) = self.sixdof_field(quantity);
@@ -416,13 +416,11 @@ impl Case {
             }
             E::NotPositiveDefinite(_) | E::TriangleInequality(_) | E::NearSingularInertia(_) => {
                 CaseError::Sixdof {
-                    path: path.to_owned(),
                     context: "vehicle: the 6-DOF inertia tensor (ix, iyy, izz, ixy, ixz, iyz) is not physical",
                     reason: e,
                 }
             }
             E::Run(_) => CaseError::Sixdof {
-                path: path.to_owned(),
                 context: "the 6-DOF run",
                 reason: e,
             },
@@ -431,30 +429,23 @@ impl Case {
 
     /// A theory error as a case error: an input rule names its field; any
     /// other (double root, resonance) says the theory has no solution.
-    pub(crate) fn theory_error(&self, path: &Path, e: tricyclic::TricyclicError) -> CaseError {
+    pub(crate) fn theory_error(&self, e: tricyclic::TricyclicError) -> CaseError {
         match e {
             tricyclic::TricyclicError::InvalidInput { quantity, rule, .. } => {
                 let (field, value) = self.theory_field(quantity);
-                Validator::new(path).invalid(field, rule, value)
+                Validator.invalid(field, rule, value)
             }
             other => CaseError::Theory {
-                path: path.to_owned(),
                 reason: other,
             },
         }
     }
 }
 
-/// Builds [`CaseError::Invalid`] for one file.
-pub(crate) struct Validator<'a> {
-    path: &'a Path,
-}
+/// Builds [`CaseError::Invalid`].
+pub(crate) struct Validator;
 
-impl<'a> Validator<'a> {
-    pub(crate) fn new(path: &'a Path) -> Self {
-        Self { path }
-    }
-
+impl Validator {
     /// `field must be rule, got value`, the value in its shortest form (in
     /// exponent form when extreme, never hundreds of digits).
     pub(crate) fn invalid(&self, field: &str, rule: &str, value: f64) -> CaseError {
@@ -469,7 +460,6 @@ impl<'a> Validator<'a> {
         value: impl std::fmt::Display,
     ) -> CaseError {
         CaseError::Invalid {
-            path: self.path.to_owned(),
             field: field.to_owned(),
             rule: rule.to_owned(),
             value: value.to_string(),

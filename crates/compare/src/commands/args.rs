@@ -282,7 +282,7 @@ pub struct FitArgs {
     /// The model to invert: vaughn1968, or extended (with the case's forces
     /// turning the path, L; docs/model.md §17).
     #[arg(long, default_value = "vaughn1968", value_name = "MODEL")]
-    pub model: crate::report::extended::Model,
+    pub model: tricyclic::budget::Model,
 
     /// Print the report as one JSON object instead of the table.
     #[arg(long)]
@@ -389,7 +389,7 @@ pub struct TheoryArgs {
     /// The theory: vaughn1968 (the report's) or extended (with gravity, the
     /// forces and the coefficients along the flight; docs/model.md §17, §18).
     #[arg(long, default_value = "vaughn1968", value_name = "MODEL")]
-    pub model: crate::report::extended::Model,
+    pub model: tricyclic::budget::Model,
 
     /// Also write DIR/<case name>/theory.json and theory.csv for each case.
     #[arg(long, value_name = "DIR")]

@@ -5,23 +5,29 @@ use super::args::{
     ArmsArgs, CaseArgs, CheckArgs, ColumnArgs, RunAllArgs, RunArgs, SixdofArgs, TheoryArgs,
 };
 use super::is_broken_pipe;
-use crate::case::Case;
 use crate::case::history::{History, Window};
+use crate::case::{CaseError, ValidCase};
 use crate::guard::guarded;
 use crate::output::{write_atomic, write_dir_atomic, write_text};
 use crate::plot;
-use crate::report::comparison::{Comparison, Summary};
-use crate::report::extended::{self, Model};
-use crate::report::reference::ReferenceComparison;
-use crate::report::sixdof::{self as sixdof_report, SixdofReport, run_sixdof};
-use crate::report::theory::{TheoryReport, solve, write_xi_csv};
-use crate::report::{check as verdict, summary};
+use crate::report::comparison::Comparison;
+use crate::report::sixdof::{self as sixdof_report, SixdofReport};
+use crate::report::summary::CaseSummary;
+use crate::report::theory::{TheoryReport, write_xi_csv};
+use crate::report::truth::Reference;
+use crate::report::{batch, check as verdict, history_csv};
 use anyhow::{Context, Result, bail};
 use std::collections::BTreeMap;
 use std::io::Write;
 use std::path::{Path, PathBuf};
 use std::process::ExitCode;
 use tricyclic::Method;
+use tricyclic::budget::{self, Model};
+
+/// A case error as an error of the case file `path`.
+fn in_file(path: &Path) -> impl FnOnce(CaseError) -> anyhow::Error + '_ {
+    move |e| e.in_file(path).into()
+}
 
 fn exit_code(failures: usize) -> ExitCode {
     if failures == 0 {
@@ -67,22 +73,25 @@ fn each_case(args: &CaseArgs, one: impl Fn(&Path) -> Result<String>) -> Result<E
 pub fn theory(args: &TheoryArgs) -> Result<ExitCode> {
     each_case(&args.common, |path| {
         let common = &args.common;
-        let case = Case::load(path)?;
-        let grid = case.grid_with(path, common.t_end, common.dt)?;
+        let case = ValidCase::load(path)?;
+        let grid = case.grid_with(common.t_end, common.dt).map_err(in_file(path))?;
         let (report, xi) = match args.model {
             Model::Vaughn1968 => {
-                let (coefficients, solution) = solve(&case, path, args.method)?;
+                let solution = case
+                    .solve(args.method)
+                    .map_err(|reason| CaseError::Theory { reason })
+                    .map_err(in_file(path))?;
                 let mut xi = Vec::with_capacity(grid.len());
                 solution.for_each_on_grid(&grid, |_, z| xi.push(z));
-                (
-                    TheoryReport::new(&case, &coefficients, &solution, &grid),
-                    xi,
-                )
+                let c = case.theory().coefficients();
+                (TheoryReport::new(&case, c, &solution, &grid), xi)
             }
             Model::Extended => {
-                let report = TheoryReport::extended(&case, path, args.method, &grid)?;
-                let xi = extended::solve(&case, &grid, args.method)
-                    .map_err(|e| case.theory_error(path, e))?;
+                let report =
+                    TheoryReport::extended(&case, args.method, &grid).map_err(in_file(path))?;
+                let xi = budget::extended(case.theory(), &grid, args.method, case.segments())
+                    .map_err(|e| case.theory_error(e))
+                    .map_err(in_file(path))?;
                 (report, xi)
             }
         };
@@ -91,7 +100,7 @@ pub fn theory(args: &TheoryArgs) -> Result<ExitCode> {
                 .with_context(|| format!("{}: cannot write the history", csv.display()))?;
         }
         if let Some(dir) = &args.out {
-            let case_dir = dir.join(&case.name);
+            let case_dir = dir.join(case.name());
             write_dir_atomic(&case_dir, |tmp| {
                 let mut pretty = serde_json::to_string_pretty(&report)?;
                 pretty.push('\n');
@@ -115,9 +124,9 @@ pub fn theory(args: &TheoryArgs) -> Result<ExitCode> {
 pub fn sixdof(args: &SixdofArgs) -> Result<ExitCode> {
     let common = &args.common;
     each_case(common, |path| {
-        let case = Case::load(path)?;
-        let grid = case.grid_with(path, common.t_end, common.dt)?;
-        let run = run_sixdof(&case, path, &grid)?;
+        let case = ValidCase::load(path)?;
+        let grid = case.grid_with(common.t_end, common.dt).map_err(in_file(path))?;
+        let run = sixdof_report::run(&case, &grid).map_err(in_file(path))?;
         let report = SixdofReport::new(&case, &run, &grid);
         if let Some(csv) = &common.csv {
             write_atomic(csv, |w| Ok(sixdof_report::write_history_csv(&run, w)?))
@@ -132,7 +141,7 @@ pub fn sixdof(args: &SixdofArgs) -> Result<ExitCode> {
 }
 
 /// A compared case: its summary and its `[check]` rel_max limit, if any.
-pub type Compared = (Summary, Option<f64>);
+pub type Compared = (CaseSummary, Option<f64>);
 
 /// What `run` did: its exit code, and each compared case, in the order
 /// given.
@@ -144,10 +153,10 @@ pub struct RunOutcome {
     pub compared: Vec<Compared>,
 }
 
-/// Writes the files of a compared case into `dir` (which exists and is
-/// empty): summary.json, history.csv, alpha_beta.svg, error.svg and
-/// error_budget.svg.
-fn write_case_files(cmp: &Comparison, summary: &Summary, dir: &Path, path: &Path) -> Result<()> {
+/// Writes the files of a compared case (of the file `path`) into `dir`
+/// (which exists and is empty): summary.json, history.csv, alpha_beta.svg,
+/// error.svg and error_budget.svg.
+fn write_case_files(cmp: &Comparison<'_>, summary: &CaseSummary, dir: &Path, path: &Path) -> Result<()> {
     std::fs::write(
         dir.join("error_budget.svg"),
         plot::comparison::error_budget(summary)?,
@@ -156,8 +165,8 @@ fn write_case_files(cmp: &Comparison, summary: &Summary, dir: &Path, path: &Path
     json.push('\n');
     std::fs::write(dir.join("summary.json"), json)?;
     let file = std::fs::File::create(dir.join("history.csv"))?;
-    cmp.write_history_csv(std::io::BufWriter::new(file))?;
-    let fine = cmp.fine_run(path)?;
+    history_csv::write(cmp, std::io::BufWriter::new(file))?;
+    let fine = cmp.fine_run().map_err(in_file(path))?;
     std::fs::write(
         dir.join("alpha_beta.svg"),
         plot::comparison::alpha_beta(cmp, &fine)?,
@@ -175,26 +184,27 @@ fn run_one(
     dt: Option<f64>,
     seen: &mut BTreeMap<String, PathBuf>,
 ) -> Result<Compared> {
-    let case = Case::load(path)?;
-    if let Some(first) = seen.insert(case.name.clone(), path.to_owned()) {
+    let case = ValidCase::load(path)?;
+    if let Some(first) = seen.insert(case.name().to_owned(), path.to_owned()) {
         bail!(
             "{}: name {:?} is also the name of {}; each case writes DIR/<name>/",
             path.display(),
-            case.name,
+            case.name(),
             first.display()
         );
     }
-    let cmp = Comparison::run(&case, path, method, t_end, dt)?;
-    let dir = out.join(&case.name);
-    let summary = cmp.summary();
+    let grid = case.grid_with(t_end, dt).map_err(in_file(path))?;
+    let cmp = Comparison::sixdof(&case, method, grid).map_err(in_file(path))?;
+    let dir = out.join(case.name());
+    let summary = CaseSummary::new(&cmp, Some(cmp.fit()));
     write_dir_atomic(&dir, |tmp| write_case_files(&cmp, &summary, tmp, path))
         .with_context(|| format!("{}: cannot write the results", dir.display()))?;
-    Ok((summary, case.check.map(|c| c.max_rel)))
+    Ok((summary, case.case().check.as_ref().map(|c| c.max_rel)))
 }
 
 /// `run`: compares each case, writes its directory, then `summary.csv`:
 /// the rows of the cases compared now replace theirs in an existing file,
-/// whose other rows are kept ([`summary::merged_rows`]). A failing case is
+/// whose other rows are kept ([`batch::merged_rows`]). A failing case is
 /// reported and the others go on.
 pub fn run(
     cases: &[PathBuf],
@@ -204,11 +214,11 @@ pub fn run(
     dt: Option<f64>,
 ) -> Result<RunOutcome> {
     let compared = compare_all(cases, out, method, t_end, dt)?;
-    let summaries: Vec<Summary> = compared.1.iter().map(|(s, _)| s.clone()).collect();
+    let summaries: Vec<CaseSummary> = compared.1.iter().map(|(s, _)| s.clone()).collect();
     let csv = out.join("summary.csv");
     let existing = std::fs::read_to_string(&csv).ok();
     write_atomic(&csv, |w| {
-        Ok(summary::write_merged_summary_csv(
+        Ok(batch::write_merged_summary_csv(
             existing.as_deref(),
             out,
             &summaries,
@@ -275,31 +285,31 @@ fn case_files(dir: &Path) -> Result<Vec<PathBuf>> {
 pub fn run_all(args: &RunAllArgs) -> Result<ExitCode> {
     let out = &args.out;
     let (failures, done) = compare_all(&case_files(&args.cases)?, out, Method::Exact, None, None)?;
-    let summaries: Vec<Summary> = done.iter().map(|(s, _)| s.clone()).collect();
+    let summaries: Vec<CaseSummary> = done.iter().map(|(s, _)| s.clone()).collect();
     let limits: Vec<Option<f64>> = done.iter().map(|(_, l)| *l).collect();
     let csv = out.join("summary.csv");
     // With every case compared, the file holds exactly these cases, in name
     // order (rows of cases no longer in the directory are stale); a case
     // that failed keeps its earlier row.
     let rows: Vec<Vec<String>> = if failures == 0 {
-        summaries.iter().map(summary::row).collect()
+        summaries.iter().map(batch::row).collect()
     } else {
         let existing = std::fs::read_to_string(&csv).ok();
-        summary::merged_rows(existing.as_deref(), out, &summaries)
+        batch::merged_rows(existing.as_deref(), out, &summaries)
     };
-    write_atomic(&csv, |w| Ok(summary::write_rows(rows.into_iter(), w)?))
+    write_atomic(&csv, |w| Ok(batch::write_rows(rows.into_iter(), w)?))
         .with_context(|| format!("{}: cannot write", csv.display()))?;
-    let table = summary::markdown_table(&summaries, &limits);
+    let table = batch::markdown_table(&summaries, &limits);
     write_text(&out.join("summary.md"), &table)?;
     plot::patterns::draw(&out.join("patterns"))?;
     if let Some(readme) = &args.readme {
         let text = std::fs::read_to_string(readme)
             .with_context(|| format!("{}: cannot read", readme.display()))?;
-        let Some(updated) = summary::replace_readme_table(&text, &table) else {
+        let Some(updated) = batch::replace_readme_table(&text, &table) else {
             bail!(
                 "{}: no results-table markers ({})",
                 readme.display(),
-                summary::README_START
+                batch::README_START
             );
         };
         write_text(readme, &updated)?;
@@ -307,44 +317,42 @@ pub fn run_all(args: &RunAllArgs) -> Result<ExitCode> {
     Ok(exit_code(failures))
 }
 
-/// The one case of `cases` compared with the history `file`.
-fn reference_comparison(
+/// The one case of `cases`, and the history `file` as its reference.
+fn reference_case(
     cases: &[PathBuf],
     file: &Path,
     columns: &ColumnArgs,
-    method: impl Fn(&Case) -> Method,
-) -> Result<(PathBuf, ReferenceComparison)> {
+) -> Result<(PathBuf, ValidCase, Reference)> {
     let [path] = cases else {
         bail!(
             "--reference compares one case with one history: give one case file, got {}",
             cases.len()
         );
     };
-    let case = Case::load(path)?;
+    let case = ValidCase::load(path)?;
     let history = History::read(file, &columns.columns(), Window::default())?;
-    let rc = ReferenceComparison::run(&case, path, history, method(&case))?;
-    Ok((path.clone(), rc))
+    Ok((path.clone(), case, Reference::new(history)?))
 }
 
 /// `run --reference FILE`: the theory against that history, into
-/// `DIR/<case name>/` (formats in [`crate::report::reference`]).
+/// `DIR/<case name>/` (formats in [`crate::report::summary`] and
+/// [`crate::report::history_csv`]).
 pub fn run_reference(args: &RunArgs, file: &Path) -> Result<ExitCode> {
     if args.t_end.is_some() || args.dt.is_some() {
         bail!(
             "--t-end and --dt set the 6-DOF's grid: with --reference the history's own times are used"
         );
     }
-    let (path, rc) =
-        reference_comparison(&args.cases, file, &args.reference.columns, |_| args.method)?;
-    let grid = rc.case.grid_with(&path, None, None)?;
-    let summary = rc.summary(&grid);
-    let dir = args.out.join(&rc.case.name);
+    let (path, case, reference) = reference_case(&args.cases, file, &args.reference.columns)?;
+    let rc = Comparison::reference(&case, reference, args.method).map_err(in_file(&path))?;
+    let summary = CaseSummary::new(&rc, Some(rc.fit()));
+    let dir = args.out.join(case.name());
     write_dir_atomic(&dir, |tmp| {
         let mut json = serde_json::to_string_pretty(&summary)?;
         json.push('\n');
         std::fs::write(tmp.join("summary.json"), json)?;
         let csv = std::fs::File::create(tmp.join("history.csv"))?;
-        rc.write_history_csv(std::io::BufWriter::new(csv))?;
+        history_csv::write(&rc, std::io::BufWriter::new(csv))?;
         std::fs::write(
             tmp.join("alpha_beta.svg"),
             plot::comparison::reference_alpha_beta(&rc)?,
@@ -360,22 +368,20 @@ pub fn run_reference(args: &RunArgs, file: &Path) -> Result<ExitCode> {
 /// that history.
 fn check_reference(args: &CheckArgs, file: &Path) -> Result<ExitCode> {
     let one = guarded(&file.display().to_string(), || {
-        let (path, rc) =
-            reference_comparison(&args.cases, file, &args.reference.columns, |case| {
-                case.check
-                    .as_ref()
-                    .and_then(|c| c.reference.as_ref())
-                    .and_then(|r| r.method)
-                    .unwrap_or(args.method)
-            })?;
-        let Some(limits) = rc.case.check.as_ref().and_then(|c| c.reference.clone()) else {
+        let (path, case, reference) = reference_case(&args.cases, file, &args.reference.columns)?;
+        let check = case.case().check.as_ref();
+        let method = check
+            .and_then(|c| c.reference.as_ref())
+            .and_then(|r| r.method)
+            .unwrap_or(args.method);
+        let rc = Comparison::reference(&case, reference, method).map_err(in_file(&path))?;
+        let Some(limits) = check.and_then(|c| c.reference.clone()) else {
             bail!(
                 "{}: no [check.reference] table to check against",
                 path.display()
             );
         };
-        let grid = rc.case.grid_with(&path, None, None)?;
-        let summary = rc.summary(&grid);
+        let summary = CaseSummary::new(&rc, None);
         let mut pass = true;
         for v in verdict::reference_verdicts(&limits, &summary) {
             println!("{}", v.line);
@@ -420,11 +426,12 @@ pub fn check(args: &CheckArgs) -> Result<ExitCode> {
     let mut failed = 0;
     for path in &args.cases {
         let one = guarded(&path.display().to_string(), || {
-            let case = Case::load(path)?;
-            let Some(limits) = case.check.clone() else {
+            let case = ValidCase::load(path)?;
+            let Some(limits) = case.case().check.clone() else {
                 bail!("{}: no [check] table to check against", path.display());
             };
-            let summary = Comparison::run(&case, path, args.method, None, None)?.summary();
+            let cmp = Comparison::sixdof(&case, args.method, *case.grid()).map_err(in_file(path))?;
+            let summary = CaseSummary::new(&cmp, None);
             let mut pass = true;
             for v in verdict::verdicts(&limits, &summary) {
                 println!("{}", v.line);
@@ -464,8 +471,11 @@ fn first_line(e: &anyhow::Error) -> String {
 
 /// `arms`: the arm diagram of one case at one time.
 pub fn arms(args: &ArmsArgs) -> Result<ExitCode> {
-    let case = Case::load(&args.case)?;
-    let (_, solution) = solve(&case, &args.case, args.method)?;
+    let case = ValidCase::load(&args.case)?;
+    let solution = case
+        .solve(args.method)
+        .map_err(|reason| CaseError::Theory { reason })
+        .map_err(in_file(&args.case))?;
     if !(args.at.is_finite() && args.at >= 0.0) {
         bail!("--at must be a finite time >= 0, got {}", args.at);
     }
@@ -476,8 +486,8 @@ pub fn arms(args: &ArmsArgs) -> Result<ExitCode> {
     let file = args
         .out
         .clone()
-        .unwrap_or_else(|| PathBuf::from(format!("arms_{}_t{}.svg", case.name, args.at)));
-    let title = format!("{}: arms at t = {} s ({})", case.name, args.at, args.method);
+        .unwrap_or_else(|| PathBuf::from(format!("arms_{}_t{}.svg", case.name(), args.at)));
+    let title = format!("{}: arms at t = {} s ({})", case.name(), args.at, args.method);
     let svg = plot::diagrams::arms(&title, &solution, args.at, &path).with_context(|| {
         format!(
             "{}: the arm diagram at t = {} s",

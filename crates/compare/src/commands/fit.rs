@@ -3,13 +3,12 @@
 //! [`crate::report::fit`]).
 
 use super::args::FitArgs;
-use crate::case::Case;
+use crate::case::ValidCase;
 use crate::case::history::{Columns, History, Window};
-
 use crate::output::{write_atomic, write_text};
 use crate::plot;
-use crate::report::fit::{FitReport, fit_case, sixdof_observations};
-use crate::report::sixdof::run_sixdof;
+use crate::report::fit::{FitReport, fit_case};
+use crate::report::truth::sixdof_observations;
 use anyhow::{Context, Result, bail};
 use std::path::Path;
 use std::process::ExitCode;
@@ -44,7 +43,7 @@ fn window(args: &FitArgs) -> Result<Window> {
     })
 }
 
-fn data(args: &FitArgs, case: &Case) -> Result<Data> {
+fn data(args: &FitArgs, case: &ValidCase) -> Result<Data> {
     let columns = args.columns.columns();
     let w = window(args)?;
     match &args.history {
@@ -59,8 +58,8 @@ fn data(args: &FitArgs, case: &Case) -> Result<Data> {
             })
         }
         None => {
-            let grid = case.grid_with(&args.case, None, None)?;
-            let run = run_sixdof(case, &args.case, &grid)?;
+            let run = crate::report::sixdof::run(case, case.grid())
+                .map_err(|e| e.in_file(&args.case))?;
             let obs: Vec<Observation> = sixdof_observations(&run)
                 .into_iter()
                 .filter(|o| {
@@ -86,7 +85,7 @@ fn data(args: &FitArgs, case: &Case) -> Result<Data> {
 
 /// `fit`: fits, prints the table or JSON, writes `--out`.
 pub fn fit(args: &FitArgs) -> Result<ExitCode> {
-    let case = Case::load(&args.case)?;
+    let case = ValidCase::load(&args.case)?;
     if args.fit_spin && args.no_trim {
         bail!("--fit-spin needs the trim arm (p enters only K3 e^{{ipt}}): drop --no-trim");
     }

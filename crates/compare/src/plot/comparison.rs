@@ -1,20 +1,23 @@
 //! The figures of one compared case: alpha against beta (the report's
-//! Figures 5 and 6) and the error history.
+//! Figures 5 and 6), the error history and the error budget. They read the
+//! comparison's histories; the 6-DOF's lines are drawn from its run on a
+//! finer grid ([`Comparison::fine_run`], docs/model.md §16), computed once
+//! by the caller for both figures.
 
 use super::{COLORS, Frame, deg, plot_err, square_window};
 use crate::report::comparison::Comparison;
-use crate::report::reference::ReferenceComparison;
+use crate::report::summary::CaseSummary;
 use anyhow::Result;
 use plotters::prelude::*;
 use tricyclic::{Method, TimeGrid};
 
 /// alpha (vertical) against beta (horizontal): the theory as markers at the
 /// grid points, the 6-DOF as a line, equal scales, degrees.
-pub fn alpha_beta(cmp: &Comparison, fine: &(TimeGrid, sixdof::Run)) -> Result<String> {
-    let theory: Vec<(f64, f64)> = cmp.theory_xi(cmp.solution()).into_iter().map(deg).collect();
+pub fn alpha_beta(cmp: &Comparison<'_>, fine: &(TimeGrid, sixdof::Run)) -> Result<String> {
+    let theory: Vec<(f64, f64)> = cmp.chosen().xi.iter().map(|&z| deg(z)).collect();
     let line: Vec<(f64, f64)> = fine.1.samples.iter().map(|s| deg(s.xi)).collect();
     let (xr, yr) = square_window(theory.iter().chain(&line).copied());
-    let title = format!("{}: alpha against beta", cmp.case.name);
+    let title = format!("{}: alpha against beta", cmp.case.name());
     let frame = Frame::alpha_beta(&title, 22);
     frame.draw(xr, yr, |chart| {
         chart
@@ -43,13 +46,13 @@ pub fn alpha_beta(cmp: &Comparison, fine: &(TimeGrid, sixdof::Run)) -> Result<St
 
 /// err_deg = |xi_theory - xi_6| against time, one line per method, on the
 /// finer grid of the 6-DOF line.
-pub fn error(cmp: &Comparison, fine: &(TimeGrid, sixdof::Run)) -> Result<String> {
+pub fn error(cmp: &Comparison<'_>, fine: &(TimeGrid, sixdof::Run)) -> Result<String> {
     let (grid, run) = fine;
     let mut lines: Vec<(Method, Vec<(f64, f64)>)> = Vec::new();
     for m in Method::ALL {
-        if let Some(Ok(sol)) = cmp.solutions.get(&m) {
+        if let Some(Ok(h)) = cmp.methods.get(&m) {
             let mut pts = Vec::with_capacity(grid.len());
-            sol.for_each_on_grid(grid, |k, z| {
+            h.solution.for_each_on_grid(grid, |k, z| {
                 pts.push((grid.time(k), (z - run.samples[k].xi).norm().to_degrees()))
             });
             lines.push((m, pts));
@@ -62,7 +65,7 @@ pub fn error(cmp: &Comparison, fine: &(TimeGrid, sixdof::Run)) -> Result<String>
         .fold(0.0_f64, f64::max)
         .max(1e-12)
         * 1.08;
-    let title = format!("{}: |xi_theory - xi_6dof|", cmp.case.name);
+    let title = format!("{}: |xi_theory - xi_6dof|", cmp.case.name());
     let frame = Frame {
         size: (900, 520),
         title: &title,
@@ -91,7 +94,7 @@ pub fn error(cmp: &Comparison, fine: &(TimeGrid, sixdof::Run)) -> Result<String>
 /// report's theory and of each term added to it, as bars on a logarithmic
 /// scale, with the report's 1.5 % marked. Steps without a defined rel_max
 /// are left out.
-pub fn error_budget(summary: &crate::report::comparison::Summary) -> Result<String> {
+pub fn error_budget(summary: &CaseSummary) -> Result<String> {
     use super::checked_log_range;
     const REPORT: f64 = 0.015;
     let bars: Vec<(usize, &str, f64)> = summary
@@ -165,16 +168,16 @@ pub fn error_budget(summary: &crate::report::comparison::Summary) -> Result<Stri
 
 /// alpha against beta for a reference comparison: the theory as a line from
 /// t = 0 to the history's last time, the reference as markers.
-pub fn reference_alpha_beta(rc: &ReferenceComparison) -> Result<String> {
+pub fn reference_alpha_beta(rc: &Comparison<'_>) -> Result<String> {
     let t_last = rc.times.last().copied().unwrap_or(0.0);
     let n = 2000;
     let sol = rc.solution();
     let line: Vec<(f64, f64)> = (0..=n)
         .map(|k| deg(sol.xi(t_last * k as f64 / n as f64)))
         .collect();
-    let marks: Vec<(f64, f64)> = rc.reference_xi.iter().map(|&z| deg(z)).collect();
+    let marks: Vec<(f64, f64)> = rc.truth_xi.iter().map(|&z| deg(z)).collect();
     let (xr, yr) = square_window(line.iter().chain(&marks).copied());
-    let title = format!("{}: theory against the reference", rc.case.name);
+    let title = format!("{}: theory against the reference", rc.case.name());
     let frame = Frame::alpha_beta(&title, 22);
     frame.draw(xr, yr, |chart| {
         chart

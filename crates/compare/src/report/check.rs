@@ -10,9 +10,8 @@
 //! `max_rel_extended` limits the extended theory's rel_max (exact method)
 //! the same way.
 
-use super::comparison::{MethodError, Summary};
-use super::metrics::XI_ROUNDING_RAD;
-use super::reference::ReferenceSummary;
+use super::metrics::{MethodError, XI_ROUNDING_RAD};
+use super::summary::CaseSummary;
 use crate::case::{CheckSection, Limits, ReferenceLimits};
 
 /// One line of a check's outcome.
@@ -25,7 +24,7 @@ pub struct Verdict {
 }
 
 /// Checks a comparison's summary against the limits of `check`.
-pub fn verdicts(check: &CheckSection, summary: &Summary) -> Vec<Verdict> {
+pub fn verdicts(check: &CheckSection, summary: &CaseSummary) -> Vec<Verdict> {
     let mut out = Vec::new();
     if let Some(max_rel) = check.max_rel_extended {
         let limits = Limits {
@@ -99,9 +98,13 @@ fn judge(
 /// Checks a reference comparison against `[check.reference]`: each given
 /// limit on the method's error against the history (a rel_max that is
 /// undefined fails its limit).
-pub fn reference_verdicts(limits: &ReferenceLimits, summary: &ReferenceSummary) -> Vec<Verdict> {
+pub fn reference_verdicts(limits: &ReferenceLimits, summary: &CaseSummary) -> Vec<Verdict> {
     let name = &summary.case;
-    let label = format!("{} against {}", summary.method, summary.reference);
+    let label = format!(
+        "{} against {}",
+        summary.method,
+        summary.reference.as_deref().unwrap_or_default()
+    );
     let m = match summary.error_by_method.get(&summary.method) {
         Some(MethodError::Metrics(m)) => m,
         Some(MethodError::NotApplicable { error }) => {

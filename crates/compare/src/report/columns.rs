@@ -1,51 +1,15 @@
 //! The columns that `summary.csv` (one row per case) and a sweep's
-//! `points.csv` (one row per point) share, as one typed list, and the one
-//! way every output writes a number that may be undefined.
-//!
-//! # Undefined quantities
-//!
-//! A quantity that does not exist for a case (S_g when M_alpha = 0, rel_max
-//! when the 6-DOF never leaves xi = 0, a method that has no solution, a
-//! ratio whose denominator is 0) is written the same way everywhere: an
-//! empty cell in CSV ([`cell`], [`defined`]), `null` in JSON (an `Option` or a non-finite
-//! `f64`, which serde_json writes as `null`), and `n/a` in tables
-//! ([`text`]). No output ever holds `NaN` or `inf`.
+//! `points.csv` (one row per point) share, as typed [`Group`]s: each file
+//! lists its groups once, and its header and its rows are both built from
+//! that list. Every number is written by [`super::cells`].
 
-use super::comparison::{MethodError, Summary};
-use super::metrics::ErrorMetrics;
+use super::cells::opt_cell;
+use super::fit::{FitOutcome, FitReport};
+use super::metrics::{ErrorMetrics, MethodError};
+use super::summary::CaseSummary;
 use sixdof::StepStats;
 use tricyclic::Method;
-
-/// A number if it is finite: what a history CSV serializes (an undefined
-/// number, `None`, is an empty field).
-pub fn defined(x: f64) -> Option<f64> {
-    x.is_finite().then_some(x)
-}
-
-/// A number as a CSV cell: its shortest round-trip decimal form, in
-/// exponent form only when it would otherwise take more than about 40
-/// digits (|x| < 1e-20 or >= 1e21), or empty when it is not finite.
-pub fn cell(x: f64) -> String {
-    let a = x.abs();
-    if !x.is_finite() {
-        String::new()
-    } else if a != 0.0 && !(1e-20..1e21).contains(&a) {
-        format!("{x:e}")
-    } else {
-        x.to_string()
-    }
-}
-
-/// An optional number as a CSV cell (empty for `None` or non-finite).
-pub fn opt_cell(x: Option<f64>) -> String {
-    x.map_or(String::new(), cell)
-}
-
-/// A number in a table, formatted by `f`, or `n/a` when undefined.
-pub fn text(x: Option<f64>, f: impl Fn(f64) -> String) -> String {
-    x.filter(|v| v.is_finite())
-        .map_or_else(|| "n/a".to_owned(), f)
-}
+use tricyclic::budget::Step;
 
 /// One error metric of a method ([`ErrorMetrics`]), in column order.
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
@@ -100,9 +64,20 @@ impl Metric {
     }
 }
 
-/// The column of metric `x` of method `m`: `M_x`, with `-` in M written `_`.
+/// A method's name in column names: its name with `-` written `_`
+/// (`vaughn_full`).
+pub fn method_stem(m: Method) -> &'static str {
+    match m {
+        Method::Exact => "exact",
+        Method::VaughnFull => "vaughn_full",
+        Method::VaughnSimplified => "vaughn_simplified",
+        Method::Epicyclic => "epicyclic",
+    }
+}
+
+/// The column of metric `x` of method `m`: `M_x`, M its [`method_stem`].
 pub fn method_column(m: Method, x: Metric) -> String {
-    format!("{}_{}", m.name().replace('-', "_"), x.name())
+    format!("{}_{}", method_stem(m), x.name())
 }
 
 /// One validity indicator of the theory (docs/model.md §6), in column order.
@@ -154,7 +129,7 @@ impl Indicator {
     }
 
     /// Its value for a compared case (`None` where undefined).
-    pub fn value(self, s: &Summary) -> Option<f64> {
+    pub fn value(self, s: &CaseSummary) -> Option<f64> {
         let st = &s.theory.stability;
         let v = &st.validity;
         let x = match self {
@@ -209,55 +184,6 @@ impl StepColumn {
     }
 }
 
-/// The per-method metric columns: `M_metric` for each method M, in
-/// [`Method::ALL`] order and [`Metric::ALL`] order within a method.
-pub fn method_columns() -> Vec<String> {
-    Method::ALL
-        .iter()
-        .flat_map(|&m| Metric::ALL.iter().map(move |&x| method_column(m, x)))
-        .collect()
-}
-
-/// The [`method_columns`] of a compared case: empty where a method does not
-/// apply or a metric is undefined.
-pub fn method_fields(s: &Summary) -> Vec<String> {
-    let mut r = Vec::with_capacity(Method::ALL.len() * Metric::ALL.len());
-    for m in Method::ALL {
-        match s.error_by_method.get(&m) {
-            Some(MethodError::Metrics(e)) => {
-                r.extend(Metric::ALL.iter().map(|x| opt_cell(x.value(e))));
-            }
-            _ => r.extend(std::iter::repeat_n(String::new(), Metric::ALL.len())),
-        }
-    }
-    r
-}
-
-/// The extended theory's columns: `extended_<metric>` for every metric,
-/// then `budget_<step>_rel_max` for every step of the error budget.
-pub fn extended_columns() -> Vec<String> {
-    let mut c: Vec<String> = Metric::ALL
-        .iter()
-        .map(|x| format!("extended_{}", x.name()))
-        .collect();
-    c.extend(
-        super::extended::Step::ALL
-            .iter()
-            .map(|s| format!("budget_{}_rel_max", s.name())),
-    );
-    c
-}
-
-/// The [`extended_columns`] of a compared case (empty where undefined).
-pub fn extended_fields(s: &Summary) -> Vec<String> {
-    let mut r: Vec<String> = match &s.error_extended {
-        MethodError::Metrics(e) => Metric::ALL.iter().map(|x| opt_cell(x.value(e))).collect(),
-        MethodError::NotApplicable { .. } => vec![String::new(); Metric::ALL.len()],
-    };
-    r.extend(s.error_budget.iter().map(|b| opt_cell(b.rel_max)));
-    r
-}
-
 /// A coefficient of the fit of the 6-DOF's history (docs/model.md §19), in
 /// column order: each value, then its relative difference from the case's.
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
@@ -304,7 +230,7 @@ impl FitColumn {
     }
 
     /// Its value in a fit report (`None` where undefined).
-    pub fn value(self, f: &super::fit::FitReport) -> Option<f64> {
+    pub fn value(self, f: &FitReport) -> Option<f64> {
         let c = &f.coefficients;
         match self {
             FitColumn::CmAlpha => c.cm_alpha.map(|v| v.value),
@@ -320,26 +246,89 @@ impl FitColumn {
     }
 }
 
-/// The [`FitColumn`]s of a compared case (empty where the fit failed or a
-/// value is undefined).
-pub fn fit_fields(s: &Summary) -> Vec<String> {
-    match &s.fit {
-        super::comparison::FitOutcome::Fitted(f) => FitColumn::ALL
-            .iter()
-            .map(|c| opt_cell(c.value(f)))
-            .collect(),
-        super::comparison::FitOutcome::Failed { .. } => vec![String::new(); FitColumn::ALL.len()],
+/// A group of columns (module docs).
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum Group {
+    /// The validity indicators, [`Indicator::ALL`].
+    Indicators,
+    /// The 6-DOF's step statistics, [`StepColumn::ALL`].
+    Steps,
+    /// `M_metric` for each method M in [`Method::ALL`] order and each
+    /// metric in [`Metric::ALL`] order within a method (empty where the
+    /// method does not apply or the metric is undefined).
+    Methods,
+    /// `extended_<metric>` for every metric, then `budget_<step>_rel_max`
+    /// for every step of the error budget.
+    Extended,
+    /// The fit's coefficients, [`FitColumn::ALL`] (empty where the fit
+    /// failed or was not run).
+    Fit,
+}
+
+impl Group {
+    /// The column names.
+    pub fn names(self) -> Vec<String> {
+        match self {
+            Group::Indicators => Indicator::ALL.map(|i| i.name().to_owned()).to_vec(),
+            Group::Steps => StepColumn::ALL.map(|c| c.name().to_owned()).to_vec(),
+            Group::Methods => Method::ALL
+                .iter()
+                .flat_map(|&m| Metric::ALL.iter().map(move |&x| method_column(m, x)))
+                .collect(),
+            Group::Extended => Metric::ALL
+                .iter()
+                .map(|x| format!("extended_{}", x.name()))
+                .chain(
+                    Step::ALL
+                        .iter()
+                        .map(|s| format!("budget_{}_rel_max", s.name())),
+                )
+                .collect(),
+            Group::Fit => FitColumn::ALL.map(|c| c.name().to_owned()).to_vec(),
+        }
     }
-}
 
-/// The validity indicators of a compared case, in [`Indicator::ALL`] order.
-pub fn validity_fields(s: &Summary) -> [String; 8] {
-    Indicator::ALL.map(|i| opt_cell(i.value(s)))
-}
+    /// How many columns.
+    pub fn width(self) -> usize {
+        match self {
+            Group::Indicators => Indicator::ALL.len(),
+            Group::Steps => StepColumn::ALL.len(),
+            Group::Methods => Method::ALL.len() * Metric::ALL.len(),
+            Group::Extended => Metric::ALL.len() + Step::ALL.len(),
+            Group::Fit => FitColumn::ALL.len(),
+        }
+    }
 
-/// The step statistics of a compared case, in [`StepColumn::ALL`] order.
-pub fn step_fields(s: &StepStats) -> [String; 3] {
-    StepColumn::ALL.map(|c| c.value(s).to_string())
+    /// The cells of a compared case, appended to `out` (empty where
+    /// undefined).
+    pub fn fields(self, s: &CaseSummary, out: &mut Vec<String>) {
+        let metrics = |e: Option<&ErrorMetrics>, out: &mut Vec<String>| match e {
+            Some(e) => out.extend(Metric::ALL.iter().map(|x| opt_cell(x.value(e)))),
+            None => out.extend(std::iter::repeat_n(String::new(), Metric::ALL.len())),
+        };
+        match self {
+            Group::Indicators => out.extend(Indicator::ALL.map(|i| opt_cell(i.value(s)))),
+            Group::Steps => match &s.sixdof {
+                Some(stats) => out.extend(StepColumn::ALL.map(|c| c.value(stats).to_string())),
+                None => out.extend(std::iter::repeat_n(String::new(), StepColumn::ALL.len())),
+            },
+            Group::Methods => {
+                for m in Method::ALL {
+                    metrics(s.error_by_method.get(&m).and_then(MethodError::metrics), out);
+                }
+            }
+            Group::Extended => {
+                metrics(s.error_extended.metrics(), out);
+                out.extend(s.error_budget.iter().map(|b| opt_cell(b.rel_max)));
+            }
+            Group::Fit => match &s.fit {
+                Some(FitOutcome::Fitted(f)) => {
+                    out.extend(FitColumn::ALL.iter().map(|c| opt_cell(c.value(f))));
+                }
+                _ => out.extend(std::iter::repeat_n(String::new(), FitColumn::ALL.len())),
+            },
+        }
+    }
 }
 
 #[cfg(test)]
@@ -373,23 +362,17 @@ mod tests {
                 "beta_max_abs_deg",
             ]
         );
-        assert_eq!(method_columns()[0], "exact_rel_max");
-        assert_eq!(method_columns().len(), 24);
+        assert_eq!(Group::Methods.names()[0], "exact_rel_max");
+        assert_eq!(Group::Methods.names()[6], "vaughn_full_rel_max");
+        for g in [
+            Group::Indicators,
+            Group::Steps,
+            Group::Methods,
+            Group::Extended,
+            Group::Fit,
+        ] {
+            assert_eq!(g.names().len(), g.width(), "{g:?}");
+        }
     }
 
-    #[test]
-    fn undefined_numbers_are_empty_cells_and_n_a() {
-        for x in [f64::NAN, f64::INFINITY, f64::NEG_INFINITY] {
-            assert_eq!(cell(x), "");
-            assert_eq!(text(Some(x), |v| v.to_string()), "n/a");
-        }
-        assert_eq!(opt_cell(None), "");
-        assert_eq!(cell(0.25), "0.25");
-        assert_eq!(cell(1e308), "1e308");
-        assert_eq!(cell(5e-324), "5e-324");
-        assert_eq!(
-            cell(3.1878858520681483e-17),
-            "0.000000000000000031878858520681483"
-        );
-    }
 }

@@ -27,9 +27,9 @@
 //! on the history's own times: data, fit, data - fit (empty where the data
 //! has no angle).
 
-use super::columns::{cell, opt_cell, text};
-use super::extended::Model;
-use crate::case::{Case, bridge};
+use super::cells::{cell, opt_cell, text};
+use super::theory::ArmReport;
+use crate::case::ValidCase;
 use flight::Num;
 use num_complex::Complex64;
 use serde::Serialize;
@@ -38,7 +38,8 @@ use std::fmt::Write as _;
 use std::io::Write;
 use tricyclic::fit::{Fit, FitError, FitOptions, Observation, Parameter, Start, fit_from};
 use tricyclic::identify::{Estimate, Scales, identify};
-use tricyclic::{FlightCondition, Roots, SymmetricBody};
+use tricyclic::budget::Model;
+use tricyclic::{FlightCondition, Roots};
 
 /// Above this size a correlation of two fitted parameters is warned of.
 pub const CORRELATION_WARNING: f64 = 0.99;
@@ -65,30 +66,9 @@ pub struct Modes {
     pub precession: ModeReport,
 }
 
-/// One fitted arm K = B + i A (deg).
-#[derive(Debug, Clone, Copy, PartialEq, Serialize)]
-pub struct FittedArm {
-    /// A = Im K.
-    pub a_deg: f64,
-    /// Its standard error.
-    pub a_deg_se: Option<f64>,
-    /// B = Re K.
-    pub b_deg: f64,
-    /// Its standard error.
-    pub b_deg_se: Option<f64>,
-    /// |K|.
-    pub magnitude_deg: f64,
-    /// Its standard error.
-    pub magnitude_deg_se: Option<f64>,
-    /// atan2(A, B).
-    pub phase_deg: f64,
-    /// Its standard error.
-    pub phase_deg_se: Option<f64>,
-}
-
 /// A fitted coefficient beside the case's.
 #[derive(Debug, Clone, Copy, PartialEq, Serialize)]
-pub struct Coefficient {
+pub struct FittedCoefficient {
     /// The fitted value.
     pub value: f64,
     /// Its standard error.
@@ -97,7 +77,7 @@ pub struct Coefficient {
     pub case: Option<f64>,
 }
 
-impl Coefficient {
+impl FittedCoefficient {
     /// The coefficient, or `None` when its value is not finite (a
     /// degenerate fit).
     fn new(e: Estimate, case: Option<f64>) -> Option<Self> {
@@ -120,19 +100,19 @@ impl Coefficient {
 /// The coefficients of the fit (each null where the fit does not
 /// determine it, or where it is degenerate).
 #[derive(Debug, Clone, Copy, PartialEq, Serialize)]
-pub struct Coefficients {
+pub struct FittedCoefficients {
     /// Cm_alpha.
-    pub cm_alpha: Option<Coefficient>,
+    pub cm_alpha: Option<FittedCoefficient>,
     /// Cm_q + Cm_alphadot.
-    pub cm_q_plus_alphadot: Option<Coefficient>,
+    pub cm_q_plus_alphadot: Option<FittedCoefficient>,
     /// Cm_pbeta (null with p = 0).
-    pub cm_pbeta: Option<Coefficient>,
+    pub cm_pbeta: Option<FittedCoefficient>,
     /// |Cm_delta delta| (null without the trim arm).
-    pub cm_delta_times_delta: Option<Coefficient>,
+    pub cm_delta_times_delta: Option<FittedCoefficient>,
     /// phi_delta (deg).
-    pub phi_delta_deg: Option<Coefficient>,
+    pub phi_delta_deg: Option<FittedCoefficient>,
     /// G (rad/s), the turn of the path (null without the repose arm).
-    pub path_turn_rad_s: Option<Coefficient>,
+    pub path_turn_rad_s: Option<FittedCoefficient>,
 }
 
 /// Im (m1 + m2) beside the case's p Ix / I.
@@ -181,9 +161,9 @@ pub struct FitReport {
     /// The modes.
     pub modes: Modes,
     /// The arms, keyed `K1`, `K2`, `K3`, `K0`.
-    pub arms: BTreeMap<&'static str, Option<FittedArm>>,
+    pub arms: BTreeMap<&'static str, Option<ArmReport>>,
     /// The coefficients.
-    pub coefficients: Coefficients,
+    pub coefficients: FittedCoefficients,
     /// Im (m1 + m2) against p Ix / I.
     pub gyroscopic_check: GyroscopicCheck,
     /// RMS of |xi_data - xi_fit| (deg).
@@ -213,15 +193,32 @@ pub struct FitFailure {
     pub reason: FitError,
 }
 
+/// The fit of a compared case's truth, or why it failed.
+#[derive(Debug, Clone, PartialEq, Serialize)]
+#[serde(untagged)]
+pub enum FitOutcome {
+    /// The fit.
+    Fitted(Box<FitReport>),
+    /// Why there is none.
+    Failed {
+        /// Why.
+        error: String,
+    },
+}
+
 /// The case's roots as the fit's start: those of the model's (76) at launch
-/// (`None` when the theory has none).
-fn start(case: &Case, model: Model) -> Option<(Complex64, Complex64)> {
-    let c = bridge::coefficients(case).ok()?;
+/// (`None` when they are not finite).
+fn start(case: &ValidCase, model: Model) -> Option<(Complex64, Complex64)> {
+    let t = case.theory();
+    let modified;
     let c = match model {
-        Model::Vaughn1968 => c,
-        Model::Extended => bridge::path_turn(case).coefficients(&c).ok()?,
+        Model::Vaughn1968 => t.coefficients(),
+        Model::Extended => {
+            modified = t.path_turn().coefficients(t.coefficients()).ok()?;
+            &modified
+        }
     };
-    let r = Roots::exact(&c);
+    let r = Roots::exact(c);
     let ok = |z: Complex64| z.re.is_finite() && z.im.is_finite();
     (ok(r.m1) && ok(r.m2)).then_some((r.m1, r.m2))
 }
@@ -229,7 +226,7 @@ fn start(case: &Case, model: Model) -> Option<(Complex64, Complex64)> {
 /// Fits `obs` (named `history` in messages) with the case's spin and
 /// inverts the `model` at the case's launch condition.
 pub fn fit_case(
-    case: &Case,
+    case: &ValidCase,
     history: &str,
     obs: &[Observation],
     model: Model,
@@ -239,18 +236,14 @@ pub fn fit_case(
         history: history.to_owned(),
         reason,
     };
-    let p = case.flight.spin_rad_s;
+    let t = case.theory();
+    let p = t.spin_rad_s();
     let fit = fit_from(obs, p, start(case, model), options).map_err(failure)?;
-    let i = bridge::transverse_inertia(case);
-    let body = SymmetricBody {
-        ix: case.vehicle.ix,
-        i,
-        reference_area: case.vehicle.reference_area,
-        reference_length: case.vehicle.reference_length,
-    };
-    let q = bridge::launch_dynamic_pressure(case);
-    let speed = case.flight.speed;
-    let turn = bridge::path_turn(case);
+    let body = t.airframe().symmetric_body();
+    let i = body.i;
+    let q = t.flight().launch_dynamic_pressure();
+    let speed = t.flight().launch.speed;
+    let turn = t.path_turn();
     let lift = match model {
         Model::Vaughn1968 => 0.0,
         Model::Extended => turn.lift_per_s,
@@ -266,28 +259,31 @@ pub fn fit_case(
     };
     let id = identify(&fit, &scales);
     // The case's values at launch, as the theory reads them.
-    let c = bridge::coefficients(case).ok();
+    let c = Some(t.coefficients());
     let (qsd, rate) = {
         let (s, d) = (body.reference_area, body.reference_length);
         (q * s * d, q * s * d * d / (2.0 * speed))
     };
-    let d = c.as_ref().map(|c| *c.derivatives());
-    let trim_moment = c.as_ref().map(|c| Complex64::new(0.0, -i) * c.n3() / qsd);
+    let d = c.map(|c| *c.derivatives());
+    let trim_moment = c.map(|c| Complex64::new(0.0, -i) * c.n3() / qsd);
     let deg = |e: Estimate| Estimate {
         value: e.value.to_degrees(),
         se: e.se.map(f64::to_degrees),
     };
-    let coefficients = Coefficients {
-        cm_alpha: Coefficient::new(id.cm_alpha, d.map(|d| d.m_alpha / qsd)),
-        cm_q_plus_alphadot: Coefficient::new(id.cm_q_plus_alphadot, d.map(|d| d.m_qa / rate)),
+    let coefficients = FittedCoefficients {
+        cm_alpha: FittedCoefficient::new(id.cm_alpha, d.map(|d| d.m_alpha / qsd)),
+        cm_q_plus_alphadot: FittedCoefficient::new(
+            id.cm_q_plus_alphadot,
+            d.map(|d| d.m_qa / rate),
+        ),
         cm_pbeta: id
             .cm_pbeta
-            .and_then(|e| Coefficient::new(e, d.map(|d| d.m_pb / rate))),
+            .and_then(|e| FittedCoefficient::new(e, d.map(|d| d.m_pb / rate))),
         cm_delta_times_delta: id
             .cm_delta_times_delta
-            .and_then(|e| Coefficient::new(e, trim_moment.map(Complex64::norm))),
+            .and_then(|e| FittedCoefficient::new(e, trim_moment.map(Complex64::norm))),
         phi_delta_deg: id.phi_delta_rad.and_then(|e| {
-            Coefficient::new(
+            FittedCoefficient::new(
                 deg(e),
                 trim_moment
                     .filter(|m| m.norm() > 0.0)
@@ -296,12 +292,12 @@ pub fn fit_case(
         }),
         path_turn_rad_s: id
             .path_turn_rad_s
-            .and_then(|e| Coefficient::new(e, Some(turn.gravity_rad_s))),
+            .and_then(|e| FittedCoefficient::new(e, Some(turn.gravity_rad_s))),
     };
     let gyroscopic_check = GyroscopicCheck {
         fitted: id.gyroscopic.value,
         se: id.gyroscopic.se,
-        case: p * case.vehicle.ix / i,
+        case: p * body.ix / i,
     };
     let mode = |lambda: Parameter, omega: Parameter, m: Complex64| ModeReport {
         lambda_per_s: m.re,
@@ -313,7 +309,7 @@ pub fn fit_case(
         nutation: mode(Parameter::Lambda1, Parameter::Omega1, fit.m1),
         precession: mode(Parameter::Lambda2, Parameter::Omega2, fit.m2),
     };
-    let arm = |n: usize| -> Option<FittedArm> {
+    let arm = |n: usize| -> Option<ArmReport> {
         let (re, im) = (5 + 2 * n, 6 + 2 * n);
         if !fit.free[re] {
             return None;
@@ -323,15 +319,12 @@ pub fn fit_case(
             fit.propagate(|x| f(Complex64::new(x[re], x[im])))
                 .map(f64::to_degrees)
         };
-        Some(FittedArm {
-            a_deg: k.im.to_degrees(),
-            a_deg_se: se(&|z| z.im),
-            b_deg: k.re.to_degrees(),
-            b_deg_se: se(&|z| z.re),
-            magnitude_deg: k.norm().to_degrees(),
-            magnitude_deg_se: se(&|z| z.norm()),
-            phase_deg: k.im.atan2(k.re).to_degrees(),
-            phase_deg_se: se(&|z| z.im.atan2(z.re)),
+        Some(ArmReport {
+            a_deg_se: Some(se(&|z| z.im)),
+            b_deg_se: Some(se(&|z| z.re)),
+            magnitude_deg_se: Some(se(&|z| z.norm())),
+            phase_deg_se: Some(se(&|z| z.im.atan2(z.re))),
+            ..ArmReport::new(k)
         })
     };
     let arms = BTreeMap::from([
@@ -346,7 +339,7 @@ pub fn fit_case(
     );
     let warnings = warnings(&fit, t_end - t_start, &gyroscopic_check);
     Ok(FitReport {
-        case: case.name.clone(),
+        case: case.name().to_owned(),
         history: history.to_owned(),
         model,
         points: fit.points,
@@ -481,7 +474,7 @@ impl FitReport {
                         k.b_deg,
                         k.magnitude_deg,
                         k.phase_deg,
-                        pm(k.magnitude_deg_se, &|v| format!("{v:.2e}"))
+                        pm(k.magnitude_deg_se.flatten(), &|v| format!("{v:.2e}"))
                     );
                 }
                 None => {
@@ -565,23 +558,16 @@ impl FitReport {
     }
 }
 
-/// The observations of a 6-DOF run: both angles of xi_6 at each sample.
-pub fn sixdof_observations(run: &sixdof::Run) -> Vec<Observation> {
-    run.samples
-        .iter()
-        .map(|s| Observation::complete(s.t_s, s.xi))
-        .collect()
-}
-
 /// The options the harness fits a compared case's 6-DOF history with: the
 /// trim arm when the case has a trim and a spin (with p = 0 it would be
 /// the constant arm), the repose arm when gravity turns the path; the spin
 /// held.
-pub fn harness_options(case: &Case, has_trim: bool) -> FitOptions {
+pub fn harness_options(case: &ValidCase, has_trim: bool) -> FitOptions {
+    let t = case.theory();
     FitOptions {
         terms: tricyclic::fit::FitTerms {
-            trim: has_trim && case.flight.spin_rad_s != 0.0,
-            repose: bridge::path_turn(case).gravity_rad_s != 0.0,
+            trim: has_trim && t.spin_rad_s() != 0.0,
+            repose: t.path_turn().gravity_rad_s != 0.0,
         },
         fit_spin: false,
     }

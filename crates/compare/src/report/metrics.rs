@@ -96,6 +96,39 @@ impl ErrorMetrics {
     }
 }
 
+/// One method's error, or why the method does not apply.
+#[derive(Debug, Clone, PartialEq, Serialize)]
+#[serde(untagged)]
+pub enum MethodError {
+    /// The metrics.
+    Metrics(ErrorMetrics),
+    /// The method has no solution for this case, or its metrics are
+    /// undefined ([`ErrorMetrics::checked`]).
+    NotApplicable {
+        /// Why.
+        error: String,
+    },
+}
+
+impl MethodError {
+    /// The metrics of `theory` against `truth` at `times`, or why there are
+    /// none ([`ErrorMetrics::checked`]).
+    pub fn of(times: &[f64], theory: &[Complex64], truth: &[Complex64]) -> Self {
+        match ErrorMetrics::checked(times, theory, truth) {
+            Ok(m) => MethodError::Metrics(m),
+            Err(error) => MethodError::NotApplicable { error },
+        }
+    }
+
+    /// The metrics, if the method applies.
+    pub fn metrics(&self) -> Option<&ErrorMetrics> {
+        match self {
+            MethodError::Metrics(m) => Some(m),
+            MethodError::NotApplicable { .. } => None,
+        }
+    }
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;

@@ -1,27 +1,33 @@
-//! The report layer: what the tool computes from a case and how it is
-//! written. Nothing here is read from a case file that the case layer has
-//! not validated; nothing in the case layer depends on this one.
+//! The report layer: what the tool computes from a validated case and how
+//! it is written. Nothing here reads a case file that the case layer has
+//! not validated and built; nothing in the case layer depends on this one.
 //!
 //! | module | does |
 //! |---|---|
+//! | [`cells`] | the one way every output writes a number that may be undefined |
 //! | [`theory`] | the closed-form solution of a case as a table, JSON and CSV |
 //! | [`sixdof`] | the 6-DOF run of a case as a table, JSON and CSV |
-//! | [`metrics`] | the error of the theory against the 6-DOF |
-//! | [`comparison`] | theory and 6-DOF on one case, and the files `run` writes |
-//! | [`reference`] | the theory against an external history (`--reference`) |
-//! | [`extended`] | the extended theory and its error budget: gravity, forces, varying coefficients |
+//! | [`metrics`] | the error of the theory against its truth |
+//! | [`truth`] | what the theory is compared with: the 6-DOF's run or an external history |
+//! | [`budget`] | each step of the extended theory against the truth |
 //! | [`fit`] | the motion fitted to an angle history and the coefficients it implies |
-//! | [`columns`] | the typed column list of summary.csv and points.csv; undefined numbers |
-//! | [`summary`] | the batch report `summary.csv`, `summary.md` and the README table |
+//! | [`comparison`] | the theory against one truth, every history evaluated once |
+//! | [`summary`] | `summary.json` of a comparison, and the table `run` prints |
+//! | [`history_csv`] | `history.csv` of a comparison |
+//! | [`columns`] | the typed column groups of summary.csv and points.csv |
+//! | [`batch`] | the batch report `summary.csv`, `summary.md` and the README table |
 //! | [`check`] | verdicts against a case's `[check]` limits |
 
+pub mod batch;
+pub mod budget;
+pub mod cells;
 pub mod check;
 pub mod columns;
 pub mod comparison;
-pub mod extended;
 pub mod fit;
+pub mod history_csv;
 pub mod metrics;
-pub mod reference;
 pub mod sixdof;
 pub mod summary;
 pub mod theory;
+pub mod truth;

@@ -20,14 +20,13 @@
 //! position (Z down), the complex yaw in total-angle form xi_6 (its beta and
 //! alpha parts) and the non-rolling roll angle. Units are the case's.
 
-use super::columns::defined;
+use super::cells::defined;
 use super::theory::GridReport;
-use crate::case::{Case, CaseError, bridge};
+use crate::case::{CaseError, ValidCase};
 use serde::Serialize;
 use sixdof::{Run, Sample};
 use std::fmt::Write as _;
 use std::io::Write;
-use std::path::Path;
 use tricyclic::TimeGrid;
 
 /// The state at one grid point, in degrees and the case's units.
@@ -115,8 +114,9 @@ pub struct SixdofReport {
 
 impl SixdofReport {
     /// Builds the report of a finished run.
-    pub fn new(case: &Case, run: &Run, grid: &TimeGrid) -> Self {
-        let config = bridge::integrator(case);
+    pub fn new(case: &ValidCase, run: &Run, grid: &TimeGrid) -> Self {
+        let config = case.simulation().integrator;
+        let case = case.case();
         // A run has one sample per grid point, and a grid at least one point.
         let last = run.samples.last().expect("a run has at least one sample");
         let peak = run
@@ -244,13 +244,12 @@ pub fn write_history_csv(run: &Run, out: impl Write) -> std::io::Result<()> {
     w.flush()
 }
 
-/// Runs the 6-DOF of `case` on `grid`, with errors that name the file.
-pub fn run_sixdof(case: &Case, path: &Path, grid: &TimeGrid) -> Result<Run, CaseError> {
-    bridge::simulation(case)
+/// Runs the 6-DOF of `case` on `grid` (its failure named "the 6-DOF run").
+pub fn run(case: &ValidCase, grid: &TimeGrid) -> Result<Run, CaseError> {
+    case.simulation()
         .run(grid)
-        .map_err(|source| CaseError::Sixdof {
-            path: path.to_owned(),
+        .map_err(|reason| CaseError::Sixdof {
             context: "the 6-DOF run",
-            reason: source,
+            reason,
         })
 }

@@ -1,169 +1,193 @@
-//! The batch report `summary.csv`: one row per case with every error metric
-//! of every method, the theory's validity indicators and the 6-DOF's step
-//! statistics. The file a batch user opens first.
+//! `summary.json`: what a comparison of one case with its truth found
+//! (docs/model.md §16, §20), and the short table `run` prints.
 //!
-//! Columns: `case`, `method`, `shape`, `trend`, `s_g`, `tau`,
-//! `lambda_over_omega`, `damping_in_radical`, `binomial`, `p_over_omega1`,
-//! `trim_amplification`, `rhs_evals`, `accepted_steps`, `rejected_steps`, then
-//! for each method M (with `-` written `_`) `M_rel_max`, `M_max_abs_deg`,
-//! `M_rms_deg`, `M_t_at_max_s`, `M_alpha_max_abs_deg`, `M_beta_max_abs_deg`
-//! (empty where the method does not apply or the metric is undefined; see
-//! [`super::columns`] for the one way every output writes an
-//! undefined number).
+//! # Keys
+//!
+//! `case`, `description`; for a reference, `reference` (the file),
+//! `points` (compared) and `skipped` (points with one angle); `method`,
+//! `theory` (as `theory --json`); for the 6-DOF, `sixdof` (`rhs_evals`,
+//! `accepted_steps`, `rejected_steps`); `error` (the chosen method's
+//! [`ErrorMetrics`], null where undefined), `error_by_method` (the metrics
+//! of every method, or `{"error": why}` for a method that does not apply,
+//! e.g. Vaughn's forms for a gyroscopically unstable body),
+//! `error_extended` (the extended theory's metrics, exact method),
+//! `error_budget` (`[{step, rel_max, max_abs_deg, rms_deg}]` for the steps
+//! `vaughn1968`, `gravity`, `forces`, `varying`, `nonlinear`, cumulative);
+//! for the 6-DOF, `mach_range_flown` (`[lowest, highest]` with a Mach
+//! table, else null); `warnings`; and `fit` (the tricyclic motion fitted to
+//! the truth, as `fit --json`, where the fit was run).
 
-use super::columns::{self, Indicator, StepColumn, method_columns};
-use super::comparison::{MethodError, Summary};
+use super::budget::BudgetEntry;
+use super::cells::text;
+use super::comparison::Comparison;
+use super::fit::FitOutcome;
+use super::metrics::{ErrorMetrics, MethodError};
+use super::theory::TheoryReport;
+use super::truth::Truth;
+use serde::Serialize;
+use sixdof::StepStats;
 use std::collections::BTreeMap;
-use std::io::Write;
-use std::path::Path;
+use std::fmt::Write as _;
 use tricyclic::Method;
 
-/// The header of `summary.csv`.
-pub fn header() -> Vec<String> {
-    let mut h: Vec<String> = ["case", "method", "shape", "trend"]
-        .map(String::from)
-        .to_vec();
-    h.extend(Indicator::ALL.map(|i| i.name().to_owned()));
-    h.extend(StepColumn::ALL.map(|c| c.name().to_owned()));
-    h.extend(method_columns());
-    h.extend(columns::extended_columns());
-    h.extend(columns::FitColumn::ALL.map(|c| c.name().to_owned()));
-    h
+/// `summary.json` of a comparison (module docs).
+#[derive(Debug, Clone, PartialEq, Serialize)]
+pub struct CaseSummary {
+    /// Case name.
+    pub case: String,
+    /// Case description.
+    pub description: String,
+    /// The reference file (a reference comparison only).
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub reference: Option<String>,
+    /// Points compared (a reference comparison only).
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub points: Option<usize>,
+    /// Points left out, with one angle only (a reference comparison only).
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub skipped: Option<usize>,
+    /// The chosen method.
+    pub method: Method,
+    /// The chosen method's theory report.
+    pub theory: TheoryReport,
+    /// 6-DOF step statistics (a 6-DOF comparison only).
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub sixdof: Option<StepStats>,
+    /// The chosen method's error (null where it is not defined).
+    pub error: Option<ErrorMetrics>,
+    /// Every method's error, keyed by method name.
+    pub error_by_method: BTreeMap<Method, MethodError>,
+    /// The extended theory's error (exact method; docs/model.md §17, §18).
+    pub error_extended: MethodError,
+    /// The error budget: each term the report left out, added in turn.
+    pub error_budget: Vec<BudgetEntry>,
+    /// The Mach numbers the 6-DOF flew, `[lowest, highest]`, for a case
+    /// with a Mach table (null without one; a 6-DOF comparison only).
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub mach_range_flown: Option<Option<[f64; 2]>>,
+    /// What the reader should know, e.g. that the flight left the Mach table.
+    pub warnings: Vec<String>,
+    /// The tricyclic motion fitted to the truth, and the effective
+    /// coefficients it implies beside the case's (extended model;
+    /// docs/model.md §19); absent where the fit was not run (`check`).
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub fit: Option<FitOutcome>,
 }
 
-/// One row of `summary.csv`.
-pub fn row(s: &Summary) -> Vec<String> {
-    let mut r = vec![
-        s.case.clone(),
-        s.method.to_string(),
-        s.theory.classification.shape.to_string(),
-        s.theory.classification.trend.to_string(),
-    ];
-    r.extend(columns::validity_fields(s));
-    r.extend(columns::step_fields(&s.sixdof));
-    r.extend(columns::method_fields(s));
-    r.extend(columns::extended_fields(s));
-    r.extend(columns::fit_fields(s));
-    r
-}
-
-/// Writes `summary.csv` for `summaries`, in the order given.
-pub fn write_summary_csv(summaries: &[Summary], out: impl Write) -> std::io::Result<()> {
-    write_rows(summaries.iter().map(row), out)
-}
-
-/// Writes `summary.csv` with `rows` under its header.
-pub fn write_rows(rows: impl Iterator<Item = Vec<String>>, out: impl Write) -> std::io::Result<()> {
-    let mut w = csv::Writer::from_writer(out);
-    w.write_record(header())?;
-    for r in rows {
-        w.write_record(r)?;
+impl CaseSummary {
+    /// The summary of `cmp`, with the fit of its truth when given.
+    pub fn new(cmp: &Comparison<'_>, fit: Option<FitOutcome>) -> Self {
+        let case = cmp.case.case();
+        let error_by_method = cmp.error_by_method();
+        let error = error_by_method[&cmp.method].metrics().copied();
+        let entries = cmp.budget_entries();
+        // The extended theory is the budget's last step.
+        let error_extended = match entries.last() {
+            Some((_, Some(m))) => MethodError::Metrics(*m),
+            Some((entry, None)) => MethodError::NotApplicable {
+                error: entry.error.clone().unwrap_or_default(),
+            },
+            None => unreachable!("the budget has every step"),
+        };
+        let range = cmp.mach_range_flown();
+        let (reference, sixdof) = match &cmp.truth {
+            Truth::Reference(r) => (Some(r), None),
+            Truth::Sixdof(run) => (None, Some(run.stats)),
+        };
+        Self {
+            case: case.name.clone(),
+            description: case.description.clone(),
+            reference: reference.map(|r| r.history.path.display().to_string()),
+            points: reference.map(|r| r.times.len()),
+            skipped: reference.map(|r| r.skipped()),
+            method: cmp.method,
+            theory: TheoryReport::new(
+                cmp.case,
+                cmp.case.theory().coefficients(),
+                cmp.solution(),
+                &cmp.grid,
+            ),
+            sixdof,
+            error,
+            error_by_method,
+            error_extended,
+            error_budget: entries.into_iter().map(|(entry, _)| entry).collect(),
+            mach_range_flown: sixdof.map(|_| range),
+            warnings: cmp.warnings(range),
+            fit,
+        }
     }
-    w.flush()
-}
 
-/// The rows of `summary.csv` after a `run` into `dir`: the existing file's
-/// rows, with those of the cases just compared replaced in place and new
-/// cases appended in the order given. A row is kept only while its case
-/// folder `dir/<case>/summary.json` exists (a deleted folder's row would be
-/// stale), and an existing file of another header (an older format) is
-/// replaced. A case that failed in this run keeps its earlier row, which
-/// still describes its untouched folder.
-pub fn merged_rows(existing: Option<&str>, dir: &Path, summaries: &[Summary]) -> Vec<Vec<String>> {
-    let mut fresh: BTreeMap<&str, Vec<String>> = summaries
-        .iter()
-        .map(|s| (s.case.as_str(), row(s)))
-        .collect();
-    let mut out = Vec::new();
-    if let Some(text) = existing {
-        let mut reader = csv::Reader::from_reader(text.as_bytes());
-        let same_header = reader
-            .headers()
-            .is_ok_and(|h| h.iter().eq(header().iter().map(String::as_str)));
-        if same_header {
-            for record in reader.records().flatten() {
-                let case = record.get(0).unwrap_or_default().to_owned();
-                if let Some(r) = fresh.remove(case.as_str()) {
-                    out.push(r);
-                } else if !case.is_empty() && dir.join(&case).join("summary.json").is_file() {
-                    out.push(record.iter().map(str::to_owned).collect());
+    /// The short table `run` prints for a case.
+    pub fn table(&self) -> String {
+        let mut s = String::new();
+        // Writing to a String cannot fail.
+        let _ = match (&self.reference, &self.sixdof) {
+            (Some(reference), _) => writeln!(
+                s,
+                "{} against {} ({} points)",
+                self.case,
+                reference,
+                self.points.unwrap_or(0)
+            ),
+            (None, Some(steps)) => writeln!(
+                s,
+                "{}  ({}; 6-DOF {} steps, {} right-hand sides)",
+                self.case, self.theory.classification, steps.accepted_steps, steps.rhs_evals
+            ),
+            (None, None) => writeln!(s, "{}", self.case),
+        };
+        let _ = writeln!(
+            s,
+            "  {:<18} {:>10} {:>13} {:>11} {:>11}",
+            "method", "rel_max", "max_abs_deg", "rms_deg", "t_at_max_s"
+        );
+        let rows = self
+            .error_by_method
+            .iter()
+            .map(|(m, e)| (m.name(), *m == self.method, e));
+        // A reference comparison lists the extended theory as a row; a
+        // 6-DOF comparison gives its whole budget below.
+        let extended = self
+            .reference
+            .is_some()
+            .then_some(("extended", false, &self.error_extended));
+        for (name, chosen, e) in rows.chain(extended) {
+            let mark = if chosen { "*" } else { " " };
+            match e {
+                MethodError::Metrics(e) => {
+                    let _ = writeln!(
+                        s,
+                        "{mark} {:<18} {:>10} {:>13} {:>11} {:>11}",
+                        name,
+                        text(e.rel_max, |v| format!("{:.4}%", 100.0 * v)),
+                        text(Some(e.max_abs_deg), |v| format!("{:.6}", flight::Num(v))),
+                        text(Some(e.rms_deg), |v| format!("{:.6}", flight::Num(v))),
+                        text(Some(e.t_at_max_s), |v| format!("{:.4}", flight::Num(v)))
+                    );
+                }
+                MethodError::NotApplicable { error } => {
+                    let _ = writeln!(s, "{mark} {name:<18} not applicable: {error}");
                 }
             }
         }
-    }
-    for s in summaries {
-        if let Some(r) = fresh.remove(s.case.as_str()) {
-            out.push(r);
+        if self.sixdof.is_some() {
+            let budget: Vec<String> = self
+                .error_budget
+                .iter()
+                .map(|b| {
+                    format!(
+                        "{} {}",
+                        b.step.name(),
+                        text(b.rel_max, |v| format!("{:.4}%", 100.0 * v))
+                    )
+                })
+                .collect();
+            let _ = writeln!(s, "  error budget (exact, rel_max): {}", budget.join(", "));
         }
+        for w in &self.warnings {
+            let _ = writeln!(s, "  warning: {w}");
+        }
+        s
     }
-    out
-}
-
-/// Writes the rows [`merged_rows`] gives.
-pub fn write_merged_summary_csv(
-    existing: Option<&str>,
-    dir: &Path,
-    summaries: &[Summary],
-    out: impl Write,
-) -> std::io::Result<()> {
-    write_rows(merged_rows(existing, dir, summaries).into_iter(), out)
-}
-
-/// A rel_max in a table: percent with 3 decimals, or `n/a`.
-fn percent(x: Option<f64>) -> String {
-    columns::text(x, |v| format!("{:.3}%", 100.0 * v))
-}
-
-/// The Markdown table of `results/summary.md` (and of README.md): one row
-/// per case, the rel_max of every method in percent, the error budget's
-/// steps after the report's theory (the exact method with gravity, then the
-/// forces, then varying coefficients, then the quasi-linear static moment:
-/// the extended theory), the exact
-/// method's `[check]` limit, and the 6-DOF's steps.
-pub fn markdown_table(summaries: &[Summary], limits: &[Option<f64>]) -> String {
-    let mut s = String::from(
-        "| case | motion | exact | vaughn-full | vaughn-simplified | epicyclic | +gravity | +forces | +varying | +nonlinear = extended | check (exact) | 6-DOF steps |\n\
-         |---|---|---|---|---|---|---|---|---|---|---|---|\n",
-    );
-    for (sum, limit) in summaries.iter().zip(limits) {
-        let cell = |m: Method| match sum.error_by_method.get(&m) {
-            Some(MethodError::Metrics(e)) => percent(e.rel_max),
-            _ => "n/a".to_owned(),
-        };
-        let limit = limit.map_or("-".to_owned(), |l| format!("{}%", 100.0 * l));
-        // The budget after the report's theory: gravity, forces, varying,
-        // nonlinear.
-        let budget: Vec<String> = sum.error_budget[1..]
-            .iter()
-            .map(|b| percent(b.rel_max))
-            .collect();
-        let extended = budget.join(" | ");
-        s.push_str(&format!(
-            "| {} | {} | {} | {} | {} | {} | {} | {} | {} |\n",
-            sum.case,
-            sum.theory.classification,
-            cell(Method::Exact),
-            cell(Method::VaughnFull),
-            cell(Method::VaughnSimplified),
-            cell(Method::Epicyclic),
-            extended,
-            limit,
-            sum.sixdof.accepted_steps
-        ));
-    }
-    s
-}
-
-/// The markers between which README.md holds the generated table.
-pub const README_START: &str =
-    "<!-- results table: generated by `tricyclic-compare run-all --readme README.md` -->";
-/// End marker.
-pub const README_END: &str = "<!-- end of results table -->";
-
-/// `readme` with the text between the markers replaced by `table`, or
-/// `None` when the markers are missing.
-pub fn replace_readme_table(readme: &str, table: &str) -> Option<String> {
-    let start = readme.find(README_START)? + README_START.len();
-    let end = start + readme[start..].find(README_END)?;
-    Some(format!("{}\n{}{}", &readme[..start], table, &readme[end..]))
 }

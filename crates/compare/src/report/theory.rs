@@ -24,38 +24,58 @@
 //! `t_s,alpha_deg,beta_deg,total_angle_deg`: one row per grid point
 //! t_k = k dt, with total_angle_deg = |xi|.
 
-use super::columns::{defined, text};
-use super::extended::{Model, Step};
-use crate::case::{Case, CaseError, bridge};
+use super::cells::{defined, text};
+use crate::case::{CaseError, ValidCase};
 use flight::Num;
 use num_complex::Complex64;
 use serde::Serialize;
 use std::fmt::Write as _;
 use std::io::Write;
-use std::path::Path;
 use tricyclic::TurningSolution;
+use tricyclic::budget::{self, Model, Step};
 use tricyclic::{Classification, Coefficients, Method, Solution, Stability, TimeGrid};
 
-/// One arm in degrees.
+/// A standard error (`null` where undefined).
+pub type StandardError = Option<f64>;
+
+/// One arm K = B + i A in degrees, with the standard errors of a fitted
+/// arm (absent from the theory's arms, which are not estimates).
 #[derive(Debug, Clone, Copy, PartialEq, Serialize)]
 pub struct ArmReport {
     /// A, the alpha component (deg).
     pub a_deg: f64,
+    /// Its standard error.
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub a_deg_se: Option<StandardError>,
     /// B, the beta component (deg).
     pub b_deg: f64,
+    /// Its standard error.
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub b_deg_se: Option<StandardError>,
     /// |K| (deg).
     pub magnitude_deg: f64,
+    /// Its standard error.
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub magnitude_deg_se: Option<StandardError>,
     /// atan2(A, B) (deg).
     pub phase_deg: f64,
+    /// Its standard error.
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub phase_deg_se: Option<StandardError>,
 }
 
 impl ArmReport {
-    fn new(k: Complex64) -> Self {
+    /// The arm `k` (rad), without standard errors.
+    pub fn new(k: Complex64) -> Self {
         Self {
             a_deg: k.im.to_degrees(),
+            a_deg_se: None,
             b_deg: k.re.to_degrees(),
+            b_deg_se: None,
             magnitude_deg: k.norm().to_degrees(),
+            magnitude_deg_se: None,
             phase_deg: k.im.atan2(k.re).to_degrees(),
+            phase_deg_se: None,
         }
     }
 }
@@ -199,11 +219,12 @@ pub struct EffectiveModes {
 impl TheoryReport {
     /// Builds the report of an already-solved case.
     pub fn new(
-        case: &Case,
+        case: &ValidCase,
         coefficients: &Coefficients,
         solution: &Solution,
         grid: &TimeGrid,
     ) -> Self {
+        let case = case.case();
         let roots = solution.roots();
         let arms = solution.arms();
         let stability = Stability::new(coefficients);
@@ -246,31 +267,26 @@ impl TheoryReport {
     /// The report of the extended model (docs/model.md §17, §18) at launch:
     /// the roots and arms of the modified (76) with the path turn at t = 0,
     /// the yaw of repose K0, and the terms that apply to the case.
-    pub fn extended(
-        case: &Case,
-        path: &Path,
-        method: Method,
-        grid: &TimeGrid,
-    ) -> Result<Self, CaseError> {
-        let theory = |e| case.theory_error(path, e);
-        let c = bridge::coefficients(case).map_err(theory)?;
-        let turn = bridge::path_turn(case);
-        let s =
-            TurningSolution::new(&c, &bridge::initial_yaw(case), turn, method).map_err(theory)?;
-        let modified = turn.coefficients(&c).map_err(theory)?;
+    pub fn extended(case: &ValidCase, method: Method, grid: &TimeGrid) -> Result<Self, CaseError> {
+        let theory = |e| case.theory_error(e);
+        let t = case.theory();
+        let c = t.coefficients();
+        let turn = t.path_turn();
+        let s = TurningSolution::new(c, t.initial_yaw(), turn, method).map_err(theory)?;
+        let modified = turn.coefficients(c).map_err(theory)?;
         let mut report = Self::new(case, &modified, s.tricyclic(), grid);
         report.model = Model::Extended;
         report.terms = Step::ALL[1..]
             .iter()
             .copied()
-            .filter(|step| step.applies(case))
+            .filter(|step| step.applies(t))
             .collect();
         report.arms.K0 = ArmReport::new(s.k0());
         let piecewise = [Step::Nonlinear, Step::Varying]
             .into_iter()
-            .find(|step| step.applies(case));
+            .find(|step| step.applies(t));
         report.effective_modes = match piecewise {
-            Some(step) => super::extended::piecewise(case, grid, method, step)
+            Some(step) => budget::piecewise(t, grid, method, step, case.segments())
                 .map_err(theory)?
                 .modes
                 .map(|(start, end)| EffectiveModes {
@@ -411,21 +427,4 @@ pub fn write_xi_csv(grid: &TimeGrid, xi: &[Complex64], out: impl Write) -> std::
         )?;
     }
     w.flush()
-}
-
-/// The coefficients and the closed-form solution of `case` by `method`,
-/// with errors that name the file.
-pub fn solve(
-    case: &Case,
-    path: &Path,
-    method: Method,
-) -> Result<(Coefficients, Solution), CaseError> {
-    let theory = |source| CaseError::Theory {
-        path: path.to_owned(),
-        reason: source,
-    };
-    let coefficients = bridge::coefficients(case).map_err(theory)?;
-    let solution =
-        Solution::new(&coefficients, &bridge::initial_yaw(case), method).map_err(theory)?;
-    Ok((coefficients, solution))
 }

@@ -91,7 +91,7 @@ pub use points::Points;
 pub use runner::{Outcome, RunOptions, Shard, run};
 pub use spec::{Axis, AxisSpec, Sampling, SweepFile};
 
-use crate::case::{Case, shorten_numbers};
+use crate::case::{Case, ValidCase, shorten_numbers};
 use anyhow::{Context, Result, anyhow};
 use std::path::{Path, PathBuf};
 
@@ -134,7 +134,7 @@ impl Sweep {
         let points = Points::new(&file).with_context(at)?;
         let base_path = path.parent().unwrap_or(Path::new(".")).join(&file.base);
         // The base must itself be a valid case.
-        Case::load(&base_path).with_context(|| format!("{}: the base case", at()))?;
+        ValidCase::load(&base_path).with_context(|| format!("{}: the base case", at()))?;
         let base_text = std::fs::read_to_string(&base_path)
             .with_context(|| format!("{}: cannot read the base case", base_path.display()))?;
         let base: toml::Value =
@@ -186,8 +186,9 @@ impl Sweep {
         PathBuf::from("results/sweeps").join(&self.file.name)
     }
 
-    /// The case of point `k`, or why it is not a valid case.
-    pub fn case(&self, k: usize) -> Result<Case> {
+    /// The case of point `k`, validated and built, or why it is not a
+    /// valid case (named `point k`).
+    pub fn case(&self, k: usize) -> Result<ValidCase> {
         let mut v = self.base.clone();
         for (path, value) in self.paths().iter().zip(self.points.values(k)) {
             points::set_path(&mut v, path, value)?;
@@ -195,8 +196,7 @@ impl Sweep {
         let case: Case = v
             .try_into()
             .map_err(|e: toml::de::Error| anyhow!("{}", shorten_numbers(e.message().trim())))?;
-        case.validate(Path::new(&format!("point {k}")))?;
-        Ok(case)
+        Ok(ValidCase::new(case).map_err(|e| e.in_file(format!("point {k}")))?)
     }
 }
 

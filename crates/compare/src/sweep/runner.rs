@@ -3,8 +3,10 @@
 
 use super::journal::{self, SweepInfo, csv_line};
 use super::{MAX_THREADS, Sweep};
-use crate::report::columns;
+use crate::report::cells::{cell, opt_cell};
+use crate::report::columns::Group;
 use crate::report::comparison::Comparison;
+use crate::report::summary::CaseSummary;
 use anyhow::{Context, Result, anyhow, bail};
 use num_complex::Complex64;
 use rayon::prelude::*;
@@ -116,28 +118,61 @@ impl std::fmt::Display for Outcome {
     }
 }
 
-/// Columns after the validity indicators.
-const TAIL: [&str; 8] = [
-    "trim_arm_theory_deg",
-    "trim_arm_6dof_deg",
-    "coefficient_change_per_period",
-    "rhs_evals",
-    "accepted_steps",
-    "rejected_steps",
-    "status",
-    "message",
+/// A part of a point's result in `points.csv`: a column group shared with
+/// `summary.csv`, or a column of the sweep's own.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+enum Part {
+    /// A shared group.
+    Group(Group),
+    /// `trim_arm_theory_deg`: |K3| of the chosen method.
+    TrimArmTheory,
+    /// `trim_arm_6dof_deg`: |K3| fitted to the 6-DOF with the theory's
+    /// exponents ([`fitted_trim_arm`]).
+    TrimArm6dof,
+    /// `coefficient_change_per_period` ([`coefficient_change_per_period`]).
+    CoefficientChange,
+}
+
+/// A point's result columns, between the axes and `status`, `message`: the
+/// one list the header, the rows and the failed rows' width are built from.
+const PARTS: [Part; 8] = [
+    Part::Group(Group::Methods),
+    Part::Group(Group::Extended),
+    Part::Group(Group::Fit),
+    Part::Group(Group::Indicators),
+    Part::TrimArmTheory,
+    Part::TrimArm6dof,
+    Part::CoefficientChange,
+    Part::Group(Group::Steps),
 ];
+
+impl Part {
+    fn names(self) -> Vec<String> {
+        match self {
+            Part::Group(g) => g.names(),
+            Part::TrimArmTheory => vec!["trim_arm_theory_deg".to_owned()],
+            Part::TrimArm6dof => vec!["trim_arm_6dof_deg".to_owned()],
+            Part::CoefficientChange => vec!["coefficient_change_per_period".to_owned()],
+        }
+    }
+
+    fn width(self) -> usize {
+        match self {
+            Part::Group(g) => g.width(),
+            _ => 1,
+        }
+    }
+}
 
 impl Sweep {
     /// The header of `points.csv`.
     pub fn columns(&self) -> Vec<String> {
         let mut c = vec!["index".to_owned()];
         c.extend(self.paths().iter().cloned());
-        c.extend(columns::method_columns());
-        c.extend(columns::extended_columns());
-        c.extend(columns::FitColumn::ALL.map(|f| f.name().to_owned()));
-        c.extend(columns::Indicator::ALL.map(|i| i.name().to_owned()));
-        c.extend(TAIL.map(String::from));
+        for part in PARTS {
+            c.extend(part.names());
+        }
+        c.extend(["status", "message"].map(String::from));
         c
     }
 
@@ -157,7 +192,6 @@ impl Sweep {
     pub fn row(&self, k: usize) -> String {
         let mut fields: Vec<String> = vec![k.to_string()];
         fields.extend(self.points.values(k).iter().map(value_text));
-        let width = result_width();
         match crate::guard::guarded(&format!("point {k}"), || self.evaluate(k)) {
             Ok(values) => {
                 fields.extend(values);
@@ -165,6 +199,7 @@ impl Sweep {
                 fields.push(String::new());
             }
             Err(e) => {
+                let width = PARTS.iter().map(|p| p.width()).sum();
                 fields.extend(std::iter::repeat_n(String::new(), width));
                 fields.push("failed".to_owned());
                 fields.push(format!("{e:#}"));
@@ -173,52 +208,40 @@ impl Sweep {
         csv_line(&fields)
     }
 
-    /// The metric, indicator and statistics fields of point `k`.
+    /// The result fields of point `k` ([`PARTS`]).
     fn evaluate(&self, k: usize) -> Result<Vec<String>> {
         let case = self.case(k)?;
-        let path = PathBuf::from(format!("point {k}"));
-        let cmp = Comparison::run(&case, &path, self.file.method, None, None)?;
-        let summary = cmp.summary();
-        let mut out = columns::method_fields(&summary);
-        out.extend(columns::extended_fields(&summary));
-        out.extend(columns::fit_fields(&summary));
-        out.extend(columns::validity_fields(&summary));
-        out.extend([
-            columns::cell(cmp.solution().arms().k3.norm().to_degrees()),
-            columns::opt_cell(fitted_trim_arm(&cmp).map(|k3| k3.norm().to_degrees())),
-            columns::cell(coefficient_change_per_period(&cmp)),
-        ]);
-        out.extend(columns::step_fields(&summary.sixdof));
+        let cmp = Comparison::sixdof(&case, self.file.method, *case.grid())
+            .map_err(|e| e.in_file(format!("point {k}")))?;
+        let summary = CaseSummary::new(&cmp, Some(cmp.fit()));
+        let mut out = Vec::new();
+        for part in PARTS {
+            match part {
+                Part::Group(g) => g.fields(&summary, &mut out),
+                Part::TrimArmTheory => {
+                    out.push(cell(cmp.solution().arms().k3.norm().to_degrees()));
+                }
+                Part::TrimArm6dof => out.push(opt_cell(
+                    fitted_trim_arm(&cmp).map(|k3| k3.norm().to_degrees()),
+                )),
+                Part::CoefficientChange => out.push(cell(coefficient_change_per_period(&cmp))),
+            }
+        }
         Ok(out)
     }
 }
 
-/// How many fields a point's result has, every one but status and message
-/// (the same for every row: counted once).
-fn result_width() -> usize {
-    static WIDTH: std::sync::OnceLock<usize> = std::sync::OnceLock::new();
-    *WIDTH.get_or_init(|| {
-        columns::method_columns().len()
-            + columns::extended_columns().len()
-            + columns::FitColumn::ALL.len()
-            + columns::Indicator::ALL.len()
-            + TAIL.len()
-            - 2
-    })
-}
-
 /// The trim arm of the 6-DOF: K1, K2, K3 fitted by least squares to xi_6 on
 /// the grid with the theory's exponents m1, m2 and ip fixed.
-fn fitted_trim_arm(cmp: &Comparison) -> Option<Complex64> {
+fn fitted_trim_arm(cmp: &Comparison<'_>) -> Option<Complex64> {
     let roots = cmp.solution().roots();
-    let times: Vec<f64> = cmp.grid.times().collect();
     let terms = tricyclic::fit::FitTerms {
         trim: true,
         repose: false,
     };
     let arms = tricyclic::fit::arms(
-        &times,
-        &cmp.sixdof_xi(),
+        &cmp.times,
+        &cmp.truth_xi,
         (roots.m1, roots.m2),
         cmp.solution().p(),
         terms,
@@ -229,11 +252,11 @@ fn fitted_trim_arm(cmp: &Comparison) -> Option<Complex64> {
 /// How much the coefficients change along the 6-DOF run, per nutation
 /// period: the larger of the relative changes of q' (which scales M_alpha)
 /// and of p, divided by the run's length in periods 2 pi / |w1|.
-fn coefficient_change_per_period(cmp: &Comparison) -> f64 {
-    let (first, last) = (
-        &cmp.sixdof.samples[0],
-        &cmp.sixdof.samples[cmp.sixdof.samples.len() - 1],
-    );
+fn coefficient_change_per_period(cmp: &Comparison<'_>) -> f64 {
+    let Some(run) = cmp.truth.run() else {
+        return f64::NAN;
+    };
+    let (first, last) = (&run.samples[0], &run.samples[run.samples.len() - 1]);
     let dq = (last.dynamic_pressure / first.dynamic_pressure - 1.0).abs();
     let dp = if first.rates_rad_s[0] != 0.0 {
         (last.rates_rad_s[0] / first.rates_rad_s[0] - 1.0).abs()
@@ -252,7 +275,7 @@ fn coefficient_change_per_period(cmp: &Comparison) -> f64 {
 fn value_text(v: &toml::Value) -> String {
     match v {
         toml::Value::String(s) => s.clone(),
-        toml::Value::Float(x) => crate::report::columns::cell(*x),
+        toml::Value::Float(x) => cell(*x),
         other => other.to_string(),
     }
 }

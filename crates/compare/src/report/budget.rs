@@ -1,0 +1,68 @@
+//! The error budget of a comparison: each step of the extended theory
+//! ([`tricyclic::budget`]: the report's theory, then gravity, the forces,
+//! varying coefficients and the quasi-linear static moment, added in turn)
+//! against the truth, as `summary.json` writes it (docs/model.md §17, §18,
+//! §21).
+
+use super::metrics::ErrorMetrics;
+use num_complex::Complex64;
+use serde::Serialize;
+use tricyclic::budget::Step;
+
+/// One step's xi at the compared times, or why it has none.
+pub type StepHistory = Result<Vec<Complex64>, String>;
+
+/// One step's error against the truth, as `summary.json` writes it.
+#[derive(Debug, Clone, PartialEq, Serialize)]
+pub struct BudgetEntry {
+    /// The step.
+    pub step: Step,
+    /// rel_max (null where undefined or the step has no solution).
+    pub rel_max: Option<f64>,
+    /// max_abs_deg.
+    pub max_abs_deg: Option<f64>,
+    /// rms_deg.
+    pub rms_deg: Option<f64>,
+    /// Why the step has no solution, if it has none.
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub error: Option<String>,
+}
+
+/// The metrics of every step against `truth` at `times`.
+pub fn entries(
+    budget: &[(Step, StepHistory)],
+    times: &[f64],
+    truth: &[Complex64],
+) -> Vec<(BudgetEntry, Option<ErrorMetrics>)> {
+    budget
+        .iter()
+        .map(|(step, r)| {
+            match r
+                .as_ref()
+                .map_err(String::clone)
+                .and_then(|xi| ErrorMetrics::checked(times, xi, truth))
+            {
+                Ok(m) => (
+                    BudgetEntry {
+                        step: *step,
+                        rel_max: m.rel_max,
+                        max_abs_deg: Some(m.max_abs_deg),
+                        rms_deg: Some(m.rms_deg),
+                        error: None,
+                    },
+                    Some(m),
+                ),
+                Err(e) => (
+                    BudgetEntry {
+                        step: *step,
+                        rel_max: None,
+                        max_abs_deg: None,
+                        rms_deg: None,
+                        error: Some(e),
+                    },
+                    None,
+                ),
+            }
+        })
+        .collect()
+}

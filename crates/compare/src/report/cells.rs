@@ -1,0 +1,61 @@
+//! The one way every output writes a number that may be undefined.
+//!
+//! A quantity that does not exist for a case (S_g when M_alpha = 0, rel_max
+//! when the 6-DOF never leaves xi = 0, a method that has no solution, a
+//! ratio whose denominator is 0) is written the same way everywhere: an
+//! empty cell in CSV ([`cell`], [`defined`]), `null` in JSON (an `Option` or
+//! a non-finite `f64`, which serde_json writes as `null`), and `n/a` in
+//! tables ([`text`]). No output ever holds `NaN` or `inf`.
+
+/// A number if it is finite: what a history CSV serializes (an undefined
+/// number, `None`, is an empty field).
+pub fn defined(x: f64) -> Option<f64> {
+    x.is_finite().then_some(x)
+}
+
+/// A number as a CSV cell: its shortest round-trip decimal form, in
+/// exponent form only when it would otherwise take more than about 40
+/// digits (|x| < 1e-20 or >= 1e21), or empty when it is not finite.
+pub fn cell(x: f64) -> String {
+    let a = x.abs();
+    if !x.is_finite() {
+        String::new()
+    } else if a != 0.0 && !(1e-20..1e21).contains(&a) {
+        format!("{x:e}")
+    } else {
+        x.to_string()
+    }
+}
+
+/// An optional number as a CSV cell (empty for `None` or non-finite).
+pub fn opt_cell(x: Option<f64>) -> String {
+    x.map_or(String::new(), cell)
+}
+
+/// A number in a table, formatted by `f`, or `n/a` when undefined.
+pub fn text(x: Option<f64>, f: impl Fn(f64) -> String) -> String {
+    x.filter(|v| v.is_finite())
+        .map_or_else(|| "n/a".to_owned(), f)
+}
+
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn undefined_numbers_are_empty_cells_and_n_a() {
+        for x in [f64::NAN, f64::INFINITY, f64::NEG_INFINITY] {
+            assert_eq!(cell(x), "");
+            assert_eq!(text(Some(x), |v| v.to_string()), "n/a");
+        }
+        assert_eq!(opt_cell(None), "");
+        assert_eq!(cell(0.25), "0.25");
+        assert_eq!(cell(1e308), "1e308");
+        assert_eq!(cell(5e-324), "5e-324");
+        assert_eq!(
+            cell(3.1878858520681483e-17),
+            "0.000000000000000031878858520681483"
+        );
+    }
+}

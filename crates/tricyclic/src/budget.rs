@@ -1,0 +1,242 @@
+//! The extended linear theory of a flight and its error budget: the terms
+//! the report left out, added one at a time (docs/model.md §17, §18, §21).
+//!
+//! | step | the theory with | applies when |
+//! |---|---|---|
+//! | `vaughn1968` | the report's (76), constant launch coefficients, straight path | always |
+//! | `gravity` | + the gravity turn G and the yaw of repose K0 | gravity is on |
+//! | `forces` | + the forces' turn L (N1 + L, N2 + N1 L) | a mass is given and Cn_alpha or C_axial is non-zero |
+//! | `varying` | + coefficients that follow the flight, piecewise | gravity, drag, the atmosphere, roll damping or fin cant change them |
+//! | `nonlinear` | + the quasi-linear static moment: each mode's slope at the motion's amplitude (docs/model.md §21) | a cubic static term, the sine law or an alpha table |
+//!
+//! Each step is cumulative; a step whose term does not apply repeats the
+//! previous step. The last step that applies is the extended theory: what
+//! is left after it is what the linear theory cannot do (nonlinearity
+//! beyond the quasi-linear average, and the 6-DOF's own error, far
+//! smaller).
+
+use crate::conditions::Conditions;
+use crate::error::Result;
+use crate::extended::{PathTurn, TurningSolution};
+use crate::method::Method;
+use crate::piecewise::{self, Nonlinear, PiecewiseRun};
+use crate::solution::Solution;
+use crate::trajectory::FlightState;
+use flight::DynamicPressure;
+use flight::TimeGrid;
+use flight::mach::Coefficient;
+use num_complex::Complex64;
+use serde::Serialize;
+
+/// Which linear theory: the report's, or the one with every term that
+/// applies to the flight.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Default, Serialize)]
+#[serde(rename_all = "lowercase")]
+pub enum Model {
+    /// The report's theory: (76) with constant launch coefficients on a
+    /// straight path.
+    #[default]
+    Vaughn1968,
+    /// With gravity, the forces and the coefficients along the flight.
+    Extended,
+}
+
+impl Model {
+    /// The name on the command line and in files.
+    pub fn name(self) -> &'static str {
+        match self {
+            Model::Vaughn1968 => "vaughn1968",
+            Model::Extended => "extended",
+        }
+    }
+}
+
+/// A model name that is neither `vaughn1968` nor `extended`.
+#[derive(Debug, Clone, PartialEq, Eq, thiserror::Error)]
+#[error("unknown model `{0}`: expected `vaughn1968` or `extended`")]
+pub struct UnknownModel(pub String);
+
+impl std::str::FromStr for Model {
+    type Err = UnknownModel;
+
+    fn from_str(s: &str) -> std::result::Result<Self, UnknownModel> {
+        match s {
+            "vaughn1968" => Ok(Model::Vaughn1968),
+            "extended" => Ok(Model::Extended),
+            _ => Err(UnknownModel(s.to_owned())),
+        }
+    }
+}
+
+impl std::fmt::Display for Model {
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        f.write_str(self.name())
+    }
+}
+
+/// One step of the error budget.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize)]
+#[serde(rename_all = "lowercase")]
+pub enum Step {
+    /// The report's theory.
+    Vaughn1968,
+    /// + gravity.
+    Gravity,
+    /// + aerodynamic forces.
+    Forces,
+    /// + coefficients along the flight.
+    Varying,
+    /// + the quasi-linear static moment.
+    Nonlinear,
+}
+
+impl Step {
+    /// Every step, in the order they are added.
+    pub const ALL: [Step; 5] = [
+        Step::Vaughn1968,
+        Step::Gravity,
+        Step::Forces,
+        Step::Varying,
+        Step::Nonlinear,
+    ];
+
+    /// The name in files.
+    pub fn name(self) -> &'static str {
+        match self {
+            Step::Vaughn1968 => "vaughn1968",
+            Step::Gravity => "gravity",
+            Step::Forces => "forces",
+            Step::Varying => "varying",
+            Step::Nonlinear => "nonlinear",
+        }
+    }
+
+    /// Whether the step's term applies to the flight `c` (module docs).
+    pub fn applies(self, c: &Conditions) -> bool {
+        let coef = |k| c.coefficient(k);
+        let mass = c.airframe().mass.is_some();
+        match self {
+            Step::Vaughn1968 => true,
+            Step::Gravity => c.gravity(),
+            Step::Forces => {
+                mass && (coef(Coefficient::CnAlpha) != 0.0 || coef(Coefficient::CAxial) != 0.0)
+            }
+            Step::Varying => {
+                c.gravity()
+                    || (mass && coef(Coefficient::CAxial) != 0.0)
+                    || matches!(c.air(), DynamicPressure::Atmosphere { .. })
+                    || coef(Coefficient::ClP) != 0.0
+                    || (coef(Coefficient::ClDelta) != 0.0 && c.aero().fin_cant_rad != 0.0)
+            }
+            Step::Nonlinear => !c.static_moment().is_linear(),
+        }
+    }
+
+    /// The last step that applies to `c`: the extended theory.
+    pub fn last_applying(c: &Conditions) -> Step {
+        Step::ALL
+            .iter()
+            .rev()
+            .copied()
+            .find(|s| s.applies(c))
+            .unwrap_or(Step::Vaughn1968)
+    }
+}
+
+/// One step's xi on the grid, or why the theory could not run.
+pub type StepResult = Result<Vec<Complex64>>;
+
+/// xi on `grid` of every step (cumulative, [`Step::ALL`] order; exact
+/// method), the piecewise ones with `segments` segments per output
+/// interval.
+pub fn budget(c: &Conditions, grid: &TimeGrid, segments: usize) -> Vec<(Step, StepResult)> {
+    let mut previous = step_xi(c, grid, Step::Vaughn1968, Method::Exact, segments);
+    let mut out = vec![(Step::Vaughn1968, previous.clone())];
+    for step in &Step::ALL[1..] {
+        if step.applies(c) {
+            previous = step_xi(c, grid, *step, Method::Exact, segments);
+        }
+        out.push((*step, previous.clone()));
+    }
+    out
+}
+
+/// The extended theory of `c` on `grid` by `method`: the budget's last step
+/// that applies (piecewise when the coefficients vary).
+pub fn extended(c: &Conditions, grid: &TimeGrid, method: Method, segments: usize) -> StepResult {
+    step_xi(c, grid, Step::last_applying(c), method, segments)
+}
+
+/// xi on `grid` of the theory with the terms up to `step` that apply.
+pub fn step_xi(
+    c: &Conditions,
+    grid: &TimeGrid,
+    step: Step,
+    method: Method,
+    segments: usize,
+) -> StepResult {
+    // The closed forms on the grid by Solution::for_each_on_grid (the
+    // exponentials advanced by multiplication), plus the yaw of repose of a
+    // turning path.
+    let on_grid = |s: &Solution, k0: Option<Complex64>| {
+        let mut xi = vec![Complex64::new(0.0, 0.0); grid.len()];
+        s.for_each_on_grid(grid, |k, z| xi[k] = k0.map_or(z, |k0| k0 + z));
+        xi
+    };
+    let coefficients = c.coefficients();
+    let ic = c.initial_yaw();
+    let full = c.path_turn();
+    match step {
+        Step::Vaughn1968 => {
+            let s = Solution::new(coefficients, ic, method)?;
+            Ok(on_grid(&s, None))
+        }
+        Step::Gravity | Step::Forces => {
+            let turn = PathTurn {
+                gravity_rad_s: if Step::Gravity.applies(c) {
+                    full.gravity_rad_s
+                } else {
+                    0.0
+                },
+                lift_per_s: if step == Step::Forces {
+                    full.lift_per_s
+                } else {
+                    0.0
+                },
+                ..PathTurn::default()
+            };
+            let s = TurningSolution::new(coefficients, ic, turn, method)?;
+            Ok(on_grid(s.tricyclic(), Some(s.k0())))
+        }
+        Step::Varying | Step::Nonlinear => Ok(piecewise(c, grid, method, step, segments)?.xi),
+    }
+}
+
+/// The piecewise theory of `c` on `grid`: with coefficients along the
+/// flight (`varying`), and with the quasi-linear static moment too
+/// (`nonlinear`).
+pub fn piecewise(
+    c: &Conditions,
+    grid: &TimeGrid,
+    method: Method,
+    step: Step,
+    segments: usize,
+) -> Result<PiecewiseRun> {
+    let along = c.along();
+    let scale = |s: &FlightState| along.static_scale(s);
+    let nonlinear = Nonlinear {
+        moment: c.static_moment(),
+        scale: &scale,
+    };
+    piecewise::solve_with(
+        c.point_mass(),
+        c.launch_state(),
+        |s| along.at(s),
+        |s| along.turn(s),
+        c.initial_yaw(),
+        method,
+        grid,
+        segments,
+        (step == Step::Nonlinear).then_some(&nonlinear),
+    )
+}

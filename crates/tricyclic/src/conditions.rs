@@ -1,0 +1,504 @@
+//! The theory's conditions along a flight: what the linear theory needs of a
+//! vehicle, its aerodynamics, the air and the launch, and the coefficients
+//! of (76) and the path turn they give at any state of the point-mass
+//! flight (docs/model.md §3, §11.1, §15, §17, §18).
+//!
+//! | input | the theory reads |
+//! |---|---|
+//! | [`Airframe`] | Ix, I = (Iyy + Izz)/2, S, d, the mass (for the forces' turn and the drag), and the products of inertia as their equivalent trim (below) |
+//! | [`Aerodynamics`] | each coefficient as a scalar or a Mach-table column (`flight::mach::tabled_or`), the trim delta, phi_delta, the fin cant, and how the static slope varies with the total angle |
+//! | [`DynamicPressure`] and [`Units`] | q', V and the Mach number of a flight state (`flight::air`) |
+//! | [`Launch`] | the launch speed, flight-path angle and spin, and the initial yaw |
+//!
+//! [`Flight`] holds them; [`Conditions::new`] validates a flight and solves
+//! what its launch gives once:
+//! the coefficients of (76) at the launch condition ([`Conditions::coefficients`]),
+//! the path turn G, L at launch ([`Conditions::path_turn`]) and the point-mass
+//! flight the coefficients follow ([`Conditions::point_mass`]).
+//! [`Conditions::along`] gives them at any state of that flight, for the
+//! piecewise theory ([`crate::budget`]).
+//!
+//! # Equivalent trim of tilted principal axes (docs/model.md §15)
+//!
+//! Take Iyy = Izz = I, Ixx = Ix, and small products Ixy = sum(m x y),
+//! Ixz = sum(m x z) (a principal axis tilted from the body x axis by about
+//! Ixz/(I - Ix) in the x-z plane and Ixy/(I - Ix) in the x-y plane). With
+//! w = (p, q, r), p large and q, r small, the transverse rows of the Euler
+//! equations J w' + w x (J w) = M are, to first order in q, r and the
+//! products,
+//!
+//! ```text
+//! y:  I q' - (I - Ix) p r + Ixz p^2 = M_y      (J w)_z = -Ixz p + I r, (J w)_x = Ix p - Ixz r - Ixy q
+//! z:  I r' + (I - Ix) p q - Ixy p^2 = M_z      (J w)_y = -Ixy p + I q
+//! ```
+//!
+//! (the dropped terms are Ixz r^2, Ixy q^2, Ixz q r, Ixy q r and -Ixy p',
+//! -Ixz p'; p' is itself of the order of the products times q, r). These are
+//! the axisymmetric equations (44), (45) with an extra moment fixed in the
+//! body,
+//!
+//! ```text
+//! M_y + i M_z  (extra)  =  p^2 (-Ixz + i Ixy),
+//! ```
+//!
+//! which is exactly the form of the aerodynamic trim M_delta delta
+//! e^{i phi_delta}. So a body with products of inertia behaves, in the
+//! linear theory, like a symmetric body with M_delta delta =
+//! p^2 sqrt(Ixy^2 + Ixz^2) and phi_delta = atan2(Ixy, -Ixz):
+//! [`Airframe::equivalent_trim_moment`], added to the aerodynamic trim by
+//! [`Coefficients::with_body_fixed_moment`].
+
+use crate::coefficients::{AeroCoefficients, Coefficients, FlightCondition, SymmetricBody, Trim};
+use crate::error::Result;
+use crate::extended::PathTurn;
+use crate::initial::InitialYaw;
+use crate::quasilinear::StaticMoment;
+use crate::trajectory::{FlightState, PointMass};
+use flight::mach::{Coefficient, MachTable, tabled_or};
+use flight::{DynamicPressure, Units};
+use num_complex::Complex64;
+use std::cell::Cell;
+
+/// The vehicle's mass properties and reference geometry, as the theory
+/// reads them.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct Airframe {
+    /// Ix, the roll moment of inertia.
+    pub ix: f64,
+    /// Iyy.
+    pub iyy: f64,
+    /// Izz.
+    pub izz: f64,
+    /// Ixy = sum(m x y) (module docs).
+    pub ixy: f64,
+    /// Ixz = sum(m x z).
+    pub ixz: f64,
+    /// S, the reference area.
+    pub reference_area: f64,
+    /// d, the reference length.
+    pub reference_length: f64,
+    /// The mass; `None` without aerodynamic forces (then the path turns by
+    /// gravity alone and the flight has no drag).
+    pub mass: Option<f64>,
+}
+
+impl Airframe {
+    /// The theory's transverse moment of inertia I: the mean of Iyy and Izz
+    /// (exactly Iyy for a symmetric body).
+    pub fn transverse(&self) -> f64 {
+        if self.iyy == self.izz {
+            self.iyy
+        } else {
+            0.5 * self.iyy + 0.5 * self.izz
+        }
+    }
+
+    /// The symmetric body of (76): Ix, I, S and d.
+    pub fn symmetric_body(&self) -> SymmetricBody {
+        SymmetricBody {
+            ix: self.ix,
+            i: self.transverse(),
+            reference_area: self.reference_area,
+            reference_length: self.reference_length,
+        }
+    }
+
+    /// The body-fixed transverse moment M_y + i M_z that the products Ixy,
+    /// Ixz exert on a body spinning at `p_rad_s`: p^2 (-Ixz + i Ixy) (module
+    /// docs). Compare with M_delta delta e^{i phi_delta}.
+    pub fn equivalent_trim_moment(&self, p_rad_s: f64) -> Complex64 {
+        p_rad_s * p_rad_s * Complex64::new(-self.ixz, self.ixy)
+    }
+}
+
+/// The aerodynamic coefficients: each of the eight a Mach table may
+/// tabulate is the scalar here or, when `mach_table` has its column, the
+/// column's value at the flight's Mach number.
+#[derive(Debug, Clone, PartialEq)]
+pub struct Aerodynamics {
+    /// Cm_alpha, per rad (with an alpha table, its slope at 0).
+    pub cm_alpha: f64,
+    /// Cm_q + Cm_alphadot, per unit (q d / 2V).
+    pub cm_q_plus_alphadot: f64,
+    /// Cm_pbeta, per rad per unit (p d / 2V).
+    pub cm_pbeta: f64,
+    /// Cm_delta, per rad of delta.
+    pub cm_delta: f64,
+    /// Cn_alpha, the normal-force slope (turns the path with a mass).
+    pub cn_alpha: f64,
+    /// C_axial, the axial-force coefficient (the drag; turns the path).
+    pub c_axial: f64,
+    /// Cl_p, roll damping per unit (p d / 2V).
+    pub cl_p: f64,
+    /// Cl_delta, roll moment per rad of fin cant.
+    pub cl_delta: f64,
+    /// Coefficients against the Mach number.
+    pub mach_table: Option<MachTable>,
+    /// The body-fixed asymmetry delta and its orientation phi_delta.
+    pub trim: Trim,
+    /// The fin cant delta_f (rad).
+    pub fin_cant_rad: f64,
+    /// How the static slope varies with the total angle (the quasi-linear
+    /// theory's, docs/model.md §21).
+    pub static_moment: StaticMoment,
+}
+
+impl Aerodynamics {
+    /// The scalar of a coefficient.
+    fn scalar(&self, coef: Coefficient) -> f64 {
+        match coef {
+            Coefficient::CmAlpha => self.cm_alpha,
+            Coefficient::CmQPlusAlphadot => self.cm_q_plus_alphadot,
+            Coefficient::CmPbeta => self.cm_pbeta,
+            Coefficient::CmDelta => self.cm_delta,
+            Coefficient::CnAlpha => self.cn_alpha,
+            Coefficient::CAxial => self.c_axial,
+            Coefficient::ClP => self.cl_p,
+            Coefficient::ClDelta => self.cl_delta,
+        }
+    }
+
+    /// A coefficient at Mach number `mach`: the table's column when it has
+    /// one, else the scalar.
+    pub fn at(&self, coef: Coefficient, mach: f64) -> f64 {
+        tabled_or(self.mach_table.as_ref(), coef, mach, self.scalar(coef))
+    }
+}
+
+/// The launch: speed, flight-path angle, spin and the initial yaw.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct Launch {
+    /// V0.
+    pub speed: f64,
+    /// The flight-path angle above the horizontal (rad).
+    pub flight_path_rad: f64,
+    /// p0 (rad/s).
+    pub spin_rad_s: f64,
+    /// xi0 and xi0'.
+    pub yaw: InitialYaw,
+}
+
+/// One flight as the theory reads it: the vehicle, the air it flies
+/// through and its launch (the inputs of [`Conditions::new`]).
+#[derive(Debug, Clone, PartialEq)]
+pub struct Flight {
+    /// Mass properties and reference geometry.
+    pub airframe: Airframe,
+    /// The aerodynamic coefficients and the trim.
+    pub aero: Aerodynamics,
+    /// The unit system (g, the atmosphere's units).
+    pub units: Units,
+    /// Where q', V and the Mach number come from.
+    pub air: DynamicPressure,
+    /// Whether gravity turns the path.
+    pub gravity: bool,
+    /// The launch and the initial yaw.
+    pub launch: Launch,
+}
+
+impl Flight {
+    /// The Mach number the coefficients take at launch (NaN when the launch
+    /// altitude is outside the atmosphere model).
+    pub fn launch_mach(&self) -> f64 {
+        self.air
+            .mach(self.units, self.launch.speed, self.air.datum())
+            .unwrap_or(f64::NAN)
+    }
+
+    /// q' at launch (NaN when the launch altitude is outside the atmosphere
+    /// model).
+    pub fn launch_dynamic_pressure(&self) -> f64 {
+        self.air
+            .at(self.units, self.launch.speed, self.air.datum())
+            .map_or(f64::NAN, |(q, _)| q)
+    }
+
+    /// A coefficient at the launch Mach number, as the theory takes it.
+    pub fn coefficient(&self, coef: Coefficient) -> f64 {
+        self.aero.at(coef, self.launch_mach())
+    }
+
+    /// g, or 0 with gravity off.
+    fn g(&self) -> f64 {
+        if self.gravity {
+            self.units.gravity()
+        } else {
+            0.0
+        }
+    }
+
+    /// The path turn at launch (docs/model.md §17): G = g cos(gamma)/V with
+    /// gravity on, and L = (Cn_alpha - C_axial) q'S/(m V) with a mass,
+    /// tabled coefficients at the launch Mach number.
+    pub fn path_turn(&self) -> PathTurn {
+        let l = &self.launch;
+        let gravity = if self.gravity {
+            PathTurn::gravity(self.g(), l.flight_path_rad, l.speed)
+        } else {
+            PathTurn::default()
+        };
+        let mach = self.launch_mach();
+        PathTurn {
+            lift_per_s: lift(
+                &self.airframe,
+                &|k| self.aero.at(k, mach),
+                self.launch_dynamic_pressure(),
+                l.speed,
+            ),
+            ..gravity
+        }
+    }
+}
+
+/// A validated flight and what its launch gives (module docs).
+#[derive(Debug, Clone, PartialEq)]
+pub struct Conditions {
+    flight: Flight,
+    launch_mach: f64,
+    coefficients: Coefficients,
+    path_turn: PathTurn,
+    point_mass: PointMass,
+}
+
+impl Conditions {
+    /// Validates `flight` and solves what its launch gives: the coefficients
+    /// of (76) at the launch condition (an error names the quantity that
+    /// breaks a rule, as [`Coefficients::from_aero`] does), then the initial
+    /// yaw's rules.
+    pub fn new(flight: Flight) -> Result<Self> {
+        let launch_mach = flight.launch_mach();
+        let at_launch = |coef| flight.aero.at(coef, launch_mach);
+        let (airframe, aero) = (&flight.airframe, &flight.aero);
+        let point_mass = PointMass {
+            mass: airframe.mass,
+            reference_area: airframe.reference_area,
+            reference_length: airframe.reference_length,
+            ix: airframe.ix,
+            // A tabled drag or roll coefficient flies the point mass at its
+            // launch-Mach value (the coefficients of the motion follow the
+            // Mach number along the flight; the flight's own drag does not
+            // yet).
+            c_axial: at_launch(Coefficient::CAxial),
+            cl_p: at_launch(Coefficient::ClP),
+            cl_delta: at_launch(Coefficient::ClDelta),
+            fin_cant_rad: aero.fin_cant_rad,
+            g: flight.g(),
+            units: flight.units,
+            air: flight.air,
+        };
+        let coefficients = coefficients_at(
+            airframe,
+            aero,
+            &at_launch,
+            FlightCondition {
+                dynamic_pressure: flight.launch_dynamic_pressure(),
+                speed: flight.launch.speed,
+                spin_rad_s: flight.launch.spin_rad_s,
+            },
+        )?;
+        flight.launch.yaw.validate()?;
+        Ok(Self {
+            path_turn: flight.path_turn(),
+            flight,
+            launch_mach,
+            coefficients,
+            point_mass,
+        })
+    }
+
+    /// The flight.
+    pub fn flight(&self) -> &Flight {
+        &self.flight
+    }
+
+    /// The airframe.
+    pub fn airframe(&self) -> &Airframe {
+        &self.flight.airframe
+    }
+
+    /// The aerodynamics.
+    pub fn aero(&self) -> &Aerodynamics {
+        &self.flight.aero
+    }
+
+    /// Where q', V and the Mach number come from.
+    pub fn air(&self) -> &DynamicPressure {
+        &self.flight.air
+    }
+
+    /// Whether gravity turns the path.
+    pub fn gravity(&self) -> bool {
+        self.flight.gravity
+    }
+
+    /// The initial yaw xi0, xi0'.
+    pub fn initial_yaw(&self) -> &InitialYaw {
+        &self.flight.launch.yaw
+    }
+
+    /// The spin at launch (rad/s).
+    pub fn spin_rad_s(&self) -> f64 {
+        self.flight.launch.spin_rad_s
+    }
+
+    /// A coefficient at the launch Mach number, as the theory takes it.
+    pub fn coefficient(&self, coef: Coefficient) -> f64 {
+        self.flight.aero.at(coef, self.launch_mach)
+    }
+
+    /// The coefficients of (76) at the launch condition: the aerodynamic
+    /// ones at the launch Mach number, q' and V at launch, and the products
+    /// of inertia as their equivalent trim (module docs).
+    pub fn coefficients(&self) -> &Coefficients {
+        &self.coefficients
+    }
+
+    /// The path turn at launch ([`Flight::path_turn`]).
+    pub fn path_turn(&self) -> PathTurn {
+        self.path_turn
+    }
+
+    /// The point-mass flight the coefficients follow (docs/model.md §18).
+    pub fn point_mass(&self) -> &PointMass {
+        &self.point_mass
+    }
+
+    /// The point-mass flight's state at t = 0.
+    pub fn launch_state(&self) -> FlightState {
+        let l = &self.flight.launch;
+        self.point_mass
+            .launch(l.speed, l.flight_path_rad, l.spin_rad_s)
+    }
+
+    /// How the static slope varies with the total angle.
+    pub fn static_moment(&self) -> &StaticMoment {
+        &self.flight.aero.static_moment
+    }
+
+    /// The conditions at the states of the flight, for one run of the
+    /// piecewise theory.
+    pub fn along(&self) -> Along<'_> {
+        Along {
+            conditions: self,
+            last: Cell::new(None),
+        }
+    }
+
+    /// The Mach number the coefficients take at flight state `s`: V/a(h) in
+    /// the atmosphere, the launch Mach number with constant q', as the 6-DOF
+    /// takes them (NaN without a Mach table, where none is read, and outside
+    /// the atmosphere model).
+    fn mach(&self, s: &FlightState) -> f64 {
+        let f = &self.flight;
+        if f.aero.mach_table.is_none() {
+            return f64::NAN;
+        }
+        f.air.mach(f.units, s.speed, s.altitude).unwrap_or(f64::NAN)
+    }
+}
+
+/// L = (Cn_alpha - C_axial) q'S/(m V) with a mass, 0 without.
+fn lift(airframe: &Airframe, coef: &dyn Fn(Coefficient) -> f64, q: f64, speed: f64) -> f64 {
+    match airframe.mass {
+        Some(m) => {
+            (coef(Coefficient::CnAlpha) - coef(Coefficient::CAxial)) * q * airframe.reference_area
+                / (m * speed)
+        }
+        None => 0.0,
+    }
+}
+
+/// The coefficients of (76) for the aerodynamic coefficients `coef` at the
+/// flight condition `flight`, with the products of inertia's equivalent
+/// trim at its spin added to the aerodynamic one.
+fn coefficients_at(
+    airframe: &Airframe,
+    aero: &Aerodynamics,
+    coef: &dyn Fn(Coefficient) -> f64,
+    flight: FlightCondition,
+) -> Result<Coefficients> {
+    let c = Coefficients::from_aero(
+        &airframe.symmetric_body(),
+        &AeroCoefficients {
+            cm_alpha: coef(Coefficient::CmAlpha),
+            cm_q_plus_alphadot: coef(Coefficient::CmQPlusAlphadot),
+            cm_pbeta: coef(Coefficient::CmPbeta),
+            cm_delta: coef(Coefficient::CmDelta),
+        },
+        &flight,
+        &aero.trim,
+    )?;
+    let tilt = airframe.equivalent_trim_moment(flight.spin_rad_s);
+    if tilt == Complex64::new(0.0, 0.0) {
+        Ok(c)
+    } else {
+        c.with_body_fixed_moment(tilt)
+    }
+}
+
+/// The conditions at the states of the flight (one piecewise run).
+#[derive(Debug)]
+pub struct Along<'a> {
+    conditions: &'a Conditions,
+    /// The last coefficients built and the (q', V, p, Mach) they were built
+    /// at, bit for bit: at constant coefficients the segments of the
+    /// piecewise theory ask for the same ones again.
+    last: Cell<Option<([u64; 4], Coefficients)>>,
+}
+
+impl Along<'_> {
+    /// The coefficients and path turn at flight state `s`: q', V and p of
+    /// `s`, tabled coefficients at its Mach number, G and L from its speed
+    /// and flight-path angle, the products of inertia's trim at its p.
+    pub fn at(&self, s: &FlightState) -> Result<(Coefficients, PathTurn)> {
+        let c = self.conditions;
+        let (q, v_c) = c.point_mass.air(s)?;
+        let mach = c.mach(s);
+        let coef = |k| c.flight.aero.at(k, mach);
+        // The coefficients depend on the conditions and these four alone.
+        let key = [q, v_c, s.p_rad_s, mach].map(f64::to_bits);
+        let coefficients = match self.last.get() {
+            Some((k, coefficients)) if k == key => coefficients,
+            _ => {
+                let flight = FlightCondition {
+                    dynamic_pressure: q,
+                    speed: v_c,
+                    spin_rad_s: s.p_rad_s,
+                };
+                let coefficients = coefficients_at(&c.flight.airframe, &c.flight.aero, &coef, flight)?;
+                self.last.set(Some((key, coefficients)));
+                coefficients
+            }
+        };
+        Ok((coefficients, self.turn_with(s, q, &coef)))
+    }
+
+    /// The path turn alone at flight state `s` (as [`Self::at`] gives it).
+    pub fn turn(&self, s: &FlightState) -> Result<PathTurn> {
+        let c = self.conditions;
+        let (q, _) = c.point_mass.air(s)?;
+        let mach = c.mach(s);
+        Ok(self.turn_with(s, q, &|k| c.flight.aero.at(k, mach)))
+    }
+
+    /// q'S d and the linear static slope Cm_alpha at flight state `s` (as
+    /// [`Self::at`] takes them): the quasi-linear theory's scale.
+    pub fn static_scale(&self, s: &FlightState) -> Result<(f64, f64)> {
+        let c = self.conditions;
+        let (q, _) = c.point_mass.air(s)?;
+        let a = &c.flight.airframe;
+        Ok((
+            q * a.reference_area * a.reference_length,
+            c.flight.aero.at(Coefficient::CmAlpha, c.mach(s)),
+        ))
+    }
+
+    fn turn_with(&self, s: &FlightState, q: f64, coef: &dyn Fn(Coefficient) -> f64) -> PathTurn {
+        let c = self.conditions;
+        PathTurn {
+            gravity_rad_s: c.point_mass.g * s.gamma_rad.cos() / s.speed,
+            lift_per_s: lift(&c.flight.airframe, coef, q, s.speed),
+            ..PathTurn::default()
+        }
+    }
+}
