@@ -3,7 +3,7 @@
 //! right-hand-side counts that set it (issue 12: the baseline each lever of
 //! a faster 6-DOF is measured against).
 
-use compare::case::{Case, bridge};
+use compare::case::ValidCase;
 use criterion::{Criterion, criterion_group, criterion_main};
 use std::hint::black_box;
 use std::path::Path;
@@ -21,9 +21,9 @@ fn bench(c: &mut Criterion) {
         "case", "points", "accepted", "rejected", "rhs"
     );
     for file in &files {
-        let case = Case::load(file).expect("a bundled case loads");
-        let grid = case.grid_with(file, None, None).expect("its grid");
-        let sim = bridge::simulation(&case);
+        let case = ValidCase::load(file).expect("a bundled case loads");
+        let grid = *case.grid();
+        let sim = case.simulation();
         let stats = sim.run(&grid).expect("a bundled case runs").stats;
         eprintln!(
             "{:<34} {:>7} {:>9} {:>9} {:>9}",

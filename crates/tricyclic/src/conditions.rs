@@ -465,7 +465,8 @@ impl Along<'_> {
                     speed: v_c,
                     spin_rad_s: s.p_rad_s,
                 };
-                let coefficients = coefficients_at(&c.flight.airframe, &c.flight.aero, &coef, flight)?;
+                let coefficients =
+                    coefficients_at(&c.flight.airframe, &c.flight.aero, &coef, flight)?;
                 self.last.set(Some((key, coefficients)));
                 coefficients
             }

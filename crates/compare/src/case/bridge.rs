@@ -20,9 +20,7 @@
 use super::{Case, DynamicPressureMode};
 use flight::mach::{Coefficient, MachTable, MachTableError};
 use flight::{AlphaTable, DynamicPressure};
-use sixdof::{
-    Aerodynamics, Environment, InertiaTensor, IntegratorConfig, Reference, Simulation,
-};
+use sixdof::{Aerodynamics, Environment, InertiaTensor, IntegratorConfig, Reference, Simulation};
 use tricyclic::conditions::{self, Airframe, Flight, Launch};
 use tricyclic::quasilinear::StaticMoment;
 use tricyclic::{InitialYaw, Trim};

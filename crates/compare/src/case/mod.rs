@@ -172,7 +172,11 @@ impl ValidCase {
 
     /// The run grid with optional overrides of t_end and dt (named
     /// `--t-end`, `--dt` in errors); the case's own without them.
-    pub fn grid_with(&self, t_end_s: Option<f64>, dt_s: Option<f64>) -> Result<TimeGrid, CaseError> {
+    pub fn grid_with(
+        &self,
+        t_end_s: Option<f64>,
+        dt_s: Option<f64>,
+    ) -> Result<TimeGrid, CaseError> {
         match (t_end_s, dt_s) {
             (None, None) => Ok(self.grid),
             _ => self.case.grid_with(t_end_s, dt_s),
@@ -199,6 +203,16 @@ impl ValidCase {
     /// failed.
     pub fn sixdof_error(&self, e: sixdof::SixdofError) -> CaseError {
         self.case.sixdof_error(e)
+    }
+}
+
+/// A valid case reads as the case it holds (its fields cannot be changed:
+/// [`ValidCase::into_case`] and [`ValidCase::new`] make a changed one).
+impl std::ops::Deref for ValidCase {
+    type Target = Case;
+
+    fn deref(&self) -> &Case {
+        &self.case
     }
 }
 

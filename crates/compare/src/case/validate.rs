@@ -15,9 +15,9 @@
 //! flight's `MachColumn` and `MachRule`), never by reading error text.
 
 use super::{Case, CaseError, DynamicPressureMode, bridge};
-use tricyclic::conditions::Flight;
 use flight::mach::{Coefficient, MachColumn, MachRule, MachTableError};
 use flight::{AlphaRule, Num};
+use tricyclic::conditions::Flight;
 
 /// A number of values for a message: `1 value`, `2 values`.
 fn count(n: f64) -> String {
@@ -330,9 +330,7 @@ impl Case {
             Q::Ix => ("vehicle.ix", ve.ix),
             Q::I => ("vehicle.i", flight.airframe.transverse()),
             Q::MAlpha | Q::CmAlpha => launch(Coefficient::CmAlpha),
-            Q::MQa | Q::CmQPlusAlphadot => {
-                launch(Coefficient::CmQPlusAlphadot)
-            }
+            Q::MQa | Q::CmQPlusAlphadot => launch(Coefficient::CmQPlusAlphadot),
             Q::MPb | Q::CmPbeta => launch(Coefficient::CmPbeta),
             Q::MDelta | Q::CmDelta => launch(Coefficient::CmDelta),
             Q::P => ("flight.spin_rad_s", f.spin_rad_s),
@@ -435,9 +433,7 @@ impl Case {
                 let (field, value) = self.theory_field(quantity);
                 Validator.invalid(field, rule, value)
             }
-            other => CaseError::Theory {
-                reason: other,
-            },
+            other => CaseError::Theory { reason: other },
         }
     }
 }

@@ -74,7 +74,9 @@ pub fn theory(args: &TheoryArgs) -> Result<ExitCode> {
     each_case(&args.common, |path| {
         let common = &args.common;
         let case = ValidCase::load(path)?;
-        let grid = case.grid_with(common.t_end, common.dt).map_err(in_file(path))?;
+        let grid = case
+            .grid_with(common.t_end, common.dt)
+            .map_err(in_file(path))?;
         let (report, xi) = match args.model {
             Model::Vaughn1968 => {
                 let solution = case
@@ -125,7 +127,9 @@ pub fn sixdof(args: &SixdofArgs) -> Result<ExitCode> {
     let common = &args.common;
     each_case(common, |path| {
         let case = ValidCase::load(path)?;
-        let grid = case.grid_with(common.t_end, common.dt).map_err(in_file(path))?;
+        let grid = case
+            .grid_with(common.t_end, common.dt)
+            .map_err(in_file(path))?;
         let run = sixdof_report::run(&case, &grid).map_err(in_file(path))?;
         let report = SixdofReport::new(&case, &run, &grid);
         if let Some(csv) = &common.csv {
@@ -156,7 +160,12 @@ pub struct RunOutcome {
 /// Writes the files of a compared case (of the file `path`) into `dir`
 /// (which exists and is empty): summary.json, history.csv, alpha_beta.svg,
 /// error.svg and error_budget.svg.
-fn write_case_files(cmp: &Comparison<'_>, summary: &CaseSummary, dir: &Path, path: &Path) -> Result<()> {
+fn write_case_files(
+    cmp: &Comparison<'_>,
+    summary: &CaseSummary,
+    dir: &Path,
+    path: &Path,
+) -> Result<()> {
     std::fs::write(
         dir.join("error_budget.svg"),
         plot::comparison::error_budget(summary)?,
@@ -430,7 +439,8 @@ pub fn check(args: &CheckArgs) -> Result<ExitCode> {
             let Some(limits) = case.case().check.clone() else {
                 bail!("{}: no [check] table to check against", path.display());
             };
-            let cmp = Comparison::sixdof(&case, args.method, *case.grid()).map_err(in_file(path))?;
+            let cmp =
+                Comparison::sixdof(&case, args.method, *case.grid()).map_err(in_file(path))?;
             let summary = CaseSummary::new(&cmp, None);
             let mut pass = true;
             for v in verdict::verdicts(&limits, &summary) {
@@ -487,7 +497,12 @@ pub fn arms(args: &ArmsArgs) -> Result<ExitCode> {
         .out
         .clone()
         .unwrap_or_else(|| PathBuf::from(format!("arms_{}_t{}.svg", case.name(), args.at)));
-    let title = format!("{}: arms at t = {} s ({})", case.name(), args.at, args.method);
+    let title = format!(
+        "{}: arms at t = {} s ({})",
+        case.name(),
+        args.at,
+        args.method
+    );
     let svg = plot::diagrams::arms(&title, &solution, args.at, &path).with_context(|| {
         format!(
             "{}: the arm diagram at t = {} s",

@@ -58,8 +58,8 @@ fn data(args: &FitArgs, case: &ValidCase) -> Result<Data> {
             })
         }
         None => {
-            let run = crate::report::sixdof::run(case, case.grid())
-                .map_err(|e| e.in_file(&args.case))?;
+            let run =
+                crate::report::sixdof::run(case, case.grid()).map_err(|e| e.in_file(&args.case))?;
             let obs: Vec<Observation> = sixdof_observations(&run)
                 .into_iter()
                 .filter(|o| {

@@ -69,7 +69,11 @@ pub fn write_rows(rows: impl Iterator<Item = Vec<String>>, out: impl Write) -> s
 /// stale), and an existing file of another header (an older format) is
 /// replaced. A case that failed in this run keeps its earlier row, which
 /// still describes its untouched folder.
-pub fn merged_rows(existing: Option<&str>, dir: &Path, summaries: &[CaseSummary]) -> Vec<Vec<String>> {
+pub fn merged_rows(
+    existing: Option<&str>,
+    dir: &Path,
+    summaries: &[CaseSummary],
+) -> Vec<Vec<String>> {
     let mut fresh: BTreeMap<&str, Vec<String>> = summaries
         .iter()
         .map(|s| (s.case.as_str(), row(s)))

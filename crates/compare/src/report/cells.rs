@@ -38,7 +38,6 @@ pub fn text(x: Option<f64>, f: impl Fn(f64) -> String) -> String {
         .map_or_else(|| "n/a".to_owned(), f)
 }
 
-
 #[cfg(test)]
 mod tests {
     use super::*;

@@ -314,7 +314,10 @@ impl Group {
             },
             Group::Methods => {
                 for m in Method::ALL {
-                    metrics(s.error_by_method.get(&m).and_then(MethodError::metrics), out);
+                    metrics(
+                        s.error_by_method.get(&m).and_then(MethodError::metrics),
+                        out,
+                    );
                 }
             }
             Group::Extended => {
@@ -374,5 +377,4 @@ mod tests {
             assert_eq!(g.names().len(), g.width(), "{g:?}");
         }
     }
-
 }

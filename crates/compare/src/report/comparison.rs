@@ -73,7 +73,11 @@ fn solutions(
 
 /// The budget of `case` on `grid`, each step taken at the grid indices
 /// `index` (every point when `None`).
-fn budget_at(case: &ValidCase, grid: &TimeGrid, index: Option<&[usize]>) -> Vec<(Step, StepHistory)> {
+fn budget_at(
+    case: &ValidCase,
+    grid: &TimeGrid,
+    index: Option<&[usize]>,
+) -> Vec<(Step, StepHistory)> {
     budget::budget(case.theory(), grid, case.segments())
         .into_iter()
         .map(|(step, r)| {
@@ -204,7 +208,13 @@ impl<'a> Comparison<'a> {
         let obs = self.truth.observations();
         let has_trim = self.solution().arms().k3.norm() > 0.0;
         let options = harness_options(self.case, has_trim);
-        match fit_case(self.case, &self.truth.name(), &obs, Model::Extended, options) {
+        match fit_case(
+            self.case,
+            &self.truth.name(),
+            &obs,
+            Model::Extended,
+            options,
+        ) {
             Ok(report) => FitOutcome::Fitted(Box::new(report)),
             Err(e) => FitOutcome::Failed {
                 error: e.to_string(),
@@ -281,10 +291,14 @@ impl<'a> Comparison<'a> {
     pub fn fine_run(&self) -> Result<(TimeGrid, sixdof::Run), CaseError> {
         let grid = &self.grid;
         let n = ((grid.len() - 1) * PLOT_REFINEMENT).clamp(1, PLOT_MAX_POINTS - 1);
-        let fine = TimeGrid::with_len(grid.t0_s(), (grid.t_end_s() - grid.t0_s()) / n as f64, n + 1)
-            .map_err(|source| CaseError::Theory {
-                reason: source.into(),
-            })?;
+        let fine = TimeGrid::with_len(
+            grid.t0_s(),
+            (grid.t_end_s() - grid.t0_s()) / n as f64,
+            n + 1,
+        )
+        .map_err(|source| CaseError::Theory {
+            reason: source.into(),
+        })?;
         let run = super::sixdof::run(self.case, &fine)?;
         Ok((fine, run))
     }

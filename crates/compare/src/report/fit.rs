@@ -36,9 +36,9 @@ use serde::Serialize;
 use std::collections::BTreeMap;
 use std::fmt::Write as _;
 use std::io::Write;
+use tricyclic::budget::Model;
 use tricyclic::fit::{Fit, FitError, FitOptions, Observation, Parameter, Start, fit_from};
 use tricyclic::identify::{Estimate, Scales, identify};
-use tricyclic::budget::Model;
 use tricyclic::{FlightCondition, Roots};
 
 /// Above this size a correlation of two fitted parameters is warned of.
@@ -272,10 +272,7 @@ pub fn fit_case(
     };
     let coefficients = FittedCoefficients {
         cm_alpha: FittedCoefficient::new(id.cm_alpha, d.map(|d| d.m_alpha / qsd)),
-        cm_q_plus_alphadot: FittedCoefficient::new(
-            id.cm_q_plus_alphadot,
-            d.map(|d| d.m_qa / rate),
-        ),
+        cm_q_plus_alphadot: FittedCoefficient::new(id.cm_q_plus_alphadot, d.map(|d| d.m_qa / rate)),
         cm_pbeta: id
             .cm_pbeta
             .and_then(|e| FittedCoefficient::new(e, d.map(|d| d.m_pb / rate))),

@@ -40,7 +40,12 @@ fn header(truth: &Truth) -> Vec<String> {
         .collect();
     h.extend(Method::ALL.map(|m| format!("err_{}_deg", method_stem(m))));
     h.extend(
-        ["alpha_extended_deg", "beta_extended_deg", "err_extended_deg"].map(String::from),
+        [
+            "alpha_extended_deg",
+            "beta_extended_deg",
+            "err_extended_deg",
+        ]
+        .map(String::from),
     );
     h
 }
@@ -77,9 +82,11 @@ pub fn write(cmp: &Comparison<'_>, out: impl Write) -> std::io::Result<()> {
                 row.extend([truth.im.to_degrees(), truth.re.to_degrees(), err]);
             }
         }
-        row.extend(others.iter().map(|xi| {
-            xi.map_or(f64::NAN, |xi| (xi[k] - truth).norm().to_degrees())
-        }));
+        row.extend(
+            others
+                .iter()
+                .map(|xi| xi.map_or(f64::NAN, |xi| (xi[k] - truth).norm().to_degrees())),
+        );
         let ext = extended.map_or(Complex64::new(f64::NAN, f64::NAN), |xi| xi[k]);
         row.extend([
             ext.im.to_degrees(),

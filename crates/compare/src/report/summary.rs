@@ -148,10 +148,10 @@ impl CaseSummary {
             .map(|(m, e)| (m.name(), *m == self.method, e));
         // A reference comparison lists the extended theory as a row; a
         // 6-DOF comparison gives its whole budget below.
-        let extended = self
-            .reference
-            .is_some()
-            .then_some(("extended", false, &self.error_extended));
+        let extended =
+            self.reference
+                .is_some()
+                .then_some(("extended", false, &self.error_extended));
         for (name, chosen, e) in rows.chain(extended) {
             let mark = if chosen { "*" } else { " " };
             match e {

@@ -3,11 +3,12 @@
 //! docs/model.md §19), through the harness's own path
 //! (`compare::report::fit::fit_case`).
 
-use compare::case::{Case, bridge};
-use compare::report::extended::Model;
-use compare::report::fit::{fit_case, sixdof_observations};
+use compare::case::ValidCase;
+use compare::report::fit::fit_case;
+use compare::report::truth::sixdof_observations;
 use std::path::Path;
 use tricyclic::TimeGrid;
+use tricyclic::budget::Model;
 use tricyclic::fit::{FitOptions, FitTerms};
 
 /// The Table I vehicle at 0.5 deg, gravity off, 0-3 s: the fitted roots
@@ -19,10 +20,11 @@ use tricyclic::fit::{FitOptions, FitTerms};
 fn fitting_the_6dof_history_recovers_cm_alpha_and_the_damping() {
     let file = Path::new(env!("CARGO_MANIFEST_DIR"))
         .join("../../cases/vaughn1968_tricyclic_nogravity.toml");
-    let mut case = Case::load(&file).unwrap();
+    let mut case = ValidCase::load(&file).unwrap().into_case();
     case.initial.alpha_deg = 0.5;
+    let case = ValidCase::new(case).unwrap();
     let grid = TimeGrid::new(0.0, 3.0, 0.01).unwrap();
-    let run = bridge::simulation(&case).run(&grid).unwrap();
+    let run = case.simulation().run(&grid).unwrap();
     let obs = sixdof_observations(&run);
     let options = FitOptions {
         terms: FitTerms {

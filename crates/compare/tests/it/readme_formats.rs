@@ -21,9 +21,7 @@
 //! Backticked spans that are not names (with spaces, braces or slashes)
 //! are prose and ignored.
 
-mod common;
-
-use common::{case, run, scratch};
+use crate::common::{case, run, scratch};
 use serde_json::Value;
 use std::collections::BTreeSet;
 use std::path::{Path, PathBuf};

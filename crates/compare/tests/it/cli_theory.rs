@@ -1,9 +1,7 @@
 //! `tricyclic-compare theory` end to end: JSON keys and the report's numbers,
 //! the CSV history, output directories, and errors with non-zero exits.
 
-mod common;
-
-use common::{bin, case, history, run, scratch};
+use crate::common::{bin, case, history, run, scratch};
 use std::path::Path;
 
 fn json(args: &[&str]) -> serde_json::Value {

@@ -4,10 +4,12 @@
 //! from the cubic case's law, flies as the cubic case does in the 6-DOF and
 //! in the quasi-linear theory.
 
-use compare::case::{Case, bridge};
-use compare::report::extended::{Step, budget};
+use compare::case::ValidCase;
+use compare::report::comparison::Comparison;
+use compare::report::summary::CaseSummary;
 use std::path::{Path, PathBuf};
 use tricyclic::TimeGrid;
+use tricyclic::budget::{Step, budget};
 
 fn cases_dir() -> PathBuf {
     Path::new(env!("CARGO_MANIFEST_DIR")).join("../../cases")
@@ -35,7 +37,7 @@ fn with_table(alpha: &str, cm: &str) -> String {
 }
 
 fn parse_err(text: &str) -> String {
-    Case::parse(text, Path::new("cases/x.toml"))
+    ValidCase::parse(text, Path::new("cases/x.toml"))
         .unwrap_err()
         .to_string()
 }
@@ -108,11 +110,11 @@ fn a_table_and_cm_alpha_or_cm_alpha3_is_an_error_naming_both() {
 /// from the cubic case's by its 0.2 % in Cm_alpha.
 #[test]
 fn the_table_case_flies_as_the_cubic_case_it_samples() {
-    let table = Case::load(cases_dir().join("alpha_table_cubic.toml")).unwrap();
-    let cubic = Case::load(cases_dir().join("cubic_static_moment.toml")).unwrap();
+    let table = ValidCase::load(cases_dir().join("alpha_table_cubic.toml")).unwrap();
+    let cubic = ValidCase::load(cases_dir().join("cubic_static_moment.toml")).unwrap();
     let grid = TimeGrid::new(0.0, 1.1, 0.01).unwrap();
-    let a = bridge::simulation(&table).run(&grid).unwrap();
-    let b = bridge::simulation(&cubic).run(&grid).unwrap();
+    let a = table.simulation().run(&grid).unwrap();
+    let b = cubic.simulation().run(&grid).unwrap();
     let scale = b.samples.iter().map(|s| s.xi.norm()).fold(0.0, f64::max);
     let six = a
         .samples
@@ -121,8 +123,8 @@ fn the_table_case_flies_as_the_cubic_case_it_samples() {
         .map(|(x, y)| (x.xi - y.xi).norm())
         .fold(0.0, f64::max)
         / scale;
-    let nonlinear = |case: &Case| {
-        budget(case, &grid)
+    let nonlinear = |case: &ValidCase| {
+        budget(case.theory(), &grid, case.segments())
             .into_iter()
             .find(|(s, _)| *s == Step::Nonlinear)
             .unwrap()
@@ -147,15 +149,16 @@ fn the_table_case_flies_as_the_cubic_case_it_samples() {
 /// of; the bundled one, to 20 deg at 10 deg of motion, is not.
 #[test]
 fn leaving_the_alpha_table_is_a_warning() {
-    use compare::report::comparison::Comparison;
     let path = cases_dir().join("alpha_table_cubic.toml");
-    let case = Case::load(&path).unwrap();
-    let quiet = Comparison::run(&case, &path, tricyclic::Method::Exact, None, None).unwrap();
-    assert!(quiet.summary().warnings.is_empty());
+    let warnings = |case: &ValidCase| {
+        let cmp = Comparison::sixdof(case, tricyclic::Method::Exact, *case.grid()).unwrap();
+        CaseSummary::new(&cmp, None).warnings
+    };
+    let case = ValidCase::load(&path).unwrap();
+    assert!(warnings(&case).is_empty());
     let text = with_table("[0.0, 4.0, 8.0]", "[0.0, -2.1, -4.4]");
-    let short = Case::parse(&text, &path).unwrap();
-    let cmp = Comparison::run(&short, &path, tricyclic::Method::Exact, None, None).unwrap();
-    let w = cmp.summary().warnings;
+    let short = ValidCase::parse(&text, &path).unwrap();
+    let w = warnings(&short);
     assert!(
         w.iter()
             .any(|w| w.contains("beyond the alpha table's last angle 8 deg")),

@@ -1,9 +1,7 @@
 //! `run` and `check` end to end: the files and their columns, and bad input
 //! that fails with one message, a non-zero exit and no partial output.
 
-mod common;
-
-use common::{case, run, scratch};
+use crate::common::{case, run, scratch};
 
 #[test]
 fn run_writes_the_documented_files() {

@@ -3,11 +3,11 @@
 //! bundled case (products of inertia, trims, Mach and alpha tables, the
 //! atmosphere included).
 
-use compare::case::{Case, bridge};
+use compare::case::ValidCase;
 use sixdof::Frame;
 use std::path::Path;
 
-fn cases() -> Vec<(std::path::PathBuf, Case)> {
+fn cases() -> Vec<ValidCase> {
     let dir = Path::new(env!("CARGO_MANIFEST_DIR")).join("../../cases");
     let mut files: Vec<_> = std::fs::read_dir(&dir)
         .unwrap()
@@ -17,10 +17,7 @@ fn cases() -> Vec<(std::path::PathBuf, Case)> {
     files.sort();
     files
         .into_iter()
-        .map(|f| {
-            let c = Case::load(&f).unwrap();
-            (f, c)
-        })
+        .map(|f| ValidCase::load(&f).unwrap())
         .collect()
 }
 
@@ -34,10 +31,10 @@ fn cases() -> Vec<(std::path::PathBuf, Case)> {
 /// converged motion.
 #[test]
 fn non_rolling_frame_matches_the_body_form_on_every_bundled_case() {
-    for (file, case) in cases() {
-        let grid = case.grid_with(&file, None, None).unwrap();
+    for case in cases() {
+        let grid = *case.grid();
         let run = |frame: Frame, tol: Option<f64>| {
-            let mut sim = bridge::simulation(&case);
+            let mut sim = case.simulation().clone();
             sim.integrator.frame = frame;
             if let Some(t) = tol {
                 sim.integrator.rtol = t;

@@ -2,9 +2,7 @@
 //! resuming a killed sweep, shards merging to the unsharded file, failed
 //! points recorded, and bad sweep files refused before any run.
 
-mod common;
-
-use common::{bin, case, run, scratch, sweep};
+use crate::common::{bin, case, run, scratch, sweep};
 use std::path::{Path, PathBuf};
 
 /// Writes a sweep file over the epicyclic Table I case with `axes`.

@@ -2,7 +2,7 @@
 //! aerodynamic forces, constant coefficients; docs/model.md §17) against
 //! the 6-DOF, both built from one case by the bridge.
 
-use compare::case::{Case, bridge};
+use compare::case::{Case, ValidCase};
 use std::path::Path;
 use tricyclic::{Method, Solution, TimeGrid, TurningSolution};
 
@@ -10,20 +10,26 @@ fn bundled(name: &str) -> Case {
     let file = Path::new(env!("CARGO_MANIFEST_DIR"))
         .join("../../cases")
         .join(name);
-    Case::load(&file).expect("the bundled case loads")
+    ValidCase::load(&file)
+        .expect("the bundled case loads")
+        .into_case()
+}
+
+/// The case validated and built.
+fn valid(case: &Case) -> ValidCase {
+    ValidCase::new(case.clone()).expect("a valid case")
 }
 
 /// rel_max of the report's theory and of the extended theory (exact
 /// method) against the 6-DOF on the case's grid.
 fn rel_max(case: &Case) -> (f64, f64) {
+    let case = valid(case);
     let grid = TimeGrid::new(0.0, case.run.t_end_s, case.run.dt_s).unwrap();
-    let run = bridge::simulation(case)
-        .run(&grid)
-        .expect("the run completes");
-    let c = bridge::coefficients(case).unwrap();
-    let ic = bridge::initial_yaw(case);
-    let plain = Solution::new(&c, &ic, Method::Exact).unwrap();
-    let turning = TurningSolution::new(&c, &ic, bridge::path_turn(case), Method::Exact).unwrap();
+    let run = case.simulation().run(&grid).expect("the run completes");
+    let t = case.theory();
+    let (c, ic) = (t.coefficients(), t.initial_yaw());
+    let plain = Solution::new(c, ic, Method::Exact).unwrap();
+    let turning = TurningSolution::new(c, ic, t.path_turn(), Method::Exact).unwrap();
     let (mut e_plain, mut e_turning, mut max_xi) = (0.0_f64, 0.0_f64, 0.0_f64);
     for s in &run.samples {
         e_plain = e_plain.max((plain.xi(s.t_s) - s.xi).norm());
@@ -66,8 +72,8 @@ fn yaw_of_repose_of_the_spin_stabilised_shell() {
     // Its repose arm is sideways for a spinning body, K0 ~ p Ix G/(I N2):
     // with N2 < 0 (statically unstable) and p > 0, beta < 0, the nose to the
     // right of the path, the classical yaw of repose of a right-hand spin.
-    let c = bridge::coefficients(&case).unwrap();
-    let k0 = bridge::path_turn(&case).repose(&c);
+    let t = valid(&case).theory().clone();
+    let k0 = t.path_turn().repose(t.coefficients());
     assert!(k0.re < 0.0 && k0.re.abs() > 10.0 * k0.im.abs(), "K0 = {k0}");
 }
 
@@ -79,8 +85,7 @@ fn normal_force_turns_the_path_as_the_modified_coefficients_say() {
     let mut case = bundled("vaughn1968_tricyclic_nogravity.toml");
     case.vehicle.mass = Some(10.0);
     case.aero.cn_alpha = 10.0;
-    case.validate(Path::new("normal-force")).unwrap();
-    let turn = bridge::path_turn(&case);
+    let turn = valid(&case).theory().path_turn();
     assert!((turn.lift_per_s - 10.0 * 400.35 * 0.442 / (10.0 * 5000.0)).abs() < 1e-15);
     let (plain, extended) = rel_max(&case);
     eprintln!("normal force: vaughn1968 {plain:.5}, extended {extended:.6}");
@@ -98,7 +103,6 @@ fn small_angle_limit_with_gravity_and_forces() {
     case.vehicle.mass = Some(10.0);
     case.aero.cn_alpha = 10.0;
     case.run.t_end_s = 3.0;
-    case.validate(Path::new("small-angle")).unwrap();
     let (plain, extended) = rel_max(&case);
     eprintln!("0.1 deg with gravity and forces: vaughn1968 {plain:.4}, extended {extended:.2e}");
     // Measured 5.9e-5 (the report's theory: 16 %, the repose arm being as
@@ -108,7 +112,8 @@ fn small_angle_limit_with_gravity_and_forces() {
     // At 37.7 rad/s the gyroscopic term dominates N1, so even this
     // fin-stabilised rocket's yaw of repose is mostly sideways: beta > 0
     // (beta = v/V: the nose to the left of the path) for N2 > 0, p > 0.
-    let k0 = bridge::path_turn(&case).repose(&bridge::coefficients(&case).unwrap());
+    let t = valid(&case).theory().clone();
+    let k0 = t.path_turn().repose(t.coefficients());
     assert!(k0.re > 5.0 * k0.im.abs(), "K0 = {k0}");
 }
 
@@ -120,21 +125,22 @@ fn small_angle_limit_with_gravity_and_forces() {
 #[test]
 fn piecewise_theory_follows_coefficients_that_change_along_the_flight() {
     let file = Path::new(env!("CARGO_MANIFEST_DIR")).join("../../sweeps/bases/varying_flight.toml");
-    let mut case = Case::load(&file).unwrap();
+    let mut case = ValidCase::load(&file).unwrap().into_case();
     case.aero.c_axial = 0.5;
     case.flight.flight_path_deg = 45.0;
     case.aero.cl_p = -10.0;
-    case.validate(&file).unwrap();
-    let grid = TimeGrid::new(0.0, case.run.t_end_s, case.run.dt_s).unwrap();
-    let run = bridge::simulation(&case).run(&grid).unwrap();
     let (plain, _) = rel_max(&case);
-    let conditions = bridge::conditions(&case);
+    let case = valid(&case);
+    let grid = TimeGrid::new(0.0, case.run.t_end_s, case.run.dt_s).unwrap();
+    let run = case.simulation().run(&grid).unwrap();
+    let t = case.theory();
+    let conditions = t.along();
     let piecewise = tricyclic::piecewise::solve(
-        &bridge::point_mass(&case),
-        bridge::launch(&case),
+        t.point_mass(),
+        t.launch_state(),
         |s| conditions.at(s),
         |s| conditions.turn(s),
-        &bridge::initial_yaw(&case),
+        t.initial_yaw(),
         Method::Exact,
         &grid,
         4,
@@ -162,9 +168,11 @@ fn piecewise_theory_follows_coefficients_that_change_along_the_flight() {
 
 /// The extended theory (the budget's last step) against the 6-DOF.
 fn extended_rel_max(case: &Case) -> f64 {
+    let case = valid(case);
     let grid = TimeGrid::new(0.0, case.run.t_end_s, case.run.dt_s).unwrap();
-    let run = bridge::simulation(case).run(&grid).unwrap();
-    let xi = compare::report::extended::solve(case, &grid, Method::Exact).unwrap();
+    let run = case.simulation().run(&grid).unwrap();
+    let xi =
+        tricyclic::budget::extended(case.theory(), &grid, Method::Exact, case.segments()).unwrap();
     let (mut e, mut m) = (0.0_f64, 0.0_f64);
     for (x, s) in xi.iter().zip(&run.samples) {
         e = e.max((x - s.xi).norm());
@@ -194,13 +202,12 @@ fn shell_remainder_is_quadratic_in_the_initial_angle() {
 #[test]
 fn small_angle_limit_with_varying_coefficients() {
     let file = Path::new(env!("CARGO_MANIFEST_DIR")).join("../../sweeps/bases/varying_flight.toml");
-    let mut case = Case::load(&file).unwrap();
+    let mut case = ValidCase::load(&file).unwrap().into_case();
     case.initial.alpha_deg = 0.1;
     case.aero.c_axial = 0.3;
     case.aero.cn_alpha = 10.0;
     case.aero.cl_p = -2.0;
     case.flight.gravity = true;
-    case.validate(&file).unwrap();
     let rel = extended_rel_max(&case);
     eprintln!("0.1 deg, varying: extended {rel:.2e}");
     // Measured 6.6e-5; without the rates G' and L' of the path turn in each

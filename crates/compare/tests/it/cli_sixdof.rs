@@ -1,9 +1,7 @@
 //! `tricyclic-compare sixdof` end to end: JSON keys and step statistics, the
 //! CSV history on the run grid, and a failing run's message.
 
-mod common;
-
-use common::{case, history, run, scratch};
+use crate::common::{case, history, run, scratch};
 
 #[test]
 fn sixdof_json_has_the_final_state_and_step_statistics() {

@@ -3,7 +3,7 @@
 //! test that proves the two models use the same signs and read the same
 //! case fields the same way.
 
-use compare::case::{Case, bridge};
+use compare::case::{Case, ValidCase, bridge};
 use num_complex::Complex64;
 use std::path::Path;
 use tricyclic::{Method, Solution, TimeGrid};
@@ -14,12 +14,19 @@ use tricyclic::{Method, Solution, TimeGrid};
 fn table1(delta_deg: f64, cm_pbeta: f64) -> Case {
     let file = Path::new(env!("CARGO_MANIFEST_DIR"))
         .join("../../cases/vaughn1968_tricyclic_nogravity.toml");
-    let mut case = Case::load(&file).expect("the bundled case loads");
+    let mut case = ValidCase::load(&file)
+        .expect("the bundled case loads")
+        .into_case();
     case.initial.alpha_deg = 0.1;
     case.aero.delta_deg = delta_deg;
     case.aero.cm_pbeta = cm_pbeta;
-    case.validate(&file).expect("a valid case");
+    ValidCase::new(case.clone()).expect("a valid case");
     case
+}
+
+/// The case validated and built.
+fn valid(case: &Case) -> ValidCase {
+    ValidCase::new(case.clone()).expect("a valid case")
 }
 
 /// rel_max = max |xi_theory - xi_6| / max |xi_6| over 0 to 3 s, both from
@@ -27,15 +34,16 @@ fn table1(delta_deg: f64, cm_pbeta: f64) -> Case {
 /// of inertia from the theory, to show that it matters.
 fn rel_max(case: &Case, with_tilt: bool) -> f64 {
     let grid = TimeGrid::new(0.0, 3.0, 0.01).unwrap();
-    let run = bridge::simulation(case)
+    let run = valid(case)
+        .simulation()
         .run(&grid)
         .expect("the run completes");
     let coefficients = if with_tilt {
-        bridge::coefficients(case).unwrap()
+        *valid(case).theory().coefficients()
     } else {
         let mut symmetric = case.clone();
         (symmetric.vehicle.ixy, symmetric.vehicle.ixz) = (0.0, 0.0);
-        bridge::coefficients(&symmetric).unwrap()
+        *valid(&symmetric).theory().coefficients()
     };
     let theory = Solution::new(&coefficients, &bridge::initial_yaw(case), Method::Exact).unwrap();
     let (mut max_err, mut max_xi) = (0.0_f64, 0.0_f64);
@@ -66,7 +74,9 @@ fn products_of_inertia_equal_an_equivalent_trim() {
     for (ixy, ixz) in [(0.0, 0.0978), (0.06, -0.04)] {
         let mut case = table1(0.0, 0.0);
         (case.vehicle.ixy, case.vehicle.ixz) = (ixy, ixz);
-        let tilt = bridge::inertia(&case).equivalent_trim_moment(case.flight.spin_rad_s);
+        let tilt = bridge::flight(&case)
+            .airframe
+            .equivalent_trim_moment(case.flight.spin_rad_s);
         assert_ne!(tilt, Complex64::new(0.0, 0.0));
         let rel = rel_max(&case, true);
         let rel_without = rel_max(&case, false);
@@ -89,8 +99,10 @@ fn theory_and_6dof_read_the_same_transverse_inertia() {
     (case.vehicle.iyy, case.vehicle.izz) = (Some(100.0), Some(104.0));
     let tensor = bridge::inertia(&case);
     assert_eq!((tensor.iyy, tensor.izz), (100.0, 104.0));
-    assert_eq!(bridge::transverse_inertia(&case), 102.0);
-    let c = bridge::coefficients(&case).unwrap();
+    assert_eq!(bridge::flight(&case).airframe.transverse(), 102.0);
+    // The theory alone: this tensor breaks the 6-DOF's triangle inequality.
+    let theory = tricyclic::conditions::Conditions::new(bridge::flight(&case)).unwrap();
+    let c = *theory.coefficients();
     assert_eq!(c.derivatives().i, 102.0);
     assert_eq!(c.derivatives().ix, tensor.ixx);
 }

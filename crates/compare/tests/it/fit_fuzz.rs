@@ -43,7 +43,8 @@
 //!
 //! The mutants are fixed by their seeds (`FIT_FUZZ_SEED`, default
 //! 0xF17F022, and the mutant's index); `FIT_FUZZ_CASES` sets how many
-//! (default 600: about 11 s on 2 cores), `FIT_FUZZ_TIMEOUT_S` the timeout
+//! (default 150, about 5 s on 2 cores; with `FUZZ_FULL=1`, as `.ci/run`
+//! sets, 600, about 20 s), `FIT_FUZZ_TIMEOUT_S` the timeout
 //! of one run (default 20; the fits take milliseconds), `FIT_FUZZ_THREADS`
 //! how many mutants run at a time (default 2), and `FIT_FUZZ_ONLY=6,62`
 //! runs only those mutants. All failures are reported together, by class
@@ -51,9 +52,7 @@
 //! command and the head of stderr; each failing mutant is kept in the
 //! scratch directory (`$TMPDIR/compare-fuzz-PID-fit-fuzz/failures/`).
 
-mod common_fuzz;
-
-use common_fuzz::{
+use crate::common_fuzz::{
     Outcome, Rng, case, files_under, head, is_non_finite_token, json_lines_problems,
     output_problems, process_problems, run_limited_in, scratch,
 };
@@ -1148,7 +1147,7 @@ fn env<T: std::str::FromStr>(name: &str) -> Option<T> {
 
 #[test]
 fn mutated_history_csv_files_never_crash_hang_or_print_non_finite_numbers() {
-    let n: usize = env("FIT_FUZZ_CASES").unwrap_or(600);
+    let n = crate::common_fuzz::mutants("FIT_FUZZ_CASES", 150, 600);
     let base_seed: u64 = std::env::var("FIT_FUZZ_SEED")
         .ok()
         .and_then(|s| {

@@ -30,8 +30,9 @@
 //! - write nothing outside its output directory.
 //!
 //! The mutants are fixed by their seeds (`FUZZ_SEED`, default 0x7121C1C,
-//! and the mutant's index); `FUZZ_CASES` sets how many (default 1500: about
-//! 30 s with the test binary on 2 cores; a hang adds up to `FUZZ_TIMEOUT_S`,
+//! and the mutant's index); `FUZZ_CASES` sets how many (default 300, about
+//! 10 s on 2 cores; with `FUZZ_FULL=1`, as `.ci/run` sets, 1500, about 50 s;
+//! a hang adds up to `FUZZ_TIMEOUT_S`,
 //! default 20, so the run stays bounded whatever it finds; 3000 mutants of
 //! each of the seeds 0x3039 and 0x3e7 ran clean too). `FUZZ_ONLY=6,62`
 //! runs only those mutants.
@@ -44,9 +45,7 @@
 //! checks of one fuzzer are kept together, so that a failure report and the
 //! mutation that caused it read side by side.)
 
-mod common_fuzz;
-
-use common_fuzz::{
+use crate::common_fuzz::{
     Outcome, Rng, head, json_lines_problems, output_problems, printed_problems, process_problems,
     repo, run_limited_in,
 };
@@ -974,7 +973,7 @@ fn run_mutant(m: &Mutant, root: &Path, timeout: Duration) -> Vec<Failure> {
             problems.extend(output_problems(&out));
         }
         // Nothing may appear outside the output directory.
-        let stray: Vec<String> = common_fuzz::files_under(&dir)
+        let stray: Vec<String> = crate::common_fuzz::files_under(&dir)
             .into_iter()
             .filter(|p| p != &file && !p.starts_with(&out))
             .map(|p| p.strip_prefix(&dir).unwrap().display().to_string())
@@ -1051,10 +1050,7 @@ fn class_of(f: &Failure) -> String {
 
 #[test]
 fn mutated_case_and_sweep_files_never_crash_hang_or_print_non_finite_numbers() {
-    let n: usize = std::env::var("FUZZ_CASES")
-        .ok()
-        .and_then(|s| s.parse().ok())
-        .unwrap_or(1500);
+    let n = crate::common_fuzz::mutants("FUZZ_CASES", 300, 1500);
     let base_seed: u64 = std::env::var("FUZZ_SEED")
         .ok()
         .and_then(|s| {

@@ -6,9 +6,7 @@
 //! asked for them (panics, memory, hangs, undefined numbers, paths,
 //! messages), each small, read as one list.)
 
-mod common_fuzz;
-
-use common_fuzz::{
+use crate::common_fuzz::{
     Outcome, case, csv_cells, is_non_finite_token, long_digit_run, non_finite_csv, output_problems,
     process_problems, run_limited, scratch,
 };
@@ -504,7 +502,7 @@ fn concurrent_runs_into_one_out_dir_leave_complete_case_folders() {
     for round in 0..40 {
         let out = dir.join(format!("out{round}"));
         let spawn = || {
-            std::process::Command::new(common_fuzz::bin_path())
+            std::process::Command::new(crate::common_fuzz::bin_path())
                 .args(["run", s(&file), "--out", s(&out)])
                 .env("RUST_BACKTRACE", "0")
                 .stdout(std::process::Stdio::null())

@@ -4,9 +4,7 @@
 //! irregular times, bad cells, and the 6-DOF's own history as the reference
 //! (which must give the built-in comparison's numbers).
 
-mod common;
-
-use common::{case, refused, run, scratch, stderr, stdout};
+use crate::common::{case, refused, run, scratch, stderr, stdout};
 use serde_json::Value;
 use std::path::{Path, PathBuf};
 use std::process::Output;
@@ -155,6 +153,7 @@ fn run_with_the_appendix_a_reference_writes_summary_history_and_figure() {
         "error",
         "error_by_method",
         "error_extended",
+        "error_budget",
         "fit",
         "warnings",
     ];

@@ -435,3 +435,17 @@ pub fn printed_problems(o: &Outcome) -> Vec<String> {
     }
     found
 }
+
+/// How many mutants a fuzzer runs: the variable `var` when set; else its
+/// full size `full` when `FUZZ_FULL=1` (as `.ci/run` sets), else `quick`,
+/// a few hundred, so that `cargo test` stays short.
+pub fn mutants(var: &str, quick: usize, full: usize) -> usize {
+    if let Some(n) = std::env::var(var).ok().and_then(|s| s.parse().ok()) {
+        return n;
+    }
+    if std::env::var("FUZZ_FULL").is_ok_and(|v| v == "1") {
+        full
+    } else {
+        quick
+    }
+}

@@ -3,9 +3,7 @@
 //! or merging another sweep's files, duplicate axes, bad values, unsafe names,
 //! absurd thread counts.
 
-mod common;
-
-use common::{bin, case, refused, run, scratch, stderr, sweep};
+use crate::common::{bin, case, refused, run, scratch, stderr, sweep};
 use std::path::{Path, PathBuf};
 
 /// Writes `dir/NAME.toml` over `base` with `body` (axes and more).

@@ -4,9 +4,7 @@
 //! different libm may pass, a changed model or case may not. The README's
 //! results table must be the generated one.
 
-mod common;
-
-use common::{run, scratch};
+use crate::common::{run, scratch};
 use serde_json::Value;
 use std::path::Path;
 
@@ -91,7 +89,7 @@ fn committed_results_match_a_fresh_run_all() {
 
     let table = std::fs::read_to_string(dir.join("summary.md")).unwrap();
     let readme = std::fs::read_to_string(root().join("README.md")).unwrap();
-    let regenerated = compare::report::summary::replace_readme_table(&readme, &table)
+    let regenerated = compare::report::batch::replace_readme_table(&readme, &table)
         .expect("README has the table markers");
     assert!(
         regenerated == readme,

@@ -7,14 +7,14 @@
 //! of `sweeps/small_angle.toml`) and `vaughn1968_epicyclic_nogravity` (no
 //! trim). Every number quoted below was measured in release on this file.
 
-use compare::case::{Case, bridge};
-use compare::report::extended::{self, Step};
+use compare::case::{Case, ValidCase, bridge};
 use compare::report::metrics::ErrorMetrics;
 use compare::sweep::Sweep;
 use num_complex::Complex64;
 use sixdof::AngleLaw;
 use std::path::{Path, PathBuf};
 use tricyclic::TimeGrid;
+use tricyclic::budget::Step;
 
 const TRICYCLIC: &str = "vaughn1968_tricyclic_nogravity.toml";
 const EPICYCLIC: &str = "vaughn1968_epicyclic_nogravity.toml";
@@ -26,7 +26,14 @@ fn workspace(path: &str) -> PathBuf {
 }
 
 fn bundled(name: &str) -> Case {
-    Case::load(workspace("cases").join(name)).expect("the bundled case loads")
+    ValidCase::load(workspace("cases").join(name))
+        .expect("the bundled case loads")
+        .into_case()
+}
+
+/// The case validated and built.
+fn valid(case: &Case) -> ValidCase {
+    ValidCase::new(case.clone()).expect("a valid case")
 }
 
 /// `base` released at `alpha0_deg`, with the cubic term `cm_alpha3` (per
@@ -40,8 +47,7 @@ fn variant(base: &str, alpha0_deg: f64, cm_alpha3: f64, sine: bool) -> Case {
     } else {
         AngleLaw::LinearTotalAngle
     };
-    case.validate(Path::new("quasi-linear variant"))
-        .expect("a valid case");
+    valid(&case);
     case
 }
 
@@ -61,7 +67,8 @@ fn case_grid(case: &Case) -> TimeGrid {
 /// The budget's `varying` (linear extended theory) and `nonlinear`
 /// (quasi-linear) entries on `grid`.
 fn linear_and_quasi_linear(case: &Case, grid: &TimeGrid) -> (Vec<Complex64>, Vec<Complex64>) {
-    let budget = extended::budget(case, grid);
+    let valid = valid(case);
+    let budget = tricyclic::budget::budget(valid.theory(), grid, valid.segments());
     let entry = |step: Step| {
         budget
             .iter()
@@ -101,7 +108,8 @@ struct Errors {
 }
 
 fn errors_on(case: &Case, grid: &TimeGrid) -> Errors {
-    let run = bridge::simulation(case)
+    let run = valid(case)
+        .simulation()
         .run(grid)
         .unwrap_or_else(|e| panic!("{}: the 6-DOF run: {e}", case.name));
     let times: Vec<f64> = run.samples.iter().map(|s| s.t_s).collect();
@@ -416,7 +424,7 @@ fn linear_law_cases_are_unchanged_by_the_nonlinear_step() {
     let (mut linear_cases, mut named, mut others) = (0, 0, 0);
     for file in &files {
         let name = file.file_name().unwrap().to_str().unwrap();
-        let case = Case::load(file).unwrap_or_else(|e| panic!("{name}: {e}"));
+        let case = ValidCase::load(file).unwrap_or_else(|e| panic!("{name}: {e}"));
         let grid = case_grid(&case);
         if bridge::static_moment(&case).is_linear() {
             let (lin, ql) = linear_and_quasi_linear(&case, &grid);

@@ -3,9 +3,7 @@
 //! the JSON keys, custom column names, every bad history's message, the
 //! refused option combinations, `--out` and the `--t-start`/`--t-end` window.
 
-mod common;
-
-use common::{case, refused, run, scratch, stderr};
+use crate::common::{case, refused, run, scratch, stderr};
 use serde_json::Value;
 use std::path::{Path, PathBuf};
 use std::process::Output;

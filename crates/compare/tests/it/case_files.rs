@@ -1,8 +1,7 @@
 //! Case files: the bundled ones load and reproduce the report's inputs; bad
 //! ones fail with one message naming the file, the field and the rule.
 
-use compare::case::{Case, CaseError, Units, bridge};
-use compare::report::theory::solve;
+use compare::case::{CaseError, Units, ValidCase};
 use std::path::{Path, PathBuf};
 
 fn cases_dir() -> PathBuf {
@@ -14,7 +13,7 @@ fn tricyclic_text() -> String {
 }
 
 fn parse_err(text: &str) -> String {
-    Case::parse(text, Path::new("cases/x.toml"))
+    ValidCase::parse(text, Path::new("cases/x.toml"))
         .unwrap_err()
         .to_string()
 }
@@ -40,8 +39,8 @@ fn with(text: &str, key: &str, value: &str) -> String {
 
 #[test]
 fn bundled_cases_hold_the_report_table1_inputs() {
-    let tri = Case::load(cases_dir().join("vaughn1968_tricyclic.toml")).unwrap();
-    let epi = Case::load(cases_dir().join("vaughn1968_epicyclic.toml")).unwrap();
+    let tri = ValidCase::load(cases_dir().join("vaughn1968_tricyclic.toml")).unwrap();
+    let epi = ValidCase::load(cases_dir().join("vaughn1968_epicyclic.toml")).unwrap();
     for c in [&tri, &epi] {
         assert_eq!(c.units, Units::FtSlugS);
         assert_eq!((c.vehicle.ix, c.vehicle.i), (3.37, 101.0));
@@ -67,7 +66,7 @@ fn bundled_cases_hold_the_report_table1_inputs() {
     assert_eq!(tri.aero.delta_deg, 2.0);
     assert_eq!(epi.aero.delta_deg, 0.0);
     assert_ne!(tri.name, epi.name);
-    let grid = tri.grid_with(Path::new("x"), None, None).unwrap();
+    let grid = tri.grid_with(None, None).unwrap();
     assert_eq!(grid.len(), 23);
 }
 
@@ -90,7 +89,7 @@ speed = 800.0
 t_end_s = 1.0
 dt_s = 0.01
 "#;
-    let c = Case::parse(text, Path::new("minimal.toml")).unwrap();
+    let c = ValidCase::parse(text, Path::new("minimal.toml")).unwrap();
     assert_eq!(c.aero.cm_q_plus_alphadot, 0.0);
     assert_eq!(c.aero.delta_deg, 0.0);
     assert_eq!(c.flight.spin_rad_s, 0.0);
@@ -103,8 +102,8 @@ dt_s = 0.01
 
 #[test]
 fn missing_file_names_the_file() {
-    let e = Case::load("cases/does_not_exist.toml").unwrap_err();
-    assert!(matches!(e, CaseError::Read { .. }));
+    let e = ValidCase::load("cases/does_not_exist.toml").unwrap_err();
+    assert!(matches!(e.error, CaseError::Read { .. }));
     assert_eq!(
         e.to_string(),
         "cases/does_not_exist.toml: cannot read the case file: No such file or directory (os error 2)"
@@ -264,18 +263,18 @@ fn invalid_values_name_file_field_and_rule() {
 
 #[test]
 fn grid_overrides_are_named_as_options() {
-    let c = Case::parse(&tricyclic_text(), Path::new("cases/x.toml")).unwrap();
+    let c = ValidCase::parse(&tricyclic_text(), Path::new("cases/x.toml")).unwrap();
     let e = c
-        .grid_with(Path::new("cases/x.toml"), Some(-1.0), None)
-        .unwrap_err();
+        .grid_with(Some(-1.0), None)
+        .unwrap_err()
+        .in_file("cases/x.toml");
     assert_eq!(e.to_string(), "cases/x.toml: --t-end must be > 0, got -1");
     let e = c
-        .grid_with(Path::new("cases/x.toml"), Some(3.0), Some(0.0))
-        .unwrap_err();
+        .grid_with(Some(3.0), Some(0.0))
+        .unwrap_err()
+        .in_file("cases/x.toml");
     assert_eq!(e.to_string(), "cases/x.toml: --dt must be > 0, got 0");
-    let g = c
-        .grid_with(Path::new("cases/x.toml"), Some(3.0), Some(0.01))
-        .unwrap();
+    let g = c.grid_with(Some(3.0), Some(0.01)).unwrap();
     assert_eq!(g.len(), 301);
 }
 
@@ -283,8 +282,9 @@ fn grid_overrides_are_named_as_options() {
 fn a_case_without_solution_names_the_reason() {
     // Statically unstable and too slowly spun for Vaughn's approximations.
     let text = with(&tricyclic_text(), "cm_alpha", "30.0");
-    let c = Case::parse(&text, Path::new("cases/x.toml")).unwrap();
-    let e = solve(&c, Path::new("cases/x.toml"), tricyclic::Method::VaughnFull).unwrap_err();
+    let c = ValidCase::parse(&text, Path::new("cases/x.toml")).unwrap();
+    let reason = c.solve(tricyclic::Method::VaughnFull).unwrap_err();
+    let e = CaseError::Theory { reason }.in_file("cases/x.toml");
     // The reason is in the message itself, stated once, with no separate
     // source to repeat it.
     assert!(std::error::Error::source(&e).is_none());
@@ -295,7 +295,7 @@ fn a_case_without_solution_names_the_reason() {
         ),
         "{chain}"
     );
-    assert!(solve(&c, Path::new("cases/x.toml"), tricyclic::Method::Exact).is_ok());
+    assert!(c.solve(tricyclic::Method::Exact).is_ok());
 }
 
 /// Appends a `[sixdof]` table (or other text) to the tricyclic case.
@@ -305,8 +305,8 @@ fn with_table(extra: &str) -> String {
 
 #[test]
 fn sixdof_table_defaults_reproduce_the_report_run() {
-    let c = Case::parse(&tricyclic_text(), Path::new("cases/x.toml")).unwrap();
-    let sim = bridge::simulation(&c);
+    let c = ValidCase::parse(&tricyclic_text(), Path::new("cases/x.toml")).unwrap();
+    let sim = c.simulation();
     assert_eq!(sim.integrator.method, sixdof::IntegrationMethod::Dop853);
     assert_eq!(sim.aero.angle_law, sixdof::AngleLaw::LinearTotalAngle);
     assert!(matches!(
@@ -330,8 +330,8 @@ fn sixdof_fields_are_read() {
     let text = with_table(
         "[sixdof]\nmethod = \"rk4\"\nrk4_steps_per_output = 32\nangle_law = \"sine\"\nrtol = 1e-9",
     );
-    let c = Case::parse(&text, Path::new("cases/x.toml")).unwrap();
-    let sim = bridge::simulation(&c);
+    let c = ValidCase::parse(&text, Path::new("cases/x.toml")).unwrap();
+    let sim = c.simulation();
     assert_eq!(sim.integrator.method, sixdof::IntegrationMethod::Rk4);
     assert_eq!(sim.integrator.rk4_steps_per_output, 32);
     assert_eq!(sim.integrator.rtol, 1e-9);
@@ -395,17 +395,19 @@ fn sixdof_errors_name_file_field_and_rule() {
 fn atmosphere_mode_gives_the_theory_the_launch_dynamic_pressure() {
     let text = with_table("[sixdof]\ndynamic_pressure = \"atmosphere\"")
         .replace("dynamic_pressure = 400.35", "altitude = 0.0");
-    let c = Case::parse(&text, Path::new("cases/x.toml")).unwrap();
+    let c = ValidCase::parse(&text, Path::new("cases/x.toml")).unwrap();
     // Sea level, 0.0023769 slug/ft^3, at 5000 ft/s.
     assert!(
-        (bridge::launch_dynamic_pressure(&c) / (0.5 * 0.002_376_9 * 5000.0 * 5000.0) - 1.0).abs()
+        (c.theory().flight().launch_dynamic_pressure() / (0.5 * 0.002_376_9 * 5000.0 * 5000.0)
+            - 1.0)
+            .abs()
             < 1e-4
     );
 }
 
 #[test]
 fn unphysical_inertia_tensor_is_named() {
-    let e = Case::parse(
+    let e = ValidCase::parse(
         &with(&tricyclic_text(), "i", "101.0\nixz = 60.0"),
         Path::new("cases/x.toml"),
     )
@@ -481,9 +483,9 @@ fn with_mach_table(columns: &str) -> String {
 #[test]
 fn a_good_mach_table_loads_and_both_models_start_from_its_launch_values() {
     let text = with_mach_table("cm_alpha = [-26.0, -30.0, -34.0]\ncl_p = [-0.1, -0.2, -0.3]");
-    let c = Case::parse(&text, Path::new("cases/x.toml")).unwrap();
+    let c = ValidCase::parse(&text, Path::new("cases/x.toml")).unwrap();
     assert_eq!(c.aero.cm_alpha, None);
-    let m = bridge::launch_mach(&c);
+    let m = c.theory().flight().launch_mach();
     let a = sixdof::atmosphere::speed_of_sound(Units::FtSlugS, 0.0).unwrap();
     assert!(
         (m - 5000.0 / a).abs() < 1e-12 && (m - 4.478).abs() < 1e-3,
@@ -491,28 +493,25 @@ fn a_good_mach_table_loads_and_both_models_start_from_its_launch_values() {
     );
     // Linear between 3 and 4.5: -26 + (-4)(m - 3)/1.5.
     let want = -26.0 - 4.0 * (m - 3.0) / 1.5;
-    let got = bridge::launch_coefficient(&c, sixdof::Coefficient::CmAlpha);
+    let got = c.theory().coefficient(sixdof::Coefficient::CmAlpha);
     assert!((got - want).abs() < 1e-12, "{got} vs {want}");
-    let sim = bridge::simulation(&c);
+    let sim = c.simulation();
     let table = sim.aero.mach_table.as_ref().unwrap();
     assert_eq!(table.mach(), &[3.0, 4.5, 6.0]);
     assert_eq!(sim.aero.cm_alpha, 0.0);
     // The theory sees the table's launch value, as a scalar case would.
     let scalar_text = with(&tricyclic_text(), "cm_alpha", &format!("{want:?}"));
-    let scalar = Case::parse(&scalar_text, Path::new("cases/y.toml")).unwrap();
-    let (t, s) = (
-        bridge::coefficients(&c).unwrap(),
-        bridge::coefficients(&scalar).unwrap(),
-    );
+    let scalar = ValidCase::parse(&scalar_text, Path::new("cases/y.toml")).unwrap();
+    let (t, s) = (c.theory().coefficients(), scalar.theory().coefficients());
     assert!(
         (t.n2() - s.n2()).norm() <= 1e-12 * s.n2().norm(),
         "{t:?} vs {s:?}"
     );
     // In constant q' the 6-DOF reads the table at the launch Mach number
     // throughout: the same run as the scalar case with cl_p at its value.
-    let grid = c.grid_with(Path::new("x"), Some(0.3), None).unwrap();
-    let mut scalar_sim = bridge::simulation(&scalar);
-    scalar_sim.aero.cl_p = bridge::launch_coefficient(&c, sixdof::Coefficient::ClP);
+    let grid = c.grid_with(Some(0.3), None).unwrap();
+    let mut scalar_sim = scalar.simulation().clone();
+    scalar_sim.aero.cl_p = c.theory().coefficient(sixdof::Coefficient::ClP);
     let (a, b) = (sim.run(&grid).unwrap(), scalar_sim.run(&grid).unwrap());
     for (x, y) in a.samples.iter().zip(&b.samples) {
         assert!((x.xi - y.xi).norm() <= 1e-12, "t = {}", x.t_s);
@@ -577,7 +576,7 @@ fn bad_mach_tables_give_one_error_naming_file_field_and_rule() {
     // A scalar at its default alongside a column is no conflict.
     let text = with_mach_table("cm_pbeta = [0.1, 0.2, 0.3]");
     assert!(text.contains("cm_pbeta = 0.0"));
-    Case::parse(&text, Path::new("cases/x.toml")).unwrap();
+    ValidCase::parse(&text, Path::new("cases/x.toml")).unwrap();
 }
 
 #[test]
@@ -595,7 +594,7 @@ fn a_mach_table_refuses_unknown_columns_and_needs_a_launch_altitude_in_the_atmos
     );
     // Without a table the altitude is not used in constant q', as before.
     let text = tricyclic_text().replace("gravity = true", "gravity = true\naltitude = 1e6");
-    Case::parse(&text, Path::new("cases/x.toml")).unwrap();
+    ValidCase::parse(&text, Path::new("cases/x.toml")).unwrap();
 }
 
 #[test]
@@ -609,7 +608,7 @@ fn an_extreme_mach_table_is_refused_by_the_size_of_its_moment() {
     );
     let text = with_mach_table("cm_alpha = [-30.0, -30.0, -30.0]")
         .replace("[3.0, 4.5, 6.0]", "[0.0, 1e-300, 1.7976931348623157e308]");
-    Case::parse(&text, Path::new("cases/x.toml")).unwrap();
+    ValidCase::parse(&text, Path::new("cases/x.toml")).unwrap();
 }
 
 /// Every element of a Mach table set in turn to an extreme value, in both
@@ -666,11 +665,11 @@ fn extreme_mach_table_elements_give_an_error_or_a_run_never_a_panic() {
                     "reference_length = 0.75\nmass = 2.0",
                 );
                 for text in [text.clone(), atmosphere(text)] {
-                    match Case::parse(&text, Path::new("cases/x.toml")) {
+                    match ValidCase::parse(&text, Path::new("cases/x.toml")) {
                         Ok(case) => {
                             loaded += 1;
-                            let _ = bridge::simulation(&case).run(&grid);
-                            let _ = bridge::coefficients(&case);
+                            let _ = case.simulation().run(&grid);
+                            let _ = case.solve(tricyclic::Method::Exact);
                         }
                         Err(e) => {
                             let e = e.to_string();

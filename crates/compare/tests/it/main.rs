@@ -1,0 +1,27 @@
+//! The integration tests of `compare`: one test binary, one module per
+//! subject (the command line, case files, the models' agreement, sweeps, the
+//! fuzzers, the layers), so that they build and link once.
+
+mod alpha_table;
+mod case_files;
+mod cli_run;
+mod cli_sixdof;
+mod cli_sweep;
+mod cli_sweep_checks;
+mod cli_theory;
+mod commands_in_process;
+mod common;
+mod common_fuzz;
+mod extended_theory;
+mod fit;
+mod fit_cli;
+mod fit_fuzz;
+mod fuzz;
+mod layers;
+mod non_rolling;
+mod quasi_linear;
+mod readme_formats;
+mod reference_cli;
+mod reliability;
+mod results_fresh;
+mod small_angle;
