@@ -40,6 +40,33 @@ pub fn write_text(path: &Path, text: &str) -> Result<()> {
         .with_context(|| format!("{}: cannot write", path.display()))
 }
 
+/// Removes `file` if it is there.
+pub fn remove_if_exists(file: &Path) -> Result<()> {
+    match fs::remove_file(file) {
+        Err(e) if e.kind() != std::io::ErrorKind::NotFound => {
+            Err(e).with_context(|| format!("{}: cannot remove", file.display()))
+        }
+        _ => Ok(()),
+    }
+}
+
+/// Writes the figure `make` draws to `file`. A figure that cannot be drawn
+/// (values beyond what an axis can show, nothing defined to draw) is a note
+/// on stderr, not a failure of the command, whose data files are complete;
+/// an earlier figure of that name is removed, so that none is left stale.
+pub fn write_figure(file: &Path, make: impl FnOnce() -> Result<String>) -> Result<()> {
+    match make() {
+        Ok(svg) => write_text(file, &svg),
+        Err(e) => {
+            eprintln!(
+                "tricyclic-compare: note: {}: not drawn: {e:#}",
+                file.display()
+            );
+            remove_if_exists(file).context("the stale figure")
+        }
+    }
+}
+
 /// `dir/.name.PID.N.tmp` for `dir/name`: unique to this process and call.
 fn temporary_name(path: &Path) -> PathBuf {
     static COUNTER: AtomicU64 = AtomicU64::new(0);

@@ -5,7 +5,7 @@
 use super::args::FitArgs;
 use crate::case::ValidCase;
 use crate::case::history::{Columns, History, Window};
-use crate::output::{write_atomic, write_text};
+use crate::output::{write_atomic, write_figure, write_text};
 use crate::plot;
 use crate::report::fit::{FitReport, fit_case};
 use crate::report::truth::sixdof_observations;
@@ -135,25 +135,7 @@ fn write_files(report: &FitReport, obs: &[Observation], dir: &Path) -> Result<()
     write_atomic(&csv, |w| Ok(report.write_csv(obs, w)?))
         .with_context(|| format!("{}: cannot write", csv.display()))?;
     // A fit that cannot be drawn (times or angles beyond what a figure
-    // shows) is a note, not a failure: fit.json and fit.csv are complete;
-    // an earlier fit.svg is removed, so that none is left stale.
-    let svg_file = dir.join("fit.svg");
-    match plot::fit::fit(report, obs) {
-        Ok(svg) => write_text(&svg_file, &svg)?,
-        Err(e) => {
-            eprintln!(
-                "tricyclic-compare: note: {}: not drawn: {e:#}",
-                svg_file.display()
-            );
-            match std::fs::remove_file(&svg_file) {
-                Err(e) if e.kind() != std::io::ErrorKind::NotFound => {
-                    return Err(e).with_context(|| {
-                        format!("{}: cannot remove the stale figure", svg_file.display())
-                    });
-                }
-                _ => {}
-            }
-        }
-    }
+    // shows) is a note, not a failure: fit.json and fit.csv are complete.
+    write_figure(&dir.join("fit.svg"), || plot::fit::fit(report, obs))?;
     Ok(())
 }

@@ -2,7 +2,7 @@
 //! labelled at the cell centres, the 1.5 % contour between the cells on
 //! either side of it, and a colour bar in rel_max values.
 
-use super::plots::{REPORT_AGREEMENT, Table, levels};
+use super::table::{REPORT_AGREEMENT, Table, levels};
 use crate::plot::{checked_log_range, plot_err};
 use crate::plot::{percent, short};
 use anyhow::Result;

@@ -29,16 +29,6 @@ pub struct SweepInfo {
     pub columns: Vec<String>,
 }
 
-/// Removes `file` if it is there.
-pub(crate) fn remove_if_exists(file: &Path) -> Result<()> {
-    match fs::remove_file(file) {
-        Err(e) if e.kind() != std::io::ErrorKind::NotFound => {
-            Err(e).with_context(|| format!("{}: cannot remove", file.display()))
-        }
-        _ => Ok(()),
-    }
-}
-
 /// Reads `dir/sweep.json`.
 pub fn read_info(dir: &Path) -> Result<SweepInfo> {
     let file = dir.join("sweep.json");
@@ -55,16 +45,6 @@ pub(crate) fn write_info(dir: &Path, info: &SweepInfo) -> Result<()> {
     write_atomic(&dir.join("sweep.json"), |w| {
         Ok(w.write_all(json.as_bytes())?)
     })
-}
-
-/// One CSV line (with its newline) of `fields`.
-pub(crate) fn csv_line(fields: &[String]) -> String {
-    let mut w = csv::Writer::from_writer(Vec::new());
-    // Writing to memory cannot fail.
-    w.write_record(fields)
-        .expect("writing a CSV record to memory");
-    String::from_utf8(w.into_inner().expect("flushing to memory"))
-        .expect("CSV of UTF-8 fields is UTF-8")
 }
 
 /// The journal's first line: two fields, where a row has dozens.

@@ -85,6 +85,7 @@ pub mod points;
 mod rows;
 mod runner;
 pub mod spec;
+mod table;
 
 pub use journal::{SweepInfo, merge};
 pub use points::Points;

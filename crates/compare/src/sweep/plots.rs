@@ -28,63 +28,16 @@
 //!
 //! Failed points are left out (gaps in a line, grey cells in a map).
 
+use super::table::{REPORT_AGREEMENT, Table};
+use crate::output::write_figure;
 use crate::plot::{COLORS, checked_log_range, checked_range, legend, plot_err, short};
-use anyhow::{Context, Result, anyhow};
+use crate::report::columns::method_stem;
+use anyhow::{Result, anyhow};
 use plotters::prelude::*;
 use std::collections::BTreeMap;
 use std::path::Path;
 use tricyclic::Method;
 
-/// The report's "approximately 1.5%".
-pub const REPORT_AGREEMENT: f64 = 0.015;
-
-/// `points.csv` as columns of text.
-pub(super) struct Table {
-    pub(super) header: Vec<String>,
-    pub(super) rows: Vec<Vec<String>>,
-}
-
-impl Table {
-    fn read(file: &Path) -> Result<Self> {
-        let mut r = csv::Reader::from_path(file)
-            .with_context(|| format!("{}: cannot read", file.display()))?;
-        let header = r.headers()?.iter().map(str::to_owned).collect();
-        let rows = r
-            .records()
-            .map(|rec| rec.map(|r| r.iter().map(str::to_owned).collect()))
-            .collect::<Result<_, _>>()?;
-        Ok(Self { header, rows })
-    }
-
-    fn col(&self, name: &str) -> Option<usize> {
-        self.header.iter().position(|h| h == name)
-    }
-
-    pub(super) fn num(&self, row: &[String], col: usize) -> Option<f64> {
-        row[col].parse::<f64>().ok().filter(|x| x.is_finite())
-    }
-}
-
-/// Writes the figure `make` draws to `file`. A figure that cannot be drawn
-/// (every point failed, values beyond what an axis can show) is a note on
-/// stderr, not a failure of the sweep, whose points.csv is complete; an
-/// earlier figure of that name is removed, so that none is left stale.
-fn figure(file: &Path, make: impl FnOnce() -> Result<String>) -> Result<()> {
-    match make() {
-        Ok(svg) => crate::output::write_text(file, &svg),
-        Err(e) => {
-            eprintln!(
-                "tricyclic-compare: note: {}: not drawn: {e:#}",
-                file.display()
-            );
-            match std::fs::remove_file(file) {
-                Err(e) if e.kind() != std::io::ErrorKind::NotFound => Err(e)
-                    .with_context(|| format!("{}: cannot remove the stale figure", file.display())),
-                _ => Ok(()),
-            }
-        }
-    }
-}
 
 /// Draws the figures of the sweep in `dir` for `method`; writes nothing when
 /// the axes are neither of the two forms above. The axes are the columns
@@ -116,7 +69,7 @@ pub fn draw(dir: &Path, method: &Method) -> Result<()> {
         .copied()
         .filter(|c| !numeric.contains(c))
         .collect();
-    let m = method.name().replace('-', "_");
+    let m = method_stem(*method);
     match numeric.as_slice() {
         [x] => {
             for (metric, mark) in [
@@ -124,20 +77,20 @@ pub fn draw(dir: &Path, method: &Method) -> Result<()> {
                 ("max_abs_deg", false),
                 ("rms_deg", false),
             ] {
-                let series = one_axis_series(&table, *x, &text, &m, metric)?;
-                figure(&dir.join(format!("{metric}.svg")), || {
+                let series = one_axis_series(&table, *x, &text, m, metric)?;
+                write_figure(&dir.join(format!("{metric}.svg")), || {
                     line_plot(&table.header[*x], metric, &series, mark)
                 })?;
             }
             if let Some(nl) = quasi_linear_column(&table) {
                 let series = quasi_linear_series(&table, *x, &text, nl);
-                figure(&dir.join("rel_max_quasi_linear.svg"), || {
+                write_figure(&dir.join("rel_max_quasi_linear.svg"), || {
                     line_plot(&table.header[*x], "rel_max", &series, true)
                 })?;
             }
             let fitted = fit_series(&table, *x, &text);
             if fitted.iter().any(|(_, p)| p.iter().any(|q| q.1.is_some())) {
-                figure(&dir.join("fit_coefficients.svg"), || {
+                write_figure(&dir.join("fit_coefficients.svg"), || {
                     fit_plot(&table.header[*x], &fitted)
                 })?;
             }
@@ -146,11 +99,11 @@ pub fn draw(dir: &Path, method: &Method) -> Result<()> {
             let col = table
                 .col(&format!("{m}_rel_max"))
                 .ok_or_else(|| anyhow!("no {m}_rel_max column"))?;
-            figure(&dir.join("rel_max_map.svg"), || {
+            write_figure(&dir.join("rel_max_map.svg"), || {
                 super::heat_map::heat_map(&table, *x, *y, col, &method.to_string())
             })?;
             if let Some(col) = quasi_linear_column(&table) {
-                figure(&dir.join("rel_max_map_quasi_linear.svg"), || {
+                write_figure(&dir.join("rel_max_map_quasi_linear.svg"), || {
                     super::heat_map::heat_map(
                         &table,
                         *x,
@@ -180,7 +133,7 @@ pub fn draw(dir: &Path, method: &Method) -> Result<()> {
         if pts.len() >= 2 {
             let mut sorted = pts;
             sorted.sort_by(|a, b| a.0.total_cmp(&b.0));
-            figure(&dir.join("rel_max_vs_coefficient_change.svg"), || {
+            write_figure(&dir.join("rel_max_vs_coefficient_change.svg"), || {
                 scatter_log(
                     "relative coefficient change per nutation period",
                     &format!("{} rel_max", method.name()),
@@ -295,7 +248,7 @@ fn one_axis_series(
     let mut series: Series = Vec::new();
     if text.is_empty() {
         for m in Method::ALL {
-            let name = m.name().replace('-', "_");
+            let name = method_stem(m);
             let col = table
                 .col(&format!("{name}_{metric}"))
                 .ok_or_else(|| anyhow!("no {name}_{metric}"))?;
@@ -509,17 +462,6 @@ fn fit_plot(x_name: &str, series: &Series) -> Result<String> {
     Ok(svg)
 }
 
-/// The distinct values of a numeric column, ascending.
-pub(super) fn levels(table: &Table, col: usize) -> Vec<f64> {
-    let mut v: Vec<f64> = table
-        .rows
-        .iter()
-        .filter_map(|r| table.num(r, col))
-        .collect();
-    v.sort_by(f64::total_cmp);
-    v.dedup();
-    v
-}
 
 #[cfg(test)]
 mod tests {

@@ -3,7 +3,6 @@
 //! (its index, which file, where) while it sorts them into `points.csv`,
 //! and copies each row from its file as it writes.
 
-use super::journal::csv_line;
 use crate::output::write_atomic;
 use anyhow::{Context, Result, bail};
 use std::fs;
@@ -120,6 +119,16 @@ pub(crate) fn write_rows(
         Ok(())
     })?;
     Ok(failed)
+}
+
+/// One CSV line (with its newline) of `fields`.
+pub(crate) fn csv_line(fields: &[String]) -> String {
+    let mut w = csv::Writer::from_writer(Vec::new());
+    // Writing to memory cannot fail.
+    w.write_record(fields)
+        .expect("writing a CSV record to memory");
+    String::from_utf8(w.into_inner().expect("flushing to memory"))
+        .expect("CSV of UTF-8 fields is UTF-8")
 }
 
 #[cfg(test)]

@@ -1,7 +1,8 @@
 //! Running a sweep or one shard of it: the points in parallel, each row
 //! journaled as it finishes, then `points.csv` in point order.
 
-use super::journal::{self, SweepInfo, csv_line};
+use super::journal::{self, SweepInfo};
+use super::rows::csv_line;
 use super::{MAX_THREADS, Sweep};
 use crate::report::cells::{cell, opt_cell};
 use crate::report::columns::Group;
@@ -352,7 +353,7 @@ pub fn run(sweep: &Sweep, options: &RunOptions) -> Result<Outcome> {
     std::fs::create_dir_all(out).with_context(|| format!("{}: cannot create", out.display()))?;
     if !options.resume {
         // An earlier points.csv must not outlive the sweep.json it belonged to.
-        journal::remove_if_exists(&points_path)?;
+        crate::output::remove_if_exists(&points_path)?;
     }
     journal::write_info(out, &info)?;
 
