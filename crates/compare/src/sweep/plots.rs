@@ -38,7 +38,6 @@ use std::collections::BTreeMap;
 use std::path::Path;
 use tricyclic::Method;
 
-
 /// Draws the figures of the sweep in `dir` for `method`; writes nothing when
 /// the axes are neither of the two forms above. The axes are the columns
 /// named by `dir/sweep.json`'s `axes`.
@@ -461,7 +460,6 @@ fn fit_plot(x_name: &str, series: &Series) -> Result<String> {
     }
     Ok(svg)
 }
-
 
 #[cfg(test)]
 mod tests {

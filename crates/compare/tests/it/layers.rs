@@ -1,7 +1,11 @@
-//! The layers of crates/compare depend only downwards (no import cycle):
-//! commands > sweep > plot > report > case, with `output` and `guard`
-//! below them all. Read from the sources, so that a new `use crate::...`
-//! that points upwards fails here.
+//! The module structure, read from the sources so that a new `use` that
+//! breaks it fails here:
+//!
+//! - the layers of crates/compare depend only downwards (no import cycle):
+//!   commands > sweep > plot > report > case, with `output` and `guard`
+//!   below them all;
+//! - in every crate, no two modules of one folder import each other (a
+//!   circle of siblings is one module split in two, or a missing leaf).
 
 use std::path::Path;
 
@@ -103,4 +107,182 @@ fn main_only_parses_and_dispatches() {
         "main.rs has {} lines",
         main.lines().count()
     );
+}
+
+/// A file's code outside comments and outside its `#[cfg(test)]` part.
+fn code(text: &str) -> String {
+    let text = text.find("#[cfg(test)]").map_or(text, |i| &text[..i]);
+    let mut out = String::with_capacity(text.len());
+    let mut rest = text;
+    while let Some(i) = rest.find("/*") {
+        out.push_str(&rest[..i]);
+        rest = rest[i..].find("*/").map_or("", |j| &rest[i + j + 2..]);
+    }
+    out.push_str(rest);
+    out.lines()
+        .map(|l| l.split("//").next().unwrap_or(""))
+        .collect::<Vec<_>>()
+        .join("\n")
+}
+
+/// The modules of the folder `dir`: each `x.rs` (but `mod.rs`, `lib.rs`,
+/// `main.rs`) and each subfolder `x/`, with the files that make it up.
+fn modules(dir: &Path) -> std::collections::BTreeMap<String, Vec<std::path::PathBuf>> {
+    let mut out = std::collections::BTreeMap::new();
+    let mut entries: Vec<_> = std::fs::read_dir(dir)
+        .unwrap()
+        .map(|e| e.unwrap().path())
+        .collect();
+    entries.sort();
+    for p in entries {
+        let name = p.file_name().unwrap().to_string_lossy().into_owned();
+        if p.is_dir() {
+            let mut files = Vec::new();
+            visit(&p, &mut |f| files.push(f.to_owned()));
+            if !files.is_empty() {
+                out.insert(name, files);
+            }
+        } else if let Some(stem) = name.strip_suffix(".rs")
+            && !matches!(stem, "mod" | "lib" | "main")
+        {
+            out.insert(stem.to_owned(), vec![p]);
+        }
+    }
+    out
+}
+
+/// Whether `code` names the word `name` right after `prefix`.
+fn names_after(code: &str, prefix: &str, name: &str) -> bool {
+    code.match_indices(prefix).any(|(i, _)| {
+        let rest = &code[i + prefix.len()..];
+        rest.strip_prefix(name).is_some_and(|after| {
+            !after.starts_with(|c: char| c.is_ascii_alphanumeric() || c == '_')
+        }) && (i == 0 || !code[..i].ends_with(|c: char| c.is_ascii_alphanumeric() || c == '_'))
+    })
+}
+
+/// Whether `code` names `name` inside a group `prefix{...}`.
+fn names_in_group(code: &str, prefix: &str, name: &str) -> bool {
+    code.match_indices(&format!("{prefix}{{")).any(|(i, m)| {
+        let group = &code[i + m.len()..];
+        let group = &group[..group.find('}').unwrap_or(group.len())];
+        group
+            .split(|c: char| !(c.is_ascii_alphanumeric() || c == '_'))
+            .any(|w| w == name)
+    })
+}
+
+/// Every circle of sibling modules in `src` and its folders: two or more
+/// modules of one folder that import each other, outside tests and
+/// comments (`crate::path::module`, `crate::path::{.., module, ..}`, or
+/// `super::module` from a file of the folder itself).
+fn sibling_circles(src: &Path) -> Vec<String> {
+    let mut folders = vec![src.to_owned()];
+    let mut k = 0;
+    while k < folders.len() {
+        let mut subs: Vec<_> = std::fs::read_dir(&folders[k])
+            .unwrap()
+            .map(|e| e.unwrap().path())
+            .filter(|p| p.is_dir())
+            .collect();
+        subs.sort();
+        folders.extend(subs);
+        k += 1;
+    }
+    let mut circles = Vec::new();
+    for dir in folders {
+        let mods = modules(&dir);
+        let rel = dir.strip_prefix(src).unwrap();
+        let prefix = if rel.as_os_str().is_empty() {
+            "crate::".to_owned()
+        } else {
+            let path: Vec<String> = rel
+                .components()
+                .map(|c| c.as_os_str().to_string_lossy().into_owned())
+                .collect();
+            format!("crate::{}::", path.join("::"))
+        };
+        let names: Vec<&String> = mods.keys().collect();
+        let n = names.len();
+        // reach[a][b]: module a imports module b, then its closure.
+        let mut reach = vec![vec![false; n]; n];
+        for (a, files) in mods.values().enumerate() {
+            for f in files {
+                let text = code(&std::fs::read_to_string(f).unwrap());
+                let in_dir = f.parent() == Some(dir.as_path());
+                for (b, name) in names.iter().enumerate() {
+                    if a != b
+                        && (names_after(&text, &prefix, name)
+                            || names_in_group(&text, &prefix, name)
+                            || (in_dir && names_after(&text, "super::", name)))
+                    {
+                        reach[a][b] = true;
+                    }
+                }
+            }
+        }
+        for m in 0..n {
+            for a in 0..n {
+                for b in 0..n {
+                    reach[a][b] |= reach[a][m] && reach[m][b];
+                }
+            }
+        }
+        let mut seen = vec![false; n];
+        for a in 0..n {
+            if seen[a] {
+                continue;
+            }
+            let circle: Vec<&str> = (0..n)
+                .filter(|&b| b == a || (reach[a][b] && reach[b][a]))
+                .map(|b| names[b].as_str())
+                .collect();
+            if circle.len() > 1 {
+                for b in (0..n).filter(|&b| reach[a][b] && reach[b][a]) {
+                    seen[b] = true;
+                }
+                circles.push(format!("{}: {}", dir.display(), circle.join(" <-> ")));
+            }
+        }
+    }
+    circles
+}
+
+#[test]
+fn no_two_modules_of_one_folder_import_each_other() {
+    let crates = Path::new(env!("CARGO_MANIFEST_DIR")).join("..");
+    let mut checked = 0;
+    let mut circles = Vec::new();
+    for name in ["flight", "tricyclic", "sixdof", "compare"] {
+        circles.extend(sibling_circles(&crates.join(name).join("src")));
+        checked += 1;
+    }
+    assert_eq!(checked, 4);
+    assert!(
+        circles.is_empty(),
+        "sibling modules that import each other: {circles:#?}"
+    );
+}
+
+/// The circle finder finds a circle: two modules that name each other.
+#[test]
+fn the_circle_finder_finds_a_circle() {
+    let dir = std::env::temp_dir().join(format!("compare-circles-{}", std::process::id()));
+    let _ = std::fs::remove_dir_all(&dir);
+    std::fs::create_dir_all(dir.join("deep")).unwrap();
+    std::fs::write(dir.join("a.rs"), "use super::b::X;\n").unwrap();
+    std::fs::write(dir.join("b.rs"), "use crate::{a, c};\n// crate::d\n").unwrap();
+    std::fs::write(
+        dir.join("c.rs"),
+        "pub struct C;\n#[cfg(test)]\nuse crate::b;\n",
+    )
+    .unwrap();
+    std::fs::write(dir.join("deep/mod.rs"), "use crate::deep::e::E;\n").unwrap();
+    std::fs::write(dir.join("deep/e.rs"), "use crate::deep::f;\n").unwrap();
+    std::fs::write(dir.join("deep/f.rs"), "use super::e;\n").unwrap();
+    let circles = sibling_circles(&dir);
+    std::fs::remove_dir_all(&dir).unwrap();
+    assert_eq!(circles.len(), 2, "{circles:?}");
+    assert!(circles[0].ends_with(": a <-> b"), "{circles:?}");
+    assert!(circles[1].ends_with("deep: e <-> f"), "{circles:?}");
 }
