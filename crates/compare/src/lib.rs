@@ -13,10 +13,12 @@
 //! | [`guard`] | a panic in one case or point is an error of that unit, not the batch's end |
 //! | [`output`] | writes files atomically (unique temporary name, then rename) |
 
+#![warn(unreachable_pub)]
+
 pub mod case;
 pub mod commands;
-pub mod guard;
-pub mod output;
-pub mod plot;
+pub(crate) mod guard;
+pub(crate) mod output;
+pub(crate) mod plot;
 pub mod report;
 pub mod sweep;

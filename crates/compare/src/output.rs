@@ -16,7 +16,10 @@ use std::sync::atomic::{AtomicU64, Ordering};
 
 /// Writes `path` by calling `write` on a buffered temporary file, then
 /// renaming it to `path`. On error the temporary file is removed.
-pub fn write_atomic(path: &Path, write: impl FnOnce(&mut dyn Write) -> Result<()>) -> Result<()> {
+pub(crate) fn write_atomic(
+    path: &Path,
+    write: impl FnOnce(&mut dyn Write) -> Result<()>,
+) -> Result<()> {
     let tmp = temporary_name(path);
     let result = (|| {
         let file =
@@ -35,13 +38,13 @@ pub fn write_atomic(path: &Path, write: impl FnOnce(&mut dyn Write) -> Result<()
 }
 
 /// Writes `text` to `path` atomically.
-pub fn write_text(path: &Path, text: &str) -> Result<()> {
+pub(crate) fn write_text(path: &Path, text: &str) -> Result<()> {
     write_atomic(path, |w| Ok(w.write_all(text.as_bytes())?))
         .with_context(|| format!("{}: cannot write", path.display()))
 }
 
 /// Removes `file` if it is there.
-pub fn remove_if_exists(file: &Path) -> Result<()> {
+pub(crate) fn remove_if_exists(file: &Path) -> Result<()> {
     match fs::remove_file(file) {
         Err(e) if e.kind() != std::io::ErrorKind::NotFound => {
             Err(e).with_context(|| format!("{}: cannot remove", file.display()))
@@ -54,7 +57,7 @@ pub fn remove_if_exists(file: &Path) -> Result<()> {
 /// (values beyond what an axis can show, nothing defined to draw) is a note
 /// on stderr, not a failure of the command, whose data files are complete;
 /// an earlier figure of that name is removed, so that none is left stale.
-pub fn write_figure(file: &Path, make: impl FnOnce() -> Result<String>) -> Result<()> {
+pub(crate) fn write_figure(file: &Path, make: impl FnOnce() -> Result<String>) -> Result<()> {
     match make() {
         Ok(svg) => write_text(file, &svg),
         Err(e) => {
@@ -163,7 +166,7 @@ fn carry_over(from: &Path, to: &Path) -> Result<()> {
 /// `fill` did not write, then puts it in the earlier one's place. On error
 /// the temporary directory is removed and any earlier `dir` is left as it
 /// was.
-pub fn write_dir_atomic(dir: &Path, fill: impl FnOnce(&Path) -> Result<()>) -> Result<()> {
+pub(crate) fn write_dir_atomic(dir: &Path, fill: impl FnOnce(&Path) -> Result<()>) -> Result<()> {
     if let Some(parent) = dir.parent().filter(|p| !p.as_os_str().is_empty()) {
         fs::create_dir_all(parent)
             .with_context(|| format!("{}: cannot create", parent.display()))?;

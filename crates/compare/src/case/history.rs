@@ -164,7 +164,7 @@ pub struct History {
 /// The columns of the total-angle form xi_6 of a `sixdof --csv` file, which
 /// the built-in comparison uses (docs/model.md §14). Its `alpha_deg`,
 /// `beta_deg` (atan2(w, u), asin(v / V)) differ from them at large angles.
-pub const TOTAL_ANGLE_COLUMNS: [&str; 2] = ["xi_alpha_deg", "xi_beta_deg"];
+pub(crate) const TOTAL_ANGLE_COLUMNS: [&str; 2] = ["xi_alpha_deg", "xi_beta_deg"];
 
 impl History {
     /// Reads the history in `path`.
@@ -326,7 +326,7 @@ impl History {
     /// The times and xi = beta + i alpha (rad) of the points that have both
     /// angles, which an error |xi_theory - xi| needs; an error naming the
     /// file when there is none.
-    pub fn complete_points(&self) -> Result<(Vec<f64>, Vec<Complex64>), HistoryError> {
+    pub(crate) fn complete_points(&self) -> Result<(Vec<f64>, Vec<Complex64>), HistoryError> {
         let (times, xi): (Vec<f64>, Vec<Complex64>) = self
             .observations
             .iter()

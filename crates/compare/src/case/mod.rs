@@ -61,7 +61,7 @@ pub mod schema;
 mod toml_error;
 
 pub(crate) use toml_error::shorten_numbers;
-pub mod validate;
+mod validate;
 
 pub use error::{CaseError, FileError};
 pub use schema::{
@@ -77,7 +77,7 @@ use tricyclic::conditions::Conditions;
 use validate::Validator;
 
 /// Most points a run grid may have: the time grid's own limit.
-pub const MAX_GRID_POINTS: usize = flight::MAX_POINTS;
+pub(crate) const MAX_GRID_POINTS: usize = flight::MAX_POINTS;
 
 /// What validation builds: both models and the case's grid.
 pub(crate) struct Built {
@@ -195,14 +195,8 @@ impl ValidCase {
 
     /// A theory error as a case error: an input rule names its field; any
     /// other (double root, resonance) says the theory has no solution.
-    pub fn theory_error(&self, e: tricyclic::TricyclicError) -> CaseError {
+    pub(crate) fn theory_error(&self, e: tricyclic::TricyclicError) -> CaseError {
         self.case.theory_error(e)
-    }
-
-    /// A 6-DOF error as a case error naming the field, or the run that
-    /// failed.
-    pub fn sixdof_error(&self, e: sixdof::SixdofError) -> CaseError {
-        self.case.sixdof_error(e)
     }
 }
 

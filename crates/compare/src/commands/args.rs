@@ -21,11 +21,11 @@ use tricyclic::Method;
 pub struct Cli {
     #[command(subcommand)]
     /// The command.
-    pub command: Command,
+    pub(crate) command: Command,
 }
 
 #[derive(Debug, Subcommand)]
-pub enum Command {
+pub(crate) enum Command {
     /// Solve case files in closed form: roots, arms, stability, motion class.
     #[command(after_help = THEORY_EXAMPLES)]
     Theory(TheoryArgs),
@@ -71,7 +71,7 @@ Examples:
   tricyclic-compare merge shards/* --out big";
 
 #[derive(Debug, Args)]
-pub struct SweepArgs {
+pub(crate) struct SweepArgs {
     /// The sweep file (TOML).
     #[arg(value_name = "SWEEP.toml")]
     pub sweep: PathBuf,
@@ -94,7 +94,7 @@ pub struct SweepArgs {
 }
 
 #[derive(Debug, Args)]
-pub struct MergeArgs {
+pub(crate) struct MergeArgs {
     /// Shard output directories.
     #[arg(required = true, value_name = "DIR")]
     pub dirs: Vec<PathBuf>,
@@ -124,7 +124,7 @@ Examples:
       --reference cases/reference/vaughn1968_appendix_a_theory.csv --out /tmp/appendix-a";
 
 #[derive(Debug, Args)]
-pub struct RunArgs {
+pub(crate) struct RunArgs {
     /// Case files (TOML).
     #[arg(required = true, value_name = "CASE.toml")]
     pub cases: Vec<PathBuf>,
@@ -150,7 +150,7 @@ pub struct RunArgs {
 }
 
 #[derive(Debug, Args)]
-pub struct RunAllArgs {
+pub(crate) struct RunAllArgs {
     /// Directory of case files; every *.toml in it is run, in name order.
     #[arg(long, default_value = "cases", value_name = "DIR")]
     pub cases: PathBuf,
@@ -165,7 +165,7 @@ pub struct RunAllArgs {
 }
 
 #[derive(Debug, Args)]
-pub struct CheckArgs {
+pub(crate) struct CheckArgs {
     /// Case files (TOML), each with a [check] table.
     #[arg(required = true, value_name = "CASE.toml")]
     pub cases: Vec<PathBuf>,
@@ -208,7 +208,7 @@ Examples:
 
 /// The columns of an angle history CSV.
 #[derive(Debug, Args)]
-pub struct ColumnArgs {
+pub(crate) struct ColumnArgs {
     /// The history's time column (s).
     #[arg(long, default_value = "t_s", value_name = "NAME")]
     pub t_column: String,
@@ -224,7 +224,7 @@ pub struct ColumnArgs {
 
 impl ColumnArgs {
     /// As the history reader takes them.
-    pub fn columns(&self) -> crate::case::history::Columns {
+    pub(crate) fn columns(&self) -> crate::case::history::Columns {
         crate::case::history::Columns {
             t: self.t_column.clone(),
             alpha: self.alpha_column.clone(),
@@ -235,7 +235,7 @@ impl ColumnArgs {
 
 /// An external history to compare the theory with instead of the 6-DOF.
 #[derive(Debug, Args)]
-pub struct ReferenceArgs {
+pub(crate) struct ReferenceArgs {
     /// Compare the theory with this angle history (CSV: t_s, alpha_deg,
     /// beta_deg, as for `fit`) instead of the 6-DOF, on its own times; one
     /// case only.
@@ -247,7 +247,7 @@ pub struct ReferenceArgs {
 }
 
 #[derive(Debug, Args)]
-pub struct FitArgs {
+pub(crate) struct FitArgs {
     /// Case file (TOML): the body, flight condition and starting roots.
     #[arg(value_name = "CASE.toml")]
     pub case: PathBuf,
@@ -294,14 +294,14 @@ pub struct FitArgs {
 }
 
 #[derive(Debug, Args)]
-pub struct PatternsArgs {
+pub(crate) struct PatternsArgs {
     /// Output directory for figure10_zero_roll.svg and figure11_rolling.svg.
     #[arg(long, default_value = "results/patterns", value_name = "DIR")]
     pub out: PathBuf,
 }
 
 #[derive(Debug, Args)]
-pub struct ArmsArgs {
+pub(crate) struct ArmsArgs {
     /// Case file (TOML).
     #[arg(value_name = "CASE.toml")]
     pub case: PathBuf,
@@ -333,7 +333,7 @@ Examples:
 The case-file format is described in README.md.";
 
 #[derive(Debug, Args)]
-pub struct SixdofArgs {
+pub(crate) struct SixdofArgs {
     #[command(flatten)]
     pub common: CaseArgs,
 }
@@ -355,7 +355,7 @@ The case-file format is described in README.md.";
 
 /// What every per-case command takes: the cases, the grid, the output form.
 #[derive(Debug, Args)]
-pub struct CaseArgs {
+pub(crate) struct CaseArgs {
     /// Case files (TOML).
     #[arg(required = true, value_name = "CASE.toml")]
     pub cases: Vec<PathBuf>,
@@ -378,7 +378,7 @@ pub struct CaseArgs {
 }
 
 #[derive(Debug, Args)]
-pub struct TheoryArgs {
+pub(crate) struct TheoryArgs {
     #[command(flatten)]
     pub common: CaseArgs,
 

@@ -70,7 +70,7 @@ fn each_case(args: &CaseArgs, one: impl Fn(&Path) -> Result<String>) -> Result<E
 }
 
 /// `theory`: solves each case, writes its files, prints its report.
-pub fn theory(args: &TheoryArgs) -> Result<ExitCode> {
+pub(super) fn theory(args: &TheoryArgs) -> Result<ExitCode> {
     each_case(&args.common, |path| {
         let common = &args.common;
         let case = ValidCase::load(path)?;
@@ -123,7 +123,7 @@ pub fn theory(args: &TheoryArgs) -> Result<ExitCode> {
 
 /// `sixdof`: runs each case through the 6-DOF, writes its history, prints
 /// its report.
-pub fn sixdof(args: &SixdofArgs) -> Result<ExitCode> {
+pub(super) fn sixdof(args: &SixdofArgs) -> Result<ExitCode> {
     let common = &args.common;
     each_case(common, |path| {
         let case = ValidCase::load(path)?;
@@ -145,17 +145,7 @@ pub fn sixdof(args: &SixdofArgs) -> Result<ExitCode> {
 }
 
 /// A compared case: its summary and its `[check]` rel_max limit, if any.
-pub type Compared = (CaseSummary, Option<f64>);
-
-/// What `run` did: its exit code, and each compared case, in the order
-/// given.
-#[derive(Debug)]
-pub struct RunOutcome {
-    /// 0 when every case was compared, 1 otherwise.
-    pub code: ExitCode,
-    /// The compared cases.
-    pub compared: Vec<Compared>,
-}
+pub(super) type Compared = (CaseSummary, Option<f64>);
 
 /// Writes the files of a compared case (of the file `path`) into `dir`
 /// (which exists and is empty): summary.json, history.csv, alpha_beta.svg,
@@ -215,13 +205,13 @@ fn run_one(
 /// the rows of the cases compared now replace theirs in an existing file,
 /// whose other rows are kept ([`batch::merged_rows`]). A failing case is
 /// reported and the others go on.
-pub fn run(
+pub(super) fn run(
     cases: &[PathBuf],
     out: &Path,
     method: Method,
     t_end: Option<f64>,
     dt: Option<f64>,
-) -> Result<RunOutcome> {
+) -> Result<ExitCode> {
     let compared = compare_all(cases, out, method, t_end, dt)?;
     let summaries: Vec<CaseSummary> = compared.1.iter().map(|(s, _)| s.clone()).collect();
     let csv = out.join("summary.csv");
@@ -235,10 +225,7 @@ pub fn run(
         )?)
     })
     .with_context(|| format!("{}: cannot write", csv.display()))?;
-    Ok(RunOutcome {
-        code: exit_code(compared.0),
-        compared: compared.1,
-    })
+    Ok(exit_code(compared.0))
 }
 
 /// Compares every case into `out`: the number of failures and the
@@ -291,7 +278,7 @@ fn case_files(dir: &Path) -> Result<Vec<PathBuf>> {
 /// these cases (a case that failed keeps its earlier row), the batch table
 /// `summary.md`, the characteristic-motion figures, and optionally the
 /// README's table.
-pub fn run_all(args: &RunAllArgs) -> Result<ExitCode> {
+pub(super) fn run_all(args: &RunAllArgs) -> Result<ExitCode> {
     let out = &args.out;
     let (failures, done) = compare_all(&case_files(&args.cases)?, out, Method::Exact, None, None)?;
     let summaries: Vec<CaseSummary> = done.iter().map(|(s, _)| s.clone()).collect();
@@ -346,7 +333,7 @@ fn reference_case(
 /// `run --reference FILE`: the theory against that history, into
 /// `DIR/<case name>/` (formats in [`crate::report::summary`] and
 /// [`crate::report::history_csv`]).
-pub fn run_reference(args: &RunArgs, file: &Path) -> Result<ExitCode> {
+pub(super) fn run_reference(args: &RunArgs, file: &Path) -> Result<ExitCode> {
     if args.t_end.is_some() || args.dt.is_some() {
         bail!(
             "--t-end and --dt set the 6-DOF's grid: with --reference the history's own times are used"
@@ -428,7 +415,7 @@ fn check_reference(args: &CheckArgs, file: &Path) -> Result<ExitCode> {
 /// `check`: compares each case and checks it against its `[check]` table
 /// (or, with `--reference`, its `[check.reference]` table against that
 /// history).
-pub fn check(args: &CheckArgs) -> Result<ExitCode> {
+pub(super) fn check(args: &CheckArgs) -> Result<ExitCode> {
     if let Some(file) = &args.reference.reference {
         return check_reference(args, file);
     }
@@ -480,7 +467,7 @@ fn first_line(e: &anyhow::Error) -> String {
 }
 
 /// `arms`: the arm diagram of one case at one time.
-pub fn arms(args: &ArmsArgs) -> Result<ExitCode> {
+pub(super) fn arms(args: &ArmsArgs) -> Result<ExitCode> {
     let case = ValidCase::load(&args.case)?;
     let solution = case
         .solve(args.method)

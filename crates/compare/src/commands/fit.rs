@@ -84,7 +84,7 @@ fn data(args: &FitArgs, case: &ValidCase) -> Result<Data> {
 }
 
 /// `fit`: fits, prints the table or JSON, writes `--out`.
-pub fn fit(args: &FitArgs) -> Result<ExitCode> {
+pub(super) fn fit(args: &FitArgs) -> Result<ExitCode> {
     let case = ValidCase::load(&args.case)?;
     if args.fit_spin && args.no_trim {
         bail!("--fit-spin needs the trim arm (p enters only K3 e^{{ipt}}): drop --no-trim");

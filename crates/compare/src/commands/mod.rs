@@ -11,24 +11,24 @@ pub mod args;
 mod cases;
 mod fit;
 
-pub use crate::guard::guarded;
-pub use args::{Cli, Command};
-pub use cases::{arms, check, run, run_all, run_reference, sixdof, theory};
-pub use fit::fit;
+pub use args::Cli;
+use args::Command;
+use cases::{arms, check, run, run_all, run_reference, sixdof, theory};
+use fit::fit;
 
 use crate::{plot, sweep};
 use anyhow::Result;
 use args::{MergeArgs, SweepArgs};
 use std::process::ExitCode;
 
-/// Runs one parsed command.
-pub fn execute(command: Command) -> Result<ExitCode> {
-    match command {
+/// Runs one parsed command line.
+pub fn execute(cli: Cli) -> Result<ExitCode> {
+    match cli.command {
         Command::Theory(a) => theory(&a),
         Command::Sixdof(a) => sixdof(&a),
         Command::Run(a) => match &a.reference.reference {
             Some(file) => run_reference(&a, file),
-            None => run(&a.cases, &a.out, a.method, a.t_end, a.dt).map(|r| r.code),
+            None => run(&a.cases, &a.out, a.method, a.t_end, a.dt),
         },
         Command::RunAll(a) => run_all(&a),
         Command::Check(a) => check(&a),

@@ -13,7 +13,7 @@ use tricyclic::{Method, TimeGrid};
 
 /// alpha (vertical) against beta (horizontal): the theory as markers at the
 /// grid points, the 6-DOF as a line, equal scales, degrees.
-pub fn alpha_beta(cmp: &Comparison<'_>, fine: &(TimeGrid, sixdof::Run)) -> Result<String> {
+pub(crate) fn alpha_beta(cmp: &Comparison<'_>, fine: &(TimeGrid, sixdof::Run)) -> Result<String> {
     let theory: Vec<(f64, f64)> = cmp.chosen().xi.iter().map(|&z| deg(z)).collect();
     let line: Vec<(f64, f64)> = fine.1.samples.iter().map(|s| deg(s.xi)).collect();
     let (xr, yr) = square_window(theory.iter().chain(&line).copied());
@@ -46,7 +46,7 @@ pub fn alpha_beta(cmp: &Comparison<'_>, fine: &(TimeGrid, sixdof::Run)) -> Resul
 
 /// err_deg = |xi_theory - xi_6| against time, one line per method, on the
 /// finer grid of the 6-DOF line.
-pub fn error(cmp: &Comparison<'_>, fine: &(TimeGrid, sixdof::Run)) -> Result<String> {
+pub(crate) fn error(cmp: &Comparison<'_>, fine: &(TimeGrid, sixdof::Run)) -> Result<String> {
     let (grid, run) = fine;
     let mut lines: Vec<(Method, Vec<(f64, f64)>)> = Vec::new();
     for m in Method::ALL {
@@ -94,7 +94,7 @@ pub fn error(cmp: &Comparison<'_>, fine: &(TimeGrid, sixdof::Run)) -> Result<Str
 /// report's theory and of each term added to it, as bars on a logarithmic
 /// scale, with the report's 1.5 % marked. Steps without a defined rel_max
 /// are left out.
-pub fn error_budget(summary: &CaseSummary) -> Result<String> {
+pub(crate) fn error_budget(summary: &CaseSummary) -> Result<String> {
     use super::checked_log_range;
     const REPORT: f64 = 0.015;
     let bars: Vec<(usize, &str, f64)> = summary
@@ -168,7 +168,7 @@ pub fn error_budget(summary: &CaseSummary) -> Result<String> {
 
 /// alpha against beta for a reference comparison: the theory as a line from
 /// t = 0 to the history's last time, the reference as markers.
-pub fn reference_alpha_beta(rc: &Comparison<'_>) -> Result<String> {
+pub(crate) fn reference_alpha_beta(rc: &Comparison<'_>) -> Result<String> {
     let t_last = rc.times.last().copied().unwrap_or(0.0);
     let n = 2000;
     let sol = rc.solution();

@@ -9,7 +9,7 @@ use tricyclic::Solution;
 
 /// A family of alpha-beta curves in one square panel each, laid out in a row:
 /// the report's Figures 10 and 11.
-pub fn families(title: &str, panels: &[(String, Vec<Complex64>)]) -> Result<String> {
+pub(crate) fn families(title: &str, panels: &[(String, Vec<Complex64>)]) -> Result<String> {
     let mut svg = String::new();
     {
         let width = 320 * panels.len().max(1) as u32;
@@ -50,7 +50,12 @@ pub fn families(title: &str, panels: &[(String, Vec<Complex64>)]) -> Result<Stri
 
 /// The arm diagram (Figure 9): K1 e^{m1 t}, K2 e^{m2 t}, K3 e^{ipt} head to
 /// tail from the origin to xi(t), over the path of xi up to t.
-pub fn arms(title: &str, solution: &Solution, t_s: f64, path: &[Complex64]) -> Result<String> {
+pub(crate) fn arms(
+    title: &str,
+    solution: &Solution,
+    t_s: f64,
+    path: &[Complex64],
+) -> Result<String> {
     let vectors = solution.arm_vectors(t_s);
     let tips = [
         Complex64::new(0.0, 0.0),

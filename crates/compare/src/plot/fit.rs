@@ -12,7 +12,7 @@ use tricyclic::fit::Observation;
 const LINE_POINTS: usize = 2000;
 
 /// fit.svg for the history `obs` and its fit.
-pub fn fit(report: &FitReport, obs: &[Observation]) -> Result<String> {
+pub(crate) fn fit(report: &FitReport, obs: &[Observation]) -> Result<String> {
     let (t0, t1) = (report.t_start_s, report.t_end_s);
     let line: Vec<(f64, f64)> = (0..=LINE_POINTS)
         .map(|k| {

@@ -14,10 +14,10 @@
 //! for its magnitude, is an error ("nothing meaningful to draw") instead of
 //! a hang in the plotting library's tick computation.
 
-pub mod comparison;
-pub mod diagrams;
-pub mod fit;
-pub mod patterns;
+pub(crate) mod comparison;
+pub(crate) mod diagrams;
+pub(crate) mod fit;
+pub(crate) mod patterns;
 
 use anyhow::{Result, anyhow, bail};
 use num_complex::Complex64;
@@ -56,12 +56,12 @@ pub(crate) fn legend<'a, 's: 'a, CT: plotters::coord::CoordTranslate>(
 
 /// The largest coordinate a figure draws (in its units, degrees or seconds):
 /// beyond it a motion has grown without bound and a figure shows nothing.
-pub const MAX_COORDINATE: f64 = 1e12;
+pub(crate) const MAX_COORDINATE: f64 = 1e12;
 
 /// `lo..hi` if it can be drawn: finite, within [`MAX_COORDINATE`], and wide
 /// enough against its magnitude for distinct tick marks (a narrower range is
 /// widened about its centre to a relative 1e-9).
-pub fn checked_range(lo: f64, hi: f64) -> Result<Range<f64>> {
+pub(crate) fn checked_range(lo: f64, hi: f64) -> Result<Range<f64>> {
     if !(lo.is_finite() && hi.is_finite()) {
         bail!("nothing meaningful to draw: an axis range is not finite ({lo} to {hi})");
     }
@@ -83,7 +83,7 @@ pub fn checked_range(lo: f64, hi: f64) -> Result<Range<f64>> {
 /// `lo..hi` for a logarithmic axis, if it can be drawn: finite, positive,
 /// within 1e-300 to 1e300, and at least a factor 1.01 wide (a narrower
 /// range is widened about its geometric centre).
-pub fn checked_log_range(lo: f64, hi: f64) -> Result<Range<f64>> {
+pub(crate) fn checked_log_range(lo: f64, hi: f64) -> Result<Range<f64>> {
     if !(lo.is_finite() && hi.is_finite() && lo > 0.0 && hi > 0.0) {
         bail!(
             "nothing meaningful to draw: a logarithmic axis needs finite values > 0, got {lo:e} to {hi:e}"
@@ -201,7 +201,7 @@ pub(crate) fn square_window(points: impl Iterator<Item = (f64, f64)>) -> (Range<
 
 /// A tick label of at most four significant digits, without trailing zeros:
 /// `200`, `0.015`, `1.235e5`, `2.5e-5`.
-pub fn short(v: &f64) -> String {
+pub(crate) fn short(v: &f64) -> String {
     if *v == 0.0 || !v.is_finite() {
         return if *v == 0.0 {
             "0".to_owned()
@@ -230,7 +230,7 @@ pub fn short(v: &f64) -> String {
 }
 
 /// A rel_max as a percentage of at most four significant digits: `1.5%`.
-pub fn percent(v: &f64) -> String {
+pub(crate) fn percent(v: &f64) -> String {
     format!("{}%", short(&(v * 100.0)))
 }
 

@@ -41,7 +41,7 @@ fn path(sol: &Solution, t_end: f64, n: usize) -> Vec<Complex64> {
 }
 
 /// Figure 10's panels: (label, xi over one period).
-pub fn figure10() -> Result<Vec<(String, Vec<Complex64>)>> {
+pub(crate) fn figure10() -> Result<Vec<(String, Vec<Complex64>)>> {
     let w = 2.0 * std::f64::consts::PI;
     let c = undamped(-w * w, 0.5, 0.0)?;
     let mut panels = Vec::new();
@@ -59,7 +59,7 @@ pub fn figure10() -> Result<Vec<(String, Vec<Complex64>)>> {
 }
 
 /// Figure 11's panels: (label, xi over 3 s).
-pub fn figure11() -> Result<Vec<(String, Vec<Complex64>)>> {
+pub(crate) fn figure11() -> Result<Vec<(String, Vec<Complex64>)>> {
     let c = undamped(-35.684, 0.5, 2.0)?;
     let roots = tricyclic::Roots::exact(&c);
     let (w1, w2) = (roots.m1.im, roots.m2.im);
@@ -83,7 +83,7 @@ pub fn figure11() -> Result<Vec<(String, Vec<Complex64>)>> {
 }
 
 /// Writes `figure10_zero_roll.svg` and `figure11_rolling.svg` into `dir`.
-pub fn draw(dir: &Path) -> Result<()> {
+pub(crate) fn draw(dir: &Path) -> Result<()> {
     std::fs::create_dir_all(dir).with_context(|| format!("{}: cannot create", dir.display()))?;
     let figures = [
         (

@@ -10,7 +10,7 @@ use serde::Serialize;
 use tricyclic::budget::Step;
 
 /// One step's xi at the compared times, or why it has none.
-pub type StepHistory = Result<Vec<Complex64>, String>;
+pub(crate) type StepHistory = Result<Vec<Complex64>, String>;
 
 /// One step's error against the truth, as `summary.json` writes it.
 #[derive(Debug, Clone, PartialEq, Serialize)]

@@ -9,14 +9,14 @@
 
 /// A number if it is finite: what a history CSV serializes (an undefined
 /// number, `None`, is an empty field).
-pub fn defined(x: f64) -> Option<f64> {
+pub(crate) fn defined(x: f64) -> Option<f64> {
     x.is_finite().then_some(x)
 }
 
 /// A number as a CSV cell: its shortest round-trip decimal form, in
 /// exponent form only when it would otherwise take more than about 40
 /// digits (|x| < 1e-20 or >= 1e21), or empty when it is not finite.
-pub fn cell(x: f64) -> String {
+pub(crate) fn cell(x: f64) -> String {
     let a = x.abs();
     if !x.is_finite() {
         String::new()
@@ -28,12 +28,12 @@ pub fn cell(x: f64) -> String {
 }
 
 /// An optional number as a CSV cell (empty for `None` or non-finite).
-pub fn opt_cell(x: Option<f64>) -> String {
+pub(crate) fn opt_cell(x: Option<f64>) -> String {
     x.map_or(String::new(), cell)
 }
 
 /// A number in a table, formatted by `f`, or `n/a` when undefined.
-pub fn text(x: Option<f64>, f: impl Fn(f64) -> String) -> String {
+pub(crate) fn text(x: Option<f64>, f: impl Fn(f64) -> String) -> String {
     x.filter(|v| v.is_finite())
         .map_or_else(|| "n/a".to_owned(), f)
 }

@@ -16,7 +16,7 @@ use crate::case::{CheckSection, Limits, ReferenceLimits};
 
 /// One line of a check's outcome.
 #[derive(Debug, Clone, PartialEq)]
-pub struct Verdict {
+pub(crate) struct Verdict {
     /// Whether the limit holds.
     pub pass: bool,
     /// `PASS case method metric value <= limit` or `FAIL ...`.
@@ -24,7 +24,7 @@ pub struct Verdict {
 }
 
 /// Checks a comparison's summary against the limits of `check`.
-pub fn verdicts(check: &CheckSection, summary: &CaseSummary) -> Vec<Verdict> {
+pub(crate) fn verdicts(check: &CheckSection, summary: &CaseSummary) -> Vec<Verdict> {
     let mut out = Vec::new();
     if let Some(max_rel) = check.max_rel_extended {
         let limits = Limits {
@@ -98,7 +98,7 @@ fn judge(
 /// Checks a reference comparison against `[check.reference]`: each given
 /// limit on the method's error against the history (a rel_max that is
 /// undefined fails its limit).
-pub fn reference_verdicts(limits: &ReferenceLimits, summary: &CaseSummary) -> Vec<Verdict> {
+pub(crate) fn reference_verdicts(limits: &ReferenceLimits, summary: &CaseSummary) -> Vec<Verdict> {
     let name = &summary.case;
     let label = format!(
         "{} against {}",

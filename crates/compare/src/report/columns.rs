@@ -13,7 +13,7 @@ use tricyclic::budget::Step;
 
 /// One error metric of a method ([`ErrorMetrics`]), in column order.
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
-pub enum Metric {
+pub(crate) enum Metric {
     /// `rel_max`.
     RelMax,
     /// `max_abs_deg`.
@@ -30,7 +30,7 @@ pub enum Metric {
 
 impl Metric {
     /// Every metric, in column order.
-    pub const ALL: [Metric; 6] = [
+    pub(crate) const ALL: [Metric; 6] = [
         Metric::RelMax,
         Metric::MaxAbsDeg,
         Metric::RmsDeg,
@@ -40,7 +40,7 @@ impl Metric {
     ];
 
     /// The column suffix.
-    pub fn name(self) -> &'static str {
+    pub(crate) fn name(self) -> &'static str {
         match self {
             Metric::RelMax => "rel_max",
             Metric::MaxAbsDeg => "max_abs_deg",
@@ -52,7 +52,7 @@ impl Metric {
     }
 
     /// Its value in `e` (`None` where undefined).
-    pub fn value(self, e: &ErrorMetrics) -> Option<f64> {
+    pub(crate) fn value(self, e: &ErrorMetrics) -> Option<f64> {
         match self {
             Metric::RelMax => e.rel_max,
             Metric::MaxAbsDeg => Some(e.max_abs_deg),
@@ -66,7 +66,7 @@ impl Metric {
 
 /// A method's name in column names: its name with `-` written `_`
 /// (`vaughn_full`).
-pub fn method_stem(m: Method) -> &'static str {
+pub(crate) fn method_stem(m: Method) -> &'static str {
     match m {
         Method::Exact => "exact",
         Method::VaughnFull => "vaughn_full",
@@ -76,13 +76,13 @@ pub fn method_stem(m: Method) -> &'static str {
 }
 
 /// The column of metric `x` of method `m`: `M_x`, M its [`method_stem`].
-pub fn method_column(m: Method, x: Metric) -> String {
+pub(crate) fn method_column(m: Method, x: Metric) -> String {
     format!("{}_{}", method_stem(m), x.name())
 }
 
 /// One validity indicator of the theory (docs/model.md §6), in column order.
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
-pub enum Indicator {
+pub(crate) enum Indicator {
     /// `s_g`: the gyroscopic stability factor S (102).
     SG,
     /// `tau` (103).
@@ -103,7 +103,7 @@ pub enum Indicator {
 
 impl Indicator {
     /// Every indicator, in column order.
-    pub const ALL: [Indicator; 8] = [
+    pub(crate) const ALL: [Indicator; 8] = [
         Indicator::SG,
         Indicator::Tau,
         Indicator::SD,
@@ -115,7 +115,7 @@ impl Indicator {
     ];
 
     /// The column name.
-    pub fn name(self) -> &'static str {
+    pub(crate) fn name(self) -> &'static str {
         match self {
             Indicator::SG => "s_g",
             Indicator::Tau => "tau",
@@ -129,7 +129,7 @@ impl Indicator {
     }
 
     /// Its value for a compared case (`None` where undefined).
-    pub fn value(self, s: &CaseSummary) -> Option<f64> {
+    pub(crate) fn value(self, s: &CaseSummary) -> Option<f64> {
         let st = &s.theory.stability;
         let v = &st.validity;
         let x = match self {
@@ -148,7 +148,7 @@ impl Indicator {
 
 /// The 6-DOF's step statistics, in column order.
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
-pub enum StepColumn {
+pub(crate) enum StepColumn {
     /// `rhs_evals`.
     RhsEvals,
     /// `accepted_steps`.
@@ -159,14 +159,14 @@ pub enum StepColumn {
 
 impl StepColumn {
     /// Every statistic, in column order.
-    pub const ALL: [StepColumn; 3] = [
+    pub(crate) const ALL: [StepColumn; 3] = [
         StepColumn::RhsEvals,
         StepColumn::AcceptedSteps,
         StepColumn::RejectedSteps,
     ];
 
     /// The column name.
-    pub fn name(self) -> &'static str {
+    pub(crate) fn name(self) -> &'static str {
         match self {
             StepColumn::RhsEvals => "rhs_evals",
             StepColumn::AcceptedSteps => "accepted_steps",
@@ -175,7 +175,7 @@ impl StepColumn {
     }
 
     /// Its value.
-    pub fn value(self, s: &StepStats) -> u64 {
+    pub(crate) fn value(self, s: &StepStats) -> u64 {
         match self {
             StepColumn::RhsEvals => s.rhs_evals,
             StepColumn::AcceptedSteps => s.accepted_steps,
@@ -187,7 +187,7 @@ impl StepColumn {
 /// A coefficient of the fit of the 6-DOF's history (docs/model.md §19), in
 /// column order: each value, then its relative difference from the case's.
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
-pub enum FitColumn {
+pub(crate) enum FitColumn {
     /// `fit_cm_alpha`.
     CmAlpha,
     /// `fit_cm_alpha_rel`: fitted / case - 1.
@@ -206,7 +206,7 @@ pub enum FitColumn {
 
 impl FitColumn {
     /// Every column, in order.
-    pub const ALL: [FitColumn; 7] = [
+    pub(crate) const ALL: [FitColumn; 7] = [
         FitColumn::CmAlpha,
         FitColumn::CmAlphaRel,
         FitColumn::CmQPlusAlphadot,
@@ -217,7 +217,7 @@ impl FitColumn {
     ];
 
     /// The column name.
-    pub fn name(self) -> &'static str {
+    pub(crate) fn name(self) -> &'static str {
         match self {
             FitColumn::CmAlpha => "fit_cm_alpha",
             FitColumn::CmAlphaRel => "fit_cm_alpha_rel",
@@ -230,7 +230,7 @@ impl FitColumn {
     }
 
     /// Its value in a fit report (`None` where undefined).
-    pub fn value(self, f: &FitReport) -> Option<f64> {
+    pub(crate) fn value(self, f: &FitReport) -> Option<f64> {
         let c = &f.coefficients;
         match self {
             FitColumn::CmAlpha => c.cm_alpha.map(|v| v.value),
@@ -248,7 +248,7 @@ impl FitColumn {
 
 /// A group of columns (module docs).
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
-pub enum Group {
+pub(crate) enum Group {
     /// The validity indicators, [`Indicator::ALL`].
     Indicators,
     /// The 6-DOF's step statistics, [`StepColumn::ALL`].
@@ -267,7 +267,7 @@ pub enum Group {
 
 impl Group {
     /// The column names.
-    pub fn names(self) -> Vec<String> {
+    pub(crate) fn names(self) -> Vec<String> {
         match self {
             Group::Indicators => Indicator::ALL.map(|i| i.name().to_owned()).to_vec(),
             Group::Steps => StepColumn::ALL.map(|c| c.name().to_owned()).to_vec(),
@@ -289,7 +289,7 @@ impl Group {
     }
 
     /// How many columns.
-    pub fn width(self) -> usize {
+    pub(crate) fn width(self) -> usize {
         match self {
             Group::Indicators => Indicator::ALL.len(),
             Group::Steps => StepColumn::ALL.len(),
@@ -301,7 +301,7 @@ impl Group {
 
     /// The cells of a compared case, appended to `out` (empty where
     /// undefined).
-    pub fn fields(self, s: &CaseSummary, out: &mut Vec<String>) {
+    pub(crate) fn fields(self, s: &CaseSummary, out: &mut Vec<String>) {
         let metrics = |e: Option<&ErrorMetrics>, out: &mut Vec<String>| match e {
             Some(e) => out.extend(Metric::ALL.iter().map(|x| opt_cell(x.value(e)))),
             None => out.extend(std::iter::repeat_n(String::new(), Metric::ALL.len())),

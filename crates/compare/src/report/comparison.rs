@@ -191,13 +191,13 @@ impl<'a> Comparison<'a> {
     }
 
     /// Every budget step's error against the truth, with its metrics.
-    pub fn budget_entries(&self) -> Vec<(BudgetEntry, Option<ErrorMetrics>)> {
+    pub(crate) fn budget_entries(&self) -> Vec<(BudgetEntry, Option<ErrorMetrics>)> {
         entries(&self.budget, &self.times, &self.truth_xi)
     }
 
     /// The extended theory's xi at the times (the budget's last step), if
     /// it has a solution.
-    pub fn extended_xi(&self) -> Option<&[Complex64]> {
+    pub(crate) fn extended_xi(&self) -> Option<&[Complex64]> {
         // The budget has every step.
         self.budget[self.budget.len() - 1].1.as_deref().ok()
     }
@@ -225,7 +225,7 @@ impl<'a> Comparison<'a> {
     /// The Mach numbers the 6-DOF flew (with a Mach table): V/a(h) at each
     /// grid point in the atmosphere, the fixed launch Mach number with
     /// constant q' (`flight::air`'s rule).
-    pub fn mach_range_flown(&self) -> Option<[f64; 2]> {
+    pub(crate) fn mach_range_flown(&self) -> Option<[f64; 2]> {
         let theory = self.case.theory();
         theory.aero().mach_table.as_ref()?;
         let run = self.truth.run()?;
@@ -288,7 +288,7 @@ impl<'a> Comparison<'a> {
     /// The 6-DOF on a grid ten times finer than the comparison's (at most
     /// 20,000 points), for the figures' smooth lines (docs/model.md §16):
     /// run once, where the figures are drawn.
-    pub fn fine_run(&self) -> Result<(TimeGrid, sixdof::Run), CaseError> {
+    pub(crate) fn fine_run(&self) -> Result<(TimeGrid, sixdof::Run), CaseError> {
         let grid = &self.grid;
         let n = ((grid.len() - 1) * PLOT_REFINEMENT).clamp(1, PLOT_MAX_POINTS - 1);
         let fine = TimeGrid::with_len(

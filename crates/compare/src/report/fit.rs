@@ -42,7 +42,7 @@ use tricyclic::identify::{Estimate, Scales, identify};
 use tricyclic::{FlightCondition, Roots};
 
 /// Above this size a correlation of two fitted parameters is warned of.
-pub const CORRELATION_WARNING: f64 = 0.99;
+pub(crate) const CORRELATION_WARNING: f64 = 0.99;
 
 /// One mode's fitted root.
 #[derive(Debug, Clone, Copy, PartialEq, Serialize)]
@@ -525,7 +525,7 @@ impl FitReport {
     }
 
     /// Writes `fit.csv` for the history `obs` (module docs).
-    pub fn write_csv(&self, obs: &[Observation], out: impl Write) -> std::io::Result<()> {
+    pub(crate) fn write_csv(&self, obs: &[Observation], out: impl Write) -> std::io::Result<()> {
         let mut w = csv::Writer::from_writer(out);
         w.write_record([
             "t_s",
@@ -559,7 +559,7 @@ impl FitReport {
 /// trim arm when the case has a trim and a spin (with p = 0 it would be
 /// the constant arm), the repose arm when gravity turns the path; the spin
 /// held.
-pub fn harness_options(case: &ValidCase, has_trim: bool) -> FitOptions {
+pub(crate) fn harness_options(case: &ValidCase, has_trim: bool) -> FitOptions {
     let t = case.theory();
     FitOptions {
         terms: tricyclic::fit::FitTerms {

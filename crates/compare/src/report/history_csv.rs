@@ -51,7 +51,7 @@ fn header(truth: &Truth) -> Vec<String> {
 }
 
 /// Writes `history.csv` of `cmp` (module docs).
-pub fn write(cmp: &Comparison<'_>, out: impl Write) -> std::io::Result<()> {
+pub(crate) fn write(cmp: &Comparison<'_>, out: impl Write) -> std::io::Result<()> {
     let mut w = csv::Writer::from_writer(out);
     w.write_record(header(&cmp.truth))?;
     let chosen = &cmp.chosen().xi;

@@ -20,7 +20,7 @@ use serde::{Deserialize, Serialize};
 /// 6-DOF released at rest carries attitude rounding of order 1e-16 rad.
 /// When max |xi_6| stays at or below it, rel_max is undefined (a ratio of
 /// two rounding errors), and only the absolute error means something.
-pub const XI_ROUNDING_RAD: f64 = 1e-12;
+pub(crate) const XI_ROUNDING_RAD: f64 = 1e-12;
 
 /// The error of one theory method against the 6-DOF.
 #[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]

@@ -20,14 +20,14 @@
 
 pub mod batch;
 pub mod budget;
-pub mod cells;
-pub mod check;
-pub mod columns;
+pub(crate) mod cells;
+pub(crate) mod check;
+pub(crate) mod columns;
 pub mod comparison;
 pub mod fit;
-pub mod history_csv;
+pub(crate) mod history_csv;
 pub mod metrics;
-pub mod sixdof;
+pub(crate) mod sixdof;
 pub mod summary;
 pub mod theory;
 pub mod truth;

@@ -31,7 +31,7 @@ use tricyclic::TimeGrid;
 
 /// The state at one grid point, in degrees and the case's units.
 #[derive(Debug, Clone, Copy, PartialEq, Serialize)]
-pub struct PointReport {
+pub(crate) struct PointReport {
     /// t (s).
     pub t_s: f64,
     /// alpha, non-rolling frame (deg).
@@ -82,7 +82,7 @@ impl From<&Sample> for PointReport {
 
 /// Everything `sixdof` reports for one case.
 #[derive(Debug, Clone, PartialEq, Serialize)]
-pub struct SixdofReport {
+pub(crate) struct SixdofReport {
     /// Case name.
     pub case: String,
     /// Case description.
@@ -114,7 +114,7 @@ pub struct SixdofReport {
 
 impl SixdofReport {
     /// Builds the report of a finished run.
-    pub fn new(case: &ValidCase, run: &Run, grid: &TimeGrid) -> Self {
+    pub(crate) fn new(case: &ValidCase, run: &Run, grid: &TimeGrid) -> Self {
         let config = case.simulation().integrator;
         let case = case.case();
         // A run has one sample per grid point, and a grid at least one point.
@@ -142,7 +142,7 @@ impl SixdofReport {
     }
 
     /// The readable table that `sixdof` prints by default.
-    pub fn table(&self) -> String {
+    pub(crate) fn table(&self) -> String {
         let mut s = String::new();
         let f = &self.final_point;
         // Writing to a String cannot fail.
@@ -197,7 +197,7 @@ impl SixdofReport {
 }
 
 /// The CSV header of the 6-DOF history.
-pub const HISTORY_COLUMNS: [&str; 15] = [
+pub(crate) const HISTORY_COLUMNS: [&str; 15] = [
     "t_s",
     "alpha_deg",
     "beta_deg",
@@ -216,7 +216,7 @@ pub const HISTORY_COLUMNS: [&str; 15] = [
 ];
 
 /// Writes the 6-DOF time history as CSV (columns [`HISTORY_COLUMNS`]).
-pub fn write_history_csv(run: &Run, out: impl Write) -> std::io::Result<()> {
+pub(crate) fn write_history_csv(run: &Run, out: impl Write) -> std::io::Result<()> {
     let mut w = csv::Writer::from_writer(out);
     w.write_record(HISTORY_COLUMNS)?;
     for s in &run.samples {
@@ -245,7 +245,7 @@ pub fn write_history_csv(run: &Run, out: impl Write) -> std::io::Result<()> {
 }
 
 /// Runs the 6-DOF of `case` on `grid` (its failure named "the 6-DOF run").
-pub fn run(case: &ValidCase, grid: &TimeGrid) -> Result<Run, CaseError> {
+pub(crate) fn run(case: &ValidCase, grid: &TimeGrid) -> Result<Run, CaseError> {
     case.simulation()
         .run(grid)
         .map_err(|reason| CaseError::Sixdof {

@@ -36,7 +36,7 @@ use tricyclic::budget::{self, Model, Step};
 use tricyclic::{Classification, Coefficients, Method, Solution, Stability, TimeGrid};
 
 /// A standard error (`null` where undefined).
-pub type StandardError = Option<f64>;
+pub(crate) type StandardError = Option<f64>;
 
 /// One arm K = B + i A in degrees, with the standard errors of a fitted
 /// arm (absent from the theory's arms, which are not estimates).
@@ -412,7 +412,11 @@ impl TheoryReport {
 }
 
 /// Writes a time history xi on `grid` as CSV: `t_s,alpha_deg,beta_deg,total_angle_deg`.
-pub fn write_xi_csv(grid: &TimeGrid, xi: &[Complex64], out: impl Write) -> std::io::Result<()> {
+pub(crate) fn write_xi_csv(
+    grid: &TimeGrid,
+    xi: &[Complex64],
+    out: impl Write,
+) -> std::io::Result<()> {
     let mut w = csv::Writer::from_writer(out);
     w.write_record(["t_s", "alpha_deg", "beta_deg", "total_angle_deg"])?;
     for (k, z) in xi.iter().enumerate() {

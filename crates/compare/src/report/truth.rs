@@ -63,7 +63,7 @@ impl Truth {
 
     /// The observations a fit of the truth reads: both angles of xi_6 at
     /// each 6-DOF sample; every point of a reference, partial ones too.
-    pub fn observations(&self) -> Vec<Observation> {
+    pub(crate) fn observations(&self) -> Vec<Observation> {
         match self {
             Truth::Sixdof(run) => sixdof_observations(run),
             Truth::Reference(r) => r.history.observations.clone(),
@@ -90,7 +90,7 @@ pub fn sixdof_observations(run: &Run) -> Vec<Observation> {
 /// The uniform grid from 0 that holds every time in `times`, and each
 /// time's index on it; `None` when there is none (spacing: the smallest gap,
 /// or the first time when there is one point).
-pub fn common_grid(times: &[f64]) -> Option<(TimeGrid, Vec<usize>)> {
+pub(crate) fn common_grid(times: &[f64]) -> Option<(TimeGrid, Vec<usize>)> {
     let mut dt = times
         .windows(2)
         .map(|w| w[1] - w[0])

@@ -29,7 +29,7 @@
 use super::spec::{Axis, SweepFile};
 
 /// FNV-1a, 64 bits.
-pub fn fnv1a64(bytes: &[u8]) -> u64 {
+pub(crate) fn fnv1a64(bytes: &[u8]) -> u64 {
     let mut h: u64 = 0xcbf2_9ce4_8422_2325;
     for &b in bytes {
         h ^= u64::from(b);
@@ -47,7 +47,7 @@ fn float(x: f64) -> String {
 }
 
 /// Appends the canonical text of `v` to `out`.
-pub fn canonical(v: &toml::Value, out: &mut String) {
+pub(crate) fn canonical(v: &toml::Value, out: &mut String) {
     match v {
         toml::Value::String(s) => out.push_str(&json(s)),
         toml::Value::Integer(i) => out.push_str(&i.to_string()),
@@ -85,7 +85,7 @@ pub fn canonical(v: &toml::Value, out: &mut String) {
 }
 
 /// The canonical text of a sweep (see the module docs).
-pub fn text(file: &SweepFile, base: &toml::Value) -> String {
+pub(crate) fn text(file: &SweepFile, base: &toml::Value) -> String {
     let mut s = String::from("tricyclic-compare sweep fingerprint 1\nbase ");
     canonical(base, &mut s);
     s.push_str(&format!("\nmethod {}\n", file.method.name()));
@@ -112,7 +112,7 @@ pub fn text(file: &SweepFile, base: &toml::Value) -> String {
 }
 
 /// The fingerprint of a sweep as 16 lowercase hex digits.
-pub fn fingerprint(file: &SweepFile, base: &toml::Value) -> String {
+pub(crate) fn fingerprint(file: &SweepFile, base: &toml::Value) -> String {
     format!("{:016x}", fnv1a64(text(file, base).as_bytes()))
 }
 

@@ -30,7 +30,7 @@ pub struct SweepInfo {
 }
 
 /// Reads `dir/sweep.json`.
-pub fn read_info(dir: &Path) -> Result<SweepInfo> {
+pub(super) fn read_info(dir: &Path) -> Result<SweepInfo> {
     let file = dir.join("sweep.json");
     let text =
         fs::read_to_string(&file).with_context(|| format!("{}: cannot read", file.display()))?;

@@ -77,10 +77,10 @@
 //! name unique to the process, then renamed. The figures are drawn by
 //! [`plots`].
 
-pub mod fingerprint;
+pub(crate) mod fingerprint;
 mod heat_map;
 mod journal;
-pub mod plots;
+pub(crate) mod plots;
 pub mod points;
 mod rows;
 mod runner;
@@ -98,14 +98,14 @@ use std::path::{Path, PathBuf};
 
 /// The most points of a sweep (and so values of one axis): the harness's
 /// bound on one sweep, well above what a day on a cluster runs.
-pub const MAX_POINTS: usize = 10_000_000;
+pub(crate) const MAX_POINTS: usize = 10_000_000;
 /// The most random or Latin-hypercube samples (`sampling.num`).
-pub const MAX_SAMPLES: usize = 1_000_000;
+pub(crate) const MAX_SAMPLES: usize = 1_000_000;
 /// The most sample values over all sampled axes (`sampling.num` times their
 /// number), which are held in memory.
-pub const MAX_SAMPLE_VALUES: usize = 10_000_000;
+pub(crate) const MAX_SAMPLE_VALUES: usize = 10_000_000;
 /// The most worker threads (`--threads`).
-pub const MAX_THREADS: usize = 256;
+pub(crate) const MAX_THREADS: usize = 256;
 
 /// A sweep ready to run: the base case as TOML and its points by index.
 #[derive(Debug, Clone)]
@@ -183,7 +183,7 @@ impl Sweep {
     }
 
     /// The default output directory, `results/sweeps/<name>`.
-    pub fn default_out(&self) -> PathBuf {
+    pub(crate) fn default_out(&self) -> PathBuf {
         PathBuf::from("results/sweeps").join(&self.file.name)
     }
 

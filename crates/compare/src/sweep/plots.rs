@@ -41,7 +41,7 @@ use tricyclic::Method;
 /// Draws the figures of the sweep in `dir` for `method`; writes nothing when
 /// the axes are neither of the two forms above. The axes are the columns
 /// named by `dir/sweep.json`'s `axes`.
-pub fn draw(dir: &Path, method: &Method) -> Result<()> {
+pub(crate) fn draw(dir: &Path, method: &Method) -> Result<()> {
     let info = super::journal::read_info(dir)?;
     let file = dir.join("points.csv");
     let table = Table::read(&file)?;

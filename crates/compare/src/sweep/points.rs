@@ -26,7 +26,7 @@ impl SplitMix64 {
     }
 
     /// Uniform in [0, 1).
-    pub fn next_f64(&mut self) -> f64 {
+    pub(crate) fn next_f64(&mut self) -> f64 {
         (self.next_u64() >> 11) as f64 / (1u64 << 53) as f64
     }
 }
@@ -196,7 +196,7 @@ fn sample(sampled: &[&Axis], num: usize, seed: u64) -> Vec<Vec<f64>> {
 }
 
 /// Sets `path` in the table `v` to `value`, creating the tables on the way.
-pub fn set_path(v: &mut toml::Value, path: &str, value: toml::Value) -> Result<()> {
+pub(crate) fn set_path(v: &mut toml::Value, path: &str, value: toml::Value) -> Result<()> {
     let parts: Vec<&str> = path.split('.').collect();
     if parts.iter().any(|p| p.is_empty()) {
         bail!("the path `{path}` has an empty part");

@@ -282,7 +282,7 @@ fn value_text(v: &toml::Value) -> String {
 }
 
 /// `--threads N` within 1 to [`MAX_THREADS`].
-pub fn check_threads(threads: Option<usize>) -> Result<()> {
+pub(super) fn check_threads(threads: Option<usize>) -> Result<()> {
     match threads {
         Some(n) if !(1..=MAX_THREADS).contains(&n) => {
             bail!("--threads must be between 1 and {MAX_THREADS}, got {n}")

@@ -4,7 +4,7 @@ use anyhow::{Context, Result};
 use std::path::Path;
 
 /// The report's "approximately 1.5%".
-pub const REPORT_AGREEMENT: f64 = 0.015;
+pub(super) const REPORT_AGREEMENT: f64 = 0.015;
 
 /// `points.csv` as columns of text.
 pub(super) struct Table {

@@ -14,7 +14,7 @@ fn run_and_theory_run_in_process() {
     let (case, out) = (case.to_str().unwrap(), dir.to_str().unwrap());
 
     let cli = Cli::parse_from(["tricyclic-compare", "run", case, "--out", out]);
-    assert_eq!(execute(cli.command).unwrap(), ExitCode::SUCCESS);
+    assert_eq!(execute(cli).unwrap(), ExitCode::SUCCESS);
     for file in ["history.csv", "summary.json", "alpha_beta.svg", "error.svg"] {
         assert!(
             dir.join("vaughn1968-tricyclic").join(file).is_file(),
@@ -31,13 +31,13 @@ fn run_and_theory_run_in_process() {
 
     // theory --out writes beside run's files and keeps them.
     let cli = Cli::parse_from(["tricyclic-compare", "theory", case, "--out", out]);
-    assert_eq!(execute(cli.command).unwrap(), ExitCode::SUCCESS);
+    assert_eq!(execute(cli).unwrap(), ExitCode::SUCCESS);
     assert!(dir.join("vaughn1968-tricyclic/theory.json").is_file());
     assert!(dir.join("vaughn1968-tricyclic/summary.json").is_file());
 
     // A missing case is an error of that case: exit code 1, not an Err.
     let missing = dir.join("missing.toml");
     let cli = Cli::parse_from(["tricyclic-compare", "theory", missing.to_str().unwrap()]);
-    assert_eq!(execute(cli.command).unwrap(), ExitCode::FAILURE);
+    assert_eq!(execute(cli).unwrap(), ExitCode::FAILURE);
     std::fs::remove_dir_all(&dir).unwrap();
 }
