@@ -1,6 +1,6 @@
-//! The rules of a case. Each error names the file, the dotted field and the
-//! rule broken, e.g. `cases/x.toml: vehicle.ix must be finite and > 0, got
-//! -3.37`.
+//! The rules of a case. Each error names the dotted field and the rule
+//! broken, e.g. `vehicle.ix must be finite and > 0, got -3.37`; the file is
+//! added where the case is read (`cases/x.toml: vehicle.ix ...`).
 //!
 //! One rule, one place: the physical rules belong to the library that owns
 //! the struct (the inertia tensor's positivity and triangle inequality, the
