@@ -259,11 +259,11 @@ mod tests {
     /// 60-76 % of the fits and within two in 92-98 %.
     #[test]
     fn propagated_standard_errors_of_cm_alpha_and_damping_cover_the_truth() {
-        use crate::fit::tests::Gauss;
         use crate::reference::{
             TABLE1_AERO, TABLE1_FLIGHT, TABLE1_VEHICLE, table1, table1_initial,
         };
         use crate::solution::Solution;
+        use crate::test_support::Gauss;
         let c = table1(2.0);
         let s = Solution::new(&c, &table1_initial(), Method::Exact).unwrap();
         let r = *s.roots();

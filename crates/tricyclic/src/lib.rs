@@ -64,6 +64,8 @@ pub mod reference;
 pub mod roots;
 pub mod solution;
 pub mod stability;
+#[cfg(test)]
+pub(crate) mod test_support;
 pub mod trajectory;
 
 pub use arms::Arms;
