@@ -43,7 +43,7 @@ use serde::Serialize;
 /// counts as exactly at resonance with a mode (K3 unbounded). A few hundred
 /// rounding errors: anything farther is a large but finite, valid arm, and
 /// [`crate::stability::Resonance`] reports how large.
-pub const RESONANCE_REL: f64 = 1e-12;
+pub(crate) const RESONANCE_REL: f64 = 1e-12;
 
 /// The three complex arms (rad): K1 nutation, K2 precession, K3 trim.
 #[derive(Debug, Clone, Copy, PartialEq, Serialize)]
@@ -75,7 +75,7 @@ impl Arms {
 }
 
 /// K3 = N3 / ((ip - m1)(ip - m2)), (83). Zero when there is no forcing.
-pub fn trim_arm(roots: &Roots, n3: Complex64, p_rad_s: f64) -> Result<Complex64> {
+pub(crate) fn trim_arm(roots: &Roots, n3: Complex64, p_rad_s: f64) -> Result<Complex64> {
     if n3 == Complex64::new(0.0, 0.0) {
         return Ok(n3);
     }
@@ -96,13 +96,13 @@ pub fn trim_arm(roots: &Roots, n3: Complex64, p_rad_s: f64) -> Result<Complex64>
 
 /// K3 = N3 / ((ip - m1)(ip - m2)), (83), for roots that [`trim_arm`] has
 /// found clear of roll resonance at this p.
-pub fn trim_arm_of_checked_roots(roots: &Roots, n3: Complex64, p_rad_s: f64) -> Complex64 {
+pub(crate) fn trim_arm_of_checked_roots(roots: &Roots, n3: Complex64, p_rad_s: f64) -> Complex64 {
     let ip = Complex64::new(0.0, p_rad_s);
     n3 / ((ip - roots.m1) * (ip - roots.m2))
 }
 
 /// K1 and K2 from (88), (89) for a given K3. The roots must be distinct.
-pub fn free_arms(
+pub(crate) fn free_arms(
     roots: &Roots,
     k3: Complex64,
     p_rad_s: f64,

@@ -202,9 +202,9 @@ impl Coefficients {
         // With every term below 1e150 the radicand N1^2/4 - N2 and the
         // roots are finite; checked all the same, for the error to come
         // from here rather than from a later NaN.
-        let roots = crate::roots::Roots::exact(self);
+        let [m1, m2] = crate::characteristic::exact_roots(self.n1(), self.n2());
         let finite_c = |z: Complex64| z.re.is_finite() && z.im.is_finite();
-        if !(finite_c(roots.m1) && finite_c(roots.m2)) {
+        if !(finite_c(m1) && finite_c(m2)) {
             return too_large(
                 Quantity::P,
                 "such that the roots of (77) are finite",

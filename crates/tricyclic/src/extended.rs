@@ -51,8 +51,8 @@
 use crate::coefficients::{Coefficients, DimensionalDerivatives};
 use crate::error::{Quantity, Result, finite};
 use crate::initial::InitialYaw;
+use crate::memo::RootsMemo;
 use crate::method::Method;
-use crate::roots::RootsMemo;
 use crate::solution::Solution;
 use num_complex::Complex64;
 use serde::{Deserialize, Serialize};
@@ -80,14 +80,6 @@ impl PathTurn {
             gravity_rad_s: g * gamma_rad.cos() / speed,
             ..Self::default()
         }
-    }
-
-    /// Whether the path turns at all (G = L = 0 is the report's theory).
-    pub fn is_straight(&self) -> bool {
-        self.gravity_rad_s == 0.0
-            && self.lift_per_s == 0.0
-            && self.gravity_rate == 0.0
-            && self.lift_rate == 0.0
     }
 
     /// The coefficients of the modified (76): N1 + L and N2 + N1 L + L', as

@@ -21,6 +21,7 @@
 //! | [`initial`] | xi0, xi0' | - |
 //! | [`roots`] | m1, m2: exact and Vaughn's | (78), (92)-(97), (129), (130) |
 //! | [`arms`] | K1, K2, K3: exact and simplified | (83), (88), (89), (131)-(140) |
+//! | [`memo`] | the roots, the arms' checks and the exponentials that repeat along a run of solutions at constant N1, N2 | (78), (83) |
 //! | [`solution`] | xi(t), (alpha, beta)(t), arm vectors, grid evaluation | (84), (121), (122) |
 //! | [`stability`] | S, tau, mode damping, resonance, neglected-term sizes | (102), (103) |
 //! | [`motion`] | planar / elliptical / circular / epicyclic / tricyclic | Characteristic Motion |
@@ -50,12 +51,14 @@
 //! ```
 
 pub mod arms;
+mod characteristic;
 pub mod coefficients;
 pub mod error;
 pub mod extended;
 pub mod fit;
 pub mod identify;
 pub mod initial;
+pub mod memo;
 pub mod method;
 pub mod motion;
 pub mod piecewise;

@@ -27,11 +27,13 @@
 //!
 //! # Thresholds
 //!
-//! - An arm is absent when |K_j| <= [`ARM_REL`] (|K1| + |K2| + |K3|).
-//! - Two arms are of equal size when ||K1| - |K2|| <= [`ARM_REL`] (|K1| + |K2|).
-//! - The body is non-rolling when |w1 + w2| <= [`FREQ_REL`] (|w1| + |w2|), and
-//!   a frequency is zero when |w| <= [`FREQ_REL`] (|w1| + |w2| + |p| + |m1| + |m2|).
-//! - A rate is zero when |lambda| <= [`FREQ_REL`] (|m1| + |m2| + |p|).
+//! With `ARM_REL` = `FREQ_REL` = 1e-9:
+//!
+//! - An arm is absent when |K_j| <= `ARM_REL` (|K1| + |K2| + |K3|).
+//! - Two arms are of equal size when ||K1| - |K2|| <= `ARM_REL` (|K1| + |K2|).
+//! - The body is non-rolling when |w1 + w2| <= `FREQ_REL` (|w1| + |w2|), and
+//!   a frequency is zero when |w| <= `FREQ_REL` (|w1| + |w2| + |p| + |m1| + |m2|).
+//! - A rate is zero when |lambda| <= `FREQ_REL` (|m1| + |m2| + |p|).
 //!
 //! These are relative tolerances a few orders above rounding: the report's
 //! tricyclic trim arm, 0.6 % of the motion, is clearly present.
@@ -41,9 +43,9 @@ use serde::Serialize;
 use std::fmt;
 
 /// Relative size below which an arm counts as absent, or two arms as equal.
-pub const ARM_REL: f64 = 1e-9;
+pub(crate) const ARM_REL: f64 = 1e-9;
 /// Relative size below which a frequency sum, a frequency or a rate counts as zero.
-pub const FREQ_REL: f64 = 1e-9;
+pub(crate) const FREQ_REL: f64 = 1e-9;
 
 /// The shape of the alpha-beta curve.
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize)]

@@ -39,6 +39,7 @@
 //! are of relative size b^2/E in the radicand and (F/E)^2 in the binomial
 //! step; [`crate::stability::Validity`] reports both.
 
+use crate::characteristic::exact_roots;
 use crate::coefficients::Coefficients;
 use crate::error::{Result, TricyclicError};
 use num_complex::Complex64;
@@ -53,108 +54,10 @@ pub struct Roots {
     pub m2: Complex64,
 }
 
-/// What repeats along a run of solutions at constant N1 and N2 (the
-/// piecewise theory at constant coefficients, where only the trim's phase,
-/// the path turn and the start change from segment to segment), computed
-/// once: the exact roots (78), the checks the arms make of them, and the
-/// exponentials e^{m t} of the segment ends. Each is a function of the
-/// inputs it is keyed on, bit for bit, so the memo returns exactly what the
-/// computation would.
-#[derive(Debug, Clone, Copy, Default)]
-pub struct RootsMemo {
-    /// (N1, N2) and their exact roots.
-    roots: Option<(Complex64, Complex64, Roots)>,
-    /// Roots and p that passed the distinct-root and roll-resonance checks
-    /// of [`crate::arms::Arms::solve`].
-    checked: Option<(Roots, f64)>,
-    /// The last exponentials: the bits of (m1, m2, ip, t) and
-    /// [e^{m1 t}, e^{m2 t}, e^{ipt}].
-    exponentials: [Option<([u64; 7], [Complex64; 3])>; EXPONENTIALS_KEPT],
-    /// Where the next exponentials go.
-    next: usize,
-}
-
-/// How many sets of exponentials the memo keeps: the segment lengths of a
-/// uniform grid take a few values that differ in their last bits.
-const EXPONENTIALS_KEPT: usize = 8;
-
-impl RootsMemo {
-    /// [`Roots::exact`] of `c`, reused when N1 and N2 are those of the last
-    /// call.
-    pub fn exact(&mut self, c: &Coefficients) -> Roots {
-        let (n1, n2) = (c.n1(), c.n2());
-        if let Some((a, b, roots)) = self.roots
-            && a == n1
-            && b == n2
-        {
-            return roots;
-        }
-        let roots = Roots::exact(c);
-        self.roots = Some((n1, n2, roots));
-        roots
-    }
-
-    /// [`crate::arms::Arms::solve`], its checks of the roots skipped when
-    /// these roots and p passed them before (they depend on nothing else).
-    pub fn arms(
-        &mut self,
-        roots: &Roots,
-        n3: Complex64,
-        p_rad_s: f64,
-        ic: &crate::initial::InitialYaw,
-    ) -> Result<crate::arms::Arms> {
-        use crate::arms::{Arms, free_arms, trim_arm_of_checked_roots};
-        let same = |(r, p): (Roots, f64)| r == *roots && p.to_bits() == p_rad_s.to_bits();
-        if n3 != Complex64::new(0.0, 0.0) && self.checked.is_some_and(same) {
-            let k3 = trim_arm_of_checked_roots(roots, n3, p_rad_s);
-            let (k1, k2) = free_arms(roots, k3, p_rad_s, ic);
-            return Ok(Arms { k1, k2, k3 });
-        }
-        let arms = Arms::solve(roots, n3, p_rad_s, ic)?;
-        if n3 != Complex64::new(0.0, 0.0) {
-            // Both checks ran and passed.
-            self.checked = Some((*roots, p_rad_s));
-        }
-        Ok(arms)
-    }
-
-    /// [e^{m1 t}, e^{m2 t}, e^{ipt}] for the exponents `m` = [m1, m2, ip],
-    /// reused when the exponents and t are those of a recent call.
-    pub fn exponentials(&mut self, m: &[Complex64; 3], t_s: f64) -> [Complex64; 3] {
-        let key = [m[0].re, m[0].im, m[1].re, m[1].im, m[2].re, m[2].im, t_s].map(f64::to_bits);
-        if let Some((_, e)) = self.exponentials.iter().flatten().find(|(k, _)| *k == key) {
-            return *e;
-        }
-        let e = [(m[0] * t_s).exp(), (m[1] * t_s).exp(), (m[2] * t_s).exp()];
-        self.exponentials[self.next] = Some((key, e));
-        self.next = (self.next + 1) % EXPONENTIALS_KEPT;
-        e
-    }
-}
-
 impl Roots {
     /// The exact roots (78), ordered as described in the module docs.
     pub fn exact(c: &Coefficients) -> Self {
-        let half_n1 = 0.5 * c.n1();
-        let n2 = c.n2();
-        let s = (half_n1 * half_n1 - n2).sqrt();
-        // Choose the sign that adds magnitudes: |(-N1/2) + s| >= |(-N1/2) - s|.
-        let s = if (-half_n1 * s.conj()).re >= 0.0 {
-            s
-        } else {
-            -s
-        };
-        let big = -half_n1 + s;
-        let direct = -half_n1 - s;
-        // Without cancellation (|direct| comparable to |big|, e.g. the
-        // complex-conjugate roots of a non-rolling body, which then stay
-        // exact conjugates) the formula is used as it is; otherwise the
-        // product rule. Both roots zero (N1 = N2 = 0) also takes the formula.
-        let small = if direct.norm() >= 0.5 * big.norm() {
-            direct
-        } else {
-            n2 / big
-        };
+        let [big, small] = exact_roots(c.n1(), c.n2());
         Self::ordered(big, small)
     }
 
@@ -196,7 +99,7 @@ impl Roots {
     }
 
     /// Fails with [`TricyclicError::DoubleRoot`] when the roots coincide to
-    /// within [`DOUBLE_ROOT_REL`] of their size.
+    /// within `DOUBLE_ROOT_REL` = 1e-7 of their size.
     pub fn check_distinct(&self) -> Result<()> {
         let separation = (self.m1 - self.m2).norm();
         let scale = self.m1.norm() + self.m2.norm();
@@ -219,4 +122,4 @@ impl Roots {
 /// rounding error of order epsilon; 1e-7 catches such a split with margin.
 /// Roots closer than this would anyway lose more than seven digits in the arms
 /// (88), (89), which divide by m1 - m2.
-pub const DOUBLE_ROOT_REL: f64 = 1e-7;
+pub(crate) const DOUBLE_ROOT_REL: f64 = 1e-7;
