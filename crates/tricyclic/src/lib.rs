@@ -21,6 +21,7 @@
 //! | [`initial`] | xi0, xi0' | - |
 //! | [`roots`] | m1, m2: exact and Vaughn's | (78), (92)-(97), (129), (130) |
 //! | [`arms`] | K1, K2, K3: exact and simplified | (83), (88), (89), (131)-(140) |
+//! | [`memo`] | the roots, the arms' checks and the exponentials that repeat along a run of solutions at constant N1, N2 | (78), (83) |
 //! | [`solution`] | xi(t), (alpha, beta)(t), arm vectors, grid evaluation | (84), (121), (122) |
 //! | [`stability`] | S, tau, mode damping, resonance, neglected-term sizes | (102), (103) |
 //! | [`motion`] | planar / elliptical / circular / epicyclic / tricyclic | Characteristic Motion |
@@ -53,6 +54,7 @@
 
 pub mod arms;
 pub mod budget;
+mod characteristic;
 pub mod coefficients;
 pub mod conditions;
 pub mod error;
@@ -60,6 +62,7 @@ pub mod extended;
 pub mod fit;
 pub mod identify;
 pub mod initial;
+pub mod memo;
 pub mod method;
 pub mod motion;
 pub mod piecewise;
@@ -68,6 +71,8 @@ pub mod reference;
 pub mod roots;
 pub mod solution;
 pub mod stability;
+#[cfg(test)]
+pub(crate) mod test_support;
 pub mod trajectory;
 
 pub use arms::Arms;
