@@ -38,7 +38,7 @@ fn non_rolling_frame_matches_the_body_form_on_every_bundled_case() {
         let grid = case.grid_with(&file, None, None).unwrap();
         let run = |frame: Frame, tol: Option<f64>| {
             let mut sim = bridge::simulation(&case);
-            sim.integrator.frame = frame;
+            sim.frame = frame;
             if let Some(t) = tol {
                 sim.integrator.rtol = t;
                 sim.integrator.atol = t;

@@ -5,7 +5,7 @@ use criterion::{Criterion, criterion_group, criterion_main};
 use sixdof::{Dynamics, RigidBody, TimeGrid};
 use std::hint::black_box;
 
-#[path = "../tests/common/mod.rs"]
+#[path = "../tests/it/common.rs"]
 mod common;
 
 fn run(c: &mut Criterion) {
@@ -20,7 +20,7 @@ fn run(c: &mut Criterion) {
         b.iter(|| sim.run(black_box(&grid)).expect("Table I runs"))
     });
     let mut body_form = sim.clone();
-    body_form.integrator.frame = sixdof::Frame::Body;
+    body_form.frame = sixdof::Frame::Body;
     let body_stats = body_form.run(&grid).expect("Table I runs").stats;
     eprintln!("table1 0-3 s, rtol 1e-10, body frame: {body_stats:?}");
     c.bench_function("table1_tricyclic_0_to_3s_rtol_1e-10_body_frame", |b| {
@@ -31,8 +31,8 @@ fn run(c: &mut Criterion) {
     c.bench_function("rigid_body_derivative", |b| {
         b.iter(|| body.derivative(0.0, black_box(&y)))
     });
-    let non_rolling = sixdof::rigid_body::NonRolling { body: &body };
-    let y_n = sixdof::rigid_body::to_non_rolling_state(&y);
+    let non_rolling = sixdof::NonRolling { body: &body };
+    let y_n = sixdof::frames::to_non_rolling_state(&y);
     c.bench_function("non_rolling_derivative", |b| {
         b.iter(|| non_rolling.derivative(0.0, black_box(&y_n)))
     });

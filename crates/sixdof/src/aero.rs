@@ -2,7 +2,7 @@
 //!
 //! With the air velocity (u, v, w) in body axes, speed V_s = |(u, v, w)|, the
 //! total angle alpha_t = atan2(sqrt(v^2 + w^2), u), the dynamic pressure q'
-//! and the reference speed V (both from [`crate::rigid_body::DynamicPressure`]):
+//! and the reference speed V (both from [`crate::environment::DynamicPressure`]):
 //!
 //! ```text
 //! static     (M_y, M_z) = Cm_alpha(alpha_t) q'S d f(alpha_t) (w, -v)/V_s

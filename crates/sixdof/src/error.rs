@@ -1,6 +1,7 @@
 //! Errors of the 6-DOF: bad configuration, or a run that could not finish.
 
-use crate::integrator::IntegrationFailure;
+use crate::failure::MotionFailure;
+use crate::integrator::{IntegrationFailure, InvalidSetting, Setting};
 use flight::Num;
 use serde::Serialize;
 use std::fmt;
@@ -190,12 +191,25 @@ pub enum SixdofError {
     /// not also given as the error's `source()`, so that a printed error
     /// chain says it once.
     #[error("stopped {0}")]
-    Run(IntegrationFailure),
+    Run(IntegrationFailure<MotionFailure>),
 }
 
-impl From<IntegrationFailure> for SixdofError {
-    fn from(failure: IntegrationFailure) -> Self {
+impl From<IntegrationFailure<MotionFailure>> for SixdofError {
+    fn from(failure: IntegrationFailure<MotionFailure>) -> Self {
         SixdofError::Run(failure)
+    }
+}
+
+/// An integrator setting that breaks its rule, as the input quantity it is.
+impl From<InvalidSetting> for SixdofError {
+    fn from(e: InvalidSetting) -> Self {
+        let quantity = match e.setting {
+            Setting::Rtol => Quantity::Rtol,
+            Setting::Atol => Quantity::Atol,
+            Setting::MaxSteps => Quantity::MaxSteps,
+            Setting::Rk4StepsPerOutput => Quantity::Rk4StepsPerOutput,
+        };
+        invalid(quantity, e.rule, e.value)
     }
 }
 

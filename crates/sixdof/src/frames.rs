@@ -8,9 +8,14 @@
 //! - The non-rolling (aeroballistic) frame shares the body x axis and does not
 //!   roll; the body is it turned by phi about x, phi' = p. Transverse body
 //!   components y + i z become (y + i z) e^{i phi} in it.
+//! - The equations of motion are integrated in either frame ([`Frame`],
+//!   docs/model.md §10.1); [`to_non_rolling_state`] and [`to_body_state`]
+//!   turn a state from one to the other.
 
+use crate::state::{ATTITUDE, RATES, ROLL_ANGLE, State, attitude, rates};
 use nalgebra::{Matrix3, Quaternion, UnitQuaternion, Vector3, Vector4};
 use num_complex::Complex64;
+use serde::{Deserialize, Serialize};
 
 /// The initial attitude: the velocity `flight_path_rad` above the horizontal,
 /// the body pitched up from it by `alpha_rad` and then yawed by `-beta_rad`
@@ -76,6 +81,73 @@ pub fn components(q: &UnitQuaternion<f64>) -> Vector4<f64> {
 #[inline]
 pub fn to_non_rolling(y_body: f64, z_body: f64, phi_rad: f64) -> Complex64 {
     Complex64::new(y_body, z_body) * Complex64::from_polar(1.0, phi_rad)
+}
+
+/// The frame the equations of motion are integrated in (docs/model.md
+/// §10.1). Both give the same motion; the non-rolling form's state does not
+/// turn at the spin p, so the step-size control takes fewer steps, and it is
+/// the default (faster on every bundled case).
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Default, Serialize, Deserialize)]
+#[serde(rename_all = "kebab-case")]
+pub enum Frame {
+    /// Body axes: the Euler equations (39) as written, the reference form.
+    Body,
+    /// The attitude and the transverse rates in the non-rolling frame.
+    #[default]
+    NonRolling,
+}
+
+impl std::fmt::Display for Frame {
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        f.write_str(match self {
+            Frame::Body => "body",
+            Frame::NonRolling => "non-rolling",
+        })
+    }
+}
+
+/// The state in the non-rolling frame (docs/model.md §10.1): the same
+/// layout, with the quaternion of the non-rolling frame N (N to inertial)
+/// and the angular velocity in N components; phi turns N into the body.
+pub fn to_non_rolling_state(y_b: &State) -> State {
+    let phi = y_b[ROLL_ANGLE];
+    let (s, c) = (-0.5 * phi).sin_cos();
+    let e = attitude(y_b);
+    let (sf, cf) = phi.sin_cos();
+    let w = rates(y_b);
+    let mut y = *y_b;
+    // e_N = e_b (x) q_x(-phi).
+    y[ATTITUDE] = e[0] * c - e[1] * s;
+    y[ATTITUDE + 1] = e[0] * s + e[1] * c;
+    y[ATTITUDE + 2] = e[2] * c + e[3] * s;
+    y[ATTITUDE + 3] = e[3] * c - e[2] * s;
+    // w_N = R_x(phi) w_b.
+    y[RATES + 1] = cf * w[1] - sf * w[2];
+    y[RATES + 2] = sf * w[1] + cf * w[2];
+    y
+}
+
+/// The body state of a non-rolling one ([`to_non_rolling_state`] inverted).
+pub fn to_body_state(y_n: &State) -> State {
+    body_state(y_n, y_n[ROLL_ANGLE].sin_cos())
+}
+
+/// [`to_body_state`] with (sin phi, cos phi) given.
+#[inline]
+fn body_state(y_n: &State, (sf, cf): (f64, f64)) -> State {
+    let (s, c) = (0.5 * y_n[ROLL_ANGLE]).sin_cos();
+    let e = attitude(y_n);
+    let w = rates(y_n);
+    let mut y = *y_n;
+    // e_b = e_N (x) q_x(phi).
+    y[ATTITUDE] = e[0] * c - e[1] * s;
+    y[ATTITUDE + 1] = e[0] * s + e[1] * c;
+    y[ATTITUDE + 2] = e[2] * c + e[3] * s;
+    y[ATTITUDE + 3] = e[3] * c - e[2] * s;
+    // w_b = R_x(-phi) w_N.
+    y[RATES + 1] = cf * w[1] + sf * w[2];
+    y[RATES + 2] = -sf * w[1] + cf * w[2];
+    y
 }
 
 #[cfg(test)]

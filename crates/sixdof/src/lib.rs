@@ -11,31 +11,55 @@
 //!
 //! | module | computes |
 //! |---|---|
-//! | [`rigid_body`] | the state and the equations of motion, (37)-(39) |
+//! | [`state`] | the state vector and its layout (§9) |
+//! | [`body`] | the rigid body: mass properties, geometry, the checks and constants of its equations of motion |
 //! | [`inertia`] | the inertia tensor (38), its checks, the equivalent trim of a principal-axis tilt |
-//! | [`aero`] | aerodynamic moments and forces, the angle laws, Mach tables |
+//! | [`aero`] | aerodynamic moments and forces, the angle laws, Mach tables (§11) |
+//! | [`environment`] | gravity, units, the dynamic-pressure model (§12) |
 //! | [`atmosphere`] | ISA 1976 density to 20 km (from the `flight` crate) |
-//! | [`frames`] | attitude quaternion, initial attitude, the non-rolling frame |
-//! | [`integrator`] | ode_solvers (Dop853, Dopri5, Rk4) behind a fallible interface |
-//! | [`simulation`] | a run: initial state, output samples |
+//! | [`motion`] | the equations of motion (37)-(39) in body axes and in the non-rolling frame (§10, §10.1) |
+//! | [`failure`] | why the equations of motion could not be continued (tumbling, zero speed, atmosphere range) |
+//! | [`frames`] | attitude quaternion, initial attitude, the non-rolling frame, the frame of the equations of motion |
+//! | [`integrator`] | ode_solvers (Dop853, Dopri5, Rk4) behind a fallible, generic interface |
+//! | [`launch`] | the initial state from the aeroballistic initial conditions (§13) |
+//! | [`simulation`] | a run: its inputs, checked and built once, integrated on the grid |
+//! | [`output`] | the output samples: angles in the non-rolling frame, xi_6 (§14) |
 //! | [`units`] | unit systems, g (from the `flight` crate) |
+//! | [`error`] | bad configuration, or a run that could not finish |
+//!
+//! The modules depend on each other in one direction only: the integrator
+//! on none of them, the equations of motion on the body, the run on both.
 
 pub mod aero;
+pub mod body;
+pub mod environment;
 pub mod error;
+pub mod failure;
 pub mod frames;
 pub mod inertia;
 pub mod integrator;
-pub mod rigid_body;
+pub mod launch;
+pub mod motion;
+pub mod output;
 pub mod simulation;
+pub mod state;
 
 pub use aero::{Aerodynamics, AngleLaw, CoefficientValues, Reference};
+pub use body::{Body, RigidBody};
+pub use environment::{DynamicPressure, Environment};
 pub use error::{Quantity, Result, SixdofError};
+pub use failure::MotionFailure;
 pub use flight::Units;
 pub use flight::mach::{Coefficient, MachTable, MachTableError};
 pub use flight::{GridError, TimeGrid, atmosphere, mach, units};
+pub use frames::Frame;
 pub use inertia::InertiaTensor;
 pub use integrator::{
-    Dynamics, Failure, IntegrationFailure, IntegrationMethod, IntegratorConfig, StepStats,
+    Dynamics, GridStates, IntegrationFailure, IntegrationMethod, IntegratorConfig, NonFinite,
+    StepStats,
 };
-pub use rigid_body::{Body, DynamicPressure, Environment, Frame, RigidBody, State};
-pub use simulation::{Launch, Run, Sample, Simulation};
+pub use launch::Launch;
+pub use motion::NonRolling;
+pub use output::Sample;
+pub use simulation::{Run, Simulation, Simulator};
+pub use state::State;

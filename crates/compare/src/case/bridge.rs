@@ -123,7 +123,6 @@ pub fn integrator(case: &Case) -> IntegratorConfig {
         atol: s.atol,
         max_steps: s.max_steps,
         rk4_steps_per_output: s.rk4_steps_per_output,
-        frame: s.frame,
     }
 }
 
@@ -175,6 +174,7 @@ pub fn simulation(case: &Case) -> Simulation {
             spin_rad_s: f.spin_rad_s,
         },
         integrator: integrator(case),
+        frame: case.sixdof.frame,
     }
 }
 

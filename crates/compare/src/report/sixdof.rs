@@ -128,7 +128,7 @@ impl SixdofReport {
             case: case.name.clone(),
             description: case.description.clone(),
             method: config.method,
-            frame: config.frame,
+            frame: case.sixdof.frame,
             rtol: config.rtol,
             atol: config.atol,
             rhs_evals: run.stats.rhs_evals,

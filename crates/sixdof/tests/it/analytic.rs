@@ -2,15 +2,14 @@
 //! axisymmetric body, conservation of angular momentum and energy with a full
 //! inertia tensor, the gravity parabola; and the integrators' convergence.
 
-mod common;
-
+use crate::common;
 use nalgebra::{Matrix3, Vector3};
 use sixdof::frames::unit_quaternion;
-use sixdof::integrator::{Trajectory, integrate};
-use sixdof::rigid_body::{ATTITUDE, POSITION, RATES};
+use sixdof::integrator::{GridStates, integrate};
+use sixdof::state::{ATTITUDE, POSITION, RATES};
 use sixdof::{InertiaTensor, IntegrationMethod, IntegratorConfig, RigidBody, Simulation, State};
 
-fn trajectory(sim: &Simulation, t_end: f64, dt: f64) -> (RigidBody, Trajectory<14>) {
+fn trajectory(sim: &Simulation, t_end: f64, dt: f64) -> (RigidBody, GridStates<14>) {
     let body = RigidBody::new(sim.vehicle, sim.aero.clone(), sim.environment).unwrap();
     let y0 = sim.initial.state();
     let traj = integrate(&sim.integrator, &body, &y0, &common::grid(t_end, dt)).unwrap();
@@ -119,7 +118,7 @@ fn gravity_only_exact_parabola() {
 
 /// Largest difference of the transverse rates (rad/s) over a run, against a
 /// reference run.
-fn rate_error(a: &Trajectory<14>, b: &Trajectory<14>) -> f64 {
+fn rate_error(a: &GridStates<14>, b: &GridStates<14>) -> f64 {
     a.states
         .iter()
         .zip(&b.states)
@@ -127,7 +126,7 @@ fn rate_error(a: &Trajectory<14>, b: &Trajectory<14>) -> f64 {
         .fold(0.0, f64::max)
 }
 
-fn table1_with(config: IntegratorConfig) -> Trajectory<14> {
+fn table1_with(config: IntegratorConfig) -> GridStates<14> {
     let mut sim = common::table1(2.0, 10.0, true);
     sim.integrator = config;
     trajectory(&sim, 1.0, 0.05).1

@@ -3,8 +3,8 @@
 #![allow(dead_code)]
 
 use sixdof::{
-    Aerodynamics, Body, DynamicPressure, Environment, InertiaTensor, IntegratorConfig, Launch,
-    Reference, Simulation, TimeGrid, Units,
+    Aerodynamics, Body, DynamicPressure, Environment, Frame, InertiaTensor, IntegratorConfig,
+    Launch, Reference, Simulation, TimeGrid, Units,
 };
 
 pub const Q: f64 = 400.35;
@@ -46,6 +46,7 @@ pub fn table1(delta_deg: f64, alpha0_deg: f64, gravity: bool) -> Simulation {
             ..Default::default()
         },
         integrator: IntegratorConfig::default(),
+        frame: Frame::default(),
     }
 }
 

@@ -1,8 +1,7 @@
 //! Bad input gives a named error; a run that cannot go on says when and why.
 
-mod common;
-
-use sixdof::{DynamicPressure, Failure, IntegrationFailure, SixdofError, Units};
+use crate::common;
+use sixdof::{DynamicPressure, IntegrationFailure, MotionFailure, SixdofError, Units};
 
 fn err(sim: &sixdof::Simulation) -> SixdofError {
     sim.run(&common::grid(1.0, 0.05)).unwrap_err()
@@ -89,7 +88,9 @@ fn tumbling_ends_the_run_with_its_time() {
     let SixdofError::Run(IntegrationFailure::Dynamics { t_s, failure, .. }) = e.clone() else {
         panic!("expected a dynamics failure, got {e}");
     };
-    assert!(matches!(failure, Failure::Tumbling { total_angle_deg } if total_angle_deg > 90.0));
+    assert!(
+        matches!(failure, MotionFailure::Tumbling { total_angle_deg } if total_angle_deg > 90.0)
+    );
     assert!(t_s > 0.1 && t_s < 3.0, "t = {t_s}");
     let msg = e.to_string();
     assert!(msg.starts_with("stopped at t = "), "{msg}");
@@ -115,7 +116,10 @@ fn leaving_the_atmosphere_model_is_reported_with_its_time() {
     let SixdofError::Run(IntegrationFailure::Dynamics { t_s, failure, .. }) = e.clone() else {
         panic!("expected a dynamics failure, got {e}");
     };
-    assert!(matches!(failure, Failure::AtmosphereRange { .. }), "{e}");
+    assert!(
+        matches!(failure, MotionFailure::AtmosphereRange { .. }),
+        "{e}"
+    );
     // 10 m at 300 sin(80 deg) = 295 m/s: 0.034 s.
     assert!(
         (t_s - 10.0 / (300.0 * 80f64.to_radians().sin())).abs() < 2e-3,

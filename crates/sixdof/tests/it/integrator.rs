@@ -3,10 +3,10 @@
 //! time and reason.
 
 use nalgebra::SVector;
-use sixdof::TimeGrid;
 use sixdof::integrator::{
-    Dynamics, Failure, IntegrationFailure, IntegrationMethod, IntegratorConfig, integrate,
+    Dynamics, IntegrationFailure, IntegrationMethod, IntegratorConfig, NonFinite, integrate,
 };
+use sixdof::{MotionFailure, TimeGrid};
 
 type Y2 = SVector<f64, 2>;
 
@@ -14,7 +14,9 @@ type Y2 = SVector<f64, 2>;
 struct Oscillator;
 
 impl Dynamics<2> for Oscillator {
-    fn derivative(&self, _t: f64, y: &Y2) -> Result<Y2, Failure> {
+    type Failure = NonFinite;
+
+    fn derivative(&self, _t: f64, y: &Y2) -> Result<Y2, NonFinite> {
         Ok(Y2::new(y[1], -25.0 * y[0]))
     }
 }
@@ -25,17 +27,19 @@ struct FailsBelow {
 }
 
 impl Dynamics<2> for FailsBelow {
-    fn derivative(&self, t: f64, y: &Y2) -> Result<Y2, Failure> {
+    type Failure = MotionFailure;
+
+    fn derivative(&self, t: f64, y: &Y2) -> Result<Y2, MotionFailure> {
         if y[0] < self.floor {
-            Err(Failure::ZeroSpeed)
+            Err(MotionFailure::ZeroSpeed)
         } else {
-            Oscillator.derivative(t, y)
+            Ok(Oscillator.derivative(t, y)?)
         }
     }
 
-    fn check_state(&self, _t: f64, y: &Y2) -> Result<(), Failure> {
+    fn check_state(&self, _t: f64, y: &Y2) -> Result<(), MotionFailure> {
         if y[0] < self.floor {
-            Err(Failure::ZeroSpeed)
+            Err(MotionFailure::ZeroSpeed)
         } else {
             Ok(())
         }
@@ -46,13 +50,15 @@ impl Dynamics<2> for FailsBelow {
 struct StopsAtZero;
 
 impl Dynamics<2> for StopsAtZero {
-    fn derivative(&self, t: f64, y: &Y2) -> Result<Y2, Failure> {
-        Oscillator.derivative(t, y)
+    type Failure = MotionFailure;
+
+    fn derivative(&self, t: f64, y: &Y2) -> Result<Y2, MotionFailure> {
+        Ok(Oscillator.derivative(t, y)?)
     }
 
-    fn check_state(&self, _t: f64, y: &Y2) -> Result<(), Failure> {
+    fn check_state(&self, _t: f64, y: &Y2) -> Result<(), MotionFailure> {
         if y[0] < 0.0 {
-            Err(Failure::Tumbling {
+            Err(MotionFailure::Tumbling {
                 total_angle_deg: 91.0,
             })
         } else {
@@ -136,7 +142,7 @@ fn a_persistent_right_hand_side_failure_is_reported_with_its_time() {
         let IntegrationFailure::Dynamics { t_s, failure, .. } = e else {
             panic!("{method}: expected a dynamics failure, got {e}");
         };
-        assert_eq!(failure, Failure::ZeroSpeed, "{method}");
+        assert_eq!(failure, MotionFailure::ZeroSpeed, "{method}");
         let t_cross = 0.5f64.acos() / 5.0;
         assert!(
             t_s >= t_cross - 1e-3 && t_s < t_cross + 0.1,
@@ -164,7 +170,7 @@ fn a_state_check_stops_the_run_with_its_reason() {
     };
     assert_eq!(
         failure,
-        Failure::Tumbling {
+        MotionFailure::Tumbling {
             total_angle_deg: 91.0
         }
     );

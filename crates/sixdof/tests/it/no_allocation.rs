@@ -1,54 +1,25 @@
-//! The right-hand side must not allocate: counted with a global allocator.
+//! The right-hand side must not allocate: counted with the binary's global
+//! allocator, on the thread under test only ([`crate::allocations`]).
 
+use crate::allocations;
 use sixdof::{
     Aerodynamics, AngleLaw, Body, Coefficient, DynamicPressure, Dynamics, Environment,
     InertiaTensor, Launch, MachTable, Reference, RigidBody, Units,
 };
-use std::alloc::{GlobalAlloc, Layout, System};
-use std::cell::Cell;
-use std::sync::atomic::{AtomicUsize, Ordering};
 
-struct Counting;
-
-static ALLOCATIONS: AtomicUsize = AtomicUsize::new(0);
-
-thread_local! {
-    /// Set on the thread under test only: the test harness's own threads
-    /// allocate while the test runs.
-    static COUNTING: Cell<bool> = const { Cell::new(false) };
-}
-
-// SAFETY: forwards to the system allocator unchanged, only counting calls.
-unsafe impl GlobalAlloc for Counting {
-    unsafe fn alloc(&self, layout: Layout) -> *mut u8 {
-        if COUNTING.with(Cell::get) {
-            ALLOCATIONS.fetch_add(1, Ordering::SeqCst);
-        }
-        // SAFETY: the caller upholds `GlobalAlloc::alloc`'s contract.
-        unsafe { System.alloc(layout) }
-    }
-
-    unsafe fn dealloc(&self, ptr: *mut u8, layout: Layout) {
-        // SAFETY: `ptr` came from `alloc` above with this layout.
-        unsafe { System.dealloc(ptr, layout) }
-    }
-}
-
-#[global_allocator]
-static GLOBAL: Counting = Counting;
-
+/// Allocations on this thread during 1000 evaluations of the right-hand side
+/// and the state check.
 fn count_allocations(body: &RigidBody, y: &sixdof::State) -> usize {
-    let before = ALLOCATIONS.load(Ordering::SeqCst);
-    COUNTING.with(|c| c.set(true));
-    let mut sum = 0.0;
-    for k in 0..1000 {
-        sum += body.derivative(k as f64 * 1e-3, y).unwrap()[10];
-        body.check_state(0.0, y).unwrap();
-    }
-    COUNTING.with(|c| c.set(false));
-    let after = ALLOCATIONS.load(Ordering::SeqCst);
+    let (sum, measured) = allocations::measure(|| {
+        let mut sum = 0.0;
+        for k in 0..1000 {
+            sum += body.derivative(k as f64 * 1e-3, y).unwrap()[10];
+            body.check_state(0.0, y).unwrap();
+        }
+        sum
+    });
     assert!(sum.is_finite());
-    after - before
+    measured.allocations
 }
 
 /// Every coefficient tabled, in both dynamic-pressure modes.

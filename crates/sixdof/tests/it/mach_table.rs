@@ -3,12 +3,12 @@
 //! the pitch frequency sqrt(-M_alpha(M)/I) along a decelerating climb, and
 //! a forces column needs a mass.
 
-mod common;
-
+use crate::common;
 use sixdof::atmosphere::speed_of_sound;
 use sixdof::{
-    Aerodynamics, Body, Coefficient, DynamicPressure, Environment, InertiaTensor, IntegratorConfig,
-    Launch, MachTable, Quantity, Reference, Sample, Simulation, SixdofError, Units,
+    Aerodynamics, Body, Coefficient, DynamicPressure, Environment, Frame, InertiaTensor,
+    IntegratorConfig, Launch, MachTable, Quantity, Reference, Sample, Simulation, SixdofError,
+    Units,
 };
 
 fn table(columns: Vec<(Coefficient, Vec<f64>)>) -> MachTable {
@@ -132,6 +132,7 @@ fn a_mach_varying_cm_alpha_sets_the_pitch_frequency_along_a_climb() {
             ..Default::default()
         },
         integrator: IntegratorConfig::default(),
+        frame: Frame::default(),
     };
     let run = sim.run(&common::grid(6.0, 0.001)).unwrap();
     let samples = &run.samples;

@@ -1,8 +1,7 @@
 //! Extreme but finite values in every input field give a result or an
 //! error, never a panic (nor a run without end).
 
-mod common;
-
+use crate::common;
 use sixdof::{DynamicPressure, Simulation, Units};
 
 type Setter = fn(&mut Simulation, f64);

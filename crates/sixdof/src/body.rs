@@ -1,0 +1,366 @@
+//! The rigid body: its mass properties and reference geometry ([`Body`]),
+//! and the body in its aerodynamics and environment ([`RigidBody`]), checked
+//! and with the constants its equations of motion use precomputed once: J
+//! and J^-1 (the report's (38), docs/model.md §10), g, 1/m, and with
+//! constant dynamic pressure the loads' pressure products and the Mach
+//! number (docs/model.md §11.1, §12).
+//!
+//! The equations of motion themselves are [`crate::motion`]'s.
+
+use crate::aero::{Aerodynamics, Pressure, Reference};
+use crate::environment::{DynamicPressure, Environment};
+use crate::error::{Quantity, Result, SixdofError, finite, positive};
+use crate::frames::rotation_matrix;
+use crate::inertia::InertiaTensor;
+use crate::state::{State, attitude, velocity};
+use flight::atmosphere::AtmosphereError;
+use flight::mach::Coefficient;
+use nalgebra::{Matrix3, Vector3};
+use serde::{Deserialize, Serialize};
+
+/// Mass properties and reference geometry.
+#[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
+pub struct Body {
+    /// Mass (> 0). Enters only through aerodynamic forces, and is needed
+    /// only when there are any ([`Aerodynamics::has_forces`]).
+    pub mass: Option<f64>,
+    /// Inertia tensor in body axes.
+    pub inertia: InertiaTensor,
+    /// Reference area S and length d.
+    pub reference: Reference,
+}
+
+impl Body {
+    /// Checks the mass (when given), the inertia tensor and the reference
+    /// geometry.
+    pub fn validate(&self) -> Result<()> {
+        if let Some(mass) = self.mass {
+            positive(Quantity::Mass, mass)?;
+        }
+        self.inertia.validate()?;
+        positive(Quantity::ReferenceArea, self.reference.area)?;
+        positive(Quantity::ReferenceLength, self.reference.length)?;
+        Ok(())
+    }
+}
+
+/// A rigid body in its environment: the [`crate::integrator::Dynamics`] the
+/// integrator solves (in body axes; [`crate::motion::NonRolling`] in the
+/// non-rolling frame).
+#[derive(Debug, Clone)]
+pub struct RigidBody {
+    pub(crate) vehicle: Body,
+    pub(crate) aero: Aerodynamics,
+    pub(crate) environment: Environment,
+    /// J (38).
+    pub(crate) j: Matrix3<f64>,
+    /// J^-1.
+    pub(crate) j_inv: Matrix3<f64>,
+    /// (0, 0, g), or 0 with gravity off.
+    pub(crate) gravity: Vector3<f64>,
+    /// 1/m, or 0 without forces.
+    pub(crate) inverse_mass: f64,
+    /// The fixed Mach number of a constant-q' run with a Mach table.
+    constant_mach: Option<f64>,
+    /// The loads' pressure products of a constant-q' run (taken once).
+    pub(crate) constant_pressure: Option<Pressure>,
+}
+
+impl RigidBody {
+    /// Validates the parts and precomputes J, J^-1 and g. Refuses forces
+    /// without a mass ([`SixdofError::ForcesNeedMass`]) and inputs whose
+    /// derived constants are not finite (see [`check_derived`]).
+    pub fn new(vehicle: Body, aero: Aerodynamics, environment: Environment) -> Result<Self> {
+        vehicle.validate()?;
+        validate_aero(&aero)?;
+        environment.validate()?;
+        let j = vehicle.inertia.matrix();
+        let j_inv = vehicle.inertia.inverse()?;
+        let inverse_mass = match (aero.has_forces(), vehicle.mass) {
+            (false, _) => 0.0,
+            (true, Some(mass)) => 1.0 / mass,
+            (true, None) => {
+                return Err(SixdofError::ForcesNeedMass {
+                    cn_alpha: aero.cn_alpha,
+                    c_axial: aero.c_axial,
+                });
+            }
+        };
+        if !inverse_mass.is_finite() {
+            return Err(crate::error::invalid(
+                Quantity::Mass,
+                "large enough that 1/mass is finite",
+                vehicle.mass.unwrap_or(0.0),
+            ));
+        }
+        check_derived(&vehicle, &aero, &environment, &j_inv, inverse_mass)?;
+        let constant_mach = match environment.dynamic_pressure {
+            DynamicPressure::Constant {
+                launch_altitude, ..
+            } if aero.mach_table.is_some() => {
+                finite(Quantity::LaunchAltitude, launch_altitude)?;
+                let mach = environment
+                    .dynamic_pressure
+                    .mach(environment.units, 0.0, launch_altitude)
+                    .map_err(|AtmosphereError::OutOfRange { altitude_m }| {
+                        SixdofError::LaunchAltitude {
+                            launch_altitude,
+                            altitude_m,
+                        }
+                    })?;
+                Some(mach)
+            }
+            _ => None,
+        };
+        let g = if environment.gravity {
+            environment.units.gravity()
+        } else {
+            0.0
+        };
+        Ok(Self {
+            j,
+            j_inv,
+            gravity: Vector3::new(0.0, 0.0, g),
+            inverse_mass,
+            constant_mach,
+            constant_pressure: match environment.dynamic_pressure {
+                DynamicPressure::Constant {
+                    dynamic_pressure,
+                    speed,
+                    ..
+                } => Some(Pressure::new(dynamic_pressure, speed, &vehicle.reference)),
+                DynamicPressure::Atmosphere { .. } => None,
+            },
+            vehicle,
+            aero,
+            environment,
+        })
+    }
+
+    /// The vehicle.
+    pub fn vehicle(&self) -> &Body {
+        &self.vehicle
+    }
+
+    /// The aerodynamics.
+    pub fn aero(&self) -> &Aerodynamics {
+        &self.aero
+    }
+
+    /// The environment.
+    pub fn environment(&self) -> &Environment {
+        &self.environment
+    }
+
+    /// The Mach number the coefficients are read at (NaN without a Mach
+    /// table, where none is needed; see [`Environment::mach`]).
+    #[inline]
+    pub fn mach(&self, speed: f64, altitude: f64) -> std::result::Result<f64, AtmosphereError> {
+        match (&self.aero.mach_table, self.constant_mach) {
+            (None, _) => Ok(f64::NAN),
+            (Some(_), Some(m)) => Ok(m),
+            (Some(_), None) => self.environment.mach(speed, altitude),
+        }
+    }
+
+    /// Air velocity in body axes (no wind: the inertial velocity).
+    #[inline]
+    pub fn air_velocity_body(y: &State) -> Vector3<f64> {
+        rotation_matrix(&attitude(y)).tr_mul(&velocity(y))
+    }
+}
+
+fn validate_aero(a: &Aerodynamics) -> Result<()> {
+    for (name, v) in [
+        (Quantity::CmAlpha, a.cm_alpha),
+        (Quantity::CmAlpha3, a.cm_alpha3),
+        (Quantity::CmQPlusAlphadot, a.cm_q_plus_alphadot),
+        (Quantity::CmPbeta, a.cm_pbeta),
+        (Quantity::CmDelta, a.cm_delta),
+        (Quantity::Delta, a.delta_rad),
+        (Quantity::PhiDelta, a.phi_delta_rad),
+        (Quantity::ClP, a.cl_p),
+        (Quantity::ClDelta, a.cl_delta),
+        (Quantity::FinCant, a.fin_cant_rad),
+        (Quantity::CnAlpha, a.cn_alpha),
+        (Quantity::CAxial, a.c_axial),
+    ] {
+        finite(name, v)?;
+    }
+    // A tabled coefficient takes the table's value: its scalar must be 0.
+    for coef in Coefficient::ALL {
+        let v = a.scalar(coef);
+        if a.has_column(coef) && v != 0.0 {
+            return Err(crate::error::invalid(
+                quantity(coef),
+                "0 when the Mach table has its column",
+                v,
+            ));
+        }
+    }
+    // A body-fixed asymmetry or a fin cant of 90 deg or more is not a small
+    // deflection of a body that flies nose first.
+    for (name, angle) in [
+        (Quantity::Delta, a.delta_rad),
+        (Quantity::FinCant, a.fin_cant_rad),
+    ] {
+        if angle.abs() >= std::f64::consts::FRAC_PI_2 {
+            return Err(crate::error::invalid(
+                name,
+                "finite and within +-90 deg",
+                angle,
+            ));
+        }
+    }
+    Ok(())
+}
+
+/// The 6-DOF quantity of a tabled coefficient.
+pub fn quantity(coef: Coefficient) -> Quantity {
+    match coef {
+        Coefficient::CmAlpha => Quantity::CmAlpha,
+        Coefficient::CmQPlusAlphadot => Quantity::CmQPlusAlphadot,
+        Coefficient::CmPbeta => Quantity::CmPbeta,
+        Coefficient::CmDelta => Quantity::CmDelta,
+        Coefficient::CnAlpha => Quantity::CnAlpha,
+        Coefficient::CAxial => Quantity::CAxial,
+        Coefficient::ClP => Quantity::ClP,
+        Coefficient::ClDelta => Quantity::ClDelta,
+    }
+}
+
+pub use flight::check::DERIVED_MAX;
+
+/// Checks the constant factors of the loads, so that a body whose
+/// equations of motion overflow is refused before it runs.
+///
+/// Each coefficient times its dimensional factor (q'S d, q'S d^2/(2V) or
+/// q'S; with constant dynamic pressure its q' and V, in atmosphere mode
+/// per unit q' and V, which then vary with the state), and for the moments
+/// times the largest element of J^-1 and for the forces times 1/mass, must
+/// be at most [`DERIVED_MAX`] in size. A tabled coefficient is checked at
+/// its column's largest size. The error names the coefficient (or the
+/// geometry, when the factor itself is too large).
+pub fn check_derived(
+    vehicle: &Body,
+    aero: &Aerodynamics,
+    environment: &Environment,
+    j_inv: &Matrix3<f64>,
+    inverse_mass: f64,
+) -> Result<()> {
+    let (qbar, v_ref) = match environment.dynamic_pressure {
+        DynamicPressure::Constant {
+            dynamic_pressure,
+            speed,
+            ..
+        } => (dynamic_pressure, speed),
+        DynamicPressure::Atmosphere { .. } => (1.0, 1.0),
+    };
+    // Each coefficient at its largest size: the scalar, or the column's.
+    let largest = |coef| {
+        aero.mach_table
+            .as_ref()
+            .and_then(|t| t.max_abs(coef))
+            .unwrap_or_else(|| aero.scalar(coef))
+    };
+    // An alpha table's largest slope Cm/alpha_t stands for Cm_alpha.
+    let table_slope = aero.alpha_table.as_ref().map_or(0.0, |t| {
+        t.alpha_deg()
+            .iter()
+            .map(|a| t.cm_over_alpha(a.to_radians()).abs())
+            .fold(t.slope_at_zero().abs(), f64::max)
+    });
+    let aero = &Aerodynamics {
+        cm_alpha: largest(Coefficient::CmAlpha).abs().max(table_slope),
+        cm_q_plus_alphadot: largest(Coefficient::CmQPlusAlphadot),
+        cm_pbeta: largest(Coefficient::CmPbeta),
+        cm_delta: largest(Coefficient::CmDelta),
+        cn_alpha: largest(Coefficient::CnAlpha),
+        c_axial: largest(Coefficient::CAxial),
+        cl_p: largest(Coefficient::ClP),
+        cl_delta: largest(Coefficient::ClDelta),
+        mach_table: None,
+        alpha_table: None,
+        ..aero.clone()
+    };
+    let (s, d) = (vehicle.reference.area, vehicle.reference.length);
+    let too_large = |quantity, rule, value| Err(crate::error::invalid(quantity, rule, value));
+    let within = flight::check::within_derived_max;
+    let qs = qbar * s;
+    if !within(qs) {
+        return if qbar >= s {
+            too_large(
+                Quantity::DynamicPressure,
+                "small enough that q'S is at most 1e150",
+                qbar,
+            )
+        } else {
+            too_large(
+                Quantity::ReferenceArea,
+                "small enough that q'S is at most 1e150",
+                s,
+            )
+        };
+    }
+    let qsd = qs * d;
+    let d_over_2v = 0.5 * d / v_ref;
+    if !within(d_over_2v) {
+        return too_large(
+            Quantity::Speed,
+            "large enough that d/(2V) is at most 1e150",
+            v_ref,
+        );
+    }
+    let rate = qsd * d_over_2v;
+    if !(within(qsd) && within(rate)) {
+        return too_large(
+            Quantity::ReferenceLength,
+            "small enough that q'S d and q'S d^2/(2V) are at most 1e150",
+            d,
+        );
+    }
+    let j_max = j_inv.amax();
+    let moments = [
+        (Quantity::CmAlpha, aero.cm_alpha, aero.cm_alpha * qsd),
+        (Quantity::CmAlpha3, aero.cm_alpha3, aero.cm_alpha3 * qsd),
+        (
+            Quantity::CmQPlusAlphadot,
+            aero.cm_q_plus_alphadot,
+            aero.cm_q_plus_alphadot * rate,
+        ),
+        (Quantity::CmPbeta, aero.cm_pbeta, aero.cm_pbeta * rate),
+        (
+            Quantity::CmDelta,
+            aero.cm_delta,
+            aero.cm_delta * aero.delta_rad * qsd,
+        ),
+        (Quantity::ClP, aero.cl_p, aero.cl_p * d_over_2v * qsd),
+        (
+            Quantity::ClDelta,
+            aero.cl_delta,
+            aero.cl_delta * aero.fin_cant_rad * qsd,
+        ),
+    ];
+    for (quantity, value, moment) in moments {
+        if !within(moment * j_max) {
+            return too_large(
+                quantity,
+                "small enough that its moment over the inertia is at most 1e150",
+                value,
+            );
+        }
+    }
+    for (quantity, value) in [
+        (Quantity::CnAlpha, aero.cn_alpha),
+        (Quantity::CAxial, aero.c_axial),
+    ] {
+        if !within(value * qs * inverse_mass) {
+            return too_large(
+                quantity,
+                "small enough that its force over the mass is at most 1e150",
+                value,
+            );
+        }
+    }
+    Ok(())
+}
