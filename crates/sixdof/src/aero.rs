@@ -54,7 +54,7 @@ pub enum AngleLaw {
 impl AngleLaw {
     /// f(alpha_t), given alpha_t and sin(alpha_t).
     #[inline]
-    pub fn factor(self, alpha_t: f64, sin_alpha_t: f64) -> f64 {
+    pub(crate) fn factor(self, alpha_t: f64, sin_alpha_t: f64) -> f64 {
         match self {
             AngleLaw::Sine => 1.0,
             // alpha/sin(alpha) = 1 + alpha^2/6 + 7 alpha^4/360 + ...; the series
@@ -109,7 +109,7 @@ pub struct Aerodynamics {
 /// The Mach-dependent coefficients at one Mach number: the table's value
 /// for a tabled coefficient, the scalar otherwise.
 #[derive(Debug, Clone, Copy, PartialEq)]
-pub struct CoefficientValues {
+pub(crate) struct CoefficientValues {
     /// Cm_alpha.
     pub cm_alpha: f64,
     /// Cm_q + Cm_alphadot.
@@ -140,7 +140,7 @@ pub struct Reference {
 /// The products of the dynamic pressure q' and the reference speed V with
 /// the reference geometry that the loads use.
 #[derive(Debug, Clone, Copy, PartialEq)]
-pub struct Pressure {
+pub(crate) struct Pressure {
     /// q'S.
     pub qs: f64,
     /// q'S d.
@@ -154,7 +154,7 @@ pub struct Pressure {
 impl Pressure {
     /// The products for q' = `qbar` and V = `v_ref`.
     #[inline]
-    pub fn new(qbar: f64, v_ref: f64, reference: &Reference) -> Self {
+    pub(crate) fn new(qbar: f64, v_ref: f64, reference: &Reference) -> Self {
         let (s, d) = (reference.area, reference.length);
         let qs = qbar * s;
         let qsd = qs * d;
@@ -170,7 +170,7 @@ impl Pressure {
 
 /// Force and moment in body axes.
 #[derive(Debug, Clone, Copy, PartialEq)]
-pub struct Loads {
+pub(crate) struct Loads {
     /// Force (body axes).
     pub force: Vector3<f64>,
     /// Moment about the centre of mass (body axes).
@@ -180,7 +180,7 @@ pub struct Loads {
 impl Aerodynamics {
     /// True when any aerodynamic force is modelled (then the mass matters):
     /// a non-zero cn_alpha or c_axial, or a Mach-table column for either.
-    pub fn has_forces(&self) -> bool {
+    pub(crate) fn has_forces(&self) -> bool {
         self.cn_alpha != 0.0
             || self.c_axial != 0.0
             || self.has_column(Coefficient::CnAlpha)
@@ -188,12 +188,12 @@ impl Aerodynamics {
     }
 
     /// True when the Mach table has the coefficient's column.
-    pub fn has_column(&self, coef: Coefficient) -> bool {
+    pub(crate) fn has_column(&self, coef: Coefficient) -> bool {
         self.mach_table.as_ref().is_some_and(|t| t.has(coef))
     }
 
     /// The scalar of a coefficient.
-    pub fn scalar(&self, coef: Coefficient) -> f64 {
+    pub(crate) fn scalar(&self, coef: Coefficient) -> f64 {
         match coef {
             Coefficient::CmAlpha => self.cm_alpha,
             Coefficient::CmQPlusAlphadot => self.cm_q_plus_alphadot,
@@ -209,14 +209,14 @@ impl Aerodynamics {
     /// A coefficient at Mach number `mach`: the table's value when it has a
     /// column, the scalar otherwise.
     #[inline]
-    pub fn coefficient(&self, coef: Coefficient, mach: f64) -> f64 {
+    pub(crate) fn coefficient(&self, coef: Coefficient, mach: f64) -> f64 {
         flight::mach::tabled_or(self.mach_table.as_ref(), coef, mach, self.scalar(coef))
     }
 
     /// Every Mach-dependent coefficient at Mach number `mach` (the scalars,
     /// whatever `mach`, without a table). Does not allocate.
     #[inline]
-    pub fn at_mach(&self, mach: f64) -> CoefficientValues {
+    pub(crate) fn at_mach(&self, mach: f64) -> CoefficientValues {
         if self.mach_table.is_none() {
             // The common case, without a lookup per coefficient.
             return CoefficientValues {
@@ -247,8 +247,8 @@ impl Aerodynamics {
     /// axes), dynamic pressure `qbar`, reference speed `v_ref` and Mach
     /// number `mach` (used only by a Mach table's columns).
     /// `v_b` must be non-zero.
-    #[inline]
-    pub fn loads(
+    #[cfg(test)]
+    pub(crate) fn loads(
         &self,
         v_b: &Vector3<f64>,
         w: &Vector3<f64>,
@@ -263,7 +263,7 @@ impl Aerodynamics {
     /// [`Self::loads`] with the dynamic pressure's products given (the
     /// 6-DOF takes them once per run when q' and V are constant).
     #[inline(always)]
-    pub fn loads_at(
+    pub(crate) fn loads_at(
         &self,
         v_b: &Vector3<f64>,
         w: &Vector3<f64>,

@@ -22,7 +22,8 @@ use serde::{Deserialize, Serialize};
 #[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
 pub struct Body {
     /// Mass (> 0). Enters only through aerodynamic forces, and is needed
-    /// only when there are any ([`Aerodynamics::has_forces`]).
+    /// only when there are any (a non-zero `cn_alpha` or `c_axial`, or a
+    /// Mach-table column for either).
     pub mass: Option<f64>,
     /// Inertia tensor in body axes.
     pub inertia: InertiaTensor,
@@ -33,7 +34,7 @@ pub struct Body {
 impl Body {
     /// Checks the mass (when given), the inertia tensor and the reference
     /// geometry.
-    pub fn validate(&self) -> Result<()> {
+    pub(crate) fn validate(&self) -> Result<()> {
         if let Some(mass) = self.mass {
             positive(Quantity::Mass, mass)?;
         }
@@ -69,7 +70,7 @@ pub struct RigidBody {
 impl RigidBody {
     /// Validates the parts and precomputes J, J^-1 and g. Refuses forces
     /// without a mass ([`SixdofError::ForcesNeedMass`]) and inputs whose
-    /// derived constants are not finite (see [`check_derived`]).
+    /// derived constants are not finite (see `check_derived`).
     pub fn new(vehicle: Body, aero: Aerodynamics, environment: Environment) -> Result<Self> {
         vehicle.validate()?;
         validate_aero(&aero)?;
@@ -155,7 +156,11 @@ impl RigidBody {
     /// The Mach number the coefficients are read at (NaN without a Mach
     /// table, where none is needed; see [`Environment::mach`]).
     #[inline]
-    pub fn mach(&self, speed: f64, altitude: f64) -> std::result::Result<f64, AtmosphereError> {
+    pub(crate) fn mach(
+        &self,
+        speed: f64,
+        altitude: f64,
+    ) -> std::result::Result<f64, AtmosphereError> {
         match (&self.aero.mach_table, self.constant_mach) {
             (None, _) => Ok(f64::NAN),
             (Some(_), Some(m)) => Ok(m),
@@ -165,7 +170,7 @@ impl RigidBody {
 
     /// Air velocity in body axes (no wind: the inertial velocity).
     #[inline]
-    pub fn air_velocity_body(y: &State) -> Vector3<f64> {
+    pub(crate) fn air_velocity_body(y: &State) -> Vector3<f64> {
         rotation_matrix(&attitude(y)).tr_mul(&velocity(y))
     }
 }
@@ -216,7 +221,7 @@ fn validate_aero(a: &Aerodynamics) -> Result<()> {
 }
 
 /// The 6-DOF quantity of a tabled coefficient.
-pub fn quantity(coef: Coefficient) -> Quantity {
+pub(crate) fn quantity(coef: Coefficient) -> Quantity {
     match coef {
         Coefficient::CmAlpha => Quantity::CmAlpha,
         Coefficient::CmQPlusAlphadot => Quantity::CmQPlusAlphadot,
@@ -229,8 +234,6 @@ pub fn quantity(coef: Coefficient) -> Quantity {
     }
 }
 
-pub use flight::check::DERIVED_MAX;
-
 /// Checks the constant factors of the loads, so that a body whose
 /// equations of motion overflow is refused before it runs.
 ///
@@ -238,10 +241,10 @@ pub use flight::check::DERIVED_MAX;
 /// q'S; with constant dynamic pressure its q' and V, in atmosphere mode
 /// per unit q' and V, which then vary with the state), and for the moments
 /// times the largest element of J^-1 and for the forces times 1/mass, must
-/// be at most [`DERIVED_MAX`] in size. A tabled coefficient is checked at
+/// be at most [`flight::check::DERIVED_MAX`] in size. A tabled coefficient is checked at
 /// its column's largest size. The error names the coefficient (or the
 /// geometry, when the factor itself is too large).
-pub fn check_derived(
+fn check_derived(
     vehicle: &Body,
     aero: &Aerodynamics,
     environment: &Environment,

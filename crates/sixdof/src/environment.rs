@@ -27,7 +27,7 @@ pub struct Environment {
 
 impl Environment {
     /// Checks the constants of the dynamic-pressure model.
-    pub fn validate(&self) -> Result<()> {
+    pub(crate) fn validate(&self) -> Result<()> {
         match self.dynamic_pressure {
             DynamicPressure::Constant {
                 dynamic_pressure,
@@ -55,7 +55,7 @@ impl Environment {
 
     /// (q', V) for air velocity of magnitude `speed` at altitude `altitude`.
     #[inline]
-    pub fn dynamic_pressure(
+    pub(crate) fn dynamic_pressure(
         &self,
         speed: f64,
         altitude: f64,
@@ -68,13 +68,17 @@ impl Environment {
     /// atmosphere mode, the constant V / a(launch altitude) with constant
     /// dynamic pressure.
     #[inline]
-    pub fn mach(&self, speed: f64, altitude: f64) -> std::result::Result<f64, AtmosphereError> {
+    pub(crate) fn mach(
+        &self,
+        speed: f64,
+        altitude: f64,
+    ) -> std::result::Result<f64, AtmosphereError> {
         self.dynamic_pressure.mach(self.units, speed, altitude)
     }
 
     /// Altitude above the model's datum for inertial Z (down).
     #[inline]
-    pub fn altitude(&self, z: f64) -> f64 {
+    pub(crate) fn altitude(&self, z: f64) -> f64 {
         self.dynamic_pressure.datum() - z
     }
 }

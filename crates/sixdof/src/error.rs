@@ -87,7 +87,7 @@ pub enum Quantity {
 
 impl Quantity {
     /// The name used in messages.
-    pub fn name(self) -> &'static str {
+    pub(crate) fn name(self) -> &'static str {
         match self {
             Quantity::Mass => "mass",
             Quantity::Ixx => "Ixx",

@@ -9,7 +9,7 @@
 //!   roll; the body is it turned by phi about x, phi' = p. Transverse body
 //!   components y + i z become (y + i z) e^{i phi} in it.
 //! - The equations of motion are integrated in either frame ([`Frame`],
-//!   docs/model.md §10.1); [`to_non_rolling_state`] and [`to_body_state`]
+//!   docs/model.md §10.1); [`to_non_rolling_state`] and `to_body_state`
 //!   turn a state from one to the other.
 
 use crate::state::{ATTITUDE, RATES, ROLL_ANGLE, State, attitude, rates};
@@ -22,7 +22,7 @@ use serde::{Deserialize, Serialize};
 /// (docs/model.md §13), so that the air velocity in body axes is
 /// V (cos alpha cos beta, cos alpha sin beta, sin alpha): u = V cos alpha,
 /// w = V sin alpha when beta = 0, and v > 0 for beta > 0.
-pub fn initial_attitude(
+pub(crate) fn initial_attitude(
     flight_path_rad: f64,
     alpha_rad: f64,
     beta_rad: f64,
@@ -34,7 +34,7 @@ pub fn initial_attitude(
 
 /// e' = 1/2 e (x) (0, w) for e = (e0, e1, e2, e3) scalar first.
 #[inline]
-pub fn quaternion_rate(e: &Vector4<f64>, w: &Vector3<f64>) -> Vector4<f64> {
+pub(crate) fn quaternion_rate(e: &Vector4<f64>, w: &Vector3<f64>) -> Vector4<f64> {
     let (e0, e1, e2, e3) = (e[0], e[1], e[2], e[3]);
     let (p, q, r) = (w[0], w[1], w[2]);
     0.5 * Vector4::new(
@@ -48,7 +48,7 @@ pub fn quaternion_rate(e: &Vector4<f64>, w: &Vector3<f64>) -> Vector4<f64> {
 /// R(e), body to inertial, for the quaternion e/|e| (e need not be unit):
 /// the usual quadratic form divided by |e|^2, without a square root.
 #[inline]
-pub fn rotation_matrix(e: &Vector4<f64>) -> Matrix3<f64> {
+pub(crate) fn rotation_matrix(e: &Vector4<f64>) -> Matrix3<f64> {
     let (e0, e1, e2, e3) = (e[0], e[1], e[2], e[3]);
     let s = 1.0 / e.norm_squared();
     let (s2, e00, e11, e22, e33) = (2.0 * s, e0 * e0, e1 * e1, e2 * e2, e3 * e3);
@@ -73,13 +73,13 @@ pub fn unit_quaternion(e: &Vector4<f64>) -> UnitQuaternion<f64> {
 
 /// Scalar-first components of a unit quaternion.
 #[inline]
-pub fn components(q: &UnitQuaternion<f64>) -> Vector4<f64> {
+pub(crate) fn components(q: &UnitQuaternion<f64>) -> Vector4<f64> {
     Vector4::new(q.w, q.i, q.j, q.k)
 }
 
 /// Transverse components y + i z of a body vector, in the non-rolling frame.
 #[inline]
-pub fn to_non_rolling(y_body: f64, z_body: f64, phi_rad: f64) -> Complex64 {
+pub(crate) fn to_non_rolling(y_body: f64, z_body: f64, phi_rad: f64) -> Complex64 {
     Complex64::new(y_body, z_body) * Complex64::from_polar(1.0, phi_rad)
 }
 
@@ -128,7 +128,7 @@ pub fn to_non_rolling_state(y_b: &State) -> State {
 }
 
 /// The body state of a non-rolling one ([`to_non_rolling_state`] inverted).
-pub fn to_body_state(y_n: &State) -> State {
+pub(crate) fn to_body_state(y_n: &State) -> State {
     body_state(y_n, y_n[ROLL_ANGLE].sin_cos())
 }
 

@@ -74,7 +74,7 @@ const TRIANGLE_REL: f64 = 1e-12;
 /// largest, so below this their sign, and the tensor's definiteness, is
 /// decided by rounding. A thin rod (Ixx = 6 (r/L)^2 I) passes down to a
 /// radius of 4e-7 of its length.
-pub const MIN_MOMENT_REL: f64 = 1e-12;
+pub(crate) const MIN_MOMENT_REL: f64 = 1e-12;
 
 impl InertiaTensor {
     /// A rotationally symmetric body: Ixx = ix, Iyy = Izz = i, no products.
@@ -99,7 +99,7 @@ impl InertiaTensor {
     }
 
     /// Principal moments, ascending.
-    pub fn principal_moments(&self) -> [f64; 3] {
+    pub(crate) fn principal_moments(&self) -> [f64; 3] {
         let eigen = SymmetricEigen::new(self.matrix());
         let mut m = [
             eigen.eigenvalues[0],
@@ -114,12 +114,12 @@ impl InertiaTensor {
     /// triangle inequalities, and that the tensor is far enough from
     /// singular to invert: smallest principal moment >= [`MIN_MOMENT_REL`]
     /// times the largest, and a finite inverse.
-    pub fn validate(&self) -> Result<()> {
+    pub(crate) fn validate(&self) -> Result<()> {
         self.inverse().map(|_| ())
     }
 
     /// J^-1, after the checks of [`Self::validate`].
-    pub fn inverse(&self) -> Result<Matrix3<f64>> {
+    pub(crate) fn inverse(&self) -> Result<Matrix3<f64>> {
         positive(Quantity::Ixx, self.ixx)?;
         positive(Quantity::Iyy, self.iyy)?;
         positive(Quantity::Izz, self.izz)?;

@@ -20,7 +20,7 @@ pub struct NonFinite {
 impl NonFinite {
     /// The first non-finite component of `y`, as the failure.
     #[inline]
-    pub fn check<const N: usize>(y: &SVector<f64, N>) -> Result<(), NonFinite> {
+    pub(crate) fn check<const N: usize>(y: &SVector<f64, N>) -> Result<(), NonFinite> {
         if y.iter().all(|v| v.is_finite()) {
             Ok(())
         } else {

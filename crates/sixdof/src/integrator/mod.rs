@@ -6,7 +6,7 @@
 //! | the right-hand side `System::system` cannot fail | [`Dynamics::derivative`] returns a `Result`; a failure is recorded with its time, and the derivative handed to the solver is NaN, so the adaptive methods reject the step and retry with a third of the step. A failure that persists ends in a step-size underflow, reported with the recorded reason; one that a smaller step avoids (a trial stage that overshot) is forgotten when the next step is accepted |
 //! | no events | [`Dynamics::check_state`] runs after every accepted step (through `solout`) and stops the run with its reason (e.g. tumbling) |
 //! | one scalar rtol and atol for all components | the solver integrates the scaled state y_i / s_i with [`Dynamics::scales`] s_i, so the error of component i is held to about atol s_i + rtol \|y_i\| |
-//! | the dense output of Dop853 and Dopri5 is inaccurate (in ode_solvers 0.6.2 it stays near 1e-6 relative whatever the tolerance, while the step end points follow it: see the test `adaptive_methods_follow_their_tolerance_on_the_grid`), and its grid is built by repeated addition of dx | Dop853 runs as one solve over the whole grid with step-end output, and the grid points t_k = t0 + k dt (by multiplication) are filled from DOP853's own continuous extension of order 7, rebuilt in [`dense`] from the stages the solver evaluates (they pass through the right-hand side here) and three more evaluations, for the steps that hold a grid point only; a run is solved in pieces of at most 8192 steps, since ode_solvers keeps every step's state. Dopri5 integrates each output interval [t_k, t_k+1] as its own solve ending exactly on the grid point, each starting with the mean step of the one before |
+//! | the dense output of Dop853 and Dopri5 is inaccurate (in ode_solvers 0.6.2 it stays near 1e-6 relative whatever the tolerance, while the step end points follow it: see the test `adaptive_methods_follow_their_tolerance_on_the_grid`), and its grid is built by repeated addition of dx | Dop853 runs as one solve over the whole grid with step-end output, and the grid points t_k = t0 + k dt (by multiplication) are filled from DOP853's own continuous extension of order 7, rebuilt in `dense` from the stages the solver evaluates (they pass through the right-hand side here) and three more evaluations, for the steps that hold a grid point only; a run is solved in pieces of at most 8192 steps, since ode_solvers keeps every step's state. Dopri5 integrates each output interval [t_k, t_k+1] as its own solve ending exactly on the grid point, each starting with the mean step of the one before |
 //! | Dop853's nodes c12 and c13 are 0 instead of 1 in ode_solvers 0.6.2, so a right-hand side that depends on t explicitly is evaluated at the wrong time in stage 12 | the rigid body's equations are autonomous (flat earth, steady atmosphere): their derivative ignores t, which the solver passes only to stages; a non-autonomous [`Dynamics`] should use Dopri5 or Rk4 |
 //! | Rk4 stores every step, at x advanced by repeated addition, and has no step limit | the classical RK4 step is done here, one output interval at a time in units of its own step h = dt / steps_per_output from t_k = t0 + k dt, keeping only the current state; its (len - 1) steps_per_output steps count against `max_steps` |
 //!
@@ -21,8 +21,8 @@
 //! | `mod.rs` | the [`Dynamics`] trait, the settings [`IntegratorConfig`], [`StepStats`], the output [`GridStates`], [`integrate`] |
 //! | `failure` | [`IntegrationFailure`], and [`NonFinite`], the failure the integrator finds itself |
 //! | `scaled` | the ode_solvers system of the scaled state, which records failures and runs the state checks |
-//! | `dop853` | Dop853 as one solve over the grid, filled from [`dense`] |
-//! | [`dense`] | DOP853's continuous extension of order 7 |
+//! | `dop853` | Dop853 as one solve over the grid, filled from `dense` |
+//! | `dense` | DOP853's continuous extension of order 7 |
 //! | `dopri5` | Dopri5, one solve per output interval |
 //! | `rk4` | the fixed-step RK4 |
 //!
@@ -109,7 +109,7 @@ pub struct IntegratorConfig {
     pub atol: f64,
     /// Most steps before giving up (Rk4: checked before the first step).
     pub max_steps: u32,
-    /// Rk4 steps per output interval dt, 1 to [`RK4_STEPS_PER_OUTPUT_MAX`].
+    /// Rk4 steps per output interval dt, 1 to 1000000.
     pub rk4_steps_per_output: u32,
 }
 
@@ -127,10 +127,10 @@ impl Default for IntegratorConfig {
 
 /// The smallest relative tolerance accepted: a few hundred rounding errors,
 /// below which the step-size control of DOP853 only chases rounding noise.
-pub const RTOL_MIN: f64 = 1e-14;
+pub(crate) const RTOL_MIN: f64 = 1e-14;
 
 /// The most Rk4 steps per output interval accepted.
-pub const RK4_STEPS_PER_OUTPUT_MAX: u32 = 1_000_000;
+pub(crate) const RK4_STEPS_PER_OUTPUT_MAX: u32 = 1_000_000;
 
 /// A setting of [`IntegratorConfig`] that has a rule.
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Hash)]

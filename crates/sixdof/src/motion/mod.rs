@@ -1,7 +1,7 @@
 //! The equations of motion of a rigid body over a flat, non-rotating earth
 //! (docs/model.md §10; the report's (37)-(39)), in two frames: body axes
-//! ([`body_axes`], the reference form, `impl Dynamics for RigidBody`) and
-//! the non-rolling frame ([`non_rolling`], [`NonRolling`], docs/model.md
+//! (`body_axes`, the reference form, `impl Dynamics for RigidBody`) and
+//! the non-rolling frame (`non_rolling`, [`NonRolling`], docs/model.md
 //! §10.1, the default). Both give the same motion.
 //!
 //! Equations (the state is [`crate::state`]'s):
@@ -15,15 +15,15 @@
 //! ```
 //!
 //! The last term of e' pulls |e| back to 1 at the rate 2k, with
-//! k = [`NORM_GAIN`], without changing the attitude that e represents (R is
+//! k = `NORM_GAIN` = 10 1/s, without changing the attitude that e represents (R is
 //! built from e/|e|); the exact solution has |e| = 1 and is unchanged by it.
 //!
 //! A run fails ([`crate::failure::MotionFailure`]) when the state stops
 //! being finite, the speed is zero, the altitude leaves the atmosphere model
 //! or the total angle exceeds 90 deg.
 
-pub mod body_axes;
-pub mod non_rolling;
+mod body_axes;
+mod non_rolling;
 
 pub use non_rolling::NonRolling;
 
@@ -34,7 +34,7 @@ use nalgebra::{Vector3, Vector4};
 /// k in the quaternion-norm correction k (1 - |e|^2) e (1/s): fast enough
 /// to hold |e| to the local truncation error, slow against any step the
 /// error control takes (2k h << 1).
-pub const NORM_GAIN: f64 = 10.0;
+pub(crate) const NORM_GAIN: f64 = 10.0;
 
 /// The state's rate from its parts: X' = V, V' = `accel`, the quaternion
 /// rate of a frame with attitude `e` turning at `frame_rate` (with the norm
