@@ -18,7 +18,7 @@
 //!
 //! | file | holds |
 //! |---|---|
-//! | `mod.rs` | the [`Dynamics`] trait, the settings [`IntegratorConfig`], [`StepStats`], the output [`GridStates`], [`integrate`] |
+//! | `mod.rs` | the [`Dynamics`] trait, the [`IntegrationMethod`], the settings [`IntegratorConfig`] and their rules ([`InvalidSetting`]), [`StepStats`], the output [`GridStates`], [`integrate`] |
 //! | `failure` | [`IntegrationFailure`], and [`NonFinite`], the failure the integrator finds itself |
 //! | `scaled` | the ode_solvers system of the scaled state, which records failures and runs the state checks |
 //! | `dop853` | Dop853 as one solve over the grid, filled from `dense` |
