@@ -11,3 +11,4 @@ mod integrator;
 mod mach_table;
 mod no_allocation;
 mod rk4_memory;
+mod simulator;
