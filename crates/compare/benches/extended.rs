@@ -39,10 +39,10 @@ fn bench(c: &mut Criterion) {
         b.iter(|| extended(black_box(&cubic)))
     });
     c.bench_function("sixdof_table1_0_to_3s_sine", |b| {
-        b.iter(|| sine.simulation().run(black_box(&grid)).expect("runs"))
+        b.iter(|| sine.simulator().run(black_box(&grid)).expect("runs"))
     });
     c.bench_function("sixdof_table1_0_to_3s", |b| {
-        b.iter(|| case.simulation().run(black_box(&grid)).expect("runs"))
+        b.iter(|| case.simulator().run(black_box(&grid)).expect("runs"))
     });
     c.bench_function("comparison_table1_0_to_3s_both_models", |b| {
         b.iter(|| Comparison::sixdof(black_box(&case), Method::Exact, grid).expect("runs"))

@@ -23,7 +23,7 @@ fn bench(c: &mut Criterion) {
     for file in &files {
         let case = ValidCase::load(file).expect("a bundled case loads");
         let grid = *case.grid();
-        let sim = case.simulation();
+        let sim = case.simulator();
         let stats = sim.run(&grid).expect("a bundled case runs").stats;
         eprintln!(
             "{:<34} {:>7} {:>9} {:>9} {:>9}",

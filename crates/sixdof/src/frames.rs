@@ -8,16 +8,21 @@
 //! - The non-rolling (aeroballistic) frame shares the body x axis and does not
 //!   roll; the body is it turned by phi about x, phi' = p. Transverse body
 //!   components y + i z become (y + i z) e^{i phi} in it.
+//! - The equations of motion are integrated in either frame ([`Frame`],
+//!   docs/model.md §10.1); [`to_non_rolling_state`] and `to_body_state`
+//!   turn a state from one to the other.
 
+use crate::state::{ATTITUDE, RATES, ROLL_ANGLE, State, attitude, rates};
 use nalgebra::{Matrix3, Quaternion, UnitQuaternion, Vector3, Vector4};
 use num_complex::Complex64;
+use serde::{Deserialize, Serialize};
 
 /// The initial attitude: the velocity `flight_path_rad` above the horizontal,
 /// the body pitched up from it by `alpha_rad` and then yawed by `-beta_rad`
 /// (docs/model.md §13), so that the air velocity in body axes is
 /// V (cos alpha cos beta, cos alpha sin beta, sin alpha): u = V cos alpha,
 /// w = V sin alpha when beta = 0, and v > 0 for beta > 0.
-pub fn initial_attitude(
+pub(crate) fn initial_attitude(
     flight_path_rad: f64,
     alpha_rad: f64,
     beta_rad: f64,
@@ -29,7 +34,7 @@ pub fn initial_attitude(
 
 /// e' = 1/2 e (x) (0, w) for e = (e0, e1, e2, e3) scalar first.
 #[inline]
-pub fn quaternion_rate(e: &Vector4<f64>, w: &Vector3<f64>) -> Vector4<f64> {
+pub(crate) fn quaternion_rate(e: &Vector4<f64>, w: &Vector3<f64>) -> Vector4<f64> {
     let (e0, e1, e2, e3) = (e[0], e[1], e[2], e[3]);
     let (p, q, r) = (w[0], w[1], w[2]);
     0.5 * Vector4::new(
@@ -43,7 +48,7 @@ pub fn quaternion_rate(e: &Vector4<f64>, w: &Vector3<f64>) -> Vector4<f64> {
 /// R(e), body to inertial, for the quaternion e/|e| (e need not be unit):
 /// the usual quadratic form divided by |e|^2, without a square root.
 #[inline]
-pub fn rotation_matrix(e: &Vector4<f64>) -> Matrix3<f64> {
+pub(crate) fn rotation_matrix(e: &Vector4<f64>) -> Matrix3<f64> {
     let (e0, e1, e2, e3) = (e[0], e[1], e[2], e[3]);
     let s = 1.0 / e.norm_squared();
     let (s2, e00, e11, e22, e33) = (2.0 * s, e0 * e0, e1 * e1, e2 * e2, e3 * e3);
@@ -68,14 +73,81 @@ pub fn unit_quaternion(e: &Vector4<f64>) -> UnitQuaternion<f64> {
 
 /// Scalar-first components of a unit quaternion.
 #[inline]
-pub fn components(q: &UnitQuaternion<f64>) -> Vector4<f64> {
+pub(crate) fn components(q: &UnitQuaternion<f64>) -> Vector4<f64> {
     Vector4::new(q.w, q.i, q.j, q.k)
 }
 
 /// Transverse components y + i z of a body vector, in the non-rolling frame.
 #[inline]
-pub fn to_non_rolling(y_body: f64, z_body: f64, phi_rad: f64) -> Complex64 {
+pub(crate) fn to_non_rolling(y_body: f64, z_body: f64, phi_rad: f64) -> Complex64 {
     Complex64::new(y_body, z_body) * Complex64::from_polar(1.0, phi_rad)
+}
+
+/// The frame the equations of motion are integrated in (docs/model.md
+/// §10.1). Both give the same motion; the non-rolling form's state does not
+/// turn at the spin p, so the step-size control takes fewer steps, and it is
+/// the default (faster on every bundled case).
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Default, Serialize, Deserialize)]
+#[serde(rename_all = "kebab-case")]
+pub enum Frame {
+    /// Body axes: the Euler equations (39) as written, the reference form.
+    Body,
+    /// The attitude and the transverse rates in the non-rolling frame.
+    #[default]
+    NonRolling,
+}
+
+impl std::fmt::Display for Frame {
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        f.write_str(match self {
+            Frame::Body => "body",
+            Frame::NonRolling => "non-rolling",
+        })
+    }
+}
+
+/// The state in the non-rolling frame (docs/model.md §10.1): the same
+/// layout, with the quaternion of the non-rolling frame N (N to inertial)
+/// and the angular velocity in N components; phi turns N into the body.
+pub fn to_non_rolling_state(y_b: &State) -> State {
+    let phi = y_b[ROLL_ANGLE];
+    let (s, c) = (-0.5 * phi).sin_cos();
+    let e = attitude(y_b);
+    let (sf, cf) = phi.sin_cos();
+    let w = rates(y_b);
+    let mut y = *y_b;
+    // e_N = e_b (x) q_x(-phi).
+    y[ATTITUDE] = e[0] * c - e[1] * s;
+    y[ATTITUDE + 1] = e[0] * s + e[1] * c;
+    y[ATTITUDE + 2] = e[2] * c + e[3] * s;
+    y[ATTITUDE + 3] = e[3] * c - e[2] * s;
+    // w_N = R_x(phi) w_b.
+    y[RATES + 1] = cf * w[1] - sf * w[2];
+    y[RATES + 2] = sf * w[1] + cf * w[2];
+    y
+}
+
+/// The body state of a non-rolling one ([`to_non_rolling_state`] inverted).
+pub(crate) fn to_body_state(y_n: &State) -> State {
+    body_state(y_n, y_n[ROLL_ANGLE].sin_cos())
+}
+
+/// [`to_body_state`] with (sin phi, cos phi) given.
+#[inline]
+fn body_state(y_n: &State, (sf, cf): (f64, f64)) -> State {
+    let (s, c) = (0.5 * y_n[ROLL_ANGLE]).sin_cos();
+    let e = attitude(y_n);
+    let w = rates(y_n);
+    let mut y = *y_n;
+    // e_b = e_N (x) q_x(phi).
+    y[ATTITUDE] = e[0] * c - e[1] * s;
+    y[ATTITUDE + 1] = e[0] * s + e[1] * c;
+    y[ATTITUDE + 2] = e[2] * c + e[3] * s;
+    y[ATTITUDE + 3] = e[3] * c - e[2] * s;
+    // w_b = R_x(-phi) w_N.
+    y[RATES + 1] = cf * w[1] + sf * w[2];
+    y[RATES + 2] = -sf * w[1] + cf * w[2];
+    y
 }
 
 #[cfg(test)]

@@ -82,17 +82,19 @@ pub(crate) const MAX_GRID_POINTS: usize = flight::MAX_POINTS;
 /// What validation builds: both models and the case's grid.
 pub(crate) struct Built {
     simulation: sixdof::Simulation,
+    simulator: sixdof::Simulator,
     theory: Conditions,
     grid: TimeGrid,
 }
 
 /// A case that passed every rule, with both models built from it once: the
-/// 6-DOF's simulation, the theory's conditions (its coefficients at launch
-/// solved) and the case's time grid.
+/// 6-DOF's simulator (its rigid body and launch state built), the theory's
+/// conditions (its coefficients at launch solved) and the case's time grid.
 #[derive(Debug, Clone)]
 pub struct ValidCase {
     case: Case,
     simulation: sixdof::Simulation,
+    simulator: sixdof::Simulator,
     theory: Conditions,
     grid: TimeGrid,
 }
@@ -123,12 +125,14 @@ impl ValidCase {
     pub fn new(case: Case) -> Result<Self, CaseError> {
         let Built {
             simulation,
+            simulator,
             theory,
             grid,
         } = case.build()?;
         Ok(Self {
             case,
             simulation,
+            simulator,
             theory,
             grid,
         })
@@ -149,9 +153,15 @@ impl ValidCase {
         &self.case.name
     }
 
-    /// The 6-DOF's simulation (validated).
+    /// The 6-DOF's inputs, as the case gives them (to vary and build
+    /// again: a run takes [`Self::simulator`]).
     pub fn simulation(&self) -> &sixdof::Simulation {
         &self.simulation
+    }
+
+    /// The 6-DOF, built once: every run of the case uses it.
+    pub fn simulator(&self) -> &sixdof::Simulator {
+        &self.simulator
     }
 
     /// The theory's conditions.

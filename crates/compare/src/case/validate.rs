@@ -99,7 +99,7 @@ impl Case {
         }
         self.validate_mach_table()?;
         let simulation = bridge::simulation(self);
-        simulation.validate().map_err(|e| self.sixdof_error(e))?;
+        let simulator = simulation.prepare().map_err(|e| self.sixdof_error(e))?;
         let theory = tricyclic::conditions::Conditions::new(bridge::flight(self))
             .map_err(|e| self.theory_error(e))?;
         let segments = self.theory.segments_per_output;
@@ -141,6 +141,7 @@ impl Case {
         let grid = self.grid_with(None, None)?;
         Ok(super::Built {
             simulation,
+            simulator,
             theory,
             grid,
         })

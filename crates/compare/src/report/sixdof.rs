@@ -115,7 +115,8 @@ pub(crate) struct SixdofReport {
 impl SixdofReport {
     /// Builds the report of a finished run.
     pub(crate) fn new(case: &ValidCase, run: &Run, grid: &TimeGrid) -> Self {
-        let config = case.simulation().integrator;
+        let sim = case.simulator();
+        let (config, frame) = (*sim.integrator(), sim.frame());
         let case = case.case();
         // A run has one sample per grid point, and a grid at least one point.
         let last = run.samples.last().expect("a run has at least one sample");
@@ -128,7 +129,7 @@ impl SixdofReport {
             case: case.name.clone(),
             description: case.description.clone(),
             method: config.method,
-            frame: config.frame,
+            frame,
             rtol: config.rtol,
             atol: config.atol,
             rhs_evals: run.stats.rhs_evals,
@@ -246,7 +247,7 @@ pub(crate) fn write_history_csv(run: &Run, out: impl Write) -> std::io::Result<(
 
 /// Runs the 6-DOF of `case` on `grid` (its failure named "the 6-DOF run").
 pub(crate) fn run(case: &ValidCase, grid: &TimeGrid) -> Result<Run, CaseError> {
-    case.simulation()
+    case.simulator()
         .run(grid)
         .map_err(|reason| CaseError::Sixdof {
             context: "the 6-DOF run",

@@ -113,8 +113,8 @@ fn the_table_case_flies_as_the_cubic_case_it_samples() {
     let table = ValidCase::load(cases_dir().join("alpha_table_cubic.toml")).unwrap();
     let cubic = ValidCase::load(cases_dir().join("cubic_static_moment.toml")).unwrap();
     let grid = TimeGrid::new(0.0, 1.1, 0.01).unwrap();
-    let a = table.simulation().run(&grid).unwrap();
-    let b = cubic.simulation().run(&grid).unwrap();
+    let a = table.simulator().run(&grid).unwrap();
+    let b = cubic.simulator().run(&grid).unwrap();
     let scale = b.samples.iter().map(|s| s.xi.norm()).fold(0.0, f64::max);
     let six = a
         .samples

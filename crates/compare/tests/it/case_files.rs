@@ -668,7 +668,7 @@ fn extreme_mach_table_elements_give_an_error_or_a_run_never_a_panic() {
                     match ValidCase::parse(&text, Path::new("cases/x.toml")) {
                         Ok(case) => {
                             loaded += 1;
-                            let _ = case.simulation().run(&grid);
+                            let _ = case.simulator().run(&grid);
                             let _ = case.solve(tricyclic::Method::Exact);
                         }
                         Err(e) => {

@@ -25,7 +25,7 @@ fn valid(case: &Case) -> ValidCase {
 fn rel_max(case: &Case) -> (f64, f64) {
     let case = valid(case);
     let grid = TimeGrid::new(0.0, case.run.t_end_s, case.run.dt_s).unwrap();
-    let run = case.simulation().run(&grid).expect("the run completes");
+    let run = case.simulator().run(&grid).expect("the run completes");
     let t = case.theory();
     let (c, ic) = (t.coefficients(), t.initial_yaw());
     let plain = Solution::new(c, ic, Method::Exact).unwrap();
@@ -132,7 +132,7 @@ fn piecewise_theory_follows_coefficients_that_change_along_the_flight() {
     let (plain, _) = rel_max(&case);
     let case = valid(&case);
     let grid = TimeGrid::new(0.0, case.run.t_end_s, case.run.dt_s).unwrap();
-    let run = case.simulation().run(&grid).unwrap();
+    let run = case.simulator().run(&grid).unwrap();
     let t = case.theory();
     let conditions = t.along();
     let piecewise = tricyclic::piecewise::solve(
@@ -170,7 +170,7 @@ fn piecewise_theory_follows_coefficients_that_change_along_the_flight() {
 fn extended_rel_max(case: &Case) -> f64 {
     let case = valid(case);
     let grid = TimeGrid::new(0.0, case.run.t_end_s, case.run.dt_s).unwrap();
-    let run = case.simulation().run(&grid).unwrap();
+    let run = case.simulator().run(&grid).unwrap();
     let xi =
         tricyclic::budget::extended(case.theory(), &grid, Method::Exact, case.segments()).unwrap();
     let (mut e, mut m) = (0.0_f64, 0.0_f64);

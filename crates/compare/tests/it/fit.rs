@@ -24,7 +24,7 @@ fn fitting_the_6dof_history_recovers_cm_alpha_and_the_damping() {
     case.initial.alpha_deg = 0.5;
     let case = ValidCase::new(case).unwrap();
     let grid = TimeGrid::new(0.0, 3.0, 0.01).unwrap();
-    let run = case.simulation().run(&grid).unwrap();
+    let run = case.simulator().run(&grid).unwrap();
     let obs = sixdof_observations(&run);
     let options = FitOptions {
         terms: FitTerms {

@@ -109,7 +109,7 @@ struct Errors {
 
 fn errors_on(case: &Case, grid: &TimeGrid) -> Errors {
     let run = valid(case)
-        .simulation()
+        .simulator()
         .run(grid)
         .unwrap_or_else(|e| panic!("{}: the 6-DOF run: {e}", case.name));
     let times: Vec<f64> = run.samples.iter().map(|s| s.t_s).collect();

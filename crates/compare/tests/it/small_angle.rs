@@ -35,7 +35,7 @@ fn valid(case: &Case) -> ValidCase {
 fn rel_max(case: &Case, with_tilt: bool) -> f64 {
     let grid = TimeGrid::new(0.0, 3.0, 0.01).unwrap();
     let run = valid(case)
-        .simulation()
+        .simulator()
         .run(&grid)
         .expect("the run completes");
     let coefficients = if with_tilt {
