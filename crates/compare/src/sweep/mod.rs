@@ -197,7 +197,7 @@ impl Sweep {
         let case: Case = v
             .try_into()
             .map_err(|e: toml::de::Error| anyhow!("{}", shorten_numbers(e.message().trim())))?;
-        Ok(ValidCase::new(case).map_err(|e| e.in_file(format!("point {k}")))?)
+        ValidCase::new(case).with_context(|| format!("point {k}"))
     }
 }
 

@@ -213,7 +213,7 @@ impl Sweep {
     fn evaluate(&self, k: usize) -> Result<Vec<String>> {
         let case = self.case(k)?;
         let cmp = Comparison::sixdof(&case, self.file.method, *case.grid())
-            .map_err(|e| e.in_file(format!("point {k}")))?;
+            .with_context(|| format!("point {k}"))?;
         let summary = CaseSummary::new(&cmp, Some(cmp.fit()));
         let mut out = Vec::new();
         for part in PARTS {
