@@ -18,6 +18,8 @@
 pub mod case;
 pub mod commands;
 pub(crate) mod guard;
+pub mod input;
+pub(crate) mod lock;
 pub(crate) mod output;
 pub(crate) mod plot;
 pub mod report;

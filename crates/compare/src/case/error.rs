@@ -14,8 +14,9 @@ pub enum CaseError {
     /// The file could not be read.
     #[error("cannot read the case file: {reason}")]
     Read {
-        /// The I/O error.
-        reason: std::io::Error,
+        /// Why: the I/O error, or the file is not a regular file, too
+        /// large or not UTF-8.
+        reason: crate::input::InputError,
     },
     /// The TOML is malformed or does not fit the schema.
     #[error("{message}")]

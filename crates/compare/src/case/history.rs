@@ -40,6 +40,26 @@ fn quoted(text: &str) -> String {
 }
 use tricyclic::fit::Observation;
 
+/// The header's name of the column that byte `at` of `text` lies in (by
+/// the commas before it on its line), or `field N` when the header does not
+/// name it.
+fn column_at(text: &[u8], at: usize) -> String {
+    let line_start = text[..at]
+        .iter()
+        .rposition(|&b| b == b'\n')
+        .map_or(0, |i| i + 1);
+    let field = text[line_start..at].iter().filter(|&&b| b == b',').count();
+    let header = text
+        .split(|&b| b == b'\n')
+        .find(|l| !l.starts_with(b"#") && !l.is_empty());
+    header
+        .and_then(|h| std::str::from_utf8(h).ok())
+        .and_then(|h| h.split(',').nth(field))
+        .map(|name| name.trim().to_owned())
+        .filter(|_| line_start > 0)
+        .unwrap_or_else(|| format!("field {}", field + 1))
+}
+
 /// The names of the three columns read.
 #[derive(Debug, Clone, PartialEq, Eq)]
 pub struct Columns {
@@ -49,6 +69,27 @@ pub struct Columns {
     pub alpha: String,
     /// beta (deg).
     pub beta: String,
+}
+
+impl Columns {
+    /// Each of the three options names its own column.
+    pub fn check(&self) -> Result<(), HistoryError> {
+        let named = [
+            ("--t-column", &self.t),
+            ("--alpha-column", &self.alpha),
+            ("--beta-column", &self.beta),
+        ];
+        for (i, (first_option, a)) in named.iter().enumerate() {
+            if let Some((second_option, _)) = named[i + 1..].iter().find(|(_, b)| b == a) {
+                return Err(HistoryError::SameColumn {
+                    first_option,
+                    second_option,
+                    column: (*a).clone(),
+                });
+            }
+        }
+        Ok(())
+    }
 }
 
 impl Default for Columns {
@@ -79,8 +120,51 @@ pub enum HistoryError {
     Read {
         /// The file.
         path: PathBuf,
-        /// Why.
-        reason: std::io::Error,
+        /// Why: the I/O error, or the file is not a regular file, too
+        /// large ([`crate::input::HISTORY_MAX_BYTES`]) or not UTF-8.
+        reason: crate::input::InputError,
+    },
+    /// The text is not UTF-8 (a binary or Latin-1 file).
+    #[error("{}:{}: column {column}: {}", path.display(), reason.line, reason.what())]
+    NotUtf8 {
+        /// The file.
+        path: PathBuf,
+        /// The header's name of the column the byte is in (or `field N`).
+        column: String,
+        /// Where.
+        reason: crate::input::NotUtf8,
+    },
+    /// The file has no header line.
+    #[error("{}: empty: a history needs a header line naming its columns", path.display())]
+    Empty {
+        /// The file.
+        path: PathBuf,
+    },
+    /// The header names a column twice, so which one is meant is unclear.
+    #[error("{}:{line}: the header names column {column:?} twice (fields {first} and {second}); name each column once", path.display())]
+    DuplicateColumn {
+        /// The file.
+        path: PathBuf,
+        /// The header's line.
+        line: u64,
+        /// The column.
+        column: String,
+        /// Its first field, from 1.
+        first: usize,
+        /// Its second field, from 1.
+        second: usize,
+    },
+    /// Two of the three columns read are one.
+    #[error(
+        "{first_option} and {second_option} both name column {column:?}; each must name its own column"
+    )]
+    SameColumn {
+        /// The first option.
+        first_option: &'static str,
+        /// The second option.
+        second_option: &'static str,
+        /// The column both name.
+        column: String,
     },
     /// The CSV is malformed (e.g. a row of another length).
     #[error("{}:{line}: not a CSV row of the header's {width} fields: {reason}", path.display())]
@@ -169,10 +253,11 @@ pub(crate) const TOTAL_ANGLE_COLUMNS: [&str; 2] = ["xi_alpha_deg", "xi_beta_deg"
 impl History {
     /// Reads the history in `path`.
     pub fn read(path: &Path, columns: &Columns, window: Window) -> Result<Self, HistoryError> {
-        let text = std::fs::read(path).map_err(|reason| HistoryError::Read {
-            path: path.to_owned(),
-            reason,
-        })?;
+        let text = crate::input::read_bytes(path, crate::input::HISTORY_MAX_BYTES, "a history")
+            .map_err(|reason| HistoryError::Read {
+                path: path.to_owned(),
+                reason,
+            })?;
         Self::parse(&text, path, columns, window)
     }
 
@@ -183,6 +268,12 @@ impl History {
         columns: &Columns,
         window: Window,
     ) -> Result<Self, HistoryError> {
+        columns.check()?;
+        crate::input::utf8(text).map_err(|reason| HistoryError::NotUtf8 {
+            path: path.to_owned(),
+            column: column_at(text, reason.offset),
+            reason,
+        })?;
         let mut reader = csv::ReaderBuilder::new()
             .comment(Some(b'#'))
             .trim(csv::Trim::All)
@@ -197,7 +288,23 @@ impl History {
             },
         };
         let header = reader.headers().map_err(|e| malformed(e, 0))?.clone();
+        if header.iter().all(str::is_empty) {
+            return Err(HistoryError::Empty {
+                path: path.to_owned(),
+            });
+        }
         let header_line = header.position().map_or(1, csv::Position::line);
+        for (j, name) in header.iter().enumerate() {
+            if let Some(i) = header.iter().take(j).position(|h| h == name) {
+                return Err(HistoryError::DuplicateColumn {
+                    path: path.to_owned(),
+                    line: header_line,
+                    column: name.to_owned(),
+                    first: i + 1,
+                    second: j + 1,
+                });
+            }
+        }
         let find = |name: &str, option: &'static str| {
             header
                 .iter()

@@ -60,7 +60,9 @@ pub mod history;
 pub mod schema;
 mod toml_error;
 
-pub(crate) use toml_error::shorten_numbers;
+pub(crate) use toml_error::{
+    describe as describe_toml_error, plain as plain_message, shorten_numbers,
+};
 mod validate;
 
 pub use error::{CaseError, FileError};
@@ -103,7 +105,7 @@ impl ValidCase {
     /// Reads, parses and validates a case file.
     pub fn load(path: impl AsRef<Path>) -> Result<Self, FileError> {
         let path = path.as_ref();
-        let text = std::fs::read_to_string(path)
+        let text = crate::input::read_text(path, crate::input::CASE_MAX_BYTES, "a case file")
             .map_err(|reason| CaseError::Read { reason }.in_file(path))?;
         Self::parse(&text, path)
     }

@@ -8,8 +8,8 @@
 /// The table is the last `[header]` at or before the error's line, so a
 /// missing key, which the parser reports at the start of its table, is
 /// blamed on that table and not on the one before it.
-pub(super) fn describe(text: &str, e: &toml::de::Error) -> String {
-    let message = shorten_numbers(&e.message().trim().replace('\n', " "));
+pub(crate) fn describe(text: &str, e: &toml::de::Error) -> String {
+    let message = plain(e.message());
     let Some(span) = e.span() else {
         return message;
     };
@@ -43,6 +43,26 @@ pub(super) fn describe(text: &str, e: &toml::de::Error) -> String {
         Some(t) => format!("line {line}, column {column}, in [{t}]: {what}"),
         None => format!("line {line}, column {column}: {what}"),
     }
+}
+
+/// A parser's message in the file's terms: on one line, extreme numbers
+/// short, and no Rust type names (`expected struct InitialSection` is
+/// `expected a table`, `expected enum Method` is `expected a string`).
+pub(crate) fn plain(message: &str) -> String {
+    let mut text = shorten_numbers(&message.trim().replace('\n', " "));
+    for (word, instead) in [
+        ("expected struct ", "expected a table"),
+        ("expected enum ", "expected a string"),
+    ] {
+        while let Some(i) = text.find(word) {
+            let name_start = i + word.len();
+            let name_end = text[name_start..]
+                .find(|c: char| !(c.is_ascii_alphanumeric() || c == '_'))
+                .map_or(text.len(), |j| name_start + j);
+            text.replace_range(i..name_end, instead);
+        }
+    }
+    text
 }
 
 /// The largest index <= `i` that is a char boundary of `s`.
@@ -102,5 +122,17 @@ mod tests {
         // Ordinary numbers, and text around them, are left as they are.
         let plain = "line 42, column 13: got 1.5 and 12345678901234567890 (ünïcode)";
         assert_eq!(shorten_numbers(plain), plain);
+    }
+
+    #[test]
+    fn rust_type_names_are_not_in_messages() {
+        assert_eq!(
+            super::plain("invalid type: integer `5`, expected struct InitialSection"),
+            "invalid type: integer `5`, expected a table"
+        );
+        assert_eq!(
+            super::plain("invalid type: map, expected enum Method\n"),
+            "invalid type: map, expected a string"
+        );
     }
 }

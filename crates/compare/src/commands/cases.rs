@@ -8,7 +8,9 @@ use super::is_broken_pipe;
 use crate::case::history::{History, Window};
 use crate::case::{CaseError, ValidCase};
 use crate::guard::guarded;
-use crate::output::{write_atomic, write_dir_atomic, write_text};
+use crate::input;
+use crate::lock::{Busy, FolderLock, lock_folder};
+use crate::output::{drawn, write_atomic, write_dir_atomic, write_text};
 use crate::plot;
 use crate::report::comparison::Comparison;
 use crate::report::sixdof::{self as sixdof_report, SixdofReport};
@@ -103,7 +105,10 @@ pub(super) fn theory(args: &TheoryArgs) -> Result<ExitCode> {
         }
         if let Some(dir) = &args.out {
             let case_dir = dir.join(case.name());
-            write_dir_atomic(&case_dir, |tmp| {
+            std::fs::create_dir_all(dir)
+                .with_context(|| format!("{}: cannot create", dir.display()))?;
+            let _lock = lock_folder(dir, Busy::Wait, "theory --out")?;
+            write_dir_atomic(&case_dir, &THEORY_FILES, |tmp| {
                 let mut pretty = serde_json::to_string_pretty(&report)?;
                 pretty.push('\n');
                 std::fs::write(tmp.join("theory.json"), pretty)?;
@@ -144,33 +149,72 @@ pub(super) fn sixdof(args: &SixdofArgs) -> Result<ExitCode> {
     })
 }
 
+/// The files `theory --out` writes in a case's folder.
+const THEORY_FILES: [&str; 2] = ["theory.json", "theory.csv"];
+/// The files `run` writes in a case's folder (against the 6-DOF).
+const RUN_FILES: [&str; 5] = [
+    "summary.json",
+    "history.csv",
+    "alpha_beta.svg",
+    "error.svg",
+    "error_budget.svg",
+];
+/// The files `run --reference` writes in a case's folder.
+const REFERENCE_FILES: [&str; 3] = ["summary.json", "history.csv", "alpha_beta.svg"];
+
 /// A compared case: its summary and its `[check]` rel_max limit, if any.
 pub(super) type Compared = (CaseSummary, Option<f64>);
 
-/// Writes the files of a compared case (of the file `path`) into `dir`
-/// (which exists and is empty): summary.json, history.csv, alpha_beta.svg,
-/// error.svg and error_budget.svg.
+/// Writes `summary` as summary.json and `cmp`'s history.csv into `tmp`, the
+/// data files, which come first: a figure never costs them.
+fn write_data_files(cmp: &Comparison<'_>, summary: &CaseSummary, tmp: &Path) -> Result<()> {
+    let mut json = serde_json::to_string_pretty(summary)?;
+    json.push('\n');
+    std::fs::write(tmp.join("summary.json"), json)?;
+    let file = std::fs::File::create(tmp.join("history.csv"))?;
+    history_csv::write(cmp, std::io::BufWriter::new(file))?;
+    Ok(())
+}
+
+/// Writes into `tmp` the figure named `name` that `make` draws, or only a
+/// note on stderr (naming the figure in `dir`, where it would have gone)
+/// when it cannot be drawn.
+fn figure(tmp: &Path, dir: &Path, name: &str, make: impl FnOnce() -> Result<String>) -> Result<()> {
+    if let Some(svg) = drawn(&dir.join(name), make) {
+        std::fs::write(tmp.join(name), svg)?;
+    }
+    Ok(())
+}
+
+/// Writes the files of a compared case into `tmp` (which exists and is
+/// empty, and becomes `dir`): summary.json and history.csv, then the
+/// figures error_budget.svg, alpha_beta.svg and error.svg (the last two
+/// with a finer 6-DOF run, whose failure is a note, as a figure's is).
 fn write_case_files(
     cmp: &Comparison<'_>,
     summary: &CaseSummary,
+    tmp: &Path,
     dir: &Path,
-    path: &Path,
 ) -> Result<()> {
-    std::fs::write(
-        dir.join("error_budget.svg"),
-        plot::comparison::error_budget(summary)?,
-    )?;
-    let mut json = serde_json::to_string_pretty(summary)?;
-    json.push('\n');
-    std::fs::write(dir.join("summary.json"), json)?;
-    let file = std::fs::File::create(dir.join("history.csv"))?;
-    history_csv::write(cmp, std::io::BufWriter::new(file))?;
-    let fine = cmp.fine_run().map_err(in_file(path))?;
-    std::fs::write(
-        dir.join("alpha_beta.svg"),
-        plot::comparison::alpha_beta(cmp, &fine)?,
-    )?;
-    std::fs::write(dir.join("error.svg"), plot::comparison::error(cmp, &fine)?)?;
+    write_data_files(cmp, summary, tmp)?;
+    figure(tmp, dir, "error_budget.svg", || {
+        plot::comparison::error_budget(summary)
+    })?;
+    match cmp.fine_run() {
+        Ok(fine) => {
+            figure(tmp, dir, "alpha_beta.svg", || {
+                plot::comparison::alpha_beta(cmp, &fine)
+            })?;
+            figure(tmp, dir, "error.svg", || {
+                plot::comparison::error(cmp, &fine)
+            })?;
+        }
+        Err(e) => eprintln!(
+            "tricyclic-compare: note: {}: alpha_beta.svg and error.svg not drawn: \
+             the finer 6-DOF run they need failed: {e}",
+            dir.display()
+        ),
+    }
     Ok(())
 }
 
@@ -196,8 +240,10 @@ fn run_one(
     let cmp = Comparison::sixdof(&case, method, grid).map_err(in_file(path))?;
     let dir = out.join(case.name());
     let summary = CaseSummary::new(&cmp, Some(cmp.fit()));
-    write_dir_atomic(&dir, |tmp| write_case_files(&cmp, &summary, tmp, path))
-        .with_context(|| format!("{}: cannot write the results", dir.display()))?;
+    write_dir_atomic(&dir, &RUN_FILES, |tmp| {
+        write_case_files(&cmp, &summary, tmp, &dir)
+    })
+    .with_context(|| format!("{}: cannot write the results", dir.display()))?;
     Ok((summary, case.case().check.as_ref().map(|c| c.max_rel)))
 }
 
@@ -212,10 +258,15 @@ pub(super) fn run(
     t_end: Option<f64>,
     dt: Option<f64>,
 ) -> Result<ExitCode> {
-    let compared = compare_all(cases, out, method, t_end, dt)?;
-    let summaries: Vec<CaseSummary> = compared.1.iter().map(|(s, _)| s.clone()).collect();
+    let (_lock, outcome) = compare_all(cases, out, method, t_end, dt)?;
+    let summaries: Vec<CaseSummary> = outcome.compared.iter().map(|(s, _)| s.clone()).collect();
+    if summaries.is_empty() {
+        // Nothing compared: summary.csv, if there is one, still holds
+        // exactly what it held.
+        return Ok(exit_code(outcome.failed.len()));
+    }
     let csv = out.join("summary.csv");
-    let existing = std::fs::read_to_string(&csv).ok();
+    let existing = read_summary_csv(&csv)?;
     write_atomic(&csv, |w| {
         Ok(batch::write_merged_summary_csv(
             existing.as_deref(),
@@ -225,22 +276,57 @@ pub(super) fn run(
         )?)
     })
     .with_context(|| format!("{}: cannot write", csv.display()))?;
-    Ok(exit_code(compared.0))
+    Ok(exit_code(outcome.failed.len()))
 }
 
-/// Compares every case into `out`: the number of failures and the
-/// compared cases.
+/// An existing summary.csv's text (None when there is none).
+fn read_summary_csv(csv: &Path) -> Result<Option<String>> {
+    if std::fs::symlink_metadata(csv).is_err() {
+        return Ok(None);
+    }
+    let text = input::read_text(csv, input::DOCUMENT_MAX_BYTES, "a summary.csv")
+        .with_context(|| format!("{}: cannot read", csv.display()))?;
+    Ok(Some(text))
+}
+
+/// What [`compare_all`] did: the number of failures, the compared cases and
+/// the case files that failed with why, in the order given.
+struct Outcome {
+    compared: Vec<Compared>,
+    failed: Vec<(PathBuf, String)>,
+    /// Each case file's place: `Ok(i)`, `compared[i]`, or `Err(i)`,
+    /// `failed[i]`.
+    order: Vec<Result<usize, usize>>,
+}
+
+impl Outcome {
+    /// The rows of the Markdown table, one per case file, in order.
+    fn table_rows(&self) -> Vec<batch::TableRow<'_>> {
+        self.order
+            .iter()
+            .map(|o| match *o {
+                Ok(i) => batch::TableRow::Compared(&self.compared[i].0, self.compared[i].1),
+                Err(i) => batch::TableRow::Failed(&self.failed[i].0, &self.failed[i].1),
+            })
+            .collect()
+    }
+}
+
+/// Compares every case into `out`, holding its lock (which the caller
+/// keeps while it writes the folder's summaries).
 fn compare_all(
     cases: &[PathBuf],
     out: &Path,
     method: Method,
     t_end: Option<f64>,
     dt: Option<f64>,
-) -> Result<(usize, Vec<Compared>)> {
+) -> Result<(FolderLock, Outcome)> {
     std::fs::create_dir_all(out).with_context(|| format!("{}: cannot create", out.display()))?;
+    let lock = lock_folder(out, Busy::Wait, "a run")?;
     let mut compared = Vec::new();
+    let mut failed = Vec::new();
+    let mut order = Vec::new();
     let mut seen = BTreeMap::new();
-    let mut failures = 0;
     let stdout = std::io::stdout();
     for path in cases {
         let one = guarded(&path.display().to_string(), || {
@@ -249,15 +335,24 @@ fn compare_all(
         match one {
             Ok((summary, limit)) => {
                 writeln!(stdout.lock(), "{}", summary.table())?;
+                order.push(Ok(compared.len()));
                 compared.push((summary, limit));
             }
             Err(e) => {
                 eprintln!("tricyclic-compare: error: {e:#}");
-                failures += 1;
+                order.push(Err(failed.len()));
+                failed.push((path.clone(), first_line(&e)));
             }
         }
     }
-    Ok((failures, compared))
+    Ok((
+        lock,
+        Outcome {
+            compared,
+            failed,
+            order,
+        },
+    ))
 }
 
 /// Every `*.toml` in a directory, in name order.
@@ -280,9 +375,9 @@ fn case_files(dir: &Path) -> Result<Vec<PathBuf>> {
 /// README's table.
 pub(super) fn run_all(args: &RunAllArgs) -> Result<ExitCode> {
     let out = &args.out;
-    let (failures, done) = compare_all(&case_files(&args.cases)?, out, Method::Exact, None, None)?;
-    let summaries: Vec<CaseSummary> = done.iter().map(|(s, _)| s.clone()).collect();
-    let limits: Vec<Option<f64>> = done.iter().map(|(_, l)| *l).collect();
+    let (_lock, outcome) = compare_all(&case_files(&args.cases)?, out, Method::Exact, None, None)?;
+    let failures = outcome.failed.len();
+    let summaries: Vec<CaseSummary> = outcome.compared.iter().map(|(s, _)| s.clone()).collect();
     let csv = out.join("summary.csv");
     // With every case compared, the file holds exactly these cases, in name
     // order (rows of cases no longer in the directory are stale); a case
@@ -290,16 +385,16 @@ pub(super) fn run_all(args: &RunAllArgs) -> Result<ExitCode> {
     let rows: Vec<Vec<String>> = if failures == 0 {
         summaries.iter().map(batch::row).collect()
     } else {
-        let existing = std::fs::read_to_string(&csv).ok();
+        let existing = read_summary_csv(&csv)?;
         batch::merged_rows(existing.as_deref(), out, &summaries)
     };
     write_atomic(&csv, |w| Ok(batch::write_rows(rows.into_iter(), w)?))
         .with_context(|| format!("{}: cannot write", csv.display()))?;
-    let table = batch::markdown_table(&summaries, &limits);
+    let table = batch::markdown_table(&outcome.table_rows());
     write_text(&out.join("summary.md"), &table)?;
     plot::patterns::draw(&out.join("patterns"))?;
     if let Some(readme) = &args.readme {
-        let text = std::fs::read_to_string(readme)
+        let text = input::read_text(readme, input::DOCUMENT_MAX_BYTES, "a README")
             .with_context(|| format!("{}: cannot read", readme.display()))?;
         let Some(updated) = batch::replace_readme_table(&text, &table) else {
             bail!(
@@ -343,17 +438,14 @@ pub(super) fn run_reference(args: &RunArgs, file: &Path) -> Result<ExitCode> {
     let rc = Comparison::reference(&case, reference, args.method).map_err(in_file(&path))?;
     let summary = CaseSummary::new(&rc, Some(rc.fit()));
     let dir = args.out.join(case.name());
-    write_dir_atomic(&dir, |tmp| {
-        let mut json = serde_json::to_string_pretty(&summary)?;
-        json.push('\n');
-        std::fs::write(tmp.join("summary.json"), json)?;
-        let csv = std::fs::File::create(tmp.join("history.csv"))?;
-        history_csv::write(&rc, std::io::BufWriter::new(csv))?;
-        std::fs::write(
-            tmp.join("alpha_beta.svg"),
-            plot::comparison::reference_alpha_beta(&rc)?,
-        )?;
-        Ok(())
+    std::fs::create_dir_all(&args.out)
+        .with_context(|| format!("{}: cannot create", args.out.display()))?;
+    let _lock = lock_folder(&args.out, Busy::Wait, "run --reference")?;
+    write_dir_atomic(&dir, &REFERENCE_FILES, |tmp| {
+        write_data_files(&rc, &summary, tmp)?;
+        figure(tmp, &dir, "alpha_beta.svg", || {
+            plot::comparison::reference_alpha_beta(&rc)
+        })
     })
     .with_context(|| format!("{}: cannot write the results", dir.display()))?;
     print!("{}", summary.table());
@@ -480,10 +572,15 @@ pub(super) fn arms(args: &ArmsArgs) -> Result<ExitCode> {
     let path: Vec<num_complex::Complex64> = (0..=n)
         .map(|k| solution.xi(args.at * k as f64 / n as f64))
         .collect();
-    let file = args
-        .out
-        .clone()
-        .unwrap_or_else(|| PathBuf::from(format!("arms_{}_t{}.svg", case.name(), args.at)));
+    // The time in the default name as the messages write numbers (short,
+    // exponent form far from 1), so that no name runs to hundreds of digits.
+    let file = args.out.clone().unwrap_or_else(|| {
+        PathBuf::from(format!(
+            "arms_{}_t{}.svg",
+            case.name(),
+            flight::Num(args.at)
+        ))
+    });
     let title = format!(
         "{}: arms at t = {} s ({})",
         case.name(),

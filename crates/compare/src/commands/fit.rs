@@ -128,6 +128,7 @@ pub(super) fn fit(args: &FitArgs) -> Result<ExitCode> {
 /// fit.json, fit.csv and fit.svg in `dir`.
 fn write_files(report: &FitReport, obs: &[Observation], dir: &Path) -> Result<()> {
     std::fs::create_dir_all(dir).with_context(|| format!("{}: cannot create", dir.display()))?;
+    let _lock = crate::lock::lock_folder(dir, crate::lock::Busy::Wait, "fit --out")?;
     let mut json = serde_json::to_string_pretty(report)?;
     json.push('\n');
     write_text(&dir.join("fit.json"), &json)?;

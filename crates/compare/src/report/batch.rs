@@ -121,18 +121,48 @@ fn percent(x: Option<f64>) -> String {
     text(x, |v| format!("{:.3}%", 100.0 * v))
 }
 
+/// A row of the Markdown table: a compared case with its `[check]` limit,
+/// or a case file that could not be compared this time, with why.
+pub(crate) enum TableRow<'a> {
+    /// A compared case.
+    Compared(&'a CaseSummary, Option<f64>),
+    /// A case file that failed, and the first line of why.
+    Failed(&'a Path, &'a str),
+}
+
+/// The number of columns of the Markdown table.
+const TABLE_COLUMNS: usize = 12;
+
+/// Text for a Markdown table cell: a `|` would end the cell.
+fn md_cell(text: &str) -> String {
+    text.replace('|', "\\|").replace('\n', " ")
+}
+
 /// The Markdown table of `results/summary.md` (and of README.md): one row
-/// per case, the rel_max of every method in percent, the error budget's
-/// steps after the report's theory (the exact method with gravity, then the
-/// forces, then varying coefficients, then the quasi-linear static moment:
-/// the extended theory), the exact
-/// method's `[check]` limit, and the 6-DOF's steps.
-pub(crate) fn markdown_table(summaries: &[CaseSummary], limits: &[Option<f64>]) -> String {
+/// per case file, in the order given, with the rel_max of every method in
+/// percent, the error budget's steps after the report's theory (the exact
+/// method with gravity, then the forces, then varying coefficients, then
+/// the quasi-linear static moment: the extended theory), the exact
+/// method's `[check]` limit, and the 6-DOF's steps; a case file that failed
+/// keeps its row, saying so and why, with every other cell `n/a`.
+pub(crate) fn markdown_table(rows: &[TableRow<'_>]) -> String {
     let mut s = String::from(
         "| case | motion | exact | vaughn-full | vaughn-simplified | epicyclic | +gravity | +forces | +varying | +nonlinear = extended | check (exact) | 6-DOF steps |\n\
          |---|---|---|---|---|---|---|---|---|---|---|---|\n",
     );
-    for (sum, limit) in summaries.iter().zip(limits) {
+    for row in rows {
+        let (sum, limit) = match row {
+            TableRow::Compared(sum, limit) => (sum, limit),
+            TableRow::Failed(path, why) => {
+                let rest = ["n/a"; TABLE_COLUMNS - 2].join(" | ");
+                s.push_str(&format!(
+                    "| {} | not compared: {} | {rest} |\n",
+                    md_cell(&path.display().to_string()),
+                    md_cell(why)
+                ));
+                continue;
+            }
+        };
         let cell = |m: Method| match sum.error_by_method.get(&m) {
             Some(MethodError::Metrics(e)) => percent(e.rel_max),
             _ => "n/a".to_owned(),
@@ -147,7 +177,7 @@ pub(crate) fn markdown_table(summaries: &[CaseSummary], limits: &[Option<f64>]) 
         let extended = budget.join(" | ");
         s.push_str(&format!(
             "| {} | {} | {} | {} | {} | {} | {} | {} | {} |\n",
-            sum.case,
+            md_cell(&sum.case),
             sum.theory.classification,
             cell(Method::Exact),
             cell(Method::VaughnFull),

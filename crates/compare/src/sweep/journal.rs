@@ -32,8 +32,8 @@ pub struct SweepInfo {
 /// Reads `dir/sweep.json`.
 pub(super) fn read_info(dir: &Path) -> Result<SweepInfo> {
     let file = dir.join("sweep.json");
-    let text =
-        fs::read_to_string(&file).with_context(|| format!("{}: cannot read", file.display()))?;
+    let text = crate::input::read_text(&file, crate::input::CASE_MAX_BYTES, "a sweep.json")
+        .with_context(|| format!("{}: cannot read", file.display()))?;
     serde_json::from_str(&text)
         .with_context(|| format!("{}: not the sweep.json of a sweep", file.display()))
 }
@@ -261,6 +261,7 @@ pub fn merge(dirs: &[PathBuf], out: &Path) -> Result<()> {
         );
     }
     fs::create_dir_all(out).with_context(|| format!("{}: cannot create", out.display()))?;
+    let _lock = crate::lock::lock_folder(out, crate::lock::Busy::Refuse, "merge")?;
     let files: Vec<PathBuf> = dirs.iter().map(|d| d.join("points.csv")).collect();
     let sources: Vec<&Path> = files.iter().map(PathBuf::as_path).collect();
     write_rows(&out.join("points.csv"), &info.columns, &sources, &rows)?;

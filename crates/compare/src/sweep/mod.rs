@@ -92,7 +92,8 @@ pub use points::Points;
 pub use runner::{Outcome, RunOptions, Shard, run};
 pub use spec::{Axis, AxisSpec, Sampling, SweepFile};
 
-use crate::case::{Case, ValidCase, shorten_numbers};
+use crate::case::{Case, ValidCase, describe_toml_error, plain_message, shorten_numbers};
+use crate::input;
 use anyhow::{Context, Result, anyhow};
 use std::path::{Path, PathBuf};
 
@@ -127,19 +128,24 @@ impl Sweep {
     /// every axis path and value type against the case schema.
     pub fn load(path: &Path) -> Result<Self> {
         let at = || path.display().to_string();
-        let text = std::fs::read_to_string(path)
+        let text = input::read_text(path, input::CASE_MAX_BYTES, "a sweep file")
             .with_context(|| format!("{}: cannot read the sweep file", at()))?;
         let file: SweepFile = toml::from_str(&text)
-            .map_err(|e| anyhow!("{}: {}", at(), shorten_numbers(e.message().trim())))?;
+            .map_err(|e| anyhow!("{}: {}", at(), describe_toml_error(&text, &e)))?;
         file.check().map_err(|e| anyhow!("{}: {e}", at()))?;
         let points = Points::new(&file).with_context(at)?;
         let base_path = path.parent().unwrap_or(Path::new(".")).join(&file.base);
         // The base must itself be a valid case.
         ValidCase::load(&base_path).with_context(|| format!("{}: the base case", at()))?;
-        let base_text = std::fs::read_to_string(&base_path)
+        let base_text = input::read_text(&base_path, input::CASE_MAX_BYTES, "a case file")
             .with_context(|| format!("{}: cannot read the base case", base_path.display()))?;
-        let base: toml::Value =
-            toml::from_str(&base_text).map_err(|e| anyhow!("{}: {e}", base_path.display()))?;
+        let base: toml::Value = toml::from_str(&base_text).map_err(|e| {
+            anyhow!(
+                "{}: {}",
+                base_path.display(),
+                describe_toml_error(&base_text, &e)
+            )
+        })?;
         for (i, a) in file.axes.iter().enumerate() {
             let where_ = format!("{}: axes[{i}] ({})", at(), a.path);
             let probes = match &a.axis {
@@ -196,7 +202,7 @@ impl Sweep {
         }
         let case: Case = v
             .try_into()
-            .map_err(|e: toml::de::Error| anyhow!("{}", shorten_numbers(e.message().trim())))?;
+            .map_err(|e: toml::de::Error| anyhow!("{}", plain_message(e.message())))?;
         ValidCase::new(case).with_context(|| format!("point {k}"))
     }
 }
@@ -205,6 +211,6 @@ impl Sweep {
 fn schema_check(v: toml::Value) -> Result<()> {
     let _: Case = v
         .try_into()
-        .map_err(|e: toml::de::Error| anyhow!("{}", shorten_numbers(e.message().trim())))?;
+        .map_err(|e: toml::de::Error| anyhow!("{}", plain_message(e.message())))?;
     Ok(())
 }

@@ -4,6 +4,7 @@
 use super::journal::{self, SweepInfo};
 use super::rows::csv_line;
 use super::{MAX_THREADS, Sweep};
+use crate::lock::{Busy, lock_folder};
 use crate::report::cells::{cell, opt_cell};
 use crate::report::columns::Group;
 use crate::report::comparison::Comparison;
@@ -342,6 +343,10 @@ pub fn run(sweep: &Sweep, options: &RunOptions) -> Result<Outcome> {
     let width = info.columns.len();
     let journal_path = out.join("points.journal.csv");
     let points_path = out.join("points.csv");
+    // One sweep at a time in a folder: a second would compute every point
+    // again, or mix two sweeps' files.
+    std::fs::create_dir_all(out).with_context(|| format!("{}: cannot create", out.display()))?;
+    let _lock = lock_folder(out, Busy::Refuse, &format!("sweep {}", sweep.file.name))?;
     if options.resume {
         check_resume(out, &info)?;
     } else if journal_path.exists() {
@@ -350,7 +355,6 @@ pub fn run(sweep: &Sweep, options: &RunOptions) -> Result<Outcome> {
             journal_path.display()
         );
     }
-    std::fs::create_dir_all(out).with_context(|| format!("{}: cannot create", out.display()))?;
     if !options.resume {
         // An earlier points.csv must not outlive the sweep.json it belonged to.
         crate::output::remove_if_exists(&points_path)?;

@@ -82,14 +82,65 @@ struct RawAxis {
     path: String,
     #[serde(default, skip_serializing_if = "Option::is_none")]
     values: Option<Vec<toml::Value>>,
+    // The ranges as arrays of any values, so that a range of the wrong
+    // length or with a value of the wrong type is refused with the axis and
+    // the rule named ([`range`]), not a parser's message about tuples.
     #[serde(default, skip_serializing_if = "Option::is_none")]
-    linspace: Option<(f64, f64, u64)>,
+    linspace: Option<Vec<toml::Value>>,
     #[serde(default, skip_serializing_if = "Option::is_none")]
-    logspace: Option<(f64, f64, u64)>,
+    logspace: Option<Vec<toml::Value>>,
     #[serde(default, skip_serializing_if = "Option::is_none")]
-    random: Option<(f64, f64)>,
+    random: Option<Vec<toml::Value>>,
     #[serde(default, skip_serializing_if = "Option::is_none")]
-    latin: Option<(f64, f64)>,
+    latin: Option<Vec<toml::Value>>,
+}
+
+/// The shape of a `linspace` or `logspace`.
+const SPACE_SHAPE: [&str; 3] = ["start", "stop", "num"];
+/// The shape of a `random` or `latin` range.
+const SAMPLED_SHAPE: [&str; 2] = ["low", "high"];
+
+/// A range of the shape `names` (`[start, stop, num]` or `[low, high]`):
+/// its bounds as numbers (an integer counts) and, for three names, its
+/// count as a whole number >= 0.
+fn range(
+    path: &str,
+    kind: &'static str,
+    values: &[toml::Value],
+    names: &[&'static str],
+) -> Result<(f64, f64, u64), SpecError> {
+    if values.len() != names.len() {
+        return Err(SpecError::Shape {
+            path: path.to_owned(),
+            kind,
+            shape: format!("[{}]", names.join(", ")),
+            got: values.len(),
+        });
+    }
+    let bad = |i: usize, rule: &'static str| SpecError::RangeValue {
+        path: path.to_owned(),
+        kind,
+        name: names[i],
+        rule,
+        got: shorten_value(&values[i]),
+    };
+    let number = |i: usize| match &values[i] {
+        toml::Value::Float(x) => Ok(*x),
+        toml::Value::Integer(n) => Ok(*n as f64),
+        _ => Err(bad(i, "a number")),
+    };
+    let (a, b) = (number(0)?, number(1)?);
+    let num = match values.get(2) {
+        None => 0,
+        Some(toml::Value::Integer(n)) if *n >= 0 => *n as u64,
+        Some(_) => return Err(bad(2, "a whole number >= 1")),
+    };
+    Ok((a, b, num))
+}
+
+/// A value as a message quotes it, extreme numbers in their short form.
+fn shorten_value(v: &toml::Value) -> String {
+    crate::case::shorten_numbers(&v.to_string())
 }
 
 /// Why a sweep file's axes or sampling are refused.
@@ -120,6 +171,32 @@ pub enum SpecError {
         low: f64,
         /// The second bound.
         high: f64,
+    },
+    /// A range of the wrong length.
+    #[error("axis `{path}`: {kind} must be {shape}, got {got} values")]
+    Shape {
+        /// The axis path.
+        path: String,
+        /// The kind of range.
+        kind: &'static str,
+        /// Its shape, e.g. `[start, stop, num]`.
+        shape: String,
+        /// How many values were given.
+        got: usize,
+    },
+    /// A range's value of the wrong type.
+    #[error("axis `{path}`: {kind} {name} must be {rule}, got {got}")]
+    RangeValue {
+        /// The axis path.
+        path: String,
+        /// The kind of range.
+        kind: &'static str,
+        /// Which value: `start`, `stop`, `num`, `low` or `high`.
+        name: &'static str,
+        /// What it must be.
+        rule: &'static str,
+        /// The value given.
+        got: String,
     },
     /// Not exactly one of the five kinds.
     #[error("axis `{path}`: give exactly one of values, linspace, logspace, random, latin")]
@@ -195,6 +272,11 @@ pub enum SpecError {
     /// Sampled axes without `[sampling]`.
     #[error("random and latin axes need a [sampling] table with num and seed")]
     NoSampling,
+    /// `[sampling]` with no axis to sample.
+    #[error(
+        "[sampling] is given but no axis is random or latin; remove it, or give an axis random or latin"
+    )]
+    SamplingUnused,
     /// `sampling.num` outside 1 to [`MAX_SAMPLES`].
     #[error("sampling.num must be between 1 and {MAX_SAMPLES}, got {num}")]
     SamplingNum {
@@ -266,11 +348,13 @@ impl TryFrom<RawAxis> for AxisSpec {
                 return Err(SpecError::ValueNotFinite { path, value: x });
             }
             Axis::Values(v)
-        } else if let Some((start, stop, num)) = raw.linspace {
+        } else if let Some(v) = raw.linspace {
+            let (start, stop, num) = range(&path, "linspace", &v, &SPACE_SHAPE)?;
             finite(&path, "linspace", start, stop)?;
             let num = count(&path, "linspace", num)?;
             Axis::Linspace { start, stop, num }
-        } else if let Some((start, stop, num)) = raw.logspace {
+        } else if let Some(v) = raw.logspace {
+            let (start, stop, num) = range(&path, "logspace", &v, &SPACE_SHAPE)?;
             finite(&path, "logspace", start, stop)?;
             if !(start > 0.0 && stop > 0.0) {
                 return Err(SpecError::LogspaceNotPositive { path, start, stop });
@@ -278,11 +362,12 @@ impl TryFrom<RawAxis> for AxisSpec {
             let num = count(&path, "logspace", num)?;
             Axis::Logspace { start, stop, num }
         } else {
-            let (kind, (low, high)) = match (raw.random, raw.latin) {
+            let (kind, v) = match (raw.random, raw.latin) {
                 (Some(r), _) => ("random", r),
                 (_, Some(l)) => ("latin", l),
                 _ => unreachable!("exactly one kind is given"),
             };
+            let (low, high, _) = range(&path, kind, &v, &SAMPLED_SHAPE)?;
             finite(&path, kind, low, high)?;
             if low >= high {
                 return Err(SpecError::NotIncreasing {
@@ -308,12 +393,20 @@ impl From<AxisSpec> for RawAxis {
             path: spec.path,
             ..RawAxis::default()
         };
+        let space = |start, stop, num: usize| {
+            Some(vec![
+                toml::Value::Float(start),
+                toml::Value::Float(stop),
+                toml::Value::Integer(i64::try_from(num).unwrap_or(i64::MAX)),
+            ])
+        };
+        let sampled = |low, high| Some(vec![toml::Value::Float(low), toml::Value::Float(high)]);
         match spec.axis {
             Axis::Values(v) => raw.values = Some(v),
-            Axis::Linspace { start, stop, num } => raw.linspace = Some((start, stop, num as u64)),
-            Axis::Logspace { start, stop, num } => raw.logspace = Some((start, stop, num as u64)),
-            Axis::Random { low, high } => raw.random = Some((low, high)),
-            Axis::Latin { low, high } => raw.latin = Some((low, high)),
+            Axis::Linspace { start, stop, num } => raw.linspace = space(start, stop, num),
+            Axis::Logspace { start, stop, num } => raw.logspace = space(start, stop, num),
+            Axis::Random { low, high } => raw.random = sampled(low, high),
+            Axis::Latin { low, high } => raw.latin = sampled(low, high),
         }
         raw
     }
@@ -410,6 +503,8 @@ impl SweepFile {
                     sampled,
                 });
             }
+        } else if self.sampling.is_some() {
+            return Err(SpecError::SamplingUnused);
         }
         Ok(())
     }

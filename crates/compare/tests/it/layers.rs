@@ -2,8 +2,8 @@
 //! breaks it fails here:
 //!
 //! - the layers of crates/compare depend only downwards (no import cycle):
-//!   commands > sweep > plot > report > case, with `output` and `guard`
-//!   below them all;
+//!   commands > sweep > plot > report > case, with `output`, `guard`,
+//!   `input` and `lock` below them all;
 //! - in every crate, no two modules of one folder import each other (a
 //!   circle of siblings is one module split in two, or a missing leaf).
 
@@ -12,7 +12,7 @@ use std::path::Path;
 /// A top-level module's rank: it may use only modules of lower rank.
 fn rank(module: &str) -> Option<usize> {
     Some(match module {
-        "output" | "guard" => 0,
+        "output" | "guard" | "input" | "lock" => 0,
         "case" => 1,
         "report" => 2,
         "plot" => 3,
