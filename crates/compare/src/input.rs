@@ -46,9 +46,7 @@ pub enum InputError {
 
 /// Text that is not UTF-8: where the first byte that is not lies.
 #[derive(Debug, Clone, Copy, PartialEq, Eq, thiserror::Error)]
-#[error(
-    "line {line}: not UTF-8 text (byte 0x{byte:02X} at column {column}); save the file as UTF-8"
-)]
+#[error("line {line}, column {column}: {}", self.what())]
 pub struct NotUtf8 {
     /// The line, from 1.
     pub line: usize,

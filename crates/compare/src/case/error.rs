@@ -75,18 +75,32 @@ impl CaseError {
     pub fn in_file(self, path: impl AsRef<Path>) -> FileError {
         FileError {
             path: path.as_ref().to_owned(),
+            line: None,
             error: self,
+        }
+    }
+
+    /// The dotted field the error blames, if it blames one that a case file
+    /// writes (`vehicle.ix`, `aero.alpha_table.cm[3]`).
+    pub fn field(&self) -> Option<&str> {
+        match self {
+            CaseError::Invalid { field, .. } => Some(field),
+            CaseError::Conflict { first, .. } => Some(first),
+            _ => None,
         }
     }
 }
 
-/// A [`CaseError`] in a case file: `cases/x.toml: vehicle.ix must be > 0,
-/// got -3.37`.
+/// A [`CaseError`] in a case file: `cases/x.toml: line 12: vehicle.ix must
+/// be > 0, got -3.37` (the line where the file gives the field, when it
+/// does).
 #[derive(Debug, Error)]
-#[error("{}: {error}", path.display())]
+#[error("{}: {}{error}", path.display(), line.map_or_else(String::new, |l| format!("line {l}: ")))]
 pub struct FileError {
     /// The case file.
     pub path: PathBuf,
+    /// The line of the field at fault, where the file gives it.
+    pub line: Option<usize>,
     /// What is wrong with it. (The message holds it: it is not also the
     /// `source()`, so that a printed error chain says it once.)
     pub error: CaseError,

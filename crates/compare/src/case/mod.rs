@@ -112,7 +112,13 @@ impl ValidCase {
 
     /// Parses and validates the text of the case file `path`.
     pub fn parse(text: &str, path: impl AsRef<Path>) -> Result<Self, FileError> {
-        Self::from_toml(text).map_err(|e| e.in_file(path))
+        Self::from_toml(text).map_err(|e| {
+            let line = e.field().and_then(|f| toml_error::line_of(text, f));
+            FileError {
+                line,
+                ..e.in_file(path)
+            }
+        })
     }
 
     /// Parses and validates case text.

@@ -65,6 +65,41 @@ pub(crate) fn plain(message: &str) -> String {
     text
 }
 
+/// The line (from 1) where `text` gives the dotted `field`
+/// (`vehicle.ix`; an element `aero.alpha_table.cm[3]` is on its array's
+/// line), under its `[table]` header, or as `table.key =` or `key = { ...
+/// }` above it; `None` where the file does not give it (a missing field, a
+/// quantity derived from several).
+pub(crate) fn line_of(text: &str, field: &str) -> Option<usize> {
+    let field = field.split('[').next()?;
+    let table = field.rsplit_once('.').map_or("", |(t, _)| t);
+    let mut current = String::new();
+    for (i, line) in text.lines().enumerate() {
+        let t = line.split('#').next().unwrap_or("").trim();
+        if let Some(h) = t.strip_prefix('[') {
+            current = h.trim_matches(|c| c == '[' || c == ']').trim().to_owned();
+            continue;
+        }
+        let Some((k, _)) = t.split_once('=') else {
+            continue;
+        };
+        let k: String = k
+            .split('.')
+            .map(|p| p.trim().trim_matches('"'))
+            .collect::<Vec<_>>()
+            .join(".");
+        let full = if current.is_empty() {
+            k
+        } else {
+            format!("{current}.{k}")
+        };
+        if full == field || (full == table && !table.is_empty()) {
+            return Some(i + 1);
+        }
+    }
+    None
+}
+
 /// The largest index <= `i` that is a char boundary of `s`.
 fn floor_char_boundary(s: &str, i: usize) -> usize {
     let mut i = i.min(s.len());
@@ -122,6 +157,18 @@ mod tests {
         // Ordinary numbers, and text around them, are left as they are.
         let plain = "line 42, column 13: got 1.5 and 12345678901234567890 (ünïcode)";
         assert_eq!(shorten_numbers(plain), plain);
+    }
+
+    #[test]
+    fn the_line_of_a_field() {
+        let text = "name = \"x\"\n[vehicle]\nix = 3.0 # slug ft^2\n\n[aero.alpha_table]\n\
+                    alpha_deg = [0.0, 1.0]\ncm = [0.0, -1.0]\n[flight]\ngravity = true\n";
+        assert_eq!(super::line_of(text, "name"), Some(1));
+        assert_eq!(super::line_of(text, "vehicle.ix"), Some(3));
+        assert_eq!(super::line_of(text, "aero.alpha_table.cm[1]"), Some(7));
+        assert_eq!(super::line_of(text, "flight.gravity"), Some(9));
+        assert_eq!(super::line_of(text, "vehicle.i"), None);
+        assert_eq!(super::line_of(text, "flight.speed"), None);
     }
 
     #[test]

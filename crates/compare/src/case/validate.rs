@@ -64,7 +64,9 @@ impl Case {
     /// grid).
     pub(crate) fn build(&self) -> Result<super::Built, CaseError> {
         let v = Validator;
+        // At most 255 bytes: the name is a folder's name (DIR/<name>/).
         if self.name.is_empty()
+            || self.name.len() > 255
             || !self
                 .name
                 .chars()
@@ -73,7 +75,7 @@ impl Case {
         {
             return Err(v.invalid_text(
                 "name",
-                "non-empty, of letters, digits, '.', '_' and '-', not starting with '.'",
+                "1 to 255 letters, digits, '.', '_' and '-', not starting with '.'",
                 format!("{:?}", self.name),
             ));
         }

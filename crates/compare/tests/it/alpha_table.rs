@@ -37,9 +37,7 @@ fn with_table(alpha: &str, cm: &str) -> String {
 }
 
 fn parse_err(text: &str) -> String {
-    ValidCase::parse(text, Path::new("cases/x.toml"))
-        .unwrap_err()
-        .to_string()
+    crate::common::case_error_without_line(text)
 }
 
 #[test]

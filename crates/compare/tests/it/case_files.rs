@@ -13,9 +13,7 @@ fn tricyclic_text() -> String {
 }
 
 fn parse_err(text: &str) -> String {
-    ValidCase::parse(text, Path::new("cases/x.toml"))
-        .unwrap_err()
-        .to_string()
+    crate::common::case_error_without_line(text)
 }
 
 /// Replaces the whole line that starts with `key =` by `key = value`.
@@ -249,7 +247,7 @@ fn invalid_values_name_file_field_and_rule() {
         (
             "name",
             "\"../evil\"",
-            "cases/x.toml: name must be non-empty, of letters, digits, '.', '_' and '-', not starting with '.', got \"../evil\"",
+            "cases/x.toml: name must be 1 to 255 letters, digits, '.', '_' and '-', not starting with '.', got \"../evil\"",
         ),
     ];
     for (key, value, message) in cases {

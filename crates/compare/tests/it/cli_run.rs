@@ -93,7 +93,7 @@ fn bad_input_fails_with_one_message_and_no_partial_output() {
                 good.replace("reference_length = 0.75", "reference_length = -0.75")
                     .leak() as &str,
             ),
-            "invalid.toml: vehicle.reference_length must be finite and > 0, got -0.75",
+            "invalid.toml: line 12: vehicle.reference_length must be finite and > 0, got -0.75",
         ),
     ];
     for (name, text, message) in cases {

@@ -155,7 +155,7 @@ fn bad_case_fails_but_the_others_still_run() {
     assert_eq!(out.status.code(), Some(1));
     let err = String::from_utf8(out.stderr).unwrap();
     assert!(
-        err.contains("bad.toml: vehicle.ix must be finite and > 0, got -3.37"),
+        err.contains("bad.toml: line 9: vehicle.ix must be finite and > 0, got -3.37"),
         "{err}"
     );
     let stdout = String::from_utf8(out.stdout).unwrap();

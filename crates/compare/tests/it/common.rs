@@ -96,3 +96,21 @@ pub fn refused(o: &Output, needles: &[&str]) -> String {
     }
     err
 }
+
+/// The error of the case `text` as the file `cases/x.toml`, without the line
+/// it names, after checking that line: it must give the field the error
+/// blames (`key =` of the field's last part), so that the tables of
+/// expected messages need no line numbers.
+pub fn case_error_without_line(text: &str) -> String {
+    let e = compare::case::ValidCase::parse(text, Path::new("cases/x.toml")).unwrap_err();
+    if let Some(n) = e.line {
+        let field = e.error.field().expect("a line only for a field");
+        let key = field.split('[').next().unwrap().rsplit('.').next().unwrap();
+        let line = text.lines().nth(n - 1).unwrap_or_default();
+        assert!(
+            line.trim_start().starts_with(key) || line.contains(&format!("{key} =")),
+            "line {n} (`{line}`) does not give {field}"
+        );
+    }
+    format!("{}: {}", e.path.display(), e.error)
+}

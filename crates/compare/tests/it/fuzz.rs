@@ -693,7 +693,7 @@ fn mutate_sweep(rng: &mut Rng, doc: &mut Doc, bytes: &mut Option<Vec<u8>>) -> Op
             .into_iter()
             .find(|k| axis_key(doc, k).is_some())
     };
-    match rng.below(14) {
+    match rng.below(17) {
         0 | 1 => {
             let n = *rng.pick(SWEEP_COUNTS);
             let kind = range_kind(doc).unwrap_or("linspace");
@@ -817,6 +817,12 @@ fn mutate_sweep(rng: &mut Rng, doc: &mut Doc, bytes: &mut Option<Vec<u8>>) -> Op
                 "[-1e308, 1e308, 3]",
                 "[nan, 1.0, 2]",
                 "[1.0, inf, 2]",
+                // Ranges of the wrong shape or type (issue 18).
+                "[1.0, 2.0, 3, 4]",
+                "[1.0, 2.0]",
+                "[1.0, 2.0, 3.5]",
+                "[\"a\", 2.0, 3]",
+                "[1.0, 2.0, -3]",
             ]);
             for k in ["linspace", "logspace", "values"] {
                 if let Some(i) = axis_key(doc, k) {
@@ -840,6 +846,27 @@ fn mutate_sweep(rng: &mut Rng, doc: &mut Doc, bytes: &mut Option<Vec<u8>>) -> Op
             }
             set_axis(doc, "path", &format!("\"{t}.{k}\""));
             Some(set_axis(doc, "values", &format!("[{v}]")))
+        }
+        13 => {
+            // A [sampling] table that no axis uses, or one that does with
+            // a range of the wrong length (issue 18).
+            if rng.chance(50) {
+                doc.lines.push("[sampling]".into());
+                doc.lines.push("num = 4".into());
+                doc.lines.push("seed = 1".into());
+                Some("[sampling] num = 4, seed = 1".to_owned())
+            } else {
+                let kind = *rng.pick(&["random", "latin"]);
+                let v = *rng.pick(&["[1.0]", "[1.0, 2.0, 3.0]", "[1.0, true]"]);
+                Some(set_axis(doc, kind, v))
+            }
+        }
+        14 => {
+            // A key given twice in an axis table (issue 18: the error must
+            // name the line).
+            let line = doc.lines.get(axis + 1)?.clone();
+            doc.lines.insert(axis + 1, line.clone());
+            Some(format!("axes line `{line}` twice"))
         }
         _ => mutate_text(rng, doc, bytes),
     }
