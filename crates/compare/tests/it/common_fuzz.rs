@@ -308,10 +308,54 @@ pub fn json_problems(text: &str) -> Vec<String> {
     }
 }
 
+/// The first word of `text` that names a non-finite number (`NaN`, `inf`,
+/// `-inf`, `infinity`, any case) outside backticks and double quotes, which
+/// quote the user's own text back; with its surroundings.
+pub fn non_finite_word(text: &str) -> Option<String> {
+    let mut outside = String::with_capacity(text.len());
+    let mut quote: Option<char> = None;
+    for c in text.chars() {
+        match (quote, c) {
+            (None, '`' | '"') => quote = Some(c),
+            (Some(q), c) if c == q => quote = None,
+            (None, c) => outside.push(c),
+            _ => {}
+        }
+        if c == '\n' {
+            quote = None;
+        }
+    }
+    let words = outside.split(|c: char| !(c.is_ascii_alphanumeric() || c == '_'));
+    for w in words {
+        if is_non_finite_token(w) {
+            let at = outside.find(w).unwrap_or(0);
+            let from = outside[..at]
+                .char_indices()
+                .rev()
+                .nth(40)
+                .map_or(0, |(i, _)| i);
+            let excerpt: String = outside[from..].chars().take(80).collect();
+            return Some(format!("the word `{w}`: ...{excerpt}..."));
+        }
+    }
+    None
+}
+
 fn walk_json(v: &serde_json::Value, at: &str, found: &mut Vec<String>) {
     match v {
         serde_json::Value::String(s) if is_non_finite_token(s) => {
             found.push(format!("{at}: \"{s}\""))
+        }
+        // A message (an error, a warning, a note) in words: the case's own
+        // name and description are the user's text.
+        serde_json::Value::String(s)
+            if !at.ends_with(".case")
+                && !at.ends_with(".name")
+                && !at.ends_with(".description") =>
+        {
+            if let Some(w) = non_finite_word(s) {
+                found.push(format!("{at}: {w}"));
+            }
         }
         serde_json::Value::Array(a) => {
             for (i, x) in a.iter().enumerate() {
@@ -432,6 +476,11 @@ pub fn printed_problems(o: &Outcome) -> Vec<String> {
     }
     if let Some(run) = long_digit_run(&o.stderr_text()) {
         found.push(format!("stderr: {run}"));
+    }
+    for (name, text) in [("stdout", o.stdout_text()), ("stderr", o.stderr_text())] {
+        if let Some(w) = non_finite_word(&text) {
+            found.push(format!("{name}: non-finite number in words, {w}"));
+        }
     }
     found
 }

@@ -9,9 +9,11 @@
 //! file truncated, random bytes or unicode inserted, an enum string swapped
 //! for a wrong one, a grid of 1e-9 s steps or a 1e9 s window, the 6-DOF's
 //! tolerances and step limits at their extremes, Rk4 with millions of steps
-//! per output; for sweeps also extreme range counts, `[sampling] num =
-//! 18446744073709551615`, duplicate axes, bad paths and bases, and names
-//! such as `../../x`.
+//! per output, names up to and past the 255-byte limit of a file name; for
+//! sweeps also extreme range counts, `[sampling] num =
+//! 18446744073709551615`, ranges of the wrong length or type, a
+//! `[sampling]` table no axis uses, a key given twice, duplicate axes, bad
+//! paths and bases, and names such as `../../x`.
 //!
 //! Every mutant runs through `theory CASE --json`, `sixdof CASE --json`,
 //! `run CASE --out DIR` and `check CASE` (a sweep through `sweep SWEEP --out
@@ -26,7 +28,10 @@
 //! - write no non-finite number: no `NaN`, `inf`, `-inf` or `Infinity` in a
 //!   CSV cell (an empty cell instead) or in JSON (`null` instead), in the
 //!   files under the output directory and in `--json` output;
-//! - print no run of more than 40 digits (extreme values in exponent form);
+//! - print no run of more than 40 digits (extreme values in exponent form),
+//!   and no non-finite number in words (`NaN`, `inf`) in a message, on
+//!   stdout, stderr or in a JSON string, outside the quotes and backticks
+//!   that give the user's own text back;
 //! - write nothing outside its output directory.
 //!
 //! The mutants are fixed by their seeds (`FUZZ_SEED`, default 0x7121C1C,
@@ -574,6 +579,14 @@ fn mutate_case(rng: &mut Rng, doc: &mut Doc, bytes: &mut Option<Vec<u8>>) -> Opt
             ))
         }
         7 => {
+            if rng.chance(40) {
+                // Names at and past the 255-byte limit of a file name, with
+                // room or none for the tool's temporary names (issue 18).
+                let n = *rng.pick(&[200, 245, 255, 256, 4000]);
+                let v = format!("\"{}\"", "n".repeat(n));
+                doc.set("", "name", &v);
+                return Some(format!("name = {n} characters"));
+            }
             let v = *rng.pick(NAMES);
             set(doc, "", "name", v)
         }
