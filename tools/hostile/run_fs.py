@@ -250,7 +250,7 @@ def trial_tree(b, rng, work):
         problems += pr
         if kind != "inner-symlink" and (code != 1 or "is there" not in err):
             problems.append(f"{kind} where a case folder goes: not refused ({code}): {err[:200]}")
-    if kind == "file" and target.read_text() != "mine":
+    if kind == "file" and (not target.is_file() or target.read_text() != "mine"):
         problems.append("the file where a case folder goes was changed")
     if kind in ("symlink", "inner-symlink"):
         link = target if kind == "symlink" else target / "link"
