@@ -249,18 +249,29 @@ impl AlphaTable {
     }
 
     /// Cm at total angle `alpha_rad` (>= 0; the last value beyond the
+    /// table; NaN for a NaN angle, which no comparison places in the
     /// table). Does not allocate.
     #[inline]
     pub fn cm(&self, alpha_rad: f64) -> f64 {
         let n = self.alpha.len();
+        if alpha_rad.is_nan() {
+            return f64::NAN;
+        }
         if alpha_rad >= self.alpha[n - 1] {
             return self.cm[n - 1];
         }
         if alpha_rad <= 0.0 {
             return 0.0;
         }
-        // The interval [alpha_k, alpha_{k+1}] holding alpha_rad.
-        let k = self.alpha.partition_point(|&a| a <= alpha_rad) - 1;
+        // The interval [alpha_k, alpha_{k+1}] holding alpha_rad: here
+        // alpha_0 = 0 < alpha_rad < alpha_{n-1}, so the first angle above it
+        // is one of 1..n-1 (the clamp only keeps an index in range should
+        // that ever not hold).
+        let k = self
+            .alpha
+            .partition_point(|&a| a <= alpha_rad)
+            .clamp(1, n - 1)
+            - 1;
         let h = self.alpha[k + 1] - self.alpha[k];
         let t = (alpha_rad - self.alpha[k]) / h;
         let (y0, y1) = (self.cm[k], self.cm[k + 1]);
@@ -284,6 +295,9 @@ impl AlphaTable {
         // Cm = h t [d0 + (3 y1 - 2 d0 - d1) t + (d0 + d1 - 2 y1) t^2] / h
         // (d0, d1 the slopes times h).
         let h = self.alpha[1];
+        if alpha_rad.is_nan() {
+            return f64::NAN;
+        }
         if alpha_rad < h {
             let t = alpha_rad.max(0.0) / h;
             let (y1, d0, d1) = (self.cm[1], self.slope[0] * h, self.slope[1] * h);
@@ -360,6 +374,20 @@ mod tests {
             last = c;
         }
         assert_eq!(t.cm(80f64.to_radians()), -3.0);
+    }
+
+    /// A NaN angle (a 6-DOF state gone non-finite) reads NaN, never an
+    /// index out of the table; so do the slopes, and infinite angles read
+    /// the ends.
+    #[test]
+    fn a_non_finite_angle_never_indexes_out_of_the_table() {
+        let t = cubic_table();
+        assert!(t.cm(f64::NAN).is_nan());
+        assert!(t.cm_over_alpha(f64::NAN).is_nan());
+        assert!(t.cm(-f64::NAN).is_nan());
+        assert_eq!(t.cm(f64::INFINITY), *t.cm_values().last().unwrap());
+        assert_eq!(t.cm(f64::NEG_INFINITY), 0.0);
+        assert_eq!(t.cm_over_alpha(f64::INFINITY), 0.0);
     }
 
     /// Every bad table is one error naming the list, the entry and the rule.

@@ -6,12 +6,18 @@
 
 use std::fmt;
 
-/// An `f64` for a message: the shortest round-trip form, positional for
-/// 1e-4 <= |x| < 1e15 (and 0), exponent form (`{:e}`) otherwise; `NaN`,
-/// `inf` and `-inf` as Rust prints them.
+/// An `f64` for a message, the one rule every number in a message or a
+/// warning is written by: the shortest round-trip form, positional for
+/// 1e-4 <= |x| < 1e15 (and 0) when that takes at most [`MAX_DIGITS`]
+/// digits, exponent form (`{:e}`) otherwise, so never more than 17
+/// significant digits and never hundreds of zeros. A value that is not
+/// finite is written in words: `not a number` for NaN, `beyond the range of
+/// a double` for +inf and `negative beyond the range of a double` for -inf
+/// (no message ever holds `NaN` or `inf`).
 ///
-/// With a precision (`{:.3}`) it prints that many decimals, positional
-/// below 1e15 and in exponent form (`{:.3e}`) from there on.
+/// With a precision (`{:.3}`) it prints that many decimals (at most
+/// [`MAX_DIGITS`]), positional below 1e15 and in exponent form (`{:.3e}`)
+/// from there on.
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub struct Num(pub f64);
 
@@ -19,22 +25,44 @@ pub struct Num(pub f64);
 const EXP_ABOVE: f64 = 1e15;
 /// |x| below which (and above 0) exponent form is used.
 const EXP_BELOW: f64 = 1e-4;
+/// Most digits a number in positional form may take (and most decimals a
+/// precision gives).
+pub const MAX_DIGITS: usize = 17;
+
+/// The words for a value that is not finite.
+pub fn non_finite_words(x: f64) -> &'static str {
+    if x.is_nan() {
+        "not a number"
+    } else if x > 0.0 {
+        "beyond the range of a double"
+    } else {
+        "negative beyond the range of a double"
+    }
+}
 
 impl fmt::Display for Num {
     fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
         let x = self.0;
+        if !x.is_finite() {
+            return f.write_str(non_finite_words(x));
+        }
         let a = x.abs();
         if let Some(p) = f.precision() {
-            return if a.is_finite() && a >= EXP_ABOVE {
+            let p = p.min(MAX_DIGITS);
+            return if a >= EXP_ABOVE {
                 write!(f, "{x:.p$e}")
             } else {
                 write!(f, "{x:.p$}")
             };
         }
-        if a.is_finite() && (a >= EXP_ABOVE || (a > 0.0 && a < EXP_BELOW)) {
+        if a >= EXP_ABOVE || (a > 0.0 && a < EXP_BELOW) {
+            return write!(f, "{x:e}");
+        }
+        let positional = x.to_string();
+        if positional.bytes().filter(u8::is_ascii_digit).count() > MAX_DIGITS {
             write!(f, "{x:e}")
         } else {
-            write!(f, "{x}")
+            f.write_str(&positional)
         }
     }
 }
@@ -84,9 +112,38 @@ mod tests {
         ] {
             assert_eq!(Num(x).to_string(), x.to_string(), "{x:e}");
         }
-        assert_eq!(Num(f64::NAN).to_string(), "NaN");
-        assert_eq!(Num(f64::INFINITY).to_string(), "inf");
-        assert_eq!(Num(f64::NEG_INFINITY).to_string(), "-inf");
+    }
+
+    #[test]
+    fn non_finite_values_are_words_without_nan_or_inf() {
+        assert_eq!(Num(f64::NAN).to_string(), "not a number");
+        assert_eq!(
+            Num(f64::INFINITY).to_string(),
+            "beyond the range of a double"
+        );
+        assert_eq!(
+            Num(f64::NEG_INFINITY).to_string(),
+            "negative beyond the range of a double"
+        );
+        assert_eq!(format!("{:.3}", Num(f64::NAN)), "not a number");
+        assert_eq!(NumC(f64::NAN, 1.0).to_string(), "not a number+1i");
+        for x in [f64::NAN, f64::INFINITY, f64::NEG_INFINITY] {
+            let s = Num(x).to_string().to_lowercase();
+            assert!(!s.contains("nan") && !s.contains("inf"), "{s}");
+        }
+    }
+
+    #[test]
+    fn positional_form_never_takes_more_than_17_digits() {
+        // 0.00012345678901234567 would take 21 digits positionally.
+        let x = 1.234_567_890_123_456_7e-4;
+        assert_eq!(Num(x).to_string(), format!("{x:e}"));
+        assert_eq!(Num(x).to_string().parse::<f64>().unwrap(), x);
+        assert_eq!(format!("{:.300}", Num(1.5)), format!("{:.17}", 1.5));
+        for x in [1.1e-7, 0.1 + 0.2, 123_456.789_012_345_67, 1e-4 + 1e-20] {
+            let s = Num(x).to_string();
+            assert!(s.bytes().filter(u8::is_ascii_digit).count() <= 20, "{s}");
+        }
     }
 
     #[test]
@@ -94,7 +151,6 @@ mod tests {
         assert_eq!(format!("{:.1}", Num(-1000.04)), "-1000.0");
         assert_eq!(format!("{:.6}", Num(1e-9)), "0.000000");
         assert_eq!(format!("{:.1}", Num(1e308)), "1.0e308");
-        assert_eq!(format!("{:.3}", Num(f64::NAN)), "NaN");
     }
 
     #[test]

@@ -16,7 +16,10 @@ pub enum MotionFailure {
     #[error(transparent)]
     NonFinite(#[from] NonFinite),
     /// The total angle of attack passed 90 degrees.
-    #[error("the body tumbled: total angle of attack {total_angle_deg:.3} deg > 90 deg")]
+    #[error(
+        "the body tumbled: total angle of attack {:.3} deg > 90 deg",
+        Num(*.total_angle_deg)
+    )]
     Tumbling {
         /// The total angle when detected (deg).
         total_angle_deg: f64,

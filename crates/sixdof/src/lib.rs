@@ -55,8 +55,8 @@ pub use flight::{GridError, TimeGrid, atmosphere, mach, units};
 pub use frames::Frame;
 pub use inertia::InertiaTensor;
 pub use integrator::{
-    Dynamics, GridStates, IntegrationFailure, IntegrationMethod, IntegratorConfig, NonFinite,
-    StepStats,
+    Dynamics, GridStates, IntegrationFailure, IntegrationMethod, IntegratorConfig, MAX_STEPS,
+    NonFinite, StepStats,
 };
 pub use launch::Launch;
 pub use motion::NonRolling;

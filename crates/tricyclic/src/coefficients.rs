@@ -338,7 +338,10 @@ impl Coefficients {
         let d = self.d;
         let total = Complex64::from_polar(d.m_delta * d.delta_rad, d.phi_delta_rad) + extra;
         let mut out = d;
-        if d.m_delta != 0.0 {
+        // |total|/|M_delta| overflows when M_delta is tiny (a reference area
+        // near the smallest double): then the sum takes the form of M_delta
+        // = 0, the same forcing M_delta delta.
+        if d.m_delta != 0.0 && (total.norm() / d.m_delta.abs()).is_finite() {
             out.delta_rad = total.norm() / d.m_delta.abs();
             out.phi_delta_rad = total.arg()
                 - if d.m_delta < 0.0 {

@@ -97,6 +97,11 @@ impl StaticMoment {
         let tol = if self.table.is_some() { 1e-11 } else { 1e-13 };
         let h = |d: f64| self.slope(cm_alpha0, d);
         let (small, large) = (k1.abs().min(k2.abs()), k1.abs().max(k2.abs()));
+        if large == 0.0 {
+            // No motion (a body at rest, without trim): the total angle stays
+            // 0, and each mode feels the slope there.
+            return [h(0.0), h(0.0)];
+        }
         if small >= 1e-3 * large {
             return mode_averages(&h, k1, k2, tol);
         }
@@ -203,6 +208,34 @@ fn mode_averages(h: &dyn Fn(f64) -> f64, k1: f64, k2: f64, tol: f64) -> [f64; 2]
 #[cfg(test)]
 mod tests {
     use super::*;
+
+    /// With both arms 0 (a body at rest) every law gives the slope at 0,
+    /// not 0/0.
+    #[test]
+    fn body_at_rest_feels_the_slope_at_zero_under_every_law() {
+        let table =
+            AlphaTable::new(vec![0.0, 5.0, 10.0], vec![0.0, -2.6, -5.8]).expect("a valid table");
+        let laws = [
+            StaticMoment {
+                sine: true,
+                ..StaticMoment::default()
+            },
+            StaticMoment {
+                cm_alpha3: 150.0,
+                ..StaticMoment::default()
+            },
+            StaticMoment {
+                table: Some(table.clone()),
+                ..StaticMoment::default()
+            },
+        ];
+        for m in laws {
+            let [a, b] = m.effective(-30.0, 0.0, 0.0);
+            let at_zero = m.slope(-30.0, 0.0);
+            assert_eq!((a, b), (at_zero, at_zero), "{m:?}");
+            assert!(at_zero.is_finite());
+        }
+    }
 
     /// The quadrature against the cubic's closed form, for arms of every
     /// relative size: 1e-12 (to 1e-9 for an arm 1e-7 of the other, in the

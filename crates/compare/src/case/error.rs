@@ -44,6 +44,42 @@ pub enum CaseError {
         /// The first field's value.
         value: String,
     },
+    /// Two fields that are each valid break a rule together (which of them
+    /// is at fault the case cannot say, so both are named with their
+    /// values).
+    #[error("{first} = {first_value} and {second} = {second_value}: {rule}")]
+    Together {
+        /// The first field.
+        first: String,
+        /// Its value.
+        first_value: String,
+        /// The second field.
+        second: String,
+        /// Its value.
+        second_value: String,
+        /// The rule they break together.
+        rule: String,
+    },
+    /// A run's grid has more output points than a run may have
+    /// ([`crate::case::MAX_GRID_POINTS`]), refused before anything is
+    /// allocated for it.
+    #[error(
+        "{dt_field} = {dt} makes {points} grid points over {t_end_field} = {t_end}; at most {max} are allowed"
+    )]
+    GridPoints {
+        /// `run.dt_s` or `--dt`.
+        dt_field: &'static str,
+        /// Its value.
+        dt: String,
+        /// `run.t_end_s` or `--t-end`.
+        t_end_field: &'static str,
+        /// Its value.
+        t_end: String,
+        /// The number of points the two make.
+        points: String,
+        /// The limit.
+        max: usize,
+    },
     /// The 6-DOF model rejected the case or its run failed. The message
     /// says why: the library's error is part of it, not a separate
     /// `source()` (hence the field name `reason`), so that a printed error

@@ -76,8 +76,13 @@ use tricyclic::TimeGrid;
 use tricyclic::conditions::Conditions;
 use validate::Validator;
 
-/// Most points a run grid may have: the time grid's own limit.
-pub(crate) const MAX_GRID_POINTS: usize = flight::MAX_POINTS;
+/// Most output points a run's grid may have (README, Case files): a tenth
+/// of the time grid's own limit, so that the grid-sized buffers of one run
+/// (the 6-DOF's states, the theory's history, the CSV rows) stay within
+/// a few hundred MB; the bundled cases use at most 1201. Checked in
+/// validation, before anything is allocated for the grid, for a single run
+/// as for every sweep point.
+pub const MAX_GRID_POINTS: usize = 1_000_000;
 
 /// What validation builds: both models and the case's grid.
 pub(crate) struct Built {
@@ -240,20 +245,34 @@ impl Case {
         v.positive(t_end_name, t_end)?;
         v.positive(dt_name, dt)?;
         if dt > t_end {
-            return Err(v.invalid(dt_name, &format!("<= {t_end_name} = {}", Num(t_end)), dt));
+            return Err(CaseError::Together {
+                first: dt_name.to_owned(),
+                first_value: Num(dt).to_string(),
+                second: t_end_name.to_owned(),
+                second_value: Num(t_end).to_string(),
+                rule: format!("the spacing must be at most the window ({dt_name} <= {t_end_name})"),
+            });
         }
         // The grid's own rules (finite, at most flight::MAX_POINTS points)
-        // are flight's; here they are named by the field that breaks them.
-        TimeGrid::new(0.0, t_end, dt).map_err(|e| match e.quantity {
-            GridQuantity::Len | GridQuantity::Dt => v.invalid(
-                dt_name,
-                &format!(
-                    "at least {t_end_name}/{MAX_GRID_POINTS} = {} (at most {MAX_GRID_POINTS} grid points)",
-                    Num(t_end / MAX_GRID_POINTS as f64)
-                ),
-                dt,
-            ),
-            GridQuantity::TEnd | GridQuantity::T0 => CaseError::Grid { reason: e },
+        // are flight's; the run's limit is the case's. Building a grid
+        // allocates nothing: its points are counted here, before any buffer
+        // is made for them.
+        let points = match TimeGrid::new(0.0, t_end, dt) {
+            Ok(grid) if grid.len() <= MAX_GRID_POINTS => return Ok(grid),
+            Ok(grid) => grid.len() as f64,
+            Err(e) => match e.quantity {
+                // Beyond flight::MAX_POINTS: the count the two make.
+                GridQuantity::Len | GridQuantity::Dt => (t_end / dt).floor() + 1.0,
+                GridQuantity::TEnd | GridQuantity::T0 => return Err(CaseError::Grid { reason: e }),
+            },
+        };
+        Err(CaseError::GridPoints {
+            dt_field: dt_name,
+            dt: Num(dt).to_string(),
+            t_end_field: t_end_name,
+            t_end: Num(t_end).to_string(),
+            points: Num(points).to_string(),
+            max: MAX_GRID_POINTS,
         })
     }
 }

@@ -17,6 +17,7 @@
 use super::{Case, CaseError, DynamicPressureMode, bridge};
 use flight::mach::{Coefficient, MachColumn, MachRule, MachTableError};
 use flight::{AlphaRule, Num};
+use tricyclic::TimeGrid;
 use tricyclic::conditions::Flight;
 
 /// A number of values for a message: `1 value`, `2 values`.
@@ -139,11 +140,38 @@ impl Case {
             }
         }
         let grid = self.grid_with(None, None)?;
+        self.check_rk4_budget(&grid)?;
         Ok(super::Built {
             simulation,
             simulator,
             theory,
             grid,
+        })
+    }
+
+    /// Rk4 takes (points - 1) rk4_steps_per_output steps, all counted
+    /// against `sixdof.max_steps`: a grid and settings that need more are
+    /// refused here, before the run allocates its grid's buffer.
+    fn check_rk4_budget(&self, grid: &TimeGrid) -> Result<(), CaseError> {
+        let s = &self.sixdof;
+        if s.method != sixdof::IntegrationMethod::Rk4 {
+            return Ok(());
+        }
+        let needed = (grid.len() as u64 - 1) * u64::from(s.rk4_steps_per_output);
+        if needed <= u64::from(s.max_steps) {
+            return Ok(());
+        }
+        Err(CaseError::Together {
+            first: "sixdof.rk4_steps_per_output".to_owned(),
+            first_value: s.rk4_steps_per_output.to_string(),
+            second: "sixdof.max_steps".to_owned(),
+            second_value: s.max_steps.to_string(),
+            rule: format!(
+                "Rk4 takes rk4_steps_per_output steps in each of the {} output intervals of run.dt_s = {} over run.t_end_s = {}, {needed} in all, more than max_steps allows",
+                grid.len() - 1,
+                Num(self.run.dt_s),
+                Num(self.run.t_end_s)
+            ),
         })
     }
 
@@ -320,6 +348,17 @@ impl Case {
         }
     }
 
+    /// The value as written of a moment-of-inertia field.
+    fn sixdof_field_value(&self, field: &str) -> f64 {
+        let ve = &self.vehicle;
+        match field {
+            "vehicle.ix" => ve.ix,
+            "vehicle.iyy" => ve.iyy.unwrap_or(ve.i),
+            "vehicle.izz" => ve.izz.unwrap_or(ve.i),
+            _ => ve.i,
+        }
+    }
+
     /// The case field (and its value as written) of a theory quantity. The
     /// dimensional derivatives are named by the coefficient they come from.
     fn theory_field(&self, q: tricyclic::Quantity) -> (&'static str, f64) {
@@ -403,15 +442,42 @@ impl Case {
                     .into_iter()
                     .max_by(|a, b| (a.1 - a.2).total_cmp(&(b.1 - b.2)))
                     .unwrap_or(named[0]);
+                // The moment that exceeds the others' sum, or the others,
+                // too small: the case cannot say which is wrong, so the
+                // message names the moment and the fields of the others.
                 let (field, value) = self.sixdof_field(q);
-                v.invalid(
-                    field,
-                    &format!(
-                        "<= the sum of the other two moments of inertia, {} (the triangle inequality of the inertia tensor)",
+                let others_fields: Vec<&str> = [Q::Ixx, Q::Iyy, Q::Izz]
+                    .into_iter()
+                    .filter(|&o| o != q)
+                    .map(|o| self.sixdof_field(o))
+                    .filter(|(f, _)| *f != field)
+                    .map(|(f, _)| f)
+                    .fold(Vec::new(), |mut acc, f| {
+                        if !acc.contains(&f) {
+                            acc.push(f);
+                        }
+                        acc
+                    });
+                let (second, second_value) = match others_fields.as_slice() {
+                    [one] => (
+                        one.to_string(),
+                        Num(self.sixdof_field_value(one)).to_string(),
+                    ),
+                    _ => (
+                        others_fields.join(" and "),
+                        format!("a sum of {}", Num(others)),
+                    ),
+                };
+                CaseError::Together {
+                    first: field.to_owned(),
+                    first_value: Num(value).to_string(),
+                    second,
+                    second_value,
+                    rule: format!(
+                        "each principal moment of inertia must be at most the sum of the other two (the triangle inequality of the inertia tensor), and {field} is more than {}",
                         Num(others)
                     ),
-                    value,
-                )
+                }
             }
             E::NotPositiveDefinite(_) | E::TriangleInequality(_) | E::NearSingularInertia(_) => {
                 CaseError::Sixdof {

@@ -20,6 +20,7 @@ pub(crate) mod fit;
 pub(crate) mod patterns;
 
 use anyhow::{Result, anyhow, bail};
+use flight::Num;
 use num_complex::Complex64;
 use plotters::coord::types::RangedCoordf64;
 use plotters::prelude::*;
@@ -63,12 +64,18 @@ pub(crate) const MAX_COORDINATE: f64 = 1e12;
 /// widened about its centre to a relative 1e-9).
 pub(crate) fn checked_range(lo: f64, hi: f64) -> Result<Range<f64>> {
     if !(lo.is_finite() && hi.is_finite()) {
-        bail!("nothing meaningful to draw: an axis range is not finite ({lo} to {hi})");
+        bail!(
+            "nothing meaningful to draw: an axis range is not finite ({} to {})",
+            Num(lo),
+            Num(hi)
+        );
     }
     let size = lo.abs().max(hi.abs());
     if size > MAX_COORDINATE {
         bail!(
-            "nothing meaningful to draw: the values reach {size:e}, beyond {MAX_COORDINATE:e}, more than a figure can show"
+            "nothing meaningful to draw: the values reach {}, beyond {}, more than a figure can show",
+            Num(size),
+            Num(MAX_COORDINATE)
         );
     }
     let min_half = 1e-9 * size;
@@ -86,12 +93,16 @@ pub(crate) fn checked_range(lo: f64, hi: f64) -> Result<Range<f64>> {
 pub(crate) fn checked_log_range(lo: f64, hi: f64) -> Result<Range<f64>> {
     if !(lo.is_finite() && hi.is_finite() && lo > 0.0 && hi > 0.0) {
         bail!(
-            "nothing meaningful to draw: a logarithmic axis needs finite values > 0, got {lo:e} to {hi:e}"
+            "nothing meaningful to draw: a logarithmic axis needs finite values > 0, got {} to {}",
+            Num(lo),
+            Num(hi)
         );
     }
     if lo < 1e-300 || hi > 1e300 {
         bail!(
-            "nothing meaningful to draw: a logarithmic axis from {lo:e} to {hi:e} is beyond 1e-300 to 1e300"
+            "nothing meaningful to draw: a logarithmic axis from {} to {} is beyond 1e-300 to 1e300",
+            Num(lo),
+            Num(hi)
         );
     }
     if hi / lo < 1.01 {

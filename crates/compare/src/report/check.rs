@@ -13,6 +13,25 @@
 use super::metrics::{MethodError, XI_ROUNDING_RAD};
 use super::summary::CaseSummary;
 use crate::case::{CheckSection, Limits, ReferenceLimits};
+use flight::Num;
+
+/// A metric in a verdict: `{:.6e}`, or in [`Num`]'s words when not finite.
+fn sci6(x: f64) -> String {
+    if x.is_finite() {
+        format!("{x:.6e}")
+    } else {
+        Num(x).to_string()
+    }
+}
+
+/// A limit in a verdict: `{:e}`, or in [`Num`]'s words when not finite.
+fn sci(x: f64) -> String {
+    if x.is_finite() {
+        format!("{x:e}")
+    } else {
+        Num(x).to_string()
+    }
+}
 
 /// One line of a check's outcome.
 #[derive(Debug, Clone, PartialEq)]
@@ -65,7 +84,9 @@ fn judge(
                 out.push(Verdict {
                     pass,
                     line: format!(
-                        "{word} {name} {label} {metric} {value:.6e} {op} {limit:e}{note}"
+                        "{word} {name} {label} {metric} {} {op} {}{note}",
+                        sci6(value),
+                        sci(limit)
                     ),
                 });
             };
@@ -125,10 +146,10 @@ pub(crate) fn reference_verdicts(limits: &ReferenceLimits, summary: &CaseSummary
         let pass = value.is_some_and(|v| v <= limit);
         let word = if pass { "PASS" } else { "FAIL" };
         let op = if pass { "<=" } else { ">" };
-        let shown = value.map_or_else(|| "undefined".to_owned(), |v| format!("{v:.6e}"));
+        let shown = value.map_or_else(|| "undefined".to_owned(), sci6);
         out.push(Verdict {
             pass,
-            line: format!("{word} {name} {label} {metric} {shown} {op} {limit:e}"),
+            line: format!("{word} {name} {label} {metric} {shown} {op} {}", sci(limit)),
         });
     };
     if let Some(limit) = limits.max_abs_deg {

@@ -374,7 +374,9 @@ fn warnings(fit: &Fit, span: f64, gyro: &GyroscopicCheck) -> Vec<String> {
         let period = 2.0 * std::f64::consts::PI / slow;
         if span < period {
             out.push(format!(
-                "the history ({span:.4} s) is shorter than one period of the slower mode ({period:.4} s): its frequency and damping are poorly determined"
+                "the history ({:.4} s) is shorter than one period of the slower mode ({:.4} s): its frequency and damping are poorly determined",
+                Num(span),
+                Num(period)
             ));
         }
     }
@@ -383,9 +385,10 @@ fn warnings(fit: &Fit, span: f64, gyro: &GyroscopicCheck) -> Vec<String> {
     }
     for (a, b, r) in fit.correlated(CORRELATION_WARNING) {
         out.push(format!(
-            "{} and {} are correlated by {r:.4}: the history does not tell them apart well",
+            "{} and {} are correlated by {:.4}: the history does not tell them apart well",
             a.name(),
-            b.name()
+            b.name(),
+            Num(r)
         ));
     }
     if let Some(se) = gyro.se
@@ -393,7 +396,8 @@ fn warnings(fit: &Fit, span: f64, gyro: &GyroscopicCheck) -> Vec<String> {
     {
         out.push(format!(
             "Im(m1 + m2) = {:.6} rad/s is not the case's p Ix/I = {:.6} rad/s: the spin or the inertias of the case are not those of the history, or the motion is not linear (at large amplitude the two modes feel different static moments)",
-            gyro.fitted, gyro.case
+            Num(gyro.fitted),
+            Num(gyro.case)
         ));
     }
     if fit.start == Start::Data {

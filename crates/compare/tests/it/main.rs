@@ -17,6 +17,7 @@ mod fit;
 mod fit_cli;
 mod fit_fuzz;
 mod fuzz;
+mod hostile_inputs;
 mod layers;
 mod non_rolling;
 mod quasi_linear;

@@ -107,7 +107,8 @@ pub struct IntegratorConfig {
     pub rtol: f64,
     /// Absolute tolerance on the scaled state (adaptive methods).
     pub atol: f64,
-    /// Most steps before giving up (Rk4: checked before the first step).
+    /// Most steps before giving up, 1 to [`MAX_STEPS`] (Rk4: checked
+    /// before the first step, and before its grid's buffer is allocated).
     pub max_steps: u32,
     /// Rk4 steps per output interval dt, 1 to 1000000.
     pub rk4_steps_per_output: u32,
@@ -131,6 +132,12 @@ pub(crate) const RTOL_MIN: f64 = 1e-14;
 
 /// The most Rk4 steps per output interval accepted.
 pub(crate) const RK4_STEPS_PER_OUTPUT_MAX: u32 = 1_000_000;
+
+/// The largest step budget `max_steps` accepted: ten million steps, about
+/// ten seconds of DOP853 on the development machine (a run is a few hundred
+/// steps; the default budget is 100000), so that no setting lets one run
+/// take hours.
+pub const MAX_STEPS: u32 = 10_000_000;
 
 /// A setting of [`IntegratorConfig`] that has a rule.
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Hash)]
@@ -170,7 +177,7 @@ pub struct InvalidSetting {
 
 impl IntegratorConfig {
     /// Checks the settings: rtol in [1e-14, 0.1], atol in (0, 1],
-    /// max_steps >= 1, rk4_steps_per_output in 1 ..= 1e6.
+    /// max_steps in 1 ..= [`MAX_STEPS`], rk4_steps_per_output in 1 ..= 1e6.
     pub fn validate(&self) -> Result<(), InvalidSetting> {
         let invalid = |setting, rule, value| {
             Err(InvalidSetting {
@@ -185,8 +192,12 @@ impl IntegratorConfig {
         if !(self.atol.is_finite() && self.atol > 0.0 && self.atol <= 1.0) {
             return invalid(Setting::Atol, "> 0 and <= 1", self.atol);
         }
-        if self.max_steps == 0 {
-            return invalid(Setting::MaxSteps, ">= 1", 0.0);
+        if !(1..=MAX_STEPS).contains(&self.max_steps) {
+            return invalid(
+                Setting::MaxSteps,
+                "between 1 and 10000000 (sixdof::MAX_STEPS)",
+                f64::from(self.max_steps),
+            );
         }
         if !(1..=RK4_STEPS_PER_OUTPUT_MAX).contains(&self.rk4_steps_per_output) {
             return invalid(

@@ -21,17 +21,24 @@ pub(super) fn fixed_step<D: Dynamics<N>, const N: usize>(
     grid: &TimeGrid,
 ) -> Solved<N, D::Failure> {
     let n = config.rk4_steps_per_output.max(1);
-    let mut zs = Vec::with_capacity(grid.len());
-    zs.push(z0);
-    let mut stats = StepStats::default();
+    let stats = StepStats::default();
     let steps = (grid.len() as u64 - 1) * u64::from(n);
+    // The budget before the grid's buffer: a run it refuses allocates
+    // nothing for its grid.
     if steps > u64::from(config.max_steps) {
         let error = Err(IntegrationFailure::Rk4Steps {
             needed: steps,
             max_steps: config.max_steps,
         });
-        return Solved { zs, stats, error };
+        return Solved {
+            zs: vec![z0],
+            stats,
+            error,
+        };
     }
+    let mut stats = stats;
+    let mut zs = Vec::with_capacity(grid.len());
+    zs.push(z0);
     let mut z = z0;
     let (mut k1, mut k2, mut k3, mut k4) = (
         SVector::zeros(),

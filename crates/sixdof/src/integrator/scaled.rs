@@ -48,13 +48,17 @@ impl<D: Dynamics<N>, const N: usize> Scaled<'_, D, N> {
         z.component_mul(&self.scale)
     }
 
-    /// dz/dtau at (tau, z).
+    /// dz/dtau at (tau, z). A rate that is not finite (equations of
+    /// motion that overflow, or a NaN out of a table at a state gone
+    /// wrong) is the failure [`NonFinite`] of the state it leads to, never
+    /// a NaN handed on to the next stage as if it were a number.
     pub(super) fn rate(
         &self,
         tau: f64,
         z: &SVector<f64, N>,
     ) -> Result<SVector<f64, N>, D::Failure> {
         let dy = self.dynamics.derivative(self.time(tau), &self.unscale(z))?;
+        NonFinite::check(&dy)?;
         Ok(dy.component_mul(&self.rate_factor))
     }
 }
