@@ -9,13 +9,16 @@ are left alone), the key is set in turn to each of
     0, -1, 1e-300, 5e-324, 1e300, -1e300, 1e150, nan, inf
 
 and the mutant is written to a temporary directory. The release binary then
-runs `theory CASE --json`, `sixdof CASE --json` and `check CASE` on it,
+runs `theory CASE --json`, `sixdof CASE --json`, `check CASE` and
+`theory CASE --model extended --json` on it,
 each under a time limit. A run is flagged, with the reason, when
 
 * it panics, aborts, is killed by a signal, times out, or says
   "internal error" (the panic guard's wording);
 * its output (stdout or stderr) holds the text NaN or inf (as a word, any
-  case), or a run of more than 20 digits;
+  case), or a message (any line but the JSON objects of `--json`, whose
+  numbers are data in serde_json's shortest round-trip form) holds a run
+  of more than 20 digits;
 * a message says "FIELD must be" for a case field FIELD other than the
   mutated one, unless the message names the mutated field as an input of a
   derived quantity ("... (from a.b, c.d, ...) must be ...").
@@ -43,7 +46,12 @@ import tempfile
 from collections import Counter, defaultdict
 
 VALUES = ["0", "-1", "1e-300", "5e-324", "1e300", "-1e300", "1e150", "nan", "inf"]
-COMMANDS = [["theory", "--json"], ["sixdof", "--json"], ["check"]]
+COMMANDS = [
+    ["theory", "--json"],
+    ["sixdof", "--json"],
+    ["check"],
+    ["theory", "--model", "extended", "--json"],
+]
 
 SECTION = re.compile(r"^\s*\[([A-Za-z0-9_.-]+)\]\s*(#.*)?$")
 NUMERIC = re.compile(
@@ -80,7 +88,9 @@ def judge(field, text):
         reasons.append("panic")
     if NON_FINITE.search(text):
         reasons.append("non-finite text")
-    if LONG_DIGITS.search(text):
+    # JSON lines are data, written by serde_json's shortest round-trip form
+    # (the results' format): the digit rule is for messages.
+    if any(LONG_DIGITS.search(l) for l in text.splitlines() if not l.startswith("{")):
         reasons.append("long number")
     for line in text.splitlines():
         froms = [f.strip() for m in FROM_LIST.finditer(line) for f in m.group(1).split(",")]
@@ -104,7 +114,7 @@ def excerpt(reason, text):
     elif reason == "non-finite text":
         want = lambda l: NON_FINITE.search(l)
     elif reason == "long number":
-        want = lambda l: LONG_DIGITS.search(l)
+        want = lambda l: LONG_DIGITS.search(l) and not l.startswith("{")
     elif reason == "panic":
         want = lambda l: "internal error" in l or "panicked" in l
     else:
@@ -119,14 +129,14 @@ def run_one(binary, path, field, value, timeout):
         try:
             p = subprocess.run(args, capture_output=True, text=True, timeout=timeout)
         except subprocess.TimeoutExpired:
-            flagged.append((cmd[0], ["timeout"], ""))
+            flagged.append((" ".join(cmd), ["timeout"], ""))
             continue
         text = p.stdout + p.stderr
         reasons = judge(field, text)
         if p.returncode < 0:
             reasons.append(f"signal {signal.Signals(-p.returncode).name}")
         if reasons:
-            flagged.append((cmd[0], reasons, excerpt(reasons[0], text)[:300]))
+            flagged.append((" ".join(cmd), reasons, excerpt(reasons[0], text)[:300]))
     return flagged
 
 

@@ -17,6 +17,69 @@ pub fn within_derived_max(x: f64) -> bool {
     x.abs() <= DERIVED_MAX
 }
 
+/// A quantity derived from the inputs (a model's `Q` names them): its
+/// formula and the inputs it comes from, so that an error about it can
+/// name the inputs at fault, e.g. `M_alpha/I (from Cm_alpha, q', S, d, I)`.
+#[derive(Debug, Clone, PartialEq, Eq)]
+pub struct Derived<Q> {
+    /// The quantity and its formula, e.g. `M_alpha/I = Cm_alpha q'S d / I`.
+    pub formula: &'static str,
+    /// The inputs it comes from, each once, in the formula's order.
+    pub inputs: Vec<Q>,
+}
+
+impl<Q: PartialEq + Copy + 'static> Derived<Q> {
+    /// The quantity `formula` of `inputs` (repeats dropped).
+    pub fn new(formula: &'static str, inputs: &[Q]) -> Self {
+        let mut out = Self {
+            formula,
+            inputs: Vec::with_capacity(inputs.len()),
+        };
+        out.add(inputs);
+        out
+    }
+
+    /// `inputs` added to the list (repeats dropped).
+    pub fn add(&mut self, inputs: &[Q]) {
+        for &q in inputs {
+            if !self.inputs.contains(&q) {
+                self.inputs.push(q);
+            }
+        }
+    }
+
+    /// Each input replaced by what `expand` says it comes from (itself
+    /// when `expand` returns nothing): a derived input replaced by the
+    /// inputs behind it.
+    pub fn expanded(&self, expand: impl Fn(Q) -> Option<&'static [Q]>) -> Self {
+        let mut out = Self::new(self.formula, &[]);
+        for &q in &self.inputs {
+            match expand(q) {
+                Some(behind) => out.add(behind),
+                None => out.add(&[q]),
+            }
+        }
+        out
+    }
+}
+
+impl<Q: std::fmt::Display> std::fmt::Display for Derived<Q> {
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        f.write_str(self.formula)?;
+        f.write_str(" (from ")?;
+        for (k, q) in self.inputs.iter().enumerate() {
+            if k > 0 {
+                f.write_str(", ")?;
+            }
+            write!(f, "{q}")?;
+        }
+        f.write_str(")")
+    }
+}
+
+/// The rule of a derived quantity's size.
+pub const DERIVED_RULE: &str = "at most 1e150 in size (flight::check::DERIVED_MAX)";
+
 /// A rule a number breaks: the rule, phrased to follow "must be", and the
 /// number.
 #[derive(Debug, Clone, Copy, PartialEq)]

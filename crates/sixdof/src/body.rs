@@ -286,82 +286,125 @@ fn check_derived(
         alpha_table: None,
         ..aero.clone()
     };
+    use Quantity as Q;
     let (s, d) = (vehicle.reference.area, vehicle.reference.length);
-    let too_large = |quantity, rule, value| Err(crate::error::invalid(quantity, rule, value));
     let within = flight::check::within_derived_max;
+    let too_large =
+        |formula, inputs: &[Quantity], value| Err(crate::error::too_large(formula, inputs, value));
+    // With constant dynamic pressure q' and V are inputs; in atmosphere mode
+    // the factors are per unit q' and V, which the state sets.
+    let constant = matches!(
+        environment.dynamic_pressure,
+        DynamicPressure::Constant { .. }
+    );
+    let (q_in, v_in): (&[Quantity], &[Quantity]) = if constant {
+        (&[Q::DynamicPressure], &[Q::Speed])
+    } else {
+        (&[], &[])
+    };
     let qs = qbar * s;
     if !within(qs) {
-        return if qbar >= s {
-            too_large(
-                Quantity::DynamicPressure,
-                "small enough that q'S is at most 1e150",
-                qbar,
-            )
-        } else {
-            too_large(
-                Quantity::ReferenceArea,
-                "small enough that q'S is at most 1e150",
-                s,
-            )
-        };
+        return too_large("q'S", &[q_in, &[Q::ReferenceArea]].concat(), qs);
     }
     let qsd = qs * d;
     let d_over_2v = 0.5 * d / v_ref;
     if !within(d_over_2v) {
-        return too_large(
-            Quantity::Speed,
-            "large enough that d/(2V) is at most 1e150",
-            v_ref,
-        );
+        return too_large("d/(2V)", &[&[Q::ReferenceLength], v_in].concat(), d_over_2v);
     }
     let rate = qsd * d_over_2v;
     if !(within(qsd) && within(rate)) {
         return too_large(
-            Quantity::ReferenceLength,
-            "small enough that q'S d and q'S d^2/(2V) are at most 1e150",
-            d,
+            "q'S d and q'S d^2/(2V) (the larger)",
+            &[q_in, &[Q::ReferenceArea, Q::ReferenceLength], v_in].concat(),
+            qsd.abs().max(rate.abs()),
         );
     }
     let j_max = j_inv.amax();
-    let moments = [
-        (Quantity::CmAlpha, aero.cm_alpha, aero.cm_alpha * qsd),
-        (Quantity::CmAlpha3, aero.cm_alpha3, aero.cm_alpha3 * qsd),
+    // The moments of inertia behind J^-1: the products only when given.
+    let t = &vehicle.inertia;
+    let inertia: Vec<Quantity> = [
+        (Q::Ixx, 1.0),
+        (Q::Iyy, 1.0),
+        (Q::Izz, 1.0),
+        (Q::Ixy, t.ixy),
+        (Q::Ixz, t.ixz),
+        (Q::Iyz, t.iyz),
+    ]
+    .into_iter()
+    .filter(|&(_, v)| v != 0.0)
+    .map(|(q, _)| q)
+    .collect();
+    let q_s_d = [q_in, &[Q::ReferenceArea, Q::ReferenceLength]].concat();
+    let q_s_d_v = [&q_s_d[..], v_in].concat();
+    let moments: [(&'static str, &[Quantity], &[Quantity], f64); 7] = [
         (
-            Quantity::CmQPlusAlphadot,
-            aero.cm_q_plus_alphadot,
+            "Cm_alpha q'S d |J^-1| (the static moment over the inertia)",
+            &[Q::CmAlpha],
+            &q_s_d,
+            aero.cm_alpha * qsd,
+        ),
+        (
+            "Cm_alpha3 q'S d |J^-1| (the cubic moment over the inertia)",
+            &[Q::CmAlpha3],
+            &q_s_d,
+            aero.cm_alpha3 * qsd,
+        ),
+        (
+            "(Cm_q + Cm_alphadot) q'S d^2/(2V) |J^-1| (the damping over the inertia)",
+            &[Q::CmQPlusAlphadot],
+            &q_s_d_v,
             aero.cm_q_plus_alphadot * rate,
         ),
-        (Quantity::CmPbeta, aero.cm_pbeta, aero.cm_pbeta * rate),
         (
-            Quantity::CmDelta,
-            aero.cm_delta,
+            "Cm_pbeta q'S d^2/(2V) |J^-1| (the Magnus moment over the inertia)",
+            &[Q::CmPbeta],
+            &q_s_d_v,
+            aero.cm_pbeta * rate,
+        ),
+        (
+            "Cm_delta delta q'S d |J^-1| (the trim moment over the inertia)",
+            &[Q::CmDelta, Q::Delta],
+            &q_s_d,
             aero.cm_delta * aero.delta_rad * qsd,
         ),
-        (Quantity::ClP, aero.cl_p, aero.cl_p * d_over_2v * qsd),
         (
-            Quantity::ClDelta,
-            aero.cl_delta,
+            "Cl_p q'S d^2/(2V) |J^-1| (the roll damping over the inertia)",
+            &[Q::ClP],
+            &q_s_d_v,
+            aero.cl_p * d_over_2v * qsd,
+        ),
+        (
+            "Cl_delta fin_cant q'S d |J^-1| (the roll driving over the inertia)",
+            &[Q::ClDelta, Q::FinCant],
+            &q_s_d,
             aero.cl_delta * aero.fin_cant_rad * qsd,
         ),
     ];
-    for (quantity, value, moment) in moments {
-        if !within(moment * j_max) {
-            return too_large(
-                quantity,
-                "small enough that its moment over the inertia is at most 1e150",
-                value,
-            );
+    for (formula, coefficient, factor, moment) in moments {
+        let value = moment * j_max;
+        if !within(value) {
+            return too_large(formula, &[coefficient, factor, &inertia].concat(), value);
         }
     }
-    for (quantity, value) in [
-        (Quantity::CnAlpha, aero.cn_alpha),
-        (Quantity::CAxial, aero.c_axial),
+    let q_s = [q_in, &[Q::ReferenceArea]].concat();
+    for (formula, quantity, value) in [
+        (
+            "Cn_alpha q'S/m (the normal force over the mass)",
+            Q::CnAlpha,
+            aero.cn_alpha,
+        ),
+        (
+            "C_axial q'S/m (the axial force over the mass)",
+            Q::CAxial,
+            aero.c_axial,
+        ),
     ] {
-        if !within(value * qs * inverse_mass) {
+        let force = value * qs * inverse_mass;
+        if !within(force) {
             return too_large(
-                quantity,
-                "small enough that its force over the mass is at most 1e150",
-                value,
+                formula,
+                &[&[quantity], &q_s[..], &[Q::Mass]].concat(),
+                force,
             );
         }
     }

@@ -147,6 +147,18 @@ pub enum SixdofError {
         /// The offending value.
         value: f64,
     },
+    /// A quantity derived from the inputs (a moment over the inertia, a
+    /// force over the mass, the dynamic pressure's products) broke its
+    /// rule: the error names the quantity and the inputs it comes from.
+    #[error("{derived} must be {rule}, got {}", Num(*.value))]
+    Derived {
+        /// The quantity and its inputs.
+        derived: flight::check::Derived<Quantity>,
+        /// The rule, phrased to follow "must be".
+        rule: &'static str,
+        /// The quantity's value.
+        value: f64,
+    },
     /// The inertia tensor has a non-positive principal moment.
     #[error(
         "the inertia tensor must be positive definite, but its principal moments are \
@@ -234,4 +246,13 @@ pub(crate) fn finite(quantity: Quantity, value: f64) -> Result<f64> {
 /// Checks that `value` is finite and > 0.
 pub(crate) fn positive(quantity: Quantity, value: f64) -> Result<f64> {
     flight::check::positive(value).map_err(|b| invalid(quantity, b.rule, b.value))
+}
+
+/// A [`SixdofError::Derived`] of size beyond [`flight::check::DERIVED_MAX`].
+pub(crate) fn too_large(formula: &'static str, inputs: &[Quantity], value: f64) -> SixdofError {
+    SixdofError::Derived {
+        derived: flight::check::Derived::new(formula, inputs),
+        rule: flight::check::DERIVED_RULE,
+        value,
+    }
 }

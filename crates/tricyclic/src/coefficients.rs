@@ -148,55 +148,27 @@ impl Coefficients {
     /// The derived quantities are at most [`DERIVED_MAX`] in size and the
     /// roots finite (see [`Self::new`]).
     fn check_derived(&self) -> Result<()> {
+        use Quantity as Q;
         let d = &self.d;
-        let too_large = |quantity, rule, value| {
-            Err(TricyclicError::InvalidInput {
-                quantity,
-                rule,
-                value,
-            })
-        };
-        let terms = [
+        let terms: [(&'static str, &[Quantity], f64); 6] = [
+            ("Ix/I", &[Q::Ix, Q::I], d.ix / d.i),
+            ("p Ix/I", &[Q::P, Q::Ix, Q::I], d.p_rad_s * d.ix / d.i),
+            ("M_qa/I", &[Q::MQa, Q::I], d.m_qa / d.i),
+            ("M_alpha/I", &[Q::MAlpha, Q::I], d.m_alpha / d.i),
             (
-                Quantity::I,
-                "large enough that Ix/I is at most 1e150",
-                d.ix / d.i,
-                d.i,
-            ),
-            (
-                Quantity::P,
-                "small enough that p Ix/I is at most 1e150",
-                d.p_rad_s * d.ix / d.i,
-                d.p_rad_s,
-            ),
-            (
-                Quantity::MQa,
-                "small enough that M_qa/I is at most 1e150",
-                d.m_qa / d.i,
-                d.m_qa,
-            ),
-            (
-                Quantity::MAlpha,
-                "small enough that M_alpha/I is at most 1e150",
-                d.m_alpha / d.i,
-                d.m_alpha,
-            ),
-            (
-                Quantity::MPb,
-                "small enough that p M_pb/I and M_pb/Ix are at most 1e150",
+                "p M_pb/I and M_pb/Ix (the larger)",
+                &[Q::P, Q::MPb, Q::I, Q::Ix],
                 (d.p_rad_s * d.m_pb / d.i).abs().max((d.m_pb / d.ix).abs()),
-                d.m_pb,
             ),
             (
-                Quantity::MDelta,
-                "small enough that M_delta delta/I is at most 1e150",
+                "M_delta delta/I",
+                &[Q::MDelta, Q::Delta, Q::I],
                 self.trim_moment_per_inertia(),
-                d.m_delta,
             ),
         ];
-        for (quantity, rule, derived, value) in terms {
+        for (formula, inputs, derived) in terms {
             if !within_derived_max(derived) {
-                return too_large(quantity, rule, value);
+                return Err(crate::error::too_large(formula, inputs, derived));
             }
         }
         // With every term below 1e150 the radicand N1^2/4 - N2 and the
@@ -205,13 +177,32 @@ impl Coefficients {
         let [m1, m2] = crate::characteristic::exact_roots(self.n1(), self.n2());
         let finite_c = |z: Complex64| z.re.is_finite() && z.im.is_finite();
         if !(finite_c(m1) && finite_c(m2)) {
-            return too_large(
-                Quantity::P,
-                "such that the roots of (77) are finite",
-                d.p_rad_s,
-            );
+            return Err(TricyclicError::Derived {
+                derived: flight::check::Derived::new(
+                    "the roots m1, m2 of (77)",
+                    &[Q::P, Q::Ix, Q::I, Q::MQa, Q::MAlpha, Q::MPb],
+                ),
+                rule: "finite",
+                value: if finite_c(m1) { m2.norm() } else { m1.norm() },
+            });
         }
         Ok(())
+    }
+
+    /// What a dimensional derivative comes from when it is built from
+    /// aerodynamic coefficients ([`Self::from_aero`]): M_alpha = Cm_alpha q'S d,
+    /// M_qa = (Cm_q + Cm_alphadot) q'S d^2/(2V), M_pb = Cm_pbeta q'S d^2/(2V),
+    /// M_delta = Cm_delta q'S d.
+    pub fn aero_inputs(q: Quantity) -> Option<&'static [Quantity]> {
+        use Quantity as Q;
+        const Q_S_D: [Quantity; 3] = [Q::DynamicPressure, Q::ReferenceArea, Q::ReferenceLength];
+        match q {
+            Q::MAlpha => Some(&[Q::CmAlpha, Q_S_D[0], Q_S_D[1], Q_S_D[2]]),
+            Q::MQa => Some(&[Q::CmQPlusAlphadot, Q_S_D[0], Q_S_D[1], Q_S_D[2], Q::Speed]),
+            Q::MPb => Some(&[Q::CmPbeta, Q_S_D[0], Q_S_D[1], Q_S_D[2], Q::Speed]),
+            Q::MDelta => Some(&[Q::CmDelta, Q_S_D[0], Q_S_D[1], Q_S_D[2]]),
+            _ => None,
+        }
     }
 
     /// Builds the dimensional derivatives from aerodynamic coefficients with
@@ -232,29 +223,20 @@ impl Coefficients {
         finite(Quantity::CmQPlusAlphadot, aero.cm_q_plus_alphadot)?;
         finite(Quantity::CmPbeta, aero.cm_pbeta)?;
         finite(Quantity::CmDelta, aero.cm_delta)?;
-        let too_large = |quantity, rule, value| {
-            Err(TricyclicError::InvalidInput {
-                quantity,
-                rule,
-                value,
-            })
-        };
+        use Quantity as Q;
         let qsd = q * s * d;
         let rate = qsd * d / (2.0 * v);
         if !(within_derived_max(qsd) && within_derived_max(rate)) {
-            let (quantity, value) = [
-                (Quantity::DynamicPressure, q),
-                (Quantity::ReferenceArea, s),
-                (Quantity::ReferenceLength, d),
-            ]
-            .into_iter()
-            .max_by(|a, b| a.1.total_cmp(&b.1))
-            .unwrap_or((Quantity::DynamicPressure, q));
-            return too_large(
-                quantity,
-                "small enough that q'S d and q'S d^2/(2V) are at most 1e150",
-                value,
-            );
+            return Err(crate::error::too_large(
+                "q'S d and q'S d^2/(2V) (the larger)",
+                &[
+                    Q::DynamicPressure,
+                    Q::ReferenceArea,
+                    Q::ReferenceLength,
+                    Q::Speed,
+                ],
+                qsd.abs().max(rate.abs()),
+            ));
         }
         let derivatives = DimensionalDerivatives {
             m_alpha: aero.cm_alpha * qsd,
@@ -268,60 +250,33 @@ impl Coefficients {
             phi_delta_rad: trim.phi_delta_rad,
         };
         let checks = [
+            ("M_alpha = Cm_alpha q'S d", Q::MAlpha, derivatives.m_alpha),
             (
-                Quantity::CmAlpha,
-                "small enough that M_alpha = Cm_alpha q'Sd is at most 1e150",
-                derivatives.m_alpha,
-                aero.cm_alpha,
-            ),
-            (
-                Quantity::CmQPlusAlphadot,
-                "small enough that M_qa = (Cm_q + Cm_alphadot) q'Sd^2/(2V) is at most 1e150",
+                "M_qa = (Cm_q + Cm_alphadot) q'S d^2/(2V)",
+                Q::MQa,
                 derivatives.m_qa,
-                aero.cm_q_plus_alphadot,
             ),
-            (
-                Quantity::CmPbeta,
-                "small enough that M_pb = Cm_pbeta q'Sd^2/(2V) is at most 1e150",
-                derivatives.m_pb,
-                aero.cm_pbeta,
-            ),
-            (
-                Quantity::CmDelta,
-                "small enough that M_delta = Cm_delta q'Sd is at most 1e150",
-                derivatives.m_delta,
-                aero.cm_delta,
-            ),
+            ("M_pb = Cm_pbeta q'S d^2/(2V)", Q::MPb, derivatives.m_pb),
+            ("M_delta = Cm_delta q'S d", Q::MDelta, derivatives.m_delta),
         ];
-        for (quantity, rule, derived, value) in checks {
+        for (formula, quantity, derived) in checks {
             if !within_derived_max(derived) {
-                return too_large(quantity, rule, value);
+                let inputs = Self::aero_inputs(quantity).unwrap_or(&[]);
+                return Err(crate::error::too_large(formula, inputs, derived));
             }
         }
-        // A derived quantity of (76) that overflows names the coefficient
-        // behind the derivative.
+        // A derived quantity of (76) names the coefficients and the flight
+        // condition behind each derivative.
         Self::new(derivatives).map_err(|e| match e {
-            TricyclicError::InvalidInput {
-                quantity,
+            TricyclicError::Derived {
+                derived,
                 rule,
-                value: _,
-            } if matches!(
-                quantity,
-                Quantity::MAlpha | Quantity::MQa | Quantity::MPb | Quantity::MDelta
-            ) =>
-            {
-                let (quantity, value) = match quantity {
-                    Quantity::MAlpha => (Quantity::CmAlpha, aero.cm_alpha),
-                    Quantity::MQa => (Quantity::CmQPlusAlphadot, aero.cm_q_plus_alphadot),
-                    Quantity::MPb => (Quantity::CmPbeta, aero.cm_pbeta),
-                    _ => (Quantity::CmDelta, aero.cm_delta),
-                };
-                TricyclicError::InvalidInput {
-                    quantity,
-                    rule,
-                    value,
-                }
-            }
+                value,
+            } => TricyclicError::Derived {
+                derived: derived.expanded(Self::aero_inputs),
+                rule,
+                value,
+            },
             other => other,
         })
     }
@@ -354,7 +309,22 @@ impl Coefficients {
             out.delta_rad = total.norm();
             out.phi_delta_rad = total.arg();
         }
-        Self::new(out)
+        // The trim's terms now hold the added moment too.
+        Self::new(out).map_err(|e| match e {
+            TricyclicError::Derived {
+                mut derived,
+                rule,
+                value,
+            } if derived.inputs.contains(&Quantity::Delta) => {
+                derived.add(&[Quantity::ExtraMomentRe, Quantity::ExtraMomentIm]);
+                TricyclicError::Derived {
+                    derived,
+                    rule,
+                    value,
+                }
+            }
+            other => other,
+        })
     }
 
     /// The validated dimensional derivatives.

@@ -49,7 +49,7 @@
 //! [`Coefficients::with_body_fixed_moment`].
 
 use crate::coefficients::{AeroCoefficients, Coefficients, FlightCondition, SymmetricBody, Trim};
-use crate::error::Result;
+use crate::error::{Result, TricyclicError};
 use crate::extended::PathTurn;
 use crate::initial::InitialYaw;
 use crate::quasilinear::StaticMoment;
@@ -432,7 +432,19 @@ fn coefficients_at(
     if tilt == Complex64::new(0.0, 0.0) {
         Ok(c)
     } else {
-        c.with_body_fixed_moment(tilt)
+        c.with_body_fixed_moment(tilt).map_err(|e| match e {
+            // The derivatives' coefficients and flight condition, by name.
+            TricyclicError::Derived {
+                derived,
+                rule,
+                value,
+            } => TricyclicError::Derived {
+                derived: derived.expanded(Coefficients::aero_inputs),
+                rule,
+                value,
+            },
+            other => other,
+        })
     }
 }
 

@@ -4,6 +4,7 @@
 //! (for example the case-file loader) can pass it on unchanged. The theory
 //! never returns NaN or panics on bad input: it returns one of these.
 
+use flight::check::Derived;
 use flight::{GridError, Num, NumC};
 use num_complex::Complex64;
 use serde::Serialize;
@@ -66,6 +67,12 @@ pub enum Quantity {
     Gravity,
     /// L = (Cn_alpha - C_axial) q'S/(m V), the forces' turn of the flight path.
     Lift,
+    /// Cl_p, roll damping (the point-mass flight's spin).
+    ClP,
+    /// Cl_delta, roll driving per fin cant (the point-mass flight's spin).
+    ClDelta,
+    /// Fin cant delta_f (the point-mass flight's spin).
+    FinCant,
 }
 
 impl Quantity {
@@ -97,6 +104,9 @@ impl Quantity {
             Quantity::Beta0Dot => "beta0'",
             Quantity::Gravity => "G = g cos(gamma)/V",
             Quantity::Lift => "L = (Cn_alpha - C_axial) q'S/(m V)",
+            Quantity::ClP => "Cl_p",
+            Quantity::ClDelta => "Cl_delta",
+            Quantity::FinCant => "fin cant",
         }
     }
 }
@@ -118,6 +128,19 @@ pub enum TricyclicError {
         /// The rule broken, phrased to follow "must be".
         rule: &'static str,
         /// The offending value.
+        value: f64,
+    },
+
+    /// A quantity derived from the inputs broke its rule (its size beyond
+    /// [`flight::check::DERIVED_MAX`], or not finite): the error names the
+    /// quantity, its formula and the inputs it comes from.
+    #[error("{derived} must be {rule}, got {}", Num(*.value))]
+    Derived {
+        /// The quantity and its inputs.
+        derived: Derived<Quantity>,
+        /// The rule broken, phrased to follow "must be".
+        rule: &'static str,
+        /// The quantity's value.
         value: f64,
     },
 
@@ -203,6 +226,15 @@ pub(crate) fn invalid(quantity: Quantity, rule: &'static str, value: f64) -> Tri
     TricyclicError::InvalidInput {
         quantity,
         rule,
+        value,
+    }
+}
+
+/// A [`TricyclicError::Derived`] of size beyond [`flight::check::DERIVED_MAX`].
+pub(crate) fn too_large(formula: &'static str, inputs: &[Quantity], value: f64) -> TricyclicError {
+    TricyclicError::Derived {
+        derived: Derived::new(formula, inputs),
+        rule: flight::check::DERIVED_RULE,
         value,
     }
 }

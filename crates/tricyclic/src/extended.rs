@@ -121,20 +121,44 @@ impl PathTurn {
 /// The start of the tricyclic part about the yaw of repose `k0`:
 /// xi(0) - K0 and xi'(0); an error when K0 is not finite (N2 + N1 L = 0: no
 /// static stiffness to hold a yaw of repose).
-fn shifted_start(
-    xi0: Complex64,
-    xi0_dot: Complex64,
-    k0: Complex64,
-    turn: PathTurn,
-) -> Result<InitialYaw> {
+fn shifted_start(xi0: Complex64, xi0_dot: Complex64, k0: Complex64) -> Result<InitialYaw> {
     if !(k0.re.is_finite() && k0.im.is_finite()) {
-        return Err(crate::error::TricyclicError::InvalidInput {
-            quantity: Quantity::Gravity,
-            rule: "0 when the body has no static stiffness (N2 + N1 L = 0)",
-            value: turn.gravity_rad_s,
+        // The yaw of repose is derived: from the path turn and the static
+        // stiffness that would hold it.
+        return Err(crate::error::TricyclicError::Derived {
+            derived: flight::check::Derived::new(
+                "the yaw of repose K0 = i (N1 G + G')/(N2 + N1 L + L')",
+                &[
+                    Quantity::Gravity,
+                    Quantity::MAlpha,
+                    Quantity::MQa,
+                    Quantity::I,
+                    Quantity::Lift,
+                ],
+            ),
+            rule: "finite (a path turned by gravity needs a static stiffness N2 + N1 L != 0 to hold the body at a yaw of repose)",
+            value: k0.norm(),
         });
     }
     let y0 = xi0 - k0;
+    if !(y0.re.is_finite() && y0.im.is_finite()) {
+        return Err(crate::error::TricyclicError::Derived {
+            derived: flight::check::Derived::new(
+                "the start about the yaw of repose xi(0) - K0",
+                &[
+                    Quantity::Alpha0,
+                    Quantity::Beta0,
+                    Quantity::Gravity,
+                    Quantity::MAlpha,
+                    Quantity::MQa,
+                    Quantity::I,
+                    Quantity::Lift,
+                ],
+            ),
+            rule: "finite",
+            value: y0.norm(),
+        });
+    }
     Ok(InitialYaw {
         alpha_rad: y0.im,
         beta_rad: y0.re,
@@ -186,7 +210,7 @@ impl TurningSolution {
         finite(Quantity::Gravity, turn.gravity_rate)?;
         let modified = turn.coefficients(c)?;
         let k0 = turn.repose(c);
-        let start = shifted_start(xi0, xi0_dot, k0, turn)?;
+        let start = shifted_start(xi0, xi0_dot, k0)?;
         let solution = Solution::new_with(&modified, &start, method, memo)?;
         Ok(Self { solution, k0 })
     }
@@ -237,7 +261,7 @@ impl TurningSolution {
             Complex64::new(0.0, 1.0) * (nutation.n1() * turn.gravity_rad_s + turn.gravity_rate)
                 / n2_mean
         };
-        let solution = Solution::from_roots(roots, k3, p, &shifted_start(xi0, xi0_dot, k0, turn)?)?;
+        let solution = Solution::from_roots(roots, k3, p, &shifted_start(xi0, xi0_dot, k0)?)?;
         Ok(Self { solution, k0 })
     }
 

@@ -155,6 +155,27 @@ impl PointMass {
             t_s: s.t_s + h,
             ..add(s, &k, h)
         };
+        if !(next.p_rad_s.is_finite() && next.phi_rad.is_finite()) {
+            // The roll moment drove the spin beyond floating point.
+            return Err(TricyclicError::Derived {
+                derived: flight::check::Derived::new(
+                    "the spin p along the flight, p' = (Cl_p p d/(2V) + Cl_delta delta_f) q'S d/Ix",
+                    &[
+                        Quantity::P,
+                        Quantity::ClP,
+                        Quantity::ClDelta,
+                        Quantity::FinCant,
+                        Quantity::DynamicPressure,
+                        Quantity::Speed,
+                        Quantity::ReferenceArea,
+                        Quantity::ReferenceLength,
+                        Quantity::Ix,
+                    ],
+                ),
+                rule: "finite",
+                value: next.p_rad_s,
+            });
+        }
         check_speed(next)
     }
 

@@ -274,6 +274,11 @@ impl Case {
     /// The field of a coefficient a Mach table may tabulate, with its
     /// value: the column (its largest size) when tabled, else the scalar.
     fn coefficient_field(&self, coef: Coefficient) -> (&'static str, f64) {
+        if coef == Coefficient::CmAlpha && self.aero.alpha_table.is_some() {
+            // The alpha table gives the static moment (its largest slope).
+            let slope = self.aero.alpha_table().map_or(0.0, |t| t.slope_at_zero());
+            return ("aero.alpha_table.cm", slope);
+        }
         match self.aero.column(coef) {
             Some(c) => (
                 column_field(coef),
@@ -286,7 +291,9 @@ impl Case {
     /// The field of a coefficient the theory reads, with the value it
     /// reads: the column's at the launch Mach number when tabled.
     fn launch_coefficient_field(&self, flight: &Flight, coef: Coefficient) -> (&'static str, f64) {
-        let field = if self.aero.column(coef).is_some() {
+        let field = if coef == Coefficient::CmAlpha && self.aero.alpha_table.is_some() {
+            "aero.alpha_table.cm"
+        } else if self.aero.column(coef).is_some() {
             column_field(coef)
         } else {
             scalar_field(coef)
@@ -376,7 +383,13 @@ impl Case {
             Q::P => ("flight.spin_rad_s", f.spin_rad_s),
             Q::Delta => ("aero.delta_deg", a.delta_deg),
             Q::PhiDelta => ("aero.phi_delta_deg", a.phi_delta_deg),
-            Q::DynamicPressure => ("flight.dynamic_pressure", flight.launch_dynamic_pressure()),
+            Q::DynamicPressure => match self.sixdof.dynamic_pressure {
+                DynamicPressureMode::Constant => {
+                    ("flight.dynamic_pressure", flight.launch_dynamic_pressure())
+                }
+                // rho(flight.altitude) V^2/2.
+                DynamicPressureMode::Atmosphere => ("flight.altitude", f.altitude),
+            },
             Q::Speed => ("flight.speed", f.speed),
             Q::ReferenceArea => ("vehicle.reference_area", ve.reference_area),
             Q::ReferenceLength => ("vehicle.reference_length", ve.reference_length),
@@ -389,6 +402,9 @@ impl Case {
             Q::Beta0Dot => ("initial.beta_dot_deg_s", i.beta_dot_deg_s),
             Q::Gravity => ("flight.gravity", flight.path_turn().gravity_rad_s),
             Q::Lift => launch(Coefficient::CnAlpha),
+            Q::ClP => launch(Coefficient::ClP),
+            Q::ClDelta => launch(Coefficient::ClDelta),
+            Q::FinCant => ("aero.fin_cant_deg", a.fin_cant_deg),
         }
     }
 
@@ -400,6 +416,14 @@ impl Case {
             E::InvalidInput { quantity, rule, .. } => {
                 let (field, value) = self.sixdof_field(quantity);
                 v.invalid(field, rule, value)
+            }
+            E::Derived {
+                derived,
+                rule,
+                value,
+            } => {
+                let fields = derived.inputs.iter().map(|&q| self.sixdof_field(q).0);
+                v.invalid(&named_inputs(derived.formula, fields), rule, value)
             }
             E::ForcesNeedMass { .. } => {
                 let tabled = [Coefficient::CnAlpha, Coefficient::CAxial]
@@ -495,14 +519,77 @@ impl Case {
     /// A theory error as a case error: an input rule names its field; any
     /// other (double root, resonance) says the theory has no solution.
     pub(crate) fn theory_error(&self, e: tricyclic::TricyclicError) -> CaseError {
+        use tricyclic::Quantity as Q;
         match e {
-            tricyclic::TricyclicError::InvalidInput { quantity, rule, .. } => {
-                let (field, value) = self.theory_field(quantity);
-                Validator.invalid(field, rule, value)
+            tricyclic::TricyclicError::InvalidInput {
+                quantity,
+                rule,
+                value,
+            } => {
+                // A quantity the theory derives from the case's fields is
+                // named by its formula and those fields, with its own value.
+                let derived: Option<(&str, &[Q])> = match quantity {
+                    Q::MAlpha | Q::MQa | Q::MPb | Q::MDelta => {
+                        tricyclic::Coefficients::aero_inputs(quantity)
+                            .map(|inputs| (quantity.name(), inputs))
+                    }
+                    Q::DynamicPressure
+                        if self.sixdof.dynamic_pressure == DynamicPressureMode::Atmosphere =>
+                    {
+                        Some(("q' = rho(h) V^2/2", &[Q::DynamicPressure, Q::Speed]))
+                    }
+                    Q::Gravity => Some((
+                        "G = g cos(gamma)/V, the path turn by gravity",
+                        &[Q::Gravity, Q::Speed],
+                    )),
+                    Q::Lift => Some((
+                        "L = (Cn_alpha - C_axial) q'S/(m V), the path turn by the forces",
+                        &[Q::Lift, Q::DynamicPressure, Q::ReferenceArea, Q::Speed],
+                    )),
+                    _ => None,
+                };
+                match derived {
+                    Some((formula, inputs)) => {
+                        let mut fields: Vec<&str> =
+                            inputs.iter().map(|&q| self.theory_field(q).0).collect();
+                        if quantity == Q::Gravity {
+                            fields.insert(1, "flight.flight_path_deg");
+                        }
+                        if quantity == Q::Lift {
+                            fields.insert(1, "aero.c_axial");
+                            fields.push("vehicle.mass");
+                        }
+                        Validator.invalid(&named_inputs(formula, fields.into_iter()), rule, value)
+                    }
+                    None => {
+                        let (field, value) = self.theory_field(quantity);
+                        Validator.invalid(field, rule, value)
+                    }
+                }
+            }
+            tricyclic::TricyclicError::Derived {
+                derived,
+                rule,
+                value,
+            } => {
+                let fields = derived.inputs.iter().map(|&q| self.theory_field(q).0);
+                Validator.invalid(&named_inputs(derived.formula, fields), rule, value)
             }
             other => CaseError::Theory { reason: other },
         }
     }
+}
+
+/// A derived quantity named by its formula and the fields it comes from,
+/// each once: `M_alpha/I (from aero.cm_alpha, flight.dynamic_pressure, ...)`.
+fn named_inputs<'a>(formula: &str, fields: impl Iterator<Item = &'a str>) -> String {
+    let mut seen: Vec<&str> = Vec::new();
+    for f in fields {
+        if !seen.contains(&f) {
+            seen.push(f);
+        }
+    }
+    format!("{formula} (from {})", seen.join(", "))
 }
 
 /// Builds [`CaseError::Invalid`].
