@@ -41,7 +41,7 @@ fn assert_no_bad_numbers(text: &str, what: &str) {
 
 #[test]
 fn alpha_table_body_whose_state_goes_non_finite_fails_cleanly_without_a_panic() {
-    let dir = scratch("hostile-alpha-nan");
+    let dir = scratch("hostile-alpha-lookup");
     let file = variant(
         &dir,
         "slow.toml",
@@ -163,9 +163,11 @@ fn derived_quantity_out_of_range_is_blamed_on_its_inputs_by_name() {
     let dir = scratch("hostile-derived");
     let cases: [(&str, (&str, &str), &[&str]); 4] = [
         (
-            "vaughn1968_tricyclic.toml",
+            // The trim of the products of inertia over an M_delta that
+            // underflows: the theory has its solution (no error at all).
+            "mass_asymmetry.toml",
             ("reference_area = 0.442", "reference_area = 5e-324"),
-            &["vehicle.reference_area"],
+            &[],
         ),
         (
             "vaughn1968_tricyclic.toml",
