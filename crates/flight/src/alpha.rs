@@ -435,7 +435,7 @@ mod tests {
             assert!(e.starts_with(want), "{e}");
         }
         let e = AlphaTable::new(vec![0.0, 5.0], vec![0.0, f64::NAN]).unwrap_err();
-        assert_eq!(e.to_string(), "cm[1] must be finite, got NaN");
+        assert_eq!(e.to_string(), "cm[1] must be finite, got not a number");
         let e = AlphaTable::new(vec![0.0], vec![0.0]).unwrap_err();
         assert!(e.to_string().starts_with("alpha_deg must be at least 2"));
     }

@@ -9,15 +9,15 @@ use std::fmt;
 /// An `f64` for a message, the one rule every number in a message or a
 /// warning is written by: the shortest round-trip form, positional for
 /// 1e-4 <= |x| < 1e15 (and 0) when that takes at most [`MAX_DIGITS`]
-/// digits, exponent form (`{:e}`) otherwise, so never more than 17
-/// significant digits and never hundreds of zeros. A value that is not
+/// digits, exponent form (`{:e}`) otherwise, so never more than 20 digits
+/// in a row and never hundreds of zeros. A value that is not
 /// finite is written in words: `not a number` for NaN, `beyond the range of
 /// a double` for +inf and `negative beyond the range of a double` for -inf
 /// (no message ever holds `NaN` or `inf`).
 ///
-/// With a precision (`{:.3}`) it prints that many decimals (at most
-/// [`MAX_DIGITS`]), positional below 1e15 and in exponent form (`{:.3e}`)
-/// from there on.
+/// With a precision (`{:.3}`) it prints that many decimals (at most 17),
+/// positional when that takes at most [`MAX_DIGITS`] digits (and below
+/// 1e15), in exponent form (`{:.3e}`) otherwise.
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub struct Num(pub f64);
 
@@ -25,9 +25,12 @@ pub struct Num(pub f64);
 const EXP_ABOVE: f64 = 1e15;
 /// |x| below which (and above 0) exponent form is used.
 const EXP_BELOW: f64 = 1e-4;
-/// Most digits a number in positional form may take (and most decimals a
-/// precision gives).
-pub const MAX_DIGITS: usize = 17;
+/// Most digits a number in positional form may take: the 17 significant
+/// digits of a double and the zeros after the point down to 1e-4 (more
+/// go to exponent form).
+pub const MAX_DIGITS: usize = 20;
+/// Most decimals a precision gives (the digits a double holds).
+const PRECISION_MAX: usize = 17;
 
 /// The words for a value that is not finite.
 pub fn non_finite_words(x: f64) -> &'static str {
@@ -48,8 +51,14 @@ impl fmt::Display for Num {
         }
         let a = x.abs();
         if let Some(p) = f.precision() {
-            let p = p.min(MAX_DIGITS);
-            return if a >= EXP_ABOVE {
+            let p = p.min(PRECISION_MAX);
+            // The digits before the point, 1 below 1.
+            let whole = if a >= 1.0 {
+                a.log10().floor() as usize + 1
+            } else {
+                1
+            };
+            return if a >= EXP_ABOVE || whole + p > MAX_DIGITS {
                 write!(f, "{x:.p$e}")
             } else {
                 write!(f, "{x:.p$}")
@@ -134,12 +143,14 @@ mod tests {
     }
 
     #[test]
-    fn positional_form_never_takes_more_than_17_digits() {
+    fn positional_form_never_takes_more_than_20_digits() {
         // 0.00012345678901234567 would take 21 digits positionally.
         let x = 1.234_567_890_123_456_7e-4;
         assert_eq!(Num(x).to_string(), format!("{x:e}"));
         assert_eq!(Num(x).to_string().parse::<f64>().unwrap(), x);
         assert_eq!(format!("{:.300}", Num(1.5)), format!("{:.17}", 1.5));
+        assert_eq!(format!("{:.6}", Num(123_456_789_012_345.0)), "1.234568e14");
+        assert_eq!(format!("{:.6}", Num(1234.5)), "1234.500000");
         for x in [1.1e-7, 0.1 + 0.2, 123_456.789_012_345_67, 1e-4 + 1e-20] {
             let s = Num(x).to_string();
             assert!(s.bytes().filter(u8::is_ascii_digit).count() <= 20, "{s}");

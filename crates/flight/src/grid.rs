@@ -206,7 +206,7 @@ mod tests {
         let e = TimeGrid::new(0.0, -1.0, 0.1).unwrap_err().to_string();
         assert_eq!(e, "time grid: t_end_s must be finite and >= t0_s, got -1");
         let e = TimeGrid::new(f64::NAN, 1.0, 0.1).unwrap_err().to_string();
-        assert_eq!(e, "time grid: t0_s must be finite, got NaN");
+        assert_eq!(e, "time grid: t0_s must be finite, got not a number");
     }
 
     #[test]

@@ -242,7 +242,7 @@ mod tests {
         };
         assert_eq!(
             t.validate().unwrap_err().to_string(),
-            "Ixy must be finite, got NaN"
+            "Ixy must be finite, got not a number"
         );
     }
 }

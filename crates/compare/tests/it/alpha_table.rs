@@ -68,7 +68,7 @@ fn bad_alpha_tables_name_the_file_the_field_and_the_rule() {
         (
             "[0.0, 5.0]",
             "[0.0, nan]",
-            "cases/x.toml: aero.alpha_table.cm[1] must be finite, got NaN",
+            "cases/x.toml: aero.alpha_table.cm[1] must be finite, got not a number",
         ),
         (
             "[0.0, 95.0]",

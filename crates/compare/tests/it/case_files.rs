@@ -179,17 +179,17 @@ fn invalid_values_name_file_field_and_rule() {
         (
             "reference_length",
             "nan",
-            "cases/x.toml: vehicle.reference_length must be finite and > 0, got NaN",
+            "cases/x.toml: vehicle.reference_length must be finite and > 0, got not a number",
         ),
         (
             "cm_alpha",
             "inf",
-            "cases/x.toml: aero.cm_alpha must be finite, got inf",
+            "cases/x.toml: aero.cm_alpha must be finite, got beyond the range of a double",
         ),
         (
             "cm_q_plus_alphadot",
             "nan",
-            "cases/x.toml: aero.cm_q_plus_alphadot must be finite, got NaN",
+            "cases/x.toml: aero.cm_q_plus_alphadot must be finite, got not a number",
         ),
         (
             "delta_deg",
@@ -209,7 +209,7 @@ fn invalid_values_name_file_field_and_rule() {
         (
             "spin_rad_s",
             "nan",
-            "cases/x.toml: flight.spin_rad_s must be finite, got NaN",
+            "cases/x.toml: flight.spin_rad_s must be finite, got not a number",
         ),
         (
             "flight_path_deg",
@@ -224,7 +224,7 @@ fn invalid_values_name_file_field_and_rule() {
         (
             "beta_dot_deg_s",
             "nan",
-            "cases/x.toml: initial.beta_dot_deg_s must be finite, got NaN",
+            "cases/x.toml: initial.beta_dot_deg_s must be finite, got not a number",
         ),
         (
             "t_end_s",
@@ -540,7 +540,7 @@ fn bad_mach_tables_give_one_error_naming_file_field_and_rule() {
         ),
         (
             with_mach_table("cl_p = [-0.1, nan, -0.2]"),
-            "cases/x.toml: aero.mach_table.cl_p[1] must be finite, got NaN",
+            "cases/x.toml: aero.mach_table.cl_p[1] must be finite, got not a number",
         ),
         (
             with_mach_table("cl_p = [-0.1]").replace("[3.0, 4.5, 6.0]", "[3.0]"),

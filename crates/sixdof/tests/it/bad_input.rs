@@ -34,12 +34,15 @@ fn negative_mass_is_named() {
 fn nan_fields_are_named() {
     let mut sim = common::table1(2.0, 10.0, true);
     sim.aero.cm_alpha = f64::NAN;
-    assert_eq!(err(&sim).to_string(), "cm_alpha must be finite, got NaN");
+    assert_eq!(
+        err(&sim).to_string(),
+        "cm_alpha must be finite, got not a number"
+    );
     let mut sim = common::table1(2.0, 10.0, true);
     sim.initial.alpha_rad = f64::NAN;
     assert_eq!(
         err(&sim).to_string(),
-        "alpha0 must be finite and within +-90 deg, got NaN"
+        "alpha0 must be finite and within +-90 deg, got not a number"
     );
     let mut sim = common::table1(2.0, 10.0, true);
     sim.environment.dynamic_pressure = DynamicPressure::Constant {
@@ -49,11 +52,14 @@ fn nan_fields_are_named() {
     };
     assert_eq!(
         err(&sim).to_string(),
-        "dynamic pressure must be finite and > 0, got NaN"
+        "dynamic pressure must be finite and > 0, got not a number"
     );
     let mut sim = common::table1(2.0, 10.0, true);
     sim.vehicle.inertia.iyz = f64::INFINITY;
-    assert_eq!(err(&sim).to_string(), "Iyz must be finite, got inf");
+    assert_eq!(
+        err(&sim).to_string(),
+        "Iyz must be finite, got beyond the range of a double"
+    );
 }
 
 #[test]
@@ -69,7 +75,10 @@ fn tolerances_out_of_range_are_named() {
             "rtol must be between 1e-14 and 0.1, got 0.5",
         ),
         (|c| c.atol = -1e-12, "atol must be > 0 and <= 1, got -1e-12"),
-        (|c| c.max_steps = 0, "max_steps must be >= 1, got 0"),
+        (
+            |c| c.max_steps = 0,
+            "max_steps must be between 1 and 10000000 (sixdof::MAX_STEPS), got 0",
+        ),
     ];
     for (set, message) in cases {
         let mut sim = common::table1(2.0, 10.0, true);
@@ -258,21 +267,20 @@ fn overflowing_magnus_coefficient_is_refused() {
     let mut sim = common::table1(2.0, 10.0, true);
     sim.aero.cm_pbeta = 1e308;
     let e = err(&sim);
+    // A derived quantity: named with the inputs it comes from.
     assert!(
         matches!(
-            e,
-            SixdofError::InvalidInput {
-                quantity: sixdof::Quantity::CmPbeta,
-                value: 1e308,
-                ..
-            }
+            &e,
+            SixdofError::Derived { derived, .. }
+                if derived.inputs.contains(&sixdof::Quantity::CmPbeta)
         ),
         "{e:?}"
     );
     assert_eq!(
         e.to_string(),
-        "cm_pbeta must be small enough that its moment over the inertia is at most 1e150, \
-         got 1e308"
+        "Cm_pbeta q'S d^2/(2V) |J^-1| (the Magnus moment over the inertia) (from cm_pbeta, \
+         dynamic pressure, reference area, reference length, speed, Ixx, Iyy, Izz) must be at \
+         most 1e150 in size (flight::check::DERIVED_MAX), got 2.9536207344213646e305"
     );
 }
 

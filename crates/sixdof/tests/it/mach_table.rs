@@ -224,9 +224,6 @@ fn a_huge_column_is_refused_like_a_huge_scalar() {
     )]));
     assert!(matches!(
         sim.validate(),
-        Err(SixdofError::InvalidInput {
-            quantity: Quantity::CmAlpha,
-            ..
-        })
+        Err(SixdofError::Derived { derived, .. }) if derived.inputs.contains(&Quantity::CmAlpha)
     ));
 }

@@ -241,9 +241,13 @@ fn bad_inertia_is_an_error_naming_it() {
     for (ix, i, msg) in [
         (-3.37, 101.0, "Ix must be finite and > 0, got -3.37"),
         (0.0, 101.0, "Ix must be finite and > 0, got 0"),
-        (f64::INFINITY, 101.0, "Ix must be finite and > 0, got inf"),
+        (
+            f64::INFINITY,
+            101.0,
+            "Ix must be finite and > 0, got beyond the range of a double",
+        ),
         (3.37, 0.0, "I must be finite and > 0, got 0"),
-        (3.37, f64::NAN, "I must be finite and > 0, got NaN"),
+        (3.37, f64::NAN, "I must be finite and > 0, got not a number"),
     ] {
         let mut d = table1_derivatives();
         d.ix = ix;
@@ -353,7 +357,7 @@ fn bad_aero_inputs_are_errors_naming_them() {
             },
             flight
         ),
-        "Cm_alpha must be finite, got NaN"
+        "Cm_alpha must be finite, got not a number"
     );
 }
 
@@ -366,7 +370,7 @@ fn nan_initial_conditions_are_errors() {
     let e = Solution::new(&table1(), &ic, Method::Exact)
         .unwrap_err()
         .to_string();
-    assert_eq!(e, "alpha0 must be finite, got NaN");
+    assert_eq!(e, "alpha0 must be finite, got not a number");
 }
 
 #[test]
@@ -556,38 +560,27 @@ fn overflowing_magnus_coefficient_is_refused() {
         ..TABLE1_AERO
     };
     let e = Coefficients::from_aero(&vehicle, &aero, &flight, &Trim::default()).unwrap_err();
+    // A derived quantity, named with the coefficient and the flight
+    // condition it comes from, and its own value.
+    let names = |e: &TricyclicError| match e {
+        TricyclicError::Derived { derived, .. } => derived.inputs.clone(),
+        other => panic!("expected a derived quantity, got {other:?}"),
+    };
+    assert!(names(&e).contains(&Quantity::CmPbeta), "{e:?}");
     assert!(
-        matches!(
-            e,
-            TricyclicError::InvalidInput {
-                quantity: Quantity::CmPbeta,
-                value: 1e308,
-                ..
-            }
+        e.to_string().starts_with(
+            "M_pb = Cm_pbeta q'S d^2/(2V) (from Cm_pbeta, dynamic pressure q', \
+             reference area S, reference length d, speed V) must be at most 1e150"
         ),
-        "{e:?}"
-    );
-    assert!(
-        e.to_string().starts_with("Cm_pbeta must be small enough"),
         "{e}"
     );
-    assert!(e.to_string().ends_with("got 1e308"), "{e}");
     // M_pb = 1e198: finite, but its square is not.
     let aero = AeroCoefficients {
         cm_pbeta: 1e200,
         ..aero
     };
     let e = Coefficients::from_aero(&vehicle, &aero, &flight, &Trim::default()).unwrap_err();
-    assert!(
-        matches!(
-            e,
-            TricyclicError::InvalidInput {
-                quantity: Quantity::CmPbeta,
-                ..
-            }
-        ),
-        "{e:?}"
-    );
+    assert!(names(&e).contains(&Quantity::CmPbeta), "{e:?}");
 }
 
 #[test]
@@ -607,10 +600,10 @@ fn derivatives_with_non_finite_derived_quantities_are_refused() {
         let mut d = table1_derivatives();
         set(&mut d);
         match Coefficients::new(d) {
-            Err(TricyclicError::InvalidInput { quantity, .. }) => {
-                assert_eq!(quantity, want, "{d:?}")
+            Err(TricyclicError::Derived { derived, .. }) => {
+                assert!(derived.inputs.contains(&want), "{want}: {derived:?}")
             }
-            other => panic!("{want}: expected an invalid input, got {other:?}"),
+            other => panic!("{want}: expected a derived quantity, got {other:?}"),
         }
     }
 }
