@@ -169,7 +169,7 @@ fn invalid_values_name_file_field_and_rule() {
         (
             "ix",
             "250.0",
-            "cases/x.toml: vehicle.ix must be <= the sum of the other two moments of inertia, 202 (the triangle inequality of the inertia tensor), got 250",
+            "cases/x.toml: vehicle.ix = 250 and vehicle.i = 101: each principal moment of inertia must be at most the sum of the other two (the triangle inequality of the inertia tensor), and vehicle.ix is more than 202",
         ),
         (
             "reference_area",
@@ -239,12 +239,12 @@ fn invalid_values_name_file_field_and_rule() {
         (
             "dt_s",
             "2.0",
-            "cases/x.toml: run.dt_s must be <= run.t_end_s = 1.1, got 2",
+            "cases/x.toml: run.dt_s = 2 and run.t_end_s = 1.1: the spacing must be at most the window (run.dt_s <= run.t_end_s)",
         ),
         (
             "dt_s",
             "1e-9",
-            "cases/x.toml: run.dt_s must be at least run.t_end_s/10000000 = 1.1e-7 (at most 10000000 grid points), got 1e-9",
+            "cases/x.toml: run.dt_s = 1e-9 makes 1100000001 grid points over run.t_end_s = 1.1; at most 1000000 are allowed",
         ),
         (
             "name",
@@ -351,7 +351,7 @@ fn sixdof_errors_name_file_field_and_rule() {
         ),
         (
             "[sixdof]\nmax_steps = 0",
-            "cases/x.toml: sixdof.max_steps must be >= 1, got 0",
+            "cases/x.toml: sixdof.max_steps must be between 1 and 10000000 (sixdof::MAX_STEPS), got 0",
         ),
     ];
     for (extra, message) in cases {
@@ -603,8 +603,10 @@ fn an_extreme_mach_table_is_refused_by_the_size_of_its_moment() {
         with_mach_table("cm_alpha = [-1.7976931348623157e308, 1.7976931348623157e308, -1.0]");
     assert_eq!(
         parse_err(&text),
-        "cases/x.toml: aero.mach_table.cm_alpha must be small enough that its moment over the \
-         inertia is at most 1e150, got 1.7976931348623157e308"
+        "cases/x.toml: Cm_alpha q'S d |J^-1| (the static moment over the inertia) (from \
+         aero.mach_table.cm_alpha, flight.dynamic_pressure, vehicle.reference_area, \
+         vehicle.reference_length, vehicle.ix, vehicle.i) must be at most 1e150 in size \
+         (flight::check::DERIVED_MAX), got beyond the range of a double"
     );
     let text = with_mach_table("cm_alpha = [-30.0, -30.0, -30.0]")
         .replace("[3.0, 4.5, 6.0]", "[0.0, 1e-300, 1.7976931348623157e308]");

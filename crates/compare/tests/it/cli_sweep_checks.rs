@@ -307,7 +307,7 @@ fn non_finite_or_empty_ranges_are_refused() {
             (
                 "ok",
                 "[[axes]]\npath = \"initial.alpha_deg\"\nvalues = [1.0, nan]\n",
-                "every value must be finite, got NaN",
+                "every value must be finite, got not a number",
             ),
         ],
     );
