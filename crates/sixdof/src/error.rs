@@ -162,14 +162,15 @@ pub enum SixdofError {
     /// The inertia tensor has a non-positive principal moment.
     #[error(
         "the inertia tensor must be positive definite, but its principal moments are \
-         {0:?} (products of inertia too large for the moments)"
+         {} (products of inertia too large for the moments)", Moments(*.0)
     )]
     NotPositiveDefinite([f64; 3]),
     /// The principal moments break the triangle inequality A + B >= C that
     /// every real mass distribution satisfies.
     #[error(
-        "the inertia tensor's principal moments {0:?} break the triangle inequality \
-         (each must be <= the sum of the other two)"
+        "the inertia tensor's principal moments {} break the triangle inequality \
+         (each must be <= the sum of the other two)",
+        Moments(*.0)
     )]
     TriangleInequality([f64; 3]),
     /// In atmosphere mode the launch altitude is outside the ISA 1976 model.
@@ -185,8 +186,9 @@ pub enum SixdofError {
     /// the largest (where rounding decides its sign), or its inverse
     /// underflows or overflows.
     #[error(
-        "the inertia tensor is too close to singular, principal moments {0:?}: the smallest \
-         must be at least 1e-12 of the largest and the inverse tensor must be finite"
+        "the inertia tensor is too close to singular, principal moments {}: the smallest \
+         must be at least 1e-12 of the largest and the inverse tensor must be finite",
+        Moments(*.0)
     )]
     NearSingularInertia([f64; 3]),
     /// Aerodynamic forces are modelled (cn_alpha or c_axial non-zero) but
@@ -222,6 +224,16 @@ impl From<InvalidSetting> for SixdofError {
             Setting::Rk4StepsPerOutput => Quantity::Rk4StepsPerOutput,
         };
         invalid(quantity, e.rule, e.value)
+    }
+}
+
+/// Three principal moments for a message, `[a, b, c]`, each as [`Num`].
+struct Moments([f64; 3]);
+
+impl fmt::Display for Moments {
+    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        let [a, b, c] = self.0;
+        write!(f, "[{}, {}, {}]", Num(a), Num(b), Num(c))
     }
 }
 

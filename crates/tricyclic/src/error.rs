@@ -149,9 +149,10 @@ pub enum TricyclicError {
     /// then has a secular t e^{mt} term that the tricyclic form lacks).
     #[error(
         "double root of the characteristic equation (77): m1 = {} and m2 = {} 1/s \
-         (|m1 - m2| = {separation:e} 1/s); the arms (88), (89) divide by m1 - m2",
+         (|m1 - m2| = {} 1/s); the arms (88), (89) divide by m1 - m2",
         NumC(.m1.re, .m1.im),
-        NumC(.m2.re, .m2.im)
+        NumC(.m2.re, .m2.im),
+        Num(*.separation)
     )]
     DoubleRoot {
         /// Nutation root.
@@ -166,9 +167,10 @@ pub enum TricyclicError {
     /// mode, so the trim arm K3 of (83) (or A3 of (131)) is unbounded.
     #[error(
         "roll resonance: the spin i*p = i*{} rad/s coincides with the {mode} root \
-         {} 1/s, so the trim arm K3 (83) is unbounded (|ip - m| = {distance:e} 1/s)",
+         {} 1/s, so the trim arm K3 (83) is unbounded (|ip - m| = {} 1/s)",
         Num(*.p_rad_s),
-        NumC(.root.re, .root.im)
+        NumC(.root.re, .root.im),
+        Num(*.distance)
     )]
     RollResonance {
         /// Roll rate.

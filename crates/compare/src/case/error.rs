@@ -2,6 +2,7 @@
 //! broke which rule (or which model refused the case, or why a run failed);
 //! [`FileError`] adds the file it came from, once, where the file is read.
 
+use flight::Num;
 use std::path::{Path, PathBuf};
 use thiserror::Error;
 use tricyclic::TricyclicError;
@@ -47,16 +48,10 @@ pub enum CaseError {
     /// Two fields that are each valid break a rule together (which of them
     /// is at fault the case cannot say, so both are named with their
     /// values).
-    #[error("{first} = {first_value} and {second} = {second_value}: {rule}")]
+    #[error("{fields}: {rule}")]
     Together {
-        /// The first field.
-        first: String,
-        /// Its value.
-        first_value: String,
-        /// The second field.
-        second: String,
-        /// Its value.
-        second_value: String,
+        /// The fields with their values, `run.dt_s = 2 and run.t_end_s = 1.1`.
+        fields: String,
         /// The rule they break together.
         rule: String,
     },
@@ -64,21 +59,23 @@ pub enum CaseError {
     /// ([`crate::case::MAX_GRID_POINTS`]), refused before anything is
     /// allocated for it.
     #[error(
-        "{dt_field} = {dt} makes {points} grid points over {t_end_field} = {t_end}; at most {max} are allowed"
+        "{dt_field} = {} makes {} grid points over {t_end_field} = {}; at most {} are allowed",
+        Num(*.dt),
+        Num(*.points),
+        Num(*.t_end),
+        crate::case::MAX_GRID_POINTS
     )]
     GridPoints {
         /// `run.dt_s` or `--dt`.
         dt_field: &'static str,
         /// Its value.
-        dt: String,
+        dt: f64,
         /// `run.t_end_s` or `--t-end`.
         t_end_field: &'static str,
         /// Its value.
-        t_end: String,
+        t_end: f64,
         /// The number of points the two make.
-        points: String,
-        /// The limit.
-        max: usize,
+        points: f64,
     },
     /// The 6-DOF model rejected the case or its run failed. The message
     /// says why: the library's error is part of it, not a separate

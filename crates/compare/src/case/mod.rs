@@ -246,10 +246,7 @@ impl Case {
         v.positive(dt_name, dt)?;
         if dt > t_end {
             return Err(CaseError::Together {
-                first: dt_name.to_owned(),
-                first_value: Num(dt).to_string(),
-                second: t_end_name.to_owned(),
-                second_value: Num(t_end).to_string(),
+                fields: format!("{dt_name} = {} and {t_end_name} = {}", Num(dt), Num(t_end)),
                 rule: format!("the spacing must be at most the window ({dt_name} <= {t_end_name})"),
             });
         }
@@ -268,11 +265,10 @@ impl Case {
         };
         Err(CaseError::GridPoints {
             dt_field: dt_name,
-            dt: Num(dt).to_string(),
+            dt,
             t_end_field: t_end_name,
-            t_end: Num(t_end).to_string(),
-            points: Num(points).to_string(),
-            max: MAX_GRID_POINTS,
+            t_end,
+            points,
         })
     }
 }

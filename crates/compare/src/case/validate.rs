@@ -162,10 +162,10 @@ impl Case {
             return Ok(());
         }
         Err(CaseError::Together {
-            first: "sixdof.rk4_steps_per_output".to_owned(),
-            first_value: s.rk4_steps_per_output.to_string(),
-            second: "sixdof.max_steps".to_owned(),
-            second_value: s.max_steps.to_string(),
+            fields: format!(
+                "sixdof.rk4_steps_per_output = {} and sixdof.max_steps = {}",
+                s.rk4_steps_per_output, s.max_steps
+            ),
             rule: format!(
                 "Rk4 takes rk4_steps_per_output steps in each of the {} output intervals of run.dt_s = {} over run.t_end_s = {}, {needed} in all, more than max_steps allows",
                 grid.len() - 1,
@@ -493,10 +493,7 @@ impl Case {
                     ),
                 };
                 CaseError::Together {
-                    first: field.to_owned(),
-                    first_value: Num(value).to_string(),
-                    second,
-                    second_value,
+                    fields: format!("{field} = {} and {second} = {second_value}", Num(value)),
                     rule: format!(
                         "each principal moment of inertia must be at most the sum of the other two (the triangle inequality of the inertia tensor), and {field} is more than {}",
                         Num(others)
