@@ -23,11 +23,14 @@ each under a time limit. A run is flagged, with the reason, when
   mutated one, unless the message names the mutated field as an input of a
   derived quantity ("... (from a.b, c.d, ...) must be ...").
 
+With `--run` it also runs `run CASE --out TMP` and judges the text of
+the summary.json it writes (its errors and warnings) by the same rules.
+
 Usage (from the repository root, after
 `cargo build --release --bin tricyclic-compare`):
 
     python3 tools/hostile/mutate_cases.py [--bin PATH] [--jobs N]
-        [--cases GLOB] [--show N] [--timeout S]
+        [--cases GLOB] [--show N] [--timeout S] [--run]
 
 It prints one line per flagged mutant (the first --show of them, grouped by
 reason) and the counts: mutants, runs, flagged mutants by class. The exit
@@ -37,8 +40,10 @@ code is 1 when any mutant is flagged. Nothing in the repository is written.
 import argparse
 import concurrent.futures as cf
 import glob
+import json
 import os
 import re
+import shutil
 import signal
 import subprocess
 import sys
@@ -106,6 +111,18 @@ def judge(field, text):
     return reasons
 
 
+def strings(value):
+    """Every string in a JSON value."""
+    if isinstance(value, str):
+        yield value
+    elif isinstance(value, dict):
+        for v in value.values():
+            yield from strings(v)
+    elif isinstance(value, list):
+        for v in value:
+            yield from strings(v)
+
+
 def excerpt(reason, text):
     """The first line of the output that shows `reason`."""
     lines = [l for l in text.splitlines() if l.strip()]
@@ -122,16 +139,36 @@ def excerpt(reason, text):
     return next((l for l in lines if want(l)), lines[-1] if lines else "")
 
 
-def run_one(binary, path, field, value, timeout):
+def run_one(binary, path, field, value, timeout, with_run):
     flagged = []
-    for cmd in COMMANDS:
-        args = [binary, cmd[0], path] + cmd[1:]
+    commands = COMMANDS + ([["run", "--out"]] if with_run else [])
+    for cmd in commands:
+        out = None
+        if cmd[0] == "run":
+            out = tempfile.mkdtemp(prefix="mutate_run.")
+            args = [binary, "run", path, "--out", out]
+        else:
+            args = [binary, cmd[0], path] + cmd[1:]
         try:
             p = subprocess.run(args, capture_output=True, text=True, timeout=timeout)
         except subprocess.TimeoutExpired:
             flagged.append((" ".join(cmd), ["timeout"], ""))
             continue
         text = p.stdout + p.stderr
+        if out is not None:
+            # The summaries' text (their errors and warnings, every string
+            # value; the numbers are data) is judged too, and a NaN or inf
+            # written anywhere in them.
+            for summary in glob.glob(os.path.join(out, "*", "summary.json")):
+                with open(summary) as f:
+                    raw = f.read()
+                if NON_FINITE.search(re.sub(r'"(?:[^"\\]|\\.)*"', '""', raw)):
+                    text += "\nsummary.json holds NaN or inf as a number"
+                try:
+                    text += "\n" + "\n".join(strings(json.loads(raw)))
+                except ValueError:
+                    text += "\nsummary.json is not JSON"
+            shutil.rmtree(out, ignore_errors=True)
         reasons = judge(field, text)
         if p.returncode < 0:
             reasons.append(f"signal {signal.Signals(-p.returncode).name}")
@@ -147,6 +184,11 @@ def main():
     ap.add_argument("--cases", default="cases/*.toml")
     ap.add_argument("--show", type=int, default=400)
     ap.add_argument("--timeout", type=float, default=30.0)
+    ap.add_argument(
+        "--run",
+        action="store_true",
+        help="also run `run CASE --out TMP` and judge its summary.json",
+    )
     a = ap.parse_args()
     if not os.path.exists(a.bin):
         sys.exit(f"{a.bin}: build it with cargo build --release --bin tricyclic-compare")
@@ -169,7 +211,7 @@ def main():
     results = []
     with cf.ThreadPoolExecutor(max_workers=a.jobs) as ex:
         futures = {
-            ex.submit(run_one, binary, path, field, value, a.timeout): (case, field, value)
+            ex.submit(run_one, binary, path, field, value, a.timeout, a.run): (case, field, value)
             for case, field, value, path in jobs
         }
         for fut in cf.as_completed(futures):
@@ -197,7 +239,8 @@ def main():
             if shown < a.show:
                 print("  " + line)
                 shown += 1
-    print(f"mutants: {len(jobs)}, runs: {len(jobs) * len(COMMANDS)}, flagged mutants: {flagged_mutants}")
+    runs = len(jobs) * (len(COMMANDS) + (1 if a.run else 0))
+    print(f"mutants: {len(jobs)}, runs: {runs}, flagged mutants: {flagged_mutants}")
     for cls, n in sorted(by_class.items()):
         print(f"  {cls}: {n}")
     for _, _, _, path in jobs:
