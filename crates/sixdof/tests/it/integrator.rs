@@ -151,6 +151,49 @@ fn a_persistent_right_hand_side_failure_is_reported_with_its_time() {
     }
 }
 
+/// The oscillator whose right-hand side turns NaN (as a table read at a
+/// state gone wrong once did) once y < 0.5, without a failure of its own.
+struct NanBelowHalf;
+
+impl Dynamics<2> for NanBelowHalf {
+    type Failure = MotionFailure;
+
+    fn derivative(&self, t: f64, y: &Y2) -> Result<Y2, MotionFailure> {
+        if y[0] < 0.5 {
+            Ok(Y2::repeat(f64::NAN))
+        } else {
+            Ok(Oscillator.derivative(t, y)?)
+        }
+    }
+}
+
+#[test]
+fn a_non_finite_right_hand_side_is_reported_as_a_non_finite_state() {
+    for method in [
+        IntegrationMethod::Dop853,
+        IntegrationMethod::Dopri5,
+        IntegrationMethod::Rk4,
+    ] {
+        let config = IntegratorConfig {
+            method,
+            ..Default::default()
+        };
+        let e = integrate(&config, &NanBelowHalf, &Y2::new(1.0, 0.0), &grid()).unwrap_err();
+        let IntegrationFailure::Dynamics { t_s, failure, .. } = e else {
+            panic!("{method}: expected a dynamics failure, got {e}");
+        };
+        assert!(
+            matches!(failure, MotionFailure::NonFinite(_)),
+            "{method}: {failure}"
+        );
+        let t_cross = 0.5f64.acos() / 5.0;
+        assert!(
+            t_s >= t_cross - 1e-3 && t_s < t_cross + 0.1,
+            "{method}: t = {t_s}"
+        );
+    }
+}
+
 #[test]
 fn a_state_check_stops_the_run_with_its_reason() {
     let e = integrate(
