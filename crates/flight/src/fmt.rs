@@ -43,14 +43,15 @@ pub fn non_finite_words(x: f64) -> &'static str {
     }
 }
 
-impl fmt::Display for Num {
-    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+impl Num {
+    /// The text of the number, without sign flag or padding.
+    fn body(self, precision: Option<usize>) -> String {
         let x = self.0;
         if !x.is_finite() {
-            return f.write_str(non_finite_words(x));
+            return non_finite_words(x).to_owned();
         }
         let a = x.abs();
-        if let Some(p) = f.precision() {
+        if let Some(p) = precision {
             let p = p.min(PRECISION_MAX);
             // The digits before the point, 1 below 1.
             let whole = if a >= 1.0 {
@@ -59,20 +60,51 @@ impl fmt::Display for Num {
                 1
             };
             return if a >= EXP_ABOVE || whole + p > MAX_DIGITS {
-                write!(f, "{x:.p$e}")
+                format!("{x:.p$e}")
             } else {
-                write!(f, "{x:.p$}")
+                format!("{x:.p$}")
             };
         }
         if a >= EXP_ABOVE || (a > 0.0 && a < EXP_BELOW) {
-            return write!(f, "{x:e}");
+            return format!("{x:e}");
         }
         let positional = x.to_string();
         if positional.bytes().filter(u8::is_ascii_digit).count() > MAX_DIGITS {
-            write!(f, "{x:e}")
+            format!("{x:e}")
         } else {
-            f.write_str(&positional)
+            positional
         }
+    }
+}
+
+/// Honours the width, fill, alignment (right by default, as for numbers)
+/// and `+` flag of the format, as Rust does for an `f64`.
+impl fmt::Display for Num {
+    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        let mut text = self.body(f.precision());
+        if f.sign_plus() && self.0.is_finite() && self.0.is_sign_positive() {
+            text.insert(0, '+');
+        }
+        let len = text.chars().count();
+        let width = f.width().unwrap_or(0);
+        if len >= width {
+            return f.write_str(&text);
+        }
+        let pad = width - len;
+        let fill = f.fill();
+        let (before, after) = match f.align() {
+            Some(fmt::Alignment::Left) => (0, pad),
+            Some(fmt::Alignment::Center) => (pad / 2, pad - pad / 2),
+            Some(fmt::Alignment::Right) | None => (pad, 0),
+        };
+        for _ in 0..before {
+            write!(f, "{fill}")?;
+        }
+        f.write_str(&text)?;
+        for _ in 0..after {
+            write!(f, "{fill}")?;
+        }
+        Ok(())
     }
 }
 
@@ -162,6 +194,21 @@ mod tests {
         assert_eq!(format!("{:.1}", Num(-1000.04)), "-1000.0");
         assert_eq!(format!("{:.6}", Num(1e-9)), "0.000000");
         assert_eq!(format!("{:.1}", Num(1e308)), "1.0e308");
+    }
+
+    #[test]
+    fn width_alignment_and_sign_are_those_of_an_f64() {
+        for x in [0.0, -0.0, 1.5, -1234.567_891, 6.938_588_925, 1e-9] {
+            assert_eq!(format!("{:>12.6}", Num(x)), format!("{x:>12.6}"));
+            assert_eq!(format!("{:+.6}", Num(x)), format!("{x:+.6}"));
+            assert_eq!(format!("{:<11.4}|", Num(x)), format!("{x:<11.4}|"));
+            if x == 0.0 || x.abs() >= 1e-4 {
+                assert_eq!(format!("{:>13}", Num(x)), format!("{x:>13}"));
+            }
+        }
+        assert_eq!(format!("{:>7}", Num(1e-9)), "   1e-9");
+        assert_eq!(format!("{:>12.6}", Num(1e300)), "1.000000e300");
+        assert_eq!(format!("{:>14.2}", Num(f64::NAN)), "  not a number");
     }
 
     #[test]

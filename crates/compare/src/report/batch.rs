@@ -118,7 +118,7 @@ pub(crate) fn write_merged_summary_csv(
 
 /// A rel_max in a table: percent with 3 decimals, or `n/a`.
 fn percent(x: Option<f64>) -> String {
-    text(x, |v| format!("{:.3}%", 100.0 * v))
+    text(x, |v| format!("{:.3}%", flight::Num(100.0 * v)))
 }
 
 /// The Markdown table of `results/summary.md` (and of README.md): one row

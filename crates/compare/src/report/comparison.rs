@@ -265,7 +265,11 @@ impl<'a> Comparison<'a> {
             && (lo < *first || hi > *last)
         {
             out.push(format!(
-                "the flight's Mach number, {lo:.3} to {hi:.3}, leaves the Mach table's {first} to {last}: beyond its ends the coefficients are held at the end values"
+                "the flight's Mach number, {:.3} to {:.3}, leaves the Mach table's {} to {}: beyond its ends the coefficients are held at the end values",
+                flight::Num(lo),
+                flight::Num(hi),
+                flight::Num(*first),
+                flight::Num(*last)
             ));
         }
         if let Some(t) = &aero.static_moment.table {
@@ -277,7 +281,7 @@ impl<'a> Comparison<'a> {
             if top > t.alpha_max_rad() {
                 out.push(format!(
                     "the flight's total angle reaches {:.3} deg, beyond the alpha table's last angle {} deg: Cm is held at its last value there",
-                    top.to_degrees(),
+                    flight::Num(top.to_degrees()),
                     flight::Num(t.alpha_max_rad().to_degrees())
                 ));
             }

@@ -429,8 +429,8 @@ impl FitReport {
         let _ = writeln!(
             s,
             "  residual rms {:.6} deg (data noise at most {}), condition number {}, {} iterations from the {}'s roots",
-            self.residual_rms_deg,
-            text(self.noise_deg, |v| format!("{v:.6} deg")),
+            Num(self.residual_rms_deg),
+            text(self.noise_deg, |v| format!("{:.6} deg", Num(v))),
             text(self.condition_number, |v| format!("{v:.4e}")),
             self.iterations,
             self.start
@@ -448,9 +448,9 @@ impl FitReport {
                 s,
                 "  {:<11} {:>13.6} {:>11} {:>13.6} {:>11}",
                 name,
-                m.lambda_per_s,
+                Num(m.lambda_per_s),
                 pm(m.lambda_per_s_se, &|v| format!("{v:.2e}")),
-                m.omega_rad_s,
+                Num(m.omega_rad_s),
                 pm(m.omega_rad_s_se, &|v| format!("{v:.2e}"))
             );
         }
@@ -471,10 +471,10 @@ impl FitReport {
                         s,
                         "  {:<4} {:>11.6} {:>11.6} {:>11.6} {:>11.4}  +- {}",
                         name,
-                        k.a_deg,
-                        k.b_deg,
-                        k.magnitude_deg,
-                        k.phase_deg,
+                        Num(k.a_deg),
+                        Num(k.b_deg),
+                        Num(k.magnitude_deg),
+                        Num(k.phase_deg),
                         pm(k.magnitude_deg_se.flatten(), &|v| format!("{v:.2e}"))
                     );
                 }
@@ -503,10 +503,13 @@ impl FitReport {
                         s,
                         "  {:<22} {:>14.6} {:>11} {:>14} {:>10}",
                         name,
-                        v.value,
+                        Num(v.value),
                         pm(v.se, &|x| format!("{x:.2e}")),
-                        text(v.case, |x| format!("{x:.6}")),
-                        text(v.relative_difference(), |x| format!("{:.4}%", 100.0 * x))
+                        text(v.case, |x| format!("{:.6}", Num(x))),
+                        text(v.relative_difference(), |x| format!(
+                            "{:.4}%",
+                            Num(100.0 * x)
+                        ))
                     );
                 }
                 None => {
@@ -518,9 +521,9 @@ impl FitReport {
         let _ = writeln!(
             s,
             "  gyroscopic check: Im(m1 + m2) = {:.6} +- {} rad/s, case p Ix/I = {:.6} rad/s",
-            g.fitted,
+            Num(g.fitted),
             text(g.se, |v| format!("{v:.2e}")),
-            g.case
+            Num(g.case)
         );
         for w in &self.warnings {
             let _ = writeln!(s, "  warning: {w}");

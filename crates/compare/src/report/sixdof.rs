@@ -23,6 +23,7 @@
 use super::cells::defined;
 use super::theory::GridReport;
 use crate::case::{CaseError, ValidCase};
+use flight::Num;
 use serde::Serialize;
 use sixdof::{Run, Sample};
 use std::fmt::Write as _;
@@ -164,34 +165,46 @@ impl SixdofReport {
         let _ = writeln!(
             s,
             "grid        {} points, t = {} .. {} s, dt = {} s",
-            self.grid.points, self.grid.t0_s, self.grid.t_end_s, self.grid.dt_s
+            self.grid.points,
+            Num(self.grid.t0_s),
+            Num(self.grid.t_end_s),
+            Num(self.grid.dt_s)
         );
         let _ = writeln!(
             s,
             "peak        total angle {:.6} deg at t = {} s",
-            self.max_total_angle_deg, self.t_at_max_total_angle_s
+            Num(self.max_total_angle_deg),
+            Num(self.t_at_max_total_angle_s)
         );
         let _ = writeln!(s);
-        let _ = writeln!(s, "final state at t = {} s", f.t_s);
+        let _ = writeln!(s, "final state at t = {} s", Num(f.t_s));
         let _ = writeln!(
             s,
             "  alpha = {:.6} deg  beta = {:.6} deg  total angle = {:.6} deg  phi = {:.3} deg",
-            f.alpha_deg, f.beta_deg, f.total_angle_deg, f.phi_deg
+            Num(f.alpha_deg),
+            Num(f.beta_deg),
+            Num(f.total_angle_deg),
+            Num(f.phi_deg)
         );
         let _ = writeln!(
             s,
             "  p = {:.6}  q = {:.6}  r = {:.6} rad/s",
-            f.p_rad_s, f.q_rad_s, f.r_rad_s
+            Num(f.p_rad_s),
+            Num(f.q_rad_s),
+            Num(f.r_rad_s)
         );
         let _ = writeln!(
             s,
             "  speed = {:.6}  dynamic pressure = {:.6}",
-            f.speed, f.dynamic_pressure
+            Num(f.speed),
+            Num(f.dynamic_pressure)
         );
         let _ = writeln!(
             s,
             "  position X = {:.6}  Y = {:.6}  Z = {:.6}",
-            f.x, f.y, f.z
+            Num(f.x),
+            Num(f.y),
+            Num(f.z)
         );
         s
     }

@@ -160,7 +160,7 @@ impl CaseSummary {
                         s,
                         "{mark} {:<18} {:>10} {:>13} {:>11} {:>11}",
                         name,
-                        text(e.rel_max, |v| format!("{:.4}%", 100.0 * v)),
+                        text(e.rel_max, |v| format!("{:.4}%", flight::Num(100.0 * v))),
                         text(Some(e.max_abs_deg), |v| format!("{:.6}", flight::Num(v))),
                         text(Some(e.rms_deg), |v| format!("{:.6}", flight::Num(v))),
                         text(Some(e.t_at_max_s), |v| format!("{:.4}", flight::Num(v)))
@@ -179,7 +179,7 @@ impl CaseSummary {
                     format!(
                         "{} {}",
                         b.step.name(),
-                        text(b.rel_max, |v| format!("{:.4}%", 100.0 * v))
+                        text(b.rel_max, |v| format!("{:.4}%", flight::Num(100.0 * v)))
                     )
                 })
                 .collect();

@@ -305,7 +305,7 @@ impl TheoryReport {
     pub fn table(&self) -> String {
         let mut s = String::new();
         let yes = |b: bool| if b { "yes" } else { "no" };
-        let opt = |x: Option<f64>, prec: usize| text(x, |v| format!("{v:.prec$}"));
+        let opt = |x: Option<f64>, prec: usize| text(x, |v| format!("{:.prec$}", Num(v)));
         let st = &self.stability;
         let d = &self.derivatives;
         // Writing to a String cannot fail.
@@ -338,24 +338,32 @@ impl TheoryReport {
         let _ = writeln!(
             s,
             "  nutation   m1  {:>12.6}  {:>13.6}   {}",
-            self.lambda1_per_s,
-            self.omega1_rad_s,
+            Num(self.lambda1_per_s),
+            Num(self.omega1_rad_s),
             yes(self.lambda1_per_s < 0.0)
         );
         let _ = writeln!(
             s,
             "  precession m2  {:>12.6}  {:>13.6}   {}",
-            self.lambda2_per_s,
-            self.omega2_rad_s,
+            Num(self.lambda2_per_s),
+            Num(self.omega2_rad_s),
             yes(self.lambda2_per_s < 0.0)
         );
-        let _ = writeln!(s, "  trim       ip  {:>12.6}  {:>13.6}", 0.0, self.p_rad_s);
+        let _ = writeln!(
+            s,
+            "  trim       ip  {:>12.6}  {:>13.6}",
+            Num(0.0),
+            Num(self.p_rad_s)
+        );
         if let Some(e) = &self.effective_modes {
             for (when, m) in [("at t = 0", &e.start), ("at the end", &e.end)] {
                 let _ = writeln!(
                     s,
                     "  effective {when:<10}  m1 = {:.6} {:+.6}i   m2 = {:.6} {:+.6}i",
-                    m.lambda1_per_s, m.omega1_rad_s, m.lambda2_per_s, m.omega2_rad_s
+                    Num(m.lambda1_per_s),
+                    Num(m.omega1_rad_s),
+                    Num(m.lambda2_per_s),
+                    Num(m.omega2_rad_s)
                 );
             }
         }
@@ -373,7 +381,10 @@ impl TheoryReport {
             let _ = writeln!(
                 s,
                 "  {name}  {:>11.6}  {:>11.6}  {:>11.6}  {:>11.4}",
-                arm.a_deg, arm.b_deg, arm.magnitude_deg, arm.phase_deg
+                Num(arm.a_deg),
+                Num(arm.b_deg),
+                Num(arm.magnitude_deg),
+                Num(arm.phase_deg)
             );
         }
         let _ = writeln!(s);
