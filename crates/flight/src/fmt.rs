@@ -198,7 +198,7 @@ mod tests {
 
     #[test]
     fn width_alignment_and_sign_are_those_of_an_f64() {
-        for x in [0.0, -0.0, 1.5, -1234.567_891, 6.938_588_925, 1e-9] {
+        for x in [0.0, -0.0, 1.5, -1_234.567_891, 6.938_588_925, 1e-9] {
             assert_eq!(format!("{:>12.6}", Num(x)), format!("{x:>12.6}"));
             assert_eq!(format!("{:+.6}", Num(x)), format!("{x:+.6}"));
             assert_eq!(format!("{:<11.4}|", Num(x)), format!("{x:<11.4}|"));
