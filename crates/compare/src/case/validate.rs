@@ -513,6 +513,55 @@ impl Case {
         }
     }
 
+    /// The case fields behind theory quantities, each once: a dimensional
+    /// derivative's coefficient and flight condition (M_alpha = Cm_alpha
+    /// q'S d, ...), the path turns' inputs (G from the gravity switch, the
+    /// launch angle and the speed; L from the force coefficients, q', S,
+    /// the mass and the speed), and q' in the atmosphere from the altitude
+    /// and the speed; any other quantity its own field.
+    fn theory_input_fields(&self, quantities: &[tricyclic::Quantity]) -> Vec<&'static str> {
+        use tricyclic::Quantity as Q;
+        let mut fields = Vec::new();
+        let mut add = |f: &'static str| {
+            if !fields.contains(&f) {
+                fields.push(f);
+            }
+        };
+        for &q in quantities {
+            let behind =
+                tricyclic::Coefficients::aero_inputs(q).unwrap_or(std::slice::from_ref(&q));
+            for &b in behind {
+                match b {
+                    Q::Gravity => {
+                        add("flight.gravity");
+                        add("flight.flight_path_deg");
+                        add("flight.speed");
+                    }
+                    // Without a mass L = 0: no input of it is at fault.
+                    Q::Lift if self.vehicle.mass.is_none() => {}
+                    Q::Lift => {
+                        add(self.theory_field(Q::Lift).0);
+                        add(self
+                            .launch_coefficient_field(&bridge::flight(self), Coefficient::CAxial)
+                            .0);
+                        add(self.theory_field(Q::DynamicPressure).0);
+                        add("vehicle.reference_area");
+                        add("vehicle.mass");
+                        add("flight.speed");
+                    }
+                    Q::DynamicPressure
+                        if self.sixdof.dynamic_pressure == DynamicPressureMode::Atmosphere =>
+                    {
+                        add("flight.altitude");
+                        add("flight.speed");
+                    }
+                    other => add(self.theory_field(other).0),
+                }
+            }
+        }
+        fields
+    }
+
     /// A theory error as a case error: an input rule names its field; any
     /// other (double root, resonance) says the theory has no solution.
     pub(crate) fn theory_error(&self, e: tricyclic::TricyclicError) -> CaseError {
@@ -525,37 +574,22 @@ impl Case {
             } => {
                 // A quantity the theory derives from the case's fields is
                 // named by its formula and those fields, with its own value.
-                let derived: Option<(&str, &[Q])> = match quantity {
-                    Q::MAlpha | Q::MQa | Q::MPb | Q::MDelta => {
-                        tricyclic::Coefficients::aero_inputs(quantity)
-                            .map(|inputs| (quantity.name(), inputs))
-                    }
+                let formula = match quantity {
+                    Q::MAlpha | Q::MQa | Q::MPb | Q::MDelta => Some(quantity.name()),
                     Q::DynamicPressure
                         if self.sixdof.dynamic_pressure == DynamicPressureMode::Atmosphere =>
                     {
-                        Some(("q' = rho(h) V^2/2", &[Q::DynamicPressure, Q::Speed]))
+                        Some("q' = rho(h) V^2/2")
                     }
-                    Q::Gravity => Some((
-                        "G = g cos(gamma)/V, the path turn by gravity",
-                        &[Q::Gravity, Q::Speed],
-                    )),
-                    Q::Lift => Some((
-                        "L = (Cn_alpha - C_axial) q'S/(m V), the path turn by the forces",
-                        &[Q::Lift, Q::DynamicPressure, Q::ReferenceArea, Q::Speed],
-                    )),
+                    Q::Gravity => Some("G = g cos(gamma)/V, the path turn by gravity"),
+                    Q::Lift => {
+                        Some("L = (Cn_alpha - C_axial) q'S/(m V), the path turn by the forces")
+                    }
                     _ => None,
                 };
-                match derived {
-                    Some((formula, inputs)) => {
-                        let mut fields: Vec<&str> =
-                            inputs.iter().map(|&q| self.theory_field(q).0).collect();
-                        if quantity == Q::Gravity {
-                            fields.insert(1, "flight.flight_path_deg");
-                        }
-                        if quantity == Q::Lift {
-                            fields.insert(1, "aero.c_axial");
-                            fields.push("vehicle.mass");
-                        }
+                match formula {
+                    Some(formula) => {
+                        let fields = self.theory_input_fields(&[quantity]);
                         Validator.invalid(&named_inputs(formula, fields.into_iter()), rule, value)
                     }
                     None => {
@@ -569,8 +603,12 @@ impl Case {
                 rule,
                 value,
             } => {
-                let fields = derived.inputs.iter().map(|&q| self.theory_field(q).0);
-                Validator.invalid(&named_inputs(derived.formula, fields), rule, value)
+                let fields = self.theory_input_fields(&derived.inputs);
+                Validator.invalid(
+                    &named_inputs(derived.formula, fields.into_iter()),
+                    rule,
+                    value,
+                )
             }
             other => CaseError::Theory { reason: other },
         }

@@ -105,7 +105,9 @@ pub(crate) fn common_grid(times: &[f64]) -> Option<(TimeGrid, Vec<usize>)> {
     }
     let mut index = Vec::with_capacity(times.len());
     for &t in times {
-        if t < 0.0 {
+        // NaN too: no comparison places it on a grid, and `as usize` would
+        // make it point 0.
+        if !(t.is_finite() && t >= 0.0) {
             return None;
         }
         let k = (t / dt).round();
@@ -130,6 +132,7 @@ mod tests {
         assert_eq!(index, vec![0, 1, 3, 4, 22]);
         assert!((grid.dt_s() - 0.05).abs() < 1e-15);
         assert!(common_grid(&[0.0, 0.05, 0.12]).is_none());
+        assert!(common_grid(&[0.0, f64::NAN, 0.1]).is_none());
         let (_, index) = common_grid(&[0.3, 0.6]).unwrap();
         assert_eq!(index, vec![1, 2]);
     }

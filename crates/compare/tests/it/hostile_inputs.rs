@@ -202,6 +202,37 @@ fn derived_quantity_out_of_range_is_blamed_on_its_inputs_by_name() {
             assert_no_bad_numbers(&text, &args.join(" "));
         }
     }
+    // The extended theory's yaw of repose: derived from the path turn and
+    // the static stiffness, never "flight.gravity must be 0" or the initial
+    // angle blamed for it.
+    let extended: [(&str, (&str, &str), &[&str]); 2] = [
+        (
+            "vaughn1968_epicyclic.toml",
+            ("cm_alpha = -30.0", "cm_alpha = 0.0"),
+            &[
+                "the yaw of repose K0",
+                "(from flight.gravity, ",
+                "aero.cm_alpha",
+            ],
+        ),
+        (
+            "alpha_table_cubic.toml",
+            ("cm_pbeta = 0.0", "cm_pbeta = 1e150"),
+            &["xi(0) - K0 (from initial.alpha_deg", "aero.cm_pbeta"],
+        ),
+    ];
+    for (k, (base, edit, needles)) in extended.into_iter().enumerate() {
+        let file = variant(&dir, &format!("e{k}.toml"), base, &[edit]);
+        let o = run(&["theory", "--model", "extended", s(&file), "--json"]);
+        let text = stdout(&o) + &stderr(&o);
+        assert_eq!(o.status.code(), Some(1), "{text}");
+        assert!(!text.contains("flight.gravity must"), "{text}");
+        assert!(!text.contains("initial.alpha_deg must"), "{text}");
+        for n in needles {
+            assert!(text.contains(n), "`{n}` not in {text}");
+        }
+        assert_no_bad_numbers(&text, "theory --model extended");
+    }
     std::fs::remove_dir_all(dir).unwrap();
 }
 
