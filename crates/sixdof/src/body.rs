@@ -242,8 +242,9 @@ pub(crate) fn quantity(coef: Coefficient) -> Quantity {
 /// per unit q' and V, which then vary with the state), and for the moments
 /// times the largest element of J^-1 and for the forces times 1/mass, must
 /// be at most [`flight::check::DERIVED_MAX`] in size. A tabled coefficient is checked at
-/// its column's largest size. The error names the coefficient (or the
-/// geometry, when the factor itself is too large).
+/// its column's largest size. The error is [`SixdofError::Derived`]: the
+/// quantity's formula, the inputs it comes from (the coefficient, q', S,
+/// d, V and the moments of inertia, or the mass) and its value.
 fn check_derived(
     vehicle: &Body,
     aero: &Aerodynamics,

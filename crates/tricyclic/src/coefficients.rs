@@ -114,7 +114,7 @@ impl Coefficients {
     /// that the terms of N1, N2, N3 (p Ix/I, M_qa/I, M_alpha/I, p M_pb/I,
     /// M_delta delta/I) are at most [`DERIVED_MAX`] in size, so that they,
     /// their squares, Vaughn's R^2 and the roots of (77) are finite; an
-    /// error names the input behind the term.
+    /// error is [`TricyclicError::Derived`], the term with its inputs.
     pub fn new(d: DimensionalDerivatives) -> Result<Self> {
         positive(Quantity::Ix, d.ix)?;
         positive(Quantity::I, d.i)?;
@@ -208,7 +208,9 @@ impl Coefficients {
     /// Builds the dimensional derivatives from aerodynamic coefficients with
     /// the definitions in the module docs, then validates them as [`Self::new`].
     /// q', S, d and V must be > 0, and q'Sd, q'Sd^2/(2V) and the four
-    /// derivatives at most [`DERIVED_MAX`]; an error names the coefficient.
+    /// derivatives at most [`DERIVED_MAX`]; an error about a derived
+    /// quantity names the coefficients and flight condition behind it
+    /// ([`Self::aero_inputs`]).
     pub fn from_aero(
         vehicle: &SymmetricBody,
         aero: &AeroCoefficients,

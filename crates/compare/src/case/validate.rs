@@ -12,7 +12,14 @@
 //! column but not both, the `[check]` limits), builds both models through
 //! the [`bridge`], and maps each library's typed error to the case field it
 //! came from, by an exhaustive `match` on the library's `Quantity` (and on
-//! flight's `MachColumn` and `MachRule`), never by reading error text.
+//! flight's `MachColumn` and `MachRule`), never by reading error text. A
+//! quantity a library derives from several inputs (`Derived`: M_alpha/I, a
+//! moment over the inertia, the yaw of repose) is named by its formula and
+//! the fields of its inputs, with its own value:
+//! `Cm_alpha q'S d |J^-1| (...) (from aero.cm_alpha, flight.dynamic_pressure,
+//! ...) must be at most 1e150 in size (...), got 3.9e301`. Two fields that
+//! break a rule together (dt > t_end, the triangle inequality of the
+//! moments) are both named with their values.
 
 use super::{Case, CaseError, DynamicPressureMode, bridge};
 use flight::mach::{Coefficient, MachColumn, MachRule, MachTableError};
