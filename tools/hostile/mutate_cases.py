@@ -30,7 +30,7 @@ Usage (from the repository root, after
 `cargo build --release --bin tricyclic-compare`):
 
     python3 tools/hostile/mutate_cases.py [--bin PATH] [--jobs N]
-        [--cases GLOB] [--show N] [--timeout S] [--run]
+        [--cases GLOB] [--show N] [--timeout S] [--run] [--values V,V,...]
 
 It prints one line per flagged mutant (the first --show of them, grouped by
 reason) and the counts: mutants, runs, flagged mutants by class. The exit
@@ -185,6 +185,11 @@ def main():
     ap.add_argument("--show", type=int, default=400)
     ap.add_argument("--timeout", type=float, default=30.0)
     ap.add_argument(
+        "--values",
+        default=",".join(VALUES),
+        help="comma-separated values each key is set to (default: %(default)s)",
+    )
+    ap.add_argument(
         "--run",
         action="store_true",
         help="also run `run CASE --out TMP` and judge its summary.json",
@@ -200,7 +205,7 @@ def main():
             lines = f.read().split("\n")
         stem = os.path.splitext(os.path.basename(case))[0]
         for k, field, prefix, suffix in numeric_keys(lines):
-            for value in VALUES:
+            for value in a.values.split(","):
                 mutant = list(lines)
                 mutant[k] = prefix + value + suffix
                 name = f"{stem}__{len(jobs)}.toml"

@@ -73,6 +73,10 @@ pub enum Quantity {
     ClDelta,
     /// Fin cant delta_f (the point-mass flight's spin).
     FinCant,
+    /// C_axial, the axial force (the point-mass flight's drag).
+    CAxial,
+    /// The body's mass (the point-mass flight's drag).
+    Mass,
 }
 
 impl Quantity {
@@ -107,6 +111,8 @@ impl Quantity {
             Quantity::ClP => "Cl_p",
             Quantity::ClDelta => "Cl_delta",
             Quantity::FinCant => "fin cant",
+            Quantity::CAxial => "C_axial",
+            Quantity::Mass => "mass",
         }
     }
 }

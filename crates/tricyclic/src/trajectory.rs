@@ -212,9 +212,19 @@ impl PointMass {
 /// The state, if its speed is positive and finite.
 fn check_speed(next: FlightState) -> Result<FlightState> {
     if !(next.speed.is_finite() && next.speed > 0.0) {
-        return Err(TricyclicError::InvalidInput {
-            quantity: Quantity::Speed,
-            rule: "positive along the flight (the drag stopped the body)",
+        // Derived: the launch speed less what the drag and gravity took.
+        return Err(TricyclicError::Derived {
+            derived: flight::check::Derived::new(
+                "the speed V along the flight, V' = -C_axial q'S/m - g sin(gamma)",
+                &[
+                    Quantity::Speed,
+                    Quantity::CAxial,
+                    Quantity::DynamicPressure,
+                    Quantity::ReferenceArea,
+                    Quantity::Mass,
+                ],
+            ),
+            rule: "finite and > 0 (the drag stopped the body)",
             value: next.speed,
         });
     }

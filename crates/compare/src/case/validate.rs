@@ -412,6 +412,8 @@ impl Case {
             Q::ClP => launch(Coefficient::ClP),
             Q::ClDelta => launch(Coefficient::ClDelta),
             Q::FinCant => ("aero.fin_cant_deg", a.fin_cant_deg),
+            Q::CAxial => launch(Coefficient::CAxial),
+            Q::Mass => ("vehicle.mass", ve.mass.unwrap_or(f64::NAN)),
         }
     }
 
