@@ -6,12 +6,18 @@
 
 use std::fmt;
 
-/// An `f64` for a message: the shortest round-trip form, positional for
-/// 1e-4 <= |x| < 1e15 (and 0), exponent form (`{:e}`) otherwise; `NaN`,
-/// `inf` and `-inf` as Rust prints them.
+/// An `f64` for a message, the one rule every number in a message or a
+/// warning is written by: the shortest round-trip form, positional for
+/// 1e-4 <= |x| < 1e15 (and 0) when that takes at most [`MAX_DIGITS`]
+/// digits, exponent form (`{:e}`) otherwise, so never more than 20 digits
+/// in a row and never hundreds of zeros. A value that is not
+/// finite is written in words: `not a number` for NaN, `beyond the range of
+/// a double` for +inf and `negative beyond the range of a double` for -inf
+/// (no message ever holds `NaN` or `inf`).
 ///
-/// With a precision (`{:.3}`) it prints that many decimals, positional
-/// below 1e15 and in exponent form (`{:.3e}`) from there on.
+/// With a precision (`{:.3}`) it prints that many decimals (at most 17),
+/// positional when that takes at most [`MAX_DIGITS`] digits (and below
+/// 1e15), in exponent form (`{:.3e}`) otherwise.
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub struct Num(pub f64);
 
@@ -19,23 +25,86 @@ pub struct Num(pub f64);
 const EXP_ABOVE: f64 = 1e15;
 /// |x| below which (and above 0) exponent form is used.
 const EXP_BELOW: f64 = 1e-4;
+/// Most digits a number in positional form may take: the 17 significant
+/// digits of a double and the zeros after the point down to 1e-4 (more
+/// go to exponent form).
+pub const MAX_DIGITS: usize = 20;
+/// Most decimals a precision gives (the digits a double holds).
+const PRECISION_MAX: usize = 17;
 
-impl fmt::Display for Num {
-    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+/// The words for a value that is not finite.
+pub fn non_finite_words(x: f64) -> &'static str {
+    if x.is_nan() {
+        "not a number"
+    } else if x > 0.0 {
+        "beyond the range of a double"
+    } else {
+        "negative beyond the range of a double"
+    }
+}
+
+impl Num {
+    /// The text of the number, without sign flag or padding.
+    fn body(self, precision: Option<usize>) -> String {
         let x = self.0;
+        if !x.is_finite() {
+            return non_finite_words(x).to_owned();
+        }
         let a = x.abs();
-        if let Some(p) = f.precision() {
-            return if a.is_finite() && a >= EXP_ABOVE {
-                write!(f, "{x:.p$e}")
+        if let Some(p) = precision {
+            let p = p.min(PRECISION_MAX);
+            // The digits before the point, 1 below 1.
+            let whole = if a >= 1.0 {
+                a.log10().floor() as usize + 1
             } else {
-                write!(f, "{x:.p$}")
+                1
+            };
+            return if a >= EXP_ABOVE || whole + p > MAX_DIGITS {
+                format!("{x:.p$e}")
+            } else {
+                format!("{x:.p$}")
             };
         }
-        if a.is_finite() && (a >= EXP_ABOVE || (a > 0.0 && a < EXP_BELOW)) {
-            write!(f, "{x:e}")
-        } else {
-            write!(f, "{x}")
+        if a >= EXP_ABOVE || (a > 0.0 && a < EXP_BELOW) {
+            return format!("{x:e}");
         }
+        let positional = x.to_string();
+        if positional.bytes().filter(u8::is_ascii_digit).count() > MAX_DIGITS {
+            format!("{x:e}")
+        } else {
+            positional
+        }
+    }
+}
+
+/// Honours the width, fill, alignment (right by default, as for numbers)
+/// and `+` flag of the format, as Rust does for an `f64`.
+impl fmt::Display for Num {
+    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        let mut text = self.body(f.precision());
+        if f.sign_plus() && self.0.is_finite() && self.0.is_sign_positive() {
+            text.insert(0, '+');
+        }
+        let len = text.chars().count();
+        let width = f.width().unwrap_or(0);
+        if len >= width {
+            return f.write_str(&text);
+        }
+        let pad = width - len;
+        let fill = f.fill();
+        let (before, after) = match f.align() {
+            Some(fmt::Alignment::Left) => (0, pad),
+            Some(fmt::Alignment::Center) => (pad / 2, pad - pad / 2),
+            Some(fmt::Alignment::Right) | None => (pad, 0),
+        };
+        for _ in 0..before {
+            write!(f, "{fill}")?;
+        }
+        f.write_str(&text)?;
+        for _ in 0..after {
+            write!(f, "{fill}")?;
+        }
+        Ok(())
     }
 }
 
@@ -84,9 +153,40 @@ mod tests {
         ] {
             assert_eq!(Num(x).to_string(), x.to_string(), "{x:e}");
         }
-        assert_eq!(Num(f64::NAN).to_string(), "NaN");
-        assert_eq!(Num(f64::INFINITY).to_string(), "inf");
-        assert_eq!(Num(f64::NEG_INFINITY).to_string(), "-inf");
+    }
+
+    #[test]
+    fn non_finite_values_are_words_without_nan_or_inf() {
+        assert_eq!(Num(f64::NAN).to_string(), "not a number");
+        assert_eq!(
+            Num(f64::INFINITY).to_string(),
+            "beyond the range of a double"
+        );
+        assert_eq!(
+            Num(f64::NEG_INFINITY).to_string(),
+            "negative beyond the range of a double"
+        );
+        assert_eq!(format!("{:.3}", Num(f64::NAN)), "not a number");
+        assert_eq!(NumC(f64::NAN, 1.0).to_string(), "not a number+1i");
+        for x in [f64::NAN, f64::INFINITY, f64::NEG_INFINITY] {
+            let s = Num(x).to_string().to_lowercase();
+            assert!(!s.contains("nan") && !s.contains("inf"), "{s}");
+        }
+    }
+
+    #[test]
+    fn positional_form_never_takes_more_than_20_digits() {
+        // 0.00012345678901234567 would take 21 digits positionally.
+        let x = 1.234_567_890_123_456_7e-4;
+        assert_eq!(Num(x).to_string(), format!("{x:e}"));
+        assert_eq!(Num(x).to_string().parse::<f64>().unwrap(), x);
+        assert_eq!(format!("{:.300}", Num(1.5)), format!("{:.17}", 1.5));
+        assert_eq!(format!("{:.6}", Num(123_456_789_012_345.0)), "1.234568e14");
+        assert_eq!(format!("{:.6}", Num(1234.5)), "1234.500000");
+        for x in [1.1e-7, 0.1 + 0.2, 123_456.789_012_345_67, 1e-4 + 1e-20] {
+            let s = Num(x).to_string();
+            assert!(s.bytes().filter(u8::is_ascii_digit).count() <= 20, "{s}");
+        }
     }
 
     #[test]
@@ -94,7 +194,21 @@ mod tests {
         assert_eq!(format!("{:.1}", Num(-1000.04)), "-1000.0");
         assert_eq!(format!("{:.6}", Num(1e-9)), "0.000000");
         assert_eq!(format!("{:.1}", Num(1e308)), "1.0e308");
-        assert_eq!(format!("{:.3}", Num(f64::NAN)), "NaN");
+    }
+
+    #[test]
+    fn width_alignment_and_sign_are_those_of_an_f64() {
+        for x in [0.0, -0.0, 1.5, -1_234.567_891, 6.938_588_925, 1e-9] {
+            assert_eq!(format!("{:>12.6}", Num(x)), format!("{x:>12.6}"));
+            assert_eq!(format!("{:+.6}", Num(x)), format!("{x:+.6}"));
+            assert_eq!(format!("{:<11.4}|", Num(x)), format!("{x:<11.4}|"));
+            if x == 0.0 || x.abs() >= 1e-4 {
+                assert_eq!(format!("{:>13}", Num(x)), format!("{x:>13}"));
+            }
+        }
+        assert_eq!(format!("{:>7}", Num(1e-9)), "   1e-9");
+        assert_eq!(format!("{:>12.6}", Num(1e300)), "1.000000e300");
+        assert_eq!(format!("{:>14.2}", Num(f64::NAN)), "  not a number");
     }
 
     #[test]

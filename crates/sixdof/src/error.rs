@@ -147,17 +147,30 @@ pub enum SixdofError {
         /// The offending value.
         value: f64,
     },
+    /// A quantity derived from the inputs (a moment over the inertia, a
+    /// force over the mass, the dynamic pressure's products) broke its
+    /// rule: the error names the quantity and the inputs it comes from.
+    #[error("{derived} must be {rule}, got {}", Num(*.value))]
+    Derived {
+        /// The quantity and its inputs.
+        derived: flight::check::Derived<Quantity>,
+        /// The rule, phrased to follow "must be".
+        rule: &'static str,
+        /// The quantity's value.
+        value: f64,
+    },
     /// The inertia tensor has a non-positive principal moment.
     #[error(
         "the inertia tensor must be positive definite, but its principal moments are \
-         {0:?} (products of inertia too large for the moments)"
+         {} (products of inertia too large for the moments)", Moments(*.0)
     )]
     NotPositiveDefinite([f64; 3]),
     /// The principal moments break the triangle inequality A + B >= C that
     /// every real mass distribution satisfies.
     #[error(
-        "the inertia tensor's principal moments {0:?} break the triangle inequality \
-         (each must be <= the sum of the other two)"
+        "the inertia tensor's principal moments {} break the triangle inequality \
+         (each must be <= the sum of the other two)",
+        Moments(*.0)
     )]
     TriangleInequality([f64; 3]),
     /// In atmosphere mode the launch altitude is outside the ISA 1976 model.
@@ -173,8 +186,9 @@ pub enum SixdofError {
     /// the largest (where rounding decides its sign), or its inverse
     /// underflows or overflows.
     #[error(
-        "the inertia tensor is too close to singular, principal moments {0:?}: the smallest \
-         must be at least 1e-12 of the largest and the inverse tensor must be finite"
+        "the inertia tensor is too close to singular, principal moments {}: the smallest \
+         must be at least 1e-12 of the largest and the inverse tensor must be finite",
+        Moments(*.0)
     )]
     NearSingularInertia([f64; 3]),
     /// Aerodynamic forces are modelled (cn_alpha or c_axial non-zero) but
@@ -213,6 +227,16 @@ impl From<InvalidSetting> for SixdofError {
     }
 }
 
+/// Three principal moments for a message, `[a, b, c]`, each as [`Num`].
+struct Moments([f64; 3]);
+
+impl fmt::Display for Moments {
+    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        let [a, b, c] = self.0;
+        write!(f, "[{}, {}, {}]", Num(a), Num(b), Num(c))
+    }
+}
+
 /// Shorthand for results of this crate.
 pub type Result<T> = std::result::Result<T, SixdofError>;
 
@@ -234,4 +258,13 @@ pub(crate) fn finite(quantity: Quantity, value: f64) -> Result<f64> {
 /// Checks that `value` is finite and > 0.
 pub(crate) fn positive(quantity: Quantity, value: f64) -> Result<f64> {
     flight::check::positive(value).map_err(|b| invalid(quantity, b.rule, b.value))
+}
+
+/// A [`SixdofError::Derived`] of size beyond [`flight::check::DERIVED_MAX`].
+pub(crate) fn too_large(formula: &'static str, inputs: &[Quantity], value: f64) -> SixdofError {
+    SixdofError::Derived {
+        derived: flight::check::Derived::new(formula, inputs),
+        rule: flight::check::DERIVED_RULE,
+        value,
+    }
 }

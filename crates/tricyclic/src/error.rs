@@ -4,6 +4,7 @@
 //! (for example the case-file loader) can pass it on unchanged. The theory
 //! never returns NaN or panics on bad input: it returns one of these.
 
+use flight::check::Derived;
 use flight::{GridError, Num, NumC};
 use num_complex::Complex64;
 use serde::Serialize;
@@ -66,6 +67,16 @@ pub enum Quantity {
     Gravity,
     /// L = (Cn_alpha - C_axial) q'S/(m V), the forces' turn of the flight path.
     Lift,
+    /// Cl_p, roll damping (the point-mass flight's spin).
+    ClP,
+    /// Cl_delta, roll driving per fin cant (the point-mass flight's spin).
+    ClDelta,
+    /// Fin cant delta_f (the point-mass flight's spin).
+    FinCant,
+    /// C_axial, the axial force (the point-mass flight's drag).
+    CAxial,
+    /// The body's mass (the point-mass flight's drag).
+    Mass,
 }
 
 impl Quantity {
@@ -97,6 +108,11 @@ impl Quantity {
             Quantity::Beta0Dot => "beta0'",
             Quantity::Gravity => "G = g cos(gamma)/V",
             Quantity::Lift => "L = (Cn_alpha - C_axial) q'S/(m V)",
+            Quantity::ClP => "Cl_p",
+            Quantity::ClDelta => "Cl_delta",
+            Quantity::FinCant => "fin cant",
+            Quantity::CAxial => "C_axial",
+            Quantity::Mass => "mass",
         }
     }
 }
@@ -121,14 +137,28 @@ pub enum TricyclicError {
         value: f64,
     },
 
+    /// A quantity derived from the inputs broke its rule (its size beyond
+    /// [`flight::check::DERIVED_MAX`], or not finite): the error names the
+    /// quantity, its formula and the inputs it comes from.
+    #[error("{derived} must be {rule}, got {}", Num(*.value))]
+    Derived {
+        /// The quantity and its inputs.
+        derived: Derived<Quantity>,
+        /// The rule broken, phrased to follow "must be".
+        rule: &'static str,
+        /// The quantity's value.
+        value: f64,
+    },
+
     /// The characteristic equation (77) has a double root, m1 = m2, so the
     /// arms (88), (89), which divide by m1 - m2, do not exist (the solution
     /// then has a secular t e^{mt} term that the tricyclic form lacks).
     #[error(
         "double root of the characteristic equation (77): m1 = {} and m2 = {} 1/s \
-         (|m1 - m2| = {separation:e} 1/s); the arms (88), (89) divide by m1 - m2",
+         (|m1 - m2| = {} 1/s); the arms (88), (89) divide by m1 - m2",
         NumC(.m1.re, .m1.im),
-        NumC(.m2.re, .m2.im)
+        NumC(.m2.re, .m2.im),
+        Num(*.separation)
     )]
     DoubleRoot {
         /// Nutation root.
@@ -143,9 +173,10 @@ pub enum TricyclicError {
     /// mode, so the trim arm K3 of (83) (or A3 of (131)) is unbounded.
     #[error(
         "roll resonance: the spin i*p = i*{} rad/s coincides with the {mode} root \
-         {} 1/s, so the trim arm K3 (83) is unbounded (|ip - m| = {distance:e} 1/s)",
+         {} 1/s, so the trim arm K3 (83) is unbounded (|ip - m| = {} 1/s)",
         Num(*.p_rad_s),
-        NumC(.root.re, .root.im)
+        NumC(.root.re, .root.im),
+        Num(*.distance)
     )]
     RollResonance {
         /// Roll rate.
@@ -203,6 +234,15 @@ pub(crate) fn invalid(quantity: Quantity, rule: &'static str, value: f64) -> Tri
     TricyclicError::InvalidInput {
         quantity,
         rule,
+        value,
+    }
+}
+
+/// A [`TricyclicError::Derived`] of size beyond [`flight::check::DERIVED_MAX`].
+pub(crate) fn too_large(formula: &'static str, inputs: &[Quantity], value: f64) -> TricyclicError {
+    TricyclicError::Derived {
+        derived: Derived::new(formula, inputs),
+        rule: flight::check::DERIVED_RULE,
         value,
     }
 }

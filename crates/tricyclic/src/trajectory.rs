@@ -155,6 +155,27 @@ impl PointMass {
             t_s: s.t_s + h,
             ..add(s, &k, h)
         };
+        if !(next.p_rad_s.is_finite() && next.phi_rad.is_finite()) {
+            // The roll moment drove the spin beyond floating point.
+            return Err(TricyclicError::Derived {
+                derived: flight::check::Derived::new(
+                    "the spin p along the flight, p' = (Cl_p p d/(2V) + Cl_delta delta_f) q'S d/Ix",
+                    &[
+                        Quantity::P,
+                        Quantity::ClP,
+                        Quantity::ClDelta,
+                        Quantity::FinCant,
+                        Quantity::DynamicPressure,
+                        Quantity::Speed,
+                        Quantity::ReferenceArea,
+                        Quantity::ReferenceLength,
+                        Quantity::Ix,
+                    ],
+                ),
+                rule: "finite",
+                value: next.p_rad_s,
+            });
+        }
         check_speed(next)
     }
 
@@ -191,9 +212,19 @@ impl PointMass {
 /// The state, if its speed is positive and finite.
 fn check_speed(next: FlightState) -> Result<FlightState> {
     if !(next.speed.is_finite() && next.speed > 0.0) {
-        return Err(TricyclicError::InvalidInput {
-            quantity: Quantity::Speed,
-            rule: "positive along the flight (the drag stopped the body)",
+        // Derived: the launch speed less what the drag and gravity took.
+        return Err(TricyclicError::Derived {
+            derived: flight::check::Derived::new(
+                "the speed V along the flight, V' = -C_axial q'S/m - g sin(gamma)",
+                &[
+                    Quantity::Speed,
+                    Quantity::CAxial,
+                    Quantity::DynamicPressure,
+                    Quantity::ReferenceArea,
+                    Quantity::Mass,
+                ],
+            ),
+            rule: "finite and > 0 (the drag stopped the body)",
             value: next.speed,
         });
     }

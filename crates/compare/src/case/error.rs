@@ -2,6 +2,7 @@
 //! broke which rule (or which model refused the case, or why a run failed);
 //! [`FileError`] adds the file it came from, once, where the file is read.
 
+use flight::Num;
 use std::path::{Path, PathBuf};
 use thiserror::Error;
 use tricyclic::TricyclicError;
@@ -44,6 +45,38 @@ pub enum CaseError {
         second: String,
         /// The first field's value.
         value: String,
+    },
+    /// Two fields that are each valid break a rule together (which of them
+    /// is at fault the case cannot say, so both are named with their
+    /// values).
+    #[error("{fields}: {rule}")]
+    Together {
+        /// The fields with their values, `run.dt_s = 2 and run.t_end_s = 1.1`.
+        fields: String,
+        /// The rule they break together.
+        rule: String,
+    },
+    /// A run's grid has more output points than a run may have
+    /// ([`crate::case::MAX_GRID_POINTS`]), refused before anything is
+    /// allocated for it.
+    #[error(
+        "{dt_field} = {} makes {} grid points over {t_end_field} = {}; at most {} are allowed",
+        Num(*.dt),
+        Num(*.points),
+        Num(*.t_end),
+        crate::case::MAX_GRID_POINTS
+    )]
+    GridPoints {
+        /// `run.dt_s` or `--dt`.
+        dt_field: &'static str,
+        /// Its value.
+        dt: f64,
+        /// `run.t_end_s` or `--t-end`.
+        t_end_field: &'static str,
+        /// Its value.
+        t_end: f64,
+        /// The number of points the two make.
+        points: f64,
     },
     /// The 6-DOF model rejected the case or its run failed. The message
     /// says why: the library's error is part of it, not a separate

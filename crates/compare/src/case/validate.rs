@@ -12,11 +12,19 @@
 //! column but not both, the `[check]` limits), builds both models through
 //! the [`bridge`], and maps each library's typed error to the case field it
 //! came from, by an exhaustive `match` on the library's `Quantity` (and on
-//! flight's `MachColumn` and `MachRule`), never by reading error text.
+//! flight's `MachColumn` and `MachRule`), never by reading error text. A
+//! quantity a library derives from several inputs (`Derived`: M_alpha/I, a
+//! moment over the inertia, the yaw of repose) is named by its formula and
+//! the fields of its inputs, with its own value:
+//! `Cm_alpha q'S d |J^-1| (...) (from aero.cm_alpha, flight.dynamic_pressure,
+//! ...) must be at most 1e150 in size (...), got 3.9e301`. Two fields that
+//! break a rule together (dt > t_end, the triangle inequality of the
+//! moments) are both named with their values.
 
 use super::{Case, CaseError, DynamicPressureMode, bridge};
 use flight::mach::{Coefficient, MachColumn, MachRule, MachTableError};
 use flight::{AlphaRule, Num};
+use tricyclic::TimeGrid;
 use tricyclic::conditions::Flight;
 
 /// A number of values for a message: `1 value`, `2 values`.
@@ -141,11 +149,38 @@ impl Case {
             }
         }
         let grid = self.grid_with(None, None)?;
+        self.check_rk4_budget(&grid)?;
         Ok(super::Built {
             simulation,
             simulator,
             theory,
             grid,
+        })
+    }
+
+    /// Rk4 takes (points - 1) rk4_steps_per_output steps, all counted
+    /// against `sixdof.max_steps`: a grid and settings that need more are
+    /// refused here, before the run allocates its grid's buffer.
+    fn check_rk4_budget(&self, grid: &TimeGrid) -> Result<(), CaseError> {
+        let s = &self.sixdof;
+        if s.method != sixdof::IntegrationMethod::Rk4 {
+            return Ok(());
+        }
+        let needed = (grid.len() as u64 - 1) * u64::from(s.rk4_steps_per_output);
+        if needed <= u64::from(s.max_steps) {
+            return Ok(());
+        }
+        Err(CaseError::Together {
+            fields: format!(
+                "sixdof.rk4_steps_per_output = {} and sixdof.max_steps = {}",
+                s.rk4_steps_per_output, s.max_steps
+            ),
+            rule: format!(
+                "Rk4 takes rk4_steps_per_output steps in each of the {} output intervals of run.dt_s = {} over run.t_end_s = {}, {needed} in all, more than max_steps allows",
+                grid.len() - 1,
+                Num(self.run.dt_s),
+                Num(self.run.t_end_s)
+            ),
         })
     }
 
@@ -248,6 +283,11 @@ impl Case {
     /// The field of a coefficient a Mach table may tabulate, with its
     /// value: the column (its largest size) when tabled, else the scalar.
     fn coefficient_field(&self, coef: Coefficient) -> (&'static str, f64) {
+        if coef == Coefficient::CmAlpha && self.aero.alpha_table.is_some() {
+            // The alpha table gives the static moment (its largest slope).
+            let slope = self.aero.alpha_table().map_or(0.0, |t| t.slope_at_zero());
+            return ("aero.alpha_table.cm", slope);
+        }
         match self.aero.column(coef) {
             Some(c) => (
                 column_field(coef),
@@ -260,7 +300,9 @@ impl Case {
     /// The field of a coefficient the theory reads, with the value it
     /// reads: the column's at the launch Mach number when tabled.
     fn launch_coefficient_field(&self, flight: &Flight, coef: Coefficient) -> (&'static str, f64) {
-        let field = if self.aero.column(coef).is_some() {
+        let field = if coef == Coefficient::CmAlpha && self.aero.alpha_table.is_some() {
+            "aero.alpha_table.cm"
+        } else if self.aero.column(coef).is_some() {
             column_field(coef)
         } else {
             scalar_field(coef)
@@ -322,6 +364,17 @@ impl Case {
         }
     }
 
+    /// The value as written of a moment-of-inertia field.
+    fn sixdof_field_value(&self, field: &str) -> f64 {
+        let ve = &self.vehicle;
+        match field {
+            "vehicle.ix" => ve.ix,
+            "vehicle.iyy" => ve.iyy.unwrap_or(ve.i),
+            "vehicle.izz" => ve.izz.unwrap_or(ve.i),
+            _ => ve.i,
+        }
+    }
+
     /// The case field (and its value as written) of a theory quantity. The
     /// dimensional derivatives are named by the coefficient they come from.
     fn theory_field(&self, q: tricyclic::Quantity) -> (&'static str, f64) {
@@ -339,7 +392,13 @@ impl Case {
             Q::P => ("flight.spin_rad_s", f.spin_rad_s),
             Q::Delta => ("aero.delta_deg", a.delta_deg),
             Q::PhiDelta => ("aero.phi_delta_deg", a.phi_delta_deg),
-            Q::DynamicPressure => ("flight.dynamic_pressure", flight.launch_dynamic_pressure()),
+            Q::DynamicPressure => match self.sixdof.dynamic_pressure {
+                DynamicPressureMode::Constant => {
+                    ("flight.dynamic_pressure", flight.launch_dynamic_pressure())
+                }
+                // rho(flight.altitude) V^2/2.
+                DynamicPressureMode::Atmosphere => ("flight.altitude", f.altitude),
+            },
             Q::Speed => ("flight.speed", f.speed),
             Q::ReferenceArea => ("vehicle.reference_area", ve.reference_area),
             Q::ReferenceLength => ("vehicle.reference_length", ve.reference_length),
@@ -352,6 +411,11 @@ impl Case {
             Q::Beta0Dot => ("initial.beta_dot_deg_s", i.beta_dot_deg_s),
             Q::Gravity => ("flight.gravity", flight.path_turn().gravity_rad_s),
             Q::Lift => launch(Coefficient::CnAlpha),
+            Q::ClP => launch(Coefficient::ClP),
+            Q::ClDelta => launch(Coefficient::ClDelta),
+            Q::FinCant => ("aero.fin_cant_deg", a.fin_cant_deg),
+            Q::CAxial => launch(Coefficient::CAxial),
+            Q::Mass => ("vehicle.mass", ve.mass.unwrap_or(f64::NAN)),
         }
     }
 
@@ -363,6 +427,14 @@ impl Case {
             E::InvalidInput { quantity, rule, .. } => {
                 let (field, value) = self.sixdof_field(quantity);
                 v.invalid(field, rule, value)
+            }
+            E::Derived {
+                derived,
+                rule,
+                value,
+            } => {
+                let fields = derived.inputs.iter().map(|&q| self.sixdof_field(q).0);
+                v.invalid(&named_inputs(derived.formula, fields), rule, value)
             }
             E::ForcesNeedMass { .. } => {
                 let tabled = [Coefficient::CnAlpha, Coefficient::CAxial]
@@ -405,15 +477,39 @@ impl Case {
                     .into_iter()
                     .max_by(|a, b| (a.1 - a.2).total_cmp(&(b.1 - b.2)))
                     .unwrap_or(named[0]);
+                // The moment that exceeds the others' sum, or the others,
+                // too small: the case cannot say which is wrong, so the
+                // message names the moment and the fields of the others.
                 let (field, value) = self.sixdof_field(q);
-                v.invalid(
-                    field,
-                    &format!(
-                        "<= the sum of the other two moments of inertia, {} (the triangle inequality of the inertia tensor)",
+                let others_fields: Vec<&str> = [Q::Ixx, Q::Iyy, Q::Izz]
+                    .into_iter()
+                    .filter(|&o| o != q)
+                    .map(|o| self.sixdof_field(o))
+                    .filter(|(f, _)| *f != field)
+                    .map(|(f, _)| f)
+                    .fold(Vec::new(), |mut acc, f| {
+                        if !acc.contains(&f) {
+                            acc.push(f);
+                        }
+                        acc
+                    });
+                let (second, second_value) = match others_fields.as_slice() {
+                    [one] => (
+                        one.to_string(),
+                        Num(self.sixdof_field_value(one)).to_string(),
+                    ),
+                    _ => (
+                        others_fields.join(" and "),
+                        format!("a sum of {}", Num(others)),
+                    ),
+                };
+                CaseError::Together {
+                    fields: format!("{field} = {} and {second} = {second_value}", Num(value)),
+                    rule: format!(
+                        "each principal moment of inertia must be at most the sum of the other two (the triangle inequality of the inertia tensor), and {field} is more than {}",
                         Num(others)
                     ),
-                    value,
-                )
+                }
             }
             E::NotPositiveDefinite(_) | E::TriangleInequality(_) | E::NearSingularInertia(_) => {
                 CaseError::Sixdof {
@@ -428,17 +524,118 @@ impl Case {
         }
     }
 
+    /// The case fields behind theory quantities, each once: a dimensional
+    /// derivative's coefficient and flight condition (M_alpha = Cm_alpha
+    /// q'S d, ...), the path turns' inputs (G from the gravity switch, the
+    /// launch angle and the speed; L from the force coefficients, q', S,
+    /// the mass and the speed), and q' in the atmosphere from the altitude
+    /// and the speed; any other quantity its own field.
+    fn theory_input_fields(&self, quantities: &[tricyclic::Quantity]) -> Vec<&'static str> {
+        use tricyclic::Quantity as Q;
+        let mut fields = Vec::new();
+        let mut add = |f: &'static str| {
+            if !fields.contains(&f) {
+                fields.push(f);
+            }
+        };
+        for &q in quantities {
+            let behind =
+                tricyclic::Coefficients::aero_inputs(q).unwrap_or(std::slice::from_ref(&q));
+            for &b in behind {
+                match b {
+                    Q::Gravity => {
+                        add("flight.gravity");
+                        add("flight.flight_path_deg");
+                        add("flight.speed");
+                    }
+                    // Without a mass L = 0: no input of it is at fault.
+                    Q::Lift if self.vehicle.mass.is_none() => {}
+                    Q::Lift => {
+                        add(self.theory_field(Q::Lift).0);
+                        add(self
+                            .launch_coefficient_field(&bridge::flight(self), Coefficient::CAxial)
+                            .0);
+                        add(self.theory_field(Q::DynamicPressure).0);
+                        add("vehicle.reference_area");
+                        add("vehicle.mass");
+                        add("flight.speed");
+                    }
+                    Q::DynamicPressure
+                        if self.sixdof.dynamic_pressure == DynamicPressureMode::Atmosphere =>
+                    {
+                        add("flight.altitude");
+                        add("flight.speed");
+                    }
+                    other => add(self.theory_field(other).0),
+                }
+            }
+        }
+        fields
+    }
+
     /// A theory error as a case error: an input rule names its field; any
     /// other (double root, resonance) says the theory has no solution.
     pub(crate) fn theory_error(&self, e: tricyclic::TricyclicError) -> CaseError {
+        use tricyclic::Quantity as Q;
         match e {
-            tricyclic::TricyclicError::InvalidInput { quantity, rule, .. } => {
-                let (field, value) = self.theory_field(quantity);
-                Validator.invalid(field, rule, value)
+            tricyclic::TricyclicError::InvalidInput {
+                quantity,
+                rule,
+                value,
+            } => {
+                // A quantity the theory derives from the case's fields is
+                // named by its formula and those fields, with its own value.
+                let formula = match quantity {
+                    Q::MAlpha | Q::MQa | Q::MPb | Q::MDelta => Some(quantity.name()),
+                    Q::DynamicPressure
+                        if self.sixdof.dynamic_pressure == DynamicPressureMode::Atmosphere =>
+                    {
+                        Some("q' = rho(h) V^2/2")
+                    }
+                    Q::Gravity => Some("G = g cos(gamma)/V, the path turn by gravity"),
+                    Q::Lift => {
+                        Some("L = (Cn_alpha - C_axial) q'S/(m V), the path turn by the forces")
+                    }
+                    _ => None,
+                };
+                match formula {
+                    Some(formula) => {
+                        let fields = self.theory_input_fields(&[quantity]);
+                        Validator.invalid(&named_inputs(formula, fields.into_iter()), rule, value)
+                    }
+                    None => {
+                        let (field, value) = self.theory_field(quantity);
+                        Validator.invalid(field, rule, value)
+                    }
+                }
+            }
+            tricyclic::TricyclicError::Derived {
+                derived,
+                rule,
+                value,
+            } => {
+                let fields = self.theory_input_fields(&derived.inputs);
+                Validator.invalid(
+                    &named_inputs(derived.formula, fields.into_iter()),
+                    rule,
+                    value,
+                )
             }
             other => CaseError::Theory { reason: other },
         }
     }
+}
+
+/// A derived quantity named by its formula and the fields it comes from,
+/// each once: `M_alpha/I (from aero.cm_alpha, flight.dynamic_pressure, ...)`.
+fn named_inputs<'a>(formula: &str, fields: impl Iterator<Item = &'a str>) -> String {
+    let mut seen: Vec<&str> = Vec::new();
+    for f in fields {
+        if !seen.contains(&f) {
+            seen.push(f);
+        }
+    }
+    format!("{formula} (from {})", seen.join(", "))
 }
 
 /// Builds [`CaseError::Invalid`].

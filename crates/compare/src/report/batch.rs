@@ -118,7 +118,7 @@ pub(crate) fn write_merged_summary_csv(
 
 /// A rel_max in a table: percent with 3 decimals, or `n/a`.
 fn percent(x: Option<f64>) -> String {
-    text(x, |v| format!("{:.3}%", 100.0 * v))
+    text(x, |v| format!("{:.3}%", flight::Num(100.0 * v)))
 }
 
 /// A row of the Markdown table: a compared case with its `[check]` limit,

@@ -374,7 +374,9 @@ fn warnings(fit: &Fit, span: f64, gyro: &GyroscopicCheck) -> Vec<String> {
         let period = 2.0 * std::f64::consts::PI / slow;
         if span < period {
             out.push(format!(
-                "the history ({span:.4} s) is shorter than one period of the slower mode ({period:.4} s): its frequency and damping are poorly determined"
+                "the history ({:.4} s) is shorter than one period of the slower mode ({:.4} s): its frequency and damping are poorly determined",
+                Num(span),
+                Num(period)
             ));
         }
     }
@@ -383,9 +385,10 @@ fn warnings(fit: &Fit, span: f64, gyro: &GyroscopicCheck) -> Vec<String> {
     }
     for (a, b, r) in fit.correlated(CORRELATION_WARNING) {
         out.push(format!(
-            "{} and {} are correlated by {r:.4}: the history does not tell them apart well",
+            "{} and {} are correlated by {:.4}: the history does not tell them apart well",
             a.name(),
-            b.name()
+            b.name(),
+            Num(r)
         ));
     }
     if let Some(se) = gyro.se
@@ -393,7 +396,8 @@ fn warnings(fit: &Fit, span: f64, gyro: &GyroscopicCheck) -> Vec<String> {
     {
         out.push(format!(
             "Im(m1 + m2) = {:.6} rad/s is not the case's p Ix/I = {:.6} rad/s: the spin or the inertias of the case are not those of the history, or the motion is not linear (at large amplitude the two modes feel different static moments)",
-            gyro.fitted, gyro.case
+            Num(gyro.fitted),
+            Num(gyro.case)
         ));
     }
     if fit.start == Start::Data {
@@ -425,8 +429,8 @@ impl FitReport {
         let _ = writeln!(
             s,
             "  residual rms {:.6} deg (data noise at most {}), condition number {}, {} iterations from the {}'s roots",
-            self.residual_rms_deg,
-            text(self.noise_deg, |v| format!("{v:.6} deg")),
+            Num(self.residual_rms_deg),
+            text(self.noise_deg, |v| format!("{:.6} deg", Num(v))),
             text(self.condition_number, |v| format!("{v:.4e}")),
             self.iterations,
             self.start
@@ -444,9 +448,9 @@ impl FitReport {
                 s,
                 "  {:<11} {:>13.6} {:>11} {:>13.6} {:>11}",
                 name,
-                m.lambda_per_s,
+                Num(m.lambda_per_s),
                 pm(m.lambda_per_s_se, &|v| format!("{v:.2e}")),
-                m.omega_rad_s,
+                Num(m.omega_rad_s),
                 pm(m.omega_rad_s_se, &|v| format!("{v:.2e}"))
             );
         }
@@ -467,10 +471,10 @@ impl FitReport {
                         s,
                         "  {:<4} {:>11.6} {:>11.6} {:>11.6} {:>11.4}  +- {}",
                         name,
-                        k.a_deg,
-                        k.b_deg,
-                        k.magnitude_deg,
-                        k.phase_deg,
+                        Num(k.a_deg),
+                        Num(k.b_deg),
+                        Num(k.magnitude_deg),
+                        Num(k.phase_deg),
                         pm(k.magnitude_deg_se.flatten(), &|v| format!("{v:.2e}"))
                     );
                 }
@@ -499,10 +503,13 @@ impl FitReport {
                         s,
                         "  {:<22} {:>14.6} {:>11} {:>14} {:>10}",
                         name,
-                        v.value,
+                        Num(v.value),
                         pm(v.se, &|x| format!("{x:.2e}")),
-                        text(v.case, |x| format!("{x:.6}")),
-                        text(v.relative_difference(), |x| format!("{:.4}%", 100.0 * x))
+                        text(v.case, |x| format!("{:.6}", Num(x))),
+                        text(v.relative_difference(), |x| format!(
+                            "{:.4}%",
+                            Num(100.0 * x)
+                        ))
                     );
                 }
                 None => {
@@ -514,9 +521,9 @@ impl FitReport {
         let _ = writeln!(
             s,
             "  gyroscopic check: Im(m1 + m2) = {:.6} +- {} rad/s, case p Ix/I = {:.6} rad/s",
-            g.fitted,
+            Num(g.fitted),
             text(g.se, |v| format!("{v:.2e}")),
-            g.case
+            Num(g.case)
         );
         for w in &self.warnings {
             let _ = writeln!(s, "  warning: {w}");

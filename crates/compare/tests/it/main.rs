@@ -18,6 +18,7 @@ mod fit_cli;
 mod fit_fuzz;
 mod fuzz;
 mod hostile_files;
+mod hostile_inputs;
 mod layers;
 mod non_rolling;
 mod quasi_linear;
