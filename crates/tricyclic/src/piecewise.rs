@@ -17,7 +17,7 @@
 //! single closed form.
 
 use crate::coefficients::{Coefficients, DimensionalDerivatives};
-use crate::error::Result;
+use crate::error::{Result, TricyclicError};
 use crate::extended::{PathTurn, TurningSolution};
 use crate::initial::InitialYaw;
 use crate::memo::RootsMemo;
@@ -55,6 +55,13 @@ pub struct Nonlinear<'a> {
 
 /// Most iterations of the fixed point at t = 0.
 const FIXED_POINT_ITERATIONS: usize = 100;
+
+/// Most segments of a quasi-linear run whose static moment is a table of
+/// Cm: each segment averages the table over the motion, and a table's
+/// interpolant (continuous in its slope only) takes the quadrature to its
+/// 4096 nodes every time, about 0.3 ms a segment, so that this many take
+/// about 6 s (the bundled table case takes 88).
+pub const MAX_TABLE_SEGMENTS: usize = 20_000;
 
 /// `c` with the static slope `cm` in place of `cm0` (scale `qsd`).
 fn with_slope(c: &Coefficients, qsd: f64, cm0: f64, cm: f64) -> Result<Coefficients> {
@@ -142,6 +149,17 @@ pub fn solve_with(
 ) -> Result<PiecewiseRun> {
     ic.validate()?;
     let segments = segments.max(1);
+    if let Some(nl) = nonlinear
+        && nl.moment.table.is_some()
+    {
+        let total = grid.len().saturating_sub(1).saturating_mul(segments);
+        if total > MAX_TABLE_SEGMENTS {
+            return Err(TricyclicError::TableSegments {
+                segments: total,
+                max: MAX_TABLE_SEGMENTS,
+            });
+        }
+    }
     let turn0 = turn(&launch)?;
     // The path turn at the current state: a segment's end is the next one's
     // start, so each state's conditions are taken once.

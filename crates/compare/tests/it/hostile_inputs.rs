@@ -315,3 +315,33 @@ impl SignalFree for std::process::ExitStatus {
         self.code().is_some()
     }
 }
+
+#[test]
+fn alpha_table_extended_theory_on_a_fine_grid_is_refused_by_its_segment_budget() {
+    // 11,000 output intervals of 4 segments each: on the code before this
+    // budget, 16 s of table quadrature for one `theory` (and minutes near
+    // the grid's point limit); now refused at once, naming the fields.
+    let table = case("alpha_table_cubic.toml");
+    let o = run(&[
+        "theory",
+        s(&table),
+        "--model",
+        "extended",
+        "--dt",
+        "1e-4",
+        "--json",
+    ]);
+    let e = crate::common::refused(
+        &o,
+        &[
+            s(&table),
+            "(from run.t_end_s, run.dt_s, theory.segments_per_output) must be at most 20000",
+            "got 44000",
+        ],
+    );
+    assert_no_bad_numbers(&e, "the message");
+    // The linear theory of that grid is not refused.
+    let o = run(&["theory", s(&table), "--dt", "1e-4", "--json"]);
+    assert!(o.status.success(), "{}", stderr(&o));
+    let _ = stdout(&o);
+}
