@@ -132,7 +132,10 @@ impl Sweep {
             .with_context(|| format!("{}: cannot read the sweep file", at()))?;
         let file: SweepFile = toml::from_str(&text)
             .map_err(|e| anyhow!("{}: {}", at(), describe_toml_error(&text, &e)))?;
-        file.check().map_err(|e| anyhow!("{}: {e}", at()))?;
+        file.check().map_err(|e| match spec::line_of(&text, &e) {
+            Some(line) => anyhow!("{}: line {line}: {e}", at()),
+            None => anyhow!("{}: {e}", at()),
+        })?;
         let points = Points::new(&file).with_context(at)?;
         let base_path = path.parent().unwrap_or(Path::new(".")).join(&file.base);
         // The base must itself be a valid case.

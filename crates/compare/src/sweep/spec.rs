@@ -448,6 +448,46 @@ fn default_method() -> Method {
     Method::Exact
 }
 
+/// The line (from 1) of the sweep file `text` that an error of
+/// [`SweepFile::check`] is about: the axis's `path = "..."` line (the later
+/// axis's, for two), the `[sampling]` header, or the `name` line; `None`
+/// for an error about the whole file (no axes).
+pub(crate) fn line_of(text: &str, e: &SpecError) -> Option<usize> {
+    let find = |want: &dyn Fn(&str) -> bool| {
+        text.lines()
+            .enumerate()
+            .filter(|(_, l)| want(l.split('#').next().unwrap_or("").trim()))
+            .map(|(i, _)| i + 1)
+            .last()
+    };
+    let key_is = |key: &'static str| {
+        move |l: &str| {
+            l.split_once('=')
+                .is_some_and(|(k, _)| k.trim().trim_matches('"') == key)
+        }
+    };
+    let path_line = |path: &str| {
+        let quoted = format!("{path:?}");
+        find(&|l: &str| key_is("path")(l) && l.contains(&quoted))
+    };
+    match e {
+        SpecError::Twice { path } => path_line(path),
+        SpecError::Nested { second, .. } => path_line(second),
+        SpecError::UnsafeName { .. } => find(&key_is("name")),
+        SpecError::NoSampling => text
+            .lines()
+            .position(|l| {
+                let l = l.split('#').next().unwrap_or("").trim();
+                key_is("random")(l) || key_is("latin")(l)
+            })
+            .map(|i| i + 1),
+        SpecError::SamplingUnused
+        | SpecError::SamplingNum { .. }
+        | SpecError::TooManySamples { .. } => find(&|l: &str| l == "[sampling]"),
+        _ => None,
+    }
+}
+
 /// A name that is one plain path component: 1 to 255 letters, digits, `.`,
 /// `_` and `-`, not starting with `.`.
 pub fn is_safe_name(name: &str) -> bool {

@@ -195,7 +195,12 @@ fn sweep_ranges_of_the_wrong_shape_and_unused_sampling_are_refused() {
         (
             "[[axes]]\npath = \"initial.alpha_deg\"\nvalues = [1.0, 2.0]\n\
              [sampling]\nnum = 10\nseed = 1\n",
-            "[sampling] is given but no axis is random or latin",
+            "line 6: [sampling] is given but no axis is random or latin",
+        ),
+        (
+            "[[axes]]\npath = \"initial.alpha_deg\"\nvalues = [1.0]\n\
+             [[axes]]\npath = \"initial.alpha_deg\"\nvalues = [2.0]\n",
+            "line 7: axis `initial.alpha_deg` is given twice",
         ),
     ] {
         let file = sweep_with(&dir, rest);
