@@ -114,3 +114,21 @@ pub fn case_error_without_line(text: &str) -> String {
     }
     format!("{}: {}", e.path.display(), e.error)
 }
+
+/// A path as the `&str` an argument list takes (the tests' paths are UTF-8).
+pub fn s(p: &Path) -> &str {
+    p.to_str().unwrap()
+}
+
+/// A bundled case with textual replacements (each must match once at
+/// least), written as `dir/file`.
+pub fn variant(dir: &Path, file: &str, from: &str, edits: &[(&str, &str)]) -> PathBuf {
+    let mut text = std::fs::read_to_string(case(from)).unwrap();
+    for (a, b) in edits {
+        assert!(text.contains(a), "{from} has no {a:?}");
+        text = text.replacen(a, b, 1);
+    }
+    let path = dir.join(file);
+    std::fs::write(&path, text).unwrap();
+    path
+}

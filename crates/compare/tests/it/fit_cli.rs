@@ -3,6 +3,7 @@
 //! the JSON keys, custom column names, every bad history's message, the
 //! refused option combinations, `--out` and the `--t-start`/`--t-end` window.
 
+use crate::common::s;
 use crate::common::{case, refused, run, scratch, stderr};
 use serde_json::Value;
 use std::path::{Path, PathBuf};
@@ -12,10 +13,6 @@ use std::process::Output;
 /// straight and the theory's motion is the 6-DOF's up to the small-angle
 /// linearisation.
 const CASE: &str = "vaughn1968_tricyclic_nogravity.toml";
-
-fn s(p: &Path) -> &str {
-    p.to_str().unwrap()
-}
 
 /// Asserts success and parses stdout as the one JSON object of `--json`.
 fn json(o: &Output) -> Value {

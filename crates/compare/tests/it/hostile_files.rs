@@ -5,6 +5,7 @@
 //! once into one folder. Each test failed on the code before these rules
 //! (issue 18) and names the rule it checks.
 
+use crate::common::s;
 use crate::common::{bin, case, refused, run, scratch, stderr, sweep};
 use std::path::{Path, PathBuf};
 use std::process::{Child, Output, Stdio};
@@ -36,10 +37,6 @@ fn run_bounded(args: &[&str]) -> Output {
         .spawn()
         .unwrap();
     finish_within(child, Duration::from_secs(20), &args.join(" "))
-}
-
-fn s(p: &Path) -> &str {
-    p.to_str().unwrap()
 }
 
 /// A FIFO at `path` (by `mkfifo`, which every Linux has).

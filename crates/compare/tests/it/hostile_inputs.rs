@@ -5,23 +5,7 @@
 //! grid or step budget that would allocate gigabytes.
 
 use crate::common::{case, run, scratch, stderr, stdout, sweep};
-use std::path::{Path, PathBuf};
-
-/// A bundled case with textual replacements (each must match once at least).
-fn variant(dir: &Path, file: &str, from: &str, edits: &[(&str, &str)]) -> PathBuf {
-    let mut text = std::fs::read_to_string(case(from)).unwrap();
-    for (a, b) in edits {
-        assert!(text.contains(a), "{from} has no {a:?}");
-        text = text.replacen(a, b, 1);
-    }
-    let path = dir.join(file);
-    std::fs::write(&path, text).unwrap();
-    path
-}
-
-fn s(p: &Path) -> &str {
-    p.to_str().unwrap()
-}
+use crate::common::{s, variant};
 
 /// No NaN or inf as a word, no run of more than 20 digits.
 fn assert_no_bad_numbers(text: &str, what: &str) {

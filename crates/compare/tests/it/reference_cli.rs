@@ -4,6 +4,7 @@
 //! irregular times, bad cells, and the 6-DOF's own history as the reference
 //! (which must give the built-in comparison's numbers).
 
+use crate::common::s;
 use crate::common::{case, refused, run, scratch, stderr, stdout};
 use serde_json::Value;
 use std::path::{Path, PathBuf};
@@ -12,10 +13,6 @@ use std::process::Output;
 const EPICYCLIC: &str = "vaughn1968_epicyclic.toml";
 /// Its case name, the directory `run` writes.
 const EPICYCLIC_NAME: &str = "vaughn1968-epicyclic";
-
-fn s(p: &Path) -> &str {
-    p.to_str().unwrap()
-}
 
 /// The report's Appendix A theory table (22 rows).
 fn appendix_a() -> PathBuf {

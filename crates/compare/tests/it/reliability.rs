@@ -6,6 +6,7 @@
 //! asked for them (panics, memory, hangs, undefined numbers, paths,
 //! messages), each small, read as one list.)
 
+use crate::common::{s, variant};
 use crate::common_fuzz::{
     Outcome, case, csv_cells, is_non_finite_token, long_digit_run, non_finite_csv, output_problems,
     process_problems, run_limited, scratch,
@@ -19,28 +20,12 @@ fn run(args: &[&str]) -> Outcome {
     run_limited(args, T, None)
 }
 
-/// A bundled case with textual replacements (each must match).
-fn variant(dir: &Path, file: &str, from: &str, edits: &[(&str, &str)]) -> PathBuf {
-    let mut text = std::fs::read_to_string(case(from)).unwrap();
-    for (a, b) in edits {
-        assert!(text.contains(a), "{from} has no {a:?}");
-        text = text.replacen(a, b, 1);
-    }
-    let path = dir.join(file);
-    std::fs::write(&path, text).unwrap();
-    path
-}
-
 /// A bundled case with `extra` appended.
 fn appended(dir: &Path, file: &str, from: &str, extra: &str) -> PathBuf {
     let text = std::fs::read_to_string(case(from)).unwrap() + "\n" + extra;
     let path = dir.join(file);
     std::fs::write(&path, text).unwrap();
     path
-}
-
-fn s(p: &Path) -> &str {
-    p.to_str().unwrap()
 }
 
 /// Asserts the run neither panicked, aborted nor hung.
