@@ -118,6 +118,19 @@ impl PathTurn {
     }
 }
 
+/// What the yaw of repose K0 comes from: the path turn by gravity and the
+/// forces, and the coefficients of (76) through N1 and N2.
+const REPOSE_INPUTS: [Quantity; 8] = [
+    Quantity::Gravity,
+    Quantity::MAlpha,
+    Quantity::MQa,
+    Quantity::MPb,
+    Quantity::P,
+    Quantity::Ix,
+    Quantity::I,
+    Quantity::Lift,
+];
+
 /// The start of the tricyclic part about the yaw of repose `k0`:
 /// xi(0) - K0 and xi'(0); an error when K0 is not finite (N2 + N1 L = 0: no
 /// static stiffness to hold a yaw of repose).
@@ -128,16 +141,7 @@ fn shifted_start(xi0: Complex64, xi0_dot: Complex64, k0: Complex64) -> Result<In
         return Err(crate::error::TricyclicError::Derived {
             derived: flight::check::Derived::new(
                 "the yaw of repose K0 = i (N1 G + G')/(N2 + N1 L + L')",
-                &[
-                    Quantity::Gravity,
-                    Quantity::MAlpha,
-                    Quantity::MQa,
-                    Quantity::MPb,
-                    Quantity::P,
-                    Quantity::Ix,
-                    Quantity::I,
-                    Quantity::Lift,
-                ],
+                &REPOSE_INPUTS,
             ),
             rule: "finite (a path turned by gravity needs a static stiffness N2 + N1 L != 0 to hold the body at a yaw of repose)",
             value: k0.norm(),
@@ -148,18 +152,7 @@ fn shifted_start(xi0: Complex64, xi0_dot: Complex64, k0: Complex64) -> Result<In
         return Err(crate::error::TricyclicError::Derived {
             derived: flight::check::Derived::new(
                 "the start about the yaw of repose xi(0) - K0",
-                &[
-                    Quantity::Alpha0,
-                    Quantity::Beta0,
-                    Quantity::Gravity,
-                    Quantity::MAlpha,
-                    Quantity::MQa,
-                    Quantity::MPb,
-                    Quantity::P,
-                    Quantity::Ix,
-                    Quantity::I,
-                    Quantity::Lift,
-                ],
+                &[&[Quantity::Alpha0, Quantity::Beta0][..], &REPOSE_INPUTS].concat(),
             ),
             rule: "finite",
             value: y0.norm(),
