@@ -5,12 +5,8 @@
 //! An [`AlphaTable`] holds angles from 0, strictly increasing, up to at most
 //! 90 deg, and Cm at each, with Cm(0) = 0 (a symmetric body has no moment at
 //! zero angle). Between the angles it interpolates by the monotone
-//! piecewise cubic Hermite interpolant of Fritsch and Carlson (PCHIP, as
-//! in SciPy's `PchipInterpolator`): the slopes at the nodes are the
-//! weighted harmonic means of the neighbouring secant slopes (0 where they
-//! differ in sign), so the curve is continuous with a continuous slope, and
-//! monotone wherever the data are, without the overshoot of a cubic spline.
-//! The end slopes use the three-point formula, clipped the same way.
+//! piecewise cubic Hermite interpolant of Fritsch and Carlson
+//! ([`crate::pchip`]: a continuous slope, monotone wherever the data are).
 //! Beyond the last angle Cm keeps its last value.
 //!
 //! Both models read it: the 6-DOF's static moment is Cm(alpha_t) q'S d,
@@ -18,6 +14,7 @@
 //! slope at 0, [`AlphaTable::slope_at_zero`]).
 
 use crate::fmt::Num;
+use crate::pchip::Pchip;
 use serde::{Deserialize, Serialize};
 use std::fmt;
 
@@ -99,12 +96,8 @@ pub struct AlphaTableError {
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
 #[serde(try_from = "AlphaTableData", into = "AlphaTableData")]
 pub struct AlphaTable {
-    /// The angles (rad).
-    alpha: Vec<f64>,
-    /// Cm at each.
-    cm: Vec<f64>,
-    /// dCm/dalpha at each (per rad).
-    slope: Vec<f64>,
+    /// Cm against the angle (rad).
+    curve: Pchip,
     /// The angles as given (deg), for serialization.
     alpha_deg: Vec<f64>,
 }
@@ -128,8 +121,8 @@ impl TryFrom<AlphaTableData> for AlphaTable {
 impl From<AlphaTable> for AlphaTableData {
     fn from(t: AlphaTable) -> Self {
         AlphaTableData {
+            cm: t.curve.values().to_vec(),
             alpha_deg: t.alpha_deg,
-            cm: t.cm,
         }
     }
 }
@@ -146,31 +139,6 @@ fn refuse<T>(
         rule,
         value,
     })
-}
-
-/// The PCHIP slope at an interior node from the secants on either side
-/// (widths h0, h1, slopes s0, s1): 0 where they differ in sign, their
-/// weighted harmonic mean otherwise.
-fn interior_slope(h0: f64, s0: f64, h1: f64, s1: f64) -> f64 {
-    if s0 * s1 <= 0.0 {
-        return 0.0;
-    }
-    let (w1, w2) = (2.0 * h1 + h0, h1 + 2.0 * h0);
-    (w1 + w2) / (w1 / s0 + w2 / s1)
-}
-
-/// The PCHIP end slope from the first two secants (widths h0, h1, slopes s0,
-/// s1): the three-point estimate, set to 0 when its sign is not s0's and
-/// limited to 3 s0 when the secants change sign.
-fn end_slope(h0: f64, s0: f64, h1: f64, s1: f64) -> f64 {
-    let d = ((2.0 * h0 + h1) * s0 - h0 * s1) / (h0 + h1);
-    if d * s0 <= 0.0 {
-        0.0
-    } else if s0 * s1 <= 0.0 && d.abs() > 3.0 * s0.abs() {
-        3.0 * s0
-    } else {
-        d
-    }
 }
 
 impl AlphaTable {
@@ -206,24 +174,8 @@ impl AlphaTable {
             return refuse(Cm, Some(0), AlphaRule::ZeroAtZero, cm[0]);
         }
         let alpha: Vec<f64> = alpha_deg.iter().map(|a| a.to_radians()).collect();
-        let n = alpha.len();
-        let h: Vec<f64> = alpha.windows(2).map(|w| w[1] - w[0]).collect();
-        let s: Vec<f64> = (0..n - 1).map(|k| (cm[k + 1] - cm[k]) / h[k]).collect();
-        let slope = if n == 2 {
-            vec![s[0], s[0]]
-        } else {
-            let mut d = vec![0.0; n];
-            d[0] = end_slope(h[0], s[0], h[1], s[1]);
-            d[n - 1] = end_slope(h[n - 2], s[n - 2], h[n - 3], s[n - 3]);
-            for k in 1..n - 1 {
-                d[k] = interior_slope(h[k - 1], s[k - 1], h[k], s[k]);
-            }
-            d
-        };
         Ok(Self {
-            alpha,
-            cm,
-            slope,
+            curve: Pchip::new(alpha, cm),
             alpha_deg,
         })
     }
@@ -235,17 +187,17 @@ impl AlphaTable {
 
     /// The Cm values.
     pub fn cm_values(&self) -> &[f64] {
-        &self.cm
+        self.curve.values()
     }
 
     /// The last angle (rad).
     pub fn alpha_max_rad(&self) -> f64 {
-        self.alpha[self.alpha.len() - 1]
+        self.curve.x_max()
     }
 
     /// dCm/dalpha at 0 (per rad): the slope the linear theories use.
     pub fn slope_at_zero(&self) -> f64 {
-        self.slope[0]
+        self.curve.slope(0)
     }
 
     /// Cm at total angle `alpha_rad` (>= 0; the last value beyond the
@@ -253,35 +205,10 @@ impl AlphaTable {
     /// table). Does not allocate.
     #[inline]
     pub fn cm(&self, alpha_rad: f64) -> f64 {
-        let n = self.alpha.len();
-        if alpha_rad.is_nan() {
-            return f64::NAN;
-        }
-        if alpha_rad >= self.alpha[n - 1] {
-            return self.cm[n - 1];
-        }
         if alpha_rad <= 0.0 {
             return 0.0;
         }
-        // The interval [alpha_k, alpha_{k+1}] holding alpha_rad: here
-        // alpha_0 = 0 < alpha_rad < alpha_{n-1}, so the first angle above it
-        // is one of 1..n-1 (the clamp only keeps an index in range should
-        // that ever not hold).
-        let k = self
-            .alpha
-            .partition_point(|&a| a <= alpha_rad)
-            .clamp(1, n - 1)
-            - 1;
-        let h = self.alpha[k + 1] - self.alpha[k];
-        let t = (alpha_rad - self.alpha[k]) / h;
-        let (y0, y1) = (self.cm[k], self.cm[k + 1]);
-        let (d0, d1) = (self.slope[k] * h, self.slope[k + 1] * h);
-        let t2 = t * t;
-        let t3 = t2 * t;
-        (2.0 * t3 - 3.0 * t2 + 1.0) * y0
-            + (t3 - 2.0 * t2 + t) * d0
-            + (-2.0 * t3 + 3.0 * t2) * y1
-            + (t3 - t2) * d1
+        self.curve.value(alpha_rad)
     }
 
     /// Cm(alpha) / alpha (per rad), the slope of the secant from 0: the
@@ -294,13 +221,14 @@ impl AlphaTable {
         // and free of the 0/0 at alpha = 0. With y0 = 0,
         // Cm = h t [d0 + (3 y1 - 2 d0 - d1) t + (d0 + d1 - 2 y1) t^2] / h
         // (d0, d1 the slopes times h).
-        let h = self.alpha[1];
+        let c = &self.curve;
+        let h = c.x(1);
         if alpha_rad.is_nan() {
             return f64::NAN;
         }
         if alpha_rad < h {
             let t = alpha_rad.max(0.0) / h;
-            let (y1, d0, d1) = (self.cm[1], self.slope[0] * h, self.slope[1] * h);
+            let (y1, d0, d1) = (c.y(1), c.slope(0) * h, c.slope(1) * h);
             return (d0 + (3.0 * y1 - 2.0 * d0 - d1) * t + (d0 + d1 - 2.0 * y1) * t * t) / h;
         }
         self.cm(alpha_rad) / alpha_rad

@@ -7,6 +7,7 @@
 //! | [`air`] | where q', V and the Mach number of a flight state come from |
 //! | [`atmosphere`] | ISA 1976 density and speed of sound from -1 km to 20 km |
 //! | [`mach`] | coefficients tabulated against the Mach number |
+//! | [`pchip`] | the monotone cubic interpolant the angle tables read by |
 //! | [`alpha`] | the static moment coefficient tabulated against the total angle (PCHIP) |
 //! | [`grid`] | the validated uniform time grid t0 + k dt |
 //! | [`fmt`](mod@fmt) | numbers in error messages |
@@ -18,6 +19,7 @@ pub mod check;
 pub mod fmt;
 pub mod grid;
 pub mod mach;
+pub mod pchip;
 pub mod units;
 
 pub use air::DynamicPressure;
