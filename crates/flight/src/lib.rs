@@ -9,6 +9,7 @@
 //! | [`mach`] | coefficients tabulated against the Mach number |
 //! | [`pchip`] | the monotone cubic interpolant the angle tables read by |
 //! | [`alpha`] | the static moment coefficient tabulated against the total angle (PCHIP) |
+//! | [`deck`] | coefficients tabulated against Mach number and total angle (an aerodynamic deck) |
 //! | [`grid`] | the validated uniform time grid t0 + k dt |
 //! | [`fmt`](mod@fmt) | numbers in error messages |
 
@@ -16,6 +17,7 @@ pub mod air;
 pub mod alpha;
 pub mod atmosphere;
 pub mod check;
+pub mod deck;
 pub mod fmt;
 pub mod grid;
 pub mod mach;
@@ -25,6 +27,7 @@ pub mod units;
 pub use air::DynamicPressure;
 pub use alpha::{AlphaColumn, AlphaRule, AlphaTable, AlphaTableError};
 pub use atmosphere::AtmosphereError;
+pub use deck::{Deck, DeckColumn, DeckError, DeckRule};
 pub use fmt::{Num, NumC};
 pub use grid::{GridError, GridQuantity, MAX_POINTS, TimeGrid};
 pub use mach::{Coefficient, MachColumn, MachRule, MachTable, MachTableError};

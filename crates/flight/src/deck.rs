@@ -1,0 +1,523 @@
+//! An aerodynamic deck: coefficients tabulated against the Mach number and
+//! the total angle of attack alpha_t, as wind tunnels, ranges, CFD and
+//! semi-empirical codes give them.
+//!
+//! A [`Deck`] holds a grid of Mach numbers (strictly increasing, at least
+//! one) and of angles (from 0, strictly increasing, at most 90 deg, at least
+//! two), and for each coefficient it tabulates ([`DeckColumn`]) one row per
+//! Mach number of one value per angle. `cm`, `cn` and `cm_magnus` are the
+//! static moment, normal force and Magnus moment themselves (not their
+//! slopes), so each must be 0 at alpha_t = 0, where a symmetric body has
+//! none.
+//!
+//! A coefficient at (M, alpha_t) is read in two steps:
+//! on each of the two Mach rows around M, the monotone cubic of
+//! [`crate::pchip`] in alpha_t (as the alpha table reads Cm), then linearly
+//! in M between the two rows. Beyond the last angle, and below the first or
+//! beyond the last Mach number, the end values hold. Reading allocates
+//! nothing.
+
+use crate::fmt::Num;
+use crate::pchip::Pchip;
+use std::fmt;
+
+/// A coefficient a deck may tabulate.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, PartialOrd, Ord, Hash)]
+pub enum DeckColumn {
+    /// `cm`: the static moment coefficient Cm(M, alpha_t) (0 at 0).
+    Cm,
+    /// `cn`: the normal force coefficient CN(M, alpha_t) (0 at 0).
+    Cn,
+    /// `cm_q_plus_alphadot`: the damping Cm_q + Cm_alphadot.
+    CmQPlusAlphadot,
+    /// `cm_magnus`: the Magnus moment per unit p d/2V (0 at 0).
+    CmMagnus,
+    /// `c_axial`: the axial force coefficient C_A.
+    CAxial,
+    /// `cl_p`: the roll damping Cl_p.
+    ClP,
+    /// `cl_delta`: the roll moment of fin cant per rad.
+    ClDelta,
+    /// `cm_delta`: the trim moment per rad of delta.
+    CmDelta,
+}
+
+impl DeckColumn {
+    /// Every column, in the order of case files and CSV decks.
+    pub const ALL: [DeckColumn; 8] = [
+        DeckColumn::Cm,
+        DeckColumn::Cn,
+        DeckColumn::CmQPlusAlphadot,
+        DeckColumn::CmMagnus,
+        DeckColumn::CAxial,
+        DeckColumn::ClP,
+        DeckColumn::ClDelta,
+        DeckColumn::CmDelta,
+    ];
+
+    /// The name in case files and CSV decks.
+    pub fn name(self) -> &'static str {
+        match self {
+            DeckColumn::Cm => "cm",
+            DeckColumn::Cn => "cn",
+            DeckColumn::CmQPlusAlphadot => "cm_q_plus_alphadot",
+            DeckColumn::CmMagnus => "cm_magnus",
+            DeckColumn::CAxial => "c_axial",
+            DeckColumn::ClP => "cl_p",
+            DeckColumn::ClDelta => "cl_delta",
+            DeckColumn::CmDelta => "cm_delta",
+        }
+    }
+
+    /// The column of that name.
+    pub fn from_name(name: &str) -> Option<Self> {
+        Self::ALL.into_iter().find(|c| c.name() == name)
+    }
+
+    /// Whether the column is a force or moment itself, 0 at alpha_t = 0
+    /// (`cm`, `cn`, `cm_magnus`), rather than a coefficient of a rate.
+    pub fn zero_at_zero(self) -> bool {
+        matches!(self, DeckColumn::Cm | DeckColumn::Cn | DeckColumn::CmMagnus)
+    }
+
+    fn index(self) -> usize {
+        self as usize
+    }
+}
+
+/// A rule a deck breaks.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum DeckRule {
+    /// At least one Mach number.
+    MinMach,
+    /// At least two angles.
+    MinAngles,
+    /// The first angle is 0.
+    StartsAtZero,
+    /// Strictly increasing.
+    Increasing,
+    /// No angle above 90 deg.
+    AtMost90,
+    /// A Mach number > 0.
+    PositiveMach,
+    /// Finite.
+    Finite,
+    /// One row per Mach number.
+    Rows,
+    /// One value per angle.
+    RowLength,
+    /// 0 at alpha_t = 0.
+    ZeroAtZero,
+    /// A column given once.
+    Once,
+}
+
+impl DeckRule {
+    /// The rule, phrased to follow "must be".
+    pub fn phrase(self) -> &'static str {
+        match self {
+            DeckRule::MinMach => "at least 1 Mach number long",
+            DeckRule::MinAngles => "at least 2 angles long",
+            DeckRule::StartsAtZero => "0 at its first entry (the deck starts at alpha_t = 0)",
+            DeckRule::Increasing => "greater than the entry before it (strictly increasing)",
+            DeckRule::AtMost90 => "at most 90 deg",
+            DeckRule::PositiveMach => "> 0",
+            DeckRule::Finite => "finite",
+            DeckRule::Rows => "one row per Mach number",
+            DeckRule::RowLength => "one value per angle of alpha_deg",
+            DeckRule::ZeroAtZero => {
+                "0 at alpha_t = 0 (a symmetric body has no force or moment there)"
+            }
+            DeckRule::Once => "given once",
+        }
+    }
+}
+
+impl fmt::Display for DeckRule {
+    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        f.write_str(self.phrase())
+    }
+}
+
+/// Why a deck is refused: the list (`mach`, `alpha_deg` or a coefficient's
+/// name), the row and entry (from 0, where they apply), the rule and the
+/// offending value (the length for a length rule).
+#[derive(Debug, Clone, PartialEq, thiserror::Error)]
+#[error(
+    "{list}{}{} must be {rule}, got {}",
+    row.map_or(String::new(), |r| format!("[{r}]")),
+    index.map_or(String::new(), |i| format!("[{i}]")),
+    Num(*value)
+)]
+pub struct DeckError {
+    /// The list: `mach`, `alpha_deg` or a column's name.
+    pub list: &'static str,
+    /// The row (the Mach number's index) of a column.
+    pub row: Option<usize>,
+    /// The entry.
+    pub index: Option<usize>,
+    /// The rule.
+    pub rule: DeckRule,
+    /// The value.
+    pub value: f64,
+}
+
+fn refuse<T>(
+    list: &'static str,
+    row: Option<usize>,
+    index: Option<usize>,
+    rule: DeckRule,
+    value: f64,
+) -> Result<T, DeckError> {
+    Err(DeckError {
+        list,
+        row,
+        index,
+        rule,
+        value,
+    })
+}
+
+/// Coefficients against Mach number and total angle: always valid (module
+/// docs).
+#[derive(Debug, Clone, PartialEq)]
+pub struct Deck {
+    mach: Vec<f64>,
+    alpha_deg: Vec<f64>,
+    /// Per column (in [`DeckColumn::ALL`] order), one curve in alpha_t (rad)
+    /// per Mach number.
+    columns: [Option<Vec<Pchip>>; 8],
+}
+
+/// Checks a list of increasing values: finite, strictly increasing.
+fn increasing(list: &'static str, v: &[f64]) -> Result<(), DeckError> {
+    for (k, &x) in v.iter().enumerate() {
+        if !x.is_finite() {
+            return refuse(list, None, Some(k), DeckRule::Finite, x);
+        }
+        if k > 0 && x <= v[k - 1] {
+            return refuse(list, None, Some(k), DeckRule::Increasing, x);
+        }
+    }
+    Ok(())
+}
+
+impl Deck {
+    /// Checks and builds a deck from its Mach numbers, its angles (deg) and
+    /// its columns, each one row per Mach number of one value per angle.
+    pub fn new(
+        mach: Vec<f64>,
+        alpha_deg: Vec<f64>,
+        given: Vec<(DeckColumn, Vec<Vec<f64>>)>,
+    ) -> Result<Self, DeckError> {
+        increasing("mach", &mach)?;
+        if mach.is_empty() {
+            return refuse("mach", None, None, DeckRule::MinMach, 0.0);
+        }
+        if mach[0] <= 0.0 {
+            return refuse("mach", None, Some(0), DeckRule::PositiveMach, mach[0]);
+        }
+        increasing("alpha_deg", &alpha_deg)?;
+        if alpha_deg.len() < 2 {
+            let n = alpha_deg.len() as f64;
+            return refuse("alpha_deg", None, None, DeckRule::MinAngles, n);
+        }
+        if alpha_deg[0] != 0.0 {
+            let a = alpha_deg[0];
+            return refuse("alpha_deg", None, Some(0), DeckRule::StartsAtZero, a);
+        }
+        if let Some(k) = alpha_deg.iter().position(|&a| a > 90.0) {
+            return refuse("alpha_deg", None, Some(k), DeckRule::AtMost90, alpha_deg[k]);
+        }
+        let alpha: Vec<f64> = alpha_deg.iter().map(|a| a.to_radians()).collect();
+        let mut columns: [Option<Vec<Pchip>>; 8] = Default::default();
+        for (column, rows) in given {
+            let name = column.name();
+            if columns[column.index()].is_some() {
+                return refuse(name, None, None, DeckRule::Once, 2.0);
+            }
+            if rows.len() != mach.len() {
+                return refuse(name, None, None, DeckRule::Rows, rows.len() as f64);
+            }
+            let mut curves = Vec::with_capacity(rows.len());
+            for (r, row) in rows.into_iter().enumerate() {
+                if row.len() != alpha.len() {
+                    return refuse(name, Some(r), None, DeckRule::RowLength, row.len() as f64);
+                }
+                if let Some(k) = row.iter().position(|v| !v.is_finite()) {
+                    return refuse(name, Some(r), Some(k), DeckRule::Finite, row[k]);
+                }
+                if column.zero_at_zero() && row[0] != 0.0 {
+                    return refuse(name, Some(r), Some(0), DeckRule::ZeroAtZero, row[0]);
+                }
+                curves.push(Pchip::new(alpha.clone(), row));
+            }
+            columns[column.index()] = Some(curves);
+        }
+        Ok(Self {
+            mach,
+            alpha_deg,
+            columns,
+        })
+    }
+
+    /// The Mach numbers.
+    pub fn mach(&self) -> &[f64] {
+        &self.mach
+    }
+
+    /// The angles (deg).
+    pub fn alpha_deg(&self) -> &[f64] {
+        &self.alpha_deg
+    }
+
+    /// Whether the deck tabulates `column`.
+    pub fn has(&self, column: DeckColumn) -> bool {
+        self.columns[column.index()].is_some()
+    }
+
+    /// The columns the deck tabulates, in [`DeckColumn::ALL`] order.
+    pub fn columns(&self) -> impl Iterator<Item = DeckColumn> + '_ {
+        DeckColumn::ALL.into_iter().filter(|c| self.has(*c))
+    }
+
+    /// The two Mach rows around `mach` and the weight of the second: the end
+    /// row alone beyond the grid (weight 0), NaN weight for a NaN Mach
+    /// number.
+    #[inline]
+    fn rows_around(&self, mach: f64) -> (usize, usize, f64) {
+        let n = self.mach.len();
+        if mach.is_nan() {
+            return (0, 0, f64::NAN);
+        }
+        if n == 1 || mach <= self.mach[0] {
+            return (0, 0, 0.0);
+        }
+        if mach >= self.mach[n - 1] {
+            return (n - 1, n - 1, 0.0);
+        }
+        // mach[0] < mach < mach[n-1]: the first Mach number above it is
+        // one of 1..n-1 (the clamp keeps the index in range regardless).
+        let k = self.mach.partition_point(|&m| m <= mach).clamp(1, n - 1) - 1;
+        let w = (mach - self.mach[k]) / (self.mach[k + 1] - self.mach[k]);
+        (k, k + 1, w)
+    }
+
+    /// `column` at Mach number `mach` and total angle `alpha_rad` (module
+    /// docs), or `None` when the deck does not tabulate it. NaN for a NaN
+    /// argument. Does not allocate.
+    #[inline]
+    pub fn value(&self, column: DeckColumn, mach: f64, alpha_rad: f64) -> Option<f64> {
+        let curves = self.columns[column.index()].as_ref()?;
+        let (a, b, w) = self.rows_around(mach);
+        let va = curves[a].value(alpha_rad);
+        if a == b {
+            return Some(if w.is_nan() { f64::NAN } else { va });
+        }
+        let vb = curves[b].value(alpha_rad);
+        Some((1.0 - w) * va + w * vb)
+    }
+
+    /// d`column`/d alpha_t at alpha_t = 0 (per rad) at Mach number `mach`,
+    /// blended between the Mach rows as the values are: the slope the
+    /// linear theories take.
+    pub fn slope_at_zero(&self, column: DeckColumn, mach: f64) -> Option<f64> {
+        let curves = self.columns[column.index()].as_ref()?;
+        let (a, b, w) = self.rows_around(mach);
+        let (sa, sb) = (curves[a].slope(0), curves[b].slope(0));
+        Some(if a == b {
+            if w.is_nan() { f64::NAN } else { sa }
+        } else {
+            (1.0 - w) * sa + w * sb
+        })
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::AlphaTable;
+
+    const MACH: [f64; 3] = [2.0, 2.5, 3.0];
+    const ALPHA: [f64; 5] = [0.0, 2.5, 5.0, 10.0, 20.0];
+
+    /// Rows of `slope(M) * alpha_t` (rad).
+    fn linear_rows(slope: impl Fn(f64) -> f64) -> Vec<Vec<f64>> {
+        MACH.iter()
+            .map(|&m| ALPHA.iter().map(|a| slope(m) * a.to_radians()).collect())
+            .collect()
+    }
+
+    #[test]
+    fn a_deck_linear_in_alpha_reads_its_slopes_blended_in_mach() {
+        let slope = |m: f64| -26.0 - 4.0 * (m - 2.0);
+        let deck = Deck::new(
+            MACH.to_vec(),
+            ALPHA.to_vec(),
+            vec![(DeckColumn::Cm, linear_rows(slope))],
+        )
+        .unwrap();
+        for m in [1.5_f64, 2.0, 2.2, 2.5, 2.9, 3.0, 3.5] {
+            let m_in = m.clamp(2.0, 3.0);
+            for k in 0..=40 {
+                let a = (20.0 * k as f64 / 40.0).to_radians();
+                let v = deck.value(DeckColumn::Cm, m, a).unwrap();
+                assert!((v - slope(m_in) * a).abs() < 1e-12, "M {m} alpha {a}: {v}");
+            }
+            let s = deck.slope_at_zero(DeckColumn::Cm, m).unwrap();
+            assert!((s - slope(m_in)).abs() < 1e-12, "M {m}: {s}");
+        }
+        assert_eq!(deck.value(DeckColumn::Cn, 2.2, 0.1), None);
+        assert!(deck.has(DeckColumn::Cm) && !deck.has(DeckColumn::CAxial));
+    }
+
+    #[test]
+    fn one_mach_row_reads_as_the_alpha_table_of_that_row() {
+        let cm = vec![0.0, -1.3, -2.68, -5.77, -14.73];
+        let table = AlphaTable::new(ALPHA.to_vec(), cm.clone()).unwrap();
+        let deck = Deck::new(vec![2.0], ALPHA.to_vec(), vec![(DeckColumn::Cm, vec![cm])]).unwrap();
+        for k in 0..=300 {
+            let a = (30.0 * k as f64 / 300.0).to_radians();
+            for m in [1.0, 2.0, 7.0] {
+                assert_eq!(deck.value(DeckColumn::Cm, m, a), Some(table.cm(a)), "{a}");
+            }
+        }
+        assert_eq!(
+            deck.slope_at_zero(DeckColumn::Cm, 2.0),
+            Some(table.slope_at_zero())
+        );
+    }
+
+    #[test]
+    fn beyond_the_grid_the_end_values_hold_and_nan_reads_nan() {
+        let rows = vec![
+            vec![0.5, 0.6, 0.7, 0.8, 0.9],
+            vec![0.4, 0.5, 0.6, 0.7, 0.8],
+            vec![0.3, 0.4, 0.5, 0.6, 0.7],
+        ];
+        let deck = Deck::new(
+            MACH.to_vec(),
+            ALPHA.to_vec(),
+            vec![(DeckColumn::CAxial, rows)],
+        )
+        .unwrap();
+        let c = |m: f64, a_deg: f64| {
+            deck.value(DeckColumn::CAxial, m, a_deg.to_radians())
+                .unwrap()
+        };
+        assert_eq!(c(1.0, 0.0), 0.5);
+        assert_eq!(c(9.0, 45.0), 0.7);
+        assert_eq!(c(2.0, 30.0), 0.9);
+        assert!((c(2.25, 0.0) - 0.45).abs() < 1e-15);
+        assert!(
+            deck.value(DeckColumn::CAxial, f64::NAN, 0.1)
+                .unwrap()
+                .is_nan()
+        );
+        assert!(
+            deck.value(DeckColumn::CAxial, 2.2, f64::NAN)
+                .unwrap()
+                .is_nan()
+        );
+        assert!(
+            deck.slope_at_zero(DeckColumn::CAxial, f64::NAN)
+                .unwrap()
+                .is_nan()
+        );
+        assert_eq!(c(f64::INFINITY, 5.0), 0.5);
+    }
+
+    #[test]
+    fn every_bad_deck_is_one_error_naming_the_list_the_row_the_entry_and_the_rule() {
+        let good = || linear_rows(|_| -30.0);
+        let row = |v: Vec<f64>| {
+            let mut r = good();
+            r[1] = v;
+            r
+        };
+        type Columns = Vec<(DeckColumn, Vec<Vec<f64>>)>;
+        let cases: Vec<(Vec<f64>, Vec<f64>, Columns, &str)> = vec![
+            (
+                vec![],
+                ALPHA.to_vec(),
+                vec![],
+                "mach must be at least 1 Mach number long",
+            ),
+            (
+                vec![2.0, 2.0],
+                ALPHA.to_vec(),
+                vec![],
+                "mach[1] must be greater",
+            ),
+            (
+                vec![0.0],
+                ALPHA.to_vec(),
+                vec![],
+                "mach[0] must be > 0, got 0",
+            ),
+            (
+                MACH.to_vec(),
+                vec![1.0, 2.0],
+                vec![],
+                "alpha_deg[0] must be 0 at its first entry",
+            ),
+            (
+                MACH.to_vec(),
+                vec![0.0, 95.0],
+                vec![],
+                "alpha_deg[1] must be at most 90 deg",
+            ),
+            (
+                MACH.to_vec(),
+                vec![0.0],
+                vec![],
+                "alpha_deg must be at least 2 angles long",
+            ),
+            (
+                MACH.to_vec(),
+                ALPHA.to_vec(),
+                vec![(DeckColumn::Cm, good()[..2].to_vec())],
+                "cm must be one row per Mach number, got 2",
+            ),
+            (
+                MACH.to_vec(),
+                ALPHA.to_vec(),
+                vec![(DeckColumn::Cn, row(vec![0.0, 1.0]))],
+                "cn[1] must be one value per angle of alpha_deg, got 2",
+            ),
+            (
+                MACH.to_vec(),
+                ALPHA.to_vec(),
+                vec![(
+                    DeckColumn::CmMagnus,
+                    row(vec![0.0, 1.0, f64::NAN, 2.0, 3.0]),
+                )],
+                "cm_magnus[1][2] must be finite, got not a number",
+            ),
+            (
+                MACH.to_vec(),
+                ALPHA.to_vec(),
+                vec![(DeckColumn::Cm, row(vec![0.1, 1.0, 1.5, 2.0, 3.0]))],
+                "cm[1][0] must be 0 at alpha_t = 0",
+            ),
+            (
+                MACH.to_vec(),
+                ALPHA.to_vec(),
+                vec![(DeckColumn::Cm, good()), (DeckColumn::Cm, good())],
+                "cm must be given once",
+            ),
+        ];
+        for (mach, alpha, columns, want) in cases {
+            let e = Deck::new(mach, alpha, columns).unwrap_err().to_string();
+            assert!(e.starts_with(want), "{e}");
+        }
+        // A coefficient of a rate may be non-zero at 0.
+        let damping = vec![vec![-1400.0; 5]; 3];
+        Deck::new(
+            MACH.to_vec(),
+            ALPHA.to_vec(),
+            vec![(DeckColumn::CmQPlusAlphadot, damping)],
+        )
+        .unwrap();
+    }
+}
