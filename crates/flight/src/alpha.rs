@@ -216,22 +216,7 @@ impl AlphaTable {
     /// 0, at alpha = 0.
     #[inline]
     pub fn cm_over_alpha(&self, alpha_rad: f64) -> f64 {
-        // Within the first interval Cm(alpha)/alpha is the Hermite cubic
-        // divided by alpha, which with Cm(0) = 0 is a quadratic in t: exact,
-        // and free of the 0/0 at alpha = 0. With y0 = 0,
-        // Cm = h t [d0 + (3 y1 - 2 d0 - d1) t + (d0 + d1 - 2 y1) t^2] / h
-        // (d0, d1 the slopes times h).
-        let c = &self.curve;
-        let h = c.x(1);
-        if alpha_rad.is_nan() {
-            return f64::NAN;
-        }
-        if alpha_rad < h {
-            let t = alpha_rad.max(0.0) / h;
-            let (y1, d0, d1) = (c.y(1), c.slope(0) * h, c.slope(1) * h);
-            return (d0 + (3.0 * y1 - 2.0 * d0 - d1) * t + (d0 + d1 - 2.0 * y1) * t * t) / h;
-        }
-        self.cm(alpha_rad) / alpha_rad
+        self.curve.over_x(alpha_rad)
     }
 }
 

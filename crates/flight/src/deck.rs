@@ -19,6 +19,7 @@
 
 use crate::fmt::Num;
 use crate::pchip::Pchip;
+use serde::{Deserialize, Serialize};
 use std::fmt;
 
 /// A coefficient a deck may tabulate.
@@ -178,9 +179,86 @@ fn refuse<T>(
     })
 }
 
+/// A deck as a case file writes it (`[aero.deck]`): the grid and any of
+/// the columns, each one row per Mach number of one value per angle.
+#[derive(Debug, Clone, PartialEq, Default, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct DeckData {
+    /// The Mach numbers.
+    pub mach: Vec<f64>,
+    /// The angles (deg).
+    pub alpha_deg: Vec<f64>,
+    /// Cm rows.
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub cm: Option<Vec<Vec<f64>>>,
+    /// CN rows.
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub cn: Option<Vec<Vec<f64>>>,
+    /// Cm_q + Cm_alphadot rows.
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub cm_q_plus_alphadot: Option<Vec<Vec<f64>>>,
+    /// Magnus moment rows.
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub cm_magnus: Option<Vec<Vec<f64>>>,
+    /// C_A rows.
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub c_axial: Option<Vec<Vec<f64>>>,
+    /// Cl_p rows.
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub cl_p: Option<Vec<Vec<f64>>>,
+    /// Cl_delta rows.
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub cl_delta: Option<Vec<Vec<f64>>>,
+    /// Cm_delta rows.
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub cm_delta: Option<Vec<Vec<f64>>>,
+}
+
+impl DeckData {
+    /// The rows given for `column`.
+    fn rows_mut(&mut self, column: DeckColumn) -> &mut Option<Vec<Vec<f64>>> {
+        match column {
+            DeckColumn::Cm => &mut self.cm,
+            DeckColumn::Cn => &mut self.cn,
+            DeckColumn::CmQPlusAlphadot => &mut self.cm_q_plus_alphadot,
+            DeckColumn::CmMagnus => &mut self.cm_magnus,
+            DeckColumn::CAxial => &mut self.c_axial,
+            DeckColumn::ClP => &mut self.cl_p,
+            DeckColumn::ClDelta => &mut self.cl_delta,
+            DeckColumn::CmDelta => &mut self.cm_delta,
+        }
+    }
+}
+
+impl TryFrom<DeckData> for Deck {
+    type Error = DeckError;
+    fn try_from(mut d: DeckData) -> Result<Self, DeckError> {
+        let given = DeckColumn::ALL
+            .into_iter()
+            .filter_map(|c| d.rows_mut(c).take().map(|rows| (c, rows)))
+            .collect();
+        Deck::new(d.mach, d.alpha_deg, given)
+    }
+}
+
+impl From<Deck> for DeckData {
+    fn from(deck: Deck) -> Self {
+        let mut d = DeckData {
+            mach: deck.mach,
+            alpha_deg: deck.alpha_deg,
+            ..DeckData::default()
+        };
+        for (c, curves) in DeckColumn::ALL.into_iter().zip(deck.columns) {
+            *d.rows_mut(c) = curves.map(|rows| rows.iter().map(|p| p.values().to_vec()).collect());
+        }
+        d
+    }
+}
+
 /// Coefficients against Mach number and total angle: always valid (module
 /// docs).
-#[derive(Debug, Clone, PartialEq)]
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+#[serde(try_from = "DeckData", into = "DeckData")]
 pub struct Deck {
     mach: Vec<f64>,
     alpha_deg: Vec<f64>,
@@ -318,6 +396,21 @@ impl Deck {
         Some((1.0 - w) * va + w * vb)
     }
 
+    /// `column`(M, alpha_t)/alpha_t (per rad) for a column that is 0 at 0
+    /// ([`DeckColumn::zero_at_zero`]): the effective slope at that angle,
+    /// finite at 0 (where it is the slope there), blended between the Mach
+    /// rows as the values are. Does not allocate.
+    #[inline]
+    pub fn value_over_alpha(&self, column: DeckColumn, mach: f64, alpha_rad: f64) -> Option<f64> {
+        let curves = self.columns[column.index()].as_ref()?;
+        let (a, b, w) = self.rows_around(mach);
+        let va = curves[a].over_x(alpha_rad);
+        if a == b {
+            return Some(if w.is_nan() { f64::NAN } else { va });
+        }
+        Some((1.0 - w) * va + w * curves[b].over_x(alpha_rad))
+    }
+
     /// d`column`/d alpha_t at alpha_t = 0 (per rad) at Mach number `mach`,
     /// blended between the Mach rows as the values are: the slope the
     /// linear theories take.
@@ -372,6 +465,46 @@ mod tests {
     }
 
     #[test]
+    fn the_ratio_to_alpha_is_the_slope_of_a_linear_deck_and_finite_at_zero() {
+        let slope = |m: f64| -26.0 - 4.0 * (m - 2.0);
+        let deck = Deck::new(
+            MACH.to_vec(),
+            ALPHA.to_vec(),
+            vec![(DeckColumn::Cn, linear_rows(slope))],
+        )
+        .unwrap();
+        for m in [2.0_f64, 2.3, 3.0] {
+            for a_deg in [0.0, 1e-9, 1.0, 7.5, 19.0, 25.0] {
+                let a = f64::to_radians(a_deg);
+                let r = deck.value_over_alpha(DeckColumn::Cn, m, a).unwrap();
+                let want = if a_deg > 20.0 {
+                    slope(m) * 20f64.to_radians() / a
+                } else {
+                    slope(m)
+                };
+                assert!((r - want).abs() < 1e-12, "M {m}, {a_deg} deg: {r}");
+            }
+        }
+    }
+
+    #[test]
+    fn a_deck_round_trips_through_its_case_file_form() {
+        let text = "mach = [2.0, 3.0]\nalpha_deg = [0.0, 10.0, 20.0]\n\
+                    cm = [[0.0, -5.0, -11.0], [0.0, -6.0, -13.0]]\n\
+                    c_axial = [[0.5, 0.55, 0.6], [0.45, 0.5, 0.55]]\n";
+        let data: DeckData = toml::from_str(text).unwrap();
+        let deck = Deck::try_from(data.clone()).unwrap();
+        assert!(deck.has(DeckColumn::Cm) && deck.has(DeckColumn::CAxial));
+        assert!(!deck.has(DeckColumn::Cn));
+        assert_eq!(DeckData::from(deck), data);
+        let e = toml::from_str::<DeckData>(
+            "mach = [2.0]\nalpha_deg = [0.0, 1.0]\ncm_alfa = [[0.0, 1.0]]\n",
+        )
+        .unwrap_err();
+        assert!(e.to_string().contains("unknown field `cm_alfa`"), "{e}");
+    }
+
+    #[test]
     fn one_mach_row_reads_as_the_alpha_table_of_that_row() {
         let cm = vec![0.0, -1.3, -2.68, -5.77, -14.73];
         let table = AlphaTable::new(ALPHA.to_vec(), cm.clone()).unwrap();
@@ -380,6 +513,11 @@ mod tests {
             let a = (30.0 * k as f64 / 300.0).to_radians();
             for m in [1.0, 2.0, 7.0] {
                 assert_eq!(deck.value(DeckColumn::Cm, m, a), Some(table.cm(a)), "{a}");
+                assert_eq!(
+                    deck.value_over_alpha(DeckColumn::Cm, m, a),
+                    Some(table.cm_over_alpha(a)),
+                    "{a}"
+                );
             }
         }
         assert_eq!(

@@ -126,6 +126,30 @@ impl Pchip {
     }
 }
 
+impl Pchip {
+    /// value(x)/x for a curve through (0, 0), for x >= 0 (the slope of the
+    /// secant from 0: a force or moment's effective slope at that angle);
+    /// its limit, the slope at 0, at x = 0. NaN at NaN.
+    #[inline]
+    pub fn over_x(&self, x: f64) -> f64 {
+        // Within the first interval value(x)/x is the Hermite cubic divided
+        // by x, which with y0 = 0 (and x0 = 0) is a quadratic in t: exact,
+        // and free of the 0/0 at x = 0. With y0 = 0,
+        // y = h t [d0 + (3 y1 - 2 d0 - d1) t + (d0 + d1 - 2 y1) t^2] / h
+        // (d0, d1 the slopes times h).
+        let h = self.x[1];
+        if x.is_nan() {
+            return f64::NAN;
+        }
+        if x < h {
+            let t = x.max(0.0) / h;
+            let (y1, d0, d1) = (self.y[1], self.d[0] * h, self.d[1] * h);
+            return (d0 + (3.0 * y1 - 2.0 * d0 - d1) * t + (d0 + d1 - 2.0 * y1) * t * t) / h;
+        }
+        self.value(x) / x
+    }
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;

@@ -26,6 +26,16 @@
 //! scalar (which must then be 0); docs/model.md §11.1 says which Mach number
 //! each dynamic-pressure mode uses.
 //!
+//! With a [`Deck`] ([`Aerodynamics::deck`]), each coefficient it tabulates
+//! is read at the current Mach number and alpha_t ([`flight::deck`]) in
+//! place of its scalar or Mach-table column: `cm` is the static moment
+//! coefficient itself, Cm(M, alpha_t) q'S d along (w, -v)/sqrt(v^2 + w^2)
+//! (as the alpha table's), `cn` the normal force CN(M, alpha_t) q'S along
+//! -(0, v, w)/sqrt(v^2 + w^2), `cm_magnus` the Magnus moment
+//! cm_magnus(M, alpha_t) (p d/2V) q'S d along (v, w)/sqrt(v^2 + w^2), and
+//! the others the coefficient at (M, alpha_t); the angle law does not
+//! apply to the tabulated terms.
+//!
 //! In the small-angle limit (w, -v)/V_s = (alpha, -beta) and these are the
 //! theory's moments -i M_alpha xi + M_qa mu + M_pb p xi + M_delta delta
 //! e^{i phi_delta} (docs/model.md §3), term for term.
@@ -35,8 +45,8 @@
 //! alpha_t (closest to the theory); `sine`, f = 1, makes it proportional to
 //! sin(alpha_t), the usual vector form.
 
-use flight::AlphaTable;
 use flight::mach::{Coefficient, MachTable};
+use flight::{AlphaTable, Deck, DeckColumn};
 use nalgebra::Vector3;
 use serde::{Deserialize, Serialize};
 
@@ -104,6 +114,27 @@ pub struct Aerodynamics {
     /// cm_alpha and cm_alpha3 (module docs).
     #[serde(default)]
     pub alpha_table: Option<AlphaTable>,
+    /// Coefficients against Mach number and total angle, in place of the
+    /// scalars and Mach-table columns of the coefficients it tabulates
+    /// (module docs).
+    #[serde(default)]
+    pub deck: Option<Deck>,
+}
+
+/// The coefficient of the scalars and Mach table that a deck column
+/// stands for (the deck's `cm`, `cn` and `cm_magnus` are the moment, force
+/// and Magnus moment whose slopes Cm_alpha, Cn_alpha and Cm_pbeta are).
+pub fn deck_coefficient(column: DeckColumn) -> Coefficient {
+    match column {
+        DeckColumn::Cm => Coefficient::CmAlpha,
+        DeckColumn::Cn => Coefficient::CnAlpha,
+        DeckColumn::CmQPlusAlphadot => Coefficient::CmQPlusAlphadot,
+        DeckColumn::CmMagnus => Coefficient::CmPbeta,
+        DeckColumn::CAxial => Coefficient::CAxial,
+        DeckColumn::ClP => Coefficient::ClP,
+        DeckColumn::ClDelta => Coefficient::ClDelta,
+        DeckColumn::CmDelta => Coefficient::CmDelta,
+    }
 }
 
 /// The Mach-dependent coefficients at one Mach number: the table's value
@@ -185,6 +216,18 @@ impl Aerodynamics {
             || self.c_axial != 0.0
             || self.has_column(Coefficient::CnAlpha)
             || self.has_column(Coefficient::CAxial)
+            || self.has_deck_column(DeckColumn::Cn)
+            || self.has_deck_column(DeckColumn::CAxial)
+    }
+
+    /// True when the deck tabulates the column.
+    pub(crate) fn has_deck_column(&self, column: DeckColumn) -> bool {
+        self.deck.as_ref().is_some_and(|d| d.has(column))
+    }
+
+    /// Whether the loads read the Mach number (a Mach table or a deck).
+    pub(crate) fn needs_mach(&self) -> bool {
+        self.mach_table.is_some() || self.deck.is_some()
     }
 
     /// True when the Mach table has the coefficient's column.
@@ -289,18 +332,42 @@ impl Aerodynamics {
             d_over_2v,
             rate,
         } = *pressure;
-        let static_ = match &self.alpha_table {
+        // A deck's column at (M, alpha_t), or `scalar`; a deck's force or
+        // moment over alpha_t times alpha_t/sin(alpha_t), the factor of the
+        // unit vectors along (v, w)/V_s, finite at 0.
+        let deck = self.deck.as_ref();
+        let tabled = |c, scalar| {
+            deck.and_then(|d| d.value(c, mach, alpha_t))
+                .unwrap_or(scalar)
+        };
+        let per_sin = |c| {
+            deck.and_then(|d| d.value_over_alpha(c, mach, alpha_t))
+                .map(|r| r * AngleLaw::LinearTotalAngle.factor(alpha_t, transverse * inv_speed))
+        };
+        let k = CoefficientValues {
+            cm_q_plus_alphadot: tabled(DeckColumn::CmQPlusAlphadot, k.cm_q_plus_alphadot),
+            cm_delta: tabled(DeckColumn::CmDelta, k.cm_delta),
+            c_axial: tabled(DeckColumn::CAxial, k.c_axial),
+            cl_p: tabled(DeckColumn::ClP, k.cl_p),
+            cl_delta: tabled(DeckColumn::ClDelta, k.cl_delta),
+            ..k
+        };
+        let static_ = match (per_sin(DeckColumn::Cm), &self.alpha_table) {
+            (Some(r), _) => r * qsd,
             // Cm(alpha_t) q'S d along (w, -v)/|(v, w)|: the factor of the
             // unit vector (w, -v)/V_s is Cm(alpha_t)/sin(alpha_t), that is
             // Cm/alpha_t times alpha_t/sin(alpha_t), finite at 0.
-            Some(t) => {
+            (None, Some(t)) => {
                 t.cm_over_alpha(alpha_t)
                     * AngleLaw::LinearTotalAngle.factor(alpha_t, transverse * inv_speed)
                     * qsd
             }
-            None => (k.cm_alpha + self.cm_alpha3 * alpha_t * alpha_t) * qsd * f,
+            (None, None) => (k.cm_alpha + self.cm_alpha3 * alpha_t * alpha_t) * qsd * f,
         };
-        let magnus = k.cm_pbeta * rate * w[0] * f;
+        let magnus = match per_sin(DeckColumn::CmMagnus) {
+            Some(r) => r * rate * w[0],
+            None => k.cm_pbeta * rate * w[0] * f,
+        };
         let trim = k.cm_delta * self.delta_rad * qsd;
         let (sin_phi, cos_phi) = if self.phi_delta_rad == 0.0 {
             (0.0, 1.0)
@@ -312,7 +379,10 @@ impl Aerodynamics {
             static_ * wn + k.cm_q_plus_alphadot * rate * w[1] + magnus * vn + trim * cos_phi,
             -static_ * vn + k.cm_q_plus_alphadot * rate * w[2] + magnus * wn + trim * sin_phi,
         );
-        let normal = -k.cn_alpha * qs * f;
+        let normal = match per_sin(DeckColumn::Cn) {
+            Some(r) => -r * qs,
+            None => -k.cn_alpha * qs * f,
+        };
         let force = Vector3::new(-k.c_axial * qs, normal * vn, normal * wn);
         Loads { force, moment }
     }

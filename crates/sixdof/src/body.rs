@@ -13,6 +13,7 @@ use crate::error::{Quantity, Result, SixdofError, finite, positive};
 use crate::frames::rotation_matrix;
 use crate::inertia::InertiaTensor;
 use crate::state::{State, attitude, velocity};
+use flight::DeckColumn;
 use flight::atmosphere::AtmosphereError;
 use flight::mach::Coefficient;
 use nalgebra::{Matrix3, Vector3};
@@ -98,7 +99,7 @@ impl RigidBody {
         let constant_mach = match environment.dynamic_pressure {
             DynamicPressure::Constant {
                 launch_altitude, ..
-            } if aero.mach_table.is_some() => {
+            } if aero.needs_mach() => {
                 finite(Quantity::LaunchAltitude, launch_altitude)?;
                 let mach = environment
                     .dynamic_pressure
@@ -161,10 +162,10 @@ impl RigidBody {
         speed: f64,
         altitude: f64,
     ) -> std::result::Result<f64, AtmosphereError> {
-        match (&self.aero.mach_table, self.constant_mach) {
-            (None, _) => Ok(f64::NAN),
-            (Some(_), Some(m)) => Ok(m),
-            (Some(_), None) => self.environment.mach(speed, altitude),
+        match (self.aero.needs_mach(), self.constant_mach) {
+            (false, _) => Ok(f64::NAN),
+            (true, Some(m)) => Ok(m),
+            (true, None) => self.environment.mach(speed, altitude),
         }
     }
 
@@ -201,6 +202,31 @@ fn validate_aero(a: &Aerodynamics) -> Result<()> {
                 "0 when the Mach table has its column",
                 v,
             ));
+        }
+    }
+    // A coefficient the deck tabulates is the deck's alone: not also a
+    // scalar, a Mach-table column, or (for `cm`) a cubic term or an alpha
+    // table.
+    if let Some(deck) = &a.deck {
+        for column in deck.columns() {
+            let coef = crate::aero::deck_coefficient(column);
+            let other = if a.scalar(coef) != 0.0 {
+                Some(quantity(coef).name())
+            } else if a.has_column(coef) {
+                Some("its Mach-table column")
+            } else if column == DeckColumn::Cm && a.cm_alpha3 != 0.0 {
+                Some(Quantity::CmAlpha3.name())
+            } else if column == DeckColumn::Cm && a.alpha_table.is_some() {
+                Some("the alpha table")
+            } else {
+                None
+            };
+            if let Some(other) = other {
+                return Err(SixdofError::DeckConflict {
+                    column: column.name(),
+                    other,
+                });
+            }
         }
     }
     // A body-fixed asymmetry or a fin cant of 90 deg or more is not a small
@@ -260,11 +286,31 @@ fn check_derived(
         } => (dynamic_pressure, speed),
         DynamicPressure::Atmosphere { .. } => (1.0, 1.0),
     };
-    // Each coefficient at its largest size: the scalar, or the column's.
+    // Each coefficient at its largest size: the scalar, or the column's,
+    // or the deck's (for its force and moments, their largest slope
+    // value/alpha_t at the nodes).
     let largest = |coef| {
-        aero.mach_table
-            .as_ref()
-            .and_then(|t| t.max_abs(coef))
+        let deck = aero.deck.as_ref().and_then(|d| {
+            let column = DeckColumn::ALL
+                .into_iter()
+                .find(|c| crate::aero::deck_coefficient(*c) == coef && d.has(*c))?;
+            let size = |m: f64, a: f64| {
+                let v = if column.zero_at_zero() {
+                    d.value_over_alpha(column, m, a)
+                } else {
+                    d.value(column, m, a)
+                };
+                v.map_or(0.0, f64::abs)
+            };
+            Some(
+                d.mach()
+                    .iter()
+                    .flat_map(|&m| d.alpha_deg().iter().map(move |&a| (m, a.to_radians())))
+                    .map(|(m, a)| size(m, a))
+                    .fold(0.0, f64::max),
+            )
+        });
+        deck.or_else(|| aero.mach_table.as_ref().and_then(|t| t.max_abs(coef)))
             .unwrap_or_else(|| aero.scalar(coef))
     };
     // An alpha table's largest slope Cm/alpha_t stands for Cm_alpha.
@@ -285,6 +331,7 @@ fn check_derived(
         cl_delta: largest(Coefficient::ClDelta),
         mach_table: None,
         alpha_table: None,
+        deck: None,
         ..aero.clone()
     };
     use Quantity as Q;

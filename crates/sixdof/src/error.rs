@@ -200,6 +200,16 @@ pub enum SixdofError {
         /// C_axial.
         c_axial: f64,
     },
+    /// A deck column and another source of the same coefficient (its
+    /// scalar, its Mach-table column, or for `cm` the cubic term or the
+    /// alpha table).
+    #[error("the deck's {column} column and {other} give one coefficient: give one")]
+    DeckConflict {
+        /// The deck column.
+        column: &'static str,
+        /// The other source.
+        other: &'static str,
+    },
     /// The run ended early. The message is the failure alone ("stopped at
     /// t = ... s: why"): the caller says which run it was. The failure is
     /// not also given as the error's `source()`, so that a printed error

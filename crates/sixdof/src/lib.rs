@@ -44,14 +44,14 @@ pub mod output;
 pub mod simulation;
 pub mod state;
 
-pub use aero::{Aerodynamics, AngleLaw, Reference};
+pub use aero::{Aerodynamics, AngleLaw, Reference, deck_coefficient};
 pub use body::{Body, RigidBody};
 pub use environment::{DynamicPressure, Environment};
 pub use error::{Quantity, Result, SixdofError};
 pub use failure::MotionFailure;
 pub use flight::Units;
 pub use flight::mach::{Coefficient, MachTable, MachTableError};
-pub use flight::{GridError, TimeGrid, atmosphere, mach, units};
+pub use flight::{Deck, DeckColumn, GridError, TimeGrid, atmosphere, deck, mach, units};
 pub use frames::Frame;
 pub use inertia::InertiaTensor;
 pub use integrator::{

@@ -121,6 +121,8 @@ pub fn simulation(case: &Case) -> Simulation {
             angle_law: case.sixdof.angle_law,
             mach_table: mach_table(case).ok().flatten(),
             alpha_table: alpha_table(case),
+            // Case files do not give a deck yet.
+            deck: None,
         },
         environment: Environment {
             units: case.units,

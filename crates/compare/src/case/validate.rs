@@ -521,6 +521,10 @@ impl Case {
                 context: "the 6-DOF run",
                 reason: e,
             },
+            E::DeckConflict { .. } => CaseError::Sixdof {
+                context: "aero.deck",
+                reason: e,
+            },
         }
     }
 

@@ -6,6 +6,7 @@ mod allocations;
 mod analytic;
 mod bad_input;
 mod common;
+mod deck;
 mod extreme_input;
 mod integrator;
 mod mach_table;

@@ -118,6 +118,7 @@ fn rigid_body_derivative_does_not_allocate() {
         angle_law: AngleLaw::LinearTotalAngle,
         mach_table: None,
         alpha_table: None,
+        deck: None,
     };
     let environment = Environment {
         units: Units::FtSlugS,
@@ -158,5 +159,49 @@ fn rigid_body_derivative_does_not_allocate() {
         count_allocations(&body, &y),
         0,
         "the right-hand side allocated with an alpha table"
+    );
+    // With every coefficient from a deck against Mach number and angle.
+    let alpha = vec![0.0, 5.0, 10.0, 20.0, 40.0];
+    let rows = |at_zero: f64, per_deg: f64| -> Vec<Vec<f64>> {
+        [2.0, 3.0, 4.0]
+            .iter()
+            .map(|m| alpha.iter().map(|a| at_zero + per_deg * m * a).collect())
+            .collect()
+    };
+    use flight::DeckColumn as C;
+    let deck = flight::Deck::new(
+        vec![2.0, 3.0, 4.0],
+        alpha.clone(),
+        vec![
+            (C::Cm, rows(0.0, -0.15)),
+            (C::Cn, rows(0.0, 0.05)),
+            (C::CmMagnus, rows(0.0, 0.01)),
+            (C::CmQPlusAlphadot, rows(-1400.0, -2.0)),
+            (C::CAxial, rows(0.3, 0.001)),
+            (C::ClP, rows(-0.1, 0.0)),
+            (C::ClDelta, rows(0.2, 0.0)),
+            (C::CmDelta, rows(30.0, 0.0)),
+        ],
+    )
+    .unwrap();
+    let aero = Aerodynamics {
+        cm_alpha: 0.0,
+        cm_alpha3: 0.0,
+        cm_q_plus_alphadot: 0.0,
+        cm_pbeta: 0.0,
+        cm_delta: 0.0,
+        cl_p: 0.0,
+        cl_delta: 0.0,
+        cn_alpha: 0.0,
+        c_axial: 0.0,
+        alpha_table: None,
+        deck: Some(deck),
+        ..body.aero().clone()
+    };
+    let body = RigidBody::new(vehicle, aero, environment).unwrap();
+    assert_eq!(
+        count_allocations(&body, &y),
+        0,
+        "the right-hand side allocated with a deck"
     );
 }
