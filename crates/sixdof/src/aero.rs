@@ -286,6 +286,29 @@ impl Aerodynamics {
         }
     }
 
+    /// The static moment's factor of the unit vector (w, -v)/V_s without a
+    /// deck's `cm`: an alpha table's Cm(alpha_t) q'S d along (w, -v)/
+    /// |(v, w)| (Cm/alpha_t times alpha_t/sin(alpha_t), finite at 0), else
+    /// (Cm_alpha + Cm_alpha3 alpha_t^2) q'S d f.
+    #[inline(always)]
+    fn static_factor(
+        &self,
+        k: &CoefficientValues,
+        alpha_t: f64,
+        sin_alpha_t: f64,
+        f: f64,
+        qsd: f64,
+    ) -> f64 {
+        match &self.alpha_table {
+            Some(t) => {
+                t.cm_over_alpha(alpha_t)
+                    * AngleLaw::LinearTotalAngle.factor(alpha_t, sin_alpha_t)
+                    * qsd
+            }
+            None => (k.cm_alpha + self.cm_alpha3 * alpha_t * alpha_t) * qsd * f,
+        }
+    }
+
     /// Forces and moments for air velocity `v_b` and body rates `w` (body
     /// axes), dynamic pressure `qbar`, reference speed `v_ref` and Mach
     /// number `mach` (used only by a Mach table's columns).
@@ -335,38 +358,43 @@ impl Aerodynamics {
         // A deck's column at (M, alpha_t), or `scalar`; a deck's force or
         // moment over alpha_t times alpha_t/sin(alpha_t), the factor of the
         // unit vectors along (v, w)/V_s, finite at 0.
-        let deck = self.deck.as_ref();
-        let tabled = |c, scalar| {
-            deck.and_then(|d| d.value(c, mach, alpha_t))
-                .unwrap_or(scalar)
-        };
-        let per_sin = |c| {
-            deck.and_then(|d| d.value_over_alpha(c, mach, alpha_t))
-                .map(|r| r * AngleLaw::LinearTotalAngle.factor(alpha_t, transverse * inv_speed))
-        };
-        let k = CoefficientValues {
-            cm_q_plus_alphadot: tabled(DeckColumn::CmQPlusAlphadot, k.cm_q_plus_alphadot),
-            cm_delta: tabled(DeckColumn::CmDelta, k.cm_delta),
-            c_axial: tabled(DeckColumn::CAxial, k.c_axial),
-            cl_p: tabled(DeckColumn::ClP, k.cl_p),
-            cl_delta: tabled(DeckColumn::ClDelta, k.cl_delta),
-            ..k
-        };
-        let static_ = match (per_sin(DeckColumn::Cm), &self.alpha_table) {
-            (Some(r), _) => r * qsd,
-            // Cm(alpha_t) q'S d along (w, -v)/|(v, w)|: the factor of the
-            // unit vector (w, -v)/V_s is Cm(alpha_t)/sin(alpha_t), that is
-            // Cm/alpha_t times alpha_t/sin(alpha_t), finite at 0.
-            (None, Some(t)) => {
-                t.cm_over_alpha(alpha_t)
-                    * AngleLaw::LinearTotalAngle.factor(alpha_t, transverse * inv_speed)
-                    * qsd
+        let sin_alpha_t = transverse * inv_speed;
+        // The coefficients, and the factors of the unit vectors of the
+        // static moment, the Magnus moment and the normal force: the
+        // scalars' and tables', or, for what a deck tabulates, the deck's
+        // (module docs; one branch for a body without a deck).
+        let (k, static_, magnus, normal) = match &self.deck {
+            None => (
+                k,
+                self.static_factor(&k, alpha_t, sin_alpha_t, f, qsd),
+                k.cm_pbeta * rate * w[0] * f,
+                -k.cn_alpha * qs * f,
+            ),
+            Some(deck) => {
+                let tabled = |c, scalar| deck.value(c, mach, alpha_t).unwrap_or(scalar);
+                // A force or moment over alpha_t times alpha_t/sin(alpha_t).
+                let per_sin = |c| {
+                    deck.value_over_alpha(c, mach, alpha_t)
+                        .map(|r| r * AngleLaw::LinearTotalAngle.factor(alpha_t, sin_alpha_t))
+                };
+                let k = CoefficientValues {
+                    cm_q_plus_alphadot: tabled(DeckColumn::CmQPlusAlphadot, k.cm_q_plus_alphadot),
+                    cm_delta: tabled(DeckColumn::CmDelta, k.cm_delta),
+                    c_axial: tabled(DeckColumn::CAxial, k.c_axial),
+                    cl_p: tabled(DeckColumn::ClP, k.cl_p),
+                    cl_delta: tabled(DeckColumn::ClDelta, k.cl_delta),
+                    ..k
+                };
+                (
+                    k,
+                    per_sin(DeckColumn::Cm).map_or_else(
+                        || self.static_factor(&k, alpha_t, sin_alpha_t, f, qsd),
+                        |r| r * qsd,
+                    ),
+                    per_sin(DeckColumn::CmMagnus).map_or(k.cm_pbeta * f, |r| r) * rate * w[0],
+                    -per_sin(DeckColumn::Cn).map_or(k.cn_alpha * f, |r| r) * qs,
+                )
             }
-            (None, None) => (k.cm_alpha + self.cm_alpha3 * alpha_t * alpha_t) * qsd * f,
-        };
-        let magnus = match per_sin(DeckColumn::CmMagnus) {
-            Some(r) => r * rate * w[0],
-            None => k.cm_pbeta * rate * w[0] * f,
         };
         let trim = k.cm_delta * self.delta_rad * qsd;
         let (sin_phi, cos_phi) = if self.phi_delta_rad == 0.0 {
@@ -379,10 +407,6 @@ impl Aerodynamics {
             static_ * wn + k.cm_q_plus_alphadot * rate * w[1] + magnus * vn + trim * cos_phi,
             -static_ * vn + k.cm_q_plus_alphadot * rate * w[2] + magnus * wn + trim * sin_phi,
         );
-        let normal = match per_sin(DeckColumn::Cn) {
-            Some(r) => -r * qs,
-            None => -k.cn_alpha * qs * f,
-        };
         let force = Vector3::new(-k.c_axial * qs, normal * vn, normal * wn);
         Loads { force, moment }
     }
