@@ -1,5 +1,6 @@
 //! The report's Table I tricyclic case from 0 to 3 s at rtol = 1e-10, and the
-//! cost of one right-hand-side evaluation.
+//! cost of one right-hand-side evaluation, without and with an aerodynamic
+//! deck (every coefficient against Mach number and total angle).
 
 use criterion::{Criterion, criterion_group, criterion_main};
 use sixdof::{Dynamics, RigidBody, TimeGrid};
@@ -25,6 +26,50 @@ fn run(c: &mut Criterion) {
     eprintln!("table1 0-3 s, rtol 1e-10, body frame: {body_stats:?}");
     c.bench_function("table1_tricyclic_0_to_3s_rtol_1e-10_body_frame", |b| {
         b.iter(|| body_form.run(black_box(&grid)).expect("Table I runs"))
+    });
+    // The same body with every coefficient from a deck of 4 Mach numbers and
+    // 8 angles: what the lookups cost per right-hand side.
+    let deck = {
+        use sixdof::DeckColumn as C;
+        let mach = vec![1.0, 2.0, 4.0, 6.0];
+        let alpha: Vec<f64> = vec![0.0, 2.0, 5.0, 10.0, 15.0, 20.0, 30.0, 40.0];
+        let rows = |at_zero: f64, per_rad: f64| -> Vec<Vec<f64>> {
+            mach.iter()
+                .map(|m: &f64| {
+                    alpha
+                        .iter()
+                        .map(|a: &f64| at_zero + per_rad * (1.0 + 0.05 * m) * a.to_radians())
+                        .collect()
+                })
+                .collect()
+        };
+        sixdof::Deck::new(
+            mach.clone(),
+            alpha.clone(),
+            vec![
+                (C::Cm, rows(0.0, -30.0)),
+                (C::Cn, rows(0.0, 10.0)),
+                (C::CmMagnus, rows(0.0, 1.0)),
+                (C::CmQPlusAlphadot, rows(-1400.0, -100.0)),
+                (C::CAxial, rows(0.3, 0.1)),
+                (C::ClP, rows(-0.1, 0.0)),
+                (C::ClDelta, rows(0.0, 0.0)),
+                (C::CmDelta, rows(30.0, 0.0)),
+            ],
+        )
+        .expect("a valid deck")
+    };
+    let decked = sixdof::Aerodynamics {
+        cm_alpha: 0.0,
+        cm_q_plus_alphadot: 0.0,
+        cm_delta: 0.0,
+        deck: Some(deck),
+        ..sim.aero.clone()
+    };
+    let deck_body = RigidBody::new(sim.vehicle, decked, sim.environment).expect("valid");
+    let y = sim.initial.state();
+    c.bench_function("rigid_body_derivative_with_a_deck", |b| {
+        b.iter(|| deck_body.derivative(0.0, black_box(&y)))
     });
     let body = RigidBody::new(sim.vehicle, sim.aero, sim.environment).expect("valid");
     let y = sim.initial.state();
