@@ -179,6 +179,32 @@ fn refuse<T>(
     })
 }
 
+/// Every column of a deck at one Mach number and total angle
+/// ([`Deck::read`]).
+#[derive(Debug, Clone, Copy, PartialEq, Default)]
+pub struct DeckPoint {
+    present: [bool; 8],
+    value: [f64; 8],
+    over_alpha: [f64; 8],
+}
+
+impl DeckPoint {
+    /// The column's value, if the deck tabulates it.
+    #[inline]
+    pub fn value(&self, column: DeckColumn) -> Option<f64> {
+        let i = column.index();
+        self.present[i].then_some(self.value[i])
+    }
+
+    /// The column's value over alpha_t (for `cm`, `cn` and `cm_magnus`), if
+    /// the deck tabulates it.
+    #[inline]
+    pub fn over_alpha(&self, column: DeckColumn) -> Option<f64> {
+        let i = column.index();
+        (self.present[i] && column.zero_at_zero()).then_some(self.over_alpha[i])
+    }
+}
+
 /// A deck as a case file writes it (`[aero.deck]`): the grid and any of
 /// the columns, each one row per Mach number of one value per angle.
 #[derive(Debug, Clone, PartialEq, Default, Serialize, Deserialize)]
@@ -262,6 +288,8 @@ impl From<Deck> for DeckData {
 pub struct Deck {
     mach: Vec<f64>,
     alpha_deg: Vec<f64>,
+    /// The angles (rad), which every curve shares.
+    alpha_rad: Vec<f64>,
     /// Per column (in [`DeckColumn::ALL`] order), one curve in alpha_t (rad)
     /// per Mach number.
     columns: [Option<Vec<Pchip>>; 8],
@@ -310,6 +338,8 @@ impl Deck {
         let alpha: Vec<f64> = alpha_deg.iter().map(|a| a.to_radians()).collect();
         let mut columns: [Option<Vec<Pchip>>; 8] = Default::default();
         for (column, rows) in given {
+            // (The curves share the angles: one search serves them all,
+            // in [`Deck::read`].)
             let name = column.name();
             if columns[column.index()].is_some() {
                 return refuse(name, None, None, DeckRule::Once, 2.0);
@@ -335,6 +365,7 @@ impl Deck {
         Ok(Self {
             mach,
             alpha_deg,
+            alpha_rad: alpha,
             columns,
         })
     }
@@ -409,6 +440,103 @@ impl Deck {
             return Some(if w.is_nan() { f64::NAN } else { va });
         }
         Some((1.0 - w) * va + w * curves[b].over_x(alpha_rad))
+    }
+
+    /// Every column at Mach number `mach` and total angle `alpha_rad` at
+    /// once, bit for bit as [`Deck::value`] and [`Deck::value_over_alpha`]
+    /// give each: the curves share their angles, so one search of the Mach
+    /// numbers and one of the angles, and one set of cubic Hermite weights,
+    /// serve every column. Does not allocate.
+    #[inline]
+    pub fn read(&self, mach: f64, alpha_rad: f64) -> DeckPoint {
+        let mut point = DeckPoint::default();
+        let (a, b, w) = self.rows_around(mach);
+        let x = &self.alpha_rad;
+        let n = x.len();
+        // Where alpha_rad lies: its interval k and the Hermite weights, or
+        // an end.
+        enum At {
+            Nan,
+            Last,
+            First,
+            Inside { k: usize, h: f64, basis: [f64; 4] },
+        }
+        let at = if alpha_rad.is_nan() {
+            At::Nan
+        } else if alpha_rad >= x[n - 1] {
+            At::Last
+        } else if alpha_rad <= x[0] {
+            At::First
+        } else {
+            let k = x.partition_point(|&v| v <= alpha_rad).clamp(1, n - 1) - 1;
+            let h = x[k + 1] - x[k];
+            let t = (alpha_rad - x[k]) / h;
+            let t2 = t * t;
+            let t3 = t2 * t;
+            At::Inside {
+                k,
+                h,
+                basis: [
+                    2.0 * t3 - 3.0 * t2 + 1.0,
+                    t3 - 2.0 * t2 + t,
+                    -2.0 * t3 + 3.0 * t2,
+                    t3 - t2,
+                ],
+            }
+        };
+        // The first interval's form of value/alpha (as Pchip::over_x).
+        let h1 = x[1];
+        let t1 = alpha_rad.max(0.0) / h1;
+        let value = |c: &Pchip| match at {
+            At::Nan => f64::NAN,
+            At::Last => c.y(n - 1),
+            At::First => c.y(0),
+            At::Inside { k, h, basis } => {
+                let (d0, d1) = (c.slope(k) * h, c.slope(k + 1) * h);
+                basis[0] * c.y(k) + basis[1] * d0 + basis[2] * c.y(k + 1) + basis[3] * d1
+            }
+        };
+        let over = |c: &Pchip, v: f64| {
+            if alpha_rad.is_nan() {
+                f64::NAN
+            } else if alpha_rad < h1 {
+                let (y1, d0, d1) = (c.y(1), c.slope(0) * h1, c.slope(1) * h1);
+                (d0 + (3.0 * y1 - 2.0 * d0 - d1) * t1 + (d0 + d1 - 2.0 * y1) * t1 * t1) / h1
+            } else {
+                v / alpha_rad
+            }
+        };
+        for column in DeckColumn::ALL {
+            let Some(curves) = &self.columns[column.index()] else {
+                continue;
+            };
+            let i = column.index();
+            let va = value(&curves[a]);
+            let oa = if column.zero_at_zero() {
+                over(&curves[a], va)
+            } else {
+                f64::NAN
+            };
+            let (v, o) = if a == b {
+                if w.is_nan() {
+                    (f64::NAN, f64::NAN)
+                } else {
+                    (va, oa)
+                }
+            } else {
+                let vb = value(&curves[b]);
+                let ob = if column.zero_at_zero() {
+                    over(&curves[b], vb)
+                } else {
+                    f64::NAN
+                };
+                ((1.0 - w) * va + w * vb, (1.0 - w) * oa + w * ob)
+            };
+            point.present[i] = true;
+            point.value[i] = v;
+            point.over_alpha[i] = o;
+        }
+        point
     }
 
     /// d`column`/d alpha_t at alpha_t = 0 (per rad) at Mach number `mach`,
@@ -502,6 +630,58 @@ mod tests {
         )
         .unwrap_err();
         assert!(e.to_string().contains("unknown field `cm_alfa`"), "{e}");
+    }
+
+    #[test]
+    fn reading_every_column_at_once_gives_each_column_bit_for_bit() {
+        let rows = |f: &dyn Fn(f64, f64) -> f64| -> Vec<Vec<f64>> {
+            MACH.iter()
+                .map(|&m| ALPHA.iter().map(|&a| f(m, a.to_radians())).collect())
+                .collect()
+        };
+        let deck = Deck::new(
+            MACH.to_vec(),
+            ALPHA.to_vec(),
+            vec![
+                (
+                    DeckColumn::Cm,
+                    rows(&|m, a| -30.0 * a - 80.0 * m * a * a * a),
+                ),
+                (DeckColumn::Cn, rows(&|m, a| 10.0 * a + m * (3.0 * a).sin())),
+                (DeckColumn::CAxial, rows(&|m, a| 0.5 - 0.05 * m + a * a)),
+                (
+                    DeckColumn::CmQPlusAlphadot,
+                    rows(&|m, a| -1400.0 * m - 900.0 * a),
+                ),
+            ],
+        )
+        .unwrap();
+        for m in [1.0, 2.0, 2.2, 2.5, 2.99, 3.0, 4.0, f64::NAN] {
+            for k in 0..=60 {
+                let a = (25.0 * k as f64 / 60.0).to_radians();
+                for a in [a, -a, f64::NAN] {
+                    let p = deck.read(m, a);
+                    for c in DeckColumn::ALL {
+                        let same = |x: Option<f64>, y: Option<f64>| match (x, y) {
+                            (Some(x), Some(y)) => {
+                                x.to_bits() == y.to_bits() || (x.is_nan() && y.is_nan())
+                            }
+                            (None, None) => true,
+                            _ => false,
+                        };
+                        assert!(same(p.value(c), deck.value(c, m, a)), "{c:?} {m} {a}");
+                        if c.zero_at_zero() {
+                            assert!(
+                                same(p.over_alpha(c), deck.value_over_alpha(c, m, a)),
+                                "{c:?} {m} {a}"
+                            );
+                        } else {
+                            assert_eq!(p.over_alpha(c), None);
+                        }
+                    }
+                }
+            }
+        }
     }
 
     #[test]

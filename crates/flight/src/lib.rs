@@ -27,7 +27,7 @@ pub mod units;
 pub use air::DynamicPressure;
 pub use alpha::{AlphaColumn, AlphaRule, AlphaTable, AlphaTableError};
 pub use atmosphere::AtmosphereError;
-pub use deck::{Deck, DeckColumn, DeckData, DeckError, DeckRule};
+pub use deck::{Deck, DeckColumn, DeckData, DeckError, DeckPoint, DeckRule};
 pub use fmt::{Num, NumC};
 pub use grid::{GridError, GridQuantity, MAX_POINTS, TimeGrid};
 pub use mach::{Coefficient, MachColumn, MachRule, MachTable, MachTableError};

@@ -371,10 +371,14 @@ impl Aerodynamics {
                 -k.cn_alpha * qs * f,
             ),
             Some(deck) => {
-                let tabled = |c, scalar| deck.value(c, mach, alpha_t).unwrap_or(scalar);
+                // Every column at once: one search of the Mach numbers and
+                // one of the angles.
+                let point = deck.read(mach, alpha_t);
+                let tabled = |c, scalar| point.value(c).unwrap_or(scalar);
                 // A force or moment over alpha_t times alpha_t/sin(alpha_t).
                 let per_sin = |c| {
-                    deck.value_over_alpha(c, mach, alpha_t)
+                    point
+                        .over_alpha(c)
                         .map(|r| r * AngleLaw::LinearTotalAngle.factor(alpha_t, sin_alpha_t))
                 };
                 let k = CoefficientValues {
