@@ -49,11 +49,13 @@
 //! | module | holds |
 //! |---|---|
 //! | [`schema`] | the tables of a case file, their defaults, `[check]` |
-//! | [`validate`] | the rules of each field; the libraries' errors mapped to the fields they came from |
+//! | [`validate`] | the rules of each field |
+//! | [`blame`] | the libraries' errors mapped to the fields they came from |
 //! | [`bridge`] | the case fields each model's input types read |
 //! | [`history`] | angle histories from CSV (fit, reference) |
 //! | [`error`] | [`CaseError`], [`FileError`] |
 
+mod blame;
 pub mod bridge;
 pub mod error;
 pub mod history;
@@ -72,11 +74,11 @@ pub use schema::{
 };
 pub use sixdof::Units;
 
+use blame::Validator;
 use flight::{GridQuantity, Num};
 use std::path::Path;
 use tricyclic::TimeGrid;
 use tricyclic::conditions::Conditions;
-use validate::Validator;
 
 /// Most output points a run's grid may have (README, Case files): a tenth
 /// of the time grid's own limit, so that the grid-sized buffers of one run
