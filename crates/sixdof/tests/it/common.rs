@@ -4,7 +4,7 @@
 
 use sixdof::{
     Aerodynamics, Body, DynamicPressure, Environment, Frame, InertiaTensor, IntegratorConfig,
-    Launch, Reference, Simulation, TimeGrid, Units,
+    Launch, Reference, Sample, Simulation, TimeGrid, Units,
 };
 
 pub const Q: f64 = 400.35;
@@ -65,4 +65,19 @@ pub fn torque_free(inertia: InertiaTensor, rates: [f64; 3], rtol: f64) -> Simula
 
 pub fn grid(t_end_s: f64, dt_s: f64) -> TimeGrid {
     TimeGrid::with_len(0.0, dt_s, (t_end_s / dt_s).round() as usize + 1).expect("a valid test grid")
+}
+
+/// The largest difference of alpha, beta and the pitch rate between two
+/// runs on one grid.
+pub fn largest_difference(a: &[Sample], b: &[Sample]) -> f64 {
+    assert_eq!(a.len(), b.len());
+    a.iter()
+        .zip(b)
+        .map(|(x, y)| {
+            (x.alpha_rad - y.alpha_rad)
+                .abs()
+                .max((x.beta_rad - y.beta_rad).abs())
+                .max((x.rates_rad_s[1] - y.rates_rad_s[1]).abs())
+        })
+        .fold(0.0, f64::max)
 }

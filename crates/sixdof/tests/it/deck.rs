@@ -13,20 +13,6 @@ use sixdof::{
 const MACH: [f64; 3] = [1.0, 2.0, 3.0];
 const ALPHA_DEG: [f64; 5] = [0.0, 5.0, 10.0, 20.0, 40.0];
 
-/// The largest difference of alpha, beta and the pitch rate.
-fn largest_difference(a: &[Sample], b: &[Sample]) -> f64 {
-    assert_eq!(a.len(), b.len());
-    a.iter()
-        .zip(b)
-        .map(|(x, y)| {
-            (x.alpha_rad - y.alpha_rad)
-                .abs()
-                .max((x.beta_rad - y.beta_rad).abs())
-                .max((x.rates_rad_s[1] - y.rates_rad_s[1]).abs())
-        })
-        .fold(0.0, f64::max)
-}
-
 /// A spinning body climbing through Mach 2.1 to 1.3 in the atmosphere, with
 /// `aero`.
 fn climb(aero: Aerodynamics) -> Simulation {
@@ -108,7 +94,7 @@ fn a_deck_linear_in_alpha_flies_as_the_mach_table_of_its_slopes() {
     });
     let a = tabled.run(&grid).unwrap().samples;
     let b = decked.run(&grid).unwrap().samples;
-    let diff = largest_difference(&a, &b);
+    let diff = common::largest_difference(&a, &b);
     eprintln!("deck against Mach table: {diff:e}");
     assert!(diff <= 1e-9, "{diff:e}");
     // The flight went through the table.
@@ -130,7 +116,7 @@ fn one_mach_row_of_cm_flies_as_the_alpha_table_of_that_row() {
     let grid = common::grid(1.1, 0.01);
     let a = with_table.run(&grid).unwrap().samples;
     let b = with_deck.run(&grid).unwrap().samples;
-    assert_eq!(largest_difference(&a, &b), 0.0);
+    assert_eq!(common::largest_difference(&a, &b), 0.0);
 }
 
 #[test]

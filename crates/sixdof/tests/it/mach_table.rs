@@ -15,19 +15,6 @@ fn table(columns: Vec<(Coefficient, Vec<f64>)>) -> MachTable {
     MachTable::new(vec![0.5, 3.0, 6.0], columns).unwrap()
 }
 
-fn largest_difference(a: &[Sample], b: &[Sample]) -> f64 {
-    assert_eq!(a.len(), b.len());
-    a.iter()
-        .zip(b)
-        .map(|(x, y)| {
-            (x.alpha_rad - y.alpha_rad)
-                .abs()
-                .max((x.beta_rad - y.beta_rad).abs())
-                .max((x.rates_rad_s[1] - y.rates_rad_s[1]).abs())
-        })
-        .fold(0.0, f64::max)
-}
-
 #[test]
 fn a_constant_column_equal_to_the_scalar_gives_the_same_run() {
     let grid = common::grid(1.1, 0.01);
@@ -48,7 +35,7 @@ fn a_constant_column_equal_to_the_scalar_gives_the_same_run() {
         ]));
         let a = scalar.run(&grid).unwrap().samples;
         let b = tabled.run(&grid).unwrap().samples;
-        let diff = largest_difference(&a, &b);
+        let diff = common::largest_difference(&a, &b);
         assert!(diff <= 1e-12, "{dynamic_pressure:?}: {diff:e}");
     }
 }
@@ -71,7 +58,7 @@ fn constant_dynamic_pressure_reads_the_table_at_the_launch_mach_number() {
         )
         .unwrap(),
     );
-    let diff = largest_difference(
+    let diff = common::largest_difference(
         &scalar.run(&grid).unwrap().samples,
         &tabled.run(&grid).unwrap().samples,
     );
