@@ -121,22 +121,6 @@ pub struct Aerodynamics {
     pub deck: Option<Deck>,
 }
 
-/// The coefficient of the scalars and Mach table that a deck column
-/// stands for (the deck's `cm`, `cn` and `cm_magnus` are the moment, force
-/// and Magnus moment whose slopes Cm_alpha, Cn_alpha and Cm_pbeta are).
-pub fn deck_coefficient(column: DeckColumn) -> Coefficient {
-    match column {
-        DeckColumn::Cm => Coefficient::CmAlpha,
-        DeckColumn::Cn => Coefficient::CnAlpha,
-        DeckColumn::CmQPlusAlphadot => Coefficient::CmQPlusAlphadot,
-        DeckColumn::CmMagnus => Coefficient::CmPbeta,
-        DeckColumn::CAxial => Coefficient::CAxial,
-        DeckColumn::ClP => Coefficient::ClP,
-        DeckColumn::ClDelta => Coefficient::ClDelta,
-        DeckColumn::CmDelta => Coefficient::CmDelta,
-    }
-}
-
 /// The Mach-dependent coefficients at one Mach number: the table's value
 /// for a tabled coefficient, the scalar otherwise.
 #[derive(Debug, Clone, Copy, PartialEq)]

@@ -209,7 +209,7 @@ fn validate_aero(a: &Aerodynamics) -> Result<()> {
     // table.
     if let Some(deck) = &a.deck {
         for column in deck.columns() {
-            let coef = crate::aero::deck_coefficient(column);
+            let coef = column.coefficient();
             let other = if a.scalar(coef) != 0.0 {
                 Some(quantity(coef).name())
             } else if a.has_column(coef) {
@@ -293,7 +293,7 @@ fn check_derived(
         let deck = aero.deck.as_ref().and_then(|d| {
             let column = DeckColumn::ALL
                 .into_iter()
-                .find(|c| crate::aero::deck_coefficient(*c) == coef && d.has(*c))?;
+                .find(|c| c.coefficient() == coef && d.has(*c))?;
             let size = |m: f64, a: f64| {
                 let v = if column.zero_at_zero() {
                     d.value_over_alpha(column, m, a)

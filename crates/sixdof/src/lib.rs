@@ -44,7 +44,7 @@ pub mod output;
 pub mod simulation;
 pub mod state;
 
-pub use aero::{Aerodynamics, AngleLaw, Reference, deck_coefficient};
+pub use aero::{Aerodynamics, AngleLaw, Reference};
 pub use body::{Body, RigidBody};
 pub use environment::{DynamicPressure, Environment};
 pub use error::{Quantity, Result, SixdofError};

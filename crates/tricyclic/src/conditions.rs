@@ -55,7 +55,7 @@ use crate::initial::InitialYaw;
 use crate::quasilinear::StaticMoment;
 use crate::trajectory::{FlightState, PointMass};
 use flight::mach::{Coefficient, MachTable, tabled_or};
-use flight::{DynamicPressure, Units};
+use flight::{Deck, DynamicPressure, Units};
 use num_complex::Complex64;
 use std::cell::Cell;
 
@@ -134,6 +134,11 @@ pub struct Aerodynamics {
     pub cl_delta: f64,
     /// Coefficients against the Mach number.
     pub mach_table: Option<MachTable>,
+    /// Coefficients against the Mach number and the total angle; a column
+    /// replaces its coefficient's scalar and Mach-table column (which the
+    /// caller must leave out), the linear theories taking its slope or value
+    /// at alpha_t = 0 ([`Deck::linear`]).
+    pub deck: Option<Deck>,
     /// The body-fixed asymmetry delta and its orientation phi_delta.
     pub trim: Trim,
     /// The fin cant delta_f (rad).
@@ -158,10 +163,20 @@ impl Aerodynamics {
         }
     }
 
-    /// A coefficient at Mach number `mach`: the table's column when it has
-    /// one, else the scalar.
+    /// A coefficient at Mach number `mach`: the deck's slope or value at
+    /// alpha_t = 0 when it has the column, else the Mach table's column when
+    /// it has one, else the scalar.
     pub fn at(&self, coef: Coefficient, mach: f64) -> f64 {
+        if let Some(v) = self.deck.as_ref().and_then(|d| d.linear(coef, mach)) {
+            return v;
+        }
         tabled_or(self.mach_table.as_ref(), coef, mach, self.scalar(coef))
+    }
+
+    /// Whether any coefficient depends on the Mach number (a Mach table or a
+    /// deck).
+    pub fn needs_mach(&self) -> bool {
+        self.mach_table.is_some() || self.deck.is_some()
     }
 }
 
@@ -386,11 +401,11 @@ impl Conditions {
 
     /// The Mach number the coefficients take at flight state `s`: V/a(h) in
     /// the atmosphere, the launch Mach number with constant q', as the 6-DOF
-    /// takes them (NaN without a Mach table, where none is read, and outside
+    /// takes them (NaN without a Mach table or deck, where none is read, and outside
     /// the atmosphere model).
     fn mach(&self, s: &FlightState) -> f64 {
         let f = &self.flight;
-        if f.aero.mach_table.is_none() {
+        if !f.aero.needs_mach() {
             return f64::NAN;
         }
         f.air.mach(f.units, s.speed, s.altitude).unwrap_or(f64::NAN)

@@ -194,6 +194,7 @@ pub fn flight(case: &Case) -> Flight {
             cl_p: a.cl_p,
             cl_delta: a.cl_delta,
             mach_table: mach_table(case).ok().flatten(),
+            deck: None,
             trim: Trim {
                 delta_rad: a.delta_deg.to_radians(),
                 phi_delta_rad: a.phi_delta_deg.to_radians(),

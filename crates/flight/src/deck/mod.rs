@@ -18,6 +18,7 @@
 //! nothing.
 
 use crate::fmt::Num;
+use crate::mach::Coefficient;
 use crate::pchip::Pchip;
 use serde::{Deserialize, Serialize};
 use std::fmt;
@@ -79,6 +80,35 @@ impl DeckColumn {
     /// (`cm`, `cn`, `cm_magnus`), rather than a coefficient of a rate.
     pub fn zero_at_zero(self) -> bool {
         matches!(self, DeckColumn::Cm | DeckColumn::Cn | DeckColumn::CmMagnus)
+    }
+
+    /// The coefficient of the linear model that the column replaces: `cm`
+    /// Cm_alpha, `cn` Cn_alpha, `cm_magnus` Cm_pbeta, the others their own.
+    pub fn coefficient(self) -> Coefficient {
+        match self {
+            DeckColumn::Cm => Coefficient::CmAlpha,
+            DeckColumn::Cn => Coefficient::CnAlpha,
+            DeckColumn::CmQPlusAlphadot => Coefficient::CmQPlusAlphadot,
+            DeckColumn::CmMagnus => Coefficient::CmPbeta,
+            DeckColumn::CAxial => Coefficient::CAxial,
+            DeckColumn::ClP => Coefficient::ClP,
+            DeckColumn::ClDelta => Coefficient::ClDelta,
+            DeckColumn::CmDelta => Coefficient::CmDelta,
+        }
+    }
+
+    /// The column that replaces `coefficient` (each coefficient has one).
+    pub fn of(coefficient: Coefficient) -> Self {
+        match coefficient {
+            Coefficient::CmAlpha => DeckColumn::Cm,
+            Coefficient::CnAlpha => DeckColumn::Cn,
+            Coefficient::CmQPlusAlphadot => DeckColumn::CmQPlusAlphadot,
+            Coefficient::CmPbeta => DeckColumn::CmMagnus,
+            Coefficient::CAxial => DeckColumn::CAxial,
+            Coefficient::ClP => DeckColumn::ClP,
+            Coefficient::ClDelta => DeckColumn::ClDelta,
+            Coefficient::CmDelta => DeckColumn::CmDelta,
+        }
     }
 
     fn index(self) -> usize {
@@ -551,6 +581,19 @@ impl Deck {
         } else {
             (1.0 - w) * sa + w * sb
         })
+    }
+
+    /// The linear model's `coefficient` at Mach number `mach`, when the deck
+    /// has its column: the slope at alpha_t = 0 of `cm`, `cn` and
+    /// `cm_magnus` (Cm_alpha, Cn_alpha, Cm_pbeta), the value at alpha_t = 0
+    /// of the others. This is what the linear theories take.
+    pub fn linear(&self, coefficient: Coefficient, mach: f64) -> Option<f64> {
+        let column = DeckColumn::of(coefficient);
+        if column.zero_at_zero() {
+            self.slope_at_zero(column, mach)
+        } else {
+            self.value(column, mach, 0.0)
+        }
     }
 }
 
