@@ -7,7 +7,7 @@
 //! | `gravity` | + the gravity turn G and the yaw of repose K0 | gravity is on |
 //! | `forces` | + the forces' turn L (N1 + L, N2 + N1 L) | a mass is given and Cn_alpha or C_axial is non-zero |
 //! | `varying` | + coefficients that follow the flight, piecewise | gravity, drag, the atmosphere, roll damping or fin cant change them |
-//! | `nonlinear` | + the quasi-linear static moment: each mode's slope at the motion's amplitude (docs/model.md §21) | a cubic static term, the sine law or an alpha table |
+//! | `nonlinear` | + the quasi-linear averages: each mode's static slope, Magnus moment, normal force and damping at the motion's amplitude (docs/model.md §21) | a cubic static term, the sine law, an alpha table, or a deck with `cm`, `cn`, `cm_magnus` or `cm_q_plus_alphadot` |
 //!
 //! Each step is cumulative; a step whose term does not apply repeats the
 //! previous step. The last step that applies is the extended theory: what
@@ -22,9 +22,9 @@ use crate::method::Method;
 use crate::piecewise::{self, Nonlinear, PiecewiseRun};
 use crate::solution::Solution;
 use crate::trajectory::FlightState;
-use flight::DynamicPressure;
 use flight::TimeGrid;
 use flight::mach::Coefficient;
+use flight::{DeckColumn, DynamicPressure};
 use num_complex::Complex64;
 use serde::Serialize;
 
@@ -86,7 +86,7 @@ pub enum Step {
     Forces,
     /// + coefficients along the flight.
     Varying,
-    /// + the quasi-linear static moment.
+    /// + the quasi-linear averages of the nonlinear coefficients.
     Nonlinear,
 }
 
@@ -128,7 +128,20 @@ impl Step {
                     || coef(Coefficient::ClP) != 0.0
                     || (coef(Coefficient::ClDelta) != 0.0 && c.aero().fin_cant_rad != 0.0)
             }
-            Step::Nonlinear => !c.static_moment().is_linear(),
+            Step::Nonlinear => {
+                let deck = c.aero().deck.as_ref();
+                !c.static_moment().is_linear()
+                    || deck.is_some_and(|d| {
+                        [
+                            DeckColumn::Cm,
+                            DeckColumn::Cn,
+                            DeckColumn::CmMagnus,
+                            DeckColumn::CmQPlusAlphadot,
+                        ]
+                        .into_iter()
+                        .any(|k| d.has(k))
+                    })
+            }
         }
     }
 
@@ -223,13 +236,14 @@ pub fn piecewise(
     segments: usize,
 ) -> Result<PiecewiseRun> {
     let along = c.along();
-    let scale = |s: &FlightState| along.static_scale(s);
+    let linear = |s: &FlightState| along.linear(s);
     let nonlinear = Nonlinear {
         moment: c.static_moment(),
-        scale: &scale,
+        deck: c.aero().deck.as_ref(),
+        linear: &linear,
     };
     piecewise::solve_with(
-        c.point_mass(),
+        c.trajectory(),
         c.launch_state(),
         |s| along.at(s),
         |s| along.turn(s),

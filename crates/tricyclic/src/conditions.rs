@@ -53,7 +53,8 @@ use crate::error::{Result, TricyclicError};
 use crate::extended::PathTurn;
 use crate::initial::InitialYaw;
 use crate::quasilinear::StaticMoment;
-use crate::trajectory::{FlightState, PointMass};
+use crate::quasilinear::modes::Linear;
+use crate::trajectory::{FlightState, PointMass, Trajectory};
 use flight::mach::{Coefficient, MachTable, tabled_or};
 use flight::{Deck, DynamicPressure, Units};
 use num_complex::Complex64;
@@ -173,6 +174,15 @@ impl Aerodynamics {
         tabled_or(self.mach_table.as_ref(), coef, mach, self.scalar(coef))
     }
 
+    /// Whether a Mach table or the deck gives `coef` (rather than its
+    /// scalar).
+    pub fn tabulates(&self, coef: Coefficient) -> bool {
+        self.deck
+            .as_ref()
+            .is_some_and(|d| d.has(flight::DeckColumn::of(coef)))
+            || self.mach_table.as_ref().is_some_and(|t| t.has(coef))
+    }
+
     /// Whether any coefficient depends on the Mach number (a Mach table or a
     /// deck).
     pub fn needs_mach(&self) -> bool {
@@ -289,10 +299,8 @@ impl Conditions {
             reference_area: airframe.reference_area,
             reference_length: airframe.reference_length,
             ix: airframe.ix,
-            // A tabled drag or roll coefficient flies the point mass at its
-            // launch-Mach value (the coefficients of the motion follow the
-            // Mach number along the flight; the flight's own drag does not
-            // yet).
+            // The launch values; a tabled one is read along the flight
+            // ([`Conditions::trajectory`]).
             c_axial: at_launch(Coefficient::CAxial),
             cl_p: at_launch(Coefficient::ClP),
             cl_delta: at_launch(Coefficient::ClDelta),
@@ -373,9 +381,24 @@ impl Conditions {
         self.path_turn
     }
 
-    /// The point-mass flight the coefficients follow (docs/model.md §18).
+    /// The point-mass flight the coefficients follow (docs/model.md §18),
+    /// with C_axial, Cl_p and Cl_delta at launch.
     pub fn point_mass(&self) -> &PointMass {
         &self.point_mass
+    }
+
+    /// The point-mass flight with its coefficients: those a Mach table or
+    /// deck gives at the Mach number of each state, as the 6-DOF flies them
+    /// (docs/model.md §18), the others the constants.
+    pub fn trajectory(&self) -> Trajectory<'_> {
+        let aero = &self.flight.aero;
+        let tabled = [Coefficient::CAxial, Coefficient::ClP, Coefficient::ClDelta]
+            .into_iter()
+            .any(|k| aero.tabulates(k));
+        Trajectory {
+            point_mass: &self.point_mass,
+            aero: tabled.then_some(aero),
+        }
     }
 
     /// The point-mass flight's state at t = 0.
@@ -509,16 +532,27 @@ impl Along<'_> {
         Ok(self.turn_with(s, q, &|k| c.flight.aero.at(k, mach)))
     }
 
-    /// q'S d and the linear static slope Cm_alpha at flight state `s` (as
-    /// [`Self::at`] takes them): the quasi-linear theory's scale.
-    pub fn static_scale(&self, s: &FlightState) -> Result<(f64, f64)> {
+    /// The linear coefficients at flight state `s` as [`Self::at`] takes
+    /// them, its Mach number and the scales from a coefficient to its
+    /// derivative: the quasi-linear theory's base (docs/model.md §21).
+    pub fn linear(&self, s: &FlightState) -> Result<Linear> {
         let c = self.conditions;
-        let (q, _) = c.point_mass.air(s)?;
+        let (q, v_c) = c.point_mass.air(s)?;
         let a = &c.flight.airframe;
-        Ok((
-            q * a.reference_area * a.reference_length,
-            c.flight.aero.at(Coefficient::CmAlpha, c.mach(s)),
-        ))
+        let mach = c.mach(s);
+        let coef = |k| c.flight.aero.at(k, mach);
+        let qsd = q * a.reference_area * a.reference_length;
+        Ok(Linear {
+            mach,
+            qsd,
+            rate: qsd * a.reference_length / (2.0 * v_c),
+            lift: a.mass.map_or(0.0, |m| q * a.reference_area / (m * s.speed)),
+            cm_alpha: coef(Coefficient::CmAlpha),
+            cm_pbeta: coef(Coefficient::CmPbeta),
+            cm_q_plus_alphadot: coef(Coefficient::CmQPlusAlphadot),
+            cn_alpha: coef(Coefficient::CnAlpha),
+            c_axial: coef(Coefficient::CAxial),
+        })
     }
 
     fn turn_with(&self, s: &FlightState, q: f64, coef: &dyn Fn(Coefficient) -> f64) -> PathTurn {

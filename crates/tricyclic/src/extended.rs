@@ -216,26 +216,34 @@ impl TurningSolution {
 
     /// The quasi-linear solution from xi(0) = `xi0`, xi'(0) = `xi0_dot`
     /// (docs/model.md §21): the nutation root of the modified (76) of
-    /// `nutation`, the precession root of that of `precession` (each mode
-    /// with its own static slope; the two differ in M_alpha only), and the
-    /// trim arm and the yaw of repose of the mean slope: with the mean
-    /// N2m of the two modified N2 (N2 is linear in M_alpha),
-    /// K3 = N3 / ((ip)^2 + ip (N1 + L) + N2m) and K0 = i (N1 G + G') / N2m.
+    /// `modes[0]`, the precession root of that of `modes[1]` (each mode with
+    /// its own coefficients and path turn: the static slope, the Magnus
+    /// moment, the damping and the lift averaged over the motion; the
+    /// gravity turn is the same), and the trim arm and the yaw of repose of
+    /// the mean: with the means N1m, N2m of the two modified N1 and N2 (N2
+    /// is linear in M_alpha) and N1u of the unmodified N1,
+    /// K3 = N3 / ((ip)^2 + ip N1m + N2m) and K0 = i (N1u G + G') / N2m.
     /// Exact roots.
     pub fn quasi_linear(
-        nutation: &Coefficients,
-        precession: &Coefficients,
+        modes: [(&Coefficients, PathTurn); 2],
         xi0: Complex64,
         xi0_dot: Complex64,
-        turn: PathTurn,
     ) -> Result<Self> {
-        finite(Quantity::Gravity, turn.gravity_rad_s)?;
-        finite(Quantity::Gravity, turn.gravity_rate)?;
-        let (a, b) = (turn.coefficients(nutation)?, turn.coefficients(precession)?);
+        let [(nutation, turn), (precession, turn2)] = modes;
+        for t in [turn, turn2] {
+            finite(Quantity::Gravity, t.gravity_rad_s)?;
+            finite(Quantity::Gravity, t.gravity_rate)?;
+        }
+        let (a, b) = (
+            turn.coefficients(nutation)?,
+            turn2.coefficients(precession)?,
+        );
         let roots = crate::roots::Roots {
             m1: crate::roots::Roots::exact(&a).m1,
             m2: crate::roots::Roots::exact(&b).m2,
         };
+        // The mean of two equal numbers is that number, bit for bit.
+        let mean = |x: Complex64, y: Complex64| if x == y { x } else { 0.5 * (x + y) };
         let n2_mean = 0.5 * (a.n2() + b.n2());
         let p = nutation.p();
         let ip = Complex64::new(0.0, p);
@@ -243,7 +251,7 @@ impl TurningSolution {
         let k3 = if n3 == Complex64::new(0.0, 0.0) {
             n3
         } else {
-            let den = ip * ip + ip * a.n1() + n2_mean;
+            let den = ip * ip + ip * mean(a.n1(), b.n1()) + n2_mean;
             if den.norm() <= crate::arms::RESONANCE_REL * (p * p).max(n2_mean.norm()) {
                 return Err(crate::error::TricyclicError::RollResonance {
                     p_rad_s: p,
@@ -257,7 +265,8 @@ impl TurningSolution {
         let k0 = if turn.gravity_rad_s == 0.0 && turn.gravity_rate == 0.0 {
             Complex64::new(0.0, 0.0)
         } else {
-            Complex64::new(0.0, 1.0) * (nutation.n1() * turn.gravity_rad_s + turn.gravity_rate)
+            Complex64::new(0.0, 1.0)
+                * (mean(nutation.n1(), precession.n1()) * turn.gravity_rad_s + turn.gravity_rate)
                 / n2_mean
         };
         let solution = Solution::from_roots(roots, k3, p, &shifted_start(xi0, xi0_dot, k0)?)?;

@@ -23,9 +23,10 @@ use crate::initial::InitialYaw;
 use crate::memo::RootsMemo;
 use crate::method::Method;
 use crate::quasilinear::StaticMoment;
+use crate::quasilinear::modes::{self, DAMPING, LIFT, Laws, Linear, MAGNUS, STATIC};
 use crate::roots::Roots;
-use crate::trajectory::{FlightState, PointMass};
-use flight::TimeGrid;
+use crate::trajectory::{FlightState, Trajectory};
+use flight::{Deck, TimeGrid};
 use num_complex::Complex64;
 
 /// The piecewise solution on a grid.
@@ -40,61 +41,117 @@ pub struct PiecewiseRun {
     pub modes: Option<(Roots, Roots)>,
 }
 
-/// The quasi-linear static moment in the piecewise scheme (docs/model.md
-/// §21): each segment's modes take the slopes [`StaticMoment::effective`]
-/// gives at the arm sizes of the segment's start (at t = 0, the fixed point
-/// of slopes and arms), and its arms are solved from (xi, xi') with those
-/// roots ([`TurningSolution::quasi_linear`]).
+/// The quasi-linear theory in the piecewise scheme (docs/model.md §21):
+/// each segment's modes take the averages [`Laws::effective`] gives at the
+/// arm sizes of the segment's start (at t = 0, the fixed point of averages
+/// and arms), and its arms are solved from (xi, xi') with those roots
+/// ([`TurningSolution::quasi_linear`]).
 pub struct Nonlinear<'a> {
-    /// How the static slope varies with the total angle.
+    /// How the static slope varies with the total angle (without a deck's
+    /// `cm`).
     pub moment: &'a StaticMoment,
-    /// q'S d and the linear slope Cm_alpha at a flight state (the scale
-    /// from a slope to M_alpha, and the slope `conditions` used).
-    pub scale: &'a dyn Fn(&FlightState) -> Result<(f64, f64)>,
+    /// The deck whose columns vary with the total angle, if any.
+    pub deck: Option<&'a Deck>,
+    /// The linear coefficients and their scales at a flight state (those
+    /// `conditions` used there).
+    pub linear: &'a dyn Fn(&FlightState) -> Result<Linear>,
+}
+
+impl Nonlinear<'_> {
+    /// Whether the averages are taken over an interpolant (an alpha table or
+    /// a deck's column), whose quadrature runs to its cap of nodes.
+    fn over_a_table(&self) -> bool {
+        self.moment.table.is_some() || modes::varying(self.deck, true).iter().any(|&v| v)
+    }
 }
 
 /// Most iterations of the fixed point at t = 0.
 const FIXED_POINT_ITERATIONS: usize = 100;
 
-/// Most segments of a quasi-linear run whose static moment is a table of
-/// Cm: each segment averages the table over the motion, and a table's
-/// interpolant (continuous in its slope only) takes the quadrature to its
-/// 4096 nodes every time, about 0.3 ms a segment, so that this many take
-/// about 6 s (the bundled table case takes 88).
+/// Most segments of a quasi-linear run whose averages are taken over a
+/// table (an alpha table of Cm or a deck's columns): each segment averages
+/// the table over the motion, and a table's interpolant (continuous in its
+/// slope only) takes the quadrature to its 4096 nodes every time, about
+/// 0.3 ms a segment, so that this many take about 6 s (the bundled table
+/// case takes 88).
 pub const MAX_TABLE_SEGMENTS: usize = 20_000;
 
-/// `c` with the static slope `cm` in place of `cm0` (scale `qsd`).
-fn with_slope(c: &Coefficients, qsd: f64, cm0: f64, cm: f64) -> Result<Coefficients> {
-    if cm == cm0 {
+/// `c` with the static slope `cm`, the Magnus coefficient `cm_pbeta` and
+/// the damping `damping` in place of the linear ones of `l` (unchanged, bit
+/// for bit, where they are equal).
+fn with_mode(
+    c: &Coefficients,
+    l: &Linear,
+    cm: f64,
+    cm_pbeta: f64,
+    damping: f64,
+) -> Result<Coefficients> {
+    if cm == l.cm_alpha && cm_pbeta == l.cm_pbeta && damping == l.cm_q_plus_alphadot {
         return Ok(*c);
     }
     let d = c.derivatives();
+    let shift = |base: f64, value: f64, linear: f64, scale: f64| {
+        if value == linear {
+            base
+        } else {
+            base + (value - linear) * scale
+        }
+    };
     Coefficients::new(DimensionalDerivatives {
-        m_alpha: d.m_alpha + (cm - cm0) * qsd,
+        m_alpha: shift(d.m_alpha, cm, l.cm_alpha, l.qsd),
+        m_pb: shift(d.m_pb, cm_pbeta, l.cm_pbeta, l.rate),
+        m_qa: shift(d.m_qa, damping, l.cm_q_plus_alphadot, l.rate),
         ..*d
     })
 }
 
 /// One quasi-linear segment from (xi, rate) with the arm sizes `sizes`
-/// (|K1|, |K2|, rad).
-#[allow(clippy::too_many_arguments)]
+/// (|K1|, |K2|, rad): each mode with its static slope, Magnus coefficient
+/// and lift, then (when the damping varies with the angle) its damping
+/// from the modes' frequencies at those.
 fn quasi_linear_segment(
     c: &Coefficients,
-    qsd: f64,
-    cm0: f64,
-    moment: &StaticMoment,
+    laws: &Laws<'_>,
     xi: Complex64,
     rate: Complex64,
     turn: PathTurn,
     sizes: (f64, f64),
 ) -> Result<TurningSolution> {
-    let [s1, s2] = moment.effective(cm0, sizes.0, sizes.1);
+    let a = laws.effective(sizes.0, sizes.1);
+    let l = &laws.linear;
+    let lift0 = l.values()[LIFT];
+    let mode = |j: usize, damping: f64| -> Result<(Coefficients, PathTurn)> {
+        let lift = a.mode[LIFT][j];
+        let turn = if lift == lift0 {
+            turn
+        } else {
+            PathTurn {
+                lift_per_s: turn.lift_per_s + (lift - lift0) * l.lift,
+                ..turn
+            }
+        };
+        Ok((
+            with_mode(c, l, a.mode[STATIC][j], a.mode[MAGNUS][j], damping)?,
+            turn,
+        ))
+    };
+    let h0 = l.cm_q_plus_alphadot;
+    let (mut nutation, mut precession) = (mode(0, h0)?, mode(1, h0)?);
+    if laws.varying()[DAMPING] {
+        // The modes' frequencies with the other averages, then each mode's
+        // damping from them.
+        let w1 = Roots::exact(&nutation.1.coefficients(&nutation.0)?).m1.im;
+        let w2 = Roots::exact(&precession.1.coefficients(&precession.0)?)
+            .m2
+            .im;
+        let mean = a.mean[DAMPING];
+        nutation = mode(0, modes::damping(mean, a.mode[DAMPING][0], w1, w2))?;
+        precession = mode(1, modes::damping(mean, a.mode[DAMPING][1], w2, w1))?;
+    }
     TurningSolution::quasi_linear(
-        &with_slope(c, qsd, cm0, s1)?,
-        &with_slope(c, qsd, cm0, s2)?,
+        [(&nutation.0, nutation.1), (&precession.0, precession.1)],
         xi,
         rate,
-        turn,
     )
 }
 
@@ -119,7 +176,7 @@ fn with_trim_phase(c: &Coefficients, offset_rad: f64) -> Result<Coefficients> {
 /// for its rates G', L'; it must agree with `conditions`).
 #[allow(clippy::too_many_arguments)]
 pub fn solve(
-    flight: &PointMass,
+    flight: Trajectory<'_>,
     launch: FlightState,
     conditions: impl Fn(&FlightState) -> Result<(Coefficients, PathTurn)>,
     turn: impl Fn(&FlightState) -> Result<PathTurn>,
@@ -133,11 +190,11 @@ pub fn solve(
     )
 }
 
-/// [`solve`] with the quasi-linear static moment `nonlinear` (each segment
-/// then takes the exact roots of its modes, whatever `method`).
+/// [`solve`] with the quasi-linear theory `nonlinear` (each segment then
+/// takes the exact roots of its modes, whatever `method`).
 #[allow(clippy::too_many_arguments)]
 pub fn solve_with(
-    flight: &PointMass,
+    flight: Trajectory<'_>,
     launch: FlightState,
     conditions: impl Fn(&FlightState) -> Result<(Coefficients, PathTurn)>,
     turn: impl Fn(&FlightState) -> Result<PathTurn>,
@@ -150,7 +207,7 @@ pub fn solve_with(
     ic.validate()?;
     let segments = segments.max(1);
     if let Some(nl) = nonlinear
-        && nl.moment.table.is_some()
+        && nl.over_a_table()
     {
         let total = grid.len().saturating_sub(1).saturating_mul(segments);
         if total > MAX_TABLE_SEGMENTS {
@@ -204,9 +261,12 @@ pub fn solve_with(
             let s = match nonlinear {
                 None => TurningSolution::from_state_with(&c, *xi, *rate, turn, method, &mut memo)?,
                 Some(nl) => {
-                    let (qsd, cm0) = (nl.scale)(&mid)?;
-                    let segment =
-                        |sz| quasi_linear_segment(&c, qsd, cm0, nl.moment, *xi, *rate, turn, sz);
+                    let laws = Laws {
+                        static_moment: nl.moment,
+                        deck: nl.deck,
+                        linear: (nl.linear)(&mid)?,
+                    };
+                    let segment = |sz| quasi_linear_segment(&c, &laws, *xi, *rate, turn, sz);
                     match sizes {
                         Some(sz) => segment(sz)?,
                         None => {
@@ -256,7 +316,7 @@ mod tests {
     use super::*;
     use crate::coefficients::{AeroCoefficients, FlightCondition, Trim};
     use crate::reference::{TABLE1_AERO, TABLE1_VEHICLE, table1_initial};
-    use crate::trajectory::DynamicPressure;
+    use crate::trajectory::{DynamicPressure, PointMass};
     use flight::Units;
 
     /// The Table I vehicle (10 slug, Cn_alpha = 10) in `air`, with drag
@@ -330,7 +390,7 @@ mod tests {
     ) -> PiecewiseRun {
         let cond = conditions(f, TABLE1_AERO, 10.0);
         solve(
-            f,
+            f.constant(),
             launch,
             &cond,
             turn_of(f, 10.0),

@@ -12,14 +12,22 @@
 //! ```
 //!
 //! with q' and V_c the dynamic pressure and speed of the coefficients: the
-//! given constants, or rho(h) V^2/2 and V in the atmosphere. Integrated by
-//! the classical fourth-order Runge-Kutta method in steps the caller
-//! chooses (the piecewise theory takes two per segment); without drag and
-//! without a roll moment the flight is the gravity arc, taken in closed form
-//! instead (V cos(gamma) constant, V sin(gamma) falling at g).
+//! given constants, or rho(h) V^2/2 and V in the atmosphere. C_axial, Cl_p
+//! and Cl_delta are the [`PointMass`]'s constants, or, when a Mach table or
+//! deck gives any of them ([`Trajectory`] with the aerodynamics), each at the
+//! Mach number of the state the rates are taken at (every Runge-Kutta
+//! stage): V/a(h) in the atmosphere, the launch Mach number with constant q'
+//! (`flight::air::DynamicPressure::mach`, as the coefficients of the motion
+//! and the 6-DOF take it). Integrated by the classical fourth-order
+//! Runge-Kutta method in steps the caller chooses (the piecewise theory
+//! takes two per segment); without drag and without a roll moment the
+//! flight is the gravity arc, taken in closed form instead (V cos(gamma)
+//! constant, V sin(gamma) falling at g).
 
+use crate::conditions::Aerodynamics;
 use crate::error::{Quantity, Result, TricyclicError};
 use flight::Units;
+use flight::mach::Coefficient;
 use serde::{Deserialize, Serialize};
 
 pub use flight::DynamicPressure;
@@ -35,11 +43,13 @@ pub struct PointMass {
     pub reference_length: f64,
     /// Roll moment of inertia Ix.
     pub ix: f64,
-    /// C_axial, the axial force coefficient.
+    /// C_axial, the axial force coefficient (its launch value when a Mach
+    /// table or deck gives it: a [`Trajectory`] then reads it along the
+    /// flight).
     pub c_axial: f64,
-    /// Cl_p, roll damping per unit (p d / 2V).
+    /// Cl_p, roll damping per unit (p d / 2V) (as C_axial).
     pub cl_p: f64,
-    /// Cl_delta, roll moment per rad of fin cant.
+    /// Cl_delta, roll moment per rad of fin cant (as C_axial).
     pub cl_delta: f64,
     /// Fin cant delta_f (rad).
     pub fin_cant_rad: f64,
@@ -49,6 +59,27 @@ pub struct PointMass {
     pub units: Units,
     /// Where q' and the coefficients' speed come from.
     pub air: DynamicPressure,
+}
+
+/// The coefficients that shape the flight at one state: C_axial, Cl_p and
+/// Cl_delta.
+#[derive(Debug, Clone, Copy, PartialEq)]
+struct Shaping {
+    c_axial: f64,
+    cl_p: f64,
+    cl_delta: f64,
+}
+
+/// The point-mass flight and where its coefficients come from: the
+/// [`PointMass`]'s constants, or (with `aero`) each of C_axial, Cl_p and
+/// Cl_delta at the Mach number of the state ([`Aerodynamics::at`]).
+#[derive(Debug, Clone, Copy)]
+pub struct Trajectory<'a> {
+    /// The vehicle and its surroundings.
+    pub point_mass: &'a PointMass,
+    /// The coefficients against the Mach number (a Mach table or a deck),
+    /// or `None`: the point mass's constants.
+    pub aero: Option<&'a Aerodynamics>,
 }
 
 /// The flight at one time.
@@ -93,20 +124,35 @@ impl PointMass {
         }
     }
 
-    /// d/dt of (V, gamma, h, p, phi) at `s`.
-    fn rates(&self, s: &FlightState) -> Result<[f64; 5]> {
+    /// The flight with the constant coefficients.
+    pub fn constant(&self) -> Trajectory<'_> {
+        Trajectory {
+            point_mass: self,
+            aero: None,
+        }
+    }
+
+    /// The constant coefficients.
+    fn shaping(&self) -> Shaping {
+        Shaping {
+            c_axial: self.c_axial,
+            cl_p: self.cl_p,
+            cl_delta: self.cl_delta,
+        }
+    }
+
+    /// d/dt of (V, gamma, h, p, phi) at `s`, with the coefficients `k`.
+    fn rates(&self, s: &FlightState, k: Shaping) -> Result<[f64; 5]> {
         let (q, v_c) = self.air(s)?;
         let (sa, d) = (self.reference_area, self.reference_length);
         let drag = match self.mass {
-            Some(m) => self.c_axial * q * sa / m,
+            Some(m) => k.c_axial * q * sa / m,
             None => 0.0,
         };
         let (sin_g, cos_g) = s.gamma_rad.sin_cos();
-        let roll = (self.cl_p * s.p_rad_s * d / (2.0 * v_c) + self.cl_delta * self.fin_cant_rad)
-            * q
-            * sa
-            * d
-            / self.ix;
+        let roll =
+            (k.cl_p * s.p_rad_s * d / (2.0 * v_c) + k.cl_delta * self.fin_cant_rad) * q * sa * d
+                / self.ix;
         Ok([
             -drag - self.g * sin_g,
             -self.g * cos_g / s.speed,
@@ -125,18 +171,21 @@ impl PointMass {
             && self.cl_delta * self.fin_cant_rad == 0.0
     }
 
-    /// The state `h` seconds after `s`: in closed form on the gravity arc
-    /// ([`Self::is_ballistic`]), else by one classical Runge-Kutta step.
+    /// The state `h` seconds after `s` with the constant coefficients
+    /// ([`Trajectory::step`]).
     pub fn step(&self, s: &FlightState, h: f64) -> Result<FlightState> {
-        if self.is_ballistic() {
-            self.ballistic_step(s, h)
-        } else {
-            self.runge_kutta_step(s, h)
-        }
+        self.constant().step(s, h)
     }
 
-    /// One classical Runge-Kutta step of the equations in the module docs.
-    fn runge_kutta_step(&self, s: &FlightState, h: f64) -> Result<FlightState> {
+    /// One classical Runge-Kutta step of the equations in the module docs,
+    /// with the coefficients `shaping` gives at each stage's state.
+    fn runge_kutta_step(
+        &self,
+        s: &FlightState,
+        h: f64,
+        shaping: &dyn Fn(&FlightState) -> Shaping,
+    ) -> Result<FlightState> {
+        let rates = |s: &FlightState| self.rates(s, shaping(s));
         let add = |s: &FlightState, k: &[f64; 5], f: f64| FlightState {
             t_s: s.t_s + f,
             speed: s.speed + f * k[0],
@@ -145,10 +194,10 @@ impl PointMass {
             p_rad_s: s.p_rad_s + f * k[3],
             phi_rad: s.phi_rad + f * k[4],
         };
-        let k1 = self.rates(s)?;
-        let k2 = self.rates(&add(s, &k1, 0.5 * h))?;
-        let k3 = self.rates(&add(s, &k2, 0.5 * h))?;
-        let k4 = self.rates(&add(s, &k3, h))?;
+        let k1 = rates(s)?;
+        let k2 = rates(&add(s, &k1, 0.5 * h))?;
+        let k3 = rates(&add(s, &k2, 0.5 * h))?;
+        let k4 = rates(&add(s, &k3, h))?;
         let k: [f64; 5] =
             std::array::from_fn(|i| (k1[i] + 2.0 * k2[i] + 2.0 * k3[i] + k4[i]) / 6.0);
         let next = FlightState {
@@ -201,11 +250,61 @@ impl PointMass {
             .all(|v| v.is_finite());
         if !finite {
             // A step beyond the range of floating point (a time of 1e300 s):
-            // the Runge-Kutta step reports it as it always has.
-            return self.runge_kutta_step(s, h);
+            // the Runge-Kutta step reports it as it always has (on the arc
+            // the coefficients do not shape the flight).
+            return self.runge_kutta_step(s, h, &|_| self.shaping());
         }
         self.air(&next)?;
         check_speed(next)
+    }
+}
+
+impl Trajectory<'_> {
+    /// The coefficients that shape the flight at `s`: the constants, or each
+    /// at the state's Mach number.
+    fn shaping(&self, s: &FlightState) -> Shaping {
+        let pm = self.point_mass;
+        match self.aero {
+            None => pm.shaping(),
+            Some(aero) => {
+                // Outside the atmosphere model the rates fail on q' first.
+                let mach = pm
+                    .air
+                    .mach(pm.units, s.speed, s.altitude)
+                    .unwrap_or(f64::NAN);
+                Shaping {
+                    c_axial: aero.at(Coefficient::CAxial, mach),
+                    cl_p: aero.at(Coefficient::ClP, mach),
+                    cl_delta: aero.at(Coefficient::ClDelta, mach),
+                }
+            }
+        }
+    }
+
+    /// True on the gravity arc: the point mass's constants give neither drag
+    /// nor a roll moment ([`PointMass::is_ballistic`]), and no table gives a
+    /// coefficient that could.
+    fn is_ballistic(&self) -> bool {
+        let pm = self.point_mass;
+        pm.is_ballistic()
+            && self.aero.is_none_or(|a| {
+                let drag = pm.mass.is_some() && a.tabulates(Coefficient::CAxial);
+                let roll = a.tabulates(Coefficient::ClP)
+                    || (pm.fin_cant_rad != 0.0 && a.tabulates(Coefficient::ClDelta));
+                !(drag || roll)
+            })
+    }
+
+    /// The state `h` seconds after `s`: in closed form on the gravity arc
+    /// ([`Self::is_ballistic`]), else by one classical Runge-Kutta step,
+    /// the coefficients at each stage's state.
+    pub fn step(&self, s: &FlightState, h: f64) -> Result<FlightState> {
+        let pm = self.point_mass;
+        if self.is_ballistic() {
+            pm.ballistic_step(s, h)
+        } else {
+            pm.runge_kutta_step(s, h, &|s| self.shaping(s))
+        }
     }
 }
 
@@ -284,7 +383,7 @@ mod tests {
             let (mut a, mut b) = (launch, launch);
             for _ in 0..480 {
                 a = f.ballistic_step(&a, 0.00625).unwrap();
-                b = f.runge_kutta_step(&b, 0.00625).unwrap();
+                b = f.runge_kutta_step(&b, 0.00625, &|_| f.shaping()).unwrap();
             }
             assert!((a.speed / b.speed - 1.0).abs() < 1e-13);
             assert!((a.gamma_rad - b.gamma_rad).abs() < 1e-13);

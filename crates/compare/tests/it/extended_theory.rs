@@ -136,7 +136,7 @@ fn piecewise_theory_follows_coefficients_that_change_along_the_flight() {
     let t = case.theory();
     let conditions = t.along();
     let piecewise = tricyclic::piecewise::solve(
-        t.point_mass(),
+        t.trajectory(),
         t.launch_state(),
         |s| conditions.at(s),
         |s| conditions.turn(s),
@@ -213,4 +213,105 @@ fn small_angle_limit_with_varying_coefficients() {
     // Measured 6.6e-5; without the rates G' and L' of the path turn in each
     // segment (docs/model.md §17) it was 1.6e-3, growing with the climb.
     assert!(rel < 1e-3, "{rel}");
+}
+
+/// The Table I vehicle, light (3 slug), launched at Mach 2.2 (2130 ft/s at
+/// 50,000 ft) on a 30 deg climb with gravity, in the ISA atmosphere, 0-5 s:
+/// the drag `drag` (a scalar or a Mach table) slows it to about Mach 1.9.
+fn decelerating(drag: &str) -> Case {
+    let text = format!(
+        r#"
+name = "decelerating"
+units = "ft-slug-s"
+
+[vehicle]
+ix = 3.37
+i = 101.0
+reference_area = 0.442
+reference_length = 0.75
+mass = 3.0
+
+[aero]
+cm_alpha = -30.0
+cm_q_plus_alphadot = -1400.0
+cm_delta = 30.0
+delta_deg = 2.0
+{drag}
+
+[flight]
+altitude = 50000.0
+speed = 2130.0
+spin_rad_s = 37.7
+flight_path_deg = 30.0
+gravity = true
+
+[initial]
+alpha_deg = 5.0
+
+[run]
+t_end_s = 5.0
+dt_s = 0.05
+
+[sixdof]
+dynamic_pressure = "atmosphere"
+"#
+    );
+    ValidCase::parse(&text, "decelerating.toml")
+        .expect("a valid case")
+        .into_case()
+}
+
+/// rel_max against the 6-DOF of the piecewise extended theory whose
+/// point-mass flight is `trajectory` of the case's conditions.
+fn piecewise_rel_max(
+    case: &Case,
+    trajectory: impl for<'a> Fn(
+        &'a tricyclic::conditions::Conditions,
+    ) -> tricyclic::trajectory::Trajectory<'a>,
+) -> f64 {
+    let case = valid(case);
+    let grid = TimeGrid::new(0.0, case.run.t_end_s, case.run.dt_s).unwrap();
+    let run = case.simulator().run(&grid).unwrap();
+    let t = case.theory();
+    let along = t.along();
+    let xi = tricyclic::piecewise::solve(
+        trajectory(t),
+        t.launch_state(),
+        |s| along.at(s),
+        |s| along.turn(s),
+        t.initial_yaw(),
+        Method::Exact,
+        &grid,
+        case.segments(),
+    )
+    .unwrap()
+    .xi;
+    let (mut e, mut m) = (0.0_f64, 0.0_f64);
+    for (x, s) in xi.iter().zip(&run.samples) {
+        e = e.max((x - s.xi).norm());
+        m = m.max(s.xi.norm());
+    }
+    e / m
+}
+
+/// A Mach table's drag, C_A falling 0.60 -> 0.48 over Mach 1.8-2.2: the
+/// point-mass flight of the extended theory takes it at the Mach number of
+/// its state, as the 6-DOF does, and the theory then meets the 6-DOF as
+/// closely as with a constant drag that flies similarly. Measured: 0.0861 %
+/// (0.0886 % with C_A = 0.54 throughout); with the drag held at its
+/// launch-Mach value, 0.48, as the point mass flew it before, 4.45 %.
+#[test]
+fn tabled_drag_along_the_flight_meets_the_sixdof_as_a_constant_drag_does() {
+    let table = "[aero.mach_table]\nmach = [1.8, 2.2]\nc_axial = [0.60, 0.48]";
+    let tabled = decelerating(table);
+    let state = piecewise_rel_max(&tabled, |t| t.trajectory());
+    let launch = piecewise_rel_max(&tabled, |t| t.point_mass().constant());
+    let constant = piecewise_rel_max(&decelerating("c_axial = 0.54"), |t| t.trajectory());
+    let extended = extended_rel_max(&tabled);
+    eprintln!(
+        "tabled drag: state's Mach {state:.3e} (budget {extended:.3e}), launch Mach {launch:.3e}; constant 0.54: {constant:.3e}"
+    );
+    assert_eq!(state, extended);
+    assert!(state < 0.5 * launch, "{state} vs {launch}");
+    assert!(state < 1.1 * constant, "{state} vs {constant}");
 }

@@ -4,4 +4,5 @@
 
 mod approximations;
 mod exact_solution;
+mod point_mass;
 mod vaughn1968_table1;

@@ -36,8 +36,15 @@
 //!
 //! The slope here is the static moment coefficient's, Cm(delta)/delta; the
 //! caller scales it by q'S d.
+//!
+//! [`modes`] averages the other coefficients a deck gives against the total
+//! angle (the Magnus moment, the normal force, the damping) and the static
+//! moment of a deck's `cm` in the same way, the damping with the modes'
+//! frequencies (docs/model.md §21).
 
 use flight::AlphaTable;
+
+pub mod modes;
 
 /// How the static moment's slope Cm(delta)/delta varies with the total
 /// angle delta. The default is linear: the slope is Cm_alpha at every angle.
@@ -53,7 +60,7 @@ pub struct StaticMoment {
 }
 
 /// Smallest and largest numbers of quadrature nodes.
-const NODES: (usize, usize) = (8, 4096);
+pub(crate) const NODES: (usize, usize) = (8, 4096);
 
 /// sin(x)/x, exact to rounding near 0.
 fn sinc(x: f64) -> f64 {

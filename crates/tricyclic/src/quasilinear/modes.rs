@@ -1,0 +1,309 @@
+//! The quasi-linear averages of every coefficient that varies with the
+//! total angle (docs/model.md §21): the static moment, the Magnus moment,
+//! the normal force and the damping, as a deck gives them at a flight
+//! state's Mach number M.
+//!
+//! With xi = (K_j + K_k e^{i psi}) e^{i phi_j}, psi = phi_k - phi_j and
+//! delta = |K_j + K_k e^{i psi}|, each coefficient c(M, delta) enters the
+//! linear form through a law of the total angle:
+//!
+//! | term | in the linear form | law h(delta) | each mode feels |
+//! |---|---|---|---|
+//! | static moment | -i M_alpha xi | cm(M, delta)/delta | A_j[h] |
+//! | Magnus moment | M_pb p xi | cm_magnus(M, delta)/delta | A_j[h] |
+//! | normal force | L xi (the path turn, §17) | cn(M, delta)/delta - c_axial(M, delta) | A_j[h] |
+//! | damping | M_qa mu, mu ~ -i xi' | cm_q_plus_alphadot(M, delta) | H_j (below) |
+//!
+//! The first three are proportional to xi: the projection on e^{i phi_j}
+//! per unit K_j, averaged over psi, is the slope average of the static
+//! moment ([`super`]),
+//!
+//! ```text
+//! A_j[h] = (1/2 pi) \int_0^{2 pi} h(delta) (1 + (K_k/K_j) cos psi) d psi.
+//! ```
+//!
+//! The damping multiplies the rate, xi' ~ i (w_j K_j e^{i phi_j} + w_k K_k
+//! e^{i phi_k}) with w the modes' frequencies (the imaginary parts of their
+//! roots). Its projection on e^{i phi_j} is i w_j K_j <H> + i w_k K_k
+//! <H cos psi> (H is even in psi), and per unit i w_j K_j
+//!
+//! ```text
+//! H_j = <H> + (w_k/w_j)(K_k/K_j) <H cos psi> = <H> + (w_k/w_j) (A_j[H] - <H>),
+//! ```
+//!
+//! <.> the mean over psi. For a cubic law h = c0 + c2 delta^2
+//! (delta^2 = K_j^2 + K_k^2 + 2 K_j K_k cos psi): <h> = c0 + c2 (K_j^2 +
+//! K_k^2), <h cos psi> = c2 K_j K_k, so A_j[h] = c0 + c2 (K_j^2 + 2 K_k^2)
+//! and H_j = c0 + c2 (K_j^2 + (1 + w_k/w_j) K_k^2): a planar motion (w_k =
+//! -w_j, K_j = K_k = A/2) gets c0 + c2 A^2/4, the equivalent linear damping
+//! of an oscillation of amplitude A, and a circular one (K_k = 0) the law at
+//! its angle.
+//!
+//! Where a mode's frequency vanishes its rate is not i w_j K_j e^{i phi_j}
+//! and the projection per unit of it breaks down: the ratio w_k/w_j is
+//! bounded to [`MAX_FREQUENCY_RATIO`] in size (its sign kept), beyond which
+//! the damping is taken as at that ratio.
+//!
+//! The averages are taken on shared nodes, one reading of the deck
+//! ([`flight::Deck::read`]) per node for every law, by the trapezoid rule
+//! of [`super`] (the half period; nodes doubled from 8 until every average
+//! agrees to 1e-11, at most 4096; below K_j = 1e-3 K_k the form integrated
+//! by parts, [`super::mode_average`]). A law the deck does not give is
+//! constant, the linear coefficient, and is not integrated: its average is
+//! that constant exactly. Without a deck's `cm` the static moment is the
+//! [`StaticMoment`]'s, as before (closed form for a cubic).
+
+use super::{NODES, StaticMoment, mode_average};
+use flight::{Deck, DeckColumn};
+
+/// The number of laws, in the order [`STATIC`], [`MAGNUS`], [`LIFT`],
+/// [`DAMPING`].
+pub const LAWS: usize = 4;
+/// The static moment's slope Cm/delta.
+pub const STATIC: usize = 0;
+/// The Magnus moment's slope cm_magnus/delta (as Cm_pbeta).
+pub const MAGNUS: usize = 1;
+/// The lift's slope CN/delta - C_axial (as Cn_alpha - C_axial).
+pub const LIFT: usize = 2;
+/// The damping Cm_q + Cm_alphadot.
+pub const DAMPING: usize = 3;
+
+/// The largest size of the frequency ratio w_k/w_j in the damping (module
+/// docs). The Table I modes have a ratio of about 0.7 and 1.4.
+pub const MAX_FREQUENCY_RATIO: f64 = 10.0;
+
+/// Convergence of the quadrature, relative to each average: the deck's
+/// interpolant has a continuous slope only (as an alpha table's).
+const TOLERANCE: f64 = 1e-11;
+
+/// The linear coefficients at one flight state, as the linear theory took
+/// them there, and the scales from a coefficient to its derivative.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct Linear {
+    /// The state's Mach number (where the deck is read).
+    pub mach: f64,
+    /// q'S d: from Cm_alpha to M_alpha.
+    pub qsd: f64,
+    /// q'S d^2/(2V): from Cm_pbeta to M_pb and from Cm_q + Cm_alphadot to
+    /// M_qa.
+    pub rate: f64,
+    /// q'S/(m V): from Cn_alpha - C_axial to the lift L; 0 without a mass.
+    pub lift: f64,
+    /// Cm_alpha.
+    pub cm_alpha: f64,
+    /// Cm_pbeta.
+    pub cm_pbeta: f64,
+    /// Cm_q + Cm_alphadot.
+    pub cm_q_plus_alphadot: f64,
+    /// Cn_alpha.
+    pub cn_alpha: f64,
+    /// C_axial.
+    pub c_axial: f64,
+}
+
+impl Linear {
+    /// The linear value of each law.
+    pub fn values(&self) -> [f64; LAWS] {
+        [
+            self.cm_alpha,
+            self.cm_pbeta,
+            self.cn_alpha - self.c_axial,
+            self.cm_q_plus_alphadot,
+        ]
+    }
+}
+
+/// Each mode's average of each law.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct Averages {
+    /// A_j[h] of each law for the nutation (j = 0) and precession (1) modes.
+    pub mode: [[f64; 2]; LAWS],
+    /// <h>, the plain mean over psi, of each law (used for the damping).
+    pub mean: [f64; LAWS],
+}
+
+impl Averages {
+    /// Every law at the constants `values`, for both modes.
+    fn constant(values: [f64; LAWS]) -> Self {
+        Self {
+            mode: values.map(|v| [v, v]),
+            mean: values,
+        }
+    }
+}
+
+/// The laws at one flight state (module docs).
+#[derive(Debug, Clone, Copy)]
+pub struct Laws<'a> {
+    /// The static moment when the deck has no `cm`.
+    pub static_moment: &'a StaticMoment,
+    /// The deck, read at `linear.mach`.
+    pub deck: Option<&'a Deck>,
+    /// The linear coefficients and scales at the state.
+    pub linear: Linear,
+}
+
+impl Laws<'_> {
+    /// Which laws the deck makes vary with the angle (the lift only with a
+    /// mass, without which it is 0).
+    pub fn varying(&self) -> [bool; LAWS] {
+        varying(self.deck, self.linear.lift != 0.0)
+    }
+
+    /// Each law at total angle `delta` (rad): the deck's columns at the
+    /// state's Mach number, the linear values where it has none.
+    pub fn at(&self, delta: f64) -> [f64; LAWS] {
+        let l = &self.linear;
+        let Some(deck) = self.deck else {
+            return l.values();
+        };
+        let p = deck.read(l.mach, delta);
+        [
+            p.over_alpha(DeckColumn::Cm).unwrap_or(l.cm_alpha),
+            p.over_alpha(DeckColumn::CmMagnus).unwrap_or(l.cm_pbeta),
+            p.over_alpha(DeckColumn::Cn).unwrap_or(l.cn_alpha)
+                - p.value(DeckColumn::CAxial).unwrap_or(l.c_axial),
+            p.value(DeckColumn::CmQPlusAlphadot)
+                .unwrap_or(l.cm_q_plus_alphadot),
+        ]
+    }
+
+    /// The averages each mode feels at arm sizes `k1`, `k2` (rad): the
+    /// deck's laws by quadrature, the static moment by the
+    /// [`StaticMoment`] unless the deck has `cm`, the others constant.
+    pub fn effective(&self, k1: f64, k2: f64) -> Averages {
+        let varying = self.varying();
+        let mut a = if varying.iter().any(|&v| v) {
+            averages(&|d| self.at(d), varying, k1, k2, self.linear.values())
+        } else {
+            Averages::constant(self.linear.values())
+        };
+        if !varying[STATIC] {
+            a.mode[STATIC] = self.static_moment.effective(self.linear.cm_alpha, k1, k2);
+        }
+        a
+    }
+}
+
+/// Which laws a deck makes vary with the angle (`with_mass`: whether the
+/// lift enters at all).
+pub fn varying(deck: Option<&Deck>, with_mass: bool) -> [bool; LAWS] {
+    let has = |c| deck.is_some_and(|d| d.has(c));
+    [
+        has(DeckColumn::Cm),
+        has(DeckColumn::CmMagnus),
+        with_mass && (has(DeckColumn::Cn) || has(DeckColumn::CAxial)),
+        has(DeckColumn::CmQPlusAlphadot),
+    ]
+}
+
+/// H_j = <H> + (w_k/w_j)(A_j[H] - <H>), the damping mode j feels (module
+/// docs), with `mean` = <H>, `weighted` = A_j[H], `w_j` and `w_k` the
+/// modes' frequencies; the ratio bounded by [`MAX_FREQUENCY_RATIO`] in size.
+pub fn damping(mean: f64, weighted: f64, w_j: f64, w_k: f64) -> f64 {
+    let ratio = if w_k.abs() <= MAX_FREQUENCY_RATIO * w_j.abs() {
+        w_k / w_j
+    } else {
+        // |w_k/w_j| > the bound (or w_j = 0 with w_k != 0): the bound, with
+        // the ratio's sign (w_j = +-0 taken with its sign bit).
+        MAX_FREQUENCY_RATIO.copysign(w_k) * 1f64.copysign(w_j)
+    };
+    if ratio.is_finite() {
+        mean + ratio * (weighted - mean)
+    } else {
+        // w_j = w_k = 0: no motion in either mode's phase; the mean.
+        mean
+    }
+}
+
+/// The averages of the laws `h` (each law's value at a total angle) for
+/// arm sizes `k1`, `k2`: those marked `varying` by the trapezoid rule on
+/// shared nodes (module docs), the others at `constants` exactly.
+pub fn averages(
+    h: &dyn Fn(f64) -> [f64; LAWS],
+    varying: [bool; LAWS],
+    k1: f64,
+    k2: f64,
+    constants: [f64; LAWS],
+) -> Averages {
+    let (k1, k2) = (k1.abs(), k2.abs());
+    let (small, large) = (k1.min(k2), k1.max(k2));
+    let mut out = if large == 0.0 || !large.is_finite() {
+        // No motion: the total angle stays at the larger arm (0 for a body
+        // at rest), and each mode feels the laws there.
+        Averages::constant(h(large))
+    } else {
+        joint(h, varying, k1, k2)
+    };
+    if large > 0.0 && large.is_finite() && small < 1e-3 * large {
+        // The weight K_k/K_j of the smaller mode would cost digits: each
+        // varying law by the form integrated by parts.
+        for i in (0..LAWS).filter(|&i| varying[i]) {
+            let law = |d: f64| h(d)[i];
+            out.mode[i] = [
+                mode_average(&law, k1, k2, TOLERANCE),
+                mode_average(&law, k2, k1, TOLERANCE),
+            ];
+        }
+    }
+    for i in (0..LAWS).filter(|&i| !varying[i]) {
+        out.mode[i] = [constants[i]; 2];
+        out.mean[i] = constants[i];
+    }
+    out
+}
+
+/// <h>, A_1[h] and A_2[h] of every law on shared nodes of the half period
+/// (the integrands are even in psi), doubled until those of the `varying`
+/// laws agree to [`TOLERANCE`]. Allocates nothing.
+fn joint(h: &dyn Fn(f64) -> [f64; LAWS], varying: [bool; LAWS], k1: f64, k2: f64) -> Averages {
+    // The weights K_k/K_j (0 for a mode of size 0, whose average the
+    // caller takes by parts).
+    let ratio = |kj: f64, kk: f64| if kj > 0.0 { kk / kj } else { 0.0 };
+    let (r12, r21) = (ratio(k1, k2), ratio(k2, k1));
+    // sums[i] = (mean, mode 1, mode 2) of law i, over the full period.
+    let f = |psi: f64, weight: f64, sums: &mut [[f64; 3]; LAWS]| {
+        let c = psi.cos();
+        let delta = (k1 * k1 + k2 * k2 + 2.0 * k1 * k2 * c).max(0.0).sqrt();
+        let v = h(delta);
+        for (s, v) in sums.iter_mut().zip(v) {
+            let hv = v * weight;
+            s[0] += hv;
+            s[1] += hv * (1.0 + r12 * c);
+            s[2] += hv * (1.0 + r21 * c);
+        }
+    };
+    let tau = std::f64::consts::TAU;
+    let mut n = NODES.0;
+    let mut sums = [[0.0; 3]; LAWS];
+    f(0.0, 1.0, &mut sums);
+    f(std::f64::consts::PI, 1.0, &mut sums);
+    for m in 1..n / 2 {
+        f(tau * m as f64 / n as f64, 2.0, &mut sums);
+    }
+    let scaled = |sums: &[[f64; 3]; LAWS], n: usize| sums.map(|s| s.map(|v| v / n as f64));
+    let mut estimate = scaled(&sums, n);
+    while n < NODES.1 {
+        for m in 0..n / 2 {
+            f(tau * (2 * m + 1) as f64 / (2 * n) as f64, 2.0, &mut sums);
+        }
+        n *= 2;
+        let next = scaled(&sums, n);
+        let converged = (0..LAWS).filter(|&i| varying[i]).all(|i| {
+            (0..3).all(|q| {
+                (next[i][q] - estimate[i][q]).abs() <= TOLERANCE * next[i][q].abs().max(1e-300)
+            })
+        });
+        estimate = next;
+        if converged {
+            break;
+        }
+    }
+    Averages {
+        mode: estimate.map(|s| [s[1], s[2]]),
+        mean: estimate.map(|s| s[0]),
+    }
+}
+
+#[cfg(test)]
+mod tests;
