@@ -69,7 +69,8 @@ pub const LIFT: usize = 2;
 pub const DAMPING: usize = 3;
 
 /// The largest size of the frequency ratio w_k/w_j in the damping (module
-/// docs). The Table I modes have a ratio of about 0.7 and 1.4.
+/// docs). The Table I modes turn in opposite senses, with ratios of -0.82
+/// and -1.22.
 pub const MAX_FREQUENCY_RATIO: f64 = 10.0;
 
 /// Convergence of the quadrature, relative to each average: the deck's
