@@ -54,7 +54,7 @@ use crate::extended::PathTurn;
 use crate::initial::InitialYaw;
 use crate::quasilinear::StaticMoment;
 use crate::quasilinear::modes::Linear;
-use crate::trajectory::{FlightState, PointMass, Trajectory};
+use crate::trajectory::{FlightState, MachCoefficients, PointMass, Trajectory};
 use flight::mach::{Coefficient, MachTable, tabled_or};
 use flight::{Deck, DynamicPressure, Units};
 use num_complex::Complex64;
@@ -187,6 +187,16 @@ impl Aerodynamics {
     /// deck).
     pub fn needs_mach(&self) -> bool {
         self.mach_table.is_some() || self.deck.is_some()
+    }
+}
+
+impl MachCoefficients for Aerodynamics {
+    fn at(&self, coef: Coefficient, mach: f64) -> f64 {
+        Aerodynamics::at(self, coef, mach)
+    }
+
+    fn tabulates(&self, coef: Coefficient) -> bool {
+        Aerodynamics::tabulates(self, coef)
     }
 }
 
@@ -397,7 +407,7 @@ impl Conditions {
             .any(|k| aero.tabulates(k));
         Trajectory {
             point_mass: &self.point_mass,
-            aero: tabled.then_some(aero),
+            aero: tabled.then_some(aero as &dyn MachCoefficients),
         }
     }
 

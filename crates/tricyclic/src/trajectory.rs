@@ -24,7 +24,6 @@
 //! flight is the gravity arc, taken in closed form instead (V cos(gamma)
 //! constant, V sin(gamma) falling at g).
 
-use crate::conditions::Aerodynamics;
 use crate::error::{Quantity, Result, TricyclicError};
 use flight::Units;
 use flight::mach::Coefficient;
@@ -70,16 +69,26 @@ struct Shaping {
     cl_delta: f64,
 }
 
+/// Coefficients against the Mach number, as a [`Trajectory`] reads them
+/// (`crate::conditions::Aerodynamics`: a Mach table's or a deck's, else
+/// the scalars).
+pub trait MachCoefficients: std::fmt::Debug {
+    /// `coef` at Mach number `mach`.
+    fn at(&self, coef: Coefficient, mach: f64) -> f64;
+    /// Whether `coef` depends on the Mach number (a table gives it).
+    fn tabulates(&self, coef: Coefficient) -> bool;
+}
+
 /// The point-mass flight and where its coefficients come from: the
 /// [`PointMass`]'s constants, or (with `aero`) each of C_axial, Cl_p and
-/// Cl_delta at the Mach number of the state ([`Aerodynamics::at`]).
+/// Cl_delta at the Mach number of the state ([`MachCoefficients::at`]).
 #[derive(Debug, Clone, Copy)]
 pub struct Trajectory<'a> {
     /// The vehicle and its surroundings.
     pub point_mass: &'a PointMass,
     /// The coefficients against the Mach number (a Mach table or a deck),
     /// or `None`: the point mass's constants.
-    pub aero: Option<&'a Aerodynamics>,
+    pub aero: Option<&'a dyn MachCoefficients>,
 }
 
 /// The flight at one time.
