@@ -12,8 +12,8 @@
 
 use super::bridge;
 use super::{Case, CaseError, DynamicPressureMode};
-use flight::Num;
 use flight::mach::Coefficient;
+use flight::{DeckColumn, Num};
 use tricyclic::conditions::Flight;
 
 /// The `[aero]` field of a coefficient a Mach table may tabulate.
@@ -53,6 +53,16 @@ impl Case {
             let slope = self.aero.alpha_table().map_or(0.0, |t| t.slope_at_zero());
             return ("aero.alpha_table.cm", slope);
         }
+        if let Some(d) = self
+            .aero
+            .deck
+            .as_ref()
+            .filter(|d| d.has(DeckColumn::of(coef)))
+        {
+            // The deck gives the coefficient (its largest value).
+            let column = DeckColumn::of(coef);
+            return (super::deck::column_field(column), d.max_abs(column));
+        }
         match self.aero.column(coef) {
             Some(c) => (
                 column_field(coef),
@@ -69,7 +79,14 @@ impl Case {
         flight: &Flight,
         coef: Coefficient,
     ) -> (&'static str, f64) {
-        let field = if coef == Coefficient::CmAlpha && self.aero.alpha_table.is_some() {
+        let field = if self
+            .aero
+            .deck
+            .as_ref()
+            .is_some_and(|d| d.has(DeckColumn::of(coef)))
+        {
+            super::deck::column_field(DeckColumn::of(coef))
+        } else if coef == Coefficient::CmAlpha && self.aero.alpha_table.is_some() {
             "aero.alpha_table.cm"
         } else if self.aero.column(coef).is_some() {
             column_field(coef)
@@ -206,16 +223,27 @@ impl Case {
                 v.invalid(&named_inputs(derived.formula, fields), rule, value)
             }
             E::ForcesNeedMass { .. } => {
-                let tabled = [Coefficient::CnAlpha, Coefficient::CAxial]
+                let forces = [Coefficient::CnAlpha, Coefficient::CAxial];
+                let in_deck = forces
                     .into_iter()
-                    .find(|&c| self.aero.column(c).is_some());
-                match tabled {
-                    Some(c) => v.invalid_text(
+                    .map(DeckColumn::of)
+                    .find(|&c| self.aero.deck.as_ref().is_some_and(|d| d.has(c)));
+                let tabled = forces.into_iter().find(|&c| self.aero.column(c).is_some());
+                match (in_deck, tabled) {
+                    (Some(c), _) => v.invalid_text(
+                        "vehicle.mass",
+                        &format!(
+                            "given (> 0) when the deck gives a force ({} is a force coefficient)",
+                            super::deck::column_field(c)
+                        ),
+                        "nothing",
+                    ),
+                    (None, Some(c)) => v.invalid_text(
                         "vehicle.mass",
                         &format!("given (> 0) when {} is given", column_field(c)),
                         "nothing",
                     ),
-                    None => v.invalid_text(
+                    (None, None) => v.invalid_text(
                         "vehicle.mass",
                         "given (> 0) when aero.cn_alpha or aero.c_axial is non-zero",
                         "nothing",

@@ -11,6 +11,7 @@
 //! | `aero.*` | the nonlinear moments and forces | the linear derivatives (73)-(75) |
 //! | `aero.mach_table` | coefficients at the current Mach number | the same table, read at the flight's Mach number |
 //! | `aero.alpha_table`, `aero.cm_alpha3`, `sixdof.angle_law` | the static moment against the total angle | its slope at 0, and the quasi-linear theory's law |
+//! | `aero.deck` (inline or from its file, scaled) | each column at the current Mach number and total angle | the slopes or values at alpha_t = 0 at the current Mach number, and the quasi-linear averages |
 //! | `flight.dynamic_pressure`, `speed`, `altitude`, `sixdof.dynamic_pressure` | q', V, or the ISA 1976 atmosphere (both through `flight::DynamicPressure`) | the same |
 //! | `initial.*` | the initial attitude and body rates | xi0, xi0' |
 //! | `flight.gravity`, `flight_path_deg`, `spin_rad_s`, `vehicle.mass` | gravity, the launch, the forces | the path turn G, L and the point-mass flight |
@@ -19,7 +20,7 @@
 
 use super::{Case, DynamicPressureMode};
 use flight::mach::{Coefficient, MachTable, MachTableError};
-use flight::{AlphaTable, DynamicPressure};
+use flight::{AlphaTable, Deck, DynamicPressure};
 use sixdof::{Aerodynamics, Environment, InertiaTensor, IntegratorConfig, Reference, Simulation};
 use tricyclic::conditions::{self, Airframe, Flight, Launch};
 use tricyclic::quasilinear::StaticMoment;
@@ -57,6 +58,12 @@ pub fn mach_table(case: &Case) -> Result<Option<MachTable>, MachTableError> {
         .filter_map(|&c| t.column(c).map(|v| (c, v.to_vec())))
         .collect();
     MachTable::new(t.mach.clone(), columns).map(Some)
+}
+
+/// The case's `[aero.deck]` with its scale factors applied, if given and
+/// valid (validation refuses an invalid one first).
+pub fn deck(case: &Case) -> Option<Deck> {
+    case.aero.deck.as_ref().and_then(|d| d.deck().ok())
 }
 
 /// The case's `[aero.alpha_table]`, if given and valid.
@@ -121,8 +128,7 @@ pub fn simulation(case: &Case) -> Simulation {
             angle_law: case.sixdof.angle_law,
             mach_table: mach_table(case).ok().flatten(),
             alpha_table: alpha_table(case),
-            // Case files do not give a deck yet.
-            deck: None,
+            deck: deck(case),
         },
         environment: Environment {
             units: case.units,
@@ -147,6 +153,16 @@ pub fn simulation(case: &Case) -> Simulation {
 /// theory reads it (docs/model.md §21): the 6-DOF's cubic term and angle
 /// law, or its alpha table (which replaces both).
 pub fn static_moment(case: &Case) -> StaticMoment {
+    if case
+        .aero
+        .deck
+        .as_ref()
+        .is_some_and(|d| d.has(flight::DeckColumn::Cm))
+    {
+        // The deck's cm gives the static moment (and the theory reads it
+        // there); the law of the scalars does not apply.
+        return StaticMoment::default();
+    }
     match alpha_table(case) {
         Some(table) => StaticMoment {
             cm_alpha3: 0.0,
@@ -194,7 +210,7 @@ pub fn flight(case: &Case) -> Flight {
             cl_p: a.cl_p,
             cl_delta: a.cl_delta,
             mach_table: mach_table(case).ok().flatten(),
-            deck: None,
+            deck: deck(case),
             trim: Trim {
                 delta_rad: a.delta_deg.to_radians(),
                 phi_delta_rad: a.phi_delta_deg.to_radians(),

@@ -95,6 +95,18 @@ pub enum CaseError {
         /// Why.
         reason: TricyclicError,
     },
+    /// The deck file (`aero.deck.file`) cannot be read or breaks a rule of
+    /// the deck's CSV form or of a deck: the message names the file, the
+    /// line and the column.
+    #[error("aero.deck.file: {}: {}{what}", path.display(), line.map_or_else(String::new, |l| format!("line {l}: ")))]
+    DeckFile {
+        /// The deck file, as found from the case file.
+        path: PathBuf,
+        /// The line at fault, where there is one.
+        line: Option<usize>,
+        /// What is wrong.
+        what: String,
+    },
     /// The time grid cannot be built.
     #[error("{reason}")]
     Grid {
@@ -119,6 +131,7 @@ impl CaseError {
         match self {
             CaseError::Invalid { field, .. } => Some(field),
             CaseError::Conflict { first, .. } => Some(first),
+            CaseError::DeckFile { .. } => Some("aero.deck.file"),
             _ => None,
         }
     }

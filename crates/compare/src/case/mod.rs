@@ -57,6 +57,7 @@
 
 mod blame;
 pub mod bridge;
+pub mod deck;
 pub mod error;
 pub mod history;
 pub mod schema;
@@ -67,6 +68,7 @@ pub(crate) use toml_error::{
 };
 mod validate;
 
+pub use deck::DeckSection;
 pub use error::{CaseError, FileError};
 pub use schema::{
     AeroSection, Case, CheckSection, DynamicPressureMode, FlightSection, InitialSection, Limits,
@@ -117,9 +119,11 @@ impl ValidCase {
         Self::parse(&text, path)
     }
 
-    /// Parses and validates the text of the case file `path`.
+    /// Parses and validates the text of the case file `path` (a deck file
+    /// it names is found relative to the file's folder).
     pub fn parse(text: &str, path: impl AsRef<Path>) -> Result<Self, FileError> {
-        Self::from_toml(text).map_err(|e| {
+        let folder = path.as_ref().parent().unwrap_or(Path::new(""));
+        Self::from_toml_in(text, folder).map_err(|e| {
             let line = e.field().and_then(|f| toml_error::line_of(text, f));
             FileError {
                 line,
@@ -128,11 +132,19 @@ impl ValidCase {
         })
     }
 
-    /// Parses and validates case text.
+    /// Parses and validates case text (a deck file it names is found
+    /// relative to the current folder).
     pub fn from_toml(text: &str) -> Result<Self, CaseError> {
-        let case: Case = toml::from_str(text).map_err(|e| CaseError::Parse {
+        Self::from_toml_in(text, Path::new(""))
+    }
+
+    /// Parses and validates case text whose deck file, if it names one, is
+    /// found relative to `folder`.
+    fn from_toml_in(text: &str, folder: &Path) -> Result<Self, CaseError> {
+        let mut case: Case = toml::from_str(text).map_err(|e| CaseError::Parse {
             message: toml_error::describe(text, &e),
         })?;
+        case.read_files(folder)?;
         Self::new(case)
     }
 
@@ -236,6 +248,15 @@ impl std::ops::Deref for ValidCase {
 }
 
 impl Case {
+    /// Reads the files the case names (a deck file, relative to `folder`)
+    /// into the case, so that the case holds every value it runs with.
+    pub fn read_files(&mut self, folder: &Path) -> Result<(), CaseError> {
+        match &mut self.aero.deck {
+            Some(deck) => deck.read_file(folder),
+            None => Ok(()),
+        }
+    }
+
     /// The run grid 0, dt, 2 dt, ... t_end, with optional overrides of
     /// t_end and dt (named `--t-end`, `--dt` in errors).
     pub(crate) fn grid_with(

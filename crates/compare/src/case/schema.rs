@@ -138,6 +138,11 @@ pub struct AeroSection {
     /// angle, in place of cm_alpha and cm_alpha3 (docs/model.md §11.2).
     #[serde(default)]
     pub alpha_table: Option<AlphaTableSection>,
+    /// `[aero.deck]`: coefficients against the Mach number and the total
+    /// angle, in place of their scalars and Mach-table columns
+    /// (docs/model.md §11.3).
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub deck: Option<super::deck::DeckSection>,
 }
 
 /// `[aero.alpha_table]`: Cm against the total angle of attack, as

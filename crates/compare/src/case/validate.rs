@@ -14,9 +14,10 @@
 //! error to the case fields it came from.
 
 use super::blame::{Validator, column_field, scalar_field};
+use super::deck::{self, DeckSection};
 use super::{Case, CaseError, DynamicPressureMode, bridge};
 use flight::mach::{Coefficient, MachColumn, MachRule, MachTableError};
-use flight::{AlphaRule, Num};
+use flight::{AlphaRule, DeckColumn, Num};
 use tricyclic::TimeGrid;
 
 /// A number of values for a message: `1 value`, `2 values`.
@@ -148,6 +149,59 @@ impl Case {
         })
     }
 
+    /// The rules between `[aero.deck]` and the rest of the case
+    /// (docs/model.md §11.3): a deck column replaces its coefficient's
+    /// scalar and Mach-table column (and for `cm`, Cm_alpha3 and an alpha
+    /// table), so giving both is an error naming both; the angle law does
+    /// not shape a tabulated term; then the deck's own rules.
+    fn validate_deck(&self, d: &DeckSection) -> Result<(), CaseError> {
+        let a = &self.aero;
+        for column in DeckColumn::ALL.into_iter().filter(|&c| d.has(c)) {
+            let coef = column.coefficient();
+            let field = deck::column_field(column);
+            let given = match coef {
+                Coefficient::CmAlpha => a.cm_alpha,
+                _ => Some(a.scalar(coef)).filter(|&x| x != 0.0),
+            };
+            if let Some(value) = given {
+                return Err(CaseError::Conflict {
+                    first: scalar_field(coef).to_owned(),
+                    second: field.to_owned(),
+                    value: Num(value).to_string(),
+                });
+            }
+            if a.column(coef).is_some() {
+                return Err(CaseError::Parse {
+                    message: format!(
+                        "{} and {field}: give one (the deck gives the coefficient against Mach number and angle)",
+                        column_field(coef)
+                    ),
+                });
+            }
+            if column == DeckColumn::Cm {
+                if a.cm_alpha3 != 0.0 {
+                    return Err(CaseError::Conflict {
+                        first: "aero.cm_alpha3".to_owned(),
+                        second: field.to_owned(),
+                        value: Num(a.cm_alpha3).to_string(),
+                    });
+                }
+                if a.alpha_table.is_some() {
+                    return Err(CaseError::Parse {
+                        message: "aero.alpha_table and aero.deck.cm: give one (both give the static moment against the angle)".to_owned(),
+                    });
+                }
+            }
+            if column.zero_at_zero() && self.sixdof.angle_law == sixdof::AngleLaw::Sine {
+                return Err(CaseError::Together {
+                    fields: format!("sixdof.angle_law = \"sine\" and {field}"),
+                    rule: "the angle law shapes only the scalar static, Magnus and normal-force terms, and a deck column gives its term at every angle itself; use the default law, or put every such term in the deck".to_owned(),
+                });
+            }
+        }
+        d.deck().map(|_| ())
+    }
+
     /// The rules between `[aero]` and `[aero.mach_table]` (docs/model.md
     /// §11.1): a coefficient is a scalar or a column, not both; `cm_alpha`
     /// is required unless tabled; the table's own rules (flight's), named
@@ -208,12 +262,18 @@ impl Case {
                     | AlphaRule::ZeroAtZero => v.invalid(&field, e.rule.phrase(), e.value),
                 }
             })?;
-        } else if a.cm_alpha.is_none() && a.column(Coefficient::CmAlpha).is_none() {
+        } else if a.cm_alpha.is_none()
+            && a.column(Coefficient::CmAlpha).is_none()
+            && !a.deck.as_ref().is_some_and(|d| d.has(DeckColumn::Cm))
+        {
             return Err(v.invalid_text(
                 "aero.cm_alpha",
-                "given (per rad), unless aero.mach_table has a cm_alpha column or aero.alpha_table gives Cm",
+                "given (per rad), unless aero.mach_table has a cm_alpha column, aero.alpha_table gives Cm or aero.deck has a cm column",
                 "nothing",
             ));
+        }
+        if let Some(d) = &a.deck {
+            self.validate_deck(d)?;
         }
         let Some(t) = &a.mach_table else {
             return Ok(());

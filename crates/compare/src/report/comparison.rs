@@ -222,12 +222,14 @@ impl<'a> Comparison<'a> {
         }
     }
 
-    /// The Mach numbers the 6-DOF flew (with a Mach table): V/a(h) at each
-    /// grid point in the atmosphere, the fixed launch Mach number with
-    /// constant q' (`flight::air`'s rule).
+    /// The Mach numbers the 6-DOF flew (with a Mach table or a deck): V/a(h)
+    /// at each grid point in the atmosphere, the fixed launch Mach number
+    /// with constant q' (`flight::air`'s rule).
     pub(crate) fn mach_range_flown(&self) -> Option<[f64; 2]> {
         let theory = self.case.theory();
-        theory.aero().mach_table.as_ref()?;
+        if !theory.aero().needs_mach() {
+            return None;
+        }
         let run = self.truth.run()?;
         let (units, air) = (theory.flight().units, theory.air());
         let machs = run.samples.iter().map(|s| {
@@ -271,6 +273,35 @@ impl<'a> Comparison<'a> {
                 flight::Num(*first),
                 flight::Num(*last)
             ));
+        }
+        if let Some(deck) = &aero.deck {
+            let (mach, alpha) = (deck.mach(), deck.alpha_deg());
+            // A deck of one Mach number holds at every Mach number by design.
+            if let (Some([lo, hi]), [first, .., last]) = (range, mach)
+                && (lo < *first || hi > *last)
+            {
+                out.push(format!(
+                    "the flight's Mach number, {:.3} to {:.3}, leaves the deck's {} to {}: beyond its ends the deck's values at the end Mach number hold",
+                    flight::Num(lo),
+                    flight::Num(hi),
+                    flight::Num(*first),
+                    flight::Num(*last)
+                ));
+            }
+            let top = run
+                .samples
+                .iter()
+                .map(|s| s.total_angle_rad)
+                .fold(0.0_f64, f64::max);
+            let last = alpha.last().copied().unwrap_or(0.0);
+            if top.to_degrees() > last {
+                out.push(format!(
+                    "the flight's total angle reaches {:.3} deg, beyond the deck's last angle {} deg: its values at {} deg hold there",
+                    flight::Num(top.to_degrees()),
+                    flight::Num(last),
+                    flight::Num(last)
+                ));
+            }
         }
         if let Some(t) = &aero.static_moment.table {
             let top = run

@@ -14,7 +14,7 @@
 //! `error_budget` (`[{step, rel_max, max_abs_deg, rms_deg}]` for the steps
 //! `vaughn1968`, `gravity`, `forces`, `varying`, `nonlinear`, cumulative);
 //! for the 6-DOF, `mach_range_flown` (`[lowest, highest]` with a Mach
-//! table, else null); `warnings`; and `fit` (the tricyclic motion fitted to
+//! table or a deck, else null); `warnings`; and `fit` (the tricyclic motion fitted to
 //! the truth, as `fit --json`, where the fit was run).
 
 use super::budget::BudgetEntry;

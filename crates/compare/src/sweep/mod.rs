@@ -139,16 +139,18 @@ impl Sweep {
         let points = Points::new(&file).with_context(at)?;
         let base_path = path.parent().unwrap_or(Path::new(".")).join(&file.base);
         // The base must itself be a valid case.
-        ValidCase::load(&base_path).with_context(|| format!("{}: the base case", at()))?;
+        let valid =
+            ValidCase::load(&base_path).with_context(|| format!("{}: the base case", at()))?;
         let base_text = input::read_text(&base_path, input::CASE_MAX_BYTES, "a case file")
             .with_context(|| format!("{}: cannot read the base case", base_path.display()))?;
-        let base: toml::Value = toml::from_str(&base_text).map_err(|e| {
+        let mut base: toml::Value = toml::from_str(&base_text).map_err(|e| {
             anyhow!(
                 "{}: {}",
                 base_path.display(),
                 describe_toml_error(&base_text, &e)
             )
         })?;
+        inline_deck_file(&mut base, &valid)?;
         for (i, a) in file.axes.iter().enumerate() {
             let where_ = format!("{}: axes[{i}] ({})", at(), a.path);
             let probes = match &a.axis {
@@ -208,6 +210,25 @@ impl Sweep {
             .map_err(|e: toml::de::Error| anyhow!("{}", plain_message(e.message())))?;
         ValidCase::new(case).with_context(|| format!("point {k}"))
     }
+}
+
+/// A base case's deck file, read into the base as the inline deck it
+/// holds, so that every point (and the fingerprint) has the deck's values
+/// themselves and no point reads the file again.
+fn inline_deck_file(base: &mut toml::Value, valid: &ValidCase) -> Result<()> {
+    let names_a_file = base
+        .get("aero")
+        .and_then(|a| a.get("deck"))
+        .is_some_and(|d| d.get("file").is_some());
+    let (true, Some(deck)) = (names_a_file, &valid.aero.deck) else {
+        return Ok(());
+    };
+    let inline = toml::Value::try_from(deck).context("the base case's deck as a table")?;
+    // The base is a valid case: it has an [aero] table.
+    if let Some(aero) = base.get_mut("aero").and_then(toml::Value::as_table_mut) {
+        aero.insert("deck".to_owned(), inline);
+    }
+    Ok(())
 }
 
 /// Checks a modified base against the case schema (unknown keys, types).

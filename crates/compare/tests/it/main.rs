@@ -12,6 +12,7 @@ mod cli_theory;
 mod commands_in_process;
 mod common;
 mod common_fuzz;
+mod deck;
 mod extended_theory;
 mod fit;
 mod fit_cli;
