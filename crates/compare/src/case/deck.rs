@@ -301,8 +301,12 @@ impl DeckSection {
             _ => Num(e.value).to_string(),
         };
         if let Some(source) = &self.source {
-            let line = match (e.row, e.index) {
-                (Some(r), Some(i)) => source.lines.get(r).and_then(|l| l.get(i)).copied(),
+            let line_of = |r: usize, i: usize| source.lines.get(r).and_then(|l| l.get(i)).copied();
+            let line = match (e.list, e.row, e.index) {
+                (_, Some(r), Some(i)) => line_of(r, i),
+                // A Mach number or angle of the grid: its first row.
+                ("mach", None, Some(r)) => line_of(r, 0),
+                ("alpha_deg", None, Some(i)) => line_of(0, i),
                 _ => None,
             };
             let at = match (e.row, e.index, &self.mach, &self.alpha_deg) {
