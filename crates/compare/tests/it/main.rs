@@ -23,6 +23,7 @@ mod hostile_inputs;
 mod layers;
 mod non_rolling;
 mod quasi_linear;
+mod quasi_linear_deck;
 mod readme_formats;
 mod reference_cli;
 mod reliability;

@@ -3,7 +3,6 @@
 //! against its equation, and the report's Table I example.
 
 mod approximations;
-mod deck_sixdof;
 mod exact_solution;
 mod point_mass;
 mod vaughn1968_table1;
