@@ -7,7 +7,7 @@
 //! of `sweeps/small_angle.toml`) and `vaughn1968_epicyclic_nogravity` (no
 //! trim). Every number quoted below was measured in release on this file.
 
-use compare::case::{Case, ValidCase, bridge};
+use compare::case::{Case, ValidCase};
 use compare::report::metrics::ErrorMetrics;
 use compare::sweep::Sweep;
 use num_complex::Complex64;
@@ -399,21 +399,25 @@ fn quasi_linear_sine_law_leaves_only_the_kinematic_floor_at_small_amplitude() {
     }
 }
 
-/// Every bundled case (cases/*.toml): where the static moment is linear the
-/// budget's `nonlinear` entry is its `varying` entry bit for bit; the three
+/// Every bundled case (cases/*.toml): where the budget's `nonlinear` step
+/// does not apply (a linear static moment and no deck column nonlinear in
+/// the angle) its entry is the `varying` entry bit for bit; the three
 /// nonlinear cases of Issue 11 differ, and the quasi-linear theory meets the
 /// 6-DOF on their grids to 0.455 % (cubic_static_moment; linear 15.7 %),
 /// 0.325 % (large_angle_20deg_sine; linear 3.35 %) and 0.743 %
-/// (large_angle_30deg_sine; linear 7.56 %). Any other nonlinear case (an
-/// alpha table: alpha_table_cubic, 0.455 % against 16.2 % linear when this
-/// was written) must differ too, beat the linear theory, and meet its own
-/// `[check] max_rel_extended`.
+/// (large_angle_30deg_sine; linear 7.56 %), and the representative deck
+/// rocket, every coefficient from a deck, to 1.14 % (deck_rocket; linear
+/// 14.96 %). Any other nonlinear case (an alpha table or a deck:
+/// alpha_table_cubic and deck_cubic, 0.455 % against 16.2 % linear when
+/// this was written) must differ too, beat the linear theory, and meet its
+/// own `[check] max_rel_extended`.
 #[test]
 fn linear_law_cases_are_unchanged_by_the_nonlinear_step() {
     let bounds = [
         ("cubic_static_moment.toml", 0.006),
         ("large_angle_20deg_sine.toml", 0.004),
         ("large_angle_30deg_sine.toml", 0.009),
+        ("deck_rocket.toml", 0.02),
     ];
     let mut files: Vec<PathBuf> = std::fs::read_dir(workspace("cases"))
         .expect("the cases directory")
@@ -426,10 +430,10 @@ fn linear_law_cases_are_unchanged_by_the_nonlinear_step() {
         let name = file.file_name().unwrap().to_str().unwrap();
         let case = ValidCase::load(file).unwrap_or_else(|e| panic!("{name}: {e}"));
         let grid = case_grid(&case);
-        if bridge::static_moment(&case).is_linear() {
+        if !Step::Nonlinear.applies(case.theory()) {
             let (lin, ql) = linear_and_quasi_linear(&case, &grid);
             let same = bitwise_equal(&lin, &ql);
-            eprintln!("{name}: linear static moment, nonlinear == varying bit for bit: {same}");
+            eprintln!("{name}: linear, nonlinear == varying bit for bit: {same}");
             assert!(same, "{name}: the nonlinear step changed xi");
             linear_cases += 1;
             continue;
@@ -449,7 +453,7 @@ fn linear_law_cases_are_unchanged_by_the_nonlinear_step() {
         };
         let e = errors(&case);
         eprintln!(
-            "{name}: nonlinear static moment, rel_max linear {:.4}, quasi-linear {:.5} (bound {bound})",
+            "{name}: nonlinear, rel_max linear {:.4}, quasi-linear {:.5} (bound {bound})",
             e.linear, e.quasi_linear
         );
         assert!(!e.identical, "{name}: the nonlinear step must change xi");
