@@ -6,7 +6,7 @@
 //! | input | the theory reads |
 //! |---|---|
 //! | [`Airframe`] | Ix, I = (Iyy + Izz)/2, S, d, the mass (for the forces' turn and the drag), and the products of inertia as their equivalent trim (below) |
-//! | [`Aerodynamics`] | each coefficient as a scalar or a Mach-table column (`flight::mach::tabled_or`), the trim delta, phi_delta, the fin cant, and how the static slope varies with the total angle |
+//! | [`Aerodynamics`] | each coefficient as a scalar, a Mach-table column (`flight::mach::tabled_or`) or a deck's slope or value at alpha_t = 0 (`flight::Deck::linear`), the trim delta, phi_delta, the fin cant, and how the static slope varies with the total angle (the deck's columns against the angle for the quasi-linear theory, `crate::quasilinear::modes`) |
 //! | [`DynamicPressure`] and [`Units`] | q', V and the Mach number of a flight state (`flight::air`) |
 //! | [`Launch`] | the launch speed, flight-path angle and spin, and the initial yaw |
 //!
@@ -14,7 +14,9 @@
 //! what its launch gives once:
 //! the coefficients of (76) at the launch condition ([`Conditions::coefficients`]),
 //! the path turn G, L at launch ([`Conditions::path_turn`]) and the point-mass
-//! flight the coefficients follow ([`Conditions::point_mass`]).
+//! flight the coefficients follow ([`Conditions::point_mass`], and with its
+//! tabled C_axial, Cl_p, Cl_delta at each state's Mach number,
+//! [`Conditions::trajectory`]).
 //! [`Conditions::along`] gives them at any state of that flight, for the
 //! piecewise theory ([`crate::budget`]).
 //!

@@ -305,8 +305,9 @@ impl Trajectory<'_> {
     }
 
     /// The state `h` seconds after `s`: in closed form on the gravity arc
-    /// ([`Self::is_ballistic`]), else by one classical Runge-Kutta step,
-    /// the coefficients at each stage's state.
+    /// (the constants give neither drag nor a roll moment, and no table
+    /// gives a coefficient that could), else by one classical Runge-Kutta
+    /// step, the coefficients at each stage's state.
     pub fn step(&self, s: &FlightState, h: f64) -> Result<FlightState> {
         let pm = self.point_mass;
         if self.is_ballistic() {

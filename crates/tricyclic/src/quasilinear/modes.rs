@@ -9,9 +9,9 @@
 //!
 //! | term | in the linear form | law h(delta) | each mode feels |
 //! |---|---|---|---|
-//! | static moment | -i M_alpha xi | cm(M, delta)/delta | A_j[h] |
-//! | Magnus moment | M_pb p xi | cm_magnus(M, delta)/delta | A_j[h] |
-//! | normal force | L xi (the path turn, §17) | cn(M, delta)/delta - c_axial(M, delta) | A_j[h] |
+//! | static moment | -i M_alpha xi | cm(M, delta)/delta | `A_j[h]` |
+//! | Magnus moment | M_pb p xi | cm_magnus(M, delta)/delta | `A_j[h]` |
+//! | normal force | L xi (the path turn, §17) | cn(M, delta)/delta - c_axial(M, delta) | `A_j[h]` |
 //! | damping | M_qa mu, mu ~ -i xi' | cm_q_plus_alphadot(M, delta) | H_j (below) |
 //!
 //! The first three are proportional to xi: the projection on e^{i phi_j}
@@ -24,16 +24,16 @@
 //!
 //! The damping multiplies the rate, xi' ~ i (w_j K_j e^{i phi_j} + w_k K_k
 //! e^{i phi_k}) with w the modes' frequencies (the imaginary parts of their
-//! roots). Its projection on e^{i phi_j} is i w_j K_j <H> + i w_k K_k
-//! <H cos psi> (H is even in psi), and per unit i w_j K_j
+//! roots). Its projection on e^{i phi_j} is `i w_j K_j <H> + i w_k K_k
+//! <H cos psi>` (H is even in psi), and per unit i w_j K_j
 //!
 //! ```text
 //! H_j = <H> + (w_k/w_j)(K_k/K_j) <H cos psi> = <H> + (w_k/w_j) (A_j[H] - <H>),
 //! ```
 //!
-//! <.> the mean over psi. For a cubic law h = c0 + c2 delta^2
-//! (delta^2 = K_j^2 + K_k^2 + 2 K_j K_k cos psi): <h> = c0 + c2 (K_j^2 +
-//! K_k^2), <h cos psi> = c2 K_j K_k, so A_j[h] = c0 + c2 (K_j^2 + 2 K_k^2)
+//! `<.>` the mean over psi. For a cubic law h = c0 + c2 delta^2
+//! (delta^2 = K_j^2 + K_k^2 + 2 K_j K_k cos psi): `<h> = c0 + c2 (K_j^2 +
+//! K_k^2)`, `<h cos psi> = c2 K_j K_k`, so `A_j[h] = c0 + c2 (K_j^2 + 2 K_k^2)`
 //! and H_j = c0 + c2 (K_j^2 + (1 + w_k/w_j) K_k^2): a planar motion (w_k =
 //! -w_j, K_j = K_k = A/2) gets c0 + c2 A^2/4, the equivalent linear damping
 //! of an oscillation of amplitude A, and a circular one (K_k = 0) the law at
@@ -117,9 +117,9 @@ impl Linear {
 /// Each mode's average of each law.
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub struct Averages {
-    /// A_j[h] of each law for the nutation (j = 0) and precession (1) modes.
+    /// `A_j[h]` of each law for the nutation (j = 0) and precession (1) modes.
     pub mode: [[f64; 2]; LAWS],
-    /// <h>, the plain mean over psi, of each law (used for the damping).
+    /// `<h>`, the plain mean over psi, of each law (used for the damping).
     pub mean: [f64; LAWS],
 }
 
@@ -198,8 +198,8 @@ pub fn varying(deck: Option<&Deck>, with_mass: bool) -> [bool; LAWS] {
     ]
 }
 
-/// H_j = <H> + (w_k/w_j)(A_j[H] - <H>), the damping mode j feels (module
-/// docs), with `mean` = <H>, `weighted` = A_j[H], `w_j` and `w_k` the
+/// `H_j = <H> + (w_k/w_j)(A_j[H] - <H>)`, the damping mode j feels (module
+/// docs), with `mean` = `<H>`, `weighted` = `A_j[H]`, `w_j` and `w_k` the
 /// modes' frequencies; the ratio bounded by [`MAX_FREQUENCY_RATIO`] in size.
 pub fn damping(mean: f64, weighted: f64, w_j: f64, w_k: f64) -> f64 {
     let ratio = if w_k.abs() <= MAX_FREQUENCY_RATIO * w_j.abs() {
