@@ -4,5 +4,6 @@
 
 mod approximations;
 mod exact_solution;
+mod linear_deck;
 mod point_mass;
 mod vaughn1968_table1;
