@@ -565,7 +565,8 @@ fn bad_mach_tables_give_one_error_naming_file_field_and_rule() {
         (
             tricyclic_text().replace("cm_alpha = -30.0              # per rad\n", ""),
             "cases/x.toml: aero.cm_alpha must be given (per rad), unless aero.mach_table has \
-             a cm_alpha column or aero.alpha_table gives Cm, got nothing",
+             a cm_alpha column, aero.alpha_table gives Cm or aero.deck has a cm column, got \
+             nothing",
         ),
     ];
     for (text, want) in cases {

@@ -28,7 +28,7 @@ fn cases() -> Vec<ValidCase> {
 /// the eighth-order steps lose order at its nodes: 3.7e-9 rad between 1e-12
 /// and 1e-13), to twice that error. At the default 1e-10 the non-rolling
 /// form never takes more steps, and is within 2e-7 of the angle of the
-/// converged motion.
+/// converged motion (1e-6 across a deck's Mach rows).
 #[test]
 fn non_rolling_frame_matches_the_body_form_on_every_bundled_case() {
     for case in cases() {
@@ -73,8 +73,18 @@ fn non_rolling_frame_matches_the_body_form_on_every_bundled_case() {
         // The default form (non-rolling) at the default tolerance is within
         // 2e-7 of the angle of the converged motion (measured at most
         // 1.5e-7, on the alpha-table case; the body form's is up to 8.8e-7,
-        // on the spin-stabilised shell).
-        assert!(eb <= 2e-7 * scale, "{}: {eb:e} of {scale:e}", case.name);
+        // on the spin-stabilised shell), and within 1e-6 on a deck of
+        // several Mach rows, whose blend is linear in the Mach number and
+        // so has a kink at every row the flight crosses (the deck rocket:
+        // 8.2e-7 in half the body form's steps).
+        let across_mach_rows = case
+            .aero
+            .deck
+            .as_ref()
+            .and_then(|d| d.mach.as_ref())
+            .is_some_and(|m| m.len() > 1);
+        let limit = if across_mach_rows { 1e-6 } else { 2e-7 };
+        assert!(eb <= limit * scale, "{}: {eb:e} of {scale:e}", case.name);
         let bound = (1e-9 * scale).max(2.0 * own);
         assert!(worst <= bound, "{}: {worst:e} of {scale:e}", case.name);
         assert!(
