@@ -234,6 +234,12 @@ pub struct Deck {
     /// Per column (in [`DeckColumn::ALL`] order), one curve in alpha_t (rad)
     /// per Mach number.
     columns: [Option<Vec<Pchip>>; 8],
+    /// The same curves' (value, slope) at each node in one array, for
+    /// [`Deck::read`]: row r of a column starts at its offset plus r times
+    /// the number of angles.
+    nodes: Vec<[f64; 2]>,
+    /// Each column's offset in `nodes` (`None` when not tabulated).
+    offsets: [Option<usize>; 8],
 }
 
 /// Checks a list of increasing values: finite, strictly increasing.
@@ -303,11 +309,22 @@ impl Deck {
             }
             columns[column.index()] = Some(curves);
         }
+        let (mut nodes, mut offsets) = (Vec::new(), [None; 8]);
+        for (slot, curves) in offsets.iter_mut().zip(&columns) {
+            if let Some(curves) = curves {
+                *slot = Some(nodes.len());
+                for c in curves {
+                    nodes.extend((0..alpha.len()).map(|k| [c.y(k), c.slope(k)]));
+                }
+            }
+        }
         Ok(Self {
             mach,
             alpha_deg,
             alpha_rad: alpha,
             columns,
+            nodes,
+            offsets,
         })
     }
 
@@ -428,33 +445,37 @@ impl Deck {
         // The first interval's form of value/alpha (as Pchip::over_x).
         let h1 = x[1];
         let t1 = alpha_rad.max(0.0) / h1;
-        let value = |c: &Pchip| match at {
+        // A row's (value, slope) at its n nodes.
+        let value = |c: &[[f64; 2]]| match at {
             At::Nan => f64::NAN,
-            At::Last => c.y(n - 1),
-            At::First => c.y(0),
+            At::Last => c[n - 1][0],
+            At::First => c[0][0],
             At::Inside { k, h, basis } => {
-                let (d0, d1) = (c.slope(k) * h, c.slope(k + 1) * h);
-                basis[0] * c.y(k) + basis[1] * d0 + basis[2] * c.y(k + 1) + basis[3] * d1
+                let ([y0, s0], [y1, s1]) = (c[k], c[k + 1]);
+                let (d0, d1) = (s0 * h, s1 * h);
+                basis[0] * y0 + basis[1] * d0 + basis[2] * y1 + basis[3] * d1
             }
         };
-        let over = |c: &Pchip, v: f64| {
+        let over = |c: &[[f64; 2]], v: f64| {
             if alpha_rad.is_nan() {
                 f64::NAN
             } else if alpha_rad < h1 {
-                let (y1, d0, d1) = (c.y(1), c.slope(0) * h1, c.slope(1) * h1);
+                let (y1, d0, d1) = (c[1][0], c[0][1] * h1, c[1][1] * h1);
                 (d0 + (3.0 * y1 - 2.0 * d0 - d1) * t1 + (d0 + d1 - 2.0 * y1) * t1 * t1) / h1
             } else {
                 v / alpha_rad
             }
         };
         for column in DeckColumn::ALL {
-            let Some(curves) = &self.columns[column.index()] else {
+            let i = column.index();
+            let Some(offset) = self.offsets[i] else {
                 continue;
             };
-            let i = column.index();
-            let va = value(&curves[a]);
+            let row = |r: usize| &self.nodes[offset + r * n..offset + (r + 1) * n];
+            let row_a = row(a);
+            let va = value(row_a);
             let oa = if column.zero_at_zero() {
-                over(&curves[a], va)
+                over(row_a, va)
             } else {
                 f64::NAN
             };
@@ -465,9 +486,10 @@ impl Deck {
                     (va, oa)
                 }
             } else {
-                let vb = value(&curves[b]);
+                let row_b = row(b);
+                let vb = value(row_b);
                 let ob = if column.zero_at_zero() {
-                    over(&curves[b], vb)
+                    over(row_b, vb)
                 } else {
                     f64::NAN
                 };
