@@ -4,7 +4,7 @@
 
 use flight::{Deck, DeckColumn, DynamicPressure, TimeGrid, Units};
 use tricyclic::budget::{self, Step};
-use tricyclic::conditions::{Aerodynamics, Airframe, Conditions, Flight, Launch};
+use tricyclic::conditions::{Aerodynamics, Conditions, Flight, Launch};
 use tricyclic::quasilinear::StaticMoment;
 use tricyclic::{InitialYaw, Trim};
 
@@ -41,16 +41,7 @@ fn flight() -> Flight {
     )
     .expect("a valid deck");
     Flight {
-        airframe: Airframe {
-            ix: 3.37,
-            iyy: 101.0,
-            izz: 101.0,
-            ixy: 0.0,
-            ixz: 0.0,
-            reference_area: 0.442,
-            reference_length: 0.75,
-            mass: Some(12.0),
-        },
+        airframe: crate::point_mass::table1_airframe(12.0),
         aero: Aerodynamics {
             cm_alpha: 0.0,
             cm_q_plus_alphadot: 0.0,

@@ -32,16 +32,7 @@ fn flight() -> Flight {
     )
     .expect("a valid table");
     Flight {
-        airframe: Airframe {
-            ix: 3.37,
-            iyy: 101.0,
-            izz: 101.0,
-            ixy: 0.0,
-            ixz: 0.0,
-            reference_area: 0.442,
-            reference_length: 0.75,
-            mass: Some(MASS),
-        },
+        airframe: table1_airframe(MASS),
         aero: Aerodynamics {
             cm_alpha: TABLE1_AERO.cm_alpha,
             cm_q_plus_alphadot: TABLE1_AERO.cm_q_plus_alphadot,
@@ -138,4 +129,18 @@ fn tabled_drag_follows_the_states_mach_number_as_an_independent_integration() {
     );
     assert!((s.altitude / h - 1.0).abs() < 1e-9, "{} vs {h}", s.altitude);
     assert!((held.speed - v).abs() > 10.0, "{} vs {v}", held.speed);
+}
+
+/// The Table I vehicle's airframe (Ix, I, S, d) with a mass.
+pub(crate) fn table1_airframe(mass: f64) -> Airframe {
+    Airframe {
+        ix: 3.37,
+        iyy: 101.0,
+        izz: 101.0,
+        ixy: 0.0,
+        ixz: 0.0,
+        reference_area: 0.442,
+        reference_length: 0.75,
+        mass: Some(mass),
+    }
 }
