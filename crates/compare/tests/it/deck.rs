@@ -319,3 +319,34 @@ fn a_sweep_scales_a_deck_column_by_its_path() {
     assert!((s_g[0] / s_g[1] - 2.0).abs() < 1e-9, "{s_g:?}");
     assert!((s_g[2] / s_g[1] - 0.5).abs() < 1e-9, "{s_g:?}");
 }
+
+/// A flight that leaves the deck's Mach numbers or goes beyond its last
+/// angle is warned of, with the range flown; the bundled deck rocket, inside
+/// both (Mach 1.99-2.07 in a deck of 1.5-3, 10 deg of motion in 20), is not.
+#[test]
+fn leaving_the_deck_is_a_warning_with_the_range_flown() {
+    use compare::report::comparison::Comparison;
+    use compare::report::summary::CaseSummary;
+    let warnings = |case: &ValidCase| {
+        let cmp = Comparison::sixdof(case, tricyclic::Method::Exact, *case.grid()).unwrap();
+        CaseSummary::new(&cmp, None).warnings
+    };
+    let rocket = ValidCase::load(case("deck_rocket.toml")).unwrap();
+    assert!(warnings(&rocket).is_empty(), "{:?}", warnings(&rocket));
+    let narrow = with_deck(
+        "[aero.deck]\nmach = [2.02, 2.05]\nalpha_deg = [0.0, 5.0]\n\
+         cm = [[0.0, -2.7], [0.0, -2.6]]\nc_axial = [[0.45, 0.46], [0.44, 0.45]]",
+    );
+    let narrow = ValidCase::parse(&narrow, case("deck_rocket.toml")).unwrap();
+    let w = warnings(&narrow);
+    assert!(
+        w.iter()
+            .any(|w| w.contains("leaves the deck's 2.02 to 2.05")),
+        "{w:?}"
+    );
+    assert!(
+        w.iter()
+            .any(|w| w.contains("beyond the deck's last angle 5 deg")),
+        "{w:?}"
+    );
+}
