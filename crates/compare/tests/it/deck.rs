@@ -195,6 +195,21 @@ fn bad_inline_decks_name_the_field_the_row_and_the_rule() {
         let e = parse_err(&with_deck(&format!("[aero.deck]\n{deck}")));
         assert!(e.starts_with(want), "{deck}:\n{e}");
     }
+    // A misspelt key, a file that is not a name: the key and the table.
+    for (deck, want) in [
+        (
+            "mach = [2.0]\nalpha_deg = [0.0, 10.0]\ncm_magus = [[0.0, 0.1]]",
+            "unknown field `cm_magus`, expected one of `mach`",
+        ),
+        (
+            "file = 3",
+            "in [aero.deck]: file: expected a file name in quotes",
+        ),
+    ] {
+        let e = parse_err(&with_deck(&format!("[aero.deck]\n{deck}")));
+        assert!(e.contains(want), "{deck}:\n{e}");
+        assert!(!e.contains("DeckData"), "{e}");
+    }
 }
 
 /// A deck column beside its coefficient's scalar, Mach-table column, cubic

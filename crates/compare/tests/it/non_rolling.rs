@@ -81,8 +81,7 @@ fn non_rolling_frame_matches_the_body_form_on_every_bundled_case() {
             .aero
             .deck
             .as_ref()
-            .and_then(|d| d.mach.as_ref())
-            .is_some_and(|m| m.len() > 1);
+            .is_some_and(|d| d.data.mach.len() > 1);
         let limit = if across_mach_rows { 1e-6 } else { 2e-7 };
         assert!(eb <= limit * scale, "{}: {eb:e} of {scale:e}", case.name);
         let bound = (1e-9 * scale).max(2.0 * own);

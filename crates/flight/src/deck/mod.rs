@@ -151,9 +151,11 @@ impl DeckPoint {
 #[derive(Debug, Clone, PartialEq, Default, Serialize, Deserialize)]
 #[serde(deny_unknown_fields)]
 pub struct DeckData {
-    /// The Mach numbers.
+    /// The Mach numbers (none given: empty).
+    #[serde(default, skip_serializing_if = "Vec::is_empty")]
     pub mach: Vec<f64>,
-    /// The angles (deg).
+    /// The angles (deg) (none given: empty).
+    #[serde(default, skip_serializing_if = "Vec::is_empty")]
     pub alpha_deg: Vec<f64>,
     /// Cm rows.
     #[serde(default, skip_serializing_if = "Option::is_none")]
@@ -183,7 +185,21 @@ pub struct DeckData {
 
 impl DeckData {
     /// The rows given for `column`.
-    fn rows_mut(&mut self, column: DeckColumn) -> &mut Option<Vec<Vec<f64>>> {
+    pub fn rows(&self, column: DeckColumn) -> Option<&Vec<Vec<f64>>> {
+        match column {
+            DeckColumn::Cm => self.cm.as_ref(),
+            DeckColumn::Cn => self.cn.as_ref(),
+            DeckColumn::CmQPlusAlphadot => self.cm_q_plus_alphadot.as_ref(),
+            DeckColumn::CmMagnus => self.cm_magnus.as_ref(),
+            DeckColumn::CAxial => self.c_axial.as_ref(),
+            DeckColumn::ClP => self.cl_p.as_ref(),
+            DeckColumn::ClDelta => self.cl_delta.as_ref(),
+            DeckColumn::CmDelta => self.cm_delta.as_ref(),
+        }
+    }
+
+    /// The rows given for `column`, to set or take.
+    pub fn rows_mut(&mut self, column: DeckColumn) -> &mut Option<Vec<Vec<f64>>> {
         match column {
             DeckColumn::Cm => &mut self.cm,
             DeckColumn::Cn => &mut self.cn,

@@ -47,51 +47,87 @@ use std::path::{Path, PathBuf};
 /// angles and every column is about 60 KiB).
 pub const DECK_MAX_BYTES: u64 = 16 << 20;
 
-/// `[aero.deck]` as a case file writes it (module docs).
-#[derive(Debug, Clone, PartialEq, Default, Serialize, Deserialize)]
-#[serde(deny_unknown_fields)]
+/// `[aero.deck]` as a case file writes it (module docs): the grid and
+/// columns of [`DeckData`] (empty lists where not given), or a file to read
+/// them from, and the scale factors.
+#[derive(Debug, Clone, PartialEq, Default)]
 pub struct DeckSection {
     /// A CSV file holding the deck, relative to the case file, in place of
     /// the inline lists.
-    #[serde(default, skip_serializing_if = "Option::is_none")]
     pub file: Option<String>,
-    /// The Mach numbers.
-    #[serde(default, skip_serializing_if = "Option::is_none")]
-    pub mach: Option<Vec<f64>>,
-    /// The total angles (deg).
-    #[serde(default, skip_serializing_if = "Option::is_none")]
-    pub alpha_deg: Option<Vec<f64>>,
-    /// Cm rows.
-    #[serde(default, skip_serializing_if = "Option::is_none")]
-    pub cm: Option<Vec<Vec<f64>>>,
-    /// CN rows.
-    #[serde(default, skip_serializing_if = "Option::is_none")]
-    pub cn: Option<Vec<Vec<f64>>>,
-    /// Cm_q + Cm_alphadot rows.
-    #[serde(default, skip_serializing_if = "Option::is_none")]
-    pub cm_q_plus_alphadot: Option<Vec<Vec<f64>>>,
-    /// Magnus moment rows.
-    #[serde(default, skip_serializing_if = "Option::is_none")]
-    pub cm_magnus: Option<Vec<Vec<f64>>>,
-    /// C_A rows.
-    #[serde(default, skip_serializing_if = "Option::is_none")]
-    pub c_axial: Option<Vec<Vec<f64>>>,
-    /// Cl_p rows.
-    #[serde(default, skip_serializing_if = "Option::is_none")]
-    pub cl_p: Option<Vec<Vec<f64>>>,
-    /// Cl_delta rows.
-    #[serde(default, skip_serializing_if = "Option::is_none")]
-    pub cl_delta: Option<Vec<Vec<f64>>>,
-    /// Cm_delta rows.
-    #[serde(default, skip_serializing_if = "Option::is_none")]
-    pub cm_delta: Option<Vec<Vec<f64>>>,
+    /// The inline lists (`mach`, `alpha_deg` and the columns), or those
+    /// read from the file.
+    pub data: DeckData,
     /// A factor per column (`[aero.deck.scale]`, default 1).
-    #[serde(default, skip_serializing_if = "BTreeMap::is_empty")]
     pub scale: BTreeMap<String, f64>,
     /// Where a file's values came from, for errors (set when the file is
     /// read).
-    #[serde(skip)]
     pub(crate) source: Option<DeckSource>,
+}
+
+/// The keys of `[aero.deck]` beside [`DeckData`]'s.
+#[derive(Serialize)]
+struct Written<'a> {
+    #[serde(skip_serializing_if = "Option::is_none")]
+    file: &'a Option<String>,
+    #[serde(flatten)]
+    data: &'a DeckData,
+    #[serde(skip_serializing_if = "BTreeMap::is_empty")]
+    scale: &'a BTreeMap<String, f64>,
+}
+
+impl Serialize for DeckSection {
+    fn serialize<S: serde::Serializer>(&self, s: S) -> Result<S::Ok, S::Error> {
+        Written {
+            file: &self.file,
+            data: &self.data,
+            scale: &self.scale,
+        }
+        .serialize(s)
+    }
+}
+
+/// `file` and `scale` are taken from the table and the rest is read as
+/// [`DeckData`], which refuses unknown keys (serde's `deny_unknown_fields`
+/// does not combine with `flatten`, hence this by hand).
+impl<'de> Deserialize<'de> for DeckSection {
+    fn deserialize<D: serde::Deserializer<'de>>(d: D) -> Result<Self, D::Error> {
+        use serde::de::Error;
+        let mut table = toml::Table::deserialize(d)?;
+        let file = match table.remove("file") {
+            Some(toml::Value::String(f)) => Some(f),
+            Some(other) => {
+                return Err(D::Error::custom(format!(
+                    "file: expected a file name in quotes, got {}",
+                    other.type_str()
+                )));
+            }
+            None => None,
+        };
+        let scale = match table.remove("scale") {
+            Some(v) => v.try_into().map_err(|e: toml::de::Error| {
+                D::Error::custom(format!("scale: {}", e.message()))
+            })?,
+            None => BTreeMap::new(),
+        };
+        let data = toml::Value::Table(table)
+            .try_into()
+            .map_err(|e: toml::de::Error| {
+                let m = e.message();
+                // The keys taken above are keys of the table too.
+                if m.starts_with("unknown field") {
+                    D::Error::custom(format!("{m}, `file`, `scale`"))
+                } else {
+                    D::Error::custom(m)
+                }
+            })?;
+        Ok(Self {
+            file,
+            data,
+            scale,
+            source: None,
+        })
+    }
 }
 
 /// The CSV file a deck was read from, and the line of each grid value.
@@ -120,29 +156,7 @@ pub(crate) fn column_field(column: DeckColumn) -> &'static str {
 impl DeckSection {
     /// The rows given for `column`.
     pub fn rows(&self, column: DeckColumn) -> Option<&Vec<Vec<f64>>> {
-        match column {
-            DeckColumn::Cm => self.cm.as_ref(),
-            DeckColumn::Cn => self.cn.as_ref(),
-            DeckColumn::CmQPlusAlphadot => self.cm_q_plus_alphadot.as_ref(),
-            DeckColumn::CmMagnus => self.cm_magnus.as_ref(),
-            DeckColumn::CAxial => self.c_axial.as_ref(),
-            DeckColumn::ClP => self.cl_p.as_ref(),
-            DeckColumn::ClDelta => self.cl_delta.as_ref(),
-            DeckColumn::CmDelta => self.cm_delta.as_ref(),
-        }
-    }
-
-    fn rows_mut(&mut self, column: DeckColumn) -> &mut Option<Vec<Vec<f64>>> {
-        match column {
-            DeckColumn::Cm => &mut self.cm,
-            DeckColumn::Cn => &mut self.cn,
-            DeckColumn::CmQPlusAlphadot => &mut self.cm_q_plus_alphadot,
-            DeckColumn::CmMagnus => &mut self.cm_magnus,
-            DeckColumn::CAxial => &mut self.c_axial,
-            DeckColumn::ClP => &mut self.cl_p,
-            DeckColumn::ClDelta => &mut self.cl_delta,
-            DeckColumn::CmDelta => &mut self.cm_delta,
-        }
+        self.data.rows(column)
     }
 
     /// Whether the deck gives `column`.
@@ -196,10 +210,10 @@ impl DeckSection {
             line,
             what,
         })?;
-        self.mach = Some(data.mach);
-        self.alpha_deg = Some(data.alpha_deg);
+        self.data.mach = data.mach;
+        self.data.alpha_deg = data.alpha_deg;
         for (column, rows) in data.columns {
-            *self.rows_mut(column) = Some(rows);
+            *self.data.rows_mut(column) = Some(rows);
         }
         self.file = None;
         self.source = Some(DeckSource {
@@ -211,10 +225,10 @@ impl DeckSection {
 
     /// The first inline list given, if any.
     fn inline_field(&self) -> Option<&'static str> {
-        if self.mach.is_some() {
+        if !self.data.mach.is_empty() {
             return Some("mach");
         }
-        if self.alpha_deg.is_some() {
+        if !self.data.alpha_deg.is_empty() {
             return Some("alpha_deg");
         }
         DeckColumn::ALL
@@ -250,8 +264,8 @@ impl DeckSection {
                 });
             }
         }
-        let (Some(mach), Some(alpha_deg)) = (&self.mach, &self.alpha_deg) else {
-            let missing = if self.mach.is_none() {
+        if self.data.mach.is_empty() || self.data.alpha_deg.is_empty() {
+            let missing = if self.data.mach.is_empty() {
                 "aero.deck.mach"
             } else {
                 "aero.deck.alpha_deg"
@@ -261,32 +275,12 @@ impl DeckSection {
                 rule: "given (or aero.deck.file)".to_owned(),
                 value: "nothing".to_owned(),
             });
-        };
-        let mut data = DeckData {
-            mach: mach.clone(),
-            alpha_deg: alpha_deg.clone(),
-            ..DeckData::default()
-        };
+        }
+        let mut data = self.data.clone();
         for column in DeckColumn::ALL {
             let factor = self.factor(column);
-            let rows = self.rows(column).map(|rows| {
-                rows.iter()
-                    .map(|r| {
-                        r.iter()
-                            .map(|x| if factor == 1.0 { *x } else { x * factor })
-                            .collect()
-                    })
-                    .collect()
-            });
-            match column {
-                DeckColumn::Cm => data.cm = rows,
-                DeckColumn::Cn => data.cn = rows,
-                DeckColumn::CmQPlusAlphadot => data.cm_q_plus_alphadot = rows,
-                DeckColumn::CmMagnus => data.cm_magnus = rows,
-                DeckColumn::CAxial => data.c_axial = rows,
-                DeckColumn::ClP => data.cl_p = rows,
-                DeckColumn::ClDelta => data.cl_delta = rows,
-                DeckColumn::CmDelta => data.cm_delta = rows,
+            if let Some(rows) = data.rows_mut(column).as_mut().filter(|_| factor != 1.0) {
+                rows.iter_mut().flatten().for_each(|x| *x *= factor);
             }
         }
         Deck::try_from(data).map_err(|e| self.deck_error(e))
@@ -311,8 +305,9 @@ impl DeckSection {
                 ("alpha_deg", None, Some(i)) => line_of(0, i),
                 _ => None,
             };
-            let at = match (e.row, e.index, &self.mach, &self.alpha_deg) {
-                (Some(r), Some(i), Some(m), Some(a)) if r < m.len() && i < a.len() => {
+            let (m, a) = (&self.data.mach, &self.data.alpha_deg);
+            let at = match (e.row, e.index) {
+                (Some(r), Some(i)) if r < m.len() && i < a.len() => {
                     format!(" (at mach {}, alpha_deg {})", Num(m[r]), Num(a[i]))
                 }
                 _ => String::new(),
