@@ -482,3 +482,34 @@ fn sixdof_total_angle_columns_as_reference_give_the_builtin_errors_of_every_meth
     let bad = disagreements(&results, &keys);
     assert!(bad.is_empty(), "{}", bad.join("\n"));
 }
+
+/// The report's own 6-DOF columns of Appendix A (22 rows from its scan),
+/// fitted with the tricyclic motion: Cm_alpha is Table I's -30 within its
+/// standard error's few times (-29.99 +- 0.035), but the damping comes out
+/// near -1927 +- 44, more than ten standard errors above Table I's -1400:
+/// the report's 6-DOF held something Table I does not list.
+#[test]
+fn appendix_a_6dof_columns_fit_to_a_damping_above_table_i() {
+    let history = case("reference/vaughn1968_appendix_a_6dof.csv");
+    let o = run(&[
+        "fit",
+        s(&case(EPICYCLIC)),
+        "--history",
+        s(&history),
+        "--json",
+    ]);
+    assert!(o.status.success(), "{}", stderr(&o));
+    let v: Value = serde_json::from_str(&stdout(&o)).unwrap();
+    let (cm, cm_se) = (
+        num(&v, "coefficients.cm_alpha.value"),
+        num(&v, "coefficients.cm_alpha.se"),
+    );
+    assert!((cm + 30.0).abs() < 3.0 * cm_se, "Cm_alpha {cm} +- {cm_se}");
+    let (damping, se) = (
+        num(&v, "coefficients.cm_q_plus_alphadot.value"),
+        num(&v, "coefficients.cm_q_plus_alphadot.se"),
+    );
+    eprintln!("Appendix A 6-DOF: Cm_q + Cm_alphadot = {damping} +- {se}");
+    assert!((damping + 1927.0).abs() < 10.0, "{damping}");
+    assert!((damping + 1400.0).abs() > 10.0 * se, "{damping} +- {se}");
+}
