@@ -11,6 +11,7 @@
 //! | [`alpha`] | the static moment coefficient tabulated against the total angle (PCHIP) |
 //! | [`deck`] | coefficients tabulated against Mach number and total angle (an aerodynamic deck) |
 //! | [`grid`] | the validated uniform time grid t0 + k dt |
+//! | [`times`] | output times: a grid or any strictly increasing list (a measured history's instants) |
 //! | [`fmt`](mod@fmt) | numbers in error messages |
 
 pub mod air;
@@ -22,6 +23,7 @@ pub mod fmt;
 pub mod grid;
 pub mod mach;
 pub mod pchip;
+pub mod times;
 pub mod units;
 
 pub use air::DynamicPressure;
@@ -31,4 +33,5 @@ pub use deck::{Deck, DeckColumn, DeckData, DeckError, DeckPoint, DeckRule};
 pub use fmt::{Num, NumC};
 pub use grid::{GridError, GridQuantity, MAX_POINTS, TimeGrid};
 pub use mach::{Coefficient, MachColumn, MachRule, MachTable, MachTableError};
+pub use times::{OutputTimes, TimeList, TimeListError};
 pub use units::Units;

@@ -51,7 +51,10 @@ pub use error::{Quantity, Result, SixdofError};
 pub use failure::MotionFailure;
 pub use flight::Units;
 pub use flight::mach::{Coefficient, MachTable, MachTableError};
-pub use flight::{Deck, DeckColumn, GridError, TimeGrid, atmosphere, deck, mach, units};
+pub use flight::{
+    Deck, DeckColumn, GridError, OutputTimes, TimeGrid, TimeList, TimeListError, atmosphere, deck,
+    mach, units,
+};
 pub use frames::Frame;
 pub use inertia::InertiaTensor;
 pub use integrator::{

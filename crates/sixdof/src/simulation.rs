@@ -9,12 +9,12 @@ use crate::body::{Body, RigidBody};
 use crate::environment::Environment;
 use crate::error::Result;
 use crate::frames::{Frame, to_body_state, to_non_rolling_state};
-use crate::integrator::{IntegratorConfig, StepStats, integrate};
+use crate::integrator::{IntegratorConfig, StepStats, integrate_on};
 use crate::launch::Launch;
 use crate::motion::NonRolling;
 use crate::output::{Sample, sample, sample_non_rolling};
 use crate::state::State;
-use flight::TimeGrid;
+use flight::{OutputTimes, TimeGrid};
 use serde::{Deserialize, Serialize};
 
 /// Everything a run needs.
@@ -109,22 +109,34 @@ impl Simulator {
 
     /// Integrates over `grid` and returns the samples.
     pub fn run(&self, grid: &TimeGrid) -> Result<Run> {
+        self.run_on(&OutputTimes::Grid(*grid))
+    }
+
+    /// Integrates from the launch at the first of `times` and returns the
+    /// samples at each: a grid, or a list of times as a measured history
+    /// has them (each as accurate as a grid point: DOP853's continuous
+    /// extension is of the step's own order).
+    pub fn run_on(&self, grid: &OutputTimes) -> Result<Run> {
         let body = &self.body;
         let y0 = &self.launch;
         // The states, how to sample one, and how to make one a body state.
         type Sampler = fn(&RigidBody, f64, &State) -> Sample;
         let (grid_states, sample_of, to_body): (_, Sampler, fn(&State) -> State) = match self.frame
         {
-            Frame::Body => (integrate(&self.integrator, body, y0, grid)?, sample, |y| *y),
+            Frame::Body => (
+                integrate_on(&self.integrator, body, y0, grid)?,
+                sample,
+                |y| *y,
+            ),
             Frame::NonRolling => {
                 let nr = NonRolling { body };
                 let y0_n = to_non_rolling_state(y0);
-                let t = integrate(&self.integrator, &nr, &y0_n, grid)?;
+                let t = integrate_on(&self.integrator, &nr, &y0_n, grid)?;
                 (t, sample_non_rolling, to_body_state)
             }
         };
-        let samples = grid_states
-            .states
+        let crate::integrator::OutputStates { states, stats } = grid_states;
+        let samples = states
             .iter()
             .enumerate()
             .map(|(k, y)| sample_of(body, grid.time(k), y))
@@ -133,12 +145,11 @@ impl Simulator {
             samples,
             // The grid states have grid.len() >= 1 states.
             final_state: to_body(
-                grid_states
-                    .states
+                states
                     .last()
                     .expect("the grid states have at least one state"),
             ),
-            stats: grid_states.stats,
+            stats,
         })
     }
 }

@@ -30,7 +30,7 @@
 // the compiler rounds each to the nearest f64.
 #![allow(clippy::excessive_precision)]
 
-use flight::TimeGrid;
+use flight::OutputTimes;
 use nalgebra::SVector;
 
 /// The nodes c_i of stages 1 to 16 (stages 14-16 are the continuous
@@ -382,7 +382,7 @@ pub(super) struct GridOutput<const N: usize> {
     pub(super) log: StageLog<N>,
     /// The last accepted (t, y, f(y)).
     last: (f64, SVector<f64, N>, SVector<f64, N>),
-    grid: TimeGrid,
+    grid: OutputTimes,
     /// One state per grid point reached.
     pub(super) zs: Vec<SVector<f64, N>>,
     /// Evaluations for the extra stages.
@@ -400,13 +400,13 @@ pub(super) struct GridOutput<const N: usize> {
 impl<const N: usize> GridOutput<N> {
     /// Starts at the grid's first point with y0 (f(y0) is given by
     /// [`Self::start`]).
-    pub(super) fn new(grid: &TimeGrid, y0: SVector<f64, N>) -> Self {
+    pub(super) fn new(grid: &OutputTimes, y0: SVector<f64, N>) -> Self {
         let mut zs = Vec::with_capacity(grid.len());
         zs.push(y0);
         Self {
             log: StageLog::new(),
             last: (grid.t0_s(), y0, SVector::zeros()),
-            grid: *grid,
+            grid: grid.clone(),
             zs,
             extra_evals: 0,
             steps_in_solve: 0,

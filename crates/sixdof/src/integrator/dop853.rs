@@ -7,7 +7,7 @@ use super::dense::{self, GridOutput};
 use super::failure::IntegrationFailure;
 use super::scaled::Scaled;
 use super::{Dynamics, IntegratorConfig, Solved, StepStats};
-use flight::TimeGrid;
+use flight::OutputTimes;
 use nalgebra::SVector;
 use ode_solvers::Dop853;
 use ode_solvers::dop_shared::OutputType;
@@ -21,7 +21,7 @@ pub(super) fn single_solve<D: Dynamics<N>, const N: usize>(
     config: &IntegratorConfig,
     system: Scaled<'_, D, N>,
     z0: SVector<f64, N>,
-    grid: &TimeGrid,
+    grid: &OutputTimes,
     output: &RefCell<GridOutput<N>>,
 ) -> Solved<N, D::Failure> {
     let mut stats = StepStats::default();

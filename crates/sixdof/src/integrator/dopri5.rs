@@ -4,7 +4,7 @@
 use super::failure::IntegrationFailure;
 use super::scaled::Scaled;
 use super::{Dynamics, IntegratorConfig, Solved, StepStats};
-use flight::TimeGrid;
+use flight::OutputTimes;
 use nalgebra::SVector;
 use ode_solvers::Dopri5;
 use ode_solvers::dop_shared::OutputType;
@@ -14,7 +14,7 @@ pub(super) fn per_interval<D: Dynamics<N>, const N: usize>(
     config: &IntegratorConfig,
     system: Scaled<'_, D, N>,
     z0: SVector<f64, N>,
-    grid: &TimeGrid,
+    grid: &OutputTimes,
 ) -> Solved<N, D::Failure> {
     let mut zs = Vec::with_capacity(grid.len());
     zs.push(z0);

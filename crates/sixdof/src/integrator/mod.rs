@@ -30,7 +30,7 @@
 //! [`Dynamics`] brings its own failure type ([`Dynamics::Failure`]), which
 //! must also be able to hold a [`NonFinite`] state.
 
-use flight::{Num, TimeGrid};
+use flight::{Num, OutputTimes, TimeGrid};
 use nalgebra::SVector;
 use ode_solvers::dop_shared::Stats;
 use serde::{Deserialize, Serialize};
@@ -241,6 +241,15 @@ pub struct GridStates<const N: usize> {
     pub stats: StepStats,
 }
 
+/// The states at a run's output times ([`integrate_on`]).
+#[derive(Debug, Clone, PartialEq)]
+pub struct OutputStates<const N: usize> {
+    /// One state per output time.
+    pub states: Vec<SVector<f64, N>>,
+    /// Step statistics.
+    pub stats: StepStats,
+}
+
 /// Integrates `dynamics` from `y0` at `grid.t0_s()` over `grid`.
 ///
 /// Returns the state at every grid point, or the reason and time of the
@@ -251,6 +260,26 @@ pub fn integrate<D: Dynamics<N>, const N: usize>(
     y0: &SVector<f64, N>,
     grid: &TimeGrid,
 ) -> Result<GridStates<N>, IntegrationFailure<D::Failure>> {
+    let OutputStates { states, stats } =
+        integrate_on(config, dynamics, y0, &OutputTimes::Grid(*grid))?;
+    Ok(GridStates {
+        grid: *grid,
+        states,
+        stats,
+    })
+}
+
+/// Integrates `dynamics` from `y0` at the first of `times` and returns the
+/// state at each of them (DOP853 from its continuous extension, Dopri5
+/// ending a solve on each, Rk4 in `rk4_steps_per_output` steps of each
+/// interval), with the step statistics, or the reason and time of the
+/// failure that ended the run.
+pub fn integrate_on<D: Dynamics<N>, const N: usize>(
+    config: &IntegratorConfig,
+    dynamics: &D,
+    y0: &SVector<f64, N>,
+    grid: &OutputTimes,
+) -> Result<OutputStates<N>, IntegrationFailure<D::Failure>> {
     if let Err(failure) = dynamics.check_state(grid.t0_s(), y0) {
         return Err(IntegrationFailure::Dynamics {
             t_s: grid.t0_s(),
@@ -284,7 +313,13 @@ pub fn integrate<D: Dynamics<N>, const N: usize>(
             let n = config.rk4_steps_per_output.max(1);
             rk4::fixed_step(
                 config,
-                system(grid.t0_s(), grid.dt_s() / f64::from(n), None),
+                // A list's first interval sets the unit; rk4 takes each
+                // interval's own.
+                system(
+                    grid.t0_s(),
+                    grid.uniform_dt_s().unwrap_or_else(|| first_interval(grid)) / f64::from(n),
+                    None,
+                ),
                 z0,
                 grid,
             )
@@ -323,11 +358,17 @@ pub fn integrate<D: Dynamics<N>, const N: usize>(
         });
     }
     debug_assert_eq!(states.len(), grid.len());
-    Ok(GridStates {
-        grid: *grid,
-        states,
-        stats,
-    })
+    Ok(OutputStates { states, stats })
+}
+
+/// The first interval of output times (1 for a single time, which no step
+/// uses).
+fn first_interval(times: &OutputTimes) -> f64 {
+    if times.len() > 1 {
+        times.time(1) - times.time(0)
+    } else {
+        1.0
+    }
 }
 
 /// The scaled states reached, the statistics, and how the solver ended.

@@ -5,20 +5,20 @@
 use super::failure::IntegrationFailure;
 use super::scaled::Scaled;
 use super::{Dynamics, IntegratorConfig, Solved, StepStats};
-use flight::TimeGrid;
+use flight::OutputTimes;
 use nalgebra::SVector;
 use ode_solvers::dop_shared::System;
 
 /// Classical RK4, one output interval at a time, in units of its step
 /// h = dt / n from the interval's start t_k (so the stage times within an
 /// interval are exact, and each interval starts at t_k = t0 + k dt by
-/// multiplication). Only the current state is kept; the
+/// multiplication; at a list of times, h is each interval's own 1/n). Only the current state is kept; the
 /// (len - 1) n steps are checked against `max_steps` before the first.
 pub(super) fn fixed_step<D: Dynamics<N>, const N: usize>(
     config: &IntegratorConfig,
     system: Scaled<'_, D, N>,
     z0: SVector<f64, N>,
-    grid: &TimeGrid,
+    grid: &OutputTimes,
 ) -> Solved<N, D::Failure> {
     let n = config.rk4_steps_per_output.max(1);
     let stats = StepStats::default();
@@ -49,6 +49,11 @@ pub(super) fn fixed_step<D: Dynamics<N>, const N: usize>(
     for k in 1..grid.len() {
         let mut interval = system;
         interval.t0 = grid.time(k - 1);
+        if grid.uniform_dt_s().is_none() {
+            // A list's intervals differ: the step is this interval's 1/n.
+            interval.time_unit = (grid.time(k) - interval.t0) / f64::from(n);
+            interval.rate_factor = system.scale.map(|s| interval.time_unit / s);
+        }
         for i in 0..n {
             let tau = f64::from(i);
             interval.system(tau, &z, &mut k1);
