@@ -6,6 +6,7 @@
 //! | layer | does |
 //! |---|---|
 //! | [`commands`] | the commands, as functions (`main` only parses and dispatches) |
+//! | [`identify`] | identification from flights (under way): the fit file and its flights |
 //! | [`sweep`] | parameter sweeps: parallel, resumable, shardable, fingerprinted; their figures |
 //! | [`plot`] | SVG figures in one shared frame |
 //! | [`report`] | theory and 6-DOF reports, the comparison, metrics, summary.csv, checks |
@@ -18,6 +19,7 @@
 pub mod case;
 pub mod commands;
 pub(crate) mod guard;
+pub mod identify;
 pub mod input;
 pub(crate) mod lock;
 pub(crate) mod output;

@@ -141,16 +141,7 @@ impl Sweep {
         // The base must itself be a valid case.
         let valid =
             ValidCase::load(&base_path).with_context(|| format!("{}: the base case", at()))?;
-        let base_text = input::read_text(&base_path, input::CASE_MAX_BYTES, "a case file")
-            .with_context(|| format!("{}: cannot read the base case", base_path.display()))?;
-        let mut base: toml::Value = toml::from_str(&base_text).map_err(|e| {
-            anyhow!(
-                "{}: {}",
-                base_path.display(),
-                describe_toml_error(&base_text, &e)
-            )
-        })?;
-        inline_deck_file(&mut base, &valid)?;
+        let base = case_table(&base_path, &valid)?;
         for (i, a) in file.axes.iter().enumerate() {
             let where_ = format!("{}: axes[{i}] ({})", at(), a.path);
             let probes = match &a.axis {
@@ -212,6 +203,18 @@ impl Sweep {
     }
 }
 
+/// The case file `path` (already loaded as `valid`) as a TOML table, with
+/// its deck file read in ([`inline_deck_file`]): what sweep points and
+/// identification trials set their values on.
+pub(crate) fn case_table(path: &Path, valid: &ValidCase) -> Result<toml::Value> {
+    let text = input::read_text(path, input::CASE_MAX_BYTES, "a case file")
+        .with_context(|| format!("{}: cannot read the case", path.display()))?;
+    let mut table: toml::Value = toml::from_str(&text)
+        .map_err(|e| anyhow!("{}: {}", path.display(), describe_toml_error(&text, &e)))?;
+    inline_deck_file(&mut table, valid)?;
+    Ok(table)
+}
+
 /// A base case's deck file, read into the base as the inline deck it
 /// holds, so that every point (and the fingerprint) has the deck's values
 /// themselves and no point reads the file again.
@@ -232,7 +235,7 @@ fn inline_deck_file(base: &mut toml::Value, valid: &ValidCase) -> Result<()> {
 }
 
 /// Checks a modified base against the case schema (unknown keys, types).
-fn schema_check(v: toml::Value) -> Result<()> {
+pub(crate) fn schema_check(v: toml::Value) -> Result<()> {
     let _: Case = v
         .try_into()
         .map_err(|e: toml::de::Error| anyhow!("{}", plain_message(e.message())))?;

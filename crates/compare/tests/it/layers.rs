@@ -17,7 +17,8 @@ fn rank(module: &str) -> Option<usize> {
         "report" => 2,
         "plot" => 3,
         "sweep" => 4,
-        "commands" => 5,
+        "identify" => 5,
+        "commands" => 6,
         _ => return None,
     })
 }

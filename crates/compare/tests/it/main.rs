@@ -20,6 +20,7 @@ mod fit_fuzz;
 mod fuzz;
 mod hostile_files;
 mod hostile_inputs;
+mod identify_spec;
 mod layers;
 mod non_rolling;
 mod quasi_linear;

@@ -1,0 +1,257 @@
+//! The fit file of identification from flights:
+//!
+//! ```toml
+//! name = "range-cubic"
+//! description = "..."
+//! free = ["aero.cm_alpha", "aero.cm_alpha3", "aero.cm_q_plus_alphadot"]  # dotted paths, as in sweeps
+//!
+//! [[flight]]
+//! case = "cases/x.toml"        # relative to the fit file
+//! history = "data/shot1.csv"   # the fit command's history format
+//! set = { "flight.speed" = 2800.0, "initial.alpha_deg" = 12.0 }   # optional, per flight
+//! free_initial = ["alpha_deg", "beta_deg", "alpha_dot_deg_s", "beta_dot_deg_s"]  # the default; "spin_rad_s" may be added
+//! ```
+//!
+//! The free coefficients are shared by every flight; each flight's case with
+//! its `set` values gives everything else, and its initial state (the
+//! `free_initial` fields) is its own. [`Spec::load`] reads and checks the
+//! file, every flight's case (with its deck file read in) and history, and
+//! that every free path is a numeric field of every flight's case; each
+//! error names the fit file, the flight and the field.
+
+use crate::case::ValidCase;
+use crate::case::history::{Columns, History, Window};
+use crate::case::{Case, describe_toml_error};
+use crate::input;
+use crate::sweep::points::set_path;
+use crate::sweep::{case_table, schema_check};
+use anyhow::{Context, Result, anyhow, bail};
+use serde::Deserialize;
+use std::collections::BTreeMap;
+use std::path::{Path, PathBuf};
+
+/// The fit file as written (module docs).
+#[derive(Debug, Clone, PartialEq, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct FitFile {
+    /// A short name (letters, digits, '.', '_', '-').
+    pub name: String,
+    /// Where the flights come from.
+    #[serde(default)]
+    pub description: String,
+    /// The coefficients every flight shares, by dotted case path.
+    pub free: Vec<String>,
+    /// The flights.
+    #[serde(rename = "flight")]
+    pub flights: Vec<FlightEntry>,
+}
+
+/// One `[[flight]]`.
+#[derive(Debug, Clone, PartialEq, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct FlightEntry {
+    /// The case file, relative to the fit file.
+    pub case: String,
+    /// The measured history, relative to the fit file.
+    pub history: String,
+    /// Case values of this flight, by dotted path.
+    #[serde(default)]
+    pub set: BTreeMap<String, toml::Value>,
+    /// The initial state fitted for this flight.
+    #[serde(default = "default_free_initial")]
+    pub free_initial: Vec<InitialParameter>,
+}
+
+/// A part of a flight's initial state that is fitted.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Deserialize)]
+#[serde(rename_all = "snake_case")]
+pub enum InitialParameter {
+    /// alpha0 (deg).
+    AlphaDeg,
+    /// beta0 (deg).
+    BetaDeg,
+    /// alpha0' (deg/s).
+    AlphaDotDegS,
+    /// beta0' (deg/s).
+    BetaDotDegS,
+    /// The launch spin (rad/s).
+    SpinRadS,
+}
+
+impl InitialParameter {
+    /// Its name in `free_initial`.
+    pub fn name(self) -> &'static str {
+        match self {
+            InitialParameter::AlphaDeg => "alpha_deg",
+            InitialParameter::BetaDeg => "beta_deg",
+            InitialParameter::AlphaDotDegS => "alpha_dot_deg_s",
+            InitialParameter::BetaDotDegS => "beta_dot_deg_s",
+            InitialParameter::SpinRadS => "spin_rad_s",
+        }
+    }
+
+    /// The case field it sets.
+    pub fn path(self) -> &'static str {
+        match self {
+            InitialParameter::AlphaDeg => "initial.alpha_deg",
+            InitialParameter::BetaDeg => "initial.beta_deg",
+            InitialParameter::AlphaDotDegS => "initial.alpha_dot_deg_s",
+            InitialParameter::BetaDotDegS => "initial.beta_dot_deg_s",
+            InitialParameter::SpinRadS => "flight.spin_rad_s",
+        }
+    }
+}
+
+fn default_free_initial() -> Vec<InitialParameter> {
+    vec![
+        InitialParameter::AlphaDeg,
+        InitialParameter::BetaDeg,
+        InitialParameter::AlphaDotDegS,
+        InitialParameter::BetaDotDegS,
+    ]
+}
+
+/// One flight, loaded: its case as a table with its `set` values (and its
+/// deck file read in), that case validated, and its history.
+#[derive(Debug, Clone)]
+pub struct LoadedFlight {
+    /// The case table every trial point of the fit starts from.
+    pub base: toml::Value,
+    /// The case with its `set` values, validated and built.
+    pub case: ValidCase,
+    /// The measured history.
+    pub history: History,
+    /// The initial state fitted.
+    pub free_initial: Vec<InitialParameter>,
+}
+
+/// A fit file, read and checked, with its flights loaded.
+#[derive(Debug, Clone)]
+pub struct Spec {
+    /// The file as written.
+    pub file: FitFile,
+    /// Where it was read from.
+    pub path: PathBuf,
+    /// The flights, in the file's order.
+    pub flights: Vec<LoadedFlight>,
+}
+
+impl Spec {
+    /// Reads and checks the fit file `path` and loads its flights (module
+    /// docs).
+    pub fn load(path: &Path) -> Result<Self> {
+        let at = path.display().to_string();
+        let text = input::read_text(path, input::CASE_MAX_BYTES, "a fit file")
+            .with_context(|| format!("{at}: cannot read the fit file"))?;
+        let file: FitFile = toml::from_str(&text)
+            .map_err(|e| anyhow!("{at}: {}", describe_toml_error(&text, &e)))?;
+        file.check().map_err(|e| anyhow!("{at}: {e}"))?;
+        let folder = path.parent().unwrap_or(Path::new(""));
+        let flights = file
+            .flights
+            .iter()
+            .enumerate()
+            .map(|(k, f)| {
+                load_flight(folder, f, &file.free)
+                    .with_context(|| format!("{at}: flight[{k}] ({})", f.case))
+            })
+            .collect::<Result<Vec<_>>>()?;
+        Ok(Self {
+            file,
+            path: path.to_owned(),
+            flights,
+        })
+    }
+}
+
+impl FitFile {
+    /// The file's own rules: a name, at least one free coefficient and one
+    /// flight, nothing given twice, no initial state among the shared
+    /// coefficients.
+    fn check(&self) -> Result<()> {
+        let name_ok = !self.name.is_empty()
+            && self.name.len() <= 255
+            && !self.name.starts_with('.')
+            && self
+                .name
+                .chars()
+                .all(|c| c.is_ascii_alphanumeric() || matches!(c, '.' | '_' | '-'));
+        if !name_ok {
+            bail!(
+                "name must be 1 to 255 letters, digits, '.', '_' and '-', not starting with '.', got {:?}",
+                self.name
+            );
+        }
+        if self.free.is_empty() {
+            bail!(
+                "free must name at least one coefficient (a dotted case path, e.g. \"aero.cm_alpha\")"
+            );
+        }
+        for (i, p) in self.free.iter().enumerate() {
+            if self.free[..i].contains(p) {
+                bail!("free names {p} twice");
+            }
+            let initial = default_free_initial()
+                .into_iter()
+                .chain([InitialParameter::SpinRadS])
+                .find(|q| q.path() == p);
+            if let Some(q) = initial {
+                bail!(
+                    "free names {p}, which is each flight's own initial state: give it in the flights' free_initial (\"{}\")",
+                    q.name()
+                );
+            }
+        }
+        if self.flights.is_empty() {
+            bail!("no [[flight]]: give at least one flight (a case and its history)");
+        }
+        for (k, f) in self.flights.iter().enumerate() {
+            for (i, q) in f.free_initial.iter().enumerate() {
+                if f.free_initial[..i].contains(q) {
+                    bail!("flight[{k}].free_initial names {} twice", q.path());
+                }
+            }
+            if let Some(p) = f.set.keys().find(|p| self.free.contains(p)) {
+                bail!(
+                    "flight[{k}].set sets {p}, which free shares between the flights: give it once, as a start in the case"
+                );
+            }
+        }
+        Ok(())
+    }
+}
+
+/// Loads one flight: its case (deck file read in) with its `set` values,
+/// validated; every free path probed as a number on it; its history.
+fn load_flight(folder: &Path, f: &FlightEntry, free: &[String]) -> Result<LoadedFlight> {
+    let case_path = folder.join(&f.case);
+    let valid = ValidCase::load(&case_path)?;
+    let mut base = case_table(&case_path, &valid)?;
+    for (p, v) in &f.set {
+        set_path(&mut base, p, v.clone()).with_context(|| format!("set {p}"))?;
+    }
+    let case: Case = base.clone().try_into().map_err(|e: toml::de::Error| {
+        anyhow!("set: {}", crate::case::plain_message(e.message()))
+    })?;
+    let case = ValidCase::new(case).context("the case with its set values")?;
+    let paths: Vec<&str> = free
+        .iter()
+        .map(String::as_str)
+        .chain(f.free_initial.iter().map(|q| q.path()))
+        .collect();
+    for p in paths {
+        let mut probe = base.clone();
+        set_path(&mut probe, p, toml::Value::Float(1.0))
+            .with_context(|| format!("free path {p}"))?;
+        schema_check(probe)
+            .with_context(|| format!("free path {p} is not a number field of the case"))?;
+    }
+    let history_path = folder.join(&f.history);
+    let history = History::read(&history_path, &Columns::default(), Window::default())?;
+    Ok(LoadedFlight {
+        base,
+        case,
+        history,
+        free_initial: f.free_initial.clone(),
+    })
+}
