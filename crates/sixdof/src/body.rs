@@ -291,9 +291,7 @@ fn check_derived(
     // value/alpha_t at the nodes).
     let largest = |coef| {
         let deck = aero.deck.as_ref().and_then(|d| {
-            let column = DeckColumn::ALL
-                .into_iter()
-                .find(|c| c.coefficient() == coef && d.has(*c))?;
+            let column = Some(DeckColumn::of(coef)).filter(|c| d.has(*c))?;
             let size = |m: f64, a: f64| {
                 let v = if column.zero_at_zero() {
                     d.value_over_alpha(column, m, a)

@@ -30,7 +30,7 @@ const QUOTED_CHARS: usize = 40;
 
 /// A cell as an error quotes it: whole up to [`QUOTED_CHARS`] characters,
 /// cut with an ellipsis beyond.
-fn quoted(text: &str) -> String {
+pub(crate) fn quoted(text: &str) -> String {
     if text.chars().count() <= QUOTED_CHARS {
         text.to_owned()
     } else {

@@ -169,43 +169,69 @@ pub fn mode_average(h: &dyn Fn(f64) -> f64, kj: f64, kk: f64, tol: f64) -> f64 {
 }
 
 /// Both modes' averages at once ([`mode_average`] for (k1, k2) and for
-/// (k2, k1)): delta = |k1 + k2 e^{i psi}| is the same for both, so each node
-/// costs one h(delta); and the integrands are even in psi, so the nodes of
-/// (pi, 2 pi) mirror those of (0, pi) and only [0, pi] is evaluated. Both
-/// arms must be non-zero, within a factor 1e3 of each other.
+/// (k2, k1)), on the shared nodes of [`half_period`]. Both arms must be
+/// non-zero, within a factor 1e3 of each other.
 fn mode_averages(h: &dyn Fn(f64) -> f64, k1: f64, k2: f64, tol: f64) -> [f64; 2] {
+    let e = half_period(&|d| [h(d)], k1, k2, &|estimate, next| {
+        (1..3).all(|q| (next[0][q] - estimate[0][q]).abs() <= tol * next[0][q].abs().max(1e-300))
+    });
+    [e[0][1], e[0][2]]
+}
+
+/// Per law, (<h>, A_1[h], A_2[h]) ([`half_period`]).
+pub(crate) type Sums<const L: usize> = [[f64; 3]; L];
+
+/// For each of the laws `h` at arm sizes `k1`, `k2`: (<h>, A_1[h], A_2[h]),
+/// the plain mean over psi and each mode's average (module docs). delta =
+/// |k1 + k2 e^{i psi}| is the same for both modes, so each node costs one
+/// h(delta); and the integrands are even in psi, so the nodes of (pi, 2 pi)
+/// mirror those of (0, pi) and only [0, pi] is evaluated. The nodes are
+/// doubled from 8 until `converged(estimate, next)`, at most 4096. An arm
+/// of size 0 weighs the other's term by 0 (its average is the caller's, by
+/// parts). Allocates nothing.
+pub(crate) fn half_period<const L: usize>(
+    h: &dyn Fn(f64) -> [f64; L],
+    k1: f64,
+    k2: f64,
+    converged: &dyn Fn(&Sums<L>, &Sums<L>) -> bool,
+) -> Sums<L> {
     let (k1, k2) = (k1.abs(), k2.abs());
-    let (r12, r21) = (k2 / k1, k1 / k2);
-    // Each node's two integrands, with its weight in the full-period sum.
-    let f = |psi: f64, weight: f64, sums: &mut [f64; 2]| {
+    let ratio = |kj: f64, kk: f64| if kj > 0.0 { kk / kj } else { 0.0 };
+    let (r12, r21) = (ratio(k1, k2), ratio(k2, k1));
+    // Each node's integrands, with its weight in the full-period sum:
+    // sums[i] = (mean, mode 1, mode 2) of law i.
+    let f = |psi: f64, weight: f64, sums: &mut Sums<L>| {
         let c = psi.cos();
         let delta = (k1 * k1 + k2 * k2 + 2.0 * k1 * k2 * c).max(0.0).sqrt();
-        let hd = h(delta) * weight;
-        sums[0] += hd * (1.0 + r12 * c);
-        sums[1] += hd * (1.0 + r21 * c);
+        for (s, v) in sums.iter_mut().zip(h(delta)) {
+            let hv = v * weight;
+            s[0] += hv;
+            s[1] += hv * (1.0 + r12 * c);
+            s[2] += hv * (1.0 + r21 * c);
+        }
     };
     let tau = std::f64::consts::TAU;
     let mut n = NODES.0;
     // The full-period sum over psi = 2 pi m / n: psi = 0 and pi once, the
     // others of (0, pi) twice.
-    let mut sums = [0.0; 2];
+    let mut sums: Sums<L> = [[0.0; 3]; L];
     f(0.0, 1.0, &mut sums);
     f(std::f64::consts::PI, 1.0, &mut sums);
     for m in 1..n / 2 {
         f(tau * m as f64 / n as f64, 2.0, &mut sums);
     }
-    let mut estimate = sums.map(|v| v / n as f64);
+    let scaled = |sums: &Sums<L>, n: usize| sums.map(|s| s.map(|v| v / n as f64));
+    let mut estimate = scaled(&sums, n);
     while n < NODES.1 {
         // Doubling adds the midpoints, each of (0, pi) twice.
         for m in 0..n / 2 {
             f(tau * (2 * m + 1) as f64 / (2 * n) as f64, 2.0, &mut sums);
         }
         n *= 2;
-        let next = sums.map(|v| v / n as f64);
-        let converged =
-            (0..2).all(|j| (next[j] - estimate[j]).abs() <= tol * next[j].abs().max(1e-300));
+        let next = scaled(&sums, n);
+        let done = converged(&estimate, &next);
         estimate = next;
-        if converged {
+        if done {
             break;
         }
     }

@@ -53,7 +53,7 @@
 //! that constant exactly. Without a deck's `cm` the static moment is the
 //! [`StaticMoment`]'s, as before (closed form for a cubic).
 
-use super::{NODES, StaticMoment, mode_average};
+use super::{StaticMoment, half_period, mode_average};
 use flight::{Deck, DeckColumn};
 
 /// The number of laws, in the order [`STATIC`], [`MAGNUS`], [`LIFT`],
@@ -254,52 +254,17 @@ pub fn averages(
     out
 }
 
-/// <h>, A_1[h] and A_2[h] of every law on shared nodes of the half period
-/// (the integrands are even in psi), doubled until those of the `varying`
-/// laws agree to [`TOLERANCE`]. Allocates nothing.
+/// <h>, A_1[h] and A_2[h] of every law on the shared nodes of
+/// [`half_period`], doubled until those of the `varying` laws agree to
+/// [`TOLERANCE`]. Allocates nothing.
 fn joint(h: &dyn Fn(f64) -> [f64; LAWS], varying: [bool; LAWS], k1: f64, k2: f64) -> Averages {
-    // The weights K_k/K_j (0 for a mode of size 0, whose average the
-    // caller takes by parts).
-    let ratio = |kj: f64, kk: f64| if kj > 0.0 { kk / kj } else { 0.0 };
-    let (r12, r21) = (ratio(k1, k2), ratio(k2, k1));
-    // sums[i] = (mean, mode 1, mode 2) of law i, over the full period.
-    let f = |psi: f64, weight: f64, sums: &mut [[f64; 3]; LAWS]| {
-        let c = psi.cos();
-        let delta = (k1 * k1 + k2 * k2 + 2.0 * k1 * k2 * c).max(0.0).sqrt();
-        let v = h(delta);
-        for (s, v) in sums.iter_mut().zip(v) {
-            let hv = v * weight;
-            s[0] += hv;
-            s[1] += hv * (1.0 + r12 * c);
-            s[2] += hv * (1.0 + r21 * c);
-        }
-    };
-    let tau = std::f64::consts::TAU;
-    let mut n = NODES.0;
-    let mut sums = [[0.0; 3]; LAWS];
-    f(0.0, 1.0, &mut sums);
-    f(std::f64::consts::PI, 1.0, &mut sums);
-    for m in 1..n / 2 {
-        f(tau * m as f64 / n as f64, 2.0, &mut sums);
-    }
-    let scaled = |sums: &[[f64; 3]; LAWS], n: usize| sums.map(|s| s.map(|v| v / n as f64));
-    let mut estimate = scaled(&sums, n);
-    while n < NODES.1 {
-        for m in 0..n / 2 {
-            f(tau * (2 * m + 1) as f64 / (2 * n) as f64, 2.0, &mut sums);
-        }
-        n *= 2;
-        let next = scaled(&sums, n);
-        let converged = (0..LAWS).filter(|&i| varying[i]).all(|i| {
+    let estimate = half_period(h, k1, k2, &|estimate, next| {
+        (0..LAWS).filter(|&i| varying[i]).all(|i| {
             (0..3).all(|q| {
                 (next[i][q] - estimate[i][q]).abs() <= TOLERANCE * next[i][q].abs().max(1e-300)
             })
-        });
-        estimate = next;
-        if converged {
-            break;
-        }
-    }
+        })
+    });
     Averages {
         mode: estimate.map(|s| [s[1], s[2]]),
         mean: estimate.map(|s| s[0]),

@@ -3,6 +3,7 @@
 //! order, `#` comments; each error gives the line, where there is one.
 
 use super::column_names;
+use crate::case::history::quoted;
 use flight::{DeckColumn, Num};
 use std::collections::BTreeMap;
 
@@ -219,16 +220,6 @@ pub(super) fn parse(text: &str) -> Result<CsvDeck, CsvError> {
 /// -0 as 0, so that the two are one grid value.
 fn normal(x: f64) -> f64 {
     if x == 0.0 { 0.0 } else { x }
-}
-
-/// A cell as an error quotes it: at most 40 characters.
-fn quoted(text: &str) -> String {
-    if text.chars().count() <= 40 {
-        text.to_owned()
-    } else {
-        let head: String = text.chars().take(40).collect();
-        format!("{head}... ({} characters)", text.chars().count())
-    }
 }
 
 #[cfg(test)]
