@@ -42,6 +42,9 @@ pub(crate) enum Command {
     /// Fit the tricyclic motion to an angle history and recover the coefficients.
     #[command(after_help = FIT_HELP)]
     Fit(FitArgs),
+    /// Identify coefficients from several flights at once by fitting the 6-DOF.
+    #[command(after_help = IDENTIFY_HELP)]
+    Identify(IdentifyArgs),
     /// Draw the report's characteristic-motion families (its Figures 10 and 11).
     Patterns(PatternsArgs),
     /// Draw the arm diagram of a case at one time (the report's Figure 9).
@@ -52,6 +55,36 @@ pub(crate) enum Command {
     /// Combine the output directories of a sharded sweep into one points.csv.
     Merge(MergeArgs),
 }
+
+const IDENTIFY_HELP: &str = "\
+A fit file names the coefficients every flight shares, by dotted case path,
+and the flights, each a case file and its measured history (the fit
+command's CSV: t_s, alpha_deg, beta_deg; gaps and a missing angle allowed):
+
+  name = \"range-cubic\"
+  free = [\"aero.cm_alpha\", \"aero.cm_alpha3\", \"aero.cm_q_plus_alphadot\"]
+
+  [[flight]]
+  case = \"cases/x.toml\"             # relative to the fit file
+  history = \"data/shot1.csv\"
+  set = { \"flight.speed\" = 2800.0 }  # optional: this flight's case values
+  free_initial = [\"alpha_deg\", \"beta_deg\", \"alpha_dot_deg_s\", \"beta_dot_deg_s\"]
+                                     # the default; \"spin_rad_s\" may be added
+
+The 6-DOF's alpha and beta are fitted to every observation of every flight
+by Gauss-Newton with Levenberg-Marquardt damping (sensitivities by central
+differences), from each flight's linear-theory fit where it gives a
+coefficient (averaged), else from the case. The report gives each value with
+its standard error, each flight's fitted initial state and residual, the
+correlations, the condition number, and each flight's linear fit beside it;
+unknowns the flights cannot determine or separate are named in warnings.
+Exit code 1 when the iteration does not converge (the last iterate is
+reported).
+
+Examples:
+  tricyclic-compare identify cases/reference/vaughn1968_appendix_a_fit.toml
+  tricyclic-compare identify fits/range.toml --json
+  tricyclic-compare identify fits/range.toml --out results/identify";
 
 const SWEEP_HELP: &str = "\
 A sweep file names a base case and axes, each setting one case field by its
@@ -291,6 +324,25 @@ pub(crate) struct FitArgs {
     /// Also write DIR/fit.json, DIR/fit.csv and DIR/fit.svg.
     #[arg(long, value_name = "DIR")]
     pub out: Option<PathBuf>,
+}
+
+#[derive(Debug, Args)]
+pub(crate) struct IdentifyArgs {
+    /// The fit file (TOML): free coefficients and [[flight]] tables.
+    #[arg(value_name = "FIT.toml")]
+    pub fit: PathBuf,
+
+    /// Print the report as one JSON object instead of the table.
+    #[arg(long)]
+    pub json: bool,
+
+    /// Also write DIR/identify.json, DIR/identify.csv and DIR/flight-K.svg.
+    #[arg(long, value_name = "DIR")]
+    pub out: Option<PathBuf>,
+
+    /// The most Gauss-Newton iterations.
+    #[arg(long, default_value_t = 50, value_name = "N")]
+    pub max_iterations: usize,
 }
 
 #[derive(Debug, Args)]

@@ -10,11 +10,13 @@
 pub mod args;
 mod cases;
 mod fit;
+mod identify;
 
 pub use args::Cli;
 use args::Command;
 use cases::{arms, check, run, run_all, run_reference, sixdof, theory};
 use fit::fit;
+use identify::identify;
 
 use crate::{plot, sweep};
 use anyhow::Result;
@@ -33,6 +35,7 @@ pub fn execute(cli: Cli) -> Result<ExitCode> {
         Command::RunAll(a) => run_all(&a),
         Command::Check(a) => check(&a),
         Command::Fit(a) => fit(&a),
+        Command::Identify(a) => identify(&a),
         Command::Patterns(a) => plot::patterns::draw(&a.out).map(|()| ExitCode::SUCCESS),
         Command::Arms(a) => arms(&a),
         Command::Sweep(a) => run_sweep(&a),

@@ -17,6 +17,7 @@
 pub(crate) mod comparison;
 pub(crate) mod diagrams;
 pub(crate) mod fit;
+pub(crate) mod identify;
 pub(crate) mod patterns;
 
 use anyhow::{Result, anyhow, bail};

@@ -1,0 +1,83 @@
+//! `identify`: coefficients from several flights at once, by fitting the
+//! 6-DOF (docs/model.md §22; formats in [`crate::identify::report`]).
+
+use super::args::IdentifyArgs;
+use crate::identify::{self, IdentifyReport, Options, Spec};
+use crate::output::{remove_if_exists, write_atomic, write_figure, write_text};
+use crate::plot;
+use anyhow::{Context, Result};
+use std::path::Path;
+use std::process::ExitCode;
+
+/// `identify`: fits, prints the table or JSON, writes `--out`; exit code 1
+/// when the iteration did not converge.
+pub(super) fn identify(args: &IdentifyArgs) -> Result<ExitCode> {
+    let spec = Spec::load(&args.fit)?;
+    let options = Options {
+        max_iterations: args.max_iterations,
+    };
+    let report = identify::identify(&spec, options)
+        .with_context(|| format!("{}: cannot identify", args.fit.display()))?;
+    if let Some(dir) = &args.out {
+        write_files(&report, dir)?;
+    }
+    if args.json {
+        println!("{}", serde_json::to_string(&report)?);
+    } else {
+        print!("{}", report.table());
+    }
+    if report.converged {
+        Ok(ExitCode::SUCCESS)
+    } else {
+        eprintln!(
+            "{}: {} (the last iterate is reported)",
+            args.fit.display(),
+            report.stop_reason
+        );
+        Ok(ExitCode::FAILURE)
+    }
+}
+
+/// The figure file of flight `k`.
+fn figure_name(k: usize) -> String {
+    format!("flight-{k}.svg")
+}
+
+/// identify.json, identify.csv and flight-K.svg in `dir`; a figure of a
+/// flight the fit file no longer has is removed.
+fn write_files(report: &IdentifyReport, dir: &Path) -> Result<()> {
+    std::fs::create_dir_all(dir).with_context(|| format!("{}: cannot create", dir.display()))?;
+    let _lock = crate::lock::lock_folder(dir, crate::lock::Busy::Wait, "identify --out")?;
+    let mut json = serde_json::to_string_pretty(report)?;
+    json.push('\n');
+    write_text(&dir.join("identify.json"), &json)?;
+    let csv = dir.join("identify.csv");
+    write_atomic(&csv, |w| Ok(report.write_csv(w)?))
+        .with_context(|| format!("{}: cannot write", csv.display()))?;
+    for (k, f) in report.flights.iter().enumerate() {
+        let title = format!("flight[{k}]: {} with {}", f.history, f.case);
+        let c = &f.curves;
+        write_figure(&dir.join(figure_name(k)), || {
+            plot::identify::flight(&plot::identify::FlightFigure {
+                title: &title,
+                data: &c.data,
+                sixdof: &c.sixdof,
+                linear: c.linear.as_deref(),
+            })
+        })?;
+    }
+    let entries =
+        std::fs::read_dir(dir).with_context(|| format!("{}: cannot list", dir.display()))?;
+    for entry in entries.flatten() {
+        let name = entry.file_name();
+        let stale = name
+            .to_str()
+            .and_then(|n| n.strip_prefix("flight-")?.strip_suffix(".svg"))
+            .and_then(|k| k.parse::<usize>().ok())
+            .is_some_and(|k| k >= report.flights.len() && figure_name(k) == name.to_string_lossy());
+        if stale {
+            remove_if_exists(&entry.path()).context("a stale figure")?;
+        }
+    }
+    Ok(())
+}

@@ -1,0 +1,319 @@
+//! The unknowns of an identification and the 6-DOF's prediction of each
+//! flight's measured angles at given values of them (docs/model.md §22).
+//!
+//! The unknowns are the shared coefficients (the fit file's `free`, in its
+//! order) followed by each flight's own initial state (its `free_initial`,
+//! flight by flight). A flight's prediction at a vector of unknowns is its
+//! case table with the shared values and its own initial values set at
+//! their paths, validated as any case, run by the 6-DOF at the history's
+//! own times (from launch, t = 0) and read as the non-rolling alpha and
+//! beta that a `sixdof --csv` history holds. The residual of an
+//! observation is the measured angle minus the predicted one, in rad,
+//! alpha before beta, observation by observation and flight by flight;
+//! a missing angle has no residual.
+
+use super::spec::{LoadedFlight, Spec};
+use crate::case::{Case, ValidCase};
+use crate::sweep::points::set_path;
+use anyhow::{Result, bail};
+use flight::{OutputTimes, TimeList};
+use rayon::prelude::*;
+use std::fmt;
+
+/// One unknown of the fit.
+#[derive(Debug, Clone, PartialEq)]
+pub struct Unknown {
+    /// Its name in reports: the path of a shared coefficient, or
+    /// `flight[k].alpha_deg` for an initial value.
+    pub name: String,
+    /// The case path it sets.
+    pub path: String,
+    /// Its flight (`None` for a shared coefficient).
+    pub flight: Option<usize>,
+    /// The value the iteration starts from.
+    pub start: f64,
+    /// Where the start comes from.
+    pub start_from: StartFrom,
+    /// The size below which its difference step does not shrink (its
+    /// natural unit: 1 for a coefficient, 1 deg, 10 deg/s, 1 rad/s).
+    pub floor: f64,
+}
+
+/// Where an unknown's start value comes from.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum StartFrom {
+    /// The mean of the flights' linear-theory fits.
+    LinearFit,
+    /// The (first) flight's case.
+    Case,
+}
+
+impl StartFrom {
+    /// Its name in reports.
+    pub fn name(self) -> &'static str {
+        match self {
+            StartFrom::LinearFit => "linear fit",
+            StartFrom::Case => "case",
+        }
+    }
+}
+
+/// Why the 6-DOF could not predict a flight at a trial point.
+#[derive(Debug, Clone, PartialEq)]
+pub struct TrialFailure {
+    /// The flight (its index in the fit file).
+    pub flight: usize,
+    /// Why: the case rule broken or the 6-DOF's failure.
+    pub reason: String,
+}
+
+impl fmt::Display for TrialFailure {
+    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        write!(f, "flight[{}]: {}", self.flight, self.reason)
+    }
+}
+
+impl std::error::Error for TrialFailure {}
+
+/// One flight's part of the problem.
+#[derive(Debug, Clone)]
+struct FlightPart {
+    /// The 6-DOF's output times: the observations' times, after t = 0.
+    times: OutputTimes,
+    /// Whether t = 0 was put before the observations (and its sample is
+    /// not one).
+    launch_added: bool,
+    /// The first residual of the flight in the whole vector.
+    offset: usize,
+    /// How many residuals it has.
+    len: usize,
+    /// The unknowns it depends on: the shared ones, then its own.
+    unknowns: Vec<usize>,
+}
+
+/// The least-squares problem: the unknowns and every flight's data.
+#[derive(Debug)]
+pub struct Problem<'a> {
+    /// The loaded fit file.
+    pub spec: &'a Spec,
+    /// The unknowns, shared ones first.
+    pub unknowns: Vec<Unknown>,
+    /// How many are shared.
+    pub shared: usize,
+    parts: Vec<FlightPart>,
+    data: Vec<f64>,
+}
+
+/// The natural unit of an initial value (see [`Unknown::floor`]).
+fn initial_floor(path: &str) -> f64 {
+    match path {
+        "initial.alpha_dot_deg_s" | "initial.beta_dot_deg_s" => 10.0,
+        _ => 1.0,
+    }
+}
+
+/// The number at `path` in a case table, if there is one.
+pub(crate) fn value_at(v: &toml::Value, path: &str) -> Option<f64> {
+    let mut cur = v;
+    for part in path.split('.') {
+        cur = cur.get(part)?;
+    }
+    match cur {
+        toml::Value::Float(x) => Some(*x),
+        toml::Value::Integer(n) => Some(*n as f64),
+        _ => None,
+    }
+}
+
+/// A flight's case with its defaults filled in, as a table.
+fn filled(flight: &LoadedFlight) -> Result<toml::Value> {
+    Ok(toml::Value::try_from(flight.case.case())?)
+}
+
+impl<'a> Problem<'a> {
+    /// The problem of `spec` with the shared coefficients starting at
+    /// `shared_starts` (`None`: the first flight's case value).
+    pub fn new(spec: &'a Spec, shared_starts: &[Option<f64>]) -> Result<Self> {
+        let first = filled(&spec.flights[0])?;
+        let mut unknowns = Vec::new();
+        for (path, start) in spec.file.free.iter().zip(shared_starts) {
+            let (start, start_from) = match start {
+                Some(v) => (*v, StartFrom::LinearFit),
+                // The load probed it as a number field; absent, it is 0.
+                None => (value_at(&first, path).unwrap_or(0.0), StartFrom::Case),
+            };
+            unknowns.push(Unknown {
+                name: path.clone(),
+                path: path.clone(),
+                flight: None,
+                start,
+                start_from,
+                floor: 1.0,
+            });
+        }
+        let shared = unknowns.len();
+        let mut parts = Vec::new();
+        let mut data = Vec::new();
+        for (k, f) in spec.flights.iter().enumerate() {
+            let case = filled(f)?;
+            let own: Vec<usize> = f
+                .free_initial
+                .iter()
+                .map(|q| {
+                    unknowns.push(Unknown {
+                        name: format!("flight[{k}].{}", q.name()),
+                        path: q.path().to_owned(),
+                        flight: Some(k),
+                        start: value_at(&case, q.path()).unwrap_or(0.0),
+                        start_from: StartFrom::Case,
+                        floor: initial_floor(q.path()),
+                    });
+                    unknowns.len() - 1
+                })
+                .collect();
+            let obs = &f.history.observations;
+            let at = f.history.path.display();
+            if let Some(o) = obs.iter().find(|o| o.t_s < 0.0) {
+                bail!(
+                    "{at}: the time {} s is before launch: the 6-DOF starts at t = 0, so a history's times must be >= 0",
+                    o.t_s
+                );
+            }
+            let launch_added = obs.first().is_none_or(|o| o.t_s > 0.0);
+            let times: Vec<f64> = launch_added
+                .then_some(0.0)
+                .into_iter()
+                .chain(obs.iter().map(|o| o.t_s))
+                .collect();
+            let times = TimeList::new(times).map_err(|e| anyhow::anyhow!("{at}: times: {e}"))?;
+            let offset = data.len();
+            for o in obs {
+                data.extend(o.alpha_rad);
+                data.extend(o.beta_rad);
+            }
+            parts.push(FlightPart {
+                times: OutputTimes::List(times),
+                launch_added,
+                offset,
+                len: data.len() - offset,
+                unknowns: (0..shared).chain(own).collect(),
+            });
+        }
+        if data.len() <= unknowns.len() {
+            bail!(
+                "the flights have {} measured angles, too few for the fit's {} unknowns ({} shared, {} initial): give more observations or free fewer values",
+                data.len(),
+                unknowns.len(),
+                shared,
+                unknowns.len() - shared
+            );
+        }
+        Ok(Self {
+            spec,
+            unknowns,
+            shared,
+            parts,
+            data,
+        })
+    }
+
+    /// The number of flights.
+    pub fn flights(&self) -> usize {
+        self.parts.len()
+    }
+
+    /// The measured angles (rad), in residual order.
+    pub fn data(&self) -> &[f64] {
+        &self.data
+    }
+
+    /// The residual range of flight `k`.
+    pub fn range(&self, k: usize) -> std::ops::Range<usize> {
+        let p = &self.parts[k];
+        p.offset..p.offset + p.len
+    }
+
+    /// The unknowns flight `k` depends on.
+    pub fn unknowns_of(&self, k: usize) -> &[usize] {
+        &self.parts[k].unknowns
+    }
+
+    /// The starting vector.
+    pub fn start(&self) -> Vec<f64> {
+        self.unknowns.iter().map(|u| u.start).collect()
+    }
+
+    /// Flight `k`'s case at the unknowns `x`, validated.
+    pub fn case(&self, k: usize, x: &[f64]) -> Result<ValidCase, TrialFailure> {
+        let fail = |reason: String| TrialFailure { flight: k, reason };
+        let mut v = self.spec.flights[k].base.clone();
+        for &j in &self.parts[k].unknowns {
+            let u = &self.unknowns[j];
+            set_path(&mut v, &u.path, toml::Value::Float(x[j]))
+                .map_err(|e| fail(format!("{}: {e}", u.path)))?;
+        }
+        let case: Case = v.try_into().map_err(|e: toml::de::Error| {
+            fail(crate::case::plain_message(e.message()).to_string())
+        })?;
+        ValidCase::new(case).map_err(|e| fail(e.to_string()))
+    }
+
+    /// Flight `k`'s predicted angles (rad) at the unknowns `x`, in
+    /// residual order.
+    pub fn predict(&self, k: usize, x: &[f64]) -> Result<Vec<f64>, TrialFailure> {
+        let samples = self.samples(k, x, None)?;
+        let part = &self.parts[k];
+        let mut out = Vec::with_capacity(part.len);
+        for (o, s) in self.spec.flights[k]
+            .history
+            .observations
+            .iter()
+            .zip(&samples)
+        {
+            if o.alpha_rad.is_some() {
+                out.push(s.alpha_rad);
+            }
+            if o.beta_rad.is_some() {
+                out.push(s.beta_rad);
+            }
+        }
+        if out.len() != part.len || out.iter().any(|v| !v.is_finite()) {
+            return Err(TrialFailure {
+                flight: k,
+                reason: "the 6-DOF's angles are not finite at every observation".to_owned(),
+            });
+        }
+        Ok(out)
+    }
+
+    /// Flight `k`'s 6-DOF samples at the unknowns `x`: at its
+    /// observations (`None`), or at `times` from launch.
+    pub fn samples(
+        &self,
+        k: usize,
+        x: &[f64],
+        times: Option<&OutputTimes>,
+    ) -> Result<Vec<sixdof::Sample>, TrialFailure> {
+        let case = self.case(k, x)?;
+        let part = &self.parts[k];
+        let run = case
+            .simulator()
+            .run_on(times.unwrap_or(&part.times))
+            .map_err(|e| TrialFailure {
+                flight: k,
+                reason: format!("the 6-DOF run: {e}"),
+            })?;
+        let skip = usize::from(times.is_none() && part.launch_added);
+        Ok(run.samples[skip..].to_vec())
+    }
+
+    /// Every flight's predicted angles at `x` (in parallel), in residual
+    /// order.
+    pub fn predict_all(&self, x: &[f64]) -> Result<Vec<f64>, TrialFailure> {
+        let parts: Vec<Vec<f64>> = (0..self.flights())
+            .into_par_iter()
+            .map(|k| self.predict(k, x))
+            .collect::<Result<_, _>>()?;
+        Ok(parts.concat())
+    }
+}

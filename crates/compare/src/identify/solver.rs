@@ -1,0 +1,337 @@
+//! Output-error least squares by Gauss-Newton with Levenberg-Marquardt
+//! damping (docs/model.md §22).
+//!
+//! The unknowns x minimise SSR(x) = sum of (measured - predicted)^2 over
+//! every observed angle of every flight. At each iterate the sensitivities
+//! J = d(predicted)/dx come from central differences of 6-DOF runs,
+//!
+//! ```text
+//! J_j = (y(x + h_j e_j) - y(x - h_j e_j)) / (2 h_j),
+//! h_j = eta^(1/3) max(|x_j|, f_j),
+//! ```
+//!
+//! with eta the flights' largest integrator tolerance and f_j the unknown's
+//! natural unit ([`super::problem::Unknown::floor`]): the difference's
+//! truncation error (h^2) and the adaptive integrator's noise (eta / h)
+//! balance there, and the step scales with the unknown, so a coefficient of
+//! 1400 and an angle of 0.1 deg are both differenced to about 4 digits of a
+//! 1e-10 tolerance's 10. Differences rather than variational equations:
+//! any numeric case field may be free (a deck value, a mass, a tolerance of
+//! the airframe's geometry), and a difference needs only the 6-DOF as it
+//! is. A flight's angles depend only on the shared coefficients and its
+//! own initial state, so it needs 2 (shared + own) runs; they run in
+//! parallel (rayon) and are gathered in a fixed order, so that the result
+//! does not depend on the number of threads. A difference whose run fails
+//! on one side is taken one-sided.
+//!
+//! The step solves (J^T J + mu D) dx = J^T r with D the diagonal of J^T J
+//! (Marquardt's scaling, which makes the step independent of the
+//! unknowns' units). A trial that lowers SSR is taken and mu divided by
+//! 10; one that does not, or whose 6-DOF fails for any flight (a trial
+//! case that breaks a rule, an integration that ends early), is rejected
+//! and mu multiplied by 10. The iteration has converged when the
+//! Gauss-Newton step could lower SSR by less than 1e-6 of what the noise
+//! allows (Bates and Watts' relative offset sqrt((Q / n) / (SSR / (m - n)))
+//! below 1e-3, Q the decrease the step predicts), or when the residual rms
+//! is below 1e-8 rad (the 6-DOF's own accuracy: data without noise).
+
+use super::problem::{Problem, TrialFailure};
+use nalgebra::{DMatrix, DVector};
+use rayon::prelude::*;
+
+/// The iteration's settings.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct Options {
+    /// The most Gauss-Newton iterations (accepted steps).
+    pub max_iterations: usize,
+}
+
+impl Default for Options {
+    fn default() -> Self {
+        Self { max_iterations: 50 }
+    }
+}
+
+/// Relative offset below which the iteration has converged.
+pub const RELATIVE_OFFSET: f64 = 1e-3;
+/// Residual rms (rad) below which the data are matched to the 6-DOF's
+/// accuracy.
+pub const EXACT_RMS_RAD: f64 = 1e-8;
+/// Damping above which no step is tried.
+const MU_MAX: f64 = 1e12;
+
+/// Why the iteration stopped.
+#[derive(Debug, Clone, PartialEq)]
+pub enum Stop {
+    /// The relative offset fell below [`RELATIVE_OFFSET`].
+    Offset(f64),
+    /// The residual rms fell below [`EXACT_RMS_RAD`].
+    Exact,
+    /// The iteration limit.
+    Iterations(usize),
+    /// No damped step lowered SSR.
+    NoDecrease,
+    /// A sensitivity could not be formed: both runs of a difference failed.
+    Sensitivity(TrialFailure),
+}
+
+impl Stop {
+    /// Whether the fit converged.
+    pub fn converged(&self) -> bool {
+        matches!(self, Stop::Offset(_) | Stop::Exact)
+    }
+
+    /// The reason in words.
+    pub fn reason(&self) -> String {
+        match self {
+            Stop::Offset(o) => format!(
+                "converged: the Gauss-Newton step would move the fit by {o:.1e} of its statistical uncertainty (relative offset below {RELATIVE_OFFSET:.0e})"
+            ),
+            Stop::Exact => format!(
+                "converged: the residual rms is below {EXACT_RMS_RAD:.0e} rad, the 6-DOF's own accuracy"
+            ),
+            Stop::Iterations(n) => format!("not converged: the iteration limit of {n} was reached"),
+            Stop::NoDecrease => "not converged: no damped step lowers the residual (the sensitivities may be too noisy: tighten sixdof.rtol)".to_owned(),
+            Stop::Sensitivity(f) => format!("not converged: a sensitivity cannot be formed: {f}"),
+        }
+    }
+}
+
+/// The iteration's result: the last iterate and what it took.
+#[derive(Debug, Clone)]
+pub struct Solution {
+    /// The unknowns.
+    pub x: Vec<f64>,
+    /// The predicted angles (rad) at `x`, in residual order.
+    pub predicted: Vec<f64>,
+    /// SSR at `x` (rad^2).
+    pub ssr: f64,
+    /// SSR at the start.
+    pub start_ssr: f64,
+    /// The sensitivities at `x` (rows: residuals, columns: unknowns).
+    pub jacobian: DMatrix<f64>,
+    /// Accepted steps.
+    pub iterations: usize,
+    /// Rejected trial steps.
+    pub rejected_steps: usize,
+    /// Trial points at which a flight's 6-DOF failed: how many, and the
+    /// first.
+    pub failed_trials: (usize, Option<TrialFailure>),
+    /// 6-DOF runs made.
+    pub runs: usize,
+    /// Why the iteration stopped.
+    pub stop: Stop,
+}
+
+/// The relative offset of `r` on `j` (Bates and Watts), 0 when SSR is 0.
+pub fn relative_offset(j: &DMatrix<f64>, r: &DVector<f64>) -> f64 {
+    let (m, n) = j.shape();
+    let ssr = r.norm_squared();
+    if ssr == 0.0 || m <= n {
+        return 0.0;
+    }
+    let scaled = column_scaled(j).0;
+    let svd = scaled.svd(true, false);
+    // U is requested above.
+    let Some(u) = svd.u else { return f64::INFINITY };
+    let top = svd.singular_values.max();
+    let q: f64 = (0..n)
+        .filter(|&i| svd.singular_values[i] > 1e-12 * top)
+        .map(|i| u.column(i).dot(r).powi(2))
+        .sum();
+    ((q / n as f64) / (ssr / (m - n) as f64)).sqrt()
+}
+
+/// `j` with unit columns, and the columns' norms (a zero column is kept
+/// and its norm taken as 1).
+pub fn column_scaled(j: &DMatrix<f64>) -> (DMatrix<f64>, Vec<f64>) {
+    let norms: Vec<f64> = j
+        .column_iter()
+        .map(|c| {
+            let n = c.norm();
+            if n > 0.0 && n.is_finite() { n } else { 1.0 }
+        })
+        .collect();
+    let mut s = j.clone();
+    for (mut c, n) in s.column_iter_mut().zip(&norms) {
+        c /= *n;
+    }
+    (s, norms)
+}
+
+/// The difference steps at `x`.
+fn steps(problem: &Problem, x: &[f64]) -> Vec<f64> {
+    let eta = problem
+        .spec
+        .flights
+        .iter()
+        .map(|f| f.case.case().sixdof.rtol)
+        .fold(1e-14_f64, f64::max)
+        .min(1e-3);
+    let c = eta.cbrt();
+    problem
+        .unknowns
+        .iter()
+        .zip(x)
+        .map(|(u, v)| {
+            let h = c * v.abs().max(u.floor);
+            // The step as the floating-point difference it makes.
+            (v + h) - v
+        })
+        .collect()
+}
+
+/// The sensitivities at `x`, whose predictions are `center`; and the
+/// number of runs.
+fn jacobian(
+    problem: &Problem,
+    x: &[f64],
+    center: &[f64],
+) -> Result<(DMatrix<f64>, usize), TrialFailure> {
+    let h = steps(problem, x);
+    let tasks: Vec<(usize, usize, f64)> = (0..problem.flights())
+        .flat_map(|k| {
+            problem
+                .unknowns_of(k)
+                .iter()
+                .flat_map(move |&j| [(k, j, 1.0), (k, j, -1.0)])
+        })
+        .collect();
+    let runs: Vec<Result<Vec<f64>, TrialFailure>> = tasks
+        .par_iter()
+        .map(|&(k, j, sign)| {
+            let mut xp = x.to_vec();
+            xp[j] += sign * h[j];
+            problem.predict(k, &xp)
+        })
+        .collect();
+    let mut jac = DMatrix::zeros(problem.data().len(), x.len());
+    for (pair, task) in runs.chunks(2).zip(tasks.chunks(2)) {
+        let (k, j, _) = task[0];
+        let rows = problem.range(k);
+        let c = &center[rows.clone()];
+        let (column, divisor): (Vec<f64>, f64) = match (&pair[0], &pair[1]) {
+            (Ok(p), Ok(m)) => (p.iter().zip(m).map(|(a, b)| a - b).collect(), 2.0 * h[j]),
+            (Ok(p), Err(_)) => (p.iter().zip(c).map(|(a, b)| a - b).collect(), h[j]),
+            (Err(_), Ok(m)) => (c.iter().zip(m).map(|(a, b)| a - b).collect(), h[j]),
+            (Err(e), Err(_)) => return Err(e.clone()),
+        };
+        for (i, d) in rows.zip(column) {
+            jac[(i, j)] = d / divisor;
+        }
+    }
+    Ok((jac, runs.len()))
+}
+
+/// The damped step: (A + mu D) dx = g, or `None` when it cannot be solved.
+fn damped_step(a: &DMatrix<f64>, g: &DVector<f64>, mu: f64) -> Option<DVector<f64>> {
+    let mut m = a.clone();
+    for i in 0..a.nrows() {
+        let d = a[(i, i)];
+        m[(i, i)] += mu * if d > 0.0 && d.is_finite() { d } else { 1.0 };
+    }
+    let dx = m.cholesky()?.solve(g);
+    dx.iter().all(|v| v.is_finite()).then_some(dx)
+}
+
+fn ssr_of(data: &[f64], predicted: &[f64]) -> f64 {
+    data.iter()
+        .zip(predicted)
+        .map(|(d, p)| (d - p) * (d - p))
+        .sum()
+}
+
+/// Minimises SSR from the problem's start. Fails only when the start
+/// itself cannot be run.
+pub fn solve(problem: &Problem, options: Options) -> Result<Solution, TrialFailure> {
+    let data = problem.data();
+    let m = data.len();
+    let mut x = problem.start();
+    let mut predicted = problem.predict_all(&x)?;
+    let mut ssr = ssr_of(data, &predicted);
+    let start_ssr = ssr;
+    let mut runs = problem.flights();
+    let mut mu = 1e-3;
+    let (mut iterations, mut rejected_steps) = (0, 0);
+    let mut failed_trials: (usize, Option<TrialFailure>) = (0, None);
+    loop {
+        let (jac, n_runs) = match jacobian(problem, &x, &predicted) {
+            Ok(j) => j,
+            Err(f) => {
+                return Ok(Solution {
+                    jacobian: DMatrix::zeros(m, x.len()),
+                    x,
+                    predicted,
+                    ssr,
+                    start_ssr,
+                    iterations,
+                    rejected_steps,
+                    failed_trials,
+                    runs,
+                    stop: Stop::Sensitivity(f),
+                });
+            }
+        };
+        runs += n_runs;
+        let r = DVector::from_iterator(m, data.iter().zip(&predicted).map(|(d, p)| d - p));
+        let stop = if (ssr / m as f64).sqrt() < EXACT_RMS_RAD {
+            Some(Stop::Exact)
+        } else {
+            let offset = relative_offset(&jac, &r);
+            if offset < RELATIVE_OFFSET {
+                Some(Stop::Offset(offset))
+            } else if iterations >= options.max_iterations {
+                Some(Stop::Iterations(options.max_iterations))
+            } else {
+                None
+            }
+        };
+        let a = jac.transpose() * &jac;
+        let g = jac.transpose() * &r;
+        let accepted = stop.is_none() && {
+            let mut taken = false;
+            while mu <= MU_MAX {
+                let Some(dx) = damped_step(&a, &g, mu) else {
+                    mu *= 10.0;
+                    continue;
+                };
+                let trial: Vec<f64> = x.iter().zip(dx.iter()).map(|(a, b)| a + b).collect();
+                runs += problem.flights();
+                match problem.predict_all(&trial) {
+                    Ok(p) => {
+                        let s = ssr_of(data, &p);
+                        if s < ssr {
+                            (x, predicted, ssr) = (trial, p, s);
+                            mu = (mu / 10.0).max(1e-15);
+                            taken = true;
+                            break;
+                        }
+                    }
+                    Err(f) => {
+                        failed_trials.0 += 1;
+                        failed_trials.1.get_or_insert(f);
+                    }
+                }
+                rejected_steps += 1;
+                mu *= 10.0;
+            }
+            taken
+        };
+        if accepted {
+            iterations += 1;
+            continue;
+        }
+        return Ok(Solution {
+            x,
+            predicted,
+            ssr,
+            start_ssr,
+            jacobian: jac,
+            iterations,
+            rejected_steps,
+            failed_trials,
+            runs,
+            stop: stop.unwrap_or(Stop::NoDecrease),
+        });
+    }
+}
