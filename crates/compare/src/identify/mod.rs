@@ -58,6 +58,13 @@ pub fn identify(spec: &Spec, options: Options) -> Result<IdentifyReport> {
     Ok(assemble(spec, &problem, &sol, &stats, &fits))
 }
 
+/// Whether a value with standard error `se` is determined: more than two
+/// standard errors from 0 (a coefficient the flights cannot tell from 0 is
+/// not reported as a confident number).
+fn determined(value: f64, se: f64) -> bool {
+    2.0 * se < value.abs()
+}
+
 fn rms_deg(data: &[f64], predicted: &[f64]) -> f64 {
     let ssr: f64 = data
         .iter()
@@ -86,9 +93,9 @@ fn assemble(
                     "{} cannot be determined from these flights: the angles do not change with it, or change with it only as they change with the other unknowns; its value is the last iterate's, without a standard error",
                     u.name
                 ));
-            } else if let Some(e) = se.filter(|e| *e >= value.abs()) {
+            } else if let Some(e) = se.filter(|e| !determined(value, *e)) {
                 warnings.push(format!(
-                    "{} = {} +- {} is not determined by these flights: its standard error is as large as its value",
+                    "{} = {} +- {} is not determined by these flights: it lies within two standard errors of 0",
                     u.name,
                     flight::Num(value),
                     flight::Num(e)
@@ -100,7 +107,7 @@ fn assemble(
                 se,
                 start: u.start,
                 start_from: u.start_from.name(),
-                determined: se.is_some_and(|e| e < value.abs()),
+                determined: !stats.undetermined[j] && se.is_some_and(|e| determined(value, e)),
                 linear_fit: fits
                     .iter()
                     .map(|f| {

@@ -20,6 +20,11 @@ use flight::{OutputTimes, TimeList};
 use rayon::prelude::*;
 use std::fmt;
 
+/// The most unknowns a fit holds.
+pub const MAX_UNKNOWNS: usize = 200;
+/// The most entries of the sensitivity matrix (160 MB).
+pub const MAX_SENSITIVITIES: usize = 20_000_000;
+
 /// One unknown of the fit.
 #[derive(Debug, Clone, PartialEq)]
 pub struct Unknown {
@@ -173,12 +178,6 @@ impl<'a> Problem<'a> {
                 .collect();
             let obs = &f.history.observations;
             let at = f.history.path.display();
-            if let Some(o) = obs.iter().find(|o| o.t_s < 0.0) {
-                bail!(
-                    "{at}: the time {} s is before launch: the 6-DOF starts at t = 0, so a history's times must be >= 0",
-                    o.t_s
-                );
-            }
             let launch_added = obs.first().is_none_or(|o| o.t_s > 0.0);
             let times: Vec<f64> = launch_added
                 .then_some(0.0)
@@ -198,6 +197,15 @@ impl<'a> Problem<'a> {
                 len: data.len() - offset,
                 unknowns: (0..shared).chain(own).collect(),
             });
+        }
+        if unknowns.len() > MAX_UNKNOWNS
+            || data.len().saturating_mul(unknowns.len()) > MAX_SENSITIVITIES
+        {
+            bail!(
+                "{} unknowns and {} measured angles: the fit holds at most {MAX_UNKNOWNS} unknowns and {MAX_SENSITIVITIES} sensitivities (angles times unknowns); fit fewer flights at once, or thin the histories",
+                unknowns.len(),
+                data.len()
+            );
         }
         if data.len() <= unknowns.len() {
             bail!(

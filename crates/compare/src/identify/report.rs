@@ -12,8 +12,8 @@
 //! | `observed_angles`, `unknowns` | m and n |
 //! | `residual_rms_deg`, `start_residual_rms_deg` | the residual rms at the solution and at the start |
 //! | `condition_number` | of the unit-column sensitivities (null when singular) |
-//! | `coefficients` | per free coefficient: `path`, `value`, `se`, `start`, `start_from` (`linear fit` or `case`), `determined`, and `linear_fit`: each flight's linear-theory value and se (null where the linear fit does not give it) |
-//! | `flights` | per flight: `case`, `history`, `points`, `angles`, `residual_rms_deg`, `initial` (per fitted initial value: `name`, `path`, `value`, `se`, `start`), `linear_fit` (`residual_rms_deg` or `error`) |
+//! | `coefficients` | per free coefficient: `path`, `value`, `se`, `start`, `start_from` ("linear fit" or "case"), `determined`, and `linear_fit`: each flight's linear-theory value and se (null where the linear fit does not give it) |
+//! | `flights` | per flight: `case`, `history`, `points`, `angles`, `residual_rms_deg`, `initial` (per fitted initial value: `name`, `path`, `value`, `se`, `start`), `linear_fit` (`residual_rms_deg`, or `error` when it failed; the other null) |
 //! | `correlation` | `unknowns` (names) and `matrix` (null where undefined) |
 //! | `warnings` | unknowns the flights do not determine, pairs they do not separate, failed linear fits |
 //!
@@ -45,8 +45,9 @@ pub struct CoefficientReport {
     pub start: f64,
     /// Where the start came from.
     pub start_from: &'static str,
-    /// Whether the flights determine it (a standard error below the value,
-    /// and separable from the other unknowns).
+    /// Whether the flights determine it: it has a standard error and lies
+    /// more than two of them from 0 (two coefficients the flights hardly
+    /// separate are named in a warning too).
     pub determined: bool,
     /// Each flight's linear-theory estimate.
     pub linear_fit: Vec<Option<Estimate>>,
@@ -79,11 +80,9 @@ pub struct InitialReport {
 /// A flight's linear fit in brief.
 #[derive(Debug, Clone, PartialEq, Serialize)]
 pub struct LinearSummary {
-    /// Its residual rms (deg).
-    #[serde(skip_serializing_if = "Option::is_none")]
+    /// Its residual rms (deg; null when it failed).
     pub residual_rms_deg: Option<f64>,
-    /// Why it failed.
-    #[serde(skip_serializing_if = "Option::is_none")]
+    /// Why it failed (null when it did not).
     pub error: Option<String>,
 }
 

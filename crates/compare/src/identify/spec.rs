@@ -20,7 +20,7 @@
 //! error names the fit file, the flight and the field.
 
 use crate::case::ValidCase;
-use crate::case::history::{Columns, History, Window};
+use crate::case::history::{Columns, History, HistoryError, Window};
 use crate::case::{Case, describe_toml_error};
 use crate::input;
 use crate::sweep::points::set_path;
@@ -247,7 +247,33 @@ fn load_flight(folder: &Path, f: &FlightEntry, free: &[String]) -> Result<Loaded
             .with_context(|| format!("free path {p} is not a number field of the case"))?;
     }
     let history_path = folder.join(&f.history);
-    let history = History::read(&history_path, &Columns::default(), Window::default())?;
+    let history = History::read(&history_path, &Columns::default(), Window::default()).map_err(
+        |e| match e {
+            HistoryError::MissingColumn {
+                path,
+                line,
+                column,
+                available,
+                ..
+            } => anyhow!(
+                "{}:{line}: no column {column:?} in the header (it has {available}); identify reads the columns t_s, alpha_deg and beta_deg (s, and the non-rolling angles in deg, as sixdof --csv writes them)",
+                path.display()
+            ),
+            e => e.into(),
+        },
+    )?;
+    if let Some((o, line)) = history
+        .observations
+        .iter()
+        .zip(&history.lines)
+        .find(|(o, _)| o.t_s < 0.0)
+    {
+        bail!(
+            "{}:{line}: column t_s: the time {} s is before launch: the 6-DOF starts at t = 0, so a history's times must be >= 0",
+            history_path.display(),
+            flight::Num(o.t_s)
+        );
+    }
     Ok(LoadedFlight {
         base,
         case,

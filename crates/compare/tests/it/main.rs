@@ -20,6 +20,8 @@ mod fit_fuzz;
 mod fuzz;
 mod hostile_files;
 mod hostile_inputs;
+mod identify_cli;
+mod identify_coverage;
 mod identify_spec;
 mod layers;
 mod non_rolling;

@@ -1,7 +1,8 @@
 //! README.md's description of the output formats against what the tool
 //! writes: the CSV headers (`history.csv`, `summary.csv`, `points.csv`,
-//! `theory --csv`, `sixdof --csv`) and the JSON keys (`summary.json`,
-//! `theory --json` and `theory.json`, `sixdof --json`), so that neither can
+//! `theory --csv`, `sixdof --csv`, `identify.csv`) and the JSON keys
+//! (`summary.json`, `theory --json` and `theory.json`, `sixdof --json`,
+//! `identify --json`), so that neither can
 //! change without the other.
 //!
 //! What is read from README.md:
@@ -523,4 +524,24 @@ fn the_readers_catch_a_changed_readme() {
     let missing = "Keys of `x`:\n\n| key | contents |\n|---|---|\n| `grid` | `t0_s` |\n";
     let mismatch = std::panic::catch_unwind(|| check_keys(missing, "Keys of `x`:", &object));
     assert!(mismatch.is_err(), "an undocumented key must fail");
+}
+
+#[test]
+fn identify_files_match_the_readme() {
+    let text = readme();
+    let dir = scratch("readme-identify");
+    let fit = Path::new(env!("CARGO_MANIFEST_DIR"))
+        .join("../../cases/reference/vaughn1968_appendix_a_fit.toml");
+    ok(&run(&[
+        "identify",
+        fit.to_str().unwrap(),
+        "--out",
+        dir.to_str().unwrap(),
+    ]));
+    let want = expand(&text, row_columns(&text, "identify.csv"), &[]);
+    assert_eq!(want, header(&dir.join("identify.csv")), "identify.csv");
+    let report: Value =
+        serde_json::from_str(&std::fs::read_to_string(dir.join("identify.json")).unwrap()).unwrap();
+    check_keys(&text, "Keys of `identify --json`:", &report);
+    std::fs::remove_dir_all(dir).unwrap();
 }

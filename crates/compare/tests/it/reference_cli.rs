@@ -513,3 +513,82 @@ fn appendix_a_6dof_columns_fit_to_a_damping_above_table_i() {
     assert!((damping + 1927.0).abs() < 10.0, "{damping}");
     assert!((damping + 1400.0).abs() > 10.0 * se, "{damping} +- {se}");
 }
+
+/// `identify` on a fit file of the Appendix A 6-DOF columns with `free`
+/// (and a 5 slug mass), as JSON.
+fn identify_appendix_a(free: &[&str]) -> Value {
+    let dir = scratch("identify-appendix-a");
+    let fit = dir.join(format!("fit-{}.toml", free.len()));
+    let list: Vec<String> = free.iter().map(|p| format!("\"{p}\"")).collect();
+    std::fs::write(
+        &fit,
+        format!(
+            "name = \"a\"\nfree = [{}]\n[[flight]]\ncase = \"{}\"\nhistory = \"{}\"\nset = {{ \"vehicle.mass\" = 5.0 }}\n",
+            list.join(", "),
+            case(EPICYCLIC).display(),
+            case("reference/vaughn1968_appendix_a_6dof.csv").display()
+        ),
+    )
+    .unwrap();
+    let o = run(&["identify", s(&fit), "--json"]);
+    assert!(o.status.success(), "{}", stderr(&o));
+    let v: Value = serde_json::from_str(&stdout(&o)).unwrap();
+    assert_eq!(v["converged"], true, "{}", v["stop_reason"]);
+    v
+}
+
+/// The coefficient `path` of an identification: value and se.
+fn coefficient(v: &Value, path: &str) -> (f64, f64) {
+    let c = v["coefficients"]
+        .as_array()
+        .unwrap()
+        .iter()
+        .find(|c| c["path"] == path)
+        .unwrap_or_else(|| panic!("no {path}"));
+    (num(c, "value"), num(c, "se"))
+}
+
+/// The report's 6-DOF damps faster than Table I's damping alone: this
+/// tool's 6-DOF fitted to its Appendix A columns needs a damping 39 %
+/// larger, or Table I's damping and a normal force, which fits better; with
+/// both free the 1.1 s cannot separate them, and a warning says so (the
+/// bundled fit file; README, Identification).
+#[test]
+fn appendix_a_6dof_is_table_i_damping_with_a_normal_force() {
+    let damping = identify_appendix_a(&["aero.cm_alpha", "aero.cm_q_plus_alphadot"]);
+    let (cm, cm_se) = coefficient(&damping, "aero.cm_alpha");
+    assert!((cm + 30.0).abs() < 3.0 * cm_se, "Cm_alpha {cm} +- {cm_se}");
+    let (h, h_se) = coefficient(&damping, "aero.cm_q_plus_alphadot");
+    eprintln!(
+        "damping alone: {h} +- {h_se}, rms {}",
+        damping["residual_rms_deg"]
+    );
+    assert!((h + 1400.0).abs() > 8.0 * h_se, "{h} +- {h_se}");
+
+    let lift = identify_appendix_a(&["aero.cm_alpha", "aero.cn_alpha"]);
+    let (cn, cn_se) = coefficient(&lift, "aero.cn_alpha");
+    eprintln!(
+        "normal force with Table I's damping: {cn} +- {cn_se}, rms {}",
+        lift["residual_rms_deg"]
+    );
+    assert!(cn > 10.0 * cn_se, "{cn} +- {cn_se}");
+    assert!(num(&lift, "residual_rms_deg") < 0.95 * num(&damping, "residual_rms_deg"));
+
+    let o = run(&[
+        "identify",
+        s(&case("reference/vaughn1968_appendix_a_fit.toml")),
+        "--json",
+    ]);
+    assert!(o.status.success(), "{}", stderr(&o));
+    let both: Value = serde_json::from_str(&stdout(&o)).unwrap();
+    let (h, h_se) = coefficient(&both, "aero.cm_q_plus_alphadot");
+    let (cn3, cn3_se) = coefficient(&both, "aero.cn_alpha");
+    eprintln!("both: damping {h} +- {h_se}, normal force {cn3} +- {cn3_se}");
+    assert!((h + 1400.0).abs() < 3.0 * h_se, "{h} +- {h_se}");
+    assert!(h_se > 5.0 * coefficient(&damping, "aero.cm_q_plus_alphadot").1);
+    let warned = both["warnings"].as_array().unwrap().iter().any(|w| {
+        let w = w.as_str().unwrap();
+        w.contains("aero.cm_q_plus_alphadot") && w.contains("aero.cn_alpha")
+    });
+    assert!(warned, "{}", both["warnings"]);
+}
