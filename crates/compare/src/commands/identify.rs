@@ -63,6 +63,8 @@ fn write_files(report: &IdentifyReport, dir: &Path) -> Result<()> {
                 data: &c.data,
                 sixdof: &c.sixdof,
                 linear: c.linear.as_deref(),
+                sixdof_at_data: Some(&c.sixdof_at_data),
+                linear_at_data: c.linear_at_data.as_deref(),
             })
         })?;
     }

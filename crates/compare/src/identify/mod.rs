@@ -52,10 +52,27 @@ pub fn identify(spec: &Spec, options: Options) -> Result<IdentifyReport> {
     let fits = start::linear_fits(spec);
     let starts = start::shared_starts(spec, &fits);
     let problem = Problem::new(spec, &starts)?;
-    let sol = solver::solve(&problem, options)
-        .map_err(|f| anyhow!("the start cannot be run by the 6-DOF: {f}"))?;
+    let mut notes = Vec::new();
+    let (problem, sol) = match solver::solve(&problem, options) {
+        Ok(sol) => (problem, sol),
+        // The linear fits' values may be ones the 6-DOF cannot fly (a
+        // static moment of the wrong sign from a poor fit): the cases'
+        // values are the start then.
+        Err(f) if starts.iter().any(Option::is_some) => {
+            let from_cases = Problem::new(spec, &vec![None; starts.len()])?;
+            let sol = solver::solve(&from_cases, options)
+                .map_err(|f| anyhow!("the start cannot be run by the 6-DOF: {f}"))?;
+            notes.push(format!(
+                "the linear fits' start cannot be run by the 6-DOF ({f}): the fit started from the cases' values"
+            ));
+            (from_cases, sol)
+        }
+        Err(f) => return Err(anyhow!("the start cannot be run by the 6-DOF: {f}")),
+    };
     let stats = statistics::statistics(&sol.jacobian, sol.ssr);
-    Ok(assemble(spec, &problem, &sol, &stats, &fits))
+    let mut report = assemble(spec, &problem, &sol, &stats, &fits);
+    report.warnings.splice(0..0, notes);
+    Ok(report)
 }
 
 /// Whether a value with standard error `se` is determined: more than two

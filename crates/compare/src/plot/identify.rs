@@ -21,6 +21,11 @@ pub(crate) struct FlightFigure<'a> {
     pub sixdof: &'a [(f64, Complex64)],
     /// The same flight's linear-theory (tricyclic) fit, densely sampled, when it exists.
     pub linear: Option<&'a [(f64, Complex64)]>,
+    /// The 6-DOF fit at each observation, exactly (else the residuals
+    /// interpolate `sixdof`).
+    pub sixdof_at_data: Option<&'a [Complex64]>,
+    /// The linear fit at each observation, exactly.
+    pub linear_at_data: Option<&'a [Complex64]>,
 }
 
 /// Dense samples of a model: (t_s, xi).
@@ -62,10 +67,15 @@ fn check_samples(name: &str, samples: &Samples) -> Result<()> {
 /// The residuals (deg) of the data against `model`, (t, alpha) and (t, beta),
 /// at the observation times within the model's span.
 type Residuals = (Vec<(f64, f64)>, Vec<(f64, f64)>);
-fn residuals(data: &[Observation], model: &Samples) -> Residuals {
+/// The model at the observations is `exact` when given (one per
+/// observation), else `model` interpolated.
+fn residuals(data: &[Observation], model: &Samples, exact: Option<&[Complex64]>) -> Residuals {
+    let exact = exact.filter(|e| e.len() == data.len());
+    let value = |k: usize, o: &Observation| exact.map_or_else(|| at(model, o.t_s), |e| Some(e[k]));
     let one = |pick: fn(&Observation) -> Option<f64>, part: fn(Complex64) -> f64| {
         data.iter()
-            .filter_map(|o| Some((o.t_s, (pick(o)? - part(at(model, o.t_s)?)).to_degrees())))
+            .enumerate()
+            .filter_map(|(k, o)| Some((o.t_s, (pick(o)? - part(value(k, o)?)).to_degrees())))
             .collect::<Vec<_>>()
     };
     let alpha = one(|o| o.alpha_rad, |z| z.im);
@@ -111,8 +121,8 @@ pub(crate) fn flight(f: &FlightFigure) -> Result<String> {
         };
         points.push(deg(z)?);
     }
-    let sixdof_res = residuals(f.data, f.sixdof);
-    let linear_res = f.linear.map(|l| residuals(f.data, l));
+    let sixdof_res = residuals(f.data, f.sixdof, f.sixdof_at_data);
+    let linear_res = f.linear.map(|l| residuals(f.data, l, f.linear_at_data));
     let all_lines = sixdof_line.iter().chain(linear_line.iter().flatten());
     let (xr, yr) = square_window(points.iter().chain(all_lines).copied());
     let (xr, yr) = (
@@ -238,6 +248,8 @@ mod tests {
             data: &data,
             sixdof: &sixdof,
             linear: Some(&linear),
+            sixdof_at_data: None,
+            linear_at_data: None,
         };
         let svg = flight(&fig).unwrap();
         assert!(svg.len() > 10_000, "{} bytes", svg.len());
@@ -259,6 +271,8 @@ mod tests {
             data,
             sixdof,
             linear,
+            sixdof_at_data: None,
+            linear_at_data: None,
         };
         let mut nan = dense(0.1, 1.0);
         nan[5].1.im = f64::NAN;
@@ -295,5 +309,19 @@ mod tests {
         assert_eq!(at(&s, 2.01), None);
         assert_eq!(at(&s, f64::NAN), None);
         assert_eq!(at(&[], 0.0), None);
+    }
+
+    /// The residuals take the model's exact values at the observations
+    /// when they are given, and interpolate the dense samples otherwise.
+    #[test]
+    fn residuals_use_the_exact_model_values_when_given() {
+        let model = [(0.0, Complex64::ZERO), (1.0, Complex64::new(2.0, 2.0))];
+        let data = [Observation::complete(0.5, Complex64::new(1.5, 1.5))];
+        let (a, b) = residuals(&data, &model, None);
+        assert!((a[0].1 - 0.5_f64.to_degrees()).abs() < 1e-12 && a == b);
+        let exact = [Complex64::new(1.25, 1.0)];
+        let (a, b) = residuals(&data, &model, Some(&exact));
+        assert!((a[0].1 - 0.5_f64.to_degrees()).abs() < 1e-12);
+        assert!((b[0].1 - 0.25_f64.to_degrees()).abs() < 1e-12);
     }
 }
