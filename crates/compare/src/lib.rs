@@ -16,6 +16,7 @@
 
 #![warn(unreachable_pub)]
 
+pub mod api;
 pub mod case;
 pub mod commands;
 pub(crate) mod guard;

@@ -140,7 +140,7 @@ impl ValidCase {
 
     /// Parses and validates case text whose deck file, if it names one, is
     /// found relative to `folder`.
-    fn from_toml_in(text: &str, folder: &Path) -> Result<Self, CaseError> {
+    pub fn from_toml_in(text: &str, folder: &Path) -> Result<Self, CaseError> {
         let mut case: Case = toml::from_str(text).map_err(|e| CaseError::Parse {
             message: toml_error::describe(text, &e),
         })?;

@@ -24,7 +24,6 @@ use std::io::Write;
 use std::path::{Path, PathBuf};
 use std::process::ExitCode;
 use tricyclic::Method;
-use tricyclic::budget::{self, Model};
 
 /// A case error as an error of the case file `path`.
 fn in_file(path: &Path) -> impl FnOnce(CaseError) -> anyhow::Error + '_ {
@@ -79,26 +78,8 @@ pub(super) fn theory(args: &TheoryArgs) -> Result<ExitCode> {
         let grid = case
             .grid_with(common.t_end, common.dt)
             .map_err(in_file(path))?;
-        let (report, xi) = match args.model {
-            Model::Vaughn1968 => {
-                let solution = case
-                    .solve(args.method)
-                    .map_err(|reason| CaseError::Theory { reason })
-                    .map_err(in_file(path))?;
-                let mut xi = Vec::with_capacity(grid.len());
-                solution.for_each_on_grid(&grid, |_, z| xi.push(z));
-                let c = case.theory().coefficients();
-                (TheoryReport::new(&case, c, &solution, &grid), xi)
-            }
-            Model::Extended => {
-                let report =
-                    TheoryReport::extended(&case, args.method, &grid).map_err(in_file(path))?;
-                let xi = budget::extended(case.theory(), &grid, args.method, case.segments())
-                    .map_err(|e| case.theory_error(e))
-                    .map_err(in_file(path))?;
-                (report, xi)
-            }
-        };
+        let (report, xi) = TheoryReport::with_history(&case, args.model, args.method, &grid)
+            .map_err(in_file(path))?;
         if let Some(csv) = &common.csv {
             write_atomic(csv, |w| Ok(write_xi_csv(&grid, &xi, w)?))
                 .with_context(|| format!("{}: cannot write the history", csv.display()))?;

@@ -301,6 +301,33 @@ impl TheoryReport {
         Ok(report)
     }
 
+    /// The `theory` command's report of `case` by `model` and `method`, and
+    /// its xi on `grid`.
+    pub fn with_history(
+        case: &ValidCase,
+        model: Model,
+        method: Method,
+        grid: &TimeGrid,
+    ) -> Result<(Self, Vec<Complex64>), CaseError> {
+        match model {
+            Model::Vaughn1968 => {
+                let solution = case
+                    .solve(method)
+                    .map_err(|reason| CaseError::Theory { reason })?;
+                let mut xi = Vec::with_capacity(grid.len());
+                solution.for_each_on_grid(grid, |_, z| xi.push(z));
+                let c = case.theory().coefficients();
+                Ok((Self::new(case, c, &solution, grid), xi))
+            }
+            Model::Extended => {
+                let report = Self::extended(case, method, grid)?;
+                let xi = tricyclic::budget::extended(case.theory(), grid, method, case.segments())
+                    .map_err(|e| case.theory_error(e))?;
+                Ok((report, xi))
+            }
+        }
+    }
+
     /// The readable table that `theory` prints by default.
     pub fn table(&self) -> String {
         let mut s = String::new();

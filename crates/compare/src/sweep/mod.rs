@@ -127,12 +127,18 @@ impl Sweep {
     /// Reads a sweep file and its base case. Checks the file, the caps, and
     /// every axis path and value type against the case schema.
     pub fn load(path: &Path) -> Result<Self> {
-        let at = || path.display().to_string();
         let text = input::read_text(path, input::CASE_MAX_BYTES, "a sweep file")
-            .with_context(|| format!("{}: cannot read the sweep file", at()))?;
-        let file: SweepFile = toml::from_str(&text)
-            .map_err(|e| anyhow!("{}: {}", at(), describe_toml_error(&text, &e)))?;
-        file.check().map_err(|e| match spec::line_of(&text, &e) {
+            .with_context(|| format!("{}: cannot read the sweep file", path.display()))?;
+        Self::parse(&text, path)
+    }
+
+    /// Reads and checks the sweep file text `text`, named `path` in
+    /// messages, whose base case is found relative to `path`'s folder.
+    pub fn parse(text: &str, path: &Path) -> Result<Self> {
+        let at = || path.display().to_string();
+        let file: SweepFile = toml::from_str(text)
+            .map_err(|e| anyhow!("{}: {}", at(), describe_toml_error(text, &e)))?;
+        file.check().map_err(|e| match spec::line_of(text, &e) {
             Some(line) => anyhow!("{}: line {line}: {e}", at()),
             None => anyhow!("{}: {e}", at()),
         })?;

@@ -18,7 +18,7 @@ fn rank(module: &str) -> Option<usize> {
         "plot" => 3,
         "sweep" => 4,
         "identify" => 5,
-        "commands" => 6,
+        "commands" | "api" => 6,
         _ => return None,
     })
 }

@@ -1,0 +1,213 @@
+//! The commands' results in memory, for programs that embed the tool (the
+//! Python package): the same reports, as the JSON the commands print, and
+//! the same histories, as the columns the commands' CSV files hold, read
+//! back from the text those files would have (so that every number is the
+//! command's to the bit).
+//!
+//! | function | the command it gives |
+//! |---|---|
+//! | [`theory`] | `theory --json` and `theory --csv` |
+//! | [`sixdof`] | `sixdof --json` and `sixdof --csv` |
+//! | [`compare`] | `run`: `summary.json` and `history.csv` |
+//! | [`fit`] | `fit --json` |
+//! | [`sweep`] | `sweep`: `points.csv` |
+//! | [`identify`] | `identify --json` |
+
+use crate::case::ValidCase;
+use crate::identify::{self, Options, Spec};
+use crate::report::comparison::Comparison;
+use crate::report::fit::fit_case;
+use crate::report::summary::CaseSummary;
+use crate::report::theory::{TheoryReport, write_xi_csv};
+use crate::sweep::{self, RunOptions, Sweep};
+use anyhow::{Context, Result, anyhow, bail};
+use num_complex::Complex64;
+use std::path::Path;
+use tricyclic::budget::Model;
+use tricyclic::fit::{FitOptions, Observation};
+use tricyclic::{Method, TimeGrid};
+
+/// A column of a CSV the commands write: numbers (an empty cell is NaN)
+/// or, where a cell is not a number, text.
+#[derive(Debug, Clone, PartialEq)]
+pub enum Column {
+    /// Every cell a number or empty.
+    Numbers(Vec<f64>),
+    /// Some cell is text.
+    Text(Vec<String>),
+}
+
+/// A CSV's columns, in the file's order.
+pub type Columns = Vec<(String, Column)>;
+
+/// The columns of CSV text (a header and rows).
+pub fn columns(csv_text: &[u8]) -> Result<Columns> {
+    let mut reader = csv::Reader::from_reader(csv_text);
+    let header: Vec<String> = reader.headers()?.iter().map(str::to_owned).collect();
+    let mut cells: Vec<Vec<String>> = vec![Vec::new(); header.len()];
+    for row in reader.records() {
+        let row = row?;
+        for (c, cell) in cells.iter_mut().zip(row.iter()) {
+            c.push(cell.to_owned());
+        }
+    }
+    Ok(header
+        .into_iter()
+        .zip(cells)
+        .map(|(name, cells)| {
+            let numbers: Option<Vec<f64>> = cells
+                .iter()
+                .map(|c| {
+                    if c.is_empty() {
+                        Some(f64::NAN)
+                    } else {
+                        c.parse::<f64>().ok()
+                    }
+                })
+                .collect();
+            let column = match numbers {
+                Some(v) => Column::Numbers(v),
+                None => Column::Text(cells),
+            };
+            (name, column)
+        })
+        .collect())
+}
+
+/// `theory --json` of `case` by `model` and `method` on its grid, with
+/// the grid and xi on it (`theory --csv`'s columns).
+pub fn theory(
+    case: &ValidCase,
+    model: Model,
+    method: Method,
+) -> Result<(String, TimeGrid, Columns)> {
+    let grid = *case.grid();
+    let (report, xi) = TheoryReport::with_history(case, model, method, &grid)?;
+    let mut csv = Vec::new();
+    write_xi_csv(&grid, &xi, &mut csv)?;
+    Ok((serde_json::to_string(&report)?, grid, columns(&csv)?))
+}
+
+/// xi of `case` by `model` and `method` at `t_s`: the closed form at any
+/// times for `vaughn1968`; the extended theory on the uniform grid from 0
+/// that holds the times (an error where they lie on none).
+pub fn theory_at(
+    case: &ValidCase,
+    model: Model,
+    method: Method,
+    t_s: &[f64],
+) -> Result<Vec<Complex64>> {
+    if let Some(t) = t_s.iter().find(|t| !t.is_finite()) {
+        bail!("t_s: every time must be finite, got {}", flight::Num(*t));
+    }
+    match model {
+        Model::Vaughn1968 => {
+            let solution = case
+                .solve(method)
+                .map_err(|reason| crate::case::CaseError::Theory { reason })?;
+            Ok(t_s.iter().map(|&t| solution.xi(t)).collect())
+        }
+        Model::Extended => {
+            let (grid, index) = crate::report::truth::common_grid(t_s).ok_or_else(|| {
+                anyhow!(
+                    "t_s: the extended theory is evaluated on a uniform grid from t = 0, and these times lie on none"
+                )
+            })?;
+            let xi = tricyclic::budget::extended(case.theory(), &grid, method, case.segments())
+                .map_err(|e| case.theory_error(e))?;
+            Ok(index.iter().map(|&k| xi[k]).collect())
+        }
+    }
+}
+
+/// `sixdof --json` of `case` on its grid, and `sixdof --csv`'s columns.
+pub fn sixdof(case: &ValidCase) -> Result<(String, Columns)> {
+    let grid = *case.grid();
+    let run = crate::report::sixdof::run(case, &grid)?;
+    let report = crate::report::sixdof::SixdofReport::new(case, &run, &grid);
+    let mut csv = Vec::new();
+    crate::report::sixdof::write_history_csv(&run, &mut csv)?;
+    Ok((serde_json::to_string(&report)?, columns(&csv)?))
+}
+
+/// `run`'s summary.json of `case` by `method` (as one line) and its
+/// history.csv's columns.
+pub fn compare(case: &ValidCase, method: Method) -> Result<(String, Columns)> {
+    let cmp = Comparison::sixdof(case, method, *case.grid())?;
+    let summary = CaseSummary::new(&cmp, Some(cmp.fit()));
+    let mut csv = Vec::new();
+    crate::report::history_csv::write(&cmp, &mut csv)?;
+    Ok((serde_json::to_string(&summary)?, columns(&csv)?))
+}
+
+/// `fit --json` of the history (`t_s`, `alpha_deg`, `beta_deg`; NaN for a
+/// missing angle) with `case`'s spin and starting roots.
+pub fn fit(
+    case: &ValidCase,
+    t_s: &[f64],
+    alpha_deg: &[f64],
+    beta_deg: &[f64],
+    model: Model,
+    options: FitOptions,
+) -> Result<String> {
+    if alpha_deg.len() != t_s.len() || beta_deg.len() != t_s.len() {
+        bail!(
+            "t_s, alpha_deg and beta_deg must have one length, got {}, {} and {}",
+            t_s.len(),
+            alpha_deg.len(),
+            beta_deg.len()
+        );
+    }
+    let mut obs = Vec::with_capacity(t_s.len());
+    for (k, ((&t, &a), &b)) in t_s.iter().zip(alpha_deg).zip(beta_deg).enumerate() {
+        if !t.is_finite() || (k > 0 && t <= t_s[k - 1]) {
+            bail!(
+                "t_s[{k}]: times must be finite and increasing, got {}",
+                flight::Num(t)
+            );
+        }
+        let angle = |name: &str, v: f64| -> Result<Option<f64>> {
+            if v.is_nan() {
+                Ok(None)
+            } else if v.is_finite() {
+                Ok(Some(v.to_radians()))
+            } else {
+                bail!("{name}[{k}]: an angle must be finite (NaN for a missing one), got {v}")
+            }
+        };
+        let o = Observation {
+            t_s: t,
+            alpha_rad: angle("alpha_deg", a)?,
+            beta_rad: angle("beta_deg", b)?,
+        };
+        if o.angles() > 0 {
+            obs.push(o);
+        }
+    }
+    let report = fit_case(case, "arrays", &obs, model, options).map_err(|e| anyhow!("{e}"))?;
+    Ok(serde_json::to_string(&report)?)
+}
+
+/// The sweep `sweep` run into `out` (on `threads` workers): its points.csv
+/// columns.
+pub fn sweep(sweep: &Sweep, out: &Path, threads: Option<usize>, progress: bool) -> Result<Columns> {
+    let options = RunOptions {
+        out: out.to_owned(),
+        threads,
+        shard: Default::default(),
+        resume: false,
+        progress,
+    };
+    let outcome = sweep::run(sweep, &options)?;
+    let bytes = std::fs::read(&outcome.points_csv)
+        .with_context(|| format!("{}: cannot read", outcome.points_csv.display()))?;
+    columns(&bytes)
+}
+
+/// `identify --json` of the fit file `path`, and whether it converged.
+pub fn identify(path: &Path, max_iterations: usize) -> Result<(String, bool)> {
+    let spec = Spec::load(path)?;
+    let report = identify::identify(&spec, Options { max_iterations })
+        .with_context(|| format!("{}: cannot identify", path.display()))?;
+    Ok((serde_json::to_string(&report)?, report.converged))
+}
