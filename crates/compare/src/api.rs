@@ -211,3 +211,30 @@ pub fn identify(path: &Path, max_iterations: usize) -> Result<(String, bool)> {
         .with_context(|| format!("{}: cannot identify", path.display()))?;
     Ok((serde_json::to_string(&report)?, report.converged))
 }
+
+/// `case` as the table its file would hold, every default filled in and
+/// its deck inline.
+pub fn case_value(case: &ValidCase) -> Result<toml::Value> {
+    Ok(toml::Value::try_from(case.case())?)
+}
+
+/// The case of the table `value` (a deck file it names is found relative
+/// to `folder`), validated.
+pub fn case_from_value(value: toml::Value, folder: &Path) -> Result<ValidCase> {
+    let text = toml::to_string(&value).context("the case as TOML")?;
+    Ok(ValidCase::from_toml_in(&text, folder)?)
+}
+
+/// `case` with the values at dotted paths (as a sweep sets them),
+/// validated.
+pub fn with_values(case: &ValidCase, values: &[(String, toml::Value)]) -> Result<ValidCase> {
+    let mut table = case_value(case)?;
+    for (path, v) in values {
+        crate::sweep::points::set_path(&mut table, path, v.clone())
+            .with_context(|| format!("with_values: {path}"))?;
+    }
+    let case: crate::case::Case = table.try_into().map_err(|e: toml::de::Error| {
+        anyhow!("with_values: {}", crate::case::plain_message(e.message()))
+    })?;
+    Ok(ValidCase::new(case)?)
+}

@@ -33,6 +33,26 @@ pub(crate) fn describe(text: &str, e: &toml::de::Error) -> String {
         .filter(|(k, _)| line_start + k.len() < start && !k.trim_start().starts_with('['))
         .map(|(k, _)| k.trim().trim_matches('"').to_owned())
         .filter(|k| !k.is_empty() && !k.contains(char::is_whitespace));
+    // A key given twice: the parser names neither it nor the first place.
+    let key = key.or_else(|| {
+        message
+            .starts_with("duplicate key")
+            .then(|| {
+                this_line
+                    .split('=')
+                    .next()
+                    .unwrap_or("")
+                    .trim()
+                    .trim_matches('"')
+            })
+            .filter(|k| !k.is_empty() && !k.starts_with('[') && !k.contains(char::is_whitespace))
+            .map(|k| k.to_owned())
+    });
+    let message = if message.starts_with("duplicate key") {
+        format!("{message}: given twice")
+    } else {
+        message
+    };
     let about_key = message.starts_with("missing field") || message.starts_with("unknown field");
     let what = match (&key, &table, about_key) {
         (Some(k), Some(t), false) => format!("{t}.{k}: {message}"),

@@ -12,7 +12,7 @@
 //! alpha before beta, observation by observation and flight by flight;
 //! a missing angle has no residual.
 
-use super::spec::{LoadedFlight, Spec};
+use super::spec::{LoadedFlight, Spec, value_at};
 use crate::case::{Case, ValidCase};
 use crate::sweep::points::set_path;
 use anyhow::{Result, bail};
@@ -114,19 +114,6 @@ fn initial_floor(path: &str) -> f64 {
     match path {
         "initial.alpha_dot_deg_s" | "initial.beta_dot_deg_s" => 10.0,
         _ => 1.0,
-    }
-}
-
-/// The number at `path` in a case table, if there is one.
-pub(crate) fn value_at(v: &toml::Value, path: &str) -> Option<f64> {
-    let mut cur = v;
-    for part in path.split('.') {
-        cur = cur.get(part)?;
-    }
-    match cur {
-        toml::Value::Float(x) => Some(*x),
-        toml::Value::Integer(n) => Some(*n as f64),
-        _ => None,
     }
 }
 

@@ -141,8 +141,9 @@ impl Spec {
     /// docs).
     pub fn load(path: &Path) -> Result<Self> {
         let at = path.display().to_string();
+        // The reason's own text, not a chain: it already holds its cause.
         let text = input::read_text(path, input::CASE_MAX_BYTES, "a fit file")
-            .with_context(|| format!("{at}: cannot read the fit file"))?;
+            .map_err(|e| anyhow!("{at}: cannot read the fit file: {e}"))?;
         let file: FitFile = toml::from_str(&text)
             .map_err(|e| anyhow!("{at}: {}", describe_toml_error(&text, &e)))?;
         file.check().map_err(|e| anyhow!("{at}: {e}"))?;
@@ -221,14 +222,32 @@ impl FitFile {
     }
 }
 
+/// The number at `path` in a case table, if there is one.
+pub(crate) fn value_at(v: &toml::Value, path: &str) -> Option<f64> {
+    let mut cur = v;
+    for part in path.split('.') {
+        cur = cur.get(part)?;
+    }
+    match cur {
+        toml::Value::Float(x) => Some(*x),
+        toml::Value::Integer(n) => Some(*n as f64),
+        _ => None,
+    }
+}
+
 /// Loads one flight: its case (deck file read in) with its `set` values,
 /// validated; every free path probed as a number on it; its history.
 fn load_flight(folder: &Path, f: &FlightEntry, free: &[String]) -> Result<LoadedFlight> {
     let case_path = folder.join(&f.case);
     let valid = ValidCase::load(&case_path)?;
-    let mut base = case_table(&case_path, &valid)?;
+    let file_table = case_table(&case_path, &valid)?;
+    let mut base = file_table.clone();
     for (p, v) in &f.set {
         set_path(&mut base, p, v.clone()).with_context(|| format!("set {p}"))?;
+        // Each value on its own, so that a wrong type names its path.
+        let mut probe = file_table.clone();
+        set_path(&mut probe, p, v.clone()).with_context(|| format!("set {p}"))?;
+        schema_check(probe).with_context(|| format!("set {p}"))?;
     }
     let case: Case = base.clone().try_into().map_err(|e: toml::de::Error| {
         anyhow!("set: {}", crate::case::plain_message(e.message()))
@@ -245,6 +264,12 @@ fn load_flight(folder: &Path, f: &FlightEntry, free: &[String]) -> Result<Loaded
             .with_context(|| format!("free path {p}"))?;
         schema_check(probe)
             .with_context(|| format!("free path {p} is not a number field of the case"))?;
+    }
+    let filled = toml::Value::try_from(case.case()).context("the case as a table")?;
+    for p in free {
+        if value_at(&filled, p).is_none() {
+            bail!("free path {p} has no value in the case: give the case a start value for it");
+        }
     }
     let history_path = folder.join(&f.history);
     let history = History::read(&history_path, &Columns::default(), Window::default()).map_err(

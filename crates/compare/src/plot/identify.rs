@@ -28,6 +28,9 @@ pub(crate) struct FlightFigure<'a> {
     pub linear_at_data: Option<&'a [Complex64]>,
 }
 
+/// The most data markers a figure draws per series.
+const MAX_MARKERS: usize = 5000;
+
 /// Dense samples of a model: (t_s, xi).
 type Samples = [(f64, Complex64)];
 
@@ -110,7 +113,10 @@ pub(crate) fn flight(f: &FlightFigure) -> Result<String> {
     // A point with one angle is drawn on the 6-DOF's other angle; one that
     // cannot be (no angle, or outside the 6-DOF's span) is left out.
     let mut points = Vec::with_capacity(f.data.len());
-    for o in f.data {
+    // A long history is drawn with every k-th point, so that a figure
+    // stays a few MB (identify.csv has them all).
+    let stride = f.data.len().div_ceil(MAX_MARKERS).max(1);
+    for o in f.data.iter().step_by(stride) {
         let z = match (o.beta_rad, o.alpha_rad) {
             (Some(b), Some(a)) => Complex64::new(b, a),
             (None, None) => continue,
@@ -121,8 +127,14 @@ pub(crate) fn flight(f: &FlightFigure) -> Result<String> {
         };
         points.push(deg(z)?);
     }
-    let sixdof_res = residuals(f.data, f.sixdof, f.sixdof_at_data);
-    let linear_res = f.linear.map(|l| residuals(f.data, l, f.linear_at_data));
+    let thin = |(a, b): Residuals| -> Residuals {
+        let every = |v: Vec<(f64, f64)>| v.into_iter().step_by(stride).collect();
+        (every(a), every(b))
+    };
+    let sixdof_res = thin(residuals(f.data, f.sixdof, f.sixdof_at_data));
+    let linear_res = f
+        .linear
+        .map(|l| thin(residuals(f.data, l, f.linear_at_data)));
     let all_lines = sixdof_line.iter().chain(linear_line.iter().flatten());
     let (xr, yr) = square_window(points.iter().chain(all_lines).copied());
     let (xr, yr) = (

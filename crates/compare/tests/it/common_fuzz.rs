@@ -1,14 +1,17 @@
 //! Helpers of the black-box robustness tests (`fuzz.rs`, `fit_fuzz.rs`,
-//! `reliability.rs`) and their generator:
+//! `identify_fuzz.rs`, `reliability.rs`) and their generator:
 //! run the binary with a wall-clock timeout and an address-space limit, and
 //! scan what it writes for numbers that mean nothing (NaN, inf, runs of
-//! hundreds of digits).
+//! hundreds of digits); the case fields and the extreme values, wrong types
+//! and names the mutations set them to; the fuzzers' settings and their
+//! failure reports.
 //!
 //! Everything here goes through the command line only, so these tests keep
 //! working while the libraries behind it are rewritten.
 
 #![allow(dead_code)]
 
+use std::collections::BTreeMap;
 use std::ffi::OsString;
 use std::io::Read;
 use std::path::{Path, PathBuf};
@@ -483,6 +486,341 @@ pub fn printed_problems(o: &Outcome) -> Vec<String> {
         }
     }
     found
+}
+
+// ---------------------------------------------------------------------------
+// What a case file's fields can be set to (fuzz.rs's case mutations, and the
+// `set` values of identify_fuzz.rs).
+
+/// The kind of a case field's value.
+#[derive(Clone, Copy, PartialEq)]
+pub enum Kind {
+    Num,
+    Int,
+    Bool,
+    Str,
+}
+
+/// Every field of a case file (README.md), with its kind.
+pub const CASE_FIELDS: &[(&str, &str, Kind)] = &[
+    ("", "name", Kind::Str),
+    ("", "description", Kind::Str),
+    ("", "units", Kind::Str),
+    ("vehicle", "ix", Kind::Num),
+    ("vehicle", "i", Kind::Num),
+    ("vehicle", "reference_area", Kind::Num),
+    ("vehicle", "reference_length", Kind::Num),
+    ("vehicle", "mass", Kind::Num),
+    ("vehicle", "iyy", Kind::Num),
+    ("vehicle", "izz", Kind::Num),
+    ("vehicle", "ixy", Kind::Num),
+    ("vehicle", "ixz", Kind::Num),
+    ("vehicle", "iyz", Kind::Num),
+    ("aero", "cm_alpha", Kind::Num),
+    ("aero", "cm_q_plus_alphadot", Kind::Num),
+    ("aero", "cm_pbeta", Kind::Num),
+    ("aero", "cm_delta", Kind::Num),
+    ("aero", "delta_deg", Kind::Num),
+    ("aero", "phi_delta_deg", Kind::Num),
+    ("aero", "cm_alpha3", Kind::Num),
+    ("aero", "cl_p", Kind::Num),
+    ("aero", "cl_delta", Kind::Num),
+    ("aero", "fin_cant_deg", Kind::Num),
+    ("aero", "cn_alpha", Kind::Num),
+    ("aero", "c_axial", Kind::Num),
+    ("flight", "dynamic_pressure", Kind::Num),
+    ("flight", "speed", Kind::Num),
+    ("flight", "spin_rad_s", Kind::Num),
+    ("flight", "flight_path_deg", Kind::Num),
+    ("flight", "gravity", Kind::Bool),
+    ("flight", "altitude", Kind::Num),
+    ("initial", "alpha_deg", Kind::Num),
+    ("initial", "beta_deg", Kind::Num),
+    ("initial", "alpha_dot_deg_s", Kind::Num),
+    ("initial", "beta_dot_deg_s", Kind::Num),
+    ("run", "t_end_s", Kind::Num),
+    ("run", "dt_s", Kind::Num),
+    ("sixdof", "method", Kind::Str),
+    ("sixdof", "rtol", Kind::Num),
+    ("sixdof", "atol", Kind::Num),
+    ("sixdof", "max_steps", Kind::Int),
+    ("sixdof", "rk4_steps_per_output", Kind::Int),
+    ("sixdof", "angle_law", Kind::Str),
+    ("sixdof", "dynamic_pressure", Kind::Str),
+    ("check", "max_rel", Kind::Num),
+    ("check", "max_abs_deg", Kind::Num),
+];
+
+/// Extreme values of a numeric field (TOML literals).
+pub const EXTREME_NUMBERS: &[&str] = &[
+    "0.0",
+    "-0.0",
+    "0",
+    "1e-300",
+    "-1e-300",
+    "1e300",
+    "-1e300",
+    "1e308",
+    "-1e308",
+    "1.7976931348623157e308",
+    "5e-324",
+    "-5e-324",
+    "2.2250738585072014e-308",
+    "9223372036854775807",
+    "-9223372036854775808",
+    "18446744073709551615",
+    "nan",
+    "inf",
+    "-inf",
+    "-1.0",
+    "1e-9",
+    "1e9",
+    "1e12",
+];
+
+/// Extreme values of an integer field (TOML literals).
+pub const EXTREME_INTS: &[&str] = &[
+    "0",
+    "1",
+    "-1",
+    "2",
+    "1000000",
+    "4294967296",
+    "9223372036854775807",
+    "18446744073709551615",
+    "-9223372036854775808",
+    "1.5",
+    "1e300",
+];
+
+/// Values of the wrong type for a numeric field (TOML literals).
+pub const WRONG_TYPES: &[&str] = &[
+    "\"x\"",
+    "\"\"",
+    "\"1.0\"",
+    "true",
+    "false",
+    "[1.0, 2.0]",
+    "[]",
+    "{ a = 1 }",
+    "{}",
+    "1979-05-27T07:32:00Z",
+    "07:32:00",
+];
+
+/// Wrong (and right) values of the case's string fields: (table, key, values).
+pub const ENUM_SWAPS: &[(&str, &str, &[&str])] = &[
+    (
+        "sixdof",
+        "method",
+        &[
+            "\"rk5\"",
+            "\"DOP853\"",
+            "\"\"",
+            "\"rk4\"",
+            "\"dopri5\"",
+            "\"dop853 \"",
+            "\"euler\"",
+        ],
+    ),
+    (
+        "sixdof",
+        "angle_law",
+        &["\"cosine\"", "\"Sine\"", "\"sine\"", "\"linear\"", "\"\""],
+    ),
+    (
+        "sixdof",
+        "dynamic_pressure",
+        &[
+            "\"vacuum\"",
+            "\"atmosphere\"",
+            "\"constant\"",
+            "\"Constant\"",
+        ],
+    ),
+    (
+        "",
+        "units",
+        &[
+            "\"furlong\"",
+            "\"m-kg-s\"",
+            "\"ft-slug-s\"",
+            "\"SI\"",
+            "\"\"",
+        ],
+    ),
+];
+
+/// Names that are not file names (and a few that are), as TOML literals.
+pub const NAMES: &[&str] = &[
+    "\"../../x\"",
+    "\"\"",
+    "\"a/b\"",
+    "\".hidden\"",
+    "\".\"",
+    "\"..\"",
+    "\"caf\u{e9}\"",
+    "\"summary.csv\"",
+    "\"x\\u0000y\"",
+];
+
+/// Texts inserted into a TOML file to break it.
+pub const INSERTS: &[&str] = &[
+    "\u{feff}",
+    "\u{e9}",
+    "\u{202e}",
+    "\u{1f680}",
+    "\0",
+    "\"",
+    "[",
+    "]",
+    "=",
+    "\n[vehicle]\n",
+    "\n=\n",
+    "'''",
+    "\\",
+];
+
+// ---------------------------------------------------------------------------
+// The fuzzers' settings and their failure reports.
+
+/// A seed from the variable `var` (decimal, or hexadecimal after `0x`), else
+/// `default`.
+pub fn seed_from_env(var: &str, default: u64) -> u64 {
+    std::env::var(var)
+        .ok()
+        .and_then(|s| {
+            s.strip_prefix("0x")
+                .map(|h| u64::from_str_radix(h, 16).ok())
+                .unwrap_or_else(|| s.parse().ok())
+        })
+        .unwrap_or(default)
+}
+
+/// The mutants the variable `var` lists (`6,62`): run only those, to
+/// reproduce a report.
+pub fn only_from_env(var: &str) -> Option<Vec<usize>> {
+    std::env::var(var)
+        .ok()
+        .map(|s| s.split(',').filter_map(|x| x.trim().parse().ok()).collect())
+}
+
+/// One failing run of a mutant.
+pub struct Failure {
+    pub index: usize,
+    pub seed: u64,
+    /// What the mutant was made from.
+    pub source: String,
+    /// Its mutations.
+    pub description: String,
+    pub command: String,
+    pub status: String,
+    pub problems: Vec<String>,
+    pub stderr_head: String,
+    /// Where the mutant was kept.
+    pub saved: PathBuf,
+    pub elapsed: Duration,
+}
+
+/// The kind of one problem of a run, for the failure classes: a hang, a
+/// panic with its location (from `stderr_head`), a signal, a long number,
+/// a non-finite number with its file and column, an error that does not
+/// name the file, a failure with nothing on stderr, a write outside the
+/// output directory; else the problem's first 60 characters.
+pub fn problem_kind(problem: &str, stderr_head: &str) -> String {
+    if problem.starts_with("hang") {
+        "hang (timeout)".to_owned()
+    } else if problem.starts_with("panic") {
+        let at = stderr_head
+            .split("panicked at ")
+            .nth(1)
+            .map(|s| s.split(':').take(2).collect::<Vec<_>>().join(":"))
+            .unwrap_or_default();
+        format!("panic at {at}")
+    } else if problem.contains("signal") || problem.contains("allocation") {
+        "killed by a signal (abort, failed allocation)".to_owned()
+    } else if problem.contains("digits") {
+        format!(
+            "a number of more than 40 digits in {}",
+            problem.split(':').next().unwrap_or("")
+        )
+    } else if problem.contains("non-finite") || problem.contains("not valid JSON") {
+        // "FILE: non-finite number: line L, column C: V"
+        let file = problem.split(':').next().unwrap_or("");
+        let col = problem
+            .split("column ")
+            .nth(1)
+            .and_then(|s| s.split(':').next())
+            .unwrap_or("");
+        format!("non-finite number in {file} {col}")
+    } else if problem.contains("does not name") {
+        "the error does not name the file".to_owned()
+    } else if problem.contains("nothing on stderr") {
+        "exit 1 with nothing on stderr".to_owned()
+    } else if problem.contains("wrote outside") {
+        "wrote outside --out".to_owned()
+    } else {
+        problem.chars().take(60).collect()
+    }
+}
+
+/// The failure classes of `failures` by `class_of`: each class's count and
+/// its first failure's index in `failures`.
+pub fn failure_classes(
+    failures: &[Failure],
+    class_of: impl Fn(&Failure) -> String,
+) -> BTreeMap<String, (usize, usize)> {
+    let mut classes: BTreeMap<String, (usize, usize)> = BTreeMap::new();
+    for (i, f) in failures.iter().enumerate() {
+        classes.entry(class_of(f)).or_insert((0, i)).0 += 1;
+    }
+    classes
+}
+
+/// The report of a fuzzer's failing runs: the classes first, with one
+/// reproducer each, then every failure (`cases_var` is the variable that
+/// sets the number of mutants, `n`).
+pub fn failure_report(
+    failures: &[Failure],
+    classes: &BTreeMap<String, (usize, usize)>,
+    cases_var: &str,
+    n: usize,
+    base_seed: u64,
+    saved_dir: &Path,
+) -> String {
+    let mut msg = format!(
+        "{} failing runs of {n} mutants (seed {base_seed:#x}, {cases_var}={n}); the mutants are in {}\n\n\
+         failure classes (count, first reproducer):\n",
+        failures.len(),
+        saved_dir.display()
+    );
+    for (class, (count, i)) in classes {
+        let f = &failures[*i];
+        msg += &format!(
+            "  {count:4} x {class}\n         e.g. mutant {} ({}: {}): {}\n",
+            f.index,
+            f.source,
+            f.description,
+            head(&f.stderr_head, 1)
+        );
+    }
+    msg += "\nevery failing run:\n";
+    for f in failures {
+        msg += &format!(
+            "- mutant {} seed {:#018x} from {}: {}\n  command: {}\n  status: {} after {:.1} s\n  problems: {}\n  saved: {}\n  stderr: {}\n",
+            f.index,
+            f.seed,
+            f.source,
+            f.description,
+            f.command,
+            f.status,
+            f.elapsed.as_secs_f64(),
+            f.problems.join(" | "),
+            f.saved.display(),
+            f.stderr_head.replace('\n', "\n          "),
+        );
+    }
+    msg
 }
 
 /// How many mutants a fuzzer runs: the variable `var` when set; else its

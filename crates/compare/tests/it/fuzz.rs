@@ -51,10 +51,11 @@
 //! mutation that caused it read side by side.)
 
 use crate::common_fuzz::{
-    Outcome, Rng, head, json_lines_problems, output_problems, printed_problems, process_problems,
-    repo, run_limited_in,
+    CASE_FIELDS, ENUM_SWAPS, EXTREME_INTS, EXTREME_NUMBERS, Failure, INSERTS, Kind, NAMES, Outcome,
+    Rng, WRONG_TYPES, failure_classes, failure_report, json_lines_problems, only_from_env,
+    output_problems, printed_problems, problem_kind, process_problems, repo, run_limited_in,
+    seed_from_env,
 };
-use std::collections::BTreeMap;
 use std::path::{Path, PathBuf};
 use std::sync::Mutex;
 use std::sync::atomic::{AtomicUsize, Ordering};
@@ -194,187 +195,8 @@ impl Doc {
 // ---------------------------------------------------------------------------
 // What can be mutated.
 
-#[derive(Clone, Copy, PartialEq)]
-enum Kind {
-    Num,
-    Int,
-    Bool,
-    Str,
-}
-
-/// Every field of a case file (README.md), with its kind.
-const CASE_FIELDS: &[(&str, &str, Kind)] = &[
-    ("", "name", Kind::Str),
-    ("", "description", Kind::Str),
-    ("", "units", Kind::Str),
-    ("vehicle", "ix", Kind::Num),
-    ("vehicle", "i", Kind::Num),
-    ("vehicle", "reference_area", Kind::Num),
-    ("vehicle", "reference_length", Kind::Num),
-    ("vehicle", "mass", Kind::Num),
-    ("vehicle", "iyy", Kind::Num),
-    ("vehicle", "izz", Kind::Num),
-    ("vehicle", "ixy", Kind::Num),
-    ("vehicle", "ixz", Kind::Num),
-    ("vehicle", "iyz", Kind::Num),
-    ("aero", "cm_alpha", Kind::Num),
-    ("aero", "cm_q_plus_alphadot", Kind::Num),
-    ("aero", "cm_pbeta", Kind::Num),
-    ("aero", "cm_delta", Kind::Num),
-    ("aero", "delta_deg", Kind::Num),
-    ("aero", "phi_delta_deg", Kind::Num),
-    ("aero", "cm_alpha3", Kind::Num),
-    ("aero", "cl_p", Kind::Num),
-    ("aero", "cl_delta", Kind::Num),
-    ("aero", "fin_cant_deg", Kind::Num),
-    ("aero", "cn_alpha", Kind::Num),
-    ("aero", "c_axial", Kind::Num),
-    ("flight", "dynamic_pressure", Kind::Num),
-    ("flight", "speed", Kind::Num),
-    ("flight", "spin_rad_s", Kind::Num),
-    ("flight", "flight_path_deg", Kind::Num),
-    ("flight", "gravity", Kind::Bool),
-    ("flight", "altitude", Kind::Num),
-    ("initial", "alpha_deg", Kind::Num),
-    ("initial", "beta_deg", Kind::Num),
-    ("initial", "alpha_dot_deg_s", Kind::Num),
-    ("initial", "beta_dot_deg_s", Kind::Num),
-    ("run", "t_end_s", Kind::Num),
-    ("run", "dt_s", Kind::Num),
-    ("sixdof", "method", Kind::Str),
-    ("sixdof", "rtol", Kind::Num),
-    ("sixdof", "atol", Kind::Num),
-    ("sixdof", "max_steps", Kind::Int),
-    ("sixdof", "rk4_steps_per_output", Kind::Int),
-    ("sixdof", "angle_law", Kind::Str),
-    ("sixdof", "dynamic_pressure", Kind::Str),
-    ("check", "max_rel", Kind::Num),
-    ("check", "max_abs_deg", Kind::Num),
-];
-
-const EXTREME_NUMBERS: &[&str] = &[
-    "0.0",
-    "-0.0",
-    "0",
-    "1e-300",
-    "-1e-300",
-    "1e300",
-    "-1e300",
-    "1e308",
-    "-1e308",
-    "1.7976931348623157e308",
-    "5e-324",
-    "-5e-324",
-    "2.2250738585072014e-308",
-    "9223372036854775807",
-    "-9223372036854775808",
-    "18446744073709551615",
-    "nan",
-    "inf",
-    "-inf",
-    "-1.0",
-    "1e-9",
-    "1e9",
-    "1e12",
-];
-
-const EXTREME_INTS: &[&str] = &[
-    "0",
-    "1",
-    "-1",
-    "2",
-    "1000000",
-    "4294967296",
-    "9223372036854775807",
-    "18446744073709551615",
-    "-9223372036854775808",
-    "1.5",
-    "1e300",
-];
-
-const WRONG_TYPES: &[&str] = &[
-    "\"x\"",
-    "\"\"",
-    "\"1.0\"",
-    "true",
-    "false",
-    "[1.0, 2.0]",
-    "[]",
-    "{ a = 1 }",
-    "{}",
-    "1979-05-27T07:32:00Z",
-    "07:32:00",
-];
-
-const ENUM_SWAPS: &[(&str, &str, &[&str])] = &[
-    (
-        "sixdof",
-        "method",
-        &[
-            "\"rk5\"",
-            "\"DOP853\"",
-            "\"\"",
-            "\"rk4\"",
-            "\"dopri5\"",
-            "\"dop853 \"",
-            "\"euler\"",
-        ],
-    ),
-    (
-        "sixdof",
-        "angle_law",
-        &["\"cosine\"", "\"Sine\"", "\"sine\"", "\"linear\"", "\"\""],
-    ),
-    (
-        "sixdof",
-        "dynamic_pressure",
-        &[
-            "\"vacuum\"",
-            "\"atmosphere\"",
-            "\"constant\"",
-            "\"Constant\"",
-        ],
-    ),
-    (
-        "",
-        "units",
-        &[
-            "\"furlong\"",
-            "\"m-kg-s\"",
-            "\"ft-slug-s\"",
-            "\"SI\"",
-            "\"\"",
-        ],
-    ),
-];
-
-const NAMES: &[&str] = &[
-    "\"../../x\"",
-    "\"\"",
-    "\"a/b\"",
-    "\".hidden\"",
-    "\".\"",
-    "\"..\"",
-    "\"caf\u{e9}\"",
-    "\"summary.csv\"",
-    "\"x\\u0000y\"",
-];
-
-const INSERTS: &[&str] = &[
-    "\u{feff}",
-    "\u{e9}",
-    "\u{202e}",
-    "\u{1f680}",
-    "\0",
-    "\"",
-    "[",
-    "]",
-    "=",
-    "\n[vehicle]\n",
-    "\n=\n",
-    "'''",
-    "\\",
-];
+// The fields of a case file and the extreme values, wrong types and names
+// they are set to are common_fuzz's (`CASE_FIELDS`, `EXTREME_NUMBERS`, ...).
 
 /// The numeric value just above `x` (for x > 0: the next float).
 fn just_above(x: f64) -> f64 {
@@ -938,18 +760,7 @@ fn make_mutant(index: usize, base_seed: u64, cases: &[PathBuf], sweeps: &[PathBu
     }
 }
 
-struct Failure {
-    index: usize,
-    seed: u64,
-    source: String,
-    description: String,
-    command: String,
-    status: String,
-    problems: Vec<String>,
-    stderr_head: String,
-    saved: PathBuf,
-    elapsed: Duration,
-}
+// `Failure`, one failing run, is common_fuzz's.
 
 /// Runs one mutant through its commands; returns its failures.
 fn run_mutant(m: &Mutant, root: &Path, timeout: Duration) -> Vec<Failure> {
@@ -1049,56 +860,13 @@ fn run_mutant(m: &Mutant, root: &Path, timeout: Duration) -> Vec<Failure> {
 /// the panic location, or the file and column of a non-finite number).
 fn class_of(f: &Failure) -> String {
     let cmd = f.command.split_whitespace().nth(1).unwrap_or("").to_owned();
-    let first = f.problems[0].as_str();
-    let kind = if first.starts_with("hang") {
-        "hang (timeout)".to_owned()
-    } else if first.starts_with("panic") {
-        let at = f
-            .stderr_head
-            .split("panicked at ")
-            .nth(1)
-            .map(|s| s.split(':').take(2).collect::<Vec<_>>().join(":"))
-            .unwrap_or_default();
-        format!("panic at {at}")
-    } else if first.contains("signal") || first.contains("allocation") {
-        "killed by a signal (abort, failed allocation)".to_owned()
-    } else if first.contains("digits") {
-        format!(
-            "a number of more than 40 digits in {}",
-            first.split(':').next().unwrap_or("")
-        )
-    } else if first.contains("non-finite") || first.contains("not valid JSON") {
-        // "FILE: non-finite number: line L, column C: V"
-        let file = first.split(':').next().unwrap_or("");
-        let col = first
-            .split("column ")
-            .nth(1)
-            .and_then(|s| s.split(':').next())
-            .unwrap_or("");
-        format!("non-finite number in {file} {col}")
-    } else if first.contains("does not name") {
-        "the error does not name the file".to_owned()
-    } else if first.contains("nothing on stderr") {
-        "exit 1 with nothing on stderr".to_owned()
-    } else if first.contains("wrote outside") {
-        "wrote outside --out".to_owned()
-    } else {
-        first.chars().take(60).collect()
-    };
-    format!("{cmd}: {kind}")
+    format!("{cmd}: {}", problem_kind(&f.problems[0], &f.stderr_head))
 }
 
 #[test]
 fn mutated_case_and_sweep_files_never_crash_hang_or_print_non_finite_numbers() {
     let n = crate::common_fuzz::mutants("FUZZ_CASES", 300, 1500);
-    let base_seed: u64 = std::env::var("FUZZ_SEED")
-        .ok()
-        .and_then(|s| {
-            s.strip_prefix("0x")
-                .map(|h| u64::from_str_radix(h, 16).ok())
-                .unwrap_or_else(|| s.parse().ok())
-        })
-        .unwrap_or(0x7121C1C);
+    let base_seed = seed_from_env("FUZZ_SEED", 0x7121C1C);
     let timeout = Duration::from_secs_f64(
         std::env::var("FUZZ_TIMEOUT_S")
             .ok()
@@ -1106,9 +874,7 @@ fn mutated_case_and_sweep_files_never_crash_hang_or_print_non_finite_numbers() {
             .unwrap_or(20.0),
     );
     // FUZZ_ONLY=3,17 runs only those mutants (to reproduce a report).
-    let only: Option<Vec<usize>> = std::env::var("FUZZ_ONLY")
-        .ok()
-        .map(|s| s.split(',').filter_map(|x| x.trim().parse().ok()).collect());
+    let only = only_from_env("FUZZ_ONLY");
     let list = |dir: &str| {
         let mut v: Vec<PathBuf> = std::fs::read_dir(repo().join(dir))
             .unwrap()
@@ -1180,41 +946,7 @@ fn mutated_case_and_sweep_files_never_crash_hang_or_print_non_finite_numbers() {
         return;
     }
     // The classes first, with one reproducer each, then every failure.
-    let mut classes: BTreeMap<String, (usize, usize)> = BTreeMap::new();
-    for (i, f) in failures.iter().enumerate() {
-        classes.entry(class_of(f)).or_insert((0, i)).0 += 1;
-    }
-    let mut msg = format!(
-        "{} failing runs of {n} mutants (seed {base_seed:#x}, FUZZ_CASES={n}); the mutants are in {}\n\n\
-         failure classes (count, first reproducer):\n",
-        failures.len(),
-        saved_dir.display()
-    );
-    for (class, (count, i)) in &classes {
-        let f = &failures[*i];
-        msg += &format!(
-            "  {count:4} x {class}\n         e.g. mutant {} ({}: {}): {}\n",
-            f.index,
-            f.source,
-            f.description,
-            head(&f.stderr_head, 1)
-        );
-    }
-    msg += "\nevery failing run:\n";
-    for f in &failures {
-        msg += &format!(
-            "- mutant {} seed {:#018x} from {}: {}\n  command: {}\n  status: {} after {:.1} s\n  problems: {}\n  saved: {}\n  stderr: {}\n",
-            f.index,
-            f.seed,
-            f.source,
-            f.description,
-            f.command,
-            f.status,
-            f.elapsed.as_secs_f64(),
-            f.problems.join(" | "),
-            f.saved.display(),
-            f.stderr_head.replace('\n', "\n          "),
-        );
-    }
+    let classes = failure_classes(&failures, class_of);
+    let msg = failure_report(&failures, &classes, "FUZZ_CASES", n, base_seed, &saved_dir);
     panic!("{msg}");
 }

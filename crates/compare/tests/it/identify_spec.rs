@@ -26,8 +26,8 @@ fn a_fit_file_loads_its_flights_with_their_set_values() {
     let dir = scratch("identify_spec_ok");
     let path = fit_file(
         &dir,
-        "[\"aero.cm_alpha\", \"aero.cm_q_plus_alphadot\", \"vehicle.mass\"]",
-        "set = { \"flight.speed\" = 4900.0 }\n",
+        "[\"aero.cm_alpha\", \"aero.cm_q_plus_alphadot\", \"aero.cn_alpha\"]",
+        "set = { \"flight.speed\" = 4900.0, \"vehicle.mass\" = 5.0 }\n",
     );
     let spec = Spec::load(&path).unwrap();
     assert_eq!(spec.flights.len(), 1);
@@ -48,7 +48,7 @@ fn a_fit_file_loads_its_flights_with_their_set_values() {
 #[test]
 fn bad_fit_files_name_the_file_the_flight_and_the_field() {
     let dir = scratch("identify_spec_bad");
-    let cases: [(&str, &str, &str); 8] = [
+    let cases: [(&str, &str, &str); 9] = [
         ("[]", "", "free must name at least one coefficient"),
         (
             "[\"aero.cm_alpha\", \"aero.cm_alpha\"]",
@@ -64,6 +64,11 @@ fn bad_fit_files_name_the_file_the_flight_and_the_field() {
             "[\"aero.cm_alfa\"]",
             "",
             "free path aero.cm_alfa is not a number field of the case",
+        ),
+        (
+            "[\"vehicle.mass\"]",
+            "",
+            "free path vehicle.mass has no value in the case: give the case a start value for it",
         ),
         (
             "[\"sixdof.method\"]",

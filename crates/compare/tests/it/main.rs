@@ -22,6 +22,7 @@ mod hostile_files;
 mod hostile_inputs;
 mod identify_cli;
 mod identify_coverage;
+mod identify_fuzz;
 mod identify_spec;
 mod layers;
 mod non_rolling;
