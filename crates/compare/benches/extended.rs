@@ -2,7 +2,8 @@
 //! the report's Table I tricyclic case from 0 to 3 s (61 grid points),
 //! one whole comparison (both models, every method and the budget), the
 //! fit of the 6-DOF's history that a written summary holds, and the
-//! quasi-linear extended theory of the same run (sine law, cubic).
+//! quasi-linear extended theory of the same run (sine law, cubic), and
+//! the call the Python package's `compare` makes (`compare::api::compare`).
 
 use compare::case::ValidCase;
 use compare::report::comparison::Comparison;
@@ -46,6 +47,11 @@ fn bench(c: &mut Criterion) {
     });
     c.bench_function("comparison_table1_0_to_3s_both_models", |b| {
         b.iter(|| Comparison::sixdof(black_box(&case), Method::Exact, grid).expect("runs"))
+    });
+    // What the Python package's `compare` calls: the comparison, its
+    // summary with the fit, as JSON, and history.csv's columns.
+    c.bench_function("api_compare_table1_0_to_3s", |b| {
+        b.iter(|| compare::api::compare(black_box(&case), Method::Exact).expect("runs"))
     });
     let cmp = Comparison::sixdof(&case, Method::Exact, grid).expect("runs");
     c.bench_function("fit_of_the_6dof_history_table1_0_to_3s", |b| {

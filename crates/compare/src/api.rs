@@ -1,5 +1,7 @@
 //! The commands' results in memory, for programs that embed the tool (the
-//! Python package): the same reports, as the JSON the commands print, and
+//! Python package): the same reports, as the JSON values the commands
+//! print (`serde_json::Value`: the same numbers, without a text round
+//! trip), and
 //! the same histories, as the columns the commands' CSV files hold, read
 //! back from the text those files would have (so that every number is the
 //! command's to the bit).
@@ -80,12 +82,12 @@ pub fn theory(
     case: &ValidCase,
     model: Model,
     method: Method,
-) -> Result<(String, TimeGrid, Columns)> {
+) -> Result<(serde_json::Value, TimeGrid, Columns)> {
     let grid = *case.grid();
     let (report, xi) = TheoryReport::with_history(case, model, method, &grid)?;
     let mut csv = Vec::new();
     write_xi_csv(&grid, &xi, &mut csv)?;
-    Ok((serde_json::to_string(&report)?, grid, columns(&csv)?))
+    Ok((serde_json::to_value(&report)?, grid, columns(&csv)?))
 }
 
 /// xi of `case` by `model` and `method` at `t_s`: the closed form at any
@@ -121,23 +123,23 @@ pub fn theory_at(
 }
 
 /// `sixdof --json` of `case` on its grid, and `sixdof --csv`'s columns.
-pub fn sixdof(case: &ValidCase) -> Result<(String, Columns)> {
+pub fn sixdof(case: &ValidCase) -> Result<(serde_json::Value, Columns)> {
     let grid = *case.grid();
     let run = crate::report::sixdof::run(case, &grid)?;
     let report = crate::report::sixdof::SixdofReport::new(case, &run, &grid);
     let mut csv = Vec::new();
     crate::report::sixdof::write_history_csv(&run, &mut csv)?;
-    Ok((serde_json::to_string(&report)?, columns(&csv)?))
+    Ok((serde_json::to_value(&report)?, columns(&csv)?))
 }
 
-/// `run`'s summary.json of `case` by `method` (as one line) and its
+/// `run`'s summary.json of `case` by `method` and its
 /// history.csv's columns.
-pub fn compare(case: &ValidCase, method: Method) -> Result<(String, Columns)> {
+pub fn compare(case: &ValidCase, method: Method) -> Result<(serde_json::Value, Columns)> {
     let cmp = Comparison::sixdof(case, method, *case.grid())?;
     let summary = CaseSummary::new(&cmp, Some(cmp.fit()));
     let mut csv = Vec::new();
     crate::report::history_csv::write(&cmp, &mut csv)?;
-    Ok((serde_json::to_string(&summary)?, columns(&csv)?))
+    Ok((serde_json::to_value(&summary)?, columns(&csv)?))
 }
 
 /// `fit --json` of the history (`t_s`, `alpha_deg`, `beta_deg`; NaN for a
@@ -149,7 +151,7 @@ pub fn fit(
     beta_deg: &[f64],
     model: Model,
     options: FitOptions,
-) -> Result<String> {
+) -> Result<serde_json::Value> {
     if alpha_deg.len() != t_s.len() || beta_deg.len() != t_s.len() {
         bail!(
             "t_s, alpha_deg and beta_deg must have one length, got {}, {} and {}",
@@ -185,7 +187,7 @@ pub fn fit(
         }
     }
     let report = fit_case(case, "arrays", &obs, model, options).map_err(|e| anyhow!("{e}"))?;
-    Ok(serde_json::to_string(&report)?)
+    Ok(serde_json::to_value(&report)?)
 }
 
 /// The sweep `sweep` run into `out` (on `threads` workers): its points.csv
@@ -205,11 +207,11 @@ pub fn sweep(sweep: &Sweep, out: &Path, threads: Option<usize>, progress: bool) 
 }
 
 /// `identify --json` of the fit file `path`, and whether it converged.
-pub fn identify(path: &Path, max_iterations: usize) -> Result<(String, bool)> {
+pub fn identify(path: &Path, max_iterations: usize) -> Result<(serde_json::Value, bool)> {
     let spec = Spec::load(path)?;
     let report = identify::identify(&spec, Options { max_iterations })
         .with_context(|| format!("{}: cannot identify", path.display()))?;
-    Ok((serde_json::to_string(&report)?, report.converged))
+    Ok((serde_json::to_value(&report)?, report.converged))
 }
 
 /// `case` as the table its file would hold, every default filled in and

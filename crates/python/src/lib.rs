@@ -1,0 +1,378 @@
+//! `tricyclic_compare._native`: the extension module under the Python
+//! package `tricyclic_compare` (python/tricyclic_compare/__init__.py holds
+//! the documented API). Every function calls `compare::api`, the commands'
+//! own results in memory, and hands back the JSON the command prints (as
+//! the objects `json.loads` would make of it) and the columns of the CSV
+//! it writes, as NumPy arrays: the numbers are the command's to the bit. Long work runs with
+//! the interpreter detached (other Python threads go on) and on rayon.
+//! Every error is a Python exception carrying the command line's message;
+//! a panic (a bug) is caught by PyO3 and raised as PanicException, never
+//! aborting the interpreter.
+
+use ::compare::api::{self, Column, Columns};
+use ::compare::case::ValidCase;
+use numpy::{IntoPyArray, PyReadonlyArray1};
+use pyo3::create_exception;
+use pyo3::exceptions::PyValueError;
+use pyo3::prelude::*;
+use pyo3::types::{PyDict, PyList};
+use std::path::{Path, PathBuf};
+use std::sync::atomic::{AtomicU64, Ordering};
+use tricyclic::Method;
+use tricyclic::budget::Model;
+use tricyclic::fit::{FitOptions, FitTerms};
+
+create_exception!(
+    _native,
+    TricyclicError,
+    PyValueError,
+    "Any error of tricyclic_compare, with the command line's message."
+);
+create_exception!(
+    _native,
+    CaseError,
+    TricyclicError,
+    "A case that cannot be read, breaks a rule, or that a model cannot solve or run."
+);
+create_exception!(
+    _native,
+    FitError,
+    TricyclicError,
+    "A history that cannot be fitted."
+);
+create_exception!(
+    _native,
+    SweepError,
+    TricyclicError,
+    "A sweep file that cannot be read or run."
+);
+create_exception!(
+    _native,
+    IdentifyError,
+    TricyclicError,
+    "A fit file that cannot be read, or an identification that cannot start."
+);
+
+/// The whole error chain, as the command line prints it.
+fn message(e: &anyhow::Error) -> String {
+    format!("{e:#}")
+}
+
+fn case_err(e: anyhow::Error) -> PyErr {
+    CaseError::new_err(message(&e))
+}
+
+/// A validated case.
+#[pyclass(name = "_Case", module = "tricyclic_compare._native", frozen)]
+struct PyCase {
+    case: ValidCase,
+}
+
+#[pymethods]
+impl PyCase {
+    /// The case's name.
+    #[getter]
+    fn name(&self) -> &str {
+        self.case.name()
+    }
+
+    /// The case as JSON (every default filled in, its deck inline).
+    fn to_json(&self) -> PyResult<String> {
+        let v = api::case_value(&self.case).map_err(case_err)?;
+        serde_json::to_string(&v).map_err(|e| CaseError::new_err(e.to_string()))
+    }
+
+    /// The case as TOML text.
+    fn to_toml(&self) -> PyResult<String> {
+        let v = api::case_value(&self.case).map_err(case_err)?;
+        toml::to_string(&v).map_err(|e| CaseError::new_err(e.to_string()))
+    }
+
+    /// The case with the values of the JSON object `values` (dotted paths).
+    fn with_values(&self, values: &str) -> PyResult<PyCase> {
+        let map: serde_json::Map<String, serde_json::Value> = serde_json::from_str(values)
+            .map_err(|e| CaseError::new_err(format!("with_values: {e}")))?;
+        let mut list = Vec::with_capacity(map.len());
+        for (path, v) in map {
+            let v: toml::Value = serde_json::from_value(v)
+                .map_err(|e| CaseError::new_err(format!("with_values: {path}: {e}")))?;
+            list.push((path, v));
+        }
+        let case = api::with_values(&self.case, &list).map_err(case_err)?;
+        Ok(PyCase { case })
+    }
+}
+
+#[pyfunction]
+fn case_load(py: Python<'_>, path: PathBuf) -> PyResult<PyCase> {
+    let case = py
+        .detach(|| ValidCase::load(&path))
+        .map_err(|e| CaseError::new_err(e.to_string()))?;
+    Ok(PyCase { case })
+}
+
+#[pyfunction]
+#[pyo3(signature = (text, folder=None))]
+fn case_from_toml(text: &str, folder: Option<PathBuf>) -> PyResult<PyCase> {
+    let folder = folder.unwrap_or_default();
+    let case =
+        ValidCase::from_toml_in(text, &folder).map_err(|e| CaseError::new_err(e.to_string()))?;
+    Ok(PyCase { case })
+}
+
+#[pyfunction]
+#[pyo3(signature = (json, folder=None))]
+fn case_from_json(json: &str, folder: Option<PathBuf>) -> PyResult<PyCase> {
+    let value: toml::Value = serde_json::from_str(json)
+        .map_err(|e| CaseError::new_err(format!("not a case table: {e}")))?;
+    let case = api::case_from_value(value, &folder.unwrap_or_default()).map_err(case_err)?;
+    Ok(PyCase { case })
+}
+
+fn model_of(name: &str) -> PyResult<Model> {
+    name.parse::<Model>()
+        .map_err(|e| CaseError::new_err(format!("model: {e}")))
+}
+
+fn method_of(name: &str) -> PyResult<Method> {
+    name.parse::<Method>()
+        .map_err(|e| CaseError::new_err(format!("method: {e}")))
+}
+
+/// A JSON value as the Python object `json.loads` would make of its text
+/// (the same floats: serde_json's text round-trips them exactly), built
+/// directly, which is several times faster than parsing.
+fn to_py<'py>(py: Python<'py>, v: &serde_json::Value) -> PyResult<Bound<'py, PyAny>> {
+    use serde_json::Value;
+    Ok(match v {
+        Value::Null => py.None().into_bound(py),
+        Value::Bool(b) => pyo3::types::PyBool::new(py, *b).to_owned().into_any(),
+        Value::Number(n) => match (n.as_i64(), n.as_u64()) {
+            (Some(i), _) => i.into_pyobject(py)?.into_any(),
+            (None, Some(u)) => u.into_pyobject(py)?.into_any(),
+            // Not an integer: a finite f64 (serde_json holds no NaN).
+            _ => n.as_f64().unwrap_or(f64::NAN).into_pyobject(py)?.into_any(),
+        },
+        Value::String(s) => pyo3::types::PyString::new(py, s).into_any(),
+        Value::Array(a) => {
+            let items = a
+                .iter()
+                .map(|x| to_py(py, x))
+                .collect::<PyResult<Vec<_>>>()?;
+            PyList::new(py, items)?.into_any()
+        }
+        Value::Object(m) => {
+            let d = PyDict::new(py);
+            for (k, x) in m {
+                d.set_item(k, to_py(py, x)?)?;
+            }
+            d.into_any()
+        }
+    })
+}
+
+/// The columns as a dict of arrays (text columns as lists of str).
+fn columns_dict<'py>(py: Python<'py>, columns: Columns) -> PyResult<Bound<'py, PyDict>> {
+    let d = PyDict::new(py);
+    for (name, c) in columns {
+        match c {
+            Column::Numbers(v) => d.set_item(name, v.into_pyarray(py))?,
+            Column::Text(v) => d.set_item(name, PyList::new(py, v)?)?,
+        }
+    }
+    Ok(d)
+}
+
+#[pyfunction]
+fn theory<'py>(
+    py: Python<'py>,
+    case: &PyCase,
+    model: &str,
+    method: &str,
+) -> PyResult<(Bound<'py, PyAny>, Bound<'py, PyDict>)> {
+    let (model, method) = (model_of(model)?, method_of(method)?);
+    let (json, _, columns) = py
+        .detach(|| api::theory(&case.case, model, method))
+        .map_err(case_err)?;
+    Ok((to_py(py, &json)?, columns_dict(py, columns)?))
+}
+
+#[pyfunction]
+fn theory_at<'py>(
+    py: Python<'py>,
+    case: &PyCase,
+    model: &str,
+    method: &str,
+    t_s: PyReadonlyArray1<'py, f64>,
+) -> PyResult<Bound<'py, numpy::PyArray1<num_complex::Complex64>>> {
+    let (model, method) = (model_of(model)?, method_of(method)?);
+    let t: Vec<f64> = t_s.as_array().iter().copied().collect();
+    let xi = py
+        .detach(|| api::theory_at(&case.case, model, method, &t))
+        .map_err(case_err)?;
+    Ok(xi.into_pyarray(py))
+}
+
+#[pyfunction]
+fn sixdof<'py>(
+    py: Python<'py>,
+    case: &PyCase,
+) -> PyResult<(Bound<'py, PyAny>, Bound<'py, PyDict>)> {
+    let (json, columns) = py.detach(|| api::sixdof(&case.case)).map_err(case_err)?;
+    Ok((to_py(py, &json)?, columns_dict(py, columns)?))
+}
+
+#[pyfunction]
+#[pyo3(name = "compare")]
+fn compare_case<'py>(
+    py: Python<'py>,
+    case: &PyCase,
+    method: &str,
+) -> PyResult<(Bound<'py, PyAny>, Bound<'py, PyDict>)> {
+    let method = method_of(method)?;
+    let (json, columns) = py
+        .detach(|| api::compare(&case.case, method))
+        .map_err(case_err)?;
+    Ok((to_py(py, &json)?, columns_dict(py, columns)?))
+}
+
+#[pyfunction]
+#[allow(clippy::too_many_arguments)]
+fn fit<'py>(
+    py: Python<'py>,
+    case: &PyCase,
+    t_s: PyReadonlyArray1<'py, f64>,
+    alpha_deg: PyReadonlyArray1<'py, f64>,
+    beta_deg: PyReadonlyArray1<'py, f64>,
+    model: &str,
+    trim: bool,
+    repose: bool,
+    fit_spin: bool,
+) -> PyResult<Bound<'py, PyAny>> {
+    let model = model_of(model)?;
+    if fit_spin && !trim {
+        return Err(FitError::new_err(
+            "fit_spin needs the trim arm (p enters only K3 e^{ipt}): keep trim=True",
+        ));
+    }
+    let options = FitOptions {
+        terms: FitTerms { trim, repose },
+        fit_spin,
+    };
+    let vec = |a: &PyReadonlyArray1<'py, f64>| a.as_array().iter().copied().collect::<Vec<f64>>();
+    let (t, a, b) = (vec(&t_s), vec(&alpha_deg), vec(&beta_deg));
+    let json = py
+        .detach(|| api::fit(&case.case, &t, &a, &b, model, options))
+        .map_err(|e| FitError::new_err(message(&e)))?;
+    to_py(py, &json)
+}
+
+/// A fresh folder under the system's temporary folder.
+fn scratch_dir() -> PathBuf {
+    static N: AtomicU64 = AtomicU64::new(0);
+    std::env::temp_dir().join(format!(
+        "tricyclic-compare-py-{}-{}",
+        std::process::id(),
+        N.fetch_add(1, Ordering::Relaxed)
+    ))
+}
+
+#[pyfunction]
+#[pyo3(signature = (path=None, text=None, out=None, threads=None, progress=false))]
+fn sweep<'py>(
+    py: Python<'py>,
+    path: Option<PathBuf>,
+    text: Option<String>,
+    out: Option<PathBuf>,
+    threads: Option<usize>,
+    progress: bool,
+) -> PyResult<Bound<'py, PyDict>> {
+    let err = |e: anyhow::Error| SweepError::new_err(message(&e));
+    let columns = py.detach(|| -> anyhow::Result<Columns> {
+        let spec = match (&path, &text) {
+            (Some(p), _) => ::compare::sweep::Sweep::load(p)?,
+            (None, Some(t)) => ::compare::sweep::Sweep::parse(t, Path::new("<dict>"))?,
+            (None, None) => anyhow::bail!("sweep: give a sweep file or a dict"),
+        };
+        match &out {
+            Some(dir) => api::sweep(&spec, dir, threads, progress),
+            None => {
+                let dir = scratch_dir();
+                let result = api::sweep(&spec, &dir, threads, progress);
+                // The scratch folder is the package's own; a failure to
+                // remove it leaves a folder in the temporary folder only.
+                let _ = std::fs::remove_dir_all(&dir);
+                result
+            }
+        }
+    });
+    columns_dict(py, columns.map_err(err)?)
+}
+
+#[pyfunction]
+#[pyo3(signature = (path, max_iterations=50))]
+fn identify(
+    py: Python<'_>,
+    path: PathBuf,
+    max_iterations: usize,
+) -> PyResult<(Bound<'_, PyAny>, bool)> {
+    let (json, converged) = py
+        .detach(|| api::identify(&path, max_iterations))
+        .map_err(|e| IdentifyError::new_err(message(&e)))?;
+    Ok((to_py(py, &json)?, converged))
+}
+
+/// The in-process cost of `compare` (s per call, the median of `n` calls):
+/// what `tricyclic_compare.compare` costs without Python, for the
+/// package's overhead benchmark (bench/overhead.py).
+#[pyfunction]
+fn time_compare(py: Python<'_>, case: &PyCase, method: &str, n: usize) -> PyResult<f64> {
+    let method = method_of(method)?;
+    py.detach(|| {
+        let mut times = Vec::with_capacity(n.max(1));
+        for _ in 0..n.max(1) {
+            let start = std::time::Instant::now();
+            let result = api::compare(&case.case, method);
+            times.push(start.elapsed().as_secs_f64());
+            std::hint::black_box(result).map_err(case_err)?;
+        }
+        times.sort_by(f64::total_cmp);
+        Ok(times[times.len() / 2])
+    })
+}
+
+/// The TOML text of a JSON object (for a sweep given as a dict).
+#[pyfunction]
+fn json_to_toml(json: &str) -> PyResult<String> {
+    let value: toml::Value =
+        serde_json::from_str(json).map_err(|e| TricyclicError::new_err(e.to_string()))?;
+    toml::to_string(&value).map_err(|e| TricyclicError::new_err(e.to_string()))
+}
+
+#[pymodule]
+fn _native(m: &Bound<'_, PyModule>) -> PyResult<()> {
+    let py = m.py();
+    m.add_class::<PyCase>()?;
+    m.add("TricyclicError", py.get_type::<TricyclicError>())?;
+    m.add("CaseError", py.get_type::<CaseError>())?;
+    m.add("FitError", py.get_type::<FitError>())?;
+    m.add("SweepError", py.get_type::<SweepError>())?;
+    m.add("IdentifyError", py.get_type::<IdentifyError>())?;
+    for f in [
+        wrap_pyfunction!(case_load, m)?,
+        wrap_pyfunction!(case_from_toml, m)?,
+        wrap_pyfunction!(case_from_json, m)?,
+        wrap_pyfunction!(theory, m)?,
+        wrap_pyfunction!(theory_at, m)?,
+        wrap_pyfunction!(sixdof, m)?,
+        wrap_pyfunction!(compare_case, m)?,
+        wrap_pyfunction!(fit, m)?,
+        wrap_pyfunction!(sweep, m)?,
+        wrap_pyfunction!(identify, m)?,
+        wrap_pyfunction!(json_to_toml, m)?,
+        wrap_pyfunction!(time_compare, m)?,
+    ] {
+        m.add_function(f)?;
+    }
+    Ok(())
+}

@@ -1,0 +1,23 @@
+"""The README's Python example runs as written (from the repository's
+folder)."""
+
+import os
+import re
+
+from conftest import ROOT
+
+
+def test_the_readme_python_example_runs(capsys):
+    text = (ROOT / "README.md").read_text()
+    section = text.split("## From Python", 1)[1]
+    code = re.search(r"```python\n(.*?)```", section, re.S).group(1)
+    here = os.getcwd()
+    os.chdir(ROOT)
+    try:
+        exec(compile(code, "README.md", "exec"), {})
+    finally:
+        os.chdir(here)
+    printed = capsys.readouterr().out.split("\n")
+    assert 0 < float(printed[0]) < 0.01  # rel_max of Table I, about 0.64 %
+    assert abs(float(printed[-3]) + 30.0) < 3.0  # Cm_alpha at 20 deg
+    assert 0 < float(printed[-2]) < 1.0  # the sweep's largest rel_max
