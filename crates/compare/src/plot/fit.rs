@@ -2,7 +2,7 @@
 //! against beta with the data as markers and the fitted motion as a line,
 //! and beside it the residual of each angle against time.
 
-use super::{COLORS, checked_range, legend, plot_err, square_window};
+use super::{COLORS, alpha_beta_panel, checked_range, legend, plot_err, square_window};
 use crate::report::fit::FitReport;
 use anyhow::Result;
 use plotters::prelude::*;
@@ -65,18 +65,7 @@ pub(crate) fn fit(report: &FitReport, obs: &[Observation]) -> Result<String> {
         );
         let root = root.titled(&title, ("sans-serif", 22)).map_err(plot_err)?;
         let (left, right) = root.split_horizontally(640);
-        let mut chart = ChartBuilder::on(&left)
-            .margin(16)
-            .x_label_area_size(44)
-            .y_label_area_size(56)
-            .build_cartesian_2d(xr, yr)
-            .map_err(plot_err)?;
-        chart
-            .configure_mesh()
-            .x_desc("beta (deg)")
-            .y_desc("alpha (deg)")
-            .draw()
-            .map_err(plot_err)?;
+        let mut chart = alpha_beta_panel(&left, xr, yr)?;
         chart
             .draw_series(LineSeries::new(line, COLORS[0].stroke_width(2)))
             .map_err(plot_err)?

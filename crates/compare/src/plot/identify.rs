@@ -5,7 +5,7 @@
 //! residual (data minus model) of each angle against time, for the 6-DOF fit
 //! and for the linear fit.
 
-use super::{COLORS, checked_range, legend, plot_err, square_window};
+use super::{COLORS, alpha_beta_panel, checked_range, legend, plot_err, square_window};
 use anyhow::{Result, bail};
 use num_complex::Complex64;
 use plotters::prelude::*;
@@ -160,18 +160,7 @@ pub(crate) fn flight(f: &FlightFigure) -> Result<String> {
         root.fill(&WHITE).map_err(plot_err)?;
         let root = root.titled(f.title, ("sans-serif", 22)).map_err(plot_err)?;
         let (left, right) = root.split_horizontally(640);
-        let mut chart = ChartBuilder::on(&left)
-            .margin(16)
-            .x_label_area_size(44)
-            .y_label_area_size(56)
-            .build_cartesian_2d(xr, yr)
-            .map_err(plot_err)?;
-        chart
-            .configure_mesh()
-            .x_desc("beta (deg)")
-            .y_desc("alpha (deg)")
-            .draw()
-            .map_err(plot_err)?;
+        let mut chart = alpha_beta_panel(&left, xr, yr)?;
         let lines = [(sixdof_line, "6-DOF fit", COLORS[0])]
             .into_iter()
             .chain(linear_line.map(|l| (l, "linear (tricyclic) fit", COLORS[2])));

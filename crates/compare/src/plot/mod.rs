@@ -117,6 +117,28 @@ pub(crate) fn checked_log_range(lo: f64, hi: f64) -> Result<Range<f64>> {
 pub(crate) type Chart<'a, 's> =
     ChartContext<'a, SVGBackend<'s>, Cartesian2d<RangedCoordf64, RangedCoordf64>>;
 
+/// The left panel of a fit's figure (fit.svg, an identification's
+/// flight-K.svg): alpha against beta (deg) over `x` by `y`, its mesh drawn.
+pub(crate) fn alpha_beta_panel<'a, 's>(
+    area: &'a DrawingArea<SVGBackend<'s>, plotters::coord::Shift>,
+    x: Range<f64>,
+    y: Range<f64>,
+) -> Result<Chart<'a, 's>> {
+    let mut chart = ChartBuilder::on(area)
+        .margin(16)
+        .x_label_area_size(44)
+        .y_label_area_size(56)
+        .build_cartesian_2d(x, y)
+        .map_err(plot_err)?;
+    chart
+        .configure_mesh()
+        .x_desc("beta (deg)")
+        .y_desc("alpha (deg)")
+        .draw()
+        .map_err(plot_err)?;
+    Ok(chart)
+}
+
 /// The frame of a single-panel figure: canvas, title and axis labels.
 pub(crate) struct Frame<'t> {
     /// Canvas size in pixels.

@@ -1102,32 +1102,9 @@ fn run_mutant(m: &Mutant, root: &Path, timeout: Duration) -> Vec<Failure> {
 fn class_of(f: &Failure, problem: &str) -> String {
     let words: Vec<&str> = f.command.split_whitespace().collect();
     let cmd = words.get(1).copied().unwrap_or("");
-    let kind = if problem.starts_with("hang") {
-        "hang (timeout)".to_owned()
-    } else if problem.starts_with("panic") {
-        let at = f
-            .stderr_head
-            .split("panicked at ")
-            .nth(1)
-            .map(|s| s.split(':').take(2).collect::<Vec<_>>().join(":"))
-            .unwrap_or_default();
-        format!("panic at {at}")
-    } else if problem.contains("signal") || problem.contains("allocation") {
-        "killed by a signal (abort, failed allocation)".to_owned()
-    } else if problem.contains("digits") {
-        format!(
-            "a number of more than 40 digits in {}",
-            problem.split(':').next().unwrap_or("")
-        )
-    } else if problem.contains("non-finite") || problem.contains("not valid JSON") {
-        let file = problem.split(':').next().unwrap_or("");
-        let col = problem
-            .split("column ")
-            .nth(1)
-            .and_then(|s| s.split(':').next())
-            .unwrap_or("");
-        format!("non-finite number in {file} {col}")
-    } else if problem.contains("names neither") {
+    // This fuzzer's own classes first; the shared ones (hangs, panics,
+    // signals, long or non-finite numbers) as every fuzzer names them.
+    let kind = if problem.contains("names neither") {
         "the error names neither the history nor the case".to_owned()
     } else if problem.contains("the error is not at") {
         "the error is not at the bad cell's line and column".to_owned()
@@ -1136,7 +1113,7 @@ fn class_of(f: &Failure, problem: &str) -> String {
     } else if problem.starts_with("accepted") {
         "a bad cell accepted".to_owned()
     } else {
-        problem.chars().take(60).collect()
+        crate::common_fuzz::problem_kind(problem, &f.stderr_head)
     };
     format!("{cmd}: {kind}")
 }
