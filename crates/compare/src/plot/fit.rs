@@ -2,7 +2,9 @@
 //! against beta with the data as markers and the fitted motion as a line,
 //! and beside it the residual of each angle against time.
 
-use super::{COLORS, alpha_beta_panel, checked_range, legend, plot_err, square_window};
+use super::{
+    COLORS, alpha_beta_panel, checked_range, legend, plot_err, residual_panel, square_window,
+};
 use crate::report::fit::FitReport;
 use anyhow::Result;
 use plotters::prelude::*;
@@ -79,18 +81,7 @@ pub(crate) fn fit(report: &FitReport, obs: &[Observation]) -> Result<String> {
             .label("data")
             .legend(|(x, y)| Circle::new((x + 10, y), 3, COLORS[1].filled()));
         legend(&mut chart, SeriesLabelPosition::UpperRight)?;
-        let mut chart = ChartBuilder::on(&right)
-            .margin(16)
-            .x_label_area_size(44)
-            .y_label_area_size(72)
-            .build_cartesian_2d(tr, rr)
-            .map_err(plot_err)?;
-        chart
-            .configure_mesh()
-            .x_desc("t (s)")
-            .y_desc("data - fit (deg)")
-            .draw()
-            .map_err(plot_err)?;
+        let mut chart = residual_panel(&right, tr, rr, "data - fit (deg)")?;
         for (i, (name, pts)) in [("alpha", alpha_res), ("beta", beta_res)]
             .into_iter()
             .enumerate()

@@ -5,7 +5,9 @@
 //! residual (data minus model) of each angle against time, for the 6-DOF fit
 //! and for the linear fit.
 
-use super::{COLORS, alpha_beta_panel, checked_range, legend, plot_err, square_window};
+use super::{
+    COLORS, alpha_beta_panel, checked_range, legend, plot_err, residual_panel, square_window,
+};
 use anyhow::{Result, bail};
 use num_complex::Complex64;
 use plotters::prelude::*;
@@ -180,18 +182,7 @@ pub(crate) fn flight(f: &FlightFigure) -> Result<String> {
             .label("data")
             .legend(move |(x, y)| Circle::new((x + 10, y), 3, dot));
         legend(&mut chart, SeriesLabelPosition::UpperRight)?;
-        let mut chart = ChartBuilder::on(&right)
-            .margin(16)
-            .x_label_area_size(44)
-            .y_label_area_size(72)
-            .build_cartesian_2d(tr, rr)
-            .map_err(plot_err)?;
-        chart
-            .configure_mesh()
-            .x_desc("t (s)")
-            .y_desc("data - model (deg)")
-            .draw()
-            .map_err(plot_err)?;
+        let mut chart = residual_panel(&right, tr, rr, "data - model (deg)")?;
         // The 6-DOF's residuals as filled markers, the linear fit's as rings.
         let (alpha, beta) = sixdof_res;
         let mut series = vec![

@@ -139,6 +139,29 @@ pub(crate) fn alpha_beta_panel<'a, 's>(
     Ok(chart)
 }
 
+/// The right panel of a fit's figure: residuals (deg, labelled `y_desc`)
+/// against time over `t` by `r`, its mesh drawn.
+pub(crate) fn residual_panel<'a, 's>(
+    area: &'a DrawingArea<SVGBackend<'s>, plotters::coord::Shift>,
+    t: Range<f64>,
+    r: Range<f64>,
+    y_desc: &str,
+) -> Result<Chart<'a, 's>> {
+    let mut chart = ChartBuilder::on(area)
+        .margin(16)
+        .x_label_area_size(44)
+        .y_label_area_size(72)
+        .build_cartesian_2d(t, r)
+        .map_err(plot_err)?;
+    chart
+        .configure_mesh()
+        .x_desc("t (s)")
+        .y_desc(y_desc)
+        .draw()
+        .map_err(plot_err)?;
+    Ok(chart)
+}
+
 /// The frame of a single-panel figure: canvas, title and axis labels.
 pub(crate) struct Frame<'t> {
     /// Canvas size in pixels.
