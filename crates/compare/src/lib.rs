@@ -8,6 +8,7 @@
 //! | [`commands`] | the commands, as functions (`main` only parses and dispatches) |
 //! | [`identify`] | identification from flights (under way): the fit file and its flights |
 //! | [`sweep`] | parameter sweeps: parallel, resumable, shardable, fingerprinted; their figures |
+//! | [`page`] | HTML pages of a run's folder and of a sweep's |
 //! | [`plot`] | SVG figures in one shared frame |
 //! | [`report`] | theory and 6-DOF reports, the comparison, metrics, summary.csv, checks |
 //! | [`case`] | case files: schema, validation, and the bridge to the two models |
@@ -24,6 +25,7 @@ pub mod identify;
 pub mod input;
 pub(crate) mod lock;
 pub(crate) mod output;
+pub(crate) mod page;
 pub(crate) mod plot;
 pub mod report;
 pub mod sweep;

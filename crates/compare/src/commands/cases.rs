@@ -1,9 +1,7 @@
-//! The per-case commands: `theory`, `sixdof`, `run`, `run-all`, `check`
-//! and `arms`.
+//! The per-case commands: `theory`, `sixdof`, `run`, `run-all` and
+//! `arms`.
 
-use super::args::{
-    ArmsArgs, CaseArgs, CheckArgs, ColumnArgs, RunAllArgs, RunArgs, SixdofArgs, TheoryArgs,
-};
+use super::args::{ArmsArgs, CaseArgs, ColumnArgs, RunAllArgs, RunArgs, SixdofArgs, TheoryArgs};
 use super::is_broken_pipe;
 use crate::case::history::{History, Window};
 use crate::case::{CaseError, ValidCase};
@@ -11,13 +9,14 @@ use crate::guard::guarded;
 use crate::input;
 use crate::lock::{Busy, FolderLock, lock_folder};
 use crate::output::{drawn, write_atomic, write_dir_atomic, write_text};
+use crate::page;
 use crate::plot;
 use crate::report::comparison::Comparison;
 use crate::report::sixdof::{self as sixdof_report, SixdofReport};
 use crate::report::summary::CaseSummary;
 use crate::report::theory::{TheoryReport, write_xi_csv};
 use crate::report::truth::Reference;
-use crate::report::{batch, check as verdict, history_csv};
+use crate::report::{batch, history_csv};
 use anyhow::{Context, Result, bail};
 use std::collections::BTreeMap;
 use std::io::Write;
@@ -26,11 +25,11 @@ use std::process::ExitCode;
 use tricyclic::Method;
 
 /// A case error as an error of the case file `path`.
-fn in_file(path: &Path) -> impl FnOnce(CaseError) -> anyhow::Error + '_ {
+pub(super) fn in_file(path: &Path) -> impl FnOnce(CaseError) -> anyhow::Error + '_ {
     move |e| e.in_file(path).into()
 }
 
-fn exit_code(failures: usize) -> ExitCode {
+pub(super) fn exit_code(failures: usize) -> ExitCode {
     if failures == 0 {
         ExitCode::SUCCESS
     } else {
@@ -228,10 +227,10 @@ fn run_one(
     Ok((summary, case.case().check.as_ref().map(|c| c.max_rel)))
 }
 
-/// `run`: compares each case, writes its directory, then `summary.csv`:
-/// the rows of the cases compared now replace theirs in an existing file,
-/// whose other rows are kept ([`batch::merged_rows`]). A failing case is
-/// reported and the others go on.
+/// `run`: compares each case, writes its directory, then `summary.csv`
+/// (the rows of the cases compared now replace theirs in an existing file,
+/// whose other rows are kept: [`batch::merged_rows`]) and `index.html` of
+/// every case in it. A failing case is reported and the others go on.
 pub(super) fn run(
     cases: &[PathBuf],
     out: &Path,
@@ -248,17 +247,33 @@ pub(super) fn run(
     }
     let csv = out.join("summary.csv");
     let existing = read_summary_csv(&csv)?;
-    write_atomic(&csv, |w| {
-        Ok(batch::write_merged_summary_csv(
-            existing.as_deref(),
-            out,
-            &summaries,
-            w,
-        )?)
-    })
-    .with_context(|| format!("{}: cannot write", csv.display()))?;
+    let rows = batch::merged_rows(existing.as_deref(), out, &summaries);
+    // The page shows every case of summary.csv, then the files that failed.
+    let mut entries: Vec<page::run::Entry> = rows
+        .iter()
+        .filter_map(|r| r.first())
+        .map(|name| page::run::Entry::Case(name.clone()))
+        .collect();
+    entries.extend(
+        outcome
+            .failed
+            .iter()
+            .map(|(path, why)| page::run::Entry::Failed(path.clone(), why.clone())),
+    );
+    write_atomic(&csv, |w| Ok(batch::write_rows(rows.into_iter(), w)?))
+        .with_context(|| format!("{}: cannot write", csv.display()))?;
+    write_page(out, entries)?;
     Ok(exit_code(outcome.failed.len()))
 }
+
+/// Writes the folder's index.html: `entries`, then the folder's reference
+/// comparisons ([`page::run::with_references`]).
+fn write_page(out: &Path, entries: Vec<page::run::Entry>) -> Result<()> {
+    page::run::write(out, PAGE_TITLE, &page::run::with_references(out, entries))
+}
+
+/// The title of a run folder's index.html.
+const PAGE_TITLE: &str = "The tricyclic theory against the 6-DOF";
 
 /// An existing summary.csv's text (None when there is none).
 fn read_summary_csv(csv: &Path) -> Result<Option<String>> {
@@ -281,6 +296,19 @@ struct Outcome {
 }
 
 impl Outcome {
+    /// The rows of index.html, one per case file, in order.
+    fn page_entries(&self) -> Vec<page::run::Entry> {
+        self.order
+            .iter()
+            .map(|o| match *o {
+                Ok(i) => page::run::Entry::Case(self.compared[i].0.case.clone()),
+                Err(i) => {
+                    page::run::Entry::Failed(self.failed[i].0.clone(), self.failed[i].1.clone())
+                }
+            })
+            .collect()
+    }
+
     /// The rows of the Markdown table, one per case file, in order.
     fn table_rows(&self) -> Vec<batch::TableRow<'_>> {
         self.order
@@ -352,8 +380,8 @@ fn case_files(dir: &Path) -> Result<Vec<PathBuf>> {
 
 /// `run-all`, the main job: every case into `out`, `summary.csv` of exactly
 /// these cases (a case that failed keeps its earlier row), the batch table
-/// `summary.md`, the characteristic-motion figures, and optionally the
-/// README's table.
+/// `summary.md`, the characteristic-motion figures, the page `index.html`
+/// ([`page::run`]), and optionally the README's table.
 pub(super) fn run_all(args: &RunAllArgs) -> Result<ExitCode> {
     let out = &args.out;
     let (_lock, outcome) = compare_all(&case_files(&args.cases)?, out, Method::Exact, None, None)?;
@@ -374,6 +402,7 @@ pub(super) fn run_all(args: &RunAllArgs) -> Result<ExitCode> {
     let table = batch::markdown_table(&outcome.table_rows());
     write_text(&out.join("summary.md"), &table)?;
     plot::patterns::draw(&out.join("patterns"))?;
+    write_page(out, outcome.page_entries())?;
     if let Some(readme) = &args.readme {
         let text = input::read_text(readme, input::DOCUMENT_MAX_BYTES, "a README")
             .with_context(|| format!("{}: cannot read", readme.display()))?;
@@ -390,7 +419,7 @@ pub(super) fn run_all(args: &RunAllArgs) -> Result<ExitCode> {
 }
 
 /// The one case of `cases`, and the history `file` as its reference.
-fn reference_case(
+pub(super) fn reference_case(
     cases: &[PathBuf],
     file: &Path,
     columns: &ColumnArgs,
@@ -408,7 +437,7 @@ fn reference_case(
 
 /// `run --reference FILE`: the theory against that history, into
 /// `DIR/<case name>/` (formats in [`crate::report::summary`] and
-/// [`crate::report::history_csv`]).
+/// [`crate::report::history_csv`]), and the folder's index.html.
 pub(super) fn run_reference(args: &RunArgs, file: &Path) -> Result<ExitCode> {
     if args.t_end.is_some() || args.dt.is_some() {
         bail!(
@@ -429,109 +458,22 @@ pub(super) fn run_reference(args: &RunArgs, file: &Path) -> Result<ExitCode> {
         })
     })
     .with_context(|| format!("{}: cannot write the results", dir.display()))?;
+    // The page: the cases of summary.csv, then this and the folder's other
+    // reference comparisons.
+    let existing = read_summary_csv(&args.out.join("summary.csv"))?;
+    let entries = batch::merged_rows(existing.as_deref(), &args.out, &[])
+        .iter()
+        .filter_map(|r| r.first())
+        .map(|name| page::run::Entry::Case(name.clone()))
+        .collect();
+    write_page(&args.out, entries)?;
     print!("{}", summary.table());
     Ok(ExitCode::SUCCESS)
 }
 
-/// `check --reference FILE`: the case's `[check.reference]` limits against
-/// that history.
-fn check_reference(args: &CheckArgs, file: &Path) -> Result<ExitCode> {
-    let one = guarded(&file.display().to_string(), || {
-        let (path, case, reference) = reference_case(&args.cases, file, &args.reference.columns)?;
-        let check = case.case().check.as_ref();
-        let method = check
-            .and_then(|c| c.reference.as_ref())
-            .and_then(|r| r.method)
-            .unwrap_or(args.method);
-        let rc = Comparison::reference(&case, reference, method).map_err(in_file(&path))?;
-        let Some(limits) = check.and_then(|c| c.reference.clone()) else {
-            bail!(
-                "{}: no [check.reference] table to check against",
-                path.display()
-            );
-        };
-        let summary = CaseSummary::new(&rc, None);
-        let mut pass = true;
-        for v in verdict::reference_verdicts(&limits, &summary) {
-            println!("{}", v.line);
-            pass &= v.pass;
-        }
-        Ok(pass)
-    });
-    match one {
-        Ok(true) => {
-            println!("all 1 cases pass");
-            Ok(ExitCode::SUCCESS)
-        }
-        Ok(false) => {
-            println!("1 of 1 cases fail");
-            Ok(ExitCode::FAILURE)
-        }
-        Err(e) => {
-            // The case against the file, and the whole first line of why.
-            let case = args
-                .cases
-                .first()
-                .map_or_else(String::new, |c| format!("{} ", c.display()));
-            let why = format!("{e:#}");
-            println!(
-                "FAIL {case}against {}: not compared: {}",
-                file.display(),
-                why.lines().next().unwrap_or_default()
-            );
-            eprintln!("tricyclic-compare: error: {e:#}");
-            Ok(ExitCode::FAILURE)
-        }
-    }
-}
-
-/// `check`: compares each case and checks it against its `[check]` table
-/// (or, with `--reference`, its `[check.reference]` table against that
-/// history).
-pub(super) fn check(args: &CheckArgs) -> Result<ExitCode> {
-    if let Some(file) = &args.reference.reference {
-        return check_reference(args, file);
-    }
-    let mut failed = 0;
-    for path in &args.cases {
-        let one = guarded(&path.display().to_string(), || {
-            let case = ValidCase::load(path)?;
-            let Some(limits) = case.case().check.clone() else {
-                bail!("{}: no [check] table to check against", path.display());
-            };
-            let cmp =
-                Comparison::sixdof(&case, args.method, *case.grid()).map_err(in_file(path))?;
-            let summary = CaseSummary::new(&cmp, None);
-            let mut pass = true;
-            for v in verdict::verdicts(&limits, &summary) {
-                println!("{}", v.line);
-                pass &= v.pass;
-            }
-            Ok(pass)
-        });
-        match one {
-            Ok(true) => {}
-            Ok(false) => failed += 1,
-            Err(e) => {
-                // The verdict on stdout; the reason, as every command gives
-                // it, on stderr.
-                println!("FAIL {}: not compared: {}", path.display(), first_line(&e));
-                eprintln!("tricyclic-compare: error: {e:#}");
-                failed += 1;
-            }
-        }
-    }
-    if failed == 0 {
-        println!("all {} cases pass", args.cases.len());
-    } else {
-        println!("{failed} of {} cases fail", args.cases.len());
-    }
-    Ok(exit_code(failed))
-}
-
 /// The error's message without the file it names first (which the verdict
 /// line gives already).
-fn first_line(e: &anyhow::Error) -> String {
+pub(super) fn first_line(e: &anyhow::Error) -> String {
     let text = format!("{e:#}");
     let line = text.lines().next().unwrap_or_default();
     line.split_once(": ")

@@ -9,12 +9,14 @@
 
 pub mod args;
 mod cases;
+mod check;
 mod fit;
 mod identify;
 
 pub use args::Cli;
 use args::Command;
-use cases::{arms, check, run, run_all, run_reference, sixdof, theory};
+use cases::{arms, run, run_all, run_reference, sixdof, theory};
+use check::check;
 use fit::fit;
 use identify::identify;
 

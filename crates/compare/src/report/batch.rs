@@ -106,16 +106,6 @@ pub(crate) fn merged_rows(
     out
 }
 
-/// Writes the rows [`merged_rows`] gives.
-pub(crate) fn write_merged_summary_csv(
-    existing: Option<&str>,
-    dir: &Path,
-    summaries: &[CaseSummary],
-    out: impl Write,
-) -> std::io::Result<()> {
-    write_rows(merged_rows(existing, dir, summaries).into_iter(), out)
-}
-
 /// A rel_max in a table: percent with 3 decimals, or `n/a`.
 fn percent(x: Option<f64>) -> String {
     text(x, |v| format!("{:.3}%", flight::Num(100.0 * v)))

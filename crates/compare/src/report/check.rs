@@ -11,9 +11,11 @@
 //! the same way.
 
 use super::metrics::{MethodError, XI_ROUNDING_RAD};
-use super::summary::CaseSummary;
 use crate::case::{CheckSection, Limits, ReferenceLimits};
 use flight::Num;
+use serde::Serialize;
+use std::collections::BTreeMap;
+use tricyclic::Method;
 
 /// A metric in a verdict: `{:.6e}`, or in [`Num`]'s words when not finite.
 fn sci6(x: f64) -> String {
@@ -34,16 +36,32 @@ fn sci(x: f64) -> String {
 }
 
 /// One line of a check's outcome.
-#[derive(Debug, Clone, PartialEq)]
-pub(crate) struct Verdict {
+#[derive(Debug, Clone, PartialEq, Serialize)]
+pub struct Verdict {
     /// Whether the limit holds.
     pub pass: bool,
     /// `PASS case method metric value <= limit` or `FAIL ...`.
     pub line: String,
 }
 
+/// What a check judges: a comparison's errors, by the names its verdicts
+/// give them.
+#[derive(Debug, Clone, Copy)]
+pub(crate) struct Judged<'a> {
+    /// The case's name.
+    pub case: &'a str,
+    /// The comparison's method.
+    pub method: Method,
+    /// Every method's error.
+    pub error_by_method: &'a BTreeMap<Method, MethodError>,
+    /// The extended theory's error.
+    pub error_extended: &'a MethodError,
+    /// The reference file, for a reference comparison.
+    pub reference: Option<&'a str>,
+}
+
 /// Checks a comparison's summary against the limits of `check`.
-pub(crate) fn verdicts(check: &CheckSection, summary: &CaseSummary) -> Vec<Verdict> {
+pub(crate) fn verdicts(check: &CheckSection, summary: &Judged<'_>) -> Vec<Verdict> {
     let mut out = Vec::new();
     if let Some(max_rel) = check.max_rel_extended {
         let limits = Limits {
@@ -51,9 +69,9 @@ pub(crate) fn verdicts(check: &CheckSection, summary: &CaseSummary) -> Vec<Verdi
             max_abs_deg: None,
         };
         judge(
-            &summary.case,
+            summary.case,
             "extended",
-            Some(&summary.error_extended),
+            Some(summary.error_extended),
             &limits,
             &mut out,
         );
@@ -61,7 +79,7 @@ pub(crate) fn verdicts(check: &CheckSection, summary: &CaseSummary) -> Vec<Verdi
     for (method, limits) in check.all_limits(summary.method) {
         let label = method.to_string();
         let result = summary.error_by_method.get(&method);
-        judge(&summary.case, &label, result, &limits, &mut out);
+        judge(summary.case, &label, result, &limits, &mut out);
     }
     out
 }
@@ -119,12 +137,12 @@ fn judge(
 /// Checks a reference comparison against `[check.reference]`: each given
 /// limit on the method's error against the history (a rel_max that is
 /// undefined fails its limit).
-pub(crate) fn reference_verdicts(limits: &ReferenceLimits, summary: &CaseSummary) -> Vec<Verdict> {
-    let name = &summary.case;
+pub(crate) fn reference_verdicts(limits: &ReferenceLimits, summary: &Judged<'_>) -> Vec<Verdict> {
+    let name = summary.case;
     let label = format!(
         "{} against {}",
         summary.method,
-        summary.reference.as_deref().unwrap_or_default()
+        summary.reference.unwrap_or_default()
     );
     let m = match summary.error_by_method.get(&summary.method) {
         Some(MethodError::Metrics(m)) => m,
@@ -159,4 +177,46 @@ pub(crate) fn reference_verdicts(limits: &ReferenceLimits, summary: &CaseSummary
         one("rel_max", m.rel_max, limit);
     }
     out
+}
+
+/// A comparison against its case's limits, as `summary.json` records it
+/// (key `check`, null for a case without a `[check]` table, or, against a
+/// reference history, without `[check.reference]`).
+#[derive(Debug, Clone, PartialEq, Serialize)]
+pub struct CheckOutcome {
+    /// Whether every limit holds.
+    pub pass: bool,
+    /// The method the limits below hold (against a reference, the one
+    /// `[check.reference]` names, or the comparison's).
+    pub method: Method,
+    /// Its rel_max limit (null where only max_abs_deg is limited).
+    pub max_rel: Option<f64>,
+    /// Its max_abs_deg limit (null where there is none).
+    pub max_abs_deg: Option<f64>,
+    /// One verdict per limit, as `check` prints them.
+    pub verdicts: Vec<Verdict>,
+}
+
+/// The check of `judged` against `check` (the 6-DOF's limits, or with a
+/// reference its `[check.reference]` limits); `None` without such limits.
+pub(crate) fn outcome(check: Option<&CheckSection>, judged: &Judged<'_>) -> Option<CheckOutcome> {
+    let check = check?;
+    let (method, max_rel, max_abs_deg, verdicts) = if judged.reference.is_some() {
+        let limits = check.reference.as_ref()?;
+        // As `check --reference` judges: the method the limits name.
+        let method = limits.method.unwrap_or(judged.method);
+        let judged = Judged { method, ..*judged };
+        let v = reference_verdicts(limits, &judged);
+        (method, limits.max_rel, limits.max_abs_deg, v)
+    } else {
+        let v = verdicts(check, judged);
+        (judged.method, Some(check.max_rel), check.max_abs_deg, v)
+    };
+    Some(CheckOutcome {
+        pass: verdicts.iter().all(|v| v.pass),
+        method,
+        max_rel,
+        max_abs_deg,
+        verdicts,
+    })
 }

@@ -21,7 +21,7 @@
 pub mod batch;
 pub mod budget;
 pub(crate) mod cells;
-pub(crate) mod check;
+pub mod check;
 pub(crate) mod columns;
 pub mod comparison;
 pub mod fit;

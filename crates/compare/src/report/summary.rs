@@ -14,11 +14,16 @@
 //! `error_budget` (`[{step, rel_max, max_abs_deg, rms_deg}]` for the steps
 //! `vaughn1968`, `gravity`, `forces`, `varying`, `nonlinear`, cumulative);
 //! for the 6-DOF, `mach_range_flown` (`[lowest, highest]` with a Mach
-//! table or a deck, else null); `warnings`; and `fit` (the tricyclic motion fitted to
+//! table or a deck, else null); `warnings`; `check` (the comparison
+//! against the case's `[check]` limits, against a reference its
+//! `[check.reference]` limits: `{pass, method, max_rel, max_abs_deg,
+//! verdicts: [{pass, line}]}`,
+//! null without them); and `fit` (the tricyclic motion fitted to
 //! the truth, as `fit --json`, where the fit was run).
 
 use super::budget::BudgetEntry;
 use super::cells::text;
+use super::check::{self, CheckOutcome, Judged};
 use super::comparison::Comparison;
 use super::fit::FitOutcome;
 use super::metrics::{ErrorMetrics, MethodError};
@@ -67,6 +72,9 @@ pub struct CaseSummary {
     pub mach_range_flown: Option<Option<[f64; 2]>>,
     /// What the reader should know, e.g. that the flight left the Mach table.
     pub warnings: Vec<String>,
+    /// The comparison against the case's `[check]` limits (against a
+    /// reference, its `[check.reference]` limits); null without them.
+    pub check: Option<CheckOutcome>,
     /// The tricyclic motion fitted to the truth, and the effective
     /// coefficients it implies beside the case's (extended model;
     /// docs/model.md §19); absent where the fit was not run (`check`).
@@ -90,16 +98,27 @@ impl CaseSummary {
             None => unreachable!("the budget has every step"),
         };
         let range = cmp.mach_range_flown();
-        let (reference, sixdof) = match &cmp.truth {
+        let (truth, sixdof) = match &cmp.truth {
             Truth::Reference(r) => (Some(r), None),
             Truth::Sixdof(run) => (None, Some(run.stats)),
         };
+        let reference = truth.map(|r| r.history.path.display().to_string());
+        let check = check::outcome(
+            case.check.as_ref(),
+            &Judged {
+                case: &case.name,
+                method: cmp.method,
+                error_by_method: &error_by_method,
+                error_extended: &error_extended,
+                reference: reference.as_deref(),
+            },
+        );
         Self {
             case: case.name.clone(),
             description: case.description.clone(),
-            reference: reference.map(|r| r.history.path.display().to_string()),
-            points: reference.map(|r| r.times.len()),
-            skipped: reference.map(|r| r.skipped()),
+            points: truth.map(|r| r.times.len()),
+            skipped: truth.map(|r| r.skipped()),
+            reference,
             method: cmp.method,
             theory: TheoryReport::new(
                 cmp.case,
@@ -114,6 +133,7 @@ impl CaseSummary {
             error_budget: entries.into_iter().map(|(entry, _)| entry).collect(),
             mach_range_flown: sixdof.map(|_| range),
             warnings: cmp.warnings(range),
+            check,
             fit,
         }
     }

@@ -80,6 +80,7 @@
 pub(crate) mod fingerprint;
 mod heat_map;
 mod journal;
+mod page;
 pub(crate) mod plots;
 pub mod points;
 mod rows;

@@ -334,7 +334,8 @@ fn check_resume(out: &Path, info: &SweepInfo) -> Result<()> {
 }
 
 /// Runs a sweep (or its shard) into `options.out`, then, for a whole sweep,
-/// draws its figures ([`super::plots::draw`]).
+/// draws its figures ([`super::plots::draw`]) and writes its page
+/// ([`super::page::write`]).
 pub fn run(sweep: &Sweep, options: &RunOptions) -> Result<Outcome> {
     check_threads(options.threads)?;
     let out = &options.out;
@@ -458,6 +459,7 @@ pub fn run(sweep: &Sweep, options: &RunOptions) -> Result<Outcome> {
         .with_context(|| format!("{}: cannot remove", journal_path.display()))?;
     if shard.n == 1 {
         super::plots::draw(out, &sweep.file.method)?;
+        super::page::write(out, &sweep.file)?;
     }
     Ok(Outcome {
         points_csv: points_path,

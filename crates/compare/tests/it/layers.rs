@@ -2,7 +2,7 @@
 //! breaks it fails here:
 //!
 //! - the layers of crates/compare depend only downwards (no import cycle):
-//!   commands > sweep > plot > report > case, with `output`, `guard`,
+//!   commands > identify > sweep > plot, page > report > case, with `output`, `guard`,
 //!   `input` and `lock` below them all;
 //! - in every crate, no two modules of one folder import each other (a
 //!   circle of siblings is one module split in two, or a missing leaf).
@@ -15,7 +15,7 @@ fn rank(module: &str) -> Option<usize> {
         "output" | "guard" | "input" | "lock" => 0,
         "case" => 1,
         "report" => 2,
-        "plot" => 3,
+        "plot" | "page" => 3,
         "sweep" => 4,
         "identify" => 5,
         "commands" | "api" => 6,

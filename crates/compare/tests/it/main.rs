@@ -20,6 +20,7 @@ mod fit_fuzz;
 mod fuzz;
 mod hostile_files;
 mod hostile_inputs;
+mod html_pages;
 mod identify_cli;
 mod identify_coverage;
 mod identify_fuzz;

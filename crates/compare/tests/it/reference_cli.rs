@@ -153,6 +153,7 @@ fn run_with_the_appendix_a_reference_writes_summary_history_and_figure() {
         "error_budget",
         "fit",
         "warnings",
+        "check",
     ];
     for k in keys {
         assert!(v.get(k).is_some(), "no key {k}");

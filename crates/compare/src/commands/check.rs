@@ -1,0 +1,106 @@
+//! `check`: each case against its `[check]` limits, or with `--reference`
+//! its `[check.reference]` limits against a history; one verdict line per
+//! limit ([`crate::report::check`]), exit code 1 on any failure.
+
+use super::args::CheckArgs;
+use super::cases::{exit_code, first_line, in_file, reference_case};
+use crate::case::ValidCase;
+use crate::guard::guarded;
+use crate::report::comparison::Comparison;
+use crate::report::summary::CaseSummary;
+use anyhow::{Result, bail};
+use std::path::Path;
+use std::process::ExitCode;
+
+/// `check --reference FILE`: the case's `[check.reference]` limits against
+/// that history.
+fn check_reference(args: &CheckArgs, file: &Path) -> Result<ExitCode> {
+    let one = guarded(&file.display().to_string(), || {
+        let (path, case, reference) = reference_case(&args.cases, file, &args.reference.columns)?;
+        let check = case.case().check.as_ref();
+        let method = check
+            .and_then(|c| c.reference.as_ref())
+            .and_then(|r| r.method)
+            .unwrap_or(args.method);
+        if check.and_then(|c| c.reference.as_ref()).is_none() {
+            bail!(
+                "{}: no [check.reference] table to check against",
+                path.display()
+            );
+        }
+        let rc = Comparison::reference(&case, reference, method).map_err(in_file(&path))?;
+        Ok(print_verdicts(&CaseSummary::new(&rc, None)))
+    });
+    match one {
+        Ok(true) => {
+            println!("all 1 cases pass");
+            Ok(ExitCode::SUCCESS)
+        }
+        Ok(false) => {
+            println!("1 of 1 cases fail");
+            Ok(ExitCode::FAILURE)
+        }
+        Err(e) => {
+            // The case against the file, and the whole first line of why.
+            let case = args
+                .cases
+                .first()
+                .map_or_else(String::new, |c| format!("{} ", c.display()));
+            let why = format!("{e:#}");
+            println!(
+                "FAIL {case}against {}: not compared: {}",
+                file.display(),
+                why.lines().next().unwrap_or_default()
+            );
+            eprintln!("tricyclic-compare: error: {e:#}");
+            Ok(ExitCode::FAILURE)
+        }
+    }
+}
+
+/// Prints the verdicts of `summary`'s check; whether they all pass.
+fn print_verdicts(summary: &CaseSummary) -> bool {
+    let verdicts = summary.check.as_ref().map_or(&[][..], |c| &c.verdicts);
+    for v in verdicts {
+        println!("{}", v.line);
+    }
+    summary.check.as_ref().is_some_and(|c| c.pass)
+}
+
+/// `check`: compares each case and checks it against its `[check]` table
+/// (or, with `--reference`, its `[check.reference]` table against that
+/// history).
+pub(super) fn check(args: &CheckArgs) -> Result<ExitCode> {
+    if let Some(file) = &args.reference.reference {
+        return check_reference(args, file);
+    }
+    let mut failed = 0;
+    for path in &args.cases {
+        let one = guarded(&path.display().to_string(), || {
+            let case = ValidCase::load(path)?;
+            if case.case().check.is_none() {
+                bail!("{}: no [check] table to check against", path.display());
+            }
+            let cmp =
+                Comparison::sixdof(&case, args.method, *case.grid()).map_err(in_file(path))?;
+            Ok(print_verdicts(&CaseSummary::new(&cmp, None)))
+        });
+        match one {
+            Ok(true) => {}
+            Ok(false) => failed += 1,
+            Err(e) => {
+                // The verdict on stdout; the reason, as every command gives
+                // it, on stderr.
+                println!("FAIL {}: not compared: {}", path.display(), first_line(&e));
+                eprintln!("tricyclic-compare: error: {e:#}");
+                failed += 1;
+            }
+        }
+    }
+    if failed == 0 {
+        println!("all {} cases pass", args.cases.len());
+    } else {
+        println!("{failed} of {} cases fail", args.cases.len());
+    }
+    Ok(exit_code(failed))
+}

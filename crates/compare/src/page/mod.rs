@@ -1,0 +1,214 @@
+//! HTML pages: one page to look at for a folder of results.
+//!
+//! | module | page |
+//! |---|---|
+//! | [`run`] | `index.html` of a `run` or `run-all` folder: the cases' table, then a section per case |
+//! | [`sweep`] | `index.html` of a sweep's folder: its axes, figures and failed points |
+//!
+//! The pages are static files with no script and nothing fetched from the
+//! network: the style sheet is inline, the figures are the SVG files
+//! already drawn beside them, linked by relative paths, so that a page
+//! reads the same from `file://`, from a CI artefact and from a web server.
+//! They are written with maud's templates, which escape every value they
+//! are given (case names, descriptions and warnings are user input), and
+//! hold no date or path of the machine: the same folder gives the same
+//! bytes. A verdict is given in words (PASS, FAIL, not compared) as well as
+//! in colour; a number that is undefined is `n/a`, as in `summary.md`.
+
+mod folder;
+pub(crate) mod run;
+pub(crate) mod sweep;
+
+use maud::{DOCTYPE, Markup, PreEscaped, html};
+use std::path::Path;
+
+/// The style sheet of every page (inline: no file to lose, no network).
+const STYLE: &str = include_str!("page.css");
+
+/// A whole page: `title` in the head and as the first heading, then `body`.
+pub(crate) fn page(title: &str, body: Markup) -> String {
+    html! {
+        (DOCTYPE)
+        html lang="en" {
+            head {
+                meta charset="utf-8";
+                meta name="viewport" content="width=device-width, initial-scale=1";
+                meta name="generator" content=(concat!("tricyclic-compare ", env!("CARGO_PKG_VERSION")));
+                title { (title) }
+                style { (PreEscaped(STYLE)) }
+            }
+            body {
+                main {
+                    h1 { (title) }
+                    (body)
+                }
+            }
+        }
+    }
+    .into_string()
+        + "\n"
+}
+
+/// A ratio in percent with 3 decimals (as `summary.md` gives rel_max), or
+/// `n/a` where it is undefined.
+pub(crate) fn percent(x: Option<f64>) -> String {
+    match x.filter(|v| v.is_finite()) {
+        Some(v) => format!("{:.3}%", flight::Num(100.0 * v)),
+        None => "n/a".to_owned(),
+    }
+}
+
+/// A number with `digits` significant digits, or `n/a` where undefined.
+pub(crate) fn number(x: Option<f64>, digits: usize) -> String {
+    match x.filter(|v| v.is_finite()) {
+        Some(0.0) => "0".to_owned(),
+        Some(v) => {
+            let magnitude = v.abs().log10().floor() as i32;
+            if (-4..6).contains(&magnitude) {
+                let decimals = (digits as i32 - 1 - magnitude).max(0) as usize;
+                format!("{v:.decimals$}")
+            } else {
+                format!("{v:.prec$e}", prec = digits.saturating_sub(1))
+            }
+        }
+        None => "n/a".to_owned(),
+    }
+}
+
+/// A path relative to the page, for `href` and `src`: each segment
+/// percent-encoded but for letters, digits and `-._~`, joined by `/`.
+pub(crate) fn href(segments: &[&str]) -> String {
+    segments
+        .iter()
+        .map(|s| {
+            s.bytes()
+                .map(|b| {
+                    if b.is_ascii_alphanumeric() || b"-._~".contains(&b) {
+                        (b as char).to_string()
+                    } else {
+                        format!("%{b:02X}")
+                    }
+                })
+                .collect::<String>()
+        })
+        .collect::<Vec<_>>()
+        .join("/")
+}
+
+/// The regular files of `dir` that are not hidden (temporaries are), by
+/// name; none where it cannot be read.
+pub(crate) fn files_in(dir: &Path) -> Vec<String> {
+    let Ok(entries) = std::fs::read_dir(dir) else {
+        return Vec::new();
+    };
+    let mut names: Vec<String> = entries
+        .filter_map(|e| e.ok())
+        .filter(|e| e.file_type().is_ok_and(|t| t.is_file()))
+        .filter_map(|e| e.file_name().into_string().ok())
+        .filter(|n| !n.starts_with('.'))
+        .collect();
+    names.sort();
+    names
+}
+
+/// The subfolders of `dir` that are not hidden, by name.
+pub(crate) fn folders_in(dir: &Path) -> Vec<String> {
+    let Ok(entries) = std::fs::read_dir(dir) else {
+        return Vec::new();
+    };
+    let mut names: Vec<String> = entries
+        .filter_map(|e| e.ok())
+        .filter(|e| e.file_type().is_ok_and(|t| t.is_dir()))
+        .filter_map(|e| e.file_name().into_string().ok())
+        .filter(|n| !n.starts_with('.'))
+        .collect();
+    names.sort();
+    names
+}
+
+/// A verdict: PASS, FAIL or another word, in words and in colour.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub(crate) enum Verdict {
+    /// Every limit holds.
+    Pass,
+    /// A limit is broken.
+    Fail,
+    /// The case has no limits to hold.
+    Unchecked,
+    /// The case could not be compared.
+    NotCompared,
+}
+
+impl Verdict {
+    /// The word shown.
+    pub(crate) fn word(self) -> &'static str {
+        match self {
+            Self::Pass => "PASS",
+            Self::Fail => "FAIL",
+            Self::Unchecked => "no check",
+            Self::NotCompared => "not compared",
+        }
+    }
+
+    /// The badge: the word on its colour.
+    pub(crate) fn badge(self) -> Markup {
+        let class = match self {
+            Self::Pass => "badge pass",
+            Self::Fail => "badge fail",
+            Self::Unchecked => "badge none",
+            Self::NotCompared => "badge error",
+        };
+        html! { span class=(class) { (self.word()) } }
+    }
+}
+
+/// A figure: the SVG at `src`, linked to itself at full size, with its
+/// alt text and a caption.
+pub(crate) fn figure(src: &str, alt: &str, caption: &str) -> Markup {
+    html! {
+        figure {
+            a href=(src) {
+                img src=(src) alt=(alt) loading="lazy";
+            }
+            figcaption { (caption) }
+        }
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn user_text_is_escaped_everywhere() {
+        let page = page(
+            "<script>alert(1)</script> & \"q\"",
+            html! { p title=("\"><img src=x onerror=alert(1)>") { ("<b>") } },
+        );
+        assert!(!page.contains("<script>alert"), "{page}");
+        assert!(!page.contains("<img src=x"), "{page}");
+        assert!(!page.contains("<b>"), "{page}");
+        assert!(page.contains("&lt;script&gt;alert(1)&lt;/script&gt; &amp;"));
+        assert!(page.contains("&quot;&gt;&lt;img src=x"));
+    }
+
+    #[test]
+    fn hrefs_encode_everything_but_unreserved_bytes() {
+        assert_eq!(href(&["a b", "c.svg"]), "a%20b/c.svg");
+        assert_eq!(href(&["\"><x", "#?%"]), "%22%3E%3Cx/%23%3F%25");
+        assert_eq!(href(&["é"]), "%C3%A9");
+    }
+
+    #[test]
+    fn undefined_numbers_read_n_a() {
+        assert_eq!(percent(None), "n/a");
+        assert_eq!(percent(Some(f64::NAN)), "n/a");
+        assert_eq!(percent(Some(0.006240196)), "0.624%");
+        assert_eq!(number(Some(f64::INFINITY), 4), "n/a");
+        assert_eq!(number(Some(-0.0759), 4), "-0.07590");
+        assert_eq!(number(Some(37.7), 4), "37.70");
+        assert_eq!(number(Some(-3981.48), 4), "-3981");
+        assert_eq!(number(Some(1.25e-7), 3), "1.25e-7");
+        assert_eq!(number(Some(0.0), 3), "0");
+    }
+}
