@@ -36,6 +36,7 @@ pub(crate) enum Command {
     #[command(after_help = RUN_EXAMPLES)]
     Run(RunArgs),
     /// Compare every case in a directory (default cases/) into results/: the main job.
+    #[command(after_help = RUN_ALL_HELP)]
     RunAll(RunAllArgs),
     /// Check each case's error against the limits in its [check] table.
     Check(CheckArgs),
@@ -94,7 +95,8 @@ logspace = [start, stop, num], random = [low, high] or latin = [low, high]
 (with [sampling] num and seed). The points are the product of the axes.
 
 Writes DIR/points.csv (one row per point, in point order), DIR/sweep.json and,
-for a whole sweep, the figures. Rows are journaled as points finish: after a
+for a whole sweep, the figures and DIR/index.html, a page of the axes, the
+figures and the failed points with why (open it in a browser). Rows are journaled as points finish: after a
 crash or kill, rerun with --resume to run only the missing points.
 
 Examples:
@@ -137,18 +139,34 @@ pub(crate) struct MergeArgs {
     pub out: PathBuf,
 }
 
+const RUN_ALL_HELP: &str = "\
+Writes DIR/<case name>/ for every case (as run does), DIR/summary.csv of
+exactly these cases, DIR/summary.md (the results table), DIR/patterns/ (the
+report's Figures 10 and 11) and DIR/index.html: one page of it all, the
+cases' table with every method's error, the error budget as bars and each
+check's PASS or FAIL, then a section per case with its roots, arms,
+warnings and figures. Open results/index.html in a browser.
+
+Examples:
+  tricyclic-compare run-all
+  tricyclic-compare run-all --cases my-cases --out /tmp/mine
+  tricyclic-compare run-all --readme README.md";
 const RUN_EXAMPLES: &str = "\
 For each case, writes DIR/<case name>/:
   history.csv     theory and 6-DOF angles and the error of every method on the grid
   summary.json    the theory report, 6-DOF step statistics, error metrics per method
   alpha_beta.svg  alpha against beta: theory markers, 6-DOF line (Figures 5 and 6)
   error.svg       |xi_theory - xi_6dof| against time, one line per method
-and DIR/summary.csv, one row per case. The error is measured as in the report:
+  error_budget.svg  rel_max as each term the report left out is added
+and DIR/summary.csv, one row per case, and DIR/index.html, one page of every
+case in the folder: the cases' table with each check's PASS or FAIL, then a
+section per case with its figures (open it in a browser). The error is measured as in the report:
 rel_max = max |xi_theory - xi_6dof| / max |xi_6dof| over the grid.
 
 With --reference FILE.csv the theory is compared with that history instead
 of the 6-DOF, on the history's own times, with the same metrics (summary.json,
-history.csv and alpha_beta.svg; no summary.csv).
+history.csv and alpha_beta.svg; no summary.csv row; on DIR/index.html after
+the folder's other cases).
 
 Examples:
   tricyclic-compare run cases/vaughn1968_tricyclic.toml --out /tmp/tri

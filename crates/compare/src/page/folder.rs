@@ -143,7 +143,7 @@ pub(super) struct Coefficient {
 pub(super) const FIGURES: [(&str, &str); 4] = [
     (
         "alpha_beta.svg",
-        "alpha against beta: the theory and its truth (the 6-DOF, or the reference history)",
+        "alpha against beta: the theory at the grid's points (markers) and the 6-DOF (line), the report's Figures 5 and 6",
     ),
     (
         "error.svg",

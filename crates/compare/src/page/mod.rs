@@ -95,15 +95,16 @@ pub(crate) fn href(segments: &[&str]) -> String {
         .join("/")
 }
 
-/// The regular files of `dir` that are not hidden (temporaries are), by
+/// The names in `dir` that are not hidden (temporaries are) and whose
+/// type `keep` accepts (symlinks are neither files nor folders here), by
 /// name; none where it cannot be read.
-pub(crate) fn files_in(dir: &Path) -> Vec<String> {
+fn names_in(dir: &Path, keep: fn(&std::fs::FileType) -> bool) -> Vec<String> {
     let Ok(entries) = std::fs::read_dir(dir) else {
         return Vec::new();
     };
     let mut names: Vec<String> = entries
         .filter_map(|e| e.ok())
-        .filter(|e| e.file_type().is_ok_and(|t| t.is_file()))
+        .filter(|e| e.file_type().is_ok_and(|t| keep(&t)))
         .filter_map(|e| e.file_name().into_string().ok())
         .filter(|n| !n.starts_with('.'))
         .collect();
@@ -111,19 +112,14 @@ pub(crate) fn files_in(dir: &Path) -> Vec<String> {
     names
 }
 
+/// The regular files of `dir` that are not hidden, by name.
+pub(crate) fn files_in(dir: &Path) -> Vec<String> {
+    names_in(dir, std::fs::FileType::is_file)
+}
+
 /// The subfolders of `dir` that are not hidden, by name.
 pub(crate) fn folders_in(dir: &Path) -> Vec<String> {
-    let Ok(entries) = std::fs::read_dir(dir) else {
-        return Vec::new();
-    };
-    let mut names: Vec<String> = entries
-        .filter_map(|e| e.ok())
-        .filter(|e| e.file_type().is_ok_and(|t| t.is_dir()))
-        .filter_map(|e| e.file_name().into_string().ok())
-        .filter(|n| !n.starts_with('.'))
-        .collect();
-    names.sort();
-    names
+    names_in(dir, std::fs::FileType::is_dir)
 }
 
 /// A verdict: PASS, FAIL or another word, in words and in colour.

@@ -321,6 +321,24 @@ fn folder_section(dir: &Path) -> Markup {
     }
 }
 
+/// What the figure `file` of a case shows.
+fn figure_caption<'a>(shown: &Shown, file: &str) -> &'a str {
+    let reference = matches!(
+        &shown.summary,
+        Ok(Summary {
+            reference: Some(_),
+            ..
+        })
+    );
+    if reference && file == "alpha_beta.svg" {
+        return "alpha against beta: the theory (line) and the reference history (markers)";
+    }
+    FIGURES
+        .iter()
+        .find(|(n, _)| *n == file)
+        .map_or("a figure of the case", |(_, w)| w)
+}
+
 fn case_section(shown: &Shown) -> Markup {
     let name = &shown.name;
     html! {
@@ -334,7 +352,7 @@ fn case_section(shown: &Shown) -> Markup {
                 h3 { "Figures" }
                 div.figures {
                     @for f in &shown.figures {
-                        @let what = FIGURES.iter().find(|(n, _)| n == f).map_or("a figure of the case", |(_, w)| w);
+                        @let what = figure_caption(shown, f);
                         (figure(&href(&[name, f]), &format!("{name}, {f}: {what}"), &format!("{f}: {what}")))
                     }
                 }

@@ -316,6 +316,15 @@ fn a_reference_comparison_joins_the_page_after_the_folders_cases() {
     assert!(rows[1].contains(">PASS<"), "{}", rows[1]);
     assert!(rows[1].contains(">0.07 deg (epicyclic)<"), "{}", rows[1]);
     assert!(html.contains("the history <code>"), "{html}");
+    // Each figure is captioned with what it draws: the reference history's
+    // markers for the comparison, the 6-DOF's line for the folder's case
+    // (in the alt text and the caption).
+    assert_eq!(
+        html.matches("the reference history (markers)").count(),
+        2,
+        "{html}"
+    );
+    assert_eq!(html.matches("the 6-DOF (line)").count(), 2, "{html}");
     // A later run keeps it.
     run_into(&out, &[case("vaughn1968_tricyclic.toml")]);
     assert_eq!(std::fs::read_to_string(&page).unwrap(), html);
