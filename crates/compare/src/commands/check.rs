@@ -17,17 +17,18 @@ use std::process::ExitCode;
 fn check_reference(args: &CheckArgs, file: &Path) -> Result<ExitCode> {
     let one = guarded(&file.display().to_string(), || {
         let (path, case, reference) = reference_case(&args.cases, file, &args.reference.columns)?;
-        let check = case.case().check.as_ref();
-        let method = check
+        let Some(limits) = case
+            .case()
+            .check
+            .as_ref()
             .and_then(|c| c.reference.as_ref())
-            .and_then(|r| r.method)
-            .unwrap_or(args.method);
-        if check.and_then(|c| c.reference.as_ref()).is_none() {
+        else {
             bail!(
                 "{}: no [check.reference] table to check against",
                 path.display()
             );
-        }
+        };
+        let method = limits.method.unwrap_or(args.method);
         let rc = Comparison::reference(&case, reference, method).map_err(in_file(&path))?;
         Ok(print_verdicts(&CaseSummary::new(&rc, None)))
     });

@@ -19,6 +19,8 @@ mod folder;
 pub(crate) mod run;
 pub(crate) mod sweep;
 
+pub(crate) use crate::report::cells::percent;
+use crate::report::cells::text;
 use maud::{DOCTYPE, Markup, PreEscaped, html};
 use std::path::Path;
 
@@ -49,30 +51,20 @@ pub(crate) fn page(title: &str, body: Markup) -> String {
         + "\n"
 }
 
-/// A ratio in percent with 3 decimals (as `summary.md` gives rel_max), or
-/// `n/a` where it is undefined.
-pub(crate) fn percent(x: Option<f64>) -> String {
-    match x.filter(|v| v.is_finite()) {
-        Some(v) => format!("{:.3}%", flight::Num(100.0 * v)),
-        None => "n/a".to_owned(),
-    }
-}
-
 /// A number with `digits` significant digits, or `n/a` where undefined.
 pub(crate) fn number(x: Option<f64>, digits: usize) -> String {
-    match x.filter(|v| v.is_finite()) {
-        Some(0.0) => "0".to_owned(),
-        Some(v) => {
-            let magnitude = v.abs().log10().floor() as i32;
-            if (-4..6).contains(&magnitude) {
-                let decimals = (digits as i32 - 1 - magnitude).max(0) as usize;
-                format!("{v:.decimals$}")
-            } else {
-                format!("{v:.prec$e}", prec = digits.saturating_sub(1))
-            }
+    text(x, |v| {
+        if v == 0.0 {
+            return "0".to_owned();
         }
-        None => "n/a".to_owned(),
-    }
+        let magnitude = v.abs().log10().floor() as i32;
+        if (-4..6).contains(&magnitude) {
+            let decimals = (digits as i32 - 1 - magnitude).max(0) as usize;
+            format!("{v:.decimals$}")
+        } else {
+            format!("{v:.prec$e}", prec = digits.saturating_sub(1))
+        }
+    })
 }
 
 /// A path relative to the page, for `href` and `src`: each segment

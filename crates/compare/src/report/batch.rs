@@ -9,7 +9,7 @@
 //! indicators, the step statistics, `M_<metric>` for each method M, the
 //! extended theory and budget, the fit), empty where a value is undefined.
 
-use super::cells::text;
+use super::cells::percent;
 use super::columns::Group;
 use super::metrics::MethodError;
 use super::summary::CaseSummary;
@@ -104,11 +104,6 @@ pub(crate) fn merged_rows(
         }
     }
     out
-}
-
-/// A rel_max in a table: percent with 3 decimals, or `n/a`.
-fn percent(x: Option<f64>) -> String {
-    text(x, |v| format!("{:.3}%", flight::Num(100.0 * v)))
 }
 
 /// A row of the Markdown table: a compared case with its `[check]` limit,

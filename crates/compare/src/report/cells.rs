@@ -38,6 +38,12 @@ pub(crate) fn text(x: Option<f64>, f: impl Fn(f64) -> String) -> String {
         .map_or_else(|| "n/a".to_owned(), f)
 }
 
+/// A rel_max in a table (summary.md, the HTML page): percent with 3
+/// decimals, or `n/a` when undefined.
+pub(crate) fn percent(x: Option<f64>) -> String {
+    text(x, |v| format!("{:.3}%", flight::Num(100.0 * v)))
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;

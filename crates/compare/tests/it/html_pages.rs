@@ -4,7 +4,7 @@
 //! and failures kept on the page with their reasons. (The pages in a real
 //! browser: tools/browser-check, which `.ci/run` runs.)
 
-use crate::common::{case, run, scratch, sweep};
+use crate::common::{case, run, scratch, stderr, sweep};
 use std::path::{Path, PathBuf};
 
 /// The values of every `attr="..."` in `html`, unescaped of `&amp;`.
@@ -72,7 +72,7 @@ fn run_into(dir: &Path, cases: &[PathBuf]) {
     args.extend(["--out".to_owned(), dir.display().to_string()]);
     let args: Vec<&str> = args.iter().map(String::as_str).collect();
     let o = run(&args);
-    assert!(o.status.success(), "{}", String::from_utf8_lossy(&o.stderr));
+    assert!(o.status.success(), "{}", stderr(&o));
 }
 
 /// A copy of a bundled case with its name and description replaced.
@@ -114,7 +114,7 @@ fn run_all_page_has_one_row_per_case_file_and_every_link_resolves() {
         "--out",
         out.to_str().unwrap(),
     ]);
-    assert!(o.status.success(), "{}", String::from_utf8_lossy(&o.stderr));
+    assert!(o.status.success(), "{}", stderr(&o));
     let page = out.join("index.html");
     let html = std::fs::read_to_string(&page).unwrap();
     let rows = table_rows(&html);
@@ -261,7 +261,7 @@ fn sweep_page_gives_its_axes_figures_and_failed_points_with_why() {
     .unwrap();
     let out = dir.join("out");
     let o = sweep(&file, &out, &[]);
-    assert!(o.status.success(), "{}", String::from_utf8_lossy(&o.stderr));
+    assert!(o.status.success(), "{}", stderr(&o));
     let page = out.join("index.html");
     let html = std::fs::read_to_string(&page).unwrap();
     assert!(html.contains("a &lt;b&gt;bold&lt;/b&gt; sweep"), "{html}");
@@ -305,7 +305,7 @@ fn a_reference_comparison_joins_the_page_after_the_folders_cases() {
         "--out",
         out.to_str().unwrap(),
     ]);
-    assert!(o.status.success(), "{}", String::from_utf8_lossy(&o.stderr));
+    assert!(o.status.success(), "{}", stderr(&o));
     let page = out.join("index.html");
     let html = std::fs::read_to_string(&page).unwrap();
     let rows = table_rows(&html);
