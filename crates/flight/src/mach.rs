@@ -12,69 +12,10 @@
 //! C(M) = C_{n-1}                                      M >= M_{n-1}
 //! ```
 
+use crate::coefficient::Coefficient;
 use crate::fmt::Num;
 use serde::{Deserialize, Serialize};
 use std::fmt;
-
-/// A coefficient that a [`MachTable`] may tabulate.
-#[derive(Debug, Clone, Copy, PartialEq, Eq, Hash, PartialOrd, Ord, Serialize, Deserialize)]
-#[serde(rename_all = "snake_case")]
-pub enum Coefficient {
-    /// Cm_alpha, per rad.
-    CmAlpha,
-    /// Cm_q + Cm_alphadot, per unit (q d / 2V).
-    CmQPlusAlphadot,
-    /// Cm_pbeta, per rad per unit (p d / 2V).
-    CmPbeta,
-    /// Cm_delta, per rad of delta.
-    CmDelta,
-    /// Cn_alpha, normal force per rad.
-    CnAlpha,
-    /// C_axial, axial force coefficient.
-    CAxial,
-    /// Cl_p, roll damping per unit (p d / 2V).
-    ClP,
-    /// Cl_delta, roll moment per rad of fin cant.
-    ClDelta,
-}
-
-impl Coefficient {
-    /// Every coefficient, in the order of the enum.
-    pub const ALL: [Coefficient; 8] = [
-        Coefficient::CmAlpha,
-        Coefficient::CmQPlusAlphadot,
-        Coefficient::CmPbeta,
-        Coefficient::CmDelta,
-        Coefficient::CnAlpha,
-        Coefficient::CAxial,
-        Coefficient::ClP,
-        Coefficient::ClDelta,
-    ];
-
-    /// The name used in messages (and in case files).
-    pub fn name(self) -> &'static str {
-        match self {
-            Coefficient::CmAlpha => "cm_alpha",
-            Coefficient::CmQPlusAlphadot => "cm_q_plus_alphadot",
-            Coefficient::CmPbeta => "cm_pbeta",
-            Coefficient::CmDelta => "cm_delta",
-            Coefficient::CnAlpha => "cn_alpha",
-            Coefficient::CAxial => "c_axial",
-            Coefficient::ClP => "cl_p",
-            Coefficient::ClDelta => "cl_delta",
-        }
-    }
-
-    fn index(self) -> usize {
-        self as usize
-    }
-}
-
-impl fmt::Display for Coefficient {
-    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
-        f.write_str(self.name())
-    }
-}
 
 /// The column of a table that broke a rule.
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Hash, Serialize)]

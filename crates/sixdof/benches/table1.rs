@@ -59,13 +59,14 @@ fn run(c: &mut Criterion) {
         )
         .expect("a valid deck")
     };
-    let decked = sixdof::Aerodynamics {
-        cm_alpha: 0.0,
-        cm_q_plus_alphadot: 0.0,
-        cm_delta: 0.0,
-        deck: Some(deck),
-        ..sim.aero.clone()
-    };
+    let mut decked = sixdof::Aerodynamics { ..sim.aero.clone() };
+    let scalars = &mut decked.tabled.scalars;
+    (
+        scalars.cm_alpha,
+        scalars.cm_q_plus_alphadot,
+        scalars.cm_delta,
+    ) = (0.0, 0.0, 0.0);
+    decked.tabled.deck = Some(deck);
     let deck_body = RigidBody::new(sim.vehicle, decked, sim.environment).expect("valid");
     let y = sim.initial.state();
     c.bench_function("rigid_body_derivative_with_a_deck", |b| {

@@ -21,12 +21,12 @@
 //! terms (which the table replaces: Cm_alpha and Cm_alpha3 must then be 0);
 //! the angle law still sets the Magnus and normal-force terms.
 //!
-//! With a [`MachTable`] ([`Aerodynamics::mach_table`]), each coefficient that
+//! With a [`flight::MachTable`] (in [`Aerodynamics::coefficients`]), each coefficient that
 //! has a column takes its value at the current Mach number in place of the
 //! scalar (which must then be 0); docs/model.md §11.1 says which Mach number
 //! each dynamic-pressure mode uses.
 //!
-//! With a [`Deck`] ([`Aerodynamics::deck`]), each coefficient it tabulates
+//! With a [`flight::Deck`] (in [`Aerodynamics::coefficients`]), each coefficient it tabulates
 //! is read at the current Mach number and alpha_t ([`flight::deck`]) in
 //! place of its scalar or Mach-table column: `cm` is the static moment
 //! coefficient itself, Cm(M, alpha_t) q'S d along (w, -v)/sqrt(v^2 + w^2)
@@ -45,8 +45,7 @@
 //! alpha_t (closest to the theory); `sine`, f = 1, makes it proportional to
 //! sin(alpha_t), the usual vector form.
 
-use flight::mach::{Coefficient, MachTable};
-use flight::{AlphaTable, Deck, DeckColumn};
+use flight::{AlphaTable, Coefficient, DeckColumn, PerCoefficient, TabledCoefficients};
 use nalgebra::Vector3;
 use serde::{Deserialize, Serialize};
 
@@ -76,71 +75,27 @@ impl AngleLaw {
 }
 
 /// Aerodynamic coefficients and the body-fixed asymmetries; all default to 0
-/// (and the angle law to `linear-total-angle`, the Mach table to none).
+/// (and the angle law to `linear-total-angle`, without tables or a deck).
 #[derive(Debug, Clone, PartialEq, Default, Serialize, Deserialize)]
 pub struct Aerodynamics {
-    /// Cm_alpha, per rad.
-    pub cm_alpha: f64,
+    /// The tabled coefficients: each a scalar, a Mach-table column (its
+    /// scalar then 0, docs/model.md §11.1) or a deck column (its scalar and
+    /// Mach-table column left out, module docs).
+    pub tabled: TabledCoefficients,
     /// Cm_alpha3, per rad^3: Cm_alpha(alpha_t) = Cm_alpha + Cm_alpha3 alpha_t^2.
     pub cm_alpha3: f64,
-    /// Cm_q + Cm_alphadot, per unit (q d / 2V).
-    pub cm_q_plus_alphadot: f64,
-    /// Cm_pbeta, per rad per unit (p d / 2V).
-    pub cm_pbeta: f64,
-    /// Cm_delta, per rad of delta.
-    pub cm_delta: f64,
     /// delta (rad).
     pub delta_rad: f64,
     /// phi_delta (rad).
     pub phi_delta_rad: f64,
-    /// Cl_p, roll damping per unit (p d / 2V).
-    pub cl_p: f64,
-    /// Cl_delta, roll moment per rad of fin cant.
-    pub cl_delta: f64,
     /// delta_f, fin cant (rad).
     pub fin_cant_rad: f64,
-    /// Cn_alpha, normal force per rad.
-    pub cn_alpha: f64,
-    /// C_axial, axial force (drag) coefficient.
-    pub c_axial: f64,
     /// The angle law f.
     pub angle_law: AngleLaw,
-    /// Coefficients against the Mach number: a coefficient with a column
-    /// takes the column's value at the current Mach number, and its scalar
-    /// above must be 0 (docs/model.md §11.1).
-    #[serde(default)]
-    pub mach_table: Option<MachTable>,
     /// The static moment coefficient against the total angle, in place of
     /// cm_alpha and cm_alpha3 (module docs).
     #[serde(default)]
     pub alpha_table: Option<AlphaTable>,
-    /// Coefficients against Mach number and total angle, in place of the
-    /// scalars and Mach-table columns of the coefficients it tabulates
-    /// (module docs).
-    #[serde(default)]
-    pub deck: Option<Deck>,
-}
-
-/// The Mach-dependent coefficients at one Mach number: the table's value
-/// for a tabled coefficient, the scalar otherwise.
-#[derive(Debug, Clone, Copy, PartialEq)]
-pub(crate) struct CoefficientValues {
-    /// Cm_alpha.
-    pub cm_alpha: f64,
-    /// Cm_q + Cm_alphadot.
-    pub cm_q_plus_alphadot: f64,
-    /// Cm_pbeta.
-    pub cm_pbeta: f64,
-    /// Cm_delta.
-    pub cm_delta: f64,
-    /// Cn_alpha.
-    pub cn_alpha: f64,
-    /// C_axial.
-    pub c_axial: f64,
-    /// Cl_p.
-    pub cl_p: f64,
-    /// Cl_delta.
-    pub cl_delta: f64,
 }
 
 /// Reference area and length.
@@ -194,80 +149,14 @@ pub(crate) struct Loads {
 
 impl Aerodynamics {
     /// True when any aerodynamic force is modelled (then the mass matters):
-    /// a non-zero cn_alpha or c_axial, or a Mach-table column for either.
+    /// a non-zero cn_alpha or c_axial, or a Mach-table or deck column for
+    /// either.
     pub(crate) fn has_forces(&self) -> bool {
-        self.cn_alpha != 0.0
-            || self.c_axial != 0.0
-            || self.has_column(Coefficient::CnAlpha)
-            || self.has_column(Coefficient::CAxial)
-            || self.has_deck_column(DeckColumn::Cn)
-            || self.has_deck_column(DeckColumn::CAxial)
-    }
-
-    /// True when the deck tabulates the column.
-    pub(crate) fn has_deck_column(&self, column: DeckColumn) -> bool {
-        self.deck.as_ref().is_some_and(|d| d.has(column))
-    }
-
-    /// Whether the loads read the Mach number (a Mach table or a deck).
-    pub(crate) fn needs_mach(&self) -> bool {
-        self.mach_table.is_some() || self.deck.is_some()
-    }
-
-    /// True when the Mach table has the coefficient's column.
-    pub(crate) fn has_column(&self, coef: Coefficient) -> bool {
-        self.mach_table.as_ref().is_some_and(|t| t.has(coef))
-    }
-
-    /// The scalar of a coefficient.
-    pub(crate) fn scalar(&self, coef: Coefficient) -> f64 {
-        match coef {
-            Coefficient::CmAlpha => self.cm_alpha,
-            Coefficient::CmQPlusAlphadot => self.cm_q_plus_alphadot,
-            Coefficient::CmPbeta => self.cm_pbeta,
-            Coefficient::CmDelta => self.cm_delta,
-            Coefficient::CnAlpha => self.cn_alpha,
-            Coefficient::CAxial => self.c_axial,
-            Coefficient::ClP => self.cl_p,
-            Coefficient::ClDelta => self.cl_delta,
-        }
-    }
-
-    /// A coefficient at Mach number `mach`: the table's value when it has a
-    /// column, the scalar otherwise.
-    #[inline]
-    pub(crate) fn coefficient(&self, coef: Coefficient, mach: f64) -> f64 {
-        flight::mach::tabled_or(self.mach_table.as_ref(), coef, mach, self.scalar(coef))
-    }
-
-    /// Every Mach-dependent coefficient at Mach number `mach` (the scalars,
-    /// whatever `mach`, without a table). Does not allocate.
-    #[inline]
-    pub(crate) fn at_mach(&self, mach: f64) -> CoefficientValues {
-        if self.mach_table.is_none() {
-            // The common case, without a lookup per coefficient.
-            return CoefficientValues {
-                cm_alpha: self.cm_alpha,
-                cm_q_plus_alphadot: self.cm_q_plus_alphadot,
-                cm_pbeta: self.cm_pbeta,
-                cm_delta: self.cm_delta,
-                cn_alpha: self.cn_alpha,
-                c_axial: self.c_axial,
-                cl_p: self.cl_p,
-                cl_delta: self.cl_delta,
-            };
-        }
-        let c = |coef| self.coefficient(coef, mach);
-        CoefficientValues {
-            cm_alpha: c(Coefficient::CmAlpha),
-            cm_q_plus_alphadot: c(Coefficient::CmQPlusAlphadot),
-            cm_pbeta: c(Coefficient::CmPbeta),
-            cm_delta: c(Coefficient::CmDelta),
-            cn_alpha: c(Coefficient::CnAlpha),
-            c_axial: c(Coefficient::CAxial),
-            cl_p: c(Coefficient::ClP),
-            cl_delta: c(Coefficient::ClDelta),
-        }
+        let c = &self.tabled;
+        c.scalars.cn_alpha != 0.0
+            || c.scalars.c_axial != 0.0
+            || c.tabulates(Coefficient::CnAlpha)
+            || c.tabulates(Coefficient::CAxial)
     }
 
     /// The static moment's factor of the unit vector (w, -v)/V_s without a
@@ -277,7 +166,7 @@ impl Aerodynamics {
     #[inline(always)]
     fn static_factor(
         &self,
-        k: &CoefficientValues,
+        k: &PerCoefficient<f64>,
         alpha_t: f64,
         sin_alpha_t: f64,
         f: f64,
@@ -320,7 +209,7 @@ impl Aerodynamics {
         pressure: &Pressure,
         mach: f64,
     ) -> Loads {
-        let k = self.at_mach(mach);
+        let k = self.tabled.at_mach(mach);
         let speed = v_b.norm();
         // sqrt, not hypot: the components are far from overflow, and hypot is slow.
         let transverse = (v_b[1] * v_b[1] + v_b[2] * v_b[2]).sqrt();
@@ -347,7 +236,7 @@ impl Aerodynamics {
         // static moment, the Magnus moment and the normal force: the
         // scalars' and tables', or, for what a deck tabulates, the deck's
         // (module docs; one branch for a body without a deck).
-        let (k, static_, magnus, normal) = match &self.deck {
+        let (k, static_, magnus, normal) = match &self.tabled.deck {
             None => (
                 k,
                 self.static_factor(&k, alpha_t, sin_alpha_t, f, qsd),
@@ -365,7 +254,7 @@ impl Aerodynamics {
                         .over_alpha(c)
                         .map(|r| r * AngleLaw::LinearTotalAngle.factor(alpha_t, sin_alpha_t))
                 };
-                let k = CoefficientValues {
+                let k = PerCoefficient {
                     cm_q_plus_alphadot: tabled(DeckColumn::CmQPlusAlphadot, k.cm_q_plus_alphadot),
                     cm_delta: tabled(DeckColumn::CmDelta, k.cm_delta),
                     c_axial: tabled(DeckColumn::CAxial, k.c_axial),
@@ -406,10 +295,8 @@ mod tests {
 
     #[test]
     fn linear_law_is_linear_in_the_total_angle() {
-        let aero = Aerodynamics {
-            cm_alpha: -30.0,
-            ..Default::default()
-        };
+        let mut aero = Aerodynamics::default();
+        aero.tabled.scalars.cm_alpha = -30.0;
         let r = Reference {
             area: 0.442,
             length: 0.75,

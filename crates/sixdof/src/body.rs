@@ -9,13 +9,13 @@
 
 use crate::aero::{Aerodynamics, Pressure, Reference};
 use crate::environment::{DynamicPressure, Environment};
-use crate::error::{Quantity, Result, SixdofError, finite, positive};
+use crate::error::{Result, SixdofError, finite, positive};
 use crate::frames::rotation_matrix;
 use crate::inertia::InertiaTensor;
 use crate::state::{State, attitude, velocity};
-use flight::DeckColumn;
+use flight::Quantity;
 use flight::atmosphere::AtmosphereError;
-use flight::mach::Coefficient;
+use flight::{Coefficient, DeckColumn, PerCoefficient, TabledCoefficients};
 use nalgebra::{Matrix3, Vector3};
 use serde::{Deserialize, Serialize};
 
@@ -83,8 +83,8 @@ impl RigidBody {
             (true, Some(mass)) => 1.0 / mass,
             (true, None) => {
                 return Err(SixdofError::ForcesNeedMass {
-                    cn_alpha: aero.cn_alpha,
-                    c_axial: aero.c_axial,
+                    cn_alpha: aero.tabled.scalars.cn_alpha,
+                    c_axial: aero.tabled.scalars.c_axial,
                 });
             }
         };
@@ -99,7 +99,7 @@ impl RigidBody {
         let constant_mach = match environment.dynamic_pressure {
             DynamicPressure::Constant {
                 launch_altitude, ..
-            } if aero.needs_mach() => {
+            } if aero.tabled.needs_mach() => {
                 finite(Quantity::LaunchAltitude, launch_altitude)?;
                 let mach = environment
                     .dynamic_pressure
@@ -162,7 +162,7 @@ impl RigidBody {
         speed: f64,
         altitude: f64,
     ) -> std::result::Result<f64, AtmosphereError> {
-        match (self.aero.needs_mach(), self.constant_mach) {
+        match (self.aero.tabled.needs_mach(), self.constant_mach) {
             (false, _) => Ok(f64::NAN),
             (true, Some(m)) => Ok(m),
             (true, None) => self.environment.mach(speed, altitude),
@@ -177,28 +177,24 @@ impl RigidBody {
 }
 
 fn validate_aero(a: &Aerodynamics) -> Result<()> {
+    let c = &a.tabled;
+    for (coef, &v) in c.scalars.iter() {
+        finite(Quantity::Coefficient(coef), v)?;
+    }
     for (name, v) in [
-        (Quantity::CmAlpha, a.cm_alpha),
         (Quantity::CmAlpha3, a.cm_alpha3),
-        (Quantity::CmQPlusAlphadot, a.cm_q_plus_alphadot),
-        (Quantity::CmPbeta, a.cm_pbeta),
-        (Quantity::CmDelta, a.cm_delta),
         (Quantity::Delta, a.delta_rad),
         (Quantity::PhiDelta, a.phi_delta_rad),
-        (Quantity::ClP, a.cl_p),
-        (Quantity::ClDelta, a.cl_delta),
         (Quantity::FinCant, a.fin_cant_rad),
-        (Quantity::CnAlpha, a.cn_alpha),
-        (Quantity::CAxial, a.c_axial),
     ] {
         finite(name, v)?;
     }
     // A tabled coefficient takes the table's value: its scalar must be 0.
     for coef in Coefficient::ALL {
-        let v = a.scalar(coef);
-        if a.has_column(coef) && v != 0.0 {
+        let v = c.scalar(coef);
+        if c.has_column(coef) && v != 0.0 {
             return Err(crate::error::invalid(
-                quantity(coef),
+                Quantity::Coefficient(coef),
                 "0 when the Mach table has its column",
                 v,
             ));
@@ -207,12 +203,12 @@ fn validate_aero(a: &Aerodynamics) -> Result<()> {
     // A coefficient the deck tabulates is the deck's alone: not also a
     // scalar, a Mach-table column, or (for `cm`) a cubic term or an alpha
     // table.
-    if let Some(deck) = &a.deck {
+    if let Some(deck) = &c.deck {
         for column in deck.columns() {
             let coef = column.coefficient();
-            let other = if a.scalar(coef) != 0.0 {
-                Some(quantity(coef).name())
-            } else if a.has_column(coef) {
+            let other = if c.scalar(coef) != 0.0 {
+                Some(coef.name())
+            } else if c.has_column(coef) {
                 Some("its Mach-table column")
             } else if column == DeckColumn::Cm && a.cm_alpha3 != 0.0 {
                 Some(Quantity::CmAlpha3.name())
@@ -246,20 +242,6 @@ fn validate_aero(a: &Aerodynamics) -> Result<()> {
     Ok(())
 }
 
-/// The 6-DOF quantity of a tabled coefficient.
-pub(crate) fn quantity(coef: Coefficient) -> Quantity {
-    match coef {
-        Coefficient::CmAlpha => Quantity::CmAlpha,
-        Coefficient::CmQPlusAlphadot => Quantity::CmQPlusAlphadot,
-        Coefficient::CmPbeta => Quantity::CmPbeta,
-        Coefficient::CmDelta => Quantity::CmDelta,
-        Coefficient::CnAlpha => Quantity::CnAlpha,
-        Coefficient::CAxial => Quantity::CAxial,
-        Coefficient::ClP => Quantity::ClP,
-        Coefficient::ClDelta => Quantity::ClDelta,
-    }
-}
-
 /// Checks the constant factors of the loads, so that a body whose
 /// equations of motion overflow is refused before it runs.
 ///
@@ -290,7 +272,7 @@ fn check_derived(
     // or the deck's (for its force and moments, their largest slope
     // value/alpha_t at the nodes).
     let largest = |coef| {
-        let deck = aero.deck.as_ref().and_then(|d| {
+        let deck = aero.tabled.deck.as_ref().and_then(|d| {
             let column = Some(DeckColumn::of(coef)).filter(|c| d.has(*c))?;
             let size = |m: f64, a: f64| {
                 let v = if column.zero_at_zero() {
@@ -308,8 +290,8 @@ fn check_derived(
                     .fold(0.0, f64::max),
             )
         });
-        deck.or_else(|| aero.mach_table.as_ref().and_then(|t| t.max_abs(coef)))
-            .unwrap_or_else(|| aero.scalar(coef))
+        deck.or_else(|| (aero.tabled.mach_table.as_ref()).and_then(|t| t.max_abs(coef)))
+            .unwrap_or_else(|| aero.tabled.scalar(coef))
     };
     // An alpha table's largest slope Cm/alpha_t stands for Cm_alpha.
     let table_slope = aero.alpha_table.as_ref().map_or(0.0, |t| {
@@ -318,20 +300,14 @@ fn check_derived(
             .map(|a| t.cm_over_alpha(a.to_radians()).abs())
             .fold(t.slope_at_zero().abs(), f64::max)
     });
+    let mut scalars = PerCoefficient::from_fn(largest);
+    scalars.cm_alpha = scalars.cm_alpha.abs().max(table_slope);
     let aero = &Aerodynamics {
-        cm_alpha: largest(Coefficient::CmAlpha).abs().max(table_slope),
-        cm_q_plus_alphadot: largest(Coefficient::CmQPlusAlphadot),
-        cm_pbeta: largest(Coefficient::CmPbeta),
-        cm_delta: largest(Coefficient::CmDelta),
-        cn_alpha: largest(Coefficient::CnAlpha),
-        c_axial: largest(Coefficient::CAxial),
-        cl_p: largest(Coefficient::ClP),
-        cl_delta: largest(Coefficient::ClDelta),
-        mach_table: None,
+        tabled: TabledCoefficients::scalars(scalars),
         alpha_table: None,
-        deck: None,
         ..aero.clone()
     };
+    let k = &aero.tabled.scalars;
     use Quantity as Q;
     let (s, d) = (vehicle.reference.area, vehicle.reference.length);
     let within = flight::check::within_derived_max;
@@ -369,7 +345,7 @@ fn check_derived(
     // The moments of inertia behind J^-1: the products only when given.
     let t = &vehicle.inertia;
     let inertia: Vec<Quantity> = [
-        (Q::Ixx, 1.0),
+        (Q::Ix, 1.0),
         (Q::Iyy, 1.0),
         (Q::Izz, 1.0),
         (Q::Ixy, t.ixy),
@@ -385,9 +361,9 @@ fn check_derived(
     let moments: [(&'static str, &[Quantity], &[Quantity], f64); 7] = [
         (
             "Cm_alpha q'S d |J^-1| (the static moment over the inertia)",
-            &[Q::CmAlpha],
+            &[Q::Coefficient(Coefficient::CmAlpha)],
             &q_s_d,
-            aero.cm_alpha * qsd,
+            k.cm_alpha * qsd,
         ),
         (
             "Cm_alpha3 q'S d |J^-1| (the cubic moment over the inertia)",
@@ -397,33 +373,33 @@ fn check_derived(
         ),
         (
             "(Cm_q + Cm_alphadot) q'S d^2/(2V) |J^-1| (the damping over the inertia)",
-            &[Q::CmQPlusAlphadot],
+            &[Q::Coefficient(Coefficient::CmQPlusAlphadot)],
             &q_s_d_v,
-            aero.cm_q_plus_alphadot * rate,
+            k.cm_q_plus_alphadot * rate,
         ),
         (
             "Cm_pbeta q'S d^2/(2V) |J^-1| (the Magnus moment over the inertia)",
-            &[Q::CmPbeta],
+            &[Q::Coefficient(Coefficient::CmPbeta)],
             &q_s_d_v,
-            aero.cm_pbeta * rate,
+            k.cm_pbeta * rate,
         ),
         (
             "Cm_delta delta q'S d |J^-1| (the trim moment over the inertia)",
-            &[Q::CmDelta, Q::Delta],
+            &[Q::Coefficient(Coefficient::CmDelta), Q::Delta],
             &q_s_d,
-            aero.cm_delta * aero.delta_rad * qsd,
+            k.cm_delta * aero.delta_rad * qsd,
         ),
         (
             "Cl_p q'S d^2/(2V) |J^-1| (the roll damping over the inertia)",
-            &[Q::ClP],
+            &[Q::Coefficient(Coefficient::ClP)],
             &q_s_d_v,
-            aero.cl_p * d_over_2v * qsd,
+            k.cl_p * d_over_2v * qsd,
         ),
         (
             "Cl_delta fin_cant q'S d |J^-1| (the roll driving over the inertia)",
-            &[Q::ClDelta, Q::FinCant],
+            &[Q::Coefficient(Coefficient::ClDelta), Q::FinCant],
             &q_s_d,
-            aero.cl_delta * aero.fin_cant_rad * qsd,
+            k.cl_delta * aero.fin_cant_rad * qsd,
         ),
     ];
     for (formula, coefficient, factor, moment) in moments {
@@ -436,13 +412,13 @@ fn check_derived(
     for (formula, quantity, value) in [
         (
             "Cn_alpha q'S/m (the normal force over the mass)",
-            Q::CnAlpha,
-            aero.cn_alpha,
+            Q::Coefficient(Coefficient::CnAlpha),
+            k.cn_alpha,
         ),
         (
             "C_axial q'S/m (the axial force over the mass)",
-            Q::CAxial,
-            aero.c_axial,
+            Q::Coefficient(Coefficient::CAxial),
+            k.c_axial,
         ),
     ] {
         let force = value * qs * inverse_mass;

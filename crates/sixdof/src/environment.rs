@@ -7,7 +7,8 @@
 //! the theory's point-mass flight); here it is checked and evaluated at the
 //! 6-DOF's altitude h = datum - Z (Z down).
 
-use crate::error::{Quantity, Result, SixdofError, finite, positive};
+use crate::error::{Result, SixdofError, finite, positive};
+use flight::Quantity;
 use flight::Units;
 use flight::atmosphere::{self, AtmosphereError};
 use serde::{Deserialize, Serialize};

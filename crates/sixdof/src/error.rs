@@ -2,163 +2,18 @@
 
 use crate::failure::MotionFailure;
 use crate::integrator::{IntegrationFailure, InvalidSetting, Setting};
-use flight::Num;
-use serde::Serialize;
+use flight::{InputError, Num, Quantity};
 use std::fmt;
 use thiserror::Error;
-
-/// An input quantity of the 6-DOF.
-///
-/// `Display` gives the name used in messages; a caller maps a quantity to
-/// its own field names with an exhaustive `match`.
-#[derive(Debug, Clone, Copy, PartialEq, Eq, Hash, PartialOrd, Ord, Serialize)]
-pub enum Quantity {
-    /// Body mass.
-    Mass,
-    /// Roll moment of inertia Ixx.
-    Ixx,
-    /// Moment of inertia Iyy.
-    Iyy,
-    /// Moment of inertia Izz.
-    Izz,
-    /// Product of inertia Ixy.
-    Ixy,
-    /// Product of inertia Ixz.
-    Ixz,
-    /// Product of inertia Iyz.
-    Iyz,
-    /// Reference area S.
-    ReferenceArea,
-    /// Reference length d.
-    ReferenceLength,
-    /// The constant dynamic pressure q'.
-    DynamicPressure,
-    /// The constant reference speed V.
-    Speed,
-    /// Altitude at Z = 0 (atmosphere mode).
-    LaunchAltitude,
-    /// Cm_alpha.
-    CmAlpha,
-    /// Cm_alpha3.
-    CmAlpha3,
-    /// Cm_q + Cm_alphadot.
-    CmQPlusAlphadot,
-    /// Cm_pbeta (Magnus).
-    CmPbeta,
-    /// Cm_delta.
-    CmDelta,
-    /// The asymmetry angle delta.
-    Delta,
-    /// The asymmetry orientation phi_delta.
-    PhiDelta,
-    /// Cl_p, roll damping.
-    ClP,
-    /// Cl_delta, roll moment per fin cant.
-    ClDelta,
-    /// Fin cant delta_f.
-    FinCant,
-    /// Cn_alpha, normal force.
-    CnAlpha,
-    /// C_axial, axial force.
-    CAxial,
-    /// Initial air speed V0.
-    InitialSpeed,
-    /// Initial flight-path angle.
-    FlightPathAngle,
-    /// alpha0.
-    Alpha0,
-    /// beta0.
-    Beta0,
-    /// alpha0'.
-    Alpha0Dot,
-    /// beta0'.
-    Beta0Dot,
-    /// Initial spin p0.
-    Spin,
-    /// Relative tolerance.
-    Rtol,
-    /// Absolute tolerance.
-    Atol,
-    /// Step limit.
-    MaxSteps,
-    /// Rk4 steps per output interval.
-    Rk4StepsPerOutput,
-}
-
-impl Quantity {
-    /// The name used in messages.
-    pub(crate) fn name(self) -> &'static str {
-        match self {
-            Quantity::Mass => "mass",
-            Quantity::Ixx => "Ixx",
-            Quantity::Iyy => "Iyy",
-            Quantity::Izz => "Izz",
-            Quantity::Ixy => "Ixy",
-            Quantity::Ixz => "Ixz",
-            Quantity::Iyz => "Iyz",
-            Quantity::ReferenceArea => "reference area",
-            Quantity::ReferenceLength => "reference length",
-            Quantity::DynamicPressure => "dynamic pressure",
-            Quantity::Speed => "speed",
-            Quantity::LaunchAltitude => "launch altitude",
-            Quantity::CmAlpha => "cm_alpha",
-            Quantity::CmAlpha3 => "cm_alpha3",
-            Quantity::CmQPlusAlphadot => "cm_q_plus_alphadot",
-            Quantity::CmPbeta => "cm_pbeta",
-            Quantity::CmDelta => "cm_delta",
-            Quantity::Delta => "delta",
-            Quantity::PhiDelta => "phi_delta",
-            Quantity::ClP => "cl_p",
-            Quantity::ClDelta => "cl_delta",
-            Quantity::FinCant => "fin_cant",
-            Quantity::CnAlpha => "cn_alpha",
-            Quantity::CAxial => "c_axial",
-            Quantity::InitialSpeed => "initial speed",
-            Quantity::FlightPathAngle => "flight path angle",
-            Quantity::Alpha0 => "alpha0",
-            Quantity::Beta0 => "beta0",
-            Quantity::Alpha0Dot => "alpha0'",
-            Quantity::Beta0Dot => "beta0'",
-            Quantity::Spin => "spin",
-            Quantity::Rtol => "rtol",
-            Quantity::Atol => "atol",
-            Quantity::MaxSteps => "max_steps",
-            Quantity::Rk4StepsPerOutput => "rk4_steps_per_output",
-        }
-    }
-}
-
-impl fmt::Display for Quantity {
-    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
-        f.write_str(self.name())
-    }
-}
 
 /// Why a 6-DOF simulation could not be set up or run.
 #[derive(Debug, Clone, PartialEq, Error)]
 pub enum SixdofError {
-    /// An input quantity broke a rule.
-    #[error("{quantity} must be {rule}, got {}", Num(*.value))]
-    InvalidInput {
-        /// The quantity.
-        quantity: Quantity,
-        /// The rule, phrased to follow "must be".
-        rule: &'static str,
-        /// The offending value.
-        value: f64,
-    },
-    /// A quantity derived from the inputs (a moment over the inertia, a
-    /// force over the mass, the dynamic pressure's products) broke its
-    /// rule: the error names the quantity and the inputs it comes from.
-    #[error("{derived} must be {rule}, got {}", Num(*.value))]
-    Derived {
-        /// The quantity and its inputs.
-        derived: flight::check::Derived<Quantity>,
-        /// The rule, phrased to follow "must be".
-        rule: &'static str,
-        /// The quantity's value.
-        value: f64,
-    },
+    /// An input quantity, or a quantity derived from the inputs (a
+    /// moment over the inertia, a force over the mass, the dynamic
+    /// pressure's products), broke its rule.
+    #[error(transparent)]
+    Input(#[from] InputError),
     /// The inertia tensor has a non-positive principal moment.
     #[error(
         "the inertia tensor must be positive definite, but its principal moments are \
@@ -250,31 +105,23 @@ impl fmt::Display for Moments {
 /// Shorthand for results of this crate.
 pub type Result<T> = std::result::Result<T, SixdofError>;
 
-/// An [`SixdofError::InvalidInput`].
+/// An [`InputError::Invalid`].
 pub(crate) fn invalid(quantity: Quantity, rule: &'static str, value: f64) -> SixdofError {
-    SixdofError::InvalidInput {
-        quantity,
-        rule,
-        value,
-    }
+    InputError::invalid(quantity, rule, value).into()
 }
 
 /// Checks that `value` is finite (the rule is `flight`'s, shared with the
 /// theory).
 pub(crate) fn finite(quantity: Quantity, value: f64) -> Result<f64> {
-    flight::check::finite(value).map_err(|b| invalid(quantity, b.rule, b.value))
+    Ok(InputError::finite(quantity, value)?)
 }
 
 /// Checks that `value` is finite and > 0.
 pub(crate) fn positive(quantity: Quantity, value: f64) -> Result<f64> {
-    flight::check::positive(value).map_err(|b| invalid(quantity, b.rule, b.value))
+    Ok(InputError::positive(quantity, value)?)
 }
 
-/// A [`SixdofError::Derived`] of size beyond [`flight::check::DERIVED_MAX`].
+/// An [`InputError::Derived`] of size beyond [`flight::check::DERIVED_MAX`].
 pub(crate) fn too_large(formula: &'static str, inputs: &[Quantity], value: f64) -> SixdofError {
-    SixdofError::Derived {
-        derived: flight::check::Derived::new(formula, inputs),
-        rule: flight::check::DERIVED_RULE,
-        value,
-    }
+    InputError::too_large(formula, inputs, value).into()
 }

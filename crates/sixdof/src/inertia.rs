@@ -43,7 +43,8 @@
 //! the test `products_of_inertia_equal_an_equivalent_trim` checks the theory
 //! with it against the 6-DOF.
 
-use crate::error::{Quantity, Result, SixdofError, finite, positive};
+use crate::error::{Result, SixdofError, finite, positive};
+use flight::Quantity;
 use nalgebra::{Matrix3, SymmetricEigen};
 use num_complex::Complex64;
 use serde::{Deserialize, Serialize};
@@ -120,7 +121,7 @@ impl InertiaTensor {
 
     /// J^-1, after the checks of [`Self::validate`].
     pub(crate) fn inverse(&self) -> Result<Matrix3<f64>> {
-        positive(Quantity::Ixx, self.ixx)?;
+        positive(Quantity::Ix, self.ixx)?;
         positive(Quantity::Iyy, self.iyy)?;
         positive(Quantity::Izz, self.izz)?;
         finite(Quantity::Ixy, self.ixy)?;

@@ -6,9 +6,10 @@
 //! p0 = spin, q0 = alpha0', r0 = -beta0' (from mu = -i xi', the slow turn of
 //! the flight path by gravity not added).
 
-use crate::error::{Quantity, Result, finite};
+use crate::error::{Result, finite};
 use crate::frames::{components, initial_attitude};
 use crate::state::{ATTITUDE, RATES, ROLL_ANGLE, State, VELOCITY};
+use flight::Quantity;
 use nalgebra::Vector3;
 use serde::{Deserialize, Serialize};
 

@@ -47,14 +47,14 @@ pub mod state;
 pub use aero::{Aerodynamics, AngleLaw, Reference};
 pub use body::{Body, RigidBody};
 pub use environment::{DynamicPressure, Environment};
-pub use error::{Quantity, Result, SixdofError};
+pub use error::{Result, SixdofError};
 pub use failure::MotionFailure;
 pub use flight::Units;
-pub use flight::mach::{Coefficient, MachTable, MachTableError};
 pub use flight::{
     Deck, DeckColumn, GridError, OutputTimes, TimeGrid, TimeList, TimeListError, atmosphere, deck,
     mach, units,
 };
+pub use flight::{MachTable, MachTableError};
 pub use frames::Frame;
 pub use inertia::InertiaTensor;
 pub use integrator::{

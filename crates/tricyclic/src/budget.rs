@@ -22,8 +22,8 @@ use crate::method::Method;
 use crate::piecewise::{self, Nonlinear, PiecewiseRun};
 use crate::solution::Solution;
 use crate::trajectory::FlightState;
+use flight::Coefficient;
 use flight::TimeGrid;
-use flight::mach::Coefficient;
 use flight::{DeckColumn, DynamicPressure};
 use num_complex::Complex64;
 use serde::Serialize;
@@ -129,7 +129,7 @@ impl Step {
                     || (coef(Coefficient::ClDelta) != 0.0 && c.aero().fin_cant_rad != 0.0)
             }
             Step::Nonlinear => {
-                let deck = c.aero().deck.as_ref();
+                let deck = c.aero().tabled.deck.as_ref();
                 !c.static_moment().is_linear()
                     || deck.is_some_and(|d| {
                         [
@@ -239,7 +239,7 @@ pub fn piecewise(
     let linear = |s: &FlightState| along.linear(s);
     let nonlinear = Nonlinear {
         moment: c.static_moment(),
-        deck: c.aero().deck.as_ref(),
+        deck: c.aero().tabled.deck.as_ref(),
         linear: &linear,
     };
     piecewise::solve_with(

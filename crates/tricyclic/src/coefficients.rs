@@ -24,7 +24,8 @@
 //! built by [`Coefficients::new`] or [`Coefficients::from_aero`], which check
 //! every input.
 
-use crate::error::{Quantity, Result, TricyclicError, finite, positive};
+use crate::error::{Result, TricyclicError, finite, positive};
+use flight::{Coefficient, InputError, Quantity};
 use num_complex::Complex64;
 use serde::{Deserialize, Serialize};
 
@@ -122,7 +123,7 @@ impl Coefficients {
         finite(Quantity::MQa, d.m_qa)?;
         finite(Quantity::MPb, d.m_pb)?;
         finite(Quantity::MDelta, d.m_delta)?;
-        finite(Quantity::P, d.p_rad_s)?;
+        finite(Quantity::Spin, d.p_rad_s)?;
         finite(Quantity::Delta, d.delta_rad)?;
         finite(Quantity::PhiDelta, d.phi_delta_rad)?;
         let c = Self { d };
@@ -152,12 +153,12 @@ impl Coefficients {
         let d = &self.d;
         let terms: [(&'static str, &[Quantity], f64); 6] = [
             ("Ix/I", &[Q::Ix, Q::I], d.ix / d.i),
-            ("p Ix/I", &[Q::P, Q::Ix, Q::I], d.p_rad_s * d.ix / d.i),
+            ("p Ix/I", &[Q::Spin, Q::Ix, Q::I], d.p_rad_s * d.ix / d.i),
             ("M_qa/I", &[Q::MQa, Q::I], d.m_qa / d.i),
             ("M_alpha/I", &[Q::MAlpha, Q::I], d.m_alpha / d.i),
             (
                 "p M_pb/I and M_pb/Ix (the larger)",
-                &[Q::P, Q::MPb, Q::I, Q::Ix],
+                &[Q::Spin, Q::MPb, Q::I, Q::Ix],
                 (d.p_rad_s * d.m_pb / d.i).abs().max((d.m_pb / d.ix).abs()),
             ),
             (
@@ -177,14 +178,14 @@ impl Coefficients {
         let [m1, m2] = crate::characteristic::exact_roots(self.n1(), self.n2());
         let finite_c = |z: Complex64| z.re.is_finite() && z.im.is_finite();
         if !(finite_c(m1) && finite_c(m2)) {
-            return Err(TricyclicError::Derived {
+            return Err(TricyclicError::Input(InputError::Derived {
                 derived: flight::check::Derived::new(
                     "the roots m1, m2 of (77)",
-                    &[Q::P, Q::Ix, Q::I, Q::MQa, Q::MAlpha, Q::MPb],
+                    &[Q::Spin, Q::Ix, Q::I, Q::MQa, Q::MAlpha, Q::MPb],
                 ),
                 rule: "finite",
                 value: if finite_c(m1) { m2.norm() } else { m1.norm() },
-            });
+            }));
         }
         Ok(())
     }
@@ -197,10 +198,32 @@ impl Coefficients {
         use Quantity as Q;
         const Q_S_D: [Quantity; 3] = [Q::DynamicPressure, Q::ReferenceArea, Q::ReferenceLength];
         match q {
-            Q::MAlpha => Some(&[Q::CmAlpha, Q_S_D[0], Q_S_D[1], Q_S_D[2]]),
-            Q::MQa => Some(&[Q::CmQPlusAlphadot, Q_S_D[0], Q_S_D[1], Q_S_D[2], Q::Speed]),
-            Q::MPb => Some(&[Q::CmPbeta, Q_S_D[0], Q_S_D[1], Q_S_D[2], Q::Speed]),
-            Q::MDelta => Some(&[Q::CmDelta, Q_S_D[0], Q_S_D[1], Q_S_D[2]]),
+            Q::MAlpha => Some(&[
+                Q::Coefficient(Coefficient::CmAlpha),
+                Q_S_D[0],
+                Q_S_D[1],
+                Q_S_D[2],
+            ]),
+            Q::MQa => Some(&[
+                Q::Coefficient(Coefficient::CmQPlusAlphadot),
+                Q_S_D[0],
+                Q_S_D[1],
+                Q_S_D[2],
+                Q::Speed,
+            ]),
+            Q::MPb => Some(&[
+                Q::Coefficient(Coefficient::CmPbeta),
+                Q_S_D[0],
+                Q_S_D[1],
+                Q_S_D[2],
+                Q::Speed,
+            ]),
+            Q::MDelta => Some(&[
+                Q::Coefficient(Coefficient::CmDelta),
+                Q_S_D[0],
+                Q_S_D[1],
+                Q_S_D[2],
+            ]),
             _ => None,
         }
     }
@@ -221,10 +244,13 @@ impl Coefficients {
         let v = positive(Quantity::Speed, flight.speed)?;
         let s = positive(Quantity::ReferenceArea, vehicle.reference_area)?;
         let d = positive(Quantity::ReferenceLength, vehicle.reference_length)?;
-        finite(Quantity::CmAlpha, aero.cm_alpha)?;
-        finite(Quantity::CmQPlusAlphadot, aero.cm_q_plus_alphadot)?;
-        finite(Quantity::CmPbeta, aero.cm_pbeta)?;
-        finite(Quantity::CmDelta, aero.cm_delta)?;
+        finite(Quantity::Coefficient(Coefficient::CmAlpha), aero.cm_alpha)?;
+        finite(
+            Quantity::Coefficient(Coefficient::CmQPlusAlphadot),
+            aero.cm_q_plus_alphadot,
+        )?;
+        finite(Quantity::Coefficient(Coefficient::CmPbeta), aero.cm_pbeta)?;
+        finite(Quantity::Coefficient(Coefficient::CmDelta), aero.cm_delta)?;
         use Quantity as Q;
         let qsd = q * s * d;
         let rate = qsd * d / (2.0 * v);
@@ -270,15 +296,15 @@ impl Coefficients {
         // A derived quantity of (76) names the coefficients and the flight
         // condition behind each derivative.
         Self::new(derivatives).map_err(|e| match e {
-            TricyclicError::Derived {
+            TricyclicError::Input(InputError::Derived {
                 derived,
                 rule,
                 value,
-            } => TricyclicError::Derived {
+            }) => TricyclicError::Input(InputError::Derived {
                 derived: derived.expanded(Self::aero_inputs),
                 rule,
                 value,
-            },
+            }),
             other => other,
         })
     }
@@ -313,17 +339,17 @@ impl Coefficients {
         }
         // The trim's terms now hold the added moment too.
         Self::new(out).map_err(|e| match e {
-            TricyclicError::Derived {
+            TricyclicError::Input(InputError::Derived {
                 mut derived,
                 rule,
                 value,
-            } if derived.inputs.contains(&Quantity::Delta) => {
+            }) if derived.inputs.contains(&Quantity::Delta) => {
                 derived.add(&[Quantity::ExtraMomentRe, Quantity::ExtraMomentIm]);
-                TricyclicError::Derived {
+                TricyclicError::Input(InputError::Derived {
                     derived,
                     rule,
                     value,
-                }
+                })
             }
             other => other,
         })

@@ -48,7 +48,7 @@
 //! linear theory, like a symmetric body with M_delta delta =
 //! p^2 sqrt(Ixy^2 + Ixz^2) and phi_delta = atan2(Ixy, -Ixz):
 //! [`Airframe::equivalent_trim_moment`], added to the aerodynamic trim by
-//! [`Coefficients::with_body_fixed_moment`].
+//! [`TabledCoefficients::with_body_fixed_moment`].
 
 use crate::coefficients::{AeroCoefficients, Coefficients, FlightCondition, SymmetricBody, Trim};
 use crate::error::{Result, TricyclicError};
@@ -57,8 +57,7 @@ use crate::initial::InitialYaw;
 use crate::quasilinear::StaticMoment;
 use crate::quasilinear::modes::Linear;
 use crate::trajectory::{FlightState, MachCoefficients, PointMass, Trajectory};
-use flight::mach::{Coefficient, MachTable, tabled_or};
-use flight::{Deck, DynamicPressure, Units};
+use flight::{Coefficient, DynamicPressure, InputError, TabledCoefficients, Units};
 use num_complex::Complex64;
 use std::cell::Cell;
 
@@ -114,34 +113,17 @@ impl Airframe {
     }
 }
 
-/// The aerodynamic coefficients: each of the eight a Mach table may
-/// tabulate is the scalar here or, when `mach_table` has its column, the
-/// column's value at the flight's Mach number.
+/// The aerodynamics as the theory reads them: the tabled coefficients, the
+/// trim, the fin cant and how the static slope varies with the total angle.
 #[derive(Debug, Clone, PartialEq)]
 pub struct Aerodynamics {
-    /// Cm_alpha, per rad (with an alpha table, its slope at 0).
-    pub cm_alpha: f64,
-    /// Cm_q + Cm_alphadot, per unit (q d / 2V).
-    pub cm_q_plus_alphadot: f64,
-    /// Cm_pbeta, per rad per unit (p d / 2V).
-    pub cm_pbeta: f64,
-    /// Cm_delta, per rad of delta.
-    pub cm_delta: f64,
-    /// Cn_alpha, the normal-force slope (turns the path with a mass).
-    pub cn_alpha: f64,
-    /// C_axial, the axial-force coefficient (the drag; turns the path).
-    pub c_axial: f64,
-    /// Cl_p, roll damping per unit (p d / 2V).
-    pub cl_p: f64,
-    /// Cl_delta, roll moment per rad of fin cant.
-    pub cl_delta: f64,
-    /// Coefficients against the Mach number.
-    pub mach_table: Option<MachTable>,
-    /// Coefficients against the Mach number and the total angle; a column
-    /// replaces its coefficient's scalar and Mach-table column (which the
-    /// caller must leave out), the linear theories taking its slope or value
-    /// at alpha_t = 0 ([`Deck::linear`]).
-    pub deck: Option<Deck>,
+    /// The tabled coefficients: each a scalar, a Mach-table column (at the
+    /// flight's Mach number) or a deck column, which replaces its scalar and
+    /// Mach-table column (the caller must leave them out), the linear
+    /// theories taking its slope or value at alpha_t = 0
+    /// ([`flight::TabledCoefficients::linear`]). With an alpha table, Cm_alpha is
+    /// its slope at 0.
+    pub tabled: TabledCoefficients,
     /// The body-fixed asymmetry delta and its orientation phi_delta.
     pub trim: Trim,
     /// The fin cant delta_f (rad).
@@ -151,54 +133,13 @@ pub struct Aerodynamics {
     pub static_moment: StaticMoment,
 }
 
-impl Aerodynamics {
-    /// The scalar of a coefficient.
-    fn scalar(&self, coef: Coefficient) -> f64 {
-        match coef {
-            Coefficient::CmAlpha => self.cm_alpha,
-            Coefficient::CmQPlusAlphadot => self.cm_q_plus_alphadot,
-            Coefficient::CmPbeta => self.cm_pbeta,
-            Coefficient::CmDelta => self.cm_delta,
-            Coefficient::CnAlpha => self.cn_alpha,
-            Coefficient::CAxial => self.c_axial,
-            Coefficient::ClP => self.cl_p,
-            Coefficient::ClDelta => self.cl_delta,
-        }
-    }
-
-    /// A coefficient at Mach number `mach`: the deck's slope or value at
-    /// alpha_t = 0 when it has the column, else the Mach table's column when
-    /// it has one, else the scalar.
-    pub fn at(&self, coef: Coefficient, mach: f64) -> f64 {
-        if let Some(v) = self.deck.as_ref().and_then(|d| d.linear(coef, mach)) {
-            return v;
-        }
-        tabled_or(self.mach_table.as_ref(), coef, mach, self.scalar(coef))
-    }
-
-    /// Whether a Mach table or the deck gives `coef` (rather than its
-    /// scalar).
-    pub fn tabulates(&self, coef: Coefficient) -> bool {
-        self.deck
-            .as_ref()
-            .is_some_and(|d| d.has(flight::DeckColumn::of(coef)))
-            || self.mach_table.as_ref().is_some_and(|t| t.has(coef))
-    }
-
-    /// Whether any coefficient depends on the Mach number (a Mach table or a
-    /// deck).
-    pub fn needs_mach(&self) -> bool {
-        self.mach_table.is_some() || self.deck.is_some()
-    }
-}
-
 impl MachCoefficients for Aerodynamics {
     fn at(&self, coef: Coefficient, mach: f64) -> f64 {
-        Aerodynamics::at(self, coef, mach)
+        self.tabled.linear(coef, mach)
     }
 
     fn tabulates(&self, coef: Coefficient) -> bool {
-        Aerodynamics::tabulates(self, coef)
+        self.tabled.tabulates(coef)
     }
 }
 
@@ -252,7 +193,7 @@ impl Flight {
 
     /// A coefficient at the launch Mach number, as the theory takes it.
     pub fn coefficient(&self, coef: Coefficient) -> f64 {
-        self.aero.at(coef, self.launch_mach())
+        self.aero.tabled.linear(coef, self.launch_mach())
     }
 
     /// g, or 0 with gravity off.
@@ -278,7 +219,7 @@ impl Flight {
         PathTurn {
             lift_per_s: lift(
                 &self.airframe,
-                &|k| self.aero.at(k, mach),
+                &|k| self.aero.tabled.linear(k, mach),
                 self.launch_dynamic_pressure(),
                 l.speed,
             ),
@@ -300,11 +241,11 @@ pub struct Conditions {
 impl Conditions {
     /// Validates `flight` and solves what its launch gives: the coefficients
     /// of (76) at the launch condition (an error names the quantity that
-    /// breaks a rule, as [`Coefficients::from_aero`] does), then the initial
+    /// breaks a rule, as [`TabledCoefficients::from_aero`] does), then the initial
     /// yaw's rules.
     pub fn new(flight: Flight) -> Result<Self> {
         let launch_mach = flight.launch_mach();
-        let at_launch = |coef| flight.aero.at(coef, launch_mach);
+        let at_launch = |coef| flight.aero.tabled.linear(coef, launch_mach);
         let (airframe, aero) = (&flight.airframe, &flight.aero);
         let point_mass = PointMass {
             mass: airframe.mass,
@@ -378,7 +319,7 @@ impl Conditions {
 
     /// A coefficient at the launch Mach number, as the theory takes it.
     pub fn coefficient(&self, coef: Coefficient) -> f64 {
-        self.flight.aero.at(coef, self.launch_mach)
+        self.flight.aero.tabled.linear(coef, self.launch_mach)
     }
 
     /// The coefficients of (76) at the launch condition: the aerodynamic
@@ -406,7 +347,7 @@ impl Conditions {
         let aero = &self.flight.aero;
         let tabled = [Coefficient::CAxial, Coefficient::ClP, Coefficient::ClDelta]
             .into_iter()
-            .any(|k| aero.tabulates(k));
+            .any(|k| aero.tabled.tabulates(k));
         Trajectory {
             point_mass: &self.point_mass,
             aero: tabled.then_some(aero as &dyn MachCoefficients),
@@ -440,7 +381,7 @@ impl Conditions {
     /// the atmosphere model).
     fn mach(&self, s: &FlightState) -> f64 {
         let f = &self.flight;
-        if !f.aero.needs_mach() {
+        if !f.aero.tabled.needs_mach() {
             return f64::NAN;
         }
         f.air.mach(f.units, s.speed, s.altitude).unwrap_or(f64::NAN)
@@ -484,15 +425,15 @@ fn coefficients_at(
     } else {
         c.with_body_fixed_moment(tilt).map_err(|e| match e {
             // The derivatives' coefficients and flight condition, by name.
-            TricyclicError::Derived {
+            TricyclicError::Input(InputError::Derived {
                 derived,
                 rule,
                 value,
-            } => TricyclicError::Derived {
+            }) => TricyclicError::Input(InputError::Derived {
                 derived: derived.expanded(Coefficients::aero_inputs),
                 rule,
                 value,
-            },
+            }),
             other => other,
         })
     }
@@ -516,7 +457,7 @@ impl Along<'_> {
         let c = self.conditions;
         let (q, v_c) = c.point_mass.air(s)?;
         let mach = c.mach(s);
-        let coef = |k| c.flight.aero.at(k, mach);
+        let coef = |k| c.flight.aero.tabled.linear(k, mach);
         // The coefficients depend on the conditions and these four alone.
         let key = [q, v_c, s.p_rad_s, mach].map(f64::to_bits);
         let coefficients = match self.last.get() {
@@ -541,7 +482,7 @@ impl Along<'_> {
         let c = self.conditions;
         let (q, _) = c.point_mass.air(s)?;
         let mach = c.mach(s);
-        Ok(self.turn_with(s, q, &|k| c.flight.aero.at(k, mach)))
+        Ok(self.turn_with(s, q, &|k| c.flight.aero.tabled.linear(k, mach)))
     }
 
     /// The linear coefficients at flight state `s` as [`Self::at`] takes
@@ -552,7 +493,7 @@ impl Along<'_> {
         let (q, v_c) = c.point_mass.air(s)?;
         let a = &c.flight.airframe;
         let mach = c.mach(s);
-        let coef = |k| c.flight.aero.at(k, mach);
+        let coef = |k| c.flight.aero.tabled.linear(k, mach);
         let qsd = q * a.reference_area * a.reference_length;
         Ok(Linear {
             mach,

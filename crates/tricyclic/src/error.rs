@@ -4,151 +4,19 @@
 //! (for example the case-file loader) can pass it on unchanged. The theory
 //! never returns NaN or panics on bad input: it returns one of these.
 
-use flight::check::Derived;
-use flight::{GridError, Num, NumC};
+use flight::{GridError, InputError, Num, NumC, Quantity};
 use num_complex::Complex64;
-use serde::Serialize;
-use std::fmt;
 use thiserror::Error;
-
-/// An input quantity of the theory, in the report's notation.
-///
-/// `Display` gives the name used in messages; a caller maps a quantity to
-/// its own field names with an exhaustive `match`.
-#[derive(Debug, Clone, Copy, PartialEq, Eq, Hash, PartialOrd, Ord, Serialize)]
-pub enum Quantity {
-    /// Roll moment of inertia Ix.
-    Ix,
-    /// Transverse moment of inertia I.
-    I,
-    /// Static moment derivative M_alpha.
-    MAlpha,
-    /// Damping derivative M_qa.
-    MQa,
-    /// Magnus derivative M_pb.
-    MPb,
-    /// Trim moment derivative M_delta.
-    MDelta,
-    /// Roll rate p.
-    P,
-    /// Asymmetry angle delta.
-    Delta,
-    /// Asymmetry orientation phi_delta.
-    PhiDelta,
-    /// Dynamic pressure q'.
-    DynamicPressure,
-    /// Speed V.
-    Speed,
-    /// Reference area S.
-    ReferenceArea,
-    /// Reference length d.
-    ReferenceLength,
-    /// Cm_alpha.
-    CmAlpha,
-    /// Cm_q + Cm_alphadot.
-    CmQPlusAlphadot,
-    /// Cm_pbeta.
-    CmPbeta,
-    /// Cm_delta.
-    CmDelta,
-    /// Real part of an added body-fixed moment.
-    ExtraMomentRe,
-    /// Imaginary part of an added body-fixed moment.
-    ExtraMomentIm,
-    /// alpha0.
-    Alpha0,
-    /// beta0.
-    Beta0,
-    /// alpha0'.
-    Alpha0Dot,
-    /// beta0'.
-    Beta0Dot,
-    /// G = g cos(gamma)/V, gravity's turn of the flight path.
-    Gravity,
-    /// L = (Cn_alpha - C_axial) q'S/(m V), the forces' turn of the flight path.
-    Lift,
-    /// Cl_p, roll damping (the point-mass flight's spin).
-    ClP,
-    /// Cl_delta, roll driving per fin cant (the point-mass flight's spin).
-    ClDelta,
-    /// Fin cant delta_f (the point-mass flight's spin).
-    FinCant,
-    /// C_axial, the axial force (the point-mass flight's drag).
-    CAxial,
-    /// The body's mass (the point-mass flight's drag).
-    Mass,
-}
-
-impl Quantity {
-    /// The name used in messages.
-    pub fn name(self) -> &'static str {
-        match self {
-            Quantity::Ix => "Ix",
-            Quantity::I => "I",
-            Quantity::MAlpha => "M_alpha",
-            Quantity::MQa => "M_qa",
-            Quantity::MPb => "M_pb",
-            Quantity::MDelta => "M_delta",
-            Quantity::P => "p",
-            Quantity::Delta => "delta",
-            Quantity::PhiDelta => "phi_delta",
-            Quantity::DynamicPressure => "dynamic pressure q'",
-            Quantity::Speed => "speed V",
-            Quantity::ReferenceArea => "reference area S",
-            Quantity::ReferenceLength => "reference length d",
-            Quantity::CmAlpha => "Cm_alpha",
-            Quantity::CmQPlusAlphadot => "Cm_q + Cm_alphadot",
-            Quantity::CmPbeta => "Cm_pbeta",
-            Quantity::CmDelta => "Cm_delta",
-            Quantity::ExtraMomentRe => "extra moment (real part)",
-            Quantity::ExtraMomentIm => "extra moment (imaginary part)",
-            Quantity::Alpha0 => "alpha0",
-            Quantity::Beta0 => "beta0",
-            Quantity::Alpha0Dot => "alpha0'",
-            Quantity::Beta0Dot => "beta0'",
-            Quantity::Gravity => "G = g cos(gamma)/V",
-            Quantity::Lift => "L = (Cn_alpha - C_axial) q'S/(m V)",
-            Quantity::ClP => "Cl_p",
-            Quantity::ClDelta => "Cl_delta",
-            Quantity::FinCant => "fin cant",
-            Quantity::CAxial => "C_axial",
-            Quantity::Mass => "mass",
-        }
-    }
-}
-
-impl fmt::Display for Quantity {
-    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
-        f.write_str(self.name())
-    }
-}
 
 /// Why the tricyclic solution could not be formed.
 #[derive(Debug, Clone, PartialEq, Error)]
 pub enum TricyclicError {
-    /// An input quantity broke a rule (non-finite, non-positive, ...).
-    #[error("{quantity} must be {rule}, got {}", Num(*.value))]
-    InvalidInput {
-        /// The quantity.
-        quantity: Quantity,
-        /// The rule broken, phrased to follow "must be".
-        rule: &'static str,
-        /// The offending value.
-        value: f64,
-    },
-
-    /// A quantity derived from the inputs broke its rule (its size beyond
+    /// An input quantity broke a rule (non-finite, non-positive, ...), or
+    /// a quantity derived from the inputs did (its size beyond
     /// [`flight::check::DERIVED_MAX`], or not finite): the error names the
-    /// quantity, its formula and the inputs it comes from.
-    #[error("{derived} must be {rule}, got {}", Num(*.value))]
-    Derived {
-        /// The quantity and its inputs.
-        derived: Derived<Quantity>,
-        /// The rule broken, phrased to follow "must be".
-        rule: &'static str,
-        /// The quantity's value.
-        value: f64,
-    },
+    /// quantity, or its formula and the inputs it comes from.
+    #[error(transparent)]
+    Input(#[from] InputError),
 
     /// The characteristic equation (77) has a double root, m1 = m2, so the
     /// arms (88), (89), which divide by m1 - m2, do not exist (the solution
@@ -236,28 +104,20 @@ pub type Result<T> = std::result::Result<T, TricyclicError>;
 /// Checks that `value` is finite (the rule is `flight`'s, shared with the
 /// 6-DOF).
 pub(crate) fn finite(quantity: Quantity, value: f64) -> Result<f64> {
-    flight::check::finite(value).map_err(|b| invalid(quantity, b.rule, b.value))
+    Ok(InputError::finite(quantity, value)?)
 }
 
 /// Checks that `value` is finite and strictly positive.
 pub(crate) fn positive(quantity: Quantity, value: f64) -> Result<f64> {
-    flight::check::positive(value).map_err(|b| invalid(quantity, b.rule, b.value))
+    Ok(InputError::positive(quantity, value)?)
 }
 
-/// An [`TricyclicError::InvalidInput`].
+/// An [`InputError::Invalid`].
 pub(crate) fn invalid(quantity: Quantity, rule: &'static str, value: f64) -> TricyclicError {
-    TricyclicError::InvalidInput {
-        quantity,
-        rule,
-        value,
-    }
+    InputError::invalid(quantity, rule, value).into()
 }
 
-/// A [`TricyclicError::Derived`] of size beyond [`flight::check::DERIVED_MAX`].
+/// An [`InputError::Derived`] of size beyond [`flight::check::DERIVED_MAX`].
 pub(crate) fn too_large(formula: &'static str, inputs: &[Quantity], value: f64) -> TricyclicError {
-    TricyclicError::Derived {
-        derived: Derived::new(formula, inputs),
-        rule: flight::check::DERIVED_RULE,
-        value,
-    }
+    InputError::too_large(formula, inputs, value).into()
 }

@@ -49,11 +49,13 @@
 //! from xi0 - K0 and xi'(0).
 
 use crate::coefficients::{Coefficients, DimensionalDerivatives};
-use crate::error::{Quantity, Result, finite};
+use crate::error::TricyclicError;
+use crate::error::{Result, finite};
 use crate::initial::InitialYaw;
 use crate::memo::RootsMemo;
 use crate::method::Method;
 use crate::solution::Solution;
+use flight::{InputError, Quantity};
 use num_complex::Complex64;
 use serde::{Deserialize, Serialize};
 
@@ -125,7 +127,7 @@ const REPOSE_INPUTS: [Quantity; 8] = [
     Quantity::MAlpha,
     Quantity::MQa,
     Quantity::MPb,
-    Quantity::P,
+    Quantity::Spin,
     Quantity::Ix,
     Quantity::I,
     Quantity::Lift,
@@ -138,25 +140,25 @@ fn shifted_start(xi0: Complex64, xi0_dot: Complex64, k0: Complex64) -> Result<In
     if !(k0.re.is_finite() && k0.im.is_finite()) {
         // The yaw of repose is derived: from the path turn and the static
         // stiffness that would hold it.
-        return Err(crate::error::TricyclicError::Derived {
+        return Err(TricyclicError::Input(InputError::Derived {
             derived: flight::check::Derived::new(
                 "the yaw of repose K0 = i (N1 G + G')/(N2 + N1 L + L')",
                 &REPOSE_INPUTS,
             ),
             rule: "finite (a path turned by gravity needs a static stiffness N2 + N1 L != 0 to hold the body at a yaw of repose)",
             value: k0.norm(),
-        });
+        }));
     }
     let y0 = xi0 - k0;
     if !(y0.re.is_finite() && y0.im.is_finite()) {
-        return Err(crate::error::TricyclicError::Derived {
+        return Err(TricyclicError::Input(InputError::Derived {
             derived: flight::check::Derived::new(
                 "the start about the yaw of repose xi(0) - K0",
                 &[&[Quantity::Alpha0, Quantity::Beta0][..], &REPOSE_INPUTS].concat(),
             ),
             rule: "finite",
             value: y0.norm(),
-        });
+        }));
     }
     Ok(InitialYaw {
         alpha_rad: y0.im,

@@ -4,7 +4,8 @@
 //! xi0 = beta0 + i alpha0 and xi0' = beta0' + i alpha0'. These two numbers fix
 //! the free arms K1, K2 through (88), (89).
 
-use crate::error::{Quantity, Result, finite};
+use crate::error::{Result, finite};
+use flight::Quantity;
 use num_complex::Complex64;
 use serde::{Deserialize, Serialize};
 

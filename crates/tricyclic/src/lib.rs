@@ -79,7 +79,7 @@ pub use arms::Arms;
 pub use coefficients::{
     AeroCoefficients, Coefficients, DimensionalDerivatives, FlightCondition, SymmetricBody, Trim,
 };
-pub use error::{Quantity, Result, TricyclicError};
+pub use error::{Result, TricyclicError};
 pub use extended::{PathTurn, TurningSolution};
 pub use flight::{GridError, GridQuantity, TimeGrid, grid};
 pub use initial::InitialYaw;

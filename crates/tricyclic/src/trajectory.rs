@@ -24,9 +24,9 @@
 //! flight is the gravity arc, taken in closed form instead (V cos(gamma)
 //! constant, V sin(gamma) falling at g).
 
-use crate::error::{Quantity, Result, TricyclicError};
+use crate::error::{Result, TricyclicError};
 use flight::Units;
-use flight::mach::Coefficient;
+use flight::{Coefficient, InputError, Quantity};
 use serde::{Deserialize, Serialize};
 
 pub use flight::DynamicPressure;
@@ -112,13 +112,13 @@ pub struct FlightState {
 impl PointMass {
     /// q' and the coefficients' speed V_c at `s`.
     pub fn air(&self, s: &FlightState) -> Result<(f64, f64)> {
-        self.air
-            .at(self.units, s.speed, s.altitude)
-            .map_err(|_| TricyclicError::InvalidInput {
-                quantity: Quantity::DynamicPressure,
-                rule: "taken at an altitude inside the ISA 1976 model (-1000 m to 20000 m)",
-                value: s.altitude,
-            })
+        self.air.at(self.units, s.speed, s.altitude).map_err(|_| {
+            crate::error::invalid(
+                Quantity::DynamicPressure,
+                "taken at an altitude inside the ISA 1976 model (-1000 m to 20000 m)",
+                s.altitude,
+            )
+        })
     }
 
     /// The state at t = 0 for a launch at `speed`, `gamma_rad`, spin `p`.
@@ -215,13 +215,13 @@ impl PointMass {
         };
         if !(next.p_rad_s.is_finite() && next.phi_rad.is_finite()) {
             // The roll moment drove the spin beyond floating point.
-            return Err(TricyclicError::Derived {
+            return Err(TricyclicError::Input(InputError::Derived {
                 derived: flight::check::Derived::new(
                     "the spin p along the flight, p' = (Cl_p p d/(2V) + Cl_delta delta_f) q'S d/Ix",
                     &[
-                        Quantity::P,
-                        Quantity::ClP,
-                        Quantity::ClDelta,
+                        Quantity::Spin,
+                        Quantity::Coefficient(Coefficient::ClP),
+                        Quantity::Coefficient(Coefficient::ClDelta),
                         Quantity::FinCant,
                         Quantity::DynamicPressure,
                         Quantity::Speed,
@@ -232,7 +232,7 @@ impl PointMass {
                 ),
                 rule: "finite",
                 value: next.p_rad_s,
-            });
+            }));
         }
         check_speed(next)
     }
@@ -322,12 +322,12 @@ impl Trajectory<'_> {
 fn check_speed(next: FlightState) -> Result<FlightState> {
     if !(next.speed.is_finite() && next.speed > 0.0) {
         // Derived: the launch speed less what the drag and gravity took.
-        return Err(TricyclicError::Derived {
+        return Err(TricyclicError::Input(InputError::Derived {
             derived: flight::check::Derived::new(
                 "the speed V along the flight, V' = -C_axial q'S/m - g sin(gamma)",
                 &[
                     Quantity::Speed,
-                    Quantity::CAxial,
+                    Quantity::Coefficient(Coefficient::CAxial),
                     Quantity::DynamicPressure,
                     Quantity::ReferenceArea,
                     Quantity::Mass,
@@ -335,7 +335,7 @@ fn check_speed(next: FlightState) -> Result<FlightState> {
             ),
             rule: "finite and > 0 (the drag stopped the body)",
             value: next.speed,
-        });
+        }));
     }
     Ok(next)
 }

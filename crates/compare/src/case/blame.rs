@@ -12,41 +12,47 @@
 
 use super::bridge;
 use super::{Case, CaseError, DynamicPressureMode};
-use flight::mach::Coefficient;
-use flight::{DeckColumn, Num};
+use flight::check::Derived;
+use flight::{Coefficient, DeckColumn, InputError, Num, Quantity};
+use std::sync::OnceLock;
 use tricyclic::conditions::Flight;
 
-/// The `[aero]` field of a coefficient a Mach table may tabulate.
-pub(super) fn scalar_field(coef: Coefficient) -> &'static str {
-    match coef {
-        Coefficient::CmAlpha => "aero.cm_alpha",
-        Coefficient::CmQPlusAlphadot => "aero.cm_q_plus_alphadot",
-        Coefficient::CmPbeta => "aero.cm_pbeta",
-        Coefficient::CmDelta => "aero.cm_delta",
-        Coefficient::CnAlpha => "aero.cn_alpha",
-        Coefficient::CAxial => "aero.c_axial",
-        Coefficient::ClP => "aero.cl_p",
-        Coefficient::ClDelta => "aero.cl_delta",
-    }
+/// Which model read a quantity: the 6-DOF reads the fields as written, the
+/// theory a tabled coefficient at the launch Mach number and q' at launch.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub(crate) enum Reader {
+    /// The 6-DOF.
+    Sixdof,
+    /// The tricyclic theory.
+    Theory,
 }
 
-/// The `[aero.mach_table]` field of a coefficient's column.
+/// `prefix` followed by each coefficient's name, built once: the case
+/// fields of the coefficients in one table.
+fn coefficient_fields(
+    cell: &'static OnceLock<[String; Coefficient::NAMES.len()]>,
+    prefix: &str,
+    coef: Coefficient,
+) -> &'static str {
+    &cell.get_or_init(|| Coefficient::NAMES.map(|name| format!("{prefix}{name}")))[coef.index()]
+}
+
+/// The `[aero]` field of a tabled coefficient's scalar, `aero.cm_alpha`.
+pub(super) fn scalar_field(coef: Coefficient) -> &'static str {
+    static FIELDS: OnceLock<[String; Coefficient::NAMES.len()]> = OnceLock::new();
+    coefficient_fields(&FIELDS, "aero.", coef)
+}
+
+/// The `[aero.mach_table]` field of a coefficient's column,
+/// `aero.mach_table.cm_alpha`.
 pub(super) fn column_field(coef: Coefficient) -> &'static str {
-    match coef {
-        Coefficient::CmAlpha => "aero.mach_table.cm_alpha",
-        Coefficient::CmQPlusAlphadot => "aero.mach_table.cm_q_plus_alphadot",
-        Coefficient::CmPbeta => "aero.mach_table.cm_pbeta",
-        Coefficient::CmDelta => "aero.mach_table.cm_delta",
-        Coefficient::CnAlpha => "aero.mach_table.cn_alpha",
-        Coefficient::CAxial => "aero.mach_table.c_axial",
-        Coefficient::ClP => "aero.mach_table.cl_p",
-        Coefficient::ClDelta => "aero.mach_table.cl_delta",
-    }
+    static FIELDS: OnceLock<[String; Coefficient::NAMES.len()]> = OnceLock::new();
+    coefficient_fields(&FIELDS, "aero.mach_table.", coef)
 }
 
 impl Case {
-    /// The field of a coefficient a Mach table may tabulate, with its
-    /// value: the column (its largest size) when tabled, else the scalar.
+    /// The field of a tabled coefficient with its value: the column (its
+    /// largest size) when tabled, else the scalar.
     pub(super) fn coefficient_field(&self, coef: Coefficient) -> (&'static str, f64) {
         if coef == Coefficient::CmAlpha && self.aero.alpha_table.is_some() {
             // The alpha table gives the static moment (its largest slope).
@@ -96,9 +102,12 @@ impl Case {
         (field, flight.coefficient(coef))
     }
 
-    /// The case field (and its value as written) of a 6-DOF quantity.
-    fn sixdof_field(&self, q: sixdof::Quantity) -> (&'static str, f64) {
-        use sixdof::Quantity as Q;
+    /// The case field of a quantity, with the value `reader` reads: as
+    /// written for the 6-DOF; for the theory a tabled coefficient (and the
+    /// dimensional derivative made of it) at the launch Mach number, and q'
+    /// at launch (in the atmosphere, the altitude it comes from).
+    fn field(&self, q: Quantity, reader: Reader) -> (&'static str, f64) {
+        use Quantity as Q;
         let (ve, a, f, i, s) = (
             &self.vehicle,
             &self.aero,
@@ -106,9 +115,11 @@ impl Case {
             &self.initial,
             &self.sixdof,
         );
+        let launch = |coef| self.launch_coefficient_field(&bridge::flight(self), coef);
         match q {
             Q::Mass => ("vehicle.mass", ve.mass.unwrap_or(f64::NAN)),
-            Q::Ixx => ("vehicle.ix", ve.ix),
+            Q::Ix => ("vehicle.ix", ve.ix),
+            Q::I => ("vehicle.i", bridge::flight(self).airframe.transverse()),
             Q::Iyy => ve.iyy.map_or(("vehicle.i", ve.i), |x| ("vehicle.iyy", x)),
             Q::Izz => ve.izz.map_or(("vehicle.i", ve.i), |x| ("vehicle.izz", x)),
             Q::Ixy => ("vehicle.ixy", ve.ixy),
@@ -116,30 +127,48 @@ impl Case {
             Q::Iyz => ("vehicle.iyz", ve.iyz),
             Q::ReferenceArea => ("vehicle.reference_area", ve.reference_area),
             Q::ReferenceLength => ("vehicle.reference_length", ve.reference_length),
-            Q::DynamicPressure => (
-                "flight.dynamic_pressure",
-                f.dynamic_pressure.unwrap_or(f64::NAN),
-            ),
+            Q::DynamicPressure => match (reader, s.dynamic_pressure) {
+                (Reader::Sixdof, _) => (
+                    "flight.dynamic_pressure",
+                    f.dynamic_pressure.unwrap_or(f64::NAN),
+                ),
+                (Reader::Theory, DynamicPressureMode::Constant) => (
+                    "flight.dynamic_pressure",
+                    bridge::flight(self).launch_dynamic_pressure(),
+                ),
+                // rho(flight.altitude) V^2/2.
+                (Reader::Theory, DynamicPressureMode::Atmosphere) => {
+                    ("flight.altitude", f.altitude)
+                }
+            },
             Q::Speed | Q::InitialSpeed => ("flight.speed", f.speed),
             Q::LaunchAltitude => ("flight.altitude", f.altitude),
-            Q::CmAlpha => self.coefficient_field(Coefficient::CmAlpha),
+            Q::Spin => ("flight.spin_rad_s", f.spin_rad_s),
+            Q::Coefficient(coef) => match reader {
+                Reader::Sixdof => self.coefficient_field(coef),
+                Reader::Theory => launch(coef),
+            },
             Q::CmAlpha3 => ("aero.cm_alpha3", a.cm_alpha3),
-            Q::CmQPlusAlphadot => self.coefficient_field(Coefficient::CmQPlusAlphadot),
-            Q::CmPbeta => self.coefficient_field(Coefficient::CmPbeta),
-            Q::CmDelta => self.coefficient_field(Coefficient::CmDelta),
+            Q::MAlpha => launch(Coefficient::CmAlpha),
+            Q::MQa => launch(Coefficient::CmQPlusAlphadot),
+            Q::MPb => launch(Coefficient::CmPbeta),
+            Q::MDelta => launch(Coefficient::CmDelta),
             Q::Delta => ("aero.delta_deg", a.delta_deg),
             Q::PhiDelta => ("aero.phi_delta_deg", a.phi_delta_deg),
-            Q::ClP => self.coefficient_field(Coefficient::ClP),
-            Q::ClDelta => self.coefficient_field(Coefficient::ClDelta),
             Q::FinCant => ("aero.fin_cant_deg", a.fin_cant_deg),
-            Q::CnAlpha => self.coefficient_field(Coefficient::CnAlpha),
-            Q::CAxial => self.coefficient_field(Coefficient::CAxial),
+            // The equivalent trim p^2 (-Ixz + i Ixy) of the products of inertia.
+            Q::ExtraMomentRe => ("vehicle.ixz", ve.ixz),
+            Q::ExtraMomentIm => ("vehicle.ixy", ve.ixy),
             Q::FlightPathAngle => ("flight.flight_path_deg", f.flight_path_deg),
             Q::Alpha0 => ("initial.alpha_deg", i.alpha_deg),
             Q::Beta0 => ("initial.beta_deg", i.beta_deg),
             Q::Alpha0Dot => ("initial.alpha_dot_deg_s", i.alpha_dot_deg_s),
             Q::Beta0Dot => ("initial.beta_dot_deg_s", i.beta_dot_deg_s),
-            Q::Spin => ("flight.spin_rad_s", f.spin_rad_s),
+            Q::Gravity => (
+                "flight.gravity",
+                bridge::flight(self).path_turn().gravity_rad_s,
+            ),
+            Q::Lift => launch(Coefficient::CnAlpha),
             Q::Rtol => ("sixdof.rtol", s.rtol),
             Q::Atol => ("sixdof.atol", s.atol),
             Q::MaxSteps => ("sixdof.max_steps", f64::from(s.max_steps)),
@@ -161,67 +190,83 @@ impl Case {
         }
     }
 
-    /// The case field (and its value as written) of a theory quantity. The
-    /// dimensional derivatives are named by the coefficient they come from.
-    fn theory_field(&self, q: tricyclic::Quantity) -> (&'static str, f64) {
-        use tricyclic::Quantity as Q;
-        let (ve, a, f, i) = (&self.vehicle, &self.aero, &self.flight, &self.initial);
-        let flight = bridge::flight(self);
-        let launch = |coef| self.launch_coefficient_field(&flight, coef);
-        match q {
-            Q::Ix => ("vehicle.ix", ve.ix),
-            Q::I => ("vehicle.i", flight.airframe.transverse()),
-            Q::MAlpha | Q::CmAlpha => launch(Coefficient::CmAlpha),
-            Q::MQa | Q::CmQPlusAlphadot => launch(Coefficient::CmQPlusAlphadot),
-            Q::MPb | Q::CmPbeta => launch(Coefficient::CmPbeta),
-            Q::MDelta | Q::CmDelta => launch(Coefficient::CmDelta),
-            Q::P => ("flight.spin_rad_s", f.spin_rad_s),
-            Q::Delta => ("aero.delta_deg", a.delta_deg),
-            Q::PhiDelta => ("aero.phi_delta_deg", a.phi_delta_deg),
-            Q::DynamicPressure => match self.sixdof.dynamic_pressure {
-                DynamicPressureMode::Constant => {
-                    ("flight.dynamic_pressure", flight.launch_dynamic_pressure())
+    /// An input error of either model as a case error naming the fields.
+    /// The 6-DOF's derived quantity is named by its formula and the fields
+    /// of its inputs; the theory's names the fields behind each input
+    /// ([`Case::theory_input_fields`]), and a dimensional derivative, a path
+    /// turn or q' in the atmosphere, which the theory forms from several
+    /// fields, is named by its formula and those fields.
+    pub(crate) fn input_error(&self, e: InputError, reader: Reader) -> CaseError {
+        use Quantity as Q;
+        match (e, reader) {
+            (
+                InputError::Invalid {
+                    quantity,
+                    rule,
+                    value,
+                },
+                Reader::Theory,
+            ) => {
+                let formula = match quantity {
+                    Q::MAlpha | Q::MQa | Q::MPb | Q::MDelta => Some(quantity.name()),
+                    Q::DynamicPressure
+                        if self.sixdof.dynamic_pressure == DynamicPressureMode::Atmosphere =>
+                    {
+                        Some("q' = rho(h) V^2/2")
+                    }
+                    Q::Gravity => Some("G = g cos(gamma)/V, the path turn by gravity"),
+                    Q::Lift => {
+                        Some("L = (Cn_alpha - C_axial) q'S/(m V), the path turn by the forces")
+                    }
+                    _ => None,
+                };
+                match formula {
+                    Some(formula) => {
+                        let fields = self.theory_input_fields(&[quantity]);
+                        Validator.invalid(&named_inputs(formula, fields.into_iter()), rule, value)
+                    }
+                    None => {
+                        let (field, value) = self.field(quantity, Reader::Theory);
+                        Validator.invalid(field, rule, value)
+                    }
                 }
-                // rho(flight.altitude) V^2/2.
-                DynamicPressureMode::Atmosphere => ("flight.altitude", f.altitude),
-            },
-            Q::Speed => ("flight.speed", f.speed),
-            Q::ReferenceArea => ("vehicle.reference_area", ve.reference_area),
-            Q::ReferenceLength => ("vehicle.reference_length", ve.reference_length),
-            // The equivalent trim p^2 (-Ixz + i Ixy) of the products of inertia.
-            Q::ExtraMomentRe => ("vehicle.ixz", ve.ixz),
-            Q::ExtraMomentIm => ("vehicle.ixy", ve.ixy),
-            Q::Alpha0 => ("initial.alpha_deg", i.alpha_deg),
-            Q::Beta0 => ("initial.beta_deg", i.beta_deg),
-            Q::Alpha0Dot => ("initial.alpha_dot_deg_s", i.alpha_dot_deg_s),
-            Q::Beta0Dot => ("initial.beta_dot_deg_s", i.beta_dot_deg_s),
-            Q::Gravity => ("flight.gravity", flight.path_turn().gravity_rad_s),
-            Q::Lift => launch(Coefficient::CnAlpha),
-            Q::ClP => launch(Coefficient::ClP),
-            Q::ClDelta => launch(Coefficient::ClDelta),
-            Q::FinCant => ("aero.fin_cant_deg", a.fin_cant_deg),
-            Q::CAxial => launch(Coefficient::CAxial),
-            Q::Mass => ("vehicle.mass", ve.mass.unwrap_or(f64::NAN)),
+            }
+            (InputError::Invalid { quantity, rule, .. }, Reader::Sixdof) => {
+                let (field, value) = self.field(quantity, Reader::Sixdof);
+                Validator.invalid(field, rule, value)
+            }
+            (
+                InputError::Derived {
+                    derived,
+                    rule,
+                    value,
+                },
+                reader,
+            ) => Validator.invalid(&self.derived_fields(&derived, reader), rule, value),
+        }
+    }
+
+    /// A derived quantity named by its formula and the fields it comes from.
+    fn derived_fields(&self, derived: &Derived<Quantity>, reader: Reader) -> String {
+        match reader {
+            Reader::Sixdof => {
+                let fields = derived.inputs.iter().map(|&q| self.field(q, reader).0);
+                named_inputs(derived.formula, fields)
+            }
+            Reader::Theory => {
+                let fields = self.theory_input_fields(&derived.inputs);
+                named_inputs(derived.formula, fields.into_iter())
+            }
         }
     }
 
     /// A 6-DOF validation error as a case error naming the field.
     pub(crate) fn sixdof_error(&self, e: sixdof::SixdofError) -> CaseError {
-        use sixdof::{Quantity as Q, SixdofError as E};
+        use Quantity as Q;
+        use sixdof::SixdofError as E;
         let v = Validator;
         match e {
-            E::InvalidInput { quantity, rule, .. } => {
-                let (field, value) = self.sixdof_field(quantity);
-                v.invalid(field, rule, value)
-            }
-            E::Derived {
-                derived,
-                rule,
-                value,
-            } => {
-                let fields = derived.inputs.iter().map(|&q| self.sixdof_field(q).0);
-                v.invalid(&named_inputs(derived.formula, fields), rule, value)
-            }
+            E::Input(e) => self.input_error(e, Reader::Sixdof),
             E::ForcesNeedMass { .. } => {
                 let forces = [Coefficient::CnAlpha, Coefficient::CAxial];
                 let in_deck = forces
@@ -266,7 +311,7 @@ impl Case {
                 // name the one that exceeds the sum of the other two.
                 let j = bridge::inertia(self);
                 let named = [
-                    (Q::Ixx, j.ixx, j.iyy + j.izz),
+                    (Q::Ix, j.ixx, j.iyy + j.izz),
                     (Q::Iyy, j.iyy, j.ixx + j.izz),
                     (Q::Izz, j.izz, j.ixx + j.iyy),
                 ];
@@ -277,11 +322,11 @@ impl Case {
                 // The moment that exceeds the others' sum, or the others,
                 // too small: the case cannot say which is wrong, so the
                 // message names the moment and the fields of the others.
-                let (field, value) = self.sixdof_field(q);
-                let others_fields: Vec<&str> = [Q::Ixx, Q::Iyy, Q::Izz]
+                let (field, value) = self.field(q, Reader::Sixdof);
+                let others_fields: Vec<&str> = [Q::Ix, Q::Iyy, Q::Izz]
                     .into_iter()
                     .filter(|&o| o != q)
-                    .map(|o| self.sixdof_field(o))
+                    .map(|o| self.field(o, Reader::Sixdof))
                     .filter(|(f, _)| *f != field)
                     .map(|(f, _)| f)
                     .fold(Vec::new(), |mut acc, f| {
@@ -331,8 +376,8 @@ impl Case {
     /// launch angle and the speed; L from the force coefficients, q', S,
     /// the mass and the speed), and q' in the atmosphere from the altitude
     /// and the speed; any other quantity its own field.
-    fn theory_input_fields(&self, quantities: &[tricyclic::Quantity]) -> Vec<&'static str> {
-        use tricyclic::Quantity as Q;
+    fn theory_input_fields(&self, quantities: &[Quantity]) -> Vec<&'static str> {
+        use Quantity as Q;
         let mut fields = Vec::new();
         let mut add = |f: &'static str| {
             if !fields.contains(&f) {
@@ -352,11 +397,11 @@ impl Case {
                     // Without a mass L = 0: no input of it is at fault.
                     Q::Lift if self.vehicle.mass.is_none() => {}
                     Q::Lift => {
-                        add(self.theory_field(Q::Lift).0);
+                        add(self.field(Q::Lift, Reader::Theory).0);
                         add(self
                             .launch_coefficient_field(&bridge::flight(self), Coefficient::CAxial)
                             .0);
-                        add(self.theory_field(Q::DynamicPressure).0);
+                        add(self.field(Q::DynamicPressure, Reader::Theory).0);
                         add("vehicle.reference_area");
                         add("vehicle.mass");
                         add("flight.speed");
@@ -367,7 +412,7 @@ impl Case {
                         add("flight.altitude");
                         add("flight.speed");
                     }
-                    other => add(self.theory_field(other).0),
+                    other => add(self.field(other, Reader::Theory).0),
                 }
             }
         }
@@ -377,51 +422,8 @@ impl Case {
     /// A theory error as a case error: an input rule names its field; any
     /// other (double root, resonance) says the theory has no solution.
     pub(crate) fn theory_error(&self, e: tricyclic::TricyclicError) -> CaseError {
-        use tricyclic::Quantity as Q;
         match e {
-            tricyclic::TricyclicError::InvalidInput {
-                quantity,
-                rule,
-                value,
-            } => {
-                // A quantity the theory derives from the case's fields is
-                // named by its formula and those fields, with its own value.
-                let formula = match quantity {
-                    Q::MAlpha | Q::MQa | Q::MPb | Q::MDelta => Some(quantity.name()),
-                    Q::DynamicPressure
-                        if self.sixdof.dynamic_pressure == DynamicPressureMode::Atmosphere =>
-                    {
-                        Some("q' = rho(h) V^2/2")
-                    }
-                    Q::Gravity => Some("G = g cos(gamma)/V, the path turn by gravity"),
-                    Q::Lift => {
-                        Some("L = (Cn_alpha - C_axial) q'S/(m V), the path turn by the forces")
-                    }
-                    _ => None,
-                };
-                match formula {
-                    Some(formula) => {
-                        let fields = self.theory_input_fields(&[quantity]);
-                        Validator.invalid(&named_inputs(formula, fields.into_iter()), rule, value)
-                    }
-                    None => {
-                        let (field, value) = self.theory_field(quantity);
-                        Validator.invalid(field, rule, value)
-                    }
-                }
-            }
-            tricyclic::TricyclicError::Derived {
-                derived,
-                rule,
-                value,
-            } => {
-                let fields = self.theory_input_fields(&derived.inputs);
-                Validator.invalid(
-                    &named_inputs(derived.formula, fields.into_iter()),
-                    rule,
-                    value,
-                )
-            }
+            tricyclic::TricyclicError::Input(e) => self.input_error(e, Reader::Theory),
             tricyclic::TricyclicError::TableSegments { segments, max } => Validator.invalid_text(
                 &named_inputs(
                     "the quasi-linear theory's segments over aero.alpha_table",

@@ -19,8 +19,10 @@
 //! The two models stay independent crates; only this module knows both.
 
 use super::{Case, DynamicPressureMode};
-use flight::mach::{Coefficient, MachTable, MachTableError};
-use flight::{AlphaTable, Deck, DynamicPressure};
+use flight::{
+    AlphaTable, Deck, DynamicPressure, MachTable, MachTableError, PerCoefficient,
+    TabledCoefficients,
+};
 use sixdof::{Aerodynamics, Environment, InertiaTensor, IntegratorConfig, Reference, Simulation};
 use tricyclic::conditions::{self, Airframe, Flight, Launch};
 use tricyclic::quasilinear::StaticMoment;
@@ -53,9 +55,10 @@ pub fn mach_table(case: &Case) -> Result<Option<MachTable>, MachTableError> {
     let Some(t) = &case.aero.mach_table else {
         return Ok(None);
     };
-    let columns = Coefficient::ALL
+    let columns = t
+        .columns
         .iter()
-        .filter_map(|&c| t.column(c).map(|v| (c, v.to_vec())))
+        .filter_map(|(c, v)| v.as_ref().map(|v| (c, v.clone())))
         .collect();
     MachTable::new(t.mach.clone(), columns).map(Some)
 }
@@ -69,6 +72,17 @@ pub fn deck(case: &Case) -> Option<Deck> {
 /// The case's `[aero.alpha_table]`, if given and valid.
 pub fn alpha_table(case: &Case) -> Option<AlphaTable> {
     case.aero.alpha_table()
+}
+
+/// The tabled coefficients with `scalars`: the Mach table and the deck
+/// (each left out when invalid: validation refuses it first, through
+/// [`mach_table`] and [`deck`]).
+fn tabled(case: &Case, scalars: PerCoefficient<f64>) -> TabledCoefficients {
+    TabledCoefficients {
+        scalars,
+        mach_table: mach_table(case).ok().flatten(),
+        deck: deck(case),
+    }
 }
 
 /// The inertia tensor the 6-DOF integrates: ix, iyy (default i), izz
@@ -113,22 +127,13 @@ pub fn simulation(case: &Case) -> Simulation {
             },
         },
         aero: Aerodynamics {
-            cm_alpha: a.cm_alpha.unwrap_or(0.0),
+            tabled: tabled(case, a.scalars()),
             cm_alpha3: a.cm_alpha3,
-            cm_q_plus_alphadot: a.cm_q_plus_alphadot,
-            cm_pbeta: a.cm_pbeta,
-            cm_delta: a.cm_delta,
             delta_rad: a.delta_deg.to_radians(),
             phi_delta_rad: a.phi_delta_deg.to_radians(),
-            cl_p: a.cl_p,
-            cl_delta: a.cl_delta,
             fin_cant_rad: a.fin_cant_deg.to_radians(),
-            cn_alpha: a.cn_alpha,
-            c_axial: a.c_axial,
             angle_law: case.sixdof.angle_law,
-            mach_table: mach_table(case).ok().flatten(),
             alpha_table: alpha_table(case),
-            deck: deck(case),
         },
         environment: Environment {
             units: case.units,
@@ -201,16 +206,7 @@ pub fn flight(case: &Case) -> Flight {
             mass: ve.mass,
         },
         aero: conditions::Aerodynamics {
-            cm_alpha: a.scalar(Coefficient::CmAlpha),
-            cm_q_plus_alphadot: a.cm_q_plus_alphadot,
-            cm_pbeta: a.cm_pbeta,
-            cm_delta: a.cm_delta,
-            cn_alpha: a.cn_alpha,
-            c_axial: a.c_axial,
-            cl_p: a.cl_p,
-            cl_delta: a.cl_delta,
-            mach_table: mach_table(case).ok().flatten(),
-            deck: deck(case),
+            tabled: tabled(case, a.linear_scalars()),
             trim: Trim {
                 delta_rad: a.delta_deg.to_radians(),
                 phi_delta_rad: a.phi_delta_deg.to_radians(),

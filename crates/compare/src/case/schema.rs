@@ -7,9 +7,10 @@
 //! of the wrong type is reported with the allowed values rather than serde's
 //! bare "wanted string or table".
 
+use flight::{Coefficient, PerCoefficient};
 use serde::de::{self, Deserializer, Visitor};
 use serde::{Deserialize, Serialize};
-use sixdof::{AngleLaw, Coefficient, IntegratorConfig, Units};
+use sixdof::{AngleLaw, IntegratorConfig, Units};
 use std::collections::BTreeMap;
 use std::fmt;
 use tricyclic::Method;
@@ -172,82 +173,120 @@ impl AeroSection {
         flight::AlphaTable::new(t.alpha_deg.clone(), t.cm.clone()).ok()
     }
 
-    /// The scalar of a coefficient a Mach table may tabulate, as written
-    /// (0 for an omitted `cm_alpha`; with an alpha table, its slope at 0).
-    pub fn scalar(&self, coef: Coefficient) -> f64 {
-        match coef {
-            Coefficient::CmAlpha if self.alpha_table.is_some() => {
-                self.alpha_table().map_or(0.0, |t| t.slope_at_zero())
-            }
-            Coefficient::CmAlpha => self.cm_alpha.unwrap_or(0.0),
-            Coefficient::CmQPlusAlphadot => self.cm_q_plus_alphadot,
-            Coefficient::CmPbeta => self.cm_pbeta,
-            Coefficient::CmDelta => self.cm_delta,
-            Coefficient::CnAlpha => self.cn_alpha,
-            Coefficient::CAxial => self.c_axial,
-            Coefficient::ClP => self.cl_p,
-            Coefficient::ClDelta => self.cl_delta,
+    /// The scalars as written, as the 6-DOF reads them (0 for an omitted
+    /// `cm_alpha`).
+    pub fn scalars(&self) -> PerCoefficient<f64> {
+        PerCoefficient {
+            cm_alpha: self.cm_alpha.unwrap_or(0.0),
+            cm_q_plus_alphadot: self.cm_q_plus_alphadot,
+            cm_pbeta: self.cm_pbeta,
+            cm_delta: self.cm_delta,
+            cn_alpha: self.cn_alpha,
+            c_axial: self.c_axial,
+            cl_p: self.cl_p,
+            cl_delta: self.cl_delta,
         }
+    }
+
+    /// The scalars as the linear theories read them: with an alpha table,
+    /// Cm_alpha is its slope at 0.
+    pub fn linear_scalars(&self) -> PerCoefficient<f64> {
+        let mut scalars = self.scalars();
+        if self.alpha_table.is_some() {
+            scalars.cm_alpha = self.alpha_table().map_or(0.0, |t| t.slope_at_zero());
+        }
+        scalars
+    }
+
+    /// The scalar of a tabled coefficient as the linear theories read it
+    /// ([`AeroSection::linear_scalars`]).
+    pub fn scalar(&self, coef: Coefficient) -> f64 {
+        *self.linear_scalars().get(coef)
     }
 
     /// The Mach-table column of a coefficient, if there is one.
     pub fn column(&self, coef: Coefficient) -> Option<&[f64]> {
-        self.mach_table.as_ref().and_then(|t| t.column(coef))
+        self.mach_table
+            .as_ref()
+            .and_then(|t| t.columns.get(coef).as_deref())
     }
 }
 
 /// `[aero.mach_table]`: Mach numbers and, for any of the coefficients, one
-/// value per Mach number (docs/model.md §11.1).
+/// value per Mach number (docs/model.md §11.1), a key per coefficient
+/// ([`Coefficient::NAMES`]).
 ///
 /// ```toml
 /// [aero.mach_table]
 /// mach = [0.5, 1.0, 2.0]          # strictly increasing, >= 0, at least 2
 /// cm_alpha = [-28.0, -34.0, -30.0] # one value per Mach number
 /// ```
-#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
-#[serde(deny_unknown_fields)]
+#[derive(Debug, Clone, PartialEq, Default)]
 pub struct MachTableSection {
     /// The Mach numbers.
     pub mach: Vec<f64>,
-    /// Cm_alpha column.
-    #[serde(default)]
-    pub cm_alpha: Option<Vec<f64>>,
-    /// Cm_q + Cm_alphadot column.
-    #[serde(default)]
-    pub cm_q_plus_alphadot: Option<Vec<f64>>,
-    /// Cm_pbeta column.
-    #[serde(default)]
-    pub cm_pbeta: Option<Vec<f64>>,
-    /// Cm_delta column.
-    #[serde(default)]
-    pub cm_delta: Option<Vec<f64>>,
-    /// Cn_alpha column.
-    #[serde(default)]
-    pub cn_alpha: Option<Vec<f64>>,
-    /// C_axial column.
-    #[serde(default)]
-    pub c_axial: Option<Vec<f64>>,
-    /// Cl_p column.
-    #[serde(default)]
-    pub cl_p: Option<Vec<f64>>,
-    /// Cl_delta column.
-    #[serde(default)]
-    pub cl_delta: Option<Vec<f64>>,
+    /// The columns given.
+    pub columns: PerCoefficient<Option<Vec<f64>>>,
 }
 
-impl MachTableSection {
-    /// The column of a coefficient, if given.
-    pub fn column(&self, coef: Coefficient) -> Option<&[f64]> {
-        match coef {
-            Coefficient::CmAlpha => self.cm_alpha.as_deref(),
-            Coefficient::CmQPlusAlphadot => self.cm_q_plus_alphadot.as_deref(),
-            Coefficient::CmPbeta => self.cm_pbeta.as_deref(),
-            Coefficient::CmDelta => self.cm_delta.as_deref(),
-            Coefficient::CnAlpha => self.cn_alpha.as_deref(),
-            Coefficient::CAxial => self.c_axial.as_deref(),
-            Coefficient::ClP => self.cl_p.as_deref(),
-            Coefficient::ClDelta => self.cl_delta.as_deref(),
+/// The keys of `[aero.mach_table]`: `mach`, then the coefficients.
+const MACH_TABLE_KEYS: [&str; Coefficient::NAMES.len() + 1] = {
+    let mut keys = ["mach"; Coefficient::NAMES.len() + 1];
+    let mut k = 0;
+    while k < Coefficient::NAMES.len() {
+        keys[k + 1] = Coefficient::NAMES[k];
+        k += 1;
+    }
+    keys
+};
+
+impl Serialize for MachTableSection {
+    fn serialize<S: serde::Serializer>(&self, s: S) -> Result<S::Ok, S::Error> {
+        use serde::ser::SerializeMap;
+        let mut map = s.serialize_map(None)?;
+        map.serialize_entry("mach", &self.mach)?;
+        for (coef, column) in self.columns.iter() {
+            if let Some(column) = column {
+                map.serialize_entry(coef.name(), column)?;
+            }
         }
+        map.end()
+    }
+}
+
+impl<'de> Deserialize<'de> for MachTableSection {
+    fn deserialize<D: Deserializer<'de>>(d: D) -> Result<Self, D::Error> {
+        struct V;
+        impl<'de> Visitor<'de> for V {
+            type Value = MachTableSection;
+            fn expecting(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+                f.write_str("a table of the Mach numbers and coefficient columns")
+            }
+            fn visit_map<A: de::MapAccess<'de>>(self, mut map: A) -> Result<Self::Value, A::Error> {
+                let mut mach = None;
+                let mut columns = PerCoefficient::<Option<Vec<f64>>>::default();
+                while let Some(key) = map.next_key::<String>()? {
+                    if key == "mach" {
+                        if mach.is_some() {
+                            return Err(de::Error::duplicate_field("mach"));
+                        }
+                        mach = Some(map.next_value()?);
+                        continue;
+                    }
+                    let Some(coef) = Coefficient::from_name(&key) else {
+                        return Err(de::Error::unknown_field(&key, &MACH_TABLE_KEYS));
+                    };
+                    let column = columns.get_mut(coef);
+                    if column.is_some() {
+                        return Err(de::Error::duplicate_field(coef.name()));
+                    }
+                    *column = Some(map.next_value()?);
+                }
+                let mach = mach.ok_or_else(|| de::Error::missing_field("mach"))?;
+                Ok(MachTableSection { mach, columns })
+            }
+        }
+        d.deserialize_map(V)
     }
 }
 

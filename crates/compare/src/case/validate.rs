@@ -16,8 +16,8 @@
 use super::blame::{Validator, column_field, scalar_field};
 use super::deck::{self, DeckSection};
 use super::{Case, CaseError, DynamicPressureMode, bridge};
-use flight::mach::{Coefficient, MachColumn, MachRule, MachTableError};
 use flight::{AlphaRule, DeckColumn, Num};
+use flight::{Coefficient, MachColumn, MachRule, MachTableError};
 use tricyclic::TimeGrid;
 
 /// A number of values for a message: `1 value`, `2 values`.

@@ -227,7 +227,7 @@ impl<'a> Comparison<'a> {
     /// with constant q' (`flight::air`'s rule).
     pub(crate) fn mach_range_flown(&self) -> Option<[f64; 2]> {
         let theory = self.case.theory();
-        if !theory.aero().needs_mach() {
+        if !theory.aero().tabled.needs_mach() {
             return None;
         }
         let run = self.truth.run()?;
@@ -262,7 +262,7 @@ impl<'a> Comparison<'a> {
         };
         let mut out = Vec::new();
         let aero = self.case.theory().aero();
-        if let (Some([lo, hi]), Some(t)) = (range, &aero.mach_table)
+        if let (Some([lo, hi]), Some(t)) = (range, &aero.tabled.mach_table)
             && let (Some(first), Some(last)) = (t.mach().first(), t.mach().last())
             && (lo < *first || hi > *last)
         {
@@ -274,7 +274,7 @@ impl<'a> Comparison<'a> {
                 flight::Num(*last)
             ));
         }
-        if let Some(deck) = &aero.deck {
+        if let Some(deck) = &aero.tabled.deck {
             let (mach, alpha) = (deck.mach(), deck.alpha_deg());
             // A deck of one Mach number holds at every Mach number by design.
             if let (Some([lo, hi]), [first, .., last]) = (range, mach)

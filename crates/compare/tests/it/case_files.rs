@@ -314,7 +314,11 @@ fn sixdof_table_defaults_reproduce_the_report_run() {
     assert!(sim.environment.gravity);
     assert_eq!(sim.initial.flight_path_rad, 1f64.to_radians());
     assert_eq!(
-        (sim.aero.cn_alpha, sim.aero.c_axial, sim.aero.cm_alpha3),
+        (
+            sim.aero.tabled.scalars.cn_alpha,
+            sim.aero.tabled.scalars.c_axial,
+            sim.aero.cm_alpha3
+        ),
         (0.0, 0.0, 0.0)
     );
     assert_eq!(
@@ -491,12 +495,12 @@ fn a_good_mach_table_loads_and_both_models_start_from_its_launch_values() {
     );
     // Linear between 3 and 4.5: -26 + (-4)(m - 3)/1.5.
     let want = -26.0 - 4.0 * (m - 3.0) / 1.5;
-    let got = c.theory().coefficient(sixdof::Coefficient::CmAlpha);
+    let got = c.theory().coefficient(flight::Coefficient::CmAlpha);
     assert!((got - want).abs() < 1e-12, "{got} vs {want}");
     let sim = c.simulation();
-    let table = sim.aero.mach_table.as_ref().unwrap();
+    let table = sim.aero.tabled.mach_table.as_ref().unwrap();
     assert_eq!(table.mach(), &[3.0, 4.5, 6.0]);
-    assert_eq!(sim.aero.cm_alpha, 0.0);
+    assert_eq!(sim.aero.tabled.scalars.cm_alpha, 0.0);
     // The theory sees the table's launch value, as a scalar case would.
     let scalar_text = with(&tricyclic_text(), "cm_alpha", &format!("{want:?}"));
     let scalar = ValidCase::parse(&scalar_text, Path::new("cases/y.toml")).unwrap();
@@ -509,7 +513,7 @@ fn a_good_mach_table_loads_and_both_models_start_from_its_launch_values() {
     // throughout: the same run as the scalar case with cl_p at its value.
     let grid = c.grid_with(Some(0.3), None).unwrap();
     let mut scalar_sim = scalar.simulation().clone();
-    scalar_sim.aero.cl_p = c.theory().coefficient(sixdof::Coefficient::ClP);
+    scalar_sim.aero.tabled.scalars.cl_p = c.theory().coefficient(flight::Coefficient::ClP);
     let (a, b) = (sim.run(&grid).unwrap(), scalar_sim.run(&grid).unwrap());
     for (x, y) in a.samples.iter().zip(&b.samples) {
         assert!((x.xi - y.xi).norm() <= 1e-12, "t = {}", x.t_s);

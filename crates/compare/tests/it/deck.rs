@@ -110,8 +110,8 @@ fn a_deck_linear_in_alpha_gives_the_mach_table_case() {
             .collect();
         format!("[{}]", r.join(", "))
     };
-    let cm = t.cm_alpha.clone().unwrap();
-    let ca = t.c_axial.clone().unwrap();
+    let cm = t.columns.cm_alpha.clone().unwrap();
+    let ca = t.columns.c_axial.clone().unwrap();
     let deck = format!(
         "[aero.deck]\nmach = {:?}\nalpha_deg = {:?}\ncm = {}\nc_axial = {}\n",
         t.mach,

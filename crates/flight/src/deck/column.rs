@@ -1,7 +1,7 @@
 //! The coefficients a deck may tabulate, their names in case files and
 //! CSV decks, and the coefficient of the linear model each replaces.
 
-use crate::mach::Coefficient;
+use crate::coefficient::Coefficient;
 
 /// A coefficient a deck may tabulate.
 #[derive(Debug, Clone, Copy, PartialEq, Eq, PartialOrd, Ord, Hash)]

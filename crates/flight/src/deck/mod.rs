@@ -21,8 +21,8 @@ mod column;
 
 pub use column::DeckColumn;
 
+use crate::coefficient::Coefficient;
 use crate::fmt::Num;
-use crate::mach::Coefficient;
 use crate::pchip::Pchip;
 use serde::{Deserialize, Serialize};
 use std::fmt;

@@ -33,10 +33,10 @@ fn negative_mass_is_named() {
 #[test]
 fn nan_fields_are_named() {
     let mut sim = common::table1(2.0, 10.0, true);
-    sim.aero.cm_alpha = f64::NAN;
+    sim.aero.tabled.scalars.cm_alpha = f64::NAN;
     assert_eq!(
         err(&sim).to_string(),
-        "cm_alpha must be finite, got not a number"
+        "Cm_alpha must be finite, got not a number"
     );
     let mut sim = common::table1(2.0, 10.0, true);
     sim.initial.alpha_rad = f64::NAN;
@@ -52,7 +52,7 @@ fn nan_fields_are_named() {
     };
     assert_eq!(
         err(&sim).to_string(),
-        "dynamic pressure must be finite and > 0, got not a number"
+        "dynamic pressure q' must be finite and > 0, got not a number"
     );
     let mut sim = common::table1(2.0, 10.0, true);
     sim.vehicle.inertia.iyz = f64::INFINITY;
@@ -91,7 +91,7 @@ fn tolerances_out_of_range_are_named() {
 fn tumbling_ends_the_run_with_its_time() {
     // Statically unstable and not spinning: the angle diverges past 90 deg.
     let mut sim = common::table1(0.0, 10.0, false);
-    sim.aero.cm_alpha = 30.0;
+    sim.aero.tabled.scalars.cm_alpha = 30.0;
     sim.initial.spin_rad_s = 0.0;
     let e = sim.run(&common::grid(3.0, 0.01)).unwrap_err();
     let SixdofError::Run(IntegrationFailure::Dynamics { t_s, failure, .. }) = e.clone() else {
@@ -149,61 +149,21 @@ fn too_few_steps_is_named() {
 }
 
 #[test]
-fn invalid_input_names_a_typed_quantity_that_prints_as_before() {
-    use sixdof::Quantity;
+fn invalid_input_names_a_typed_quantity() {
+    use flight::{InputError, Quantity};
     let mut sim = common::table1(2.0, 10.0, true);
     sim.integrator.atol = 2.0;
     let e = err(&sim);
     assert!(
         matches!(
             e,
-            SixdofError::InvalidInput {
+            SixdofError::Input(InputError::Invalid {
                 quantity: Quantity::Atol,
                 ..
-            }
+            })
         ),
         "{e:?}"
     );
-    let names = [
-        (Quantity::Mass, "mass"),
-        (Quantity::Ixx, "Ixx"),
-        (Quantity::Iyy, "Iyy"),
-        (Quantity::Izz, "Izz"),
-        (Quantity::Ixy, "Ixy"),
-        (Quantity::Ixz, "Ixz"),
-        (Quantity::Iyz, "Iyz"),
-        (Quantity::ReferenceArea, "reference area"),
-        (Quantity::ReferenceLength, "reference length"),
-        (Quantity::DynamicPressure, "dynamic pressure"),
-        (Quantity::Speed, "speed"),
-        (Quantity::LaunchAltitude, "launch altitude"),
-        (Quantity::CmAlpha, "cm_alpha"),
-        (Quantity::CmAlpha3, "cm_alpha3"),
-        (Quantity::CmQPlusAlphadot, "cm_q_plus_alphadot"),
-        (Quantity::CmPbeta, "cm_pbeta"),
-        (Quantity::CmDelta, "cm_delta"),
-        (Quantity::Delta, "delta"),
-        (Quantity::PhiDelta, "phi_delta"),
-        (Quantity::ClP, "cl_p"),
-        (Quantity::ClDelta, "cl_delta"),
-        (Quantity::FinCant, "fin_cant"),
-        (Quantity::CnAlpha, "cn_alpha"),
-        (Quantity::CAxial, "c_axial"),
-        (Quantity::InitialSpeed, "initial speed"),
-        (Quantity::FlightPathAngle, "flight path angle"),
-        (Quantity::Alpha0, "alpha0"),
-        (Quantity::Beta0, "beta0"),
-        (Quantity::Alpha0Dot, "alpha0'"),
-        (Quantity::Beta0Dot, "beta0'"),
-        (Quantity::Spin, "spin"),
-        (Quantity::Rtol, "rtol"),
-        (Quantity::Atol, "atol"),
-        (Quantity::MaxSteps, "max_steps"),
-        (Quantity::Rk4StepsPerOutput, "rk4_steps_per_output"),
-    ];
-    for (q, text) in names {
-        assert_eq!(q.to_string(), text);
-    }
 }
 
 #[test]
@@ -233,7 +193,7 @@ fn launch_altitude_outside_the_atmosphere_is_a_typed_error() {
 fn forces_without_mass_are_refused() {
     let mut sim = common::table1(2.0, 10.0, true);
     sim.vehicle.mass = None;
-    sim.aero.cn_alpha = 10.0;
+    sim.aero.tabled.scalars.cn_alpha = 10.0;
     let e = err(&sim);
     assert_eq!(
         e,
@@ -247,8 +207,8 @@ fn forces_without_mass_are_refused() {
         e.to_string(),
         "aerodynamic forces (cn_alpha = 10, c_axial = 0) need a mass"
     );
-    sim.aero.cn_alpha = 0.0;
-    sim.aero.c_axial = 0.3;
+    sim.aero.tabled.scalars.cn_alpha = 0.0;
+    sim.aero.tabled.scalars.c_axial = 0.3;
     assert!(matches!(err(&sim), SixdofError::ForcesNeedMass { .. }));
 }
 
@@ -265,22 +225,22 @@ fn without_forces_a_missing_mass_changes_nothing() {
 #[test]
 fn overflowing_magnus_coefficient_is_refused() {
     let mut sim = common::table1(2.0, 10.0, true);
-    sim.aero.cm_pbeta = 1e308;
+    sim.aero.tabled.scalars.cm_pbeta = 1e308;
     let e = err(&sim);
     // A derived quantity: named with the inputs it comes from.
     assert!(
         matches!(
             &e,
-            SixdofError::Derived { derived, .. }
-                if derived.inputs.contains(&sixdof::Quantity::CmPbeta)
+            SixdofError::Input(flight::InputError::Derived { derived, .. })
+                if derived.inputs.contains(&flight::Quantity::Coefficient(flight::Coefficient::CmPbeta))
         ),
         "{e:?}"
     );
     assert_eq!(
         e.to_string(),
-        "Cm_pbeta q'S d^2/(2V) |J^-1| (the Magnus moment over the inertia) (from cm_pbeta, \
-         dynamic pressure, reference area, reference length, speed, Ixx, Iyy, Izz) must be at \
-         most 1e150 in size (flight::check::DERIVED_MAX), got 2.9536207344213646e305"
+        "Cm_pbeta q'S d^2/(2V) |J^-1| (the Magnus moment over the inertia) (from Cm_pbeta, \
+         dynamic pressure q', reference area S, reference length d, speed V, Ix, Iyy, Izz) must \
+         be at most 1e150 in size (flight::check::DERIVED_MAX), got 2.9536207344213646e305"
     );
 }
 

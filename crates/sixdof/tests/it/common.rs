@@ -2,6 +2,7 @@
 
 #![allow(dead_code)]
 
+use flight::{PerCoefficient, TabledCoefficients};
 use sixdof::{
     Aerodynamics, Body, DynamicPressure, Environment, Frame, InertiaTensor, IntegratorConfig,
     Launch, Reference, Sample, Simulation, TimeGrid, Units,
@@ -23,9 +24,15 @@ pub fn table1(delta_deg: f64, alpha0_deg: f64, gravity: bool) -> Simulation {
             },
         },
         aero: Aerodynamics {
-            cm_alpha: -30.0,
-            cm_q_plus_alphadot: -1400.0,
-            cm_delta: 30.0,
+            tabled: TabledCoefficients {
+                scalars: PerCoefficient {
+                    cm_alpha: -30.0,
+                    cm_q_plus_alphadot: -1400.0,
+                    cm_delta: 30.0,
+                    ..Default::default()
+                },
+                ..Default::default()
+            },
             delta_rad: delta_deg.to_radians(),
             ..Default::default()
         },

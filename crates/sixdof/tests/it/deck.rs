@@ -4,10 +4,10 @@
 //! refuses a second source of its coefficient.
 
 use crate::common;
+use flight::{Coefficient, TabledCoefficients};
 use sixdof::{
-    Aerodynamics, Body, Coefficient, Deck, DeckColumn as C, DynamicPressure, Environment, Frame,
-    InertiaTensor, IntegratorConfig, Launch, MachTable, Reference, Sample, Simulation, SixdofError,
-    Units,
+    Aerodynamics, Body, Deck, DeckColumn as C, DynamicPressure, Environment, Frame, InertiaTensor,
+    IntegratorConfig, Launch, MachTable, Reference, Sample, Simulation, SixdofError, Units,
 };
 
 const MACH: [f64; 3] = [1.0, 2.0, 3.0];
@@ -85,11 +85,17 @@ fn a_deck_linear_in_alpha_flies_as_the_mach_table_of_its_slopes() {
     .unwrap();
     let grid = common::grid(3.0, 0.01);
     let tabled = climb(Aerodynamics {
-        mach_table: Some(table),
+        tabled: TabledCoefficients {
+            mach_table: Some(table),
+            ..Default::default()
+        },
         ..Default::default()
     });
     let decked = climb(Aerodynamics {
-        deck: Some(deck),
+        tabled: TabledCoefficients {
+            deck: Some(deck),
+            ..Default::default()
+        },
         ..Default::default()
     });
     let a = tabled.run(&grid).unwrap().samples;
@@ -108,11 +114,11 @@ fn one_mach_row_of_cm_flies_as_the_alpha_table_of_that_row() {
     let table = flight::AlphaTable::new(ALPHA_DEG.to_vec(), cm.clone()).unwrap();
     let deck = Deck::new(vec![2.0], ALPHA_DEG.to_vec(), vec![(C::Cm, vec![cm])]).unwrap();
     let mut with_table = common::table1(2.0, 10.0, true);
-    with_table.aero.cm_alpha = 0.0;
+    with_table.aero.tabled.scalars.cm_alpha = 0.0;
     with_table.aero.alpha_table = Some(table);
     let mut with_deck = with_table.clone();
     with_deck.aero.alpha_table = None;
-    with_deck.aero.deck = Some(deck);
+    with_deck.aero.tabled.deck = Some(deck);
     let grid = common::grid(1.1, 0.01);
     let a = with_table.run(&grid).unwrap().samples;
     let b = with_deck.run(&grid).unwrap().samples;
@@ -124,7 +130,7 @@ fn a_deck_column_refuses_a_second_source_of_its_coefficient() {
     let cm = vec![vec![0.0, -2.6, -5.3, -11.0, -20.0]];
     let deck = Deck::new(vec![2.0], ALPHA_DEG.to_vec(), vec![(C::Cm, cm)]).unwrap();
     let mut sim = common::table1(2.0, 10.0, true);
-    sim.aero.deck = Some(deck);
+    sim.aero.tabled.deck = Some(deck);
     let e = sim.validate().unwrap_err();
     assert!(
         matches!(e, SixdofError::DeckConflict { column: "cm", .. }),

@@ -20,18 +20,20 @@ fn fields() -> Vec<(&'static str, Setter)> {
         }),
         ("area", |s, x| s.vehicle.reference.area = x),
         ("length", |s, x| s.vehicle.reference.length = x),
-        ("cm_alpha", |s, x| s.aero.cm_alpha = x),
+        ("cm_alpha", |s, x| s.aero.tabled.scalars.cm_alpha = x),
         ("cm_alpha3", |s, x| s.aero.cm_alpha3 = x),
-        ("cm_q_plus_alphadot", |s, x| s.aero.cm_q_plus_alphadot = x),
-        ("cm_pbeta", |s, x| s.aero.cm_pbeta = x),
-        ("cm_delta", |s, x| s.aero.cm_delta = x),
+        ("cm_q_plus_alphadot", |s, x| {
+            s.aero.tabled.scalars.cm_q_plus_alphadot = x
+        }),
+        ("cm_pbeta", |s, x| s.aero.tabled.scalars.cm_pbeta = x),
+        ("cm_delta", |s, x| s.aero.tabled.scalars.cm_delta = x),
         ("delta", |s, x| s.aero.delta_rad = x),
         ("phi_delta", |s, x| s.aero.phi_delta_rad = x),
-        ("cl_p", |s, x| s.aero.cl_p = x),
-        ("cl_delta", |s, x| s.aero.cl_delta = x),
+        ("cl_p", |s, x| s.aero.tabled.scalars.cl_p = x),
+        ("cl_delta", |s, x| s.aero.tabled.scalars.cl_delta = x),
         ("fin_cant", |s, x| s.aero.fin_cant_rad = x),
-        ("cn_alpha", |s, x| s.aero.cn_alpha = x),
-        ("c_axial", |s, x| s.aero.c_axial = x),
+        ("cn_alpha", |s, x| s.aero.tabled.scalars.cn_alpha = x),
+        ("c_axial", |s, x| s.aero.tabled.scalars.c_axial = x),
         ("dynamic pressure", |s, x| {
             s.environment.dynamic_pressure = DynamicPressure::Constant {
                 dynamic_pressure: x,
@@ -81,8 +83,8 @@ fn extreme_inputs_give_a_result_or_an_error_never_a_panic() {
                 sixdof::IntegrationMethod::Rk4,
             ] {
                 let mut sim = common::table1(2.0, 10.0, true);
-                sim.aero.cn_alpha = 5.0;
-                sim.aero.c_axial = 0.2;
+                sim.aero.tabled.scalars.cn_alpha = 5.0;
+                sim.aero.tabled.scalars.c_axial = 0.2;
                 sim.integrator.method = method;
                 sim.integrator.max_steps = 5_000;
                 set(&mut sim, x);

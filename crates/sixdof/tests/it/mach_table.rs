@@ -4,11 +4,11 @@
 //! a forces column needs a mass.
 
 use crate::common;
+use flight::{Coefficient, Quantity, TabledCoefficients};
 use sixdof::atmosphere::speed_of_sound;
 use sixdof::{
-    Aerodynamics, Body, Coefficient, DynamicPressure, Environment, Frame, InertiaTensor,
-    IntegratorConfig, Launch, MachTable, Quantity, Reference, Sample, Simulation, SixdofError,
-    Units,
+    Aerodynamics, Body, DynamicPressure, Environment, Frame, InertiaTensor, IntegratorConfig,
+    Launch, MachTable, Reference, Sample, Simulation, SixdofError, Units,
 };
 
 fn table(columns: Vec<(Coefficient, Vec<f64>)>) -> MachTable {
@@ -27,9 +27,9 @@ fn a_constant_column_equal_to_the_scalar_gives_the_same_run() {
             scalar.environment.dynamic_pressure = d;
         }
         let mut tabled = scalar.clone();
-        tabled.aero.cm_alpha = 0.0;
-        tabled.aero.cm_q_plus_alphadot = 0.0;
-        tabled.aero.mach_table = Some(table(vec![
+        tabled.aero.tabled.scalars.cm_alpha = 0.0;
+        tabled.aero.tabled.scalars.cm_q_plus_alphadot = 0.0;
+        tabled.aero.tabled.mach_table = Some(table(vec![
             (Coefficient::CmAlpha, vec![-30.0; 3]),
             (Coefficient::CmQPlusAlphadot, vec![-1400.0; 3]),
         ]));
@@ -50,8 +50,8 @@ fn constant_dynamic_pressure_reads_the_table_at_the_launch_mach_number() {
     let m = common::V / a;
     // cm_alpha = -30 exactly at the launch Mach number, -10 and -50 beyond.
     let mut tabled = scalar.clone();
-    tabled.aero.cm_alpha = 0.0;
-    tabled.aero.mach_table = Some(
+    tabled.aero.tabled.scalars.cm_alpha = 0.0;
+    tabled.aero.tabled.mach_table = Some(
         MachTable::new(
             vec![m - 1.0, m, m + 1.0],
             vec![(Coefficient::CmAlpha, vec![-10.0, -30.0, -50.0])],
@@ -102,7 +102,10 @@ fn a_mach_varying_cm_alpha_sets_the_pitch_frequency_along_a_climb() {
             reference: Reference { area: s, length: d },
         },
         aero: Aerodynamics {
-            mach_table: Some(column.clone()),
+            tabled: TabledCoefficients {
+                mach_table: Some(column.clone()),
+                ..Default::default()
+            },
             ..Default::default()
         },
         environment: Environment {
@@ -160,7 +163,7 @@ fn a_forces_column_needs_a_mass() {
     let mut sim = common::table1(2.0, 10.0, true);
     sim.vehicle.mass = None;
     assert_eq!(sim.validate(), Ok(()));
-    sim.aero.mach_table = Some(table(vec![(Coefficient::CAxial, vec![0.3; 3])]));
+    sim.aero.tabled.mach_table = Some(table(vec![(Coefficient::CAxial, vec![0.3; 3])]));
     assert!(matches!(
         sim.validate(),
         Err(SixdofError::ForcesNeedMass { .. })
@@ -170,22 +173,22 @@ fn a_forces_column_needs_a_mass() {
 #[test]
 fn a_tabled_coefficient_must_have_a_zero_scalar() {
     let mut sim = common::table1(2.0, 10.0, true);
-    sim.aero.mach_table = Some(table(vec![(Coefficient::CmAlpha, vec![-30.0; 3])]));
+    sim.aero.tabled.mach_table = Some(table(vec![(Coefficient::CmAlpha, vec![-30.0; 3])]));
     assert_eq!(
         sim.validate(),
-        Err(SixdofError::InvalidInput {
-            quantity: Quantity::CmAlpha,
+        Err(SixdofError::Input(flight::InputError::Invalid {
+            quantity: Quantity::Coefficient(Coefficient::CmAlpha),
             rule: "0 when the Mach table has its column",
             value: -30.0,
-        })
+        }))
     );
 }
 
 #[test]
 fn constant_dynamic_pressure_with_a_table_needs_a_launch_altitude_in_the_atmosphere() {
     let mut sim = common::table1(2.0, 10.0, true);
-    sim.aero.cm_alpha = 0.0;
-    sim.aero.mach_table = Some(table(vec![(Coefficient::CmAlpha, vec![-30.0; 3])]));
+    sim.aero.tabled.scalars.cm_alpha = 0.0;
+    sim.aero.tabled.mach_table = Some(table(vec![(Coefficient::CmAlpha, vec![-30.0; 3])]));
     sim.environment.dynamic_pressure = DynamicPressure::Constant {
         dynamic_pressure: common::Q,
         speed: common::V,
@@ -196,21 +199,21 @@ fn constant_dynamic_pressure_with_a_table_needs_a_launch_altitude_in_the_atmosph
         Err(SixdofError::LaunchAltitude { .. })
     ));
     // Without a table the altitude is not used, and not checked.
-    sim.aero.mach_table = None;
-    sim.aero.cm_alpha = -30.0;
+    sim.aero.tabled.mach_table = None;
+    sim.aero.tabled.scalars.cm_alpha = -30.0;
     assert_eq!(sim.validate(), Ok(()));
 }
 
 #[test]
 fn a_huge_column_is_refused_like_a_huge_scalar() {
     let mut sim = common::table1(2.0, 10.0, true);
-    sim.aero.cm_alpha = 0.0;
-    sim.aero.mach_table = Some(table(vec![(
+    sim.aero.tabled.scalars.cm_alpha = 0.0;
+    sim.aero.tabled.mach_table = Some(table(vec![(
         Coefficient::CmAlpha,
         vec![-30.0, -1e300, -30.0],
     )]));
     assert!(matches!(
         sim.validate(),
-        Err(SixdofError::Derived { derived, .. }) if derived.inputs.contains(&Quantity::CmAlpha)
+        Err(SixdofError::Input(flight::InputError::Derived { derived, .. })) if derived.inputs.contains(&Quantity::Coefficient(Coefficient::CmAlpha))
     ));
 }

@@ -2,9 +2,10 @@
 //! allocator, on the thread under test only ([`crate::allocations`]).
 
 use crate::allocations;
+use flight::{Coefficient, PerCoefficient, TabledCoefficients};
 use sixdof::{
-    Aerodynamics, AngleLaw, Body, Coefficient, DynamicPressure, Dynamics, Environment,
-    InertiaTensor, Launch, MachTable, Reference, RigidBody, Units,
+    Aerodynamics, AngleLaw, Body, DynamicPressure, Dynamics, Environment, InertiaTensor, Launch,
+    MachTable, Reference, RigidBody, Units,
 };
 
 /// Allocations on this thread during 1000 evaluations of the right-hand side
@@ -50,10 +51,13 @@ fn rigid_body_derivative_with_a_mach_table_does_not_allocate() {
         },
     };
     let aero = Aerodynamics {
+        tabled: TabledCoefficients {
+            mach_table: Some(table),
+            ..Default::default()
+        },
         cm_alpha3: -50.0,
         delta_rad: 0.03,
         fin_cant_rad: 0.01,
-        mach_table: Some(table),
         ..Default::default()
     };
     let y = Launch {
@@ -103,22 +107,26 @@ fn rigid_body_derivative_does_not_allocate() {
         },
     };
     let aero = Aerodynamics {
-        cm_alpha: -30.0,
+        tabled: TabledCoefficients {
+            scalars: PerCoefficient {
+                cm_alpha: -30.0,
+                cm_q_plus_alphadot: -1400.0,
+                cm_pbeta: 2.0,
+                cm_delta: 30.0,
+                cl_p: -0.1,
+                cl_delta: 0.2,
+                cn_alpha: 10.0,
+                c_axial: 0.3,
+            },
+            mach_table: None,
+            deck: None,
+        },
         cm_alpha3: -50.0,
-        cm_q_plus_alphadot: -1400.0,
-        cm_pbeta: 2.0,
-        cm_delta: 30.0,
         delta_rad: 0.03,
         phi_delta_rad: 0.4,
-        cl_p: -0.1,
-        cl_delta: 0.2,
         fin_cant_rad: 0.01,
-        cn_alpha: 10.0,
-        c_axial: 0.3,
         angle_law: AngleLaw::LinearTotalAngle,
-        mach_table: None,
         alpha_table: None,
-        deck: None,
     };
     let environment = Environment {
         units: Units::FtSlugS,
@@ -148,12 +156,12 @@ fn rigid_body_derivative_does_not_allocate() {
         vec![0.0, -2.6, -5.3, -11.0, -20.0],
     )
     .unwrap();
-    let aero = Aerodynamics {
-        cm_alpha: 0.0,
+    let mut aero = Aerodynamics {
         cm_alpha3: 0.0,
         alpha_table: Some(table),
         ..body.aero().clone()
     };
+    aero.tabled.scalars.cm_alpha = 0.0;
     let body = RigidBody::new(vehicle, aero, environment).unwrap();
     assert_eq!(
         count_allocations(&body, &y),
@@ -185,17 +193,13 @@ fn rigid_body_derivative_does_not_allocate() {
     )
     .unwrap();
     let aero = Aerodynamics {
-        cm_alpha: 0.0,
+        tabled: TabledCoefficients {
+            scalars: PerCoefficient::default(),
+            mach_table: None,
+            deck: Some(deck),
+        },
         cm_alpha3: 0.0,
-        cm_q_plus_alphadot: 0.0,
-        cm_pbeta: 0.0,
-        cm_delta: 0.0,
-        cl_p: 0.0,
-        cl_delta: 0.0,
-        cn_alpha: 0.0,
-        c_axial: 0.0,
         alpha_table: None,
-        deck: Some(deck),
         ..body.aero().clone()
     };
     let body = RigidBody::new(vehicle, aero, environment).unwrap();

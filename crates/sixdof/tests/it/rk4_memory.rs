@@ -89,10 +89,10 @@ fn rk4_honours_max_steps_without_allocating() {
     // The setting itself is bounded.
     assert!(matches!(
         rk4(1_000_001, 100).validate().map_err(SixdofError::from),
-        Err(SixdofError::InvalidInput {
-            quantity: sixdof::Quantity::Rk4StepsPerOutput,
+        Err(SixdofError::Input(flight::InputError::Invalid {
+            quantity: flight::Quantity::Rk4StepsPerOutput,
             ..
-        })
+        }))
     ));
     assert_eq!(
         rk4(u32::MAX, 100).validate().unwrap_err().to_string(),

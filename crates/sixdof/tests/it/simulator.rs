@@ -3,7 +3,8 @@
 //! simulation refuses.
 
 use crate::common;
-use sixdof::{Frame, Quantity, SixdofError};
+use flight::Quantity;
+use sixdof::{Frame, SixdofError};
 
 #[test]
 fn a_prepared_simulator_runs_like_the_simulation() {
@@ -32,17 +33,17 @@ fn prepare_refuses_what_validate_and_run_refuse() {
     let e = sim.prepare().unwrap_err();
     assert!(matches!(
         e,
-        SixdofError::InvalidInput {
+        SixdofError::Input(flight::InputError::Invalid {
             quantity: Quantity::Rtol,
             ..
-        }
+        })
     ));
     assert_eq!(e.to_string(), "rtol must be between 1e-14 and 0.1, got 1");
     assert_eq!(sim.validate().unwrap_err(), e);
     assert_eq!(sim.run(&common::grid(1.0, 0.05)).unwrap_err(), e);
     let mut sim = common::table1(2.0, 10.0, true);
     sim.vehicle.mass = None;
-    sim.aero.cn_alpha = 10.0;
+    sim.aero.tabled.scalars.cn_alpha = 10.0;
     let e = sim.prepare().unwrap_err();
     assert!(matches!(e, SixdofError::ForcesNeedMass { .. }), "{e}");
     assert_eq!(sim.validate().unwrap_err(), e);

@@ -497,17 +497,17 @@ fn vaughn1968_eq131_136_real_form() {
 
 #[test]
 fn invalid_input_names_a_typed_quantity_that_prints_as_before() {
-    use tricyclic::Quantity;
+    use flight::{Coefficient, InputError, Quantity};
     let mut d = table1_derivatives();
     d.m_pb = f64::NAN;
     let e = Coefficients::new(d).unwrap_err();
     assert!(
         matches!(
             e,
-            TricyclicError::InvalidInput {
+            TricyclicError::Input(InputError::Invalid {
                 quantity: Quantity::MPb,
                 ..
-            }
+            })
         ),
         "{e:?}"
     );
@@ -518,17 +518,20 @@ fn invalid_input_names_a_typed_quantity_that_prints_as_before() {
         (Quantity::MQa, "M_qa"),
         (Quantity::MPb, "M_pb"),
         (Quantity::MDelta, "M_delta"),
-        (Quantity::P, "p"),
+        (Quantity::Spin, "p"),
         (Quantity::Delta, "delta"),
         (Quantity::PhiDelta, "phi_delta"),
         (Quantity::DynamicPressure, "dynamic pressure q'"),
         (Quantity::Speed, "speed V"),
         (Quantity::ReferenceArea, "reference area S"),
         (Quantity::ReferenceLength, "reference length d"),
-        (Quantity::CmAlpha, "Cm_alpha"),
-        (Quantity::CmQPlusAlphadot, "Cm_q + Cm_alphadot"),
-        (Quantity::CmPbeta, "Cm_pbeta"),
-        (Quantity::CmDelta, "Cm_delta"),
+        (Quantity::Coefficient(Coefficient::CmAlpha), "Cm_alpha"),
+        (
+            Quantity::Coefficient(Coefficient::CmQPlusAlphadot),
+            "Cm_q + Cm_alphadot",
+        ),
+        (Quantity::Coefficient(Coefficient::CmPbeta), "Cm_pbeta"),
+        (Quantity::Coefficient(Coefficient::CmDelta), "Cm_delta"),
         (Quantity::ExtraMomentRe, "extra moment (real part)"),
         (Quantity::ExtraMomentIm, "extra moment (imaginary part)"),
         (Quantity::Alpha0, "alpha0"),
@@ -552,7 +555,7 @@ fn extreme_values_print_in_exponent_form() {
 
 #[test]
 fn overflowing_magnus_coefficient_is_refused() {
-    use tricyclic::Quantity;
+    use flight::{Coefficient, InputError, Quantity};
     use tricyclic::reference::{TABLE1_AERO, TABLE1_FLIGHT, TABLE1_VEHICLE};
     let (vehicle, flight) = (TABLE1_VEHICLE, TABLE1_FLIGHT);
     let aero = AeroCoefficients {
@@ -563,10 +566,13 @@ fn overflowing_magnus_coefficient_is_refused() {
     // A derived quantity, named with the coefficient and the flight
     // condition it comes from, and its own value.
     let names = |e: &TricyclicError| match e {
-        TricyclicError::Derived { derived, .. } => derived.inputs.clone(),
+        TricyclicError::Input(InputError::Derived { derived, .. }) => derived.inputs.clone(),
         other => panic!("expected a derived quantity, got {other:?}"),
     };
-    assert!(names(&e).contains(&Quantity::CmPbeta), "{e:?}");
+    assert!(
+        names(&e).contains(&Quantity::Coefficient(Coefficient::CmPbeta)),
+        "{e:?}"
+    );
     assert!(
         e.to_string().starts_with(
             "M_pb = Cm_pbeta q'S d^2/(2V) (from Cm_pbeta, dynamic pressure q', \
@@ -580,16 +586,19 @@ fn overflowing_magnus_coefficient_is_refused() {
         ..aero
     };
     let e = Coefficients::from_aero(&vehicle, &aero, &flight, &Trim::default()).unwrap_err();
-    assert!(names(&e).contains(&Quantity::CmPbeta), "{e:?}");
+    assert!(
+        names(&e).contains(&Quantity::Coefficient(Coefficient::CmPbeta)),
+        "{e:?}"
+    );
 }
 
 #[test]
 fn derivatives_with_non_finite_derived_quantities_are_refused() {
-    use tricyclic::Quantity;
+    use flight::{InputError, Quantity};
     type Setter = fn(&mut DimensionalDerivatives);
     let cases: [(Quantity, Setter); 6] = [
         (Quantity::I, |d| d.i = 1e-310),
-        (Quantity::P, |d| d.p_rad_s = 1e308),
+        (Quantity::Spin, |d| d.p_rad_s = 1e308),
         (Quantity::MAlpha, |d| d.m_alpha = -1e300),
         (Quantity::MPb, |d| d.m_pb = 1e307),
         (Quantity::MDelta, |d| d.m_delta = 1e308),
@@ -600,7 +609,7 @@ fn derivatives_with_non_finite_derived_quantities_are_refused() {
         let mut d = table1_derivatives();
         set(&mut d);
         match Coefficients::new(d) {
-            Err(TricyclicError::Derived { derived, .. }) => {
+            Err(TricyclicError::Input(InputError::Derived { derived, .. })) => {
                 assert!(derived.inputs.contains(&want), "{want}: {derived:?}")
             }
             other => panic!("{want}: expected a derived quantity, got {other:?}"),

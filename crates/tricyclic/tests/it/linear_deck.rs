@@ -2,7 +2,9 @@
 //! theory (the budget's `nonlinear` step, which averages every column over
 //! the motion) is then the linear theory (its `varying` step), to rounding.
 
-use flight::{Deck, DeckColumn, DynamicPressure, TimeGrid, Units};
+use flight::{
+    Deck, DeckColumn, DynamicPressure, PerCoefficient, TabledCoefficients, TimeGrid, Units,
+};
 use tricyclic::budget::{self, Step};
 use tricyclic::conditions::{Aerodynamics, Conditions, Flight, Launch};
 use tricyclic::quasilinear::StaticMoment;
@@ -43,16 +45,16 @@ fn flight() -> Flight {
     Flight {
         airframe: crate::point_mass::table1_airframe(12.0),
         aero: Aerodynamics {
-            cm_alpha: 0.0,
-            cm_q_plus_alphadot: 0.0,
-            cm_pbeta: 0.0,
-            cm_delta: 30.0,
-            cn_alpha: 0.0,
-            c_axial: 0.4,
-            cl_p: -1.0,
-            cl_delta: 0.0,
-            mach_table: None,
-            deck: Some(deck),
+            tabled: TabledCoefficients {
+                scalars: PerCoefficient {
+                    cm_delta: 30.0,
+                    c_axial: 0.4,
+                    cl_p: -1.0,
+                    ..PerCoefficient::default()
+                },
+                mach_table: None,
+                deck: Some(deck),
+            },
             trim: Trim {
                 delta_rad: 1f64.to_radians(),
                 phi_delta_rad: 0.0,

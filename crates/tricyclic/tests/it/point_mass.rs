@@ -3,8 +3,9 @@
 //! flight takes the drag at the Mach number of its current state, as the
 //! 6-DOF does, not at the launch Mach number.
 
-use flight::mach::{Coefficient, MachTable};
-use flight::{DynamicPressure, Units, atmosphere};
+use flight::{
+    Coefficient, DynamicPressure, MachTable, PerCoefficient, TabledCoefficients, Units, atmosphere,
+};
 use tricyclic::conditions::{Aerodynamics, Airframe, Conditions, Flight, Launch};
 use tricyclic::quasilinear::StaticMoment;
 use tricyclic::reference::TABLE1_AERO;
@@ -34,16 +35,15 @@ fn flight() -> Flight {
     Flight {
         airframe: table1_airframe(MASS),
         aero: Aerodynamics {
-            cm_alpha: TABLE1_AERO.cm_alpha,
-            cm_q_plus_alphadot: TABLE1_AERO.cm_q_plus_alphadot,
-            cm_pbeta: 0.0,
-            cm_delta: 0.0,
-            cn_alpha: 0.0,
-            c_axial: 0.0,
-            cl_p: 0.0,
-            cl_delta: 0.0,
-            mach_table: Some(table),
-            deck: None,
+            tabled: TabledCoefficients {
+                scalars: PerCoefficient {
+                    cm_alpha: TABLE1_AERO.cm_alpha,
+                    cm_q_plus_alphadot: TABLE1_AERO.cm_q_plus_alphadot,
+                    ..PerCoefficient::default()
+                },
+                mach_table: Some(table),
+                deck: None,
+            },
             trim: Trim {
                 delta_rad: 0.0,
                 phi_delta_rad: 0.0,
