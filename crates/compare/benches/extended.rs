@@ -5,7 +5,7 @@
 //! quasi-linear extended theory of the same run (sine law, cubic), and
 //! the call the Python package's `compare` makes (`compare::api::compare`).
 
-use compare::case::ValidCase;
+use case::ValidCase;
 use compare::report::comparison::Comparison;
 use compare::report::summary::CaseSummary;
 use criterion::{Criterion, criterion_group, criterion_main};

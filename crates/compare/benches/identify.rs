@@ -9,7 +9,7 @@
 //! histories) and the whole fit; printed before the measurement, the
 //! iterations and 6-DOF runs of the converged fit.
 
-use compare::case::ValidCase;
+use case::ValidCase;
 use compare::identify::synthetic::{self, Sampling};
 use compare::identify::{Options, Spec, identify};
 use criterion::{Criterion, SamplingMode, criterion_group, criterion_main};

@@ -3,7 +3,7 @@
 //! right-hand-side counts that set it (issue 12: the baseline each lever of
 //! a faster 6-DOF is measured against).
 
-use compare::case::ValidCase;
+use case::ValidCase;
 use criterion::{Criterion, criterion_group, criterion_main};
 use std::hint::black_box;
 use std::path::Path;

@@ -15,7 +15,6 @@
 //! | [`sweep`] | `sweep`: `points.csv` |
 //! | [`identify`] | `identify --json` |
 
-use crate::case::ValidCase;
 use crate::identify::{self, Options, Spec};
 use crate::report::comparison::Comparison;
 use crate::report::fit::fit_case;
@@ -25,9 +24,15 @@ use crate::sweep::{self, RunOptions, Sweep};
 use anyhow::{Context, Result, anyhow, bail};
 use num_complex::Complex64;
 use std::path::Path;
-use tricyclic::budget::Model;
-use tricyclic::fit::{FitOptions, Observation};
-use tricyclic::{Method, TimeGrid};
+use tricyclic::TimeGrid;
+use tricyclic::fit::Observation;
+
+/// The types an embedding program passes to these functions: a validated
+/// case, the theory's method and model, and the fit's options.
+pub use case::ValidCase;
+pub use tricyclic::Method;
+pub use tricyclic::budget::Model;
+pub use tricyclic::fit::{FitOptions, FitTerms};
 
 /// A column of a CSV the commands write: numbers (an empty cell is NaN)
 /// or, where a cell is not a number, text.
@@ -106,7 +111,7 @@ pub fn theory_at(
         Model::Vaughn1968 => {
             let solution = case
                 .solve(method)
-                .map_err(|reason| crate::case::CaseError::Theory { reason })?;
+                .map_err(|reason| case::CaseError::Theory { reason })?;
             Ok(t_s.iter().map(|&t| solution.xi(t)).collect())
         }
         Model::Extended => {
@@ -232,11 +237,11 @@ pub fn case_from_value(value: toml::Value, folder: &Path) -> Result<ValidCase> {
 pub fn with_values(case: &ValidCase, values: &[(String, toml::Value)]) -> Result<ValidCase> {
     let mut table = case_value(case)?;
     for (path, v) in values {
-        crate::sweep::points::set_path(&mut table, path, v.clone())
+        case::table::set_path(&mut table, path, v.clone())
             .with_context(|| format!("with_values: {path}"))?;
     }
-    let case: crate::case::Case = table.try_into().map_err(|e: toml::de::Error| {
-        anyhow!("with_values: {}", crate::case::plain_message(e.message()))
+    let case: case::Case = table.try_into().map_err(|e: toml::de::Error| {
+        anyhow!("with_values: {}", case::plain_message(e.message()))
     })?;
     Ok(ValidCase::new(case)?)
 }

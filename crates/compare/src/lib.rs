@@ -1,28 +1,27 @@
 //! # compare: the tricyclic theory against a 6-DOF, on the same case files
 //!
-//! The library behind the `tricyclic-compare` command, in layers that
-//! depend only downwards:
+//! The library behind the `tricyclic-compare` command, above the case
+//! format (the `case` crate), in layers that depend only downwards:
 //!
 //! | layer | does |
 //! |---|---|
 //! | [`commands`] | the commands, as functions (`main` only parses and dispatches) |
-//! | [`identify`] | identification from flights (under way): the fit file and its flights |
+//! | [`api`] | the commands' results in memory, for embedding programs (the Python package) |
+//! | [`identify`] | identification from flights: the fit file, its flights, the Gauss-Newton fit |
 //! | [`sweep`] | parameter sweeps: parallel, resumable, shardable, fingerprinted; their figures |
 //! | [`page`] | HTML pages of a run's folder and of a sweep's |
 //! | [`plot`] | SVG figures in one shared frame |
 //! | [`report`] | theory and 6-DOF reports, the comparison, metrics, summary.csv, checks |
-//! | [`case`] | case files: schema, validation, and the bridge to the two models |
 //! | [`guard`] | a panic in one case or point is an error of that unit, not the batch's end |
+//! | `lock` | one writer per output folder (an advisory file lock) |
 //! | [`output`] | writes files atomically (unique temporary name, then rename) |
 
 #![warn(unreachable_pub)]
 
 pub mod api;
-pub mod case;
 pub mod commands;
 pub(crate) mod guard;
 pub mod identify;
-pub mod input;
 pub(crate) mod lock;
 pub(crate) mod output;
 pub(crate) mod page;

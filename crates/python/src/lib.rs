@@ -9,8 +9,7 @@
 //! a panic (a bug) is caught by PyO3 and raised as PanicException, never
 //! aborting the interpreter.
 
-use ::compare::api::{self, Column, Columns};
-use ::compare::case::ValidCase;
+use ::compare::api::{self, Column, Columns, FitOptions, FitTerms, Method, Model, ValidCase};
 use numpy::{IntoPyArray, PyReadonlyArray1};
 use pyo3::create_exception;
 use pyo3::exceptions::PyValueError;
@@ -18,9 +17,6 @@ use pyo3::prelude::*;
 use pyo3::types::{PyDict, PyList};
 use std::path::{Path, PathBuf};
 use std::sync::atomic::{AtomicU64, Ordering};
-use tricyclic::Method;
-use tricyclic::budget::Model;
-use tricyclic::fit::{FitOptions, FitTerms};
 
 create_exception!(
     _native,

@@ -21,12 +21,12 @@
 //! terms (which the table replaces: Cm_alpha and Cm_alpha3 must then be 0);
 //! the angle law still sets the Magnus and normal-force terms.
 //!
-//! With a [`flight::MachTable`] (in [`Aerodynamics::coefficients`]), each coefficient that
+//! With a [`flight::MachTable`] (in [`Aerodynamics::tabled`]), each coefficient that
 //! has a column takes its value at the current Mach number in place of the
 //! scalar (which must then be 0); docs/model.md §11.1 says which Mach number
 //! each dynamic-pressure mode uses.
 //!
-//! With a [`flight::Deck`] (in [`Aerodynamics::coefficients`]), each coefficient it tabulates
+//! With a [`flight::Deck`] (in [`Aerodynamics::tabled`]), each coefficient it tabulates
 //! is read at the current Mach number and alpha_t ([`flight::deck`]) in
 //! place of its scalar or Mach-table column: `cm` is the static moment
 //! coefficient itself, Cm(M, alpha_t) q'S d along (w, -v)/sqrt(v^2 + w^2)

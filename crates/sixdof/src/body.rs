@@ -250,7 +250,7 @@ fn validate_aero(a: &Aerodynamics) -> Result<()> {
 /// per unit q' and V, which then vary with the state), and for the moments
 /// times the largest element of J^-1 and for the forces times 1/mass, must
 /// be at most [`flight::check::DERIVED_MAX`] in size. A tabled coefficient is checked at
-/// its column's largest size. The error is [`SixdofError::Derived`]: the
+/// its column's largest size. The error is [`flight::InputError::Derived`]: the
 /// quantity's formula, the inputs it comes from (the coefficient, q', S,
 /// d, V and the moments of inertia, or the mass) and its value.
 fn check_derived(

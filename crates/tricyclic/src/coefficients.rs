@@ -115,7 +115,7 @@ impl Coefficients {
     /// that the terms of N1, N2, N3 (p Ix/I, M_qa/I, M_alpha/I, p M_pb/I,
     /// M_delta delta/I) are at most [`DERIVED_MAX`] in size, so that they,
     /// their squares, Vaughn's R^2 and the roots of (77) are finite; an
-    /// error is [`TricyclicError::Derived`], the term with its inputs.
+    /// error is [`flight::InputError::Derived`], the term with its inputs.
     pub fn new(d: DimensionalDerivatives) -> Result<Self> {
         positive(Quantity::Ix, d.ix)?;
         positive(Quantity::I, d.i)?;

@@ -48,7 +48,7 @@
 //! linear theory, like a symmetric body with M_delta delta =
 //! p^2 sqrt(Ixy^2 + Ixz^2) and phi_delta = atan2(Ixy, -Ixz):
 //! [`Airframe::equivalent_trim_moment`], added to the aerodynamic trim by
-//! [`TabledCoefficients::with_body_fixed_moment`].
+//! [`Coefficients::with_body_fixed_moment`].
 
 use crate::coefficients::{AeroCoefficients, Coefficients, FlightCondition, SymmetricBody, Trim};
 use crate::error::{Result, TricyclicError};
@@ -241,7 +241,7 @@ pub struct Conditions {
 impl Conditions {
     /// Validates `flight` and solves what its launch gives: the coefficients
     /// of (76) at the launch condition (an error names the quantity that
-    /// breaks a rule, as [`TabledCoefficients::from_aero`] does), then the initial
+    /// breaks a rule, as [`Coefficients::from_aero`] does), then the initial
     /// yaw's rules.
     pub fn new(flight: Flight) -> Result<Self> {
         let launch_mach = flight.launch_mach();

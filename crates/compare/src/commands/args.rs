@@ -275,8 +275,8 @@ pub(crate) struct ColumnArgs {
 
 impl ColumnArgs {
     /// As the history reader takes them.
-    pub(crate) fn columns(&self) -> crate::case::history::Columns {
-        crate::case::history::Columns {
+    pub(crate) fn columns(&self) -> case::history::Columns {
+        case::history::Columns {
             t: self.t_column.clone(),
             alpha: self.alpha_column.clone(),
             beta: self.beta_column.clone(),

@@ -3,10 +3,7 @@
 
 use super::args::{ArmsArgs, CaseArgs, ColumnArgs, RunAllArgs, RunArgs, SixdofArgs, TheoryArgs};
 use super::is_broken_pipe;
-use crate::case::history::{History, Window};
-use crate::case::{CaseError, ValidCase};
 use crate::guard::guarded;
-use crate::input;
 use crate::lock::{Busy, FolderLock, lock_folder};
 use crate::output::{drawn, write_atomic, write_dir_atomic, write_text};
 use crate::page;
@@ -18,6 +15,9 @@ use crate::report::theory::{TheoryReport, write_xi_csv};
 use crate::report::truth::Reference;
 use crate::report::{batch, history_csv};
 use anyhow::{Context, Result, bail};
+use case::history::{History, Window};
+use case::input;
+use case::{CaseError, ValidCase};
 use std::collections::BTreeMap;
 use std::io::Write;
 use std::path::{Path, PathBuf};

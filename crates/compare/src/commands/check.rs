@@ -4,11 +4,11 @@
 
 use super::args::CheckArgs;
 use super::cases::{exit_code, first_line, in_file, reference_case};
-use crate::case::ValidCase;
 use crate::guard::guarded;
 use crate::report::comparison::Comparison;
 use crate::report::summary::CaseSummary;
 use anyhow::{Result, bail};
+use case::ValidCase;
 use std::path::Path;
 use std::process::ExitCode;
 

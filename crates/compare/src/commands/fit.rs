@@ -3,13 +3,13 @@
 //! [`crate::report::fit`]).
 
 use super::args::FitArgs;
-use crate::case::ValidCase;
-use crate::case::history::{Columns, History, Window};
 use crate::output::{write_atomic, write_figure, write_text};
 use crate::plot;
 use crate::report::fit::{FitReport, fit_case};
 use crate::report::truth::sixdof_observations;
 use anyhow::{Context, Result, bail};
+use case::ValidCase;
+use case::history::{Columns, History, Window};
 use std::path::Path;
 use std::process::ExitCode;
 use tricyclic::fit::{FitError, FitOptions, FitTerms, Observation};

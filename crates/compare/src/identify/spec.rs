@@ -19,13 +19,12 @@
 //! that every free path is a numeric field of every flight's case; each
 //! error names the fit file, the flight and the field.
 
-use crate::case::ValidCase;
-use crate::case::history::{Columns, History, HistoryError, Window};
-use crate::case::{Case, describe_toml_error};
-use crate::input;
-use crate::sweep::points::set_path;
-use crate::sweep::{case_table, schema_check};
 use anyhow::{Context, Result, anyhow, bail};
+use case::ValidCase;
+use case::history::{Columns, History, HistoryError, Window};
+use case::input;
+use case::table::{case_table, schema_check, set_path};
+use case::{Case, describe_toml_error};
 use serde::Deserialize;
 use std::collections::BTreeMap;
 use std::path::{Path, PathBuf};
@@ -249,9 +248,10 @@ fn load_flight(folder: &Path, f: &FlightEntry, free: &[String]) -> Result<Loaded
         set_path(&mut probe, p, v.clone()).with_context(|| format!("set {p}"))?;
         schema_check(probe).with_context(|| format!("set {p}"))?;
     }
-    let case: Case = base.clone().try_into().map_err(|e: toml::de::Error| {
-        anyhow!("set: {}", crate::case::plain_message(e.message()))
-    })?;
+    let case: Case = base
+        .clone()
+        .try_into()
+        .map_err(|e: toml::de::Error| anyhow!("set: {}", case::plain_message(e.message())))?;
     let case = ValidCase::new(case).context("the case with its set values")?;
     let paths: Vec<&str> = free
         .iter()

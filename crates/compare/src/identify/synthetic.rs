@@ -10,9 +10,9 @@
 //! [`SplitMix64`]), and each observation loses its alpha or its beta with
 //! probability `missing` (either with equal odds).
 
-use crate::case::ValidCase;
 use crate::sweep::points::SplitMix64;
 use anyhow::{Result, bail};
+use case::ValidCase;
 use flight::{OutputTimes, TimeList};
 use std::fmt::Write as _;
 

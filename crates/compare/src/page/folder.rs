@@ -6,7 +6,7 @@
 //! page, never a failure of the command.
 
 use super::{Verdict, files_in, folders_in};
-use crate::input;
+use case::input;
 use serde::Deserialize;
 use std::collections::BTreeMap;
 use std::path::Path;

@@ -7,6 +7,7 @@
 //! | [`fit`] | a fitted motion against its data, and the residual |
 //! | [`diagrams`] | the characteristic-motion families (Figures 10 and 11) and the arm diagram (Figure 9) |
 //! | [`patterns`] | the data of Figures 10 and 11, and the `patterns` command's files |
+//! | [`identify`] | an identification's flights: the fitted 6-DOF against each flight's data, and the residuals |
 //!
 //! Every single-panel figure is drawn in one `Frame`: title, margins,
 //! labelled axes, white background. Its axis ranges pass [`checked_range`]

@@ -11,7 +11,7 @@
 //! the same way.
 
 use super::metrics::{MethodError, XI_ROUNDING_RAD};
-use crate::case::{CheckSection, Limits, ReferenceLimits};
+use case::{CheckSection, Limits, ReferenceLimits};
 use flight::Num;
 use serde::Serialize;
 use std::collections::BTreeMap;

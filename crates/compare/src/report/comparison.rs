@@ -14,7 +14,7 @@ use super::budget::{BudgetEntry, StepHistory, entries};
 use super::fit::{FitOutcome, fit_case, harness_options};
 use super::metrics::{ErrorMetrics, MethodError};
 use super::truth::{Reference, Truth, common_grid};
-use crate::case::{CaseError, ValidCase};
+use case::{CaseError, ValidCase};
 use num_complex::Complex64;
 use std::collections::BTreeMap;
 use tricyclic::budget::{self, Model, Step};

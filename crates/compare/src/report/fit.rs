@@ -29,7 +29,7 @@
 
 use super::cells::{cell, opt_cell, text};
 use super::theory::ArmReport;
-use crate::case::ValidCase;
+use case::ValidCase;
 use flight::Num;
 use num_complex::Complex64;
 use serde::Serialize;

@@ -22,7 +22,7 @@
 
 use super::cells::defined;
 use super::theory::GridReport;
-use crate::case::{CaseError, ValidCase};
+use case::{CaseError, ValidCase};
 use flight::Num;
 use serde::Serialize;
 use sixdof::{Run, Sample};

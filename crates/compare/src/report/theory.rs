@@ -25,7 +25,7 @@
 //! t_k = k dt, with total_angle_deg = |xi|.
 
 use super::cells::{defined, text};
-use crate::case::{CaseError, ValidCase};
+use case::{CaseError, ValidCase};
 use flight::Num;
 use num_complex::Complex64;
 use serde::Serialize;

@@ -11,7 +11,7 @@
 //! holds every time of the reference (gaps allowed); a reference whose
 //! times lie on none has no extended theory.
 
-use crate::case::history::History;
+use case::history::History;
 use num_complex::Complex64;
 use sixdof::Run;
 use tricyclic::TimeGrid;
@@ -40,7 +40,7 @@ pub struct Reference {
 impl Reference {
     /// The complete points of `history` (an error naming its file when it
     /// has none).
-    pub fn new(history: History) -> Result<Self, crate::case::history::HistoryError> {
+    pub fn new(history: History) -> Result<Self, case::history::HistoryError> {
         let (times, xi) = history.complete_points()?;
         Ok(Self { history, times, xi })
     }

@@ -32,7 +32,7 @@ pub struct SweepInfo {
 /// Reads `dir/sweep.json`.
 pub(super) fn read_info(dir: &Path) -> Result<SweepInfo> {
     let file = dir.join("sweep.json");
-    let text = crate::input::read_text(&file, crate::input::CASE_MAX_BYTES, "a sweep.json")
+    let text = case::input::read_text(&file, case::input::CASE_MAX_BYTES, "a sweep.json")
         .with_context(|| format!("{}: cannot read", file.display()))?;
     serde_json::from_str(&text)
         .with_context(|| format!("{}: not the sweep.json of a sweep", file.display()))

@@ -93,9 +93,10 @@ pub use points::Points;
 pub use runner::{Outcome, RunOptions, Shard, run};
 pub use spec::{Axis, AxisSpec, Sampling, SweepFile};
 
-use crate::case::{Case, ValidCase, describe_toml_error, plain_message, shorten_numbers};
-use crate::input;
 use anyhow::{Context, Result, anyhow};
+use case::input;
+use case::table::{case_table, schema_check, set_path};
+use case::{ValidCase, describe_toml_error, shorten_numbers};
 use std::path::{Path, PathBuf};
 
 /// The most points of a sweep (and so values of one axis): the harness's
@@ -162,7 +163,7 @@ impl Sweep {
             };
             for v in probes {
                 let mut probe = base.clone();
-                points::set_path(&mut probe, &a.path, v.clone()).with_context(|| where_.clone())?;
+                set_path(&mut probe, &a.path, v.clone()).with_context(|| where_.clone())?;
                 schema_check(probe).with_context(|| shorten_numbers(&format!("{where_} = {v}")))?;
             }
         }
@@ -201,50 +202,9 @@ impl Sweep {
     pub fn case(&self, k: usize) -> Result<ValidCase> {
         let mut v = self.base.clone();
         for (path, value) in self.paths().iter().zip(self.points.values(k)) {
-            points::set_path(&mut v, path, value)?;
+            set_path(&mut v, path, value)?;
         }
-        let case: Case = v
-            .try_into()
-            .map_err(|e: toml::de::Error| anyhow!("{}", plain_message(e.message())))?;
+        let case = schema_check(v)?;
         ValidCase::new(case).with_context(|| format!("point {k}"))
     }
-}
-
-/// The case file `path` (already loaded as `valid`) as a TOML table, with
-/// its deck file read in ([`inline_deck_file`]): what sweep points and
-/// identification trials set their values on.
-pub(crate) fn case_table(path: &Path, valid: &ValidCase) -> Result<toml::Value> {
-    let text = input::read_text(path, input::CASE_MAX_BYTES, "a case file")
-        .with_context(|| format!("{}: cannot read the case", path.display()))?;
-    let mut table: toml::Value = toml::from_str(&text)
-        .map_err(|e| anyhow!("{}: {}", path.display(), describe_toml_error(&text, &e)))?;
-    inline_deck_file(&mut table, valid)?;
-    Ok(table)
-}
-
-/// A base case's deck file, read into the base as the inline deck it
-/// holds, so that every point (and the fingerprint) has the deck's values
-/// themselves and no point reads the file again.
-fn inline_deck_file(base: &mut toml::Value, valid: &ValidCase) -> Result<()> {
-    let names_a_file = base
-        .get("aero")
-        .and_then(|a| a.get("deck"))
-        .is_some_and(|d| d.get("file").is_some());
-    let (true, Some(deck)) = (names_a_file, &valid.aero.deck) else {
-        return Ok(());
-    };
-    let inline = toml::Value::try_from(deck).context("the base case's deck as a table")?;
-    // The base is a valid case: it has an [aero] table.
-    if let Some(aero) = base.get_mut("aero").and_then(toml::Value::as_table_mut) {
-        aero.insert("deck".to_owned(), inline);
-    }
-    Ok(())
-}
-
-/// Checks a modified base against the case schema (unknown keys, types).
-pub(crate) fn schema_check(v: toml::Value) -> Result<()> {
-    let _: Case = v
-        .try_into()
-        .map_err(|e: toml::de::Error| anyhow!("{}", plain_message(e.message())))?;
-    Ok(())
 }

@@ -195,31 +195,6 @@ fn sample(sampled: &[&Axis], num: usize, seed: u64) -> Vec<Vec<f64>> {
         .collect()
 }
 
-/// Sets `path` in the table `v` to `value`, creating the tables on the way.
-pub(crate) fn set_path(v: &mut toml::Value, path: &str, value: toml::Value) -> Result<()> {
-    let parts: Vec<&str> = path.split('.').collect();
-    if parts.iter().any(|p| p.is_empty()) {
-        bail!("the path `{path}` has an empty part");
-    }
-    let mut cur = v;
-    for (i, part) in parts.iter().enumerate() {
-        let table = cur.as_table_mut().ok_or_else(|| {
-            anyhow!(
-                "the path `{path}`: `{}` is not a table",
-                parts[..i].join(".")
-            )
-        })?;
-        if i + 1 == parts.len() {
-            table.insert(part.to_string(), value);
-            return Ok(());
-        }
-        cur = table
-            .entry(part.to_string())
-            .or_insert_with(|| toml::Value::Table(toml::Table::new()));
-    }
-    unreachable!("a path has at least one part")
-}
-
 #[cfg(test)]
 mod tests {
     use super::*;

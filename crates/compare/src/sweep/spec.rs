@@ -140,7 +140,7 @@ fn range(
 
 /// A value as a message quotes it, extreme numbers in their short form.
 fn shorten_value(v: &toml::Value) -> String {
-    crate::case::shorten_numbers(&v.to_string())
+    case::shorten_numbers(&v.to_string())
 }
 
 /// Why a sweep file's axes or sampling are refused.

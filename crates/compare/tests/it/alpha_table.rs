@@ -4,7 +4,7 @@
 //! from the cubic case's law, flies as the cubic case does in the 6-DOF and
 //! in the quasi-linear theory.
 
-use compare::case::ValidCase;
+use case::ValidCase;
 use compare::report::comparison::Comparison;
 use compare::report::summary::CaseSummary;
 use std::path::{Path, PathBuf};

@@ -1,7 +1,7 @@
 //! Case files: the bundled ones load and reproduce the report's inputs; bad
 //! ones fail with one message naming the file, the field and the rule.
 
-use compare::case::{CaseError, Units, ValidCase};
+use case::{CaseError, Units, ValidCase};
 use std::path::{Path, PathBuf};
 
 fn cases_dir() -> PathBuf {

@@ -102,7 +102,7 @@ pub fn refused(o: &Output, needles: &[&str]) -> String {
 /// blames (`key =` of the field's last part), so that the tables of
 /// expected messages need no line numbers.
 pub fn case_error_without_line(text: &str) -> String {
-    let e = compare::case::ValidCase::parse(text, Path::new("cases/x.toml")).unwrap_err();
+    let e = case::ValidCase::parse(text, Path::new("cases/x.toml")).unwrap_err();
     if let Some(n) = e.line {
         let field = e.error.field().expect("a line only for a field");
         let key = field.split('[').next().unwrap().rsplit('.').next().unwrap();

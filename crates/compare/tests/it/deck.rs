@@ -6,7 +6,7 @@
 //! cubic case it samples; sweeps scale a column by its path.
 
 use crate::common::{bin, case, s, scratch, stderr};
-use compare::case::ValidCase;
+use case::ValidCase;
 use std::path::Path;
 use tricyclic::TimeGrid;
 

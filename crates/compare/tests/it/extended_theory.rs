@@ -2,7 +2,7 @@
 //! aerodynamic forces, constant coefficients; docs/model.md §17) against
 //! the 6-DOF, both built from one case by the bridge.
 
-use compare::case::{Case, ValidCase};
+use case::{Case, ValidCase};
 use std::path::Path;
 use tricyclic::{Method, Solution, TimeGrid, TurningSolution};
 

@@ -3,7 +3,7 @@
 //! docs/model.md §19), through the harness's own path
 //! (`compare::report::fit::fit_case`).
 
-use compare::case::ValidCase;
+use case::ValidCase;
 use compare::report::fit::fit_case;
 use compare::report::truth::sixdof_observations;
 use std::path::Path;

@@ -7,7 +7,7 @@
 //! the result must not depend on the number of threads.
 
 use crate::common::{case, s, scratch};
-use compare::case::ValidCase;
+use case::ValidCase;
 use compare::identify::synthetic::{Sampling, history};
 use compare::identify::{IdentifyReport, Options, Spec, identify};
 use std::path::{Path, PathBuf};
@@ -22,7 +22,7 @@ const TRUTH: [(&str, f64); 3] = [
 
 /// The bundled case `file` with launch alpha `alpha0_deg` (and
 /// `edit(case)`), validated: the truth a synthetic flight is made of.
-fn truth(file: &str, alpha0_deg: f64, edit: impl FnOnce(&mut compare::case::Case)) -> ValidCase {
+fn truth(file: &str, alpha0_deg: f64, edit: impl FnOnce(&mut case::Case)) -> ValidCase {
     let mut c = ValidCase::load(case(file)).unwrap().into_case();
     c.initial.alpha_deg = alpha0_deg;
     edit(&mut c);
@@ -179,7 +179,7 @@ fn one_flight(
     dir: &Path,
     file: &str,
     alpha0_deg: f64,
-    edit: impl FnOnce(&mut compare::case::Case),
+    edit: impl FnOnce(&mut case::Case),
     sampling: &Sampling,
     free: &[&str],
     set: &str,

@@ -1,9 +1,13 @@
 //! The module structure, read from the sources so that a new `use` that
 //! breaks it fails here:
 //!
+//! - the crates depend only downwards: flight below the two models, which
+//!   know nothing of each other, the case format above both, the harness
+//!   (compare) above it, and the Python package above that, through
+//!   compare's API alone;
 //! - the layers of crates/compare depend only downwards (no import cycle):
-//!   commands > identify > sweep > plot, page > report > case, with `output`, `guard`,
-//!   `input` and `lock` below them all;
+//!   commands, api > identify > sweep > plot, page > report, with `output`,
+//!   `guard` and `lock` below them all;
 //! - in every crate, no two modules of one folder import each other (a
 //!   circle of siblings is one module split in two, or a missing leaf).
 
@@ -12,8 +16,7 @@ use std::path::Path;
 /// A top-level module's rank: it may use only modules of lower rank.
 fn rank(module: &str) -> Option<usize> {
     Some(match module {
-        "output" | "guard" | "input" | "lock" => 0,
-        "case" => 1,
+        "output" | "guard" | "lock" => 0,
         "report" => 2,
         "plot" | "page" => 3,
         "sweep" => 4,
@@ -97,6 +100,75 @@ fn compare_layers_depend_only_downwards() {
     });
     assert!(checked > 20, "only {checked} files read");
     assert!(broken.is_empty(), "upward or sideways uses: {broken:#?}");
+}
+
+/// The workspace's crates, from the bottom up.
+const CRATES: [&str; 5] = ["flight", "tricyclic", "sixdof", "case", "compare"];
+
+/// The project crates a crate may depend on: only those below it, and
+/// neither model on the other.
+fn allowed(name: &str) -> &'static [&'static str] {
+    match name {
+        "flight" => &[],
+        "tricyclic" | "sixdof" => &["flight"],
+        "case" => &["flight", "tricyclic", "sixdof"],
+        "compare" => &["flight", "tricyclic", "sixdof", "case"],
+        "python" => &["compare"],
+        _ => panic!("a crate of no known layer: {name}"),
+    }
+}
+
+/// The project crates a manifest's `[dependencies]` names.
+fn project_dependencies(manifest: &str) -> Vec<String> {
+    let mut out = Vec::new();
+    let mut in_deps = false;
+    for line in manifest.lines().map(str::trim) {
+        if line.starts_with('[') {
+            in_deps = line == "[dependencies]";
+            continue;
+        }
+        let name = line.split(['=', '.', ' ']).next().unwrap_or("");
+        if in_deps && (CRATES.contains(&name) || name == "python") {
+            out.push(name.to_owned());
+        }
+    }
+    out
+}
+
+#[test]
+fn crates_depend_only_downwards() {
+    let crates = Path::new(env!("CARGO_MANIFEST_DIR")).join("..");
+    let mut broken = Vec::new();
+    for name in CRATES.iter().copied().chain(["python"]) {
+        let manifest = std::fs::read_to_string(crates.join(name).join("Cargo.toml")).unwrap();
+        for dep in project_dependencies(&manifest) {
+            if !allowed(name).contains(&dep.as_str()) {
+                broken.push(format!("{name} depends on {dep}"));
+            }
+        }
+    }
+    assert!(broken.is_empty(), "upward or sideways crates: {broken:?}");
+    // The Python package names no crate but compare in its code either.
+    let mut named = Vec::new();
+    visit(&crates.join("python/src"), &mut |file| {
+        let text = code(&std::fs::read_to_string(file).unwrap());
+        for other in CRATES.iter().filter(|&&c| c != "compare") {
+            let path = format!("{other}::");
+            if text
+                .match_indices(&path)
+                .any(|(i, _)| !text[..i].ends_with(|c: char| c.is_ascii_alphanumeric() || c == '_'))
+            {
+                named.push(format!("{}: {other}::", file.display()));
+            }
+        }
+    });
+    assert!(
+        named.is_empty(),
+        "the Python package past compare's API: {named:?}"
+    );
+    // The check reads what it should: compare names case.
+    let compare = std::fs::read_to_string(crates.join("compare/Cargo.toml")).unwrap();
+    assert!(project_dependencies(&compare).contains(&"case".to_owned()));
 }
 
 #[test]
@@ -254,11 +326,11 @@ fn no_two_modules_of_one_folder_import_each_other() {
     let crates = Path::new(env!("CARGO_MANIFEST_DIR")).join("..");
     let mut checked = 0;
     let mut circles = Vec::new();
-    for name in ["flight", "tricyclic", "sixdof", "compare"] {
+    for name in CRATES {
         circles.extend(sibling_circles(&crates.join(name).join("src")));
         checked += 1;
     }
-    assert_eq!(checked, 4);
+    assert_eq!(checked, 5);
     assert!(
         circles.is_empty(),
         "sibling modules that import each other: {circles:#?}"

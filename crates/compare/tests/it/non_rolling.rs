@@ -3,7 +3,7 @@
 //! bundled case (products of inertia, trims, Mach and alpha tables, the
 //! atmosphere included).
 
-use compare::case::ValidCase;
+use case::ValidCase;
 use sixdof::Frame;
 use std::path::Path;
 

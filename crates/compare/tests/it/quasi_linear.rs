@@ -7,7 +7,7 @@
 //! of `sweeps/small_angle.toml`) and `vaughn1968_epicyclic_nogravity` (no
 //! trim). Every number quoted below was measured in release on this file.
 
-use compare::case::{Case, ValidCase};
+use case::{Case, ValidCase};
 use compare::report::metrics::ErrorMetrics;
 use compare::sweep::Sweep;
 use num_complex::Complex64;

@@ -11,7 +11,7 @@
 //! rel_max on a 0-3 s grid of 0.01 s, as `quasi_linear.rs` measures it.
 //! Every number quoted was measured on this file.
 
-use compare::case::{Case, ValidCase};
+use case::{Case, ValidCase};
 use compare::report::metrics::ErrorMetrics;
 use num_complex::Complex64;
 use std::path::Path;

@@ -1,9 +1,9 @@
 //! The 6-DOF against the exact tricyclic solution in the small-angle limit,
-//! both built from one case by the bridge (`compare::case::bridge`): the
+//! both built from one case by the bridge (`case::bridge`): the
 //! test that proves the two models use the same signs and read the same
 //! case fields the same way.
 
-use compare::case::{Case, ValidCase, bridge};
+use case::{Case, ValidCase, bridge};
 use num_complex::Complex64;
 use std::path::Path;
 use tricyclic::{Method, Solution, TimeGrid};

@@ -241,7 +241,7 @@ pub struct History {
     pub observations: Vec<Observation>,
     /// Each point's line in the file.
     pub lines: Vec<u64>,
-    /// Notes on the columns read (see [`TOTAL_ANGLE_COLUMNS`]).
+    /// Notes on the columns read (see `TOTAL_ANGLE_COLUMNS`).
     pub notes: Vec<String>,
 }
 
@@ -433,7 +433,7 @@ impl History {
     /// The times and xi = beta + i alpha (rad) of the points that have both
     /// angles, which an error |xi_theory - xi| needs; an error naming the
     /// file when there is none.
-    pub(crate) fn complete_points(&self) -> Result<(Vec<f64>, Vec<Complex64>), HistoryError> {
+    pub fn complete_points(&self) -> Result<(Vec<f64>, Vec<Complex64>), HistoryError> {
         let (times, xi): (Vec<f64>, Vec<Complex64>) = self
             .observations
             .iter()

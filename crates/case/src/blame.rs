@@ -10,8 +10,8 @@
 //! triangle inequality of the moments) are both named with their values.
 //! [`Validator`] builds the errors.
 
-use super::bridge;
-use super::{Case, CaseError, DynamicPressureMode};
+use crate::bridge;
+use crate::{Case, CaseError, DynamicPressureMode};
 use flight::check::Derived;
 use flight::{Coefficient, DeckColumn, InputError, Num, Quantity};
 use std::sync::OnceLock;
@@ -67,7 +67,7 @@ impl Case {
         {
             // The deck gives the coefficient (its largest value).
             let column = DeckColumn::of(coef);
-            return (super::deck::column_field(column), d.max_abs(column));
+            return (crate::deck::column_field(column), d.max_abs(column));
         }
         match self.aero.column(coef) {
             Some(c) => (
@@ -91,7 +91,7 @@ impl Case {
             .as_ref()
             .is_some_and(|d| d.has(DeckColumn::of(coef)))
         {
-            super::deck::column_field(DeckColumn::of(coef))
+            crate::deck::column_field(DeckColumn::of(coef))
         } else if coef == Coefficient::CmAlpha && self.aero.alpha_table.is_some() {
             "aero.alpha_table.cm"
         } else if self.aero.column(coef).is_some() {
@@ -279,7 +279,7 @@ impl Case {
                         "vehicle.mass",
                         &format!(
                             "given (> 0) when the deck gives a force ({} is a force coefficient)",
-                            super::deck::column_field(c)
+                            crate::deck::column_field(c)
                         ),
                         "nothing",
                     ),

@@ -8,7 +8,7 @@
 /// The table is the last `[header]` at or before the error's line, so a
 /// missing key, which the parser reports at the start of its table, is
 /// blamed on that table and not on the one before it.
-pub(crate) fn describe(text: &str, e: &toml::de::Error) -> String {
+pub fn describe(text: &str, e: &toml::de::Error) -> String {
     let message = plain(e.message());
     let Some(span) = e.span() else {
         return message;
@@ -68,7 +68,7 @@ pub(crate) fn describe(text: &str, e: &toml::de::Error) -> String {
 /// A parser's message in the file's terms: on one line, extreme numbers
 /// short, and no Rust type names (`expected struct InitialSection` is
 /// `expected a table`, `expected enum Method` is `expected a string`).
-pub(crate) fn plain(message: &str) -> String {
+pub fn plain(message: &str) -> String {
     let mut text = shorten_numbers(&message.trim().replace('\n', " "));
     for (word, instead) in [
         ("expected struct ", "expected a table"),
@@ -132,7 +132,7 @@ fn floor_char_boundary(s: &str, i: usize) -> usize {
 /// `text` with every number written in more than 20 digits (as serde and
 /// toml print an extreme float, 1e300 as 301 digits) in its short form
 /// instead ([`flight::Num`]: exponent form far from 1).
-pub(crate) fn shorten_numbers(text: &str) -> String {
+pub fn shorten_numbers(text: &str) -> String {
     let bytes = text.as_bytes();
     let mut out = String::with_capacity(text.len());
     let mut i = 0;

@@ -57,14 +57,14 @@ pub enum CaseError {
         rule: String,
     },
     /// A run's grid has more output points than a run may have
-    /// ([`crate::case::MAX_GRID_POINTS`]), refused before anything is
+    /// ([`crate::MAX_GRID_POINTS`]), refused before anything is
     /// allocated for it.
     #[error(
         "{dt_field} = {} makes {} grid points over {t_end_field} = {}; at most {} are allowed",
         Num(*.dt),
         Num(*.points),
         Num(*.t_end),
-        crate::case::MAX_GRID_POINTS
+        crate::MAX_GRID_POINTS
     )]
     GridPoints {
         /// `run.dt_s` or `--dt`.

@@ -3,7 +3,7 @@
 //! order, `#` comments; each error gives the line, where there is one.
 
 use super::column_names;
-use crate::case::history::quoted;
+use crate::history::quoted;
 use flight::{DeckColumn, Num};
 use std::collections::BTreeMap;
 

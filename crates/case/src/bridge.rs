@@ -4,7 +4,7 @@
 //! is the libraries'; this module only maps fields (docs/model.md §3 for
 //! the theory, §9-§14 for the 6-DOF, §15 for products of inertia).
 //!
-//! | case field | 6-DOF ([`simulation`]) | theory ([`flight`]) |
+//! | case field | 6-DOF ([`simulation`]) | theory ([`flight()`]) |
 //! |---|---|---|
 //! | `vehicle.ix`, `i`, `iyy`, `izz` | the inertia tensor (38) with Iyy, Izz defaulting to `i` | Ix and I = (Iyy + Izz)/2 of the same moments |
 //! | `vehicle.ixy`, `ixz`, `iyz` | products of inertia in (38) | Ixy, Ixz as their equivalent body-fixed trim |
@@ -18,7 +18,7 @@
 //!
 //! The two models stay independent crates; only this module knows both.
 
-use super::{Case, DynamicPressureMode};
+use crate::{Case, DynamicPressureMode};
 use flight::{
     AlphaTable, Deck, DynamicPressure, MachTable, MachTableError, PerCoefficient,
     TabledCoefficients,

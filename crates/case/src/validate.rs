@@ -10,12 +10,12 @@
 //! what is the case file's own (its name, the choice between a given q' and
 //! the atmosphere, a coefficient given as a scalar or as a Mach-table
 //! column but not both, the `[check]` limits) and builds both models
-//! through the [`bridge`]; [`super::blame`] maps each library's typed
+//! through the [`bridge`]; [`crate::blame`] maps each library's typed
 //! error to the case fields it came from.
 
-use super::blame::{Validator, column_field, scalar_field};
-use super::deck::{self, DeckSection};
-use super::{Case, CaseError, DynamicPressureMode, bridge};
+use crate::blame::{Validator, column_field, scalar_field};
+use crate::deck::{self, DeckSection};
+use crate::{Case, CaseError, DynamicPressureMode, bridge};
 use flight::{AlphaRule, DeckColumn, Num};
 use flight::{Coefficient, MachColumn, MachRule, MachTableError};
 use tricyclic::TimeGrid;
@@ -35,7 +35,7 @@ impl Case {
     /// order the rules are checked (the case file's own rules first, then
     /// the 6-DOF's, then the theory's, then `[theory]`, `[check]` and the
     /// grid).
-    pub(crate) fn build(&self) -> Result<super::Built, CaseError> {
+    pub(crate) fn build(&self) -> Result<crate::Built, CaseError> {
         let v = Validator;
         // At most 255 bytes: the name is a folder's name (DIR/<name>/).
         if self.name.is_empty()
@@ -115,7 +115,7 @@ impl Case {
         }
         let grid = self.grid_with(None, None)?;
         self.check_rk4_budget(&grid)?;
-        Ok(super::Built {
+        Ok(crate::Built {
             simulation,
             simulator,
             theory,

@@ -143,7 +143,7 @@ pub struct AeroSection {
     /// angle, in place of their scalars and Mach-table columns
     /// (docs/model.md §11.3).
     #[serde(default, skip_serializing_if = "Option::is_none")]
-    pub deck: Option<super::deck::DeckSection>,
+    pub deck: Option<crate::deck::DeckSection>,
 }
 
 /// `[aero.alpha_table]`: Cm against the total angle of attack, as

@@ -37,7 +37,7 @@
 
 mod csv;
 
-use super::CaseError;
+use crate::CaseError;
 use flight::{Deck, DeckColumn, DeckData, Num};
 use serde::{Deserialize, Serialize};
 use std::collections::BTreeMap;

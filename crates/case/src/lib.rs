@@ -1,5 +1,9 @@
+//! # case: the case format
+//!
 //! Case files: one vehicle, flight condition, initial state and run window,
-//! in TOML.
+//! in TOML. This crate reads, validates and changes them and builds both
+//! models from them; it knows the two models and nothing of the comparison
+//! above it.
 //!
 //! ```toml
 //! name = "vaughn1968-tricyclic"          # letters, digits, '.', '_', '-'
@@ -49,10 +53,14 @@
 //! | module | holds |
 //! |---|---|
 //! | [`schema`] | the tables of a case file, their defaults, `[check]` |
-//! | [`validate`] | the rules of each field |
-//! | [`blame`] | the libraries' errors mapped to the fields they came from |
+//! | `validate` | the rules of each field |
+//! | `blame` | the libraries' errors mapped to the fields they came from |
 //! | [`bridge`] | the case fields each model's input types read |
+//! | [`deck`] | `[aero.deck]`, inline or from its CSV file, and its scale factors |
 //! | [`history`] | angle histories from CSV (fit, reference) |
+//! | [`table`] | a case as a TOML table, values set on it by dotted path, the schema check |
+//! | [`input`] | the bounded readers of every input file (size limits, regular files, UTF-8) |
+//! | `toml_error` | TOML errors as messages with the line and the key |
 //! | [`error`] | [`CaseError`], [`FileError`] |
 
 mod blame;
@@ -60,12 +68,12 @@ pub mod bridge;
 pub mod deck;
 pub mod error;
 pub mod history;
+pub mod input;
 pub mod schema;
+pub mod table;
 mod toml_error;
 
-pub(crate) use toml_error::{
-    describe as describe_toml_error, plain as plain_message, shorten_numbers,
-};
+pub use toml_error::{describe as describe_toml_error, plain as plain_message, shorten_numbers};
 mod validate;
 
 pub use deck::DeckSection;
@@ -232,7 +240,7 @@ impl ValidCase {
 
     /// A theory error as a case error: an input rule names its field; any
     /// other (double root, resonance) says the theory has no solution.
-    pub(crate) fn theory_error(&self, e: tricyclic::TricyclicError) -> CaseError {
+    pub fn theory_error(&self, e: tricyclic::TricyclicError) -> CaseError {
         self.case.theory_error(e)
     }
 }
