@@ -421,7 +421,7 @@ impl Case {
 
     /// A theory error as a case error: an input rule names its field; any
     /// other (double root, resonance) says the theory has no solution.
-    pub(crate) fn theory_error(&self, e: tricyclic::TricyclicError) -> CaseError {
+    pub fn theory_error(&self, e: tricyclic::TricyclicError) -> CaseError {
         match e {
             tricyclic::TricyclicError::Input(e) => self.input_error(e, Reader::Theory),
             tricyclic::TricyclicError::TableSegments { segments, max } => Validator.invalid_text(
@@ -458,7 +458,7 @@ pub(crate) struct Validator;
 impl Validator {
     /// `field must be rule, got value`, the value in its shortest form (in
     /// exponent form when extreme, never hundreds of digits).
-    pub(crate) fn invalid(&self, field: &str, rule: &str, value: f64) -> CaseError {
+    pub fn invalid(&self, field: &str, rule: &str, value: f64) -> CaseError {
         self.invalid_text(field, rule, Num(value))
     }
 
@@ -476,7 +476,7 @@ impl Validator {
         }
     }
 
-    pub(crate) fn positive(&self, field: &str, value: f64) -> Result<(), CaseError> {
+    pub fn positive(&self, field: &str, value: f64) -> Result<(), CaseError> {
         if value.is_finite() && value > 0.0 {
             Ok(())
         } else {

@@ -30,7 +30,7 @@ use tricyclic::{InitialYaw, Trim};
 
 /// Where both models take q', V and the Mach number from: `flight.dynamic_pressure`
 /// and `flight.speed`, or in atmosphere mode ISA 1976 from `flight.altitude`.
-pub fn dynamic_pressure(case: &Case) -> DynamicPressure {
+pub(crate) fn dynamic_pressure(case: &Case) -> DynamicPressure {
     let f = &case.flight;
     match (case.sixdof.dynamic_pressure, f.dynamic_pressure) {
         (DynamicPressureMode::Constant, Some(q)) => DynamicPressure::Constant {
@@ -51,7 +51,7 @@ pub fn dynamic_pressure(case: &Case) -> DynamicPressure {
 }
 
 /// The case's `[aero.mach_table]` as a [`MachTable`] (none without one).
-pub fn mach_table(case: &Case) -> Result<Option<MachTable>, MachTableError> {
+pub(crate) fn mach_table(case: &Case) -> Result<Option<MachTable>, MachTableError> {
     let Some(t) = &case.aero.mach_table else {
         return Ok(None);
     };
@@ -65,12 +65,12 @@ pub fn mach_table(case: &Case) -> Result<Option<MachTable>, MachTableError> {
 
 /// The case's `[aero.deck]` with its scale factors applied, if given and
 /// valid (validation refuses an invalid one first).
-pub fn deck(case: &Case) -> Option<Deck> {
+pub(crate) fn deck(case: &Case) -> Option<Deck> {
     case.aero.deck.as_ref().and_then(|d| d.deck().ok())
 }
 
 /// The case's `[aero.alpha_table]`, if given and valid.
-pub fn alpha_table(case: &Case) -> Option<AlphaTable> {
+pub(crate) fn alpha_table(case: &Case) -> Option<AlphaTable> {
     case.aero.alpha_table()
 }
 
@@ -115,7 +115,7 @@ pub fn integrator(case: &Case) -> IntegratorConfig {
 /// the mass does not enter, and `vehicle.mass` may be left out. A Mach
 /// table that breaks a rule is left out (validation refuses it first,
 /// through [`mach_table`]).
-pub fn simulation(case: &Case) -> Simulation {
+pub(crate) fn simulation(case: &Case) -> Simulation {
     let (a, f, i) = (&case.aero, &case.flight, &case.initial);
     Simulation {
         vehicle: sixdof::Body {
@@ -157,7 +157,7 @@ pub fn simulation(case: &Case) -> Simulation {
 /// How the static slope varies with the total angle, as the quasi-linear
 /// theory reads it (docs/model.md §21): the 6-DOF's cubic term and angle
 /// law, or its alpha table (which replaces both).
-pub fn static_moment(case: &Case) -> StaticMoment {
+pub(crate) fn static_moment(case: &Case) -> StaticMoment {
     if case
         .aero
         .deck

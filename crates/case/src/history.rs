@@ -236,7 +236,7 @@ pub struct History {
     /// The file.
     pub path: PathBuf,
     /// The columns read.
-    pub columns: Columns,
+    pub(crate) columns: Columns,
     /// The points (angles in rad), in time order.
     pub observations: Vec<Observation>,
     /// Each point's line in the file.
@@ -450,19 +450,6 @@ impl History {
         }
         Ok((times, xi))
     }
-
-    /// The first and last times (s).
-    pub fn span(&self) -> (f64, f64) {
-        // A history has at least one point (parse checks it).
-        let first = self.observations.first().map_or(0.0, |o| o.t_s);
-        let last = self.observations.last().map_or(0.0, |o| o.t_s);
-        (first, last)
-    }
-
-    /// The measured angles (two per complete point).
-    pub fn angles(&self) -> usize {
-        self.observations.iter().map(Observation::angles).sum()
-    }
 }
 
 #[cfg(test)]
@@ -489,7 +476,7 @@ mod tests {
         assert_eq!(h.observations[1].alpha_rad, None);
         assert_eq!(h.observations[2].beta_rad, None);
         assert!((h.observations[0].alpha_rad.unwrap() - 1.5f64.to_radians()).abs() < 1e-15);
-        assert_eq!(h.angles(), 4);
+        assert_eq!(h.observations.iter().map(|o| o.angles()).sum::<usize>(), 4);
     }
 
     #[test]
@@ -536,7 +523,8 @@ mod tests {
             t_end_s: Some(2.0),
         };
         let h = History::parse(text, Path::new("h.csv"), &cols, w).unwrap();
-        assert_eq!(h.span(), (1.0, 2.0));
+        let times = |h: &History| h.observations.iter().map(|o| o.t_s).collect::<Vec<_>>();
+        assert_eq!(times(&h), [1.0, 2.0]);
         let w = Window {
             t_start_s: Some(5.0),
             t_end_s: None,

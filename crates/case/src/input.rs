@@ -14,7 +14,7 @@ use std::path::Path;
 /// The largest case or sweep file (and `sweep.json`) read: 1 MiB.
 pub const CASE_MAX_BYTES: u64 = 1 << 20;
 /// The largest angle history read (`fit`, `--reference`): 256 MiB.
-pub const HISTORY_MAX_BYTES: u64 = 256 << 20;
+pub(crate) const HISTORY_MAX_BYTES: u64 = 256 << 20;
 /// The largest file the tool rewrites in place (the `--readme` file, an
 /// existing `summary.csv`): 64 MiB.
 pub const DOCUMENT_MAX_BYTES: u64 = 64 << 20;
@@ -49,18 +49,18 @@ pub enum InputError {
 #[error("line {line}, column {column}: {}", self.what())]
 pub struct NotUtf8 {
     /// The line, from 1.
-    pub line: usize,
+    pub(crate) line: usize,
     /// The byte's column on its line, from 1.
-    pub column: usize,
+    pub(crate) column: usize,
     /// The byte.
-    pub byte: u8,
+    pub(crate) byte: u8,
     /// The byte's offset in the file.
-    pub offset: usize,
+    pub(crate) offset: usize,
 }
 
 impl NotUtf8 {
     /// What is wrong, without where.
-    pub fn what(&self) -> String {
+    pub(crate) fn what(&self) -> String {
         format!(
             "not UTF-8 text (byte 0x{:02X}); save the file as UTF-8",
             self.byte
@@ -102,7 +102,11 @@ fn kind(meta: &std::fs::Metadata) -> &'static str {
 }
 
 /// The bytes of the regular file `path`, at most `limit` of them.
-pub fn read_bytes(path: &Path, limit: u64, what: &'static str) -> Result<Vec<u8>, InputError> {
+pub(crate) fn read_bytes(
+    path: &Path,
+    limit: u64,
+    what: &'static str,
+) -> Result<Vec<u8>, InputError> {
     // Checked before opening: opening a FIFO for reading blocks until a
     // writer comes.
     let meta = std::fs::metadata(path)?;
@@ -132,7 +136,7 @@ pub fn read_text(path: &Path, limit: u64, what: &'static str) -> Result<String, 
 }
 
 /// `data` as text, or where it is not UTF-8.
-pub fn utf8(data: &[u8]) -> Result<&str, NotUtf8> {
+pub(crate) fn utf8(data: &[u8]) -> Result<&str, NotUtf8> {
     std::str::from_utf8(data).map_err(|e| not_utf8_at(data, e.valid_up_to()))
 }
 

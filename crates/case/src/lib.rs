@@ -65,11 +65,11 @@
 
 mod blame;
 pub mod bridge;
-pub mod deck;
-pub mod error;
+pub(crate) mod deck;
+pub(crate) mod error;
 pub mod history;
 pub mod input;
-pub mod schema;
+pub(crate) mod schema;
 pub mod table;
 mod toml_error;
 
@@ -96,7 +96,7 @@ use tricyclic::conditions::Conditions;
 /// a few hundred MB; the bundled cases use at most 1201. Checked in
 /// validation, before anything is allocated for the grid, for a single run
 /// as for every sweep point.
-pub const MAX_GRID_POINTS: usize = 1_000_000;
+pub(crate) const MAX_GRID_POINTS: usize = 1_000_000;
 
 /// What validation builds: both models and the case's grid.
 pub(crate) struct Built {
@@ -258,7 +258,7 @@ impl std::ops::Deref for ValidCase {
 impl Case {
     /// Reads the files the case names (a deck file, relative to `folder`)
     /// into the case, so that the case holds every value it runs with.
-    pub fn read_files(&mut self, folder: &Path) -> Result<(), CaseError> {
+    pub(crate) fn read_files(&mut self, folder: &Path) -> Result<(), CaseError> {
         match &mut self.aero.deck {
             Some(deck) => deck.read_file(folder),
             None => Ok(()),
@@ -267,7 +267,7 @@ impl Case {
 
     /// The run grid 0, dt, 2 dt, ... t_end, with optional overrides of
     /// t_end and dt (named `--t-end`, `--dt` in errors).
-    pub(crate) fn grid_with(
+    pub fn grid_with(
         &self,
         t_end_s: Option<f64>,
         dt_s: Option<f64>,

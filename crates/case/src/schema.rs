@@ -16,7 +16,7 @@ use std::fmt;
 use tricyclic::Method;
 
 /// An enumerated case field: its allowed spellings in files.
-pub trait Choice: Sized {
+pub(crate) trait Choice: Sized {
     /// Every allowed spelling, in the order the messages list them.
     const NAMES: &'static [&'static str];
 }
@@ -39,7 +39,7 @@ impl Choice for DynamicPressureMode {
 
 /// Reads an enumerated field: a string, parsed by the type's own
 /// `Deserialize`; anything else is "invalid type: ..., expected one of ...".
-pub fn choice<'de, D, T>(d: D) -> Result<T, D::Error>
+pub(crate) fn choice<'de, D, T>(d: D) -> Result<T, D::Error>
 where
     D: Deserializer<'de>,
     T: Choice + Deserialize<'de>,
@@ -87,7 +87,7 @@ pub struct VehicleSection {
     pub ixz: f64,
     /// Product of inertia Iyz = sum(m y z), for the 6-DOF.
     #[serde(default)]
-    pub iyz: f64,
+    pub(crate) iyz: f64,
 }
 
 /// `[aero]`: moment coefficients and the body-fixed asymmetry.
@@ -112,7 +112,7 @@ pub struct AeroSection {
     pub delta_deg: f64,
     /// phi_delta, the asymmetry's roll orientation (deg).
     #[serde(default)]
-    pub phi_delta_deg: f64,
+    pub(crate) phi_delta_deg: f64,
     /// Cm_alpha3, per rad^3: Cm_alpha(alpha_t) = cm_alpha + cm_alpha3 alpha_t^2 (6-DOF).
     #[serde(default)]
     pub cm_alpha3: f64,
@@ -121,10 +121,10 @@ pub struct AeroSection {
     pub cl_p: f64,
     /// Cl_delta, roll moment per rad of fin cant (6-DOF).
     #[serde(default)]
-    pub cl_delta: f64,
+    pub(crate) cl_delta: f64,
     /// Fin cant delta_f (deg) (6-DOF).
     #[serde(default)]
-    pub fin_cant_deg: f64,
+    pub(crate) fin_cant_deg: f64,
     /// Cn_alpha, normal force per rad (6-DOF; off by default).
     #[serde(default)]
     pub cn_alpha: f64,
@@ -138,7 +138,7 @@ pub struct AeroSection {
     /// `[aero.alpha_table]`: the static moment coefficient against the total
     /// angle, in place of cm_alpha and cm_alpha3 (docs/model.md §11.2).
     #[serde(default)]
-    pub alpha_table: Option<AlphaTableSection>,
+    pub(crate) alpha_table: Option<AlphaTableSection>,
     /// `[aero.deck]`: coefficients against the Mach number and the total
     /// angle, in place of their scalars and Mach-table columns
     /// (docs/model.md §11.3).
@@ -159,11 +159,11 @@ pub struct AeroSection {
 /// ```
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
 #[serde(deny_unknown_fields)]
-pub struct AlphaTableSection {
+pub(crate) struct AlphaTableSection {
     /// The total angles (deg).
-    pub alpha_deg: Vec<f64>,
+    pub(crate) alpha_deg: Vec<f64>,
     /// Cm at each.
-    pub cm: Vec<f64>,
+    pub(crate) cm: Vec<f64>,
 }
 
 impl AeroSection {
@@ -190,7 +190,7 @@ impl AeroSection {
 
     /// The scalars as the linear theories read them: with an alpha table,
     /// Cm_alpha is its slope at 0.
-    pub fn linear_scalars(&self) -> PerCoefficient<f64> {
+    pub(crate) fn linear_scalars(&self) -> PerCoefficient<f64> {
         let mut scalars = self.scalars();
         if self.alpha_table.is_some() {
             scalars.cm_alpha = self.alpha_table().map_or(0.0, |t| t.slope_at_zero());
@@ -205,7 +205,7 @@ impl AeroSection {
     }
 
     /// The Mach-table column of a coefficient, if there is one.
-    pub fn column(&self, coef: Coefficient) -> Option<&[f64]> {
+    pub(crate) fn column(&self, coef: Coefficient) -> Option<&[f64]> {
         self.mach_table
             .as_ref()
             .and_then(|t| t.columns.get(coef).as_deref())
@@ -318,7 +318,7 @@ pub struct FlightSection {
     /// atmosphere in atmosphere mode, and the speed of sound of the Mach
     /// number at which a Mach table is read.
     #[serde(default)]
-    pub altitude: f64,
+    pub(crate) altitude: f64,
 }
 
 /// Where the 6-DOF takes the dynamic pressure from.
@@ -357,19 +357,19 @@ pub struct SixdofSection {
     pub rtol: f64,
     /// Absolute tolerance on the scaled state (default 1e-10).
     #[serde(default = "default_atol")]
-    pub atol: f64,
+    pub(crate) atol: f64,
     /// Most steps (default 100000).
     #[serde(default = "default_max_steps")]
-    pub max_steps: u32,
+    pub(crate) max_steps: u32,
     /// Rk4 steps per output interval (default 16).
     #[serde(default = "default_rk4_steps")]
-    pub rk4_steps_per_output: u32,
+    pub(crate) rk4_steps_per_output: u32,
     /// `linear-total-angle` (default) or `sine`.
     #[serde(default, deserialize_with = "choice")]
     pub angle_law: AngleLaw,
     /// `constant` (default) or `atmosphere`.
     #[serde(default, deserialize_with = "choice")]
-    pub dynamic_pressure: DynamicPressureMode,
+    pub(crate) dynamic_pressure: DynamicPressureMode,
     /// The frame of the equations of motion: `non-rolling` (default, fewer
     /// steps) or `body` (the reference form); docs/model.md §10.1.
     #[serde(default, deserialize_with = "choice")]
@@ -400,13 +400,13 @@ pub struct InitialSection {
     pub alpha_deg: f64,
     /// beta0 (deg).
     #[serde(default)]
-    pub beta_deg: f64,
+    pub(crate) beta_deg: f64,
     /// alpha0' (deg/s).
     #[serde(default)]
-    pub alpha_dot_deg_s: f64,
+    pub(crate) alpha_dot_deg_s: f64,
     /// beta0' (deg/s).
     #[serde(default)]
-    pub beta_dot_deg_s: f64,
+    pub(crate) beta_dot_deg_s: f64,
 }
 
 /// `[run]`: the output window and grid.
@@ -430,7 +430,7 @@ pub struct TheorySection {
     /// Segments of constant coefficients per output interval in the
     /// piecewise theory (docs/model.md §18) [default 4; 1 to 1000].
     #[serde(default = "default_segments")]
-    pub segments_per_output: u32,
+    pub(crate) segments_per_output: u32,
 }
 
 impl Default for TheorySection {
@@ -469,7 +469,7 @@ pub struct Case {
     pub sixdof: SixdofSection,
     /// `[theory]`.
     #[serde(default)]
-    pub theory: TheorySection,
+    pub(crate) theory: TheorySection,
     /// `[check]`: regression limits for `tricyclic-compare check`.
     #[serde(default)]
     pub check: Option<CheckSection>,
@@ -512,7 +512,7 @@ pub struct CheckSection {
     pub max_rel_extended: Option<f64>,
     /// Limits per method.
     #[serde(default)]
-    pub methods: BTreeMap<Method, Limits>,
+    pub(crate) methods: BTreeMap<Method, Limits>,
     /// Limits against a reference history (`check --reference`).
     #[serde(default)]
     pub reference: Option<ReferenceLimits>,

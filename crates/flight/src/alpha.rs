@@ -104,11 +104,11 @@ pub struct AlphaTable {
 
 /// The serialized form of an [`AlphaTable`].
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
-pub struct AlphaTableData {
+pub(crate) struct AlphaTableData {
     /// The angles (deg).
-    pub alpha_deg: Vec<f64>,
+    pub(crate) alpha_deg: Vec<f64>,
     /// Cm at each.
-    pub cm: Vec<f64>,
+    pub(crate) cm: Vec<f64>,
 }
 
 impl TryFrom<AlphaTableData> for AlphaTable {
@@ -186,7 +186,8 @@ impl AlphaTable {
     }
 
     /// The Cm values.
-    pub fn cm_values(&self) -> &[f64] {
+    #[cfg(test)]
+    fn cm_values(&self) -> &[f64] {
         self.curve.values()
     }
 
@@ -204,7 +205,8 @@ impl AlphaTable {
     /// table; NaN for a NaN angle, which no comparison places in the
     /// table). Does not allocate.
     #[inline]
-    pub fn cm(&self, alpha_rad: f64) -> f64 {
+    #[cfg(test)]
+    pub(crate) fn cm(&self, alpha_rad: f64) -> f64 {
         if alpha_rad <= 0.0 {
             return 0.0;
         }

@@ -17,9 +17,9 @@ use crate::units::Units;
 use serde::Serialize;
 
 /// Lowest altitude accepted (m).
-pub const H_MIN_M: f64 = -1000.0;
+pub(crate) const H_MIN_M: f64 = -1000.0;
 /// Highest altitude accepted (m).
-pub const H_MAX_M: f64 = 20_000.0;
+pub(crate) const H_MAX_M: f64 = 20_000.0;
 
 /// Why the atmosphere has no density for an altitude.
 #[derive(Debug, Clone, Copy, PartialEq, Serialize, thiserror::Error)]
@@ -46,13 +46,13 @@ pub fn check_altitude_si(h_m: f64) -> Result<f64, AtmosphereError> {
 }
 
 /// Ratio of specific heats of air.
-pub const GAMMA_AIR: f64 = 1.4;
+pub(crate) const GAMMA_AIR: f64 = 1.4;
 /// Specific gas constant of air (J/(kg K)).
-pub const R_AIR: f64 = 287.053;
+pub(crate) const R_AIR: f64 = 287.053;
 
 /// Temperature (K) at geometric altitude `h_m` (m).
 #[inline]
-pub fn temperature_si(h_m: f64) -> Result<f64, AtmosphereError> {
+pub(crate) fn temperature_si(h_m: f64) -> Result<f64, AtmosphereError> {
     check_altitude_si(h_m)?;
     Ok(if h_m <= 11_000.0 {
         288.15 - 0.0065 * h_m
@@ -63,7 +63,7 @@ pub fn temperature_si(h_m: f64) -> Result<f64, AtmosphereError> {
 
 /// Speed of sound (m/s) at geometric altitude `h_m` (m): sqrt(1.4 R T(h)).
 #[inline]
-pub fn speed_of_sound_si(h_m: f64) -> Result<f64, AtmosphereError> {
+pub(crate) fn speed_of_sound_si(h_m: f64) -> Result<f64, AtmosphereError> {
     Ok((GAMMA_AIR * R_AIR * temperature_si(h_m)?).sqrt())
 }
 
@@ -77,7 +77,7 @@ pub fn speed_of_sound(units: Units, h: f64) -> Result<f64, AtmosphereError> {
 
 /// Air density (kg/m^3) at geometric altitude `h_m` (m).
 #[inline]
-pub fn density_si(h_m: f64) -> Result<f64, AtmosphereError> {
+pub(crate) fn density_si(h_m: f64) -> Result<f64, AtmosphereError> {
     check_altitude_si(h_m)?;
     let (t, p) = if h_m <= 11_000.0 {
         let t = 288.15 - 0.0065 * h_m;

@@ -78,16 +78,16 @@ impl<Q: std::fmt::Display> std::fmt::Display for Derived<Q> {
 }
 
 /// The rule of a derived quantity's size.
-pub const DERIVED_RULE: &str = "at most 1e150 in size (flight::check::DERIVED_MAX)";
+pub(crate) const DERIVED_RULE: &str = "at most 1e150 in size (flight::check::DERIVED_MAX)";
 
 /// A rule a number breaks: the rule, phrased to follow "must be", and the
 /// number.
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub struct Broken {
     /// The rule, e.g. `finite and > 0`.
-    pub rule: &'static str,
+    pub(crate) rule: &'static str,
     /// The offending value.
-    pub value: f64,
+    pub(crate) value: f64,
 }
 
 /// `value` if it is finite.

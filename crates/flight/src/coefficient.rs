@@ -57,7 +57,7 @@ impl Coefficient {
 
     /// The symbols in the report's notation, in the order of
     /// [`Coefficient::ALL`].
-    pub const SYMBOLS: [&'static str; 8] = [
+    pub(crate) const SYMBOLS: [&'static str; 8] = [
         "Cm_alpha",
         "Cm_q + Cm_alphadot",
         "Cm_pbeta",
@@ -74,7 +74,7 @@ impl Coefficient {
     }
 
     /// The symbol in the report's notation, as the models' messages write it.
-    pub fn symbol(self) -> &'static str {
+    pub(crate) fn symbol(self) -> &'static str {
         Self::SYMBOLS[self.index()]
     }
 

@@ -28,12 +28,12 @@ const EXP_BELOW: f64 = 1e-4;
 /// Most digits a number in positional form may take: the 17 significant
 /// digits of a double and the zeros after the point down to 1e-4 (more
 /// go to exponent form).
-pub const MAX_DIGITS: usize = 20;
+pub(crate) const MAX_DIGITS: usize = 20;
 /// Most decimals a precision gives (the digits a double holds).
 const PRECISION_MAX: usize = 17;
 
 /// The words for a value that is not finite.
-pub fn non_finite_words(x: f64) -> &'static str {
+pub(crate) fn non_finite_words(x: f64) -> &'static str {
     if x.is_nan() {
         "not a number"
     } else if x > 0.0 {

@@ -42,9 +42,9 @@ pub struct GridError {
     /// The quantity.
     pub quantity: GridQuantity,
     /// The rule broken, phrased to follow "must be".
-    pub rule: &'static str,
+    pub(crate) rule: &'static str,
     /// The offending value (a length as a float).
-    pub value: f64,
+    pub(crate) value: f64,
 }
 
 /// A uniform grid of `len` times starting at `t0_s` with spacing `dt_s`.

@@ -18,18 +18,18 @@
 //! | [`fmt`](mod@fmt) | numbers in error messages |
 
 pub mod air;
-pub mod alpha;
+pub(crate) mod alpha;
 pub mod atmosphere;
 pub mod check;
 pub mod coefficient;
 pub mod deck;
-pub mod fmt;
+pub(crate) mod fmt;
 pub mod grid;
 pub mod mach;
-pub mod pchip;
-pub mod quantity;
-pub mod tabled;
-pub mod times;
+pub(crate) mod pchip;
+pub(crate) mod quantity;
+pub(crate) mod tabled;
+pub(crate) mod times;
 pub mod units;
 
 pub use air::DynamicPressure;

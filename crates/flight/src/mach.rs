@@ -105,11 +105,11 @@ pub struct MachTable {
 /// The serialized form of a [`MachTable`]: Mach numbers and named columns,
 /// checked by [`MachTable::new`] when read.
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
-pub struct MachTableData {
+pub(crate) struct MachTableData {
     /// The Mach numbers.
-    pub mach: Vec<f64>,
+    pub(crate) mach: Vec<f64>,
     /// The columns.
-    pub columns: Vec<(Coefficient, Vec<f64>)>,
+    pub(crate) columns: Vec<(Coefficient, Vec<f64>)>,
 }
 
 impl TryFrom<MachTableData> for MachTable {
@@ -195,7 +195,7 @@ impl MachTable {
     }
 
     /// The values of a coefficient, if the table has its column.
-    pub fn column(&self, coef: Coefficient) -> Option<&[f64]> {
+    pub(crate) fn column(&self, coef: Coefficient) -> Option<&[f64]> {
         self.columns[coef.index()].as_deref()
     }
 
@@ -248,7 +248,12 @@ impl MachTable {
 /// table has one, else `scalar` (the rule both models read a coefficient
 /// by, docs/model.md §11.1). Does not allocate.
 #[inline]
-pub fn tabled_or(table: Option<&MachTable>, coef: Coefficient, mach: f64, scalar: f64) -> f64 {
+pub(crate) fn tabled_or(
+    table: Option<&MachTable>,
+    coef: Coefficient,
+    mach: f64,
+    scalar: f64,
+) -> f64 {
     table.and_then(|t| t.value(coef, mach)).unwrap_or(scalar)
 }
 

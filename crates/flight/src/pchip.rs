@@ -12,7 +12,7 @@
 /// A PCHIP curve through nodes `(x_k, y_k)`, x strictly increasing, at least
 /// two (its builders check the data; this type only interpolates).
 #[derive(Debug, Clone, PartialEq)]
-pub struct Pchip {
+pub(crate) struct Pchip {
     x: Vec<f64>,
     y: Vec<f64>,
     d: Vec<f64>,
@@ -46,7 +46,7 @@ fn end_slope(h0: f64, s0: f64, h1: f64, s1: f64) -> f64 {
 impl Pchip {
     /// The curve through `x` (strictly increasing, finite, at least two)
     /// and `y` (finite, as many).
-    pub(crate) fn new(x: Vec<f64>, y: Vec<f64>) -> Self {
+    pub fn new(x: Vec<f64>, y: Vec<f64>) -> Self {
         let n = x.len();
         debug_assert!(n >= 2 && y.len() == n, "checked by the builders");
         let h: Vec<f64> = x.windows(2).map(|w| w[1] - w[0]).collect();
@@ -65,32 +65,26 @@ impl Pchip {
         Self { x, y, d }
     }
 
-    /// Node `k`'s abscissa.
-    #[inline]
-    pub fn x(&self, k: usize) -> f64 {
-        self.x[k]
-    }
-
     /// Node `k`'s value.
     #[inline]
-    pub fn y(&self, k: usize) -> f64 {
+    pub(crate) fn y(&self, k: usize) -> f64 {
         self.y[k]
     }
 
     /// The slope at node `k`.
     #[inline]
-    pub fn slope(&self, k: usize) -> f64 {
+    pub(crate) fn slope(&self, k: usize) -> f64 {
         self.d[k]
     }
 
     /// The values at the nodes.
-    pub fn values(&self) -> &[f64] {
+    pub(crate) fn values(&self) -> &[f64] {
         &self.y
     }
 
     /// The last abscissa.
     #[inline]
-    pub fn x_max(&self) -> f64 {
+    pub(crate) fn x_max(&self) -> f64 {
         self.x[self.x.len() - 1]
     }
 
@@ -131,7 +125,7 @@ impl Pchip {
     /// secant from 0: a force or moment's effective slope at that angle);
     /// its limit, the slope at 0, at x = 0. NaN at NaN.
     #[inline]
-    pub fn over_x(&self, x: f64) -> f64 {
+    pub(crate) fn over_x(&self, x: f64) -> f64 {
         // Within the first interval value(x)/x is the Hermite cubic divided
         // by x, which with y0 = 0 (and x0 = 0) is a quadratic in t: exact,
         // and free of the 0/0 at x = 0. With y0 = 0,

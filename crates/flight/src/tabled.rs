@@ -53,7 +53,7 @@ impl TabledCoefficients {
     /// table's value when it has the column, else the scalar. Does not
     /// allocate.
     #[inline]
-    pub fn tabled(&self, coef: Coefficient, mach: f64) -> f64 {
+    pub(crate) fn tabled(&self, coef: Coefficient, mach: f64) -> f64 {
         tabled_or(self.mach_table.as_ref(), coef, mach, self.scalar(coef))
     }
 
@@ -85,7 +85,7 @@ impl TabledCoefficients {
     }
 
     /// True when the deck tabulates the column.
-    pub fn has_deck_column(&self, column: DeckColumn) -> bool {
+    pub(crate) fn has_deck_column(&self, column: DeckColumn) -> bool {
         self.deck.as_ref().is_some_and(|d| d.has(column))
     }
 

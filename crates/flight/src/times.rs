@@ -16,11 +16,11 @@ use crate::grid::{MAX_POINTS, TimeGrid};
 )]
 pub struct TimeListError {
     /// The entry.
-    pub index: Option<usize>,
+    pub(crate) index: Option<usize>,
     /// The rule broken, phrased to follow "must be".
-    pub rule: &'static str,
+    pub(crate) rule: &'static str,
     /// The offending value (the length for a length rule).
-    pub value: f64,
+    pub(crate) value: f64,
 }
 
 /// A strictly increasing list of finite times (s), 1 to [`MAX_POINTS`]
@@ -57,11 +57,6 @@ impl TimeList {
             }
         }
         Ok(Self { t_s })
-    }
-
-    /// The times.
-    pub fn as_slice(&self) -> &[f64] {
-        &self.t_s
     }
 }
 

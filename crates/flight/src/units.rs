@@ -4,11 +4,11 @@ use serde::{Deserialize, Serialize};
 use std::fmt;
 
 /// Standard gravity (m/s^2).
-pub const G_SI: f64 = 9.806_65;
+pub(crate) const G_SI: f64 = 9.806_65;
 /// One foot in metres.
-pub const FOOT_M: f64 = 0.3048;
+pub(crate) const FOOT_M: f64 = 0.3048;
 /// One slug in kilograms.
-pub const SLUG_KG: f64 = 14.593_902_937_206_364;
+pub(crate) const SLUG_KG: f64 = 14.593_902_937_206_364;
 
 /// A consistent unit system.
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize, Deserialize)]
@@ -36,7 +36,7 @@ impl Units {
     }
 
     /// Units of density per kg/m^3 (1 for SI, slug/ft^3 per kg/m^3 otherwise).
-    pub fn density_per_si(self) -> f64 {
+    pub(crate) fn density_per_si(self) -> f64 {
         match self {
             Units::FtSlugS => FOOT_M.powi(3) / SLUG_KG,
             Units::MKgS => 1.0,

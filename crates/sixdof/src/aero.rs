@@ -112,19 +112,19 @@ pub struct Reference {
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub(crate) struct Pressure {
     /// q'S.
-    pub qs: f64,
+    pub(crate) qs: f64,
     /// q'S d.
-    pub qsd: f64,
+    pub(crate) qsd: f64,
     /// d/(2V).
-    pub d_over_2v: f64,
+    pub(crate) d_over_2v: f64,
     /// q'S d^2/(2V), the damping moments' scale.
-    pub rate: f64,
+    pub(crate) rate: f64,
 }
 
 impl Pressure {
     /// The products for q' = `qbar` and V = `v_ref`.
     #[inline]
-    pub(crate) fn new(qbar: f64, v_ref: f64, reference: &Reference) -> Self {
+    pub fn new(qbar: f64, v_ref: f64, reference: &Reference) -> Self {
         let (s, d) = (reference.area, reference.length);
         let qs = qbar * s;
         let qsd = qs * d;
@@ -142,9 +142,9 @@ impl Pressure {
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub(crate) struct Loads {
     /// Force (body axes).
-    pub force: Vector3<f64>,
+    pub(crate) force: Vector3<f64>,
     /// Moment about the centre of mass (body axes).
-    pub moment: Vector3<f64>,
+    pub(crate) moment: Vector3<f64>,
 }
 
 impl Aerodynamics {

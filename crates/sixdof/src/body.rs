@@ -35,7 +35,7 @@ pub struct Body {
 impl Body {
     /// Checks the mass (when given), the inertia tensor and the reference
     /// geometry.
-    pub(crate) fn validate(&self) -> Result<()> {
+    pub fn validate(&self) -> Result<()> {
         if let Some(mass) = self.mass {
             positive(Quantity::Mass, mass)?;
         }
@@ -157,11 +157,7 @@ impl RigidBody {
     /// The Mach number the coefficients are read at (NaN without a Mach
     /// table, where none is needed; see [`Environment::mach`]).
     #[inline]
-    pub(crate) fn mach(
-        &self,
-        speed: f64,
-        altitude: f64,
-    ) -> std::result::Result<f64, AtmosphereError> {
+    pub fn mach(&self, speed: f64, altitude: f64) -> std::result::Result<f64, AtmosphereError> {
         match (self.aero.tabled.needs_mach(), self.constant_mach) {
             (false, _) => Ok(f64::NAN),
             (true, Some(m)) => Ok(m),

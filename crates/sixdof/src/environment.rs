@@ -28,7 +28,7 @@ pub struct Environment {
 
 impl Environment {
     /// Checks the constants of the dynamic-pressure model.
-    pub(crate) fn validate(&self) -> Result<()> {
+    pub fn validate(&self) -> Result<()> {
         match self.dynamic_pressure {
             DynamicPressure::Constant {
                 dynamic_pressure,
@@ -69,11 +69,7 @@ impl Environment {
     /// atmosphere mode, the constant V / a(launch altitude) with constant
     /// dynamic pressure.
     #[inline]
-    pub(crate) fn mach(
-        &self,
-        speed: f64,
-        altitude: f64,
-    ) -> std::result::Result<f64, AtmosphereError> {
+    pub fn mach(&self, speed: f64, altitude: f64) -> std::result::Result<f64, AtmosphereError> {
         self.dynamic_pressure.mach(self.units, speed, altitude)
     }
 

@@ -106,22 +106,22 @@ impl fmt::Display for Moments {
 pub type Result<T> = std::result::Result<T, SixdofError>;
 
 /// An [`InputError::Invalid`].
-pub(crate) fn invalid(quantity: Quantity, rule: &'static str, value: f64) -> SixdofError {
+pub fn invalid(quantity: Quantity, rule: &'static str, value: f64) -> SixdofError {
     InputError::invalid(quantity, rule, value).into()
 }
 
 /// Checks that `value` is finite (the rule is `flight`'s, shared with the
 /// theory).
-pub(crate) fn finite(quantity: Quantity, value: f64) -> Result<f64> {
+pub fn finite(quantity: Quantity, value: f64) -> Result<f64> {
     Ok(InputError::finite(quantity, value)?)
 }
 
 /// Checks that `value` is finite and > 0.
-pub(crate) fn positive(quantity: Quantity, value: f64) -> Result<f64> {
+pub fn positive(quantity: Quantity, value: f64) -> Result<f64> {
     Ok(InputError::positive(quantity, value)?)
 }
 
 /// An [`InputError::Derived`] of size beyond [`flight::check::DERIVED_MAX`].
-pub(crate) fn too_large(formula: &'static str, inputs: &[Quantity], value: f64) -> SixdofError {
+pub fn too_large(formula: &'static str, inputs: &[Quantity], value: f64) -> SixdofError {
     InputError::too_large(formula, inputs, value).into()
 }

@@ -39,14 +39,14 @@
 //! e^{i phi_delta} of docs/model.md §3 (the derivation is §15). So a body with products of inertia
 //! behaves, in the linear theory, like a symmetric body with
 //! M_delta delta = p^2 sqrt(Ixy^2 + Ixz^2) and phi_delta = atan2(Ixy, -Ixz).
-//! [`InertiaTensor::equivalent_trim_moment`] returns this complex moment, and
-//! the test `products_of_inertia_equal_an_equivalent_trim` checks the theory
-//! with it against the 6-DOF.
+//! The theory adds this complex moment to its trim (its
+//! `Airframe::equivalent_trim_moment`), and the test
+//! `products_of_inertia_equal_an_equivalent_trim` checks it against this
+//! 6-DOF, which integrates the products themselves.
 
 use crate::error::{Result, SixdofError, finite, positive};
 use flight::Quantity;
 use nalgebra::{Matrix3, SymmetricEigen};
-use num_complex::Complex64;
 use serde::{Deserialize, Serialize};
 
 /// Moments and products of inertia in body axes.
@@ -115,7 +115,7 @@ impl InertiaTensor {
     /// triangle inequalities, and that the tensor is far enough from
     /// singular to invert: smallest principal moment >= [`MIN_MOMENT_REL`]
     /// times the largest, and a finite inverse.
-    pub(crate) fn validate(&self) -> Result<()> {
+    pub fn validate(&self) -> Result<()> {
         self.inverse().map(|_| ())
     }
 
@@ -143,13 +143,6 @@ impl InertiaTensor {
             Some(inverse) if inverse.iter().all(|v| v.is_finite()) => Ok(inverse),
             _ => Err(SixdofError::NearSingularInertia(m)),
         }
-    }
-
-    /// The body-fixed transverse moment M_y + i M_z that the products Ixy,
-    /// Ixz exert on a body spinning at `p_rad_s`: p^2 (-Ixz + i Ixy) (see the
-    /// module docs). Compare with M_delta delta e^{i phi_delta}.
-    pub fn equivalent_trim_moment(&self, p_rad_s: f64) -> Complex64 {
-        p_rad_s * p_rad_s * Complex64::new(-self.ixz, self.ixy)
     }
 }
 

@@ -34,7 +34,7 @@ pub struct Launch {
 
 impl Launch {
     /// Checks the values: V0 > 0, finite angles with |angle| < 90 deg.
-    pub(crate) fn validate(&self) -> Result<()> {
+    pub fn validate(&self) -> Result<()> {
         crate::error::positive(Quantity::InitialSpeed, self.speed)?;
         for (name, angle) in [
             (Quantity::FlightPathAngle, self.flight_path_rad),

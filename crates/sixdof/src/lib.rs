@@ -32,16 +32,16 @@
 
 pub mod aero;
 pub mod body;
-pub mod environment;
-pub mod error;
-pub mod failure;
+pub(crate) mod environment;
+pub(crate) mod error;
+pub(crate) mod failure;
 pub mod frames;
-pub mod inertia;
+pub(crate) mod inertia;
 pub mod integrator;
-pub mod launch;
-pub mod motion;
-pub mod output;
-pub mod simulation;
+pub(crate) mod launch;
+pub(crate) mod motion;
+pub(crate) mod output;
+pub(crate) mod simulation;
 pub mod state;
 
 pub use aero::{Aerodynamics, AngleLaw, Reference};

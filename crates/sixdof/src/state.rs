@@ -22,13 +22,13 @@ pub type State = SVector<f64, 14>;
 /// Index of the first position component.
 pub const POSITION: usize = 0;
 /// Index of the first velocity component.
-pub const VELOCITY: usize = 3;
+pub(crate) const VELOCITY: usize = 3;
 /// Index of the quaternion's scalar component.
 pub const ATTITUDE: usize = 6;
 /// Index of the roll rate p.
 pub const RATES: usize = 10;
 /// Index of the non-rolling roll angle phi.
-pub const ROLL_ANGLE: usize = 13;
+pub(crate) const ROLL_ANGLE: usize = 13;
 
 /// The velocity (inertial).
 #[inline]

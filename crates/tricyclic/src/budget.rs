@@ -146,7 +146,7 @@ impl Step {
     }
 
     /// The last step that applies to `c`: the extended theory.
-    pub fn last_applying(c: &Conditions) -> Step {
+    pub(crate) fn last_applying(c: &Conditions) -> Step {
         Step::ALL
             .iter()
             .rev()
@@ -157,7 +157,7 @@ impl Step {
 }
 
 /// One step's xi on the grid, or why the theory could not run.
-pub type StepResult = Result<Vec<Complex64>>;
+pub(crate) type StepResult = Result<Vec<Complex64>>;
 
 /// xi on `grid` of every step (cumulative, [`Step::ALL`] order; exact
 /// method), the piecewise ones with `segments` segments per output
@@ -181,7 +181,7 @@ pub fn extended(c: &Conditions, grid: &TimeGrid, method: Method, segments: usize
 }
 
 /// xi on `grid` of the theory with the terms up to `step` that apply.
-pub fn step_xi(
+pub(crate) fn step_xi(
     c: &Conditions,
     grid: &TimeGrid,
     step: Step,

@@ -136,7 +136,7 @@ impl Coefficients {
     /// depends on phi_delta (the trim enters them by |M_delta delta|), so
     /// only the new angle is checked; the result is the one [`Self::new`]
     /// would build.
-    pub fn with_trim_phase(&self, phi_delta_rad: f64) -> Result<Self> {
+    pub(crate) fn with_trim_phase(&self, phi_delta_rad: f64) -> Result<Self> {
         finite(Quantity::PhiDelta, phi_delta_rad)?;
         Ok(Self {
             d: DimensionalDerivatives {
@@ -315,7 +315,7 @@ impl Coefficients {
     /// M_delta delta e^{i phi_delta} + extra. The result keeps that form: M_delta
     /// is unchanged when non-zero (delta and phi_delta absorb the sum),
     /// otherwise it becomes 1 per rad and delta the sum's size.
-    pub fn with_body_fixed_moment(&self, extra: Complex64) -> Result<Self> {
+    pub(crate) fn with_body_fixed_moment(&self, extra: Complex64) -> Result<Self> {
         finite(Quantity::ExtraMomentRe, extra.re)?;
         finite(Quantity::ExtraMomentIm, extra.im)?;
         let d = self.d;
@@ -393,7 +393,7 @@ impl Coefficients {
     }
 
     /// M_delta delta / I (1/s^2), the size of the trim forcing.
-    pub fn trim_moment_per_inertia(&self) -> f64 {
+    pub(crate) fn trim_moment_per_inertia(&self) -> f64 {
         self.d.m_delta * self.d.delta_rad / self.d.i
     }
 

@@ -362,7 +362,7 @@ impl Conditions {
     }
 
     /// How the static slope varies with the total angle.
-    pub fn static_moment(&self) -> &StaticMoment {
+    pub(crate) fn static_moment(&self) -> &StaticMoment {
         &self.flight.aero.static_moment
     }
 
@@ -488,7 +488,7 @@ impl Along<'_> {
     /// The linear coefficients at flight state `s` as [`Self::at`] takes
     /// them, its Mach number and the scales from a coefficient to its
     /// derivative: the quasi-linear theory's base (docs/model.md §21).
-    pub fn linear(&self, s: &FlightState) -> Result<Linear> {
+    pub(crate) fn linear(&self, s: &FlightState) -> Result<Linear> {
         let c = self.conditions;
         let (q, v_c) = c.point_mass.air(s)?;
         let a = &c.flight.airframe;

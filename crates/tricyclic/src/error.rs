@@ -103,21 +103,21 @@ pub type Result<T> = std::result::Result<T, TricyclicError>;
 
 /// Checks that `value` is finite (the rule is `flight`'s, shared with the
 /// 6-DOF).
-pub(crate) fn finite(quantity: Quantity, value: f64) -> Result<f64> {
+pub fn finite(quantity: Quantity, value: f64) -> Result<f64> {
     Ok(InputError::finite(quantity, value)?)
 }
 
 /// Checks that `value` is finite and strictly positive.
-pub(crate) fn positive(quantity: Quantity, value: f64) -> Result<f64> {
+pub fn positive(quantity: Quantity, value: f64) -> Result<f64> {
     Ok(InputError::positive(quantity, value)?)
 }
 
 /// An [`InputError::Invalid`].
-pub(crate) fn invalid(quantity: Quantity, rule: &'static str, value: f64) -> TricyclicError {
+pub fn invalid(quantity: Quantity, rule: &'static str, value: f64) -> TricyclicError {
     InputError::invalid(quantity, rule, value).into()
 }
 
 /// An [`InputError::Derived`] of size beyond [`flight::check::DERIVED_MAX`].
-pub(crate) fn too_large(formula: &'static str, inputs: &[Quantity], value: f64) -> TricyclicError {
+pub fn too_large(formula: &'static str, inputs: &[Quantity], value: f64) -> TricyclicError {
     InputError::too_large(formula, inputs, value).into()
 }

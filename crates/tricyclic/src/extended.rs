@@ -69,9 +69,9 @@ pub struct PathTurn {
     pub lift_per_s: f64,
     /// G' (rad/s^2): how fast G changes (the piecewise theory's segments;
     /// 0 for a constant turn).
-    pub gravity_rate: f64,
+    pub(crate) gravity_rate: f64,
     /// L' (1/s^2): how fast L changes.
-    pub lift_rate: f64,
+    pub(crate) lift_rate: f64,
 }
 
 impl PathTurn {
@@ -104,7 +104,7 @@ impl PathTurn {
 
     /// xi'(0) = (beta_dot0 + i alpha_dot0) + i G - L xi0: the rate the body
     /// rates give on a path that turns.
-    pub fn initial_rate(&self, ic: &InitialYaw) -> Complex64 {
+    pub(crate) fn initial_rate(&self, ic: &InitialYaw) -> Complex64 {
         ic.xi0_dot() + Complex64::new(0.0, self.gravity_rad_s) - self.lift_per_s * ic.xi0()
     }
 
@@ -187,7 +187,7 @@ impl TurningSolution {
 
     /// Solves the modified (76) by `method` from xi(0) = `xi0` and the
     /// actual rate xi'(0) = `xi0_dot` (the piecewise theory's segment start).
-    pub fn from_state(
+    pub(crate) fn from_state(
         c: &Coefficients,
         xi0: Complex64,
         xi0_dot: Complex64,
@@ -199,7 +199,7 @@ impl TurningSolution {
 
     /// [`Self::from_state`], the exact roots taken from `memo` (see
     /// [`RootsMemo`]).
-    pub fn from_state_with(
+    pub(crate) fn from_state_with(
         c: &Coefficients,
         xi0: Complex64,
         xi0_dot: Complex64,
@@ -226,7 +226,7 @@ impl TurningSolution {
     /// is linear in M_alpha) and N1u of the unmodified N1,
     /// K3 = N3 / ((ip)^2 + ip N1m + N2m) and K0 = i (N1u G + G') / N2m.
     /// Exact roots.
-    pub fn quasi_linear(
+    pub(crate) fn quasi_linear(
         modes: [(&Coefficients, PathTurn); 2],
         xi0: Complex64,
         xi0_dot: Complex64,
@@ -275,11 +275,6 @@ impl TurningSolution {
         Ok(Self { solution, k0 })
     }
 
-    /// xi'(t) (rad/s).
-    pub fn rate(&self, t_s: f64) -> Complex64 {
-        self.solution.xi_derivative(t_s, 1)
-    }
-
     /// xi(t) = K0 + K1 e^{m1 t} + K2 e^{m2 t} + K3 e^{ipt} (rad).
     pub fn xi(&self, t_s: f64) -> Complex64 {
         self.k0 + self.solution.xi(t_s)
@@ -287,7 +282,7 @@ impl TurningSolution {
 
     /// xi(t) and xi'(t) together ([`Self::xi`], [`Self::rate`]), from one
     /// evaluation of the arm vectors, the exponentials taken from `memo`.
-    pub fn xi_and_rate(&self, t_s: f64, memo: &mut RootsMemo) -> (Complex64, Complex64) {
+    pub(crate) fn xi_and_rate(&self, t_s: f64, memo: &mut RootsMemo) -> (Complex64, Complex64) {
         let (xi, rate) = self.solution.xi_and_rate(t_s, memo);
         (self.k0 + xi, rate)
     }

@@ -20,7 +20,7 @@ use num_complex::Complex64;
 /// inputs it is keyed on, bit for bit, so the memo returns exactly what the
 /// computation would.
 #[derive(Debug, Clone, Copy, Default)]
-pub struct RootsMemo {
+pub(crate) struct RootsMemo {
     /// (N1, N2) and their exact roots.
     roots: Option<(Complex64, Complex64, Roots)>,
     /// Roots and p that passed the distinct-root and roll-resonance checks
@@ -40,7 +40,7 @@ const EXPONENTIALS_KEPT: usize = 8;
 impl RootsMemo {
     /// [`Roots::exact`] of `c`, reused when N1 and N2 are those of the last
     /// call.
-    pub(crate) fn exact(&mut self, c: &Coefficients) -> Roots {
+    pub fn exact(&mut self, c: &Coefficients) -> Roots {
         let (n1, n2) = (c.n1(), c.n2());
         if let Some((a, b, roots)) = self.roots
             && a == n1
@@ -55,7 +55,7 @@ impl RootsMemo {
 
     /// [`Arms::solve`], its checks of the roots skipped when
     /// these roots and p passed them before (they depend on nothing else).
-    pub(crate) fn arms(
+    pub fn arms(
         &mut self,
         roots: &Roots,
         n3: Complex64,

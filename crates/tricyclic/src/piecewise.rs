@@ -46,15 +46,15 @@ pub struct PiecewiseRun {
 /// arm sizes of the segment's start (at t = 0, the fixed point of averages
 /// and arms), and its arms are solved from (xi, xi') with those roots
 /// ([`TurningSolution::quasi_linear`]).
-pub struct Nonlinear<'a> {
+pub(crate) struct Nonlinear<'a> {
     /// How the static slope varies with the total angle (without a deck's
     /// `cm`).
-    pub moment: &'a StaticMoment,
+    pub(crate) moment: &'a StaticMoment,
     /// The deck whose columns vary with the total angle, if any.
-    pub deck: Option<&'a Deck>,
+    pub(crate) deck: Option<&'a Deck>,
     /// The linear coefficients and their scales at a flight state (those
     /// `conditions` used there).
-    pub linear: &'a dyn Fn(&FlightState) -> Result<Linear>,
+    pub(crate) linear: &'a dyn Fn(&FlightState) -> Result<Linear>,
 }
 
 impl Nonlinear<'_> {
@@ -74,7 +74,7 @@ const FIXED_POINT_ITERATIONS: usize = 100;
 /// slope only) takes the quadrature to its 4096 nodes every time, about
 /// 0.3 ms a segment, so that this many take about 6 s (the bundled table
 /// case takes 88).
-pub const MAX_TABLE_SEGMENTS: usize = 20_000;
+pub(crate) const MAX_TABLE_SEGMENTS: usize = 20_000;
 
 /// `c` with the static slope `cm`, the Magnus coefficient `cm_pbeta` and
 /// the damping `damping` in place of the linear ones of `l` (unchanged, bit
@@ -193,7 +193,7 @@ pub fn solve(
 /// [`solve`] with the quasi-linear theory `nonlinear` (each segment then
 /// takes the exact roots of its modes, whatever `method`).
 #[allow(clippy::too_many_arguments)]
-pub fn solve_with(
+pub(crate) fn solve_with(
     flight: Trajectory<'_>,
     launch: FlightState,
     conditions: impl Fn(&FlightState) -> Result<(Coefficients, PathTurn)>,

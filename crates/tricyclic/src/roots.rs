@@ -100,7 +100,7 @@ impl Roots {
 
     /// Fails with [`TricyclicError::DoubleRoot`] when the roots coincide to
     /// within `DOUBLE_ROOT_REL` = 1e-7 of their size.
-    pub fn check_distinct(&self) -> Result<()> {
+    pub(crate) fn check_distinct(&self) -> Result<()> {
         let separation = (self.m1 - self.m2).norm();
         let scale = self.m1.norm() + self.m2.norm();
         if separation <= DOUBLE_ROOT_REL * scale || scale == 0.0 {

@@ -23,7 +23,7 @@ use num_complex::Complex64;
 use serde::Serialize;
 
 /// Points between direct re-evaluations of the arms in [`Solution::for_each_on_grid`].
-pub const ANCHOR_INTERVAL: usize = 64;
+pub(crate) const ANCHOR_INTERVAL: usize = 64;
 
 /// Pitch and yaw angles (rad): alpha = Im xi, beta = Re xi.
 #[derive(Debug, Clone, Copy, PartialEq, Serialize)]
@@ -37,7 +37,7 @@ pub struct Angles {
 impl Angles {
     /// Splits xi = beta + i alpha.
     #[inline]
-    pub fn from_xi(xi: Complex64) -> Self {
+    pub(crate) fn from_xi(xi: Complex64) -> Self {
         Self {
             alpha_rad: xi.im,
             beta_rad: xi.re,
@@ -63,7 +63,7 @@ impl Solution {
 
     /// [`Self::new`], the exact roots taken from `memo` (the same roots, solved
     /// once for a run of coefficients with the same N1 and N2).
-    pub fn new_with(
+    pub(crate) fn new_with(
         c: &Coefficients,
         ic: &InitialYaw,
         method: Method,
@@ -106,7 +106,12 @@ impl Solution {
     /// (the free arms by (88), (89)): the quasi-linear theory's segments,
     /// whose modes have roots of different quadratics
     /// (crate::quasilinear). Reported as the exact method.
-    pub fn from_roots(roots: Roots, k3: Complex64, p_rad_s: f64, ic: &InitialYaw) -> Result<Self> {
+    pub(crate) fn from_roots(
+        roots: Roots,
+        k3: Complex64,
+        p_rad_s: f64,
+        ic: &InitialYaw,
+    ) -> Result<Self> {
         ic.validate()?;
         roots.check_distinct()?;
         let (k1, k2) = crate::arms::free_arms(&roots, k3, p_rad_s, ic);
@@ -178,7 +183,7 @@ impl Solution {
     /// xi(t) and xi'(t) together, from one evaluation of the arm vectors
     /// (each as [`Self::xi`] and [`Self::xi_derivative`] give it), the
     /// exponentials e^{m t} taken from `memo`.
-    pub fn xi_and_rate(&self, t_s: f64, memo: &mut RootsMemo) -> (Complex64, Complex64) {
+    pub(crate) fn xi_and_rate(&self, t_s: f64, memo: &mut RootsMemo) -> (Complex64, Complex64) {
         let k = self.arms.as_array();
         let m = self.exponents();
         let e = memo.exponentials(&m, t_s);

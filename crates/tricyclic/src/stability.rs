@@ -49,11 +49,11 @@ use serde::Serialize;
 #[derive(Debug, Clone, Copy, PartialEq, Serialize)]
 pub struct ModeStability {
     /// lambda (1/s).
-    pub lambda_per_s: f64,
+    pub(crate) lambda_per_s: f64,
     /// w (rad/s).
-    pub omega_rad_s: f64,
+    pub(crate) omega_rad_s: f64,
     /// lambda < 0.
-    pub damped: bool,
+    pub(crate) damped: bool,
 }
 
 /// How close the spin is to roll resonance with the nutation mode.
@@ -92,13 +92,13 @@ pub struct Stability {
     pub s_d: Option<f64>,
     /// McCoy's criterion for both modes damped, 1/S_g < S_d (2 - S_d);
     /// `None` when S_g or S_d is undefined.
-    pub s_d_criterion: Option<bool>,
+    pub(crate) s_d_criterion: Option<bool>,
     /// M_alpha < 0.
     pub statically_stable: bool,
     /// R^2 > 0: both modes oscillate (S < 0 or S > 1).
     pub gyroscopically_stable: bool,
     /// Nutation (m1) and precession (m2) modes, from the exact roots.
-    pub modes: [ModeStability; 2],
+    pub(crate) modes: [ModeStability; 2],
     /// Both modes damped.
     pub dynamically_stable: bool,
     /// Distance from roll resonance.

@@ -9,7 +9,7 @@ pub(crate) struct Gauss {
 }
 
 impl Gauss {
-    pub(crate) fn new(seed: u64) -> Self {
+    pub fn new(seed: u64) -> Self {
         Self {
             state: seed,
             spare: None,

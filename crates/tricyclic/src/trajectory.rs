@@ -35,29 +35,29 @@ pub use flight::DynamicPressure;
 #[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
 pub struct PointMass {
     /// Mass; `None` without forces (then drag is 0 and the mass unused).
-    pub mass: Option<f64>,
+    pub(crate) mass: Option<f64>,
     /// Reference area S.
-    pub reference_area: f64,
+    pub(crate) reference_area: f64,
     /// Reference length d.
-    pub reference_length: f64,
+    pub(crate) reference_length: f64,
     /// Roll moment of inertia Ix.
-    pub ix: f64,
+    pub(crate) ix: f64,
     /// C_axial, the axial force coefficient (its launch value when a Mach
     /// table or deck gives it: a [`Trajectory`] then reads it along the
     /// flight).
-    pub c_axial: f64,
+    pub(crate) c_axial: f64,
     /// Cl_p, roll damping per unit (p d / 2V) (as C_axial).
-    pub cl_p: f64,
+    pub(crate) cl_p: f64,
     /// Cl_delta, roll moment per rad of fin cant (as C_axial).
-    pub cl_delta: f64,
+    pub(crate) cl_delta: f64,
     /// Fin cant delta_f (rad).
-    pub fin_cant_rad: f64,
+    pub(crate) fin_cant_rad: f64,
     /// Gravity g (0 with gravity off).
-    pub g: f64,
+    pub(crate) g: f64,
     /// The case's unit system (lengths, densities).
-    pub units: Units,
+    pub(crate) units: Units,
     /// Where q' and the coefficients' speed come from.
-    pub air: DynamicPressure,
+    pub(crate) air: DynamicPressure,
 }
 
 /// The coefficients that shape the flight at one state: C_axial, Cl_p and
@@ -85,7 +85,7 @@ pub trait MachCoefficients: std::fmt::Debug {
 #[derive(Debug, Clone, Copy)]
 pub struct Trajectory<'a> {
     /// The vehicle and its surroundings.
-    pub point_mass: &'a PointMass,
+    pub(crate) point_mass: &'a PointMass,
     /// The coefficients against the Mach number (a Mach table or a deck),
     /// or `None`: the point mass's constants.
     pub aero: Option<&'a dyn MachCoefficients>,
@@ -95,7 +95,7 @@ pub struct Trajectory<'a> {
 #[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
 pub struct FlightState {
     /// t (s).
-    pub t_s: f64,
+    pub(crate) t_s: f64,
     /// Speed V.
     pub speed: f64,
     /// Flight-path angle above the horizontal (rad).
@@ -106,7 +106,7 @@ pub struct FlightState {
     /// Roll rate p (rad/s).
     pub p_rad_s: f64,
     /// Roll angle phi (rad), 0 at t = 0.
-    pub phi_rad: f64,
+    pub(crate) phi_rad: f64,
 }
 
 impl PointMass {
@@ -122,7 +122,7 @@ impl PointMass {
     }
 
     /// The state at t = 0 for a launch at `speed`, `gamma_rad`, spin `p`.
-    pub fn launch(&self, speed: f64, gamma_rad: f64, p_rad_s: f64) -> FlightState {
+    pub(crate) fn launch(&self, speed: f64, gamma_rad: f64, p_rad_s: f64) -> FlightState {
         FlightState {
             t_s: 0.0,
             speed,

@@ -10,11 +10,11 @@ use std::collections::BTreeMap;
 /// A deck read from CSV: the grid and the columns it gives.
 #[derive(Debug)]
 pub(super) struct CsvDeck {
-    pub mach: Vec<f64>,
-    pub alpha_deg: Vec<f64>,
-    pub columns: Vec<(DeckColumn, Vec<Vec<f64>>)>,
+    pub(crate) mach: Vec<f64>,
+    pub(crate) alpha_deg: Vec<f64>,
+    pub(crate) columns: Vec<(DeckColumn, Vec<Vec<f64>>)>,
     /// The line of each (Mach, angle) pair.
-    pub lines: Vec<Vec<usize>>,
+    pub(crate) lines: Vec<Vec<usize>>,
 }
 
 /// What is wrong with a deck file, and on which line where there is one.

@@ -45,7 +45,7 @@ use std::path::{Path, PathBuf};
 
 /// The largest deck file read: 16 MiB (a deck of 20 Mach numbers, 40
 /// angles and every column is about 60 KiB).
-pub const DECK_MAX_BYTES: u64 = 16 << 20;
+pub(crate) const DECK_MAX_BYTES: u64 = 16 << 20;
 
 /// `[aero.deck]` as a case file writes it (module docs): the grid and
 /// columns of [`DeckData`] (empty lists where not given), or a file to read
@@ -54,12 +54,12 @@ pub const DECK_MAX_BYTES: u64 = 16 << 20;
 pub struct DeckSection {
     /// A CSV file holding the deck, relative to the case file, in place of
     /// the inline lists.
-    pub file: Option<String>,
+    pub(crate) file: Option<String>,
     /// The inline lists (`mach`, `alpha_deg` and the columns), or those
     /// read from the file.
     pub data: DeckData,
     /// A factor per column (`[aero.deck.scale]`, default 1).
-    pub scale: BTreeMap<String, f64>,
+    pub(crate) scale: BTreeMap<String, f64>,
     /// Where a file's values came from, for errors (set when the file is
     /// read).
     pub(crate) source: Option<DeckSource>,
@@ -134,9 +134,9 @@ impl<'de> Deserialize<'de> for DeckSection {
 #[derive(Debug, Clone, PartialEq)]
 pub(crate) struct DeckSource {
     /// The file, as found from the case file.
-    pub path: PathBuf,
+    pub(crate) path: PathBuf,
     /// The line of (Mach row, angle) pair: `lines[row][index]`.
-    pub lines: Vec<Vec<usize>>,
+    pub(crate) lines: Vec<Vec<usize>>,
 }
 
 /// The field of a deck column in a case file.
@@ -183,7 +183,7 @@ impl DeckSection {
     /// the file found relative to `case_dir`. A deck given both ways, or a
     /// file that breaks a rule of the CSV form, is an error naming the file,
     /// the line and the column.
-    pub fn read_file(&mut self, case_dir: &Path) -> Result<(), CaseError> {
+    pub(crate) fn read_file(&mut self, case_dir: &Path) -> Result<(), CaseError> {
         let Some(file) = self.file.clone() else {
             return Ok(());
         };
@@ -240,7 +240,7 @@ impl DeckSection {
     /// The deck, with its scale factors applied, or the rule it breaks,
     /// named by its field (`aero.deck.cm[1][2]`) or, for a deck read from a
     /// file, by the file's line and column.
-    pub fn deck(&self) -> Result<Deck, CaseError> {
+    pub(crate) fn deck(&self) -> Result<Deck, CaseError> {
         for (name, &factor) in &self.scale {
             let field = format!("aero.deck.scale.{name}");
             let Some(column) = DeckColumn::from_name(name) else {

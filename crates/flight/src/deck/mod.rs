@@ -159,28 +159,28 @@ pub struct DeckData {
     pub alpha_deg: Vec<f64>,
     /// Cm rows.
     #[serde(default, skip_serializing_if = "Option::is_none")]
-    pub cm: Option<Vec<Vec<f64>>>,
+    pub(crate) cm: Option<Vec<Vec<f64>>>,
     /// CN rows.
     #[serde(default, skip_serializing_if = "Option::is_none")]
-    pub cn: Option<Vec<Vec<f64>>>,
+    pub(crate) cn: Option<Vec<Vec<f64>>>,
     /// Cm_q + Cm_alphadot rows.
     #[serde(default, skip_serializing_if = "Option::is_none")]
-    pub cm_q_plus_alphadot: Option<Vec<Vec<f64>>>,
+    pub(crate) cm_q_plus_alphadot: Option<Vec<Vec<f64>>>,
     /// Magnus moment rows.
     #[serde(default, skip_serializing_if = "Option::is_none")]
-    pub cm_magnus: Option<Vec<Vec<f64>>>,
+    pub(crate) cm_magnus: Option<Vec<Vec<f64>>>,
     /// C_A rows.
     #[serde(default, skip_serializing_if = "Option::is_none")]
-    pub c_axial: Option<Vec<Vec<f64>>>,
+    pub(crate) c_axial: Option<Vec<Vec<f64>>>,
     /// Cl_p rows.
     #[serde(default, skip_serializing_if = "Option::is_none")]
-    pub cl_p: Option<Vec<Vec<f64>>>,
+    pub(crate) cl_p: Option<Vec<Vec<f64>>>,
     /// Cl_delta rows.
     #[serde(default, skip_serializing_if = "Option::is_none")]
-    pub cl_delta: Option<Vec<Vec<f64>>>,
+    pub(crate) cl_delta: Option<Vec<Vec<f64>>>,
     /// Cm_delta rows.
     #[serde(default, skip_serializing_if = "Option::is_none")]
-    pub cm_delta: Option<Vec<Vec<f64>>>,
+    pub(crate) cm_delta: Option<Vec<Vec<f64>>>,
 }
 
 impl DeckData {

@@ -14,13 +14,13 @@ use serde::Serialize;
 #[error("the state is not finite (component {component})")]
 pub struct NonFinite {
     /// Index of the first non-finite component.
-    pub component: usize,
+    pub(crate) component: usize,
 }
 
 impl NonFinite {
     /// The first non-finite component of `y`, as the failure.
     #[inline]
-    pub(crate) fn check<const N: usize>(y: &SVector<f64, N>) -> Result<(), NonFinite> {
+    pub fn check<const N: usize>(y: &SVector<f64, N>) -> Result<(), NonFinite> {
         if y.iter().all(|v| v.is_finite()) {
             Ok(())
         } else {

@@ -141,7 +141,7 @@ pub const MAX_STEPS: u32 = 10_000_000;
 
 /// A setting of [`IntegratorConfig`] that has a rule.
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Hash)]
-pub enum Setting {
+pub(crate) enum Setting {
     /// [`IntegratorConfig::rtol`].
     Rtol,
     /// [`IntegratorConfig::atol`].
@@ -168,11 +168,11 @@ impl fmt::Display for Setting {
 #[error("{setting} must be {rule}, got {}", Num(*.value))]
 pub struct InvalidSetting {
     /// The setting.
-    pub setting: Setting,
+    pub(crate) setting: Setting,
     /// The rule, phrased to follow "must be".
-    pub rule: &'static str,
+    pub(crate) rule: &'static str,
     /// The offending value.
-    pub value: f64,
+    pub(crate) value: f64,
 }
 
 impl IntegratorConfig {
@@ -243,11 +243,11 @@ pub struct GridStates<const N: usize> {
 
 /// The states at a run's output times ([`integrate_on`]).
 #[derive(Debug, Clone, PartialEq)]
-pub struct OutputStates<const N: usize> {
+pub(crate) struct OutputStates<const N: usize> {
     /// One state per output time.
-    pub states: Vec<SVector<f64, N>>,
+    pub(crate) states: Vec<SVector<f64, N>>,
     /// Step statistics.
-    pub stats: StepStats,
+    pub(crate) stats: StepStats,
 }
 
 /// Integrates `dynamics` from `y0` at `grid.t0_s()` over `grid`.
@@ -274,7 +274,7 @@ pub fn integrate<D: Dynamics<N>, const N: usize>(
 /// ending a solve on each, Rk4 in `rk4_steps_per_output` steps of each
 /// interval), with the step statistics, or the reason and time of the
 /// failure that ended the run.
-pub fn integrate_on<D: Dynamics<N>, const N: usize>(
+pub(crate) fn integrate_on<D: Dynamics<N>, const N: usize>(
     config: &IntegratorConfig,
     dynamics: &D,
     y0: &SVector<f64, N>,

@@ -44,7 +44,7 @@
 
 use flight::AlphaTable;
 
-pub mod modes;
+pub(crate) mod modes;
 
 /// How the static moment's slope Cm(delta)/delta varies with the total
 /// angle delta. The default is linear: the slope is Cm_alpha at every angle.
@@ -74,13 +74,13 @@ fn sinc(x: f64) -> f64 {
 impl StaticMoment {
     /// Whether the slope is the same at every angle (the linear theory is
     /// then the whole story).
-    pub fn is_linear(&self) -> bool {
+    pub(crate) fn is_linear(&self) -> bool {
         self.table.is_none() && self.cm_alpha3 == 0.0 && !self.sine
     }
 
     /// Cm(delta)/delta (per rad) at total angle `delta` (rad), with
     /// `cm_alpha0` the slope at 0 (ignored with a table, which has its own).
-    pub fn slope(&self, cm_alpha0: f64, delta: f64) -> f64 {
+    pub(crate) fn slope(&self, cm_alpha0: f64, delta: f64) -> f64 {
         if let Some(t) = &self.table {
             return t.cm_over_alpha(delta.abs());
         }
@@ -90,7 +90,7 @@ impl StaticMoment {
 
     /// The slopes the nutation and precession modes feel (module docs), for
     /// arm sizes `k1` and `k2` (rad).
-    pub fn effective(&self, cm_alpha0: f64, k1: f64, k2: f64) -> [f64; 2] {
+    pub(crate) fn effective(&self, cm_alpha0: f64, k1: f64, k2: f64) -> [f64; 2] {
         if self.is_linear() {
             return [cm_alpha0, cm_alpha0];
         }
@@ -119,7 +119,7 @@ impl StaticMoment {
 /// (1/2 pi) \int h(|kj + kk e^{i psi}|) (1 + (kk/kj) cos psi) d psi for arm
 /// sizes kj, kk >= 0, by the trapezoid rule with the nodes doubled until two
 /// estimates agree to `tol` of the result's size (module docs).
-pub fn mode_average(h: &dyn Fn(f64) -> f64, kj: f64, kk: f64, tol: f64) -> f64 {
+pub(crate) fn mode_average(h: &dyn Fn(f64) -> f64, kj: f64, kk: f64, tol: f64) -> f64 {
     let (kj, kk) = (kj.abs(), kk.abs());
     if kk == 0.0 || !(kj.is_finite() && kk.is_finite()) {
         return h(kj);

@@ -58,20 +58,20 @@ use flight::{Deck, DeckColumn};
 
 /// The number of laws, in the order [`STATIC`], [`MAGNUS`], [`LIFT`],
 /// [`DAMPING`].
-pub const LAWS: usize = 4;
+pub(crate) const LAWS: usize = 4;
 /// The static moment's slope Cm/delta.
-pub const STATIC: usize = 0;
+pub(crate) const STATIC: usize = 0;
 /// The Magnus moment's slope cm_magnus/delta (as Cm_pbeta).
-pub const MAGNUS: usize = 1;
+pub(crate) const MAGNUS: usize = 1;
 /// The lift's slope CN/delta - C_axial (as Cn_alpha - C_axial).
-pub const LIFT: usize = 2;
+pub(crate) const LIFT: usize = 2;
 /// The damping Cm_q + Cm_alphadot.
-pub const DAMPING: usize = 3;
+pub(crate) const DAMPING: usize = 3;
 
 /// The largest size of the frequency ratio w_k/w_j in the damping (module
 /// docs). The Table I modes turn in opposite senses, with ratios of -0.82
 /// and -1.22.
-pub const MAX_FREQUENCY_RATIO: f64 = 10.0;
+pub(crate) const MAX_FREQUENCY_RATIO: f64 = 10.0;
 
 /// Convergence of the quadrature, relative to each average: the deck's
 /// interpolant has a continuous slope only (as an alpha table's).
@@ -80,31 +80,31 @@ const TOLERANCE: f64 = 1e-11;
 /// The linear coefficients at one flight state, as the linear theory took
 /// them there, and the scales from a coefficient to its derivative.
 #[derive(Debug, Clone, Copy, PartialEq)]
-pub struct Linear {
+pub(crate) struct Linear {
     /// The state's Mach number (where the deck is read).
-    pub mach: f64,
+    pub(crate) mach: f64,
     /// q'S d: from Cm_alpha to M_alpha.
-    pub qsd: f64,
+    pub(crate) qsd: f64,
     /// q'S d^2/(2V): from Cm_pbeta to M_pb and from Cm_q + Cm_alphadot to
     /// M_qa.
-    pub rate: f64,
+    pub(crate) rate: f64,
     /// q'S/(m V): from Cn_alpha - C_axial to the lift L; 0 without a mass.
-    pub lift: f64,
+    pub(crate) lift: f64,
     /// Cm_alpha.
-    pub cm_alpha: f64,
+    pub(crate) cm_alpha: f64,
     /// Cm_pbeta.
-    pub cm_pbeta: f64,
+    pub(crate) cm_pbeta: f64,
     /// Cm_q + Cm_alphadot.
-    pub cm_q_plus_alphadot: f64,
+    pub(crate) cm_q_plus_alphadot: f64,
     /// Cn_alpha.
-    pub cn_alpha: f64,
+    pub(crate) cn_alpha: f64,
     /// C_axial.
-    pub c_axial: f64,
+    pub(crate) c_axial: f64,
 }
 
 impl Linear {
     /// The linear value of each law.
-    pub fn values(&self) -> [f64; LAWS] {
+    pub(crate) fn values(&self) -> [f64; LAWS] {
         [
             self.cm_alpha,
             self.cm_pbeta,
@@ -116,11 +116,11 @@ impl Linear {
 
 /// Each mode's average of each law.
 #[derive(Debug, Clone, Copy, PartialEq)]
-pub struct Averages {
+pub(crate) struct Averages {
     /// `A_j[h]` of each law for the nutation (j = 0) and precession (1) modes.
-    pub mode: [[f64; 2]; LAWS],
+    pub(crate) mode: [[f64; 2]; LAWS],
     /// `<h>`, the plain mean over psi, of each law (used for the damping).
-    pub mean: [f64; LAWS],
+    pub(crate) mean: [f64; LAWS],
 }
 
 impl Averages {
@@ -135,19 +135,19 @@ impl Averages {
 
 /// The laws at one flight state (module docs).
 #[derive(Debug, Clone, Copy)]
-pub struct Laws<'a> {
+pub(crate) struct Laws<'a> {
     /// The static moment when the deck has no `cm`.
-    pub static_moment: &'a StaticMoment,
+    pub(crate) static_moment: &'a StaticMoment,
     /// The deck, read at `linear.mach`.
-    pub deck: Option<&'a Deck>,
+    pub(crate) deck: Option<&'a Deck>,
     /// The linear coefficients and scales at the state.
-    pub linear: Linear,
+    pub(crate) linear: Linear,
 }
 
 impl Laws<'_> {
     /// Which laws the deck makes vary with the angle (the lift only with a
     /// mass, without which it is 0).
-    pub fn varying(&self) -> [bool; LAWS] {
+    pub(crate) fn varying(&self) -> [bool; LAWS] {
         varying(self.deck, self.linear.lift != 0.0)
     }
 
@@ -172,7 +172,7 @@ impl Laws<'_> {
     /// The averages each mode feels at arm sizes `k1`, `k2` (rad): the
     /// deck's laws by quadrature, the static moment by the
     /// [`StaticMoment`] unless the deck has `cm`, the others constant.
-    pub fn effective(&self, k1: f64, k2: f64) -> Averages {
+    pub(crate) fn effective(&self, k1: f64, k2: f64) -> Averages {
         let varying = self.varying();
         let mut a = if varying.iter().any(|&v| v) {
             averages(&|d| self.at(d), varying, k1, k2, self.linear.values())
@@ -188,7 +188,7 @@ impl Laws<'_> {
 
 /// Which laws a deck makes vary with the angle (`with_mass`: whether the
 /// lift enters at all).
-pub fn varying(deck: Option<&Deck>, with_mass: bool) -> [bool; LAWS] {
+pub(crate) fn varying(deck: Option<&Deck>, with_mass: bool) -> [bool; LAWS] {
     let has = |c| deck.is_some_and(|d| d.has(c));
     [
         has(DeckColumn::Cm),
@@ -201,7 +201,7 @@ pub fn varying(deck: Option<&Deck>, with_mass: bool) -> [bool; LAWS] {
 /// `H_j = <H> + (w_k/w_j)(A_j[H] - <H>)`, the damping mode j feels (module
 /// docs), with `mean` = `<H>`, `weighted` = `A_j[H]`, `w_j` and `w_k` the
 /// modes' frequencies; the ratio bounded by [`MAX_FREQUENCY_RATIO`] in size.
-pub fn damping(mean: f64, weighted: f64, w_j: f64, w_k: f64) -> f64 {
+pub(crate) fn damping(mean: f64, weighted: f64, w_j: f64, w_k: f64) -> f64 {
     let ratio = if w_k.abs() <= MAX_FREQUENCY_RATIO * w_j.abs() {
         w_k / w_j
     } else {
@@ -220,7 +220,7 @@ pub fn damping(mean: f64, weighted: f64, w_j: f64, w_k: f64) -> f64 {
 /// The averages of the laws `h` (each law's value at a total angle) for
 /// arm sizes `k1`, `k2`: those marked `varying` by the trapezoid rule on
 /// shared nodes (module docs), the others at `constants` exactly.
-pub fn averages(
+pub(crate) fn averages(
     h: &dyn Fn(f64) -> [f64; LAWS],
     varying: [bool; LAWS],
     k1: f64,
