@@ -20,7 +20,7 @@ use std::path::{Path, PathBuf};
 use std::sync::atomic::{AtomicU64, Ordering};
 use tricyclic::Method;
 use tricyclic::budget::Model;
-use tricyclic::fit::{FitOptions, FitTerms};
+use tricyclic::fit::{FitOptions, FitOptionsError, FitTerms};
 
 create_exception!(
     _native,
@@ -250,15 +250,16 @@ fn fit<'py>(
     fit_spin: bool,
 ) -> PyResult<Bound<'py, PyAny>> {
     let model = model_of(model)?;
-    if fit_spin && !trim {
-        return Err(FitError::new_err(
-            "fit_spin needs the trim arm (p enters only K3 e^{ipt}): keep trim=True",
-        ));
-    }
     let options = FitOptions {
         terms: FitTerms { trim, repose },
         fit_spin,
-    };
+    }
+    .validate()
+    .map_err(|e| match e {
+        FitOptionsError::SpinWithoutTrim => FitError::new_err(
+            "fit_spin needs the trim arm (p enters only K3 e^{ipt}): keep trim=True",
+        ),
+    })?;
     let vec = |a: &PyReadonlyArray1<'py, f64>| a.as_array().iter().copied().collect::<Vec<f64>>();
     let (t, a, b) = (vec(&t_s), vec(&alpha_deg), vec(&beta_deg));
     let json = py

@@ -21,7 +21,8 @@
 //! five nonlinear and eight linear unknowns do not need a least-squares
 //! crate, and the fit allocates nothing per iteration. p is held at the
 //! given spin unless [`FitOptions::fit_spin`]. The trim arm K3 and the
-//! constant K0 can each be left out.
+//! constant K0 can each be left out (but not the trim arm when the spin is
+//! fitted: [`FitOptions::validate`]).
 //!
 //! Uncertainties: at the solution the covariance of all thirteen parameters
 //! is s^2 (J^T J)^{-1} with the full Jacobian J = -[D, B] and the residual
@@ -45,7 +46,7 @@ mod start;
 mod tests;
 
 pub(crate) use model::PARAMETERS;
-pub use model::{FitOptions, FitTerms, Observation, Parameter};
+pub use model::{FitOptions, FitOptionsError, FitTerms, Observation, Parameter};
 pub use projection::arms;
 pub use result::{Fit, FitError, Start};
 pub use solver::{fit, fit_from};

@@ -1,6 +1,7 @@
 //! What a fit is made of (docs/model.md §19): the measured points
 //! ([`Observation`]), the arms besides the modes and whether p is fitted
-//! ([`FitTerms`], [`FitOptions`]), the parameters in their order
+//! ([`FitTerms`], [`FitOptions`], and the rule they keep,
+//! [`FitOptions::validate`]), the parameters in their order
 //! ([`Parameter`]), and the basis functions e^{m1 tau}, e^{m2 tau},
 //! e^{i p tau}, 1 of the model xi(tau) = K1 e^{m1 tau} + K2 e^{m2 tau} +
 //! K3 e^{i p tau} + K0.
@@ -33,6 +34,26 @@ pub struct FitOptions {
     pub terms: FitTerms,
     /// Fit the spin p too (with the trim arm only: p enters nothing else).
     pub fit_spin: bool,
+}
+
+/// Fit options that contradict each other.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, thiserror::Error)]
+pub enum FitOptionsError {
+    /// The spin is to be fitted without the trim arm K3 e^{ipt}, the only
+    /// term p enters.
+    #[error("fitting the spin needs the trim arm (p enters only K3 e^{{ipt}})")]
+    SpinWithoutTrim,
+}
+
+impl FitOptions {
+    /// These options, if they hold together: fitting the spin needs the
+    /// trim arm, the only term of the motion the spin enters.
+    pub fn validate(self) -> Result<Self, FitOptionsError> {
+        if self.fit_spin && !self.terms.trim {
+            return Err(FitOptionsError::SpinWithoutTrim);
+        }
+        Ok(self)
+    }
 }
 
 /// One measured point of an angle history: the time and whichever of the

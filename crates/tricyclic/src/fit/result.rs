@@ -4,7 +4,7 @@
 //! correlations it gives, the error it propagates to a function of the
 //! parameters, and why a history cannot be fitted ([`FitError`]).
 
-use super::model::{Observation, PARAMETERS, Parameter, Theta, basis};
+use super::model::{FitOptionsError, Observation, PARAMETERS, Parameter, Theta, basis};
 use super::projection::{Evaluation, Problem};
 use nalgebra::{SMatrix, SVector, SymmetricEigen};
 use num_complex::Complex64;
@@ -53,6 +53,9 @@ pub enum FitError {
         "no start for the roots: none was given and the data are too few or too irregular for a frequency estimate"
     )]
     NoStart,
+    /// The options contradict each other ([`super::FitOptions::validate`]).
+    #[error(transparent)]
+    Options(#[from] FitOptionsError),
     /// The arms are not determined.
     #[error(
         "the history does not determine the arms (their least squares is singular: two modes at one frequency, or with p = 0 the trim and repose arms are one constant; leave one out)"

@@ -109,13 +109,15 @@ pub fn fit(
 /// and, when none are given or their fit leaves a residual well above the
 /// data's noise ([`noise_level`]: more than three times it, and more than
 /// 1 % of the angles' RMS), also from the data's own estimate (Prony's
-/// method, `estimate_roots`), keeping the better fit.
+/// method, `estimate_roots`), keeping the better fit. Options that
+/// contradict each other ([`FitOptions::validate`]) are refused.
 pub fn fit_from(
     obs: &[Observation],
     p: f64,
     given: Option<(Complex64, Complex64)>,
     options: FitOptions,
 ) -> Result<Fit, FitError> {
+    let options = options.validate()?;
     if !p.is_finite() {
         return Err(FitError::Spin(p));
     }

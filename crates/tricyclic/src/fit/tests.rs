@@ -260,3 +260,34 @@ fn bad_histories_are_refused_with_their_reason() {
         Err(FitError::NotIncreasing { index: 7 })
     );
 }
+
+/// The spin enters only the trim arm: fitting it without that arm is
+/// refused, by the options themselves and by the fit.
+#[test]
+fn fitting_the_spin_without_the_trim_arm_is_refused() {
+    let spin_only = FitOptions {
+        terms: FitTerms {
+            trim: false,
+            repose: true,
+        },
+        fit_spin: true,
+    };
+    assert_eq!(spin_only.validate(), Err(FitOptionsError::SpinWithoutTrim));
+    assert_eq!(
+        FitOptions {
+            fit_spin: true,
+            ..trim_only()
+        }
+        .validate()
+        .map(|o| o.fit_spin),
+        Ok(true)
+    );
+    let obs: Vec<Observation> = (0..20)
+        .map(|k| Observation::complete(0.1 * k as f64, Complex64::new(0.1, 0.0)))
+        .collect();
+    let start = (Complex64::new(-0.1, 7.0), Complex64::new(-0.1, -5.0));
+    assert_eq!(
+        fit(&obs, 37.7, start, spin_only),
+        Err(FitError::Options(FitOptionsError::SpinWithoutTrim))
+    );
+}
