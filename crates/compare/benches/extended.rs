@@ -58,7 +58,7 @@ fn bench(c: &mut Criterion) {
         b.iter(|| black_box(&cmp).fit())
     });
     c.bench_function("summary_table1_0_to_3s_without_the_fit", |b| {
-        b.iter(|| CaseSummary::new(black_box(&cmp), None))
+        b.iter(|| CaseSummary::new(black_box(&cmp)))
     });
     c.bench_function("loading_a_case_both_models_built", |b| {
         let text = std::fs::read_to_string(&file).expect("the case file");

@@ -136,7 +136,7 @@ pub fn sixdof(case: &ValidCase) -> Result<(serde_json::Value, Columns)> {
 /// history.csv's columns.
 pub fn compare(case: &ValidCase, method: Method) -> Result<(serde_json::Value, Columns)> {
     let cmp = Comparison::sixdof(case, method, *case.grid())?;
-    let summary = CaseSummary::new(&cmp, Some(cmp.fit()));
+    let summary = CaseSummary::with_fit(&cmp);
     let mut csv = Vec::new();
     crate::report::history_csv::write(&cmp, &mut csv)?;
     Ok((serde_json::to_value(&summary)?, columns(&csv)?))
@@ -186,8 +186,8 @@ pub fn fit(
             obs.push(o);
         }
     }
-    let report = fit_case(case, "arrays", &obs, model, options).map_err(|e| anyhow!("{e}"))?;
-    Ok(serde_json::to_value(&report)?)
+    let fitted = fit_case(case, "arrays", &obs, model, options).map_err(|e| anyhow!("{e}"))?;
+    Ok(serde_json::to_value(&fitted.report)?)
 }
 
 /// The sweep `sweep` run into `out` (on `threads` workers): its points.csv

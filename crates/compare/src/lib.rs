@@ -12,6 +12,7 @@
 //! | [`plot`] | SVG figures in one shared frame |
 //! | [`report`] | theory and 6-DOF reports, the comparison, metrics, summary.csv, checks |
 //! | [`case`] | case files: schema, validation, and the bridge to the two models |
+//! | [`files`] | the files the tool writes, each named (and captioned) once |
 //! | [`guard`] | a panic in one case or point is an error of that unit, not the batch's end |
 //! | [`output`] | writes files atomically (unique temporary name, then rename) |
 
@@ -20,6 +21,7 @@
 pub mod api;
 pub mod case;
 pub mod commands;
+pub mod files;
 pub(crate) mod guard;
 pub mod identify;
 pub mod input;

@@ -2,21 +2,65 @@
 //! its `[check.reference]` limits against a history; one verdict line per
 //! limit ([`crate::report::check`]), exit code 1 on any failure.
 
-use super::args::CheckArgs;
-use super::cases::{exit_code, first_line, in_file, reference_case};
+use super::common::{exit_code, first_line, in_file, reference_case};
+use super::plan::{CheckAgainst, CheckPlan, HistoryFile, one_case};
 use crate::case::ValidCase;
 use crate::guard::guarded;
 use crate::report::comparison::Comparison;
 use crate::report::summary::CaseSummary;
 use anyhow::{Result, bail};
-use std::path::Path;
 use std::process::ExitCode;
+
+/// `check`: compares each case and checks it against its `[check]` table
+/// (or, with `--reference`, its `[check.reference]` table against that
+/// history).
+pub(super) fn check(plan: &CheckPlan) -> Result<ExitCode> {
+    match &plan.against {
+        CheckAgainst::Limits => check_limits(plan),
+        CheckAgainst::Reference(history) => check_reference(plan, history),
+    }
+}
+
+/// Each case's `[check]` limits against its 6-DOF run.
+fn check_limits(plan: &CheckPlan) -> Result<ExitCode> {
+    let mut failed = 0;
+    for path in &plan.cases {
+        let one = guarded(&path.display().to_string(), || {
+            let case = ValidCase::load(path)?;
+            if case.case().check.is_none() {
+                bail!("{}: no [check] table to check against", path.display());
+            }
+            let cmp =
+                Comparison::sixdof(&case, plan.method, *case.grid()).map_err(in_file(path))?;
+            Ok(print_verdicts(&CaseSummary::new(&cmp)))
+        });
+        match one {
+            Ok(true) => {}
+            Ok(false) => failed += 1,
+            Err(e) => {
+                // The verdict on stdout; the reason, as every command gives
+                // it, on stderr.
+                println!("FAIL {}: not compared: {}", path.display(), first_line(&e));
+                eprintln!("tricyclic-compare: error: {e:#}");
+                failed += 1;
+            }
+        }
+    }
+    if failed == 0 {
+        println!("all {} cases pass", plan.cases.len());
+    } else {
+        println!("{failed} of {} cases fail", plan.cases.len());
+    }
+    Ok(exit_code(failed))
+}
 
 /// `check --reference FILE`: the case's `[check.reference]` limits against
 /// that history.
-fn check_reference(args: &CheckArgs, file: &Path) -> Result<ExitCode> {
+fn check_reference(plan: &CheckPlan, history: &HistoryFile) -> Result<ExitCode> {
+    let file = &history.path;
     let one = guarded(&file.display().to_string(), || {
-        let (path, case, reference) = reference_case(&args.cases, file, &args.reference.columns)?;
+        let path = one_case(&plan.cases)?;
+        let (case, reference) = reference_case(path, history)?;
         let Some(limits) = case
             .case()
             .check
@@ -28,9 +72,9 @@ fn check_reference(args: &CheckArgs, file: &Path) -> Result<ExitCode> {
                 path.display()
             );
         };
-        let method = limits.method.unwrap_or(args.method);
-        let rc = Comparison::reference(&case, reference, method).map_err(in_file(&path))?;
-        Ok(print_verdicts(&CaseSummary::new(&rc, None)))
+        let method = limits.method.unwrap_or(plan.method);
+        let rc = Comparison::reference(&case, reference, method).map_err(in_file(path))?;
+        Ok(print_verdicts(&CaseSummary::new(&rc)))
     });
     match one {
         Ok(true) => {
@@ -43,7 +87,7 @@ fn check_reference(args: &CheckArgs, file: &Path) -> Result<ExitCode> {
         }
         Err(e) => {
             // The case against the file, and the whole first line of why.
-            let case = args
+            let case = plan
                 .cases
                 .first()
                 .map_or_else(String::new, |c| format!("{} ", c.display()));
@@ -66,42 +110,4 @@ fn print_verdicts(summary: &CaseSummary) -> bool {
         println!("{}", v.line);
     }
     summary.check.as_ref().is_some_and(|c| c.pass)
-}
-
-/// `check`: compares each case and checks it against its `[check]` table
-/// (or, with `--reference`, its `[check.reference]` table against that
-/// history).
-pub(super) fn check(args: &CheckArgs) -> Result<ExitCode> {
-    if let Some(file) = &args.reference.reference {
-        return check_reference(args, file);
-    }
-    let mut failed = 0;
-    for path in &args.cases {
-        let one = guarded(&path.display().to_string(), || {
-            let case = ValidCase::load(path)?;
-            if case.case().check.is_none() {
-                bail!("{}: no [check] table to check against", path.display());
-            }
-            let cmp =
-                Comparison::sixdof(&case, args.method, *case.grid()).map_err(in_file(path))?;
-            Ok(print_verdicts(&CaseSummary::new(&cmp, None)))
-        });
-        match one {
-            Ok(true) => {}
-            Ok(false) => failed += 1,
-            Err(e) => {
-                // The verdict on stdout; the reason, as every command gives
-                // it, on stderr.
-                println!("FAIL {}: not compared: {}", path.display(), first_line(&e));
-                eprintln!("tricyclic-compare: error: {e:#}");
-                failed += 1;
-            }
-        }
-    }
-    if failed == 0 {
-        println!("all {} cases pass", args.cases.len());
-    } else {
-        println!("{failed} of {} cases fail", args.cases.len());
-    }
-    Ok(exit_code(failed))
 }

@@ -2,64 +2,54 @@
 //! coefficients it implies (docs/model.md §19; formats in
 //! [`crate::report::fit`]).
 
-use super::args::FitArgs;
+use super::plan::{FitData, FitPlan, Print};
 use crate::case::ValidCase;
-use crate::case::history::{Columns, History, Window};
+use crate::case::history::{Columns, History};
+use crate::files::FitFile;
 use crate::output::{write_atomic, write_figure, write_text};
 use crate::plot;
-use crate::report::fit::{FitReport, fit_case};
+use crate::report::fit::{Fitted, fit_case};
 use crate::report::truth::sixdof_observations;
 use anyhow::{Context, Result, bail};
 use std::path::Path;
 use std::process::ExitCode;
-use tricyclic::fit::{FitError, FitOptions, FitTerms, Observation};
+use tricyclic::fit::{FitError, Observation};
 
-/// The history to fit: its name in messages, its points, and each point's
-/// line in the file (none for the 6-DOF's).
+/// The history to fit: its name in messages, its points, and where they
+/// are in its file (none for the 6-DOF's).
 struct Data {
     name: String,
     obs: Vec<Observation>,
-    lines: Option<Vec<u64>>,
-    columns: Columns,
+    file: Option<InFile>,
     notes: Vec<String>,
 }
 
-fn window(args: &FitArgs) -> Result<Window> {
-    for (name, v) in [("--t-start", args.t_start), ("--t-end", args.t_end)] {
-        if let Some(v) = v
-            && !v.is_finite()
-        {
-            bail!("{name} must be a finite time in s, got {v}");
-        }
-    }
-    if let (Some(a), Some(b)) = (args.t_start, args.t_end)
-        && a > b
-    {
-        bail!("--t-start {a} is after --t-end {b}");
-    }
-    Ok(Window {
-        t_start_s: args.t_start,
-        t_end_s: args.t_end,
-    })
+/// Where a history's points are: each point's line, and the columns of
+/// its angles.
+struct InFile {
+    lines: Vec<u64>,
+    columns: Columns,
 }
 
-fn data(args: &FitArgs, case: &ValidCase) -> Result<Data> {
-    let columns = args.columns.columns();
-    let w = window(args)?;
-    match &args.history {
-        Some(path) => {
-            let h = History::read(path, &columns, w)?;
+/// The history `plan` fits, within its window.
+fn data(plan: &FitPlan, case: &ValidCase) -> Result<Data> {
+    let w = plan.window;
+    match &plan.data {
+        FitData::History(file) => {
+            let h = History::read(&file.path, &file.columns, w)?;
             Ok(Data {
-                name: path.display().to_string(),
+                name: file.path.display().to_string(),
                 obs: h.observations,
-                lines: Some(h.lines),
-                columns,
+                file: Some(InFile {
+                    lines: h.lines,
+                    columns: file.columns.clone(),
+                }),
                 notes: h.notes,
             })
         }
-        None => {
+        FitData::Sixdof => {
             let run =
-                crate::report::sixdof::run(case, case.grid()).map_err(|e| e.in_file(&args.case))?;
+                crate::report::sixdof::run(case, case.grid()).map_err(|e| e.in_file(&plan.case))?;
             let obs: Vec<Observation> = sixdof_observations(&run)
                 .into_iter()
                 .filter(|o| {
@@ -69,14 +59,13 @@ fn data(args: &FitArgs, case: &ValidCase) -> Result<Data> {
             if obs.is_empty() {
                 bail!(
                     "{}: no point of the 6-DOF's grid between --t-start and --t-end",
-                    args.case.display()
+                    plan.case.display()
                 );
             }
             Ok(Data {
                 name: "6-DOF".to_owned(),
                 obs,
-                lines: None,
-                columns,
+                file: None,
                 notes: Vec::new(),
             })
         }
@@ -84,59 +73,53 @@ fn data(args: &FitArgs, case: &ValidCase) -> Result<Data> {
 }
 
 /// `fit`: fits, prints the table or JSON, writes `--out`.
-pub(super) fn fit(args: &FitArgs) -> Result<ExitCode> {
-    let case = ValidCase::load(&args.case)?;
-    if args.fit_spin && args.no_trim {
-        bail!("--fit-spin needs the trim arm (p enters only K3 e^{{ipt}}): drop --no-trim");
-    }
-    window(args)?;
-    let data = data(args, &case)?;
-    let options = FitOptions {
-        terms: FitTerms {
-            trim: !args.no_trim,
-            repose: !args.no_repose,
-        },
-        fit_spin: args.fit_spin,
-    };
-    let report = fit_case(&case, &data.name, &data.obs, args.model, options).map_err(|e| {
-        match (&e.reason, &data.lines) {
-            (FitError::TooFew { angles, unknowns }, Some(lines)) => anyhow::anyhow!(
+pub(super) fn fit(plan: &FitPlan) -> Result<ExitCode> {
+    let case = ValidCase::load(&plan.case)?;
+    let data = data(plan, &case)?;
+    let mut fitted = fit_case(&case, &data.name, &data.obs, plan.model, plan.options).map_err(
+        |e| match (&e.reason, &data.file) {
+            (FitError::TooFew { angles, unknowns }, Some(InFile { lines, columns })) => anyhow::anyhow!(
                 "{}:{}: columns {}, {}: the history has {angles} angles (lines {} to {}), too few for the fit's {unknowns} unknowns: give more points than half that, or leave arms out (--no-trim, --no-repose)",
                 data.name,
                 lines.last().copied().unwrap_or(0),
-                data.columns.alpha,
-                data.columns.beta,
+                columns.alpha,
+                columns.beta,
                 lines.first().copied().unwrap_or(0),
                 lines.last().copied().unwrap_or(0),
             ),
-            _ => anyhow::Error::new(e).context(format!("{}: cannot fit", args.case.display())),
-        }
-    })?;
-    let mut report = report;
-    report.warnings.extend(data.notes);
-    if let Some(dir) = &args.out {
-        write_files(&report, &data.obs, dir)?;
+            _ => anyhow::Error::new(e).context(format!("{}: cannot fit", plan.case.display())),
+        },
+    )?;
+    fitted.report.warnings.extend(data.notes);
+    if let Some(dir) = &plan.out {
+        write_files(&fitted, &data.obs, dir)?;
     }
-    if args.json {
-        println!("{}", serde_json::to_string(&report)?);
-    } else {
-        print!("{}", report.table());
+    match plan.print {
+        Print::Json => println!("{}", serde_json::to_string(&fitted.report)?),
+        Print::Table => print!("{}", fitted.report.table()),
     }
     Ok(ExitCode::SUCCESS)
 }
 
-/// fit.json, fit.csv and fit.svg in `dir`.
-fn write_files(report: &FitReport, obs: &[Observation], dir: &Path) -> Result<()> {
+/// The files of [`FitFile`] in `dir`, holding its lock.
+fn write_files(fitted: &Fitted, obs: &[Observation], dir: &Path) -> Result<()> {
     std::fs::create_dir_all(dir).with_context(|| format!("{}: cannot create", dir.display()))?;
     let _lock = crate::lock::lock_folder(dir, crate::lock::Busy::Wait, "fit --out")?;
-    let mut json = serde_json::to_string_pretty(report)?;
-    json.push('\n');
-    write_text(&dir.join("fit.json"), &json)?;
-    let csv = dir.join("fit.csv");
-    write_atomic(&csv, |w| Ok(report.write_csv(obs, w)?))
-        .with_context(|| format!("{}: cannot write", csv.display()))?;
-    // A fit that cannot be drawn (times or angles beyond what a figure
-    // shows) is a note, not a failure: fit.json and fit.csv are complete.
-    write_figure(&dir.join("fit.svg"), || plot::fit::fit(report, obs))?;
+    for file in [FitFile::Json, FitFile::Csv, FitFile::Svg] {
+        let path = dir.join(file.name());
+        match file {
+            FitFile::Json => {
+                let mut json = serde_json::to_string_pretty(&fitted.report)?;
+                json.push('\n');
+                write_text(&path, &json)?;
+            }
+            FitFile::Csv => write_atomic(&path, |w| Ok(fitted.write_csv(obs, w)?))
+                .with_context(|| format!("{}: cannot write", path.display()))?,
+            // A fit that cannot be drawn (times or angles beyond what a
+            // figure shows) is a note, not a failure: fit.json and fit.csv
+            // are complete.
+            FitFile::Svg => write_figure(&path, || plot::fit::fit(fitted, obs))?,
+        }
+    }
     Ok(())
 }

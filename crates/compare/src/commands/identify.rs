@@ -1,8 +1,9 @@
 //! `identify`: coefficients from several flights at once, by fitting the
 //! 6-DOF (docs/model.md §22; formats in [`crate::identify::report`]).
 
-use super::args::IdentifyArgs;
-use crate::identify::{self, IdentifyReport, Options, Spec};
+use super::plan::{IdentifyPlan, Print};
+use crate::files::IdentifyFile;
+use crate::identify::{self, IdentifyReport, Spec};
 use crate::output::{remove_if_exists, write_atomic, write_figure, write_text};
 use crate::plot;
 use anyhow::{Context, Result};
@@ -11,27 +12,23 @@ use std::process::ExitCode;
 
 /// `identify`: fits, prints the table or JSON, writes `--out`; exit code 1
 /// when the iteration did not converge.
-pub(super) fn identify(args: &IdentifyArgs) -> Result<ExitCode> {
-    let spec = Spec::load(&args.fit)?;
-    let options = Options {
-        max_iterations: args.max_iterations,
-    };
-    let report = identify::identify(&spec, options)
-        .with_context(|| format!("{}: cannot identify", args.fit.display()))?;
-    if let Some(dir) = &args.out {
+pub(super) fn identify(plan: &IdentifyPlan) -> Result<ExitCode> {
+    let spec = Spec::load(&plan.fit)?;
+    let report = identify::identify(&spec, plan.options)
+        .with_context(|| format!("{}: cannot identify", plan.fit.display()))?;
+    if let Some(dir) = &plan.out {
         write_files(&report, dir)?;
     }
-    if args.json {
-        println!("{}", serde_json::to_string(&report)?);
-    } else {
-        print!("{}", report.table());
+    match plan.print {
+        Print::Json => println!("{}", serde_json::to_string(&report)?),
+        Print::Table => print!("{}", report.table()),
     }
     if report.converged {
         Ok(ExitCode::SUCCESS)
     } else {
         eprintln!(
             "{}: {} (the last iterate is reported)",
-            args.fit.display(),
+            plan.fit.display(),
             report.stop_reason
         );
         Ok(ExitCode::FAILURE)
@@ -50,8 +47,8 @@ fn write_files(report: &IdentifyReport, dir: &Path) -> Result<()> {
     let _lock = crate::lock::lock_folder(dir, crate::lock::Busy::Wait, "identify --out")?;
     let mut json = serde_json::to_string_pretty(report)?;
     json.push('\n');
-    write_text(&dir.join("identify.json"), &json)?;
-    let csv = dir.join("identify.csv");
+    write_text(&dir.join(IdentifyFile::Json.name()), &json)?;
+    let csv = dir.join(IdentifyFile::Csv.name());
     write_atomic(&csv, |w| Ok(report.write_csv(w)?))
         .with_context(|| format!("{}: cannot write", csv.display()))?;
     for (k, f) in report.flights.iter().enumerate() {

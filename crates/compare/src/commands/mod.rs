@@ -1,5 +1,23 @@
 //! The commands of `tricyclic-compare`, as library functions that `main`
-//! dispatches to and tests can call in-process.
+//! dispatches to and tests can call in-process. The command line is
+//! parsed by clap ([`args`]), turned once into the command's plan, every
+//! option checked ([`plan`]), and the plan run by its command's function.
+//!
+//! | module | does |
+//! |---|---|
+//! | [`args`] | the command line: every subcommand's arguments and help |
+//! | `plan` | each command's options as the validated plan its function takes |
+//! | `common` | what several commands share: errors of a case file, exit codes, a batch of cases |
+//! | `compared` | cases compared into a run's folder: each case's files, the batch, the page |
+//! | `theory` | `theory` |
+//! | `sixdof` | `sixdof` |
+//! | `run` | `run`, and `run --reference` |
+//! | `run_all` | `run-all`, the main job |
+//! | `check` | `check`, and `check --reference` |
+//! | `fit` | `fit` |
+//! | `identify` | `identify` |
+//! | `arms` | `arms` |
+//! | `sweep` | `sweep` and `merge` |
 //!
 //! Every per-case command goes on past a case that fails: the failure is
 //! reported on stderr with its file, field and reason, and the exit code is
@@ -8,40 +26,39 @@
 //! batch down with it.
 
 pub mod args;
-mod cases;
+mod arms;
 mod check;
+mod common;
+mod compared;
 mod fit;
 mod identify;
+mod plan;
+mod run;
+mod run_all;
+mod sixdof;
+mod sweep;
+mod theory;
 
 pub use args::Cli;
-use args::Command;
-use cases::{arms, run, run_all, run_reference, sixdof, theory};
-use check::check;
-use fit::fit;
-use identify::identify;
+use plan::Plan;
 
-use crate::{plot, sweep};
 use anyhow::Result;
-use args::{MergeArgs, SweepArgs};
 use std::process::ExitCode;
 
-/// Runs one parsed command line.
+/// Runs one parsed command line: plans it, then runs the plan.
 pub fn execute(cli: Cli) -> Result<ExitCode> {
-    match cli.command {
-        Command::Theory(a) => theory(&a),
-        Command::Sixdof(a) => sixdof(&a),
-        Command::Run(a) => match &a.reference.reference {
-            Some(file) => run_reference(&a, file),
-            None => run(&a.cases, &a.out, a.method, a.t_end, a.dt),
-        },
-        Command::RunAll(a) => run_all(&a),
-        Command::Check(a) => check(&a),
-        Command::Fit(a) => fit(&a),
-        Command::Identify(a) => identify(&a),
-        Command::Patterns(a) => plot::patterns::draw(&a.out).map(|()| ExitCode::SUCCESS),
-        Command::Arms(a) => arms(&a),
-        Command::Sweep(a) => run_sweep(&a),
-        Command::Merge(a) => merge(&a),
+    match Plan::new(cli.command)? {
+        Plan::Theory(p) => theory::theory(&p),
+        Plan::Sixdof(p) => sixdof::sixdof(&p),
+        Plan::Run(p) => run::run(&p),
+        Plan::RunAll(p) => run_all::run_all(&p),
+        Plan::Check(p) => check::check(&p),
+        Plan::Fit(p) => fit::fit(&p),
+        Plan::Identify(p) => identify::identify(&p),
+        Plan::Patterns(out) => crate::plot::patterns::draw(&out).map(|()| ExitCode::SUCCESS),
+        Plan::Arms(p) => arms::arms(&p),
+        Plan::Sweep(p) => sweep::run_sweep(&p),
+        Plan::Merge(p) => sweep::merge(&p),
     }
 }
 
@@ -51,24 +68,4 @@ pub fn is_broken_pipe(e: &anyhow::Error) -> bool {
     e.chain()
         .filter_map(|c| c.downcast_ref::<std::io::Error>())
         .any(|io| io.kind() == std::io::ErrorKind::BrokenPipe)
-}
-
-fn run_sweep(args: &SweepArgs) -> Result<ExitCode> {
-    use std::io::IsTerminal;
-    let sweep = sweep::Sweep::load(&args.sweep)?;
-    let options = sweep::RunOptions {
-        out: args.out.clone().unwrap_or_else(|| sweep.default_out()),
-        threads: args.threads,
-        shard: args.shard.unwrap_or_default(),
-        resume: args.resume,
-        progress: std::io::stderr().is_terminal(),
-    };
-    eprintln!("{}", sweep::run(&sweep, &options)?);
-    Ok(ExitCode::SUCCESS)
-}
-
-fn merge(args: &MergeArgs) -> Result<ExitCode> {
-    sweep::merge(&args.dirs, &args.out)?;
-    eprintln!("{}", args.out.join("points.csv").display());
-    Ok(ExitCode::SUCCESS)
 }

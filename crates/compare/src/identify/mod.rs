@@ -128,7 +128,7 @@ fn assemble(
                 linear_fit: fits
                     .iter()
                     .map(|f| {
-                        let c = start::fitted(f.as_ref().ok()?, &u.name)?;
+                        let c = start::fitted(&f.as_ref().ok()?.report, &u.name)?;
                         Some(Estimate {
                             value: c.value,
                             se: c.se,
@@ -193,7 +193,7 @@ fn assemble(
                 initial,
                 linear_fit: match linear {
                     Ok(l) => LinearSummary {
-                        residual_rms_deg: Some(l.residual_rms_deg),
+                        residual_rms_deg: Some(l.report.residual_rms_deg),
                         error: None,
                     },
                     Err(e) => LinearSummary {
@@ -239,14 +239,14 @@ fn curves(
     problem: &Problem,
     k: usize,
     x: &[f64],
-    linear: Option<&crate::report::fit::FitReport>,
+    linear: Option<&crate::report::fit::Fitted>,
 ) -> Result<Curves> {
     let data = problem.spec.flights[k].history.observations.clone();
     let xi = |s: &sixdof::Sample| Complex64::new(s.beta_rad, s.alpha_rad);
-    let at_data = problem.samples(k, x, None)?;
+    let at_data = problem.samples_at_data(k, x)?;
     let t_end = data.last().map_or(0.0, |o| o.t_s);
     let grid = TimeGrid::with_len(0.0, t_end / CURVE_POINTS as f64, CURVE_POINTS + 1)?;
-    let dense = problem.samples(k, x, Some(&OutputTimes::Grid(grid)))?;
+    let dense = problem.samples_at(k, x, &OutputTimes::Grid(grid))?;
     let sixdof: Vec<(f64, Complex64)> = dense.iter().map(|s| (s.t_s, xi(s))).collect();
     Ok(Curves {
         sixdof_at_data: at_data.iter().map(xi).collect(),
@@ -255,7 +255,7 @@ fn curves(
             sixdof
                 .iter()
                 .map(|&(t, _)| (t, l.fit.xi(t)))
-                .filter(|(t, _)| *t >= l.t_start_s)
+                .filter(|(t, _)| *t >= l.report.t_start_s)
                 .collect()
         }),
         sixdof,

@@ -256,7 +256,7 @@ impl<'a> Problem<'a> {
     /// Flight `k`'s predicted angles (rad) at the unknowns `x`, in
     /// residual order.
     pub fn predict(&self, k: usize, x: &[f64]) -> Result<Vec<f64>, TrialFailure> {
-        let samples = self.samples(k, x, None)?;
+        let samples = self.samples_at_data(k, x)?;
         let part = &self.parts[k];
         let mut out = Vec::with_capacity(part.len);
         for (o, s) in self.spec.flights[k]
@@ -281,25 +281,46 @@ impl<'a> Problem<'a> {
         Ok(out)
     }
 
-    /// Flight `k`'s 6-DOF samples at the unknowns `x`: at its
-    /// observations (`None`), or at `times` from launch.
-    pub fn samples(
+    /// Flight `k`'s 6-DOF samples at the unknowns `x`, at its
+    /// observations.
+    pub fn samples_at_data(
         &self,
         k: usize,
         x: &[f64],
-        times: Option<&OutputTimes>,
+    ) -> Result<Vec<sixdof::Sample>, TrialFailure> {
+        let part = &self.parts[k];
+        let mut samples = self.run(k, x, &part.times)?;
+        // The launch point the run starts from is not an observation.
+        if part.launch_added {
+            samples.remove(0);
+        }
+        Ok(samples)
+    }
+
+    /// Flight `k`'s 6-DOF samples at the unknowns `x`, at `times` from
+    /// launch.
+    pub fn samples_at(
+        &self,
+        k: usize,
+        x: &[f64],
+        times: &OutputTimes,
+    ) -> Result<Vec<sixdof::Sample>, TrialFailure> {
+        self.run(k, x, times)
+    }
+
+    /// Flight `k`'s 6-DOF run at the unknowns `x`, sampled at `times`.
+    fn run(
+        &self,
+        k: usize,
+        x: &[f64],
+        times: &OutputTimes,
     ) -> Result<Vec<sixdof::Sample>, TrialFailure> {
         let case = self.case(k, x)?;
-        let part = &self.parts[k];
-        let run = case
-            .simulator()
-            .run_on(times.unwrap_or(&part.times))
-            .map_err(|e| TrialFailure {
-                flight: k,
-                reason: format!("the 6-DOF run: {e}"),
-            })?;
-        let skip = usize::from(times.is_none() && part.launch_added);
-        Ok(run.samples[skip..].to_vec())
+        let run = case.simulator().run_on(times).map_err(|e| TrialFailure {
+            flight: k,
+            reason: format!("the 6-DOF run: {e}"),
+        })?;
+        Ok(run.samples)
     }
 
     /// Every flight's predicted angles at `x` (in parallel), in residual

@@ -11,7 +11,7 @@
 //! the linear theory at the flights' amplitudes is in the report.
 
 use super::spec::Spec;
-use crate::report::fit::{FitReport, FittedCoefficient, fit_case};
+use crate::report::fit::{FitReport, Fitted, FittedCoefficient, fit_case};
 use rayon::prelude::*;
 use tricyclic::budget::Model;
 use tricyclic::fit::FitOptions;
@@ -20,7 +20,7 @@ use tricyclic::fit::FitOptions;
 pub const LINEAR_MODEL: Model = Model::Extended;
 
 /// A flight's linear fit, or why there is none.
-pub type LinearFit = Result<Box<FitReport>, String>;
+pub type LinearFit = Result<Box<Fitted>, String>;
 
 /// Every flight's linear fit, in the file's order.
 pub fn linear_fits(spec: &Spec) -> Vec<LinearFit> {
@@ -62,7 +62,7 @@ pub fn shared_starts(spec: &Spec, fits: &[LinearFit]) -> Vec<Option<f64>> {
             let values: Vec<f64> = fits
                 .iter()
                 .filter_map(|f| f.as_ref().ok())
-                .filter_map(|f| fitted(f, path))
+                .filter_map(|f| fitted(&f.report, path))
                 .filter(|c| c.se.is_some_and(|se| se < c.value.abs()))
                 .map(|c| c.value)
                 .collect();

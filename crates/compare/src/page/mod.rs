@@ -4,6 +4,7 @@
 //! |---|---|
 //! | [`run`] | `index.html` of a `run` or `run-all` folder: the cases' table, then a section per case |
 //! | [`sweep`] | `index.html` of a sweep's folder: its axes, figures and failed points |
+//! | `folder` | what a run's folder holds, as its page shows it: each case's summary (this run's, or an earlier run's read back) and files |
 //!
 //! The pages are static files with no script and nothing fetched from the
 //! network: the style sheet is inline, the figures are the SVG files

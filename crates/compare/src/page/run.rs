@@ -1,10 +1,11 @@
 //! `index.html` of a `run` or `run-all` folder.
 //!
-//! The page is a view of the folder, read back from the files the run
-//! wrote: each case's `summary.json` (the keys documented in the README,
-//! of which only those shown are read) and the files beside it, so that a
-//! `run` that adds one case to a folder gives the same page as a `run-all`
-//! of the same cases. It has:
+//! The page is a view of the folder: every case of it, each from its
+//! summary, and the files beside it, so that a `run` that adds one case to
+//! a folder gives the same page as a `run-all` of the same cases. A case
+//! this run compared is shown from the summary it computed (in memory); a
+//! case of an earlier run from its `summary.json`, read back
+//! ([`super::folder`]). It has:
 //!
 //! - one line saying how many cases pass, fail, have no `[check]` or could
 //!   not be compared;
@@ -26,68 +27,86 @@
 //! comparisons against reference histories in the folder, which have no
 //! row in summary.csv.
 
-use super::folder::{
-    BudgetEntry, Check, FIGURES, Fit, MethodError, Shown, Summary, reference_cases,
-};
+use super::folder::{Shown, reference_cases};
 use super::{Verdict, figure, files_in, folders_in, href, number, page, percent};
+use crate::files::{FolderFile, SweepOutput};
+use crate::report::budget::BudgetEntry;
+use crate::report::check::CheckOutcome;
+use crate::report::fit::FitOutcome;
+use crate::report::metrics::MethodError;
+use crate::report::summary::CaseSummary;
 use anyhow::Result;
 use maud::{Markup, html};
-use std::path::{Path, PathBuf};
+use std::path::Path;
+use tricyclic::Method;
+use tricyclic::budget::Step;
 
 /// One row of the page, in the run's order.
-#[derive(Debug, Clone)]
-pub(crate) enum Entry {
+#[derive(Debug, Clone, Copy)]
+pub(crate) enum Entry<'a> {
     /// A case with its folder `DIR/<name>/`.
-    Case(String),
+    Case(&'a str),
     /// A case file that could not be compared this time, and the first
     /// line of why.
-    Failed(PathBuf, String),
+    Failed(&'a Path, &'a str),
 }
 
-/// The methods in the table's order.
-const METHODS: [&str; 4] = ["exact", "vaughn-full", "vaughn-simplified", "epicyclic"];
-
 /// The budget's steps as the table heads them.
-fn step_label(step: &str) -> String {
+fn step_label(step: Step) -> String {
     match step {
-        "vaughn1968" => "report".to_owned(),
-        other => format!("+{other}"),
+        Step::Vaughn1968 => "report".to_owned(),
+        other => format!("+{}", other.name()),
     }
 }
 
-/// `entries`, then the reference comparisons of `dir` that are not among
-/// them ([`reference_cases`]).
-pub(crate) fn with_references(dir: &Path, mut entries: Vec<Entry>) -> Vec<Entry> {
-    let listed: Vec<String> = entries
+/// A method's rel_max, where it applies and is defined.
+fn rel_max(e: &MethodError) -> Option<f64> {
+    e.metrics().and_then(|m| m.rel_max)
+}
+
+/// Writes `dir/index.html` for `entries`, the folder's reference
+/// comparisons after them; `fresh` are the summaries this run computed.
+pub(crate) fn write(
+    dir: &Path,
+    title: &str,
+    entries: &[Entry<'_>],
+    fresh: &[CaseSummary],
+) -> Result<()> {
+    crate::output::write_text(
+        &dir.join(FolderFile::Page.name()),
+        &render(dir, title, entries, fresh),
+    )
+}
+
+/// The page of `dir` for `entries`, then the folder's reference
+/// comparisons that are not among them (module docs): each case from
+/// `fresh`, the summaries this run computed, when it is one of them, else
+/// from its folder.
+pub(crate) fn render(
+    dir: &Path,
+    title: &str,
+    entries: &[Entry<'_>],
+    fresh: &[CaseSummary],
+) -> String {
+    let mut rows: Vec<Row<'_>> = entries
         .iter()
-        .filter_map(|e| match e {
-            Entry::Case(name) => Some(name.clone()),
+        .map(|e| match *e {
+            Entry::Case(name) => Row::Case(Box::new(Shown::of(dir, name, fresh))),
+            Entry::Failed(file, why) => Row::Failed(file.display().to_string(), why.to_owned()),
+        })
+        .collect();
+    let listed: Vec<&str> = entries
+        .iter()
+        .filter_map(|e| match *e {
+            Entry::Case(name) => Some(name),
             Entry::Failed(..) => None,
         })
         .collect();
-    entries.extend(
-        reference_cases(dir)
+    rows.extend(
+        reference_cases(dir, &listed, fresh)
             .into_iter()
-            .filter(|n| !listed.contains(n))
-            .map(Entry::Case),
+            .map(|s| Row::Case(Box::new(s))),
     );
-    entries
-}
-
-/// Writes `dir/index.html` for `entries`.
-pub(crate) fn write(dir: &Path, title: &str, entries: &[Entry]) -> Result<()> {
-    crate::output::write_text(&dir.join("index.html"), &render(dir, title, entries))
-}
-
-/// The page of `dir` for `entries` (module docs).
-pub(crate) fn render(dir: &Path, title: &str, entries: &[Entry]) -> String {
-    let rows: Vec<Row> = entries
-        .iter()
-        .map(|e| match e {
-            Entry::Case(name) => Row::Case(Box::new(Shown::read(dir, name))),
-            Entry::Failed(file, why) => Row::Failed(file.display().to_string(), why.clone()),
-        })
-        .collect();
     let count = |v: Verdict| rows.iter().filter(|r| r.verdict() == v).count();
     let body = html! {
         p.summary-line {
@@ -118,12 +137,12 @@ pub(crate) fn render(dir: &Path, title: &str, entries: &[Entry]) -> String {
 }
 
 /// A row of the cases' table.
-enum Row {
-    Case(Box<Shown>),
+enum Row<'a> {
+    Case(Box<Shown<'a>>),
     Failed(String, String),
 }
 
-impl Row {
+impl Row<'_> {
     fn verdict(&self) -> Verdict {
         match self {
             Self::Case(s) => s.verdict(),
@@ -137,7 +156,7 @@ fn anchor(name: &str) -> String {
     format!("case-{name}")
 }
 
-fn cases_table(rows: &[Row]) -> Markup {
+fn cases_table(rows: &[Row<'_>]) -> Markup {
     html! {
         div.scroll {
             table.cases {
@@ -148,7 +167,7 @@ fn cases_table(rows: &[Row]) -> Markup {
                         th { "motion" }
                         th.num { "S_g" }
                         th.num { "S_d" }
-                        @for m in METHODS { th.num { (m) } }
+                        @for m in Method::ALL { th.num { (m) } }
                         th.num { "extended" }
                         th title="rel_max of the report's theory, then with gravity, the forces, varying coefficients and the nonlinear static moment added in turn; logarithmic, 0.001 % to 100 %" {
                             "budget" br; span.muted.small { "report → +nonlinear" }
@@ -166,7 +185,7 @@ fn cases_table(rows: &[Row]) -> Markup {
     }
 }
 
-fn table_row(row: &Row) -> Markup {
+fn table_row(row: &Row<'_>) -> Markup {
     let shown = match row {
         Row::Case(shown) => shown,
         Row::Failed(file, why) => {
@@ -196,12 +215,12 @@ fn table_row(row: &Row) -> Markup {
                 td { (s.theory.classification.shape) ", " (s.theory.classification.trend) }
                 td.num { (number(s.theory.s_g, 4)) }
                 td.num { (number(s.theory.s_d, 4)) }
-                @for m in METHODS {
-                    td.num { (percent(s.error_by_method.get(m).and_then(MethodError::rel_max))) }
+                @for m in Method::ALL {
+                    td.num { (percent(s.error_by_method.get(&m).and_then(rel_max))) }
                 }
-                td.num { (percent(s.error_extended.rel_max())) }
+                td.num { (percent(rel_max(&s.error_extended))) }
                 td { (budget_bars(&s.error_budget)) }
-                td.num { (limit(s.check.as_ref(), &s.method)) }
+                td.num { (limit(s.check.as_ref(), s.method)) }
             }
         },
     }
@@ -211,7 +230,7 @@ fn table_row(row: &Row) -> Markup {
 /// in percent (`1.5%`), else max_abs_deg (`0.07 deg`), or `-` without a
 /// check (as in `summary.md`); the method is named where it is not the
 /// comparison's.
-fn limit(check: Option<&Check>, method: &str) -> String {
+fn limit(check: Option<&CheckOutcome>, method: Method) -> String {
     let Some(c) = check else {
         return "-".to_owned();
     };
@@ -241,7 +260,7 @@ fn budget_bars(budget: &[BudgetEntry]) -> Markup {
     html! {
         span.spark {
             @for b in budget {
-                @let label = format!("{} {}", step_label(&b.step), percent(b.rel_max));
+                @let label = format!("{} {}", step_label(b.step), percent(b.rel_max));
                 span.bar title=(label) style=(format!("height:{:.1}%", bar_height(b.rel_max).max(2.0))) {
                     span.sr { (label) }
                 }
@@ -257,13 +276,18 @@ fn folder_section(dir: &Path) -> Markup {
         .into_iter()
         .filter(|f| f.ends_with(".csv") || f.ends_with(".md"))
         .collect();
-    let patterns: Vec<String> = files_in(&dir.join("patterns"))
+    let patterns: Vec<String> = files_in(&dir.join(FolderFile::Patterns.name()))
         .into_iter()
         .filter(|f| f.ends_with(".svg"))
         .collect();
     let sweeps: Vec<String> = folders_in(&dir.join("sweeps"))
         .into_iter()
-        .filter(|s| dir.join("sweeps").join(s).join("index.html").is_file())
+        .filter(|s| {
+            dir.join("sweeps")
+                .join(s)
+                .join(SweepOutput::Page.name())
+                .is_file()
+        })
         .collect();
     let identified: Vec<(String, Vec<String>)> = folders_in(&dir.join("identify"))
         .into_iter()
@@ -288,7 +312,7 @@ fn folder_section(dir: &Path) -> Markup {
             h2 #sweeps { "Sweeps" }
             ul {
                 @for s in &sweeps {
-                    li { a href=(href(&["sweeps", s, "index.html"])) { (s) } }
+                    li { a href=(href(&["sweeps", s, SweepOutput::Page.name()])) { (s) } }
                 }
             }
         }
@@ -311,7 +335,7 @@ fn folder_section(dir: &Path) -> Markup {
             div.figures {
                 @for f in &patterns {
                     (figure(
-                        &href(&["patterns", f]),
+                        &href(&[FolderFile::Patterns.name(), f]),
                         &format!("{f}: a characteristic motion pattern of the tricyclic theory"),
                         f,
                     ))
@@ -321,25 +345,7 @@ fn folder_section(dir: &Path) -> Markup {
     }
 }
 
-/// What the figure `file` of a case shows.
-fn figure_caption<'a>(shown: &Shown, file: &str) -> &'a str {
-    let reference = matches!(
-        &shown.summary,
-        Ok(Summary {
-            reference: Some(_),
-            ..
-        })
-    );
-    if reference && file == "alpha_beta.svg" {
-        return "alpha against beta: the theory (line) and the reference history (markers)";
-    }
-    FIGURES
-        .iter()
-        .find(|(n, _)| *n == file)
-        .map_or("a figure of the case", |(_, w)| w)
-}
-
-fn case_section(shown: &Shown) -> Markup {
+fn case_section(shown: &Shown<'_>) -> Markup {
     let name = &shown.name;
     html! {
         section.case id=(anchor(name)) {
@@ -352,7 +358,7 @@ fn case_section(shown: &Shown) -> Markup {
                 h3 { "Figures" }
                 div.figures {
                     @for f in &shown.figures {
-                        @let what = figure_caption(shown, f);
+                        @let what = shown.caption(f);
                         (figure(&href(&[name, f]), &format!("{name}, {f}: {what}"), &format!("{f}: {what}")))
                     }
                 }
@@ -371,7 +377,7 @@ fn case_section(shown: &Shown) -> Markup {
     }
 }
 
-fn case_body(s: &Summary) -> Markup {
+fn case_body(s: &CaseSummary) -> Markup {
     let t = &s.theory;
     html! {
         @if !s.description.is_empty() { p { (s.description) } }
@@ -381,7 +387,7 @@ fn case_body(s: &Summary) -> Markup {
             @if let Some(r) = &s.reference { dt { "truth" } dd { "the history " code { (r) } } }
             @else { dt { "truth" } dd { "the 6-DOF" } }
             dt { "S_g, S_d, tau" } dd { (number(t.s_g, 4)) ", " (number(t.s_d, 4)) ", " (number(t.tau, 4)) }
-            dt { "spin p" } dd { (number(t.p_rad_s, 4)) " rad/s" }
+            dt { "spin p" } dd { (number(Some(t.p_rad_s), 4)) " rad/s" }
             @if let Some(steps) = &s.sixdof {
                 dt { "6-DOF" } dd { (steps.accepted_steps) " steps (" (steps.rejected_steps) " rejected), " (steps.rhs_evals) " right-hand sides" }
             }
@@ -391,16 +397,17 @@ fn case_body(s: &Summary) -> Markup {
                 h3 { "Roots" }
                 table {
                     tr { th { "mode" } th.num { "lambda (1/s)" } th.num { "omega (rad/s)" } }
-                    tr { td { "nutation" } td.num { (number(t.lambda1_per_s, 5)) } td.num { (number(t.omega1_rad_s, 5)) } }
-                    tr { td { "precession" } td.num { (number(t.lambda2_per_s, 5)) } td.num { (number(t.omega2_rad_s, 5)) } }
+                    tr { td { "nutation" } td.num { (number(Some(t.lambda1_per_s), 5)) } td.num { (number(Some(t.omega1_rad_s), 5)) } }
+                    tr { td { "precession" } td.num { (number(Some(t.lambda2_per_s), 5)) } td.num { (number(Some(t.omega2_rad_s), 5)) } }
                 }
             }
             div {
                 h3 { "Arms" }
                 table {
                     tr { th { "arm" } th.num { "magnitude (deg)" } th.num { "phase (deg)" } }
-                    @for (k, arm) in &t.arms {
-                        tr { td { (k) } td.num { (number(arm.magnitude_deg, 5)) } td.num { (number(arm.phase_deg, 5)) } }
+                    // In the order of the keys of summary.json's arms.
+                    @for (k, arm) in [("K0", &t.arms.K0), ("K1", &t.arms.K1), ("K2", &t.arms.K2), ("K3", &t.arms.K3)] {
+                        tr { td { (k) } td.num { (number(Some(arm.magnitude_deg), 5)) } td.num { (number(Some(arm.phase_deg), 5)) } }
                     }
                 }
             }
@@ -411,15 +418,15 @@ fn case_body(s: &Summary) -> Markup {
                 div.scroll {
                     table {
                         tr { th { "method" } th.num { "rel_max" } th.num { "max_abs_deg" } th.num { "rms_deg" } th.num { "t_at_max_s" } }
-                        @for (m, e) in METHODS.iter().filter_map(|m| s.error_by_method.get(*m).map(|e| (*m, e))).chain([("extended", &s.error_extended)]) {
+                        @for (m, e) in Method::ALL.iter().filter_map(|m| s.error_by_method.get(m).map(|e| (m.name(), e))).chain([("extended", &s.error_extended)]) {
                             tr {
-                                td { (m) @if m == s.method { " (chosen)" } }
+                                td { (m) @if m == s.method.name() { " (chosen)" } }
                                 @match e {
-                                    MethodError::Metrics { rel_max, max_abs_deg, rms_deg, t_at_max_s } => {
-                                        td.num { (percent(*rel_max)) }
-                                        td.num { (number(*max_abs_deg, 4)) }
-                                        td.num { (number(*rms_deg, 4)) }
-                                        td.num { (number(*t_at_max_s, 4)) }
+                                    MethodError::Metrics(e) => {
+                                        td.num { (percent(e.rel_max)) }
+                                        td.num { (number(Some(e.max_abs_deg), 4)) }
+                                        td.num { (number(Some(e.rms_deg), 4)) }
+                                        td.num { (number(Some(e.t_at_max_s), 4)) }
                                     }
                                     MethodError::NotApplicable { error } => td colspan="4" { "not applicable: " (error) },
                                 }
@@ -435,7 +442,7 @@ fn case_body(s: &Summary) -> Markup {
                         tr { th { "step" } th.num { "rel_max" } th.num { "max_abs_deg" } th.num { "rms_deg" } }
                         @for b in &s.error_budget {
                             tr {
-                                td { (step_label(&b.step)) }
+                                td { (step_label(b.step)) }
                                 td.num { (percent(b.rel_max)) }
                                 td.num { (number(b.max_abs_deg, 4)) }
                                 td.num { (number(b.rms_deg, 4)) }
@@ -465,22 +472,22 @@ fn case_body(s: &Summary) -> Markup {
         @if let Some(fit) = &s.fit {
             h3 { "Coefficients fitted to the truth" }
             @match fit {
-                Fit::Fitted { coefficients, residual_rms_deg } => {
+                FitOutcome::Fitted(f) => {
                     div.scroll {
                         table {
                             tr { th { "coefficient" } th.num { "fitted" } th.num { "se" } th.num { "case" } }
-                            @for (name, c) in coefficients {
+                            @for (name, c) in f.coefficients.by_name() {
                                 @if let Some(c) = c {
-                                    tr { td { (name) } td.num { (number(c.value, 5)) } td.num { (number(c.se, 3)) } td.num { (number(c.case, 5)) } }
+                                    tr { td { (name) } td.num { (number(Some(c.value), 5)) } td.num { (number(c.se, 3)) } td.num { (number(c.case, 5)) } }
                                 } @else {
                                     tr { td { (name) } td colspan="3" { "not fitted" } }
                                 }
                             }
                         }
                     }
-                    p.muted { "Residual rms " (number(*residual_rms_deg, 3)) " deg." }
+                    p.muted { "Residual rms " (number(Some(f.residual_rms_deg), 3)) " deg." }
                 }
-                Fit::Failed { error } => p { "No fit: " (error) },
+                FitOutcome::Failed { error } => p { "No fit: " (error) },
             }
         }
     }

@@ -5,7 +5,7 @@
 use super::{
     COLORS, alpha_beta_panel, checked_range, legend, plot_err, residual_panel, square_window,
 };
-use crate::report::fit::FitReport;
+use crate::report::fit::Fitted;
 use anyhow::Result;
 use plotters::prelude::*;
 use tricyclic::fit::Observation;
@@ -14,13 +14,12 @@ use tricyclic::fit::Observation;
 const LINE_POINTS: usize = 2000;
 
 /// fit.svg for the history `obs` and its fit.
-pub(crate) fn fit(report: &FitReport, obs: &[Observation]) -> Result<String> {
+pub(crate) fn fit(fitted: &Fitted, obs: &[Observation]) -> Result<String> {
+    let (report, motion) = (&fitted.report, &fitted.fit);
     let (t0, t1) = (report.t_start_s, report.t_end_s);
     let line: Vec<(f64, f64)> = (0..=LINE_POINTS)
         .map(|k| {
-            let z = report
-                .fit
-                .xi(t0 + (t1 - t0) * k as f64 / LINE_POINTS as f64);
+            let z = motion.xi(t0 + (t1 - t0) * k as f64 / LINE_POINTS as f64);
             (z.re.to_degrees(), z.im.to_degrees())
         })
         .collect();
@@ -28,7 +27,7 @@ pub(crate) fn fit(report: &FitReport, obs: &[Observation]) -> Result<String> {
     let data: Vec<(f64, f64)> = obs
         .iter()
         .map(|o| {
-            let z = report.fit.xi(o.t_s);
+            let z = motion.xi(o.t_s);
             (
                 o.beta_rad.unwrap_or(z.re).to_degrees(),
                 o.alpha_rad.unwrap_or(z.im).to_degrees(),
@@ -38,7 +37,7 @@ pub(crate) fn fit(report: &FitReport, obs: &[Observation]) -> Result<String> {
     let residual = |pick: fn(&Observation) -> Option<f64>,
                     part: fn(num_complex::Complex64) -> f64| {
         obs.iter()
-            .filter_map(|o| Some((o.t_s, (pick(o)? - part(report.fit.xi(o.t_s))).to_degrees())))
+            .filter_map(|o| Some((o.t_s, (pick(o)? - part(motion.xi(o.t_s))).to_degrees())))
             .collect::<Vec<_>>()
     };
     let alpha_res = residual(|o| o.alpha_rad, |z| z.im);

@@ -13,6 +13,7 @@ use super::cells::percent;
 use super::columns::Group;
 use super::metrics::MethodError;
 use super::summary::CaseSummary;
+use crate::files::CaseFile;
 use std::collections::BTreeMap;
 use std::io::Write;
 use std::path::Path;
@@ -92,7 +93,9 @@ pub(crate) fn merged_rows(
                 let case = record.get(0).unwrap_or_default().to_owned();
                 if let Some(r) = fresh.remove(case.as_str()) {
                     out.push(r);
-                } else if !case.is_empty() && dir.join(&case).join("summary.json").is_file() {
+                } else if !case.is_empty()
+                    && dir.join(&case).join(CaseFile::Summary.name()).is_file()
+                {
                     out.push(record.iter().map(str::to_owned).collect());
                 }
             }

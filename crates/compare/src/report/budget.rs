@@ -6,16 +6,17 @@
 
 use super::metrics::ErrorMetrics;
 use num_complex::Complex64;
-use serde::Serialize;
+use serde::{Deserialize, Serialize};
 use tricyclic::budget::Step;
 
 /// One step's xi at the compared times, or why it has none.
 pub(crate) type StepHistory = Result<Vec<Complex64>, String>;
 
 /// One step's error against the truth, as `summary.json` writes it.
-#[derive(Debug, Clone, PartialEq, Serialize)]
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
 pub struct BudgetEntry {
     /// The step.
+    #[serde(deserialize_with = "super::foreign::step")]
     pub step: Step,
     /// rel_max (null where undefined or the step has no solution).
     pub rel_max: Option<f64>,

@@ -5,7 +5,12 @@
 //! ratio whose denominator is 0) is written the same way everywhere: an
 //! empty cell in CSV ([`cell`], [`defined`]), `null` in JSON (an `Option` or
 //! a non-finite `f64`, which serde_json writes as `null`), and `n/a` in
-//! tables ([`text`]). No output ever holds `NaN` or `inf`.
+//! tables ([`text`]). No output ever holds `NaN` or `inf`. Reading JSON
+//! back, `null` is the undefined number again: NaN for an `f64` ([`real`]),
+//! and for an optional value that is left out where absent, `Some(None)`
+//! ([`present`]).
+
+use serde::{Deserialize, Deserializer};
 
 /// A number if it is finite: what a history CSV serializes (an undefined
 /// number, `None`, is an empty field).
@@ -42,6 +47,25 @@ pub(crate) fn text(x: Option<f64>, f: impl Fn(f64) -> String) -> String {
 /// decimals, or `n/a` when undefined.
 pub(crate) fn percent(x: Option<f64>) -> String {
     text(x, |v| format!("{:.3}%", flight::Num(100.0 * v)))
+}
+
+/// An `f64` as JSON gives it back: `null`, which a non-finite number was
+/// written as, is NaN (undefined wherever it is shown), for
+/// `#[serde(deserialize_with = "real")]`.
+pub(crate) fn real<'de, D: Deserializer<'de>>(d: D) -> Result<f64, D::Error> {
+    Ok(Option::<f64>::deserialize(d)?.unwrap_or(f64::NAN))
+}
+
+/// A value that is left out where it is `None` and written as `null` where
+/// it is `Some(None)`: present, it is `Some` of what it holds, for
+/// `#[serde(default, deserialize_with = "present")]` (absent, the default
+/// `None`).
+pub(crate) fn present<'de, D, T>(d: D) -> Result<Option<T>, D::Error>
+where
+    D: Deserializer<'de>,
+    T: Deserialize<'de>,
+{
+    T::deserialize(d).map(Some)
 }
 
 #[cfg(test)]

@@ -13,7 +13,7 @@
 use super::metrics::{MethodError, XI_ROUNDING_RAD};
 use crate::case::{CheckSection, Limits, ReferenceLimits};
 use flight::Num;
-use serde::Serialize;
+use serde::{Deserialize, Serialize};
 use std::collections::BTreeMap;
 use tricyclic::Method;
 
@@ -36,7 +36,7 @@ fn sci(x: f64) -> String {
 }
 
 /// One line of a check's outcome.
-#[derive(Debug, Clone, PartialEq, Serialize)]
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
 pub struct Verdict {
     /// Whether the limit holds.
     pub pass: bool,
@@ -182,7 +182,7 @@ pub(crate) fn reference_verdicts(limits: &ReferenceLimits, summary: &Judged<'_>)
 /// A comparison against its case's limits, as `summary.json` records it
 /// (key `check`, null for a case without a `[check]` table, or, against a
 /// reference history, without `[check.reference]`).
-#[derive(Debug, Clone, PartialEq, Serialize)]
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
 pub struct CheckOutcome {
     /// Whether every limit holds.
     pub pass: bool,

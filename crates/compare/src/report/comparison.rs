@@ -71,22 +71,20 @@ fn solutions(
     Ok(solutions)
 }
 
-/// The budget of `case` on `grid`, each step taken at the grid indices
-/// `index` (every point when `None`).
-fn budget_at(
-    case: &ValidCase,
-    grid: &TimeGrid,
-    index: Option<&[usize]>,
-) -> Vec<(Step, StepHistory)> {
+/// The budget of `case` at every point of `grid`.
+fn budget_on(case: &ValidCase, grid: &TimeGrid) -> Vec<(Step, StepHistory)> {
     budget::budget(case.theory(), grid, case.segments())
         .into_iter()
-        .map(|(step, r)| {
-            let r = r.map_err(|e| e.to_string()).map(|xi| match index {
-                Some(index) => index.iter().map(|&k| xi[k]).collect(),
-                None => xi,
-            });
-            (step, r)
-        })
+        .map(|(step, r)| (step, r.map_err(|e| e.to_string())))
+        .collect()
+}
+
+/// The budget of `case` on `grid`, each step taken at the grid indices
+/// `index`.
+fn budget_at(case: &ValidCase, grid: &TimeGrid, index: &[usize]) -> Vec<(Step, StepHistory)> {
+    budget_on(case, grid)
+        .into_iter()
+        .map(|(step, r)| (step, r.map(|xi| index.iter().map(|&k| xi[k]).collect())))
         .collect()
 }
 
@@ -114,7 +112,7 @@ impl<'a> Comparison<'a> {
             truth_xi: run.samples.iter().map(|s| s.xi).collect(),
             truth: Truth::Sixdof(run),
             methods,
-            budget: budget_at(case, &grid, None),
+            budget: budget_on(case, &grid),
             grid,
         })
     }
@@ -139,7 +137,7 @@ impl<'a> Comparison<'a> {
             })
             .collect();
         let budget = match common_grid(&times) {
-            Some((grid, index)) => budget_at(case, &grid, Some(&index)),
+            Some((grid, index)) => budget_at(case, &grid, &index),
             None => Step::ALL
                 .map(|step| {
                     (
@@ -215,7 +213,7 @@ impl<'a> Comparison<'a> {
             Model::Extended,
             options,
         ) {
-            Ok(report) => FitOutcome::Fitted(Box::new(report)),
+            Ok(fitted) => FitOutcome::Fitted(Box::new(fitted.report)),
             Err(e) => FitOutcome::Failed {
                 error: e.to_string(),
             },

@@ -27,12 +27,12 @@
 //! on the history's own times: data, fit, data - fit (empty where the data
 //! has no angle).
 
-use super::cells::{cell, opt_cell, text};
+use super::cells::{cell, opt_cell, real, text};
 use super::theory::ArmReport;
 use crate::case::ValidCase;
 use flight::Num;
 use num_complex::Complex64;
-use serde::Serialize;
+use serde::{Deserialize, Serialize};
 use std::collections::BTreeMap;
 use std::fmt::Write as _;
 use std::io::Write;
@@ -45,20 +45,22 @@ use tricyclic::{FlightCondition, Roots};
 pub(crate) const CORRELATION_WARNING: f64 = 0.99;
 
 /// One mode's fitted root.
-#[derive(Debug, Clone, Copy, PartialEq, Serialize)]
+#[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
 pub struct ModeReport {
     /// lambda (1/s).
+    #[serde(deserialize_with = "real")]
     pub lambda_per_s: f64,
     /// Its standard error.
     pub lambda_per_s_se: Option<f64>,
     /// omega (rad/s).
+    #[serde(deserialize_with = "real")]
     pub omega_rad_s: f64,
     /// Its standard error.
     pub omega_rad_s_se: Option<f64>,
 }
 
 /// The two modes.
-#[derive(Debug, Clone, Copy, PartialEq, Serialize)]
+#[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
 pub struct Modes {
     /// m1, the faster.
     pub nutation: ModeReport,
@@ -67,9 +69,10 @@ pub struct Modes {
 }
 
 /// A fitted coefficient beside the case's.
-#[derive(Debug, Clone, Copy, PartialEq, Serialize)]
+#[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
 pub struct FittedCoefficient {
     /// The fitted value.
+    #[serde(deserialize_with = "real")]
     pub value: f64,
     /// Its standard error.
     pub se: Option<f64>,
@@ -99,7 +102,7 @@ impl FittedCoefficient {
 
 /// The coefficients of the fit (each null where the fit does not
 /// determine it, or where it is degenerate).
-#[derive(Debug, Clone, Copy, PartialEq, Serialize)]
+#[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
 pub struct FittedCoefficients {
     /// Cm_alpha.
     pub cm_alpha: Option<FittedCoefficient>,
@@ -115,21 +118,39 @@ pub struct FittedCoefficients {
     pub path_turn_rad_s: Option<FittedCoefficient>,
 }
 
+impl FittedCoefficients {
+    /// Every coefficient with its key in summary.json and fit.json, in the
+    /// order of the keys' names.
+    pub fn by_name(&self) -> [(&'static str, Option<FittedCoefficient>); 6] {
+        [
+            ("cm_alpha", self.cm_alpha),
+            ("cm_delta_times_delta", self.cm_delta_times_delta),
+            ("cm_pbeta", self.cm_pbeta),
+            ("cm_q_plus_alphadot", self.cm_q_plus_alphadot),
+            ("path_turn_rad_s", self.path_turn_rad_s),
+            ("phi_delta_deg", self.phi_delta_deg),
+        ]
+    }
+}
+
 /// Im (m1 + m2) beside the case's p Ix / I.
-#[derive(Debug, Clone, Copy, PartialEq, Serialize)]
+#[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
 pub struct GyroscopicCheck {
     /// Im (m1 + m2) (rad/s).
+    #[serde(deserialize_with = "real")]
     pub fitted: f64,
     /// Its standard error.
     pub se: Option<f64>,
     /// p Ix / I of the case (rad/s).
+    #[serde(deserialize_with = "real")]
     pub case: f64,
 }
 
 /// The spin of the fit.
-#[derive(Debug, Clone, Copy, PartialEq, Serialize)]
+#[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
 pub struct Spin {
     /// p (rad/s).
+    #[serde(deserialize_with = "real")]
     pub value_rad_s: f64,
     /// Its standard error (0 when held).
     pub se: Option<f64>,
@@ -138,35 +159,40 @@ pub struct Spin {
 }
 
 /// Everything `fit` reports (module docs).
-#[derive(Debug, Clone, PartialEq, Serialize)]
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
 pub struct FitReport {
     /// Case name.
     pub case: String,
     /// The history fitted.
     pub history: String,
     /// The model inverted.
+    #[serde(deserialize_with = "super::foreign::model")]
     pub model: Model,
     /// Points fitted.
     pub points: usize,
     /// Angles fitted.
     pub angles: usize,
     /// First time (s).
+    #[serde(deserialize_with = "real")]
     pub t_start_s: f64,
     /// Last time (s).
+    #[serde(deserialize_with = "real")]
     pub t_end_s: f64,
     /// The arms' epoch (s).
+    #[serde(deserialize_with = "real")]
     pub epoch_s: f64,
     /// The spin.
     pub spin: Spin,
     /// The modes.
     pub modes: Modes,
     /// The arms, keyed `K1`, `K2`, `K3`, `K0`.
-    pub arms: BTreeMap<&'static str, Option<ArmReport>>,
+    pub arms: BTreeMap<String, Option<ArmReport>>,
     /// The coefficients.
     pub coefficients: FittedCoefficients,
     /// Im (m1 + m2) against p Ix / I.
     pub gyroscopic_check: GyroscopicCheck,
     /// RMS of |xi_data - xi_fit| (deg).
+    #[serde(deserialize_with = "real")]
     pub residual_rms_deg: f64,
     /// The data's noise per angle (deg).
     pub noise_deg: Option<f64>,
@@ -175,11 +201,18 @@ pub struct FitReport {
     /// Iterations.
     pub iterations: usize,
     /// `case` or `data`.
-    pub start: &'static str,
+    pub start: String,
     /// What the reader should know.
     pub warnings: Vec<String>,
-    /// The fit itself, for the CSV and the figure.
-    #[serde(skip)]
+}
+
+/// A fit of a history: what is reported of it, and the fitted motion
+/// itself, which fit.csv and fit.svg draw on.
+#[derive(Debug, Clone, PartialEq)]
+pub struct Fitted {
+    /// The report (`fit --json`).
+    pub report: FitReport,
+    /// The fitted motion.
     pub fit: Fit,
 }
 
@@ -194,7 +227,7 @@ pub struct FitFailure {
 }
 
 /// The fit of a compared case's truth, or why it failed.
-#[derive(Debug, Clone, PartialEq, Serialize)]
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
 #[serde(untagged)]
 pub enum FitOutcome {
     /// The fit.
@@ -231,7 +264,7 @@ pub fn fit_case(
     obs: &[Observation],
     model: Model,
     options: FitOptions,
-) -> Result<FitReport, FitFailure> {
+) -> Result<Fitted, FitFailure> {
     let failure = |reason| FitFailure {
         history: history.to_owned(),
         reason,
@@ -325,17 +358,17 @@ pub fn fit_case(
         })
     };
     let arms = BTreeMap::from([
-        ("K1", arm(0)),
-        ("K2", arm(1)),
-        ("K3", arm(2)),
-        ("K0", arm(3)),
+        ("K1".to_owned(), arm(0)),
+        ("K2".to_owned(), arm(1)),
+        ("K3".to_owned(), arm(2)),
+        ("K0".to_owned(), arm(3)),
     ]);
     let (t_start, t_end) = (
         obs.first().map_or(0.0, |o| o.t_s),
         obs.last().map_or(0.0, |o| o.t_s),
     );
     let warnings = warnings(&fit, t_end - t_start, &gyroscopic_check);
-    Ok(FitReport {
+    let report = FitReport {
         case: case.name().to_owned(),
         history: history.to_owned(),
         model,
@@ -360,10 +393,11 @@ pub fn fit_case(
         start: match fit.start {
             Start::Given => "case",
             Start::Data => "data",
-        },
+        }
+        .to_owned(),
         warnings,
-        fit,
-    })
+    };
+    Ok(Fitted { report, fit })
 }
 
 /// The warnings of a fit over `span` seconds.
@@ -530,7 +564,9 @@ impl FitReport {
         }
         s
     }
+}
 
+impl Fitted {
     /// Writes `fit.csv` for the history `obs` (module docs).
     pub(crate) fn write_csv(&self, obs: &[Observation], out: impl Write) -> std::io::Result<()> {
         let mut w = csv::Writer::from_writer(out);

@@ -13,6 +13,7 @@
 //! | `alpha_max_abs_deg` | max_k \|Im xi_theory - Im xi_6\| |
 //! | `beta_max_abs_deg` | max_k \|Re xi_theory - Re xi_6\| |
 
+use super::cells::real;
 use num_complex::Complex64;
 use serde::{Deserialize, Serialize};
 
@@ -26,18 +27,23 @@ pub(crate) const XI_ROUNDING_RAD: f64 = 1e-12;
 #[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
 pub struct ErrorMetrics {
     /// Largest |xi_theory - xi_6| (deg).
+    #[serde(deserialize_with = "real")]
     pub max_abs_deg: f64,
     /// max |xi_theory - xi_6| / max |xi_6|; `None` when xi_6 stays within
     /// [`XI_ROUNDING_RAD`] of 0 throughout (a body at rest), where only the
     /// absolute error means something.
     pub rel_max: Option<f64>,
     /// Root mean square of |xi_theory - xi_6| (deg).
+    #[serde(deserialize_with = "real")]
     pub rms_deg: f64,
     /// Time of the largest difference (s).
+    #[serde(deserialize_with = "real")]
     pub t_at_max_s: f64,
     /// Largest alpha difference (deg).
+    #[serde(deserialize_with = "real")]
     pub alpha_max_abs_deg: f64,
     /// Largest beta difference (deg).
+    #[serde(deserialize_with = "real")]
     pub beta_max_abs_deg: f64,
 }
 
@@ -97,7 +103,7 @@ impl ErrorMetrics {
 }
 
 /// One method's error, or why the method does not apply.
-#[derive(Debug, Clone, PartialEq, Serialize)]
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
 #[serde(untagged)]
 pub enum MethodError {
     /// The metrics.

@@ -11,6 +11,7 @@
 //! | [`truth`] | what the theory is compared with: the 6-DOF's run or an external history |
 //! | [`budget`] | each step of the extended theory against the truth |
 //! | [`fit`] | the motion fitted to an angle history and the coefficients it implies |
+//! | [`foreign`] | reading back the model crates' types that `summary.json` holds |
 //! | [`comparison`] | the theory against one truth, every history evaluated once |
 //! | [`summary`] | `summary.json` of a comparison, and the table `run` prints |
 //! | [`history_csv`] | `history.csv` of a comparison |
@@ -25,6 +26,7 @@ pub mod check;
 pub(crate) mod columns;
 pub mod comparison;
 pub mod fit;
+pub(crate) mod foreign;
 pub(crate) mod history_csv;
 pub mod metrics;
 pub(crate) mod sixdof;

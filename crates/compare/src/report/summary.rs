@@ -22,21 +22,22 @@
 //! the truth, as `fit --json`, where the fit was run).
 
 use super::budget::BudgetEntry;
-use super::cells::text;
+use super::cells::{present, text};
 use super::check::{self, CheckOutcome, Judged};
 use super::comparison::Comparison;
 use super::fit::FitOutcome;
 use super::metrics::{ErrorMetrics, MethodError};
 use super::theory::TheoryReport;
 use super::truth::Truth;
-use serde::Serialize;
+use crate::files::Against;
+use serde::{Deserialize, Serialize};
 use sixdof::StepStats;
 use std::collections::BTreeMap;
 use std::fmt::Write as _;
 use tricyclic::Method;
 
 /// `summary.json` of a comparison (module docs).
-#[derive(Debug, Clone, PartialEq, Serialize)]
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
 pub struct CaseSummary {
     /// Case name.
     pub case: String,
@@ -56,7 +57,11 @@ pub struct CaseSummary {
     /// The chosen method's theory report.
     pub theory: TheoryReport,
     /// 6-DOF step statistics (a 6-DOF comparison only).
-    #[serde(skip_serializing_if = "Option::is_none")]
+    #[serde(
+        skip_serializing_if = "Option::is_none",
+        default,
+        deserialize_with = "super::foreign::step_stats"
+    )]
     pub sixdof: Option<StepStats>,
     /// The chosen method's error (null where it is not defined).
     pub error: Option<ErrorMetrics>,
@@ -68,7 +73,11 @@ pub struct CaseSummary {
     pub error_budget: Vec<BudgetEntry>,
     /// The Mach numbers the 6-DOF flew, `[lowest, highest]`, for a case
     /// with a Mach table (null without one; a 6-DOF comparison only).
-    #[serde(skip_serializing_if = "Option::is_none")]
+    #[serde(
+        skip_serializing_if = "Option::is_none",
+        default,
+        deserialize_with = "present"
+    )]
     pub mach_range_flown: Option<Option<[f64; 2]>>,
     /// What the reader should know, e.g. that the flight left the Mach table.
     pub warnings: Vec<String>,
@@ -83,8 +92,18 @@ pub struct CaseSummary {
 }
 
 impl CaseSummary {
-    /// The summary of `cmp`, with the fit of its truth when given.
-    pub fn new(cmp: &Comparison<'_>, fit: Option<FitOutcome>) -> Self {
+    /// The summary of `cmp` with the fit of its truth ([`Comparison::fit`]):
+    /// what `run` writes and a sweep's point reports.
+    pub fn with_fit(cmp: &Comparison<'_>) -> Self {
+        Self {
+            fit: Some(cmp.fit()),
+            ..Self::new(cmp)
+        }
+    }
+
+    /// The summary of `cmp` without the fit of its truth, which is not run:
+    /// what `check` judges.
+    pub fn new(cmp: &Comparison<'_>) -> Self {
         let case = cmp.case.case();
         let error_by_method = cmp.error_by_method();
         let error = error_by_method[&cmp.method].metrics().copied();
@@ -134,7 +153,15 @@ impl CaseSummary {
             mach_range_flown: sixdof.map(|_| range),
             warnings: cmp.warnings(range),
             check,
-            fit,
+            fit: None,
+        }
+    }
+
+    /// What the theory was compared with.
+    pub fn against(&self) -> Against {
+        match self.reference {
+            Some(_) => Against::Reference,
+            None => Against::Sixdof,
         }
     }
 

@@ -24,11 +24,12 @@
 //! `t_s,alpha_deg,beta_deg,total_angle_deg`: one row per grid point
 //! t_k = k dt, with total_angle_deg = |xi|.
 
-use super::cells::{defined, text};
+use super::cells::{defined, present, real, text};
+use super::foreign::{ClassificationDef, StabilityDef};
 use crate::case::{CaseError, ValidCase};
 use flight::Num;
 use num_complex::Complex64;
-use serde::Serialize;
+use serde::{Deserialize, Serialize};
 use std::fmt::Write as _;
 use std::io::Write;
 use tricyclic::TurningSolution;
@@ -40,27 +41,47 @@ pub(crate) type StandardError = Option<f64>;
 
 /// One arm K = B + i A in degrees, with the standard errors of a fitted
 /// arm (absent from the theory's arms, which are not estimates).
-#[derive(Debug, Clone, Copy, PartialEq, Serialize)]
+#[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
 pub struct ArmReport {
     /// A, the alpha component (deg).
+    #[serde(deserialize_with = "real")]
     pub a_deg: f64,
     /// Its standard error.
-    #[serde(skip_serializing_if = "Option::is_none")]
+    #[serde(
+        skip_serializing_if = "Option::is_none",
+        default,
+        deserialize_with = "present"
+    )]
     pub a_deg_se: Option<StandardError>,
     /// B, the beta component (deg).
+    #[serde(deserialize_with = "real")]
     pub b_deg: f64,
     /// Its standard error.
-    #[serde(skip_serializing_if = "Option::is_none")]
+    #[serde(
+        skip_serializing_if = "Option::is_none",
+        default,
+        deserialize_with = "present"
+    )]
     pub b_deg_se: Option<StandardError>,
     /// |K| (deg).
+    #[serde(deserialize_with = "real")]
     pub magnitude_deg: f64,
     /// Its standard error.
-    #[serde(skip_serializing_if = "Option::is_none")]
+    #[serde(
+        skip_serializing_if = "Option::is_none",
+        default,
+        deserialize_with = "present"
+    )]
     pub magnitude_deg_se: Option<StandardError>,
     /// atan2(A, B) (deg).
+    #[serde(deserialize_with = "real")]
     pub phase_deg: f64,
     /// Its standard error.
-    #[serde(skip_serializing_if = "Option::is_none")]
+    #[serde(
+        skip_serializing_if = "Option::is_none",
+        default,
+        deserialize_with = "present"
+    )]
     pub phase_deg_se: Option<StandardError>,
 }
 
@@ -81,7 +102,7 @@ impl ArmReport {
 }
 
 /// The three arms, keyed as the report names them.
-#[derive(Debug, Clone, Copy, PartialEq, Serialize)]
+#[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
 #[allow(non_snake_case)]
 pub struct ArmsReport {
     /// Nutation arm.
@@ -95,26 +116,33 @@ pub struct ArmsReport {
 }
 
 /// Dimensional derivatives in the case's units.
-#[derive(Debug, Clone, Copy, PartialEq, Serialize)]
+#[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
 pub struct DerivativesReport {
     /// M_alpha.
+    #[serde(deserialize_with = "real")]
     pub m_alpha: f64,
     /// M_q + M_alphadot.
+    #[serde(deserialize_with = "real")]
     pub m_qa: f64,
     /// M_pbeta.
+    #[serde(deserialize_with = "real")]
     pub m_pb: f64,
     /// M_delta.
+    #[serde(deserialize_with = "real")]
     pub m_delta: f64,
 }
 
 /// The grid the history is given on.
-#[derive(Debug, Clone, Copy, PartialEq, Serialize)]
+#[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
 pub struct GridReport {
     /// First time (s).
+    #[serde(deserialize_with = "real")]
     pub t0_s: f64,
     /// Last time (s).
+    #[serde(deserialize_with = "real")]
     pub t_end_s: f64,
     /// Spacing (s).
+    #[serde(deserialize_with = "real")]
     pub dt_s: f64,
     /// Number of points.
     pub points: usize,
@@ -133,7 +161,7 @@ impl GridReport {
 }
 
 /// Everything `theory` reports for one case and method.
-#[derive(Debug, Clone, PartialEq, Serialize)]
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
 pub struct TheoryReport {
     /// Case name.
     pub case: String,
@@ -142,21 +170,28 @@ pub struct TheoryReport {
     /// Method name.
     pub method: Method,
     /// The report equations the method implements.
-    pub equations: &'static str,
+    pub equations: String,
     /// `vaughn1968` (the report's theory) or `extended`.
+    #[serde(deserialize_with = "super::foreign::model")]
     pub model: Model,
     /// The extensions that applied (`gravity`, `forces`, `varying`; none
     /// in the report's model).
+    #[serde(deserialize_with = "super::foreign::steps")]
     pub terms: Vec<Step>,
     /// lambda1 (1/s).
+    #[serde(deserialize_with = "real")]
     pub lambda1_per_s: f64,
     /// lambda2 (1/s).
+    #[serde(deserialize_with = "real")]
     pub lambda2_per_s: f64,
     /// w1 (rad/s).
+    #[serde(deserialize_with = "real")]
     pub omega1_rad_s: f64,
     /// w2 (rad/s).
+    #[serde(deserialize_with = "real")]
     pub omega2_rad_s: f64,
     /// p (rad/s).
+    #[serde(deserialize_with = "real")]
     pub p_rad_s: f64,
     /// S (102).
     pub s_g: Option<f64>,
@@ -165,12 +200,15 @@ pub struct TheoryReport {
     /// McCoy's dynamic stability factor S_d (docs/model.md §6).
     pub s_d: Option<f64>,
     /// R^2 (1/s^2).
+    #[serde(deserialize_with = "real")]
     pub r_squared_per_s2: f64,
     /// Shape and trend.
+    #[serde(deserialize_with = "ClassificationDef::deserialize")]
     pub classification: Classification,
     /// The arms.
     pub arms: ArmsReport,
     /// Stability indicators (from the exact roots).
+    #[serde(deserialize_with = "StabilityDef::deserialize")]
     pub stability: Stability,
     /// Dimensional derivatives.
     pub derivatives: DerivativesReport,
@@ -184,15 +222,19 @@ pub struct TheoryReport {
 }
 
 /// One pair of modes: lambda (1/s) and w (rad/s) of each.
-#[derive(Debug, Clone, Copy, PartialEq, Serialize)]
+#[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
 pub struct ModePair {
     /// lambda1.
+    #[serde(deserialize_with = "real")]
     pub lambda1_per_s: f64,
     /// w1.
+    #[serde(deserialize_with = "real")]
     pub omega1_rad_s: f64,
     /// lambda2.
+    #[serde(deserialize_with = "real")]
     pub lambda2_per_s: f64,
     /// w2.
+    #[serde(deserialize_with = "real")]
     pub omega2_rad_s: f64,
 }
 
@@ -208,7 +250,7 @@ impl ModePair {
 }
 
 /// The effective modes at t = 0 and at the end of the run.
-#[derive(Debug, Clone, Copy, PartialEq, Serialize)]
+#[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
 pub struct EffectiveModes {
     /// At t = 0.
     pub start: ModePair,
@@ -233,7 +275,7 @@ impl TheoryReport {
             case: case.name.clone(),
             description: case.description.clone(),
             method: solution.method(),
-            equations: solution.method().equations(),
+            equations: solution.method().equations().to_owned(),
             model: Model::Vaughn1968,
             terms: Vec::new(),
             lambda1_per_s: roots.m1.re,

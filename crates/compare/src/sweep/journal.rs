@@ -5,6 +5,7 @@
 use super::Shard;
 use super::rows::locate;
 pub(crate) use super::rows::{RowAt, write_rows};
+use crate::files::SweepOutput;
 use crate::output::write_atomic;
 use anyhow::{Context, Result, bail};
 use serde::{Deserialize, Serialize};
@@ -31,7 +32,7 @@ pub struct SweepInfo {
 
 /// Reads `dir/sweep.json`.
 pub(super) fn read_info(dir: &Path) -> Result<SweepInfo> {
-    let file = dir.join("sweep.json");
+    let file = dir.join(SweepOutput::Info.name());
     let text = crate::input::read_text(&file, crate::input::CASE_MAX_BYTES, "a sweep.json")
         .with_context(|| format!("{}: cannot read", file.display()))?;
     serde_json::from_str(&text)
@@ -42,7 +43,7 @@ pub(super) fn read_info(dir: &Path) -> Result<SweepInfo> {
 pub(crate) fn write_info(dir: &Path, info: &SweepInfo) -> Result<()> {
     let mut json = serde_json::to_string_pretty(info)?;
     json.push('\n');
-    write_atomic(&dir.join("sweep.json"), |w| {
+    write_atomic(&dir.join(SweepOutput::Info.name()), |w| {
         Ok(w.write_all(json.as_bytes())?)
     })
 }
@@ -151,8 +152,8 @@ fn merge_shard(
     let shard: Shard = info
         .shard
         .parse()
-        .map_err(|e| anyhow::anyhow!("{}: {e}", dir.join("sweep.json").display()))?;
-    let file = dir.join("points.csv");
+        .map_err(|e| anyhow::anyhow!("{}: {e}", dir.join(SweepOutput::Info.name()).display()))?;
+    let file = dir.join(SweepOutput::Points.name());
     let mut reader = csv::Reader::from_path(&file)
         .with_context(|| format!("{}: cannot read", file.display()))?;
     let header = reader
@@ -162,7 +163,7 @@ fn merge_shard(
         bail!(
             "{}: the header is not the columns of {}",
             file.display(),
-            dir.join("sweep.json").display()
+            dir.join(SweepOutput::Info.name()).display()
         );
     }
     let mut record = csv::StringRecord::new();
@@ -225,11 +226,11 @@ pub fn merge(dirs: &[PathBuf], out: &Path) -> Result<()> {
                 bail!(
                     "{}: a shard of another sweep: `{}` (fingerprint {}, {} points), \
                      where {} holds `{}` (fingerprint {}, {} points)",
-                    dir.join("sweep.json").display(),
+                    dir.join(SweepOutput::Info.name()).display(),
                     info.name,
                     info.fingerprint,
                     info.points,
-                    f_dir.join("sweep.json").display(),
+                    f_dir.join(SweepOutput::Info.name()).display(),
                     f.name,
                     f.fingerprint,
                     f.points
@@ -248,9 +249,9 @@ pub fn merge(dirs: &[PathBuf], out: &Path) -> Result<()> {
     if let Some(w) = rows.windows(2).find(|w| w[0].k == w[1].k) {
         bail!(
             "{}: point {} is also in {}",
-            dirs[w[1].source].join("points.csv").display(),
+            dirs[w[1].source].join(SweepOutput::Points.name()).display(),
             w[0].k,
-            dirs[w[0].source].join("points.csv").display()
+            dirs[w[0].source].join(SweepOutput::Points.name()).display()
         );
     }
     if rows.len() != info.points {
@@ -262,9 +263,17 @@ pub fn merge(dirs: &[PathBuf], out: &Path) -> Result<()> {
     }
     fs::create_dir_all(out).with_context(|| format!("{}: cannot create", out.display()))?;
     let _lock = crate::lock::lock_folder(out, crate::lock::Busy::Refuse, "merge")?;
-    let files: Vec<PathBuf> = dirs.iter().map(|d| d.join("points.csv")).collect();
+    let files: Vec<PathBuf> = dirs
+        .iter()
+        .map(|d| d.join(SweepOutput::Points.name()))
+        .collect();
     let sources: Vec<&Path> = files.iter().map(PathBuf::as_path).collect();
-    write_rows(&out.join("points.csv"), &info.columns, &sources, &rows)?;
+    write_rows(
+        &out.join(SweepOutput::Points.name()),
+        &info.columns,
+        &sources,
+        &rows,
+    )?;
     info.shard = Shard::default().to_string();
     write_info(out, &info)
 }

@@ -3,43 +3,11 @@
 
 use super::SweepFile;
 use super::table::{Table, levels};
+use crate::files::SweepOutput;
 use crate::page::sweep::{AxisShown, FailedPoint, MAX_FAILED_SHOWN, SweepPage, render};
 use crate::report::columns::method_stem;
 use anyhow::Result;
 use std::path::Path;
-
-/// The figures a sweep may draw, in the page's order, with what each shows.
-const FIGURES: [(&str, &str); 8] = [
-    (
-        "rel_max_map.svg",
-        "heat map of the method's rel_max over the two axes, with the report's 1.5 % contour",
-    ),
-    (
-        "rel_max_map_quasi_linear.svg",
-        "heat map of the quasi-linear extended theory's rel_max over the two axes",
-    ),
-    (
-        "rel_max.svg",
-        "rel_max against the axis (logarithmic), with the report's 1.5 %",
-    ),
-    (
-        "max_abs_deg.svg",
-        "the largest angle error against the axis",
-    ),
-    ("rms_deg.svg", "the rms angle error against the axis"),
-    (
-        "rel_max_quasi_linear.svg",
-        "the linear and the quasi-linear extended theory's rel_max against the axis",
-    ),
-    (
-        "fit_coefficients.svg",
-        "the effective Cm_alpha and Cm_q + Cm_alphadot fitted to the 6-DOF, relative to the case's",
-    ),
-    (
-        "rel_max_vs_coefficient_change.svg",
-        "rel_max against the coefficients' relative change per nutation period",
-    ),
-];
 
 /// The values a column took, in words.
 fn values_of(table: &Table, col: usize) -> String {
@@ -69,7 +37,7 @@ fn values_of(table: &Table, col: usize) -> String {
 /// figures are in `dir`.
 pub(crate) fn write(dir: &Path, file: &SweepFile) -> Result<()> {
     let info = super::journal::read_info(dir)?;
-    let table = Table::read(&dir.join("points.csv"))?;
+    let table = Table::read(&dir.join(SweepOutput::Points.name()))?;
     let axis_cols: Vec<(String, Option<usize>)> = info
         .axes
         .iter()
@@ -113,16 +81,21 @@ pub(crate) fn write(dir: &Path, file: &SweepFile) -> Result<()> {
         }),
         failed,
         failed_total: failed_rows.len(),
-        figures: FIGURES
-            .iter()
-            .filter(|(f, _)| files.iter().any(|x| x == f))
-            .map(|(f, w)| ((*f).to_owned(), (*w).to_owned()))
-            .collect(),
-        files: ["points.csv", "sweep.json"]
+        figures: SweepOutput::FIGURES
             .into_iter()
-            .filter(|f| files.iter().any(|x| x == f))
-            .map(str::to_owned)
+            .filter(|f| files.iter().any(|x| x == f.name()))
+            .map(|f| {
+                (
+                    f.name().to_owned(),
+                    f.caption().unwrap_or_default().to_owned(),
+                )
+            })
+            .collect(),
+        files: SweepOutput::DATA
+            .into_iter()
+            .filter(|f| files.iter().any(|x| x == f.name()))
+            .map(|f| f.name().to_owned())
             .collect(),
     };
-    crate::output::write_text(&dir.join("index.html"), &render(&page))
+    crate::output::write_text(&dir.join(SweepOutput::Page.name()), &render(&page))
 }

@@ -29,6 +29,7 @@
 //! Failed points are left out (gaps in a line, grey cells in a map).
 
 use super::table::{REPORT_AGREEMENT, Table};
+use crate::files::SweepOutput;
 use crate::output::write_figure;
 use crate::plot::{COLORS, checked_log_range, checked_range, legend, plot_err, short};
 use crate::report::columns::method_stem;
@@ -43,7 +44,7 @@ use tricyclic::Method;
 /// named by `dir/sweep.json`'s `axes`.
 pub(crate) fn draw(dir: &Path, method: &Method) -> Result<()> {
     let info = super::journal::read_info(dir)?;
-    let file = dir.join("points.csv");
+    let file = dir.join(SweepOutput::Points.name());
     let table = Table::read(&file)?;
     let axes: Vec<usize> = info
         .axes
@@ -53,7 +54,7 @@ pub(crate) fn draw(dir: &Path, method: &Method) -> Result<()> {
                 anyhow!(
                     "{}: no column `{a}`, an axis of {}",
                     file.display(),
-                    dir.join("sweep.json").display()
+                    dir.join(SweepOutput::Info.name()).display()
                 )
             })
         })
@@ -71,25 +72,25 @@ pub(crate) fn draw(dir: &Path, method: &Method) -> Result<()> {
     let m = method_stem(*method);
     match numeric.as_slice() {
         [x] => {
-            for (metric, mark) in [
-                ("rel_max", true),
-                ("max_abs_deg", false),
-                ("rms_deg", false),
+            for (figure, metric, mark) in [
+                (SweepOutput::RelMax, "rel_max", true),
+                (SweepOutput::MaxAbsDeg, "max_abs_deg", false),
+                (SweepOutput::RmsDeg, "rms_deg", false),
             ] {
                 let series = one_axis_series(&table, *x, &text, m, metric)?;
-                write_figure(&dir.join(format!("{metric}.svg")), || {
+                write_figure(&dir.join(figure.name()), || {
                     line_plot(&table.header[*x], metric, &series, mark)
                 })?;
             }
             if let Some(nl) = quasi_linear_column(&table) {
                 let series = quasi_linear_series(&table, *x, &text, nl);
-                write_figure(&dir.join("rel_max_quasi_linear.svg"), || {
+                write_figure(&dir.join(SweepOutput::RelMaxQuasiLinear.name()), || {
                     line_plot(&table.header[*x], "rel_max", &series, true)
                 })?;
             }
             let fitted = fit_series(&table, *x, &text);
             if fitted.iter().any(|(_, p)| p.iter().any(|q| q.1.is_some())) {
-                write_figure(&dir.join("fit_coefficients.svg"), || {
+                write_figure(&dir.join(SweepOutput::FitCoefficients.name()), || {
                     fit_plot(&table.header[*x], &fitted)
                 })?;
             }
@@ -98,11 +99,11 @@ pub(crate) fn draw(dir: &Path, method: &Method) -> Result<()> {
             let col = table
                 .col(&format!("{m}_rel_max"))
                 .ok_or_else(|| anyhow!("no {m}_rel_max column"))?;
-            write_figure(&dir.join("rel_max_map.svg"), || {
+            write_figure(&dir.join(SweepOutput::RelMaxMap.name()), || {
                 super::heat_map::heat_map(&table, *x, *y, col, &method.to_string())
             })?;
             if let Some(col) = quasi_linear_column(&table) {
-                write_figure(&dir.join("rel_max_map_quasi_linear.svg"), || {
+                write_figure(&dir.join(SweepOutput::RelMaxMapQuasiLinear.name()), || {
                     super::heat_map::heat_map(
                         &table,
                         *x,
@@ -132,13 +133,16 @@ pub(crate) fn draw(dir: &Path, method: &Method) -> Result<()> {
         if pts.len() >= 2 {
             let mut sorted = pts;
             sorted.sort_by(|a, b| a.0.total_cmp(&b.0));
-            write_figure(&dir.join("rel_max_vs_coefficient_change.svg"), || {
-                scatter_log(
-                    "relative coefficient change per nutation period",
-                    &format!("{} rel_max", method.name()),
-                    &sorted,
-                )
-            })?;
+            write_figure(
+                &dir.join(SweepOutput::RelMaxVsCoefficientChange.name()),
+                || {
+                    scatter_log(
+                        "relative coefficient change per nutation period",
+                        &format!("{} rel_max", method.name()),
+                        &sorted,
+                    )
+                },
+            )?;
         }
     }
     Ok(())

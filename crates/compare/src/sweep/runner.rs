@@ -4,6 +4,7 @@
 use super::journal::{self, SweepInfo};
 use super::rows::csv_line;
 use super::{MAX_THREADS, Sweep};
+use crate::files::SweepOutput;
 use crate::lock::{Busy, lock_folder};
 use crate::report::cells::{cell, opt_cell};
 use crate::report::columns::Group;
@@ -215,7 +216,7 @@ impl Sweep {
         let case = self.case(k)?;
         let cmp = Comparison::sixdof(&case, self.file.method, *case.grid())
             .with_context(|| format!("point {k}"))?;
-        let summary = CaseSummary::new(&cmp, Some(cmp.fit()));
+        let summary = CaseSummary::with_fit(&cmp);
         let mut out = Vec::new();
         for part in PARTS {
             match part {
@@ -296,10 +297,10 @@ pub(super) fn check_threads(threads: Option<usize>) -> Result<()> {
 /// must be this one (same fingerprint, shard and columns), or, when there is
 /// none, there must be nothing to adopt.
 fn check_resume(out: &Path, info: &SweepInfo) -> Result<()> {
-    let info_path = out.join("sweep.json");
-    let adoptable: Vec<PathBuf> = ["points.journal.csv", "points.csv"]
+    let info_path = out.join(SweepOutput::Info.name());
+    let adoptable: Vec<PathBuf> = [SweepOutput::Journal, SweepOutput::Points]
         .iter()
-        .map(|f| out.join(f))
+        .map(|f| out.join(f.name()))
         .filter(|f| f.exists())
         .collect();
     if !info_path.exists() {
@@ -342,8 +343,8 @@ pub fn run(sweep: &Sweep, options: &RunOptions) -> Result<Outcome> {
     let shard = options.shard;
     let info = sweep.info(shard);
     let width = info.columns.len();
-    let journal_path = out.join("points.journal.csv");
-    let points_path = out.join("points.csv");
+    let journal_path = out.join(SweepOutput::Journal.name());
+    let points_path = out.join(SweepOutput::Points.name());
     // One sweep at a time in a folder: a second would compute every point
     // again, or mix two sweeps' files.
     std::fs::create_dir_all(out).with_context(|| format!("{}: cannot create", out.display()))?;

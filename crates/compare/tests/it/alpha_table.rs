@@ -150,7 +150,7 @@ fn leaving_the_alpha_table_is_a_warning() {
     let path = cases_dir().join("alpha_table_cubic.toml");
     let warnings = |case: &ValidCase| {
         let cmp = Comparison::sixdof(case, tricyclic::Method::Exact, *case.grid()).unwrap();
-        CaseSummary::new(&cmp, None).warnings
+        CaseSummary::new(&cmp).warnings
     };
     let case = ValidCase::load(&path).unwrap();
     assert!(warnings(&case).is_empty());

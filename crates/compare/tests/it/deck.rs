@@ -344,7 +344,7 @@ fn leaving_the_deck_is_a_warning_with_the_range_flown() {
     use compare::report::summary::CaseSummary;
     let warnings = |case: &ValidCase| {
         let cmp = Comparison::sixdof(case, tricyclic::Method::Exact, *case.grid()).unwrap();
-        CaseSummary::new(&cmp, None).warnings
+        CaseSummary::new(&cmp).warnings
     };
     let rocket = ValidCase::load(case("deck_rocket.toml")).unwrap();
     assert!(warnings(&rocket).is_empty(), "{:?}", warnings(&rocket));

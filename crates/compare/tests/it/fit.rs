@@ -33,7 +33,9 @@ fn fitting_the_6dof_history_recovers_cm_alpha_and_the_damping() {
         },
         fit_spin: false,
     };
-    let f = fit_case(&case, "6-DOF", &obs, Model::Vaughn1968, options).unwrap();
+    let f = fit_case(&case, "6-DOF", &obs, Model::Vaughn1968, options)
+        .unwrap()
+        .report;
     let c = &f.coefficients;
     let (cm_alpha, cm_qa) = (c.cm_alpha.unwrap(), c.cm_q_plus_alphadot.unwrap());
     eprintln!(

@@ -173,18 +173,30 @@ fn standard_errors_are_calibrated_by_seeded_coverage() {
     std::fs::remove_dir_all(dir).unwrap();
 }
 
-/// One flight of `file`'s truth at launch alpha `alpha0_deg`, as the fit
-/// of `dir/case.toml` (started 1 deg off) freeing `free`.
-fn one_flight(
-    dir: &Path,
-    file: &str,
+/// A flight of the truth of a bundled case: its file, its launch alpha
+/// (deg), an edit of the case, and how its history is sampled.
+struct Flight<'a, E: FnOnce(&mut compare::case::Case)> {
+    file: &'a str,
     alpha0_deg: f64,
-    edit: impl FnOnce(&mut compare::case::Case),
-    sampling: &Sampling,
+    edit: E,
+    sampling: Sampling,
+}
+
+/// The fit of `dir/case.toml` (started 1 deg off, with the case values
+/// `set`) to one `flight`, freeing `free`.
+fn one_flight<E: FnOnce(&mut compare::case::Case)>(
+    dir: &Path,
+    flight: Flight<'_, E>,
     free: &[&str],
     set: &str,
 ) -> IdentifyReport {
-    let csv = history(&truth(file, alpha0_deg, edit), sampling).unwrap();
+    let Flight {
+        file,
+        alpha0_deg,
+        edit,
+        sampling,
+    } = flight;
+    let csv = history(&truth(file, alpha0_deg, edit), &sampling).unwrap();
     let set = format!("\"initial.alpha_deg\" = {:?}{set}", alpha0_deg + 1.0);
     let spec = spec(dir, free, &[(csv, set)]);
     identify(&spec, Options::default()).unwrap()
@@ -209,15 +221,13 @@ fn cm_alpha3_from_one_small_angle_flight_is_reported_as_undetermined() {
     );
     let mut wrong = Vec::new();
     for seed in 0..4 {
-        let r = one_flight(
-            &dir,
-            "cubic_static_moment.toml",
-            1.0,
-            |_| {},
-            &sampling(3.0, 0.01, 0.01, seed),
-            &["aero.cm_alpha", "aero.cm_alpha3"],
-            "",
-        );
+        let flight = Flight {
+            file: "cubic_static_moment.toml",
+            alpha0_deg: 1.0,
+            edit: |_: &mut compare::case::Case| {},
+            sampling: sampling(3.0, 0.01, 0.01, seed),
+        };
+        let r = one_flight(&dir, flight, &["aero.cm_alpha", "aero.cm_alpha3"], "");
         // The iteration converges here; what it cannot do is determine the
         // cubic term, and the report must say so.
         assert!(r.converged, "seed {seed}: {}", r.stop_reason);
@@ -255,15 +265,18 @@ fn two_coefficients_the_data_cannot_separate_are_named_in_a_warning() {
     // share of it (C_N_alpha / m) change the angles almost alike.
     let dir = scratch("identify_coverage_separate");
     start_case(&dir, "vaughn1968_epicyclic.toml", &[]);
-    let r = one_flight(
-        &dir,
-        "vaughn1968_epicyclic.toml",
-        10.0,
-        |c| {
+    let flight = Flight {
+        file: "vaughn1968_epicyclic.toml",
+        alpha0_deg: 10.0,
+        edit: |c: &mut compare::case::Case| {
             c.vehicle.mass = Some(5.0);
             c.aero.cn_alpha = 10.0;
         },
-        &sampling(1.1, 0.05, 0.01, 3),
+        sampling: sampling(1.1, 0.05, 0.01, 3),
+    };
+    let r = one_flight(
+        &dir,
+        flight,
         &["aero.cm_q_plus_alphadot", "aero.cn_alpha"],
         ", \"vehicle.mass\" = 5.0",
     );

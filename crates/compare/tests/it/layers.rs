@@ -3,7 +3,7 @@
 //!
 //! - the layers of crates/compare depend only downwards (no import cycle):
 //!   commands > identify > sweep > plot, page > report > case, with `output`, `guard`,
-//!   `input` and `lock` below them all;
+//!   `input`, `lock` and `files` below them all;
 //! - in every crate, no two modules of one folder import each other (a
 //!   circle of siblings is one module split in two, or a missing leaf).
 
@@ -12,7 +12,7 @@ use std::path::Path;
 /// A top-level module's rank: it may use only modules of lower rank.
 fn rank(module: &str) -> Option<usize> {
     Some(match module {
-        "output" | "guard" | "input" | "lock" => 0,
+        "output" | "guard" | "input" | "lock" | "files" => 0,
         "case" => 1,
         "report" => 2,
         "plot" | "page" => 3,

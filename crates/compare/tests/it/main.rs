@@ -34,3 +34,4 @@ mod reference_cli;
 mod reliability;
 mod results_fresh;
 mod small_angle;
+mod summary_read_back;

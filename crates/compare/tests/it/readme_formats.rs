@@ -5,6 +5,9 @@
 //! `identify --json`), so that neither can
 //! change without the other.
 //!
+//! The file names are the tool's own ([`compare::files`]), and the README's
+//! tables of the files `run` writes list exactly those.
+//!
 //! What is read from README.md:
 //!
 //! - a CSV's columns: the backticked, comma-separated list in the table row
@@ -23,6 +26,7 @@
 //! are prose and ignored.
 
 use crate::common::{case, run, scratch};
+use compare::files::{CaseFile, FitFile, FolderFile, IdentifyFile, SweepOutput, TheoryFile};
 use serde_json::Value;
 use std::collections::BTreeSet;
 use std::path::{Path, PathBuf};
@@ -333,14 +337,17 @@ fn run_files_match_the_readme() {
     ]));
     let case_dir = dir.join("vaughn1968-tricyclic");
 
-    let want = expand(&text, row_columns(&text, "history.csv"), &[]);
-    assert_eq!(want, header(&case_dir.join("history.csv")), "history.csv");
-    let want = expand(&text, row_columns(&text, "summary.csv"), &[]);
-    assert_eq!(want, header(&dir.join("summary.csv")), "summary.csv");
+    let history = CaseFile::History.name();
+    let want = expand(&text, row_columns(&text, history), &[]);
+    assert_eq!(want, header(&case_dir.join(history)), "{history}");
+    let summary_csv = FolderFile::SummaryCsv.name();
+    let want = expand(&text, row_columns(&text, summary_csv), &[]);
+    assert_eq!(want, header(&dir.join(summary_csv)), "{summary_csv}");
 
-    let summary: Value =
-        serde_json::from_str(&std::fs::read_to_string(case_dir.join("summary.json")).unwrap())
-            .unwrap();
+    let summary: Value = serde_json::from_str(
+        &std::fs::read_to_string(case_dir.join(CaseFile::Summary.name())).unwrap(),
+    )
+    .unwrap();
     let contents = check_keys(&text, "Keys of `summary.json`:", &summary);
     let theory_row = contents.iter().find(|(k, _)| k == "theory").unwrap();
     assert!(theory_row.1.contains("as `theory --json`"));
@@ -371,8 +378,9 @@ fn run_files_match_the_readme() {
         top(&fit),
         "summary.json's fit against fit --json"
     );
-    let want = expand(&text, row_columns(&text, "fit.csv"), &[]);
-    assert_eq!(want, header(&fit_out.join("fit.csv")), "fit.csv");
+    let fit_csv = FitFile::Csv.name();
+    let want = expand(&text, row_columns(&text, fit_csv), &[]);
+    assert_eq!(want, header(&fit_out.join(fit_csv)), "{fit_csv}");
     std::fs::remove_dir_all(dir).unwrap();
 }
 
@@ -395,19 +403,20 @@ fn reference_files_match_the_readme() {
     let label = " (with `--reference`)";
     let want = expand(
         &text,
-        labelled_row_columns(&text, "history.csv", label),
+        labelled_row_columns(&text, CaseFile::History.name(), label),
         &[],
     );
     assert_eq!(
         want,
-        header(&case_dir.join("history.csv")),
+        header(&case_dir.join(CaseFile::History.name())),
         "history.csv with --reference"
     );
-    let summary: Value =
-        serde_json::from_str(&std::fs::read_to_string(case_dir.join("summary.json")).unwrap())
-            .unwrap();
+    let summary: Value = serde_json::from_str(
+        &std::fs::read_to_string(case_dir.join(CaseFile::Summary.name())).unwrap(),
+    )
+    .unwrap();
     check_keys(&text, "Keys of the reference `summary.json`:", &summary);
-    assert!(!dir.join("summary.csv").exists());
+    assert!(!dir.join(FolderFile::SummaryCsv.name()).exists());
     std::fs::remove_dir_all(dir).unwrap();
 }
 
@@ -427,7 +436,11 @@ fn theory_and_sixdof_outputs_match_the_readme() {
     let out = dir.join("theory-out");
     ok(&run(&["theory", file, "--out", out.to_str().unwrap()]));
     let pretty: Value = serde_json::from_str(
-        &std::fs::read_to_string(out.join("vaughn1968-tricyclic/theory.json")).unwrap(),
+        &std::fs::read_to_string(
+            out.join("vaughn1968-tricyclic")
+                .join(TheoryFile::Json.name()),
+        )
+        .unwrap(),
     )
     .unwrap();
     assert_eq!(structure_of(&pretty), structure_of(&theory), "theory.json");
@@ -494,9 +507,10 @@ fn sweep_points_match_the_readme() {
         "--threads",
         "1",
     ]));
-    let want = expand(&text, row_columns(&text, "points.csv"), &axes);
-    assert_eq!(want, header(&out.join("points.csv")), "points.csv");
-    let rows = std::fs::read_to_string(out.join("points.csv")).unwrap();
+    let points = SweepOutput::Points.name();
+    let want = expand(&text, row_columns(&text, points), &axes);
+    assert_eq!(want, header(&out.join(points)), "{points}");
+    let rows = std::fs::read_to_string(out.join(points)).unwrap();
     assert_eq!(rows.lines().count(), 1 + 4);
     std::fs::remove_dir_all(dir).unwrap();
 }
@@ -506,10 +520,11 @@ fn the_readers_catch_a_changed_readme() {
     // The parsing itself: a README with a renamed column or a missing key
     // must not pass.
     let text = readme();
-    let list = row_columns(&text, "history.csv");
+    let history = CaseFile::History.name();
+    let list = row_columns(&text, history);
     let renamed = text.replace(list, &list.replace("err_deg", "error_deg"));
     assert_ne!(
-        expand(&renamed, row_columns(&renamed, "history.csv"), &[]),
+        expand(&renamed, row_columns(&renamed, history), &[]),
         expand(&text, list, &[])
     );
     let object: Value = serde_json::json!({"case": "x", "grid": {"t0_s": 0.0}});
@@ -538,10 +553,56 @@ fn identify_files_match_the_readme() {
         "--out",
         dir.to_str().unwrap(),
     ]));
-    let want = expand(&text, row_columns(&text, "identify.csv"), &[]);
-    assert_eq!(want, header(&dir.join("identify.csv")), "identify.csv");
-    let report: Value =
-        serde_json::from_str(&std::fs::read_to_string(dir.join("identify.json")).unwrap()).unwrap();
+    let csv = IdentifyFile::Csv.name();
+    let want = expand(&text, row_columns(&text, csv), &[]);
+    assert_eq!(want, header(&dir.join(csv)), "{csv}");
+    let report: Value = serde_json::from_str(
+        &std::fs::read_to_string(dir.join(IdentifyFile::Json.name())).unwrap(),
+    )
+    .unwrap();
     check_keys(&text, "Keys of `identify --json`:", &report);
     std::fs::remove_dir_all(dir).unwrap();
+}
+
+/// The first cells' backticked names of the table after `marker`.
+fn listed_files(text: &str, marker: &str) -> BTreeSet<String> {
+    table_after(text, marker)
+        .iter()
+        .flat_map(|row| spans(row[0]))
+        .map(|name| name.trim_end_matches('/').to_owned())
+        .collect()
+}
+
+#[test]
+fn the_readme_lists_the_files_run_writes() {
+    let text = readme();
+    let written: BTreeSet<String> = CaseFile::SIXDOF
+        .iter()
+        .map(|f| f.name().to_owned())
+        .collect();
+    assert_eq!(
+        listed_files(&text, "What `run` writes, per case, in `DIR/<case name>/`:"),
+        written,
+        "a case's folder (README: left, the tool: right)"
+    );
+    let folder: BTreeSet<String> = [
+        FolderFile::SummaryCsv,
+        FolderFile::SummaryMd,
+        FolderFile::Patterns,
+        FolderFile::Page,
+    ]
+    .iter()
+    .map(|f| f.name().to_owned())
+    .collect();
+    assert_eq!(
+        listed_files(&text, "and in `DIR/`:"),
+        folder,
+        "a run's folder (README: left, the tool: right)"
+    );
+    // Every file of a case's folder against a reference is one of them.
+    assert!(
+        CaseFile::REFERENCE
+            .iter()
+            .all(|f| written.contains(f.name()))
+    );
 }

@@ -1,0 +1,271 @@
+//! Cases compared into a run's folder (`run`, `run-all`): each case's
+//! folder `DIR/<case name>/` with the files of [`CaseFile`] (each written
+//! here, by [`CaseDir::write`]), the batch of cases compared one by one
+//! under the folder's lock, the folder's `summary.csv` (read and written),
+//! and its page, drawn from the summaries just computed.
+
+use super::common::{first_line, in_file};
+use super::plan::Comparing;
+use crate::case::ValidCase;
+use crate::files::{CaseFile, FolderFile};
+use crate::guard::guarded;
+use crate::input;
+use crate::lock::{Busy, FolderLock, lock_folder};
+use crate::output::{drawn, write_atomic, write_dir_atomic};
+use crate::page;
+use crate::plot;
+use crate::report::batch;
+use crate::report::comparison::Comparison;
+use crate::report::history_csv;
+use crate::report::summary::CaseSummary;
+use crate::report::truth::Truth;
+use anyhow::{Context, Result, bail};
+use std::collections::BTreeMap;
+use std::io::Write;
+use std::path::{Path, PathBuf};
+use tricyclic::TimeGrid;
+
+/// The title of a run folder's index.html.
+const PAGE_TITLE: &str = "The tricyclic theory against the 6-DOF";
+
+/// A compared case's folder, being written: the comparison, its summary,
+/// and the finer 6-DOF run that the figures against the 6-DOF share,
+/// made when the first of them is drawn.
+struct CaseDir<'a> {
+    cmp: &'a Comparison<'a>,
+    summary: &'a CaseSummary,
+    /// Where the folder goes (named in notes).
+    dir: &'a Path,
+    fine: Option<Option<(TimeGrid, sixdof::Run)>>,
+}
+
+impl CaseDir<'_> {
+    /// The finer 6-DOF run, or `None` after a note (once) that the figures
+    /// that need it are not drawn.
+    fn fine(&mut self) -> Option<&(TimeGrid, sixdof::Run)> {
+        let (cmp, dir) = (self.cmp, self.dir);
+        self.fine
+            .get_or_insert_with(|| match cmp.fine_run() {
+                Ok(fine) => Some(fine),
+                Err(e) => {
+                    eprintln!(
+                        "tricyclic-compare: note: {}: {} and {} not drawn: \
+                         the finer 6-DOF run they need failed: {e}",
+                        dir.display(),
+                        CaseFile::AlphaBeta.name(),
+                        CaseFile::Error.name()
+                    );
+                    None
+                }
+            })
+            .as_ref()
+    }
+
+    /// Writes `file` into `tmp` (which becomes the folder). A figure that
+    /// cannot be drawn is a note on stderr (naming it in the folder, where
+    /// it would have gone), never the loss of the data.
+    fn write(&mut self, file: CaseFile, tmp: &Path) -> Result<()> {
+        let path = tmp.join(file.name());
+        let (cmp, summary, dir) = (self.cmp, self.summary, self.dir);
+        let figure = |make: &dyn Fn() -> Result<String>| -> Result<()> {
+            if let Some(svg) = drawn(&dir.join(file.name()), make) {
+                std::fs::write(&path, svg)?;
+            }
+            Ok(())
+        };
+        match file {
+            CaseFile::Summary => {
+                let mut json = serde_json::to_string_pretty(summary)?;
+                json.push('\n');
+                std::fs::write(&path, json)?;
+            }
+            CaseFile::History => {
+                let out = std::io::BufWriter::new(std::fs::File::create(&path)?);
+                history_csv::write(cmp, out)?;
+            }
+            CaseFile::ErrorBudget => figure(&|| plot::comparison::error_budget(summary))?,
+            CaseFile::AlphaBeta => match &cmp.truth {
+                Truth::Reference(_) => figure(&|| plot::comparison::reference_alpha_beta(cmp))?,
+                Truth::Sixdof(_) => {
+                    if let Some(fine) = self.fine() {
+                        figure(&|| plot::comparison::alpha_beta(cmp, fine))?;
+                    }
+                }
+            },
+            CaseFile::Error => {
+                if let Some(fine) = self.fine() {
+                    figure(&|| plot::comparison::error(cmp, fine))?;
+                }
+            }
+        }
+        Ok(())
+    }
+}
+
+/// Writes the folder of the compared case `cmp`, whose summary is
+/// `summary`, at `dir`: the files of [`CaseFile::written`] in their order,
+/// the data files first, built aside and put in place when complete.
+pub(super) fn write_case_dir(
+    cmp: &Comparison<'_>,
+    summary: &CaseSummary,
+    dir: &Path,
+) -> Result<()> {
+    let files = CaseFile::written(summary.against());
+    let names: Vec<&str> = files.iter().map(|f| f.name()).collect();
+    write_dir_atomic(dir, &names, |tmp| {
+        let mut case_dir = CaseDir {
+            cmp,
+            summary,
+            dir,
+            fine: None,
+        };
+        files.iter().try_for_each(|&f| case_dir.write(f, tmp))
+    })
+    .with_context(|| format!("{}: cannot write the results", dir.display()))
+}
+
+/// A compared case: its summary and its `[check]` rel_max limit, if any.
+pub(super) type Compared = (CaseSummary, Option<f64>);
+
+/// What [`compare_all`] did: the compared cases and the case files that
+/// failed with why, in the order given.
+pub(super) struct Outcome {
+    pub(super) compared: Vec<Compared>,
+    pub(super) failed: Vec<(PathBuf, String)>,
+    /// Each case file's place: `Ok(i)`, `compared[i]`, or `Err(i)`,
+    /// `failed[i]`.
+    order: Vec<Result<usize, usize>>,
+}
+
+impl Outcome {
+    /// The summaries computed.
+    pub(super) fn summaries(&self) -> Vec<CaseSummary> {
+        self.compared.iter().map(|(s, _)| s.clone()).collect()
+    }
+
+    /// The rows of index.html, one per case file, in order.
+    pub(super) fn page_entries(&self) -> Vec<page::run::Entry<'_>> {
+        self.order
+            .iter()
+            .map(|o| match *o {
+                Ok(i) => page::run::Entry::Case(&self.compared[i].0.case),
+                Err(i) => page::run::Entry::Failed(&self.failed[i].0, &self.failed[i].1),
+            })
+            .collect()
+    }
+
+    /// The rows of the Markdown table, one per case file, in order.
+    pub(super) fn table_rows(&self) -> Vec<batch::TableRow<'_>> {
+        self.order
+            .iter()
+            .map(|o| match *o {
+                Ok(i) => batch::TableRow::Compared(&self.compared[i].0, self.compared[i].1),
+                Err(i) => batch::TableRow::Failed(&self.failed[i].0, &self.failed[i].1),
+            })
+            .collect()
+    }
+}
+
+/// Compares one case as `comparing` says and writes its folder in `out`;
+/// `seen` holds the names taken so far, with their files.
+fn compare_one(
+    path: &Path,
+    out: &Path,
+    comparing: &Comparing,
+    seen: &mut BTreeMap<String, PathBuf>,
+) -> Result<Compared> {
+    let case = ValidCase::load(path)?;
+    if let Some(first) = seen.insert(case.name().to_owned(), path.to_owned()) {
+        bail!(
+            "{}: name {:?} is also the name of {}; each case writes DIR/<name>/",
+            path.display(),
+            case.name(),
+            first.display()
+        );
+    }
+    let grid = comparing.grid.of(&case).map_err(in_file(path))?;
+    let cmp = Comparison::sixdof(&case, comparing.method, grid).map_err(in_file(path))?;
+    let summary = CaseSummary::with_fit(&cmp);
+    write_case_dir(&cmp, &summary, &out.join(case.name()))?;
+    Ok((summary, case.case().check.as_ref().map(|c| c.max_rel)))
+}
+
+/// Compares every case into `out` as `comparing` says, holding the
+/// folder's lock (which the caller keeps while it writes the folder's
+/// summaries); prints each case's table, and reports a case that fails on
+/// stderr while the others go on.
+pub(super) fn compare_all(
+    cases: &[PathBuf],
+    out: &Path,
+    comparing: &Comparing,
+) -> Result<(FolderLock, Outcome)> {
+    std::fs::create_dir_all(out).with_context(|| format!("{}: cannot create", out.display()))?;
+    let lock = lock_folder(out, Busy::Wait, "a run")?;
+    let mut compared = Vec::new();
+    let mut failed = Vec::new();
+    let mut order = Vec::new();
+    let mut seen = BTreeMap::new();
+    let stdout = std::io::stdout();
+    for path in cases {
+        let one = guarded(&path.display().to_string(), || {
+            compare_one(path, out, comparing, &mut seen)
+        });
+        match one {
+            Ok((summary, limit)) => {
+                writeln!(stdout.lock(), "{}", summary.table())?;
+                order.push(Ok(compared.len()));
+                compared.push((summary, limit));
+            }
+            Err(e) => {
+                eprintln!("tricyclic-compare: error: {e:#}");
+                order.push(Err(failed.len()));
+                failed.push((path.clone(), first_line(&e)));
+            }
+        }
+    }
+    Ok((
+        lock,
+        Outcome {
+            compared,
+            failed,
+            order,
+        },
+    ))
+}
+
+/// The text of `out`'s summary.csv (None when there is none).
+pub(super) fn read_summary_csv(out: &Path) -> Result<Option<String>> {
+    let csv = out.join(FolderFile::SummaryCsv.name());
+    if std::fs::symlink_metadata(&csv).is_err() {
+        return Ok(None);
+    }
+    let text = input::read_text(&csv, input::DOCUMENT_MAX_BYTES, "a summary.csv")
+        .with_context(|| format!("{}: cannot read", csv.display()))?;
+    Ok(Some(text))
+}
+
+/// Writes `out`'s summary.csv with `rows` ([`batch::write_rows`]).
+pub(super) fn write_summary_csv(out: &Path, rows: &[Vec<String>]) -> Result<()> {
+    let csv = out.join(FolderFile::SummaryCsv.name());
+    write_atomic(&csv, |w| Ok(batch::write_rows(rows.iter().cloned(), w)?))
+        .with_context(|| format!("{}: cannot write", csv.display()))
+}
+
+/// Writes the folder's index.html: `entries`, then the folder's reference
+/// comparisons; `fresh` are the summaries this run computed, which the
+/// page shows as they are (only an earlier run's case is read back).
+pub(super) fn write_page(
+    out: &Path,
+    entries: &[page::run::Entry<'_>],
+    fresh: &[CaseSummary],
+) -> Result<()> {
+    page::run::write(out, PAGE_TITLE, entries, fresh)
+}
+
+/// The page's rows of the cases of summary.csv, `rows`, in their order.
+pub(super) fn case_entries(rows: &[Vec<String>]) -> Vec<page::run::Entry<'_>> {
+    rows.iter()
+        .filter_map(|r| r.first())
+        .map(|name| page::run::Entry::Case(name))
+        .collect()
+}
