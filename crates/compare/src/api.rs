@@ -32,7 +32,7 @@ use tricyclic::fit::Observation;
 pub use case::ValidCase;
 pub use tricyclic::Method;
 pub use tricyclic::budget::Model;
-pub use tricyclic::fit::{FitOptions, FitTerms};
+pub use tricyclic::fit::{FitOptions, FitOptionsError, FitTerms};
 
 /// A column of a CSV the commands write: numbers (an empty cell is NaN)
 /// or, where a cell is not a number, text.
@@ -141,7 +141,7 @@ pub fn sixdof(case: &ValidCase) -> Result<(serde_json::Value, Columns)> {
 /// history.csv's columns.
 pub fn compare(case: &ValidCase, method: Method) -> Result<(serde_json::Value, Columns)> {
     let cmp = Comparison::sixdof(case, method, *case.grid())?;
-    let summary = CaseSummary::new(&cmp, Some(cmp.fit()));
+    let summary = CaseSummary::with_fit(&cmp);
     let mut csv = Vec::new();
     crate::report::history_csv::write(&cmp, &mut csv)?;
     Ok((serde_json::to_value(&summary)?, columns(&csv)?))
@@ -191,8 +191,8 @@ pub fn fit(
             obs.push(o);
         }
     }
-    let report = fit_case(case, "arrays", &obs, model, options).map_err(|e| anyhow!("{e}"))?;
-    Ok(serde_json::to_value(&report)?)
+    let fitted = fit_case(case, "arrays", &obs, model, options).map_err(|e| anyhow!("{e}"))?;
+    Ok(serde_json::to_value(&fitted.report)?)
 }
 
 /// The sweep `sweep` run into `out` (on `threads` workers): its points.csv

@@ -12,6 +12,7 @@
 //! | [`page`] | HTML pages of a run's folder and of a sweep's |
 //! | [`plot`] | SVG figures in one shared frame |
 //! | [`report`] | theory and 6-DOF reports, the comparison, metrics, summary.csv, checks |
+//! | [`files`] | the files the tool writes, each named (and captioned) once |
 //! | [`guard`] | a panic in one case or point is an error of that unit, not the batch's end |
 //! | `lock` | one writer per output folder (an advisory file lock) |
 //! | [`output`] | writes files atomically (unique temporary name, then rename) |
@@ -20,6 +21,7 @@
 
 pub mod api;
 pub mod commands;
+pub mod files;
 pub(crate) mod guard;
 pub mod identify;
 pub(crate) mod lock;

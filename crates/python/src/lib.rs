@@ -9,7 +9,9 @@
 //! a panic (a bug) is caught by PyO3 and raised as PanicException, never
 //! aborting the interpreter.
 
-use ::compare::api::{self, Column, Columns, FitOptions, FitTerms, Method, Model, ValidCase};
+use ::compare::api::{
+    self, Column, Columns, FitOptions, FitOptionsError, FitTerms, Method, Model, ValidCase,
+};
 use numpy::{IntoPyArray, PyReadonlyArray1};
 use pyo3::create_exception;
 use pyo3::exceptions::PyValueError;
@@ -246,15 +248,16 @@ fn fit<'py>(
     fit_spin: bool,
 ) -> PyResult<Bound<'py, PyAny>> {
     let model = model_of(model)?;
-    if fit_spin && !trim {
-        return Err(FitError::new_err(
-            "fit_spin needs the trim arm (p enters only K3 e^{ipt}): keep trim=True",
-        ));
-    }
     let options = FitOptions {
         terms: FitTerms { trim, repose },
         fit_spin,
-    };
+    }
+    .validate()
+    .map_err(|e| match e {
+        FitOptionsError::SpinWithoutTrim => FitError::new_err(
+            "fit_spin needs the trim arm (p enters only K3 e^{ipt}): keep trim=True",
+        ),
+    })?;
     let vec = |a: &PyReadonlyArray1<'py, f64>| a.as_array().iter().copied().collect::<Vec<f64>>();
     let (t, a, b) = (vec(&t_s), vec(&alpha_deg), vec(&beta_deg));
     let json = py
