@@ -48,7 +48,7 @@ pub enum Column {
 pub type Columns = Vec<(String, Column)>;
 
 /// The columns of CSV text (a header and rows).
-pub fn columns(csv_text: &[u8]) -> Result<Columns> {
+pub(crate) fn columns(csv_text: &[u8]) -> Result<Columns> {
     let mut reader = csv::Reader::from_reader(csv_text);
     let header: Vec<String> = reader.headers()?.iter().map(str::to_owned).collect();
     let mut cells: Vec<Vec<String>> = vec![Vec::new(); header.len()];

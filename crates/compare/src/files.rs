@@ -16,7 +16,7 @@
 /// What a case's theory was compared with: its alpha-beta figure draws the
 /// two differently.
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
-pub enum Against {
+pub(crate) enum Against {
     /// The 6-DOF's run of the case.
     Sixdof,
     /// An external history (`run --reference`).
@@ -54,7 +54,7 @@ impl CaseFile {
         [CaseFile::Summary, CaseFile::History, CaseFile::AlphaBeta];
 
     /// The files of a comparison against `against`, in the order written.
-    pub fn written(against: Against) -> &'static [CaseFile] {
+    pub(crate) fn written(against: Against) -> &'static [CaseFile] {
         match against {
             Against::Sixdof => &Self::SIXDOF,
             Against::Reference => &Self::REFERENCE,
@@ -74,7 +74,7 @@ impl CaseFile {
 
     /// What the figure shows, for a comparison against `against` (none for
     /// a data file).
-    pub fn caption(self, against: Against) -> Option<&'static str> {
+    pub(crate) fn caption(self, against: Against) -> Option<&'static str> {
         Some(match (self, against) {
             (CaseFile::Summary | CaseFile::History, _) => return None,
             (CaseFile::AlphaBeta, Against::Sixdof) => {
@@ -104,7 +104,7 @@ pub enum TheoryFile {
 
 impl TheoryFile {
     /// Every file, in the order written.
-    pub const ALL: [TheoryFile; 2] = [TheoryFile::Json, TheoryFile::Csv];
+    pub(crate) const ALL: [TheoryFile; 2] = [TheoryFile::Json, TheoryFile::Csv];
 
     /// The file name.
     pub const fn name(self) -> &'static str {
@@ -137,7 +137,7 @@ impl FitFile {
     }
 
     /// What the figure shows (none for a data file).
-    pub fn caption(self) -> Option<&'static str> {
+    pub(crate) fn caption(self) -> Option<&'static str> {
         match self {
             FitFile::Json | FitFile::Csv => None,
             FitFile::Svg => Some("the tricyclic motion fitted to the history, with its residuals"),
@@ -168,7 +168,7 @@ impl IdentifyFile {
 /// (then any other figure, by name), with their captions for a comparison
 /// against `against`: the comparison's, and a fit's (`fit --out` into the
 /// case's folder).
-pub fn case_figures(against: Against) -> [(&'static str, &'static str); 4] {
+pub(crate) fn case_figures(against: Against) -> [(&'static str, &'static str); 4] {
     let of = |f: CaseFile| (f.name(), f.caption(against).unwrap_or_default());
     [
         of(CaseFile::AlphaBeta),
@@ -237,7 +237,7 @@ pub enum SweepOutput {
 
 impl SweepOutput {
     /// The figures, in the order the sweep's page shows them.
-    pub const FIGURES: [SweepOutput; 8] = [
+    pub(crate) const FIGURES: [SweepOutput; 8] = [
         SweepOutput::RelMaxMap,
         SweepOutput::RelMaxMapQuasiLinear,
         SweepOutput::RelMax,
@@ -249,7 +249,7 @@ impl SweepOutput {
     ];
 
     /// The data files the sweep's page links to, in its order.
-    pub const DATA: [SweepOutput; 2] = [SweepOutput::Points, SweepOutput::Info];
+    pub(crate) const DATA: [SweepOutput; 2] = [SweepOutput::Points, SweepOutput::Info];
 
     /// The file name.
     pub const fn name(self) -> &'static str {
@@ -270,7 +270,7 @@ impl SweepOutput {
     }
 
     /// What the figure shows (none for a data file or the page).
-    pub fn caption(self) -> Option<&'static str> {
+    pub(crate) fn caption(self) -> Option<&'static str> {
         Some(match self {
             SweepOutput::Points | SweepOutput::Journal | SweepOutput::Info | SweepOutput::Page => {
                 return None;

@@ -109,34 +109,34 @@ Examples:
 pub(crate) struct SweepArgs {
     /// The sweep file (TOML).
     #[arg(value_name = "SWEEP.toml")]
-    pub sweep: PathBuf,
+    pub(crate) sweep: PathBuf,
 
     /// Output directory [default: results/sweeps/<sweep name>].
     #[arg(long, value_name = "DIR")]
-    pub out: Option<PathBuf>,
+    pub(crate) out: Option<PathBuf>,
 
     /// Worker threads, 1 to 256 [default: one per core].
     #[arg(long, value_name = "N")]
-    pub threads: Option<usize>,
+    pub(crate) threads: Option<usize>,
 
     /// Run only the points whose index is K modulo N (0 <= K < N).
     #[arg(long, value_name = "K/N")]
-    pub shard: Option<sweep::Shard>,
+    pub(crate) shard: Option<sweep::Shard>,
 
     /// Finish an interrupted sweep: run only the points not yet journaled.
     #[arg(long)]
-    pub resume: bool,
+    pub(crate) resume: bool,
 }
 
 #[derive(Debug, Args)]
 pub(crate) struct MergeArgs {
     /// Shard output directories.
     #[arg(required = true, value_name = "DIR")]
-    pub dirs: Vec<PathBuf>,
+    pub(crate) dirs: Vec<PathBuf>,
 
     /// Output directory of the merged sweep.
     #[arg(long, value_name = "DIR")]
-    pub out: PathBuf,
+    pub(crate) out: PathBuf,
 }
 
 const RUN_ALL_HELP: &str = "\
@@ -178,57 +178,57 @@ Examples:
 pub(crate) struct RunArgs {
     /// Case files (TOML).
     #[arg(required = true, value_name = "CASE.toml")]
-    pub cases: Vec<PathBuf>,
+    pub(crate) cases: Vec<PathBuf>,
 
     /// Output directory.
     #[arg(long, default_value = "results", value_name = "DIR")]
-    pub out: PathBuf,
+    pub(crate) out: PathBuf,
 
     /// The theory method whose error is `error` in summary.json.
     #[arg(long, short, default_value = "exact", value_name = "M")]
-    pub method: Method,
+    pub(crate) method: Method,
 
     /// End of the time grid in seconds [default: the case's run.t_end_s].
     #[arg(long, value_name = "S")]
-    pub t_end: Option<f64>,
+    pub(crate) t_end: Option<f64>,
 
     /// Spacing of the time grid in seconds [default: the case's run.dt_s].
     #[arg(long, value_name = "S")]
-    pub dt: Option<f64>,
+    pub(crate) dt: Option<f64>,
 
     #[command(flatten)]
-    pub reference: ReferenceArgs,
+    pub(crate) reference: ReferenceArgs,
 }
 
 #[derive(Debug, Args)]
 pub(crate) struct RunAllArgs {
     /// Directory of case files; every *.toml in it is run, in name order.
     #[arg(long, default_value = "cases", value_name = "DIR")]
-    pub cases: PathBuf,
+    pub(crate) cases: PathBuf,
 
     /// Output directory.
     #[arg(long, default_value = "results", value_name = "DIR")]
-    pub out: PathBuf,
+    pub(crate) out: PathBuf,
 
     /// Also replace the results table between the markers in this README.
     #[arg(long, value_name = "FILE")]
-    pub readme: Option<PathBuf>,
+    pub(crate) readme: Option<PathBuf>,
 }
 
 #[derive(Debug, Args)]
 pub(crate) struct CheckArgs {
     /// Case files (TOML), each with a [check] table.
     #[arg(required = true, value_name = "CASE.toml")]
-    pub cases: Vec<PathBuf>,
+    pub(crate) cases: Vec<PathBuf>,
 
     /// The method the [check] table's top-level limits apply to.
     #[arg(long, short, default_value = "exact", value_name = "M")]
-    pub method: Method,
+    pub(crate) method: Method,
 
     /// With --reference, the [check.reference] limits are checked against
     /// that history instead.
     #[command(flatten)]
-    pub reference: ReferenceArgs,
+    pub(crate) reference: ReferenceArgs,
 }
 
 const FIT_HELP: &str = "\
@@ -262,15 +262,15 @@ Examples:
 pub(crate) struct ColumnArgs {
     /// The history's time column (s).
     #[arg(long, default_value = "t_s", value_name = "NAME")]
-    pub t_column: String,
+    pub(crate) t_column: String,
 
     /// The history's alpha column (deg).
     #[arg(long, default_value = "alpha_deg", value_name = "NAME")]
-    pub alpha_column: String,
+    pub(crate) alpha_column: String,
 
     /// The history's beta column (deg).
     #[arg(long, default_value = "beta_deg", value_name = "NAME")]
-    pub beta_column: String,
+    pub(crate) beta_column: String,
 }
 
 impl ColumnArgs {
@@ -291,102 +291,102 @@ pub(crate) struct ReferenceArgs {
     /// beta_deg, as for `fit`) instead of the 6-DOF, on its own times; one
     /// case only.
     #[arg(long, value_name = "FILE.csv")]
-    pub reference: Option<PathBuf>,
+    pub(crate) reference: Option<PathBuf>,
 
     #[command(flatten)]
-    pub columns: ColumnArgs,
+    pub(crate) columns: ColumnArgs,
 }
 
 #[derive(Debug, Args)]
 pub(crate) struct FitArgs {
     /// Case file (TOML): the body, flight condition and starting roots.
     #[arg(value_name = "CASE.toml")]
-    pub case: PathBuf,
+    pub(crate) case: PathBuf,
 
     /// The angle history (CSV) [default: the case's 6-DOF history].
     #[arg(long, value_name = "FILE.csv")]
-    pub history: Option<PathBuf>,
+    pub(crate) history: Option<PathBuf>,
 
     #[command(flatten)]
-    pub columns: ColumnArgs,
+    pub(crate) columns: ColumnArgs,
 
     /// Fit only from this time (s).
     #[arg(long, value_name = "S")]
-    pub t_start: Option<f64>,
+    pub(crate) t_start: Option<f64>,
 
     /// Fit only up to this time (s).
     #[arg(long, value_name = "S")]
-    pub t_end: Option<f64>,
+    pub(crate) t_end: Option<f64>,
 
     /// Fit the spin p too, instead of holding the case's.
     #[arg(long)]
-    pub fit_spin: bool,
+    pub(crate) fit_spin: bool,
 
     /// Leave out the trim arm K3 e^{ipt}.
     #[arg(long)]
-    pub no_trim: bool,
+    pub(crate) no_trim: bool,
 
     /// Leave out the constant arm K0 (the yaw of repose).
     #[arg(long)]
-    pub no_repose: bool,
+    pub(crate) no_repose: bool,
 
     /// The model to invert: vaughn1968, or extended (with the case's forces
     /// turning the path, L; docs/model.md §17).
     #[arg(long, default_value = "vaughn1968", value_name = "MODEL")]
-    pub model: tricyclic::budget::Model,
+    pub(crate) model: tricyclic::budget::Model,
 
     /// Print the report as one JSON object instead of the table.
     #[arg(long)]
-    pub json: bool,
+    pub(crate) json: bool,
 
     /// Also write DIR/fit.json, DIR/fit.csv and DIR/fit.svg.
     #[arg(long, value_name = "DIR")]
-    pub out: Option<PathBuf>,
+    pub(crate) out: Option<PathBuf>,
 }
 
 #[derive(Debug, Args)]
 pub(crate) struct IdentifyArgs {
     /// The fit file (TOML): free coefficients and [[flight]] tables.
     #[arg(value_name = "FIT.toml")]
-    pub fit: PathBuf,
+    pub(crate) fit: PathBuf,
 
     /// Print the report as one JSON object instead of the table.
     #[arg(long)]
-    pub json: bool,
+    pub(crate) json: bool,
 
     /// Also write DIR/identify.json, DIR/identify.csv and DIR/flight-K.svg.
     #[arg(long, value_name = "DIR")]
-    pub out: Option<PathBuf>,
+    pub(crate) out: Option<PathBuf>,
 
     /// The most Gauss-Newton iterations.
     #[arg(long, default_value_t = 50, value_name = "N")]
-    pub max_iterations: usize,
+    pub(crate) max_iterations: usize,
 }
 
 #[derive(Debug, Args)]
 pub(crate) struct PatternsArgs {
     /// Output directory for figure10_zero_roll.svg and figure11_rolling.svg.
     #[arg(long, default_value = "results/patterns", value_name = "DIR")]
-    pub out: PathBuf,
+    pub(crate) out: PathBuf,
 }
 
 #[derive(Debug, Args)]
 pub(crate) struct ArmsArgs {
     /// Case file (TOML).
     #[arg(value_name = "CASE.toml")]
-    pub case: PathBuf,
+    pub(crate) case: PathBuf,
 
     /// The time of the diagram (s).
     #[arg(long, value_name = "T")]
-    pub at: f64,
+    pub(crate) at: f64,
 
     /// Form of the solution.
     #[arg(long, short, default_value = "exact", value_name = "M")]
-    pub method: Method,
+    pub(crate) method: Method,
 
     /// Output file [default: arms_<case name>_t<T>.svg].
     #[arg(long, value_name = "FILE")]
-    pub out: Option<PathBuf>,
+    pub(crate) out: Option<PathBuf>,
 }
 
 const SIXDOF_EXAMPLES: &str = "\
@@ -405,7 +405,7 @@ The case-file format is described in README.md.";
 #[derive(Debug, Args)]
 pub(crate) struct SixdofArgs {
     #[command(flatten)]
-    pub common: CaseArgs,
+    pub(crate) common: CaseArgs,
 }
 
 const THEORY_EXAMPLES: &str = "\
@@ -428,40 +428,40 @@ The case-file format is described in README.md.";
 pub(crate) struct CaseArgs {
     /// Case files (TOML).
     #[arg(required = true, value_name = "CASE.toml")]
-    pub cases: Vec<PathBuf>,
+    pub(crate) cases: Vec<PathBuf>,
 
     /// End of the time grid in seconds [default: the case's run.t_end_s].
     #[arg(long, value_name = "S")]
-    pub t_end: Option<f64>,
+    pub(crate) t_end: Option<f64>,
 
     /// Spacing of the time grid in seconds [default: the case's run.dt_s].
     #[arg(long, value_name = "S")]
-    pub dt: Option<f64>,
+    pub(crate) dt: Option<f64>,
 
     /// Write the time history to FILE (columns in README.md); one case only.
     #[arg(long, value_name = "FILE")]
-    pub csv: Option<PathBuf>,
+    pub(crate) csv: Option<PathBuf>,
 
     /// Print one JSON object per case (one per line) instead of the table.
     #[arg(long)]
-    pub json: bool,
+    pub(crate) json: bool,
 }
 
 #[derive(Debug, Args)]
 pub(crate) struct TheoryArgs {
     #[command(flatten)]
-    pub common: CaseArgs,
+    pub(crate) common: CaseArgs,
 
     /// Form of the solution: exact, vaughn-full, vaughn-simplified or epicyclic.
     #[arg(long, short, default_value = "exact", value_name = "M")]
-    pub method: Method,
+    pub(crate) method: Method,
 
     /// The theory: vaughn1968 (the report's) or extended (with gravity, the
     /// forces and the coefficients along the flight; docs/model.md §17, §18).
     #[arg(long, default_value = "vaughn1968", value_name = "MODEL")]
-    pub model: tricyclic::budget::Model,
+    pub(crate) model: tricyclic::budget::Model,
 
     /// Also write DIR/<case name>/theory.json and theory.csv for each case.
     #[arg(long, value_name = "DIR")]
-    pub out: Option<PathBuf>,
+    pub(crate) out: Option<PathBuf>,
 }

@@ -25,7 +25,7 @@
 //! is caught and reported the same way, so that one case cannot take a
 //! batch down with it.
 
-pub mod args;
+pub(crate) mod args;
 mod arms;
 mod check;
 mod common;

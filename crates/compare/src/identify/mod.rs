@@ -13,12 +13,12 @@
 //! | [`report`] | identify.json, identify.csv and the table |
 //! | [`synthetic`] | a case's own 6-DOF as range data: irregular times, seeded noise, missing angles |
 
-pub mod problem;
+pub(crate) mod problem;
 pub mod report;
-pub mod solver;
-pub mod spec;
-pub mod start;
-pub mod statistics;
+pub(crate) mod solver;
+pub(crate) mod spec;
+pub(crate) mod start;
+pub(crate) mod statistics;
 pub mod synthetic;
 
 pub use report::IdentifyReport;
@@ -39,7 +39,7 @@ use statistics::Statistics;
 /// Correlation above which two shared coefficients are reported as not
 /// separated (their standard errors are then more than 3 times what each
 /// would have alone).
-pub const SEPARATION: f64 = 0.95;
+pub(crate) const SEPARATION: f64 = 0.95;
 
 /// Points of a figure's dense curves.
 const CURVE_POINTS: usize = 2000;

@@ -21,32 +21,32 @@ use rayon::prelude::*;
 use std::fmt;
 
 /// The most unknowns a fit holds.
-pub const MAX_UNKNOWNS: usize = 200;
+pub(crate) const MAX_UNKNOWNS: usize = 200;
 /// The most entries of the sensitivity matrix (160 MB).
-pub const MAX_SENSITIVITIES: usize = 20_000_000;
+pub(crate) const MAX_SENSITIVITIES: usize = 20_000_000;
 
 /// One unknown of the fit.
 #[derive(Debug, Clone, PartialEq)]
-pub struct Unknown {
+pub(crate) struct Unknown {
     /// Its name in reports: the path of a shared coefficient, or
     /// `flight[k].alpha_deg` for an initial value.
-    pub name: String,
+    pub(crate) name: String,
     /// The case path it sets.
-    pub path: String,
+    pub(crate) path: String,
     /// Its flight (`None` for a shared coefficient).
-    pub flight: Option<usize>,
+    pub(crate) flight: Option<usize>,
     /// The value the iteration starts from.
-    pub start: f64,
+    pub(crate) start: f64,
     /// Where the start comes from.
-    pub start_from: StartFrom,
+    pub(crate) start_from: StartFrom,
     /// The size below which its difference step does not shrink (its
     /// natural unit: 1 for a coefficient, 1 deg, 10 deg/s, 1 rad/s).
-    pub floor: f64,
+    pub(crate) floor: f64,
 }
 
 /// Where an unknown's start value comes from.
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
-pub enum StartFrom {
+pub(crate) enum StartFrom {
     /// The mean of the flights' linear-theory fits.
     LinearFit,
     /// The (first) flight's case.
@@ -55,7 +55,7 @@ pub enum StartFrom {
 
 impl StartFrom {
     /// Its name in reports.
-    pub fn name(self) -> &'static str {
+    pub(crate) fn name(self) -> &'static str {
         match self {
             StartFrom::LinearFit => "linear fit",
             StartFrom::Case => "case",
@@ -65,11 +65,11 @@ impl StartFrom {
 
 /// Why the 6-DOF could not predict a flight at a trial point.
 #[derive(Debug, Clone, PartialEq)]
-pub struct TrialFailure {
+pub(crate) struct TrialFailure {
     /// The flight (its index in the fit file).
-    pub flight: usize,
+    pub(crate) flight: usize,
     /// Why: the case rule broken or the 6-DOF's failure.
-    pub reason: String,
+    pub(crate) reason: String,
 }
 
 impl fmt::Display for TrialFailure {
@@ -98,13 +98,13 @@ struct FlightPart {
 
 /// The least-squares problem: the unknowns and every flight's data.
 #[derive(Debug)]
-pub struct Problem<'a> {
+pub(crate) struct Problem<'a> {
     /// The loaded fit file.
-    pub spec: &'a Spec,
+    pub(crate) spec: &'a Spec,
     /// The unknowns, shared ones first.
-    pub unknowns: Vec<Unknown>,
+    pub(crate) unknowns: Vec<Unknown>,
     /// How many are shared.
-    pub shared: usize,
+    pub(crate) shared: usize,
     parts: Vec<FlightPart>,
     data: Vec<f64>,
 }
@@ -125,7 +125,7 @@ fn filled(flight: &LoadedFlight) -> Result<toml::Value> {
 impl<'a> Problem<'a> {
     /// The problem of `spec` with the shared coefficients starting at
     /// `shared_starts` (`None`: the first flight's case value).
-    pub fn new(spec: &'a Spec, shared_starts: &[Option<f64>]) -> Result<Self> {
+    pub(crate) fn new(spec: &'a Spec, shared_starts: &[Option<f64>]) -> Result<Self> {
         let first = filled(&spec.flights[0])?;
         let mut unknowns = Vec::new();
         for (path, start) in spec.file.free.iter().zip(shared_starts) {
@@ -213,33 +213,33 @@ impl<'a> Problem<'a> {
     }
 
     /// The number of flights.
-    pub fn flights(&self) -> usize {
+    pub(crate) fn flights(&self) -> usize {
         self.parts.len()
     }
 
     /// The measured angles (rad), in residual order.
-    pub fn data(&self) -> &[f64] {
+    pub(crate) fn data(&self) -> &[f64] {
         &self.data
     }
 
     /// The residual range of flight `k`.
-    pub fn range(&self, k: usize) -> std::ops::Range<usize> {
+    pub(crate) fn range(&self, k: usize) -> std::ops::Range<usize> {
         let p = &self.parts[k];
         p.offset..p.offset + p.len
     }
 
     /// The unknowns flight `k` depends on.
-    pub fn unknowns_of(&self, k: usize) -> &[usize] {
+    pub(crate) fn unknowns_of(&self, k: usize) -> &[usize] {
         &self.parts[k].unknowns
     }
 
     /// The starting vector.
-    pub fn start(&self) -> Vec<f64> {
+    pub(crate) fn start(&self) -> Vec<f64> {
         self.unknowns.iter().map(|u| u.start).collect()
     }
 
     /// Flight `k`'s case at the unknowns `x`, validated.
-    pub fn case(&self, k: usize, x: &[f64]) -> Result<ValidCase, TrialFailure> {
+    pub(crate) fn case(&self, k: usize, x: &[f64]) -> Result<ValidCase, TrialFailure> {
         let fail = |reason: String| TrialFailure { flight: k, reason };
         let mut v = self.spec.flights[k].base.clone();
         for &j in &self.parts[k].unknowns {
@@ -255,7 +255,7 @@ impl<'a> Problem<'a> {
 
     /// Flight `k`'s predicted angles (rad) at the unknowns `x`, in
     /// residual order.
-    pub fn predict(&self, k: usize, x: &[f64]) -> Result<Vec<f64>, TrialFailure> {
+    pub(crate) fn predict(&self, k: usize, x: &[f64]) -> Result<Vec<f64>, TrialFailure> {
         let samples = self.samples_at_data(k, x)?;
         let part = &self.parts[k];
         let mut out = Vec::with_capacity(part.len);
@@ -283,7 +283,7 @@ impl<'a> Problem<'a> {
 
     /// Flight `k`'s 6-DOF samples at the unknowns `x`, at its
     /// observations.
-    pub fn samples_at_data(
+    pub(crate) fn samples_at_data(
         &self,
         k: usize,
         x: &[f64],
@@ -299,7 +299,7 @@ impl<'a> Problem<'a> {
 
     /// Flight `k`'s 6-DOF samples at the unknowns `x`, at `times` from
     /// launch.
-    pub fn samples_at(
+    pub(crate) fn samples_at(
         &self,
         k: usize,
         x: &[f64],
@@ -325,7 +325,7 @@ impl<'a> Problem<'a> {
 
     /// Every flight's predicted angles at `x` (in parallel), in residual
     /// order.
-    pub fn predict_all(&self, x: &[f64]) -> Result<Vec<f64>, TrialFailure> {
+    pub(crate) fn predict_all(&self, x: &[f64]) -> Result<Vec<f64>, TrialFailure> {
         let parts: Vec<Vec<f64>> = (0..self.flights())
             .into_par_iter()
             .map(|k| self.predict(k, x))

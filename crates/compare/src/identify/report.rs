@@ -64,71 +64,71 @@ pub struct Estimate {
 
 /// A fitted initial value of a flight.
 #[derive(Debug, Clone, PartialEq, Serialize)]
-pub struct InitialReport {
+pub(crate) struct InitialReport {
     /// Its name in `free_initial`.
-    pub name: &'static str,
+    pub(crate) name: &'static str,
     /// The case path.
-    pub path: String,
+    pub(crate) path: String,
     /// The identified value.
-    pub value: f64,
+    pub(crate) value: f64,
     /// Its standard error.
-    pub se: Option<f64>,
+    pub(crate) se: Option<f64>,
     /// Where the iteration started (the case's).
-    pub start: f64,
+    pub(crate) start: f64,
 }
 
 /// A flight's linear fit in brief.
 #[derive(Debug, Clone, PartialEq, Serialize)]
-pub struct LinearSummary {
+pub(crate) struct LinearSummary {
     /// Its residual rms (deg; null when it failed).
-    pub residual_rms_deg: Option<f64>,
+    pub(crate) residual_rms_deg: Option<f64>,
     /// Why it failed (null when it did not).
-    pub error: Option<String>,
+    pub(crate) error: Option<String>,
 }
 
 /// A flight's result.
 #[derive(Debug, Clone, PartialEq, Serialize)]
 pub struct FlightReport {
     /// The case file, as the fit file names it.
-    pub case: String,
+    pub(crate) case: String,
     /// The history, as the fit file names it.
-    pub history: String,
+    pub(crate) history: String,
     /// Observations.
-    pub points: usize,
+    pub(crate) points: usize,
     /// Observed angles.
     pub angles: usize,
     /// Its residual rms at the solution (deg).
-    pub residual_rms_deg: f64,
+    pub(crate) residual_rms_deg: f64,
     /// Its fitted initial state.
-    pub initial: Vec<InitialReport>,
+    pub(crate) initial: Vec<InitialReport>,
     /// Its linear fit.
-    pub linear_fit: LinearSummary,
+    pub(crate) linear_fit: LinearSummary,
     /// Its figure's curves (not serialized).
     #[serde(skip)]
-    pub curves: Curves,
+    pub(crate) curves: Curves,
 }
 
 /// A flight's observations and the two models' angles, for identify.csv
 /// and the figure.
 #[derive(Debug, Clone, PartialEq, Default)]
-pub struct Curves {
+pub(crate) struct Curves {
     /// The observations.
-    pub data: Vec<Observation>,
+    pub(crate) data: Vec<Observation>,
     /// The identified 6-DOF at each observation (xi = beta + i alpha, rad).
-    pub sixdof_at_data: Vec<Complex64>,
+    pub(crate) sixdof_at_data: Vec<Complex64>,
     /// The linear fit at each observation, when it exists.
-    pub linear_at_data: Option<Vec<Complex64>>,
+    pub(crate) linear_at_data: Option<Vec<Complex64>>,
     /// The identified 6-DOF, densely.
-    pub sixdof: Vec<(f64, Complex64)>,
+    pub(crate) sixdof: Vec<(f64, Complex64)>,
     /// The linear fit, densely.
-    pub linear: Option<Vec<(f64, Complex64)>>,
+    pub(crate) linear: Option<Vec<(f64, Complex64)>>,
 }
 
 /// The correlations of the unknowns.
 #[derive(Debug, Clone, PartialEq, Serialize)]
 pub struct CorrelationReport {
     /// The unknowns' names, in the matrix's order.
-    pub unknowns: Vec<String>,
+    pub(crate) unknowns: Vec<String>,
     /// The matrix.
     pub matrix: Vec<Vec<Option<f64>>>,
 }
@@ -137,11 +137,11 @@ pub struct CorrelationReport {
 #[derive(Debug, Clone, PartialEq, Serialize)]
 pub struct IdentifyReport {
     /// The fit file's name.
-    pub name: String,
+    pub(crate) name: String,
     /// Its description.
-    pub description: String,
+    pub(crate) description: String,
     /// The fit file.
-    pub fit_file: String,
+    pub(crate) fit_file: String,
     /// Whether the iteration converged.
     pub converged: bool,
     /// Why it stopped.
@@ -149,11 +149,11 @@ pub struct IdentifyReport {
     /// Accepted steps.
     pub iterations: usize,
     /// Rejected trial steps.
-    pub rejected_steps: usize,
+    pub(crate) rejected_steps: usize,
     /// Trial points at which a flight's 6-DOF failed.
-    pub failed_trials: usize,
+    pub(crate) failed_trials: usize,
     /// The first such failure.
-    pub first_failed_trial: Option<String>,
+    pub(crate) first_failed_trial: Option<String>,
     /// 6-DOF runs made.
     pub sixdof_runs: usize,
     /// Observed angles (m).
@@ -163,9 +163,9 @@ pub struct IdentifyReport {
     /// The residual rms at the solution (deg).
     pub residual_rms_deg: f64,
     /// The residual rms at the start (deg).
-    pub start_residual_rms_deg: f64,
+    pub(crate) start_residual_rms_deg: f64,
     /// The condition number.
-    pub condition_number: Option<f64>,
+    pub(crate) condition_number: Option<f64>,
     /// The free coefficients.
     pub coefficients: Vec<CoefficientReport>,
     /// The flights.
@@ -262,7 +262,7 @@ impl IdentifyReport {
     }
 
     /// Writes identify.csv (module docs).
-    pub fn write_csv(&self, out: impl Write) -> std::io::Result<()> {
+    pub(crate) fn write_csv(&self, out: impl Write) -> std::io::Result<()> {
         let mut w = csv::Writer::from_writer(out);
         w.write_record([
             "flight",

@@ -43,7 +43,7 @@ use rayon::prelude::*;
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub struct Options {
     /// The most Gauss-Newton iterations (accepted steps).
-    pub max_iterations: usize,
+    pub(crate) max_iterations: usize,
 }
 
 impl Default for Options {
@@ -53,16 +53,16 @@ impl Default for Options {
 }
 
 /// Relative offset below which the iteration has converged.
-pub const RELATIVE_OFFSET: f64 = 1e-3;
+pub(crate) const RELATIVE_OFFSET: f64 = 1e-3;
 /// Residual rms (rad) below which the data are matched to the 6-DOF's
 /// accuracy.
-pub const EXACT_RMS_RAD: f64 = 1e-8;
+pub(crate) const EXACT_RMS_RAD: f64 = 1e-8;
 /// Damping above which no step is tried.
 const MU_MAX: f64 = 1e12;
 
 /// Why the iteration stopped.
 #[derive(Debug, Clone, PartialEq)]
-pub enum Stop {
+pub(crate) enum Stop {
     /// The relative offset fell below [`RELATIVE_OFFSET`].
     Offset(f64),
     /// The residual rms fell below [`EXACT_RMS_RAD`].
@@ -77,12 +77,12 @@ pub enum Stop {
 
 impl Stop {
     /// Whether the fit converged.
-    pub fn converged(&self) -> bool {
+    pub(crate) fn converged(&self) -> bool {
         matches!(self, Stop::Offset(_) | Stop::Exact)
     }
 
     /// The reason in words.
-    pub fn reason(&self) -> String {
+    pub(crate) fn reason(&self) -> String {
         match self {
             Stop::Offset(o) => format!(
                 "converged: the Gauss-Newton step would move the fit by {o:.1e} of its statistical uncertainty (relative offset below {RELATIVE_OFFSET:.0e})"
@@ -99,32 +99,32 @@ impl Stop {
 
 /// The iteration's result: the last iterate and what it took.
 #[derive(Debug, Clone)]
-pub struct Solution {
+pub(crate) struct Solution {
     /// The unknowns.
-    pub x: Vec<f64>,
+    pub(crate) x: Vec<f64>,
     /// The predicted angles (rad) at `x`, in residual order.
-    pub predicted: Vec<f64>,
+    pub(crate) predicted: Vec<f64>,
     /// SSR at `x` (rad^2).
-    pub ssr: f64,
+    pub(crate) ssr: f64,
     /// SSR at the start.
-    pub start_ssr: f64,
+    pub(crate) start_ssr: f64,
     /// The sensitivities at `x` (rows: residuals, columns: unknowns).
-    pub jacobian: DMatrix<f64>,
+    pub(crate) jacobian: DMatrix<f64>,
     /// Accepted steps.
-    pub iterations: usize,
+    pub(crate) iterations: usize,
     /// Rejected trial steps.
-    pub rejected_steps: usize,
+    pub(crate) rejected_steps: usize,
     /// Trial points at which a flight's 6-DOF failed: how many, and the
     /// first.
-    pub failed_trials: (usize, Option<TrialFailure>),
+    pub(crate) failed_trials: (usize, Option<TrialFailure>),
     /// 6-DOF runs made.
-    pub runs: usize,
+    pub(crate) runs: usize,
     /// Why the iteration stopped.
-    pub stop: Stop,
+    pub(crate) stop: Stop,
 }
 
 /// The relative offset of `r` on `j` (Bates and Watts), 0 when SSR is 0.
-pub fn relative_offset(j: &DMatrix<f64>, r: &DVector<f64>) -> f64 {
+pub(crate) fn relative_offset(j: &DMatrix<f64>, r: &DVector<f64>) -> f64 {
     let (m, n) = j.shape();
     let ssr = r.norm_squared();
     if ssr == 0.0 || m <= n {
@@ -144,7 +144,7 @@ pub fn relative_offset(j: &DMatrix<f64>, r: &DVector<f64>) -> f64 {
 
 /// `j` with unit columns, and the columns' norms (a zero column is kept
 /// and its norm taken as 1).
-pub fn column_scaled(j: &DMatrix<f64>) -> (DMatrix<f64>, Vec<f64>) {
+pub(crate) fn column_scaled(j: &DMatrix<f64>) -> (DMatrix<f64>, Vec<f64>) {
     let norms: Vec<f64> = j
         .column_iter()
         .map(|c| {
@@ -243,7 +243,7 @@ fn ssr_of(data: &[f64], predicted: &[f64]) -> f64 {
 
 /// Minimises SSR from the problem's start. Fails only when the start
 /// itself cannot be run.
-pub fn solve(problem: &Problem, options: Options) -> Result<Solution, TrialFailure> {
+pub(crate) fn solve(problem: &Problem, options: Options) -> Result<Solution, TrialFailure> {
     let data = problem.data();
     let m = data.len();
     let mut x = problem.start();

@@ -34,15 +34,15 @@ use std::path::{Path, PathBuf};
 #[serde(deny_unknown_fields)]
 pub struct FitFile {
     /// A short name (letters, digits, '.', '_', '-').
-    pub name: String,
+    pub(crate) name: String,
     /// Where the flights come from.
     #[serde(default)]
-    pub description: String,
+    pub(crate) description: String,
     /// The coefficients every flight shares, by dotted case path.
-    pub free: Vec<String>,
+    pub(crate) free: Vec<String>,
     /// The flights.
     #[serde(rename = "flight")]
-    pub flights: Vec<FlightEntry>,
+    pub(crate) flights: Vec<FlightEntry>,
 }
 
 /// One `[[flight]]`.
@@ -50,15 +50,15 @@ pub struct FitFile {
 #[serde(deny_unknown_fields)]
 pub struct FlightEntry {
     /// The case file, relative to the fit file.
-    pub case: String,
+    pub(crate) case: String,
     /// The measured history, relative to the fit file.
-    pub history: String,
+    pub(crate) history: String,
     /// Case values of this flight, by dotted path.
     #[serde(default)]
-    pub set: BTreeMap<String, toml::Value>,
+    pub(crate) set: BTreeMap<String, toml::Value>,
     /// The initial state fitted for this flight.
     #[serde(default = "default_free_initial")]
-    pub free_initial: Vec<InitialParameter>,
+    pub(crate) free_initial: Vec<InitialParameter>,
 }
 
 /// A part of a flight's initial state that is fitted.
@@ -90,7 +90,7 @@ impl InitialParameter {
     }
 
     /// The case field it sets.
-    pub fn path(self) -> &'static str {
+    pub(crate) fn path(self) -> &'static str {
         match self {
             InitialParameter::AlphaDeg => "initial.alpha_deg",
             InitialParameter::BetaDeg => "initial.beta_deg",
@@ -115,7 +115,7 @@ fn default_free_initial() -> Vec<InitialParameter> {
 #[derive(Debug, Clone)]
 pub struct LoadedFlight {
     /// The case table every trial point of the fit starts from.
-    pub base: toml::Value,
+    pub(crate) base: toml::Value,
     /// The case with its `set` values, validated and built.
     pub case: ValidCase,
     /// The measured history.
@@ -128,9 +128,9 @@ pub struct LoadedFlight {
 #[derive(Debug, Clone)]
 pub struct Spec {
     /// The file as written.
-    pub file: FitFile,
+    pub(crate) file: FitFile,
     /// Where it was read from.
-    pub path: PathBuf,
+    pub(crate) path: PathBuf,
     /// The flights, in the file's order.
     pub flights: Vec<LoadedFlight>,
 }

@@ -17,13 +17,13 @@ use tricyclic::budget::Model;
 use tricyclic::fit::FitOptions;
 
 /// The model of the linear reductions.
-pub const LINEAR_MODEL: Model = Model::Extended;
+pub(crate) const LINEAR_MODEL: Model = Model::Extended;
 
 /// A flight's linear fit, or why there is none.
-pub type LinearFit = Result<Box<Fitted>, String>;
+pub(crate) type LinearFit = Result<Box<Fitted>, String>;
 
 /// Every flight's linear fit, in the file's order.
-pub fn linear_fits(spec: &Spec) -> Vec<LinearFit> {
+pub(crate) fn linear_fits(spec: &Spec) -> Vec<LinearFit> {
     spec.flights
         .par_iter()
         .map(|f| {
@@ -42,7 +42,7 @@ pub fn linear_fits(spec: &Spec) -> Vec<LinearFit> {
 }
 
 /// The linear fit's estimate of the case field `path`, when it gives one.
-pub fn fitted(report: &FitReport, path: &str) -> Option<FittedCoefficient> {
+pub(crate) fn fitted(report: &FitReport, path: &str) -> Option<FittedCoefficient> {
     let c = &report.coefficients;
     match path {
         "aero.cm_alpha" => c.cm_alpha,
@@ -54,7 +54,7 @@ pub fn fitted(report: &FitReport, path: &str) -> Option<FittedCoefficient> {
 
 /// The start of each free coefficient: the mean of the determined linear
 /// fits, or `None` (the case's value).
-pub fn shared_starts(spec: &Spec, fits: &[LinearFit]) -> Vec<Option<f64>> {
+pub(crate) fn shared_starts(spec: &Spec, fits: &[LinearFit]) -> Vec<Option<f64>> {
     spec.file
         .free
         .iter()

@@ -20,21 +20,21 @@ const NULL: f64 = 1e-10;
 
 /// The uncertainty of the unknowns.
 #[derive(Debug, Clone, PartialEq)]
-pub struct Statistics {
+pub(crate) struct Statistics {
     /// s^2 (rad^2).
-    pub residual_variance: f64,
+    pub(crate) residual_variance: f64,
     /// Each unknown's standard error (`None`: undetermined).
-    pub se: Vec<Option<f64>>,
+    pub(crate) se: Vec<Option<f64>>,
     /// The correlations (`None` where an unknown is undetermined).
-    pub correlation: Vec<Vec<Option<f64>>>,
+    pub(crate) correlation: Vec<Vec<Option<f64>>>,
     /// sigma_max / sigma_min of the unit-column J (`None` when singular).
-    pub condition_number: Option<f64>,
+    pub(crate) condition_number: Option<f64>,
     /// Whether each unknown is in the data's null space.
-    pub undetermined: Vec<bool>,
+    pub(crate) undetermined: Vec<bool>,
 }
 
 /// The statistics of a solution with sensitivities `jac` and `ssr`.
-pub fn statistics(jac: &DMatrix<f64>, ssr: f64) -> Statistics {
+pub(crate) fn statistics(jac: &DMatrix<f64>, ssr: f64) -> Statistics {
     let (m, n) = jac.shape();
     let residual_variance = ssr / (m.saturating_sub(n).max(1)) as f64;
     let no_effect: Vec<bool> = jac

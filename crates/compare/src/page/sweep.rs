@@ -19,42 +19,42 @@ pub(crate) const MAX_FAILED_SHOWN: usize = 200;
 #[derive(Debug, Clone)]
 pub(crate) struct AxisShown {
     /// The dotted path.
-    pub path: String,
+    pub(crate) path: String,
     /// The values it took, in words (`1 to 40, 40 values`).
-    pub values: String,
+    pub(crate) values: String,
 }
 
 /// A failed point.
 #[derive(Debug, Clone)]
 pub(crate) struct FailedPoint {
     /// Its index in the sweep.
-    pub index: String,
+    pub(crate) index: String,
     /// Its value on each axis, in axis order.
-    pub values: Vec<String>,
+    pub(crate) values: Vec<String>,
     /// Why it failed.
-    pub message: String,
+    pub(crate) message: String,
 }
 
 /// What the sweep page shows (module docs).
 #[derive(Debug, Clone)]
 pub(crate) struct SweepPage {
-    pub name: String,
-    pub description: String,
+    pub(crate) name: String,
+    pub(crate) description: String,
     /// The method of the figures and of the rel_max statistics.
-    pub method: String,
-    pub axes: Vec<AxisShown>,
+    pub(crate) method: String,
+    pub(crate) axes: Vec<AxisShown>,
     /// Points in the folder's points.csv.
-    pub points: usize,
+    pub(crate) points: usize,
     /// The method's rel_max at each point that ran and where it is defined.
-    pub rel_max: Vec<f64>,
+    pub(crate) rel_max: Vec<f64>,
     /// The failed points, at most [`MAX_FAILED_SHOWN`].
-    pub failed: Vec<FailedPoint>,
+    pub(crate) failed: Vec<FailedPoint>,
     /// How many points failed.
-    pub failed_total: usize,
+    pub(crate) failed_total: usize,
     /// The figures in the folder, each with what it shows.
-    pub figures: Vec<(String, String)>,
+    pub(crate) figures: Vec<(String, String)>,
     /// The data files in the folder (points.csv, sweep.json).
-    pub files: Vec<String>,
+    pub(crate) files: Vec<String>,
 }
 
 /// The report's "approximately 1.5 %".

@@ -16,18 +16,18 @@ use tricyclic::fit::Observation;
 /// One flight's figure of an identification (`identify --out DIR` writes it).
 pub(crate) struct FlightFigure<'a> {
     /// The title, e.g. "flight 1: shot1.csv".
-    pub title: &'a str,
+    pub(crate) title: &'a str,
     /// The measured history (angles in rad; either may be missing).
-    pub data: &'a [Observation],
+    pub(crate) data: &'a [Observation],
     /// The fitted 6-DOF, densely sampled: (t_s, xi) with xi = beta + i alpha (rad).
-    pub sixdof: &'a [(f64, Complex64)],
+    pub(crate) sixdof: &'a [(f64, Complex64)],
     /// The same flight's linear-theory (tricyclic) fit, densely sampled, when it exists.
-    pub linear: Option<&'a [(f64, Complex64)]>,
+    pub(crate) linear: Option<&'a [(f64, Complex64)]>,
     /// The 6-DOF fit at each observation, exactly (else the residuals
     /// interpolate `sixdof`).
-    pub sixdof_at_data: Option<&'a [Complex64]>,
+    pub(crate) sixdof_at_data: Option<&'a [Complex64]>,
     /// The linear fit at each observation, exactly.
-    pub linear_at_data: Option<&'a [Complex64]>,
+    pub(crate) linear_at_data: Option<&'a [Complex64]>,
 }
 
 /// The most data markers a figure draws per series.

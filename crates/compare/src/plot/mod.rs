@@ -166,19 +166,19 @@ pub(crate) fn residual_panel<'a, 's>(
 /// The frame of a single-panel figure: canvas, title and axis labels.
 pub(crate) struct Frame<'t> {
     /// Canvas size in pixels.
-    pub size: (u32, u32),
+    pub(crate) size: (u32, u32),
     /// Title.
-    pub title: &'t str,
+    pub(crate) title: &'t str,
     /// Title font size (px).
-    pub title_px: u32,
+    pub(crate) title_px: u32,
     /// Horizontal axis label.
-    pub x_desc: &'t str,
+    pub(crate) x_desc: &'t str,
     /// Vertical axis label.
-    pub y_desc: &'t str,
+    pub(crate) y_desc: &'t str,
     /// Width of the vertical axis's label area (px).
-    pub y_area: u32,
+    pub(crate) y_area: u32,
     /// Where the series labels go.
-    pub legend: SeriesLabelPosition,
+    pub(crate) legend: SeriesLabelPosition,
 }
 
 impl<'t> Frame<'t> {

@@ -29,7 +29,7 @@ pub(crate) const SUMMARY_GROUPS: [Group; 5] = [
 ];
 
 /// The header of `summary.csv`.
-pub fn header() -> Vec<String> {
+pub(crate) fn header() -> Vec<String> {
     let mut h: Vec<String> = ["case", "method", "shape", "trend"]
         .map(String::from)
         .to_vec();
@@ -40,7 +40,7 @@ pub fn header() -> Vec<String> {
 }
 
 /// One row of `summary.csv`.
-pub fn row(s: &CaseSummary) -> Vec<String> {
+pub(crate) fn row(s: &CaseSummary) -> Vec<String> {
     let mut r = vec![
         s.case.clone(),
         s.method.to_string(),

@@ -14,23 +14,23 @@ pub(crate) type StepHistory = Result<Vec<Complex64>, String>;
 
 /// One step's error against the truth, as `summary.json` writes it.
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
-pub struct BudgetEntry {
+pub(crate) struct BudgetEntry {
     /// The step.
     #[serde(deserialize_with = "super::foreign::step")]
-    pub step: Step,
+    pub(crate) step: Step,
     /// rel_max (null where undefined or the step has no solution).
-    pub rel_max: Option<f64>,
+    pub(crate) rel_max: Option<f64>,
     /// max_abs_deg.
-    pub max_abs_deg: Option<f64>,
+    pub(crate) max_abs_deg: Option<f64>,
     /// rms_deg.
-    pub rms_deg: Option<f64>,
+    pub(crate) rms_deg: Option<f64>,
     /// Why the step has no solution, if it has none.
     #[serde(skip_serializing_if = "Option::is_none")]
-    pub error: Option<String>,
+    pub(crate) error: Option<String>,
 }
 
 /// The metrics of every step against `truth` at `times`.
-pub fn entries(
+pub(crate) fn entries(
     budget: &[(Step, StepHistory)],
     times: &[f64],
     truth: &[Complex64],

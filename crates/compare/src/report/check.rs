@@ -37,11 +37,11 @@ fn sci(x: f64) -> String {
 
 /// One line of a check's outcome.
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
-pub struct Verdict {
+pub(crate) struct Verdict {
     /// Whether the limit holds.
-    pub pass: bool,
+    pub(crate) pass: bool,
     /// `PASS case method metric value <= limit` or `FAIL ...`.
-    pub line: String,
+    pub(crate) line: String,
 }
 
 /// What a check judges: a comparison's errors, by the names its verdicts
@@ -49,15 +49,15 @@ pub struct Verdict {
 #[derive(Debug, Clone, Copy)]
 pub(crate) struct Judged<'a> {
     /// The case's name.
-    pub case: &'a str,
+    pub(crate) case: &'a str,
     /// The comparison's method.
-    pub method: Method,
+    pub(crate) method: Method,
     /// Every method's error.
-    pub error_by_method: &'a BTreeMap<Method, MethodError>,
+    pub(crate) error_by_method: &'a BTreeMap<Method, MethodError>,
     /// The extended theory's error.
-    pub error_extended: &'a MethodError,
+    pub(crate) error_extended: &'a MethodError,
     /// The reference file, for a reference comparison.
-    pub reference: Option<&'a str>,
+    pub(crate) reference: Option<&'a str>,
 }
 
 /// Checks a comparison's summary against the limits of `check`.
@@ -183,18 +183,18 @@ pub(crate) fn reference_verdicts(limits: &ReferenceLimits, summary: &Judged<'_>)
 /// (key `check`, null for a case without a `[check]` table, or, against a
 /// reference history, without `[check.reference]`).
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
-pub struct CheckOutcome {
+pub(crate) struct CheckOutcome {
     /// Whether every limit holds.
-    pub pass: bool,
+    pub(crate) pass: bool,
     /// The method the limits below hold (against a reference, the one
     /// `[check.reference]` names, or the comparison's).
-    pub method: Method,
+    pub(crate) method: Method,
     /// Its rel_max limit (null where only max_abs_deg is limited).
-    pub max_rel: Option<f64>,
+    pub(crate) max_rel: Option<f64>,
     /// Its max_abs_deg limit (null where there is none).
-    pub max_abs_deg: Option<f64>,
+    pub(crate) max_abs_deg: Option<f64>,
     /// One verdict per limit, as `check` prints them.
-    pub verdicts: Vec<Verdict>,
+    pub(crate) verdicts: Vec<Verdict>,
 }
 
 /// The check of `judged` against `check` (the 6-DOF's limits, or with a

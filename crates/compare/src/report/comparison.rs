@@ -22,33 +22,33 @@ use tricyclic::{Method, Solution, TimeGrid, TricyclicError};
 
 /// One method's solution and its xi at the compared times (rad).
 #[derive(Debug, Clone)]
-pub struct MethodHistory {
+pub(crate) struct MethodHistory {
     /// The solution.
-    pub solution: Solution,
+    pub(crate) solution: Solution,
     /// xi at the compared times.
-    pub xi: Vec<Complex64>,
+    pub(crate) xi: Vec<Complex64>,
 }
 
 /// A finished comparison of one case with one truth.
 #[derive(Debug, Clone)]
 pub struct Comparison<'a> {
     /// The case.
-    pub case: &'a ValidCase,
+    pub(crate) case: &'a ValidCase,
     /// The chosen method.
-    pub method: Method,
+    pub(crate) method: Method,
     /// What the theory is compared with.
-    pub truth: Truth,
+    pub(crate) truth: Truth,
     /// The grid the theory's report names: the 6-DOF's, or for a reference
     /// the case's own.
-    pub grid: TimeGrid,
+    pub(crate) grid: TimeGrid,
     /// The times compared.
-    pub times: Vec<f64>,
+    pub(crate) times: Vec<f64>,
     /// The truth's xi at those times (rad).
-    pub truth_xi: Vec<Complex64>,
+    pub(crate) truth_xi: Vec<Complex64>,
     /// Every method's history, or why it has no solution.
-    pub methods: BTreeMap<Method, Result<MethodHistory, TricyclicError>>,
+    pub(crate) methods: BTreeMap<Method, Result<MethodHistory, TricyclicError>>,
     /// Every step of the error budget at the times ([`Step::ALL`] order).
-    pub budget: Vec<(Step, StepHistory)>,
+    pub(crate) budget: Vec<(Step, StepHistory)>,
 }
 
 /// Points of the figures' finer 6-DOF line, per grid step.
@@ -119,7 +119,7 @@ impl<'a> Comparison<'a> {
 
     /// The theory (every method, every budget step) against `reference` at
     /// its own times. Fails when the chosen method has no solution.
-    pub fn reference(
+    pub(crate) fn reference(
         case: &'a ValidCase,
         reference: Reference,
         method: Method,
@@ -160,7 +160,7 @@ impl<'a> Comparison<'a> {
     }
 
     /// The chosen method's history (it exists: the constructors check it).
-    pub fn chosen(&self) -> &MethodHistory {
+    pub(crate) fn chosen(&self) -> &MethodHistory {
         match self.methods.get(&self.method) {
             Some(Ok(h)) => h,
             _ => unreachable!("a comparison fails when the chosen method has no solution"),
@@ -168,12 +168,12 @@ impl<'a> Comparison<'a> {
     }
 
     /// The chosen method's solution.
-    pub fn solution(&self) -> &Solution {
+    pub(crate) fn solution(&self) -> &Solution {
         &self.chosen().solution
     }
 
     /// Every method's error against the truth.
-    pub fn error_by_method(&self) -> BTreeMap<Method, MethodError> {
+    pub(crate) fn error_by_method(&self) -> BTreeMap<Method, MethodError> {
         self.methods
             .iter()
             .map(|(&m, h)| {
@@ -244,7 +244,7 @@ impl<'a> Comparison<'a> {
     /// out; a 6-DOF flight (its Mach numbers `range`) that leaves its Mach
     /// table, whose end values then hold, or whose total angle goes beyond
     /// its alpha table's last angle.
-    pub fn warnings(&self, range: Option<[f64; 2]>) -> Vec<String> {
+    pub(crate) fn warnings(&self, range: Option<[f64; 2]>) -> Vec<String> {
         let run = match &self.truth {
             Truth::Reference(r) => {
                 let mut out = r.history.notes.clone();

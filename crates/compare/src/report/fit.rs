@@ -46,26 +46,26 @@ pub(crate) const CORRELATION_WARNING: f64 = 0.99;
 
 /// One mode's fitted root.
 #[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
-pub struct ModeReport {
+pub(crate) struct ModeReport {
     /// lambda (1/s).
     #[serde(deserialize_with = "real")]
-    pub lambda_per_s: f64,
+    pub(crate) lambda_per_s: f64,
     /// Its standard error.
-    pub lambda_per_s_se: Option<f64>,
+    pub(crate) lambda_per_s_se: Option<f64>,
     /// omega (rad/s).
     #[serde(deserialize_with = "real")]
-    pub omega_rad_s: f64,
+    pub(crate) omega_rad_s: f64,
     /// Its standard error.
-    pub omega_rad_s_se: Option<f64>,
+    pub(crate) omega_rad_s_se: Option<f64>,
 }
 
 /// The two modes.
 #[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
-pub struct Modes {
+pub(crate) struct Modes {
     /// m1, the faster.
-    pub nutation: ModeReport,
+    pub(crate) nutation: ModeReport,
     /// m2.
-    pub precession: ModeReport,
+    pub(crate) precession: ModeReport,
 }
 
 /// A fitted coefficient beside the case's.
@@ -111,17 +111,17 @@ pub struct FittedCoefficients {
     /// Cm_pbeta (null with p = 0).
     pub cm_pbeta: Option<FittedCoefficient>,
     /// |Cm_delta delta| (null without the trim arm).
-    pub cm_delta_times_delta: Option<FittedCoefficient>,
+    pub(crate) cm_delta_times_delta: Option<FittedCoefficient>,
     /// phi_delta (deg).
-    pub phi_delta_deg: Option<FittedCoefficient>,
+    pub(crate) phi_delta_deg: Option<FittedCoefficient>,
     /// G (rad/s), the turn of the path (null without the repose arm).
-    pub path_turn_rad_s: Option<FittedCoefficient>,
+    pub(crate) path_turn_rad_s: Option<FittedCoefficient>,
 }
 
 impl FittedCoefficients {
     /// Every coefficient with its key in summary.json and fit.json, in the
     /// order of the keys' names.
-    pub fn by_name(&self) -> [(&'static str, Option<FittedCoefficient>); 6] {
+    pub(crate) fn by_name(&self) -> [(&'static str, Option<FittedCoefficient>); 6] {
         [
             ("cm_alpha", self.cm_alpha),
             ("cm_delta_times_delta", self.cm_delta_times_delta),
@@ -140,7 +140,7 @@ pub struct GyroscopicCheck {
     #[serde(deserialize_with = "real")]
     pub fitted: f64,
     /// Its standard error.
-    pub se: Option<f64>,
+    pub(crate) se: Option<f64>,
     /// p Ix / I of the case (rad/s).
     #[serde(deserialize_with = "real")]
     pub case: f64,
@@ -148,45 +148,45 @@ pub struct GyroscopicCheck {
 
 /// The spin of the fit.
 #[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
-pub struct Spin {
+pub(crate) struct Spin {
     /// p (rad/s).
     #[serde(deserialize_with = "real")]
-    pub value_rad_s: f64,
+    pub(crate) value_rad_s: f64,
     /// Its standard error (0 when held).
-    pub se: Option<f64>,
+    pub(crate) se: Option<f64>,
     /// Whether it was fitted.
-    pub fitted: bool,
+    pub(crate) fitted: bool,
 }
 
 /// Everything `fit` reports (module docs).
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
 pub struct FitReport {
     /// Case name.
-    pub case: String,
+    pub(crate) case: String,
     /// The history fitted.
-    pub history: String,
+    pub(crate) history: String,
     /// The model inverted.
     #[serde(deserialize_with = "super::foreign::model")]
-    pub model: Model,
+    pub(crate) model: Model,
     /// Points fitted.
-    pub points: usize,
+    pub(crate) points: usize,
     /// Angles fitted.
-    pub angles: usize,
+    pub(crate) angles: usize,
     /// First time (s).
     #[serde(deserialize_with = "real")]
-    pub t_start_s: f64,
+    pub(crate) t_start_s: f64,
     /// Last time (s).
     #[serde(deserialize_with = "real")]
-    pub t_end_s: f64,
+    pub(crate) t_end_s: f64,
     /// The arms' epoch (s).
     #[serde(deserialize_with = "real")]
-    pub epoch_s: f64,
+    pub(crate) epoch_s: f64,
     /// The spin.
-    pub spin: Spin,
+    pub(crate) spin: Spin,
     /// The modes.
-    pub modes: Modes,
+    pub(crate) modes: Modes,
     /// The arms, keyed `K1`, `K2`, `K3`, `K0`.
-    pub arms: BTreeMap<String, Option<ArmReport>>,
+    pub(crate) arms: BTreeMap<String, Option<ArmReport>>,
     /// The coefficients.
     pub coefficients: FittedCoefficients,
     /// Im (m1 + m2) against p Ix / I.
@@ -195,13 +195,13 @@ pub struct FitReport {
     #[serde(deserialize_with = "real")]
     pub residual_rms_deg: f64,
     /// The data's noise per angle (deg).
-    pub noise_deg: Option<f64>,
+    pub(crate) noise_deg: Option<f64>,
     /// Condition number of the column-scaled Jacobian.
-    pub condition_number: Option<f64>,
+    pub(crate) condition_number: Option<f64>,
     /// Iterations.
     pub iterations: usize,
     /// `case` or `data`.
-    pub start: String,
+    pub(crate) start: String,
     /// What the reader should know.
     pub warnings: Vec<String>,
 }
@@ -213,7 +213,7 @@ pub struct Fitted {
     /// The report (`fit --json`).
     pub report: FitReport,
     /// The fitted motion.
-    pub fit: Fit,
+    pub(crate) fit: Fit,
 }
 
 /// Why a history could not be fitted.
@@ -221,9 +221,9 @@ pub struct Fitted {
 #[error("{history}: {reason}")]
 pub struct FitFailure {
     /// The history (a file, or `6-DOF`).
-    pub history: String,
+    pub(crate) history: String,
     /// Why.
-    pub reason: FitError,
+    pub(crate) reason: FitError,
 }
 
 /// The fit of a compared case's truth, or why it failed.

@@ -28,30 +28,30 @@ pub(crate) const XI_ROUNDING_RAD: f64 = 1e-12;
 pub struct ErrorMetrics {
     /// Largest |xi_theory - xi_6| (deg).
     #[serde(deserialize_with = "real")]
-    pub max_abs_deg: f64,
+    pub(crate) max_abs_deg: f64,
     /// max |xi_theory - xi_6| / max |xi_6|; `None` when xi_6 stays within
     /// [`XI_ROUNDING_RAD`] of 0 throughout (a body at rest), where only the
     /// absolute error means something.
     pub rel_max: Option<f64>,
     /// Root mean square of |xi_theory - xi_6| (deg).
     #[serde(deserialize_with = "real")]
-    pub rms_deg: f64,
+    pub(crate) rms_deg: f64,
     /// Time of the largest difference (s).
     #[serde(deserialize_with = "real")]
-    pub t_at_max_s: f64,
+    pub(crate) t_at_max_s: f64,
     /// Largest alpha difference (deg).
     #[serde(deserialize_with = "real")]
-    pub alpha_max_abs_deg: f64,
+    pub(crate) alpha_max_abs_deg: f64,
     /// Largest beta difference (deg).
     #[serde(deserialize_with = "real")]
-    pub beta_max_abs_deg: f64,
+    pub(crate) beta_max_abs_deg: f64,
 }
 
 impl ErrorMetrics {
     /// [`Self::new`], or why the metrics are undefined: a theory that is not
     /// finite at some time (it grows without bound within the window, or is
     /// taken before t = 0), where a maximum or a mean would mean nothing.
-    pub fn checked(
+    pub(crate) fn checked(
         times: &[f64],
         theory: &[Complex64],
         sixdof: &[Complex64],
@@ -105,7 +105,7 @@ impl ErrorMetrics {
 /// One method's error, or why the method does not apply.
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
 #[serde(untagged)]
-pub enum MethodError {
+pub(crate) enum MethodError {
     /// The metrics.
     Metrics(ErrorMetrics),
     /// The method has no solution for this case, or its metrics are
@@ -119,7 +119,7 @@ pub enum MethodError {
 impl MethodError {
     /// The metrics of `theory` against `truth` at `times`, or why there are
     /// none ([`ErrorMetrics::checked`]).
-    pub fn of(times: &[f64], theory: &[Complex64], truth: &[Complex64]) -> Self {
+    pub(crate) fn of(times: &[f64], theory: &[Complex64], truth: &[Complex64]) -> Self {
         match ErrorMetrics::checked(times, theory, truth) {
             Ok(m) => MethodError::Metrics(m),
             Err(error) => MethodError::NotApplicable { error },
@@ -127,7 +127,7 @@ impl MethodError {
     }
 
     /// The metrics, if the method applies.
-    pub fn metrics(&self) -> Option<&ErrorMetrics> {
+    pub(crate) fn metrics(&self) -> Option<&ErrorMetrics> {
         match self {
             MethodError::Metrics(m) => Some(m),
             MethodError::NotApplicable { .. } => None,

@@ -20,16 +20,16 @@
 //! | [`check`] | verdicts against a case's `[check]` limits |
 
 pub mod batch;
-pub mod budget;
+pub(crate) mod budget;
 pub(crate) mod cells;
-pub mod check;
+pub(crate) mod check;
 pub(crate) mod columns;
 pub mod comparison;
 pub mod fit;
 pub(crate) mod foreign;
 pub(crate) mod history_csv;
 pub mod metrics;
-pub(crate) mod sixdof;
+pub mod sixdof;
 pub mod summary;
 pub mod theory;
 pub mod truth;

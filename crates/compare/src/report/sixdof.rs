@@ -34,31 +34,31 @@ use tricyclic::TimeGrid;
 #[derive(Debug, Clone, Copy, PartialEq, Serialize)]
 pub(crate) struct PointReport {
     /// t (s).
-    pub t_s: f64,
+    pub(crate) t_s: f64,
     /// alpha, non-rolling frame (deg).
-    pub alpha_deg: f64,
+    pub(crate) alpha_deg: f64,
     /// beta, non-rolling frame (deg).
-    pub beta_deg: f64,
+    pub(crate) beta_deg: f64,
     /// Total angle of attack (deg).
-    pub total_angle_deg: f64,
+    pub(crate) total_angle_deg: f64,
     /// p (rad/s).
-    pub p_rad_s: f64,
+    pub(crate) p_rad_s: f64,
     /// q (rad/s).
-    pub q_rad_s: f64,
+    pub(crate) q_rad_s: f64,
     /// r (rad/s).
-    pub r_rad_s: f64,
+    pub(crate) r_rad_s: f64,
     /// Air speed.
-    pub speed: f64,
+    pub(crate) speed: f64,
     /// Dynamic pressure.
-    pub dynamic_pressure: f64,
+    pub(crate) dynamic_pressure: f64,
     /// X, downrange.
-    pub x: f64,
+    pub(crate) x: f64,
     /// Y, right.
-    pub y: f64,
+    pub(crate) y: f64,
     /// Z, down.
-    pub z: f64,
+    pub(crate) z: f64,
     /// Non-rolling roll angle (deg).
-    pub phi_deg: f64,
+    pub(crate) phi_deg: f64,
 }
 
 impl From<&Sample> for PointReport {
@@ -85,32 +85,32 @@ impl From<&Sample> for PointReport {
 #[derive(Debug, Clone, PartialEq, Serialize)]
 pub(crate) struct SixdofReport {
     /// Case name.
-    pub case: String,
+    pub(crate) case: String,
     /// Case description.
-    pub description: String,
+    pub(crate) description: String,
     /// Integration method.
-    pub method: sixdof::IntegrationMethod,
+    pub(crate) method: sixdof::IntegrationMethod,
     /// The frame of the equations of motion (`non-rolling` or `body`).
-    pub frame: sixdof::Frame,
+    pub(crate) frame: sixdof::Frame,
     /// Relative tolerance.
-    pub rtol: f64,
+    pub(crate) rtol: f64,
     /// Absolute tolerance (scaled state).
-    pub atol: f64,
+    pub(crate) atol: f64,
     /// Right-hand-side evaluations.
-    pub rhs_evals: u64,
+    pub(crate) rhs_evals: u64,
     /// Accepted steps.
-    pub accepted_steps: u64,
+    pub(crate) accepted_steps: u64,
     /// Rejected steps.
-    pub rejected_steps: u64,
+    pub(crate) rejected_steps: u64,
     /// The last grid point.
     #[serde(rename = "final")]
-    pub final_point: PointReport,
+    pub(crate) final_point: PointReport,
     /// Largest total angle on the grid (deg).
-    pub max_total_angle_deg: f64,
+    pub(crate) max_total_angle_deg: f64,
     /// When it occurs (s).
-    pub t_at_max_total_angle_s: f64,
+    pub(crate) t_at_max_total_angle_s: f64,
     /// Output grid.
-    pub grid: GridReport,
+    pub(crate) grid: GridReport,
 }
 
 impl SixdofReport {
@@ -259,7 +259,7 @@ pub(crate) fn write_history_csv(run: &Run, out: impl Write) -> std::io::Result<(
 }
 
 /// Runs the 6-DOF of `case` on `grid` (its failure named "the 6-DOF run").
-pub(crate) fn run(case: &ValidCase, grid: &TimeGrid) -> Result<Run, CaseError> {
+pub fn run(case: &ValidCase, grid: &TimeGrid) -> Result<Run, CaseError> {
     case.simulator()
         .run(grid)
         .map_err(|reason| CaseError::Sixdof {

@@ -40,37 +40,37 @@ use tricyclic::Method;
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
 pub struct CaseSummary {
     /// Case name.
-    pub case: String,
+    pub(crate) case: String,
     /// Case description.
-    pub description: String,
+    pub(crate) description: String,
     /// The reference file (a reference comparison only).
     #[serde(skip_serializing_if = "Option::is_none")]
-    pub reference: Option<String>,
+    pub(crate) reference: Option<String>,
     /// Points compared (a reference comparison only).
     #[serde(skip_serializing_if = "Option::is_none")]
-    pub points: Option<usize>,
+    pub(crate) points: Option<usize>,
     /// Points left out, with one angle only (a reference comparison only).
     #[serde(skip_serializing_if = "Option::is_none")]
-    pub skipped: Option<usize>,
+    pub(crate) skipped: Option<usize>,
     /// The chosen method.
-    pub method: Method,
+    pub(crate) method: Method,
     /// The chosen method's theory report.
-    pub theory: TheoryReport,
+    pub(crate) theory: TheoryReport,
     /// 6-DOF step statistics (a 6-DOF comparison only).
     #[serde(
         skip_serializing_if = "Option::is_none",
         default,
         deserialize_with = "super::foreign::step_stats"
     )]
-    pub sixdof: Option<StepStats>,
+    pub(crate) sixdof: Option<StepStats>,
     /// The chosen method's error (null where it is not defined).
-    pub error: Option<ErrorMetrics>,
+    pub(crate) error: Option<ErrorMetrics>,
     /// Every method's error, keyed by method name.
-    pub error_by_method: BTreeMap<Method, MethodError>,
+    pub(crate) error_by_method: BTreeMap<Method, MethodError>,
     /// The extended theory's error (exact method; docs/model.md §17, §18).
-    pub error_extended: MethodError,
+    pub(crate) error_extended: MethodError,
     /// The error budget: each term the report left out, added in turn.
-    pub error_budget: Vec<BudgetEntry>,
+    pub(crate) error_budget: Vec<BudgetEntry>,
     /// The Mach numbers the 6-DOF flew, `[lowest, highest]`, for a case
     /// with a Mach table (null without one; a 6-DOF comparison only).
     #[serde(
@@ -78,17 +78,17 @@ pub struct CaseSummary {
         default,
         deserialize_with = "present"
     )]
-    pub mach_range_flown: Option<Option<[f64; 2]>>,
+    pub(crate) mach_range_flown: Option<Option<[f64; 2]>>,
     /// What the reader should know, e.g. that the flight left the Mach table.
     pub warnings: Vec<String>,
     /// The comparison against the case's `[check]` limits (against a
     /// reference, its `[check.reference]` limits); null without them.
-    pub check: Option<CheckOutcome>,
+    pub(crate) check: Option<CheckOutcome>,
     /// The tricyclic motion fitted to the truth, and the effective
     /// coefficients it implies beside the case's (extended model;
     /// docs/model.md §19); absent where the fit was not run (`check`).
     #[serde(skip_serializing_if = "Option::is_none")]
-    pub fit: Option<FitOutcome>,
+    pub(crate) fit: Option<FitOutcome>,
 }
 
 impl CaseSummary {
@@ -158,7 +158,7 @@ impl CaseSummary {
     }
 
     /// What the theory was compared with.
-    pub fn against(&self) -> Against {
+    pub(crate) fn against(&self) -> Against {
         match self.reference {
             Some(_) => Against::Reference,
             None => Against::Sixdof,

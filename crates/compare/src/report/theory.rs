@@ -42,52 +42,52 @@ pub(crate) type StandardError = Option<f64>;
 /// One arm K = B + i A in degrees, with the standard errors of a fitted
 /// arm (absent from the theory's arms, which are not estimates).
 #[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
-pub struct ArmReport {
+pub(crate) struct ArmReport {
     /// A, the alpha component (deg).
     #[serde(deserialize_with = "real")]
-    pub a_deg: f64,
+    pub(crate) a_deg: f64,
     /// Its standard error.
     #[serde(
         skip_serializing_if = "Option::is_none",
         default,
         deserialize_with = "present"
     )]
-    pub a_deg_se: Option<StandardError>,
+    pub(crate) a_deg_se: Option<StandardError>,
     /// B, the beta component (deg).
     #[serde(deserialize_with = "real")]
-    pub b_deg: f64,
+    pub(crate) b_deg: f64,
     /// Its standard error.
     #[serde(
         skip_serializing_if = "Option::is_none",
         default,
         deserialize_with = "present"
     )]
-    pub b_deg_se: Option<StandardError>,
+    pub(crate) b_deg_se: Option<StandardError>,
     /// |K| (deg).
     #[serde(deserialize_with = "real")]
-    pub magnitude_deg: f64,
+    pub(crate) magnitude_deg: f64,
     /// Its standard error.
     #[serde(
         skip_serializing_if = "Option::is_none",
         default,
         deserialize_with = "present"
     )]
-    pub magnitude_deg_se: Option<StandardError>,
+    pub(crate) magnitude_deg_se: Option<StandardError>,
     /// atan2(A, B) (deg).
     #[serde(deserialize_with = "real")]
-    pub phase_deg: f64,
+    pub(crate) phase_deg: f64,
     /// Its standard error.
     #[serde(
         skip_serializing_if = "Option::is_none",
         default,
         deserialize_with = "present"
     )]
-    pub phase_deg_se: Option<StandardError>,
+    pub(crate) phase_deg_se: Option<StandardError>,
 }
 
 impl ArmReport {
     /// The arm `k` (rad), without standard errors.
-    pub fn new(k: Complex64) -> Self {
+    pub(crate) fn new(k: Complex64) -> Self {
         Self {
             a_deg: k.im.to_degrees(),
             a_deg_se: None,
@@ -104,7 +104,7 @@ impl ArmReport {
 /// The three arms, keyed as the report names them.
 #[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
 #[allow(non_snake_case)]
-pub struct ArmsReport {
+pub(crate) struct ArmsReport {
     /// Nutation arm.
     pub K1: ArmReport,
     /// Precession arm.
@@ -117,40 +117,40 @@ pub struct ArmsReport {
 
 /// Dimensional derivatives in the case's units.
 #[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
-pub struct DerivativesReport {
+pub(crate) struct DerivativesReport {
     /// M_alpha.
     #[serde(deserialize_with = "real")]
-    pub m_alpha: f64,
+    pub(crate) m_alpha: f64,
     /// M_q + M_alphadot.
     #[serde(deserialize_with = "real")]
-    pub m_qa: f64,
+    pub(crate) m_qa: f64,
     /// M_pbeta.
     #[serde(deserialize_with = "real")]
-    pub m_pb: f64,
+    pub(crate) m_pb: f64,
     /// M_delta.
     #[serde(deserialize_with = "real")]
-    pub m_delta: f64,
+    pub(crate) m_delta: f64,
 }
 
 /// The grid the history is given on.
 #[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
-pub struct GridReport {
+pub(crate) struct GridReport {
     /// First time (s).
     #[serde(deserialize_with = "real")]
-    pub t0_s: f64,
+    pub(crate) t0_s: f64,
     /// Last time (s).
     #[serde(deserialize_with = "real")]
-    pub t_end_s: f64,
+    pub(crate) t_end_s: f64,
     /// Spacing (s).
     #[serde(deserialize_with = "real")]
-    pub dt_s: f64,
+    pub(crate) dt_s: f64,
     /// Number of points.
-    pub points: usize,
+    pub(crate) points: usize,
 }
 
 impl GridReport {
     /// The report of a grid.
-    pub fn of(grid: &TimeGrid) -> Self {
+    pub(crate) fn of(grid: &TimeGrid) -> Self {
         Self {
             t0_s: grid.t0_s(),
             t_end_s: grid.t_end_s(),
@@ -162,80 +162,80 @@ impl GridReport {
 
 /// Everything `theory` reports for one case and method.
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
-pub struct TheoryReport {
+pub(crate) struct TheoryReport {
     /// Case name.
-    pub case: String,
+    pub(crate) case: String,
     /// Case description.
-    pub description: String,
+    pub(crate) description: String,
     /// Method name.
-    pub method: Method,
+    pub(crate) method: Method,
     /// The report equations the method implements.
-    pub equations: String,
+    pub(crate) equations: String,
     /// `vaughn1968` (the report's theory) or `extended`.
     #[serde(deserialize_with = "super::foreign::model")]
-    pub model: Model,
+    pub(crate) model: Model,
     /// The extensions that applied (`gravity`, `forces`, `varying`; none
     /// in the report's model).
     #[serde(deserialize_with = "super::foreign::steps")]
-    pub terms: Vec<Step>,
+    pub(crate) terms: Vec<Step>,
     /// lambda1 (1/s).
     #[serde(deserialize_with = "real")]
-    pub lambda1_per_s: f64,
+    pub(crate) lambda1_per_s: f64,
     /// lambda2 (1/s).
     #[serde(deserialize_with = "real")]
-    pub lambda2_per_s: f64,
+    pub(crate) lambda2_per_s: f64,
     /// w1 (rad/s).
     #[serde(deserialize_with = "real")]
-    pub omega1_rad_s: f64,
+    pub(crate) omega1_rad_s: f64,
     /// w2 (rad/s).
     #[serde(deserialize_with = "real")]
-    pub omega2_rad_s: f64,
+    pub(crate) omega2_rad_s: f64,
     /// p (rad/s).
     #[serde(deserialize_with = "real")]
-    pub p_rad_s: f64,
+    pub(crate) p_rad_s: f64,
     /// S (102).
-    pub s_g: Option<f64>,
+    pub(crate) s_g: Option<f64>,
     /// tau (103).
-    pub tau: Option<f64>,
+    pub(crate) tau: Option<f64>,
     /// McCoy's dynamic stability factor S_d (docs/model.md §6).
-    pub s_d: Option<f64>,
+    pub(crate) s_d: Option<f64>,
     /// R^2 (1/s^2).
     #[serde(deserialize_with = "real")]
-    pub r_squared_per_s2: f64,
+    pub(crate) r_squared_per_s2: f64,
     /// Shape and trend.
     #[serde(deserialize_with = "ClassificationDef::deserialize")]
-    pub classification: Classification,
+    pub(crate) classification: Classification,
     /// The arms.
-    pub arms: ArmsReport,
+    pub(crate) arms: ArmsReport,
     /// Stability indicators (from the exact roots).
     #[serde(deserialize_with = "StabilityDef::deserialize")]
-    pub stability: Stability,
+    pub(crate) stability: Stability,
     /// Dimensional derivatives.
-    pub derivatives: DerivativesReport,
+    pub(crate) derivatives: DerivativesReport,
     /// Output grid.
-    pub grid: GridReport,
+    pub(crate) grid: GridReport,
     /// The extended model's modes at the start and the end of the run, as
     /// its segments take them (with the quasi-linear static moment, each
     /// mode at the motion's amplitude; docs/model.md §21); null for the
     /// report's model.
-    pub effective_modes: Option<EffectiveModes>,
+    pub(crate) effective_modes: Option<EffectiveModes>,
 }
 
 /// One pair of modes: lambda (1/s) and w (rad/s) of each.
 #[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
-pub struct ModePair {
+pub(crate) struct ModePair {
     /// lambda1.
     #[serde(deserialize_with = "real")]
-    pub lambda1_per_s: f64,
+    pub(crate) lambda1_per_s: f64,
     /// w1.
     #[serde(deserialize_with = "real")]
-    pub omega1_rad_s: f64,
+    pub(crate) omega1_rad_s: f64,
     /// lambda2.
     #[serde(deserialize_with = "real")]
-    pub lambda2_per_s: f64,
+    pub(crate) lambda2_per_s: f64,
     /// w2.
     #[serde(deserialize_with = "real")]
-    pub omega2_rad_s: f64,
+    pub(crate) omega2_rad_s: f64,
 }
 
 impl ModePair {
@@ -251,16 +251,16 @@ impl ModePair {
 
 /// The effective modes at t = 0 and at the end of the run.
 #[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
-pub struct EffectiveModes {
+pub(crate) struct EffectiveModes {
     /// At t = 0.
-    pub start: ModePair,
+    pub(crate) start: ModePair,
     /// At the end.
-    pub end: ModePair,
+    pub(crate) end: ModePair,
 }
 
 impl TheoryReport {
     /// Builds the report of an already-solved case.
-    pub fn new(
+    pub(crate) fn new(
         case: &ValidCase,
         coefficients: &Coefficients,
         solution: &Solution,
@@ -309,7 +309,11 @@ impl TheoryReport {
     /// The report of the extended model (docs/model.md §17, §18) at launch:
     /// the roots and arms of the modified (76) with the path turn at t = 0,
     /// the yaw of repose K0, and the terms that apply to the case.
-    pub fn extended(case: &ValidCase, method: Method, grid: &TimeGrid) -> Result<Self, CaseError> {
+    pub(crate) fn extended(
+        case: &ValidCase,
+        method: Method,
+        grid: &TimeGrid,
+    ) -> Result<Self, CaseError> {
         let theory = |e| case.theory_error(e);
         let t = case.theory();
         let c = t.coefficients();
@@ -345,7 +349,7 @@ impl TheoryReport {
 
     /// The `theory` command's report of `case` by `model` and `method`, and
     /// its xi on `grid`.
-    pub fn with_history(
+    pub(crate) fn with_history(
         case: &ValidCase,
         model: Model,
         method: Method,
@@ -371,7 +375,7 @@ impl TheoryReport {
     }
 
     /// The readable table that `theory` prints by default.
-    pub fn table(&self) -> String {
+    pub(crate) fn table(&self) -> String {
         let mut s = String::new();
         let yes = |b: bool| if b { "yes" } else { "no" };
         let opt = |x: Option<f64>, prec: usize| text(x, |v| format!("{:.prec$}", Num(v)));

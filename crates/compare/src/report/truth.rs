@@ -19,7 +19,7 @@ use tricyclic::fit::Observation;
 
 /// What the theory is compared with.
 #[derive(Debug, Clone)]
-pub enum Truth {
+pub(crate) enum Truth {
     /// The 6-DOF's run on the comparison grid.
     Sixdof(Run),
     /// An external history.
@@ -28,25 +28,25 @@ pub enum Truth {
 
 /// An external history and its complete points.
 #[derive(Debug, Clone)]
-pub struct Reference {
+pub(crate) struct Reference {
     /// The history as read.
-    pub history: History,
+    pub(crate) history: History,
     /// The times of the points with both angles.
-    pub times: Vec<f64>,
+    pub(crate) times: Vec<f64>,
     /// xi at those times (rad).
-    pub xi: Vec<Complex64>,
+    pub(crate) xi: Vec<Complex64>,
 }
 
 impl Reference {
     /// The complete points of `history` (an error naming its file when it
     /// has none).
-    pub fn new(history: History) -> Result<Self, case::history::HistoryError> {
+    pub(crate) fn new(history: History) -> Result<Self, case::history::HistoryError> {
         let (times, xi) = history.complete_points()?;
         Ok(Self { history, times, xi })
     }
 
     /// Points read with one angle only, left out of the metrics.
-    pub fn skipped(&self) -> usize {
+    pub(crate) fn skipped(&self) -> usize {
         self.history.observations.len() - self.times.len()
     }
 }
@@ -54,7 +54,7 @@ impl Reference {
 impl Truth {
     /// The name of the history in files and messages: `6-DOF`, or the
     /// reference's file.
-    pub fn name(&self) -> String {
+    pub(crate) fn name(&self) -> String {
         match self {
             Truth::Sixdof(_) => "6-DOF".to_owned(),
             Truth::Reference(r) => r.history.path.display().to_string(),
@@ -71,7 +71,7 @@ impl Truth {
     }
 
     /// The 6-DOF's run, if the truth is one.
-    pub fn run(&self) -> Option<&Run> {
+    pub(crate) fn run(&self) -> Option<&Run> {
         match self {
             Truth::Sixdof(run) => Some(run),
             Truth::Reference(_) => None,

@@ -15,19 +15,19 @@ use std::path::{Path, PathBuf};
 
 /// `DIR/sweep.json`.
 #[derive(Debug, Clone, PartialEq, Eq, Serialize, Deserialize)]
-pub struct SweepInfo {
+pub(crate) struct SweepInfo {
     /// Sweep name.
-    pub name: String,
+    pub(crate) name: String,
     /// The sweep's fingerprint ([`super::fingerprint`]), 16 hex digits.
-    pub fingerprint: String,
+    pub(crate) fingerprint: String,
     /// Points in the whole sweep.
-    pub points: usize,
+    pub(crate) points: usize,
     /// The shard this directory holds (`0/1` for a whole sweep).
-    pub shard: String,
+    pub(crate) shard: String,
     /// The axis paths, in column order (columns 1 to the number of axes).
-    pub axes: Vec<String>,
+    pub(crate) axes: Vec<String>,
     /// The CSV header.
-    pub columns: Vec<String>,
+    pub(crate) columns: Vec<String>,
 }
 
 /// Reads `dir/sweep.json`.
@@ -207,7 +207,7 @@ fn merge_shard(
 /// file the unsharded run writes: every point exactly once, in order. The
 /// shards must be of one sweep: one name, fingerprint, point count, axes and
 /// columns.
-pub fn merge(dirs: &[PathBuf], out: &Path) -> Result<()> {
+pub(crate) fn merge(dirs: &[PathBuf], out: &Path) -> Result<()> {
     let mut first: Option<(SweepInfo, &Path)> = None;
     let mut rows = Vec::new();
     for (which, dir) in dirs.iter().enumerate() {

@@ -85,13 +85,13 @@ pub(crate) mod plots;
 pub mod points;
 mod rows;
 mod runner;
-pub mod spec;
+pub(crate) mod spec;
 mod table;
 
-pub use journal::{SweepInfo, merge};
-pub use points::Points;
+pub(crate) use journal::merge;
+pub(crate) use points::Points;
 pub use runner::{Outcome, RunOptions, Shard, run};
-pub use spec::{Axis, AxisSpec, Sampling, SweepFile};
+pub(crate) use spec::{Axis, SweepFile};
 
 use anyhow::{Context, Result, anyhow};
 use case::input;
@@ -114,15 +114,13 @@ pub(crate) const MAX_THREADS: usize = 256;
 #[derive(Debug, Clone)]
 pub struct Sweep {
     /// The sweep file's contents.
-    pub file: SweepFile,
-    /// Where it was read from.
-    pub path: PathBuf,
+    pub(crate) file: SweepFile,
     /// The base case as a TOML table.
-    pub base: toml::Value,
+    pub(crate) base: toml::Value,
     /// The points.
-    pub points: Points,
+    pub(crate) points: Points,
     /// The [fingerprint] of the base case and axes, 16 hex digits.
-    pub fingerprint: String,
+    pub(crate) fingerprint: String,
 }
 
 impl Sweep {
@@ -170,7 +168,6 @@ impl Sweep {
         let fingerprint = fingerprint::fingerprint(&file, &base);
         Ok(Self {
             file,
-            path: path.to_owned(),
             base,
             points,
             fingerprint,
@@ -188,7 +185,7 @@ impl Sweep {
     }
 
     /// Axis paths, in column order.
-    pub fn paths(&self) -> &[String] {
+    pub(crate) fn paths(&self) -> &[String] {
         self.points.paths()
     }
 

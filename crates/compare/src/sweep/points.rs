@@ -26,7 +26,7 @@ impl SplitMix64 {
     }
 
     /// Uniform in [0, 1).
-    pub fn next_f64(&mut self) -> f64 {
+    pub(crate) fn next_f64(&mut self) -> f64 {
         (self.next_u64() >> 11) as f64 / (1u64 << 53) as f64
     }
 }
@@ -69,7 +69,7 @@ impl GridAxis {
 
 /// The points of a sweep, by index.
 #[derive(Debug, Clone)]
-pub struct Points {
+pub(crate) struct Points {
     /// Axis paths in column order: the grid axes in file order, then the
     /// sampled ones.
     paths: Vec<String>,
@@ -84,7 +84,7 @@ pub struct Points {
 impl Points {
     /// The points of `file` (already [checked](SweepFile::check)). Refuses a
     /// point count above [`MAX_POINTS`] before drawing any sample.
-    pub fn new(file: &SweepFile) -> Result<Self> {
+    pub(crate) fn new(file: &SweepFile) -> Result<Self> {
         let mut paths = Vec::new();
         let mut grid = Vec::new();
         for a in file.axes.iter().filter(|a| !a.axis.is_sampled()) {
@@ -140,22 +140,22 @@ impl Points {
     }
 
     /// Number of points.
-    pub fn len(&self) -> usize {
+    pub(crate) fn len(&self) -> usize {
         self.len
     }
 
     /// Whether there are no points (never, for a loaded sweep).
-    pub fn is_empty(&self) -> bool {
+    pub(crate) fn is_empty(&self) -> bool {
         self.len == 0
     }
 
     /// Axis paths in column order.
-    pub fn paths(&self) -> &[String] {
+    pub(crate) fn paths(&self) -> &[String] {
         &self.paths
     }
 
     /// Point `k`'s axis values, in column order.
-    pub fn values(&self, k: usize) -> Vec<toml::Value> {
+    pub(crate) fn values(&self, k: usize) -> Vec<toml::Value> {
         assert!(k < self.len, "point {k} of {}", self.len);
         let (mut g, s) = (k / self.num, k % self.num);
         let mut out = vec![toml::Value::Boolean(false); self.grid.len()];

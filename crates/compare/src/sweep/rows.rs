@@ -14,13 +14,13 @@ use std::path::Path;
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
 pub(crate) struct RowAt {
     /// The point's index (the row's first field).
-    pub k: usize,
+    pub(crate) k: usize,
     /// Which of the caller's files.
-    pub source: usize,
+    pub(crate) source: usize,
     start: u64,
     len: usize,
     /// Whether the row's `status` (its second-to-last field) is `failed`.
-    pub failed: bool,
+    pub(crate) failed: bool,
 }
 
 impl RowAt {

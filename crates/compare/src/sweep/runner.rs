@@ -21,9 +21,9 @@ use std::sync::Mutex;
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
 pub struct Shard {
     /// This shard, 0-based.
-    pub k: usize,
+    pub(crate) k: usize,
     /// Number of shards.
-    pub n: usize,
+    pub(crate) n: usize,
 }
 
 impl Default for Shard {
@@ -35,7 +35,7 @@ impl Default for Shard {
 
 impl Shard {
     /// How many of `len` points are this shard's.
-    pub fn count(&self, len: usize) -> usize {
+    pub(crate) fn count(&self, len: usize) -> usize {
         if self.k < len {
             (len - self.k - 1) / self.n + 1
         } else {
@@ -43,13 +43,8 @@ impl Shard {
         }
     }
 
-    /// This shard's point indices below `len`, in order.
-    pub fn indices(&self, len: usize) -> impl Iterator<Item = usize> + use<> {
-        (self.k..len).step_by(self.n)
-    }
-
     /// Whether point `k` is this shard's.
-    pub fn holds(&self, k: usize) -> bool {
+    pub(crate) fn holds(&self, k: usize) -> bool {
         k % self.n == self.k
     }
 }
@@ -102,11 +97,11 @@ pub struct RunOptions {
 #[derive(Debug, Clone, PartialEq, Eq)]
 pub struct Outcome {
     /// The `points.csv` written.
-    pub points_csv: PathBuf,
+    pub(crate) points_csv: PathBuf,
     /// The points in it (this shard's).
-    pub points: usize,
+    pub(crate) points: usize,
     /// How many of them failed.
-    pub failed: usize,
+    pub(crate) failed: usize,
 }
 
 impl std::fmt::Display for Outcome {
@@ -169,7 +164,7 @@ impl Part {
 
 impl Sweep {
     /// The header of `points.csv`.
-    pub fn columns(&self) -> Vec<String> {
+    pub(crate) fn columns(&self) -> Vec<String> {
         let mut c = vec!["index".to_owned()];
         c.extend(self.paths().iter().cloned());
         for part in PARTS {
@@ -180,7 +175,7 @@ impl Sweep {
     }
 
     /// The `sweep.json` of `shard` of this sweep.
-    pub fn info(&self, shard: Shard) -> SweepInfo {
+    pub(crate) fn info(&self, shard: Shard) -> SweepInfo {
         SweepInfo {
             name: self.file.name.clone(),
             fingerprint: self.fingerprint.clone(),

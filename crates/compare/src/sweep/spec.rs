@@ -10,7 +10,7 @@ use tricyclic::Method;
 /// How one axis sets its field: exactly one of the sweep file's `values`,
 /// `linspace`, `logspace`, `random` or `latin` keys.
 #[derive(Debug, Clone, PartialEq)]
-pub enum Axis {
+pub(crate) enum Axis {
     /// `values = [...]`: explicit values (numbers, strings or booleans).
     Values(Vec<toml::Value>),
     /// `linspace = [start, stop, num]`: evenly spaced, both ends included.
@@ -49,7 +49,7 @@ pub enum Axis {
 
 impl Axis {
     /// The key of this kind in the sweep file.
-    pub fn kind(&self) -> &'static str {
+    pub(crate) fn kind(&self) -> &'static str {
         match self {
             Axis::Values(_) => "values",
             Axis::Linspace { .. } => "linspace",
@@ -60,7 +60,7 @@ impl Axis {
     }
 
     /// Whether the axis is drawn per sample (random or Latin hypercube).
-    pub fn is_sampled(&self) -> bool {
+    pub(crate) fn is_sampled(&self) -> bool {
         matches!(self, Axis::Random { .. } | Axis::Latin { .. })
     }
 }
@@ -68,11 +68,11 @@ impl Axis {
 /// One axis of a sweep file: the case field it sets and how.
 #[derive(Debug, Clone, PartialEq, Deserialize, Serialize)]
 #[serde(try_from = "RawAxis", into = "RawAxis")]
-pub struct AxisSpec {
+pub(crate) struct AxisSpec {
     /// Dotted path of the case field, e.g. `initial.alpha_deg`.
-    pub path: String,
+    pub(crate) path: String,
     /// Its values.
-    pub axis: Axis,
+    pub(crate) axis: Axis,
 }
 
 /// An axis table as written: a path and one of five optional keys.
@@ -145,7 +145,7 @@ fn shorten_value(v: &toml::Value) -> String {
 
 /// Why a sweep file's axes or sampling are refused.
 #[derive(Debug, Clone, PartialEq, thiserror::Error)]
-pub enum SpecError {
+pub(crate) enum SpecError {
     /// A range's `num` outside 1 to [`MAX_POINTS`].
     #[error("axis `{path}`: {kind} num must be between 1 and {MAX_POINTS}, got {num}")]
     Count {
@@ -415,9 +415,9 @@ impl From<AxisSpec> for RawAxis {
 /// `[sampling]`: how many random or Latin-hypercube samples, from which seed.
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Deserialize, Serialize)]
 #[serde(deny_unknown_fields)]
-pub struct Sampling {
+pub(crate) struct Sampling {
     /// Number of samples, 1 to [`MAX_SAMPLES`].
-    pub num: u64,
+    pub(crate) num: u64,
     /// Seed of the generator.
     pub seed: u64,
 }
@@ -425,23 +425,23 @@ pub struct Sampling {
 /// A sweep file.
 #[derive(Debug, Clone, PartialEq, Deserialize, Serialize)]
 #[serde(deny_unknown_fields)]
-pub struct SweepFile {
+pub(crate) struct SweepFile {
     /// Short name: the default output directory `results/sweeps/<name>`, so
     /// a [safe name](is_safe_name).
-    pub name: String,
+    pub(crate) name: String,
     /// What the sweep maps.
     #[serde(default)]
-    pub description: String,
+    pub(crate) description: String,
     /// The base case, relative to the sweep file.
-    pub base: PathBuf,
+    pub(crate) base: PathBuf,
     /// The method whose error the plots show.
     #[serde(default = "default_method")]
-    pub method: Method,
+    pub(crate) method: Method,
     /// The axes.
-    pub axes: Vec<AxisSpec>,
+    pub(crate) axes: Vec<AxisSpec>,
     /// Sampling of random and Latin-hypercube axes.
     #[serde(default)]
-    pub sampling: Option<Sampling>,
+    pub(crate) sampling: Option<Sampling>,
 }
 
 fn default_method() -> Method {
@@ -490,7 +490,7 @@ pub(crate) fn line_of(text: &str, e: &SpecError) -> Option<usize> {
 
 /// A name that is one plain path component: 1 to 255 letters, digits, `.`,
 /// `_` and `-`, not starting with `.`.
-pub fn is_safe_name(name: &str) -> bool {
+pub(crate) fn is_safe_name(name: &str) -> bool {
     !name.is_empty()
         && name.len() <= 255
         && !name.starts_with('.')
@@ -504,7 +504,7 @@ impl SweepFile {
     /// twice (or inside another axis's path), a `[sampling]` table when
     /// needed and within [`MAX_SAMPLES`] (and [`MAX_SAMPLE_VALUES`] over all
     /// sampled axes).
-    pub fn check(&self) -> Result<(), SpecError> {
+    pub(crate) fn check(&self) -> Result<(), SpecError> {
         if !is_safe_name(&self.name) {
             return Err(SpecError::UnsafeName {
                 name: self.name.clone(),

@@ -125,7 +125,7 @@ pub enum Parameter {
 
 impl Parameter {
     /// Every parameter, in index order.
-    pub const ALL: [Parameter; PARAMETERS] = [
+    pub(crate) const ALL: [Parameter; PARAMETERS] = [
         Parameter::Lambda1,
         Parameter::Omega1,
         Parameter::Lambda2,

@@ -94,12 +94,12 @@ pub struct Fit {
     /// Where the iteration started.
     pub start: Start,
     /// Sum of squared residuals (rad^2).
-    pub ssr: f64,
+    pub(crate) ssr: f64,
 }
 
 impl Fit {
     /// Every parameter's value, in [`Parameter`] order.
-    pub fn values(&self) -> [f64; PARAMETERS] {
+    pub(crate) fn values(&self) -> [f64; PARAMETERS] {
         let [k1, k2, k3, k0] = self.arms;
         [
             self.m1.re,
@@ -127,7 +127,8 @@ impl Fit {
     }
 
     /// Standard errors of (lambda1, w1, lambda2, w2) (NaN when undefined).
-    pub fn root_se(&self) -> [f64; 4] {
+    #[cfg(test)]
+    pub(crate) fn root_se(&self) -> [f64; 4] {
         [
             Parameter::Lambda1,
             Parameter::Omega1,
@@ -138,7 +139,7 @@ impl Fit {
     }
 
     /// The correlation of two fitted parameters.
-    pub fn correlation(&self, a: Parameter, b: Parameter) -> Option<f64> {
+    pub(crate) fn correlation(&self, a: Parameter, b: Parameter) -> Option<f64> {
         let c = self.covariance.as_ref()?;
         let (i, j) = (a.index(), b.index());
         let den = (c[(i, i)] * c[(j, j)]).sqrt();
