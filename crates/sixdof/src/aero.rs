@@ -183,24 +183,10 @@ impl Aerodynamics {
     }
 
     /// Forces and moments for air velocity `v_b` and body rates `w` (body
-    /// axes), dynamic pressure `qbar`, reference speed `v_ref` and Mach
-    /// number `mach` (used only by a Mach table's columns).
-    /// `v_b` must be non-zero.
-    #[cfg(test)]
-    pub(crate) fn loads(
-        &self,
-        v_b: &Vector3<f64>,
-        w: &Vector3<f64>,
-        qbar: f64,
-        v_ref: f64,
-        mach: f64,
-        reference: &Reference,
-    ) -> Loads {
-        self.loads_at(v_b, w, &Pressure::new(qbar, v_ref, reference), mach)
-    }
-
-    /// [`Self::loads`] with the dynamic pressure's products given (the
-    /// 6-DOF takes them once per run when q' and V are constant).
+    /// axes), the dynamic pressure's products `pressure` (the 6-DOF takes
+    /// them once per run when q' and V are constant) and Mach number `mach`
+    /// (used only by a Mach table's or a deck's columns). `v_b` must be
+    /// non-zero.
     #[inline(always)]
     pub(crate) fn loads_at(
         &self,
@@ -305,7 +291,12 @@ mod tests {
             let a = f64::to_radians(deg);
             let v_b = Vector3::new(a.cos(), 0.0, a.sin()) * 5000.0;
             let m = aero
-                .loads(&v_b, &Vector3::zeros(), 400.35, 5000.0, 4.0, &r)
+                .loads_at(
+                    &v_b,
+                    &Vector3::zeros(),
+                    &Pressure::new(400.35, 5000.0, &r),
+                    4.0,
+                )
                 .moment;
             let want = -30.0 * 400.35 * 0.442 * 0.75 * a;
             assert!((m[1] / want - 1.0).abs() < 1e-14, "{deg} deg");
@@ -314,7 +305,12 @@ mod tests {
                 ..aero.clone()
             };
             let m = sine
-                .loads(&v_b, &Vector3::zeros(), 400.35, 5000.0, 4.0, &r)
+                .loads_at(
+                    &v_b,
+                    &Vector3::zeros(),
+                    &Pressure::new(400.35, 5000.0, &r),
+                    4.0,
+                )
                 .moment;
             assert!((m[1] / (want * a.sin() / a) - 1.0).abs() < 1e-14);
         }

@@ -242,15 +242,23 @@ pub fn piecewise(
         deck: c.aero().tabled.deck.as_ref(),
         linear: &linear,
     };
-    piecewise::solve_with(
-        c.trajectory(),
-        c.launch_state(),
-        |s| along.at(s),
-        |s| along.turn(s),
-        c.initial_yaw(),
-        method,
+    let path = piecewise::Path {
+        trajectory: c.trajectory(),
+        launch: c.launch_state(),
+        conditions: |s: &FlightState| along.at(s),
+        turn: |s: &FlightState| along.turn(s),
+    };
+    let settings = piecewise::Settings {
         grid,
         segments,
-        (step == Step::Nonlinear).then_some(&nonlinear),
-    )
+        method,
+    };
+    match step {
+        Step::Nonlinear => {
+            piecewise::solve_quasi_linear(&path, c.initial_yaw(), settings, &nonlinear)
+        }
+        Step::Vaughn1968 | Step::Gravity | Step::Forces | Step::Varying => {
+            piecewise::solve(&path, c.initial_yaw(), settings)
+        }
+    }
 }

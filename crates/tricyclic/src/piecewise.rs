@@ -169,41 +169,102 @@ fn with_trim_phase(c: &Coefficients, offset_rad: f64) -> Result<Coefficients> {
     c.with_trim_phase(c.derivatives().phi_delta_rad + offset_rad)
 }
 
-/// Solves the motion on `grid` (which starts at or after the launch time)
-/// piecewise, `segments` per output interval (>= 1), from the initial yaw
-/// `ic`, with `conditions` giving the coefficients and the path turn at a
-/// flight state, and `turn` the path turn alone (taken at the segment ends
-/// for its rates G', L'; it must agree with `conditions`).
-#[allow(clippy::too_many_arguments)]
-pub fn solve(
-    flight: Trajectory<'_>,
-    launch: FlightState,
-    conditions: impl Fn(&FlightState) -> Result<(Coefficients, PathTurn)>,
-    turn: impl Fn(&FlightState) -> Result<PathTurn>,
+/// The flight the scheme follows: the point-mass flight from `launch`,
+/// with `conditions` giving the coefficients and the path turn at a flight
+/// state, and `turn` the path turn alone (taken at the segment ends for its
+/// rates G', L'; it must agree with `conditions`).
+pub struct Path<'a, C, T>
+where
+    C: Fn(&FlightState) -> Result<(Coefficients, PathTurn)>,
+    T: Fn(&FlightState) -> Result<PathTurn>,
+{
+    /// The point-mass flight.
+    pub trajectory: Trajectory<'a>,
+    /// Its state at launch.
+    pub launch: FlightState,
+    /// The coefficients and the path turn at a flight state.
+    pub conditions: C,
+    /// The path turn at a flight state.
+    pub turn: T,
+}
+
+/// The scheme's settings: the output grid (which starts at or after the
+/// launch time), the segments per output interval (>= 1; 0 is taken as 1)
+/// and the method of each segment's closed form.
+#[derive(Debug, Clone, Copy)]
+pub struct Settings<'a> {
+    /// The output grid.
+    pub grid: &'a TimeGrid,
+    /// Segments per output interval.
+    pub segments: usize,
+    /// Each segment's closed form.
+    pub method: Method,
+}
+
+/// How each segment's modes are found.
+#[derive(Clone, Copy)]
+enum Modes<'a> {
+    /// From the segment's coefficients, by the settings' method.
+    Linear,
+    /// The quasi-linear theory's (exact roots of the averaged modes).
+    QuasiLinear(&'a Nonlinear<'a>),
+}
+
+/// Solves the motion along `path` piecewise with `settings`, from the
+/// initial yaw `ic`.
+pub fn solve<C, T>(
+    path: &Path<'_, C, T>,
     ic: &InitialYaw,
-    method: Method,
-    grid: &TimeGrid,
-    segments: usize,
-) -> Result<PiecewiseRun> {
-    solve_with(
-        flight, launch, conditions, turn, ic, method, grid, segments, None,
-    )
+    settings: Settings<'_>,
+) -> Result<PiecewiseRun>
+where
+    C: Fn(&FlightState) -> Result<(Coefficients, PathTurn)>,
+    T: Fn(&FlightState) -> Result<PathTurn>,
+{
+    run(path, ic, settings, Modes::Linear)
 }
 
 /// [`solve`] with the quasi-linear theory `nonlinear` (each segment then
-/// takes the exact roots of its modes, whatever `method`).
-#[allow(clippy::too_many_arguments)]
-pub(crate) fn solve_with(
-    flight: Trajectory<'_>,
-    launch: FlightState,
-    conditions: impl Fn(&FlightState) -> Result<(Coefficients, PathTurn)>,
-    turn: impl Fn(&FlightState) -> Result<PathTurn>,
+/// takes the exact roots of its modes, whatever the settings' method).
+pub(crate) fn solve_quasi_linear<C, T>(
+    path: &Path<'_, C, T>,
     ic: &InitialYaw,
-    method: Method,
-    grid: &TimeGrid,
-    segments: usize,
-    nonlinear: Option<&Nonlinear<'_>>,
-) -> Result<PiecewiseRun> {
+    settings: Settings<'_>,
+    nonlinear: &Nonlinear<'_>,
+) -> Result<PiecewiseRun>
+where
+    C: Fn(&FlightState) -> Result<(Coefficients, PathTurn)>,
+    T: Fn(&FlightState) -> Result<PathTurn>,
+{
+    run(path, ic, settings, Modes::QuasiLinear(nonlinear))
+}
+
+fn run<C, T>(
+    path: &Path<'_, C, T>,
+    ic: &InitialYaw,
+    settings: Settings<'_>,
+    modes_by: Modes<'_>,
+) -> Result<PiecewiseRun>
+where
+    C: Fn(&FlightState) -> Result<(Coefficients, PathTurn)>,
+    T: Fn(&FlightState) -> Result<PathTurn>,
+{
+    let Settings {
+        grid,
+        segments,
+        method,
+    } = settings;
+    let Path {
+        trajectory: flight,
+        launch,
+        conditions,
+        turn,
+    } = path;
+    let launch = *launch;
+    let nonlinear = match modes_by {
+        Modes::Linear => None,
+        Modes::QuasiLinear(nl) => Some(nl),
+    };
     ic.validate()?;
     let segments = segments.max(1);
     if let Some(nl) = nonlinear
@@ -388,18 +449,18 @@ mod tests {
         grid: &TimeGrid,
         segments: usize,
     ) -> PiecewiseRun {
-        let cond = conditions(f, TABLE1_AERO, 10.0);
-        solve(
-            f.constant(),
+        let path = Path {
+            trajectory: f.constant(),
             launch,
-            &cond,
-            turn_of(f, 10.0),
-            ic,
-            method,
+            conditions: conditions(f, TABLE1_AERO, 10.0),
+            turn: turn_of(f, 10.0),
+        };
+        let settings = Settings {
             grid,
             segments,
-        )
-        .unwrap()
+            method,
+        };
+        solve(&path, ic, settings).unwrap()
     }
 
     /// Constant coefficients (constant air, no gravity, drag or roll

@@ -4,6 +4,8 @@
 
 use case::{Case, ValidCase};
 use std::path::Path;
+use tricyclic::piecewise;
+use tricyclic::trajectory::FlightState;
 use tricyclic::{Method, Solution, TimeGrid, TurningSolution};
 
 fn bundled(name: &str) -> Case {
@@ -135,17 +137,18 @@ fn piecewise_theory_follows_coefficients_that_change_along_the_flight() {
     let run = case.simulator().run(&grid).unwrap();
     let t = case.theory();
     let conditions = t.along();
-    let piecewise = tricyclic::piecewise::solve(
-        t.trajectory(),
-        t.launch_state(),
-        |s| conditions.at(s),
-        |s| conditions.turn(s),
-        t.initial_yaw(),
-        Method::Exact,
-        &grid,
-        4,
-    )
-    .unwrap();
+    let path = piecewise::Path {
+        trajectory: t.trajectory(),
+        launch: t.launch_state(),
+        conditions: |s: &FlightState| conditions.at(s),
+        turn: |s: &FlightState| conditions.turn(s),
+    };
+    let settings = piecewise::Settings {
+        grid: &grid,
+        segments: 4,
+        method: Method::Exact,
+    };
+    let piecewise = piecewise::solve(&path, t.initial_yaw(), settings).unwrap();
     let (mut e, mut m) = (0.0_f64, 0.0_f64);
     for (x, s) in piecewise.xi.iter().zip(&run.samples) {
         e = e.max((x - s.xi).norm());
@@ -274,18 +277,20 @@ fn piecewise_rel_max(
     let run = case.simulator().run(&grid).unwrap();
     let t = case.theory();
     let along = t.along();
-    let xi = tricyclic::piecewise::solve(
-        trajectory(t),
-        t.launch_state(),
-        |s| along.at(s),
-        |s| along.turn(s),
-        t.initial_yaw(),
-        Method::Exact,
-        &grid,
-        case.segments(),
-    )
-    .unwrap()
-    .xi;
+    let path = piecewise::Path {
+        trajectory: trajectory(t),
+        launch: t.launch_state(),
+        conditions: |s: &FlightState| along.at(s),
+        turn: |s: &FlightState| along.turn(s),
+    };
+    let settings = piecewise::Settings {
+        grid: &grid,
+        segments: case.segments(),
+        method: Method::Exact,
+    };
+    let xi = piecewise::solve(&path, t.initial_yaw(), settings)
+        .unwrap()
+        .xi;
     let (mut e, mut m) = (0.0_f64, 0.0_f64);
     for (x, s) in xi.iter().zip(&run.samples) {
         e = e.max((x - s.xi).norm());
