@@ -117,6 +117,20 @@ pub struct PerCoefficient<T> {
     pub cl_delta: T,
 }
 
+impl PerCoefficient<f64> {
+    /// Every coefficient 0 (usable in constants, where `Default` is not).
+    pub const ZERO: Self = Self {
+        cm_alpha: 0.0,
+        cm_q_plus_alphadot: 0.0,
+        cm_pbeta: 0.0,
+        cm_delta: 0.0,
+        cn_alpha: 0.0,
+        c_axial: 0.0,
+        cl_p: 0.0,
+        cl_delta: 0.0,
+    };
+}
+
 impl<T> PerCoefficient<T> {
     /// `f` of each coefficient, called in the order of [`Coefficient::ALL`].
     #[inline]

@@ -25,7 +25,7 @@
 //! every input.
 
 use crate::error::{Result, TricyclicError, finite, positive};
-use flight::{Coefficient, InputError, Quantity};
+use flight::{Coefficient, InputError, PerCoefficient, Quantity};
 use num_complex::Complex64;
 use serde::{Deserialize, Serialize};
 
@@ -67,18 +67,9 @@ pub struct SymmetricBody {
     pub reference_length: f64,
 }
 
-/// Non-dimensional aerodynamic moment coefficients.
-#[derive(Debug, Clone, Copy, PartialEq, Default, Serialize, Deserialize)]
-pub struct AeroCoefficients {
-    /// Cm_alpha, per rad.
-    pub cm_alpha: f64,
-    /// Cm_q + Cm_alphadot, per unit (q d / 2V).
-    pub cm_q_plus_alphadot: f64,
-    /// Cm_pbeta, Magnus, per rad per unit (p d / 2V).
-    pub cm_pbeta: f64,
-    /// Cm_delta, per rad of delta.
-    pub cm_delta: f64,
-}
+/// Non-dimensional aerodynamic coefficients, of which (76) reads the
+/// moments': Cm_alpha, Cm_q + Cm_alphadot, Cm_pbeta and Cm_delta.
+pub type AeroCoefficients = PerCoefficient<f64>;
 
 /// The flight condition, held constant by the theory.
 #[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]

@@ -50,14 +50,14 @@
 //! [`Airframe::equivalent_trim_moment`], added to the aerodynamic trim by
 //! [`Coefficients::with_body_fixed_moment`].
 
-use crate::coefficients::{AeroCoefficients, Coefficients, FlightCondition, SymmetricBody, Trim};
+use crate::coefficients::{Coefficients, FlightCondition, SymmetricBody, Trim};
 use crate::error::{Result, TricyclicError};
 use crate::extended::PathTurn;
 use crate::initial::InitialYaw;
 use crate::quasilinear::StaticMoment;
 use crate::quasilinear::modes::Linear;
 use crate::trajectory::{FlightState, MachCoefficients, PointMass, Trajectory};
-use flight::{Coefficient, DynamicPressure, InputError, TabledCoefficients, Units};
+use flight::{Coefficient, DynamicPressure, InputError, PerCoefficient, TabledCoefficients, Units};
 use num_complex::Complex64;
 use std::cell::Cell;
 
@@ -254,9 +254,7 @@ impl Conditions {
             ix: airframe.ix,
             // The launch values; a tabled one is read along the flight
             // ([`Conditions::trajectory`]).
-            c_axial: at_launch(Coefficient::CAxial),
-            cl_p: at_launch(Coefficient::ClP),
-            cl_delta: at_launch(Coefficient::ClDelta),
+            coefficients: PerCoefficient::from_fn(at_launch),
             fin_cant_rad: aero.fin_cant_rad,
             g: flight.g(),
             units: flight.units,
@@ -410,12 +408,7 @@ fn coefficients_at(
 ) -> Result<Coefficients> {
     let c = Coefficients::from_aero(
         &airframe.symmetric_body(),
-        &AeroCoefficients {
-            cm_alpha: coef(Coefficient::CmAlpha),
-            cm_q_plus_alphadot: coef(Coefficient::CmQPlusAlphadot),
-            cm_pbeta: coef(Coefficient::CmPbeta),
-            cm_delta: coef(Coefficient::CmDelta),
-        },
+        &PerCoefficient::from_fn(coef),
         &flight,
         &aero.trim,
     )?;
@@ -500,11 +493,7 @@ impl Along<'_> {
             qsd,
             rate: qsd * a.reference_length / (2.0 * v_c),
             lift: a.mass.map_or(0.0, |m| q * a.reference_area / (m * s.speed)),
-            cm_alpha: coef(Coefficient::CmAlpha),
-            cm_pbeta: coef(Coefficient::CmPbeta),
-            cm_q_plus_alphadot: coef(Coefficient::CmQPlusAlphadot),
-            cn_alpha: coef(Coefficient::CnAlpha),
-            c_axial: coef(Coefficient::CAxial),
+            coefficients: PerCoefficient::from_fn(coef),
         })
     }
 

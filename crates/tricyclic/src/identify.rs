@@ -169,6 +169,7 @@ mod tests {
                 cm_q_plus_alphadot: -1400.0,
                 cm_pbeta: 40.0,
                 cm_delta: 30.0,
+                ..Default::default()
             },
             FlightCondition {
                 dynamic_pressure: 132.7,

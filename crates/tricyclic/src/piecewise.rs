@@ -86,7 +86,10 @@ fn with_mode(
     cm_pbeta: f64,
     damping: f64,
 ) -> Result<Coefficients> {
-    if cm == l.cm_alpha && cm_pbeta == l.cm_pbeta && damping == l.cm_q_plus_alphadot {
+    if cm == l.coefficients.cm_alpha
+        && cm_pbeta == l.coefficients.cm_pbeta
+        && damping == l.coefficients.cm_q_plus_alphadot
+    {
         return Ok(*c);
     }
     let d = c.derivatives();
@@ -98,9 +101,9 @@ fn with_mode(
         }
     };
     Coefficients::new(DimensionalDerivatives {
-        m_alpha: shift(d.m_alpha, cm, l.cm_alpha, l.qsd),
-        m_pb: shift(d.m_pb, cm_pbeta, l.cm_pbeta, l.rate),
-        m_qa: shift(d.m_qa, damping, l.cm_q_plus_alphadot, l.rate),
+        m_alpha: shift(d.m_alpha, cm, l.coefficients.cm_alpha, l.qsd),
+        m_pb: shift(d.m_pb, cm_pbeta, l.coefficients.cm_pbeta, l.rate),
+        m_qa: shift(d.m_qa, damping, l.coefficients.cm_q_plus_alphadot, l.rate),
         ..*d
     })
 }
@@ -135,7 +138,7 @@ fn quasi_linear_segment(
             turn,
         ))
     };
-    let h0 = l.cm_q_plus_alphadot;
+    let h0 = l.coefficients.cm_q_plus_alphadot;
     let (mut nutation, mut precession) = (mode(0, h0)?, mode(1, h0)?);
     if laws.varying()[DAMPING] {
         // The modes' frequencies with the other averages, then each mode's
@@ -388,9 +391,11 @@ mod tests {
             reference_area: TABLE1_VEHICLE.reference_area,
             reference_length: TABLE1_VEHICLE.reference_length,
             ix: TABLE1_VEHICLE.ix,
-            c_axial,
-            cl_p,
-            cl_delta: 0.0,
+            coefficients: flight::PerCoefficient {
+                c_axial,
+                cl_p,
+                ..Default::default()
+            },
             fin_cant_rad: 0.0,
             g,
             units: Units::FtSlugS,
@@ -404,7 +409,8 @@ mod tests {
             let mass = f.mass.unwrap_or(1.0);
             Ok(PathTurn {
                 gravity_rad_s: f.g * s.gamma_rad.cos() / s.speed,
-                lift_per_s: (cn_alpha - f.c_axial) * q * f.reference_area / (mass * s.speed),
+                lift_per_s: (cn_alpha - f.coefficients.c_axial) * q * f.reference_area
+                    / (mass * s.speed),
                 ..PathTurn::default()
             })
         }
@@ -433,7 +439,8 @@ mod tests {
             let mass = f.mass.unwrap_or(1.0);
             let turn = PathTurn {
                 gravity_rad_s: f.g * s.gamma_rad.cos() / s.speed,
-                lift_per_s: (cn_alpha - f.c_axial) * q * f.reference_area / (mass * s.speed),
+                lift_per_s: (cn_alpha - f.coefficients.c_axial) * q * f.reference_area
+                    / (mass * s.speed),
                 ..PathTurn::default()
             };
             Ok((c, turn))

@@ -13,6 +13,7 @@
 
 use crate::coefficients::{AeroCoefficients, Coefficients, FlightCondition, SymmetricBody, Trim};
 use crate::initial::InitialYaw;
+use flight::PerCoefficient;
 
 /// Table I vehicle.
 pub const TABLE1_VEHICLE: SymmetricBody = SymmetricBody {
@@ -28,6 +29,7 @@ pub const TABLE1_AERO: AeroCoefficients = AeroCoefficients {
     cm_q_plus_alphadot: -1400.0,
     cm_pbeta: 0.0,
     cm_delta: 30.0,
+    ..PerCoefficient::ZERO
 };
 
 /// Table I flight condition.

@@ -25,8 +25,8 @@
 //! constant, V sin(gamma) falling at g).
 
 use crate::error::{Result, TricyclicError};
-use flight::Units;
 use flight::{Coefficient, InputError, Quantity};
+use flight::{PerCoefficient, Units};
 use serde::{Deserialize, Serialize};
 
 pub use flight::DynamicPressure;
@@ -42,14 +42,11 @@ pub struct PointMass {
     pub(crate) reference_length: f64,
     /// Roll moment of inertia Ix.
     pub(crate) ix: f64,
-    /// C_axial, the axial force coefficient (its launch value when a Mach
-    /// table or deck gives it: a [`Trajectory`] then reads it along the
+    /// The coefficients, of which the flight reads C_axial (the drag),
+    /// Cl_p and Cl_delta (the spin): their launch values when a Mach table
+    /// or deck gives them (a [`Trajectory`] then reads them along the
     /// flight).
-    pub(crate) c_axial: f64,
-    /// Cl_p, roll damping per unit (p d / 2V) (as C_axial).
-    pub(crate) cl_p: f64,
-    /// Cl_delta, roll moment per rad of fin cant (as C_axial).
-    pub(crate) cl_delta: f64,
+    pub(crate) coefficients: PerCoefficient<f64>,
     /// Fin cant delta_f (rad).
     pub(crate) fin_cant_rad: f64,
     /// Gravity g (0 with gravity off).
@@ -58,15 +55,6 @@ pub struct PointMass {
     pub(crate) units: Units,
     /// Where q' and the coefficients' speed come from.
     pub(crate) air: DynamicPressure,
-}
-
-/// The coefficients that shape the flight at one state: C_axial, Cl_p and
-/// Cl_delta.
-#[derive(Debug, Clone, Copy, PartialEq)]
-struct Shaping {
-    c_axial: f64,
-    cl_p: f64,
-    cl_delta: f64,
 }
 
 /// Coefficients against the Mach number, as a [`Trajectory`] reads them
@@ -142,16 +130,12 @@ impl PointMass {
     }
 
     /// The constant coefficients.
-    fn shaping(&self) -> Shaping {
-        Shaping {
-            c_axial: self.c_axial,
-            cl_p: self.cl_p,
-            cl_delta: self.cl_delta,
-        }
+    fn shaping(&self) -> PerCoefficient<f64> {
+        self.coefficients
     }
 
     /// d/dt of (V, gamma, h, p, phi) at `s`, with the coefficients `k`.
-    fn rates(&self, s: &FlightState, k: Shaping) -> Result<[f64; 5]> {
+    fn rates(&self, s: &FlightState, k: PerCoefficient<f64>) -> Result<[f64; 5]> {
         let (q, v_c) = self.air(s)?;
         let (sa, d) = (self.reference_area, self.reference_length);
         let drag = match self.mass {
@@ -175,9 +159,10 @@ impl PointMass {
     /// gravity arc, whose horizontal speed V cos(gamma) is constant and
     /// whose climb rate V sin(gamma) falls at g, with p constant.
     fn is_ballistic(&self) -> bool {
-        (self.mass.is_none() || self.c_axial == 0.0)
-            && self.cl_p == 0.0
-            && self.cl_delta * self.fin_cant_rad == 0.0
+        let k = &self.coefficients;
+        (self.mass.is_none() || k.c_axial == 0.0)
+            && k.cl_p == 0.0
+            && k.cl_delta * self.fin_cant_rad == 0.0
     }
 
     /// The state `h` seconds after `s` with the constant coefficients
@@ -192,7 +177,7 @@ impl PointMass {
         &self,
         s: &FlightState,
         h: f64,
-        shaping: &dyn Fn(&FlightState) -> Shaping,
+        shaping: &dyn Fn(&FlightState) -> PerCoefficient<f64>,
     ) -> Result<FlightState> {
         let rates = |s: &FlightState| self.rates(s, shaping(s));
         let add = |s: &FlightState, k: &[f64; 5], f: f64| FlightState {
@@ -271,7 +256,7 @@ impl PointMass {
 impl Trajectory<'_> {
     /// The coefficients that shape the flight at `s`: the constants, or each
     /// at the state's Mach number.
-    fn shaping(&self, s: &FlightState) -> Shaping {
+    fn shaping(&self, s: &FlightState) -> PerCoefficient<f64> {
         let pm = self.point_mass;
         match self.aero {
             None => pm.shaping(),
@@ -281,10 +266,11 @@ impl Trajectory<'_> {
                     .air
                     .mach(pm.units, s.speed, s.altitude)
                     .unwrap_or(f64::NAN);
-                Shaping {
+                PerCoefficient {
                     c_axial: aero.at(Coefficient::CAxial, mach),
                     cl_p: aero.at(Coefficient::ClP, mach),
                     cl_delta: aero.at(Coefficient::ClDelta, mach),
+                    ..pm.coefficients
                 }
             }
         }
@@ -350,9 +336,7 @@ mod tests {
             reference_area: 0.442,
             reference_length: 0.75,
             ix: 3.37,
-            c_axial: 0.0,
-            cl_p: 0.0,
-            cl_delta: 0.0,
+            coefficients: PerCoefficient::default(),
             fin_cant_rad: 0.0,
             g,
             units: Units::FtSlugS,
@@ -407,7 +391,7 @@ mod tests {
     #[test]
     fn roll_damping_decays_the_spin_exponentially() {
         let mut f = ballistic(0.0);
-        f.cl_p = -5.0;
+        f.coefficients.cl_p = -5.0;
         let mut s = f.launch(5000.0, 0.0, 37.7);
         for _ in 0..100 {
             s = f.step(&s, 0.01).unwrap();

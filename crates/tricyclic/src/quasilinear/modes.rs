@@ -54,7 +54,7 @@
 //! [`StaticMoment`]'s, as before (closed form for a cubic).
 
 use super::{StaticMoment, half_period, mode_average};
-use flight::{Deck, DeckColumn};
+use flight::{Deck, DeckColumn, PerCoefficient};
 
 /// The number of laws, in the order [`STATIC`], [`MAGNUS`], [`LIFT`],
 /// [`DAMPING`].
@@ -90,26 +90,19 @@ pub(crate) struct Linear {
     pub(crate) rate: f64,
     /// q'S/(m V): from Cn_alpha - C_axial to the lift L; 0 without a mass.
     pub(crate) lift: f64,
-    /// Cm_alpha.
-    pub(crate) cm_alpha: f64,
-    /// Cm_pbeta.
-    pub(crate) cm_pbeta: f64,
-    /// Cm_q + Cm_alphadot.
-    pub(crate) cm_q_plus_alphadot: f64,
-    /// Cn_alpha.
-    pub(crate) cn_alpha: f64,
-    /// C_axial.
-    pub(crate) c_axial: f64,
+    /// Each coefficient as the linear theory took it there.
+    pub(crate) coefficients: PerCoefficient<f64>,
 }
 
 impl Linear {
     /// The linear value of each law.
     pub(crate) fn values(&self) -> [f64; LAWS] {
+        let k = &self.coefficients;
         [
-            self.cm_alpha,
-            self.cm_pbeta,
-            self.cn_alpha - self.c_axial,
-            self.cm_q_plus_alphadot,
+            k.cm_alpha,
+            k.cm_pbeta,
+            k.cn_alpha - k.c_axial,
+            k.cm_q_plus_alphadot,
         ]
     }
 }
@@ -160,12 +153,16 @@ impl Laws<'_> {
         };
         let p = deck.read(l.mach, delta);
         [
-            p.over_alpha(DeckColumn::Cm).unwrap_or(l.cm_alpha),
-            p.over_alpha(DeckColumn::CmMagnus).unwrap_or(l.cm_pbeta),
-            p.over_alpha(DeckColumn::Cn).unwrap_or(l.cn_alpha)
-                - p.value(DeckColumn::CAxial).unwrap_or(l.c_axial),
+            p.over_alpha(DeckColumn::Cm)
+                .unwrap_or(l.coefficients.cm_alpha),
+            p.over_alpha(DeckColumn::CmMagnus)
+                .unwrap_or(l.coefficients.cm_pbeta),
+            p.over_alpha(DeckColumn::Cn)
+                .unwrap_or(l.coefficients.cn_alpha)
+                - p.value(DeckColumn::CAxial)
+                    .unwrap_or(l.coefficients.c_axial),
             p.value(DeckColumn::CmQPlusAlphadot)
-                .unwrap_or(l.cm_q_plus_alphadot),
+                .unwrap_or(l.coefficients.cm_q_plus_alphadot),
         ]
     }
 
@@ -180,7 +177,9 @@ impl Laws<'_> {
             Averages::constant(self.linear.values())
         };
         if !varying[STATIC] {
-            a.mode[STATIC] = self.static_moment.effective(self.linear.cm_alpha, k1, k2);
+            a.mode[STATIC] =
+                self.static_moment
+                    .effective(self.linear.coefficients.cm_alpha, k1, k2);
         }
         a
     }

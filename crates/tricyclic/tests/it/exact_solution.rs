@@ -292,6 +292,7 @@ fn bad_aero_inputs_are_errors_naming_them() {
         cm_q_plus_alphadot: -1400.0,
         cm_pbeta: 0.0,
         cm_delta: 30.0,
+        ..Default::default()
     };
     let flight = FlightCondition {
         dynamic_pressure: 400.35,

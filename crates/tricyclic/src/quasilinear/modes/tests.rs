@@ -157,11 +157,13 @@ fn linear_of(deck: &Deck, mach: f64) -> Linear {
         qsd: 132.7,
         rate: 0.00995,
         lift: 0.0059,
-        cm_alpha: at(DeckColumn::Cm),
-        cm_pbeta: at(DeckColumn::CmMagnus),
-        cm_q_plus_alphadot: at(DeckColumn::CmQPlusAlphadot),
-        cn_alpha: at(DeckColumn::Cn),
-        c_axial: 0.0,
+        coefficients: flight::PerCoefficient {
+            cm_alpha: at(DeckColumn::Cm),
+            cm_pbeta: at(DeckColumn::CmMagnus),
+            cm_q_plus_alphadot: at(DeckColumn::CmQPlusAlphadot),
+            cn_alpha: at(DeckColumn::Cn),
+            ..Default::default()
+        },
     }
 }
 
