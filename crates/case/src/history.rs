@@ -147,7 +147,6 @@ pub enum HistoryError {
         path: PathBuf,
         /// The header's line.
         line: u64,
-        /// The column.
         column: String,
         /// Its first field, from 1.
         first: usize,
@@ -159,9 +158,7 @@ pub enum HistoryError {
         "{first_option} and {second_option} both name column {column:?}; each must name its own column"
     )]
     SameColumn {
-        /// The first option.
         first_option: &'static str,
-        /// The second option.
         second_option: &'static str,
         /// The column both name.
         column: String,
@@ -197,9 +194,7 @@ pub enum HistoryError {
     Cell {
         /// The file.
         path: PathBuf,
-        /// The line.
         line: u64,
-        /// The column.
         column: String,
         /// What the cell must be.
         rule: &'static str,
@@ -211,7 +206,6 @@ pub enum HistoryError {
     NotIncreasing {
         /// The file.
         path: PathBuf,
-        /// The line.
         line: u64,
         /// The time column.
         column: String,

@@ -52,7 +52,6 @@ pub struct NotUtf8 {
     pub(crate) line: usize,
     /// The byte's column on its line, from 1.
     pub(crate) column: usize,
-    /// The byte.
     pub(crate) byte: u8,
     /// The byte's offset in the file.
     pub(crate) offset: usize,

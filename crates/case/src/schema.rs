@@ -453,21 +453,14 @@ pub struct Case {
     /// Unit system.
     #[serde(deserialize_with = "choice")]
     pub units: Units,
-    /// `[vehicle]`.
     pub vehicle: VehicleSection,
-    /// `[aero]`.
     pub aero: AeroSection,
-    /// `[flight]`.
     pub flight: FlightSection,
-    /// `[initial]`.
     #[serde(default)]
     pub initial: InitialSection,
-    /// `[run]`.
     pub run: RunSection,
-    /// `[sixdof]`.
     #[serde(default)]
     pub sixdof: SixdofSection,
-    /// `[theory]`.
     #[serde(default)]
     pub(crate) theory: TheorySection,
     /// `[check]`: regression limits for `tricyclic-compare check`.

@@ -18,14 +18,10 @@ use thiserror::Error;
 pub enum TableError {
     /// A dotted path with an empty part, `aero..cm_alpha`.
     #[error("the path `{path}` has an empty part")]
-    EmptyPart {
-        /// The path.
-        path: String,
-    },
+    EmptyPart { path: String },
     /// A dotted path through a value that is not a table.
     #[error("the path `{path}`: `{prefix}` is not a table")]
     NotATable {
-        /// The path.
         path: String,
         /// Its part that is not a table.
         prefix: String,

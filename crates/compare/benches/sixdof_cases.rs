@@ -1,7 +1,7 @@
 //! The 6-DOF's cost on every bundled case, on the case's own grid: the time
 //! of a run (criterion) and, printed before the measurements, the step and
-//! right-hand-side counts that set it (issue 12: the baseline each lever of
-//! a faster 6-DOF is measured against).
+//! right-hand-side counts that set it (the baseline each lever of a faster
+//! 6-DOF is measured against).
 
 use case::ValidCase;
 use criterion::{Criterion, criterion_group, criterion_main};

@@ -61,9 +61,7 @@ impl fmt::Display for AlphaRule {
 /// Which list of the table.
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
 pub enum AlphaColumn {
-    /// `alpha_deg`.
     AlphaDeg,
-    /// `cm`.
     Cm,
 }
 
@@ -86,7 +84,6 @@ pub struct AlphaTableError {
     pub column: AlphaColumn,
     /// The entry.
     pub index: Option<usize>,
-    /// The rule.
     pub rule: AlphaRule,
     /// The value (the length for a length rule).
     pub value: f64,
@@ -185,7 +182,6 @@ impl AlphaTable {
         &self.alpha_deg
     }
 
-    /// The Cm values.
     #[cfg(test)]
     fn cm_values(&self) -> &[f64] {
         self.curve.values()

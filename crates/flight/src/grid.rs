@@ -39,7 +39,6 @@ impl fmt::Display for GridQuantity {
 #[derive(Debug, Clone, Copy, PartialEq, thiserror::Error)]
 #[error("time grid: {quantity} must be {rule}, got {}", Num(*.value))]
 pub struct GridError {
-    /// The quantity.
     pub quantity: GridQuantity,
     /// The rule broken, phrased to follow "must be".
     pub(crate) rule: &'static str,

@@ -45,7 +45,6 @@ impl fmt::Display for MachColumn {
     Num(*.value)
 )]
 pub struct MachTableError {
-    /// The column.
     pub column: MachColumn,
     /// The element, when the rule is about one element.
     pub index: Option<usize>,
@@ -108,7 +107,6 @@ pub struct MachTable {
 pub(crate) struct MachTableData {
     /// The Mach numbers.
     pub(crate) mach: Vec<f64>,
-    /// The columns.
     pub(crate) columns: Vec<(Coefficient, Vec<f64>)>,
 }
 

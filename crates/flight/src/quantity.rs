@@ -68,9 +68,7 @@ pub enum Quantity {
     ExtraMomentIm,
     /// The initial flight-path angle.
     FlightPathAngle,
-    /// alpha0.
     Alpha0,
-    /// beta0.
     Beta0,
     /// alpha0'.
     Alpha0Dot,
@@ -153,7 +151,6 @@ pub enum InputError {
     /// An input quantity broke a rule (non-finite, non-positive, ...).
     #[error("{quantity} must be {rule}, got {}", Num(*.value))]
     Invalid {
-        /// The quantity.
         quantity: Quantity,
         /// The rule, phrased to follow "must be".
         rule: &'static str,

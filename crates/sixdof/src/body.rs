@@ -139,7 +139,6 @@ impl RigidBody {
         })
     }
 
-    /// The vehicle.
     pub fn vehicle(&self) -> &Body {
         &self.vehicle
     }
@@ -149,7 +148,6 @@ impl RigidBody {
         &self.aero
     }
 
-    /// The environment.
     pub fn environment(&self) -> &Environment {
         &self.environment
     }

@@ -49,12 +49,7 @@ pub enum SixdofError {
     /// Aerodynamic forces are modelled (cn_alpha or c_axial non-zero) but
     /// the body has no mass.
     #[error("aerodynamic forces (cn_alpha = {}, c_axial = {}) need a mass", Num(*.cn_alpha), Num(*.c_axial))]
-    ForcesNeedMass {
-        /// Cn_alpha.
-        cn_alpha: f64,
-        /// C_axial.
-        c_axial: f64,
-    },
+    ForcesNeedMass { cn_alpha: f64, c_axial: f64 },
     /// A deck column and another source of the same coefficient (its
     /// scalar, its Mach-table column, or for `cm` the cubic term or the
     /// alpha table).

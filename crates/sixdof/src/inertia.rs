@@ -54,9 +54,7 @@ use serde::{Deserialize, Serialize};
 pub struct InertiaTensor {
     /// Ixx, the roll moment.
     pub ixx: f64,
-    /// Iyy.
     pub iyy: f64,
-    /// Izz.
     pub izz: f64,
     /// Ixy = sum(m x y).
     pub ixy: f64,

@@ -40,7 +40,6 @@ pub struct Simulation {
 pub struct Run {
     /// One sample per grid point.
     pub samples: Vec<Sample>,
-    /// The final state.
     pub final_state: State,
     /// Step statistics.
     pub stats: StepStats,

@@ -67,9 +67,7 @@ use std::cell::Cell;
 pub struct Airframe {
     /// Ix, the roll moment of inertia.
     pub ix: f64,
-    /// Iyy.
     pub iyy: f64,
-    /// Izz.
     pub izz: f64,
     /// Ixy = sum(m x y) (module docs).
     pub ixy: f64,
@@ -280,12 +278,10 @@ impl Conditions {
         })
     }
 
-    /// The flight.
     pub fn flight(&self) -> &Flight {
         &self.flight
     }
 
-    /// The airframe.
     pub fn airframe(&self) -> &Airframe {
         &self.flight.airframe
     }

@@ -33,7 +33,6 @@ use serde::Serialize;
 /// A value and its standard error (`None` when undefined).
 #[derive(Debug, Clone, Copy, PartialEq, Serialize)]
 pub struct Estimate {
-    /// The value.
     pub value: f64,
     /// Its standard error.
     pub se: Option<f64>,
@@ -65,7 +64,6 @@ pub struct Identified {
 /// for the report's theory).
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub struct Scales {
-    /// The body.
     pub body: SymmetricBody,
     /// q' and V.
     pub flight: FlightCondition,

@@ -20,7 +20,6 @@ use tricyclic::Method;
 #[command(name = "tricyclic-compare", version, about, long_about)]
 pub struct Cli {
     #[command(subcommand)]
-    /// The command.
     pub(crate) command: Command,
 }
 

@@ -24,27 +24,17 @@ use tricyclic::{Method, TimeGrid};
 /// One command line, planned.
 #[derive(Debug, Clone)]
 pub(crate) enum Plan {
-    /// `theory`.
     Theory(TheoryPlan),
-    /// `sixdof`.
     Sixdof(CasesPlan),
-    /// `run`.
     Run(RunPlan),
-    /// `run-all`.
     RunAll(RunAllPlan),
-    /// `check`.
     Check(CheckPlan),
-    /// `fit`.
     Fit(FitPlan),
-    /// `identify`.
     Identify(IdentifyPlan),
     /// `patterns`: the folder of the figures.
     Patterns(PathBuf),
-    /// `arms`.
     Arms(ArmsPlan),
-    /// `sweep`.
     Sweep(SweepPlan),
-    /// `merge`.
     Merge(MergePlan),
 }
 
@@ -168,7 +158,6 @@ impl TheoryPlan {
 pub(crate) struct HistoryFile {
     /// The file.
     pub(crate) path: PathBuf,
-    /// Its columns.
     pub(crate) columns: Columns,
 }
 
@@ -202,7 +191,6 @@ pub(crate) enum RunTruth {
         case: PathBuf,
         /// The method whose error is summary.json's `error`.
         method: Method,
-        /// The history.
         history: HistoryFile,
     },
 }
@@ -214,7 +202,6 @@ pub(crate) struct RunPlan {
     pub(crate) cases: Vec<PathBuf>,
     /// The output folder.
     pub(crate) out: PathBuf,
-    /// The truth.
     pub(crate) truth: RunTruth,
 }
 
@@ -486,7 +473,6 @@ pub(crate) struct SweepPlan {
     pub(crate) threads: Option<usize>,
     /// `--shard K/N`.
     pub(crate) shard: Shard,
-    /// `--resume`.
     pub(crate) resume: bool,
     /// Whether to show a progress bar: stderr is a terminal.
     pub(crate) progress: bool,

@@ -56,7 +56,6 @@ pub struct CoefficientReport {
 /// A value and its standard error.
 #[derive(Debug, Clone, Copy, PartialEq, Serialize)]
 pub struct Estimate {
-    /// The value.
     pub value: f64,
     /// Its standard error.
     pub se: Option<f64>,
@@ -101,7 +100,6 @@ pub struct FlightReport {
     pub(crate) residual_rms_deg: f64,
     /// Its fitted initial state.
     pub(crate) initial: Vec<InitialReport>,
-    /// Its linear fit.
     pub(crate) linear_fit: LinearSummary,
     /// Its figure's curves (not serialized).
     #[serde(skip)]
@@ -129,7 +127,6 @@ pub(crate) struct Curves {
 pub struct CorrelationReport {
     /// The unknowns' names, in the matrix's order.
     pub(crate) unknowns: Vec<String>,
-    /// The matrix.
     pub matrix: Vec<Vec<Option<f64>>>,
 }
 
@@ -138,9 +135,7 @@ pub struct CorrelationReport {
 pub struct IdentifyReport {
     /// The fit file's name.
     pub(crate) name: String,
-    /// Its description.
     pub(crate) description: String,
-    /// The fit file.
     pub(crate) fit_file: String,
     /// Whether the iteration converged.
     pub converged: bool,
@@ -164,11 +159,9 @@ pub struct IdentifyReport {
     pub residual_rms_deg: f64,
     /// The residual rms at the start (deg).
     pub(crate) start_residual_rms_deg: f64,
-    /// The condition number.
     pub(crate) condition_number: Option<f64>,
     /// The free coefficients.
     pub coefficients: Vec<CoefficientReport>,
-    /// The flights.
     pub flights: Vec<FlightReport>,
     /// The correlations.
     pub correlation: CorrelationReport,

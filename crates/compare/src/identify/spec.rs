@@ -40,7 +40,6 @@ pub struct FitFile {
     pub(crate) description: String,
     /// The coefficients every flight shares, by dotted case path.
     pub(crate) free: Vec<String>,
-    /// The flights.
     #[serde(rename = "flight")]
     pub(crate) flights: Vec<FlightEntry>,
 }

@@ -29,7 +29,6 @@ pub struct Sampling {
     pub noise_deg: f64,
     /// The probability that an observation misses one angle.
     pub missing: f64,
-    /// The seed.
     pub seed: u64,
 }
 

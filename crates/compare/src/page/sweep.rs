@@ -24,7 +24,6 @@ pub(crate) struct AxisShown {
     pub(crate) values: String,
 }
 
-/// A failed point.
 #[derive(Debug, Clone)]
 pub(crate) struct FailedPoint {
     /// Its index in the sweep.

@@ -167,7 +167,6 @@ pub(crate) fn residual_panel<'a, 's>(
 pub(crate) struct Frame<'t> {
     /// Canvas size in pixels.
     pub(crate) size: (u32, u32),
-    /// Title.
     pub(crate) title: &'t str,
     /// Title font size (px).
     pub(crate) title_px: u32,

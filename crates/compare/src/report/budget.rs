@@ -15,14 +15,11 @@ pub(crate) type StepHistory = Result<Vec<Complex64>, String>;
 /// One step's error against the truth, as `summary.json` writes it.
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
 pub(crate) struct BudgetEntry {
-    /// The step.
     #[serde(deserialize_with = "super::foreign::step")]
     pub(crate) step: Step,
     /// rel_max (null where undefined or the step has no solution).
     pub(crate) rel_max: Option<f64>,
-    /// max_abs_deg.
     pub(crate) max_abs_deg: Option<f64>,
-    /// rms_deg.
     pub(crate) rms_deg: Option<f64>,
     /// Why the step has no solution, if it has none.
     #[serde(skip_serializing_if = "Option::is_none")]

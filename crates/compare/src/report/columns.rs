@@ -14,17 +14,12 @@ use tricyclic::budget::Step;
 /// One error metric of a method ([`ErrorMetrics`]), in column order.
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
 pub(crate) enum Metric {
-    /// `rel_max`.
     RelMax,
-    /// `max_abs_deg`.
     MaxAbsDeg,
-    /// `rms_deg`.
     RmsDeg,
     /// `t_at_max_s`.
     TAtMaxS,
-    /// `alpha_max_abs_deg`.
     AlphaMaxAbsDeg,
-    /// `beta_max_abs_deg`.
     BetaMaxAbsDeg,
 }
 
@@ -149,11 +144,8 @@ impl Indicator {
 /// The 6-DOF's step statistics, in column order.
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
 pub(crate) enum StepColumn {
-    /// `rhs_evals`.
     RhsEvals,
-    /// `accepted_steps`.
     AcceptedSteps,
-    /// `rejected_steps`.
     RejectedSteps,
 }
 
@@ -174,7 +166,6 @@ impl StepColumn {
         }
     }
 
-    /// Its value.
     pub(crate) fn value(self, s: &StepStats) -> u64 {
         match self {
             StepColumn::RhsEvals => s.rhs_evals,

@@ -23,7 +23,6 @@ use tricyclic::{Method, Solution, TimeGrid, TricyclicError};
 /// One method's solution and its xi at the compared times (rad).
 #[derive(Debug, Clone)]
 pub(crate) struct MethodHistory {
-    /// The solution.
     pub(crate) solution: Solution,
     /// xi at the compared times.
     pub(crate) xi: Vec<Complex64>,
@@ -32,7 +31,6 @@ pub(crate) struct MethodHistory {
 /// A finished comparison of one case with one truth.
 #[derive(Debug, Clone)]
 pub struct Comparison<'a> {
-    /// The case.
     pub(crate) case: &'a ValidCase,
     /// The chosen method.
     pub(crate) method: Method,

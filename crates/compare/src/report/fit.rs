@@ -104,7 +104,6 @@ impl FittedCoefficient {
 /// determine it, or where it is degenerate).
 #[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
 pub struct FittedCoefficients {
-    /// Cm_alpha.
     pub cm_alpha: Option<FittedCoefficient>,
     /// Cm_q + Cm_alphadot.
     pub cm_q_plus_alphadot: Option<FittedCoefficient>,
@@ -181,13 +180,10 @@ pub struct FitReport {
     /// The arms' epoch (s).
     #[serde(deserialize_with = "real")]
     pub(crate) epoch_s: f64,
-    /// The spin.
     pub(crate) spin: Spin,
-    /// The modes.
     pub(crate) modes: Modes,
     /// The arms, keyed `K1`, `K2`, `K3`, `K0`.
     pub(crate) arms: BTreeMap<String, Option<ArmReport>>,
-    /// The coefficients.
     pub coefficients: FittedCoefficients,
     /// Im (m1 + m2) against p Ix / I.
     pub gyroscopic_check: GyroscopicCheck,
@@ -198,7 +194,6 @@ pub struct FitReport {
     pub(crate) noise_deg: Option<f64>,
     /// Condition number of the column-scaled Jacobian.
     pub(crate) condition_number: Option<f64>,
-    /// Iterations.
     pub iterations: usize,
     /// `case` or `data`.
     pub(crate) start: String,

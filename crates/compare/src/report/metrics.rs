@@ -106,7 +106,6 @@ impl ErrorMetrics {
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
 #[serde(untagged)]
 pub(crate) enum MethodError {
-    /// The metrics.
     Metrics(ErrorMetrics),
     /// The method has no solution for this case, or its metrics are
     /// undefined ([`ErrorMetrics::checked`]).

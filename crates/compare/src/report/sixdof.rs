@@ -49,7 +49,6 @@ pub(crate) struct PointReport {
     pub(crate) r_rad_s: f64,
     /// Air speed.
     pub(crate) speed: f64,
-    /// Dynamic pressure.
     pub(crate) dynamic_pressure: f64,
     /// X, downrange.
     pub(crate) x: f64,
@@ -98,9 +97,7 @@ pub(crate) struct SixdofReport {
     pub(crate) atol: f64,
     /// Right-hand-side evaluations.
     pub(crate) rhs_evals: u64,
-    /// Accepted steps.
     pub(crate) accepted_steps: u64,
-    /// Rejected steps.
     pub(crate) rejected_steps: u64,
     /// The last grid point.
     #[serde(rename = "final")]

@@ -118,7 +118,6 @@ pub(crate) struct ArmsReport {
 /// Dimensional derivatives in the case's units.
 #[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
 pub(crate) struct DerivativesReport {
-    /// M_alpha.
     #[serde(deserialize_with = "real")]
     pub(crate) m_alpha: f64,
     /// M_q + M_alphadot.
@@ -127,7 +126,6 @@ pub(crate) struct DerivativesReport {
     /// M_pbeta.
     #[serde(deserialize_with = "real")]
     pub(crate) m_pb: f64,
-    /// M_delta.
     #[serde(deserialize_with = "real")]
     pub(crate) m_delta: f64,
 }
@@ -205,7 +203,6 @@ pub(crate) struct TheoryReport {
     /// Shape and trend.
     #[serde(deserialize_with = "ClassificationDef::deserialize")]
     pub(crate) classification: Classification,
-    /// The arms.
     pub(crate) arms: ArmsReport,
     /// Stability indicators (from the exact roots).
     #[serde(deserialize_with = "StabilityDef::deserialize")]

@@ -117,7 +117,6 @@ pub struct Sweep {
     pub(crate) file: SweepFile,
     /// The base case as a TOML table.
     pub(crate) base: toml::Value,
-    /// The points.
     pub(crate) points: Points,
     /// The [fingerprint] of the base case and axes, 16 hex digits.
     pub(crate) fingerprint: String,

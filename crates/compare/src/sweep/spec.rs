@@ -215,7 +215,6 @@ pub(crate) enum SpecError {
     ValueNotFinite {
         /// The axis path.
         path: String,
-        /// The value.
         value: f64,
     },
     /// A logspace bound <= 0.
@@ -227,9 +226,7 @@ pub(crate) enum SpecError {
     LogspaceNotPositive {
         /// The axis path.
         path: String,
-        /// Start.
         start: f64,
-        /// Stop.
         stop: f64,
     },
     /// A sampled range with low >= high.
@@ -239,28 +236,20 @@ pub(crate) enum SpecError {
         path: String,
         /// `random` or `latin`.
         kind: &'static str,
-        /// Low.
         low: f64,
-        /// High.
         high: f64,
     },
     /// A name that is not one plain path component.
     #[error(
         "name `{name}` must be 1 to 255 letters, digits, '.', '_' or '-', not starting with '.'"
     )]
-    UnsafeName {
-        /// The name.
-        name: String,
-    },
+    UnsafeName { name: String },
     /// `axes = []`.
     #[error("axes must have at least one axis")]
     NoAxes,
     /// One path on two axes.
     #[error("axis `{path}` is given twice")]
-    Twice {
-        /// The path.
-        path: String,
-    },
+    Twice { path: String },
     /// One axis's path inside another's.
     #[error("axes `{first}` and `{second}`: one is inside the other")]
     Nested {
@@ -422,7 +411,6 @@ pub(crate) struct Sampling {
     pub seed: u64,
 }
 
-/// A sweep file.
 #[derive(Debug, Clone, PartialEq, Deserialize, Serialize)]
 #[serde(deny_unknown_fields)]
 pub(crate) struct SweepFile {
@@ -437,7 +425,6 @@ pub(crate) struct SweepFile {
     /// The method whose error the plots show.
     #[serde(default = "default_method")]
     pub(crate) method: Method,
-    /// The axes.
     pub(crate) axes: Vec<AxisSpec>,
     /// Sampling of random and Latin-hypercube axes.
     #[serde(default)]

@@ -403,7 +403,7 @@ fn mutate_case(rng: &mut Rng, doc: &mut Doc, bytes: &mut Option<Vec<u8>>) -> Opt
         7 => {
             if rng.chance(40) {
                 // Names at and past the 255-byte limit of a file name, with
-                // room or none for the tool's temporary names (issue 18).
+                // room or none for the tool's temporary names.
                 let n = *rng.pick(&[200, 245, 255, 256, 4000]);
                 let v = format!("\"{}\"", "n".repeat(n));
                 doc.set("", "name", &v);
@@ -652,7 +652,7 @@ fn mutate_sweep(rng: &mut Rng, doc: &mut Doc, bytes: &mut Option<Vec<u8>>) -> Op
                 "[-1e308, 1e308, 3]",
                 "[nan, 1.0, 2]",
                 "[1.0, inf, 2]",
-                // Ranges of the wrong shape or type (issue 18).
+                // Ranges of the wrong shape or type.
                 "[1.0, 2.0, 3, 4]",
                 "[1.0, 2.0]",
                 "[1.0, 2.0, 3.5]",
@@ -684,7 +684,7 @@ fn mutate_sweep(rng: &mut Rng, doc: &mut Doc, bytes: &mut Option<Vec<u8>>) -> Op
         }
         13 => {
             // A [sampling] table that no axis uses, or one that does with
-            // a range of the wrong length (issue 18).
+            // a range of the wrong length.
             if rng.chance(50) {
                 doc.lines.push("[sampling]".into());
                 doc.lines.push("num = 4".into());
@@ -697,8 +697,8 @@ fn mutate_sweep(rng: &mut Rng, doc: &mut Doc, bytes: &mut Option<Vec<u8>>) -> Op
             }
         }
         14 => {
-            // A key given twice in an axis table (issue 18: the error must
-            // name the line).
+            // A key given twice in an axis table (the error must name the
+            // line).
             let line = doc.lines.get(axis + 1)?.clone();
             doc.lines.insert(axis + 1, line.clone());
             Some(format!("axes line `{line}` twice"))

@@ -3,7 +3,7 @@
 //! where a result folder goes, temporaries of killed processes, names at
 //! the length limit, figures that cannot be drawn, and writers that run at
 //! once into one folder. Each test failed on the code before these rules
-//! (issue 18) and names the rule it checks.
+//! and names the rule it checks.
 
 use crate::common::s;
 use crate::common::{bin, case, refused, run, scratch, stderr, sweep};

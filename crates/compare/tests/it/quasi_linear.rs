@@ -402,7 +402,7 @@ fn quasi_linear_sine_law_leaves_only_the_kinematic_floor_at_small_amplitude() {
 /// Every bundled case (cases/*.toml): where the budget's `nonlinear` step
 /// does not apply (a linear static moment and no deck column nonlinear in
 /// the angle) its entry is the `varying` entry bit for bit; the three
-/// nonlinear cases of Issue 11 differ, and the quasi-linear theory meets the
+/// nonlinear bundled cases differ, and the quasi-linear theory meets the
 /// 6-DOF on their grids to 0.455 % (cubic_static_moment; linear 15.7 %),
 /// 0.325 % (large_angle_20deg_sine; linear 3.35 %) and 0.743 %
 /// (large_angle_30deg_sine; linear 7.56 %), and the representative deck

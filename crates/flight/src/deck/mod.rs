@@ -42,7 +42,6 @@ pub enum DeckRule {
     AtMost90,
     /// A Mach number > 0.
     PositiveMach,
-    /// Finite.
     Finite,
     /// One row per Mach number.
     Rows,
@@ -98,9 +97,7 @@ pub struct DeckError {
     pub row: Option<usize>,
     /// The entry.
     pub index: Option<usize>,
-    /// The rule.
     pub rule: DeckRule,
-    /// The value.
     pub value: f64,
 }
 

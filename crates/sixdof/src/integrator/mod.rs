@@ -75,7 +75,6 @@ pub trait Dynamics<const N: usize> {
     }
 }
 
-/// Integration method.
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Default, Serialize, Deserialize)]
 #[serde(rename_all = "lowercase")]
 pub enum IntegrationMethod {
@@ -167,7 +166,6 @@ impl fmt::Display for Setting {
 #[derive(Debug, Clone, Copy, PartialEq, thiserror::Error)]
 #[error("{setting} must be {rule}, got {}", Num(*.value))]
 pub struct InvalidSetting {
-    /// The setting.
     pub(crate) setting: Setting,
     /// The rule, phrased to follow "must be".
     pub(crate) rule: &'static str,
@@ -215,9 +213,7 @@ impl IntegratorConfig {
 pub struct StepStats {
     /// Right-hand-side evaluations.
     pub rhs_evals: u64,
-    /// Accepted steps.
     pub accepted_steps: u64,
-    /// Rejected steps.
     pub rejected_steps: u64,
 }
 
@@ -233,7 +229,6 @@ impl StepStats {
 /// The states on the output grid.
 #[derive(Debug, Clone, PartialEq)]
 pub struct GridStates<const N: usize> {
-    /// The grid.
     pub grid: TimeGrid,
     /// One state per grid point.
     pub states: Vec<SVector<f64, N>>,

@@ -27,7 +27,6 @@ use nalgebra::Vector3;
 /// w_N' = R_x(phi) w_b' + p x (x) w_N, and e_N' = 1/2 e_N (x) (0, 0, q_N, r_N).
 #[derive(Debug, Clone, Copy)]
 pub struct NonRolling<'a> {
-    /// The body.
     pub body: &'a RigidBody,
 }
 
