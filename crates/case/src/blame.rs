@@ -458,7 +458,7 @@ pub(crate) struct Validator;
 impl Validator {
     /// `field must be rule, got value`, the value in its shortest form (in
     /// exponent form when extreme, never hundreds of digits).
-    pub fn invalid(&self, field: &str, rule: &str, value: f64) -> CaseError {
+    pub(crate) fn invalid(&self, field: &str, rule: &str, value: f64) -> CaseError {
         self.invalid_text(field, rule, Num(value))
     }
 
@@ -476,7 +476,7 @@ impl Validator {
         }
     }
 
-    pub fn positive(&self, field: &str, value: f64) -> Result<(), CaseError> {
+    pub(crate) fn positive(&self, field: &str, value: f64) -> Result<(), CaseError> {
         if value.is_finite() && value > 0.0 {
             Ok(())
         } else {

@@ -70,7 +70,7 @@ pub(crate) fn deck(case: &Case) -> Option<Deck> {
 }
 
 /// The case's `[aero.alpha_table]`, if given and valid.
-pub(crate) fn alpha_table(case: &Case) -> Option<AlphaTable> {
+pub fn alpha_table(case: &Case) -> Option<AlphaTable> {
     case.aero.alpha_table()
 }
 
@@ -100,7 +100,7 @@ pub fn inertia(case: &Case) -> InertiaTensor {
 }
 
 /// The `[sixdof]` integrator settings.
-pub fn integrator(case: &Case) -> IntegratorConfig {
+pub(crate) fn integrator(case: &Case) -> IntegratorConfig {
     let s = &case.sixdof;
     IntegratorConfig {
         method: s.method,
@@ -115,7 +115,7 @@ pub fn integrator(case: &Case) -> IntegratorConfig {
 /// the mass does not enter, and `vehicle.mass` may be left out. A Mach
 /// table that breaks a rule is left out (validation refuses it first,
 /// through [`mach_table`]).
-pub(crate) fn simulation(case: &Case) -> Simulation {
+pub fn simulation(case: &Case) -> Simulation {
     let (a, f, i) = (&case.aero, &case.flight, &case.initial);
     Simulation {
         vehicle: sixdof::Body {

@@ -73,7 +73,7 @@ pub struct Columns {
 
 impl Columns {
     /// Each of the three options names its own column.
-    pub fn check(&self) -> Result<(), HistoryError> {
+    pub(crate) fn check(&self) -> Result<(), HistoryError> {
         let named = [
             ("--t-column", &self.t),
             ("--alpha-column", &self.alpha),

@@ -175,7 +175,7 @@ impl AeroSection {
 
     /// The scalars as written, as the 6-DOF reads them (0 for an omitted
     /// `cm_alpha`).
-    pub fn scalars(&self) -> PerCoefficient<f64> {
+    pub(crate) fn scalars(&self) -> PerCoefficient<f64> {
         PerCoefficient {
             cm_alpha: self.cm_alpha.unwrap_or(0.0),
             cm_q_plus_alphadot: self.cm_q_plus_alphadot,
@@ -200,7 +200,7 @@ impl AeroSection {
 
     /// The scalar of a tabled coefficient as the linear theories read it
     /// ([`AeroSection::linear_scalars`]).
-    pub fn scalar(&self, coef: Coefficient) -> f64 {
+    pub(crate) fn scalar(&self, coef: Coefficient) -> f64 {
         *self.linear_scalars().get(coef)
     }
 
@@ -351,7 +351,7 @@ fn default_rk4_steps() -> u32 {
 pub struct SixdofSection {
     /// `dop853` (default), `dopri5` or `rk4`.
     #[serde(default, deserialize_with = "choice")]
-    pub method: sixdof::IntegrationMethod,
+    pub(crate) method: sixdof::IntegrationMethod,
     /// Relative tolerance (default 1e-10).
     #[serde(default = "default_rtol")]
     pub rtol: f64,
@@ -373,7 +373,7 @@ pub struct SixdofSection {
     /// The frame of the equations of motion: `non-rolling` (default, fewer
     /// steps) or `body` (the reference form); docs/model.md §10.1.
     #[serde(default, deserialize_with = "choice")]
-    pub frame: sixdof::Frame,
+    pub(crate) frame: sixdof::Frame,
 }
 
 impl Default for SixdofSection {

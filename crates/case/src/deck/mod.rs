@@ -155,17 +155,17 @@ pub(crate) fn column_field(column: DeckColumn) -> &'static str {
 
 impl DeckSection {
     /// The rows given for `column`.
-    pub fn rows(&self, column: DeckColumn) -> Option<&Vec<Vec<f64>>> {
+    pub(crate) fn rows(&self, column: DeckColumn) -> Option<&Vec<Vec<f64>>> {
         self.data.rows(column)
     }
 
     /// Whether the deck gives `column`.
-    pub fn has(&self, column: DeckColumn) -> bool {
+    pub(crate) fn has(&self, column: DeckColumn) -> bool {
         self.rows(column).is_some()
     }
 
     /// The largest size of a column's values, scaled (0 without it).
-    pub fn max_abs(&self, column: DeckColumn) -> f64 {
+    pub(crate) fn max_abs(&self, column: DeckColumn) -> f64 {
         let factor = self.factor(column).abs();
         self.rows(column).map_or(0.0, |rows| {
             rows.iter()

@@ -40,7 +40,7 @@ pub(crate) fn header() -> Vec<String> {
 }
 
 /// One row of `summary.csv`.
-pub(crate) fn row(s: &CaseSummary) -> Vec<String> {
+pub fn row(s: &CaseSummary) -> Vec<String> {
     let mut r = vec![
         s.case.clone(),
         s.method.to_string(),

@@ -408,7 +408,7 @@ pub(crate) struct Sampling {
     /// Number of samples, 1 to [`MAX_SAMPLES`].
     pub(crate) num: u64,
     /// Seed of the generator.
-    pub seed: u64,
+    pub(crate) seed: u64,
 }
 
 #[derive(Debug, Clone, PartialEq, Deserialize, Serialize)]
