@@ -114,7 +114,7 @@ pub(crate) fn integrator(case: &Case) -> IntegratorConfig {
 /// The 6-DOF simulation of a case (docs/model.md §9-§14). Without forces
 /// the mass does not enter, and `vehicle.mass` may be left out. A Mach
 /// table that breaks a rule is left out (validation refuses it first,
-/// through [`mach_table`]).
+/// through `mach_table`).
 pub fn simulation(case: &Case) -> Simulation {
     let (a, f, i) = (&case.aero, &case.flight, &case.initial);
     Simulation {

@@ -57,7 +57,7 @@ pub enum CaseError {
         rule: String,
     },
     /// A run's grid has more output points than a run may have
-    /// ([`crate::MAX_GRID_POINTS`]), refused before anything is
+    /// (`crate::MAX_GRID_POINTS`), refused before anything is
     /// allocated for it.
     #[error(
         "{dt_field} = {} makes {} grid points over {t_end_field} = {}; at most {} are allowed",

@@ -121,7 +121,7 @@ pub enum HistoryError {
         /// The file.
         path: PathBuf,
         /// Why: the I/O error, or the file is not a regular file, too
-        /// large ([`crate::input::HISTORY_MAX_BYTES`]) or not UTF-8.
+        /// large (`crate::input::HISTORY_MAX_BYTES`) or not UTF-8.
         reason: crate::input::InputError,
     },
     /// The text is not UTF-8 (a binary or Latin-1 file).

@@ -52,16 +52,16 @@
 //!
 //! | module | holds |
 //! |---|---|
-//! | [`schema`] | the tables of a case file, their defaults, `[check]` |
+//! | `schema` | the tables of a case file, their defaults, `[check]` |
 //! | `validate` | the rules of each field |
 //! | `blame` | the libraries' errors mapped to the fields they came from |
 //! | [`bridge`] | the case fields each model's input types read |
-//! | [`deck`] | `[aero.deck]`, inline or from its CSV file, and its scale factors |
+//! | `deck` | `[aero.deck]`, inline or from its CSV file, and its scale factors |
 //! | [`history`] | angle histories from CSV (fit, reference) |
 //! | [`table`] | a case as a TOML table, values set on it by dotted path, the schema check |
 //! | [`input`] | the bounded readers of every input file (size limits, regular files, UTF-8) |
 //! | `toml_error` | TOML errors as messages with the line and the key |
-//! | [`error`] | [`CaseError`], [`FileError`] |
+//! | `error` | [`CaseError`], [`FileError`] |
 
 mod blame;
 pub mod bridge;

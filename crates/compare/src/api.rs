@@ -8,12 +8,12 @@
 //!
 //! | function | the command it gives |
 //! |---|---|
-//! | [`theory`] | `theory --json` and `theory --csv` |
-//! | [`sixdof`] | `sixdof --json` and `sixdof --csv` |
-//! | [`compare`] | `run`: `summary.json` and `history.csv` |
-//! | [`fit`] | `fit --json` |
-//! | [`sweep`] | `sweep`: `points.csv` |
-//! | [`identify`] | `identify --json` |
+//! | [`theory()`] | `theory --json` and `theory --csv` |
+//! | [`sixdof()`] | `sixdof --json` and `sixdof --csv` |
+//! | [`compare()`] | `run`: `summary.json` and `history.csv` |
+//! | [`fit()`] | `fit --json` |
+//! | [`sweep()`] | `sweep`: `points.csv` |
+//! | [`identify()`] | `identify --json` |
 
 use crate::identify::{self, Options, Spec};
 use crate::report::comparison::Comparison;

@@ -9,13 +9,13 @@
 //! | [`api`] | the commands' results in memory, for embedding programs (the Python package) |
 //! | [`identify`] | identification from flights: the fit file, its flights, the Gauss-Newton fit |
 //! | [`sweep`] | parameter sweeps: parallel, resumable, shardable, fingerprinted; their figures |
-//! | [`page`] | HTML pages of a run's folder and of a sweep's |
-//! | [`plot`] | SVG figures in one shared frame |
+//! | `page` | HTML pages of a run's folder and of a sweep's |
+//! | `plot` | SVG figures in one shared frame |
 //! | [`report`] | theory and 6-DOF reports, the comparison, metrics, summary.csv, checks |
 //! | [`files`] | the files the tool writes, each named (and captioned) once |
-//! | [`guard`] | a panic in one case or point is an error of that unit, not the batch's end |
+//! | `guard` | a panic in one case or point is an error of that unit, not the batch's end |
 //! | `lock` | one writer per output folder (an advisory file lock) |
-//! | [`output`] | writes files atomically (unique temporary name, then rename) |
+//! | `output` | writes files atomically (unique temporary name, then rename) |
 
 #![warn(unreachable_pub)]
 

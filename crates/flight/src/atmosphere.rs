@@ -24,7 +24,7 @@ pub(crate) const H_MAX_M: f64 = 20_000.0;
 /// Why the atmosphere has no density for an altitude.
 #[derive(Debug, Clone, Copy, PartialEq, Serialize, thiserror::Error)]
 pub enum AtmosphereError {
-    /// The altitude is outside [`H_MIN_M`]..=[`H_MAX_M`] (or NaN).
+    /// The altitude is outside `H_MIN_M`..=`H_MAX_M` (or NaN).
     #[error(
         "altitude {:.1} m is outside the ISA 1976 model's -1000 m to 20000 m",
         Num(*.altitude_m)

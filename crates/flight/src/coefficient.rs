@@ -2,7 +2,7 @@
 //! ([`Coefficient`]: their names in case files and symbols in the report's
 //! notation) and one value of anything per coefficient ([`PerCoefficient`]:
 //! the scalars, every coefficient at one Mach number, a table's columns).
-//! [`crate::tabled`] holds a vehicle's coefficients in the forms a case may
+//! `crate::tabled` holds a vehicle's coefficients in the forms a case may
 //! give them.
 
 use serde::{Deserialize, Serialize};

@@ -8,7 +8,7 @@ use std::fmt;
 
 /// An `f64` for a message, the one rule every number in a message or a
 /// warning is written by: the shortest round-trip form, positional for
-/// 1e-4 <= |x| < 1e15 (and 0) when that takes at most [`MAX_DIGITS`]
+/// 1e-4 <= |x| < 1e15 (and 0) when that takes at most `MAX_DIGITS`
 /// digits, exponent form (`{:e}`) otherwise, so never more than 20 digits
 /// in a row and never hundreds of zeros. A value that is not
 /// finite is written in words: `not a number` for NaN, `beyond the range of
@@ -16,7 +16,7 @@ use std::fmt;
 /// (no message ever holds `NaN` or `inf`).
 ///
 /// With a precision (`{:.3}`) it prints that many decimals (at most 17),
-/// positional when that takes at most [`MAX_DIGITS`] digits (and below
+/// positional when that takes at most `MAX_DIGITS` digits (and below
 /// 1e15), in exponent form (`{:.3e}`) otherwise.
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub struct Num(pub f64);

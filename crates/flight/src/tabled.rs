@@ -70,7 +70,7 @@ impl TabledCoefficients {
 
     /// A coefficient of the linear model at Mach number `mach`: the deck's
     /// slope or value at alpha_t = 0 when it has the column
-    /// ([`Deck::linear`]), else [`TabledCoefficients::tabled`].
+    /// ([`Deck::linear`]), else `TabledCoefficients::tabled`.
     #[inline]
     pub fn linear(&self, coef: Coefficient, mach: f64) -> f64 {
         if let Some(v) = self.deck.as_ref().and_then(|d| d.linear(coef, mach)) {

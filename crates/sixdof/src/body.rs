@@ -5,7 +5,7 @@
 //! constant dynamic pressure the loads' pressure products and the Mach
 //! number (docs/model.md §11.1, §12).
 //!
-//! The equations of motion themselves are [`crate::motion`]'s.
+//! The equations of motion themselves are `crate::motion`'s.
 
 use crate::aero::{Aerodynamics, Pressure, Reference};
 use crate::environment::{DynamicPressure, Environment};

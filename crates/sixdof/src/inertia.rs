@@ -111,7 +111,7 @@ impl InertiaTensor {
 
     /// Checks finiteness, positive moments, positive definiteness, the
     /// triangle inequalities, and that the tensor is far enough from
-    /// singular to invert: smallest principal moment >= [`MIN_MOMENT_REL`]
+    /// singular to invert: smallest principal moment >= `MIN_MOMENT_REL`
     /// times the largest, and a finite inverse.
     pub fn validate(&self) -> Result<()> {
         self.inverse().map(|_| ())

@@ -13,19 +13,19 @@
 //! |---|---|
 //! | [`state`] | the state vector and its layout (§9) |
 //! | [`body`] | the rigid body: mass properties, geometry, the checks and constants of its equations of motion |
-//! | [`inertia`] | the inertia tensor (38), its checks, the equivalent trim of a principal-axis tilt |
+//! | `inertia` | the inertia tensor (38), its checks, the equivalent trim of a principal-axis tilt |
 //! | [`aero`] | aerodynamic moments and forces, the angle laws, Mach tables (§11) |
-//! | [`environment`] | gravity, units, the dynamic-pressure model (§12) |
+//! | `environment` | gravity, units, the dynamic-pressure model (§12) |
 //! | [`atmosphere`] | ISA 1976 density to 20 km (from the `flight` crate) |
-//! | [`motion`] | the equations of motion (37)-(39) in body axes and in the non-rolling frame (§10, §10.1) |
-//! | [`failure`] | why the equations of motion could not be continued (tumbling, zero speed, atmosphere range) |
+//! | `motion` | the equations of motion (37)-(39) in body axes and in the non-rolling frame (§10, §10.1) |
+//! | `failure` | why the equations of motion could not be continued (tumbling, zero speed, atmosphere range) |
 //! | [`frames`] | attitude quaternion, initial attitude, the non-rolling frame, the frame of the equations of motion |
 //! | [`integrator`] | ode_solvers (Dop853, Dopri5, Rk4) behind a fallible, generic interface |
-//! | [`launch`] | the initial state from the aeroballistic initial conditions (§13) |
-//! | [`simulation`] | a run: its inputs, checked and built once, integrated on the grid |
-//! | [`output`] | the output samples: angles in the non-rolling frame, xi_6 (§14) |
+//! | `launch` | the initial state from the aeroballistic initial conditions (§13) |
+//! | `simulation` | a run: its inputs, checked and built once, integrated on the grid |
+//! | `output` | the output samples: angles in the non-rolling frame, xi_6 (§14) |
 //! | [`units`] | unit systems, g (from the `flight` crate) |
-//! | [`error`] | bad configuration, or a run that could not finish |
+//! | `error` | bad configuration, or a run that could not finish |
 //!
 //! The modules depend on each other in one direction only: the integrator
 //! on none of them, the equations of motion on the body, the run on both.

@@ -48,7 +48,7 @@
 //! linear theory, like a symmetric body with M_delta delta =
 //! p^2 sqrt(Ixy^2 + Ixz^2) and phi_delta = atan2(Ixy, -Ixz):
 //! [`Airframe::equivalent_trim_moment`], added to the aerodynamic trim by
-//! [`Coefficients::with_body_fixed_moment`].
+//! `Coefficients::with_body_fixed_moment`.
 
 use crate::coefficients::{Coefficients, FlightCondition, SymmetricBody, Trim};
 use crate::error::{Result, TricyclicError};

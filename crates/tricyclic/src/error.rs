@@ -70,7 +70,7 @@ pub enum TricyclicError {
     },
 
     /// A quasi-linear run over a table of Cm with more segments than
-    /// [`crate::piecewise::MAX_TABLE_SEGMENTS`] (each averages the table at
+    /// `crate::piecewise::MAX_TABLE_SEGMENTS` (each averages the table at
     /// up to 4096 angles).
     #[error(
         "the quasi-linear theory over a table of Cm takes {segments} segments (output \

@@ -179,7 +179,7 @@ pub struct TurningSolution {
 impl TurningSolution {
     /// Solves the modified (76) by `method` from the initial yaw `ic` (the
     /// angles and their rates as the body rates give them on a straight
-    /// path; [`PathTurn::initial_rate`] adds the turn).
+    /// path; `PathTurn::initial_rate` adds the turn).
     pub fn new(c: &Coefficients, ic: &InitialYaw, turn: PathTurn, method: Method) -> Result<Self> {
         ic.validate()?;
         Self::from_state(c, ic.xi0(), turn.initial_rate(ic), turn, method)

@@ -18,13 +18,13 @@
 //! | module | computes | report equations |
 //! |---|---|---|
 //! | [`coefficients`] | N1, N2, N3 from derivatives or aerodynamic coefficients | (66), (73)-(75) |
-//! | [`initial`] | xi0, xi0' | - |
+//! | `initial` | xi0, xi0' | - |
 //! | [`roots`] | m1, m2: exact and Vaughn's | (78), (92)-(97), (129), (130) |
 //! | [`arms`] | K1, K2, K3: exact and simplified | (83), (88), (89), (131)-(140) |
-//! | [`memo`] | the roots, the arms' checks and the exponentials that repeat along a run of solutions at constant N1, N2 | (78), (83) |
-//! | [`solution`] | xi(t), (alpha, beta)(t), arm vectors, grid evaluation | (84), (121), (122) |
-//! | [`stability`] | S, tau, mode damping, resonance, neglected-term sizes | (102), (103) |
-//! | [`motion`] | planar / elliptical / circular / epicyclic / tricyclic | Characteristic Motion |
+//! | `memo` | the roots, the arms' checks and the exponentials that repeat along a run of solutions at constant N1, N2 | (78), (83) |
+//! | `solution` | xi(t), (alpha, beta)(t), arm vectors, grid evaluation | (84), (121), (122) |
+//! | `stability` | S, tau, mode damping, resonance, neglected-term sizes | (102), (103) |
+//! | `motion` | planar / elliptical / circular / epicyclic / tricyclic | Characteristic Motion |
 //! | [`extended`] | the path turned by gravity and the forces: the yaw of repose K0, modified (76) | beyond the report |
 //! | [`trajectory`] | the point-mass flight the coefficients follow: drag, gravity, ISA, roll damping | beyond the report |
 //! | [`piecewise`] | the report's remedy for varying coefficients: short segments of constant ones | beyond the report |

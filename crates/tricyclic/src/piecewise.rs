@@ -10,7 +10,7 @@
 //! xi' are continuous across segments. The trim arm turns with the body:
 //! its phase on the segment is the flight's roll angle, phi(a + tau) ~
 //! phi_mid + p_mid (tau - h/2). The first segment starts from the initial
-//! yaw with the path turn at t = 0 ([`PathTurn::initial_rate`]).
+//! yaw with the path turn at t = 0 (`PathTurn::initial_rate`).
 //!
 //! Midpoint coefficients make the scheme second order in the segment
 //! length; with constant coefficients any number of segments gives the

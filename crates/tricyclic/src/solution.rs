@@ -225,7 +225,7 @@ impl Solution {
     ///
     /// Between anchors the arm vectors obey z_j(t + dt) = z_j(t) e^{m_j dt},
     /// so a point costs three complex multiplications. Every
-    /// [`ANCHOR_INTERVAL`] points the vectors are recomputed from
+    /// `ANCHOR_INTERVAL` points the vectors are recomputed from
     /// K_j e^{m_j t_k} directly, so rounding cannot build up.
     pub fn for_each_on_grid(&self, grid: &TimeGrid, mut f: impl FnMut(usize, Complex64)) {
         let arms = self.arms.as_array();

@@ -1,11 +1,11 @@
 //! The commands of `tricyclic-compare`, as library functions that `main`
 //! dispatches to and tests can call in-process. The command line is
-//! parsed by clap ([`args`]), turned once into the command's plan, every
-//! option checked ([`plan`]), and the plan run by its command's function.
+//! parsed by clap (`args`), turned once into the command's plan, every
+//! option checked (`plan`), and the plan run by its command's function.
 //!
 //! | module | does |
 //! |---|---|
-//! | [`args`] | the command line: every subcommand's arguments and help |
+//! | `args` | the command line: every subcommand's arguments and help |
 //! | `plan` | each command's options as the validated plan its function takes |
 //! | `common` | what several commands share: errors of a case file, exit codes, a batch of cases |
 //! | `compared` | cases compared into a run's folder: each case's files, the batch, the page |

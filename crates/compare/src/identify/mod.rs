@@ -5,11 +5,11 @@
 //!
 //! | module | holds |
 //! |---|---|
-//! | [`spec`] | the fit file: the free coefficients, the flights (a case, a history, values set on the case, the free initial state), loaded and checked |
-//! | [`start`] | each flight's linear-theory fit, and the start values it gives |
-//! | [`problem`] | the unknowns and the 6-DOF's prediction of each flight's angles |
-//! | [`solver`] | Gauss-Newton with Levenberg-Marquardt damping, sensitivities by central differences |
-//! | [`statistics`] | standard errors, correlations, condition number, undetermined unknowns |
+//! | `spec` | the fit file: the free coefficients, the flights (a case, a history, values set on the case, the free initial state), loaded and checked |
+//! | `start` | each flight's linear-theory fit, and the start values it gives |
+//! | `problem` | the unknowns and the 6-DOF's prediction of each flight's angles |
+//! | `solver` | Gauss-Newton with Levenberg-Marquardt damping, sensitivities by central differences |
+//! | `statistics` | standard errors, correlations, condition number, undetermined unknowns |
 //! | [`report`] | identify.json, identify.csv and the table |
 //! | [`synthetic`] | a case's own 6-DOF as range data: irregular times, seeded noise, missing angles |
 

@@ -5,7 +5,7 @@
 //! README's results table.
 //!
 //! Columns of `summary.csv`: `case`, `method`, `shape`, `trend`, then the
-//! groups of [`SUMMARY_GROUPS`] ([`super::columns`]: the validity
+//! groups of `SUMMARY_GROUPS` (`super::columns`: the validity
 //! indicators, the step statistics, `M_<metric>` for each method M, the
 //! extended theory and budget, the fit), empty where a value is undefined.
 

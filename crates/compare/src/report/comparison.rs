@@ -7,7 +7,7 @@
 //! each step of the error budget ([`tricyclic::budget`]) on the grid. The
 //! metrics, `history.csv` and the figures read those arrays. The fit of the
 //! truth ([`Comparison::fit`]) runs only where its result is written or
-//! asked for; the figures' finer 6-DOF line ([`Comparison::fine_run`]) only
+//! asked for; the figures' finer 6-DOF line (`Comparison::fine_run`) only
 //! where the figures are drawn (docs/model.md §16).
 
 use super::budget::{BudgetEntry, StepHistory, entries};
@@ -199,7 +199,7 @@ impl<'a> Comparison<'a> {
     }
 
     /// The fit of the truth's history with the extended model
-    /// ([`harness_options`]).
+    /// (`harness_options`).
     pub fn fit(&self) -> FitOutcome {
         let obs = self.truth.observations();
         let has_trim = self.solution().arms().k3.norm() > 0.0;

@@ -30,7 +30,7 @@ pub struct ErrorMetrics {
     #[serde(deserialize_with = "real")]
     pub(crate) max_abs_deg: f64,
     /// max |xi_theory - xi_6| / max |xi_6|; `None` when xi_6 stays within
-    /// [`XI_ROUNDING_RAD`] of 0 throughout (a body at rest), where only the
+    /// `XI_ROUNDING_RAD` of 0 throughout (a body at rest), where only the
     /// absolute error means something.
     pub rel_max: Option<f64>,
     /// Root mean square of |xi_theory - xi_6| (deg).

@@ -4,20 +4,20 @@
 //!
 //! | module | does |
 //! |---|---|
-//! | [`cells`] | the one way every output writes a number that may be undefined |
+//! | `cells` | the one way every output writes a number that may be undefined |
 //! | [`theory`] | the closed-form solution of a case as a table, JSON and CSV |
 //! | [`sixdof`] | the 6-DOF run of a case as a table, JSON and CSV |
 //! | [`metrics`] | the error of the theory against its truth |
 //! | [`truth`] | what the theory is compared with: the 6-DOF's run or an external history |
-//! | [`budget`] | each step of the extended theory against the truth |
+//! | `budget` | each step of the extended theory against the truth |
 //! | [`fit`] | the motion fitted to an angle history and the coefficients it implies |
-//! | [`foreign`] | reading back the model crates' types that `summary.json` holds |
+//! | `foreign` | reading back the model crates' types that `summary.json` holds |
 //! | [`comparison`] | the theory against one truth, every history evaluated once |
 //! | [`summary`] | `summary.json` of a comparison, and the table `run` prints |
-//! | [`history_csv`] | `history.csv` of a comparison |
-//! | [`columns`] | the typed column groups of summary.csv and points.csv |
+//! | `history_csv` | `history.csv` of a comparison |
+//! | `columns` | the typed column groups of summary.csv and points.csv |
 //! | [`batch`] | the batch report `summary.csv`, `summary.md` and the README table |
-//! | [`check`] | verdicts against a case's `[check]` limits |
+//! | `check` | verdicts against a case's `[check]` limits |
 
 pub mod batch;
 pub(crate) mod budget;

@@ -26,7 +26,7 @@
 //! ```
 //!
 //! Each axis table has a `path` and exactly one of `values`, `linspace`,
-//! `logspace`, `random` and `latin` ([`Axis`]). The points are the product of
+//! `logspace`, `random` and `latin` (`Axis`). The points are the product of
 //! the list and range axes, in file order with the last axis varying fastest,
 //! times the `sampling.num` samples of the random and Latin-hypercube axes
 //! (drawn jointly, one sample index per point, varying fastest of all). They
@@ -39,10 +39,10 @@
 //! non-finite bound, `num` = 0, a logspace bound <= 0, random or latin with
 //! low >= high, and sweeps beyond the caps:
 //!
-//! - [`MAX_POINTS`] = 10,000,000 points in a sweep, and so values on an axis;
-//! - [`MAX_SAMPLES`] = 1,000,000 for `sampling.num`, and [`MAX_SAMPLE_VALUES`]
+//! - `MAX_POINTS` = 10,000,000 points in a sweep, and so values on an axis;
+//! - `MAX_SAMPLES` = 1,000,000 for `sampling.num`, and `MAX_SAMPLE_VALUES`
 //!   = 10,000,000 samples over all sampled axes (they are held, 8 bytes each);
-//! - [`MAX_THREADS`] = 256 for `--threads`.
+//! - `MAX_THREADS` = 256 for `--threads`.
 //!
 //! A value that breaks a case rule, or a run that fails (tumbling, step-size
 //! underflow), is a failed point, recorded with its reason while the sweep
@@ -61,8 +61,8 @@
 //! 6-DOF's `rhs_evals`, `accepted_steps`, `rejected_steps`; `status` (`ok` or
 //! `failed`) and `message`.
 //!
-//! `DIR/sweep.json` ([`SweepInfo`]) records the sweep's name, its
-//! [`fingerprint`], point count, shard, axis paths and columns.
+//! `DIR/sweep.json` (`SweepInfo`) records the sweep's name, its
+//! `fingerprint`, point count, shard, axis paths and columns.
 //! Rows are appended and flushed to `DIR/points.journal.csv` as points
 //! finish, after a first line `fingerprint,<16 hex digits>`; `points.csv` is
 //! written from it, sorted, when the sweep is complete, and the journal
@@ -72,10 +72,10 @@
 //! run's. `--resume` adopts a journal or `points.csv` only beside a readable
 //! `sweep.json` of the same fingerprint and shard, and a journal only of that
 //! fingerprint. `--shard K/N` runs the points whose index is K modulo N, and
-//! [`merge`] combines shard directories of one fingerprint into the
+//! `merge` combines shard directories of one fingerprint into the
 //! `points.csv` of the whole sweep. Every file is written under a temporary
 //! name unique to the process, then renamed. The figures are drawn by
-//! [`plots`].
+//! `plots`.
 
 pub(crate) mod fingerprint;
 mod heat_map;

@@ -82,7 +82,7 @@ impl std::fmt::Display for Shard {
 pub struct RunOptions {
     /// Output directory.
     pub out: PathBuf,
-    /// Worker threads, 1 to [`MAX_THREADS`] (None: rayon's default, one per
+    /// Worker threads, 1 to `MAX_THREADS` (None: rayon's default, one per
     /// core).
     pub threads: Option<usize>,
     /// Only this shard's points.
@@ -330,8 +330,8 @@ fn check_resume(out: &Path, info: &SweepInfo) -> Result<()> {
 }
 
 /// Runs a sweep (or its shard) into `options.out`, then, for a whole sweep,
-/// draws its figures ([`super::plots::draw`]) and writes its page
-/// ([`super::page::write`]).
+/// draws its figures (`super::plots::draw`) and writes its page
+/// (`super::page::write`).
 pub fn run(sweep: &Sweep, options: &RunOptions) -> Result<Outcome> {
     check_threads(options.threads)?;
     let out = &options.out;

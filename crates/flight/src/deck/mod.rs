@@ -12,7 +12,7 @@
 //!
 //! A coefficient at (M, alpha_t) is read in two steps:
 //! on each of the two Mach rows around M, the monotone cubic of
-//! [`crate::pchip`] in alpha_t (as the alpha table reads Cm), then linearly
+//! `crate::pchip` in alpha_t (as the alpha table reads Cm), then linearly
 //! in M between the two rows. Beyond the last angle, and below the first or
 //! beyond the last Mach number, the end values hold. Reading allocates
 //! nothing.

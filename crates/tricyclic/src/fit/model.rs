@@ -87,12 +87,9 @@ impl Observation {
 /// Number of fitted parameters when everything is free.
 pub(crate) const PARAMETERS: usize = 13;
 
-/// A fitted parameter, in the order of [`Fit::values`] and
-/// [`Fit::covariance`]: the root parameters, the spin, then each arm's
+/// A fitted parameter, in the order of `Fit::values` and
+/// `Fit::covariance`: the root parameters, the spin, then each arm's
 /// beta (real) and alpha (imaginary) part.
-///
-/// [`Fit::values`]: super::Fit::values
-/// [`Fit::covariance`]: super::Fit::covariance
 #[derive(Debug, Clone, Copy, PartialEq, Eq, PartialOrd, Ord, Hash)]
 pub enum Parameter {
     /// lambda1 = Re m1 (1/s).
@@ -141,7 +138,7 @@ impl Parameter {
         Parameter::K0Alpha,
     ];
 
-    /// The index in [`Fit::values`](super::Fit::values).
+    /// The index in `Fit::values`.
     pub fn index(self) -> usize {
         self as usize
     }

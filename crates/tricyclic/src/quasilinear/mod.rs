@@ -37,7 +37,7 @@
 //! The slope here is the static moment coefficient's, Cm(delta)/delta; the
 //! caller scales it by q'S d.
 //!
-//! [`modes`] averages the other coefficients a deck gives against the total
+//! `modes` averages the other coefficients a deck gives against the total
 //! angle (the Magnus moment, the normal force, the damping) and the static
 //! moment of a deck's `cm` in the same way, the damping with the modes'
 //! frequencies (docs/model.md §21).
