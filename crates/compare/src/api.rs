@@ -240,8 +240,6 @@ pub fn with_values(case: &ValidCase, values: &[(String, toml::Value)]) -> Result
         case::table::set_path(&mut table, path, v.clone())
             .with_context(|| format!("with_values: {path}"))?;
     }
-    let case: case::Case = table.try_into().map_err(|e: toml::de::Error| {
-        anyhow!("with_values: {}", case::plain_message(e.message()))
-    })?;
+    let case = case::table::schema_check(table).map_err(|e| anyhow!("with_values: {e}"))?;
     Ok(ValidCase::new(case)?)
 }

@@ -14,8 +14,8 @@
 
 use super::spec::{LoadedFlight, Spec, value_at};
 use anyhow::{Result, bail};
-use case::table::set_path;
-use case::{Case, ValidCase};
+use case::ValidCase;
+use case::table::{schema_check, set_path};
 use flight::{OutputTimes, TimeList};
 use rayon::prelude::*;
 use std::fmt;
@@ -247,9 +247,7 @@ impl<'a> Problem<'a> {
             set_path(&mut v, &u.path, toml::Value::Float(x[j]))
                 .map_err(|e| fail(format!("{}: {e}", u.path)))?;
         }
-        let case: Case = v
-            .try_into()
-            .map_err(|e: toml::de::Error| fail(case::plain_message(e.message()).to_string()))?;
+        let case = schema_check(v).map_err(|e| fail(e.to_string()))?;
         ValidCase::new(case).map_err(|e| fail(e.to_string()))
     }
 

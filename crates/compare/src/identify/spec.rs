@@ -21,10 +21,10 @@
 
 use anyhow::{Context, Result, anyhow, bail};
 use case::ValidCase;
+use case::describe_toml_error;
 use case::history::{Columns, History, HistoryError, Window};
 use case::input;
 use case::table::{case_table, schema_check, set_path};
-use case::{Case, describe_toml_error};
 use serde::Deserialize;
 use std::collections::BTreeMap;
 use std::path::{Path, PathBuf};
@@ -247,10 +247,7 @@ fn load_flight(folder: &Path, f: &FlightEntry, free: &[String]) -> Result<Loaded
         set_path(&mut probe, p, v.clone()).with_context(|| format!("set {p}"))?;
         schema_check(probe).with_context(|| format!("set {p}"))?;
     }
-    let case: Case = base
-        .clone()
-        .try_into()
-        .map_err(|e: toml::de::Error| anyhow!("set: {}", case::plain_message(e.message())))?;
+    let case = schema_check(base.clone()).map_err(|e| anyhow!("set: {e}"))?;
     let case = ValidCase::new(case).context("the case with its set values")?;
     let paths: Vec<&str> = free
         .iter()

@@ -10,7 +10,7 @@
 //! | [`metrics`] | the error of the theory against its truth |
 //! | [`truth`] | what the theory is compared with: the 6-DOF's run or an external history |
 //! | `budget` | each step of the extended theory against the truth |
-//! | [`fit`] | the motion fitted to an angle history and the coefficients it implies |
+//! | [`fit`] | the motion fitted to an angle history and the coefficients it implies (JSON, CSV; the text table in `fit/table.rs`) |
 //! | `foreign` | reading back the model crates' types that `summary.json` holds |
 //! | [`comparison`] | the theory against one truth, every history evaluated once |
 //! | [`summary`] | `summary.json` of a comparison, and the table `run` prints |
