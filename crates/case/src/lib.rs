@@ -90,7 +90,7 @@ use std::path::Path;
 use tricyclic::TimeGrid;
 use tricyclic::conditions::Conditions;
 
-/// Most output points a run's grid may have (README, Case files): a tenth
+/// Most output points a run's grid may have (docs/reference.md, Case files): a tenth
 /// of the time grid's own limit, so that the grid-sized buffers of one run
 /// (the 6-DOF's states, the theory's history, the CSV rows) stay within
 /// a few hundred MB; the bundled cases use at most 1201. Checked in

@@ -1,4 +1,4 @@
-"""What calling the tool from Python costs (README, From Python):
+"""What calling the tool from Python costs (docs/guide.md, From Python):
 
 1. ``compare`` of the report's Table I case (0-3 s) from Python, against the
    same Rust call in the same process (``_native.time_compare``), the two

@@ -1,4 +1,4 @@
-//! A seeded mutation fuzzer of `identify FIT.toml` (README.md,
+//! A seeded mutation fuzzer of `identify FIT.toml` (docs/guide.md,
 //! "Identification: the 6-DOF fitted to several flights at once";
 //! `compare::identify::spec`).
 //!
@@ -92,7 +92,7 @@ const DECK: &str = "decks/cubic.csv";
 /// The address-space limit of one run (as fuzz.rs).
 const MEM: u64 = 3_000_000_000;
 
-/// identify.csv's header (README.md).
+/// identify.csv's header (docs/guide.md).
 const CSV_HEADER: &str =
     "flight,t_s,alpha_deg,beta_deg,alpha_6dof_deg,beta_6dof_deg,alpha_linear_deg,beta_linear_deg";
 

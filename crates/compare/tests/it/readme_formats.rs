@@ -1,4 +1,5 @@
-//! README.md's description of the output formats against what the tool
+//! The documentation's description of the output formats (README.md,
+//! docs/guide.md and docs/reference.md, read as one text) against what the tool
 //! writes: the CSV headers (`history.csv`, `summary.csv`, `points.csv`,
 //! `theory --csv`, `sixdof --csv`, `identify.csv`) and the JSON keys
 //! (`summary.json`, `theory --json` and `theory.json`, `sixdof --json`,
@@ -8,7 +9,7 @@
 //! The file names are the tool's own ([`compare::files`]), and the README's
 //! tables of the files `run` writes list exactly those.
 //!
-//! What is read from README.md:
+//! What is read from them:
 //!
 //! - a CSV's columns: the backticked, comma-separated list in the table row
 //!   of the file (`| `history.csv` | ...`) or in the `--csv FILE` item of a
@@ -31,9 +32,15 @@ use serde_json::Value;
 use std::collections::BTreeSet;
 use std::path::{Path, PathBuf};
 
+/// README.md, docs/guide.md and docs/reference.md, one after the other:
+/// the documents that describe what the tool writes.
 fn readme() -> String {
-    let path = Path::new(env!("CARGO_MANIFEST_DIR")).join("../../README.md");
-    std::fs::read_to_string(path).unwrap()
+    let root = Path::new(env!("CARGO_MANIFEST_DIR")).join("../..");
+    ["README.md", "docs/guide.md", "docs/reference.md"]
+        .iter()
+        .map(|f| std::fs::read_to_string(root.join(f)).unwrap())
+        .collect::<Vec<_>>()
+        .join("\n")
 }
 
 /// The backticked spans of a line, in order.

@@ -553,7 +553,7 @@ fn coefficient(v: &Value, path: &str) -> (f64, f64) {
 /// tool's 6-DOF fitted to its Appendix A columns needs a damping 39 %
 /// larger, or Table I's damping and a normal force, which fits better; with
 /// both free the 1.1 s cannot separate them, and a warning says so (the
-/// bundled fit file; README, Identification).
+/// bundled fit file; docs/guide.md, Identification).
 #[test]
 fn appendix_a_6dof_is_table_i_damping_with_a_normal_force() {
     let damping = identify_appendix_a(&["aero.cm_alpha", "aero.cm_q_plus_alphadot"]);
