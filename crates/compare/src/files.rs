@@ -1,7 +1,7 @@
 //! The files the tool writes, each named once: its file name and, for a
 //! figure, the caption its page gives it. The commands write them by these
 //! names (each file by one writer, in the command that owns it), the pages
-//! find and caption them by these names, and the README's format tables
+//! find and caption them by these names, and the documented format tables
 //! are held to them (tests/it/readme_formats.rs).
 //!
 //! | type | files |
