@@ -1,5 +1,5 @@
-"""The README's Python example runs as written (from the repository's
-folder)."""
+"""The guide's Python example (docs/guide.md, "From Python") runs as
+written (from the repository's folder)."""
 
 import os
 import re
@@ -7,14 +7,14 @@ import re
 from conftest import ROOT
 
 
-def test_the_readme_python_example_runs(capsys):
-    text = (ROOT / "README.md").read_text()
+def test_the_guide_python_example_runs(capsys):
+    text = (ROOT / "docs" / "guide.md").read_text()
     section = text.split("## From Python", 1)[1]
     code = re.search(r"```python\n(.*?)```", section, re.S).group(1)
     here = os.getcwd()
     os.chdir(ROOT)
     try:
-        exec(compile(code, "README.md", "exec"), {})
+        exec(compile(code, "docs/guide.md", "exec"), {})
     finally:
         os.chdir(here)
     printed = capsys.readouterr().out.split("\n")
