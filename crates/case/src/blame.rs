@@ -424,17 +424,6 @@ impl Case {
     pub fn theory_error(&self, e: tricyclic::TricyclicError) -> CaseError {
         match e {
             tricyclic::TricyclicError::Input(e) => self.input_error(e, Reader::Theory),
-            tricyclic::TricyclicError::TableSegments { segments, max } => Validator.invalid_text(
-                &named_inputs(
-                    "the quasi-linear theory's segments over aero.alpha_table",
-                    ["run.t_end_s", "run.dt_s", "theory.segments_per_output"].into_iter(),
-                ),
-                &format!(
-                    "at most {max} (each averages the table at up to 4096 angles; give a \
-                     coarser run.dt_s or --dt, or fewer theory.segments_per_output)"
-                ),
-                segments,
-            ),
             other => CaseError::Theory { reason: other },
         }
     }

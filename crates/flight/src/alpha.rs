@@ -187,6 +187,12 @@ impl AlphaTable {
         self.curve.values()
     }
 
+    /// The angles (rad): the knots between which the interpolant is one
+    /// cubic.
+    pub fn alpha_rad(&self) -> &[f64] {
+        self.curve.knots()
+    }
+
     /// The last angle (rad).
     pub fn alpha_max_rad(&self) -> f64 {
         self.curve.x_max()

@@ -82,6 +82,11 @@ impl Pchip {
         &self.y
     }
 
+    /// The abscissae.
+    pub(crate) fn knots(&self) -> &[f64] {
+        &self.x
+    }
+
     /// The last abscissa.
     #[inline]
     pub(crate) fn x_max(&self) -> f64 {

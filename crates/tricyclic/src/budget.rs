@@ -15,6 +15,7 @@
 //! beyond the quasi-linear average, and the 6-DOF's own error, far
 //! smaller).
 
+use crate::amplitude::{self, AmplitudeRun, StepControl};
 use crate::conditions::Conditions;
 use crate::error::Result;
 use crate::extended::{PathTurn, TurningSolution};
@@ -255,10 +256,48 @@ pub fn piecewise(
     };
     match step {
         Step::Nonlinear => {
-            piecewise::solve_quasi_linear(&path, c.initial_yaw(), settings, &nonlinear)
+            Ok(amplitude::solve(
+                &path,
+                c.initial_yaw(),
+                grid,
+                segments,
+                &nonlinear,
+                StepControl::default(),
+            )?
+            .run)
         }
         Step::Vaughn1968 | Step::Gravity | Step::Forces | Step::Varying => {
             piecewise::solve(&path, c.initial_yaw(), settings)
         }
     }
+}
+
+/// The quasi-linear theory of `c` on `grid` as the amplitude equations
+/// ([`amplitude`]): the motion and the arm sizes along it, the steps never
+/// shorter than the output interval over `segments`.
+pub fn amplitude(c: &Conditions, grid: &TimeGrid, segments: usize) -> Result<AmplitudeRun> {
+    amplitude_with(c, grid, segments, StepControl::default())
+}
+
+/// [`amplitude`] with the steps chosen by `control`.
+pub fn amplitude_with(
+    c: &Conditions,
+    grid: &TimeGrid,
+    segments: usize,
+    control: StepControl,
+) -> Result<AmplitudeRun> {
+    let along = c.along();
+    let linear = |s: &FlightState| along.linear(s);
+    let nonlinear = Nonlinear {
+        moment: c.static_moment(),
+        deck: c.aero().tabled.deck.as_ref(),
+        linear: &linear,
+    };
+    let path = piecewise::Path {
+        trajectory: c.trajectory(),
+        launch: c.launch_state(),
+        conditions: |s: &FlightState| along.at(s),
+        turn: |s: &FlightState| along.turn(s),
+    };
+    amplitude::solve(&path, c.initial_yaw(), grid, segments, &nonlinear, control)
 }

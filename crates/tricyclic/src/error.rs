@@ -69,21 +69,6 @@ pub enum TricyclicError {
         r_squared: f64,
     },
 
-    /// A quasi-linear run over a table of Cm with more segments than
-    /// `crate::piecewise::MAX_TABLE_SEGMENTS` (each averages the table at
-    /// up to 4096 angles).
-    #[error(
-        "the quasi-linear theory over a table of Cm takes {segments} segments (output \
-         intervals times segments per interval), more than the {max} it allows: each \
-         averages the table at up to 4096 angles"
-    )]
-    TableSegments {
-        /// The segments the run would take.
-        segments: usize,
-        /// The most allowed.
-        max: usize,
-    },
-
     /// A time grid that cannot be built.
     #[error(transparent)]
     Grid(#[from] GridError),

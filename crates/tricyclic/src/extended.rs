@@ -168,6 +168,79 @@ fn shifted_start(xi0: Complex64, xi0_dot: Complex64, k0: Complex64) -> Result<In
     })
 }
 
+/// What the two quasi-linear modes give besides the free arms: the
+/// nutation root of the modified (76) of the first mode, the precession
+/// root of that of the second (each mode with its own coefficients and path
+/// turn: the static slope, the Magnus moment, the damping and the lift
+/// averaged over the motion; the gravity turn is the same), and the trim
+/// arm and the yaw of repose of the mean: with the means N1m, N2m of the
+/// two modified N1 and N2 (N2 is linear in M_alpha) and N1u of the
+/// unmodified N1, K3 = N3 / ((ip)^2 + ip N1m + N2m) and
+/// K0 = i (N1u G + G') / N2m. Exact roots.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub(crate) struct QuasiLinearParts {
+    /// m1 and m2.
+    pub(crate) roots: crate::roots::Roots,
+    /// K3 (rad).
+    pub(crate) k3: Complex64,
+    /// K0 (rad).
+    pub(crate) k0: Complex64,
+    /// p (rad/s).
+    pub(crate) p_rad_s: f64,
+}
+
+impl QuasiLinearParts {
+    /// The parts of the modes `modes` (type docs).
+    pub(crate) fn new(modes: [(&Coefficients, PathTurn); 2]) -> Result<Self> {
+        let [(nutation, turn), (precession, turn2)] = modes;
+        for t in [turn, turn2] {
+            finite(Quantity::Gravity, t.gravity_rad_s)?;
+            finite(Quantity::Gravity, t.gravity_rate)?;
+        }
+        let (a, b) = (
+            turn.coefficients(nutation)?,
+            turn2.coefficients(precession)?,
+        );
+        let roots = crate::roots::Roots {
+            m1: crate::roots::Roots::exact(&a).m1,
+            m2: crate::roots::Roots::exact(&b).m2,
+        };
+        // The mean of two equal numbers is that number, bit for bit.
+        let mean = |x: Complex64, y: Complex64| if x == y { x } else { 0.5 * (x + y) };
+        let n2_mean = 0.5 * (a.n2() + b.n2());
+        let p = nutation.p();
+        let ip = Complex64::new(0.0, p);
+        let n3 = a.n3();
+        let k3 = if n3 == Complex64::new(0.0, 0.0) {
+            n3
+        } else {
+            let den = ip * ip + ip * mean(a.n1(), b.n1()) + n2_mean;
+            if den.norm() <= crate::arms::RESONANCE_REL * (p * p).max(n2_mean.norm()) {
+                return Err(crate::error::TricyclicError::RollResonance {
+                    p_rad_s: p,
+                    mode: "the mean of the quasi-linear modes",
+                    root: roots.m1,
+                    distance: den.norm(),
+                });
+            }
+            n3 / den
+        };
+        let k0 = if turn.gravity_rad_s == 0.0 && turn.gravity_rate == 0.0 {
+            Complex64::new(0.0, 0.0)
+        } else {
+            Complex64::new(0.0, 1.0)
+                * (mean(nutation.n1(), precession.n1()) * turn.gravity_rad_s + turn.gravity_rate)
+                / n2_mean
+        };
+        Ok(Self {
+            roots,
+            k3,
+            k0,
+            p_rad_s: p,
+        })
+    }
+}
+
 /// The closed-form solution on a turning path: the yaw of repose K0 plus
 /// the tricyclic solution of the modified (76).
 #[derive(Debug, Clone)]
@@ -217,62 +290,25 @@ impl TurningSolution {
     }
 
     /// The quasi-linear solution from xi(0) = `xi0`, xi'(0) = `xi0_dot`
-    /// (docs/model.md §21): the nutation root of the modified (76) of
-    /// `modes[0]`, the precession root of that of `modes[1]` (each mode with
-    /// its own coefficients and path turn: the static slope, the Magnus
-    /// moment, the damping and the lift averaged over the motion; the
-    /// gravity turn is the same), and the trim arm and the yaw of repose of
-    /// the mean: with the means N1m, N2m of the two modified N1 and N2 (N2
-    /// is linear in M_alpha) and N1u of the unmodified N1,
-    /// K3 = N3 / ((ip)^2 + ip N1m + N2m) and K0 = i (N1u G + G') / N2m.
-    /// Exact roots.
+    /// (docs/model.md §21): the roots, trim arm and yaw of repose of
+    /// [`QuasiLinearParts::new`], the free arms from (xi0, xi0_dot) with
+    /// those roots.
     pub(crate) fn quasi_linear(
         modes: [(&Coefficients, PathTurn); 2],
         xi0: Complex64,
         xi0_dot: Complex64,
     ) -> Result<Self> {
-        let [(nutation, turn), (precession, turn2)] = modes;
-        for t in [turn, turn2] {
-            finite(Quantity::Gravity, t.gravity_rad_s)?;
-            finite(Quantity::Gravity, t.gravity_rate)?;
-        }
-        let (a, b) = (
-            turn.coefficients(nutation)?,
-            turn2.coefficients(precession)?,
-        );
-        let roots = crate::roots::Roots {
-            m1: crate::roots::Roots::exact(&a).m1,
-            m2: crate::roots::Roots::exact(&b).m2,
-        };
-        // The mean of two equal numbers is that number, bit for bit.
-        let mean = |x: Complex64, y: Complex64| if x == y { x } else { 0.5 * (x + y) };
-        let n2_mean = 0.5 * (a.n2() + b.n2());
-        let p = nutation.p();
-        let ip = Complex64::new(0.0, p);
-        let n3 = a.n3();
-        let k3 = if n3 == Complex64::new(0.0, 0.0) {
-            n3
-        } else {
-            let den = ip * ip + ip * mean(a.n1(), b.n1()) + n2_mean;
-            if den.norm() <= crate::arms::RESONANCE_REL * (p * p).max(n2_mean.norm()) {
-                return Err(crate::error::TricyclicError::RollResonance {
-                    p_rad_s: p,
-                    mode: "the mean of the quasi-linear modes",
-                    root: roots.m1,
-                    distance: den.norm(),
-                });
-            }
-            n3 / den
-        };
-        let k0 = if turn.gravity_rad_s == 0.0 && turn.gravity_rate == 0.0 {
-            Complex64::new(0.0, 0.0)
-        } else {
-            Complex64::new(0.0, 1.0)
-                * (mean(nutation.n1(), precession.n1()) * turn.gravity_rad_s + turn.gravity_rate)
-                / n2_mean
-        };
-        let solution = Solution::from_roots(roots, k3, p, &shifted_start(xi0, xi0_dot, k0)?)?;
-        Ok(Self { solution, k0 })
+        let parts = QuasiLinearParts::new(modes)?;
+        let solution = Solution::from_roots(
+            parts.roots,
+            parts.k3,
+            parts.p_rad_s,
+            &shifted_start(xi0, xi0_dot, parts.k0)?,
+        )?;
+        Ok(Self {
+            solution,
+            k0: parts.k0,
+        })
     }
 
     /// xi(t) = K0 + K1 e^{m1 t} + K2 e^{m2 t} + K3 e^{ipt} (rad).

@@ -30,6 +30,7 @@
 //! | [`piecewise`] | the report's remedy for varying coefficients: short segments of constant ones | beyond the report |
 //! | [`conditions`] | a vehicle, its aerodynamics (scalars or Mach tables), the air and the launch: the coefficients and path turn at launch and at any state of the flight; products of inertia as their equivalent trim | (73)-(75), beyond the report |
 //! | [`budget`] | the extended theory step by step: gravity, forces, varying coefficients, the quasi-linear static moment | beyond the report |
+//! | [`amplitude`] | the quasi-linear theory as equations for the arms' sizes and phases, stepped as fast as they change; the amplitude plane's equilibria (limit cycles) and their stability | beyond the report |
 //! | [`quasilinear`] | beyond the small-angle limit: the static moment each mode feels at the motion's amplitude (Murphy) | beyond the report |
 //! | [`fit`] | the modes and arms that best explain a measured angle history (variable projection) | beyond the report |
 //! | [`identify`] | the coefficients a fitted motion implies, with propagated standard errors | (73)-(75) read backwards |
@@ -52,6 +53,7 @@
 //! # Ok::<(), tricyclic::TricyclicError>(())
 //! ```
 
+pub mod amplitude;
 pub mod arms;
 pub mod budget;
 mod characteristic;

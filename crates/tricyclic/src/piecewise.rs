@@ -17,7 +17,7 @@
 //! single closed form.
 
 use crate::coefficients::{Coefficients, DimensionalDerivatives};
-use crate::error::{Result, TricyclicError};
+use crate::error::Result;
 use crate::extended::{PathTurn, TurningSolution};
 use crate::initial::InitialYaw;
 use crate::memo::RootsMemo;
@@ -57,24 +57,8 @@ pub(crate) struct Nonlinear<'a> {
     pub(crate) linear: &'a dyn Fn(&FlightState) -> Result<Linear>,
 }
 
-impl Nonlinear<'_> {
-    /// Whether the averages are taken over an interpolant (an alpha table or
-    /// a deck's column), whose quadrature runs to its cap of nodes.
-    fn over_a_table(&self) -> bool {
-        self.moment.table.is_some() || modes::varying(self.deck, true).iter().any(|&v| v)
-    }
-}
-
 /// Most iterations of the fixed point at t = 0.
-const FIXED_POINT_ITERATIONS: usize = 100;
-
-/// Most segments of a quasi-linear run whose averages are taken over a
-/// table (an alpha table of Cm or a deck's columns): each segment averages
-/// the table over the motion, and a table's interpolant (continuous in its
-/// slope only) takes the quadrature to its 4096 nodes every time, about
-/// 0.3 ms a segment, so that this many take about 6 s (the bundled table
-/// case takes 88).
-pub(crate) const MAX_TABLE_SEGMENTS: usize = 20_000;
+pub(crate) const FIXED_POINT_ITERATIONS: usize = 100;
 
 /// `c` with the static slope `cm`, the Magnus coefficient `cm_pbeta` and
 /// the damping `damping` in place of the linear ones of `l` (unchanged, bit
@@ -108,18 +92,17 @@ fn with_mode(
     })
 }
 
-/// One quasi-linear segment from (xi, rate) with the arm sizes `sizes`
-/// (|K1|, |K2|, rad): each mode with its static slope, Magnus coefficient
-/// and lift, then (when the damping varies with the angle) its damping
-/// from the modes' frequencies at those.
-fn quasi_linear_segment(
+/// Each mode's coefficients and path turn at the arm sizes `sizes` (|K1|,
+/// |K2|, rad), for the coefficients `c` and path turn `turn` of the linear
+/// theory at the state of `laws` (docs/model.md §21): each mode with its
+/// static slope, Magnus coefficient and lift, then (when the damping varies
+/// with the angle) its damping from the modes' frequencies at those.
+pub(crate) fn quasi_linear_modes(
     c: &Coefficients,
     laws: &Laws<'_>,
-    xi: Complex64,
-    rate: Complex64,
     turn: PathTurn,
     sizes: (f64, f64),
-) -> Result<TurningSolution> {
+) -> Result<[(Coefficients, PathTurn); 2]> {
     let a = laws.effective(sizes.0, sizes.1);
     let l = &laws.linear;
     let lift0 = l.values()[LIFT];
@@ -151,6 +134,21 @@ fn quasi_linear_segment(
         nutation = mode(0, modes::damping(mean, a.mode[DAMPING][0], w1, w2))?;
         precession = mode(1, modes::damping(mean, a.mode[DAMPING][1], w2, w1))?;
     }
+    Ok([nutation, precession])
+}
+
+/// One quasi-linear segment from (xi, rate) with the arm sizes `sizes`
+/// (|K1|, |K2|, rad): the modes of [`quasi_linear_modes`], the arms from
+/// (xi, rate) with their roots.
+pub(crate) fn quasi_linear_segment(
+    c: &Coefficients,
+    laws: &Laws<'_>,
+    xi: Complex64,
+    rate: Complex64,
+    turn: PathTurn,
+    sizes: (f64, f64),
+) -> Result<TurningSolution> {
+    let [nutation, precession] = quasi_linear_modes(c, laws, turn, sizes)?;
     TurningSolution::quasi_linear(
         [(&nutation.0, nutation.1), (&precession.0, precession.1)],
         xi,
@@ -159,13 +157,13 @@ fn quasi_linear_segment(
 }
 
 /// The arm sizes (|K1|, |K2|) of a segment's solution at time `t` into it.
-fn sizes_at(s: &TurningSolution, t: f64) -> (f64, f64) {
+pub(crate) fn sizes_at(s: &TurningSolution, t: f64) -> (f64, f64) {
     let v = s.tricyclic().arm_vectors(t);
     (v[0].norm(), v[1].norm())
 }
 
 /// The coefficients with the trim's roll phase moved by `offset_rad`.
-fn with_trim_phase(c: &Coefficients, offset_rad: f64) -> Result<Coefficients> {
+pub(crate) fn with_trim_phase(c: &Coefficients, offset_rad: f64) -> Result<Coefficients> {
     if offset_rad == 0.0 {
         return Ok(*c);
     }
@@ -204,15 +202,6 @@ pub struct Settings<'a> {
     pub method: Method,
 }
 
-/// How each segment's modes are found.
-#[derive(Clone, Copy)]
-enum Modes<'a> {
-    /// From the segment's coefficients, by the settings' method.
-    Linear,
-    /// The quasi-linear theory's (exact roots of the averaged modes).
-    QuasiLinear(&'a Nonlinear<'a>),
-}
-
 /// Solves the motion along `path` piecewise with `settings`, from the
 /// initial yaw `ic`.
 pub fn solve<C, T>(
@@ -224,68 +213,18 @@ where
     C: Fn(&FlightState) -> Result<(Coefficients, PathTurn)>,
     T: Fn(&FlightState) -> Result<PathTurn>,
 {
-    run(path, ic, settings, Modes::Linear)
-}
-
-/// [`solve`] with the quasi-linear theory `nonlinear` (each segment then
-/// takes the exact roots of its modes, whatever the settings' method).
-pub(crate) fn solve_quasi_linear<C, T>(
-    path: &Path<'_, C, T>,
-    ic: &InitialYaw,
-    settings: Settings<'_>,
-    nonlinear: &Nonlinear<'_>,
-) -> Result<PiecewiseRun>
-where
-    C: Fn(&FlightState) -> Result<(Coefficients, PathTurn)>,
-    T: Fn(&FlightState) -> Result<PathTurn>,
-{
-    run(path, ic, settings, Modes::QuasiLinear(nonlinear))
-}
-
-fn run<C, T>(
-    path: &Path<'_, C, T>,
-    ic: &InitialYaw,
-    settings: Settings<'_>,
-    modes_by: Modes<'_>,
-) -> Result<PiecewiseRun>
-where
-    C: Fn(&FlightState) -> Result<(Coefficients, PathTurn)>,
-    T: Fn(&FlightState) -> Result<PathTurn>,
-{
     let Settings {
         grid,
         segments,
         method,
     } = settings;
-    let Path {
-        trajectory: flight,
-        launch,
-        conditions,
-        turn,
-    } = path;
-    let launch = *launch;
-    let nonlinear = match modes_by {
-        Modes::Linear => None,
-        Modes::QuasiLinear(nl) => Some(nl),
-    };
     ic.validate()?;
     let segments = segments.max(1);
-    if let Some(nl) = nonlinear
-        && nl.over_a_table()
-    {
-        let total = grid.len().saturating_sub(1).saturating_mul(segments);
-        if total > MAX_TABLE_SEGMENTS {
-            return Err(TricyclicError::TableSegments {
-                segments: total,
-                max: MAX_TABLE_SEGMENTS,
-            });
-        }
-    }
-    let turn0 = turn(&launch)?;
+    let turn0 = (path.turn)(&path.launch)?;
     // The path turn at the current state: a segment's end is the next one's
     // start, so each state's conditions are taken once.
     let mut turn_at_state = turn0;
-    let mut state = launch;
+    let mut state = path.launch;
     let mut xi = ic.xi0();
     let mut rate = turn0.initial_rate(ic);
     let mut out = PiecewiseRun {
@@ -293,8 +232,6 @@ where
         flight: Vec::with_capacity(grid.len()),
         modes: None,
     };
-    // The arm sizes at the start of the next segment (quasi-linear only).
-    let mut sizes: Option<(f64, f64)> = None;
     let mut modes: Option<(Roots, Roots)> = None;
     // At constant coefficients the segments share N1 and N2: their roots
     // are solved once.
@@ -310,52 +247,8 @@ where
         for j in 0..segments {
             let b = t_from + (t_to - t_from) * (j + 1) as f64 / segments as f64;
             let h = b - state.t_s;
-            let mid = flight.step(state, 0.5 * h)?;
-            let end = flight.step(&mid, 0.5 * h)?;
-            let (c, at_mid) = conditions(&mid)?;
-            // G' and L' across the segment, from its two ends (central).
-            let at_b = turn(&end)?;
-            let turn = PathTurn {
-                gravity_rate: (at_b.gravity_rad_s - turn_a.gravity_rad_s) / h,
-                lift_rate: (at_b.lift_per_s - turn_a.lift_per_s) / h,
-                ..at_mid
-            };
-            *turn_a = at_b;
-            let c = with_trim_phase(&c, mid.phi_rad - mid.p_rad_s * 0.5 * h)?;
-            let s = match nonlinear {
-                None => TurningSolution::from_state_with(&c, *xi, *rate, turn, method, &mut memo)?,
-                Some(nl) => {
-                    let laws = Laws {
-                        static_moment: nl.moment,
-                        deck: nl.deck,
-                        linear: (nl.linear)(&mid)?,
-                    };
-                    let segment = |sz| quasi_linear_segment(&c, &laws, *xi, *rate, turn, sz);
-                    match sizes {
-                        Some(sz) => segment(sz)?,
-                        None => {
-                            // t = 0: the fixed point of slopes and arm sizes,
-                            // from the linear solution's arms.
-                            let linear = TurningSolution::from_state(&c, *xi, *rate, turn, method)?;
-                            let mut sz = sizes_at(&linear, 0.0);
-                            let mut s = segment(sz)?;
-                            for _ in 0..FIXED_POINT_ITERATIONS {
-                                let next = sizes_at(&s, 0.0);
-                                let change = (next.0 - sz.0).abs() + (next.1 - sz.1).abs();
-                                sz = next;
-                                s = segment(sz)?;
-                                if change <= 1e-14 * (sz.0 + sz.1) {
-                                    break;
-                                }
-                            }
-                            s
-                        }
-                    }
-                }
-            };
-            if nonlinear.is_some() {
-                sizes = Some(sizes_at(&s, h));
-            }
+            let (c, turn, end) = segment_conditions(path, state, turn_a, h)?;
+            let s = TurningSolution::from_state_with(&c, *xi, *rate, turn, method, &mut memo)?;
             let roots = *s.tricyclic().roots();
             modes = Some(modes.map_or((roots, roots), |(first, _)| (first, roots)));
             (*xi, *rate) = s.xi_and_rate(h, &mut memo);
@@ -373,6 +266,51 @@ where
     }
     out.modes = modes;
     Ok(out)
+}
+
+/// The conditions of the segment of length `h` from `state` along `path`
+/// (module docs): the coefficients at its midpoint with the trim's phase
+/// from the roll angle, the path turn there with the rates G', L' across
+/// it (from `turn_a`, the turn at `state`, which becomes the turn at its
+/// end), and the flight state at its end.
+pub(crate) fn segment_conditions<C, T>(
+    path: &Path<'_, C, T>,
+    state: &FlightState,
+    turn_a: &mut PathTurn,
+    h: f64,
+) -> Result<(Coefficients, PathTurn, FlightState)>
+where
+    C: Fn(&FlightState) -> Result<(Coefficients, PathTurn)>,
+    T: Fn(&FlightState) -> Result<PathTurn>,
+{
+    let (c, turn, _, end) = segment_conditions_mid(path, state, turn_a, h)?;
+    Ok((c, turn, end))
+}
+
+/// [`segment_conditions`] and the midpoint state.
+pub(crate) fn segment_conditions_mid<C, T>(
+    path: &Path<'_, C, T>,
+    state: &FlightState,
+    turn_a: &mut PathTurn,
+    h: f64,
+) -> Result<(Coefficients, PathTurn, FlightState, FlightState)>
+where
+    C: Fn(&FlightState) -> Result<(Coefficients, PathTurn)>,
+    T: Fn(&FlightState) -> Result<PathTurn>,
+{
+    let mid = path.trajectory.step(state, 0.5 * h)?;
+    let end = path.trajectory.step(&mid, 0.5 * h)?;
+    let (c, at_mid) = (path.conditions)(&mid)?;
+    // G' and L' across the segment, from its two ends (central).
+    let at_b = (path.turn)(&end)?;
+    let turn = PathTurn {
+        gravity_rate: (at_b.gravity_rad_s - turn_a.gravity_rad_s) / h,
+        lift_rate: (at_b.lift_per_s - turn_a.lift_per_s) / h,
+        ..at_mid
+    };
+    *turn_a = at_b;
+    let c = with_trim_phase(&c, mid.phi_rad - mid.p_rad_s * 0.5 * h)?;
+    Ok((c, turn, mid, end))
 }
 
 #[cfg(test)]

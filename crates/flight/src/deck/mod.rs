@@ -351,6 +351,12 @@ impl Deck {
         &self.alpha_deg
     }
 
+    /// The angles (rad): the knots between which each column is one cubic
+    /// in the angle.
+    pub fn alpha_rad(&self) -> &[f64] {
+        &self.alpha_rad
+    }
+
     /// Whether the deck tabulates `column`.
     pub fn has(&self, column: DeckColumn) -> bool {
         self.columns[column.index()].is_some()

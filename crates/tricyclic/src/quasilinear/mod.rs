@@ -45,6 +45,7 @@
 use flight::AlphaTable;
 
 pub(crate) mod modes;
+mod pieces;
 
 /// How the static moment's slope Cm(delta)/delta varies with the total
 /// angle delta. The default is linear: the slope is Cm_alpha at every angle.
@@ -109,54 +110,72 @@ impl StaticMoment {
             // 0, and each mode feels the slope there.
             return [h(0.0), h(0.0)];
         }
+        let knots = self.table.as_ref().map_or(&[][..], |t| t.alpha_rad());
         if small >= 1e-3 * large {
+            if !knots.is_empty() {
+                let e = pieces::sums(&|d| [h(d)], k1, k2, knots);
+                return [e[0][1], e[0][2]];
+            }
             return mode_averages(&h, k1, k2, tol);
         }
-        [mode_average(&h, k1, k2, tol), mode_average(&h, k2, k1, tol)]
+        [
+            mode_average(&h, k1, k2, tol, knots),
+            mode_average(&h, k2, k1, tol, knots),
+        ]
     }
 }
 
 /// (1/2 pi) \int h(|kj + kk e^{i psi}|) (1 + (kk/kj) cos psi) d psi for arm
-/// sizes kj, kk >= 0, by the trapezoid rule with the nodes doubled until two
+/// sizes kj, kk >= 0: for a law smooth between `knots` (a table's angles,
+/// rad) by Gauss-Legendre pieces between them ([`pieces`]); for a smooth
+/// law (no knots) by the trapezoid rule with the nodes doubled until two
 /// estimates agree to `tol` of the result's size (module docs).
-pub(crate) fn mode_average(h: &dyn Fn(f64) -> f64, kj: f64, kk: f64, tol: f64) -> f64 {
+pub(crate) fn mode_average(
+    h: &dyn Fn(f64) -> f64,
+    kj: f64,
+    kk: f64,
+    tol: f64,
+    knots: &[f64],
+) -> f64 {
     let (kj, kk) = (kj.abs(), kk.abs());
     if kk == 0.0 || !(kj.is_finite() && kk.is_finite()) {
         return h(kj);
     }
-    // Integrated by parts, (kk/kj) \int h(delta) cos psi = kk^2 \int
-    // h'(delta) sin^2 psi / delta, free of 1/kj: below kj = 1e-3 kk, where
-    // the direct form would lose digits to the weight kk/kj, this form is
-    // used, with h' by central differences.
-    let f: Box<dyn Fn(f64) -> f64> = if kj < 1e-3 * kk {
-        Box::new(move |psi: f64| {
-            let (s, c) = psi.sin_cos();
-            let delta = (kj * kj + kk * kk + 2.0 * kj * kk * c).max(0.0).sqrt();
+    // The integrand at cos psi = c. Integrated by parts, (kk/kj) \int
+    // h(delta) cos psi = kk^2 \int h'(delta) sin^2 psi / delta, free of
+    // 1/kj: below kj = 1e-3 kk, where the direct form would lose digits to
+    // the weight kk/kj, this form is used, with h' by central differences.
+    let by_parts = kj < 1e-3 * kk;
+    let ratio = kk / kj;
+    let f = |c: f64| {
+        let delta = (kj * kj + kk * kk + 2.0 * kj * kk * c).max(0.0).sqrt();
+        if by_parts {
             let e = 1e-5 * delta.max(1e-300);
             let dh = (h(delta + e) - h(delta - e)) / (2.0 * e);
-            h(delta) + kk * kk * dh * s * s / delta
-        })
-    } else {
-        let ratio = kk / kj;
-        Box::new(move |psi: f64| {
-            let c = psi.cos();
-            let delta = (kj * kj + kk * kk + 2.0 * kj * kk * c).max(0.0).sqrt();
+            h(delta) + kk * kk * dh * (1.0 - c * c) / delta
+        } else {
             h(delta) * (1.0 + ratio * c)
-        })
+        }
     };
+    if !knots.is_empty() && kj > 0.0 {
+        let mut sum = 0.0;
+        pieces::for_each_node(kj, kk, knots, |c, w| sum += w * f(c));
+        return sum;
+    }
     // The integrand is even in psi: the trapezoid rule on [0, 2 pi) with n
     // nodes is the mean over psi = 2 pi m / n, m = 0..n, of which the nodes
     // in (pi, 2 pi) mirror those in (0, pi).
+    let at = |psi: f64| f(psi.cos());
     let mut n = NODES.0;
     let mut sum = {
         let step = std::f64::consts::TAU / n as f64;
-        (0..n).map(|m| f(step * m as f64)).sum::<f64>()
+        (0..n).map(|m| at(step * m as f64)).sum::<f64>()
     };
     let mut estimate = sum / n as f64;
     while n < NODES.1 {
         // Doubling adds the midpoints.
         let step = std::f64::consts::TAU / (2 * n) as f64;
-        sum += (0..n).map(|m| f(step * (2 * m + 1) as f64)).sum::<f64>();
+        sum += (0..n).map(|m| at(step * (2 * m + 1) as f64)).sum::<f64>();
         n *= 2;
         let next = sum / n as f64;
         let converged = (next - estimate).abs() <= tol * next.abs().max(1e-300);
@@ -290,7 +309,7 @@ mod tests {
             let closed = m.effective(-30.0, k1, k2);
             let h = |d: f64| m.slope(-30.0, d);
             for (j, (kj, kk)) in [(k1, k2), (k2, k1)].into_iter().enumerate() {
-                let q = mode_average(&h, kj, kk, 1e-15);
+                let q = mode_average(&h, kj, kk, 1e-15, &[]);
                 let tol = if kj < 1e-3 * kk { 1e-9 } else { 1e-12 };
                 assert!(
                     (q - closed[j]).abs() <= tol * closed[j].abs(),
@@ -301,7 +320,7 @@ mod tests {
         }
         let tiny = m.effective(-30.0, 2e-8, 0.2);
         let h = |d: f64| m.slope(-30.0, d);
-        let q = mode_average(&h, 2e-8, 0.2, 1e-15);
+        let q = mode_average(&h, 2e-8, 0.2, 1e-15, &[]);
         assert!(
             (q - tiny[0]).abs() <= 1e-9 * tiny[0].abs(),
             "{q} vs {}",
@@ -354,8 +373,8 @@ mod tests {
         for (k1, k2) in [(0.3, 0.2), (0.05, 0.4), (0.1, 0.1)] {
             let joint = mode_averages(&h, k1, k2, 1e-14);
             let own = [
-                mode_average(&h, k1, k2, 1e-14),
-                mode_average(&h, k2, k1, 1e-14),
+                mode_average(&h, k1, k2, 1e-14, &[]),
+                mode_average(&h, k2, k1, 1e-14, &[]),
             ];
             for j in 0..2 {
                 assert!(
@@ -378,7 +397,7 @@ mod tests {
         };
         // h = -30 + 100 d^2: h(kk) + kk h'(kk)/2 = -30 + 200 kk^2 = the closed form at kj = 0.
         let h = |d: f64| m.slope(-30.0, d);
-        let limit = mode_average(&h, 0.0, 0.1, 1e-15);
+        let limit = mode_average(&h, 0.0, 0.1, 1e-15, &[]);
         assert!((limit - (-30.0 + 2.0)).abs() < 1e-8, "{limit}");
     }
 }

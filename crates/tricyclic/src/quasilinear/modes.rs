@@ -53,7 +53,7 @@
 //! that constant exactly. Without a deck's `cm` the static moment is the
 //! [`StaticMoment`]'s, as before (closed form for a cubic).
 
-use super::{StaticMoment, half_period, mode_average};
+use super::{StaticMoment, half_period, mode_average, pieces};
 use flight::{Deck, DeckColumn, PerCoefficient};
 
 /// The number of laws, in the order [`STATIC`], [`MAGNUS`], [`LIFT`],
@@ -172,7 +172,8 @@ impl Laws<'_> {
     pub(crate) fn effective(&self, k1: f64, k2: f64) -> Averages {
         let varying = self.varying();
         let mut a = if varying.iter().any(|&v| v) {
-            averages(&|d| self.at(d), varying, k1, k2, self.linear.values())
+            let knots = self.deck.map_or(&[][..], |d| d.alpha_rad());
+            averages(&|d| self.at(d), varying, k1, k2, self.linear.values(), knots)
         } else {
             Averages::constant(self.linear.values())
         };
@@ -217,14 +218,17 @@ pub(crate) fn damping(mean: f64, weighted: f64, w_j: f64, w_k: f64) -> f64 {
 }
 
 /// The averages of the laws `h` (each law's value at a total angle) for
-/// arm sizes `k1`, `k2`: those marked `varying` by the trapezoid rule on
-/// shared nodes (module docs), the others at `constants` exactly.
+/// arm sizes `k1`, `k2`: those marked `varying` on shared nodes (module
+/// docs; Gauss-Legendre pieces between the `knots` of a table, the
+/// trapezoid rule for a smooth law without them), the others at
+/// `constants` exactly.
 pub(crate) fn averages(
     h: &dyn Fn(f64) -> [f64; LAWS],
     varying: [bool; LAWS],
     k1: f64,
     k2: f64,
     constants: [f64; LAWS],
+    knots: &[f64],
 ) -> Averages {
     let (k1, k2) = (k1.abs(), k2.abs());
     let (small, large) = (k1.min(k2), k1.max(k2));
@@ -232,6 +236,12 @@ pub(crate) fn averages(
         // No motion: the total angle stays at the larger arm (0 for a body
         // at rest), and each mode feels the laws there.
         Averages::constant(h(large))
+    } else if !knots.is_empty() && small > 0.0 {
+        let s = pieces::sums(h, k1, k2, knots);
+        Averages {
+            mode: s.map(|s| [s[1], s[2]]),
+            mean: s.map(|s| s[0]),
+        }
     } else {
         joint(h, varying, k1, k2)
     };
@@ -241,8 +251,8 @@ pub(crate) fn averages(
         for i in (0..LAWS).filter(|&i| varying[i]) {
             let law = |d: f64| h(d)[i];
             out.mode[i] = [
-                mode_average(&law, k1, k2, TOLERANCE),
-                mode_average(&law, k2, k1, TOLERANCE),
+                mode_average(&law, k1, k2, TOLERANCE, knots),
+                mode_average(&law, k2, k1, TOLERANCE, knots),
             ];
         }
     }

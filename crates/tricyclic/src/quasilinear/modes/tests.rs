@@ -23,7 +23,7 @@ fn quadrature_of_every_law_matches_the_cubic_closed_forms() {
         (3e-4, 0.2),
         (0.17, 0.0),
     ] {
-        let a = averages(&cubic, [true; LAWS], k1, k2, C0);
+        let a = averages(&cubic, [true; LAWS], k1, k2, C0, &[]);
         let tol = if k1.min(k2) < 1e-3 * k1.max(k2) {
             1e-9
         } else {
@@ -78,6 +78,7 @@ fn planar_damping_is_the_equivalent_linear_damping_of_the_oscillation() {
         amplitude / 2.0,
         amplitude / 2.0,
         [0.0, 0.0, 0.0, -1400.0],
+        &[],
     );
     let n = 100_000;
     let (mut num, mut den) = (0.0, 0.0);
@@ -101,7 +102,7 @@ fn planar_damping_is_the_equivalent_linear_damping_of_the_oscillation() {
 /// ratio is bounded where a mode hardly turns.
 #[test]
 fn constant_laws_are_exact_and_the_frequency_ratio_is_bounded() {
-    let a = averages(&cubic, [false, true, false, false], 0.2, 0.1, C0);
+    let a = averages(&cubic, [false, true, false, false], 0.2, 0.1, C0, &[]);
     for i in [STATIC, LIFT, DAMPING] {
         assert_eq!(a.mode[i], [C0[i]; 2]);
         assert_eq!(a.mean[i], C0[i]);
@@ -222,6 +223,36 @@ fn a_deck_of_the_cubic_laws_averages_to_their_closed_forms() {
                 "law {i}, mode {j}: {} vs {closed}",
                 a.mode[i][j]
             );
+        }
+    }
+}
+
+/// The Gauss pieces between a deck's knots against the trapezoid rule run
+/// to its tolerance on the same deck (which needs its 4096 nodes there):
+/// every law, mean and mode average to 1e-10, for arms unequal, nearly
+/// equal (a corner near psi = pi) and far apart (to 1e-8 for an arm below
+/// 1e-3 of the other, whose form integrated by parts the trapezoid rule
+/// stops on at its estimate; measured 2.4e-9).
+#[test]
+fn gauss_pieces_between_the_knots_are_the_trapezoid_rules_averages() {
+    let deck = deck_of(&cubic, 0.5, 1.2);
+    let moment = StaticMoment::default();
+    let laws = Laws {
+        static_moment: &moment,
+        deck: Some(&deck),
+        linear: linear_of(&deck, 2.0),
+    };
+    let h = |d: f64| laws.at(d);
+    for (k1, k2) in [(0.15, 0.08), (0.0702, 0.07), (0.3, 0.002), (0.01, 0.2)] {
+        let fast = averages(&h, [true; LAWS], k1, k2, C0, deck.alpha_rad());
+        let slow = averages(&h, [true; LAWS], k1, k2, C0, &[]);
+        let tol = if k1.min(k2) < 1e-3 * k1.max(k2) { 1e-8 } else { 1e-10 };
+        for i in 0..LAWS {
+            let close = |a: f64, b: f64| (a - b).abs() <= tol * b.abs().max(1.0);
+            assert!(close(fast.mean[i], slow.mean[i]), "K = ({k1}, {k2}) law {i}: {fast:?} vs {slow:?}");
+            for j in 0..2 {
+                assert!(close(fast.mode[i][j], slow.mode[i][j]), "K = ({k1}, {k2}) law {i} mode {j}: {fast:?} vs {slow:?}");
+            }
         }
     }
 }

@@ -1,0 +1,60 @@
+use case::ValidCase;
+use tricyclic::amplitude::StepControl;
+use tricyclic::budget;
+
+#[test]
+fn scratch_amplitude_convergence() {
+    for name in ["limit_cycle_shell", "deck_rocket", "cubic_static_moment", "alpha_table_cubic", "deck_cubic", "large_angle_20deg_sine", "large_angle_30deg_sine"] {
+        let file = std::path::Path::new(env!("CARGO_MANIFEST_DIR")).join(format!("../../cases/{name}.toml"));
+        let case = ValidCase::load(&file).unwrap();
+        let grid = *case.grid();
+        let t = case.theory();
+        let fine = budget::amplitude_with(t, &grid, case.segments() * 4, StepControl { tolerance: 1e-9, max_step_s: grid.dt_s() / 16.0 }).unwrap();
+        let size = fine.run.xi.iter().map(|z| z.norm()).fold(0.0, f64::max);
+        for tol in [1e-3, 1e-4, 1e-5, 1e-6] {
+        let a = budget::amplitude_with(t, &grid, case.segments(), StepControl { tolerance: tol, ..Default::default() }).unwrap();
+        let d = a.run.xi.iter().zip(&fine.run.xi).map(|(x, y)| (x - y).norm()).fold(0.0, f64::max);
+        eprintln!("{name} {tol:e}: steps {} (fine {}), max diff {:.3e} of {:.3e} = {:.3e}", a.arms.len(), fine.arms.len(), d, size, d / size);
+        }
+    }
+}
+
+#[test]
+fn scratch_timing() {
+    let file = std::path::Path::new(env!("CARGO_MANIFEST_DIR")).join("../../cases/limit_cycle_shell.toml");
+    let case = ValidCase::load(&file).unwrap();
+    let grid = *case.grid();
+    let t = case.theory();
+    for tol in [1e-5, 1e-6] {
+        let start = std::time::Instant::now();
+        let mut steps = 0;
+        for _ in 0..20 {
+            let a = budget::amplitude_with(t, &grid, case.segments(), StepControl { tolerance: tol, ..Default::default() }).unwrap();
+            steps = a.arms.len();
+        }
+        eprintln!("tol {tol:e}: {steps} steps, {:.3} ms", start.elapsed().as_secs_f64() * 1e3 / 20.0);
+    }
+    let start = std::time::Instant::now();
+    for _ in 0..5 {
+        case.simulator().run(&grid).unwrap();
+    }
+    eprintln!("6-DOF {:.3} ms", start.elapsed().as_secs_f64() * 1e3 / 5.0);
+}
+
+#[test]
+fn scratch_order() {
+    for name in ["cubic_static_moment", "large_angle_20deg_sine", "limit_cycle_shell"] {
+        let file = std::path::Path::new(env!("CARGO_MANIFEST_DIR")).join(format!("../../cases/{name}.toml"));
+        let case = ValidCase::load(&file).unwrap();
+        let grid = *case.grid();
+        let t = case.theory();
+        let run = |m: usize| budget::amplitude_with(t, &grid, m, StepControl { tolerance: 1e-12, max_step_s: grid.dt_s() / m as f64 }).unwrap();
+        let reference = run(256);
+        let size = reference.run.xi.iter().map(|z| z.norm()).fold(0.0, f64::max);
+        for m in [2usize, 4, 8, 16, 32] {
+            let a = run(m);
+            let d = a.run.xi.iter().zip(&reference.run.xi).map(|(x, y)| (x - y).norm()).fold(0.0, f64::max);
+            eprintln!("{name} dt/{m}: {:.3e}", d / size);
+        }
+    }
+}

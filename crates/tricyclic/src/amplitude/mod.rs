@@ -1,0 +1,367 @@
+//! The quasi-linear theory as equations for the arms: their sizes and
+//! phases obey, after C. H. Murphy (docs/model.md §23),
+//!
+//! ```text
+//! dK_j/dt = lambda_j(K_1, K_2) K_j,    dphi_j/dt = omega_j(K_1, K_2),
+//! ```
+//!
+//! with m_j = lambda_j + i omega_j the root of mode j's modified (76) with
+//! its own averages of the coefficients that vary with the angle (the
+//! static moment, the Magnus moment, the normal force, the damping: §21).
+//!
+//! [`solve`] integrates them by the exponential midpoint rule inside the
+//! piecewise scheme of §18: on a step [a, b] the flight's midpoint state
+//! gives the coefficients, the arm sizes predicted at the midpoint
+//! (K_j(a) e^{lambda_j (b - a)/2}, with the previous step's lambda_j) give
+//! each mode's averages and root, and the closed form with those roots
+//! carries xi and xi' from a to b, so that the arms are the decomposition
+//! of (xi, xi') with the current roots: this is the variation of
+//! parameters of the slowly varying equation, whose restarts add the
+//! adiabatic change of the arms as the roots change (§23). The step is set
+//! by how fast the roots, the roll angle and the yaw of repose change, not
+//! by the output grid: long where the motion settles, never shorter than
+//! the fixed scheme's segment (the output interval over
+//! `segments_per_output`). The motion at each output time is the closed
+//! form of the step that covers it.
+
+pub mod plane;
+
+use crate::error::Result;
+use crate::extended::TurningSolution;
+use crate::initial::InitialYaw;
+use crate::method::Method;
+use crate::extended::QuasiLinearParts;
+use crate::piecewise::{
+    FIXED_POINT_ITERATIONS, Nonlinear, Path, PiecewiseRun, quasi_linear_modes,
+    quasi_linear_segment, segment_conditions_mid, sizes_at,
+};
+use crate::quasilinear::modes::Laws;
+use crate::roots::Roots;
+use crate::trajectory::FlightState;
+use crate::{Coefficients, extended::PathTurn};
+use flight::TimeGrid;
+use num_complex::Complex64;
+
+/// The arm sizes at the end of a step, and the roots of that step.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct ArmSample {
+    /// t (s).
+    pub t_s: f64,
+    /// |K1| (rad).
+    pub k1_rad: f64,
+    /// |K2| (rad).
+    pub k2_rad: f64,
+    /// The roots of the step that ends here (at t = 0: of the fixed point
+    /// of arms and averages at launch).
+    pub roots: Roots,
+}
+
+/// The quasi-linear theory on a grid: the motion, and the arms along it.
+#[derive(Debug, Clone, PartialEq)]
+pub struct AmplitudeRun {
+    /// xi and the flight at each grid point; the modes of the first and the
+    /// last step.
+    pub run: PiecewiseRun,
+    /// The arm sizes at the start and at the end of each step.
+    pub arms: Vec<ArmSample>,
+}
+
+/// The largest error, relative to the size of the motion, that one step
+/// may make in the phases (rad): of each arm by the change of its root
+/// across the step (|K_j| |dm_j/dt| h^2, which the midpoint rule cancels to
+/// first order), of the trim arm by the roll angle's curvature
+/// (|K3| |p'| h^2/8), and in the yaw of repose's change |K0'| h.
+pub const STEP_TOLERANCE: f64 = 1e-5;
+
+/// The longest step (s): the point-mass flight takes two Runge-Kutta steps
+/// across it.
+pub const MAX_STEP_S: f64 = 1.0;
+
+/// How much longer a step may be than the one before.
+const GROWTH: f64 = 2.0;
+
+/// How the steps are chosen: the tolerance of each step's phase errors
+/// (relative to the size of the motion) and the longest step.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct StepControl {
+    /// The largest phase error of a step (rad), [`STEP_TOLERANCE`] by
+    /// default.
+    pub tolerance: f64,
+    /// The longest step (s), [`MAX_STEP_S`] by default.
+    pub max_step_s: f64,
+}
+
+impl Default for StepControl {
+    fn default() -> Self {
+        Self {
+            tolerance: STEP_TOLERANCE,
+            max_step_s: MAX_STEP_S,
+        }
+    }
+}
+
+/// The step before: its midpoint time, its roots, its particular arms (the
+/// yaw of repose, and the trim arm as a vector at the next step's start)
+/// and their rates.
+#[derive(Debug, Clone, Copy)]
+struct Previous {
+    t_mid_s: f64,
+    roots: Roots,
+    k0: Complex64,
+    k3_at_end: Complex64,
+    k0_rate: Complex64,
+    k3_rate: Complex64,
+    exponents: [Complex64; 2],
+}
+
+/// One step's motion (module docs): from its start, at tau into it,
+/// xi = K0 + K0' (tau - h/2) + K1 e^{e1 tau} + K2 e^{e2 tau}
+///    + (K3 + K3' (tau - h/2)) e^{i p tau},
+/// with e_j the roots less the adiabatic change.
+#[derive(Debug, Clone, Copy)]
+struct Step {
+    h_s: f64,
+    k: [Complex64; 2],
+    exponents: [Complex64; 2],
+    k0: Complex64,
+    k0_rate: Complex64,
+    k3: Complex64,
+    k3_rate: Complex64,
+    p_rad_s: f64,
+}
+
+impl Step {
+    /// Calls `f(xi)` at tau = `tau0` + i `dt` for i in 0..`count`, the
+    /// exponentials advanced by multiplication from an anchor every 64
+    /// points. Allocates nothing.
+    fn for_each(&self, tau0: f64, dt: f64, count: usize, mut f: impl FnMut(Complex64)) {
+        let ip = Complex64::new(0.0, self.p_rad_s);
+        let m = [self.exponents[0], self.exponents[1], ip];
+        let advance = m.map(|m| (m * dt).exp());
+        let mut i = 0;
+        while i < count {
+            let tau = tau0 + dt * i as f64;
+            let mut z = m.map(|m| (m * tau).exp());
+            let end = (i + 64).min(count);
+            for j in i..end {
+                let tau = tau0 + dt * j as f64;
+                let from_mid = tau - 0.5 * self.h_s;
+                f(self.k0
+                    + self.k0_rate * from_mid
+                    + self.k[0] * z[0]
+                    + self.k[1] * z[1]
+                    + (self.k3 + self.k3_rate * from_mid) * z[2]);
+                for (z, a) in z.iter_mut().zip(advance) {
+                    *z *= a;
+                }
+            }
+            i = end;
+        }
+    }
+
+    /// The free arms at the step's end.
+    fn arms_at_end(&self) -> [Complex64; 2] {
+        [0, 1].map(|j| self.k[j] * (self.exponents[j] * self.h_s).exp())
+    }
+}
+
+/// The quasi-linear theory `nl` along `path` from the initial yaw `ic`, at
+/// the points of `grid` (module docs), with the steps chosen by `control`
+/// and never shorter than the output interval over `segments`.
+pub(crate) fn solve<C, T>(
+    path: &Path<'_, C, T>,
+    ic: &InitialYaw,
+    grid: &TimeGrid,
+    segments: usize,
+    nl: &Nonlinear<'_>,
+    control: StepControl,
+) -> Result<AmplitudeRun>
+where
+    C: Fn(&FlightState) -> Result<(Coefficients, PathTurn)>,
+    T: Fn(&FlightState) -> Result<PathTurn>,
+{
+    ic.validate()?;
+    let n = grid.len();
+    let mut out = AmplitudeRun {
+        run: PiecewiseRun {
+            xi: Vec::with_capacity(n),
+            flight: Vec::with_capacity(n),
+            modes: None,
+        },
+        arms: Vec::new(),
+    };
+    let mut state = path.launch;
+    let mut turn_a = (path.turn)(&state)?;
+    let (xi0, rate0) = (ic.xi0(), turn_a.initial_rate(ic));
+    let mut k = 0;
+    while k < n && grid.time(k) <= state.t_s {
+        out.run.xi.push(xi0);
+        out.run.flight.push(state);
+        k += 1;
+    }
+    if k == n {
+        return Ok(out);
+    }
+    let t_end = grid.time(n - 1);
+    let h_min = (grid.dt_s() / segments.max(1) as f64).min(control.max_step_s);
+    let mut h = h_min;
+    // The free arms at the current step's start; the same without the
+    // adiabatic change, and that change (of their logarithms) at the last
+    // step's midpoint; and the step before.
+    let mut arms = [Complex64::new(0.0, 0.0); 2];
+    let mut base = arms;
+    let mut correction = [Complex64::new(0.0, 0.0); 2];
+    let mut previous: Option<Previous> = None;
+    while k < n {
+        let remaining = t_end - state.t_s;
+        // The last step ends at the last output time exactly; one a little
+        // longer than the step is taken whole rather than leave a sliver.
+        let hs = if remaining <= 1.25 * h { remaining } else { h };
+        let b = if hs == remaining {
+            t_end
+        } else {
+            state.t_s + hs
+        };
+        let (c, turn, mid, end) = segment_conditions_mid(path, &state, &mut turn_a, hs)?;
+        let laws = Laws {
+            static_moment: nl.moment,
+            deck: nl.deck,
+            linear: (nl.linear)(&mid)?,
+        };
+        let parts_at = |sz: (f64, f64)| -> Result<QuasiLinearParts> {
+            let [n1, n2] = quasi_linear_modes(&c, &laws, turn, sz)?;
+            QuasiLinearParts::new([(&n1.0, n1.1), (&n2.0, n2.1)])
+        };
+        let before = match previous {
+            Some(p) => p,
+            None => {
+                // t = 0: the fixed point of averages and arm sizes, from the
+                // linear solution's arms, as the step before the first.
+                let segment = |sz| quasi_linear_segment(&c, &laws, xi0, rate0, turn, sz);
+                let linear = TurningSolution::from_state(&c, xi0, rate0, turn, Method::Exact)?;
+                let mut sz = sizes_at(&linear, 0.0);
+                let mut s = segment(sz)?;
+                for _ in 0..FIXED_POINT_ITERATIONS {
+                    let next = sizes_at(&s, 0.0);
+                    let change = (next.0 - sz.0).abs() + (next.1 - sz.1).abs();
+                    sz = next;
+                    s = segment(sz)?;
+                    if change <= 1e-14 * (sz.0 + sz.1) {
+                        break;
+                    }
+                }
+                let a = s.tricyclic().arms();
+                arms = [a.k1, a.k2];
+                base = arms;
+                let roots = *s.tricyclic().roots();
+                out.arms.push(ArmSample {
+                    t_s: state.t_s,
+                    k1_rad: sz.0,
+                    k2_rad: sz.1,
+                    roots,
+                });
+                Previous {
+                    t_mid_s: state.t_s,
+                    roots,
+                    k0: s.k0(),
+                    k3_at_end: a.k3,
+                    k0_rate: Complex64::new(0.0, 0.0),
+                    k3_rate: Complex64::new(0.0, 0.0),
+                    exponents: [roots.m1, roots.m2],
+                }
+            }
+        };
+        // The roots at the arm sizes the step predicts at its midpoint.
+        let at_mid = |j: usize| arms[j].norm() * (0.5 * before.exponents[j].re * hs).exp();
+        let parts = parts_at((at_mid(0), at_mid(1)))?;
+        let roots = parts.roots;
+        roots.check_distinct()?;
+        let t_mid = state.t_s + 0.5 * hs;
+        let dt = t_mid - before.t_mid_s;
+        let m_rate = [
+            (roots.m1 - before.roots.m1) / dt,
+            (roots.m2 - before.roots.m2) / dt,
+        ];
+        let separation = roots.m1 - roots.m2;
+        // The adiabatic change of the variation of parameters (module
+        // docs), as a correction to each arm's logarithm: its sum exact at
+        // the step's midpoint, its rate across the step.
+        let sign = [-1.0, 1.0];
+        let rate = [0, 1].map(|j| sign[j] * m_rate[j] / separation);
+        for j in 0..2 {
+            correction[j] += rate[j] * dt;
+        }
+        let step = Step {
+            h_s: hs,
+            k: [0, 1].map(|j| base[j] * (correction[j] - rate[j] * 0.5 * hs).exp()),
+            exponents: [roots.m1 + rate[0], roots.m2 + rate[1]],
+            k0: parts.k0,
+            k0_rate: (parts.k0 - before.k0) / dt,
+            k3: parts.k3,
+            k3_rate: (parts.k3 - before.k3_at_end) / dt,
+            p_rad_s: parts.p_rad_s,
+        };
+        // The outputs the step covers, (a, b].
+        let first = k;
+        while k < n && (grid.time(k) <= b || b == t_end) {
+            k += 1;
+        }
+        if k > first {
+            let tau0 = grid.time(first) - state.t_s;
+            step.for_each(tau0, grid.dt_s(), k - first, |xi| out.run.xi.push(xi));
+            for j in first..k {
+                let tau = grid.time(j) - state.t_s;
+                let f = path.trajectory.step(&state, tau)?;
+                out.run.flight.push(FlightState {
+                    t_s: grid.time(j),
+                    ..f
+                });
+            }
+        }
+        // The modes at the start are the fixed point's at launch.
+        let start = out.arms.first().map_or(roots, |a| a.roots);
+        out.run.modes = Some((start, roots));
+        arms = step.arms_at_end();
+        base = [base[0] * (roots.m1 * hs).exp(), base[1] * (roots.m2 * hs).exp()];
+        let sz = (arms[0].norm(), arms[1].norm());
+        out.arms.push(ArmSample {
+            t_s: b,
+            k1_rad: sz.0,
+            k2_rad: sz.1,
+            roots,
+        });
+        // The next step, from how fast the roots, the particular arms and
+        // the roll rate change (module docs, STEP_TOLERANCE).
+        let k3 = parts.k3.norm();
+        let size = sz.0 + sz.1 + k3 + parts.k0.norm();
+        let mut bound = control.max_step_s.min(GROWTH * hs);
+        let root_rate = sz.0 * m_rate[0].norm() + sz.1 * m_rate[1].norm();
+        if root_rate > 0.0 {
+            bound = bound.min((control.tolerance * size / root_rate).sqrt());
+        }
+        let curvature =
+            ((step.k0_rate - before.k0_rate).norm() + (step.k3_rate - before.k3_rate).norm()) / dt;
+        if curvature > 0.0 {
+            bound = bound.min((8.0 * control.tolerance * size / curvature).sqrt());
+        }
+        let p_dot = (end.p_rad_s - state.p_rad_s).abs() / hs;
+        if k3 > 0.0 && p_dot > 0.0 {
+            bound = bound.min((8.0 * control.tolerance * size / (k3 * p_dot)).sqrt());
+        }
+        if !(bound.is_finite() && bound > 0.0) {
+            bound = h_min;
+        }
+        h = bound.max(h_min);
+        previous = Some(Previous {
+            t_mid_s: t_mid,
+            roots,
+            k0: parts.k0,
+            k3_at_end: parts.k3 * Complex64::new(0.0, parts.p_rad_s * hs).exp(),
+            k0_rate: step.k0_rate,
+            k3_rate: step.k3_rate,
+            exponents: step.exponents,
+        });
+        state = FlightState { t_s: b, ..end };
+    }
+    Ok(out)
+}
