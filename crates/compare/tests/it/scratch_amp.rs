@@ -25,7 +25,7 @@ fn scratch_timing() {
     let case = ValidCase::load(&file).unwrap();
     let grid = *case.grid();
     let t = case.theory();
-    for tol in [1e-5, 1e-6] {
+    for tol in [1e-4, 1e-5] {
         let start = std::time::Instant::now();
         let mut steps = 0;
         for _ in 0..20 {
@@ -57,4 +57,16 @@ fn scratch_order() {
             eprintln!("{name} dt/{m}: {:.3e}", d / size);
         }
     }
+}
+
+#[test]
+fn scratch_reads() {
+    let file = std::path::Path::new(env!("CARGO_MANIFEST_DIR")).join("../../cases/limit_cycle_shell.toml");
+    let case = ValidCase::load(&file).unwrap();
+    let grid = *case.grid();
+    let before = tricyclic::quasilinear::modes::READS.load(std::sync::atomic::Ordering::Relaxed);
+    let a = budget::amplitude_with(case.theory(), &grid, case.segments(), StepControl { tolerance: 1e-5, ..Default::default() }).unwrap();
+    let after = tricyclic::quasilinear::modes::READS.load(std::sync::atomic::Ordering::Relaxed);
+    eprintln!("steps {} reads {} per step {}", a.arms.len(), after - before, (after - before) as f64 / a.arms.len() as f64);
+    for s in a.arms.iter().step_by(60) { eprintln!("t {:.3} k1 {:.3e} k2 {:.4} m1 {:.4} m2 {:.5}", s.t_s, s.k1_rad.to_degrees(), s.k2_rad.to_degrees(), s.roots.m1, s.roots.m2); }
 }

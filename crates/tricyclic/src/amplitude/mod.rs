@@ -71,7 +71,7 @@ pub struct AmplitudeRun {
 /// across the step (|K_j| |dm_j/dt| h^2, which the midpoint rule cancels to
 /// first order), of the trim arm by the roll angle's curvature
 /// (|K3| |p'| h^2/8), and in the yaw of repose's change |K0'| h.
-pub const STEP_TOLERANCE: f64 = 1e-5;
+pub const STEP_TOLERANCE: f64 = 1e-4;
 
 /// The longest step (s): the point-mass flight takes two Runge-Kutta steps
 /// across it.

@@ -44,7 +44,7 @@
 
 use flight::AlphaTable;
 
-pub(crate) mod modes;
+pub mod modes;
 mod pieces;
 
 /// How the static moment's slope Cm(delta)/delta varies with the total
@@ -112,7 +112,7 @@ impl StaticMoment {
         }
         let knots = self.table.as_ref().map_or(&[][..], |t| t.alpha_rad());
         if small >= 1e-3 * large {
-            if !knots.is_empty() {
+            if pieces::needed(k1, k2, knots) {
                 let e = pieces::sums(&|d| [h(d)], k1, k2, knots);
                 return [e[0][1], e[0][2]];
             }
@@ -157,7 +157,7 @@ pub(crate) fn mode_average(
             h(delta) * (1.0 + ratio * c)
         }
     };
-    if !knots.is_empty() && kj > 0.0 {
+    if kj > 0.0 && pieces::needed(kj, kk, knots) {
         let mut sum = 0.0;
         pieces::for_each_node(kj, kk, knots, |c, w| sum += w * f(c));
         return sum;

@@ -73,6 +73,12 @@ pub(crate) const DAMPING: usize = 3;
 /// and -1.22.
 pub(crate) const MAX_FREQUENCY_RATIO: f64 = 10.0;
 
+/// Below this ratio of the smaller arm to the larger, the smaller mode's
+/// averages are their limit for a vanishing arm, h(K) + K h'(K)/2 at the
+/// larger arm's size K (and the larger mode's h(K)): the next terms are of
+/// order the ratio squared, 1e-8.
+pub(crate) const SERIES_RATIO: f64 = 1e-4;
+
 /// Convergence of the quadrature, relative to each average: the deck's
 /// interpolant has a continuous slope only (as an alpha table's).
 const TOLERANCE: f64 = 1e-11;
@@ -126,6 +132,7 @@ impl Averages {
     }
 }
 
+pub static READS: std::sync::atomic::AtomicUsize = std::sync::atomic::AtomicUsize::new(0);
 /// The laws at one flight state (module docs).
 #[derive(Debug, Clone, Copy)]
 pub(crate) struct Laws<'a> {
@@ -147,6 +154,7 @@ impl Laws<'_> {
     /// Each law at total angle `delta` (rad): the deck's columns at the
     /// state's Mach number, the linear values where it has none.
     pub fn at(&self, delta: f64) -> [f64; LAWS] {
+        READS.fetch_add(1, std::sync::atomic::Ordering::Relaxed);
         let l = &self.linear;
         let Some(deck) = self.deck else {
             return l.values();
@@ -236,26 +244,40 @@ pub(crate) fn averages(
         // No motion: the total angle stays at the larger arm (0 for a body
         // at rest), and each mode feels the laws there.
         Averages::constant(h(large))
-    } else if !knots.is_empty() && small > 0.0 {
-        let s = pieces::sums(h, k1, k2, knots);
-        Averages {
-            mode: s.map(|s| [s[1], s[2]]),
-            mean: s.map(|s| s[0]),
+    } else if small < SERIES_RATIO * large {
+        // The limit of a vanishing arm (super::mode_average): its mode feels
+        // h + K h'/2 at the other's size K, the other mode and the mean h.
+        let v = h(large);
+        let e = 1e-5 * large;
+        let (up, down) = (h(large + e), h(large - e));
+        let mut a = Averages::constant(v);
+        let j = usize::from(k1 > k2);
+        for i in 0..LAWS {
+            a.mode[i][j] = v[i] + 0.25 * large * (up[i] - down[i]) / e;
         }
+        a
     } else {
-        joint(h, varying, k1, k2)
-    };
-    if large > 0.0 && large.is_finite() && small < 1e-3 * large {
-        // The weight K_k/K_j of the smaller mode would cost digits: each
-        // varying law by the form integrated by parts.
-        for i in (0..LAWS).filter(|&i| varying[i]) {
-            let law = |d: f64| h(d)[i];
-            out.mode[i] = [
-                mode_average(&law, k1, k2, TOLERANCE, knots),
-                mode_average(&law, k2, k1, TOLERANCE, knots),
-            ];
+        let mut a = if pieces::needed(k1, k2, knots) {
+            let s = pieces::sums(h, k1, k2, knots);
+            Averages {
+                mode: s.map(|s| [s[1], s[2]]),
+                mean: s.map(|s| s[0]),
+            }
+        } else {
+            joint(h, varying, k1, k2)
+        };
+        if small < 1e-3 * large {
+            // The weight K_k/K_j of the smaller mode would cost digits: its
+            // average of each varying law by the form integrated by parts.
+            let j = usize::from(k1 > k2);
+            let (kj, kk) = if j == 0 { (k1, k2) } else { (k2, k1) };
+            for i in (0..LAWS).filter(|&i| varying[i]) {
+                let law = |d: f64| h(d)[i];
+                a.mode[i][j] = mode_average(&law, kj, kk, TOLERANCE, knots);
+            }
         }
-    }
+        a
+    };
     for i in (0..LAWS).filter(|&i| !varying[i]) {
         out.mode[i] = [constants[i]; 2];
         out.mean[i] = constants[i];

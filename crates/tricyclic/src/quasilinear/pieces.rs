@@ -41,6 +41,24 @@ const MAX_PIECE: f64 = std::f64::consts::FRAC_PI_4;
 /// Most pieces of the grading towards psi = pi.
 const GRADING: usize = 40;
 
+/// Whether the law needs the pieces at arm sizes `k1`, `k2`: a knot lies
+/// inside the range of the total angle, or the corner near psi = pi is
+/// sharp (module docs). Otherwise the integrand is analytic and periodic
+/// in psi, and the trapezoid rule converges faster than any power from a
+/// few nodes.
+pub(crate) fn needed(k1: f64, k2: f64, knots: &[f64]) -> bool {
+    let (k1, k2) = (k1.abs(), k2.abs());
+    let (lo, hi) = ((k1 - k2).abs(), k1 + k2);
+    if knots.is_empty() {
+        return false;
+    }
+    // The knots are increasing: the first above lo decides.
+    let inside = knots
+        .get(knots.partition_point(|&d| d <= lo))
+        .is_some_and(|&d| d < hi);
+    inside || lo < (k1 * k2).sqrt()
+}
+
 /// Calls `f(cos psi, weight)` at the nodes of a rule for the mean over
 /// psi in [0, pi] (the weights sum to 1) of a law of delta(psi) that is
 /// smooth between the `knots` (increasing angles, rad) for arm sizes `k1`,
