@@ -222,27 +222,20 @@ pub(crate) fn step_xi(
             let s = TurningSolution::new(coefficients, ic, turn, method)?;
             Ok(on_grid(s.tricyclic(), Some(s.k0())))
         }
-        Step::Varying | Step::Nonlinear => Ok(piecewise(c, grid, method, step, segments)?.xi),
+        Step::Varying => Ok(piecewise(c, grid, method, segments)?.xi),
+        Step::Nonlinear => Ok(amplitude(c, grid, segments)?.xi),
     }
 }
 
-/// The piecewise theory of `c` on `grid`: with coefficients along the
-/// flight (`varying`), and with the quasi-linear static moment too
-/// (`nonlinear`).
+/// The piecewise theory of `c` on `grid`: the linear theory with
+/// coefficients along the flight (the `varying` step).
 pub fn piecewise(
     c: &Conditions,
     grid: &TimeGrid,
     method: Method,
-    step: Step,
     segments: usize,
 ) -> Result<PiecewiseRun> {
     let along = c.along();
-    let linear = |s: &FlightState| along.linear(s);
-    let nonlinear = Nonlinear {
-        moment: c.static_moment(),
-        deck: c.aero().tabled.deck.as_ref(),
-        linear: &linear,
-    };
     let path = piecewise::Path {
         trajectory: c.trajectory(),
         launch: c.launch_state(),
@@ -254,22 +247,7 @@ pub fn piecewise(
         segments,
         method,
     };
-    match step {
-        Step::Nonlinear => {
-            Ok(amplitude::solve(
-                &path,
-                c.initial_yaw(),
-                grid,
-                segments,
-                &nonlinear,
-                StepControl::default(),
-            )?
-            .run)
-        }
-        Step::Vaughn1968 | Step::Gravity | Step::Forces | Step::Varying => {
-            piecewise::solve(&path, c.initial_yaw(), settings)
-        }
-    }
+    piecewise::solve(&path, c.initial_yaw(), settings)
 }
 
 /// The quasi-linear theory of `c` on `grid` as the amplitude equations

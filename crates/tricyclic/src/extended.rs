@@ -187,6 +187,9 @@ pub(crate) struct QuasiLinearParts {
     pub(crate) k0: Complex64,
     /// p (rad/s).
     pub(crate) p_rad_s: f64,
+    /// N1m and N2m, the means of the two modes' modified N1 and N2.
+    pub(crate) n1_mean: Complex64,
+    pub(crate) n2_mean: Complex64,
 }
 
 impl QuasiLinearParts {
@@ -211,10 +214,11 @@ impl QuasiLinearParts {
         let p = nutation.p();
         let ip = Complex64::new(0.0, p);
         let n3 = a.n3();
+        let n1_mean = mean(a.n1(), b.n1());
         let k3 = if n3 == Complex64::new(0.0, 0.0) {
             n3
         } else {
-            let den = ip * ip + ip * mean(a.n1(), b.n1()) + n2_mean;
+            let den = ip * ip + ip * n1_mean + n2_mean;
             if den.norm() <= crate::arms::RESONANCE_REL * (p * p).max(n2_mean.norm()) {
                 return Err(crate::error::TricyclicError::RollResonance {
                     p_rad_s: p,
@@ -237,6 +241,8 @@ impl QuasiLinearParts {
             k3,
             k0,
             p_rad_s: p,
+            n1_mean,
+            n2_mean,
         })
     }
 }

@@ -328,19 +328,22 @@ impl TheoryReport {
         let piecewise = [Step::Nonlinear, Step::Varying]
             .into_iter()
             .find(|step| step.applies(t));
-        report.effective_modes = match piecewise {
-            Some(step) => budget::piecewise(t, grid, method, step, case.segments())
+        let modes = match piecewise {
+            Some(Step::Nonlinear) => budget::amplitude(t, grid, case.segments())
                 .map_err(theory)?
-                .modes
-                .map(|(start, end)| EffectiveModes {
-                    start: ModePair::of(&start),
-                    end: ModePair::of(&end),
-                }),
+                .modes,
+            Some(_) => budget::piecewise(t, grid, method, case.segments())
+                .map_err(theory)?
+                .modes,
             None => {
-                let m = ModePair::of(s.tricyclic().roots());
-                Some(EffectiveModes { start: m, end: m })
+                let m = *s.tricyclic().roots();
+                Some((m, m))
             }
         };
+        report.effective_modes = modes.map(|(start, end)| EffectiveModes {
+            start: ModePair::of(&start),
+            end: ModePair::of(&end),
+        });
         Ok(report)
     }
 

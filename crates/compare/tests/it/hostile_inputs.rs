@@ -202,7 +202,10 @@ fn derived_quantity_out_of_range_is_blamed_on_its_inputs_by_name() {
         (
             "alpha_table_cubic.toml",
             ("cm_pbeta = 0.0", "cm_pbeta = 1e150"),
-            &["xi(0) - K0 (from initial.alpha_deg", "aero.cm_pbeta"],
+            &[
+                "the arms K1, K2 of the quasi-linear theory along the flight (from initial.alpha_deg",
+                "aero.cm_pbeta",
+            ],
         ),
     ];
     for (k, (base, edit, needles)) in extended.into_iter().enumerate() {
@@ -300,11 +303,12 @@ impl SignalFree for std::process::ExitStatus {
     }
 }
 
+/// 11,000 output intervals of the alpha-table case: the quasi-linear theory
+/// once took 16 s of table quadrature for them and was capped at 20,000
+/// segments; its steps are now set by the motion, not by the grid, and
+/// the run needs no cap.
 #[test]
-fn alpha_table_extended_theory_on_a_fine_grid_is_refused_by_its_segment_budget() {
-    // 11,000 output intervals of 4 segments each: on the code before this
-    // budget, 16 s of table quadrature for one `theory` (and minutes near
-    // the grid's point limit); now refused at once, naming the fields.
+fn alpha_table_extended_theory_on_a_fine_grid_runs_without_a_segment_cap() {
     let table = case("alpha_table_cubic.toml");
     let o = run(&[
         "theory",
@@ -315,17 +319,6 @@ fn alpha_table_extended_theory_on_a_fine_grid_is_refused_by_its_segment_budget()
         "1e-4",
         "--json",
     ]);
-    let e = crate::common::refused(
-        &o,
-        &[
-            s(&table),
-            "(from run.t_end_s, run.dt_s, theory.segments_per_output) must be at most 20000",
-            "got 44000",
-        ],
-    );
-    assert_no_bad_numbers(&e, "the message");
-    // The linear theory of that grid is not refused.
-    let o = run(&["theory", s(&table), "--dt", "1e-4", "--json"]);
     assert!(o.status.success(), "{}", stderr(&o));
-    let _ = stdout(&o);
+    assert_no_bad_numbers(&stdout(&o), "theory --model extended --dt 1e-4");
 }

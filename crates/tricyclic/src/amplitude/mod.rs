@@ -26,14 +26,16 @@
 
 pub mod plane;
 
-use crate::error::Result;
+use crate::error::{Result, TricyclicError};
+use flight::check::Derived;
+use flight::{InputError, Quantity};
 use crate::extended::TurningSolution;
 use crate::initial::InitialYaw;
 use crate::method::Method;
 use crate::extended::QuasiLinearParts;
 use crate::piecewise::{
-    FIXED_POINT_ITERATIONS, Nonlinear, Path, PiecewiseRun, quasi_linear_modes,
-    quasi_linear_segment, segment_conditions_mid, sizes_at,
+    FIXED_POINT_ITERATIONS, Nonlinear, Path, quasi_linear_modes,
+    quasi_linear_segment, segment_conditions_mid, sizes_at, with_trim_phase,
 };
 use crate::quasilinear::modes::Laws;
 use crate::roots::Roots;
@@ -59,9 +61,11 @@ pub struct ArmSample {
 /// The quasi-linear theory on a grid: the motion, and the arms along it.
 #[derive(Debug, Clone, PartialEq)]
 pub struct AmplitudeRun {
-    /// xi and the flight at each grid point; the modes of the first and the
-    /// last step.
-    pub run: PiecewiseRun,
+    /// xi at each grid point (rad).
+    pub xi: Vec<Complex64>,
+    /// The modes at launch (the fixed point of arms and averages) and of the
+    /// last step (`None` on a one-point grid).
+    pub modes: Option<(Roots, Roots)>,
     /// The arm sizes at the start and at the end of each step.
     pub arms: Vec<ArmSample>,
 }
@@ -71,11 +75,15 @@ pub struct AmplitudeRun {
 /// across the step (|K_j| |dm_j/dt| h^2, which the midpoint rule cancels to
 /// first order), of the trim arm by the roll angle's curvature
 /// (|K3| |p'| h^2/8), and in the yaw of repose's change |K0'| h.
-pub const STEP_TOLERANCE: f64 = 1e-4;
+pub const STEP_TOLERANCE: f64 = 3e-6;
 
 /// The longest step (s): the point-mass flight takes two Runge-Kutta steps
 /// across it.
 pub const MAX_STEP_S: f64 = 1.0;
+
+/// How much larger than the tolerance the first-order measure of the roots'
+/// change, |K_j| |m_j'| h^2, may be (the midpoint rule cancels it).
+const SAFETY: f64 = 30.0;
 
 /// How much longer a step may be than the one before.
 const GROWTH: f64 = 2.0;
@@ -112,6 +120,7 @@ struct Previous {
     k0_rate: Complex64,
     k3_rate: Complex64,
     exponents: [Complex64; 2],
+    m_rate: Option<[Complex64; 2]>,
 }
 
 /// One step's motion (module docs): from its start, at tau into it,
@@ -122,6 +131,9 @@ struct Previous {
 struct Step {
     h_s: f64,
     k: [Complex64; 2],
+    /// Each free arm's part of the motion, 1 + m_j'/(m1 - m2)^2: with the
+    /// other arm's forced part that turns with it (module docs).
+    factor: [Complex64; 2],
     exponents: [Complex64; 2],
     k0: Complex64,
     k0_rate: Complex64,
@@ -148,8 +160,8 @@ impl Step {
                 let from_mid = tau - 0.5 * self.h_s;
                 f(self.k0
                     + self.k0_rate * from_mid
-                    + self.k[0] * z[0]
-                    + self.k[1] * z[1]
+                    + self.factor[0] * self.k[0] * z[0]
+                    + self.factor[1] * self.k[1] * z[1]
                     + (self.k3 + self.k3_rate * from_mid) * z[2]);
                 for (z, a) in z.iter_mut().zip(advance) {
                     *z *= a;
@@ -163,6 +175,29 @@ impl Step {
     fn arms_at_end(&self) -> [Complex64; 2] {
         [0, 1].map(|j| self.k[j] * (self.exponents[j] * self.h_s).exp())
     }
+}
+
+/// The error of arms that grow beyond any angle within the run.
+fn unbounded(value: f64) -> TricyclicError {
+    TricyclicError::Input(InputError::Derived {
+        derived: Derived::new(
+            "the arms K1, K2 of the quasi-linear theory along the flight",
+            &[
+                Quantity::Alpha0,
+                Quantity::Beta0,
+                Quantity::Alpha0Dot,
+                Quantity::Beta0Dot,
+                Quantity::MAlpha,
+                Quantity::MQa,
+                Quantity::MPb,
+                Quantity::Spin,
+                Quantity::Ix,
+                Quantity::I,
+            ],
+        ),
+        rule: "finite (the motion grows beyond any angle within the run)",
+        value,
+    })
 }
 
 /// The quasi-linear theory `nl` along `path` from the initial yaw `ic`, at
@@ -183,11 +218,8 @@ where
     ic.validate()?;
     let n = grid.len();
     let mut out = AmplitudeRun {
-        run: PiecewiseRun {
-            xi: Vec::with_capacity(n),
-            flight: Vec::with_capacity(n),
-            modes: None,
-        },
+        xi: Vec::with_capacity(n),
+        modes: None,
         arms: Vec::new(),
     };
     let mut state = path.launch;
@@ -195,8 +227,7 @@ where
     let (xi0, rate0) = (ic.xi0(), turn_a.initial_rate(ic));
     let mut k = 0;
     while k < n && grid.time(k) <= state.t_s {
-        out.run.xi.push(xi0);
-        out.run.flight.push(state);
+        out.xi.push(xi0);
         k += 1;
     }
     if k == n {
@@ -235,10 +266,23 @@ where
         let before = match previous {
             Some(p) => p,
             None => {
-                // t = 0: the fixed point of averages and arm sizes, from the
-                // linear solution's arms, as the step before the first.
-                let segment = |sz| quasi_linear_segment(&c, &laws, xi0, rate0, turn, sz);
-                let linear = TurningSolution::from_state(&c, xi0, rate0, turn, Method::Exact)?;
+                // t = 0: the fixed point of averages and arm sizes at the
+                // launch conditions (the first step's rates of the path
+                // turn), from the linear solution's arms, as the step before
+                // the first.
+                let (c0, at_launch) = (path.conditions)(&state)?;
+                let c0 = with_trim_phase(&c0, state.phi_rad)?;
+                let turn0 = PathTurn {
+                    gravity_rate: turn.gravity_rate,
+                    lift_rate: turn.lift_rate,
+                    ..at_launch
+                };
+                let laws0 = Laws {
+                    linear: (nl.linear)(&state)?,
+                    ..laws
+                };
+                let segment = |sz| quasi_linear_segment(&c0, &laws0, xi0, rate0, turn0, sz);
+                let linear = TurningSolution::from_state(&c0, xi0, rate0, turn0, Method::Exact)?;
                 let mut sz = sizes_at(&linear, 0.0);
                 let mut s = segment(sz)?;
                 for _ in 0..FIXED_POINT_ITERATIONS {
@@ -268,6 +312,7 @@ where
                     k0_rate: Complex64::new(0.0, 0.0),
                     k3_rate: Complex64::new(0.0, 0.0),
                     exponents: [roots.m1, roots.m2],
+                    m_rate: None,
                 }
             }
         };
@@ -283,6 +328,16 @@ where
             (roots.m2 - before.roots.m2) / dt,
         ];
         let separation = roots.m1 - roots.m2;
+        let factor = [0, 1].map(|j| 1.0 + m_rate[j] / (separation * separation));
+        if out.arms.len() == 1 {
+            // The first step: the arms of (xi0, xi0') are the free arms and
+            // the forced parts that turn with the other (module docs).
+            let free = [
+                arms[0] - m_rate[1] * arms[1] / (separation * separation),
+                arms[1] - m_rate[0] * arms[0] / (separation * separation),
+            ];
+            base = free;
+        }
         // The adiabatic change of the variation of parameters (module
         // docs), as a correction to each arm's logarithm: its sum exact at
         // the step's midpoint, its rate across the step.
@@ -291,14 +346,35 @@ where
         for j in 0..2 {
             correction[j] += rate[j] * dt;
         }
+        // The particular arms follow their coefficients with a lag: for
+        // xi'' + A xi' + B xi = F slowly varying, xi_p = F/B - A (F/B)'/B,
+        // and for the trim arm K3 e^{i phi}, with D = (ip)^2 + ip A + B,
+        // K3 - ((2ip + A) K3' + i p' K3)/D (module docs).
+        let k0_rate = (parts.k0 - before.k0) / dt;
+        let k3_rate = (parts.k3 - before.k3_at_end) / dt;
+        let ip = Complex64::new(0.0, parts.p_rad_s);
+        let p_dot = (end.p_rad_s - state.p_rad_s) / hs;
+        let (a_mean, b_mean) = (parts.n1_mean, parts.n2_mean);
+        let k0 = if parts.k0 == Complex64::new(0.0, 0.0) && k0_rate == Complex64::new(0.0, 0.0) {
+            parts.k0
+        } else {
+            parts.k0 - a_mean * k0_rate / b_mean
+        };
+        let k3 = if parts.k3 == Complex64::new(0.0, 0.0) {
+            parts.k3
+        } else {
+            let d = ip * ip + ip * a_mean + b_mean;
+            parts.k3 - ((2.0 * ip + a_mean) * k3_rate + Complex64::new(0.0, p_dot) * parts.k3) / d
+        };
         let step = Step {
             h_s: hs,
             k: [0, 1].map(|j| base[j] * (correction[j] - rate[j] * 0.5 * hs).exp()),
+            factor,
             exponents: [roots.m1 + rate[0], roots.m2 + rate[1]],
-            k0: parts.k0,
-            k0_rate: (parts.k0 - before.k0) / dt,
-            k3: parts.k3,
-            k3_rate: (parts.k3 - before.k3_at_end) / dt,
+            k0,
+            k0_rate,
+            k3,
+            k3_rate,
             p_rad_s: parts.p_rad_s,
         };
         // The outputs the step covers, (a, b].
@@ -308,22 +384,17 @@ where
         }
         if k > first {
             let tau0 = grid.time(first) - state.t_s;
-            step.for_each(tau0, grid.dt_s(), k - first, |xi| out.run.xi.push(xi));
-            for j in first..k {
-                let tau = grid.time(j) - state.t_s;
-                let f = path.trajectory.step(&state, tau)?;
-                out.run.flight.push(FlightState {
-                    t_s: grid.time(j),
-                    ..f
-                });
-            }
+            step.for_each(tau0, grid.dt_s(), k - first, |xi| out.xi.push(xi));
         }
         // The modes at the start are the fixed point's at launch.
         let start = out.arms.first().map_or(roots, |a| a.roots);
-        out.run.modes = Some((start, roots));
+        out.modes = Some((start, roots));
         arms = step.arms_at_end();
         base = [base[0] * (roots.m1 * hs).exp(), base[1] * (roots.m2 * hs).exp()];
         let sz = (arms[0].norm(), arms[1].norm());
+        if !(sz.0.is_finite() && sz.1.is_finite() && out.xi[first..k].iter().all(|z| z.norm().is_finite())) {
+            return Err(unbounded(sz.0 + sz.1));
+        }
         out.arms.push(ArmSample {
             t_s: b,
             k1_rad: sz.0,
@@ -337,7 +408,16 @@ where
         let mut bound = control.max_step_s.min(GROWTH * hs);
         let root_rate = sz.0 * m_rate[0].norm() + sz.1 * m_rate[1].norm();
         if root_rate > 0.0 {
-            bound = bound.min((control.tolerance * size / root_rate).sqrt());
+            bound = bound.min((SAFETY * control.tolerance * size / root_rate).sqrt());
+        }
+        // The midpoint rule's phase error, |K_j| |m_j''| h^3/24 a step,
+        // once the step before gives a second difference.
+        if let Some(before_rate) = before.m_rate {
+            let curvature = [0, 1].map(|j| (m_rate[j] - before_rate[j]).norm() / dt);
+            let phase = (sz.0 * curvature[0] + sz.1 * curvature[1]) / 24.0;
+            if phase > 0.0 {
+                bound = bound.min((control.tolerance * size / phase).cbrt());
+            }
         }
         let curvature =
             ((step.k0_rate - before.k0_rate).norm() + (step.k3_rate - before.k3_rate).norm()) / dt;
@@ -360,6 +440,7 @@ where
             k0_rate: step.k0_rate,
             k3_rate: step.k3_rate,
             exponents: step.exponents,
+            m_rate: Some(m_rate),
         });
         state = FlightState { t_s: b, ..end };
     }

@@ -14,8 +14,8 @@
 //! falls monotonically from K1 + K2 to |K1 - K2|, so the knots in between
 //! cut [0, pi] into pieces at psi_b = acos((d_b^2 - K1^2 - K2^2)/(2 K1 K2)),
 //! on each of which the integrand is analytic. An 8-point Gauss-Legendre
-//! rule on each piece (cut to at most pi/4) then gives the mean to
-//! rounding. One place needs
+//! rule on each piece (cut to at most pi/4; 4 points on a short piece far
+//! from the corner below) then gives the mean to rounding. One place needs
 //! more: near psi = pi, delta^2 ~ (K1 - K2)^2 + K1 K2 (pi - psi)^2, a
 //! corner of width w = |K1 - K2|/sqrt(K1 K2) that is sharp when the arms
 //! are nearly equal (a nearly planar motion); the last piece is graded
@@ -32,6 +32,18 @@ const GAUSS: [(f64, f64); 4] = [
     (0.796_666_477_413_626_7, 0.222_381_034_453_374_5),
     (0.960_289_856_497_536_3, 0.101_228_536_290_376_26),
 ];
+
+/// The 4-point rule, for a short piece far from the corner at psi = pi
+/// (shorter than [`SHORT_PIECE`] and than a quarter of its distance from
+/// pi): there a cubic of the angle is nearly a cubic of psi, which the
+/// rule integrates exactly.
+const GAUSS_4: [(f64, f64); 2] = [
+    (0.339_981_043_584_856_3, 0.652_145_154_862_546_1),
+    (0.861_136_311_594_052_6, 0.347_854_845_137_453_8),
+];
+
+/// The longest piece (rad of psi) that takes the 4-point rule.
+const SHORT_PIECE: f64 = std::f64::consts::PI / 16.0;
 
 /// The longest piece (rad of psi): the weights 1 + (K_k/K_j) cos psi vary on
 /// the scale of the period, and with an arm 1/150 of the other they
@@ -81,7 +93,9 @@ pub(crate) fn for_each_node(k1: f64, k2: f64, knots: &[f64], mut f: impl FnMut(f
             let lo = a + width * m as f64;
             let (mid, half) = (lo + 0.5 * width, 0.5 * width);
             let scale = half / pi;
-            for (x, w) in GAUSS {
+            let short = width < SHORT_PIECE && 4.0 * width < pi - (lo + width);
+            let rule: &[(f64, f64)] = if short { &GAUSS_4 } else { &GAUSS };
+            for &(x, w) in rule {
                 f((mid - half * x).cos(), w * scale);
                 f((mid + half * x).cos(), w * scale);
             }
