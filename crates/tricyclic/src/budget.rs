@@ -15,7 +15,11 @@
 //! beyond the quasi-linear average, and the 6-DOF's own error, far
 //! smaller).
 
+use crate::amplitude::plane::AmplitudePlane;
 use crate::amplitude::{self, AmplitudeRun, StepControl};
+use crate::piecewise::quasi_linear_modes;
+use crate::quasilinear::modes::Laws;
+use crate::roots::Roots;
 use crate::conditions::Conditions;
 use crate::error::Result;
 use crate::extended::{PathTurn, TurningSolution};
@@ -279,3 +283,39 @@ pub fn amplitude_with(
     };
     amplitude::solve(&path, c.initial_yaw(), grid, segments, &nonlinear, control)
 }
+
+/// The amplitude plane of `c` at flight state `s` ([`AmplitudePlane`]):
+/// each mode's damping rate at arm sizes (K1, K2) from its quasi-linear
+/// root there, over arms up to the largest angle the deck or the alpha
+/// table covers (30 deg for a law of the angle); the origin alone when
+/// every coefficient is linear.
+pub fn amplitude_plane(c: &Conditions, s: &FlightState) -> Result<AmplitudePlane> {
+    let along = c.along();
+    let (coefficients, turn) = along.at(s)?;
+    let deck = c.aero().tabled.deck.as_ref();
+    let laws = Laws {
+        static_moment: c.static_moment(),
+        deck,
+        linear: along.linear(s)?,
+    };
+    let lambdas = |k1: f64, k2: f64| -> Result<[f64; 2]> {
+        let [a, b] = quasi_linear_modes(&coefficients, &laws, turn, (k1, k2))?;
+        Ok([
+            Roots::exact(&a.1.coefficients(&a.0)?).m1.re,
+            Roots::exact(&b.1.coefficients(&b.0)?).m2.re,
+        ])
+    };
+    let covered = [
+        deck.and_then(|d| d.alpha_rad().last().copied()),
+        c.static_moment().table.as_ref().map(|t| t.alpha_max_rad()),
+    ]
+    .into_iter()
+    .flatten()
+    .fold(None, |m: Option<f64>, a| Some(m.map_or(a, |m| m.max(a))));
+    let k_max = covered.unwrap_or(PLANE_K_MAX_DEG.to_radians());
+    AmplitudePlane::new(&lambdas, k_max, !Step::Nonlinear.applies(c))
+}
+
+/// The largest arm of the amplitude plane of laws that no table bounds
+/// (deg).
+pub const PLANE_K_MAX_DEG: f64 = 30.0;

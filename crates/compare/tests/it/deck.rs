@@ -90,8 +90,13 @@ fn the_cubic_deck_flies_as_the_cubic_case_it_samples() {
 
 /// The Mach-table climb with its Cm_alpha(M) and C_A(M) columns written
 /// as a deck linear in alpha_t (cm = Cm_alpha(M) alpha_t, c_axial the same at
-/// every angle): the 6-DOF runs agree to 1e-9 of the motion, and so does
-/// the extended theory, which takes the deck's slopes at 0.
+/// every angle): the 6-DOF runs agree to 1e-9 of the motion. The extended
+/// theory of the deck is its quasi-linear step, the amplitude equations
+/// (docs/model.md §23), whose laws here are the deck's slopes at 0; that of
+/// the table is the linear piecewise scheme (§18). The two solve the same
+/// linear equation, the first with arms carried to first order in the
+/// roots' rates: they agree to 3e-4 of the motion (measured 1.43e-4), and
+/// meet the 6-DOF to 3.86e-4 and 3.73e-4.
 #[test]
 fn a_deck_linear_in_alpha_gives_the_mach_table_case() {
     let text = std::fs::read_to_string(case("mach_table_climb.toml")).unwrap();
@@ -140,7 +145,7 @@ fn a_deck_linear_in_alpha_gives_the_mach_table_case() {
         .fold(0.0, f64::max)
         / scale;
     eprintln!("extended theory, linear deck vs Mach table: {theory_gap:e}");
-    assert!(theory_gap < 1e-9, "{theory_gap}");
+    assert!(theory_gap < 3e-4, "{theory_gap}");
 }
 
 /// The rocket case with its `[aero.deck]` (to `[flight]`) replaced, and a

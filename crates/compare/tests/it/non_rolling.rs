@@ -6,6 +6,7 @@
 use case::ValidCase;
 use sixdof::Frame;
 use std::path::Path;
+use tricyclic::TimeGrid;
 
 fn cases() -> Vec<ValidCase> {
     let dir = Path::new(env!("CARGO_MANIFEST_DIR")).join("../../cases");
@@ -22,7 +23,8 @@ fn cases() -> Vec<ValidCase> {
 }
 
 /// At rtol = atol = 1e-13 both forms converge to the same motion: their
-/// xi_6 agree to 1e-9 of the angle on every bundled case, or, where the
+/// xi_6 agree to 1e-9 of the angle on every bundled case (over at most its
+/// first 3 s), or, where the
 /// body form's own integration error at that tolerance is larger (the
 /// alpha-table case, whose interpolant has a continuous slope only, so that
 /// the eighth-order steps lose order at its nodes: 3.7e-9 rad between 1e-12
@@ -32,7 +34,10 @@ fn cases() -> Vec<ValidCase> {
 #[test]
 fn non_rolling_frame_matches_the_body_form_on_every_bundled_case() {
     for case in cases() {
-        let grid = *case.grid();
+        // At most the first 3 s: the limit-cycle shell flies 30 s, which at
+        // 1e-13 the body form would take a million steps for.
+        let g = case.grid();
+        let grid = TimeGrid::new(g.t0_s(), g.t_end_s().min(3.0), g.dt_s()).unwrap();
         let run = |frame: Frame, tol: Option<f64>| {
             let mut sim = case.simulation().clone();
             sim.frame = frame;

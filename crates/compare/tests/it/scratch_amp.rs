@@ -117,3 +117,22 @@ fn scratch_isolate() {
         }
     }
 }
+
+#[test]
+fn scratch_plane() {
+    for name in ["limit_cycle_shell", "deck_rocket", "cubic_static_moment", "vaughn1968_tricyclic"] {
+        let file = std::path::Path::new(env!("CARGO_MANIFEST_DIR")).join(format!("../../cases/{name}.toml"));
+        let case = ValidCase::load(&file).unwrap();
+        let t = case.theory();
+        let start = std::time::Instant::now();
+        let plane = budget::amplitude_plane(t, &t.launch_state()).unwrap();
+        eprintln!("{name} ({:.2} ms): {}", start.elapsed().as_secs_f64() * 1e3, plane.verdict());
+        for p in &plane.critical_points { eprintln!("   ({:.4}, {:.4}) deg {:?} {:?}", p.k1_rad.to_degrees(), p.k2_rad.to_degrees(), p.stability, p.eigenvalues_per_s); }
+        for c in &plane.sign_changes { eprintln!("   change mode {} axis {} at {:.4} deg, damped below {}", c.mode, c.axis, c.k_rad.to_degrees(), c.damped_below); }
+        let grid = *case.grid();
+        let a = budget::amplitude(t, &grid, case.segments()).unwrap();
+        let f0 = tricyclic::amplitude::flown::Flown::of(&a.arms[0]);
+        let f1 = tricyclic::amplitude::flown::Flown::of(a.arms.last().unwrap());
+        eprintln!("   start {:?} {}, end {:?} {} at limit {:?}", f0.modes, f0.trend(1.0), f1.modes, f1.trend(1.0), f1.at_limit(&plane).map(tricyclic::amplitude::flown::limit_name));
+    }
+}

@@ -24,6 +24,7 @@
 //! `segments_per_output`). The motion at each output time is the closed
 //! form of the step that covers it.
 
+pub mod flown;
 pub mod plane;
 
 use crate::error::{Result, TricyclicError};
@@ -68,6 +69,9 @@ pub struct AmplitudeRun {
     pub modes: Option<(Roots, Roots)>,
     /// The arm sizes at the start and at the end of each step.
     pub arms: Vec<ArmSample>,
+    /// The flight state at the last step's end (the launch on a one-point
+    /// grid).
+    pub end: FlightState,
 }
 
 /// The largest error, relative to the size of the motion, that one step
@@ -221,6 +225,7 @@ where
         xi: Vec::with_capacity(n),
         modes: None,
         arms: Vec::new(),
+        end: path.launch,
     };
     let mut state = path.launch;
     let mut turn_a = (path.turn)(&state)?;
@@ -443,6 +448,7 @@ where
             m_rate: Some(m_rate),
         });
         state = FlightState { t_s: b, ..end };
+        out.end = state;
     }
     Ok(out)
 }

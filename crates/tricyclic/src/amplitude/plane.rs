@@ -106,12 +106,14 @@ pub struct AmplitudePlane {
     pub sign_changes: Vec<SignChange>,
     /// Whether every coefficient is linear (the plane is the origin alone).
     pub linear: bool,
+    /// [lambda_1, lambda_2] at the origin (1/s).
+    pub origin_rates: [f64; 2],
 }
 
 /// Points of each axis's scan.
-const AXIS_SCAN: usize = 240;
+const AXIS_SCAN: usize = 120;
 /// Points on each side of the quadrant's scan.
-const QUADRANT_SCAN: usize = 24;
+const QUADRANT_SCAN: usize = 12;
 /// Most Newton iterations for an interior point.
 const NEWTON: usize = 40;
 
@@ -135,6 +137,7 @@ impl AmplitudePlane {
             }],
             sign_changes: Vec::new(),
             linear,
+            origin_rates: origin,
         };
         if linear || !(k_max_rad.is_finite() && k_max_rad > 0.0) {
             return Ok(plane);
@@ -231,6 +234,101 @@ impl AmplitudePlane {
             .iter()
             .filter(|c| c.mode == mode)
             .min_by(|a, b| a.k_rad.total_cmp(&b.k_rad))
+    }
+}
+
+/// A mode's name in the verdict.
+fn mode_name(mode: u8) -> &'static str {
+    if mode == 1 { "fast" } else { "slow" }
+}
+
+/// An angle in the verdict: three significant digits (deg).
+fn deg(rad: f64) -> String {
+    let d = rad.to_degrees();
+    if d >= 100.0 {
+        format!("{d:.0}")
+    } else if d >= 10.0 {
+        format!("{d:.1}")
+    } else {
+        format!("{d:.2}")
+    }
+}
+
+impl AmplitudePlane {
+    /// What the plane says, in one sentence: for each mode whether it grows
+    /// or is damped at small angles, the limit cycle it settles into or the
+    /// size at which its damping changes sign, and any equilibrium of both
+    /// arms (module docs).
+    pub fn verdict(&self) -> String {
+        let at_zero = self.origin_rates;
+        let word = |l: f64| if l < 0.0 { "is damped" } else { "grows" };
+        if self.linear {
+            return format!(
+                "every coefficient is linear: the fast mode {} and the slow mode {} at every amplitude",
+                word(at_zero[0]),
+                word(at_zero[1])
+            );
+        }
+        let mut parts = Vec::new();
+        for mode in [2u8, 1] {
+            let j = usize::from(mode - 1);
+            let own = |p: &CriticalPoint| if mode == 1 { p.k1_rad } else { p.k2_rad };
+            let other = |p: &CriticalPoint| if mode == 1 { p.k2_rad } else { p.k1_rad };
+            let on_axis: Vec<&CriticalPoint> = self
+                .critical_points
+                .iter()
+                .skip(1)
+                .filter(|p| own(p) > 0.0 && other(p) == 0.0)
+                .collect();
+            let mut clauses = vec![format!(
+                "the {} mode {} at small angles",
+                mode_name(mode),
+                word(at_zero[j])
+            )];
+            if let Some(p) = on_axis.iter().find(|p| p.stability == Stability::Stable) {
+                clauses.push(format!("settles into a limit cycle of {} deg", deg(own(p))));
+            } else if let Some(p) = on_axis.first() {
+                clauses.push(format!(
+                    "{} above {} deg of its own arm (an unstable limit cycle, a {})",
+                    word(-at_zero[j]),
+                    deg(own(p)),
+                    p.stability.name()
+                ));
+            }
+            let across = self
+                .sign_changes
+                .iter()
+                .filter(|c| c.mode == mode && c.axis != mode)
+                .min_by(|a, b| a.k_rad.total_cmp(&b.k_rad));
+            if let Some(c) = across {
+                let then = if c.damped_below { "grows" } else { "is damped" };
+                clauses.push(format!(
+                    "{then} once the {} arm exceeds {} deg",
+                    mode_name(c.axis),
+                    deg(c.k_rad)
+                ));
+            }
+            if clauses.len() == 1 {
+                clauses.push(format!("at every amplitude up to {} deg", deg(self.k_max_rad)));
+                parts.push(clauses.join(" and "));
+            } else {
+                let last = clauses.pop().unwrap_or_default();
+                parts.push(format!("{} and {last}", clauses.join(", ")));
+            }
+        }
+        for p in self
+            .critical_points
+            .iter()
+            .filter(|p| p.k1_rad > 0.0 && p.k2_rad > 0.0)
+        {
+            parts.push(format!(
+                "both arms hold still at K1 = {} deg, K2 = {} deg ({})",
+                deg(p.k1_rad),
+                deg(p.k2_rad),
+                p.stability.name()
+            ));
+        }
+        parts.join("; ")
     }
 }
 
