@@ -17,14 +17,14 @@
 
 use crate::amplitude::plane::AmplitudePlane;
 use crate::amplitude::{self, AmplitudeRun, StepControl};
-use crate::piecewise::quasi_linear_modes;
-use crate::quasilinear::modes::Laws;
-use crate::roots::Roots;
 use crate::conditions::Conditions;
 use crate::error::Result;
 use crate::extended::{PathTurn, TurningSolution};
 use crate::method::Method;
+use crate::piecewise::quasi_linear_modes;
 use crate::piecewise::{self, Nonlinear, PiecewiseRun};
+use crate::quasilinear::modes::Laws;
+use crate::roots::Roots;
 use crate::solution::Solution;
 use crate::trajectory::FlightState;
 use flight::Coefficient;

@@ -20,11 +20,12 @@ use std::path::Path;
 use tricyclic::Method;
 
 /// The columns of `summary.csv` after `case`, `method`, `shape`, `trend`.
-pub(crate) const SUMMARY_GROUPS: [Group; 5] = [
+pub(crate) const SUMMARY_GROUPS: [Group; 6] = [
     Group::Indicators,
     Group::Steps,
     Group::Methods,
     Group::Extended,
+    Group::Amplitude,
     Group::Fit,
 ];
 

@@ -254,6 +254,10 @@ pub(crate) enum Group {
     /// The fit's coefficients, [`FitColumn::ALL`] (empty where the fit
     /// failed or was not run).
     Fit,
+    /// `limit_cycle_deg`, the theory's stable limit cycle (docs/model.md
+    /// §23), and `settled_yaw_6dof_deg`, the 6-DOF's total angle over the
+    /// last tenth of the run (empty where undefined).
+    Amplitude,
 }
 
 impl Group {
@@ -276,6 +280,10 @@ impl Group {
                 )
                 .collect(),
             Group::Fit => FitColumn::ALL.map(|c| c.name().to_owned()).to_vec(),
+            Group::Amplitude => vec![
+                "limit_cycle_deg".to_owned(),
+                "settled_yaw_6dof_deg".to_owned(),
+            ],
         }
     }
 
@@ -287,6 +295,7 @@ impl Group {
             Group::Methods => Method::ALL.len() * Metric::ALL.len(),
             Group::Extended => Metric::ALL.len() + Step::ALL.len(),
             Group::Fit => FitColumn::ALL.len(),
+            Group::Amplitude => 2,
         }
     }
 
@@ -321,6 +330,11 @@ impl Group {
                 }
                 _ => out.extend(std::iter::repeat_n(String::new(), FitColumn::ALL.len())),
             },
+            Group::Amplitude => {
+                let limit = s.amplitude_plane.as_ref().and_then(|a| a.limit_cycle_deg);
+                out.push(opt_cell(limit));
+                out.push(opt_cell(s.settled_yaw_6dof_deg));
+            }
         }
     }
 }

@@ -5,6 +5,7 @@
 //! | module | does |
 //! |---|---|
 //! | `cells` | the one way every output writes a number that may be undefined |
+//! | `amplitude` | the amplitude plane's equilibria and verdict, and the stability at the amplitude flown |
 //! | [`theory`] | the closed-form solution of a case as a table, JSON and CSV |
 //! | [`sixdof`] | the 6-DOF run of a case as a table, JSON and CSV |
 //! | [`metrics`] | the error of the theory against its truth |
@@ -19,6 +20,7 @@
 //! | [`batch`] | the batch report `summary.csv`, `summary.md` and the README table |
 //! | `check` | verdicts against a case's `[check]` limits |
 
+pub(crate) mod amplitude;
 pub mod batch;
 pub(crate) mod budget;
 pub(crate) mod cells;

@@ -89,6 +89,26 @@ pub struct CaseSummary {
     /// docs/model.md §19); absent where the fit was not run (`check`).
     #[serde(skip_serializing_if = "Option::is_none")]
     pub(crate) fit: Option<FitOutcome>,
+    /// The amplitude plane and the stability at the amplitude flown
+    /// (docs/model.md §23; `report::amplitude`); null where the theory has
+    /// none (the reason is in `warnings`).
+    #[serde(default)]
+    pub(crate) amplitude_plane: Option<super::amplitude::AmplitudeReport>,
+    /// The 6-DOF's total angle averaged over the last tenth of the run
+    /// (deg): where a limit cycle holds it, its yaw (a 6-DOF comparison
+    /// only).
+    #[serde(default)]
+    pub(crate) settled_yaw_6dof_deg: Option<f64>,
+}
+
+/// The mean total angle over the last tenth of `xi` (deg).
+fn settled_yaw_deg(xi: &[num_complex::Complex64]) -> f64 {
+    let n = xi.len();
+    let tail = &xi[n - (n / 10).max(1).min(n)..];
+    if tail.is_empty() {
+        return 0.0;
+    }
+    tail.iter().map(|z| z.norm()).sum::<f64>().to_degrees() / tail.len() as f64
 }
 
 impl CaseSummary {
@@ -117,6 +137,14 @@ impl CaseSummary {
             None => unreachable!("the budget has every step"),
         };
         let range = cmp.mach_range_flown();
+        let mut warnings = cmp.warnings(range);
+        let amplitude_plane = match super::amplitude::AmplitudeReport::of(cmp.case, &cmp.grid) {
+            Ok(a) => Some(a),
+            Err(e) => {
+                warnings.push(format!("the amplitude plane has no answer: {e}"));
+                None
+            }
+        };
         let (truth, sixdof) = match &cmp.truth {
             Truth::Reference(r) => (Some(r), None),
             Truth::Sixdof(run) => (None, Some(run.stats)),
@@ -151,9 +179,11 @@ impl CaseSummary {
             error_extended,
             error_budget: entries.into_iter().map(|(entry, _)| entry).collect(),
             mach_range_flown: sixdof.map(|_| range),
-            warnings: cmp.warnings(range),
+            warnings,
             check,
             fit: None,
+            amplitude_plane,
+            settled_yaw_6dof_deg: sixdof.map(|_| settled_yaw_deg(&cmp.truth_xi)),
         }
     }
 

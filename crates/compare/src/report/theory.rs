@@ -216,6 +216,10 @@ pub(crate) struct TheoryReport {
     /// mode at the motion's amplitude; docs/model.md §21); null for the
     /// report's model.
     pub(crate) effective_modes: Option<EffectiveModes>,
+    /// The amplitude plane and the stability at the amplitude flown
+    /// (docs/model.md §23); null for the report's model.
+    #[serde(default)]
+    pub(crate) amplitude_plane: Option<super::amplitude::AmplitudeReport>,
 }
 
 /// One pair of modes: lambda (1/s) and w (rad/s) of each.
@@ -300,6 +304,7 @@ impl TheoryReport {
             },
             grid: GridReport::of(grid),
             effective_modes: None,
+            amplitude_plane: None,
         }
     }
 
@@ -329,12 +334,16 @@ impl TheoryReport {
             .into_iter()
             .find(|step| step.applies(t));
         let modes = match piecewise {
-            Some(Step::Nonlinear) => budget::amplitude(t, grid, case.segments())
-                .map_err(theory)?
-                .modes,
-            Some(_) => budget::piecewise(t, grid, method, case.segments())
-                .map_err(theory)?
-                .modes,
+            Some(Step::Nonlinear) => {
+                budget::amplitude(t, grid, case.segments())
+                    .map_err(theory)?
+                    .modes
+            }
+            Some(_) => {
+                budget::piecewise(t, grid, method, case.segments())
+                    .map_err(theory)?
+                    .modes
+            }
             None => {
                 let m = *s.tricyclic().roots();
                 Some((m, m))
@@ -344,6 +353,7 @@ impl TheoryReport {
             start: ModePair::of(&start),
             end: ModePair::of(&end),
         });
+        report.amplitude_plane = Some(super::amplitude::AmplitudeReport::of(case, grid)?);
         Ok(report)
     }
 
@@ -490,7 +500,17 @@ impl TheoryReport {
             sci(v.damping_in_radical),
             sci(v.binomial)
         );
-        let _ = writeln!(s, "motion      {}", self.classification);
+        match self.amplitude_plane.as_ref() {
+            Some(a) if a.flown.is_some() => {
+                let _ = writeln!(s, "motion      {} (at zero amplitude)", self.classification);
+                for line in a.lines() {
+                    let _ = writeln!(s, "{line}");
+                }
+            }
+            _ => {
+                let _ = writeln!(s, "motion      {}", self.classification);
+            }
+        }
         s
     }
 }

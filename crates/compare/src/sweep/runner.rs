@@ -133,9 +133,10 @@ enum Part {
 
 /// A point's result columns, between the axes and `status`, `message`: the
 /// one list the header, the rows and the failed rows' width are built from.
-const PARTS: [Part; 8] = [
+const PARTS: [Part; 9] = [
     Part::Group(Group::Methods),
     Part::Group(Group::Extended),
+    Part::Group(Group::Amplitude),
     Part::Group(Group::Fit),
     Part::Group(Group::Indicators),
     Part::TrimArmTheory,

@@ -3,7 +3,6 @@
 //! fuzzers, the layers), so that they build and link once.
 
 mod alpha_table;
-mod scratch_amp;
 mod case_files;
 mod cli_run;
 mod cli_sixdof;

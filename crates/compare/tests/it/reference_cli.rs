@@ -154,6 +154,8 @@ fn run_with_the_appendix_a_reference_writes_summary_history_and_figure() {
         "fit",
         "warnings",
         "check",
+        "amplitude_plane",
+        "settled_yaw_6dof_deg",
     ];
     for k in keys {
         assert!(v.get(k).is_some(), "no key {k}");

@@ -9,40 +9,54 @@
 //! its own averages of the coefficients that vary with the angle (the
 //! static moment, the Magnus moment, the normal force, the damping: §21).
 //!
-//! [`solve`] integrates them by the exponential midpoint rule inside the
-//! piecewise scheme of §18: on a step [a, b] the flight's midpoint state
-//! gives the coefficients, the arm sizes predicted at the midpoint
-//! (K_j(a) e^{lambda_j (b - a)/2}, with the previous step's lambda_j) give
-//! each mode's averages and root, and the closed form with those roots
-//! carries xi and xi' from a to b, so that the arms are the decomposition
-//! of (xi, xi') with the current roots: this is the variation of
-//! parameters of the slowly varying equation, whose restarts add the
-//! adiabatic change of the arms as the roots change (§23). The step is set
-//! by how fast the roots, the roll angle and the yaw of repose change, not
-//! by the output grid: long where the motion settles, never shorter than
-//! the fixed scheme's segment (the output interval over
-//! `segments_per_output`). The motion at each output time is the closed
-//! form of the step that covers it.
+//! [`solve`] integrates them by the exponential midpoint rule along the
+//! point-mass flight of §18. On a step [a, b] the flight's midpoint state
+//! gives the coefficients; the arm sizes predicted at the midpoint (with
+//! the last step's exponents) give each mode's averages and root m_j; and
+//! each free arm turns as K_j e^{e_j tau} across the step. The arms are
+//! carried from step to step (not solved again from xi and xi'), with the
+//! two terms of the variation of parameters of the slowly varying equation
+//! xi'' + A xi' + B xi = F that first order in the roots' rates m_j' keeps:
+//!
+//! - the adiabatic change of each arm, d ln K_1/dt = -m_1'/(m_1 - m_2) and
+//!   d ln K_2/dt = +m_2'/(m_1 - m_2), in the exponents
+//!   e_j = m_j -+ m_j'/(m_1 - m_2), its sum exact at each step's midpoint;
+//! - the part of the other arm that each forces and that turns with it,
+//!   m_j'/(m_1 - m_2)^2 of arm j, in the motion (and taken out of the arms
+//!   of (xi0, xi0') at launch).
+//!
+//! The particular arms, the yaw of repose K0 and the trim arm K3, are those
+//! of the step's midpoint, varied linearly across it at their rates and
+//! lagged as their equation has them: K0 - A K0'/B, and
+//! K3 - ((2ip + A) K3' + i p' K3)/((ip)^2 + ip A + B) for the arm
+//! K3 e^{i phi} (A, B the means of the two modes' modified N1, N2). The
+//! step is set by how fast the roots, the particular arms and the roll rate
+//! change ([`STEP_TOLERANCE`]), not by the output grid: long where the
+//! motion settles, never shorter than the fixed scheme's segment (the output
+//! interval over `segments_per_output`). The motion at each output time is
+//! the step's that covers it, the exponentials advanced by multiplication.
+//! At t = 0 the averages and the arm sizes are iterated to their fixed
+//! point at the launch conditions.
 
 pub mod flown;
 pub mod plane;
 
 use crate::error::{Result, TricyclicError};
-use flight::check::Derived;
-use flight::{InputError, Quantity};
+use crate::extended::QuasiLinearParts;
 use crate::extended::TurningSolution;
 use crate::initial::InitialYaw;
 use crate::method::Method;
-use crate::extended::QuasiLinearParts;
 use crate::piecewise::{
-    FIXED_POINT_ITERATIONS, Nonlinear, Path, quasi_linear_modes,
-    quasi_linear_segment, segment_conditions_mid, sizes_at, with_trim_phase,
+    FIXED_POINT_ITERATIONS, Nonlinear, Path, quasi_linear_modes, quasi_linear_segment,
+    segment_conditions_mid, sizes_at, with_trim_phase,
 };
 use crate::quasilinear::modes::Laws;
 use crate::roots::Roots;
 use crate::trajectory::FlightState;
 use crate::{Coefficients, extended::PathTurn};
 use flight::TimeGrid;
+use flight::check::Derived;
+use flight::{InputError, Quantity};
 use num_complex::Complex64;
 
 /// The arm sizes at the end of a step, and the roots of that step.
@@ -128,9 +142,14 @@ struct Previous {
 }
 
 /// One step's motion (module docs): from its start, at tau into it,
-/// xi = K0 + K0' (tau - h/2) + K1 e^{e1 tau} + K2 e^{e2 tau}
+///
+/// ```text
+/// xi = K0 + K0' (tau - h/2) + f1 K1 e^{e1 tau} + f2 K2 e^{e2 tau}
 ///    + (K3 + K3' (tau - h/2)) e^{i p tau},
-/// with e_j the roots less the adiabatic change.
+/// ```
+///
+/// with e_j the roots with the adiabatic change and f_j the free arms'
+/// factors.
 #[derive(Debug, Clone, Copy)]
 struct Step {
     h_s: f64,
@@ -395,9 +414,15 @@ where
         let start = out.arms.first().map_or(roots, |a| a.roots);
         out.modes = Some((start, roots));
         arms = step.arms_at_end();
-        base = [base[0] * (roots.m1 * hs).exp(), base[1] * (roots.m2 * hs).exp()];
+        base = [
+            base[0] * (roots.m1 * hs).exp(),
+            base[1] * (roots.m2 * hs).exp(),
+        ];
         let sz = (arms[0].norm(), arms[1].norm());
-        if !(sz.0.is_finite() && sz.1.is_finite() && out.xi[first..k].iter().all(|z| z.norm().is_finite())) {
+        if !(sz.0.is_finite()
+            && sz.1.is_finite()
+            && out.xi[first..k].iter().all(|z| z.norm().is_finite()))
+        {
             return Err(unbounded(sz.0 + sz.1));
         }
         out.arms.push(ArmSample {

@@ -309,7 +309,10 @@ impl AmplitudePlane {
                 ));
             }
             if clauses.len() == 1 {
-                clauses.push(format!("at every amplitude up to {} deg", deg(self.k_max_rad)));
+                clauses.push(format!(
+                    "at every amplitude up to {} deg",
+                    deg(self.k_max_rad)
+                ));
                 parts.push(clauses.join(" and "));
             } else {
                 let last = clauses.pop().unwrap_or_default();
@@ -480,7 +483,11 @@ mod tests {
         assert_eq!(p.stability, Stability::Stable);
         let expected = sorted([a1 + 2.0 * b1 * k2_star * k2_star, -2.0 * a2]);
         for (e, x) in p.eigenvalues_per_s.iter().zip(expected) {
-            assert!((e - x).abs() < 1e-6, "{:?} vs {expected:?}", p.eigenvalues_per_s);
+            assert!(
+                (e - x).abs() < 1e-6,
+                "{:?} vs {expected:?}",
+                p.eigenvalues_per_s
+            );
         }
         assert_eq!(plane.critical_points[0].stability, Stability::Saddle);
         let fast = plane
@@ -514,7 +521,10 @@ mod tests {
         assert!((p.k1_rad - 0.05).abs() < 1e-9 && (p.k2_rad - 0.05).abs() < 1e-9);
         // J = [[-400 k1^2, -200 k1 k2], [-200 k1 k2, -400 k2^2]] = [[-1, -0.5], [-0.5, -1]].
         let e = p.eigenvalues_per_s;
-        assert!((e[0] + 1.5).abs() < 1e-5 && (e[1] + 0.5).abs() < 1e-5, "{e:?}");
+        assert!(
+            (e[0] + 1.5).abs() < 1e-5 && (e[1] + 0.5).abs() < 1e-5,
+            "{e:?}"
+        );
         assert_eq!(p.stability, Stability::Stable);
     }
 }

@@ -44,7 +44,7 @@
 
 use flight::AlphaTable;
 
-pub mod modes;
+pub(crate) mod modes;
 mod pieces;
 
 /// How the static moment's slope Cm(delta)/delta varies with the total

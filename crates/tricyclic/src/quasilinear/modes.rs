@@ -132,7 +132,6 @@ impl Averages {
     }
 }
 
-pub static READS: std::sync::atomic::AtomicUsize = std::sync::atomic::AtomicUsize::new(0);
 /// The laws at one flight state (module docs).
 #[derive(Debug, Clone, Copy)]
 pub(crate) struct Laws<'a> {
@@ -154,7 +153,6 @@ impl Laws<'_> {
     /// Each law at total angle `delta` (rad): the deck's columns at the
     /// state's Mach number, the linear values where it has none.
     pub fn at(&self, delta: f64) -> [f64; LAWS] {
-        READS.fetch_add(1, std::sync::atomic::Ordering::Relaxed);
         let l = &self.linear;
         let Some(deck) = self.deck else {
             return l.values();
@@ -181,7 +179,14 @@ impl Laws<'_> {
         let varying = self.varying();
         let mut a = if varying.iter().any(|&v| v) {
             let knots = self.deck.map_or(&[][..], |d| d.alpha_rad());
-            averages(&|d| self.at(d), varying, k1, k2, self.linear.values(), knots)
+            averages(
+                &|d| self.at(d),
+                varying,
+                k1,
+                k2,
+                self.linear.values(),
+                knots,
+            )
         } else {
             Averages::constant(self.linear.values())
         };

@@ -246,12 +246,22 @@ fn gauss_pieces_between_the_knots_are_the_trapezoid_rules_averages() {
     for (k1, k2) in [(0.15, 0.08), (0.0702, 0.07), (0.3, 0.002), (0.01, 0.2)] {
         let fast = averages(&h, [true; LAWS], k1, k2, C0, deck.alpha_rad());
         let slow = averages(&h, [true; LAWS], k1, k2, C0, &[]);
-        let tol = if k1.min(k2) < 1e-3 * k1.max(k2) { 1e-8 } else { 1e-10 };
+        let tol = if k1.min(k2) < 1e-3 * k1.max(k2) {
+            1e-8
+        } else {
+            1e-10
+        };
         for i in 0..LAWS {
             let close = |a: f64, b: f64| (a - b).abs() <= tol * b.abs().max(1.0);
-            assert!(close(fast.mean[i], slow.mean[i]), "K = ({k1}, {k2}) law {i}: {fast:?} vs {slow:?}");
+            assert!(
+                close(fast.mean[i], slow.mean[i]),
+                "K = ({k1}, {k2}) law {i}: {fast:?} vs {slow:?}"
+            );
             for j in 0..2 {
-                assert!(close(fast.mode[i][j], slow.mode[i][j]), "K = ({k1}, {k2}) law {i} mode {j}: {fast:?} vs {slow:?}");
+                assert!(
+                    close(fast.mode[i][j], slow.mode[i][j]),
+                    "K = ({k1}, {k2}) law {i} mode {j}: {fast:?} vs {slow:?}"
+                );
             }
         }
     }
