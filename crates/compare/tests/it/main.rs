@@ -26,6 +26,7 @@ mod identify_coverage;
 mod identify_fuzz;
 mod identify_spec;
 mod layers;
+mod limit_cycle;
 mod non_rolling;
 mod quasi_linear;
 mod quasi_linear_deck;

@@ -139,6 +139,7 @@ struct Previous {
     k3_rate: Complex64,
     exponents: [Complex64; 2],
     m_rate: Option<[Complex64; 2]>,
+    factor: Option<[Complex64; 2]>,
 }
 
 /// One step's motion (module docs): from its start, at tau into it,
@@ -155,8 +156,10 @@ struct Step {
     h_s: f64,
     k: [Complex64; 2],
     /// Each free arm's part of the motion, 1 + m_j'/(m1 - m2)^2: with the
-    /// other arm's forced part that turns with it (module docs).
+    /// other arm's forced part that turns with it (module docs), at the
+    /// step's midpoint, and its rate across the step.
     factor: [Complex64; 2],
+    factor_rate: [Complex64; 2],
     exponents: [Complex64; 2],
     k0: Complex64,
     k0_rate: Complex64,
@@ -181,10 +184,12 @@ impl Step {
             for j in i..end {
                 let tau = tau0 + dt * j as f64;
                 let from_mid = tau - 0.5 * self.h_s;
+                let f1 = self.factor[0] + self.factor_rate[0] * from_mid;
+                let f2 = self.factor[1] + self.factor_rate[1] * from_mid;
                 f(self.k0
                     + self.k0_rate * from_mid
-                    + self.factor[0] * self.k[0] * z[0]
-                    + self.factor[1] * self.k[1] * z[1]
+                    + f1 * self.k[0] * z[0]
+                    + f2 * self.k[1] * z[1]
                     + (self.k3 + self.k3_rate * from_mid) * z[2]);
                 for (z, a) in z.iter_mut().zip(advance) {
                     *z *= a;
@@ -337,6 +342,7 @@ where
                     k3_rate: Complex64::new(0.0, 0.0),
                     exponents: [roots.m1, roots.m2],
                     m_rate: None,
+                    factor: None,
                 }
             }
         };
@@ -394,6 +400,10 @@ where
             h_s: hs,
             k: [0, 1].map(|j| base[j] * (correction[j] - rate[j] * 0.5 * hs).exp()),
             factor,
+            factor_rate: match before.factor {
+                Some(f) => [0, 1].map(|j| (factor[j] - f[j]) / dt),
+                None => [Complex64::new(0.0, 0.0); 2],
+            },
             exponents: [roots.m1 + rate[0], roots.m2 + rate[1]],
             k0,
             k0_rate,
@@ -471,6 +481,7 @@ where
             k3_rate: step.k3_rate,
             exponents: step.exponents,
             m_rate: Some(m_rate),
+            factor: Some(factor),
         });
         state = FlightState { t_s: b, ..end };
         out.end = state;
