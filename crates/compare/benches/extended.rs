@@ -3,7 +3,9 @@
 //! one whole comparison (both models, every method and the budget), the
 //! fit of the 6-DOF's history that a written summary holds, and the
 //! quasi-linear extended theory of the same run (sine law, cubic), and
-//! the call the Python package's `compare` makes (`compare::api::compare`).
+//! the call the Python package's `compare` makes (`compare::api::compare`);
+//! and the limit-cycle shell's 30 s: its extended theory (the amplitude
+//! equations), its 6-DOF and its amplitude plane.
 
 use case::ValidCase;
 use compare::report::comparison::Comparison;
@@ -38,6 +40,29 @@ fn bench(c: &mut Criterion) {
     let cubic = ValidCase::new(cubic).expect("valid");
     c.bench_function("extended_theory_table1_0_to_3s_quasi_linear_cubic", |b| {
         b.iter(|| extended(black_box(&cubic)))
+    });
+    // The limit-cycle shell (docs/model.md §23): 30 s on its 0.005 s grid
+    // (6,001 points), the quasi-linear theory as amplitude equations
+    // against the 6-DOF on the same grid.
+    let shell = ValidCase::load(
+        Path::new(env!("CARGO_MANIFEST_DIR")).join("../../cases/limit_cycle_shell.toml"),
+    )
+    .expect("the bundled case loads");
+    let shell_grid = *shell.grid();
+    c.bench_function("extended_theory_limit_cycle_shell_0_to_30s", |b| {
+        b.iter(|| {
+            budget::extended(shell.theory(), black_box(&shell_grid), Method::Exact, 4)
+                .expect("solves")
+        })
+    });
+    c.bench_function("sixdof_limit_cycle_shell_0_to_30s", |b| {
+        b.iter(|| shell.simulator().run(black_box(&shell_grid)).expect("runs"))
+    });
+    c.bench_function("amplitude_plane_limit_cycle_shell", |b| {
+        b.iter(|| {
+            let t = shell.theory();
+            budget::amplitude_plane(t, black_box(&t.launch_state())).expect("the plane")
+        })
     });
     c.bench_function("sixdof_table1_0_to_3s_sine", |b| {
         b.iter(|| sine.simulator().run(black_box(&grid)).expect("runs"))

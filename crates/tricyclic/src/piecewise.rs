@@ -218,13 +218,19 @@ where
         segments,
         method,
     } = settings;
+    let Path {
+        trajectory: flight,
+        launch,
+        conditions,
+        turn,
+    } = path;
     ic.validate()?;
     let segments = segments.max(1);
-    let turn0 = (path.turn)(&path.launch)?;
+    let turn0 = turn(launch)?;
     // The path turn at the current state: a segment's end is the next one's
     // start, so each state's conditions are taken once.
     let mut turn_at_state = turn0;
-    let mut state = path.launch;
+    let mut state = *launch;
     let mut xi = ic.xi0();
     let mut rate = turn0.initial_rate(ic);
     let mut out = PiecewiseRun {
@@ -247,7 +253,18 @@ where
         for j in 0..segments {
             let b = t_from + (t_to - t_from) * (j + 1) as f64 / segments as f64;
             let h = b - state.t_s;
-            let (c, turn, end) = segment_conditions(path, state, turn_a, h)?;
+            let mid = flight.step(state, 0.5 * h)?;
+            let end = flight.step(&mid, 0.5 * h)?;
+            let (c, at_mid) = conditions(&mid)?;
+            // G' and L' across the segment, from its two ends (central).
+            let at_b = turn(&end)?;
+            let turn = PathTurn {
+                gravity_rate: (at_b.gravity_rad_s - turn_a.gravity_rad_s) / h,
+                lift_rate: (at_b.lift_per_s - turn_a.lift_per_s) / h,
+                ..at_mid
+            };
+            *turn_a = at_b;
+            let c = with_trim_phase(&c, mid.phi_rad - mid.p_rad_s * 0.5 * h)?;
             let s = TurningSolution::from_state_with(&c, *xi, *rate, turn, method, &mut memo)?;
             let roots = *s.tricyclic().roots();
             modes = Some(modes.map_or((roots, roots), |(first, _)| (first, roots)));
@@ -269,25 +286,11 @@ where
 }
 
 /// The conditions of the segment of length `h` from `state` along `path`
-/// (module docs): the coefficients at its midpoint with the trim's phase
-/// from the roll angle, the path turn there with the rates G', L' across
-/// it (from `turn_a`, the turn at `state`, which becomes the turn at its
-/// end), and the flight state at its end.
-pub(crate) fn segment_conditions<C, T>(
-    path: &Path<'_, C, T>,
-    state: &FlightState,
-    turn_a: &mut PathTurn,
-    h: f64,
-) -> Result<(Coefficients, PathTurn, FlightState)>
-where
-    C: Fn(&FlightState) -> Result<(Coefficients, PathTurn)>,
-    T: Fn(&FlightState) -> Result<PathTurn>,
-{
-    let (c, turn, _, end) = segment_conditions_mid(path, state, turn_a, h)?;
-    Ok((c, turn, end))
-}
-
-/// [`segment_conditions`] and the midpoint state.
+/// (module docs), as [`solve`] takes them: the coefficients at its
+/// midpoint with the trim's phase from the roll angle, the path turn there
+/// with the rates G', L' across it (from `turn_a`, the turn at `state`,
+/// which becomes the turn at its end), the midpoint state and the flight
+/// state at its end.
 pub(crate) fn segment_conditions_mid<C, T>(
     path: &Path<'_, C, T>,
     state: &FlightState,

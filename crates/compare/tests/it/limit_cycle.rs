@@ -60,7 +60,10 @@ fn cubic_magnus_plane_matches_the_closed_form_limit_cycle() {
     let k2 = p.k2_rad.to_degrees();
     assert!((k2 - 4.1705).abs() < 2e-3, "K2* = {k2} deg");
     let [e1, e2] = p.eigenvalues_per_s;
-    assert!((e1 + 0.998).abs() < 2e-3 && (e2 + 0.398).abs() < 2e-3, "{e1}, {e2}");
+    assert!(
+        (e1 + 0.998).abs() < 2e-3 && (e2 + 0.398).abs() < 2e-3,
+        "{e1}, {e2}"
+    );
     assert_eq!(plane.critical_points[0].stability, Stability::Saddle);
     let fast = plane
         .sign_changes
@@ -109,7 +112,10 @@ fn limit_cycle_shell_settles_at_the_planes_stable_point_from_either_side() {
         let start = Flown::of(&run.arms[0]);
         if alpha0 == 7.0 {
             assert_eq!(start.trend(1.0), "damped", "{start:?}");
-            assert!(plane.origin_rates[1] > 0.0, "the slow mode grows at zero amplitude");
+            assert!(
+                plane.origin_rates[1] > 0.0,
+                "the slow mode grows at zero amplitude"
+            );
         } else {
             assert_eq!(start.trend(1.0), "growing", "{start:?}");
         }

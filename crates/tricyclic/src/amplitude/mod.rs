@@ -431,7 +431,9 @@ where
         let sz = (arms[0].norm(), arms[1].norm());
         if !(sz.0.is_finite()
             && sz.1.is_finite()
-            && out.xi[first..k].iter().all(|z| z.norm().is_finite()))
+            && out.xi[first..k]
+                .iter()
+                .all(|z| z.re.is_finite() && z.im.is_finite()))
         {
             return Err(unbounded(sz.0 + sz.1));
         }

@@ -21,9 +21,11 @@
 //! derivatives are central differences of the lambdas, which are smooth in
 //! the arms (averages of the laws over the motion).
 //!
-//! The sign changes are found on a scan of each axis (the other arm zero),
-//! refined by bisection to 1e-10 of K_max; the interior points on a scan of
-//! the quadrant, refined by Newton's method.
+//! The sign changes are found on a scan of each axis (the other arm zero;
+//! 64 points), refined by bisection to 1e-10 of K_max; the interior points
+//! on a 12 x 12 scan of the quadrant, refined by Newton's method, where a
+//! rate changes sign on an axis (a rate of one sign along both axes is
+//! taken to keep it inside).
 
 use crate::error::Result;
 
@@ -111,7 +113,7 @@ pub struct AmplitudePlane {
 }
 
 /// Points of each axis's scan.
-const AXIS_SCAN: usize = 120;
+const AXIS_SCAN: usize = 64;
 /// Points on each side of the quadrant's scan.
 const QUADRANT_SCAN: usize = 12;
 /// Most Newton iterations for an interior point.
@@ -175,7 +177,11 @@ impl AmplitudePlane {
                 k_last = k;
             }
         }
-        plane.interior(lambdas)?;
+        // Both rates vanish inside only where they change sign somewhere:
+        // the quadrant is scanned where a rate changes sign on an axis.
+        if !plane.sign_changes.is_empty() {
+            plane.interior(lambdas)?;
+        }
         Ok(plane)
     }
 
@@ -463,7 +469,7 @@ mod tests {
     /// mode's damping vanishes along the K_2 axis, sqrt(-a_1/(2 b_1)).
     #[test]
     fn cubic_rates_give_the_closed_form_limit_cycle() {
-        let (a1, b1, a2, b2) = (-1.4, 400.0, 0.2, -37.7);
+        let (a1, b1, a2, b2) = (-1.4, 100.0, 0.2, -37.7);
         let lambdas = |k1: f64, k2: f64| -> Result<[f64; 2]> {
             Ok([
                 a1 + b1 * (k1 * k1 + 2.0 * k2 * k2),
