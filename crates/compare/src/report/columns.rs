@@ -21,17 +21,20 @@ pub(crate) enum Metric {
     TAtMaxS,
     AlphaMaxAbsDeg,
     BetaMaxAbsDeg,
+    /// `rel_envelope_max`: the total angle's error alone.
+    RelEnvelopeMax,
 }
 
 impl Metric {
     /// Every metric, in column order.
-    pub(crate) const ALL: [Metric; 6] = [
+    pub(crate) const ALL: [Metric; 7] = [
         Metric::RelMax,
         Metric::MaxAbsDeg,
         Metric::RmsDeg,
         Metric::TAtMaxS,
         Metric::AlphaMaxAbsDeg,
         Metric::BetaMaxAbsDeg,
+        Metric::RelEnvelopeMax,
     ];
 
     /// The column suffix.
@@ -43,6 +46,7 @@ impl Metric {
             Metric::TAtMaxS => "t_at_max_s",
             Metric::AlphaMaxAbsDeg => "alpha_max_abs_deg",
             Metric::BetaMaxAbsDeg => "beta_max_abs_deg",
+            Metric::RelEnvelopeMax => "rel_envelope_max",
         }
     }
 
@@ -55,6 +59,7 @@ impl Metric {
             Metric::TAtMaxS => Some(e.t_at_max_s),
             Metric::AlphaMaxAbsDeg => Some(e.alpha_max_abs_deg),
             Metric::BetaMaxAbsDeg => Some(e.beta_max_abs_deg),
+            Metric::RelEnvelopeMax => e.rel_envelope_max,
         }
     }
 }
@@ -368,10 +373,11 @@ mod tests {
                 "t_at_max_s",
                 "alpha_max_abs_deg",
                 "beta_max_abs_deg",
+                "rel_envelope_max",
             ]
         );
         assert_eq!(Group::Methods.names()[0], "exact_rel_max");
-        assert_eq!(Group::Methods.names()[6], "vaughn_full_rel_max");
+        assert_eq!(Group::Methods.names()[7], "vaughn_full_rel_max");
         for g in [
             Group::Indicators,
             Group::Steps,

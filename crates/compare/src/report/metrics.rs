@@ -45,6 +45,11 @@ pub struct ErrorMetrics {
     /// Largest beta difference (deg).
     #[serde(deserialize_with = "real")]
     pub(crate) beta_max_abs_deg: f64,
+    /// max ||xi_theory| - |xi_6|| / max |xi_6|: the error in the total
+    /// angle alone, whatever the phase (docs/model.md §16); `None` where
+    /// `rel_max` is.
+    #[serde(default)]
+    pub rel_envelope_max: Option<f64>,
 }
 
 impl ErrorMetrics {
@@ -75,6 +80,7 @@ impl ErrorMetrics {
             times.len() == theory.len() && theory.len() == sixdof.len() && !times.is_empty()
         );
         let mut max_d = 0.0_f64;
+        let mut max_envelope = 0.0_f64;
         let mut t_at_max = times.first().copied().unwrap_or(0.0);
         let mut max_xi = 0.0_f64;
         let mut sum_sq = 0.0;
@@ -87,6 +93,7 @@ impl ErrorMetrics {
                 t_at_max = t;
             }
             max_xi = max_xi.max(six.norm());
+            max_envelope = max_envelope.max((th.norm() - six.norm()).abs());
             sum_sq += d * d;
             max_alpha = max_alpha.max(diff.im.abs());
             max_beta = max_beta.max(diff.re.abs());
@@ -98,6 +105,7 @@ impl ErrorMetrics {
             t_at_max_s: t_at_max,
             alpha_max_abs_deg: max_alpha.to_degrees(),
             beta_max_abs_deg: max_beta.to_degrees(),
+            rel_envelope_max: (max_xi > XI_ROUNDING_RAD).then(|| max_envelope / max_xi),
         }
     }
 }
