@@ -10,7 +10,7 @@
 use case::ValidCase;
 use compare::report::comparison::Comparison;
 use compare::report::summary::CaseSummary;
-use criterion::{Criterion, criterion_group, criterion_main};
+use criterion::{BatchSize, Criterion, criterion_group, criterion_main};
 use std::hint::black_box;
 use std::path::Path;
 use tricyclic::budget;
@@ -21,11 +21,18 @@ fn bench(c: &mut Criterion) {
         Path::new(env!("CARGO_MANIFEST_DIR")).join("../../cases/vaughn1968_tricyclic_3s.toml");
     let case = ValidCase::load(&file).expect("the bundled case loads");
     let grid = TimeGrid::new(0.0, 3.0, 0.05).expect("a valid grid");
-    let extended = |case: &ValidCase| {
-        budget::extended(case.theory(), &grid, Method::Exact, case.segments()).expect("solves")
+    // Each iteration on a fresh copy of the conditions: they keep their
+    // last run of the amplitude equations (the quasi-linear step), which a
+    // clone does not.
+    let extended = |b: &mut criterion::Bencher<'_>, case: &ValidCase| {
+        b.iter_batched(
+            || case.theory().clone(),
+            |t| budget::extended(&t, &grid, Method::Exact, case.segments()).expect("solves"),
+            BatchSize::SmallInput,
+        )
     };
     c.bench_function("extended_theory_table1_0_to_3s_piecewise_4", |b| {
-        b.iter(|| extended(black_box(&case)))
+        extended(b, black_box(&case))
     });
     // The quasi-linear static moment on the same run: the sine law, and a
     // cubic term (docs/model.md §21).
@@ -33,13 +40,13 @@ fn bench(c: &mut Criterion) {
     sine.sixdof.angle_law = sixdof::AngleLaw::Sine;
     let sine = ValidCase::new(sine).expect("valid");
     c.bench_function("extended_theory_table1_0_to_3s_quasi_linear_sine", |b| {
-        b.iter(|| extended(black_box(&sine)))
+        extended(b, black_box(&sine))
     });
     let mut cubic = case.case().clone();
     cubic.aero.cm_alpha3 = -100.0;
     let cubic = ValidCase::new(cubic).expect("valid");
     c.bench_function("extended_theory_table1_0_to_3s_quasi_linear_cubic", |b| {
-        b.iter(|| extended(black_box(&cubic)))
+        extended(b, black_box(&cubic))
     });
     // The limit-cycle shell (docs/model.md §23): 30 s on its 0.005 s grid
     // (6,001 points), the quasi-linear theory as amplitude equations
@@ -49,11 +56,13 @@ fn bench(c: &mut Criterion) {
     )
     .expect("the bundled case loads");
     let shell_grid = *shell.grid();
+    // Each iteration on a fresh copy of the conditions (as above).
     c.bench_function("extended_theory_limit_cycle_shell_0_to_30s", |b| {
-        b.iter(|| {
-            budget::extended(shell.theory(), black_box(&shell_grid), Method::Exact, 4)
-                .expect("solves")
-        })
+        b.iter_batched(
+            || shell.theory().clone(),
+            |t| budget::extended(&t, black_box(&shell_grid), Method::Exact, 4).expect("solves"),
+            BatchSize::SmallInput,
+        )
     });
     c.bench_function("sixdof_limit_cycle_shell_0_to_30s", |b| {
         b.iter(|| shell.simulator().run(black_box(&shell_grid)).expect("runs"))

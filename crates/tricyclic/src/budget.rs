@@ -32,6 +32,7 @@ use flight::TimeGrid;
 use flight::{DeckColumn, DynamicPressure};
 use num_complex::Complex64;
 use serde::Serialize;
+use std::sync::Arc;
 
 /// Which linear theory: the report's, or the one with every term that
 /// applies to the flight.
@@ -281,7 +282,10 @@ pub fn amplitude_with(
         conditions: |s: &FlightState| along.at(s),
         turn: |s: &FlightState| along.turn(s),
     };
-    amplitude::solve(&path, c.initial_yaw(), grid, segments, &nonlinear, control)
+    let run = c.amplitude_memo().get_or((*grid, segments, control), || {
+        amplitude::solve(&path, c.initial_yaw(), grid, segments, &nonlinear, control)
+    })?;
+    Ok(Arc::unwrap_or_clone(run))
 }
 
 /// The amplitude plane of `c` at flight state `s` ([`AmplitudePlane`]):

@@ -50,6 +50,7 @@
 //! [`Airframe::equivalent_trim_moment`], added to the aerodynamic trim by
 //! `Coefficients::with_body_fixed_moment`.
 
+use crate::amplitude::RunMemo;
 use crate::coefficients::{Coefficients, FlightCondition, SymmetricBody, Trim};
 use crate::error::{Result, TricyclicError};
 use crate::extended::PathTurn;
@@ -234,6 +235,8 @@ pub struct Conditions {
     coefficients: Coefficients,
     path_turn: PathTurn,
     point_mass: PointMass,
+    /// The last run of the amplitude equations ([`crate::budget::amplitude`]).
+    amplitude: RunMemo,
 }
 
 impl Conditions {
@@ -275,7 +278,13 @@ impl Conditions {
             launch_mach,
             coefficients,
             point_mass,
+            amplitude: RunMemo::default(),
         })
+    }
+
+    /// The last run of the amplitude equations.
+    pub(crate) fn amplitude_memo(&self) -> &RunMemo {
+        &self.amplitude
     }
 
     pub fn flight(&self) -> &Flight {

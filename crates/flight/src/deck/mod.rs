@@ -426,9 +426,70 @@ impl Deck {
     /// serve every column. Does not allocate.
     #[inline]
     pub fn read(&self, mach: f64, alpha_rad: f64) -> DeckPoint {
-        let mut point = DeckPoint::default();
+        self.at_mach(mach).read(alpha_rad)
+    }
+
+    /// The deck at one Mach number, to read at many angles
+    /// ([`DeckAtMach::read`]): the Mach rows found once, and each read
+    /// starting from the last one's interval of angles.
+    #[inline]
+    pub fn at_mach(&self, mach: f64) -> DeckAtMach<'_> {
         let (a, b, w) = self.rows_around(mach);
-        let x = &self.alpha_rad;
+        DeckAtMach {
+            deck: self,
+            rows: (a, b, w),
+            interval: std::cell::Cell::new(0),
+        }
+    }
+
+    /// d`column`/d alpha_t at alpha_t = 0 (per rad) at Mach number `mach`,
+    /// blended between the Mach rows as the values are: the slope the
+    /// linear theories take.
+    pub fn slope_at_zero(&self, column: DeckColumn, mach: f64) -> Option<f64> {
+        let curves = self.columns[column.index()].as_ref()?;
+        let (a, b, w) = self.rows_around(mach);
+        let (sa, sb) = (curves[a].slope(0), curves[b].slope(0));
+        Some(if a == b {
+            if w.is_nan() { f64::NAN } else { sa }
+        } else {
+            (1.0 - w) * sa + w * sb
+        })
+    }
+
+    /// The linear model's `coefficient` at Mach number `mach`, when the deck
+    /// has its column: the slope at alpha_t = 0 of `cm`, `cn` and
+    /// `cm_magnus` (Cm_alpha, Cn_alpha, Cm_pbeta), the value at alpha_t = 0
+    /// of the others. This is what the linear theories take.
+    pub fn linear(&self, coefficient: Coefficient, mach: f64) -> Option<f64> {
+        let column = DeckColumn::of(coefficient);
+        if column.zero_at_zero() {
+            self.slope_at_zero(column, mach)
+        } else {
+            self.value(column, mach, 0.0)
+        }
+    }
+}
+
+/// A deck at one Mach number ([`Deck::at_mach`]), read at any angle as
+/// [`Deck::read`] reads it, bit for bit.
+#[derive(Debug, Clone)]
+pub struct DeckAtMach<'a> {
+    deck: &'a Deck,
+    /// The two Mach rows around the Mach number and the second's weight.
+    rows: (usize, usize, f64),
+    /// The interval of angles of the last read.
+    interval: std::cell::Cell<usize>,
+}
+
+impl DeckAtMach<'_> {
+    /// Every column at total angle `alpha_rad` (as [`Deck::read`]). Does
+    /// not allocate.
+    #[inline]
+    pub fn read(&self, alpha_rad: f64) -> DeckPoint {
+        let mut point = DeckPoint::default();
+        let deck = self.deck;
+        let (a, b, w) = self.rows;
+        let x = &deck.alpha_rad;
         let n = x.len();
         // Where alpha_rad lies: its interval k and the Hermite weights, or
         // an end.
@@ -445,7 +506,16 @@ impl Deck {
         } else if alpha_rad <= x[0] {
             At::First
         } else {
-            let k = x.partition_point(|&v| v <= alpha_rad).clamp(1, n - 1) - 1;
+            // The last read's interval when it holds the angle (the same k
+            // the search gives: x[k] <= alpha_rad < x[k + 1]), else the
+            // search.
+            let last = self.interval.get();
+            let k = if last + 1 < n && x[last] <= alpha_rad && alpha_rad < x[last + 1] {
+                last
+            } else {
+                x.partition_point(|&v| v <= alpha_rad).clamp(1, n - 1) - 1
+            };
+            self.interval.set(k);
             let h = x[k + 1] - x[k];
             let t = (alpha_rad - x[k]) / h;
             let t2 = t * t;
@@ -487,10 +557,10 @@ impl Deck {
         };
         for column in DeckColumn::ALL {
             let i = column.index();
-            let Some(offset) = self.offsets[i] else {
+            let Some(offset) = deck.offsets[i] else {
                 continue;
             };
-            let row = |r: usize| &self.nodes[offset + r * n..offset + (r + 1) * n];
+            let row = |r: usize| &deck.nodes[offset + r * n..offset + (r + 1) * n];
             let row_a = row(a);
             let va = value(row_a);
             let oa = if column.zero_at_zero() {
@@ -519,33 +589,6 @@ impl Deck {
             point.over_alpha[i] = o;
         }
         point
-    }
-
-    /// d`column`/d alpha_t at alpha_t = 0 (per rad) at Mach number `mach`,
-    /// blended between the Mach rows as the values are: the slope the
-    /// linear theories take.
-    pub fn slope_at_zero(&self, column: DeckColumn, mach: f64) -> Option<f64> {
-        let curves = self.columns[column.index()].as_ref()?;
-        let (a, b, w) = self.rows_around(mach);
-        let (sa, sb) = (curves[a].slope(0), curves[b].slope(0));
-        Some(if a == b {
-            if w.is_nan() { f64::NAN } else { sa }
-        } else {
-            (1.0 - w) * sa + w * sb
-        })
-    }
-
-    /// The linear model's `coefficient` at Mach number `mach`, when the deck
-    /// has its column: the slope at alpha_t = 0 of `cm`, `cn` and
-    /// `cm_magnus` (Cm_alpha, Cn_alpha, Cm_pbeta), the value at alpha_t = 0
-    /// of the others. This is what the linear theories take.
-    pub fn linear(&self, coefficient: Coefficient, mach: f64) -> Option<f64> {
-        let column = DeckColumn::of(coefficient);
-        if column.zero_at_zero() {
-            self.slope_at_zero(column, mach)
-        } else {
-            self.value(column, mach, 0.0)
-        }
     }
 }
 

@@ -58,6 +58,7 @@ use flight::TimeGrid;
 use flight::check::Derived;
 use flight::{InputError, Quantity};
 use num_complex::Complex64;
+use std::sync::{Arc, Mutex};
 
 /// The arm sizes at the end of a step, and the roots of that step.
 #[derive(Debug, Clone, Copy, PartialEq)]
@@ -126,6 +127,58 @@ impl Default for StepControl {
     }
 }
 
+/// The last run of the amplitude equations of one set of conditions, kept
+/// so that the reports that need it (the budget's last step, the extended
+/// theory, the amplitude plane's flown arms) solve it once. Keyed on
+/// everything a run depends on besides the conditions, which never change
+/// (they have no setter): the grid, the segments per output interval and
+/// the step control. A clone starts empty; the memo takes no part in the
+/// conditions' equality.
+#[derive(Default)]
+pub(crate) struct RunMemo(Mutex<Option<(RunKey, Arc<AmplitudeRun>)>>);
+
+/// What a run depends on besides the conditions.
+type RunKey = (TimeGrid, usize, StepControl);
+
+impl RunMemo {
+    /// The run for `key`, solved by `solve` unless it is the last one kept
+    /// (an error is not kept).
+    pub(crate) fn get_or(
+        &self,
+        key: RunKey,
+        solve: impl FnOnce() -> Result<AmplitudeRun>,
+    ) -> Result<Arc<AmplitudeRun>> {
+        if let Some((k, run)) = self.0.lock().ok().and_then(|m| m.clone())
+            && k == key
+        {
+            return Ok(run);
+        }
+        let run = Arc::new(solve()?);
+        if let Ok(mut m) = self.0.lock() {
+            *m = Some((key, Arc::clone(&run)));
+        }
+        Ok(run)
+    }
+}
+
+impl Clone for RunMemo {
+    fn clone(&self) -> Self {
+        Self::default()
+    }
+}
+
+impl PartialEq for RunMemo {
+    fn eq(&self, _: &Self) -> bool {
+        true
+    }
+}
+
+impl std::fmt::Debug for RunMemo {
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        f.write_str("RunMemo")
+    }
+}
+
 /// The step before: its midpoint time, its roots, its particular arms (the
 /// yaw of repose, and the trim arm as a vector at the next step's start)
 /// and their rates.
@@ -176,6 +229,9 @@ impl Step {
         let ip = Complex64::new(0.0, self.p_rad_s);
         let m = [self.exponents[0], self.exponents[1], ip];
         let advance = m.map(|m| (m * dt).exp());
+        // Each free arm's part at the midpoint and its rate.
+        let arm = [0, 1].map(|j| self.factor[j] * self.k[j]);
+        let arm_rate = [0, 1].map(|j| self.factor_rate[j] * self.k[j]);
         let mut i = 0;
         while i < count {
             let tau = tau0 + dt * i as f64;
@@ -184,12 +240,10 @@ impl Step {
             for j in i..end {
                 let tau = tau0 + dt * j as f64;
                 let from_mid = tau - 0.5 * self.h_s;
-                let f1 = self.factor[0] + self.factor_rate[0] * from_mid;
-                let f2 = self.factor[1] + self.factor_rate[1] * from_mid;
                 f(self.k0
                     + self.k0_rate * from_mid
-                    + f1 * self.k[0] * z[0]
-                    + f2 * self.k[1] * z[1]
+                    + (arm[0] + arm_rate[0] * from_mid) * z[0]
+                    + (arm[1] + arm_rate[1] * from_mid) * z[1]
                     + (self.k3 + self.k3_rate * from_mid) * z[2]);
                 for (z, a) in z.iter_mut().zip(advance) {
                     *z *= a;

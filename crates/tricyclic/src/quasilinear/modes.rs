@@ -54,7 +54,7 @@
 //! [`StaticMoment`]'s, as before (closed form for a cubic).
 
 use super::{StaticMoment, half_period, mode_average, pieces};
-use flight::{Deck, DeckColumn, PerCoefficient};
+use flight::{Deck, DeckAtMach, DeckColumn, PerCoefficient};
 
 /// The number of laws, in the order [`STATIC`], [`MAGNUS`], [`LIFT`],
 /// [`DAMPING`].
@@ -152,12 +152,23 @@ impl Laws<'_> {
 
     /// Each law at total angle `delta` (rad): the deck's columns at the
     /// state's Mach number, the linear values where it has none.
+    #[cfg(test)]
     pub fn at(&self, delta: f64) -> [f64; LAWS] {
+        self.read(self.reader().as_ref(), delta)
+    }
+
+    /// The deck at the state's Mach number, to read at many angles.
+    fn reader(&self) -> Option<DeckAtMach<'_>> {
+        self.deck.map(|d| d.at_mach(self.linear.mach))
+    }
+
+    /// [`Laws::at`] through `reader`, [`Laws::reader`]'s.
+    fn read(&self, reader: Option<&DeckAtMach<'_>>, delta: f64) -> [f64; LAWS] {
         let l = &self.linear;
-        let Some(deck) = self.deck else {
+        let Some(deck) = reader else {
             return l.values();
         };
-        let p = deck.read(l.mach, delta);
+        let p = deck.read(delta);
         [
             p.over_alpha(DeckColumn::Cm)
                 .unwrap_or(l.coefficients.cm_alpha),
@@ -179,8 +190,9 @@ impl Laws<'_> {
         let varying = self.varying();
         let mut a = if varying.iter().any(|&v| v) {
             let knots = self.deck.map_or(&[][..], |d| d.alpha_rad());
+            let reader = self.reader();
             averages(
-                &|d| self.at(d),
+                &|d| self.read(reader.as_ref(), d),
                 varying,
                 k1,
                 k2,

@@ -95,9 +95,13 @@ pub(crate) fn for_each_node(k1: f64, k2: f64, knots: &[f64], mut f: impl FnMut(f
             let scale = half / pi;
             let short = width < SHORT_PIECE && 4.0 * width < pi - (lo + width);
             let rule: &[(f64, f64)] = if short { &GAUSS_4 } else { &GAUSS };
+            // cos(mid -+ half x) by the angle sum: one sine and cosine of
+            // the midpoint and one per node pair.
+            let (s_mid, c_mid) = mid.sin_cos();
             for &(x, w) in rule {
-                f((mid - half * x).cos(), w * scale);
-                f((mid + half * x).cos(), w * scale);
+                let (s, c) = (half * x).sin_cos();
+                f(c_mid * c + s_mid * s, w * scale);
+                f(c_mid * c - s_mid * s, w * scale);
             }
         }
     };
