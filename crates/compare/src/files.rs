@@ -36,17 +36,24 @@ pub enum CaseFile {
     Error,
     /// `error_budget.svg`: the error budget.
     ErrorBudget,
+    /// `amplitude_plane.svg`: the amplitude plane (the quasi-linear step
+    /// only).
+    AmplitudePlane,
+    /// `arms.svg`: the arm sizes against time (the quasi-linear step only).
+    Arms,
 }
 
 impl CaseFile {
     /// What `run` writes against the 6-DOF, in the order it writes them:
     /// the data first (a figure never costs them), then the figures.
-    pub const SIXDOF: [CaseFile; 5] = [
+    pub const SIXDOF: [CaseFile; 7] = [
         CaseFile::Summary,
         CaseFile::History,
         CaseFile::ErrorBudget,
         CaseFile::AlphaBeta,
         CaseFile::Error,
+        CaseFile::AmplitudePlane,
+        CaseFile::Arms,
     ];
 
     /// What `run --reference` writes, in order.
@@ -69,6 +76,8 @@ impl CaseFile {
             CaseFile::AlphaBeta => "alpha_beta.svg",
             CaseFile::Error => "error.svg",
             CaseFile::ErrorBudget => "error_budget.svg",
+            CaseFile::AmplitudePlane => "amplitude_plane.svg",
+            CaseFile::Arms => "arms.svg",
         }
     }
 
@@ -88,6 +97,12 @@ impl CaseFile {
             }
             (CaseFile::ErrorBudget, _) => {
                 "the error budget: rel_max as each term the report left out is added"
+            }
+            (CaseFile::AmplitudePlane, _) => {
+                "the amplitude plane, K2 against K1: the theory's path, the 6-DOF's arms from windowed fits, the equilibria with their stability and flow lines of the amplitude equations"
+            }
+            (CaseFile::Arms, _) => {
+                "the arms' sizes against time: the theory's K1, K2 and envelope K1 + K2, |K1 - K2|, the 6-DOF's total angle and its windowed fits' arms"
             }
         })
     }
@@ -168,12 +183,14 @@ impl IdentifyFile {
 /// (then any other figure, by name), with their captions for a comparison
 /// against `against`: the comparison's, and a fit's (`fit --out` into the
 /// case's folder).
-pub(crate) fn case_figures(against: Against) -> [(&'static str, &'static str); 4] {
+pub(crate) fn case_figures(against: Against) -> [(&'static str, &'static str); 6] {
     let of = |f: CaseFile| (f.name(), f.caption(against).unwrap_or_default());
     [
         of(CaseFile::AlphaBeta),
         of(CaseFile::Error),
         of(CaseFile::ErrorBudget),
+        of(CaseFile::AmplitudePlane),
+        of(CaseFile::Arms),
         (
             FitFile::Svg.name(),
             FitFile::Svg.caption().unwrap_or_default(),

@@ -255,6 +255,53 @@ pub fn piecewise(
     piecewise::solve(&path, c.initial_yaw(), settings)
 }
 
+/// The extended theory's modes at each of `times` (s, on `grid`'s span):
+/// the roots of the step of the amplitude equations that covers the time
+/// (the quasi-linear step), those of the modified (76) at the flight state
+/// of the last grid point at or before it (varying coefficients), or the
+/// launch's modified roots (constant coefficients).
+pub fn extended_roots(
+    c: &Conditions,
+    grid: &TimeGrid,
+    segments: usize,
+    times: &[f64],
+) -> Result<Vec<Roots>> {
+    let launch =
+        || -> Result<Roots> { Ok(Roots::exact(&c.path_turn().coefficients(c.coefficients())?)) };
+    match Step::last_applying(c) {
+        Step::Nonlinear => {
+            let run = amplitude(c, grid, segments)?;
+            if run.arms.is_empty() {
+                return Ok(vec![launch()?; times.len()]);
+            }
+            // Sample i > 0 holds the roots of the step over (t_{i-1}, t_i].
+            Ok(times
+                .iter()
+                .map(|&t| {
+                    let i = run.arms.partition_point(|a| a.t_s < t);
+                    run.arms[i.min(run.arms.len() - 1)].roots
+                })
+                .collect())
+        }
+        Step::Varying => {
+            let run = piecewise(c, grid, Method::Exact, segments)?;
+            let along = c.along();
+            times
+                .iter()
+                .map(|&t| {
+                    let k = run.flight.partition_point(|s| s.t_s <= t).saturating_sub(1);
+                    let Some(state) = run.flight.get(k) else {
+                        return launch();
+                    };
+                    let (coefficients, turn) = along.at(state)?;
+                    Ok(Roots::exact(&turn.coefficients(&coefficients)?))
+                })
+                .collect()
+        }
+        _ => Ok(vec![launch()?; times.len()]),
+    }
+}
+
 /// The quasi-linear theory of `c` on `grid` as the amplitude equations
 /// ([`amplitude`]): the motion and the arm sizes along it, the steps never
 /// shorter than the output interval over `segments`.
@@ -294,21 +341,8 @@ pub fn amplitude_with(
 /// table covers (30 deg for a law of the angle); the origin alone when
 /// every coefficient is linear.
 pub fn amplitude_plane(c: &Conditions, s: &FlightState) -> Result<AmplitudePlane> {
-    let along = c.along();
-    let (coefficients, turn) = along.at(s)?;
+    let lambdas = plane_rates(c, s)?;
     let deck = c.aero().tabled.deck.as_ref();
-    let laws = Laws {
-        static_moment: c.static_moment(),
-        deck,
-        linear: along.linear(s)?,
-    };
-    let lambdas = |k1: f64, k2: f64| -> Result<[f64; 2]> {
-        let [a, b] = quasi_linear_modes(&coefficients, &laws, turn, (k1, k2))?;
-        Ok([
-            Roots::exact(&a.1.coefficients(&a.0)?).m1.re,
-            Roots::exact(&b.1.coefficients(&b.0)?).m2.re,
-        ])
-    };
     let covered = [
         deck.and_then(|d| d.alpha_rad().last().copied()),
         c.static_moment().table.as_ref().map(|t| t.alpha_max_rad()),
@@ -318,6 +352,68 @@ pub fn amplitude_plane(c: &Conditions, s: &FlightState) -> Result<AmplitudePlane
     .fold(None, |m: Option<f64>, a| Some(m.map_or(a, |m| m.max(a))));
     let k_max = covered.unwrap_or(PLANE_K_MAX_DEG.to_radians());
     AmplitudePlane::new(&lambdas, k_max, !Step::Nonlinear.applies(c))
+}
+
+/// Each mode's damping rate (lambda1, lambda2, 1/s) at arm sizes (K1, K2)
+/// (rad) at flight state `s`: the real parts of the quasi-linear roots
+/// there, each mode's from its own averages (docs/model.md §23).
+fn plane_rates<'c>(
+    c: &'c Conditions,
+    s: &FlightState,
+) -> Result<impl Fn(f64, f64) -> Result<[f64; 2]> + 'c> {
+    let along = c.along();
+    let (coefficients, turn) = along.at(s)?;
+    let laws = Laws {
+        static_moment: c.static_moment(),
+        deck: c.aero().tabled.deck.as_ref(),
+        linear: along.linear(s)?,
+    };
+    Ok(move |k1: f64, k2: f64| -> Result<[f64; 2]> {
+        let [a, b] = quasi_linear_modes(&coefficients, &laws, turn, (k1, k2))?;
+        Ok([
+            Roots::exact(&a.1.coefficients(&a.0)?).m1.re,
+            Roots::exact(&b.1.coefficients(&b.0)?).m2.re,
+        ])
+    })
+}
+
+/// Flow lines of the amplitude equations dK_j/dt = lambda_j(K1, K2) K_j at
+/// flight state `s` (the conditions held), from each of `starts` (K1, K2 in
+/// rad, both > 0): `steps` steps of `dt_s` of the classical Runge-Kutta
+/// rule on ln K_j, each line ending early where an arm leaves
+/// (1e-4 `k_max_rad`, `k_max_rad`). The points are (K1, K2) in rad.
+pub fn amplitude_flow(
+    c: &Conditions,
+    s: &FlightState,
+    starts: &[(f64, f64)],
+    dt_s: f64,
+    steps: usize,
+    k_max_rad: f64,
+) -> Result<Vec<Vec<(f64, f64)>>> {
+    let lambdas = plane_rates(c, s)?;
+    let rate = |u: [f64; 2]| lambdas(u[0].exp(), u[1].exp());
+    let inside = |k: f64| k.is_finite() && k > 1e-4 * k_max_rad && k < k_max_rad;
+    starts
+        .iter()
+        .map(|&(k1, k2)| {
+            let mut u = [k1.ln(), k2.ln()];
+            let mut line = vec![(k1, k2)];
+            for _ in 0..steps {
+                let add = |u: [f64; 2], d: [f64; 2], h: f64| [u[0] + h * d[0], u[1] + h * d[1]];
+                let a = rate(u)?;
+                let b = rate(add(u, a, 0.5 * dt_s))?;
+                let c = rate(add(u, b, 0.5 * dt_s))?;
+                let d = rate(add(u, c, dt_s))?;
+                u = [0, 1].map(|j| u[j] + dt_s / 6.0 * (a[j] + 2.0 * b[j] + 2.0 * c[j] + d[j]));
+                let k = (u[0].exp(), u[1].exp());
+                line.push(k);
+                if !(inside(k.0) && inside(k.1)) {
+                    break;
+                }
+            }
+            Ok(line)
+        })
+        .collect()
 }
 
 /// The largest arm of the amplitude plane of laws that no table bounds

@@ -97,6 +97,25 @@ impl CaseDir<'_> {
                     figure(&|| plot::comparison::error(cmp, fine))?;
                 }
             }
+            CaseFile::AmplitudePlane | CaseFile::Arms => {
+                // Where the amplitude equations follow the arms (the
+                // quasi-linear step): their run is the conditions' own.
+                let flown = summary
+                    .amplitude_plane
+                    .as_ref()
+                    .is_some_and(|a| a.flown.is_some());
+                let theory = cmp.case.theory();
+                if flown
+                    && let Ok(run) =
+                        tricyclic::budget::amplitude(theory, &cmp.grid, cmp.case.segments())
+                {
+                    if file == CaseFile::AmplitudePlane {
+                        figure(&|| plot::amplitude::plane(cmp, summary, &run))?;
+                    } else {
+                        figure(&|| plot::amplitude::arms(cmp, summary, &run))?;
+                    }
+                }
+            }
         }
         Ok(())
     }

@@ -31,6 +31,7 @@ use super::folder::{Shown, reference_cases};
 use super::{Verdict, figure, files_in, folders_in, href, number, page, percent};
 use crate::files::{FolderFile, SweepOutput};
 use crate::report::budget::BudgetEntry;
+use crate::report::cells::signed_percent;
 use crate::report::check::CheckOutcome;
 use crate::report::fit::FitOutcome;
 use crate::report::metrics::MethodError;
@@ -169,6 +170,9 @@ fn cases_table(rows: &[Row<'_>]) -> Markup {
                         th.num { "S_d" }
                         @for m in Method::ALL { th.num { (m) } }
                         th.num { "extended" }
+                        th.num title="the extended theory's error in the total angle alone (rel_envelope_max), and in each mode's frequency against the 6-DOF's windowed fits (omega1_rel_error, omega2_rel_error)" {
+                            "extended: amplitude," br; "frequency 1, 2"
+                        }
                         th title="rel_max of the report's theory, then with gravity, the forces, varying coefficients and the nonlinear static moment added in turn; logarithmic, 0.001 % to 100 %" {
                             "budget" br; span.muted.small { "report → +nonlinear" }
                         }
@@ -193,7 +197,7 @@ fn table_row(row: &Row<'_>) -> Markup {
                 tr {
                     td { (file) }
                     td { (Verdict::NotCompared.badge()) }
-                    td colspan="10" { (why) }
+                    td colspan="11" { (why) }
                 }
             };
         }
@@ -205,24 +209,39 @@ fn table_row(row: &Row<'_>) -> Markup {
             tr {
                 td { (shown.name) }
                 td { (verdict.badge()) }
-                td colspan="10" { (why) }
+                td colspan="11" { (why) }
             }
         },
         Ok(s) => html! {
             tr class=(class) {
                 td { a href={ "#" (anchor(&shown.name)) } { (shown.name) } }
                 td { (verdict.badge()) }
-                td { (s.theory.classification.shape) ", " (s.theory.classification.trend) }
+                td { (s.motion_words()) }
                 td.num { (number(s.theory.s_g, 4)) }
                 td.num { (number(s.theory.s_d, 4)) }
                 @for m in Method::ALL {
                     td.num { (percent(s.error_by_method.get(&m).and_then(rel_max))) }
                 }
                 td.num { (percent(rel_max(&s.error_extended))) }
+                td.num { (amplitude_and_phase(&s.error_extended)) }
                 td { (budget_bars(&s.error_budget)) }
                 td.num { (limit(s.check.as_ref(), s.method)) }
             }
         },
+    }
+}
+
+/// A method's error in the total angle alone and in each mode's frequency
+/// (as in `summary.md`).
+fn amplitude_and_phase(e: &MethodError) -> String {
+    match e {
+        MethodError::Metrics(e) => format!(
+            "{}, {}, {}",
+            percent(e.rel_envelope_max),
+            signed_percent(e.omega1_rel_error),
+            signed_percent(e.omega2_rel_error)
+        ),
+        MethodError::NotApplicable { .. } => "n/a".to_owned(),
     }
 }
 
@@ -382,7 +401,15 @@ fn case_body(s: &CaseSummary) -> Markup {
     html! {
         @if !s.description.is_empty() { p { (s.description) } }
         dl.facts {
-            dt { "motion" } dd { (t.classification.shape) ", " (t.classification.trend) }
+            dt { "motion" } dd { (s.motion_words()) }
+            @if let Some(a) = &s.amplitude_plane {
+                @if a.flown.is_some() {
+                    dt { "amplitude plane" } dd { (a.launch.verdict) }
+                }
+            }
+            @if let Some(words) = s.extended_error_words() {
+                dt { "extended theory" } dd { (words) }
+            }
             dt { "method" } dd { (s.method) " (report eqs. " (t.equations) ")" }
             @if let Some(r) = &s.reference { dt { "truth" } dd { "the history " code { (r) } } }
             @else { dt { "truth" } dd { "the 6-DOF" } }
@@ -417,7 +444,7 @@ fn case_body(s: &CaseSummary) -> Markup {
                 h3 { "Error of each method" }
                 div.scroll {
                     table {
-                        tr { th { "method" } th.num { "rel_max" } th.num { "max_abs_deg" } th.num { "rms_deg" } th.num { "t_at_max_s" } }
+                        tr { th { "method" } th.num { "rel_max" } th.num { "max_abs_deg" } th.num { "rms_deg" } th.num { "t_at_max_s" } th.num { "rel_envelope_max" } th.num { "omega1_rel_error" } th.num { "omega2_rel_error" } }
                         @for (m, e) in Method::ALL.iter().filter_map(|m| s.error_by_method.get(m).map(|e| (m.name(), e))).chain([("extended", &s.error_extended)]) {
                             tr {
                                 td { (m) @if m == s.method.name() { " (chosen)" } }
@@ -427,8 +454,11 @@ fn case_body(s: &CaseSummary) -> Markup {
                                         td.num { (number(Some(e.max_abs_deg), 4)) }
                                         td.num { (number(Some(e.rms_deg), 4)) }
                                         td.num { (number(Some(e.t_at_max_s), 4)) }
+                                        td.num { (percent(e.rel_envelope_max)) }
+                                        td.num { (signed_percent(e.omega1_rel_error)) }
+                                        td.num { (signed_percent(e.omega2_rel_error)) }
                                     }
-                                    MethodError::NotApplicable { error } => td colspan="4" { "not applicable: " (error) },
+                                    MethodError::NotApplicable { error } => td colspan="7" { "not applicable: " (error) },
                                 }
                             }
                         }

@@ -4,6 +4,7 @@
 //! | module | figures |
 //! |---|---|
 //! | [`comparison`] | the report's alpha-beta comparison (Figures 5 and 6) and the error history |
+//! | [`amplitude`] | the amplitude plane and the arms against time (the quasi-linear step) |
 //! | [`fit`] | a fitted motion against its data, and the residual |
 //! | [`diagrams`] | the characteristic-motion families (Figures 10 and 11) and the arm diagram (Figure 9) |
 //! | [`patterns`] | the data of Figures 10 and 11, and the `patterns` command's files |
@@ -15,6 +16,7 @@
 //! for its magnitude, is an error ("nothing meaningful to draw") instead of
 //! a hang in the plotting library's tick computation.
 
+pub(crate) mod amplitude;
 pub(crate) mod comparison;
 pub(crate) mod diagrams;
 pub(crate) mod fit;

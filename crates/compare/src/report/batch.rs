@@ -9,7 +9,7 @@
 //! indicators, the step statistics, `M_<metric>` for each method M, the
 //! extended theory and budget, the fit), empty where a value is undefined.
 
-use super::cells::percent;
+use super::cells::{percent, signed_percent};
 use super::columns::Group;
 use super::metrics::MethodError;
 use super::summary::CaseSummary;
@@ -120,7 +120,7 @@ pub(crate) enum TableRow<'a> {
 }
 
 /// The number of columns of the Markdown table.
-const TABLE_COLUMNS: usize = 12;
+const TABLE_COLUMNS: usize = 13;
 
 /// Text for a Markdown table cell: a `|` would end the cell.
 fn md_cell(text: &str) -> String {
@@ -131,13 +131,15 @@ fn md_cell(text: &str) -> String {
 /// per case file, in the order given, with the rel_max of every method in
 /// percent, the error budget's steps after the report's theory (the exact
 /// method with gravity, then the forces, then varying coefficients, then
-/// the quasi-linear static moment: the extended theory), the exact
+/// the quasi-linear static moment: the extended theory), the extended
+/// theory's error in the total angle alone (`rel_envelope_max`) and in
+/// each mode's frequency (`omega1_rel_error`, `omega2_rel_error`), the exact
 /// method's `[check]` limit, and the 6-DOF's steps; a case file that failed
 /// keeps its row, saying so and why, with every other cell `n/a`.
 pub(crate) fn markdown_table(rows: &[TableRow<'_>]) -> String {
     let mut s = String::from(
-        "| case | motion | exact | vaughn-full | vaughn-simplified | epicyclic | +gravity | +forces | +varying | +nonlinear = extended | check (exact) | 6-DOF steps |\n\
-         |---|---|---|---|---|---|---|---|---|---|---|---|\n",
+        "| case | motion | exact | vaughn-full | vaughn-simplified | epicyclic | +gravity | +forces | +varying | +nonlinear = extended | extended: amplitude, frequency 1, 2 | check (exact) | 6-DOF steps |\n\
+         |---|---|---|---|---|---|---|---|---|---|---|---|---|\n",
     );
     for row in rows {
         let (sum, limit) = match row {
@@ -164,15 +166,27 @@ pub(crate) fn markdown_table(rows: &[TableRow<'_>]) -> String {
             .map(|b| percent(b.rel_max))
             .collect();
         let extended = budget.join(" | ");
+        // The extended theory's error split: the total angle's alone, and
+        // each mode's frequency against the 6-DOF's windowed fits.
+        let split = match &sum.error_extended {
+            MethodError::Metrics(e) => format!(
+                "{}, {}, {}",
+                percent(e.rel_envelope_max),
+                signed_percent(e.omega1_rel_error),
+                signed_percent(e.omega2_rel_error)
+            ),
+            MethodError::NotApplicable { .. } => "n/a".to_owned(),
+        };
         s.push_str(&format!(
-            "| {} | {} | {} | {} | {} | {} | {} | {} | {} |\n",
+            "| {} | {} | {} | {} | {} | {} | {} | {} | {} | {} |\n",
             md_cell(&sum.case),
-            sum.theory.classification,
+            md_cell(&sum.motion_words()),
             cell(Method::Exact),
             cell(Method::VaughnFull),
             cell(Method::VaughnSimplified),
             cell(Method::Epicyclic),
             extended,
+            split,
             limit,
             sum.sixdof.map_or(0, |s| s.accepted_steps)
         ));

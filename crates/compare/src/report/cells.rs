@@ -49,6 +49,19 @@ pub(crate) fn percent(x: Option<f64>) -> String {
     text(x, |v| format!("{:.3}%", flight::Num(100.0 * v)))
 }
 
+/// A signed fraction as a percentage with its sign (`+0.199%`), as
+/// [`percent`] otherwise.
+pub(crate) fn signed_percent(x: Option<f64>) -> String {
+    text(x, |v| {
+        let s = format!("{:.3}%", flight::Num(100.0 * v));
+        if s.starts_with('-') {
+            s
+        } else {
+            format!("+{s}")
+        }
+    })
+}
+
 /// An `f64` as JSON gives it back: `null`, which a non-finite number was
 /// written as, is NaN (undefined wherever it is shown), for
 /// `#[serde(deserialize_with = "real")]`.

@@ -23,11 +23,15 @@ pub(crate) enum Metric {
     BetaMaxAbsDeg,
     /// `rel_envelope_max`: the total angle's error alone.
     RelEnvelopeMax,
+    /// `omega1_rel_error`: the nutation's frequency error.
+    Omega1RelError,
+    /// `omega2_rel_error`: the precession's frequency error.
+    Omega2RelError,
 }
 
 impl Metric {
     /// Every metric, in column order.
-    pub(crate) const ALL: [Metric; 7] = [
+    pub(crate) const ALL: [Metric; 9] = [
         Metric::RelMax,
         Metric::MaxAbsDeg,
         Metric::RmsDeg,
@@ -35,6 +39,8 @@ impl Metric {
         Metric::AlphaMaxAbsDeg,
         Metric::BetaMaxAbsDeg,
         Metric::RelEnvelopeMax,
+        Metric::Omega1RelError,
+        Metric::Omega2RelError,
     ];
 
     /// The column suffix.
@@ -47,6 +53,8 @@ impl Metric {
             Metric::AlphaMaxAbsDeg => "alpha_max_abs_deg",
             Metric::BetaMaxAbsDeg => "beta_max_abs_deg",
             Metric::RelEnvelopeMax => "rel_envelope_max",
+            Metric::Omega1RelError => "omega1_rel_error",
+            Metric::Omega2RelError => "omega2_rel_error",
         }
     }
 
@@ -60,6 +68,8 @@ impl Metric {
             Metric::AlphaMaxAbsDeg => Some(e.alpha_max_abs_deg),
             Metric::BetaMaxAbsDeg => Some(e.beta_max_abs_deg),
             Metric::RelEnvelopeMax => e.rel_envelope_max,
+            Metric::Omega1RelError => e.omega1_rel_error,
+            Metric::Omega2RelError => e.omega2_rel_error,
         }
     }
 }
@@ -374,10 +384,12 @@ mod tests {
                 "alpha_max_abs_deg",
                 "beta_max_abs_deg",
                 "rel_envelope_max",
+                "omega1_rel_error",
+                "omega2_rel_error",
             ]
         );
         assert_eq!(Group::Methods.names()[0], "exact_rel_max");
-        assert_eq!(Group::Methods.names()[7], "vaughn_full_rel_max");
+        assert_eq!(Group::Methods.names()[9], "vaughn_full_rel_max");
         for g in [
             Group::Indicators,
             Group::Steps,

@@ -11,12 +11,14 @@
 //! where the figures are drawn (docs/model.md §16).
 
 use super::budget::{BudgetEntry, StepHistory, entries};
-use super::fit::{FitOutcome, fit_case, harness_options};
+use super::fit::{FitFailure, FitOutcome, Fitted, fit_case, harness_options, start as fit_start};
 use super::metrics::{ErrorMetrics, MethodError};
 use super::truth::{Reference, Truth, common_grid};
+use super::windows::{self, WindowFit};
 use case::{CaseError, ValidCase};
 use num_complex::Complex64;
 use std::collections::BTreeMap;
+use tricyclic::Roots;
 use tricyclic::budget::{self, Model, Step};
 use tricyclic::{Method, Solution, TimeGrid, TricyclicError};
 
@@ -201,21 +203,76 @@ impl<'a> Comparison<'a> {
     /// The fit of the truth's history with the extended model
     /// (`harness_options`).
     pub fn fit(&self) -> FitOutcome {
-        let obs = self.truth.observations();
-        let has_trim = self.solution().arms().k3.norm() > 0.0;
-        let options = harness_options(self.case, has_trim);
-        match fit_case(
-            self.case,
-            &self.truth.name(),
-            &obs,
-            Model::Extended,
-            options,
-        ) {
+        Self::outcome(self.fitted())
+    }
+
+    /// [`Comparison::fit`]'s report of `fitted`.
+    pub(crate) fn outcome(fitted: Result<Fitted, FitFailure>) -> FitOutcome {
+        match fitted {
             Ok(fitted) => FitOutcome::Fitted(Box::new(fitted.report)),
             Err(e) => FitOutcome::Failed {
                 error: e.to_string(),
             },
         }
+    }
+
+    /// The fit of the truth's history with the extended model, and the
+    /// fitted motion.
+    pub(crate) fn fitted(&self) -> Result<Fitted, FitFailure> {
+        let obs = self.truth.observations();
+        let has_trim = self.solution().arms().k3.norm() > 0.0;
+        let options = harness_options(self.case, has_trim);
+        fit_case(
+            self.case,
+            &self.truth.name(),
+            &obs,
+            Model::Extended,
+            options,
+        )
+    }
+
+    /// The 6-DOF's modes along the flight by windowed fits
+    /// (`super::windows`), with the reason of each window that failed; `None`
+    /// against a reference.
+    /// `whole` is the fit of the whole history ([`Comparison::fitted`]), the
+    /// one window's of a short one.
+    pub(crate) fn mode_windows(
+        &self,
+        whole: Option<&Fitted>,
+    ) -> Option<(Vec<WindowFit>, Vec<String>)> {
+        let run = self.truth.run()?;
+        let obs = super::truth::sixdof_observations(run);
+        let has_trim = self.solution().arms().k3.norm() > 0.0;
+        Some(windows::windows(
+            &obs,
+            self.case.theory().spin_rad_s(),
+            fit_start(self.case, Model::Extended),
+            harness_options(self.case, has_trim),
+            whole.map(Fitted::fit),
+        ))
+    }
+
+    /// Each method's roots at the middles of `windows` (the constant roots
+    /// of its solution), and the extended theory's along the flight
+    /// (`None` where it has none).
+    pub(crate) fn window_roots(
+        &self,
+        windows: &[WindowFit],
+    ) -> (BTreeMap<Method, Vec<Roots>>, Option<Vec<Roots>>) {
+        let methods = self
+            .methods
+            .iter()
+            .filter_map(|(&m, h)| {
+                h.as_ref()
+                    .ok()
+                    .map(|h| (m, vec![*h.solution.roots(); windows.len()]))
+            })
+            .collect();
+        let times: Vec<f64> = windows.iter().map(|w| w.t_s).collect();
+        let extended =
+            budget::extended_roots(self.case.theory(), &self.grid, self.case.segments(), &times)
+                .ok();
+        (methods, extended)
     }
 
     /// The Mach numbers the 6-DOF flew (with a Mach table or a deck): V/a(h)

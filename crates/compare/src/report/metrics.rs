@@ -12,6 +12,8 @@
 //! | `t_at_max_s` | the first t_k where d is largest |
 //! | `alpha_max_abs_deg` | max_k \|Im xi_theory - Im xi_6\| |
 //! | `beta_max_abs_deg` | max_k \|Re xi_theory - Re xi_6\| |
+//! | `rel_envelope_max` | max_k \|\|xi_theory\| - \|xi_6\|\| / max_k \|xi_6\|: the total angle's error alone |
+//! | `omega1_rel_error`, `omega2_rel_error` | the nutation's and the precession's frequency error against the 6-DOF's windowed fits (`super::windows`), signed, where largest; undefined where no window determines the mode |
 
 use super::cells::real;
 use num_complex::Complex64;
@@ -50,6 +52,14 @@ pub struct ErrorMetrics {
     /// `rel_max` is.
     #[serde(default)]
     pub rel_envelope_max: Option<f64>,
+    /// The nutation's frequency error (w_theory - w_6)/|w_6| where largest
+    /// over the 6-DOF's windowed fits (`super::windows`); `None` where no
+    /// window determines the mode, or where the windows were not fitted.
+    #[serde(default)]
+    pub omega1_rel_error: Option<f64>,
+    /// The precession's, likewise.
+    #[serde(default)]
+    pub omega2_rel_error: Option<f64>,
 }
 
 impl ErrorMetrics {
@@ -106,6 +116,8 @@ impl ErrorMetrics {
             alpha_max_abs_deg: max_alpha.to_degrees(),
             beta_max_abs_deg: max_beta.to_degrees(),
             rel_envelope_max: (max_xi > XI_ROUNDING_RAD).then(|| max_envelope / max_xi),
+            omega1_rel_error: None,
+            omega2_rel_error: None,
         }
     }
 }

@@ -9,6 +9,7 @@
 //! | [`theory`] | the closed-form solution of a case as a table, JSON and CSV |
 //! | [`sixdof`] | the 6-DOF run of a case as a table, JSON and CSV |
 //! | [`metrics`] | the error of the theory against its truth |
+//! | `windows` | the truth's modes along the flight by windowed fits, and each theory's frequency error |
 //! | [`truth`] | what the theory is compared with: the 6-DOF's run or an external history |
 //! | `budget` | each step of the extended theory against the truth |
 //! | [`fit`] | the motion fitted to an angle history and the coefficients it implies (JSON, CSV; the text table in `fit/table.rs`) |
@@ -35,3 +36,4 @@ pub mod sixdof;
 pub mod summary;
 pub mod theory;
 pub mod truth;
+pub(crate) mod windows;

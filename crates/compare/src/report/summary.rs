@@ -29,12 +29,13 @@ use super::fit::FitOutcome;
 use super::metrics::{ErrorMetrics, MethodError};
 use super::theory::TheoryReport;
 use super::truth::Truth;
+use super::windows::{self, WindowFit};
 use crate::files::Against;
 use serde::{Deserialize, Serialize};
 use sixdof::StepStats;
 use std::collections::BTreeMap;
 use std::fmt::Write as _;
-use tricyclic::Method;
+use tricyclic::{Method, Roots};
 
 /// `summary.json` of a comparison (module docs).
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
@@ -99,6 +100,10 @@ pub struct CaseSummary {
     /// only).
     #[serde(default)]
     pub(crate) settled_yaw_6dof_deg: Option<f64>,
+    /// The 6-DOF's modes along the flight by windowed fits
+    /// (`super::windows`; a 6-DOF comparison with the fit only).
+    #[serde(default, skip_serializing_if = "Vec::is_empty")]
+    pub(crate) mode_windows_6dof: Vec<WindowFit>,
 }
 
 /// The mean total angle over the last tenth of `xi` (deg).
@@ -115,9 +120,36 @@ impl CaseSummary {
     /// The summary of `cmp` with the fit of its truth ([`Comparison::fit`]):
     /// what `run` writes and a sweep's point reports.
     pub fn with_fit(cmp: &Comparison<'_>) -> Self {
-        Self {
-            fit: Some(cmp.fit()),
-            ..Self::new(cmp)
+        let fitted = cmp.fitted();
+        let mut s = Self::new(cmp);
+        if let Some((windows, failures)) = cmp.mode_windows(fitted.as_ref().ok()) {
+            s.warnings.extend(failures);
+            s.frequency_errors(cmp, &windows);
+            s.mode_windows_6dof = windows;
+        }
+        s.fit = Some(Comparison::outcome(fitted));
+        s
+    }
+
+    /// Each method's and the extended theory's frequency errors against the
+    /// 6-DOF's `windows` (`super::windows`).
+    fn frequency_errors(&mut self, cmp: &Comparison<'_>, windows: &[WindowFit]) {
+        let (methods, extended) = cmp.window_roots(windows);
+        let set = |m: &mut ErrorMetrics, roots: &[Roots]| {
+            [m.omega1_rel_error, m.omega2_rel_error] = windows::frequency_errors(windows, roots);
+        };
+        for (method, e) in self.error_by_method.iter_mut() {
+            if let MethodError::Metrics(m) = e
+                && let Some(roots) = methods.get(method)
+            {
+                set(m, roots);
+            }
+        }
+        self.error = self.error_by_method[&self.method].metrics().copied();
+        if let MethodError::Metrics(m) = &mut self.error_extended
+            && let Some(roots) = &extended
+        {
+            set(m, roots);
         }
     }
 
@@ -184,7 +216,47 @@ impl CaseSummary {
             fit: None,
             amplitude_plane,
             settled_yaw_6dof_deg: sixdof.map(|_| settled_yaw_deg(&cmp.truth_xi)),
+            mode_windows_6dof: Vec::new(),
         }
+    }
+
+    /// The motion in words: the class from the zero-amplitude roots and,
+    /// where the amplitude equations follow the arms (docs/model.md §23),
+    /// the trend at the amplitudes flown, at the start and at the end ("a
+    /// limit cycle" where the motion ends at one).
+    pub(crate) fn motion_words(&self) -> String {
+        let class = self.theory.classification.to_string();
+        match self.amplitude_plane.as_ref().and_then(|a| a.flown.as_ref()) {
+            Some(f) => format!(
+                "{class} at zero amplitude; flown: {} at the start, {} at the end",
+                f.start.motion, f.end.motion
+            ),
+            None => class,
+        }
+    }
+
+    /// The extended theory's error in words: rel_max, the total angle's
+    /// error alone and each mode's frequency error, and which of amplitude
+    /// and phase it is where they differ (docs/model.md §16).
+    pub(crate) fn extended_error_words(&self) -> Option<String> {
+        let MethodError::Metrics(e) = &self.error_extended else {
+            return None;
+        };
+        let rel = e.rel_max?;
+        let envelope = e.rel_envelope_max?;
+        let pct = |v: f64| format!("{:.3}%", flight::Num(100.0 * v));
+        let signed = super::cells::signed_percent;
+        let mut s = format!(
+            "rel_max {}; the total angle alone {}; frequencies against the 6-DOF's windowed fits: nutation {}, precession {}",
+            pct(rel),
+            pct(envelope),
+            signed(e.omega1_rel_error),
+            signed(e.omega2_rel_error)
+        );
+        if envelope < 0.25 * rel {
+            s.push_str(": right in amplitude, off in phase");
+        }
+        Some(s)
     }
 
     /// What the theory was compared with.

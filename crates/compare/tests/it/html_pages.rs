@@ -135,7 +135,12 @@ fn run_all_page_has_one_row_per_case_file_and_every_link_resolves() {
     assert!(html.contains(">1.5%<"), "{html}");
     // Every figure has alt text, every link and figure is on disk.
     let images = html.matches("<img ").count();
-    assert_eq!(images, 3 * 3 + 2, "three figures a case, two patterns");
+    // deck-rocket's quasi-linear step adds the amplitude plane and the arms.
+    assert_eq!(
+        images,
+        3 * 3 + 2 + 2,
+        "three figures a case, two more for the deck rocket's amplitudes, two patterns"
+    );
     assert_eq!(html.matches(" alt=\"").count(), images);
     assert_eq!(broken_links(&page), Vec::<String>::new());
     assert!(!html.contains("<script"), "no script on the page");

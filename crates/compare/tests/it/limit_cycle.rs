@@ -197,3 +197,72 @@ fn amplitude_equations_meet_the_piecewise_theory_on_varying_coefficients() {
     eprintln!("amplitude vs piecewise: {d:.3e}");
     assert!(d < 3e-4, "{d}");
 }
+
+/// The limit-cycle shell's comparison splits its error into amplitude and
+/// phase (docs/model.md §16, Frequencies): the extended theory's total
+/// angle is right to 1.03 % of the peak (rel_envelope_max) where its
+/// rel_max is 49 %, because its precession turns 0.199 % faster than the
+/// 6-DOF's once settled (the "coning rate 0.2 % high"), as the
+/// windowed fits of the 6-DOF measure it; their arm sizes follow the
+/// theory's to 1 % and settle at the plane's 4.170 deg; the amplitude
+/// figures are written, with the plane's stable and saddle equilibria.
+#[test]
+fn limit_cycle_shell_is_right_in_amplitude_and_off_in_phase() {
+    use crate::common::{case as case_file, run, scratch, stderr};
+    let out = scratch("limit-cycle-frequencies");
+    let o = run(&[
+        "run",
+        case_file("limit_cycle_shell.toml").to_str().unwrap(),
+        "--out",
+        out.to_str().unwrap(),
+    ]);
+    assert!(o.status.success(), "{}", stderr(&o));
+    let dir = out.join("limit-cycle-shell");
+    let summary: serde_json::Value =
+        serde_json::from_str(&std::fs::read_to_string(dir.join("summary.json")).unwrap()).unwrap();
+    let e = &summary["error_extended"];
+    let (rel, envelope) = (
+        e["rel_max"].as_f64().unwrap(),
+        e["rel_envelope_max"].as_f64().unwrap(),
+    );
+    assert!(rel > 0.4 && envelope < 0.011, "{e}");
+    // Largest in the first window (0.58 %), where the arm falls fastest.
+    let w2 = e["omega2_rel_error"].as_f64().unwrap();
+    assert!(w2 > 0.0019 && w2 < 0.007, "{e}");
+    let windows = summary["mode_windows_6dof"].as_array().unwrap();
+    assert_eq!(windows.len(), 24);
+    let theory = case_theory_omega2_settled();
+    let last = windows.last().unwrap();
+    let omega2 = last["omega2_rad_s"].as_f64().unwrap();
+    let settled = (theory - omega2) / omega2;
+    assert!((settled - 0.00199).abs() < 2e-5, "{settled}");
+    assert!(
+        (last["k2_deg"].as_f64().unwrap() - 4.1701).abs() < 1e-3,
+        "{last}"
+    );
+    // The nutation decays below what a window can resolve.
+    assert!(last["omega1_rad_s"].is_null(), "{last}");
+    let plane = std::fs::read_to_string(dir.join("amplitude_plane.svg")).unwrap();
+    assert!(plane.contains("stable equilibrium") && plane.contains("saddle equilibrium"));
+    assert!(dir.join("arms.svg").is_file());
+    // The page says it in words.
+    let page = std::fs::read_to_string(out.join("index.html")).unwrap();
+    assert!(
+        page.contains(
+            "growing at zero amplitude; flown: damped at the start, limit cycle, 4.17 deg at the end"
+        ),
+        "{page}"
+    );
+    assert!(page.contains("1.034%, -0.021%, +0.581%"), "{page}");
+    assert!(page.contains("right in amplitude, off in phase"), "{page}");
+}
+
+/// The extended theory's precession frequency at the end of the
+/// limit-cycle shell's flight (rad/s).
+fn case_theory_omega2_settled() -> f64 {
+    let case = bundled("limit_cycle_shell");
+    let grid = *case.grid();
+    let roots = budget::extended_roots(case.theory(), &grid, case.segments(), &[grid.t_end_s()])
+        .expect("the roots");
+    roots[0].m2.im
+}

@@ -218,6 +218,13 @@ pub struct Fitted {
     pub(crate) fit: Fit,
 }
 
+impl Fitted {
+    /// The fitted motion.
+    pub(crate) fn fit(&self) -> &Fit {
+        &self.fit
+    }
+}
+
 /// Why a history could not be fitted.
 #[derive(Debug, Clone, PartialEq, thiserror::Error)]
 #[error("{history}: {reason}")]
@@ -243,7 +250,7 @@ pub enum FitOutcome {
 
 /// The case's roots as the fit's start: those of the model's (76) at launch
 /// (`None` when they are not finite).
-fn start(case: &ValidCase, model: Model) -> Option<(Complex64, Complex64)> {
+pub(crate) fn start(case: &ValidCase, model: Model) -> Option<(Complex64, Complex64)> {
     let t = case.theory();
     let modified;
     let c = match model {
