@@ -223,25 +223,11 @@ fn table_row(row: &Row<'_>) -> Markup {
                     td.num { (percent(s.error_by_method.get(&m).and_then(rel_max))) }
                 }
                 td.num { (percent(rel_max(&s.error_extended))) }
-                td.num { (amplitude_and_phase(&s.error_extended)) }
+                td.num { (s.error_extended.amplitude_and_phase()) }
                 td { (budget_bars(&s.error_budget)) }
                 td.num { (limit(s.check.as_ref(), s.method)) }
             }
         },
-    }
-}
-
-/// A method's error in the total angle alone and in each mode's frequency
-/// (as in `summary.md`).
-fn amplitude_and_phase(e: &MethodError) -> String {
-    match e {
-        MethodError::Metrics(e) => format!(
-            "{}, {}, {}",
-            percent(e.rel_envelope_max),
-            signed_percent(e.omega1_rel_error),
-            signed_percent(e.omega2_rel_error)
-        ),
-        MethodError::NotApplicable { .. } => "n/a".to_owned(),
     }
 }
 

@@ -9,7 +9,7 @@
 //! indicators, the step statistics, `M_<metric>` for each method M, the
 //! extended theory and budget, the fit), empty where a value is undefined.
 
-use super::cells::{percent, signed_percent};
+use super::cells::percent;
 use super::columns::Group;
 use super::metrics::MethodError;
 use super::summary::CaseSummary;
@@ -168,15 +168,7 @@ pub(crate) fn markdown_table(rows: &[TableRow<'_>]) -> String {
         let extended = budget.join(" | ");
         // The extended theory's error split: the total angle's alone, and
         // each mode's frequency against the 6-DOF's windowed fits.
-        let split = match &sum.error_extended {
-            MethodError::Metrics(e) => format!(
-                "{}, {}, {}",
-                percent(e.rel_envelope_max),
-                signed_percent(e.omega1_rel_error),
-                signed_percent(e.omega2_rel_error)
-            ),
-            MethodError::NotApplicable { .. } => "n/a".to_owned(),
-        };
+        let split = sum.error_extended.amplitude_and_phase();
         s.push_str(&format!(
             "| {} | {} | {} | {} | {} | {} | {} | {} | {} | {} |\n",
             md_cell(&sum.case),

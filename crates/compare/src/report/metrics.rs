@@ -15,7 +15,7 @@
 //! | `rel_envelope_max` | max_k \|\|xi_theory\| - \|xi_6\|\| / max_k \|xi_6\|: the total angle's error alone |
 //! | `omega1_rel_error`, `omega2_rel_error` | the nutation's and the precession's frequency error against the 6-DOF's windowed fits (`super::windows`), signed, where largest; undefined where no window determines the mode |
 
-use super::cells::real;
+use super::cells::{percent, real, signed_percent};
 use num_complex::Complex64;
 use serde::{Deserialize, Serialize};
 
@@ -142,6 +142,21 @@ impl MethodError {
         match ErrorMetrics::checked(times, theory, truth) {
             Ok(m) => MethodError::Metrics(m),
             Err(error) => MethodError::NotApplicable { error },
+        }
+    }
+
+    /// The error in the total angle alone and in each mode's frequency, in
+    /// percent (`1.034%, -0.021%, +0.581%`; `n/a` where the method does not
+    /// apply), as summary.md and the page show them.
+    pub(crate) fn amplitude_and_phase(&self) -> String {
+        match self {
+            MethodError::Metrics(e) => format!(
+                "{}, {}, {}",
+                percent(e.rel_envelope_max),
+                signed_percent(e.omega1_rel_error),
+                signed_percent(e.omega2_rel_error)
+            ),
+            MethodError::NotApplicable { .. } => "n/a".to_owned(),
         }
     }
 
