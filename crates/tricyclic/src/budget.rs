@@ -227,14 +227,28 @@ pub(crate) fn step_xi(
             let s = TurningSolution::new(coefficients, ic, turn, method)?;
             Ok(on_grid(s.tricyclic(), Some(s.k0())))
         }
-        Step::Varying => Ok(piecewise(c, grid, method, segments)?.xi),
-        Step::Nonlinear => Ok(amplitude(c, grid, segments)?.xi),
+        Step::Varying => Ok(piecewise(c, grid, method, segments)?.xi.clone()),
+        Step::Nonlinear => Ok(amplitude(c, grid, segments)?.xi.clone()),
     }
 }
 
 /// The piecewise theory of `c` on `grid`: the linear theory with
-/// coefficients along the flight (the `varying` step).
+/// coefficients along the flight (the `varying` step). The conditions keep
+/// their last run: asked again with the same grid, segments and method, it
+/// is not solved again.
 pub fn piecewise(
+    c: &Conditions,
+    grid: &TimeGrid,
+    method: Method,
+    segments: usize,
+) -> Result<Arc<PiecewiseRun>> {
+    c.piecewise_memo().get_or((*grid, segments, method), || {
+        piecewise_run(c, grid, method, segments)
+    })
+}
+
+/// [`piecewise`], solved.
+fn piecewise_run(
     c: &Conditions,
     grid: &TimeGrid,
     method: Method,
@@ -304,8 +318,9 @@ pub fn extended_roots(
 
 /// The quasi-linear theory of `c` on `grid` as the amplitude equations
 /// ([`amplitude`]): the motion and the arm sizes along it, the steps never
-/// shorter than the output interval over `segments`.
-pub fn amplitude(c: &Conditions, grid: &TimeGrid, segments: usize) -> Result<AmplitudeRun> {
+/// shorter than the output interval over `segments`. The conditions keep
+/// their last run, as [`piecewise`]'s.
+pub fn amplitude(c: &Conditions, grid: &TimeGrid, segments: usize) -> Result<Arc<AmplitudeRun>> {
     amplitude_with(c, grid, segments, StepControl::default())
 }
 
@@ -315,7 +330,7 @@ pub fn amplitude_with(
     grid: &TimeGrid,
     segments: usize,
     control: StepControl,
-) -> Result<AmplitudeRun> {
+) -> Result<Arc<AmplitudeRun>> {
     let along = c.along();
     let linear = |s: &FlightState| along.linear(s);
     let nonlinear = Nonlinear {
@@ -329,10 +344,9 @@ pub fn amplitude_with(
         conditions: |s: &FlightState| along.at(s),
         turn: |s: &FlightState| along.turn(s),
     };
-    let run = c.amplitude_memo().get_or((*grid, segments, control), || {
+    c.amplitude_memo().get_or((*grid, segments, control), || {
         amplitude::solve(&path, c.initial_yaw(), grid, segments, &nonlinear, control)
-    })?;
-    Ok(Arc::unwrap_or_clone(run))
+    })
 }
 
 /// The amplitude plane of `c` at flight state `s` ([`AmplitudePlane`]):

@@ -50,15 +50,20 @@
 //! [`Airframe::equivalent_trim_moment`], added to the aerodynamic trim by
 //! `Coefficients::with_body_fixed_moment`.
 
-use crate::amplitude::RunMemo;
+use crate::amplitude::{AmplitudeRun, StepControl};
 use crate::coefficients::{Coefficients, FlightCondition, SymmetricBody, Trim};
 use crate::error::{Result, TricyclicError};
 use crate::extended::PathTurn;
 use crate::initial::InitialYaw;
+use crate::memo::RunMemo;
+use crate::method::Method;
+use crate::piecewise::PiecewiseRun;
 use crate::quasilinear::StaticMoment;
 use crate::quasilinear::modes::Linear;
 use crate::trajectory::{FlightState, MachCoefficients, PointMass, Trajectory};
-use flight::{Coefficient, DynamicPressure, InputError, PerCoefficient, TabledCoefficients, Units};
+use flight::{
+    Coefficient, DynamicPressure, InputError, PerCoefficient, TabledCoefficients, TimeGrid, Units,
+};
 use num_complex::Complex64;
 use std::cell::Cell;
 
@@ -235,8 +240,12 @@ pub struct Conditions {
     coefficients: Coefficients,
     path_turn: PathTurn,
     point_mass: PointMass,
-    /// The last run of the amplitude equations ([`crate::budget::amplitude`]).
-    amplitude: RunMemo,
+    /// The last run of the piecewise theory ([`crate::budget::piecewise`]),
+    /// by grid, segments per output interval and method.
+    piecewise: RunMemo<(TimeGrid, usize, Method), PiecewiseRun>,
+    /// The last run of the amplitude equations ([`crate::budget::amplitude`]),
+    /// by grid, segments per output interval and step control.
+    amplitude: RunMemo<(TimeGrid, usize, StepControl), AmplitudeRun>,
 }
 
 impl Conditions {
@@ -278,12 +287,18 @@ impl Conditions {
             launch_mach,
             coefficients,
             point_mass,
+            piecewise: RunMemo::default(),
             amplitude: RunMemo::default(),
         })
     }
 
+    /// The last run of the piecewise theory.
+    pub(crate) fn piecewise_memo(&self) -> &RunMemo<(TimeGrid, usize, Method), PiecewiseRun> {
+        &self.piecewise
+    }
+
     /// The last run of the amplitude equations.
-    pub(crate) fn amplitude_memo(&self) -> &RunMemo {
+    pub(crate) fn amplitude_memo(&self) -> &RunMemo<(TimeGrid, usize, StepControl), AmplitudeRun> {
         &self.amplitude
     }
 

@@ -3,7 +3,9 @@
 //! only the trim's phase, the path turn and the start change from segment
 //! to segment): the exact roots (78), the arms' checks of them (83), and
 //! the exponentials e^{m t} of the segment ends, each computed once and
-//! returned bit for bit as the computation would give it.
+//! returned bit for bit as the computation would give it; and the memo of
+//! the last run of a theory along the flight ([`RunMemo`]), which the
+//! conditions keep.
 
 use crate::arms::{Arms, free_arms, trim_arm_of_checked_roots};
 use crate::coefficients::Coefficients;
@@ -11,6 +13,7 @@ use crate::error::Result;
 use crate::initial::InitialYaw;
 use crate::roots::Roots;
 use num_complex::Complex64;
+use std::sync::{Arc, Mutex};
 
 /// What repeats along a run of solutions at constant N1 and N2 (the
 /// piecewise theory at constant coefficients, where only the trim's phase,
@@ -87,5 +90,55 @@ impl RootsMemo {
         self.exponentials[self.next] = Some((key, e));
         self.next = (self.next + 1) % EXPONENTIALS_KEPT;
         e
+    }
+}
+
+/// The last run of a theory along the flight of one set of conditions (the
+/// piecewise theory, the amplitude equations), kept so that the reports
+/// that need it (the budget's step, the extended theory, the theory report,
+/// the amplitude plane's flown arms, the modes along the flight) solve it
+/// once. Keyed on everything a run depends on besides the conditions, which
+/// never change (they have no setter). A clone starts empty; the memo takes
+/// no part in the conditions' equality.
+pub(crate) struct RunMemo<K, T>(Mutex<Option<(K, Arc<T>)>>);
+
+impl<K: PartialEq + Clone, T> RunMemo<K, T> {
+    /// The run for `key`, solved by `solve` unless it is the last one kept
+    /// (an error is not kept).
+    pub(crate) fn get_or(&self, key: K, solve: impl FnOnce() -> Result<T>) -> Result<Arc<T>> {
+        if let Some((k, run)) = self.0.lock().ok().and_then(|m| m.clone())
+            && k == key
+        {
+            return Ok(run);
+        }
+        let run = Arc::new(solve()?);
+        if let Ok(mut m) = self.0.lock() {
+            *m = Some((key, Arc::clone(&run)));
+        }
+        Ok(run)
+    }
+}
+
+impl<K, T> Default for RunMemo<K, T> {
+    fn default() -> Self {
+        Self(Mutex::new(None))
+    }
+}
+
+impl<K, T> Clone for RunMemo<K, T> {
+    fn clone(&self) -> Self {
+        Self::default()
+    }
+}
+
+impl<K, T> PartialEq for RunMemo<K, T> {
+    fn eq(&self, _: &Self) -> bool {
+        true
+    }
+}
+
+impl<K, T> std::fmt::Debug for RunMemo<K, T> {
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        f.write_str("RunMemo")
     }
 }

@@ -218,15 +218,10 @@ where
         segments,
         method,
     } = settings;
-    let Path {
-        trajectory: flight,
-        launch,
-        conditions,
-        turn,
-    } = path;
     ic.validate()?;
     let segments = segments.max(1);
-    let turn0 = turn(launch)?;
+    let launch = &path.launch;
+    let turn0 = (path.turn)(launch)?;
     // The path turn at the current state: a segment's end is the next one's
     // start, so each state's conditions are taken once.
     let mut turn_at_state = turn0;
@@ -253,18 +248,7 @@ where
         for j in 0..segments {
             let b = t_from + (t_to - t_from) * (j + 1) as f64 / segments as f64;
             let h = b - state.t_s;
-            let mid = flight.step(state, 0.5 * h)?;
-            let end = flight.step(&mid, 0.5 * h)?;
-            let (c, at_mid) = conditions(&mid)?;
-            // G' and L' across the segment, from its two ends (central).
-            let at_b = turn(&end)?;
-            let turn = PathTurn {
-                gravity_rate: (at_b.gravity_rad_s - turn_a.gravity_rad_s) / h,
-                lift_rate: (at_b.lift_per_s - turn_a.lift_per_s) / h,
-                ..at_mid
-            };
-            *turn_a = at_b;
-            let c = with_trim_phase(&c, mid.phi_rad - mid.p_rad_s * 0.5 * h)?;
+            let (c, turn, _, end) = segment_conditions_mid(path, state, turn_a, h)?;
             let s = TurningSolution::from_state_with(&c, *xi, *rate, turn, method, &mut memo)?;
             let roots = *s.tricyclic().roots();
             modes = Some(modes.map_or((roots, roots), |(first, _)| (first, roots)));

@@ -236,10 +236,9 @@ pub(crate) fn arms(
                 .draw_series(DashedLineSeries::new(line, 6, 4, COLORS[0].stroke_width(1)))
                 .map_err(plot_err)?;
             if i == 0 {
-                s.label(format!("{name}, {}", "the envelope"))
-                    .legend(|(x, y)| {
-                        PathElement::new(vec![(x, y), (x + 20, y)], COLORS[0].stroke_width(1))
-                    });
+                s.label(format!("{name}, the envelope")).legend(|(x, y)| {
+                    PathElement::new(vec![(x, y), (x + 20, y)], COLORS[0].stroke_width(1))
+                });
             }
         }
         for (j, (line, name)) in [(k1, "K1"), (k2, "K2")].into_iter().enumerate() {

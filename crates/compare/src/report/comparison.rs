@@ -20,6 +20,7 @@ use num_complex::Complex64;
 use std::collections::BTreeMap;
 use tricyclic::Roots;
 use tricyclic::budget::{self, Model, Step};
+use tricyclic::fit::FitOptions;
 use tricyclic::{Method, Solution, TimeGrid, TricyclicError};
 
 /// One method's solution and its xi at the compared times (rad).
@@ -220,15 +221,19 @@ impl<'a> Comparison<'a> {
     /// fitted motion.
     pub(crate) fn fitted(&self) -> Result<Fitted, FitFailure> {
         let obs = self.truth.observations();
-        let has_trim = self.solution().arms().k3.norm() > 0.0;
-        let options = harness_options(self.case, has_trim);
         fit_case(
             self.case,
             &self.truth.name(),
             &obs,
             Model::Extended,
-            options,
+            self.fit_options(),
         )
+    }
+
+    /// The options the truth's history is fitted with (`harness_options`).
+    fn fit_options(&self) -> FitOptions {
+        let has_trim = self.solution().arms().k3.norm() > 0.0;
+        harness_options(self.case, has_trim)
     }
 
     /// The 6-DOF's modes along the flight by windowed fits
@@ -242,12 +247,11 @@ impl<'a> Comparison<'a> {
     ) -> Option<(Vec<WindowFit>, Vec<String>)> {
         let run = self.truth.run()?;
         let obs = super::truth::sixdof_observations(run);
-        let has_trim = self.solution().arms().k3.norm() > 0.0;
         Some(windows::windows(
             &obs,
             self.case.theory().spin_rad_s(),
             fit_start(self.case, Model::Extended),
-            harness_options(self.case, has_trim),
+            self.fit_options(),
             whole.map(Fitted::fit),
         ))
     }

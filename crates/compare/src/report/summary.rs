@@ -244,12 +244,11 @@ impl CaseSummary {
         };
         let rel = e.rel_max?;
         let envelope = e.rel_envelope_max?;
-        let pct = |v: f64| format!("{:.3}%", flight::Num(100.0 * v));
-        let signed = super::cells::signed_percent;
+        let (pct, signed) = (super::cells::percent, super::cells::signed_percent);
         let mut s = format!(
             "rel_max {}; the total angle alone {}; frequencies against the 6-DOF's windowed fits: nutation {}, precession {}",
-            pct(rel),
-            pct(envelope),
+            pct(Some(rel)),
+            pct(Some(envelope)),
             signed(e.omega1_rel_error),
             signed(e.omega2_rel_error)
         );

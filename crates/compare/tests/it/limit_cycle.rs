@@ -141,6 +141,7 @@ fn amplitude_equations_converge_at_second_order() {
         budget::amplitude_with(t, &grid, m, control)
             .expect("runs")
             .xi
+            .clone()
     };
     let reference = fixed(256);
     let size = reference.iter().map(|z| z.norm()).fold(0.0, f64::max);

@@ -58,7 +58,6 @@ use flight::TimeGrid;
 use flight::check::Derived;
 use flight::{InputError, Quantity};
 use num_complex::Complex64;
-use std::sync::{Arc, Mutex};
 
 /// The arm sizes at the end of a step, and the roots of that step.
 #[derive(Debug, Clone, Copy, PartialEq)]
@@ -124,58 +123,6 @@ impl Default for StepControl {
             tolerance: STEP_TOLERANCE,
             max_step_s: MAX_STEP_S,
         }
-    }
-}
-
-/// The last run of the amplitude equations of one set of conditions, kept
-/// so that the reports that need it (the budget's last step, the extended
-/// theory, the amplitude plane's flown arms) solve it once. Keyed on
-/// everything a run depends on besides the conditions, which never change
-/// (they have no setter): the grid, the segments per output interval and
-/// the step control. A clone starts empty; the memo takes no part in the
-/// conditions' equality.
-#[derive(Default)]
-pub(crate) struct RunMemo(Mutex<Option<(RunKey, Arc<AmplitudeRun>)>>);
-
-/// What a run depends on besides the conditions.
-type RunKey = (TimeGrid, usize, StepControl);
-
-impl RunMemo {
-    /// The run for `key`, solved by `solve` unless it is the last one kept
-    /// (an error is not kept).
-    pub(crate) fn get_or(
-        &self,
-        key: RunKey,
-        solve: impl FnOnce() -> Result<AmplitudeRun>,
-    ) -> Result<Arc<AmplitudeRun>> {
-        if let Some((k, run)) = self.0.lock().ok().and_then(|m| m.clone())
-            && k == key
-        {
-            return Ok(run);
-        }
-        let run = Arc::new(solve()?);
-        if let Ok(mut m) = self.0.lock() {
-            *m = Some((key, Arc::clone(&run)));
-        }
-        Ok(run)
-    }
-}
-
-impl Clone for RunMemo {
-    fn clone(&self) -> Self {
-        Self::default()
-    }
-}
-
-impl PartialEq for RunMemo {
-    fn eq(&self, _: &Self) -> bool {
-        true
-    }
-}
-
-impl std::fmt::Debug for RunMemo {
-    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
-        f.write_str("RunMemo")
     }
 }
 

@@ -200,6 +200,27 @@ fn mode_averages(h: &dyn Fn(f64) -> f64, k1: f64, k2: f64, tol: f64) -> [f64; 2]
 /// Per law, (<h>, A_1[h], A_2[h]) ([`half_period`]).
 pub(crate) type Sums<const L: usize> = [[f64; 3]; L];
 
+/// Adds the laws `h` at the node cos psi = `c`, with weight `weight`, to
+/// `sums` (sums[i] = (mean, mode 1, mode 2) of law i) for arm sizes
+/// (`k1`, `k2`), the modes' weights 1 + (K_k/K_j) cos psi taking the
+/// ratios (`r12`, `r21`) = (K2/K1, K1/K2).
+pub(crate) fn add_node<const L: usize>(
+    sums: &mut Sums<L>,
+    h: &dyn Fn(f64) -> [f64; L],
+    (k1, k2): (f64, f64),
+    (r12, r21): (f64, f64),
+    c: f64,
+    weight: f64,
+) {
+    let delta = (k1 * k1 + k2 * k2 + 2.0 * k1 * k2 * c).max(0.0).sqrt();
+    for (s, v) in sums.iter_mut().zip(h(delta)) {
+        let hv = v * weight;
+        s[0] += hv;
+        s[1] += hv * (1.0 + r12 * c);
+        s[2] += hv * (1.0 + r21 * c);
+    }
+}
+
 /// For each of the laws `h` at arm sizes `k1`, `k2`: (<h>, A_1[h], A_2[h]),
 /// the plain mean over psi and each mode's average (module docs). delta =
 /// |k1 + k2 e^{i psi}| is the same for both modes, so each node costs one
@@ -217,17 +238,9 @@ pub(crate) fn half_period<const L: usize>(
     let (k1, k2) = (k1.abs(), k2.abs());
     let ratio = |kj: f64, kk: f64| if kj > 0.0 { kk / kj } else { 0.0 };
     let (r12, r21) = (ratio(k1, k2), ratio(k2, k1));
-    // Each node's integrands, with its weight in the full-period sum:
-    // sums[i] = (mean, mode 1, mode 2) of law i.
+    // Each node's integrands, with its weight in the full-period sum.
     let f = |psi: f64, weight: f64, sums: &mut Sums<L>| {
-        let c = psi.cos();
-        let delta = (k1 * k1 + k2 * k2 + 2.0 * k1 * k2 * c).max(0.0).sqrt();
-        for (s, v) in sums.iter_mut().zip(h(delta)) {
-            let hv = v * weight;
-            s[0] += hv;
-            s[1] += hv * (1.0 + r12 * c);
-            s[2] += hv * (1.0 + r21 * c);
-        }
+        add_node(sums, h, (k1, k2), (r12, r21), psi.cos(), weight);
     };
     let tau = std::f64::consts::TAU;
     let mut n = NODES.0;

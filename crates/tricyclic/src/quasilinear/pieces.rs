@@ -22,7 +22,7 @@
 //! towards pi at pi - w 4^m, so that each sub-piece is smooth on its own
 //! scale.
 
-use super::Sums;
+use super::{Sums, add_node};
 
 /// The 8-point Gauss-Legendre nodes on [-1, 1] (positive half) and their
 /// weights.
@@ -143,13 +143,7 @@ pub(crate) fn sums<const L: usize>(
     let (r12, r21) = (k2 / k1, k1 / k2);
     let mut out: Sums<L> = [[0.0; 3]; L];
     for_each_node(k1, k2, knots, |c, w| {
-        let delta = (k1 * k1 + k2 * k2 + 2.0 * k1 * k2 * c).max(0.0).sqrt();
-        for (s, v) in out.iter_mut().zip(h(delta)) {
-            let hv = v * w;
-            s[0] += hv;
-            s[1] += hv * (1.0 + r12 * c);
-            s[2] += hv * (1.0 + r21 * c);
-        }
+        add_node(&mut out, h, (k1, k2), (r12, r21), c, w);
     });
     out
 }
