@@ -59,7 +59,7 @@ pub use frames::Frame;
 pub use inertia::InertiaTensor;
 pub use integrator::{
     Dynamics, GridStates, IntegrationFailure, IntegrationMethod, IntegratorConfig, MAX_STEPS,
-    NonFinite, StepStats,
+    NonFinite, StepSequence, StepStats, Steps,
 };
 pub use launch::Launch;
 pub use motion::NonRolling;

@@ -9,7 +9,7 @@ use crate::body::{Body, RigidBody};
 use crate::environment::Environment;
 use crate::error::Result;
 use crate::frames::{Frame, to_body_state, to_non_rolling_state};
-use crate::integrator::{IntegratorConfig, StepStats, integrate_on};
+use crate::integrator::{IntegratorConfig, StepSequence, StepStats, Steps, integrate_on};
 use crate::launch::Launch;
 use crate::motion::NonRolling;
 use crate::output::{Sample, sample, sample_non_rolling};
@@ -43,6 +43,9 @@ pub struct Run {
     pub final_state: State,
     /// Step statistics.
     pub stats: StepStats,
+    /// The steps taken, when the run was asked to record them
+    /// ([`Simulator::run_with_steps`]).
+    pub steps: Option<StepSequence>,
 }
 
 impl Simulation {
@@ -116,6 +119,16 @@ impl Simulator {
     /// has them (each as accurate as a grid point: DOP853's continuous
     /// extension is of the step's own order).
     pub fn run_on(&self, grid: &OutputTimes) -> Result<Run> {
+        self.run_with_steps(grid, Steps::Adaptive)
+    }
+
+    /// [`Self::run_on`] with the steps chosen as `steps` says: adaptive,
+    /// adaptive and recorded (the run's [`Run::steps`]), or along the steps
+    /// another run recorded, without error control. Runs along one
+    /// sequence are smooth functions of the case's parameters (the
+    /// integrator's `replay` module): what a difference quotient of two
+    /// runs needs. Only DOP853 records or follows steps.
+    pub fn run_with_steps(&self, grid: &OutputTimes, steps: Steps<'_>) -> Result<Run> {
         let body = &self.body;
         let y0 = &self.launch;
         // The states, how to sample one, and how to make one a body state.
@@ -123,18 +136,22 @@ impl Simulator {
         let (grid_states, sample_of, to_body): (_, Sampler, fn(&State) -> State) = match self.frame
         {
             Frame::Body => (
-                integrate_on(&self.integrator, body, y0, grid)?,
+                integrate_on(&self.integrator, body, y0, grid, steps)?,
                 sample,
                 |y| *y,
             ),
             Frame::NonRolling => {
                 let nr = NonRolling { body };
                 let y0_n = to_non_rolling_state(y0);
-                let t = integrate_on(&self.integrator, &nr, &y0_n, grid)?;
+                let t = integrate_on(&self.integrator, &nr, &y0_n, grid, steps)?;
                 (t, sample_non_rolling, to_body_state)
             }
         };
-        let crate::integrator::OutputStates { states, stats } = grid_states;
+        let crate::integrator::OutputStates {
+            states,
+            stats,
+            steps,
+        } = grid_states;
         let samples = states
             .iter()
             .enumerate()
@@ -149,6 +166,7 @@ impl Simulator {
                     .expect("the grid states have at least one state"),
             ),
             stats,
+            steps,
         })
     }
 }

@@ -18,6 +18,7 @@ use case::ValidCase;
 use case::table::{schema_check, set_path};
 use flight::{OutputTimes, TimeList};
 use rayon::prelude::*;
+use sixdof::{StepSequence, Steps};
 use std::fmt;
 
 /// The most unknowns a fit holds.
@@ -252,9 +253,20 @@ impl<'a> Problem<'a> {
     }
 
     /// Flight `k`'s predicted angles (rad) at the unknowns `x`, in
-    /// residual order.
-    pub(crate) fn predict(&self, k: usize, x: &[f64]) -> Result<Vec<f64>, TrialFailure> {
-        let samples = self.samples_at_data(k, x)?;
+    /// residual order, and the 6-DOF's steps when `steps` records them.
+    pub(crate) fn predict(
+        &self,
+        k: usize,
+        x: &[f64],
+        steps: Steps<'_>,
+    ) -> Result<Prediction, TrialFailure> {
+        let part = &self.parts[k];
+        let run = self.run(k, x, &part.times, steps)?;
+        let mut samples = run.samples;
+        // The launch point the run starts from is not an observation.
+        if part.launch_added {
+            samples.remove(0);
+        }
         let part = &self.parts[k];
         let mut out = Vec::with_capacity(part.len);
         for (o, s) in self.spec.flights[k]
@@ -276,7 +288,10 @@ impl<'a> Problem<'a> {
                 reason: "the 6-DOF's angles are not finite at every observation".to_owned(),
             });
         }
-        Ok(out)
+        Ok(Prediction {
+            angles: out,
+            steps: run.steps,
+        })
     }
 
     /// Flight `k`'s 6-DOF samples at the unknowns `x`, at its
@@ -287,7 +302,7 @@ impl<'a> Problem<'a> {
         x: &[f64],
     ) -> Result<Vec<sixdof::Sample>, TrialFailure> {
         let part = &self.parts[k];
-        let mut samples = self.run(k, x, &part.times)?;
+        let mut samples = self.run(k, x, &part.times, Steps::Adaptive)?.samples;
         // The launch point the run starts from is not an observation.
         if part.launch_added {
             samples.remove(0);
@@ -303,31 +318,63 @@ impl<'a> Problem<'a> {
         x: &[f64],
         times: &OutputTimes,
     ) -> Result<Vec<sixdof::Sample>, TrialFailure> {
-        self.run(k, x, times)
+        Ok(self.run(k, x, times, Steps::Adaptive)?.samples)
     }
 
-    /// Flight `k`'s 6-DOF run at the unknowns `x`, sampled at `times`.
+    /// Flight `k`'s 6-DOF run at the unknowns `x`, sampled at `times`,
+    /// its steps chosen as `steps` says.
     fn run(
         &self,
         k: usize,
         x: &[f64],
         times: &OutputTimes,
-    ) -> Result<Vec<sixdof::Sample>, TrialFailure> {
+        steps: Steps<'_>,
+    ) -> Result<sixdof::Run, TrialFailure> {
         let case = self.case(k, x)?;
-        let run = case.simulator().run_on(times).map_err(|e| TrialFailure {
-            flight: k,
-            reason: format!("the 6-DOF run: {e}"),
-        })?;
-        Ok(run.samples)
+        case.simulator()
+            .run_with_steps(times, steps)
+            .map_err(|e| TrialFailure {
+                flight: k,
+                reason: format!("the 6-DOF run: {e}"),
+            })
     }
 
     /// Every flight's predicted angles at `x` (in parallel), in residual
-    /// order.
-    pub(crate) fn predict_all(&self, x: &[f64]) -> Result<Vec<f64>, TrialFailure> {
-        let parts: Vec<Vec<f64>> = (0..self.flights())
+    /// order: adaptive runs whose steps are recorded when `along` is
+    /// `None`, or runs along each flight's given steps.
+    pub(crate) fn predict_all(
+        &self,
+        x: &[f64],
+        along: Option<&[Option<StepSequence>]>,
+    ) -> Result<(Vec<f64>, Vec<Option<StepSequence>>), TrialFailure> {
+        let parts: Vec<Prediction> = (0..self.flights())
             .into_par_iter()
-            .map(|k| self.predict(k, x))
+            .map(|k| self.predict(k, x, steps_of(along, k)))
             .collect::<Result<_, _>>()?;
-        Ok(parts.concat())
+        let mut angles = Vec::with_capacity(self.data.len());
+        let mut steps = Vec::with_capacity(parts.len());
+        for p in parts {
+            angles.extend(p.angles);
+            steps.push(p.steps);
+        }
+        Ok((angles, steps))
+    }
+}
+
+/// A flight's predicted angles, and the steps of its run when recorded.
+#[derive(Debug, Clone)]
+pub(crate) struct Prediction {
+    /// The angles (rad), in residual order.
+    pub(crate) angles: Vec<f64>,
+    /// The run's steps (recorded runs of DOP853 only).
+    pub(crate) steps: Option<StepSequence>,
+}
+
+/// How flight `k` is run: along its steps in `along` where it has some,
+/// else adaptively with its steps recorded.
+pub(crate) fn steps_of(along: Option<&[Option<StepSequence>]>, k: usize) -> Steps<'_> {
+    match along.and_then(|a| a.get(k)).and_then(Option::as_ref) {
+        Some(sequence) => Steps::Along(sequence),
+        None => Steps::Record,
     }
 }

@@ -7,15 +7,26 @@
 //!
 //! ```text
 //! J_j = (y(x + h_j e_j) - y(x - h_j e_j)) / (2 h_j),
-//! h_j = eta^(1/3) max(|x_j|, f_j),
+//! h_j = 1e-6 max(|x_j|, f_j),
 //! ```
 //!
-//! with eta the flights' largest integrator tolerance and f_j the unknown's
-//! natural unit ([`super::problem::Unknown::floor`]): the difference's
-//! truncation error (h^2) and the adaptive integrator's noise (eta / h)
-//! balance there, and the step scales with the unknown, so a coefficient of
-//! 1400 and an angle of 0.1 deg are both differenced to about 4 digits of a
-//! 1e-10 tolerance's 10. Differences rather than variational equations:
+//! with f_j the unknown's natural unit ([`super::problem::Unknown::floor`]),
+//! each run of a flight along the steps that its adaptive run at the
+//! iterate accepted (`sixdof::Steps::Along`). An adaptive run's steps
+//! change with the parameters in jumps, so its angles are a function of x
+//! with noise at the level of its error; where the right-hand side is only
+//! C1 (a deck's PCHIP at every tabulated angle, its linear Mach
+//! interpolation, the end of a table) that noise is far above the
+//! tolerance, tightening it does little, and a difference quotient of two
+//! such runs is noise over h (on the limit-cycle shell at 20 deg, a third
+//! of the derivative at h = 1e-6). Along one step sequence the angles are a
+//! smooth function of x (Bock's internal numerical differentiation): the
+//! quotient is the derivative of the discretised solution to h^2 and
+//! rounding, and the SSR the iteration compares is one smooth function.
+//! Where a flight's method records no steps (Dopri5, Rk4) its runs are
+//! adaptive, with h_j = eta^(1/3) max(|x_j|, f_j), eta its tolerance: the
+//! truncation error (h^2) and the integrator's noise (eta / h) balance
+//! there. Differences rather than variational equations:
 //! any numeric case field may be free (a deck value, a mass, a tolerance of
 //! the airframe's geometry), and a difference needs only the 6-DOF as it
 //! is. A flight's angles depend only on the shared coefficients and its
@@ -26,10 +37,15 @@
 //!
 //! The step solves (J^T J + mu D) dx = J^T r with D the diagonal of J^T J
 //! (Marquardt's scaling, which makes the step independent of the
-//! unknowns' units). A trial that lowers SSR is taken and mu divided by
-//! 10; one that does not, or whose 6-DOF fails for any flight (a trial
-//! case that breaks a rule, an integration that ends early), is rejected
-//! and mu multiplied by 10. The iteration has converged when the
+//! unknowns' units). A trial is run along the current steps and compared
+//! with the current SSR on them: one that lowers SSR is taken and mu
+//! divided by 10; one that does not, or whose 6-DOF fails for any flight
+//! (a trial case that breaks a rule, an integration that ends early), is
+//! rejected and mu multiplied by 10. A taken step's iterate gets adaptive
+//! runs and their steps while the relative offset (below) is above 0.01;
+//! closer to the solution the steps are kept, so that the last iterations
+//! minimise one smooth SSR rather than chase the adaptive runs' noise
+//! (which alone would hold the offset near 1e-3). The iteration has converged when the
 //! Gauss-Newton step could lower SSR by less than 1e-6 of what the noise
 //! allows (Bates and Watts' relative offset sqrt((Q / n) / (SSR / (m - n)))
 //! below 1e-3, Q the decrease the step predicts), or when the residual rms
@@ -38,6 +54,7 @@
 use super::problem::{Problem, TrialFailure};
 use nalgebra::{DMatrix, DVector};
 use rayon::prelude::*;
+use sixdof::{StepSequence, Steps};
 
 /// The iteration's settings.
 #[derive(Debug, Clone, Copy, PartialEq)]
@@ -57,6 +74,9 @@ pub(crate) const RELATIVE_OFFSET: f64 = 1e-3;
 /// Residual rms (rad) below which the data are matched to the 6-DOF's
 /// accuracy.
 pub(crate) const EXACT_RMS_RAD: f64 = 1e-8;
+/// Relative offset below which the iteration keeps its step sequences
+/// (see the module docs).
+pub(crate) const REFRESH_OFFSET: f64 = 0.01;
 /// Damping above which no step is tried.
 const MU_MAX: f64 = 1e12;
 
@@ -159,8 +179,14 @@ pub(crate) fn column_scaled(j: &DMatrix<f64>) -> (DMatrix<f64>, Vec<f64>) {
     (s, norms)
 }
 
-/// The difference steps at `x`.
-fn steps(problem: &Problem, x: &[f64]) -> Vec<f64> {
+/// Relative difference step of runs along one step sequence (see the
+/// module docs).
+pub(crate) const ALONG_STEP: f64 = 1e-6;
+
+/// The difference steps at `x`: [`ALONG_STEP`] of the unknowns' sizes where
+/// every flight runs along a recorded step sequence, eta^(1/3) of them
+/// where adaptive runs are differenced.
+fn steps(problem: &Problem, x: &[f64], along: bool) -> Vec<f64> {
     let eta = problem
         .spec
         .flights
@@ -168,7 +194,7 @@ fn steps(problem: &Problem, x: &[f64]) -> Vec<f64> {
         .map(|f| f.case.case().sixdof.rtol)
         .fold(1e-14_f64, f64::max)
         .min(1e-3);
-    let c = eta.cbrt();
+    let c = if along { ALONG_STEP } else { eta.cbrt() };
     problem
         .unknowns
         .iter()
@@ -181,14 +207,16 @@ fn steps(problem: &Problem, x: &[f64]) -> Vec<f64> {
         .collect()
 }
 
-/// The sensitivities at `x`, whose predictions are `center`; and the
+/// The sensitivities at `x`, whose predictions are `center`, each flight
+/// run along its steps `along` (adaptively where it has none); and the
 /// number of runs.
 fn jacobian(
     problem: &Problem,
     x: &[f64],
     center: &[f64],
+    along: &[Option<StepSequence>],
 ) -> Result<(DMatrix<f64>, usize), TrialFailure> {
-    let h = steps(problem, x);
+    let h = steps(problem, x, along.iter().all(Option::is_some));
     let tasks: Vec<(usize, usize, f64)> = (0..problem.flights())
         .flat_map(|k| {
             problem
@@ -202,7 +230,11 @@ fn jacobian(
         .map(|&(k, j, sign)| {
             let mut xp = x.to_vec();
             xp[j] += sign * h[j];
-            problem.predict(k, &xp)
+            let steps = match &along[k] {
+                Some(sequence) => Steps::Along(sequence),
+                None => Steps::Adaptive,
+            };
+            problem.predict(k, &xp, steps).map(|p| p.angles)
         })
         .collect();
     let mut jac = DMatrix::zeros(problem.data().len(), x.len());
@@ -247,7 +279,7 @@ pub(crate) fn solve(problem: &Problem, options: Options) -> Result<Solution, Tri
     let data = problem.data();
     let m = data.len();
     let mut x = problem.start();
-    let mut predicted = problem.predict_all(&x)?;
+    let (mut predicted, mut along) = problem.predict_all(&x, None)?;
     let mut ssr = ssr_of(data, &predicted);
     let start_ssr = ssr;
     let mut runs = problem.flights();
@@ -255,7 +287,7 @@ pub(crate) fn solve(problem: &Problem, options: Options) -> Result<Solution, Tri
     let (mut iterations, mut rejected_steps) = (0, 0);
     let mut failed_trials: (usize, Option<TrialFailure>) = (0, None);
     loop {
-        let (jac, n_runs) = match jacobian(problem, &x, &predicted) {
+        let (jac, n_runs) = match jacobian(problem, &x, &predicted, &along) {
             Ok(j) => j,
             Err(f) => {
                 return Ok(Solution {
@@ -274,10 +306,10 @@ pub(crate) fn solve(problem: &Problem, options: Options) -> Result<Solution, Tri
         };
         runs += n_runs;
         let r = DVector::from_iterator(m, data.iter().zip(&predicted).map(|(d, p)| d - p));
+        let offset = relative_offset(&jac, &r);
         let stop = if (ssr / m as f64).sqrt() < EXACT_RMS_RAD {
             Some(Stop::Exact)
         } else {
-            let offset = relative_offset(&jac, &r);
             if offset < RELATIVE_OFFSET {
                 Some(Stop::Offset(offset))
             } else if iterations >= options.max_iterations {
@@ -297,16 +329,37 @@ pub(crate) fn solve(problem: &Problem, options: Options) -> Result<Solution, Tri
                 };
                 let trial: Vec<f64> = x.iter().zip(dx.iter()).map(|(a, b)| a + b).collect();
                 runs += problem.flights();
-                match problem.predict_all(&trial) {
-                    Ok(p) => {
-                        let s = ssr_of(data, &p);
-                        if s < ssr {
-                            (x, predicted, ssr) = (trial, p, s);
-                            mu = (mu / 10.0).max(1e-15);
-                            taken = true;
-                            break;
+                // Along the current steps: the trial's SSR and the
+                // current one's are the same smooth function's.
+                match problem.predict_all(&trial, Some(&along)) {
+                    Ok((p, _)) if ssr_of(data, &p) < ssr && offset < REFRESH_OFFSET => {
+                        // Close to the solution: the steps are kept, so
+                        // that the last iterations see one smooth SSR.
+                        ssr = ssr_of(data, &p);
+                        (x, predicted) = (trial, p);
+                        mu = (mu / 10.0).max(1e-15);
+                        taken = true;
+                        break;
+                    }
+                    Ok((p, _)) if ssr_of(data, &p) < ssr => {
+                        // The new iterate's own adaptive runs, and their
+                        // steps for what follows.
+                        runs += problem.flights();
+                        match problem.predict_all(&trial, None) {
+                            Ok((p, a)) => {
+                                ssr = ssr_of(data, &p);
+                                (x, predicted, along) = (trial, p, a);
+                                mu = (mu / 10.0).max(1e-15);
+                                taken = true;
+                                break;
+                            }
+                            Err(f) => {
+                                failed_trials.0 += 1;
+                                failed_trials.1.get_or_insert(f);
+                            }
                         }
                     }
+                    Ok(_) => {}
                     Err(f) => {
                         failed_trials.0 += 1;
                         failed_trials.1.get_or_insert(f);
@@ -335,3 +388,4 @@ pub(crate) fn solve(problem: &Problem, options: Options) -> Result<Solution, Tri
         });
     }
 }
+

@@ -35,7 +35,7 @@ use nalgebra::SVector;
 
 /// The nodes c_i of stages 1 to 16 (stages 14-16 are the continuous
 /// extension's).
-const C: [f64; 16] = [
+pub(super) const C: [f64; 16] = [
     0.0,
     0.526001519587677318785587544488e-01,
     0.789002279381515978178381316732e-01,
@@ -395,6 +395,8 @@ pub(super) struct GridOutput<const N: usize> {
     /// that no step moves them).
     step: Step<N>,
     interpolant: Interpolant<N>,
+    /// Every accepted step's end, when the run records its steps.
+    pub(super) record: Option<Vec<f64>>,
 }
 
 impl<const N: usize> GridOutput<N> {
@@ -413,6 +415,7 @@ impl<const N: usize> GridOutput<N> {
             last_h: 0.0,
             step: Step::empty(),
             interpolant: Interpolant::empty(),
+            record: None,
         }
     }
 
@@ -471,6 +474,9 @@ impl<const N: usize> GridOutput<N> {
         }
         self.last = (t1, *y1, *rate1);
         self.last_h = h;
+        if let Some(ends) = &mut self.record {
+            ends.push(t1);
+        }
         self.steps_in_solve += 1;
         Ok(())
     }

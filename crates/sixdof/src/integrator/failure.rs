@@ -85,6 +85,16 @@ pub enum IntegrationFailure<F> {
         /// Time of the last accepted step (s).
         t_s: f64,
     },
+    /// A run along a given step sequence reached its last step before the
+    /// last output time.
+    #[error(
+        "at t = {:.6} s: the step sequence ends before the last output time (a run along the steps of another run must have its output times)",
+        Num(*.t_s)
+    )]
+    StepsEnded {
+        /// The last step's end (s).
+        t_s: f64,
+    },
     /// DOP853's stiffness test fired.
     #[error("at t = {:.6} s: the problem appears stiff", Num(*.t_s))]
     Stiff {

@@ -24,6 +24,7 @@
 //! | `dop853` | Dop853 as one solve over the grid, filled from `dense` |
 //! | `dense` | DOP853's continuous extension of order 7 |
 //! | `dopri5` | Dopri5, one solve per output interval |
+//! | `replay` | DOP853 along the steps another run accepted ([`Steps::Along`]), smooth in the parameters |
 //! | `rk4` | the fixed-step RK4 |
 //!
 //! The integrator is generic: it knows nothing of the rigid body. A
@@ -41,6 +42,7 @@ mod dense;
 mod dop853;
 mod dopri5;
 mod failure;
+mod replay;
 mod rk4;
 mod scaled;
 
@@ -243,6 +245,42 @@ pub(crate) struct OutputStates<const N: usize> {
     pub(crate) states: Vec<SVector<f64, N>>,
     /// Step statistics.
     pub(crate) stats: StepStats,
+    /// The steps taken, when [`Steps::Record`] asked for them.
+    pub(crate) steps: Option<StepSequence>,
+}
+
+/// The steps a DOP853 run accepted: each step's end time (s), in order.
+/// Runs along it ([`Steps::Along`]) take exactly these steps, so that they
+/// are smooth functions of their parameters (see `replay`).
+#[derive(Debug, Clone, PartialEq)]
+pub struct StepSequence {
+    ends_s: Vec<f64>,
+}
+
+impl StepSequence {
+    /// The number of steps.
+    pub fn len(&self) -> usize {
+        self.ends_s.len()
+    }
+
+    /// Whether it has no step.
+    pub fn is_empty(&self) -> bool {
+        self.ends_s.is_empty()
+    }
+}
+
+/// How a run chooses its steps. Only DOP853 records its steps or runs
+/// along given ones; Dopri5 and Rk4 choose theirs as always (Rk4's are
+/// fixed anyway) and record none.
+#[derive(Debug, Clone, Copy, PartialEq, Default)]
+pub enum Steps<'a> {
+    /// Adaptive, by the error control.
+    #[default]
+    Adaptive,
+    /// Adaptive, and the accepted steps are kept.
+    Record,
+    /// Along the steps of another run, without error control.
+    Along(&'a StepSequence),
 }
 
 /// Integrates `dynamics` from `y0` at `grid.t0_s()` over `grid`.
@@ -255,8 +293,13 @@ pub fn integrate<D: Dynamics<N>, const N: usize>(
     y0: &SVector<f64, N>,
     grid: &TimeGrid,
 ) -> Result<GridStates<N>, IntegrationFailure<D::Failure>> {
-    let OutputStates { states, stats } =
-        integrate_on(config, dynamics, y0, &OutputTimes::Grid(*grid))?;
+    let OutputStates { states, stats, .. } = integrate_on(
+        config,
+        dynamics,
+        y0,
+        &OutputTimes::Grid(*grid),
+        Steps::Adaptive,
+    )?;
     Ok(GridStates {
         grid: *grid,
         states,
@@ -268,12 +311,13 @@ pub fn integrate<D: Dynamics<N>, const N: usize>(
 /// state at each of them (DOP853 from its continuous extension, Dopri5
 /// ending a solve on each, Rk4 in `rk4_steps_per_output` steps of each
 /// interval), with the step statistics, or the reason and time of the
-/// failure that ended the run.
+/// failure that ended the run. `steps` says how DOP853 chooses its steps.
 pub(crate) fn integrate_on<D: Dynamics<N>, const N: usize>(
     config: &IntegratorConfig,
     dynamics: &D,
     y0: &SVector<f64, N>,
     grid: &OutputTimes,
+    steps: Steps<'_>,
 ) -> Result<OutputStates<N>, IntegrationFailure<D::Failure>> {
     if let Err(failure) = dynamics.check_state(grid.t0_s(), y0) {
         return Err(IntegrationFailure::Dynamics {
@@ -298,10 +342,29 @@ pub(crate) fn integrate_on<D: Dynamics<N>, const N: usize>(
         output,
         stage_order: &stage_order,
     };
+    let mut recorded_steps = None;
     let solved = match config.method {
         IntegrationMethod::Dop853 => {
-            let output = RefCell::new(GridOutput::new(grid, z0));
-            dop853::single_solve(config, system(0.0, 1.0, Some(&output)), z0, grid, &output)
+            let mut out = GridOutput::new(grid, z0);
+            if steps == Steps::Record {
+                out.record = Some(Vec::new());
+            }
+            let output = RefCell::new(out);
+            let system = system(0.0, 1.0, Some(&output));
+            let solved = match steps {
+                Steps::Along(sequence) => {
+                    replay::along(system, z0, grid, &output, &sequence.ends_s)
+                }
+                Steps::Adaptive | Steps::Record => {
+                    dop853::single_solve(config, system, z0, grid, &output)
+                }
+            };
+            recorded_steps = output
+                .borrow_mut()
+                .record
+                .take()
+                .map(|ends_s| StepSequence { ends_s });
+            solved
         }
         IntegrationMethod::Dopri5 => dopri5::per_interval(config, system(0.0, 1.0, None), z0, grid),
         IntegrationMethod::Rk4 => {
@@ -353,7 +416,11 @@ pub(crate) fn integrate_on<D: Dynamics<N>, const N: usize>(
         });
     }
     debug_assert_eq!(states.len(), grid.len());
-    Ok(OutputStates { states, stats })
+    Ok(OutputStates {
+        states,
+        stats,
+        steps: recorded_steps,
+    })
 }
 
 /// The first interval of output times (1 for a single time, which no step
