@@ -214,8 +214,14 @@ pub fn sweep(sweep: &Sweep, out: &Path, threads: Option<usize>, progress: bool) 
 /// `identify --json` of the fit file `path`, and whether it converged.
 pub fn identify(path: &Path, max_iterations: usize) -> Result<(serde_json::Value, bool)> {
     let spec = Spec::load(path)?;
-    let report = identify::identify(&spec, Options { max_iterations })
-        .with_context(|| format!("{}: cannot identify", path.display()))?;
+    let report = identify::identify(
+        &spec,
+        Options {
+            max_iterations,
+            ..Options::default()
+        },
+    )
+    .with_context(|| format!("{}: cannot identify", path.display()))?;
     Ok((serde_json::to_value(&report)?, report.converged))
 }
 

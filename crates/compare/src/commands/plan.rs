@@ -428,6 +428,7 @@ impl IdentifyPlan {
             fit: args.fit,
             options: identify::Options {
                 max_iterations: args.max_iterations,
+                ..identify::Options::default()
             },
             print: Print::json_if(args.json),
             out: args.out,

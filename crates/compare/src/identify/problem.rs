@@ -26,6 +26,9 @@ pub(crate) const MAX_UNKNOWNS: usize = 200;
 /// The most entries of the sensitivity matrix (160 MB).
 pub(crate) const MAX_SENSITIVITIES: usize = 20_000_000;
 
+/// The fewest angles per unknown of a window of the continuation.
+pub(crate) const WINDOW_ANGLES_PER_UNKNOWN: usize = 10;
+
 /// One unknown of the fit.
 #[derive(Debug, Clone, PartialEq)]
 pub(crate) struct Unknown {
@@ -110,6 +113,39 @@ pub(crate) struct Problem<'a> {
     data: Vec<f64>,
 }
 
+impl FlightPart {
+    /// Flight `f`'s part over its first `kept` observations, its angles
+    /// appended to `data`.
+    fn new(
+        f: &LoadedFlight,
+        data: &mut Vec<f64>,
+        unknowns: Vec<usize>,
+        kept: usize,
+    ) -> Result<Self> {
+        let obs = &f.history.observations[..kept];
+        let at = f.history.path.display();
+        let launch_added = obs.first().is_none_or(|o| o.t_s > 0.0);
+        let times: Vec<f64> = launch_added
+            .then_some(0.0)
+            .into_iter()
+            .chain(obs.iter().map(|o| o.t_s))
+            .collect();
+        let times = TimeList::new(times).map_err(|e| anyhow::anyhow!("{at}: times: {e}"))?;
+        let offset = data.len();
+        for o in obs {
+            data.extend(o.alpha_rad);
+            data.extend(o.beta_rad);
+        }
+        Ok(FlightPart {
+            times: OutputTimes::List(times),
+            launch_added,
+            offset,
+            len: data.len() - offset,
+            unknowns,
+        })
+    }
+}
+
 /// The natural unit of an initial value (see [`Unknown::floor`]).
 fn initial_floor(path: &str) -> f64 {
     match path {
@@ -164,27 +200,13 @@ impl<'a> Problem<'a> {
                     unknowns.len() - 1
                 })
                 .collect();
-            let obs = &f.history.observations;
-            let at = f.history.path.display();
-            let launch_added = obs.first().is_none_or(|o| o.t_s > 0.0);
-            let times: Vec<f64> = launch_added
-                .then_some(0.0)
-                .into_iter()
-                .chain(obs.iter().map(|o| o.t_s))
-                .collect();
-            let times = TimeList::new(times).map_err(|e| anyhow::anyhow!("{at}: times: {e}"))?;
-            let offset = data.len();
-            for o in obs {
-                data.extend(o.alpha_rad);
-                data.extend(o.beta_rad);
-            }
-            parts.push(FlightPart {
-                times: OutputTimes::List(times),
-                launch_added,
-                offset,
-                len: data.len() - offset,
-                unknowns: (0..shared).chain(own).collect(),
-            });
+            let own: Vec<usize> = (0..shared).chain(own).collect();
+            parts.push(FlightPart::new(
+                f,
+                &mut data,
+                own,
+                f.history.observations.len(),
+            )?);
         }
         if unknowns.len() > MAX_UNKNOWNS
             || data.len().saturating_mul(unknowns.len()) > MAX_SENSITIVITIES
@@ -208,6 +230,31 @@ impl<'a> Problem<'a> {
             spec,
             unknowns,
             shared,
+            parts,
+            data,
+        })
+    }
+
+    /// The problem over the first `fraction` (in (0, 1]) of each flight's
+    /// time span: the observations from its first time to that fraction of
+    /// the way to its last, with the same unknowns. `None` when it would
+    /// have fewer than [`WINDOW_ANGLES_PER_UNKNOWN`] angles per unknown (a
+    /// window that short determines little, and its fit can move the
+    /// unknowns it does not determine anywhere).
+    pub(crate) fn window(&self, fraction: f64) -> Option<Self> {
+        let mut data = Vec::new();
+        let mut parts = Vec::with_capacity(self.parts.len());
+        for (f, part) in self.spec.flights.iter().zip(&self.parts) {
+            let obs = &f.history.observations;
+            let (first, last) = (obs.first()?.t_s, obs.last()?.t_s);
+            let end = first + fraction * (last - first);
+            let kept = obs.partition_point(|o| o.t_s <= end).max(1);
+            parts.push(FlightPart::new(f, &mut data, part.unknowns.clone(), kept).ok()?);
+        }
+        (data.len() >= WINDOW_ANGLES_PER_UNKNOWN * self.unknowns.len()).then(|| Self {
+            spec: self.spec,
+            unknowns: self.unknowns.clone(),
+            shared: self.shared,
             parts,
             data,
         })

@@ -50,6 +50,15 @@
 //! allows (Bates and Watts' relative offset sqrt((Q / n) / (SSR / (m - n)))
 //! below 1e-3, Q the decrease the step predicts), or when the residual rms
 //! is below 1e-8 rad (the 6-DOF's own accuracy: data without noise).
+//!
+//! The whole flights are fitted last, after a continuation in time: the
+//! fit of each flight's first eighth, quarter and half (of its time span),
+//! each from the one before and ended at a relative offset of 0.1. A
+//! rolling missile's angles are many cycles of two modes whose phases
+//! drift apart by (error of a frequency) x t: a start 1.4 % off in Cm_alpha
+//! that misses a shell's 3 s flights by 20 deg rms leads Gauss-Newton into
+//! a wrong minimum, while on an eighth of them the phases are still close
+//! and each window's fit is the next one's good start.
 
 use super::problem::{Problem, TrialFailure};
 use nalgebra::{DMatrix, DVector};
@@ -61,11 +70,16 @@ use sixdof::{StepSequence, Steps};
 pub struct Options {
     /// The most Gauss-Newton iterations (accepted steps).
     pub(crate) max_iterations: usize,
+    /// The relative offset below which the iteration has converged.
+    pub(crate) offset: f64,
 }
 
 impl Default for Options {
     fn default() -> Self {
-        Self { max_iterations: 50 }
+        Self {
+            max_iterations: 50,
+            offset: RELATIVE_OFFSET,
+        }
     }
 }
 
@@ -276,9 +290,87 @@ fn ssr_of(data: &[f64], predicted: &[f64]) -> f64 {
 /// Minimises SSR from the problem's start. Fails only when the start
 /// itself cannot be run.
 pub(crate) fn solve(problem: &Problem, options: Options) -> Result<Solution, TrialFailure> {
+    let start = problem.start();
+    let mut x = start.clone();
+    let (mut runs, mut iterations, mut rejected_steps) = (0, 0, 0);
+    let mut failed_trials: (usize, Option<TrialFailure>) = (0, None);
+    let windows: Vec<Problem> = WINDOWS.iter().filter_map(|&f| problem.window(f)).collect();
+    for (i, window) in windows.iter().enumerate() {
+        // The windows' iterations count against the one limit, and leave
+        // most of it to the whole flights.
+        let budget = (options.max_iterations.saturating_sub(iterations) / 4).min(WINDOW_ITERATIONS);
+        if budget == 0 {
+            break;
+        }
+        let stage = Options {
+            max_iterations: budget,
+            offset: WINDOW_OFFSET,
+        };
+        // A window whose start cannot be flown or whose fit fails leaves
+        // the iterate where it was: the next window starts from it.
+        let Ok(sol) = solve_from(window, &x, stage) else {
+            continue;
+        };
+        runs += sol.runs;
+        iterations += sol.iterations;
+        rejected_steps += sol.rejected_steps;
+        failed_trials.0 += sol.failed_trials.0;
+        if failed_trials.1.is_none() {
+            failed_trials.1 = sol.failed_trials.1;
+        }
+        // Taken only if it fits the next window (or the whole flights)
+        // better too: a window too short to determine an unknown can move
+        // it anywhere.
+        let next = windows.get(i + 1).unwrap_or(problem);
+        let ssr_at = |x: &[f64]| {
+            next.predict_all(x, None)
+                .map(|(p, _)| ssr_of(next.data(), &p))
+        };
+        runs += 2 * next.flights();
+        if let (Ok(new), Ok(old)) = (ssr_at(&sol.x), ssr_at(&x))
+            && new < old
+        {
+            x = sol.x;
+        }
+    }
+    let last = Options {
+        max_iterations: options.max_iterations.saturating_sub(iterations),
+        ..options
+    };
+    let mut sol = solve_from(problem, &x, last)?;
+    if let Stop::Iterations(_) = sol.stop {
+        sol.stop = Stop::Iterations(options.max_iterations);
+    }
+    if x != start {
+        // The SSR of the whole flights at the iteration's start.
+        let (p, _) = problem.predict_all(&start, None)?;
+        runs += problem.flights();
+        sol.start_ssr = ssr_of(problem.data(), &p);
+    }
+    sol.runs += runs;
+    sol.iterations += iterations;
+    sol.rejected_steps += rejected_steps;
+    sol.failed_trials.0 += failed_trials.0;
+    if sol.failed_trials.1.is_none() {
+        sol.failed_trials.1 = failed_trials.1;
+    }
+    Ok(sol)
+}
+
+/// The windows of the continuation, as fractions of each flight's span
+/// (the whole flights come last, in [`solve`]).
+const WINDOWS: [f64; 3] = [0.125, 0.25, 0.5];
+/// The most iterations of one window.
+const WINDOW_ITERATIONS: usize = 10;
+/// The relative offset at which a window's fit hands on to the next: its
+/// step would move it by a tenth of its statistical uncertainty.
+const WINDOW_OFFSET: f64 = 0.1;
+
+/// Minimises SSR from `x0`. Fails only when `x0` itself cannot be run.
+fn solve_from(problem: &Problem, x0: &[f64], options: Options) -> Result<Solution, TrialFailure> {
     let data = problem.data();
     let m = data.len();
-    let mut x = problem.start();
+    let mut x = x0.to_vec();
     let (mut predicted, mut along) = problem.predict_all(&x, None)?;
     let mut ssr = ssr_of(data, &predicted);
     let start_ssr = ssr;
@@ -310,7 +402,7 @@ pub(crate) fn solve(problem: &Problem, options: Options) -> Result<Solution, Tri
         let stop = if (ssr / m as f64).sqrt() < EXACT_RMS_RAD {
             Some(Stop::Exact)
         } else {
-            if offset < RELATIVE_OFFSET {
+            if offset < options.offset {
                 Some(Stop::Offset(offset))
             } else if iterations >= options.max_iterations {
                 Some(Stop::Iterations(options.max_iterations))
@@ -388,4 +480,3 @@ pub(crate) fn solve(problem: &Problem, options: Options) -> Result<Solution, Tri
         });
     }
 }
-

@@ -88,7 +88,10 @@ fn a_run_along_its_own_recorded_steps_is_the_adaptive_run() {
         .zip(alphas(&recorded))
         .fold(0.0_f64, |m, (a, b)| m.max((a - b).abs()));
     // The same steps by the same formula: rounding apart, the same run.
-    assert!(worst < 1e-12, "along differs from recorded by {worst:e} rad");
+    assert!(
+        worst < 1e-12,
+        "along differs from recorded by {worst:e} rad"
+    );
     assert_eq!(along.stats.accepted_steps, recorded.stats.accepted_steps);
     assert_eq!(along.stats.rejected_steps, 0);
     assert!(along.steps.is_none());
@@ -111,8 +114,13 @@ fn differences_along_one_step_sequence_converge_where_adaptive_ones_are_noise() 
     let coarse = difference(&dir, 1e-5, None);
     let fine = difference(&dir, 1e-6, None);
     let adaptive = relative(&coarse, &fine);
-    eprintln!("relative change of the quotient from h = 1e-5 to 1e-6: along {along:e}, adaptive {adaptive:e}");
+    eprintln!(
+        "relative change of the quotient from h = 1e-5 to 1e-6: along {along:e}, adaptive {adaptive:e}"
+    );
     assert!(along < 1e-6, "along one sequence: {along:e}");
-    assert!(adaptive > 1e3 * along, "adaptive {adaptive:e}, along {along:e}");
+    assert!(
+        adaptive > 1e3 * along,
+        "adaptive {adaptive:e}, along {along:e}"
+    );
     std::fs::remove_dir_all(dir).unwrap();
 }
