@@ -40,6 +40,23 @@ pub struct Sample {
     pub position: [f64; 3],
     /// Non-rolling roll angle phi (rad).
     pub phi_rad: f64,
+    /// The body's x axis (its nose) as a unit vector in the inertial axes
+    /// (X, Y, Z), Z down.
+    pub body_axis: [f64; 3],
+}
+
+impl Sample {
+    /// The body axis's pitch in the inertial axes, theta = asin(-e_Z), nose
+    /// up positive (rad): what a spark range reports with [`Self::yaw_rad`].
+    pub fn pitch_rad(&self) -> f64 {
+        (-self.body_axis[2]).clamp(-1.0, 1.0).asin()
+    }
+
+    /// The body axis's yaw in the inertial axes, psi = atan2(e_Y, e_X),
+    /// nose right positive (rad).
+    pub fn yaw_rad(&self) -> f64 {
+        self.body_axis[1].atan2(self.body_axis[0])
+    }
 }
 
 /// The output quantities of a (body-frame) state.
@@ -66,6 +83,15 @@ pub(crate) fn sample_non_rolling(body: &RigidBody, t_s: f64, y_n: &State) -> Sam
         (v_n[0], Complex64::new(v_n[1], v_n[2])),
         rates,
     )
+}
+
+/// The x axis of the frame whose quaternion the state holds, in the
+/// inertial axes: the body's nose in either form of the state (the
+/// non-rolling frame shares the body's x axis).
+fn body_axis(y: &State) -> [f64; 3] {
+    let e = crate::state::attitude(y);
+    let r = crate::frames::rotation_matrix(&e);
+    [r[(0, 0)], r[(1, 0)], r[(2, 0)]]
 }
 
 /// The output quantities from the axial air velocity u and the transverse
@@ -100,5 +126,6 @@ fn sample_with(
         dynamic_pressure,
         position: [y[POSITION], y[POSITION + 1], y[POSITION + 2]],
         phi_rad: y[ROLL_ANGLE],
+        body_axis: body_axis(y),
     }
 }

@@ -14,11 +14,14 @@
 //!
 //! # CSV (`sixdof --csv FILE`)
 //!
-//! `t_s,alpha_deg,beta_deg,total_angle_deg,p_rad_s,q_rad_s,r_rad_s,speed,dynamic_pressure,x,y,z,xi_beta_deg,xi_alpha_deg,phi_deg`:
+//! `t_s,alpha_deg,beta_deg,total_angle_deg,p_rad_s,q_rad_s,r_rad_s,speed,dynamic_pressure,x,y,z,xi_beta_deg,xi_alpha_deg,phi_deg,theta_deg,psi_deg`:
 //! alpha and beta in the non-rolling frame (alpha = atan2(w_nr, u),
 //! beta = asin(v_nr / V)), body rates, air speed, dynamic pressure, inertial
 //! position (Z down), the complex yaw in total-angle form xi_6 (its beta and
-//! alpha parts) and the non-rolling roll angle. Units are the case's.
+//! alpha parts), the non-rolling roll angle, and the body axis's pitch and
+//! yaw in the inertial axes (theta = asin(-e_Z), psi = atan2(e_Y, e_X), e
+//! the nose's unit vector: the angles a spark range reports). Units are the
+//! case's.
 
 use super::cells::defined;
 use super::theory::GridReport;
@@ -208,7 +211,7 @@ impl SixdofReport {
 }
 
 /// The CSV header of the 6-DOF history.
-pub(crate) const HISTORY_COLUMNS: [&str; 15] = [
+pub(crate) const HISTORY_COLUMNS: [&str; 17] = [
     "t_s",
     "alpha_deg",
     "beta_deg",
@@ -224,6 +227,8 @@ pub(crate) const HISTORY_COLUMNS: [&str; 15] = [
     "xi_beta_deg",
     "xi_alpha_deg",
     "phi_deg",
+    "theta_deg",
+    "psi_deg",
 ];
 
 /// Writes the 6-DOF time history as CSV (columns [`HISTORY_COLUMNS`]).
@@ -248,6 +253,8 @@ pub(crate) fn write_history_csv(run: &Run, out: impl Write) -> std::io::Result<(
             s.xi.re.to_degrees(),
             s.xi.im.to_degrees(),
             p.phi_deg,
+            s.pitch_rad().to_degrees(),
+            s.yaw_rad().to_degrees(),
         ]
         .map(defined);
         w.serialize(row)?;

@@ -20,6 +20,10 @@
 //! comparison uses (docs/model.md §14). They differ at large angles, so
 //! reading a file that has both with other columns gives a note.
 
+mod range;
+
+pub use range::{AngleForm, POSITION_COLUMNS, RangeHistory, RangeRecord};
+
 use flight::Num;
 use num_complex::Complex64;
 use std::path::{Path, PathBuf};
@@ -214,6 +218,17 @@ pub enum HistoryError {
         /// The previous row's.
         previous: f64,
     },
+    /// The header's angle columns do not say which angles the history
+    /// holds (see [`RangeHistory`]).
+    #[error("{}:{line}: {reason}", path.display())]
+    Form {
+        /// The file.
+        path: PathBuf,
+        /// The header's line.
+        line: u64,
+        /// What is wrong and what to do.
+        reason: String,
+    },
     /// A window that holds nothing.
     #[error("{}: {reason}", path.display())]
     Window {
@@ -244,25 +259,65 @@ pub struct History {
 /// `beta_deg` (atan2(w, u), asin(v / V)) differ from them at large angles.
 pub(crate) const TOTAL_ANGLE_COLUMNS: [&str; 2] = ["xi_alpha_deg", "xi_beta_deg"];
 
-impl History {
-    /// Reads the history in `path`.
-    pub fn read(path: &Path, columns: &Columns, window: Window) -> Result<Self, HistoryError> {
-        let text = crate::input::read_bytes(path, crate::input::HISTORY_MAX_BYTES, "a history")
-            .map_err(|reason| HistoryError::Read {
-                path: path.to_owned(),
-                reason,
-            })?;
-        Self::parse(&text, path, columns, window)
+/// A column a history is read for.
+#[derive(Debug, Clone, Copy)]
+pub(crate) struct Wanted<'a> {
+    /// Its name in the header.
+    pub(crate) name: &'a str,
+    /// The option that names it (for the error of a missing column), or
+    /// what to do instead.
+    pub(crate) option: &'static str,
+    /// Whether the header must have it (else its cells are all empty).
+    pub(crate) required: bool,
+    /// The largest size of a value, and the rule's words.
+    pub(crate) limit: (f64, &'static str),
+}
+
+impl<'a> Wanted<'a> {
+    /// An angle column (deg) the header must have.
+    pub(crate) fn angle(name: &'a str, option: &'static str) -> Self {
+        Self {
+            name,
+            option,
+            required: true,
+            limit: (1e6, "an angle of at most 1e6 deg in size"),
+        }
+    }
+}
+
+/// One data row: its line, its time and its wanted cells (`None`: empty,
+/// or a column the header lacks).
+#[derive(Debug, Clone, PartialEq)]
+pub(crate) struct Row {
+    pub(crate) line: u64,
+    pub(crate) t_s: f64,
+    pub(crate) values: Vec<Option<f64>>,
+}
+
+/// A history's header and its rows of wanted cells, every cell checked:
+/// the one reader of the history formats (module docs).
+#[derive(Debug, Clone)]
+pub(crate) struct Table {
+    pub(crate) header: Vec<String>,
+    /// The header's line.
+    pub(crate) header_line: u64,
+    pub(crate) rows: Vec<Row>,
+}
+
+impl Table {
+    /// Whether the header has column `name`.
+    pub(crate) fn has(&self, name: &str) -> bool {
+        self.header.iter().any(|h| h == name)
     }
 
-    /// Parses history text; `path` names it in errors.
-    pub fn parse(
+    /// Reads `text` (named `path` in errors): the time column `time` (its
+    /// name and option) and the `wanted` ones.
+    pub(crate) fn read(
         text: &[u8],
         path: &Path,
-        columns: &Columns,
-        window: Window,
+        time: (&str, &'static str),
+        wanted: &[Wanted<'_>],
     ) -> Result<Self, HistoryError> {
-        columns.check()?;
         crate::input::utf8(text).map_err(|reason| HistoryError::NotUtf8 {
             path: path.to_owned(),
             column: column_at(text, reason.offset),
@@ -311,32 +366,16 @@ impl History {
                     option,
                 })
         };
-        let mut notes = Vec::new();
-        let has = |name: &str| header.iter().any(|h| h == name);
-        if has(TOTAL_ANGLE_COLUMNS[0])
-            && has(TOTAL_ANGLE_COLUMNS[1])
-            && (columns.alpha != TOTAL_ANGLE_COLUMNS[0] || columns.beta != TOTAL_ANGLE_COLUMNS[1])
-        {
-            notes.push(format!(
-                "{}: the file also has xi_alpha_deg and xi_beta_deg, the total-angle form of a 6-DOF history that the theory and the built-in comparison use (docs/model.md §14); {} and {} differ from it at large angles: to use it, give --alpha-column xi_alpha_deg --beta-column xi_beta_deg",
-                path.display(),
-                columns.alpha,
-                columns.beta
-            ));
-        }
-        let it = find(&columns.t, "--t-column")?;
-        let ia = find(&columns.alpha, "--alpha-column")?;
-        let ib = find(&columns.beta, "--beta-column")?;
-        if let (Some(a), Some(b)) = (window.t_start_s, window.t_end_s)
-            && a > b
-        {
-            return Err(HistoryError::Window {
-                path: path.to_owned(),
-                reason: format!("--t-start {a} is after --t-end {b}"),
-            });
-        }
-        let mut observations = Vec::new();
-        let mut lines = Vec::new();
+        let it = find(time.0, time.1)?;
+        let at: Vec<Option<usize>> = wanted
+            .iter()
+            .map(|w| match find(w.name, w.option) {
+                Ok(i) => Ok(Some(i)),
+                Err(e) if w.required => Err(e),
+                Err(_) => Ok(None),
+            })
+            .collect::<Result<_, _>>()?;
+        let mut rows = Vec::new();
         let mut previous: Option<f64> = None;
         let mut record = csv::StringRecord::new();
         loop {
@@ -346,50 +385,122 @@ impl History {
                 Err(e) => return Err(malformed(e, header.len())),
             }
             let line = record.position().map_or(0, csv::Position::line);
-            let cell =
-                |i: usize, name: &str, required: bool| -> Result<Option<f64>, HistoryError> {
-                    let text = record.get(i).unwrap_or("");
-                    let bad = |rule| HistoryError::Cell {
-                        path: path.to_owned(),
-                        line,
-                        column: name.to_owned(),
-                        rule,
-                        text: quoted(text),
-                    };
-                    if text.is_empty() {
-                        return if required {
-                            Err(bad("a time is required on every row"))
-                        } else {
-                            Ok(None)
-                        };
-                    }
-                    let v: f64 = text.parse().map_err(|_| bad("a number"))?;
-                    if !v.is_finite() {
-                        return Err(bad("finite"));
-                    }
-                    if !required && v.abs() > 1e6 {
-                        return Err(bad("an angle of at most 1e6 deg in size"));
-                    }
-                    Ok(Some(v))
+            let cell = |i: usize,
+                        name: &str,
+                        limit: Option<(f64, &'static str)>|
+             -> Result<Option<f64>, HistoryError> {
+                let text = record.get(i).unwrap_or("");
+                let bad = |rule| HistoryError::Cell {
+                    path: path.to_owned(),
+                    line,
+                    column: name.to_owned(),
+                    rule,
+                    text: quoted(text),
                 };
+                if text.is_empty() {
+                    return match limit {
+                        None => Err(bad("a time is required on every row")),
+                        Some(_) => Ok(None),
+                    };
+                }
+                let v: f64 = text.parse().map_err(|_| bad("a number"))?;
+                if !v.is_finite() {
+                    return Err(bad("finite"));
+                }
+                if let Some((most, rule)) = limit
+                    && v.abs() > most
+                {
+                    return Err(bad(rule));
+                }
+                Ok(Some(v))
+            };
             // The time is required; it is Some after the check.
-            let t = cell(it, &columns.t, true)?.unwrap_or_default();
-            let alpha = cell(ia, &columns.alpha, false)?;
-            let beta = cell(ib, &columns.beta, false)?;
+            let t = cell(it, time.0, None)?.unwrap_or_default();
+            let values = wanted
+                .iter()
+                .zip(&at)
+                .map(|(w, i)| match i {
+                    Some(i) => cell(*i, w.name, Some(w.limit)),
+                    None => Ok(None),
+                })
+                .collect::<Result<Vec<_>, _>>()?;
             if let Some(prev) = previous
                 && t <= prev
             {
                 return Err(HistoryError::NotIncreasing {
                     path: path.to_owned(),
                     line,
-                    column: columns.t.clone(),
+                    column: time.0.to_owned(),
                     t,
                     previous: prev,
                 });
             }
             previous = Some(t);
+            rows.push(Row {
+                line,
+                t_s: t,
+                values,
+            });
+        }
+        Ok(Self {
+            header: header.iter().map(str::to_owned).collect(),
+            header_line,
+            rows,
+        })
+    }
+}
+
+impl History {
+    /// Reads the history in `path`.
+    pub fn read(path: &Path, columns: &Columns, window: Window) -> Result<Self, HistoryError> {
+        let text = crate::input::read_bytes(path, crate::input::HISTORY_MAX_BYTES, "a history")
+            .map_err(|reason| HistoryError::Read {
+                path: path.to_owned(),
+                reason,
+            })?;
+        Self::parse(&text, path, columns, window)
+    }
+
+    /// Parses history text; `path` names it in errors.
+    pub fn parse(
+        text: &[u8],
+        path: &Path,
+        columns: &Columns,
+        window: Window,
+    ) -> Result<Self, HistoryError> {
+        columns.check()?;
+        if let (Some(a), Some(b)) = (window.t_start_s, window.t_end_s)
+            && a > b
+        {
+            return Err(HistoryError::Window {
+                path: path.to_owned(),
+                reason: format!("--t-start {a} is after --t-end {b}"),
+            });
+        }
+        let wanted = [
+            Wanted::angle(&columns.alpha, "--alpha-column"),
+            Wanted::angle(&columns.beta, "--beta-column"),
+        ];
+        let table = Table::read(text, path, (&columns.t, "--t-column"), &wanted)?;
+        let mut notes = Vec::new();
+        if table.has(TOTAL_ANGLE_COLUMNS[0])
+            && table.has(TOTAL_ANGLE_COLUMNS[1])
+            && (columns.alpha != TOTAL_ANGLE_COLUMNS[0] || columns.beta != TOTAL_ANGLE_COLUMNS[1])
+        {
+            notes.push(format!(
+                "{}: the file also has xi_alpha_deg and xi_beta_deg, the total-angle form of a 6-DOF history that the theory and the built-in comparison use (docs/model.md §14); {} and {} differ from it at large angles: to use it, give --alpha-column xi_alpha_deg --beta-column xi_beta_deg",
+                path.display(),
+                columns.alpha,
+                columns.beta
+            ));
+        }
+        let mut observations = Vec::new();
+        let mut lines = Vec::new();
+        for row in &table.rows {
+            let t = row.t_s;
             let inside =
                 window.t_start_s.is_none_or(|a| t >= a) && window.t_end_s.is_none_or(|b| t <= b);
+            let (alpha, beta) = (row.values[0], row.values[1]);
             if !inside || (alpha.is_none() && beta.is_none()) {
                 continue;
             }
@@ -398,7 +509,7 @@ impl History {
                 beta_rad: beta.map(f64::to_radians),
                 alpha_rad: alpha.map(f64::to_radians),
             });
-            lines.push(line);
+            lines.push(row.line);
         }
         if observations.is_empty() {
             return Err(HistoryError::Window {
