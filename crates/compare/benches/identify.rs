@@ -58,14 +58,7 @@ fn write_fit(dir: &Path) -> std::path::PathBuf {
     for (k, &alpha) in ALPHAS_DEG.iter().enumerate() {
         let truth = ValidCase::from_toml(&case_text(&base, alpha, truth_cm_alpha3))
             .expect("the truth case is valid");
-        let sampling = Sampling {
-            t_end_s: T_END_S,
-            dt_s: DT_S,
-            jitter: 0.5,
-            noise_deg: 0.01,
-            missing: 0.0,
-            seed: k as u64,
-        };
+        let sampling = Sampling::angles(T_END_S, DT_S, 0.5, 0.01, 0.0, k as u64);
         let csv = synthetic::history(&truth, &sampling).expect("the truth case runs");
         let history = format!("flight{k}.csv");
         std::fs::write(dir.join(&history), csv).expect("writes the history");
@@ -102,7 +95,7 @@ fn bench(c: &mut Criterion) {
         report.unknowns, report.stop_reason
     );
     eprintln!(
-        "identify, 3 flights x 3 s at 0.01 s, 3 coefficients + 12 initial: {} iterations, {} 6-DOF runs, {} angles, residual rms {:.4} deg",
+        "identify, 3 flights x 3 s at 0.01 s, 3 coefficients + 12 initial: {} iterations, {} 6-DOF runs, {} angles, residual rms {:?} deg",
         report.iterations, report.sixdof_runs, report.observed_angles, report.residual_rms_deg
     );
     let mut group = c.benchmark_group("identify");

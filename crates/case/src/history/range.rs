@@ -142,7 +142,9 @@ impl RangeHistory {
                     reason: format!(
                         "no pair of angle columns in the header (it has {}): a range history gives {}",
                         probe.header.join(", "),
-                        AngleForm::ALL.map(|f| f.columns().join(" and ")).join(", or ")
+                        AngleForm::ALL
+                            .map(|f| f.columns().join(" and "))
+                            .join(", or ")
                     ),
                 });
             }
@@ -222,7 +224,11 @@ mod tests {
 
     #[test]
     fn the_header_says_which_angles_and_positions_are_optional() {
-        let h = parse("t_s,theta_deg,psi_deg,x,z\n0.1,2,1,10,\n0.2,,,20,-1\n0.3,,,,\n", None).unwrap();
+        let h = parse(
+            "t_s,theta_deg,psi_deg,x,z\n0.1,2,1,10,\n0.2,,,20,-1\n0.3,,,,\n",
+            None,
+        )
+        .unwrap();
         assert_eq!(h.form, AngleForm::Body);
         assert!(h.has_positions);
         assert_eq!(h.records.len(), 2);
@@ -246,7 +252,9 @@ mod tests {
         assert_eq!(h.records[0].angles_rad[0], Some(3f64.to_radians()));
         let e = parse(text, Some(AngleForm::Total)).unwrap_err().to_string();
         assert!(e.contains("no columns xi_alpha_deg and xi_beta_deg"), "{e}");
-        let e = parse("t_s,theta_deg,x\n0,1,2\n", None).unwrap_err().to_string();
+        let e = parse("t_s,theta_deg,x\n0,1,2\n", None)
+            .unwrap_err()
+            .to_string();
         assert!(e.contains("no pair of angle columns"), "{e}");
         assert!(e.contains("theta_deg and psi_deg"), "{e}");
     }

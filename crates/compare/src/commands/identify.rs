@@ -7,8 +7,11 @@ use crate::identify::{self, IdentifyReport, Spec};
 use crate::output::{remove_if_exists, write_atomic, write_figure, write_text};
 use crate::plot;
 use anyhow::{Context, Result};
+use case::history::AngleForm;
+use num_complex::Complex64;
 use std::path::Path;
 use std::process::ExitCode;
+use tricyclic::fit::Observation;
 
 /// `identify`: fits, prints the table or JSON, writes `--out`; exit code 1
 /// when the iteration did not converge.
@@ -54,14 +57,40 @@ fn write_files(report: &IdentifyReport, dir: &Path) -> Result<()> {
     for (k, f) in report.flights.iter().enumerate() {
         let title = format!("flight[{k}]: {} with {}", f.history, f.case);
         let c = &f.curves;
+        let form = AngleForm::ALL
+            .into_iter()
+            .find(|a| a.name() == f.form)
+            .unwrap_or(AngleForm::Aerodynamic);
+        // The figure draws a pair of angles as alpha and beta are drawn:
+        // the history's first angle as alpha, its second as beta.
+        let data: Vec<Observation> = c
+            .data
+            .iter()
+            .map(|r| Observation {
+                t_s: r.t_s,
+                alpha_rad: r.angles_rad[0],
+                beta_rad: r.angles_rad[1],
+            })
+            .collect();
+        let at_data: Vec<Complex64> = c
+            .sixdof_at_data
+            .iter()
+            .map(|s| identify::pair(form, s))
+            .collect();
+        let names = match form {
+            AngleForm::Aerodynamic => ["alpha", "beta"],
+            AngleForm::Total => ["xi_alpha", "xi_beta"],
+            AngleForm::Body => ["theta", "psi"],
+        };
         write_figure(&dir.join(figure_name(k)), || {
             plot::identify::flight(&plot::identify::FlightFigure {
                 title: &title,
-                data: &c.data,
+                names,
+                data: &data,
                 sixdof: &c.sixdof,
                 linear: c.linear.as_deref(),
-                sixdof_at_data: Some(&c.sixdof_at_data),
-                linear_at_data: c.linear_at_data.as_deref(),
+                sixdof_at_data: Some(&at_data),
+                linear_at_data: c.linear_in_form_at_data.as_deref(),
             })
         })?;
     }

@@ -1,20 +1,25 @@
 //! The unknowns of an identification and the 6-DOF's prediction of each
-//! flight's measured angles at given values of them (docs/model.md §22).
+//! flight's measurements at given values of them (docs/model.md §22).
 //!
 //! The unknowns are the shared coefficients (the fit file's `free`, in its
 //! order) followed by each flight's own initial state (its `free_initial`,
 //! flight by flight). A flight's prediction at a vector of unknowns is its
 //! case table with the shared values and its own initial values set at
 //! their paths, validated as any case, run by the 6-DOF at the history's
-//! own times (from launch, t = 0) and read as the non-rolling alpha and
-//! beta that a `sixdof --csv` history holds. The residual of an
-//! observation is the measured angle minus the predicted one, in rad,
-//! alpha before beta, observation by observation and flight by flight;
-//! a missing angle has no residual.
+//! own times (from launch, t = 0) and read in the history's own form: the
+//! non-rolling alpha and beta, the total-angle form xi_6, or the body
+//! axis's pitch and yaw in the inertial axes (`case::history::AngleForm`),
+//! and the position. The residual of a measurement is the measured value
+//! minus the predicted one over its channel's noise sigma (angles in rad,
+//! positions in the case's length unit): the form's first angle, its
+//! second, then X, Y, Z, station by station and flight by flight; a value
+//! not measured has no residual. [`Problem::data`] holds the measurements
+//! over their sigmas, so that the sum of squares is the weighted one.
 
 use super::spec::{LoadedFlight, Spec, value_at};
 use anyhow::{Result, bail};
 use case::ValidCase;
+use case::history::{AngleForm, RangeRecord};
 use case::table::{schema_check, set_path};
 use flight::{OutputTimes, TimeList};
 use rayon::prelude::*;
@@ -26,7 +31,7 @@ pub(crate) const MAX_UNKNOWNS: usize = 200;
 /// The most entries of the sensitivity matrix (160 MB).
 pub(crate) const MAX_SENSITIVITIES: usize = 20_000_000;
 
-/// The fewest angles per unknown of a window of the continuation.
+/// The fewest measured values per unknown of a window of the continuation.
 pub(crate) const WINDOW_ANGLES_PER_UNKNOWN: usize = 10;
 
 /// One unknown of the fit.
@@ -98,6 +103,70 @@ struct FlightPart {
     len: usize,
     /// The unknowns it depends on: the shared ones, then its own.
     unknowns: Vec<usize>,
+    /// How many of the history's stations it holds (a window holds the
+    /// first ones).
+    records: usize,
+}
+
+/// What a residual measures.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub(crate) enum Channel {
+    /// An angle of the history's form (rad).
+    Angle,
+    /// A position component (the case's length unit).
+    Position,
+}
+
+impl Channel {
+    /// Both, in the order of [`Sigmas`].
+    pub(crate) const ALL: [Channel; 2] = [Channel::Angle, Channel::Position];
+
+    /// Its index in [`Sigmas`].
+    pub(crate) fn index(self) -> usize {
+        match self {
+            Channel::Angle => 0,
+            Channel::Position => 1,
+        }
+    }
+}
+
+/// A flight's noise per channel: the angles' (rad) and the positions'
+/// (the case's length unit).
+pub(crate) type Sigmas = [f64; 2];
+
+/// The measured values of a station, in residual order, with their
+/// channels.
+fn measured(r: &RangeRecord) -> impl Iterator<Item = (Channel, f64)> + '_ {
+    r.angles_rad
+        .iter()
+        .flatten()
+        .map(|&v| (Channel::Angle, v))
+        .chain(r.position.iter().flatten().map(|&v| (Channel::Position, v)))
+}
+
+/// The 6-DOF's values at a station, in residual order: the form's angles
+/// and the position, where the station has them.
+fn predicted<'a>(
+    form: AngleForm,
+    r: &'a RangeRecord,
+    s: &'a sixdof::Sample,
+) -> impl Iterator<Item = f64> + 'a {
+    let angles = match form {
+        AngleForm::Aerodynamic => [s.alpha_rad, s.beta_rad],
+        AngleForm::Total => [s.xi.im, s.xi.re],
+        AngleForm::Body => [s.pitch_rad(), s.yaw_rad()],
+    };
+    let angles = r
+        .angles_rad
+        .iter()
+        .zip(angles)
+        .filter_map(|(m, v)| m.map(|_| v));
+    let position = r
+        .position
+        .iter()
+        .zip(s.position)
+        .filter_map(|(m, v)| m.map(|_| v));
+    angles.chain(position)
 }
 
 /// The least-squares problem: the unknowns and every flight's data.
@@ -110,46 +179,77 @@ pub(crate) struct Problem<'a> {
     /// How many are shared.
     pub(crate) shared: usize,
     parts: Vec<FlightPart>,
+    /// Each flight's noise per channel.
+    sigmas: Vec<Sigmas>,
+    /// The measurements (rad, length), in residual order.
+    raw: Vec<f64>,
+    /// Each residual's channel.
+    channels: Vec<Channel>,
+    /// Each residual's weight 1 / sigma.
+    weights: Vec<f64>,
+    /// The measurements over their sigmas.
     data: Vec<f64>,
 }
 
 impl FlightPart {
-    /// Flight `f`'s part over its first `kept` observations, its angles
-    /// appended to `data`.
+    /// Flight `f`'s part over its first `kept` stations, its measurements
+    /// and their channels appended to `raw` and `channels`.
     fn new(
         f: &LoadedFlight,
-        data: &mut Vec<f64>,
+        (raw, channels): (&mut Vec<f64>, &mut Vec<Channel>),
         unknowns: Vec<usize>,
         kept: usize,
     ) -> Result<Self> {
-        let obs = &f.history.observations[..kept];
+        let records = &f.history.records[..kept];
         let at = f.history.path.display();
-        let launch_added = obs.first().is_none_or(|o| o.t_s > 0.0);
+        let launch_added = records.first().is_none_or(|r| r.t_s > 0.0);
         let times: Vec<f64> = launch_added
             .then_some(0.0)
             .into_iter()
-            .chain(obs.iter().map(|o| o.t_s))
+            .chain(records.iter().map(|r| r.t_s))
             .collect();
         let times = TimeList::new(times).map_err(|e| anyhow::anyhow!("{at}: times: {e}"))?;
-        let offset = data.len();
-        for o in obs {
-            data.extend(o.alpha_rad);
-            data.extend(o.beta_rad);
+        let offset = raw.len();
+        for r in records {
+            for (c, v) in measured(r) {
+                raw.push(v);
+                channels.push(c);
+            }
         }
         Ok(FlightPart {
             times: OutputTimes::List(times),
             launch_added,
             offset,
-            len: data.len() - offset,
+            len: raw.len() - offset,
             unknowns,
+            records: kept,
         })
     }
+}
+
+/// `raw` over the sigma of each residual's channel in its flight: the
+/// weights and the weighted data.
+fn weigh(
+    parts: &[FlightPart],
+    sigmas: &[Sigmas],
+    raw: &[f64],
+    channels: &[Channel],
+) -> (Vec<f64>, Vec<f64>) {
+    let mut weights = vec![1.0; raw.len()];
+    for (p, s) in parts.iter().zip(sigmas) {
+        for i in p.offset..p.offset + p.len {
+            weights[i] = 1.0 / s[channels[i].index()];
+        }
+    }
+    let data = raw.iter().zip(&weights).map(|(v, w)| v * w).collect();
+    (weights, data)
 }
 
 /// The natural unit of an initial value (see [`Unknown::floor`]).
 fn initial_floor(path: &str) -> f64 {
     match path {
         "initial.alpha_dot_deg_s" | "initial.beta_dot_deg_s" => 10.0,
+        // A speed in its unit (ft/s or m/s), an angle in deg, a spin in rad/s.
         _ => 1.0,
     }
 }
@@ -161,8 +261,13 @@ fn filled(flight: &LoadedFlight) -> Result<toml::Value> {
 
 impl<'a> Problem<'a> {
     /// The problem of `spec` with the shared coefficients starting at
-    /// `shared_starts` (`None`: the first flight's case value).
-    pub(crate) fn new(spec: &'a Spec, shared_starts: &[Option<f64>]) -> Result<Self> {
+    /// `shared_starts` (`None`: the first flight's case value), each flight's
+    /// channels weighted by its `sigmas`.
+    pub(crate) fn new(
+        spec: &'a Spec,
+        shared_starts: &[Option<f64>],
+        sigmas: &[Sigmas],
+    ) -> Result<Self> {
         let first = filled(&spec.flights[0])?;
         let mut unknowns = Vec::new();
         for (path, start) in spec.file.free.iter().zip(shared_starts) {
@@ -182,7 +287,7 @@ impl<'a> Problem<'a> {
         }
         let shared = unknowns.len();
         let mut parts = Vec::new();
-        let mut data = Vec::new();
+        let (mut raw, mut channels) = (Vec::new(), Vec::new());
         for (k, f) in spec.flights.iter().enumerate() {
             let case = filled(f)?;
             let own: Vec<usize> = f
@@ -201,61 +306,127 @@ impl<'a> Problem<'a> {
                 })
                 .collect();
             let own: Vec<usize> = (0..shared).chain(own).collect();
-            parts.push(FlightPart::new(
-                f,
-                &mut data,
-                own,
-                f.history.observations.len(),
-            )?);
+            let into = (&mut raw, &mut channels);
+            parts.push(FlightPart::new(f, into, own, f.history.records.len())?);
         }
         if unknowns.len() > MAX_UNKNOWNS
-            || data.len().saturating_mul(unknowns.len()) > MAX_SENSITIVITIES
+            || raw.len().saturating_mul(unknowns.len()) > MAX_SENSITIVITIES
         {
             bail!(
-                "{} unknowns and {} measured angles: the fit holds at most {MAX_UNKNOWNS} unknowns and {MAX_SENSITIVITIES} sensitivities (angles times unknowns); fit fewer flights at once, or thin the histories",
+                "{} unknowns and {} measured values: the fit holds at most {MAX_UNKNOWNS} unknowns and {MAX_SENSITIVITIES} sensitivities (values times unknowns); fit fewer flights at once, or thin the histories",
                 unknowns.len(),
-                data.len()
+                raw.len()
             );
         }
-        if data.len() <= unknowns.len() {
+        if raw.len() <= unknowns.len() {
             bail!(
-                "the flights have {} measured angles, too few for the fit's {} unknowns ({} shared, {} initial): give more observations or free fewer values",
-                data.len(),
+                "the flights have {} measured values, too few for the fit's {} unknowns ({} shared, {} initial): give more observations or free fewer values",
+                raw.len(),
                 unknowns.len(),
                 shared,
                 unknowns.len() - shared
             );
         }
+        let (weights, data) = weigh(&parts, sigmas, &raw, &channels);
         Ok(Self {
             spec,
             unknowns,
             shared,
             parts,
+            sigmas: sigmas.to_vec(),
+            raw,
+            channels,
+            weights,
             data,
         })
+    }
+
+    /// The same problem with each flight's channels weighted by `sigmas`.
+    pub(crate) fn reweighted(&self, sigmas: &[Sigmas]) -> Self {
+        let (weights, data) = weigh(&self.parts, sigmas, &self.raw, &self.channels);
+        Self {
+            spec: self.spec,
+            unknowns: self.unknowns.clone(),
+            shared: self.shared,
+            parts: self.parts.clone(),
+            sigmas: sigmas.to_vec(),
+            raw: self.raw.clone(),
+            channels: self.channels.clone(),
+            weights,
+            data,
+        }
+    }
+
+    /// The rms of the angles' (rad) and the positions' residuals over every
+    /// flight at the weighted predictions `predicted` (`None`: no such
+    /// values).
+    pub(crate) fn rms(&self, predicted: &[f64]) -> [Option<f64>; 2] {
+        Channel::ALL.map(|c| {
+            let (sum, n) = (0..self.flights())
+                .flat_map(|k| self.residuals(k, c, predicted))
+                .fold((0.0, 0usize), |(s, n), r| (s + r * r, n + 1));
+            (n > 0).then(|| (sum / n as f64).sqrt())
+        })
+    }
+
+    /// Whether the predictions `predicted` match the data to the 6-DOF's
+    /// own accuracy: the angles' rms below [`super::solver::EXACT_RMS_RAD`]
+    /// and each flight's positions' below that fraction of its largest.
+    pub(crate) fn exact(&self, predicted: &[f64]) -> bool {
+        let tol = super::solver::EXACT_RMS_RAD;
+        (0..self.flights()).all(|k| {
+            Channel::ALL.iter().all(|&c| {
+                let r = self.residuals(k, c, predicted);
+                let rms = (r.iter().map(|v| v * v).sum::<f64>() / r.len().max(1) as f64).sqrt();
+                rms < tol * super::noise::scale(self.spec, k, c)
+            })
+        })
+    }
+
+    /// Each flight's noise per channel.
+    pub(crate) fn sigmas(&self) -> &[Sigmas] {
+        &self.sigmas
+    }
+
+    /// Flight `k`'s residuals of channel `c` in its units (rad, length) at
+    /// the weighted predictions `predicted`.
+    pub(crate) fn residuals(&self, k: usize, c: Channel, predicted: &[f64]) -> Vec<f64> {
+        self.range(k)
+            .filter(|&i| self.channels[i] == c)
+            .map(|i| self.raw[i] - predicted[i] / self.weights[i])
+            .collect()
     }
 
     /// The problem over the first `fraction` (in (0, 1]) of each flight's
     /// time span: the observations from its first time to that fraction of
     /// the way to its last, with the same unknowns. `None` when it would
-    /// have fewer than [`WINDOW_ANGLES_PER_UNKNOWN`] angles per unknown (a
+    /// have fewer than [`WINDOW_ANGLES_PER_UNKNOWN`] values per unknown (a
     /// window that short determines little, and its fit can move the
     /// unknowns it does not determine anywhere).
     pub(crate) fn window(&self, fraction: f64) -> Option<Self> {
-        let mut data = Vec::new();
+        let (mut raw, mut channels) = (Vec::new(), Vec::new());
         let mut parts = Vec::with_capacity(self.parts.len());
         for (f, part) in self.spec.flights.iter().zip(&self.parts) {
-            let obs = &f.history.observations;
-            let (first, last) = (obs.first()?.t_s, obs.last()?.t_s);
+            let records = &f.history.records;
+            let (first, last) = (records.first()?.t_s, records.last()?.t_s);
             let end = first + fraction * (last - first);
-            let kept = obs.partition_point(|o| o.t_s <= end).max(1);
-            parts.push(FlightPart::new(f, &mut data, part.unknowns.clone(), kept).ok()?);
+            let kept = records.partition_point(|r| r.t_s <= end).max(1);
+            let into = (&mut raw, &mut channels);
+            parts.push(FlightPart::new(f, into, part.unknowns.clone(), kept).ok()?);
         }
-        (data.len() >= WINDOW_ANGLES_PER_UNKNOWN * self.unknowns.len()).then(|| Self {
+        if raw.len() < WINDOW_ANGLES_PER_UNKNOWN * self.unknowns.len() {
+            return None;
+        }
+        let (weights, data) = weigh(&parts, &self.sigmas, &raw, &channels);
+        Some(Self {
             spec: self.spec,
             unknowns: self.unknowns.clone(),
             shared: self.shared,
             parts,
+            sigmas: self.sigmas.clone(),
+            raw,
+            channels,
+            weights,
             data,
         })
     }
@@ -265,7 +436,7 @@ impl<'a> Problem<'a> {
         self.parts.len()
     }
 
-    /// The measured angles (rad), in residual order.
+    /// The measurements over their sigmas, in residual order.
     pub(crate) fn data(&self) -> &[f64] {
         &self.data
     }
@@ -299,7 +470,7 @@ impl<'a> Problem<'a> {
         ValidCase::new(case).map_err(|e| fail(e.to_string()))
     }
 
-    /// Flight `k`'s predicted angles (rad) at the unknowns `x`, in
+    /// Flight `k`'s predictions at the unknowns `x` over their sigmas, in
     /// residual order, and the 6-DOF's steps when `steps` records them.
     pub(crate) fn predict(
         &self,
@@ -315,34 +486,29 @@ impl<'a> Problem<'a> {
             samples.remove(0);
         }
         let part = &self.parts[k];
+        let flight = &self.spec.flights[k];
+        let records = &flight.history.records[..part.records];
         let mut out = Vec::with_capacity(part.len);
-        for (o, s) in self.spec.flights[k]
-            .history
-            .observations
-            .iter()
-            .zip(&samples)
-        {
-            if o.alpha_rad.is_some() {
-                out.push(s.alpha_rad);
-            }
-            if o.beta_rad.is_some() {
-                out.push(s.beta_rad);
-            }
+        for (r, s) in records.iter().zip(&samples) {
+            out.extend(predicted(flight.history.form, r, s));
         }
         if out.len() != part.len || out.iter().any(|v| !v.is_finite()) {
             return Err(TrialFailure {
                 flight: k,
-                reason: "the 6-DOF's angles are not finite at every observation".to_owned(),
+                reason: "the 6-DOF's values are not finite at every station".to_owned(),
             });
         }
+        for (v, w) in out.iter_mut().zip(&self.weights[self.range(k)]) {
+            *v *= w;
+        }
         Ok(Prediction {
-            angles: out,
+            values: out,
             steps: run.steps,
         })
     }
 
     /// Flight `k`'s 6-DOF samples at the unknowns `x`, at its
-    /// observations.
+    /// stations.
     pub(crate) fn samples_at_data(
         &self,
         k: usize,
@@ -386,7 +552,7 @@ impl<'a> Problem<'a> {
             })
     }
 
-    /// Every flight's predicted angles at `x` (in parallel), in residual
+    /// Every flight's predictions at `x` (in parallel), in residual
     /// order: adaptive runs whose steps are recorded when `along` is
     /// `None`, or runs along each flight's given steps.
     pub(crate) fn predict_all(
@@ -398,21 +564,21 @@ impl<'a> Problem<'a> {
             .into_par_iter()
             .map(|k| self.predict(k, x, steps_of(along, k)))
             .collect::<Result<_, _>>()?;
-        let mut angles = Vec::with_capacity(self.data.len());
+        let mut values = Vec::with_capacity(self.data.len());
         let mut steps = Vec::with_capacity(parts.len());
         for p in parts {
-            angles.extend(p.angles);
+            values.extend(p.values);
             steps.push(p.steps);
         }
-        Ok((angles, steps))
+        Ok((values, steps))
     }
 }
 
-/// A flight's predicted angles, and the steps of its run when recorded.
+/// A flight's predictions (over their sigmas), and the steps of its run when recorded.
 #[derive(Debug, Clone)]
 pub(crate) struct Prediction {
-    /// The angles (rad), in residual order.
-    pub(crate) angles: Vec<f64>,
+    /// The predictions over their sigmas, in residual order.
+    pub(crate) values: Vec<f64>,
     /// The run's steps (recorded runs of DOP853 only).
     pub(crate) steps: Option<StepSequence>,
 }

@@ -9,28 +9,33 @@
 //! | `name`, `description`, `fit_file` | the fit file |
 //! | `converged`, `stop_reason` | whether and why the iteration stopped |
 //! | `iterations`, `rejected_steps`, `failed_trials`, `first_failed_trial`, `sixdof_runs` | what it took: accepted steps, rejected trial steps, trial points at which a flight's 6-DOF failed (and the first reason), 6-DOF runs |
-//! | `observed_angles`, `unknowns` | m and n |
-//! | `residual_rms_deg`, `start_residual_rms_deg` | the residual rms at the solution and at the start |
+//! | `observed_angles`, `observed_positions`, `unknowns` | the measured angles and position components (m is their sum) and n |
+//! | `residual_rms_deg`, `start_residual_rms_deg` | the angles' residual rms at the solution and at the start (null without angles) |
+//! | `position_rms`, `start_position_rms` | the positions' residual rms (the case's length unit; null without positions) |
 //! | `condition_number` | of the unit-column sensitivities (null when singular) |
 //! | `coefficients` | per free coefficient: `path`, `value`, `se`, `start`, `start_from` ("linear fit" or "case"), `determined`, and `linear_fit`: each flight's linear-theory value and se (null where the linear fit does not give it) |
-//! | `flights` | per flight: `case`, `history`, `points`, `angles`, `residual_rms_deg`, `initial` (per fitted initial value: `name`, `path`, `value`, `se`, `start`), `linear_fit` (`residual_rms_deg`, or `error` when it failed; the other null) |
+//! | `flights` | per flight: `case`, `history`, `form` (the history's angles: "aerodynamic", "total" or "body"), `points`, `angles`, `positions`, `residual_rms_deg`, `position_rms`, `sigma` (`angles_deg`, `position`: the noise that weighs each channel, and `angles_from`, `position_from`: "fit file" or "residuals"; null for a channel the history lacks), `initial` (per fitted initial value: `name`, `path`, `value`, `se`, `start`), `linear_fit` (`residual_rms_deg`, or `error` when it failed; the other null) |
 //! | `correlation` | `unknowns` (names) and `matrix` (null where undefined) |
-//! | `warnings` | unknowns the flights do not determine, pairs they do not separate, failed linear fits |
+//! | `warnings` | flights left out of the start (with their history files), a restart from the cases' values, unknowns the flights do not determine, pairs they do not separate, failed linear fits |
 //!
 //! # CSV (identify.csv)
 //!
-//! `flight,t_s,alpha_deg,beta_deg,alpha_6dof_deg,beta_6dof_deg,alpha_linear_deg,beta_linear_deg`:
-//! one row per observation of every flight, the measured angles (empty
-//! where missing), the identified 6-DOF's and the flight's linear fit's
-//! (empty where that fit failed).
+//! `flight,t_s,alpha_deg,beta_deg,xi_alpha_deg,xi_beta_deg,theta_deg,psi_deg,x,y,z,`
+//! `alpha_6dof_deg,beta_6dof_deg,xi_alpha_6dof_deg,xi_beta_6dof_deg,theta_6dof_deg,psi_6dof_deg,x_6dof,y_6dof,z_6dof,`
+//! `alpha_linear_deg,beta_linear_deg`: one row per station of every
+//! flight; the measured values in the columns of the history's form and
+//! the positions (empty where not measured, and in the other forms'
+//! columns), the identified 6-DOF in every form, and the flight's linear
+//! fit, xi = beta + i alpha against the flight path (empty where that fit
+//! failed).
 
 use crate::report::cells::{cell, opt_cell, text};
+use case::history::{AngleForm, RangeRecord};
 use flight::Num;
 use num_complex::Complex64;
 use serde::Serialize;
 use std::fmt::Write as _;
 use std::io::Write;
-use tricyclic::fit::Observation;
 
 /// A free coefficient's result.
 #[derive(Debug, Clone, PartialEq, Serialize)]
@@ -85,6 +90,19 @@ pub(crate) struct LinearSummary {
     pub(crate) error: Option<String>,
 }
 
+/// The noise that weighs a flight's channels.
+#[derive(Debug, Clone, Copy, PartialEq, Serialize)]
+pub(crate) struct SigmaReport {
+    /// The angles' (deg; null without angles).
+    pub(crate) angles_deg: Option<f64>,
+    /// "fit file" or "residuals".
+    pub(crate) angles_from: Option<&'static str>,
+    /// The positions' (the case's length unit; null without positions).
+    pub(crate) position: Option<f64>,
+    /// "fit file" or "residuals".
+    pub(crate) position_from: Option<&'static str>,
+}
+
 /// A flight's result.
 #[derive(Debug, Clone, PartialEq, Serialize)]
 pub struct FlightReport {
@@ -92,12 +110,20 @@ pub struct FlightReport {
     pub(crate) case: String,
     /// The history, as the fit file names it.
     pub(crate) history: String,
-    /// Observations.
+    /// The history's angles.
+    pub(crate) form: &'static str,
+    /// Stations.
     pub(crate) points: usize,
-    /// Observed angles.
+    /// Measured angles.
     pub angles: usize,
-    /// Its residual rms at the solution (deg).
-    pub(crate) residual_rms_deg: f64,
+    /// Measured position components.
+    pub positions: usize,
+    /// Its angles' residual rms at the solution (deg).
+    pub(crate) residual_rms_deg: Option<f64>,
+    /// Its positions' residual rms at the solution.
+    pub(crate) position_rms: Option<f64>,
+    /// The noise of its channels.
+    pub(crate) sigma: SigmaReport,
     /// Its fitted initial state.
     pub(crate) initial: Vec<InitialReport>,
     pub(crate) linear_fit: LinearSummary,
@@ -106,19 +132,30 @@ pub struct FlightReport {
     pub(crate) curves: Curves,
 }
 
-/// A flight's observations and the two models' angles, for identify.csv
-/// and the figure.
+impl FlightReport {
+    /// The name of its history's angles ("aerodynamic", "total", "body").
+    pub fn form_name(&self) -> &'static str {
+        self.form
+    }
+}
+
+/// A flight's stations and the two models at them, for identify.csv and
+/// the figure. A pair of angles in the history's form is one complex
+/// number, second + i first (beta + i alpha, xi_6, psi + i theta; rad).
 #[derive(Debug, Clone, PartialEq, Default)]
 pub(crate) struct Curves {
-    /// The observations.
-    pub(crate) data: Vec<Observation>,
-    /// The identified 6-DOF at each observation (xi = beta + i alpha, rad).
-    pub(crate) sixdof_at_data: Vec<Complex64>,
-    /// The linear fit at each observation, when it exists.
+    /// The stations.
+    pub(crate) data: Vec<RangeRecord>,
+    /// The identified 6-DOF at each station.
+    pub(crate) sixdof_at_data: Vec<sixdof::Sample>,
+    /// The linear fit's xi = beta + i alpha (against the path) at each
+    /// station, when it exists.
     pub(crate) linear_at_data: Option<Vec<Complex64>>,
-    /// The identified 6-DOF, densely.
+    /// The linear fit in the history's form at each station.
+    pub(crate) linear_in_form_at_data: Option<Vec<Complex64>>,
+    /// The identified 6-DOF in the history's form, densely.
     pub(crate) sixdof: Vec<(f64, Complex64)>,
-    /// The linear fit, densely.
+    /// The linear fit in the history's form, densely.
     pub(crate) linear: Option<Vec<(f64, Complex64)>>,
 }
 
@@ -151,14 +188,20 @@ pub struct IdentifyReport {
     pub(crate) first_failed_trial: Option<String>,
     /// 6-DOF runs made.
     pub sixdof_runs: usize,
-    /// Observed angles (m).
+    /// Measured angles.
     pub observed_angles: usize,
+    /// Measured position components.
+    pub observed_positions: usize,
     /// Unknowns (n).
     pub unknowns: usize,
-    /// The residual rms at the solution (deg).
-    pub residual_rms_deg: f64,
-    /// The residual rms at the start (deg).
-    pub(crate) start_residual_rms_deg: f64,
+    /// The angles' residual rms at the solution (deg).
+    pub residual_rms_deg: Option<f64>,
+    /// The angles' residual rms at the start (deg).
+    pub(crate) start_residual_rms_deg: Option<f64>,
+    /// The positions' residual rms at the solution.
+    pub position_rms: Option<f64>,
+    /// The positions' residual rms at the start.
+    pub(crate) start_position_rms: Option<f64>,
     pub(crate) condition_number: Option<f64>,
     /// The free coefficients.
     pub coefficients: Vec<CoefficientReport>,
@@ -177,11 +220,16 @@ impl IdentifyReport {
         // Writing to a String cannot fail.
         let _ = writeln!(
             s,
-            "{}: identification from {} flight{}, {} angles, {} unknowns",
+            "{}: identification from {} flight{}, {} angles{}, {} unknowns",
             self.name,
             self.flights.len(),
             if self.flights.len() == 1 { "" } else { "s" },
             self.observed_angles,
+            if self.observed_positions > 0 {
+                format!(", {} position components", self.observed_positions)
+            } else {
+                String::new()
+            },
             self.unknowns
         );
         let _ = writeln!(
@@ -189,11 +237,22 @@ impl IdentifyReport {
             "  {} after {} iterations ({} rejected steps, {} 6-DOF runs)",
             self.stop_reason, self.iterations, self.rejected_steps, self.sixdof_runs
         );
+        let deg = |v: Option<f64>| text(v, |x| format!("{:.6} deg", Num(x)));
+        let length = |v: Option<f64>| text(v, |x| format!("{:.6}", Num(x)));
         let _ = writeln!(
             s,
-            "  residual rms {:.6} deg (start {:.6} deg), condition number {}",
-            Num(self.residual_rms_deg),
-            Num(self.start_residual_rms_deg),
+            "  residual rms {} (start {}){}, condition number {}",
+            deg(self.residual_rms_deg),
+            deg(self.start_residual_rms_deg),
+            if self.observed_positions > 0 {
+                format!(
+                    ", positions {} (start {})",
+                    length(self.position_rms),
+                    length(self.start_position_rms)
+                )
+            } else {
+                String::new()
+            },
             text(self.condition_number, |v| format!("{v:.4e}"))
         );
         let _ = writeln!(
@@ -225,14 +284,31 @@ impl IdentifyReport {
             );
         }
         for (k, f) in self.flights.iter().enumerate() {
+            let sigma = |v: Option<f64>, from: Option<&str>, unit: &str| {
+                v.map_or_else(String::new, |v| {
+                    format!(", sigma {:.6}{unit} ({})", Num(v), from.unwrap_or(""))
+                })
+            };
             let _ = writeln!(
                 s,
-                "  flight[{k}] {} with {}: {} points, {} angles, rms {:.6} deg (linear fit {})",
+                "  flight[{k}] {} with {} ({} angles): {} points, {} angles, rms {}{}{} (linear fit {})",
                 f.case,
                 f.history,
+                f.form,
                 f.points,
                 f.angles,
-                Num(f.residual_rms_deg),
+                deg(f.residual_rms_deg),
+                sigma(f.sigma.angles_deg, f.sigma.angles_from, " deg"),
+                if f.positions > 0 {
+                    format!(
+                        "; {} position components, rms {}{}",
+                        f.positions,
+                        length(f.position_rms),
+                        sigma(f.sigma.position, f.sigma.position_from, "")
+                    )
+                } else {
+                    String::new()
+                },
                 f.linear_fit
                     .residual_rms_deg
                     .map_or_else(|| "failed".to_owned(), |v| format!("{:.6} deg", Num(v)))
@@ -257,32 +333,49 @@ impl IdentifyReport {
     /// Writes identify.csv (module docs).
     pub(crate) fn write_csv(&self, out: impl Write) -> std::io::Result<()> {
         let mut w = csv::Writer::from_writer(out);
-        w.write_record([
-            "flight",
-            "t_s",
-            "alpha_deg",
-            "beta_deg",
-            "alpha_6dof_deg",
-            "beta_6dof_deg",
-            "alpha_linear_deg",
-            "beta_linear_deg",
-        ])?;
+        let forms = AngleForm::ALL.map(AngleForm::columns);
+        let mut header = vec!["flight".to_owned(), "t_s".to_owned()];
+        header.extend(forms.iter().flatten().map(|c| (*c).to_owned()));
+        header.extend(["x", "y", "z"].map(str::to_owned));
+        header.extend(
+            forms
+                .iter()
+                .flatten()
+                .map(|c| c.replace("_deg", "_6dof_deg")),
+        );
+        header.extend(["x_6dof", "y_6dof", "z_6dof"].map(str::to_owned));
+        header.extend(["alpha_linear_deg", "beta_linear_deg"].map(str::to_owned));
+        w.write_record(&header)?;
+        let deg = |v: Option<f64>| opt_cell(v.map(f64::to_degrees));
         for (k, f) in self.flights.iter().enumerate() {
             let c = &f.curves;
-            for (i, o) in c.data.iter().enumerate() {
+            for (i, r) in c.data.iter().enumerate() {
+                let mut row = vec![k.to_string(), cell(r.t_s)];
+                for form in AngleForm::ALL {
+                    let held = form.name() == f.form;
+                    row.extend(r.angles_rad.map(|v| deg(v.filter(|_| held))));
+                }
+                row.extend(r.position.map(opt_cell));
                 let six = c.sixdof_at_data.get(i);
+                let angles = |s: &sixdof::Sample| {
+                    [
+                        s.alpha_rad,
+                        s.beta_rad,
+                        s.xi.im,
+                        s.xi.re,
+                        s.pitch_rad(),
+                        s.yaw_rad(),
+                    ]
+                };
+                row.extend(six.map_or([None; 6], |s| angles(s).map(Some)).map(deg));
+                row.extend(
+                    six.map_or([None; 3], |s| s.position.map(Some))
+                        .map(opt_cell),
+                );
                 let lin = c.linear_at_data.as_ref().and_then(|l| l.get(i));
-                let deg = |v: Option<f64>| opt_cell(v.map(f64::to_degrees));
-                w.write_record([
-                    k.to_string(),
-                    cell(o.t_s),
-                    deg(o.alpha_rad),
-                    deg(o.beta_rad),
-                    deg(six.map(|z| z.im)),
-                    deg(six.map(|z| z.re)),
-                    deg(lin.map(|z| z.im)),
-                    deg(lin.map(|z| z.re)),
-                ])?;
+                row.push(deg(lin.map(|z| z.im)));
+                row.push(deg(lin.map(|z| z.re)));
+                w.write_record(&row)?;
             }
         }
         w.flush()

@@ -85,8 +85,8 @@ impl Default for Options {
 
 /// Relative offset below which the iteration has converged.
 pub(crate) const RELATIVE_OFFSET: f64 = 1e-3;
-/// Residual rms (rad) below which the data are matched to the 6-DOF's
-/// accuracy.
+/// Residual rms (rad; for positions, relative to the largest) below which
+/// the data are matched to the 6-DOF's accuracy.
 pub(crate) const EXACT_RMS_RAD: f64 = 1e-8;
 /// Relative offset below which the iteration keeps its step sequences
 /// (see the module docs).
@@ -122,7 +122,7 @@ impl Stop {
                 "converged: the Gauss-Newton step would move the fit by {o:.1e} of its statistical uncertainty (relative offset below {RELATIVE_OFFSET:.0e})"
             ),
             Stop::Exact => format!(
-                "converged: the residual rms is below {EXACT_RMS_RAD:.0e} rad, the 6-DOF's own accuracy"
+                "converged: the residual rms is below {EXACT_RMS_RAD:.0e} rad (and {EXACT_RMS_RAD:.0e} of the largest position), the 6-DOF's own accuracy"
             ),
             Stop::Iterations(n) => format!("not converged: the iteration limit of {n} was reached"),
             Stop::NoDecrease => "not converged: no damped step lowers the residual (the sensitivities may be too noisy: tighten sixdof.rtol)".to_owned(),
@@ -142,6 +142,9 @@ pub(crate) struct Solution {
     pub(crate) ssr: f64,
     /// SSR at the start.
     pub(crate) start_ssr: f64,
+    /// The rms of the angles' (rad) and the positions' residuals at the
+    /// start (`None`: no such values).
+    pub(crate) start_rms: [Option<f64>; 2],
     /// The sensitivities at `x` (rows: residuals, columns: unknowns).
     pub(crate) jacobian: DMatrix<f64>,
     /// Accepted steps.
@@ -248,7 +251,7 @@ fn jacobian(
                 Some(sequence) => Steps::Along(sequence),
                 None => Steps::Adaptive,
             };
-            problem.predict(k, &xp, steps).map(|p| p.angles)
+            problem.predict(k, &xp, steps).map(|p| p.values)
         })
         .collect();
     let mut jac = DMatrix::zeros(problem.data().len(), x.len());
@@ -291,8 +294,11 @@ fn ssr_of(data: &[f64], predicted: &[f64]) -> f64 {
 /// itself cannot be run.
 pub(crate) fn solve(problem: &Problem, options: Options) -> Result<Solution, TrialFailure> {
     let start = problem.start();
+    let (at_start, _) = problem.predict_all(&start, None)?;
+    let start_rms = problem.rms(&at_start);
+    let start_ssr = ssr_of(problem.data(), &at_start);
     let mut x = start.clone();
-    let (mut runs, mut iterations, mut rejected_steps) = (0, 0, 0);
+    let (mut runs, mut iterations, mut rejected_steps) = (problem.flights(), 0, 0);
     let mut failed_trials: (usize, Option<TrialFailure>) = (0, None);
     let windows: Vec<Problem> = WINDOWS.iter().filter_map(|&f| problem.window(f)).collect();
     for (i, window) in windows.iter().enumerate() {
@@ -341,12 +347,8 @@ pub(crate) fn solve(problem: &Problem, options: Options) -> Result<Solution, Tri
     if let Stop::Iterations(_) = sol.stop {
         sol.stop = Stop::Iterations(options.max_iterations);
     }
-    if x != start {
-        // The SSR of the whole flights at the iteration's start.
-        let (p, _) = problem.predict_all(&start, None)?;
-        runs += problem.flights();
-        sol.start_ssr = ssr_of(problem.data(), &p);
-    }
+    sol.start_ssr = start_ssr;
+    sol.start_rms = start_rms;
     sol.runs += runs;
     sol.iterations += iterations;
     sol.rejected_steps += rejected_steps;
@@ -365,6 +367,17 @@ const WINDOW_ITERATIONS: usize = 10;
 /// The relative offset at which a window's fit hands on to the next: its
 /// step would move it by a tenth of its statistical uncertainty.
 const WINDOW_OFFSET: f64 = 0.1;
+
+/// Minimises SSR from `x0`, without the continuation: the fit of a
+/// problem whose solution is close to `x0` (its solution with other
+/// weights).
+pub(crate) fn refine(
+    problem: &Problem,
+    x0: &[f64],
+    options: Options,
+) -> Result<Solution, TrialFailure> {
+    solve_from(problem, x0, options)
+}
 
 /// Minimises SSR from `x0`. Fails only when `x0` itself cannot be run.
 fn solve_from(problem: &Problem, x0: &[f64], options: Options) -> Result<Solution, TrialFailure> {
@@ -388,6 +401,7 @@ fn solve_from(problem: &Problem, x0: &[f64], options: Options) -> Result<Solutio
                     predicted,
                     ssr,
                     start_ssr,
+                    start_rms: [None; 2],
                     iterations,
                     rejected_steps,
                     failed_trials,
@@ -399,7 +413,7 @@ fn solve_from(problem: &Problem, x0: &[f64], options: Options) -> Result<Solutio
         runs += n_runs;
         let r = DVector::from_iterator(m, data.iter().zip(&predicted).map(|(d, p)| d - p));
         let offset = relative_offset(&jac, &r);
-        let stop = if (ssr / m as f64).sqrt() < EXACT_RMS_RAD {
+        let stop = if problem.exact(&predicted) {
             Some(Stop::Exact)
         } else {
             if offset < options.offset {
@@ -471,6 +485,7 @@ fn solve_from(problem: &Problem, x0: &[f64], options: Options) -> Result<Solutio
             predicted,
             ssr,
             start_ssr,
+            start_rms: [None; 2],
             jacobian: jac,
             iterations,
             rejected_steps,

@@ -9,8 +9,17 @@
 //! case = "cases/x.toml"        # relative to the fit file
 //! history = "data/shot1.csv"   # the fit command's history format
 //! set = { "flight.speed" = 2800.0, "initial.alpha_deg" = 12.0 }   # optional, per flight
-//! free_initial = ["alpha_deg", "beta_deg", "alpha_dot_deg_s", "beta_dot_deg_s"]  # the default; "spin_rad_s" may be added
+//! free_initial = ["alpha_deg", "beta_deg", "alpha_dot_deg_s", "beta_dot_deg_s"]  # the default; "spin_rad_s", "speed", "flight_path_deg" may be added
+//! angles = "body"              # optional: which angle columns to read when the history has several pairs
+//! sigma = { angles_deg = 0.02, position = 0.01 }   # optional: the noise of each channel (else estimated)
 //! ```
+//!
+//! A history's header says which angles it holds and whether it has
+//! positions (`case::history::RangeHistory`: `alpha_deg`, `beta_deg`;
+//! `xi_alpha_deg`, `xi_beta_deg`; or `theta_deg`, `psi_deg`; and `x`, `y`,
+//! `z`). `sigma` gives the standard deviation of the angles' noise (deg) and
+//! of the positions' (the case's length unit); a channel without one has it
+//! estimated from the residuals.
 //!
 //! The free coefficients are shared by every flight; each flight's case with
 //! its `set` values gives everything else, and its initial state (the
@@ -22,12 +31,13 @@
 use anyhow::{Context, Result, anyhow, bail};
 use case::ValidCase;
 use case::describe_toml_error;
-use case::history::{Columns, History, HistoryError, Window};
+use case::history::{AngleForm, RangeHistory};
 use case::input;
 use case::table::{case_table, schema_check, set_path};
 use serde::Deserialize;
 use std::collections::BTreeMap;
 use std::path::{Path, PathBuf};
+use tricyclic::fit::Observation;
 
 /// The fit file as written (module docs).
 #[derive(Debug, Clone, PartialEq, Deserialize)]
@@ -58,6 +68,23 @@ pub struct FlightEntry {
     /// The initial state fitted for this flight.
     #[serde(default = "default_free_initial")]
     pub(crate) free_initial: Vec<InitialParameter>,
+    /// Which angle columns to read, when the history has several pairs.
+    #[serde(default)]
+    pub(crate) angles: Option<AngleForm>,
+    /// The noise of each channel.
+    #[serde(default)]
+    pub(crate) sigma: Sigma,
+}
+
+/// The noise of a flight's channels (`sigma = { ... }`): `None` where it is
+/// to be estimated from the residuals.
+#[derive(Debug, Clone, Copy, PartialEq, Default, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct Sigma {
+    /// The angles' standard deviation (deg).
+    pub(crate) angles_deg: Option<f64>,
+    /// The positions' standard deviation (the case's length unit).
+    pub(crate) position: Option<f64>,
 }
 
 /// A part of a flight's initial state that is fitted.
@@ -74,6 +101,10 @@ pub enum InitialParameter {
     BetaDotDegS,
     /// The launch spin (rad/s).
     SpinRadS,
+    /// The launch speed (the case's speed unit).
+    Speed,
+    /// The launch flight-path angle (deg).
+    FlightPathDeg,
 }
 
 impl InitialParameter {
@@ -85,6 +116,8 @@ impl InitialParameter {
             InitialParameter::AlphaDotDegS => "alpha_dot_deg_s",
             InitialParameter::BetaDotDegS => "beta_dot_deg_s",
             InitialParameter::SpinRadS => "spin_rad_s",
+            InitialParameter::Speed => "speed",
+            InitialParameter::FlightPathDeg => "flight_path_deg",
         }
     }
 
@@ -96,8 +129,21 @@ impl InitialParameter {
             InitialParameter::AlphaDotDegS => "initial.alpha_dot_deg_s",
             InitialParameter::BetaDotDegS => "initial.beta_dot_deg_s",
             InitialParameter::SpinRadS => "flight.spin_rad_s",
+            InitialParameter::Speed => "flight.speed",
+            InitialParameter::FlightPathDeg => "flight.flight_path_deg",
         }
     }
+
+    /// Every parameter.
+    pub(crate) const ALL: [InitialParameter; 7] = [
+        InitialParameter::AlphaDeg,
+        InitialParameter::BetaDeg,
+        InitialParameter::AlphaDotDegS,
+        InitialParameter::BetaDotDegS,
+        InitialParameter::SpinRadS,
+        InitialParameter::Speed,
+        InitialParameter::FlightPathDeg,
+    ];
 }
 
 fn default_free_initial() -> Vec<InitialParameter> {
@@ -118,9 +164,14 @@ pub struct LoadedFlight {
     /// The case with its `set` values, validated and built.
     pub case: ValidCase,
     /// The measured history.
-    pub history: History,
+    pub history: RangeHistory,
+    /// Its stations with an angle in the theory's form, each with its index
+    /// in the history (for the linear fit), or why there are none.
+    pub(crate) theory_data: Result<Vec<(usize, Observation)>, String>,
     /// The initial state fitted.
     pub free_initial: Vec<InitialParameter>,
+    /// The noise of its channels, as the fit file gives it.
+    pub(crate) sigma: Sigma,
 }
 
 /// A fit file, read and checked, with its flights loaded.
@@ -190,10 +241,7 @@ impl FitFile {
             if self.free[..i].contains(p) {
                 bail!("free names {p} twice");
             }
-            let initial = default_free_initial()
-                .into_iter()
-                .chain([InitialParameter::SpinRadS])
-                .find(|q| q.path() == p);
+            let initial = InitialParameter::ALL.into_iter().find(|q| q.path() == p);
             if let Some(q) = initial {
                 bail!(
                     "free names {p}, which is each flight's own initial state: give it in the flights' free_initial (\"{}\")",
@@ -208,6 +256,14 @@ impl FitFile {
             for (i, q) in f.free_initial.iter().enumerate() {
                 if f.free_initial[..i].contains(q) {
                     bail!("flight[{k}].free_initial names {} twice", q.path());
+                }
+            }
+            for (name, v) in [
+                ("angles_deg", f.sigma.angles_deg),
+                ("position", f.sigma.position),
+            ] {
+                if let Some(v) = v.filter(|v| !(v.is_finite() && *v > 0.0)) {
+                    bail!("flight[{k}].sigma.{name} must be > 0 and finite, got {v}");
                 }
             }
             if let Some(p) = f.set.keys().find(|p| self.free.contains(p)) {
@@ -268,37 +324,32 @@ fn load_flight(folder: &Path, f: &FlightEntry, free: &[String]) -> Result<Loaded
         }
     }
     let history_path = folder.join(&f.history);
-    let history = History::read(&history_path, &Columns::default(), Window::default()).map_err(
-        |e| match e {
-            HistoryError::MissingColumn {
-                path,
-                line,
-                column,
-                available,
-                ..
-            } => anyhow!(
-                "{}:{line}: no column {column:?} in the header (it has {available}); identify reads the columns t_s, alpha_deg and beta_deg (s, and the non-rolling angles in deg, as sixdof --csv writes them)",
-                path.display()
-            ),
-            e => e.into(),
-        },
-    )?;
-    if let Some((o, line)) = history
-        .observations
+    let history = RangeHistory::read(&history_path, f.angles)?;
+    if let Some((r, line)) = history
+        .records
         .iter()
         .zip(&history.lines)
-        .find(|(o, _)| o.t_s < 0.0)
+        .find(|(r, _)| r.t_s < 0.0)
     {
         bail!(
             "{}:{line}: column t_s: the time {} s is before launch: the 6-DOF starts at t = 0, so a history's times must be >= 0",
             history_path.display(),
-            flight::Num(o.t_s)
+            flight::Num(r.t_s)
         );
     }
+    if f.sigma.position.is_some() && !history.has_positions {
+        bail!(
+            "sigma.position is given, but {} has no position column (x, y or z)",
+            history_path.display()
+        );
+    }
+    let theory_data = crate::report::range::theory_observations(&case, &history);
     Ok(LoadedFlight {
         base,
         case,
         history,
+        theory_data,
         free_initial: f.free_initial.clone(),
+        sigma: f.sigma,
     })
 }

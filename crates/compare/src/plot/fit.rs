@@ -66,7 +66,7 @@ pub(crate) fn fit(fitted: &Fitted, obs: &[Observation]) -> Result<String> {
         );
         let root = root.titled(&title, ("sans-serif", 22)).map_err(plot_err)?;
         let (left, right) = root.split_horizontally(640);
-        let mut chart = alpha_beta_panel(&left, xr, yr)?;
+        let mut chart = alpha_beta_panel(&left, xr, yr, ["alpha", "beta"])?;
         chart
             .draw_series(LineSeries::new(line, COLORS[0].stroke_width(2)))
             .map_err(plot_err)?

@@ -17,6 +17,9 @@ use tricyclic::fit::Observation;
 pub(crate) struct FlightFigure<'a> {
     /// The title, e.g. "flight 1: shot1.csv".
     pub(crate) title: &'a str,
+    /// The names of the history's two angles, the first (the `alpha_rad`
+    /// of `data`, the imaginary part of the curves) and the second.
+    pub(crate) names: [&'a str; 2],
     /// The measured history (angles in rad; either may be missing).
     pub(crate) data: &'a [Observation],
     /// The fitted 6-DOF, densely sampled: (t_s, xi) with xi = beta + i alpha (rad).
@@ -162,7 +165,7 @@ pub(crate) fn flight(f: &FlightFigure) -> Result<String> {
         root.fill(&WHITE).map_err(plot_err)?;
         let root = root.titled(f.title, ("sans-serif", 22)).map_err(plot_err)?;
         let (left, right) = root.split_horizontally(640);
-        let mut chart = alpha_beta_panel(&left, xr, yr)?;
+        let mut chart = alpha_beta_panel(&left, xr, yr, f.names)?;
         let lines = [(sixdof_line, "6-DOF fit", COLORS[0])]
             .into_iter()
             .chain(linear_line.map(|l| (l, "linear (tricyclic) fit", COLORS[2])));
@@ -185,13 +188,22 @@ pub(crate) fn flight(f: &FlightFigure) -> Result<String> {
         let mut chart = residual_panel(&right, tr, rr, "data - model (deg)")?;
         // The 6-DOF's residuals as filled markers, the linear fit's as rings.
         let (alpha, beta) = sixdof_res;
+        let [a, b] = f.names;
         let mut series = vec![
-            ("alpha residual, 6-DOF", alpha, COLORS[3].filled()),
-            ("beta residual, 6-DOF", beta, COLORS[4].filled()),
+            (format!("{a} residual, 6-DOF"), alpha, COLORS[3].filled()),
+            (format!("{b} residual, 6-DOF"), beta, COLORS[4].filled()),
         ];
         if let Some((alpha, beta)) = linear_res {
-            series.push(("alpha residual, linear", alpha, COLORS[5].stroke_width(1)));
-            series.push(("beta residual, linear", beta, COLORS[2].stroke_width(1)));
+            series.push((
+                format!("{a} residual, linear"),
+                alpha,
+                COLORS[5].stroke_width(1),
+            ));
+            series.push((
+                format!("{b} residual, linear"),
+                beta,
+                COLORS[2].stroke_width(1),
+            ));
         }
         for (name, pts, style) in series {
             chart
@@ -236,6 +248,7 @@ mod tests {
             })
             .collect();
         let mut fig = FlightFigure {
+            names: ["alpha", "beta"],
             title: "flight 1: shot1.csv",
             data: &data,
             sixdof: &sixdof,
@@ -259,6 +272,7 @@ mod tests {
     fn figures_that_cannot_be_drawn_are_errors() {
         let data = [Observation::complete(0.0, Complex64::new(0.1, 0.0))];
         let fig = |data, sixdof, linear| FlightFigure {
+            names: ["alpha", "beta"],
             title: "t",
             data,
             sixdof,

@@ -121,11 +121,14 @@ pub(crate) type Chart<'a, 's> =
     ChartContext<'a, SVGBackend<'s>, Cartesian2d<RangedCoordf64, RangedCoordf64>>;
 
 /// The left panel of a fit's figure (fit.svg, an identification's
-/// flight-K.svg): alpha against beta (deg) over `x` by `y`, its mesh drawn.
+/// flight-K.svg): an angle against another (deg) over `x` by `y`, alpha
+/// against beta unless `names` (the vertical's, the horizontal's) says
+/// otherwise, its mesh drawn.
 pub(crate) fn alpha_beta_panel<'a, 's>(
     area: &'a DrawingArea<SVGBackend<'s>, plotters::coord::Shift>,
     x: Range<f64>,
     y: Range<f64>,
+    names: [&str; 2],
 ) -> Result<Chart<'a, 's>> {
     let mut chart = ChartBuilder::on(area)
         .margin(16)
@@ -135,8 +138,8 @@ pub(crate) fn alpha_beta_panel<'a, 's>(
         .map_err(plot_err)?;
     chart
         .configure_mesh()
-        .x_desc("beta (deg)")
-        .y_desc("alpha (deg)")
+        .x_desc(format!("{} (deg)", names[1]))
+        .y_desc(format!("{} (deg)", names[0]))
         .draw()
         .map_err(plot_err)?;
     Ok(chart)

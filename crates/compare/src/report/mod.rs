@@ -20,6 +20,7 @@
 //! | `columns` | the typed column groups of summary.csv and points.csv |
 //! | [`batch`] | the batch report `summary.csv`, `summary.md` and the README table |
 //! | `check` | verdicts against a case's `[check]` limits |
+//! | `range` | a range history's angles in the theory's form and back: the body axis's pitch and yaw against the path's own turn |
 
 pub(crate) mod amplitude;
 pub mod batch;
@@ -32,6 +33,7 @@ pub mod fit;
 pub(crate) mod foreign;
 pub(crate) mod history_csv;
 pub mod metrics;
+pub(crate) mod range;
 pub mod sixdof;
 pub mod summary;
 pub mod theory;

@@ -114,13 +114,19 @@ fn the_appendix_a_fit_file_writes_its_report_csv_and_figure_and_removes_stale_fi
     let csv = String::from_utf8(read("identify.csv")).unwrap();
     assert_eq!(
         csv.lines().next().unwrap(),
-        "flight,t_s,alpha_deg,beta_deg,alpha_6dof_deg,beta_6dof_deg,alpha_linear_deg,beta_linear_deg"
+        "flight,t_s,alpha_deg,beta_deg,xi_alpha_deg,xi_beta_deg,theta_deg,psi_deg,x,y,z,alpha_6dof_deg,beta_6dof_deg,xi_alpha_6dof_deg,xi_beta_6dof_deg,theta_6dof_deg,psi_6dof_deg,x_6dof,y_6dof,z_6dof,alpha_linear_deg,beta_linear_deg"
     );
     let rows = finite_csv(&dir.join("identify.csv"));
     assert_eq!(rows.len(), 23);
-    assert!(rows.iter().all(|r| r.len() == 8 && r[0] == "0"), "{csv}");
+    assert!(rows.iter().all(|r| r.len() == 22 && r[0] == "0"), "{csv}");
+    // The aerodynamic angles measured, the other forms' and the positions'
+    // columns empty; the 6-DOF in every form and both fits there.
+    let empty: Vec<usize> = (4..11).collect();
     assert!(
-        rows.iter().all(|r| r.iter().all(|c| !c.is_empty())),
+        rows.iter().all(|r| r
+            .iter()
+            .enumerate()
+            .all(|(i, c)| c.is_empty() == empty.contains(&i))),
         "every angle of the Appendix A table and both fits are there:\n{csv}"
     );
 
@@ -189,7 +195,7 @@ fn broken_inputs_name_the_fit_file_the_flight_and_the_field() {
         (
             "[\"aero.cm_alpha\"]",
             "few.csv",
-            &["5 measured angles, too few for the fit's 5 unknowns"],
+            &["5 measured values, too few for the fit's 5 unknowns"],
         ),
         (
             "[\"aero.cm_alpha\"]",

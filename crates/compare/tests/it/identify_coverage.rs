@@ -31,14 +31,7 @@ fn truth(file: &str, alpha0_deg: f64, edit: impl FnOnce(&mut case::Case)) -> Val
 
 /// The sampling of the tests: 0.5 jitter, 5 % missing angles.
 fn sampling(t_end_s: f64, dt_s: f64, noise_deg: f64, seed: u64) -> Sampling {
-    Sampling {
-        t_end_s,
-        dt_s,
-        jitter: 0.5,
-        noise_deg,
-        missing: 0.05,
-        seed,
-    }
+    Sampling::angles(t_end_s, dt_s, 0.5, noise_deg, 0.05, seed)
 }
 
 /// The bundled case `from` with textual edits, as `dir/case.toml` (the
@@ -113,10 +106,19 @@ fn cubic_static_moment_from_flights_at_5_10_20_deg_is_recovered_within_its_stand
         (r.coefficients[1].start, r.coefficients[1].start_from),
         (0.0, "case")
     );
+    // Cm_alpha from the kept linear fits (the 5 deg flight's: the others'
+    // gyroscopic checks fail at their amplitudes), biased by the cubic term.
     assert!(
-        (r.coefficients[0].start + 30.0).abs() > 1.0,
+        (r.coefficients[0].start + 30.0).abs() > 0.3,
         "{:?}",
         r.coefficients[0]
+    );
+    assert!(
+        r.warnings
+            .iter()
+            .any(|w| w.contains("flight2.csv") && w.contains("left out of the start")),
+        "{:?}",
+        r.warnings
     );
     for (path, want) in TRUTH {
         let (value, se) = coefficient(&r, path);
@@ -334,9 +336,9 @@ fn a_flight_with_only_alpha_observed_is_fitted() {
     assert!(
         spec.flights[0]
             .history
-            .observations
+            .records
             .iter()
-            .all(|o| o.beta_rad.is_none())
+            .all(|r| r.angles_rad[1].is_none())
     );
     let r = identify(&spec, Options::default()).unwrap();
     eprintln!("{}", r.table());

@@ -94,14 +94,14 @@ fn run_config(dir: &Path, c: &Config, seed: u64) -> IdentifyReport {
         truth.initial.alpha_deg = a;
         truth.sixdof.rtol = env_f("TRUTH_RTOL", truth.sixdof.rtol);
         let truth = ValidCase::new(truth).unwrap();
-        let s = Sampling {
-            t_end_s: env_f("TEND", c.t_end_s),
-            dt_s: env_f("DT", c.dt_s),
-            jitter: 0.5,
-            noise_deg: env_f("NOISE", 0.02),
-            missing: 0.0,
-            seed: 1000 * seed + k as u64,
-        };
+        let s = Sampling::angles(
+            env_f("TEND", c.t_end_s),
+            env_f("DT", c.dt_s),
+            0.5,
+            env_f("NOISE", 0.02),
+            0.0,
+            1000 * seed + k as u64,
+        );
         let csv = history(&truth, &s).unwrap();
         let h = format!("flight{k}.csv");
         std::fs::write(dir.join(&h), csv).unwrap();
@@ -122,7 +122,7 @@ fn survey(name: &str, c: &Config, seeds: u64) {
         let r = run_config(&dir, c, seed);
         converged += usize::from(r.converged);
         let mut line = format!(
-            "seed {seed}: {} it {} runs {} rms {:.5}",
+            "seed {seed}: {} it {} runs {} rms {:?}",
             r.stop_reason, r.iterations, r.sixdof_runs, r.residual_rms_deg
         );
         for (path, want) in c.free {

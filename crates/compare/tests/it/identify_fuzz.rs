@@ -93,8 +93,7 @@ const DECK: &str = "decks/cubic.csv";
 const MEM: u64 = 3_000_000_000;
 
 /// identify.csv's header (docs/guide.md).
-const CSV_HEADER: &str =
-    "flight,t_s,alpha_deg,beta_deg,alpha_6dof_deg,beta_6dof_deg,alpha_linear_deg,beta_linear_deg";
+const CSV_HEADER: &str = "flight,t_s,alpha_deg,beta_deg,xi_alpha_deg,xi_beta_deg,theta_deg,psi_deg,x,y,z,alpha_6dof_deg,beta_6dof_deg,xi_alpha_6dof_deg,xi_beta_6dof_deg,theta_6dof_deg,psi_6dof_deg,x_6dof,y_6dof,z_6dof,alpha_linear_deg,beta_linear_deg";
 
 /// The names of the mutant directory's files, as the fit file names them.
 const FIT_NAME: &str = "fit.toml";

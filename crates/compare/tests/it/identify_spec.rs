@@ -33,7 +33,7 @@ fn a_fit_file_loads_its_flights_with_their_set_values() {
     assert_eq!(spec.flights.len(), 1);
     let f = &spec.flights[0];
     assert_eq!(f.case.flight.speed, 4900.0);
-    assert_eq!(f.history.observations.len(), 23);
+    assert_eq!(f.history.records.len(), 23);
     assert_eq!(
         f.free_initial,
         [

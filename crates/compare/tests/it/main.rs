@@ -24,6 +24,7 @@ mod html_pages;
 mod identify_cli;
 mod identify_coverage;
 mod identify_decks;
+mod identify_forms;
 mod identify_fuzz;
 mod identify_spec;
 mod layers;

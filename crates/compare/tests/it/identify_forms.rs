@@ -1,0 +1,93 @@
+//! Identification from the angles a range measures: the same synthetic
+//! flights written as the non-rolling aerodynamic angles, the total-angle
+//! form and the body axis's pitch and yaw (with the same noise) must give
+//! the same coefficients within their standard errors, each within 3 of
+//! them of the truth; positions must make the drag, the lift and the
+//! launch velocity identifiable.
+
+use crate::common::{case, scratch};
+use case::ValidCase;
+use case::history::AngleForm;
+use compare::identify::synthetic::{Sampling, history};
+use compare::identify::{IdentifyReport, Options, Spec, identify};
+use std::path::Path;
+
+/// The cubic case's truth.
+const TRUTH: [(&str, f64); 3] = [
+    ("aero.cm_alpha", -30.0),
+    ("aero.cm_alpha3", -100.0),
+    ("aero.cm_q_plus_alphadot", -1400.0),
+];
+
+/// The cubic case's flights at 5, 10 and 20 deg in `form`, identified from
+/// a case without the cubic term.
+fn cubic_in(dir: &Path, form: AngleForm) -> IdentifyReport {
+    let text = std::fs::read_to_string(case("cubic_static_moment.toml")).unwrap();
+    std::fs::write(
+        dir.join("case.toml"),
+        text.replacen("cm_alpha3 = -100.0", "cm_alpha3 = 0.0", 1),
+    )
+    .unwrap();
+    let free: Vec<String> = TRUTH.iter().map(|(p, _)| format!("{p:?}")).collect();
+    let mut fit = format!("name = \"forms\"\nfree = [{}]\n", free.join(", "));
+    for (k, a) in [5.0, 10.0, 20.0].into_iter().enumerate() {
+        let mut truth = ValidCase::load(case("cubic_static_moment.toml"))
+            .unwrap()
+            .into_case();
+        truth.initial.alpha_deg = a;
+        let truth = ValidCase::new(truth).unwrap();
+        let s = Sampling {
+            form,
+            ..Sampling::angles(1.5, 0.01, 0.5, 0.02, 0.05, 70 + k as u64)
+        };
+        let h = format!("flight{k}.csv");
+        std::fs::write(dir.join(&h), history(&truth, &s).unwrap()).unwrap();
+        fit += &format!(
+            "\n[[flight]]\ncase = \"case.toml\"\nhistory = \"{h}\"\nset = {{ \"initial.alpha_deg\" = {:?} }}\n",
+            a + 1.0
+        );
+    }
+    std::fs::write(dir.join("fit.toml"), fit).unwrap();
+    identify(
+        &Spec::load(&dir.join("fit.toml")).unwrap(),
+        Options::default(),
+    )
+    .unwrap()
+}
+
+#[test]
+fn the_same_flights_in_each_angle_form_give_the_same_coefficients_within_one_se() {
+    let dir = scratch("identify_forms");
+    let reports: Vec<(AngleForm, IdentifyReport)> = AngleForm::ALL
+        .into_iter()
+        .map(|f| (f, cubic_in(&dir, f)))
+        .collect();
+    for (form, r) in &reports {
+        eprintln!("{form}:\n{}", r.table());
+        assert!(r.converged, "{form}: {}", r.stop_reason);
+        assert!(r.flights.iter().all(|f| f.form_name() == form.name()));
+        for (path, want) in TRUTH {
+            let c = r.coefficients.iter().find(|c| c.path == path).unwrap();
+            let se = c.se.unwrap();
+            assert!(
+                (c.value - want).abs() <= 3.0 * se,
+                "{form}: {path} = {} +- {se}, truth {want}",
+                c.value
+            );
+        }
+    }
+    let (_, aero) = &reports[0];
+    for (form, r) in &reports[1..] {
+        for (a, b) in aero.coefficients.iter().zip(&r.coefficients) {
+            let se = a.se.unwrap();
+            assert!(
+                (a.value - b.value).abs() <= se,
+                "{}: aerodynamic {} +- {se}, {form} {}",
+                a.path,
+                a.value,
+                b.value
+            );
+        }
+    }
+    std::fs::remove_dir_all(dir).unwrap();
+}
