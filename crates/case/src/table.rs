@@ -42,6 +42,16 @@ pub enum TableError {
         /// Where and what.
         message: String,
     },
+    /// An index part (`cm[0][12]`) that is not a number, or past the end of
+    /// its list, or into a value that is not a list.
+    #[error("the path `{path}`: `{prefix}` {reason}")]
+    Index {
+        path: String,
+        /// The part up to the index.
+        prefix: String,
+        /// What is wrong.
+        reason: String,
+    },
     /// The base case's deck could not be written as a table.
     #[error("the base case's deck as a table")]
     Deck(#[source] toml::ser::Error),
@@ -85,27 +95,121 @@ fn inline_deck_file(base: &mut toml::Value, valid: &ValidCase) -> Result<(), Tab
 
 /// Sets `path` in the table `v` to `value`, creating the tables on the way.
 pub fn set_path(v: &mut toml::Value, path: &str, value: toml::Value) -> Result<(), TableError> {
-    let parts: Vec<&str> = path.split('.').collect();
-    if parts.iter().any(|p| p.is_empty()) {
-        return Err(TableError::EmptyPart {
-            path: path.to_owned(),
-        });
-    }
+    let parts = split(path)?;
     let mut cur = v;
-    for (i, part) in parts.iter().enumerate() {
+    for (i, (key, indices)) in parts.iter().enumerate() {
+        let prefix = || parts_text(&parts[..i]);
         let table = cur.as_table_mut().ok_or_else(|| TableError::NotATable {
             path: path.to_owned(),
-            prefix: parts[..i].join("."),
+            prefix: prefix(),
         })?;
-        if i + 1 == parts.len() {
-            table.insert(part.to_string(), value);
+        let last = i + 1 == parts.len();
+        if indices.is_empty() {
+            if last {
+                table.insert((*key).to_string(), value);
+                return Ok(());
+            }
+            cur = table
+                .entry((*key).to_string())
+                .or_insert_with(|| toml::Value::Table(toml::Table::new()));
+            continue;
+        }
+        // A list's element: the list must be there, and the index in it.
+        let mut at = table.get_mut(*key).ok_or_else(|| TableError::Index {
+            path: path.to_owned(),
+            prefix: parts_text(&parts[..=i]),
+            reason: "indexes a list the case does not have".to_owned(),
+        })?;
+        for (n, &index) in indices.iter().enumerate() {
+            // The path up to this index: the parts before, the key, the
+            // indices before.
+            let here = || {
+                let mut upto = parts[..=i].to_vec();
+                upto[i].1.truncate(n);
+                parts_text(&upto)
+            };
+            let list = at.as_array_mut().ok_or_else(|| TableError::Index {
+                path: path.to_owned(),
+                prefix: here(),
+                reason: "is not a list".to_owned(),
+            })?;
+            let len = list.len();
+            at = list.get_mut(index).ok_or_else(|| TableError::Index {
+                path: path.to_owned(),
+                prefix: here(),
+                reason: format!("has {len} entries: index {index} is past its end"),
+            })?;
+        }
+        if last {
+            *at = value;
             return Ok(());
         }
-        cur = table
-            .entry(part.to_string())
-            .or_insert_with(|| toml::Value::Table(toml::Table::new()));
+        cur = at;
     }
     unreachable!("a path has at least one part")
+}
+
+/// The number at `path` (dotted, with list indices) in `v`, if there is
+/// one.
+pub fn value_at(v: &toml::Value, path: &str) -> Option<f64> {
+    let mut cur = v;
+    for (key, indices) in split(path).ok()? {
+        cur = cur.get(key)?;
+        for index in indices {
+            cur = cur.get(index)?;
+        }
+    }
+    match cur {
+        toml::Value::Float(x) => Some(*x),
+        toml::Value::Integer(n) => Some(*n as f64),
+        _ => None,
+    }
+}
+
+/// A path's parts: each key with its list indices (`cm[0][12]`).
+type Parts<'a> = Vec<(&'a str, Vec<usize>)>;
+
+/// Splits a dotted path into its parts, refusing empty ones and indices
+/// that are not numbers.
+fn split(path: &str) -> Result<Parts<'_>, TableError> {
+    path.split('.')
+        .map(|part| {
+            let (key, rest) = part.split_at(part.find('[').unwrap_or(part.len()));
+            if key.is_empty() {
+                return Err(TableError::EmptyPart {
+                    path: path.to_owned(),
+                });
+            }
+            let mut indices = Vec::new();
+            let mut rest = rest;
+            while !rest.is_empty() {
+                let bad = || TableError::Index {
+                    path: path.to_owned(),
+                    prefix: part.to_owned(),
+                    reason: "has an index that is not [N], N a whole number".to_owned(),
+                };
+                let inner = rest.strip_prefix('[').ok_or_else(bad)?;
+                let close = inner.find(']').ok_or_else(bad)?;
+                indices.push(inner[..close].parse::<usize>().map_err(|_| bad())?);
+                rest = &inner[close + 1..];
+            }
+            Ok((key, indices))
+        })
+        .collect()
+}
+
+/// Parts written back as a path.
+fn parts_text(parts: &[(&str, Vec<usize>)]) -> String {
+    parts
+        .iter()
+        .map(|(k, ix)| {
+            format!(
+                "{k}{}",
+                ix.iter().map(|i| format!("[{i}]")).collect::<String>()
+            )
+        })
+        .collect::<Vec<_>>()
+        .join(".")
 }
 
 /// The table `v` as a case, checked against the case schema (unknown keys,
@@ -133,5 +237,37 @@ mod tests {
             e.to_string(),
             "the path `aero.cm_alpha.x`: `aero.cm_alpha` is not a table"
         );
+    }
+
+    #[test]
+    fn a_path_indexes_lists_of_lists_and_names_an_index_past_the_end() {
+        let mut v: toml::Value = toml::from_str(
+            "[aero.deck]\ncm = [[0.0, 1.0], [0.0, 2.0]]\nadd = { cm_magnus = [0.5, 4.0] }\n",
+        )
+        .unwrap();
+        set_path(&mut v, "aero.deck.cm[1][0]", toml::Value::Float(7.0)).unwrap();
+        assert_eq!(value_at(&v, "aero.deck.cm[1][0]"), Some(7.0));
+        assert_eq!(value_at(&v, "aero.deck.cm[0][1]"), Some(1.0));
+        set_path(
+            &mut v,
+            "aero.deck.add.cm_magnus[1]",
+            toml::Value::Float(40.0),
+        )
+        .unwrap();
+        assert_eq!(value_at(&v, "aero.deck.add.cm_magnus[1]"), Some(40.0));
+        let e = set_path(&mut v, "aero.deck.cm[1][5]", toml::Value::Float(1.0)).unwrap_err();
+        assert_eq!(
+            e.to_string(),
+            "the path `aero.deck.cm[1][5]`: `aero.deck.cm[1]` has 2 entries: index 5 is past its end"
+        );
+        let e = set_path(&mut v, "aero.deck.cn[0]", toml::Value::Float(1.0)).unwrap_err();
+        assert!(
+            e.to_string()
+                .contains("indexes a list the case does not have"),
+            "{e}"
+        );
+        let e = set_path(&mut v, "aero.deck.cm[x]", toml::Value::Float(1.0)).unwrap_err();
+        assert!(e.to_string().contains("not [N]"), "{e}");
+        assert_eq!(value_at(&v, "aero.deck.cm[9][0]"), None);
     }
 }

@@ -36,7 +36,10 @@ pub use air::DynamicPressure;
 pub use alpha::{AlphaColumn, AlphaRule, AlphaTable, AlphaTableError};
 pub use atmosphere::AtmosphereError;
 pub use coefficient::{Coefficient, PerCoefficient};
-pub use deck::{Deck, DeckAtMach, DeckColumn, DeckData, DeckError, DeckPoint, DeckRule};
+pub use deck::{
+    AddedTerms, Deck, DeckAtMach, DeckColumn, DeckData, DeckError, DeckPoint, DeckRule,
+    MAX_ADDED_TERMS,
+};
 pub use fmt::{Num, NumC};
 pub use grid::{GridError, GridQuantity, MAX_POINTS, TimeGrid};
 pub use mach::{MachColumn, MachRule, MachTable, MachTableError};

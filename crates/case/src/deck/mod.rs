@@ -14,6 +14,8 @@
 //! # file = "decks/rocket.csv"             # relative to the case file
 //! [aero.deck.scale]                       # optional: a factor per column (default 1)
 //! cm = 1.1
+//! [aero.deck.add]                         # optional: a polynomial in alpha_t (rad) added
+//! cm_magnus = [-0.05, 40.0]               # -0.05 alpha_t + 40 alpha_t^3
 //! ```
 //!
 //! # The CSV form
@@ -29,11 +31,18 @@
 //! the inline form, number for number, so the two forms give the same
 //! results to the byte.
 //!
-//! # Scale factors
+//! # Scale factors and added polynomials
 //!
 //! `[aero.deck.scale]` multiplies every value of a column by its factor:
 //! a sweep varies a tabulated coefficient by its path, e.g.
-//! `aero.deck.scale.cm`, without rewriting the table.
+//! `aero.deck.scale.cm`, without rewriting the table. `[aero.deck.add]`
+//! adds a polynomial in the total angle (rad) to a column, odd powers for
+//! `cm`, `cn` and `cm_magnus` (a_0 alpha_t + a_1 alpha_t^3 + ...), even ones
+//! for the others (a_0 + a_1 alpha_t^2 + ...): the column is its scale times
+//! its table plus the polynomial, at every angle (beyond the table's last
+//! too); a column the deck does not tabulate is its polynomial alone. Each
+//! term is a number field (`aero.deck.add.cm_magnus[1]`), so that a fit can
+//! free the cubic part of a column apart from its linear part.
 
 mod csv;
 
@@ -296,7 +305,9 @@ impl DeckSection {
             | flight::DeckRule::RowLength => format!("{} values", Num(e.value)),
             _ => Num(e.value).to_string(),
         };
-        if let Some(source) = &self.source {
+        // A polynomial is the case file's own, even with the table from a
+        // file.
+        if let Some(source) = self.source.as_ref().filter(|_| !e.list.starts_with("add.")) {
             let line_of = |r: usize, i: usize| source.lines.get(r).and_then(|l| l.get(i)).copied();
             let line = match (e.list, e.row, e.index) {
                 (_, Some(r), Some(i)) => line_of(r, i),

@@ -14,7 +14,7 @@
 //! channel's scale (1 rad; the largest position measured) is held there:
 //! data without noise.
 
-use super::problem::{Channel, Problem, Sigmas};
+use super::problem::{Channel, Problem, Sigmas, scale};
 use super::solver::{self, Options, Solution};
 use super::spec::Spec;
 
@@ -31,19 +31,6 @@ pub(crate) fn given(spec: &Spec) -> Vec<[Option<f64>; 2]> {
         .iter()
         .map(|f| [f.sigma.angles_deg.map(f64::to_radians), f.sigma.position])
         .collect()
-}
-
-/// The scale of a flight's channel: 1 rad, or its largest position.
-pub(crate) fn scale(spec: &Spec, k: usize, c: Channel) -> f64 {
-    match c {
-        Channel::Angle => 1.0,
-        Channel::Position => spec.flights[k]
-            .history
-            .records
-            .iter()
-            .flat_map(|r| r.position.iter().flatten())
-            .fold(1.0_f64, |m, v| m.max(v.abs())),
-    }
 }
 
 /// The white-noise sigma of the series `(t, v)` (module docs), `None` with

@@ -31,6 +31,23 @@ pub(crate) const MAX_UNKNOWNS: usize = 200;
 /// The most entries of the sensitivity matrix (160 MB).
 pub(crate) const MAX_SENSITIVITIES: usize = 20_000_000;
 
+/// Residual rms (rad; for positions, relative to the largest) below which
+/// the data are matched to the 6-DOF's accuracy.
+pub(crate) const EXACT_RMS_RAD: f64 = 1e-8;
+
+/// The scale of flight `k`'s channel `c`: 1 rad, or its largest position.
+pub(crate) fn scale(spec: &Spec, k: usize, c: Channel) -> f64 {
+    match c {
+        Channel::Angle => 1.0,
+        Channel::Position => spec.flights[k]
+            .history
+            .records
+            .iter()
+            .flat_map(|r| r.position.iter().flatten())
+            .fold(1.0_f64, |m, v| m.max(v.abs())),
+    }
+}
+
 /// The fewest measured values per unknown of a window of the continuation.
 pub(crate) const WINDOW_ANGLES_PER_UNKNOWN: usize = 10;
 
@@ -370,15 +387,15 @@ impl<'a> Problem<'a> {
     }
 
     /// Whether the predictions `predicted` match the data to the 6-DOF's
-    /// own accuracy: the angles' rms below [`super::solver::EXACT_RMS_RAD`]
-    /// and each flight's positions' below that fraction of its largest.
+    /// own accuracy: the angles' rms below [`EXACT_RMS_RAD`] and each
+    /// flight's positions' below that fraction of its largest.
     pub(crate) fn exact(&self, predicted: &[f64]) -> bool {
-        let tol = super::solver::EXACT_RMS_RAD;
+        let tol = EXACT_RMS_RAD;
         (0..self.flights()).all(|k| {
             Channel::ALL.iter().all(|&c| {
                 let r = self.residuals(k, c, predicted);
                 let rms = (r.iter().map(|v| v * v).sum::<f64>() / r.len().max(1) as f64).sqrt();
-                rms < tol * super::noise::scale(self.spec, k, c)
+                rms < tol * scale(self.spec, k, c)
             })
         })
     }

@@ -60,7 +60,7 @@
 //! a wrong minimum, while on an eighth of them the phases are still close
 //! and each window's fit is the next one's good start.
 
-use super::problem::{Problem, TrialFailure};
+use super::problem::{EXACT_RMS_RAD, Problem, TrialFailure};
 use nalgebra::{DMatrix, DVector};
 use rayon::prelude::*;
 use sixdof::{StepSequence, Steps};
@@ -85,9 +85,6 @@ impl Default for Options {
 
 /// Relative offset below which the iteration has converged.
 pub(crate) const RELATIVE_OFFSET: f64 = 1e-3;
-/// Residual rms (rad; for positions, relative to the largest) below which
-/// the data are matched to the 6-DOF's accuracy.
-pub(crate) const EXACT_RMS_RAD: f64 = 1e-8;
 /// Relative offset below which the iteration keeps its step sequences
 /// (see the module docs).
 pub(crate) const REFRESH_OFFSET: f64 = 0.01;

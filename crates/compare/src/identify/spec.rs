@@ -276,18 +276,7 @@ impl FitFile {
     }
 }
 
-/// The number at `path` in a case table, if there is one.
-pub(crate) fn value_at(v: &toml::Value, path: &str) -> Option<f64> {
-    let mut cur = v;
-    for part in path.split('.') {
-        cur = cur.get(part)?;
-    }
-    match cur {
-        toml::Value::Float(x) => Some(*x),
-        toml::Value::Integer(n) => Some(*n as f64),
-        _ => None,
-    }
-}
+pub(crate) use case::table::value_at;
 
 /// Loads one flight: its case (deck file read in) with its `set` values,
 /// validated; every free path probed as a number on it; its history.

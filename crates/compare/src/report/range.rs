@@ -21,7 +21,8 @@
 //! nose and the path, its direction that of the air's transverse velocity
 //! (a nose above the path has alpha > 0, one to its right beta < 0). A
 //! station with one angle gives its first-order part, alpha = theta - gamma
-//! or beta = -psi. The inverse takes xi back to theta and psi the same way.
+//! or beta = -psi cos(gamma) (a yaw psi of the nose turns it by psi cos
+//! theta about the path, and theta is gamma to first order). The inverse takes xi back to theta and psi the same way.
 //! The path is the point-mass one, not the 6-DOF's: the swerve (the path's
 //! own small oscillation under the normal force) is left in the angles, as
 //! a range reduction without position data leaves it.
@@ -125,7 +126,7 @@ pub(crate) fn theory_observations(
                             let xi = total_from_body(theta, psi, g);
                             (Some(xi.im), Some(xi.re))
                         }
-                        (theta, psi) => (theta.map(|t| t - g), psi.map(|p| -p)),
+                        (theta, psi) => (theta.map(|t| t - g), psi.map(|p| -p * g.cos())),
                     }
                 }
             };
@@ -160,10 +161,12 @@ mod tests {
                 "{theta} {psi}"
             );
         }
-        // Small angles: alpha = theta - gamma, beta = -psi.
+        // Small angles: alpha = theta - gamma, beta = -psi cos(gamma), to
+        // second order.
         let xi = total_from_body(0.2 + 1e-4, -2e-4, 0.2);
+        let beta = 2e-4 * 0.2f64.cos();
         assert!(
-            (xi.im - 1e-4).abs() < 1e-10 && (xi.re - 2e-4).abs() < 1e-10,
+            (xi.im - 1e-4).abs() < 1e-8 && (xi.re - beta).abs() < 1e-8,
             "{xi}"
         );
         // In the pitch plane the total angle is theta - gamma exactly.

@@ -91,3 +91,46 @@ fn the_same_flights_in_each_angle_form_give_the_same_coefficients_within_one_se(
     }
     std::fs::remove_dir_all(dir).unwrap();
 }
+
+/// The bundled range example's flights (cases/range): launch alpha (deg)
+/// and seed of each.
+const RANGE_FLIGHTS: [(f64, u64); 3] = [(2.0, 2001), (4.0, 2002), (6.0, 2003)];
+
+/// How the example's flights are sampled (cases/range/README.md).
+fn range_sampling(seed: u64) -> Sampling {
+    Sampling {
+        form: AngleForm::Body,
+        position_noise: Some(0.01),
+        ..Sampling::angles(1.5, 0.005, 0.5, 0.02, 0.02, seed)
+    }
+}
+
+/// The example's histories are its truth case's 6-DOF sampled as its README
+/// says, byte for byte (`REGENERATE_RANGE=1` writes them).
+#[test]
+fn the_bundled_range_example_is_its_truth_case_sampled() {
+    let dir = case("range");
+    for (k, (alpha, seed)) in RANGE_FLIGHTS.into_iter().enumerate() {
+        let mut truth = ValidCase::load(dir.join("shell_truth.toml"))
+            .unwrap()
+            .into_case();
+        truth.initial.alpha_deg = alpha;
+        let truth = ValidCase::new(truth).unwrap();
+        let header = format!(
+            "# SYNTHETIC (cases/range/README.md): cases/range/shell_truth.toml at alpha0 = {alpha} deg, \
+             its 6-DOF's body-axis pitch and yaw (noise 0.02 deg) and position (noise 0.01 m) \
+             at stations every 5 ms jittered by half of it, 2 % of them missing an angle, seed {seed}\n"
+        );
+        let csv = header + &history(&truth, &range_sampling(seed)).unwrap();
+        let path = dir.join(format!("flight{k}.csv"));
+        if std::env::var_os("REGENERATE_RANGE").is_some() {
+            std::fs::write(&path, &csv).unwrap();
+        }
+        let committed = std::fs::read_to_string(&path).unwrap_or_default();
+        assert!(
+            committed == csv,
+            "{} is not its truth case sampled: REGENERATE_RANGE=1 rewrites it",
+            path.display()
+        );
+    }
+}

@@ -51,7 +51,12 @@ pub enum DeckRule {
     ZeroAtZero,
     /// A column given once.
     Once,
+    /// A polynomial of at most [`MAX_ADDED_TERMS`] terms.
+    AddedTerms,
 }
+
+/// The most terms of a polynomial added to a column.
+pub const MAX_ADDED_TERMS: usize = 8;
 
 impl DeckRule {
     /// The rule, phrased to follow "must be".
@@ -70,6 +75,7 @@ impl DeckRule {
                 "0 at alpha_t = 0 (a symmetric body has no force or moment there)"
             }
             DeckRule::Once => "given once",
+            DeckRule::AddedTerms => "a list of 1 to 8 coefficients",
         }
     }
 }
@@ -178,6 +184,97 @@ pub struct DeckData {
     /// Cm_delta rows.
     #[serde(default, skip_serializing_if = "Option::is_none")]
     pub(crate) cm_delta: Option<Vec<Vec<f64>>>,
+    /// Polynomials in the total angle added to columns (`[aero.deck.add]`,
+    /// module docs), by column name.
+    #[serde(default, skip_serializing_if = "AddedTerms::is_empty")]
+    pub add: AddedTerms,
+}
+
+/// Polynomials in the total angle (rad) added to deck columns, by column:
+/// a_0 alpha + a_1 alpha^3 + ... for `cm`, `cn` and `cm_magnus`,
+/// a_0 + a_1 alpha^2 + ... for the others.
+#[derive(Debug, Clone, PartialEq, Default, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct AddedTerms {
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub cm: Option<Vec<f64>>,
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub cn: Option<Vec<f64>>,
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub cm_q_plus_alphadot: Option<Vec<f64>>,
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub cm_magnus: Option<Vec<f64>>,
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub c_axial: Option<Vec<f64>>,
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub cl_p: Option<Vec<f64>>,
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub cl_delta: Option<Vec<f64>>,
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub cm_delta: Option<Vec<f64>>,
+}
+
+impl AddedTerms {
+    /// Whether no column has a polynomial.
+    pub fn is_empty(&self) -> bool {
+        DeckColumn::ALL.iter().all(|&c| self.get(c).is_none())
+    }
+
+    /// The polynomial added to `column`.
+    pub fn get(&self, column: DeckColumn) -> Option<&Vec<f64>> {
+        match column {
+            DeckColumn::Cm => self.cm.as_ref(),
+            DeckColumn::Cn => self.cn.as_ref(),
+            DeckColumn::CmQPlusAlphadot => self.cm_q_plus_alphadot.as_ref(),
+            DeckColumn::CmMagnus => self.cm_magnus.as_ref(),
+            DeckColumn::CAxial => self.c_axial.as_ref(),
+            DeckColumn::ClP => self.cl_p.as_ref(),
+            DeckColumn::ClDelta => self.cl_delta.as_ref(),
+            DeckColumn::CmDelta => self.cm_delta.as_ref(),
+        }
+    }
+
+    /// The polynomial added to `column`, to set or take.
+    pub fn get_mut(&mut self, column: DeckColumn) -> &mut Option<Vec<f64>> {
+        match column {
+            DeckColumn::Cm => &mut self.cm,
+            DeckColumn::Cn => &mut self.cn,
+            DeckColumn::CmQPlusAlphadot => &mut self.cm_q_plus_alphadot,
+            DeckColumn::CmMagnus => &mut self.cm_magnus,
+            DeckColumn::CAxial => &mut self.c_axial,
+            DeckColumn::ClP => &mut self.cl_p,
+            DeckColumn::ClDelta => &mut self.cl_delta,
+            DeckColumn::CmDelta => &mut self.cm_delta,
+        }
+    }
+}
+
+/// The error list of column `c`'s added polynomial (`add.cm`, ...).
+fn added_list(c: DeckColumn) -> &'static str {
+    match c {
+        DeckColumn::Cm => "add.cm",
+        DeckColumn::Cn => "add.cn",
+        DeckColumn::CmQPlusAlphadot => "add.cm_q_plus_alphadot",
+        DeckColumn::CmMagnus => "add.cm_magnus",
+        DeckColumn::CAxial => "add.c_axial",
+        DeckColumn::ClP => "add.cl_p",
+        DeckColumn::ClDelta => "add.cl_delta",
+        DeckColumn::CmDelta => "add.cm_delta",
+    }
+}
+
+/// The polynomial `a` of a column (odd powers when `odd`) at `x`, and its
+/// value over x (odd only; else NaN).
+#[inline]
+fn added(a: &[f64], odd: bool, x: f64) -> (f64, f64) {
+    let x2 = x * x;
+    // Horner in x^2: sum a_k x^(2k).
+    let even = a.iter().rev().fold(0.0, |acc, &c| acc * x2 + c);
+    if odd {
+        (even * x, even)
+    } else {
+        (even, f64::NAN)
+    }
 }
 
 impl DeckData {
@@ -213,11 +310,23 @@ impl DeckData {
 impl TryFrom<DeckData> for Deck {
     type Error = DeckError;
     fn try_from(mut d: DeckData) -> Result<Self, DeckError> {
+        // A column given by its polynomial alone has a table of zeros.
+        for c in DeckColumn::ALL {
+            if d.add.get(c).is_some() && d.rows(c).is_none() {
+                *d.rows_mut(c) = Some(vec![vec![0.0; d.alpha_deg.len()]; d.mach.len()]);
+            }
+        }
         let given = DeckColumn::ALL
             .into_iter()
             .filter_map(|c| d.rows_mut(c).take().map(|rows| (c, rows)))
             .collect();
-        Deck::new(d.mach, d.alpha_deg, given)
+        let mut deck = Deck::new(d.mach, d.alpha_deg, given)?;
+        for c in DeckColumn::ALL {
+            if let Some(a) = d.add.get_mut(c).take() {
+                deck = deck.with_added(c, a)?;
+            }
+        }
+        Ok(deck)
     }
 }
 
@@ -230,6 +339,9 @@ impl From<Deck> for DeckData {
         };
         for (c, curves) in DeckColumn::ALL.into_iter().zip(deck.columns) {
             *d.rows_mut(c) = curves.map(|rows| rows.iter().map(|p| p.values().to_vec()).collect());
+        }
+        for (c, a) in DeckColumn::ALL.into_iter().zip(deck.added) {
+            *d.add.get_mut(c) = a;
         }
         d
     }
@@ -253,6 +365,8 @@ pub struct Deck {
     nodes: Vec<[f64; 2]>,
     /// Each column's offset in `nodes` (`None` when not tabulated).
     offsets: [Option<usize>; 8],
+    /// The polynomial added to each column ([`AddedTerms`]).
+    added: [Option<Vec<f64>>; 8],
 }
 
 /// Checks a list of increasing values: finite, strictly increasing.
@@ -338,7 +452,37 @@ impl Deck {
             columns,
             nodes,
             offsets,
+            added: Default::default(),
         })
+    }
+
+    /// The deck with the polynomial `a` in the total angle (rad) added to
+    /// `column` ([`AddedTerms`]): the column, which the deck must tabulate,
+    /// is then its table plus the polynomial, at every angle (beyond the
+    /// last one too).
+    pub fn with_added(mut self, column: DeckColumn, a: Vec<f64>) -> Result<Self, DeckError> {
+        let list = added_list(column);
+        if a.is_empty() || a.len() > MAX_ADDED_TERMS {
+            return refuse(list, None, None, DeckRule::AddedTerms, a.len() as f64);
+        }
+        if let Some(k) = a.iter().position(|v| !v.is_finite()) {
+            return refuse(list, None, Some(k), DeckRule::Finite, a[k]);
+        }
+        if !self.has(column) {
+            return refuse(list, None, None, DeckRule::Rows, 0.0);
+        }
+        self.added[column.index()] = Some(a);
+        Ok(self)
+    }
+
+    /// The polynomial added to `column` at `alpha_rad`: its value and its
+    /// value over the angle (0, 0 without one).
+    #[inline]
+    fn added_at(&self, column: DeckColumn, alpha_rad: f64) -> (f64, f64) {
+        match &self.added[column.index()] {
+            Some(a) => added(a, column.zero_at_zero(), alpha_rad),
+            None => (0.0, 0.0),
+        }
     }
 
     /// The Mach numbers.
@@ -396,12 +540,13 @@ impl Deck {
     pub fn value(&self, column: DeckColumn, mach: f64, alpha_rad: f64) -> Option<f64> {
         let curves = self.columns[column.index()].as_ref()?;
         let (a, b, w) = self.rows_around(mach);
+        let (p, _) = self.added_at(column, alpha_rad);
         let va = curves[a].value(alpha_rad);
         if a == b {
-            return Some(if w.is_nan() { f64::NAN } else { va });
+            return Some(if w.is_nan() { f64::NAN } else { va + p });
         }
         let vb = curves[b].value(alpha_rad);
-        Some((1.0 - w) * va + w * vb)
+        Some((1.0 - w) * va + w * vb + p)
     }
 
     /// `column`(M, alpha_t)/alpha_t (per rad) for a column that is 0 at 0
@@ -412,11 +557,12 @@ impl Deck {
     pub fn value_over_alpha(&self, column: DeckColumn, mach: f64, alpha_rad: f64) -> Option<f64> {
         let curves = self.columns[column.index()].as_ref()?;
         let (a, b, w) = self.rows_around(mach);
+        let (_, p) = self.added_at(column, alpha_rad);
         let va = curves[a].over_x(alpha_rad);
         if a == b {
-            return Some(if w.is_nan() { f64::NAN } else { va });
+            return Some(if w.is_nan() { f64::NAN } else { va + p });
         }
-        Some((1.0 - w) * va + w * curves[b].over_x(alpha_rad))
+        Some((1.0 - w) * va + w * curves[b].over_x(alpha_rad) + p)
     }
 
     /// Every column at Mach number `mach` and total angle `alpha_rad` at
@@ -449,10 +595,15 @@ impl Deck {
         let curves = self.columns[column.index()].as_ref()?;
         let (a, b, w) = self.rows_around(mach);
         let (sa, sb) = (curves[a].slope(0), curves[b].slope(0));
+        // An odd polynomial's slope at 0 is its first coefficient.
+        let p = match (&self.added[column.index()], column.zero_at_zero()) {
+            (Some(c), true) => c[0],
+            _ => 0.0,
+        };
         Some(if a == b {
-            if w.is_nan() { f64::NAN } else { sa }
+            if w.is_nan() { f64::NAN } else { sa + p }
         } else {
-            (1.0 - w) * sa + w * sb
+            (1.0 - w) * sa + w * sb + p
         })
     }
 
@@ -584,9 +735,10 @@ impl DeckAtMach<'_> {
                 };
                 ((1.0 - w) * va + w * vb, (1.0 - w) * oa + w * ob)
             };
+            let (pv, po) = deck.added_at(column, alpha_rad);
             point.present[i] = true;
-            point.value[i] = v;
-            point.over_alpha[i] = o;
+            point.value[i] = v + pv;
+            point.over_alpha[i] = o + po;
         }
         point
     }

@@ -283,3 +283,68 @@ fn every_bad_deck_is_one_error_naming_the_list_the_row_the_entry_and_the_rule() 
     )
     .unwrap();
 }
+
+/// A polynomial added to a column is read exactly: on a Magnus column of
+/// zeros, -0.05 alpha + 40 alpha^3 at every angle, inside the table and
+/// beyond it, by every reader; its slope at 0 is the linear term, its value
+/// over alpha the even part; on a damping column the even powers.
+#[test]
+fn a_polynomial_added_to_a_column_is_read_exactly_by_every_reader() {
+    let data = DeckData {
+        mach: vec![1.5, 2.5],
+        alpha_deg: vec![0.0, 5.0, 10.0],
+        cm_q_plus_alphadot: Some(vec![vec![-10.0; 3], vec![-12.0; 3]]),
+        add: AddedTerms {
+            cm_magnus: Some(vec![-0.05, 40.0]),
+            cm_q_plus_alphadot: Some(vec![1.0, 300.0]),
+            ..AddedTerms::default()
+        },
+        ..DeckData::default()
+    };
+    let deck = Deck::try_from(data.clone()).unwrap();
+    assert!(deck.has(DeckColumn::CmMagnus));
+    for &a_deg in &[0.0, 0.3, 4.0, 7.5, 10.0, 25.0] {
+        let a = f64::to_radians(a_deg);
+        let magnus = -0.05 * a + 40.0 * a * a * a;
+        let damping = -11.0 + 1.0 + 300.0 * a * a;
+        let point = deck.read(2.0, a);
+        for (got, want) in [
+            (deck.value(DeckColumn::CmMagnus, 2.0, a).unwrap(), magnus),
+            (point.value(DeckColumn::CmMagnus).unwrap(), magnus),
+            (
+                deck.value(DeckColumn::CmQPlusAlphadot, 2.0, a).unwrap(),
+                damping,
+            ),
+            (point.value(DeckColumn::CmQPlusAlphadot).unwrap(), damping),
+        ] {
+            assert!(
+                (got - want).abs() < 1e-13 * (1.0 + want.abs()),
+                "{a_deg} deg: {got} {want}"
+            );
+        }
+        let over = -0.05 + 40.0 * a * a;
+        let got = deck.value_over_alpha(DeckColumn::CmMagnus, 2.0, a).unwrap();
+        assert!((got - over).abs() < 1e-13, "{a_deg} deg: {got} {over}");
+        assert!((point.over_alpha(DeckColumn::CmMagnus).unwrap() - over).abs() < 1e-13);
+    }
+    assert_eq!(deck.slope_at_zero(DeckColumn::CmMagnus, 2.0), Some(-0.05));
+    assert_eq!(deck.linear(Coefficient::CmQPlusAlphadot, 2.0), Some(-10.0));
+    // The case file's form keeps the polynomial.
+    let back = DeckData::from(deck.clone());
+    assert_eq!(back.add, data.add);
+    assert_eq!(Deck::try_from(back).unwrap(), deck);
+    // Its rules: finite, 1 to 8 terms.
+    let bad = |a: Vec<f64>| {
+        let mut d = data.clone();
+        d.add.cm_magnus = Some(a);
+        let e = Deck::try_from(d).unwrap_err();
+        format!(
+            "{}{} {}",
+            e.list,
+            e.index.map_or(String::new(), |i| format!("[{i}]")),
+            e.rule.phrase()
+        )
+    };
+    assert_eq!(bad(vec![1.0, f64::INFINITY]), "add.cm_magnus[1] finite");
+    assert_eq!(bad(vec![]), "add.cm_magnus a list of 1 to 8 coefficients");
+}
