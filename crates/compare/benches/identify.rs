@@ -7,7 +7,10 @@
 //! The fit starts off the truth: Cm_alpha3 = 0 in the fit's cases and each
 //! flight's alpha0 1 deg high. Measured: loading the fit file (cases and
 //! histories) and the whole fit; printed before the measurement, the
-//! iterations and 6-DOF runs of the converged fit.
+//! iterations and 6-DOF runs of the converged fit (measured: 59 ms). The
+//! second measures the bundled range example (cases/range: three flights
+//! with body-axis angles and positions, 23 unknowns) against its target of
+//! 2 s (measured: 231 ms).
 
 use case::ValidCase;
 use compare::identify::synthetic::{self, Sampling};
@@ -106,6 +109,27 @@ fn bench(c: &mut Criterion) {
     group.warm_up_time(Duration::from_secs(1));
     group.measurement_time(Duration::from_secs(10));
     group.bench_function("3_flights_3s_3_coefficients_12_initial", |b| b.iter(run));
+    // The bundled range example: three flights of body-axis angles and
+    // positions (1785 angles, 2700 position components), five coefficients
+    // and six launch values per flight.
+    let range = Path::new(env!("CARGO_MANIFEST_DIR")).join("../../cases/range/shell_fit.toml");
+    let run_range = || {
+        let spec = Spec::load(black_box(&range)).expect("the range example loads");
+        identify(&spec, Options::default()).expect("the range fit starts")
+    };
+    let report = run_range();
+    assert!(
+        report.converged,
+        "the range example: {}",
+        report.stop_reason
+    );
+    eprintln!(
+        "identify, the range example: {} iterations, {} 6-DOF runs, {} angles and {} position components",
+        report.iterations, report.sixdof_runs, report.observed_angles, report.observed_positions
+    );
+    group.bench_function("range_example_3_flights_with_positions", |b| {
+        b.iter(run_range)
+    });
     group.finish();
     let _ = std::fs::remove_dir_all(&dir);
 }

@@ -2,7 +2,7 @@
 //! limit-cycle shell (a Magnus moment cubic in the total angle, from a deck
 //! file) and the deck rocket (every coefficient on a Mach x angle deck,
 //! climbing through the atmosphere), each flown three times at different
-//! launch angles, jittered times, 0.02 deg noise, identified from a start
+//! launch angles (5, 10 and 20 deg), jittered times, 0.02 deg noise, identified from a start
 //! off the truth with every flight's initial state free. The fits must end
 //! converged where the answer is found, and their standard errors must
 //! cover the truth.
@@ -13,12 +13,11 @@ use compare::identify::synthetic::{Sampling, history};
 use compare::identify::{IdentifyReport, Options, Spec, identify};
 use std::path::Path;
 
-/// A deck configuration: the bundled case, the truth's edits, the flights'
-/// launch angles and sampling, the free paths with their truths, and the
-/// start case's edits.
+/// A deck configuration: the bundled case (the truth), the flights'
+/// sampling, the free paths with their truths, and the edits that make the
+/// start case.
 struct Config {
     file: &'static str,
-    alphas_deg: &'static [f64],
     t_end_s: f64,
     dt_s: f64,
     free: &'static [(&'static str, f64)],
@@ -27,7 +26,6 @@ struct Config {
 
 const SHELL: Config = Config {
     file: "limit_cycle_shell.toml",
-    alphas_deg: &[2.0, 4.0, 6.0],
     t_end_s: 1.5,
     dt_s: 0.003,
     free: &[
@@ -46,7 +44,6 @@ const SHELL: Config = Config {
 
 const ROCKET: Config = Config {
     file: "deck_rocket.toml",
-    alphas_deg: &[3.0, 6.0, 10.0],
     t_end_s: 2.0,
     dt_s: 0.01,
     free: &[
@@ -60,19 +57,9 @@ const ROCKET: Config = Config {
     )],
 };
 
-fn env_f(name: &str, default: f64) -> f64 {
-    std::env::var(name)
-        .ok()
-        .and_then(|v| v.parse().ok())
-        .unwrap_or(default)
-}
-
-fn run_config(dir: &Path, c: &Config, seed: u64) -> IdentifyReport {
-    let alphas: Vec<f64> = std::env::var("ALPHAS")
-        .ok()
-        .map_or(c.alphas_deg.to_vec(), |v| {
-            v.split(',').map(|x| x.parse().unwrap()).collect()
-        });
+/// Configuration `c`'s flights at `alphas` (deg), noise seed `seed`,
+/// written into `dir` and identified.
+fn run_config(dir: &Path, c: &Config, alphas: &[f64], seed: u64) -> IdentifyReport {
     let from = case(c.file);
     let mut text = std::fs::read_to_string(&from).unwrap();
     for (a, b) in c.start_edits {
@@ -92,16 +79,8 @@ fn run_config(dir: &Path, c: &Config, seed: u64) -> IdentifyReport {
     for (k, &a) in alphas.iter().enumerate() {
         let mut truth = ValidCase::load(&from).unwrap().into_case();
         truth.initial.alpha_deg = a;
-        truth.sixdof.rtol = env_f("TRUTH_RTOL", truth.sixdof.rtol);
         let truth = ValidCase::new(truth).unwrap();
-        let s = Sampling::angles(
-            env_f("TEND", c.t_end_s),
-            env_f("DT", c.dt_s),
-            0.5,
-            env_f("NOISE", 0.02),
-            0.0,
-            1000 * seed + k as u64,
-        );
+        let s = Sampling::angles(c.t_end_s, c.dt_s, 0.5, 0.02, 0.0, 1000 * seed + k as u64);
         let csv = history(&truth, &s).unwrap();
         let h = format!("flight{k}.csv");
         std::fs::write(dir.join(&h), csv).unwrap();
@@ -115,38 +94,75 @@ fn run_config(dir: &Path, c: &Config, seed: u64) -> IdentifyReport {
     identify(&spec, Options::default()).unwrap()
 }
 
-fn survey(name: &str, c: &Config, seeds: u64) {
+/// Ten seeds of configuration `c` at launch angles `alphas`: how many
+/// converged, and the z of every coefficient of every seed.
+fn seeds(name: &str, c: &Config, alphas: &[f64]) -> (usize, Vec<f64>, Vec<IdentifyReport>) {
     let dir = scratch(name);
-    let (mut converged, mut inside, mut pairs) = (0, 0, 0);
-    for seed in 0..seeds {
-        let r = run_config(&dir, c, seed);
+    let (mut converged, mut z, mut reports) = (0, Vec::new(), Vec::new());
+    for seed in 0..SEEDS {
+        let r = run_config(&dir, c, alphas, seed);
         converged += usize::from(r.converged);
         let mut line = format!(
-            "seed {seed}: {} it {} runs {} rms {:?}",
-            r.stop_reason, r.iterations, r.sixdof_runs, r.residual_rms_deg
+            "{name} seed {seed}: {} ({} iterations)",
+            r.stop_reason, r.iterations
         );
         for (path, want) in c.free {
             let co = r.coefficients.iter().find(|x| x.path == *path).unwrap();
-            let z = co.se.map(|se| (co.value - want) / se);
-            line += &format!(
-                " | {path} {:.6} z {:?}",
-                co.value,
-                z.map(|z| (z * 100.0).round() / 100.0)
-            );
-            pairs += 1;
-            inside += usize::from(z.is_some_and(|z| z.abs() <= 1.96));
+            let se = co
+                .se
+                .unwrap_or_else(|| panic!("{name} seed {seed}: {path} has no se"));
+            z.push((co.value - want) / se);
+            line += &format!(" | {path} {:.6} +- {se:.2e}", co.value);
         }
         eprintln!("{line}");
+        reports.push(r);
     }
-    eprintln!("{name}: converged {converged}/{seeds}, coverage {inside}/{pairs}");
+    std::fs::remove_dir_all(dir).unwrap();
+    (converged, z, reports)
+}
+
+/// Converged on 9 of 10 seeds, the truth within 1.96 se of 85-100 % of the
+/// estimates, and the errors not inflated (mean z^2 not far below 1).
+fn check(name: &str, c: &Config, alphas: &[f64]) -> Vec<IdentifyReport> {
+    let (converged, z, reports) = seeds(name, c, alphas);
+    let inside = z.iter().filter(|z| z.abs() <= 1.96).count() as f64 / z.len() as f64;
+    let mean_z2 = z.iter().map(|z| z * z).sum::<f64>() / z.len() as f64;
+    eprintln!("{name}: converged {converged}/{SEEDS}, coverage {inside:.3}, mean z^2 {mean_z2:.3}");
+    assert!(
+        converged >= 9,
+        "{name}: converged on {converged} of {SEEDS} seeds"
+    );
+    assert!((0.85..=1.0).contains(&inside), "{name}: coverage {inside}");
+    assert!((0.4..=1.8).contains(&mean_z2), "{name}: mean z^2 {mean_z2}");
+    reports
+}
+
+/// The noise seeds of each configuration.
+const SEEDS: u64 = 10;
+
+#[test]
+fn limit_cycle_shell_deck_flights_at_5_10_20_deg_converge_and_cover_the_truth() {
+    check("decks_shell", &SHELL, &[5.0, 10.0, 20.0]);
 }
 
 #[test]
-fn shell_survey() {
-    survey("decks_shell", &SHELL, env_f("SEEDS", 5.0) as u64);
+fn deck_rocket_flights_at_5_10_20_deg_converge_and_cover_the_truth() {
+    check("decks_rocket", &ROCKET, &[5.0, 10.0, 20.0]);
 }
 
+/// The rocket's flight at 20 deg flies past the end of its deck's angles:
+/// its linear fit is poor and judged so, and the fit converges without it
+/// in the start, naming its history file.
 #[test]
-fn rocket_survey() {
-    survey("decks_rocket", &ROCKET, env_f("SEEDS", 5.0) as u64);
+fn a_flight_whose_linear_fit_fails_is_named_and_left_out_of_the_start() {
+    let reports = check("decks_poisoned", &ROCKET, &[3.0, 6.0, 20.0]);
+    for r in &reports {
+        assert!(
+            r.warnings
+                .iter()
+                .any(|w| w.contains("flight2.csv") && w.contains("left out of the start")),
+            "{:?}",
+            r.warnings
+        );
+    }
 }
