@@ -254,7 +254,27 @@ Examples:
   tricyclic-compare fit cases/vaughn1968_tricyclic_3s.toml
   tricyclic-compare fit cases/vaughn1968_tricyclic_3s.toml --history range.csv --json
   tricyclic-compare fit case.toml --history h.csv --t-column time --alpha-column a --beta-column b
-  tricyclic-compare fit case.toml --history h.csv --t-start 0.2 --fit-spin --no-repose --out fit/";
+  tricyclic-compare fit case.toml --history h.csv --t-start 0.2 --fit-spin --no-repose --out fit/
+  tricyclic-compare fit case.toml --history spark_range.csv --angles body";
+
+/// The angles a history holds (`fit --angles`).
+#[derive(Debug, Clone, Copy, PartialEq, Eq, clap::ValueEnum)]
+pub(crate) enum AnglesArg {
+    Aerodynamic,
+    Total,
+    Body,
+}
+
+impl AnglesArg {
+    /// As the history reader names it.
+    pub(crate) fn form(self) -> case::history::AngleForm {
+        match self {
+            AnglesArg::Aerodynamic => case::history::AngleForm::Aerodynamic,
+            AnglesArg::Total => case::history::AngleForm::Total,
+            AnglesArg::Body => case::history::AngleForm::Body,
+        }
+    }
+}
 
 /// The columns of an angle history CSV.
 #[derive(Debug, Args)]
@@ -308,6 +328,15 @@ pub(crate) struct FitArgs {
 
     #[command(flatten)]
     pub(crate) columns: ColumnArgs,
+
+    /// Read the history's angles in this form, by its column names:
+    /// aerodynamic (alpha_deg, beta_deg), total (xi_alpha_deg,
+    /// xi_beta_deg: the theory's own form) or body (theta_deg, psi_deg: the
+    /// body axis's pitch and yaw in the inertial axes, as a spark range
+    /// gives them, reduced against the case's point-mass flight path)
+    /// [default: the --alpha-column and --beta-column].
+    #[arg(long, value_enum, value_name = "FORM", conflicts_with_all = ["alpha_column", "beta_column"])]
+    pub(crate) angles: Option<AnglesArg>,
 
     /// Fit only from this time (s).
     #[arg(long, value_name = "S")]

@@ -7,10 +7,11 @@ use crate::files::FitFile;
 use crate::output::{write_atomic, write_figure, write_text};
 use crate::plot;
 use crate::report::fit::{Fitted, fit_case};
+use crate::report::range::theory_observations;
 use crate::report::truth::sixdof_observations;
 use anyhow::{Context, Result, bail};
 use case::ValidCase;
-use case::history::{Columns, History};
+use case::history::{Columns, History, RangeHistory};
 use std::path::Path;
 use std::process::ExitCode;
 use tricyclic::fit::{FitError, Observation};
@@ -35,18 +36,53 @@ struct InFile {
 fn data(plan: &FitPlan, case: &ValidCase) -> Result<Data> {
     let w = plan.window;
     match &plan.data {
-        FitData::History(file) => {
-            let h = History::read(&file.path, &file.columns, w)?;
-            Ok(Data {
-                name: file.path.display().to_string(),
-                obs: h.observations,
-                file: Some(InFile {
-                    lines: h.lines,
-                    columns: file.columns.clone(),
-                }),
-                notes: h.notes,
-            })
-        }
+        FitData::History(file) => match file.form {
+            None => {
+                let h = History::read(&file.path, &file.columns, w)?;
+                Ok(Data {
+                    name: file.path.display().to_string(),
+                    obs: h.observations,
+                    file: Some(InFile {
+                        lines: h.lines,
+                        columns: file.columns.clone(),
+                    }),
+                    notes: h.notes,
+                })
+            }
+            // The angles by form: in the theory's form against the flight
+            // path (report::range), within the window.
+            Some(form) => {
+                let h = RangeHistory::read(&file.path, Some(form))?;
+                let name = file.path.display().to_string();
+                let converted =
+                    theory_observations(case, &h).map_err(|e| anyhow::anyhow!("{name}: {e}"))?;
+                let (lines, obs): (Vec<u64>, Vec<Observation>) = converted
+                    .into_iter()
+                    .filter(|(_, o)| {
+                        w.t_start_s.is_none_or(|a| o.t_s >= a)
+                            && w.t_end_s.is_none_or(|b| o.t_s <= b)
+                    })
+                    .map(|(i, o)| (h.lines[i], o))
+                    .unzip();
+                if obs.is_empty() {
+                    bail!("{name}: no station with an angle between --t-start and --t-end");
+                }
+                let [alpha, beta] = form.columns();
+                Ok(Data {
+                    name,
+                    obs,
+                    file: Some(InFile {
+                        lines,
+                        columns: Columns {
+                            t: "t_s".to_owned(),
+                            alpha: alpha.to_owned(),
+                            beta: beta.to_owned(),
+                        },
+                    }),
+                    notes: Vec::new(),
+                })
+            }
+        },
         FitData::Sixdof => {
             let run =
                 crate::report::sixdof::run(case, case.grid()).map_err(|e| e.in_file(&plan.case))?;

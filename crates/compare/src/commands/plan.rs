@@ -8,8 +8,8 @@
 //! layer as each command reaches them).
 
 use super::args::{
-    ArmsArgs, CaseArgs, CheckArgs, ColumnArgs, Command, FitArgs, IdentifyArgs, MergeArgs,
-    PatternsArgs, RunAllArgs, RunArgs, SixdofArgs, SweepArgs, TheoryArgs,
+    AnglesArg, ArmsArgs, CaseArgs, CheckArgs, ColumnArgs, Command, FitArgs, IdentifyArgs,
+    MergeArgs, PatternsArgs, RunAllArgs, RunArgs, SixdofArgs, SweepArgs, TheoryArgs,
 };
 use crate::identify;
 use crate::sweep::Shard;
@@ -159,6 +159,9 @@ pub(crate) struct HistoryFile {
     /// The file.
     pub(crate) path: PathBuf,
     pub(crate) columns: Columns,
+    /// The angles' form, when given by name (`fit --angles`) instead of by
+    /// columns.
+    pub(crate) form: Option<case::history::AngleForm>,
 }
 
 impl HistoryFile {
@@ -166,6 +169,7 @@ impl HistoryFile {
         Self {
             path,
             columns: columns.columns(),
+            form: None,
         }
     }
 }
@@ -378,7 +382,10 @@ impl FitPlan {
             window: window(args.t_start, args.t_end)?,
             data: match args.history {
                 None => FitData::Sixdof,
-                Some(path) => FitData::History(HistoryFile::new(path, &args.columns)),
+                Some(path) => FitData::History(HistoryFile {
+                    form: args.angles.map(AnglesArg::form),
+                    ..HistoryFile::new(path, &args.columns)
+                }),
             },
             case: args.case,
             model: args.model,

@@ -20,6 +20,7 @@ pub(crate) mod amplitude;
 pub(crate) mod comparison;
 pub(crate) mod diagrams;
 pub(crate) mod fit;
+pub(crate) mod forms;
 pub(crate) mod identify;
 pub(crate) mod patterns;
 

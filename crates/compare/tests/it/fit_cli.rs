@@ -184,6 +184,49 @@ fn fit_of_the_sixdof_total_angle_columns_is_the_fit_without_history() {
     std::fs::remove_dir_all(dir).unwrap();
 }
 
+/// `--angles total` reads the total-angle columns (the fit above), and
+/// `--angles body` the body axis's pitch and yaw of the same 6-DOF run,
+/// reduced against the case's flight path: the three forms fit alike (the
+/// body form differs from the total-angle one by the swerve and by the
+/// non-rolling frame's slow turn about the nose against the path's axes,
+/// both of second order: 0.3 % in Im(m1 + m2) at 10 deg).
+#[test]
+fn the_angle_forms_of_one_6dof_history_fit_alike_and_angles_excludes_the_columns() {
+    let dir = scratch("fit-sixdof-forms");
+    let csv = sixdof_csv(&dir, "h.csv", &[]);
+    let total = fit_json(&csv, &["--angles", "total"]);
+    let by_columns = fit_json(
+        &csv,
+        &[
+            "--alpha-column",
+            "xi_alpha_deg",
+            "--beta-column",
+            "xi_beta_deg",
+        ],
+    );
+    let body = fit_json(&csv, &["--angles", "body"]);
+    for key in [
+        "coefficients.cm_alpha.value",
+        "coefficients.cm_q_plus_alphadot.value",
+    ] {
+        close(key, num(&total, key), num(&by_columns, key), 1e-12);
+        close(key, num(&body, key), num(&total, key), 1e-3);
+    }
+    let o = run(&[
+        "fit",
+        s(&case(CASE)),
+        "--history",
+        s(&csv),
+        "--angles",
+        "body",
+        "--alpha-column",
+        "a",
+    ]);
+    assert_eq!(o.status.code(), Some(2), "{}", stderr(&o));
+    assert!(stderr(&o).contains("--angles"), "{}", stderr(&o));
+    std::fs::remove_dir_all(dir).unwrap();
+}
+
 #[test]
 fn fit_json_has_every_documented_key() {
     let dir = scratch("fit-keys");
