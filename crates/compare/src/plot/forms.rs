@@ -9,9 +9,13 @@ use super::{COLORS, alpha_beta_panel, checked_range, plot_err};
 use anyhow::Result;
 use plotters::prelude::*;
 
+/// A panel: its title, its angles' names (vertical, horizontal) and its
+/// points (horizontal, vertical; deg).
+type Panel<'a> = (&'a str, [&'a str; 2], Vec<(f64, f64)>);
+
 /// The SVG text of the figure of `samples` (one 6-DOF run), titled `title`.
-pub(crate) fn figure(title: &str, samples: &[sixdof::Sample]) -> Result<String> {
-    let forms: [(&str, [&str; 2], Vec<(f64, f64)>); 3] = [
+fn figure(title: &str, samples: &[sixdof::Sample]) -> Result<String> {
+    let forms: [Panel; 3] = [
         (
             "aerodynamic: alpha_deg, beta_deg",
             ["alpha", "beta"],
@@ -100,7 +104,7 @@ mod tests {
     #[test]
     fn the_angle_forms_figure_in_the_docs_is_fresh() {
         let root = Path::new(env!("CARGO_MANIFEST_DIR")).join("../..");
-        let case = ValidCase::load(&root.join("cases/large_angle_30deg_sine.toml")).unwrap();
+        let case = ValidCase::load(root.join("cases/large_angle_30deg_sine.toml")).unwrap();
         // The case's 1.1 s on a grid fine enough for a smooth curve.
         let grid = flight::TimeGrid::with_len(0.0, 0.002, 551).unwrap();
         let run = crate::report::sixdof::run(&case, &grid).unwrap();

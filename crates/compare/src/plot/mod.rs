@@ -20,7 +20,9 @@ pub(crate) mod amplitude;
 pub(crate) mod comparison;
 pub(crate) mod diagrams;
 pub(crate) mod fit;
-pub(crate) mod forms;
+// The docs figure of the angle forms, made and kept fresh by its test.
+#[cfg(test)]
+mod forms;
 pub(crate) mod identify;
 pub(crate) mod patterns;
 
