@@ -336,9 +336,11 @@ impl<'a> Problem<'a> {
             );
         }
         if raw.len() <= unknowns.len() {
+            let angles = channels.iter().filter(|c| **c == Channel::Angle).count();
             bail!(
-                "the flights have {} measured values, too few for the fit's {} unknowns ({} shared, {} initial): give more observations or free fewer values",
+                "the flights have {} measured values ({angles} angles, {} position components), too few for the fit's {} unknowns ({} shared, {} initial): give more observations or free fewer values",
                 raw.len(),
+                raw.len() - angles,
                 unknowns.len(),
                 shared,
                 unknowns.len() - shared

@@ -42,7 +42,9 @@
 //! divided by 10; one that does not, or whose 6-DOF fails for any flight
 //! (a trial case that breaks a rule, an integration that ends early), is
 //! rejected and mu multiplied by 10. A taken step's iterate gets adaptive
-//! runs and their steps while the relative offset (below) is above 0.01;
+//! runs and their steps while the relative offset (below) is above 0.01
+//! (and is taken only if they lower SSR too: a trial far off may lie where
+//! the current steps are too long for its motion);
 //! closer to the solution the steps are kept, so that the last iterations
 //! minimise one smooth SSR rather than chase the adaptive runs' noise
 //! (which alone would hold the offset near 1e-3). The iteration has converged when the
@@ -446,16 +448,20 @@ fn solve_from(problem: &Problem, x0: &[f64], options: Options) -> Result<Solutio
                     }
                     Ok((p, _)) if ssr_of(data, &p) < ssr => {
                         // The new iterate's own adaptive runs, and their
-                        // steps for what follows.
+                        // steps for what follows. Far from the solution a
+                        // trial may lie where the current steps are too
+                        // long for its motion: its adaptive runs must lower
+                        // SSR too.
                         runs += problem.flights();
                         match problem.predict_all(&trial, None) {
-                            Ok((p, a)) => {
+                            Ok((p, a)) if ssr_of(data, &p) < ssr => {
                                 ssr = ssr_of(data, &p);
                                 (x, predicted, along) = (trial, p, a);
                                 mu = (mu / 10.0).max(1e-15);
                                 taken = true;
                                 break;
                             }
+                            Ok(_) => {}
                             Err(f) => {
                                 failed_trials.0 += 1;
                                 failed_trials.1.get_or_insert(f);

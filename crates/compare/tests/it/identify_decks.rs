@@ -166,3 +166,36 @@ fn a_flight_whose_linear_fit_fails_is_named_and_left_out_of_the_start() {
         );
     }
 }
+
+/// Deck cells are free by their index: the limit-cycle shell's Magnus
+/// cell at 25 deg (index 100 of its 0.25 deg rows) beside Cm_alpha, from
+/// flights at 2, 4 and 6 deg, which never reach it: it has no effect on any
+/// angle and is reported as undetermined, while the fit converges and finds
+/// Cm_alpha.
+#[test]
+fn a_deck_cell_the_flights_never_reach_is_reported_as_undetermined() {
+    let cells = Config {
+        free: &[("aero.cm_alpha", 3.0), ("aero.deck.cm_magnus[0][100]", 0.0)],
+        // Unscaled: a free cell is a value of the table itself.
+        start_edits: &[("cm_alpha = 3.0 ", "cm_alpha = 2.8 ")],
+        ..SHELL
+    };
+    let dir = scratch("decks_cells");
+    let r = run_config(&dir, &cells, &[2.0, 4.0, 6.0], 1);
+    eprintln!("{}", r.table());
+    assert!(r.converged, "{}", r.stop_reason);
+    let c = &r.coefficients[0];
+    let se = c.se.expect("Cm_alpha's standard error");
+    assert!((c.value - 3.0).abs() <= 3.0 * se, "{c:?}");
+    let far = &r.coefficients[1];
+    assert_eq!(far.path, "aero.deck.cm_magnus[0][100]");
+    assert!(far.se.is_none() && !far.determined, "{far:?}");
+    assert!(
+        r.warnings.iter().any(
+            |w| w.contains("aero.deck.cm_magnus[0][100]") && w.contains("cannot be determined")
+        ),
+        "{:?}",
+        r.warnings
+    );
+    std::fs::remove_dir_all(dir).unwrap();
+}
