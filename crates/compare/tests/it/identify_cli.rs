@@ -195,7 +195,9 @@ fn broken_inputs_name_the_fit_file_the_flight_and_the_field() {
         (
             "[\"aero.cm_alpha\"]",
             "few.csv",
-            &["5 measured values (5 angles, 0 position components), too few for the fit's 5 unknowns"],
+            &[
+                "5 measured values (5 angles, 0 position components), too few for the fit's 5 unknowns",
+            ],
         ),
         (
             "[\"aero.cm_alpha\"]",
