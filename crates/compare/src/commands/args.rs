@@ -57,9 +57,10 @@ pub(crate) enum Command {
 }
 
 const IDENTIFY_HELP: &str = "\
-A fit file names the coefficients every flight shares, by dotted case path,
-and the flights, each a case file and its measured history (the fit
-command's CSV: t_s, alpha_deg, beta_deg; gaps and a missing angle allowed):
+A fit file names the coefficients every flight shares, by dotted case path
+(deck cells by index, aero.deck.cm_magnus[0][12]; the terms a case adds to a
+deck column, aero.deck.add.cm_magnus[1]), and the flights, each a case file
+and its measured history:
 
   name = \"range-cubic\"
   free = [\"aero.cm_alpha\", \"aero.cm_alpha3\", \"aero.cm_q_plus_alphadot\"]
@@ -69,22 +70,33 @@ command's CSV: t_s, alpha_deg, beta_deg; gaps and a missing angle allowed):
   history = \"data/shot1.csv\"
   set = { \"flight.speed\" = 2800.0 }  # optional: this flight's case values
   free_initial = [\"alpha_deg\", \"beta_deg\", \"alpha_dot_deg_s\", \"beta_dot_deg_s\"]
-                                     # the default; \"spin_rad_s\" may be added
+                                     # the default; \"spin_rad_s\", \"speed\" and
+                                     # \"flight_path_deg\" may be added
+  angles = \"body\"                   # optional: which angle columns, if several
+  sigma = { angles_deg = 0.02, position = 0.01 }   # optional, else estimated
 
-The 6-DOF's alpha and beta are fitted to every observation of every flight
-by Gauss-Newton with Levenberg-Marquardt damping (sensitivities by central
-differences), from each flight's linear-theory fit where it gives a
-coefficient (averaged), else from the case. The report gives each value with
-its standard error, each flight's fitted initial state and residual, the
-correlations, the condition number, and each flight's linear fit beside it;
-unknowns the flights cannot determine or separate are named in warnings.
-Exit code 1 when the iteration does not converge (the last iterate is
-reported).
+A history's header says what it holds: t_s (from launch) and alpha_deg,
+beta_deg (the non-rolling aerodynamic angles), xi_alpha_deg, xi_beta_deg
+(the total-angle form) or theta_deg, psi_deg (the body axis's pitch and yaw
+in the inertial axes, as a spark range reports them), and optionally x, y,
+z (the position, the case's length unit); any cell may be empty.
+
+The 6-DOF, read in each history's own form, is fitted to every measured
+value of every flight, each channel weighted by its noise, by Gauss-Newton
+with Levenberg-Marquardt damping (sensitivities by central differences of
+runs along the iterate's own steps), first on each flight's early part; it
+starts from the median of the flights' linear-theory fits where they give a
+coefficient (a flight whose fit fails is left out and named), else from the
+case. The report gives each value with its standard error, each flight's
+fitted initial state, residuals and noise, the correlations, the condition
+number, and each flight's linear fit beside it; unknowns the flights cannot
+determine or separate are named in warnings. Exit code 1 when the
+iteration does not converge (the last iterate is reported).
 
 Examples:
   tricyclic-compare identify cases/reference/vaughn1968_appendix_a_fit.toml
   tricyclic-compare identify fits/range.toml --json
-  tricyclic-compare identify fits/range.toml --out results/identify";
+  tricyclic-compare identify cases/range/shell_fit.toml --out results/identify/range-shell";
 
 const SWEEP_HELP: &str = "\
 A sweep file names a base case and axes, each setting one case field by its
