@@ -134,3 +134,46 @@ fn the_bundled_range_example_is_its_truth_case_sampled() {
         );
     }
 }
+
+/// The bundled range example identifies its truth: every coefficient
+/// within 3 standard errors of shell_truth.toml's, the launch speeds and
+/// flight paths too, from body-axis angles and positions weighted by their
+/// given noise.
+#[test]
+fn the_bundled_range_example_identifies_its_truth_within_three_standard_errors() {
+    let spec = Spec::load(&case("range/shell_fit.toml")).unwrap();
+    let r = identify(&spec, Options::default()).unwrap();
+    eprintln!("{}", r.table());
+    assert!(r.converged, "{}", r.stop_reason);
+    assert!(r.observed_positions > 0 && r.flights.iter().all(|f| f.form_name() == "body"));
+    let truth = [
+        ("aero.c_axial", 0.30),
+        ("aero.cn_alpha", 2.5),
+        ("aero.cm_alpha", 3.0),
+        ("aero.cm_q_plus_alphadot", -16.0),
+        ("aero.deck.add.cm_magnus[1]", 40.0),
+    ];
+    for (path, want) in truth {
+        let c = r.coefficients.iter().find(|c| c.path == path).unwrap();
+        let se =
+            c.se.unwrap_or_else(|| panic!("{path} has no standard error"));
+        assert!(c.determined, "{path}: {c:?}");
+        assert!(
+            (c.value - want).abs() <= 3.0 * se,
+            "{path} = {} +- {se}, truth {want}",
+            c.value
+        );
+    }
+    let json = serde_json::to_value(&r).unwrap();
+    for f in json["flights"].as_array().unwrap() {
+        for i in f["initial"].as_array().unwrap() {
+            let want = match i["name"].as_str().unwrap() {
+                "speed" => 600.0,
+                "flight_path_deg" => 5.0,
+                _ => continue,
+            };
+            let (v, se) = (i["value"].as_f64().unwrap(), i["se"].as_f64().unwrap());
+            assert!((v - want).abs() <= 3.0 * se, "{i}");
+        }
+    }
+}
