@@ -7,6 +7,7 @@
 //! |---|---|
 //! | `spec` | the fit file: the free coefficients, the flights (a case, a history, values set on the case, the free initial state), loaded and checked |
 //! | `start` | each flight's linear-theory fit, judged, and the start values the kept ones give |
+//! | `channels` | what is measured: the history's angles in its form and the position, station by station, measured and as the 6-DOF gives them |
 //! | `problem` | the unknowns and the 6-DOF's prediction of each flight's measurements, in the history's own form, weighted by each channel's noise |
 //! | `noise` | each flight's channels' noise: given, or estimated from the data and the residuals |
 //! | `solver` | Gauss-Newton with Levenberg-Marquardt damping, sensitivities by central differences |
@@ -14,6 +15,7 @@
 //! | [`report`] | identify.json, identify.csv and the table |
 //! | [`synthetic`] | a case's own 6-DOF as range data: irregular times, seeded noise, missing angles |
 
+pub(crate) mod channels;
 pub(crate) mod noise;
 pub(crate) mod problem;
 pub mod report;
@@ -29,9 +31,10 @@ pub use spec::{FitFile, FlightEntry, InitialParameter, LoadedFlight, Sigma, Spec
 
 use anyhow::{Result, anyhow};
 use case::history::AngleForm;
+use channels::Channel;
 use flight::{OutputTimes, TimeGrid};
 use num_complex::Complex64;
-use problem::{Channel, Problem};
+use problem::Problem;
 use report::{
     CoefficientReport, CorrelationReport, Curves, Estimate, FlightReport, InitialReport,
     LinearSummary, SigmaReport,

@@ -14,7 +14,8 @@
 //! channel's scale (1 rad; the largest position measured) is held there:
 //! data without noise.
 
-use super::problem::{Channel, Problem, Sigmas, scale};
+use super::channels::{Channel, Sigmas, scale};
+use super::problem::Problem;
 use super::solver::{self, Options, Solution};
 use super::spec::Spec;
 

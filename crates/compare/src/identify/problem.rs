@@ -16,10 +16,10 @@
 //! not measured has no residual. [`Problem::data`] holds the measurements
 //! over their sigmas, so that the sum of squares is the weighted one.
 
+use super::channels::{Channel, EXACT_RMS_RAD, Sigmas, measured, predicted, scale};
 use super::spec::{LoadedFlight, Spec, value_at};
 use anyhow::{Result, bail};
 use case::ValidCase;
-use case::history::{AngleForm, RangeRecord};
 use case::table::{schema_check, set_path};
 use flight::{OutputTimes, TimeList};
 use rayon::prelude::*;
@@ -30,23 +30,6 @@ use std::fmt;
 pub(crate) const MAX_UNKNOWNS: usize = 200;
 /// The most entries of the sensitivity matrix (160 MB).
 pub(crate) const MAX_SENSITIVITIES: usize = 20_000_000;
-
-/// Residual rms (rad; for positions, relative to the largest) below which
-/// the data are matched to the 6-DOF's accuracy.
-pub(crate) const EXACT_RMS_RAD: f64 = 1e-8;
-
-/// The scale of flight `k`'s channel `c`: 1 rad, or its largest position.
-pub(crate) fn scale(spec: &Spec, k: usize, c: Channel) -> f64 {
-    match c {
-        Channel::Angle => 1.0,
-        Channel::Position => spec.flights[k]
-            .history
-            .records
-            .iter()
-            .flat_map(|r| r.position.iter().flatten())
-            .fold(1.0_f64, |m, v| m.max(v.abs())),
-    }
-}
 
 /// The fewest measured values per unknown of a window of the continuation.
 pub(crate) const WINDOW_ANGLES_PER_UNKNOWN: usize = 10;
@@ -123,67 +106,6 @@ struct FlightPart {
     /// How many of the history's stations it holds (a window holds the
     /// first ones).
     records: usize,
-}
-
-/// What a residual measures.
-#[derive(Debug, Clone, Copy, PartialEq, Eq)]
-pub(crate) enum Channel {
-    /// An angle of the history's form (rad).
-    Angle,
-    /// A position component (the case's length unit).
-    Position,
-}
-
-impl Channel {
-    /// Both, in the order of [`Sigmas`].
-    pub(crate) const ALL: [Channel; 2] = [Channel::Angle, Channel::Position];
-
-    /// Its index in [`Sigmas`].
-    pub(crate) fn index(self) -> usize {
-        match self {
-            Channel::Angle => 0,
-            Channel::Position => 1,
-        }
-    }
-}
-
-/// A flight's noise per channel: the angles' (rad) and the positions'
-/// (the case's length unit).
-pub(crate) type Sigmas = [f64; 2];
-
-/// The measured values of a station, in residual order, with their
-/// channels.
-fn measured(r: &RangeRecord) -> impl Iterator<Item = (Channel, f64)> + '_ {
-    r.angles_rad
-        .iter()
-        .flatten()
-        .map(|&v| (Channel::Angle, v))
-        .chain(r.position.iter().flatten().map(|&v| (Channel::Position, v)))
-}
-
-/// The 6-DOF's values at a station, in residual order: the form's angles
-/// and the position, where the station has them.
-fn predicted<'a>(
-    form: AngleForm,
-    r: &'a RangeRecord,
-    s: &'a sixdof::Sample,
-) -> impl Iterator<Item = f64> + 'a {
-    let angles = match form {
-        AngleForm::Aerodynamic => [s.alpha_rad, s.beta_rad],
-        AngleForm::Total => [s.xi.im, s.xi.re],
-        AngleForm::Body => [s.pitch_rad(), s.yaw_rad()],
-    };
-    let angles = r
-        .angles_rad
-        .iter()
-        .zip(angles)
-        .filter_map(|(m, v)| m.map(|_| v));
-    let position = r
-        .position
-        .iter()
-        .zip(s.position)
-        .filter_map(|(m, v)| m.map(|_| v));
-    angles.chain(position)
 }
 
 /// The least-squares problem: the unknowns and every flight's data.

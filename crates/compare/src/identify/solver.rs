@@ -62,7 +62,8 @@
 //! a wrong minimum, while on an eighth of them the phases are still close
 //! and each window's fit is the next one's good start.
 
-use super::problem::{EXACT_RMS_RAD, Problem, TrialFailure};
+use super::channels::EXACT_RMS_RAD;
+use super::problem::{Problem, TrialFailure};
 use nalgebra::{DMatrix, DVector};
 use rayon::prelude::*;
 use sixdof::{StepSequence, Steps};
@@ -378,6 +379,43 @@ pub(crate) fn refine(
     solve_from(problem, x0, options)
 }
 
+/// The steps of each flight's run, where recorded.
+type Sequences = Vec<Option<StepSequence>>;
+/// A taken trial's predictions, and its runs' steps when they were
+/// recorded anew.
+type Taken = (Vec<f64>, Option<Sequences>);
+
+/// A trial point's predictions when it lowers SSR below `ssr` (`None`
+/// when it does not), with the runs it took. It is run along the current
+/// steps `along`, so that its SSR and the current one are the same smooth
+/// function's; with `refresh` (far from the solution) its own adaptive
+/// runs must lower SSR too (the current steps may be too long for its
+/// motion), and their steps are returned for what follows.
+fn try_step(
+    problem: &Problem,
+    trial: &[f64],
+    ssr: f64,
+    along: &[Option<StepSequence>],
+    refresh: bool,
+) -> (usize, Result<Option<Taken>, TrialFailure>) {
+    let n = problem.flights();
+    let data = problem.data();
+    let p = match problem.predict_all(trial, Some(along)) {
+        Ok((p, _)) => p,
+        Err(f) => return (n, Err(f)),
+    };
+    if ssr_of(data, &p) >= ssr {
+        return (n, Ok(None));
+    }
+    if !refresh {
+        return (n, Ok(Some((p, None))));
+    }
+    let fresh = problem
+        .predict_all(trial, None)
+        .map(|(p, a)| (ssr_of(data, &p) < ssr).then_some((p, Some(a))));
+    (2 * n, fresh)
+}
+
 /// Minimises SSR from `x0`. Fails only when `x0` itself cannot be run.
 fn solve_from(problem: &Problem, x0: &[f64], options: Options) -> Result<Solution, TrialFailure> {
     let data = problem.data();
@@ -433,43 +471,22 @@ fn solve_from(problem: &Problem, x0: &[f64], options: Options) -> Result<Solutio
                     continue;
                 };
                 let trial: Vec<f64> = x.iter().zip(dx.iter()).map(|(a, b)| a + b).collect();
-                runs += problem.flights();
-                // Along the current steps: the trial's SSR and the
-                // current one's are the same smooth function's.
-                match problem.predict_all(&trial, Some(&along)) {
-                    Ok((p, _)) if ssr_of(data, &p) < ssr && offset < REFRESH_OFFSET => {
-                        // Close to the solution: the steps are kept, so
-                        // that the last iterations see one smooth SSR.
+                let refresh = offset >= REFRESH_OFFSET;
+                match try_step(problem, &trial, ssr, &along, refresh) {
+                    (n, Ok(Some((p, a)))) => {
+                        runs += n;
                         ssr = ssr_of(data, &p);
                         (x, predicted) = (trial, p);
+                        if let Some(a) = a {
+                            along = a;
+                        }
                         mu = (mu / 10.0).max(1e-15);
                         taken = true;
                         break;
                     }
-                    Ok((p, _)) if ssr_of(data, &p) < ssr => {
-                        // The new iterate's own adaptive runs, and their
-                        // steps for what follows. Far from the solution a
-                        // trial may lie where the current steps are too
-                        // long for its motion: its adaptive runs must lower
-                        // SSR too.
-                        runs += problem.flights();
-                        match problem.predict_all(&trial, None) {
-                            Ok((p, a)) if ssr_of(data, &p) < ssr => {
-                                ssr = ssr_of(data, &p);
-                                (x, predicted, along) = (trial, p, a);
-                                mu = (mu / 10.0).max(1e-15);
-                                taken = true;
-                                break;
-                            }
-                            Ok(_) => {}
-                            Err(f) => {
-                                failed_trials.0 += 1;
-                                failed_trials.1.get_or_insert(f);
-                            }
-                        }
-                    }
-                    Ok(_) => {}
-                    Err(f) => {
+                    (n, Ok(None)) => runs += n,
+                    (n, Err(f)) => {
+                        runs += n;
                         failed_trials.0 += 1;
                         failed_trials.1.get_or_insert(f);
                     }

@@ -17,9 +17,14 @@
 //! beyond the last Mach number, the end values hold. Reading allocates
 //! nothing.
 
+mod added;
 mod column;
+mod data;
 
+pub use added::AddedTerms;
+use added::{added, added_list};
 pub use column::DeckColumn;
+pub use data::DeckData;
 
 use crate::coefficient::Coefficient;
 use crate::fmt::Num;
@@ -146,204 +151,6 @@ impl DeckPoint {
     pub fn over_alpha(&self, column: DeckColumn) -> Option<f64> {
         let i = column.index();
         (self.present[i] && column.zero_at_zero()).then_some(self.over_alpha[i])
-    }
-}
-
-/// A deck as a case file writes it (`[aero.deck]`): the grid and any of
-/// the columns, each one row per Mach number of one value per angle.
-#[derive(Debug, Clone, PartialEq, Default, Serialize, Deserialize)]
-#[serde(deny_unknown_fields)]
-pub struct DeckData {
-    /// The Mach numbers (none given: empty).
-    #[serde(default, skip_serializing_if = "Vec::is_empty")]
-    pub mach: Vec<f64>,
-    /// The angles (deg) (none given: empty).
-    #[serde(default, skip_serializing_if = "Vec::is_empty")]
-    pub alpha_deg: Vec<f64>,
-    /// Cm rows.
-    #[serde(default, skip_serializing_if = "Option::is_none")]
-    pub(crate) cm: Option<Vec<Vec<f64>>>,
-    /// CN rows.
-    #[serde(default, skip_serializing_if = "Option::is_none")]
-    pub(crate) cn: Option<Vec<Vec<f64>>>,
-    /// Cm_q + Cm_alphadot rows.
-    #[serde(default, skip_serializing_if = "Option::is_none")]
-    pub(crate) cm_q_plus_alphadot: Option<Vec<Vec<f64>>>,
-    /// Magnus moment rows.
-    #[serde(default, skip_serializing_if = "Option::is_none")]
-    pub(crate) cm_magnus: Option<Vec<Vec<f64>>>,
-    /// C_A rows.
-    #[serde(default, skip_serializing_if = "Option::is_none")]
-    pub(crate) c_axial: Option<Vec<Vec<f64>>>,
-    /// Cl_p rows.
-    #[serde(default, skip_serializing_if = "Option::is_none")]
-    pub(crate) cl_p: Option<Vec<Vec<f64>>>,
-    /// Cl_delta rows.
-    #[serde(default, skip_serializing_if = "Option::is_none")]
-    pub(crate) cl_delta: Option<Vec<Vec<f64>>>,
-    /// Cm_delta rows.
-    #[serde(default, skip_serializing_if = "Option::is_none")]
-    pub(crate) cm_delta: Option<Vec<Vec<f64>>>,
-    /// Polynomials in the total angle added to columns (`[aero.deck.add]`,
-    /// module docs), by column name.
-    #[serde(default, skip_serializing_if = "AddedTerms::is_empty")]
-    pub add: AddedTerms,
-}
-
-/// Polynomials in the total angle (rad) added to deck columns, by column:
-/// a_0 alpha + a_1 alpha^3 + ... for `cm`, `cn` and `cm_magnus`,
-/// a_0 + a_1 alpha^2 + ... for the others.
-#[derive(Debug, Clone, PartialEq, Default, Serialize, Deserialize)]
-#[serde(deny_unknown_fields)]
-pub struct AddedTerms {
-    #[serde(default, skip_serializing_if = "Option::is_none")]
-    pub cm: Option<Vec<f64>>,
-    #[serde(default, skip_serializing_if = "Option::is_none")]
-    pub cn: Option<Vec<f64>>,
-    #[serde(default, skip_serializing_if = "Option::is_none")]
-    pub cm_q_plus_alphadot: Option<Vec<f64>>,
-    #[serde(default, skip_serializing_if = "Option::is_none")]
-    pub cm_magnus: Option<Vec<f64>>,
-    #[serde(default, skip_serializing_if = "Option::is_none")]
-    pub c_axial: Option<Vec<f64>>,
-    #[serde(default, skip_serializing_if = "Option::is_none")]
-    pub cl_p: Option<Vec<f64>>,
-    #[serde(default, skip_serializing_if = "Option::is_none")]
-    pub cl_delta: Option<Vec<f64>>,
-    #[serde(default, skip_serializing_if = "Option::is_none")]
-    pub cm_delta: Option<Vec<f64>>,
-}
-
-impl AddedTerms {
-    /// Whether no column has a polynomial.
-    pub fn is_empty(&self) -> bool {
-        DeckColumn::ALL.iter().all(|&c| self.get(c).is_none())
-    }
-
-    /// The polynomial added to `column`.
-    pub fn get(&self, column: DeckColumn) -> Option<&Vec<f64>> {
-        match column {
-            DeckColumn::Cm => self.cm.as_ref(),
-            DeckColumn::Cn => self.cn.as_ref(),
-            DeckColumn::CmQPlusAlphadot => self.cm_q_plus_alphadot.as_ref(),
-            DeckColumn::CmMagnus => self.cm_magnus.as_ref(),
-            DeckColumn::CAxial => self.c_axial.as_ref(),
-            DeckColumn::ClP => self.cl_p.as_ref(),
-            DeckColumn::ClDelta => self.cl_delta.as_ref(),
-            DeckColumn::CmDelta => self.cm_delta.as_ref(),
-        }
-    }
-
-    /// The polynomial added to `column`, to set or take.
-    pub fn get_mut(&mut self, column: DeckColumn) -> &mut Option<Vec<f64>> {
-        match column {
-            DeckColumn::Cm => &mut self.cm,
-            DeckColumn::Cn => &mut self.cn,
-            DeckColumn::CmQPlusAlphadot => &mut self.cm_q_plus_alphadot,
-            DeckColumn::CmMagnus => &mut self.cm_magnus,
-            DeckColumn::CAxial => &mut self.c_axial,
-            DeckColumn::ClP => &mut self.cl_p,
-            DeckColumn::ClDelta => &mut self.cl_delta,
-            DeckColumn::CmDelta => &mut self.cm_delta,
-        }
-    }
-}
-
-/// The error list of column `c`'s added polynomial (`add.cm`, ...).
-fn added_list(c: DeckColumn) -> &'static str {
-    match c {
-        DeckColumn::Cm => "add.cm",
-        DeckColumn::Cn => "add.cn",
-        DeckColumn::CmQPlusAlphadot => "add.cm_q_plus_alphadot",
-        DeckColumn::CmMagnus => "add.cm_magnus",
-        DeckColumn::CAxial => "add.c_axial",
-        DeckColumn::ClP => "add.cl_p",
-        DeckColumn::ClDelta => "add.cl_delta",
-        DeckColumn::CmDelta => "add.cm_delta",
-    }
-}
-
-/// The polynomial `a` of a column (odd powers when `odd`) at `x`, and its
-/// value over x (odd only; else NaN).
-#[inline]
-fn added(a: &[f64], odd: bool, x: f64) -> (f64, f64) {
-    let x2 = x * x;
-    // Horner in x^2: sum a_k x^(2k).
-    let even = a.iter().rev().fold(0.0, |acc, &c| acc * x2 + c);
-    if odd {
-        (even * x, even)
-    } else {
-        (even, f64::NAN)
-    }
-}
-
-impl DeckData {
-    /// The rows given for `column`.
-    pub fn rows(&self, column: DeckColumn) -> Option<&Vec<Vec<f64>>> {
-        match column {
-            DeckColumn::Cm => self.cm.as_ref(),
-            DeckColumn::Cn => self.cn.as_ref(),
-            DeckColumn::CmQPlusAlphadot => self.cm_q_plus_alphadot.as_ref(),
-            DeckColumn::CmMagnus => self.cm_magnus.as_ref(),
-            DeckColumn::CAxial => self.c_axial.as_ref(),
-            DeckColumn::ClP => self.cl_p.as_ref(),
-            DeckColumn::ClDelta => self.cl_delta.as_ref(),
-            DeckColumn::CmDelta => self.cm_delta.as_ref(),
-        }
-    }
-
-    /// The rows given for `column`, to set or take.
-    pub fn rows_mut(&mut self, column: DeckColumn) -> &mut Option<Vec<Vec<f64>>> {
-        match column {
-            DeckColumn::Cm => &mut self.cm,
-            DeckColumn::Cn => &mut self.cn,
-            DeckColumn::CmQPlusAlphadot => &mut self.cm_q_plus_alphadot,
-            DeckColumn::CmMagnus => &mut self.cm_magnus,
-            DeckColumn::CAxial => &mut self.c_axial,
-            DeckColumn::ClP => &mut self.cl_p,
-            DeckColumn::ClDelta => &mut self.cl_delta,
-            DeckColumn::CmDelta => &mut self.cm_delta,
-        }
-    }
-}
-
-impl TryFrom<DeckData> for Deck {
-    type Error = DeckError;
-    fn try_from(mut d: DeckData) -> Result<Self, DeckError> {
-        // A column given by its polynomial alone has a table of zeros.
-        for c in DeckColumn::ALL {
-            if d.add.get(c).is_some() && d.rows(c).is_none() {
-                *d.rows_mut(c) = Some(vec![vec![0.0; d.alpha_deg.len()]; d.mach.len()]);
-            }
-        }
-        let given = DeckColumn::ALL
-            .into_iter()
-            .filter_map(|c| d.rows_mut(c).take().map(|rows| (c, rows)))
-            .collect();
-        let mut deck = Deck::new(d.mach, d.alpha_deg, given)?;
-        for c in DeckColumn::ALL {
-            if let Some(a) = d.add.get_mut(c).take() {
-                deck = deck.with_added(c, a)?;
-            }
-        }
-        Ok(deck)
-    }
-}
-
-impl From<Deck> for DeckData {
-    fn from(deck: Deck) -> Self {
-        let mut d = DeckData {
-            mach: deck.mach,
-            alpha_deg: deck.alpha_deg,
-            ..DeckData::default()
-        };
-        for (c, curves) in DeckColumn::ALL.into_iter().zip(deck.columns) {
-            *d.rows_mut(c) = curves.map(|rows| rows.iter().map(|p| p.values().to_vec()).collect());
-        }
-        for (c, a) in DeckColumn::ALL.into_iter().zip(deck.added) {
-            *d.add.get_mut(c) = a;
-        }
-        d
     }
 }
 
