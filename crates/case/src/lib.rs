@@ -80,7 +80,8 @@ pub use deck::DeckSection;
 pub use error::{CaseError, FileError};
 pub use schema::{
     AeroSection, Case, CheckSection, DynamicPressureMode, FlightSection, InitialSection, Limits,
-    MachTableSection, ReferenceLimits, RunSection, SixdofSection, TheorySection, VehicleSection,
+    MachTableSection, REPORT_AGREEMENT_PERCENT, ReferenceLimits, RunSection, SixdofSection,
+    TheorySection, VehicleSection,
 };
 pub use sixdof::Units;
 

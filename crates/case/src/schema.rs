@@ -484,6 +484,7 @@ pub struct Limits {
 ///
 /// ```toml
 /// [check]
+/// agreement_percent = 1.5  # where the theory "holds" [default: 1.5, the report's]
 /// max_rel = 0.015          # rel_max limit for the run's method
 /// max_abs_deg = 0.2        # optional limit on max_abs_deg
 /// [check.methods.vaughn-simplified]
@@ -495,6 +496,11 @@ pub struct Limits {
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
 #[serde(deny_unknown_fields)]
 pub struct CheckSection {
+    /// The agreement (rel_max, percent of the peak angle) at which the
+    /// theory is said to hold [default: [`REPORT_AGREEMENT_PERCENT`]]: not
+    /// a regression limit, the question the page answers.
+    #[serde(default)]
+    pub agreement_percent: Option<f64>,
     /// Largest allowed rel_max of the run's method.
     pub max_rel: f64,
     /// Largest allowed max_abs_deg of the run's method.
@@ -525,6 +531,21 @@ pub struct ReferenceLimits {
     /// Largest allowed rel_max.
     #[serde(default)]
     pub max_rel: Option<f64>,
+}
+
+/// The agreement the report claims between its theory and its 6-DOF:
+/// "approximately 1.5 %" of the peak angle (rel_max, percent).
+pub const REPORT_AGREEMENT_PERCENT: f64 = 1.5;
+
+impl Case {
+    /// The agreement (rel_max, percent) at which the theory is said to
+    /// hold: `[check] agreement_percent`, else the report's 1.5 %.
+    pub fn agreement_percent(&self) -> f64 {
+        self.check
+            .as_ref()
+            .and_then(|c| c.agreement_percent)
+            .unwrap_or(REPORT_AGREEMENT_PERCENT)
+    }
 }
 
 impl CheckSection {

@@ -87,6 +87,9 @@ impl Case {
         }
         if let Some(check) = &self.check {
             v.positive("check.max_rel", check.max_rel)?;
+            if let Some(agreement) = check.agreement_percent {
+                v.positive("check.agreement_percent", agreement)?;
+            }
             if let Some(limit) = check.max_rel_extended {
                 v.positive("check.max_rel_extended", limit)?;
             }
