@@ -206,6 +206,10 @@ pub fn sweep(sweep: &Sweep, out: &Path, threads: Option<usize>, progress: bool) 
         progress,
     };
     let outcome = sweep::run(sweep, &options)?;
+    {
+        let _lock = crate::lock::lock_folder(out, crate::lock::Busy::Wait, "a sweep's page")?;
+        crate::folder::write_pages_kept(out)?;
+    }
     let bytes = std::fs::read(&outcome.points_csv)
         .with_context(|| format!("{}: cannot read", outcome.points_csv.display()))?;
     columns(&bytes)

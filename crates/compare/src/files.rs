@@ -10,7 +10,7 @@
 //! | [`TheoryFile`] | `theory --out DIR`: `DIR/<case name>/` |
 //! | [`FitFile`] | `fit --out DIR` |
 //! | [`IdentifyFile`] | `identify --out DIR` (with a figure `flight-K.svg` per flight) |
-//! | [`FolderFile`] | a run's folder `DIR/` (`run`, `run-all`) |
+//! | [`FolderFile`] | an output folder `DIR/` (`run`, `run-all`, and `sweep` and `identify` into the same folder) |
 //! | [`SweepOutput`] | a sweep's folder |
 
 /// What a case's theory was compared with: its alpha-beta figure draws the
@@ -41,6 +41,8 @@ pub enum CaseFile {
     AmplitudePlane,
     /// `arms.svg`: the arm sizes against time (the quasi-linear step only).
     Arms,
+    /// `index.html`: the case's page (written with its folder's index).
+    Page,
 }
 
 impl CaseFile {
@@ -78,6 +80,7 @@ impl CaseFile {
             CaseFile::ErrorBudget => "error_budget.svg",
             CaseFile::AmplitudePlane => "amplitude_plane.svg",
             CaseFile::Arms => "arms.svg",
+            CaseFile::Page => "index.html",
         }
     }
 
@@ -85,7 +88,7 @@ impl CaseFile {
     /// a data file).
     pub(crate) fn caption(self, against: Against) -> Option<&'static str> {
         Some(match (self, against) {
-            (CaseFile::Summary | CaseFile::History, _) => return None,
+            (CaseFile::Summary | CaseFile::History | CaseFile::Page, _) => return None,
             (CaseFile::AlphaBeta, Against::Sixdof) => {
                 "alpha against beta: the theory at the grid's points (markers) and the 6-DOF (line), the report's Figures 5 and 6"
             }
@@ -209,6 +212,12 @@ pub enum FolderFile {
     Page,
     /// `patterns/`: the characteristic-motion figures (`run-all`).
     Patterns,
+    /// `sweep.html`: the page of the sweep whose files are in the folder,
+    /// where the folder holds more than the sweep (else it is `index.html`).
+    SweepPage,
+    /// `identify.html`: the page of the identification whose files are in
+    /// the folder, where the folder holds more than it (else `index.html`).
+    IdentifyPage,
 }
 
 impl FolderFile {
@@ -219,6 +228,8 @@ impl FolderFile {
             FolderFile::SummaryMd => "summary.md",
             FolderFile::Page => "index.html",
             FolderFile::Patterns => "patterns",
+            FolderFile::SweepPage => "sweep.html",
+            FolderFile::IdentifyPage => "identify.html",
         }
     }
 }

@@ -7,9 +7,10 @@
 //! |---|---|
 //! | [`commands`] | the commands, as functions (`main` only parses and dispatches) |
 //! | [`api`] | the commands' results in memory, for embedding programs (the Python package) |
+//! | `folder` | an output folder's pages: its cases, sweeps and identifications together, whichever command wrote last |
 //! | [`identify`] | identification from flights: the fit file, its flights, the Gauss-Newton fit |
 //! | [`sweep`] | parameter sweeps: parallel, resumable, shardable, fingerprinted; their figures |
-//! | `page` | HTML pages of a run's folder and of a sweep's |
+//! | `page` | HTML pages: a folder's summary, a case's, a sweep's, an identification's |
 //! | `plot` | SVG figures in one shared frame |
 //! | [`report`] | theory and 6-DOF reports, the comparison, metrics, summary.csv, checks |
 //! | [`files`] | the files the tool writes, each named (and captioned) once |
@@ -22,6 +23,7 @@
 pub mod api;
 pub mod commands;
 pub mod files;
+pub(crate) mod folder;
 pub(crate) mod guard;
 pub mod identify;
 pub(crate) mod lock;

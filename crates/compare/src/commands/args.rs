@@ -106,9 +106,13 @@ logspace = [start, stop, num], random = [low, high] or latin = [low, high]
 (with [sampling] num and seed). The points are the product of the axes.
 
 Writes DIR/points.csv (one row per point, in point order), DIR/sweep.json and,
-for a whole sweep, the figures and DIR/index.html, a page of the axes, the
-figures and the failed points with why (open it in a browser). Rows are journaled as points finish: after a
-crash or kill, rerun with --resume to run only the missing points.
+for a whole sweep, the figures and DIR/index.html, a page of where the theory
+holds over the sweep (the share of points, the boundary in words), its axes,
+figures and failed points with why (open it in a browser). Into a folder that
+holds more (a run's cases, an identification), the sweep's page is
+DIR/sweep.html and DIR/index.html lists them all. Rows are journaled as points
+finish: after a crash or kill, rerun with --resume to run only the missing
+points.
 
 Examples:
   tricyclic-compare sweep sweeps/small_angle.toml
@@ -153,10 +157,13 @@ pub(crate) struct MergeArgs {
 const RUN_ALL_HELP: &str = "\
 Writes DIR/<case name>/ for every case (as run does), DIR/summary.csv of
 exactly these cases, DIR/summary.md (the results table), DIR/patterns/ (the
-report's Figures 10 and 11) and DIR/index.html: one page of it all, the
-cases' table with every method's error, the error budget as bars and each
-check's PASS or FAIL, then a section per case with its roots, arms,
-warnings and figures. Open results/index.html in a browser.
+report's Figures 10 and 11), DIR/index.html and DIR/<case name>/index.html:
+whether the report's theory holds for each case at the agreement the report
+claims (1.5 % of the peak angle; [check] agreement_percent), which term of
+the error budget it takes where not, whether the extended theory holds, and
+apart from them the regression verdict against each case's [check] limits;
+then each case's own page with its budget, roots, arms, warnings and
+figures. Open results/index.html in a browser.
 
 Examples:
   tricyclic-compare run-all
@@ -170,13 +177,15 @@ For each case, writes DIR/<case name>/:
   error.svg       |xi_theory - xi_6dof| against time, one line per method
   error_budget.svg  rel_max as each term the report left out is added
 and DIR/summary.csv, one row per case, and DIR/index.html, one page of every
-case in the folder: the cases' table with each check's PASS or FAIL, then a
-section per case with its figures (open it in a browser). The error is measured as in the report:
+case in the folder (and its sweeps and identifications): whether the theory
+holds for each, and the regression verdict against its [check] limits, each
+row leading to the case's page DIR/<case name>/index.html (open it in a
+browser). The error is measured as in the report:
 rel_max = max |xi_theory - xi_6dof| / max |xi_6dof| over the grid.
 
 With --reference FILE.csv the theory is compared with that history instead
 of the 6-DOF, on the history's own times, with the same metrics (summary.json,
-history.csv and alpha_beta.svg; no summary.csv row; on DIR/index.html after
+history.csv and alpha_beta.svg; no summary.csv row; on DIR/index.html with
 the folder's other cases).
 
 Examples:
@@ -394,7 +403,7 @@ pub(crate) struct IdentifyArgs {
     #[arg(long)]
     pub(crate) json: bool,
 
-    /// Also write DIR/identify.json, DIR/identify.csv and DIR/flight-K.svg.
+    /// Also write DIR/identify.json, DIR/identify.csv, DIR/flight-K.svg and the page DIR/index.html (DIR/identify.html where the folder holds more).
     #[arg(long, value_name = "DIR")]
     pub(crate) out: Option<PathBuf>,
 

@@ -7,10 +7,10 @@
 use super::common::{first_line, in_file};
 use super::plan::Comparing;
 use crate::files::{CaseFile, FolderFile};
+pub(super) use crate::folder::{Entry, case_entries, read_summary_csv};
 use crate::guard::guarded;
 use crate::lock::{Busy, FolderLock, lock_folder};
 use crate::output::{drawn, write_atomic, write_dir_atomic};
-use crate::page;
 use crate::plot;
 use crate::report::batch;
 use crate::report::comparison::Comparison;
@@ -19,14 +19,10 @@ use crate::report::summary::CaseSummary;
 use crate::report::truth::Truth;
 use anyhow::{Context, Result, bail};
 use case::ValidCase;
-use case::input;
 use std::collections::BTreeMap;
 use std::io::Write;
 use std::path::{Path, PathBuf};
 use tricyclic::TimeGrid;
-
-/// The title of a run folder's index.html.
-const PAGE_TITLE: &str = "The tricyclic theory against the 6-DOF";
 
 /// A compared case's folder, being written: the comparison, its summary,
 /// and the finer 6-DOF run that the figures against the 6-DOF share,
@@ -83,6 +79,8 @@ impl CaseDir<'_> {
                 let out = std::io::BufWriter::new(std::fs::File::create(&path)?);
                 history_csv::write(cmp, out)?;
             }
+            // Written with the folder's pages (crate::folder), not here.
+            CaseFile::Page => {}
             CaseFile::ErrorBudget => figure(&|| plot::comparison::error_budget(summary))?,
             CaseFile::AlphaBeta => match &cmp.truth {
                 Truth::Reference(_) => figure(&|| plot::comparison::reference_alpha_beta(cmp))?,
@@ -163,12 +161,12 @@ impl Outcome {
     }
 
     /// The rows of index.html, one per case file, in order.
-    pub(super) fn page_entries(&self) -> Vec<page::run::Entry<'_>> {
+    pub(super) fn page_entries(&self) -> Vec<Entry<'_>> {
         self.order
             .iter()
             .map(|o| match *o {
-                Ok(i) => page::run::Entry::Case(&self.compared[i].0.case),
-                Err(i) => page::run::Entry::Failed(&self.failed[i].0, &self.failed[i].1),
+                Ok(i) => Entry::Case(&self.compared[i].0.case),
+                Err(i) => Entry::Failed(&self.failed[i].0, &self.failed[i].1),
             })
             .collect()
     }
@@ -252,17 +250,6 @@ pub(super) fn compare_all(
     ))
 }
 
-/// The text of `out`'s summary.csv (None when there is none).
-pub(super) fn read_summary_csv(out: &Path) -> Result<Option<String>> {
-    let csv = out.join(FolderFile::SummaryCsv.name());
-    if std::fs::symlink_metadata(&csv).is_err() {
-        return Ok(None);
-    }
-    let text = input::read_text(&csv, input::DOCUMENT_MAX_BYTES, "a summary.csv")
-        .with_context(|| format!("{}: cannot read", csv.display()))?;
-    Ok(Some(text))
-}
-
 /// Writes `out`'s summary.csv with `rows` ([`batch::write_rows`]).
 pub(super) fn write_summary_csv(out: &Path, rows: &[Vec<String>]) -> Result<()> {
     let csv = out.join(FolderFile::SummaryCsv.name());
@@ -270,21 +257,10 @@ pub(super) fn write_summary_csv(out: &Path, rows: &[Vec<String>]) -> Result<()> 
         .with_context(|| format!("{}: cannot write", csv.display()))
 }
 
-/// Writes the folder's index.html: `entries`, then the folder's reference
-/// comparisons; `fresh` are the summaries this run computed, which the
-/// page shows as they are (only an earlier run's case is read back).
-pub(super) fn write_page(
-    out: &Path,
-    entries: &[page::run::Entry<'_>],
-    fresh: &[CaseSummary],
-) -> Result<()> {
-    page::run::write(out, PAGE_TITLE, entries, fresh)
-}
-
-/// The page's rows of the cases of summary.csv, `rows`, in their order.
-pub(super) fn case_entries(rows: &[Vec<String>]) -> Vec<page::run::Entry<'_>> {
-    rows.iter()
-        .filter_map(|r| r.first())
-        .map(|name| page::run::Entry::Case(name))
-        .collect()
+/// Writes the folder's pages (`crate::folder`): `entries`, then the
+/// folder's reference comparisons; `fresh` are the summaries this run
+/// computed, which the pages show as they are (only an earlier run's case
+/// is read back).
+pub(super) fn write_page(out: &Path, entries: &[Entry<'_>], fresh: &[CaseSummary]) -> Result<()> {
+    crate::folder::write_pages(out, entries, fresh)
 }

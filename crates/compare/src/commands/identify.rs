@@ -43,8 +43,9 @@ fn figure_name(k: usize) -> String {
     format!("flight-{k}.svg")
 }
 
-/// identify.json, identify.csv and flight-K.svg in `dir`; a figure of a
-/// flight the fit file no longer has is removed.
+/// identify.json, identify.csv and flight-K.svg in `dir`, then the
+/// folder's pages (`crate::folder`); a figure of a flight the fit file no
+/// longer has is removed.
 fn write_files(report: &IdentifyReport, dir: &Path) -> Result<()> {
     std::fs::create_dir_all(dir).with_context(|| format!("{}: cannot create", dir.display()))?;
     let _lock = crate::lock::lock_folder(dir, crate::lock::Busy::Wait, "identify --out")?;
@@ -107,5 +108,5 @@ fn write_files(report: &IdentifyReport, dir: &Path) -> Result<()> {
             remove_if_exists(&entry.path()).context("a stale figure")?;
         }
     }
-    Ok(())
+    crate::folder::write_pages_kept(dir)
 }

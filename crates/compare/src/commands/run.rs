@@ -8,7 +8,6 @@ use super::compared::{
 };
 use super::plan::{Comparing, HistoryFile, RunPlan, RunTruth};
 use crate::lock::{Busy, lock_folder};
-use crate::page;
 use crate::report::batch;
 use crate::report::comparison::Comparison;
 use crate::report::summary::CaseSummary;
@@ -50,7 +49,7 @@ fn run_sixdof(cases: &[PathBuf], out: &Path, comparing: &Comparing) -> Result<Ex
         outcome
             .failed
             .iter()
-            .map(|(path, why)| page::run::Entry::Failed(path, why)),
+            .map(|(path, why)| super::compared::Entry::Failed(path, why)),
     );
     write_summary_csv(out, &rows)?;
     write_page(out, &entries, &summaries)?;

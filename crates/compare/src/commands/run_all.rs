@@ -17,7 +17,7 @@ use std::process::ExitCode;
 
 /// `run-all`: every case into the output folder, `summary.csv` of exactly
 /// these cases (a case that failed keeps its earlier row), `summary.md`,
-/// the pattern figures, the page ([`crate::page::run`]) and the README's
+/// the pattern figures, the pages ([`crate::folder`]) and the README's
 /// table with `--readme`.
 pub(super) fn run_all(plan: &RunAllPlan) -> Result<ExitCode> {
     let out = &plan.out;

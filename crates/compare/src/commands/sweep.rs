@@ -17,8 +17,19 @@ pub(super) fn run_sweep(plan: &SweepPlan) -> Result<ExitCode> {
         resume: plan.resume,
         progress: plan.progress,
     };
-    eprintln!("{}", sweep::run(&sweep, &options)?);
+    let outcome = sweep::run(&sweep, &options)?;
+    if plan.shard.n == 1 {
+        write_pages(&options.out)?;
+    }
+    eprintln!("{outcome}");
     Ok(ExitCode::SUCCESS)
+}
+
+/// The pages of a sweep's folder, under its lock: the sweep's alone, or
+/// with what else the folder holds (`crate::folder`).
+pub(crate) fn write_pages(out: &std::path::Path) -> Result<()> {
+    let _lock = crate::lock::lock_folder(out, crate::lock::Busy::Wait, "a sweep's page")?;
+    crate::folder::write_pages_kept(out)
 }
 
 /// `merge`: the shards' points into one points.csv.

@@ -7,8 +7,8 @@
 //! not one the tool wrote, or is another case's, is a reason shown on the
 //! page, never a failure of the command.
 
-use super::{Verdict, files_in, folders_in};
-use crate::files::{Against, CaseFile, case_figures};
+use super::{Regression, files_in, folders_in};
+use crate::files::{Against, CaseFile, FolderFile, case_figures};
 use crate::report::summary::CaseSummary;
 use case::input;
 use std::borrow::Cow;
@@ -16,19 +16,19 @@ use std::path::Path;
 
 /// A case as the page shows it: its summary (or why it cannot be read) and
 /// the files of its folder.
-pub(super) struct Shown<'a> {
-    pub(super) name: String,
-    pub(super) summary: std::result::Result<Cow<'a, CaseSummary>, String>,
+pub(crate) struct Shown<'a> {
+    pub(crate) name: String,
+    pub(crate) summary: std::result::Result<Cow<'a, CaseSummary>, String>,
     /// The SVG files, in [`case_figures`] order then by name.
-    pub(super) figures: Vec<String>,
+    pub(crate) figures: Vec<String>,
     /// The other files, by name.
-    pub(super) files: Vec<String>,
+    pub(crate) files: Vec<String>,
 }
 
 impl<'a> Shown<'a> {
     /// The case `name` of `dir`: from `fresh`, the summaries this run
     /// computed, when it is one of them, else read back from its folder.
-    pub(super) fn of(dir: &Path, name: &str, fresh: &'a [CaseSummary]) -> Self {
+    pub(crate) fn of(dir: &Path, name: &str, fresh: &'a [CaseSummary]) -> Self {
         match fresh.iter().find(|s| s.case == name) {
             Some(s) => Self::with(dir, name, Ok(Cow::Borrowed(s))),
             None => Self::read(dir, name),
@@ -76,7 +76,11 @@ impl<'a> Shown<'a> {
                 .cloned()
                 .collect::<Vec<_>>(),
         );
-        let files = all.into_iter().filter(|f| !f.ends_with(".svg")).collect();
+        // The case's own page is where the files are listed, not one of them.
+        let files = all
+            .into_iter()
+            .filter(|f| !f.ends_with(".svg") && f != FolderFile::Page.name())
+            .collect();
         Self {
             name: name.to_owned(),
             summary,
@@ -85,27 +89,28 @@ impl<'a> Shown<'a> {
         }
     }
 
-    pub(super) fn verdict(&self) -> Verdict {
+    /// The regression verdict: the case against its `[check]` limits.
+    pub(crate) fn regression(&self) -> Regression {
         match &self.summary {
             Ok(s) => match &s.check {
-                Some(c) if c.pass => Verdict::Pass,
-                Some(_) => Verdict::Fail,
-                None => Verdict::Unchecked,
+                Some(c) if c.pass => Regression::Within,
+                Some(_) => Regression::Outside,
+                None => Regression::NoLimits,
             },
-            Err(_) => Verdict::NotCompared,
+            Err(_) => Regression::NotCompared,
         }
     }
 
     /// What the case was compared with (the 6-DOF where its summary
     /// cannot be read).
-    pub(super) fn against(&self) -> Against {
+    pub(crate) fn against(&self) -> Against {
         self.summary
             .as_ref()
             .map_or(Against::Sixdof, |s| s.against())
     }
 
     /// What the figure `file` of the case shows.
-    pub(super) fn caption(&self, file: &str) -> &'static str {
+    pub(crate) fn caption(&self, file: &str) -> &'static str {
         case_figures(self.against())
             .iter()
             .find(|(n, _)| *n == file)
@@ -117,7 +122,7 @@ impl<'a> Shown<'a> {
 /// history (`run --reference`) and are not among `listed`, by name: they
 /// have no row in summary.csv, and the page lists them after its rows.
 /// A folder of this run's (in `fresh`) is known without reading it.
-pub(super) fn reference_cases<'a>(
+pub(crate) fn reference_cases<'a>(
     dir: &Path,
     listed: &[&str],
     fresh: &'a [CaseSummary],

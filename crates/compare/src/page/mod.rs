@@ -2,9 +2,13 @@
 //!
 //! | module | page |
 //! |---|---|
-//! | [`run`] | `index.html` of a `run` or `run-all` folder: the cases' table, then a section per case |
-//! | [`sweep`] | `index.html` of a sweep's folder: its axes, figures and failed points |
-//! | `folder` | what a run's folder holds, as its page shows it: each case's summary (this run's, or an earlier run's read back) and files |
+//! | [`index`] | `index.html` of a folder of cases (or of more than one sweep or identification): the verdicts, the sweeps' and identifications' headlines |
+//! | [`case`] | `NAME/index.html`: one case, its verdicts first |
+//! | [`sweep`] | a sweep's page: its axes, where the theory holds, figures and failed points |
+//! | [`identify`] | an identification's page: its coefficients with their standard errors, its flights |
+//! | [`folder`] | a case of a folder as its pages show it: its summary (this run's, or an earlier run's read back) and files |
+//!
+//! Which of them a folder gets is decided above this module, where the folder is read.
 //!
 //! The pages are static files with no script and nothing fetched from the
 //! network: the style sheet is inline, the figures are the SVG files
@@ -13,11 +17,14 @@
 //! They are written with maud's templates, which escape every value they
 //! are given (case names, descriptions and warnings are user input), and
 //! hold no date or path of the machine: the same folder gives the same
-//! bytes. A verdict is given in words (PASS, FAIL, not compared) as well as
-//! in colour; a number that is undefined is `n/a`, as in `summary.md`.
+//! bytes. A verdict is given in words ("holds", "does not hold"; the
+//! regression check's "within limits", "outside limits") as well as in
+//! colour; a number that is undefined is `n/a`, as in `summary.md`.
 
-mod folder;
-pub(crate) mod run;
+pub(crate) mod case;
+pub(crate) mod folder;
+pub(crate) mod identify;
+pub(crate) mod index;
 pub(crate) mod sweep;
 
 pub(crate) use crate::report::cells::percent;
@@ -115,39 +122,65 @@ pub(crate) fn folders_in(dir: &Path) -> Vec<String> {
     names_in(dir, std::fs::FileType::is_dir)
 }
 
-/// A verdict: PASS, FAIL or another word, in words and in colour.
+/// The regression verdict: the case against the limits of its own
+/// `[check]` table, in words and in colour. It says whether the numbers
+/// moved, not whether the theory holds ([`theory_badge`]).
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
-pub(crate) enum Verdict {
+pub(crate) enum Regression {
     /// Every limit holds.
-    Pass,
+    Within,
     /// A limit is broken.
-    Fail,
+    Outside,
     /// The case has no limits to hold.
-    Unchecked,
+    NoLimits,
     /// The case could not be compared.
     NotCompared,
 }
 
-impl Verdict {
-    /// The word shown.
+impl Regression {
+    /// The words shown.
     pub(crate) fn word(self) -> &'static str {
         match self {
-            Self::Pass => "PASS",
-            Self::Fail => "FAIL",
-            Self::Unchecked => "no check",
+            Self::Within => "within limits",
+            Self::Outside => "outside limits",
+            Self::NoLimits => "no limits",
             Self::NotCompared => "not compared",
         }
     }
 
-    /// The badge: the word on its colour.
+    /// The badge: the words on their colour.
     pub(crate) fn badge(self) -> Markup {
         let class = match self {
-            Self::Pass => "badge pass",
-            Self::Fail => "badge fail",
-            Self::Unchecked => "badge none",
+            Self::Within => "badge pass",
+            Self::Outside => "badge fail",
+            Self::NoLimits => "badge none",
             Self::NotCompared => "badge error",
         };
         html! { span class=(class) { (self.word()) } }
+    }
+}
+
+/// Whether a theory holds, as a badge: "holds", "does not hold" or
+/// "undefined" on its colour.
+pub(crate) fn theory_badge(holds: Option<bool>) -> Markup {
+    let (class, word) = match holds {
+        Some(true) => ("badge holds", "holds"),
+        Some(false) => ("badge fails", "does not hold"),
+        None => ("badge none", "undefined"),
+    };
+    html! { span class=(class) { (word) } }
+}
+
+/// A page's table of contents: `(fragment, title)` links.
+pub(crate) fn contents(entries: &[(&str, &str)]) -> Markup {
+    html! {
+        nav.toc aria-label="contents" {
+            span.muted { "Contents: " }
+            @for (i, (id, title)) in entries.iter().enumerate() {
+                @if i > 0 { " · " }
+                a href={ "#" (id) } { (title) }
+            }
+        }
     }
 }
 

@@ -24,6 +24,13 @@ pub(crate) fn step<'de, D: Deserializer<'de>>(d: D) -> Result<Step, D::Error> {
         .ok_or_else(|| D::Error::custom(format!("unknown budget step `{name}`")))
 }
 
+/// A budget step by its name, or null.
+pub(crate) fn optional_step<'de, D: Deserializer<'de>>(d: D) -> Result<Option<Step>, D::Error> {
+    #[derive(Deserialize)]
+    struct Named(#[serde(deserialize_with = "step")] Step);
+    Ok(Option::<Named>::deserialize(d)?.map(|n| n.0))
+}
+
 /// Budget steps by their names.
 pub(crate) fn steps<'de, D: Deserializer<'de>>(d: D) -> Result<Vec<Step>, D::Error> {
     #[derive(Deserialize)]

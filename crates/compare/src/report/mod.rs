@@ -19,7 +19,8 @@
 //! | `history_csv` | `history.csv` of a comparison |
 //! | `columns` | the typed column groups of summary.csv and points.csv |
 //! | [`batch`] | the batch report `summary.csv`, `summary.md` and the README table |
-//! | `check` | verdicts against a case's `[check]` limits |
+//! | `check` | verdicts against a case's `[check]` limits: the regression check |
+//! | `verdict` | whether the theory holds at the agreement the report claims, and which idealisation is responsible where not |
 //! | `range` | a range history's angles in the theory's form and back: the body axis's pitch and yaw against the path's own turn |
 
 pub(crate) mod amplitude;
@@ -38,4 +39,5 @@ pub mod sixdof;
 pub mod summary;
 pub mod theory;
 pub mod truth;
+pub(crate) mod verdict;
 pub(crate) mod windows;

@@ -29,6 +29,7 @@ use super::fit::FitOutcome;
 use super::metrics::{ErrorMetrics, MethodError};
 use super::theory::TheoryReport;
 use super::truth::Truth;
+use super::verdict::{self, TheoryVerdict};
 use super::windows::{self, WindowFit};
 use crate::files::Against;
 use serde::{Deserialize, Serialize};
@@ -85,6 +86,9 @@ pub struct CaseSummary {
     /// The comparison against the case's `[check]` limits (against a
     /// reference, its `[check.reference]` limits); null without them.
     pub(crate) check: Option<CheckOutcome>,
+    /// Whether the report's theory and the extended theory hold at the
+    /// agreement the report claims, and why not (`super::verdict`).
+    pub(crate) verdict: TheoryVerdict,
     /// The tricyclic motion fitted to the truth, and the effective
     /// coefficients it implies beside the case's (extended model;
     /// docs/model.md §19); absent where the fit was not run (`check`).
@@ -192,6 +196,15 @@ impl CaseSummary {
                 reference: reference.as_deref(),
             },
         );
+        let error_budget: Vec<BudgetEntry> = entries.into_iter().map(|(entry, _)| entry).collect();
+        let verdict = TheoryVerdict::of(&verdict::Judged {
+            agreement_percent: case.agreement_percent(),
+            method: cmp.method,
+            error: error_by_method.get(&cmp.method),
+            error_extended: &error_extended,
+            budget: &error_budget,
+            limit_cycle_deg: amplitude_plane.as_ref().and_then(|a| a.limit_cycle_deg),
+        });
         Self {
             case: case.name.clone(),
             description: case.description.clone(),
@@ -209,10 +222,11 @@ impl CaseSummary {
             error,
             error_by_method,
             error_extended,
-            error_budget: entries.into_iter().map(|(entry, _)| entry).collect(),
+            error_budget,
             mach_range_flown: sixdof.map(|_| range),
             warnings,
             check,
+            verdict,
             fit: None,
             amplitude_plane,
             settled_yaw_6dof_deg: sixdof.map(|_| settled_yaw_deg(&cmp.truth_xi)),
@@ -333,6 +347,13 @@ impl CaseSummary {
                 .collect();
             let _ = writeln!(s, "  error budget (exact, rel_max): {}", budget.join(", "));
         }
+        let _ = writeln!(
+            s,
+            "  at {}% of the peak angle, the report's theory {}; the extended theory {}",
+            flight::Num(self.verdict.agreement_percent),
+            self.verdict.words,
+            self.verdict.extended_words()
+        );
         for w in &self.warnings {
             let _ = writeln!(s, "  warning: {w}");
         }

@@ -14,7 +14,7 @@ use std::io::{Read, Seek, SeekFrom, Write};
 use std::path::{Path, PathBuf};
 
 /// `DIR/sweep.json`.
-#[derive(Debug, Clone, PartialEq, Eq, Serialize, Deserialize)]
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
 pub(crate) struct SweepInfo {
     /// Sweep name.
     pub(crate) name: String,
@@ -28,6 +28,24 @@ pub(crate) struct SweepInfo {
     pub(crate) axes: Vec<String>,
     /// The CSV header.
     pub(crate) columns: Vec<String>,
+    /// The sweep file's description.
+    #[serde(default)]
+    pub(crate) description: String,
+    /// The method its figures and page judge.
+    #[serde(default = "exact")]
+    pub(crate) method: tricyclic::Method,
+    /// The agreement (rel_max, percent of the peak angle) at which its
+    /// page says the theory holds: the base case's.
+    #[serde(default = "report_agreement")]
+    pub(crate) agreement_percent: f64,
+}
+
+fn exact() -> tricyclic::Method {
+    tricyclic::Method::Exact
+}
+
+fn report_agreement() -> f64 {
+    case::REPORT_AGREEMENT_PERCENT
 }
 
 /// Reads `dir/sweep.json`.

@@ -80,7 +80,7 @@
 pub(crate) mod fingerprint;
 mod heat_map;
 mod journal;
-mod page;
+pub(crate) mod page;
 pub(crate) mod plots;
 pub mod points;
 mod rows;
@@ -120,6 +120,9 @@ pub struct Sweep {
     pub(crate) points: Points,
     /// The [fingerprint] of the base case and axes, 16 hex digits.
     pub(crate) fingerprint: String,
+    /// The base case's agreement (percent of the peak angle) at which the
+    /// theory is said to hold.
+    pub(crate) agreement_percent: f64,
 }
 
 impl Sweep {
@@ -170,6 +173,7 @@ impl Sweep {
             base,
             points,
             fingerprint,
+            agreement_percent: valid.case().agreement_percent(),
         })
     }
 

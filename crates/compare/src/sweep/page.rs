@@ -1,10 +1,10 @@
-//! The sweep's `index.html` ([`crate::page::sweep`]), from the folder's
-//! sweep.json and points.csv and the figures [`super::plots`] drew.
+//! What a sweep's page shows ([`crate::page::sweep`]), read back from the
+//! folder's sweep.json and points.csv and the figures [`super::plots`]
+//! drew, so that any command writing the folder's index can show it.
 
-use super::SweepFile;
 use super::table::{Table, levels};
 use crate::files::SweepOutput;
-use crate::page::sweep::{AxisShown, FailedPoint, MAX_FAILED_SHOWN, SweepPage, render};
+use crate::page::sweep::{AxisShown, PointShown, SweepPage};
 use crate::report::columns::method_stem;
 use anyhow::Result;
 use std::path::Path;
@@ -33,9 +33,9 @@ fn values_of(table: &Table, col: usize) -> String {
     }
 }
 
-/// Writes `dir/index.html` for the sweep of `file`, whose points.csv and
-/// figures are in `dir`.
-pub(crate) fn write(dir: &Path, file: &SweepFile) -> Result<()> {
+/// What the page of the sweep in `dir` shows, from the folder's
+/// sweep.json, points.csv and the figures beside them.
+pub(crate) fn read(dir: &Path) -> Result<SweepPage> {
     let info = super::journal::read_info(dir)?;
     let table = Table::read(&dir.join(SweepOutput::Points.name()))?;
     let axis_cols: Vec<(String, Option<usize>)> = info
@@ -45,42 +45,40 @@ pub(crate) fn write(dir: &Path, file: &SweepFile) -> Result<()> {
         .collect();
     let status = table.col("status");
     let message = table.col("message");
-    let rel = table.col(&format!("{}_rel_max", method_stem(file.method)));
-    let failed_rows: Vec<&Vec<String>> = table
+    let rel = table.col(&format!("{}_rel_max", method_stem(info.method)));
+    let extended = table.col("extended_rel_max");
+    let num = |r: &[String], c: Option<usize>| c.and_then(|c| table.num(r, c));
+    let points = table
         .rows
         .iter()
-        .filter(|r| status.is_some_and(|c| r[c] == "failed"))
-        .collect();
-    let failed = failed_rows
-        .iter()
-        .take(MAX_FAILED_SHOWN)
-        .map(|r| FailedPoint {
+        .map(|r| PointShown {
             index: r[0].clone(),
             values: axis_cols
                 .iter()
                 .map(|(_, c)| c.map_or_else(String::new, |c| r[c].clone()))
                 .collect(),
-            message: message.map_or_else(String::new, |c| r[c].clone()),
+            rel_max: num(r, rel),
+            extended_rel_max: num(r, extended),
+            failed: status
+                .is_some_and(|c| r[c] == "failed")
+                .then(|| message.map_or_else(String::new, |c| r[c].clone())),
         })
         .collect();
     let files = crate::page::files_in(dir);
-    let page = SweepPage {
+    Ok(SweepPage {
         name: info.name.clone(),
-        description: file.description.clone(),
-        method: file.method.to_string(),
+        description: info.description.clone(),
+        method: info.method.to_string(),
+        agreement_percent: info.agreement_percent,
         axes: axis_cols
             .iter()
             .map(|(path, c)| AxisShown {
                 path: path.clone(),
+                words: path.clone(),
                 values: c.map_or_else(|| "n/a".to_owned(), |c| values_of(&table, c)),
             })
             .collect(),
-        points: table.rows.len(),
-        rel_max: rel.map_or_else(Vec::new, |c| {
-            table.rows.iter().filter_map(|r| table.num(r, c)).collect()
-        }),
-        failed,
-        failed_total: failed_rows.len(),
+        points,
         figures: SweepOutput::FIGURES
             .into_iter()
             .filter(|f| files.iter().any(|x| x == f.name()))
@@ -96,6 +94,5 @@ pub(crate) fn write(dir: &Path, file: &SweepFile) -> Result<()> {
             .filter(|f| files.iter().any(|x| x == f.name()))
             .map(|f| f.name().to_owned())
             .collect(),
-    };
-    crate::output::write_text(&dir.join(SweepOutput::Page.name()), &render(&page))
+    })
 }

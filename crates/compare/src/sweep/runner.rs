@@ -184,6 +184,9 @@ impl Sweep {
             shard: shard.to_string(),
             axes: self.paths().to_vec(),
             columns: self.columns(),
+            description: self.file.description.clone(),
+            method: self.file.method,
+            agreement_percent: self.agreement_percent,
         }
     }
 
@@ -311,7 +314,19 @@ fn check_resume(out: &Path, info: &SweepInfo) -> Result<()> {
         return Ok(());
     }
     let old = journal::read_info(out).context("--resume needs the sweep.json of this sweep")?;
-    if old != *info {
+    // What the page says of it (description, method, agreement) may change
+    // between the runs; the points may not.
+    fn points_of(i: &SweepInfo) -> (&str, &str, usize, &str, &[String], &[String]) {
+        (
+            &i.name,
+            &i.fingerprint,
+            i.points,
+            &i.shard,
+            &i.axes,
+            &i.columns,
+        )
+    }
+    if points_of(&old) != points_of(info) {
         bail!(
             "{}: --resume of another sweep or shard: it records `{}` (fingerprint {}, {} points, \
              shard {}), this is `{}` (fingerprint {}, {} points, shard {}); \
@@ -331,8 +346,9 @@ fn check_resume(out: &Path, info: &SweepInfo) -> Result<()> {
 }
 
 /// Runs a sweep (or its shard) into `options.out`, then, for a whole sweep,
-/// draws its figures (`super::plots::draw`) and writes its page
-/// (`super::page::write`).
+/// draws its figures (`super::plots::draw`); the caller writes the
+/// folder's page, which reads the sweep back
+/// (`super::page::read`).
 pub fn run(sweep: &Sweep, options: &RunOptions) -> Result<Outcome> {
     check_threads(options.threads)?;
     let out = &options.out;
@@ -456,7 +472,6 @@ pub fn run(sweep: &Sweep, options: &RunOptions) -> Result<Outcome> {
         .with_context(|| format!("{}: cannot remove", journal_path.display()))?;
     if shard.n == 1 {
         super::plots::draw(out, &sweep.file.method)?;
-        super::page::write(out, &sweep.file)?;
     }
     Ok(Outcome {
         points_csv: points_path,

@@ -1,7 +1,9 @@
-//! The HTML pages (`index.html` of a run's folder and of a sweep's): one row
-//! per case, every link and figure present on disk, user text escaped, the
-//! same bytes from the same folder, nothing stale after a case is removed,
-//! and failures kept on the page with their reasons. (The pages in a real
+//! The HTML pages (`index.html` of a folder, each case's page, a sweep's):
+//! one row per case with both verdicts, in the order of the report's error,
+//! every link and figure present on disk, user text escaped, the same bytes
+//! from the same folder, nothing stale after a case is removed, failures
+//! kept on the page with their reasons, and a run, a sweep and an
+//! identification into one folder listed together. (The pages in a real
 //! browser: tools/browser-check, which `.ci/run` runs.)
 
 use crate::common::{case, run, scratch, stderr, sweep};
@@ -94,6 +96,18 @@ fn renamed(dir: &Path, from: &str, name: &str, description: &str) -> PathBuf {
     file
 }
 
+/// The case pages of `out` that the rows link to, each with no broken link.
+fn case_pages(out: &Path, names: &[&str]) -> Vec<String> {
+    names
+        .iter()
+        .map(|name| {
+            let page = out.join(name).join("index.html");
+            assert_eq!(broken_links(&page), Vec::<String>::new(), "{name}");
+            std::fs::read_to_string(&page).unwrap()
+        })
+        .collect()
+}
+
 #[test]
 fn run_all_page_has_one_row_per_case_file_and_every_link_resolves() {
     let dir = scratch("page-run-all");
@@ -107,53 +121,67 @@ fn run_all_page_has_one_row_per_case_file_and_every_link_resolves() {
         std::fs::copy(case(name), cases.join(name)).unwrap();
     }
     let out = dir.join("out");
-    let o = run(&[
-        "run-all",
-        "--cases",
-        cases.to_str().unwrap(),
-        "--out",
-        out.to_str().unwrap(),
-    ]);
-    assert!(o.status.success(), "{}", stderr(&o));
+    let run_all = || {
+        let o = run(&[
+            "run-all",
+            "--cases",
+            cases.to_str().unwrap(),
+            "--out",
+            out.to_str().unwrap(),
+        ]);
+        assert!(o.status.success(), "{}", stderr(&o));
+    };
+    run_all();
     let page = out.join("index.html");
     let html = std::fs::read_to_string(&page).unwrap();
     let rows = table_rows(&html);
     assert_eq!(rows.len(), 3, "{html}");
-    // In the run's order (name order), each with its verdict in words.
-    for (row, name) in rows.iter().zip([
+    // By the report's error, largest first (README: 27.526 %, 0.624 %,
+    // 0.080 %), each with both verdicts in words.
+    let names = [
         "deck-rocket",
-        "vaughn1968-epicyclic-nogravity",
         "vaughn1968-tricyclic",
-    ]) {
-        assert!(row.contains(&format!("href=\"#case-{name}\"")), "{row}");
-        assert!(row.contains(">PASS<"), "{row}");
+        "vaughn1968-epicyclic-nogravity",
+    ];
+    for (row, name) in rows.iter().zip(names) {
+        assert!(
+            row.contains(&format!("href=\"{name}/index.html\"")),
+            "{row}"
+        );
+        assert!(row.contains("data-verdict=\"theory\""), "{row}");
+        assert!(row.contains(">within limits<"), "{row}");
     }
-    assert!(html.contains("3 cases: 3 <span class=\"badge pass\">PASS</span>"));
-    // The printed numbers are the summary's: the Table I tricyclic case's
-    // exact rel_max (0.624 %, README) and its [check] limit.
-    assert!(html.contains("0.624%"), "{html}");
-    assert!(html.contains(">1.5%<"), "{html}");
-    // Every figure has alt text, every link and figure is on disk.
-    let images = html.matches("<img ").count();
-    // deck-rocket's quasi-linear step adds the amplitude plane and the arms.
-    assert_eq!(
-        images,
-        3 * 3 + 2 + 2,
-        "three figures a case, two more for the deck rocket's amplitudes, two patterns"
+    assert!(rows[0].contains(">does not hold<") && rows[0].contains("27.526%"));
+    assert!(
+        rows[0].contains("the nonlinear coefficients: 1.126% once followed"),
+        "{}",
+        rows[0]
     );
-    assert_eq!(html.matches(" alt=\"").count(), images);
+    assert!(rows[1].contains(">holds<") && rows[1].contains("0.624%"));
+    assert!(
+        html.contains(
+            "The report's theory holds for <strong>2 of 3</strong> cases at 1.5 % of the peak angle; \
+             the extended theory for <strong>3 of 3</strong>; regression: 3 within limits."
+        ),
+        "{html}"
+    );
+    // The index draws only the patterns; each case's page its own figures,
+    // every one with alt text, every link and figure on disk.
+    assert_eq!(html.matches("<img ").count(), 2);
     assert_eq!(broken_links(&page), Vec::<String>::new());
+    let pages = case_pages(&out, &names);
+    // deck-rocket's quasi-linear step adds the amplitude plane and the arms.
+    for (p, figures) in pages.iter().zip([5, 3, 3]) {
+        assert_eq!(p.matches("<img ").count(), figures, "{p}");
+        assert_eq!(p.matches(" alt=\"").count(), figures);
+        assert!(p.contains("data-verdict=\"regression\""));
+    }
+    assert!(pages[1].contains("(0.624%)"), "{}", pages[1]);
     assert!(!html.contains("<script"), "no script on the page");
     // The same folder gives the same bytes.
-    let o = run(&[
-        "run-all",
-        "--cases",
-        cases.to_str().unwrap(),
-        "--out",
-        out.to_str().unwrap(),
-    ]);
-    assert!(o.status.success());
+    run_all();
     assert_eq!(std::fs::read_to_string(&page).unwrap(), html);
+    assert_eq!(case_pages(&out, &names), pages);
     std::fs::remove_dir_all(dir).unwrap();
 }
 
@@ -164,9 +192,15 @@ fn user_text_is_escaped_on_the_page() {
     let file = renamed(&dir, "vaughn1968_tricyclic.toml", "x.y_z-1", hostile);
     let out = dir.join("out");
     run_into(&out, &[file]);
-    let html = std::fs::read_to_string(out.join("index.html")).unwrap();
-    assert!(!html.contains("<script"), "{html}");
-    assert!(!html.contains("<img src=x"), "{html}");
+    for page in [
+        out.join("index.html"),
+        out.join("x.y_z-1").join("index.html"),
+    ] {
+        let html = std::fs::read_to_string(page).unwrap();
+        assert!(!html.contains("<script"), "{html}");
+        assert!(!html.contains("<img src=x"), "{html}");
+    }
+    let html = std::fs::read_to_string(out.join("x.y_z-1").join("index.html")).unwrap();
     assert!(html.contains("&lt;script&gt;alert('x')&lt;/script&gt; &amp; &quot;quoted&quot;"));
     std::fs::remove_dir_all(dir).unwrap();
 }
@@ -180,8 +214,9 @@ fn a_run_shows_every_case_of_its_folder_and_none_that_was_removed() {
     let html = std::fs::read_to_string(out.join("index.html")).unwrap();
     let rows = table_rows(&html);
     assert_eq!(rows.len(), 2);
-    assert!(rows[0].contains("vaughn1968-tricyclic"));
-    assert!(rows[1].contains("vaughn1968-epicyclic"));
+    // 0.645 % before 0.624 %.
+    assert!(rows[0].contains("vaughn1968-epicyclic"));
+    assert!(rows[1].contains("vaughn1968-tricyclic"));
     // A folder removed by hand: the next run's page has no row of it, and
     // no link to it.
     std::fs::remove_dir_all(out.join("vaughn1968-tricyclic")).unwrap();
@@ -217,7 +252,7 @@ fn failed_and_unreadable_cases_keep_their_rows_with_why() {
     let html = std::fs::read_to_string(out.join("index.html")).unwrap();
     let rows = table_rows(&html);
     assert_eq!(rows.len(), 2, "{html}");
-    assert!(rows[0].contains(">PASS<"));
+    assert!(rows[0].contains(">within limits<"));
     assert!(rows[1].contains("b_bad.toml"), "{}", rows[1]);
     assert!(rows[1].contains(">not compared<"), "{}", rows[1]);
     assert!(
@@ -225,7 +260,10 @@ fn failed_and_unreadable_cases_keep_their_rows_with_why() {
         "{}",
         rows[1]
     );
-    assert!(html.contains("1 <span class=\"badge error\">not compared</span>"));
+    assert!(
+        html.contains("regression: 1 within limits, 1 not compared."),
+        "{html}"
+    );
 
     // A summary.json edited by hand into another case's: named, not fatal.
     let summary = out.join("vaughn1968-tricyclic").join("summary.json");
@@ -239,12 +277,13 @@ fn failed_and_unreadable_cases_keep_their_rows_with_why() {
     let html = std::fs::read_to_string(out.join("index.html")).unwrap();
     let rows = table_rows(&html);
     assert_eq!(rows.len(), 2, "{html}");
+    // The case that reads comes first: the other has no error to order by.
+    assert!(rows[0].contains(">within limits<"), "{}", rows[0]);
     assert!(
-        rows[0].contains("summary.json is of the case &quot;someone-else&quot;"),
+        rows[1].contains("summary.json is of the case &quot;someone-else&quot;"),
         "{}",
-        rows[0]
+        rows[1]
     );
-    assert!(rows[1].contains(">PASS<"));
     std::fs::remove_dir_all(dir).unwrap();
 }
 
@@ -271,6 +310,12 @@ fn sweep_page_gives_its_axes_figures_and_failed_points_with_why() {
     let html = std::fs::read_to_string(&page).unwrap();
     assert!(html.contains("a &lt;b&gt;bold&lt;/b&gt; sweep"), "{html}");
     assert!(html.contains("3 points, 2 ran, 1 failed."), "{html}");
+    // Where the theory holds, in words: both points that ran.
+    assert!(
+        html.contains("the report's theory (exact) holds at 2 of 2 points (100 %)"),
+        "{html}"
+    );
+    assert!(html.contains("1 of 3 points failed"), "{html}");
     assert!(html.contains("<code>aero.cm_alpha</code>"), "{html}");
     assert!(html.contains("-30 to 30, 3 values"), "{html}");
     // The failed point: its index, axis values and the reason.
@@ -297,6 +342,56 @@ fn sweep_page_gives_its_axes_figures_and_failed_points_with_why() {
 }
 
 #[test]
+fn a_run_a_sweep_and_an_identification_share_one_folder_index() {
+    let dir = scratch("page-shared");
+    let out = dir.join("out");
+    run_into(&out, &[case("vaughn1968_tricyclic.toml")]);
+    let file = dir.join("spin.toml");
+    std::fs::write(
+        &file,
+        format!(
+            "name = \"spin\"\nbase = {:?}\n[[axes]]\npath = \"flight.spin_rad_s\"\nvalues = [0.0, 10.0, 20.0]\n",
+            case("vaughn1968_tricyclic_nogravity.toml").display().to_string()
+        ),
+    )
+    .unwrap();
+    let o = sweep(&file, &out, &[]);
+    assert!(o.status.success(), "{}", stderr(&o));
+    let o = run(&[
+        "identify",
+        case("reference/vaughn1968_appendix_a_fit.toml")
+            .to_str()
+            .unwrap(),
+        "--out",
+        out.to_str().unwrap(),
+    ]);
+    assert!(o.status.success(), "{}", stderr(&o));
+    let page = out.join("index.html");
+    let html = std::fs::read_to_string(&page).unwrap();
+    // The case keeps its row; the sweep's and the identification's pages
+    // are beside the index, and it links all three.
+    assert_eq!(table_rows(&html).len(), 1, "{html}");
+    for link in [
+        "href=\"vaughn1968-tricyclic/index.html\"",
+        "href=\"sweep.html\"",
+        "href=\"identify.html\"",
+    ] {
+        assert!(html.contains(link), "{link}: {html}");
+    }
+    assert!(html.contains("holds at 3 of 3 points"), "{html}");
+    assert!(html.contains("<code>aero.cm_alpha</code>"), "{html}");
+    for p in ["index.html", "sweep.html", "identify.html"] {
+        assert_eq!(broken_links(&out.join(p)), Vec::<String>::new(), "{p}");
+    }
+    // A later run keeps the sweep's and the identification's entries.
+    run_into(&out, &[case("vaughn1968_epicyclic.toml")]);
+    let html = std::fs::read_to_string(&page).unwrap();
+    assert_eq!(table_rows(&html).len(), 2, "{html}");
+    assert!(html.contains("href=\"sweep.html\"") && html.contains("href=\"identify.html\""));
+    std::fs::remove_dir_all(dir).unwrap();
+}
+
+#[test]
 fn a_reference_comparison_joins_the_page_after_the_folders_cases() {
     let dir = scratch("page-reference");
     let out = dir.join("out");
@@ -315,21 +410,23 @@ fn a_reference_comparison_joins_the_page_after_the_folders_cases() {
     let html = std::fs::read_to_string(&page).unwrap();
     let rows = table_rows(&html);
     assert_eq!(rows.len(), 2, "{html}");
-    assert!(rows[0].contains("vaughn1968-tricyclic"));
+    let reference = rows
+        .iter()
+        .find(|r| r.contains("data-case=\"vaughn1968-epicyclic\""))
+        .expect("the reference comparison's row");
     // Held to its [check.reference] limits (cases/reference/README.md).
-    assert!(rows[1].contains("vaughn1968-epicyclic"), "{}", rows[1]);
-    assert!(rows[1].contains(">PASS<"), "{}", rows[1]);
-    assert!(rows[1].contains(">0.07 deg (epicyclic)<"), "{}", rows[1]);
-    assert!(html.contains("the history <code>"), "{html}");
+    assert!(reference.contains(">within limits<"), "{reference}");
+    let pages = case_pages(&out, &["vaughn1968-epicyclic", "vaughn1968-tricyclic"]);
+    assert!(pages[0].contains("the history <code>"), "{}", pages[0]);
+    assert!(pages[0].contains("max_abs_deg"), "{}", pages[0]);
     // Each figure is captioned with what it draws: the reference history's
     // markers for the comparison, the 6-DOF's line for the folder's case
     // (in the alt text and the caption).
     assert_eq!(
-        html.matches("the reference history (markers)").count(),
-        2,
-        "{html}"
+        pages[0].matches("the reference history (markers)").count(),
+        2
     );
-    assert_eq!(html.matches("the 6-DOF (line)").count(), 2, "{html}");
+    assert_eq!(pages[1].matches("the 6-DOF (line)").count(), 2);
     // A later run keeps it.
     run_into(&out, &[case("vaughn1968_tricyclic.toml")]);
     assert_eq!(std::fs::read_to_string(&page).unwrap(), html);

@@ -6,7 +6,7 @@
 //!   (compare) above it, and the Python package above that, through
 //!   compare's API alone;
 //! - the layers of crates/compare depend only downwards (no import cycle):
-//!   commands, api > identify > sweep > plot, page > report, with `output`,
+//!   commands, api > folder > identify > sweep > plot, page > report, with `output`,
 //!   `guard`, `lock` and `files` below them all;
 //! - in every crate, no two modules of one folder import each other (a
 //!   circle of siblings is one module split in two, or a missing leaf).
@@ -21,7 +21,8 @@ fn rank(module: &str) -> Option<usize> {
         "plot" | "page" => 3,
         "sweep" => 4,
         "identify" => 5,
-        "commands" | "api" => 6,
+        "folder" => 6,
+        "commands" | "api" => 7,
         _ => return None,
     })
 }

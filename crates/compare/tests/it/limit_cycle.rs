@@ -246,15 +246,21 @@ fn limit_cycle_shell_is_right_in_amplitude_and_off_in_phase() {
     let plane = std::fs::read_to_string(dir.join("amplitude_plane.svg")).unwrap();
     assert!(plane.contains("stable equilibrium") && plane.contains("saddle equilibrium"));
     assert!(dir.join("arms.svg").is_file());
-    // The page says it in words.
-    let page = std::fs::read_to_string(out.join("index.html")).unwrap();
+    // The case's page says it in words: the motion, and why neither theory holds.
+    let page = std::fs::read_to_string(dir.join("index.html")).unwrap();
     assert!(
         page.contains(
             "growing at zero amplitude; flown: damped at the start, limit cycle, 4.17 deg at the end"
         ),
         "{page}"
     );
-    assert!(page.contains("1.034%, -0.021%, +0.581%"), "{page}");
+    assert!(
+        page.contains(
+            "not even the extended theory holds (49.021% with every term); it is right in amplitude \
+             (the total angle within 1.034%) and off in phase; the amplitude plane has a limit cycle at 4.17 deg"
+        ),
+        "{page}"
+    );
     assert!(page.contains("right in amplitude, off in phase"), "{page}");
 }
 

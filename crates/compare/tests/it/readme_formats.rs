@@ -585,6 +585,7 @@ fn the_readme_lists_the_files_run_writes() {
     let text = readme();
     let written: BTreeSet<String> = CaseFile::SIXDOF
         .iter()
+        .chain([&CaseFile::Page])
         .map(|f| f.name().to_owned())
         .collect();
     assert_eq!(
@@ -597,6 +598,8 @@ fn the_readme_lists_the_files_run_writes() {
         FolderFile::SummaryMd,
         FolderFile::Patterns,
         FolderFile::Page,
+        FolderFile::SweepPage,
+        FolderFile::IdentifyPage,
     ]
     .iter()
     .map(|f| f.name().to_owned())

@@ -156,6 +156,7 @@ fn run_with_the_appendix_a_reference_writes_summary_history_and_figure() {
         "check",
         "amplitude_plane",
         "settled_yaw_6dof_deg",
+        "verdict",
     ];
     for k in keys {
         assert!(v.get(k).is_some(), "no key {k}");
