@@ -693,3 +693,19 @@ fn extreme_mach_table_elements_give_an_error_or_a_run_never_a_panic() {
     }
     assert!(loaded > 10, "{loaded}");
 }
+
+#[test]
+fn agreement_percent_is_the_reports_unless_the_check_sets_it() {
+    let c = ValidCase::parse(&tricyclic_text(), Path::new("cases/x.toml")).unwrap();
+    assert_eq!(c.case().agreement_percent(), case::REPORT_AGREEMENT_PERCENT);
+    assert_eq!(case::REPORT_AGREEMENT_PERCENT, 1.5);
+    let text = tricyclic_text().replace("[check]\n", "[check]\nagreement_percent = 0.5\n");
+    let c = ValidCase::parse(&text, Path::new("cases/x.toml")).unwrap();
+    assert_eq!(c.case().agreement_percent(), 0.5);
+    let text = tricyclic_text().replace("[check]\n", "[check]\nagreement_percent = -2.0\n");
+    let e = parse_err(&text);
+    assert!(
+        e.contains("cases/x.toml: check.agreement_percent must be > 0, got -2"),
+        "{e}"
+    );
+}

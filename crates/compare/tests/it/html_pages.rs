@@ -433,3 +433,32 @@ fn a_reference_comparison_joins_the_page_after_the_folders_cases() {
     assert_eq!(broken_links(&page), Vec::<String>::new());
     std::fs::remove_dir_all(dir).unwrap();
 }
+
+#[test]
+fn a_case_is_judged_at_its_own_agreement_percent() {
+    let dir = scratch("page-agreement");
+    let text = std::fs::read_to_string(case("vaughn1968_tricyclic.toml"))
+        .unwrap()
+        .replace("[check]\n", "[check]\nagreement_percent = 0.5\n");
+    let file = dir.join("tight.toml");
+    std::fs::write(&file, text).unwrap();
+    let out = dir.join("out");
+    run_into(&out, &[file]);
+    // 0.624 % (README) is beyond 0.5 %; gravity's turn takes it to 0.025 %.
+    let html =
+        std::fs::read_to_string(out.join("vaughn1968-tricyclic").join("index.html")).unwrap();
+    assert!(html.contains("at 0.5 % of the peak angle"), "{html}");
+    assert!(
+        html.contains("(0.624%): gravity: 0.025% once included."),
+        "{html}"
+    );
+    let index = std::fs::read_to_string(out.join("index.html")).unwrap();
+    assert!(
+        index.contains("<strong>0 of 1</strong> cases at 0.5 % of the peak angle"),
+        "{index}"
+    );
+    let summary =
+        std::fs::read_to_string(out.join("vaughn1968-tricyclic").join("summary.json")).unwrap();
+    assert!(summary.contains("\"holds_from\": \"gravity\""), "{summary}");
+    std::fs::remove_dir_all(dir).unwrap();
+}
