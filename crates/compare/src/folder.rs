@@ -127,40 +127,20 @@ pub(crate) fn write_pages(dir: &Path, entries: &[Entry<'_>], fresh: &[CaseSummar
         let page = IdentifyShown::read(dir)?;
         return write_text(&index, &identify::render(&page));
     }
-    let mut sweeps = Vec::new();
-    if sweep_here {
-        let shown = crate::sweep::page::read(dir);
-        if let Ok(page) = &shown {
-            write_text(&sweep_page, &sweep::render(page))?;
-        }
-        sweeps.push(Item {
-            page: FolderFile::SweepPage.name().to_owned(),
-            shown: shown.map_err(|e| format!("{e:#}")),
-        });
-    } else {
-        remove_if_exists(&sweep_page)?;
-    }
-    sweeps.extend(sweeps_below.into_iter().map(|(segments, d)| Item {
-        page: page_of(&segments),
-        shown: crate::sweep::page::read(&d).map_err(|e| format!("{e:#}")),
-    }));
-    let mut identifications = Vec::new();
-    if identify_here {
-        let shown = IdentifyShown::read(dir);
-        if let Ok(page) = &shown {
-            write_text(&identify_page, &identify::render(page))?;
-        }
-        identifications.push(Item {
-            page: FolderFile::IdentifyPage.name().to_owned(),
-            shown: shown.map_err(|e| format!("{e:#}")),
-        });
-    } else {
-        remove_if_exists(&identify_page)?;
-    }
-    identifications.extend(identifications_below.into_iter().map(|(segments, d)| Item {
-        page: page_of(&segments),
-        shown: IdentifyShown::read(&d).map_err(|e| format!("{e:#}")),
-    }));
+    let sweeps = items_of_kind(
+        &sweep_page,
+        sweep_here,
+        sweeps_below,
+        crate::sweep::page::read,
+        sweep::render,
+    )?;
+    let identifications = items_of_kind(
+        &identify_page,
+        identify_here,
+        identifications_below,
+        IdentifyShown::read,
+        identify::render,
+    )?;
     let files = files_in(dir)
         .into_iter()
         .filter(|f| f == FolderFile::SummaryCsv.name() || f == FolderFile::SummaryMd.name())
@@ -173,6 +153,41 @@ pub(crate) fn write_pages(dir: &Path, entries: &[Entry<'_>], fresh: &[CaseSummar
         files,
     };
     write_text(&index, &index::render(PAGE_TITLE, folder))
+}
+
+/// The items of one kind for the index: where `here`, the one whose files
+/// are in the folder itself, its own page `page` beside the index written
+/// with `render` (else `page` is removed, stale); then those `below`, each
+/// read with `read`.
+fn items_of_kind<T>(
+    page: &Path,
+    here: bool,
+    below: Found,
+    read: impl Fn(&Path) -> Result<T>,
+    render: fn(&T) -> String,
+) -> Result<Vec<Item<T>>> {
+    let mut items = Vec::new();
+    if here {
+        // The page lies in the folder it shows.
+        let shown = read(page.parent().unwrap_or(Path::new(".")));
+        if let Ok(s) = &shown {
+            write_text(page, &render(s))?;
+        }
+        items.push(Item {
+            page: page
+                .file_name()
+                .map(|n| n.to_string_lossy().into_owned())
+                .unwrap_or_default(),
+            shown: shown.map_err(|e| format!("{e:#}")),
+        });
+    } else {
+        remove_if_exists(page)?;
+    }
+    items.extend(below.into_iter().map(|(segments, d)| Item {
+        page: page_of(&segments),
+        shown: read(&d).map_err(|e| format!("{e:#}")),
+    }));
+    Ok(items)
 }
 
 /// The page of the folder at `segments` below the index.

@@ -119,29 +119,11 @@ pub(crate) fn render(title: &str, mut f: Folder<'_>) -> String {
         }
         @if !f.sweeps.is_empty() {
             h2 #sweeps { "Sweeps" }
-            @for s in &f.sweeps {
-                @match &s.shown {
-                    Ok(p) => {
-                        h3 { a href=(s.page) { (p.name) } }
-                        @if !p.description.is_empty() { p { (p.description) } }
-                        (p.headline())
-                    }
-                    Err(why) => { h3 { a href=(s.page) { (s.page) } } p { "Cannot be read: " (why) } }
-                }
-            }
+            (items(&f.sweeps, |p| (&p.name, &p.description, p.headline())))
         }
         @if !f.identifications.is_empty() {
             h2 #identifications { "Identifications" }
-            @for s in &f.identifications {
-                @match &s.shown {
-                    Ok(p) => {
-                        h3 { a href=(s.page) { (p.name) } }
-                        @if !p.description.is_empty() { p { (p.description) } }
-                        (p.headline())
-                    }
-                    Err(why) => { h3 { a href=(s.page) { (s.page) } } p { "Cannot be read: " (why) } }
-                }
-            }
+            (items(&f.identifications, |p| (&p.name, &p.description, p.headline())))
         }
         @if !f.patterns.is_empty() {
             h2 #patterns { "Characteristic motions" }
@@ -170,6 +152,24 @@ pub(crate) fn render(title: &str, mut f: Folder<'_>) -> String {
         (reading())
     };
     page(title, body)
+}
+
+/// Each of `items` under its name, a link to its page: its description
+/// and headline, as `shown` gives them, or why it cannot be read.
+fn items<T>(items: &[Item<T>], shown: impl Fn(&T) -> (&str, &str, Markup)) -> Markup {
+    html! {
+        @for item in items {
+            @match &item.shown {
+                Ok(p) => {
+                    @let (name, description, headline) = shown(p);
+                    h3 { a href=(item.page) { (name) } }
+                    @if !description.is_empty() { p { (description) } }
+                    (headline)
+                }
+                Err(why) => { h3 { a href=(item.page) { (item.page) } } p { "Cannot be read: " (why) } }
+            }
+        }
+    }
 }
 
 /// The headline: how many cases each theory holds for, and the regression.

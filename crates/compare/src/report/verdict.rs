@@ -240,6 +240,32 @@ mod tests {
         })
     }
 
+    /// The verdict at `agreement` on a case run in `method` whose budget
+    /// steps have rel_max `rels`, its own `rel` (and `env`, the total
+    /// angle's), the extended theory's `extended`.
+    fn judge(
+        agreement: f64,
+        method: Method,
+        (rel, env): (f64, f64),
+        extended: (f64, f64),
+        rels: [f64; 5],
+        limit_cycle_deg: Option<f64>,
+    ) -> TheoryVerdict {
+        let (e, x, b) = (
+            metrics(rel, env),
+            metrics(extended.0, extended.1),
+            budget(rels),
+        );
+        TheoryVerdict::of(&Judged {
+            agreement_percent: agreement,
+            method,
+            error: Some(&e),
+            error_extended: &x,
+            budget: &b,
+            limit_cycle_deg,
+        })
+    }
+
     fn budget(rels: [f64; 5]) -> Vec<BudgetEntry> {
         Step::ALL
             .into_iter()
@@ -251,16 +277,15 @@ mod tests {
     #[test]
     fn mach_table_climb_is_the_varying_coefficients() {
         // results/summary.md: mach-table-climb's budget.
-        let b = budget([0.46423, 0.44563, 0.44640, 0.00037, 0.00037]);
-        let (e, x) = (metrics(0.46423, 0.3), metrics(0.00037, 0.00009));
-        let v = TheoryVerdict::of(&Judged {
-            agreement_percent: 1.5,
-            method: Method::Exact,
-            error: Some(&e),
-            error_extended: &x,
-            budget: &b,
-            limit_cycle_deg: None,
-        });
+        let rels = [0.46423, 0.44563, 0.44640, 0.00037, 0.00037];
+        let v = judge(
+            1.5,
+            Method::Exact,
+            (0.46423, 0.3),
+            (0.00037, 0.00009),
+            rels,
+            None,
+        );
         assert_eq!(v.holds, Some(false));
         assert_eq!(v.extended_holds, Some(true));
         assert_eq!(v.holds_from, Some(Step::Varying));
@@ -272,20 +297,21 @@ mod tests {
 
     #[test]
     fn table_one_holds_and_a_tighter_agreement_does_not() {
-        let b = budget([0.00624, 0.00025, 0.00025, 0.00025, 0.00025]);
-        let (e, x) = (metrics(0.00624, 0.001), metrics(0.00025, 0.0001));
-        let judged = |agreement_percent| Judged {
-            agreement_percent,
-            method: Method::Exact,
-            error: Some(&e),
-            error_extended: &x,
-            budget: &b,
-            limit_cycle_deg: None,
+        let rels = [0.00624, 0.00025, 0.00025, 0.00025, 0.00025];
+        let at = |a| {
+            judge(
+                a,
+                Method::Exact,
+                (0.00624, 0.001),
+                (0.00025, 0.0001),
+                rels,
+                None,
+            )
         };
-        let v = TheoryVerdict::of(&judged(1.5));
+        let v = at(1.5);
         assert_eq!(v.words, "holds (0.624%)");
         assert_eq!(v.holds_from, None);
-        let v = TheoryVerdict::of(&judged(0.5));
+        let v = at(0.5);
         assert_eq!(v.holds_from, Some(Step::Gravity));
         assert_eq!(
             v.words,
@@ -295,16 +321,15 @@ mod tests {
 
     #[test]
     fn a_limit_cycle_right_in_amplitude_is_said_so() {
-        let b = budget([368.9, 368.9, 368.9, 368.9, 0.49]);
-        let (e, x) = (metrics(368.9, 300.0), metrics(0.49021, 0.01034));
-        let v = TheoryVerdict::of(&Judged {
-            agreement_percent: 1.5,
-            method: Method::Exact,
-            error: Some(&e),
-            error_extended: &x,
-            budget: &b,
-            limit_cycle_deg: Some(4.1666),
-        });
+        let rels = [368.9, 368.9, 368.9, 368.9, 0.49];
+        let v = judge(
+            1.5,
+            Method::Exact,
+            (368.9, 300.0),
+            (0.49021, 0.01034),
+            rels,
+            Some(4.1666),
+        );
         assert_eq!(v.holds_from, None);
         assert_eq!(v.extended_holds, Some(false));
         assert_eq!(
@@ -317,17 +342,16 @@ mod tests {
 
     #[test]
     fn a_step_that_takes_most_of_the_error_on_the_way_is_named() {
-        // deck-rocket: the varying coefficients halve it, the nonlinear ones decide.
-        let b = budget([0.27526, 0.26581, 0.25965, 0.14958, 0.01126]);
-        let (e, x) = (metrics(0.27526, 0.2), metrics(0.01126, 0.0101));
-        let v = TheoryVerdict::of(&Judged {
-            agreement_percent: 1.5,
-            method: Method::Exact,
-            error: Some(&e),
-            error_extended: &x,
-            budget: &b,
-            limit_cycle_deg: None,
-        });
+        // deck-rocket: the varying coefficients take 42 %, the nonlinear ones decide.
+        let rels = [0.27526, 0.26581, 0.25965, 0.14958, 0.01126];
+        let v = judge(
+            1.5,
+            Method::Exact,
+            (0.27526, 0.2),
+            (0.01126, 0.0101),
+            rels,
+            None,
+        );
         assert_eq!(v.holds_from, Some(Step::Nonlinear));
         assert_eq!(
             v.words,
@@ -338,20 +362,46 @@ mod tests {
 
     #[test]
     fn an_approximate_method_is_blamed_where_the_exact_roots_hold() {
-        let b = budget([0.00021, 0.00021, 0.00021, 0.00021, 0.00021]);
-        let (e, x) = (metrics(0.631, 0.5), metrics(0.00021, 0.0001));
-        let v = TheoryVerdict::of(&Judged {
-            agreement_percent: 1.5,
-            method: Method::Epicyclic,
-            error: Some(&e),
-            error_extended: &x,
-            budget: &b,
-            limit_cycle_deg: None,
-        });
+        let rels = [0.00021; 5];
+        let v = judge(
+            1.5,
+            Method::Epicyclic,
+            (0.631, 0.5),
+            (0.00021, 0.0001),
+            rels,
+            None,
+        );
         assert_eq!(v.holds_from, Some(Step::Vaughn1968));
         assert_eq!(
             v.words,
             "does not hold (63.100%): Vaughn's approximation of the roots (epicyclic): the exact roots give 0.021%"
         );
+    }
+
+    #[test]
+    fn an_undefined_error_gives_no_verdict() {
+        let mut v = judge(1.5, Method::Exact, (0.1, 0.1), (0.1, 0.1), [0.1; 5], None);
+        assert_eq!(v.holds, Some(false));
+        let none = MethodError::Metrics(ErrorMetrics {
+            rel_max: None,
+            rel_envelope_max: None,
+            ..match metrics(0.0, 0.0) {
+                MethodError::Metrics(m) => m,
+                MethodError::NotApplicable { .. } => unreachable!(),
+            }
+        });
+        v = TheoryVerdict::of(&Judged {
+            agreement_percent: 1.5,
+            method: Method::Exact,
+            error: Some(&none),
+            error_extended: &none,
+            budget: &budget([0.1; 5]),
+            limit_cycle_deg: None,
+        });
+        assert_eq!(
+            (v.holds, v.extended_holds, v.holds_from),
+            (None, None, None)
+        );
+        assert_eq!(v.words, "undefined: the truth did not move");
     }
 }
