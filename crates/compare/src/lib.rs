@@ -28,5 +28,8 @@ pub(crate) mod lock;
 pub(crate) mod output;
 pub(crate) mod page;
 pub(crate) mod plot;
+/// The rule every figure is held to (every text at least 12 CSS px where
+/// the pages show it): for the tests of the committed figures.
+pub use plot::readable;
 pub mod report;
 pub mod sweep;

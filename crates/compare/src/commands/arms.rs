@@ -27,7 +27,7 @@ pub(super) fn arms(plan: &ArmsPlan) -> Result<ExitCode> {
         .out
         .clone()
         .unwrap_or_else(|| PathBuf::from(format!("arms_{}_t{}.svg", case.name(), flight::Num(at))));
-    let title = format!("{}: arms at t = {} s ({})", case.name(), at, plan.method);
+    let title = format!("{}: t = {} s, {}", case.name(), at, plan.method);
     let svg = plot::diagrams::arms(&title, &solution, at, &path)
         .with_context(|| format!("{}: the arm diagram at t = {} s", plan.case.display(), at))?;
     write_text(&file, &svg)?;

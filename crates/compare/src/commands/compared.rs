@@ -83,7 +83,10 @@ impl CaseDir<'_> {
                 let out = std::io::BufWriter::new(std::fs::File::create(&path)?);
                 history_csv::write(cmp, out)?;
             }
-            CaseFile::ErrorBudget => figure(&|| plot::comparison::error_budget(summary))?,
+            CaseFile::ErrorBudget => {
+                let agreement = cmp.case.agreement_percent();
+                figure(&|| plot::comparison::error_budget(summary, agreement))?
+            }
             CaseFile::AlphaBeta => match &cmp.truth {
                 Truth::Reference(_) => figure(&|| plot::comparison::reference_alpha_beta(cmp))?,
                 Truth::Sixdof(_) => {

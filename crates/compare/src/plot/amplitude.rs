@@ -4,11 +4,11 @@
 //! few flow lines of the amplitude equations; and the arm sizes against
 //! time with the 6-DOF's total angle, whose envelope they bound.
 
-use super::{COLORS, Frame, plot_err};
+use super::style::{BLUE, Dash, GREEN, GREY, Look, Marker, ORANGE, PURPLE, SIXDOF, SKY, VERMILION};
+use super::{Curve, Frame, Shape, TIME_DESC};
 use crate::report::comparison::Comparison;
 use crate::report::summary::CaseSummary;
 use anyhow::{Result, anyhow};
-use plotters::prelude::*;
 use tricyclic::amplitude::AmplitudeRun;
 use tricyclic::budget;
 
@@ -29,17 +29,24 @@ const FLOW_STARTS: [(f64, f64); 10] = [
 /// Steps of each flow line.
 const FLOW_STEPS: usize = 400;
 
-/// The grey of the flow lines and of the 6-DOF's total angle.
-const GREY: RGBColor = RGBColor(170, 170, 170);
+/// The look of the flow lines: thin grey, context.
+const FLOW: Look = Look::line(GREY, Dash::Solid).width(1);
+/// The look of the theory's path and arms (dashed: a theory).
+const THEORY: Look = Look::line(BLUE, Dash::Long);
+/// The look of the theory's envelope of the arms.
+const ENVELOPE: Look = Look::line(PURPLE, Dash::Long).width(1);
+/// The look of the 6-DOF's arms from windowed fits.
+const FITS: Look = Look::marks(PURPLE, Marker::Ring);
 
-/// The colour and the legend of an equilibrium of `stability`.
-fn point_style(stability: &str) -> (RGBColor, bool) {
-    match stability {
-        "stable" => (COLORS[2], true),
-        "unstable" => (COLORS[1], false),
-        "saddle" => (COLORS[4], true),
-        _ => (BLACK, false),
-    }
+/// The look of an equilibrium of `stability`: each its own marker.
+fn point_look(stability: &str) -> Look {
+    let look = match stability {
+        "stable" => Look::marks(GREEN, Marker::Dot),
+        "unstable" => Look::marks(VERMILION, Marker::Ring),
+        "saddle" => Look::marks(ORANGE, Marker::Square),
+        _ => Look::marks(plotters::style::BLACK, Marker::OpenTriangle),
+    };
+    look.marker_size(7)
 }
 
 /// The amplitude plane of `summary`'s case (module docs). `run` is the
@@ -102,79 +109,39 @@ pub(crate) fn plane(
         (2.0 * r).to_radians(),
     )
     .unwrap_or_default();
-    let title = format!("{}: the amplitude plane", cmp.case.name());
+    let mut curves = Vec::new();
+    for line in &flow {
+        let pts: Vec<(f64, f64)> = line
+            .iter()
+            .map(|&(a, b)| (a.to_degrees(), b.to_degrees()))
+            .filter(|&(a, b)| a <= r && b <= r)
+            .collect();
+        // A marker at each line's end shows which way it flows.
+        if let Some(&end) = pts.last() {
+            curves.push(Curve::new(
+                "",
+                Look::marks(GREY, Marker::Triangle),
+                vec![end],
+            ));
+        }
+        curves.push(Curve::new("flow of the amplitude equations", FLOW, pts));
+    }
+    curves.push(Curve::new("theory (amplitude equations)", THEORY, path));
+    curves.push(Curve::new("6-DOF, windowed fits", FITS, windows));
+    for p in &plane.critical_points {
+        if p.k1_deg <= r && p.k2_deg <= r {
+            let label = format!("{} equilibrium", p.stability);
+            let point = vec![(p.k1_deg, p.k2_deg)];
+            curves.push(Curve::new(label, point_look(&p.stability), point));
+        }
+    }
     let frame = Frame {
-        size: (760, 720),
-        title: &title,
-        title_px: 22,
+        title: cmp.case.name(),
         x_desc: "K1, the nutation arm (deg)",
         y_desc: "K2, the precession arm (deg)",
-        y_area: 64,
-        legend: SeriesLabelPosition::UpperRight,
+        shape: Shape::Square,
     };
-    frame.draw(0.0..r, 0.0..r, |chart| {
-        for (i, line) in flow.iter().enumerate() {
-            let pts: Vec<(f64, f64)> = line
-                .iter()
-                .map(|&(a, b)| (a.to_degrees(), b.to_degrees()))
-                .filter(|&(a, b)| a <= r && b <= r)
-                .collect();
-            let end = pts.last().copied();
-            let s = chart
-                .draw_series(LineSeries::new(pts, GREY.stroke_width(1)))
-                .map_err(plot_err)?;
-            if i == 0 {
-                s.label("flow of the amplitude equations").legend(|(x, y)| {
-                    PathElement::new(vec![(x, y), (x + 20, y)], GREY.stroke_width(1))
-                });
-            }
-            // A marker at each line's end shows which way it flows.
-            if let Some(end) = end {
-                chart
-                    .draw_series([TriangleMarker::new(end, 4, GREY.filled())])
-                    .map_err(plot_err)?;
-            }
-        }
-        chart
-            .draw_series(LineSeries::new(path, COLORS[0].stroke_width(2)))
-            .map_err(plot_err)?
-            .label("theory (amplitude equations)")
-            .legend(|(x, y)| {
-                PathElement::new(vec![(x, y), (x + 20, y)], COLORS[0].stroke_width(2))
-            });
-        if !windows.is_empty() {
-            chart
-                .draw_series(
-                    windows
-                        .iter()
-                        .map(|&p| Circle::new(p, 4, COLORS[3].stroke_width(2))),
-                )
-                .map_err(plot_err)?
-                .label("6-DOF, windowed fits")
-                .legend(|(x, y)| Circle::new((x + 10, y), 4, COLORS[3].stroke_width(2)));
-        }
-        let mut labelled: Vec<&str> = Vec::new();
-        for p in &plane.critical_points {
-            if p.k1_deg > r || p.k2_deg > r {
-                continue;
-            }
-            let (color, filled) = point_style(&p.stability);
-            let style = if filled {
-                color.filled()
-            } else {
-                color.stroke_width(2)
-            };
-            let s = chart
-                .draw_series([Circle::new((p.k1_deg, p.k2_deg), 7, style)])
-                .map_err(plot_err)?;
-            if !labelled.contains(&p.stability.as_str()) {
-                labelled.push(&p.stability);
-                s.label(format!("{} equilibrium", p.stability))
-                    .legend(move |(x, y)| Circle::new((x + 10, y), 6, style));
-            }
-        }
-        Ok(())
-    })
+    frame.draw(0.0..r, 0.0..r, curves)
 }
 
 /// The arm sizes against time (module docs): the theory's K1 and K2 and its
@@ -212,60 +179,39 @@ pub(crate) fn arms(
         .fold(0.0_f64, f64::max)
         .max(1e-9)
         * 1.08;
-    let title = format!("{}: the arms against time", cmp.case.name());
-    let frame = Frame {
-        size: (900, 520),
-        title: &title,
-        title_px: 22,
-        x_desc: "t (s)",
-        y_desc: "angle (deg)",
-        y_area: 64,
-        legend: SeriesLabelPosition::UpperRight,
+    let fits = |j: usize| -> Vec<(f64, f64)> {
+        summary
+            .mode_windows_6dof
+            .iter()
+            .filter_map(|w| [w.k1_deg, w.k2_deg][j].map(|k| (w.t_s, k)))
+            .collect()
     };
-    frame.draw(cmp.grid.t0_s()..cmp.grid.t_end_s(), 0.0..y_max, |chart| {
-        chart
-            .draw_series(LineSeries::new(total, GREY.stroke_width(1)))
-            .map_err(plot_err)?
-            .label("6-DOF total angle |xi|")
-            .legend(|(x, y)| PathElement::new(vec![(x, y), (x + 20, y)], GREY.stroke_width(1)));
-        for (i, (line, name)) in [(outer, "theory K1 + K2"), (inner, "theory |K1 - K2|")]
-            .into_iter()
-            .enumerate()
-        {
-            let s = chart
-                .draw_series(DashedLineSeries::new(line, 6, 4, COLORS[0].stroke_width(1)))
-                .map_err(plot_err)?;
-            if i == 0 {
-                s.label(format!("{name}, the envelope")).legend(|(x, y)| {
-                    PathElement::new(vec![(x, y), (x + 20, y)], COLORS[0].stroke_width(1))
-                });
-            }
-        }
-        for (j, (line, name)) in [(k1, "K1"), (k2, "K2")].into_iter().enumerate() {
-            let color = COLORS[1 + j];
-            chart
-                .draw_series(LineSeries::new(line, color.stroke_width(2)))
-                .map_err(plot_err)?
-                .label(format!("theory {name}"))
-                .legend(move |(x, y)| {
-                    PathElement::new(vec![(x, y), (x + 20, y)], color.stroke_width(2))
-                });
-            let fits: Vec<(f64, f64)> = summary
-                .mode_windows_6dof
-                .iter()
-                .filter_map(|w| [w.k1_deg, w.k2_deg][j].map(|k| (w.t_s, k)))
-                .collect();
-            if !fits.is_empty() {
-                chart
-                    .draw_series(
-                        fits.into_iter()
-                            .map(|p| Circle::new(p, 4, color.stroke_width(2))),
-                    )
-                    .map_err(plot_err)?
-                    .label(format!("6-DOF {name}, windowed fits"))
-                    .legend(move |(x, y)| Circle::new((x + 10, y), 4, color.stroke_width(2)));
-            }
-        }
-        Ok(())
-    })
+    let curves = vec![
+        Curve::new("6-DOF total angle |xi|", SIXDOF.width(1), total),
+        Curve::new(
+            "theory K1 + K2 and |K1 - K2|, the envelope",
+            ENVELOPE,
+            outer,
+        ),
+        Curve::new("", ENVELOPE, inner),
+        Curve::new("theory K1", Look::line(VERMILION, Dash::Short), k1),
+        Curve::new("theory K2", Look::line(GREEN, Dash::Dotted), k2),
+        Curve::new(
+            "6-DOF K1, windowed fits",
+            Look::marks(ORANGE, Marker::Ring),
+            fits(0),
+        ),
+        Curve::new(
+            "6-DOF K2, windowed fits",
+            Look::marks(SKY, Marker::OpenTriangle),
+            fits(1),
+        ),
+    ];
+    let frame = Frame {
+        title: cmp.case.name(),
+        x_desc: TIME_DESC,
+        y_desc: "angle (deg)",
+        shape: Shape::Wide,
+    };
+    frame.draw(cmp.grid.t0_s()..cmp.grid.t_end_s(), 0.0..y_max, curves)
 }

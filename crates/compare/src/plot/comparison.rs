@@ -2,172 +2,178 @@
 //! Figures 5 and 6), the error history and the error budget. They read the
 //! comparison's histories; the 6-DOF's lines are drawn from its run on a
 //! finer grid ([`Comparison::fine_run`], docs/model.md §16), computed once
-//! by the caller for both figures.
+//! by the caller for both figures. The errors are drawn in percent of the
+//! 6-DOF's peak angle (rel_max's measure), against the case's agreement.
 
-use super::{COLORS, Frame, deg, plot_err, square_window};
+use super::layout::{self, Axes, Entry, Fit, mesh, with_legend};
+use super::style::{self, AGREEMENT, BLUE, Look, Marker, SIXDOF, method_look};
+use super::{
+    Curve, Frame, Shape, TIME_DESC, agreement_label, canvas, decade_range, deg, level, plot_err,
+    short, square_window,
+};
 use crate::report::comparison::Comparison;
 use crate::report::summary::CaseSummary;
 use anyhow::Result;
 use plotters::prelude::*;
 use tricyclic::{Method, TimeGrid};
 
+/// The vertical axis of an error in percent of the peak angle.
+pub(crate) const PERCENT_DESC: &str = "error, % of the peak angle";
+
+/// The largest |xi| below which a motion has no peak to measure against
+/// (rad), as rel_max's rounding.
+const XI_ROUNDING_RAD: f64 = 1e-12;
+
 /// alpha (vertical) against beta (horizontal): the theory as markers at the
-/// grid points, the 6-DOF as a line, equal scales, degrees.
+/// grid points, the 6-DOF as a solid line, equal scales, degrees.
 pub(crate) fn alpha_beta(cmp: &Comparison<'_>, fine: &(TimeGrid, sixdof::Run)) -> Result<String> {
     let theory: Vec<(f64, f64)> = cmp.chosen().xi.iter().map(|&z| deg(z)).collect();
     let line: Vec<(f64, f64)> = fine.1.samples.iter().map(|s| deg(s.xi)).collect();
     let (xr, yr) = square_window(theory.iter().chain(&line).copied());
-    let title = format!("{}: alpha against beta", cmp.case.name());
-    let frame = Frame::alpha_beta(&title, 22);
-    frame.draw(xr, yr, |chart| {
-        chart
-            .draw_series(LineSeries::new(line, COLORS[0].stroke_width(2)))
-            .map_err(plot_err)?
-            .label("6-DOF")
-            .legend(|(x, y)| {
-                PathElement::new(vec![(x, y), (x + 20, y)], COLORS[0].stroke_width(2))
-            });
-        chart
-            .draw_series(
-                theory
-                    .iter()
-                    .map(|&p| Circle::new(p, 4, COLORS[1].filled())),
-            )
-            .map_err(plot_err)?
-            .label(format!(
-                "theory ({}) at dt = {} s",
-                cmp.method,
-                cmp.grid.dt_s()
-            ))
-            .legend(|(x, y)| Circle::new((x + 10, y), 4, COLORS[1].filled()));
-        Ok(())
-    })
+    let theory_label = format!("theory ({}), every {} s", cmp.method, cmp.grid.dt_s());
+    let curves = vec![
+        Curve::new("6-DOF", SIXDOF, line),
+        Curve::new(theory_label, method_look(cmp.method).without_line(), theory),
+    ];
+    Frame::alpha_beta(cmp.case.name()).draw(xr, yr, curves)
 }
 
-/// err_deg = |xi_theory - xi_6| against time, one line per method, on the
-/// finer grid of the 6-DOF line.
+/// err = |xi_theory - xi_6| against time, one line per method, on the
+/// finer grid of the 6-DOF line, in percent of the 6-DOF's peak angle,
+/// with the case's agreement; in degrees for a motion with no peak.
 pub(crate) fn error(cmp: &Comparison<'_>, fine: &(TimeGrid, sixdof::Run)) -> Result<String> {
     let (grid, run) = fine;
-    let mut lines: Vec<(Method, Vec<(f64, f64)>)> = Vec::new();
+    let peak = cmp.truth_xi.iter().map(|z| z.norm()).fold(0.0, f64::max);
+    let percent = peak > XI_ROUNDING_RAD;
+    let scale = if percent {
+        100.0 / peak
+    } else {
+        1f64.to_degrees()
+    };
+    let mut curves: Vec<Curve> = Vec::new();
     for m in Method::ALL {
         if let Some(Ok(h)) = cmp.methods.get(&m) {
             let mut pts = Vec::with_capacity(grid.len());
             h.solution.for_each_on_grid(grid, |k, z| {
-                pts.push((grid.time(k), (z - run.samples[k].xi).norm().to_degrees()))
+                pts.push((grid.time(k), scale * (z - run.samples[k].xi).norm()))
             });
-            lines.push((m, pts));
+            curves.push(Curve::dense(m.name(), method_look(m), pts));
         }
     }
-    let y_max = lines
+    let largest = curves
         .iter()
-        .flat_map(|(_, p)| p.iter().map(|&(_, e)| e))
+        .flat_map(|c| c.points.iter().map(|p| p.1))
         .filter(|e| e.is_finite())
-        .fold(0.0_f64, f64::max)
-        .max(1e-12)
-        * 1.08;
-    let title = format!("{}: |xi_theory - xi_6dof|", cmp.case.name());
-    let frame = Frame {
-        size: (900, 520),
-        title: &title,
-        title_px: 22,
-        x_desc: "t (s)",
-        y_desc: "error (deg)",
-        y_area: 72,
-        legend: SeriesLabelPosition::UpperLeft,
+        .fold(0.0_f64, f64::max);
+    let t = grid.t0_s()..grid.t_end_s();
+    let agreement = cmp.case.agreement_percent();
+    let y_max = if percent {
+        curves.push(level(agreement_label(agreement), AGREEMENT, &t, agreement));
+        largest.max(agreement)
+    } else {
+        largest
     };
-    frame.draw(grid.t0_s()..grid.t_end_s(), 0.0..y_max, |chart| {
-        for (i, (m, pts)) in lines.into_iter().enumerate() {
-            let color = COLORS[i % COLORS.len()];
-            chart
-                .draw_series(LineSeries::new(pts, color.stroke_width(2)))
-                .map_err(plot_err)?
-                .label(m.name())
-                .legend(move |(x, y)| {
-                    PathElement::new(vec![(x, y), (x + 20, y)], color.stroke_width(2))
-                });
-        }
-        Ok(())
-    })
+    let frame = Frame {
+        title: cmp.case.name(),
+        x_desc: TIME_DESC,
+        y_desc: if percent { PERCENT_DESC } else { "error (deg)" },
+        shape: Shape::Wide,
+    };
+    frame.draw(t, 0.0..y_max.max(1e-12) * 1.08, curves)
 }
 
-/// The error budget (docs/model.md §17, §18): the cumulative rel_max of the
-/// report's theory and of each term added to it, as bars on a logarithmic
-/// scale, with the report's 1.5 % marked. Steps without a defined rel_max
-/// are left out.
-pub(crate) fn error_budget(summary: &CaseSummary) -> Result<String> {
-    use super::checked_log_range;
-    const REPORT: f64 = 0.015;
-    let bars: Vec<(usize, &str, f64)> = summary
+/// The look of the error budget's bars.
+const BAR: Look = Look::marks(BLUE, Marker::Square).marker_size(8);
+
+/// The error budget (docs/model.md §17, §18): the cumulative rel_max (%)
+/// of the report's theory and of each term added to it, as horizontal bars
+/// on a logarithmic scale, with the case's agreement `agreement_percent`
+/// marked. Steps without a defined rel_max have no bar.
+pub(crate) fn error_budget(summary: &CaseSummary, agreement_percent: f64) -> Result<String> {
+    let names: Vec<String> = summary
         .error_budget
         .iter()
         .enumerate()
-        .filter_map(|(i, b)| {
-            b.rel_max
-                .filter(|v| *v > 0.0)
-                .map(|v| (i, b.step.name(), v))
+        .map(|(i, b)| {
+            let name = b.step.name();
+            if i == 0 {
+                name.to_owned()
+            } else {
+                format!("+{name}")
+            }
         })
         .collect();
-    let names: Vec<&str> = summary.error_budget.iter().map(|b| b.step.name()).collect();
+    let bars: Vec<(usize, f64)> = summary
+        .error_budget
+        .iter()
+        .enumerate()
+        .filter_map(|(i, b)| b.rel_max.map(|v| (i, 100.0 * v)).filter(|(_, v)| *v > 0.0))
+        .collect();
     let (lo, hi) = bars
         .iter()
-        .fold((REPORT, REPORT), |(a, b), &(_, _, v)| (a.min(v), b.max(v)));
-    let y = checked_log_range(lo / 3.0, hi * 3.0)?;
-    let mut svg = String::new();
-    {
-        let root = SVGBackend::with_string(&mut svg, (720, 480)).into_drawing_area();
-        root.fill(&WHITE).map_err(plot_err)?;
-        let mut chart = ChartBuilder::on(&root)
-            .caption(
-                format!("{}: error budget (exact method)", summary.case),
-                ("sans-serif", 20),
-            )
-            .margin(16)
-            .x_label_area_size(44)
-            .y_label_area_size(72)
-            .build_cartesian_2d(-0.5..names.len() as f64 - 0.5, y.clone().log_scale())
-            .map_err(plot_err)?;
-        chart
-            .configure_mesh()
-            .disable_x_mesh()
-            .x_labels(names.len())
-            .x_label_formatter(&|x| {
-                let k = x.round();
-                if (x - k).abs() < 1e-6 && k >= 0.0 {
-                    match (k as usize, names.get(k as usize)) {
-                        (0, Some(n)) => (*n).to_owned(),
-                        (_, Some(n)) => format!("+{n}"),
-                        _ => String::new(),
-                    }
-                } else {
-                    String::new()
-                }
-            })
-            .y_desc("rel_max, cumulative")
-            .y_label_formatter(&|v| super::percent(v))
+        .fold((agreement_percent, agreement_percent), |(a, b), &(_, v)| {
+            (a.min(v), b.max(v))
+        });
+    let x = decade_range(lo, hi)?;
+    let n = names.len().max(1);
+    let legend = [
+        Entry::new("rel_max with the terms down to the bar", BAR),
+        Entry::new(agreement_label(agreement_percent), AGREEMENT),
+    ];
+    let axes = Axes::new(
+        super::WIDTH,
+        Fit::Height(90 + 44 * n as u32),
+        [PERCENT_DESC, ""],
+        &names,
+    );
+    let height = layout::title_height(&summary.case)
+        + axes.height
+        + layout::legend_height(&legend, super::WIDTH);
+    canvas(height, &summary.case, |body| {
+        let area = with_legend(body, &legend)?;
+        let mut chart = axes.chart(&area, x.clone().log_scale(), -0.5..n as f64 - 0.5)?;
+        // Step i's bar is at n - 1 - i, the report's theory on top.
+        let row = |i: usize| (n - 1 - i) as f64;
+        let label = |y: &f64| {
+            let k = y.round();
+            if (y - k).abs() > 1e-6 || k < 0.0 {
+                return String::new();
+            }
+            (n - 1)
+                .checked_sub(k as usize)
+                .and_then(|i| names.get(i))
+                .cloned()
+                .unwrap_or_default()
+        };
+        mesh(&mut chart)
+            .disable_y_mesh()
+            // Ticks at every half row: the rows' own are labelled.
+            .y_labels(2 * n + 1)
+            .x_label_formatter(&short)
+            .y_label_formatter(&label)
             .draw()
             .map_err(plot_err)?;
         chart
-            .draw_series(bars.iter().map(|&(i, _, v)| {
-                let x = i as f64;
-                Rectangle::new([(x - 0.3, y.start), (x + 0.3, v)], COLORS[0].filled())
+            .draw_series(bars.iter().map(|&(i, v)| {
+                let y = row(i);
+                Rectangle::new([(x.start, y - 0.3), (v, y + 0.3)], BAR.color.filled())
             }))
             .map_err(plot_err)?;
-        chart
-            .draw_series(LineSeries::new(
-                vec![(-0.5, REPORT), (names.len() as f64 - 0.5, REPORT)],
-                BLACK.stroke_width(1),
-            ))
-            .map_err(plot_err)?
-            .label("1.5 % (Vaughn 1968)")
-            .legend(|(x, y)| PathElement::new(vec![(x, y), (x + 20, y)], BLACK));
-        super::legend(&mut chart, SeriesLabelPosition::UpperRight)?;
-        root.present().map_err(plot_err)?;
-    }
-    Ok(svg)
+        let line = Curve::new(
+            "",
+            AGREEMENT,
+            vec![
+                (agreement_percent, -0.5),
+                (agreement_percent, n as f64 - 0.5),
+            ],
+        );
+        style::draw_curve(&mut chart, &line)
+    })
 }
 
 /// alpha against beta for a reference comparison: the theory as a line from
-/// t = 0 to the history's last time, the reference as markers.
+/// t = 0 to the history's last time, the reference (the truth here) as
+/// markers.
 pub(crate) fn reference_alpha_beta(rc: &Comparison<'_>) -> Result<String> {
     let t_last = rc.times.last().copied().unwrap_or(0.0);
     let n = 2000;
@@ -177,21 +183,13 @@ pub(crate) fn reference_alpha_beta(rc: &Comparison<'_>) -> Result<String> {
         .collect();
     let marks: Vec<(f64, f64)> = rc.truth_xi.iter().map(|&z| deg(z)).collect();
     let (xr, yr) = square_window(line.iter().chain(&marks).copied());
-    let title = format!("{}: theory against the reference", rc.case.name());
-    let frame = Frame::alpha_beta(&title, 22);
-    frame.draw(xr, yr, |chart| {
-        chart
-            .draw_series(LineSeries::new(line, COLORS[0].stroke_width(2)))
-            .map_err(plot_err)?
-            .label(format!("theory ({})", rc.method))
-            .legend(|(x, y)| {
-                PathElement::new(vec![(x, y), (x + 20, y)], COLORS[0].stroke_width(2))
-            });
-        chart
-            .draw_series(marks.iter().map(|&p| Circle::new(p, 4, COLORS[1].filled())))
-            .map_err(plot_err)?
-            .label("reference")
-            .legend(|(x, y)| Circle::new((x + 10, y), 4, COLORS[1].filled()));
-        Ok(())
-    })
+    let curves = vec![
+        Curve::new("reference", Look::marks(BLUE, Marker::Dot), marks),
+        Curve::dense(
+            format!("theory ({})", rc.method),
+            method_look(rc.method),
+            line,
+        ),
+    ];
+    Frame::alpha_beta(rc.case.name()).draw(xr, yr, curves)
 }

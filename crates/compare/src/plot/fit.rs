@@ -1,13 +1,11 @@
 //! The figure of a fit (`fit --out DIR` writes it as fit.svg): alpha
 //! against beta with the data as markers and the fitted motion as a line,
-//! and beside it the residual of each angle against time.
+//! and below it the residual of each angle against time.
 
-use super::{
-    COLORS, alpha_beta_panel, checked_range, legend, plot_err, residual_panel, square_window,
-};
+use super::style::{BLUE, GREEN, Look, Marker, PURPLE, VERMILION};
+use super::{ALPHA_DESC, BETA_DESC, Curve, Panel, Shape, TIME_DESC, square_window, stacked};
 use crate::report::fit::Fitted;
 use anyhow::Result;
-use plotters::prelude::*;
 use tricyclic::fit::Observation;
 
 /// Points of the fitted line.
@@ -43,57 +41,50 @@ pub(crate) fn fit(fitted: &Fitted, obs: &[Observation]) -> Result<String> {
     let alpha_res = residual(|o| o.alpha_rad, |z| z.im);
     let beta_res = residual(|o| o.beta_rad, |z| z.re);
     let (xr, yr) = square_window(data.iter().chain(&line).copied());
-    let (xr, yr) = (
-        checked_range(xr.start, xr.end)?,
-        checked_range(yr.start, yr.end)?,
-    );
     let r_max = alpha_res
         .iter()
         .chain(&beta_res)
         .map(|p| p.1.abs())
+        .filter(|r| r.is_finite())
         .fold(0.0_f64, f64::max)
         .max(1e-12)
         * 1.1;
-    let rr = checked_range(-r_max, r_max)?;
-    let tr = checked_range(t0, t1)?;
-    let mut svg = String::new();
-    {
-        let root = SVGBackend::with_string(&mut svg, (1320, 660)).into_drawing_area();
-        root.fill(&WHITE).map_err(plot_err)?;
-        let title = format!(
-            "{}: fit of {} (residual rms {:.3e} deg)",
-            report.case, report.history, report.residual_rms_deg
-        );
-        let root = root.titled(&title, ("sans-serif", 22)).map_err(plot_err)?;
-        let (left, right) = root.split_horizontally(640);
-        let mut chart = alpha_beta_panel(&left, xr, yr, ["alpha", "beta"])?;
-        chart
-            .draw_series(LineSeries::new(line, COLORS[0].stroke_width(2)))
-            .map_err(plot_err)?
-            .label("fit")
-            .legend(|(x, y)| {
-                PathElement::new(vec![(x, y), (x + 20, y)], COLORS[0].stroke_width(2))
-            });
-        chart
-            .draw_series(data.iter().map(|&p| Circle::new(p, 3, COLORS[1].filled())))
-            .map_err(plot_err)?
-            .label("data")
-            .legend(|(x, y)| Circle::new((x + 10, y), 3, COLORS[1].filled()));
-        legend(&mut chart, SeriesLabelPosition::UpperRight)?;
-        let mut chart = residual_panel(&right, tr, rr, "data - fit (deg)")?;
-        for (i, (name, pts)) in [("alpha", alpha_res), ("beta", beta_res)]
-            .into_iter()
-            .enumerate()
-        {
-            let color = COLORS[2 + i];
-            chart
-                .draw_series(pts.iter().map(|&p| Circle::new(p, 2, color.filled())))
-                .map_err(plot_err)?
-                .label(name)
-                .legend(move |(x, y)| Circle::new((x + 10, y), 3, color.filled()));
-        }
-        legend(&mut chart, SeriesLabelPosition::UpperRight)?;
-        root.present().map_err(plot_err)?;
-    }
-    Ok(svg)
+    let title = format!(
+        "{}, residual rms {} deg",
+        report.case,
+        super::ticks::significant(report.residual_rms_deg, 2)
+    );
+    let motion = Panel {
+        title: String::new(),
+        x_desc: BETA_DESC.to_owned(),
+        y_desc: ALPHA_DESC.to_owned(),
+        shape: Shape::Square,
+        x: xr,
+        y: yr,
+        curves: vec![
+            Curve::new("data", Look::marks(BLUE, Marker::Dot).marker_size(3), data),
+            Curve::new("fit", Look::line(VERMILION, super::style::Dash::Long), line),
+        ],
+    };
+    let residuals = Panel {
+        title: String::new(),
+        x_desc: TIME_DESC.to_owned(),
+        y_desc: "data - fit (deg)".to_owned(),
+        shape: Shape::Wide,
+        x: t0..t1,
+        y: -r_max..r_max,
+        curves: vec![
+            Curve::new(
+                "alpha residual",
+                Look::marks(GREEN, Marker::Dot).marker_size(3),
+                alpha_res,
+            ),
+            Curve::new(
+                "beta residual",
+                Look::marks(PURPLE, Marker::OpenTriangle).marker_size(3),
+                beta_res,
+            ),
+        ],
+    };
+    stacked(&title, &[motion, residuals])
 }

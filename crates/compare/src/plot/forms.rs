@@ -3,19 +3,19 @@
 //! 6-DOF run drawn as each history form holds it, the non-rolling
 //! aerodynamic angles (alpha against beta), the total-angle form xi_6 and
 //! the body axis's pitch and yaw in the inertial axes (theta against psi),
-//! each panel in its own degrees on one scale.
+//! each panel in its own degrees on one scale, stacked down the canvas.
 
-use super::{COLORS, alpha_beta_panel, checked_range, plot_err};
+use super::style::{BLUE, Dash, Look};
+use super::{Curve, Panel, Shape, angle_desc, stacked};
 use anyhow::Result;
-use plotters::prelude::*;
 
 /// A panel: its title, its angles' names (vertical, horizontal) and its
 /// points (horizontal, vertical; deg).
-type Panel<'a> = (&'a str, [&'a str; 2], Vec<(f64, f64)>);
+type Form<'a> = (&'a str, [&'a str; 2], Vec<(f64, f64)>);
 
 /// The SVG text of the figure of `samples` (one 6-DOF run), titled `title`.
 fn figure(title: &str, samples: &[sixdof::Sample]) -> Result<String> {
-    let forms: [Panel; 3] = [
+    let forms: [Form; 3] = [
         (
             "aerodynamic: alpha_deg, beta_deg",
             ["alpha", "beta"],
@@ -59,13 +59,9 @@ fn figure(title: &str, samples: &[sixdof::Sample]) -> Result<String> {
         })
         .fold(0.0_f64, f64::max)
         * 1.1;
-    let mut svg = String::new();
-    {
-        let root = SVGBackend::with_string(&mut svg, (1500, 560)).into_drawing_area();
-        root.fill(&WHITE).map_err(plot_err)?;
-        let root = root.titled(title, ("sans-serif", 20)).map_err(plot_err)?;
-        let panels = root.split_evenly((1, 3));
-        for ((name, names, points), area) in forms.iter().zip(&panels) {
+    let panels: Vec<Panel> = forms
+        .into_iter()
+        .map(|(name, [a, b], points)| {
             let centre = |f: fn(&(f64, f64)) -> f64| {
                 let (lo, hi) = points
                     .iter()
@@ -76,20 +72,18 @@ fn figure(title: &str, samples: &[sixdof::Sample]) -> Result<String> {
                 0.5 * (lo + hi)
             };
             let (cx, cy) = (centre(|p| p.0), centre(|p| p.1));
-            let xr = checked_range(cx - span / 2.0, cx + span / 2.0)?;
-            let yr = checked_range(cy - span / 2.0, cy + span / 2.0)?;
-            let area = area.titled(name, ("sans-serif", 16)).map_err(plot_err)?;
-            let mut chart = alpha_beta_panel(&area, xr, yr, *names)?;
-            chart
-                .draw_series(LineSeries::new(
-                    points.iter().copied(),
-                    COLORS[0].stroke_width(2),
-                ))
-                .map_err(plot_err)?;
-        }
-        root.present().map_err(plot_err)?;
-    }
-    Ok(svg)
+            Panel {
+                title: name.to_owned(),
+                x_desc: angle_desc(b),
+                y_desc: angle_desc(a),
+                shape: Shape::Square,
+                x: cx - span / 2.0..cx + span / 2.0,
+                y: cy - span / 2.0..cy + span / 2.0,
+                curves: vec![Curve::new("", Look::line(BLUE, Dash::Solid), points)],
+            }
+        })
+        .collect();
+    stacked(title, &panels)
 }
 
 #[cfg(test)]
@@ -109,7 +103,7 @@ mod tests {
         let grid = flight::TimeGrid::with_len(0.0, 0.002, 551).unwrap();
         let run = crate::report::sixdof::run(&case, &grid).unwrap();
         let svg = figure(
-            "One flight in the three history forms: the Table I vehicle at 30 deg (cases/large_angle_30deg_sine.toml), 6-DOF",
+            "One 6-DOF flight in the three history forms (the Table I vehicle at 30 deg)",
             &run.samples,
         )
         .unwrap();

@@ -1,16 +1,14 @@
 //! The figure of one flight of an identification (`identify --out DIR`
 //! writes one per flight): on the left alpha against beta, with the measured
 //! data as markers, the fitted 6-DOF as a line and, when it exists, the
-//! flight's linear-theory (tricyclic) fit as a second line; on the right the
+//! flight's linear-theory (tricyclic) fit as a second line; below it the
 //! residual (data minus model) of each angle against time, for the 6-DOF fit
 //! and for the linear fit.
 
-use super::{
-    COLORS, alpha_beta_panel, checked_range, legend, plot_err, residual_panel, square_window,
-};
+use super::style::{BLUE, Dash, GREEN, Look, Marker, ORANGE, PURPLE, SIXDOF, SKY, VERMILION};
+use super::{Curve, Panel, Shape, TIME_DESC, angle_desc, square_window, stacked};
 use anyhow::{Result, bail};
 use num_complex::Complex64;
-use plotters::prelude::*;
 use tricyclic::fit::Observation;
 
 /// One flight's figure of an identification (`identify --out DIR` writes it).
@@ -142,10 +140,6 @@ pub(crate) fn flight(f: &FlightFigure) -> Result<String> {
         .map(|l| thin(residuals(f.data, l, f.linear_at_data)));
     let all_lines = sixdof_line.iter().chain(linear_line.iter().flatten());
     let (xr, yr) = square_window(points.iter().chain(all_lines).copied());
-    let (xr, yr) = (
-        checked_range(xr.start, xr.end)?,
-        checked_range(yr.start, yr.end)?,
-    );
     let all_res = [&sixdof_res].into_iter().chain(linear_res.as_ref());
     let r_max = all_res
         .flat_map(|(a, b)| a.iter().chain(b))
@@ -153,69 +147,70 @@ pub(crate) fn flight(f: &FlightFigure) -> Result<String> {
         .fold(0.0_f64, f64::max)
         .max(1e-12)
         * 1.1;
-    let rr = checked_range(-r_max, r_max)?;
     let times = f.sixdof.iter().chain(f.linear.into_iter().flatten());
     let (t0, t1) = times.fold((f64::INFINITY, f64::NEG_INFINITY), |(a, b), p| {
         (a.min(p.0), b.max(p.0))
     });
-    let tr = checked_range(t0, t1)?;
-    let mut svg = String::new();
-    {
-        let root = SVGBackend::with_string(&mut svg, (1320, 660)).into_drawing_area();
-        root.fill(&WHITE).map_err(plot_err)?;
-        let root = root.titled(f.title, ("sans-serif", 22)).map_err(plot_err)?;
-        let (left, right) = root.split_horizontally(640);
-        let mut chart = alpha_beta_panel(&left, xr, yr, f.names)?;
-        let lines = [(sixdof_line, "6-DOF fit", COLORS[0])]
-            .into_iter()
-            .chain(linear_line.map(|l| (l, "linear (tricyclic) fit", COLORS[2])));
-        for (pts, name, color) in lines {
-            chart
-                .draw_series(LineSeries::new(pts, color.stroke_width(2)))
-                .map_err(plot_err)?
-                .label(name)
-                .legend(move |(x, y)| {
-                    PathElement::new(vec![(x, y), (x + 20, y)], color.stroke_width(2))
-                });
-        }
-        let dot = COLORS[1].filled();
-        chart
-            .draw_series(points.iter().map(|&p| Circle::new(p, 3, dot)))
-            .map_err(plot_err)?
-            .label("data")
-            .legend(move |(x, y)| Circle::new((x + 10, y), 3, dot));
-        legend(&mut chart, SeriesLabelPosition::UpperRight)?;
-        let mut chart = residual_panel(&right, tr, rr, "data - model (deg)")?;
-        // The 6-DOF's residuals as filled markers, the linear fit's as rings.
-        let (alpha, beta) = sixdof_res;
-        let [a, b] = f.names;
-        let mut series = vec![
-            (format!("{a} residual, 6-DOF"), alpha, COLORS[3].filled()),
-            (format!("{b} residual, 6-DOF"), beta, COLORS[4].filled()),
-        ];
-        if let Some((alpha, beta)) = linear_res {
-            series.push((
-                format!("{a} residual, linear"),
-                alpha,
-                COLORS[5].stroke_width(1),
-            ));
-            series.push((
-                format!("{b} residual, linear"),
-                beta,
-                COLORS[2].stroke_width(1),
-            ));
-        }
-        for (name, pts, style) in series {
-            chart
-                .draw_series(pts.iter().map(|&p| Circle::new(p, 2, style)))
-                .map_err(plot_err)?
-                .label(name)
-                .legend(move |(x, y)| Circle::new((x + 10, y), 3, style));
-        }
-        legend(&mut chart, SeriesLabelPosition::UpperRight)?;
-        root.present().map_err(plot_err)?;
+    let [a, b] = f.names;
+    let mut lines = vec![
+        Curve::new(
+            "data",
+            Look::marks(PURPLE, Marker::Dot).marker_size(3),
+            points,
+        ),
+        Curve::dense("6-DOF fit", SIXDOF, sixdof_line),
+    ];
+    if let Some(l) = linear_line {
+        let look = Look::line(VERMILION, Dash::Long);
+        lines.push(Curve::dense("linear (tricyclic) fit", look, l));
     }
-    Ok(svg)
+    // The 6-DOF's residuals as filled markers, the linear fit's as open ones.
+    let (alpha, beta) = sixdof_res;
+    let small = |color, marker| Look::marks(color, marker).marker_size(3);
+    let mut residuals = vec![
+        Curve::new(
+            format!("{a} residual, 6-DOF"),
+            small(BLUE, Marker::Dot),
+            alpha,
+        ),
+        Curve::new(
+            format!("{b} residual, 6-DOF"),
+            small(GREEN, Marker::Triangle),
+            beta,
+        ),
+    ];
+    if let Some((alpha, beta)) = linear_res {
+        residuals.push(Curve::new(
+            format!("{a} residual, linear"),
+            small(ORANGE, Marker::Ring),
+            alpha,
+        ));
+        residuals.push(Curve::new(
+            format!("{b} residual, linear"),
+            small(SKY, Marker::OpenTriangle),
+            beta,
+        ));
+    }
+    let (x_desc, y_desc) = (angle_desc(b), angle_desc(a));
+    let motion = Panel {
+        title: String::new(),
+        x_desc,
+        y_desc,
+        shape: Shape::Square,
+        x: xr,
+        y: yr,
+        curves: lines,
+    };
+    let residuals = Panel {
+        title: String::new(),
+        x_desc: TIME_DESC.to_owned(),
+        y_desc: "data - model (deg)".to_owned(),
+        shape: Shape::Wide,
+        x: t0..t1,
+        y: -r_max..r_max,
+        curves: residuals,
+    };
+    stacked(f.title, &[motion, residuals])
 }
 
 #[cfg(test)]
@@ -259,7 +254,7 @@ mod tests {
         let svg = flight(&fig).unwrap();
         assert!(svg.len() > 10_000, "{} bytes", svg.len());
         let texts = "flight 1: shot1.csv|data|6-DOF fit|linear (tricyclic) fit|alpha residual, 6-DOF|\
-            beta residual, 6-DOF|alpha residual, linear|beta residual, linear|beta (deg)|alpha (deg)|t (s)";
+            beta residual, 6-DOF|alpha residual, linear|beta residual, linear|beta (deg)|alpha (deg)|time (s)";
         for text in texts.split('|') {
             assert!(svg.contains(text), "missing {text:?}");
         }

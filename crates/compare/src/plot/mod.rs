@@ -3,18 +3,26 @@
 //!
 //! | module | figures |
 //! |---|---|
-//! | [`comparison`] | the report's alpha-beta comparison (Figures 5 and 6) and the error history |
+//! | [`comparison`] | the report's alpha-beta comparison (Figures 5 and 6), the error history and the error budget |
 //! | [`amplitude`] | the amplitude plane and the arms against time (the quasi-linear step) |
 //! | [`fit`] | a fitted motion against its data, and the residual |
 //! | [`diagrams`] | the characteristic-motion families (Figures 10 and 11) and the arm diagram (Figure 9) |
 //! | [`patterns`] | the data of Figures 10 and 11, and the `patterns` command's files |
 //! | [`identify`] | an identification's flights: the fitted 6-DOF against each flight's data, and the residuals |
 //!
-//! Every single-panel figure is drawn in one `Frame`: title, margins,
-//! labelled axes, white background. Its axis ranges pass [`checked_range`]
-//! first, so a motion that has grown without bound, or a range too narrow
-//! for its magnitude, is an error ("nothing meaningful to draw") instead of
-//! a hang in the plotting library's tick computation.
+//! What they share: [`style`] (the 600 px canvas, the text sizes, colours,
+//! and each curve's [`Look`], the 6-DOF solid and each theory its own dash
+//! and marker), [`layout`] (the title, the legend below each chart, the
+//! label areas), [`ticks`] (labels without rounding noise) and
+//! [`readable`] (the rule they are held to: every text at least 12 CSS px
+//! where the pages show the figure, on a phone too).
+//!
+//! Every single-panel figure is drawn in one [`Frame`]: title, labelled
+//! axes, its curves and their legend; a figure of several charts stacks
+//! its [`Panel`]s down the canvas ([`stacked`]). Their axis ranges pass
+//! [`checked_range`] first, so a motion that has grown without bound, or a
+//! range too narrow for its magnitude, is an error ("nothing meaningful to
+//! draw") instead of a hang in the plotting library's tick computation.
 
 pub(crate) mod amplitude;
 pub(crate) mod comparison;
@@ -24,42 +32,26 @@ pub(crate) mod fit;
 #[cfg(test)]
 mod forms;
 pub(crate) mod identify;
+pub(crate) mod layout;
 pub(crate) mod patterns;
+pub mod readable;
+pub(crate) mod style;
+#[cfg(test)]
+pub(crate) mod tests_readable;
+pub(crate) mod ticks;
+
+pub(crate) use layout::{Area, canvas, entries, with_legend};
+pub(crate) use style::{Curve, Look, TEXT_PX, WIDTH, draw_curves};
+pub(crate) use ticks::{TickFormat, short};
 
 use anyhow::{Result, anyhow, bail};
 use flight::Num;
 use num_complex::Complex64;
-use plotters::coord::types::RangedCoordf64;
-use plotters::prelude::*;
 use std::ops::Range;
-
-/// The line colours of every figure.
-pub(crate) const COLORS: [RGBColor; 6] = [
-    RGBColor(31, 119, 180),
-    RGBColor(214, 39, 40),
-    RGBColor(44, 160, 44),
-    RGBColor(148, 103, 189),
-    RGBColor(255, 127, 14),
-    RGBColor(23, 190, 207),
-];
 
 /// Plotters' errors carry the backend type; this flattens them.
 pub(crate) fn plot_err<E: std::fmt::Debug>(e: E) -> anyhow::Error {
     anyhow!("drawing failed: {e:?}")
-}
-
-/// Draws the series labels of `chart` in a framed box at `position`.
-pub(crate) fn legend<'a, 's: 'a, CT: plotters::coord::CoordTranslate>(
-    chart: &mut ChartContext<'a, SVGBackend<'s>, CT>,
-    position: SeriesLabelPosition,
-) -> Result<()> {
-    chart
-        .configure_series_labels()
-        .background_style(WHITE.mix(0.85))
-        .border_style(BLACK)
-        .position(position)
-        .draw()
-        .map_err(plot_err)
 }
 
 /// The largest coordinate a figure draws (in its units, degrees or seconds):
@@ -119,125 +111,159 @@ pub(crate) fn checked_log_range(lo: f64, hi: f64) -> Result<Range<f64>> {
     Ok(lo..hi)
 }
 
-/// A chart with two linear f64 axes, as every single-panel figure uses.
-pub(crate) type Chart<'a, 's> =
-    ChartContext<'a, SVGBackend<'s>, Cartesian2d<RangedCoordf64, RangedCoordf64>>;
+/// The height of a line plot's chart, its axes' labels included (px).
+pub(crate) const LINE_CHART_HEIGHT: u32 = 440;
 
-/// The left panel of a fit's figure (fit.svg, an identification's
-/// flight-K.svg): an angle against another (deg) over `x` by `y`, alpha
-/// against beta unless `names` (the vertical's, the horizontal's) says
-/// otherwise, its mesh drawn.
-pub(crate) fn alpha_beta_panel<'a, 's>(
-    area: &'a DrawingArea<SVGBackend<'s>, plotters::coord::Shift>,
-    x: Range<f64>,
-    y: Range<f64>,
-    names: [&str; 2],
-) -> Result<Chart<'a, 's>> {
-    let mut chart = ChartBuilder::on(area)
-        .margin(16)
-        .x_label_area_size(44)
-        .y_label_area_size(56)
-        .build_cartesian_2d(x, y)
-        .map_err(plot_err)?;
-    chart
-        .configure_mesh()
-        .x_desc(format!("{} (deg)", names[1]))
-        .y_desc(format!("{} (deg)", names[0]))
-        .draw()
-        .map_err(plot_err)?;
-    Ok(chart)
+/// The axis description of the angle `name` (as a history names it).
+pub(crate) fn angle_desc(name: &str) -> String {
+    let words = match name {
+        "alpha" => "angle of attack, alpha",
+        "beta" => "sideslip, beta",
+        "xi_alpha" => "total angle, alpha part xi_alpha",
+        "xi_beta" => "total angle, beta part xi_beta",
+        "theta" => "pitch, theta",
+        "psi" => "yaw, psi",
+        other => other,
+    };
+    format!("{words} (deg)")
 }
 
-/// The right panel of a fit's figure: residuals (deg, labelled `y_desc`)
-/// against time over `t` by `r`, its mesh drawn.
-pub(crate) fn residual_panel<'a, 's>(
-    area: &'a DrawingArea<SVGBackend<'s>, plotters::coord::Shift>,
-    t: Range<f64>,
-    r: Range<f64>,
-    y_desc: &str,
-) -> Result<Chart<'a, 's>> {
-    let mut chart = ChartBuilder::on(area)
-        .margin(16)
-        .x_label_area_size(44)
-        .y_label_area_size(72)
-        .build_cartesian_2d(t, r)
-        .map_err(plot_err)?;
-    chart
-        .configure_mesh()
-        .x_desc("t (s)")
-        .y_desc(y_desc)
-        .draw()
-        .map_err(plot_err)?;
-    Ok(chart)
+/// The time axis's description.
+pub(crate) const TIME_DESC: &str = "time (s)";
+
+/// The shape of a chart.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub(crate) enum Shape {
+    /// A square plotting area, for equal scales (an alpha-beta diagram).
+    Square,
+    /// A line plot, [`LINE_CHART_HEIGHT`] tall.
+    Wide,
 }
 
-/// The frame of a single-panel figure: canvas, title and axis labels.
+/// A chart of curves over two linear axes, with its legend below it: a
+/// figure's panel.
+pub(crate) struct Panel {
+    /// The panel's own title (none when empty), above its chart.
+    pub(crate) title: String,
+    /// The horizontal axis's description.
+    pub(crate) x_desc: String,
+    /// The vertical axis's description.
+    pub(crate) y_desc: String,
+    pub(crate) shape: Shape,
+    /// The horizontal axis's range (through [`checked_range`]).
+    pub(crate) x: Range<f64>,
+    /// The vertical axis's range (through [`checked_range`]).
+    pub(crate) y: Range<f64>,
+    pub(crate) curves: Vec<Curve>,
+}
+
+impl Panel {
+    /// The panel's axis ranges, checked.
+    fn ranges(&self) -> Result<(Range<f64>, Range<f64>)> {
+        Ok((
+            checked_range(self.x.start, self.x.end)?,
+            checked_range(self.y.start, self.y.end)?,
+        ))
+    }
+
+    /// The layout of the panel's axes for its vertical range `y`.
+    fn axes(&self, y: &Range<f64>) -> layout::Axes {
+        let fit = match self.shape {
+            Shape::Square => layout::Fit::Square,
+            Shape::Wide => layout::Fit::Height(LINE_CHART_HEIGHT),
+        };
+        let descs = [self.x_desc.as_str(), self.y_desc.as_str()];
+        layout::Axes::new(WIDTH, fit, descs, &layout::linear_labels(y))
+    }
+
+    /// The height the panel takes across the canvas.
+    pub(crate) fn height(&self) -> Result<u32> {
+        let (_, y) = self.ranges()?;
+        let title = layout::wrapped_height(&self.title, TEXT_PX);
+        let legend = layout::legend_height(&entries(&self.curves), WIDTH);
+        Ok(title + self.axes(&y).height + legend)
+    }
+
+    /// Draws the panel on `area` (as tall as [`Panel::height`]).
+    pub(crate) fn draw(&self, area: &Area<'_>) -> Result<()> {
+        let (x, y) = self.ranges()?;
+        let area = layout::titled(area, &self.title, TEXT_PX)?;
+        let area = with_legend(&area, &entries(&self.curves))?;
+        let mut chart = self.axes(&y).chart(&area, x.clone(), y.clone())?;
+        let (xt, yt) = (
+            TickFormat::new(x.start, x.end, 5),
+            TickFormat::new(y.start, y.end, 5),
+        );
+        layout::mesh(&mut chart)
+            .x_label_formatter(&|v| xt.label(*v))
+            .y_label_formatter(&|v| yt.label(*v))
+            .draw()
+            .map_err(plot_err)?;
+        draw_curves(&mut chart, &self.curves)
+    }
+}
+
+/// Panels stacked down a canvas under `title`: the SVG text.
+pub(crate) fn stacked(title: &str, panels: &[Panel]) -> Result<String> {
+    let heights: Vec<u32> = panels.iter().map(Panel::height).collect::<Result<_>>()?;
+    let total = layout::title_height(title) + heights.iter().sum::<u32>();
+    canvas(total, title, |body| {
+        let mut rest = body.clone();
+        for (panel, h) in panels.iter().zip(&heights) {
+            let (top, below) = rest.split_vertically(*h);
+            panel.draw(&top)?;
+            rest = below;
+        }
+        Ok(())
+    })
+}
+
+/// The frame of a single-panel figure: its title and axes.
 pub(crate) struct Frame<'t> {
-    /// Canvas size in pixels.
-    pub(crate) size: (u32, u32),
     pub(crate) title: &'t str,
-    /// Title font size (px).
-    pub(crate) title_px: u32,
-    /// Horizontal axis label.
+    /// Horizontal axis description.
     pub(crate) x_desc: &'t str,
-    /// Vertical axis label.
+    /// Vertical axis description.
     pub(crate) y_desc: &'t str,
-    /// Width of the vertical axis's label area (px).
-    pub(crate) y_area: u32,
-    /// Where the series labels go.
-    pub(crate) legend: SeriesLabelPosition,
+    pub(crate) shape: Shape,
 }
 
 impl<'t> Frame<'t> {
     /// The square frame of an alpha-beta diagram (alpha up, beta across,
-    /// equal scales), with the legend in the upper right.
-    pub(crate) fn alpha_beta(title: &'t str, title_px: u32) -> Self {
+    /// equal scales).
+    pub(crate) fn alpha_beta(title: &'t str) -> Self {
         Self {
-            size: (720, 720),
             title,
-            title_px,
-            x_desc: "beta (deg)",
-            y_desc: "alpha (deg)",
-            y_area: 56,
-            legend: SeriesLabelPosition::UpperRight,
+            x_desc: BETA_DESC,
+            y_desc: ALPHA_DESC,
+            shape: Shape::Square,
         }
     }
 
-    /// Draws the frame over `x` by `y` (both through [`checked_range`]),
-    /// then `body` in it, then the legend; returns the SVG.
-    pub(crate) fn draw(
-        self,
-        x: Range<f64>,
-        y: Range<f64>,
-        body: impl FnOnce(&mut Chart<'_, '_>) -> Result<()>,
-    ) -> Result<String> {
-        let (x, y) = (
-            checked_range(x.start, x.end)?,
-            checked_range(y.start, y.end)?,
-        );
-        let mut svg = String::new();
-        {
-            let root = SVGBackend::with_string(&mut svg, self.size).into_drawing_area();
-            root.fill(&WHITE).map_err(plot_err)?;
-            let mut chart = ChartBuilder::on(&root)
-                .caption(self.title, ("sans-serif", self.title_px))
-                .margin(16)
-                .x_label_area_size(44)
-                .y_label_area_size(self.y_area)
-                .build_cartesian_2d(x, y)
-                .map_err(plot_err)?;
-            chart
-                .configure_mesh()
-                .x_desc(self.x_desc)
-                .y_desc(self.y_desc)
-                .draw()
-                .map_err(plot_err)?;
-            body(&mut chart)?;
-            legend(&mut chart, self.legend)?;
-            root.present().map_err(plot_err)?;
-        }
-        Ok(svg)
+    /// Draws the frame over `x` by `y` (both through [`checked_range`]) with
+    /// `curves` and their legend; returns the SVG.
+    pub(crate) fn draw(self, x: Range<f64>, y: Range<f64>, curves: Vec<Curve>) -> Result<String> {
+        let panel = Panel {
+            title: String::new(),
+            x_desc: self.x_desc.to_owned(),
+            y_desc: self.y_desc.to_owned(),
+            shape: self.shape,
+            x,
+            y,
+            curves,
+        };
+        stacked(self.title, &[panel])
     }
+}
+
+/// The alpha axis's description.
+pub(crate) const ALPHA_DESC: &str = "angle of attack, alpha (deg)";
+/// The beta axis's description.
+pub(crate) const BETA_DESC: &str = "sideslip, beta (deg)";
+
+/// A horizontal line at `y` across `x`, labelled `label`, in `look`.
+pub(crate) fn level(label: impl Into<String>, look: Look, x: &Range<f64>, y: f64) -> Curve {
+    Curve::new(label, look, vec![(x.start, y), (x.end, y)])
 }
 
 /// A square window (deg) that holds every finite point, for equal scales.
@@ -264,39 +290,28 @@ pub(crate) fn square_window(points: impl Iterator<Item = (f64, f64)>) -> (Range<
     (cx - half..cx + half, cy - half..cy + half)
 }
 
-/// A tick label of at most four significant digits, without trailing zeros:
-/// `200`, `0.015`, `1.235e5`, `2.5e-5`.
-pub(crate) fn short(v: &f64) -> String {
-    if *v == 0.0 || !v.is_finite() {
-        return if *v == 0.0 {
-            "0".to_owned()
-        } else {
-            v.to_string()
-        };
-    }
-    let trim = |t: &str| -> String {
-        if t.contains('.') {
-            t.trim_end_matches('0').trim_end_matches('.').to_owned()
-        } else {
-            t.to_owned()
-        }
-    };
-    // Rounded to four significant digits first, so that the exponent is the
-    // rounded value's (9999.9 is 1.000e4).
-    let sci = format!("{v:.3e}");
-    let (mantissa, exp) = sci.split_once('e').expect("{:e} has an exponent");
-    let exp: i32 = exp.parse().expect("an integer exponent");
-    if (-4..4).contains(&exp) {
-        let rounded: f64 = sci.parse().expect("a number");
-        trim(&format!("{rounded:.*}", (3 - exp).max(0) as usize))
+/// The label of the agreement's line at `percent`: "the report's 1.5 %"
+/// for the report's own, else "agreement N %".
+pub(crate) fn agreement_label(percent: f64) -> String {
+    if percent == case::REPORT_AGREEMENT_PERCENT {
+        "the report's 1.5 %".to_owned()
     } else {
-        format!("{}e{exp}", trim(mantissa))
+        format!("agreement {} %", short(&percent))
     }
 }
 
-/// A rel_max as a percentage of at most four significant digits: `1.5%`.
-pub(crate) fn percent(v: &f64) -> String {
-    format!("{}%", short(&(v * 100.0)))
+/// `lo..hi` (both > 0, through [`checked_log_range`]) widened to whole
+/// decades, for a logarithmic axis ticked at its powers of ten (0.01, 0.1,
+/// 1, 10): at least one decade, its ends a hair beyond the powers so that
+/// both are ticked.
+pub(crate) fn decade_range(lo: f64, hi: f64) -> Result<Range<f64>> {
+    let r = checked_log_range(lo, hi)?;
+    let low = r.start.log10().floor();
+    let high = r.end.log10().ceil().max(low + 1.0);
+    checked_log_range(
+        10f64.powf(low) * (1.0 - 1e-9),
+        10f64.powf(high) * (1.0 + 1e-9),
+    )
 }
 
 /// A complex angle (rad) as (beta, alpha) in degrees.

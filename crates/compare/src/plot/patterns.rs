@@ -88,14 +88,11 @@ pub(crate) fn draw(dir: &Path) -> Result<()> {
     let figures = [
         (
             "figure10_zero_roll.svg",
-            diagrams::families("Zero roll, w1 = -w2 (Vaughn 1968, Figure 10)", &figure10()?)?,
+            diagrams::families("Figure 10: zero roll, w1 = -w2", &figure10()?)?,
         ),
         (
             "figure11_rolling.svg",
-            diagrams::families(
-                "Rolling, w1 = -1.182 w2 (Vaughn 1968, Figure 11)",
-                &figure11()?,
-            )?,
+            diagrams::families("Figure 11: rolling, w1 = -1.182 w2", &figure11()?)?,
         ),
     ];
     for (name, svg) in figures {

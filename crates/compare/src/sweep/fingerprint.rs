@@ -23,8 +23,9 @@
 //! values count bit for bit); a boolean as `true` or `false`; a date-time as
 //! `d` and its TOML text as a JSON string; an array as `[a,b,...]`; a table
 //! as `{"key":value,...}` with the keys in byte order. The sweep's name and
-//! description do not count (they do not change a point); the base case's
-//! file name does not either, only its contents.
+//! description do not count (they do not change a point), nor does an
+//! axis's `per` (how the figures draw it); the base case's file name does
+//! not either, only its contents.
 
 use super::spec::{Axis, SweepFile};
 

@@ -31,13 +31,19 @@
 //! times the `sampling.num` samples of the random and Latin-hypercube axes
 //! (drawn jointly, one sample index per point, varying fastest of all). They
 //! are generated from their index when run ([`points`]), never all held.
+//! An axis in rad/s may also say `per = "omega1"`: the figures then draw it
+//! over the base case's nutation frequency w1 (a spin as p/w1, with roll
+//! resonance at 1); points.csv and sweep.json keep its own values, and the
+//! fingerprint leaves it out (it changes no point).
 //!
 //! Refused before any point runs: a name that is not one plain file name
 //! (it names `results/sweeps/<name>`), no axes, an axis path given twice or
 //! inside another's, a wrong path or a value of the wrong type (every value
 //! of a `values` axis is checked against the case schema), a range with a
 //! non-finite bound, `num` = 0, a logspace bound <= 0, random or latin with
-//! low >= high, and sweeps beyond the caps:
+//! low >= high, `per` other than `"omega1"` or on an axis not in rad/s (or
+//! over a base case without a nutation frequency), and sweeps beyond the
+//! caps:
 //!
 //! - `MAX_POINTS` = 10,000,000 points in a sweep, and so values on an axis;
 //! - `MAX_SAMPLES` = 1,000,000 for `sampling.num`, and `MAX_SAMPLE_VALUES`
@@ -77,6 +83,7 @@
 //! name unique to the process, then renamed. The figures are drawn by
 //! `plots`.
 
+mod axis_names;
 pub(crate) mod fingerprint;
 mod heat_map;
 mod journal;
@@ -93,7 +100,7 @@ pub(crate) use points::Points;
 pub use runner::{Outcome, RunOptions, Shard, run};
 pub(crate) use spec::{Axis, SweepFile};
 
-use anyhow::{Context, Result, anyhow};
+use anyhow::{Context, Result, anyhow, bail};
 use case::input;
 use case::table::{case_table, schema_check, set_path};
 use case::{ValidCase, describe_toml_error, shorten_numbers};
@@ -120,6 +127,31 @@ pub struct Sweep {
     pub(crate) points: Points,
     /// The [fingerprint] of the base case and axes, 16 hex digits.
     pub(crate) fingerprint: String,
+    /// What the figures take from the base case.
+    pub(crate) facts: BaseFacts,
+}
+
+/// What a sweep's figures take from its base case: the units its axes are
+/// in, the agreement its errors are drawn against, and the nutation
+/// frequency an axis with `per = "omega1"` is drawn over.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub(crate) struct BaseFacts {
+    pub(crate) units: case::Units,
+    /// `[check] agreement_percent`, else the report's 1.5 %.
+    pub(crate) agreement_percent: f64,
+    /// w1 = |Im m1| of the base case's exact roots at its own spin (rad/s).
+    pub(crate) omega1_rad_s: f64,
+}
+
+impl BaseFacts {
+    fn of(valid: &ValidCase) -> Self {
+        let roots = tricyclic::Roots::exact(valid.theory().coefficients());
+        Self {
+            units: valid.units,
+            agreement_percent: valid.agreement_percent(),
+            omega1_rad_s: roots.m1.im.abs(),
+        }
+    }
 }
 
 impl Sweep {
@@ -147,6 +179,18 @@ impl Sweep {
         let valid =
             ValidCase::load(&base_path).with_context(|| format!("{}: the base case", at()))?;
         let base = case_table(&base_path, &valid)?;
+        let facts = BaseFacts::of(&valid);
+        if let Some(a) = file.axes.iter().find(|a| a.per.is_some())
+            && !(facts.omega1_rad_s > 0.0 && facts.omega1_rad_s.is_finite())
+        {
+            bail!(
+                "{}: axis `{}`: per = \"omega1\" needs the base case's nutation frequency w1, \
+                 and its roots give none (w1 = {})",
+                at(),
+                a.path,
+                flight::Num(facts.omega1_rad_s)
+            );
+        }
         for (i, a) in file.axes.iter().enumerate() {
             let where_ = format!("{}: axes[{i}] ({})", at(), a.path);
             let probes = match &a.axis {
@@ -170,6 +214,7 @@ impl Sweep {
             base,
             points,
             fingerprint,
+            facts,
         })
     }
 

@@ -455,7 +455,7 @@ pub fn run(sweep: &Sweep, options: &RunOptions) -> Result<Outcome> {
     std::fs::remove_file(&journal_path)
         .with_context(|| format!("{}: cannot remove", journal_path.display()))?;
     if shard.n == 1 {
-        super::plots::draw(out, &sweep.file.method)?;
+        super::plots::draw(out, sweep)?;
         super::page::write(out, &sweep.file)?;
     }
     Ok(Outcome {

@@ -65,6 +65,29 @@ impl Axis {
     }
 }
 
+/// What the figures divide an axis's values by (`per = "..."`): the axis
+/// is drawn in multiples of it, while points.csv and sweep.json keep the
+/// axis's own values.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub(crate) enum Per {
+    /// `per = "omega1"`: the base case's nutation frequency w1 (rad/s),
+    /// from its exact roots at its own spin, for an axis in rad/s: a spin
+    /// is then drawn as p/w1, roll resonance at 1.
+    Omega1,
+}
+
+impl Per {
+    /// The key's value in the sweep file.
+    pub(crate) fn name(self) -> &'static str {
+        match self {
+            Per::Omega1 => "omega1",
+        }
+    }
+}
+
+/// The suffix of a case path in rad/s, which `per = "omega1"` needs.
+const RAD_S: &str = "_rad_s";
+
 /// One axis of a sweep file: the case field it sets and how.
 #[derive(Debug, Clone, PartialEq, Deserialize, Serialize)]
 #[serde(try_from = "RawAxis", into = "RawAxis")]
@@ -73,6 +96,8 @@ pub(crate) struct AxisSpec {
     pub(crate) path: String,
     /// Its values.
     pub(crate) axis: Axis,
+    /// What the figures draw the axis over (`per`), if anything.
+    pub(crate) per: Option<Per>,
 }
 
 /// An axis table as written: a path and one of five optional keys.
@@ -93,6 +118,10 @@ struct RawAxis {
     random: Option<Vec<toml::Value>>,
     #[serde(default, skip_serializing_if = "Option::is_none")]
     latin: Option<Vec<toml::Value>>,
+    // Any string, so that a wrong one is refused naming the axis and the
+    // values allowed ([`per`]).
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    per: Option<String>,
 }
 
 /// The shape of a `linspace` or `logspace`.
@@ -229,6 +258,25 @@ pub(crate) enum SpecError {
         start: f64,
         stop: f64,
     },
+    /// `per` with a value other than `omega1`.
+    #[error(
+        "axis `{path}`: per must be \"omega1\" (the axis over the base case's nutation frequency), got {got:?}"
+    )]
+    UnknownPer {
+        /// The axis path.
+        path: String,
+        /// The value given.
+        got: String,
+    },
+    /// `per = "omega1"` on an axis that is not in rad/s.
+    #[error(
+        "axis `{path}`: per = \"omega1\" draws the axis over the nutation frequency w1 (rad/s), \
+         so it needs an axis in rad/s, a path ending in {RAD_S} such as flight.spin_rad_s"
+    )]
+    PerNotRadS {
+        /// The axis path.
+        path: String,
+    },
     /// A sampled range with low >= high.
     #[error("axis `{path}`: {kind} needs low < high, got [{}, {}]", Num(*.low), Num(*.high))]
     NotIncreasing {
@@ -311,10 +359,30 @@ fn finite(path: &str, kind: &'static str, a: f64, b: f64) -> Result<(), SpecErro
     Ok(())
 }
 
+/// The axis `path`'s `per`, if given: a known value, on an axis in rad/s.
+fn per(path: &str, per: Option<String>) -> Result<Option<Per>, SpecError> {
+    let Some(got) = per else {
+        return Ok(None);
+    };
+    if got != Per::Omega1.name() {
+        return Err(SpecError::UnknownPer {
+            path: path.to_owned(),
+            got,
+        });
+    }
+    if !path.ends_with(RAD_S) {
+        return Err(SpecError::PerNotRadS {
+            path: path.to_owned(),
+        });
+    }
+    Ok(Some(Per::Omega1))
+}
+
 impl TryFrom<RawAxis> for AxisSpec {
     type Error = SpecError;
 
     fn try_from(raw: RawAxis) -> Result<Self, SpecError> {
+        let per = per(&raw.path, raw.per)?;
         let path = raw.path;
         let given = [
             raw.values.is_some(),
@@ -372,7 +440,7 @@ impl TryFrom<RawAxis> for AxisSpec {
                 Axis::Latin { low, high }
             }
         };
-        Ok(Self { path, axis })
+        Ok(Self { path, axis, per })
     }
 }
 
@@ -380,6 +448,7 @@ impl From<AxisSpec> for RawAxis {
     fn from(spec: AxisSpec) -> Self {
         let mut raw = RawAxis {
             path: spec.path,
+            per: spec.per.map(|p| p.name().to_owned()),
             ..RawAxis::default()
         };
         let space = |start, stop, num: usize| {

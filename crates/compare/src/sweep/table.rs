@@ -3,9 +3,6 @@
 use anyhow::{Context, Result};
 use std::path::Path;
 
-/// The report's "approximately 1.5%".
-pub(super) const REPORT_AGREEMENT: f64 = 0.015;
-
 /// `points.csv` as columns of text.
 pub(super) struct Table {
     pub(super) header: Vec<String>,
@@ -30,6 +27,11 @@ impl Table {
 
     pub(super) fn num(&self, row: &[String], col: usize) -> Option<f64> {
         row[col].parse::<f64>().ok().filter(|x| x.is_finite())
+    }
+
+    /// Whether the point of `row` failed (its `status` is `failed`).
+    pub(super) fn failed(&self, row: &[String]) -> bool {
+        self.col("status").is_some_and(|c| row[c] == "failed")
     }
 }
 

@@ -225,3 +225,37 @@ fn latin_hypercube_puts_one_sample_in_each_stratum() {
     assert_eq!(strata, (0..10).collect::<Vec<_>>());
     std::fs::remove_dir_all(dir).unwrap();
 }
+
+/// `per = "omega1"` draws a spin over the base case's nutation frequency,
+/// with roll resonance at 1, while points.csv keeps the spin in rad/s.
+#[test]
+fn a_spin_per_omega1_is_drawn_over_the_nutation_frequency() {
+    let dir = scratch("sweep-per");
+    let base = case("near_roll_resonance.toml");
+    let file = dir.join("per.toml");
+    let text = format!(
+        "name = \"per\"\nbase = {:?}\n[[axes]]\npath = \"flight.spin_rad_s\"\n\
+         values = [5.0, 6.0, 7.0]\nper = \"omega1\"\n",
+        base.display().to_string()
+    );
+    std::fs::write(&file, text).unwrap();
+    let out = dir.join("out");
+    let o = sweep(&file, &out, &[]);
+    assert!(o.status.success(), "{}", String::from_utf8_lossy(&o.stderr));
+    let csv = String::from_utf8(points(&out)).unwrap();
+    let spins: Vec<&str> = csv
+        .lines()
+        .skip(1)
+        .map(|l| l.split(',').nth(1).unwrap())
+        .collect();
+    assert_eq!(spins, ["5", "6", "7"]);
+    let svg = std::fs::read_to_string(out.join("rel_max.svg")).unwrap();
+    for text in ["p/ω1", "(ω1 = 6.", "rad/s)", "p = ω1, roll resonance"] {
+        assert!(svg.contains(text), "rel_max.svg lacks {text:?}");
+    }
+    // sweep.json names the axis by its path alone.
+    let info = std::fs::read_to_string(out.join("sweep.json")).unwrap();
+    let info: serde_json::Value = serde_json::from_str(&info).unwrap();
+    assert_eq!(info["axes"], serde_json::json!(["flight.spin_rad_s"]));
+    std::fs::remove_dir_all(dir).unwrap();
+}

@@ -222,6 +222,31 @@ fn refused_before_any_run(test: &str, cases: &[(&str, &str, &str)]) {
 }
 
 #[test]
+fn per_is_refused_off_an_axis_in_rad_s_and_for_any_value_but_omega1() {
+    refused_before_any_run(
+        "checks-per",
+        &[
+            (
+                "ok",
+                "[[axes]]\npath = \"initial.alpha_deg\"\nvalues = [1.0]\nper = \"omega1\"\n",
+                "axis `initial.alpha_deg`: per = \"omega1\" draws the axis over the nutation \
+                 frequency w1 (rad/s), so it needs an axis in rad/s",
+            ),
+            (
+                "ok",
+                "[[axes]]\npath = \"flight.spin_rad_s\"\nvalues = [1.0]\nper = \"omega2\"\n",
+                "axis `flight.spin_rad_s`: per must be \"omega1\"",
+            ),
+            (
+                "ok",
+                "[[axes]]\npath = \"flight.spin_rad_s\"\nvalues = [1.0]\nper = 1.0\n",
+                "per",
+            ),
+        ],
+    );
+}
+
+#[test]
 fn duplicate_axes_are_refused() {
     refused_before_any_run(
         "checks-duplicate",
@@ -363,24 +388,35 @@ fn the_heat_map_has_a_colour_bar_in_rel_max_and_short_labels() {
         .map(str::trim)
         .filter(|t| !t.is_empty())
         .collect();
-    // Cell labels are the axis values, the axis descriptions their paths.
-    for l in [
-        "-200",
-        "0",
-        "200",
-        "2",
-        "6",
-        "10",
-        "aero.cm_alpha3",
-        "initial.alpha_deg",
-    ] {
+    // Cell labels are the axis values, the axis descriptions their paths
+    // in words with their units (a long one broken into lines).
+    for l in ["-200", "0", "200", "2", "6", "10"] {
         assert!(labels.contains(&l), "no label `{l}` in {labels:?}");
     }
+    let words = labels.join(" ");
+    for desc in [
+        "cubic static-moment coefficient Cm_alpha3 (per rad^3)",
+        "initial angle of attack (deg)",
+    ] {
+        assert!(words.contains(desc), "no `{desc}` in {labels:?}");
+    }
     assert!(labels.iter().all(|l| !l.contains(".000")), "{labels:?}");
-    // The colour bar's labels are rel_max values in percent.
-    assert!(labels.contains(&"rel_max"), "{labels:?}");
     assert!(
-        labels.iter().filter(|l| l.ends_with('%')).count() >= 2,
+        labels.iter().all(|l| !l.contains("aero.")),
+        "a bare path: {labels:?}"
+    );
+    // The colour bar's labels are rel_max values in percent.
+    assert!(
+        labels.contains(&"rel_max, % of the peak angle"),
+        "{labels:?}"
+    );
+    let ticks = labels
+        .iter()
+        .filter(|l| ["0.01", "0.1", "1", "10", "100"].contains(l));
+    assert!(ticks.count() >= 2, "{labels:?}");
+    // The contour is at the base case's agreement, the report's here.
+    assert!(
+        words.contains("the report&apos;s 1.5 % contour"),
         "{labels:?}"
     );
     std::fs::remove_dir_all(dir).unwrap();
