@@ -93,10 +93,10 @@ impl CaseFile {
                 "alpha against beta: the theory (line) and the reference history (markers)"
             }
             (CaseFile::Error, _) => {
-                "the distance between the theory's and the 6-DOF's angles over time, every method"
+                "the distance between the theory's and the 6-DOF's angles over time, in percent of the 6-DOF's peak angle, every method, with the case's agreement"
             }
             (CaseFile::ErrorBudget, _) => {
-                "the error budget: rel_max as each term the report left out is added"
+                "the error budget: rel_max as each term the report left out is added, with the case's agreement"
             }
             (CaseFile::AmplitudePlane, _) => {
                 "the amplitude plane, K2 against K1: the theory's path, the 6-DOF's arms from windowed fits, the equilibria with their stability and flow lines of the amplitude equations"
@@ -293,13 +293,13 @@ impl SweepOutput {
                 return None;
             }
             SweepOutput::RelMaxMap => {
-                "heat map of the method's rel_max over the two axes, with the report's 1.5 % contour"
+                "heat map of the method's rel_max over the two axes, with the contour at the case's agreement (the report's 1.5 % unless its [check] says otherwise) and failed points crossed"
             }
             SweepOutput::RelMaxMapQuasiLinear => {
                 "heat map of the quasi-linear extended theory's rel_max over the two axes"
             }
             SweepOutput::RelMax => {
-                "rel_max against the axis (logarithmic), with the report's 1.5 %"
+                "rel_max against the axis (logarithmic, percent of the peak angle), with the case's agreement and failed points marked on the axis"
             }
             SweepOutput::MaxAbsDeg => "the largest angle error against the axis",
             SweepOutput::RmsDeg => "the rms angle error against the axis",
@@ -310,7 +310,7 @@ impl SweepOutput {
                 "the effective Cm_alpha and Cm_q + Cm_alphadot fitted to the 6-DOF, relative to the case's"
             }
             SweepOutput::RelMaxVsCoefficientChange => {
-                "rel_max against the coefficients' relative change per nutation period"
+                "rel_max against the coefficients' relative change per nutation period, both in percent"
             }
         })
     }

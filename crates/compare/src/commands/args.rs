@@ -104,6 +104,8 @@ dotted path (initial.alpha_deg, aero.cm_alpha3, flight.spin_rad_s,
 sixdof.angle_law, ...) over values = [...], linspace = [start, stop, num],
 logspace = [start, stop, num], random = [low, high] or latin = [low, high]
 (with [sampling] num and seed). The points are the product of the axes.
+An axis in rad/s may add per = \"omega1\": the figures then draw it over the
+base case's nutation frequency w1 (a spin as p/w1, roll resonance at 1).
 
 Writes DIR/points.csv (one row per point, in point order), DIR/sweep.json and,
 for a whole sweep, the figures and DIR/index.html, a page of the axes, the
