@@ -14,6 +14,7 @@ mod common;
 mod common_fuzz;
 mod deck;
 mod extended_theory;
+mod figures_readable;
 mod fit;
 mod fit_cli;
 mod fit_fuzz;
