@@ -560,7 +560,10 @@ impl Plot<'_> {
         X: Ranged<ValueType = f64> + ValueFormatter<f64>,
         Y: Ranged<ValueType = f64> + ValueFormatter<f64>,
     {
+        // A logarithmic axis ticks its decades: every one of up to eight.
+        let y_labels = if self.log { 8 } else { 5 };
         mesh(chart)
+            .y_labels(y_labels)
             .x_label_formatter(x_fmt)
             .y_label_formatter(y_fmt)
             .draw()
