@@ -81,7 +81,10 @@ impl CaseDir<'_> {
             }
             // Written with the folder's pages (crate::folder), not here.
             CaseFile::Page => {}
-            CaseFile::ErrorBudget => figure(&|| plot::comparison::error_budget(summary))?,
+            CaseFile::ErrorBudget => {
+                let agreement = cmp.case.agreement_percent();
+                figure(&|| plot::comparison::error_budget(summary, agreement))?
+            }
             CaseFile::AlphaBeta => match &cmp.truth {
                 Truth::Reference(_) => figure(&|| plot::comparison::reference_alpha_beta(cmp))?,
                 Truth::Sixdof(_) => {

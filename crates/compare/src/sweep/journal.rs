@@ -31,6 +31,9 @@ pub(crate) struct SweepInfo {
     /// The sweep file's description.
     #[serde(default)]
     pub(crate) description: String,
+    /// Each axis's name and unit in words, in axis order.
+    #[serde(default)]
+    pub(crate) axis_words: Vec<String>,
     /// The method its figures and page judge.
     #[serde(default = "exact")]
     pub(crate) method: tricyclic::Method,

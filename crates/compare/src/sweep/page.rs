@@ -72,9 +72,11 @@ pub(crate) fn read(dir: &Path) -> Result<SweepPage> {
         agreement_percent: info.agreement_percent,
         axes: axis_cols
             .iter()
-            .map(|(path, c)| AxisShown {
+            .enumerate()
+            .map(|(k, (path, c))| AxisShown {
                 path: path.clone(),
-                words: path.clone(),
+                // Older sweep.json files have no words: the path.
+                words: info.axis_words.get(k).unwrap_or(path).clone(),
                 values: c.map_or_else(|| "n/a".to_owned(), |c| values_of(&table, c)),
             })
             .collect(),

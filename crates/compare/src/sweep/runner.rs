@@ -185,8 +185,13 @@ impl Sweep {
             axes: self.paths().to_vec(),
             columns: self.columns(),
             description: self.file.description.clone(),
+            axis_words: self
+                .paths()
+                .iter()
+                .map(|p| super::axis_names::axis_label(p, self.facts.units))
+                .collect(),
             method: self.file.method,
-            agreement_percent: self.agreement_percent,
+            agreement_percent: self.facts.agreement_percent,
         }
     }
 
@@ -471,7 +476,7 @@ pub fn run(sweep: &Sweep, options: &RunOptions) -> Result<Outcome> {
     std::fs::remove_file(&journal_path)
         .with_context(|| format!("{}: cannot remove", journal_path.display()))?;
     if shard.n == 1 {
-        super::plots::draw(out, &sweep.file.method)?;
+        super::plots::draw(out, sweep)?;
     }
     Ok(Outcome {
         points_csv: points_path,
