@@ -77,6 +77,17 @@ fn run_into(dir: &Path, cases: &[PathBuf]) {
     assert!(o.status.success(), "{}", stderr(&o));
 }
 
+/// `run-all --cases CASES --out DIR`.
+fn run_all_into(dir: &Path, cases: &Path) -> std::process::Output {
+    run(&[
+        "run-all",
+        "--cases",
+        cases.to_str().unwrap(),
+        "--out",
+        dir.to_str().unwrap(),
+    ])
+}
+
 /// A copy of a bundled case with its name and description replaced.
 fn renamed(dir: &Path, from: &str, name: &str, description: &str) -> PathBuf {
     let text = std::fs::read_to_string(case(from)).unwrap();
@@ -122,13 +133,7 @@ fn run_all_page_has_one_row_per_case_file_and_every_link_resolves() {
     }
     let out = dir.join("out");
     let run_all = || {
-        let o = run(&[
-            "run-all",
-            "--cases",
-            cases.to_str().unwrap(),
-            "--out",
-            out.to_str().unwrap(),
-        ]);
+        let o = run_all_into(&out, &cases);
         assert!(o.status.success(), "{}", stderr(&o));
     };
     run_all();
@@ -241,13 +246,7 @@ fn failed_and_unreadable_cases_keep_their_rows_with_why() {
     assert!(bad.contains("ix = -3.37"));
     std::fs::write(cases.join("b_bad.toml"), bad).unwrap();
     let out = dir.join("out");
-    let o = run(&[
-        "run-all",
-        "--cases",
-        cases.to_str().unwrap(),
-        "--out",
-        out.to_str().unwrap(),
-    ]);
+    let o = run_all_into(&out, &cases);
     assert!(!o.status.success());
     let html = std::fs::read_to_string(out.join("index.html")).unwrap();
     let rows = table_rows(&html);
