@@ -91,7 +91,13 @@ impl IdentifyShown {
                     tr { th { "coefficient" } th.num { "identified" } th.num { "standard error" } }
                     @for c in &self.coefficients {
                         tr {
-                            td { code { (c.path) } }
+                            // A path breaks at its dots on a narrow screen.
+                            td { code {
+                                @for (i, part) in c.path.split('.').enumerate() {
+                                    @if i > 0 { "." wbr; }
+                                    (part)
+                                }
+                            } }
                             td.num { (number(Some(c.value), 5)) }
                             td.num {
                                 @if c.determined { (number(c.se, 3)) } @else { "undetermined" }
