@@ -378,7 +378,8 @@ fn a_run_a_sweep_and_an_identification_share_one_folder_index() {
         assert!(html.contains(link), "{link}: {html}");
     }
     assert!(html.contains("holds at 3 of 3 points"), "{html}");
-    assert!(html.contains("<code>aero.cm_alpha</code>"), "{html}");
+    // The identified coefficients, each path breakable at its dots.
+    assert!(html.contains("<code>aero.<wbr>cm_alpha</code>"), "{html}");
     for p in ["index.html", "sweep.html", "identify.html"] {
         assert_eq!(broken_links(&out.join(p)), Vec::<String>::new(), "{p}");
     }
