@@ -87,14 +87,13 @@ impl PyCase {
     }
 
     /// The case with the values of the JSON object `values` (dotted paths).
-    fn with_values(&self, values: &str) -> PyResult<PyCase> {
-        let map: serde_json::Map<String, serde_json::Value> = serde_json::from_str(values)
-            .map_err(|e| CaseError::new_err(format!("with_values: {e}")))?;
-        let mut list = Vec::with_capacity(map.len());
-        for (path, v) in map {
-            let v: toml::Value = serde_json::from_value(v)
-                .map_err(|e| CaseError::new_err(format!("with_values: {path}: {e}")))?;
-            list.push((path, v));
+    /// `values`: (dotted path, value) pairs, the values plain Python
+    /// (the package turns NumPy's into them).
+    fn with_values(&self, values: Vec<(String, Bound<'_, PyAny>)>) -> PyResult<PyCase> {
+        let mut list = Vec::with_capacity(values.len());
+        for (path, v) in values {
+            let at = format!("with_values: {path}");
+            list.push((path, toml_value(&v, &at, 0)?));
         }
         let case = api::with_values(&self.case, &list).map_err(case_err)?;
         Ok(PyCase { case })
@@ -119,12 +118,79 @@ fn case_from_toml(text: &str, folder: Option<PathBuf>) -> PyResult<PyCase> {
 }
 
 #[pyfunction]
-#[pyo3(signature = (json, folder=None))]
-fn case_from_json(json: &str, folder: Option<PathBuf>) -> PyResult<PyCase> {
-    let value: toml::Value = serde_json::from_str(json)
-        .map_err(|e| CaseError::new_err(format!("not a case table: {e}")))?;
+#[pyo3(signature = (table, folder=None))]
+fn case_from_dict(table: Bound<'_, PyAny>, folder: Option<PathBuf>) -> PyResult<PyCase> {
+    let value = toml_value(&table, "the case", 0)?;
     let case = api::case_from_value(value, &folder.unwrap_or_default()).map_err(case_err)?;
     Ok(PyCase { case })
+}
+
+/// The most levels of lists and tables in a value from Python (a case
+/// file's deepest, a deck's rows in a list, is three).
+const MAX_VALUE_DEPTH: usize = 32;
+
+/// A plain Python value (bool, int, float, str, list or tuple, dict with
+/// str keys) as the TOML value a case file would hold, `at` naming it in
+/// messages: the command line's rules then judge it (a NaN is "not a
+/// number" at its field), and what no case file can hold is said so.
+fn toml_value(v: &Bound<'_, PyAny>, at: &str, depth: usize) -> PyResult<toml::Value> {
+    use pyo3::exceptions::PyTypeError;
+    use pyo3::types::{PyBool, PyFloat, PyInt, PyString, PyTuple};
+    if depth > MAX_VALUE_DEPTH {
+        return Err(CaseError::new_err(format!(
+            "{at}: nested more than {MAX_VALUE_DEPTH} lists or tables deep; no case field is"
+        )));
+    }
+    if v.is_none() {
+        return Err(CaseError::new_err(format!(
+            "{at}: None is not a value; leave the key out for its default"
+        )));
+    }
+    if v.is_instance_of::<PyBool>() {
+        return Ok(toml::Value::Boolean(v.extract()?));
+    }
+    if v.is_instance_of::<PyInt>() {
+        return v.extract::<i64>().map(toml::Value::Integer).map_err(|_| {
+            CaseError::new_err(format!(
+                "{at}: the integer {v} is beyond a 64-bit integer, the most a case file holds"
+            ))
+        });
+    }
+    if v.is_instance_of::<PyFloat>() {
+        return Ok(toml::Value::Float(v.extract()?));
+    }
+    if v.is_instance_of::<PyString>() {
+        return v.extract::<String>().map(toml::Value::String).map_err(|_| {
+            CaseError::new_err(format!(
+                "{at}: text that is not valid Unicode (a lone surrogate)"
+            ))
+        });
+    }
+    if v.is_instance_of::<PyList>() || v.is_instance_of::<PyTuple>() {
+        let mut items = Vec::new();
+        for (i, item) in v.try_iter()?.enumerate() {
+            items.push(toml_value(&item?, &format!("{at}[{i}]"), depth + 1)?);
+        }
+        return Ok(toml::Value::Array(items));
+    }
+    if let Ok(d) = v.cast::<PyDict>() {
+        let mut table = toml::map::Map::new();
+        for (k, item) in d.iter() {
+            let Ok(key) = k.extract::<String>() else {
+                return Err(PyTypeError::new_err(format!(
+                    "{at}: a key must be a str, got {}",
+                    k.get_type().name()?
+                )));
+            };
+            let inner = format!("{at}.{key}");
+            table.insert(key, toml_value(&item, &inner, depth + 1)?);
+        }
+        return Ok(toml::Value::Table(table));
+    }
+    Err(PyTypeError::new_err(format!(
+        "{at}: a {} is not a case value (numbers, text, booleans, lists and dicts are)",
+        v.get_type().name()?
+    )))
 }
 
 fn model_of(name: &str) -> PyResult<Model> {
@@ -360,7 +426,7 @@ fn _native(m: &Bound<'_, PyModule>) -> PyResult<()> {
     for f in [
         wrap_pyfunction!(case_load, m)?,
         wrap_pyfunction!(case_from_toml, m)?,
-        wrap_pyfunction!(case_from_json, m)?,
+        wrap_pyfunction!(case_from_dict, m)?,
         wrap_pyfunction!(theory, m)?,
         wrap_pyfunction!(theory_at, m)?,
         wrap_pyfunction!(sixdof, m)?,

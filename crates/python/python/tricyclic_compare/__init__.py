@@ -22,7 +22,7 @@ from __future__ import annotations
 
 import json
 import os
-from typing import Any, Dict, Mapping, Optional, Union
+from typing import Any, Dict, List, Mapping, Optional, Tuple, Union
 
 import numpy as np
 
@@ -57,6 +57,36 @@ def _floats(name: str, x: Any, error: type) -> np.ndarray:
         raise error(f"{name}: not an array of numbers: {e}") from None
 
 
+def _plain(at: str, v: Any) -> Any:
+    """``v`` with NumPy's numbers and arrays as Python's (a 0-d array as its
+    number), tuples as lists, recursively; anything else as it is, for the
+    native side to judge."""
+    if isinstance(v, np.ndarray):
+        v = v.tolist()
+    elif isinstance(v, np.generic):
+        v = v.item()
+    if isinstance(v, Mapping):
+        return {k: _plain(f"{at}.{k}", x) for k, x in v.items()}
+    if isinstance(v, (list, tuple)):
+        return [_plain(f"{at}[{i}]", x) for i, x in enumerate(v)]
+    return v
+
+
+def _dotted(prefix: str, values: Mapping[str, Any]) -> List[Tuple[str, Any]]:
+    """``values`` as (dotted path, plain value) pairs: a nested dict's leaves
+    each at its own path, so that it merges into the case's table."""
+    out: List[Tuple[str, Any]] = []
+    for key, v in values.items():
+        if not isinstance(key, str):
+            raise TypeError(f"with_values: a path must be a str, got {type(key).__name__} {key!r}")
+        path = f"{prefix}.{key}" if prefix else key
+        if isinstance(v, Mapping) and v:
+            out.extend(_dotted(path, v))
+        else:
+            out.append((path, _plain(path, v)))
+    return out
+
+
 def _columns(d: Dict[str, Any]) -> Dict[str, np.ndarray]:
     """Text columns (lists of str) as object arrays; numbers as they are."""
     return {k: (v if isinstance(v, np.ndarray) else np.asarray(v, dtype=object)) for k, v in d.items()}
@@ -86,8 +116,11 @@ class Case:
 
     @staticmethod
     def from_dict(d: Mapping[str, Any], folder: Optional[PathLike] = None) -> "Case":
-        """A case from a dict with the case file's tables and keys."""
-        return Case(_native.case_from_json(json.dumps(d), None if folder is None else os.fspath(folder)))
+        """A case from a dict with the case file's tables and keys (NumPy
+        numbers and arrays are taken as Python's)."""
+        if not isinstance(d, Mapping):
+            raise TypeError(f"from_dict: d must be a mapping of the case file's tables, got {type(d).__name__}")
+        return Case(_native.case_from_dict(_plain("the case", d), None if folder is None else os.fspath(folder)))
 
     @property
     def name(self) -> str:
@@ -103,8 +136,14 @@ class Case:
         return self._native.to_toml()
 
     def with_values(self, values: Mapping[str, Any]) -> "Case":
-        """A new case with ``{"initial.alpha_deg": 5.0, ...}`` set, validated."""
-        return Case(self._native.with_values(json.dumps(dict(values))))
+        """A new case with values set, validated: by dotted paths,
+        ``{"initial.alpha_deg": 5.0}``, or by nested dicts, which merge into
+        the case's tables (``{"aero": {"cm_alpha": -20.0}}`` sets Cm_alpha
+        and keeps every other aero value). NumPy numbers and arrays are taken
+        as Python's."""
+        if not isinstance(values, Mapping):
+            raise TypeError(f"with_values: values must be a mapping of dotted paths, got {type(values).__name__}")
+        return Case(self._native.with_values(_dotted("", values)))
 
     def __repr__(self) -> str:
         return f"Case({self.name!r})"

@@ -1,0 +1,78 @@
+"""Values as numpy and scipy users give them: nested dicts merge into the
+case's tables, NumPy numbers and arrays are numbers and lists, and what no
+case can hold is the command line's message at its field, never a JSON or
+encoding error."""
+
+import math
+
+import numpy as np
+import pytest
+
+import tricyclic_compare as tc
+from tricyclic_compare import CaseError
+
+
+def test_a_nested_dict_merges_into_the_table_and_keeps_the_rest(table_i):
+    before = table_i.to_dict()["aero"]
+    after = table_i.with_values({"aero": {"cm_alpha": -20.0}}).to_dict()["aero"]
+    assert after["cm_alpha"] == -20.0
+    # Every other aero value is the case's: the report's Table I damping, not 0.
+    for key in ("cm_q_plus_alphadot", "cm_delta", "delta_deg"):
+        assert after[key] == before[key], key
+    assert before["cm_q_plus_alphadot"] != 0.0
+    dotted = table_i.with_values({"aero.cm_alpha": -20.0}).to_dict()
+    assert table_i.with_values({"aero": {"cm_alpha": -20.0}}).to_dict() == dotted
+
+
+@pytest.mark.parametrize(
+    "value", [np.float64(-20.0), np.float32(-20.0), np.int64(-20), np.array(-20.0), np.array([-20.0])[0]]
+)
+def test_numpy_numbers_are_numbers(table_i, value):
+    c = table_i.with_values({"aero.cm_alpha": value})
+    assert c.to_dict()["aero"]["cm_alpha"] == -20.0
+
+
+def test_numpy_arrays_are_lists_in_from_dict(table_i):
+    d = table_i.to_dict()
+    d["run"]["t_end_s"] = np.float32(2.0)
+    d["vehicle"]["ix"] = np.array(3.37)
+    c = tc.Case.from_dict(d)
+    assert c.to_dict()["run"]["t_end_s"] == 2.0
+    assert math.isclose(c.to_dict()["vehicle"]["ix"], 3.37)
+
+
+@pytest.mark.parametrize(
+    "value, words",
+    [
+        (math.nan, "vehicle.ix must be finite and > 0, got not a number"),
+        (math.inf, "vehicle.ix must be finite and > 0, got beyond the range of a double"),
+        (np.float64("nan"), "vehicle.ix must be finite and > 0, got not a number"),
+    ],
+)
+def test_non_finite_values_get_the_command_lines_message(table_i, value, words):
+    with pytest.raises(CaseError, match=words.replace(".", r"\.")):
+        table_i.with_values({"vehicle.ix": value})
+    d = table_i.to_dict()
+    d["vehicle"]["ix"] = value
+    with pytest.raises(CaseError, match=words.replace(".", r"\.")):
+        tc.Case.from_dict(d)
+
+
+def test_what_no_case_holds_is_named_at_its_path(table_i):
+    with pytest.raises(CaseError, match=r"vehicle\.ix: None is not a value"):
+        table_i.with_values({"vehicle.ix": None})
+    with pytest.raises(CaseError, match=r"lone surrogate"):
+        table_i.with_values({"name": "a\udc80b"})
+    with pytest.raises(CaseError, match=r"beyond a 64-bit integer"):
+        table_i.with_values({"vehicle.ix": 10**30})
+    deep = [0.0]
+    for _ in range(100):
+        deep = [deep]
+    with pytest.raises(CaseError, match=r"nested more than 32"):
+        table_i.with_values({"aero.cm_alpha": deep})
+    with pytest.raises(TypeError, match=r"a path must be a str"):
+        table_i.with_values({3: 1.0})
+    with pytest.raises(TypeError, match=r"with_values: values must be a mapping"):
+        table_i.with_values([("aero.cm_alpha", 1.0)])
+    with pytest.raises(TypeError, match=r"is not a case value"):
+        table_i.with_values({"aero.cm_alpha": object()})
