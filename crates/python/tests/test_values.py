@@ -1,7 +1,7 @@
 """Values as numpy and scipy users give them: nested dicts merge into the
-case's tables, NumPy numbers and arrays are numbers and lists, and what no
+case's tables, NumPy numbers and arrays are numbers and lists, what no
 case can hold is the command line's message at its field, never a JSON or
-encoding error."""
+encoding error, and a path where a Case is expected says how to make one."""
 
 import math
 
@@ -9,6 +9,7 @@ import numpy as np
 import pytest
 
 import tricyclic_compare as tc
+from conftest import CASES
 from tricyclic_compare import CaseError
 
 
@@ -76,3 +77,21 @@ def test_what_no_case_holds_is_named_at_its_path(table_i):
         table_i.with_values([("aero.cm_alpha", 1.0)])
     with pytest.raises(TypeError, match=r"is not a case value"):
         table_i.with_values({"aero.cm_alpha": object()})
+
+
+@pytest.mark.parametrize("function", ["theory", "sixdof", "compare"])
+def test_a_path_where_a_case_is_expected_says_use_case_load(function):
+    with pytest.raises(TypeError, match=r"use Case\.load\(path\)"):
+        getattr(tc, function)("cases/vaughn1968_tricyclic.toml")
+    with pytest.raises(TypeError, match=r"case must be a Case, got int"):
+        getattr(tc, function)(3)
+
+
+def test_a_sweep_dict_takes_numpy_values():
+    spec = {
+        "name": "np",
+        "base": str(CASES / "vaughn1968_tricyclic_nogravity.toml"),
+        "axes": [{"path": "initial.alpha_deg", "values": np.linspace(1.0, 3.0, 3)}],
+    }
+    cols = tc.sweep(spec, threads=1)
+    assert list(cols["initial.alpha_deg"]) == [1.0, 2.0, 3.0]

@@ -87,6 +87,16 @@ def _dotted(prefix: str, values: Mapping[str, Any]) -> List[Tuple[str, Any]]:
     return out
 
 
+def _native_case(function: str, case: Any) -> Any:
+    """The native case of ``case``, which must be a :class:`Case`; a path
+    in its place is a TypeError that says how to make one."""
+    if isinstance(case, Case):
+        return case._native
+    if isinstance(case, (str, os.PathLike)):
+        raise TypeError(f"{function}: case must be a Case, got the path {os.fspath(case)!r}: use Case.load(path)")
+    raise TypeError(f"{function}: case must be a Case, got {type(case).__name__}")
+
+
 def _columns(d: Dict[str, Any]) -> Dict[str, np.ndarray]:
     """Text columns (lists of str) as object arrays; numbers as they are."""
     return {k: (v if isinstance(v, np.ndarray) else np.asarray(v, dtype=object)) for k, v in d.items()}
@@ -156,7 +166,7 @@ class Theory:
 
     def __init__(self, case: Case, model: str, method: str) -> None:
         self._case, self.model, self.method = case, model, method
-        report, history = _native.theory(case._native, model, method)
+        report, history = _native.theory(_native_case("theory", case), model, method)
         self.report: Dict[str, Any] = report
         self.history: Dict[str, np.ndarray] = _columns(history)
 
@@ -187,7 +197,7 @@ def sixdof(case: Case) -> Dict[str, Any]:
     """The 6-DOF run of ``case`` on its grid: the columns of ``sixdof --csv``
     as arrays, and under ``"report"`` the dict of ``sixdof --json`` (method,
     tolerances, step statistics, final state)."""
-    report, history = _native.sixdof(case._native)
+    report, history = _native.sixdof(_native_case("sixdof", case))
     out: Dict[str, Any] = _columns(history)
     out["report"] = report
     return out
@@ -214,7 +224,7 @@ def compare(case: Case, method: str = "exact") -> Comparison:
     """The comparison ``run`` makes of ``case`` (every method, the extended
     theory, the error budget, the fit of the 6-DOF's history); ``method`` is
     the one reported first, as ``run --method``."""
-    summary, history = _native.compare(case._native, method)
+    summary, history = _native.compare(_native_case("compare", case), method)
     return Comparison(summary, _columns(history))
 
 
@@ -234,7 +244,7 @@ def fit(
     ``repose=False`` are ``--no-trim`` and ``--no-repose``."""
     names = ("t_s", "alpha_deg", "beta_deg")
     arrays = [_floats(n, x, FitError).ravel() for n, x in zip(names, (t_s, alpha_deg, beta_deg))]
-    return _native.fit(case._native, *arrays, model, trim, repose, fit_spin)
+    return _native.fit(_native_case("fit", case), *arrays, model, trim, repose, fit_spin)
 
 
 def sweep(
@@ -249,7 +259,8 @@ def sweep(
     sweep.json, figures) there."""
     out_s = None if out is None else os.fspath(out)
     if isinstance(spec, Mapping):
-        text = _native.json_to_toml(json.dumps(dict(spec)))
+        # NumPy values (np.linspace(...) as an axis's values) as Python's.
+        text = _native.json_to_toml(json.dumps(_plain("the sweep", dict(spec))))
         cols = _native.sweep(None, text, out_s, threads, progress)
     else:
         cols = _native.sweep(os.fspath(spec), None, out_s, threads, progress)
