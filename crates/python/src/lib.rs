@@ -418,6 +418,7 @@ fn json_to_toml(json: &str) -> PyResult<String> {
 fn _native(m: &Bound<'_, PyModule>) -> PyResult<()> {
     let py = m.py();
     m.add_class::<PyCase>()?;
+    m.add("__version__", env!("CARGO_PKG_VERSION"))?;
     m.add("TricyclicError", py.get_type::<TricyclicError>())?;
     m.add("CaseError", py.get_type::<CaseError>())?;
     m.add("FitError", py.get_type::<FitError>())?;

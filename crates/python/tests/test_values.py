@@ -95,3 +95,20 @@ def test_a_sweep_dict_takes_numpy_values():
     }
     cols = tc.sweep(spec, threads=1)
     assert list(cols["initial.alpha_deg"]) == [1.0, 2.0, 3.0]
+
+
+def test_the_package_says_its_version_and_shows_its_api_only():
+    assert tc.__version__ == "0.1.0"
+    names = dir(tc)
+    for hidden in ("Any", "Dict", "json", "np", "os"):
+        assert hidden not in names
+    for api in ("Case", "compare", "sweep", "CaseError", "__version__"):
+        assert api in names
+    assert all(hasattr(tc, n) for n in tc.__all__)
+
+
+def test_objects_print_what_they_are(table_i):
+    r = tc.compare(table_i)
+    assert repr(r) == "Comparison('vaughn1968-tricyclic-3s': the report's theory holds (0.644%))"
+    assert repr(tc.theory(table_i)) == "Theory('vaughn1968-tricyclic-3s', model='vaughn1968', method='exact')"
+    assert repr(table_i) == "Case('vaughn1968-tricyclic-3s')"

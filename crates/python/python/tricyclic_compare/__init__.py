@@ -29,6 +29,30 @@ import numpy as np
 from . import _native
 from ._native import CaseError, FitError, IdentifyError, SweepError, TricyclicError
 
+__version__: str = _native.__version__
+
+__all__ = [
+    "Case",
+    "CaseError",
+    "Comparison",
+    "FitError",
+    "IdentifyError",
+    "SweepError",
+    "Theory",
+    "TricyclicError",
+    "compare",
+    "fit",
+    "identify",
+    "sixdof",
+    "sweep",
+    "theory",
+]
+
+
+def __dir__() -> List[str]:
+    """The package's API (and its version), not the modules it imports."""
+    return sorted(__all__ + ["__version__"])
+
 __all__ = [
     "Case",
     "Theory",
@@ -170,6 +194,9 @@ class Theory:
         self.report: Dict[str, Any] = report
         self.history: Dict[str, np.ndarray] = _columns(history)
 
+    def __repr__(self) -> str:
+        return f"Theory({self._case.name!r}, model={self.model!r}, method={self.method!r})"
+
     def xi(self, t_s: Any) -> np.ndarray:
         """xi = beta + i alpha (rad) at the times ``t_s`` (s): the closed form
         at any times for ``vaughn1968``; for ``extended``, times on one uniform
@@ -210,6 +237,10 @@ class Comparison:
     def __init__(self, summary: Dict[str, Any], history: Dict[str, np.ndarray]) -> None:
         self.summary = summary
         self.history = history
+
+    def __repr__(self) -> str:
+        v = self.summary.get("verdict") or {}
+        return f"Comparison({self.summary.get('case')!r}: the report's theory {v.get('words', 'n/a')})"
 
     def to_pandas(self) -> Any:
         """The history as a pandas DataFrame (pandas must be installed)."""

@@ -3,6 +3,8 @@ package's functions; these are its building blocks)."""
 
 from typing import Any, Dict, List, Optional, Tuple, Union
 
+__version__: str
+
 import numpy as np
 import numpy.typing as npt
 
