@@ -112,3 +112,32 @@ def test_objects_print_what_they_are(table_i):
     assert repr(r) == "Comparison('vaughn1968-tricyclic-3s': the report's theory holds (0.644%))"
     assert repr(tc.theory(table_i)) == "Theory('vaughn1968-tricyclic-3s', model='vaughn1968', method='exact')"
     assert repr(table_i) == "Case('vaughn1968-tricyclic-3s')"
+
+
+def test_method_names_in_either_spelling(table_i):
+    a = tc.compare(table_i, method="vaughn_full").summary
+    b = tc.compare(table_i, method="vaughn-full").summary
+    assert a == b and a["method"] == "vaughn-full"
+    assert tc.theory(table_i, method="vaughn_simplified").method == "vaughn-simplified"
+
+
+def test_threads_are_judged_as_the_command_line_judges_them():
+    spec = {
+        "name": "t",
+        "base": str(CASES / "vaughn1968_tricyclic_nogravity.toml"),
+        "axes": [{"path": "initial.alpha_deg", "values": [1.0]}],
+    }
+    for bad in (-1, 0, 257):
+        with pytest.raises(tc.SweepError, match=r"--threads must be between 1 and 256, got " + str(bad)):
+            tc.sweep(spec, threads=bad)
+    with pytest.raises(TypeError, match=r"threads must be an int"):
+        tc.sweep(spec, threads=1.5)
+    assert len(tc.sweep(spec, threads=np.int64(1))["index"]) == 1
+
+
+def test_the_theory_is_not_evaluated_before_the_start(table_i):
+    th = tc.theory(table_i)
+    for t in ([-1e4], [0.0, -0.1], [np.nan]):
+        with pytest.raises(CaseError, match=r"t_s must be finite and >= 0"):
+            th.xi(t)
+    assert np.isfinite(th.xi([0.0, 1.0])).all()

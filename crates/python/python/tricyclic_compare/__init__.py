@@ -81,6 +81,26 @@ def _floats(name: str, x: Any, error: type) -> np.ndarray:
         raise error(f"{name}: not an array of numbers: {e}") from None
 
 
+def _method(function: str, method: Any) -> str:
+    """A method's name in either spelling, ``vaughn-full`` (the command
+    line's) or ``vaughn_full`` (the columns')."""
+    if not isinstance(method, str):
+        raise TypeError(f"{function}: method must be a str, got {type(method).__name__}")
+    return method.replace("_", "-")
+
+
+def _threads(threads: Any) -> Optional[int]:
+    """``threads`` as the command line's ``--threads`` takes it: None (one
+    per core) or an int from 1 to 256, in the command line's words."""
+    if threads is None:
+        return None
+    if isinstance(threads, (bool, np.bool_)) or not isinstance(threads, (int, np.integer)):
+        raise TypeError(f"sweep: threads must be an int or None, got {type(threads).__name__}")
+    if not 1 <= int(threads) <= 256:
+        raise SweepError(f"--threads must be between 1 and 256, got {int(threads)}")
+    return int(threads)
+
+
 def _plain(at: str, v: Any) -> Any:
     """``v`` with NumPy's numbers and arrays as Python's (a 0-d array as its
     number), tuples as lists, recursively; anything else as it is, for the
@@ -189,8 +209,8 @@ class Theory:
     on the case's grid, and :meth:`xi` evaluates the motion at any times."""
 
     def __init__(self, case: Case, model: str, method: str) -> None:
-        self._case, self.model, self.method = case, model, method
-        report, history = _native.theory(_native_case("theory", case), model, method)
+        self._case, self.model, self.method = case, model, _method("theory", method)
+        report, history = _native.theory(_native_case("theory", case), model, self.method)
         self.report: Dict[str, Any] = report
         self.history: Dict[str, np.ndarray] = _columns(history)
 
@@ -202,6 +222,10 @@ class Theory:
         at any times for ``vaughn1968``; for ``extended``, times on one uniform
         grid from 0."""
         t = _floats("t_s", t_s, CaseError)
+        bad = ~(np.isfinite(t) & (t >= 0.0))
+        if bad.any():
+            k = int(np.flatnonzero(bad.ravel())[0])
+            raise CaseError(f"t_s must be finite and >= 0 (the motion starts at 0), got {t.ravel()[k]!r} at index {k}")
         return _native.theory_at(self._case._native, self.model, self.method, t.ravel()).reshape(t.shape)
 
     def alpha_deg(self, t_s: Any) -> np.ndarray:
@@ -255,7 +279,7 @@ def compare(case: Case, method: str = "exact") -> Comparison:
     """The comparison ``run`` makes of ``case`` (every method, the extended
     theory, the error budget, the fit of the 6-DOF's history); ``method`` is
     the one reported first, as ``run --method``."""
-    summary, history = _native.compare(_native_case("compare", case), method)
+    summary, history = _native.compare(_native_case("compare", case), _method("compare", method))
     return Comparison(summary, _columns(history))
 
 
@@ -289,6 +313,7 @@ def sweep(
     columns of points.csv. ``out`` also keeps the sweep's folder (points.csv,
     sweep.json, figures) there."""
     out_s = None if out is None else os.fspath(out)
+    threads = _threads(threads)
     if isinstance(spec, Mapping):
         # NumPy values (np.linspace(...) as an axis's values) as Python's.
         text = _native.json_to_toml(json.dumps(_plain("the sweep", dict(spec))))
