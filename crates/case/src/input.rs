@@ -4,7 +4,7 @@
 //! size limit and no further, and its text must be UTF-8, or the error says
 //! on which line it is not.
 //!
-//! The limits, stated in docs/reference.md ("Limits and locks"), are far above any real file:
+//! The limits, stated in docs/reference/command-line.md ("Limits and locks"), are far above any real file:
 //! the bundled case files are 2 to 4 KiB and a 6-DOF history of a million
 //! samples is about 200 MiB.
 

@@ -62,6 +62,27 @@
 //! | [`input`] | the bounded readers of every input file (size limits, regular files, UTF-8) |
 //! | `toml_error` | TOML errors as messages with the line and the key |
 //! | `error` | [`CaseError`], [`FileError`] |
+//!
+//! A bundled case, loaded and built once; then the same text with a bad
+//! value, whose error names the file, the line, the field and the rule:
+//!
+//! ```
+//! use case::ValidCase;
+//!
+//! let path = concat!(env!("CARGO_MANIFEST_DIR"), "/../../cases/vaughn1968_tricyclic.toml");
+//! let case = ValidCase::load(path)?;
+//! assert_eq!(case.name(), "vaughn1968-tricyclic");
+//! assert_eq!(case.grid().len(), 23); // t = 0, 0.05, ... 1.1 s
+//! // The theory's M_alpha = q' S d Cm_alpha = 400.35 0.442 0.75 (-30).
+//! let m_alpha = case.theory().coefficients().derivatives().m_alpha;
+//! assert!((m_alpha - -3981.48075).abs() < 1e-9);
+//!
+//! let text = std::fs::read_to_string(path).unwrap().replace("ix = 3.37", "ix = -3.37");
+//! let e = ValidCase::parse(&text, "x.toml").unwrap_err();
+//! assert_eq!(e.error.field(), Some("vehicle.ix"));
+//! assert_eq!(e.to_string(), "x.toml: line 9: vehicle.ix must be finite and > 0, got -3.37");
+//! # Ok::<(), case::FileError>(())
+//! ```
 
 mod blame;
 pub mod bridge;
@@ -91,7 +112,7 @@ use std::path::Path;
 use tricyclic::TimeGrid;
 use tricyclic::conditions::Conditions;
 
-/// Most output points a run's grid may have (docs/reference.md, Case files): a tenth
+/// Most output points a run's grid may have (docs/reference/case-file.md): a tenth
 /// of the time grid's own limit, so that the grid-sized buffers of one run
 /// (the 6-DOF's states, the theory's history, the CSV rows) stay within
 /// a few hundred MB; the bundled cases use at most 1201. Checked in
@@ -152,6 +173,18 @@ impl ValidCase {
     pub fn from_toml_in(text: &str, folder: &Path) -> Result<Self, CaseError> {
         let mut case: Case = toml::from_str(text).map_err(|e| CaseError::Parse {
             message: toml_error::describe(text, &e),
+        })?;
+        case.read_files(folder)?;
+        Self::new(case)
+    }
+
+    /// Validates the case of the table `value` (a case file's tables as
+    /// values, from a program rather than a file: Python's dicts), whose
+    /// deck file, if it names one, is found relative to `folder`. A value
+    /// that does not fit the schema is named by its dotted path.
+    pub fn from_table_in(value: toml::Value, folder: &Path) -> Result<Self, CaseError> {
+        let mut case: Case = crate::table::schema_value(value).map_err(|e| CaseError::Parse {
+            message: e.to_string(),
         })?;
         case.read_files(folder)?;
         Self::new(case)

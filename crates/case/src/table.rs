@@ -215,10 +215,25 @@ fn parts_text(parts: &[(&str, Vec<usize>)]) -> String {
 /// The table `v` as a case, checked against the case schema (unknown keys,
 /// types) but not yet validated.
 pub fn schema_check(v: toml::Value) -> Result<Case, TableError> {
-    v.try_into()
-        .map_err(|e: toml::de::Error| TableError::Schema {
-            message: plain_message(e.message()),
-        })
+    schema_value(v)
+}
+
+/// The table `v` as a `T` (a case, a sweep file), or why not, naming the
+/// dotted path of the value at fault (`vehicle.ix: invalid type: string
+/// "abc", expected f64`; `vehicle: unknown field ...` for a key the table
+/// has no place for): a table from no file has no line to cite.
+pub fn schema_value<T: serde::de::DeserializeOwned>(v: toml::Value) -> Result<T, TableError> {
+    serde_path_to_error::deserialize(v).map_err(|e: serde_path_to_error::Error<toml::de::Error>| {
+        let path = e.path().to_string();
+        let what = plain_message(e.inner().message());
+        TableError::Schema {
+            message: if path == "." || path.is_empty() {
+                what
+            } else {
+                format!("{path}: {what}")
+            },
+        }
+    })
 }
 
 #[cfg(test)]

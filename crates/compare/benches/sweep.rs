@@ -32,6 +32,7 @@ fn bench(c: &mut Criterion) {
                 shard: Shard::default(),
                 resume: false,
                 progress: false,
+                cancel: Default::default(),
             };
             compare::sweep::run(black_box(&sweep), &options).expect("the sweep runs")
         })

@@ -14,7 +14,11 @@
 //! | [`fit()`] | `fit --json` |
 //! | [`sweep()`] | `sweep`: `points.csv` |
 //! | [`identify()`] | `identify --json` |
+//!
+//! [`sweep()`] and [`identify()`] take a [`Cancel`], which stops them
+//! early (Ctrl-C in the Python package) with [`Interrupted`].
 
+pub use crate::cancel::{Cancel, Interrupted};
 use crate::identify::{self, Options, Spec};
 use crate::report::comparison::Comparison;
 use crate::report::fit::fit_case;
@@ -32,7 +36,7 @@ use tricyclic::fit::Observation;
 pub use case::ValidCase;
 pub use tricyclic::Method;
 pub use tricyclic::budget::Model;
-pub use tricyclic::fit::{FitOptions, FitOptionsError, FitTerms};
+pub use tricyclic::fit::{Fit, FitOptions, FitOptionsError, FitTerms};
 
 /// A column of a CSV the commands write: numbers (an empty cell is NaN)
 /// or, where a cell is not a number, text.
@@ -133,7 +137,7 @@ pub fn sixdof(case: &ValidCase) -> Result<(serde_json::Value, Columns)> {
     let run = crate::report::sixdof::run(case, &grid)?;
     let report = crate::report::sixdof::SixdofReport::new(case, &run, &grid);
     let mut csv = Vec::new();
-    crate::report::sixdof::write_history_csv(&run, &mut csv)?;
+    crate::report::sixdof::write_history_csv(&run, case.units, &mut csv)?;
     Ok((serde_json::to_value(&report)?, columns(&csv)?))
 }
 
@@ -147,16 +151,34 @@ pub fn compare(case: &ValidCase, method: Method) -> Result<(serde_json::Value, C
     Ok((serde_json::to_value(&summary)?, columns(&csv)?))
 }
 
-/// `fit --json` of the history (`t_s`, `alpha_deg`, `beta_deg`; NaN for a
-/// missing angle) with `case`'s spin and starting roots.
+/// A measured history of angles, as arrays: what [`fit()`] fits.
+#[derive(Debug, Clone, Copy)]
+pub struct Angles<'a> {
+    /// What the report and its messages call it (the command line names
+    /// the file).
+    pub name: &'a str,
+    /// The times (s), finite and increasing.
+    pub t_s: &'a [f64],
+    /// alpha (deg), NaN where not measured.
+    pub alpha_deg: &'a [f64],
+    /// beta (deg), NaN where not measured.
+    pub beta_deg: &'a [f64],
+}
+
+/// `fit --json` of the history `angles` with `case`'s spin and starting
+/// roots, and the fitted motion ([`Fit::xi`] at any time).
 pub fn fit(
     case: &ValidCase,
-    t_s: &[f64],
-    alpha_deg: &[f64],
-    beta_deg: &[f64],
+    angles: Angles<'_>,
     model: Model,
     options: FitOptions,
-) -> Result<serde_json::Value> {
+) -> Result<(serde_json::Value, Fit)> {
+    let Angles {
+        name: history,
+        t_s,
+        alpha_deg,
+        beta_deg,
+    } = angles;
     if alpha_deg.len() != t_s.len() || beta_deg.len() != t_s.len() {
         bail!(
             "t_s, alpha_deg and beta_deg must have one length, got {}, {} and {}",
@@ -191,19 +213,36 @@ pub fn fit(
             obs.push(o);
         }
     }
-    let fitted = fit_case(case, "arrays", &obs, model, options).map_err(|e| anyhow!("{e}"))?;
-    Ok(serde_json::to_value(&fitted.report)?)
+    let fitted = fit_case(case, history, &obs, model, options).map_err(|e| anyhow!("{e}"))?;
+    Ok((serde_json::to_value(&fitted.report)?, fitted.fit().clone()))
 }
 
-/// The sweep `sweep` run into `out` (on `threads` workers): its points.csv
+/// How [`sweep()`] runs: as `sweep --threads N [--resume]`, with a
+/// progress bar on stderr or not, and a flag that stops it between points.
+#[derive(Debug, Clone, Default)]
+pub struct SweepRun {
+    /// Worker threads (`None`: one per core).
+    pub threads: Option<usize>,
+    /// A progress bar on stderr.
+    pub progress: bool,
+    /// Continue from the journal of an interrupted run into the same
+    /// folder (`--resume`).
+    pub resume: bool,
+    /// Set, it stops the sweep between points, the journal kept for
+    /// `resume`; the sweep then ends with [`Interrupted`].
+    pub cancel: Cancel,
+}
+
+/// The sweep `sweep` run into `out` as `how` says: its points.csv
 /// columns.
-pub fn sweep(sweep: &Sweep, out: &Path, threads: Option<usize>, progress: bool) -> Result<Columns> {
+pub fn sweep(sweep: &Sweep, out: &Path, how: &SweepRun) -> Result<Columns> {
     let options = RunOptions {
         out: out.to_owned(),
-        threads,
+        threads: how.threads,
         shard: Default::default(),
-        resume: false,
-        progress,
+        resume: how.resume,
+        progress: how.progress,
+        cancel: how.cancel.clone(),
     };
     let outcome = sweep::run(sweep, &options)?;
     {
@@ -215,9 +254,15 @@ pub fn sweep(sweep: &Sweep, out: &Path, threads: Option<usize>, progress: bool) 
     columns(&bytes)
 }
 
-/// `identify --json` of the fit file `path`, and whether it converged.
-pub fn identify(path: &Path, max_iterations: usize) -> Result<(serde_json::Value, bool)> {
-    let spec = Spec::load(path)?;
+/// `identify --json` of the fit file `path`, and whether it converged;
+/// `cancel`, set, stops it before its next 6-DOF run, with [`Interrupted`].
+pub fn identify(
+    path: &Path,
+    max_iterations: usize,
+    cancel: &Cancel,
+) -> Result<(serde_json::Value, bool)> {
+    let mut spec = Spec::load(path)?;
+    spec.cancel = cancel.clone();
     let report = identify::identify(
         &spec,
         Options {
@@ -226,6 +271,9 @@ pub fn identify(path: &Path, max_iterations: usize) -> Result<(serde_json::Value
         },
     )
     .with_context(|| format!("{}: cannot identify", path.display()))?;
+    // Its 6-DOF runs failed from the moment it was asked to stop: what it
+    // returned is no answer.
+    cancel.check()?;
     Ok((serde_json::to_value(&report)?, report.converged))
 }
 
@@ -238,8 +286,7 @@ pub fn case_value(case: &ValidCase) -> Result<toml::Value> {
 /// The case of the table `value` (a deck file it names is found relative
 /// to `folder`), validated.
 pub fn case_from_value(value: toml::Value, folder: &Path) -> Result<ValidCase> {
-    let text = toml::to_string(&value).context("the case as TOML")?;
-    Ok(ValidCase::from_toml_in(&text, folder)?)
+    Ok(ValidCase::from_table_in(value, folder)?)
 }
 
 /// `case` with the values at dotted paths (as a sweep sets them),

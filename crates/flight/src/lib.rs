@@ -16,6 +16,28 @@
 //! | [`grid`] | the validated uniform time grid t0 + k dt |
 //! | `times` | output times: a grid or any strictly increasing list (a measured history's instants) |
 //! | `fmt` | numbers in error messages |
+//!
+//! The ISA 1976 atmosphere, in either unit system, at the tropopause
+//! (the 1976 standard's table: 0.36392 kg/m^3, 295.07 m/s at 11 km):
+//!
+//! ```
+//! use flight::{Units, atmosphere};
+//!
+//! let rho = atmosphere::density(Units::MKgS, 11_000.0)?;
+//! let a = atmosphere::speed_of_sound(Units::MKgS, 11_000.0)?;
+//! assert!((rho - 0.36392).abs() < 1e-5);
+//! assert!((a - 295.07).abs() < 0.01);
+//! // The same air in the report's units: slug/ft^3 at 36 089 ft.
+//! let rho_ft = atmosphere::density(Units::FtSlugS, 11_000.0 / 0.3048)?;
+//! assert!((rho_ft - 7.0612e-4).abs() < 1e-7);
+//! // Above 20 km the model has no air.
+//! let e = atmosphere::density(Units::MKgS, 25_000.0).unwrap_err();
+//! assert_eq!(
+//!     e.to_string(),
+//!     "altitude 25000.0 m is outside the ISA 1976 model's -1000 m to 20000 m"
+//! );
+//! # Ok::<(), flight::AtmosphereError>(())
+//! ```
 
 pub mod air;
 pub(crate) mod alpha;

@@ -10,15 +10,18 @@
 //! aborting the interpreter.
 
 use ::compare::api::{
-    self, Column, Columns, FitOptions, FitOptionsError, FitTerms, Method, Model, ValidCase,
+    self, Cancel, Column, Columns, FitOptions, FitOptionsError, FitTerms, Method, Model, SweepRun,
+    ValidCase,
 };
 use numpy::{IntoPyArray, PyReadonlyArray1};
 use pyo3::create_exception;
 use pyo3::exceptions::PyValueError;
 use pyo3::prelude::*;
 use pyo3::types::{PyDict, PyList};
-use std::path::{Path, PathBuf};
+use std::path::PathBuf;
 use std::sync::atomic::{AtomicU64, Ordering};
+use std::sync::mpsc::{RecvTimeoutError, channel};
+use std::time::Duration;
 
 create_exception!(
     _native,
@@ -60,10 +63,75 @@ fn case_err(e: anyhow::Error) -> PyErr {
     CaseError::new_err(message(&e))
 }
 
+/// How often a long call looks for Ctrl-C (Python's signal handlers run
+/// only when the interpreter is asked).
+const SIGNAL_POLL: Duration = Duration::from_millis(50);
+
+/// `work()`, run on a thread of its own with the interpreter detached (other
+/// Python threads go on), while this thread asks Python every
+/// [`SIGNAL_POLL`] whether a signal came. On Ctrl-C (or any signal handler
+/// that raises) its exception, `KeyboardInterrupt`, is raised at once:
+/// with `cancel`, the work is asked to stop and waited for (a sweep stops
+/// between points, its journal kept; an identification before its next
+/// 6-DOF run), so that nothing runs on or writes after the call returns;
+/// without, the work (one case's comparison, fit or run, which writes
+/// nothing) finishes on its thread and its result is dropped. A panic in
+/// the work (a bug) is raised as PanicException, as PyO3 raises one.
+fn interruptible<T: Send + 'static>(
+    py: Python<'_>,
+    cancel: Option<&Cancel>,
+    work: impl FnOnce() -> T + Send + 'static,
+) -> PyResult<T> {
+    let (tx, rx) = channel();
+    let worker = std::thread::Builder::new()
+        .name("tricyclic-compare".to_owned())
+        .spawn(move || {
+            // The receiver gone (the caller interrupted) is no error.
+            let _ = tx.send(work());
+        })
+        .map_err(|e| TricyclicError::new_err(format!("cannot start a worker thread: {e}")))?;
+    let mut rx = rx;
+    loop {
+        // The receiver moves to the detached closure and back (it may be
+        // sent, not shared, between threads).
+        let (got, back) = py.detach(move || (rx.recv_timeout(SIGNAL_POLL), rx));
+        rx = back;
+        match got {
+            Ok(v) => {
+                // It has sent its result: it is returning.
+                let _ = py.detach(|| worker.join());
+                return Ok(v);
+            }
+            Err(RecvTimeoutError::Timeout) => {
+                if let Err(e) = py.check_signals() {
+                    if let Some(cancel) = cancel {
+                        cancel.cancel();
+                        let _ = py.detach(|| worker.join());
+                    }
+                    return Err(e);
+                }
+            }
+            Err(RecvTimeoutError::Disconnected) => {
+                let payload = match py.detach(|| worker.join()) {
+                    Err(payload) => payload,
+                    Ok(()) => Box::new("the worker thread ended without a result"),
+                };
+                let why = payload
+                    .downcast_ref::<&str>()
+                    .map(|s| (*s).to_owned())
+                    .or_else(|| payload.downcast_ref::<String>().cloned())
+                    .unwrap_or_else(|| "unknown cause".to_owned());
+                return Err(pyo3::panic::PanicException::new_err(why));
+            }
+        }
+    }
+}
+
 /// A validated case.
 #[pyclass(name = "_Case", module = "tricyclic_compare._native", frozen)]
 struct PyCase {
-    case: ValidCase,
+    /// Shared, so that work on a thread of its own takes it without a copy.
+    case: std::sync::Arc<ValidCase>,
 }
 
 #[pymethods]
@@ -96,7 +164,7 @@ impl PyCase {
             list.push((path, toml_value(&v, &at, 0)?));
         }
         let case = api::with_values(&self.case, &list).map_err(case_err)?;
-        Ok(PyCase { case })
+        Ok(PyCase { case: case.into() })
     }
 }
 
@@ -105,7 +173,7 @@ fn case_load(py: Python<'_>, path: PathBuf) -> PyResult<PyCase> {
     let case = py
         .detach(|| ValidCase::load(&path))
         .map_err(|e| CaseError::new_err(e.to_string()))?;
-    Ok(PyCase { case })
+    Ok(PyCase { case: case.into() })
 }
 
 #[pyfunction]
@@ -114,7 +182,7 @@ fn case_from_toml(text: &str, folder: Option<PathBuf>) -> PyResult<PyCase> {
     let folder = folder.unwrap_or_default();
     let case =
         ValidCase::from_toml_in(text, &folder).map_err(|e| CaseError::new_err(e.to_string()))?;
-    Ok(PyCase { case })
+    Ok(PyCase { case: case.into() })
 }
 
 #[pyfunction]
@@ -122,7 +190,7 @@ fn case_from_toml(text: &str, folder: Option<PathBuf>) -> PyResult<PyCase> {
 fn case_from_dict(table: Bound<'_, PyAny>, folder: Option<PathBuf>) -> PyResult<PyCase> {
     let value = toml_value(&table, "the case", 0)?;
     let case = api::case_from_value(value, &folder.unwrap_or_default()).map_err(case_err)?;
-    Ok(PyCase { case })
+    Ok(PyCase { case: case.into() })
 }
 
 /// The most levels of lists and tables in a value from Python (a case
@@ -282,7 +350,8 @@ fn sixdof<'py>(
     py: Python<'py>,
     case: &PyCase,
 ) -> PyResult<(Bound<'py, PyAny>, Bound<'py, PyDict>)> {
-    let (json, columns) = py.detach(|| api::sixdof(&case.case)).map_err(case_err)?;
+    let case = case.case.clone();
+    let (json, columns) = interruptible(py, None, move || api::sixdof(&case))?.map_err(case_err)?;
     Ok((to_py(py, &json)?, columns_dict(py, columns)?))
 }
 
@@ -294,9 +363,9 @@ fn compare_case<'py>(
     method: &str,
 ) -> PyResult<(Bound<'py, PyAny>, Bound<'py, PyDict>)> {
     let method = method_of(method)?;
-    let (json, columns) = py
-        .detach(|| api::compare(&case.case, method))
-        .map_err(case_err)?;
+    let case = case.case.clone();
+    let (json, columns) =
+        interruptible(py, None, move || api::compare(&case, method))?.map_err(case_err)?;
     Ok((to_py(py, &json)?, columns_dict(py, columns)?))
 }
 
@@ -312,7 +381,7 @@ fn fit<'py>(
     trim: bool,
     repose: bool,
     fit_spin: bool,
-) -> PyResult<Bound<'py, PyAny>> {
+) -> PyResult<(Bound<'py, PyAny>, PyFit)> {
     let model = model_of(model)?;
     let options = FitOptions {
         terms: FitTerms { trim, repose },
@@ -326,10 +395,43 @@ fn fit<'py>(
     })?;
     let vec = |a: &PyReadonlyArray1<'py, f64>| a.as_array().iter().copied().collect::<Vec<f64>>();
     let (t, a, b) = (vec(&t_s), vec(&alpha_deg), vec(&beta_deg));
-    let json = py
-        .detach(|| api::fit(&case.case, &t, &a, &b, model, options))
-        .map_err(|e| FitError::new_err(message(&e)))?;
-    to_py(py, &json)
+    let case = case.case.clone();
+    let (json, fit) = interruptible(py, None, move || {
+        let angles = api::Angles {
+            name: FIT_HISTORY,
+            t_s: &t,
+            alpha_deg: &a,
+            beta_deg: &b,
+        };
+        api::fit(&case, angles, model, options)
+    })?
+    .map_err(|e| FitError::new_err(message(&e)))?;
+    Ok((to_py(py, &json)?, PyFit { fit }))
+}
+
+/// What a fit's report and messages call the history of arrays it was
+/// given (the command line names the file).
+const FIT_HISTORY: &str = "the arrays t_s, alpha_deg, beta_deg";
+
+/// A fitted tricyclic motion, evaluated at any time.
+#[pyclass(name = "_Fit", module = "tricyclic_compare._native", frozen)]
+struct PyFit {
+    fit: api::Fit,
+}
+
+#[pymethods]
+impl PyFit {
+    /// xi = beta + i alpha (rad) of the fitted motion at the times `t_s`
+    /// (finite, which the package checks).
+    fn xi<'py>(
+        &self,
+        py: Python<'py>,
+        t_s: PyReadonlyArray1<'py, f64>,
+    ) -> Bound<'py, numpy::PyArray1<num_complex::Complex64>> {
+        let xi: Vec<num_complex::Complex64> =
+            t_s.as_array().iter().map(|&t| self.fit.xi(t)).collect();
+        xi.into_pyarray(py)
+    }
 }
 
 /// A fresh folder under the system's temporary folder.
@@ -343,34 +445,54 @@ fn scratch_dir() -> PathBuf {
 }
 
 #[pyfunction]
-#[pyo3(signature = (path=None, text=None, out=None, threads=None, progress=false))]
+#[pyo3(signature = (path=None, table=None, base=None, out=None, threads=None, progress=false, resume=false))]
+#[allow(clippy::too_many_arguments)]
 fn sweep<'py>(
     py: Python<'py>,
     path: Option<PathBuf>,
-    text: Option<String>,
+    table: Option<Bound<'py, PyAny>>,
+    base: Option<PyRef<'py, PyCase>>,
     out: Option<PathBuf>,
     threads: Option<usize>,
     progress: bool,
+    resume: bool,
 ) -> PyResult<Bound<'py, PyDict>> {
     let err = |e: anyhow::Error| SweepError::new_err(message(&e));
-    let columns = py.detach(|| -> anyhow::Result<Columns> {
-        let spec = match (&path, &text) {
-            (Some(p), _) => ::compare::sweep::Sweep::load(p)?,
-            (None, Some(t)) => ::compare::sweep::Sweep::parse(t, Path::new("<dict>"))?,
-            (None, None) => anyhow::bail!("sweep: give a sweep file or a dict"),
-        };
-        match &out {
-            Some(dir) => api::sweep(&spec, dir, threads, progress),
-            None => {
-                let dir = scratch_dir();
-                let result = api::sweep(&spec, &dir, threads, progress);
-                // The scratch folder is the package's own; a failure to
-                // remove it leaves a folder in the temporary folder only.
-                let _ = std::fs::remove_dir_all(&dir);
-                result
-            }
+    let spec = match (&path, table) {
+        (Some(p), _) => ::compare::sweep::Sweep::load(p).map_err(err)?,
+        (None, Some(t)) => {
+            let value = toml_value(&t, "sweep", 0).map_err(|e| {
+                // The dict's values judged as a case's are the sweep's.
+                if e.is_instance_of::<CaseError>(py) {
+                    SweepError::new_err(e.value(py).to_string())
+                } else {
+                    e
+                }
+            })?;
+            let folder = std::env::current_dir().unwrap_or_default();
+            let base = base.as_ref().map(|b| &*b.case);
+            ::compare::sweep::Sweep::from_table(value, base, &folder, "sweep").map_err(err)?
         }
-    });
+        (None, None) => return Err(SweepError::new_err("sweep: give a sweep file or a dict")),
+    };
+    let cancel = Cancel::default();
+    let how = SweepRun {
+        threads,
+        progress,
+        resume,
+        cancel: cancel.clone(),
+    };
+    let columns = interruptible(py, Some(&cancel), move || match &out {
+        Some(dir) => api::sweep(&spec, dir, &how),
+        None => {
+            let dir = scratch_dir();
+            let result = api::sweep(&spec, &dir, &how);
+            // The scratch folder is the package's own; a failure to
+            // remove it leaves a folder in the temporary folder only.
+            let _ = std::fs::remove_dir_all(&dir);
+            result
+        }
+    })?;
     columns_dict(py, columns.map_err(err)?)
 }
 
@@ -381,9 +503,12 @@ fn identify(
     path: PathBuf,
     max_iterations: usize,
 ) -> PyResult<(Bound<'_, PyAny>, bool)> {
-    let (json, converged) = py
-        .detach(|| api::identify(&path, max_iterations))
-        .map_err(|e| IdentifyError::new_err(message(&e)))?;
+    let cancel = Cancel::default();
+    let stop = cancel.clone();
+    let (json, converged) = interruptible(py, Some(&cancel), move || {
+        api::identify(&path, max_iterations, &stop)
+    })?
+    .map_err(|e| IdentifyError::new_err(message(&e)))?;
     Ok((to_py(py, &json)?, converged))
 }
 
@@ -406,18 +531,87 @@ fn time_compare(py: Python<'_>, case: &PyCase, method: &str, n: usize) -> PyResu
     })
 }
 
-/// The TOML text of a JSON object (for a sweep given as a dict).
+mod bundled {
+    include!(concat!(env!("OUT_DIR"), "/bundled.rs"));
+}
+
+/// The bundled cases/ folder's files, by their paths under it.
 #[pyfunction]
-fn json_to_toml(json: &str) -> PyResult<String> {
-    let value: toml::Value =
-        serde_json::from_str(json).map_err(|e| TricyclicError::new_err(e.to_string()))?;
-    toml::to_string(&value).map_err(|e| TricyclicError::new_err(e.to_string()))
+fn bundled_names() -> Vec<&'static str> {
+    bundled::BUNDLED.iter().map(|(name, _)| *name).collect()
+}
+
+/// The bundled cases/ folder on disk, written once per version and content
+/// under the system's temporary folder (`tricyclic-compare-cases-<version>-
+/// <hash>`), so that a case's deck file and a fit file's histories are
+/// found relative to it as in the repository. It is written to a folder of
+/// its own and renamed into place, so that no reader sees it half written.
+fn bundled_dir() -> Result<PathBuf, String> {
+    static DIR: std::sync::OnceLock<Result<PathBuf, String>> = std::sync::OnceLock::new();
+    DIR.get_or_init(|| {
+        // FNV-1a 64 of the paths and bytes: a changed file is a new folder.
+        let mut h: u64 = 0xcbf2_9ce4_8422_2325;
+        for (name, bytes) in bundled::BUNDLED {
+            for b in name
+                .bytes()
+                .chain([0])
+                .chain(bytes.iter().copied())
+                .chain([0])
+            {
+                h = (h ^ u64::from(b)).wrapping_mul(0x0100_0000_01b3);
+            }
+        }
+        let base = std::env::temp_dir();
+        let dir = base.join(format!(
+            "tricyclic-compare-cases-{}-{h:016x}",
+            env!("CARGO_PKG_VERSION")
+        ));
+        if dir.join(".complete").exists() {
+            return Ok(dir);
+        }
+        let fresh = base.join(format!(
+            "tricyclic-compare-cases-{h:016x}.tmp-{}",
+            std::process::id()
+        ));
+        let write = || -> std::io::Result<()> {
+            let _ = std::fs::remove_dir_all(&fresh);
+            for (name, bytes) in bundled::BUNDLED {
+                let path = fresh.join(name);
+                if let Some(parent) = path.parent() {
+                    std::fs::create_dir_all(parent)?;
+                }
+                std::fs::write(&path, bytes)?;
+            }
+            std::fs::write(fresh.join(".complete"), b"")
+        };
+        write().map_err(|e| format!("{}: cannot write the bundled cases: {e}", fresh.display()))?;
+        if std::fs::rename(&fresh, &dir).is_err() {
+            // Another process put it there first (or an incomplete one
+            // is in the way): theirs if complete, else replaced.
+            let _ = std::fs::remove_dir_all(&fresh);
+            if !dir.join(".complete").exists() {
+                let _ = std::fs::remove_dir_all(&dir);
+                write().map_err(|e| format!("{}: cannot write: {e}", fresh.display()))?;
+                std::fs::rename(&fresh, &dir).map_err(|e| {
+                    format!("{}: cannot write the bundled cases: {e}", dir.display())
+                })?;
+            }
+        }
+        Ok(dir)
+    })
+    .clone()
+}
+
+#[pyfunction]
+fn bundled_folder() -> PyResult<PathBuf> {
+    bundled_dir().map_err(CaseError::new_err)
 }
 
 #[pymodule]
 fn _native(m: &Bound<'_, PyModule>) -> PyResult<()> {
     let py = m.py();
     m.add_class::<PyCase>()?;
+    m.add_class::<PyFit>()?;
     m.add("__version__", env!("CARGO_PKG_VERSION"))?;
     m.add("TricyclicError", py.get_type::<TricyclicError>())?;
     m.add("CaseError", py.get_type::<CaseError>())?;
@@ -435,8 +629,9 @@ fn _native(m: &Bound<'_, PyModule>) -> PyResult<()> {
         wrap_pyfunction!(fit, m)?,
         wrap_pyfunction!(sweep, m)?,
         wrap_pyfunction!(identify, m)?,
-        wrap_pyfunction!(json_to_toml, m)?,
         wrap_pyfunction!(time_compare, m)?,
+        wrap_pyfunction!(bundled_names, m)?,
+        wrap_pyfunction!(bundled_folder, m)?,
     ] {
         m.add_function(f)?;
     }

@@ -66,7 +66,7 @@ def test_arrays_have_their_shapes_and_dtypes(table_i):
     assert t.xi(np.zeros((2, 3))).shape == (2, 3)
     assert t.alpha_deg([0.0]).dtype == np.float64
     run = tc.sixdof(table_i)
-    assert run["t_s"].shape == (n,) and run["report"]["accepted_steps"] > 0
+    assert run["t_s"].shape == (n,) and run.report["accepted_steps"] > 0
     r = tc.compare(table_i)
     assert set(r.history) >= {"t_s", "alpha_theory_deg", "alpha_6dof_deg", "err_deg"}
     points = tc.sweep(ROOT / "sweeps" / "small_angle.toml")

@@ -1,5 +1,6 @@
 """Hostile input from Python: every call either works or raises the
-package's errors (or TypeError for a wrong Python type), never a panic."""
+package's errors (or TypeError for a wrong Python type), never a panic,
+an OverflowError, a UnicodeEncodeError or a RecursionError."""
 
 import numpy as np
 import pytest
@@ -7,7 +8,14 @@ import pytest
 import tricyclic_compare as tc
 from conftest import CASES, ROOT
 
-ALLOWED = (tc.TricyclicError, TypeError, OverflowError)
+ALLOWED = (tc.TricyclicError, TypeError)
+
+
+def deep(n):
+    d = {}
+    for _ in range(n):
+        d = {"x": d}
+    return d
 
 
 def attempts(case):
@@ -37,6 +45,21 @@ def attempts(case):
     yield lambda: tc.sweep(ROOT)
     yield lambda: tc.identify(ROOT)
     yield lambda: tc.identify("/dev/zero")
+    yield lambda: tc.identify(CASES / "range" / "shell_fit.toml", max_iterations=2**70)
+    yield lambda: tc.sweep(ROOT / "sweeps" / "small_angle.toml", threads=2**70)
+    yield lambda: tc.sweep({"name": "x", "base": case, "axes": [{"path": "initial.alpha_deg", "values": [2**70]}]})
+    yield lambda: tc.sweep({"name": "x", "base": case, "axes": "not a list"})
+    yield lambda: tc.sweep({"name": "x", "base": case, "axes": [deep(5000)]})
+    yield lambda: tc.sweep({"name": "\ud800", "base": case, "axes": []})
+    yield lambda: tc.Case.from_dict({"name": "\ud800"})
+    yield lambda: tc.Case.from_dict(deep(100_000))
+    yield lambda: case.with_values({"description": "\udfff"})
+    yield lambda: case.with_values(deep(100_000))
+    yield lambda: case.with_values({"initial.alpha_deg": -(2**64)})
+    yield lambda: tc.cases.load("../../../etc/passwd")
+    yield lambda: tc.cases.path("")
+    yield lambda: tc.fit(case, [0.0, 1.0, 2.0], [1.0, 2.0, 3.0], [0.0, 0.0, 0.0]).xi([1e308])
+    yield lambda: tc.theory(case).xi([-1e4])
 
 
 def test_hostile_calls_raise_only_the_packages_errors():
@@ -50,4 +73,4 @@ def test_hostile_calls_raise_only_the_packages_errors():
             assert str(e), "an error without a message"
             assert "panicked" not in str(e)
             outcomes.append(type(e).__name__)
-    assert len(outcomes) == 25 and outcomes.count("ok") < len(outcomes)
+    assert len(outcomes) == 40 and outcomes.count("ok") < len(outcomes)

@@ -36,8 +36,8 @@ def test_sixdof_is_sixdof_json_and_csv(tmp_path):
     case_file = CASES / "mass_asymmetry.toml"
     out = cli("sixdof", str(case_file), "--json", "--csv", str(tmp_path / "s.csv"))
     run = tc.sixdof(tc.Case.load(case_file))
-    assert run.pop("report") == json.loads(out.stdout)
-    assert_same_columns(run, read_csv(tmp_path / "s.csv"))
+    assert run.report == json.loads(out.stdout)
+    assert_same_columns(dict(run), read_csv(tmp_path / "s.csv"))
 
 
 def test_compare_is_runs_summary_and_history(tmp_path):
@@ -69,10 +69,10 @@ def test_fit_is_fit_json_with_gaps(tmp_path):
         rows.append(f"{float(ti)!r},{cell(ai)},{cell(bi)}")
     history.write_text("\n".join(rows) + "\n")
     out = cli("fit", str(CASES / "vaughn1968_tricyclic_3s.toml"), "--history", str(history), "--json")
-    got = tc.fit(case, t[keep], a[keep], b[keep])
+    got = tc.fit(case, t[keep], a[keep], b[keep]).report
     want = json.loads(out.stdout)
     # The history's name is the only difference: a file there, arrays here.
-    assert want.pop("history") == str(history) and got.pop("history") == "arrays"
+    assert want.pop("history") == str(history) and got.pop("history") == "the arrays t_s, alpha_deg, beta_deg"
     assert got == want
 
 
@@ -101,7 +101,7 @@ def test_sweep_from_a_dict_is_the_files():
 def test_identify_is_identify_json():
     fit_file = CASES / "reference" / "vaughn1968_appendix_a_fit.toml"
     out = cli("identify", "cases/reference/vaughn1968_appendix_a_fit.toml", "--json")
-    got = tc.identify(fit_file)
+    got = tc.identify(fit_file).report
     want = json.loads(out.stdout)
     assert want.pop("fit_file") == "cases/reference/vaughn1968_appendix_a_fit.toml"
     got.pop("fit_file")

@@ -29,6 +29,61 @@
 //!
 //! The modules depend on each other in one direction only: the integrator
 //! on none of them, the equations of motion on the body, the run on both.
+//!
+//! The report's Table I tricyclic case (`cases/vaughn1968_tricyclic.toml`)
+//! flown for 1.1 s: released at 10 deg, the motion is damped, and the
+//! total angle is 7.5428 deg at the end (the `sixdof` command's final
+//! state, docs/reference/outputs.md):
+//!
+//! ```
+//! use flight::{PerCoefficient, TabledCoefficients};
+//! use sixdof::{Aerodynamics, Body, DynamicPressure, Environment, InertiaTensor, Launch};
+//! use sixdof::{Reference, Simulation, TimeGrid, Units};
+//!
+//! let sim = Simulation {
+//!     vehicle: Body {
+//!         mass: None, // no aerodynamic forces: the mass does not enter
+//!         inertia: InertiaTensor::axisymmetric(3.37, 101.0),
+//!         reference: Reference { area: 0.442, length: 0.75 },
+//!     },
+//!     aero: Aerodynamics {
+//!         tabled: TabledCoefficients {
+//!             scalars: PerCoefficient {
+//!                 cm_alpha: -30.0, cm_q_plus_alphadot: -1400.0, cm_delta: 30.0,
+//!                 ..Default::default()
+//!             },
+//!             ..Default::default()
+//!         },
+//!         delta_rad: 2f64.to_radians(),
+//!         ..Default::default()
+//!     },
+//!     environment: Environment {
+//!         units: Units::FtSlugS,
+//!         gravity: true,
+//!         dynamic_pressure: DynamicPressure::Constant {
+//!             dynamic_pressure: 400.35, speed: 5000.0, launch_altitude: 0.0,
+//!         },
+//!     },
+//!     initial: Launch {
+//!         speed: 5000.0, flight_path_rad: 1f64.to_radians(),
+//!         alpha_rad: 10f64.to_radians(), spin_rad_s: 37.7,
+//!         ..Default::default()
+//!     },
+//!     integrator: Default::default(), // Dop853, rtol = atol = 1e-10
+//!     frame: Default::default(),      // the non-rolling frame
+//! };
+//! let grid = TimeGrid::with_len(0.0, 0.05, 23)?; // t = 0 .. 1.1 s
+//! let run = sim.run(&grid)?;
+//!
+//! let last = run.samples.last().unwrap();
+//! assert_eq!(last.t_s, 1.1);
+//! assert!((last.total_angle_rad.to_degrees() - 7.542786).abs() < 1e-5);
+//! // Damped: the largest angle is the release's, and the spin holds.
+//! let peak = run.samples.iter().map(|s| s.total_angle_rad).fold(0.0, f64::max);
+//! assert!((peak.to_degrees() - 10.0).abs() < 1e-9);
+//! assert!((last.rates_rad_s[0] - 37.7).abs() < 1e-9);
+//! # Ok::<(), Box<dyn std::error::Error>>(())
+//! ```
 
 pub mod aero;
 pub mod body;

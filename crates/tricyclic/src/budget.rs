@@ -247,7 +247,7 @@ pub fn piecewise(
     })
 }
 
-/// [`piecewise`], solved.
+/// [`piecewise()`], solved.
 fn piecewise_run(
     c: &Conditions,
     grid: &TimeGrid,
@@ -317,14 +317,14 @@ pub fn extended_roots(
 }
 
 /// The quasi-linear theory of `c` on `grid` as the amplitude equations
-/// ([`amplitude`]): the motion and the arm sizes along it, the steps never
+/// ([`mod@amplitude`]): the motion and the arm sizes along it, the steps never
 /// shorter than the output interval over `segments`. The conditions keep
-/// their last run, as [`piecewise`]'s.
+/// their last run, as [`piecewise()`]'s.
 pub fn amplitude(c: &Conditions, grid: &TimeGrid, segments: usize) -> Result<Arc<AmplitudeRun>> {
     amplitude_with(c, grid, segments, StepControl::default())
 }
 
-/// [`amplitude`] with the steps chosen by `control`.
+/// [`amplitude()`] with the steps chosen by `control`.
 pub fn amplitude_with(
     c: &Conditions,
     grid: &TimeGrid,

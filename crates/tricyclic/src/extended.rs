@@ -322,7 +322,7 @@ impl TurningSolution {
         self.k0 + self.solution.xi(t_s)
     }
 
-    /// xi(t) and xi'(t) together ([`Self::xi`], [`Self::rate`]), from one
+    /// xi(t) ([`Self::xi`]) and xi'(t) together, from one
     /// evaluation of the arm vectors, the exponentials taken from `memo`.
     pub(crate) fn xi_and_rate(&self, t_s: f64, memo: &mut RootsMemo) -> (Complex64, Complex64) {
         let (xi, rate) = self.solution.xi_and_rate(t_s, memo);

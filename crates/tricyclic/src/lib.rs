@@ -52,6 +52,40 @@
 //! assert!((sol.angles(0.0).alpha_rad.to_degrees() - 10.0).abs() < 1e-12);
 //! # Ok::<(), tricyclic::TricyclicError>(())
 //! ```
+//!
+//! The same vehicle from its aerodynamic coefficients, as the case file
+//! `cases/vaughn1968_tricyclic.toml` gives them: the modes of the table
+//! `tricyclic-compare theory` prints (docs/reference/outputs.md), the nutation
+//! w1 = 6.938589 rad/s and the precession w2 = -5.680678 rad/s, both
+//! damped, and the trim arm turning at the spin, 37.7 rad/s:
+//!
+//! ```
+//! use tricyclic::{AeroCoefficients, Coefficients, FlightCondition, InitialYaw};
+//! use tricyclic::{Method, Roots, Solution, SymmetricBody, Trim};
+//!
+//! let body = SymmetricBody {
+//!     ix: 3.37, i: 101.0, reference_area: 0.442, reference_length: 0.75,
+//! };
+//! let aero = AeroCoefficients {
+//!     cm_alpha: -30.0, cm_q_plus_alphadot: -1400.0, cm_delta: 30.0,
+//!     ..Default::default()
+//! };
+//! let flight = FlightCondition { dynamic_pressure: 400.35, speed: 5000.0, spin_rad_s: 37.7 };
+//! let trim = Trim { delta_rad: 2f64.to_radians(), phi_delta_rad: 0.0 };
+//! let c = Coefficients::from_aero(&body, &aero, &flight, &trim)?;
+//!
+//! let [w1, w2] = Roots::exact(&c).omegas();
+//! let [l1, l2] = Roots::exact(&c).lambdas();
+//! assert!((w1 - 6.938589).abs() < 5e-7 && (w2 - -5.680678).abs() < 5e-7);
+//! assert!((l1 - -0.075863).abs() < 5e-7 && (l2 - -0.062109).abs() < 5e-7);
+//!
+//! let ic = InitialYaw::from_degrees(10.0, 0.0, 0.0, 0.0);
+//! let sol = Solution::new(&c, &ic, Method::Exact)?;
+//! let [_, _, trim_exponent] = sol.exponents();
+//! assert_eq!(trim_exponent.im, 37.7);
+//! assert!((sol.arms().k3.norm().to_degrees() - 0.059081).abs() < 5e-7);
+//! # Ok::<(), tricyclic::TricyclicError>(())
+//! ```
 
 pub mod amplitude;
 pub mod arms;

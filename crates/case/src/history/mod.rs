@@ -23,7 +23,7 @@
 mod range;
 mod table;
 
-pub use range::{AngleForm, POSITION_COLUMNS, RangeHistory, RangeRecord};
+pub use range::{AngleForm, POSITION_COLUMNS, POSITION_COLUMNS_IN, RangeHistory, RangeRecord};
 use table::{Table, Wanted};
 
 use flight::Num;

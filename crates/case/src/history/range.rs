@@ -10,12 +10,15 @@
 //! | `theta_deg`, `psi_deg` | `Body` | the body axis's pitch and yaw in the inertial axes (X downrange, Y right, Z down): with e the nose's unit vector, theta = asin(-e_Z), nose up positive, psi = atan2(e_Y, e_X), nose right positive |
 //!
 //! and the optional columns `x`, `y`, `z` are the position in the same
-//! inertial axes from the launch point, in the case's length unit. Every
+//! inertial axes from the launch point, in the case's length unit, or, as
+//! `sixdof --csv` writes them, `x_ft`, `y_ft`, `z_ft` or `x_m`, `y_m`,
+//! `z_m`, in the unit they name (converted to the case's). Every
 //! cell may be empty (not measured at that station); a row with nothing
 //! measured is skipped. A header with more than one pair of angle columns
 //! (a `sixdof --csv` file has all three) must be told which one to read.
 
 use super::{HistoryError, Table, Wanted};
+use crate::Units;
 use serde::{Deserialize, Serialize};
 use std::fmt;
 use std::path::{Path, PathBuf};
@@ -63,8 +66,15 @@ impl fmt::Display for AngleForm {
     }
 }
 
-/// The position columns, X, Y, Z.
+/// The position columns, X, Y, Z, in the case's length unit.
 pub const POSITION_COLUMNS: [&str; 3] = ["x", "y", "z"];
+
+/// The position columns that name their unit, as `sixdof --csv` writes
+/// them: in ft and in m.
+pub const POSITION_COLUMNS_IN: [(Units, [&str; 3]); 2] = [
+    (Units::FtSlugS, ["x_ft", "y_ft", "z_ft"]),
+    (Units::MKgS, ["x_m", "y_m", "z_m"]),
+];
 
 /// One station of a range history.
 #[derive(Debug, Clone, Copy, PartialEq)]
@@ -94,6 +104,10 @@ pub struct RangeHistory {
     pub form: AngleForm,
     /// Whether its header has position columns.
     pub has_positions: bool,
+    /// The unit its position columns name (`x_ft`: ft-slug-s, `x_m`:
+    /// m-kg-s), or `None` for `x`, `y`, `z` in the case's unit; see
+    /// [`RangeHistory::in_units`].
+    pub position_units: Option<Units>,
     /// The stations, in time order.
     pub records: Vec<RangeRecord>,
     /// Each station's line in the file.
@@ -168,6 +182,31 @@ impl RangeHistory {
                 });
             }
         };
+        // Which names the positions go by: plain, or each with its unit
+        // (never two kinds in one file).
+        let kinds: Vec<(Option<Units>, [&'static str; 3])> =
+            std::iter::once((None, POSITION_COLUMNS))
+                .chain(POSITION_COLUMNS_IN.iter().map(|(u, c)| (Some(*u), *c)))
+                .filter(|(_, names)| names.iter().any(|c| probe.has(c)))
+                .collect();
+        let (position_units, names) = match kinds.as_slice() {
+            [] => (None, POSITION_COLUMNS),
+            [one] => *one,
+            _ => {
+                return Err(HistoryError::Form {
+                    path: path.to_owned(),
+                    line: probe.header_line,
+                    reason: format!(
+                        "the header has position columns of two kinds ({}): give x, y, z in the case's unit, or x_ft, y_ft, z_ft, or x_m, y_m, z_m",
+                        kinds
+                            .iter()
+                            .map(|(_, n)| n.join(", "))
+                            .collect::<Vec<_>>()
+                            .join("; ")
+                    ),
+                });
+            }
+        };
         let [a, b] = form.columns();
         let position = |name| Wanted {
             name,
@@ -178,12 +217,12 @@ impl RangeHistory {
         let wanted = [
             Wanted::angle(a, "an angle column"),
             Wanted::angle(b, "an angle column"),
-            position(POSITION_COLUMNS[0]),
-            position(POSITION_COLUMNS[1]),
-            position(POSITION_COLUMNS[2]),
+            position(names[0]),
+            position(names[1]),
+            position(names[2]),
         ];
         let table = Table::read(text, path, ("t_s", "a t_s column"), &wanted)?;
-        let has_positions = POSITION_COLUMNS.iter().any(|c| table.has(c));
+        let has_positions = names.iter().any(|c| table.has(c));
         let mut records = Vec::new();
         let mut lines = Vec::new();
         for row in &table.rows {
@@ -201,16 +240,35 @@ impl RangeHistory {
         if records.is_empty() {
             return Err(HistoryError::Window {
                 path: path.to_owned(),
-                reason: format!("no row with a measured value in columns {a}, {b}, x, y or z"),
+                reason: format!(
+                    "no row with a measured value in columns {a}, {b}, {}",
+                    names.join(", ")
+                ),
             });
         }
         Ok(Self {
             path: path.to_owned(),
             form,
             has_positions,
+            position_units,
             records,
             lines,
         })
+    }
+
+    /// The history with its positions in `units`' length unit (the case's):
+    /// columns that name ft or m converted, plain ones taken as they are.
+    pub fn in_units(mut self, units: Units) -> Self {
+        if let Some(from) = self.position_units.filter(|u| *u != units) {
+            let factor = from.metres_per_length() / units.metres_per_length();
+            for r in &mut self.records {
+                for x in r.position.iter_mut().flatten() {
+                    *x *= factor;
+                }
+            }
+            self.position_units = Some(units);
+        }
+        self
     }
 }
 
@@ -220,6 +278,32 @@ mod tests {
 
     fn parse(text: &str, form: Option<AngleForm>) -> Result<RangeHistory, HistoryError> {
         RangeHistory::parse(text.as_bytes(), Path::new("r.csv"), form)
+    }
+
+    #[test]
+    fn positions_that_name_their_unit_are_converted_to_the_cases() {
+        // 1 ft = 0.3048 m exactly.
+        let h = parse(
+            "t_s,theta_deg,psi_deg,x_ft,y_ft,z_ft\n0.1,1,2,1000,10,-1\n",
+            None,
+        )
+        .unwrap();
+        assert_eq!(h.position_units, Some(Units::FtSlugS));
+        let si = h.clone().in_units(Units::MKgS);
+        assert_eq!(
+            si.records[0].position,
+            [Some(304.8), Some(3.048), Some(-0.3048)]
+        );
+        assert_eq!(h.clone().in_units(Units::FtSlugS), h);
+        let plain = parse("t_s,theta_deg,psi_deg,x\n0.1,1,2,5\n", None).unwrap();
+        assert_eq!(plain.position_units, None);
+        assert_eq!(plain.clone().in_units(Units::MKgS), plain);
+        let e = parse("t_s,theta_deg,psi_deg,x,x_m\n0.1,1,2,5,5\n", None).unwrap_err();
+        assert!(
+            e.to_string()
+                .contains("position columns of two kinds (x, y, z; x_m, y_m, z_m)"),
+            "{e}"
+        );
     }
 
     #[test]

@@ -451,7 +451,7 @@ Examples:
   tricyclic-compare sixdof cases/vaughn1968_tricyclic.toml --t-end 3 --csv tri.csv
   tricyclic-compare sixdof cases/*.toml --json
 
-The case-file format is described in docs/reference.md.";
+The case-file format is described in docs/reference/case-file.md.";
 
 #[derive(Debug, Args)]
 pub(crate) struct SixdofArgs {
@@ -472,7 +472,7 @@ Examples:
   tricyclic-compare theory cases/vaughn1968_epicyclic.toml --t-end 3 --dt 0.01 --csv epi.csv
   tricyclic-compare theory cases/*.toml --out /tmp/theory
 
-The case-file format is described in docs/reference.md.";
+The case-file format is described in docs/reference/case-file.md.";
 
 /// What every per-case command takes: the cases, the grid, the output form.
 #[derive(Debug, Args)]
@@ -489,7 +489,7 @@ pub(crate) struct CaseArgs {
     #[arg(long, value_name = "S")]
     pub(crate) dt: Option<f64>,
 
-    /// Write the time history to FILE (columns in docs/reference.md); one case only.
+    /// Write the time history to FILE (columns in docs/reference/outputs.md); one case only.
     #[arg(long, value_name = "FILE")]
     pub(crate) csv: Option<PathBuf>,
 

@@ -138,7 +138,7 @@ pub(crate) struct TheoryPlan {
     pub(crate) method: Method,
     /// The theory.
     pub(crate) model: Model,
-    /// `--out DIR`: DIR/<case name>/theory.json and theory.csv.
+    /// `--out DIR`: `DIR/<case name>/theory.json` and `theory.csv`.
     pub(crate) out: Option<PathBuf>,
 }
 
@@ -452,7 +452,7 @@ pub(crate) struct ArmsPlan {
     pub(crate) at: f64,
     /// The form of the solution.
     pub(crate) method: Method,
-    /// `--out FILE` [default: arms_<case name>_t<T>.svg].
+    /// `--out FILE` (default `arms_<case name>_t<T>.svg`).
     pub(crate) out: Option<PathBuf>,
 }
 
@@ -475,7 +475,7 @@ impl ArmsPlan {
 pub(crate) struct SweepPlan {
     /// The sweep file.
     pub(crate) file: PathBuf,
-    /// `--out DIR` [default: results/sweeps/<sweep name>].
+    /// `--out DIR` (default `results/sweeps/<sweep name>`).
     pub(crate) out: Option<PathBuf>,
     /// `--threads N` (checked with the sweep's other bounds when it runs).
     pub(crate) threads: Option<usize>,

@@ -18,8 +18,10 @@ pub(super) fn sixdof(plan: &CasesPlan) -> Result<ExitCode> {
         let run = sixdof_report::run(&case, &grid).map_err(in_file(path))?;
         let report = SixdofReport::new(&case, &run, &grid);
         if let Some(csv) = &plan.csv {
-            write_atomic(csv, |w| Ok(sixdof_report::write_history_csv(&run, w)?))
-                .with_context(|| format!("{}: cannot write the history", csv.display()))?;
+            write_atomic(csv, |w| {
+                Ok(sixdof_report::write_history_csv(&run, case.units, w)?)
+            })
+            .with_context(|| format!("{}: cannot write the history", csv.display()))?;
         }
         Ok(match plan.print {
             Print::Json => serde_json::to_string(&report)? + "\n",

@@ -16,6 +16,7 @@ pub(super) fn run_sweep(plan: &SweepPlan) -> Result<ExitCode> {
         shard: plan.shard,
         resume: plan.resume,
         progress: plan.progress,
+        cancel: Default::default(),
     };
     let outcome = sweep::run(&sweep, &options)?;
     if plan.shard.n == 1 {

@@ -484,6 +484,10 @@ impl<'a> Problem<'a> {
         times: &OutputTimes,
         steps: Steps<'_>,
     ) -> Result<sixdof::Run, TrialFailure> {
+        self.spec.cancel.check().map_err(|e| TrialFailure {
+            flight: k,
+            reason: e.to_string(),
+        })?;
         let case = self.case(k, x)?;
         case.simulator()
             .run_with_steps(times, steps)

@@ -183,6 +183,9 @@ pub struct Spec {
     pub(crate) path: PathBuf,
     /// The flights, in the file's order.
     pub flights: Vec<LoadedFlight>,
+    /// Set, every later 6-DOF run of the identification fails at once
+    /// (the caller was interrupted), so that it ends within a run.
+    pub(crate) cancel: crate::cancel::Cancel,
 }
 
 impl Spec {
@@ -210,6 +213,7 @@ impl Spec {
             file,
             path: path.to_owned(),
             flights,
+            cancel: Default::default(),
         })
     }
 }
@@ -313,7 +317,9 @@ fn load_flight(folder: &Path, f: &FlightEntry, free: &[String]) -> Result<Loaded
         }
     }
     let history_path = folder.join(&f.history);
-    let history = RangeHistory::read(&history_path, f.angles)?;
+    // Positions whose columns name ft or m (as `sixdof --csv` writes
+    // them) in the case's length unit.
+    let history = RangeHistory::read(&history_path, f.angles)?.in_units(case.units);
     if let Some((r, line)) = history
         .records
         .iter()
@@ -328,7 +334,7 @@ fn load_flight(folder: &Path, f: &FlightEntry, free: &[String]) -> Result<Loaded
     }
     if f.sigma.position.is_some() && !history.has_positions {
         bail!(
-            "sigma.position is given, but {} has no position column (x, y or z)",
+            "sigma.position is given, but {} has no position column (x, y or z; x_ft or x_m, ...)",
             history_path.display()
         );
     }

@@ -25,7 +25,7 @@
 
 use super::cells::defined;
 use super::theory::GridReport;
-use case::{CaseError, ValidCase};
+use case::{CaseError, Units, ValidCase};
 use flight::Num;
 use serde::Serialize;
 use sixdof::{Run, Sample};
@@ -210,31 +210,46 @@ impl SixdofReport {
     }
 }
 
-/// The CSV header of the 6-DOF history.
-pub(crate) const HISTORY_COLUMNS: [&str; 17] = [
-    "t_s",
-    "alpha_deg",
-    "beta_deg",
-    "total_angle_deg",
-    "p_rad_s",
-    "q_rad_s",
-    "r_rad_s",
-    "speed",
-    "dynamic_pressure",
-    "x",
-    "y",
-    "z",
-    "xi_beta_deg",
-    "xi_alpha_deg",
-    "phi_deg",
-    "theta_deg",
-    "psi_deg",
-];
+/// The CSV header of the 6-DOF history, each name carrying its unit: the
+/// angles in deg, the rates in rad/s, and the speed, dynamic pressure and
+/// position in the case's `units` (`speed_fps`, `dynamic_pressure_psf`,
+/// `x_ft` in ft-slug-s; `speed_mps`, `dynamic_pressure_pa`, `x_m` in
+/// m-kg-s).
+pub(crate) fn history_columns(units: Units) -> [&'static str; 17] {
+    let (speed, pressure, [x, y, z]) = match units {
+        Units::FtSlugS => (
+            "speed_fps",
+            "dynamic_pressure_psf",
+            ["x_ft", "y_ft", "z_ft"],
+        ),
+        Units::MKgS => ("speed_mps", "dynamic_pressure_pa", ["x_m", "y_m", "z_m"]),
+    };
+    [
+        "t_s",
+        "alpha_deg",
+        "beta_deg",
+        "total_angle_deg",
+        "p_rad_s",
+        "q_rad_s",
+        "r_rad_s",
+        speed,
+        pressure,
+        x,
+        y,
+        z,
+        "xi_beta_deg",
+        "xi_alpha_deg",
+        "phi_deg",
+        "theta_deg",
+        "psi_deg",
+    ]
+}
 
-/// Writes the 6-DOF time history as CSV (columns [`HISTORY_COLUMNS`]).
-pub(crate) fn write_history_csv(run: &Run, out: impl Write) -> std::io::Result<()> {
+/// Writes the 6-DOF time history of a case in `units` as CSV (columns
+/// [`history_columns`]).
+pub(crate) fn write_history_csv(run: &Run, units: Units, out: impl Write) -> std::io::Result<()> {
     let mut w = csv::Writer::from_writer(out);
-    w.write_record(HISTORY_COLUMNS)?;
+    w.write_record(history_columns(units))?;
     for s in &run.samples {
         let p = PointReport::from(s);
         let row = [

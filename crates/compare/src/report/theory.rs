@@ -3,7 +3,7 @@
 //!
 //! # JSON (`theory --json`)
 //!
-//! One object per case with the keys below (docs/reference.md lists them too, and
+//! One object per case with the keys below (docs/reference/outputs.md lists them too, and
 //! the test `readme_formats` holds the two to what is written); an
 //! undefined number is `null`.
 //!

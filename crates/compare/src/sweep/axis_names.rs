@@ -213,7 +213,7 @@ fn table_value(path: &str) -> Option<(String, Option<String>)> {
     if let Some(term) = rest.strip_prefix("deck.add.") {
         let (column, k) = indexed(term)?;
         // Odd powers for the static, normal-force and Magnus columns, even
-        // ones for the others (docs/reference.md, the deck).
+        // ones for the others (docs/reference/case-file.md, the deck).
         let odd = matches!(column, "cm" | "cn" | "cm_magnus");
         let power = if odd { 2 * k + 1 } else { 2 * k };
         let unit = (power > 0).then(|| format!("per rad^{power}"));

@@ -166,33 +166,75 @@ impl Sweep {
     /// Reads and checks the sweep file text `text`, named `path` in
     /// messages, whose base case is found relative to `path`'s folder.
     pub fn parse(text: &str, path: &Path) -> Result<Self> {
-        let at = || path.display().to_string();
-        let file: SweepFile = toml::from_str(text)
-            .map_err(|e| anyhow!("{}: {}", at(), describe_toml_error(text, &e)))?;
+        let at = path.display().to_string();
+        let file: SweepFile =
+            toml::from_str(text).map_err(|e| anyhow!("{at}: {}", describe_toml_error(text, &e)))?;
         file.check().map_err(|e| match spec::line_of(text, &e) {
-            Some(line) => anyhow!("{}: line {line}: {e}", at()),
-            None => anyhow!("{}: {e}", at()),
+            Some(line) => anyhow!("{at}: line {line}: {e}"),
+            None => anyhow!("{at}: {e}"),
         })?;
-        let points = Points::new(&file).with_context(at)?;
+        if file.base.as_os_str().is_empty() {
+            bail!("{at}: base must name the base case file");
+        }
         let base_path = path.parent().unwrap_or(Path::new(".")).join(&file.base);
         // The base must itself be a valid case.
-        let valid =
-            ValidCase::load(&base_path).with_context(|| format!("{}: the base case", at()))?;
+        let valid = ValidCase::load(&base_path).with_context(|| format!("{at}: the base case"))?;
         let base = case_table(&base_path, &valid)?;
-        let facts = BaseFacts::of(&valid);
+        Self::build(file, &at, &valid, base)
+    }
+
+    /// A sweep given as a table of the sweep file's keys rather than as a
+    /// file (the Python package's dict), named `at` in messages, a value
+    /// that does not fit named by its dotted path (`sweep: axes[0].values[1]:
+    /// ...`). Its base case is `base_case` where given (the table then has
+    /// no `base`), else the case file its `base` names, relative to
+    /// `folder`.
+    pub fn from_table(
+        table: toml::Value,
+        base_case: Option<&ValidCase>,
+        folder: &Path,
+        at: &str,
+    ) -> Result<Self> {
+        let file: SweepFile = case::table::schema_value(table).map_err(|e| anyhow!("{at}: {e}"))?;
+        file.check().map_err(|e| anyhow!("{at}: {e}"))?;
+        match (base_case, file.base.as_os_str().is_empty()) {
+            (Some(valid), true) => {
+                // Every default filled in and any deck inline, as the
+                // case's own file would give it.
+                let base = toml::Value::try_from(valid.case())
+                    .with_context(|| format!("{at}: the base case as a table"))?;
+                Self::build(file, at, valid, base)
+            }
+            (Some(_), false) => bail!("{at}: base is given twice, as a case and as a path"),
+            (None, true) => bail!("{at}: base must be given (a case, or a case file's path)"),
+            (None, false) => {
+                let base_path = folder.join(&file.base);
+                let valid =
+                    ValidCase::load(&base_path).with_context(|| format!("{at}: the base case"))?;
+                let base = case_table(&base_path, &valid)?;
+                Self::build(file, at, &valid, base)
+            }
+        }
+    }
+
+    /// The sweep of `file` over the base case `valid` (as the table
+    /// `base`), its axes probed against the schema; `at` names it in
+    /// messages.
+    fn build(file: SweepFile, at: &str, valid: &ValidCase, base: toml::Value) -> Result<Self> {
+        let points = Points::new(&file).with_context(|| at.to_owned())?;
+        let facts = BaseFacts::of(valid);
         if let Some(a) = file.axes.iter().find(|a| a.per.is_some())
             && !(facts.omega1_rad_s > 0.0 && facts.omega1_rad_s.is_finite())
         {
             bail!(
-                "{}: axis `{}`: per = \"omega1\" needs the base case's nutation frequency w1, \
+                "{at}: axis `{}`: per = \"omega1\" needs the base case's nutation frequency w1, \
                  and its roots give none (w1 = {})",
-                at(),
                 a.path,
                 flight::Num(facts.omega1_rad_s)
             );
         }
         for (i, a) in file.axes.iter().enumerate() {
-            let where_ = format!("{}: axes[{i}] ({})", at(), a.path);
+            let where_ = format!("{at}: axes[{i}] ({})", a.path);
             let probes = match &a.axis {
                 Axis::Values(v) => v.clone(),
                 Axis::Linspace { start, .. } | Axis::Logspace { start, .. } => {
@@ -205,7 +247,10 @@ impl Sweep {
             for v in probes {
                 let mut probe = base.clone();
                 set_path(&mut probe, &a.path, v.clone()).with_context(|| where_.clone())?;
-                schema_check(probe).with_context(|| shorten_numbers(&format!("{where_} = {v}")))?;
+                // The schema's message names the field at fault.
+                schema_check(probe).map_err(|e| {
+                    anyhow!(shorten_numbers(&format!("{at}: axes[{i}] = {v}: {e}")))
+                })?;
             }
         }
         let fingerprint = fingerprint::fingerprint(&file, &base);

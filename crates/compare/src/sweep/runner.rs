@@ -91,6 +91,10 @@ pub struct RunOptions {
     pub resume: bool,
     /// Show a progress bar (when stderr is a terminal).
     pub progress: bool,
+    /// Stops the sweep between points when set: the points already
+    /// computed stay in the journal, for `--resume` ([`run`] then ends
+    /// with [`crate::cancel::Interrupted`]).
+    pub cancel: crate::cancel::Cancel,
 }
 
 /// What [`run`] did.
@@ -427,6 +431,7 @@ pub fn run(sweep: &Sweep, options: &RunOptions) -> Result<Outcome> {
             .filter(|&i| !done[i])
             .map(|i| shard.k + i * shard.n)
             .try_for_each(|k| -> Result<()> {
+                options.cancel.check()?;
                 let line = sweep.row(k);
                 let mut j = journal
                     .lock()

@@ -489,7 +489,9 @@ pub(crate) struct SweepFile {
     /// What the sweep maps.
     #[serde(default)]
     pub(crate) description: String,
-    /// The base case, relative to the sweep file.
+    /// The base case, relative to the sweep file (empty where the sweep
+    /// is given its base case as a case, [`super::Sweep::from_table`]).
+    #[serde(default)]
     pub(crate) base: PathBuf,
     /// The method whose error the plots show.
     #[serde(default = "default_method")]

@@ -41,7 +41,7 @@ fn sixdof_json_has_the_final_state_and_step_statistics() {
 fn sixdof_csv_columns_and_grid() {
     let (header, rows) = history("sixdof", "vaughn1968_epicyclic.toml", "0.5", "0.01");
     assert!(header.starts_with(
-        "t_s,alpha_deg,beta_deg,total_angle_deg,p_rad_s,q_rad_s,r_rad_s,speed,dynamic_pressure,x,y,z"
+        "t_s,alpha_deg,beta_deg,total_angle_deg,p_rad_s,q_rad_s,r_rad_s,speed_fps,dynamic_pressure_psf,x_ft,y_ft,z_ft"
     ));
     assert_eq!(rows.len(), 51);
     for (k, row) in rows.iter().enumerate() {

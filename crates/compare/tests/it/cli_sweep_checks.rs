@@ -275,12 +275,12 @@ fn every_value_of_an_axis_is_type_checked() {
             (
                 "ok",
                 "[[axes]]\npath = \"initial.alpha_deg\"\nvalues = [1.0, \"ten\"]\n",
-                "axes[0] (initial.alpha_deg) = \"ten\": invalid type",
+                "axes[0] = \"ten\": initial.alpha_deg: invalid type: string \"ten\", expected f64",
             ),
             (
                 "ok",
                 "[[axes]]\npath = \"sixdof.angle_law\"\nvalues = [\"sine\", \"cosine\"]\n",
-                "axes[0] (sixdof.angle_law) = \"cosine\"",
+                "axes[0] = \"cosine\": sixdof.angle_law: ",
             ),
         ],
     );

@@ -501,7 +501,7 @@ pub enum Kind {
     Str,
 }
 
-/// Every field of a case file (docs/reference.md), with its kind.
+/// Every field of a case file (docs/reference/case-file.md), with its kind.
 pub const CASE_FIELDS: &[(&str, &str, Kind)] = &[
     ("", "name", Kind::Str),
     ("", "description", Kind::Str),

@@ -1,5 +1,6 @@
 //! A seeded mutation fuzzer of the angle-history CSV that `fit --history`
-//! and `run --reference` read (docs/guide.md, `case::history`).
+//! and `run --reference` read (docs/reference/sweep-and-fit-files.md,
+//! "History files"; `case::history`).
 //!
 //! The seed is the 6-DOF history of `cases/vaughn1968_tricyclic_3s.toml`
 //! written by `sixdof --csv` (61 rows, 0 to 3 s). Each mutant is the seed

@@ -1,6 +1,5 @@
-//! A seeded mutation fuzzer of `identify FIT.toml` (docs/guide.md,
-//! "Identification: the 6-DOF fitted to several flights at once";
-//! `compare::identify::spec`).
+//! A seeded mutation fuzzer of `identify FIT.toml` (docs/reference/sweep-and-fit-files.md,
+//! "Fit files"; `compare::identify::spec`).
 //!
 //! Each mutant is a scratch directory with copies of the bundled fit file
 //! (`cases/reference/vaughn1968_appendix_a_fit.toml`, its flight pointed at
@@ -92,7 +91,7 @@ const DECK: &str = "decks/cubic.csv";
 /// The address-space limit of one run (as fuzz.rs).
 const MEM: u64 = 3_000_000_000;
 
-/// identify.csv's header (docs/guide.md).
+/// identify.csv's header (docs/reference/outputs.md).
 const CSV_HEADER: &str = "flight,t_s,alpha_deg,beta_deg,xi_alpha_deg,xi_beta_deg,theta_deg,psi_deg,x,y,z,alpha_6dof_deg,beta_6dof_deg,xi_alpha_6dof_deg,xi_beta_6dof_deg,theta_6dof_deg,psi_6dof_deg,x_6dof,y_6dof,z_6dof,alpha_linear_deg,beta_linear_deg";
 
 /// The names of the mutant directory's files, as the fit file names them.

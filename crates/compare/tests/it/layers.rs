@@ -7,7 +7,7 @@
 //!   compare's API alone;
 //! - the layers of crates/compare depend only downwards (no import cycle):
 //!   commands, api > folder > identify > sweep > plot, page > report, with `output`,
-//!   `guard`, `lock` and `files` below them all;
+//!   `guard`, `lock`, `files` and `cancel` below them all;
 //! - in every crate, no two modules of one folder import each other (a
 //!   circle of siblings is one module split in two, or a missing leaf).
 
@@ -16,7 +16,7 @@ use std::path::Path;
 /// A top-level module's rank: it may use only modules of lower rank.
 fn rank(module: &str) -> Option<usize> {
     Some(match module {
-        "output" | "guard" | "lock" | "files" => 0,
+        "output" | "guard" | "lock" | "files" | "cancel" => 0,
         "report" => 2,
         "plot" | "page" => 3,
         "sweep" => 4,

@@ -30,6 +30,7 @@ mod identify_fuzz;
 mod identify_spec;
 mod layers;
 mod limit_cycle;
+mod markdown_renders;
 mod non_rolling;
 mod quasi_linear;
 mod quasi_linear_deck;

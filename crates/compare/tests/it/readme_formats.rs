@@ -1,12 +1,13 @@
 //! The documentation's description of the output formats (README.md,
-//! docs/guide.md and docs/reference.md, read as one text) against what the tool
+//! docs/guide.md and every docs/reference/*.md in name order, read as one
+//! text; the tables are in docs/reference/outputs.md) against what the tool
 //! writes: the CSV headers (`history.csv`, `summary.csv`, `points.csv`,
 //! `theory --csv`, `sixdof --csv`, `identify.csv`) and the JSON keys
 //! (`summary.json`, `theory --json` and `theory.json`, `sixdof --json`,
 //! `identify --json`), so that neither can
 //! change without the other.
 //!
-//! The file names are the tool's own ([`compare::files`]), and the README's
+//! The file names are the tool's own ([`compare::files`]), and the docs'
 //! tables of the files `run` writes list exactly those.
 //!
 //! What is read from them:
@@ -32,13 +33,24 @@ use serde_json::Value;
 use std::collections::BTreeSet;
 use std::path::{Path, PathBuf};
 
-/// README.md, docs/guide.md and docs/reference.md, one after the other:
-/// the documents that describe what the tool writes.
+/// README.md, docs/guide.md and every docs/reference/*.md (in name order),
+/// one after the other: the documents that describe what the tool writes.
 fn readme() -> String {
     let root = Path::new(env!("CARGO_MANIFEST_DIR")).join("../..");
-    ["README.md", "docs/guide.md", "docs/reference.md"]
-        .iter()
-        .map(|f| std::fs::read_to_string(root.join(f)).unwrap())
+    let mut reference: Vec<PathBuf> = std::fs::read_dir(root.join("docs/reference"))
+        .expect("docs/reference/")
+        .map(|entry| entry.unwrap().path())
+        .filter(|path| path.extension().is_some_and(|e| e == "md"))
+        .collect();
+    reference.sort();
+    assert!(
+        reference.iter().any(|p| p.ends_with("outputs.md")),
+        "docs/reference/outputs.md holds the output tables"
+    );
+    [root.join("README.md"), root.join("docs/guide.md")]
+        .into_iter()
+        .chain(reference)
+        .map(|f| std::fs::read_to_string(&f).unwrap_or_else(|e| panic!("{}: {e}", f.display())))
         .collect::<Vec<_>>()
         .join("\n")
 }
@@ -88,7 +100,7 @@ fn table_after<'a>(text: &'a str, marker: &str) -> Vec<Vec<&'a str>> {
     let at = lines
         .iter()
         .position(|l| l.trim() == marker)
-        .unwrap_or_else(|| panic!("README.md has no line `{marker}`"));
+        .unwrap_or_else(|| panic!("the docs have no line `{marker}`"));
     let header = (at + 1..lines.len())
         .find(|&k| !lines[k].trim().is_empty())
         .unwrap_or(lines.len());
@@ -97,7 +109,7 @@ fn table_after<'a>(text: &'a str, marker: &str) -> Vec<Vec<&'a str>> {
     } else {
         Vec::new()
     };
-    assert!(!rows.is_empty(), "no table after `{marker}` in README.md");
+    assert!(!rows.is_empty(), "no table after `{marker}` in the docs");
     rows
 }
 
@@ -108,7 +120,7 @@ fn section<'a>(text: &'a str, heading: &str) -> Vec<&'a str> {
     let mut lines = text.lines().skip_while(|l| *l != heading);
     assert!(
         lines.next().is_some(),
-        "README.md has no heading `{heading}`"
+        "the docs have no heading `{heading}`"
     );
     let mut in_code = false;
     lines
@@ -129,7 +141,7 @@ fn placeholders(text: &str) -> Vec<(String, Vec<String>)> {
     let at = lines
         .iter()
         .position(|l| l.starts_with("| placeholder |"))
-        .expect("README.md has the placeholder table");
+        .expect("the docs have the placeholder table (docs/reference/outputs.md)");
     table_at(&lines, at)
         .iter()
         .map(|r| {
@@ -172,7 +184,7 @@ fn expand(text: &str, list: &str, axes: &[String]) -> Vec<String> {
         }
         assert!(
             expanded.iter().all(|c| !c.contains('<')),
-            "unknown placeholder in README column `{column}`"
+            "unknown placeholder in the docs' column `{column}`"
         );
         out.extend(expanded);
     }
@@ -191,7 +203,7 @@ fn labelled_row_columns<'a>(text: &'a str, file: &str, label: &str) -> &'a str {
     let row = text
         .lines()
         .find(|l| l.starts_with(&prefix))
-        .unwrap_or_else(|| panic!("README.md has no table row for `{file}`"));
+        .unwrap_or_else(|| panic!("the docs have no table row for `{file}`"));
     comma_list(row, file)
 }
 
@@ -203,7 +215,7 @@ fn comma_list<'a>(line: &'a str, what: &str) -> &'a str {
     assert_eq!(
         lists.len(),
         1,
-        "README.md must give the columns of {what} as one backticked, comma-separated list: {line}"
+        "the docs must give the columns of {what} as one backticked, comma-separated list: {line}"
     );
     lists[0]
 }
@@ -214,7 +226,7 @@ fn csv_option_columns<'a>(text: &'a str, command: &str) -> &'a str {
     let line = s
         .into_iter()
         .find(|l| l.starts_with("- `--csv FILE`:"))
-        .unwrap_or_else(|| panic!("README's `{command}` section has no `--csv FILE` item"));
+        .unwrap_or_else(|| panic!("the docs' `{command}` section has no `--csv FILE` item"));
     comma_list(line, &format!("`{command} --csv`"))
 }
 
@@ -293,14 +305,14 @@ fn check_keys(text: &str, marker: &str, object: &Value) -> Vec<(String, String)>
             inner.iter().for_each(|v| nested_keys(v, &mut found));
             assert_eq!(
                 listed, found,
-                "{marker}: the keys inside {keys:?} (README: left, output: right)"
+                "{marker}: the keys inside {keys:?} (docs: left, output: right)"
             );
         }
     }
     let actual: BTreeSet<String> = map.keys().cloned().collect();
     assert_eq!(
         documented, actual,
-        "{marker}: the top-level keys (README: left, output: right)"
+        "{marker}: the top-level keys (docs: left, output: right)"
     );
     contents
 }
@@ -591,7 +603,7 @@ fn the_readme_lists_the_files_run_writes() {
     assert_eq!(
         listed_files(&text, "What `run` writes, per case, in `DIR/<case name>/`:"),
         written,
-        "a case's folder (README: left, the tool: right)"
+        "a case's folder (docs: left, the tool: right)"
     );
     let folder: BTreeSet<String> = [
         FolderFile::SummaryCsv,
@@ -607,7 +619,7 @@ fn the_readme_lists_the_files_run_writes() {
     assert_eq!(
         listed_files(&text, "and in `DIR/`:"),
         folder,
-        "a run's folder (README: left, the tool: right)"
+        "a run's folder (docs: left, the tool: right)"
     );
     // Every file of a case's folder against a reference is one of them.
     assert!(

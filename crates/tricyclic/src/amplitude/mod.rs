@@ -9,14 +9,15 @@
 //! its own averages of the coefficients that vary with the angle (the
 //! static moment, the Magnus moment, the normal force, the damping: §21).
 //!
-//! [`solve`] integrates them by the exponential midpoint rule along the
-//! point-mass flight of §18. On a step [a, b] the flight's midpoint state
-//! gives the coefficients; the arm sizes predicted at the midpoint (with
-//! the last step's exponents) give each mode's averages and root m_j; and
-//! each free arm turns as K_j e^{e_j tau} across the step. The arms are
-//! carried from step to step (not solved again from xi and xi'), with the
-//! two terms of the variation of parameters of the slowly varying equation
-//! xi'' + A xi' + B xi = F that first order in the roots' rates m_j' keeps:
+//! [`budget::amplitude`](crate::budget::amplitude()) integrates them by the
+//! exponential midpoint rule along the point-mass flight of §18. On a step
+//! [a, b] the flight's midpoint state gives the coefficients; the arm sizes
+//! predicted at the midpoint (with the last step's exponents) give each
+//! mode's averages and root m_j; and each free arm turns as K_j e^{e_j tau}
+//! across the step. The arms are carried from step to step (not solved
+//! again from xi and xi'), with the two terms of the variation of
+//! parameters of the slowly varying equation xi'' + A xi' + B xi = F that
+//! first order in the roots' rates m_j' keeps:
 //!
 //! - the adiabatic change of each arm, d ln K_1/dt = -m_1'/(m_1 - m_2) and
 //!   d ln K_2/dt = +m_2'/(m_1 - m_2), in the exponents

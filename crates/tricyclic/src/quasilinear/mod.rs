@@ -197,11 +197,11 @@ fn mode_averages(h: &dyn Fn(f64) -> f64, k1: f64, k2: f64, tol: f64) -> [f64; 2]
     [e[0][1], e[0][2]]
 }
 
-/// Per law, (<h>, A_1[h], A_2[h]) ([`half_period`]).
+/// Per law, `(<h>, A_1[h], A_2[h])` ([`half_period`]).
 pub(crate) type Sums<const L: usize> = [[f64; 3]; L];
 
 /// Adds the laws `h` at the node cos psi = `c`, with weight `weight`, to
-/// `sums` (sums[i] = (mean, mode 1, mode 2) of law i) for arm sizes
+/// `sums` (`sums[i]` = (mean, mode 1, mode 2) of law i) for arm sizes
 /// (`k1`, `k2`), the modes' weights 1 + (K_k/K_j) cos psi taking the
 /// ratios (`r12`, `r21`) = (K2/K1, K1/K2).
 pub(crate) fn add_node<const L: usize>(
@@ -221,7 +221,7 @@ pub(crate) fn add_node<const L: usize>(
     }
 }
 
-/// For each of the laws `h` at arm sizes `k1`, `k2`: (<h>, A_1[h], A_2[h]),
+/// For each of the laws `h` at arm sizes `k1`, `k2`: `(<h>, A_1[h], A_2[h])`,
 /// the plain mean over psi and each mode's average (module docs). delta =
 /// |k1 + k2 e^{i psi}| is the same for both modes, so each node costs one
 /// h(delta); and the integrands are even in psi, so the nodes of (pi, 2 pi)

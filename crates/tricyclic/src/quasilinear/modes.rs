@@ -162,7 +162,7 @@ impl Laws<'_> {
         self.deck.map(|d| d.at_mach(self.linear.mach))
     }
 
-    /// [`Laws::at`] through `reader`, [`Laws::reader`]'s.
+    /// Each law at total angle `delta` through `reader`, [`Laws::reader`]'s.
     fn read(&self, reader: Option<&DeckAtMach<'_>>, delta: f64) -> [f64; LAWS] {
         let l = &self.linear;
         let Some(deck) = reader else {
@@ -302,7 +302,7 @@ pub(crate) fn averages(
     out
 }
 
-/// <h>, A_1[h] and A_2[h] of every law on the shared nodes of
+/// `<h>`, `A_1[h]` and `A_2[h]` of every law on the shared nodes of
 /// [`half_period`], doubled until those of the `varying` laws agree to
 /// [`TOLERANCE`]. Allocates nothing.
 fn joint(h: &dyn Fn(f64) -> [f64; LAWS], varying: [bool; LAWS], k1: f64, k2: f64) -> Averages {

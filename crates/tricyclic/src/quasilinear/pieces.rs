@@ -130,8 +130,8 @@ pub(crate) fn for_each_node(k1: f64, k2: f64, knots: &[f64], mut f: impl FnMut(f
     piece(start, pi);
 }
 
-/// [`super::half_period`]'s sums (per law, the mean <h> and each mode's
-/// average A_1[h], A_2[h]) by the pieces between the `knots`. Both arms
+/// [`super::half_period`]'s sums (per law, the mean `<h>` and each mode's
+/// average `A_1[h]`, `A_2[h]`) by the pieces between the `knots`. Both arms
 /// must be positive and finite. Allocates nothing.
 pub(crate) fn sums<const L: usize>(
     h: &dyn Fn(f64) -> [f64; L],
