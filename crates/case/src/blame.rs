@@ -67,7 +67,7 @@ impl Case {
         {
             // The deck gives the coefficient (its largest value).
             let column = DeckColumn::of(coef);
-            return (crate::deck::column_field(column), d.max_abs(column));
+            return (d.field_of(column), d.max_abs(column));
         }
         match self.aero.column(coef) {
             Some(c) => (
@@ -85,13 +85,13 @@ impl Case {
         flight: &Flight,
         coef: Coefficient,
     ) -> (&'static str, f64) {
-        let field = if self
+        let deck = self
             .aero
             .deck
             .as_ref()
-            .is_some_and(|d| d.has(DeckColumn::of(coef)))
-        {
-            crate::deck::column_field(DeckColumn::of(coef))
+            .filter(|d| d.has(DeckColumn::of(coef)));
+        let field = if let Some(d) = deck {
+            d.field_of(DeckColumn::of(coef))
         } else if coef == Coefficient::CmAlpha && self.aero.alpha_table.is_some() {
             "aero.alpha_table.cm"
         } else if self.aero.column(coef).is_some() {
@@ -299,7 +299,10 @@ impl Case {
                 launch_altitude, ..
             } => v.invalid(
                 "flight.altitude",
-                "within the ISA 1976 model's -1000 m to 20000 m",
+                match self.units {
+                    crate::Units::FtSlugS => "within the ISA 1976 model's -3281 ft to 65617 ft",
+                    crate::Units::MKgS => "within the ISA 1976 model's -1000 m to 20000 m",
+                },
                 launch_altitude,
             ),
             E::TriangleInequality(_)

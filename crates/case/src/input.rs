@@ -23,7 +23,9 @@ pub const DOCUMENT_MAX_BYTES: u64 = 64 << 20;
 #[derive(Debug, thiserror::Error)]
 pub enum InputError {
     /// The operating system refused (not found, no permission, ...).
-    #[error("{0}")]
+    /// Transparent: its words are the system's, said once (a message that
+    /// printed them and also gave them as its source would say them twice).
+    #[error(transparent)]
     Io(#[from] std::io::Error),
     /// Not a regular file.
     #[error("not a regular file (it is {kind}); give a file")]
@@ -39,8 +41,8 @@ pub enum InputError {
         /// What the file is, e.g. `a case file`.
         what: &'static str,
     },
-    /// Not UTF-8 text.
-    #[error("{0}")]
+    /// Not UTF-8 text (where, said once, as for `Io`).
+    #[error(transparent)]
     NotUtf8(#[from] NotUtf8),
 }
 

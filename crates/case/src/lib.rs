@@ -58,7 +58,7 @@
 //! | [`bridge`] | the case fields each model's input types read |
 //! | `deck` | `[aero.deck]`, inline or from its CSV file, and its scale factors |
 //! | [`history`] | angle histories from CSV (fit, reference) |
-//! | [`table`] | a case as a TOML table, values set on it by dotted path, the schema check |
+//! | [`table`] | a case as a TOML table, values set on it by dotted path (a value that names a file read as the case file would read it), the schema check |
 //! | [`input`] | the bounded readers of every input file (size limits, regular files, UTF-8) |
 //! | `toml_error` | TOML errors as messages with the line and the key |
 //! | `error` | [`CaseError`], [`FileError`] |
@@ -108,7 +108,7 @@ pub use sixdof::Units;
 
 use blame::Validator;
 use flight::{GridQuantity, Num};
-use std::path::Path;
+use std::path::{Path, PathBuf};
 use tricyclic::TimeGrid;
 use tricyclic::conditions::Conditions;
 
@@ -138,6 +138,8 @@ pub struct ValidCase {
     simulator: sixdof::Simulator,
     theory: Conditions,
     grid: TimeGrid,
+    /// The folder its input files are found relative to ([`Self::folder`]).
+    folder: PathBuf,
 }
 
 impl ValidCase {
@@ -175,7 +177,7 @@ impl ValidCase {
             message: toml_error::describe(text, &e),
         })?;
         case.read_files(folder)?;
-        Self::new(case)
+        Ok(Self::new(case)?.in_folder(folder))
     }
 
     /// Validates the case of the table `value` (a case file's tables as
@@ -187,10 +189,12 @@ impl ValidCase {
             message: e.to_string(),
         })?;
         case.read_files(folder)?;
-        Self::new(case)
+        Ok(Self::new(case)?.in_folder(folder))
     }
 
-    /// Validates a case and builds its models.
+    /// Validates a case and builds its models. Its files, were it to name
+    /// any more ([`Self::folder`]), are found relative to the current
+    /// folder: [`Self::in_folder`] says otherwise.
     pub fn new(case: Case) -> Result<Self, CaseError> {
         let Built {
             simulation,
@@ -204,7 +208,24 @@ impl ValidCase {
             simulator,
             theory,
             grid,
+            folder: PathBuf::new(),
         })
+    }
+
+    /// The case, its input files found relative to `folder`.
+    pub fn in_folder(mut self, folder: impl Into<PathBuf>) -> Self {
+        self.folder = folder.into();
+        self
+    }
+
+    /// The folder the case's input files are found relative to, and so a
+    /// value that names a file when the case is changed
+    /// ([`table::Files`]): a loaded case's file's folder, the folder a case
+    /// from text or a table was given, else (empty) the current folder. It
+    /// is kept as given: a relative folder is relative to the current
+    /// folder when a file is read.
+    pub fn folder(&self) -> &Path {
+        &self.folder
     }
 
     /// The case as written (with its defaults).

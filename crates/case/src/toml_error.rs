@@ -59,6 +59,18 @@ pub fn describe(text: &str, e: &toml::de::Error) -> String {
         (Some(k), None, false) => format!("{k}: {message}"),
         _ => message,
     };
+    // A message that names its own field (a table read by hand, whose
+    // span is the whole table's: `aero.deck.cm[1][2]: ...`) is blamed on
+    // the line that gives that field.
+    if key.is_none()
+        && let Some(t) = &table
+        && let Some((field, _)) = what.split_once(": ")
+        && field.starts_with(&format!("{t}."))
+        && !field.contains(char::is_whitespace)
+        && let Some(l) = line_of(text, field)
+    {
+        return format!("line {}, in [{t}]: {what}", row_line(text, field, l));
+    }
     match table {
         Some(t) => format!("line {line}, column {column}, in [{t}]: {what}"),
         None => format!("line {line}, column {column}: {what}"),
@@ -97,8 +109,18 @@ pub(crate) fn line_of(text: &str, field: &str) -> Option<usize> {
     for (i, line) in text.lines().enumerate() {
         let t = line.split('#').next().unwrap_or("").trim();
         if let Some(h) = t.strip_prefix('[') {
-            current = h.trim_matches(|c| c == '[' || c == ']').trim().to_owned();
-            continue;
+            let name = h.trim_matches(|c| c == '[' || c == ']').trim();
+            // A header names a table; a row of a multi-line array (`[0.0,
+            // 1.5],`) starts with `[` too.
+            if t.ends_with(']')
+                && !name.is_empty()
+                && name
+                    .chars()
+                    .all(|c| c.is_ascii_alphanumeric() || "_-.\" ".contains(c))
+            {
+                current = name.to_owned();
+                continue;
+            }
         }
         let Some((k, _)) = t.split_once('=') else {
             continue;
@@ -118,6 +140,34 @@ pub(crate) fn line_of(text: &str, field: &str) -> Option<usize> {
         }
     }
     None
+}
+
+/// The line of row `r` of the field `name[r]...` given at line `at` as an
+/// array of arrays written one row a line (`cm = [` then `[...],` lines),
+/// else `at`.
+fn row_line(text: &str, field: &str, at: usize) -> usize {
+    let Some(r) = field
+        .split_once('[')
+        .and_then(|(_, rest)| rest.split(']').next())
+        .and_then(|r| r.parse::<usize>().ok())
+    else {
+        return at;
+    };
+    let mut lines = text.lines().enumerate().skip(at);
+    let mut row = 0;
+    for (i, line) in lines.by_ref() {
+        let t = line.split('#').next().unwrap_or("").trim();
+        if t.starts_with('[') {
+            if row == r {
+                return i + 1;
+            }
+            row += 1;
+        } else if !t.is_empty() {
+            // The array ended (`]`) or was written on one line.
+            break;
+        }
+    }
+    at
 }
 
 /// The largest index <= `i` that is a char boundary of `s`.

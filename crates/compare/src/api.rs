@@ -214,7 +214,8 @@ pub fn fit(
         }
     }
     let fitted = fit_case(case, history, &obs, model, options).map_err(|e| anyhow!("{e}"))?;
-    Ok((serde_json::to_value(&fitted.report)?, fitted.fit().clone()))
+    let outcome = crate::report::fit::FitVerdict::of(&fitted.report);
+    Ok((serde_json::to_value(&outcome)?, fitted.fit().clone()))
 }
 
 /// How [`sweep()`] runs: as `sweep --threads N [--resume]`, with a
@@ -234,7 +235,8 @@ pub struct SweepRun {
 }
 
 /// The sweep `sweep` run into `out` as `how` says: its points.csv
-/// columns.
+/// columns, or, when every point failed, the error `sweep` exits 1 with
+/// (its files written all the same).
 pub fn sweep(sweep: &Sweep, out: &Path, how: &SweepRun) -> Result<Columns> {
     let options = RunOptions {
         out: out.to_owned(),
@@ -249,6 +251,8 @@ pub fn sweep(sweep: &Sweep, out: &Path, how: &SweepRun) -> Result<Columns> {
         let _lock = crate::lock::lock_folder(out, crate::lock::Busy::Wait, "a sweep's page")?;
         crate::folder::write_pages_kept(out)?;
     }
+    // As `sweep` exits 1: a sweep whose every point failed has no result.
+    outcome.check()?;
     let bytes = std::fs::read(&outcome.points_csv)
         .with_context(|| format!("{}: cannot read", outcome.points_csv.display()))?;
     columns(&bytes)
@@ -290,13 +294,17 @@ pub fn case_from_value(value: toml::Value, folder: &Path) -> Result<ValidCase> {
 }
 
 /// `case` with the values at dotted paths (as a sweep sets them),
-/// validated.
+/// validated. A value that names a file (`aero.deck.file`) is read as the
+/// case file would read it, relative to the case's folder
+/// ([`ValidCase::folder`]: its file's, if it was loaded from one, else the
+/// folder it was given, else the current folder), and its deck replaces
+/// the case's ([`case::table`]); the new case keeps that folder.
 pub fn with_values(case: &ValidCase, values: &[(String, toml::Value)]) -> Result<ValidCase> {
     let mut table = case_value(case)?;
-    for (path, v) in values {
-        case::table::set_path(&mut table, path, v.clone())
-            .with_context(|| format!("with_values: {path}"))?;
-    }
+    let mut files = case::table::Files::in_folder(case.folder());
+    files
+        .set(&mut table, values.iter().map(|(p, v)| (p, v.clone())))
+        .map_err(|e| anyhow!("with_values: {e}"))?;
     let case = case::table::schema_check(table).map_err(|e| anyhow!("with_values: {e}"))?;
-    Ok(ValidCase::new(case)?)
+    Ok(ValidCase::new(case)?.in_folder(files.folder()))
 }

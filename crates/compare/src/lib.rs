@@ -18,6 +18,8 @@
 //! | `lock` | one writer per output folder (an advisory file lock) |
 //! | `output` | writes files atomically (unique temporary name, then rename) |
 //! | [`cancel`] | a request to stop a sweep or an identification early, between units of work |
+//! | `terminal` | what the tool prints on stdout and stderr, never with a panic, and the outputs it could not write |
+//! | `text` | user text shown escaped on the terminal and the pages (control characters, bidirectional overrides) |
 //!
 //! The report's Table I tricyclic case, the theory against the 6-DOF as
 //! `tricyclic-compare run` compares them: the report claims agreement to
@@ -57,6 +59,8 @@ pub(crate) mod lock;
 pub(crate) mod output;
 pub(crate) mod page;
 pub(crate) mod plot;
+pub(crate) mod terminal;
+pub(crate) mod text;
 /// The rule every figure is held to (every text at least 12 CSS px where
 /// the pages show it): for the tests of the committed figures.
 pub use plot::readable;

@@ -17,6 +17,7 @@
 //! still names the file it locked (another may have removed it between the
 //! open and the lock), and otherwise opens and locks afresh.
 
+use crate::terminal::{self, Kind, Unwritten};
 use anyhow::{Context, Result, bail};
 use fs4::fs_std::FileExt;
 use std::fs;
@@ -101,7 +102,7 @@ pub(crate) fn lock_folder(dir: &Path, busy: Busy, what: &str) -> Result<FolderLo
             .create(true)
             .truncate(false)
             .open(&path)
-            .with_context(cannot)?;
+            .map_err(|e| Unwritten::new(path.display().to_string(), "cannot lock the folder", e))?;
         if !FileExt::try_lock_exclusive(&file).with_context(cannot)? {
             let who = holder(&mut file);
             match busy {
@@ -113,11 +114,12 @@ pub(crate) fn lock_folder(dir: &Path, busy: Busy, what: &str) -> Result<FolderLo
                 ),
                 Busy::Wait => {
                     if !told {
-                        eprintln!(
-                            "tricyclic-compare: note: {}: {} is writing into this folder; \
-                             waiting for it to finish",
-                            dir.display(),
-                            who
+                        terminal::message(
+                            Kind::Note,
+                            &format!(
+                                "{}: {who} is writing into this folder; waiting for it to finish",
+                                dir.display()
+                            ),
                         );
                         told = true;
                     }
@@ -133,7 +135,7 @@ pub(crate) fn lock_folder(dir: &Path, busy: Busy, what: &str) -> Result<FolderLo
             .and_then(|()| file.rewind())
             .and_then(|()| writeln!(file, "{} {what}", std::process::id()))
             .and_then(|()| file.flush())
-            .with_context(cannot)?;
+            .map_err(|e| Unwritten::new(path.display().to_string(), "cannot lock the folder", e))?;
         return Ok(FolderLock { file, path });
     }
 }

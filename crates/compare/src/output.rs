@@ -15,12 +15,117 @@
 //! a file of another kind or a symlink is refused with an error, never
 //! renamed, removed or followed. Temporary names of processes that no longer
 //! run (killed mid-write) are removed by the next write in that place.
+//!
+//! A write that fails (a full disk, a file-size limit) is an
+//! [`Unwritten`] error naming the file as the user will look for it (the
+//! destination, not its temporary name), and leaves no temporary behind.
+//! A file-size limit (`ulimit -f`) fails the write with `EFBIG` like any
+//! other failure: the signal that would kill the process mid-write
+//! (`SIGXFSZ`) is ignored from the start ([`ignore_file_size_signal`]).
 
+use crate::terminal::{self, Kind, Unwritten};
 use anyhow::{Context, Result, bail};
 use std::fs;
-use std::io::{BufWriter, Write};
+use std::io::{self, BufWriter, Write};
 use std::path::{Path, PathBuf};
 use std::sync::atomic::{AtomicU64, Ordering};
+
+/// Makes a write past a file-size limit (`ulimit -f`) fail with `EFBIG`,
+/// which the tool reports naming the file, instead of killing the process
+/// with `SIGXFSZ` in the middle of it (with no message, and a temporary
+/// left behind).
+#[cfg(unix)]
+pub(crate) fn ignore_file_size_signal() {
+    // SAFETY: setting a signal's disposition to SIG_IGN installs no handler
+    // (no code runs on the signal) and touches no memory of the program;
+    // it is called once, at the start of `main`.
+    unsafe {
+        libc::signal(libc::SIGXFSZ, libc::SIG_IGN);
+    }
+}
+
+/// No such signal where there is no Unix.
+#[cfg(not(unix))]
+pub(crate) fn ignore_file_size_signal() {}
+
+/// A copy of an I/O error (its operating-system code, or its kind and
+/// words), to keep while the original goes back to the writer's caller.
+fn copy_of(e: &io::Error) -> io::Error {
+    match e.raw_os_error() {
+        Some(code) => io::Error::from_raw_os_error(code),
+        None => io::Error::new(e.kind(), e.to_string()),
+    }
+}
+
+/// A file being written that remembers how it failed, so that the failure
+/// is reported as the file's, whatever the writer above it (a CSV or JSON
+/// writer) made of it.
+struct Recorded<W> {
+    inner: W,
+    failure: Option<io::Error>,
+}
+
+impl<W: Write> Recorded<W> {
+    fn note<T>(&mut self, r: io::Result<T>) -> io::Result<T> {
+        if let Err(e) = &r
+            && self.failure.is_none()
+            && e.kind() != io::ErrorKind::Interrupted
+        {
+            self.failure = Some(copy_of(e));
+        }
+        r
+    }
+}
+
+impl<W: Write> Write for Recorded<W> {
+    fn write(&mut self, buf: &[u8]) -> io::Result<usize> {
+        let r = self.inner.write(buf);
+        self.note(r)
+    }
+
+    fn flush(&mut self) -> io::Result<()> {
+        let r = self.inner.flush();
+        self.note(r)
+    }
+}
+
+/// Writes the new file `tmp` by calling `write` on it, buffered; a failure
+/// of the file is an [`Unwritten`] error of `dest`, where the file goes.
+fn write_file(
+    tmp: &Path,
+    dest: &Path,
+    write: impl FnOnce(&mut dyn Write) -> Result<()>,
+) -> Result<()> {
+    let file = fs::File::create(tmp)
+        .map_err(|e| Unwritten::new(dest.display().to_string(), "cannot create", e))?;
+    let mut out = BufWriter::new(Recorded {
+        inner: file,
+        failure: None,
+    });
+    let written = write(&mut out).and_then(|()| Ok(out.flush()?));
+    match written {
+        Ok(()) => Ok(()),
+        Err(e) => match out.get_mut().failure.take() {
+            Some(failure) => Err(Unwritten::file(dest, failure).into()),
+            None => Err(e),
+        },
+    }
+}
+
+/// Creates the folder `dir` and its parents, as an output. A path that
+/// cannot name a folder (a file there or on the way, a name too long) is
+/// the user's to change, an error as a refused option is; any other
+/// failure (no room, no permission, a read-only disk) is an output not
+/// written ([`Unwritten`]).
+pub(crate) fn create_folder(dir: &Path) -> Result<()> {
+    use io::ErrorKind::{AlreadyExists, InvalidFilename, NotADirectory};
+    fs::create_dir_all(dir).map_err(|e| match e.kind() {
+        AlreadyExists | NotADirectory | InvalidFilename => {
+            anyhow::Error::new(e).context(format!("{}: cannot create", dir.display()))
+        }
+        _ => Unwritten::new(dir.display().to_string(), "cannot create", e).into(),
+    })
+}
 
 /// Writes `path` by calling `write` on a buffered temporary file, then
 /// renaming it to `path`. On error the temporary file is removed.
@@ -40,14 +145,11 @@ pub(crate) fn write_atomic(
     remove_stale_temporaries(path);
     let tmp = temporary_name(path);
     let result = (|| {
-        let file =
-            fs::File::create(&tmp).with_context(|| format!("{}: cannot create", tmp.display()))?;
-        let mut out = BufWriter::new(file);
-        write(&mut out)?;
-        out.flush()
-            .with_context(|| format!("{}: cannot write", tmp.display()))?;
-        fs::rename(&tmp, path)
-            .with_context(|| format!("{}: cannot rename to {}", tmp.display(), path.display()))
+        write_file(&tmp, path, write)?;
+        fs::rename(&tmp, path).map_err(|e| {
+            let doing = format!("cannot rename to {}", path.display());
+            Unwritten::new(tmp.display().to_string(), doing, e).into()
+        })
     })();
     if result.is_err() {
         let _ = fs::remove_file(&tmp);
@@ -58,14 +160,13 @@ pub(crate) fn write_atomic(
 /// Writes `text` to `path` atomically.
 pub(crate) fn write_text(path: &Path, text: &str) -> Result<()> {
     write_atomic(path, |w| Ok(w.write_all(text.as_bytes())?))
-        .with_context(|| format!("{}: cannot write", path.display()))
 }
 
 /// Removes `file` if it is there.
 pub(crate) fn remove_if_exists(file: &Path) -> Result<()> {
     match fs::remove_file(file) {
         Err(e) if e.kind() != std::io::ErrorKind::NotFound => {
-            Err(e).with_context(|| format!("{}: cannot remove", file.display()))
+            Err(Unwritten::new(file.display().to_string(), "cannot remove", e).into())
         }
         _ => Ok(()),
     }
@@ -88,10 +189,8 @@ pub(crate) fn drawn(file: &Path, make: impl FnOnce() -> Result<String>) -> Optio
     match make() {
         Ok(svg) => Some(svg),
         Err(e) => {
-            eprintln!(
-                "tricyclic-compare: note: {}: not drawn: {e:#}",
-                file.display()
-            );
+            let why = crate::text::error_line(&e);
+            terminal::message(Kind::Note, &format!("{}: not drawn: {why}", file.display()));
             None
         }
     }
@@ -210,33 +309,34 @@ fn carry_over(from: &Path, to: &Path, owned: &[&str]) -> Result<()> {
         let Ok(kind) = entry.file_type() else {
             continue;
         };
+        let cannot_keep = |e| Unwritten::new(source.display().to_string(), KEEP, e);
         if kind.is_symlink() {
             keep_symlink(&source, &target)?;
         } else if kind.is_dir() {
-            fs::create_dir(&target)?;
+            fs::create_dir(&target).map_err(cannot_keep)?;
             carry_over(&source, &target, &[])?;
         } else {
             match fs::copy(&source, &target) {
                 Ok(_) => {}
                 Err(e) if gone(&e) => {}
-                Err(e) => {
-                    return Err(e).with_context(|| {
-                        format!("{}: cannot keep (copy to the new folder)", source.display())
-                    });
-                }
+                Err(e) => return Err(cannot_keep(e).into()),
             }
         }
     }
     Ok(())
 }
 
+/// What a file of an earlier folder could not be, in a message.
+const KEEP: &str = "cannot keep (copy to the new folder)";
+
 /// The symlink `source` again at `target`, pointing where it points.
 #[cfg(unix)]
 fn keep_symlink(source: &Path, target: &Path) -> Result<()> {
     let to = fs::read_link(source)
         .with_context(|| format!("{}: cannot read the symlink", source.display()))?;
-    std::os::unix::fs::symlink(&to, target)
-        .with_context(|| format!("{}: cannot keep (the symlink)", source.display()))
+    std::os::unix::fs::symlink(&to, target).map_err(|e| {
+        Unwritten::new(source.display().to_string(), "cannot keep (the symlink)", e).into()
+    })
 }
 
 /// Symlinks are left behind where they cannot be made again as they are.
@@ -260,6 +360,29 @@ fn check_own_folder(dir: &Path) -> Result<bool> {
     }
 }
 
+/// A folder being built by [`write_dir_atomic`]: its files are written
+/// into the temporary folder, and named in errors where they go.
+pub(crate) struct Staging<'a> {
+    tmp: &'a Path,
+    dir: &'a Path,
+}
+
+impl Staging<'_> {
+    /// Writes the file `name` of the folder by calling `write` on it.
+    pub(crate) fn write_with(
+        &self,
+        name: &str,
+        write: impl FnOnce(&mut dyn Write) -> Result<()>,
+    ) -> Result<()> {
+        write_file(&self.tmp.join(name), &self.dir.join(name), write)
+    }
+
+    /// Writes the file `name` of the folder with `bytes`.
+    pub(crate) fn write(&self, name: &str, bytes: &[u8]) -> Result<()> {
+        self.write_with(name, |w| Ok(w.write_all(bytes)?))
+    }
+}
+
 /// Builds the directory `dir` by calling `fill` on an empty temporary
 /// directory beside it, carries over the files of an earlier `dir` that
 /// `fill` did not write and that are not among the names it `owned`, then
@@ -268,18 +391,18 @@ fn check_own_folder(dir: &Path) -> Result<bool> {
 pub(crate) fn write_dir_atomic(
     dir: &Path,
     owned: &[&str],
-    fill: impl FnOnce(&Path) -> Result<()>,
+    fill: impl FnOnce(&Staging<'_>) -> Result<()>,
 ) -> Result<()> {
     if let Some(parent) = dir.parent().filter(|p| !p.as_os_str().is_empty()) {
-        fs::create_dir_all(parent)
-            .with_context(|| format!("{}: cannot create", parent.display()))?;
+        create_folder(parent)?;
     }
     check_own_folder(dir)?;
     remove_stale_temporaries(dir);
     let tmp = temporary_name(dir);
     let result = (|| {
-        fs::create_dir(&tmp).with_context(|| format!("{}: cannot create", tmp.display()))?;
-        fill(&tmp)?;
+        fs::create_dir(&tmp)
+            .map_err(|e| Unwritten::new(dir.display().to_string(), "cannot create", e))?;
+        fill(&Staging { tmp: &tmp, dir })?;
         if check_own_folder(dir)? {
             carry_over(dir, &tmp, owned)?;
         }
@@ -309,7 +432,8 @@ fn replace_dir(tmp: &Path, dir: &Path) -> Result<()> {
         }
     }
     let e = last.unwrap_or_else(|| std::io::Error::other("no attempt"));
-    Err(e).with_context(|| format!("{}: cannot rename to {}", tmp.display(), dir.display()))
+    let doing = format!("cannot rename to {}", dir.display());
+    Err(Unwritten::new(tmp.display().to_string(), doing, e).into())
 }
 
 #[cfg(test)]
@@ -342,7 +466,7 @@ mod tests {
         assert!(e.is_err());
         let dir = root.join("case");
         let e = write_dir_atomic(&dir, &[], |tmp| {
-            fs::write(tmp.join("x"), "partial")?;
+            tmp.write("x", b"partial")?;
             anyhow::bail!("boom")
         });
         assert!(e.is_err());
@@ -352,7 +476,7 @@ mod tests {
             "nothing is left in {}",
             root.display()
         );
-        write_dir_atomic(&dir, &[], |tmp| Ok(fs::write(tmp.join("x"), "done")?)).unwrap();
+        write_dir_atomic(&dir, &[], |tmp| tmp.write("x", b"done")).unwrap();
         write_atomic(&file, |w| Ok(w.write_all(b"done")?)).unwrap();
         assert_eq!(fs::read_to_string(dir.join("x")).unwrap(), "done");
         assert_eq!(fs::read_to_string(&file).unwrap(), "done");
@@ -363,11 +487,11 @@ mod tests {
     fn a_rewrite_keeps_the_files_it_did_not_write() {
         let root = scratch("keep");
         let dir = root.join("case");
-        write_dir_atomic(&dir, &[], |tmp| Ok(fs::write(tmp.join("x"), "one")?)).unwrap();
+        write_dir_atomic(&dir, &[], |tmp| tmp.write("x", b"one")).unwrap();
         fs::write(dir.join("notes.txt"), "mine").unwrap();
         fs::create_dir(dir.join("sub")).unwrap();
         fs::write(dir.join("sub/more.txt"), "also mine").unwrap();
-        write_dir_atomic(&dir, &[], |tmp| Ok(fs::write(tmp.join("x"), "two")?)).unwrap();
+        write_dir_atomic(&dir, &[], |tmp| tmp.write("x", b"two")).unwrap();
         assert_eq!(fs::read_to_string(dir.join("x")).unwrap(), "two");
         assert_eq!(fs::read_to_string(dir.join("notes.txt")).unwrap(), "mine");
         assert_eq!(
@@ -388,9 +512,8 @@ mod tests {
                 s.spawn(move || {
                     for k in 0..20 {
                         write_dir_atomic(dir, &[], |tmp| {
-                            fs::write(tmp.join("a"), format!("{t} {k}"))?;
-                            fs::write(tmp.join("b"), format!("{t} {k}"))?;
-                            Ok(())
+                            tmp.write("a", format!("{t} {k}").as_bytes())?;
+                            tmp.write("b", format!("{t} {k}").as_bytes())
                         })
                         .unwrap();
                     }

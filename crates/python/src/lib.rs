@@ -168,12 +168,32 @@ impl PyCase {
     }
 }
 
+/// `case` with the folder its files were found relative to made
+/// absolute, so that a deck file `with_values` (or a sweep over it) names
+/// is found beside the case's own whatever the current folder is by then:
+/// the folder the case was made in for one given none.
+fn anchored(case: ValidCase) -> ValidCase {
+    let folder = case.folder();
+    let absolute = if folder.as_os_str().is_empty() {
+        std::env::current_dir()
+    } else {
+        std::path::absolute(folder)
+    };
+    match absolute {
+        Ok(f) => case.in_folder(f),
+        // No current folder (removed): files are found as given.
+        Err(_) => case,
+    }
+}
+
 #[pyfunction]
 fn case_load(py: Python<'_>, path: PathBuf) -> PyResult<PyCase> {
     let case = py
         .detach(|| ValidCase::load(&path))
         .map_err(|e| CaseError::new_err(e.to_string()))?;
-    Ok(PyCase { case: case.into() })
+    Ok(PyCase {
+        case: anchored(case).into(),
+    })
 }
 
 #[pyfunction]
@@ -182,7 +202,9 @@ fn case_from_toml(text: &str, folder: Option<PathBuf>) -> PyResult<PyCase> {
     let folder = folder.unwrap_or_default();
     let case =
         ValidCase::from_toml_in(text, &folder).map_err(|e| CaseError::new_err(e.to_string()))?;
-    Ok(PyCase { case: case.into() })
+    Ok(PyCase {
+        case: anchored(case).into(),
+    })
 }
 
 #[pyfunction]
@@ -190,7 +212,9 @@ fn case_from_toml(text: &str, folder: Option<PathBuf>) -> PyResult<PyCase> {
 fn case_from_dict(table: Bound<'_, PyAny>, folder: Option<PathBuf>) -> PyResult<PyCase> {
     let value = toml_value(&table, "the case", 0)?;
     let case = api::case_from_value(value, &folder.unwrap_or_default()).map_err(case_err)?;
-    Ok(PyCase { case: case.into() })
+    Ok(PyCase {
+        case: anchored(case).into(),
+    })
 }
 
 /// The most levels of lists and tables in a value from Python (a case

@@ -291,3 +291,14 @@ def test_the_sixdof_columns_carry_their_units_by_the_cases_units(name, units):
     assert [c for c in run if c.startswith(("speed", "dynamic_pressure", "x_", "y_", "z_"))] == units
     # Every other column names its unit as a suffix too.
     assert all(c.endswith(("_s", "_deg", "_rad_s", "_fps", "_mps", "_psf", "_pa", "_ft", "_m")) for c in run), list(run)
+
+
+def test_a_fit_that_fails_its_own_checks_raises_with_the_report():
+    # The limit-cycle shell's 6-DOF: a motion the tricyclic form has no
+    # limit cycle for; `fit` exits 1 on it, Python raises.
+    case = tc.cases.load("limit_cycle_shell")
+    run = tc.sixdof(case)
+    with pytest.raises(FitError, match=r"^the fit failed: the gyroscopic check fails: .*times the data's noise") as e:
+        tc.fit(case, run["t_s"], run["xi_alpha_deg"], run["xi_beta_deg"])
+    assert e.value.report["ok"] is False
+    assert abs(e.value.report["coefficients"]["cm_alpha"]["value"] - 3.0) > 1.0

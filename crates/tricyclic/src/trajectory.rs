@@ -101,11 +101,17 @@ impl PointMass {
     /// q' and the coefficients' speed V_c at `s`.
     pub fn air(&self, s: &FlightState) -> Result<(f64, f64)> {
         self.air.at(self.units, s.speed, s.altitude).map_err(|_| {
-            crate::error::invalid(
-                Quantity::DynamicPressure,
-                "taken at an altitude inside the ISA 1976 model (-1000 m to 20000 m)",
-                s.altitude,
-            )
+            // The altitude the flight reached, in the case's length unit:
+            // the bounds in that unit too.
+            let rule = match self.units {
+                Units::FtSlugS => {
+                    "taken at an altitude the flight reaches inside the ISA 1976 model (-3281 ft to 65617 ft; altitude in ft)"
+                }
+                Units::MKgS => {
+                    "taken at an altitude the flight reaches inside the ISA 1976 model (-1000 m to 20000 m; altitude in m)"
+                }
+            };
+            crate::error::invalid(Quantity::DynamicPressure, rule, s.altitude)
         })
     }
 

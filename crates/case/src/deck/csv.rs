@@ -138,6 +138,24 @@ pub(super) fn parse(text: &str) -> Result<CsvDeck, CsvError> {
             }
         };
         let (m, a) = (cell(mach_at)?, cell(alpha_at)?);
+        // The grid's own rules on each row, before the rows are matched
+        // into a grid: a value beyond them would else read as a missing
+        // pair of the grid it makes.
+        for (name, value, rule) in [
+            ("mach", m, flight::DeckRule::PositiveMach),
+            ("alpha_deg", a, flight::DeckRule::AtMost90),
+        ] {
+            let broken = match rule {
+                flight::DeckRule::PositiveMach => value <= 0.0,
+                _ => value > 90.0,
+            };
+            if broken {
+                return Err((
+                    Some(line),
+                    format!("column {name}: must be {}, got {}", rule, Num(value)),
+                ));
+            }
+        }
         let values = coefficients
             .iter()
             .map(|&(_, k)| cell(k))

@@ -113,23 +113,37 @@ impl<'de> Deserialize<'de> for DeckSection {
             }
             None => None,
         };
+        // Each value that does not fit is named by its field
+        // (`aero.deck.cm[1][2]`), which the error's line is found by: the
+        // parser's own span is the whole table's.
+        let field_of = |under: &str, e: &serde_path_to_error::Error<toml::de::Error>| {
+            let path = e.path().to_string();
+            if path == "." || path.is_empty() {
+                under.to_owned()
+            } else if path.starts_with('[') {
+                format!("{under}{path}")
+            } else {
+                format!("{under}.{path}")
+            }
+        };
         let scale = match table.remove("scale") {
-            Some(v) => v.try_into().map_err(|e: toml::de::Error| {
-                D::Error::custom(format!("scale: {}", e.message()))
+            Some(v) => serde_path_to_error::deserialize(v).map_err(|e| {
+                let field = field_of("aero.deck.scale", &e);
+                D::Error::custom(format!("{field}: {}", e.inner().message()))
             })?,
             None => BTreeMap::new(),
         };
-        let data = toml::Value::Table(table)
-            .try_into()
-            .map_err(|e: toml::de::Error| {
-                let m = e.message();
+        let data = serde_path_to_error::deserialize(toml::Value::Table(table)).map_err(
+            |e: serde_path_to_error::Error<toml::de::Error>| {
+                let m = e.inner().message();
                 // The keys taken above are keys of the table too.
                 if m.starts_with("unknown field") {
                     D::Error::custom(format!("{m}, `file`, `scale`"))
                 } else {
-                    D::Error::custom(m)
+                    D::Error::custom(format!("{}: {m}", field_of("aero.deck", &e)))
                 }
-            })?;
+            },
+        )?;
         Ok(Self {
             file,
             data,
@@ -146,6 +160,36 @@ pub(crate) struct DeckSource {
     pub(crate) path: PathBuf,
     /// The line of (Mach row, angle) pair: `lines[row][index]`.
     pub(crate) lines: Vec<Vec<usize>>,
+}
+
+/// The fields of a deck column scaled by `[aero.deck.scale]`: the column
+/// and its factor, `aero.deck.cm and aero.deck.scale.cm`, which a quantity
+/// made of the column comes from.
+pub(crate) fn scaled_column_field(column: DeckColumn) -> &'static str {
+    match column {
+        DeckColumn::Cm => "aero.deck.cm and aero.deck.scale.cm",
+        DeckColumn::Cn => "aero.deck.cn and aero.deck.scale.cn",
+        DeckColumn::CmQPlusAlphadot => {
+            "aero.deck.cm_q_plus_alphadot and aero.deck.scale.cm_q_plus_alphadot"
+        }
+        DeckColumn::CmMagnus => "aero.deck.cm_magnus and aero.deck.scale.cm_magnus",
+        DeckColumn::CAxial => "aero.deck.c_axial and aero.deck.scale.c_axial",
+        DeckColumn::ClP => "aero.deck.cl_p and aero.deck.scale.cl_p",
+        DeckColumn::ClDelta => "aero.deck.cl_delta and aero.deck.scale.cl_delta",
+        DeckColumn::CmDelta => "aero.deck.cm_delta and aero.deck.scale.cm_delta",
+    }
+}
+
+impl DeckSection {
+    /// The field a quantity made of `column` comes from: the column, and
+    /// its scale factor where `[aero.deck.scale]` gives one other than 1.
+    pub(crate) fn field_of(&self, column: DeckColumn) -> &'static str {
+        if self.factor(column) != 1.0 {
+            scaled_column_field(column)
+        } else {
+            column_field(column)
+        }
+    }
 }
 
 /// The field of a deck column in a case file.
@@ -288,8 +332,34 @@ impl DeckSection {
         let mut data = self.data.clone();
         for column in DeckColumn::ALL {
             let factor = self.factor(column);
-            if let Some(rows) = data.rows_mut(column).as_mut().filter(|_| factor != 1.0) {
-                rows.iter_mut().flatten().for_each(|x| *x *= factor);
+            let Some(rows) = data.rows_mut(column).as_mut().filter(|_| factor != 1.0) else {
+                continue;
+            };
+            for (r, row) in rows.iter_mut().enumerate() {
+                for (i, x) in row.iter_mut().enumerate() {
+                    let scaled = *x * factor;
+                    // A finite cell made infinite is the factor's fault,
+                    // not the cell's.
+                    if x.is_finite() && !scaled.is_finite() {
+                        let (m, a) = (&self.data.mach, &self.data.alpha_deg);
+                        let at = match (m.get(r), a.get(i)) {
+                            (Some(m), Some(a)) => {
+                                format!(" (at mach {}, alpha_deg {})", Num(*m), Num(*a))
+                            }
+                            _ => String::new(),
+                        };
+                        return Err(CaseError::Invalid {
+                            field: format!("aero.deck.scale.{}", column.name()),
+                            rule: format!(
+                                "small enough that every scaled value is finite: it takes the deck's {} value {}{at} beyond the range of a double",
+                                column.name(),
+                                Num(*x)
+                            ),
+                            value: Num(factor).to_string(),
+                        });
+                    }
+                    *x = scaled;
+                }
             }
         }
         Deck::try_from(data).map_err(|e| self.deck_error(e))

@@ -31,6 +31,6 @@ pub(super) fn arms(plan: &ArmsPlan) -> Result<ExitCode> {
     let svg = plot::diagrams::arms(&title, &solution, at, &path)
         .with_context(|| format!("{}: the arm diagram at t = {} s", plan.case.display(), at))?;
     write_text(&file, &svg)?;
-    println!("{}", file.display());
+    crate::terminal::print_line(&crate::text::shown(&file.display().to_string()))?;
     Ok(ExitCode::SUCCESS)
 }

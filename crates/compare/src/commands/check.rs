@@ -3,10 +3,13 @@
 //! limit ([`crate::report::check`]), exit code 1 on any failure.
 
 use super::common::{exit_code, first_line, in_file, reference_case};
+use super::is_broken_pipe;
 use super::plan::{CheckAgainst, CheckPlan, HistoryFile, one_case};
 use crate::guard::guarded;
 use crate::report::comparison::Comparison;
 use crate::report::summary::CaseSummary;
+use crate::terminal;
+use crate::text::Shown;
 use anyhow::{Result, bail};
 use case::ValidCase;
 use std::process::ExitCode;
@@ -32,24 +35,30 @@ fn check_limits(plan: &CheckPlan) -> Result<ExitCode> {
             }
             let cmp =
                 Comparison::sixdof(&case, plan.method, *case.grid()).map_err(in_file(path))?;
-            Ok(print_verdicts(&CaseSummary::new(&cmp)))
+            print_verdicts(&CaseSummary::new(&cmp))
         });
         match one {
             Ok(true) => {}
             Ok(false) => failed += 1,
+            Err(e) if is_broken_pipe(&e) => return Err(e),
             Err(e) => {
                 // The verdict on stdout; the reason, as every command gives
                 // it, on stderr.
-                println!("FAIL {}: not compared: {}", path.display(), first_line(&e));
-                eprintln!("tricyclic-compare: error: {e:#}");
+                let path = path.display().to_string();
+                terminal::print_line(&format!(
+                    "FAIL {}: not compared: {}",
+                    Shown(&path),
+                    first_line(&e)
+                ))?;
+                terminal::error(&e);
                 failed += 1;
             }
         }
     }
     if failed == 0 {
-        println!("all {} cases pass", plan.cases.len());
+        terminal::print_line(&format!("all {} cases pass", plan.cases.len()))?;
     } else {
-        println!("{failed} of {} cases fail", plan.cases.len());
+        terminal::print_line(&format!("{failed} of {} cases fail", plan.cases.len()))?;
     }
     Ok(exit_code(failed))
 }
@@ -74,40 +83,42 @@ fn check_reference(plan: &CheckPlan, history: &HistoryFile) -> Result<ExitCode> 
         };
         let method = limits.method.unwrap_or(plan.method);
         let rc = Comparison::reference(&case, reference, method).map_err(in_file(path))?;
-        Ok(print_verdicts(&CaseSummary::new(&rc)))
+        print_verdicts(&CaseSummary::new(&rc))
     });
     match one {
         Ok(true) => {
-            println!("all 1 cases pass");
+            terminal::print_line("all 1 cases pass")?;
             Ok(ExitCode::SUCCESS)
         }
         Ok(false) => {
-            println!("1 of 1 cases fail");
+            terminal::print_line("1 of 1 cases fail")?;
             Ok(ExitCode::FAILURE)
         }
+        Err(e) if is_broken_pipe(&e) => Err(e),
         Err(e) => {
             // The case against the file, and the whole first line of why.
             let case = plan
                 .cases
                 .first()
                 .map_or_else(String::new, |c| format!("{} ", c.display()));
-            let why = format!("{e:#}");
-            println!(
-                "FAIL {case}against {}: not compared: {}",
-                file.display(),
-                why.lines().next().unwrap_or_default()
-            );
-            eprintln!("tricyclic-compare: error: {e:#}");
+            let file = file.display().to_string();
+            terminal::print_line(&format!(
+                "FAIL {}against {}: not compared: {}",
+                Shown(&case),
+                Shown(&file),
+                Shown(&crate::text::error_line(&e))
+            ))?;
+            terminal::error(&e);
             Ok(ExitCode::FAILURE)
         }
     }
 }
 
 /// Prints the verdicts of `summary`'s check; whether they all pass.
-fn print_verdicts(summary: &CaseSummary) -> bool {
+fn print_verdicts(summary: &CaseSummary) -> Result<bool> {
     let verdicts = summary.check.as_ref().map_or(&[][..], |c| &c.verdicts);
     for v in verdicts {
-        println!("{}", v.line);
+        terminal::print_line(&Shown(&v.line).to_string())?;
     }
-    summary.check.as_ref().is_some_and(|c| c.pass)
+    Ok(summary.check.as_ref().is_some_and(|c| c.pass))
 }

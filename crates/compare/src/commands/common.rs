@@ -8,10 +8,10 @@ use super::is_broken_pipe;
 use super::plan::{CasesPlan, HistoryFile, Print};
 use crate::guard::guarded;
 use crate::report::truth::Reference;
+use crate::terminal;
 use anyhow::Result;
 use case::history::History;
 use case::{CaseError, ValidCase};
-use std::io::Write;
 use std::path::Path;
 use std::process::ExitCode;
 
@@ -30,12 +30,13 @@ pub(super) fn exit_code(failures: usize) -> ExitCode {
 }
 
 /// The error's message without the file it names first (which the verdict
-/// line gives already).
+/// line gives already), each reason once and as one line, user text shown
+/// escaped ([`crate::text`]).
 pub(super) fn first_line(e: &anyhow::Error) -> String {
-    let text = format!("{e:#}");
-    let line = text.lines().next().unwrap_or_default();
+    let text = crate::text::error_line(e);
+    let line = crate::text::shown(&text);
     line.split_once(": ")
-        .map_or(line, |(_, rest)| rest)
+        .map_or(&*line, |(_, rest)| rest)
         .to_owned()
 }
 
@@ -46,20 +47,17 @@ pub(super) fn each_case(
     plan: &CasesPlan,
     one: impl Fn(&Path) -> Result<String>,
 ) -> Result<ExitCode> {
-    let stdout = std::io::stdout();
     let mut failures = 0;
     for (n, path) in plan.cases.iter().enumerate() {
         match guarded(&path.display().to_string(), || one(path)) {
-            Ok(output) => {
-                let mut out = stdout.lock();
-                if n > 0 && plan.print == Print::Table {
-                    writeln!(out)?;
-                }
-                out.write_all(output.as_bytes())?;
-            }
+            Ok(output) => match plan.print {
+                Print::Table if n > 0 => terminal::print(&format!("\n{output}"))?,
+                Print::Table => terminal::print(&output)?,
+                Print::Json => terminal::print_json(&output)?,
+            },
             Err(e) if is_broken_pipe(&e) => return Err(e),
             Err(e) => {
-                eprintln!("tricyclic-compare: error: {e:#}");
+                terminal::error(&e);
                 failures += 1;
             }
         }

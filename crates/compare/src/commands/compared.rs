@@ -10,17 +10,17 @@ use crate::files::{CaseFile, FolderFile};
 pub(super) use crate::folder::{Entry, case_entries, read_summary_csv};
 use crate::guard::guarded;
 use crate::lock::{Busy, FolderLock, lock_folder};
-use crate::output::{drawn, write_atomic, write_dir_atomic};
+use crate::output::{Staging, create_folder, drawn, write_atomic, write_dir_atomic};
 use crate::plot;
 use crate::report::batch;
 use crate::report::comparison::Comparison;
 use crate::report::history_csv;
 use crate::report::summary::CaseSummary;
 use crate::report::truth::Truth;
+use crate::terminal::{self, Kind};
 use anyhow::{Context, Result, bail};
 use case::ValidCase;
 use std::collections::BTreeMap;
-use std::io::Write;
 use std::path::{Path, PathBuf};
 use tricyclic::TimeGrid;
 
@@ -44,12 +44,14 @@ impl CaseDir<'_> {
             .get_or_insert_with(|| match cmp.fine_run() {
                 Ok(fine) => Some(fine),
                 Err(e) => {
-                    eprintln!(
-                        "tricyclic-compare: note: {}: {} and {} not drawn: \
-                         the finer 6-DOF run they need failed: {e}",
-                        dir.display(),
-                        CaseFile::AlphaBeta.name(),
-                        CaseFile::Error.name()
+                    terminal::message(
+                        Kind::Note,
+                        &format!(
+                            "{}: {} and {} not drawn: the finer 6-DOF run they need failed: {e}",
+                            dir.display(),
+                            CaseFile::AlphaBeta.name(),
+                            CaseFile::Error.name()
+                        ),
                     );
                     None
                 }
@@ -57,15 +59,15 @@ impl CaseDir<'_> {
             .as_ref()
     }
 
-    /// Writes `file` into `tmp` (which becomes the folder). A figure that
+    /// Writes `file` into the folder being built, `tmp`. A figure that
     /// cannot be drawn is a note on stderr (naming it in the folder, where
     /// it would have gone), never the loss of the data.
-    fn write(&mut self, file: CaseFile, tmp: &Path) -> Result<()> {
-        let path = tmp.join(file.name());
+    fn write(&mut self, file: CaseFile, tmp: &Staging<'_>) -> Result<()> {
+        let name = file.name();
         let (cmp, summary, dir) = (self.cmp, self.summary, self.dir);
         let figure = |make: &dyn Fn() -> Result<String>| -> Result<()> {
-            if let Some(svg) = drawn(&dir.join(file.name()), make) {
-                std::fs::write(&path, svg)?;
+            if let Some(svg) = drawn(&dir.join(name), make) {
+                tmp.write(name, svg.as_bytes())?;
             }
             Ok(())
         };
@@ -73,12 +75,9 @@ impl CaseDir<'_> {
             CaseFile::Summary => {
                 let mut json = serde_json::to_string_pretty(summary)?;
                 json.push('\n');
-                std::fs::write(&path, json)?;
+                tmp.write(name, json.as_bytes())?;
             }
-            CaseFile::History => {
-                let out = std::io::BufWriter::new(std::fs::File::create(&path)?);
-                history_csv::write(cmp, out)?;
-            }
+            CaseFile::History => tmp.write_with(name, |w| Ok(history_csv::write(cmp, w)?))?,
             // Written with the folder's pages (crate::folder), not here.
             CaseFile::Page => {}
             CaseFile::ErrorBudget => {
@@ -219,25 +218,24 @@ pub(super) fn compare_all(
     out: &Path,
     comparing: &Comparing,
 ) -> Result<(FolderLock, Outcome)> {
-    std::fs::create_dir_all(out).with_context(|| format!("{}: cannot create", out.display()))?;
+    create_folder(out)?;
     let lock = lock_folder(out, Busy::Wait, "a run")?;
     let mut compared = Vec::new();
     let mut failed = Vec::new();
     let mut order = Vec::new();
     let mut seen = BTreeMap::new();
-    let stdout = std::io::stdout();
     for path in cases {
         let one = guarded(&path.display().to_string(), || {
             compare_one(path, out, comparing, &mut seen)
         });
         match one {
             Ok((summary, limit)) => {
-                writeln!(stdout.lock(), "{}", summary.table())?;
+                terminal::print_line(&summary.table())?;
                 order.push(Ok(compared.len()));
                 compared.push((summary, limit));
             }
             Err(e) => {
-                eprintln!("tricyclic-compare: error: {e:#}");
+                terminal::error(&e);
                 order.push(Err(failed.len()));
                 failed.push((path.clone(), first_line(&e)));
             }

@@ -6,7 +6,7 @@ use super::plan::{FitData, FitPlan, Print};
 use crate::files::FitFile;
 use crate::output::{write_atomic, write_figure, write_text};
 use crate::plot;
-use crate::report::fit::{Fitted, fit_case};
+use crate::report::fit::{FitVerdict, Fitted, fit_case};
 use crate::report::range::theory_observations;
 use crate::report::truth::sixdof_observations;
 use anyhow::{Context, Result, bail};
@@ -130,22 +130,38 @@ pub(super) fn fit(plan: &FitPlan) -> Result<ExitCode> {
     if let Some(dir) = &plan.out {
         write_files(&fitted, &data.obs, dir)?;
     }
+    let outcome = FitVerdict::of(&fitted.report);
     match plan.print {
-        Print::Json => println!("{}", serde_json::to_string(&fitted.report)?),
-        Print::Table => print!("{}", fitted.report.table()),
+        Print::Json => crate::terminal::print_json(&(serde_json::to_string(&outcome)? + "\n"))?,
+        Print::Table => crate::terminal::print(&fitted.report.table())?,
     }
-    Ok(ExitCode::SUCCESS)
+    // The numbers are printed (they say what went wrong), but a fit that
+    // fails its own checks is no answer.
+    match &outcome.failure {
+        None => Ok(ExitCode::SUCCESS),
+        Some(why) => {
+            crate::terminal::message(
+                crate::terminal::Kind::Error,
+                &format!(
+                    "{}: the fit of {} failed: {why}",
+                    plan.case.display(),
+                    data.name
+                ),
+            );
+            Ok(ExitCode::from(1))
+        }
+    }
 }
 
 /// The files of [`FitFile`] in `dir`, holding its lock.
 fn write_files(fitted: &Fitted, obs: &[Observation], dir: &Path) -> Result<()> {
-    std::fs::create_dir_all(dir).with_context(|| format!("{}: cannot create", dir.display()))?;
+    crate::output::create_folder(dir)?;
     let _lock = crate::lock::lock_folder(dir, crate::lock::Busy::Wait, "fit --out")?;
     for file in [FitFile::Json, FitFile::Csv, FitFile::Svg] {
         let path = dir.join(file.name());
         match file {
             FitFile::Json => {
-                let mut json = serde_json::to_string_pretty(&fitted.report)?;
+                let mut json = serde_json::to_string_pretty(&FitVerdict::of(&fitted.report))?;
                 json.push('\n');
                 write_text(&path, &json)?;
             }

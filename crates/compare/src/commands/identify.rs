@@ -4,8 +4,9 @@
 use super::plan::{IdentifyPlan, Print};
 use crate::files::IdentifyFile;
 use crate::identify::{self, IdentifyReport, Spec};
-use crate::output::{remove_if_exists, write_atomic, write_figure, write_text};
+use crate::output::{create_folder, remove_if_exists, write_atomic, write_figure, write_text};
 use crate::plot;
+use crate::terminal;
 use anyhow::{Context, Result};
 use case::history::AngleForm;
 use num_complex::Complex64;
@@ -23,17 +24,17 @@ pub(super) fn identify(plan: &IdentifyPlan) -> Result<ExitCode> {
         write_files(&report, dir)?;
     }
     match plan.print {
-        Print::Json => println!("{}", serde_json::to_string(&report)?),
-        Print::Table => print!("{}", report.table()),
+        Print::Json => terminal::print_json(&(serde_json::to_string(&report)? + "\n"))?,
+        Print::Table => terminal::print(&report.table())?,
     }
     if report.converged {
         Ok(ExitCode::SUCCESS)
     } else {
-        eprintln!(
+        terminal::say(&format!(
             "{}: {} (the last iterate is reported)",
             plan.fit.display(),
             report.stop_reason
-        );
+        ));
         Ok(ExitCode::FAILURE)
     }
 }
@@ -47,7 +48,7 @@ fn figure_name(k: usize) -> String {
 /// folder's pages (`crate::folder`); a figure of a flight the fit file no
 /// longer has is removed.
 fn write_files(report: &IdentifyReport, dir: &Path) -> Result<()> {
-    std::fs::create_dir_all(dir).with_context(|| format!("{}: cannot create", dir.display()))?;
+    create_folder(dir)?;
     let _lock = crate::lock::lock_folder(dir, crate::lock::Busy::Wait, "identify --out")?;
     let mut json = serde_json::to_string_pretty(report)?;
     json.push('\n');

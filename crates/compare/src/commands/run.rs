@@ -8,10 +8,11 @@ use super::compared::{
 };
 use super::plan::{Comparing, HistoryFile, RunPlan, RunTruth};
 use crate::lock::{Busy, lock_folder};
+use crate::output::create_folder;
 use crate::report::batch;
 use crate::report::comparison::Comparison;
 use crate::report::summary::CaseSummary;
-use anyhow::{Context, Result};
+use anyhow::Result;
 use std::path::{Path, PathBuf};
 use std::process::ExitCode;
 use tricyclic::Method;
@@ -68,7 +69,7 @@ fn run_reference(
     let (case, reference) = reference_case(path, history)?;
     let rc = Comparison::reference(&case, reference, method).map_err(in_file(path))?;
     let summary = CaseSummary::with_fit(&rc);
-    std::fs::create_dir_all(out).with_context(|| format!("{}: cannot create", out.display()))?;
+    create_folder(out)?;
     let _lock = lock_folder(out, Busy::Wait, "run --reference")?;
     write_case_dir(&rc, &summary, &out.join(case.name()))?;
     // The page: the cases of summary.csv, then this and the folder's other
@@ -76,6 +77,6 @@ fn run_reference(
     let existing = read_summary_csv(out)?;
     let rows = batch::merged_rows(existing.as_deref(), out, &[]);
     write_page(out, &case_entries(&rows), std::slice::from_ref(&summary))?;
-    print!("{}", summary.table());
+    crate::terminal::print(&summary.table())?;
     Ok(ExitCode::SUCCESS)
 }

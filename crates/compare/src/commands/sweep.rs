@@ -1,5 +1,12 @@
 //! `sweep` and `merge`: a parameter sweep run into its folder, and the
 //! folders of a sharded sweep merged into one ([`crate::sweep`]).
+//!
+//! Failed points are rows of `points.csv`, and how many is said on stderr
+//! (`3 of 200 points failed: see ...`), the exit code 0; a sweep whose
+//! every point failed has no result, and exits 1 with the first point's
+//! reason, after its files are written. A shard never does (one shard of
+//! failed points is a region of the sweep, and its exit code would hold
+//! back the merge that depends on it): `merge` judges the whole sweep.
 
 use super::plan::{MergePlan, SweepPlan};
 use crate::files::SweepOutput;
@@ -22,7 +29,13 @@ pub(super) fn run_sweep(plan: &SweepPlan) -> Result<ExitCode> {
     if plan.shard.n == 1 {
         write_pages(&options.out)?;
     }
-    eprintln!("{outcome}");
+    if plan.shard.n == 1 {
+        outcome.check()?;
+    }
+    crate::terminal::say(&outcome.to_string());
+    if let Some(failures) = outcome.failures() {
+        crate::terminal::say(&failures);
+    }
     Ok(ExitCode::SUCCESS)
 }
 
@@ -35,7 +48,17 @@ pub(crate) fn write_pages(out: &std::path::Path) -> Result<()> {
 
 /// `merge`: the shards' points into one points.csv.
 pub(super) fn merge(plan: &MergePlan) -> Result<ExitCode> {
-    sweep::merge(&plan.dirs, &plan.out)?;
-    eprintln!("{}", plan.out.join(SweepOutput::Points.name()).display());
+    let outcome = sweep::merge(&plan.dirs, &plan.out)?;
+    outcome.check()?;
+    crate::terminal::say(
+        &plan
+            .out
+            .join(SweepOutput::Points.name())
+            .display()
+            .to_string(),
+    );
+    if let Some(failures) = outcome.failures() {
+        crate::terminal::say(&failures);
+    }
     Ok(ExitCode::SUCCESS)
 }

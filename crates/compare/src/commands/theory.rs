@@ -5,7 +5,7 @@ use super::common::{each_case, in_file};
 use super::plan::{Print, TheoryPlan};
 use crate::files::TheoryFile;
 use crate::lock::{Busy, lock_folder};
-use crate::output::{write_atomic, write_dir_atomic};
+use crate::output::{create_folder, write_atomic, write_dir_atomic};
 use crate::report::theory::{TheoryReport, write_xi_csv};
 use anyhow::{Context, Result};
 use case::ValidCase;
@@ -45,20 +45,19 @@ fn write_case_dir(
     history: (&TimeGrid, &[Complex64]),
 ) -> Result<()> {
     let case_dir = dir.join(case.name());
-    std::fs::create_dir_all(dir).with_context(|| format!("{}: cannot create", dir.display()))?;
+    create_folder(dir)?;
     let _lock = lock_folder(dir, Busy::Wait, "theory --out")?;
     write_dir_atomic(&case_dir, &TheoryFile::ALL.map(TheoryFile::name), |tmp| {
         for file in TheoryFile::ALL {
-            let path = tmp.join(file.name());
+            let name = file.name();
             match file {
                 TheoryFile::Json => {
                     let mut pretty = serde_json::to_string_pretty(report)?;
                     pretty.push('\n');
-                    std::fs::write(path, pretty)?;
+                    tmp.write(name, pretty.as_bytes())?;
                 }
                 TheoryFile::Csv => {
-                    let out = std::io::BufWriter::new(std::fs::File::create(path)?);
-                    write_xi_csv(history.0, history.1, out)?;
+                    tmp.write_with(name, |w| Ok(write_xi_csv(history.0, history.1, w)?))?;
                 }
             }
         }

@@ -30,6 +30,7 @@
 //! failed).
 
 use crate::report::cells::{cell, opt_cell, text};
+use crate::text::Shown;
 use case::history::{AngleForm, RangeRecord};
 use flight::Num;
 use num_complex::Complex64;
@@ -221,7 +222,7 @@ impl IdentifyReport {
         let _ = writeln!(
             s,
             "{}: identification from {} flight{}, {} angles{}, {} unknowns",
-            self.name,
+            Shown(&self.name),
             self.flights.len(),
             if self.flights.len() == 1 { "" } else { "s" },
             self.observed_angles,
@@ -235,7 +236,10 @@ impl IdentifyReport {
         let _ = writeln!(
             s,
             "  {} after {} iterations ({} rejected steps, {} 6-DOF runs)",
-            self.stop_reason, self.iterations, self.rejected_steps, self.sixdof_runs
+            Shown(&self.stop_reason),
+            self.iterations,
+            self.rejected_steps,
+            self.sixdof_runs
         );
         let deg = |v: Option<f64>| text(v, |x| format!("{:.6} deg", Num(x)));
         let length = |v: Option<f64>| text(v, |x| format!("{:.6}", Num(x)));
@@ -274,7 +278,7 @@ impl IdentifyReport {
             let _ = writeln!(
                 s,
                 "  {:<28} {:>14.6} {:>12} {:>14.6} {:<11} {}{}",
-                c.path,
+                Shown(&c.path).to_string(),
                 Num(c.value),
                 se(c.se),
                 Num(c.start),
@@ -292,8 +296,8 @@ impl IdentifyReport {
             let _ = writeln!(
                 s,
                 "  flight[{k}] {} with {} ({} angles): {} points, {} angles, rms {}{}{} (linear fit {})",
-                f.case,
-                f.history,
+                Shown(&f.case),
+                Shown(&f.history),
                 f.form,
                 f.points,
                 f.angles,
@@ -325,7 +329,7 @@ impl IdentifyReport {
             }
         }
         for w in &self.warnings {
-            let _ = writeln!(s, "  warning: {w}");
+            let _ = writeln!(s, "  warning: {}", Shown(w));
         }
         s
     }

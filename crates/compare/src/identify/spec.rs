@@ -26,14 +26,18 @@
 //! `free_initial` fields) is its own. [`Spec::load`] reads and checks the
 //! file, every flight's case (with its deck file read in) and history, and
 //! that every free path is a numeric field of every flight's case; each
-//! error names the fit file, the flight and the field.
+//! error names the fit file, the flight and the field. A `set` value that
+//! names a file (`aero.deck.file`) is read relative to the flight's case
+//! file's folder, as that case would read it, and its deck replaces the
+//! case's (`case::table::Files`); values at a path inside another's are
+//! refused.
 
 use anyhow::{Context, Result, anyhow, bail};
 use case::ValidCase;
 use case::describe_toml_error;
 use case::history::{AngleForm, RangeHistory};
 use case::input;
-use case::table::{case_table, schema_check, set_path};
+use case::table::{Files, case_table, names_a_file, schema_check, set_path};
 use serde::Deserialize;
 use std::collections::BTreeMap;
 use std::path::{Path, PathBuf};
@@ -288,16 +292,37 @@ fn load_flight(folder: &Path, f: &FlightEntry, free: &[String]) -> Result<Loaded
     let case_path = folder.join(&f.case);
     let valid = ValidCase::load(&case_path)?;
     let file_table = case_table(&case_path, &valid)?;
-    let mut base = file_table.clone();
+    // A set value that names a file (`aero.deck.file`) is read relative to
+    // the flight's case's folder, as that case file would read it.
+    let mut files = Files::in_folder(case_path.parent().unwrap_or(Path::new("")));
+    // Each value on its own (after those that name a file, which the
+    // others may change), so that a wrong type names its path.
+    let file_sets: Vec<(&String, toml::Value)> = f
+        .set
+        .iter()
+        .filter(|(p, _)| names_a_file(p))
+        .map(|(p, v)| (p, v.clone()))
+        .collect();
     for (p, v) in &f.set {
-        set_path(&mut base, p, v.clone()).with_context(|| format!("set {p}"))?;
-        // Each value on its own, so that a wrong type names its path.
         let mut probe = file_table.clone();
-        set_path(&mut probe, p, v.clone()).with_context(|| format!("set {p}"))?;
+        let before = if names_a_file(p) {
+            &[][..]
+        } else {
+            &file_sets[..]
+        };
+        files
+            .set(&mut probe, before.iter().cloned().chain([(p, v.clone())]))
+            .map_err(|e| anyhow!("set {p}: {e}"))?;
         schema_check(probe).with_context(|| format!("set {p}"))?;
     }
+    let mut base = file_table.clone();
+    files
+        .set(&mut base, f.set.iter().map(|(p, v)| (p, v.clone())))
+        .map_err(|e| anyhow!("set: {e}"))?;
     let case = schema_check(base.clone()).map_err(|e| anyhow!("set: {e}"))?;
-    let case = ValidCase::new(case).context("the case with its set values")?;
+    let case = ValidCase::new(case)
+        .context("the case with its set values")?
+        .in_folder(files.folder());
     let paths: Vec<&str> = free
         .iter()
         .map(String::as_str)

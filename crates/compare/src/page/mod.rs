@@ -17,7 +17,10 @@
 //! They are written with maud's templates, which escape every value they
 //! are given (case names, descriptions and warnings are user input), and
 //! hold no date or path of the machine: the same folder gives the same
-//! bytes. A verdict is given in words ("holds", "does not hold"; the
+//! bytes. A control character or bidirectional override in what a page
+//! shows (a description, a path, a message) is shown escaped, as the
+//! terminal shows it (`\n`, `\u{1b}`, `\u{202e}`: `crate::text`), never as
+//! the character, once for every page ([`page`]). A verdict is given in words ("holds", "does not hold"; the
 //! regression check's "within limits", "outside limits") as well as in
 //! colour; a number that is undefined is `n/a`, as in `summary.md`.
 
@@ -36,7 +39,11 @@ use std::path::Path;
 const STYLE: &str = include_str!("page.css");
 
 /// A whole page: `title` in the head and as the first heading, then `body`.
+/// Every hidden character of the title and the body (which are user text
+/// and the tool's own markup, which has none) is shown escaped.
 pub(crate) fn page(title: &str, body: Markup) -> String {
+    let title = crate::text::shown(title);
+    let body = PreEscaped(crate::text::shown(&body.into_string()).into_owned());
     html! {
         (DOCTYPE)
         html lang="en" {
@@ -212,6 +219,25 @@ mod tests {
         assert!(!page.contains("<b>"), "{page}");
         assert!(page.contains("&lt;script&gt;alert(1)&lt;/script&gt; &amp;"));
         assert!(page.contains("&quot;&gt;&lt;img src=x"));
+    }
+
+    #[test]
+    fn control_characters_and_overrides_are_shown_escaped() {
+        let page = page(
+            "name\u{1b}[31m",
+            html! { p { ("line\nforged \0 \u{202e}txt é α 中") } p title=("\u{7}") { "x" } },
+        );
+        let body = &page[page.find("<body>").unwrap()..];
+        assert!(
+            !body.chars().any(|c| c != '\n' && crate::text::is_hidden(c)),
+            "{body:?}"
+        );
+        assert!(
+            body.contains("line\\nforged \\0 \\u{202e}txt é α 中"),
+            "{body}"
+        );
+        assert!(body.contains("title=\"\\u{7}\""), "{body}");
+        assert!(page.contains("<title>name\\u{1b}[31m</title>"), "{page}");
     }
 
     #[test]

@@ -13,7 +13,7 @@
 
 use super::diagrams;
 use crate::output::write_atomic;
-use anyhow::{Context, Result};
+use anyhow::Result;
 use num_complex::Complex64;
 use std::path::Path;
 use tricyclic::{
@@ -84,7 +84,7 @@ pub(crate) fn figure11() -> Result<Vec<(String, Vec<Complex64>)>> {
 
 /// Writes `figure10_zero_roll.svg` and `figure11_rolling.svg` into `dir`.
 pub(crate) fn draw(dir: &Path) -> Result<()> {
-    std::fs::create_dir_all(dir).with_context(|| format!("{}: cannot create", dir.display()))?;
+    crate::output::create_folder(dir)?;
     let figures = [
         (
             "figure10_zero_roll.svg",
@@ -97,9 +97,8 @@ pub(crate) fn draw(dir: &Path) -> Result<()> {
     ];
     for (name, svg) in figures {
         let file = dir.join(name);
-        write_atomic(&file, |w| Ok(w.write_all(svg.as_bytes())?))
-            .with_context(|| format!("{}: cannot write", file.display()))?;
-        println!("{}", file.display());
+        write_atomic(&file, |w| Ok(w.write_all(svg.as_bytes())?))?;
+        crate::terminal::print_line(&crate::text::shown(&file.display().to_string()))?;
     }
     Ok(())
 }

@@ -25,6 +25,7 @@
 
 use super::cells::defined;
 use super::theory::GridReport;
+use crate::text::Shown;
 use case::{CaseError, Units, ValidCase};
 use flight::Num;
 use serde::Serialize;
@@ -148,9 +149,9 @@ impl SixdofReport {
         let mut s = String::new();
         let f = &self.final_point;
         // Writing to a String cannot fail.
-        let _ = writeln!(s, "case        {}", self.case);
+        let _ = writeln!(s, "case        {}", Shown(&self.case));
         if !self.description.is_empty() {
-            let _ = writeln!(s, "            {}", self.description);
+            let _ = writeln!(s, "            {}", Shown(&self.description));
         }
         let _ = writeln!(
             s,

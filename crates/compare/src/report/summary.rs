@@ -32,6 +32,7 @@ use super::truth::Truth;
 use super::verdict::{self, TheoryVerdict};
 use super::windows::{self, WindowFit};
 use crate::files::Against;
+use crate::text::Shown;
 use serde::{Deserialize, Serialize};
 use sixdof::StepStats;
 use std::collections::BTreeMap;
@@ -288,16 +289,19 @@ impl CaseSummary {
             (Some(reference), _) => writeln!(
                 s,
                 "{} against {} ({} points)",
-                self.case,
-                reference,
+                Shown(&self.case),
+                Shown(reference),
                 self.points.unwrap_or(0)
             ),
             (None, Some(steps)) => writeln!(
                 s,
                 "{}  ({}; 6-DOF {} steps, {} right-hand sides)",
-                self.case, self.theory.classification, steps.accepted_steps, steps.rhs_evals
+                Shown(&self.case),
+                self.theory.classification,
+                steps.accepted_steps,
+                steps.rhs_evals
             ),
-            (None, None) => writeln!(s, "{}", self.case),
+            (None, None) => writeln!(s, "{}", Shown(&self.case)),
         };
         let _ = writeln!(
             s,
@@ -329,7 +333,7 @@ impl CaseSummary {
                     );
                 }
                 MethodError::NotApplicable { error } => {
-                    let _ = writeln!(s, "{mark} {name:<18} not applicable: {error}");
+                    let _ = writeln!(s, "{mark} {name:<18} not applicable: {}", Shown(error));
                 }
             }
         }
@@ -355,7 +359,7 @@ impl CaseSummary {
             self.verdict.extended_words()
         );
         for w in &self.warnings {
-            let _ = writeln!(s, "  warning: {w}");
+            let _ = writeln!(s, "  warning: {}", Shown(w));
         }
         s
     }

@@ -26,6 +26,7 @@
 
 use super::cells::{defined, present, real, text};
 use super::foreign::{ClassificationDef, StabilityDef};
+use crate::text::Shown;
 use case::{CaseError, ValidCase};
 use flight::Num;
 use num_complex::Complex64;
@@ -392,9 +393,9 @@ impl TheoryReport {
         let st = &self.stability;
         let d = &self.derivatives;
         // Writing to a String cannot fail.
-        let _ = writeln!(s, "case        {}", self.case);
+        let _ = writeln!(s, "case        {}", Shown(&self.case));
         if !self.description.is_empty() {
-            let _ = writeln!(s, "            {}", self.description);
+            let _ = writeln!(s, "            {}", Shown(&self.description));
         }
         let _ = writeln!(s, "method      {}  {}", self.method, self.equations);
         let terms: Vec<&str> = self.terms.iter().map(|t| t.name()).collect();

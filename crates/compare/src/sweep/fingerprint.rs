@@ -16,6 +16,7 @@
 //! axis <path> random <low> <high>
 //! axis <path> latin <low> <high>
 //! sampling <num> <seed>                                 only with sampled axes
+//! file <name as a JSON string> <its deck keys, canonical>  one line per file
 //! ```
 //!
 //! A canonical value is: a string as a JSON string; an integer in decimal; a
@@ -25,9 +26,14 @@
 //! as `{"key":value,...}` with the keys in byte order. The sweep's name and
 //! description do not count (they do not change a point), nor does an
 //! axis's `per` (how the figures draw it); the base case's file name does
-//! not either, only its contents.
+//! not either, only its contents. Nor do the names of the files the axes'
+//! values name (`aero.deck.file`), only what was read from them: a `file`
+//! line each, in name order, with the grid and columns it gave (a sweep
+//! with no such axis has none, and its text is as it was before there were
+//! any).
 
 use super::spec::{Axis, SweepFile};
+use case::table::Files;
 
 /// FNV-1a, 64 bits.
 pub(crate) fn fnv1a64(bytes: &[u8]) -> u64 {
@@ -86,7 +92,7 @@ pub(crate) fn canonical(v: &toml::Value, out: &mut String) {
 }
 
 /// The canonical text of a sweep (see the module docs).
-pub(crate) fn text(file: &SweepFile, base: &toml::Value) -> String {
+pub(crate) fn text(file: &SweepFile, base: &toml::Value, files: &Files) -> String {
     let mut s = String::from("tricyclic-compare sweep fingerprint 1\nbase ");
     canonical(base, &mut s);
     s.push_str(&format!("\nmethod {}\n", file.method.name()));
@@ -109,12 +115,17 @@ pub(crate) fn text(file: &SweepFile, base: &toml::Value) -> String {
     {
         s.push_str(&format!("sampling {} {}\n", sampling.num, sampling.seed));
     }
+    for (name, deck) in files.read() {
+        s.push_str(&format!("file {} ", json(name)));
+        canonical(&toml::Value::Table(deck.clone()), &mut s);
+        s.push('\n');
+    }
     s
 }
 
 /// The fingerprint of a sweep as 16 lowercase hex digits.
-pub(crate) fn fingerprint(file: &SweepFile, base: &toml::Value) -> String {
-    format!("{:016x}", fnv1a64(text(file, base).as_bytes()))
+pub(crate) fn fingerprint(file: &SweepFile, base: &toml::Value, files: &Files) -> String {
+    format!("{:016x}", fnv1a64(text(file, base, files).as_bytes()))
 }
 
 #[cfg(test)]

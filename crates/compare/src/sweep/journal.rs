@@ -6,7 +6,8 @@ use super::Shard;
 use super::rows::locate;
 pub(crate) use super::rows::{RowAt, write_rows};
 use crate::files::SweepOutput;
-use crate::output::write_atomic;
+use crate::output::{create_folder, write_atomic};
+use crate::terminal::Unwritten;
 use anyhow::{Context, Result, bail};
 use serde::{Deserialize, Serialize};
 use std::fs;
@@ -22,6 +23,10 @@ pub(crate) struct SweepInfo {
     pub(crate) fingerprint: String,
     /// Points in the whole sweep.
     pub(crate) points: usize,
+    /// How many of the directory's points failed, once its `points.csv` is
+    /// written (null while the sweep runs).
+    #[serde(default)]
+    pub(crate) failed_points: Option<usize>,
     /// The shard this directory holds (`0/1` for a whole sweep).
     pub(crate) shard: String,
     /// The axis paths, in column order (columns 1 to the number of axes).
@@ -74,6 +79,11 @@ fn journal_header(fingerprint: &str) -> String {
     format!("fingerprint,{fingerprint}\n")
 }
 
+/// What a journal that could not be written says: the points it holds are
+/// kept, for `--resume`.
+pub(crate) const JOURNAL_KEPT: &str =
+    "cannot write (the points it holds are kept: --resume finishes the sweep)";
+
 /// Opens the journal for appending; `fresh` empties it and writes its first
 /// line.
 pub(crate) fn open_journal(file: &Path, fresh: bool, fingerprint: &str) -> Result<fs::File> {
@@ -81,13 +91,13 @@ pub(crate) fn open_journal(file: &Path, fresh: bool, fingerprint: &str) -> Resul
         .create(true)
         .append(true)
         .open(file)
-        .with_context(|| format!("{}: cannot open", file.display()))?;
+        .map_err(|e| Unwritten::new(file.display().to_string(), "cannot open", e))?;
     if fresh {
         journal
             .set_len(0)
             .and_then(|()| journal.write_all(journal_header(fingerprint).as_bytes()))
             .and_then(|()| journal.flush())
-            .with_context(|| format!("{}: cannot write", file.display()))?;
+            .map_err(|e| Unwritten::file(file, e))?;
     }
     Ok(journal)
 }
@@ -224,11 +234,68 @@ fn merge_shard(
     Ok(())
 }
 
+/// `path` as the operating system resolves it (symlinks and `..`
+/// followed), for the part of it that exists; the rest, which does not yet,
+/// appended with its `.` and `..` taken lexically.
+fn resolved(path: &Path) -> Option<PathBuf> {
+    use std::path::Component;
+    let absolute = std::path::absolute(path).ok()?;
+    let mut existing = absolute.as_path();
+    let mut rest = Vec::new();
+    loop {
+        if let Ok(real) = existing.canonicalize() {
+            let mut out = real;
+            for part in rest.iter().rev() {
+                match part {
+                    Component::ParentDir => {
+                        out.pop();
+                    }
+                    Component::Normal(name) => out.push(name),
+                    _ => {}
+                }
+            }
+            return Some(out);
+        }
+        rest.push(existing.components().next_back()?);
+        existing = existing.parent()?;
+    }
+}
+
+/// Refuses an output folder of `merge` that is one of its shards or inside
+/// one: the merged `points.csv` and `sweep.json` would replace the shard's
+/// own (or sit in its folder), leaving a shard that can neither be merged
+/// again nor resumed.
+fn check_merge_out(dirs: &[PathBuf], out: &Path) -> Result<()> {
+    let Some(target) = resolved(out) else {
+        return Ok(());
+    };
+    for dir in dirs {
+        let Some(shard) = resolved(dir) else { continue };
+        let place = if target == shard {
+            "is the shard"
+        } else if target.starts_with(&shard) {
+            "is inside the shard"
+        } else {
+            continue;
+        };
+        bail!(
+            "--out {}: the output folder {place} {}; merge into a folder of its own, \
+             beside the shards",
+            out.display(),
+            dir.display()
+        );
+    }
+    Ok(())
+}
+
 /// Combines shard directories into `out/points.csv` (and `sweep.json`), the
 /// file the unsharded run writes: every point exactly once, in order. The
 /// shards must be of one sweep: one name, fingerprint, point count, axes and
-/// columns.
-pub(crate) fn merge(dirs: &[PathBuf], out: &Path) -> Result<()> {
+/// columns; `out` is none of them, nor inside one. Returns what the
+/// unsharded run's outcome would say: the points, how many failed and the
+/// first failure.
+pub(crate) fn merge(dirs: &[PathBuf], out: &Path) -> Result<super::Outcome> {
+    check_merge_out(dirs, out)?;
     let mut first: Option<(SweepInfo, &Path)> = None;
     let mut rows = Vec::new();
     for (which, dir) in dirs.iter().enumerate() {
@@ -282,19 +349,17 @@ pub(crate) fn merge(dirs: &[PathBuf], out: &Path) -> Result<()> {
             info.points
         );
     }
-    fs::create_dir_all(out).with_context(|| format!("{}: cannot create", out.display()))?;
+    create_folder(out)?;
     let _lock = crate::lock::lock_folder(out, crate::lock::Busy::Refuse, "merge")?;
     let files: Vec<PathBuf> = dirs
         .iter()
         .map(|d| d.join(SweepOutput::Points.name()))
         .collect();
     let sources: Vec<&Path> = files.iter().map(PathBuf::as_path).collect();
-    write_rows(
-        &out.join(SweepOutput::Points.name()),
-        &info.columns,
-        &sources,
-        &rows,
-    )?;
+    let points_csv = out.join(SweepOutput::Points.name());
+    let failed = write_rows(&points_csv, &info.columns, &sources, &rows)?;
     info.shard = Shard::default().to_string();
-    write_info(out, &info)
+    info.failed_points = Some(failed);
+    write_info(out, &info)?;
+    super::Outcome::of(points_csv, info.points, failed)
 }

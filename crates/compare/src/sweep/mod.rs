@@ -52,7 +52,15 @@
 //!
 //! A value that breaks a case rule, or a run that fails (tumbling, step-size
 //! underflow), is a failed point, recorded with its reason while the sweep
-//! goes on.
+//! goes on; `sweep.json`'s `failed_points` counts them, and a sweep whose
+//! every point failed has no result ([`Outcome::check`]: `sweep` exits 1).
+//!
+//! Every value a point sets reaches the case its models run
+//! ([`case::table::Files`]): a value that names a file (`aero.deck.file`)
+//! is read relative to the base case's folder, when the sweep is loaded
+//! (each file once; one that cannot be read, or breaks a deck rule,
+//! refuses the sweep), and its deck replaces the base's; the fingerprint
+//! holds what was read.
 //!
 //! # Output (`DIR/points.csv`)
 //!
@@ -68,7 +76,8 @@
 //! `failed`) and `message`.
 //!
 //! `DIR/sweep.json` (`SweepInfo`) records the sweep's name, its
-//! `fingerprint`, point count, shard, axis paths and columns.
+//! `fingerprint`, point count, how many failed (`failed_points`, once
+//! `points.csv` is written), shard, axis paths and columns.
 //! Rows are appended and flushed to `DIR/points.journal.csv` as points
 //! finish, after a first line `fingerprint,<16 hex digits>`; `points.csv` is
 //! written from it, sorted, when the sweep is complete, and the journal
@@ -102,7 +111,7 @@ pub(crate) use spec::{Axis, SweepFile};
 
 use anyhow::{Context, Result, anyhow, bail};
 use case::input;
-use case::table::{case_table, schema_check, set_path};
+use case::table::{Files, case_table, names_a_file, schema_check};
 use case::{ValidCase, describe_toml_error, shorten_numbers};
 use std::path::{Path, PathBuf};
 
@@ -124,6 +133,9 @@ pub struct Sweep {
     pub(crate) file: SweepFile,
     /// The base case as a TOML table.
     pub(crate) base: toml::Value,
+    /// The files the axes' values name, read once, when the sweep is
+    /// loaded, relative to the base case's folder.
+    pub(crate) files: Files,
     pub(crate) points: Points,
     /// The [fingerprint] of the base case and axes, 16 hex digits.
     pub(crate) fingerprint: String,
@@ -180,7 +192,8 @@ impl Sweep {
         // The base must itself be a valid case.
         let valid = ValidCase::load(&base_path).with_context(|| format!("{at}: the base case"))?;
         let base = case_table(&base_path, &valid)?;
-        Self::build(file, &at, &valid, base)
+        let folder = base_path.parent().unwrap_or(Path::new(""));
+        Self::build(file, &at, &valid, base, Files::in_folder(folder))
     }
 
     /// A sweep given as a table of the sweep file's keys rather than as a
@@ -203,7 +216,7 @@ impl Sweep {
                 // case's own file would give it.
                 let base = toml::Value::try_from(valid.case())
                     .with_context(|| format!("{at}: the base case as a table"))?;
-                Self::build(file, at, valid, base)
+                Self::build(file, at, valid, base, Files::in_folder(valid.folder()))
             }
             (Some(_), false) => bail!("{at}: base is given twice, as a case and as a path"),
             (None, true) => bail!("{at}: base must be given (a case, or a case file's path)"),
@@ -212,15 +225,22 @@ impl Sweep {
                 let valid =
                     ValidCase::load(&base_path).with_context(|| format!("{at}: the base case"))?;
                 let base = case_table(&base_path, &valid)?;
-                Self::build(file, at, &valid, base)
+                let folder = base_path.parent().unwrap_or(Path::new(""));
+                Self::build(file, at, &valid, base, Files::in_folder(folder))
             }
         }
     }
 
     /// The sweep of `file` over the base case `valid` (as the table
-    /// `base`), its axes probed against the schema; `at` names it in
-    /// messages.
-    fn build(file: SweepFile, at: &str, valid: &ValidCase, base: toml::Value) -> Result<Self> {
+    /// `base`), its axes probed against the schema and every file their
+    /// values name read into `files`; `at` names it in messages.
+    fn build(
+        file: SweepFile,
+        at: &str,
+        valid: &ValidCase,
+        base: toml::Value,
+        mut files: Files,
+    ) -> Result<Self> {
         let points = Points::new(&file).with_context(|| at.to_owned())?;
         let facts = BaseFacts::of(valid);
         if let Some(a) = file.axes.iter().find(|a| a.per.is_some())
@@ -233,30 +253,51 @@ impl Sweep {
                 flight::Num(facts.omega1_rad_s)
             );
         }
-        for (i, a) in file.axes.iter().enumerate() {
-            let where_ = format!("{at}: axes[{i}] ({})", a.path);
-            let probes = match &a.axis {
-                Axis::Values(v) => v.clone(),
-                Axis::Linspace { start, .. } | Axis::Logspace { start, .. } => {
-                    vec![toml::Value::Float(*start)]
+        let probes_of = |a: &spec::AxisSpec| match &a.axis {
+            Axis::Values(v) => v.clone(),
+            Axis::Linspace { start, .. } | Axis::Logspace { start, .. } => {
+                vec![toml::Value::Float(*start)]
+            }
+            Axis::Random { low, .. } | Axis::Latin { low, .. } => {
+                vec![toml::Value::Float(*low)]
+            }
+        };
+        // The axes that name a file are probed first, every value read (a
+        // file that cannot be, or breaks a deck rule, refuses the sweep
+        // here); each other axis is probed with their first values set, on
+        // the deck its points will have.
+        let mut first_files = Vec::new();
+        for pass in [true, false] {
+            for (i, a) in file.axes.iter().enumerate() {
+                if names_a_file(&a.path) != pass {
+                    continue;
                 }
-                Axis::Random { low, .. } | Axis::Latin { low, .. } => {
-                    vec![toml::Value::Float(*low)]
+                let probes = probes_of(a);
+                for v in &probes {
+                    let mut probe = base.clone();
+                    let before = if pass { &[][..] } else { &first_files[..] };
+                    let values = before.iter().cloned().chain([(a.path.clone(), v.clone())]);
+                    files.set(&mut probe, values).map_err(|e| {
+                        anyhow!(shorten_numbers(&format!(
+                            "{at}: axes[{i}] ({}) = {v}: {e}",
+                            a.path
+                        )))
+                    })?;
+                    // The schema's message names the field at fault.
+                    schema_check(probe).map_err(|e| {
+                        anyhow!(shorten_numbers(&format!("{at}: axes[{i}] = {v}: {e}")))
+                    })?;
                 }
-            };
-            for v in probes {
-                let mut probe = base.clone();
-                set_path(&mut probe, &a.path, v.clone()).with_context(|| where_.clone())?;
-                // The schema's message names the field at fault.
-                schema_check(probe).map_err(|e| {
-                    anyhow!(shorten_numbers(&format!("{at}: axes[{i}] = {v}: {e}")))
-                })?;
+                if pass && let Some(v) = probes.into_iter().next() {
+                    first_files.push((a.path.clone(), v));
+                }
             }
         }
-        let fingerprint = fingerprint::fingerprint(&file, &base);
+        let fingerprint = fingerprint::fingerprint(&file, &base, &files);
         Ok(Self {
             file,
             base,
+            files,
             points,
             fingerprint,
             facts,
@@ -287,10 +328,11 @@ impl Sweep {
     /// valid case (named `point k`).
     pub fn case(&self, k: usize) -> Result<ValidCase> {
         let mut v = self.base.clone();
-        for (path, value) in self.paths().iter().zip(self.points.values(k)) {
-            set_path(&mut v, path, value)?;
-        }
+        // Files named by the values were read when the sweep was loaded.
+        self.files
+            .set_read(&mut v, self.paths().iter().zip(self.points.values(k)))?;
         let case = schema_check(v)?;
-        ValidCase::new(case).with_context(|| format!("point {k}"))
+        let case = ValidCase::new(case).with_context(|| format!("point {k}"))?;
+        Ok(case.in_folder(self.files.folder()))
     }
 }

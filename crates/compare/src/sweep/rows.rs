@@ -121,6 +121,24 @@ pub(crate) fn write_rows(
     Ok(failed)
 }
 
+/// The `message` of the first row of the `points.csv` `file` whose
+/// `status` is `failed`, if any, read in a stream.
+pub(crate) fn first_failure(file: &Path) -> Result<Option<String>> {
+    let mut reader =
+        csv::Reader::from_path(file).with_context(|| format!("{}: cannot read", file.display()))?;
+    let mut record = csv::StringRecord::new();
+    while reader
+        .read_record(&mut record)
+        .with_context(|| format!("{}: cannot read", file.display()))?
+    {
+        let n = record.len();
+        if n >= 2 && &record[n - 2] == "failed" {
+            return Ok(Some(record[n - 1].to_owned()));
+        }
+    }
+    Ok(None)
+}
+
 /// One CSV line (with its newline) of `fields`.
 pub(crate) fn csv_line(fields: &[String]) -> String {
     let mut w = csv::Writer::from_writer(Vec::new());

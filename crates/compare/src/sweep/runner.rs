@@ -106,6 +106,68 @@ pub struct Outcome {
     pub(crate) points: usize,
     /// How many of them failed.
     pub(crate) failed: usize,
+    /// The message of the first failed point, in point order (read back
+    /// only when every point failed, to say why).
+    pub(crate) first_failure: Option<String>,
+}
+
+impl Outcome {
+    /// The outcome of the `points.csv` at `points_csv`, with `points`
+    /// rows of which `failed` failed.
+    pub(crate) fn of(points_csv: PathBuf, points: usize, failed: usize) -> Result<Self> {
+        let first_failure = if points > 0 && failed == points {
+            super::rows::first_failure(&points_csv)?
+        } else {
+            None
+        };
+        Ok(Self {
+            points_csv,
+            points,
+            failed,
+            first_failure,
+        })
+    }
+
+    /// Whether every point failed (a sweep of no use: its base, or every
+    /// value, breaks a rule, or every run fails).
+    pub fn all_failed(&self) -> bool {
+        self.points > 0 && self.failed == self.points
+    }
+
+    /// The failed points in words, when there are any: `3 of 200 points
+    /// failed: see ...`; when every one failed, with the first's reason.
+    pub fn failures(&self) -> Option<String> {
+        let see = format!(
+            "see the status and message columns of {}",
+            self.points_csv.display()
+        );
+        if self.all_failed() {
+            let why = self
+                .first_failure
+                .as_deref()
+                .map_or_else(String::new, |m| format!(" (the first: {m})"));
+            Some(format!(
+                "every point failed, {} of {}{why}: {see}",
+                self.failed, self.points
+            ))
+        } else if self.failed > 0 {
+            Some(format!(
+                "{} of {} points failed: {see}",
+                self.failed, self.points
+            ))
+        } else {
+            None
+        }
+    }
+
+    /// An error when every point failed ([`Self::failures`]): a sweep
+    /// with no result is not a sweep done.
+    pub fn check(&self) -> Result<()> {
+        match self.failures() {
+            Some(message) if self.all_failed() => Err(anyhow!(message)),
+            _ => Ok(()),
+        }
+    }
 }
 
 impl std::fmt::Display for Outcome {
@@ -185,6 +247,7 @@ impl Sweep {
             name: self.file.name.clone(),
             fingerprint: self.fingerprint.clone(),
             points: self.len(),
+            failed_points: None,
             shard: shard.to_string(),
             axes: self.paths().to_vec(),
             columns: self.columns(),
@@ -362,13 +425,13 @@ pub fn run(sweep: &Sweep, options: &RunOptions) -> Result<Outcome> {
     check_threads(options.threads)?;
     let out = &options.out;
     let shard = options.shard;
-    let info = sweep.info(shard);
+    let mut info = sweep.info(shard);
     let width = info.columns.len();
     let journal_path = out.join(SweepOutput::Journal.name());
     let points_path = out.join(SweepOutput::Points.name());
     // One sweep at a time in a folder: a second would compute every point
     // again, or mix two sweeps' files.
-    std::fs::create_dir_all(out).with_context(|| format!("{}: cannot create", out.display()))?;
+    crate::output::create_folder(out)?;
     let _lock = lock_folder(out, Busy::Refuse, &format!("sweep {}", sweep.file.name))?;
     if options.resume {
         check_resume(out, &info)?;
@@ -438,7 +501,10 @@ pub fn run(sweep: &Sweep, options: &RunOptions) -> Result<Outcome> {
                     .map_err(|_| anyhow!("a worker panicked while writing the journal"))?;
                 j.write_all(line.as_bytes())
                     .and_then(|()| j.flush())
-                    .with_context(|| format!("{}: cannot write", journal_path.display()))?;
+                    .map_err(|e| {
+                        let path = journal_path.display().to_string();
+                        crate::terminal::Unwritten::new(path, journal::JOURNAL_KEPT, e)
+                    })?;
                 bar.inc(1);
                 Ok(())
             })
@@ -478,14 +544,12 @@ pub fn run(sweep: &Sweep, options: &RunOptions) -> Result<Outcome> {
         &[&journal_path, &points_path],
         &rows,
     )?;
+    info.failed_points = Some(failed);
+    journal::write_info(out, &info)?;
     std::fs::remove_file(&journal_path)
         .with_context(|| format!("{}: cannot remove", journal_path.display()))?;
     if shard.n == 1 {
         super::plots::draw(out, sweep)?;
     }
-    Ok(Outcome {
-        points_csv: points_path,
-        points: mine,
-        failed,
-    })
+    Outcome::of(points_path, mine, failed)
 }

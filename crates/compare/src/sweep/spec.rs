@@ -573,7 +573,8 @@ impl SweepFile {
         }
         for (i, a) in self.axes.iter().enumerate() {
             for b in &self.axes[..i] {
-                let nested = |p: &str, q: &str| p.starts_with(&format!("{q}."));
+                // `aero.deck.cm[0][1]` is inside `aero.deck.cm` too.
+                let nested = case::table::inside;
                 if a.path == b.path {
                     return Err(SpecError::Twice {
                         path: a.path.clone(),

@@ -387,7 +387,7 @@ fn sixdof_errors_name_file_field_and_rule() {
         .replace("dynamic_pressure = 400.35", "altitude = 80000.0");
     assert_eq!(
         parse_err(&text),
-        "cases/x.toml: flight.altitude must be within the ISA 1976 model's -1000 m to 20000 m, got 80000"
+        "cases/x.toml: flight.altitude must be within the ISA 1976 model's -3281 ft to 65617 ft, got 80000"
     );
     let text = tricyclic_text().replace("dynamic_pressure = 400.35", "");
     assert!(parse_err(&text).contains("flight.dynamic_pressure must be given (> 0)"));
@@ -592,7 +592,7 @@ fn a_mach_table_refuses_unknown_columns_and_needs_a_launch_altitude_in_the_atmos
         .replace("gravity = true", "gravity = true\naltitude = 1e6");
     assert_eq!(
         parse_err(&text),
-        "cases/x.toml: flight.altitude must be within the ISA 1976 model's -1000 m to 20000 m, \
+        "cases/x.toml: flight.altitude must be within the ISA 1976 model's -3281 ft to 65617 ft, \
          got 1000000"
     );
     // Without a table the altitude is not used in constant q', as before.

@@ -252,6 +252,8 @@ fn fit_json_has_every_documented_key() {
         "iterations",
         "start",
         "warnings",
+        "ok",
+        "failure",
     ];
     let obj = v.as_object().unwrap();
     for k in keys {
@@ -617,4 +619,56 @@ fn t_start_and_t_end_restrict_the_fitted_points() {
     assert!((num(&v, "t_start_s") - 0.3).abs() < 1e-12, "{v}");
     assert!((num(&v, "t_end_s") - 0.9).abs() < 1e-12, "{v}");
     std::fs::remove_dir_all(dir).unwrap();
+}
+
+/// The limit-cycle shell (cases/limit_cycle_shell.toml: a cubic Magnus
+/// moment holds its yaw at 4.2 deg) fitted by the tricyclic motion, which
+/// has no limit cycle: before, `fit` returned Cm_alpha = 0.34 for the
+/// case's 3.0 with a warning and exit 0; it is a failed fit now.
+#[test]
+fn a_limit_cycle_history_is_a_failed_fit_with_its_reasons() {
+    let dir = scratch("fit-limit-cycle");
+    let history = dir.join("limit_cycle.csv");
+    let c = case("limit_cycle_shell.toml");
+    let o = run(&["sixdof", s(&c), "--csv", s(&history)]);
+    assert!(o.status.success(), "{}", stderr(&o));
+    let o = run(&[
+        "fit",
+        s(&c),
+        "--history",
+        s(&history),
+        "--angles",
+        "total",
+        "--json",
+        "--out",
+        s(&dir.join("fit")),
+    ]);
+    assert_eq!(o.status.code(), Some(1), "{}", stderr(&o));
+    let v: Value = serde_json::from_slice(&o.stdout).unwrap();
+    assert_eq!(v["ok"], Value::Bool(false));
+    let why = v["failure"].as_str().unwrap();
+    assert!(why.contains("the gyroscopic check fails"), "{why}");
+    assert!(why.contains("times the data's noise"), "{why}");
+    assert!(
+        stderr(&o).contains(&format!(
+            "tricyclic-compare: error: {}: the fit of {} failed: {why}",
+            s(&c),
+            s(&history)
+        )),
+        "{}",
+        stderr(&o)
+    );
+    // fit.json says so too.
+    let file: Value =
+        serde_json::from_str(&std::fs::read_to_string(dir.join("fit/fit.json")).unwrap()).unwrap();
+    assert_eq!(file["ok"], Value::Bool(false));
+    assert_eq!(file["failure"], v["failure"]);
+}
+
+#[test]
+fn a_fit_that_passes_its_checks_says_ok() {
+    let history = sixdof_csv(&scratch("fit-ok"), "h.csv", &["--t-end", "3"]);
+    let v = fit_json(&history, &["--angles", "total"]);
+    assert_eq!(v["ok"], Value::Bool(true));
+    assert_eq!(v["failure"], Value::Null);
 }

@@ -7,7 +7,9 @@
 //!   compare's API alone;
 //! - the layers of crates/compare depend only downwards (no import cycle):
 //!   commands, api > folder > identify > sweep > plot, page > report, with `output`,
-//!   `guard`, `lock`, `files` and `cancel` below them all;
+//!   `guard`, `lock`, `files` and `cancel` below them all, `terminal` (what
+//!   is printed, and the outputs not written) below those, and `text` (user
+//!   text shown escaped) at the bottom;
 //! - in every crate, no two modules of one folder import each other (a
 //!   circle of siblings is one module split in two, or a missing leaf).
 
@@ -16,13 +18,15 @@ use std::path::Path;
 /// A top-level module's rank: it may use only modules of lower rank.
 fn rank(module: &str) -> Option<usize> {
     Some(match module {
-        "output" | "guard" | "lock" | "files" | "cancel" => 0,
-        "report" => 2,
-        "plot" | "page" => 3,
-        "sweep" => 4,
-        "identify" => 5,
-        "folder" => 6,
-        "commands" | "api" => 7,
+        "text" => 0,
+        "terminal" => 1,
+        "output" | "guard" | "lock" | "files" | "cancel" => 2,
+        "report" => 3,
+        "plot" | "page" => 4,
+        "sweep" => 5,
+        "identify" => 6,
+        "folder" => 7,
+        "commands" | "api" => 8,
         _ => return None,
     })
 }

@@ -4,7 +4,7 @@
 //! writes: the CSV headers (`history.csv`, `summary.csv`, `points.csv`,
 //! `theory --csv`, `sixdof --csv`, `identify.csv`) and the JSON keys
 //! (`summary.json`, `theory --json` and `theory.json`, `sixdof --json`,
-//! `identify --json`), so that neither can
+//! `identify --json`, `sweep.json`), so that neither can
 //! change without the other.
 //!
 //! The file names are the tool's own ([`compare::files`]), and the docs'
@@ -381,7 +381,11 @@ fn run_files_match_the_readme() {
         "summary.json's theory against theory --json"
     );
     let fit_row = contents.iter().find(|(k, _)| k == "fit").unwrap();
-    assert!(fit_row.1.contains("as `fit --json`"));
+    assert!(
+        fit_row
+            .1
+            .contains("as `fit --json` without its ok and failure keys")
+    );
     let fit_out = dir.join("fit-out");
     let fit = json_line(&ok(&run(&[
         "fit",
@@ -392,9 +396,12 @@ fn run_files_match_the_readme() {
     ])));
     check_keys(&text, "Keys of `fit --json`:", &fit);
     let top = |v: &Value| -> BTreeSet<String> { v.as_object().unwrap().keys().cloned().collect() };
+    // The harness's fit keeps its warnings; only `fit` judges itself.
+    let mut judged = top(&fit);
+    assert!(judged.remove("ok") && judged.remove("failure"));
     assert_eq!(
         top(&summary["fit"]),
-        top(&fit),
+        judged,
         "summary.json's fit against fit --json"
     );
     let fit_csv = FitFile::Csv.name();
@@ -531,6 +538,9 @@ fn sweep_points_match_the_readme() {
     assert_eq!(want, header(&out.join(points)), "{points}");
     let rows = std::fs::read_to_string(out.join(points)).unwrap();
     assert_eq!(rows.lines().count(), 1 + 4);
+    let info = out.join(SweepOutput::Info.name());
+    let info: Value = serde_json::from_str(&std::fs::read_to_string(info).unwrap()).unwrap();
+    check_keys(&text, "Keys of `sweep.json`:", &info);
     std::fs::remove_dir_all(dir).unwrap();
 }
 

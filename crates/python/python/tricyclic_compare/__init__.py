@@ -251,7 +251,15 @@ class Case:
         ``{"initial.alpha_deg": 5.0}``, or by nested dicts, which merge into
         the case's tables (``{"aero": {"cm_alpha": -20.0}}`` sets Cm_alpha
         and keeps every other aero value). NumPy numbers and arrays are taken
-        as Python's."""
+        as Python's. A deck file, ``{"aero.deck.file": "decks/b.csv"}``, is
+        read as the case file would read it, relative to the case's own
+        folder: its file's for :meth:`load` (and a bundled case), the
+        ``folder`` given to :meth:`from_toml` or :meth:`from_dict`, else the
+        current folder when the case was made (each taken as an absolute
+        folder then, so that a later ``os.chdir`` changes nothing; the new
+        case keeps it); its grid and columns replace
+        the case's deck (its ``scale`` and ``add`` stay), and a cell set
+        beside it (``aero.deck.cm[0][10]``) changes that file's deck."""
         if not isinstance(values, Mapping):
             raise TypeError(f"with_values: values must be a mapping of dotted paths, got {type(values).__name__}")
         return Case(self._native.with_values(_dotted("", values)))
@@ -492,10 +500,19 @@ def fit(
 ) -> Fit:
     """The tricyclic motion fitted to a history (times in s, angles in deg,
     NaN for a missing angle), as ``fit --json``; ``trim=False`` and
-    ``repose=False`` are ``--no-trim`` and ``--no-repose``."""
+    ``repose=False`` are ``--no-trim`` and ``--no-repose``. A fit that fails
+    its own checks (the gyroscopic check; a residual far above the data's
+    noise, as a limit cycle gives) raises :class:`FitError` with the
+    reason, the report as its ``report``, as ``fit`` exits 1."""
     names = ("t_s", "alpha_deg", "beta_deg")
     arrays = [_floats(n, x, FitError).ravel() for n, x in zip(names, (t_s, alpha_deg, beta_deg))]
     report, native = _native.fit(_native_case("fit", case), *arrays, model, trim, repose, fit_spin)
+    if not report.get("ok", True):
+        # As `fit` exits 1: a fit that fails its own checks is no answer;
+        # the report (what went wrong, in numbers) rides on the error.
+        error = FitError(f"the fit failed: {report.get('failure')}")
+        error.report = report
+        raise error
     return Fit(case, report, native, arrays[0])
 
 
@@ -535,7 +552,12 @@ def sweep(
     (points.csv, sweep.json, figures, page) there; Ctrl-C stops the sweep
     between points, raising ``KeyboardInterrupt``, and ``resume=True`` into
     the same ``out`` then runs only the points not yet done, as
-    ``--resume``."""
+    ``--resume``. A failed point is a row with ``status`` ``failed`` and its
+    ``message``; a sweep whose every point failed has no result and raises
+    :class:`SweepError` with the command line's message (which names the
+    first point's reason), as ``sweep`` exits 1. A deck file an axis names
+    (``aero.deck.file``) is read relative to the base case's folder (a
+    :class:`Case`'s own, as :meth:`Case.with_values` reads it)."""
     out_s = None if out is None else os.fspath(out)
     threads = _threads(threads)
     if resume and out_s is None:

@@ -19,7 +19,10 @@
 //! | `iterations`, `start` | Levenberg-Marquardt iterations; `case` or `data` (the frequency estimate) |
 //! | `warnings` | short history, correlated parameters, a failed gyroscopic check |
 //!
-//! A standard error that is undefined is null.
+//! A standard error that is undefined is null. `fit --json` and `fit.json`
+//! also hold `ok` and `failure` ([`FitVerdict`]): a fit whose own checks fail
+//! ([`FitReport::failure`]) is reported as failed, and `fit` exits 1; the
+//! harness's fit of every compared case (summary.json) keeps its warnings.
 //!
 //! # Text (`fit`'s table, `table.rs`)
 //!
@@ -409,6 +412,78 @@ pub fn fit_case(
     Ok(Fitted { report, fit })
 }
 
+/// Above this many times the data's noise, a fit's residual says the
+/// tricyclic motion does not represent the history.
+pub(crate) const RESIDUAL_OVER_NOISE: f64 = 3.0;
+
+impl GyroscopicCheck {
+    /// Whether Im (m1 + m2) differs from p Ix / I by more than three of its
+    /// standard errors and 1 % of p Ix / I: the history's two modes are not
+    /// those of one linear body of the case's spin and inertias.
+    pub(crate) fn fails(&self) -> bool {
+        self.se.is_some_and(|se| {
+            (self.fitted - self.case).abs() > (3.0 * se).max(0.01 * self.case.abs())
+        })
+    }
+}
+
+/// A fit as `fit` reports it: the fit itself and whether it passed its own
+/// checks ([`FitReport::failure`]).
+#[derive(Debug, Clone, PartialEq, Serialize)]
+pub struct FitVerdict<'a> {
+    /// Whether the fit passed its checks.
+    pub ok: bool,
+    /// Why not (null when it did).
+    pub failure: Option<String>,
+    #[serde(flatten)]
+    pub report: &'a FitReport,
+}
+
+impl<'a> FitVerdict<'a> {
+    /// The outcome of `report`.
+    pub fn of(report: &'a FitReport) -> Self {
+        let failure = report.failure();
+        Self {
+            ok: failure.is_none(),
+            failure,
+            report,
+        }
+    }
+}
+
+impl FitReport {
+    /// Why the fit is not to be believed, by its own checks, or `None`:
+    /// the gyroscopic check fails (the modes are not those of one linear
+    /// body with the case's spin and inertias, so the coefficients they
+    /// imply are not the history's), or the residual is more than
+    /// [`RESIDUAL_OVER_NOISE`] times the data's noise (the tricyclic
+    /// motion does not represent the history: a limit cycle, a motion
+    /// whose coefficients change along it).
+    pub fn failure(&self) -> Option<String> {
+        let mut why = Vec::new();
+        let g = &self.gyroscopic_check;
+        if g.fails() {
+            why.push(format!(
+                "the gyroscopic check fails: Im(m1 + m2) = {:.6} rad/s is not the case's p Ix/I = {:.6} rad/s ({:.1}% off), so the modes are not those of one linear body with the case's spin and inertias and the coefficients they imply are not the history's",
+                Num(g.fitted),
+                Num(g.case),
+                Num(100.0 * (g.fitted / g.case - 1.0))
+            ));
+        }
+        if let Some(noise) = self.noise_deg.filter(|n| *n > 0.0)
+            && self.residual_rms_deg > RESIDUAL_OVER_NOISE * noise
+        {
+            why.push(format!(
+                "the residual ({:.6} deg rms) is {:.1} times the data's noise ({:.6} deg): the tricyclic motion does not represent this history (a limit cycle, or coefficients that change along it)",
+                Num(self.residual_rms_deg),
+                Num(self.residual_rms_deg / noise),
+                Num(noise)
+            ));
+        }
+        (!why.is_empty()).then(|| why.join("; and "))
+    }
+}
+
 /// The warnings of a fit over `span` seconds.
 fn warnings(fit: &Fit, span: f64, gyro: &GyroscopicCheck) -> Vec<String> {
     let mut out = Vec::new();
@@ -434,9 +509,7 @@ fn warnings(fit: &Fit, span: f64, gyro: &GyroscopicCheck) -> Vec<String> {
             Num(r)
         ));
     }
-    if let Some(se) = gyro.se
-        && (gyro.fitted - gyro.case).abs() > (3.0 * se).max(0.01 * gyro.case.abs())
-    {
+    if gyro.fails() {
         out.push(format!(
             "Im(m1 + m2) = {:.6} rad/s is not the case's p Ix/I = {:.6} rad/s: the spin or the inertias of the case are not those of the history, or the motion is not linear (at large amplitude the two modes feel different static moments)",
             Num(gyro.fitted),

@@ -3,6 +3,7 @@
 
 use super::FitReport;
 use crate::report::cells::text;
+use crate::text::Shown;
 use flight::Num;
 use std::fmt::Write as _;
 
@@ -15,8 +16,8 @@ impl FitReport {
         let _ = writeln!(
             s,
             "{}: fit of {} ({} model), {} points, {} angles, t = {} to {} s",
-            self.case,
-            self.history,
+            Shown(&self.case),
+            Shown(&self.history),
             self.model.name(),
             self.points,
             self.angles,
@@ -123,7 +124,7 @@ impl FitReport {
             Num(g.case)
         );
         for w in &self.warnings {
-            let _ = writeln!(s, "  warning: {w}");
+            let _ = writeln!(s, "  warning: {}", Shown(w));
         }
         s
     }
