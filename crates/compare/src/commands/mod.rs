@@ -125,7 +125,7 @@ fn escaped_usage(e: &clap::Error, hostile: &[String]) -> String {
 
 /// The exit code of a command's outcome, after its error (if any) on
 /// stderr: the command's own code, 1 for an error, 0 for a closed stdout;
-/// [`OUTPUT_FAILED`] (3) whenever an output could not be written.
+/// 3 (`terminal::OUTPUT_FAILED`) whenever an output could not be written.
 pub fn conclude(outcome: Result<ExitCode>) -> ExitCode {
     let code = match outcome {
         Ok(code) => code,

@@ -456,7 +456,7 @@ impl FitReport {
     /// the gyroscopic check fails (the modes are not those of one linear
     /// body with the case's spin and inertias, so the coefficients they
     /// imply are not the history's), or the residual is more than
-    /// [`RESIDUAL_OVER_NOISE`] times the data's noise (the tricyclic
+    /// 3 times the data's noise (the tricyclic
     /// motion does not represent the history: a limit cycle, a motion
     /// whose coefficients change along it).
     pub fn failure(&self) -> Option<String> {
