@@ -1,4 +1,4 @@
-"""Issue 34 from Python: a deck file named by `with_values` or a sweep's
+"""From Python: a deck file named by `with_values` or a sweep's
 axis is read relative to the case's own folder and replaces its deck (it
 was accepted and never read), and `tc.sweep` raises SweepError, with the
 command line's message, when every point failed, and otherwise returns

@@ -1,4 +1,4 @@
-//! Two fuzz classes of issue 34's: errors blamed on what is at fault, and
+//! Two fuzz classes: errors blamed on what is at fault, and
 //! fits that judge themselves.
 //!
 //! - **Deck blame.** Mutants of the bundled decks (the inline deck of

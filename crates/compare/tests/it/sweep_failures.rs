@@ -1,4 +1,4 @@
-//! A sweep's failed points (issue 34): a sweep whose every point failed
+//! A sweep's failed points: a sweep whose every point failed
 //! exits 1, naming the first point's reason, after its files are written;
 //! with some failed it says how many on stderr and exits 0; `sweep.json`
 //! records the count (`failed_points`); a shard never fails for its

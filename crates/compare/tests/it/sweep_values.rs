@@ -1,6 +1,6 @@
 //! Every value a sweep, a fit file's `set` or `with_values` sets reaches the
-//! case both models run, and a point's label is what was set (issue 34, "a
-//! path accepted and ignored"): one sweep per kind of case field (a float,
+//! case both models run, and a point's label is what was set (no path accepted
+//! and ignored): one sweep per kind of case field (a float,
 //! an integer, a boolean, an enumerated string, a cell of a deck's table
 //! and a file path), each point's numbers against `run` of the case file
 //! that gives the value itself; a deck file named by a value read relative

@@ -1,5 +1,5 @@
 //! A seeded fuzzer of the values sweeps and fit files set on a case by
-//! dotted path (issue 34: "a path accepted and ignored"), judged against
+//! dotted path (no path accepted and ignored), judged against
 //! the case file that gives the same values itself.
 //!
 //! Each trial is one of three classes, in a scratch folder holding a base
