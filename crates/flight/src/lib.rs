@@ -7,6 +7,7 @@
 //! | `quantity` | the models' input quantities and the errors about them ([`Quantity`], [`InputError`]) |
 //! | [`coefficient`] | the tabled coefficients, declared once: their names, symbols and one value per coefficient |
 //! | [`air`] | where q', V and the Mach number of a flight state come from |
+//! | [`angles`] | sin, cos, atan and atan2 as each evaluation takes them: fdlibm's polynomials, the same bits on every machine |
 //! | [`atmosphere`] | ISA 1976 density and speed of sound from -1 km to 20 km |
 //! | [`mach`] | coefficients tabulated against the Mach number |
 //! | `pchip` | the monotone cubic interpolant the angle tables read by |
@@ -41,6 +42,7 @@
 
 pub mod air;
 pub(crate) mod alpha;
+pub mod angles;
 pub mod atmosphere;
 pub mod check;
 pub mod coefficient;

@@ -72,7 +72,7 @@ fn run(c: &mut Criterion) {
     c.bench_function("rigid_body_derivative_with_a_deck", |b| {
         b.iter(|| deck_body.derivative(0.0, black_box(&y)))
     });
-    let body = RigidBody::new(sim.vehicle, sim.aero, sim.environment).expect("valid");
+    let body = RigidBody::new(sim.vehicle, sim.aero.clone(), sim.environment).expect("valid");
     let y = sim.initial.state();
     c.bench_function("rigid_body_derivative", |b| {
         b.iter(|| body.derivative(0.0, black_box(&y)))
@@ -82,6 +82,41 @@ fn run(c: &mut Criterion) {
     c.bench_function("non_rolling_derivative", |b| {
         b.iter(|| non_rolling.derivative(0.0, black_box(&y_n)))
     });
+    // The run over its right-hand sides, in time (the instruction counts of
+    // tools/perf/callgrind.sh do not depend on the machine's load): the
+    // best of 15 batches of each.
+    let best = |batch: &mut dyn FnMut()| {
+        (0..15)
+            .map(|_| {
+                let start = std::time::Instant::now();
+                batch();
+                start.elapsed().as_secs_f64()
+            })
+            .fold(f64::INFINITY, f64::min)
+    };
+    let runs = 100;
+    let run_s = best(&mut || {
+        for _ in 0..runs {
+            black_box(sim.run(black_box(&grid)).expect("Table I runs"));
+        }
+    }) / f64::from(runs);
+    let evals = 100_000;
+    let mut dy = sixdof::State::zeros();
+    let rhs_s = best(&mut || {
+        for _ in 0..evals {
+            non_rolling
+                .derivative_into(0.0, black_box(&y_n), &mut dy)
+                .expect("a valid state");
+            black_box(&dy);
+        }
+    }) / f64::from(evals);
+    eprintln!(
+        "table1 0-3 s: run {:.1} us, {} right-hand sides of {:.1} ns: the run {:.2} times its right-hand sides",
+        run_s * 1e6,
+        stats.rhs_evals,
+        rhs_s * 1e9,
+        run_s / (stats.rhs_evals as f64 * rhs_s)
+    );
 }
 
 criterion_group!(benches, run);

@@ -45,6 +45,7 @@
 //! alpha_t (closest to the theory); `sine`, f = 1, makes it proportional to
 //! sin(alpha_t), the usual vector form.
 
+use flight::angles;
 use flight::{AlphaTable, Coefficient, DeckColumn, PerCoefficient, TabledCoefficients};
 use nalgebra::Vector3;
 use serde::{Deserialize, Serialize};
@@ -159,6 +160,17 @@ impl Aerodynamics {
             || c.tabulates(Coefficient::CAxial)
     }
 
+    /// (cos phi_delta, sin phi_delta): the direction of the trim moment in
+    /// body axes, which the 6-DOF takes once per run.
+    pub(crate) fn trim_direction(&self) -> (f64, f64) {
+        if self.phi_delta_rad == 0.0 {
+            (1.0, 0.0)
+        } else {
+            let (s, c) = self.phi_delta_rad.sin_cos();
+            (c, s)
+        }
+    }
+
     /// The static moment's factor of the unit vector (w, -v)/V_s without a
     /// deck's `cm`: an alpha table's Cm(alpha_t) q'S d along (w, -v)/
     /// |(v, w)| (Cm/alpha_t times alpha_t/sin(alpha_t), finite at 0), else
@@ -182,26 +194,34 @@ impl Aerodynamics {
         }
     }
 
-    /// Forces and moments for air velocity `v_b` and body rates `w` (body
-    /// axes), the dynamic pressure's products `pressure` (the 6-DOF takes
+    /// Forces and moments for air velocity `v_b` of size `speed` and body
+    /// rates `w` (body axes), the trim's direction (cos phi_delta,
+    /// sin phi_delta) given by [`Aerodynamics::trim_direction`], the dynamic pressure's products `pressure` (the 6-DOF takes
     /// them once per run when q' and V are constant) and Mach number `mach`
     /// (used only by a Mach table's or a deck's columns). `v_b` must be
     /// non-zero.
     #[inline(always)]
     pub(crate) fn loads_at(
         &self,
-        v_b: &Vector3<f64>,
+        (v_b, speed): (&Vector3<f64>, f64),
         w: &Vector3<f64>,
+        trim_direction: (f64, f64),
         pressure: &Pressure,
         mach: f64,
     ) -> Loads {
-        let k = self.tabled.at_mach(mach);
-        let speed = v_b.norm();
+        // The scalars themselves without a Mach table (no copy).
+        let at_mach;
+        let k = if self.tabled.mach_table.is_none() {
+            &self.tabled.scalars
+        } else {
+            at_mach = self.tabled.at_mach(mach);
+            &at_mach
+        };
         // sqrt, not hypot: the components are far from overflow, and hypot is slow.
         let transverse = (v_b[1] * v_b[1] + v_b[2] * v_b[2]).sqrt();
         // atan is about twice as fast as atan2 and exact here: u > 0 below 90 deg.
         let alpha_t = if v_b[0] > 0.0 {
-            (transverse / v_b[0]).atan()
+            angles::atan(transverse / v_b[0])
         } else {
             transverse.atan2(v_b[0])
         };
@@ -222,10 +242,11 @@ impl Aerodynamics {
         // static moment, the Magnus moment and the normal force: the
         // scalars' and tables', or, for what a deck tabulates, the deck's
         // (module docs; one branch for a body without a deck).
+        let with_deck;
         let (k, static_, magnus, normal) = match &self.tabled.deck {
             None => (
                 k,
-                self.static_factor(&k, alpha_t, sin_alpha_t, f, qsd),
+                self.static_factor(k, alpha_t, sin_alpha_t, f, qsd),
                 k.cm_pbeta * rate * w[0] * f,
                 -k.cn_alpha * qs * f,
             ),
@@ -240,18 +261,19 @@ impl Aerodynamics {
                         .over_alpha(c)
                         .map(|r| r * AngleLaw::LinearTotalAngle.factor(alpha_t, sin_alpha_t))
                 };
-                let k = PerCoefficient {
+                with_deck = PerCoefficient {
                     cm_q_plus_alphadot: tabled(DeckColumn::CmQPlusAlphadot, k.cm_q_plus_alphadot),
                     cm_delta: tabled(DeckColumn::CmDelta, k.cm_delta),
                     c_axial: tabled(DeckColumn::CAxial, k.c_axial),
                     cl_p: tabled(DeckColumn::ClP, k.cl_p),
                     cl_delta: tabled(DeckColumn::ClDelta, k.cl_delta),
-                    ..k
+                    ..*k
                 };
+                let k = &with_deck;
                 (
                     k,
                     per_sin(DeckColumn::Cm).map_or_else(
-                        || self.static_factor(&k, alpha_t, sin_alpha_t, f, qsd),
+                        || self.static_factor(k, alpha_t, sin_alpha_t, f, qsd),
                         |r| r * qsd,
                     ),
                     per_sin(DeckColumn::CmMagnus).map_or(k.cm_pbeta * f, |r| r) * rate * w[0],
@@ -260,11 +282,7 @@ impl Aerodynamics {
             }
         };
         let trim = k.cm_delta * self.delta_rad * qsd;
-        let (sin_phi, cos_phi) = if self.phi_delta_rad == 0.0 {
-            (0.0, 1.0)
-        } else {
-            self.phi_delta_rad.sin_cos()
-        };
+        let (cos_phi, sin_phi) = trim_direction;
         let moment = Vector3::new(
             (k.cl_p * w[0] * d_over_2v + k.cl_delta * self.fin_cant_rad) * qsd,
             static_ * wn + k.cm_q_plus_alphadot * rate * w[1] + magnus * vn + trim * cos_phi,
@@ -292,8 +310,9 @@ mod tests {
             let v_b = Vector3::new(a.cos(), 0.0, a.sin()) * 5000.0;
             let m = aero
                 .loads_at(
-                    &v_b,
+                    (&v_b, v_b.norm()),
                     &Vector3::zeros(),
+                    (1.0, 0.0),
                     &Pressure::new(400.35, 5000.0, &r),
                     4.0,
                 )
@@ -306,8 +325,9 @@ mod tests {
             };
             let m = sine
                 .loads_at(
-                    &v_b,
+                    (&v_b, v_b.norm()),
                     &Vector3::zeros(),
+                    (1.0, 0.0),
                     &Pressure::new(400.35, 5000.0, &r),
                     4.0,
                 )

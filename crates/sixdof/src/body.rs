@@ -66,6 +66,13 @@ pub struct RigidBody {
     constant_mach: Option<f64>,
     /// The loads' pressure products of a constant-q' run (taken once).
     pub(crate) constant_pressure: Option<Pressure>,
+    /// The diagonals of J and J^-1 when J is diagonal (no products of
+    /// inertia), so that (39) takes three products, not nine.
+    principal: Option<(Vector3<f64>, Vector3<f64>)>,
+    /// Whether a coefficient is read against the Mach number.
+    needs_mach: bool,
+    /// The trim moment's direction (cos phi_delta, sin phi_delta).
+    pub(crate) trim_direction: (f64, f64),
 }
 
 impl RigidBody {
@@ -119,7 +126,14 @@ impl RigidBody {
         } else {
             0.0
         };
+        let diagonal =
+            |m: &Matrix3<f64>| (0..3).all(|r| (0..3).all(|c| r == c || m[(r, c)] == 0.0));
+        let principal =
+            (diagonal(&j) && diagonal(&j_inv)).then(|| (j.diagonal(), j_inv.diagonal()));
         Ok(Self {
+            principal,
+            needs_mach: aero.tabled.needs_mach(),
+            trim_direction: aero.trim_direction(),
             j,
             j_inv,
             gravity: Vector3::new(0.0, 0.0, g),
@@ -156,10 +170,22 @@ impl RigidBody {
     /// table, where none is needed; see [`Environment::mach`]).
     #[inline]
     pub fn mach(&self, speed: f64, altitude: f64) -> std::result::Result<f64, AtmosphereError> {
-        match (self.aero.tabled.needs_mach(), self.constant_mach) {
+        match (self.needs_mach, self.constant_mach) {
             (false, _) => Ok(f64::NAN),
             (true, Some(m)) => Ok(m),
             (true, None) => self.environment.mach(speed, altitude),
+        }
+    }
+
+    /// w' from the Euler equations (39), J w' = M - w x (J w), for the
+    /// moment `moment` and the rates `w` (body axes). With J diagonal the
+    /// products by J and J^-1 are taken on the diagonal alone, which gives
+    /// the full products' values: their other terms are exact zeros.
+    #[inline(always)]
+    pub(crate) fn euler(&self, moment: &Vector3<f64>, w: &Vector3<f64>) -> Vector3<f64> {
+        match &self.principal {
+            Some((j, j_inv)) => (moment - w.cross(&j.component_mul(w))).component_mul(j_inv),
+            None => self.j_inv * (moment - w.cross(&(self.j * w))),
         }
     }
 

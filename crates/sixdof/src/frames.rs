@@ -49,8 +49,14 @@ pub(crate) fn quaternion_rate(e: &Vector4<f64>, w: &Vector3<f64>) -> Vector4<f64
 /// the usual quadratic form divided by |e|^2, without a square root.
 #[inline]
 pub(crate) fn rotation_matrix(e: &Vector4<f64>) -> Matrix3<f64> {
+    rotation_matrix_with(e, e.norm_squared())
+}
+
+/// [`rotation_matrix`] given |e|^2 = `norm_squared`.
+#[inline]
+pub(crate) fn rotation_matrix_with(e: &Vector4<f64>, norm_squared: f64) -> Matrix3<f64> {
     let (e0, e1, e2, e3) = (e[0], e[1], e[2], e[3]);
-    let s = 1.0 / e.norm_squared();
+    let s = 1.0 / norm_squared;
     let (s2, e00, e11, e22, e33) = (2.0 * s, e0 * e0, e1 * e1, e2 * e2, e3 * e3);
     Matrix3::new(
         (e00 + e11 - e22 - e33) * s,

@@ -20,7 +20,7 @@
 //! | `motion` | the equations of motion (37)-(39) in body axes and in the non-rolling frame (§10, §10.1) |
 //! | `failure` | why the equations of motion could not be continued (tumbling, zero speed, atmosphere range) |
 //! | [`frames`] | attitude quaternion, initial attitude, the non-rolling frame, the frame of the equations of motion |
-//! | [`integrator`] | ode_solvers (Dop853, Dopri5, Rk4) behind a fallible, generic interface |
+//! | [`integrator`] | DOP853 (the project's own, steps as ode_solvers takes them), Dopri5 (ode_solvers) and Rk4 behind a fallible, generic interface |
 //! | `launch` | the initial state from the aeroballistic initial conditions (§13) |
 //! | `simulation` | a run: its inputs, checked and built once, integrated on the grid |
 //! | `output` | the output samples: angles in the non-rolling frame, xi_6 (§14) |

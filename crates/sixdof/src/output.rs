@@ -12,8 +12,10 @@
 //!   which is what the theory's xi = beta + i alpha is compared with.
 
 use crate::body::RigidBody;
-use crate::frames::to_non_rolling;
-use crate::state::{POSITION, RATES, ROLL_ANGLE, State};
+use crate::frames::{rotation_matrix, to_non_rolling};
+use crate::state::{POSITION, RATES, ROLL_ANGLE, State, attitude, velocity};
+use flight::angles;
+use nalgebra::Matrix3;
 use num_complex::Complex64;
 use serde::Serialize;
 
@@ -61,10 +63,11 @@ impl Sample {
 
 /// The output quantities of a (body-frame) state.
 pub(crate) fn sample(body: &RigidBody, t_s: f64, y: &State) -> Sample {
-    let v_b = RigidBody::air_velocity_body(y);
+    let r = rotation_matrix(&attitude(y));
+    let v_b = r.tr_mul(&velocity(y));
     let c_nr = to_non_rolling(v_b[1], v_b[2], y[ROLL_ANGLE]);
     let rates = [y[RATES], y[RATES + 1], y[RATES + 2]];
-    sample_with(body, t_s, y, (v_b[0], c_nr), rates)
+    sample_with(body, t_s, y, &r, (v_b[0], c_nr), rates)
 }
 
 /// The output quantities of a non-rolling state (docs/model.md §10.1): its
@@ -72,47 +75,45 @@ pub(crate) fn sample(body: &RigidBody, t_s: f64, y: &State) -> Sample {
 /// the body rates are its rates turned back by phi.
 pub(crate) fn sample_non_rolling(body: &RigidBody, t_s: f64, y_n: &State) -> Sample {
     // The same formula on e_N gives the non-rolling frame's components.
-    let v_n = RigidBody::air_velocity_body(y_n);
-    let (sf, cf) = y_n[ROLL_ANGLE].sin_cos();
+    let attitude_n = rotation_matrix(&attitude(y_n));
+    let v_n = attitude_n.tr_mul(&velocity(y_n));
+    let (sf, cf) = angles::sin_cos(y_n[ROLL_ANGLE]);
     let (q, r) = (y_n[RATES + 1], y_n[RATES + 2]);
     let rates = [y_n[RATES], cf * q + sf * r, cf * r - sf * q];
     sample_with(
         body,
         t_s,
         y_n,
+        &attitude_n,
         (v_n[0], Complex64::new(v_n[1], v_n[2])),
         rates,
     )
 }
 
-/// The x axis of the frame whose quaternion the state holds, in the
-/// inertial axes: the body's nose in either form of the state (the
-/// non-rolling frame shares the body's x axis).
-fn body_axis(y: &State) -> [f64; 3] {
-    let e = crate::state::attitude(y);
-    let r = crate::frames::rotation_matrix(&e);
-    [r[(0, 0)], r[(1, 0)], r[(2, 0)]]
-}
-
-/// The output quantities from the axial air velocity u and the transverse
-/// one in the non-rolling frame, v_nr + i w_nr.
+/// The output quantities from the state's attitude matrix `r` (whose first
+/// column is the body's nose in the inertial axes in either form of the
+/// state: the non-rolling frame shares the body's x axis), the axial air
+/// velocity u and the transverse one in the non-rolling frame,
+/// v_nr + i w_nr.
 fn sample_with(
     body: &RigidBody,
     t_s: f64,
     y: &State,
+    r: &Matrix3<f64>,
     (u, c_nr): (f64, Complex64),
     rates_rad_s: [f64; 3],
 ) -> Sample {
     let speed = (u * u + c_nr.norm_sqr()).sqrt();
-    let transverse = c_nr.norm();
-    let total_angle = transverse.atan2(u);
+    // sqrt, not hypot: air-velocity components are far from overflow.
+    let transverse = c_nr.norm_sqr().sqrt();
+    let total_angle = angles::atan2(transverse, u);
     let env = body.environment();
     let dynamic_pressure = env
         .dynamic_pressure(speed, env.altitude(y[POSITION + 2]))
         .map_or(f64::NAN, |(q, _)| q);
     Sample {
         t_s,
-        alpha_rad: c_nr.im.atan2(u),
+        alpha_rad: angles::atan2(c_nr.im, u),
         beta_rad: (c_nr.re / speed).asin(),
         total_angle_rad: total_angle,
         // alpha_t along the transverse velocity's direction.
@@ -126,6 +127,6 @@ fn sample_with(
         dynamic_pressure,
         position: [y[POSITION], y[POSITION + 1], y[POSITION + 2]],
         phi_rad: y[ROLL_ANGLE],
-        body_axis: body_axis(y),
+        body_axis: [r[(0, 0)], r[(1, 0)], r[(2, 0)]],
     }
 }

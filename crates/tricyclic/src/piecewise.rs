@@ -285,8 +285,7 @@ where
     C: Fn(&FlightState) -> Result<(Coefficients, PathTurn)>,
     T: Fn(&FlightState) -> Result<PathTurn>,
 {
-    let mid = path.trajectory.step(state, 0.5 * h)?;
-    let end = path.trajectory.step(&mid, 0.5 * h)?;
+    let (mid, end) = path.trajectory.halves(state, h)?;
     let (c, at_mid) = (path.conditions)(&mid)?;
     // G' and L' across the segment, from its two ends (central).
     let at_b = (path.turn)(&end)?;

@@ -26,7 +26,7 @@
 
 use crate::error::{Result, TricyclicError};
 use flight::{Coefficient, InputError, Quantity};
-use flight::{PerCoefficient, Units};
+use flight::{PerCoefficient, Units, angles};
 use serde::{Deserialize, Serialize};
 
 pub use flight::DynamicPressure;
@@ -148,7 +148,7 @@ impl PointMass {
             Some(m) => k.c_axial * q * sa / m,
             None => 0.0,
         };
-        let (sin_g, cos_g) = s.gamma_rad.sin_cos();
+        let (sin_g, cos_g) = angles::sin_cos(s.gamma_rad);
         let roll =
             (k.cl_p * s.p_rad_s * d / (2.0 * v_c) + k.cl_delta * self.fin_cant_rad) * q * sa * d
                 / self.ix;
@@ -234,13 +234,22 @@ impl PointMass {
     /// dynamic pressure is checked at the end, as the Runge-Kutta stages
     /// check it along the step.
     fn ballistic_step(&self, s: &FlightState, h: f64) -> Result<FlightState> {
-        let (sin_g, cos_g) = s.gamma_rad.sin_cos();
-        let (u, w) = (s.speed * cos_g, s.speed * sin_g);
+        self.ballistic_arc(s, self.velocity(s), h)
+    }
+
+    /// The velocity (u, w) = V (cos gamma, sin gamma) of `s`.
+    fn velocity(&self, s: &FlightState) -> (f64, f64) {
+        let (sin_g, cos_g) = angles::sin_cos(s.gamma_rad);
+        (s.speed * cos_g, s.speed * sin_g)
+    }
+
+    /// [`Self::ballistic_step`] from `s`, whose velocity is (u, w).
+    fn ballistic_arc(&self, s: &FlightState, (u, w): (f64, f64), h: f64) -> Result<FlightState> {
         let w1 = w - self.g * h;
         let next = FlightState {
             t_s: s.t_s + h,
             speed: (u * u + w1 * w1).sqrt(),
-            gamma_rad: w1.atan2(u),
+            gamma_rad: angles::atan2(w1, u),
             altitude: s.altitude + (w - 0.5 * self.g * h) * h,
             p_rad_s: s.p_rad_s,
             phi_rad: s.phi_rad + s.p_rad_s * h,
@@ -306,6 +315,24 @@ impl Trajectory<'_> {
             pm.ballistic_step(s, h)
         } else {
             pm.runge_kutta_step(s, h, &|s| self.shaping(s))
+        }
+    }
+
+    /// The states h/2 and h after `s`: on the gravity arc both in closed
+    /// form from `s` (its velocity taken once), else two steps of h/2
+    /// ([`Self::step`]), the second from the first.
+    pub fn halves(&self, s: &FlightState, h: f64) -> Result<(FlightState, FlightState)> {
+        let pm = self.point_mass;
+        if self.is_ballistic() {
+            let velocity = pm.velocity(s);
+            Ok((
+                pm.ballistic_arc(s, velocity, 0.5 * h)?,
+                pm.ballistic_arc(s, velocity, h)?,
+            ))
+        } else {
+            let mid = self.step(s, 0.5 * h)?;
+            let end = self.step(&mid, 0.5 * h)?;
+            Ok((mid, end))
         }
     }
 }

@@ -32,14 +32,21 @@ pub(crate) fn entries(
     times: &[f64],
     truth: &[Complex64],
 ) -> Vec<(BudgetEntry, Option<ErrorMetrics>)> {
+    // A step whose term does not apply repeats the previous step's xi: its
+    // metrics are the previous step's, not taken again.
+    let mut previous: Option<(&StepHistory, Result<ErrorMetrics, String>)> = None;
     budget
         .iter()
         .map(|(step, r)| {
-            match r
-                .as_ref()
-                .map_err(String::clone)
-                .and_then(|xi| ErrorMetrics::checked(times, xi, truth))
-            {
+            let metrics = match &previous {
+                Some((p, m)) if *p == r => m.clone(),
+                _ => r
+                    .as_ref()
+                    .map_err(String::clone)
+                    .and_then(|xi| ErrorMetrics::checked(times, xi, truth)),
+            };
+            previous = Some((r, metrics.clone()));
+            match metrics {
                 Ok(m) => (
                     BudgetEntry {
                         step: *step,

@@ -95,15 +95,19 @@ impl ErrorMetrics {
         let mut max_xi = 0.0_f64;
         let mut sum_sq = 0.0;
         let (mut max_alpha, mut max_beta) = (0.0_f64, 0.0_f64);
+        // |z| as sqrt(re^2 + im^2), not hypot: angles in radians are far
+        // from overflow, and hypot costs several times as much.
+        let size = |z: Complex64| z.norm_sqr().sqrt();
         for ((&t, th), six) in times.iter().zip(theory).zip(sixdof) {
             let diff = th - six;
-            let d = diff.norm();
+            let d = size(diff);
             if d > max_d {
                 max_d = d;
                 t_at_max = t;
             }
-            max_xi = max_xi.max(six.norm());
-            max_envelope = max_envelope.max((th.norm() - six.norm()).abs());
+            let six_size = size(*six);
+            max_xi = max_xi.max(six_size);
+            max_envelope = max_envelope.max((size(*th) - six_size).abs());
             sum_sq += d * d;
             max_alpha = max_alpha.max(diff.im.abs());
             max_beta = max_beta.max(diff.re.abs());

@@ -42,6 +42,7 @@ mod readme_formats;
 mod reference_cli;
 mod reliability;
 mod results_fresh;
+mod sixdof_accuracy;
 mod small_angle;
 mod step_sequence;
 mod summary_read_back;

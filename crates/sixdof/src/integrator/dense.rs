@@ -1,13 +1,10 @@
-//! DOP853's continuous extension of order 7, rebuilt from the stages that
-//! ode_solvers evaluates, so that one solve covers the whole output grid.
+//! DOP853's continuous extension of order 7 (Hairer, Nørsett & Wanner,
+//! *Solving Ordinary Differential Equations I*, §II.6, with the
+//! coefficients of Hairer's `dop853.f`), and the grid output it fills.
 //!
-//! ode_solvers 0.6.2 computes DOP853's steps correctly but its dense output
-//! is not accurate (see the parent module). Hairer's continuous extension
-//! (Hairer, Nørsett & Wanner, *Solving Ordinary Differential Equations I*,
-//! §II.6, with the coefficients of Hairer's `dop853.f`) needs only what the
-//! step already computed — the twelve stage derivatives k1..k12 and the
-//! derivative k13 = f(y1) at the step's end — and three more evaluations
-//! k14..k16 at interior points of the step:
+//! The extension needs what the step already computed — the twelve stage
+//! derivatives k1..k12 and the derivative k13 = f(y1) at the step's end —
+//! and three more evaluations k14..k16 at interior points of the step:
 //!
 //! y(t0 + θh) = y0 + θ (F0 + (1-θ) (F1 + θ (F2 + (1-θ) (F3 + θ (F4 + (1-θ) (F5 + θ F6))))))
 //!
@@ -16,339 +13,105 @@
 //! the step, like the step's own, so grid points between step ends are as
 //! accurate as the ends.
 //!
-//! The wrapper sees every evaluation the solver asks for (they pass through
-//! its right-hand side) and every accepted step (through `solout`). In
-//! ode_solvers 0.6.2 an attempted step evaluates stages 2 to 12 in order, and
-//! an accepted one then evaluates k13 at its end before calling `solout`; so
-//! at `solout` the last twelve evaluations are stages 2..12 and k13, and k1
-//! is the k13 of the step before. [`StageLog`] keeps the last twelve; each
-//! accepted step checks their times against t0 + c_i h before using them, so
-//! a solver that evaluated in another order would be reported, never
-//! interpolated silently.
+//! The extension is built only for a step that holds a grid point. With a
+//! few grid points in the step, each is y0 + w_Δ(θ) Δy + h Σ_j w_j(θ) k_j,
+//! the same polynomial with its weights taken per point (13 vector terms
+//! a point); with more, the F_i are formed once (48 vector terms) and each
+//! point costs 7.
 
-// The coefficients are written with the digits they are published with;
-// the compiler rounds each to the nearest f64.
-#![allow(clippy::excessive_precision)]
-
+use super::failure::IntegrationFailure;
+use super::tableau::{A_EXTRA, C, D, EXTENSION_TERMS, S14, S15, S16};
+use super::{Solved, StepStats};
 use flight::OutputTimes;
 use nalgebra::SVector;
 
-/// The nodes c_i of stages 1 to 16 (stages 14-16 are the continuous
-/// extension's).
-pub(super) const C: [f64; 16] = [
-    0.0,
-    0.526001519587677318785587544488e-01,
-    0.789002279381515978178381316732e-01,
-    0.118350341907227396726757197510,
-    0.281649658092772603273242802490,
-    0.333333333333333333333333333333,
-    0.25,
-    0.307692307692307692307692307692,
-    0.651282051282051282051282051282,
-    0.6,
-    0.857142857142857142857142857142,
-    1.0,
-    1.0,
-    0.1,
-    0.2,
-    0.777777777777777777777777777778,
-];
+/// Grid points in a step up to which each is interpolated with its own
+/// weights rather than from the F_i formed once.
+const POINTWISE_MAX: usize = 3;
 
-/// The rows a_14,j, a_15,j and a_16,j (j = 1..15) of the extra stages.
-const A_EXTRA: [[f64; 15]; 3] = [
-    [
-        5.61675022830479523392909219681e-2,
-        0.0,
-        0.0,
-        0.0,
-        0.0,
-        0.0,
-        2.53500210216624811088794765333e-1,
-        -2.46239037470802489917441475441e-1,
-        -1.24191423263816360469010140626e-1,
-        1.5329179827876569731206322685e-1,
-        8.20105229563468988491666602057e-3,
-        7.56789766054569976138603589584e-3,
-        -8.298e-3,
-        0.0,
-        0.0,
-    ],
-    [
-        3.18346481635021405060768473261e-2,
-        0.0,
-        0.0,
-        0.0,
-        0.0,
-        2.83009096723667755288322961402e-2,
-        5.35419883074385676223797384372e-2,
-        -5.49237485713909884646569340306e-2,
-        0.0,
-        0.0,
-        -1.08347328697249322858509316994e-4,
-        3.82571090835658412954920192323e-4,
-        -3.40465008687404560802977114492e-4,
-        1.41312443674632500278074618366e-1,
-        0.0,
-    ],
-    [
-        -4.28896301583791923408573538692e-1,
-        0.0,
-        0.0,
-        0.0,
-        0.0,
-        -4.69762141536116384314449447206,
-        7.68342119606259904184240953878,
-        4.06898981839711007970213554331,
-        3.56727187455281109270669543021e-1,
-        0.0,
-        0.0,
-        0.0,
-        -1.39902416515901462129418009734e-3,
-        2.9475147891527723389556272149,
-        -9.15095847217987001081870187138,
-    ],
-];
-
-/// The coefficients d_ij (i = 4..7, j = 1..16) of F3..F6.
-const D: [[f64; 16]; 4] = [
-    [
-        -0.84289382761090128651353491142e1,
-        0.0,
-        0.0,
-        0.0,
-        0.0,
-        0.56671495351937776962531783590,
-        -0.30689499459498916912797304727e1,
-        0.23846676565120698287728149680e1,
-        0.21170345824450282767155149946e1,
-        -0.87139158377797299206789907490,
-        0.22404374302607882758541771650e1,
-        0.63157877876946881815570249290,
-        -0.88990336451333310820698117400e-1,
-        0.18148505520854727256656404962e2,
-        -0.91946323924783554000451984436e1,
-        -0.44360363875948939664310572000e1,
-    ],
-    [
-        0.10427508642579134603413151009e2,
-        0.0,
-        0.0,
-        0.0,
-        0.0,
-        0.24228349177525818288430175319e3,
-        0.16520045171727028198505394887e3,
-        -0.37454675472269020279518312152e3,
-        -0.22113666853125306036270938578e2,
-        0.77334326684722638389603898808e1,
-        -0.30674084731089398182061213626e2,
-        -0.93321305264302278729567221706e1,
-        0.15697238121770843886131091075e2,
-        -0.31139403219565177677282850411e2,
-        -0.93529243588444783865713862664e1,
-        0.35816841486394083752465898540e2,
-    ],
-    [
-        0.19985053242002433820987653617e2,
-        0.0,
-        0.0,
-        0.0,
-        0.0,
-        -0.38703730874935176555105901742e3,
-        -0.18917813819516756882830838328e3,
-        0.52780815920542364900561016686e3,
-        -0.11573902539959630126141871134e2,
-        0.68812326946963000169666922661e1,
-        -0.10006050966910838403183860980e1,
-        0.77771377980534432092869265740,
-        -0.27782057523535084065932004339e1,
-        -0.60196695231264120758267380846e2,
-        0.84320405506677161018159903784e2,
-        0.11992291136182789328035130030e2,
-    ],
-    [
-        -0.25693933462703749003312586129e2,
-        0.0,
-        0.0,
-        0.0,
-        0.0,
-        -0.15418974869023643374053993627e3,
-        -0.23152937917604549567536039109e3,
-        0.35763911791061412378285349910e3,
-        0.93405324183624310003907691704e2,
-        -0.37458323136451633156875139351e2,
-        0.10409964950896230045147246184e3,
-        0.29840293426660503123344363579e2,
-        -0.43533456590011143754432175058e2,
-        0.96324553959188282948394950600e2,
-        -0.39177261675615439165231486172e2,
-        -0.14972683625798562581422125276e3,
-    ],
-];
-
-/// The last twelve right-hand-side evaluations the solver asked for, as
-/// (time, derivative), in a ring.
-#[derive(Debug, Clone)]
-pub(super) struct StageLog<const N: usize> {
-    times: [f64; 12],
-    rates: [SVector<f64, N>; 12],
-    /// Where the next evaluation goes (the oldest entry).
-    next: usize,
-}
-
-impl<const N: usize> StageLog<N> {
-    pub(super) fn new() -> Self {
-        Self {
-            times: [f64::NAN; 12],
-            rates: [SVector::zeros(); 12],
-            next: 0,
+/// The three extra stages k14..k16 of the step (t0, y0, h) into k[13..16],
+/// each evaluated by `rate(t, y, into)`; k[0..13] hold k1..k13.
+#[inline(always)]
+pub(super) fn extra_stages<const N: usize, E>(
+    k: &mut [SVector<f64, N>; 16],
+    (t0, y0, h): (f64, &SVector<f64, N>, f64),
+    mut rate: impl FnMut(f64, &SVector<f64, N>, &mut SVector<f64, N>) -> Result<(), E>,
+) -> Result<(), E> {
+    for (r, terms) in [S14, S15, S16].into_iter().enumerate() {
+        let mut y = *y0;
+        for j in terms {
+            y += k[j] * (h * A_EXTRA[r][j]);
         }
-    }
-
-    pub(super) fn push(&mut self, t: f64, rate: &SVector<f64, N>) {
-        self.times[self.next] = t;
-        self.rates[self.next] = *rate;
-        self.next = (self.next + 1) % 12;
-    }
-
-    /// The i-th oldest of the twelve (0 the oldest).
-    fn get(&self, i: usize) -> (f64, &SVector<f64, N>) {
-        let j = (self.next + i) % 12;
-        (self.times[j], &self.rates[j])
-    }
-}
-
-/// The stages did not come in the order this module was written for.
-#[derive(Debug, Clone, Copy, PartialEq)]
-pub(super) struct StageOrder;
-
-/// Checks that the log holds the stages of the step [t0, t1]: the times of
-/// its first eleven entries are the stage times t0 + c_i h of stages 2..12
-/// (stage 12 may be logged at t0: ode_solvers 0.6.2 has c12 = 0, which an
-/// autonomous system does not feel), and its last entry is k13 = `rate1`
-/// at t1.
-fn check_log<const N: usize>(
-    log: &StageLog<N>,
-    t0: f64,
-    (t1, rate1): (f64, &SVector<f64, N>),
-) -> Result<(), StageOrder> {
-    let h = t1 - t0;
-    let close = |t: f64, expected: f64| (t - expected).abs() <= 1e-12 * (t0.abs() + h.abs());
-    for i in 0..11 {
-        let (t, _) = log.get(i);
-        let stage = i + 1;
-        if !(close(t, t0 + C[stage] * h) || (stage == 11 && close(t, t0))) {
-            return Err(StageOrder);
-        }
-    }
-    let (t, rate) = log.get(11);
-    if t != t1 || rate != rate1 {
-        return Err(StageOrder);
+        rate(t0 + C[13 + r] * h, &y, &mut k[13 + r])?;
     }
     Ok(())
 }
 
-/// One accepted step, [t0, t0 + h], with everything its continuous extension
-/// needs: filled in place (the run keeps one), so that no step copies its
-/// stages unless it holds a grid point.
-pub(super) struct Step<const N: usize> {
-    pub(super) t0: f64,
-    pub(super) h: f64,
-    pub(super) y0: SVector<f64, N>,
-    pub(super) y1: SVector<f64, N>,
-    /// k1 .. k13 (k13 = f(y1)); k14 .. k16 once [`Step::extend`] ran.
-    k: [SVector<f64, N>; 16],
+/// The polynomial's factors of F0..F6 at θ (the nesting multiplied out).
+#[inline(always)]
+fn factors(theta: f64) -> [f64; 7] {
+    let theta1 = 1.0 - theta;
+    let mut c = [0.0; 7];
+    c[0] = theta;
+    for i in 1..7 {
+        c[i] = c[i - 1] * if i % 2 == 1 { theta1 } else { theta };
+    }
+    c
 }
 
-impl<const N: usize> Step<N> {
-    fn empty() -> Self {
-        Self {
-            t0: 0.0,
-            h: 0.0,
-            y0: SVector::zeros(),
-            y1: SVector::zeros(),
-            k: [SVector::zeros(); 16],
+/// y(t0 + θh) from the step's k1..k16, with its own weights:
+/// y0 + (c0 - c1 + 2 c2) Δy + h ((c1 - c2) k1 - c2 k13 + Σ_j Σ_r c_{3+r} d_rj k_j).
+#[inline(always)]
+pub(super) fn pointwise<const N: usize>(
+    k: &[SVector<f64, N>; 16],
+    (y0, y1, h): (&SVector<f64, N>, &SVector<f64, N>, f64),
+    theta: f64,
+) -> SVector<f64, N> {
+    let c = factors(theta);
+    let mut sum = SVector::<f64, N>::zeros();
+    for &j in &EXTENSION_TERMS {
+        let mut w = c[3] * D[0][j] + c[4] * D[1][j] + c[5] * D[2][j] + c[6] * D[3][j];
+        if j == 0 {
+            w += c[1] - c[2];
+        } else if j == 12 {
+            w -= c[2];
         }
+        sum += k[j] * w;
     }
-
-    /// The step from (t0, y0, k1 = f(y0)) to (t1, y1, k13 = f(y1)), its
-    /// stages 2..12 from the log (checked by [`check_log`]).
-    fn fill(
-        &mut self,
-        log: &StageLog<N>,
-        (t0, y0, rate0): (f64, &SVector<f64, N>, &SVector<f64, N>),
-        (t1, y1, rate1): (f64, &SVector<f64, N>, &SVector<f64, N>),
-    ) {
-        self.t0 = t0;
-        self.h = t1 - t0;
-        self.y0 = *y0;
-        self.y1 = *y1;
-        self.k[0] = *rate0;
-        for i in 0..11 {
-            self.k[i + 1] = *log.get(i).1;
-        }
-        self.k[12] = *rate1;
-    }
-
-    /// The three extra stages k14..k16, evaluated by `rate`, and the
-    /// continuous extension, written into `out`.
-    pub(super) fn extend<E>(
-        &mut self,
-        mut rate: impl FnMut(f64, &SVector<f64, N>) -> Result<SVector<f64, N>, E>,
-        out: &mut Interpolant<N>,
-    ) -> Result<(), E> {
-        for (row, a) in A_EXTRA.iter().enumerate() {
-            let stage = 13 + row;
-            let mut sum = SVector::<f64, N>::zeros();
-            for (kj, &aj) in self.k.iter().zip(a).take(stage) {
-                if aj != 0.0 {
-                    sum += kj * aj;
-                }
-            }
-            self.k[stage] = rate(self.t0 + C[stage] * self.h, &(self.y0 + sum * self.h))?;
-        }
-        let dy = self.y1 - self.y0;
-        let h = self.h;
-        let f = &mut out.f;
-        f[0] = dy;
-        f[1] = self.k[0] * h - dy;
-        f[2] = dy * 2.0 - (self.k[0] + self.k[12]) * h;
-        for (fi, d) in f[3..].iter_mut().zip(&D) {
-            let mut sum = SVector::<f64, N>::zeros();
-            for (kj, &dj) in self.k.iter().zip(d) {
-                if dj != 0.0 {
-                    sum += kj * dj;
-                }
-            }
-            *fi = sum * h;
-        }
-        out.t0 = self.t0;
-        out.h = h;
-        out.y0 = self.y0;
-        Ok(())
-    }
+    y0 + (y1 - y0) * (c[0] - c[1] + 2.0 * c[2]) + sum * h
 }
 
-/// The continuous extension on one step.
+/// The continuous extension on one step, its F_i formed once.
 pub(super) struct Interpolant<const N: usize> {
-    t0: f64,
-    h: f64,
     y0: SVector<f64, N>,
     f: [SVector<f64, N>; 7],
 }
 
 impl<const N: usize> Interpolant<N> {
-    fn empty() -> Self {
-        Self {
-            t0: 0.0,
-            h: 0.0,
-            y0: SVector::zeros(),
-            f: [SVector::zeros(); 7],
+    /// The F_i of the step (y0, y1, h) from its k1..k16.
+    #[inline(always)]
+    pub(super) fn new(
+        k: &[SVector<f64, N>; 16],
+        (y0, y1, h): (&SVector<f64, N>, &SVector<f64, N>, f64),
+    ) -> Self {
+        let dy = y1 - y0;
+        let mut f = [SVector::zeros(); 7];
+        f[0] = dy;
+        f[1] = k[0] * h - dy;
+        f[2] = dy * 2.0 - (k[0] + k[12]) * h;
+        for (fi, d) in f[3..].iter_mut().zip(&D) {
+            let mut sum = SVector::<f64, N>::zeros();
+            for &j in &EXTENSION_TERMS {
+                sum += k[j] * d[j];
+            }
+            *fi = sum * h;
         }
+        Self { y0: *y0, f }
     }
 
-    /// y(t), t in the step.
-    pub(super) fn at(&self, t: f64) -> SVector<f64, N> {
-        let theta = (t - self.t0) / self.h;
+    /// y(t0 + θh).
+    #[inline(always)]
+    pub(super) fn at(&self, theta: f64) -> SVector<f64, N> {
         let theta1 = 1.0 - theta;
         let f = &self.f;
         let inner = f[5] + f[6] * theta;
@@ -361,124 +124,89 @@ impl<const N: usize> Interpolant<N> {
     }
 }
 
-/// Most accepted steps in one ode_solvers solve: it keeps every step's state
-/// (its sparse output), so a long run is solved in pieces of this many steps,
-/// each restarted from the last one's end with its last step size. That
-/// bounds the solver's memory at about 8192 states whatever `max_steps` is.
-pub(super) const STEPS_PER_SOLVE: u32 = 8192;
-
-/// Why the output could not follow an accepted step.
-#[derive(Debug, Clone, Copy, PartialEq)]
-pub(super) enum Stop<E> {
-    /// The stages were not those of the step (see [`StageOrder`]).
-    StageOrder,
-    /// An extra stage could not be evaluated.
-    Rate(f64, E),
-}
-
-/// The grid output of a run under way: the last accepted point and the
-/// states on the grid points reached so far.
+/// The grid output of a run under way: the states on the grid points
+/// reached so far, and the accepted steps' ends when the run records them.
 pub(super) struct GridOutput<const N: usize> {
-    pub(super) log: StageLog<N>,
-    /// The last accepted (t, y, f(y)).
-    last: (f64, SVector<f64, N>, SVector<f64, N>),
     grid: OutputTimes,
     /// One state per grid point reached.
-    pub(super) zs: Vec<SVector<f64, N>>,
-    /// Evaluations for the extra stages.
-    pub(super) extra_evals: u64,
-    /// Accepted steps in the current solve.
-    pub(super) steps_in_solve: u32,
-    /// The last accepted step's size.
-    pub(super) last_h: f64,
-    /// The step being interpolated and its continuous extension (kept, so
-    /// that no step moves them).
-    step: Step<N>,
-    interpolant: Interpolant<N>,
+    states: Vec<SVector<f64, N>>,
     /// Every accepted step's end, when the run records its steps.
     pub(super) record: Option<Vec<f64>>,
 }
 
 impl<const N: usize> GridOutput<N> {
-    /// Starts at the grid's first point with y0 (f(y0) is given by
-    /// [`Self::start`]).
-    pub(super) fn new(grid: &OutputTimes, y0: SVector<f64, N>) -> Self {
-        let mut zs = Vec::with_capacity(grid.len());
-        zs.push(y0);
+    /// Starts at the grid's first point with y0.
+    pub(super) fn new(grid: &OutputTimes, y0: SVector<f64, N>, record: bool) -> Self {
+        let mut states = Vec::with_capacity(grid.len());
+        states.push(y0);
         Self {
-            log: StageLog::new(),
-            last: (grid.t0_s(), y0, SVector::zeros()),
             grid: grid.clone(),
-            zs,
-            extra_evals: 0,
-            steps_in_solve: 0,
-            last_h: 0.0,
-            step: Step::empty(),
-            interpolant: Interpolant::empty(),
-            record: None,
+            states,
+            record: record.then(Vec::new),
         }
-    }
-
-    /// f(y0), the first step's k1.
-    pub(super) fn start(&mut self, rate0: SVector<f64, N>) {
-        self.last.2 = rate0;
-    }
-
-    /// The last accepted time and state.
-    pub(super) fn last(&self) -> (f64, SVector<f64, N>) {
-        (self.last.0, self.last.1)
     }
 
     /// Whether every grid point has its state.
     pub(super) fn complete(&self) -> bool {
-        self.zs.len() == self.grid.len()
+        self.states.len() == self.grid.len()
     }
 
-    /// Takes the accepted step to (t1, y1, f(y1)): fills the grid points in
-    /// (t0, t1] from the continuous extension (a point within a few
-    /// rounding errors of t1 takes y1 itself), evaluating the extra stages
-    /// by `rate` only if the step holds a grid point.
-    pub(super) fn accept<E>(
+    /// The grid points strictly inside the step (t0, t1]: those the
+    /// continuous extension fills (a point within a few rounding errors of
+    /// t1 takes y1 itself).
+    #[inline(always)]
+    pub(super) fn inside(&self, t0: f64, t1: f64) -> usize {
+        let at_end = 4.0 * f64::EPSILON * t1.abs().max((t1 - t0).abs());
+        (self.states.len()..self.grid.len())
+            .take_while(|&i| self.grid.time(i) < t1 - at_end)
+            .count()
+    }
+
+    /// Takes the accepted step (t0, y0) -> (t1, y1) with its stages `k`:
+    /// fills the `inside` grid points in it from the continuous extension
+    /// (k14..k16 evaluated when `inside` > 0), then the points at its end
+    /// with y1, and records its end when the run records its steps.
+    #[inline(always)]
+    pub(super) fn accept(
         &mut self,
-        (t1, y1, rate1): (f64, &SVector<f64, N>, &SVector<f64, N>),
-        mut rate: impl FnMut(f64, &SVector<f64, N>) -> Result<SVector<f64, N>, E>,
-    ) -> Result<(), Stop<E>> {
-        let t0 = self.last.0;
-        check_log(&self.log, t0, (t1, rate1)).map_err(|StageOrder| Stop::StageOrder)?;
+        k: &[SVector<f64, N>; 16],
+        (t0, y0): (f64, &SVector<f64, N>),
+        (t1, y1): (f64, &SVector<f64, N>),
+        inside: usize,
+    ) {
         let h = t1 - t0;
-        let at_end = 4.0 * f64::EPSILON * t1.abs().max(h.abs());
-        let mut extended = false;
-        while self.zs.len() < self.grid.len() {
-            let t = self.grid.time(self.zs.len());
-            if (t - t1).abs() <= at_end {
-                self.zs.push(*y1);
-            } else if t < t1 {
-                if !extended {
-                    let (_, y0, rate0) = &self.last;
-                    self.step.fill(&self.log, (t0, y0, rate0), (t1, y1, rate1));
-                    let mut last_t = t0;
-                    let counted = |t: f64, y: &SVector<f64, N>| {
-                        last_t = t;
-                        rate(t, y)
-                    };
-                    self.extra_evals += 3;
-                    self.step
-                        .extend(counted, &mut self.interpolant)
-                        .map_err(|e| Stop::Rate(last_t, e))?;
-                    extended = true;
-                }
-                self.zs.push(self.interpolant.at(t));
-            } else {
-                break;
+        let first = self.states.len();
+        let theta = |i: usize| (self.grid.time(i) - t0) / h;
+        if inside <= POINTWISE_MAX {
+            for i in first..first + inside {
+                self.states.push(pointwise(k, (y0, y1, h), theta(i)));
+            }
+        } else {
+            let interpolant = Interpolant::new(k, (y0, y1, h));
+            for i in first..first + inside {
+                self.states.push(interpolant.at(theta(i)));
             }
         }
-        self.last = (t1, *y1, *rate1);
-        self.last_h = h;
+        let at_end = 4.0 * f64::EPSILON * t1.abs().max(h.abs());
+        while !self.complete() && (self.grid.time(self.states.len()) - t1).abs() <= at_end {
+            self.states.push(*y1);
+        }
         if let Some(ends) = &mut self.record {
             ends.push(t1);
         }
-        self.steps_in_solve += 1;
-        Ok(())
+    }
+
+    /// The states reached, with the statistics and how the run ended.
+    pub(super) fn finish<F>(
+        &mut self,
+        stats: StepStats,
+        error: Result<(), IntegrationFailure<F>>,
+    ) -> Solved<N, F> {
+        Solved {
+            zs: std::mem::take(&mut self.states),
+            stats,
+            error,
+        }
     }
 }
 
@@ -486,33 +214,42 @@ impl<const N: usize> GridOutput<N> {
 mod tests {
     use super::*;
 
-    /// On a quadrature y' = g(t) the stages are k_i = g(t0 + c_i h), and a
-    /// continuous extension of order 7 integrates every polynomial g of
-    /// degree up to 6 exactly at every θ (its quadrature conditions
-    /// Σ b_i(θ) c_i^(q-1) = θ^q / q for q = 1..7).
+    /// The stages of the quadrature y' = g(t) on the step (t0, h): k_i =
+    /// g(t0 + c_i h), whatever the state.
+    fn quadrature_stages(g: impl Fn(f64) -> f64, t0: f64, h: f64) -> [SVector<f64, 1>; 16] {
+        let mut k = [SVector::<f64, 1>::zeros(); 16];
+        for (i, ki) in k.iter_mut().enumerate() {
+            *ki = SVector::<f64, 1>::new(g(t0 + C[i] * h));
+        }
+        k
+    }
+
+    /// On a quadrature y' = g(t) a continuous extension of order 7
+    /// integrates every polynomial g of degree up to 6 exactly at every θ
+    /// (its quadrature conditions Σ b_i(θ) c_i^(q-1) = θ^q / q for
+    /// q = 1..7), in both of its forms.
     #[test]
     fn dop853_continuous_extension_is_exact_for_degree_six_quadratures() {
         let (t0, h) = (0.3, 0.7);
         for degree in 0..=6 {
-            let g = |t: f64| SVector::<f64, 1>::new((t - t0).powi(degree));
+            let g = |t: f64| (t - t0).powi(degree);
             let y = |t: f64| (t - t0).powi(degree + 1) / f64::from(degree + 1);
-            let mut k = [SVector::<f64, 1>::zeros(); 16];
-            for (i, ki) in k.iter_mut().enumerate().take(13) {
-                *ki = g(t0 + C[i] * h);
-            }
-            let mut step = Step {
-                t0,
-                h,
-                y0: SVector::<f64, 1>::new(y(t0)),
-                y1: SVector::<f64, 1>::new(y(t0 + h)),
-                k,
-            };
-            let mut interp = Interpolant::empty();
-            step.extend(|t, _y| Ok::<_, ()>(g(t)), &mut interp).unwrap();
+            let k = quadrature_stages(g, t0, h);
+            let (y0, y1) = (
+                SVector::<f64, 1>::new(y(t0)),
+                SVector::<f64, 1>::new(y(t0 + h)),
+            );
+            let interp = Interpolant::new(&k, (&y0, &y1, h));
             for i in 0..=10 {
-                let t = t0 + h * f64::from(i) / 10.0;
-                let err = (interp.at(t)[0] - y(t)).abs();
+                let theta = f64::from(i) / 10.0;
+                let t = t0 + h * theta;
+                let err = (interp.at(theta)[0] - y(t)).abs();
                 assert!(err < 1e-14, "degree {degree}, t = {t}: error {err:e}");
+                let err = (pointwise(&k, (&y0, &y1, h), theta)[0] - y(t)).abs();
+                assert!(
+                    err < 1e-14,
+                    "pointwise, degree {degree}, t = {t}: error {err:e}"
+                );
             }
         }
     }
@@ -521,22 +258,42 @@ mod tests {
     /// test above could fail.
     #[test]
     fn dop853_continuous_extension_is_not_exact_for_degree_seven() {
-        let (t0, h) = (0.0, 1.0);
-        let g = |t: f64| SVector::<f64, 1>::new(t.powi(7));
-        let mut k = [SVector::<f64, 1>::zeros(); 16];
-        for (i, ki) in k.iter_mut().enumerate().take(13) {
-            *ki = g(C[i]);
-        }
-        let mut step = Step {
-            t0,
-            h,
-            y0: SVector::<f64, 1>::new(0.0),
-            y1: SVector::<f64, 1>::new(1.0 / 8.0),
-            k,
-        };
-        let mut interp = Interpolant::empty();
-        step.extend(|t, _y| Ok::<_, ()>(g(t)), &mut interp).unwrap();
-        let err = (interp.at(0.5)[0] - 0.5f64.powi(8) / 8.0).abs();
+        let g = |t: f64| t.powi(7);
+        let k = quadrature_stages(g, 0.0, 1.0);
+        let (y0, y1) = (
+            SVector::<f64, 1>::new(0.0),
+            SVector::<f64, 1>::new(1.0 / 8.0),
+        );
+        let want = 0.5f64.powi(8) / 8.0;
+        let err = (Interpolant::new(&k, (&y0, &y1, 1.0)).at(0.5)[0] - want).abs();
         assert!(err > 1e-8, "error {err:e}");
+        let err = (pointwise(&k, (&y0, &y1, 1.0), 0.5)[0] - want).abs();
+        assert!(err > 1e-8, "pointwise: error {err:e}");
+    }
+
+    /// The extra stages' states are y0 + h Σ a_ij k_j: on y' = 1 with
+    /// k_j = 1 each is y0 + c_i h.
+    #[test]
+    fn extra_stages_are_taken_at_their_nodes() {
+        let mut k = [SVector::<f64, 1>::new(1.0); 16];
+        let mut seen = Vec::new();
+        extra_stages(
+            &mut k,
+            (2.0, &SVector::<f64, 1>::new(5.0), 0.5),
+            |t, y, out| {
+                seen.push((t, y[0]));
+                *out = SVector::<f64, 1>::new(1.0);
+                Ok::<_, ()>(())
+            },
+        )
+        .unwrap();
+        for (r, (t, y)) in seen.into_iter().enumerate() {
+            assert!((t - (2.0 + C[13 + r] * 0.5)).abs() < 1e-15);
+            assert!(
+                (y - (5.0 + C[13 + r] * 0.5)).abs() < 1e-14,
+                "stage {}",
+                14 + r
+            );
+        }
     }
 }

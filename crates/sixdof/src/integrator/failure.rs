@@ -72,21 +72,9 @@ pub enum IntegrationFailure<F> {
         /// The limit.
         max_steps: u32,
     },
-    /// The solver did not evaluate DOP853's stages in the order the grid
-    /// output was written for (a changed ode_solvers version), so the grid
-    /// cannot be filled from its steps.
-    #[error(
-        "at t = {:.6} s: ode_solvers did not evaluate DOP853's stages in the order the \
-         grid output expects (a changed ode_solvers version?); sixdof.method = \"dopri5\" \
-         does not depend on it",
-        Num(*.t_s)
-    )]
-    SolverStages {
-        /// Time of the last accepted step (s).
-        t_s: f64,
-    },
-    /// A run along a given step sequence reached its last step before the
-    /// last output time.
+    /// The steps ended before the last output time: a run along the steps
+    /// of another run that does not reach this run's last output time (or
+    /// an adaptive run whose last step missed it, which rounding cannot do).
     #[error(
         "at t = {:.6} s: the step sequence ends before the last output time (a run along the steps of another run must have its output times)",
         Num(*.t_s)

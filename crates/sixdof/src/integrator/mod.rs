@@ -1,30 +1,37 @@
-//! The project's integrator: ode_solvers behind one small interface that
-//! handles its limits in one place.
+//! The project's integrator: three methods behind one small interface
+//! that handles their limits in one place. DOP853, the default, is the
+//! project's own (`dop853`): the step, error estimate and step-size control
+//! of Hairer's `dop853.f` as ode_solvers 0.6.2 takes them, with what
+//! ode_solvers cannot do (below) built in, a run taking 1.36 times its
+//! right-hand sides' instructions on Table I. Dopri5 is ode_solvers'; Rk4 the classical step.
 //!
-//! | ode_solvers limit | how it is handled here |
+//! | limit of ode_solvers 0.6.2 | how it is handled here |
 //! |---|---|
-//! | the right-hand side `System::system` cannot fail | [`Dynamics::derivative`] returns a `Result`; a failure is recorded with its time, and the derivative handed to the solver is NaN, so the adaptive methods reject the step and retry with a third of the step. A failure that persists ends in a step-size underflow, reported with the recorded reason; one that a smaller step avoids (a trial stage that overshot) is forgotten when the next step is accepted |
-//! | no events | [`Dynamics::check_state`] runs after every accepted step (through `solout`) and stops the run with its reason (e.g. tumbling) |
-//! | one scalar rtol and atol for all components | the solver integrates the scaled state y_i / s_i with [`Dynamics::scales`] s_i, so the error of component i is held to about atol s_i + rtol \|y_i\| |
-//! | the dense output of Dop853 and Dopri5 is inaccurate (in ode_solvers 0.6.2 it stays near 1e-6 relative whatever the tolerance, while the step end points follow it: see the test `adaptive_methods_follow_their_tolerance_on_the_grid`), and its grid is built by repeated addition of dx | Dop853 runs as one solve over the whole grid with step-end output, and the grid points t_k = t0 + k dt (by multiplication) are filled from DOP853's own continuous extension of order 7, rebuilt in `dense` from the stages the solver evaluates (they pass through the right-hand side here) and three more evaluations, for the steps that hold a grid point only; a run is solved in pieces of at most 8192 steps, since ode_solvers keeps every step's state. Dopri5 integrates each output interval [t_k, t_k+1] as its own solve ending exactly on the grid point, each starting with the mean step of the one before |
-//! | Dop853's nodes c12 and c13 are 0 instead of 1 in ode_solvers 0.6.2, so a right-hand side that depends on t explicitly is evaluated at the wrong time in stage 12 | the rigid body's equations are autonomous (flat earth, steady atmosphere): their derivative ignores t, which the solver passes only to stages; a non-autonomous [`Dynamics`] should use Dopri5 or Rk4 |
+//! | the right-hand side `System::system` cannot fail | [`Dynamics::derivative`] returns a `Result`. DOP853: a failed evaluation ends its step, whose error estimate is then not finite, and the step is retried with a third of its size; a rate that is not finite does the same (the error estimate is the one check per step, and only a failed step is searched for the stage at fault). Dopri5 and Rk4: the failure is recorded and the derivative handed to the solver is NaN, to the same effect. A failure that persists ends in a step-size underflow, reported with the recorded reason; one that a smaller step avoids (a trial stage that overshot) is forgotten when the next step is accepted |
+//! | no events | [`Dynamics::check_state`] runs after every accepted step and stops the run with its reason (e.g. tumbling) |
+//! | one scalar rtol and atol for all components | DOP853 weighs component i in its error norm by atol s_i + rtol max(\|y0_i\|, \|y1_i\|) with [`Dynamics::scales`] s_i, the norm of y_i / s_i under one tolerance; Dopri5 and Rk4 integrate the scaled state y_i / s_i (`scaled`) |
+//! | the dense output of Dop853 and Dopri5 is inaccurate (it stays near 1e-6 relative whatever the tolerance, while the step end points follow it: see the test `adaptive_methods_follow_their_tolerance_on_the_grid`), its grid is built by repeated addition of dx, and every step's state is kept | DOP853 fills the grid points t_k = t0 + k dt (by multiplication) from its own continuous extension of order 7 (`dense`), evaluated only for the steps that hold a grid point, and keeps nothing else. Dopri5 integrates each output interval [t_k, t_k+1] as its own solve ending exactly on the grid point, each starting with the mean step of the one before |
+//! | Dop853's nodes c12 and c13 are 0 instead of 1 | the project's DOP853 has them right; Dopri5 and Rk4 are unaffected |
 //! | Rk4 stores every step, at x advanced by repeated addition, and has no step limit | the classical RK4 step is done here, one output interval at a time in units of its own step h = dt / steps_per_output from t_k = t0 + k dt, keeping only the current state; its (len - 1) steps_per_output steps count against `max_steps` |
 //!
 //! The state is a fixed-size `SVector<f64, N>`, so no step allocates for
 //! the state; the right-hand side is the caller's and must not allocate.
+//! DOP853 calls [`Dynamics::derivative_into`], which writes each stage in
+//! place.
 //!
-//! Every limit of ode_solvers is handled in this module and its files and
-//! nowhere else, as the table above says:
+//! Every limit is handled in this module and its files and nowhere else:
 //!
 //! | file | holds |
 //! |---|---|
 //! | `mod.rs` | the [`Dynamics`] trait, the [`IntegrationMethod`], the settings [`IntegratorConfig`] and their rules ([`InvalidSetting`]), [`StepStats`], the output [`GridStates`], [`integrate`] |
 //! | `failure` | [`IntegrationFailure`], and [`NonFinite`], the failure the integrator finds itself |
-//! | `scaled` | the ode_solvers system of the scaled state, which records failures and runs the state checks |
-//! | `dop853` | Dop853 as one solve over the grid, filled from `dense` |
-//! | `dense` | DOP853's continuous extension of order 7 |
-//! | `dopri5` | Dopri5, one solve per output interval |
+//! | `tableau` | DOP853's coefficients and the stages each stage combines |
+//! | `dop853` | DOP853: the stages, the error estimate, the controller, the run over the grid |
+//! | `simd` | the width of the steps' vector arithmetic (AVX where the processor has it, the same bits) |
+//! | `dense` | DOP853's continuous extension of order 7 and the grid output it fills |
 //! | `replay` | DOP853 along the steps another run accepted ([`Steps::Along`]), smooth in the parameters |
+//! | `scaled` | the ode_solvers system of the scaled state (Dopri5, Rk4), which records failures and runs the state checks |
+//! | `dopri5` | Dopri5, one solve per output interval |
 //! | `rk4` | the fixed-step RK4 |
 //!
 //! The integrator is generic: it knows nothing of the rigid body. A
@@ -35,7 +42,6 @@ use flight::{Num, OutputTimes, TimeGrid};
 use nalgebra::SVector;
 use ode_solvers::dop_shared::Stats;
 use serde::{Deserialize, Serialize};
-use std::cell::{Cell, RefCell};
 use std::fmt;
 
 mod dense;
@@ -45,10 +51,10 @@ mod failure;
 mod replay;
 mod rk4;
 mod scaled;
+mod simd;
+mod tableau;
 
-use dense::GridOutput;
 pub use failure::{IntegrationFailure, NonFinite};
-use scaled::Scaled;
 
 /// A system of ordinary differential equations y' = f(t, y) that can fail.
 ///
@@ -61,6 +67,20 @@ pub trait Dynamics<const N: usize> {
 
     /// The derivative f(t, y). Must not allocate.
     fn derivative(&self, t: f64, y: &SVector<f64, N>) -> Result<SVector<f64, N>, Self::Failure>;
+
+    /// f(t, y) written into `dy`: what DOP853 calls, straight into its
+    /// stage. Defaults to [`Self::derivative`]; a right-hand side written in
+    /// place saves a copy of the state per evaluation (the rigid body's is).
+    #[inline(always)]
+    fn derivative_into(
+        &self,
+        t: f64,
+        y: &SVector<f64, N>,
+        dy: &mut SVector<f64, N>,
+    ) -> Result<(), Self::Failure> {
+        *dy = self.derivative(t, y)?;
+        Ok(())
+    }
 
     /// Checks an accepted state; an error stops the run. It should reject
     /// every state at which [`Self::derivative`] fails, so that a failure at
@@ -327,83 +347,55 @@ pub(crate) fn integrate_on<D: Dynamics<N>, const N: usize>(
         });
     }
     let scale = dynamics.scales(y0);
-    let failure = Cell::new(None);
-    let stopped = Cell::new(false);
-    let stage_order = Cell::new(false);
-    let z0 = y0.component_div(&scale);
-    let system = |t0: f64, time_unit: f64, output| Scaled {
-        dynamics,
-        t0,
-        time_unit,
-        scale,
-        rate_factor: scale.map(|s| time_unit / s),
-        failure: &failure,
-        stopped: &stopped,
-        output,
-        stage_order: &stage_order,
-    };
     let mut recorded_steps = None;
+    // The failure a scaled method recorded: the reason for a state that is
+    // not finite.
+    let mut reason = None;
     let solved = match config.method {
-        IntegrationMethod::Dop853 => {
-            let mut out = GridOutput::new(grid, z0);
-            if steps == Steps::Record {
-                out.record = Some(Vec::new());
+        IntegrationMethod::Dop853 => match steps {
+            Steps::Along(sequence) => {
+                replay::along(config, dynamics, &scale, *y0, grid, &sequence.ends_s)
             }
-            let output = RefCell::new(out);
-            let system = system(0.0, 1.0, Some(&output));
-            let solved = match steps {
-                Steps::Along(sequence) => {
-                    replay::along(system, z0, grid, &output, &sequence.ends_s)
-                }
-                Steps::Adaptive | Steps::Record => {
-                    dop853::single_solve(config, system, z0, grid, &output)
-                }
-            };
-            recorded_steps = output
-                .borrow_mut()
-                .record
-                .take()
-                .map(|ends_s| StepSequence { ends_s });
+            Steps::Adaptive | Steps::Record => {
+                let (solved, ends_s) = dop853::adaptive(
+                    config,
+                    dynamics,
+                    &scale,
+                    *y0,
+                    grid,
+                    (steps, simd::Width::Widest),
+                );
+                recorded_steps = ends_s.map(|ends_s| StepSequence { ends_s });
+                solved
+            }
+        },
+        IntegrationMethod::Dopri5 => {
+            let (solved, recorded) =
+                scaled::solve(dynamics, &scale, y0, (0.0, 1.0), |system, z0| {
+                    dopri5::per_interval(config, system, z0, grid)
+                });
+            reason = recorded;
             solved
         }
-        IntegrationMethod::Dopri5 => dopri5::per_interval(config, system(0.0, 1.0, None), z0, grid),
         IntegrationMethod::Rk4 => {
             let n = config.rk4_steps_per_output.max(1);
-            rk4::fixed_step(
-                config,
-                // A list's first interval sets the unit; rk4 takes each
-                // interval's own.
-                system(
-                    grid.t0_s(),
-                    grid.uniform_dt_s().unwrap_or_else(|| first_interval(grid)) / f64::from(n),
-                    None,
-                ),
-                z0,
-                grid,
-            )
+            // A list's first interval sets the unit; rk4 takes each
+            // interval's own.
+            let unit = grid.uniform_dt_s().unwrap_or_else(|| first_interval(grid)) / f64::from(n);
+            let (solved, recorded) =
+                scaled::solve(dynamics, &scale, y0, (grid.t0_s(), unit), |system, z0| {
+                    rk4::fixed_step(config, system, z0, grid)
+                });
+            reason = recorded;
+            solved
         }
     };
-    let recorded = failure.get();
-    let stats = solved.stats;
-    if let Err(e) = solved.error {
-        // A failure recorded by the right-hand side explains an underflow.
-        return Err(match recorded {
-            Some((t_s, failure)) => IntegrationFailure::Dynamics {
-                t_s,
-                failure,
-                stats,
-            },
-            None => e,
-        });
-    }
-    if let (true, Some((t_s, failure))) = (stopped.get(), recorded) {
-        return Err(IntegrationFailure::Dynamics {
-            t_s,
-            failure,
-            stats,
-        });
-    }
-    let states: Vec<SVector<f64, N>> = solved.zs.iter().map(|z| z.component_mul(&scale)).collect();
+    let Solved {
+        zs: states,
+        stats,
+        error,
+    } = solved;
+    error?;
     if let Some((k, component)) = states
         .iter()
         .enumerate()
@@ -411,7 +403,7 @@ pub(crate) fn integrate_on<D: Dynamics<N>, const N: usize>(
     {
         return Err(IntegrationFailure::Dynamics {
             t_s: grid.time(k),
-            failure: recorded.map_or_else(|| NonFinite { component }.into(), |(_, f)| f),
+            failure: reason.unwrap_or_else(|| NonFinite { component }.into()),
             stats,
         });
     }
@@ -433,7 +425,7 @@ fn first_interval(times: &OutputTimes) -> f64 {
     }
 }
 
-/// The scaled states reached, the statistics, and how the solver ended.
+/// The states reached, the statistics, and how the solver ended.
 struct Solved<const N: usize, F> {
     zs: Vec<SVector<f64, N>>,
     stats: StepStats,

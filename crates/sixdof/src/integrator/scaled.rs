@@ -1,14 +1,15 @@
-//! The ode_solvers system every method integrates: the scaled state
+//! The ode_solvers system that Dopri5 and Rk4 integrate: the scaled state
 //! z = y / s of a [`Dynamics`], whose right-hand side records a failure
 //! (handing the solver NaN) and whose `solout` runs the state check after
-//! every accepted step (see the parent module's table).
+//! every accepted step (see the parent module's table). DOP853 needs none
+//! of it: it weighs each component in its own error norm
+//! ([`super::dop853`]).
 
-use super::Dynamics;
-use super::dense::{self, GridOutput, Stop};
-use super::failure::NonFinite;
+use super::failure::{IntegrationFailure, NonFinite};
+use super::{Dynamics, Solved};
 use nalgebra::SVector;
 use ode_solvers::dop_shared::System;
-use std::cell::{Cell, RefCell};
+use std::cell::Cell;
 
 /// The ode_solvers system: the scaled state z = y / s in time units of
 /// `time_unit` seconds from `t0`.
@@ -23,12 +24,6 @@ pub(super) struct Scaled<'a, D: Dynamics<N>, const N: usize> {
     pub(super) failure: &'a Cell<Option<(f64, D::Failure)>>,
     /// Set when a state check failed: the run stops.
     pub(super) stopped: &'a Cell<bool>,
-    /// The grid output of a single-solve Dop853 run (see [`dense`]), fed
-    /// by every evaluation and every accepted step; `None` for the other
-    /// methods.
-    pub(super) output: Option<&'a RefCell<GridOutput<N>>>,
-    /// Set when the stages did not come in the order [`dense`] expects.
-    pub(super) stage_order: &'a Cell<bool>,
 }
 
 // Manual impls: every field is Copy whatever D is.
@@ -78,12 +73,9 @@ impl<D: Dynamics<N>, const N: usize> System<f64, SVector<f64, N>> for Scaled<'_,
                 dz.fill(f64::NAN);
             }
         }
-        if let Some(output) = self.output {
-            output.borrow_mut().log.push(tau, dz);
-        }
     }
 
-    fn solout(&mut self, tau: f64, z: &SVector<f64, N>, dz: &SVector<f64, N>) -> bool {
+    fn solout(&mut self, tau: f64, z: &SVector<f64, N>, _dz: &SVector<f64, N>) -> bool {
         let t = self.time(tau);
         if let Some(component) = z.iter().position(|v| !v.is_finite()) {
             // A fixed-step method carried a failed evaluation into the state:
@@ -99,22 +91,7 @@ impl<D: Dynamics<N>, const N: usize> System<f64, SVector<f64, N>> for Scaled<'_,
                 // The step was accepted: a failure recorded in one of its
                 // rejected trials was avoided by the smaller step.
                 self.failure.set(None);
-                let Some(output) = self.output else {
-                    return false;
-                };
-                let mut output = output.borrow_mut();
-                match output.accept((tau, z, dz), |tau, z| self.rate(tau, z)) {
-                    Ok(()) => output.steps_in_solve >= dense::STEPS_PER_SOLVE,
-                    Err(Stop::StageOrder) => {
-                        self.stage_order.set(true);
-                        true
-                    }
-                    Err(Stop::Rate(tau, failure)) => {
-                        self.failure.set(Some((self.time(tau), failure)));
-                        self.stopped.set(true);
-                        true
-                    }
-                }
+                false
             }
             Err(failure) => {
                 self.failure.set(Some((t, failure)));
@@ -123,4 +100,44 @@ impl<D: Dynamics<N>, const N: usize> System<f64, SVector<f64, N>> for Scaled<'_,
             }
         }
     }
+}
+
+/// Runs `method` on the scaled system of `dynamics` (time in units of
+/// `time_unit` seconds from `t0`) from y0 / s, and returns the states
+/// unscaled, with a failure the right-hand side or a state check recorded
+/// as the reason the run ended, and that failure (the reason a state that
+/// is not finite gives).
+pub(super) fn solve<D: Dynamics<N>, const N: usize>(
+    dynamics: &D,
+    scale: &SVector<f64, N>,
+    y0: &SVector<f64, N>,
+    (t0, time_unit): (f64, f64),
+    method: impl FnOnce(Scaled<'_, D, N>, SVector<f64, N>) -> Solved<N, D::Failure>,
+) -> (Solved<N, D::Failure>, Option<D::Failure>) {
+    let failure = Cell::new(None);
+    let stopped = Cell::new(false);
+    let system = Scaled {
+        dynamics,
+        t0,
+        time_unit,
+        scale: *scale,
+        rate_factor: scale.map(|s| time_unit / s),
+        failure: &failure,
+        stopped: &stopped,
+    };
+    let Solved { zs, stats, error } = method(system, y0.component_div(scale));
+    let recorded = failure.get();
+    let as_dynamics = |(t_s, failure)| IntegrationFailure::Dynamics {
+        t_s,
+        failure,
+        stats,
+    };
+    let error = match (error, stopped.get(), recorded) {
+        // A failure recorded by the right-hand side explains an underflow.
+        (Err(e), _, recorded) => Err(recorded.map_or(e, as_dynamics)),
+        (Ok(()), true, Some(recorded)) => Err(as_dynamics(recorded)),
+        (Ok(()), _, _) => Ok(()),
+    };
+    let zs = zs.iter().map(|z| z.component_mul(scale)).collect();
+    (Solved { zs, stats, error }, recorded.map(|(_, f)| f))
 }

@@ -3,42 +3,62 @@
 //! reference form; and their body-axis part, shared with the non-rolling
 //! form (the loads and w' at the body-axis air velocity and rates).
 
-use super::state_rate;
+use super::{state_rate, written};
 use crate::aero::Pressure;
 use crate::body::RigidBody;
 use crate::failure::MotionFailure;
-use crate::frames::rotation_matrix;
+use crate::frames::rotation_matrix_with;
 use crate::integrator::{Dynamics, NonFinite};
 use crate::state::{POSITION, RATES, State, VELOCITY, attitude, rates, velocity};
 use nalgebra::Vector3;
 
 impl RigidBody {
     /// The body-axis part of the equations of motion, shared by both frames:
-    /// for the air velocity `v_b` and the rates `w` in body axes at inertial
-    /// Z = `z`, the aerodynamic force F (body axes) and w' from (39),
+    /// for the air velocity `v_b` and the rates `w` in body axes at the
+    /// state `y`, the aerodynamic force F (body axes) and w' from (39),
     /// J w' = M_aero - w x (J w).
+    ///
+    /// The tables and the atmosphere are read at the speed, the total angle
+    /// and the altitude: a state whose speed or altitude is not finite stops
+    /// here, with the component at fault. Nothing else is checked per
+    /// evaluation: the integrator checks each accepted state, and a rate
+    /// that is not finite fails its step.
     #[inline(always)]
     pub(super) fn body_axes(
         &self,
-        z: f64,
+        y: &State,
         v_b: &Vector3<f64>,
         w: &Vector3<f64>,
     ) -> Result<(Vector3<f64>, Vector3<f64>), MotionFailure> {
         let speed = v_b.norm();
-        if speed == 0.0 {
-            return Err(MotionFailure::ZeroSpeed);
+        let z = y[POSITION + 2];
+        if !(speed.is_finite() && speed > 0.0 && z.is_finite()) {
+            NonFinite::check(y)?;
+            return Err(if speed == 0.0 {
+                MotionFailure::ZeroSpeed
+            } else {
+                // Finite components whose speed overflows.
+                NonFinite {
+                    component: VELOCITY,
+                }
+                .into()
+            });
         }
         let altitude = self.environment.altitude(z);
-        let pressure = match self.constant_pressure {
+        let at_altitude;
+        let pressure = match &self.constant_pressure {
             Some(p) => p,
             None => {
                 let (qbar, v_ref) = self.environment.dynamic_pressure(speed, altitude)?;
-                Pressure::new(qbar, v_ref, &self.vehicle.reference)
+                at_altitude = Pressure::new(qbar, v_ref, &self.vehicle.reference);
+                &at_altitude
             }
         };
         let mach = self.mach(speed, altitude)?;
-        let loads = self.aero.loads_at(v_b, w, &pressure, mach);
-        let w_dot = self.j_inv * (loads.moment - w.cross(&(self.j * w)));
+        let loads = self
+            .aero
+            .loads_at((v_b, speed), w, self.trim_direction, pressure, mach);
+        let w_dot = self.euler(&loads.moment, w);
         Ok((loads.force, w_dot))
     }
 }
@@ -46,16 +66,24 @@ impl RigidBody {
 impl Dynamics<14> for RigidBody {
     type Failure = MotionFailure;
 
-    fn derivative(&self, _t: f64, y: &State) -> Result<State, MotionFailure> {
-        NonFinite::check(y)?;
+    fn derivative(&self, t: f64, y: &State) -> Result<State, MotionFailure> {
+        written(|dy| self.derivative_into(t, y, dy))
+    }
+
+    // Not inlined into the integrator: one call per evaluation, so that a
+    // profile shows what the equations of motion cost.
+    #[inline(never)]
+    fn derivative_into(&self, _t: f64, y: &State, dy: &mut State) -> Result<(), MotionFailure> {
         let v_i = velocity(y);
         let e_raw = attitude(y);
         let w = rates(y);
-        let r = rotation_matrix(&e_raw);
+        let e_norm_squared = e_raw.norm_squared();
+        let r = rotation_matrix_with(&e_raw, e_norm_squared);
         let v_b = r.tr_mul(&v_i);
-        let (force, w_dot) = self.body_axes(y[POSITION + 2], &v_b, &w)?;
+        let (force, w_dot) = self.body_axes(y, &v_b, &w)?;
         let accel = r * force * self.inverse_mass + self.gravity;
-        Ok(state_rate(&v_i, &accel, &e_raw, &w, &w_dot, w[0]))
+        *dy = state_rate(&v_i, &accel, (&e_raw, e_norm_squared), &w, &w_dot, w[0]);
+        Ok(())
     }
 
     fn check_state(&self, _t: f64, y: &State) -> Result<(), MotionFailure> {

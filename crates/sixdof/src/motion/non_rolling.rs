@@ -13,12 +13,13 @@
 //! quaternion of N and the rates in N components
 //! ([`crate::frames::to_non_rolling_state`]).
 
-use super::state_rate;
+use super::{state_rate, written};
 use crate::body::RigidBody;
 use crate::failure::MotionFailure;
-use crate::frames::rotation_matrix;
-use crate::integrator::{Dynamics, NonFinite};
-use crate::state::{POSITION, ROLL_ANGLE, State, attitude, rates, velocity};
+use crate::frames::rotation_matrix_with;
+use crate::integrator::Dynamics;
+use crate::state::{ROLL_ANGLE, State, attitude, rates, velocity};
+use flight::angles;
 use nalgebra::Vector3;
 
 /// The equations of motion with the attitude and the transverse rates in
@@ -35,10 +36,16 @@ impl Dynamics<14> for NonRolling<'_> {
 
     /// R_b = R_N R_x(phi): the body-axis air velocity and rates are those of
     /// N turned by -phi about x, the body-axis force and w' turn back by phi.
-    fn derivative(&self, _t: f64, y: &State) -> Result<State, MotionFailure> {
-        NonFinite::check(y)?;
+    fn derivative(&self, t: f64, y: &State) -> Result<State, MotionFailure> {
+        written(|dy| self.derivative_into(t, y, dy))
+    }
+
+    // Not inlined into the integrator: one call per evaluation, so that a
+    // profile shows what the equations of motion cost.
+    #[inline(never)]
+    fn derivative_into(&self, _t: f64, y: &State, dy: &mut State) -> Result<(), MotionFailure> {
         let body = self.body;
-        let (sf, cf) = y[ROLL_ANGLE].sin_cos();
+        let (sf, cf) = angles::sin_cos(y[ROLL_ANGLE]);
         // R_x(-phi) u and R_x(phi) u.
         let to_body =
             |u: Vector3<f64>| Vector3::new(u[0], cf * u[1] + sf * u[2], cf * u[2] - sf * u[1]);
@@ -47,15 +54,17 @@ impl Dynamics<14> for NonRolling<'_> {
         let v_i = velocity(y);
         let e = attitude(y);
         let w = rates(y);
-        let r_n = rotation_matrix(&e);
+        let e_norm_squared = e.norm_squared();
+        let r_n = rotation_matrix_with(&e, e_norm_squared);
         let v_b = to_body(r_n.tr_mul(&v_i));
-        let (force, w_dot_b) = body.body_axes(y[POSITION + 2], &v_b, &to_body(w))?;
+        let (force, w_dot_b) = body.body_axes(y, &v_b, &to_body(w))?;
         let accel = r_n * to_frame(force) * body.inverse_mass + body.gravity;
         // w_N' = R_x(phi) w_b' + p x (x) w_N.
         let w_dot = to_frame(w_dot_b) + Vector3::new(0.0, -w[0] * w[2], w[0] * w[1]);
         // N turns at (0, q_N, r_N).
         let frame = Vector3::new(0.0, w[1], w[2]);
-        Ok(state_rate(&v_i, &accel, &e, &frame, &w_dot, w[0]))
+        *dy = state_rate(&v_i, &accel, (&e, e_norm_squared), &frame, &w_dot, w[0]);
+        Ok(())
     }
 
     /// The body's checks read only the speed, the total angle (both the same

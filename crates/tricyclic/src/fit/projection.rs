@@ -107,9 +107,13 @@ impl<'a> Problem<'a> {
     /// Between observations a constant time step apart (the usual grid) the
     /// exponentials advance by multiplication, e^{m tau_k} = e^{m tau_k-1}
     /// e^{m dtau}, and are taken afresh every [`BASIS_ANCHOR`] points and
-    /// wherever the step changes: the products' rounding then stays below
-    /// 16 roundings (2e-15 of each function), far inside any fit's
-    /// uncertainty, for a third of the exponentials' cost.
+    /// wherever the step changes by more than the rounding of the times
+    /// (four units in the last place of tau: the steps of a grid
+    /// t_k = t0 + k dt differ in their last bits, and would otherwise each
+    /// take their own exponentials). The products' error then stays below
+    /// 16 roundings and 16 |m| 4 eps |tau| (2e-15 and 3e-13 of each
+    /// function on Table I's 3 s), far inside any fit's uncertainty, for a
+    /// third of the exponentials' cost.
     fn fill_basis(&self, theta: &Theta, out: &mut Vec<[Complex64; 4]>) {
         let m1 = Complex64::new(theta[0], theta[1]);
         let m2 = Complex64::new(theta[2], theta[3]);
@@ -125,7 +129,7 @@ impl<'a> Problem<'a> {
                 Some((prev, b)) if k % BASIS_ANCHOR != 0 => {
                     let dtau = tau - prev;
                     let factors = match step {
-                        Some((d, f)) if d.to_bits() == dtau.to_bits() => f,
+                        Some((d, f)) if (d - dtau).abs() <= 4.0 * f64::EPSILON * tau.abs() => f,
                         _ => {
                             let f = basis(dtau, m1, m2, p);
                             step = Some((dtau, f));
