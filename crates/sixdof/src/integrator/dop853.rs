@@ -17,7 +17,7 @@
 //!   steps that hold a grid point.
 //!
 //! The controller is ode_solvers' and `dop853.f`'s with beta = 0: the new
-//! step h (0.9 / err^(1/8)) limited to [h/6, 3h], not above the last
+//! step h (0.9 / err^(1/8)) limited to [h/3, 6h], not above the last
 //! accepted step after a rejection, and the first step from Hairer's
 //! initial-step estimate; the stiffness test every 1000 accepted steps.
 
@@ -33,8 +33,8 @@ use nalgebra::SVector;
 
 /// The controller's safety factor.
 const SAFETY: f64 = 0.9;
-/// The smallest factor of a step to the next (1/6) and the largest (3),
-/// as ode_solvers takes them: fac_min = 0.333, fac_max = 6.
+/// The smallest factor of a step to the next (0.333, about 1/3) and the
+/// largest (6), as ode_solvers takes them.
 const FAC_MIN: f64 = 0.333;
 const FAC_MAX: f64 = 6.0;
 /// Accepted steps between stiffness tests, the test's threshold on
