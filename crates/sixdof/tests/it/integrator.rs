@@ -83,7 +83,8 @@ fn max_error(config: &IntegratorConfig) -> f64 {
 }
 
 /// ode_solvers' own dense output stays near 1e-6 here whatever the
-/// tolerance; the wrapper's per-interval solves follow the tolerance.
+/// tolerance; DOP853's continuous extension and Dopri5's per-interval
+/// solves follow the tolerance on the grid.
 #[test]
 fn adaptive_methods_follow_their_tolerance_on_the_grid() {
     for method in [IntegrationMethod::Dop853, IntegrationMethod::Dopri5] {
@@ -244,11 +245,11 @@ fn a_single_point_grid_returns_the_initial_state() {
     assert_eq!(traj.states, vec![Y2::new(1.0, 0.0)]);
 }
 
-/// A run longer than one ode_solvers solve (8192 steps) goes on from the
-/// piece's end with its step size: the grid keeps following the tolerance
-/// across the joins, and the step count is that of one continuous solve.
+/// A run of more than 16,000 steps (DOP853 keeps no step's state, only the
+/// grid's) follows its tolerance to the end: the grid stays on the exact
+/// solution cos 5t of the oscillator.
 #[test]
-fn a_run_of_many_solver_pieces_stays_on_the_exact_solution() {
+fn a_run_of_many_thousand_steps_stays_on_the_exact_solution() {
     let grid = TimeGrid::with_len(0.0, 0.5, 4001).expect("a valid grid");
     let config = IntegratorConfig {
         rtol: 1e-12,
@@ -258,7 +259,7 @@ fn a_run_of_many_solver_pieces_stays_on_the_exact_solution() {
     let traj = integrate(&config, &Oscillator, &Y2::new(1.0, 0.0), &grid).unwrap();
     assert!(
         traj.stats.accepted_steps > 2 * 8192,
-        "{} steps: not enough for three pieces",
+        "{} steps: not a long run",
         traj.stats.accepted_steps
     );
     let err = traj
