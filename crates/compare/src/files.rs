@@ -218,6 +218,10 @@ pub enum FolderFile {
     /// `identify.html`: the page of the identification whose files are in
     /// the folder, where the folder holds more than it (else `index.html`).
     IdentifyPage,
+    /// `peers/`: the 6-DOF against other 6-DOFs flying the same flights,
+    /// written by their cross-checks (`tools/peers/`), not by `run-all`;
+    /// the page links its Markdown tables where the folder has it.
+    Peers,
 }
 
 impl FolderFile {
@@ -230,6 +234,7 @@ impl FolderFile {
             FolderFile::Patterns => "patterns",
             FolderFile::SweepPage => "sweep.html",
             FolderFile::IdentifyPage => "identify.html",
+            FolderFile::Peers => "peers",
         }
     }
 }

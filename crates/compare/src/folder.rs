@@ -151,6 +151,7 @@ pub(crate) fn write_pages(dir: &Path, entries: &[Entry<'_>], fresh: &[CaseSummar
         identifications,
         patterns: patterns_in(dir),
         files,
+        peers: index::peers_in(dir),
     };
     write_text(&index, &index::render(PAGE_TITLE, folder))
 }

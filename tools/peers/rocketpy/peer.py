@@ -231,15 +231,21 @@ class Differences:
     (the body axis's direction, a unit vector, over the peak total angle)."""
 
     total_angle: float
+    xi: float
     body_axis: float
     rates: float
     speed: float
     position: float
     peak_total_angle_deg: float
+    #: Each fit's nutation and precession (lambda, omega), this project's
+    #: then RocketPy's history (None for the fit not asked for).
+    modes: Any = None
 
 
-def compare(case_dict: Mapping[str, Any], atmosphere: str = "matched") -> Differences:
-    """Runs the case in both (this project's 6-DOF at rtol = atol = 1e-12)."""
+def compare(case_dict: Mapping[str, Any], atmosphere: str = "matched", with_modes: bool = False) -> Differences:
+    """Runs the case in both (this project's 6-DOF at rtol = atol = 1e-12);
+    `with_modes` also fits both histories (the extended model) for their
+    modes."""
     case = dict(case_dict)
     case["sixdof"] = {**case.get("sixdof", {}), "rtol": 1e-12, "atol": 1e-12}
     si = _si(case)
@@ -257,11 +263,26 @@ def compare(case_dict: Mapping[str, Any], atmosphere: str = "matched") -> Differ
     speed = np.asarray(ours[speed_col]) * si.length
     h0 = case["flight"].get("altitude", 0.0) * si.length
     d_at = d_n = d_w = d_v = d_x = 0.0
-    seen = 0
+    rows = {}
     for row in np.array(peer.solution):
         k = int(round(row[0] / dt))
-        if k >= len(at) or abs(row[0] - k * dt) > 1e-9 * max(1.0, row[0]):
-            continue
+        if k < len(at) and abs(row[0] - k * dt) <= 1e-9 * max(1.0, row[0]):
+            rows[k] = row
+    if len(rows) != len(at):
+        raise AssertionError(f"RocketPy's solution holds {len(rows)} of the {len(at)} grid times")
+    # RocketPy's roll angle phi = integral of p, by the trapezoid rule with
+    # the end correction (dt^2/12)(p'(a) - p'(b)) from its own p' (fourth
+    # order), for the non-rolling frame's complex yaw.
+    p_rp = np.array([rows[k][13] for k in range(len(at))])
+    phi = np.zeros(len(at))
+    dp = np.gradient(p_rp, dt, edge_order=2)
+    for k in range(1, len(at)):
+        phi[k] = phi[k - 1] + 0.5 * dt * (p_rp[k - 1] + p_rp[k]) + dt * dt / 12.0 * (dp[k - 1] - dp[k])
+    xi_ours = np.radians(np.asarray(ours["xi_beta_deg"])) + 1j * np.radians(np.asarray(ours["xi_alpha_deg"]))
+    xi_peer = np.zeros(len(at), complex)
+    alpha_peer, beta_peer = np.zeros(len(at)), np.zeros(len(at))
+    for k in range(len(at)):
+        row = rows[k]
         e0, e1, e2, e3 = row[7:11]
         kr = np.array(
             [
@@ -271,21 +292,74 @@ def compare(case_dict: Mapping[str, Any], atmosphere: str = "matched") -> Differ
             ]
         )
         vb = kr.T @ row[4:7]
-        d_at = max(d_at, abs(math.atan2(math.hypot(vb[0], vb[1]), vb[2]) - at[k]))
+        total = math.atan2(math.hypot(vb[0], vb[1]), vb[2])
+        d_at = max(d_at, abs(total - at[k]))
+        # The transverse air velocity v + i w in the non-rolling frame (docs/model.md §2).
+        c_nr = complex(vb[0], vb[1]) * complex(math.cos(phi[k]), math.sin(phi[k]))
+        xi_peer[k] = total * c_nr / abs(c_nr) if abs(c_nr) > 0 else total
+        alpha_peer[k] = math.atan2(c_nr.imag, vb[2])
+        beta_peer[k] = math.asin(c_nr.real / float(np.linalg.norm(vb)))
         # RocketPy's axis 3 is the nose: K e3, back in this project's axes.
         d_n = max(d_n, float(np.linalg.norm(INERTIAL.T @ kr[:, 2] - nose[k])))
         d_w = max(d_w, float(np.max(np.abs(row[11:14] - rates[k]))))
         d_v = max(d_v, abs(float(np.linalg.norm(row[4:7])) - speed[k]))
         xyz = INERTIAL @ position[k] + np.array([0.0, 0.0, h0])
         d_x = max(d_x, float(np.max(np.abs(row[1:4] - xyz))))
-        seen += 1
-    if seen != len(at):
-        raise AssertionError(f"RocketPy's solution holds {seen} of the {len(at)} grid times")
+    modes = None
+    if with_modes:
+        times = np.arange(len(at)) * dt
+        fits = [
+            tc.fit(tc.Case.from_dict(case), times, ours["alpha_deg"], ours["beta_deg"], model="extended"),
+            tc.fit(tc.Case.from_dict(case), times, np.degrees(alpha_peer), np.degrees(beta_peer), model="extended"),
+        ]
+        modes = [
+            [(f["modes"][m]["lambda_per_s"], f["modes"][m]["omega_rad_s"]) for m in ("nutation", "precession")]
+            for f in fits
+        ]
     return Differences(
         total_angle=d_at / at.max(),
+        xi=float(np.max(np.abs(xi_peer - xi_ours))) / at.max(),
         body_axis=d_n / at.max(),
         rates=d_w / max(float(np.max(np.abs(rates))), 1e-300),
         speed=d_v / speed.max(),
         position=d_x / max(float(np.max(np.abs(position))), 1e-300),
         peak_total_angle_deg=math.degrees(at.max()),
+        modes=modes,
     )
+
+
+def table(rows: Mapping[str, Differences], own_atmosphere: Differences) -> str:
+    """results/peers/rocketpy.md: each case's differences to two significant
+    digits (rounding noise below them does not show)."""
+    def g(x: float) -> str:
+        return f"{x:.1e}"
+    lines = [
+        "# This project's 6-DOF against RocketPy 1.13",
+        "",
+        "Written by `REGENERATE_PEERS=1 python -m pytest tools/peers/rocketpy`",
+        "(tools/peers/rocketpy/README.md); CI checks that the cases still give it.",
+        "Each difference is the largest on the grid (4 s at 0.02 s) over its",
+        "quantity's peak: the total angle, the complex yaw in the non-rolling frame",
+        "(RocketPy's roll angle integrated from its own roll rate), the body axis's",
+        "direction (over the peak angle), the body rates, the speed and the position.",
+        "",
+        "| flight | peak angle (deg) | total angle | xi | body axis | rates | speed | position |",
+        "|---|---|---|---|---|---|---|---|",
+    ]
+    def line(name: str, d: Differences) -> str:
+        return (
+            f"| {name} | {d.peak_total_angle_deg:.1f} | {g(d.total_angle)} | {g(d.xi)} | {g(d.body_axis)} "
+            f"| {g(d.rates)} | {g(d.speed)} | {g(d.position)} |"
+        )
+    lines += [line(name, d) for name, d in rows.items()]
+    lines += [
+        "",
+        "With RocketPy's own standard atmosphere (its table) in place of this",
+        "project's ISA formulas, the base flight:",
+        "",
+        "| flight | peak angle (deg) | total angle | xi | body axis | rates | speed | position |",
+        "|---|---|---|---|---|---|---|---|",
+        line("base, RocketPy's atmosphere", own_atmosphere),
+        "",
+    ]
+    return "\n".join(lines)

@@ -4,10 +4,15 @@ of its peak in the total angle, the body axis, the body rates, the speed
 and the position."""
 
 import copy
+import functools
+import os
+from pathlib import Path
 
 import pytest
 
 import peer
+
+TABLE = Path(__file__).resolve().parents[3] / "results" / "peers" / "rocketpy.md"
 
 # A 25 kg finned body at 300 m/s climbing at 45 deg, 5 deg of initial angle
 # and 30 rad/s of spin, over 4 s (SI), and its variants.
@@ -64,11 +69,17 @@ CASES = {
 }
 
 
+@functools.cache
+def compared(name, atmosphere="matched"):
+    return peer.compare(CASES[name], atmosphere=atmosphere)
+
+
 @pytest.mark.parametrize("name", list(CASES))
 def test_rocketpy_flies_the_same_motion_with_the_matched_atmosphere(name):
-    d = peer.compare(CASES[name])
+    d = compared(name)
     print(f"{name}: {d}")
     assert d.total_angle <= 1e-6, d
+    assert d.xi <= 1e-6, d
     assert d.body_axis <= 1e-6, d
     assert d.rates <= 1e-6, d
     assert d.speed <= 1e-6, d
@@ -76,7 +87,7 @@ def test_rocketpy_flies_the_same_motion_with_the_matched_atmosphere(name):
 
 
 def test_rocketpys_own_atmosphere_is_reported_not_asserted():
-    d = peer.compare(BASE, atmosphere="rocketpy")
+    d = compared("base", atmosphere="rocketpy")
     print(f"RocketPy's standard atmosphere: {d}")
     # Its table differs from the ISA formulas by a fraction of a percent.
     assert d.total_angle <= 5e-3, d
@@ -97,3 +108,12 @@ def test_what_rocketpy_cannot_express_is_refused_by_name():
     del constant["sixdof"]
     with pytest.raises(peer.Refused, match="dynamic_pressure"):
         peer.check(constant)
+
+
+def test_the_committed_table_is_what_the_flights_give():
+    """results/peers/rocketpy.md, regenerated (REGENERATE_PEERS=1 writes it)."""
+    text = peer.table({name: compared(name) for name in CASES}, compared("base", atmosphere="rocketpy"))
+    if os.environ.get("REGENERATE_PEERS"):
+        TABLE.parent.mkdir(parents=True, exist_ok=True)
+        TABLE.write_text(text)
+    assert TABLE.read_text() == text, f"{TABLE} is stale: REGENERATE_PEERS=1 python -m pytest tools/peers/rocketpy"

@@ -83,6 +83,8 @@ pub(crate) struct Folder<'a> {
     pub(crate) patterns: Vec<String>,
     /// summary.csv and summary.md, where the folder has them.
     pub(crate) files: Vec<String>,
+    /// The cross-checks' tables in `peers/` ([`peers_in`]).
+    pub(crate) peers: Vec<String>,
 }
 
 /// The folder's page, titled `title`.
@@ -145,6 +147,16 @@ pub(crate) fn render(title: &str, mut f: Folder<'_>) -> String {
                 @for (i, file) in f.files.iter().enumerate() {
                     @if i > 0 { ", " }
                     a href=(href(&[file])) { (file) }
+                }
+                "."
+            }
+        }
+        @if !f.peers.is_empty() {
+            p {
+                "The 6-DOF against another 6-DOF flying the same flights, difference by difference: "
+                @for (i, file) in f.peers.iter().enumerate() {
+                    @if i > 0 { ", " }
+                    a href=(href(&[FolderFile::Peers.name(), file])) { (file) }
                 }
                 "."
             }
@@ -307,6 +319,15 @@ fn reading() -> Markup {
 }
 
 /// The characteristic-motion figures in `dir/patterns/`.
+/// The Markdown tables of the folder's `peers/` (what the cross-checks of
+/// `tools/peers/` wrote), by name.
+pub(crate) fn peers_in(dir: &Path) -> Vec<String> {
+    super::files_in(&dir.join(FolderFile::Peers.name()))
+        .into_iter()
+        .filter(|f| f.ends_with(".md"))
+        .collect()
+}
+
 pub(crate) fn patterns_in(dir: &Path) -> Vec<String> {
     super::files_in(&dir.join(FolderFile::Patterns.name()))
         .into_iter()
