@@ -307,15 +307,22 @@ def compare(case_dict: Mapping[str, Any], atmosphere: str = "matched", with_mode
         d_x = max(d_x, float(np.max(np.abs(row[1:4] - xyz))))
     modes = None
     if with_modes:
-        times = np.arange(len(at)) * dt
-        fits = [
-            tc.fit(tc.Case.from_dict(case), times, ours["alpha_deg"], ours["beta_deg"], model="extended"),
-            tc.fit(tc.Case.from_dict(case), times, np.degrees(alpha_peer), np.degrees(beta_peer), model="extended"),
+        # Over the first second, where the coefficients have not yet moved
+        # (the extended model: the gravity turn and the forces' turn).
+        n = min(len(at), int(round(1.0 / dt)) + 1)
+        times = np.arange(n) * dt
+        theory = tc.Case.from_dict(case)
+        histories = [
+            (np.asarray(ours["alpha_deg"])[:n], np.asarray(ours["beta_deg"])[:n]),
+            (np.degrees(alpha_peer[:n]), np.degrees(beta_peer[:n])),
         ]
-        modes = [
-            [(f["modes"][m]["lambda_per_s"], f["modes"][m]["omega_rad_s"]) for m in ("nutation", "precession")]
-            for f in fits
-        ]
+        modes = []
+        for alpha_deg, beta_deg in histories:
+            # No trim arm: the mapped cases have no body-fixed asymmetry.
+            fitted = tc.fit(theory, times, alpha_deg, beta_deg, model="extended", trim=False)
+            modes.append(
+                [(fitted["modes"][m]["lambda_per_s"], fitted["modes"][m]["omega_rad_s"]) for m in ("nutation", "precession")]
+            )
     return Differences(
         total_angle=d_at / at.max(),
         xi=float(np.max(np.abs(xi_peer - xi_ours))) / at.max(),
@@ -352,6 +359,21 @@ def table(rows: Mapping[str, Differences], own_atmosphere: Differences) -> str:
             f"| {g(d.rates)} | {g(d.speed)} | {g(d.position)} |"
         )
     lines += [line(name, d) for name, d in rows.items()]
+    with_modes = {name: d for name, d in rows.items() if d.modes}
+    if with_modes:
+        lines += [
+            "",
+            "The modes of both histories over their first second (the tricyclic motion",
+            "fitted with the extended model; lambda in 1/s, omega in rad/s), this",
+            "project's 6-DOF then RocketPy's:",
+            "",
+            "| flight | nutation lambda | nutation omega | precession lambda | precession omega |",
+            "|---|---|---|---|---|",
+        ]
+        for name, d in with_modes.items():
+            (n1, p1), (n2, p2) = d.modes
+            cells = [f"{a:.6g} / {b:.6g}" for a, b in zip((*n1, *p1), (*n2, *p2))]
+            lines.append(f"| {name} | " + " | ".join(cells) + " |")
     lines += [
         "",
         "With RocketPy's own standard atmosphere (its table) in place of this",

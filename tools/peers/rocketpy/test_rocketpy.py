@@ -71,7 +71,7 @@ CASES = {
 
 @functools.cache
 def compared(name, atmosphere="matched"):
-    return peer.compare(CASES[name], atmosphere=atmosphere)
+    return peer.compare(CASES[name], atmosphere=atmosphere, with_modes=atmosphere == "matched")
 
 
 @pytest.mark.parametrize("name", list(CASES))
@@ -84,6 +84,10 @@ def test_rocketpy_flies_the_same_motion_with_the_matched_atmosphere(name):
     assert d.rates <= 1e-6, d
     assert d.speed <= 1e-6, d
     assert d.position <= 1e-6, d
+    # Both histories' modes, fitted alike, agree to 1e-6.
+    (ours, peers) = d.modes
+    for (l1, w1), (l2, w2) in zip(ours, peers):
+        assert abs(w1 - w2) <= 1e-6 * abs(w1) and abs(l1 - l2) <= 1e-6 * abs(w1), d.modes
 
 
 def test_rocketpys_own_atmosphere_is_reported_not_asserted():
