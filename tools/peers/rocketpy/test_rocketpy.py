@@ -121,3 +121,36 @@ def test_the_committed_table_is_what_the_flights_give():
         TABLE.parent.mkdir(parents=True, exist_ok=True)
         TABLE.write_text(text)
     assert TABLE.read_text() == text, f"{TABLE} is stale: REGENERATE_PEERS=1 python -m pytest tools/peers/rocketpy"
+
+
+def test_rocketpys_generic_surface_still_rotates_with_the_angles_reversed():
+    """RocketPy 1.13 turns a GenericSurface's drag into body axes with the
+    angles' signs reversed (RocketPy issue 932), which `peer.flight`
+    compensates: pure drag at an angle of attack alpha comes out 2 alpha off
+    the air velocity. A release that fixes it fails here, and the
+    compensation in `peer.flight` must go."""
+    import math
+
+    import numpy as np
+    from rocketpy import GenericSurface
+    from rocketpy.mathutils.vector_matrix import Vector
+
+    surface = GenericSurface(
+        reference_area=1.0,
+        reference_length=1.0,
+        coefficients={"cD": lambda a, b, M, Re, q, r, p: 1.0},
+        name="drag",
+    )
+    alpha = math.radians(10.0)
+    # The air velocity relative to the body, in RocketPy's body axes: from
+    # ahead (along -3) and below, at alpha in the 2-3 plane.
+    stream = Vector([0.0, -math.sin(alpha), -math.cos(alpha)])
+    r1, r2, r3, *_ = surface.compute_forces_and_moments(
+        stream, 1.0, 0.0, 2.0, Vector([0.0, 0.0, 0.0]), (0.0, 0.0, 0.0), 1.0
+    )
+    force = np.array([r1, r2, r3])
+    angle = math.acos(float(np.dot(force, np.array(stream))) / (np.linalg.norm(force) * abs(stream)))
+    assert abs(angle - 2 * alpha) < 1e-9, (
+        f"drag lies {math.degrees(angle):.3f} deg off the air velocity, not {2 * math.degrees(alpha):.1f}: "
+        "RocketPy's rotation changed (issue 932 fixed?); remove the compensation in peer.flight"
+    )
