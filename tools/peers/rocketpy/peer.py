@@ -336,10 +336,12 @@ def compare(case_dict: Mapping[str, Any], atmosphere: str = "matched", with_mode
 
 
 def table(rows: Mapping[str, Differences], own_atmosphere: Differences) -> str:
-    """results/peers/rocketpy.md: each case's differences to two significant
-    digits (rounding noise below them does not show)."""
+    """results/peers/rocketpy.md: each case's differences to one significant
+    digit, those below 1e-11 as "< 1e-11" (rounding noise does not show)."""
     def g(x: float) -> str:
-        return f"{x:.1e}"
+        # One significant digit, and below 1e-11 (the two integrations'
+        # rounding) only that bound, so that rounding noise does not show.
+        return "< 1e-11" if x < 1e-11 else f"{x:.0e}"
     lines = [
         "# This project's 6-DOF against RocketPy 1.13",
         "",
