@@ -111,7 +111,7 @@ fn set_in(v: &mut toml::Value, path: &str, value: toml::Value) {
 /// The case table `v` with its deck file `csv` (one Mach number, columns
 /// mach, alpha_deg, cm) written inline in place of `file`, as the test
 /// reads it: a case file whose cells a path can index.
-fn inline_deck(v: &mut toml::Value, csv: &str) {
+pub(crate) fn inline_deck(v: &mut toml::Value, csv: &str) {
     let (mut mach, mut alpha, mut cm) = (Vec::new(), Vec::new(), Vec::new());
     for line in csv
         .lines()

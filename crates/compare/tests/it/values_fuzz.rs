@@ -435,26 +435,7 @@ fn equivalent_base(root: &Path, name: &str) -> toml::Value {
         return v;
     };
     let csv = std::fs::read_to_string(cases.join(file)).unwrap();
-    let (mut mach, mut alpha, mut cm) = (Vec::new(), Vec::new(), Vec::new());
-    for line in csv
-        .lines()
-        .filter(|l| !l.starts_with('#') && !l.starts_with("mach"))
-    {
-        let c: Vec<f64> = line.split(',').map(|x| x.parse().unwrap()).collect();
-        if mach.is_empty() {
-            mach.push(toml::Value::Float(c[0]));
-        }
-        alpha.push(toml::Value::Float(c[1]));
-        cm.push(toml::Value::Float(c[2]));
-    }
-    let deck = v["aero"]["deck"].as_table_mut().unwrap();
-    deck.remove("file");
-    deck.insert("mach".into(), toml::Value::Array(mach));
-    deck.insert("alpha_deg".into(), toml::Value::Array(alpha));
-    deck.insert(
-        "cm".into(),
-        toml::Value::Array(vec![toml::Value::Array(cm)]),
-    );
+    crate::sweep_values::inline_deck(&mut v, &csv);
     v
 }
 
@@ -593,7 +574,14 @@ fn sweep_trial(
             {
                 problems.push(format!("{at}: {failed} failed, and stderr says: {err}"));
             }
-            compare_points(root, &dir, base, axes, &rows, tally, &at, &mut problems);
+            let ran = Ran {
+                root,
+                dir: &dir,
+                base,
+                axes,
+                at: &at,
+            };
+            compare_points(ran, &rows, tally, &mut problems);
         }
         _ => problems.push(format!("{at}: {} ({err})", o.describe())),
     }
@@ -608,19 +596,32 @@ fn sweep_trial(
     let _ = std::fs::remove_dir_all(&dir);
 }
 
+/// A sweep that ran: the repository `root`, its folder `dir`, its base case
+/// file and axes, and `at`, how its findings name it.
+#[derive(Clone, Copy)]
+struct Ran<'a> {
+    root: &'a Path,
+    dir: &'a Path,
+    base: &'a str,
+    axes: &'a [(String, Vec<String>)],
+    at: &'a str,
+}
+
 /// Up to three points of a sweep that ran (the first ok ones and a failed
 /// one) against `run` of the case file with their values.
-#[allow(clippy::too_many_arguments)]
 fn compare_points(
-    root: &Path,
-    dir: &Path,
-    base: &str,
-    axes: &[(String, Vec<String>)],
+    ran: Ran<'_>,
     rows: &[BTreeMap<String, String>],
     tally: &mut Tally,
-    at: &str,
     problems: &mut Vec<String>,
 ) {
+    let Ran {
+        root,
+        dir,
+        base,
+        axes,
+        at,
+    } = ran;
     let base_value = equivalent_base(root, base);
     let ok: Vec<&BTreeMap<String, String>> = rows.iter().filter(|r| r["status"] == "ok").collect();
     let failed = rows.iter().find(|r| r["status"] == "failed");
